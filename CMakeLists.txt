@@ -1,0 +1,44 @@
+# sipline — motions whose constraints hold at every instant.
+# Layers (an arrow means "may include"): taylor <- bspline <- sip ; dynamics <- sip.
+cmake_minimum_required(VERSION 3.22)
+project(sipline VERSION 0.1.0 DESCRIPTION "Continuous-constraint motion planning with Taylor models" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SIPLINE_BUILD_TESTS "Build the unit tests" ON)
+option(SIPLINE_BUILD_BENCH "Build the benchmarks" ON)
+option(SIPLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(SiplineHelpers)
+
+if(SIPLINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Layers. Each one is a target sipline::<layer>, installed as its own export set.
+set(SIPLINE_COMPONENTS "")
+foreach(layer taylor bspline dynamics sip)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+
+sipline_install_package()
+
+if(SIPLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SIPLINE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+add_executable(taylor_tightness tightness.cpp)
+target_compile_options(taylor_tightness PRIVATE ${SIPLINE_WARNINGS})
+target_link_libraries(taylor_tightness PRIVATE sipline::taylor ${MPFR_LIBRARY} ${GMP_LIBRARY})

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages sipline needs, only those that are missing (apt-get, as root).
+set -euo pipefail
+packages=(
+  build-essential cmake git pkg-config
+  libeigen3-dev libboost-dev            # taylor: Eigen, Boost.Interval
+  liburdfdom-dev                        # dynamics: URDF parsing
+  libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev   # sip: solver, problem files, CLI
+  libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks
+  python3-matplotlib                    # plots
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "sipline: installing missing Debian packages: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO=sudo
+else
+  SUDO=
+fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,98 @@
+// Outward rounding without changing the FPU rounding mode.
+//
+// Every bound sipline computes is first computed in the default round-to-nearest mode and then
+// moved outward: by one ulp for the IEEE-754 basic operations (whose round-to-nearest result is
+// within half an ulp of the exact value), and by kLibmUlps for libm's transcendental functions
+// (glibc documents at most 1-2 ulp for exp, log, sin, cos, atan, sinh, ... on x86-64). This is
+// the one place that decides how a bound is rounded. It does not depend on -frounding-math,
+// cannot be undone by constant folding (folding also rounds to nearest) and costs no mode switch.
+//
+// Preconditions, checked at compile time where possible: IEEE binary64 doubles, SSE2 arithmetic
+// (no x87 excess precision), no -ffast-math, no FMA contraction (-ffp-contract=off, which the
+// sipline::taylor target sets for its consumers), and the rounding mode left at round-to-nearest.
+#pragma once
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#if defined(__FAST_MATH__)
+#error "sipline's rigorous arithmetic is incompatible with -ffast-math"
+#endif
+#if defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ != 0
+#error "sipline needs FLT_EVAL_METHOD == 0 (SSE2 doubles, no x87 excess precision)"
+#endif
+static_assert(std::numeric_limits<double>::is_iec559, "sipline needs IEEE-754 doubles");
+
+namespace sipline::detail {
+
+// Unit roundoff of round-to-nearest binary64.
+inline constexpr double kUnitRoundoff = 0x1p-53;
+// Ulps by which a libm result is widened on each side (twice glibc's documented worst case).
+inline constexpr int kLibmUlps = 4;
+// An absolute slack that dominates any accumulation of underflow errors (each at most half the
+// smallest subnormal) in the error sums of a Taylor-model operation, and is still negligible.
+inline constexpr double kTiny = 0x1p-1000;
+// Relative inflation applied to a floating-point sum of non-negative error terms so that it is an
+// upper bound of the exact sum: covers (1 + u)^n for any n below 2^12 terms.
+inline constexpr double kSumInflation = 1.0 + 0x1p-40;
+
+// The next double above x (x itself for +inf and NaN).
+inline double nextUp(double x) noexcept {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf or NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  auto bits = std::bit_cast<std::uint64_t>(x);
+  bits = x > 0.0 ? bits + 1 : bits - 1;
+  return std::bit_cast<double>(bits);
+}
+
+// The next double below x (x itself for -inf and NaN).
+inline double nextDown(double x) noexcept { return -nextUp(-x); }
+
+inline double stepUp(double x, int ulps) noexcept {
+  for (int i = 0; i < ulps; ++i) x = nextUp(x);
+  return x;
+}
+inline double stepDown(double x, int ulps) noexcept {
+  for (int i = 0; i < ulps; ++i) x = nextDown(x);
+  return x;
+}
+
+// An upper bound of the exact sum of non-negative error terms whose floating-point sum is s
+// (at most a few thousand terms): inflation for the additions' rounding, plus underflow slack.
+inline double errorBound(double s) noexcept { return s * kSumInflation + kTiny; }
+
+// Boost.Interval rounding policy: round-to-nearest then one ulp outward. Only the arithmetic
+// members are used; sipline implements the transcendental functions itself (interval.cpp).
+struct RoundNearestOutward {
+  void init() {}
+  template <class U>
+  double conv_down(const U& v) {  // NOLINT(readability-identifier-naming): Boost's interface
+    return static_cast<double>(v);
+  }
+  template <class U>
+  double conv_up(const U& v) {  // NOLINT(readability-identifier-naming)
+    return static_cast<double>(v);
+  }
+  // NOLINTBEGIN(readability-identifier-naming): names fixed by Boost.Interval.
+  double add_down(double x, double y) { return nextDown(x + y); }
+  double add_up(double x, double y) { return nextUp(x + y); }
+  double sub_down(double x, double y) { return nextDown(x - y); }
+  double sub_up(double x, double y) { return nextUp(x - y); }
+  double mul_down(double x, double y) { return nextDown(x * y); }
+  double mul_up(double x, double y) { return nextUp(x * y); }
+  double div_down(double x, double y) { return nextDown(x / y); }
+  double div_up(double x, double y) { return nextUp(x / y); }
+  double median(double x, double y) { return 0.5 * x + 0.5 * y; }
+  double sqrt_down(double x) { return x <= 0.0 ? 0.0 : nextDown(std::sqrt(x)); }
+  double sqrt_up(double x) { return nextUp(std::sqrt(x)); }
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+  // NOLINTEND(readability-identifier-naming)
+  // Boost's save_state<> protocol: nothing to save, the mode is never changed.
+  using unprotected_rounding = RoundNearestOutward;  // NOLINT(readability-identifier-naming)
+};
+
+}  // namespace sipline::detail

@@ -1,0 +1,560 @@
+// Definitions of taylor_model.hpp (included at its bottom).
+#pragma once
+
+#include <cmath>
+#include <ostream>
+
+namespace sipline {
+
+namespace detail {
+[[noreturn]] void throwDifferentDomains(const TimeDomain& a, const TimeDomain& b);
+[[noreturn]] void throwTaylorDomain(const char* function, const Interval& range, const char* why);
+
+// [-e, e] for a non-negative error bound e.
+inline Interval symmetric(double e) { return {-e, e}; }
+
+// Rigorous bound of sum_{k >= first} c[k] s^k over s in [-1, 1]: odd powers take both signs,
+// even powers keep the sign of their coefficient.
+template <std::size_t L>
+Interval powerSumBound(const std::array<double, L>& c, std::size_t first, std::size_t last) {
+  double up = 0.0, dn = 0.0;  // magnitudes of the upward and downward extents
+  for (std::size_t k = first; k <= last; ++k) {
+    const double v = c[k];
+    if (k % 2 == 1) {
+      const double a = std::fabs(v);
+      up += a;
+      dn += a;
+    } else if (v > 0.0) {
+      up += v;
+    } else {
+      dn -= v;
+    }
+  }
+  return {-errorBound(dn), errorBound(up)};
+}
+
+template <std::size_t L>
+double sumAbs(const std::array<double, L>& c) {
+  double s = 0.0;
+  for (double v : c) s += std::fabs(v);
+  return s;
+}
+
+inline void checkFinite(double v, const char* op) {
+  if (v != v) detail::throwDomain(std::string("TaylorModel: NaN operand in ") + op);
+}
+}  // namespace detail
+
+inline Interval TimeDomain::normalize(const Interval& t) const {
+  return (t - Interval(center_)) / Interval(half_);
+}
+
+// Private helpers shared by the operations.
+template <int N, RemainderMode M>
+struct TaylorModel<N, M>::Access {
+  using TM = TaylorModel<N, M>;
+  static constexpr bool kRem = M != RemainderMode::none;
+  static constexpr bool kRound = M == RemainderMode::rigorous;
+  static constexpr double kU = detail::kUnitRoundoff;
+
+  static const TimeDomain& merge(const TimeDomain& a, const TimeDomain& b) {
+    if (!a.isSet()) return b;
+    if (!b.isSet() || a == b) return a;
+    detail::throwDifferentDomains(a, b);
+  }
+
+  // Rounding error of coefficients each computed with relative error <= f * u.
+  static void addRounding(TM& r, double f) {
+    if constexpr (kRound) r.rem_ += detail::symmetric(detail::errorBound(f * kU * detail::sumAbs(r.c_)));
+  }
+
+  // y times a model without domain (a constant a + S): (P + R)(a + S) = aP + R(a + S) + P S.
+  static TM mulConstant(const TM& y, const TM& x) {
+    TM r = y;
+    const double a = x.c_[0];
+    for (auto& v : r.c_) v *= a;
+    if constexpr (kRem) {
+      r.rem_ = y.rem_ * (Interval(a) + x.rem_) + y.polynomialBound() * x.rem_;
+      addRounding(r, 1.0);
+    }
+    return r;
+  }
+
+  static TM mul(const TM& x, const TM& y) {
+    if (!x.dom_.isSet()) return mulConstant(y, x);
+    if (!y.dom_.isSet()) return mulConstant(x, y);
+    if (!(x.dom_ == y.dom_)) detail::throwDifferentDomains(x.dom_, y.dom_);
+    std::array<double, 2 * N + 1> full{};
+    for (int i = 0; i <= N; ++i) {
+      const double xi = x.c_[i];
+      for (int j = 0; j <= N; ++j) full[i + j] += xi * y.c_[j];
+    }
+    TM r;
+    r.dom_ = x.dom_;
+    for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
+    if constexpr (kRem) {
+      // Truncated terms, cross terms with the remainders, and (rigorous) the rounding of every
+      // coefficient of the full product: sum_k |err_k| <= (N + 2) u (sum|x_i|)(sum|y_j|).
+      Interval rem = detail::powerSumBound(full, N + 1, 2 * N);
+      rem += x.polynomialBound() * y.rem_ + y.polynomialBound() * x.rem_ + x.rem_ * y.rem_;
+      if constexpr (kRound) {
+        const double e = (N + 2) * kU * detail::sumAbs(x.c_) * detail::sumAbs(y.c_);
+        rem += detail::symmetric(detail::errorBound(e));
+      }
+      r.rem_ = rem;
+    }
+    return r;
+  }
+
+  // sum_k F[k] p[k] with p[k] = h^k (p[0] = 1): the series of an intrinsic.
+  static TM combine(const std::array<TM, N + 1>& p, const std::array<Interval, N + 1>& f,
+                    const TimeDomain& dom) {
+    TM r(f[0]);
+    r.dom_ = dom;
+    for (int k = 1; k <= N; ++k) r += p[k] * f[k];
+    return r;
+  }
+
+  // Powers h^0..h^N of h (h^0 = 1 on h's domain).
+  static std::array<TM, N + 1> powers(const TM& h) {
+    std::array<TM, N + 1> p;
+    p[0] = TM(1.0);
+    p[0].dom_ = h.dom_;
+    if constexpr (N >= 1) p[1] = h;
+    for (int k = 2; k <= N; ++k) p[k] = (k % 2 == 0) ? mul(p[k / 2], p[k / 2]) : mul(p[k - 1], h);
+    return p;
+  }
+
+  // Splits y into c0 + h and returns h; xi = c0 + B(h) is where the Lagrange term's derivative
+  // is taken, bh = B(h).
+  static TM center(const TM& y, Interval* bh, Interval* xi) {
+    TM h = y;
+    h.c_[0] = 0.0;
+    *bh = h.bound();
+    *xi = Interval(y.c_[0]) + *bh;
+    return h;
+  }
+
+  // The Lagrange term f^(N+1)(xi)/(N+1)! h^(N+1) for h in bh, xi between c0 and c0 + h. The two
+  // signs of h are bounded apart (xi in c0 + [h_lo, 0], resp. c0 + [0, h_hi]), which keeps h and
+  // xi coupled: derivative(xiRange) encloses f^(N+1)(xi)/(N+1)! over xiRange.
+  template <class Derivative>
+  static Interval lagrange(double c0, const Interval& bh, Derivative derivative) {
+    Interval r(0.0);
+    bool any = false;
+    const auto side = [&](const Interval& hs) {
+      const Interval xi = Interval(c0) + hull(Interval(0.0), hs);
+      const Interval term = derivative(xi) * pow(hs, N + 1);
+      r = any ? hull(r, term) : term;
+      any = true;
+    };
+    if (bh.lower() < 0.0) side(Interval(bh.lower(), std::fmin(bh.upper(), 0.0)));
+    if (bh.upper() > 0.0) side(Interval(std::fmax(bh.lower(), 0.0), bh.upper()));
+    return r;
+  }
+
+  // The full series: sum_{k<=N} F_k h^k + remainder.
+  static TM series(const TM& y, const TM& h, const std::array<Interval, N + 1>& f,
+                   const Interval& remainder) {
+    TM r = combine(powers(h), f, y.dom_);
+    if constexpr (kRem) r.rem_ += remainder;
+    return r;
+  }
+};
+
+// ---- construction ----
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>::TaylorModel(double c) : c_{}, rem_(0.0) {
+  detail::checkFinite(c, "construction");
+  c_[0] = c;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>::TaylorModel(const Interval& c) : c_{}, rem_(0.0) {
+  c_[0] = c.mid();
+  if constexpr (M != RemainderMode::none) rem_ = c - Interval(c_[0]);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>::TaylorModel(const Coefficients& c, const Interval& remainder,
+                               const TimeDomain& domain)
+    : c_(c), rem_(M == RemainderMode::none ? Interval(0.0) : remainder), dom_(domain) {
+  for (double v : c_) detail::checkFinite(v, "construction from coefficients");
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> TaylorModel<N, M>::identity(const Interval& domain) {
+  static_assert(N >= 1, "identity needs order >= 1");
+  TaylorModel r;
+  r.dom_ = TimeDomain(domain);
+  r.c_[0] = r.dom_.center();
+  r.c_[1] = r.dom_.halfWidth();
+  return r;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> TaylorModel<N, M>::constant(double c, const Interval& domain) {
+  TaylorModel r(c);
+  r.dom_ = TimeDomain(domain);
+  return r;
+}
+
+// ---- range, evaluation, calculus ----
+
+template <int N, RemainderMode M>
+Interval TaylorModel<N, M>::polynomialBound() const {
+  if constexpr (N == 0) {
+    return Interval(c_[0]);
+  } else {
+    return Interval(c_[0]) + detail::powerSumBound(c_, 1, N);
+  }
+}
+
+template <int N, RemainderMode M>
+Interval TaylorModel<N, M>::evaluate(double t) const {
+  detail::checkFinite(t, "evaluate");
+  if (!dom_.isSet()) return Interval(c_[0]) + rem_;
+  if (t < dom_.lower() || t > dom_.upper()) {
+    detail::throwDomain("TaylorModel::evaluate: t = " + std::to_string(t) + " outside the domain " +
+                        toString(dom_.interval()));
+  }
+  const Interval s = dom_.normalize(Interval(t));
+  Interval v(c_[N]);
+  for (int k = N - 1; k >= 0; --k) v = v * s + Interval(c_[k]);
+  return v + rem_;
+}
+
+template <int N, RemainderMode M>
+Interval TaylorModel<N, M>::integral() const {
+  if (!dom_.isSet()) detail::throwDomain("TaylorModel::integral: constant without a time domain");
+  const Interval s0 = dom_.normalize(Interval(dom_.lower()));
+  const Interval s1 = dom_.normalize(Interval(dom_.upper()));
+  Interval sum(0.0);
+  Interval p0 = s0, p1 = s1;  // s^(k+1)
+  for (int k = 0; k <= N; ++k) {
+    sum += Interval(c_[k]) * (p1 - p0) / Interval(static_cast<double>(k + 1));
+    p0 *= s0;
+    p1 *= s1;
+  }
+  const Interval length = Interval(dom_.upper()) - Interval(dom_.lower());
+  return sum * Interval(dom_.halfWidth()) + rem_ * length;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> TaylorModel<N, M>::derivative() const {
+  TaylorModel r;
+  if (!dom_.isSet()) return r;
+  r.dom_ = dom_;
+  for (int k = 1; k <= N; ++k) r.c_[k - 1] = (k * c_[k]) / dom_.halfWidth();
+  Access::addRounding(r, 3.0);
+  return r;
+}
+
+// ---- arithmetic ----
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> TaylorModel<N, M>::operator-() const {
+  TaylorModel r = *this;
+  for (auto& v : r.c_) v = -v;
+  r.rem_ = -rem_;
+  return r;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const TaylorModel& y) {
+  dom_ = Access::merge(dom_, y.dom_);
+  if (!y.dom_.isSet()) {  // a constant: only c0 moves
+    c_[0] += y.c_[0];
+    if constexpr (Access::kRem) rem_ += y.rem_;
+    if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+    return *this;
+  }
+  for (int k = 0; k <= N; ++k) c_[k] += y.c_[k];
+  if constexpr (Access::kRem) rem_ += y.rem_;
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator-=(const TaylorModel& y) {
+  return *this += -y;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator*=(const TaylorModel& y) {
+  return *this = Access::mul(*this, y);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator/=(const TaylorModel& y) {
+  return *this = Access::mul(*this, inv(y));
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator+=(double y) {
+  detail::checkFinite(y, "addition");
+  c_[0] += y;
+  if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator-=(double y) {
+  return *this += -y;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator*=(double y) {
+  detail::checkFinite(y, "multiplication");
+  for (auto& v : c_) v *= y;
+  if constexpr (Access::kRem) rem_ *= Interval(y);
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator/=(double y) {
+  detail::checkFinite(y, "division");
+  if (y == 0.0) detail::throwDomain("TaylorModel: division by the double 0");
+  for (auto& v : c_) v /= y;
+  if constexpr (Access::kRem) rem_ /= Interval(y);
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const Interval& y) {
+  const double m = y.mid();
+  c_[0] += m;
+  if constexpr (Access::kRem) rem_ += y - Interval(m);
+  if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator-=(const Interval& y) {
+  return *this += -y;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M>& TaylorModel<N, M>::operator*=(const Interval& y) {
+  // (P + R) y = P m + [P (y - m) + R y],  m = mid(y).
+  const double m = y.mid();
+  Interval spread(0.0);
+  if constexpr (Access::kRem) spread = polynomialBound() * (y - Interval(m));
+  for (auto& v : c_) v *= m;
+  if constexpr (Access::kRem) rem_ = rem_ * y + spread;
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y) {
+  return TaylorModel<N, M>::Access::mul(x, y);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y) {
+  return TaylorModel<N, M>::Access::mul(x, inv(y));
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(double x, const TaylorModel<N, M>& y) {
+  return inv(y) * x;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const Interval& y) {
+  return x * inv(y);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const Interval& x, const TaylorModel<N, M>& y) {
+  return inv(y) * x;
+}
+
+// ---- intrinsics ----
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> square(const TaylorModel<N, M>& x) {
+  return x * x;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n) {
+  if (n < 0) return inv(pow(x, -n));
+  TaylorModel<N, M> result(1.0), base = x;
+  result += 0.0 * x;  // takes x's domain
+  while (n > 0) {
+    if (n & 1) result *= base;
+    n >>= 1;
+    if (n > 0) base *= base;
+  }
+  return result;
+}
+
+// 1/(c0 + h) = sum_k (-1)^k h^k / c0^(k+1);  remainder (-h)^(N+1) / (c0^(N+1) (c0 + h)).
+template <int N, RemainderMode M>
+TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {
+  using A = typename TaylorModel<N, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (containsZero(xi)) detail::throwTaylorDomain("inv", xi, "contains 0");
+  const Interval ic = inv(Interval(x.coefficients()[0]));
+  std::array<Interval, N + 1> f;
+  f[0] = ic;
+  for (int k = 1; k <= N; ++k) f[k] = -(f[k - 1] * ic);
+  // Exact remainder: 1/(c0 + h) - sum_{k<=N} (-h)^k / c0^(k+1) = (-h)^(N+1) / (c0^(N+1) (c0 + h)).
+  Interval rem(0.0);
+  if constexpr (A::kRem) rem = pow(-bh, N + 1) * pow(ic, N + 1) * inv(xi);
+  return A::series(x, h, f, rem);
+}
+
+// sqrt(c0 + h) = sum_k binom(1/2, k) c0^(1/2 - k) h^k;  Lagrange: binom(1/2, N+1) xi^(1/2-N-1).
+template <int N, RemainderMode M>
+TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
+  using A = typename TaylorModel<N, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (!(xi.lower() > 0.0)) detail::throwTaylorDomain("sqrt", xi, "is not positive");
+  const Interval c0(x.coefficients()[0]);
+  const Interval ic = inv(c0);
+  std::array<Interval, N + 1> f;
+  Interval binom(1.0), power = sqrt(c0);
+  for (int k = 0; k <= N; ++k) {
+    f[k] = binom * power;
+    binom = binom * Interval(0.5 - k) / Interval(static_cast<double>(k + 1));
+    power = power * ic;
+  }
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = A::lagrange(x.coefficients()[0], bh, [&](const Interval& z) {
+      return binom * sqrt(z) * pow(inv(z), N + 1);
+    });
+  }
+  return A::series(x, h, f, rem);
+}
+
+// exp(c0 + h) = exp(c0) sum_k h^k / k!;  Lagrange: exp(xi) / (N+1)!.
+template <int N, RemainderMode M>
+TaylorModel<N, M> exp(const TaylorModel<N, M>& x) {
+  using A = typename TaylorModel<N, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  const Interval e = exp(Interval(x.coefficients()[0]));
+  std::array<Interval, N + 1> f;
+  for (int k = 0; k <= N; ++k) f[k] = e * inverseFactorial(k);
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = A::lagrange(x.coefficients()[0], bh,
+                      [](const Interval& z) { return exp(z) * inverseFactorial(N + 1); });
+  }
+  return A::series(x, h, f, rem);
+}
+
+// log(c0 + h) = log(c0) + sum_{k>=1} (-1)^(k+1) h^k / (k c0^k);  remainder in integral form.
+template <int N, RemainderMode M>
+TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
+  using A = typename TaylorModel<N, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (!(xi.lower() > 0.0)) detail::throwTaylorDomain("log", xi, "is not positive");
+  const Interval c0(x.coefficients()[0]);
+  const Interval ic = inv(c0);
+  std::array<Interval, N + 1> f;
+  f[0] = log(c0);
+  Interval power(1.0);
+  for (int k = 1; k <= N; ++k) {
+    power = power * ic;
+    f[k] = (k % 2 == 1 ? 1.0 : -1.0) * power / Interval(static_cast<double>(k));
+  }
+  // Integral form with u = h / c0: log(1 + u) - sum_{k<=N} (-1)^(k+1) u^k / k
+  //   = (-1)^N int_0^u t^N / (1 + t) dt, in (-1)^N [0, u^(N+1)/(N+1)] for u >= 0 and in
+  //   [-|u|^(N+1) / ((N+1)(1+u)), 0] for u < 0.
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    const Interval u = bh * ic;
+    const Interval n1(static_cast<double>(N + 1));
+    bool any = false;
+    if (u.upper() > 0.0) {
+      const double b = (pow(Interval(u.upper()), N + 1) / n1).upper();
+      rem = N % 2 == 0 ? Interval(0.0, b) : Interval(-b, 0.0);
+      any = true;
+    }
+    if (u.lower() < 0.0) {
+      const Interval d = Interval(1.0) + Interval(u.lower());
+      if (!(d.lower() > 0.0)) detail::throwTaylorDomain("log", xi, "is not positive");
+      const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
+      const Interval side(-b, 0.0);
+      rem = any ? hull(rem, side) : side;
+    }
+  }
+  return A::series(x, h, f, rem);
+}
+
+namespace detail {
+// The k-th derivative of sin (phase 0) or cos (phase 1) from enclosures of sin and cos:
+// sin^(k) = sin(. + k pi/2).
+inline Interval trigDerivative(int k, int phase, const Interval& s, const Interval& c) {
+  switch ((k + phase) % 4) {
+    case 0: return s;
+    case 1: return c;
+    case 2: return -s;
+    default: return -c;
+  }
+}
+}  // namespace detail
+
+// sin(c0 + h) = sum_k sin^(k)(c0)/k! h^k;  Lagrange: sin^(N+1)(xi)/(N+1)!  (likewise cos).
+template <int N, RemainderMode M>
+void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>* c) {
+  using A = typename TaylorModel<N, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  const Interval c0(x.coefficients()[0]);
+  const Interval sc0 = sin(c0), cc0 = cos(c0);
+  std::array<Interval, N + 1> fs, fc;
+  for (int k = 0; k <= N; ++k) {
+    fs[k] = detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
+    fc[k] = detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
+  }
+  const auto p = A::powers(h);
+  if (s != nullptr) *s = A::combine(p, fs, x.domain());
+  if (c != nullptr) *c = A::combine(p, fc, x.domain());
+  if constexpr (A::kRem) {
+    const double c0d = x.coefficients()[0];
+    for (int phase = 0; phase < 2; ++phase) {
+      TaylorModel<N, M>* out = phase == 0 ? s : c;
+      if (out == nullptr) continue;
+      *out += A::lagrange(c0d, bh, [phase](const Interval& z) {
+        return detail::trigDerivative(N + 1, phase, sin(z), cos(z)) * inverseFactorial(N + 1);
+      });
+    }
+  }
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> sin(const TaylorModel<N, M>& x) {
+  TaylorModel<N, M> s;
+  sincos(x, &s, static_cast<TaylorModel<N, M>*>(nullptr));
+  return s;
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> cos(const TaylorModel<N, M>& x) {
+  TaylorModel<N, M> c;
+  sincos(x, static_cast<TaylorModel<N, M>*>(nullptr), &c);
+  return c;
+}
+
+template <int N, RemainderMode M>
+std::ostream& operator<<(std::ostream& os, const TaylorModel<N, M>& x) {
+  os << "TaylorModel<" << N << ">{";
+  for (int k = 0; k <= N; ++k) os << (k ? ", " : "") << x.coefficients()[k];
+  os << " | R = " << x.remainder();
+  if (x.domain().isSet()) os << " on " << x.domain().interval();
+  return os << '}';
+}
+
+}  // namespace sipline
