@@ -150,11 +150,14 @@ Interval trig(const Interval& x, bool is_sin) {
   double fmin = std::fmin(detail::libmDown(f(lo)), detail::libmDown(f(hi)));
   double fmax = std::fmax(detail::libmUp(f(lo)), detail::libmUp(f(hi)));
   const double offset = is_sin ? 0.5 : 0.0;
-  const auto m0 = static_cast<long long>(std::floor(lo / kPiLo)) - 2;
-  const auto m1 = static_cast<long long>(std::floor(hi / kPiLo)) + 2;
+  const auto m0 = static_cast<long long>(std::floor(lo / kPiLo - offset)) - 1;
+  const auto m1 = static_cast<long long>(std::floor(hi / kPiLo - offset)) + 1;
   for (long long m = m0; m <= m1; ++m) {
-    const Interval e = Interval(static_cast<double>(m) + offset) * pi();
-    if (e.upper() >= lo && e.lower() <= hi) {
+    // Enclosure [e_lo, e_hi] of (m + offset) * pi (m + offset is exact below 2^51).
+    const double k = static_cast<double>(m) + offset;
+    const double e_lo = k >= 0.0 ? detail::nextDown(k * kPiLo) : detail::nextDown(k * kPiHi);
+    const double e_hi = k >= 0.0 ? detail::nextUp(k * kPiHi) : detail::nextUp(k * kPiLo);
+    if (e_hi >= lo && e_lo <= hi) {
       if (m % 2 == 0) {
         fmax = 1.0;
       } else {

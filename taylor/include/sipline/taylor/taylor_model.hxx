@@ -87,6 +87,7 @@ struct TaylorModel<N, M>::Access {
     std::array<double, 2 * N + 1> full{};
     for (int i = 0; i <= N; ++i) {
       const double xi = x.c_[i];
+      if (xi == 0.0) continue;  // powers of a centred argument start with zeros
       for (int j = 0; j <= N; ++j) full[i + j] += xi * y.c_[j];
     }
     TM r;
@@ -106,12 +107,55 @@ struct TaylorModel<N, M>::Access {
     return r;
   }
 
-  // sum_k F[k] p[k] with p[k] = h^k (p[0] = 1): the series of an intrinsic.
+  // sum_k F[k] p[k] with p[k] = h^k (p[0] = 1): the series of an intrinsic. One fused pass:
+  // coefficients sum_k mid(F_k) p_k, and a symmetric remainder bounding
+  //   sum_k |F_k - mid(F_k)| |P_k| + |F_k| |R_k|   (|P_k| <= sum_j |p_kj| on s in [-1, 1])
+  // plus (rigorous) the rounding of the sums, <= (N + 2) u sum_k |mid F_k| sum_j |p_kj|.
   static TM combine(const std::array<TM, N + 1>& p, const std::array<Interval, N + 1>& f,
                     const TimeDomain& dom) {
-    TM r(f[0]);
+    TM r;
     r.dom_ = dom;
-    for (int k = 1; k <= N; ++k) r += p[k] * f[k];
+    double spread = 0.0, rounding = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const double m = f[k].mid();
+      const TM& pk = p[k];
+      for (int j = 0; j <= N; ++j) r.c_[j] += m * pk.c_[j];
+      if constexpr (kRem) {
+        const double a = detail::sumAbs(pk.c_);
+        spread += f[k].rad() * a + mag(f[k]) * mag(pk.rem_);
+        if constexpr (kRound) rounding += std::fabs(m) * a;
+      }
+    }
+    if constexpr (kRem) {
+      double e = spread;
+      if constexpr (kRound) e += (N + 2) * kU * rounding;
+      r.rem_ = detail::symmetric(detail::errorBound(e));
+    }
+    return r;
+  }
+
+  // x * y for two models on the same domain with a symmetric remainder computed in magnitudes
+  // (no interval operations): |R| <= |trunc| + A_x |R_y| + A_y |R_x| + |R_x||R_y| + rounding,
+  // A = sum |coefficients| >= max |P| on [-1, 1]. Used for the powers inside the intrinsics.
+  static TM mulSymmetric(const TM& x, const TM& y) {
+    std::array<double, 2 * N + 1> full{};
+    for (int i = 0; i <= N; ++i) {
+      const double xi = x.c_[i];
+      if (xi == 0.0) continue;
+      for (int j = 0; j <= N; ++j) full[i + j] += xi * y.c_[j];
+    }
+    TM r;
+    r.dom_ = x.dom_;
+    for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
+    if constexpr (kRem) {
+      double trunc = 0.0;
+      for (int k = N + 1; k <= 2 * N; ++k) trunc += std::fabs(full[k]);
+      const double ax = detail::sumAbs(x.c_), ay = detail::sumAbs(y.c_);
+      const double rx = mag(x.rem_), ry = mag(y.rem_);
+      double e = trunc + ax * ry + ay * rx + rx * ry;
+      if constexpr (kRound) e += (N + 2) * kU * ax * ay;
+      r.rem_ = detail::symmetric(detail::errorBound(e));
+    }
     return r;
   }
 
@@ -121,7 +165,13 @@ struct TaylorModel<N, M>::Access {
     p[0] = TM(1.0);
     p[0].dom_ = h.dom_;
     if constexpr (N >= 1) p[1] = h;
-    for (int k = 2; k <= N; ++k) p[k] = (k % 2 == 0) ? mul(p[k / 2], p[k / 2]) : mul(p[k - 1], h);
+    if (!h.dom_.isSet()) {
+      for (int k = 2; k <= N; ++k) p[k] = mul(p[k - 1], h);
+      return p;
+    }
+    for (int k = 2; k <= N; ++k) {
+      p[k] = (k % 2 == 0) ? mulSymmetric(p[k / 2], p[k / 2]) : mulSymmetric(p[k - 1], h);
+    }
     return p;
   }
 
@@ -523,14 +573,11 @@ void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>*
   if (s != nullptr) *s = A::combine(p, fs, x.domain());
   if (c != nullptr) *c = A::combine(p, fc, x.domain());
   if constexpr (A::kRem) {
-    const double c0d = x.coefficients()[0];
-    for (int phase = 0; phase < 2; ++phase) {
-      TaylorModel<N, M>* out = phase == 0 ? s : c;
-      if (out == nullptr) continue;
-      *out += A::lagrange(c0d, bh, [phase](const Interval& z) {
-        return detail::trigDerivative(N + 1, phase, sin(z), cos(z)) * inverseFactorial(N + 1);
-      });
-    }
+    // Lagrange term with sin and cos of xi = c0 + B(h) computed once for both functions.
+    const Interval sxi = sin(xi), cxi = cos(xi);
+    const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
+    if (s != nullptr) *s += detail::trigDerivative(N + 1, 0, sxi, cxi) * hn;
+    if (c != nullptr) *c += detail::trigDerivative(N + 1, 1, sxi, cxi) * hn;
   }
 }
 
