@@ -1,0 +1,21 @@
+// Message formatting of the bspline layer's argument checks.
+#include "sipline/bspline/detail/check.hpp"
+
+#include <stdexcept>
+
+namespace sipline::detail {
+
+void throwInvalidArgument(const std::string& function, const std::string& argument,
+                          const std::string& expected, const std::string& got) {
+  throw std::invalid_argument(function + ": argument '" + argument + "': expected " + expected +
+                              ", got " + got);
+}
+
+std::string numberText(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+}  // namespace sipline::detail
