@@ -1,0 +1,105 @@
+// Augmented-Lagrangian (PHR) solver around Ceres trust-region solves.
+//
+// The problem:   min_x  1/2 |r(x)|^2   s.t.  g_i(x) <= 0,  h_j(x) = 0,  lo <= x <= hi
+// with r the objective's least-squares residuals. Each outer iteration k solves with Ceres
+//   min_x  1/2 |r(x)|^2 + 1/2 sum_i rho (max(0, g_i + lambda_i / rho))^2
+//                       + 1/2 sum_j rho (h_j + mu_j / rho)^2,      lo <= x <= hi (native bounds)
+// i.e. residuals sqrt(rho) max(0, g + lambda/rho) and sqrt(rho) (h + mu/rho), then updates
+//   lambda_i <- max(0, lambda_i + rho g_i),   mu_j <- mu_j + rho h_j,
+// and multiplies rho by `penalty_growth` when the violation did not shrink by 4x. The decision
+// vector is split into parameter blocks so that a residual block (one per time interval) touches
+// only the blocks it depends on: Ceres then exploits the sparsity.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace sipline::sip {
+
+enum class RowKind { inequality, equality, objective };
+
+// A group of rows evaluated together, with their Jacobians w.r.t. the parameter blocks it uses.
+class ResidualBlock {
+ public:
+  virtual ~ResidualBlock() = default;
+  virtual int numRows() const = 0;
+  virtual const std::vector<int>& blocks() const = 0;  // indices of the parameter blocks used
+  virtual RowKind kind(int row) const = 0;
+  // values[numRows()]; jacobians[b] (row-major numRows() x blockSize(blocks()[b])) or null when
+  // not requested. Returns false when the point cannot be evaluated (the step is rejected).
+  virtual bool evaluate(const std::vector<const double*>& params, double* values,
+                        const std::vector<double*>* jacobians) const = 0;
+};
+
+struct AlmOptions {
+  int max_outer_iterations = 30;
+  int max_inner_iterations = 50;
+  double constraint_tolerance = 1e-6;
+  double initial_penalty = 10.0;
+  double penalty_growth = 10.0;
+  double max_penalty = 1e9;
+  double time_limit = 600.0;
+  int threads = 1;
+  enum class Progress { text, quiet, json } progress = Progress::text;
+};
+
+enum class AlmStatus { converged, infeasible, iteration_limit, time_limit };
+const char* toString(AlmStatus s);
+
+struct AlmIteration {
+  int outer = 0;
+  int inner_iterations = 0;
+  double objective = 0.0;      // 1/2 |r|^2
+  double max_violation = 0.0;  // max(max_i g_i, max_j |h_j|)
+  double penalty = 0.0;
+  double elapsed = 0.0;        // s
+};
+
+struct AlmResult {
+  AlmStatus status = AlmStatus::iteration_limit;
+  Eigen::VectorXd x;
+  double objective = 0.0;
+  double max_violation = 0.0;
+  int outer_iterations = 0;
+  int total_inner_iterations = 0;
+  double seconds = 0.0;
+  std::vector<AlmIteration> history;
+  // Rows of the worst violations at the end: (block index, row, value).
+  struct Violation {
+    int block, row;
+    double value;
+  };
+  std::vector<Violation> worst;
+};
+
+class AlmProblem {
+ public:
+  // Parameter blocks partition x: sizes, with bounds per entry.
+  explicit AlmProblem(std::vector<int> block_sizes);
+  int numParameters() const { return n_; }
+  int numBlocks() const { return static_cast<int>(sizes_.size()); }
+  int blockSize(int b) const { return sizes_[b]; }
+  int blockOffset(int b) const { return offsets_[b]; }
+  void setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  void add(std::shared_ptr<const ResidualBlock> block);
+  const std::vector<std::shared_ptr<const ResidualBlock>>& residualBlocks() const { return blocks_; }
+
+  // Values of every block at x (for reporting); rows in block order.
+  std::vector<Eigen::VectorXd> evaluate(const Eigen::VectorXd& x) const;
+
+  AlmResult solve(const Eigen::VectorXd& x0, const AlmOptions& options,
+                  const std::function<void(const AlmIteration&)>& on_iteration = {}) const;
+
+ private:
+  int n_ = 0;
+  std::vector<int> sizes_, offsets_;
+  Eigen::VectorXd lower_, upper_;
+  std::vector<std::shared_ptr<const ResidualBlock>> blocks_;
+};
+
+}  // namespace sipline::sip

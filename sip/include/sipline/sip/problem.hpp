@@ -1,0 +1,146 @@
+// sipline::sip::Problem — a problem description resolved against its robot: the model, the
+// spline layout, the decision vector and the list of constraint rows.
+//
+// Decision vector X (what the optimiser moves), in parameter blocks of Ceres:
+//   [free control-point columns ..., T]
+// A column is the control points of all joints at one index i (one value per joint). With rest at
+// both ends (zero velocity and acceleration, order K >= 3) columns 0..2 are equal and so are
+// columns m-3..m-1 (bspline/parameterization.hpp gives the proof); the start columns are the
+// fixed start posture unless `boundary.fix_start_posture` is false, the end columns are one free
+// block (or the start posture with `end_at_start_posture`). Every interior column is its own
+// block; T is the last block (size 1). A knot span depends on K consecutive columns and T only.
+//
+// Rows: every continuous constraint is a row "expression e(t) in [lo, hi] for all t" with a
+// scale (1 / typical magnitude) for the optimiser. Discrete constraints are instant rows
+// "e(alpha T) in [lo, hi]". Joint position limits are bounds of X; velocity and acceleration
+// limits are rows on the derivative splines' control points.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sipline/bspline.hpp"
+#include "sipline/dynamics.hpp"
+#include "sipline/sip/problem_spec.hpp"
+
+namespace sipline::sip {
+
+enum class RowType {
+  torque,         // tau_j
+  torque_change,  // d tau_j / dt
+  friction,       // mu^2 Fz^2 - Fx^2 - Fy^2 >= 0 (ground wrench at the sole frame)
+  normal_force,   // Fz >= f_min
+  zmp_x_min,      // -My - x_min Fz >= 0
+  zmp_x_max,      // x_max Fz + My >= 0
+  zmp_y_min,      // Mx - y_min Fz >= 0
+  zmp_y_max,      // y_max Fz - Mx >= 0
+  hold_position,  // p_f(t)_k - p_f(0)_k in [-tol, tol]
+  hold_rotation,  // R_f(t)_{ab} - R_f(0)_{ab} in [-tol, tol]
+  frame_box,      // p_f(t)_k in [min_k, max_k]
+};
+const char* toString(RowType t);
+
+struct Row {
+  RowType type;
+  std::string name;  // e.g. "torque[RLEG_JOINT3]", "hold_position[r_hand].x"
+  int joint = -1, frame = -1, component = -1;  // component: axis k, or 3a+b for rotation entries
+  double lo = -1e300, hi = 1e300;              // bounds of the expression (SI units)
+  double scale = 1.0;                          // 1 / typical magnitude, for the optimiser
+  double target = 0.0;                         // hold rows: the held value
+};
+
+enum class InstantType { position, velocity };
+struct InstantRow {
+  InstantType type;
+  std::string name;
+  int frame = -1, component = 0;
+  double at = 0.5;  // fraction of T
+  double target = 0.0, tolerance = 1e-3;
+};
+
+class Problem {
+ public:
+  // Resolves the spec (loads the URDF, checks names). Errors: std::invalid_argument naming the
+  // problem file, line and key.
+  explicit Problem(ProblemSpec spec);
+  static Problem load(const std::string& path) { return Problem(loadProblem(path)); }
+
+  const ProblemSpec& spec() const { return spec_; }
+  const Model& model() const { return *model_; }
+  int numJoints() const { return model_->nv(); }
+  int order() const { return spec_.spline.order; }
+  int numControlPoints() const { return spec_.spline.control_points; }
+  const Eigen::VectorXd& knots() const { return knots_; }
+  int numSpans() const { return num_spans_; }
+  // Time intervals of the evaluation: each knot span split into `subdivisions` pieces.
+  int numIntervals() const { return num_spans_ * spec_.evaluation.subdivisions; }
+  // Span and u-range [ua, ub] of evaluation interval i.
+  int intervalSpan(int i) const;
+  std::pair<double, double> intervalParameter(int i) const;
+
+  // ---- decision vector ----
+  int numBlocks() const { return static_cast<int>(block_sizes_.size()); }
+  const std::vector<int>& blockSizes() const { return block_sizes_; }
+  int numParameters() const { return num_parameters_; }
+  int durationBlock() const { return numBlocks() - 1; }
+  int blockOffset(int b) const { return block_offsets_[b]; }
+  // Block of control-point column c, or -1 when it is fixed (start posture).
+  int columnBlock(int c) const { return column_block_[c]; }
+  // Parameter blocks that interval i depends on (sorted, T last).
+  const std::vector<int>& intervalBlocks(int i) const { return interval_blocks_[i]; }
+  Eigen::MatrixXd controlPoints(const Eigen::VectorXd& x) const;  // numJoints x m
+  double duration(const Eigen::VectorXd& x) const { return x[num_parameters_ - 1]; }
+  BSpline spline(const Eigen::VectorXd& x) const;
+  // The start posture (values per joint), and X of "stand still in it for T = duration.initial".
+  const Eigen::VectorXd& startPosture() const { return start_; }
+  Eigen::VectorXd initialGuess() const;
+  // X from control points and T (the columns must satisfy the tied structure).
+  Eigen::VectorXd decisionVector(const Eigen::MatrixXd& control_points, double duration) const;
+  // Bounds of X: control points within the joint position limits (convex hull), T in bounds.
+  Eigen::VectorXd lowerBounds() const;
+  Eigen::VectorXd upperBounds() const;
+
+  // ---- constraints ----
+  const std::vector<Row>& rows() const { return rows_; }
+  const std::vector<InstantRow>& instantRows() const { return instants_; }
+  // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
+  const std::vector<int>& objectiveJoints() const { return objective_joints_; }
+  bool needsTorqueDerivative() const { return needs_tau_dot_; }
+  // Sole frame placement in the root frame (constant), when contact rows exist.
+  const Placement<double>& solePlacement() const { return sole_; }
+  // Frames whose placement the rows need (forward kinematics on each interval).
+  const std::vector<int>& rowFrames() const { return row_frames_; }
+  // Velocity / acceleration limit vectors (per joint; +inf when unlimited).
+  const Eigen::VectorXd& velocityLimits() const { return vel_limits_; }
+  const Eigen::VectorXd& accelerationLimits() const { return acc_limits_; }
+
+  // A short hash of the problem (for solution files): FNV-1a of the canonical spec text.
+  const std::string& hash() const { return hash_; }
+
+ private:
+  [[noreturn]] void fail(const SourceLocation& where, const std::string& what) const;
+  int resolveJoint(const std::string& name, const SourceLocation& where) const;
+  int resolveFrame(const std::string& name, const SourceLocation& where) const;
+  void buildLayout();
+  void buildRows();
+
+  ProblemSpec spec_;
+  std::shared_ptr<const Model> model_;
+  Eigen::VectorXd knots_;
+  int num_spans_ = 0;
+  std::vector<int> block_sizes_, block_offsets_, column_block_;
+  std::vector<std::vector<int>> interval_blocks_;
+  int num_parameters_ = 0;
+  Eigen::VectorXd start_, vel_limits_, acc_limits_;
+  std::vector<Row> rows_;
+  std::vector<InstantRow> instants_;
+  std::vector<int> objective_joints_, row_frames_;
+  bool needs_tau_dot_ = false;
+  Placement<double> sole_ = Placement<double>::identity();
+  std::string hash_;
+};
+
+}  // namespace sipline::sip

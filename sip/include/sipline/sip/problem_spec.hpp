@@ -1,0 +1,185 @@
+// The problem description: what a problem file (YAML) says, as plain data.
+//
+// A problem names the robot (URDF and the support link that is fixed to the ground), the spline
+// (order, number of control points, knots), the duration bounds, the boundary conditions, the
+// constraints, the objective and the evaluation / solver / certification options. parseProblem()
+// reads and validates the YAML: unknown keys, wrong types, missing required keys and values out
+// of range are std::invalid_argument naming the file, line and key. Names of joints and frames
+// are resolved later against the URDF (sip::Problem), again with the line of the key.
+// Units: SI throughout (m, rad, s, N, N m); times at instants as fractions of the duration.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sipline::sip {
+
+// Where a value came from in the problem file, for error messages ("kick.yaml:12:5: key 'x'").
+struct SourceLocation {
+  std::string file;
+  int line = 0;    // 1-based; 0 when unknown
+  int column = 0;  // 1-based
+  std::string key;  // dotted path, e.g. "constraints.torque_change.joints"
+  std::string describe() const;
+};
+
+enum class EvaluationMethod { taylor, grid, interval };
+enum class Remainder { none, rigorous };
+enum class ObjectiveType { torque_change_squared, torque_squared, none };
+
+struct RobotSpec {
+  std::string urdf;       // path, resolved relative to the problem file
+  std::string root_link;  // support link fixed to the ground (the paper: the right foot)
+  SourceLocation where;
+};
+
+struct SplineSpec {
+  int order = 5;            // K (degree K - 1)
+  int control_points = 14;  // per joint
+  std::vector<double> knots;  // empty: uniform clamped knots on [0, 1]
+};
+
+struct DurationSpec {
+  double min = 0.5, max = 5.0, initial = 1.5;  // s
+};
+
+struct BoundarySpec {
+  bool rest_at_start = true;  // zero velocity and acceleration at t = 0
+  bool rest_at_end = true;    // ... and at t = T
+  // Joint values of the start posture (rad or m), by joint name; joints not named are 0.
+  std::map<std::string, double> start_posture;
+  bool fix_start_posture = true;  // the start posture is given, not optimised
+  bool end_at_start_posture = true;  // the final posture equals the start posture
+  SourceLocation where;
+};
+
+struct JointLimitSpec {
+  bool position = true;        // URDF position limits via control-point bounds
+  bool velocity = true;        // URDF velocity limits, linear in control points and T
+  double acceleration = std::numeric_limits<double>::infinity();  // |q''| bound, rad/s^2
+  double position_margin = 0.0;  // rad, shrinks the URDF position range on both sides
+};
+
+struct TorqueLimitSpec {
+  bool enabled = true;
+  double scale = 1.0;  // fraction of the URDF effort limit
+  std::map<std::string, double> override_limits;  // N m, by joint name
+  SourceLocation where;
+};
+
+struct TorqueChangeSpec {
+  std::vector<std::string> joints;  // empty: all joints
+  double max = std::numeric_limits<double>::infinity();  // |dtau/dt| bound, N m / s
+  SourceLocation where;
+};
+
+struct ContactSpec {
+  bool enabled = false;
+  std::string frame;           // sole frame of the support foot (z up, origin on the sole)
+  double friction = 0.7;       // Coulomb mu: Fx^2 + Fy^2 <= mu^2 Fz^2
+  double min_normal_force = 0.0;  // Fz >= this, N
+  // ZMP bounds in the sole frame: x_min Fz <= -My <= x_max Fz, y_min Fz <= Mx <= y_max Fz.
+  double zmp_x_min = -0.1, zmp_x_max = 0.1, zmp_y_min = -0.05, zmp_y_max = 0.05;
+  SourceLocation where;
+};
+
+// A frame held at a constant pose all along (continuous equality, paper IV-A).
+struct HoldPoseSpec {
+  std::string frame;
+  bool position = true, orientation = true;
+  double position_tolerance = 1e-3;     // m, certified bound on |p(t) - p(0)| per axis
+  double orientation_tolerance = 1e-2;  // certified bound on |R(t) - R(0)| per entry
+  SourceLocation where;
+};
+
+// A frame's origin kept inside an axis-aligned box of the root (ground) frame, all along.
+struct FrameBoxSpec {
+  std::string frame;
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  SourceLocation where;
+};
+
+// A frame's origin position and/or linear velocity (root frame) at t = at * T.
+struct InstantSpec {
+  std::string frame;
+  double at = 0.5;  // fraction of the duration, in [0, 1]
+  std::optional<Eigen::Vector3d> position;  // m
+  std::optional<Eigen::Vector3d> velocity;  // m/s
+  // Components that are free (NaN in the file or 'null') are not constrained.
+  double tolerance = 1e-3;
+  SourceLocation where;
+};
+
+struct ConstraintsSpec {
+  JointLimitSpec joint_limits;
+  TorqueLimitSpec torque_limits;
+  TorqueChangeSpec torque_change;
+  ContactSpec contact;
+  std::vector<HoldPoseSpec> hold_pose;
+  std::vector<FrameBoxSpec> frame_box;
+  std::vector<InstantSpec> at_instants;
+};
+
+struct ObjectiveSpec {
+  ObjectiveType type = ObjectiveType::torque_change_squared;
+  double weight = 1.0;
+  std::vector<std::string> joints;  // empty: all
+};
+
+struct EvaluationSpec {
+  EvaluationMethod method = EvaluationMethod::taylor;
+  int order = 10;                 // Taylor-model order N (5 or 10)
+  Remainder remainder = Remainder::rigorous;
+  int subdivisions = 1;           // time intervals per knot span
+  int grid_points = 100;          // instants of the grid method
+  int interval_depth = 4;         // bisection depth of the interval method
+  int threads = 0;                // 0: all cores
+};
+
+struct SolverSpec {
+  int max_outer_iterations = 30;
+  int max_inner_iterations = 50;
+  double constraint_tolerance = 1e-6;  // scaled violation accepted at convergence
+  double initial_penalty = 10.0;
+  double penalty_growth = 10.0;
+  double max_penalty = 1e9;
+  double time_limit = 600.0;  // s, wall clock for the whole solve
+  bool tighten_by_remainder = true;  // constrain coefficient + sup(remainder) <= limit
+};
+
+struct CertificationSpec {
+  int order = 10;
+  int max_depth = 6;  // bisection depth of an undecided interval
+};
+
+struct ProblemSpec {
+  std::string source;  // file the spec was read from ("<string>" when parsed from text)
+  std::string base_dir;  // directory relative paths are resolved against
+  std::string text;      // the problem text as read (hashed into solution files)
+  RobotSpec robot;
+  SplineSpec spline;
+  DurationSpec duration;
+  BoundarySpec boundary;
+  ConstraintsSpec constraints;
+  ObjectiveSpec objective;
+  EvaluationSpec evaluation;
+  SolverSpec solver;
+  CertificationSpec certification;
+};
+
+// Reads a problem file. Throws std::invalid_argument naming file, line and key on bad input.
+ProblemSpec loadProblem(const std::string& path);
+// Parses problem text; `source` names it in messages, `base_dir` resolves relative paths.
+ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
+                         const std::string& base_dir);
+
+const char* toString(EvaluationMethod m);
+const char* toString(Remainder r);
+const char* toString(ObjectiveType t);
+
+}  // namespace sipline::sip

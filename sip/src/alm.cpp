@@ -1,0 +1,267 @@
+// Augmented-Lagrangian outer loop with Ceres inner solves (see alm.hpp).
+#include "sipline/sip/alm.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sipline::sip {
+
+const char* toString(AlmStatus s) {
+  switch (s) {
+    case AlmStatus::converged: return "converged";
+    case AlmStatus::infeasible: return "infeasible";
+    case AlmStatus::iteration_limit: return "iteration_limit";
+    default: return "time_limit";
+  }
+}
+
+AlmProblem::AlmProblem(std::vector<int> block_sizes) : sizes_(std::move(block_sizes)) {
+  for (int s : sizes_) {
+    if (s <= 0) throw std::invalid_argument("AlmProblem: parameter block sizes must be positive");
+    offsets_.push_back(n_);
+    n_ += s;
+  }
+  lower_ = Eigen::VectorXd::Constant(n_, -std::numeric_limits<double>::infinity());
+  upper_ = Eigen::VectorXd::Constant(n_, std::numeric_limits<double>::infinity());
+}
+
+void AlmProblem::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  if (lower.size() != n_ || upper.size() != n_) {
+    throw std::invalid_argument("AlmProblem::setBounds: expected " + std::to_string(n_) + " bounds");
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!(lower[i] <= upper[i])) {
+      throw std::invalid_argument("AlmProblem::setBounds: lower > upper at entry " + std::to_string(i));
+    }
+  }
+  lower_ = lower;
+  upper_ = upper;
+}
+
+void AlmProblem::add(std::shared_ptr<const ResidualBlock> block) {
+  for (int b : block->blocks()) {
+    if (b < 0 || b >= numBlocks()) throw std::invalid_argument("AlmProblem::add: unknown parameter block");
+  }
+  blocks_.push_back(std::move(block));
+}
+
+namespace {
+
+// Multipliers and penalty shared by the Ceres cost functions of one solve.
+struct AlmState {
+  double rho = 10.0;
+  std::vector<Eigen::VectorXd> multipliers;  // per residual block, per row
+};
+
+class AlmCost final : public ceres::CostFunction {
+ public:
+  AlmCost(const ResidualBlock* block, int index, const AlmState* state, const AlmProblem& problem)
+      : block_(block), index_(index), state_(state) {
+    set_num_residuals(block->numRows());
+    for (int b : block->blocks()) mutable_parameter_block_sizes()->push_back(problem.blockSize(b));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int rows = block_->numRows();
+    const auto& used = block_->blocks();
+    std::vector<const double*> params(used.size());
+    for (std::size_t i = 0; i < used.size(); ++i) params[i] = parameters[i];
+    std::vector<double*> jac;
+    if (jacobians != nullptr) {
+      jac.resize(used.size());
+      for (std::size_t i = 0; i < used.size(); ++i) jac[i] = jacobians[i];
+    }
+    if (!block_->evaluate(params, residuals, jacobians ? &jac : nullptr)) return false;
+    const double rho = state_->rho, sr = std::sqrt(rho);
+    const Eigen::VectorXd& lam = state_->multipliers[static_cast<std::size_t>(index_)];
+    for (int r = 0; r < rows; ++r) {
+      double scale = 1.0;
+      switch (block_->kind(r)) {
+        case RowKind::objective:
+          break;
+        case RowKind::equality:
+          residuals[r] = sr * (residuals[r] + lam[r] / rho);
+          scale = sr;
+          break;
+        case RowKind::inequality: {
+          const double shifted = residuals[r] + lam[r] / rho;
+          if (shifted > 0.0) {
+            residuals[r] = sr * shifted;
+            scale = sr;
+          } else {
+            residuals[r] = 0.0;
+            scale = 0.0;
+          }
+          break;
+        }
+      }
+      if (jacobians != nullptr && scale != 1.0) {
+        for (std::size_t i = 0; i < used.size(); ++i) {
+          if (jacobians[i] == nullptr) continue;
+          const int bs = parameter_block_sizes()[i];
+          double* row = jacobians[i] + static_cast<std::ptrdiff_t>(r) * bs;
+          for (int c = 0; c < bs; ++c) row[c] *= scale;
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  const ResidualBlock* block_;
+  int index_;
+  const AlmState* state_;
+};
+
+struct Measures {
+  double objective = 0.0, violation = 0.0;
+};
+
+Measures measure(const std::vector<std::shared_ptr<const ResidualBlock>>& blocks,
+                 const std::vector<Eigen::VectorXd>& values) {
+  Measures m;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    for (int r = 0; r < blocks[b]->numRows(); ++r) {
+      const double v = values[b][r];
+      switch (blocks[b]->kind(r)) {
+        case RowKind::objective: m.objective += 0.5 * v * v; break;
+        case RowKind::equality: m.violation = std::max(m.violation, std::fabs(v)); break;
+        case RowKind::inequality: m.violation = std::max(m.violation, v); break;
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> AlmProblem::evaluate(const Eigen::VectorXd& x) const {
+  if (x.size() != n_) throw std::invalid_argument("AlmProblem::evaluate: wrong size of x");
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& block : blocks_) {
+    std::vector<const double*> params;
+    for (int b : block->blocks()) params.push_back(x.data() + offsets_[b]);
+    Eigen::VectorXd v(block->numRows());
+    if (!block->evaluate(params, v.data(), nullptr)) v.setConstant(std::numeric_limits<double>::infinity());
+    out.push_back(v);
+  }
+  return out;
+}
+
+AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options,
+                            const std::function<void(const AlmIteration&)>& on_iteration) const {
+  if (x0.size() != n_) throw std::invalid_argument("AlmProblem::solve: wrong size of x0");
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  AlmResult result;
+  result.x = x0.cwiseMax(lower_).cwiseMin(upper_);
+  AlmState state;
+  state.rho = options.initial_penalty;
+  for (const auto& b : blocks_) state.multipliers.push_back(Eigen::VectorXd::Zero(b->numRows()));
+
+  ceres::Problem::Options popts;
+  popts.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem cp(popts);
+  for (int b = 0; b < numBlocks(); ++b) cp.AddParameterBlock(result.x.data() + offsets_[b], sizes_[b]);
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    std::vector<double*> ptrs;
+    for (int b : blocks_[i]->blocks()) ptrs.push_back(result.x.data() + offsets_[b]);
+    cp.AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), &state, *this), nullptr, ptrs);
+  }
+  for (int b = 0; b < numBlocks(); ++b) {
+    double* p = result.x.data() + offsets_[b];
+    for (int k = 0; k < sizes_[b]; ++k) {
+      const int i = offsets_[b] + k;
+      if (std::isfinite(lower_[i])) cp.SetParameterLowerBound(p, k, lower_[i]);
+      if (std::isfinite(upper_[i])) cp.SetParameterUpperBound(p, k, upper_[i]);
+    }
+  }
+
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(so.sparse_linear_algebra_library_type)) {
+    so.linear_solver_type = ceres::DENSE_QR;
+  }
+  so.num_threads = std::max(1, options.threads);
+  so.max_num_iterations = options.max_inner_iterations;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.function_tolerance = 1e-10;
+  so.parameter_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-12;
+
+  double last_violation = std::numeric_limits<double>::infinity();
+  for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
+    so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &cp, &summary);
+    const auto values = evaluate(result.x);
+    const Measures m = measure(blocks_, values);
+    AlmIteration it;
+    it.outer = outer;
+    it.inner_iterations = static_cast<int>(summary.iterations.size());
+    it.objective = m.objective;
+    it.max_violation = m.violation;
+    it.penalty = state.rho;
+    it.elapsed = elapsed();
+    result.history.push_back(it);
+    result.total_inner_iterations += it.inner_iterations;
+    result.outer_iterations = outer;
+    result.objective = m.objective;
+    result.max_violation = m.violation;
+    if (on_iteration) on_iteration(it);
+    if (m.violation <= options.constraint_tolerance) {
+      result.status = AlmStatus::converged;
+      break;
+    }
+    if (elapsed() >= options.time_limit) {
+      result.status = AlmStatus::time_limit;
+      break;
+    }
+    // Multiplier updates.
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      for (int r = 0; r < blocks_[b]->numRows(); ++r) {
+        const double v = values[b][r];
+        double& l = state.multipliers[b][r];
+        switch (blocks_[b]->kind(r)) {
+          case RowKind::inequality: l = std::max(0.0, l + state.rho * v); break;
+          case RowKind::equality: l += state.rho * v; break;
+          case RowKind::objective: break;
+        }
+      }
+    }
+    if (m.violation > 0.25 * last_violation) {
+      if (state.rho >= options.max_penalty) {
+        // The penalty is at its cap and the violation no longer shrinks: infeasible (or stalled).
+        if (m.violation > 1e3 * options.constraint_tolerance) {
+          result.status = AlmStatus::infeasible;
+          break;
+        }
+      }
+      state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
+    }
+    last_violation = m.violation;
+  }
+  result.seconds = elapsed();
+  // Worst rows at the end.
+  const auto values = evaluate(result.x);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    for (int r = 0; r < blocks_[b]->numRows(); ++r) {
+      const RowKind k = blocks_[b]->kind(r);
+      if (k == RowKind::objective) continue;
+      const double v = k == RowKind::equality ? std::fabs(values[b][r]) : values[b][r];
+      if (v > options.constraint_tolerance) result.worst.push_back({static_cast<int>(b), r, v});
+    }
+  }
+  std::sort(result.worst.begin(), result.worst.end(),
+            [](const auto& a, const auto& b) { return a.value > b.value; });
+  if (result.worst.size() > 20) result.worst.resize(20);
+  return result;
+}
+
+}  // namespace sipline::sip

@@ -1,0 +1,335 @@
+// Resolution of a problem spec against its robot (see problem.hpp).
+#include "sipline/sip/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace sipline::sip {
+
+const char* toString(RowType t) {
+  switch (t) {
+    case RowType::torque: return "torque";
+    case RowType::torque_change: return "torque_change";
+    case RowType::friction: return "friction";
+    case RowType::normal_force: return "normal_force";
+    case RowType::zmp_x_min: return "zmp_x_min";
+    case RowType::zmp_x_max: return "zmp_x_max";
+    case RowType::zmp_y_min: return "zmp_y_min";
+    case RowType::zmp_y_max: return "zmp_y_max";
+    case RowType::hold_position: return "hold_position";
+    case RowType::hold_rotation: return "hold_rotation";
+    default: return "frame_box";
+  }
+}
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+std::string fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+void Problem::fail(const SourceLocation& where, const std::string& what) const {
+  throw std::invalid_argument(where.describe() + ": " + what);
+}
+
+int Problem::resolveJoint(const std::string& name, const SourceLocation& where) const {
+  if (!model_->hasJoint(name)) fail(where, "unknown joint '" + name + "' in " + spec_.robot.urdf);
+  return model_->jointIndex(name);
+}
+
+int Problem::resolveFrame(const std::string& name, const SourceLocation& where) const {
+  if (!model_->hasFrame(name)) fail(where, "unknown frame '" + name + "' in " + spec_.robot.urdf);
+  return model_->frameIndex(name);
+}
+
+Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
+  try {
+    model_ = std::make_shared<const Model>(Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link));
+  } catch (const std::invalid_argument& e) {
+    fail(spec_.robot.where, std::string("cannot load the robot: ") + e.what());
+  }
+  const int m = spec_.spline.control_points, k = spec_.spline.order;
+  try {
+    knots_ = spec_.spline.knots.empty()
+                 ? BSpline::uniformKnots(k, m)
+                 : Eigen::Map<const Eigen::VectorXd>(spec_.spline.knots.data(),
+                                                     static_cast<Eigen::Index>(spec_.spline.knots.size()));
+    num_spans_ = BSpline(k, knots_, Eigen::MatrixXd::Zero(1, m)).numSpans();
+  } catch (const std::invalid_argument& e) {
+    SourceLocation w{spec_.source, 0, 0, "spline"};
+    fail(w, e.what());
+  }
+  const int n = model_->nv();
+  start_ = Eigen::VectorXd::Zero(n);
+  for (const auto& [name, value] : spec_.boundary.start_posture) {
+    SourceLocation w = spec_.boundary.where;
+    w.key = "boundary.start_posture." + name;
+    start_[resolveJoint(name, w)] = value;
+  }
+  const Eigen::VectorXd lo = model_->lowerPositionLimits(), hi = model_->upperPositionLimits();
+  for (int j = 0; j < n; ++j) {
+    if (start_[j] < lo[j] || start_[j] > hi[j]) {
+      SourceLocation w = spec_.boundary.where;
+      fail(w, "start posture of joint '" + model_->joints()[j].name + "' (" + std::to_string(start_[j]) +
+                  ") is outside its limits [" + std::to_string(lo[j]) + ", " + std::to_string(hi[j]) + "]");
+    }
+  }
+  vel_limits_ = spec_.constraints.joint_limits.velocity ? model_->velocityLimits()
+                                                        : Eigen::VectorXd::Constant(n, kInf);
+  for (int j = 0; j < n; ++j) {
+    if (!(vel_limits_[j] > 0.0)) vel_limits_[j] = kInf;
+  }
+  acc_limits_ = Eigen::VectorXd::Constant(n, spec_.constraints.joint_limits.acceleration);
+  buildLayout();
+  buildRows();
+  hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
+                (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
+}
+
+void Problem::buildLayout() {
+  const int m = numControlPoints(), n = numJoints(), k = order();
+  const bool rest_start = spec_.boundary.rest_at_start && k >= 3;
+  const bool rest_end = spec_.boundary.rest_at_end && k >= 3;
+  if ((spec_.boundary.rest_at_start || spec_.boundary.rest_at_end) && k < 3) {
+    SourceLocation w{spec_.source, 0, 0, "spline.order"};
+    fail(w, "rest at start or end needs spline order >= 3");
+  }
+  const int head = rest_start ? 3 : 1, tail = rest_end ? 3 : 1;
+  if (m < head + tail) {
+    SourceLocation w{spec_.source, 0, 0, "spline.control_points"};
+    fail(w, "too few control points for the boundary conditions (need >= " + std::to_string(head + tail) + ")");
+  }
+  column_block_.assign(static_cast<std::size_t>(m), -1);
+  int b = 0;
+  const bool start_free = !spec_.boundary.fix_start_posture;
+  if (start_free) {
+    for (int c = 0; c < head; ++c) column_block_[c] = b;
+    ++b;
+  }
+  for (int c = head; c < m - tail; ++c) column_block_[c] = b++;
+  const bool end_fixed = spec_.boundary.end_at_start_posture;
+  for (int c = m - tail; c < m; ++c) {
+    column_block_[c] = end_fixed ? (start_free ? 0 : -1) : b;
+  }
+  if (!end_fixed) ++b;
+  block_sizes_.assign(static_cast<std::size_t>(b), n);
+  block_sizes_.push_back(1);  // T
+  num_parameters_ = 0;
+  for (int s : block_sizes_) {
+    block_offsets_.push_back(num_parameters_);
+    num_parameters_ += s;
+  }
+  interval_blocks_.clear();
+  for (int i = 0; i < numIntervals(); ++i) {
+    const int span = intervalSpan(i);
+    const BSpline probe(k, knots_, Eigen::MatrixXd::Zero(1, m));
+    const int first = probe.spanFirstControlPoint(span);
+    std::vector<int> used;
+    for (int c = first; c < first + k; ++c) {
+      if (column_block_[c] >= 0) used.push_back(column_block_[c]);
+    }
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    used.push_back(durationBlock());
+    interval_blocks_.push_back(used);
+  }
+}
+
+int Problem::intervalSpan(int i) const { return i / spec_.evaluation.subdivisions; }
+
+std::pair<double, double> Problem::intervalParameter(int i) const {
+  const int span = intervalSpan(i), sub = i % spec_.evaluation.subdivisions;
+  const BSpline probe(order(), knots_, Eigen::MatrixXd::Zero(1, numControlPoints()));
+  const auto [ua, ub] = probe.spanParameterInterval(span);
+  const int d = spec_.evaluation.subdivisions;
+  const double a = sub == 0 ? ua : ua + (ub - ua) * sub / d;
+  const double b = sub == d - 1 ? ub : ua + (ub - ua) * (sub + 1) / d;
+  return {a, b};
+}
+
+Eigen::MatrixXd Problem::controlPoints(const Eigen::VectorXd& x) const {
+  if (x.size() != num_parameters_) {
+    throw std::invalid_argument("Problem::controlPoints: X has " + std::to_string(x.size()) +
+                                " entries, expected " + std::to_string(num_parameters_));
+  }
+  const int m = numControlPoints(), n = numJoints();
+  Eigen::MatrixXd p(n, m);
+  for (int c = 0; c < m; ++c) {
+    const int b = column_block_[c];
+    p.col(c) = b < 0 ? start_ : Eigen::VectorXd(x.segment(block_offsets_[b], n));
+  }
+  return p;
+}
+
+BSpline Problem::spline(const Eigen::VectorXd& x) const {
+  return BSpline(order(), knots_, controlPoints(x));
+}
+
+Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration) const {
+  const int m = numControlPoints(), n = numJoints();
+  if (p.rows() != n || p.cols() != m) throw std::invalid_argument("Problem::decisionVector: wrong control-point matrix size");
+  Eigen::VectorXd x(num_parameters_);
+  for (int c = 0; c < m; ++c) {
+    const int b = column_block_[c];
+    if (b < 0) {
+      if ((p.col(c) - start_).cwiseAbs().maxCoeff() > 1e-12) {
+        throw std::invalid_argument("Problem::decisionVector: column " + std::to_string(c) + " must equal the fixed start posture");
+      }
+      continue;
+    }
+    x.segment(block_offsets_[b], n) = p.col(c);
+  }
+  x[num_parameters_ - 1] = duration;
+  return x;
+}
+
+Eigen::VectorXd Problem::initialGuess() const {
+  return decisionVector(start_.replicate(1, numControlPoints()), spec_.duration.initial);
+}
+
+Eigen::VectorXd Problem::lowerBounds() const {
+  Eigen::VectorXd l = Eigen::VectorXd::Constant(num_parameters_, -kInf);
+  const Eigen::VectorXd lo = model_->lowerPositionLimits().array() + spec_.constraints.joint_limits.position_margin;
+  if (spec_.constraints.joint_limits.position) {
+    for (int b = 0; b < durationBlock(); ++b) l.segment(block_offsets_[b], numJoints()) = lo;
+  }
+  l[num_parameters_ - 1] = spec_.duration.min;
+  return l;
+}
+
+Eigen::VectorXd Problem::upperBounds() const {
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(num_parameters_, kInf);
+  const Eigen::VectorXd hi = model_->upperPositionLimits().array() - spec_.constraints.joint_limits.position_margin;
+  if (spec_.constraints.joint_limits.position) {
+    for (int b = 0; b < durationBlock(); ++b) u.segment(block_offsets_[b], numJoints()) = hi;
+  }
+  u[num_parameters_ - 1] = spec_.duration.max;
+  return u;
+}
+
+void Problem::buildRows() {
+  const auto& c = spec_.constraints;
+  const int n = numJoints();
+  const double mg = model_->totalMass() * 9.81;
+  // Frame placements at the start posture (targets of held poses, sole placement).
+  Data<double> data(*model_);
+  forwardKinematics(*model_, data, start_);
+  updateFramePlacements(*model_, data);
+  const auto addFrame = [&](int f) {
+    if (std::find(row_frames_.begin(), row_frames_.end(), f) == row_frames_.end()) row_frames_.push_back(f);
+  };
+
+  if (c.torque_limits.enabled) {
+    Eigen::VectorXd lim = model_->effortLimits() * c.torque_limits.scale;
+    for (const auto& [name, v] : c.torque_limits.override_limits) {
+      SourceLocation w = c.torque_limits.where;
+      w.key = "constraints.torque_limits.limits." + name;
+      lim[resolveJoint(name, w)] = v;
+    }
+    for (int j = 0; j < n; ++j) {
+      if (!(lim[j] > 0.0) || !std::isfinite(lim[j])) continue;
+      rows_.push_back({RowType::torque, "torque[" + model_->joints()[j].name + "]", j, -1, -1, -lim[j], lim[j], 1.0 / lim[j], 0.0});
+    }
+  }
+  if (std::isfinite(c.torque_change.max)) {
+    std::vector<int> joints;
+    for (const auto& name : c.torque_change.joints) joints.push_back(resolveJoint(name, c.torque_change.where));
+    if (joints.empty()) {
+      for (int j = 0; j < n; ++j) joints.push_back(j);
+    }
+    for (int j : joints) {
+      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]", j, -1, -1,
+                       -c.torque_change.max, c.torque_change.max, 1.0 / c.torque_change.max, 0.0});
+    }
+    needs_tau_dot_ = true;
+  }
+  if (c.contact.enabled) {
+    const int f = resolveFrame(c.contact.frame, c.contact.where);
+    if (model_->frame(f).body != 0) {
+      fail(c.contact.where, "contact frame '" + c.contact.frame + "' must be on the root (support) link '" +
+                                spec_.robot.root_link + "'");
+    }
+    sole_ = data.frame_placements[static_cast<std::size_t>(f)];
+    const auto& s = c.contact;
+    rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0});
+    rows_.push_back({RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf, 1.0 / mg, 0.0});
+    const double zs = 1.0 / (0.1 * mg);
+    rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0});
+    rows_.push_back({RowType::zmp_x_max, "zmp_x_max", -1, f, -1, 0.0, kInf, zs, 0.0});
+    rows_.push_back({RowType::zmp_y_min, "zmp_y_min", -1, f, -1, 0.0, kInf, zs, 0.0});
+    rows_.push_back({RowType::zmp_y_max, "zmp_y_max", -1, f, -1, 0.0, kInf, zs, 0.0});
+  }
+  for (const auto& h : c.hold_pose) {
+    const int f = resolveFrame(h.frame, h.where);
+    addFrame(f);
+    const auto& pl = data.frame_placements[static_cast<std::size_t>(f)];
+    if (h.position) {
+      for (int k = 0; k < 3; ++k) {
+        const double tol = h.position_tolerance;
+        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1, f, k, -tol, tol, 1.0 / tol, pl.translation[k]});
+      }
+    }
+    if (h.orientation) {
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          const double tol = h.orientation_tolerance;
+          rows_.push_back({RowType::hold_rotation, "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), -1, f,
+                           3 * a + b, -tol, tol, 1.0 / tol, pl.rotation(a, b)});
+        }
+      }
+    }
+  }
+  for (const auto& b : c.frame_box) {
+    const int f = resolveFrame(b.frame, b.where);
+    addFrame(f);
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(b.min[k]) && !std::isfinite(b.max[k])) continue;
+      const double span = std::isfinite(b.max[k] - b.min[k]) ? b.max[k] - b.min[k] : 1.0;
+      rows_.push_back({RowType::frame_box, "frame_box[" + b.frame + "]." + kAxis[k], -1, f, k, b.min[k], b.max[k], 1.0 / span, 0.0});
+    }
+  }
+  for (const auto& a : c.at_instants) {
+    const int f = resolveFrame(a.frame, a.where);
+    for (int k = 0; k < 3; ++k) {
+      if (a.position && std::isfinite((*a.position)[k])) {
+        instants_.push_back({InstantType::position, "position[" + a.frame + "]." + kAxis[k], f, k, a.at, (*a.position)[k], a.tolerance});
+      }
+      if (a.velocity && std::isfinite((*a.velocity)[k])) {
+        instants_.push_back({InstantType::velocity, "velocity[" + a.frame + "]." + kAxis[k], f, k, a.at, (*a.velocity)[k], a.tolerance});
+      }
+    }
+  }
+  if (spec_.objective.type != ObjectiveType::none) {
+    for (const auto& name : spec_.objective.joints) {
+      SourceLocation w{spec_.source, 0, 0, "objective.joints"};
+      objective_joints_.push_back(resolveJoint(name, w));
+    }
+    if (objective_joints_.empty()) {
+      for (int j = 0; j < n; ++j) objective_joints_.push_back(j);
+    }
+    if (spec_.objective.type == ObjectiveType::torque_change_squared) needs_tau_dot_ = true;
+  }
+}
+
+}  // namespace sipline::sip

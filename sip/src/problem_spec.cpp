@@ -1,0 +1,445 @@
+// Problem files: strict YAML reading (yaml-cpp) with the place of every error.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "sipline/sip/problem_spec.hpp"
+
+namespace sipline::sip {
+
+std::string SourceLocation::describe() const {
+  std::ostringstream s;
+  s << (file.empty() ? "<problem>" : file);
+  if (line > 0) s << ':' << line << ':' << column;
+  if (!key.empty()) s << ": key '" << key << "'";
+  return s.str();
+}
+
+const char* toString(EvaluationMethod m) {
+  switch (m) {
+    case EvaluationMethod::taylor: return "taylor";
+    case EvaluationMethod::grid: return "grid";
+    default: return "interval";
+  }
+}
+const char* toString(Remainder r) { return r == Remainder::none ? "none" : "rigorous"; }
+const char* toString(ObjectiveType t) {
+  switch (t) {
+    case ObjectiveType::torque_change_squared: return "torque_change_squared";
+    case ObjectiveType::torque_squared: return "torque_squared";
+    default: return "none";
+  }
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A YAML mapping being read: knows its dotted path and file, rejects unknown keys.
+class Reader {
+ public:
+  Reader(YAML::Node node, std::string path, const std::string* file)
+      : node_(std::move(node)), path_(std::move(path)), file_(file) {
+    if (!node_.IsMap()) fail(node_, path_, "expected a mapping");
+  }
+
+  SourceLocation where(const std::string& key = "") const { return locate(node_, join(key)); }
+
+  // Every key of the mapping must be among `known`.
+  void allowOnly(std::initializer_list<const char*> known) const {
+    std::set<std::string> k(known.begin(), known.end());
+    for (const auto& kv : node_) {
+      const auto name = kv.first.as<std::string>();
+      if (!k.count(name)) {
+        std::string list;
+        for (const auto& n : k) list += (list.empty() ? "" : ", ") + n;
+        fail(kv.first, join(name), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  YAML::Node raw(const std::string& key) const { return node_[key]; }
+
+  Reader child(const std::string& key) const {
+    if (!has(key)) fail(node_, join(key), "missing required key");
+    return {node_[key], join(key), file_};
+  }
+
+  template <class T>
+  T get(const std::string& key) const {
+    if (!has(key)) fail(node_, join(key), "missing required key");
+    return convert<T>(node_[key], join(key));
+  }
+  template <class T>
+  T get(const std::string& key, const T& fallback) const {
+    return has(key) ? convert<T>(node_[key], join(key)) : fallback;
+  }
+
+  double number(const std::string& key, double fallback, double lo = -kInf, double hi = kInf) const {
+    const double v = get<double>(key, fallback);
+    if (has(key) && !(v >= lo && v <= hi)) {
+      fail(node_[key], join(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) +
+                                      ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+  int integer(const std::string& key, int fallback, int lo, int hi) const {
+    const int v = get<int>(key, fallback);
+    if (!(v >= lo && v <= hi)) {
+      fail(node_[key], join(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) +
+                                      ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+
+  template <class T>
+  T convert(const YAML::Node& n, const std::string& path) const {
+    if constexpr (std::is_same_v<T, double>) {
+      if (!n.IsScalar()) fail(n, path, "expected a number");
+      const auto s = n.Scalar();
+      if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return kInf;
+      if (s == "-inf" || s == "-.inf") return -kInf;
+      double v = 0.0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(s, &used);
+        if (used != s.size()) throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        fail(n, path, "expected a number, got '" + s + "'");
+      }
+      if (std::isnan(v)) fail(n, path, "NaN is not allowed");
+      return v;
+    } else if constexpr (std::is_same_v<T, int>) {
+      if (!n.IsScalar()) fail(n, path, "expected an integer");
+      try {
+        std::size_t used = 0;
+        const int v = std::stoi(n.Scalar(), &used);
+        if (used != n.Scalar().size()) throw std::invalid_argument("trailing");
+        return v;
+      } catch (const std::exception&) {
+        fail(n, path, "expected an integer, got '" + n.Scalar() + "'");
+      }
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (!n.IsScalar()) fail(n, path, "expected true or false");
+      const auto s = n.Scalar();
+      if (s == "true" || s == "yes" || s == "on") return true;
+      if (s == "false" || s == "no" || s == "off") return false;
+      fail(n, path, "expected true or false, got '" + s + "'");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!n.IsScalar()) fail(n, path, "expected a string");
+      return n.Scalar();
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+      if (!n.IsSequence()) fail(n, path, "expected a list of names");
+      std::vector<std::string> r;
+      for (std::size_t i = 0; i < n.size(); ++i) r.push_back(convert<std::string>(n[i], path + "[" + std::to_string(i) + "]"));
+      return r;
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      if (!n.IsSequence()) fail(n, path, "expected a list of numbers");
+      std::vector<double> r;
+      for (std::size_t i = 0; i < n.size(); ++i) r.push_back(convert<double>(n[i], path + "[" + std::to_string(i) + "]"));
+      return r;
+    } else {
+      static_assert(sizeof(T) == 0, "unsupported type");
+    }
+  }
+
+  Eigen::Vector3d vector3(const std::string& key, bool allow_null_components) const {
+    const auto n = node_[key];
+    if (!n.IsSequence() || n.size() != 3) fail(n ? n : node_, join(key), "expected a list of 3 numbers");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      const auto e = n[static_cast<std::size_t>(i)];
+      if (allow_null_components && (e.IsNull() || (e.IsScalar() && e.Scalar() == "free"))) {
+        v[i] = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        v[i] = convert<double>(e, join(key) + "[" + std::to_string(i) + "]");
+      }
+    }
+    return v;
+  }
+
+  template <class E>
+  E choice(const std::string& key, E fallback, std::initializer_list<std::pair<const char*, E>> options) const {
+    if (!has(key)) return fallback;
+    const auto s = get<std::string>(key);
+    std::string list;
+    for (const auto& [name, value] : options) {
+      if (s == name) return value;
+      list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    fail(node_[key], join(key), "unknown value '" + s + "' (expected one of: " + list + ")");
+  }
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  const std::string* file() const { return file_; }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& what) const {
+    throw std::invalid_argument(locate(n, path).describe() + ": " + what);
+  }
+
+ private:
+  std::string join(const std::string& key) const {
+    if (key.empty()) return path_;
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  SourceLocation locate(const YAML::Node& n, const std::string& path) const {
+    SourceLocation loc;
+    loc.file = *file_;
+    loc.key = path;
+    if (n.IsDefined()) {
+      const auto m = n.Mark();
+      if (m.line >= 0) {
+        loc.line = m.line + 1;
+        loc.column = m.column + 1;
+      }
+    }
+    return loc;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string* file_;
+};
+
+std::vector<Reader> listOfMaps(const Reader& r, const std::string& key) {
+  std::vector<Reader> out;
+  if (!r.has(key)) return out;
+  const auto n = r.raw(key);
+  const std::string path = r.path().empty() ? key : r.path() + "." + key;
+  if (!n.IsSequence()) r.fail(n, path, "expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], path + "[" + std::to_string(i) + "]", r.file());
+  return out;
+}
+
+void readConstraints(const Reader& c, ConstraintsSpec& out) {
+  c.allowOnly({"joint_limits", "torque_limits", "torque_change", "contact", "hold_pose", "frame_box", "at_instants"});
+  if (c.has("joint_limits")) {
+    const auto j = c.child("joint_limits");
+    j.allowOnly({"position", "velocity", "acceleration", "position_margin"});
+    out.joint_limits.position = j.get<bool>("position", true);
+    out.joint_limits.velocity = j.get<bool>("velocity", true);
+    out.joint_limits.acceleration = j.number("acceleration", kInf, 0.0, kInf);
+    out.joint_limits.position_margin = j.number("position_margin", 0.0, 0.0, 1.0);
+  }
+  if (c.has("torque_limits")) {
+    const auto t = c.child("torque_limits");
+    t.allowOnly({"enabled", "scale", "limits"});
+    out.torque_limits.enabled = t.get<bool>("enabled", true);
+    out.torque_limits.scale = t.number("scale", 1.0, 1e-9, 1e9);
+    out.torque_limits.where = t.where();
+    if (t.has("limits")) {
+      const auto l = t.child("limits");
+      for (const auto& kv : l.node()) {
+        const auto name = kv.first.as<std::string>();
+        const double v = l.convert<double>(kv.second, l.path() + "." + name);
+        if (!(v > 0.0)) l.fail(kv.second, l.path() + "." + name, "torque limit must be positive");
+        out.torque_limits.override_limits[name] = v;
+      }
+    }
+  }
+  if (c.has("torque_change")) {
+    const auto t = c.child("torque_change");
+    t.allowOnly({"joints", "max"});
+    out.torque_change.joints = t.get<std::vector<std::string>>("joints", {});
+    out.torque_change.max = t.number("max", kInf, 1e-12, kInf);
+    out.torque_change.where = t.where("joints");
+  }
+  if (c.has("contact")) {
+    const auto k = c.child("contact");
+    k.allowOnly({"frame", "friction", "min_normal_force", "zmp_x", "zmp_y"});
+    auto& s = out.contact;
+    s.enabled = true;
+    s.frame = k.get<std::string>("frame");
+    s.where = k.where("frame");
+    s.friction = k.number("friction", 0.7, 0.0, 10.0);
+    s.min_normal_force = k.number("min_normal_force", 0.0, 0.0, kInf);
+    for (const char* axis : {"zmp_x", "zmp_y"}) {
+      if (!k.has(axis)) continue;
+      const auto v = k.get<std::vector<double>>(axis);
+      if (v.size() != 2 || !(v[0] < v[1])) k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
+      (axis[4] == 'x' ? s.zmp_x_min : s.zmp_y_min) = v[0];
+      (axis[4] == 'x' ? s.zmp_x_max : s.zmp_y_max) = v[1];
+    }
+  }
+  for (const auto& h : listOfMaps(c, "hold_pose")) {
+    h.allowOnly({"frame", "position", "orientation", "position_tolerance", "orientation_tolerance"});
+    HoldPoseSpec s;
+    s.frame = h.get<std::string>("frame");
+    s.where = h.where("frame");
+    s.position = h.get<bool>("position", true);
+    s.orientation = h.get<bool>("orientation", true);
+    s.position_tolerance = h.number("position_tolerance", 1e-3, 1e-12, 10.0);
+    s.orientation_tolerance = h.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
+    out.hold_pose.push_back(s);
+  }
+  for (const auto& b : listOfMaps(c, "frame_box")) {
+    b.allowOnly({"frame", "min", "max"});
+    FrameBoxSpec s;
+    s.frame = b.get<std::string>("frame");
+    s.where = b.where("frame");
+    if (b.has("min")) s.min = b.vector3("min", false);
+    if (b.has("max")) s.max = b.vector3("max", false);
+    for (int i = 0; i < 3; ++i) {
+      if (!(s.min[i] < s.max[i])) b.fail(b.node(), b.path(), "frame_box needs min < max on every axis");
+    }
+    out.frame_box.push_back(s);
+  }
+  for (const auto& a : listOfMaps(c, "at_instants")) {
+    a.allowOnly({"frame", "at", "position", "velocity", "tolerance"});
+    InstantSpec s;
+    s.frame = a.get<std::string>("frame");
+    s.where = a.where("frame");
+    s.at = a.number("at", 0.5, 0.0, 1.0);
+    if (a.has("position")) s.position = a.vector3("position", true);
+    if (a.has("velocity")) s.velocity = a.vector3("velocity", true);
+    if (!s.position && !s.velocity) a.fail(a.node(), a.path(), "an instant constraint needs 'position' or 'velocity'");
+    s.tolerance = a.number("tolerance", 1e-3, 1e-12, 10.0);
+    out.at_instants.push_back(s);
+  }
+}
+
+ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const std::string& base_dir) {
+  ProblemSpec p;
+  p.source = source;
+  p.base_dir = base_dir;
+  p.text = "";
+  const Reader r(root, "", &p.source);
+  r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation", "solver", "certification"});
+
+  const auto robot = r.child("robot");
+  robot.allowOnly({"urdf", "root"});
+  p.robot.urdf = robot.get<std::string>("urdf");
+  if (!p.robot.urdf.empty() && p.robot.urdf.front() != '<' && std::filesystem::path(p.robot.urdf).is_relative()) {
+    p.robot.urdf = (std::filesystem::path(base_dir) / p.robot.urdf).lexically_normal().string();
+  }
+  p.robot.root_link = robot.get<std::string>("root");
+  p.robot.where = robot.where("root");
+
+  if (r.has("spline")) {
+    const auto s = r.child("spline");
+    s.allowOnly({"order", "control_points", "knots"});
+    p.spline.order = s.integer("order", 5, 1, 12);
+    p.spline.control_points = s.integer("control_points", 14, 1, 1000);
+    if (p.spline.control_points < p.spline.order) {
+      s.fail(s.raw("control_points"), "spline.control_points",
+             "needs at least 'order' (" + std::to_string(p.spline.order) + ") control points");
+    }
+    if (s.has("knots") && !(s.raw("knots").IsScalar() && s.raw("knots").Scalar() == "uniform")) {
+      p.spline.knots = s.get<std::vector<double>>("knots");
+      const auto need = static_cast<std::size_t>(p.spline.control_points + p.spline.order);
+      if (p.spline.knots.size() != need) {
+        s.fail(s.raw("knots"), "spline.knots", "expected " + std::to_string(need) + " knots (control_points + order), got " + std::to_string(p.spline.knots.size()));
+      }
+      for (std::size_t i = 1; i < p.spline.knots.size(); ++i) {
+        if (p.spline.knots[i] < p.spline.knots[i - 1]) s.fail(s.raw("knots"), "spline.knots", "knots must be non-decreasing");
+      }
+    }
+  }
+  if (r.has("duration")) {
+    const auto d = r.child("duration");
+    d.allowOnly({"min", "max", "initial"});
+    p.duration.min = d.number("min", 0.5, 1e-6, 1e6);
+    p.duration.max = d.number("max", 5.0, 1e-6, 1e6);
+    if (!(p.duration.min <= p.duration.max)) d.fail(d.node(), "duration", "needs min <= max");
+    p.duration.initial = d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
+  }
+  if (r.has("boundary")) {
+    const auto b = r.child("boundary");
+    b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture"});
+    p.boundary.rest_at_start = b.get<bool>("rest_at_start", true);
+    p.boundary.rest_at_end = b.get<bool>("rest_at_end", true);
+    p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
+    p.boundary.end_at_start_posture = b.get<bool>("end_at_start_posture", true);
+    p.boundary.where = b.where("start_posture");
+    if (b.has("start_posture")) {
+      const auto sp = b.child("start_posture");
+      for (const auto& kv : sp.node()) {
+        const auto name = kv.first.as<std::string>();
+        p.boundary.start_posture[name] = sp.convert<double>(kv.second, sp.path() + "." + name);
+      }
+    }
+  }
+  if (r.has("constraints")) readConstraints(r.child("constraints"), p.constraints);
+  if (r.has("objective")) {
+    const auto o = r.child("objective");
+    o.allowOnly({"type", "weight", "joints"});
+    p.objective.type = o.choice("type", ObjectiveType::torque_change_squared,
+                                {{"torque_change_squared", ObjectiveType::torque_change_squared},
+                                 {"torque_squared", ObjectiveType::torque_squared},
+                                 {"none", ObjectiveType::none}});
+    p.objective.weight = o.number("weight", 1.0, 0.0, 1e12);
+    p.objective.joints = o.get<std::vector<std::string>>("joints", {});
+  }
+  if (r.has("evaluation")) {
+    const auto e = r.child("evaluation");
+    e.allowOnly({"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
+    p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
+                                   {{"taylor", EvaluationMethod::taylor}, {"grid", EvaluationMethod::grid}, {"interval", EvaluationMethod::interval}});
+    p.evaluation.order = e.integer("order", 10, 5, 10);
+    if (p.evaluation.order != 5 && p.evaluation.order != 10) e.fail(e.raw("order"), "evaluation.order", "supported orders are 5 and 10");
+    p.evaluation.remainder = e.choice("remainder", Remainder::rigorous, {{"none", Remainder::none}, {"rigorous", Remainder::rigorous}});
+    p.evaluation.subdivisions = e.integer("subdivisions", 1, 1, 64);
+    p.evaluation.grid_points = e.integer("grid_points", 100, 2, 1000000);
+    p.evaluation.interval_depth = e.integer("interval_depth", 4, 0, 20);
+    p.evaluation.threads = e.integer("threads", 0, 0, 256);
+  }
+  if (r.has("solver")) {
+    const auto s = r.child("solver");
+    s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance", "initial_penalty", "penalty_growth", "max_penalty", "time_limit", "tighten_by_remainder"});
+    auto& o = p.solver;
+    o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
+    o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
+    o.constraint_tolerance = s.number("constraint_tolerance", o.constraint_tolerance, 1e-14, 1.0);
+    o.initial_penalty = s.number("initial_penalty", o.initial_penalty, 1e-12, 1e12);
+    o.penalty_growth = s.number("penalty_growth", o.penalty_growth, 1.0, 1e6);
+    o.max_penalty = s.number("max_penalty", o.max_penalty, 1.0, 1e20);
+    o.time_limit = s.number("time_limit", o.time_limit, 1e-3, 1e7);
+    o.tighten_by_remainder = s.get<bool>("tighten_by_remainder", true);
+  }
+  if (r.has("certification")) {
+    const auto c = r.child("certification");
+    c.allowOnly({"order", "max_depth"});
+    p.certification.order = c.integer("order", 10, 5, 10);
+    if (p.certification.order != 5 && p.certification.order != 10) c.fail(c.raw("order"), "certification.order", "supported orders are 5 and 10");
+    p.certification.max_depth = c.integer("max_depth", 6, 0, 20);
+  }
+  return p;
+}
+
+}  // namespace
+
+ProblemSpec parseProblem(const std::string& yaml, const std::string& source, const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::invalid_argument(source + ": a problem file must be a YAML mapping");
+  try {
+    ProblemSpec p = readProblem(root, source, base_dir);
+    p.text = yaml;
+    return p;
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+ProblemSpec loadProblem(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the problem file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto dir = std::filesystem::path(path).parent_path().string();
+  return parseProblem(ss.str(), path, dir.empty() ? "." : dir);
+}
+
+}  // namespace sipline::sip
