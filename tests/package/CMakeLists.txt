@@ -20,3 +20,12 @@ add_test(NAME package.unknown_component
     -B ${CMAKE_CURRENT_BINARY_DIR}/unknown_component -DCMAKE_PREFIX_PATH=${_prefix})
 set_tests_properties(package.unknown_component PROPERTIES FIXTURES_REQUIRED sipline_installed
   LABELS package WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "unknown component 'warpdrive'")
+
+# A consumer of the bspline component: brings taylor along, and nothing else.
+add_test(NAME package.bspline_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+    ${CMAKE_CURRENT_SOURCE_DIR}/bspline_consumer ${CMAKE_CURRENT_BINARY_DIR}/bspline_consumer
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
+    --test-command bspline_consumer)
+set_tests_properties(package.bspline_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed LABELS package)
