@@ -30,7 +30,7 @@ void checkLimitPair(const char* fn, const char* name, const Eigen::VectorXd& lo,
 
 }  // namespace
 
-JointLimits JointLimits::symmetric(const Eigen::VectorXd& position_lower,
+TrajectoryLimits TrajectoryLimits::symmetric(const Eigen::VectorXd& position_lower,
                                    const Eigen::VectorXd& position_upper,
                                    const Eigen::VectorXd& velocity_max,
                                    const Eigen::VectorXd& acceleration_max) {
@@ -74,7 +74,7 @@ Eigen::MatrixXd derivativeOperator(const BSpline& spline, int derivative_order) 
 
 LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
                                    const RestParameterization& parameterization,
-                                   const JointLimits& limits)
+                                   const TrajectoryLimits& limits)
     : param_(parameterization) {
   const char* fn = "sipline::LimitConstraints";
   const int n = param_.numJoints(), m = param_.numControlPoints();

@@ -15,8 +15,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-JointLimits limitsOf(int n, double q, double v, double a) {
-  return JointLimits::symmetric(Eigen::VectorXd::Constant(n, -q), Eigen::VectorXd::Constant(n, q),
+TrajectoryLimits limitsOf(int n, double q, double v, double a) {
+  return TrajectoryLimits::symmetric(Eigen::VectorXd::Constant(n, -q), Eigen::VectorXd::Constant(n, q),
                                 Eigen::VectorXd::Constant(n, v), Eigen::VectorXd::Constant(n, a));
 }
 
@@ -69,7 +69,7 @@ TEST(Limits, ConvexHullVelocityAccelerationUnderDenseSampling) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int n = 2, m = 14, k = 5;
   const RestParameterization param(n, m, k);
-  const JointLimits lim = limitsOf(n, 2.0, 1.5, 4.0);
+  const TrajectoryLimits lim = limitsOf(n, 2.0, 1.5, 4.0);
   const LimitConstraints con(k, BSpline::uniformKnots(k, m), param, lim);
   int feasible = 0;
   for (int rep = 0; rep < 400 && feasible < 25; ++rep) {
@@ -118,7 +118,7 @@ TEST(Limits, TightestLimitsFromTheControlPointsHoldEverywhere) {
     const BSpline s(k, param.controlPoints(x));
     const Eigen::MatrixXd r = s.derivative().controlPoints() / t_total;
     const Eigen::MatrixXd acc = s.derivative().derivative().controlPoints() / (t_total * t_total);
-    JointLimits lim = limitsOf(n, kInf, 0.0, 0.0);
+    TrajectoryLimits lim = limitsOf(n, kInf, 0.0, 0.0);
     lim.velocity_lower = r.rowwise().minCoeff();
     lim.velocity_upper = r.rowwise().maxCoeff();
     lim.acceleration_lower = acc.rowwise().minCoeff();
@@ -146,7 +146,7 @@ TEST(Limits, JacobianMatchesFiniteDifferences) {
     std::optional<Eigen::VectorXd> start;
     if (fixed) start = Eigen::Vector2d(0.2, -0.4);
     const RestParameterization param(2, 14, 5, 2, start);
-    JointLimits lim = limitsOf(2, 1.0, 1.2, 3.0);
+    TrajectoryLimits lim = limitsOf(2, 1.0, 1.2, 3.0);
     lim.velocity_lower[1] = -0.5;  // asymmetric
     const LimitConstraints con(5, BSpline::uniformKnots(5, 14), param, lim);
     Eigen::VectorXd x(param.size());
@@ -221,10 +221,10 @@ TEST(Limits, SufficientButNotNecessary) {
 TEST(Limits, BadInput) {
   const RestParameterization param(2, 14, 5);
   const Eigen::VectorXd kn = BSpline::uniformKnots(5, 14);
-  JointLimits lim = limitsOf(2, 1.0, 1.0, 1.0);
+  TrajectoryLimits lim = limitsOf(2, 1.0, 1.0, 1.0);
   EXPECT_THROW(LimitConstraints(4, BSpline::uniformKnots(4, 14), param, lim), std::invalid_argument);
   EXPECT_THROW(LimitConstraints(5, kn.head(18), param, lim), std::invalid_argument);
-  JointLimits bad = lim;
+  TrajectoryLimits bad = lim;
   bad.velocity_lower[1] = 2.0;  // lower > upper
   EXPECT_THROW(LimitConstraints(5, kn, param, bad), std::invalid_argument);
   bad = lim;

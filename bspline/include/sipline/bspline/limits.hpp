@@ -13,13 +13,13 @@ namespace sipline {
 
 // Per-joint limits (n entries each; -inf / +inf: no limit). Units: rad (or m), per s, per s^2.
 // Requires lower <= upper, no NaN.
-struct JointLimits {
+struct TrajectoryLimits {
   Eigen::VectorXd position_lower, position_upper;
   Eigen::VectorXd velocity_lower, velocity_upper;
   Eigen::VectorXd acceleration_lower, acceleration_upper;
 
   // [q_lo, q_hi], |q'| <= v_max, |q''| <= a_max.
-  static JointLimits symmetric(const Eigen::VectorXd& position_lower,
+  static TrajectoryLimits symmetric(const Eigen::VectorXd& position_lower,
                                const Eigen::VectorXd& position_upper,
                                const Eigen::VectorXd& velocity_max,
                                const Eigen::VectorXd& acceleration_max);
@@ -75,7 +75,7 @@ class LimitConstraints {
   // limits (n = parameterization.numJoints() entries each; lower <= upper; no NaN; a fixed start
   // posture must lie within the position limits). Else std::invalid_argument.
   LimitConstraints(int order, const Eigen::VectorXd& knots,
-                   const RestParameterization& parameterization, const JointLimits& limits);
+                   const RestParameterization& parameterization, const TrajectoryLimits& limits);
 
   // Number of rows of g.
   int size() const noexcept { return static_cast<int>(rows_.size()); }
