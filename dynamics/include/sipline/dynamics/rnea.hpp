@@ -1,0 +1,85 @@
+// Inverse dynamics by the recursive Newton-Euler algorithm, templated on Scalar: joint torques and
+// the wrench the ground exerts on the root (support) body — the paper's eq. 23,
+//   [tau; F] = M(q) q'' + H(q, q'),
+// with the root body fixed to the ground (a bilateral contact) and gravity included. Also its
+// exact time derivative through sipline::Dual (maximum-variation constraints on dtau/dt).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sipline/dynamics/data.hpp"
+#include "sipline/dynamics/dual.hpp"
+#include "sipline/dynamics/model.hpp"
+
+namespace sipline {
+
+// Recursive Newton-Euler with a fixed root body (Luh-Walker-Paul form, body axes).
+//
+// Forward pass, for body i moved by joint j about/along the z axis of its frame, from its parent
+// p through the constant joint placement (R, t) and the joint motion Rz(q) (revolute):
+//   w_i  = Rz^T R^T w_p + z q'
+//   w'_i = Rz^T R^T w'_p + w_i x z q' + z q''
+//   a_i  = Rz^T R^T (a_p + w'_p x t + w_p x (w_p x t))          (classical acceleration of the
+//                                                                  origin of body i)
+// starting from the root at rest with a_0 = -g, so that gravity acts on every body. For a
+// prismatic joint R^T alone rotates and a_i gains w'_i x z q + w_i x (w_i x z q) + 2 w_i x z q'
+// + z q''. Each body's Newton-Euler equations at its origin, with mass m, centre of mass c and
+// rotational inertia I_c about c:
+//   F_i = m (a_i + w'_i x c + w_i x (w_i x c))
+//   N_i = I_c w'_i + w_i x (I_c w_i) + c x F_i
+// Backward pass: f_i = F_i + sum over children k of X_k f_k (the wrench from the parent on body
+// i), tau_j = z . n_i (revolute) or z . f_i (prismatic), and the root's total is the wrench from
+// the ground.
+//
+// Cost with Scalar = TaylorModel: one sin/cos pair per revolute joint, and about 28
+// Scalar x Scalar products per joint — the products w_a w_b of the angular velocity are formed
+// once per body and w x (w x r) and w x (I w) are linear in them with constant coefficients;
+// every constant (placements, inertias) enters as double x Scalar products.
+//
+// Inputs q [rad or m], v = q' [rad/s or m/s], a = q'' [rad/s^2 or m/s^2], each of size
+// model.nv() and of the Data's Scalar, indexed by joint (model.joints()). Fills data.tau
+// (size nv, N m or N) and data.root_wrench (force [N] and moment [N m] the ground exerts on the
+// root body, in the root frame's axes, about its origin: for a model rooted at a sole frame, the
+// contact wrench at the sole) and returns data.tau. Throws std::invalid_argument on wrong sizes.
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
+const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
+                            const Eigen::MatrixBase<DerivedQ>& q,
+                            const Eigen::MatrixBase<DerivedV>& v,
+                            const Eigen::MatrixBase<DerivedA>& a);
+
+// Torques, root wrench and their time derivatives along a trajectory.
+template <class Scalar>
+struct TorqueDerivative {
+  VectorX<Scalar> tau;        // [N m or N]
+  VectorX<Scalar> tau_dot;    // d tau / dt [N m/s or N/s]
+  Force<Scalar> root_wrench;  // as Data::root_wrench
+  Force<Scalar> root_wrench_dot;
+};
+
+// rnea and its exact time derivative for q(t) with q' = v, q'' = a and q''' = jerk at one
+// instant (all size nv, of type Scalar): runs rnea on Dual<Scalar> with q = (q, v), v = (v, a),
+// a = (a, jerk). `data` is a Data<Dual<Scalar>> of this model (its tau and root_wrench hold the
+// dual results afterwards). Throws std::invalid_argument on wrong sizes.
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA, class DerivedJ>
+TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& data,
+                                        const Eigen::MatrixBase<DerivedQ>& q,
+                                        const Eigen::MatrixBase<DerivedV>& v,
+                                        const Eigen::MatrixBase<DerivedA>& a,
+                                        const Eigen::MatrixBase<DerivedJ>& jerk);
+
+namespace detail {
+// The algorithm proper, on Scalar vectors (explicitly instantiated for double in src/).
+template <class Scalar>
+void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
+              const Eigen::Ref<const VectorX<Scalar>>& v,
+              const Eigen::Ref<const VectorX<Scalar>>& a);
+
+extern template void rneaImpl<double>(const Model&, Data<double>&,
+                                      const Eigen::Ref<const VectorX<double>>&,
+                                      const Eigen::Ref<const VectorX<double>>&,
+                                      const Eigen::Ref<const VectorX<double>>&);
+}  // namespace detail
+
+}  // namespace sipline
+
+#include "sipline/dynamics/rnea.hxx"

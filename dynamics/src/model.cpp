@@ -1,0 +1,168 @@
+// Model queries, Inertia algebra and the error reporting of the dynamics algorithms.
+
+#include "sipline/dynamics/model.hpp"
+
+#include <cassert>
+#include <stdexcept>
+#include <string>
+
+#include "sipline/dynamics/contact.hpp"
+#include "sipline/dynamics/detail/checks.hpp"
+
+namespace sipline {
+
+namespace {
+// |d|^2 1 - d d^T: the parallel-axis term of a unit mass at offset d.
+Eigen::Matrix3d parallelAxis(const Eigen::Vector3d& d) {
+  return d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose();
+}
+}  // namespace
+
+Eigen::Matrix3d Inertia::aboutOrigin() const { return rotational + mass * parallelAxis(com); }
+
+Inertia Inertia::operator+(const Inertia& other) const {
+  Inertia r;
+  r.mass = mass + other.mass;
+  if (r.mass == 0.0) return r;
+  r.com = (mass * com + other.mass * other.com) / r.mass;
+  r.rotational = rotational + mass * parallelAxis(com - r.com) + other.rotational +
+                 other.mass * parallelAxis(other.com - r.com);
+  return r;
+}
+
+Inertia Inertia::expressedIn(const Placement<double>& b_in_a) const {
+  Inertia r;
+  r.mass = mass;
+  r.com = b_in_a.rotation * com + b_in_a.translation;
+  r.rotational = b_in_a.rotation * rotational * b_in_a.rotation.transpose();
+  return r;
+}
+
+const Joint& Model::joint(int index) const {
+  assert(index >= 0 && index < numJoints());
+  return joints_[static_cast<std::size_t>(index)];
+}
+
+const Body& Model::body(int index) const {
+  assert(index >= 0 && index < numBodies());
+  return bodies_[static_cast<std::size_t>(index)];
+}
+
+const Frame& Model::frame(int index) const {
+  assert(index >= 0 && index < numFrames());
+  return frames_[static_cast<std::size_t>(index)];
+}
+
+bool Model::hasJoint(std::string_view name) const {
+  for (const Joint& j : joints_) {
+    if (j.name == name) return true;
+  }
+  return false;
+}
+
+bool Model::hasFrame(std::string_view name) const {
+  for (const Frame& f : frames_) {
+    if (f.name == name) return true;
+  }
+  return false;
+}
+
+int Model::jointIndex(std::string_view name) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].name == name) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("sipline::Model::jointIndex: no joint named '" + std::string(name) +
+                              "' in " + source_ + " (fixed joints are merged and have no index)");
+}
+
+int Model::frameIndex(std::string_view name) const {
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    if (frames_[i].name == name) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("sipline::Model::frameIndex: no frame (link) named '" +
+                              std::string(name) + "' in " + source_);
+}
+
+std::vector<std::string> Model::jointNames() const {
+  std::vector<std::string> names;
+  names.reserve(joints_.size());
+  for (const Joint& j : joints_) names.push_back(j.name);
+  return names;
+}
+
+Eigen::VectorXd Model::lowerPositionLimits() const {
+  Eigen::VectorXd r(nq());
+  for (int i = 0; i < nq(); ++i) r(i) = joints_[static_cast<std::size_t>(i)].limits.lower;
+  return r;
+}
+
+Eigen::VectorXd Model::upperPositionLimits() const {
+  Eigen::VectorXd r(nq());
+  for (int i = 0; i < nq(); ++i) r(i) = joints_[static_cast<std::size_t>(i)].limits.upper;
+  return r;
+}
+
+Eigen::VectorXd Model::velocityLimits() const {
+  Eigen::VectorXd r(nv());
+  for (int i = 0; i < nv(); ++i) r(i) = joints_[static_cast<std::size_t>(i)].limits.velocity;
+  return r;
+}
+
+Eigen::VectorXd Model::effortLimits() const {
+  Eigen::VectorXd r(nv());
+  for (int i = 0; i < nv(); ++i) r(i) = joints_[static_cast<std::size_t>(i)].limits.effort;
+  return r;
+}
+
+namespace detail {
+
+void throwSizeError(const char* function, const char* argument, Eigen::Index rows,
+                    Eigen::Index cols, Eigen::Index expected) {
+  throw std::invalid_argument(std::string(function) + ": " + argument + " has size " +
+                              std::to_string(rows) + "x" + std::to_string(cols) +
+                              ", expected a vector of size " + std::to_string(expected) +
+                              " (the model's number of joints)");
+}
+
+void throwDataError(const char* function, int data_joints, int data_frames, const Model& model) {
+  throw std::invalid_argument(
+      std::string(function) + ": the Data was built for a model with " +
+      std::to_string(data_joints) + " joints and " + std::to_string(data_frames) +
+      " frames, got a model with " + std::to_string(model.numJoints()) + " joints and " +
+      std::to_string(model.numFrames()) + " frames (" + model.source() + ")");
+}
+
+void throwFrameError(const char* function, int frame, const Model& model) {
+  throw std::invalid_argument(std::string(function) + ": frame index " + std::to_string(frame) +
+                              " out of range [0, " + std::to_string(model.numFrames()) + ")");
+}
+
+void throwMasslessModel(const char* function, const Model& model) {
+  throw std::invalid_argument(std::string(function) + ": the model has no mass (" + model.source() +
+                              ")");
+}
+
+void throwFrameNotOnRoot(const char* function, int frame, const Model& model) {
+  const Frame& f = model.frame(frame);
+  throw std::invalid_argument(std::string(function) + ": frame '" + f.name +
+                              "' is not attached to the root body '" + model.rootLink() +
+                              "' (it moves with body '" + model.body(f.body).name + "')");
+}
+
+void checkContactParameters(const char* function, double mu, const SupportRectangle& support) {
+  if (!(mu >= 0.0)) {
+    throw std::invalid_argument(std::string(function) +
+                                ": the friction coefficient must be >= 0, got " +
+                                std::to_string(mu));
+  }
+  if (!(support.x_min <= support.x_max) || !(support.y_min <= support.y_max)) {
+    throw std::invalid_argument(
+        std::string(function) + ": empty support rectangle x [" + std::to_string(support.x_min) +
+        ", " + std::to_string(support.x_max) + "], y [" + std::to_string(support.y_min) + ", " +
+        std::to_string(support.y_max) + "]");
+  }
+}
+
+}  // namespace detail
+
+}  // namespace sipline

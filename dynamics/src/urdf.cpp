@@ -1,0 +1,324 @@
+// Model::fromUrdf: reads a URDF with urdfdom and builds the tree rooted at any link.
+//
+// The URDF is an undirected tree of links; a depth-first walk from the chosen root link orients
+// every joint away from the root. A joint walked from its URDF parent to its URDF child is kept
+// as is; one walked the other way (on the path from the URDF root to the new root) is reversed.
+// With o = the URDF joint origin (joint frame in the parent link), a = the unit axis, and the
+// URDF law child = parent * o * Rot(a, q):
+//   forward:  joint frame in the parent body = X_link * o * A,          child link = A^T
+//   reversed: joint frame in the parent body = X_link * B,              URDF parent = B^T o^-1
+// with A (B) a rotation taking z to a (to -a), because parent = child * Rot(-a, q) * o^-1 and
+// Rot(u, q) = U Rz(q) U^T for any rotation U taking z to u. The same q thus gives the same
+// relative placement of the two links in both orientations. Prismatic joints likewise.
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sipline/dynamics/model.hpp"
+
+namespace sipline {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Collects urdfdom's error messages (it reports through console_bridge) during one parse.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!messages_.empty()) messages_ += "; ";
+    messages_ += text;
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw std::invalid_argument("sipline::Model::fromUrdf: " + source + ": " + what);
+}
+
+std::string str(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+// Rounds rotation entries within 1e-14 of 0 or +-1 to them: URDF angles like 1.5708 or pi/2
+// leave 6e-17 where a 0 is meant, and exact zeros make constant products free (spatial.hpp).
+Eigen::Matrix3d snap(Eigen::Matrix3d r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double& x = r(i, j);
+      if (std::abs(x) < 1e-14) x = 0.0;
+      if (std::abs(x - 1.0) < 1e-14) x = 1.0;
+      if (std::abs(x + 1.0) < 1e-14) x = -1.0;
+    }
+  }
+  return r;
+}
+
+Placement<double> toPlacement(const urdf::Pose& pose) {
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  Placement<double> m;
+  m.rotation = snap(quat.normalized().toRotationMatrix());
+  m.translation = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return m;
+}
+
+Placement<double> rotationOnly(const Eigen::Matrix3d& r) {
+  Placement<double> m;
+  m.rotation = r;
+  m.translation.setZero();
+  return m;
+}
+
+// A rotation R with R z = a for a unit a: the smallest one (about z x a), through a half turn
+// about x when a points downwards so the formula stays well conditioned. Exact (0, +-1 entries)
+// for axis-aligned a.
+Eigen::Matrix3d rotationFromZ(const Eigen::Vector3d& a) {
+  const auto minimal = [](const Eigen::Vector3d& u) {
+    // R = 1 + [w]x + [w]x^2 / (1 + c), w = z x u, c = z . u (Rodrigues), for c > -1.
+    const Eigen::Vector3d w(-u.y(), u.x(), 0.0);
+    Eigen::Matrix3d k;
+    k << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+    return Eigen::Matrix3d(Eigen::Matrix3d::Identity() + k + k * k / (1.0 + u.z()));
+  };
+  if (a.z() < -0.5) {
+    const Eigen::Matrix3d flip = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    return snap(flip * minimal(flip * a));
+  }
+  return snap(minimal(a));
+}
+
+struct Edge {
+  const urdf::Joint* joint;
+  std::string other;  // the link at the other end
+  bool reversed;      // walking it goes from the URDF child to the URDF parent
+};
+
+}  // namespace
+
+// Builds a Model from a parsed URDF (friend of Model).
+class ModelBuilder {
+ public:
+  ModelBuilder(const urdf::ModelInterface& urdf, std::string source)
+      : urdf_(urdf), source_(std::move(source)) {}
+
+  Model build(const std::string& root_link) {
+    checkJoints();
+    for (const auto& [joint_name, joint] : urdf_.joints_) {
+      adjacency_[joint->parent_link_name].push_back({joint.get(), joint->child_link_name, false});
+      adjacency_[joint->child_link_name].push_back({joint.get(), joint->parent_link_name, true});
+    }
+    // urdf_.joints_ is a map, so each adjacency list is already in joint-name order.
+    std::string root = root_link;
+    if (root.empty()) {
+      if (!urdf_.getRoot()) fail(source_, "the URDF has no root link");
+      root = urdf_.getRoot()->name;
+    }
+    if (urdf_.links_.find(root) == urdf_.links_.end()) {
+      std::string names;
+      for (const auto& [name, link] : urdf_.links_) names += (names.empty() ? "" : ", ") + name;
+      fail(source_, "unknown root link '" + root + "' (links: " + names + ")");
+    }
+    model_.name_ = urdf_.getName();
+    model_.root_link_ = root;
+    model_.source_ = source_;
+    Body body;
+    body.name = root;
+    model_.bodies_.push_back(body);
+    visit(root, "", 0, Placement<double>::identity());
+    for (const Body& b : model_.bodies_) model_.total_mass_ += b.inertia.mass;
+    return std::move(model_);
+  }
+
+ private:
+  void checkJoints() const {
+    for (const auto& [name, joint] : urdf_.joints_) {
+      const std::string where = "joint '" + name + "'";
+      if (joint->mimic) fail(source_, where + ": mimic joints are not supported");
+      switch (joint->type) {
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC:
+        case urdf::Joint::FIXED:
+          break;
+        case urdf::Joint::FLOATING:
+          fail(source_, where + ": floating joints are not supported (the root is fixed)");
+        case urdf::Joint::PLANAR:
+          fail(source_, where + ": planar joints are not supported");
+        default:
+          fail(source_, where + ": unknown joint type");
+      }
+      if (joint->type == urdf::Joint::FIXED) continue;
+      const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+      if (!(axis.norm() > 1e-9) || !axis.allFinite()) {
+        fail(source_, where + ": the axis must be a non-zero vector, got (" + str(axis.x()) + ", " +
+                          str(axis.y()) + ", " + str(axis.z()) + ")");
+      }
+      if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+          !(joint->limits->lower <= joint->limits->upper)) {
+        fail(source_, where + ": lower limit " + str(joint->limits->lower) +
+                          " is above upper limit " + str(joint->limits->upper));
+      }
+    }
+  }
+
+  // The inertia of link `link` in the body frame, given the link frame in the body.
+  Inertia linkInertia(const urdf::Link& link, const Placement<double>& link_in_body) const {
+    Inertia r;
+    if (!link.inertial) return r;
+    const urdf::Inertial& in = *link.inertial;
+    const std::string where = "link '" + link.name + "'";
+    if (!(in.mass > 0.0) || !std::isfinite(in.mass)) {
+      fail(source_, where + ": the inertial mass must be positive, got " + str(in.mass) +
+                        " (omit <inertial> for a massless link)");
+    }
+    Eigen::Matrix3d inertia;
+    inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+    if (!inertia.allFinite() || !(eig.eigenvalues().minCoeff() > 0.0)) {
+      fail(source_, where + ": the inertia is not positive definite (ixx " + str(in.ixx) +
+                        ", iyy " + str(in.iyy) + ", izz " + str(in.izz) + ", ixy " + str(in.ixy) +
+                        ", ixz " + str(in.ixz) + ", iyz " + str(in.iyz) + "; smallest eigenvalue " +
+                        str(eig.eigenvalues().minCoeff()) + ")");
+    }
+    const Placement<double> com = link_in_body * toPlacement(in.origin);
+    r.mass = in.mass;
+    r.com = com.translation;
+    r.rotational = com.rotation * inertia * com.rotation.transpose();
+    return r;
+  }
+
+  JointLimits limits(const urdf::Joint& joint) const {
+    JointLimits l{-kInf, kInf, kInf, kInf};
+    if (joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS) {
+        l.lower = joint.limits->lower;
+        l.upper = joint.limits->upper;
+      }
+      if (joint.limits->velocity > 0.0) l.velocity = joint.limits->velocity;
+      if (joint.limits->effort > 0.0) l.effort = joint.limits->effort;
+    }
+    return l;
+  }
+
+  void visit(const std::string& link_name, const std::string& from_joint, int body,
+             const Placement<double>& link_in_body) {
+    const bool fresh = visited_.insert(link_name).second;
+    assert(fresh && "the URDF graph is a tree");
+    (void)fresh;
+    const urdf::Link& link = *urdf_.links_.at(link_name);
+    model_.frames_.push_back(Frame{link_name, body, link_in_body});
+    Body& b = model_.bodies_[static_cast<std::size_t>(body)];
+    b.inertia = b.inertia + linkInertia(link, link_in_body);
+    b.links.push_back(link_name);
+
+    for (const Edge& edge : adjacency_[link_name]) {
+      const urdf::Joint& joint = *edge.joint;
+      if (joint.name == from_joint) continue;
+      const Placement<double> origin = toPlacement(joint.parent_to_joint_origin_transform);
+      if (joint.type == urdf::Joint::FIXED) {
+        visit(edge.other, joint.name, body,
+              edge.reversed ? link_in_body * inverse(origin) : link_in_body * origin);
+        continue;
+      }
+      const Eigen::Vector3d axis =
+          Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
+      const Eigen::Matrix3d to_axis = rotationFromZ(edge.reversed ? Eigen::Vector3d(-axis) : axis);
+      Joint j;
+      j.name = joint.name;
+      j.type = joint.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
+      j.continuous = joint.type == urdf::Joint::CONTINUOUS;
+      j.reversed = edge.reversed;
+      j.parent_body = body;
+      j.body = static_cast<int>(model_.bodies_.size());
+      j.urdf_axis = axis;
+      j.limits = limits(joint);
+      Placement<double> other_in_body;
+      if (edge.reversed) {
+        j.placement = link_in_body * rotationOnly(to_axis);
+        other_in_body = rotationOnly(to_axis.transpose()) * inverse(origin);
+      } else {
+        j.placement = link_in_body * origin * rotationOnly(to_axis);
+        other_in_body = rotationOnly(to_axis.transpose());
+      }
+      j.placement.rotation = snap(j.placement.rotation);
+      other_in_body.rotation = snap(other_in_body.rotation);
+      Body child;
+      child.name = edge.other;
+      child.parent = body;
+      child.joint = static_cast<int>(model_.joints_.size());
+      model_.joints_.push_back(j);
+      model_.bodies_.push_back(child);
+      visit(edge.other, joint.name, j.body, other_in_body);
+    }
+  }
+
+  const urdf::ModelInterface& urdf_;
+  std::string source_;
+  std::map<std::string, std::vector<Edge>> adjacency_;
+  std::set<std::string> visited_;
+  Model model_;
+};
+
+Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
+  const auto first = urdf.find_first_not_of(" \t\r\n");
+  const bool is_xml = first != std::string::npos && urdf[first] == '<';
+  std::string source = "<URDF string>";
+  std::string xml;
+  if (is_xml) {
+    xml = urdf;
+  } else {
+    source = urdf;
+    std::ifstream file(urdf, std::ios::binary);
+    if (!file) fail(source, "cannot open the URDF file");
+    std::ostringstream content;
+    content << file.rdbuf();
+    xml = content.str();
+  }
+
+  urdf::ModelInterfaceSharedPtr parsed;
+  std::string messages;
+  {
+    // console_bridge's handler is global: one parse at a time.
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    CapturingOutputHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      parsed = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      parsed.reset();
+      messages = e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (messages.empty()) messages = handler.messages();
+  }
+  if (!parsed) {
+    fail(source,
+         "urdfdom could not parse the URDF" + (messages.empty() ? std::string() : ": " + messages));
+  }
+  return ModelBuilder(*parsed, source).build(root_link);
+}
+
+}  // namespace sipline
