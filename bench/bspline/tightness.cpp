@@ -35,7 +35,10 @@ std::pair<long double, long double> trueRange(const Fn& f, long double a, long d
       long double l = at(i - 1), r = at(i + 1);
       for (int it = 0; it < 100; ++it) {
         const long double m1 = l + (r - l) * 0.381966L, m2 = r - (r - l) * 0.381966L;
-        if (sign * f(m1) < sign * f(m2)) l = m1; else r = m2;
+        if (sign * f(m1) < sign * f(m2))
+          l = m1;
+        else
+          r = m2;
       }
       const long double e = f(0.5L * (l + r));
       lo = std::min(lo, e);
@@ -84,10 +87,12 @@ int main() {
   std::vector<Row> rows;
   {  // Makino's example at its own degree: Bernstein coefficients 1, 1, 1, 1, 0.8, 1.
     const auto x = sipline::TaylorModel<5>::identity(Interval(0.0, 1.0));
-    rows.push_back({"Makino 1 - x^4 + x^5 on [0, 1], TaylorModel<5>",
-                    overestimation(1.0 - pow(x, 4) + pow(x, 5),
-                                   trueRange([](long double v) { return 1.0L - std::pow(v, 4) + std::pow(v, 5); },
-                                             0.0L, 1.0L))});
+    rows.push_back(
+        {"Makino 1 - x^4 + x^5 on [0, 1], TaylorModel<5>",
+         overestimation(
+             1.0 - pow(x, 4) + pow(x, 5),
+             trueRange([](long double v) { return 1.0L - std::pow(v, 4) + std::pow(v, 5); }, 0.0L,
+                       1.0L))});
   }
   rows.push_back(functionRow(
       "Makino 1 - x^4 + x^5 on [0, 1]", [](const Tm& x) { return 1.0 - pow(x, 4) + pow(x, 5); },
@@ -131,9 +136,9 @@ int main() {
       const auto m = sipline::spanModels<kN>(s, span, 2.0);
       for (int j = 0; j < 3; ++j) {
         const Tm& tm = d == 0 ? m.q[j] : m.a[j];
-        all.push_back(overestimation(
-            tm, trueRange([&](long double t) { return polynomialAt(tm, t); }, tm.domain().lower(),
-                          tm.domain().upper())));
+        all.push_back(
+            overestimation(tm, trueRange([&](long double t) { return polynomialAt(tm, t); },
+                                         tm.domain().lower(), tm.domain().upper())));
       }
     }
     std::vector<double> med;
@@ -148,7 +153,10 @@ int main() {
                     med});
   }
 
-  std::printf("| function (TaylorModel<%d> unless stated, rigorous) | bound() | Bernstein d=0 | d=2 | d=4 | d=8 |\n", kN);
+  std::printf(
+      "| function (TaylorModel<%d> unless stated, rigorous) | bound() | Bernstein d=0 | d=2 | d=4 "
+      "| d=8 |\n",
+      kN);
   std::printf("|---|---|---|---|---|---|\n");
   for (const auto& r : rows) {
     std::printf("| %s |", r.name.c_str());

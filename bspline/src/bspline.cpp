@@ -79,10 +79,9 @@ void BSpline::validate(const char* fn) {
   if (k < 1) detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(k));
   const auto m = static_cast<int>(control_points_.cols());
   if (m < k) {
-    detail::throwInvalidArgument(fn, "control_points",
-                                 "at least order = " + std::to_string(k) +
-                                     " control points (columns)",
-                                 std::to_string(m));
+    detail::throwInvalidArgument(
+        fn, "control_points", "at least order = " + std::to_string(k) + " control points (columns)",
+        std::to_string(m));
   }
   if (control_points_.rows() < 1) {
     detail::throwInvalidArgument(fn, "control_points", "at least one joint (row)", "0 rows");
@@ -95,34 +94,34 @@ void BSpline::validate(const char* fn) {
   }
   for (int i = 0; i < m + k; ++i) {
     if (!std::isfinite(knots_[i])) {
-      detail::throwInvalidArgument(fn, "knots", "finite values",
-                                   detail::numberText(knots_[i]) + " at index " +
-                                       std::to_string(i));
+      detail::throwInvalidArgument(
+          fn, "knots", "finite values",
+          detail::numberText(knots_[i]) + " at index " + std::to_string(i));
     }
     if (i > 0 && knots_[i] < knots_[i - 1]) {
       detail::throwInvalidArgument(fn, "knots", "a non-decreasing vector",
-                                   "knots[" + std::to_string(i - 1) + "] = " +
-                                       detail::numberText(knots_[i - 1]) + " > knots[" +
+                                   "knots[" + std::to_string(i - 1) +
+                                       "] = " + detail::numberText(knots_[i - 1]) + " > knots[" +
                                        std::to_string(i) + "] = " + detail::numberText(knots_[i]));
     }
   }
   for (int i = 0; i < k; ++i) {
     if (knots_[i] != 0.0 || knots_[m + i] != 1.0) {
       const int bad = knots_[i] != 0.0 ? i : m + i;
-      detail::throwInvalidArgument(fn, "knots",
-                                   "a clamped vector on [0, 1] (first K = " + std::to_string(k) +
-                                       " knots 0, last K knots 1)",
-                                   "knots[" + std::to_string(bad) +
-                                       "] = " + detail::numberText(knots_[bad]));
+      detail::throwInvalidArgument(
+          fn, "knots",
+          "a clamped vector on [0, 1] (first K = " + std::to_string(k) +
+              " knots 0, last K knots 1)",
+          "knots[" + std::to_string(bad) + "] = " + detail::numberText(knots_[bad]));
     }
   }
-  // The ends have multiplicity exactly K (so S(0) = p_0, S(1) = p_{m-1}); interior knots may repeat.
+  // The ends have multiplicity exactly K (so S(0) = p_0, S(1) = p_{m-1}); interior knots may
+  // repeat.
   if (!(knots_[k] > 0.0) || !(knots_[m - 1] < 1.0)) {
     const int bad = !(knots_[k] > 0.0) ? k : m - 1;
-    detail::throwInvalidArgument(fn, "knots",
-                                 "end knots of multiplicity exactly K = " + std::to_string(k),
-                                 "knots[" + std::to_string(bad) +
-                                     "] = " + detail::numberText(knots_[bad]));
+    detail::throwInvalidArgument(
+        fn, "knots", "end knots of multiplicity exactly K = " + std::to_string(k),
+        "knots[" + std::to_string(bad) + "] = " + detail::numberText(knots_[bad]));
   }
   spans_.clear();
   for (int mu = k - 1; mu <= m - 1; ++mu) {
@@ -147,8 +146,7 @@ void BSpline::setControlPoints(const Eigen::MatrixXd& control_points) {
 int BSpline::spanKnotIndex(int span) const {
   if (span < 0 || span >= numSpans()) {
     detail::throwInvalidArgument("sipline::BSpline::spanKnotIndex", "span",
-                                 "0 <= span < " + std::to_string(numSpans()),
-                                 std::to_string(span));
+                                 "0 <= span < " + std::to_string(numSpans()), std::to_string(span));
   }
   return spans_[static_cast<std::size_t>(span)];
 }
@@ -255,7 +253,8 @@ BSpline BSpline::derivative() const {
   for (int i = 0; i < m - 1; ++i) {
     const double du = knots_[i + k] - knots_[i + 1];
     if (du > 0.0) {
-      r.col(i) = (static_cast<double>(k - 1) / du) * (control_points_.col(i + 1) - control_points_.col(i));
+      r.col(i) =
+          (static_cast<double>(k - 1) / du) * (control_points_.col(i + 1) - control_points_.col(i));
     } else {
       r.col(i).setZero();
     }

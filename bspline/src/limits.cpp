@@ -14,9 +14,9 @@ namespace {
 void checkLimitPair(const char* fn, const char* name, const Eigen::VectorXd& lo,
                     const Eigen::VectorXd& hi, int n) {
   if (lo.size() != n || hi.size() != n) {
-    detail::throwInvalidArgument(fn, name, std::to_string(n) + " values (one per joint)",
-                                 std::to_string(lo.size()) + " lower and " +
-                                     std::to_string(hi.size()) + " upper values");
+    detail::throwInvalidArgument(
+        fn, name, std::to_string(n) + " values (one per joint)",
+        std::to_string(lo.size()) + " lower and " + std::to_string(hi.size()) + " upper values");
   }
   for (int j = 0; j < n; ++j) {
     if (std::isnan(lo[j]) || std::isnan(hi[j]) || !(lo[j] <= hi[j])) {
@@ -31,11 +31,11 @@ void checkLimitPair(const char* fn, const char* name, const Eigen::VectorXd& lo,
 }  // namespace
 
 TrajectoryLimits TrajectoryLimits::symmetric(const Eigen::VectorXd& position_lower,
-                                   const Eigen::VectorXd& position_upper,
-                                   const Eigen::VectorXd& velocity_max,
-                                   const Eigen::VectorXd& acceleration_max) {
-  return {position_lower, position_upper, -velocity_max, velocity_max, -acceleration_max,
-          acceleration_max};
+                                             const Eigen::VectorXd& position_upper,
+                                             const Eigen::VectorXd& velocity_max,
+                                             const Eigen::VectorXd& acceleration_max) {
+  return {position_lower, position_upper,    -velocity_max,
+          velocity_max,   -acceleration_max, acceleration_max};
 }
 
 Eigen::MatrixXd derivativeOperator(int order, const Eigen::VectorXd& knots, int derivative_order) {
@@ -84,13 +84,14 @@ LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
                                  std::to_string(order));
   }
   if (knots.size() != m + order) {
-    detail::throwInvalidArgument(fn, "knots",
-                                 std::to_string(m + order) + " knots (m + K of the parameterisation)",
-                                 std::to_string(knots.size()));
+    detail::throwInvalidArgument(
+        fn, "knots", std::to_string(m + order) + " knots (m + K of the parameterisation)",
+        std::to_string(knots.size()));
   }
   checkLimitPair(fn, "limits.position", limits.position_lower, limits.position_upper, n);
   checkLimitPair(fn, "limits.velocity", limits.velocity_lower, limits.velocity_upper, n);
-  checkLimitPair(fn, "limits.acceleration", limits.acceleration_lower, limits.acceleration_upper, n);
+  checkLimitPair(fn, "limits.acceleration", limits.acceleration_lower, limits.acceleration_upper,
+                 n);
   q_lo_ = limits.position_lower;
   q_hi_ = limits.position_upper;
   if (param_.hasFixedStart()) {
@@ -98,12 +99,10 @@ LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
     for (int j = 0; j < n; ++j) {
       const double s = start[j * m];
       if (!(q_lo_[j] <= s && s <= q_hi_[j])) {
-        detail::throwInvalidArgument(fn, "limits.position",
-                                     "the fixed start posture inside the position limits",
-                                     "start " + detail::numberText(s) + " at joint " +
-                                         std::to_string(j) + " outside [" +
-                                         detail::numberText(q_lo_[j]) + ", " +
-                                         detail::numberText(q_hi_[j]) + "]");
+        detail::throwInvalidArgument(
+            fn, "limits.position", "the fixed start posture inside the position limits",
+            "start " + detail::numberText(s) + " at joint " + std::to_string(j) + " outside [" +
+                detail::numberText(q_lo_[j]) + ", " + detail::numberText(q_hi_[j]) + "]");
       }
     }
   }
@@ -141,14 +140,14 @@ LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
   }
 }
 
-void LimitConstraints::bounds(double duration_lower, double duration_upper,
-                              Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+void LimitConstraints::bounds(double duration_lower, double duration_upper, Eigen::VectorXd* lower,
+                              Eigen::VectorXd* upper) const {
   const char* fn = "sipline::LimitConstraints::bounds";
-  if (!(duration_lower > 0.0) || !(duration_lower <= duration_upper) || std::isnan(duration_upper)) {
-    detail::throwInvalidArgument(fn, "duration_lower / duration_upper",
-                                 "0 < duration_lower <= duration_upper",
-                                 detail::numberText(duration_lower) + " / " +
-                                     detail::numberText(duration_upper));
+  if (!(duration_lower > 0.0) || !(duration_lower <= duration_upper) ||
+      std::isnan(duration_upper)) {
+    detail::throwInvalidArgument(
+        fn, "duration_lower / duration_upper", "0 < duration_lower <= duration_upper",
+        detail::numberText(duration_lower) + " / " + detail::numberText(duration_upper));
   }
   const int nx = param_.size();
   lower->setConstant(nx, -std::numeric_limits<double>::infinity());

@@ -24,7 +24,8 @@ RestParameterization::RestParameterization(int num_joints, int num_control_point
       free_per_joint_(0),
       start_(std::move(start_posture)) {
   using detail::throwInvalidArgument;
-  if (num_joints < 1) throwInvalidArgument(kClass, "num_joints", ">= 1", std::to_string(num_joints));
+  if (num_joints < 1)
+    throwInvalidArgument(kClass, "num_joints", ">= 1", std::to_string(num_joints));
   if (order < 1) throwInvalidArgument(kClass, "order", "K >= 1", std::to_string(order));
   if (rest_derivatives < 0 || rest_derivatives > order - 1) {
     throwInvalidArgument(kClass, "rest_derivatives",
@@ -66,18 +67,17 @@ RestParameterization::RestParameterization(int num_joints, int num_control_point
 
 int RestParameterization::decisionIndex(int joint, int point) const {
   if (joint < 0 || joint >= num_joints_ || point < 0 || point >= num_points_) {
-    detail::throwInvalidArgument(
-        "sipline::RestParameterization::decisionIndex", "joint / point",
-        "joint in [0, " + std::to_string(num_joints_) + "), point in [0, " +
-            std::to_string(num_points_) + ")",
-        std::to_string(joint) + " / " + std::to_string(point));
+    detail::throwInvalidArgument("sipline::RestParameterization::decisionIndex", "joint / point",
+                                 "joint in [0, " + std::to_string(num_joints_) +
+                                     "), point in [0, " + std::to_string(num_points_) + ")",
+                                 std::to_string(joint) + " / " + std::to_string(point));
   }
   const int base = joint * free_per_joint_;
   const int d = rest_, m = num_points_;
   const int start_slots = start_ ? 0 : 1;
-  if (point <= d) return start_ ? -1 : base;                        // the start group
-  if (point >= m - 1 - d) return base + free_per_joint_ - 1;        // the end group
-  return base + start_slots + (point - d - 1);                      // interior
+  if (point <= d) return start_ ? -1 : base;                  // the start group
+  if (point >= m - 1 - d) return base + free_per_joint_ - 1;  // the end group
+  return base + start_slots + (point - d - 1);                // interior
 }
 
 Eigen::MatrixXd RestParameterization::controlPoints(const Eigen::VectorXd& x) const {
@@ -136,8 +136,8 @@ Eigen::VectorXd RestParameterization::decisionVector(const Eigen::MatrixXd& cont
         detail::throwInvalidArgument(
             fn, "control_points",
             "the rest conditions (p_0 = ... = p_d, p_{m-1-d} = ... = p_{m-1}" +
-                std::string(start_ ? ", p_0 = start posture" : "") + ") with d = " +
-                std::to_string(rest_),
+                std::string(start_ ? ", p_0 = start posture" : "") +
+                ") with d = " + std::to_string(rest_),
             "P(" + std::to_string(j) + ", " + std::to_string(i) + ") = " + detail::numberText(v) +
                 " != " + detail::numberText(expected));
       }

@@ -34,7 +34,8 @@ std::vector<Mp> mpBernstein(const std::array<double, L>& a) {
     for (int k = 0; k <= n; ++k) {
       const auto [num, den] = bernsteinEntryExact(n, j, k);
       b[static_cast<std::size_t>(j)] = b[static_cast<std::size_t>(j)] +
-          Mp(static_cast<double>(num)) / Mp(static_cast<double>(den)) * Mp(a[static_cast<std::size_t>(k)]);
+                                       Mp(static_cast<double>(num)) / Mp(static_cast<double>(den)) *
+                                           Mp(a[static_cast<std::size_t>(k)]);
     }
   }
   return b;
@@ -46,7 +47,9 @@ template <std::size_t L>
 std::pair<Mp, Mp> mpRange(const std::array<double, L>& a, int samples = 2000) {
   Mp lo = mpPolynomial(a, Mp(-1.0)), hi = lo;
   std::vector<Mp> v(static_cast<std::size_t>(samples + 1));
-  const auto sAt = [&](int i) { return Mp(-1.0) + Mp(2.0) * Mp(static_cast<double>(i)) / Mp(samples); };
+  const auto sAt = [&](int i) {
+    return Mp(-1.0) + Mp(2.0) * Mp(static_cast<double>(i)) / Mp(samples);
+  };
   for (int i = 0; i <= samples; ++i) v[static_cast<std::size_t>(i)] = mpPolynomial(a, sAt(i));
   for (int i = 0; i <= samples; ++i) {
     const Mp& x = v[static_cast<std::size_t>(i)];
@@ -60,7 +63,10 @@ std::pair<Mp, Mp> mpRange(const std::array<double, L>& a, int samples = 2000) {
       Mp l = sAt(i - 1), r = sAt(i + 1);
       for (int it = 0; it < 120; ++it) {  // ternary search on a unimodal bracket
         const Mp m1 = l + (r - l) / Mp(3.0), m2 = r - (r - l) / Mp(3.0);
-        if (Mp(sign) * mpPolynomial(a, m1) < Mp(sign) * mpPolynomial(a, m2)) l = m1; else r = m2;
+        if (Mp(sign) * mpPolynomial(a, m1) < Mp(sign) * mpPolynomial(a, m2))
+          l = m1;
+        else
+          r = m2;
       }
       const Mp e = mpPolynomial(a, l);
       if (e < lo) lo = e;
@@ -75,7 +81,7 @@ TEST(Bernstein, ExactEntriesAndRoundedMatrix) {
     const Eigen::MatrixXd b = bernsteinMatrix(n);
     for (int k = 0; k <= n; ++k) {
       EXPECT_EQ(b(0, k), (k % 2 == 0) ? 1.0 : -1.0);  // b_0 = P(-1)
-      EXPECT_EQ(b(n, k), 1.0);                         // b_N = P(1)
+      EXPECT_EQ(b(n, k), 1.0);                        // b_N = P(1)
       for (int j = 0; j <= n; ++j) {
         const auto [num, den] = bernsteinEntryExact(n, j, k);
         EXPECT_EQ(b(j, k), static_cast<double>(num) / static_cast<double>(den));
@@ -101,7 +107,8 @@ TEST(Bernstein, MatrixReproducesTheMonomials) {
           sum += b(j, k) * binom * std::pow(x, j) * std::pow(1.0L - x, n - j);
           binom = binom * (n - j) / (j + 1);
         }
-        EXPECT_NEAR(static_cast<double>(sum), std::pow(2.0 * static_cast<double>(x) - 1.0, k), 1e-12);
+        EXPECT_NEAR(static_cast<double>(sum), std::pow(2.0 * static_cast<double>(x) - 1.0, k),
+                    1e-12);
       }
     }
   }
@@ -113,7 +120,8 @@ TEST(Bernstein, CoefficientErrorBoundIsRigorous) {
   std::uniform_int_distribution<int> expo(-30, 30);
   for (int it = 0; it < 300; ++it) {
     std::array<double, 11> a;
-    for (auto& v : a) v = std::ldexp(unit(rng), it % 3 == 0 ? expo(rng) : 0);  // wild magnitudes too
+    for (auto& v : a)
+      v = std::ldexp(unit(rng), it % 3 == 0 ? expo(rng) : 0);  // wild magnitudes too
     const TaylorModel<10> tm(a, Interval(0.0), TimeDomain(Interval(0.0, 1.0)));
     const auto bc = bernsteinCoefficients(tm);
     const auto exact = mpBernstein(a);
@@ -122,8 +130,10 @@ TEST(Bernstein, CoefficientErrorBoundIsRigorous) {
       EXPECT_TRUE(test::insideMp(exact[static_cast<std::size_t>(j)], enc.lower(), enc.upper()));
     }
     // The end coefficients are the end values.
-    EXPECT_TRUE(test::insideMp(mpPolynomial(a, Mp(-1.0)), bc.coefficient(0).lower(), bc.coefficient(0).upper()));
-    EXPECT_TRUE(test::insideMp(mpPolynomial(a, Mp(1.0)), bc.coefficient(10).lower(), bc.coefficient(10).upper()));
+    EXPECT_TRUE(test::insideMp(mpPolynomial(a, Mp(-1.0)), bc.coefficient(0).lower(),
+                               bc.coefficient(0).upper()));
+    EXPECT_TRUE(test::insideMp(mpPolynomial(a, Mp(1.0)), bc.coefficient(10).lower(),
+                               bc.coefficient(10).upper()));
   }
 }
 
@@ -195,7 +205,9 @@ TEST(Bernstein, ExactLeafCoefficientsInsideTheSubdividedBound) {
         left[0] = w[0];
         right[5] = w[5];
         for (int r = 1; r <= 5; ++r) {
-          for (int i = 0; i <= 5 - r; ++i) w[static_cast<std::size_t>(i)] = (w[static_cast<std::size_t>(i)] + w[static_cast<std::size_t>(i + 1)]) / Mp(2.0);
+          for (int i = 0; i <= 5 - r; ++i)
+            w[static_cast<std::size_t>(i)] =
+                (w[static_cast<std::size_t>(i)] + w[static_cast<std::size_t>(i + 1)]) / Mp(2.0);
           left[static_cast<std::size_t>(r)] = w[0];
           right[static_cast<std::size_t>(5 - r)] = w[static_cast<std::size_t>(5 - r)];
         }

@@ -22,9 +22,9 @@ struct Shape {
   int k, m;
   bool uniform;
 };
-const Shape kShapes[] = {{1, 4, true}, {2, 5, false}, {3, 7, false}, {4, 4, true},
-                         {4, 9, false}, {5, 14, true}, {5, 14, false}, {6, 11, false},
-                         {8, 12, false}};
+const Shape kShapes[] = {{1, 4, true},   {2, 5, false},  {3, 7, false},
+                         {4, 4, true},   {4, 9, false},  {5, 14, true},
+                         {5, 14, false}, {6, 11, false}, {8, 12, false}};
 
 TEST(BSpline, UniformKnotsOfThePaper) {
   const Eigen::VectorXd u = BSpline::uniformKnots(5, 14);
@@ -56,7 +56,8 @@ TEST(BSpline, DeBoorMatchesNaiveCoxDeBoor) {
         const Eigen::VectorXd v = s.evaluate(u);
         for (int j = 0; j < 3; ++j) {
           double ref = 0.0;
-          for (int i = 0; i < sh.m; ++i) ref += s.controlPoints()(j, i) * naiveBasis<double>(s.knots(), i, sh.k, u, last);
+          for (int i = 0; i < sh.m; ++i)
+            ref += s.controlPoints()(j, i) * naiveBasis<double>(s.knots(), i, sh.k, u, last);
           EXPECT_NEAR(v[j], ref, 1e-13) << "K=" << sh.k << " u=" << u;
         }
         // The basis functions agree with the naive ones too.

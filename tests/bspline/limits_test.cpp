@@ -16,8 +16,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TrajectoryLimits limitsOf(int n, double q, double v, double a) {
-  return TrajectoryLimits::symmetric(Eigen::VectorXd::Constant(n, -q), Eigen::VectorXd::Constant(n, q),
-                                Eigen::VectorXd::Constant(n, v), Eigen::VectorXd::Constant(n, a));
+  return TrajectoryLimits::symmetric(
+      Eigen::VectorXd::Constant(n, -q), Eigen::VectorXd::Constant(n, q),
+      Eigen::VectorXd::Constant(n, v), Eigen::VectorXd::Constant(n, a));
 }
 
 TEST(Limits, DerivativeOperatorGivesTheDerivativeSplines) {
@@ -55,7 +56,8 @@ TEST(Limits, ConvexHullPositionUnderDenseSampling) {
     const BSpline s(5, p);
     const double t_total = 0.2 + 5.0 * unit(rng);
     for (int it = 0; it <= 10000; ++it) {
-      const Eigen::VectorXd q = s.evaluateAtTime(std::min(t_total, t_total * it / 10000.0), t_total);
+      const Eigen::VectorXd q =
+          s.evaluateAtTime(std::min(t_total, t_total * it / 10000.0), t_total);
       for (int j = 0; j < n; ++j) {
         ASSERT_GE(q[j], lo[j] - 1e-14);
         ASSERT_LE(q[j], hi[j] + 1e-14);
@@ -222,7 +224,8 @@ TEST(Limits, BadInput) {
   const RestParameterization param(2, 14, 5);
   const Eigen::VectorXd kn = BSpline::uniformKnots(5, 14);
   TrajectoryLimits lim = limitsOf(2, 1.0, 1.0, 1.0);
-  EXPECT_THROW(LimitConstraints(4, BSpline::uniformKnots(4, 14), param, lim), std::invalid_argument);
+  EXPECT_THROW(LimitConstraints(4, BSpline::uniformKnots(4, 14), param, lim),
+               std::invalid_argument);
   EXPECT_THROW(LimitConstraints(5, kn.head(18), param, lim), std::invalid_argument);
   TrajectoryLimits bad = lim;
   bad.velocity_lower[1] = 2.0;  // lower > upper

@@ -117,8 +117,10 @@ TEST(SpanModels, DerivativesMatchDifferentiatedSpanPolynomials) {
       const auto dq = m.q[i].derivative();
       const auto dv = m.v[i].derivative();
       for (int k = 0; k <= 8; ++k) {
-        EXPECT_NEAR(dq.coefficient(k), m.v[i].coefficient(k), 1e-9 * (1 + std::fabs(m.v[i].coefficient(k))));
-        EXPECT_NEAR(dv.coefficient(k), m.a[i].coefficient(k), 1e-8 * (1 + std::fabs(m.a[i].coefficient(k))));
+        EXPECT_NEAR(dq.coefficient(k), m.v[i].coefficient(k),
+                    1e-9 * (1 + std::fabs(m.v[i].coefficient(k))));
+        EXPECT_NEAR(dv.coefficient(k), m.a[i].coefficient(k),
+                    1e-8 * (1 + std::fabs(m.a[i].coefficient(k))));
       }
     }
   }
@@ -172,7 +174,8 @@ TEST(SpanModels, BadInput) {
   EXPECT_THROW((SpanBasis<5>(s, 0, 0.0)), std::invalid_argument);
   EXPECT_THROW((SpanBasis<5>(s, 0, -2.0)), std::invalid_argument);
   EXPECT_THROW((SpanBasis<5>(s, 10, 2.0)), std::invalid_argument);
-  EXPECT_THROW((SpanBasis<5>(s, 0, 2.0, Interval(0.1, 0.5))), std::invalid_argument);  // leaves span 0
+  EXPECT_THROW((SpanBasis<5>(s, 0, 2.0, Interval(0.1, 0.5))),
+               std::invalid_argument);  // leaves span 0
   EXPECT_NO_THROW((SpanBasis<5>(s, 0, 2.0, Interval(0.05, 0.1))));
 }
 

@@ -33,15 +33,43 @@ class Mp {
   double toDouble() const { return mpfr_get_d(v_, MPFR_RNDN); }
   long double toLongDouble() const { return mpfr_get_ld(v_, MPFR_RNDN); }
 
-  friend Mp operator+(const Mp& a, const Mp& b) { Mp r; mpfr_add(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator-(const Mp& a, const Mp& b) { Mp r; mpfr_sub(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator*(const Mp& a, const Mp& b) { Mp r; mpfr_mul(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator/(const Mp& a, const Mp& b) { Mp r; mpfr_div(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
+  friend Mp operator+(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_add(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator-(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_sub(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator*(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_mul(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator/(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_div(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
   friend bool operator<(const Mp& a, const Mp& b) { return mpfr_less_p(a.v_, b.v_) != 0; }
   friend bool operator<=(const Mp& a, const Mp& b) { return mpfr_lessequal_p(a.v_, b.v_) != 0; }
-  friend Mp sin(const Mp& a) { Mp r; mpfr_sin(r.v_, a.v_, MPFR_RNDN); return r; }
-  friend Mp cos(const Mp& a) { Mp r; mpfr_cos(r.v_, a.v_, MPFR_RNDN); return r; }
-  friend Mp exp(const Mp& a) { Mp r; mpfr_exp(r.v_, a.v_, MPFR_RNDN); return r; }
+  friend Mp sin(const Mp& a) {
+    Mp r;
+    mpfr_sin(r.v_, a.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp cos(const Mp& a) {
+    Mp r;
+    mpfr_cos(r.v_, a.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp exp(const Mp& a) {
+    Mp r;
+    mpfr_exp(r.v_, a.v_, MPFR_RNDN);
+    return r;
+  }
 
  private:
   mpfr_t v_;
@@ -89,7 +117,8 @@ Real naiveBasis(const Eigen::VectorXd& kn, int i, int k, const Real& u, int last
   Real r(0.0);
   const double d1 = kn[i + k - 1] - kn[i], d2 = kn[i + k] - kn[i + 1];
   if (d1 > 0.0) r = r + (u - Real(kn[i])) / Real(d1) * naiveBasis<Real>(kn, i, k - 1, u, last_span);
-  if (d2 > 0.0) r = r + (Real(kn[i + k]) - u) / Real(d2) * naiveBasis<Real>(kn, i + 1, k - 1, u, last_span);
+  if (d2 > 0.0)
+    r = r + (Real(kn[i + k]) - u) / Real(d2) * naiveBasis<Real>(kn, i + 1, k - 1, u, last_span);
   return r;
 }
 
@@ -110,7 +139,8 @@ inline Mp mpEvaluate(const BSpline& s, int joint, const Mp& u, int d) {
     for (int i = 0; i < m - l; ++i) {
       const double du = kn[i + k] - kn[i + l];
       const auto ui = static_cast<std::size_t>(i);
-      p[ui] = du > 0.0 ? Mp(static_cast<double>(k - l)) * (p[ui + 1] - p[ui]) / (Mp(kn[i + k]) - Mp(kn[i + l]))
+      p[ui] = du > 0.0 ? Mp(static_cast<double>(k - l)) * (p[ui + 1] - p[ui]) /
+                             (Mp(kn[i + k]) - Mp(kn[i + l]))
                        : Mp(0.0);
     }
   }
@@ -121,7 +151,8 @@ inline Mp mpEvaluate(const BSpline& s, int joint, const Mp& u, int d) {
   for (int mu = kd - 1; mu <= md - 1; ++mu)
     if (knd[mu] < knd[mu + 1]) last = mu;
   Mp r(0.0);
-  for (int i = 0; i < md; ++i) r = r + p[static_cast<std::size_t>(i)] * naiveBasis<Mp>(knd, i, kd, u, last);
+  for (int i = 0; i < md; ++i)
+    r = r + p[static_cast<std::size_t>(i)] * naiveBasis<Mp>(knd, i, kd, u, last);
   return r;
 }
 

@@ -12,6 +12,7 @@ int main() {
   const auto m = sipline::spanModels<5>(s, 3, 2.0);
   const bool span_ok = sipline::contains(m.q[1].evaluate(0.7), 1.0);
   std::printf("bernstein bound %s, span model %s: %s\n", sipline::toString(b).c_str(),
-              sipline::toString(m.q[1].evaluate(0.7)).c_str(), bound_ok && span_ok ? "ok" : "WRONG");
+              sipline::toString(m.q[1].evaluate(0.7)).c_str(),
+              bound_ok && span_ok ? "ok" : "WRONG");
   return bound_ok && span_ok ? 0 : 1;
 }

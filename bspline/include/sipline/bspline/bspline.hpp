@@ -24,7 +24,8 @@ namespace sipline {
 // knot span [u_mu, u_{mu+1}). Spans are right-continuous; the last non-empty span is closed at 1.
 //
 // Derivative (paper, eq. 8-9, written for order K = degree + 1):
-//     S'(u) = sum_{i=0}^{m-2} N_{i+1,K-1}(u) r_i,   r_i = (K-1) (p_{i+1} - p_i) / (u_{i+K} - u_{i+1})
+//     S'(u) = sum_{i=0}^{m-2} N_{i+1,K-1}(u) r_i,
+//     r_i = (K-1) (p_{i+1} - p_i) / (u_{i+K} - u_{i+1})
 // (r_i := 0 when the denominator is 0). derivative() returns this spline: order K - 1, knots
 // u_1 .. u_{m+K-2}, m - 1 control points. It is repeatable down to order 1.
 //

@@ -20,16 +20,17 @@ struct TrajectoryLimits {
 
   // [q_lo, q_hi], |q'| <= v_max, |q''| <= a_max.
   static TrajectoryLimits symmetric(const Eigen::VectorXd& position_lower,
-                               const Eigen::VectorXd& position_upper,
-                               const Eigen::VectorXd& velocity_max,
-                               const Eigen::VectorXd& acceleration_max);
+                                    const Eigen::VectorXd& position_upper,
+                                    const Eigen::VectorXd& velocity_max,
+                                    const Eigen::VectorXd& acceleration_max);
 };
 
 // D_d: the (m - d) x m matrix mapping one joint's control points p (m values) to the control
 // points D_d p of its d-th derivative spline (in units per u^d; the time derivative's are
-// D_d p / T^d). D_1 has rows (K-1)/(u_{i+K} - u_{i+1}) (e_{i+1} - e_i) (a zero row for a zero
-// denominator), D_d = D_1(order K-d+1, knots u_{d-1} ..) ... D_1(order K, knots u). Needs
-// 0 <= d <= K - 1 and valid knots (as for BSpline); else std::invalid_argument.
+// D_d p / T^d). Level l (order K - l, knots u_l ..) has points
+//     p^(l)_i = (K - l) (p^(l-1)_{i+1} - p^(l-1)_i) / (u_{i+K} - u_{i+l})   (0 for a zero gap),
+// so D_d is the product of d such bidiagonal steps (D_1: rows (K-1)/(u_{i+K} - u_{i+1}) (e_{i+1} -
+// e_i)). Needs 0 <= d <= K - 1 and valid knots (as for BSpline); else std::invalid_argument.
 Eigen::MatrixXd derivativeOperator(int order, const Eigen::VectorXd& knots, int derivative_order);
 Eigen::MatrixXd derivativeOperator(const BSpline& spline, int derivative_order);
 

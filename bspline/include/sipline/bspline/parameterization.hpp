@@ -12,8 +12,9 @@ namespace sipline {
 // Rest at both ends: the first d time derivatives of every joint vanish at t = 0 and t = T.
 //
 // For a clamped spline of order K, S^(k)(0) depends on p_0 .. p_k only, and, once
-// p_0 = ... = p_{k-1}, S^(k)(0) = c_k (p_k - p_{k-1}) with c_k = prod_{l=1..k} (K-l)/(u_{K+k-l} - u_k)
-// > 0 for k <= K - 1 (u_k = 0 < u_K). Likewise at u = 1. Hence, exactly,
+// p_0 = ... = p_{k-1}, S^(k)(0) = c_k (p_k - p_{k-1}) with
+//     c_k = prod_{l=1..k} (K-l) / (u_{K+k-l} - u_k) > 0      for k <= K - 1 (u_k = 0 < u_K).
+// Likewise at u = 1. Hence, exactly,
 //
 //     S'(0) = ... = S^(d)(0) = 0   <=>   p_0 = p_1 = ... = p_d,
 //     S'(1) = ... = S^(d)(1) = 0   <=>   p_{m-1-d} = ... = p_{m-1},
@@ -35,8 +36,7 @@ class RestParameterization {
   // n joints, m control points, spline order K, d rest derivatives at each end (0 <= d <= K - 1,
   // m >= max(K, 2 d + 2) so that the two end groups are disjoint); optionally the fixed start
   // posture (n values, finite): p_0 = ... = p_d = start. Else std::invalid_argument.
-  RestParameterization(int num_joints, int num_control_points, int order,
-                       int rest_derivatives = 2,
+  RestParameterization(int num_joints, int num_control_points, int order, int rest_derivatives = 2,
                        std::optional<Eigen::VectorXd> start_posture = std::nullopt);
 
   int numJoints() const noexcept { return num_joints_; }

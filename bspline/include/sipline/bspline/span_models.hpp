@@ -35,7 +35,7 @@ struct SpanModels {
 // every knot factor an Interval. Then each joint costs a linear combination of K models with
 // double weights (its control points p_{f..mu}, which are exact), for q, q' and q'':
 //
-//     q(t) = sum_i p_{f+i} B_i(t),   q'(t) = sum_i p_{f+i} B'_i(t),   q''(t) = sum_i p_{f+i} B''_i(t).
+//     q(t) = sum_i p_{f+i} B_i(t),  q'(t) = sum_i p_{f+i} B'_i(t),  q''(t) = sum_i p_{f+i} B''_i(t)
 //
 // (Writing q' with the derivative spline's control points r_i would add their rounding; folding
 // the difference quotient into B'_i keeps the weights exact.)
@@ -104,8 +104,7 @@ template <int N, RemainderMode M = RemainderMode::rigorous>
 SpanModels<N, M> spanModels(const BSpline& spline, int span, double duration);
 // Same on the sub-interval `time` of the span (see SpanBasis).
 template <int N, RemainderMode M = RemainderMode::rigorous>
-SpanModels<N, M> spanModels(const BSpline& spline, int span, double duration,
-                            const Interval& time);
+SpanModels<N, M> spanModels(const BSpline& spline, int span, double duration, const Interval& time);
 
 }  // namespace sipline
 

@@ -94,8 +94,9 @@ void SpanBasis<N, M>::build(const BSpline& spline) {
         const Interval km1(static_cast<double>(k - 1));
         for (int a = 0; a < k; ++a) {
           const int i = mu - k + 1 + a;
-          if (a >= 1) w[static_cast<std::size_t>(a)] += v[static_cast<std::size_t>(a - 1)] * (km1 * invGap(i, i + k - 1));
-          if (a <= k - 2) w[static_cast<std::size_t>(a)] -= v[static_cast<std::size_t>(a)] * (km1 * invGap(i + 1, i + k));
+          const auto ua = static_cast<std::size_t>(a);
+          if (a >= 1) w[ua] += v[ua - 1] * (km1 * invGap(i, i + k - 1));
+          if (a <= k - 2) w[ua] -= v[ua] * (km1 * invGap(i + 1, i + k));
         }
         v = std::move(w);
       }
@@ -139,19 +140,19 @@ typename SpanBasis<N, M>::Model SpanBasis<N, M>::combine(int derivative_order,
   const auto& b = basis(derivative_order);
   const auto& w = weight_[static_cast<std::size_t>(derivative_order)];
   if (control_points.cols() < first_ + order_ || joint < 0 || joint >= control_points.rows()) {
-    detail::throwInvalidArgument("sipline::SpanBasis::combine", "control_points / joint",
-                                 "at least " + std::to_string(first_ + order_) +
-                                     " columns and joint < rows",
-                                 std::to_string(control_points.rows()) + " x " +
-                                     std::to_string(control_points.cols()) + ", joint " +
-                                     std::to_string(joint));
+    detail::throwInvalidArgument(
+        "sipline::SpanBasis::combine", "control_points / joint",
+        "at least " + std::to_string(first_ + order_) + " columns and joint < rows",
+        std::to_string(control_points.rows()) + " x " + std::to_string(control_points.cols()) +
+            ", joint " + std::to_string(joint));
   }
   typename Model::Coefficients c{};
   double err = 0.0;
   for (int i = 0; i < order_; ++i) {
     const double p = control_points(joint, first_ + i);
     const auto& bc = b[static_cast<std::size_t>(i)].coefficients();
-    for (int k = 0; k <= N; ++k) c[static_cast<std::size_t>(k)] += p * bc[static_cast<std::size_t>(k)];
+    for (int k = 0; k <= N; ++k)
+      c[static_cast<std::size_t>(k)] += p * bc[static_cast<std::size_t>(k)];
     if constexpr (M != RemainderMode::none) err += std::fabs(p) * w[static_cast<std::size_t>(i)];
   }
   Interval rem(0.0);
@@ -163,8 +164,7 @@ typename SpanBasis<N, M>::Model SpanBasis<N, M>::combine(int derivative_order,
 }
 
 template <int N, RemainderMode M>
-void SpanBasis<N, M>::evaluate(const Eigen::MatrixXd& control_points,
-                               SpanModels<N, M>* out) const {
+void SpanBasis<N, M>::evaluate(const Eigen::MatrixXd& control_points, SpanModels<N, M>* out) const {
   assert(out != nullptr);
   const auto n = static_cast<std::size_t>(control_points.rows());
   out->q.resize(n);
