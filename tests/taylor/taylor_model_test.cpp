@@ -1,4 +1,587 @@
-// Placeholder replaced by the full suite.
+// Tests of sipline::TaylorModel (taylor_model.hpp) at a few orders: construction and domains,
+// the benchmark functions of the issue (Makino's 1 - x^4 + x^5, 0.1x^3 - 0.5x^2 + 1), inputs near
+// singularities and huge arguments, derivative() and integral(), algebraic identities within the
+// remainder, the three remainder modes, and every error of the contract. Containment of every
+// operation at every order 1..12 is in containment_test.cpp.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sipline/taylor.hpp>
-TEST(TaylorModel, Smoke) { EXPECT_TRUE(sipline::contains(sipline::Interval(1.0, 2.0), 1.5)); }
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "mpfr_reference.hpp"
+
+namespace sipline::test {
+namespace {
+
+using ::testing::HasSubstr;
+using Rigorous5 = TaylorModel<5>;
+using Rigorous10 = TaylorModel<10>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string domainError(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::domain_error& e) {
+    return e.what();
+  } catch (...) {
+    return "other exception";
+  }
+  return "no exception";
+}
+
+// Builds f (a generic callable, the same formula for Taylor models and MPFR reals) once as a
+// TaylorModel<N, M> from identity(dom) and checks at n points of dom (endpoints included) that
+// the MPFR value lies in evaluate() and in bound(). Returns the model.
+template <int N, RemainderMode M = RemainderMode::rigorous, class F>
+TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::string& name, Rng& rng) {
+  using TM = TaylorModel<N, M>;
+  const TM model = f(TM::identity(dom));
+  Containment check(modeName(M));
+  const Interval b = bound(model);
+  for (double t : samplePoints(rng, dom.lower(), dom.upper(), n)) {
+    const Mp truth = f(Mp(t));
+    const auto what = [&] {
+      std::ostringstream s;
+      s << name << ", order " << N << " on " << dom << " at t = " << describe(t) << "; model " << model;
+      return s.str();
+    };
+    check.check(evaluate(model, t), truth, what);
+    EXPECT_TRUE(inside(b, truth)) << "bound " << b << ": " << what();
+  }
+  EXPECT_EQ(check.misses(), 0) << name;
+  return model;
+}
+
+// ---------------------------------------------------------------- construction and domains
+
+TEST(TaylorModel, IdentityAndConstant) {
+  const Interval dom(1.0, 3.0);
+  const auto x = Rigorous5::identity(dom);
+  EXPECT_EQ(x.coefficient(0), 2.0);
+  EXPECT_EQ(x.coefficient(1), x.domain().halfWidth());
+  EXPECT_GE(x.domain().halfWidth(), 1.0);
+  for (int k = 2; k <= 5; ++k) EXPECT_EQ(x.coefficient(k), 0.0);
+  EXPECT_EQ(x.remainder(), Interval(0.0));
+  EXPECT_TRUE(x.domain().isSet());
+  EXPECT_EQ(x.domain().interval(), dom);
+  EXPECT_TRUE(contains(evaluate(x, 1.0), 1.0));
+  EXPECT_TRUE(contains(evaluate(x, 3.0), 3.0));
+  EXPECT_LT(width(evaluate(x, 2.7)), 1e-14);
+
+  const auto c = Rigorous5::constant(4.5, dom);
+  EXPECT_EQ(c.coefficient(0), 4.5);
+  EXPECT_EQ(c.domain().interval(), dom);
+  EXPECT_TRUE(contains(evaluate(c, 1.5), 4.5));
+
+  const Rigorous5 plain(2.0);
+  EXPECT_FALSE(plain.domain().isSet());
+  // Any t for a model without domain; c0 + R rounds outward by an ulp.
+  EXPECT_TRUE(contains(evaluate(plain, 123.0), 2.0));
+  EXPECT_LT(width(evaluate(plain, 123.0)), 1e-15);
+  EXPECT_EQ(Rigorous5().coefficient(0), 0.0);
+
+  // From an interval: its midpoint, the rest in the remainder; mode none keeps the midpoint.
+  const Rigorous5 iv(Interval(1.0, 2.0));
+  EXPECT_EQ(iv.coefficient(0), 1.5);
+  EXPECT_TRUE(contains(iv.bound(), Interval(1.0, 2.0)));
+  const TaylorModel<5, RemainderMode::none> iv_none(Interval(1.0, 2.0));
+  EXPECT_EQ(iv_none.coefficient(0), 1.5);
+  EXPECT_EQ(iv_none.remainder(), Interval(0.0));
+
+  // From coefficients: exactly those, the remainder kept except in mode none.
+  const Rigorous5::Coefficients k{1.0, 2.0, 3.0, 0.0, 0.0, -1.0};
+  const Rigorous5 m(k, Interval(-1e-3, 1e-3), TimeDomain(dom));
+  EXPECT_EQ(m.coefficients(), k);
+  EXPECT_EQ(m.remainder(), Interval(-1e-3, 1e-3));
+  const TaylorModel<5, RemainderMode::none> m_none(k, Interval(-1e-3, 1e-3), TimeDomain(dom));
+  EXPECT_EQ(m_none.remainder(), Interval(0.0));
+  EXPECT_THROW(static_cast<void>(m.coefficient(6)), std::out_of_range);
+
+  std::ostringstream s;
+  s << x;
+  EXPECT_THAT(s.str(), HasSubstr("TaylorModel<5>"));
+  EXPECT_THAT(s.str(), HasSubstr("on [1, 3]"));
+}
+
+// The normalisation covers the domain exactly: [t0, t1] within [c - r, c + r] (MPFR check), for
+// domains of any width and offset, and normalize() maps the endpoints into [-1, 1].
+TEST(TaylorModel, TimeDomainCoversItsInterval) {
+  Rng rng(31);
+  for (int i = 0; i < 2000; ++i) {
+    const double t0 = randomSign(rng) * logUniform(rng, 1e-10, 1e12);
+    const double w = std::fabs(t0) * logUniform(rng, 1e-15, 10.0) + 1e-300;
+    const double t1 = t0 + w;
+    if (!(t1 > t0)) continue;
+    const TimeDomain d(Interval(t0, t1));
+    EXPECT_TRUE(Mp(d.center()) - Mp(d.halfWidth()) <= Mp(t0)) << describe(t0) << " " << describe(t1);
+    EXPECT_TRUE(Mp(d.center()) + Mp(d.halfWidth()) >= Mp(t1)) << describe(t0) << " " << describe(t1);
+    const Interval s0 = d.normalize(Interval(t0)), s1 = d.normalize(Interval(t1));
+    EXPECT_TRUE(inside(s0, (Mp(t0) - d.center()) / d.halfWidth()));
+    EXPECT_TRUE(inside(s1, (Mp(t1) - d.center()) / d.halfWidth()));
+    EXPECT_GE(s0.upper(), -1.0);
+    EXPECT_LE(s1.lower(), 1.0);
+  }
+  EXPECT_FALSE(TimeDomain().isSet());
+  EXPECT_TRUE(TimeDomain(Interval(0.0, 1.0)) == TimeDomain(Interval(0.0, 1.0)));
+  EXPECT_FALSE(TimeDomain(Interval(0.0, 1.0)) == TimeDomain(Interval(0.0, 2.0)));
+}
+
+// Constants without domain take on the domain of what they meet (generic code's Scalar(0)).
+TEST(TaylorModel, ConstantsAdoptTheDomain) {
+  const Interval dom(0.5, 0.75);
+  const auto x = Rigorous10::identity(dom);
+  const Rigorous10 two(2.0), zero;
+  for (const Rigorous10& r : {two + x, x + two, two - x, x - two, two * x, x * two, x / two, two / x}) {
+    EXPECT_TRUE(r.domain() == x.domain());
+  }
+  Rigorous10 acc(0.0);  // as in generic accumulation loops
+  for (int k = 0; k < 3; ++k) acc += x * Rigorous10(static_cast<double>(k + 1));
+  EXPECT_TRUE(acc.domain() == x.domain());
+  EXPECT_TRUE(contains(evaluate(acc, 0.6), 6.0 * 0.6));
+  EXPECT_TRUE(contains(evaluate(zero + x, 0.7), 0.7));
+  // An interval constant with its remainder.
+  const Rigorous10 band(Interval(1.0, 1.5));
+  const auto p = band * x;
+  EXPECT_TRUE(contains(evaluate(p, 0.6), Interval(0.6, 0.9)));
+  // Intrinsics of constants without domain.
+  Rng rng(32);
+  for (double c : {0.3, 1.0, 2.5, 40.0}) {
+    const Rigorous10 k(c);
+    EXPECT_TRUE(inside(evaluate(sin(k), 0.0), sin(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(cos(k), 0.0), cos(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(exp(k), 0.0), exp(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(log(k), 0.0), log(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(sqrt(k), 0.0), sqrt(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(inv(k), 0.0), inv(Mp(c)))) << c;
+    EXPECT_TRUE(inside(evaluate(pow(k, -3), 0.0), pow(Mp(c), -3))) << c;
+    EXPECT_FALSE(sin(k).domain().isSet());
+    EXPECT_LT(width(evaluate(exp(k), 0.0)), 1e-14 * std::exp(c));
+  }
+  // Two constants: still no domain.
+  EXPECT_FALSE((two * Rigorous10(3.0) + 1.0).domain().isSet());
+}
+
+// ---------------------------------------------------------------- the issue's functions
+
+const auto kMakino = [](const auto& x) { return 1.0 - pow(x, 4) + pow(x, 5); };
+const auto kCubic = [](const auto& x) { return 0.1 * pow(x, 3) - 0.5 * pow(x, 2) + 1.0; };
+
+TEST(TaylorModel, MakinoPolynomialOnUnitInterval) {
+  Rng rng(41);
+  const Interval dom(0.0, 1.0);
+  // True range: max 1 at t = 0 and t = 1, min at t = 4/5: 1 - 0.4096 + 0.32768 = 0.91808.
+  const Mp lo = kMakino(Mp(4.0) / 5.0), hi(1.0);
+  const auto m3 = expectEncloses<3>(dom, kMakino, 2000, "Makino", rng);  // truncates x^4, x^5
+  const auto m5 = expectEncloses<5>(dom, kMakino, 2000, "Makino", rng);
+  const auto m10 = expectEncloses<10>(dom, kMakino, 2000, "Makino", rng);
+  for (const Interval& b : {bound(m3), bound(m5), bound(m10)}) {
+    EXPECT_TRUE(inside(b, lo) && inside(b, hi)) << b;
+  }
+  // Order >= 5 represents the polynomial exactly: only rounding is left in the remainder.
+  EXPECT_LT(mag(m5.remainder()), 1e-13);
+  EXPECT_LT(mag(m10.remainder()), 1e-13);
+  EXPECT_GT(mag(m3.remainder()), 1e-3);  // the truncated x^4, x^5 terms
+  // The model is exact up to rounding at every point.
+  EXPECT_LT(width(evaluate(m10, 0.8)), 1e-13);
+  // Its integral: 1 - 1/5 + 1/6 = 29/30.
+  EXPECT_TRUE(inside(integral(m10), Mp(29.0) / 30.0)) << integral(m10);
+  EXPECT_LT(width(integral(m10)), 1e-13);
+  EXPECT_TRUE(inside(integral(m3), Mp(29.0) / 30.0)) << integral(m3);
+}
+
+TEST(TaylorModel, CubicOnZeroToSix) {
+  Rng rng(42);
+  const Interval dom(0.0, 6.0);
+  // True range: min at t = 10/3 (1 - 500/270 ... = -0.85185...), max 4.6 at t = 6.
+  const Mp lo = kCubic(Mp(10.0) / 3.0), hi = kCubic(Mp(6.0));
+  const auto m2 = expectEncloses<2>(dom, kCubic, 2000, "cubic", rng);
+  const auto m3 = expectEncloses<3>(dom, kCubic, 2000, "cubic", rng);
+  const auto m10 = expectEncloses<10>(dom, kCubic, 2000, "cubic", rng);
+  for (const Interval& b : {bound(m2), bound(m3), bound(m10)}) {
+    EXPECT_TRUE(inside(b, lo) && inside(b, hi)) << b;
+  }
+  EXPECT_LT(mag(m3.remainder()), 1e-13);
+  EXPECT_TRUE(inside(integral(m10), Mp(0.1 * 1296.0 / 4.0) - Mp(0.5 * 216.0 / 3.0) + 6.0));
+}
+
+// ---------------------------------------------------------------- near singularities
+
+TEST(TaylorModel, SqrtNearZero) {
+  Rng rng(51);
+  const auto f = [](const auto& x) { return sqrt(x); };
+  for (const Interval& dom : {Interval(1e-6, 1e-3), Interval(1e-6, 2e-6), Interval(1e-12, 1e-9),
+                              Interval(1e-9, 1.1e-9), Interval(0.5e-3, 1e-3)}) {
+    expectEncloses<3>(dom, f, 1000, "sqrt(t)", rng);
+    const auto m = expectEncloses<10>(dom, f, 1000, "sqrt(t)", rng);
+    EXPECT_GT(bound(m).upper(), 0.0);
+  }
+  // sqrt(t - t0 + eps): the argument's range reaches down to 1e-9.
+  const auto g = [](const auto& x) { return sqrt((x - 1.0) + 1e-9); };
+  expectEncloses<5>(Interval(1.0, 1.001), g, 1000, "sqrt(t - 1 + 1e-9)", rng);
+}
+
+TEST(TaylorModel, InvNearZero) {
+  Rng rng(52);
+  const auto f = [](const auto& x) { return inv(x); };
+  const auto d = [](const auto& x) { return 1.0 / x; };
+  for (const Interval& dom : {Interval(1e-3, 2e-3), Interval(-2e-3, -1e-3), Interval(1e-9, 1.1e-9),
+                              Interval(1e-3, 1e-1), Interval(1e-6, 1e-3)}) {
+    expectEncloses<3>(dom, f, 1000, "inv(t)", rng);
+    const auto m = expectEncloses<10>(dom, f, 1000, "inv(t)", rng);
+    expectEncloses<5>(dom, d, 1000, "1/t", rng);
+    // Away from 0 relative to its width, the model's bound excludes 0 (on [1e-3, 1e-1] it does
+    // not: the Lagrange term over xi down to 1e-3 dominates).
+    const double ratio = dom.upper() / dom.lower();
+    if (ratio >= 0.5 && ratio <= 2.0) {
+      EXPECT_FALSE(containsZero(bound(m))) << dom;
+    }
+  }
+  const auto m = expectEncloses<10>(Interval(1e-3, 2e-3), f, 1000, "inv(t)", rng);
+  // Not vacuous: h / c0 = 1/3, so the Lagrange term is about 3^-11 / xi relative.
+  EXPECT_LT(width(evaluate(m, 1.5e-3)), 1e-4 * 667.0);
+  expectEncloses<10>(Interval(1e-3, 2e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+  expectEncloses<10>(Interval(1e-6, 1e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+}
+
+// Arguments near the bottom of the double range: 1/c0^k overflows in the series coefficients.
+// The result must be an enclosure or a domain_error, never a wrong bound.
+TEST(TaylorModel, TinyArgumentsEncloseOrThrow) {
+  Rng rng(55);
+  int threw = 0;
+  for (const Interval& dom : {Interval(1e-300, 1e-299), Interval(1e-300, 1.5e-300), Interval(1e-160, 2e-160)}) {
+    for (int f = 0; f < 3; ++f) {
+      try {
+        if (f == 0) expectEncloses<10>(dom, [](const auto& x) { return sqrt(x); }, 1000, "sqrt(t)", rng);
+        if (f == 1) expectEncloses<10>(dom, [](const auto& x) { return inv(x); }, 1000, "inv(t)", rng);
+        if (f == 2) expectEncloses<10>(dom, [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+      } catch (const std::domain_error&) {
+        ++threw;
+      }
+    }
+  }
+  std::cout << "[ tiny     ] " << threw << " of 9 sqrt/inv/log models on tiny domains threw domain_error\n";
+}
+
+TEST(TaylorModel, HugeTrigonometricArguments) {
+  Rng rng(53);
+  const auto s8 = [](const auto& x) { return sin(x + 1e8); };
+  const auto c8 = [](const auto& x) { return cos(x + 1e8); };
+  const auto s15 = [](const auto& x) { return sin(x + 1e15); };
+  for (const Interval& dom : {Interval(0.0, 0.1), Interval(-1.0, 1.0), Interval(0.0, 1e-3)}) {
+    const auto m = expectEncloses<10>(dom, s8, 1000, "sin(t + 1e8)", rng);
+    expectEncloses<10>(dom, c8, 1000, "cos(t + 1e8)", rng);
+    expectEncloses<5>(dom, s15, 1000, "sin(t + 1e15)", rng);
+    // The argument's rounding (1e8 u ~ 1e-8) bounds the width, not the size of the argument.
+    if (dom.upper() - dom.lower() <= 0.1) {
+      EXPECT_LT(width(evaluate(m, dom.mid())), 1e-7) << dom;
+    }
+  }
+  expectEncloses<10>(Interval(1e8, 1e8 + 0.1), [](const auto& x) { return sin(x); }, 1000, "sin(t)", rng);
+  expectEncloses<10>(Interval(-1e12, -1e12 + 1.0), [](const auto& x) { return cos(x); }, 1000, "cos(t)", rng);
+  // A fast oscillation: sin(1000 t) on [0, 1] is enclosed (loosely) at order 10.
+  expectEncloses<10>(Interval(0.0, 1.0), [](const auto& x) { return sin(1000.0 * x); }, 1000, "sin(1000 t)", rng);
+}
+
+// Near overflow: either an enclosure that contains the value or a domain_error, never a wrong
+// bound.
+TEST(TaylorModel, ExpNearOverflow) {
+  Rng rng(54);
+  for (const Interval& dom : {Interval(700.0, 701.0), Interval(708.0, 709.7), Interval(-745.0, -700.0)}) {
+    try {
+      expectEncloses<10>(dom, [](const auto& x) { return exp(x); }, 1000, "exp(t)", rng);
+    } catch (const std::domain_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("NaN"));
+    }
+  }
+}
+
+// ---------------------------------------------------------------- derivative and integral
+
+TEST(TaylorModel, DerivativeOfThePolynomialPart) {
+  Rng rng(61);
+  const Interval dom(0.0, 1.0);
+  const auto x = Rigorous10::identity(dom);
+  const auto dx = derivative(x);
+  EXPECT_EQ(dx.coefficient(0), 1.0);
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(dx.coefficient(k), 0.0);
+  EXPECT_TRUE(dx.domain() == x.domain());
+  EXPECT_EQ(derivative(Rigorous10(3.0)).coefficient(0), 0.0);
+  EXPECT_EQ(derivative(Rigorous10::constant(3.0, dom)).coefficient(0), 0.0);
+  // Makino at order 5 is exact, so its derivative encloses 5t^4 - 4t^3.
+  const auto m = kMakino(TaylorModel<5>::identity(dom));
+  const auto dm = derivative(m);
+  EXPECT_EQ(dm.coefficient(5), 0.0);  // the top coefficient
+  Containment check("rigorous");
+  for (double t : samplePoints(rng, 0.0, 1.0, 1000)) {
+    const Mp exact = 5.0 * pow(Mp(t), 4) - 4.0 * pow(Mp(t), 3);
+    check.check(evaluate(dm, t), exact, [&] { return "d/dt Makino at " + describe(t); });
+  }
+  // Not an enclosure of f' in general, but close for a smooth f at order 10 on a narrow domain.
+  const Interval narrow(0.4, 0.5);
+  const auto ds = derivative(sin(Rigorous10::identity(narrow)));
+  for (double t : samplePoints(rng, 0.4, 0.5, 200)) {
+    EXPECT_NEAR(mid(evaluate(ds, t)), std::cos(t), 1e-9) << t;
+  }
+}
+
+TEST(TaylorModel, IntegralEnclosesClosedForms) {
+  Rng rng(62);
+  for (int i = 0; i < 300; ++i) {
+    const Interval dom = randomDomain(rng, i % 2 == 0 ? Width::narrow : Width::wide);
+    const Mp a(dom.lower()), b(dom.upper());
+    const auto x = Rigorous10::identity(dom);
+    const std::string what = toString(dom);
+    EXPECT_TRUE(inside(integral(x), (b * b - a * a) / 2.0)) << what;
+    EXPECT_TRUE(inside(integral(Rigorous10::constant(2.5, dom)), 2.5 * (b - a))) << what;
+    EXPECT_TRUE(inside(integral(sin(x)), cos(a) - cos(b))) << what;
+    EXPECT_TRUE(inside(integral(cos(x)), sin(b) - sin(a))) << what;
+    EXPECT_TRUE(inside(integral(exp(x)), exp(b) - exp(a))) << what;
+    EXPECT_TRUE(inside(integral(x * x * x), (pow(b, 4) - pow(a, 4)) / 4.0)) << what;
+    EXPECT_TRUE(inside(integral(TaylorModel<3>::identity(dom) * 2.0), b * b - a * a)) << what;
+    if (i % 2 == 0) {
+      EXPECT_LT(width(integral(exp(x))), 1e-12 * std::exp(dom.upper())) << what;
+    }
+  }
+}
+
+// ---------------------------------------------------------------- identities within the remainder
+
+struct IdentityBounds {
+  double log_exp = 0, trig = 0, quotient = 0;
+};
+
+// max over random narrow domains (width 0.1, offsets in [-3, 3]) of mag(bound(identity residual)),
+// after checking that each residual's bound contains 0.
+template <int N>
+IdentityBounds identityBounds(Rng& rng) {
+  using TM = TaylorModel<N>;
+  IdentityBounds r;
+  for (int i = 0; i < 200; ++i) {
+    const double t0 = uniform(rng, -3.0, 3.0);
+    const TM x = TM::identity(Interval(t0, t0 + 0.1));
+    const TM u = sin(x) + 2.0, v = exp(x * 0.5) + 1.0;
+    const TM s = sin(x), c = cos(x);
+    const Interval e1 = bound(log(exp(x)) - x);
+    const Interval e2 = bound(s * s + c * c - 1.0);
+    const Interval e3 = bound((u * v) / v - u);
+    EXPECT_TRUE(containsZero(e1) && containsZero(e2) && containsZero(e3)) << t0;
+    r.log_exp = std::fmax(r.log_exp, mag(e1));
+    r.trig = std::fmax(r.trig, mag(e2));
+    r.quotient = std::fmax(r.quotient, mag(e3));
+  }
+  std::cout << "[ identity ] order " << N << " width 0.1: |log(exp(x)) - x| <= " << r.log_exp
+            << ", |sin^2 + cos^2 - 1| <= " << r.trig << ", |(u v)/v - u| <= " << r.quotient << "\n";
+  return r;
+}
+
+TEST(TaylorModel, AlgebraicIdentitiesWithinTheRemainder) {
+  Rng rng(71);
+  // Thresholds about 10x above the measured maxima (see the printed values).
+  const IdentityBounds b10 = identityBounds<10>(rng);
+  // Measured: order 10: 3.5e-14, 6.7e-15, 3.0e-14; order 5: 2.5e-8, 6.9e-10, 1.4e-9.
+  EXPECT_LT(b10.log_exp, 5e-13);
+  EXPECT_LT(b10.trig, 1e-13);
+  EXPECT_LT(b10.quotient, 5e-13);
+  const IdentityBounds b5 = identityBounds<5>(rng);
+  EXPECT_LT(b5.log_exp, 3e-7);
+  EXPECT_LT(b5.trig, 1e-8);
+  EXPECT_LT(b5.quotient, 2e-8);
+}
+
+// ---------------------------------------------------------------- remainder modes
+
+// The same formula in the three modes.
+struct ModeStats {
+  double worst_gap = 0.0;  // largest miss of a truncation-mode enclosure, relative to 1 + sum |c_k|
+  long long truncation_misses = 0, none_misses = 0, points = 0;
+};
+
+template <int N, class F>
+void compareModes(const Interval& dom, F f, const std::string& name, Rng& rng, ModeStats* stats) {
+  const auto rig = f(TaylorModel<N, RemainderMode::rigorous>::identity(dom));
+  const auto tru = f(TaylorModel<N, RemainderMode::truncation>::identity(dom));
+  const auto non = f(TaylorModel<N, RemainderMode::none>::identity(dom));
+  const std::string what = name + " order " + std::to_string(N) + " on " + toString(dom);
+  // none: remainder exactly 0, polynomial as the rigorous one's.
+  EXPECT_EQ(non.remainder(), Interval(0.0)) << what;
+  double scale = 0.0;
+  for (double c : rig.coefficients()) scale += std::fabs(c);
+  for (int k = 0; k <= N; ++k) {
+    EXPECT_NEAR(non.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale)) << what << " k = " << k;
+    EXPECT_NEAR(tru.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale)) << what << " k = " << k;
+  }
+  // truncation: within the rigorous remainder, up to the rounding terms it leaves out.
+  const double slack = 1e-13 * (1.0 + scale);
+  EXPECT_TRUE(contains(rig.remainder() + Interval(-slack, slack), tru.remainder()))
+      << what << ": truncation " << tru.remainder() << ", rigorous " << rig.remainder();
+  EXPECT_LE(width(tru.remainder()), width(rig.remainder()) * (1.0 + 1e-9) + slack) << what;
+  // Sampled: truncation misses only by rounding; none's polynomial is within the rigorous width.
+  Containment tru_check("truncation", false), non_check("none", false);
+  for (double t : samplePoints(rng, dom.lower(), dom.upper(), 1024)) {
+    const Mp truth = f(Mp(t));
+    const Interval et = evaluate(tru, t), er = evaluate(rig, t), en = evaluate(non, t);
+    tru_check.check(et, truth, [] { return std::string(); });
+    non_check.check(en, truth, [] { return std::string(); });
+    const double gap_t = std::fmax((Mp(et.lower()) - truth).toDouble(), (truth - Mp(et.upper())).toDouble());
+    stats->worst_gap = std::fmax(stats->worst_gap, gap_t / (1.0 + scale));
+    EXPECT_LE(gap_t, slack) << what << " truncation at " << describe(t);
+    EXPECT_TRUE(inside(er, truth)) << what << " rigorous at " << describe(t);
+    const Mp dn = truth - Mp(mid(en));
+    EXPECT_LE(std::fabs(dn.toDouble()), width(er) + slack) << what << " none at " << describe(t);
+  }
+  stats->truncation_misses += tru_check.misses();
+  stats->none_misses += non_check.misses();
+  stats->points += tru_check.checked();
+}
+
+TEST(TaylorModel, RemainderModes) {
+  Rng rng(81);
+  ModeStats stats;
+  const auto f1 = [](const auto& x) { return sin(x) * exp(x * 0.5) + 1.0 / (2.0 + cos(x)); };
+  const auto f2 = [](const auto& x) { return sqrt(1.5 + sin(3.0 * x)) - log(exp(x) + 1.0); };
+  const auto f3 = [](const auto& x) { return pow(x, 7) - 3.0 * square(x) + x / (x * x + 1.0); };
+  const auto f4 = [](const auto& x) { return pow(x, 7) / 100.0 - 3.0 * square(x) + exp(x * 0.5) * cos(x); };
+  for (int i = 0; i < 12; ++i) {
+    // Narrow, and medium (width 0.3..1: on width 4 the cheap bound of 2 + cos x or 1.5 + sin 3x
+    // reaches 0 and inv/sqrt rightly throw).
+    const double t0 = uniform(rng, -3.0, 3.0);
+    const Interval dom = i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + uniform(rng, 0.3, 1.0));
+    compareModes<10>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
+    compareModes<4>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
+    if (i % 2 == 0) compareModes<10>(dom, f2, "sqrt(1.5 + sin 3x) - log(exp x + 1)", rng, &stats);
+    compareModes<10>(dom, f3, "x^7 - 3x^2 + x/(x^2 + 1)", rng, &stats);
+    compareModes<4>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng, &stats);
+    compareModes<10>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng, &stats);
+  }
+  std::cout << "[ modes    ] " << stats.points << " points per mode: truncation misses "
+            << stats.truncation_misses << " (worst by " << stats.worst_gap
+            << " x (1 + sum |c_k|)), none misses " << stats.none_misses << "\n";
+  EXPECT_GE(stats.points, 10000);
+}
+
+// Mode none: the remainder stays exactly 0 through every operation.
+TEST(TaylorModel, ModeNoneKeepsRemainderZero) {
+  using TM = TaylorModel<6, RemainderMode::none>;
+  const auto x = TM::identity(Interval(0.6, 0.9));
+  const Interval y(0.5, 0.75);
+  const Interval zero(0.0);
+  for (const TM& r : {x + x, x - 1.0, x * x, x / (x + 1.0), 2.0 / x, x * y, y * x, x + y, x / y,
+                      y / x, sin(x), cos(x), exp(x), log(x), sqrt(x), inv(x), square(x), pow(x, 5),
+                      pow(x, -2), derivative(sin(x)), TM(y) * x}) {
+    EXPECT_EQ(r.remainder(), zero) << r;
+  }
+}
+
+// sincos gives the same models as sin and cos.
+TEST(TaylorModel, SinCosTogether) {
+  const auto x = Rigorous10::identity(Interval(-0.3, 0.2)) * 2.0 + 1.0;
+  Rigorous10 s, c;
+  sincos(x, &s, &c);
+  EXPECT_EQ(s.coefficients(), sin(x).coefficients());
+  EXPECT_EQ(c.coefficients(), cos(x).coefficients());
+  EXPECT_EQ(s.remainder(), sin(x).remainder());
+  EXPECT_EQ(c.remainder(), cos(x).remainder());
+}
+
+TEST(TaylorModel, InverseFactorialEnclosesOneOverKFactorial) {
+  Mp f(1.0);
+  for (int k = 0; k <= 64; ++k) {
+    if (k > 0) f *= Mp(static_cast<double>(k));
+    EXPECT_TRUE(inside(inverseFactorial(k), inv(f))) << k;
+    EXPECT_LE(ulpsFrom(inverseFactorial(k).upper(), inv(f)), 2.0 * k + 2) << k;
+  }
+}
+
+// ---------------------------------------------------------------- errors
+
+TEST(TaylorModelErrors, NaNConstant) {
+  EXPECT_THAT(domainError([] { Rigorous5 x(kNaN); }), HasSubstr("NaN operand in construction"));
+  Rigorous5::Coefficients k{};
+  k[3] = kNaN;
+  EXPECT_THAT(domainError([&] { Rigorous5(k, Interval(0.0), TimeDomain(Interval(0.0, 1.0))); }),
+              HasSubstr("construction from coefficients"));
+}
+
+TEST(TaylorModelErrors, NaNOperands) {
+  const auto x = Rigorous5::identity(Interval(0.0, 1.0));
+  EXPECT_THAT(domainError([&] { x + kNaN; }), HasSubstr("NaN operand in addition"));
+  EXPECT_THAT(domainError([&] { x * kNaN; }), HasSubstr("NaN operand in multiplication"));
+  EXPECT_THAT(domainError([&] { x / kNaN; }), HasSubstr("NaN operand in division"));
+}
+
+TEST(TaylorModelErrors, EvaluateAtNaN) {
+  const auto x = Rigorous5::identity(Interval(0.0, 1.0));
+  EXPECT_THAT(domainError([&] { evaluate(x, kNaN); }), HasSubstr("NaN operand in evaluate"));
+  EXPECT_THAT(domainError([&] { evaluate(Rigorous5(1.0), kNaN); }), HasSubstr("evaluate"));
+}
+
+TEST(TaylorModelErrors, EvaluateOutsideTheDomain) {
+  const auto x = Rigorous5::identity(Interval(0.0, 1.0));
+  EXPECT_THAT(domainError([&] { evaluate(x, std::nextafter(1.0, 2.0)); }), HasSubstr("outside the domain"));
+  EXPECT_THAT(domainError([&] { evaluate(x, -1e-300); }), HasSubstr("evaluate"));
+  EXPECT_EQ(domainError([&] { evaluate(x, 1.0); }), "no exception");
+}
+
+TEST(TaylorModelErrors, InvOfModelReachingZero) {
+  const auto x = Rigorous5::identity(Interval(-1.0, 1.0));
+  EXPECT_THAT(domainError([&] { inv(x); }), HasSubstr("inv of a model"));
+  EXPECT_THAT(domainError([&] { inv(Rigorous5::identity(Interval(0.0, 1.0))); }), HasSubstr("contains 0"));
+  EXPECT_THAT(domainError([&] { 1.0 / x; }), HasSubstr("inv"));
+  EXPECT_THAT(domainError([&] { x / x; }), HasSubstr("inv"));
+  EXPECT_THAT(domainError([&] { pow(x, -2); }), HasSubstr("inv"));
+  EXPECT_THAT(domainError([&] { inv(Rigorous5(0.0)); }), HasSubstr("inv"));
+}
+
+TEST(TaylorModelErrors, LogOfModelReachingZero) {
+  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(0.0, 1.0))); }), HasSubstr("log of a model"));
+  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(-2.0, -1.0))); }), HasSubstr("not positive"));
+}
+
+TEST(TaylorModelErrors, SqrtOfModelReachingZero) {
+  EXPECT_THAT(domainError([] { sqrt(Rigorous5::identity(Interval(-1.0, 1.0))); }), HasSubstr("sqrt of a model"));
+  EXPECT_THAT(domainError([] { sqrt(Rigorous5(-1.0)); }), HasSubstr("sqrt"));
+}
+
+TEST(TaylorModelErrors, DivisionByZeroDoubleOrInterval) {
+  const auto x = Rigorous5::identity(Interval(0.0, 1.0));
+  EXPECT_THAT(domainError([&] { x / 0.0; }), HasSubstr("division by the double 0"));
+  EXPECT_THAT(domainError([&] { x / Interval(-1.0, 1.0); }), HasSubstr("division"));
+}
+
+TEST(TaylorModelErrors, MixingDomains) {
+  const auto x = Rigorous5::identity(Interval(0.0, 1.0));
+  const auto y = Rigorous5::identity(Interval(0.0, 2.0));
+  EXPECT_THAT(domainError([&] { x + y; }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] { x - y; }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] { x * y; }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] { exp(x) / (y + 2.0); }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] { Rigorous5 z = x; z += y; }), HasSubstr("different time domains"));
+}
+
+TEST(TaylorModelErrors, IntegralWithoutDomain) {
+  EXPECT_THAT(domainError([] { integral(Rigorous5(2.0)); }), HasSubstr("integral"));
+}
+
+TEST(TaylorModelErrors, BadTimeDomain) {
+  EXPECT_THAT(domainError([] { TimeDomain(Interval(1.0, 1.0)); }), HasSubstr("TimeDomain"));
+  EXPECT_THAT(domainError([] { Rigorous5::identity(Interval(1.0)); }), HasSubstr("lower < upper"));
+  EXPECT_THAT(domainError([] { TimeDomain(Interval(0.0, kInf)); }), HasSubstr("finite"));
+  EXPECT_THAT(domainError([] { Rigorous5::identity(Interval::whole()); }), HasSubstr("TimeDomain"));
+  EXPECT_THAT(domainError([] { Rigorous5::constant(1.0, Interval(-kInf, 0.0)); }), HasSubstr("TimeDomain"));
+  EXPECT_THAT(domainError([] { TimeDomain(Interval(2.0, 1.0)); }), HasSubstr("empty"));
+}
+
+TEST(TaylorModelErrors, InverseFactorialOutOfRange) {
+  EXPECT_THAT(domainError([] { inverseFactorial(65); }), HasSubstr("inverseFactorial"));
+  EXPECT_THAT(domainError([] { inverseFactorial(-1); }), HasSubstr("inverseFactorial"));
+}
+
+}  // namespace
+}  // namespace sipline::test
