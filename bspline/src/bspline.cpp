@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "sipline/bspline/detail/check.hpp"
@@ -235,7 +236,9 @@ Eigen::VectorXd BSpline::evaluate(double u, int derivative_order) const {
 Eigen::VectorXd BSpline::evaluateAtTime(double t, double duration, int derivative_order) const {
   const char* fn = "sipline::BSpline::evaluateAtTime";
   detail::checkDuration(fn, duration);
-  if (!(t >= 0.0 && t <= duration)) {
+  // t up to 4 ulps past T (as t = T i / n may round) is read as T.
+  const double slack = 4.0 * std::numeric_limits<double>::epsilon() * duration;
+  if (!(t >= 0.0 && t <= duration + slack)) {
     detail::throwInvalidArgument(fn, "t", "a time in [0, T = " + detail::numberText(duration) + "]",
                                  detail::numberText(t));
   }

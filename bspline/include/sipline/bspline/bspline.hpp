@@ -80,6 +80,7 @@ class BSpline {
   // algorithm on the derivative control points of the span. d >= 0; d >= K gives zeros.
   Eigen::VectorXd evaluate(double u, int derivative_order = 0) const;
   // d-th time derivative of q(t) = S(t / T) at t in [0, T]: S^(d)(t / T) / T^d (units/s^d).
+  // T > 0; t up to 4 ulps past T counts as T; else std::invalid_argument.
   Eigen::VectorXd evaluateAtTime(double t, double duration, int derivative_order = 0) const;
 
   // The K basis functions non-zero at u: values N_{first+i,K}(u), i = 0 .. K-1, and `first`

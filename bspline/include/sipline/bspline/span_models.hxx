@@ -67,16 +67,15 @@ void SpanBasis<N, M>::build(const BSpline& spline) {
     const auto& prev = levels[static_cast<std::size_t>(k - 2)];  // order k - 1, from mu - k + 2
     auto& cur = levels[static_cast<std::size_t>(k - 1)];
     cur.assign(static_cast<std::size_t>(k), Model::constant(0.0, time_));
-    for (int a = 0; a < k; ++a) {
-      const int i = mu - k + 1 + a;
-      Model w = Model::constant(0.0, time_);
-      if (a >= 1) {  // (u - u_i)/(u_{i+k-1} - u_i) N_{i,k-1}
-        w += ((u - knot(i)) * invGap(i, i + k - 1)) * prev[static_cast<std::size_t>(a - 1)];
-      }
-      if (a <= k - 2) {  // (u_{i+k} - u)/(u_{i+k} - u_{i+1}) N_{i+1,k-1}
-        w += ((knot(i + k) - u) * invGap(i + 1, i + k)) * prev[static_cast<std::size_t>(a)];
-      }
-      cur[static_cast<std::size_t>(a)] = std::move(w);
+    // prev[b] = N_{i,k-1} with i = mu - k + 2 + b feeds N_{i,k} (cur[b + 1]) with the factor
+    // L = (u - u_i)/(u_{i+k-1} - u_i), and N_{i-1,k} (cur[b]) with (u_{i+k-1} - u)/(u_{i+k-1} -
+    // u_i) = 1 - L: one product per basis function of the previous order (The NURBS Book, A2.2).
+    for (int b = 0; b < k - 1; ++b) {
+      const int i = mu - k + 2 + b;
+      const auto ub = static_cast<std::size_t>(b);
+      const Model t = ((u - knot(i)) * invGap(i, i + k - 1)) * prev[ub];
+      cur[ub] += prev[ub] - t;
+      cur[ub + 1] += t;
     }
   }
 
