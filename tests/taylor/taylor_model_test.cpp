@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -299,6 +300,123 @@ TEST(TaylorModel, ExpNearOverflow) {
     } catch (const std::domain_error& e) {
       EXPECT_THAT(e.what(), HasSubstr("NaN"));
     }
+  }
+}
+
+// ---------------------------------------------------------------- models with real remainders
+
+// A model given by random coefficients (magnitudes 1e-20..1 times `scale`) and a random remainder,
+// standing for the functions P(s(t)) + rho with rho any value of the remainder.
+template <int N>
+TaylorModel<N> randomModel(Rng& rng, const TimeDomain& dom, double scale, bool positive) {
+  typename TaylorModel<N>::Coefficients c{};
+  double sum = 0.0;
+  for (int k = 1; k <= N; ++k) {
+    c[static_cast<std::size_t>(k)] = randomSign(rng) * scale * logUniform(rng, 1e-20, 1.0) / k;
+    sum += std::fabs(c[static_cast<std::size_t>(k)]);
+  }
+  const double r = scale * logUniform(rng, 1e-18, 1e-2);
+  const Interval rem = rng() % 3 == 0 ? Interval(-r, r) : Interval(-r * uniform(rng, 0.0, 1.0), r);
+  sum += r;
+  c[0] = positive ? (sum + scale * 0.05) * uniform(rng, 1.05, 3.0) : uniform(rng, -2.0, 2.0) * scale;
+  return TaylorModel<N>(c, rem, dom);
+}
+
+// P(s(t)) + rho in MPFR.
+template <int N>
+Mp modelValue(const TaylorModel<N>& m, double t, const Mp& rho) {
+  const Mp s = (Mp(t) - m.domain().center()) / m.domain().halfWidth();
+  Mp v(0.0);
+  for (int k = N; k >= 0; --k) v = v * s + Mp(m.coefficient(k));
+  return v + rho;
+}
+
+// The extreme functions of a model: rho at the remainder's ends and its midpoint.
+Mp rhoOf(const Interval& r, int which) {
+  if (which == 0) return Mp(r.lower());
+  if (which == 1) return Mp(r.upper());
+  return (Mp(r.lower()) + Mp(r.upper())) / 2.0;
+}
+
+template <int N>
+void checkModelsWithRemainders(Rng& rng) {
+  using TM = TaylorModel<N>;
+  Containment check("rigorous");
+  for (int rep = 0; rep < 120; ++rep) {
+    const TimeDomain dom(randomDomain(rng, rep % 2 == 0 ? Width::narrow : Width::wide));
+    const double scale = logUniform(rng, 1e-3, 10.0);
+    const TM x = randomModel<N>(rng, dom, scale, false), y = randomModel<N>(rng, dom, scale, false);
+    const TM p = randomModel<N>(rng, dom, 1.0, true);  // positive
+    const double small = 1.0 / (1.0 + mag(bound(x)));  // keeps sin/exp arguments moderate
+    const TM xs = x * small;
+    // pow(p, -3) = inv(p^3) needs the cheap bound of p^3 positive: a smaller relative variation.
+    const double shift = 3.0 * mag(bound(p));
+    const std::array<TM, 12> results{x + y, x - y, x * y, x / p, 2.5 / p, sin(xs), cos(xs), exp(xs),
+                                     log(p), sqrt(p), square(x), pow(p + shift, -3)};
+    for (double t : samplePoints(rng, dom.lower(), dom.upper(), 12)) {
+      for (int which = 0; which < 3; ++which) {
+        const Mp vx = modelValue(x, t, rhoOf(x.remainder(), which));
+        const Mp vy = modelValue(y, t, rhoOf(y.remainder(), 2 - which));
+        const Mp vp = modelValue(p, t, rhoOf(p.remainder(), (which + 1) % 3));
+        const Mp vxs = vx * small;
+        const std::array<Mp, 12> truth{vx + vy, vx - vy, vx * vy, vx / vp, 2.5 / vp, sin(vxs), cos(vxs),
+                                       exp(vxs), log(vp), sqrt(vp), square(vx), pow(vp + shift, -3)};
+        for (std::size_t k = 0; k < results.size(); ++k) {
+          check.check(evaluate(results[k], t), truth[k], [&] {
+            std::ostringstream o;
+            o << "operation " << k << ", order " << N << " at t = " << describe(t) << ", rho choice " << which
+              << "; x = " << x << "; y = " << y << "; p = " << p;
+            return o.str();
+          });
+        }
+      }
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
+  EXPECT_GE(check.checked(), 12 * 1000);
+}
+
+// Operations on models with sizeable remainders and coefficients of mixed magnitudes, checked for
+// the extreme functions they stand for (remainder at its ends): the cross terms with remainders.
+TEST(TaylorModel, ModelsWithRemaindersEncloseEveryFunctionTheyStandFor) {
+  Rng rng(56);
+  checkModelsWithRemainders<3>(rng);
+  checkModelsWithRemainders<10>(rng);
+}
+
+// polynomialBound() and evaluate() of random coefficient vectors (tiny, huge, subnormal).
+TEST(TaylorModel, PolynomialBoundOfRandomCoefficients) {
+  Rng rng(57);
+  Containment check("rigorous");
+  const TimeDomain dom(Interval(-1.0, 1.0));
+  for (int rep = 0; rep < 500; ++rep) {
+    Rigorous10::Coefficients c{};
+    const double scale = rep % 5 == 0 ? 1e-310 : logUniform(rng, 1e-200, 1e200);
+    for (auto& v : c) v = rng() % 4 == 0 ? 0.0 : randomSign(rng) * scale * logUniform(rng, 1e-10, 1.0);
+    const Rigorous10 m(c, Interval(0.0), dom);
+    const Interval b = m.polynomialBound();
+    for (double t : samplePoints(rng, -1.0, 1.0, 8)) {
+      const Mp v = modelValue(m, t, Mp(0.0));
+      check.check(b, v, [&] { std::ostringstream o; o << "polynomialBound of " << m; return o.str(); });
+      check.check(evaluate(m, t), v, [&] { std::ostringstream o; o << "evaluate at " << t << " of " << m; return o.str(); });
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
+}
+
+// Orders outside 1..12: 0 (constants only) and 20.
+TEST(TaylorModel, OrdersZeroAndTwenty) {
+  Rng rng(58);
+  using TM0 = TaylorModel<0>;
+  const TM0 a(0.7), b(Interval(1.5, 1.6));
+  EXPECT_TRUE(inside(evaluate(sin(a) * exp(b), 0.0), sin(Mp(0.7)) * exp(Mp(1.5))));
+  EXPECT_TRUE(inside(evaluate(sin(a) * exp(b), 0.0), sin(Mp(0.7)) * exp(Mp(1.6))));
+  EXPECT_TRUE(inside(evaluate(log(b) / sqrt(b), 0.0), log(Mp(1.55)) / sqrt(Mp(1.55))));
+  const auto f = [](const auto& x) { return sin(3.0 * x) * exp(x) + sqrt(2.0 + cos(x)) / (1.5 + sin(x)); };
+  for (int i = 0; i < 4; ++i) {
+    const double t0 = uniform(rng, -3.0, 3.0);
+    const Interval dom = i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + 1.0);
+    expectEncloses<20>(dom, f, 1000, "sin(3t) exp(t) + sqrt(2 + cos t) / (1.5 + sin t)", rng);
   }
 }
 
