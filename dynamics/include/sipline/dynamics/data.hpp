@@ -49,6 +49,7 @@ struct Data {
     std::vector<Vector3<Scalar>> force, moment;  // wrench from the parent, body axes, at origin
     std::vector<detail::OmegaSquare<Scalar>> omega_square;  // Q(w) of each body
     VectorX<Scalar> q, v, a;                                // inputs built by rneaDerivative
+    Vector3<Scalar> scratch;
   } workspace;
 
   int num_joints = 0;
@@ -81,6 +82,7 @@ Data<Scalar>::Data(const Model& model)
   workspace.moment.assign(num_bodies, zero3);
   workspace.omega_square.assign(num_bodies,
                                 detail::OmegaSquare<Scalar>{zero, zero, zero, zero, zero, zero});
+  workspace.scratch = zero3;
   workspace.q = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.v = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.a = VectorX<Scalar>::Constant(num_joints, zero);

@@ -5,6 +5,7 @@
 
 #include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
+#include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/dual.hpp"
 #include "sipline/dynamics/kinematics.hpp"
 
@@ -19,6 +20,7 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
                            const Eigen::Ref<const VectorX<Scalar>>* a) {
   using S = Scalar;
   auto& ws = data.workspace;
+  Vector3<S>& point = ws.scratch;
   const int n = model.numJoints();
   for (int j = 0; j < n; ++j) {
     const Joint& joint = model.joints()[j];
@@ -26,6 +28,7 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     const int p = joint.parent_body;
     const Eigen::Matrix3d& rot = joint.placement.rotation;
     const Eigen::Vector3d& t = joint.placement.translation;
+    const bool t_zero = t.x() == 0.0 && t.y() == 0.0 && t.z() == 0.0;
     Placement<S>& om = data.body_placements[i];
     const Placement<S>& op = data.body_placements[p];
     const bool revolute = joint.type == JointType::revolute;
@@ -33,38 +36,39 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     const S& s = ws.sin_q[j];
     const S& c = ws.cos_q[j];
 
-    // Placement.
+    // Placement: oM_i = oM_p * (R, t) * Rz(q) (or * Tz(q)).
     if (p == 0) {
-      if (revolute) {  // R Rz(q): columns (c r0 + s r1, c r1 - s r0, r2)
-        for (int r = 0; r < 3; ++r) {
-          om.rotation(r, 0) = lin2(rot(r, 0), c, rot(r, 1), s);
-          om.rotation(r, 1) = lin2(rot(r, 1), c, -rot(r, 0), s);
-          om.rotation(r, 2) = S(rot(r, 2));
+      for (int r = 0; r < 3; ++r) {
+        if (revolute) {  // R Rz(q): columns (c r0 + s r1, c r1 - s r0, r2)
+          om.rotation(r, 0) = rot(r, 0) * c;
+          addTerm(om.rotation(r, 0), rot(r, 1), s);
+          om.rotation(r, 1) = rot(r, 1) * c;
+          addTerm(om.rotation(r, 1), -rot(r, 0), s);
+          om.translation(r) = S(t(r));
+        } else {
+          om.rotation(r, 0) = S(rot(r, 0));
+          om.rotation(r, 1) = S(rot(r, 1));
+          om.translation(r) = rot(r, 2) * q(j);
+          om.translation(r) += t(r);
         }
-        om.translation = constant3<S>(t);
-      } else {
-        for (int r = 0; r < 3; ++r) {
-          for (int k = 0; k < 3; ++k) om.rotation(r, k) = S(rot(r, k));
-          om.translation(r) = t(r) + rot(r, 2) * q(j);
-        }
+        om.rotation(r, 2) = S(rot(r, 2));
       }
     } else {
-      const Matrix3<S> rj = mulConst(op.rotation, rot);
-      Vector3<S> tj;
       for (int r = 0; r < 3; ++r) {
-        tj(r) = lin3(t.x(), op.rotation(r, 0), t.y(), op.rotation(r, 1), t.z(), op.rotation(r, 2));
-      }
-      if (revolute) {
-        for (int r = 0; r < 3; ++r) {
-          om.rotation(r, 0) = c * rj(r, 0) + s * rj(r, 1);
-          om.rotation(r, 1) = c * rj(r, 1) - s * rj(r, 0);
-          om.rotation(r, 2) = rj(r, 2);
-          om.translation(r) = op.translation(r) + tj(r);
+        for (int k = 0; k < 3; ++k) {
+          setLin3(om.rotation(r, k), rot(0, k), op.rotation(r, 0), rot(1, k), op.rotation(r, 1),
+                  rot(2, k), op.rotation(r, 2));
         }
-      } else {
-        om.rotation = rj;
-        for (int r = 0; r < 3; ++r) {
-          om.translation(r) = op.translation(r) + tj(r) + rj(r, 2) * q(j);
+        om.translation(r) = op.translation(r);
+        for (int k = 0; k < 3; ++k) addTerm(om.translation(r), t(k), op.rotation(r, k));
+        if (revolute) {  // the row [x y] times Rz(q): [c x + s y, c y - s x]
+          S x = c * om.rotation(r, 0);
+          x += s * om.rotation(r, 1);
+          om.rotation(r, 1) *= c;
+          om.rotation(r, 1) -= s * om.rotation(r, 0);
+          om.rotation(r, 0) = std::move(x);
+        } else {
+          om.translation(r) += om.rotation(r, 2) * q(j);
         }
       }
     }
@@ -74,23 +78,32 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     const S& vj = (*v)(j);
     Motion<S>& mv = data.body_velocities[i];
     const Motion<S>& pv = data.body_velocities[p];
+    Vector3<S>& w = mv.angular;
     if (p == 0) {
       if (revolute) {
-        mv.angular = Vector3<S>(S(0.0), S(0.0), vj);
+        w = Vector3<S>(S(0.0), S(0.0), vj);
         mv.linear = zero3<S>();
       } else {
-        mv.angular = zero3<S>();
+        w = zero3<S>();
         mv.linear = Vector3<S>(S(0.0), S(0.0), vj);
       }
     } else {
-      const Vector3<S> wj = constMulT(rot, pv.angular);
-      const Vector3<S> lj = constMulT(rot, Vector3<S>(pv.linear + crossConst(pv.angular, t)));
-      if (revolute) {
-        mv.angular = Vector3<S>(c * wj.x() + s * wj.y(), c * wj.y() - s * wj.x(), wj.z() + vj);
-        mv.linear = Vector3<S>(c * lj.x() + s * lj.y(), c * lj.y() - s * lj.x(), lj.z());
+      setConstMulT(w, rot, pv.angular);
+      if (t_zero) {
+        setConstMulT(mv.linear, rot, pv.linear);
       } else {
-        mv.angular = wj;
-        mv.linear = Vector3<S>(lj.x() + wj.y() * q(j), lj.y() - wj.x() * q(j), lj.z() + vj);
+        point = pv.linear;
+        addCrossConst(point, pv.angular, t);
+        setConstMulT(mv.linear, rot, point);
+      }
+      if (revolute) {
+        rotateZTransposed(w, c, s);
+        w.z() += vj;
+        rotateZTransposed(mv.linear, c, s);
+      } else {
+        mv.linear.x() += w.y() * q(j);  // + w x z q + z q'
+        mv.linear.y() -= w.x() * q(j);
+        mv.linear.z() += vj;
       }
     }
     if (a == nullptr) continue;
@@ -99,7 +112,8 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     const S& aj = (*a)(j);
     Motion<S>& ma = data.body_accelerations[i];
     const Motion<S>& pa = data.body_accelerations[p];
-    const Vector3<S>& w = mv.angular;
+    OmegaSquare<S>& wsq = ws.omega_square[i];
+    setOmegaSquare(wsq, w);  // for the children, and prismatic joints
     if (p == 0) {
       if (revolute) {
         ma.angular = Vector3<S>(S(0.0), S(0.0), aj);
@@ -109,21 +123,34 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
         ma.linear = Vector3<S>(S(0.0), S(0.0), aj);
       }
     } else {
-      const Vector3<S> dwj = constMulT(rot, pa.angular);
-      const OmegaSquare<S> qp = omegaSquare(pv.angular);
-      const Vector3<S> apj = constMulT(
-          rot, Vector3<S>(pa.linear + crossConst(pa.angular, t) + applyOmegaSquare(qp, t)));
-      if (revolute) {
-        ma.angular = Vector3<S>(c * dwj.x() + s * dwj.y() + w.y() * vj,
-                                c * dwj.y() - s * dwj.x() - w.x() * vj, dwj.z() + aj);
-        ma.linear = Vector3<S>(c * apj.x() + s * apj.y(), c * apj.y() - s * apj.x(), apj.z());
+      setConstMulT(ma.angular, rot, pa.angular);
+      if (t_zero) {
+        setConstMulT(ma.linear, rot, pa.linear);
       } else {
-        ma.angular = dwj;
-        const OmegaSquare<S> qi = omegaSquare(w);
+        point = pa.linear;
+        addCrossConst(point, pa.angular, t);
+        addOmegaSquare(point, ws.omega_square[p], t);
+        setConstMulT(ma.linear, rot, point);
+      }
+      if (revolute) {
+        rotateZTransposed(ma.angular, c, s);
+        ma.angular.x() += w.y() * vj;  // + w x z q'
+        ma.angular.y() -= w.x() * vj;
+        ma.angular.z() += aj;
+        rotateZTransposed(ma.linear, c, s);
+      } else {
+        // + w' x z q + w x (w x z q) + 2 w x z q' + z q''
         const S two_v = 2.0 * vj;
-        ma.linear = Vector3<S>(apj.x() + (dwj.y() + qi.xz) * q(j) + w.y() * two_v,
-                               apj.y() + (qi.yz - dwj.x()) * q(j) - w.x() * two_v,
-                               apj.z() + qi.zz * q(j) + aj);
+        S kx = ma.angular.y();
+        kx += wsq.xz;
+        ma.linear.x() += kx * q(j);
+        ma.linear.x() += w.y() * two_v;
+        S ky = wsq.yz;
+        ky -= ma.angular.x();
+        ma.linear.y() += ky * q(j);
+        ma.linear.y() -= w.x() * two_v;
+        ma.linear.z() -= wsq.szz * q(j);
+        ma.linear.z() += aj;
       }
     }
   }

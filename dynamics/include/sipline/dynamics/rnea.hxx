@@ -5,6 +5,7 @@
 
 #include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
+#include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/rnea.hpp"
 
 namespace sipline {
@@ -20,9 +21,10 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
   const int n = model.numJoints();
   const std::vector<Joint>& joints = model.joints();
   const std::vector<Body>& bodies = model.bodies();
-  const Eigen::Vector3d minus_g = -model.gravity();
-
   // The root body is at rest; gravity enters as the upward acceleration -g of the root.
+  const Eigen::Vector3d minus_g = -model.gravity();
+  Vector3<S>& point_acc = ws.scratch;  // acceleration of the joint origin, parent axes
+
   for (int j = 0; j < n; ++j) {
     const Joint& joint = joints[j];
     const int i = j + 1;
@@ -33,65 +35,88 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
     Vector3<S>& dw = ws.domega[i];
     Vector3<S>& acc = ws.acc[i];
     OmegaSquare<S>& wsq = ws.omega_square[i];
+    const bool revolute = joint.type == JointType::revolute;
 
-    if (joint.type == JointType::revolute) {
-      sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
-      const S& s = ws.sin_q[j];
-      const S& c = ws.cos_q[j];
-      if (p == 0) {
-        // Parent at rest: w_p = w'_p = 0, a_p = -g (constant).
-        const Eigen::Vector3d aj = rot.transpose() * minus_g;
+    if (p == 0) {
+      // Parent at rest: w_p = w'_p = 0 and a_p = -g, constant.
+      const Eigen::Vector3d aj = rot.transpose() * minus_g;
+      if (revolute) {
+        sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
+        const S& s = ws.sin_q[j];
+        const S& c = ws.cos_q[j];
         w = Vector3<S>(S(0.0), S(0.0), v(j));
         dw = Vector3<S>(S(0.0), S(0.0), a(j));
-        acc = Vector3<S>(lin2(aj.x(), c, aj.y(), s), lin2(-aj.x(), s, aj.y(), c), S(aj.z()));
-        wsq = omegaSquareAboutZ(v(j));
+        // Rz(q)^T aj
+        acc.x() = aj.x() * c;
+        addTerm(acc.x(), aj.y(), s);
+        acc.y() = aj.y() * c;
+        addTerm(acc.y(), -aj.x(), s);
+        acc.z() = S(aj.z());
+        setOmegaSquareAboutZ(wsq, v(j));
       } else {
-        // Joint frame at q = 0, fixed in the parent: R^T w_p, R^T w'_p and the acceleration of
-        // its origin, R^T (a_p + w'_p x t + w_p x (w_p x t)).
-        const Vector3<S> wj = constMulT(rot, ws.omega[p]);
-        const Vector3<S> dwj = constMulT(rot, ws.domega[p]);
-        const Vector3<S> ap =
-            ws.acc[p] + crossConst(ws.domega[p], t) + applyOmegaSquare(ws.omega_square[p], t);
-        const Vector3<S> aj = constMulT(rot, ap);
-        // Rz(q)^T x = (c x + s y, -s x + c y, z).
-        w = Vector3<S>(c * wj.x() + s * wj.y(), c * wj.y() - s * wj.x(), wj.z() + v(j));
-        dw = Vector3<S>(c * dwj.x() + s * dwj.y() + w.y() * v(j),
-                        c * dwj.y() - s * dwj.x() - w.x() * v(j), dwj.z() + a(j));
-        acc = Vector3<S>(c * aj.x() + s * aj.y(), c * aj.y() - s * aj.x(), aj.z());
-        wsq = omegaSquare(w);
-      }
-    } else {
-      if (p == 0) {
-        const Eigen::Vector3d aj = rot.transpose() * minus_g;
         w = zero3<S>();
         dw = zero3<S>();
         acc = Vector3<S>(S(aj.x()), S(aj.y()), aj.z() + a(j));
         wsq = OmegaSquare<S>{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
+      }
+    } else {
+      // The joint frame at q = 0 is fixed in the parent: its angular velocity and acceleration
+      // R^T w_p, R^T w'_p and its origin's acceleration R^T (a_p + w'_p x t + w_p x (w_p x t)).
+      setConstMulT(w, rot, ws.omega[p]);
+      setConstMulT(dw, rot, ws.domega[p]);
+      if (t.x() == 0.0 && t.y() == 0.0 && t.z() == 0.0) {
+        setConstMulT(acc, rot, ws.acc[p]);
       } else {
-        w = constMulT(rot, ws.omega[p]);
-        dw = constMulT(rot, ws.domega[p]);
-        const Vector3<S> ap =
-            ws.acc[p] + crossConst(ws.domega[p], t) + applyOmegaSquare(ws.omega_square[p], t);
-        const Vector3<S> aj = constMulT(rot, ap);
-        wsq = omegaSquare(w);
+        point_acc = ws.acc[p];
+        addCrossConst(point_acc, ws.domega[p], t);
+        addOmegaSquare(point_acc, ws.omega_square[p], t);
+        setConstMulT(acc, rot, point_acc);
+      }
+      if (revolute) {
+        sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
+        const S& s = ws.sin_q[j];
+        const S& c = ws.cos_q[j];
+        rotateZTransposed(w, c, s);
+        w.z() += v(j);
+        rotateZTransposed(dw, c, s);
+        dw.x() += w.y() * v(j);  // + w x z q'
+        dw.y() -= w.x() * v(j);
+        dw.z() += a(j);
+        rotateZTransposed(acc, c, s);
+        setOmegaSquare(wsq, w);
+      } else {
+        setOmegaSquare(wsq, w);
         // The origin slides by q along z: + w' x z q + w x (w x z q) + 2 w x z q' + z q''.
         const S two_v = 2.0 * v(j);
-        acc = Vector3<S>(aj.x() + (dw.y() + wsq.xz) * q(j) + w.y() * two_v,
-                         aj.y() + (wsq.yz - dw.x()) * q(j) - w.x() * two_v,
-                         aj.z() + wsq.zz * q(j) + a(j));
+        S kx = dw.y();
+        kx += wsq.xz;
+        acc.x() += kx * q(j);
+        acc.x() += w.y() * two_v;
+        S ky = wsq.yz;
+        ky -= dw.x();
+        acc.y() += ky * q(j);
+        acc.y() -= w.x() * two_v;
+        acc.z() -= wsq.szz * q(j);
+        acc.z() += a(j);
       }
     }
 
-    // Newton-Euler equations of body i at its origin.
+    // Newton-Euler equations of body i at its origin:
+    //   F = m a + w' x (m c) + w x (w x (m c)),  N = I_c w' + w x (I_c w) + c x F.
     const Inertia& inertia = bodies[i].inertia;
+    Vector3<S>& force = ws.force[i];
+    Vector3<S>& moment = ws.moment[i];
     if (inertia.mass == 0.0) {  // massless (the model build rejects inertia without mass)
-      ws.force[i] = zero3<S>();
-      ws.moment[i] = zero3<S>();
+      force = zero3<S>();
+      moment = zero3<S>();
     } else {
       const Eigen::Vector3d h = inertia.mass * inertia.com;
-      ws.force[i] = constScale(inertia.mass, acc) + crossConst(dw, h) + applyOmegaSquare(wsq, h);
-      ws.moment[i] = constMul(inertia.rotational, dw) + gyroscopic(wsq, inertia.rotational) +
-                     constCross(inertia.com, ws.force[i]);
+      setScaled(force, inertia.mass, acc);
+      addCrossConst(force, dw, h);
+      addOmegaSquare(force, wsq, h);
+      setConstMul(moment, inertia.rotational, dw);
+      addGyroscopic(moment, wsq, inertia.rotational);
+      addConstCross(moment, inertia.com, force);
     }
   }
 
@@ -103,32 +128,31 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
     ws.moment[0] = constant3<S>(cross<double>(inertia.com, f0));
   }
 
-  // Backward pass: accumulate each body's wrench into its parent's.
+  // Backward pass: the wrench from the parent on body i is its own plus its children's; move it
+  // to the parent's frame and add it there. The children (higher indices) are done first.
   for (int j = n - 1; j >= 0; --j) {
     const Joint& joint = joints[j];
     const int i = j + 1;
     const int p = joint.parent_body;
-    const Vector3<S>& f = ws.force[i];
-    const Vector3<S>& m = ws.moment[i];
-    Vector3<S> fr, mr;  // the wrench in the joint frame at q = 0
+    Vector3<S>& f = ws.force[i];
+    Vector3<S>& m = ws.moment[i];
+    // To the joint frame at q = 0 (in place: the body's wrench is not needed afterwards).
     if (joint.type == JointType::revolute) {
       data.tau(j) = m.z();
-      const S& s = ws.sin_q[j];
-      const S& c = ws.cos_q[j];
-      // Rz(q) x = (c x - s y, s x + c y, z).
-      fr = Vector3<S>(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
-      mr = Vector3<S>(c * m.x() - s * m.y(), s * m.x() + c * m.y(), m.z());
+      rotateZ(f, ws.cos_q[j], ws.sin_q[j]);
+      rotateZ(m, ws.cos_q[j], ws.sin_q[j]);
     } else {
       data.tau(j) = f.z();
-      fr = f;
-      // Moment about the joint-frame origin: n + (z q) x f.
-      mr = Vector3<S>(m.x() - q(j) * f.y(), m.y() + q(j) * f.x(), m.z());
+      // Moment about the joint frame's origin: n + (z q) x f.
+      m.x() -= q(j) * f.y();
+      m.y() += q(j) * f.x();
     }
-    const Vector3<S> fp = constMul(joint.placement.rotation, fr);
-    const Vector3<S> mp =
-        constMul(joint.placement.rotation, mr) + constCross(joint.placement.translation, fp);
-    ws.force[p] += fp;
-    ws.moment[p] += mp;
+    // To the parent: f_p += R f, n_p += R n + t x (R f) = R (n + (R^T t) x f).
+    const Eigen::Vector3d t_local =
+        joint.placement.rotation.transpose() * joint.placement.translation;
+    addConstCross(m, t_local, f);
+    addConstMul(ws.force[p], joint.placement.rotation, f);
+    addConstMul(ws.moment[p], joint.placement.rotation, m);
   }
   data.root_wrench.linear = ws.force[0];
   data.root_wrench.angular = ws.moment[0];

@@ -1,60 +1,108 @@
-// Quadratic velocity terms of a rigid body, formed from the products of its angular velocity
-// components once and reused with constant coefficients (internal to the algorithms).
+// Quadratic velocity terms of a rigid body, formed once from the products of its angular
+// velocity components and reused with constant coefficients (internal to the algorithms).
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 
+#include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/spatial.hpp"
 
 namespace sipline::detail {
 
-// Q(w) = w w^T - |w|^2 1, symmetric, so that w x (w x r) = Q(w) r. Costs 6 Scalar products.
+// The products of w = (x, y, z) that make Q(w) = w w^T - |w|^2 1, so that
+// w x (w x r) = Q(w) r:
+//   Q = [-sxx  xy   xz ]      sxx = y^2 + z^2, syy = x^2 + z^2, szz = x^2 + y^2.
+//       [ xy  -syy  yz ]
+//       [ xz   yz  -szz]
+// Six Scalar products; the diagonal is stored with its sign flipped, so no negation is needed.
 template <class S>
 struct OmegaSquare {
-  S xx, yy, zz, xy, xz, yz;
+  S sxx, syy, szz, xy, xz, yz;
 };
 
 template <class S>
-inline OmegaSquare<S> omegaSquare(const Vector3<S>& w) {
-  const S x2 = w.x() * w.x();
-  const S y2 = w.y() * w.y();
+inline void setOmegaSquare(OmegaSquare<S>& q, const Vector3<S>& w) {
+  S x2 = w.x() * w.x();
+  S y2 = w.y() * w.y();
   const S z2 = w.z() * w.z();
-  return {-(y2 + z2), -(x2 + z2), -(x2 + y2), w.x() * w.y(), w.x() * w.z(), w.y() * w.z()};
+  q.sxx = y2;
+  q.sxx += z2;
+  q.syy = x2;
+  q.syy += z2;
+  q.szz = std::move(x2);
+  q.szz += y2;
+  q.xy = w.x() * w.y();
+  q.xz = w.x() * w.z();
+  q.yz = w.y() * w.z();
 }
 
 // Q(w) for w = (0, 0, wz): one product.
 template <class S>
-inline OmegaSquare<S> omegaSquareAboutZ(const S& wz) {
-  const S z2 = wz * wz;
-  return {-z2, -z2, S(0.0), S(0.0), S(0.0), S(0.0)};
+inline void setOmegaSquareAboutZ(OmegaSquare<S>& q, const S& wz) {
+  q.sxx = wz * wz;
+  q.syy = q.sxx;
+  q.szz = S(0.0);
+  q.xy = S(0.0);
+  q.xz = S(0.0);
+  q.yz = S(0.0);
 }
 
-// Q r = w x (w x r) for a constant r.
+template <class S>
+inline OmegaSquare<S> omegaSquare(const Vector3<S>& w) {
+  OmegaSquare<S> q{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
+  setOmegaSquare(q, w);
+  return q;
+}
+
+// acc += Q r = w x (w x r), for a constant r.
+template <class S>
+inline void addOmegaSquare(Vector3<S>& acc, const OmegaSquare<S>& q, const Eigen::Vector3d& r) {
+  addTerm(acc.x(), -r.x(), q.sxx);
+  addTerm(acc.x(), r.y(), q.xy);
+  addTerm(acc.x(), r.z(), q.xz);
+  addTerm(acc.y(), r.x(), q.xy);
+  addTerm(acc.y(), -r.y(), q.syy);
+  addTerm(acc.y(), r.z(), q.yz);
+  addTerm(acc.z(), r.x(), q.xz);
+  addTerm(acc.z(), r.y(), q.yz);
+  addTerm(acc.z(), -r.z(), q.szz);
+}
+
+// Q r as a vector.
 template <class S>
 inline Vector3<S> applyOmegaSquare(const OmegaSquare<S>& q, const Eigen::Vector3d& r) {
-  return Vector3<S>(lin3(r.x(), q.xx, r.y(), q.xy, r.z(), q.xz),
-                    lin3(r.x(), q.xy, r.y(), q.yy, r.z(), q.yz),
-                    lin3(r.x(), q.xz, r.y(), q.yz, r.z(), q.zz));
+  Vector3<S> out = zero3<S>();
+  addOmegaSquare(out, q, r);
+  return out;
 }
 
-// w x (I w) for a constant symmetric I = [a d e; d b f; e f c], linear in the entries of Q(w):
-//   x: e wx wy - d wx wz + (c - b) wy wz + f (wy^2 - wz^2)
-//   y: -f wx wy + (a - c) wx wz + d wy wz + e (wz^2 - wx^2)
-//   z: (b - a) wx wy + f wx wz - e wy wz + d (wx^2 - wy^2)
-// with wy^2 - wz^2 = Qyy - Qzz, wz^2 - wx^2 = Qzz - Qxx, wx^2 - wy^2 = Qxx - Qyy.
+// acc += w x (I w) for a constant symmetric I = [a d e; d b f; e f c], linear in Q's entries:
+//   x: e xy - d xz + (c - b) yz + f (y^2 - z^2)
+//   y: -f xy + (a - c) xz + d yz + e (z^2 - x^2)
+//   z: (b - a) xy + f xz - e yz + d (x^2 - y^2)
+// with y^2 - z^2 = szz - syy, z^2 - x^2 = sxx - szz, x^2 - y^2 = syy - sxx.
 template <class S>
-inline Vector3<S> gyroscopic(const OmegaSquare<S>& q, const Eigen::Matrix3d& inertia) {
+inline void addGyroscopic(Vector3<S>& acc, const OmegaSquare<S>& q,
+                          const Eigen::Matrix3d& inertia) {
   const double a = inertia(0, 0), b = inertia(1, 1), c = inertia(2, 2);
   const double d = inertia(0, 1), e = inertia(0, 2), f = inertia(1, 2);
-  if (d == 0.0 && e == 0.0 && f == 0.0) {
-    return Vector3<S>((c - b) * q.yz, (a - c) * q.xz, (b - a) * q.xy);
-  }
-  const S dyz = q.yy - q.zz;
-  const S dzx = q.zz - q.xx;
-  const S dxy = q.xx - q.yy;
-  return Vector3<S>(lin4(e, q.xy, -d, q.xz, c - b, q.yz, f, dyz),
-                    lin4(-f, q.xy, a - c, q.xz, d, q.yz, e, dzx),
-                    lin4(b - a, q.xy, f, q.xz, -e, q.yz, d, dxy));
+  addTerm(acc.x(), e, q.xy);
+  addTerm(acc.x(), -d, q.xz);
+  addTerm(acc.x(), c - b, q.yz);
+  addTerm(acc.y(), -f, q.xy);
+  addTerm(acc.y(), a - c, q.xz);
+  addTerm(acc.y(), d, q.yz);
+  addTerm(acc.z(), b - a, q.xy);
+  addTerm(acc.z(), f, q.xz);
+  addTerm(acc.z(), -e, q.yz);
+  // The squares: f (szz - syy) to x, e (sxx - szz) to y, d (syy - sxx) to z.
+  addTerm(acc.x(), f, q.szz);
+  addTerm(acc.x(), -f, q.syy);
+  addTerm(acc.y(), e, q.sxx);
+  addTerm(acc.y(), -e, q.szz);
+  addTerm(acc.z(), d, q.syy);
+  addTerm(acc.z(), -d, q.sxx);
 }
 
 }  // namespace sipline::detail
