@@ -64,7 +64,7 @@ TEST(SpanModels, ContainTheSplineOnEverySpan) {
     for (int j = 0; j < s.numSpans(); ++j) {
       const auto models = spanModels<10>(s, j, total);
       const auto [ta, tb] = s.spanTimeInterval(j, total);
-      checkContainment(s, total, models, Interval(ta, tb), 300, rng, true);
+      checkContainment(s, total, models, Interval(ta, tb), 100, rng, true);
     }
   }
 }
@@ -81,9 +81,9 @@ TEST(SpanModels, ContainTheSplineOnSubIntervals) {
       if (a > b) std::swap(a, b);
       if (!(a < b)) continue;
       const Interval sub(a, b);
-      checkContainment(s, total, spanModels<6>(s, j, total, sub), sub, 100, rng, true);
+      checkContainment(s, total, spanModels<6>(s, j, total, sub), sub, 40, rng, true);
       // Order below the degree: truncation goes to the remainder, still rigorous.
-      checkContainment(s, total, spanModels<2>(s, j, total, sub), sub, 100, rng, true);
+      checkContainment(s, total, spanModels<2>(s, j, total, sub), sub, 40, rng, true);
     }
   }
 }

@@ -151,8 +151,11 @@ inline Mp mpEvaluate(const BSpline& s, int joint, const Mp& u, int d) {
   for (int mu = kd - 1; mu <= md - 1; ++mu)
     if (knd[mu] < knd[mu + 1]) last = mu;
   Mp r(0.0);
-  for (int i = 0; i < md; ++i)
+  for (int i = 0; i < md; ++i) {
+    // N_{i,kd} vanishes outside [u_i, u_{i+kd}]: skip the recursion there.
+    if (u < Mp(knd[i]) || Mp(knd[i + kd]) < u) continue;
     r = r + p[static_cast<std::size_t>(i)] * naiveBasis<Mp>(knd, i, kd, u, last);
+  }
   return r;
 }
 
