@@ -195,38 +195,40 @@ TEST(Bernstein, ExactLeafCoefficientsInsideTheSubdividedBound) {
     std::array<double, 6> a;
     for (auto& v : a) v = std::ldexp(unit(rng), it);
     const TaylorModel<5> tm(a, Interval(0.0), TimeDomain(Interval(0.0, 1.0)));
-    const int depth = 4;
-    const Interval bound = bernsteinBound(tm, depth);
-    std::vector<std::vector<Mp>> pieces{mpBernstein(a)};
-    for (int l = 0; l < depth; ++l) {
-      std::vector<std::vector<Mp>> next;
-      for (const auto& b : pieces) {
-        std::vector<Mp> w = b, left(6), right(6);
-        left[0] = w[0];
-        right[5] = w[5];
-        for (int r = 1; r <= 5; ++r) {
-          for (int i = 0; i <= 5 - r; ++i)
-            w[static_cast<std::size_t>(i)] =
-                (w[static_cast<std::size_t>(i)] + w[static_cast<std::size_t>(i + 1)]) / Mp(2.0);
-          left[static_cast<std::size_t>(r)] = w[0];
-          right[static_cast<std::size_t>(5 - r)] = w[static_cast<std::size_t>(5 - r)];
+    for (int depth : {1, 4, 7}) {
+      const Interval bound = bernsteinBound(tm, depth);
+      std::vector<std::vector<Mp>> pieces{mpBernstein(a)};
+      for (int l = 0; l < depth; ++l) {
+        std::vector<std::vector<Mp>> next;
+        for (const auto& b : pieces) {
+          std::vector<Mp> w = b, left(6), right(6);
+          left[0] = w[0];
+          right[5] = w[5];
+          for (int r = 1; r <= 5; ++r) {
+            for (int i = 0; i <= 5 - r; ++i)
+              w[static_cast<std::size_t>(i)] =
+                  (w[static_cast<std::size_t>(i)] + w[static_cast<std::size_t>(i + 1)]) / Mp(2.0);
+            left[static_cast<std::size_t>(r)] = w[0];
+            right[static_cast<std::size_t>(5 - r)] = w[static_cast<std::size_t>(5 - r)];
+          }
+          next.push_back(left);
+          next.push_back(right);
         }
-        next.push_back(left);
-        next.push_back(right);
+        pieces = next;
       }
-      pieces = next;
-    }
-    Mp lo = pieces[0][0], hi = lo;
-    for (const auto& b : pieces) {
-      for (const auto& v : b) {
-        if (v < lo) lo = v;
-        if (hi < v) hi = v;
+      Mp lo = pieces[0][0], hi = lo;
+      for (const auto& b : pieces) {
+        for (const auto& v : b) {
+          if (v < lo) lo = v;
+          if (hi < v) hi = v;
+        }
       }
+      EXPECT_TRUE(test::insideMp(lo, bound.lower(), bound.upper()));
+      EXPECT_TRUE(test::insideMp(hi, bound.lower(), bound.upper()));
+      // Tight (the pruned subdivision gives the full one's extremes): within the rounding term.
+      EXPECT_LT((Mp(bound.upper()) - hi).toDouble(), 1e-13 * std::ldexp(1.0, it));
+      EXPECT_LT((lo - Mp(bound.lower())).toDouble(), 1e-13 * std::ldexp(1.0, it));
     }
-    EXPECT_TRUE(test::insideMp(lo, bound.lower(), bound.upper()));
-    EXPECT_TRUE(test::insideMp(hi, bound.lower(), bound.upper()));
-    // Tight: the rounding term is a few ulps of the magnitude.
-    EXPECT_LT((Mp(bound.upper()) - hi).toDouble(), 1e-13 * std::ldexp(1.0, it));
   }
 }
 

@@ -37,7 +37,10 @@ inline constexpr int kMaxBernsteinOrder = 40;
 // splitting every piece recursively `depth` times gives 2^depth pieces whose coefficients
 // enclose P on their piece, with the error bound e0 + depth N u max_j |b~_j| (the averages are
 // convex combinations, so errors do not grow otherwise). Each piece's end coefficients are
-// again values of P, at the piece's ends.
+// again values of P, at the piece's ends; this is what prunes the subdivision: a piece whose
+// coefficients all lie within the extremes already recorded (which include function values) is
+// not split further, since its sub-pieces' coefficients are convex combinations of its own. The
+// result equals full subdivision at a fraction of its 2^depth cost.
 
 // The exact entry B_jk of order N as numerator / denominator (0 <= j, k <= N <= 40).
 std::pair<std::int64_t, std::int64_t> bernsteinEntryExact(int order, int j, int k);
@@ -83,7 +86,8 @@ BernsteinCoefficients<N> bernsteinCoefficients(const TaylorModel<N, M>& tm);
 // Rigorous range of `tm` over its domain from its Bernstein coefficients after `depth`
 // (0 <= depth <= 24, else std::invalid_argument) rounds of de Casteljau subdivision, plus the
 // remainder (eq. 16). A drop-in for tm.bound() where tightness matters. Cost: one (N+1)^2
-// double mat-vec at depth 0, plus 2^depth N (N+1)/2 averages.
+// double mat-vec at depth 0, plus N (N+1)/2 averages per split (at most 2^depth - 1 splits,
+// usually far fewer thanks to the pruning).
 template <int N, RemainderMode M>
 BernsteinRange bernsteinRange(const TaylorModel<N, M>& tm, int depth = 0);
 

@@ -85,12 +85,42 @@ void scanPiece(const std::array<double, N + 1>& b, std::int64_t piece, Extremes*
   }
 }
 
+// Records value v as coefficient `index` of the full-depth piece `piece`.
+inline void record(double v, int index, std::int64_t piece, Extremes* e) {
+  if (v < e->lo) {
+    e->lo = v;
+    e->arg_lo = index;
+    e->piece_lo = piece;
+  }
+  if (v > e->hi) {
+    e->hi = v;
+    e->arg_hi = index;
+    e->piece_hi = piece;
+  }
+}
+
+// Depth-first subdivision with pruning. A piece at `depth` levels above the leaves first
+// records its end coefficients (values of P, and end coefficients of its first and last
+// full-depth sub-pieces). If then all its coefficients lie within the extremes recorded so far,
+// its sub-pieces' coefficients (convex combinations of its own) cannot move them: it is not
+// split. The result equals full subdivision to `depth` (min/max over all 2^depth pieces'
+// coefficients), and it is rigorous for the same reason: every pruned piece's coefficients are >=
+// the final minimum and <= the final maximum.
 template <int N>
 void subdivide(const std::array<double, N + 1>& b, int depth, std::int64_t piece, Extremes* e) {
   if (depth == 0) {
     scanPiece<N>(b, piece, e);
     return;
   }
+  const std::int64_t first = piece << depth, last = ((piece + 1) << depth) - 1;
+  record(b[0], 0, first, e);
+  record(b[N], N, last, e);
+  double lo = b[0], hi = b[0];
+  for (int j = 1; j <= N; ++j) {
+    lo = std::fmin(lo, b[j]);
+    hi = std::fmax(hi, b[j]);
+  }
+  if (lo >= e->lo && hi <= e->hi) return;
   std::array<double, N + 1> left, right;
   splitHalf<N>(b, &left, &right);
   subdivide<N>(left, depth - 1, 2 * piece, e);
