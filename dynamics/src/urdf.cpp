@@ -76,6 +76,26 @@ Eigen::Matrix3d snap(Eigen::Matrix3d r) {
   return r;
 }
 
+// Translation entries below 1e-15 m (left by products of rotations) are 0.
+Eigen::Vector3d snapTranslation(Eigen::Vector3d t) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(t(i)) < 1e-15) t(i) = 0.0;
+  }
+  return t;
+}
+
+// Inertia entries below 1e-14 times the largest (rounding left by rotating a diagonal tensor)
+// are 0, and the tensor is made exactly symmetric; centre-of-mass entries below 1e-15 m are 0.
+void snapInertia(Inertia& inertia) {
+  Eigen::Matrix3d& i = inertia.rotational;
+  i = (0.5 * (i + i.transpose())).eval();
+  const double scale = i.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 9; ++k) {
+    if (std::abs(i(k)) < 1e-14 * scale) i(k) = 0.0;
+  }
+  inertia.com = snapTranslation(inertia.com);
+}
+
 Placement<double> toPlacement(const urdf::Pose& pose) {
   const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
   Placement<double> m;
@@ -147,7 +167,16 @@ class ModelBuilder {
     body.name = root;
     model_.bodies_.push_back(body);
     visit(root, "", 0, Placement<double>::identity());
-    for (const Body& b : model_.bodies_) model_.total_mass_ += b.inertia.mass;
+    for (Joint& j : model_.joints_)
+      j.placement.translation = snapTranslation(j.placement.translation);
+    for (Frame& f : model_.frames_) {
+      f.placement.rotation = snap(f.placement.rotation);
+      f.placement.translation = snapTranslation(f.placement.translation);
+    }
+    for (Body& b : model_.bodies_) {
+      snapInertia(b.inertia);
+      model_.total_mass_ += b.inertia.mass;
+    }
     return std::move(model_);
   }
 

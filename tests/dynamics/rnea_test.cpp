@@ -217,6 +217,19 @@ TEST(Rnea, StandingStillCarriesTheWholeWeight) {
   EXPECT_LT((data.root_wrench.angular - moment).norm(), 1e-10);
 }
 
+TEST(Rnea, ModelWithoutJoints) {
+  const Model model = Model::fromUrdf(
+      "<robot name=\"brick\"><link name=\"b\"><inertial><origin xyz=\"0.1 0 0.2\"/>"
+      "<mass value=\"2\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
+      "izz=\"1\"/></inertial></link></robot>");
+  ASSERT_EQ(model.nq(), 0);
+  Data<double> data(model);
+  const Eigen::VectorXd none(0);
+  EXPECT_EQ(rnea(model, data, none, none, none).size(), 0);
+  EXPECT_LT((data.root_wrench.linear - Eigen::Vector3d(0, 0, 2 * 9.81)).norm(), 1e-14);
+  EXPECT_LT((data.root_wrench.angular - Eigen::Vector3d(0, -0.1 * 2 * 9.81, 0)).norm(), 1e-14);
+}
+
 // rneaDerivative's tangent is d tau / dt along a trajectory: compare with finite differences of
 // rnea in double along the same trajectory, for torques and root wrench.
 TEST(Rnea, DualDerivativeMatchesFiniteDifferences) {
