@@ -152,7 +152,8 @@ std::vector<Eigen::VectorXd> AlmProblem::evaluate(const Eigen::VectorXd& x) cons
 }
 
 AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options,
-                            const std::function<void(const AlmIteration&)>& on_iteration) const {
+                            const std::function<void(const AlmIteration&)>& on_iteration,
+                            const std::function<void(const Eigen::VectorXd&)>& before_outer) const {
   if (x0.size() != n_) throw std::invalid_argument("AlmProblem::solve: wrong size of x0");
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -197,6 +198,7 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
 
   double last_violation = std::numeric_limits<double>::infinity();
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
+    if (before_outer) before_outer(result.x);
     so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
     ceres::Solver::Summary summary;
     ceres::Solve(so, &cp, &summary);

@@ -105,6 +105,7 @@ class Reader {
       const auto s = n.Scalar();
       if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return kInf;
       if (s == "-inf" || s == "-.inf") return -kInf;
+      if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == "nan" || s == "NaN") fail(n, path, "NaN is not allowed");
       double v = 0.0;
       try {
         std::size_t used = 0;

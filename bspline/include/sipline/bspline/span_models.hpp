@@ -56,8 +56,8 @@ class SpanBasis {
 
  public:
   using Model = TaylorModel<N, M>;
-  // Highest time derivative computed (q'').
-  static constexpr int kMaxDerivative = 2;
+  // Highest time derivative computed (q''', for the torque derivative d tau / dt).
+  static constexpr int kMaxDerivative = 3;
 
   // Span `span` in [0, spline.numSpans()) of the spline (only its order and knots are used),
   // motion duration T > 0 (s), on the whole span's time interval spanTimeInterval(span, T).

@@ -126,7 +126,7 @@ template <int N, RemainderMode M>
 const std::vector<typename SpanBasis<N, M>::Model>& SpanBasis<N, M>::basis(
     int derivative_order) const {
   if (derivative_order < 0 || derivative_order > kMaxDerivative) {
-    detail::throwInvalidArgument("sipline::SpanBasis::basis", "derivative_order", "0, 1 or 2",
+    detail::throwInvalidArgument("sipline::SpanBasis::basis", "derivative_order", "0, 1, 2 or 3",
                                  std::to_string(derivative_order));
   }
   return basis_[static_cast<std::size_t>(derivative_order)];

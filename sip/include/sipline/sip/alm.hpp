@@ -92,8 +92,11 @@ class AlmProblem {
   // Values of every block at x (for reporting); rows in block order.
   std::vector<Eigen::VectorXd> evaluate(const Eigen::VectorXd& x) const;
 
+  // before_outer(x) runs before each outer iteration's inner solve (e.g. to refresh constants
+  // that the residual blocks hold, such as remainder bounds); on_iteration after it.
   AlmResult solve(const Eigen::VectorXd& x0, const AlmOptions& options,
-                  const std::function<void(const AlmIteration&)>& on_iteration = {}) const;
+                  const std::function<void(const AlmIteration&)>& on_iteration = {},
+                  const std::function<void(const Eigen::VectorXd&)>& before_outer = {}) const;
 
  private:
   int n_ = 0;

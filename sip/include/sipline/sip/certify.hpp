@@ -1,0 +1,56 @@
+// Certification: every constraint proven on every interval with rigorous arithmetic.
+//
+// Continuous rows: on each evaluation interval the dynamics run on TaylorModel<N, rigorous>
+// inputs (the exact span polynomials, rounding in the remainder); a row is
+//   proven    when its Bernstein enclosure (+ remainder) lies within [lo, hi],
+//   violated  when a sampled value (double, at the box's ends, midpoint and quarter points)
+//             lies outside [lo, hi] — the witness time and value are reported,
+//   undecided otherwise, after bisecting the time box up to `max_depth` times (each half gets
+//             its own exact span polynomials).
+// The margin of a proven row is min(hi - upper, lower - lo) over its boxes (row units).
+// Joint position limits: every control point within the URDF limits (convex hull, exact
+// comparisons). Velocity / acceleration limits: the derivative splines' control points, in
+// interval arithmetic, within vmax T / amax T^2. Instant rows: the value at t = alpha T in
+// interval arithmetic within the tolerance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sipline/sip/problem.hpp"
+#include "sipline/taylor.hpp"
+
+namespace sipline::sip {
+
+enum class Status { proven, violated, undecided };
+const char* toString(Status s);
+
+struct CertificateEntry {
+  std::string constraint;  // row name
+  std::string kind;        // row type ("torque", "velocity_limit", "instant", ...)
+  int interval = -1;       // evaluation interval (-1: not interval-based)
+  double t0 = 0.0, t1 = 0.0;  // time box [s]
+  Interval enclosure;      // rigorous enclosure of the expression (hull over boxes)
+  double lo = 0.0, hi = 0.0;  // bounds
+  double margin = 0.0;     // certified margin (proven), else the worst margin seen
+  Status status = Status::undecided;
+  double witness_time = 0.0, witness_value = 0.0;  // violated: a sample outside the bounds
+  int depth = 0;           // bisection depth used
+};
+
+struct Certificate {
+  std::vector<CertificateEntry> entries;
+  int proven = 0, violated = 0, undecided = 0;
+  int order = 10, max_depth = 6;
+  double seconds = 0.0;
+  bool allProven() const { return violated == 0 && undecided == 0; }
+  // 0 all proven, 1 any violated, 2 else undecided.
+  int exitCode() const { return violated > 0 ? 1 : (undecided > 0 ? 2 : 0); }
+};
+
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertificationSpec& spec,
+                    int threads);
+
+}  // namespace sipline::sip

@@ -1,0 +1,45 @@
+// The constraint expressions of one time interval, generic over the scalar type.
+//
+// From the joint trajectories on an interval — q, q', q'', q''' as Scalars (double at an instant,
+// Interval over a time box, TaylorModel<N, M> or Series<N, T> in normalised time) — compute
+// every continuous row of the problem (Problem::rows(), in that order) and the objective's
+// integrand factors (d tau_j / dt or tau_j of each objective joint). One rnea (on Dual<Scalar>
+// when torque derivatives are needed) and one forward-kinematics pass serve all rows:
+//   torque          tau_j
+//   torque_change   (d tau / dt)_j                       (rneaDerivative, exact time derivative)
+//   contact rows    from the ground wrench at the sole frame: F = R^T f, M = R^T (n - p x f)
+//                   with (R, p) the sole placement on the root body; friction
+//                   mu^2 Fz^2 - Fx^2 - Fy^2; Fz; ZMP forms -My - x_min Fz, x_max Fz + My,
+//                   Mx - y_min Fz, y_max Fz - Mx (all >= 0 when satisfied; division-free)
+//   hold rows       p_f(t)_k - p_f(0)_k and R_f(t)_ab - R_f(0)_ab
+//   frame_box       p_f(t)_k
+#pragma once
+
+#include <vector>
+
+#include "sipline/dynamics.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sip {
+
+template <class S>
+struct Workspace {
+  explicit Workspace(const Model& model) : dual(model), plain(model) {}
+  Data<Dual<S>> dual;
+  Data<S> plain;
+};
+
+template <class S>
+struct Expressions {
+  std::vector<S> rows;       // one per Problem::rows()
+  std::vector<S> objective;  // one per Problem::objectiveJoints()
+};
+
+template <class S>
+void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
+                        const VectorX<S>& a, const VectorX<S>& jerk, Workspace<S>& ws,
+                        Expressions<S>* out);
+
+}  // namespace sipline::sip
+
+#include "sipline/sip/expressions.hxx"

@@ -1,0 +1,39 @@
+// Files that `sipline` writes and reads (formats in docs/certificate-format.md):
+//   solution.json     everything needed to re-create and re-certify the motion
+//   certificate.json  per constraint and interval: enclosure, bounds, margin, status
+//   trajectory.csv    the motion sampled densely: q, q', q'', tau, ground wrench, ZMP, held-pose error
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "sipline/sip/certify.hpp"
+#include "sipline/sip/plan.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sip {
+
+struct SolutionFile {
+  std::string problem_path;  // absolute path of the problem file
+  std::string problem_hash;
+  Eigen::MatrixXd control_points;  // joints x control points
+  double duration = 0.0;
+  std::string status;
+  double objective = 0.0;
+  int order = 10;
+  std::string remainder, method;
+};
+
+void writeSolution(const std::string& path, const Problem& problem, const PlanResult& result,
+                   const PlanOptions& options);
+// Reads and validates a solution file (std::invalid_argument naming the file and field).
+SolutionFile readSolution(const std::string& path);
+
+void writeCertificate(const std::string& path, const Problem& problem, const Certificate& certificate);
+std::string certificateSummary(const Certificate& certificate);
+
+// Samples the motion at `samples` instants (>= 2) into a CSV file.
+void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x, int samples);
+
+}  // namespace sipline::sip

@@ -1,0 +1,52 @@
+// Planning: the problem solved by the augmented-Lagrangian method (alm.hpp) on the residual
+// blocks of residuals.hpp, then certified (certify.hpp). Outcomes are a status, not exceptions.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sipline/sip/alm.hpp"
+#include "sipline/sip/certify.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sip {
+
+enum class PlanStatus {
+  converged_certified,      // feasible for the optimiser and every constraint proven
+  converged_not_certified,  // feasible for the optimiser, some constraint violated/undecided
+  infeasible,               // the penalty reached its cap with the violation not shrinking
+  iteration_limit,          // outer iterations exhausted before feasibility
+  time_limit,
+};
+const char* toString(PlanStatus s);
+
+struct PlanOptions {
+  EvaluationMethod method = EvaluationMethod::taylor;  // taylor or grid
+  int order = 10;
+  Remainder remainder = Remainder::rigorous;  // rigorous: tighten rows by the remainder bound
+  int grid_points = 100;
+  double safety = 2e-3;  // fraction of each limit kept free for certification
+  AlmOptions alm;
+  bool certify = true;
+};
+
+// Options from the problem's `evaluation` and `solver` sections.
+PlanOptions planOptions(const ProblemSpec& spec);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::iteration_limit;
+  Eigen::VectorXd x;
+  AlmResult alm;
+  Certificate certificate;
+  double objective = 0.0;           // integral of the objective integrand at x
+  std::vector<std::string> worst;   // the binding / worst constraints (optimiser rows)
+  double seconds = 0.0;
+};
+
+PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0 = nullptr,
+                const std::function<void(const AlmIteration&)>& on_iteration = {});
+
+}  // namespace sipline::sip

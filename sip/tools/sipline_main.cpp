@@ -1,0 +1,248 @@
+// sipline — command-line tool: plan, certify, evaluate, plot.
+//
+// Exit codes: 0 success (plan: converged and certified; certify: every constraint proven),
+// 1 a constraint is violated, 2 a constraint is undecided, 3 the optimiser did not converge
+// (infeasible, iteration or time limit), 4 bad input (message on stderr naming the place).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sipline/sip.hpp"
+
+namespace fs = std::filesystem;
+using namespace sipline::sip;
+
+namespace {
+
+constexpr int kExitInput = 4;
+
+EvaluationMethod parseMethod(const std::string& s) {
+  if (s == "taylor") return EvaluationMethod::taylor;
+  if (s == "grid") return EvaluationMethod::grid;
+  if (s == "interval") return EvaluationMethod::interval;
+  throw std::invalid_argument("--method: expected taylor, grid or interval, got '" + s + "'");
+}
+Remainder parseRemainder(const std::string& s) {
+  if (s == "none") return Remainder::none;
+  if (s == "rigorous") return Remainder::rigorous;
+  throw std::invalid_argument("--remainder: expected none or rigorous, got '" + s + "'");
+}
+
+void printIteration(const AlmIteration& it, const std::string& mode) {
+  if (mode == "quiet") return;
+  if (mode == "json") {
+    nlohmann::json j = {{"outer", it.outer}, {"inner_iterations", it.inner_iterations}, {"objective", it.objective},
+                        {"max_violation", it.max_violation}, {"penalty", it.penalty}, {"elapsed", it.elapsed}};
+    std::cerr << j.dump() << std::endl;
+    return;
+  }
+  std::fprintf(stderr, "outer %3d  inner %4d  cost %.6e  max violation %.3e  rho %.1e  %.2f s\n", it.outer,
+               it.inner_iterations, it.objective, it.max_violation, it.penalty, it.elapsed);
+}
+
+int planCommand(const std::string& problem_path, const std::string& out_dir, const std::string& method,
+                int order, const std::string& remainder, int grid_points, int threads, const std::string& progress,
+                bool no_certify, int samples) {
+  const Problem problem = Problem::load(problem_path);
+  PlanOptions options = planOptions(problem.spec());
+  if (!method.empty()) options.method = parseMethod(method);
+  if (options.method == EvaluationMethod::interval) throw std::invalid_argument("--method: plan supports taylor or grid");
+  if (order > 0) {
+    if (order != 5 && order != 10) throw std::invalid_argument("--order: expected 5 or 10");
+    options.order = order;
+  }
+  if (!remainder.empty()) options.remainder = parseRemainder(remainder);
+  if (grid_points > 0) options.grid_points = grid_points;
+  if (threads >= 0) options.alm.threads = threads;
+  options.certify = !no_certify;
+  fs::create_directories(out_dir);
+  if (progress != "quiet") {
+    std::fprintf(stderr, "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu continuous rows, method %s order %d remainder %s\n",
+                 problem_path.c_str(), problem.numJoints(), problem.numControlPoints(), problem.numIntervals(),
+                 problem.numParameters(), problem.rows().size(), toString(options.method), options.order,
+                 toString(options.remainder));
+  }
+  const PlanResult r = plan(problem, options, nullptr, [&](const AlmIteration& it) { printIteration(it, progress); });
+  const std::string sol = (fs::path(out_dir) / "solution.json").string();
+  const std::string cer = (fs::path(out_dir) / "certificate.json").string();
+  const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
+  writeSolution(sol, problem, r, options);
+  if (options.certify) writeCertificate(cer, problem, r.certificate);
+  writeTrajectory(tra, problem, r.x, samples);
+  std::printf("status: %s\n", toString(r.status));
+  std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n", problem.duration(r.x),
+              r.objective, r.alm.outer_iterations, r.alm.total_inner_iterations, r.seconds);
+  if (options.certify) std::printf("certificate: %s\n", certificateSummary(r.certificate).c_str());
+  for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i) std::printf("  worst: %s\n", r.worst[i].c_str());
+  std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)", tra.c_str());
+  switch (r.status) {
+    case PlanStatus::converged_certified: return 0;
+    case PlanStatus::converged_not_certified: return r.certificate.exitCode() == 0 ? 0 : r.certificate.exitCode();
+    default: return 3;
+  }
+}
+
+// Loads the problem of a solution file and checks that it is the same problem.
+Problem problemOf(const SolutionFile& s, const std::string& solution_path, const std::string& override_problem) {
+  std::string path = override_problem.empty() ? s.problem_path : override_problem;
+  if (!fs::exists(path)) {
+    // A moved checkout: try the file name next to the solution, then relative to the cwd.
+    throw std::invalid_argument(solution_path + ": its problem file '" + path + "' does not exist (use --problem)");
+  }
+  Problem p = Problem::load(path);
+  if (p.hash() != s.problem_hash) {
+    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash + " does not match " + path +
+                                " (hash " + p.hash() + "): the problem or its URDF changed");
+  }
+  return p;
+}
+
+int certifyCommand(const std::string& solution_path, const std::string& problem_override, const std::string& out,
+                   int order, int depth, int threads) {
+  const SolutionFile s = readSolution(solution_path);
+  const Problem problem = problemOf(s, solution_path, problem_override);
+  const Eigen::VectorXd x = problem.decisionVector(s.control_points, s.duration);
+  CertificationSpec spec = problem.spec().certification;
+  if (order > 0) {
+    if (order != 5 && order != 10) throw std::invalid_argument("--order: expected 5 or 10");
+    spec.order = order;
+  }
+  if (depth >= 0) spec.max_depth = depth;
+  const Certificate c = certify(problem, x, spec, threads);
+  const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "certificate.json").string() : out;
+  writeCertificate(path, problem, c);
+  std::printf("certificate: %s\nwrote %s\n", certificateSummary(c).c_str(), path.c_str());
+  int shown = 0;
+  for (const auto& e : c.entries) {
+    if (e.status == Status::proven || shown >= 10) continue;
+    ++shown;
+    std::printf("  %s %s on [%.4f, %.4f] s: enclosure [%.6g, %.6g], bounds [%.6g, %.6g]", toString(e.status),
+                e.constraint.c_str(), e.t0, e.t1, e.enclosure.lower(), e.enclosure.upper(), e.lo, e.hi);
+    if (e.status == Status::violated && e.interval >= 0) std::printf(", witness t = %.5f value %.6g", e.witness_time, e.witness_value);
+    std::printf("\n");
+  }
+  return c.exitCode();
+}
+
+int evaluateCommand(const std::string& problem_path, const std::string& method, int order, const std::string& remainder,
+                    const std::string& solution, int grid_points, int depth, int threads, int repeat) {
+  const Problem problem = Problem::load(problem_path);
+  EvaluateOptions o;
+  o.method = method.empty() ? problem.spec().evaluation.method : parseMethod(method);
+  o.order = order > 0 ? order : problem.spec().evaluation.order;
+  if (o.order != 5 && o.order != 10) throw std::invalid_argument("--order: expected 5 or 10");
+  o.remainder = remainder.empty() ? problem.spec().evaluation.remainder : parseRemainder(remainder);
+  o.grid_points = grid_points > 0 ? grid_points : problem.spec().evaluation.grid_points;
+  o.interval_depth = depth >= 0 ? depth : problem.spec().evaluation.interval_depth;
+  o.threads = threads >= 0 ? threads : problem.spec().evaluation.threads;
+  Eigen::VectorXd x = problem.initialGuess();
+  if (!solution.empty()) {
+    const SolutionFile s = readSolution(solution);
+    x = problem.decisionVector(s.control_points, s.duration);
+  }
+  Evaluation ev;
+  std::vector<double> times;
+  for (int k = 0; k < std::max(1, repeat); ++k) {
+    ev = evaluate(problem, x, o);
+    times.push_back(ev.seconds);
+  }
+  std::sort(times.begin(), times.end());
+  std::printf("%-44s %14s %14s %12s\n", "constraint", "lower", "upper", "worst margin");
+  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& enc : ev.enclosures) {
+      lo = std::min(lo, enc[r].lower());
+      hi = std::max(hi, enc[r].upper());
+    }
+    std::printf("%-44s %14.6g %14.6g %12.4g\n", problem.rows()[r].name.c_str(), lo, hi, ev.worst_margin[r]);
+  }
+  for (std::size_t i = 0; i < problem.instantRows().size(); ++i) {
+    std::printf("%-44s %14.6g %14s %12.4g\n", problem.instantRows()[i].name.c_str(), ev.instant_values[i], "", ev.instant_margin[i]);
+  }
+  std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n", toString(o.method), o.order,
+              toString(o.remainder), problem.numIntervals(), 1e3 * times[times.size() / 2], times.size());
+  return 0;
+}
+
+int plotCommand(const std::string& dir, const std::string& out) {
+  const fs::path script = fs::path(SIPLINE_TOOLS_DIR) / "plot.py";
+  if (!fs::exists(script)) throw std::invalid_argument("plot: script " + script.string() + " not found");
+  const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" + (out.empty() ? "" : " --out '" + out + "'");
+  const int rc = std::system(cmd.c_str());
+  return rc == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sipline — robot motions whose constraints hold at every instant (B-splines + Taylor models)"};
+  app.require_subcommand(1);
+
+  std::string problem, out_dir = "out", method, remainder, solution, progress = "text", out, problem_override;
+  int order = 0, grid_points = 0, threads = -1, depth = -1, repeat = 1, samples = 401;
+  bool no_certify = false;
+
+  auto* plan_cmd = app.add_subcommand("plan", "solve the problem, certify the result, write solution/certificate/trajectory");
+  plan_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
+  plan_cmd->add_option("--out", out_dir, "output directory")->capture_default_str();
+  plan_cmd->add_option("--method", method, "constraint evaluation: taylor (default) or grid");
+  plan_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
+  plan_cmd->add_option("--remainder", remainder, "none or rigorous");
+  plan_cmd->add_option("--grid-points", grid_points, "instants of the grid method");
+  plan_cmd->add_option("--threads", threads, "threads (0: all cores)");
+  plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
+      ->check(CLI::IsMember({"text", "quiet", "json"}));
+  plan_cmd->add_flag("--no-certify", no_certify, "skip the certification");
+  plan_cmd->add_option("--samples", samples, "instants in trajectory.csv")->capture_default_str();
+
+  auto* cert_cmd = app.add_subcommand("certify", "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided)");
+  cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
+  cert_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
+  cert_cmd->add_option("--out", out, "certificate file (default: certificate.json next to the solution)");
+  cert_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
+  cert_cmd->add_option("--max-depth", depth, "bisection depth for undecided intervals");
+  cert_cmd->add_option("--threads", threads, "threads (0: all cores)");
+
+  auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
+  eval_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
+  eval_cmd->add_option("--method", method, "taylor, grid or interval");
+  eval_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
+  eval_cmd->add_option("--remainder", remainder, "none or rigorous");
+  eval_cmd->add_option("--solution", solution, "evaluate at this solution (default: the initial guess)")->check(CLI::ExistingFile);
+  eval_cmd->add_option("--grid-points", grid_points, "instants of the grid method");
+  eval_cmd->add_option("--depth", depth, "bisection depth of the interval method");
+  eval_cmd->add_option("--threads", threads, "threads (0: all cores)");
+  eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")->capture_default_str();
+
+  auto* plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
+  plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")->required()->check(CLI::ExistingDirectory);
+  plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInput;
+  }
+  try {
+    if (*plan_cmd) return planCommand(problem, out_dir, method, order, remainder, grid_points, threads, progress, no_certify, samples);
+    if (*cert_cmd) return certifyCommand(solution, problem_override, out, order, depth, threads < 0 ? 0 : threads);
+    if (*eval_cmd) return evaluateCommand(problem, method, order, remainder, solution, grid_points, depth, threads, repeat);
+    if (*plot_cmd) return plotCommand(out_dir, out);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sipline: error: %s\n", e.what());
+    return kExitInput;
+  } catch (const std::domain_error& e) {
+    std::fprintf(stderr, "sipline: error: %s\n", e.what());
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sipline: error: %s\n", e.what());
+    return kExitInput;
+  }
+  return kExitInput;
+}

@@ -1,0 +1,144 @@
+// Problem files: every error names the file, line and key; defaults and values are read right.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sipline/sip/problem_spec.hpp>
+
+namespace {
+
+using sipline::sip::parseProblem;
+using ::testing::HasSubstr;
+
+const char* kMinimal = R"(robot:
+  urdf: robot.urdf
+  root: base
+)";
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseProblem(yaml, "p.yaml", "/tmp");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProblemSpec, MinimalFileGetsDefaults) {
+  const auto p = parseProblem(kMinimal, "p.yaml", "/data");
+  EXPECT_EQ(p.robot.urdf, "/data/robot.urdf");
+  EXPECT_EQ(p.robot.root_link, "base");
+  EXPECT_EQ(p.spline.order, 5);
+  EXPECT_EQ(p.spline.control_points, 14);
+  EXPECT_EQ(p.evaluation.order, 10);
+  EXPECT_EQ(p.evaluation.remainder, sipline::sip::Remainder::rigorous);
+  EXPECT_TRUE(p.boundary.rest_at_start);
+  EXPECT_FALSE(p.constraints.contact.enabled);
+  EXPECT_EQ(p.text, kMinimal);
+}
+
+TEST(ProblemSpec, ReadsEverySection) {
+  const std::string yaml = std::string(kMinimal) + R"(spline: {order: 4, control_points: 9}
+duration: {min: 1, max: 2, initial: 1.5}
+boundary:
+  start_posture: {j1: 0.25}
+  fix_start_posture: false
+constraints:
+  joint_limits: {acceleration: 12}
+  torque_limits: {scale: 0.5, limits: {j1: 30}}
+  torque_change: {joints: [j1], max: 100}
+  contact: {frame: sole, friction: 0.5, zmp_x: [-0.1, 0.2]}
+  hold_pose: [{frame: hand, position_tolerance: 0.01}]
+  frame_box: [{frame: foot, min: [-1, -1, 0], max: [1, 1, 1]}]
+  at_instants: [{frame: foot, at: 0.5, velocity: [0.5, free, null]}]
+objective: {type: torque_squared, weight: 2}
+evaluation: {method: grid, order: 5, remainder: none, grid_points: 20}
+solver: {max_outer_iterations: 3}
+certification: {max_depth: 2}
+)";
+  const auto p = parseProblem(yaml, "p.yaml", ".");
+  EXPECT_EQ(p.spline.order, 4);
+  EXPECT_DOUBLE_EQ(p.duration.initial, 1.5);
+  EXPECT_DOUBLE_EQ(p.boundary.start_posture.at("j1"), 0.25);
+  EXPECT_FALSE(p.boundary.fix_start_posture);
+  EXPECT_DOUBLE_EQ(p.constraints.joint_limits.acceleration, 12.0);
+  EXPECT_DOUBLE_EQ(p.constraints.torque_limits.override_limits.at("j1"), 30.0);
+  EXPECT_EQ(p.constraints.torque_change.joints.size(), 1u);
+  EXPECT_DOUBLE_EQ(p.constraints.contact.zmp_x_max, 0.2);
+  ASSERT_EQ(p.constraints.at_instants.size(), 1u);
+  const auto& v = *p.constraints.at_instants[0].velocity;
+  EXPECT_DOUBLE_EQ(v[0], 0.5);
+  EXPECT_TRUE(std::isnan(v[1]));
+  EXPECT_TRUE(std::isnan(v[2]));
+  EXPECT_EQ(p.objective.type, sipline::sip::ObjectiveType::torque_squared);
+  EXPECT_EQ(p.evaluation.method, sipline::sip::EvaluationMethod::grid);
+  EXPECT_EQ(p.solver.max_outer_iterations, 3);
+  EXPECT_EQ(p.certification.max_depth, 2);
+}
+
+TEST(ProblemSpec, UnknownTopLevelKeyNamesKeyAndLine) {
+  const std::string e = errorOf(std::string(kMinimal) + "frobnicate: 3\n");
+  EXPECT_THAT(e, HasSubstr("p.yaml:4:1"));
+  EXPECT_THAT(e, HasSubstr("'frobnicate'"));
+  EXPECT_THAT(e, HasSubstr("unknown key"));
+}
+
+TEST(ProblemSpec, UnknownNestedKey) {
+  const std::string e = errorOf(std::string(kMinimal) + "constraints:\n  contact:\n    frame: s\n    frictoin: 0.3\n");
+  EXPECT_THAT(e, HasSubstr("constraints.contact.frictoin"));
+  EXPECT_THAT(e, HasSubstr(":7:"));
+}
+
+TEST(ProblemSpec, MissingRequiredKey) {
+  EXPECT_THAT(errorOf("robot:\n  urdf: a.urdf\n"), HasSubstr("robot.root"));
+  EXPECT_THAT(errorOf("spline: {order: 5}\n"), HasSubstr("'robot'"));
+}
+
+TEST(ProblemSpec, WrongTypes) {
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: five}\n"), HasSubstr("expected an integer"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: [1]}\n"), HasSubstr("expected a number"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {rest_at_start: maybe}\n"), HasSubstr("expected true or false"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"), HasSubstr("expected a list"));
+}
+
+TEST(ProblemSpec, NaNAndOutOfRangeValues) {
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: .nan}\n"), HasSubstr("NaN"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: -1}\n"), HasSubstr("outside"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: 3, max: 2}\n"), HasSubstr("min <= max"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: 5, control_points: 3}\n"), HasSubstr("at least"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {order: 7}\n"), HasSubstr("5 and 10"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {contact: {frame: s, zmp_x: [0.1, -0.1]}}\n"),
+              HasSubstr("min < max"));
+}
+
+TEST(ProblemSpec, BadEnumValueListsChoices) {
+  const std::string e = errorOf(std::string(kMinimal) + "evaluation: {method: magic}\n");
+  EXPECT_THAT(e, HasSubstr("'magic'"));
+  EXPECT_THAT(e, HasSubstr("taylor, grid, interval"));
+}
+
+TEST(ProblemSpec, DecreasingKnots) {
+  const std::string e = errorOf(std::string(kMinimal) + "spline: {order: 2, control_points: 3, knots: [0, 0, 0.6, 0.4, 1]}\n");
+  EXPECT_THAT(e, HasSubstr("non-decreasing"));
+}
+
+TEST(ProblemSpec, MalformedYaml) {
+  const std::string e = errorOf("robot: [unclosed\n");
+  EXPECT_THAT(e, HasSubstr("malformed YAML"));
+  EXPECT_THAT(e, HasSubstr("p.yaml:"));
+}
+
+TEST(ProblemSpec, MissingFile) {
+  try {
+    sipline::sip::loadProblem("/nonexistent/problem.yaml");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("/nonexistent/problem.yaml"));
+  }
+}
+
+TEST(ProblemSpec, InstantNeedsPositionOrVelocity) {
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {at_instants: [{frame: f, at: 0.5}]}\n"),
+              HasSubstr("'position' or 'velocity'"));
+}
+
+}  // namespace
