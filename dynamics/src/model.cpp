@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sipline/dynamics/contact.hpp"
+#include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
 
 namespace sipline {
@@ -115,6 +116,35 @@ Eigen::VectorXd Model::effortLimits() const {
 }
 
 namespace detail {
+
+unsigned omegaSquareUse(const Model& model, int body) {
+  unsigned use = 0;
+  const auto useFor = [&use](const Eigen::Vector3d& r) {  // Q r
+    if (r.x() != 0.0) use |= kSxx | kXy | kXz;
+    if (r.y() != 0.0) use |= kXy | kSyy | kYz;
+    if (r.z() != 0.0) use |= kXz | kYz | kSzz;
+  };
+  const Inertia& inertia = model.body(body).inertia;
+  if (inertia.mass != 0.0) {
+    useFor(inertia.com);
+    // w x (I w), see addGyroscopic.
+    const Eigen::Matrix3d& i = inertia.rotational;
+    if (i(2, 2) != i(1, 1)) use |= kYz;
+    if (i(0, 0) != i(2, 2)) use |= kXz;
+    if (i(1, 1) != i(0, 0)) use |= kXy;
+    if (i(0, 1) != 0.0) use |= kXz | kYz | kSyy | kSxx;
+    if (i(0, 2) != 0.0) use |= kXy | kYz | kSxx | kSzz;
+    if (i(1, 2) != 0.0) use |= kXy | kXz | kSzz | kSyy;
+  }
+  for (const Joint& j : model.joints()) {
+    if (j.parent_body == body) useFor(j.placement.translation);
+  }
+  if (model.body(body).joint >= 0 &&
+      model.joint(model.body(body).joint).type == JointType::prismatic) {
+    use |= kXz | kYz | kSzz;
+  }
+  return use;
+}
 
 void throwSizeError(const char* function, const char* argument, Eigen::Index rows,
                     Eigen::Index cols, Eigen::Index expected) {

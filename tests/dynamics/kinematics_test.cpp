@@ -145,6 +145,8 @@ TEST(Kinematics, FrameVelocityAndAccelerationMatchFiniteDifferences) {
        std::vector<std::pair<std::string, std::string>>{{modelPath("hrp2_like.urdf"), "r_sole"},
                                                         {dataPath("branchy.urdf"), "foot"},
                                                         {dataPath("branchy.urdf"), ""},
+                                                        {dataPath("sparse_chain.urdf"), ""},
+                                                        {dataPath("sparse_chain.urdf"), "l7"},
                                                         {modelPath("arm7.urdf"), ""}}) {
     const Model model = Model::fromUrdf(file, root);
     const Trajectory traj = Trajectory::random(model, 3);

@@ -188,7 +188,10 @@ TEST(Rnea, PowerBalanceWithFixedRoot) {
                                                         {modelPath("planar_2link.urdf"), ""},
                                                         {dataPath("branchy.urdf"), ""},
                                                         {dataPath("branchy.urdf"), "foot"},
-                                                        {dataPath("branchy.urdf"), "tool"}}) {
+                                                        {dataPath("branchy.urdf"), "tool"},
+                                                        {dataPath("sparse_chain.urdf"), ""},
+                                                        {dataPath("sparse_chain.urdf"), "l7"},
+                                                        {dataPath("sparse_chain.urdf"), "l3"}}) {
     const Model model = Model::fromUrdf(file, root);
     const Trajectory traj = Trajectory::random(model, 2);
     Data<double> data(model);

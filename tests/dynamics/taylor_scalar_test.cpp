@@ -99,6 +99,7 @@ struct ModelCase {
 const std::vector<ModelCase>& cases() {
   static const std::vector<ModelCase> c = {{modelPath("hrp2_like.urdf"), "r_sole"},
                                            {dataPath("branchy.urdf"), "foot"},
+                                           {dataPath("sparse_chain.urdf"), "l7"},
                                            {modelPath("arm7.urdf"), ""}};
   return c;
 }

@@ -48,6 +48,7 @@ struct Data {
     std::vector<Vector3<Scalar>> acc;            // classical acceleration of the origin - gravity
     std::vector<Vector3<Scalar>> force, moment;  // wrench from the parent, body axes, at origin
     std::vector<detail::OmegaSquare<Scalar>> omega_square;  // Q(w) of each body
+    std::vector<unsigned> omega_square_use;                 // the entries of Q each body reads
     VectorX<Scalar> q, v, a;                                // inputs built by rneaDerivative
     Vector3<Scalar> scratch;
   } workspace;
@@ -82,6 +83,10 @@ Data<Scalar>::Data(const Model& model)
   workspace.moment.assign(num_bodies, zero3);
   workspace.omega_square.assign(num_bodies,
                                 detail::OmegaSquare<Scalar>{zero, zero, zero, zero, zero, zero});
+  workspace.omega_square_use.assign(num_bodies, detail::kAllEntries);
+  for (int b = 1; b < num_bodies; ++b) {
+    workspace.omega_square_use[b] = detail::omegaSquareUse(model, b);
+  }
   workspace.scratch = zero3;
   workspace.q = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.v = VectorX<Scalar>::Constant(num_joints, zero);

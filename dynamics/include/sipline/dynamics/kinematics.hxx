@@ -113,7 +113,7 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     Motion<S>& ma = data.body_accelerations[i];
     const Motion<S>& pa = data.body_accelerations[p];
     OmegaSquare<S>& wsq = ws.omega_square[i];
-    setOmegaSquare(wsq, w);  // for the children, and prismatic joints
+    setOmegaSquare(wsq, w, ws.omega_square_use[i]);  // for the children, and prismatic joints
     if (p == 0) {
       if (revolute) {
         ma.angular = Vector3<S>(S(0.0), S(0.0), aj);

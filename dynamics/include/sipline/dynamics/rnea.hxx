@@ -83,9 +83,9 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
         dw.y() -= w.x() * v(j);
         dw.z() += a(j);
         rotateZTransposed(acc, c, s);
-        setOmegaSquare(wsq, w);
+        setOmegaSquare(wsq, w, ws.omega_square_use[i]);
       } else {
-        setOmegaSquare(wsq, w);
+        setOmegaSquare(wsq, w, ws.omega_square_use[i]);
         // The origin slides by q along z: + w' x z q + w x (w x z q) + 2 w x z q' + z q''.
         const S two_v = 2.0 * v(j);
         S kx = dw.y();

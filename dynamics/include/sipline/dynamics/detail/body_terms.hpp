@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sipline/dynamics/detail/inplace.hpp"
+#include "sipline/dynamics/fwd.hpp"
 #include "sipline/dynamics/spatial.hpp"
 
 namespace sipline::detail {
@@ -35,6 +36,56 @@ inline void setOmegaSquare(OmegaSquare<S>& q, const Vector3<S>& w) {
   q.xy = w.x() * w.y();
   q.xz = w.x() * w.z();
   q.yz = w.y() * w.z();
+}
+
+// Which entries of Q a body's algorithms read (a bit mask): the model fixes it, see
+// omegaSquareUse. Entries not read are set to 0 without computing them.
+enum OmegaSquareEntry : unsigned {
+  kSxx = 1u,
+  kSyy = 2u,
+  kSzz = 4u,
+  kXy = 8u,
+  kXz = 16u,
+  kYz = 32u,
+  kAllEntries = 63u
+};
+
+// The entries of Q(w_b) that rnea and forwardKinematics read for body b > 0: those multiplied
+// by a non-zero coefficient in Q h (h = m c), in Q t for the joint offsets t of b's children, in
+// w x (I w), and in the prismatic terms of b's own joint. (Defined in model.cpp.)
+unsigned omegaSquareUse(const Model& model, int body);
+
+template <class S>
+inline void setOmegaSquare(OmegaSquare<S>& q, const Vector3<S>& w, unsigned use) {
+  if (use == kAllEntries) {
+    setOmegaSquare(q, w);
+    return;
+  }
+  S x2(0.0), y2(0.0), z2(0.0);
+  if (use & (kSyy | kSzz)) x2 = w.x() * w.x();
+  if (use & (kSxx | kSzz)) y2 = w.y() * w.y();
+  if (use & (kSxx | kSyy)) z2 = w.z() * w.z();
+  if (use & kSxx) {
+    q.sxx = y2;
+    q.sxx += z2;
+  } else {
+    q.sxx = S(0.0);
+  }
+  if (use & kSyy) {
+    q.syy = x2;
+    q.syy += z2;
+  } else {
+    q.syy = S(0.0);
+  }
+  if (use & kSzz) {
+    q.szz = std::move(x2);
+    q.szz += y2;
+  } else {
+    q.szz = S(0.0);
+  }
+  q.xy = (use & kXy) ? S(w.x() * w.y()) : S(0.0);
+  q.xz = (use & kXz) ? S(w.x() * w.z()) : S(0.0);
+  q.yz = (use & kYz) ? S(w.y() * w.z()) : S(0.0);
 }
 
 // Q(w) for w = (0, 0, wz): one product.
