@@ -132,12 +132,12 @@ TEST(SpanModels, BasisIsSharedAndSumsToOne) {
   const SpanBasis<10> basis(s, 3, 2.0);
   EXPECT_EQ(basis.firstControlPoint(), 3);
   EXPECT_EQ(basis.basis(0).size(), 5u);
-  // sum_i B_i = 1, sum_i B'_i = 0, sum_i B''_i = 0.
-  for (int d = 0; d <= 2; ++d) {
+  // sum_i B_i = 1, and the sums of the derivative bases vanish.
+  for (int d = 0; d <= SpanBasis<10>::kMaxDerivative; ++d) {
     TaylorModel<10> sum = TaylorModel<10>::constant(0.0, basis.time());
     for (const auto& b : basis.basis(d)) sum += b;
     EXPECT_TRUE(contains(sum.bound(), d == 0 ? 1.0 : 0.0));
-    EXPECT_LT(width(sum.bound()), 1e-11);
+    EXPECT_LT(width(sum.bound()), 1e-12 * std::pow(25.0, d));  // basis scale (K / (du T))^d
   }
   SpanModels<10> out;
   basis.evaluate(s.controlPoints(), &out);
@@ -147,8 +147,34 @@ TEST(SpanModels, BasisIsSharedAndSumsToOne) {
     EXPECT_EQ(q.coefficients(), out.q[j].coefficients());
     EXPECT_EQ(q.remainder(), out.q[j].remainder());
   }
-  EXPECT_THROW(basis.basis(3), std::invalid_argument);
+  EXPECT_THROW(basis.basis(SpanBasis<10>::kMaxDerivative + 1), std::invalid_argument);
+  EXPECT_THROW(basis.basis(-1), std::invalid_argument);
   EXPECT_THROW(basis.combine(0, s.controlPoints(), 30), std::invalid_argument);
+}
+
+TEST(SpanModels, HigherDerivativeBasesContainTheSpline) {
+  // combine(d, ...) for every d up to kMaxDerivative against MPFR, on sub-intervals.
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const BSpline s = test::randomSpline(rng, 5, 14, 2, false);
+  const double total = 2.3;
+  for (int j = 0; j < s.numSpans(); ++j) {
+    const auto [ta, tb] = s.spanTimeInterval(j, total);
+    const Interval sub(ta + 0.25 * (tb - ta), tb - 0.25 * (tb - ta));
+    const SpanBasis<7> basis(s, j, total, sub);
+    for (int d = 0; d <= SpanBasis<7>::kMaxDerivative; ++d) {
+      for (int joint = 0; joint < 2; ++joint) {
+        const auto model = basis.combine(d, s.controlPoints(), joint);
+        for (int it = 0; it < 30; ++it) {
+          const double t = sub.lower() + (sub.upper() - sub.lower()) * unit(rng);
+          Mp ref = test::mpEvaluate(s, joint, Mp(t) / Mp(total), d);
+          for (int l = 0; l < d; ++l) ref = ref / Mp(total);
+          const Interval enc = model.evaluate(t);
+          EXPECT_TRUE(test::insideMp(ref, enc.lower(), enc.upper())) << "d=" << d << " t=" << t;
+        }
+      }
+    }
+  }
 }
 
 TEST(SpanModels, LowOrderSplines) {

@@ -75,7 +75,7 @@ class SpanBasis {
   const Interval& time() const noexcept { return time_; }
 
   // The K models d^d/dt^d N_{f+i,K}(t / T), i = 0 .. K-1, on the time domain (units 1/s^d).
-  // derivative_order in [0, 2], else std::invalid_argument.
+  // derivative_order in [0, kMaxDerivative], else std::invalid_argument.
   const std::vector<Model>& basis(int derivative_order) const;
 
   // sum_i p(joint, f + i) basis(derivative_order)[i]: the d-th time derivative of one joint's
