@@ -14,6 +14,11 @@ namespace sipline {
 // n = model.numJoints(), b = model.numBodies() = n + 1, f = model.numFrames(). Each member says
 // which algorithm fills it; the others leave it alone. Index 0 of the body arrays is the root
 // body (fixed: identity placement, zero velocity and acceleration).
+//
+// Threads: the algorithms only read the Model, so one Model can serve many threads, each with
+// its own Data. A Data must be used with a model of the same shape (checked: invalid_argument).
+// Scalar needs a constructor from double; Eigen needs its NumTraits (ceres/jet.h and
+// sipline/taylor.hpp provide them; dual.hpp for Dual).
 template <class Scalar>
 struct Data {
   explicit Data(const Model& model);
