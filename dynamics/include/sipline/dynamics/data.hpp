@@ -17,8 +17,9 @@ namespace sipline {
 //
 // Threads: the algorithms only read the Model, so one Model can serve many threads, each with
 // its own Data. A Data must be used with a model of the same shape (checked: invalid_argument).
-// Scalar needs a constructor from double; Eigen needs its NumTraits (ceres/jet.h and
-// sipline/taylor.hpp provide them; dual.hpp for Dual).
+// Scalar requirements: construction from double; binary + - *, unary -, += -= *= with Scalar;
+// * and / by double on either side; sin and cos, or sincos(x, &s, &c), found by ADL; Eigen's
+// NumTraits (ceres/jet.h and sipline/taylor.hpp provide them; dual.hpp does for Dual).
 template <class Scalar>
 struct Data {
   explicit Data(const Model& model);

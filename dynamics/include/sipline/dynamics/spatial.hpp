@@ -2,14 +2,15 @@
 // inertias as small structs on Eigen fixed-size matrices, and the mixed constant/variable
 // products that the algorithms are built from.
 //
-// Scalar genericity. The templates here work for any Scalar that has + - *, products and
-// quotients with double, and a constructor from double: double, ceres::Jet, sipline::Interval,
-// sipline::TaylorModel<N> and sipline::Dual<...> of those. Nothing branches on a Scalar's value.
-// Eigen expressions never mix double and Scalar: a constant (double) matrix applied to a Scalar
-// vector is written out by hand (detail::constMul and friends), so it costs double x Scalar
-// products only. For Scalars other than plain floating point, zero coefficients are skipped and
-// coefficients +-1 cost an addition: the constant rotations of URDF models are mostly 0 and +-1,
-// and a TaylorModel product with a double costs about as much as an addition.
+// Scalar genericity. The templates here work for any Scalar that has + - * (and the compound
+// assignments), products and quotients with double, and a constructor from double: double,
+// ceres::Jet, sipline::Interval, sipline::TaylorModel<N> and sipline::Dual<...> of those. Nothing
+// branches on a Scalar's value. Eigen expressions never mix double and Scalar: a constant (double)
+// matrix applied to a Scalar vector is written out by hand (detail::constMul and friends), so it
+// costs double x Scalar products only. For Scalars other than plain floating point, zero
+// coefficients are skipped and coefficients +-1 cost an addition: the constant rotations of URDF
+// models are mostly 0 and +-1, and a TaylorModel product with a double costs about as much as an
+// addition.
 #pragma once
 
 #include <Eigen/Core>
