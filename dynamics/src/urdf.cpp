@@ -12,6 +12,7 @@
 // relative placement of the two links in both orientations. Prismatic joints likewise.
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -344,8 +345,16 @@ Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
     if (messages.empty()) messages = handler.messages();
   }
   if (!parsed) {
-    fail(source,
-         "urdfdom could not parse the URDF" + (messages.empty() ? std::string() : ": " + messages));
+    // Locate XML syntax errors (urdfdom reports the message without the position).
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    std::string where;
+    if (doc.Error()) {
+      where = " (XML error at line " + std::to_string(doc.ErrorRow()) + ", column " +
+              std::to_string(doc.ErrorCol()) + ": " + doc.ErrorDesc() + ")";
+    }
+    fail(source, "urdfdom could not parse the URDF" +
+                     (messages.empty() ? std::string() : ": " + messages) + where);
   }
   return ModelBuilder(*parsed, source).build(root_link);
 }

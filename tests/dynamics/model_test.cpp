@@ -244,7 +244,7 @@ TEST(ModelErrors, MalformedXmlString) {
 
 TEST(ModelErrors, MalformedXmlFile) {
   expectInvalid([] { Model::fromUrdf(dataPath("malformed.urdf")); },
-                {dataPath("malformed.urdf"), "could not parse"});
+                {dataPath("malformed.urdf"), "could not parse", "line 6"});
 }
 
 TEST(ModelErrors, UnknownRootLink) {
