@@ -158,6 +158,25 @@ TEST(TaylorScalar, Order10TruncationEnclosesPointResults) {
   checkTaylorEnclosures<10, RemainderMode::truncation>(0.5, 0.6);
 }
 
+// One Data serves every time interval: nothing of a previous domain is read again.
+TEST(TaylorScalar, DataIsReusableAcrossDomains) {
+  using TM = TaylorModel<6, RemainderMode::rigorous>;
+  for (const ModelCase& mc : cases()) {
+    const Model model = Model::fromUrdf(mc.file, mc.root);
+    const SineTrajectory traj(model, 3);
+    Data<TM> data(model);
+    Data<Dual<TM>> dual(model);
+    for (const Interval& span : {Interval(0.0, 0.1), Interval(0.1, 0.2), Interval(0.7, 0.75)}) {
+      const TM t = TM::identity(span);
+      EXPECT_NO_THROW({
+        outputs<TM>(model, data, traj.at(t, 0), traj.at(t, 1), traj.at(t, 2));
+        rneaDerivative(model, dual, traj.at(t, 0), traj.at(t, 1), traj.at(t, 2), traj.at(t, 3));
+      }) << mc.file;
+      EXPECT_EQ(data.tau(0).domain(), TimeDomain(span));
+    }
+  }
+}
+
 // Without a remainder the polynomial is only an approximation: check that it is a close one.
 TEST(TaylorScalar, Order10PolynomialApproximatesPointResults) {
   using TM = TaylorModel<10, RemainderMode::none>;
