@@ -15,7 +15,7 @@ template void rneaImpl<double>(const Model&, Data<double>&,
 template void forwardKinematicsImpl<double>(const Model&, Data<double>&,
                                             const Eigen::Ref<const VectorX<double>>&,
                                             const Eigen::Ref<const VectorX<double>>*,
-                                            const Eigen::Ref<const VectorX<double>>*);
+                                            const Eigen::Ref<const VectorX<double>>*, bool);
 }  // namespace detail
 
 }  // namespace sipline

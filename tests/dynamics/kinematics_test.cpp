@@ -198,6 +198,28 @@ TEST(Kinematics, CenterOfMassDerivativesMatchFiniteDifferences) {
   }
 }
 
+// Placements from the sines and cosines an rneaDerivative already computed are the placements.
+TEST(Kinematics, ForwardKinematicsWithGivenSinCos) {
+  const Model model = Model::fromUrdf(dataPath("branchy.urdf"), "foot");  // has prismatic joints
+  const Trajectory traj = Trajectory::random(model, 4);
+  Data<Dual<double>> dual(model);
+  rneaDerivative(model, dual, traj.q(0.2), traj.v(0.2), traj.a(0.2), traj.jerk(0.2));
+  Eigen::VectorXd s(model.nq()), c(model.nq());
+  for (int j = 0; j < model.nq(); ++j) {
+    s(j) = dual.workspace.sin_q[j].value;  // entries of prismatic joints are ignored
+    c(j) = dual.workspace.cos_q[j].value;
+  }
+  Data<double> given(model), computed(model);
+  forwardKinematicsWithSinCos(model, given, traj.q(0.2), s, c);
+  forwardKinematics(model, computed, traj.q(0.2));
+  for (int b = 0; b < model.numBodies(); ++b) {
+    EXPECT_EQ(given.body_placements[b].rotation, computed.body_placements[b].rotation);
+    EXPECT_EQ(given.body_placements[b].translation, computed.body_placements[b].translation);
+  }
+  EXPECT_THROW(forwardKinematicsWithSinCos(model, given, traj.q(0.2), s.head(2), c),
+               std::invalid_argument);
+}
+
 TEST(Kinematics, WrongSizesAreRejected) {
   const Model model = Model::fromUrdf(modelPath("arm7.urdf"));
   Data<double> data(model);

@@ -28,6 +28,17 @@ template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
 void forwardKinematics(const Model& model, Data<Scalar>& data, const Eigen::MatrixBase<DerivedQ>& q,
                        const Eigen::MatrixBase<DerivedV>& v, const Eigen::MatrixBase<DerivedA>& a);
 
+// forwardKinematics(model, data, q) with sin q_j and cos q_j given (entries of prismatic joints
+// are ignored), e.g. those an rnea or rneaDerivative computed for the same q
+// (data.workspace.sin_q / cos_q, or their .value for a Dual): saves one sin/cos pair per joint,
+// the dearest operation for Taylor models. Precondition (not checked): they are sin and cos of
+// q. Throws std::invalid_argument on wrong sizes.
+template <class Scalar, class DerivedQ, class DerivedS, class DerivedC>
+void forwardKinematicsWithSinCos(const Model& model, Data<Scalar>& data,
+                                 const Eigen::MatrixBase<DerivedQ>& q,
+                                 const Eigen::MatrixBase<DerivedS>& sin_q,
+                                 const Eigen::MatrixBase<DerivedC>& cos_q);
+
 // data.frame_placements[f] = placement of frame f in the root frame, for every frame, from the
 // body placements of the last forwardKinematics.
 template <class Scalar>
@@ -50,17 +61,18 @@ template <class Scalar>
 Motion<Scalar> frameAcceleration(const Model& model, const Data<Scalar>& data, int frame);
 
 namespace detail {
-// The algorithm proper: v and a may be null (placements only, or placements and velocities).
+// The algorithm proper: v and a may be null (placements only, or placements and velocities);
+// with sincos_given, data.workspace.sin_q / cos_q already hold sin q and cos q.
 template <class Scalar>
 void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
                            const Eigen::Ref<const VectorX<Scalar>>& q,
                            const Eigen::Ref<const VectorX<Scalar>>* v,
-                           const Eigen::Ref<const VectorX<Scalar>>* a);
+                           const Eigen::Ref<const VectorX<Scalar>>* a, bool sincos_given = false);
 
 extern template void forwardKinematicsImpl<double>(const Model&, Data<double>&,
                                                    const Eigen::Ref<const VectorX<double>>&,
                                                    const Eigen::Ref<const VectorX<double>>*,
-                                                   const Eigen::Ref<const VectorX<double>>*);
+                                                   const Eigen::Ref<const VectorX<double>>*, bool);
 }  // namespace detail
 
 }  // namespace sipline

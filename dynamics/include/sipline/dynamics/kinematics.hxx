@@ -17,7 +17,7 @@ template <class Scalar>
 void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
                            const Eigen::Ref<const VectorX<Scalar>>& q,
                            const Eigen::Ref<const VectorX<Scalar>>* v,
-                           const Eigen::Ref<const VectorX<Scalar>>* a) {
+                           const Eigen::Ref<const VectorX<Scalar>>* a, bool sincos_given) {
   using S = Scalar;
   auto& ws = data.workspace;
   Vector3<S>& point = ws.scratch;
@@ -32,7 +32,7 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     Placement<S>& om = data.body_placements[i];
     const Placement<S>& op = data.body_placements[p];
     const bool revolute = joint.type == JointType::revolute;
-    if (revolute) sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
+    if (revolute && !sincos_given) sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
     const S& s = ws.sin_q[j];
     const S& c = ws.cos_q[j];
 
@@ -198,6 +198,28 @@ void forwardKinematics(const Model& model, Data<Scalar>& data, const Eigen::Matr
   const Eigen::Ref<const VectorX<Scalar>> vr(v);
   const Eigen::Ref<const VectorX<Scalar>> ar(a);
   detail::forwardKinematicsImpl<Scalar>(model, data, qr, &vr, &ar);
+}
+
+template <class Scalar, class DerivedQ, class DerivedS, class DerivedC>
+void forwardKinematicsWithSinCos(const Model& model, Data<Scalar>& data,
+                                 const Eigen::MatrixBase<DerivedQ>& q,
+                                 const Eigen::MatrixBase<DerivedS>& sin_q,
+                                 const Eigen::MatrixBase<DerivedC>& cos_q) {
+  static_assert(std::is_same_v<typename DerivedQ::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedS::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedC::Scalar, Scalar>,
+                "forwardKinematicsWithSinCos: q, sin_q, cos_q must have the Data's Scalar type");
+  detail::checkData("sipline::forwardKinematicsWithSinCos", model, data);
+  detail::checkVector("sipline::forwardKinematicsWithSinCos", "q", q, model.nq());
+  detail::checkVector("sipline::forwardKinematicsWithSinCos", "sin_q", sin_q, model.nq());
+  detail::checkVector("sipline::forwardKinematicsWithSinCos", "cos_q", cos_q, model.nq());
+  for (int j = 0; j < model.nq(); ++j) {
+    if (model.joints()[j].type != JointType::revolute) continue;
+    data.workspace.sin_q[j] = sin_q(j);
+    data.workspace.cos_q[j] = cos_q(j);
+  }
+  const Eigen::Ref<const VectorX<Scalar>> qr(q);
+  detail::forwardKinematicsImpl<Scalar>(model, data, qr, nullptr, nullptr, true);
 }
 
 template <class Scalar>
