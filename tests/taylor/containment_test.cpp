@@ -191,6 +191,7 @@ void checkEveryOperation() {
   Containment evaluate_check("rigorous");
   Containment bound_check("rigorous (bound)");
   Containment derivative_check("rigorous (derivative)");
+  Containment residual_check("rigorous (exact residual)");
   std::array<long long, kOpCount> points{}, skips{};
   long long integrals = 0;
 
@@ -245,10 +246,12 @@ void checkEveryOperation() {
               return s.str();
             };
             evaluate_check.check(evaluate(r, ts[i]), truth, what);
+            checkModelResidual(residual_check, r, ts[i], truth, what);
             bound_check.check(b, truth, what);
             if (check_derivative) {
-              derivative_check.check(evaluate(dr, ts[i]), polynomialDerivative(r, ts[i]),
-                                     [&] { return "derivative of " + what(); });
+              const Mp dp = polynomialDerivative(r, ts[i]);
+              derivative_check.check(evaluate(dr, ts[i]), dp, [&] { return "derivative of " + what(); });
+              checkModelResidual(residual_check, dr, ts[i], dp, [&] { return "derivative of " + what(); });
             }
             ++points[static_cast<std::size_t>(k)];
           }
@@ -277,6 +280,7 @@ void checkEveryOperation() {
   EXPECT_EQ(evaluate_check.misses(), 0);
   EXPECT_EQ(bound_check.misses(), 0);
   EXPECT_EQ(derivative_check.misses(), 0);
+  EXPECT_EQ(residual_check.misses(), 0);
   EXPECT_GE(integrals, 100);
 }
 
@@ -413,6 +417,7 @@ void checkRandomExpressions() {
   constexpr int kExpressions = 40;  // built per width class
   constexpr int kPoints = 32;       // per expression: 1280 points per width class and order
   Containment check("rigorous");
+  Containment residual_check("rigorous (exact residual)");
   for (Width wc : {Width::narrow, Width::wide}) {
     int built = 0, skipped = 0, tight = 0;
     long long points_before = check.checked();
@@ -445,6 +450,7 @@ void checkRandomExpressions() {
                  " at t = " + describe(t);
         };
         check.check(enc, truth, what);
+        checkModelResidual(residual_check, f, t, truth, what);
         EXPECT_TRUE(inside(b, truth)) << "bound: " << what();
         widest = std::fmax(widest, sipline::width(enc));
         scale = std::fmax(scale, std::fabs(truth.toDouble()));
@@ -466,6 +472,7 @@ void checkRandomExpressions() {
               << " with width <= 1e-6 max(1, |f|)\n";
   }
   EXPECT_EQ(check.misses(), 0);
+  EXPECT_EQ(residual_check.misses(), 0);
 }
 
 // ---------------------------------------------------------------- the typed test over orders

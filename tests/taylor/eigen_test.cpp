@@ -68,6 +68,7 @@ std::array<std::array<Mp, 3>, 3> mpMatrix(const Functions& f, const Mp& t) {
 TEST(Eigen, TaylorModelMatrixProductsEncloseTheTrueProducts) {
   Rng rng(91);
   Containment check("rigorous");
+  Containment residual_check("rigorous (exact residual)");
   for (int d = 0; d < 16; ++d) {
     const Interval dom = randomDomain(rng, d % 2 == 0 ? Width::narrow : Width::wide);
     const TM x = TM::identity(dom);
@@ -100,7 +101,9 @@ TEST(Eigen, TaylorModelMatrixProductsEncloseTheTrueProducts) {
           for (std::size_t k = 0; k < 3; ++k) s += ma[i][k] * mb[k][j];
           mab[i][j] = s;
           const auto ii = static_cast<int>(i), jj = static_cast<int>(j);
-          check.check(evaluate(ab(ii, jj), t), s, [&] { return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ") " + where; });
+          const auto what = [&] { return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ") " + where; };
+          check.check(evaluate(ab(ii, jj), t), s, what);
+          checkModelResidual(residual_check, ab(ii, jj), t, s, what);
           check.check(evaluate(sum(ii, jj), t), ma[i][j] + 2.0 * mb[i][j] - mb[i][j] * 0.5,
                       [&] { return "A + 2B - B/2 " + where; });
         }
@@ -114,12 +117,15 @@ TEST(Eigen, TaylorModelMatrixProductsEncloseTheTrueProducts) {
         }
         const auto ii = static_cast<int>(i);
         check.check(evaluate(av(ii), t), s, [&] { return "(A v)(" + std::to_string(i) + ") " + where; });
+        checkModelResidual(residual_check, av(ii), t, s, [&] { return "(A v) " + where; });
+        checkModelResidual(residual_check, abv(ii), t, s2, [&] { return "(A B) v " + where; });
         check.check(evaluate(abv(ii), t), s2, [&] { return "(A B) v " + where; });
       }
       check.check(evaluate(trace, t), mtrace, [&] { return "trace(A B) " + where; });
     }
   }
   EXPECT_EQ(check.misses(), 0);
+  EXPECT_EQ(residual_check.misses(), 0);
   EXPECT_GE(check.checked(), 16 * 64 * 25);
 }
 

@@ -264,6 +264,22 @@ class Containment {
     }
     return false;
   }
+  // The model's contract itself, without evaluate()'s rounding slack: f(t) - P(s(t)) in R, with
+  // the residual computed in MPFR and a tolerance tol for the reference's own rounding.
+  bool checkResidual(const Interval& remainder, const Mp& residual, const Mp& tol,
+                     const std::function<std::string()>& what) {
+    ++checked_;
+    if (mpfr_cmp_d((residual + tol).get(), remainder.lower()) >= 0 &&
+        mpfr_cmp_d((residual - tol).get(), remainder.upper()) <= 0) {
+      return true;
+    }
+    ++misses_;
+    if (fail_on_miss_ && misses_ <= 5) {
+      ADD_FAILURE() << "residual outside the remainder: " << what() << "\n  remainder "
+                    << sipline::toString(remainder) << "\n  f(t) - P(s(t)) = " << toString(residual);
+    }
+    return false;
+  }
   long long checked() const { return checked_; }
   long long misses() const { return misses_; }
 
@@ -272,6 +288,37 @@ class Containment {
   bool fail_on_miss_;
   long long checked_ = 0, misses_ = 0;
 };
+
+// P(s(t)) of a Taylor model's own polynomial, s(t) = (t - c) / r exactly (to 200 bits); the
+// constant coefficient for a model without domain. *scale receives sum |c_k|.
+template <class TM>
+Mp polynomialValue(const TM& m, double t, Mp* scale = nullptr) {
+  const auto& c = m.coefficients();
+  Mp v(0.0), a(0.0);
+  if (!m.domain().isSet()) {
+    v = Mp(c[0]);
+    a = abs(v);
+  } else {
+    const Mp s = (Mp(t) - m.domain().center()) / m.domain().halfWidth();
+    for (std::size_t k = c.size(); k-- > 0;) {
+      v = v * s + Mp(c[k]);
+      a += Mp(std::fabs(c[k]));
+    }
+  }
+  if (scale != nullptr) *scale = a;
+  return v;
+}
+
+// Checks f(t) in P(s(t)) + R exactly (Containment::checkResidual), with tolerance 2^-180 times
+// the magnitudes involved.
+template <class TM>
+bool checkModelResidual(Containment& check, const TM& m, double t, const Mp& truth,
+                        const std::function<std::string()>& what) {
+  Mp scale;
+  const Mp p = polynomialValue(m, t, &scale);
+  Mp tol = (scale + abs(truth)) * 0x1p-180;
+  return check.checkResidual(m.remainder(), truth - p, tol, what);
+}
 
 inline std::string describe(double v) {
   char buf[64];

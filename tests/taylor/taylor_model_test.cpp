@@ -45,6 +45,7 @@ TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::str
   using TM = TaylorModel<N, M>;
   const TM model = f(TM::identity(dom));
   Containment check(modeName(M));
+  Containment residual_check(std::string(modeName(M)) + " (exact residual)");
   const Interval b = bound(model);
   for (double t : samplePoints(rng, dom.lower(), dom.upper(), n)) {
     const Mp truth = f(Mp(t));
@@ -54,9 +55,11 @@ TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::str
       return s.str();
     };
     check.check(evaluate(model, t), truth, what);
+    checkModelResidual(residual_check, model, t, truth, what);
     EXPECT_TRUE(inside(b, truth)) << "bound " << b << ": " << what();
   }
   EXPECT_EQ(check.misses(), 0) << name;
+  EXPECT_EQ(residual_check.misses(), 0) << name;
   return model;
 }
 
@@ -342,6 +345,7 @@ template <int N>
 void checkModelsWithRemainders(Rng& rng) {
   using TM = TaylorModel<N>;
   Containment check("rigorous");
+  Containment residual_check("rigorous (exact residual)");
   for (int rep = 0; rep < 120; ++rep) {
     const TimeDomain dom(randomDomain(rng, rep % 2 == 0 ? Width::narrow : Width::wide));
     const double scale = logUniform(rng, 1e-3, 10.0);
@@ -362,17 +366,20 @@ void checkModelsWithRemainders(Rng& rng) {
         const std::array<Mp, 12> truth{vx + vy, vx - vy, vx * vy, vx / vp, 2.5 / vp, sin(vxs), cos(vxs),
                                        exp(vxs), log(vp), sqrt(vp), square(vx), pow(vp + shift, -3)};
         for (std::size_t k = 0; k < results.size(); ++k) {
-          check.check(evaluate(results[k], t), truth[k], [&] {
+          const auto what = [&] {
             std::ostringstream o;
             o << "operation " << k << ", order " << N << " at t = " << describe(t) << ", rho choice " << which
               << "; x = " << x << "; y = " << y << "; p = " << p;
             return o.str();
-          });
+          };
+          check.check(evaluate(results[k], t), truth[k], what);
+          checkModelResidual(residual_check, results[k], t, truth[k], what);
         }
       }
     }
   }
   EXPECT_EQ(check.misses(), 0);
+  EXPECT_EQ(residual_check.misses(), 0);
   EXPECT_GE(check.checked(), 12 * 1000);
 }
 
@@ -382,6 +389,49 @@ TEST(TaylorModel, ModelsWithRemaindersEncloseEveryFunctionTheyStandFor) {
   Rng rng(56);
   checkModelsWithRemainders<3>(rng);
   checkModelsWithRemainders<10>(rng);
+}
+
+// Exact models (remainder 0) whose results need no truncation: the remainder of the result must
+// hold exactly the rounding of the coefficient arithmetic, which the residual check sees.
+TEST(TaylorModel, RoundingOfExactOperationsIsInTheRemainder) {
+  Rng rng(59);
+  Containment residual_check("rigorous (exact residual)");
+  for (int rep = 0; rep < 300; ++rep) {
+    const TimeDomain dom(randomDomain(rng, rep % 2 == 0 ? Width::narrow : Width::wide));
+    Rigorous10::Coefficients ca{}, cb{};
+    for (int k = 0; k <= 5; ++k) {  // degree 5 each: the product has degree 10, nothing truncated
+      ca[static_cast<std::size_t>(k)] = randomSign(rng) * logUniform(rng, 1e-3, 10.0);
+      cb[static_cast<std::size_t>(k)] = randomSign(rng) * logUniform(rng, 1e-3, 10.0);
+    }
+    const Rigorous10 a(ca, Interval(0.0), dom), b(cb, Interval(0.0), dom);
+    const double d = randomSign(rng) * logUniform(rng, 0.1, 10.0);
+    const Interval point(uniform(rng, -3.0, 3.0));
+    const std::array<Rigorous10, 9> results{a * b, a + b, a - b, a * d, a / d, a + d, a * point,
+                                            square(a), derivative(a * b)};
+    for (double t : samplePoints(rng, dom.lower(), dom.upper(), 16)) {
+      const Mp va = modelValue(a, t, Mp(0.0)), vb = modelValue(b, t, Mp(0.0));
+      const Mp pv(point.lower());
+      // d/dt (a b) of the exact product polynomial, from its coefficients in MPFR.
+      std::array<Mp, 11> prod;
+      for (auto& v : prod) v = Mp(0.0);
+      for (std::size_t i = 0; i <= 5; ++i) {
+        for (std::size_t j = 0; j <= 5; ++j) prod[i + j] += Mp(ca[i]) * Mp(cb[j]);
+      }
+      const Mp s = (Mp(t) - dom.center()) / dom.halfWidth();
+      Mp dprod(0.0);
+      for (std::size_t k = 10; k >= 1; --k) dprod = dprod * s + prod[k] * static_cast<double>(k);
+      dprod /= Mp(dom.halfWidth());
+      const std::array<Mp, 9> truth{va * vb, va + vb, va - vb, va * d, va / d, va + d, va * pv, va * va, dprod};
+      for (std::size_t k = 0; k < results.size(); ++k) {
+        checkModelResidual(residual_check, results[k], t, truth[k], [&] {
+          std::ostringstream o;
+          o << "operation " << k << " at t = " << describe(t) << "; a = " << a << "; b = " << b << "; d = " << d;
+          return o.str();
+        });
+      }
+    }
+  }
+  EXPECT_EQ(residual_check.misses(), 0);
 }
 
 // polynomialBound() and evaluate() of random coefficient vectors (tiny, huge, subnormal).
