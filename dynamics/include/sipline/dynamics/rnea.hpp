@@ -31,10 +31,12 @@ namespace sipline {
 // i), tau_j = z . n_i (revolute) or z . f_i (prismatic), and the root's total is the wrench from
 // the ground.
 //
-// Cost with Scalar = TaylorModel: one sin/cos pair per revolute joint, and about 28
-// Scalar x Scalar products per joint — the products w_a w_b of the angular velocity are formed
-// once per body and w x (w x r) and w x (I w) are linear in them with constant coefficients;
-// every constant (placements, inertias) enters as double x Scalar products.
+// Cost with Scalar = TaylorModel: one sin/cos pair per revolute joint and about 25
+// Scalar x Scalar products per joint (733 for hrp2_like's 30): 4 per rotation Rz(q) of
+// w, w', a forward and f, n backward, 2 Coriolis terms, and at most 6 products w_a w_b of the
+// angular velocity, formed once per body (only those the model's constants read), in which
+// w x (w x r) and w x (I w) are linear with constant coefficients. Every constant (placements,
+// inertias) enters as double x Scalar products, zeros skipped and +-1 as additions.
 //
 // Inputs q [rad or m], v = q' [rad/s or m/s], a = q'' [rad/s^2 or m/s^2], each of size
 // model.nv() and of the Data's Scalar, indexed by joint (model.joints()). Fills data.tau
