@@ -65,7 +65,9 @@ function(sipline_add_test)
   add_executable(${A_NAME} ${A_SOURCES})
   target_compile_options(${A_NAME} PRIVATE ${SIPLINE_WARNINGS})
   target_link_libraries(${A_NAME} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${A_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${A_LABELS}")
+  # One label (the layer): gtest_discover_tests writes PROPERTIES unquoted, so a list would
+  # split. Select unit tests with `ctest -LE package`, a layer with `ctest -L <layer>`.
+  gtest_discover_tests(${A_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${A_LABELS})
 endfunction()
 
 # sipline_add_bench(NAME <name> SOURCES ... LIBS ...)

@@ -15,5 +15,5 @@ if [ "${SIPLINE_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSIPLINE_SANITIZE=ON -DSIPLINE_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j"$jobs" -L unit)
+     ctest --output-on-failure -j"$jobs" -LE package)
 fi

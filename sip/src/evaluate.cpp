@@ -254,6 +254,60 @@ std::vector<std::vector<Interval>> rowRemainders(const Problem& problem, const E
   return remaindersOrder<10>(problem, x, threads);
 }
 
+namespace {
+template <int N, RemainderMode M>
+std::vector<RowModel> rowModelsOf(const Problem& p, const Eigen::VectorXd& x, int row, int samples) {
+  const BSpline spline = p.spline(x);
+  const double duration = p.duration(x);
+  std::vector<RowModel> out;
+  Workspace<double> ws(p.model());
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    using TM = TaylorModel<N, M>;
+    const Interval time = intervalTime(p, i, duration);
+    std::array<VectorX<TM>, 4> in;
+    taylorInputs<N, M>(p, spline, duration, i, time, &in);
+    Expressions<TM> ex;
+    computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p.model()), &ex);
+    const TM& e = ex.rows[static_cast<std::size_t>(row)];
+    RowModel m;
+    m.t0 = time.lower();
+    m.t1 = time.upper();
+    m.center = e.domain().center();
+    m.half_width = e.domain().halfWidth();
+    m.coefficients.assign(e.coefficients().begin(), e.coefficients().end());
+    m.remainder = e.remainder();
+    m.enclosure = bernsteinBound(e, 0);
+    m.sampled_min = std::numeric_limits<double>::infinity();
+    m.sampled_max = -m.sampled_min;
+    for (int k = 0; k <= samples; ++k) {
+      const double t = m.t0 + (m.t1 - m.t0) * k / samples;
+      VectorX<double> q, v, a, jerk;
+      jointState(p, spline, duration, t, &q, &v, &a, &jerk);
+      Expressions<double> d;
+      computeExpressions(p, q, v, a, jerk, ws, &d);
+      m.sampled_min = std::min(m.sampled_min, d.rows[static_cast<std::size_t>(row)]);
+      m.sampled_max = std::max(m.sampled_max, d.rows[static_cast<std::size_t>(row)]);
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x, int row, int order,
+                                Remainder remainder, int samples_per_interval) {
+  if (row < 0 || row >= static_cast<int>(problem.rows().size())) {
+    throw std::invalid_argument("rowModels: row " + std::to_string(row) + " out of range");
+  }
+  const bool none = remainder == Remainder::none;
+  if (order == 5) {
+    return none ? rowModelsOf<5, RemainderMode::none>(problem, x, row, samples_per_interval)
+                : rowModelsOf<5, RemainderMode::rigorous>(problem, x, row, samples_per_interval);
+  }
+  return none ? rowModelsOf<10, RemainderMode::none>(problem, x, row, samples_per_interval)
+              : rowModelsOf<10, RemainderMode::rigorous>(problem, x, row, samples_per_interval);
+}
+
 double objectiveValue(const Problem& problem, const Eigen::VectorXd& x, int order) {
   EvaluateOptions o;
   o.order = order;

@@ -134,6 +134,53 @@ std::string certificateSummary(const Certificate& c) {
   return s.str();
 }
 
+void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
+                 const std::string& row_name) {
+  const auto& rows = problem.rows();
+  int row = -1;
+  if (!row_name.empty()) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].name == row_name) row = static_cast<int>(r);
+    }
+    if (row < 0) throw std::invalid_argument("--row: no constraint row named '" + row_name + "'");
+  } else {
+    EvaluateOptions o;
+    o.order = 5;
+    o.remainder = Remainder::none;
+    const Evaluation ev = evaluate(problem, x, o);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].type != RowType::torque) continue;
+      const double rel = ev.worst_margin[r] * rows[r].scale;
+      if (rel < best) {
+        best = rel;
+        row = static_cast<int>(r);
+      }
+    }
+    if (row < 0) row = 0;
+  }
+  json j;
+  j["format"] = "sipline-models/1";
+  j["row"] = rows[static_cast<std::size_t>(row)].name;
+  j["bounds"] = {number(rows[static_cast<std::size_t>(row)].lo), number(rows[static_cast<std::size_t>(row)].hi)};
+  json models = json::array();
+  for (int order : {5, 10}) {
+    for (Remainder rem : {Remainder::none, Remainder::rigorous}) {
+      json intervals = json::array();
+      for (const auto& m : rowModels(problem, x, row, order, rem)) {
+        intervals.push_back({{"t", {m.t0, m.t1}}, {"center", m.center}, {"half_width", m.half_width},
+                             {"coefficients", m.coefficients},
+                             {"remainder", {m.remainder.lower(), m.remainder.upper()}},
+                             {"enclosure", {m.enclosure.lower(), m.enclosure.upper()}},
+                             {"sampled", {m.sampled_min, m.sampled_max}}});
+      }
+      models.push_back({{"order", order}, {"remainder", toString(rem)}, {"intervals", intervals}});
+    }
+  }
+  j["models"] = models;
+  writeText(path, j.dump(1) + "\n");
+}
+
 void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x, int samples) {
   const BSpline spline = problem.spline(x);
   const double duration = problem.duration(x);
@@ -145,6 +192,7 @@ void writeTrajectory(const std::string& path, const Problem& problem, const Eige
     for (const auto& n : names) out << ',' << pre << ':' << n;
   }
   out << ",Fx,Fy,Fz,Mx,My,Mz,zmp_x,zmp_y";
+  for (const auto& f : model.frames()) out << ",x:" << f.name << ",y:" << f.name << ",z:" << f.name;
   for (const auto& r : problem.rows()) {
     if (r.type == RowType::hold_position || r.type == RowType::hold_rotation) out << ",err:" << r.name;
   }
@@ -167,6 +215,11 @@ void writeTrajectory(const std::string& path, const Problem& problem, const Eige
     }
     out << ',' << F[0] << ',' << F[1] << ',' << F[2] << ',' << M[0] << ',' << M[1] << ',' << M[2];
     out << ',' << (F[2] != 0.0 ? -M[1] / F[2] : 0.0) << ',' << (F[2] != 0.0 ? M[0] / F[2] : 0.0);
+    forwardKinematics(model, data, q);
+    updateFramePlacements(model, data);
+    for (const auto& pl : data.frame_placements) {
+      out << ',' << pl.translation[0] << ',' << pl.translation[1] << ',' << pl.translation[2];
+    }
     Expressions<double> ex;
     computeExpressions(problem, q, v, a, jerk, ws, &ex);
     for (std::size_t r = 0; r < problem.rows().size(); ++r) {

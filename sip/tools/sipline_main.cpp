@@ -74,6 +74,7 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   writeSolution(sol, problem, r, options);
   if (options.certify) writeCertificate(cer, problem, r.certificate);
   writeTrajectory(tra, problem, r.x, samples);
+  writeModels((fs::path(out_dir) / "models.json").string(), problem, r.x, "");
   std::printf("status: %s\n", toString(r.status));
   std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n", problem.duration(r.x),
               r.objective, r.alm.outer_iterations, r.alm.total_inner_iterations, r.seconds);
@@ -169,6 +170,17 @@ int evaluateCommand(const std::string& problem_path, const std::string& method, 
   return 0;
 }
 
+int modelsCommand(const std::string& solution_path, const std::string& problem_override, const std::string& row,
+                  const std::string& out) {
+  const SolutionFile s = readSolution(solution_path);
+  const Problem problem = problemOf(s, solution_path, problem_override);
+  const Eigen::VectorXd x = problem.decisionVector(s.control_points, s.duration);
+  const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "models.json").string() : out;
+  writeModels(path, problem, x, row);
+  std::printf("wrote %s\n", path.c_str());
+  return 0;
+}
+
 int plotCommand(const std::string& dir, const std::string& out) {
   const fs::path script = fs::path(SIPLINE_TOOLS_DIR) / "plot.py";
   if (!fs::exists(script)) throw std::invalid_argument("plot: script " + script.string() + " not found");
@@ -219,6 +231,13 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--threads", threads, "threads (0: all cores)");
   eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")->capture_default_str();
 
+  std::string row;
+  auto* models_cmd = app.add_subcommand("models", "write one constraint's per-interval Taylor models (orders 5, 10) to JSON");
+  models_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
+  models_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
+  models_cmd->add_option("--row", row, "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
+  models_cmd->add_option("--out", out, "output file (default: models.json next to the solution)");
+
   auto* plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
   plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")->required()->check(CLI::ExistingDirectory);
   plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
@@ -233,6 +252,7 @@ int main(int argc, char** argv) {
     if (*plan_cmd) return planCommand(problem, out_dir, method, order, remainder, grid_points, threads, progress, no_certify, samples);
     if (*cert_cmd) return certifyCommand(solution, problem_override, out, order, depth, threads < 0 ? 0 : threads);
     if (*eval_cmd) return evaluateCommand(problem, method, order, remainder, solution, grid_points, depth, threads, repeat);
+    if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sipline: error: %s\n", e.what());

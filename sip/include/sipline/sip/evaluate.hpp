@@ -48,6 +48,17 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const Eval
 std::vector<std::vector<Interval>> rowRemainders(const Problem& problem, const Eigen::VectorXd& x,
                                                  int order, int threads);
 
+// One row's Taylor model on every interval (for figures): time box, normalisation, coefficients
+// in s, remainder and Bernstein enclosure; plus the row's sampled extrema (dense double samples).
+struct RowModel {
+  double t0 = 0.0, t1 = 0.0, center = 0.0, half_width = 0.0;
+  std::vector<double> coefficients;
+  Interval remainder, enclosure;
+  double sampled_min = 0.0, sampled_max = 0.0;
+};
+std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x, int row, int order,
+                                Remainder remainder, int samples_per_interval = 200);
+
 // The objective integral at x in double (order-N polynomial part), for reporting.
 double objectiveValue(const Problem& problem, const Eigen::VectorXd& x, int order);
 

@@ -33,6 +33,12 @@ SolutionFile readSolution(const std::string& path);
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& certificate);
 std::string certificateSummary(const Certificate& certificate);
 
+// models.json: one row's per-interval Taylor models for orders 5 and 10, remainder none and
+// rigorous, with the sampled extrema (the data of the paper's Figs. 1 and 2). `row` is a row
+// name; empty: the torque row with the smallest relative margin.
+void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
+                 const std::string& row);
+
 // Samples the motion at `samples` instants (>= 2) into a CSV file.
 void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x, int samples);
 
