@@ -29,30 +29,32 @@
 namespace sipline::test {
 namespace {
 
-[[maybe_unused]] auto* const kTallyEnvironment = ::testing::AddGlobalTestEnvironment(new TallyPrinter);
+[[maybe_unused]] auto* const tally_environment =
+    ::testing::AddGlobalTestEnvironment(new TallyPrinter);
 
 // ---------------------------------------------------------------- every operation
 
+// clang-format off
 enum class Op {
-  neg, add, sub, mul, div,
-  addD, dAdd, subD, dSub, mulD, dMul, divD, dDiv,
-  addI, iAdd, subI, iSub, mulI, iMul, divI, iDiv,
-  addAssign, subAssign, mulAssign, divAssign,
-  sin, cos, exp, log, sqrt, inv, square,
-  pow0, pow1, pow2, pow3, pow4, pow7, powM1, powM2, powM3,
+  neg, add, sub, mul, div,                                  // with models
+  add_d, d_add, sub_d, d_sub, mul_d, d_mul, div_d, d_div,   // with doubles
+  add_i, i_add, sub_i, i_sub, mul_i, i_mul, div_i, i_div,   // with Intervals
+  add_assign, sub_assign, mul_assign, div_assign,           // compound assignments
+  sin, cos, exp, log, sqrt, inv, square,                    // intrinsics
+  pow0, pow1, pow2, pow3, pow4, pow7, pow_m1, pow_m2, pow_m3,
   count
 };
+// clang-format on
 constexpr int kOpCount = static_cast<int>(Op::count);
 
 const char* opName(Op op) {
   static const char* const names[] = {
-      "-u", "u+v", "u-v", "u*v", "u/w",
-      "u+d", "d+u", "u-d", "d-u", "u*d", "d*u", "u/e", "d/w",
-      "u+I", "I+u", "u-I", "I-u", "u*I", "I*u", "u/J", "I/w",
-      "u+=v", "u-=v", "u*=v", "u/=w",
-      "sin(u)", "cos(u)", "exp(u)", "log(w)", "sqrt(w)", "inv(w)", "square(u)",
-      "pow(u,0)", "pow(u,1)", "pow(u,2)", "pow(u,3)", "pow(u,4)", "pow(u,7)",
-      "pow(w,-1)", "pow(w,-2)", "pow(w,-3)"};
+      "-u",       "u+v",      "u-v",      "u*v",       "u/w",       "u+d",      "d+u",
+      "u-d",      "d-u",      "u*d",      "d*u",       "u/e",       "d/w",      "u+I",
+      "I+u",      "u-I",      "I-u",      "u*I",       "I*u",       "u/J",      "I/w",
+      "u+=v",     "u-=v",     "u*=v",     "u/=w",      "sin(u)",    "cos(u)",   "exp(u)",
+      "log(w)",   "sqrt(w)",  "inv(w)",   "square(u)", "pow(u,0)",  "pow(u,1)", "pow(u,2)",
+      "pow(u,3)", "pow(u,4)", "pow(u,7)", "pow(w,-1)", "pow(w,-2)", "pow(w,-3)"};
   static_assert(sizeof names / sizeof names[0] == kOpCount);
   return names[static_cast<int>(op)];
 }
@@ -63,48 +65,106 @@ const char* opName(Op op) {
 template <class T, class S>
 T applyOp(Op op, const T& u, const T& v, const T& w, double d, double e, const S& y, const S& yz) {
   switch (op) {
-    case Op::neg: return -u;
-    case Op::add: return u + v;
-    case Op::sub: return u - v;
-    case Op::mul: return u * v;
-    case Op::div: return u / w;
-    case Op::addD: return u + d;
-    case Op::dAdd: return d + u;
-    case Op::subD: return u - d;
-    case Op::dSub: return d - u;
-    case Op::mulD: return u * d;
-    case Op::dMul: return d * u;
-    case Op::divD: return u / e;
-    case Op::dDiv: return d / w;
-    case Op::addI: return u + y;
-    case Op::iAdd: return y + u;
-    case Op::subI: return u - y;
-    case Op::iSub: return y - u;
-    case Op::mulI: return u * y;
-    case Op::iMul: return y * u;
-    case Op::divI: return u / yz;
-    case Op::iDiv: return y / w;
-    case Op::addAssign: { T r = u; r += v; r += d; return r; }
-    case Op::subAssign: { T r = u; r -= v; r -= d; return r; }
-    case Op::mulAssign: { T r = u; r *= v; r *= d; return r; }
-    case Op::divAssign: { T r = u; r /= w; r /= e; return r; }
-    case Op::sin: return sin(u);
-    case Op::cos: return cos(u);
-    case Op::exp: return exp(u);
-    case Op::log: return log(w);
-    case Op::sqrt: return sqrt(w);
-    case Op::inv: return inv(w);
-    case Op::square: return square(u);
-    case Op::pow0: return pow(u, 0);
-    case Op::pow1: return pow(u, 1);
-    case Op::pow2: return pow(u, 2);
-    case Op::pow3: return pow(u, 3);
-    case Op::pow4: return pow(u, 4);
-    case Op::pow7: return pow(u, 7);
-    case Op::powM1: return pow(w, -1);
-    case Op::powM2: return pow(w, -2);
-    case Op::powM3: return pow(w, -3);
-    case Op::count: break;
+    case Op::neg:
+      return -u;
+    case Op::add:
+      return u + v;
+    case Op::sub:
+      return u - v;
+    case Op::mul:
+      return u * v;
+    case Op::div:
+      return u / w;
+    case Op::add_d:
+      return u + d;
+    case Op::d_add:
+      return d + u;
+    case Op::sub_d:
+      return u - d;
+    case Op::d_sub:
+      return d - u;
+    case Op::mul_d:
+      return u * d;
+    case Op::d_mul:
+      return d * u;
+    case Op::div_d:
+      return u / e;
+    case Op::d_div:
+      return d / w;
+    case Op::add_i:
+      return u + y;
+    case Op::i_add:
+      return y + u;
+    case Op::sub_i:
+      return u - y;
+    case Op::i_sub:
+      return y - u;
+    case Op::mul_i:
+      return u * y;
+    case Op::i_mul:
+      return y * u;
+    case Op::div_i:
+      return u / yz;
+    case Op::i_div:
+      return y / w;
+    case Op::add_assign: {
+      T r = u;
+      r += v;
+      r += d;
+      return r;
+    }
+    case Op::sub_assign: {
+      T r = u;
+      r -= v;
+      r -= d;
+      return r;
+    }
+    case Op::mul_assign: {
+      T r = u;
+      r *= v;
+      r *= d;
+      return r;
+    }
+    case Op::div_assign: {
+      T r = u;
+      r /= w;
+      r /= e;
+      return r;
+    }
+    case Op::sin:
+      return sin(u);
+    case Op::cos:
+      return cos(u);
+    case Op::exp:
+      return exp(u);
+    case Op::log:
+      return log(w);
+    case Op::sqrt:
+      return sqrt(w);
+    case Op::inv:
+      return inv(w);
+    case Op::square:
+      return square(u);
+    case Op::pow0:
+      return pow(u, 0);
+    case Op::pow1:
+      return pow(u, 1);
+    case Op::pow2:
+      return pow(u, 2);
+    case Op::pow3:
+      return pow(u, 3);
+    case Op::pow4:
+      return pow(u, 4);
+    case Op::pow7:
+      return pow(u, 7);
+    case Op::pow_m1:
+      return pow(w, -1);
+    case Op::pow_m2:
+      return pow(w, -2);
+    case Op::pow_m3:
+      return pow(w, -3);
+    case Op::count:
+      break;
   }
   throw std::logic_error("applyOp: unknown operation");
 }
@@ -114,30 +174,63 @@ T applyOp(Op op, const T& u, const T& v, const T& w, double d, double e, const S
 // when the operation has no such form here.
 bool antiderivative(Op op, const Mp& g, Mp* out) {
   switch (op) {
-    case Op::neg: *out = -(g * g) / 2.0; return true;
-    case Op::sin: *out = -cos(g); return true;
-    case Op::cos: *out = sin(g); return true;
-    case Op::exp: *out = exp(g); return true;
-    case Op::log: *out = g * log(g) - g; return true;
-    case Op::sqrt: *out = 2.0 * g * sqrt(g) / 3.0; return true;
+    case Op::neg:
+      *out = -(g * g) / 2.0;
+      return true;
+    case Op::sin:
+      *out = -cos(g);
+      return true;
+    case Op::cos:
+      *out = sin(g);
+      return true;
+    case Op::exp:
+      *out = exp(g);
+      return true;
+    case Op::log:
+      *out = g * log(g) - g;
+      return true;
+    case Op::sqrt:
+      *out = 2.0 * g * sqrt(g) / 3.0;
+      return true;
     case Op::inv:
-    case Op::powM1: *out = log(g); return true;
-    case Op::square: *out = pow(g, 3) / 3.0; return true;
-    case Op::pow0: *out = g; return true;
-    case Op::pow1: *out = pow(g, 2) / 2.0; return true;
-    case Op::pow2: *out = pow(g, 3) / 3.0; return true;
-    case Op::pow3: *out = pow(g, 4) / 4.0; return true;
-    case Op::pow4: *out = pow(g, 5) / 5.0; return true;
-    case Op::pow7: *out = pow(g, 8) / 8.0; return true;
-    case Op::powM2: *out = -inv(g); return true;
-    case Op::powM3: *out = -inv(g * g) / 2.0; return true;
-    default: return false;
+    case Op::pow_m1:
+      *out = log(g);
+      return true;
+    case Op::square:
+      *out = pow(g, 3) / 3.0;
+      return true;
+    case Op::pow0:
+      *out = g;
+      return true;
+    case Op::pow1:
+      *out = pow(g, 2) / 2.0;
+      return true;
+    case Op::pow2:
+      *out = pow(g, 3) / 3.0;
+      return true;
+    case Op::pow3:
+      *out = pow(g, 4) / 4.0;
+      return true;
+    case Op::pow4:
+      *out = pow(g, 5) / 5.0;
+      return true;
+    case Op::pow7:
+      *out = pow(g, 8) / 8.0;
+      return true;
+    case Op::pow_m2:
+      *out = -inv(g);
+      return true;
+    case Op::pow_m3:
+      *out = -inv(g * g) / 2.0;
+      return true;
+    default:
+      return false;
   }
 }
 // Whether the operation's argument is w (positive) rather than u.
 bool usesW(Op op) {
-  return op == Op::log || op == Op::sqrt || op == Op::inv || op == Op::powM1 || op == Op::powM2 ||
-         op == Op::powM3;
+  return op == Op::log || op == Op::sqrt || op == Op::inv || op == Op::pow_m1 || op == Op::pow_m2 ||
+         op == Op::pow_m3;
 }
 
 // P'(s(t)) / r for the model's own polynomial P, in MPFR: what derivative() must enclose.
@@ -147,7 +240,8 @@ Mp polynomialDerivative(const TM& x, double t) {
   const double r = x.domain().halfWidth();
   const Mp s = (Mp(t) - x.domain().center()) / r;
   Mp d(0.0);
-  for (int k = TM::kOrder; k >= 1; --k) d = d * s + Mp(c[static_cast<std::size_t>(k)]) * static_cast<double>(k);
+  for (int k = TM::kOrder; k >= 1; --k)
+    d = d * s + Mp(c[static_cast<std::size_t>(k)]) * static_cast<double>(k);
   return d / r;
 }
 
@@ -225,19 +319,22 @@ void checkEveryOperation() {
           try {
             r = applyOp<TM, Interval>(op, u, v, w, o.d, o.e, o.y, o.yz);
           } catch (const std::domain_error& ex) {
-            std::cout << "[ skipped  ] order " << N << " " << opName(op) << " on " << dom << ": " << ex.what() << "\n";
+            std::cout << "[ skipped  ] order " << N << " " << opName(op) << " on " << dom << ": "
+                      << ex.what() << "\n";
             ++skips[static_cast<std::size_t>(k)];
             continue;
           }
           const Interval b = bound(r);
-          const bool check_derivative = op == Op::mul || op == Op::sin || op == Op::exp || op == Op::inv;
+          const bool check_derivative =
+              op == Op::mul || op == Op::sin || op == Op::exp || op == Op::inv;
           const TM dr = check_derivative ? derivative(r) : TM();
           for (std::size_t i = 0; i < ts.size(); ++i) {
             const Mp truth = applyOp<Mp, Mp>(op, mu[i], mv[i], mw[i], o.d, o.e, my[i], myz[i]);
             const auto what = [&] {
               std::ostringstream s;
-              s << "order " << N << ", " << opName(op) << " on " << toString(dom) << " at t = "
-                << describe(ts[i]) << "; u = " << describe(o.pu) << " + " << describe(o.qu)
+              s << "order " << N << ", " << opName(op) << " on " << toString(dom)
+                << " at t = " << describe(ts[i]) << "; u = " << describe(o.pu) << " + "
+                << describe(o.qu)
                 << (shape == Shape::affine ? " (t - " + describe(o.tc) + ")" : " sin(t)")
                 << ", v: p = " << describe(o.pv) << " q = " << describe(o.qv)
                 << ", w: p = " << describe(o.pw) << " q = " << describe(o.qw)
@@ -250,8 +347,10 @@ void checkEveryOperation() {
             bound_check.check(b, truth, what);
             if (check_derivative) {
               const Mp dp = polynomialDerivative(r, ts[i]);
-              derivative_check.check(evaluate(dr, ts[i]), dp, [&] { return "derivative of " + what(); });
-              checkModelResidual(residual_check, dr, ts[i], dp, [&] { return "derivative of " + what(); });
+              derivative_check.check(evaluate(dr, ts[i]), dp,
+                                     [&] { return "derivative of " + what(); });
+              checkModelResidual(residual_check, dr, ts[i], dp,
+                                 [&] { return "derivative of " + what(); });
             }
             ++points[static_cast<std::size_t>(k)];
           }
@@ -274,7 +373,8 @@ void checkEveryOperation() {
   }
   for (int k = 0; k < kOpCount; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    EXPECT_GE(points[kk], 1000) << opName(static_cast<Op>(k)) << ": " << skips[kk] << " domains skipped";
+    EXPECT_GE(points[kk], 1000) << opName(static_cast<Op>(k)) << ": " << skips[kk]
+                                << " domains skipped";
     EXPECT_LE(skips[kk], 2) << opName(static_cast<Op>(k));
   }
   EXPECT_EQ(evaluate_check.misses(), 0);
@@ -287,8 +387,23 @@ void checkEveryOperation() {
 // ---------------------------------------------------------------- random expressions
 
 struct Node {
-  enum Kind { var, constant, add, sub, mul, div, sin, cos, exp, sqrt, log, square, addD, mulD } kind;
-  double value = 0.0;  // constant, or the double of addD / mulD
+  enum Kind {
+    var,
+    constant,
+    add,
+    sub,
+    mul,
+    div,
+    sin,
+    cos,
+    exp,
+    sqrt,
+    log,
+    square,
+    add_d,
+    mul_d
+  } kind;
+  double value = 0.0;  // constant, or the double of add_d / mul_d
   int a = -1, b = -1;  // children
 };
 
@@ -303,20 +418,34 @@ struct Expression {
     const Node& n = nodes[static_cast<std::size_t>(i)];
     const auto c = [&](int j) { return toString(j); };
     switch (n.kind) {
-      case Node::var: return "t";
-      case Node::constant: return describe(n.value);
-      case Node::add: return "(" + c(n.a) + " + " + c(n.b) + ")";
-      case Node::sub: return "(" + c(n.a) + " - " + c(n.b) + ")";
-      case Node::mul: return "(" + c(n.a) + " * " + c(n.b) + ")";
-      case Node::div: return "(" + c(n.a) + " / " + c(n.b) + ")";
-      case Node::sin: return "sin(" + c(n.a) + ")";
-      case Node::cos: return "cos(" + c(n.a) + ")";
-      case Node::exp: return "exp(" + c(n.a) + ")";
-      case Node::sqrt: return "sqrt(" + c(n.a) + ")";
-      case Node::log: return "log(" + c(n.a) + ")";
-      case Node::square: return "square(" + c(n.a) + ")";
-      case Node::addD: return "(" + c(n.a) + " + " + describe(n.value) + ")";
-      case Node::mulD: return "(" + describe(n.value) + " * " + c(n.a) + ")";
+      case Node::var:
+        return "t";
+      case Node::constant:
+        return describe(n.value);
+      case Node::add:
+        return "(" + c(n.a) + " + " + c(n.b) + ")";
+      case Node::sub:
+        return "(" + c(n.a) + " - " + c(n.b) + ")";
+      case Node::mul:
+        return "(" + c(n.a) + " * " + c(n.b) + ")";
+      case Node::div:
+        return "(" + c(n.a) + " / " + c(n.b) + ")";
+      case Node::sin:
+        return "sin(" + c(n.a) + ")";
+      case Node::cos:
+        return "cos(" + c(n.a) + ")";
+      case Node::exp:
+        return "exp(" + c(n.a) + ")";
+      case Node::sqrt:
+        return "sqrt(" + c(n.a) + ")";
+      case Node::log:
+        return "log(" + c(n.a) + ")";
+      case Node::square:
+        return "square(" + c(n.a) + ")";
+      case Node::add_d:
+        return "(" + c(n.a) + " + " + describe(n.value) + ")";
+      case Node::mul_d:
+        return "(" + describe(n.value) + " * " + c(n.a) + ")";
     }
     return "?";
   }
@@ -325,10 +454,14 @@ struct Expression {
 // Something positive made from child c: exp(c), 1.5 + sin(c), 2 + cos(c), 0.5 + square(c).
 int positive(Expression& e, int c, Rng& rng) {
   switch (rng() % 5) {
-    case 0: return e.add({Node::addD, 1.5, e.add({Node::sin, 0.0, c})});
-    case 1: return e.add({Node::addD, 2.0, e.add({Node::cos, 0.0, c})});
-    case 2: return e.add({Node::addD, 0.5, e.add({Node::square, 0.0, c})});
-    default: return e.add({Node::exp, 0.0, c});
+    case 0:
+      return e.add({Node::add_d, 1.5, e.add({Node::sin, 0.0, c})});
+    case 1:
+      return e.add({Node::add_d, 2.0, e.add({Node::cos, 0.0, c})});
+    case 2:
+      return e.add({Node::add_d, 0.5, e.add({Node::square, 0.0, c})});
+    default:
+      return e.add({Node::exp, 0.0, c});
   }
 }
 
@@ -339,28 +472,40 @@ int generate(Expression& e, int depth, Rng& rng) {
     return e.add({Node::var});
   }
   const int deep = generate(e, depth - 1, rng);
-  const auto other = [&] { return generate(e, static_cast<int>(rng() % static_cast<unsigned>(depth)), rng); };
+  const auto other = [&] {
+    return generate(e, static_cast<int>(rng() % static_cast<unsigned>(depth)), rng);
+  };
   const bool swap = (rng() & 1) != 0;
   const auto pair = [&](Node::Kind k) {
     const int o = other();
     return swap ? e.add({k, 0.0, deep, o}) : e.add({k, 0.0, o, deep});
   };
   switch (rng() % 11) {
-    case 0: return pair(Node::add);
-    case 1: return pair(Node::sub);
-    case 2: return pair(Node::mul);
+    case 0:
+      return pair(Node::add);
+    case 1:
+      return pair(Node::sub);
+    case 2:
+      return pair(Node::mul);
     case 3: {  // a / positive(b)
       const int o = other();
       return swap ? e.add({Node::div, 0.0, deep, positive(e, o, rng)})
                   : e.add({Node::div, 0.0, o, positive(e, deep, rng)});
     }
-    case 4: return e.add({Node::sin, 0.0, deep});
-    case 5: return e.add({Node::cos, 0.0, deep});
-    case 6: return e.add({Node::exp, 0.0, deep});
-    case 7: return e.add({Node::sqrt, 0.0, positive(e, deep, rng)});
-    case 8: return e.add({Node::log, 0.0, positive(e, deep, rng)});
-    case 9: return e.add({Node::addD, uniform(rng, -2.0, 2.0), deep});
-    default: return e.add({Node::mulD, randomSign(rng) * uniform(rng, 0.25, 2.0), deep});
+    case 4:
+      return e.add({Node::sin, 0.0, deep});
+    case 5:
+      return e.add({Node::cos, 0.0, deep});
+    case 6:
+      return e.add({Node::exp, 0.0, deep});
+    case 7:
+      return e.add({Node::sqrt, 0.0, positive(e, deep, rng)});
+    case 8:
+      return e.add({Node::log, 0.0, positive(e, deep, rng)});
+    case 9:
+      return e.add({Node::add_d, uniform(rng, -2.0, 2.0), deep});
+    default:
+      return e.add({Node::mul_d, randomSign(rng) * uniform(rng, 0.25, 2.0), deep});
   }
 }
 
@@ -370,23 +515,51 @@ std::vector<T> evaluateNodes(const Expression& e, const T& t) {
   std::vector<T> v;
   v.reserve(e.nodes.size());
   for (const Node& n : e.nodes) {
-    const auto A = [&]() -> const T& { return v[static_cast<std::size_t>(n.a)]; };
-    const auto B = [&]() -> const T& { return v[static_cast<std::size_t>(n.b)]; };
+    const auto arg_a = [&]() -> const T& { return v[static_cast<std::size_t>(n.a)]; };
+    const auto arg_b = [&]() -> const T& { return v[static_cast<std::size_t>(n.b)]; };
     switch (n.kind) {
-      case Node::var: v.push_back(t); break;
-      case Node::constant: v.push_back(T(n.value)); break;
-      case Node::add: v.push_back(A() + B()); break;
-      case Node::sub: v.push_back(A() - B()); break;
-      case Node::mul: v.push_back(A() * B()); break;
-      case Node::div: v.push_back(A() / B()); break;
-      case Node::sin: v.push_back(sin(A())); break;
-      case Node::cos: v.push_back(cos(A())); break;
-      case Node::exp: v.push_back(exp(A())); break;
-      case Node::sqrt: v.push_back(sqrt(A())); break;
-      case Node::log: v.push_back(log(A())); break;
-      case Node::square: v.push_back(square(A())); break;
-      case Node::addD: v.push_back(A() + n.value); break;
-      case Node::mulD: v.push_back(n.value * A()); break;
+      case Node::var:
+        v.push_back(t);
+        break;
+      case Node::constant:
+        v.push_back(T(n.value));
+        break;
+      case Node::add:
+        v.push_back(arg_a() + arg_b());
+        break;
+      case Node::sub:
+        v.push_back(arg_a() - arg_b());
+        break;
+      case Node::mul:
+        v.push_back(arg_a() * arg_b());
+        break;
+      case Node::div:
+        v.push_back(arg_a() / arg_b());
+        break;
+      case Node::sin:
+        v.push_back(sin(arg_a()));
+        break;
+      case Node::cos:
+        v.push_back(cos(arg_a()));
+        break;
+      case Node::exp:
+        v.push_back(exp(arg_a()));
+        break;
+      case Node::sqrt:
+        v.push_back(sqrt(arg_a()));
+        break;
+      case Node::log:
+        v.push_back(log(arg_a()));
+        break;
+      case Node::square:
+        v.push_back(square(arg_a()));
+        break;
+      case Node::add_d:
+        v.push_back(arg_a() + n.value);
+        break;
+      case Node::mul_d:
+        v.push_back(n.value * arg_a());
+        break;
     }
   }
   return v;
@@ -435,7 +608,8 @@ void checkRandomExpressions() {
         // or division: its range is genuinely too wide to prove positivity.
         ++skipped;
         if (skipped <= 2) {
-          std::cout << "[ skipped  ] " << e.toString() << " on " << dom << ": " << ex.what() << "\n";
+          std::cout << "[ skipped  ] " << e.toString() << " on " << dom << ": " << ex.what()
+                    << "\n";
         }
         continue;
       }
@@ -446,8 +620,8 @@ void checkRandomExpressions() {
         const Mp truth = evaluateNodes<Mp>(e, Mp(t)).back();
         const Interval enc = evaluate(f, t);
         const auto what = [&] {
-          return "order " + std::to_string(N) + ", f(t) = " + e.toString() + " on " + toString(dom) +
-                 " at t = " + describe(t);
+          return "order " + std::to_string(N) + ", f(t) = " + e.toString() + " on " +
+                 toString(dom) + " at t = " + describe(t);
         };
         check.check(enc, truth, what);
         checkModelResidual(residual_check, f, t, truth, what);

@@ -28,15 +28,19 @@ struct EntryFunction {
   template <class T>
   T operator()(const T& t) const {
     switch (form) {
-      case 0: return a * sin(b * t + c);
-      case 1: return a * exp(b * t) + c;
-      default: return a * t * cos(b * t) + c;
+      case 0:
+        return a * sin(b * t + c);
+      case 1:
+        return a * exp(b * t) + c;
+      default:
+        return a * t * cos(b * t) + c;
     }
   }
 };
 
 EntryFunction randomEntry(Rng& rng) {
-  return {static_cast<int>(rng() % 3), uniform(rng, -2.0, 2.0), uniform(rng, -1.0, 1.0), uniform(rng, -2.0, 2.0)};
+  return {static_cast<int>(rng() % 3), uniform(rng, -2.0, 2.0), uniform(rng, -1.0, 1.0),
+          uniform(rng, -2.0, 2.0)};
 }
 
 using Functions = std::array<std::array<EntryFunction, 3>, 3>;
@@ -52,7 +56,8 @@ Functions randomFunctions(Rng& rng) {
 TMatrix modelMatrix(const Functions& f, const TM& x) {
   TMatrix m;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = f[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)](x);
+    for (int j = 0; j < 3; ++j)
+      m(i, j) = f[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)](x);
   }
   return m;
 }
@@ -101,7 +106,9 @@ TEST(Eigen, TaylorModelMatrixProductsEncloseTheTrueProducts) {
           for (std::size_t k = 0; k < 3; ++k) s += ma[i][k] * mb[k][j];
           mab[i][j] = s;
           const auto ii = static_cast<int>(i), jj = static_cast<int>(j);
-          const auto what = [&] { return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ") " + where; };
+          const auto what = [&] {
+            return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ") " + where;
+          };
           check.check(evaluate(ab(ii, jj), t), s, what);
           checkModelResidual(residual_check, ab(ii, jj), t, s, what);
           check.check(evaluate(sum(ii, jj), t), ma[i][j] + 2.0 * mb[i][j] - mb[i][j] * 0.5,
@@ -116,7 +123,8 @@ TEST(Eigen, TaylorModelMatrixProductsEncloseTheTrueProducts) {
           s2 += mab[i][k] * mv[k];
         }
         const auto ii = static_cast<int>(i);
-        check.check(evaluate(av(ii), t), s, [&] { return "(A v)(" + std::to_string(i) + ") " + where; });
+        check.check(evaluate(av(ii), t), s,
+                    [&] { return "(A v)(" + std::to_string(i) + ") " + where; });
         checkModelResidual(residual_check, av(ii), t, s, [&] { return "(A v) " + where; });
         checkModelResidual(residual_check, abv(ii), t, s2, [&] { return "(A B) v " + where; });
         check.check(evaluate(abv(ii), t), s2, [&] { return "(A B) v " + where; });
@@ -172,19 +180,23 @@ TEST(Eigen, IntervalMatrixProductsEncloseTheTrueProducts) {
       for (int i = 0; i < 3; ++i) {
         pv[static_cast<std::size_t>(i)] = Mp(pointOf(v(i), s + i, rng));
         for (int j = 0; j < 3; ++j) {
-          pa[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = Mp(pointOf(a(i, j), s + j, rng));
-          pb[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = Mp(pointOf(b(i, j), s + i + j, rng));
+          pa[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              Mp(pointOf(a(i, j), s + j, rng));
+          pb[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              Mp(pointOf(b(i, j), s + i + j, rng));
         }
       }
       for (std::size_t i = 0; i < 3; ++i) {
         Mp sv(0.0);
         for (std::size_t k = 0; k < 3; ++k) sv += pa[i][k] * pv[k];
-        check.check(av(static_cast<int>(i)), sv, [&] { return "(A v)(" + std::to_string(i) + ")"; });
+        check.check(av(static_cast<int>(i)), sv,
+                    [&] { return "(A v)(" + std::to_string(i) + ")"; });
         for (std::size_t j = 0; j < 3; ++j) {
           Mp sm(0.0);
           for (std::size_t k = 0; k < 3; ++k) sm += pa[i][k] * pb[k][j];
           const auto ii = static_cast<int>(i), jj = static_cast<int>(j);
-          check.check(ab(ii, jj), sm, [&] { return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ")"; });
+          check.check(ab(ii, jj), sm,
+                      [&] { return "(A B)(" + std::to_string(i) + "," + std::to_string(j) + ")"; });
           check.check(scaled(ii, jj), 2.0 * pa[i][j] - pb[i][j] * 0.25, [&] { return "2A - B/4"; });
         }
       }

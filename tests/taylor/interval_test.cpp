@@ -51,8 +51,10 @@ Interval randomIntervalIn(Rng& rng, double lo, double hi) {
 Interval randomInterval(Rng& rng) {
   const double a = randomSign(rng) * logUniform(rng, 1e-20, 1e20);
   switch (rng() % 6) {
-    case 0: return Interval(a);
-    case 1: return Interval(-std::fabs(a) * uniform(rng, 0.0, 1.0), std::fabs(a));  // contains 0
+    case 0:
+      return Interval(a);
+    case 1:
+      return Interval(-std::fabs(a) * uniform(rng, 0.0, 1.0), std::fabs(a));  // contains 0
     default: {
       const double b = a + std::fabs(a) * logUniform(rng, 1e-16, 10.0) * uniform(rng, 0.0, 1.0);
       return {std::fmin(a, b), std::fmax(a, b)};
@@ -62,9 +64,12 @@ Interval randomInterval(Rng& rng) {
 
 // Tightness: the lower bound is below the exact lower end by at most `ulps` doubles, likewise
 // the upper bound above the exact upper end.
-void expectTight(const Interval& r, const Mp& lo, const Mp& hi, double ulps, const std::string& what) {
-  EXPECT_LE(ulpsFrom(r.lower(), lo), ulps) << what << ": lower " << describe(r.lower()) << " vs exact " << toString(lo);
-  EXPECT_LE(ulpsFrom(r.upper(), hi), ulps) << what << ": upper " << describe(r.upper()) << " vs exact " << toString(hi);
+void expectTight(const Interval& r, const Mp& lo, const Mp& hi, double ulps,
+                 const std::string& what) {
+  EXPECT_LE(ulpsFrom(r.lower(), lo), ulps)
+      << what << ": lower " << describe(r.lower()) << " vs exact " << toString(lo);
+  EXPECT_LE(ulpsFrom(r.upper(), hi), ulps)
+      << what << ": upper " << describe(r.upper()) << " vs exact " << toString(hi);
 }
 
 // ---------------------------------------------------------------- construction and accessors
@@ -166,10 +171,22 @@ void checkArithmetic(Arith op, const char* name) {
     Interval r;
     std::function<Mp(const Mp&, const Mp&)> f;
     switch (op) {
-      case Arith::add: r = x + y; f = [](const Mp& a, const Mp& b) { return a + b; }; break;
-      case Arith::sub: r = x - y; f = [](const Mp& a, const Mp& b) { return a - b; }; break;
-      case Arith::mul: r = x * y; f = [](const Mp& a, const Mp& b) { return a * b; }; break;
-      case Arith::div: r = x / y; f = [](const Mp& a, const Mp& b) { return a / b; }; break;
+      case Arith::add:
+        r = x + y;
+        f = [](const Mp& a, const Mp& b) { return a + b; };
+        break;
+      case Arith::sub:
+        r = x - y;
+        f = [](const Mp& a, const Mp& b) { return a - b; };
+        break;
+      case Arith::mul:
+        r = x * y;
+        f = [](const Mp& a, const Mp& b) { return a * b; };
+        break;
+      case Arith::div:
+        r = x / y;
+        f = [](const Mp& a, const Mp& b) { return a / b; };
+        break;
     }
     Mp lo, hi;
     for (int k = 0; k < 4; ++k) {
@@ -181,7 +198,8 @@ void checkArithmetic(Arith op, const char* name) {
     expectTight(r, lo, hi, 2, what);
     for (int i = 0; i < 8; ++i) {
       const double a = pointOf(x, i, rng), b = pointOf(y, i / 2 + (i % 2) * 3, rng);
-      check.check(r, f(Mp(a), Mp(b)), [&] { return what + " at " + describe(a) + ", " + describe(b); });
+      check.check(r, f(Mp(a), Mp(b)),
+                  [&] { return what + " at " + describe(a) + ", " + describe(b); });
     }
   }
   EXPECT_EQ(check.misses(), 0);
@@ -248,27 +266,42 @@ struct Function {
   const char* name;
   std::function<Interval(const Interval&)> f;
   std::function<Mp(const Mp&)> exact;
-  double lo, hi;      // random intervals are drawn inside [lo, hi]
-  int monotone;       // +1 increasing, -1 decreasing, 0 not monotone (range checked separately)
+  double lo, hi;  // random intervals are drawn inside [lo, hi]
+  int monotone;   // +1 increasing, -1 decreasing, 0 not monotone (range checked separately)
 };
 
 std::vector<Function> functions() {
   return {
-      {"exp", [](const Interval& x) { return exp(x); }, [](const Mp& x) { return exp(x); }, -700.0, 700.0, 1},
-      {"log", [](const Interval& x) { return log(x); }, [](const Mp& x) { return log(x); }, 1e-300, 1e300, 1},
-      {"sqrt", [](const Interval& x) { return sqrt(x); }, [](const Mp& x) { return sqrt(x); }, 0.0, 1e300, 1},
-      {"atan", [](const Interval& x) { return atan(x); }, [](const Mp& x) { return atan(x); }, -1e20, 1e20, 1},
-      {"asin", [](const Interval& x) { return asin(x); }, [](const Mp& x) { return asin(x); }, -1.0, 1.0, 1},
-      {"acos", [](const Interval& x) { return acos(x); }, [](const Mp& x) { return acos(x); }, -1.0, 1.0, -1},
-      {"sinh", [](const Interval& x) { return sinh(x); }, [](const Mp& x) { return sinh(x); }, -700.0, 700.0, 1},
-      {"tanh", [](const Interval& x) { return tanh(x); }, [](const Mp& x) { return tanh(x); }, -30.0, 30.0, 1},
-      {"inv+", [](const Interval& x) { return inv(x); }, [](const Mp& x) { return inv(x); }, 1e-300, 1e300, -1},
-      {"inv-", [](const Interval& x) { return inv(x); }, [](const Mp& x) { return inv(x); }, -1e300, -1e-300, -1},
-      {"cosh", [](const Interval& x) { return cosh(x); }, [](const Mp& x) { return cosh(x); }, -700.0, 700.0, 0},
-      {"sin", [](const Interval& x) { return sin(x); }, [](const Mp& x) { return sin(x); }, -1e6, 1e6, 0},
-      {"cos", [](const Interval& x) { return cos(x); }, [](const Mp& x) { return cos(x); }, -1e6, 1e6, 0},
-      {"abs", [](const Interval& x) { return abs(x); }, [](const Mp& x) { return abs(x); }, -1e10, 1e10, 0},
-      {"square", [](const Interval& x) { return square(x); }, [](const Mp& x) { return square(x); }, -1e10, 1e10, 0},
+      {"exp", [](const Interval& x) { return exp(x); }, [](const Mp& x) { return exp(x); }, -700.0,
+       700.0, 1},
+      {"log", [](const Interval& x) { return log(x); }, [](const Mp& x) { return log(x); }, 1e-300,
+       1e300, 1},
+      {"sqrt", [](const Interval& x) { return sqrt(x); }, [](const Mp& x) { return sqrt(x); }, 0.0,
+       1e300, 1},
+      {"atan", [](const Interval& x) { return atan(x); }, [](const Mp& x) { return atan(x); },
+       -1e20, 1e20, 1},
+      {"asin", [](const Interval& x) { return asin(x); }, [](const Mp& x) { return asin(x); }, -1.0,
+       1.0, 1},
+      {"acos", [](const Interval& x) { return acos(x); }, [](const Mp& x) { return acos(x); }, -1.0,
+       1.0, -1},
+      {"sinh", [](const Interval& x) { return sinh(x); }, [](const Mp& x) { return sinh(x); },
+       -700.0, 700.0, 1},
+      {"tanh", [](const Interval& x) { return tanh(x); }, [](const Mp& x) { return tanh(x); },
+       -30.0, 30.0, 1},
+      {"inv+", [](const Interval& x) { return inv(x); }, [](const Mp& x) { return inv(x); }, 1e-300,
+       1e300, -1},
+      {"inv-", [](const Interval& x) { return inv(x); }, [](const Mp& x) { return inv(x); }, -1e300,
+       -1e-300, -1},
+      {"cosh", [](const Interval& x) { return cosh(x); }, [](const Mp& x) { return cosh(x); },
+       -700.0, 700.0, 0},
+      {"sin", [](const Interval& x) { return sin(x); }, [](const Mp& x) { return sin(x); }, -1e6,
+       1e6, 0},
+      {"cos", [](const Interval& x) { return cos(x); }, [](const Mp& x) { return cos(x); }, -1e6,
+       1e6, 0},
+      {"abs", [](const Interval& x) { return abs(x); }, [](const Mp& x) { return abs(x); }, -1e10,
+       1e10, 0},
+      {"square", [](const Interval& x) { return square(x); }, [](const Mp& x) { return square(x); },
+       -1e10, 1e10, 0},
   };
 }
 
@@ -279,7 +312,8 @@ Interval intervalFor(Rng& rng, const Function& fn) {
     if (rng() % 8 == 0) return Interval(a);
     return {a, std::fmin(fn.hi, a * (1.0 + logUniform(rng, 1e-15, 10.0)))};
   }
-  if (fn.hi < 0.0 && fn.lo / fn.hi > 1e6) return -intervalFor(rng, {fn.name, fn.f, fn.exact, -fn.hi, -fn.lo, 0});
+  if (fn.hi < 0.0 && fn.lo / fn.hi > 1e6)
+    return -intervalFor(rng, {fn.name, fn.f, fn.exact, -fn.hi, -fn.lo, 0});
   if (fn.lo == 0.0 && fn.hi > 1e6) {  // sqrt: small and large magnitudes, and 0 itself
     if (rng() % 16 == 0) return {0.0, logUniform(rng, 1e-300, 1e300)};
     return intervalFor(rng, {fn.name, fn.f, fn.exact, 1e-300, fn.hi, 0});
@@ -304,8 +338,12 @@ void exactRange(const Function& fn, const Interval& x, Mp* lo, Mp* hi) {
     mpfr_ceil(m0.get(), m0.get());
     mpfr_floor(m1.get(), m1.get());
     for (Mp m = m0; m <= m1 && m <= m0 + 2.0; m += 1.0) {
-      const bool even = mpfr_integer_p(m.get()) != 0 && std::fmod(std::fabs(m.toDouble()), 2.0) == 0.0;
-      if (even) *hi = Mp(1.0); else *lo = Mp(-1.0);
+      const bool even =
+          mpfr_integer_p(m.get()) != 0 && std::fmod(std::fabs(m.toDouble()), 2.0) == 0.0;
+      if (even)
+        *hi = Mp(1.0);
+      else
+        *lo = Mp(-1.0);
     }
   } else if (containsZero(x)) {
     *lo = fn.exact(Mp(0.0));
@@ -331,10 +369,14 @@ TEST(Interval, ElementaryFunctionsContainAndAreTight) {
         lo = fn.exact(Mp(fn.monotone > 0 ? x.lower() : x.upper()));
         hi = fn.exact(Mp(fn.monotone > 0 ? x.upper() : x.lower()));
       }
-      EXPECT_TRUE(inside(r, lo) && inside(r, hi)) << what << ": exact range [" << toString(lo) << ", " << toString(hi) << "]";
+      EXPECT_TRUE(inside(r, lo) && inside(r, hi))
+          << what << ": exact range [" << toString(lo) << ", " << toString(hi) << "]";
       // Exact arithmetic (abs, square, inv) rounds once: 2 ulps; libm-based: kLibmUlps + 2.
       const std::string name = fn.name;
-      const double ulps = name == "abs" || name == "square" || name == "sqrt" || name.rfind("inv", 0) == 0 ? 2 : kFunctionUlps;
+      const double ulps =
+          name == "abs" || name == "square" || name == "sqrt" || name.rfind("inv", 0) == 0
+              ? 2
+              : kFunctionUlps;
       expectTight(r, lo, hi, ulps, what);
     }
     EXPECT_EQ(check.misses(), 0) << fn.name;
@@ -372,7 +414,8 @@ TEST(Interval, IntegerPowerContainsAndIsTight) {
       Interval x = randomIntervalIn(rng, -20.0, 20.0);
       if (n < 0 && containsZero(x)) x = Interval(x.upper() + 0.5, x.upper() + 1.0);
       const Interval r = pow(x, n);
-      const std::string what = "pow(" + toString(x) + ", " + std::to_string(n) + ") = " + toString(r);
+      const std::string what =
+          "pow(" + toString(x) + ", " + std::to_string(n) + ") = " + toString(r);
       for (int j = 0; j < 4; ++j) {
         const double t = pointOf(x, j, rng);
         check.check(r, pow(Mp(t), n), [&] { return what + " at " + describe(t); });
@@ -436,7 +479,8 @@ TEST(Interval, SinCosAtStraddledExtrema) {
     EXPECT_EQ(even ? s.upper() : s.lower(), even ? 1.0 : -1.0) << "sin" << xs;
     // The other bound is within 1e-15 of the exact one (an endpoint value).
     const auto other = [even](const Interval& r, const Mp& fa, const Mp& fb) {
-      return std::fabs(even ? (mpMin(fa, fb) - Mp(r.lower())).toDouble() : (Mp(r.upper()) - mpMax(fa, fb)).toDouble());
+      return std::fabs(even ? (mpMin(fa, fb) - Mp(r.lower())).toDouble()
+                            : (Mp(r.upper()) - mpMax(fa, fb)).toDouble());
     };
     EXPECT_LT(other(c, cos(Mp(xc.lower())), cos(Mp(xc.upper()))), 1e-15) << "cos" << xc;
     EXPECT_LT(other(s, sin(Mp(xs.lower())), sin(Mp(xs.upper()))), 1e-15) << "sin" << xs;
@@ -508,7 +552,8 @@ TEST(Interval, SinCosRandomStraddles) {
     const double offset = (i % 2) * 0.5;
     const double centre = ((Mp(k) + offset) * p).toDouble();
     const double reach = logUniform(rng, 1e-9, 1.0) * std::fmax(1.0, std::fabs(centre) * 1e-12);
-    const Interval x(centre - reach * uniform(rng, 0.0, 1.0), centre + reach * uniform(rng, 0.0, 1.0));
+    const Interval x(centre - reach * uniform(rng, 0.0, 1.0),
+                     centre + reach * uniform(rng, 0.0, 1.0));
     const Interval s = sin(x), c = cos(x);
     for (int j = 0; j < 4; ++j) {
       const double t = pointOf(x, j, rng);
@@ -548,7 +593,11 @@ TEST(IntervalErrors, DivisionByIntervalContainingZero) {
   EXPECT_THAT(domainError([] { Interval(1.0) / Interval(0.0, 1.0); }), HasSubstr("contains 0"));
   EXPECT_THAT(domainError([] { Interval(1.0) / Interval(-2.0, 0.0); }), HasSubstr("division"));
   EXPECT_THAT(domainError([] { Interval(1.0) / Interval(0.0); }), HasSubstr("division"));
-  EXPECT_THAT(domainError([] { Interval x(1.0); x /= Interval(-1.0, 1.0); }), HasSubstr("division"));
+  EXPECT_THAT(domainError([] {
+                Interval x(1.0);
+                x /= Interval(-1.0, 1.0);
+              }),
+              HasSubstr("division"));
 }
 
 TEST(IntervalErrors, InvOfIntervalContainingZero) {
@@ -572,7 +621,8 @@ TEST(IntervalErrors, TanAcrossPole) {
   const double half_pi = 1.5707963267948966;
   EXPECT_THAT(domainError([&] { tan(Interval(1.5, 1.6)); }), HasSubstr("tan of"));
   EXPECT_THAT(domainError([&] { tan(Interval(half_pi)); }), HasSubstr("pole"));
-  EXPECT_THAT(domainError([&] { tan(Interval(-half_pi - 1e-9, -half_pi + 1e-9)); }), HasSubstr("pole"));
+  EXPECT_THAT(domainError([&] { tan(Interval(-half_pi - 1e-9, -half_pi + 1e-9)); }),
+              HasSubstr("pole"));
   EXPECT_THAT(domainError([&] { tan(Interval(0.0, 4.0)); }), HasSubstr("pole"));
   EXPECT_THAT(domainError([&] { tan(Interval(1e300)); }), HasSubstr("tan"));
   EXPECT_EQ(domainError([&] { tan(Interval(-1.5, 1.5)); }), "no exception");
@@ -580,14 +630,16 @@ TEST(IntervalErrors, TanAcrossPole) {
 
 TEST(IntervalErrors, AsinAcosOutsideUnit) {
   EXPECT_THAT(domainError([] { asin(Interval(0.5, 1.5)); }), HasSubstr("asin of"));
-  EXPECT_THAT(domainError([] { asin(Interval(std::nextafter(-1.0, -2.0))); }), HasSubstr("[-1, 1]"));
+  EXPECT_THAT(domainError([] { asin(Interval(std::nextafter(-1.0, -2.0))); }),
+              HasSubstr("[-1, 1]"));
   EXPECT_THAT(domainError([] { acos(Interval(-2.0, 0.0)); }), HasSubstr("acos of"));
   EXPECT_EQ(domainError([] { asin(Interval(-1.0, 1.0)); }), "no exception");
   EXPECT_TRUE(inside(acos(Interval(-1.0, 1.0)), mpPi()));
 }
 
 TEST(IntervalErrors, IntersectDisjoint) {
-  EXPECT_THAT(domainError([] { intersect(Interval(0.0, 1.0), Interval(2.0, 3.0)); }), HasSubstr("intersect"));
+  EXPECT_THAT(domainError([] { intersect(Interval(0.0, 1.0), Interval(2.0, 3.0)); }),
+              HasSubstr("intersect"));
 }
 
 }  // namespace

@@ -111,7 +111,9 @@ inline Mp operator/(double x, const Mp& y) { return Mp(x) /= y; }
 inline bool operator<(const Mp& a, const Mp& b) { return mpfr_less_p(a.get(), b.get()) != 0; }
 inline bool operator>(const Mp& a, const Mp& b) { return mpfr_greater_p(a.get(), b.get()) != 0; }
 inline bool operator<=(const Mp& a, const Mp& b) { return mpfr_lessequal_p(a.get(), b.get()) != 0; }
-inline bool operator>=(const Mp& a, const Mp& b) { return mpfr_greaterequal_p(a.get(), b.get()) != 0; }
+inline bool operator>=(const Mp& a, const Mp& b) {
+  return mpfr_greaterequal_p(a.get(), b.get()) != 0;
+}
 
 inline Mp sin(const Mp& x) { return Mp::apply(mpfr_sin, x); }
 inline Mp cos(const Mp& x) { return Mp::apply(mpfr_cos, x); }
@@ -237,9 +239,12 @@ class TallyPrinter : public ::testing::Environment {
 
 inline const char* modeName(RemainderMode m) {
   switch (m) {
-    case RemainderMode::none: return "none";
-    case RemainderMode::truncation: return "truncation";
-    default: return "rigorous";
+    case RemainderMode::none:
+      return "none";
+    case RemainderMode::truncation:
+      return "truncation";
+    default:
+      return "rigorous";
   }
 }
 
@@ -259,8 +264,8 @@ class Containment {
     if (inside(enclosure, truth)) return true;
     ++misses_;
     if (fail_on_miss_ && misses_ <= 5) {
-      ADD_FAILURE() << "containment miss: " << what() << "\n  enclosure " << sipline::toString(enclosure)
-                    << "\n  true value " << toString(truth);
+      ADD_FAILURE() << "containment miss: " << what() << "\n  enclosure "
+                    << sipline::toString(enclosure) << "\n  true value " << toString(truth);
     }
     return false;
   }
@@ -276,7 +281,8 @@ class Containment {
     ++misses_;
     if (fail_on_miss_ && misses_ <= 5) {
       ADD_FAILURE() << "residual outside the remainder: " << what() << "\n  remainder "
-                    << sipline::toString(remainder) << "\n  f(t) - P(s(t)) = " << toString(residual);
+                    << sipline::toString(remainder)
+                    << "\n  f(t) - P(s(t)) = " << toString(residual);
     }
     return false;
   }

@@ -41,7 +41,8 @@ std::string domainError(const std::function<void()>& f) {
 // TaylorModel<N, M> from identity(dom) and checks at n points of dom (endpoints included) that
 // the MPFR value lies in evaluate() and in bound(). Returns the model.
 template <int N, RemainderMode M = RemainderMode::rigorous, class F>
-TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::string& name, Rng& rng) {
+TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::string& name,
+                                 Rng& rng) {
   using TM = TaylorModel<N, M>;
   const TM model = f(TM::identity(dom));
   Containment check(modeName(M));
@@ -51,7 +52,8 @@ TaylorModel<N, M> expectEncloses(const Interval& dom, F f, int n, const std::str
     const Mp truth = f(Mp(t));
     const auto what = [&] {
       std::ostringstream s;
-      s << name << ", order " << N << " on " << dom << " at t = " << describe(t) << "; model " << model;
+      s << name << ", order " << N << " on " << dom << " at t = " << describe(t) << "; model "
+        << model;
       return s.str();
     };
     check.check(evaluate(model, t), truth, what);
@@ -124,8 +126,10 @@ TEST(TaylorModel, TimeDomainCoversItsInterval) {
     const double t1 = t0 + w;
     if (!(t1 > t0)) continue;
     const TimeDomain d(Interval(t0, t1));
-    EXPECT_TRUE(Mp(d.center()) - Mp(d.halfWidth()) <= Mp(t0)) << describe(t0) << " " << describe(t1);
-    EXPECT_TRUE(Mp(d.center()) + Mp(d.halfWidth()) >= Mp(t1)) << describe(t0) << " " << describe(t1);
+    EXPECT_TRUE(Mp(d.center()) - Mp(d.halfWidth()) <= Mp(t0))
+        << describe(t0) << " " << describe(t1);
+    EXPECT_TRUE(Mp(d.center()) + Mp(d.halfWidth()) >= Mp(t1))
+        << describe(t0) << " " << describe(t1);
     const Interval s0 = d.normalize(Interval(t0)), s1 = d.normalize(Interval(t1));
     EXPECT_TRUE(inside(s0, (Mp(t0) - d.center()) / d.halfWidth()));
     EXPECT_TRUE(inside(s1, (Mp(t1) - d.center()) / d.halfWidth()));
@@ -142,7 +146,8 @@ TEST(TaylorModel, ConstantsAdoptTheDomain) {
   const Interval dom(0.5, 0.75);
   const auto x = Rigorous10::identity(dom);
   const Rigorous10 two(2.0), zero;
-  for (const Rigorous10& r : {two + x, x + two, two - x, x - two, two * x, x * two, x / two, two / x}) {
+  for (const Rigorous10& r :
+       {two + x, x + two, two - x, x - two, two * x, x * two, x / two, two / x}) {
     EXPECT_TRUE(r.domain() == x.domain());
   }
   Rigorous10 acc(0.0);  // as in generic accumulation loops
@@ -174,8 +179,8 @@ TEST(TaylorModel, ConstantsAdoptTheDomain) {
 
 // ---------------------------------------------------------------- the functions
 
-const auto kMakino = [](const auto& x) { return 1.0 - pow(x, 4) + pow(x, 5); };
-const auto kCubic = [](const auto& x) { return 0.1 * pow(x, 3) - 0.5 * pow(x, 2) + 1.0; };
+constexpr auto kMakino = [](const auto& x) { return 1.0 - pow(x, 4) + pow(x, 5); };
+constexpr auto kCubic = [](const auto& x) { return 0.1 * pow(x, 3) - 0.5 * pow(x, 2) + 1.0; };
 
 TEST(TaylorModel, MakinoPolynomialOnUnitInterval) {
   Rng rng(41);
@@ -250,8 +255,10 @@ TEST(TaylorModel, InvNearZero) {
   const auto m = expectEncloses<10>(Interval(1e-3, 2e-3), f, 1000, "inv(t)", rng);
   // Not vacuous: h / c0 = 1/3, so the Lagrange term is about 3^-11 / xi relative.
   EXPECT_LT(width(evaluate(m, 1.5e-3)), 1e-4 * 667.0);
-  expectEncloses<10>(Interval(1e-3, 2e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
-  expectEncloses<10>(Interval(1e-6, 1e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+  expectEncloses<10>(
+      Interval(1e-3, 2e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+  expectEncloses<10>(
+      Interval(1e-6, 1e-3), [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
 }
 
 // Arguments near the bottom of the double range: 1/c0^k overflows in the series coefficients.
@@ -259,18 +266,26 @@ TEST(TaylorModel, InvNearZero) {
 TEST(TaylorModel, TinyArgumentsEncloseOrThrow) {
   Rng rng(55);
   int threw = 0;
-  for (const Interval& dom : {Interval(1e-300, 1e-299), Interval(1e-300, 1.5e-300), Interval(1e-160, 2e-160)}) {
+  for (const Interval& dom :
+       {Interval(1e-300, 1e-299), Interval(1e-300, 1.5e-300), Interval(1e-160, 2e-160)}) {
     for (int f = 0; f < 3; ++f) {
       try {
-        if (f == 0) expectEncloses<10>(dom, [](const auto& x) { return sqrt(x); }, 1000, "sqrt(t)", rng);
-        if (f == 1) expectEncloses<10>(dom, [](const auto& x) { return inv(x); }, 1000, "inv(t)", rng);
-        if (f == 2) expectEncloses<10>(dom, [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
+        if (f == 0)
+          expectEncloses<10>(
+              dom, [](const auto& x) { return sqrt(x); }, 1000, "sqrt(t)", rng);
+        if (f == 1)
+          expectEncloses<10>(
+              dom, [](const auto& x) { return inv(x); }, 1000, "inv(t)", rng);
+        if (f == 2)
+          expectEncloses<10>(
+              dom, [](const auto& x) { return log(x); }, 1000, "log(t)", rng);
       } catch (const std::domain_error&) {
         ++threw;
       }
     }
   }
-  std::cout << "[ tiny     ] " << threw << " of 9 sqrt/inv/log models on tiny domains threw domain_error\n";
+  std::cout << "[ tiny     ] " << threw
+            << " of 9 sqrt/inv/log models on tiny domains threw domain_error\n";
 }
 
 TEST(TaylorModel, HugeTrigonometricArguments) {
@@ -287,19 +302,24 @@ TEST(TaylorModel, HugeTrigonometricArguments) {
       EXPECT_LT(width(evaluate(m, dom.mid())), 1e-7) << dom;
     }
   }
-  expectEncloses<10>(Interval(1e8, 1e8 + 0.1), [](const auto& x) { return sin(x); }, 1000, "sin(t)", rng);
-  expectEncloses<10>(Interval(-1e12, -1e12 + 1.0), [](const auto& x) { return cos(x); }, 1000, "cos(t)", rng);
+  expectEncloses<10>(
+      Interval(1e8, 1e8 + 0.1), [](const auto& x) { return sin(x); }, 1000, "sin(t)", rng);
+  expectEncloses<10>(
+      Interval(-1e12, -1e12 + 1.0), [](const auto& x) { return cos(x); }, 1000, "cos(t)", rng);
   // A fast oscillation: sin(1000 t) on [0, 1] is enclosed (loosely) at order 10.
-  expectEncloses<10>(Interval(0.0, 1.0), [](const auto& x) { return sin(1000.0 * x); }, 1000, "sin(1000 t)", rng);
+  expectEncloses<10>(
+      Interval(0.0, 1.0), [](const auto& x) { return sin(1000.0 * x); }, 1000, "sin(1000 t)", rng);
 }
 
 // Near overflow: either an enclosure that contains the value or a domain_error, never a wrong
 // bound.
 TEST(TaylorModel, ExpNearOverflow) {
   Rng rng(54);
-  for (const Interval& dom : {Interval(700.0, 701.0), Interval(708.0, 709.7), Interval(-745.0, -700.0)}) {
+  for (const Interval& dom :
+       {Interval(700.0, 701.0), Interval(708.0, 709.7), Interval(-745.0, -700.0)}) {
     try {
-      expectEncloses<10>(dom, [](const auto& x) { return exp(x); }, 1000, "exp(t)", rng);
+      expectEncloses<10>(
+          dom, [](const auto& x) { return exp(x); }, 1000, "exp(t)", rng);
     } catch (const std::domain_error& e) {
       EXPECT_THAT(e.what(), HasSubstr("NaN"));
     }
@@ -321,7 +341,8 @@ TaylorModel<N> randomModel(Rng& rng, const TimeDomain& dom, double scale, bool p
   const double r = scale * logUniform(rng, 1e-18, 1e-2);
   const Interval rem = rng() % 3 == 0 ? Interval(-r, r) : Interval(-r * uniform(rng, 0.0, 1.0), r);
   sum += r;
-  c[0] = positive ? (sum + scale * 0.05) * uniform(rng, 1.05, 3.0) : uniform(rng, -2.0, 2.0) * scale;
+  c[0] =
+      positive ? (sum + scale * 0.05) * uniform(rng, 1.05, 3.0) : uniform(rng, -2.0, 2.0) * scale;
   return TaylorModel<N>(c, rem, dom);
 }
 
@@ -355,21 +376,23 @@ void checkModelsWithRemainders(Rng& rng) {
     const TM xs = x * small;
     // pow(p, -3) = inv(p^3) needs the cheap bound of p^3 positive: a smaller relative variation.
     const double shift = 3.0 * mag(bound(p));
-    const std::array<TM, 12> results{x + y, x - y, x * y, x / p, 2.5 / p, sin(xs), cos(xs), exp(xs),
-                                     log(p), sqrt(p), square(x), pow(p + shift, -3)};
+    const std::array<TM, 12> results{x + y,   x - y,   x * y,     x / p,
+                                     2.5 / p, sin(xs), cos(xs),   exp(xs),
+                                     log(p),  sqrt(p), square(x), pow(p + shift, -3)};
     for (double t : samplePoints(rng, dom.lower(), dom.upper(), 12)) {
       for (int which = 0; which < 3; ++which) {
         const Mp vx = modelValue(x, t, rhoOf(x.remainder(), which));
         const Mp vy = modelValue(y, t, rhoOf(y.remainder(), 2 - which));
         const Mp vp = modelValue(p, t, rhoOf(p.remainder(), (which + 1) % 3));
         const Mp vxs = vx * small;
-        const std::array<Mp, 12> truth{vx + vy, vx - vy, vx * vy, vx / vp, 2.5 / vp, sin(vxs), cos(vxs),
-                                       exp(vxs), log(vp), sqrt(vp), square(vx), pow(vp + shift, -3)};
+        const std::array<Mp, 12> truth{vx + vy,  vx - vy,  vx * vy,    vx / vp,
+                                       2.5 / vp, sin(vxs), cos(vxs),   exp(vxs),
+                                       log(vp),  sqrt(vp), square(vx), pow(vp + shift, -3)};
         for (std::size_t k = 0; k < results.size(); ++k) {
           const auto what = [&] {
             std::ostringstream o;
-            o << "operation " << k << ", order " << N << " at t = " << describe(t) << ", rho choice " << which
-              << "; x = " << x << "; y = " << y << "; p = " << p;
+            o << "operation " << k << ", order " << N << " at t = " << describe(t)
+              << ", rho choice " << which << "; x = " << x << "; y = " << y << "; p = " << p;
             return o.str();
           };
           check.check(evaluate(results[k], t), truth[k], what);
@@ -406,8 +429,8 @@ TEST(TaylorModel, RoundingOfExactOperationsIsInTheRemainder) {
     const Rigorous10 a(ca, Interval(0.0), dom), b(cb, Interval(0.0), dom);
     const double d = randomSign(rng) * logUniform(rng, 0.1, 10.0);
     const Interval point(uniform(rng, -3.0, 3.0));
-    const std::array<Rigorous10, 9> results{a * b, a + b, a - b, a * d, a / d, a + d, a * point,
-                                            square(a), derivative(a * b)};
+    const std::array<Rigorous10, 9> results{
+        a * b, a + b, a - b, a * d, a / d, a + d, a * point, square(a), derivative(a * b)};
     for (double t : samplePoints(rng, dom.lower(), dom.upper(), 16)) {
       const Mp va = modelValue(a, t, Mp(0.0)), vb = modelValue(b, t, Mp(0.0));
       const Mp pv(point.lower());
@@ -421,11 +444,13 @@ TEST(TaylorModel, RoundingOfExactOperationsIsInTheRemainder) {
       Mp dprod(0.0);
       for (std::size_t k = 10; k >= 1; --k) dprod = dprod * s + prod[k] * static_cast<double>(k);
       dprod /= Mp(dom.halfWidth());
-      const std::array<Mp, 9> truth{va * vb, va + vb, va - vb, va * d, va / d, va + d, va * pv, va * va, dprod};
+      const std::array<Mp, 9> truth{va * vb, va + vb, va - vb, va * d, va / d,
+                                    va + d,  va * pv, va * va, dprod};
       for (std::size_t k = 0; k < results.size(); ++k) {
         checkModelResidual(residual_check, results[k], t, truth[k], [&] {
           std::ostringstream o;
-          o << "operation " << k << " at t = " << describe(t) << "; a = " << a << "; b = " << b << "; d = " << d;
+          o << "operation " << k << " at t = " << describe(t) << "; a = " << a << "; b = " << b
+            << "; d = " << d;
           return o.str();
         });
       }
@@ -442,13 +467,22 @@ TEST(TaylorModel, PolynomialBoundOfRandomCoefficients) {
   for (int rep = 0; rep < 500; ++rep) {
     Rigorous10::Coefficients c{};
     const double scale = rep % 5 == 0 ? 1e-310 : logUniform(rng, 1e-200, 1e200);
-    for (auto& v : c) v = rng() % 4 == 0 ? 0.0 : randomSign(rng) * scale * logUniform(rng, 1e-10, 1.0);
+    for (auto& v : c)
+      v = rng() % 4 == 0 ? 0.0 : randomSign(rng) * scale * logUniform(rng, 1e-10, 1.0);
     const Rigorous10 m(c, Interval(0.0), dom);
     const Interval b = m.polynomialBound();
     for (double t : samplePoints(rng, -1.0, 1.0, 8)) {
       const Mp v = modelValue(m, t, Mp(0.0));
-      check.check(b, v, [&] { std::ostringstream o; o << "polynomialBound of " << m; return o.str(); });
-      check.check(evaluate(m, t), v, [&] { std::ostringstream o; o << "evaluate at " << t << " of " << m; return o.str(); });
+      check.check(b, v, [&] {
+        std::ostringstream o;
+        o << "polynomialBound of " << m;
+        return o.str();
+      });
+      check.check(evaluate(m, t), v, [&] {
+        std::ostringstream o;
+        o << "evaluate at " << t << " of " << m;
+        return o.str();
+      });
     }
   }
   EXPECT_EQ(check.misses(), 0);
@@ -462,7 +496,9 @@ TEST(TaylorModel, OrdersZeroAndTwenty) {
   EXPECT_TRUE(inside(evaluate(sin(a) * exp(b), 0.0), sin(Mp(0.7)) * exp(Mp(1.5))));
   EXPECT_TRUE(inside(evaluate(sin(a) * exp(b), 0.0), sin(Mp(0.7)) * exp(Mp(1.6))));
   EXPECT_TRUE(inside(evaluate(log(b) / sqrt(b), 0.0), log(Mp(1.55)) / sqrt(Mp(1.55))));
-  const auto f = [](const auto& x) { return sin(3.0 * x) * exp(x) + sqrt(2.0 + cos(x)) / (1.5 + sin(x)); };
+  const auto f = [](const auto& x) {
+    return sin(3.0 * x) * exp(x) + sqrt(2.0 + cos(x)) / (1.5 + sin(x));
+  };
   for (int i = 0; i < 4; ++i) {
     const double t0 = uniform(rng, -3.0, 3.0);
     const Interval dom = i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + 1.0);
@@ -582,8 +618,10 @@ void compareModes(const Interval& dom, F f, const std::string& name, Rng& rng, M
   double scale = 0.0;
   for (double c : rig.coefficients()) scale += std::fabs(c);
   for (int k = 0; k <= N; ++k) {
-    EXPECT_NEAR(non.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale)) << what << " k = " << k;
-    EXPECT_NEAR(tru.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale)) << what << " k = " << k;
+    EXPECT_NEAR(non.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale))
+        << what << " k = " << k;
+    EXPECT_NEAR(tru.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale))
+        << what << " k = " << k;
   }
   // truncation: within the rigorous remainder, up to the rounding terms it leaves out.
   const double slack = 1e-13 * (1.0 + scale);
@@ -597,7 +635,8 @@ void compareModes(const Interval& dom, F f, const std::string& name, Rng& rng, M
     const Interval et = evaluate(tru, t), er = evaluate(rig, t), en = evaluate(non, t);
     tru_check.check(et, truth, [] { return std::string(); });
     non_check.check(en, truth, [] { return std::string(); });
-    const double gap_t = std::fmax((Mp(et.lower()) - truth).toDouble(), (truth - Mp(et.upper())).toDouble());
+    const double gap_t =
+        std::fmax((Mp(et.lower()) - truth).toDouble(), (truth - Mp(et.upper())).toDouble());
     stats->worst_gap = std::fmax(stats->worst_gap, gap_t / (1.0 + scale));
     EXPECT_LE(gap_t, slack) << what << " truncation at " << describe(t);
     EXPECT_TRUE(inside(er, truth)) << what << " rigorous at " << describe(t);
@@ -615,18 +654,23 @@ TEST(TaylorModel, RemainderModes) {
   const auto f1 = [](const auto& x) { return sin(x) * exp(x * 0.5) + 1.0 / (2.0 + cos(x)); };
   const auto f2 = [](const auto& x) { return sqrt(1.5 + sin(3.0 * x)) - log(exp(x) + 1.0); };
   const auto f3 = [](const auto& x) { return pow(x, 7) - 3.0 * square(x) + x / (x * x + 1.0); };
-  const auto f4 = [](const auto& x) { return pow(x, 7) / 100.0 - 3.0 * square(x) + exp(x * 0.5) * cos(x); };
+  const auto f4 = [](const auto& x) {
+    return pow(x, 7) / 100.0 - 3.0 * square(x) + exp(x * 0.5) * cos(x);
+  };
   for (int i = 0; i < 12; ++i) {
     // Narrow, and medium (width 0.3..1: on width 4 the cheap bound of 2 + cos x or 1.5 + sin 3x
     // reaches 0 and inv/sqrt rightly throw).
     const double t0 = uniform(rng, -3.0, 3.0);
-    const Interval dom = i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + uniform(rng, 0.3, 1.0));
+    const Interval dom =
+        i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + uniform(rng, 0.3, 1.0));
     compareModes<10>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
     compareModes<4>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
     if (i % 2 == 0) compareModes<10>(dom, f2, "sqrt(1.5 + sin 3x) - log(exp x + 1)", rng, &stats);
     compareModes<10>(dom, f3, "x^7 - 3x^2 + x/(x^2 + 1)", rng, &stats);
-    compareModes<4>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng, &stats);
-    compareModes<10>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng, &stats);
+    compareModes<4>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng,
+                    &stats);
+    compareModes<10>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng,
+                     &stats);
   }
   std::cout << "[ modes    ] " << stats.points << " points per mode: truncation misses "
             << stats.truncation_misses << " (worst by " << stats.worst_gap
@@ -640,9 +684,11 @@ TEST(TaylorModel, ModeNoneKeepsRemainderZero) {
   const auto x = TM::identity(Interval(0.6, 0.9));
   const Interval y(0.5, 0.75);
   const Interval zero(0.0);
-  for (const TM& r : {x + x, x - 1.0, x * x, x / (x + 1.0), 2.0 / x, x * y, y * x, x + y, x / y,
-                      y / x, sin(x), cos(x), exp(x), log(x), sqrt(x), inv(x), square(x), pow(x, 5),
-                      pow(x, -2), derivative(sin(x)), TM(y) * x}) {
+  for (const TM& r : {x + x,    x - 1.0,   x * x,     x / (x + 1.0), 2.0 / x,
+                      x * y,    y * x,     x + y,     x / y,         y / x,
+                      sin(x),   cos(x),    exp(x),    log(x),        sqrt(x),
+                      inv(x),   square(x), pow(x, 5), pow(x, -2),    derivative(sin(x)),
+                      TM(y) * x}) {
     EXPECT_EQ(r.remainder(), zero) << r;
   }
 }
@@ -680,7 +726,7 @@ TEST(TaylorModelErrors, NaNConstant) {
 TEST(TaylorModelErrors, NaNOperands) {
   const auto x = Rigorous5::identity(Interval(0.0, 1.0));
   EXPECT_THAT(domainError([&] { x + kNaN; }), HasSubstr("NaN operand in addition"));
-  EXPECT_THAT(domainError([&] { x * kNaN; }), HasSubstr("NaN operand in multiplication"));
+  EXPECT_THAT(domainError([&] { x* kNaN; }), HasSubstr("NaN operand in multiplication"));
   EXPECT_THAT(domainError([&] { x / kNaN; }), HasSubstr("NaN operand in division"));
 }
 
@@ -692,7 +738,8 @@ TEST(TaylorModelErrors, EvaluateAtNaN) {
 
 TEST(TaylorModelErrors, EvaluateOutsideTheDomain) {
   const auto x = Rigorous5::identity(Interval(0.0, 1.0));
-  EXPECT_THAT(domainError([&] { evaluate(x, std::nextafter(1.0, 2.0)); }), HasSubstr("outside the domain"));
+  EXPECT_THAT(domainError([&] { evaluate(x, std::nextafter(1.0, 2.0)); }),
+              HasSubstr("outside the domain"));
   EXPECT_THAT(domainError([&] { evaluate(x, -1e-300); }), HasSubstr("evaluate"));
   EXPECT_EQ(domainError([&] { evaluate(x, 1.0); }), "no exception");
 }
@@ -700,7 +747,8 @@ TEST(TaylorModelErrors, EvaluateOutsideTheDomain) {
 TEST(TaylorModelErrors, InvOfModelReachingZero) {
   const auto x = Rigorous5::identity(Interval(-1.0, 1.0));
   EXPECT_THAT(domainError([&] { inv(x); }), HasSubstr("inv of a model"));
-  EXPECT_THAT(domainError([&] { inv(Rigorous5::identity(Interval(0.0, 1.0))); }), HasSubstr("contains 0"));
+  EXPECT_THAT(domainError([&] { inv(Rigorous5::identity(Interval(0.0, 1.0))); }),
+              HasSubstr("contains 0"));
   EXPECT_THAT(domainError([&] { 1.0 / x; }), HasSubstr("inv"));
   EXPECT_THAT(domainError([&] { x / x; }), HasSubstr("inv"));
   EXPECT_THAT(domainError([&] { pow(x, -2); }), HasSubstr("inv"));
@@ -708,12 +756,15 @@ TEST(TaylorModelErrors, InvOfModelReachingZero) {
 }
 
 TEST(TaylorModelErrors, LogOfModelReachingZero) {
-  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(0.0, 1.0))); }), HasSubstr("log of a model"));
-  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(-2.0, -1.0))); }), HasSubstr("not positive"));
+  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(0.0, 1.0))); }),
+              HasSubstr("log of a model"));
+  EXPECT_THAT(domainError([] { log(Rigorous5::identity(Interval(-2.0, -1.0))); }),
+              HasSubstr("not positive"));
 }
 
 TEST(TaylorModelErrors, SqrtOfModelReachingZero) {
-  EXPECT_THAT(domainError([] { sqrt(Rigorous5::identity(Interval(-1.0, 1.0))); }), HasSubstr("sqrt of a model"));
+  EXPECT_THAT(domainError([] { sqrt(Rigorous5::identity(Interval(-1.0, 1.0))); }),
+              HasSubstr("sqrt of a model"));
   EXPECT_THAT(domainError([] { sqrt(Rigorous5(-1.0)); }), HasSubstr("sqrt"));
 }
 
@@ -728,9 +779,13 @@ TEST(TaylorModelErrors, MixingDomains) {
   const auto y = Rigorous5::identity(Interval(0.0, 2.0));
   EXPECT_THAT(domainError([&] { x + y; }), HasSubstr("different time domains"));
   EXPECT_THAT(domainError([&] { x - y; }), HasSubstr("different time domains"));
-  EXPECT_THAT(domainError([&] { x * y; }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] { x* y; }), HasSubstr("different time domains"));
   EXPECT_THAT(domainError([&] { exp(x) / (y + 2.0); }), HasSubstr("different time domains"));
-  EXPECT_THAT(domainError([&] { Rigorous5 z = x; z += y; }), HasSubstr("different time domains"));
+  EXPECT_THAT(domainError([&] {
+                Rigorous5 z = x;
+                z += y;
+              }),
+              HasSubstr("different time domains"));
 }
 
 TEST(TaylorModelErrors, IntegralWithoutDomain) {
@@ -742,7 +797,8 @@ TEST(TaylorModelErrors, BadTimeDomain) {
   EXPECT_THAT(domainError([] { Rigorous5::identity(Interval(1.0)); }), HasSubstr("lower < upper"));
   EXPECT_THAT(domainError([] { TimeDomain(Interval(0.0, kInf)); }), HasSubstr("finite"));
   EXPECT_THAT(domainError([] { Rigorous5::identity(Interval::whole()); }), HasSubstr("TimeDomain"));
-  EXPECT_THAT(domainError([] { Rigorous5::constant(1.0, Interval(-kInf, 0.0)); }), HasSubstr("TimeDomain"));
+  EXPECT_THAT(domainError([] { Rigorous5::constant(1.0, Interval(-kInf, 0.0)); }),
+              HasSubstr("TimeDomain"));
   EXPECT_THAT(domainError([] { TimeDomain(Interval(2.0, 1.0)); }), HasSubstr("empty"));
 }
 
