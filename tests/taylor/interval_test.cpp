@@ -461,6 +461,75 @@ TEST(Interval, TightBoundsOfPointsAndNarrowIntervals) {
   EXPECT_LE(square(Interval(-3.0, 2.0)).upper(), std::nextafter(9.0, 10.0));
 }
 
+// At the limits of the double range: overflow to +inf, underflow to 0 and subnormals, infinite
+// arguments, the ends of asin/acos, arguments next to a tan pole, log and exp next to 0 and 1.
+TEST(Interval, ElementaryFunctionsAtRangeLimits) {
+  const double big = std::numeric_limits<double>::max(),
+               tiny = std::numeric_limits<double>::denorm_min();
+  struct Case {
+    const char* name;
+    Interval x;
+    std::function<Interval(const Interval&)> f;
+    std::function<Mp(const Mp&)> exact;
+  };
+  const auto ex = [](const Interval& x) { return exp(x); };
+  const auto mex = [](const Mp& x) { return exp(x); };
+  const auto lg = [](const Interval& x) { return log(x); };
+  const auto mlg = [](const Mp& x) { return log(x); };
+  const std::vector<Case> cases{
+      {"exp", Interval(709.0, 710.0), ex, mex},
+      {"exp", Interval(-745.0, -740.0), ex, mex},
+      {"exp", Interval(-1e-300, 1e-300), ex, mex},
+      {"exp", Interval(-1e-17, 1e-17), ex, mex},
+      {"sinh", Interval(710.0, 711.0), [](const Interval& x) { return sinh(x); },
+       [](const Mp& x) { return sinh(x); }},
+      {"sinh", Interval(-1e-300, 1e-300), [](const Interval& x) { return sinh(x); },
+       [](const Mp& x) { return sinh(x); }},
+      {"cosh", Interval(-711.0, 710.0), [](const Interval& x) { return cosh(x); },
+       [](const Mp& x) { return cosh(x); }},
+      {"tanh", Interval(-1e300, 20.0), [](const Interval& x) { return tanh(x); },
+       [](const Mp& x) { return tanh(x); }},
+      {"log", Interval(tiny, 1e-300), lg, mlg},
+      {"log", Interval(1e300, big), lg, mlg},
+      {"log", Interval(std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0)), lg, mlg},
+      {"sqrt", Interval(tiny, 1e-310), [](const Interval& x) { return sqrt(x); },
+       [](const Mp& x) { return sqrt(x); }},
+      {"sqrt", Interval(1e300, big), [](const Interval& x) { return sqrt(x); },
+       [](const Mp& x) { return sqrt(x); }},
+      {"atan", Interval(-big, big), [](const Interval& x) { return atan(x); },
+       [](const Mp& x) { return atan(x); }},
+      {"asin", Interval(-1.0, -0.999999), [](const Interval& x) { return asin(x); },
+       [](const Mp& x) { return asin(x); }},
+      {"acos", Interval(0.999999, 1.0), [](const Interval& x) { return acos(x); },
+       [](const Mp& x) { return acos(x); }},
+      {"acos", Interval(-1.0, -0.999999), [](const Interval& x) { return acos(x); },
+       [](const Mp& x) { return acos(x); }},
+      {"tan", Interval(1.5707963267, 1.57079632679489), [](const Interval& x) { return tan(x); },
+       [](const Mp& x) { return tan(x); }},
+      {"inv", Interval(tiny, 1e-310), [](const Interval& x) { return inv(x); },
+       [](const Mp& x) { return inv(x); }},
+      {"square", Interval(-1e200, 1e160), [](const Interval& x) { return square(x); },
+       [](const Mp& x) { return square(x); }},
+      {"pow", Interval(-1e-200, 1e-180), [](const Interval& x) { return pow(x, 3); },
+       [](const Mp& x) { return pow(x, 3); }},
+  };
+  Rng rng(24);
+  for (const Case& c : cases) {
+    const Interval r = c.f(c.x);
+    for (int i = 0; i < 64; ++i) {
+      const double t = i < 8 ? (i % 2 == 0 ? detail::stepUp(c.x.lower(), i / 2)
+                                           : detail::stepDown(c.x.upper(), i / 2))
+                             : pointOf(c.x, i, rng);
+      if (!contains(c.x, t)) continue;
+      EXPECT_TRUE(inside(r, c.exact(Mp(t)))) << c.name << c.x << " = " << r << " at " << describe(t)
+                                             << ": " << toString(c.exact(Mp(t)));
+    }
+  }
+  EXPECT_EQ(exp(Interval(709.0, 710.0)).upper(), kInf);
+  EXPECT_EQ(exp(Interval(-745.0, -740.0)).lower(), 0.0);
+  EXPECT_LE(atan(Interval(-big, big)).upper(), std::nextafter(1.5707963267948968, 2.0));  // clamped
+}
+
 // ---------------------------------------------------------------- sin and cos extrema
 
 // An interval a few ulps around the double nearest (k + offset) pi, so it surely contains it.

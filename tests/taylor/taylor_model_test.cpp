@@ -311,6 +311,18 @@ TEST(TaylorModel, HugeTrigonometricArguments) {
       Interval(0.0, 1.0), [](const auto& x) { return sin(1000.0 * x); }, 1000, "sin(1000 t)", rng);
 }
 
+// Domains far from 0: the centre carries the magnitude, the normalised variable the variation.
+TEST(TaylorModel, DomainsWithLargeOffsets) {
+  Rng rng(60);
+  const auto f = [](const auto& x) { return sin(x) * exp(cos(x)) + sqrt(3.0 + sin(2.0 * x)); };
+  for (const Interval& dom : {Interval(1e6, 1e6 + 0.05), Interval(-1e9, -1e9 + 1e-3),
+                              Interval(123456.789, 123456.889), Interval(1e12, 1e12 + 0.5)}) {
+    const auto m = expectEncloses<10>(dom, f, 1000, "sin(t) exp(cos t) + sqrt(3 + sin 2t)", rng);
+    EXPECT_LT(width(evaluate(m, mid(dom))), 1e-9 * std::fmax(1.0, std::fabs(mid(dom))) + 1e-6)
+        << dom;
+  }
+}
+
 // Near overflow: either an enclosure that contains the value or a domain_error, never a wrong
 // bound.
 TEST(TaylorModel, ExpNearOverflow) {
