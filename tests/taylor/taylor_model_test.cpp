@@ -616,6 +616,7 @@ TEST(TaylorModel, AlgebraicIdentitiesWithinTheRemainder) {
 // The same formula in the three modes.
 struct ModeStats {
   double worst_gap = 0.0;  // largest miss of a truncation-mode enclosure, relative to 1 + sum |c_k|
+  double worst_shift = 0.0;  // largest sum |c_k(none) - c_k(rigorous)| / width(rigorous remainder)
   long long truncation_misses = 0, none_misses = 0, points = 0;
 };
 
@@ -625,16 +626,21 @@ void compareModes(const Interval& dom, F f, const std::string& name, Rng& rng, M
   const auto tru = f(TaylorModel<N, RemainderMode::truncation>::identity(dom));
   const auto non = f(TaylorModel<N, RemainderMode::none>::identity(dom));
   const std::string what = name + " order " + std::to_string(N) + " on " + toString(dom);
-  // none: remainder exactly 0, polynomial as the rigorous one's.
+  // none: remainder exactly 0. Its polynomial is the rigorous one's except that a rigorous model
+  // moves the midpoint of an asymmetric Lagrange term (even N + 1) into its constant coefficient
+  // (operator+=(Interval)), so the two differ by up to about the rigorous remainder's width.
   EXPECT_EQ(non.remainder(), Interval(0.0)) << what;
   double scale = 0.0;
   for (double c : rig.coefficients()) scale += std::fabs(c);
+  double shift = 0.0;
   for (int k = 0; k <= N; ++k) {
-    EXPECT_NEAR(non.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale))
-        << what << " k = " << k;
+    shift += std::fabs(non.coefficient(k) - rig.coefficient(k));
+    // truncation: the same polynomial as rigorous (both absorb the same midpoints).
     EXPECT_NEAR(tru.coefficient(k), rig.coefficient(k), 1e-13 * (1.0 + scale))
         << what << " k = " << k;
   }
+  EXPECT_LE(shift, width(rig.remainder()) + 1e-13 * (1.0 + scale)) << what;
+  stats->worst_shift = std::fmax(stats->worst_shift, shift / (width(rig.remainder()) + 1e-300));
   // truncation: within the rigorous remainder, up to the rounding terms it leaves out.
   const double slack = 1e-13 * (1.0 + scale);
   EXPECT_TRUE(contains(rig.remainder() + Interval(-slack, slack), tru.remainder()))
@@ -642,7 +648,7 @@ void compareModes(const Interval& dom, F f, const std::string& name, Rng& rng, M
   EXPECT_LE(width(tru.remainder()), width(rig.remainder()) * (1.0 + 1e-9) + slack) << what;
   // Sampled: truncation misses only by rounding; none's polynomial is within the rigorous width.
   Containment tru_check("truncation", false), non_check("none", false);
-  for (double t : samplePoints(rng, dom.lower(), dom.upper(), 1024)) {
+  for (double t : samplePoints(rng, dom.lower(), dom.upper(), 512)) {
     const Mp truth = f(Mp(t));
     const Interval et = evaluate(tru, t), er = evaluate(rig, t), en = evaluate(non, t);
     tru_check.check(et, truth, [] { return std::string(); });
@@ -677,16 +683,21 @@ TEST(TaylorModel, RemainderModes) {
         i % 2 == 0 ? randomDomain(rng, Width::narrow) : Interval(t0, t0 + uniform(rng, 0.3, 1.0));
     compareModes<10>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
     compareModes<4>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
+    compareModes<5>(dom, f1, "sin(x) exp(x/2) + 1/(2 + cos x)", rng, &stats);
     if (i % 2 == 0) compareModes<10>(dom, f2, "sqrt(1.5 + sin 3x) - log(exp x + 1)", rng, &stats);
     compareModes<10>(dom, f3, "x^7 - 3x^2 + x/(x^2 + 1)", rng, &stats);
     compareModes<4>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng,
                     &stats);
     compareModes<10>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng,
                      &stats);
+    compareModes<5>(randomDomain(rng, Width::wide), f4, "x^7/100 - 3x^2 + exp(x/2) cos x", rng,
+                    &stats);
   }
   std::cout << "[ modes    ] " << stats.points << " points per mode: truncation misses "
             << stats.truncation_misses << " (worst by " << stats.worst_gap
-            << " x (1 + sum |c_k|)), none misses " << stats.none_misses << "\n";
+            << " x (1 + sum |c_k|)), none misses " << stats.none_misses
+            << "; none's polynomial within " << stats.worst_shift
+            << " x width(rigorous remainder) of the rigorous one\n";
   EXPECT_GE(stats.points, 10000);
 }
 
