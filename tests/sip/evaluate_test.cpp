@@ -1,0 +1,428 @@
+// The three evaluation methods (sip/evaluate.hpp) against dense double samples of the motion:
+//  - taylor (orders 5 and 10, remainder rigorous) and interval enclosures contain every row's
+//    value at 10^4 instants, each instant checked against the interval(s) whose time box holds it;
+//  - grid hulls are exactly the hulls of those samples, and lie inside the rigorous enclosures;
+//  - remainder none is the polynomial only (remainder exactly zero) and close to rigorous;
+//  - threads do not change a bit of any result;
+//  - the objective is the exact integral of the squared torque change (Simpson cross-check);
+//  - instant rows are the frame's position / velocity at alpha T (finite-difference cross-check).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <set>
+#include <cmath>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using test::dataProblem;
+using test::kDenseSamples;
+
+// The hand-made feasible kick motion: the kicking (left) leg folds by 0.2 rad at the hip and
+// ankle, 0.4 at the knee (the foot rises, stays flat), the left arm swings forward and the head
+// turns, all as one bump that peaks at T / 2; the support leg, chest and right arm stay still,
+// so the right hand's pose is held exactly.
+Eigen::VectorXd feasibleKick(const Problem& p) {
+  return test::bumpMotion(p,
+                          {{"LLEG_JOINT2", -0.2},
+                           {"LLEG_JOINT3", 0.4},
+                           {"LLEG_JOINT4", -0.2},
+                           {"LARM_JOINT0", -0.3},
+                           {"HEAD_JOINT0", 0.2}},
+                          1.6);
+}
+
+// A motion of every joint (not feasible: the hand moves), to exercise every row's dynamics.
+Eigen::VectorXd wobblyKick(const Problem& p) { return test::wobbleMotion(p, 0.05, 1.3, 7u); }
+
+// Checks that every dense sample of every row lies in the enclosure of each interval holding its
+// instant. Samples are double computations of the exact value, which the rigorous enclosure
+// holds: `slack` (relative to the row's magnitude) is the sample's own rounding error.
+void expectEnclosuresContainSamples(const Problem& p, const Eigen::VectorXd& x, const Evaluation& ev,
+                                    int samples, double slack = 0.0) {
+  test::Sampler s(p, x);
+  const auto& rows = p.rows();
+  ASSERT_EQ(ev.enclosures.size(), static_cast<std::size_t>(p.numIntervals()));
+  int misses = 0, checks = 0;
+  std::ostringstream first;
+  for (int k = 0; k < samples; ++k) {
+    const double t = s.duration * k / (samples - 1);
+    const auto& ex = s.at(t);
+    const auto intervals = test::intervalsAt(p, t, s.duration);
+    ASSERT_FALSE(intervals.empty()) << "t = " << t;
+    for (int i : intervals) {
+      const auto& enc = ev.enclosures[static_cast<std::size_t>(i)];
+      ASSERT_EQ(enc.size(), rows.size());
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        ++checks;
+        const double v = ex.rows[r];
+        const double tol = slack * std::max(1.0, std::fabs(v));
+        if (!(enc[r].lower() - tol <= v && v <= enc[r].upper() + tol)) {
+          if (misses++ < 5) {
+            first << "\n  " << rows[r].name << " at t = " << t << " (interval " << i << "): " << v << " outside ["
+                  << enc[r].lower() << ", " << enc[r].upper() << "]";
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(misses, 0) << misses << " of " << checks << " samples outside their enclosure:" << first.str();
+}
+
+class KickEvaluation : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { problem_ = new Problem(dataProblem("kick_continuous.yaml")); }
+  static void TearDownTestSuite() {
+    delete problem_;
+    problem_ = nullptr;
+  }
+  static const Problem& problem() { return *problem_; }
+  static Problem* problem_;
+};
+Problem* KickEvaluation::problem_ = nullptr;
+
+TEST_F(KickEvaluation, ProblemHasEveryRowKind) {
+  // The containment tests below cover every continuous row type of the catalogue.
+  std::set<RowType> kinds;
+  for (const auto& r : problem().rows()) kinds.insert(r.type);
+  for (RowType t : {RowType::torque, RowType::torque_change, RowType::friction, RowType::normal_force,
+                    RowType::zmp_x_min, RowType::zmp_x_max, RowType::zmp_y_min, RowType::zmp_y_max,
+                    RowType::hold_position, RowType::hold_rotation, RowType::frame_box}) {
+    EXPECT_TRUE(kinds.count(t)) << toString(t);
+  }
+  EXPECT_EQ(problem().numJoints(), 30);
+  EXPECT_EQ(problem().numIntervals(), 10);
+}
+
+TEST_F(KickEvaluation, TaylorRigorousEnclosuresContainDenseSamples) {
+  for (const auto& [label, x] : {std::pair{"feasible", feasibleKick(problem())}, std::pair{"wobbly", wobblyKick(problem())}}) {
+    for (int order : {5, 10}) {
+      SCOPED_TRACE(std::string(label) + " motion, order " + std::to_string(order));
+      EvaluateOptions o;
+      o.method = EvaluationMethod::taylor;
+      o.order = order;
+      o.remainder = Remainder::rigorous;
+      const Evaluation ev = evaluate(problem(), x, o);
+      expectEnclosuresContainSamples(problem(), x, ev, kDenseSamples);
+    }
+  }
+}
+
+TEST_F(KickEvaluation, IntervalMethodEnclosuresContainDenseSamples) {
+  const Eigen::VectorXd x = wobblyKick(problem());
+  for (int depth : {0, 2}) {
+    SCOPED_TRACE("depth " + std::to_string(depth));
+    EvaluateOptions o;
+    o.method = EvaluationMethod::interval;
+    o.interval_depth = depth;
+    const Evaluation ev = evaluate(problem(), x, o);
+    expectEnclosuresContainSamples(problem(), x, ev, kDenseSamples / 4);
+  }
+}
+
+TEST_F(KickEvaluation, GridHullsAreTheSampleHullsAndLieInsideTheTaylorEnclosures) {
+  const Eigen::VectorXd x = wobblyKick(problem());
+  EvaluateOptions g;
+  g.method = EvaluationMethod::grid;
+  g.grid_points = kDenseSamples;
+  const Evaluation grid = evaluate(problem(), x, g);
+  EvaluateOptions t;
+  t.order = 10;
+  const Evaluation taylor = evaluate(problem(), x, t);
+
+  // Independent hulls: each sample goes to the interval holding its instant (the later one at a
+  // shared boundary, or both: the hull must then lie within the union of the two hulls).
+  const auto& rows = problem().rows();
+  const int ni = problem().numIntervals();
+  test::Sampler s(problem(), x);
+  std::vector<std::vector<double>> lo(ni, std::vector<double>(rows.size(), HUGE_VAL)), hi = lo;
+  for (auto& h : hi) std::fill(h.begin(), h.end(), -HUGE_VAL);
+  std::vector<std::vector<double>> lo_any = lo, hi_any = hi;
+  for (int k = 0; k < kDenseSamples; ++k) {
+    const double tk = s.duration * k / (kDenseSamples - 1);
+    const auto& ex = s.at(tk);
+    const auto in = test::intervalsAt(problem(), tk, s.duration);
+    for (int i : in) {
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        lo_any[i][r] = std::min(lo_any[i][r], ex.rows[r]);
+        hi_any[i][r] = std::max(hi_any[i][r], ex.rows[r]);
+      }
+    }
+    if (in.size() == 1) {
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        lo[in[0]][r] = std::min(lo[in[0]][r], ex.rows[r]);
+        hi[in[0]][r] = std::max(hi[in[0]][r], ex.rows[r]);
+      }
+    }
+  }
+  for (int i = 0; i < ni; ++i) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const Interval& e = grid.enclosures[i][r];
+      SCOPED_TRACE(rows[r].name + " on interval " + std::to_string(i));
+      // The grid hull holds every interior sample and only samples of its closed box.
+      EXPECT_LE(e.lower(), lo[i][r]);
+      EXPECT_GE(e.upper(), hi[i][r]);
+      EXPECT_GE(e.lower(), lo_any[i][r]);
+      EXPECT_LE(e.upper(), hi_any[i][r]);
+      // ... and lies inside the rigorous enclosure: what sampling sees, the proof covers.
+      EXPECT_LE(taylor.enclosures[i][r].lower(), e.lower());
+      EXPECT_GE(taylor.enclosures[i][r].upper(), e.upper());
+    }
+  }
+  // Worst margins: the grid is optimistic, never more pessimistic than the proof.
+  for (std::size_t r = 0; r < rows.size(); ++r) EXPECT_GE(grid.worst_margin[r], taylor.worst_margin[r]) << rows[r].name;
+}
+
+TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
+  const Eigen::VectorXd x = wobblyKick(problem());
+  // A row of each kind: the model of `none` has a remainder of exactly zero and the same
+  // polynomial as the rigorous model up to rounding.
+  std::set<RowType> seen;
+  for (std::size_t r = 0; r < problem().rows().size(); ++r) {
+    const Row& row = problem().rows()[r];
+    if (!seen.insert(row.type).second) continue;
+    SCOPED_TRACE(row.name);
+    for (int order : {5, 10}) {
+      const auto none = rowModels(problem(), x, static_cast<int>(r), order, Remainder::none, 4);
+      const auto rig = rowModels(problem(), x, static_cast<int>(r), order, Remainder::rigorous, 4);
+      ASSERT_EQ(none.size(), static_cast<std::size_t>(problem().numIntervals()));
+      ASSERT_EQ(rig.size(), none.size());
+      for (std::size_t i = 0; i < none.size(); ++i) {
+        EXPECT_EQ(none[i].remainder.lower(), 0.0) << "interval " << i;
+        EXPECT_EQ(none[i].remainder.upper(), 0.0) << "interval " << i;
+        ASSERT_EQ(none[i].coefficients.size(), static_cast<std::size_t>(order + 1));
+        ASSERT_EQ(rig[i].coefficients.size(), none[i].coefficients.size());
+        const double mag = 1.0 / row.scale;
+        for (std::size_t k = 0; k < none[i].coefficients.size(); ++k) {
+          EXPECT_NEAR(none[i].coefficients[k], rig[i].coefficients[k], 1e-9 * mag) << "interval " << i << " s^" << k;
+        }
+        EXPECT_EQ(none[i].t0, rig[i].t0);
+        EXPECT_EQ(none[i].t1, rig[i].t1);
+        // The rigorous remainder is a genuine interval around zero.
+        EXPECT_LE(rig[i].remainder.lower(), 0.0);
+        EXPECT_GE(rig[i].remainder.upper(), 0.0);
+      }
+    }
+  }
+
+  // Every row, every interval: the polynomial-only enclosure lies inside the rigorous one and
+  // within a small distance of it (the remainder and Bernstein conversion error), measured in
+  // units of the row's typical magnitude 1 / scale. On the smooth motion near the standing
+  // posture that distance is small; on every motion order 10 is tighter than order 5.
+  const auto distance = [&](const Eigen::VectorXd& xx, int order) {
+    EvaluateOptions o;
+    o.order = order;
+    o.remainder = Remainder::none;
+    const Evaluation none = evaluate(problem(), xx, o);
+    o.remainder = Remainder::rigorous;
+    const Evaluation rig = evaluate(problem(), xx, o);
+    double worst = 0.0;
+    for (int i = 0; i < problem().numIntervals(); ++i) {
+      for (std::size_t r = 0; r < problem().rows().size(); ++r) {
+        const Interval& a = none.enclosures[i][r];
+        const Interval& b = rig.enclosures[i][r];
+        const double unit = 1.0 / problem().rows()[r].scale;
+        worst = std::max(worst, std::max(std::fabs(a.lower() - b.lower()), std::fabs(a.upper() - b.upper())) / unit);
+        EXPECT_TRUE(contains(b, a)) << problem().rows()[r].name << " interval " << i << ": none [" << a.lower() << ", "
+                                    << a.upper() << "] rigorous [" << b.lower() << ", " << b.upper() << "]";
+      }
+    }
+    return worst;
+  };
+  const Eigen::VectorXd smooth = feasibleKick(problem());
+  const double smooth5 = distance(smooth, 5), smooth10 = distance(smooth, 10);
+  EXPECT_LT(smooth10, 1e-4);
+  EXPECT_LT(smooth5, 1e-2);
+  EXPECT_LT(smooth10, smooth5);
+  EXPECT_LT(distance(x, 10), distance(x, 5));
+}
+
+TEST_F(KickEvaluation, ObjectiveIsThePolynomialPartInBothRemainderModes) {
+  // evaluate.hpp: the objective is the integral of the objective integrand's polynomial part,
+  // whatever the remainder mode: none and rigorous share that polynomial (up to the rounding of
+  // its coefficients), so their objectives agree far below the order's truncation error.
+  const Eigen::VectorXd x = feasibleKick(problem());
+  for (int order : {5, 10}) {
+    EvaluateOptions o;
+    o.order = order;
+    o.remainder = Remainder::none;
+    const double none = evaluate(problem(), x, o).objective;
+    o.remainder = Remainder::rigorous;
+    const double rig = evaluate(problem(), x, o).objective;
+    EXPECT_NEAR(none, rig, 1e-10 * none) << "order " << order;
+  }
+}
+
+void expectBitwiseEqual(const Evaluation& a, const Evaluation& b) {
+  ASSERT_EQ(a.enclosures.size(), b.enclosures.size());
+  for (std::size_t i = 0; i < a.enclosures.size(); ++i) {
+    ASSERT_EQ(a.enclosures[i].size(), b.enclosures[i].size());
+    for (std::size_t r = 0; r < a.enclosures[i].size(); ++r) {
+      // Bitwise: == on doubles would let -0 == +0 pass; compare the representations.
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].lower()), std::bit_cast<std::uint64_t>(b.enclosures[i][r].lower()))
+          << "interval " << i << " row " << r;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].upper()), std::bit_cast<std::uint64_t>(b.enclosures[i][r].upper()))
+          << "interval " << i << " row " << r;
+    }
+  }
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.objective), std::bit_cast<std::uint64_t>(b.objective));
+  ASSERT_EQ(a.worst_margin.size(), b.worst_margin.size());
+  for (std::size_t r = 0; r < a.worst_margin.size(); ++r) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.worst_margin[r]), std::bit_cast<std::uint64_t>(b.worst_margin[r]));
+  }
+  EXPECT_EQ(a.instant_values, b.instant_values);
+}
+
+TEST_F(KickEvaluation, ParallelEqualsSerialBitwise) {
+  const Eigen::VectorXd x = wobblyKick(problem());
+  struct Case {
+    EvaluationMethod method;
+    int order;
+    Remainder remainder;
+  };
+  for (const Case& c : {Case{EvaluationMethod::taylor, 5, Remainder::none}, Case{EvaluationMethod::taylor, 5, Remainder::rigorous},
+                        Case{EvaluationMethod::taylor, 10, Remainder::none}, Case{EvaluationMethod::taylor, 10, Remainder::rigorous},
+                        Case{EvaluationMethod::grid, 10, Remainder::rigorous}, Case{EvaluationMethod::interval, 10, Remainder::rigorous}}) {
+    SCOPED_TRACE(std::string(toString(c.method)) + " order " + std::to_string(c.order) + " " + toString(c.remainder));
+    EvaluateOptions o;
+    o.method = c.method;
+    o.order = c.order;
+    o.remainder = c.remainder;
+    o.grid_points = 333;  // not a multiple of the intervals
+    o.interval_depth = 1;
+    o.threads = 1;
+    const Evaluation serial = evaluate(problem(), x, o);
+    o.threads = 2;
+    const Evaluation two = evaluate(problem(), x, o);
+    o.threads = 3;  // more threads than cores: another interleaving
+    const Evaluation three = evaluate(problem(), x, o);
+    expectBitwiseEqual(serial, two);
+    expectBitwiseEqual(serial, three);
+  }
+  // The optimiser's remainders too.
+  const auto r1 = rowRemainders(problem(), x, 10, 1), r2 = rowRemainders(problem(), x, 10, 2);
+  ASSERT_EQ(r1.size(), r2.size());
+  for (std::size_t i = 0; i < r1.size(); ++i) {
+    ASSERT_EQ(r1[i].size(), r2[i].size());
+    for (std::size_t r = 0; r < r1[i].size(); ++r) {
+      EXPECT_EQ(r1[i][r].lower(), r2[i][r].lower());
+      EXPECT_EQ(r1[i][r].upper(), r2[i][r].upper());
+    }
+  }
+}
+
+TEST_F(KickEvaluation, ObjectiveIsTheIntegralOfTheSquaredTorqueChange) {
+  // Composite Simpson on dense samples of sum_j (d tau_j / dt)^2 (the samples' own integrand),
+  // an independent quadrature of what the taylor method integrates exactly from its polynomials.
+  const Eigen::VectorXd x = wobblyKick(problem());
+  ASSERT_EQ(problem().spec().objective.type, ObjectiveType::torque_change_squared);
+  test::Sampler s(problem(), x);
+  const int n = 2 * (kDenseSamples / 2);  // even number of panels
+  double simpson = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const auto& ex = s.at(s.duration * k / n);
+    double f = 0.0;
+    for (double e : ex.objective) f += e * e;
+    simpson += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
+  }
+  simpson *= s.duration / n / 3.0 * problem().spec().objective.weight;
+  ASSERT_GT(simpson, 0.0);
+  EvaluateOptions o;
+  o.order = 10;
+  o.remainder = Remainder::none;
+  EXPECT_NEAR(evaluate(problem(), x, o).objective, simpson, 1e-6 * simpson);
+  EXPECT_NEAR(objectiveValue(problem(), x, 10), simpson, 1e-6 * simpson);
+  // The grid method's trapezoid rule on the same instants converges to it too.
+  o.method = EvaluationMethod::grid;
+  o.grid_points = n + 1;
+  EXPECT_NEAR(evaluate(problem(), x, o).objective, simpson, 1e-4 * simpson);
+}
+
+TEST(Evaluate, InstantRowsAreTheFramePositionAndVelocityAtAlphaT) {
+  // examples/kick.yaml: the left sole's forward velocity at T / 2. Cross-check with a central
+  // difference of the frame's position along the motion.
+  const Problem p = Problem::load(test::examplePath("kick.yaml"));
+  ASSERT_EQ(p.instantRows().size(), 1u);
+  const InstantRow& ir = p.instantRows()[0];
+  EXPECT_EQ(ir.type, InstantType::velocity);
+  EXPECT_EQ(ir.component, 0);
+  EXPECT_DOUBLE_EQ(ir.at, 0.5);
+  EXPECT_DOUBLE_EQ(ir.target, 0.5);
+  const Eigen::VectorXd x = test::wobbleMotion(p, 0.1, 1.2, 3u);
+  EvaluateOptions o;
+  o.method = EvaluationMethod::grid;
+  o.grid_points = 3;
+  const Evaluation ev = evaluate(p, x, o);
+  ASSERT_EQ(ev.instant_values.size(), 1u);
+  const BSpline spline = p.spline(x);
+  const double T = p.duration(x), t = ir.at * T, h = 1e-5;
+  Data<double> data(p.model());
+  const auto pos = [&](double tt) {
+    forwardKinematics(p.model(), data, Eigen::VectorXd(spline.evaluateAtTime(tt, T, 0)));
+    return framePlacement(p.model(), data, ir.frame).translation[ir.component];
+  };
+  const double fd = (pos(t + h) - pos(t - h)) / (2 * h);
+  EXPECT_NEAR(ev.instant_values[0], fd, 1e-6 * std::max(1.0, std::fabs(fd)));
+  EXPECT_DOUBLE_EQ(ev.instant_margin[0], ir.tolerance - std::fabs(ev.instant_values[0] - ir.target));
+}
+
+TEST(Evaluate, CoarseGridWithEmptyIntervalsReportsNoFalseViolation) {
+  // 5 grid instants on 10 intervals leave intervals without a sample. The grid method knows
+  // nothing there; it must not report a violation (a -inf margin) for a motion whose samples
+  // are all within the bounds.
+  const Problem p = dataProblem("kick_continuous.yaml");
+  const Eigen::VectorXd x = feasibleKick(p);
+  EvaluateOptions o;
+  o.method = EvaluationMethod::grid;
+  o.grid_points = 5;
+  const Evaluation ev = evaluate(p, x, o);
+  std::string wrong;
+  for (std::size_t r = 0; r < p.rows().size(); ++r) {
+    if (!(std::isfinite(ev.worst_margin[r]) && ev.worst_margin[r] >= 0.0)) {
+      wrong += " " + p.rows()[r].name + " (" + std::to_string(ev.worst_margin[r]) + ")";
+    }
+  }
+  EXPECT_EQ(wrong, "") << "rows reported violated by a 5-point grid on a feasible motion";
+  // With a sample in every interval (10 points on 10 intervals) the same rows are all fine.
+  o.grid_points = 10;
+  for (double m : evaluate(p, x, o).worst_margin) EXPECT_GE(m, 0.0);
+}
+
+TEST(Evaluate, RejectsUnsupportedOrder) {
+  const Problem p = dataProblem("planar_swing.yaml");
+  EvaluateOptions o;
+  o.order = 7;
+  EXPECT_THROW(evaluate(p, p.initialGuess(), o), std::invalid_argument);
+  EXPECT_THROW(rowModels(p, p.initialGuess(), 99, 10, Remainder::none), std::invalid_argument);
+}
+
+TEST(Evaluate, SmallProblemsContainDenseSamples) {
+  // The planar arm (closed-form-checked dynamics in the dynamics tests) and the 7-DoF arm,
+  // through the same pipeline, with subdivided intervals.
+  for (const char* name : {"planar_swing.yaml", "arm7_reach.yaml"}) {
+    SCOPED_TRACE(name);
+    ProblemSpec spec = test::dataSpec(name);
+    spec.evaluation.subdivisions = 3;
+    const Problem p(spec);
+    EXPECT_EQ(p.numIntervals(), 3 * p.numSpans());
+    const Eigen::VectorXd x = test::wobbleMotion(p, 0.4, 0.9, 11u);
+    for (int order : {5, 10}) {
+      EvaluateOptions o;
+      o.order = order;
+      expectEnclosuresContainSamples(p, x, evaluate(p, x, o), kDenseSamples);
+    }
+    EvaluateOptions o;
+    o.method = EvaluationMethod::interval;
+    o.interval_depth = 3;
+    expectEnclosuresContainSamples(p, x, evaluate(p, x, o), kDenseSamples);
+  }
+}
+
+}  // namespace
+}  // namespace sipline::sip
