@@ -205,6 +205,7 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const Eval
   ev.worst_margin.assign(rows.size(), std::numeric_limits<double>::infinity());
   for (const auto& enc : ev.enclosures) {
     for (std::size_t r = 0; r < rows.size() && r < enc.size(); ++r) {
+      if (o.method == EvaluationMethod::grid && enc[r] == Interval::whole()) continue;  // no sample here
       const double m = std::min(rows[r].hi - enc[r].upper(), enc[r].lower() - rows[r].lo);
       ev.worst_margin[r] = std::min(ev.worst_margin[r], m);
     }

@@ -30,8 +30,8 @@ struct EvaluateOptions {
 
 struct Evaluation {
   // [interval][row]: enclosure of the row's expression over the interval (grid: hull of the
-  // samples that fall in it; an interval without samples has an empty-marked [+inf, -inf] hull
-  // reported as NaN margins).
+  // samples that fall in it; an interval without samples gets the whole line, which the worst
+  // margins leave out: the grid method knows nothing there).
   std::vector<std::vector<Interval>> enclosures;
   // Per row: min over intervals of min(hi - upper, lower - lo) (row units; < 0 violated).
   std::vector<double> worst_margin;
