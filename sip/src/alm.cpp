@@ -192,9 +192,12 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   so.max_num_iterations = options.max_inner_iterations;
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
-  so.function_tolerance = 1e-10;
+  so.function_tolerance = 1e-7;
   so.parameter_tolerance = 1e-12;
   so.gradient_tolerance = 1e-12;
+  // No Jacobi scaling: every joint value is in the same units (rad), and a minimum-norm step in
+  // those units favours the joints with leverage (hips over ankles) instead of equalising them.
+  so.jacobi_scaling = false;
 
   double last_violation = std::numeric_limits<double>::infinity();
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {

@@ -44,23 +44,17 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   AlmProblem alm(problem.blockSizes());
   alm.setBounds(problem.lowerBounds(), problem.upperBounds());
 
-  // Objective normalisation: 1 / (objective of a reference motion), so the objective is O(1)
-  // next to the scaled constraints. The reference is the initial guess, or 1 when it is ~0.
-  double obj0 = objectiveValue(problem, xi, options.order == 5 ? 5 : 10);
-  const double obj_scale = obj0 > 1e-12 ? 1.0 / obj0 : 1.0;
-
   auto tightening = std::make_shared<Tightening>();
   tightening->safety = options.safety;
   ResidualOptions ro;
   ro.order = options.order;
-  ro.objective_scale = obj_scale;
   if (options.method == EvaluationMethod::grid) {
-    for (auto& b : makeGridResiduals(problem, options.grid_points, obj_scale)) alm.add(b);
+    for (auto& b : makeGridResiduals(problem, options.grid_points, tightening)) alm.add(b);
   } else {
     for (int i = 0; i < problem.numIntervals(); ++i) alm.add(makeIntervalResidual(problem, i, ro, tightening));
   }
   for (auto& b : makeInstantResiduals(problem)) alm.add(b);
-  for (auto& b : makeDerivativeLimitResiduals(problem)) alm.add(b);
+  for (auto& b : makeDerivativeLimitResiduals(problem, options.safety)) alm.add(b);
 
   AlmOptions ao = options.alm;
   if (ao.threads <= 0) ao.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -68,9 +62,31 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   const auto before = [&](const Eigen::VectorXd& x) {
     if (tighten) tightening->remainder = rowRemainders(problem, x, options.order, ao.threads);
   };
-
+  // Phase 1, feasibility: the objective is off, so its scale cannot distort the first steps
+  // (at rest the objective is 0 and says nothing about its magnitude). Phase 2 from there: the
+  // objective normalised by its value at the feasible point, so it is O(1) next to the scaled
+  // constraints.
   PlanResult r;
-  r.alm = alm.solve(xi, ao, on_iteration, before);
+  const bool has_objective = !problem.objectiveJoints().empty() && problem.spec().objective.weight > 0.0;
+  Eigen::VectorXd start_x = xi;
+  AlmResult phase1;
+  if (has_objective) {
+    tightening->objective_scale = 0.0;
+    AlmOptions a1 = ao;
+    a1.max_outer_iterations = std::max(1, ao.max_outer_iterations / 3);
+    a1.constraint_tolerance = std::max(ao.constraint_tolerance, 1e-2);  // rough feasibility
+    phase1 = alm.solve(xi, a1, on_iteration, before);
+    start_x = phase1.x;
+    const double obj = objectiveValue(problem, start_x, options.order == 5 ? 5 : 10);
+    tightening->objective_scale = obj > 1e-12 ? 1.0 / obj : 1.0;
+    ao.time_limit = std::max(1.0, ao.time_limit - phase1.seconds);
+  }
+  r.alm = alm.solve(start_x, ao, on_iteration, before);
+  if (has_objective) {
+    r.alm.total_inner_iterations += phase1.total_inner_iterations;
+    r.alm.outer_iterations += phase1.outer_iterations;
+    r.alm.history.insert(r.alm.history.begin(), phase1.history.begin(), phase1.history.end());
+  }
   r.x = r.alm.x;
   r.objective = objectiveValue(problem, r.x, options.order == 5 ? 5 : 10);
   for (const auto& w : r.alm.worst) {

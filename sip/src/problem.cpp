@@ -87,12 +87,22 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     w.key = "boundary.start_posture." + name;
     start_[resolveJoint(name, w)] = value;
   }
+  end_ = start_;
+  for (const auto& [name, value] : spec_.boundary.end_posture) {
+    SourceLocation w = spec_.boundary.where;
+    w.key = "boundary.end_posture." + name;
+    end_[resolveJoint(name, w)] = value;
+  }
   const Eigen::VectorXd lo = model_->lowerPositionLimits(), hi = model_->upperPositionLimits();
   for (int j = 0; j < n; ++j) {
-    if (start_[j] < lo[j] || start_[j] > hi[j]) {
-      SourceLocation w = spec_.boundary.where;
-      fail(w, "start posture of joint '" + model_->joints()[j].name + "' (" + std::to_string(start_[j]) +
-                  ") is outside its limits [" + std::to_string(lo[j]) + ", " + std::to_string(hi[j]) + "]");
+    for (const auto* posture : {&start_, &end_}) {
+      const double v = (*posture)[j];
+      if (v < lo[j] || v > hi[j]) {
+        SourceLocation w = spec_.boundary.where;
+        fail(w, std::string(posture == &start_ ? "start" : "end") + " posture of joint '" + model_->joints()[j].name +
+                    "' (" + std::to_string(v) + ") is outside its limits [" + std::to_string(lo[j]) + ", " +
+                    std::to_string(hi[j]) + "]");
+      }
     }
   }
   vel_limits_ = spec_.constraints.joint_limits.velocity ? model_->velocityLimits()
@@ -128,9 +138,15 @@ void Problem::buildLayout() {
     ++b;
   }
   for (int c = head; c < m - tail; ++c) column_block_[c] = b++;
-  const bool end_fixed = spec_.boundary.end_at_start_posture;
+  const bool end_given = !spec_.boundary.end_posture.empty();
+  const bool end_fixed = end_given || spec_.boundary.end_at_start_posture;
+  if (end_given && start_free) {
+    SourceLocation w = spec_.boundary.where;
+    w.key = "boundary.end_posture";
+    fail(w, "a fixed end posture needs fix_start_posture: true");
+  }
   for (int c = m - tail; c < m; ++c) {
-    column_block_[c] = end_fixed ? (start_free ? 0 : -1) : b;
+    column_block_[c] = end_fixed ? ((start_free && !end_given) ? 0 : -1) : b;
   }
   if (!end_fixed) ++b;
   block_sizes_.assign(static_cast<std::size_t>(b), n);
@@ -177,7 +193,7 @@ Eigen::MatrixXd Problem::controlPoints(const Eigen::VectorXd& x) const {
   Eigen::MatrixXd p(n, m);
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
-    p.col(c) = b < 0 ? start_ : Eigen::VectorXd(x.segment(block_offsets_[b], n));
+    p.col(c) = b < 0 ? (c < m / 2 ? start_ : end_) : Eigen::VectorXd(x.segment(block_offsets_[b], n));
   }
   return p;
 }
@@ -193,8 +209,8 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
     if (b < 0) {
-      if ((p.col(c) - start_).cwiseAbs().maxCoeff() > 1e-12) {
-        throw std::invalid_argument("Problem::decisionVector: column " + std::to_string(c) + " must equal the fixed start posture");
+      if ((p.col(c) - (c < m / 2 ? start_ : end_)).cwiseAbs().maxCoeff() > 1e-12) {
+        throw std::invalid_argument("Problem::decisionVector: column " + std::to_string(c) + " must equal the fixed posture");
       }
       continue;
     }
@@ -205,7 +221,23 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
 }
 
 Eigen::VectorXd Problem::initialGuess() const {
-  return decisionVector(start_.replicate(1, numControlPoints()), spec_.duration.initial);
+  // Start posture at the start, end posture at the end, smooth blend between (rest at both ends).
+  const int m = numControlPoints();
+  Eigen::MatrixXd p(numJoints(), m);
+  for (int c = 0; c < m; ++c) {
+    const double u = m > 1 ? static_cast<double>(c) / (m - 1) : 0.0;
+    const double w = u * u * (3.0 - 2.0 * u);
+    p.col(c) = (1.0 - w) * start_ + w * end_;
+  }
+  // Tied columns take one value: the first of the group.
+  for (int c = 1; c < m; ++c) {
+    if (column_block_[c] >= 0 && column_block_[c] == column_block_[c - 1]) p.col(c) = p.col(c - 1);
+    if (column_block_[c] < 0) p.col(c) = c < m / 2 ? start_ : end_;
+  }
+  for (int c = 0; c < m; ++c) {
+    if (column_block_[c] < 0) p.col(c) = c < m / 2 ? start_ : end_;
+  }
+  return decisionVector(p, spec_.duration.initial);
 }
 
 Eigen::VectorXd Problem::lowerBounds() const {

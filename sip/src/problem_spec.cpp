@@ -353,7 +353,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
   }
   if (r.has("boundary")) {
     const auto b = r.child("boundary");
-    b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture"});
+    b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture", "end_posture"});
     p.boundary.rest_at_start = b.get<bool>("rest_at_start", true);
     p.boundary.rest_at_end = b.get<bool>("rest_at_end", true);
     p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
@@ -364,6 +364,13 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
       for (const auto& kv : sp.node()) {
         const auto name = kv.first.as<std::string>();
         p.boundary.start_posture[name] = sp.convert<double>(kv.second, sp.path() + "." + name);
+      }
+    }
+    if (b.has("end_posture")) {
+      const auto ep = b.child("end_posture");
+      for (const auto& kv : ep.node()) {
+        const auto name = kv.first.as<std::string>();
+        p.boundary.end_posture[name] = ep.convert<double>(kv.second, ep.path() + "." + name);
       }
     }
   }

@@ -5,6 +5,7 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -101,6 +102,15 @@ void scatterJacobian(const std::vector<T>& values, const LocalLayout& layout, co
 
 // ---------------------------------------------------------------------------------------------
 // Continuous rows and objective on one evaluation interval.
+//
+// The optimiser's polynomial of each row is its degree-N interpolant at the N+1 Chebyshev nodes
+// s_k = cos((2k+1) pi / (2N+2)) of the interval (in the normalised time s of the Taylor models):
+// the dynamics run on plain scalars (double or Jet) at the nodes, and the power coefficients
+// c = V^-1 f, the Bernstein coefficients b = B V^-1 f and the objective residuals L^T V^-1 f are
+// fixed linear maps of the node values f. This is the same templated code as the Taylor models
+// (the interpolant and the truncated Taylor polynomial agree to the truncation order), at a
+// fraction of the cost of Taylor arithmetic on Jets; the certificate is always the rigorous
+// Taylor model's.
 template <int N>
 class IntervalResidual final : public LabelledBlock {
  public:
@@ -109,29 +119,30 @@ class IntervalResidual final : public LabelledBlock {
       : p_(p), interval_(interval), layout_(p, p.intervalBlocks(interval)),
         tightening_(std::move(tightening)), objective_scale_(options.objective_scale) {
     const int k = p.order(), m = p.numControlPoints();
-    const BSpline probe(k, p.knots(), Eigen::MatrixXd::Zero(1, m));
+    const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
     const int span = p.intervalSpan(interval);
-    first_ = probe.spanFirstControlPoint(span);
+    first_ = unit.spanFirstControlPoint(span);
     const auto [ua, ub] = p.intervalParameter(interval);
     half_u_ = 0.5 * (ub - ua);
-    // Basis polynomials in s of the u-derivatives (T = 1), d = 0..3.
-    const SpanBasis<N, RemainderMode::none> basis(probe, span, 1.0, Interval(ua, ub));
-    for (int d = 0; d <= 3; ++d) {
-      basis_[d].resize(static_cast<std::size_t>(k));
-      for (int i = 0; i < k; ++i) {
-        if (d <= SpanBasis<N, RemainderMode::none>::kMaxDerivative) {
-          basis_[d][i] = basis.basis(d)[static_cast<std::size_t>(i)].coefficients();
-        } else {
-          basis_[d][i].fill(0.0);
-        }
+    const double mid_u = 0.5 * (ua + ub);
+    Eigen::MatrixXd vandermonde(N + 1, N + 1);
+    for (int node = 0; node <= N; ++node) {
+      const double sk = std::cos((2.0 * node + 1.0) * M_PI / (2.0 * (N + 1)));
+      for (int c = 0; c <= N; ++c) vandermonde(node, c) = std::pow(sk, c);
+      const double u = mid_u + half_u_ * sk;
+      for (int d = 0; d <= 3; ++d) {
+        const Eigen::VectorXd all = unit.evaluate(u, d);
+        for (int i = 0; i < k; ++i) basis_[d][node][i] = all[first_ + i];
       }
     }
-    bern_ = bernsteinMatrix(N);
+    const Eigen::MatrixXd inv_v = vandermonde.inverse();
+    bern_ = bernsteinMatrix(N) * inv_v;
     Eigen::MatrixXd gram(N + 1, N + 1);
     for (int a = 0; a <= N; ++a) {
       for (int b = 0; b <= N; ++b) gram(a, b) = (a + b) % 2 == 0 ? 2.0 / (a + b + 1) : 0.0;
     }
-    gram_factor_ = Eigen::LLT<Eigen::MatrixXd>(gram).matrixL();
+    const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(gram).matrixL();
+    objective_map_ = lower.transpose() * inv_v;
     // Rows: per continuous row and Bernstein coefficient, hi side then lo side (finite ones).
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       const Row& row = p.rows()[r];
@@ -187,60 +198,60 @@ class IntervalResidual final : public LabelledBlock {
 
   template <class T>
   void run(const std::vector<const double*>& params, int start, std::vector<T>* out) const {
-    using S = Series<N, T>;
     const int n = p_.numJoints(), k = p_.order();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
     const T t_dur = variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
     const T inv_t = constant<T>(1.0) / t_dur;
-    T scale_d[4] = {constant<T>(1.0), inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
-    VectorX<S> in[4];
-    for (auto& x : in) x = VectorX<S>::Constant(n, S(0.0));
-    for (int j = 0; j < n; ++j) {
-      typename S::Coefficients c[4];
-      for (auto& cc : c) cc.fill(constant<T>(0.0));
-      for (int i = 0; i < k; ++i) {
-        const int col = first_ + i;
-        const int b = p_.columnBlock(col);
-        T pj;
-        if (b < 0) {
-          pj = constant<T>(p_.startPosture()[j]);
-        } else {
-          const int bp = layout_.position(b);
-          pj = variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
-        }
-        for (int d = 0; d <= 3; ++d) {
-          const auto& bc = basis_[d][i];
-          for (int s = 0; s <= N; ++s) {
-            if (bc[s] != 0.0) c[d][s] += bc[s] * pj;
-          }
-        }
-      }
-      for (int d = 0; d <= 3; ++d) {
-        if (d > 0) {
-          for (auto& cc : c[d]) cc = cc * scale_d[d];
-        }
-        in[d][j] = S(c[d]);
+    const T scale_d[4] = {constant<T>(1.0), inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
+    // Control points of the span's K columns, as scalars.
+    std::vector<T> cp(static_cast<std::size_t>(k * n));
+    for (int i = 0; i < k; ++i) {
+      const int col = first_ + i;
+      const int b = p_.columnBlock(col);
+      const int bp = b < 0 ? -1 : layout_.position(b);
+      for (int j = 0; j < n; ++j) {
+        cp[static_cast<std::size_t>(i * n + j)] =
+            b < 0 ? constant<T>(p_.fixedValue(col, j))
+                  : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
       }
     }
-    Expressions<S> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], workspace<S>(p_.model()), &ex);
+    const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
+    std::vector<T> f((nr + no) * (N + 1), constant<T>(0.0));  // node values, row-major by row
+    Workspace<T>& ws = workspace<T>(p_.model());
+    Expressions<T> ex;
+    std::array<VectorX<T>, 4> in;
+    for (auto& x : in) x.resize(n);
+    for (int node = 0; node <= N; ++node) {
+      for (int d = 0; d <= 3; ++d) {
+        for (int j = 0; j < n; ++j) {
+          T acc = constant<T>(0.0);
+          for (int i = 0; i < k; ++i) {
+            const double w = basis_[d][node][i];
+            if (w != 0.0) acc += w * cp[static_cast<std::size_t>(i * n + j)];
+          }
+          in[d][j] = d == 0 ? acc : acc * scale_d[d];
+        }
+      }
+      computeExpressions(p_, in[0], in[1], in[2], in[3], ws, &ex);
+      for (std::size_t r = 0; r < nr; ++r) f[r * (N + 1) + node] = ex.rows[r];
+      for (std::size_t o = 0; o < no; ++o) f[(nr + o) * (N + 1) + node] = ex.objective[o];
+    }
 
     out->assign(static_cast<std::size_t>(numRows()), constant<T>(0.0));
     const Tightening* tight = tightening_.get();
     const bool have_rem = tight != nullptr && !tight->remainder.empty();
-    // Bernstein coefficients per row (computed once per row).
     int current = -1;
     std::array<T, N + 1> b{};
     double rl = 0.0, rh = 0.0, lo = 0.0, hi = 0.0;
     for (std::size_t e = 0; e < entries_.size(); ++e) {
       const Entry& en = entries_[e];
+      const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
       if (en.row != current) {
         current = en.row;
-        const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
-        const auto& c = ex.rows[static_cast<std::size_t>(en.row)].coefficients();
+        const T* fr = &f[static_cast<std::size_t>(en.row) * (N + 1)];
         for (int i = 0; i <= N; ++i) {
           T acc = constant<T>(0.0);
-          for (int s = 0; s <= N; ++s) acc += bern_(i, s) * c[s];
+          for (int s = 0; s <= N; ++s) acc += bern_(i, s) * fr[s];
           b[i] = acc;
         }
         rl = rh = 0.0;
@@ -254,25 +265,21 @@ class IntervalResidual final : public LabelledBlock {
         const double unit = 1.0 / row.scale;
         lo = std::isfinite(row.lo) ? row.lo + sf * std::max(std::fabs(row.lo), unit) : row.lo;
         hi = std::isfinite(row.hi) ? row.hi - sf * std::max(std::fabs(row.hi), unit) : row.hi;
-        if (row.type == RowType::hold_position || row.type == RowType::hold_rotation) {
-          lo = row.lo * (1.0 - sf);
-          hi = row.hi * (1.0 - sf);
-        }
       }
-      const double sc = p_.rows()[static_cast<std::size_t>(en.row)].scale;
-      (*out)[e] = en.side > 0 ? sc * (b[en.index] + (rh - hi)) : sc * ((lo - rl) - b[en.index]);
+      (*out)[e] = en.side > 0 ? row.scale * (b[en.index] + (rh - hi)) : row.scale * ((lo - rl) - b[en.index]);
     }
-    // Objective: r = sqrt(2 w T hw) L^T c.
+    // Objective: r = sqrt(2 w T hw) L^T c, c = V^-1 f.
     if (num_objective_ > 0) {
       using std::sqrt;
-      const T f = sqrt((2.0 * p_.spec().objective.weight * objective_scale_ * half_u_) * t_dur);
+      const double scale = tight != nullptr ? tight->objective_scale : objective_scale_;
+      const T fac = std::sqrt(2.0 * p_.spec().objective.weight * scale * half_u_) * sqrt(t_dur);
       std::size_t o = entries_.size();
-      for (const auto& e : ex.objective) {
-        const auto& c = e.coefficients();
+      for (std::size_t q = 0; q < no; ++q) {
+        const T* fo = &f[(nr + q) * (N + 1)];
         for (int a = 0; a <= N; ++a) {
           T acc = constant<T>(0.0);
-          for (int s = a; s <= N; ++s) acc += gram_factor_(s, a) * c[s];
-          (*out)[o++] = f * acc;
+          for (int s = 0; s <= N; ++s) acc += objective_map_(a, s) * fo[s];
+          (*out)[o++] = fac * acc;
         }
       }
     }
@@ -285,8 +292,9 @@ class IntervalResidual final : public LabelledBlock {
   double objective_scale_;
   int first_ = 0;
   double half_u_ = 0.5;
-  std::array<std::vector<std::array<double, N + 1>>, 4> basis_;
-  Eigen::MatrixXd bern_, gram_factor_;
+  // basis_[d][node][i]: d-th u-derivative of basis function first_ + i at the node.
+  std::array<std::array<std::array<double, 12>, N + 1>, 4> basis_{};
+  Eigen::MatrixXd bern_, objective_map_;
   std::vector<Entry> entries_;
   int num_objective_ = 0;
 };
@@ -361,7 +369,7 @@ class InstantResidual final : public LabelledBlock {
       const int b = p_.columnBlock(c);
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
-        const T pj = b < 0 ? constant<T>(p_.startPosture()[j])
+        const T pj = b < 0 ? constant<T>(p_.fixedValue(c, j))
                            : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
         q[j] += b0_[c] * pj;
         v[j] += b1_[c] * pj;
@@ -379,7 +387,9 @@ class InstantResidual final : public LabelledBlock {
       } else {
         e = frameVelocity(p_.model(), data, ir.frame).linear[ir.component];
       }
-      (*out)[r] = (e - ir.target) * (1.0 / ir.tolerance);
+      // Scaled by the target's magnitude (not the tolerance): an equality of size O(1) next to
+      // the other rows; convergence (1e-4 scaled) is well inside the certified tolerance.
+      (*out)[r] = (e - ir.target) * (1.0 / std::max(std::fabs(ir.target), 0.1));
     }
   }
 
@@ -395,8 +405,8 @@ class InstantResidual final : public LabelledBlock {
 // The grid method: all continuous rows at one instant u = t / T (and a trapezoid objective term).
 class GridResidual final : public LabelledBlock {
  public:
-  GridResidual(const Problem& p, double u, double weight, double objective_scale)
-      : p_(p), u_(u), weight_(weight), objective_scale_(objective_scale), layout_(p, InstantResidual::blocksAt(p, u)) {
+  GridResidual(const Problem& p, double u, double weight, std::shared_ptr<const Tightening> state)
+      : p_(p), u_(u), weight_(weight), state_(std::move(state)), layout_(p, InstantResidual::blocksAt(p, u)) {
     const int k = p.order(), m = p.numControlPoints();
     const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
     for (int d = 0; d <= 3; ++d) b_[d] = unit.evaluate(u, d);
@@ -455,7 +465,7 @@ class GridResidual final : public LabelledBlock {
       const int b = p_.columnBlock(c);
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
-        const T pj = b < 0 ? constant<T>(p_.startPosture()[j])
+        const T pj = b < 0 ? constant<T>(p_.fixedValue(c, j))
                            : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
         for (int d = 0; d <= 3; ++d) in[d][j] += b_[d][c] * pj;
       }
@@ -473,12 +483,14 @@ class GridResidual final : public LabelledBlock {
       (*out)[e] = entries_[e].side > 0 ? row.scale * (v - row.hi) : row.scale * (row.lo - v);
     }
     using std::sqrt;
-    const T f = sqrt((2.0 * p_.spec().objective.weight * objective_scale_ * weight_) * t_dur);
+    const double scale = state_ != nullptr ? state_->objective_scale : 1.0;
+    const T f = std::sqrt(2.0 * p_.spec().objective.weight * scale * weight_) * sqrt(t_dur);
     for (std::size_t k = 0; k < ex.objective.size(); ++k) (*out)[entries_.size() + k] = f * ex.objective[k];
   }
 
   const Problem& p_;
-  double u_, weight_, objective_scale_;
+  double u_, weight_;
+  std::shared_ptr<const Tightening> state_;
   LocalLayout layout_;
   std::array<Eigen::VectorXd, 4> b_;
   std::vector<int> cols_;
@@ -532,7 +544,7 @@ class DerivativeLimitResidual final : public LabelledBlock {
       for (std::size_t c = 0; c < w_.size(); ++c) {
         const int col = first_ + static_cast<int>(c);
         const int b = p_.columnBlock(col);
-        const double pj = b < 0 ? p_.startPosture()[j] : params[static_cast<std::size_t>(layout_.position(b))][j];
+        const double pj = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(layout_.position(b))][j];
         value += w_[c] * pj;
       }
       const double lim = limits_[j];
@@ -595,18 +607,18 @@ std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& 
 }
 
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(const Problem& problem, int points,
-                                                              double objective_scale) {
+                                                              std::shared_ptr<const Tightening> state) {
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int m = std::max(2, points);
   for (int k = 0; k < m; ++k) {
     const double u = static_cast<double>(k) / (m - 1);
     const double w = ((k == 0 || k == m - 1) ? 0.5 : 1.0) / (m - 1);  // trapezoid weight in u
-    out.push_back(std::make_shared<GridResidual>(problem, u, w, objective_scale));
+    out.push_back(std::make_shared<GridResidual>(problem, u, w, state));
   }
   return out;
 }
 
-std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem) {
+std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem, double safety) {
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int k = problem.order(), m = problem.numControlPoints();
   const Eigen::VectorXd& u = problem.knots();
@@ -627,7 +639,7 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
     for (int i = 0; i + 1 < m; ++i) {
       if (!touchesFree(i, 2) || c(i) == 0.0) continue;
       out.push_back(std::make_shared<DerivativeLimitResidual>(problem, i, std::vector<double>{-c(i), c(i)}, 1,
-                                                              problem.velocityLimits(), "velocity"));
+                                                              problem.velocityLimits() * (1.0 - safety), "velocity"));
     }
   }
   if (acc && k >= 3) {
@@ -638,7 +650,7 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
       const double d = (k - 2) / gap;
       out.push_back(std::make_shared<DerivativeLimitResidual>(
           problem, i, std::vector<double>{d * c(i), -d * (c(i) + c(i + 1)), d * c(i + 1)}, 2,
-          problem.accelerationLimits(), "acceleration"));
+          problem.accelerationLimits() * (1.0 - safety), "acceleration"));
     }
   }
   return out;

@@ -7,7 +7,7 @@
 // both ends (zero velocity and acceleration, order K >= 3) columns 0..2 are equal and so are
 // columns m-3..m-1 (bspline/parameterization.hpp gives the proof); the start columns are the
 // fixed start posture unless `boundary.fix_start_posture` is false, the end columns are one free
-// block (or the start posture with `end_at_start_posture`). Every interior column is its own
+// block (or fixed: the start posture with `end_at_start_posture`, or `boundary.end_posture`). Every interior column is its own
 // block; T is the last block (size 1). A knot span depends on K consecutive columns and T only.
 //
 // Rows: every continuous constraint is a row "expression e(t) in [lo, hi] for all t" with a
@@ -96,6 +96,10 @@ class Problem {
   BSpline spline(const Eigen::VectorXd& x) const;
   // The start posture (values per joint), and X of "stand still in it for T = duration.initial".
   const Eigen::VectorXd& startPosture() const { return start_; }
+  // The end posture (the start posture unless boundary.end_posture is given).
+  const Eigen::VectorXd& endPosture() const { return end_; }
+  // Value of joint j in fixed column c (columnBlock(c) == -1): start or end posture.
+  double fixedValue(int c, int j) const { return (c < numControlPoints() / 2 ? start_ : end_)[j]; }
   Eigen::VectorXd initialGuess() const;
   // X from control points and T (the columns must satisfy the tied structure).
   Eigen::VectorXd decisionVector(const Eigen::MatrixXd& control_points, double duration) const;
@@ -134,7 +138,7 @@ class Problem {
   std::vector<int> block_sizes_, block_offsets_, column_block_;
   std::vector<std::vector<int>> interval_blocks_;
   int num_parameters_ = 0;
-  Eigen::VectorXd start_, vel_limits_, acc_limits_;
+  Eigen::VectorXd start_, end_, vel_limits_, acc_limits_;
   std::vector<Row> rows_;
   std::vector<InstantRow> instants_;
   std::vector<int> objective_joints_, row_frames_;

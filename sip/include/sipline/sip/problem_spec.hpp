@@ -54,6 +54,9 @@ struct BoundarySpec {
   std::map<std::string, double> start_posture;
   bool fix_start_posture = true;  // the start posture is given, not optimised
   bool end_at_start_posture = true;  // the final posture equals the start posture
+  // Joint values of a fixed end posture, by joint name (joints not named: the start posture's
+  // value). When given, the motion ends there (end_at_start_posture is then ignored).
+  std::map<std::string, double> end_posture;
   SourceLocation where;
 };
 

@@ -27,9 +27,11 @@ inline constexpr int kJetChunk = 32;
 
 // Remainder enclosures per interval and row (including the Bernstein conversion error), plus a
 // relative safety margin on the limits; refreshed by the solver before each outer iteration.
+// Also carries the objective's scale, so a solve can run in phases (feasibility first).
 struct Tightening {
   std::vector<std::vector<Interval>> remainder;  // [interval][row]; empty: none
   double safety = 0.0;                           // fraction of |limit| kept free
+  double objective_scale = 1.0;                  // multiplies the objective (0: feasibility only)
 };
 
 struct ResidualOptions {
@@ -44,8 +46,10 @@ std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& 
 // The classical method: every continuous row at M instants t_k = k T / (M - 1) (scaled
 // inequalities), objective by the trapezoid rule on the same instants.
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(const Problem& problem, int points,
-                                                              double objective_scale);
-std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem);
+                                                              std::shared_ptr<const Tightening> state);
+// The limits are shrunk by the fraction `safety` (so a point within the optimiser's tolerance
+// still certifies).
+std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem, double safety = 0.0);
 
 // Row labels of a block made above (for reporting the worst constraints).
 std::string describeRow(const ResidualBlock& block, int row);
