@@ -211,6 +211,85 @@ TEST(Interval, SubtractionContainsAndIsTight) { checkArithmetic(Arith::sub, "sub
 TEST(Interval, MultiplicationContainsAndIsTight) { checkArithmetic(Arith::mul, "multiplication"); }
 TEST(Interval, DivisionContainsAndIsTight) { checkArithmetic(Arith::div, "division"); }
 
+// Every interval with bounds from a set of special values (signed zeros, subnormals, huge,
+// infinite) times, plus and minus every other: the result is a valid enclosure of the products of
+// the finite points, or a domain_error; and + - * agree bit for bit with Boost.Interval under
+// sipline's rounding policy (interval.hpp's promise for the inline hot paths).
+TEST(Interval, SpecialValueArithmeticEnclosesAndMatchesBoost) {
+  const double big = std::numeric_limits<double>::max(), sub = 1e-310;
+  const std::vector<double> values{-kInf, -big, -1e300, -2.0,  -sub, -0.0,
+                                   0.0,   sub,  3.0,    1e300, big,  kInf};
+  std::vector<Interval> xs;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t j = i; j < values.size(); ++j) {
+      if (values[i] == -kInf && values[j] == -kInf) continue;
+      if (values[i] == kInf && values[j] == kInf) continue;
+      xs.emplace_back(values[i], values[j]);
+    }
+  }
+  const auto boost_result = [](const Interval& x, const Interval& y, int op) {
+    switch (op) {
+      case 0:
+        return Interval::fromBoost(x.boost() + y.boost(), "addition");
+      case 1:
+        return Interval::fromBoost(x.boost() - y.boost(), "subtraction");
+      default:
+        return Interval::fromBoost(x.boost() * y.boost(), "multiplication");
+    }
+  };
+  const auto finite_points = [](const Interval& x) {
+    std::vector<double> p;
+    for (double v : {x.lower(), x.upper(), mid(x)}) {
+      if (std::isfinite(v) && contains(x, v)) p.push_back(v);
+    }
+    return p;
+  };
+  int compared = 0;
+  for (const Interval& x : xs) {
+    for (const Interval& y : xs) {
+      for (int op = 0; op < 3; ++op) {
+        const std::string what = std::string(op == 0   ? "+"
+                                             : op == 1 ? "-"
+                                                       : "*") +
+                                 " of " + toString(x) + " and " + toString(y);
+        const std::string got_error = domainError([&] {
+          op == 0 ? x + y : op == 1 ? x - y : x* y;
+        });
+        const std::string boost_error = domainError([&] { boost_result(x, y, op); });
+        EXPECT_EQ(got_error == "no exception", boost_error == "no exception")
+            << what << ": " << got_error << " / " << boost_error;
+        if (got_error != "no exception") continue;
+        const Interval r = op == 0 ? x + y : op == 1 ? x - y : x * y;
+        if (boost_error == "no exception") {
+          const Interval b = boost_result(x, y, op);
+          EXPECT_TRUE(r == b) << what << ": " << r << " vs Boost " << b;
+          ++compared;
+        }
+        for (double a : finite_points(x)) {
+          for (double c : finite_points(y)) {
+            const Mp v = op == 0 ? Mp(a) + Mp(c) : op == 1 ? Mp(a) - Mp(c) : Mp(a) * Mp(c);
+            EXPECT_TRUE(inside(r, v))
+                << what << " at " << describe(a) << ", " << describe(c) << ": " << r;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000);
+}
+
+// The inline + - * agree with Boost.Interval on random intervals too.
+TEST(Interval, HotArithmeticMatchesBoostOnRandomIntervals) {
+  Rng rng(13);
+  for (int i = 0; i < 20000; ++i) {
+    const Interval x = randomInterval(rng), y = randomInterval(rng);
+    EXPECT_TRUE(x + y == Interval::fromBoost(x.boost() + y.boost(), "")) << x << " + " << y;
+    EXPECT_TRUE(x - y == Interval::fromBoost(x.boost() - y.boost(), "")) << x << " - " << y;
+    EXPECT_TRUE(x * y == Interval::fromBoost(x.boost() * y.boost(), "")) << x << " * " << y;
+    EXPECT_TRUE(-x == Interval::fromBoost(-x.boost(), "")) << "-" << x;
+  }
+}
+
 TEST(Interval, NegationAndCompoundAssignment) {
   const Interval x(-1.0, 2.0), y(0.5, 4.0);
   EXPECT_EQ(-x, Interval(-2.0, 1.0));

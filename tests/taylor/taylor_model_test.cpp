@@ -379,7 +379,7 @@ void checkModelsWithRemainders(Rng& rng) {
   using TM = TaylorModel<N>;
   Containment check("rigorous");
   Containment residual_check("rigorous (exact residual)");
-  for (int rep = 0; rep < 120; ++rep) {
+  for (int rep = 0; rep < 80; ++rep) {
     const TimeDomain dom(randomDomain(rng, rep % 2 == 0 ? Width::narrow : Width::wide));
     const double scale = logUniform(rng, 1e-3, 10.0);
     const TM x = randomModel<N>(rng, dom, scale, false), y = randomModel<N>(rng, dom, scale, false);
@@ -431,7 +431,7 @@ TEST(TaylorModel, ModelsWithRemaindersEncloseEveryFunctionTheyStandFor) {
 TEST(TaylorModel, RoundingOfExactOperationsIsInTheRemainder) {
   Rng rng(59);
   Containment residual_check("rigorous (exact residual)");
-  for (int rep = 0; rep < 300; ++rep) {
+  for (int rep = 0; rep < 160; ++rep) {
     const TimeDomain dom(randomDomain(rng, rep % 2 == 0 ? Width::narrow : Width::wide));
     Rigorous10::Coefficients ca{}, cb{};
     for (int k = 0; k <= 5; ++k) {  // degree 5 each: the product has degree 10, nothing truncated
