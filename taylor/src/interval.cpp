@@ -15,6 +15,20 @@ namespace detail {
 
 void throwDomain(const std::string& what) { throw std::domain_error("sipline::" + what); }
 
+void throwBadBounds(double lo, double hi) {
+  if (lo != lo || hi != hi) throwDomain("Interval: NaN bound");
+  throwDomain("Interval: empty interval [" + std::to_string(lo) + ", " + std::to_string(hi) +
+              "] (lower > upper)");
+}
+
+void throwNanBound(const char* op) {
+  throwDomain(std::string("Interval: ") + op + " produced a NaN bound (inf - inf or 0 * inf)");
+}
+
+Interval multiplyCases(const Interval& x, const Interval& y) {
+  return Interval::fromBoost(x.boost() * y.boost(), "multiplication");
+}
+
 double CheckingThrow::nan() { throwDomain("Interval: NaN bound"); }
 double CheckingThrow::empty_lower() { throwDomain("Interval: empty interval (lower > upper)"); }
 double CheckingThrow::empty_upper() { throwDomain("Interval: empty interval (lower > upper)"); }
@@ -45,28 +59,13 @@ constexpr double kPiHi = 3.141592653589793560087173318606801331043243408203125;
 using detail::kPiHi;
 using detail::kPiLo;
 
-Interval::Interval(double lo, double hi) : v_(lo, hi, true) {
-  if (lo != lo || hi != hi) detail::throwDomain("Interval: NaN bound");
-  if (!(lo <= hi)) {
-    detail::throwDomain("Interval: empty interval [" + std::to_string(lo) + ", " +
-                        std::to_string(hi) + "] (lower > upper)");
-  }
-}
-
 Interval Interval::whole() noexcept { return {-detail::kInf, detail::kInf, Unchecked{}}; }
 
-double Interval::mid() const noexcept {
+double Interval::midSlow() const noexcept {
   const double lo = lower(), hi = upper();
   if (lo == -detail::kInf && hi == detail::kInf) return 0.0;
   if (lo == -detail::kInf) return hi > 0.0 ? 0.0 : hi;
-  if (hi == detail::kInf) return lo < 0.0 ? 0.0 : lo;
-  const double m = 0.5 * lo + 0.5 * hi;
-  return std::fmin(std::fmax(m, lo), hi);
-}
-
-double Interval::rad() const noexcept {
-  const double m = mid();
-  return detail::nextUp(std::fmax(upper() - m, m - lower()));
+  return lo < 0.0 ? 0.0 : lo;  // hi == +inf
 }
 
 Interval hull(const Interval& a, const Interval& b) {
@@ -89,7 +88,9 @@ Interval operator/(const Interval& x, const Interval& y) {
   return Interval::fromBoost(x.boost() / y.boost(), "division");
 }
 
-Interval abs(const Interval& x) { return Interval::fromBoost(boost::numeric::abs(x.boost()), "abs"); }
+Interval abs(const Interval& x) {
+  return Interval::fromBoost(boost::numeric::abs(x.boost()), "abs");
+}
 
 Interval square(const Interval& x) {
   return Interval::fromBoost(boost::numeric::square(x.boost()), "square");
@@ -118,14 +119,16 @@ Interval sqrt(const Interval& x) {
 }
 
 Interval exp(const Interval& x) {
-  return detail::increasing(x, [](double v) { return std::exp(v); }, 0.0, detail::kInf);
+  return detail::increasing(
+      x, [](double v) { return std::exp(v); }, 0.0, detail::kInf);
 }
 
 Interval log(const Interval& x) {
   if (!(x.lower() > 0.0)) {
     detail::throwDomain("Interval: log of " + toString(x) + ", which is not positive");
   }
-  return detail::increasing(x, [](double v) { return std::log(v); }, -detail::kInf, detail::kInf);
+  return detail::increasing(
+      x, [](double v) { return std::log(v); }, -detail::kInf, detail::kInf);
 }
 
 Interval pi() { return {kPiLo, kPiHi}; }
@@ -187,12 +190,14 @@ Interval tan(const Interval& x) {
       detail::throwDomain("Interval: tan of " + toString(x) + ", which may contain a pole");
     }
   }
-  return detail::increasing(x, [](double v) { return std::tan(v); }, -detail::kInf, detail::kInf);
+  return detail::increasing(
+      x, [](double v) { return std::tan(v); }, -detail::kInf, detail::kInf);
 }
 
 Interval atan(const Interval& x) {
   const double half_pi = detail::nextUp(0.5 * kPiHi);
-  return detail::increasing(x, [](double v) { return std::atan(v); }, -half_pi, half_pi);
+  return detail::increasing(
+      x, [](double v) { return std::atan(v); }, -half_pi, half_pi);
 }
 
 Interval asin(const Interval& x) {
@@ -200,7 +205,8 @@ Interval asin(const Interval& x) {
     detail::throwDomain("Interval: asin of " + toString(x) + ", which leaves [-1, 1]");
   }
   const double half_pi = detail::nextUp(0.5 * kPiHi);
-  return detail::increasing(x, [](double v) { return std::asin(v); }, -half_pi, half_pi);
+  return detail::increasing(
+      x, [](double v) { return std::asin(v); }, -half_pi, half_pi);
 }
 
 Interval acos(const Interval& x) {
@@ -214,18 +220,21 @@ Interval acos(const Interval& x) {
 }
 
 Interval sinh(const Interval& x) {
-  return detail::increasing(x, [](double v) { return std::sinh(v); }, -detail::kInf, detail::kInf);
+  return detail::increasing(
+      x, [](double v) { return std::sinh(v); }, -detail::kInf, detail::kInf);
 }
 
 Interval cosh(const Interval& x) {
   const double a = std::fabs(x.lower()), b = std::fabs(x.upper());
   const double hi = detail::libmUp(std::cosh(std::fmax(a, b)));
-  const double lo = containsZero(x) ? 1.0 : std::fmax(1.0, detail::libmDown(std::cosh(std::fmin(a, b))));
+  const double lo =
+      containsZero(x) ? 1.0 : std::fmax(1.0, detail::libmDown(std::cosh(std::fmin(a, b))));
   return {lo, hi};
 }
 
 Interval tanh(const Interval& x) {
-  return detail::increasing(x, [](double v) { return std::tanh(v); }, -1.0, 1.0);
+  return detail::increasing(
+      x, [](double v) { return std::tanh(v); }, -1.0, 1.0);
 }
 
 std::ostream& operator<<(std::ostream& os, const Interval& x) { return os << toString(x); }

@@ -2,11 +2,12 @@
 //
 // An Interval [a, b] (a <= b, both doubles, possibly infinite) stands for every real x with
 // a <= x <= b. Every operation returns an interval that contains the exact result of the real
-// operation applied to every pair of points of its arguments (inclusion property). Arithmetic is
-// Boost.Interval with sipline's rounding policy (detail/rounding.hpp: round-to-nearest, then one
-// ulp outward); the elementary functions widen libm's results outward by detail::kLibmUlps and
-// split the argument into monotonic pieces (sin/cos locate the extrema inside the argument
-// rigorously, for any width and magnitude).
+// operation applied to every pair of points of its arguments (inclusion property). Storage and
+// the less frequent operations are Boost.Interval with sipline's rounding policy
+// (detail/rounding.hpp: round-to-nearest, then one ulp outward); the hot + - * apply the same rule
+// inline on the bounds, with bit-identical results to Boost's. The elementary functions widen
+// libm's results outward by detail::kLibmUlps and split the argument into monotonic pieces (sin/cos
+// locate the extrema inside the argument rigorously, for any width and magnitude).
 //
 // Checking policy: an operation never returns a silently wrong bound. Building an empty interval
 // (a > b), a NaN bound, division by an interval containing 0, log of an interval reaching 0 or
@@ -40,6 +41,10 @@ using BoostInterval = boost::numeric::interval<
     double, boost::numeric::interval_lib::policies<RoundNearestOutward, CheckingThrow>>;
 
 [[noreturn]] void throwDomain(const std::string& what);
+// The error of Interval(lo, hi) for !(lo <= hi): a NaN bound or an empty interval.
+[[noreturn]] void throwBadBounds(double lo, double hi);
+// The error of an operation `op` whose bound became NaN.
+[[noreturn]] void throwNanBound(const char* op);
 }  // namespace detail
 
 class Interval {
@@ -49,7 +54,9 @@ class Interval {
   // The point v (implicit, so generic code can mix doubles and intervals). NaN: domain_error.
   Interval(double v);  // NOLINT(google-explicit-constructor)
   // [lo, hi]. Requires lo <= hi and neither NaN, else domain_error.
-  Interval(double lo, double hi);
+  Interval(double lo, double hi) : v_(lo, hi, true) {
+    if (!(lo <= hi)) detail::throwBadBounds(lo, hi);  // one comparison: false for NaN too
+  }
 
   // The real line [-inf, +inf].
   static Interval whole() noexcept;
@@ -60,6 +67,11 @@ class Interval {
   double mid() const noexcept;
   // An upper bound of the half-width.
   double rad() const noexcept;
+  // An upper bound of max |x|.
+  double mag() const noexcept {
+    const double a = std::fabs(v_.lower()), b = std::fabs(v_.upper());
+    return a < b ? b : a;  // bounds are never NaN: a plain max
+  }
 
   Interval& operator+=(const Interval& y);
   Interval& operator-=(const Interval& y);
@@ -73,6 +85,17 @@ class Interval {
  private:
   struct Unchecked {};
   Interval(double lo, double hi, Unchecked) noexcept : v_(lo, hi, true) {}
+  // [lo, hi] moved one ulp outward, for round-to-nearest results lo <= hi of the exact bounds;
+  // domain_error naming `op` when a bound is NaN (then !(lo <= hi)).
+  static Interval outward(double lo, double hi, const char* op) {
+    if (!(lo <= hi)) detail::throwNanBound(op);
+    return {detail::nextDown(lo), detail::nextUp(hi), Unchecked{}};
+  }
+  double midSlow() const noexcept;  // mid() of an interval with an infinite bound
+  friend Interval operator-(const Interval& x);
+  friend Interval operator+(const Interval& x, const Interval& y);
+  friend Interval operator-(const Interval& x, const Interval& y);
+  friend Interval operator*(const Interval& x, const Interval& y);
   detail::BoostInterval v_;
 };
 
@@ -82,13 +105,9 @@ inline double upper(const Interval& x) noexcept { return x.upper(); }
 inline double mid(const Interval& x) noexcept { return x.mid(); }
 inline double rad(const Interval& x) noexcept { return x.rad(); }
 // Upper bound of b - a.
-inline double width(const Interval& x) noexcept {
-  return detail::nextUp(x.upper() - x.lower());
-}
+inline double width(const Interval& x) noexcept { return detail::nextUp(x.upper() - x.lower()); }
 // Upper bound of max |x|.
-inline double mag(const Interval& x) noexcept {
-  return std::fmax(std::fabs(x.lower()), std::fabs(x.upper()));
-}
+inline double mag(const Interval& x) noexcept { return x.mag(); }
 // The smallest interval containing both.
 Interval hull(const Interval& a, const Interval& b);
 // The intersection; domain_error when it is empty.
@@ -101,7 +120,9 @@ inline bool contains(const Interval& x, double v) noexcept {
 inline bool contains(const Interval& x, const Interval& y) noexcept {
   return x.lower() <= y.lower() && y.upper() <= x.upper();
 }
-inline bool containsZero(const Interval& x) noexcept { return x.lower() <= 0.0 && 0.0 <= x.upper(); }
+inline bool containsZero(const Interval& x) noexcept {
+  return x.lower() <= 0.0 && 0.0 <= x.upper();
+}
 // Exact equality of the bounds.
 inline bool operator==(const Interval& a, const Interval& b) noexcept {
   return a.lower() == b.lower() && a.upper() == b.upper();
@@ -118,18 +139,18 @@ Interval operator/(const Interval& x, const Interval& y);
 
 // Elementary functions. Each comment states its domain; outside it, domain_error.
 Interval abs(const Interval& x);
-Interval square(const Interval& x);  // x^2 (a dependency-free square: [0, ...] for 0 in x)
+Interval square(const Interval& x);      // x^2 (a dependency-free square: [0, ...] for 0 in x)
 Interval pow(const Interval& x, int n);  // integer power; n < 0 needs 0 not in x
-Interval inv(const Interval& x);     // 1/x, 0 not in x
-Interval sqrt(const Interval& x);    // x >= 0
+Interval inv(const Interval& x);         // 1/x, 0 not in x
+Interval sqrt(const Interval& x);        // x >= 0
 Interval exp(const Interval& x);
-Interval log(const Interval& x);     // x > 0
+Interval log(const Interval& x);  // x > 0
 Interval sin(const Interval& x);
 Interval cos(const Interval& x);
-Interval tan(const Interval& x);     // no pole k pi + pi/2 inside x
+Interval tan(const Interval& x);  // no pole k pi + pi/2 inside x
 Interval atan(const Interval& x);
-Interval asin(const Interval& x);    // x within [-1, 1]
-Interval acos(const Interval& x);    // x within [-1, 1]
+Interval asin(const Interval& x);  // x within [-1, 1]
+Interval acos(const Interval& x);  // x within [-1, 1]
 Interval sinh(const Interval& x);
 Interval cosh(const Interval& x);
 Interval tanh(const Interval& x);
@@ -148,20 +169,63 @@ inline Interval::Interval(double v) : v_(v, v, true) {
 
 inline Interval Interval::fromBoost(const detail::BoostInterval& v, const char* op) {
   if (v.lower() != v.lower() || v.upper() != v.upper()) {
-    detail::throwDomain(std::string("Interval: ") + op + " produced a NaN bound (inf - inf or 0 * inf)");
+    detail::throwDomain(std::string("Interval: ") + op +
+                        " produced a NaN bound (inf - inf or 0 * inf)");
   }
   return {v.lower(), v.upper(), Unchecked{}};
 }
 
-inline Interval operator-(const Interval& x) { return Interval::fromBoost(-x.boost(), "negation"); }
+inline double Interval::mid() const noexcept {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double lo = lower(), hi = upper();
+  if (!(-kInf < lo && hi < kInf)) return midSlow();
+  // 0.5 lo + 0.5 hi lies in [lo, hi] except when halving a subnormal rounds: clamp.
+  const double m = 0.5 * lo + 0.5 * hi;
+  const double m_lo = m < lo ? lo : m;
+  return m_lo > hi ? hi : m_lo;
+}
+
+inline double Interval::rad() const noexcept {
+  const double m = mid();
+  const double a = upper() - m, b = m - lower();
+  return detail::nextUp(a > b ? a : b);
+}
+
+// The hot arithmetic, inline on the bounds: each bound's round-to-nearest value moved one ulp
+// outward (Interval::outward). Valid intervals have no NaN bound, so a NaN bound comes only from
+// inf - inf (or 0 * inf) and throws.
+
+// Exact: negation commutes with rounding.
+inline Interval operator-(const Interval& x) {
+  return {-x.upper(), -x.lower(), Interval::Unchecked{}};
+}
+// [xl + yl, xu + yu].
 inline Interval operator+(const Interval& x, const Interval& y) {
-  return Interval::fromBoost(x.boost() + y.boost(), "addition");
+  return Interval::outward(x.lower() + y.lower(), x.upper() + y.upper(), "addition");
 }
+// [xl - yu, xu - yl].
 inline Interval operator-(const Interval& x, const Interval& y) {
-  return Interval::fromBoost(x.boost() - y.boost(), "subtraction");
+  return Interval::outward(x.lower() - y.upper(), x.upper() - y.lower(), "subtraction");
 }
+namespace detail {
+// Boost.Interval's sign-case analysis (interval.cpp), for the cases the four-product rule leaves.
+Interval multiplyCases(const Interval& x, const Interval& y);
+}  // namespace detail
+// The product's bounds are the min and max of the four corner products (x y is bilinear), and
+// rounding to nearest is monotonic, so the min/max of the rounded corners are the rounded bounds:
+// the bounds Boost's case analysis picks by sign. That analysis still takes two rare cases: a NaN
+// corner (0 * inf; Boost never multiplies a zero bound by an infinite one) or corners of both
+// infinite signs, both caught by the corners' sum being NaN, and all-zero corners (a factor
+// [0, 0] gives Boost's exact [0, 0], not one ulp around 0).
 inline Interval operator*(const Interval& x, const Interval& y) {
-  return Interval::fromBoost(x.boost() * y.boost(), "multiplication");
+  const double a = x.lower() * y.lower(), b = x.lower() * y.upper();
+  const double c = x.upper() * y.lower(), d = x.upper() * y.upper();
+  const double sum = a + b + c + d;
+  const double lo_ab = a < b ? a : b, lo_cd = c < d ? c : d;
+  const double hi_ab = a < b ? b : a, hi_cd = c < d ? d : c;
+  const double lo = lo_ab < lo_cd ? lo_ab : lo_cd, hi = hi_ab < hi_cd ? hi_cd : hi_ab;
+  if (!(sum == sum) || (lo == 0.0 && hi == 0.0)) return detail::multiplyCases(x, y);
+  return {detail::nextDown(lo), detail::nextUp(hi), Interval::Unchecked{}};
 }
 inline Interval& Interval::operator+=(const Interval& y) { return *this = *this + y; }
 inline Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }

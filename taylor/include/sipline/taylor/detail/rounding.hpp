@@ -39,13 +39,13 @@ inline constexpr double kTiny = 0x1p-1000;
 // upper bound of the exact sum: covers (1 + u)^n for any n below 2^12 terms.
 inline constexpr double kSumInflation = 1.0 + 0x1p-40;
 
-// The next double above x (x itself for +inf and NaN).
+// The next double above x (x itself for +inf and NaN). Branch-free: on the sign-magnitude bit
+// pattern one step up is +1 for x >= +0 and -1 for x < 0; x + 0.0 turns -0 into +0 (round to
+// nearest), whose successor is the smallest subnormal; -inf steps to -DBL_MAX.
 inline double nextUp(double x) noexcept {
-  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf or NaN
-  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
-  auto bits = std::bit_cast<std::uint64_t>(x);
-  bits = x > 0.0 ? bits + 1 : bits - 1;
-  return std::bit_cast<double>(bits);
+  const auto bits = std::bit_cast<std::int64_t>(x + 0.0);
+  const double up = std::bit_cast<double>(bits + (bits >= 0 ? 1 : -1));
+  return x < std::numeric_limits<double>::infinity() ? up : x;  // +inf or NaN: unchanged
 }
 
 // The next double below x (x itself for -inf and NaN).
