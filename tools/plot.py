@@ -1,0 +1,886 @@
+#!/usr/bin/env python3
+"""Figures of a sipline plan: `python3 tools/plot.py DIR [--out PNGDIR]` (or `sipline plot DIR`).
+
+Reads what `sipline plan` wrote into DIR (formats: docs/certificate-format.md):
+  trajectory.csv    required: the motion sampled densely
+  models.json       Figs. 1-2: one row's per-interval Taylor models (orders 5, 10)
+  certificate.json  limits, certified enclosures and tolerances
+  solution.json     the problem file (support polygon, friction, URDF for the stick figure)
+and writes PNGs into PNGDIR (default DIR/plots):
+  fig1_torque_enclosure.png  the row over time: true curve, order-N polynomial per interval and
+                             polynomial +/- remainder (orders 5 and 10, rigorous); below, the
+                             model error f - P against the remainder band (paper, Fig. 1)
+  fig2_interval_extrema.png  per-interval enclosures, orders 5 and 10 with and without remainder,
+                             against the sampled extrema; below, their overestimation (Fig. 2)
+  joints.png                 joint positions with their limits
+  joint_velocities.png       joint velocities with their limits
+  torques.png                joint torques, certified per-interval enclosures, effort limits
+  zmp.png                    ZMP path inside the support polygon, and over time
+  hold_pose_error.png        the held frame's position and rotation error, tolerance, certified bound
+  stick_figure.png           the robot at 6 instants (3D, frame origins)
+  stick_overlay.png          the same instants overlaid in one view
+A figure whose inputs are missing is skipped with a message. Exit status: 0 when at least one
+figure was written, 1 when none was, 2 on bad usage or when DIR has no trajectory.csv, 3 when
+matplotlib is missing. Only the standard library and matplotlib (Agg backend) are used.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import sys
+
+# ---------------------------------------------------------------------------------------------
+# matplotlib: Debian's python3-matplotlib belongs to /usr/bin/python3; a `python3` earlier on the
+# PATH (pyenv, a virtualenv) may lack it. Then run this script again with the system interpreter.
+
+
+def import_matplotlib():
+    try:
+        import matplotlib
+    except ImportError:
+        system = "/usr/bin/python3"
+        here = os.path.realpath(sys.executable) if sys.executable else ""
+        if (os.environ.get("SIPLINE_PLOT_REEXEC") != "1" and os.access(system, os.X_OK)
+                and os.path.realpath(system) != here):
+            os.environ["SIPLINE_PLOT_REEXEC"] = "1"
+            os.execv(system, [system] + sys.argv)
+        sys.stderr.write("plot: matplotlib is not available to %s "
+                         "(Debian: apt-get install python3-matplotlib)\n" % (sys.executable or "python3"))
+        sys.exit(3)
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return matplotlib, plt
+
+
+def note(msg):
+    sys.stderr.write("plot: %s\n" % msg)
+
+
+# ---------------------------------------------------------------------------------------------
+# Inputs
+
+
+def number(v):
+    """JSON numbers, and the strings "inf", "-inf", "nan" that sipline writes for non-finite ones."""
+    if isinstance(v, (int, float)):
+        return float(v)
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def finite(v):
+    return v is not None and not math.isnan(v) and not math.isinf(v)
+
+
+class Trajectory:
+    """trajectory.csv as columns of floats."""
+
+    def __init__(self, path):
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        if not rows:
+            raise ValueError("%s is empty" % path)
+        self.header = [h.strip() for h in rows[0]]
+        self.columns = {h: [] for h in self.header}
+        for line in rows[1:]:
+            if len(line) != len(self.header):
+                continue
+            for h, v in zip(self.header, line):
+                self.columns[h].append(float(v))
+        if "t" not in self.columns or len(self.columns["t"]) < 2:
+            raise ValueError("%s has no column 't' with at least 2 samples" % path)
+        self.t = self.columns["t"]
+
+    def has(self, name):
+        return name in self.columns
+
+    def get(self, name):
+        return self.columns[name]
+
+    def names(self, prefix):
+        """Names after `prefix:` in column order, e.g. names('q') -> joints."""
+        p = prefix + ":"
+        return [h[len(p):] for h in self.header if h.startswith(p)]
+
+    def frames(self):
+        return [f for f in self.names("x") if self.has("y:" + f) and self.has("z:" + f)]
+
+
+def load_json(path):
+    if not os.path.isfile(path):
+        return None
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        note("cannot read %s: %s" % (path, e))
+        return None
+
+
+class Certificate:
+    """certificate.json entries by kind and constraint."""
+
+    def __init__(self, data):
+        self.entries = data.get("entries", []) if data else []
+
+    def of_kind(self, kind):
+        return [e for e in self.entries if e.get("kind") == kind]
+
+    def bounds(self, kind, name):
+        for e in self.entries:
+            if e.get("kind") == kind and e.get("constraint") == name:
+                b = e.get("bounds", [None, None])
+                return number(b[0]), number(b[1])
+        return None
+
+    def per_interval(self, kind, name):
+        """[(t0, t1, lo, hi, status)] of one continuous constraint, by interval."""
+        out = []
+        for e in self.entries:
+            if e.get("kind") == kind and e.get("constraint") == name and e.get("interval", -1) >= 0:
+                t = e.get("t", [0, 0])
+                enc = e.get("enclosure", [None, None])
+                out.append((number(t[0]), number(t[1]), number(enc[0]), number(enc[1]), e.get("status", "")))
+        out.sort()
+        return out
+
+    def status_count(self, kinds):
+        n = proven = 0
+        for e in self.entries:
+            if e.get("kind") in kinds:
+                n += 1
+                proven += e.get("status") == "proven"
+        return proven, n
+
+
+def _parse_scalar(text):
+    text = text.strip().strip("'\"")
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def _fallback_yaml(text):
+    """The few keys the figures use, from a problem file without PyYAML (flow or block style)."""
+    spec = {}
+    clean = "\n".join(line.split("#", 1)[0] for line in text.splitlines())
+    m = re.search(r"^\s*urdf:\s*(\S+)", clean, re.M)
+    if m:
+        spec["robot"] = {"urdf": m.group(1).strip("'\"")}
+    if re.search(r"^\s*contact:", clean, re.M) or re.search(r"[{,]\s*contact:\s*{", clean):
+        contact = {}
+        for key in ("zmp_x", "zmp_y"):
+            m = re.search(key + r":\s*\[([^\]]*)\]", clean)
+            if m:
+                contact[key] = [_parse_scalar(v) for v in m.group(1).split(",")]
+        m = re.search(r"friction:\s*([-+0-9.eE]+)", clean)
+        if m:
+            contact["friction"] = float(m.group(1))
+        spec["constraints"] = {"contact": contact}
+    return spec
+
+
+class ProblemInfo:
+    """What the figures need from the problem file named in solution.json."""
+
+    def __init__(self, solution):
+        self.path = None
+        self.spec = None
+        self.urdf = None
+        if not solution:
+            return
+        self.path = solution.get("problem", {}).get("file")
+        if not self.path or not os.path.isfile(self.path):
+            if self.path:
+                note("problem file %s not found (support polygon and URDF unknown)" % self.path)
+            self.path = None
+            return
+        with open(self.path) as f:
+            text = f.read()
+        try:
+            import yaml  # PyYAML, when installed
+            self.spec = yaml.safe_load(text) or {}
+        except ImportError:
+            self.spec = _fallback_yaml(text)
+        except Exception as e:  # a malformed file: sipline would not have planned it
+            note("cannot parse %s: %s" % (self.path, e))
+            self.spec = _fallback_yaml(text)
+        urdf = (self.spec.get("robot") or {}).get("urdf")
+        if isinstance(urdf, str):
+            if urdf.lstrip().startswith("<"):
+                self.urdf = urdf
+            else:
+                p = urdf if os.path.isabs(urdf) else os.path.join(os.path.dirname(self.path), urdf)
+                self.urdf = os.path.normpath(p)
+
+    def greville(self, num_control_points):
+        """Greville abscissae u*_i = (u_{i+1} + ... + u_{i+K-1}) / (K - 1) in normalised time (the
+        times the control points are drawn at), or None when the spline is unknown."""
+        if not self.spec:
+            return None
+        sp = self.spec.get("spline") or {}
+        try:
+            k = int(sp.get("order", 5))
+            m = int(sp.get("control_points", 14))
+        except (TypeError, ValueError):
+            return None
+        if m != num_control_points or k < 1 or m < k:
+            return None
+        knots = sp.get("knots", "uniform")
+        if isinstance(knots, list) and len(knots) == m + k:
+            u = [float(v) for v in knots]
+        else:
+            u = [0.0] * k + [i / float(m - k + 1) for i in range(1, m - k + 1)] + [1.0] * k
+        if k == 1:
+            return [0.5 * (u[i] + u[i + 1]) for i in range(m)]
+        return [sum(u[i + 1:i + k]) / (k - 1) for i in range(m)]
+
+    def contact_frame(self):
+        c = ((self.spec or {}).get("constraints") or {}).get("contact") or {}
+        return c.get("frame"), ((self.spec or {}).get("robot") or {}).get("root")
+
+    def contact(self):
+        """(friction, x_min, x_max, y_min, y_max) or None without a contact constraint."""
+        if not self.spec:
+            return None
+        c = (self.spec.get("constraints") or {}).get("contact")
+        if c is None:
+            return None
+        c = c or {}
+        zx = c.get("zmp_x", [-0.1, 0.1])
+        zy = c.get("zmp_y", [-0.05, 0.05])
+        return (float(c.get("friction", 0.7)), float(zx[0]), float(zx[1]), float(zy[0]), float(zy[1]))
+
+
+def urdf_structure(urdf):
+    """{child link: parent link} and {joint: type} of a URDF file or XML string, or ({}, {})."""
+    import xml.etree.ElementTree as ET
+    try:
+        root = ET.fromstring(urdf) if urdf.lstrip().startswith("<") else ET.parse(urdf).getroot()
+    except (OSError, ET.ParseError) as e:
+        note("cannot read the URDF: %s" % e)
+        return {}, {}
+    parents, types = {}, {}
+    for j in root.iter("joint"):
+        p, c = j.find("parent"), j.find("child")
+        if p is not None and c is not None:
+            parents[c.get("link")] = p.get("link")
+        types[j.get("name")] = j.get("type", "")
+    return parents, types
+
+
+def heuristic_parents(frames):
+    """Parentage of HRP-2-style frame names (PREFIX_LINKk, BODY, r_sole, ...), or {}."""
+    chains = {}
+    for f in frames:
+        m = re.match(r"^([A-Z]+)_LINK(\d+)$", f)
+        if m:
+            chains.setdefault(m.group(1), []).append(int(m.group(2)))
+    if not chains:
+        return {}
+    parents = {}
+    trunk = "CHEST_LINK%d" % max(chains["CHEST"]) if "CHEST" in chains else ("BODY" if "BODY" in frames else None)
+    for limb, ks in chains.items():
+        ks.sort()
+        for a, b in zip(ks, ks[1:]):
+            parents["%s_LINK%d" % (limb, b)] = "%s_LINK%d" % (limb, a)
+        first = "%s_LINK%d" % (limb, ks[0])
+        if limb in ("RLEG", "LLEG", "CHEST") and "BODY" in frames:
+            parents[first] = "BODY"
+        elif limb in ("RARM", "LARM", "HEAD") and trunk:
+            parents[first] = trunk
+    ends = {"r_sole": "RLEG", "l_sole": "LLEG", "r_hand": "RARM", "l_hand": "LARM", "head_top": "HEAD"}
+    for frame, limb in ends.items():
+        if frame in frames and limb in chains:
+            parents[frame] = "%s_LINK%d" % (limb, max(chains[limb]))
+    return {c: p for c, p in parents.items() if c in frames and p in frames}
+
+
+def control_points(solution, problem):
+    """{joint: (times, values)} of the solution's control points, or {} when unknown."""
+    if not solution:
+        return {}
+    try:
+        joints = solution["joints"]
+        rows = solution["control_points"]
+        duration = float(solution["duration"])
+    except (KeyError, TypeError, ValueError):
+        return {}
+    if not rows or len(joints) != len(rows):
+        return {}
+    u = problem.greville(len(rows[0]))
+    if not u:
+        return {}
+    return {j: ([duration * v for v in u], [float(p) for p in r]) for j, r in zip(joints, rows)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Rows: units and true values
+
+ROW_UNITS = {
+    "torque": "N m", "torque_change": "N m/s", "friction": "N^2", "normal_force": "N",
+    "zmp_x_min": "N m", "zmp_x_max": "N m", "zmp_y_min": "N m", "zmp_y_max": "N m",
+    "hold_position": "m", "hold_rotation": "1", "frame_box": "m",
+}
+
+
+def row_kind(name):
+    return re.split(r"[\[.]", name, 1)[0]
+
+
+def row_unit(name):
+    return ROW_UNITS.get(row_kind(name), "row units")
+
+
+def true_series(row, traj, problem):
+    """(t, values, label) of a constraint row from trajectory.csv, or None."""
+    kind = row_kind(row)
+    m = re.match(r"^(\w+)\[([^\]]+)\](?:\.(\w+))?$", row)
+    arg = m.group(2) if m else None
+    comp = m.group(3) if m else None
+    t = traj.t
+    if kind == "torque" and traj.has("tau:" + arg):
+        return t, traj.get("tau:" + arg), "true value (trajectory.csv)"
+    if kind == "torque_change" and traj.has("tau:" + arg):
+        tau = traj.get("tau:" + arg)
+        d = []
+        for k in range(len(t)):
+            a, b = max(0, k - 1), min(len(t) - 1, k + 1)
+            d.append((tau[b] - tau[a]) / (t[b] - t[a]))
+        return t, d, "finite differences of tau (trajectory.csv)"
+    if kind in ("hold_position", "hold_rotation") and traj.has("err:" + row):
+        return t, traj.get("err:" + row), "true value (trajectory.csv)"
+    if kind == "frame_box" and comp in ("x", "y", "z") and traj.has(comp + ":" + arg):
+        return t, traj.get(comp + ":" + arg), "true value (trajectory.csv)"
+    wrench = all(traj.has(c) for c in ("Fx", "Fy", "Fz", "Mx", "My"))
+    contact = problem.contact() if problem else None
+    if wrench and kind == "normal_force":
+        return t, traj.get("Fz"), "true value (trajectory.csv)"
+    if wrench and contact and kind in ("friction", "zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"):
+        mu, x0, x1, y0, y1 = contact
+        fx, fy, fz, mx, my = (traj.get(c) for c in ("Fx", "Fy", "Fz", "Mx", "My"))
+        f = {
+            "friction": lambda i: mu * mu * fz[i] ** 2 - fx[i] ** 2 - fy[i] ** 2,
+            "zmp_x_min": lambda i: -my[i] - x0 * fz[i],
+            "zmp_x_max": lambda i: x1 * fz[i] + my[i],
+            "zmp_y_min": lambda i: mx[i] - y0 * fz[i],
+            "zmp_y_max": lambda i: y1 * fz[i] - mx[i],
+        }[kind]
+        return t, [f(i) for i in range(len(t))], "from the ground wrench (trajectory.csv)"
+    return None
+
+
+def horner(coefficients, s):
+    v = 0.0
+    for c in reversed(coefficients):
+        v = v * s + c
+    return v
+
+
+def half_digit(v, digits=10):
+    """Half a unit of the last digit of v written with `digits` significant digits."""
+    if v == 0.0 or not finite(v):
+        return 0.0
+    return 0.5 * 10.0 ** (math.floor(math.log10(abs(v))) - digits + 1)
+
+
+def csv_rounding(t, f):
+    """Per sample, a bound of the error that writing t and f(t) with 10 digits causes in f."""
+    out = []
+    for k in range(len(t)):
+        a, b = max(0, k - 1), min(len(t) - 1, k + 1)
+        slope = (f[b] - f[a]) / (t[b] - t[a]) if t[b] > t[a] else 0.0
+        out.append(half_digit(f[k]) + abs(slope) * half_digit(t[k]))
+    return out
+
+
+def model_set(models, order, remainder):
+    for m in models.get("models", []):
+        if m.get("order") == order and m.get("remainder") == remainder:
+            return m.get("intervals", [])
+    return None
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures. Each returns the file name it wrote; a missing input raises Skip.
+
+
+class Skip(Exception):
+    pass
+
+
+COLORS = {5: "tab:orange", 10: "tab:blue"}
+
+
+def save(fig, plt, out, name):
+    path = os.path.join(out, name)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def fig1(ctx):
+    plt, models = ctx.plt, ctx.models
+    if not models:
+        raise Skip("no models.json")
+    row = models.get("row", "?")
+    unit = row_unit(row)
+    truth = true_series(row, ctx.traj, ctx.problem)
+    sets = [(n, model_set(models, n, "rigorous")) for n in (5, 10)]
+    sets = [(n, s) for n, s in sets if s]
+    if not sets:
+        raise Skip("models.json has no rigorous models")
+    fig, axes = plt.subplots(2, len(sets), figsize=(6.5 * len(sets), 7.5), squeeze=False,
+                             gridspec_kw={"height_ratios": [3, 2]})
+    for col, (order, intervals) in enumerate(sets):
+        ax, ax_err = axes[0][col], axes[1][col]
+        if truth:
+            ax.plot(truth[0], truth[1], color="black", lw=1.0, label=truth[2])
+        else:
+            for k, iv in enumerate(intervals):
+                t0, t1 = number(iv["t"][0]), number(iv["t"][1])
+                lo, hi = number(iv["sampled"][0]), number(iv["sampled"][1])
+                ax.plot([t0, t1], [lo, lo], color="black", lw=0.8, label="sampled extrema" if k == 0 else None)
+                ax.plot([t0, t1], [hi, hi], color="black", lw=0.8)
+        max_rem = 0.0
+        for k, iv in enumerate(intervals):
+            t0, t1 = number(iv["t"][0]), number(iv["t"][1])
+            c, h = number(iv["center"]), number(iv["half_width"])
+            coef = [number(v) for v in iv["coefficients"]]
+            r0, r1 = number(iv["remainder"][0]), number(iv["remainder"][1])
+            max_rem = max(max_rem, r1 - r0)
+            ts = [t0 + (t1 - t0) * i / 80.0 for i in range(81)]
+            ps = [horner(coef, (t - c) / h) for t in ts]
+            ax.fill_between(ts, [p + r0 for p in ps], [p + r1 for p in ps], color=COLORS[order], alpha=0.35,
+                            lw=0, label="P(s) + R" if k == 0 else None)
+            ax.plot(ts, ps, color=COLORS[order], lw=1.4, ls="--", label="order-%d polynomial P(s)" % order if k == 0 else None)
+            ax.axvline(t0, color="0.85", lw=0.6, zorder=0)
+            ax_err.fill_between([t0, t1], [r0, r0], [r1, r1], color=COLORS[order], alpha=0.3, lw=0,
+                                label="remainder R" if k == 0 else None)
+            if truth:
+                et, ev = [], []
+                for t, f in zip(truth[0], truth[1]):
+                    if t0 <= t <= t1:
+                        et.append(t)
+                        ev.append(f - horner(coef, (t - c) / h))
+                ax_err.plot(et, ev, ".", color="black", ms=2, label="f(t) - P(s(t))" if k == 0 else None)
+        if truth and row_kind(row) != "torque_change":
+            # trajectory.csv holds 10 significant digits of t and f: below that the error is CSV rounding.
+            eps = csv_rounding(truth[0], truth[1])
+            ax_err.fill_between(truth[0], [-e for e in eps], eps, color="0.8", alpha=0.5, lw=0,
+                                label="CSV rounding (10 digits)")
+        ax.set_title("%s, order %d, remainder rigorous\nmax width of R: %.2g %s" % (row, order, max_rem, unit))
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("%s [%s]" % (row, unit))
+        ax.legend(fontsize=8, loc="best")
+        ax_err.set_title("model error and remainder, order %d" % order, fontsize=10)
+        ax_err.set_xlabel("t [s]")
+        ax_err.set_ylabel("f - P [%s]" % unit)
+        ax_err.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
+        ax_err.legend(fontsize=8, loc="best")
+    fig.suptitle("Taylor models of %s per interval (paper, Fig. 1)" % row)
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "fig1_torque_enclosure.png")
+
+
+def fig2(ctx):
+    plt, models = ctx.plt, ctx.models
+    if not models:
+        raise Skip("no models.json")
+    row = models.get("row", "?")
+    unit = row_unit(row)
+    variants = [(5, "none"), (5, "rigorous"), (10, "none"), (10, "rigorous")]
+    sets = [(n, r, model_set(models, n, r)) for n, r in variants]
+    sets = [(n, r, s) for n, r, s in sets if s]
+    if not sets:
+        raise Skip("models.json has no models")
+    ref = sets[0][2]
+    truth = true_series(row, ctx.traj, ctx.problem)
+    fig, (ax, ax_o) = plt.subplots(2, 1, figsize=(11, 8), gridspec_kw={"height_ratios": [3, 2]})
+    if truth:
+        ax.plot(truth[0], truth[1], color="0.6", lw=0.8, label="continuous (trajectory.csv)")
+    width = None
+    missed = False
+    for v, (order, rem, intervals) in enumerate(sets):
+        for k, iv in enumerate(intervals):
+            t0, t1 = number(iv["t"][0]), number(iv["t"][1])
+            w = (t1 - t0) / (len(sets) + 2)
+            width = w
+            x = t0 + (v + 1.5) * w
+            lo, hi = number(iv["enclosure"][0]), number(iv["enclosure"][1])
+            slo, shi = number(iv["sampled"][0]), number(iv["sampled"][1])
+            style = dict(color=COLORS[order], alpha=0.9 if rem == "rigorous" else 0.45,
+                         hatch=None if rem == "rigorous" else "///", edgecolor=COLORS[order])
+            ax.bar(x, hi - lo, bottom=lo, width=0.8 * w, label="order %d, remainder %s" % (order, rem) if k == 0 else None,
+                   **style)
+            if lo > slo or hi < shi:
+                missed = True
+                ax.plot([x], [hi if hi < shi else lo], "x", color="red", ms=7, mew=2)
+            over = (hi - lo) / (shi - slo) - 1.0 if shi > slo else float("nan")
+            if finite(over):
+                ax_o.bar(x, max(over, 1e-12), width=0.8 * w, **style)
+    for k, iv in enumerate(ref):
+        t0, t1 = number(iv["t"][0]), number(iv["t"][1])
+        slo, shi = number(iv["sampled"][0]), number(iv["sampled"][1])
+        ax.plot([t0, t1], [slo, slo], color="black", lw=1.2, label="true extrema (sampled)" if k == 0 else None)
+        ax.plot([t0, t1], [shi, shi], color="black", lw=1.2)
+        for a in (ax, ax_o):
+            a.axvline(t0, color="0.85", lw=0.6, zorder=0)
+    if missed:
+        ax.plot([], [], "x", color="red", mew=2, label="enclosure misses a sampled value")
+    ends = [number(v) for _, _, s in sets for iv in s for v in iv["enclosure"] + iv["sampled"]]
+    ends = [v for v in ends if finite(v)]
+    if ends:  # bars set sticky edges: make room for every bar explicitly
+        pad = 0.05 * (max(ends) - min(ends) or 1.0)
+        ax.set_ylim(min(ends) - pad, max(ends) + pad)
+    ax.set_title("Per-interval enclosures of %s (paper, Fig. 2)" % row)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("%s [%s]" % (row, unit))
+    ax.legend(fontsize=8, loc="best")
+    ax_o.set_yscale("log")
+    ax_o.set_title("overestimation width(enclosure) / width(sampled range) - 1 (bars at 1e-12: none)", fontsize=10)
+    ax_o.set_xlabel("t [s]")
+    ax_o.set_ylabel("relative overestimation [1]")
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "fig2_interval_extrema.png")
+
+
+def grid_axes(plt, n, title):
+    cols = min(6, max(1, n))
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.1 * cols, 2.3 * rows + 0.8), squeeze=False, sharex=True)
+    flat = [a for r in axes for a in r]
+    for a in flat[n:]:
+        a.axis("off")
+    fig.suptitle(title)
+    return fig, flat, cols
+
+
+def joint_unit(ctx, joint, rad, m):
+    return m if ctx.joint_types.get(joint) == "prismatic" else rad
+
+
+def joint_grid(ctx, prefix, kind, title, units, name, boxes_kind=None):
+    """One small panel per joint: the curve, its certified boxes, its limits. A limit far from the
+    curve would flatten it: such a limit is written in the panel's title (with the share of it
+    that the motion uses) instead of drawn."""
+    traj, plt = ctx.traj, ctx.plt
+    joints = traj.names(prefix)
+    if not joints:
+        raise Skip("trajectory.csv has no %s: columns" % prefix)
+    fig, axes, cols = grid_axes(plt, len(joints), title)
+    for i, j in enumerate(joints):
+        ax = axes[i]
+        values = traj.get(prefix + ":" + j)
+        lo_d, hi_d = min(values), max(values)
+        if boxes_kind:
+            for (t0, t1, lo, hi, status) in ctx.cert.per_interval(boxes_kind, "%s[%s]" % (boxes_kind, j)):
+                if finite(lo) and finite(hi):
+                    ax.fill_between([t0, t1], [lo, lo], [hi, hi], color="tab:green" if status == "proven" else "tab:red",
+                                    alpha=0.25, lw=0)
+                    lo_d, hi_d = min(lo_d, lo), max(hi_d, hi)
+        ax.plot(traj.t, values, color="tab:blue", lw=1.1)
+        cp = ctx.control_points.get(j) if prefix == "q" else None
+        if cp:
+            ts, ps = cp
+            ax.plot(ts, ps, "o-", color="0.45", ms=2.5, lw=0.5)
+            lo_d, hi_d = min(lo_d, min(ps)), max(hi_d, max(ps))
+        pad = max(0.15 * (hi_d - lo_d), 1e-3 * max(abs(lo_d), abs(hi_d)), 1e-9)
+        view = [lo_d - pad, hi_d + pad]
+        b = ctx.cert.bounds(kind, "%s[%s]" % (kind.split("_")[0], j)) if kind else None
+        far = []
+        if b:
+            span = view[1] - view[0]
+            for v in b:
+                if not finite(v):
+                    continue
+                if view[0] - 1.5 * span <= v <= view[1] + 1.5 * span:
+                    ax.axhline(v, color="tab:red", ls="--", lw=0.9)
+                    view = [min(view[0], v - 0.05 * span), max(view[1], v + 0.05 * span)]
+                else:
+                    far.append(v)
+        ax.set_ylim(*view)
+        label = j
+        if b and far:
+            used = max(abs(v) for v in values) / max(abs(v) for v in b if finite(v))
+            if finite(b[0]) and finite(b[1]) and abs(b[0] + b[1]) <= 1e-9 * abs(b[1]):
+                label += "\nlimit ±%.3g, peak %.0f%%" % (b[1], 100 * used)
+            else:
+                label += "\nlimits [%s]" % ", ".join("%.3g" % v for v in b)
+        ax.set_title(label, fontsize=7.5)
+        ax.tick_params(labelsize=7)
+        if i % cols == 0:
+            ax.set_ylabel("[%s]" % joint_unit(ctx, j, *units), fontsize=8)
+        if i >= len(joints) - cols:
+            ax.set_xlabel("t [s]", fontsize=8)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    handles = [Line2D([], [], color="tab:blue", lw=1.1, label="%s(t)" % prefix),
+               Line2D([], [], color="tab:red", ls="--", lw=0.9, label="limit (drawn when near, else in the title)")]
+    if prefix == "q" and ctx.control_points:
+        handles.append(Line2D([], [], color="0.45", marker="o", ms=2.5, lw=0.5,
+                              label="control points (at Greville abscissae)"))
+    if boxes_kind:
+        handles.append(Patch(color="tab:green", alpha=0.25, label="certified enclosure per interval"))
+    fig.legend(handles=handles, loc="upper right", fontsize=8)
+    # Fixed spacing: tight_layout over ~30 axes costs seconds.
+    fig.subplots_adjust(left=0.05, right=0.98, bottom=0.06, top=0.88, wspace=0.32, hspace=0.6)
+    return save(fig, plt, ctx.out, name)
+
+
+def joints_fig(ctx):
+    return joint_grid(ctx, "q", "position_limit", "Joint positions q(t) with their limits (dashed; certified by the convex hull)",
+                      ("rad", "m"), "joints.png")
+
+
+def velocities_fig(ctx):
+    return joint_grid(ctx, "qd", "velocity_limit", "Joint velocities q'(t) with their limits (dashed)",
+                      ("rad/s", "m/s"), "joint_velocities.png")
+
+
+def torques_fig(ctx):
+    return joint_grid(ctx, "tau", "torque", "Joint torques tau(t), certified per-interval enclosures and effort limits",
+                      ("N m", "N"), "torques.png", boxes_kind="torque")
+
+
+def zmp_fig(ctx):
+    traj, plt = ctx.traj, ctx.plt
+    if not (traj.has("zmp_x") and traj.has("zmp_y")):
+        raise Skip("trajectory.csv has no zmp_x, zmp_y columns")
+    contact = ctx.problem.contact() if ctx.problem.spec else None
+    if ctx.problem.spec is not None and contact is None:
+        raise Skip("the problem has no contact constraint (no support polygon, ZMP not meaningful)")
+    zx, zy, t = traj.get("zmp_x"), traj.get("zmp_y"), traj.t
+    fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw={"width_ratios": [1, 1.3]})
+    if contact:
+        _, x0, x1, y0, y1 = contact
+        ax.fill([x0, x1, x1, x0], [y0, y0, y1, y1], color="tab:green", alpha=0.15, label="support polygon")
+        ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], color="tab:green", lw=1.2)
+    sc = ax.scatter(zx, zy, c=t, cmap="viridis", s=6, label="ZMP")
+    fig.colorbar(sc, ax=ax, label="t [s]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("zmp_x [m] (sole frame)")
+    ax.set_ylabel("zmp_y [m] (sole frame)")
+    proven, n = ctx.cert.status_count(("zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"))
+    ax.set_title("ZMP path" + (" (%d/%d ZMP checks proven)" % (proven, n) if n else ""))
+    ax.legend(fontsize=8, loc="best")
+    ax_t.plot(t, zx, label="zmp_x", color="tab:blue")
+    ax_t.plot(t, zy, label="zmp_y", color="tab:orange")
+    if contact:
+        for v, c in ((x0, "tab:blue"), (x1, "tab:blue"), (y0, "tab:orange"), (y1, "tab:orange")):
+            ax_t.axhline(v, color=c, ls="--", lw=0.9)
+    ax_t.set_xlabel("t [s]")
+    ax_t.set_ylabel("ZMP [m] (sole frame)")
+    ax_t.set_title("ZMP over time, bounds dashed")
+    ax_t.legend(fontsize=8)
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "zmp.png")
+
+
+def hold_fig(ctx):
+    traj, plt = ctx.traj, ctx.plt
+    errs = traj.names("err")
+    if not errs:
+        raise Skip("trajectory.csv has no err: columns (no held pose)")
+    groups = [("hold_position", "position error [mm]", 1e3), ("hold_rotation", "rotation matrix error [1]", 1.0)]
+    groups = [(k, y, s, [e for e in errs if row_kind(e) == k]) for k, y, s in groups]
+    groups = [g for g in groups if g[3]]
+    fig, axes = plt.subplots(len(groups), 1, figsize=(12, 3.6 * len(groups) + 0.6), squeeze=False, sharex=True)
+    for ax, (kind, ylabel, scale, names) in zip([a[0] for a in axes], groups):
+        tol = None
+        certified = {}
+        for name in names:
+            b = ctx.cert.bounds(kind, name)
+            if b and finite(b[1]):
+                tol = b[1]
+            for (t0, t1, lo, hi, status) in ctx.cert.per_interval(kind, name):
+                m = max(abs(lo), abs(hi))
+                if finite(m):
+                    certified[(t0, t1)] = max(certified.get((t0, t1), 0.0), m)
+        for k, ((t0, t1), m) in enumerate(sorted(certified.items())):
+            ax.fill_between([t0, t1], [-m * scale] * 2, [m * scale] * 2, color="tab:green", alpha=0.18, lw=0,
+                            label="certified bound (all components)" if k == 0 else None)
+        for name in names:
+            ax.plot(traj.t, [v * scale for v in traj.get("err:" + name)], lw=1.0, label=name.split(".")[-1])
+        if tol is not None:
+            for k, v in enumerate((-tol, tol)):
+                ax.axhline(v * scale, color="tab:red", ls="--", lw=1.0, label="tolerance" if k == 0 else None)
+        frame = re.sub(r"^\w+\[([^\]]+)\].*$", r"\1", names[0])
+        what = "position p(t) - p(0)" if kind == "hold_position" else "rotation: entries ab of R(t) - R(0)"
+        ax.set_title("%s of %s" % (what, frame))
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    axes[-1][0].set_xlabel("t [s]")
+    fig.suptitle("Held pose error with its certified tolerance")
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "hold_pose_error.png")
+
+
+def stick_data(ctx):
+    traj = ctx.traj
+    frames = traj.frames()
+    if not frames:
+        raise Skip("trajectory.csv has no frame positions (x:, y:, z: columns)")
+    parents = {}
+    how = "points only (unknown model)"
+    if ctx.urdf_parents:
+        parents = {c: p for c, p in ctx.urdf_parents.items() if c in frames and p in frames}
+        how = "links from the URDF"
+    if not parents:
+        parents = heuristic_parents(frames)
+        if parents:
+            how = "links by name"
+    n = len(traj.t)
+    picks = sorted({int(round(k * (n - 1) / 5.0)) for k in range(6)})
+    xs = {f: traj.get("x:" + f) for f in frames}
+    ys = {f: traj.get("y:" + f) for f in frames}
+    zs = {f: traj.get("z:" + f) for f in frames}
+    allx = [v for f in frames for v in xs[f]]
+    ally = [v for f in frames for v in ys[f]]
+    allz = [v for f in frames for v in zs[f]]
+    centre = [(min(a) + max(a)) / 2 for a in (allx, ally, allz)]
+    half = max(max(a) - min(a) for a in (allx, ally, allz)) / 2 * 1.05 or 0.5
+    return frames, parents, how, picks, xs, ys, zs, centre, half
+
+
+def limb_color(name):
+    if name.startswith(("L", "l_")):
+        return "tab:blue"
+    if name.startswith(("R", "r_")):
+        return "tab:red"
+    return "0.25"
+
+
+def draw_support(ax, ctx):
+    """The support polygon at z = 0 when the contact frame is the root frame (the plotted frame)."""
+    contact = ctx.problem.contact()
+    frame, root = ctx.problem.contact_frame()
+    if contact and frame and frame == root:
+        _, x0, x1, y0, y1 = contact
+        ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], [0, 0, 0, 0, 0], color="tab:green", lw=1.2)
+
+
+def draw_robot(ax, frames, parents, k, xs, ys, zs, alpha=1.0, color=None):
+    for c, p in parents.items():
+        ax.plot([xs[p][k], xs[c][k]], [ys[p][k], ys[c][k]], [zs[p][k], zs[c][k]],
+                color=color or limb_color(c), lw=2.0, alpha=alpha)
+    ax.scatter([xs[f][k] for f in frames], [ys[f][k] for f in frames], [zs[f][k] for f in frames],
+               s=6, color=color or "black", alpha=alpha, depthshade=False)
+
+
+def setup_3d(ax, centre, half):
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    try:
+        ax.set_box_aspect((1, 1, 1), zoom=1.2)
+    except TypeError:  # matplotlib < 3.6: no zoom
+        ax.set_box_aspect((1, 1, 1))
+    except AttributeError:
+        pass
+    ax.set_xlabel("x [m]", fontsize=8)
+    ax.set_ylabel("y [m]", fontsize=8)
+    ax.set_zlabel("z [m]", fontsize=8)
+    ax.tick_params(labelsize=6)
+    ax.view_init(elev=12, azim=-60)
+
+
+def stick_fig(ctx):
+    plt = ctx.plt
+    frames, parents, how, picks, xs, ys, zs, centre, half = stick_data(ctx)
+    fig = plt.figure(figsize=(15, 9.5))
+    for i, k in enumerate(picks):
+        ax = fig.add_subplot(2, 3, i + 1, projection="3d")
+        for f in frames:  # faint traces of the end frames over the whole motion
+            if f not in parents.values() and parents:
+                ax.plot(xs[f], ys[f], zs[f], color=limb_color(f), lw=0.6, alpha=0.35)
+        draw_robot(ax, frames, parents, k, xs, ys, zs)
+        draw_support(ax, ctx)
+        setup_3d(ax, centre, half)
+        ax.set_title("t = %.3f s" % ctx.traj.t[k], fontsize=10)
+    fig.suptitle("The motion at %d instants (frame origins in the root frame; %s; left blue, right red)"
+                 % (len(picks), how))
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "stick_figure.png")
+
+
+def stick_overlay_fig(ctx):
+    plt, matplotlib = ctx.plt, ctx.matplotlib
+    frames, parents, how, picks, xs, ys, zs, centre, half = stick_data(ctx)
+    if not parents:
+        raise Skip("no links between frames (unknown model): see stick_figure.png")
+    n = len(ctx.traj.t)
+    picks = sorted({int(round(k * (n - 1) / 8.0)) for k in range(9)})
+    fig = plt.figure(figsize=(8, 8))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    cmap = matplotlib.colormaps["viridis"] if hasattr(matplotlib, "colormaps") else plt.get_cmap("viridis")
+    t_end = ctx.traj.t[-1] or 1.0
+    for k in picks:
+        draw_robot(ax, frames, parents, k, xs, ys, zs, alpha=0.75, color=cmap(ctx.traj.t[k] / t_end))
+    draw_support(ax, ctx)
+    setup_3d(ax, centre, half)
+    sm = matplotlib.cm.ScalarMappable(cmap=cmap, norm=matplotlib.colors.Normalize(0, t_end))
+    fig.colorbar(sm, ax=ax, shrink=0.6, label="t [s]")
+    ax.set_title("The motion, %d instants overlaid (%s)" % (len(picks), how))
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "stick_overlay.png")
+
+
+FIGURES = [fig1, fig2, joints_fig, velocities_fig, torques_fig, zmp_fig, hold_fig, stick_fig, stick_overlay_fig]
+
+
+class Context:
+    pass
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description="PNG figures of a `sipline plan` output directory.")
+    ap.add_argument("dir", help="output directory of `sipline plan` (trajectory.csv, models.json, ...)")
+    ap.add_argument("--out", help="directory for the PNGs (default: DIR/plots)")
+    args = ap.parse_args(argv)
+    traj_path = os.path.join(args.dir, "trajectory.csv")
+    if not os.path.isfile(traj_path):
+        note("error: %s not found: DIR must be an output directory of 'sipline plan'" % traj_path)
+        return 2
+    try:
+        traj = Trajectory(traj_path)
+    except (OSError, ValueError) as e:
+        note("error: %s" % e)
+        return 2
+    matplotlib, plt = import_matplotlib()
+    ctx = Context()
+    ctx.matplotlib, ctx.plt, ctx.traj = matplotlib, plt, traj
+    ctx.out = args.out or os.path.join(args.dir, "plots")
+    os.makedirs(ctx.out, exist_ok=True)
+    ctx.models = load_json(os.path.join(args.dir, "models.json"))
+    ctx.cert = Certificate(load_json(os.path.join(args.dir, "certificate.json")))
+    ctx.solution = load_json(os.path.join(args.dir, "solution.json"))
+    ctx.problem = ProblemInfo(ctx.solution)
+    ctx.urdf_parents, ctx.joint_types = urdf_structure(ctx.problem.urdf) if ctx.problem.urdf else ({}, {})
+    ctx.control_points = control_points(ctx.solution, ctx.problem)
+    written = []
+    for f in FIGURES:
+        try:
+            written.append(f(ctx))
+        except Skip as e:
+            note("skipped %s: %s" % (f.__name__.replace("_fig", ""), e))
+        except Exception as e:  # one broken figure must not cost the others
+            note("skipped %s: %s: %s" % (f.__name__.replace("_fig", ""), type(e).__name__, e))
+            plt.close("all")
+    for p in written:
+        print("wrote %s" % p)
+    if not written:
+        note("error: no figure written")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
