@@ -70,7 +70,7 @@ evaluation:
 solver:
   max_outer_iterations: 25
   max_inner_iterations: 40
-  constraint_tolerance: 1.0e-4
+  constraint_tolerance: 1.0e-3           # scaled; inside the 2e-3 safety margin of every limit
   time_limit: 600
 
 certification:

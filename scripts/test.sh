@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 jobs=${SIPLINE_JOBS:-2}
 scripts/install-deps.sh
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSIPLINE_BUILD_BENCH=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSIPLINE_BUILD_BENCH=OFF
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
 

@@ -14,6 +14,7 @@ const char* toString(PlanStatus s) {
   switch (s) {
     case PlanStatus::converged_certified: return "converged_certified";
     case PlanStatus::converged_not_certified: return "converged_not_certified";
+    case PlanStatus::certified_not_converged: return "certified_not_converged";
     case PlanStatus::infeasible: return "infeasible";
     case PlanStatus::iteration_limit: return "iteration_limit";
     default: return "time_limit";
@@ -103,6 +104,9 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     r.certificate = certify(problem, r.x, problem.spec().certification, ao.threads);
     if (r.status == PlanStatus::converged_not_certified && r.certificate.allProven()) {
       r.status = PlanStatus::converged_certified;
+    } else if ((r.status == PlanStatus::iteration_limit || r.status == PlanStatus::time_limit) &&
+               r.certificate.allProven()) {
+      r.status = PlanStatus::certified_not_converged;
     }
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

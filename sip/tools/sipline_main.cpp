@@ -1,6 +1,7 @@
 // sipline — command-line tool: plan, certify, evaluate, plot.
 //
-// Exit codes: 0 success (plan: converged and certified; certify: every constraint proven),
+// Exit codes: 0 success (plan: certified — converged, or stopped by a limit with every
+// constraint proven; certify: every constraint proven),
 // 1 a constraint is violated, 2 a constraint is undecided, 3 the optimiser did not converge
 // (infeasible, iteration or time limit), 4 bad input (message on stderr naming the place).
 #include <CLI/CLI.hpp>
@@ -82,7 +83,8 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i) std::printf("  worst: %s\n", r.worst[i].c_str());
   std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)", tra.c_str());
   switch (r.status) {
-    case PlanStatus::converged_certified: return 0;
+    case PlanStatus::converged_certified:
+    case PlanStatus::certified_not_converged: return 0;
     case PlanStatus::converged_not_certified: return r.certificate.exitCode() == 0 ? 0 : r.certificate.exitCode();
     default: return 3;
   }

@@ -17,6 +17,8 @@ namespace sipline::sip {
 enum class PlanStatus {
   converged_certified,      // feasible for the optimiser and every constraint proven
   converged_not_certified,  // feasible for the optimiser, some constraint violated/undecided
+  certified_not_converged,  // stopped by an iteration or time limit, but every constraint proven:
+                            // a safe motion, possibly not optimal
   infeasible,               // the penalty reached its cap with the violation not shrinking
   iteration_limit,          // outer iterations exhausted before feasibility
   time_limit,

@@ -1,0 +1,115 @@
+// The paper's Table I, side by side: one evaluation of all constraints of a problem (default
+// examples/kick.yaml: 30 DoF, 10 intervals), values only, for Taylor-model orders 5 / 10 x
+// remainder none / rigorous, the 100-instant grid, the interval method; and the Jacobian of the
+// optimiser's constraint values w.r.t. X (Jets through the templated dynamics).
+// Usage: sip_table1 [PROBLEM.yaml] [repeats] [threads]   (medians over `repeats` runs)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <sipline/sip.hpp>
+
+using namespace sipline::sip;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// A small motion near the initial guess: interior columns perturbed (deterministic).
+Eigen::VectorXd motion(const Problem& p) {
+  Eigen::VectorXd x = p.initialGuess();
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> d(-0.05, 0.05);
+  for (int b = 0; b < p.durationBlock(); ++b) {
+    for (int k = 0; k < p.blockSizes()[b]; ++k) x[p.blockOffset(b) + k] += d(g);
+  }
+  return x.cwiseMax(p.lowerBounds()).cwiseMin(p.upperBounds());
+}
+
+double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, EvaluateOptions o, int repeats) {
+  std::vector<double> t;
+  evaluate(p, x, o);  // warm-up (workspaces, caches)
+  for (int r = 0; r < repeats; ++r) t.push_back(evaluate(p, x, o).seconds);
+  return median(t);
+}
+
+double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats) {
+  ResidualOptions ro;
+  ro.order = order;
+  std::vector<std::shared_ptr<ResidualBlock>> blocks;
+  for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, nullptr));
+  std::vector<double> t;
+  for (int r = 0; r <= repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& b : blocks) {
+      std::vector<const double*> params;
+      std::vector<std::vector<double>> jac;
+      for (int blk : b->blocks()) {
+        params.push_back(x.data() + p.blockOffset(blk));
+        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+      }
+      std::vector<double*> jp;
+      for (auto& j : jac) jp.push_back(j.data());
+      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
+      b->evaluate(params, values.data(), &jp);
+    }
+    if (r > 0) t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return median(t);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : "examples/kick.yaml";
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 7;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  const Problem p = Problem::load(path);
+  const Eigen::VectorXd x = motion(p);
+  std::printf("Table I — one evaluation of all constraints: %s, %d joints, %d intervals, %zu continuous rows, %d threads, median of %d\n",
+              path.c_str(), p.numJoints(), p.numIntervals(), p.rows().size(), threads, repeats);
+  EvaluateOptions g;
+  g.method = EvaluationMethod::grid;
+  g.grid_points = 100;
+  g.threads = threads;
+  const double grid = timeEvaluate(p, x, g, repeats);
+  std::printf("%-34s %12s %12s %12s\n", "configuration", "paper [ms]", "sipline [ms]", "vs grid100");
+  const double paper[2][2] = {{310, 530}, {560, 980}};
+  for (int oi = 0; oi < 2; ++oi) {
+    for (int ri = 0; ri < 2; ++ri) {
+      EvaluateOptions o;
+      o.order = oi == 0 ? 5 : 10;
+      o.remainder = ri == 0 ? Remainder::none : Remainder::rigorous;
+      o.threads = threads;
+      const double t = timeEvaluate(p, x, o, repeats);
+      char name[64];
+      std::snprintf(name, sizeof name, "taylor order %d, remainder %s", o.order, ri == 0 ? "none" : "rigorous");
+      std::printf("%-34s %12.0f %12.3f %11.1fx\n", name, paper[oi][ri], 1e3 * t, t / grid);
+    }
+  }
+  std::printf("%-34s %12s %12.3f %11.1fx\n", "grid, 100 instants (no guarantee)", "-", 1e3 * grid, 1.0);
+  for (int depth : {0, 2, 4}) {
+    EvaluateOptions o;
+    o.method = EvaluationMethod::interval;
+    o.interval_depth = depth;
+    o.threads = threads;
+    const double t = timeEvaluate(p, x, o, std::max(1, repeats / 2));
+    char name[64];
+    std::snprintf(name, sizeof name, "interval, bisection depth %d", depth);
+    std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
+  }
+  for (int order : {5, 10}) {
+    const double t = timeJacobian(p, x, order, std::max(1, repeats / 2));
+    char name[64];
+    std::snprintf(name, sizeof name, "Jacobian dvalues/dX, order %d", order);
+    std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
+  }
+  return 0;
+}
