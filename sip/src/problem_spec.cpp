@@ -48,7 +48,7 @@ class Reader {
     if (!node_.IsMap()) fail(node_, path_, "expected a mapping");
   }
 
-  SourceLocation where(const std::string& key = "") const { return locate(node_, join(key)); }
+  SourceLocation where(const std::string& key = "") const { return locate(key.empty() || !has(key) ? node_ : node_[key], join(key)); }
 
   // Every key of the mapping must be among `known`.
   void allowOnly(std::initializer_list<const char*> known) const {
