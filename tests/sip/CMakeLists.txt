@@ -1,11 +1,29 @@
 # sip tests: one GoogleTest executable (one file per header of sip/include/sipline/sip) and the
 # command-line tests of `sipline` (cli_test.sh, one ctest per case). Test problems live in data/;
 # their paths to the URDFs are relative to the problem file (../../../models).
+find_package(nlohmann_json 3 REQUIRED)
+
 sipline_add_test(NAME sip_test
-  SOURCES problem_spec_test.cpp evaluate_test.cpp
-  LIBS sipline::sip GTest::gmock
+  SOURCES problem_spec_test.cpp problem_test.cpp evaluate_test.cpp certify_test.cpp residuals_test.cpp
+          plan_test.cpp io_test.cpp
+  LIBS sipline::sip GTest::gmock nlohmann_json::nlohmann_json
   LABELS sip)
 target_compile_definitions(sip_test PRIVATE
   SIPLINE_SIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SIPLINE_SIP_TEST_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   SIPLINE_SIP_TEST_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# Command-line tests: exit codes and messages of `sipline` (cli_test.sh CASE SIPLINE DATA ROOT).
+# plan_swing plans the planar swing once (fixture sip_swing); the certify/tamper cases use it.
+set(_sip_cli_root "${CMAKE_CURRENT_BINARY_DIR}/cli")
+foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf unknown_root unknown_joint
+             unknown_frame bad_options missing_solution malformed_solution plan_swing certify_solution
+             tampered_solution solution_wrong_size problem_changed infeasible evaluate_methods)
+  add_test(NAME sip.cli.${case}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
+            "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")
+  set_tests_properties(sip.cli.${case} PROPERTIES LABELS sip TIMEOUT 300)
+endforeach()
+set_tests_properties(sip.cli.plan_swing PROPERTIES FIXTURES_SETUP sip_swing)
+set_tests_properties(sip.cli.certify_solution sip.cli.tampered_solution sip.cli.solution_wrong_size
+                     sip.cli.problem_changed PROPERTIES FIXTURES_REQUIRED sip_swing)

@@ -395,7 +395,7 @@ TEST(Evaluate, CoarseGridWithEmptyIntervalsReportsNoFalseViolation) {
 }
 
 TEST(Evaluate, RejectsUnsupportedOrder) {
-  const Problem p = dataProblem("planar_swing.yaml");
+  const Problem p = dataProblem("planar_reach.yaml");
   EvaluateOptions o;
   o.order = 7;
   EXPECT_THROW(evaluate(p, p.initialGuess(), o), std::invalid_argument);
@@ -405,7 +405,7 @@ TEST(Evaluate, RejectsUnsupportedOrder) {
 TEST(Evaluate, SmallProblemsContainDenseSamples) {
   // The planar arm (closed-form-checked dynamics in the dynamics tests) and the 7-DoF arm,
   // through the same pipeline, with subdivided intervals.
-  for (const char* name : {"planar_swing.yaml", "arm7_reach.yaml"}) {
+  for (const char* name : {"planar_reach.yaml", "arm7_reach.yaml"}) {
     SCOPED_TRACE(name);
     ProblemSpec spec = test::dataSpec(name);
     spec.evaluation.subdivisions = 3;

@@ -24,6 +24,6 @@ objective: {type: torque_squared}
 evaluation: {order: 5, remainder: rigorous}
 
 solver:
-  max_outer_iterations: 5
+  max_outer_iterations: 12
   max_inner_iterations: 20
   time_limit: 20

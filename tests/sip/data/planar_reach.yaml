@@ -1,6 +1,6 @@
-# tests/sip: the planar 2-link arm (gravity along -z) swings from hanging low to a raised posture
-# under torque, velocity and acceleration limits. The end posture is free; the tip position at
-# t = T fixes it (the problem format has no `end_posture` key).
+# tests/sip: the planar 2-link arm (gravity along -z) reaches from hanging low to a raised tip
+# position under torque, velocity and acceleration limits. The end posture is free (a decision
+# block); the tip position at t = T, a frame instant constraint, fixes it.
 robot:
   urdf: ../../../models/planar_2link.urdf
   root: base

@@ -1,0 +1,304 @@
+#!/usr/bin/env bash
+# Command-line tests of `sipline` (registered one ctest per case in CMakeLists.txt):
+#   cli_test.sh CASE SIPLINE DATA_DIR ROOT
+# CASE runs in ROOT/CASE (emptied first); the plan_swing case leaves its output in
+# ROOT/plan_swing/out for the cases that need a planned solution (ctest fixture "sip_swing").
+# Checks exit codes (0 ok, 1 violated, 2 undecided, 3 not converged, 4 bad input) and that
+# messages name the place (file:line, key, field). Needs bash, grep, sed and awk only.
+set -u
+
+case_name=$1
+sipline=$2
+data=$3
+root=$4
+work="$root/$case_name"
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work" || exit 1
+models="$(cd "$data/../../../models" && pwd)"
+swing_solution="$root/plan_swing/out/solution.json"
+
+status=0
+fail() {
+  echo "FAIL: $*" >&2
+  echo "--- stdout of the last command:" >&2
+  cat "$work/out.txt" >&2 2>/dev/null
+  echo "--- stderr of the last command:" >&2
+  cat "$work/err.txt" >&2 2>/dev/null
+  status=1
+}
+
+# run CODES CMD...: runs CMD (stdout/stderr saved) and checks its exit code is one of CODES
+# ("0", "1|2", ...).
+run() {
+  local want=$1
+  shift
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local got=$?
+  echo "\$ $* -> exit $got"
+  if ! [[ "$got" =~ ^($want)$ ]]; then
+    fail "'$*' exited $got, expected $want"
+  fi
+}
+# expect_err / expect_out REGEX: the last command's stderr / stdout matches REGEX (grep -E).
+expect_err() { grep -Eq -- "$1" "$work/err.txt" || fail "stderr does not match /$1/"; }
+expect_out() { grep -Eq -- "$1" "$work/out.txt" || fail "stdout does not match /$1/"; }
+
+# A small valid problem (planar arm) written to $work/NAME with extra YAML lines appended; the
+# URDF path is absolute so that the file can live in the work directory.
+write_problem() {
+  local name=$1
+  shift
+  {
+    echo "robot:"
+    echo "  urdf: $models/planar_2link.urdf"
+    echo "  root: base"
+    echo "spline: {order: 5, control_points: 8}"
+    echo "duration: {min: 0.5, max: 2.0, initial: 1.0}"
+    for line in "$@"; do echo "$line"; done
+  } >"$work/$name"
+}
+
+# tamper_cp IN OUT ROW COL VALUE: the solution IN with control point (ROW, COL) set to VALUE.
+tamper_cp() {
+  awk -v R="$3" -v C="$4" -v V="$5" '
+    /"control_points": \[/ { in_cp = 1; row = -1; print; next }
+    in_cp && /^    \[$/ { row++; col = -1; print; next }
+    in_cp && /^      [-0-9]/ {
+      col++
+      if (row == R && col == C) { comma = ($0 ~ /,$/) ? "," : ""; print "      " V comma; next }
+    }
+    in_cp && /^  \],?$/ { in_cp = 0 }
+    { print }' "$1" >"$2"
+  cmp -s "$1" "$2" && fail "tamper_cp changed nothing in $1"
+}
+
+# set_field IN OUT KEY VALUE: a top-level "KEY": value line of IN replaced.
+set_field() {
+  sed -E "s|^  \"$3\": [^,]*(,?)$|  \"$3\": $4\1|" "$1" >"$2"
+  cmp -s "$1" "$2" && fail "set_field changed nothing in $1"
+}
+
+need_swing() {
+  if [ ! -f "$swing_solution" ]; then
+    echo "FAIL: $swing_solution missing (the plan_swing case must run first)" >&2
+    exit 1
+  fi
+}
+
+case "$case_name" in
+  help)
+    run 0 "$sipline" --help
+    expect_out "plan"
+    expect_out "certify"
+    for sub in plan certify evaluate models plot; do
+      run 0 "$sipline" "$sub" --help
+      expect_out "Usage"
+    done
+    run 4 "$sipline"
+    run 4 "$sipline" frobnicate
+    ;;
+
+  unknown_key)
+    write_problem p.yaml "constraints:" "  torque_limits: {scale: 0.5}" "frobnicate: 3"
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:8:1: key 'frobnicate': unknown key"
+    write_problem q.yaml "constraints:" "  contact:" "    frame: base" "    frictoin: 0.3"
+    run 4 "$sipline" plan q.yaml --out out
+    expect_err "q\.yaml:9:5: key 'constraints\.contact\.frictoin': unknown key"
+    ;;
+
+  wrong_type)
+    write_problem p.yaml "boundary: {rest_at_start: maybe}"
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:6:[0-9]+: key 'boundary\.rest_at_start': expected true or false, got 'maybe'"
+    write_problem q.yaml "constraints:" "  hold_pose: {frame: tip}"
+    run 4 "$sipline" evaluate q.yaml
+    expect_err "q\.yaml:7:[0-9]+: key 'constraints\.hold_pose': expected a list"
+    ;;
+
+  nan_value)
+    write_problem p.yaml "constraints:" "  torque_change: {max: .nan}"
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:7:[0-9]+: key 'constraints\.torque_change\.max': NaN is not allowed"
+    ;;
+
+  missing_urdf)
+    printf 'robot:\n  urdf: no_such_robot.urdf\n  root: base\n' >p.yaml
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:[0-9]+:[0-9]+: key 'robot\."
+    expect_err "no_such_robot\.urdf: cannot open"
+    ;;
+
+  malformed_urdf)
+    printf '<robot name="r">\n  <link name="base">\n</robot>\n' >broken.urdf
+    printf 'robot:\n  urdf: broken.urdf\n  root: base\n' >p.yaml
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:[0-9]+:[0-9]+: key 'robot\."
+    expect_err "broken\.urdf: .*line 3"
+    ;;
+
+  unknown_root)
+    printf 'robot:\n  urdf: %s/planar_2link.urdf\n  root: shoulder\n' "$models" >p.yaml
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:3:[0-9]+: key 'robot\.root'"
+    expect_err "shoulder"
+    ;;
+
+  unknown_joint)
+    write_problem p.yaml "boundary:" "  start_posture: {joint1: 0.1, elbow: 0.2}"
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:7:[0-9]+: key 'boundary\.start_posture\.elbow': unknown joint 'elbow'"
+    ;;
+
+  unknown_frame)
+    write_problem p.yaml "constraints:" "  hold_pose:" "    - frame: hand"
+    run 4 "$sipline" evaluate p.yaml
+    expect_err "p\.yaml:8:[0-9]+: key 'constraints\.hold_pose\[0\]\.frame': unknown frame 'hand'"
+    ;;
+
+  bad_options)
+    good="$data/planar_swing.yaml"
+    run 4 "$sipline" evaluate "$good" --order 7
+    expect_err "--order"
+    run 4 "$sipline" plan "$good" --order 7 --out out
+    expect_err "--order"
+    run 4 "$sipline" evaluate "$good" --method magic
+    expect_err "--method.*'magic'"
+    run 4 "$sipline" plan "$good" --method magic --out out
+    expect_err "--method.*'magic'"
+    run 4 "$sipline" plan "$good" --method interval --out out
+    expect_err "--method"
+    run 4 "$sipline" evaluate "$good" --remainder sloppy
+    expect_err "--remainder.*'sloppy'"
+    run 4 "$sipline" plan "$good" --progress loud --out out
+    expect_err "progress"
+    run 4 "$sipline" evaluate "$work/no_such_problem.yaml"
+    expect_err "no_such_problem\.yaml"
+    ;;
+
+  missing_solution)
+    run 4 "$sipline" certify "$work/no_such_solution.json"
+    expect_err "no_such_solution\.json"
+    run 4 "$sipline" evaluate "$data/planar_swing.yaml" --solution "$work/no_such_solution.json"
+    expect_err "no_such_solution\.json"
+    ;;
+
+  malformed_solution)
+    printf '{"format": "sipline-solution/1", "problem": ' >broken.json
+    run 4 "$sipline" certify broken.json
+    expect_err "broken\.json: malformed JSON"
+    printf '{"format": "sipline-solution/1"}\n' >incomplete.json
+    run 4 "$sipline" certify incomplete.json
+    expect_err "incomplete\.json: missing field 'problem'"
+    ;;
+
+  plan_swing)
+    # Sets up the fixture: out/ holds the planned swing for the cases below.
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out --progress json
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    expect_err '^\{.*"outer":1[,}]'
+    for f in solution.json certificate.json trajectory.csv models.json; do
+      [ -s "out/$f" ] || fail "plan did not write out/$f"
+    done
+    grep -q '"all_proven": true' out/certificate.json || fail "certificate.json is not all_proven"
+    grep -q '"format": "sipline-solution/1"' out/solution.json || fail "solution.json has no format"
+    [ "$(wc -l <out/trajectory.csv)" -eq 402 ] || fail "trajectory.csv should have a header and 401 samples"
+    head -1 out/trajectory.csv | grep -q '^t,q:joint1,q:joint2,' || fail "trajectory.csv header"
+    ;;
+
+  certify_solution)
+    need_swing
+    run 0 "$sipline" certify "$swing_solution" --out "$work/certificate.json" --threads 2
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    grep -q '"all_proven": true' "$work/certificate.json" || fail "certificate.json is not all_proven"
+    run 0 "$sipline" certify "$swing_solution" --out "$work/certificate5.json" --order 5 --max-depth 8
+    run 0 "$sipline" evaluate "$data/planar_swing.yaml" --solution "$swing_solution" --method grid --grid-points 50
+    expect_out "torque\[joint2\]"
+    run 0 "$sipline" models "$swing_solution" --row "torque[joint2]" --out "$work/models.json"
+    grep -q '"row": "torque\[joint2\]"' "$work/models.json" || fail "models.json row"
+    run 4 "$sipline" models "$swing_solution" --row "torque[elbow]" --out "$work/models.json"
+    expect_err "torque\[elbow\]"
+    ;;
+
+  tampered_solution)
+    need_swing
+    # Five times faster: torques and velocities far past their limits.
+    set_field "$swing_solution" fast.json duration 0.6
+    run "1|2" "$sipline" certify fast.json --out "$work/c1.json"
+    expect_out "(violated|undecided) (torque|velocity|acceleration)"
+    # An interior control point of joint 2 swung far out: the torque limit breaks.
+    tamper_cp "$swing_solution" swung.json 1 4 2.5
+    run "1|2" "$sipline" certify swung.json --out "$work/c2.json"
+    expect_out "violated torque\[joint2\]"
+    grep -q '"witness"' "$work/c2.json" || fail "a violated entry without witness"
+    # A fixed column (the start posture) edited: not the problem's motion at all.
+    tamper_cp "$swing_solution" moved_start.json 0 0 -1.0
+    run 4 "$sipline" certify moved_start.json --out "$work/c3.json"
+    expect_err "column 0 must equal the fixed"
+    ;;
+
+  solution_wrong_size)
+    need_swing
+    hash=$(sed -nE 's/^    "hash": "([0-9a-f]+)".*/\1/p' "$swing_solution")
+    [ -n "$hash" ] || fail "no hash in $swing_solution"
+    # Three joints for a two-joint robot (the problem's hash is right, so the size is the error).
+    cat >three.json <<EOF
+{"format": "sipline-solution/1",
+ "problem": {"file": "$data/planar_swing.yaml", "hash": "$hash"},
+ "control_points": [[-1.2, -1.2, -1.2, 0, 0, 0.3, 0.3, 0.3], [0, 0, 0, 0, 0, 0.6, 0.6, 0.6], [0, 0, 0, 0, 0, 0, 0, 0]],
+ "duration": 2.0}
+EOF
+    run 4 "$sipline" certify three.json --out "$work/c.json"
+    expect_err "control-point matrix size"
+    expect_err "three\.json"
+    run 4 "$sipline" evaluate "$data/planar_swing.yaml" --solution three.json
+    expect_err "control-point matrix size"
+    expect_err "three\.json"
+    ;;
+
+  problem_changed)
+    need_swing
+    # The same problem text plus a comment, next to the solution: the hash no longer matches.
+    sed "s|urdf: ../../../models/|urdf: $models/|" "$data/planar_swing.yaml" >changed.yaml
+    echo "# edited after planning" >>changed.yaml
+    run 4 "$sipline" certify "$swing_solution" --problem changed.yaml --out "$work/c.json"
+    expect_err "hash .* does not match .*changed\.yaml"
+    # The solution naming the changed file itself.
+    sed -E "s|^(    \"file\": ).*$|\1\"$work/changed.yaml\",|" "$swing_solution" >renamed.json
+    run 4 "$sipline" certify renamed.json --out "$work/c.json"
+    expect_err "renamed\.json: problem hash"
+    # ... or a file that no longer exists.
+    sed -E "s|^(    \"file\": ).*$|\1\"$work/gone.yaml\",|" "$swing_solution" >gone.json
+    run 4 "$sipline" certify gone.json --out "$work/c.json"
+    expect_err "gone\.yaml' does not exist"
+    ;;
+
+  infeasible)
+    run 3 "$sipline" plan "$data/planar_infeasible.yaml" --out out --progress quiet
+    expect_out "^status: (infeasible|iteration_limit)"
+    expect_out "worst: torque\[joint1\]"
+    [ -s out/solution.json ] || fail "no solution.json for the failed plan"
+    grep -q '"status": "\(infeasible\|iteration_limit\)"' out/solution.json || fail "solution.json status"
+    ;;
+
+  evaluate_methods)
+    for args in "--method taylor --order 5 --remainder none" "--method taylor --order 10" \
+      "--method grid --grid-points 7" "--method interval --depth 2"; do
+      # shellcheck disable=SC2086
+      run 0 "$sipline" evaluate "$data/arm7_reach.yaml" $args --threads 2
+      expect_out "^torque\[joint1\] "
+      expect_out "^zmp_y_max "
+      expect_out "^position\[flange\]\.x "
+      expect_out "^method (taylor|grid|interval), order (5|10)"
+    done
+    ;;
+
+  *)
+    echo "unknown case '$case_name'" >&2
+    exit 1
+    ;;
+esac
+
+exit $status

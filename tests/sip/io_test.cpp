@@ -1,0 +1,241 @@
+// Files of the CLI (sip/io.hpp): the solution round trip (bit-exact control points and T), the
+// reader's errors naming the file and field, and the content of certificate.json, models.json and
+// trajectory.csv against the objects they were written from.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using ::testing::HasSubstr;
+using nlohmann::json;
+using test::dataProblem;
+
+std::string tempDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "sip_io_" + name;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+PlanResult fakeResult(const Eigen::VectorXd& x) {
+  PlanResult r;
+  r.status = PlanStatus::converged_certified;
+  r.x = x;
+  r.objective = 12.5;
+  r.worst = {"torque[joint2] <= hi (Bernstein 3) on interval 1"};
+  return r;
+}
+
+TEST(Io, SolutionRoundTripIsBitExact) {
+  const Problem p = dataProblem("planar_reach.yaml");
+  const Eigen::VectorXd x = test::wobbleMotion(p, 0.7, 1.234567890123, 13u);
+  const std::string path = tempDir("roundtrip") + "/solution.json";
+  PlanOptions o = planOptions(p.spec());
+  writeSolution(path, p, fakeResult(x), o);
+  const SolutionFile s = readSolution(path);
+  EXPECT_EQ(s.problem_hash, p.hash());
+  EXPECT_TRUE(std::filesystem::path(s.problem_path).is_absolute());
+  EXPECT_TRUE(std::filesystem::equivalent(s.problem_path, test::dataPath("planar_reach.yaml")));
+  EXPECT_EQ(s.control_points, p.controlPoints(x));  // exact: JSON keeps every bit of a double
+  EXPECT_EQ(s.duration, p.duration(x));
+  EXPECT_EQ(p.decisionVector(s.control_points, s.duration), x);
+  EXPECT_EQ(s.status, "converged_certified");
+  EXPECT_EQ(s.objective, 12.5);
+  EXPECT_EQ(s.order, o.order);
+  EXPECT_EQ(s.method, "taylor");
+  EXPECT_EQ(s.remainder, "rigorous");
+  const json j = json::parse(slurp(path));
+  EXPECT_EQ(j["joints"], json({"joint1", "joint2"}));
+  EXPECT_EQ(j["worst_constraints"].size(), 1u);
+}
+
+// The reader's error for a solution file with `text`.
+std::string readError(const std::string& name, const std::string& text) {
+  const std::string path = tempDir("errors") + "/" + name;
+  std::ofstream(path) << text;
+  try {
+    readSolution(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Io, ReadSolutionErrorsNameTheFileAndField) {
+  EXPECT_THAT([] {
+    try {
+      readSolution("/nonexistent/solution.json");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  }(), HasSubstr("/nonexistent/solution.json: cannot open"));
+  const std::string good_problem = R"("problem": {"file": "/p.yaml", "hash": "abc"})";
+  EXPECT_THAT(readError("malformed.json", "{\"format\": \"sipline-solution/1\", "), HasSubstr("malformed.json: malformed JSON"));
+  EXPECT_THAT(readError("format.json", "{\"format\": \"other/2\"}"), HasSubstr("'format'"));
+  EXPECT_THAT(readError("noformat.json", "{}"), HasSubstr("missing field 'format'"));
+  EXPECT_THAT(readError("nohash.json", R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml"}})"),
+              HasSubstr("missing field 'problem.hash'"));
+  EXPECT_THAT(readError("nocp.json", "{\"format\": \"sipline-solution/1\", " + good_problem + "}"),
+              HasSubstr("missing field 'control_points'"));
+  EXPECT_THAT(readError("ragged.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                           ", \"control_points\": [[1, 2], [3]], \"duration\": 1}"),
+              HasSubstr("rows differ in length"));
+  EXPECT_THAT(readError("string.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                           ", \"control_points\": [[1, \"x\"]], \"duration\": 1}"),
+              HasSubstr("non-number"));
+  EXPECT_THAT(readError("flat.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                         ", \"control_points\": [1, 2], \"duration\": 1}"),
+              HasSubstr("list of rows"));
+  EXPECT_THAT(readError("duration.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                             ", \"control_points\": [[1]], \"duration\": -1}"),
+              HasSubstr("'duration' must be positive"));
+  EXPECT_THAT(readError("durtype.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                            ", \"control_points\": [[1]], \"duration\": \"long\"}"),
+              HasSubstr("durtype.json"));
+  EXPECT_THAT(readError("hashtype.json", R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml", "hash": 7}})"),
+              HasSubstr("hashtype.json"));
+}
+
+TEST(Io, CertificateFileHoldsEveryEntry) {
+  // The swing pushed too fast: some checks violated (with witnesses), some proven.
+  const Problem p = dataProblem("planar_reach.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 1.5}, {"joint2", -1.0}}, 0.7);
+  const Certificate c = certify(p, x, p.spec().certification, 1);
+  ASSERT_GT(c.violated, 0);
+  ASSERT_GT(c.proven, 0);
+  const std::string path = tempDir("certificate") + "/certificate.json";
+  writeCertificate(path, p, c);
+  const json j = json::parse(slurp(path));
+  EXPECT_EQ(j["format"], "sipline-certificate/1");
+  EXPECT_EQ(j["problem_hash"], p.hash());
+  EXPECT_EQ(j["summary"]["proven"], c.proven);
+  EXPECT_EQ(j["summary"]["violated"], c.violated);
+  EXPECT_EQ(j["summary"]["undecided"], c.undecided);
+  EXPECT_EQ(j["summary"]["all_proven"], false);
+  ASSERT_EQ(j["entries"].size(), c.entries.size());
+  for (std::size_t k = 0; k < c.entries.size(); ++k) {
+    const auto& e = c.entries[k];
+    const json& je = j["entries"][k];
+    SCOPED_TRACE(e.constraint);
+    EXPECT_EQ(je["constraint"], e.constraint);
+    EXPECT_EQ(je["status"], toString(e.status));
+    EXPECT_EQ(je["interval"], e.interval);
+    EXPECT_EQ(je["enclosure"][0].get<double>(), e.enclosure.lower());
+    EXPECT_EQ(je["enclosure"][1].get<double>(), e.enclosure.upper());
+    EXPECT_EQ(je.contains("witness"), e.status == Status::violated && e.interval >= 0);
+    if (je.contains("witness")) {
+      EXPECT_EQ(je["witness"]["t"].get<double>(), e.witness_time);
+    }
+  }
+  EXPECT_THAT(certificateSummary(c), HasSubstr(std::to_string(c.violated) + " violated"));
+}
+
+TEST(Io, InfiniteBoundsAreWrittenAsStrings) {
+  // Contact rows have one infinite bound (friction >= 0): JSON has no infinity.
+  const Problem p = dataProblem("arm7_reach.yaml");
+  const Certificate c = certify(p, p.initialGuess(), p.spec().certification, 2);
+  const std::string path = tempDir("inf") + "/certificate.json";
+  writeCertificate(path, p, c);
+  const json j = json::parse(slurp(path));
+  bool found = false;
+  for (const auto& e : j["entries"]) {
+    if (e["constraint"] == "friction") {
+      EXPECT_EQ(e["bounds"][1], "inf");
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Io, ModelsFileHoldsTheFourModelsOfOneRow) {
+  const Problem p = dataProblem("planar_swing.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.5}}, 2.0);
+  const std::string path = tempDir("models") + "/models.json";
+  writeModels(path, p, x, "torque[joint2]");
+  const json j = json::parse(slurp(path));
+  EXPECT_EQ(j["format"], "sipline-models/1");
+  EXPECT_EQ(j["row"], "torque[joint2]");
+  ASSERT_EQ(j["models"].size(), 4u);
+  for (const auto& m : j["models"]) {
+    SCOPED_TRACE(m["order"].dump() + " " + m["remainder"].get<std::string>());
+    ASSERT_EQ(m["intervals"].size(), static_cast<std::size_t>(p.numIntervals()));
+    for (const auto& iv : m["intervals"]) {
+      EXPECT_EQ(iv["coefficients"].size(), m["order"].get<std::size_t>() + 1);
+      const double lo = iv["enclosure"][0], hi = iv["enclosure"][1];
+      const double smin = iv["sampled"][0], smax = iv["sampled"][1];
+      if (m["remainder"] == "none") {
+        EXPECT_EQ(iv["remainder"][0].get<double>(), 0.0);
+        EXPECT_EQ(iv["remainder"][1].get<double>(), 0.0);
+      } else {
+        EXPECT_LE(lo, smin);  // the rigorous enclosure holds the samples
+        EXPECT_GE(hi, smax);
+      }
+      EXPECT_LE(smin, smax);
+    }
+  }
+  EXPECT_THROW(writeModels(path, p, x, "torque[elbow]"), std::invalid_argument);
+  // Default row: the torque row with the smallest relative margin.
+  writeModels(path, p, x, "");
+  EXPECT_THAT(json::parse(slurp(path))["row"].get<std::string>(), HasSubstr("torque["));
+}
+
+TEST(Io, TrajectoryCsvSamplesTheMotion) {
+  const Problem p = dataProblem("planar_swing.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.5}, {"joint2", 0.2}}, 2.0);
+  const std::string path = tempDir("trajectory") + "/trajectory.csv";
+  writeTrajectory(path, p, x, 11);
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> cols;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  const int n = p.numJoints();
+  const std::size_t expected = 1 + 4 * n + 8 + 3 * p.model().frames().size();
+  ASSERT_EQ(cols.size(), expected) << header;
+  EXPECT_EQ(cols[0], "t");
+  EXPECT_EQ(cols[1], "q:joint1");
+  EXPECT_EQ(cols[1 + 3 * n], "tau:joint1");
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), expected);
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 11u);
+  EXPECT_EQ(rows.front()[0], 0.0);
+  EXPECT_NEAR(rows.back()[0], 2.0, 1e-12);
+  // q and tau at each instant, against the spline and rnea (10 significant digits written).
+  const BSpline spline = p.spline(x);
+  Data<double> data(p.model());
+  for (const auto& row : rows) {
+    const double t = row[0];
+    const Eigen::VectorXd q = spline.evaluateAtTime(t, 2.0, 0), v = spline.evaluateAtTime(t, 2.0, 1),
+                          a = spline.evaluateAtTime(t, 2.0, 2);
+    const Eigen::VectorXd tau = rnea(p.model(), data, q, v, a);
+    for (int j = 0; j < n; ++j) {
+      EXPECT_NEAR(row[1 + j], q[j], 1e-9 * std::max(1.0, std::fabs(q[j])));
+      EXPECT_NEAR(row[1 + 3 * n + j], tau[j], 1e-9 * std::max(1.0, std::fabs(tau[j])));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sipline::sip

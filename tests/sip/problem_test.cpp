@@ -1,0 +1,260 @@
+// sip::Problem (sip/problem.hpp): the decision-vector layout, the rows, the hash, and the errors
+// of names resolved against the URDF (each naming the problem file, line and key).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using ::testing::HasSubstr;
+using test::dataProblem;
+using test::dataSpec;
+
+TEST(Problem, KickLayoutFollowsTheRestConditions) {
+  const Problem p = dataProblem("kick_continuous.yaml");
+  const int n = 30, m = 14;
+  ASSERT_EQ(p.numJoints(), n);
+  ASSERT_EQ(p.numControlPoints(), m);
+  EXPECT_EQ(p.numSpans(), 10);
+  // Start and end fixed (start posture), interior columns 3..10 one block each, then T.
+  EXPECT_EQ(p.numBlocks(), 9);
+  EXPECT_EQ(p.numParameters(), 8 * n + 1);
+  EXPECT_EQ(p.durationBlock(), 8);
+  EXPECT_EQ(p.blockSizes().back(), 1);
+  for (int c = 0; c < m; ++c) EXPECT_EQ(p.columnBlock(c), (c < 3 || c > 10) ? -1 : c - 3) << "column " << c;
+  for (int b = 0; b < p.numBlocks(); ++b) EXPECT_EQ(p.blockOffset(b), b * n);
+  // Span i uses columns i..i+4: its free blocks, sorted, T last.
+  EXPECT_EQ(p.intervalBlocks(0), (std::vector<int>{0, 1, 8}));
+  EXPECT_EQ(p.intervalBlocks(4), (std::vector<int>{1, 2, 3, 4, 5, 8}));
+  EXPECT_EQ(p.intervalBlocks(9), (std::vector<int>{6, 7, 8}));
+  // Intervals tile [0, 1] without gaps.
+  double u = 0.0;
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    const auto [ua, ub] = p.intervalParameter(i);
+    EXPECT_EQ(ua, u);
+    EXPECT_LT(ua, ub);
+    u = ub;
+  }
+  EXPECT_EQ(u, 1.0);
+  // The initial guess stands still in the start posture for duration.initial.
+  const Eigen::VectorXd x0 = p.initialGuess();
+  EXPECT_DOUBLE_EQ(p.duration(x0), 1.6);
+  const Eigen::MatrixXd cp = p.controlPoints(x0);
+  for (int c = 0; c < m; ++c) EXPECT_EQ(cp.col(c), p.startPosture()) << "column " << c;
+  EXPECT_DOUBLE_EQ(p.startPosture()[p.model().jointIndex("RLEG_JOINT3")], 0.8);
+  // Round trip X -> control points -> X.
+  const Eigen::VectorXd x = test::wobbleMotion(p, 0.1, 1.2, 5u);
+  EXPECT_EQ(p.decisionVector(p.controlPoints(x), p.duration(x)), x);
+  // Bounds: URDF position limits on every control-point entry, T in its bounds.
+  const Eigen::VectorXd lo = p.lowerBounds(), hi = p.upperBounds();
+  EXPECT_EQ(lo[p.numParameters() - 1], 0.8);
+  EXPECT_EQ(hi[p.numParameters() - 1], 3.0);
+  for (int b = 0; b < p.durationBlock(); ++b) {
+    EXPECT_EQ(lo.segment(p.blockOffset(b), n), p.model().lowerPositionLimits());
+    EXPECT_EQ(hi.segment(p.blockOffset(b), n), p.model().upperPositionLimits());
+  }
+}
+
+TEST(Problem, KickRows) {
+  const Problem p = dataProblem("kick_continuous.yaml");
+  // 30 torques, 2 torque changes, 6 contact rows, 3 + 9 held-pose rows, 3 frame-box rows.
+  EXPECT_EQ(p.rows().size(), 30u + 2 + 6 + 12 + 3);
+  const int r = test::rowIndex(p, "torque_change[RLEG_JOINT4]");
+  ASSERT_GE(r, 0);
+  EXPECT_EQ(p.rows()[r].hi, 600.0);
+  EXPECT_EQ(p.rows()[r].lo, -600.0);
+  const int tau = test::rowIndex(p, "torque[LLEG_JOINT3]");
+  ASSERT_GE(tau, 0);
+  EXPECT_GT(p.rows()[tau].hi, 0.0);
+  EXPECT_DOUBLE_EQ(p.rows()[tau].scale, 1.0 / p.rows()[tau].hi);
+  const int nf = test::rowIndex(p, "normal_force");
+  ASSERT_GE(nf, 0);
+  EXPECT_EQ(p.rows()[nf].lo, 50.0);
+  const int hx = test::rowIndex(p, "hold_position[r_hand].x");
+  ASSERT_GE(hx, 0);
+  EXPECT_EQ(p.rows()[hx].hi, 0.005);
+  EXPECT_TRUE(p.needsTorqueDerivative());
+  EXPECT_EQ(p.objectiveJoints().size(), 30u);
+  EXPECT_TRUE(p.instantRows().empty());
+  EXPECT_FALSE(p.rowFrames().empty());
+}
+
+TEST(Problem, FixedEndPostureAndFreeEndBlock) {
+  const Problem swing = dataProblem("planar_swing.yaml");
+  EXPECT_EQ(swing.numBlocks(), 3);  // columns 3 and 4, then T
+  EXPECT_EQ(swing.endPosture(), Eigen::Vector2d(0.3, 0.6));
+  const Eigen::MatrixXd cp = swing.controlPoints(swing.initialGuess());
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(cp.col(c), swing.startPosture());
+  for (int c = 5; c < 8; ++c) EXPECT_EQ(cp.col(c), swing.endPosture());
+  // A fixed column cannot be changed through the decision vector.
+  Eigen::MatrixXd moved = cp;
+  moved(0, 7) += 0.1;
+  EXPECT_THROW(swing.decisionVector(moved, 1.0), std::invalid_argument);
+  moved = cp;
+  moved(1, 0) += 0.1;
+  EXPECT_THROW(swing.decisionVector(moved, 1.0), std::invalid_argument);
+  EXPECT_THROW(swing.decisionVector(cp.leftCols(7), 1.0), std::invalid_argument);
+
+  const Problem reach = dataProblem("planar_reach.yaml");
+  EXPECT_EQ(reach.numBlocks(), 4);  // columns 3, 4, the end block (5-7), then T
+  for (int c = 5; c < 8; ++c) EXPECT_EQ(reach.columnBlock(c), 2);
+  EXPECT_EQ(reach.intervalBlocks(3), (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_EQ(reach.instantRows().size(), 2u);
+  EXPECT_EQ(reach.instantRows()[0].name, "position[tip].x");
+  EXPECT_EQ(reach.instantRows()[1].name, "position[tip].z");
+  EXPECT_DOUBLE_EQ(reach.instantRows()[0].at, 1.0);
+
+  ProblemSpec free_start = dataSpec("planar_reach.yaml");
+  free_start.boundary.fix_start_posture = false;
+  free_start.boundary.end_at_start_posture = true;
+  const Problem tied(free_start);
+  EXPECT_EQ(tied.numBlocks(), 4);  // start block (also the end's), columns 3, 4, T
+  for (int c : {0, 1, 2, 5, 6, 7}) EXPECT_EQ(tied.columnBlock(c), 0) << "column " << c;
+}
+
+TEST(Problem, SubdivisionsSplitSpans) {
+  ProblemSpec spec = dataSpec("planar_swing.yaml");
+  spec.evaluation.subdivisions = 3;
+  const Problem p(spec);
+  EXPECT_EQ(p.numIntervals(), 12);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(p.intervalSpan(i), i / 3);
+    EXPECT_EQ(p.intervalBlocks(i), p.intervalBlocks(3 * (i / 3)));
+  }
+  EXPECT_EQ(p.intervalParameter(2).second, p.intervalParameter(3).first);
+  EXPECT_EQ(p.intervalParameter(11).second, 1.0);
+}
+
+TEST(Problem, HashCoversTextAndUrdf) {
+  // Same problem text, different URDF content: different hash (a solution must not certify
+  // against a changed robot). Same text and URDF: same hash.
+  const std::string dir = ::testing::TempDir() + "sip_problem_hash";
+  std::filesystem::create_directories(dir + "/a");
+  std::filesystem::create_directories(dir + "/b");
+  std::ifstream in(std::string(SIPLINE_SIP_TEST_MODELS) + "/planar_2link.urdf");
+  std::stringstream urdf;
+  urdf << in.rdbuf();
+  std::string heavier = urdf.str();
+  const auto at = heavier.find("<mass value=\"2.0\"/>");
+  ASSERT_NE(at, std::string::npos);
+  heavier.replace(at, 19, "<mass value=\"2.5\"/>");
+  std::ofstream(dir + "/a/robot.urdf") << urdf.str();
+  std::ofstream(dir + "/b/robot.urdf") << heavier;
+  const std::string text = "robot: {urdf: robot.urdf, root: base}\nboundary: {start_posture: {joint1: 0.5}}\n";
+  const Problem a(parseProblem(text, "p.yaml", dir + "/a"));
+  const Problem a2(parseProblem(text, "q.yaml", dir + "/a"));
+  const Problem b(parseProblem(text, "p.yaml", dir + "/b"));
+  const Problem c(parseProblem(text + "# a comment\n", "p.yaml", dir + "/a"));
+  EXPECT_FALSE(a.hash().empty());
+  EXPECT_EQ(a.hash(), a2.hash());
+  EXPECT_NE(a.hash(), b.hash());
+  EXPECT_NE(a.hash(), c.hash());
+}
+
+// The error message of resolving `yaml` (planar arm unless the text names another robot).
+std::string problemError(const std::string& yaml) {
+  try {
+    Problem(parseProblem(yaml, "bad.yaml", SIPLINE_SIP_TEST_MODELS));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kPlanar = "robot:\n  urdf: planar_2link.urdf\n  root: base\n";
+
+TEST(Problem, UnknownNamesNameTheFileLineAndKey) {
+  {
+    const std::string e = problemError(std::string(kPlanar) + "boundary:\n  start_posture: {joint1: 0.1, elbow: 0.2}\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:5:"));
+    EXPECT_THAT(e, HasSubstr("boundary.start_posture.elbow"));
+    EXPECT_THAT(e, HasSubstr("unknown joint 'elbow'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "boundary:\n  end_posture: {wrist: 0.2}\n");
+    EXPECT_THAT(e, HasSubstr("boundary.end_posture.wrist"));
+    EXPECT_THAT(e, HasSubstr("unknown joint 'wrist'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  hold_pose:\n    - frame: hand\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:6:"));
+    EXPECT_THAT(e, HasSubstr("hold_pose[0].frame"));
+    EXPECT_THAT(e, HasSubstr("unknown frame 'hand'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  frame_box: [{frame: toe, max: [1, 1, 1]}]\n");
+    EXPECT_THAT(e, HasSubstr("frame_box[0].frame"));
+    EXPECT_THAT(e, HasSubstr("'toe'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  at_instants: [{frame: nose, velocity: [0, 0, 0]}]\n");
+    EXPECT_THAT(e, HasSubstr("at_instants[0].frame"));
+    EXPECT_THAT(e, HasSubstr("'nose'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  torque_limits: {limits: {knee: 3}}\n");
+    EXPECT_THAT(e, HasSubstr("constraints.torque_limits.limits.knee"));
+    EXPECT_THAT(e, HasSubstr("bad.yaml:5:"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  torque_change: {joints: [joint1, hip], max: 5}\n");
+    EXPECT_THAT(e, HasSubstr("constraints.torque_change"));
+    EXPECT_THAT(e, HasSubstr("unknown joint 'hip'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "objective: {joints: [shoulder]}\n");
+    EXPECT_THAT(e, HasSubstr("objective.joints"));
+    EXPECT_THAT(e, HasSubstr("unknown joint 'shoulder'"));
+  }
+  {
+    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  contact: {frame: tip}\n");
+    EXPECT_THAT(e, HasSubstr("constraints.contact.frame"));
+    EXPECT_THAT(e, HasSubstr("must be on the root"));
+  }
+}
+
+TEST(Problem, RobotErrorsNameTheRobotKey) {
+  {
+    const std::string e = problemError("robot:\n  urdf: planar_2link.urdf\n  root: shoulder\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:3:"));
+    EXPECT_THAT(e, HasSubstr("robot.root"));
+    EXPECT_THAT(e, HasSubstr("shoulder"));
+  }
+  {
+    const std::string e = problemError("robot:\n  urdf: no_such_robot.urdf\n  root: base\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:"));
+    EXPECT_THAT(e, HasSubstr("no_such_robot.urdf"));
+  }
+  {
+    const std::string dir = ::testing::TempDir() + "sip_problem_bad_urdf";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/broken.urdf") << "<robot name=\"r\">\n  <link name=\"base\">\n</robot>\n";
+    try {
+      Problem(parseProblem("robot: {urdf: broken.urdf, root: base}\n", "bad.yaml", dir));
+      ADD_FAILURE() << "a malformed URDF was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(std::string(e.what()), HasSubstr("bad.yaml:1:"));
+      EXPECT_THAT(std::string(e.what()), HasSubstr("broken.urdf"));
+    }
+  }
+}
+
+TEST(Problem, PosturesOutsideTheLimitsAndInconsistentBoundaries) {
+  EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {start_posture: {joint1: 4.0}}\n"),
+              HasSubstr("outside its limits"));
+  EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {end_posture: {joint2: -4.0}}\n"),
+              HasSubstr("end posture of joint 'joint2'"));
+  EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {fix_start_posture: false, end_posture: {joint2: 1.0}}\n"),
+              HasSubstr("boundary.end_posture"));
+  EXPECT_THAT(problemError(std::string(kPlanar) + "spline: {order: 5, control_points: 5}\n"),
+              HasSubstr("too few control points"));
+}
+
+}  // namespace
+}  // namespace sipline::sip

@@ -1,0 +1,360 @@
+// The optimiser's residual blocks (sip/residuals.hpp):
+//  - Jacobians (Jets through the templated dynamics) against central finite differences on
+//    random X, for interval blocks (orders 5 and 10, every row kind, both objectives, tied and
+//    fixed columns), instant blocks, grid blocks and velocity / acceleration limit blocks;
+//  - values against the quantities they stand for: the Bernstein coefficients of an interval
+//    block bound the row at the interpolation nodes and track the rigorous enclosure, the
+//    objective rows integrate the squared integrand (Simpson cross-check), the derivative
+//    limit rows are the certificate's control-point hulls.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using test::dataProblem;
+using test::dataSpec;
+
+// A random decision vector: free columns at the start posture plus uniform noise of
+// +-amplitude (clamped to the position limits), T uniform in the duration bounds.
+Eigen::VectorXd randomX(const Problem& p, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x = p.initialGuess();
+  const Eigen::VectorXd lo = p.lowerBounds(), hi = p.upperBounds();
+  for (int i = 0; i + 1 < x.size(); ++i) x[i] = std::clamp(x[i] + amplitude * u(rng), lo[i], hi[i]);
+  const double tmin = p.spec().duration.min, tmax = p.spec().duration.max;
+  x[x.size() - 1] = tmin + (tmax - tmin) * 0.5 * (1.0 + u(rng));
+  return x;
+}
+
+std::vector<const double*> paramsOf(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x) {
+  std::vector<const double*> params;
+  for (int b : block.blocks()) params.push_back(x.data() + p.blockOffset(b));
+  return params;
+}
+
+Eigen::VectorXd valuesAt(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x) {
+  Eigen::VectorXd v(block.numRows());
+  EXPECT_TRUE(block.evaluate(paramsOf(p, block, x), v.data(), nullptr));
+  return v;
+}
+
+// Jacobian of `block` at x by its own evaluate() (dense: rows x numParameters(), zero outside
+// the blocks it uses), and its values.
+Eigen::MatrixXd analyticJacobian(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x,
+                                 Eigen::VectorXd* values) {
+  const int rows = block.numRows();
+  std::vector<std::vector<double>> storage;
+  std::vector<double*> jac;
+  for (int b : block.blocks()) {
+    storage.emplace_back(static_cast<std::size_t>(rows * p.blockSizes()[b]), std::nan(""));
+    jac.push_back(storage.back().data());
+  }
+  values->resize(rows);
+  EXPECT_TRUE(block.evaluate(paramsOf(p, block, x), values->data(), &jac));
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, p.numParameters());
+  for (std::size_t k = 0; k < block.blocks().size(); ++k) {
+    const int b = block.blocks()[k], bs = p.blockSizes()[b];
+    for (int r = 0; r < rows; ++r) {
+      for (int e = 0; e < bs; ++e) J(r, p.blockOffset(b) + e) = storage[k][static_cast<std::size_t>(r * bs + e)];
+    }
+  }
+  return J;
+}
+
+// Compares the block's Jacobian with central differences in every parameter it uses:
+// |J - J_fd| <= rtol * max(|J|, 1e-3 * (largest |J| of the row)) + noise entry-wise, noise =
+// 1e-8 max(1, |value|) the difference quotient's own rounding (~1e-11 |value| / h). Also checks
+// that the values with and without Jacobians agree and that the blocks' list is sorted, T last.
+void expectJacobianMatchesFiniteDifferences(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x,
+                                            double rtol = 1e-5) {
+  const auto& used = block.blocks();
+  ASSERT_FALSE(used.empty());
+  EXPECT_TRUE(std::is_sorted(used.begin(), used.end()));
+  EXPECT_EQ(used.back(), p.durationBlock());
+  Eigen::VectorXd v;
+  const Eigen::MatrixXd J = analyticJacobian(p, block, x, &v);
+  ASSERT_TRUE(J.allFinite()) << "a Jacobian entry was not written";
+  const Eigen::VectorXd v_plain = valuesAt(p, block, x);
+  for (int r = 0; r < block.numRows(); ++r) {
+    EXPECT_NEAR(v[r], v_plain[r], 1e-12 * std::max(1.0, std::fabs(v[r]))) << describeRow(block, r);
+  }
+  Eigen::MatrixXd fd = Eigen::MatrixXd::Zero(block.numRows(), p.numParameters());
+  for (int b : used) {
+    for (int e = 0; e < p.blockSizes()[b]; ++e) {
+      const int i = p.blockOffset(b) + e;
+      // Five-point stencil: truncation O(h^4), so h can be large next to the values' rounding
+      // noise (the dynamics and the order-10 interpolation leave up to ~1e-11 relative).
+      const double h = 1e-3 * std::max(1.0, std::fabs(x[i]));
+      const auto at = [&](double d) {
+        Eigen::VectorXd xd = x;
+        xd[i] += d;
+        return valuesAt(p, block, xd);
+      };
+      fd.col(i) = (at(-2 * h) - 8.0 * at(-h) + 8.0 * at(h) - at(2 * h)) / (12.0 * h);
+    }
+  }
+  int bad = 0;
+  std::ostringstream first;
+  for (int r = 0; r < block.numRows(); ++r) {
+    const double row_mag = J.row(r).cwiseAbs().maxCoeff();
+    const double noise = 1e-8 * std::max(1.0, std::fabs(v[r]));
+    for (int i = 0; i < p.numParameters(); ++i) {
+      const double err = std::fabs(J(r, i) - fd(r, i));
+      if (err > rtol * std::max(std::fabs(J(r, i)), 1e-3 * row_mag) + noise) {
+        if (bad++ < 5) {
+          first << "\n  " << describeRow(block, r) << " d/dx[" << i << "]: jet " << J(r, i) << " fd " << fd(r, i);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0) << bad << " Jacobian entries differ from central differences:" << first.str();
+}
+
+// Intervals to differentiate: first (fixed start columns), middle, last (end columns).
+std::vector<int> someIntervals(const Problem& p) {
+  if (test::kSanitized) return {p.numIntervals() / 2};
+  return {0, p.numIntervals() / 2, p.numIntervals() - 1};
+}
+
+TEST(Residuals, KickIntervalJacobiansMatchFiniteDifferences) {
+  // Every row kind (torque, torque change, contact, held pose, frame box) and the torque-change
+  // objective; T enters every row.
+  const Problem p = dataProblem("kick_continuous.yaml");
+  const Eigen::VectorXd x = randomX(p, 0.15, 1u);
+  auto tight = std::make_shared<Tightening>();
+  tight->remainder = rowRemainders(p, x, 5, 2);
+  tight->safety = 2e-3;
+  tight->objective_scale = 1e-3;
+  for (int order : test::kSanitized ? std::vector<int>{5} : std::vector<int>{5, 10}) {
+    ResidualOptions o;
+    o.order = order;
+    for (int i : someIntervals(p)) {
+      SCOPED_TRACE("order " + std::to_string(order) + " interval " + std::to_string(i));
+      const auto block = makeIntervalResidual(p, i, o, order == 5 ? tight : nullptr);
+      EXPECT_EQ(block->blocks(), p.intervalBlocks(i));
+      expectJacobianMatchesFiniteDifferences(p, *block, x);
+    }
+  }
+}
+
+TEST(Residuals, TiedAndFixedColumnsJacobiansMatchFiniteDifferences) {
+  // Start posture free (columns 0-2 one block, the end tied to it), a free end block, a fixed
+  // end posture different from the start: each column structure of problem.hpp.
+  std::vector<std::pair<std::string, ProblemSpec>> specs;
+  {
+    ProblemSpec s = dataSpec("arm7_reach.yaml");
+    s.boundary.fix_start_posture = false;
+    s.boundary.end_at_start_posture = true;
+    specs.emplace_back("arm7, free start tied to the end", s);
+  }
+  specs.emplace_back("arm7, free end block (torque_squared objective)", dataSpec("arm7_reach.yaml"));
+  specs.emplace_back("planar, fixed end posture", dataSpec("planar_swing.yaml"));
+  for (const auto& [label, spec] : specs) {
+    SCOPED_TRACE(label);
+    const Problem p(spec);
+    const Eigen::VectorXd x = randomX(p, 0.3, 2u);
+    for (int i : {0, p.numIntervals() - 1}) {
+      SCOPED_TRACE("interval " + std::to_string(i));
+      ResidualOptions o;
+      o.order = 10;
+      expectJacobianMatchesFiniteDifferences(p, *makeIntervalResidual(p, i, o, nullptr), x);
+    }
+    for (const auto& b : makeInstantResiduals(p)) expectJacobianMatchesFiniteDifferences(p, *b, x);
+    for (const auto& b : makeDerivativeLimitResiduals(p, 1e-3)) expectJacobianMatchesFiniteDifferences(p, *b, x);
+  }
+}
+
+TEST(Residuals, InstantJacobiansMatchFiniteDifferences) {
+  // The kick's foot velocity at T / 2 (examples/kick.yaml) and the planar tip position at T.
+  for (const std::string& file : {test::examplePath("kick.yaml"), test::dataPath("planar_reach.yaml")}) {
+    SCOPED_TRACE(file);
+    const Problem p = Problem::load(file);
+    const Eigen::VectorXd x = randomX(p, 0.2, 3u);
+    const auto blocks = makeInstantResiduals(p);
+    ASSERT_EQ(blocks.size(), 1u);  // one instant (alpha) each
+    EXPECT_EQ(blocks[0]->numRows(), static_cast<int>(p.instantRows().size()));
+    for (int r = 0; r < blocks[0]->numRows(); ++r) EXPECT_EQ(blocks[0]->kind(r), RowKind::equality);
+    expectJacobianMatchesFiniteDifferences(p, *blocks[0], x);
+  }
+}
+
+TEST(Residuals, GridJacobiansMatchFiniteDifferences) {
+  const Problem p = dataProblem("arm7_reach.yaml");
+  const Eigen::VectorXd x = randomX(p, 0.3, 4u);
+  auto state = std::make_shared<Tightening>();
+  state->objective_scale = 0.01;
+  const auto blocks = makeGridResiduals(p, 7, state);
+  ASSERT_EQ(blocks.size(), 7u);
+  for (std::size_t k : {std::size_t{0}, std::size_t{3}, std::size_t{6}}) {
+    SCOPED_TRACE("grid instant " + std::to_string(k));
+    expectJacobianMatchesFiniteDifferences(p, *blocks[k], x);
+  }
+}
+
+TEST(Residuals, DerivativeLimitJacobiansMatchFiniteDifferences) {
+  const Problem p = dataProblem("planar_reach.yaml");
+  const Eigen::VectorXd x = randomX(p, 1.0, 5u);
+  const auto blocks = makeDerivativeLimitResiduals(p, 0.0);
+  int vel = 0, acc = 0;
+  for (const auto& b : blocks) {
+    const std::string label = describeRow(*b, 0);
+    vel += label.rfind("velocity", 0) == 0;
+    acc += label.rfind("acceleration", 0) == 0;
+    EXPECT_EQ(b->numRows(), 2 * p.numJoints());
+    expectJacobianMatchesFiniteDifferences(p, *b, x);
+  }
+  EXPECT_GT(vel, 0);
+  EXPECT_GT(acc, 0);
+}
+
+TEST(Residuals, DerivativeLimitRowsAreTheCertificateHulls) {
+  // max over the velocity blocks of (row + 1) * limit is the largest |derivative control
+  // point| / T — the certificate's velocity enclosure; same for acceleration.
+  const Problem p = dataProblem("planar_reach.yaml");
+  const Eigen::VectorXd x = randomX(p, 1.0, 6u);
+  const Certificate c = certify(p, x, p.spec().certification, 1);
+  for (int j = 0; j < p.numJoints(); ++j) {
+    const std::string joint = p.model().joints()[j].name;
+    for (const char* what : {"velocity", "acceleration"}) {
+      const double limit = std::string(what) == "velocity" ? p.velocityLimits()[j] : p.accelerationLimits()[j];
+      double most = -HUGE_VAL;
+      for (const auto& b : makeDerivativeLimitResiduals(p, 0.0)) {
+        if (describeRow(*b, 0).rfind(what, 0) != 0) continue;
+        const Eigen::VectorXd v = valuesAt(p, *b, x);
+        most = std::max({most, (v[2 * j] + 1.0) * limit, (v[2 * j + 1] + 1.0) * limit});
+      }
+      const CertificateEntry* e = nullptr;
+      for (const auto& en : c.entries) {
+        if (en.constraint == std::string(what) + "[" + joint + "]") e = &en;
+      }
+      ASSERT_NE(e, nullptr) << what << " " << joint;
+      EXPECT_NEAR(most, std::max(-e->enclosure.lower(), e->enclosure.upper()), 1e-9 * limit) << what << " " << joint;
+    }
+  }
+}
+
+TEST(Residuals, EveryFiniteVelocityLimitHasRows) {
+  // A robot with one unlimited joint (URDF velocity 0): the other joints' velocity limits must
+  // still reach the optimiser, as the certificate checks them.
+  ProblemSpec spec = dataSpec("planar_reach.yaml");
+  spec.robot.urdf = test::dataPath("planar_2link_joint2_unlimited.urdf");
+  const Problem p(spec);
+  ASSERT_TRUE(std::isfinite(p.velocityLimits()[0]));
+  ASSERT_FALSE(std::isfinite(p.velocityLimits()[1]));
+  const Certificate c = certify(p, p.initialGuess(), p.spec().certification, 1);
+  bool certified_joint1 = false;
+  for (const auto& e : c.entries) certified_joint1 = certified_joint1 || e.constraint == "velocity[joint1]";
+  ASSERT_TRUE(certified_joint1);
+  int rows = 0;
+  for (const auto& b : makeDerivativeLimitResiduals(p, 0.0)) {
+    for (int r = 0; r < b->numRows(); ++r) rows += describeRow(*b, r).rfind("velocity[joint1]", 0) == 0;
+  }
+  EXPECT_GT(rows, 0) << "joint1's velocity limit is certified but never given to the optimiser";
+}
+
+TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
+  // Without tightening, row k of an interval block is scale (b_i - hi) or scale (lo - b_i), b_i
+  // the Bernstein coefficients of the optimiser's polynomial of the row. Their hull contains the
+  // row's true value at the interval's Chebyshev nodes (the polynomial interpolates there) and
+  // is close to the rigorous order-10 enclosure.
+  const Problem p = dataProblem("kick_continuous.yaml");
+  const Eigen::VectorXd x = randomX(p, 0.05, 7u);
+  EvaluateOptions eo;
+  const Evaluation ev = evaluate(p, x, eo);
+  ResidualOptions o;
+  o.order = 10;
+  test::Sampler s(p, x);
+  const double T = p.duration(x);
+  double worst = 0.0;
+  for (int i : someIntervals(p)) {
+    const auto block = makeIntervalResidual(p, i, o, nullptr);
+    const Eigen::VectorXd v = valuesAt(p, *block, x);
+    // Recover [min b, max b] per row from the hi / lo sides.
+    std::vector<double> bmin(p.rows().size(), HUGE_VAL), bmax(p.rows().size(), -HUGE_VAL);
+    int k = 0;
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      const Row& row = p.rows()[r];
+      for (int c = 0; c <= o.order; ++c) {
+        if (std::isfinite(row.hi)) {
+          const double b = v[k++] / row.scale + row.hi;
+          bmin[r] = std::min(bmin[r], b);
+          bmax[r] = std::max(bmax[r], b);
+        }
+        if (std::isfinite(row.lo)) {
+          const double b = row.lo - v[k++] / row.scale;
+          bmin[r] = std::min(bmin[r], b);
+          bmax[r] = std::max(bmax[r], b);
+        }
+      }
+      EXPECT_EQ(block->kind(k - 1), RowKind::inequality);
+    }
+    ASSERT_EQ(block->kind(k), RowKind::objective);
+    const auto [ua, ub] = p.intervalParameter(i);
+    for (int node = 0; node <= o.order; ++node) {
+      const double sk = std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.order + 1)));
+      const auto& ex = s.at((0.5 * (ua + ub) + 0.5 * (ub - ua) * sk) * T);
+      for (std::size_t r = 0; r < p.rows().size(); ++r) {
+        const double unit = 1.0 / p.rows()[r].scale;
+        EXPECT_GE(ex.rows[r], bmin[r] - 1e-9 * unit) << p.rows()[r].name << " node " << node;
+        EXPECT_LE(ex.rows[r], bmax[r] + 1e-9 * unit) << p.rows()[r].name << " node " << node;
+      }
+    }
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      const Interval& e = ev.enclosures[i][r];
+      worst = std::max(worst, std::max(std::fabs(bmax[r] - e.upper()), std::fabs(bmin[r] - e.lower())) * p.rows()[r].scale);
+    }
+  }
+  EXPECT_LT(worst, 1e-3) << "the optimiser's Bernstein hull strays from the rigorous enclosure";
+}
+
+TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
+  // sum over intervals of |r_objective|^2 / 2 (objective scale 1) = w * int sum_j e_j(t)^2 dt,
+  // against composite Simpson on dense samples of the integrand; for both objective types.
+  for (const char* name : {"kick_continuous.yaml", "arm7_reach.yaml"}) {
+    SCOPED_TRACE(name);
+    const Problem p = dataProblem(name);
+    const Eigen::VectorXd x = test::wobbleMotion(p, 0.05, 1.2, 9u);
+    for (int order : {5, 10}) {
+      ResidualOptions o;
+      o.order = order;
+      o.objective_scale = 1.0;
+      double sum = 0.0;
+      for (int i = 0; i < p.numIntervals(); ++i) {
+        const auto block = makeIntervalResidual(p, i, o, nullptr);
+        const Eigen::VectorXd v = valuesAt(p, *block, x);
+        for (int r = 0; r < block->numRows(); ++r) {
+          if (block->kind(r) == RowKind::objective) sum += 0.5 * v[r] * v[r];
+        }
+      }
+      test::Sampler s(p, x);
+      const int n = 2 * (test::kDenseSamples / 2);
+      double simpson = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        const auto& ex = s.at(s.duration * k / n);
+        double f = 0.0;
+        for (double e : ex.objective) f += e * e;
+        simpson += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
+      }
+      simpson *= s.duration / n / 3.0 * p.spec().objective.weight;
+      EXPECT_NEAR(sum, simpson, (order == 10 ? 1e-6 : 1e-2) * simpson) << "order " << order;
+      // ... and evaluate() reports the same integral, up to the order's truncation.
+      EvaluateOptions eo;
+      eo.order = order;
+      eo.remainder = Remainder::none;
+      EXPECT_NEAR(evaluate(p, x, eo).objective, sum, (order == 10 ? 1e-6 : 1e-2) * sum) << "order " << order;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sipline::sip
