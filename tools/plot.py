@@ -544,7 +544,7 @@ def fig2(ctx):
     ax.set_ylabel("%s [%s]" % (row, unit))
     ax.legend(fontsize=8, loc="best")
     ax_o.set_yscale("log")
-    ax_o.set_title("overestimation width(enclosure) / width(sampled range) - 1 (bars at 1e-12: none)", fontsize=10)
+    ax_o.set_title("overestimation width(enclosure) / width(sampled range) - 1 (values below 1e-12 drawn at 1e-12)", fontsize=10)
     ax_o.set_xlabel("t [s]")
     ax_o.set_ylabel("relative overestimation [1]")
     fig.tight_layout()
@@ -790,6 +790,10 @@ def setup_3d(ax, centre, half):
     ax.set_zlabel("z [m]", fontsize=8)
     ax.tick_params(labelsize=6)
     ax.view_init(elev=12, azim=-60)
+    try:
+        ax.set_proj_type("ortho")
+    except (AttributeError, ValueError):
+        pass
 
 
 def stick_fig(ctx):
@@ -812,24 +816,43 @@ def stick_fig(ctx):
 
 
 def stick_overlay_fig(ctx):
+    """9 instants overlaid, coloured by time: a 3D view, the side view (x-z) and the front view
+    (y-z), with the paths of the end frames (feet, hands, head) over the whole motion."""
     plt, matplotlib = ctx.plt, ctx.matplotlib
     frames, parents, how, picks, xs, ys, zs, centre, half = stick_data(ctx)
     if not parents:
         raise Skip("no links between frames (unknown model): see stick_figure.png")
     n = len(ctx.traj.t)
     picks = sorted({int(round(k * (n - 1) / 8.0)) for k in range(9)})
-    fig = plt.figure(figsize=(8, 8))
-    ax = fig.add_subplot(1, 1, 1, projection="3d")
     cmap = matplotlib.colormaps["viridis"] if hasattr(matplotlib, "colormaps") else plt.get_cmap("viridis")
     t_end = ctx.traj.t[-1] or 1.0
+    leaves = [f for f in frames if f in parents and f not in parents.values()]
+    fig = plt.figure(figsize=(16, 6.2))
+    ax = fig.add_subplot(1, 3, 1, projection="3d")
     for k in picks:
         draw_robot(ax, frames, parents, k, xs, ys, zs, alpha=0.75, color=cmap(ctx.traj.t[k] / t_end))
     draw_support(ax, ctx)
     setup_3d(ax, centre, half)
+    ax.set_title("3D view", fontsize=10)
+    for col, (h, hname, hd) in enumerate(((xs, "x", 0), (ys, "y", 1))):
+        a2 = fig.add_subplot(1, 3, 2 + col)
+        for k in picks:
+            c = cmap(ctx.traj.t[k] / t_end)
+            for ch, pa in parents.items():
+                a2.plot([h[pa][k], h[ch][k]], [zs[pa][k], zs[ch][k]], color=c, lw=1.6, alpha=0.8)
+        for f in leaves:
+            a2.plot(h[f], zs[f], color="tab:red", lw=0.9, alpha=0.8,
+                    label="paths of the end frames" if f == leaves[0] else None)
+        a2.set_aspect("equal", adjustable="datalim")
+        a2.set_xlabel("%s [m]" % hname)
+        a2.set_ylabel("z [m]")
+        a2.set_title("side view (x-z)" if hd == 0 else "front view (y-z)", fontsize=10)
+        a2.grid(True, lw=0.3)
+        if leaves and col == 0:
+            a2.legend(fontsize=8, loc="lower right")
     sm = matplotlib.cm.ScalarMappable(cmap=cmap, norm=matplotlib.colors.Normalize(0, t_end))
-    fig.colorbar(sm, ax=ax, shrink=0.6, label="t [s]")
-    ax.set_title("The motion, %d instants overlaid (%s)" % (len(picks), how))
-    fig.tight_layout()
+    fig.colorbar(sm, ax=fig.axes, shrink=0.8, label="t [s]")
+    fig.suptitle("The motion, %d instants overlaid (frame origins in the root frame; %s)" % (len(picks), how))
     return save(fig, plt, ctx.out, "stick_overlay.png")
 
 

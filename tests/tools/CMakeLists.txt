@@ -1,0 +1,18 @@
+# tools: `sipline plot` (tools/plot.py) on the files of a short plan (data/kick_short.yaml, a few
+# seconds). Registered outside the sanitizer build (tests/CMakeLists.txt): it exercises Python and
+# the CLI, not library code. Each case is one ctest run of plot_test.cmake (label `tools`):
+#   tools_plan                 sipline plan writes solution/certificate/trajectory/models (fixture)
+#   tools_plot                 sipline plot writes every figure, each a non-empty PNG
+#   tools_plot_partial         only trajectory.csv: the figures that need the rest are skipped
+#   tools_plot_no_trajectory   a directory without trajectory.csv: non-zero exit, clear message
+# Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(args -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/kick_short.yaml
+         -DWORK=${work})
+foreach(case plan plot plot_partial plot_no_trajectory)
+  add_test(NAME tools_${case}
+           COMMAND ${CMAKE_COMMAND} ${args} -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.cmake)
+  set_tests_properties(tools_${case} PROPERTIES LABELS tools TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIP: ")
+endforeach()
+set_tests_properties(tools_plan PROPERTIES FIXTURES_SETUP tools_plan_output)
+set_tests_properties(tools_plot tools_plot_partial PROPERTIES FIXTURES_REQUIRED tools_plan_output)
