@@ -204,7 +204,7 @@ BSpline Problem::spline(const Eigen::VectorXd& x) const {
 
 Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration) const {
   const int m = numControlPoints(), n = numJoints();
-  if (p.rows() != n || p.cols() != m) throw std::invalid_argument("Problem::decisionVector: wrong control-point matrix size");
+  if (p.rows() != n || p.cols() != m) throw std::invalid_argument("Problem::decisionVector: wrong control-point matrix size: expected " + std::to_string(n) + " x " + std::to_string(m) + " (joints x control points), got " + std::to_string(p.rows()) + " x " + std::to_string(p.cols()));
   Eigen::VectorXd x(num_parameters_);
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
