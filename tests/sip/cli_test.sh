@@ -251,10 +251,10 @@ case "$case_name" in
  "duration": 2.0}
 EOF
     run 4 "$sipline" certify three.json --out "$work/c.json"
-    expect_err "control-point matrix size"
+    expect_err "control-point matrix size: expected 2 x 8 .*got 3 x 8"
     expect_err "three\.json"
     run 4 "$sipline" evaluate "$data/planar_swing.yaml" --solution three.json
-    expect_err "control-point matrix size"
+    expect_err "control-point matrix size: expected 2 x 8 .*got 3 x 8"
     expect_err "three\.json"
     ;;
 

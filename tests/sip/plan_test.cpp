@@ -35,6 +35,12 @@ std::string describe(const PlanResult& r) {
   return s;
 }
 
+// The optimiser reached its tolerance (certified or not); other outcomes skip a test that
+// needs a converged plan.
+bool converged(const PlanResult& r) {
+  return r.status == PlanStatus::converged_certified || r.status == PlanStatus::converged_not_certified;
+}
+
 // Dense double samples of the motion: max |tau_j| / limit_j over all torque rows.
 double maxTorqueRatio(const Problem& p, const Eigen::VectorXd& x) {
   const auto range = test::sampleRows(p, x, test::kDenseSamples / 5);
@@ -53,9 +59,7 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   EXPECT_EQ(o.remainder, Remainder::rigorous);
   std::vector<AlmIteration> history;
   const PlanResult r = quietPlan(p, o, &history);
-  if (r.status == PlanStatus::iteration_limit || r.status == PlanStatus::time_limit || r.status == PlanStatus::infeasible) {
-    GTEST_SKIP() << "the planner does not converge on planar_swing.yaml yet: " << describe(r);
-  }
+  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on planar_swing.yaml yet: " << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   EXPECT_TRUE(r.certificate.allProven());
   EXPECT_TRUE(r.worst.empty()) << describe(r);
@@ -93,9 +97,7 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   // The end posture is a decision block; the tip position at t = T (an instant row) fixes it.
   const Problem p = dataProblem("planar_reach.yaml");
   const PlanResult r = quietPlan(p, planOptions(p.spec()));
-  if (r.status == PlanStatus::iteration_limit || r.status == PlanStatus::time_limit || r.status == PlanStatus::infeasible) {
-    GTEST_SKIP() << "the planner does not converge on planar_reach.yaml yet: " << describe(r);
-  }
+  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on planar_reach.yaml yet: " << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   // The tip at T, by forward kinematics of the planned end posture.
   const double T = p.duration(r.x);
@@ -139,9 +141,7 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   o.method = EvaluationMethod::grid;
   o.grid_points = 10;
   const PlanResult r = quietPlan(p, o);
-  if (r.status != PlanStatus::converged_certified && r.status != PlanStatus::converged_not_certified) {
-    GTEST_SKIP() << "the grid-method planner does not converge on planar_swing.yaml yet: " << describe(r);
-  }
+  if (!converged(r)) GTEST_SKIP() << "the grid-method planner does not converge on planar_swing.yaml yet: " << describe(r);
   const Certificate c = certify(p, r.x, p.spec().certification, 1);
   EXPECT_EQ(r.certificate.allProven(), c.allProven());
   EXPECT_EQ(r.status == PlanStatus::converged_certified, c.allProven()) << describe(r);
