@@ -18,7 +18,8 @@ and writes PNGs into PNGDIR (default DIR/plots):
   zmp.png                    ZMP path inside the support polygon, and over time
   hold_pose_error.png        the held frame's position and rotation error, tolerance, certified bound
   stick_figure.png           the robot at 6 instants (3D, frame origins)
-  stick_overlay.png          the same instants overlaid in one view
+  stick_overlay.png          9 instants overlaid: 3D, side and front views
+  kick_overview.png          one picture: the motion (side view) and the row's certified enclosures
 A figure whose inputs are missing is skipped with a message. Exit status: 0 when at least one
 figure was written, 1 when none was, 2 on bad usage or when DIR has no trajectory.csv, 3 when
 matplotlib is missing. Only the standard library and matplotlib (Agg backend) are used.
@@ -856,7 +857,64 @@ def stick_overlay_fig(ctx):
     return save(fig, plt, ctx.out, "stick_overlay.png")
 
 
-FIGURES = [fig1, fig2, joints_fig, velocities_fig, torques_fig, zmp_fig, hold_fig, stick_fig, stick_overlay_fig]
+def overview_fig(ctx):
+    """One picture of the plan: the motion (side view, 9 instants) and the models.json row with
+    its certified per-interval enclosures and the order-10 polynomial +/- remainder."""
+    plt, matplotlib = ctx.plt, ctx.matplotlib
+    if not ctx.models:
+        raise Skip("no models.json")
+    frames, parents, how, picks, xs, ys, zs, centre, half = stick_data(ctx)
+    if not parents:
+        raise Skip("no links between frames (unknown model)")
+    row = ctx.models.get("row", "?")
+    kind, unit = row_kind(row), row_unit(row)
+    truth = true_series(row, ctx.traj, ctx.problem)
+    n = len(ctx.traj.t)
+    picks = sorted({int(round(k * (n - 1) / 8.0)) for k in range(9)})
+    cmap = matplotlib.colormaps["viridis"] if hasattr(matplotlib, "colormaps") else plt.get_cmap("viridis")
+    t_end = ctx.traj.t[-1] or 1.0
+    fig, (ax, ax_r) = plt.subplots(1, 2, figsize=(13, 5.2), gridspec_kw={"width_ratios": [1, 1.6]})
+    for k in picks:
+        c = cmap(ctx.traj.t[k] / t_end)
+        for ch, pa in parents.items():
+            ax.plot([xs[pa][k], xs[ch][k]], [zs[pa][k], zs[ch][k]], color=c, lw=1.6, alpha=0.8)
+    for f in [f for f in frames if f in parents and f not in parents.values()]:
+        ax.plot(xs[f], zs[f], color="tab:red", lw=0.9)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("z [m]")
+    ax.set_title("the motion, side view (colour: time, red: end-frame paths)", fontsize=10)
+    ax.grid(True, lw=0.3)
+    sm = matplotlib.cm.ScalarMappable(cmap=cmap, norm=matplotlib.colors.Normalize(0, t_end))
+    fig.colorbar(sm, ax=ax, shrink=0.8, label="t [s]")
+    boxes = ctx.cert.per_interval(kind, row)
+    for k, (t0, t1, lo, hi, status) in enumerate(boxes):
+        if finite(lo) and finite(hi):
+            ax_r.fill_between([t0, t1], [lo, lo], [hi, hi], color="tab:green" if status == "proven" else "tab:red",
+                              alpha=0.25, lw=0, label="certified enclosure per interval" if k == 0 else None)
+    if truth:
+        ax_r.plot(truth[0], truth[1], color="black", lw=2.2, alpha=0.6, label="true value")
+    intervals = model_set(ctx.models, 10, "rigorous") or []
+    rem = max([number(iv["remainder"][1]) - number(iv["remainder"][0]) for iv in intervals] or [0.0])
+    for k, iv in enumerate(intervals):
+        t0, t1 = number(iv["t"][0]), number(iv["t"][1])
+        c, h = number(iv["center"]), number(iv["half_width"])
+        coef = [number(v) for v in iv["coefficients"]]
+        ts = [t0 + (t1 - t0) * i / 60.0 for i in range(61)]
+        ax_r.plot(ts, [horner(coef, (t - c) / h) for t in ts], color=COLORS[10], lw=1.1, ls="--",
+                  label="order-10 Taylor polynomial (remainder width <= %.2g %s)" % (rem, unit) if k == 0 else None)
+    ax_r.set_xlabel("t [s]")
+    ax_r.set_ylabel("%s [%s]" % (row, unit))
+    proven, total = ctx.cert.status_count(set(e.get("kind") for e in ctx.cert.entries))
+    ax_r.set_title("%s: enclosures on every interval%s" % (row, " (certificate: %d/%d proven)" % (proven, total) if total else ""),
+                   fontsize=10)
+    ax_r.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "kick_overview.png")
+
+
+FIGURES = [fig1, fig2, joints_fig, velocities_fig, torques_fig, zmp_fig, hold_fig, stick_fig, stick_overlay_fig,
+           overview_fig]
 
 
 class Context:

@@ -33,7 +33,7 @@ macro(run_plot dir out_dir)
 endmacro()
 
 set(all_figures fig1_torque_enclosure fig2_interval_extrema joints joint_velocities torques zmp
-    hold_pose_error stick_figure stick_overlay)
+    hold_pose_error stick_figure stick_overlay kick_overview)
 
 if(CASE STREQUAL "plan")
   file(REMOVE_RECURSE ${plan_dir})
@@ -80,7 +80,7 @@ elseif(CASE STREQUAL "plot_partial")
   foreach(f joints joint_velocities torques zmp hold_pose_error stick_figure stick_overlay)
     check_png(${dir}/plots/${f}.png)
   endforeach()
-  foreach(f fig1_torque_enclosure fig2_interval_extrema)
+  foreach(f fig1_torque_enclosure fig2_interval_extrema kick_overview)
     if(EXISTS ${dir}/plots/${f}.png)
       message(FATAL_ERROR "${f}.png written without models.json")
     endif()
