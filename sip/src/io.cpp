@@ -187,7 +187,7 @@ void writeTrajectory(const std::string& path, const Problem& problem, const Eige
   const Model& model = problem.model();
   const auto names = model.jointNames();
   std::ostringstream out;
-  out << std::setprecision(10) << "t";
+  out << std::setprecision(17) << "t";
   for (const char* pre : {"q", "qd", "qdd", "tau"}) {
     for (const auto& n : names) out << ',' << pre << ':' << n;
   }

@@ -406,15 +406,8 @@ class InstantResidual final : public LabelledBlock {
 class GridResidual final : public LabelledBlock {
  public:
   GridResidual(const Problem& p, double u, double weight, std::shared_ptr<const Tightening> state)
-      : p_(p), u_(u), weight_(weight), state_(std::move(state)), layout_(p, InstantResidual::blocksAt(p, u)) {
-    const int k = p.order(), m = p.numControlPoints();
-    const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
-    for (int d = 0; d <= 3; ++d) b_[d] = unit.evaluate(u, d);
-    for (int c = 0; c < m; ++c) {
-      bool used = false;
-      for (int d = 0; d <= 3; ++d) used = used || b_[d][c] != 0.0;
-      if (used) cols_.push_back(c);
-    }
+      : p_(p), u_(u), weight_(weight), state_(std::move(state)), b_(basisAt(p, u)), cols_(columnsOf(b_)),
+        layout_(p, blocksOf(p, cols_)) {
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       if (std::isfinite(p.rows()[r].hi)) entries_.push_back({static_cast<int>(r), +1});
       if (std::isfinite(p.rows()[r].lo)) entries_.push_back({static_cast<int>(r), -1});
@@ -488,12 +481,42 @@ class GridResidual final : public LabelledBlock {
     for (std::size_t k = 0; k < ex.objective.size(); ++k) (*out)[entries_.size() + k] = f * ex.objective[k];
   }
 
+  // Values of every basis function's u-derivatives d = 0..3 at u.
+  static std::array<Eigen::VectorXd, 4> basisAt(const Problem& p, double u) {
+    const int m = p.numControlPoints();
+    const BSpline unit(p.order(), p.knots(), Eigen::MatrixXd::Identity(m, m));
+    std::array<Eigen::VectorXd, 4> b;
+    for (int d = 0; d <= 3; ++d) b[d] = unit.evaluate(u, d);
+    return b;
+  }
+  // Columns with a nonzero basis value or derivative at u.
+  static std::vector<int> columnsOf(const std::array<Eigen::VectorXd, 4>& b) {
+    std::vector<int> cols;
+    for (int c = 0; c < b[0].size(); ++c) {
+      bool used = false;
+      for (int d = 0; d <= 3; ++d) used = used || b[d][c] != 0.0;
+      if (used) cols.push_back(c);
+    }
+    return cols;
+  }
+  // Parameter blocks of those columns (sorted, unique), then T.
+  static std::vector<int> blocksOf(const Problem& p, const std::vector<int>& cols) {
+    std::vector<int> used;
+    for (int c : cols) {
+      if (p.columnBlock(c) >= 0) used.push_back(p.columnBlock(c));
+    }
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    used.push_back(p.durationBlock());
+    return used;
+  }
+
   const Problem& p_;
   double u_, weight_;
   std::shared_ptr<const Tightening> state_;
-  LocalLayout layout_;
   std::array<Eigen::VectorXd, 4> b_;
   std::vector<int> cols_;
+  LocalLayout layout_;
   std::vector<Entry> entries_;
 };
 
@@ -622,8 +645,9 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int k = problem.order(), m = problem.numControlPoints();
   const Eigen::VectorXd& u = problem.knots();
-  const bool vel = problem.velocityLimits().allFinite();
-  const bool acc = problem.accelerationLimits().allFinite();
+  // Rows for every joint; a joint without a limit (inf) gives the constant, inactive row -1.
+  const bool vel = problem.velocityLimits().array().isFinite().any();
+  const bool acc = problem.accelerationLimits().array().isFinite().any();
   // Q_i = c_i (P_{i+1} - P_i), c_i = (K-1) / (u_{i+K} - u_{i+1}).
   const auto c = [&](int i) {
     const double gap = u[i + k] - u[i + 1];
