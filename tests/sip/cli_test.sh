@@ -295,6 +295,22 @@ EOF
     done
     ;;
 
+  evaluate_coarse_grid)
+    # 3 grid instants on 5 intervals: intervals without a sample must not show up as an
+    # enclosure of the whole line (the grid knows nothing there), nor as a violation.
+    run 0 "$sipline" evaluate "$data/arm7_reach.yaml" --method grid --grid-points 3
+    if grep -Eq "(^| )-?inf( |$)" "$work/out.txt"; then fail "a row printed with an infinite bound"; fi
+    if grep -Eq "^torque.* -[0-9.e+]+$" "$work/out.txt"; then fail "a negative worst margin at rest"; fi
+    ;;
+
+  plan_grid)
+    # The classical method plans the swing at 10 instants; the rigorous certificate decides the
+    # exit code (0 certified, 1 violated between the instants, 2 undecided), never a crash.
+    run "0|1|2" "$sipline" plan "$data/planar_swing.yaml" --method grid --grid-points 10 --out out --progress quiet
+    expect_out "^status: (converged_certified|converged_not_certified)"
+    expect_out "^certificate: "
+    ;;
+
   *)
     echo "unknown case '$case_name'" >&2
     exit 1

@@ -2,6 +2,7 @@
 //  - the planar arm swings between two postures under a binding torque limit: converged and
 //    certified, and the motion checked independently (postures, rest, torques at dense samples);
 //  - the planar arm reaches a tip position given as a frame instant constraint;
+//  - the humanoid lifts its free foot while holding the hand still (a short, easy kick);
 //  - torque limits far too low end with a non-converged status naming the torque rows, quickly;
 //  - a grid-method plan gets the rigorous certificate's verdict.
 // A problem the planner does not solve yet is skipped with its status printed, not weakened.
@@ -107,6 +108,37 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   const Eigen::Vector3d tip = framePlacement(p.model(), data, p.model().frameIndex("tip")).translation;
   EXPECT_NEAR(tip.x(), 0.884, 1e-3);
   EXPECT_NEAR(tip.z(), 0.569, 1e-3);
+  EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
+}
+
+TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
+  // A short, easy humanoid problem: 30 joints, every constraint kind, the free foot 3 cm up at
+  // T / 2. Checked independently: the foot's height at T / 2 and the right hand's pose (held)
+  // and the free foot above the ground at dense samples.
+  const Problem p = dataProblem("humanoid_lift.yaml");
+  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on humanoid_lift.yaml yet: " << describe(r);
+  ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
+  const BSpline spline = p.spline(r.x);
+  const double T = p.duration(r.x);
+  const Model& model = p.model();
+  Data<double> data(model);
+  const int foot = model.frameIndex("l_sole"), hand = model.frameIndex("r_hand");
+  forwardKinematics(model, data, Eigen::VectorXd(spline.evaluateAtTime(0.0, T, 0)));
+  updateFramePlacements(model, data);
+  const Placement<double> hand0 = data.frame_placements[static_cast<std::size_t>(hand)];
+  forwardKinematics(model, data, Eigen::VectorXd(spline.evaluateAtTime(0.5 * T, T, 0)));
+  EXPECT_NEAR(framePlacement(model, data, foot).translation.z(), 0.03, 2e-3);
+  const int samples = test::kDenseSamples / 20;
+  for (int k = 0; k < samples; ++k) {
+    const double t = T * k / (samples - 1);
+    forwardKinematics(model, data, Eigen::VectorXd(spline.evaluateAtTime(t, T, 0)));
+    updateFramePlacements(model, data);
+    const auto& h = data.frame_placements[static_cast<std::size_t>(hand)];
+    EXPECT_LE((h.translation - hand0.translation).cwiseAbs().maxCoeff(), 0.005) << "t = " << t;
+    EXPECT_LE((h.rotation - hand0.rotation).cwiseAbs().maxCoeff(), 0.02) << "t = " << t;
+    EXPECT_GE(data.frame_placements[static_cast<std::size_t>(foot)].translation.z(), -0.002) << "t = " << t;
+  }
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
 }
 
