@@ -81,13 +81,19 @@ class Interval {
   const detail::BoostInterval& boost() const noexcept { return v_; }
   // Wraps a Boost result; checks that no bound became NaN (names `op` in the error).
   static Interval fromBoost(const detail::BoostInterval& v, const char* op);
+  // [nextDown(lo), nextUp(hi)]: encloses exact bounds whose round-to-nearest values (one rounding
+  // each) are lo <= hi. A NaN bound or lo > hi: domain_error.
+  SIPLINE_HOT_INLINE static Interval outward(double lo, double hi) {
+    if (!(lo <= hi)) detail::throwBadBounds(lo, hi);
+    return {detail::nextDown(lo), detail::nextUp(hi), Unchecked{}};
+  }
 
  private:
   struct Unchecked {};
   Interval(double lo, double hi, Unchecked) noexcept : v_(lo, hi, true) {}
   // [lo, hi] moved one ulp outward, for round-to-nearest results lo <= hi of the exact bounds;
   // domain_error naming `op` when a bound is NaN (then !(lo <= hi)).
-  static Interval outward(double lo, double hi, const char* op) {
+  SIPLINE_HOT_INLINE static Interval outward(double lo, double hi, const char* op) {
     if (!(lo <= hi)) detail::throwNanBound(op);
     return {detail::nextDown(lo), detail::nextUp(hi), Unchecked{}};
   }
@@ -196,15 +202,15 @@ inline double Interval::rad() const noexcept {
 // inf - inf (or 0 * inf) and throws.
 
 // Exact: negation commutes with rounding.
-inline Interval operator-(const Interval& x) {
+SIPLINE_HOT_INLINE Interval operator-(const Interval& x) {
   return {-x.upper(), -x.lower(), Interval::Unchecked{}};
 }
 // [xl + yl, xu + yu].
-inline Interval operator+(const Interval& x, const Interval& y) {
+SIPLINE_HOT_INLINE Interval operator+(const Interval& x, const Interval& y) {
   return Interval::outward(x.lower() + y.lower(), x.upper() + y.upper(), "addition");
 }
 // [xl - yu, xu - yl].
-inline Interval operator-(const Interval& x, const Interval& y) {
+SIPLINE_HOT_INLINE Interval operator-(const Interval& x, const Interval& y) {
   return Interval::outward(x.lower() - y.upper(), x.upper() - y.lower(), "subtraction");
 }
 namespace detail {
@@ -213,23 +219,24 @@ Interval multiplyCases(const Interval& x, const Interval& y);
 }  // namespace detail
 // The product's bounds are the min and max of the four corner products (x y is bilinear), and
 // rounding to nearest is monotonic, so the min/max of the rounded corners are the rounded bounds:
-// the bounds Boost's case analysis picks by sign. That analysis still takes two rare cases: a NaN
-// corner (0 * inf; Boost never multiplies a zero bound by an infinite one) or corners of both
-// infinite signs, both caught by the corners' sum being NaN, and all-zero corners (a factor
-// [0, 0] gives Boost's exact [0, 0], not one ulp around 0).
-inline Interval operator*(const Interval& x, const Interval& y) {
+// the bounds Boost's case analysis picks by sign. That analysis still takes the rare cases: a NaN
+// corner (0 * inf; Boost never multiplies a zero bound by an infinite one), corners of both
+// infinite signs or an overflowing corner (Boost gives its usual bounds), and all-zero corners (a
+// factor [0, 0] gives Boost's exact [0, 0], not one ulp around 0).
+SIPLINE_HOT_INLINE Interval operator*(const Interval& x, const Interval& y) {
   const double a = x.lower() * y.lower(), b = x.lower() * y.upper();
   const double c = x.upper() * y.lower(), d = x.upper() * y.upper();
+  const double lo = detail::minOf(detail::minOf(a, b), detail::minOf(c, d));
+  const double hi = detail::maxOf(detail::maxOf(a, b), detail::maxOf(c, d));
+  // One test for the rare cases: q > 0 fails when the corners' sum is not finite or lo = hi = 0.
   const double sum = a + b + c + d;
-  const double lo_ab = a < b ? a : b, lo_cd = c < d ? c : d;
-  const double hi_ab = a < b ? b : a, hi_cd = c < d ? d : c;
-  const double lo = lo_ab < lo_cd ? lo_ab : lo_cd, hi = hi_ab < hi_cd ? hi_cd : hi_ab;
-  if (!(sum == sum) || (lo == 0.0 && hi == 0.0)) return detail::multiplyCases(x, y);
+  const double q = (std::fabs(lo) + std::fabs(hi)) + (sum - sum);
+  if (!(q > 0.0)) return detail::multiplyCases(x, y);
   return {detail::nextDown(lo), detail::nextUp(hi), Interval::Unchecked{}};
 }
-inline Interval& Interval::operator+=(const Interval& y) { return *this = *this + y; }
-inline Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }
-inline Interval& Interval::operator*=(const Interval& y) { return *this = *this * y; }
+SIPLINE_HOT_INLINE Interval& Interval::operator+=(const Interval& y) { return *this = *this + y; }
+SIPLINE_HOT_INLINE Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }
+SIPLINE_HOT_INLINE Interval& Interval::operator*=(const Interval& y) { return *this = *this * y; }
 inline Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
 
 }  // namespace sipline

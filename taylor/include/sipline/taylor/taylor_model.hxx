@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <ostream>
 
 namespace sipline {
@@ -13,24 +14,36 @@ namespace detail {
 // [-e, e] for a non-negative error bound e.
 inline Interval symmetric(double e) { return {-e, e}; }
 
-// Rigorous bound of sum_{k >= first} c[k] s^k over s in [-1, 1]: odd powers take both signs,
-// even powers keep the sign of their coefficient.
+// The extents of sum_{k = first..last} c[k] s^k over s in [-1, 1]: it lies in [-dn, up] with
+// up, dn float sums of non-negative terms (errorBound(.) of each bounds its exact sum). Odd powers
+// take both signs, even powers keep the sign of their coefficient. Branch-free (max(v, 0) and
+// max(v, 0) - v instead of a test on the sign); a NaN coefficient makes both sums NaN.
+struct Extents {
+  double up = 0.0, dn = 0.0;
+};
 template <std::size_t L>
-Interval powerSumBound(const std::array<double, L>& c, std::size_t first, std::size_t last) {
-  double up = 0.0, dn = 0.0;  // magnitudes of the upward and downward extents
+Extents extents(const std::array<double, L>& c, std::size_t first, std::size_t last) {
+  Extents e;
   for (std::size_t k = first; k <= last; ++k) {
     const double v = c[k];
     if (k % 2 == 1) {
       const double a = std::fabs(v);
-      up += a;
-      dn += a;
-    } else if (v > 0.0) {
-      up += v;
+      e.up += a;
+      e.dn += a;
     } else {
-      dn -= v;
+      const double p = maxOf(v, 0.0);
+      e.up += p;
+      e.dn += p - v;  // max(-v, 0), exactly
     }
   }
-  return {-errorBound(dn), errorBound(up)};
+  return e;
+}
+
+// Rigorous bound of sum_{k >= first} c[k] s^k over s in [-1, 1].
+template <std::size_t L>
+Interval powerSumBound(const std::array<double, L>& c, std::size_t first, std::size_t last) {
+  const Extents e = extents(c, first, last);
+  return {-errorBound(e.dn), errorBound(e.up)};
 }
 
 template <std::size_t L>
@@ -38,6 +51,70 @@ double sumAbs(const std::array<double, L>& c) {
   double s = 0.0;
   for (double v : c) s += std::fabs(v);
   return s;
+}
+
+// The range of P(s) = sum_k c[k] s^k over s in [-1, 1], c0 + [-dn, up] rounded outward (what
+// polynomialBound() returns), and (rigorous callers) *abs_sum = sum_k |c[k]| as a float sum, in
+// one pass over the coefficients.
+template <std::size_t L>
+Interval polynomialRange(const std::array<double, L>& c, double* abs_sum) {
+  if constexpr (L == 1) {
+    *abs_sum = std::fabs(c[0]);
+    return Interval(c[0]);
+  } else {
+    double up = 0.0, dn = 0.0, abs = std::fabs(c[0]);  // abs: sumAbs(c), same order
+    for (std::size_t k = 1; k < L; ++k) {
+      const double v = c[k];
+      const double a = std::fabs(v);
+      if (k % 2 == 1) {
+        up += a;
+        dn += a;
+      } else {
+        const double p = maxOf(v, 0.0);
+        up += p;
+        dn += p - v;  // max(-v, 0), exactly
+      }
+      abs += a;
+    }
+    *abs_sum = abs;
+    return Interval::outward(c[0] - errorBound(dn), c[0] + errorBound(up));
+  }
+}
+
+// full[i + j] += x[i] y[j] for all i, j: the untruncated product of two coefficient arrays.
+// Each full[k] gets its terms in the order of increasing i, one rounding per product and per
+// addition (what the (N + 2) u bound of the products counts). Vectorised on pairs of doubles
+// (GCC/Clang vector extension; the same IEEE operations element-wise): the accumulators are the
+// aligned pairs F[p] = (full[2p], full[2p + 1]), kept in registers (no store-to-load forwarding
+// of overlapping unaligned pairs, which stalled), and y is read as aligned pairs too:
+// (y[2q], y[2q + 1]) for an even i, (y[2q - 1], y[2q]) for an odd i, with y[-1] = y[L] = 0, so
+// the padding only adds x[i] * 0 = 0 to an entry (or to the unused F[L - 1][1]). No test on zero
+// x[i]: branch-free is faster even for the powers of a centred argument, whose leading zeros
+// then add exact zeros. (A term 0 * inf is NaN, but an infinite or NaN coefficient makes its
+// operand's sum |c| infinite or NaN, so the rigorous rounding term (N + 2) u A_x A_y of every
+// product, and with it the remainder, is infinite or NaN (domain_error), never finite.)
+template <std::size_t L>
+void convolve(const std::array<double, L>& x, const std::array<double, L>& y,
+              std::array<double, 2 * L - 1>& full) {
+  using Pair = double __attribute__((vector_size(16)));
+  constexpr std::size_t kQ0 = (L + 1) / 2, kQ1 = L / 2 + 1;
+  const auto at = [&y](std::size_t j) { return j < L ? y[j] : 0.0; };  // j = -1 wraps: 0
+  Pair y0[kQ0], y1[kQ1], f[L];
+  for (std::size_t q = 0; q < kQ0; ++q) y0[q] = Pair{at(2 * q), at(2 * q + 1)};
+  for (std::size_t q = 0; q < kQ1; ++q) y1[q] = Pair{at(2 * q - 1), at(2 * q)};
+  for (std::size_t p = 0; p < L; ++p) f[p] = Pair{0.0, 0.0};
+#pragma GCC unroll 41
+  for (std::size_t i = 0; i < L; ++i) {  // unrolled: constant indices keep f in registers
+    const double xi = x[i];
+    const Pair xx = {xi, xi};
+    const std::size_t m = i / 2;
+    if (i % 2 == 0) {
+      for (std::size_t q = 0; q < kQ0; ++q) f[m + q] += xx * y0[q];
+    } else {
+      for (std::size_t q = 0; q < kQ1; ++q) f[m + q] += xx * y1[q];
+    }
+  }
+  for (std::size_t k = 0; k < 2 * L - 1; ++k) full[k] = f[k / 2][k % 2];
 }
 
 inline void checkFinite(double v, const char* op) {
@@ -65,7 +142,8 @@ struct TaylorModel<N, M>::Access {
 
   // Rounding error of coefficients each computed with relative error <= f * u.
   static void addRounding(TM& r, double f) {
-    if constexpr (kRound) r.rem_ += detail::symmetric(detail::errorBound(f * kU * detail::sumAbs(r.c_)));
+    if constexpr (kRound)
+      r.rem_ += detail::symmetric(detail::errorBound(f * kU * detail::sumAbs(r.c_)));
   }
 
   // y times a model without domain (a constant a + S): (P + R)(a + S) = aP + R(a + S) + P S.
@@ -84,24 +162,27 @@ struct TaylorModel<N, M>::Access {
     if (!x.dom_.isSet()) return mulConstant(y, x);
     if (!y.dom_.isSet()) return mulConstant(x, y);
     if (!(x.dom_ == y.dom_)) detail::throwDifferentDomains(x.dom_, y.dom_);
-    std::array<double, 2 * N + 1> full{};
-    for (int i = 0; i <= N; ++i) {
-      const double xi = x.c_[i];
-      if (xi == 0.0) continue;  // powers of a centred argument start with zeros
-      for (int j = 0; j <= N; ++j) full[i + j] += xi * y.c_[j];
-    }
+    std::array<double, 2 * N + 1> full;
+    detail::convolve(x.c_, y.c_, full);
     TM r;
     r.dom_ = x.dom_;
     for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
     if constexpr (kRem) {
-      // Truncated terms, cross terms with the remainders, and (rigorous) the rounding of every
-      // coefficient of the full product: sum_k |err_k| <= (N + 2) u (sum|x_i|)(sum|y_j|).
-      Interval rem = detail::powerSumBound(full, N + 1, 2 * N);
-      rem += x.polynomialBound() * y.rem_ + y.polynomialBound() * x.rem_ + x.rem_ * y.rem_;
-      if constexpr (kRound) {
-        const double e = (N + 2) * kU * detail::sumAbs(x.c_) * detail::sumAbs(y.c_);
-        rem += detail::symmetric(detail::errorBound(e));
-      }
+      // (P1 + R1)(P2 + R2) - [P1 P2]_{<=N} = [P1 P2]_{>N} + (P1 + R1) R2 + P2 R1, and with the
+      // ranges B1, B2 of P1, P2 the cross terms lie in (B1 + R1) R2 + B2 R1: one interval product
+      // fewer than B1 R2 + B2 R1 + R1 R2, and no wider (subdistributivity, up to rounding).
+      double ax = 0.0, ay = 0.0;
+      const Interval bx = detail::polynomialRange(x.c_, &ax);
+      const Interval by = detail::polynomialRange(y.c_, &ay);
+      // The truncated terms' extents and (rigorous) the rounding of every coefficient of the full
+      // product, sum_k |err_k| <= (N + 2) u (sum|x_i|)(sum|y_j|), added as non-negative terms of
+      // the same float sums: [-errorBound(dn + e), errorBound(up + e)].
+      const detail::Extents t = detail::extents(full, N + 1, 2 * N);
+      double e = 0.0;
+      if constexpr (kRound) e = (N + 2) * kU * ax * ay;
+      Interval rem(-detail::errorBound(t.dn + e), detail::errorBound(t.up + e));
+      rem += (bx + x.rem_) * y.rem_;
+      rem += by * x.rem_;
       r.rem_ = rem;
     }
     return r;
@@ -138,12 +219,8 @@ struct TaylorModel<N, M>::Access {
   // (no interval operations): |R| <= |trunc| + A_x |R_y| + A_y |R_x| + |R_x||R_y| + rounding,
   // A = sum |coefficients| >= max |P| on [-1, 1]. Used for the powers inside the intrinsics.
   static TM mulSymmetric(const TM& x, const TM& y) {
-    std::array<double, 2 * N + 1> full{};
-    for (int i = 0; i <= N; ++i) {
-      const double xi = x.c_[i];
-      if (xi == 0.0) continue;
-      for (int j = 0; j <= N; ++j) full[i + j] += xi * y.c_[j];
-    }
+    std::array<double, 2 * N + 1> full;
+    detail::convolve(x.c_, y.c_, full);
     TM r;
     r.dom_ = x.dom_;
     for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
@@ -254,11 +331,8 @@ TaylorModel<N, M> TaylorModel<N, M>::constant(double c, const Interval& domain) 
 
 template <int N, RemainderMode M>
 Interval TaylorModel<N, M>::polynomialBound() const {
-  if constexpr (N == 0) {
-    return Interval(c_[0]);
-  } else {
-    return Interval(c_[0]) + detail::powerSumBound(c_, 1, N);
-  }
+  double abs_sum;  // unused: the compiler drops its sum
+  return detail::polynomialRange(c_, &abs_sum);
 }
 
 template <int N, RemainderMode M>
@@ -317,7 +391,8 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const TaylorModel& y) {
   if (!y.dom_.isSet()) {  // a constant: only c0 moves
     c_[0] += y.c_[0];
     if constexpr (Access::kRem) rem_ += y.rem_;
-    if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+    if constexpr (Access::kRound)
+      rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
     return *this;
   }
   for (int k = 0; k <= N; ++k) c_[k] += y.c_[k];
@@ -345,7 +420,8 @@ template <int N, RemainderMode M>
 TaylorModel<N, M>& TaylorModel<N, M>::operator+=(double y) {
   detail::checkFinite(y, "addition");
   c_[0] += y;
-  if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+  if constexpr (Access::kRound)
+    rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
   return *this;
 }
 
@@ -378,7 +454,8 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const Interval& y) {
   const double m = y.mid();
   c_[0] += m;
   if constexpr (Access::kRem) rem_ += y - Interval(m);
-  if constexpr (Access::kRound) rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+  if constexpr (Access::kRound)
+    rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
   return *this;
 }
 
@@ -479,9 +556,8 @@ TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
   }
   Interval rem(0.0);
   if constexpr (A::kRem) {
-    rem = A::lagrange(x.coefficients()[0], bh, [&](const Interval& z) {
-      return binom * sqrt(z) * pow(inv(z), N + 1);
-    });
+    rem = A::lagrange(x.coefficients()[0], bh,
+                      [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), N + 1); });
   }
   return A::series(x, h, f, rem);
 }
@@ -548,10 +624,14 @@ namespace detail {
 // sin^(k) = sin(. + k pi/2).
 inline Interval trigDerivative(int k, int phase, const Interval& s, const Interval& c) {
   switch ((k + phase) % 4) {
-    case 0: return s;
-    case 1: return c;
-    case 2: return -s;
-    default: return -c;
+    case 0:
+      return s;
+    case 1:
+      return c;
+    case 2:
+      return -s;
+    default:
+      return -c;
   }
 }
 }  // namespace detail

@@ -26,6 +26,14 @@
 #endif
 static_assert(std::numeric_limits<double>::is_iec559, "sipline needs IEEE-754 doubles");
 
+// Forces inlining of the few tiny hot operations (bound rounding, interval + - *) into the
+// Taylor-model loops, where the compiler's size heuristics would otherwise emit calls.
+#if defined(__GNUC__)
+#define SIPLINE_HOT_INLINE [[gnu::always_inline]] inline
+#else
+#define SIPLINE_HOT_INLINE inline
+#endif
+
 namespace sipline::detail {
 
 // Unit roundoff of round-to-nearest binary64.
@@ -42,14 +50,18 @@ inline constexpr double kSumInflation = 1.0 + 0x1p-40;
 // The next double above x (x itself for +inf and NaN). Branch-free: on the sign-magnitude bit
 // pattern one step up is +1 for x >= +0 and -1 for x < 0; x + 0.0 turns -0 into +0 (round to
 // nearest), whose successor is the smallest subnormal; -inf steps to -DBL_MAX.
-inline double nextUp(double x) noexcept {
+SIPLINE_HOT_INLINE double nextUp(double x) noexcept {
   const auto bits = std::bit_cast<std::int64_t>(x + 0.0);
   const double up = std::bit_cast<double>(bits + (bits >= 0 ? 1 : -1));
   return x < std::numeric_limits<double>::infinity() ? up : x;  // +inf or NaN: unchanged
 }
 
+// min and max of two non-NaN doubles, in the form compilers map to minsd/maxsd (no branch).
+SIPLINE_HOT_INLINE double minOf(double a, double b) noexcept { return b < a ? b : a; }
+SIPLINE_HOT_INLINE double maxOf(double a, double b) noexcept { return a < b ? b : a; }
+
 // The next double below x (x itself for -inf and NaN).
-inline double nextDown(double x) noexcept { return -nextUp(-x); }
+SIPLINE_HOT_INLINE double nextDown(double x) noexcept { return -nextUp(-x); }
 
 inline double stepUp(double x, int ulps) noexcept {
   for (int i = 0; i < ulps; ++i) x = nextUp(x);
