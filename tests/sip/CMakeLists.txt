@@ -11,7 +11,8 @@ sipline_add_test(NAME sip_test
 target_compile_definitions(sip_test PRIVATE
   SIPLINE_SIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SIPLINE_SIP_TEST_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
-  SIPLINE_SIP_TEST_MODELS="${PROJECT_SOURCE_DIR}/models")
+  SIPLINE_SIP_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
+  SIPLINE_SIP_TEST_DOCS="${PROJECT_SOURCE_DIR}/docs")
 
 # Command-line tests: exit codes and messages of `sipline` (cli_test.sh CASE SIPLINE DATA ROOT).
 # plan_swing plans the planar swing once (fixture sip_swing); the certify/tamper cases use it.

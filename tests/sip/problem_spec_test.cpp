@@ -4,6 +4,9 @@
 
 #include <sipline/sip/problem_spec.hpp>
 
+#include <fstream>
+#include <sstream>
+
 namespace {
 
 using sipline::sip::parseProblem;
@@ -139,6 +142,68 @@ TEST(ProblemSpec, MissingFile) {
 TEST(ProblemSpec, InstantNeedsPositionOrVelocity) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {at_instants: [{frame: f, at: 0.5}]}\n"),
               HasSubstr("'position' or 'velocity'"));
+}
+
+TEST(ProblemSpec, ReadsTheEndPosture) {
+  const auto p = parseProblem(std::string(kMinimal) + "boundary:\n  end_posture: {j1: 0.5, j2: -0.25}\n", "p.yaml", ".");
+  ASSERT_EQ(p.boundary.end_posture.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.boundary.end_posture.at("j2"), -0.25);
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: [1, 2]}\n"), HasSubstr("boundary.end_posture"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: {j1: high}}\n"), HasSubstr("boundary.end_posture.j1"));
+}
+
+// The keys the reader accepts where `yaml` puts the unknown key `zzz`, from its error message
+// "unknown key (expected one of: a, b, c)".
+std::vector<std::string> acceptedKeys(const std::string& yaml) {
+  const std::string e = errorOf(yaml);
+  const std::string tag = "expected one of: ";
+  const auto at = e.find(tag);
+  if (at == std::string::npos || e.find("'") == std::string::npos) return {"<no list in: " + e + ">"};
+  std::string list = e.substr(at + tag.size());
+  list = list.substr(0, list.find(')'));
+  std::vector<std::string> keys;
+  std::stringstream ss(list);
+  for (std::string k; std::getline(ss, k, ',');) keys.push_back(k.substr(k.find_first_not_of(' ')));
+  return keys;
+}
+
+TEST(ProblemSpec, EveryKeyIsDocumented) {
+  // docs/problem-format.md has a table row "| `key` |" for every key the reader accepts, and a
+  // heading for every section.
+  std::ifstream in(SIPLINE_SIP_TEST_DOCS "/problem-format.md");
+  ASSERT_TRUE(in) << SIPLINE_SIP_TEST_DOCS "/problem-format.md";
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::string m = kMinimal;
+  const std::vector<std::pair<std::string, std::string>> sections = {
+      {"robot", "robot: {urdf: a.urdf, root: b, zzz: 1}\n"},
+      {"spline", m + "spline: {zzz: 1}\n"},
+      {"duration", m + "duration: {zzz: 1}\n"},
+      {"boundary", m + "boundary: {zzz: 1}\n"},
+      {"constraints.joint_limits", m + "constraints: {joint_limits: {zzz: 1}}\n"},
+      {"constraints.torque_limits", m + "constraints: {torque_limits: {zzz: 1}}\n"},
+      {"constraints.torque_change", m + "constraints: {torque_change: {zzz: 1}}\n"},
+      {"constraints.contact", m + "constraints: {contact: {zzz: 1}}\n"},
+      {"constraints.hold_pose", m + "constraints: {hold_pose: [{zzz: 1}]}\n"},
+      {"constraints.frame_box", m + "constraints: {frame_box: [{zzz: 1}]}\n"},
+      {"constraints.at_instants", m + "constraints: {at_instants: [{zzz: 1}]}\n"},
+      {"objective", m + "objective: {zzz: 1}\n"},
+      {"evaluation", m + "evaluation: {zzz: 1}\n"},
+      {"solver", m + "solver: {zzz: 1}\n"},
+      {"certification", m + "certification: {zzz: 1}\n"},
+  };
+  for (const auto& top : acceptedKeys(m + "zzz: 1\n")) {
+    EXPECT_THAT(text, HasSubstr("### `" + top + "`")) << "section '" << top << "' not documented";
+  }
+  for (const auto& top : acceptedKeys(m + "constraints: {zzz: 1}\n")) {
+    EXPECT_THAT(text, HasSubstr("#### `constraints." + top + "`")) << "section 'constraints." << top << "' not documented";
+  }
+  for (const auto& [section, yaml] : sections) {
+    const auto keys = acceptedKeys(yaml);
+    EXPECT_FALSE(keys.empty()) << section;
+    for (const auto& k : keys) EXPECT_THAT(text, HasSubstr("| `" + k + "` |")) << "key '" << section << "." << k << "' not documented";
+  }
 }
 
 }  // namespace
