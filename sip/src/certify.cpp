@@ -183,6 +183,9 @@ void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert
     e.status = (enc.lower() >= l && enc.upper() <= h) ? Status::proven : Status::undecided;
     cert->entries.push_back(e);
   };
+  // The duration within its bounds (exact comparison).
+  add("duration", "duration", Interval(duration), p.spec().duration.min, p.spec().duration.max);
+  if (cert->entries.back().status != Status::proven) cert->entries.back().status = Status::violated;
   if (p.spec().constraints.joint_limits.position) {
     for (int j = 0; j < n; ++j) {
       const Interval enc(cp.row(j).minCoeff(), cp.row(j).maxCoeff());

@@ -81,6 +81,8 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     const double obj = objectiveValue(problem, start_x, options.order == 5 ? 5 : 10);
     tightening->objective_scale = obj > 1e-12 ? 1.0 / obj : 1.0;
     ao.time_limit = std::max(1.0, ao.time_limit - phase1.seconds);
+    // Both phases share the outer-iteration budget.
+    ao.max_outer_iterations = std::max(1, ao.max_outer_iterations - phase1.outer_iterations);
   }
   r.alm = alm.solve(start_x, ao, on_iteration, before);
   if (has_objective) {

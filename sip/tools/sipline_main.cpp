@@ -105,11 +105,20 @@ Problem problemOf(const SolutionFile& s, const std::string& solution_path, const
   return p;
 }
 
+// X of a solution file; errors name the file.
+Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const std::string& path) {
+  try {
+    return problem.decisionVector(s.control_points, s.duration);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
 int certifyCommand(const std::string& solution_path, const std::string& problem_override, const std::string& out,
                    int order, int depth, int threads) {
   const SolutionFile s = readSolution(solution_path);
   const Problem problem = problemOf(s, solution_path, problem_override);
-  const Eigen::VectorXd x = problem.decisionVector(s.control_points, s.duration);
+  const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   CertificationSpec spec = problem.spec().certification;
   if (order > 0) {
     if (order != 5 && order != 10) throw std::invalid_argument("--order: expected 5 or 10");
@@ -146,7 +155,7 @@ int evaluateCommand(const std::string& problem_path, const std::string& method, 
   Eigen::VectorXd x = problem.initialGuess();
   if (!solution.empty()) {
     const SolutionFile s = readSolution(solution);
-    x = problem.decisionVector(s.control_points, s.duration);
+    x = decisionOf(problem, s, solution);
   }
   Evaluation ev;
   std::vector<double> times;
@@ -159,6 +168,7 @@ int evaluateCommand(const std::string& problem_path, const std::string& method, 
   for (std::size_t r = 0; r < problem.rows().size(); ++r) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& enc : ev.enclosures) {
+      if (r >= enc.size() || (std::isinf(enc[r].lower()) && std::isinf(enc[r].upper()))) continue;  // no grid sample
       lo = std::min(lo, enc[r].lower());
       hi = std::max(hi, enc[r].upper());
     }
@@ -176,7 +186,7 @@ int modelsCommand(const std::string& solution_path, const std::string& problem_o
                   const std::string& out) {
   const SolutionFile s = readSolution(solution_path);
   const Problem problem = problemOf(s, solution_path, problem_override);
-  const Eigen::VectorXd x = problem.decisionVector(s.control_points, s.duration);
+  const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "models.json").string() : out;
   writeModels(path, problem, x, row);
   std::printf("wrote %s\n", path.c_str());

@@ -86,9 +86,10 @@ TEST_F(KickCertification, HandMadeFeasibleMotionIsProven) {
   EXPECT_EQ(c.order, 10);
   EXPECT_EQ(c.max_depth, 6);
   // One entry per row and interval, one position and one velocity limit per joint (no
-  // acceleration limit, no instant in this problem).
+  // acceleration limit, no instant in this problem), and the duration.
   const int n = problem().numJoints();
-  const std::size_t expected = problem().rows().size() * problem().numIntervals() + 2 * static_cast<std::size_t>(n);
+  const std::size_t expected =
+      problem().rows().size() * problem().numIntervals() + 2 * static_cast<std::size_t>(n) + 1;
   EXPECT_EQ(c.entries.size(), expected);
   EXPECT_EQ(c.proven, static_cast<int>(expected));
   for (const auto& e : c.entries) {
