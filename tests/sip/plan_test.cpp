@@ -197,7 +197,7 @@ TEST(Plan, OptionsComeFromTheProblemFile) {
   EXPECT_EQ(o.remainder, Remainder::none);
   EXPECT_EQ(o.alm.max_outer_iterations, 12);
   EXPECT_EQ(o.alm.max_inner_iterations, 20);
-  EXPECT_DOUBLE_EQ(o.alm.time_limit, 20.0);
+  EXPECT_DOUBLE_EQ(o.alm.time_limit, 600.0);
 }
 
 }  // namespace

@@ -35,4 +35,4 @@ constraints:
 objective: {type: torque_squared}
 
 evaluation: {order: 10, remainder: rigorous}
-solver: {max_outer_iterations: 10, max_inner_iterations: 30, constraint_tolerance: 1.0e-4, time_limit: 60}
+solver: {max_outer_iterations: 10, max_inner_iterations: 30, constraint_tolerance: 1.0e-4, time_limit: 600}

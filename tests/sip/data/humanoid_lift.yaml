@@ -72,7 +72,7 @@ solver:
   max_outer_iterations: 15
   max_inner_iterations: 40
   constraint_tolerance: 1.0e-4
-  time_limit: 60
+  time_limit: 600                        # s; never the binding limit in a test (CI under the sanitizers is slow)
 
 certification:
   order: 10

@@ -26,4 +26,4 @@ evaluation: {order: 5, remainder: rigorous}
 solver:
   max_outer_iterations: 12
   max_inner_iterations: 20
-  time_limit: 20
+  time_limit: 600                        # s; the iteration limit bounds the run

@@ -34,6 +34,6 @@ solver:
   max_outer_iterations: 20
   max_inner_iterations: 50
   constraint_tolerance: 1.0e-4
-  time_limit: 60
+  time_limit: 600                        # s; never the binding limit in a test (CI under the sanitizers is slow)
 
 certification: {order: 10, max_depth: 6}
