@@ -68,8 +68,8 @@ evaluation:
   remainder: rigorous
 
 solver:
-  max_outer_iterations: 25
-  max_inner_iterations: 40
+  max_outer_iterations: 60
+  max_inner_iterations: 15               # inexact inner solves: multipliers do the work
   constraint_tolerance: 1.0e-3           # scaled; inside the 2e-3 safety margin of every limit
   time_limit: 600
 

@@ -118,6 +118,7 @@ class AlmCost final : public ceres::CostFunction {
 
 struct Measures {
   double objective = 0.0, violation = 0.0;
+  int block = -1, row = -1;  // where the violation is largest
 };
 
 Measures measure(const std::vector<std::shared_ptr<const ResidualBlock>>& blocks,
@@ -126,10 +127,16 @@ Measures measure(const std::vector<std::shared_ptr<const ResidualBlock>>& blocks
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     for (int r = 0; r < blocks[b]->numRows(); ++r) {
       const double v = values[b][r];
-      switch (blocks[b]->kind(r)) {
-        case RowKind::objective: m.objective += 0.5 * v * v; break;
-        case RowKind::equality: m.violation = std::max(m.violation, std::fabs(v)); break;
-        case RowKind::inequality: m.violation = std::max(m.violation, v); break;
+      const RowKind kind = blocks[b]->kind(r);
+      if (kind == RowKind::objective) {
+        m.objective += 0.5 * v * v;
+        continue;
+      }
+      const double violation = kind == RowKind::equality ? std::fabs(v) : v;
+      if (violation > m.violation) {
+        m.violation = violation;
+        m.block = static_cast<int>(b);
+        m.row = r;
       }
     }
   }
@@ -200,6 +207,7 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   so.jacobi_scaling = false;
 
   double last_violation = std::numeric_limits<double>::infinity();
+  double last_objective = std::numeric_limits<double>::infinity();
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     if (before_outer) before_outer(result.x);
     so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
@@ -214,13 +222,20 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     it.max_violation = m.violation;
     it.penalty = state.rho;
     it.elapsed = elapsed();
+    it.evaluation_seconds = summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
+    it.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+    if (m.block >= 0) it.worst = blocks_[static_cast<std::size_t>(m.block)]->label(m.row);
     result.history.push_back(it);
     result.total_inner_iterations += it.inner_iterations;
     result.outer_iterations = outer;
     result.objective = m.objective;
     result.max_violation = m.violation;
     if (on_iteration) on_iteration(it);
-    if (m.violation <= options.constraint_tolerance) {
+    const bool stationary =
+        summary.termination_type == ceres::CONVERGENCE ||
+        std::fabs(m.objective - last_objective) <= options.optimality_tolerance * std::fabs(m.objective);
+    last_objective = m.objective;
+    if (m.violation <= options.constraint_tolerance && stationary) {
       result.status = AlmStatus::converged;
       break;
     }

@@ -96,7 +96,11 @@ void taylorMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOpti
     enc.resize(ex.rows.size());
     for (std::size_t r = 0; r < ex.rows.size(); ++r) enc[r] = bernsteinBound(ex.rows[r], o.bernstein_depth);
     double obj = 0.0;
-    for (const auto& e : ex.objective) obj += integral(square(e)).mid();
+    for (const auto& e : ex.objective) {
+      // The polynomial part only (the documented objective, the same in every remainder mode).
+      const TM sq = square(e);
+      obj += integral(TM(sq.coefficients(), Interval(0.0), sq.domain())).mid();
+    }
     objective[static_cast<std::size_t>(i)] = obj;
   });
   for (double v : objective) ev->objective += v * p.spec().objective.weight;

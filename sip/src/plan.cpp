@@ -1,6 +1,7 @@
 // Planning driver (see plan.hpp).
 #include "sipline/sip/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -38,6 +39,21 @@ PlanOptions planOptions(const ProblemSpec& spec) {
   return o;
 }
 
+double objectiveReference(const Problem& problem) {
+  const auto& spec = problem.spec();
+  const double t0 = spec.duration.initial;
+  const Eigen::VectorXd effort = problem.model().effortLimits();
+  double sum = 0.0;
+  for (int j : problem.objectiveJoints()) {
+    const double e = effort[j];
+    if (!(e > 0.0) || !std::isfinite(e)) continue;
+    // torque_change_squared: a torque swinging through its limit once over T0, (e / T0)^2 T0;
+    // torque_squared: a torque at its limit all along, e^2 T0.
+    sum += spec.objective.type == ObjectiveType::torque_squared ? e * e * t0 : e * e / t0;
+  }
+  return sum > 0.0 && std::isfinite(sum) ? sum : 1.0;
+}
+
 PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0,
                 const std::function<void(const AlmIteration&)>& on_iteration) {
   const auto start = std::chrono::steady_clock::now();
@@ -63,33 +79,13 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   const auto before = [&](const Eigen::VectorXd& x) {
     if (tighten) tightening->remainder = rowRemainders(problem, x, options.order, ao.threads);
   };
-  // Phase 1, feasibility: the objective is off, so its scale cannot distort the first steps
-  // (at rest the objective is 0 and says nothing about its magnitude). Phase 2 from there: the
-  // objective normalised by its value at the feasible point, so it is O(1) next to the scaled
-  // constraints.
+  // The objective is normalised a priori by a reference magnitude (objectiveReference), so that
+  // it is a weak, smooth term beside the scaled constraints: it regularises the Gauss-Newton
+  // steps in the directions the constraints leave free (without it, Ceres stalls: those
+  // directions get almost no damping), and does not outweigh feasibility.
   PlanResult r;
-  const bool has_objective = !problem.objectiveJoints().empty() && problem.spec().objective.weight > 0.0;
-  Eigen::VectorXd start_x = xi;
-  AlmResult phase1;
-  if (has_objective) {
-    tightening->objective_scale = 0.0;
-    AlmOptions a1 = ao;
-    a1.max_outer_iterations = std::max(1, ao.max_outer_iterations / 3);
-    a1.constraint_tolerance = std::max(ao.constraint_tolerance, 1e-2);  // rough feasibility
-    phase1 = alm.solve(xi, a1, on_iteration, before);
-    start_x = phase1.x;
-    const double obj = objectiveValue(problem, start_x, options.order == 5 ? 5 : 10);
-    tightening->objective_scale = obj > 1e-12 ? 1.0 / obj : 1.0;
-    ao.time_limit = std::max(1.0, ao.time_limit - phase1.seconds);
-    // Both phases share the outer-iteration budget.
-    ao.max_outer_iterations = std::max(1, ao.max_outer_iterations - phase1.outer_iterations);
-  }
-  r.alm = alm.solve(start_x, ao, on_iteration, before);
-  if (has_objective) {
-    r.alm.total_inner_iterations += phase1.total_inner_iterations;
-    r.alm.outer_iterations += phase1.outer_iterations;
-    r.alm.history.insert(r.alm.history.begin(), phase1.history.begin(), phase1.history.end());
-  }
+  tightening->objective_scale = 1.0 / objectiveReference(problem);
+  r.alm = alm.solve(xi, ao, on_iteration, before);
   r.x = r.alm.x;
   r.objective = objectiveValue(problem, r.x, options.order == 5 ? 5 : 10);
   for (const auto& w : r.alm.worst) {

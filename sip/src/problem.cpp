@@ -260,6 +260,11 @@ Eigen::VectorXd Problem::upperBounds() const {
   return u;
 }
 
+// Held-pose rows are scaled by kHoldScale / tolerance (10 tolerances are one unit): 1 / tolerance
+// makes every body motion that moves the held frame by a few millimetres a large residual, and
+// the Gauss-Newton model of those kinematic rows is then valid only over tiny steps.
+constexpr double kHoldScale = 0.1;
+
 void Problem::buildRows() {
   const auto& c = spec_.constraints;
   const int n = numJoints();
@@ -319,7 +324,7 @@ void Problem::buildRows() {
     if (h.position) {
       for (int k = 0; k < 3; ++k) {
         const double tol = h.position_tolerance;
-        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1, f, k, -tol, tol, 1.0 / tol, pl.translation[k]});
+        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1, f, k, -tol, tol, kHoldScale / tol, pl.translation[k]});
       }
     }
     if (h.orientation) {
@@ -327,7 +332,7 @@ void Problem::buildRows() {
         for (int b = 0; b < 3; ++b) {
           const double tol = h.orientation_tolerance;
           rows_.push_back({RowType::hold_rotation, "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), -1, f,
-                           3 * a + b, -tol, tol, 1.0 / tol, pl.rotation(a, b)});
+                           3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
         }
       }
     }

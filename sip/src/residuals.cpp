@@ -22,7 +22,7 @@ using Jet = ceres::Jet<double, kJetChunk>;
 // A residual block that can describe its rows.
 class LabelledBlock : public ResidualBlock {
  public:
-  virtual std::string label(int row) const = 0;
+  std::string label(int row) const override = 0;
 };
 
 // Per-thread workspace of scalar type S for one model.
@@ -681,8 +681,7 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
 }
 
 std::string describeRow(const ResidualBlock& block, int row) {
-  if (const auto* l = dynamic_cast<const LabelledBlock*>(&block)) return l->label(row);
-  return "row " + std::to_string(row);
+  return block.label(row);
 }
 
 }  // namespace sipline::sip

@@ -38,12 +38,15 @@ void printIteration(const AlmIteration& it, const std::string& mode) {
   if (mode == "quiet") return;
   if (mode == "json") {
     nlohmann::json j = {{"outer", it.outer}, {"inner_iterations", it.inner_iterations}, {"objective", it.objective},
-                        {"max_violation", it.max_violation}, {"penalty", it.penalty}, {"elapsed", it.elapsed}};
+                        {"max_violation", it.max_violation}, {"penalty", it.penalty}, {"elapsed", it.elapsed},
+                        {"worst", it.worst}, {"evaluation_seconds", it.evaluation_seconds},
+                        {"linear_solver_seconds", it.linear_solver_seconds}};
     std::cerr << j.dump() << std::endl;
     return;
   }
-  std::fprintf(stderr, "outer %3d  inner %4d  cost %.6e  max violation %.3e  rho %.1e  %.2f s\n", it.outer,
-               it.inner_iterations, it.objective, it.max_violation, it.penalty, it.elapsed);
+  std::fprintf(stderr, "outer %3d  inner %4d  cost %.6e  max violation %.3e  rho %.1e  %.2f s%s%s\n", it.outer,
+               it.inner_iterations, it.objective, it.max_violation, it.penalty, it.elapsed,
+               it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
 int planCommand(const std::string& problem_path, const std::string& out_dir, const std::string& method,

@@ -244,10 +244,6 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
 }
 
 TEST_F(KickEvaluation, ObjectiveIsThePolynomialPartInBothRemainderModes) {
-  // Known defect, left open (see the closing note of issue 5): the rigorous sincos adds the
-  // midpoint of its Lagrange term to c0, so the rigorous polynomial part differs from the
-  // remainder-free one by up to a fraction of the remainder (1.6e-3 relative at order 5).
-  GTEST_SKIP() << "rigorous sincos shifts c0 by the Lagrange midpoint (open defect)";
   // evaluate.hpp: the objective is the integral of the objective integrand's polynomial part,
   // whatever the remainder mode: none and rigorous share that polynomial (up to the rounding of
   // its coefficients), so their objectives agree far below the order's truncation error.

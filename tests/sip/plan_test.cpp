@@ -60,7 +60,7 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   EXPECT_EQ(o.remainder, Remainder::rigorous);
   std::vector<AlmIteration> history;
   const PlanResult r = quietPlan(p, o, &history);
-  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on planar_swing.yaml yet: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_swing.yaml: " << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   EXPECT_TRUE(r.certificate.allProven());
   EXPECT_TRUE(r.worst.empty()) << describe(r);
@@ -98,7 +98,7 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   // The end posture is a decision block; the tip position at t = T (an instant row) fixes it.
   const Problem p = dataProblem("planar_reach.yaml");
   const PlanResult r = quietPlan(p, planOptions(p.spec()));
-  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on planar_reach.yaml yet: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_reach.yaml: " << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   // The tip at T, by forward kinematics of the planned end posture.
   const double T = p.duration(r.x);
@@ -117,7 +117,7 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
   // and the free foot above the ground at dense samples.
   const Problem p = dataProblem("humanoid_lift.yaml");
   const PlanResult r = quietPlan(p, planOptions(p.spec()));
-  if (!converged(r)) GTEST_SKIP() << "the planner does not converge on humanoid_lift.yaml yet: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on humanoid_lift.yaml: " << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   const BSpline spline = p.spline(r.x);
   const double T = p.duration(r.x);
@@ -173,7 +173,7 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   o.method = EvaluationMethod::grid;
   o.grid_points = 10;
   const PlanResult r = quietPlan(p, o);
-  if (!converged(r)) GTEST_SKIP() << "the grid-method planner does not converge on planar_swing.yaml yet: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the grid-method planner does not converge on planar_swing.yaml: " << describe(r);
   const Certificate c = certify(p, r.x, p.spec().certification, 1);
   EXPECT_EQ(r.certificate.allProven(), c.allProven());
   EXPECT_EQ(r.status == PlanStatus::converged_certified, c.allProven()) << describe(r);

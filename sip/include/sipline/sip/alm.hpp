@@ -30,6 +30,8 @@ class ResidualBlock {
   virtual int numRows() const = 0;
   virtual const std::vector<int>& blocks() const = 0;  // indices of the parameter blocks used
   virtual RowKind kind(int row) const = 0;
+  // What the row is, for reports (e.g. "torque[RLEG_JOINT3] <= hi (Bernstein 4) on interval 2").
+  virtual std::string label(int row) const { return "row " + std::to_string(row); }
   // values[numRows()]; jacobians[b] (row-major numRows() x blockSize(blocks()[b])) or null when
   // not requested. Returns false when the point cannot be evaluated (the step is rejected).
   virtual bool evaluate(const std::vector<const double*>& params, double* values,
@@ -40,6 +42,9 @@ struct AlmOptions {
   int max_outer_iterations = 30;
   int max_inner_iterations = 50;
   double constraint_tolerance = 1e-6;
+  // Converged: max violation <= constraint_tolerance, and the inner solve converged (Ceres'
+  // tolerances) or the objective changed by at most this fraction since the last outer iteration.
+  double optimality_tolerance = 1e-3;
   double initial_penalty = 10.0;
   double penalty_growth = 10.0;
   double max_penalty = 1e9;
@@ -58,6 +63,9 @@ struct AlmIteration {
   double max_violation = 0.0;  // max(max_i g_i, max_j |h_j|)
   double penalty = 0.0;
   double elapsed = 0.0;        // s
+  std::string worst;           // label of the row with the largest violation ("" if none)
+  // Where the inner solve's time went (Ceres' summary): residuals and Jacobians, linear solves.
+  double evaluation_seconds = 0.0, linear_solver_seconds = 0.0;
 };
 
 struct AlmResult {

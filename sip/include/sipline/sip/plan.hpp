@@ -48,6 +48,13 @@ struct PlanResult {
   double seconds = 0.0;
 };
 
+// The objective's reference magnitude, by which the optimiser divides it (the objective's weight
+// is not in it: it scales the objective against the constraints): over the initial duration T0,
+// sum_j (e_j / T0)^2 T0 for torque_change_squared (each torque swinging through its effort limit
+// e_j once), sum_j e_j^2 T0 for torque_squared; joints without a finite positive limit are left
+// out, and 1 when nothing is left.
+double objectiveReference(const Problem& problem);
+
 PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0 = nullptr,
                 const std::function<void(const AlmIteration&)>& on_iteration = {});
 

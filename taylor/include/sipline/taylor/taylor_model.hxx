@@ -287,6 +287,9 @@ struct TaylorModel<N, M>::Access {
     if constexpr (kRem) r.rem_ += remainder;
     return r;
   }
+
+  // Widens the remainder only: the polynomial (and with it the model's c0) is unchanged.
+  static void addToRemainder(TM& r, const Interval& term) { r.rem_ += term; }
 };
 
 // ---- construction ----
@@ -656,8 +659,10 @@ void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>*
     // Lagrange term with sin and cos of xi = c0 + B(h) computed once for both functions.
     const Interval sxi = sin(xi), cxi = cos(xi);
     const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
-    if (s != nullptr) *s += detail::trigDerivative(N + 1, 0, sxi, cxi) * hn;
-    if (c != nullptr) *c += detail::trigDerivative(N + 1, 1, sxi, cxi) * hn;
+    // Into the remainders only: the polynomial part stays the truncated series (the same in
+    // every remainder mode), which the objective and the optimiser's coefficients rely on.
+    if (s != nullptr) A::addToRemainder(*s, detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
+    if (c != nullptr) A::addToRemainder(*c, detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
   }
 }
 
