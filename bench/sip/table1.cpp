@@ -95,15 +95,34 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("%-34s %12s %12.3f %11.1fx\n", "grid, 100 instants (no guarantee)", "-", 1e3 * grid, 1.0);
-  for (int depth : {0, 2, 4}) {
+  // The interval method at increasing bisection depth, until it proves as many (row, interval)
+  // pairs within their bounds as the order-10 rigorous Taylor models do.
+  const auto proven = [&](const Evaluation& ev) {
+    int count = 0;
+    for (const auto& enc : ev.enclosures) {
+      for (std::size_t r = 0; r < enc.size(); ++r) {
+        if (enc[r].lower() >= p.rows()[r].lo && enc[r].upper() <= p.rows()[r].hi) ++count;
+      }
+    }
+    return count;
+  };
+  EvaluateOptions tr;
+  tr.threads = threads;
+  const int pairs = p.numIntervals() * static_cast<int>(p.rows().size());
+  const int taylor_proven = proven(evaluate(p, x, tr));
+  std::printf("%-34s %12s %12s %12s   proves %d of %d (row, interval) pairs\n", "taylor order 10, rigorous", "", "", "",
+              taylor_proven, pairs);
+  for (int depth = 0; depth <= 10; depth += 2) {
     EvaluateOptions o;
     o.method = EvaluationMethod::interval;
     o.interval_depth = depth;
     o.threads = threads;
     const double t = timeEvaluate(p, x, o, std::max(1, repeats / 2));
+    const int n = proven(evaluate(p, x, o));
     char name[64];
     std::snprintf(name, sizeof name, "interval, bisection depth %d", depth);
-    std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
+    std::printf("%-34s %12s %12.3f %11.1fx   proves %d of %d\n", name, "-", 1e3 * t, t / grid, n, pairs);
+    if (n >= taylor_proven) break;
   }
   for (int order : {5, 10}) {
     const double t = timeJacobian(p, x, order, std::max(1, repeats / 2));

@@ -208,6 +208,21 @@ case "$case_name" in
     head -1 out/trajectory.csv | grep -q '^t,q:joint1,q:joint2,' || fail "trajectory.csv header"
     ;;
 
+  plan_kick)
+    # The paper's experiment end to end (label e2e: Release only, about 20-60 s on 2 cores):
+    # examples/kick.yaml plans to convergence and every constraint is certified, the held hand
+    # pose and the kicking foot's impact velocity included; the solution re-certifies.
+    run 0 "$sipline" plan "$data/../../../examples/kick.yaml" --out out --threads 2 --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    grep -q '"all_proven": true' out/certificate.json || fail "kick certificate.json is not all_proven"
+    for kind in instant_velocity hold_position hold_rotation torque torque_change friction zmp_x_min; do
+      grep -q "\"kind\": \"$kind\"" out/certificate.json || fail "kick certificate has no $kind entry"
+    done
+    run 0 "$sipline" certify out/solution.json --out "$work/recertified.json" --threads 2
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    ;;
+
   certify_solution)
     need_swing
     run 0 "$sipline" certify "$swing_solution" --out "$work/certificate.json" --threads 2

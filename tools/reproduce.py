@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""Runs every measurement of docs/reproduction.md and writes the tables as Markdown.
+
+Usage: tools/reproduce.py BUILD_DIR OUT_DIR [--threads N] [--quick]
+
+BUILD_DIR holds a Release build with benchmarks (scripts/reproduce.sh makes it). Each plan's wall
+time and peak resident memory are measured on its own process (os.wait4). The results go to
+OUT_DIR/results.md (and are printed); every command's own output is kept next to it.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+
+def run(cmd, log):
+    """Runs cmd, output to log; returns (exit code, wall seconds, peak RSS in MB)."""
+    start = time.monotonic()
+    with open(log, "w") as f:
+        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(p.pid, 0)
+    wall = time.monotonic() - start
+    code = os.waitstatus_to_exitcode(status)
+    return code, wall, usage.ru_maxrss / 1024.0
+
+
+def machine():
+    cpu = "unknown"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    cxx = subprocess.run(["c++", "--version"], capture_output=True, text=True).stdout.splitlines()
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "os": platform.platform(),
+        "compiler": cxx[0] if cxx else "unknown",
+        "load": " ".join(f"{x:.2f}" for x in os.getloadavg()),
+    }
+
+
+def certificate_summary(directory):
+    path = Path(directory) / "certificate.json"
+    if not path.exists():
+        return None
+    c = json.loads(path.read_text())
+    s = c["summary"]
+    bad = [e for e in c["entries"] if e["status"] == "violated"]
+    worst = None
+    for e in bad:
+        finite = [abs(b) for b in e["bounds"] if abs(b) < 1e299]
+        scale = max(finite) if finite and max(finite) > 0 else 1.0
+        rel = -e["margin"] / scale  # violation relative to the bound's magnitude
+        if worst is None or rel > worst[0]:
+            worst = (rel, e)
+    return {"proven": s["proven"], "violated": s["violated"], "undecided": s["undecided"],
+            "violated_rows": sorted({e["constraint"] for e in bad}), "worst": worst}
+
+
+def plan_row(out, name, directory, code, wall, rss):
+    sol_path = Path(directory) / "solution.json"
+    if not sol_path.exists():
+        return f"| {name} | exit {code}, no solution | | | | {wall:.1f} | {rss:.0f} |"
+    sol = json.loads(sol_path.read_text())
+    s = sol["solver"]
+    cert = certificate_summary(directory)
+    cert_text = "–" if cert is None else f"{cert['proven']} / {cert['violated']} / {cert['undecided']}"
+    return (f"| {name} | {sol['status']} | {s['outer_iterations']} / {s['inner_iterations']} | "
+            f"{sol['objective']:.4g} | {sol['duration']:.3f} | {cert_text} | {wall:.1f} | {rss:.0f} |")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("build")
+    ap.add_argument("out")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--quick", action="store_true", help="benchmarks only (no plans)")
+    args = ap.parse_args()
+    build, out = Path(args.build), Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    sipline = str(build / "sip" / "sipline")
+    problem = "examples/kick.yaml"
+    md = []
+    m = machine()
+    md += ["## The machine", "", "| | |", "|---|---|",
+           f"| CPU | {m['cpu']} |", f"| cores | {m['cores']} (plans use --threads {args.threads}) |",
+           f"| OS | {m['os']} |", f"| compiler | {m['compiler']} |",
+           f"| load average at start | {m['load']} |", ""]
+
+    def bench(name, cmd):
+        code, wall, _ = run(cmd, out / f"{name}.txt")
+        text = (out / f"{name}.txt").read_text()
+        md.extend([f"### {name} (exit {code}, {wall:.1f} s)", "", "```", text.rstrip(), "```", ""])
+
+    md += ["## Benchmarks", ""]
+    bench("table1", [str(build / "bench" / "sip" / "sip_table1"), problem, "7", "1"])
+    bench("rnea", [str(build / "bench" / "dynamics" / "dynamics_bench"), "--benchmark_filter=Rnea",
+                   "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"])
+    bench("taylor_tightness", [str(build / "bench" / "taylor" / "taylor_tightness")])
+    bench("bspline_tightness", [str(build / "bench" / "bspline" / "bspline_tightness")])
+
+    if not args.quick:
+        md += ["## Plans (Table II and grid versus certified)", "",
+               "| configuration | status | outer / inner iterations | objective | T [s] | "
+               "certificate proven / violated / undecided | wall [s] | peak RSS [MB] |",
+               "|---|---|---|---|---|---|---|---|"]
+        configs = [
+            ("taylor order 10, rigorous", "kick-10-rigorous", ["--order", "10", "--remainder", "rigorous"]),
+            ("taylor order 5, none", "kick-5-none", ["--order", "5", "--remainder", "none"]),
+            ("grid, 10 instants", "kick-grid-10", ["--method", "grid", "--grid-points", "10"]),
+            ("grid, 20 instants", "kick-grid-20", ["--method", "grid", "--grid-points", "20"]),
+            ("grid, 100 instants", "kick-grid-100", ["--method", "grid", "--grid-points", "100"]),
+        ]
+        details = []
+        for name, sub, opts in configs:
+            d = out / sub
+            cmd = [sipline, "plan", problem, "--out", str(d), "--threads", str(args.threads),
+                   "--progress", "json"] + opts
+            code, wall, rss = run(cmd, out / f"{sub}.log")
+            md.append(plan_row(out, name, d, code, wall, rss))
+            cert = certificate_summary(d)
+            if cert and cert["violated"]:
+                rel, e = cert["worst"]
+                details.append(
+                    f"- {name}: {cert['violated']} (constraint, interval) pairs violated between "
+                    f"samples, rows {', '.join(cert['violated_rows'])}; worst: {e['constraint']} on "
+                    f"interval {e['interval']}, enclosure [{e['enclosure'][0]:.4g}, "
+                    f"{e['enclosure'][1]:.4g}] against bounds [{e['bounds'][0]:.4g}, "
+                    f"{e['bounds'][1]:.4g}] "
+                    f"(margin {e['margin']:.3g}, {100 * rel:.2g} % of the bound; sampled witness "
+                    f"{e.get('witness', {}).get('value', float('nan')):.4g} at t = "
+                    f"{e.get('witness', {}).get('t', float('nan')):.4g} s)")
+        md += [""] + details + [""]
+        if (out / "kick-10-rigorous" / "solution.json").exists():
+            run([sipline, "plot", str(out / "kick-10-rigorous")], out / "plot.log")
+            md += [f"Figures: {out / 'kick-10-rigorous' / 'plots'}", ""]
+    text = "\n".join(md) + "\n"
+    (out / "results.md").write_text(text)
+    sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()
