@@ -28,9 +28,11 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
 endforeach()
 set_tests_properties(sip.cli.plan_swing PROPERTIES FIXTURES_SETUP sip_swing)
 # The kick end to end: Release only (scripts/test.sh leaves label e2e out of the sanitizer run).
-add_test(NAME sip.cli.plan_kick
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" plan_kick $<TARGET_FILE:sipline>
-          "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")
-set_tests_properties(sip.cli.plan_kick PROPERTIES LABELS "sip;e2e" TIMEOUT 900)
+foreach(case plan_kick plan_kick_infeasible)
+  add_test(NAME sip.cli.${case}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
+            "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")
+  set_tests_properties(sip.cli.${case} PROPERTIES LABELS "sip;e2e" TIMEOUT 900)
+endforeach()
 set_tests_properties(sip.cli.certify_solution sip.cli.tampered_solution sip.cli.solution_wrong_size
                      sip.cli.problem_changed PROPERTIES FIXTURES_REQUIRED sip_swing)

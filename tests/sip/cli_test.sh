@@ -223,6 +223,19 @@ case "$case_name" in
     expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
     ;;
 
+  plan_kick_infeasible)
+    # The kick with torque limits at 5 % of the URDF's (below the standing posture's gravity
+    # torques): the infeasible status, the binding torque rows named, exit 3, in bounded time
+    # (the penalty reaches its cap in about ten outer iterations).
+    sed -e "s#\.\./models/#$models/#" -e 's/torque_limits: {scale: 1.0}/torque_limits: {scale: 0.05}/' \
+      "$data/../../../examples/kick.yaml" >kick_weak.yaml
+    grep -q "scale: 0.05" kick_weak.yaml || fail "could not weaken the torque limits"
+    run 3 "$sipline" plan kick_weak.yaml --out out --threads 2 --progress quiet
+    expect_out "^status: infeasible"
+    expect_out "worst: torque\[RLEG_JOINT"
+    grep -q '"status": "infeasible"' out/solution.json || fail "solution.json status"
+    ;;
+
   certify_solution)
     need_swing
     run 0 "$sipline" certify "$swing_solution" --out "$work/certificate.json" --threads 2
