@@ -68,6 +68,16 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   ASSERT_EQ(static_cast<int>(history.size()), r.alm.outer_iterations);
   EXPECT_EQ(r.alm.history.size(), history.size());
   for (std::size_t k = 1; k < history.size(); ++k) EXPECT_GE(history[k].elapsed, history[k - 1].elapsed);
+  // From rest, far from the target posture, some row is violated and the report names it (a
+  // label of the optimiser's rows); the time split is filled in.
+  EXPECT_GT(history.front().max_violation, 0.0);
+  for (const auto& it : history) {
+    if (it.max_violation > 0.0) {
+      EXPECT_FALSE(it.worst.empty()) << "outer " << it.outer;
+    }
+    EXPECT_GE(it.evaluation_seconds, 0.0);
+    EXPECT_GE(it.linear_solver_seconds, 0.0);
+  }
   EXPECT_LE(history.back().max_violation, p.spec().solver.constraint_tolerance);
 
   // Independent checks of the motion: the two postures, at rest at both ends, T in bounds,
@@ -201,4 +211,10 @@ TEST(Plan, OptionsComeFromTheProblemFile) {
 }
 
 }  // namespace
+TEST(Plan, ObjectiveReferenceIsTheTorqueSwingThroughTheEffortLimits) {
+  // planar_swing.yaml: torque_change_squared over both joints, T0 = 1.5 s, URDF efforts 100 and
+  // 50 N m: (100^2 + 50^2) / 1.5 = 8333.3 (N m)^2 / s.
+  EXPECT_NEAR(objectiveReference(dataProblem("planar_swing.yaml")), 12500.0 / 1.5, 1e-9);
+}
+
 }  // namespace sipline::sip
