@@ -65,6 +65,25 @@ def certificate_summary(directory):
             "violated_rows": sorted({e["constraint"] for e in bad}), "worst": worst}
 
 
+def figure_stats(models_path):
+    """Per (order, remainder) of models.json: intervals whose enclosure misses the sampled
+    range, the largest remainder width, the median overestimation (Figs. 1-2)."""
+    m = json.loads(Path(models_path).read_text())
+    rows = []
+    for ms in m.get("models", []):
+        iv = ms["intervals"]
+        missed = [k for k, i in enumerate(iv) if i["enclosure"][0] > i["sampled"][0] or i["enclosure"][1] < i["sampled"][1]]
+        width = max(i["remainder"][1] - i["remainder"][0] for i in iv)
+        over = sorted((i["enclosure"][1] - i["enclosure"][0]) / (i["sampled"][1] - i["sampled"][0]) - 1.0
+                      for i in iv if i["sampled"][1] > i["sampled"][0])
+        med = over[len(over) // 2] if over else float("nan")
+        rows.append(f"| {ms['order']} | {ms['remainder']} | {len(missed)} of {len(iv)} "
+                    f"{'(' + ', '.join(map(str, missed)) + ')' if missed else ''} | {width:.2g} | {med:.2g} |")
+    return [f"Figs. 1-2 row: {m.get('row')}", "",
+            "| order | remainder | intervals whose enclosure misses a sampled value | max width of R | "
+            "median overestimation |", "|---|---|---|---|---|"] + rows + [""]
+
+
 def plan_row(out, name, directory, code, wall, rss):
     sol_path = Path(directory) / "solution.json"
     if not sol_path.exists():
@@ -142,6 +161,9 @@ def main():
         if (out / "kick-10-rigorous" / "solution.json").exists():
             run([sipline, "plot", str(out / "kick-10-rigorous")], out / "plot.log")
             md += [f"Figures: {out / 'kick-10-rigorous' / 'plots'}", ""]
+            models = out / "kick-10-rigorous" / "models.json"
+            if models.exists():
+                md += figure_stats(models)
     text = "\n".join(md) + "\n"
     (out / "results.md").write_text(text)
     sys.stdout.write(text)
