@@ -21,17 +21,6 @@ const char* toString(Status s) {
 
 namespace {
 
-template <class S>
-Workspace<S>& certWorkspace(const Model& model) {
-  thread_local std::unique_ptr<Workspace<S>> ws;
-  thread_local const Model* owner = nullptr;
-  if (!ws || owner != &model) {
-    ws = std::make_unique<Workspace<S>>(model);
-    owner = &model;
-  }
-  return *ws;
-}
-
 struct BoxResult {
   Interval enclosure;
   double margin;
@@ -57,7 +46,7 @@ class IntervalCertifier {
       for (int j = 0; j < n; ++j) in[d][j] = basis.combine(d, spline_.controlPoints(), j);
     }
     Expressions<TM> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], certWorkspace<TM>(p_.model()), &ex);
+    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p_.model()), &ex);
     std::vector<int> pending;
     for (int r : rows) {
       const Row& row = p_.rows()[static_cast<std::size_t>(r)];
@@ -108,7 +97,7 @@ class IntervalCertifier {
     if (cached_t_ != t) {
       VectorX<double> q, v, a, jerk;
       jointState(p_, spline_, duration_, t, &q, &v, &a, &jerk);
-      computeExpressions(p_, q, v, a, jerk, certWorkspace<double>(p_.model()), &cached_);
+      computeExpressions(p_, q, v, a, jerk, threadWorkspace<double>(p_.model()), &cached_);
       cached_t_ = t;
     }
     return cached_.rows[static_cast<std::size_t>(r)];

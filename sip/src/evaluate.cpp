@@ -51,17 +51,6 @@ void jointState(const Problem& problem, const BSpline& spline, double duration, 
 
 namespace {
 
-template <class S>
-Workspace<S>& threadWorkspace(const Model& model) {
-  thread_local std::unique_ptr<Workspace<S>> ws;
-  thread_local const Model* owner = nullptr;
-  if (!ws || owner != &model) {
-    ws = std::make_unique<Workspace<S>>(model);
-    owner = &model;
-  }
-  return *ws;
-}
-
 // Time box [ta, tb] of evaluation interval i.
 Interval intervalTime(const Problem& p, int i, double duration) {
   const auto [ua, ub] = p.intervalParameter(i);

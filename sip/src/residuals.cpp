@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sipline/bspline.hpp"
 #include "sipline/sip/expressions.hpp"
@@ -24,18 +25,6 @@ class LabelledBlock : public ResidualBlock {
  public:
   std::string label(int row) const override = 0;
 };
-
-// Per-thread workspace of scalar type S for one model.
-template <class S>
-Workspace<S>& workspace(const Model& model) {
-  thread_local std::unique_ptr<Workspace<S>> ws;
-  thread_local const Model* owner = nullptr;
-  if (!ws || owner != &model) {
-    ws = std::make_unique<Workspace<S>>(model);
-    owner = &model;
-  }
-  return *ws;
-}
 
 // The scalar type's constant and seeded variable.
 template <class T>
@@ -98,6 +87,29 @@ void scatterJacobian(const std::vector<T>& values, const LocalLayout& layout, co
       }
     }
   }
+}
+
+// evaluate() of a block whose run<T>(params, start, &out) computes its rows in scalar type T:
+// values only in double; with Jacobians, in passes of kJetChunk seeded locals (starting at
+// `start`), values from the first pass. False when a value is not finite (Ceres rejects the step).
+template <class Run>
+bool evaluateInPasses(const Run& run, const LocalLayout& layout, const Problem& p, int rows, double* values,
+                      const std::vector<double*>* jacobians) {
+  if (jacobians == nullptr) {
+    std::vector<double> v;
+    run(&v, 0);
+    std::copy(v.begin(), v.end(), values);
+  } else {
+    std::vector<Jet> v;
+    for (int start = 0; start < layout.size; start += kJetChunk) {
+      run(&v, start);
+      if (start == 0) {
+        for (std::size_t r = 0; r < v.size(); ++r) values[r] = v[r].a;
+      }
+      scatterJacobian(v, layout, p, start, *jacobians);
+    }
+  }
+  return std::all_of(values, values + rows, [](double x) { return std::isfinite(x); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -171,24 +183,9 @@ class IntervalResidual final : public LabelledBlock {
 
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
-    if (jacobians == nullptr) {
-      std::vector<double> v;
-      run<double>(params, 0, &v);
-      std::copy(v.begin(), v.end(), values);
-      return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-    }
-    std::vector<Jet> v;
-    for (int start = 0; start < layout_.size; start += kJetChunk) {
-      run<Jet>(params, start, &v);
-      if (start == 0) {
-        for (std::size_t r = 0; r < v.size(); ++r) values[r] = v[r].a;
-      }
-      scatterJacobian(v, layout_, p_, start, *jacobians);
-    }
-    for (int r = 0; r < numRows(); ++r) {
-      if (!std::isfinite(values[r])) return false;
-    }
-    return true;
+    return evaluateInPasses(
+        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        layout_, p_, numRows(), values, jacobians);
   }
 
  private:
@@ -217,7 +214,7 @@ class IntervalResidual final : public LabelledBlock {
     }
     const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
     std::vector<T> f((nr + no) * (N + 1), constant<T>(0.0));  // node values, row-major by row
-    Workspace<T>& ws = workspace<T>(p_.model());
+    Workspace<T>& ws = threadWorkspace<T>(p_.model());
     Expressions<T> ex;
     std::array<VectorX<T>, 4> in;
     for (auto& x : in) x.resize(n);
@@ -326,21 +323,9 @@ class InstantResidual final : public LabelledBlock {
 
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
-    if (jacobians == nullptr) {
-      std::vector<double> v;
-      run<double>(params, 0, &v);
-      std::copy(v.begin(), v.end(), values);
-      return true;
-    }
-    std::vector<Jet> v;
-    for (int start = 0; start < layout_.size; start += kJetChunk) {
-      run<Jet>(params, start, &v);
-      if (start == 0) {
-        for (std::size_t r = 0; r < v.size(); ++r) values[r] = v[r].a;
-      }
-      scatterJacobian(v, layout_, p_, start, *jacobians);
-    }
-    return true;
+    return evaluateInPasses(
+        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        layout_, p_, numRows(), values, jacobians);
   }
 
   static std::vector<int> blocksAt(const Problem& p, double at) {
@@ -376,7 +361,7 @@ class InstantResidual final : public LabelledBlock {
       }
     }
     for (int j = 0; j < n; ++j) v[j] = v[j] * inv_t;
-    Data<T>& data = workspace<T>(p_.model()).plain;
+    Data<T>& data = threadWorkspace<T>(p_.model()).plain;
     forwardKinematics(p_.model(), data, q, v);
     out->assign(rows_.size(), constant<T>(0.0));
     for (std::size_t r = 0; r < rows_.size(); ++r) {
@@ -425,21 +410,9 @@ class GridResidual final : public LabelledBlock {
   }
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
-    if (jacobians == nullptr) {
-      std::vector<double> v;
-      run<double>(params, 0, &v);
-      std::copy(v.begin(), v.end(), values);
-      return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-    }
-    std::vector<Jet> v;
-    for (int start = 0; start < layout_.size; start += kJetChunk) {
-      run<Jet>(params, start, &v);
-      if (start == 0) {
-        for (std::size_t r = 0; r < v.size(); ++r) values[r] = v[r].a;
-      }
-      scatterJacobian(v, layout_, p_, start, *jacobians);
-    }
-    return true;
+    return evaluateInPasses(
+        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        layout_, p_, numRows(), values, jacobians);
   }
 
  private:
@@ -468,7 +441,7 @@ class GridResidual final : public LabelledBlock {
       for (int j = 0; j < n; ++j) in[d][j] = in[d][j] * s;
     }
     Expressions<T> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], workspace<T>(p_.model()), &ex);
+    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<T>(p_.model()), &ex);
     out->assign(static_cast<std::size_t>(numRows()), constant<T>(0.0));
     for (std::size_t e = 0; e < entries_.size(); ++e) {
       const Row& row = p_.rows()[static_cast<std::size_t>(entries_[e].row)];
