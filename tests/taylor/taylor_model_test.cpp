@@ -727,6 +727,23 @@ TEST(TaylorModel, SinCosTogether) {
   EXPECT_EQ(c.remainder(), cos(x).remainder());
 }
 
+TEST(TaylorModel, NegativePowerNeedsOnlyTheBaseAwayFromZero) {
+  // x = 1 + 0.9 s on s in [-1, 1] (x in [0.1, 1.9]): x^3's cheap enclosure reaches 0 (1 minus the
+  // sum of |coefficients| of (1 + 0.9 s)^3 is negative), x's does not. x^-3 = (1/x)^3 exists and
+  // encloses the true values (200-bit MPFR).
+  const auto x = Rigorous10::identity(Interval(-1.0, 1.0)) * 0.9 + 1.0;
+  EXPECT_TRUE(containsZero(pow(x, 3).bound()));
+  const Rigorous10 y = pow(x, -3);
+  for (int k = 0; k <= 200; ++k) {
+    const double t = -1.0 + k / 100.0;
+    const Mp exact = pow(1.0 + Mp(0.9) * Mp(t), -3);
+    EXPECT_TRUE(inside(y.evaluate(t), exact)) << "t = " << t << ": " << toString(exact);
+  }
+  // The same through an int at its most negative: no overflow of -n (x = 1 exactly: 1^n = 1).
+  const auto one = Rigorous5::identity(Interval(0.0, 1.0)) * 0.0 + 1.0;
+  EXPECT_TRUE(contains(pow(one, std::numeric_limits<int>::min()).bound(), 1.0));
+}
+
 TEST(TaylorModel, InverseFactorialEnclosesOneOverKFactorial) {
   Mp f(1.0);
   for (int k = 0; k <= 64; ++k) {

@@ -513,15 +513,21 @@ TaylorModel<N, M> square(const TaylorModel<N, M>& x) {
 
 template <int N, RemainderMode M>
 TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n) {
-  if (n < 0) return inv(pow(x, -n));
-  TaylorModel<N, M> result(1.0), base = x;
-  result += 0.0 * x;  // takes x's domain
-  while (n > 0) {
-    if (n & 1) result *= base;
-    n >>= 1;
-    if (n > 0) base *= base;
-  }
-  return result;
+  // x^n by squaring, for the magnitude m = |n| (unsigned: n = INT_MIN has no int negation).
+  const auto power = [](const TaylorModel<N, M>& y, unsigned m) {
+    TaylorModel<N, M> result(1.0), base = y;
+    result += 0.0 * y;  // takes y's domain
+    while (m > 0) {
+      if (m & 1u) result *= base;
+      m >>= 1;
+      if (m > 0) base *= base;
+    }
+    return result;
+  };
+  // x^-m = (1/x)^m: inverting first needs only x's range to avoid 0 (the enclosure of x^m is
+  // wider and can reach 0 where x's does not).
+  if (n < 0) return power(inv(x), 0u - static_cast<unsigned>(n));
+  return power(x, static_cast<unsigned>(n));
 }
 
 // 1/(c0 + h) = sum_k (-1)^k h^k / c0^(k+1);  remainder (-h)^(N+1) / (c0^(N+1) (c0 + h)).
