@@ -5,6 +5,7 @@
 #   tools_plot                 sipline plot writes every figure, each a non-empty PNG
 #   tools_plot_partial         only trajectory.csv: the figures that need the rest are skipped
 #   tools_plot_no_trajectory   a directory without trajectory.csv: non-zero exit, clear message
+#   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(args -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/kick_short.yaml
@@ -16,3 +17,9 @@ foreach(case plan plot plot_partial plot_no_trajectory)
 endforeach()
 set_tests_properties(tools_plan PROPERTIES FIXTURES_SETUP tools_plan_output)
 set_tests_properties(tools_plot tools_plot_partial PROPERTIES FIXTURES_REQUIRED tools_plan_output)
+# tools/reproduce.py (scripts/reproduce.sh): its tables against the files they summarise.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tools_reproduce_tables
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py ${PROJECT_SOURCE_DIR}/tools
+                 ${work}/plan)
+set_tests_properties(tools_reproduce_tables PROPERTIES LABELS tools FIXTURES_REQUIRED tools_plan_output)
