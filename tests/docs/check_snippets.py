@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Checks that the examples of docs/api.md are the compiled ones.
+"""Checks that the examples of docs/api.md (and README.md) are the compiled ones.
 
-Usage: check_snippets.py docs/api.md tests/docs
+Usage: check_snippets.py docs/api.md tests/docs [MORE.md ...]
 Every `// [example-begin NAME]` ... `// [example-end]` region of tests/docs/*.cpp must appear in
-api.md as the fenced code block that follows the line `<!-- example: NAME -->`, character for
-character, and every such marker must name a region. Exit 0 when all match, 1 otherwise.
+one of the Markdown files as the fenced code block that follows the line
+`<!-- example: NAME -->`, character for character, and every such marker must name a region.
+Exit 0 when all match, 1 otherwise.
 """
 
 import glob
@@ -40,26 +41,29 @@ def blocks(markdown):
 
 
 def main(argv):
-    if len(argv) != 2:
+    if len(argv) < 2:
         sys.stderr.write(__doc__)
         return 2
-    code, docs = regions(argv[1]), blocks(argv[0])
+    code, docs = regions(argv[1]), {}
+    for md in [argv[0]] + argv[2:]:
+        docs.update(blocks(md))
+    where = " or ".join([argv[0]] + argv[2:])
     bad = 0
     for name, (text, path) in code.items():
         if name not in docs:
             print("%s: example '%s' is not in %s (expected '<!-- example: %s -->' before its code block)"
-                  % (path, name, argv[0], name))
+                  % (path, name, where, name))
             bad += 1
         elif docs[name] != text:
             a, b = text.splitlines(), docs[name].splitlines()
             line = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
             print("%s: example '%s' differs from %s at line %d of the example:\n  code: %r\n  docs: %r"
-                  % (path, name, argv[0], line + 1, a[line] if line < len(a) else "<end>",
+                  % (path, name, where, line + 1, a[line] if line < len(a) else "<end>",
                      b[line] if line < len(b) else "<end>"))
             bad += 1
     for name in docs:
         if name not in code:
-            print("%s: example '%s' has no compiled source in %s" % (argv[0], name, argv[1]))
+            print("%s: example '%s' has no compiled source in %s" % (where, name, argv[1]))
             bad += 1
     print("%d examples checked, %d differ" % (len(code), bad))
     return 1 if bad else 0
