@@ -27,7 +27,8 @@ inline constexpr int kJetChunk = 32;
 
 // Remainder enclosures per interval and row (including the Bernstein conversion error), plus a
 // relative safety margin on the limits; refreshed by the solver before each outer iteration.
-// Also carries the objective's scale, so a solve can run in phases (feasibility first).
+// Also carries the objective's scale (plan() sets 1 / objectiveReference()), shared by the
+// blocks of one solve.
 struct Tightening {
   std::vector<std::vector<Interval>> remainder;  // [interval][row]; empty: none
   double safety = 0.0;                           // fraction of |limit| kept free
