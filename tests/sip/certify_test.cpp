@@ -21,17 +21,7 @@ namespace {
 using test::dataProblem;
 using test::kDenseSamples;
 
-// The same hand-made motion as in evaluate_test.cpp: the kicking leg folds (the foot rises,
-// flat), the left arm and the head move; support leg, chest and right arm still.
-Eigen::VectorXd feasibleKick(const Problem& p) {
-  return test::bumpMotion(p,
-                          {{"LLEG_JOINT2", -0.2},
-                           {"LLEG_JOINT3", 0.4},
-                           {"LLEG_JOINT4", -0.2},
-                           {"LARM_JOINT0", -0.3},
-                           {"HEAD_JOINT0", 0.2}},
-                          1.6);
-}
+using test::feasibleKick;
 
 const CertificateEntry* findEntry(const Certificate& c, const std::string& name, int interval = -1) {
   for (const auto& e : c.entries) {

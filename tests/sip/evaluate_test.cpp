@@ -24,19 +24,7 @@ namespace {
 using test::dataProblem;
 using test::kDenseSamples;
 
-// The hand-made feasible kick motion: the kicking (left) leg folds by 0.2 rad at the hip and
-// ankle, 0.4 at the knee (the foot rises, stays flat), the left arm swings forward and the head
-// turns, all as one bump that peaks at T / 2; the support leg, chest and right arm stay still,
-// so the right hand's pose is held exactly.
-Eigen::VectorXd feasibleKick(const Problem& p) {
-  return test::bumpMotion(p,
-                          {{"LLEG_JOINT2", -0.2},
-                           {"LLEG_JOINT3", 0.4},
-                           {"LLEG_JOINT4", -0.2},
-                           {"LARM_JOINT0", -0.3},
-                           {"HEAD_JOINT0", 0.2}},
-                          1.6);
-}
+using test::feasibleKick;
 
 // A motion of every joint (not feasible: the hand moves), to exercise every row's dynamics.
 Eigen::VectorXd wobblyKick(const Problem& p) { return test::wobbleMotion(p, 0.05, 1.3, 7u); }
@@ -322,16 +310,7 @@ TEST_F(KickEvaluation, ObjectiveIsTheIntegralOfTheSquaredTorqueChange) {
   // an independent quadrature of what the taylor method integrates exactly from its polynomials.
   const Eigen::VectorXd x = wobblyKick(problem());
   ASSERT_EQ(problem().spec().objective.type, ObjectiveType::torque_change_squared);
-  test::Sampler s(problem(), x);
-  const int n = 2 * (kDenseSamples / 2);  // even number of panels
-  double simpson = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const auto& ex = s.at(s.duration * k / n);
-    double f = 0.0;
-    for (double e : ex.objective) f += e * e;
-    simpson += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
-  }
-  simpson *= s.duration / n / 3.0 * problem().spec().objective.weight;
+  const double simpson = test::simpsonObjective(problem(), x);
   ASSERT_GT(simpson, 0.0);
   EvaluateOptions o;
   o.order = 10;
@@ -340,7 +319,7 @@ TEST_F(KickEvaluation, ObjectiveIsTheIntegralOfTheSquaredTorqueChange) {
   EXPECT_NEAR(objectiveValue(problem(), x, 10), simpson, 1e-6 * simpson);
   // The grid method's trapezoid rule on the same instants converges to it too.
   o.method = EvaluationMethod::grid;
-  o.grid_points = n + 1;
+  o.grid_points = test::kSimpsonPanels + 1;
   EXPECT_NEAR(evaluate(problem(), x, o).objective, simpson, 1e-4 * simpson);
 }
 

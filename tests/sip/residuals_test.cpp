@@ -336,16 +336,7 @@ TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
           if (block->kind(r) == RowKind::objective) sum += 0.5 * v[r] * v[r];
         }
       }
-      test::Sampler s(p, x);
-      const int n = 2 * (test::kDenseSamples / 2);
-      double simpson = 0.0;
-      for (int k = 0; k <= n; ++k) {
-        const auto& ex = s.at(s.duration * k / n);
-        double f = 0.0;
-        for (double e : ex.objective) f += e * e;
-        simpson += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
-      }
-      simpson *= s.duration / n / 3.0 * p.spec().objective.weight;
+      const double simpson = test::simpsonObjective(p, x);
       EXPECT_NEAR(sum, simpson, (order == 10 ? 1e-6 : 1e-2) * simpson) << "order " << order;
       // ... and evaluate() reports the same integral, up to the order's truncation.
       EvaluateOptions eo;

@@ -100,6 +100,37 @@ struct Sampler {
   Expressions<double> ex;
 };
 
+// Panels of simpsonObjective (even), on kSimpsonPanels + 1 instants.
+inline constexpr int kSimpsonPanels = 2 * (kDenseSamples / 2);
+// The objective integral at x by composite Simpson on dense double samples of its integrand
+// (an independent quadrature of what the taylor method integrates exactly), times its weight.
+inline double simpsonObjective(const Problem& p, const Eigen::VectorXd& x) {
+  Sampler s(p, x);
+  const int n = kSimpsonPanels;
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const auto& ex = s.at(s.duration * k / n);
+    double f = 0.0;
+    for (double e : ex.objective) f += e * e;
+    sum += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
+  }
+  return sum * s.duration / n / 3.0 * p.spec().objective.weight;
+}
+
+// The hand-made feasible kick motion of the evaluate and certify tests: the kicking (left) leg
+// folds by 0.2 rad at the hip and ankle, 0.4 at the knee (the foot rises, stays flat), the left
+// arm swings forward and the head turns, all as one bump that peaks at T / 2; the support leg,
+// chest and right arm stay still, so the right hand's pose is held exactly.
+inline Eigen::VectorXd feasibleKick(const Problem& p) {
+  return bumpMotion(p,
+                    {{"LLEG_JOINT2", -0.2},
+                     {"LLEG_JOINT3", 0.4},
+                     {"LLEG_JOINT4", -0.2},
+                     {"LARM_JOINT0", -0.3},
+                     {"HEAD_JOINT0", 0.2}},
+                    1.6);
+}
+
 // The evaluation intervals whose closed time box [ua T, ub T] contains t (one, or two at a
 // boundary).
 inline std::vector<int> intervalsAt(const Problem& p, double t, double duration) {
