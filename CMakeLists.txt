@@ -33,6 +33,12 @@ foreach(layer taylor bspline dynamics sip)
   endif()
 endforeach()
 
+# The browser viewer's page (viewer/: npm ci + esbuild), which `sipline view` fills with a plan.
+option(SIPLINE_BUILD_VIEWER "Bundle the browser viewer page (needs node and npm)" ON)
+if(SIPLINE_BUILD_VIEWER AND NOT SIPLINE_SANITIZE AND TARGET sipline)
+  add_subdirectory(viewer)
+endif()
+
 sipline_install_package()
 
 if(SIPLINE_BUILD_TESTS)

@@ -8,6 +8,7 @@ packages=(
   libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev   # sip: solver, problem files, CLI
   libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks
   python3-matplotlib                    # plots
+  nodejs npm chromium                   # viewer: bundle the page (npm ci + esbuild), test it headless
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,8 +12,9 @@ sipline_add_layer(NAME sip
   FIND_DEPS "find_dependency(Ceres)" "find_dependency(yaml-cpp)" "find_dependency(nlohmann_json 3)")
 target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
-add_executable(sipline tools/sipline_main.cpp)
+add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp)
 target_compile_options(sipline PRIVATE ${SIPLINE_WARNINGS})
-target_compile_definitions(sipline PRIVATE SIPLINE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+target_compile_definitions(sipline PRIVATE SIPLINE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
+                                           SIPLINE_VIEWER_BUNDLE="${PROJECT_BINARY_DIR}/viewer/sipline-view.html")
 target_link_libraries(sipline PRIVATE sipline::sip nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sipline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

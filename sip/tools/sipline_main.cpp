@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sipline/sip.hpp"
+#include "view_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace sipline::sip;
@@ -257,6 +258,17 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")->required()->check(CLI::ExistingDirectory);
   plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
 
+  ViewOptions view;
+  auto* view_cmd = app.add_subcommand(
+      "view", "write DIR/view.html: the motion in 3D and every row with its certified enclosures");
+  view_cmd->add_option("dir", view.dir, "output directory of 'sipline plan'")->required();
+  view_cmd->add_option("--out", view.out, "page to write (default: DIR/view.html)");
+  view_cmd->add_option("--problem", view.problem,
+                       "problem file (default: the one named in the solution)");
+  view_cmd->add_option("--samples", view.samples, "instants in [0, T]")->capture_default_str();
+  view_cmd->add_option("--bundle", view.bundle,
+                       "viewer page template (default: the built or installed one)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -269,6 +281,10 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return evaluateCommand(problem, method, order, remainder, solution, grid_points, depth, threads, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);
+    if (*view_cmd) {
+      std::printf("wrote %s\n", writeView(view).c_str());
+      return 0;
+    }
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sipline: error: %s\n", e.what());
     return kExitInput;

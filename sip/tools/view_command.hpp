@@ -1,0 +1,31 @@
+// `sipline view DIR`: one self-contained HTML page of a plan (the robot in 3D over [0, T], every
+// constraint row over time with its certified enclosures, the ZMP in the support polygon).
+//
+// The page is the built viewer bundle (viewer/, bundled by esbuild) with the plan's data embedded
+// as JSON: dense samples of q, every frame's placement, every row's value, its bounds and the
+// certificate's entries, all computed here from the public API (nothing is recomputed in the
+// page beyond interpolation for display). Mesh files of the URDF that exist are embedded too.
+#pragma once
+
+#include <string>
+
+namespace sipline::sip {
+
+struct ViewOptions {
+  std::string dir;      // output directory of `sipline plan` (solution.json, certificate.json)
+  std::string out;      // page to write (default DIR/view.html)
+  std::string problem;  // problem file replacing the one named in solution.json (moved checkout)
+  std::string bundle;   // the viewer's page template (default: the built or installed bundle)
+  int samples = 301;    // instants in [0, T] (>= 2)
+};
+
+// Writes the page and returns its path. Throws std::invalid_argument naming the file: a missing
+// solution.json or certificate.json, malformed JSON, a certificate or solution whose problem
+// hash differs from the problem's, a missing bundle.
+std::string writeView(const ViewOptions& options);
+
+// The bundle template used when ViewOptions::bundle is empty: $SIPLINE_VIEWER_BUNDLE, else the
+// installed share/sipline/viewer/sipline-view.html beside the executable, else the build tree's.
+std::string defaultViewerBundle();
+
+}  // namespace sipline::sip
