@@ -8,12 +8,14 @@ packages=(
   libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev   # sip: solver, problem files, CLI
   libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks
   python3-matplotlib                    # plots
-  nodejs npm chromium                   # viewer: bundle the page (npm ci + esbuild), test it headless
+  nodejs chromium                       # viewer: bundle the page (npm ci + esbuild), test it headless
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm: Debian's package, unless the installed nodejs brings its own (NodeSource's does).
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi
