@@ -48,3 +48,5 @@ endif()
 if(SIPLINE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# Python bindings (python/, option SIPLINE_PYTHON): after the tests, so pytest registers in ctest.
+include(python/SiplinePython.cmake)

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks
   python3-matplotlib                    # plots
   nodejs chromium                       # viewer: bundle the page (npm ci + esbuild), test it headless
+  pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-mpmath python3-distributed  # Python module, its tests, sweeps
 )
 missing=()
 for p in "${packages[@]}"; do

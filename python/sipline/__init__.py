@@ -1,0 +1,75 @@
+"""sipline: robot motions whose constraints are guaranteed at every instant.
+
+Numerics (rigorous, every rounding accounted for):
+    Interval, TaylorModel.identity / constant / type, sin, cos, exp, log, sqrt, inv, square, pow,
+    bound, bernstein_bound; the classes TaylorModel5, TaylorModel10 (rigorous remainder) and
+    TaylorModel{5,10}Truncation, TaylorModel{5,10}None.
+Dynamics (numpy in and out, a leading batch axis allowed):
+    Model.from_urdf, rnea, rnea_derivative, frame_placement, frame_velocity, frame_acceleration,
+    center_of_mass.
+Planning:
+    Problem.load, plan, certify, evaluate, write_solution, write_certificate, write_trajectory,
+    read_solution.
+
+Bad input raises ValueError with the C++ library's message (file, line, key / link, joint);
+wrong argument types raise TypeError. See docs/python.md.
+"""
+
+from ._sipline import *  # noqa: F401,F403
+from ._sipline import (Interval, TaylorModel5, TaylorModel5None, TaylorModel5Truncation,
+                       TaylorModel10, TaylorModel10None, TaylorModel10Truncation)
+
+_MODELS = {
+    (5, "rigorous"): TaylorModel5,
+    (10, "rigorous"): TaylorModel10,
+    (5, "truncation"): TaylorModel5Truncation,
+    (10, "truncation"): TaylorModel10Truncation,
+    (5, "none"): TaylorModel5None,
+    (10, "none"): TaylorModel10None,
+}
+
+
+def _domain(domain):
+    if isinstance(domain, Interval):
+        return domain
+    lo, hi = domain
+    return Interval(float(lo), float(hi))
+
+
+class TaylorModel:
+    """Factory of the Taylor-model classes by order (5 or 10) and remainder mode.
+
+    mode 'rigorous' (default): the remainder bounds truncation and every rounding error, so an
+    enclosure is a proof; 'truncation': truncation only; 'none': the polynomial alone (fast,
+    no guarantee). Domains are Intervals or (t0, t1) pairs.
+    """
+
+    def __init__(self):
+        raise TypeError("TaylorModel is a factory: use TaylorModel.identity(domain, order, mode), "
+                        "TaylorModel.constant(...) or TaylorModel.type(order, mode)")
+
+    @staticmethod
+    def type(order=10, mode="rigorous"):
+        """The class of the models of this order and mode."""
+        try:
+            return _MODELS[(order, mode)]
+        except (KeyError, TypeError):
+            raise ValueError("TaylorModel: order must be 5 or 10 and mode one of rigorous, "
+                             f"truncation, none; got order={order!r}, mode={mode!r}") from None
+
+    @staticmethod
+    def identity(domain, order=10, mode="rigorous"):
+        """t itself on the domain [t0, t1]."""
+        return TaylorModel.type(order, mode).identity(_domain(domain))
+
+    @staticmethod
+    def constant(value, domain, order=10, mode="rigorous"):
+        """The constant `value` on the domain [t0, t1]."""
+        return TaylorModel.type(order, mode).constant(value, _domain(domain))
+
+    @staticmethod
+    def from_coefficients(coefficients, remainder, domain, order=10, mode="rigorous"):
+        """From coefficients in s = (t - c) / r (order + 1 of them), a remainder, a domain."""
+        if not isinstance(remainder, Interval):
+            remainder = Interval(*remainder) if hasattr(remainder, "__len__") else Interval(remainder)
+        return TaylorModel.type(order, mode)(coefficients, remainder, _domain(domain))

@@ -1,0 +1,39 @@
+// The sipline Python module: one binding function per layer (each in its own translation unit,
+// so that the template instantiations of a layer compile once) and the numpy helpers they share.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+#include <string>
+
+namespace sipline::python {
+
+namespace py = pybind11;
+
+void bindTaylor(py::module_& m);
+void bindDynamics(py::module_& m);
+void bindSip(py::module_& m);
+
+// A float64 array of shape (n,) or (k, n) as rows of a row-major matrix, checked: the shape
+// (ValueError "where: name must have shape (n,) or (k, n) with n = ..., got (...)") and every
+// entry finite (ValueError naming the entry). `batched` tells which shape came in.
+struct Rows {
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values;
+  bool batched = false;
+};
+Rows toRows(const py::handle& array, const char* where, const char* name, Eigen::Index n);
+
+// A finite float64 vector of length n (n < 0: any length), else ValueError naming the argument.
+Eigen::VectorXd toVector(const py::handle& array, const char* where, const char* name,
+                         Eigen::Index n = -1);
+// A finite float64 matrix (rows x cols, -1: any), else ValueError naming the argument.
+Eigen::MatrixXd toMatrix(const py::handle& array, const char* where, const char* name,
+                         Eigen::Index rows = -1, Eigen::Index cols = -1);
+
+// A fresh numpy array holding a copy of v / m.
+py::array_t<double> toNumpy(const Eigen::VectorXd& v);
+py::array_t<double> toNumpy(const Eigen::MatrixXd& m);
+
+}  // namespace sipline::python

@@ -1,0 +1,325 @@
+// Python bindings of the dynamics layer on doubles: Model.from_urdf, rnea (torques and the
+// ground wrench on the root), its time derivative, frame kinematics and the centre of mass. Joint
+// vectors are numpy arrays of shape (nv,), or (k, nv) for k configurations at once (the result
+// then gains the leading k axis); every entry must be finite.
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <sipline/dynamics.hpp>
+
+#include "bindings.hpp"
+
+namespace sipline::python {
+
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+const char* typeName(JointType t) { return t == JointType::revolute ? "revolute" : "prismatic"; }
+
+// A frame given by name or index, as its index (ValueError naming what is wrong).
+int frameOf(const Model& model, const py::handle& frame, const char* where) {
+  if (py::isinstance<py::str>(frame)) return model.frameIndex(frame.cast<std::string>());
+  if (py::isinstance<py::int_>(frame) && !py::isinstance<py::bool_>(frame)) {
+    const long f = frame.cast<long>();
+    if (f < 0 || f >= model.numFrames()) {
+      throw py::value_error(std::string(where) + ": frame index " + std::to_string(f) +
+                            " out of range [0, " + std::to_string(model.numFrames()) + ")");
+    }
+    return static_cast<int>(f);
+  }
+  throw py::type_error(std::string(where) + ": frame must be a frame (link) name or an index");
+}
+
+// Checked joint-space inputs with a common batch size.
+struct JointInputs {
+  std::vector<Rows> rows;
+  Eigen::Index count = 1;
+  bool batched = false;
+};
+JointInputs jointInputs(const Model& model, const char* where,
+                        std::initializer_list<std::pair<const char*, py::handle>> args) {
+  JointInputs in;
+  for (const auto& [name, h] : args) {
+    in.rows.push_back(toRows(h, where, name, model.nv()));
+    const Rows& r = in.rows.back();
+    if (r.batched) {
+      if (in.batched && r.values.rows() != in.count) {
+        throw py::value_error(std::string(where) + ": " + name + " has " +
+                              std::to_string(r.values.rows()) + " rows, the arguments before it " +
+                              std::to_string(in.count));
+      }
+      in.batched = true;
+      in.count = r.values.rows();
+    }
+  }
+  return in;
+}
+// Row i of input k (a single vector serves every row of a batch).
+Eigen::VectorXd row(const JointInputs& in, std::size_t k, Eigen::Index i) {
+  const Rows& r = in.rows[k];
+  return r.values.row(r.batched ? i : 0).transpose();
+}
+
+// Stacks per-row results of length n into (n,) or (count, n).
+py::array_t<double> stack(const std::vector<Eigen::VectorXd>& v, bool batched) {
+  if (!batched) return toNumpy(v.front());
+  const Eigen::Index n = v.empty() ? 0 : v.front().size();
+  py::array_t<double> out({static_cast<Eigen::Index>(v.size()), n});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) w(static_cast<py::ssize_t>(i), j) = v[i][j];
+  }
+  return out;
+}
+
+py::dict jointDict(const Joint& j) {
+  py::dict d;
+  d["name"] = j.name;
+  d["type"] = typeName(j.type);
+  d["continuous"] = j.continuous;
+  d["reversed"] = j.reversed;
+  d["parent_body"] = j.parent_body;
+  d["body"] = j.body;
+  d["axis"] = toNumpy(Eigen::VectorXd(j.urdf_axis));
+  d["lower"] = j.limits.lower;
+  d["upper"] = j.limits.upper;
+  d["velocity"] = j.limits.velocity;
+  d["effort"] = j.limits.effort;
+  return d;
+}
+
+py::dict bodyDict(const Body& b) {
+  py::dict d;
+  d["name"] = b.name;
+  d["parent"] = b.parent;
+  d["joint"] = b.joint;
+  d["mass"] = b.inertia.mass;
+  d["com"] = toNumpy(Eigen::VectorXd(b.inertia.com));
+  d["inertia"] = toNumpy(Eigen::MatrixXd(b.inertia.rotational));
+  d["links"] = b.links;
+  return d;
+}
+
+}  // namespace
+
+void bindDynamics(py::module_& m) {
+  py::class_<Model, std::shared_ptr<Model>> c(
+      m, "Model",
+      "A kinematic tree read from a URDF, rooted at any link (the support link). Joint order: "
+      "depth-first from the root, see joint_names.");
+  c.def_static(
+       "from_urdf",
+       [](const std::string& urdf, const std::string& root_link) {
+         return std::make_shared<Model>(Model::fromUrdf(urdf, root_link));
+       },
+       py::arg("urdf"), py::arg("root_link") = "",
+       "From a URDF file path or XML text, re-rooted at root_link (empty: the URDF's root). "
+       "Bad input: ValueError naming the file and the link or joint.")
+      .def_property_readonly("nq", &Model::nq)
+      .def_property_readonly("nv", &Model::nv)
+      .def_property_readonly("num_joints", &Model::numJoints)
+      .def_property_readonly("num_bodies", &Model::numBodies)
+      .def_property_readonly("num_frames", &Model::numFrames)
+      .def_property_readonly("name", &Model::name)
+      .def_property_readonly("root_link", &Model::rootLink)
+      .def_property_readonly("source", &Model::source)
+      .def_property_readonly("total_mass", &Model::totalMass, "[kg]")
+      .def_property_readonly("joint_names", &Model::jointNames)
+      .def_property_readonly("frame_names",
+                             [](const Model& model) {
+                               std::vector<std::string> names;
+                               for (const Frame& f : model.frames()) names.push_back(f.name);
+                               return names;
+                             })
+      .def_property_readonly(
+          "joints",
+          [](const Model& model) {
+            py::list l;
+            for (const Joint& j : model.joints()) l.append(jointDict(j));
+            return l;
+          },
+          "One dict per joint: name, type, limits, axis, reversed, bodies.")
+      .def_property_readonly("bodies",
+                             [](const Model& model) {
+                               py::list l;
+                               for (const Body& b : model.bodies()) l.append(bodyDict(b));
+                               return l;
+                             })
+      .def("joint_index", &Model::jointIndex, py::arg("name"))
+      .def("frame_index", &Model::frameIndex, py::arg("name"))
+      .def("has_joint", &Model::hasJoint, py::arg("name"))
+      .def("has_frame", &Model::hasFrame, py::arg("name"))
+      .def_property_readonly(
+          "lower_position_limits",
+          [](const Model& model) { return toNumpy(model.lowerPositionLimits()); })
+      .def_property_readonly(
+          "upper_position_limits",
+          [](const Model& model) { return toNumpy(model.upperPositionLimits()); })
+      .def_property_readonly("velocity_limits",
+                             [](const Model& model) { return toNumpy(model.velocityLimits()); })
+      .def_property_readonly("effort_limits",
+                             [](const Model& model) { return toNumpy(model.effortLimits()); })
+      .def_property(
+          "gravity", [](const Model& model) { return toNumpy(Eigen::VectorXd(model.gravity())); },
+          [](Model& model, const py::handle& g) {
+            model.setGravity(toVector(g, "Model.gravity", "gravity", 3));
+          },
+          "Gravity acceleration in the root frame [m/s^2], shape (3,).")
+      .def("__repr__", [](const Model& model) {
+        return "<sipline.Model '" + model.name() + "' rooted at '" + model.rootLink() + "', " +
+               std::to_string(model.nv()) + " joints, " + std::to_string(model.totalMass()) +
+               " kg>";
+      });
+
+  m.def(
+      "rnea",
+      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+         bool return_wrench) -> py::object {
+        const JointInputs in = jointInputs(model, "rnea", {{"q", q}, {"v", v}, {"a", a}});
+        std::vector<Eigen::VectorXd> tau(in.count), wrench(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            rnea(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i));
+            tau[i] = data.tau;
+            wrench[i].resize(6);
+            wrench[i] << data.root_wrench.linear, data.root_wrench.angular;
+          }
+        }
+        if (!return_wrench) return stack(tau, in.batched);
+        return py::make_tuple(stack(tau, in.batched), stack(wrench, in.batched));
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("return_wrench") = false,
+      "Joint torques [N m or N] for positions q, velocities v, accelerations a (shape (nv,) or "
+      "(k, nv)). With return_wrench, also the wrench the ground exerts on the root body, "
+      "[force (N), moment (N m) about the root origin] in root axes, shape (6,) or (k, 6).");
+
+  m.def(
+      "rnea_derivative",
+      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+         const py::handle& jerk) {
+        const JointInputs in =
+            jointInputs(model, "rnea_derivative", {{"q", q}, {"v", v}, {"a", a}, {"jerk", jerk}});
+        std::vector<Eigen::VectorXd> tau(in.count), tau_dot(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<Dual<double>> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            const auto r = rneaDerivative(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i),
+                                          row(in, 3, i));
+            tau[i] = r.tau;
+            tau_dot[i] = r.tau_dot;
+          }
+        }
+        return py::make_tuple(stack(tau, in.batched), stack(tau_dot, in.batched));
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("jerk"),
+      "(tau, dtau/dt) along a trajectory with q' = v, q'' = a, q''' = jerk.");
+
+  m.def(
+      "frame_placement",
+      [](const Model& model, const py::handle& q, const py::handle& frame) {
+        const int f = frameOf(model, frame, "frame_placement");
+        const JointInputs in = jointInputs(model, "frame_placement", {{"q", q}});
+        RowMatrix rot(in.count, 9);
+        RowMatrix pos(in.count, 3);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            forwardKinematics(model, data, row(in, 0, i));
+            const Placement<double> p = framePlacement(model, data, f);
+            for (int r = 0; r < 3; ++r) {
+              for (int k = 0; k < 3; ++k) rot(i, 3 * r + k) = p.rotation(r, k);
+            }
+            pos.row(i) = p.translation.transpose();
+          }
+        }
+        py::array_t<double> R =
+            in.batched ? py::array_t<double>({in.count, Eigen::Index{3}, Eigen::Index{3}})
+                       : py::array_t<double>({Eigen::Index{3}, Eigen::Index{3}});
+        py::array_t<double> t =
+            in.batched ? py::array_t<double>({in.count, Eigen::Index{3}}) : py::array_t<double>(3);
+        std::copy(rot.data(), rot.data() + rot.size(), R.mutable_data());
+        std::copy(pos.data(), pos.data() + pos.size(), t.mutable_data());
+        return py::make_tuple(R, t);
+      },
+      py::arg("model"), py::arg("q"), py::arg("frame"),
+      "(R, p): rotation (3, 3) whose columns are the frame's axes and origin (3,) [m] of a frame "
+      "(name or index) in the root frame; batched q gives (k, 3, 3) and (k, 3).");
+
+  m.def(
+      "frame_velocity",
+      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& frame) {
+        const int f = frameOf(model, frame, "frame_velocity");
+        const JointInputs in = jointInputs(model, "frame_velocity", {{"q", q}, {"v", v}});
+        std::vector<Eigen::VectorXd> out(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            forwardKinematics(model, data, row(in, 0, i), row(in, 1, i));
+            const Motion<double> mo = frameVelocity(model, data, f);
+            out[i].resize(6);
+            out[i] << mo.angular, mo.linear;
+          }
+        }
+        return stack(out, in.batched);
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("frame"),
+      "[angular velocity (rad/s), velocity of the frame origin (m/s)] in root axes, shape (6,) "
+      "or (k, 6).");
+
+  m.def(
+      "frame_acceleration",
+      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+         const py::handle& frame) {
+        const int f = frameOf(model, frame, "frame_acceleration");
+        const JointInputs in =
+            jointInputs(model, "frame_acceleration", {{"q", q}, {"v", v}, {"a", a}});
+        std::vector<Eigen::VectorXd> out(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            forwardKinematics(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i));
+            const Motion<double> mo = frameAcceleration(model, data, f);
+            out[i].resize(6);
+            out[i] << mo.angular, mo.linear;
+          }
+        }
+        return stack(out, in.batched);
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("frame"),
+      "[angular acceleration, classical acceleration of the origin] in root axes (no gravity).");
+
+  m.def(
+      "center_of_mass",
+      [](const Model& model, const py::handle& q, const py::handle& v) -> py::object {
+        const bool with_v = !v.is_none();
+        const JointInputs in = with_v ? jointInputs(model, "center_of_mass", {{"q", q}, {"v", v}})
+                                      : jointInputs(model, "center_of_mass", {{"q", q}});
+        std::vector<Eigen::VectorXd> com(in.count), vel(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            if (with_v) {
+              centerOfMass(model, data, row(in, 0, i), row(in, 1, i));
+              vel[i] = data.com_velocity;
+            } else {
+              centerOfMass(model, data, row(in, 0, i));
+            }
+            com[i] = data.com;
+          }
+        }
+        if (!with_v) return stack(com, in.batched);
+        return py::make_tuple(stack(com, in.batched), stack(vel, in.batched));
+      },
+      py::arg("model"), py::arg("q"), py::arg("v") = py::none(),
+      "Centre of mass in the root frame [m], shape (3,) or (k, 3); with v, also its velocity.");
+}
+
+}  // namespace sipline::python

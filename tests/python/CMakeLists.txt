@@ -1,0 +1,17 @@
+# The Python package's tests (pytest, label python), one ctest per test file so that ctest -j runs
+# them side by side: the module from build/python on PYTHONPATH, run from the repository's root.
+# pytest's exit status fails the ctest on any failing test (and on none collected: exit 5).
+# Release only: scripts/test.sh leaves label python out of the sanitizer run (an extension under
+# ASan needs the sanitizer runtime preloaded into the interpreter).
+file(GLOB _sipline_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(file IN LISTS _sipline_python_tests)
+  get_filename_component(name ${file} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  add_test(NAME python.${name}
+    COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+            "SIPLINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600)
+endforeach()

@@ -1,0 +1,148 @@
+"""Problem, plan, certify, evaluate and the result files from Python, on the planar 2-link swing
+of tests/sip/data (plans in about a second)."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import sipline
+from conftest import SIP_DATA
+
+SWING = SIP_DATA / "planar_swing.yaml"
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return sipline.Problem.load(str(SWING))
+
+
+@pytest.fixture(scope="module")
+def planned(problem):
+    reports = []
+    result = sipline.plan(problem, on_iteration=reports.append)
+    return result, reports
+
+
+def test_problem(problem):
+    assert problem.num_joints == 2 and problem.joint_names == ["joint1", "joint2"]
+    assert problem.model.nv == 2 and problem.model.total_mass == pytest.approx(6.5)
+    assert [r["name"] for r in problem.rows] == ["torque[joint1]", "torque[joint2]"]
+    assert problem.rows[1]["hi"] == 3.78
+    x0 = problem.initial_guess()
+    assert x0.shape == (problem.num_parameters,)
+    assert problem.duration(x0) == 1.5
+    assert np.all(problem.lower_bounds() <= x0) and np.all(x0 <= problem.upper_bounds())
+    cp = problem.control_points(x0)
+    assert cp.shape == (2, problem.num_control_points)
+    np.testing.assert_array_equal(problem.decision_vector(cp, 1.5), x0)
+    times = problem.interval_times(x0)
+    assert times.shape == (problem.num_intervals, 2)
+    assert times[0, 0] == 0.0 and times[-1, 1] == pytest.approx(1.5)
+    options = problem.plan_options()
+    assert (options.method, options.order, options.remainder) == ("taylor", 10, "rigorous")
+    assert problem.certification == {"order": 10, "max_depth": 6}
+
+
+def test_plan_reports_progress_and_certifies(planned, problem):
+    result, reports = planned
+    assert result.status == "converged_certified"
+    assert reports and [r["outer"] for r in reports] == list(range(1, len(reports) + 1))
+    assert set(reports[0]) >= {"outer", "inner_iterations", "objective", "max_violation",
+                               "penalty", "elapsed", "worst"}
+    assert reports == result.history
+    assert result.x.shape == (problem.num_parameters,)
+    assert result.control_points.shape == (2, problem.num_control_points)
+    np.testing.assert_allclose(result.control_points[:, -1], [0.3, 0.6])
+    cert = result.certificate
+    assert cert.all_proven and cert.exit_code == 0 and cert.violated == 0
+    assert cert.proven == len(cert.entries) > 0
+    assert np.all(cert.margins >= 0.0)
+    assert "proven" in cert.summary()
+
+
+def test_dicts_are_the_files_content(planned, problem, tmp_path):
+    result, _ = planned
+    sipline.write_solution(str(tmp_path / "solution.json"), result)
+    sipline.write_certificate(str(tmp_path / "certificate.json"), problem, result.certificate)
+    with open(tmp_path / "solution.json") as f:
+        assert json.load(f) == result.to_dict()
+    with open(tmp_path / "certificate.json") as f:
+        assert json.load(f) == result.certificate.to_dict()
+    solution = sipline.read_solution(str(tmp_path / "solution.json"))
+    assert solution["problem_hash"] == problem.hash and solution["status"] == result.status
+    x = problem.decision_vector(solution["control_points"], solution["duration"])
+    np.testing.assert_allclose(x, result.x, rtol=0, atol=1e-15)
+    # Re-certified from the file: the same verdict.
+    again = sipline.certify(problem, x)
+    assert again.all_proven and again.proven == result.certificate.proven
+    assert again.to_dict()["entries"] == result.certificate.to_dict()["entries"]
+
+
+def test_evaluate_encloses_the_sampled_motion(planned, problem, tmp_path):
+    result, _ = planned
+    x = result.x
+    ev = sipline.evaluate(problem, x)
+    enc = ev["enclosures"]
+    assert enc.shape == (problem.num_intervals, 2, 2) and ev["rows"] == ["torque[joint1]",
+                                                                         "torque[joint2]"]
+    assert np.all(enc[..., 0] <= enc[..., 1])
+    assert np.all(ev["worst_margin"] >= 0.0)
+    # The trajectory file's torques, recomputed from its q, q', q'' with rnea, lie inside the
+    # rigorous enclosure of their interval (slack for the double samples' own rounding).
+    path = tmp_path / "trajectory.csv"
+    sipline.write_trajectory(str(path), problem, x, 301)
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 301
+    times = problem.interval_times(x)
+    for row in rows:
+        t = float(row["t"])
+        q = np.array([float(row["q:joint1"]), float(row["q:joint2"])])
+        v = np.array([float(row["qd:joint1"]), float(row["qd:joint2"])])
+        a = np.array([float(row["qdd:joint1"]), float(row["qdd:joint2"])])
+        tau = sipline.rnea(problem.model, q, v, a)
+        np.testing.assert_allclose(tau, [float(row["tau:joint1"]), float(row["tau:joint2"])],
+                                   rtol=1e-12, atol=1e-12)
+        for i in np.nonzero((times[:, 0] <= t) & (t <= times[:, 1]))[0]:
+            slack = 1e-9 * (1 + np.abs(tau))
+            assert np.all(enc[i, :, 0] - slack <= tau) and np.all(tau <= enc[i, :, 1] + slack), \
+                (t, i, tau, enc[i])
+    # The grid method's samples lie inside the taylor enclosures too; interval is guaranteed
+    # as well, and looser.
+    grid = sipline.evaluate(problem, x, method="grid", grid_points=200)
+    inter = sipline.evaluate(problem, x, method="interval", interval_depth=3)
+    width = lambda e: e[..., 1] - e[..., 0]
+    assert np.all(grid["enclosures"][..., 0] >= enc[..., 0] - 1e-9)
+    assert np.all(grid["enclosures"][..., 1] <= enc[..., 1] + 1e-9)
+    assert np.all(width(inter["enclosures"]) >= width(enc) * (1 - 1e-9))
+    none = sipline.evaluate(problem, x, order=5, remainder="none")
+    assert none["enclosures"].shape == enc.shape
+
+
+def test_plan_with_options_and_start(problem):
+    options = problem.plan_options()
+    options.method = "grid"
+    options.grid_points = 40
+    options.threads = 1
+    options.certify = False
+    result = sipline.plan(problem, options, x0=problem.initial_guess())
+    assert result.certificate is None
+    assert result.to_dict()["options"] == {"method": "grid", "order": 10,
+                                           "remainder": "rigorous", "grid_points": 40}
+    # The grid plan certified afterwards: the verdict may be anything, but it is complete.
+    cert = sipline.certify(problem, result.x, order=5, max_depth=2)
+    assert cert.proven + cert.violated + cert.undecided == len(cert.entries) > 0
+    assert cert.order == 5
+
+
+def test_callback_errors_stop_the_plan(problem):
+    def stop(report):
+        if report["outer"] == 2:
+            raise RuntimeError("stopped by the callback at outer iteration 2")
+
+    with pytest.raises(RuntimeError, match="stopped by the callback at outer iteration 2"):
+        sipline.plan(problem, on_iteration=stop)
+    with pytest.raises(TypeError, match="on_iteration must be callable"):
+        sipline.plan(problem, on_iteration=42)
