@@ -388,9 +388,9 @@ std::string writeView(const ViewOptions& options) {
     json qk = json::array(), pk = json::array();
     for (int j = 0; j < n; ++j) qk.push_back(num(q[j]));
     for (const auto& pl : data.frame_placements) {
-      for (int i = 0; i < 3; ++i) pk.push_back(num(pl.translation[i], 6));
+      for (int i = 0; i < 3; ++i) pk.push_back(num(pl.translation[i], 7));
       for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 3; ++c) pk.push_back(num(pl.rotation(i, c), 6));
+        for (int c = 0; c < 3; ++c) pk.push_back(num(pl.rotation(i, c), 7));
       }
     }
     q_samples.push_back(qk);

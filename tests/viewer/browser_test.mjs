@@ -177,6 +177,45 @@ try {
   check(outside.checked > 0 && outside.bad.length === 0,
     `every sampled value in a proven interval lies in its enclosure (${outside.checked} samples)`, outside.bad.slice(0, 3).join('; '));
 
+  // The frames the page places against trajectory.csv (written by another writer of sipline's,
+  // writeTrajectory) where the sample times coincide: every frame origin at every common time.
+  const csvPath = path.join(path.dirname(certPath), 'trajectory.csv');
+  if (fs.existsSync(csvPath)) {
+    const lines = fs.readFileSync(csvPath, 'utf8').trim().split('\n');
+    const head = lines[0].split(',');
+    const csv = lines.slice(1).map((l) => l.split(',').map(Number));
+    const view = await page.evaluate(() => {
+      const d = window.siplineView.data;
+      return { frames: d.frames, times: d.times, placements: d.placements };
+    });
+    let compared = 0, worst = 0, where = '';
+    view.times.forEach((t, k) => {
+      const j = (k * (csv.length - 1)) / (view.times.length - 1);  // common instants only
+      if (Math.abs(j - Math.round(j)) > 1e-9) return;
+      const row = csv[Math.round(j)];
+      if (Math.abs(row[0] - t) > 1e-9 * Math.max(1, t)) {
+        worst = Infinity;
+        where = `time ${t} vs ${row[0]}`;
+        return;
+      }
+      view.frames.forEach((f, i) => {
+        ['x', 'y', 'z'].forEach((c, a) => {
+          const col = head.indexOf(`${c}:${f}`);
+          if (col < 0) return;
+          const err = Math.abs(row[col] - view.placements[k][12 * i + a]) / Math.max(1, Math.abs(row[col]));
+          compared += 1;
+          if (err > worst) {
+            worst = err;
+            where = `${c}:${f} at t = ${t}`;
+          }
+        });
+      });
+    });
+    // The page's placements carry 7 significant digits.
+    check(compared > 0 && worst < 1e-6, `frame origins agree with trajectory.csv (${compared} values)`,
+      `largest relative difference ${worst} (${where})`);
+  }
+
   // A click on a row selects it and jumps to its worst instant.
   const target = await page.evaluate(() => {
     const rows = window.siplineView.data.rows;

@@ -65,7 +65,7 @@ export function initScene(data, state, container) {
   const extent = Math.max(size.x, size.y, size.z, 0.2);
 
   // Ground grid, 10 cm squares.
-  const gridSize = Math.ceil(extent * 2.5 * 5) / 5;
+  const gridSize = Math.ceil(extent * 2 * 5) / 5;
   const grid = new THREE.GridHelper(gridSize, Math.round(gridSize / 0.1), 0x9aa3b0, 0xd5dae1);
   grid.rotation.x = Math.PI / 2;
   grid.position.set(Math.round(center.x * 10) / 10, Math.round(center.y * 10) / 10, groundZ);
@@ -188,15 +188,26 @@ export function initScene(data, state, container) {
       note(`the URDF cannot be drawn (${e.message}): stick figure only`);
     }
   }
+  // Soles without geometry of their own get a flat plate the size of the support polygon (or
+  // 20 x 10 cm), so that both feet read as feet.
+  const plate = contact ? contact.polygon : [-0.1, 0.1, -0.05, 0.05];
+  data.frames.forEach((name, f) => {
+    if (!/sole|foot/i.test(name) || groups[f].children.length) return;
+    const m = new THREE.Mesh(new THREE.BoxGeometry(plate[1] - plate[0], plate[3] - plate[2], 0.012),
+      new THREE.MeshStandardMaterial({ color: 0x6f8ba6, roughness: 0.6, transparent: true, opacity: 0.85 }));
+    m.position.set((plate[0] + plate[1]) / 2, (plate[2] + plate[3]) / 2, 0.006);
+    groups[f].add(m);
+  });
+
   // With geometry, the stick figure is a thin skeleton inside it.
   if (geometryCount > 0) {
     bone.transparent = true;
     bone.opacity = 0.55;
   }
 
-  // Camera: look at the motion from the front-left, a little above.
-  const dist = extent * 1.9;
-  camera.position.set(center.x + dist * 0.75, center.y - dist * 0.9, center.z + dist * 0.35);
+  // Camera: look at the motion from its right side (the sagittal plane), a little above.
+  const dist = extent * 1.8;
+  camera.position.set(center.x + dist * 0.5, center.y - dist * 1.0, center.z + dist * 0.18);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.copy(center);
   controls.update();
