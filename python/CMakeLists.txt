@@ -27,8 +27,10 @@ foreach(f IN LISTS _sipline_py_sources)
 endforeach()
 add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs})
 
-install(TARGETS _sipline LIBRARY DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline")
-install(FILES ${_sipline_py_sources} DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline")
+# Component `python`: `cmake --install build --component python` installs the package alone.
+install(TARGETS _sipline LIBRARY DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline" COMPONENT python)
+install(FILES ${_sipline_py_sources} DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline"
+        COMPONENT python)
 
 if(SIPLINE_BUILD_TESTS)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${PROJECT_BINARY_DIR}/tests/python)

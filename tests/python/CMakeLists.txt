@@ -9,7 +9,8 @@ foreach(file IN LISTS _sipline_python_tests)
   string(REGEX REPLACE "^test_" "" name ${name})
   add_test(NAME python.${name}
     COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
-            "SIPLINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "SIPLINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "SIPLINE_BINARY_DIR=${PROJECT_BINARY_DIR}"
+            "SIPLINE_PYTHON_INSTALL_DIR=${SIPLINE_PYTHON_INSTALL_DIR}"
             ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
