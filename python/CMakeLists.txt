@@ -10,7 +10,7 @@ set(SIPLINE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where the sipline Python package is installed, relative to the prefix (Debian's dist-packages)")
 
 pybind11_add_module(_sipline MODULE NO_EXTRAS
-  src/module.cpp src/taylor_bindings.cpp src/dynamics_bindings.cpp src/sip_bindings.cpp)
+  src/module.cpp src/taylor_bindings.cpp src/bspline_bindings.cpp src/dynamics_bindings.cpp src/sip_bindings.cpp)
 target_link_libraries(_sipline PRIVATE sipline::sip)
 target_compile_options(_sipline PRIVATE ${SIPLINE_WARNINGS})
 set(_sipline_package_dir "${CMAKE_CURRENT_BINARY_DIR}/sipline")

@@ -13,6 +13,7 @@ namespace sipline::python {
 namespace py = pybind11;
 
 void bindTaylor(py::module_& m);
+void bindBSpline(py::module_& m);
 void bindDynamics(py::module_& m);
 void bindSip(py::module_& m);
 

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <sipline/dynamics.hpp>
+#include <sipline/taylor.hpp>
 
 #include "bindings.hpp"
 
@@ -101,6 +102,70 @@ py::dict bodyDict(const Body& b) {
   return d;
 }
 
+// A joint vector of Scalars from a sequence of nv entries, each a Scalar, an Interval or a float
+// (ValueError / TypeError naming the argument and the entry).
+template <class Scalar>
+VectorX<Scalar> scalars(const Model& model, const py::handle& h, const char* name) {
+  if (!py::isinstance<py::sequence>(h) || py::isinstance<py::str>(h)) {
+    throw py::type_error(std::string("rnea: ") + name + " must be a sequence of " +
+                         std::to_string(model.nv()) + " models, intervals or numbers");
+  }
+  const auto seq = py::reinterpret_borrow<py::sequence>(h);
+  if (static_cast<int>(seq.size()) != model.nv()) {
+    throw py::value_error(std::string("rnea: ") + name + " must have " +
+                          std::to_string(model.nv()) + " entries, got " +
+                          std::to_string(seq.size()));
+  }
+  VectorX<Scalar> out(model.nv());
+  for (int j = 0; j < model.nv(); ++j) {
+    const py::handle e = seq[static_cast<std::size_t>(j)];
+    if (py::isinstance<Scalar>(e)) {
+      out[j] = e.cast<Scalar>();
+    } else if (py::isinstance<Interval>(e)) {
+      out[j] = Scalar(e.cast<Interval>());
+    } else if (py::isinstance<py::float_>(e) || py::isinstance<py::int_>(e)) {
+      const double v = e.cast<double>();
+      if (!std::isfinite(v)) {
+        throw py::value_error(std::string("rnea: ") + name + "[" + std::to_string(j) + "] is " +
+                              std::to_string(v) + " (every entry must be finite)");
+      }
+      out[j] = Scalar(v);
+    } else {
+      throw py::type_error(std::string("rnea: ") + name + "[" + std::to_string(j) +
+                           "] must be a model of the same class as q[0], an Interval or a number");
+    }
+  }
+  return out;
+}
+
+// rnea on Taylor models or intervals: lists in, lists out.
+template <class Scalar>
+py::object rneaOn(const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+                  bool return_wrench) {
+  const VectorX<Scalar> qs = scalars<Scalar>(model, q, "q"), vs = scalars<Scalar>(model, v, "v"),
+                        as = scalars<Scalar>(model, a, "a");
+  Data<Scalar> data(model);
+  {
+    py::gil_scoped_release release;
+    rnea(model, data, qs, vs, as);
+  }
+  py::list tau;
+  for (int j = 0; j < model.nv(); ++j) tau.append(data.tau[j]);
+  if (!return_wrench) return tau;
+  py::list wrench;
+  for (int k = 0; k < 3; ++k) wrench.append(data.root_wrench.linear[k]);
+  for (int k = 0; k < 3; ++k) wrench.append(data.root_wrench.angular[k]);
+  return py::make_tuple(tau, wrench);
+}
+
+// The first entry of a sequence of models or intervals, or an empty handle for numbers/arrays.
+py::object firstEntry(const py::handle& q) {
+  if (!py::isinstance<py::list>(q) && !py::isinstance<py::tuple>(q)) return {};
+  const auto seq = py::reinterpret_borrow<py::sequence>(q);
+  if (seq.size() == 0) return {};
+  return seq[0];
+}
+
 }  // namespace
 
 void bindDynamics(py::module_& m) {
@@ -176,6 +241,30 @@ void bindDynamics(py::module_& m) {
       "rnea",
       [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
          bool return_wrench) -> py::object {
+        // Rigorous inputs: a list of Taylor models (orders 5, 10, rigorous) or of Intervals.
+        if (const py::object first = firstEntry(q)) {
+          if (py::isinstance<TaylorModel<10>>(first)) {
+            return rneaOn<TaylorModel<10>>(model, q, v, a, return_wrench);
+          }
+          if (py::isinstance<TaylorModel<5>>(first)) {
+            return rneaOn<TaylorModel<5>>(model, q, v, a, return_wrench);
+          }
+          if (py::isinstance<Interval>(first)) {
+            return rneaOn<Interval>(model, q, v, a, return_wrench);
+          }
+          if (py::isinstance(first,
+                             py::module_::import("sipline._sipline").attr("TaylorModel5None")) ||
+              py::isinstance(first,
+                             py::module_::import("sipline._sipline").attr("TaylorModel10None")) ||
+              py::isinstance(
+                  first, py::module_::import("sipline._sipline").attr("TaylorModel5Truncation")) ||
+              py::isinstance(
+                  first, py::module_::import("sipline._sipline").attr("TaylorModel10Truncation"))) {
+            throw py::type_error(
+                "rnea: Taylor-model inputs must be rigorous (TaylorModel5 or "
+                "TaylorModel10)");
+          }
+        }
         const JointInputs in = jointInputs(model, "rnea", {{"q", q}, {"v", v}, {"a", a}});
         std::vector<Eigen::VectorXd> tau(in.count), wrench(in.count);
         {
@@ -194,7 +283,10 @@ void bindDynamics(py::module_& m) {
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("return_wrench") = false,
       "Joint torques [N m or N] for positions q, velocities v, accelerations a (shape (nv,) or "
       "(k, nv)). With return_wrench, also the wrench the ground exerts on the root body, "
-      "[force (N), moment (N m) about the root origin] in root axes, shape (6,) or (k, 6).");
+      "[force (N), moment (N m) about the root origin] in root axes, shape (6,) or (k, 6). "
+      "Rigorous: q, v, a as lists of nv TaylorModel5/TaylorModel10 (or Intervals; numbers and "
+      "Intervals may stand for constant entries) give lists of models (Intervals): enclosures "
+      "of the torques (and wrench) over the models' time domain.");
 
   m.def(
       "rnea_derivative",

@@ -116,6 +116,7 @@ PYBIND11_MODULE(_sipline, m) {
       "sipline: rigorous intervals and Taylor models, URDF dynamics, and motion plans whose "
       "constraints are certified at every instant.";
   sipline::python::bindTaylor(m);
+  sipline::python::bindBSpline(m);
   sipline::python::bindDynamics(m);
   sipline::python::bindSip(m);
 }

@@ -321,6 +321,12 @@ void bindSip(py::module_& m) {
             return toNumpy(t);
           },
           py::arg("x"), "The time box [t0, t1] [s] of every evaluation interval, (intervals, 2).")
+      .def(
+          "spline",
+          [](const Problem& pr, const py::handle& x) {
+            return pr.spline(decision(pr, x, "Problem.spline"));
+          },
+          py::arg("x"), "The joint trajectories of x as a BSpline (u = t / T).")
       .def("initial_guess", [](const Problem& pr) { return toNumpy(pr.initialGuess()); })
       .def("lower_bounds", [](const Problem& pr) { return toNumpy(pr.lowerBounds()); })
       .def("upper_bounds", [](const Problem& pr) { return toNumpy(pr.upperBounds()); })
