@@ -4,12 +4,13 @@ Numerics (rigorous, every rounding accounted for):
     Interval, TaylorModel.identity / constant / type, sin, cos, exp, log, sqrt, inv, square, pow,
     bound, bernstein_bound; the classes TaylorModel5, TaylorModel10 (rigorous remainder) and
     TaylorModel{5,10}Truncation, TaylorModel{5,10}None.
+Splines: BSpline, span_models (q, q', q'' on a knot span as Taylor models).
 Dynamics (numpy in and out, a leading batch axis allowed):
     Model.from_urdf, rnea, rnea_derivative, frame_placement, frame_velocity, frame_acceleration,
-    center_of_mass.
+    center_of_mass; rnea also on lists of rigorous Taylor models or Intervals.
 Planning:
-    Problem.load, plan, certify, evaluate, write_solution, write_certificate, write_trajectory,
-    read_solution.
+    Problem.load, Problem.from_yaml, PlanOptions, plan, certify, evaluate, write_solution,
+    write_certificate, write_trajectory, read_solution.
 
 Bad input raises ValueError with the C++ library's message (file, line, key / link, joint);
 wrong argument types raise TypeError. See docs/python.md.
