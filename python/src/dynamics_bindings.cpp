@@ -3,6 +3,7 @@
 // vectors are numpy arrays of shape (nv,), or (k, nv) for k configurations at once (the result
 // then gains the leading k axis); every entry must be finite.
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <memory>
 #include <sipline/dynamics.hpp>
@@ -175,8 +176,9 @@ void bindDynamics(py::module_& m) {
       "depth-first from the root, see joint_names.");
   c.def_static(
        "from_urdf",
-       [](const std::string& urdf, const std::string& root_link) {
-         return std::make_shared<Model>(Model::fromUrdf(urdf, root_link));
+       // A path (str or os.PathLike) or the XML text itself.
+       [](const std::filesystem::path& urdf, const std::string& root_link) {
+         return std::make_shared<Model>(Model::fromUrdf(urdf.string(), root_link));
        },
        py::arg("urdf"), py::arg("root_link") = "",
        "From a URDF file path or XML text, re-rooted at root_link (empty: the URDF's root). "

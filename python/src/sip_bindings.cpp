@@ -4,6 +4,7 @@
 // of the JSON files that io.hpp writes (docs/certificate-format.md), so a result in memory and
 // the file written from it compare equal after json.load.
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
 #include <filesystem>
@@ -264,7 +265,9 @@ void bindSip(py::module_& m) {
       m, "Problem", "A problem file resolved against its robot (docs/problem-format.md).");
   p.def_static(
        "load",
-       [](const std::string& path) { return std::make_shared<Problem>(Problem::load(path)); },
+       [](const std::filesystem::path& path) {
+         return std::make_shared<Problem>(Problem::load(path.string()));
+       },
        py::arg("path"), "Reads a YAML problem file; bad input: ValueError naming file, line, key.")
       .def_static(
           "from_yaml",
@@ -586,34 +589,35 @@ void bindSip(py::module_& m) {
 
   m.def(
       "write_solution",
-      [](const std::string& path, const PyPlanResult& r) {
-        sip::writeSolution(path, *r.problem, r.result, r.options);
+      [](const std::filesystem::path& path, const PyPlanResult& r) {
+        sip::writeSolution(path.string(), *r.problem, r.result, r.options);
       },
       py::arg("path"), py::arg("result"), "Writes solution.json of a plan result.");
   m.def(
       "write_certificate",
-      [](const std::string& path, const std::shared_ptr<Problem>& problem, const PyCertificate& c) {
+      [](const std::filesystem::path& path, const std::shared_ptr<Problem>& problem,
+         const PyCertificate& c) {
         if (c.problem_hash != problem->hash()) {
           throw py::value_error("write_certificate: the certificate belongs to problem " +
                                 c.problem_hash + ", not to " + problem->hash());
         }
-        sip::writeCertificate(path, *problem, c.certificate);
+        sip::writeCertificate(path.string(), *problem, c.certificate);
       },
       py::arg("path"), py::arg("problem"), py::arg("certificate"));
   m.def(
       "write_trajectory",
-      [](const std::string& path, const std::shared_ptr<Problem>& problem, const py::handle& x,
-         int samples) {
+      [](const std::filesystem::path& path, const std::shared_ptr<Problem>& problem,
+         const py::handle& x, int samples) {
         const Eigen::VectorXd v = decision(*problem, x, "write_trajectory");
         if (samples < 2) throw py::value_error("write_trajectory: samples must be >= 2");
         py::gil_scoped_release release;
-        sip::writeTrajectory(path, *problem, v, samples);
+        sip::writeTrajectory(path.string(), *problem, v, samples);
       },
       py::arg("path"), py::arg("problem"), py::arg("x"), py::arg("samples") = 201);
   m.def(
       "read_solution",
-      [](const std::string& path) {
-        const sip::SolutionFile s = sip::readSolution(path);
+      [](const std::filesystem::path& path) {
+        const sip::SolutionFile s = sip::readSolution(path.string());
         py::dict d;
         d["problem_file"] = s.problem_path;
         d["problem_hash"] = s.problem_hash;

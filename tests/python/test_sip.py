@@ -146,3 +146,29 @@ def test_callback_errors_stop_the_plan(problem):
         sipline.plan(problem, on_iteration=stop)
     with pytest.raises(TypeError, match="on_iteration must be callable"):
         sipline.plan(problem, on_iteration=42)
+
+
+def test_paths_and_concurrent_plans(problem, tmp_path):
+    """os.PathLike paths are accepted; plans in two Python threads at once (the GIL is released
+    while planning) give the same motions as one after the other."""
+    import concurrent.futures
+
+    reach = sipline.Problem.load(SIP_DATA / "planar_reach.yaml")
+    assert reach.num_parameters > 0 and sipline.Model.from_urdf(
+        SIP_DATA.parents[2] / "models" / "planar_2link.urdf").nv == 2
+    options = problem.plan_options()
+    options.threads = 1
+    serial = [sipline.plan(p, options).x for p in (problem, reach)]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        futures = [pool.submit(sipline.plan, p, options) for p in (problem, reach)]
+        concurrent_x = [f.result().x for f in futures]
+    for a, b in zip(serial, concurrent_x):
+        np.testing.assert_array_equal(a, b)
+    result = sipline.plan(reach, options)
+    sipline.write_solution(tmp_path / "solution.json", result)
+    sipline.write_certificate(tmp_path / "certificate.json", reach, result.certificate)
+    sipline.write_trajectory(tmp_path / "trajectory.csv", reach, result.x, 11)
+    assert sipline.read_solution(tmp_path / "solution.json")["status"] == result.status
+    assert (tmp_path / "trajectory.csv").read_text().count("\n") == 12
+    with pytest.raises(ValueError, match="write_certificate: the certificate belongs to problem"):
+        sipline.write_certificate(tmp_path / "c.json", problem, result.certificate)
