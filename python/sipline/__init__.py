@@ -74,3 +74,20 @@ class TaylorModel:
         if not isinstance(remainder, Interval):
             remainder = Interval(*remainder) if hasattr(remainder, "__len__") else Interval(remainder)
         return TaylorModel.type(order, mode)(coefficients, remainder, _domain(domain))
+
+
+def sample(problem, x, samples=101):
+    """The motion of decision vector x sampled at `samples` (>= 2) evenly spaced instants of
+    [0, T], as numpy arrays (double precision, no guarantee between samples):
+    t (samples,), q, v, a, tau (samples, joints) and wrench (samples, 6), the ground's wrench on
+    the root [force, moment] -- the columns of trajectory.csv."""
+    from numpy import linspace
+
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
+        raise ValueError(f"sample: samples must be an integer >= 2, got {samples!r}")
+    spline = problem.spline(x)
+    T = problem.duration(x)
+    t = linspace(0.0, T, samples)
+    q, v, a = (spline.evaluate_at_time(t, T, d) for d in range(3))
+    tau, wrench = rnea(problem.model, q, v, a, return_wrench=True)  # noqa: F405
+    return {"t": t, "q": q, "v": v, "a": a, "tau": tau, "wrench": wrench}

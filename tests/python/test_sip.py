@@ -172,3 +172,23 @@ def test_paths_and_concurrent_plans(problem, tmp_path):
     assert (tmp_path / "trajectory.csv").read_text().count("\n") == 12
     with pytest.raises(ValueError, match="write_certificate: the certificate belongs to problem"):
         sipline.write_certificate(tmp_path / "c.json", problem, result.certificate)
+
+
+def test_sample_is_the_trajectory_file(planned, problem, tmp_path):
+    result, _ = planned
+    s = sipline.sample(problem, result.x, 41)
+    assert s["t"].shape == (41,) and s["q"].shape == (41, 2) and s["wrench"].shape == (41, 6)
+    sipline.write_trajectory(tmp_path / "trajectory.csv", problem, result.x, 41)
+    with open(tmp_path / "trajectory.csv") as f:
+        rows = list(csv.DictReader(f))
+    for i, row in enumerate(rows):
+        assert s["t"][i] == pytest.approx(float(row["t"]), abs=1e-15)
+        for j, name in enumerate(problem.joint_names):
+            assert s["q"][i, j] == pytest.approx(float(row[f"q:{name}"]), abs=1e-12)
+            assert s["tau"][i, j] == pytest.approx(float(row[f"tau:{name}"]), abs=1e-10)
+        assert s["wrench"][i, 2] == pytest.approx(float(row["Fz"]), abs=1e-10)
+    # Every sampled torque within its limits: the certified plan holds between samples too.
+    limits = np.array([r["hi"] for r in problem.rows])
+    assert np.all(np.abs(s["tau"]) <= limits)
+    with pytest.raises(ValueError, match="samples must be an integer >= 2"):
+        sipline.sample(problem, result.x, 1)
