@@ -14,9 +14,12 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "sipline/sip.hpp"
 #include "sipline/sip/expressions.hpp"
@@ -174,15 +177,23 @@ Problem problemOf(const SolutionFile& s, const std::string& solution_path,
 int statusRank(const std::string& s) { return s == "violated" ? 0 : (s == "undecided" ? 1 : 2); }
 
 std::string rowUnit(const std::string& kind) {
-  static const std::map<std::string, std::string> units = {
-      {"torque", "N m"},           {"torque_change", "N m/s"},
-      {"friction", "N²"},          {"normal_force", "N"},
-      {"zmp_x_min", "N m"},        {"zmp_x_max", "N m"},
-      {"zmp_y_min", "N m"},        {"zmp_y_max", "N m"},
-      {"hold_position", "m"},      {"hold_rotation", "1"},
-      {"frame_box", "m"},          {"position_limit", "rad"},
-      {"velocity_limit", "rad/s"}, {"acceleration_limit", "rad/s²"},
-      {"instant_position", "m"},   {"instant_velocity", "m/s"}, {"duration", "s"}};
+  static const std::map<std::string, std::string> units = {{"torque", "N m"},
+                                                           {"torque_change", "N m/s"},
+                                                           {"friction", "N²"},
+                                                           {"normal_force", "N"},
+                                                           {"zmp_x_min", "N m"},
+                                                           {"zmp_x_max", "N m"},
+                                                           {"zmp_y_min", "N m"},
+                                                           {"zmp_y_max", "N m"},
+                                                           {"hold_position", "m"},
+                                                           {"hold_rotation", "1"},
+                                                           {"frame_box", "m"},
+                                                           {"position_limit", "rad"},
+                                                           {"velocity_limit", "rad/s"},
+                                                           {"acceleration_limit", "rad/s²"},
+                                                           {"instant_position", "m"},
+                                                           {"instant_velocity", "m/s"},
+                                                           {"duration", "s"}};
   const auto it = units.find(kind);
   return it == units.end() ? "" : it->second;
 }

@@ -9,7 +9,8 @@
 #   viewer_browser_planar                   an arm with a box, an STL mesh, a missing mesh and a
 #                                           sphere: drawn, with a note naming the missing mesh
 #   viewer_missing_file                     no certificate.json / solution.json: exit 4, named
-#   viewer_hash_mismatch                    a certificate of another problem: exit 4, refused
+#   viewer_hash_mismatch                    a certificate of another problem, a changed problem
+#                                           file, a malformed certificate: exit 4, refused
 # Screenshots: build/tests/viewer/screenshots/*.png.
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(shots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
@@ -40,6 +41,7 @@ foreach(plan kick planar)
 endforeach()
 foreach(case missing_file hash_mismatch)
   add_test(NAME viewer_${case}
-           COMMAND ${CMAKE_COMMAND} ${common} -DCASE=${case} -DPLAN=planar -P ${CMAKE_CURRENT_SOURCE_DIR}/view_test.cmake)
+           COMMAND ${CMAKE_COMMAND} ${common} -DCASE=${case} -DPLAN=planar -DPROBLEM=${problem_planar}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/view_test.cmake)
   set_tests_properties(viewer_${case} PROPERTIES LABELS viewer TIMEOUT 300 FIXTURES_REQUIRED viewer_plan_planar)
 endforeach()

@@ -122,7 +122,7 @@ export function initRowPlot(data, state, container) {
       scales: { x: { time: false, range: [0, data.duration] }, y: { range: () => [range.min, range.max] } },
       axes: [
         { label: 't [s]', stroke: '#3b4a5a', grid: { stroke: '#e3e7ec' }, size: 44 },
-        { label: r.unit ? `${r.name} [${r.unit}]` : r.name, stroke: '#3b4a5a', grid: { stroke: '#e3e7ec' }, size: 78,
+        { label: r.unit ? `value [${r.unit}]` : 'value', stroke: '#3b4a5a', grid: { stroke: '#e3e7ec' }, size: 78,
           values: (u, ticks) => ticks.map((v) => fmt(v, 4)) },
       ],
       series,

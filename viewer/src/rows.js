@@ -70,11 +70,9 @@ export function initRows(data, state, container) {
   document.getElementById('rows-title').textContent =
     `Constraint rows — ${data.rows.length}, worst first (certificate: ${data.certificate.entries} checks)`;
   const filter = document.getElementById('rows-filter');
-  let current = 'all';
   const buttons = ['all', 'violated', 'undecided', 'proven'].map((k) => {
     const b = el('button', { class: `filter filter-${k}`, 'data-filter': k }, `${k} ${counts[k]}`);
     b.addEventListener('click', () => {
-      current = k;
       for (const x of buttons) x.classList.toggle('active', x === b);
       for (const item of items) item.node.style.display = k === 'all' || item.row.status === k ? '' : 'none';
     });
@@ -118,5 +116,4 @@ export function initRows(data, state, container) {
       if (it.row.values) it.value.textContent = fmt(valueAt(data, it.row, t), 4);
     }
   });
-  void current;
 }
