@@ -64,9 +64,9 @@ Eigen::VectorXd row(const JointInputs& in, std::size_t k, Eigen::Index i) {
 }
 
 // Stacks per-row results of length n into (n,) or (count, n).
-py::array_t<double> stack(const std::vector<Eigen::VectorXd>& v, bool batched) {
+// n: the length of each result (the column count of an empty batch).
+py::array_t<double> stack(const std::vector<Eigen::VectorXd>& v, bool batched, Eigen::Index n) {
   if (!batched) return toNumpy(v.front());
-  const Eigen::Index n = v.empty() ? 0 : v.front().size();
   py::array_t<double> out({static_cast<Eigen::Index>(v.size()), n});
   auto w = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -279,8 +279,8 @@ void bindDynamics(py::module_& m) {
             wrench[i] << data.root_wrench.linear, data.root_wrench.angular;
           }
         }
-        if (!return_wrench) return stack(tau, in.batched);
-        return py::make_tuple(stack(tau, in.batched), stack(wrench, in.batched));
+        if (!return_wrench) return stack(tau, in.batched, model.nv());
+        return py::make_tuple(stack(tau, in.batched, model.nv()), stack(wrench, in.batched, 6));
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("return_wrench") = false,
       "Joint torques [N m or N] for positions q, velocities v, accelerations a (shape (nv,) or "
@@ -307,7 +307,8 @@ void bindDynamics(py::module_& m) {
             tau_dot[i] = r.tau_dot;
           }
         }
-        return py::make_tuple(stack(tau, in.batched), stack(tau_dot, in.batched));
+        return py::make_tuple(stack(tau, in.batched, model.nv()),
+                              stack(tau_dot, in.batched, model.nv()));
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("jerk"),
       "(tau, dtau/dt) along a trajectory with q' = v, q'' = a, q''' = jerk.");
@@ -360,7 +361,7 @@ void bindDynamics(py::module_& m) {
             out[i] << mo.angular, mo.linear;
           }
         }
-        return stack(out, in.batched);
+        return stack(out, in.batched, 6);
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("frame"),
       "[angular velocity (rad/s), velocity of the frame origin (m/s)] in root axes, shape (6,) "
@@ -384,7 +385,7 @@ void bindDynamics(py::module_& m) {
             out[i] << mo.angular, mo.linear;
           }
         }
-        return stack(out, in.batched);
+        return stack(out, in.batched, 6);
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("frame"),
       "[angular acceleration, classical acceleration of the origin] in root axes (no gravity).");
@@ -409,8 +410,8 @@ void bindDynamics(py::module_& m) {
             com[i] = data.com;
           }
         }
-        if (!with_v) return stack(com, in.batched);
-        return py::make_tuple(stack(com, in.batched), stack(vel, in.batched));
+        if (!with_v) return stack(com, in.batched, 3);
+        return py::make_tuple(stack(com, in.batched, 3), stack(vel, in.batched, 3));
       },
       py::arg("model"), py::arg("q"), py::arg("v") = py::none(),
       "Centre of mass in the root frame [m], shape (3,) or (k, 3); with v, also its velocity.");

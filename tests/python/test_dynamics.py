@@ -63,6 +63,9 @@ def test_rnea_batched_and_ground_wrench(arm):
     for i in range(7):
         np.testing.assert_allclose(tau[i], closed_form_tau(q[i], v[i], a[i]), rtol=1e-12,
                                    atol=1e-12)
+    # An empty batch gives empty results of the right width.
+    empty_tau, empty_wrench = sipline.rnea(arm, np.zeros((0, 2)), v[0], a[0], return_wrench=True)
+    assert empty_tau.shape == (0, 2) and empty_wrench.shape == (0, 6)
     # A single v broadcasts over a batch of q.
     np.testing.assert_array_equal(sipline.rnea(arm, q, v[0], a[0])[3],
                                   sipline.rnea(arm, q[3], v[0], a[0]))
