@@ -1,13 +1,20 @@
 # The `sipline` Python package: a pybind11 extension `sipline._sipline` over the public C++ API
 # (one translation unit per layer, so the module compiles in a few units) and the pure-Python
 # package around it. In the build tree the package is build/python/sipline (PYTHONPATH=
-# build/python); installed, it goes to ${SIPLINE_PYTHON_INSTALL_DIR}/sipline.
+# build/python); installed, it goes to PREFIX/${SIPLINE_PYTHON_INSTALL_DIR}/sipline.
 #
 # The interpreter: Debian packages pybind11, numpy, pytest and dask for /usr/bin/python3, so that
 # one is used unless Python_EXECUTABLE is given (a pyenv or venv python earlier on PATH often
 # lacks numpy).
-set(SIPLINE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
-    "Where the sipline Python package is installed, relative to the prefix (Debian's dist-packages)")
+# Install directory, relative to the prefix: where Debian's python3 looks, lib/python3/dist-packages
+# under /usr and lib/python3.X/dist-packages under any other prefix (/usr/local, /opt/...).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_sipline_python_dir "lib/python3/dist-packages")
+else()
+  set(_sipline_python_dir "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages")
+endif()
+set(SIPLINE_PYTHON_INSTALL_DIR "${_sipline_python_dir}" CACHE STRING
+    "Where the sipline Python package is installed, relative to the prefix")
 
 pybind11_add_module(_sipline MODULE NO_EXTRAS
   src/module.cpp src/taylor_bindings.cpp src/bspline_bindings.cpp src/dynamics_bindings.cpp src/sip_bindings.cpp)
