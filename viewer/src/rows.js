@@ -108,7 +108,10 @@ export function initRows(data, state, container) {
     state.setTime(state.time);
   });
   state.onSelect.push((row) => {
-    for (const it of items) it.node.classList.toggle('selected', it.row === row);
+    for (const it of items) {
+      it.node.classList.toggle('selected', it.row === row);
+      if (it.row === row && it.node.offsetParent) it.node.scrollIntoView({ block: 'nearest' });
+    }
   });
   state.onTime.push((t) => {
     for (const it of items) {
