@@ -11,7 +11,8 @@ or any problem files given with --problems.
 
 Each task writes OUT/TASK/problem.yaml (the problem it planned: its URDF path made absolute, so the
 folder can be re-certified with `sipline certify OUT/TASK/solution.json`), solution.json and
-certificate.json; OUT/summary.json holds the table. The cluster is a LocalCluster on this machine
+certificate.json; OUT/summary.json holds the table. --resume keeps the tasks of an earlier run
+whose problem text is unchanged (an interrupted sweep goes on where it stopped). The cluster is a LocalCluster on this machine
 (--workers processes, one thread each) unless --scheduler ADDRESS names a running Dask scheduler;
 its workers need the sipline package and the same paths (a shared file system for OUT).
 
@@ -103,6 +104,24 @@ def run_task(task, out_dir, threads, dry_run=False):
     return row
 
 
+def resumed_row(task, out_dir):
+    """The row of a task already done in an earlier run (same problem text, both files there),
+    read from its files; None when it must be planned."""
+    folder = pathlib.Path(out_dir) / task["name"]
+    try:
+        if (folder / "problem.yaml").read_text() != task["text"]:
+            return None
+        solution = json.loads((folder / "solution.json").read_text())
+        summary = json.loads((folder / "certificate.json").read_text())["summary"]
+    except (OSError, ValueError, KeyError):
+        return None
+    return {"task": task["name"], "source": task["source"], "folder": str(folder),
+            "worker": "resumed", "joints": len(solution["joints"]), "status": solution["status"],
+            "duration": solution["duration"], "objective": solution["objective"],
+            "proven": summary["proven"], "violated": summary["violated"],
+            "undecided": summary["undecided"], "seconds": solution["solver"]["seconds"]}
+
+
 def table(rows):
     head = ["task", "joints", "status", "T [s]", "objective", "proven", "violated", "undecided",
             "time [s]", "worker"]
@@ -123,40 +142,8 @@ def table(rows):
     return "\n".join([fmt(head), fmt(["-" * w for w in widths])] + [fmt(line) for line in lines])
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--family", choices=["kick", "planar"], default="kick")
-    parser.add_argument("--problems", nargs="+", metavar="YAML",
-                        help="plan these problem files instead of a family")
-    parser.add_argument("--only", nargs="+", metavar="TASK", help="run only these tasks")
-    parser.add_argument("--out", default="out/sweep", help="output folder (default out/sweep)")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="a running Dask scheduler, e.g. tcp://HOST:8786 (default: a "
-                             "LocalCluster on this machine)")
-    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
-    parser.add_argument("--threads", type=int, default=1, help="threads of each plan")
-    parser.add_argument("--dry-run", action="store_true",
-                        help="write and load every problem, plan none")
-    args = parser.parse_args(argv)
-    if args.workers < 1 or args.threads < 0:
-        parser.error("--workers must be >= 1 and --threads >= 0")
-
-    if args.problems:
-        tasks = [variant(p, pathlib.Path(p).stem) for p in args.problems]
-    else:
-        tasks = kick_family() if args.family == "kick" else planar_family()
-    if args.only:
-        unknown = set(args.only) - {t["name"] for t in tasks}
-        if unknown:
-            parser.error(f"--only: no task named {', '.join(sorted(unknown))} "
-                         f"(tasks: {', '.join(t['name'] for t in tasks)})")
-        tasks = [t for t in tasks if t["name"] in args.only]
-    names = [t["name"] for t in tasks]
-    if len(set(names)) != len(names):
-        parser.error("two tasks have the same name (their folders would collide)")
-    out = pathlib.Path(args.out).resolve()
-    out.mkdir(parents=True, exist_ok=True)
-
+def run_on_dask(tasks, out, args):
+    """Runs the tasks on the cluster: (their rows, the number that raised)."""
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
@@ -185,6 +172,59 @@ def main(argv=None):
         client.close()
         if cluster is not None:
             cluster.close()
+    return rows, failed
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--family", choices=["kick", "planar"], default="kick")
+    parser.add_argument("--problems", nargs="+", metavar="YAML",
+                        help="plan these problem files instead of a family")
+    parser.add_argument("--only", nargs="+", metavar="TASK", help="run only these tasks")
+    parser.add_argument("--out", default="out/sweep", help="output folder (default out/sweep)")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="a running Dask scheduler, e.g. tcp://HOST:8786 (default: a "
+                             "LocalCluster on this machine)")
+    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    parser.add_argument("--threads", type=int, default=1, help="threads of each plan")
+    parser.add_argument("--dry-run", action="store_true",
+                        help="write and load every problem, plan none")
+    parser.add_argument("--resume", action="store_true",
+                        help="keep the tasks of OUT whose problem is unchanged and whose solution "
+                             "and certificate exist; plan the others")
+    args = parser.parse_args(argv)
+    if args.workers < 1 or args.threads < 0:
+        parser.error("--workers must be >= 1 and --threads >= 0")
+
+    if args.problems:
+        tasks = [variant(p, pathlib.Path(p).stem) for p in args.problems]
+    else:
+        tasks = kick_family() if args.family == "kick" else planar_family()
+    if args.only:
+        unknown = set(args.only) - {t["name"] for t in tasks}
+        if unknown:
+            parser.error(f"--only: no task named {', '.join(sorted(unknown))} "
+                         f"(tasks: {', '.join(t['name'] for t in tasks)})")
+        tasks = [t for t in tasks if t["name"] in args.only]
+    names = [t["name"] for t in tasks]
+    if len(set(names)) != len(names):
+        parser.error("two tasks have the same name (their folders would collide)")
+    out = pathlib.Path(args.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+
+    rows, failed = [], 0
+    if args.resume and not args.dry_run:
+        for task in list(tasks):
+            row = resumed_row(task, out)
+            if row is not None:
+                rows.append(row)
+                tasks.remove(task)
+        if rows:
+            print(f"sweep: {len(rows)} tasks resumed from {out}", flush=True)
+
+    if tasks:
+        planned, failed = run_on_dask(tasks, out, args)
+        rows += planned
     rows.sort(key=lambda r: names.index(r["task"]))
     (out / "summary.json").write_text(json.dumps(rows, indent=1) + "\n")
     print(table(rows))

@@ -56,6 +56,14 @@ def test_planar_family_on_a_local_cluster(tmp_path):
     assert len({row["worker"] for row in rows}) >= 1
     assert "proven" in r.stdout and "planar_reach" in r.stdout
 
+    # --resume keeps what is done: no cluster is started when nothing is left.
+    again = run("--family", "planar", "--resume", "--out", str(out))
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "4 tasks resumed" in again.stdout and "tasks on" not in again.stdout
+    resumed = json.loads((out / "summary.json").read_text())
+    assert [row["worker"] for row in resumed] == ["resumed"] * 4
+    assert [row["proven"] for row in resumed] == [row["proven"] for row in rows]
+
 
 def test_any_scheduler_by_address(tmp_path):
     distributed = pytest.importorskip("distributed")
