@@ -2,7 +2,7 @@
 # The main job from a fresh clone: installs what is missing, builds `sipline`, plans the paper's
 # kick (examples/kick.yaml: HRP-2-like robot, 30 DoF), certifies it, writes the results, the
 # figures and the interactive page view.html to out/kick/. Extra arguments go to `sipline plan`
-# (e.g. --order 5 --remainder none).
+# (e.g. --order 5 --tighten-by-remainder off).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${SIPLINE_JOBS:-2}

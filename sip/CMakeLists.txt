@@ -1,16 +1,55 @@
 # sipline::sip — semi-infinite problems: evaluation, Ceres solve, certification; the `sipline` CLI.
+#
+# sip/include is public. sip/src is private, its folders in the order data flows:
+#   problem/  problem files, the resolved problem, options     rows/  the row expressions
+#   evaluate/ the three evaluation methods, samples           solve/ residual blocks, ALM, plan
+#   certify/  the certificate                                 io/    the files
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# The Taylor orders sip instantiates: each costs one heavy translation unit (the dynamics on
+# TaylorModel<N, M> in three remainder modes).
+set(SIPLINE_SIP_ORDERS "5;10" CACHE STRING "Taylor orders the sip layer instantiates (any subset of 2..12)")
+set(_orders "")
+foreach(_o IN LISTS SIPLINE_SIP_ORDERS)
+  if(NOT _o MATCHES "^[0-9]+$" OR _o LESS 2 OR _o GREATER 12)
+    message(FATAL_ERROR "SIPLINE_SIP_ORDERS: '${_o}' is not a Taylor order in 2..12 (got '${SIPLINE_SIP_ORDERS}')")
+  endif()
+  list(APPEND _orders ${_o})
+endforeach()
+if(NOT _orders)
+  message(FATAL_ERROR "SIPLINE_SIP_ORDERS: name at least one Taylor order in 2..12")
+endif()
+list(REMOVE_DUPLICATES _orders)
+list(SORT _orders COMPARE NATURAL)
+string(JOIN ", " SIPLINE_SIP_ORDERS_CSV ${_orders})
+set(_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
+configure_file(cmake/taylor_orders.hpp.in "${_generated}/include/sipline/sip/taylor_orders.hpp" @ONLY)
+set(_order_sources "")
+foreach(SIPLINE_ORDER IN LISTS _orders)
+  configure_file(cmake/instantiate_order.cpp.in "${_generated}/src/instantiate_order_${SIPLINE_ORDER}.cpp" @ONLY)
+  list(APPEND _order_sources "${_generated}/src/instantiate_order_${SIPLINE_ORDER}.cpp")
+endforeach()
+
 sipline_add_layer(NAME sip
-  SOURCES src/problem_spec.cpp src/problem.cpp src/alm.cpp src/residuals.cpp src/evaluate.cpp
-          src/certify.cpp src/plan.cpp src/io.cpp
+  SOURCES src/problem/problem_spec.cpp src/problem/problem.cpp src/problem/options.cpp
+          src/rows/instantiate_plain.cpp src/rows/instantiate_jet.cpp
+          src/evaluate/evaluate.cpp src/evaluate/samples.cpp
+          src/solve/alm.cpp src/solve/interval_block.cpp src/solve/instant_block.cpp
+          src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
+          src/certify/certify.cpp src/io/io.cpp src/util/parallel.cpp
+          ${_order_sources}
   PUBLIC_DEPS sipline::bspline sipline::dynamics Ceres::ceres
   COMPONENT_DEPS "taylor;bspline;dynamics"
   FIND_DEPS "find_dependency(Ceres)" "find_dependency(yaml-cpp)" "find_dependency(nlohmann_json 3)")
+target_include_directories(sipline_sip
+  PUBLIC $<BUILD_INTERFACE:${_generated}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sipline/sip)
 
 add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp)
 target_compile_options(sipline PRIVATE ${SIPLINE_WARNINGS})

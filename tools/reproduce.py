@@ -132,8 +132,8 @@ def main():
                "certificate proven / violated / undecided | wall [s] | peak RSS [MB] |",
                "|---|---|---|---|---|---|---|---|"]
         configs = [
-            ("taylor order 10, rigorous", "kick-10-rigorous", ["--order", "10", "--remainder", "rigorous"]),
-            ("taylor order 5, none", "kick-5-none", ["--order", "5", "--remainder", "none"]),
+            ("taylor order 10, rigorous", "kick-10-rigorous", ["--order", "10", "--tighten-by-remainder", "on"]),
+            ("taylor order 5, none", "kick-5-none", ["--order", "5", "--tighten-by-remainder", "off"]),
             ("grid, 10 instants", "kick-grid-10", ["--method", "grid", "--grid-points", "10"]),
             ("grid, 20 instants", "kick-grid-20", ["--method", "grid", "--grid-points", "20"]),
             ("grid, 100 instants", "kick-grid-100", ["--method", "grid", "--grid-points", "100"]),

@@ -1,3 +1,4 @@
 add_executable(sip_table1 table1.cpp)
 target_compile_options(sip_table1 PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(sip_table1 PRIVATE sipline::sip)
+target_include_directories(sip_table1 PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")

@@ -13,7 +13,11 @@
 
 #include <sipline/sip.hpp>
 
+#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
+
+using namespace sipline;
 using namespace sipline::sip;
+using namespace sipline::sip::detail;
 
 namespace {
 
@@ -42,7 +46,7 @@ double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, EvaluateOptions 
 
 double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats) {
   ResidualOptions ro;
-  ro.order = order;
+  ro.taylor_order = order;
   std::vector<std::shared_ptr<ResidualBlock>> blocks;
   for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, nullptr));
   std::vector<double> t;
@@ -85,12 +89,12 @@ int main(int argc, char** argv) {
   for (int oi = 0; oi < 2; ++oi) {
     for (int ri = 0; ri < 2; ++ri) {
       EvaluateOptions o;
-      o.order = oi == 0 ? 5 : 10;
-      o.remainder = ri == 0 ? Remainder::none : Remainder::rigorous;
+      o.taylor_order = oi == 0 ? 5 : 10;
+      o.remainder = ri == 0 ? RemainderMode::none : RemainderMode::rigorous;
       o.threads = threads;
       const double t = timeEvaluate(p, x, o, repeats);
       char name[64];
-      std::snprintf(name, sizeof name, "taylor order %d, remainder %s", o.order, ri == 0 ? "none" : "rigorous");
+      std::snprintf(name, sizeof name, "taylor order %d, remainder %s", o.taylor_order, ri == 0 ? "none" : "rigorous");
       std::printf("%-34s %12.0f %12.3f %11.1fx\n", name, paper[oi][ri], 1e3 * t, t / grid);
     }
   }

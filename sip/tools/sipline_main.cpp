@@ -23,17 +23,29 @@ namespace {
 
 constexpr int kExitInput = 4;
 
-EvaluationMethod parseMethod(const std::string& s) {
-  if (s == "taylor") return EvaluationMethod::taylor;
-  if (s == "grid") return EvaluationMethod::grid;
-  if (s == "interval") return EvaluationMethod::interval;
-  throw std::invalid_argument("--method: expected taylor, grid or interval, got '" + s + "'");
-}
-Remainder parseRemainder(const std::string& s) {
-  if (s == "none") return Remainder::none;
-  if (s == "rigorous") return Remainder::rigorous;
-  throw std::invalid_argument("--remainder: expected none or rigorous, got '" + s + "'");
-}
+// The command line's options, as given (unset: the problem file decides).
+struct CliOptions {
+  std::string method, remainder, tighten;
+  int order = 0, grid_points = 0, threads = -1;
+  int depth = -1;  // evaluate --depth / certify --max-depth: range-checked by the command
+
+  // Checked and converted once; the ranges are the problem file's (options.hpp).
+  OptionOverrides overrides() const {
+    OptionOverrides o;
+    if (!method.empty()) o.method = parseEvaluationMethod(method, "--method");
+    if (order != 0) o.taylor_order = checkTaylorOrder(order, "--order");
+    if (!remainder.empty()) o.remainder = parseRemainderMode(remainder, "--remainder");
+    if (!tighten.empty()) {
+      if (tighten != "on" && tighten != "off") {
+        throw std::invalid_argument("--tighten-by-remainder: expected on or off, got '" + tighten + "'");
+      }
+      o.tighten_by_remainder = tighten == "on";
+    }
+    if (grid_points != 0) o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
+    if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
+    return o;
+  }
+};
 
 void printIteration(const AlmIteration& it, const std::string& mode) {
   if (mode == "quiet") return;
@@ -50,27 +62,24 @@ void printIteration(const AlmIteration& it, const std::string& mode) {
                it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
-int planCommand(const std::string& problem_path, const std::string& out_dir, const std::string& method,
-                int order, const std::string& remainder, int grid_points, int threads, const std::string& progress,
-                bool no_certify, int samples) {
-  const Problem problem = Problem::load(problem_path);
-  PlanOptions options = planOptions(problem.spec());
-  if (!method.empty()) options.method = parseMethod(method);
-  if (options.method == EvaluationMethod::interval) throw std::invalid_argument("--method: plan supports taylor or grid");
-  if (order > 0) {
-    if (order != 5 && order != 10) throw std::invalid_argument("--order: expected 5 or 10");
-    options.order = order;
+int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
+                const std::string& progress, bool no_certify, int samples) {
+  if (!cli.remainder.empty()) {
+    throw std::invalid_argument(
+        "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
+        "use --tighten-by-remainder on|off for the optimiser's tightening");
   }
-  if (!remainder.empty()) options.remainder = parseRemainder(remainder);
-  if (grid_points > 0) options.grid_points = grid_points;
-  if (threads >= 0) options.alm.threads = threads;
-  options.certify = !no_certify;
+  checkRange(samples, ranges::kSamples, "--samples");
+  const Problem problem = Problem::load(problem_path);
+  OptionOverrides overrides = cli.overrides();
+  overrides.certify = !no_certify;
+  const PlanOptions options = planOptions(problem.spec(), overrides);
   fs::create_directories(out_dir);
   if (progress != "quiet") {
-    std::fprintf(stderr, "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu continuous rows, method %s order %d remainder %s\n",
+    std::fprintf(stderr, "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu continuous rows, method %s, Taylor order %d, tightening by the remainder %s\n",
                  problem_path.c_str(), problem.numJoints(), problem.numControlPoints(), problem.numIntervals(),
-                 problem.numParameters(), problem.rows().size(), toString(options.method), options.order,
-                 toString(options.remainder));
+                 problem.numParameters(), problem.rows().size(), toString(options.method), options.taylor_order,
+                 options.tighten_by_remainder ? "on" : "off");
   }
   const PlanResult r = plan(problem, options, nullptr, [&](const AlmIteration& it) { printIteration(it, progress); });
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
@@ -119,17 +128,14 @@ Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const 
 }
 
 int certifyCommand(const std::string& solution_path, const std::string& problem_override, const std::string& out,
-                   int order, int depth, int threads) {
+                   const CliOptions& cli) {
+  OptionOverrides overrides = cli.overrides();
+  if (cli.depth != -1) overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
+  if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
   const Problem problem = problemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  CertificationSpec spec = problem.spec().certification;
-  if (order > 0) {
-    if (order != 5 && order != 10) throw std::invalid_argument("--order: expected 5 or 10");
-    spec.order = order;
-  }
-  if (depth >= 0) spec.max_depth = depth;
-  const Certificate c = certify(problem, x, spec, threads);
+  const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
   const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "certificate.json").string() : out;
   writeCertificate(path, problem, c);
   std::printf("certificate: %s\nwrote %s\n", certificateSummary(c).c_str(), path.c_str());
@@ -145,17 +151,13 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   return c.exitCode();
 }
 
-int evaluateCommand(const std::string& problem_path, const std::string& method, int order, const std::string& remainder,
-                    const std::string& solution, int grid_points, int depth, int threads, int repeat) {
+int evaluateCommand(const std::string& problem_path, const CliOptions& cli, const std::string& solution,
+                    int repeat) {
+  OptionOverrides overrides = cli.overrides();
+  if (cli.depth != -1) overrides.interval_depth = checkRange(cli.depth, ranges::kIntervalDepth, "--depth");
+  checkRange(repeat, {1, 10000}, "--repeat");
   const Problem problem = Problem::load(problem_path);
-  EvaluateOptions o;
-  o.method = method.empty() ? problem.spec().evaluation.method : parseMethod(method);
-  o.order = order > 0 ? order : problem.spec().evaluation.order;
-  if (o.order != 5 && o.order != 10) throw std::invalid_argument("--order: expected 5 or 10");
-  o.remainder = remainder.empty() ? problem.spec().evaluation.remainder : parseRemainder(remainder);
-  o.grid_points = grid_points > 0 ? grid_points : problem.spec().evaluation.grid_points;
-  o.interval_depth = depth >= 0 ? depth : problem.spec().evaluation.interval_depth;
-  o.threads = threads >= 0 ? threads : problem.spec().evaluation.threads;
+  const EvaluateOptions o = evaluateOptions(problem.spec(), overrides);
   Eigen::VectorXd x = problem.initialGuess();
   if (!solution.empty()) {
     const SolutionFile s = readSolution(solution);
@@ -181,7 +183,7 @@ int evaluateCommand(const std::string& problem_path, const std::string& method, 
   for (std::size_t i = 0; i < problem.instantRows().size(); ++i) {
     std::printf("%-44s %14.6g %14s %12.4g\n", problem.instantRows()[i].name.c_str(), ev.instant_values[i], "", ev.instant_margin[i]);
   }
-  std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n", toString(o.method), o.order,
+  std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n", toString(o.method), o.taylor_order,
               toString(o.remainder), problem.numIntervals(), 1e3 * times[times.size() / 2], times.size());
   return 0;
 }
@@ -211,18 +213,27 @@ int main(int argc, char** argv) {
   CLI::App app{"sipline — robot motions whose constraints hold at every instant (B-splines + Taylor models)"};
   app.require_subcommand(1);
 
-  std::string problem, out_dir = "out", method, remainder, solution, progress = "text", out, problem_override;
-  int order = 0, grid_points = 0, threads = -1, depth = -1, repeat = 1, samples = 401;
+  std::string problem, out_dir = "out", solution, progress = "text", out, problem_override;
+  CliOptions cli;
+  int repeat = 1, samples = 401;
   bool no_certify = false;
 
   auto* plan_cmd = app.add_subcommand("plan", "solve the problem, certify the result, write solution/certificate/trajectory");
   plan_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
   plan_cmd->add_option("--out", out_dir, "output directory")->capture_default_str();
-  plan_cmd->add_option("--method", method, "constraint evaluation: taylor (default) or grid");
-  plan_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
-  plan_cmd->add_option("--remainder", remainder, "none or rigorous");
-  plan_cmd->add_option("--grid-points", grid_points, "instants of the grid method");
-  plan_cmd->add_option("--threads", threads, "threads (0: all cores)");
+  const std::string orders_help = "Taylor order: one of the built orders (" +
+                                  [] {
+                                    std::string s;
+                                    for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
+                                    return s;
+                                  }() + ")";
+  plan_cmd->add_option("--method", cli.method, "constraint evaluation: taylor (default) or grid");
+  plan_cmd->add_option("--order", cli.order, orders_help);
+  plan_cmd->add_option("--tighten-by-remainder", cli.tighten,
+                       "on or off: constrain each coefficient plus the rigorous remainder (default: the problem's solver.tighten_by_remainder)");
+  plan_cmd->add_option("--remainder", cli.remainder, "(evaluate only; rejected with a hint)");
+  plan_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
+  plan_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
   plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
       ->check(CLI::IsMember({"text", "quiet", "json"}));
   plan_cmd->add_flag("--no-certify", no_certify, "skip the certification");
@@ -232,19 +243,19 @@ int main(int argc, char** argv) {
   cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
   cert_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
   cert_cmd->add_option("--out", out, "certificate file (default: certificate.json next to the solution)");
-  cert_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
-  cert_cmd->add_option("--max-depth", depth, "bisection depth for undecided intervals");
-  cert_cmd->add_option("--threads", threads, "threads (0: all cores)");
+  cert_cmd->add_option("--order", cli.order, orders_help);
+  cert_cmd->add_option("--max-depth", cli.depth, "bisection depth for undecided intervals");
+  cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
 
   auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
   eval_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
-  eval_cmd->add_option("--method", method, "taylor, grid or interval");
-  eval_cmd->add_option("--order", order, "Taylor-model order: 5 or 10");
-  eval_cmd->add_option("--remainder", remainder, "none or rigorous");
+  eval_cmd->add_option("--method", cli.method, "taylor, grid or interval");
+  eval_cmd->add_option("--order", cli.order, orders_help);
+  eval_cmd->add_option("--remainder", cli.remainder, "none, truncation or rigorous");
   eval_cmd->add_option("--solution", solution, "evaluate at this solution (default: the initial guess)")->check(CLI::ExistingFile);
-  eval_cmd->add_option("--grid-points", grid_points, "instants of the grid method");
-  eval_cmd->add_option("--depth", depth, "bisection depth of the interval method");
-  eval_cmd->add_option("--threads", threads, "threads (0: all cores)");
+  eval_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
+  eval_cmd->add_option("--depth", cli.depth, "bisection depth of the interval method");
+  eval_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
   eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")->capture_default_str();
 
   std::string row;
@@ -276,9 +287,9 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitInput;
   }
   try {
-    if (*plan_cmd) return planCommand(problem, out_dir, method, order, remainder, grid_points, threads, progress, no_certify, samples);
-    if (*cert_cmd) return certifyCommand(solution, problem_override, out, order, depth, threads < 0 ? 0 : threads);
-    if (*eval_cmd) return evaluateCommand(problem, method, order, remainder, solution, grid_points, depth, threads, repeat);
+    if (*plan_cmd) return planCommand(problem, out_dir, cli, progress, no_certify, samples);
+    if (*cert_cmd) return certifyCommand(solution, problem_override, out, cli);
+    if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);
     if (*view_cmd) {

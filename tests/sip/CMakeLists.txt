@@ -8,6 +8,8 @@ sipline_add_test(NAME sip_test
           plan_test.cpp io_test.cpp
   LIBS sipline::sip GTest::gmock nlohmann_json::nlohmann_json
   LABELS sip)
+# The tests also check sip's private parts (residual blocks, row expressions): sip/src.
+target_include_directories(sip_test PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 target_compile_definitions(sip_test PRIVATE
   SIPLINE_SIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SIPLINE_SIP_TEST_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"

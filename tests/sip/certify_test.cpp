@@ -47,7 +47,7 @@ class KickCertification : public ::testing::Test {
   static void SetUpTestSuite() {
     problem_ = new Problem(dataProblem("kick_continuous.yaml"));
     x_ = new Eigen::VectorXd(feasibleKick(*problem_));
-    certificate_ = new Certificate(certify(*problem_, *x_, problem_->spec().certification, 2));
+    certificate_ = new Certificate(certify(*problem_, *x_, certifyOptions(problem_->spec(), {.threads = 2})));
   }
   static void TearDownTestSuite() {
     delete certificate_;
@@ -73,7 +73,7 @@ TEST_F(KickCertification, HandMadeFeasibleMotionIsProven) {
   EXPECT_EQ(c.exitCode(), 0);
   EXPECT_EQ(c.violated, 0);
   EXPECT_EQ(c.undecided, 0);
-  EXPECT_EQ(c.order, 10);
+  EXPECT_EQ(c.taylor_order, 10);
   EXPECT_EQ(c.max_depth, 6);
   // One entry per row and interval, one position and one velocity limit per joint (no
   // acceleration limit, no instant in this problem), and the duration.
@@ -161,7 +161,7 @@ TEST_F(KickCertification, JointLimitEnclosuresHoldTheSampledMotion) {
 }
 
 TEST_F(KickCertification, ParallelEqualsSerial) {
-  const Certificate serial = certify(problem(), x(), problem().spec().certification, 1);
+  const Certificate serial = certify(problem(), x(), certifyOptions(problem().spec(), {.threads = 1}));
   const Certificate& two = certificate();
   ASSERT_EQ(serial.entries.size(), two.entries.size());
   for (std::size_t k = 0; k < serial.entries.size(); ++k) {
@@ -224,7 +224,7 @@ TEST_F(KickCertification, TorquePeakBetweenGridSamplesIsViolatedButMissedByTheGr
 
   // Certification: this row is violated, with a witness inside its interval that is not a grid
   // instant; every other check stays proven.
-  const Certificate c = certify(p, x, p.spec().certification, 2);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
   EXPECT_EQ(c.exitCode(), 1);
   int violated = 0;
   for (const auto& e : c.entries) {
@@ -280,9 +280,9 @@ TEST_F(KickCertification, BisectionDecidesWhatOneBoxLeavesUndecided) {
   ProblemSpec spec = p0.spec();
   spec.constraints.torque_limits.override_limits[p0.model().joints()[row0.joint].name] = limit;
   const Problem p(spec);
-  CertificationSpec shallow{10, 0}, deep{10, 8};
-  const Certificate c0 = certify(p, x(), shallow, 2);
-  const Certificate c8 = certify(p, x(), deep, 2);
+  const CertifyOptions shallow{10, 0, 2}, deep{10, 8, 2};
+  const Certificate c0 = certify(p, x(), shallow);
+  const Certificate c8 = certify(p, x(), deep);
   EXPECT_EQ(c0.exitCode(), 2) << notProven(c0);
   EXPECT_EQ(c0.violated, 0);
   EXPECT_GE(c0.undecided, 1);
@@ -298,7 +298,7 @@ TEST(Certify, KickExampleStandingStillProvesEverythingButTheKick) {
   // examples/kick.yaml at its initial guess (standing still): every continuous constraint and
   // joint limit holds; the left foot's 0.5 m/s at T / 2 does not (it is still).
   const Problem p = Problem::load(test::examplePath("kick.yaml"));
-  const Certificate c = certify(p, p.initialGuess(), p.spec().certification, 2);
+  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 2}));
   EXPECT_EQ(c.exitCode(), 1);
   EXPECT_EQ(c.violated, 1) << notProven(c);
   EXPECT_EQ(c.undecided, 0) << notProven(c);
@@ -330,7 +330,7 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   const Problem p(spec);
   ASSERT_EQ(p.instantRows().size(), 2u);  // tip x and z at t = T
   // q = (0.3, 0.6) puts the tip at (0.88403, 0.56899): within 1e-3 of the target (0.884, 0.569).
-  const Certificate ok = certify(p, planarMotion(p, 0.3, 0.6, 3.0), p.spec().certification, 1);
+  const Certificate ok = certify(p, planarMotion(p, 0.3, 0.6, 3.0), certifyOptions(p.spec(), {.threads = 1}));
   for (const char* name : {"position[tip].x", "position[tip].z"}) {
     const CertificateEntry* e = findEntry(ok, name);
     ASSERT_NE(e, nullptr) << name;
@@ -341,7 +341,7 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   }
   EXPECT_EQ(ok.exitCode(), 0) << notProven(ok);
   // The elbow 0.1 rad further: the tip misses by centimetres.
-  const Certificate bad = certify(p, planarMotion(p, 0.3, 0.7, 3.0), p.spec().certification, 1);
+  const Certificate bad = certify(p, planarMotion(p, 0.3, 0.7, 3.0), certifyOptions(p.spec(), {.threads = 1}));
   EXPECT_EQ(bad.exitCode(), 1);
   EXPECT_EQ(findEntry(bad, "position[tip].x")->status, Status::violated);
   EXPECT_EQ(findEntry(bad, "position[tip].z")->status, Status::violated);
@@ -363,7 +363,7 @@ TEST(Certify, ControlPointOutsideAPositionLimitIsUndecidedNotViolated) {
   double qmax = -HUGE_VAL;
   for (int k = 0; k <= 1000; ++k) qmax = std::max(qmax, spline.evaluate(k / 1000.0)[1]);
   ASSERT_LT(qmax, 3.14159);
-  const Certificate c = certify(p, x, p.spec().certification, 1);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
   const CertificateEntry* e = findEntry(c, "position[joint2]");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->status, Status::undecided);
@@ -390,7 +390,7 @@ TEST(Certify, VelocityAndAccelerationEnclosuresHoldTheMotion) {
       amax = amax.cwiseMax(a);
       amin = amin.cwiseMin(a);
     }
-    const Certificate c = certify(p, x, p.spec().certification, 1);
+    const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
     bool fast = false;
     for (int j = 0; j < 2; ++j) {
       const std::string name = j == 0 ? "joint1" : "joint2";
@@ -431,9 +431,9 @@ TEST(Certify, DurationOutsideItsBoundsIsNotProven) {
   spec.constraints.joint_limits.acceleration = std::numeric_limits<double>::infinity();
   const Problem p(spec);
   const Eigen::VectorXd slow = planarMotion(p, 0.0, 0.0, 3.0);
-  EXPECT_EQ(certify(p, slow, p.spec().certification, 1).exitCode(), 0);
+  EXPECT_EQ(certify(p, slow, certifyOptions(p.spec(), {.threads = 1})).exitCode(), 0);
   for (double T : {0.3, 4.0}) {
-    const Certificate c = certify(p, planarMotion(p, 0.0, 0.0, T), p.spec().certification, 1);
+    const Certificate c = certify(p, planarMotion(p, 0.0, 0.0, T), certifyOptions(p.spec(), {.threads = 1}));
     EXPECT_NE(c.exitCode(), 0) << "T = " << T << " outside [0.6, 3.0] certified: " << certificateSummary(c);
   }
 }

@@ -94,8 +94,8 @@ TEST_F(KickEvaluation, TaylorRigorousEnclosuresContainDenseSamples) {
       SCOPED_TRACE(std::string(label) + " motion, order " + std::to_string(order));
       EvaluateOptions o;
       o.method = EvaluationMethod::taylor;
-      o.order = order;
-      o.remainder = Remainder::rigorous;
+      o.taylor_order = order;
+      o.remainder = RemainderMode::rigorous;
       const Evaluation ev = evaluate(problem(), x, o);
       expectEnclosuresContainSamples(problem(), x, ev, kDenseSamples);
     }
@@ -121,7 +121,7 @@ TEST_F(KickEvaluation, GridHullsAreTheSampleHullsAndLieInsideTheTaylorEnclosures
   g.grid_points = kDenseSamples;
   const Evaluation grid = evaluate(problem(), x, g);
   EvaluateOptions t;
-  t.order = 10;
+  t.taylor_order = 10;
   const Evaluation taylor = evaluate(problem(), x, t);
 
   // Independent hulls: each sample goes to the interval holding its instant (the later one at a
@@ -177,8 +177,8 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
     if (!seen.insert(row.type).second) continue;
     SCOPED_TRACE(row.name);
     for (int order : {5, 10}) {
-      const auto none = rowModels(problem(), x, static_cast<int>(r), order, Remainder::none, 4);
-      const auto rig = rowModels(problem(), x, static_cast<int>(r), order, Remainder::rigorous, 4);
+      const auto none = rowModels(problem(), x, static_cast<int>(r), order, RemainderMode::none, 4);
+      const auto rig = rowModels(problem(), x, static_cast<int>(r), order, RemainderMode::rigorous, 4);
       ASSERT_EQ(none.size(), static_cast<std::size_t>(problem().numIntervals()));
       ASSERT_EQ(rig.size(), none.size());
       for (std::size_t i = 0; i < none.size(); ++i) {
@@ -205,10 +205,10 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
   // posture that distance is small; on every motion order 10 is tighter than order 5.
   const auto distance = [&](const Eigen::VectorXd& xx, int order) {
     EvaluateOptions o;
-    o.order = order;
-    o.remainder = Remainder::none;
+    o.taylor_order = order;
+    o.remainder = RemainderMode::none;
     const Evaluation none = evaluate(problem(), xx, o);
-    o.remainder = Remainder::rigorous;
+    o.remainder = RemainderMode::rigorous;
     const Evaluation rig = evaluate(problem(), xx, o);
     double worst = 0.0;
     for (int i = 0; i < problem().numIntervals(); ++i) {
@@ -231,6 +231,49 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
   EXPECT_LT(distance(x, 10), distance(x, 5));
 }
 
+TEST_F(KickEvaluation, TruncationModeLiesBetweenNoneAndRigorous) {
+  // The truncation remainder bounds what the polynomial leaves out except rounding: its
+  // enclosures contain the polynomial-only ones, lie within the rigorous ones (up to rounding,
+  // 1e-12 of the row's unit), are wider than none somewhere (its remainder is on), and contain
+  // the dense samples (rounding is far below the truncation error here).
+  const Eigen::VectorXd x = feasibleKick(problem());
+  for (int order : {5, 10}) {
+    SCOPED_TRACE("order " + std::to_string(order));
+    EvaluateOptions o;
+    o.taylor_order = order;
+    o.remainder = RemainderMode::none;
+    const Evaluation none = evaluate(problem(), x, o);
+    o.remainder = RemainderMode::truncation;
+    const Evaluation trunc = evaluate(problem(), x, o);
+    o.remainder = RemainderMode::rigorous;
+    const Evaluation rig = evaluate(problem(), x, o);
+    const test::SampledRange dense = test::sampleRows(problem(), x, test::kDenseSamples);
+    bool wider = false;
+    for (int i = 0; i < problem().numIntervals(); ++i) {
+      for (std::size_t r = 0; r < problem().rows().size(); ++r) {
+        const Interval& a = none.enclosures[i][r];
+        const Interval& b = trunc.enclosures[i][r];
+        const Interval& c = rig.enclosures[i][r];
+        const double eps = 1e-12 / problem().rows()[r].scale;
+        EXPECT_TRUE(contains(b, a)) << problem().rows()[r].name << " interval " << i;
+        EXPECT_GE(b.lower(), c.lower() - eps) << problem().rows()[r].name << " interval " << i;
+        EXPECT_LE(b.upper(), c.upper() + eps) << problem().rows()[r].name << " interval " << i;
+        wider = wider || b.lower() < a.lower() || b.upper() > a.upper();
+      }
+    }
+    EXPECT_TRUE(wider) << "the truncation remainder is never nonzero: mode not wired";
+    for (std::size_t r = 0; r < problem().rows().size(); ++r) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& enc : trunc.enclosures) {
+        lo = std::min(lo, enc[r].lower());
+        hi = std::max(hi, enc[r].upper());
+      }
+      EXPECT_LE(lo, dense.min[r]) << problem().rows()[r].name;
+      EXPECT_GE(hi, dense.max[r]) << problem().rows()[r].name;
+    }
+  }
+}
+
 TEST_F(KickEvaluation, ObjectiveIsThePolynomialPartInBothRemainderModes) {
   // evaluate.hpp: the objective is the integral of the objective integrand's polynomial part,
   // whatever the remainder mode: none and rigorous share that polynomial (up to the rounding of
@@ -238,10 +281,10 @@ TEST_F(KickEvaluation, ObjectiveIsThePolynomialPartInBothRemainderModes) {
   const Eigen::VectorXd x = feasibleKick(problem());
   for (int order : {5, 10}) {
     EvaluateOptions o;
-    o.order = order;
-    o.remainder = Remainder::none;
+    o.taylor_order = order;
+    o.remainder = RemainderMode::none;
     const double none = evaluate(problem(), x, o).objective;
-    o.remainder = Remainder::rigorous;
+    o.remainder = RemainderMode::rigorous;
     const double rig = evaluate(problem(), x, o).objective;
     EXPECT_NEAR(none, rig, 1e-10 * none) << "order " << order;
   }
@@ -272,15 +315,15 @@ TEST_F(KickEvaluation, ParallelEqualsSerialBitwise) {
   struct Case {
     EvaluationMethod method;
     int order;
-    Remainder remainder;
+    RemainderMode remainder;
   };
-  for (const Case& c : {Case{EvaluationMethod::taylor, 5, Remainder::none}, Case{EvaluationMethod::taylor, 5, Remainder::rigorous},
-                        Case{EvaluationMethod::taylor, 10, Remainder::none}, Case{EvaluationMethod::taylor, 10, Remainder::rigorous},
-                        Case{EvaluationMethod::grid, 10, Remainder::rigorous}, Case{EvaluationMethod::interval, 10, Remainder::rigorous}}) {
+  for (const Case& c : {Case{EvaluationMethod::taylor, 5, RemainderMode::none}, Case{EvaluationMethod::taylor, 5, RemainderMode::rigorous},
+                        Case{EvaluationMethod::taylor, 10, RemainderMode::none}, Case{EvaluationMethod::taylor, 10, RemainderMode::rigorous},
+                        Case{EvaluationMethod::grid, 10, RemainderMode::rigorous}, Case{EvaluationMethod::interval, 10, RemainderMode::rigorous}}) {
     SCOPED_TRACE(std::string(toString(c.method)) + " order " + std::to_string(c.order) + " " + toString(c.remainder));
     EvaluateOptions o;
     o.method = c.method;
-    o.order = c.order;
+    o.taylor_order = c.order;
     o.remainder = c.remainder;
     o.grid_points = 333;  // not a multiple of the intervals
     o.interval_depth = 1;
@@ -313,8 +356,8 @@ TEST_F(KickEvaluation, ObjectiveIsTheIntegralOfTheSquaredTorqueChange) {
   const double simpson = test::simpsonObjective(problem(), x);
   ASSERT_GT(simpson, 0.0);
   EvaluateOptions o;
-  o.order = 10;
-  o.remainder = Remainder::none;
+  o.taylor_order = 10;
+  o.remainder = RemainderMode::none;
   EXPECT_NEAR(evaluate(problem(), x, o).objective, simpson, 1e-6 * simpson);
   EXPECT_NEAR(objectiveValue(problem(), x, 10), simpson, 1e-6 * simpson);
   // The grid method's trapezoid rule on the same instants converges to it too.
@@ -376,9 +419,9 @@ TEST(Evaluate, CoarseGridWithEmptyIntervalsReportsNoFalseViolation) {
 TEST(Evaluate, RejectsUnsupportedOrder) {
   const Problem p = dataProblem("planar_reach.yaml");
   EvaluateOptions o;
-  o.order = 7;
+  o.taylor_order = 7;
   EXPECT_THROW(evaluate(p, p.initialGuess(), o), std::invalid_argument);
-  EXPECT_THROW(rowModels(p, p.initialGuess(), 99, 10, Remainder::none), std::invalid_argument);
+  EXPECT_THROW(rowModels(p, p.initialGuess(), 99, 10, RemainderMode::none), std::invalid_argument);
 }
 
 TEST(Evaluate, SmallProblemsContainDenseSamples) {
@@ -393,7 +436,7 @@ TEST(Evaluate, SmallProblemsContainDenseSamples) {
     const Eigen::VectorXd x = test::wobbleMotion(p, 0.4, 0.9, 11u);
     for (int order : {5, 10}) {
       EvaluateOptions o;
-      o.order = order;
+      o.taylor_order = order;
       expectEnclosuresContainSamples(p, x, evaluate(p, x, o), kDenseSamples);
     }
     EvaluateOptions o;

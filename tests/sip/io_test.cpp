@@ -55,9 +55,9 @@ TEST(Io, SolutionRoundTripIsBitExact) {
   EXPECT_EQ(p.decisionVector(s.control_points, s.duration), x);
   EXPECT_EQ(s.status, "converged_certified");
   EXPECT_EQ(s.objective, 12.5);
-  EXPECT_EQ(s.order, o.order);
+  EXPECT_EQ(s.taylor_order, o.taylor_order);
   EXPECT_EQ(s.method, "taylor");
-  EXPECT_EQ(s.remainder, "rigorous");
+  EXPECT_EQ(s.tighten_by_remainder, o.tighten_by_remainder);
   const json j = json::parse(slurp(path));
   EXPECT_EQ(j["joints"], json({"joint1", "joint2"}));
   EXPECT_EQ(j["worst_constraints"].size(), 1u);
@@ -115,7 +115,7 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
   // The swing pushed too fast: some checks violated (with witnesses), some proven.
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 1.5}, {"joint2", -1.0}}, 0.7);
-  const Certificate c = certify(p, x, p.spec().certification, 1);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
   ASSERT_GT(c.violated, 0);
   ASSERT_GT(c.proven, 0);
   const std::string path = tempDir("certificate") + "/certificate.json";
@@ -148,7 +148,7 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
 TEST(Io, InfiniteBoundsAreWrittenAsStrings) {
   // Contact rows have one infinite bound (friction >= 0): JSON has no infinity.
   const Problem p = dataProblem("arm7_reach.yaml");
-  const Certificate c = certify(p, p.initialGuess(), p.spec().certification, 2);
+  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 2}));
   const std::string path = tempDir("inf") + "/certificate.json";
   writeCertificate(path, p, c);
   const json j = json::parse(slurp(path));

@@ -56,8 +56,8 @@ double maxTorqueRatio(const Problem& p, const Eigen::VectorXd& x) {
 TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   const Problem p = dataProblem("planar_swing.yaml");
   const PlanOptions o = planOptions(p.spec());
-  EXPECT_EQ(o.order, 10);
-  EXPECT_EQ(o.remainder, Remainder::rigorous);
+  EXPECT_EQ(o.taylor_order, 10);
+  EXPECT_TRUE(o.tighten_by_remainder);
   std::vector<AlmIteration> history;
   const PlanResult r = quietPlan(p, o, &history);
   ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_swing.yaml: " << describe(r);
@@ -97,10 +97,10 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   const auto range = test::sampleRows(p, r.x, 2001);
   const int r2 = test::rowIndex(p, "torque[joint2]");
   EXPECT_GT(range.max[r2], 0.95 * p.rows()[r2].hi);
-  const Certificate again = certify(p, r.x, p.spec().certification, 1);
+  const Certificate again = certify(p, r.x, certifyOptions(p.spec(), {.threads = 1}));
   EXPECT_TRUE(again.allProven());
   EXPECT_EQ(again.entries.size(), r.certificate.entries.size());
-  EXPECT_DOUBLE_EQ(r.objective, objectiveValue(p, r.x, o.order));
+  EXPECT_DOUBLE_EQ(r.objective, objectiveValue(p, r.x, o.taylor_order));
   EXPECT_GT(r.objective, 0.0);
 }
 
@@ -184,7 +184,7 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   o.grid_points = 10;
   const PlanResult r = quietPlan(p, o);
   ASSERT_TRUE(converged(r)) << "the grid-method planner does not converge on planar_swing.yaml: " << describe(r);
-  const Certificate c = certify(p, r.x, p.spec().certification, 1);
+  const Certificate c = certify(p, r.x, certifyOptions(p.spec(), {.threads = 1}));
   EXPECT_EQ(r.certificate.allProven(), c.allProven());
   EXPECT_EQ(r.status == PlanStatus::converged_certified, c.allProven()) << describe(r);
   // The grid is satisfied at its own instants.
@@ -203,8 +203,8 @@ TEST(Plan, OptionsComeFromTheProblemFile) {
   spec.evaluation.method = EvaluationMethod::interval;  // not a planning method: taylor is used
   const PlanOptions o = planOptions(spec);
   EXPECT_EQ(o.method, EvaluationMethod::taylor);
-  EXPECT_EQ(o.order, 5);
-  EXPECT_EQ(o.remainder, Remainder::none);
+  EXPECT_EQ(o.taylor_order, 5);
+  EXPECT_FALSE(o.tighten_by_remainder);
   EXPECT_EQ(o.alm.max_outer_iterations, 12);
   EXPECT_EQ(o.alm.max_inner_iterations, 20);
   EXPECT_DOUBLE_EQ(o.alm.time_limit, 600.0);

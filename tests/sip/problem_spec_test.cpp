@@ -32,8 +32,8 @@ TEST(ProblemSpec, MinimalFileGetsDefaults) {
   EXPECT_EQ(p.robot.root_link, "base");
   EXPECT_EQ(p.spline.order, 5);
   EXPECT_EQ(p.spline.control_points, 14);
-  EXPECT_EQ(p.evaluation.order, 10);
-  EXPECT_EQ(p.evaluation.remainder, sipline::sip::Remainder::rigorous);
+  EXPECT_EQ(p.evaluation.taylor_order, 10);
+  EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::rigorous);
   EXPECT_TRUE(p.boundary.rest_at_start);
   EXPECT_FALSE(p.constraints.contact.enabled);
   EXPECT_EQ(p.text, kMinimal);
@@ -103,12 +103,26 @@ TEST(ProblemSpec, WrongTypes) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"), HasSubstr("expected a list"));
 }
 
+TEST(ProblemSpec, TruncationRemainderIsReachable) {
+  const auto p = parseProblem(std::string(kMinimal) + "evaluation: {remainder: truncation}\n", "p.yaml", ".");
+  EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::truncation);
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {remainder: sloppy}\n"),
+              AllOf(HasSubstr("none"), HasSubstr("truncation"), HasSubstr("rigorous")));
+}
+
 TEST(ProblemSpec, NaNAndOutOfRangeValues) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: .nan}\n"), HasSubstr("NaN"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: -1}\n"), HasSubstr("outside"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: 3, max: 2}\n"), HasSubstr("min <= max"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: 5, control_points: 3}\n"), HasSubstr("at least"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {order: 7}\n"), HasSubstr("5 and 10"));
+  // A Taylor order must be in 2..12 and one the build instantiates (SIPLINE_SIP_ORDERS).
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {order: 7}\n"),
+              AllOf(HasSubstr("evaluation.order"), HasSubstr("not built"), HasSubstr("5, 10"),
+                    HasSubstr("SIPLINE_SIP_ORDERS")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "certification: {order: 13}\n"),
+              AllOf(HasSubstr("certification.order"), HasSubstr("outside [2, 12]")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {grid_points: 2000000000}\n"),
+              HasSubstr("outside [2, 20000]"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {contact: {frame: s, zmp_x: [0.1, -0.1]}}\n"),
               HasSubstr("min < max"));
 }

@@ -137,7 +137,7 @@ TEST(Residuals, KickIntervalJacobiansMatchFiniteDifferences) {
   tight->objective_scale = 1e-3;
   for (int order : test::kSanitized ? std::vector<int>{5} : std::vector<int>{5, 10}) {
     ResidualOptions o;
-    o.order = order;
+    o.taylor_order = order;
     for (int i : someIntervals(p)) {
       SCOPED_TRACE("order " + std::to_string(order) + " interval " + std::to_string(i));
       const auto block = makeIntervalResidual(p, i, o, order == 5 ? tight : nullptr);
@@ -166,7 +166,7 @@ TEST(Residuals, TiedAndFixedColumnsJacobiansMatchFiniteDifferences) {
     for (int i : {0, p.numIntervals() - 1}) {
       SCOPED_TRACE("interval " + std::to_string(i));
       ResidualOptions o;
-      o.order = 10;
+      o.taylor_order = 10;
       expectJacobianMatchesFiniteDifferences(p, *makeIntervalResidual(p, i, o, nullptr), x);
     }
     for (const auto& b : makeInstantResiduals(p)) expectJacobianMatchesFiniteDifferences(p, *b, x);
@@ -222,7 +222,7 @@ TEST(Residuals, DerivativeLimitRowsAreTheCertificateHulls) {
   // point| / T — the certificate's velocity enclosure; same for acceleration.
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = randomX(p, 1.0, 6u);
-  const Certificate c = certify(p, x, p.spec().certification, 1);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
   for (int j = 0; j < p.numJoints(); ++j) {
     const std::string joint = p.model().joints()[j].name;
     for (const char* what : {"velocity", "acceleration"}) {
@@ -251,7 +251,7 @@ TEST(Residuals, EveryFiniteVelocityLimitHasRows) {
   const Problem p(spec);
   ASSERT_TRUE(std::isfinite(p.velocityLimits()[0]));
   ASSERT_FALSE(std::isfinite(p.velocityLimits()[1]));
-  const Certificate c = certify(p, p.initialGuess(), p.spec().certification, 1);
+  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 1}));
   bool certified_joint1 = false;
   for (const auto& e : c.entries) certified_joint1 = certified_joint1 || e.constraint == "velocity[joint1]";
   ASSERT_TRUE(certified_joint1);
@@ -272,7 +272,7 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
   EvaluateOptions eo;
   const Evaluation ev = evaluate(p, x, eo);
   ResidualOptions o;
-  o.order = 10;
+  o.taylor_order = 10;
   test::Sampler s(p, x);
   const double T = p.duration(x);
   double worst = 0.0;
@@ -284,7 +284,7 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
     int k = 0;
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       const Row& row = p.rows()[r];
-      for (int c = 0; c <= o.order; ++c) {
+      for (int c = 0; c <= o.taylor_order; ++c) {
         if (std::isfinite(row.hi)) {
           const double b = v[k++] / row.scale + row.hi;
           bmin[r] = std::min(bmin[r], b);
@@ -300,8 +300,8 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
     }
     ASSERT_EQ(block->kind(k), RowKind::objective);
     const auto [ua, ub] = p.intervalParameter(i);
-    for (int node = 0; node <= o.order; ++node) {
-      const double sk = std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.order + 1)));
+    for (int node = 0; node <= o.taylor_order; ++node) {
+      const double sk = std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.taylor_order + 1)));
       const auto& ex = s.at((0.5 * (ua + ub) + 0.5 * (ub - ua) * sk) * T);
       for (std::size_t r = 0; r < p.rows().size(); ++r) {
         const double unit = 1.0 / p.rows()[r].scale;
@@ -326,8 +326,7 @@ TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
     const Eigen::VectorXd x = test::wobbleMotion(p, 0.05, 1.2, 9u);
     for (int order : {5, 10}) {
       ResidualOptions o;
-      o.order = order;
-      o.objective_scale = 1.0;
+      o.taylor_order = order;
       double sum = 0.0;
       for (int i = 0; i < p.numIntervals(); ++i) {
         const auto block = makeIntervalResidual(p, i, o, nullptr);
@@ -340,8 +339,8 @@ TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
       EXPECT_NEAR(sum, simpson, (order == 10 ? 1e-6 : 1e-2) * simpson) << "order " << order;
       // ... and evaluate() reports the same integral, up to the order's truncation.
       EvaluateOptions eo;
-      eo.order = order;
-      eo.remainder = Remainder::none;
+      eo.taylor_order = order;
+      eo.remainder = RemainderMode::none;
       EXPECT_NEAR(evaluate(p, x, eo).objective, sum, (order == 10 ? 1e-6 : 1e-2) * sum) << "order " << order;
     }
   }

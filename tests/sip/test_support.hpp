@@ -12,12 +12,24 @@
 
 #include <sipline/sip.hpp>
 
+// The sip layer's private parts that the tests check directly (sip/src is on the test's include
+// path): the row expressions, the residual blocks, the parallel loop.
+#include "evaluate/remainders.hpp"
+#include "rows/expressions.hpp"
+#include "rows/span_inputs.hpp"
+#include "solve/blocks.hpp"
+#include "util/parallel.hpp"
+
 #ifndef SIPLINE_SIP_TEST_DATA
 #error "SIPLINE_SIP_TEST_DATA (tests/sip/data) must be defined by the build"
 #endif
 #ifndef SIPLINE_SIP_TEST_EXAMPLES
 #error "SIPLINE_SIP_TEST_EXAMPLES (examples/) must be defined by the build"
 #endif
+
+namespace sipline::sip {
+using namespace sipline::sip::detail;  // NOLINT(google-build-using-namespace): tests of internals
+}  // namespace sipline::sip
 
 namespace sipline::sip::test {
 
@@ -88,9 +100,8 @@ struct Sampler {
   explicit Sampler(const Problem& problem, const Eigen::VectorXd& x)
       : p(problem), spline(problem.spline(x)), duration(problem.duration(x)), ws(problem.model()) {}
   const Expressions<double>& at(double t) {
-    VectorX<double> q, v, a, jerk;
-    jointState(p, spline, duration, t, &q, &v, &a, &jerk);
-    computeExpressions(p, q, v, a, jerk, ws, &ex);
+    const auto in = jointStateAt(spline, duration, t);
+    computeExpressions(p, in[0], in[1], in[2], in[3], ws, &ex);
     return ex;
   }
   const Problem& p;
@@ -114,7 +125,7 @@ inline double simpsonObjective(const Problem& p, const Eigen::VectorXd& x) {
     for (double e : ex.objective) f += e * e;
     sum += (k == 0 || k == n ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * f;
   }
-  return sum * s.duration / n / 3.0 * p.spec().objective.weight;
+  return sum * s.duration / n / 3.0 * p.objective().weight;
 }
 
 // The hand-made feasible kick motion of the evaluate and certify tests: the kicking (left) leg

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include "sipline/sip/options.hpp"
 #include "sipline/sip/problem.hpp"
 #include "sipline/taylor.hpp"
 
@@ -43,14 +44,14 @@ struct CertificateEntry {
 struct Certificate {
   std::vector<CertificateEntry> entries;
   int proven = 0, violated = 0, undecided = 0;
-  int order = 10, max_depth = 6;
+  int taylor_order = 10, max_depth = 6;
   double seconds = 0.0;
   bool allProven() const { return violated == 0 && undecided == 0; }
   // 0 all proven, 1 any violated, 2 else undecided.
   int exitCode() const { return violated > 0 ? 1 : (undecided > 0 ? 2 : 0); }
 };
 
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertificationSpec& spec,
-                    int threads);
+// Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options);
 
 }  // namespace sipline::sip

@@ -1,32 +1,24 @@
 // One evaluation of every constraint of a problem at a decision vector, three ways:
 //   taylor    per interval, the dynamics on TaylorModel<N, M> inputs (exact span polynomials
 //             of q, q', q'', q'''), each row bounded by its Bernstein coefficients (+ remainder);
-//             with remainder `rigorous` the enclosures are proofs, with `none` the polynomial only
-//             (the paper's fast mode);
+//             with remainder `rigorous` the enclosures are proofs, with `truncation` they ignore
+//             rounding, with `none` they are the polynomial only (the paper's fast mode);
 //   grid      classical sampling at M instants in double (no guarantee between samples);
 //   interval  natural interval extension: the dynamics in Interval arithmetic on 2^depth time
 //             boxes per interval (inputs enclosed rigorously), the older guaranteed method.
 // Intervals are independent: they run on `threads` threads with results identical to serial.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "sipline/sip/options.hpp"
 #include "sipline/sip/problem.hpp"
 #include "sipline/taylor.hpp"
 
 namespace sipline::sip {
-
-struct EvaluateOptions {
-  EvaluationMethod method = EvaluationMethod::taylor;
-  int order = 10;  // 5 or 10
-  Remainder remainder = Remainder::rigorous;
-  int grid_points = 100;
-  int interval_depth = 4;
-  int bernstein_depth = 0;
-  int threads = 1;  // 0: all cores
-};
 
 struct Evaluation {
   // [interval][row]: enclosure of the row's expression over the interval (grid: hull of the
@@ -43,11 +35,6 @@ struct Evaluation {
 
 Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const EvaluateOptions& options);
 
-// Remainder enclosures of every row on every interval, for the optimiser's tightening: the
-// rigorous order-N model's remainder plus its Bernstein conversion error ([interval][row]).
-std::vector<std::vector<Interval>> rowRemainders(const Problem& problem, const Eigen::VectorXd& x,
-                                                 int order, int threads);
-
 // One row's Taylor model on every interval (for figures): time box, normalisation, coefficients
 // in s, remainder and Bernstein enclosure; plus the row's sampled extrema (dense double samples).
 struct RowModel {
@@ -56,17 +43,37 @@ struct RowModel {
   Interval remainder, enclosure;
   double sampled_min = 0.0, sampled_max = 0.0;
 };
-std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x, int row, int order,
-                                Remainder remainder, int samples_per_interval = 200);
+std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x, int row,
+                                int taylor_order, RemainderMode remainder,
+                                int samples_per_interval = 200);
+
+// The data of the paper's Figs. 1 and 2 for one row: its models for every built Taylor order,
+// remainder none and rigorous. `row_name` empty: the torque row with the smallest relative
+// margin (the first row when there is no torque row). A problem without continuous rows gives
+// row = -1 and no models; an unknown name is std::invalid_argument.
+struct FigureModels {
+  int row = -1;
+  struct Set {
+    int taylor_order = 10;
+    RemainderMode remainder = RemainderMode::rigorous;
+    std::vector<RowModel> intervals;
+  };
+  std::vector<Set> sets;
+};
+FigureModels figureModels(const Problem& problem, const Eigen::VectorXd& x,
+                          const std::string& row_name);
+
+// The motion sampled in double at `samples` evenly spaced instants (at least 2): the columns of
+// trajectory.csv — t, q:J, qd:J, qdd:J, tau:J per joint J, the ground wrench at the sole frame in
+// sole axes (Fx, Fy, Fz, Mx, My, Mz), the ZMP (zmp_x, zmp_y; 0 when Fz = 0), every frame's origin
+// in the root frame (x:F, y:F, z:F) and every held-pose row's error (err:ROW).
+struct MotionSamples {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> values;  // [sample][column]
+};
+MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int samples);
 
 // The objective integral at x in double (order-N polynomial part), for reporting.
-double objectiveValue(const Problem& problem, const Eigen::VectorXd& x, int order);
-
-// Runs f(i) for i in [0, count) on `threads` threads (0: hardware concurrency).
-void parallelFor(int count, int threads, const std::function<void(int)>& f);
-
-// Joint trajectories at time t in double: q, q', q'', q''' (numJoints each).
-void jointState(const Problem& problem, const BSpline& spline, double duration, double t,
-                VectorX<double>* q, VectorX<double>* v, VectorX<double>* a, VectorX<double>* jerk);
+double objectiveValue(const Problem& problem, const Eigen::VectorXd& x, int taylor_order);
 
 }  // namespace sipline::sip

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "sipline/sip/certify.hpp"
+#include "sipline/sip/evaluate.hpp"
 #include "sipline/sip/plan.hpp"
 #include "sipline/sip/problem.hpp"
 
@@ -21,8 +22,9 @@ struct SolutionFile {
   double duration = 0.0;
   std::string status;
   double objective = 0.0;
-  int order = 10;
-  std::string remainder, method;
+  int taylor_order = 10;             // options.order: the optimiser's Taylor order
+  bool tighten_by_remainder = true;  // options.tighten_by_remainder
+  std::string method;
 };
 
 void writeSolution(const std::string& path, const Problem& problem, const PlanResult& result,
@@ -33,13 +35,16 @@ SolutionFile readSolution(const std::string& path);
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& certificate);
 std::string certificateSummary(const Certificate& certificate);
 
-// models.json: one row's per-interval Taylor models for orders 5 and 10, remainder none and
-// rigorous, with the sampled extrema (the data of the paper's Figs. 1 and 2). `row` is a row
-// name; empty: the torque row with the smallest relative margin.
+// models.json: one row's per-interval Taylor models for every built Taylor order, remainder none
+// and rigorous, with the sampled extrema (the data of the paper's Figs. 1 and 2; figureModels in
+// evaluate.hpp chooses the row: `row` is a row name; empty: the tightest torque row).
+void writeModels(const std::string& path, const Problem& problem, const FigureModels& models);
 void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
                  const std::string& row);
 
-// Samples the motion at `samples` instants (>= 2) into a CSV file.
-void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x, int samples);
+// The motion's samples (sampleMotion, evaluate.hpp) as a CSV file, 17 significant digits.
+void writeTrajectory(const std::string& path, const MotionSamples& samples);
+void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
+                     int samples);
 
 }  // namespace sipline::sip

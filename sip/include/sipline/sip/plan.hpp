@@ -1,5 +1,6 @@
-// Planning: the problem solved by the augmented-Lagrangian method (alm.hpp) on the residual
-// blocks of residuals.hpp, then certified (certify.hpp). Outcomes are a status, not exceptions.
+// Planning: the problem solved by the augmented-Lagrangian method on Ceres (docs/method.md), then
+// certified (certify.hpp). Options: planOptions (options.hpp). Outcomes are a status, not
+// exceptions.
 #pragma once
 
 #include <functional>
@@ -8,9 +9,10 @@
 
 #include <Eigen/Core>
 
-#include "sipline/sip/alm.hpp"
 #include "sipline/sip/certify.hpp"
+#include "sipline/sip/options.hpp"
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/solver.hpp"
 
 namespace sipline::sip {
 
@@ -24,19 +26,6 @@ enum class PlanStatus {
   time_limit,
 };
 const char* toString(PlanStatus s);
-
-struct PlanOptions {
-  EvaluationMethod method = EvaluationMethod::taylor;  // taylor or grid
-  int order = 10;
-  Remainder remainder = Remainder::rigorous;  // rigorous: tighten rows by the remainder bound
-  int grid_points = 100;
-  double safety = 2e-3;  // fraction of each limit kept free for certification
-  AlmOptions alm;
-  bool certify = true;
-};
-
-// Options from the problem's `evaluation` and `solver` sections.
-PlanOptions planOptions(const ProblemSpec& spec);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::iteration_limit;

@@ -50,6 +50,7 @@ struct Row {
   double lo = -1e300, hi = 1e300;              // bounds of the expression (SI units)
   double scale = 1.0;                          // 1 / typical magnitude, for the optimiser
   double target = 0.0;                         // hold rows: the held value
+  double param = 0.0;  // friction: mu^2; zmp_*: the row's ZMP bound (x_min, ..., in m)
 };
 
 enum class InstantType { position, velocity };
@@ -71,7 +72,8 @@ class Problem {
   const ProblemSpec& spec() const { return spec_; }
   const Model& model() const { return *model_; }
   int numJoints() const { return model_->nv(); }
-  int order() const { return spec_.spline.order; }
+  // The B-splines' order K (degree K - 1); the Taylor order is an option (options.hpp).
+  int splineOrder() const { return spec_.spline.order; }
   int numControlPoints() const { return spec_.spline.control_points; }
   const Eigen::VectorXd& knots() const { return knots_; }
   int numSpans() const { return num_spans_; }
@@ -112,6 +114,17 @@ class Problem {
   const std::vector<InstantRow>& instantRows() const { return instants_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
+  // The objective's integrand (d tau / dt or tau of the objective joints) and weight.
+  struct Objective {
+    ObjectiveType type = ObjectiveType::none;
+    double weight = 1.0;
+  };
+  const Objective& objective() const { return objective_; }
+  // Duration bounds [s], and whether the joint position limits are constraints.
+  double minDuration() const { return spec_.duration.min; }
+  double maxDuration() const { return spec_.duration.max; }
+  double initialDuration() const { return spec_.duration.initial; }
+  bool positionLimited() const { return spec_.constraints.joint_limits.position; }
   bool needsTorqueDerivative() const { return needs_tau_dot_; }
   // Sole frame placement in the root frame (constant), when contact rows exist.
   const Placement<double>& solePlacement() const { return sole_; }
@@ -130,6 +143,13 @@ class Problem {
   int resolveFrame(const std::string& name, const SourceLocation& where) const;
   void buildLayout();
   void buildRows();
+  void addRowFrame(int frame);
+  void addTorqueRows();
+  void addContactRows(const Data<double>& data);
+  void addHoldPoseRows(const Data<double>& data);
+  void addFrameBoxRows();
+  void addInstantRows();
+  void resolveObjective();
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
@@ -143,6 +163,7 @@ class Problem {
   std::vector<InstantRow> instants_;
   std::vector<int> objective_joints_, row_frames_;
   bool needs_tau_dot_ = false;
+  Objective objective_;
   Placement<double> sole_ = Placement<double>::identity();
   std::string hash_;
 };

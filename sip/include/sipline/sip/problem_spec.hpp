@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "sipline/taylor/fwd.hpp"
+
 namespace sipline::sip {
 
 // Where a value came from in the problem file, for error messages ("kick.yaml:12:5: key 'x'").
@@ -28,7 +30,6 @@ struct SourceLocation {
 };
 
 enum class EvaluationMethod { taylor, grid, interval };
-enum class Remainder { none, rigorous };
 enum class ObjectiveType { torque_change_squared, torque_squared, none };
 
 struct RobotSpec {
@@ -38,7 +39,7 @@ struct RobotSpec {
 };
 
 struct SplineSpec {
-  int order = 5;            // K (degree K - 1)
+  int order = 5;            // spline order K (degree K - 1); not the Taylor order
   int control_points = 14;  // per joint
   std::vector<double> knots;  // empty: uniform clamped knots on [0, 1]
 };
@@ -136,8 +137,8 @@ struct ObjectiveSpec {
 
 struct EvaluationSpec {
   EvaluationMethod method = EvaluationMethod::taylor;
-  int order = 10;                 // Taylor-model order N (5 or 10)
-  Remainder remainder = Remainder::rigorous;
+  int taylor_order = 10;          // Taylor order N (key `order`; one of the built orders)
+  RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
   int subdivisions = 1;           // time intervals per knot span
   int grid_points = 100;          // instants of the grid method
   int interval_depth = 4;         // bisection depth of the interval method
@@ -156,7 +157,7 @@ struct SolverSpec {
 };
 
 struct CertificationSpec {
-  int order = 10;
+  int taylor_order = 10;  // Taylor order N (key `order`)
   int max_depth = 6;  // bisection depth of an undecided interval
 };
 
@@ -182,7 +183,6 @@ ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
                          const std::string& base_dir);
 
 const char* toString(EvaluationMethod m);
-const char* toString(Remainder r);
 const char* toString(ObjectiveType t);
 
 }  // namespace sipline::sip

@@ -118,7 +118,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
 }
 
 void Problem::buildLayout() {
-  const int m = numControlPoints(), n = numJoints(), k = order();
+  const int m = numControlPoints(), n = numJoints(), k = splineOrder();
   const bool rest_start = spec_.boundary.rest_at_start && k >= 3;
   const bool rest_end = spec_.boundary.rest_at_end && k >= 3;
   if ((spec_.boundary.rest_at_start || spec_.boundary.rest_at_end) && k < 3) {
@@ -176,7 +176,7 @@ int Problem::intervalSpan(int i) const { return i / spec_.evaluation.subdivision
 
 std::pair<double, double> Problem::intervalParameter(int i) const {
   const int span = intervalSpan(i), sub = i % spec_.evaluation.subdivisions;
-  const BSpline probe(order(), knots_, Eigen::MatrixXd::Zero(1, numControlPoints()));
+  const BSpline probe(splineOrder(), knots_, Eigen::MatrixXd::Zero(1, numControlPoints()));
   const auto [ua, ub] = probe.spanParameterInterval(span);
   const int d = spec_.evaluation.subdivisions;
   const double a = sub == 0 ? ua : ua + (ub - ua) * sub / d;
@@ -199,7 +199,7 @@ Eigen::MatrixXd Problem::controlPoints(const Eigen::VectorXd& x) const {
 }
 
 BSpline Problem::spline(const Eigen::VectorXd& x) const {
-  return BSpline(order(), knots_, controlPoints(x));
+  return BSpline(splineOrder(), knots_, controlPoints(x));
 }
 
 Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration) const {
@@ -266,17 +266,27 @@ Eigen::VectorXd Problem::upperBounds() const {
 constexpr double kHoldScale = 0.1;
 
 void Problem::buildRows() {
-  const auto& c = spec_.constraints;
-  const int n = numJoints();
-  const double mg = model_->totalMass() * 9.81;
-  // Frame placements at the start posture (targets of held poses, sole placement).
+  // Frame placements at the start posture: the targets of held poses, the sole placement.
   Data<double> data(*model_);
   forwardKinematics(*model_, data, start_);
   updateFramePlacements(*model_, data);
-  const auto addFrame = [&](int f) {
-    if (std::find(row_frames_.begin(), row_frames_.end(), f) == row_frames_.end()) row_frames_.push_back(f);
-  };
+  addTorqueRows();
+  addContactRows(data);
+  addHoldPoseRows(data);
+  addFrameBoxRows();
+  addInstantRows();
+  resolveObjective();
+}
 
+void Problem::addRowFrame(int frame) {
+  if (std::find(row_frames_.begin(), row_frames_.end(), frame) == row_frames_.end()) {
+    row_frames_.push_back(frame);
+  }
+}
+
+void Problem::addTorqueRows() {
+  const auto& c = spec_.constraints;
+  const int n = numJoints();
   if (c.torque_limits.enabled) {
     Eigen::VectorXd lim = model_->effortLimits() * c.torque_limits.scale;
     for (const auto& [name, v] : c.torque_limits.override_limits) {
@@ -286,87 +296,117 @@ void Problem::buildRows() {
     }
     for (int j = 0; j < n; ++j) {
       if (!(lim[j] > 0.0) || !std::isfinite(lim[j])) continue;
-      rows_.push_back({RowType::torque, "torque[" + model_->joints()[j].name + "]", j, -1, -1, -lim[j], lim[j], 1.0 / lim[j], 0.0});
+      rows_.push_back({RowType::torque, "torque[" + model_->joints()[j].name + "]", j, -1, -1,
+                       -lim[j], lim[j], 1.0 / lim[j], 0.0});
     }
   }
   if (std::isfinite(c.torque_change.max)) {
     std::vector<int> joints;
-    for (const auto& name : c.torque_change.joints) joints.push_back(resolveJoint(name, c.torque_change.where));
+    for (const auto& name : c.torque_change.joints) {
+      joints.push_back(resolveJoint(name, c.torque_change.where));
+    }
     if (joints.empty()) {
       for (int j = 0; j < n; ++j) joints.push_back(j);
     }
+    const double max = c.torque_change.max;
     for (int j : joints) {
-      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]", j, -1, -1,
-                       -c.torque_change.max, c.torque_change.max, 1.0 / c.torque_change.max, 0.0});
+      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]",
+                       j, -1, -1, -max, max, 1.0 / max, 0.0});
     }
     needs_tau_dot_ = true;
   }
-  if (c.contact.enabled) {
-    const int f = resolveFrame(c.contact.frame, c.contact.where);
-    if (model_->frame(f).body != 0) {
-      fail(c.contact.where, "contact frame '" + c.contact.frame + "' must be on the root (support) link '" +
-                                spec_.robot.root_link + "'");
-    }
-    sole_ = data.frame_placements[static_cast<std::size_t>(f)];
-    const auto& s = c.contact;
-    rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0});
-    rows_.push_back({RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf, 1.0 / mg, 0.0});
-    const double zs = 1.0 / (0.1 * mg);
-    rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0});
-    rows_.push_back({RowType::zmp_x_max, "zmp_x_max", -1, f, -1, 0.0, kInf, zs, 0.0});
-    rows_.push_back({RowType::zmp_y_min, "zmp_y_min", -1, f, -1, 0.0, kInf, zs, 0.0});
-    rows_.push_back({RowType::zmp_y_max, "zmp_y_max", -1, f, -1, 0.0, kInf, zs, 0.0});
+}
+
+// Friction, normal force and the ZMP of the ground wrench at the sole frame; each row carries
+// the coefficient its expression needs (mu^2, or the ZMP bound).
+void Problem::addContactRows(const Data<double>& data) {
+  const auto& s = spec_.constraints.contact;
+  if (!s.enabled) return;
+  const int f = resolveFrame(s.frame, s.where);
+  if (model_->frame(f).body != 0) {
+    fail(s.where, "contact frame '" + s.frame + "' must be on the root (support) link '" +
+                      spec_.robot.root_link + "'");
   }
-  for (const auto& h : c.hold_pose) {
+  sole_ = data.frame_placements[static_cast<std::size_t>(f)];
+  const double mg = model_->totalMass() * 9.81;
+  const double zs = 1.0 / (0.1 * mg);
+  rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0,
+                   s.friction * s.friction});
+  rows_.push_back({RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf,
+                   1.0 / mg, 0.0});
+  rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_min});
+  rows_.push_back({RowType::zmp_x_max, "zmp_x_max", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_max});
+  rows_.push_back({RowType::zmp_y_min, "zmp_y_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_y_min});
+  rows_.push_back({RowType::zmp_y_max, "zmp_y_max", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_y_max});
+}
+
+void Problem::addHoldPoseRows(const Data<double>& data) {
+  for (const auto& h : spec_.constraints.hold_pose) {
     const int f = resolveFrame(h.frame, h.where);
-    addFrame(f);
+    addRowFrame(f);
     const auto& pl = data.frame_placements[static_cast<std::size_t>(f)];
     if (h.position) {
+      const double tol = h.position_tolerance;
       for (int k = 0; k < 3; ++k) {
-        const double tol = h.position_tolerance;
-        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1, f, k, -tol, tol, kHoldScale / tol, pl.translation[k]});
+        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1,
+                         f, k, -tol, tol, kHoldScale / tol, pl.translation[k]});
       }
     }
     if (h.orientation) {
+      const double tol = h.orientation_tolerance;
       for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b) {
-          const double tol = h.orientation_tolerance;
-          rows_.push_back({RowType::hold_rotation, "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), -1, f,
-                           3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
+          rows_.push_back({RowType::hold_rotation,
+                           "hold_rotation[" + h.frame + "]." + std::to_string(a) +
+                               std::to_string(b),
+                           -1, f, 3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
         }
       }
     }
   }
-  for (const auto& b : c.frame_box) {
+}
+
+void Problem::addFrameBoxRows() {
+  for (const auto& b : spec_.constraints.frame_box) {
     const int f = resolveFrame(b.frame, b.where);
-    addFrame(f);
+    addRowFrame(f);
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(b.min[k]) && !std::isfinite(b.max[k])) continue;
       const double span = std::isfinite(b.max[k] - b.min[k]) ? b.max[k] - b.min[k] : 1.0;
-      rows_.push_back({RowType::frame_box, "frame_box[" + b.frame + "]." + kAxis[k], -1, f, k, b.min[k], b.max[k], 1.0 / span, 0.0});
+      rows_.push_back({RowType::frame_box, "frame_box[" + b.frame + "]." + kAxis[k], -1, f, k,
+                       b.min[k], b.max[k], 1.0 / span, 0.0});
     }
   }
-  for (const auto& a : c.at_instants) {
+}
+
+void Problem::addInstantRows() {
+  for (const auto& a : spec_.constraints.at_instants) {
     const int f = resolveFrame(a.frame, a.where);
     for (int k = 0; k < 3; ++k) {
       if (a.position && std::isfinite((*a.position)[k])) {
-        instants_.push_back({InstantType::position, "position[" + a.frame + "]." + kAxis[k], f, k, a.at, (*a.position)[k], a.tolerance});
+        instants_.push_back({InstantType::position, "position[" + a.frame + "]." + kAxis[k], f, k,
+                             a.at, (*a.position)[k], a.tolerance});
       }
       if (a.velocity && std::isfinite((*a.velocity)[k])) {
-        instants_.push_back({InstantType::velocity, "velocity[" + a.frame + "]." + kAxis[k], f, k, a.at, (*a.velocity)[k], a.tolerance});
+        instants_.push_back({InstantType::velocity, "velocity[" + a.frame + "]." + kAxis[k], f, k,
+                             a.at, (*a.velocity)[k], a.tolerance});
       }
     }
   }
-  if (spec_.objective.type != ObjectiveType::none) {
-    for (const auto& name : spec_.objective.joints) {
-      SourceLocation w{spec_.source, 0, 0, "objective.joints"};
-      objective_joints_.push_back(resolveJoint(name, w));
-    }
-    if (objective_joints_.empty()) {
-      for (int j = 0; j < n; ++j) objective_joints_.push_back(j);
-    }
-    if (spec_.objective.type == ObjectiveType::torque_change_squared) needs_tau_dot_ = true;
+}
+
+void Problem::resolveObjective() {
+  objective_.type = spec_.objective.type;
+  objective_.weight = spec_.objective.weight;
+  if (spec_.objective.type == ObjectiveType::none) return;
+  for (const auto& name : spec_.objective.joints) {
+    SourceLocation w{spec_.source, 0, 0, "objective.joints"};
+    objective_joints_.push_back(resolveJoint(name, w));
   }
+  if (objective_joints_.empty()) {
+    for (int j = 0; j < numJoints(); ++j) objective_joints_.push_back(j);
+  }
+  if (spec_.objective.type == ObjectiveType::torque_change_squared) needs_tau_dot_ = true;
 }
 
 }  // namespace sipline::sip

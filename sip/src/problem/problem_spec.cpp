@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sipline/sip/options.hpp"
 #include "sipline/sip/problem_spec.hpp"
 
 namespace sipline::sip {
@@ -27,7 +28,6 @@ const char* toString(EvaluationMethod m) {
     default: return "interval";
   }
 }
-const char* toString(Remainder r) { return r == Remainder::none ? "none" : "rigorous"; }
 const char* toString(ObjectiveType t) {
   switch (t) {
     case ObjectiveType::torque_change_squared: return "torque_change_squared";
@@ -86,6 +86,20 @@ class Reader {
     if (has(key) && !(v >= lo && v <= hi)) {
       fail(node_[key], join(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) +
                                       ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+  int integer(const std::string& key, int fallback, OptionRange range) const {
+    return integer(key, fallback, range.min, range.max);
+  }
+  // A Taylor order: in [2, 12] and one of the orders this build instantiates.
+  int taylorOrder(const std::string& key, int fallback) const {
+    const int v = integer(key, fallback, ranges::kTaylorOrder);
+    try {
+      checkTaylorOrder(v, "order");
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      fail(has(key) ? node_[key] : node_, join(key), what.substr(what.find(": ") + 2));
     }
     return v;
   }
@@ -390,13 +404,15 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
     e.allowOnly({"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
     p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
                                    {{"taylor", EvaluationMethod::taylor}, {"grid", EvaluationMethod::grid}, {"interval", EvaluationMethod::interval}});
-    p.evaluation.order = e.integer("order", 10, 5, 10);
-    if (p.evaluation.order != 5 && p.evaluation.order != 10) e.fail(e.raw("order"), "evaluation.order", "supported orders are 5 and 10");
-    p.evaluation.remainder = e.choice("remainder", Remainder::rigorous, {{"none", Remainder::none}, {"rigorous", Remainder::rigorous}});
-    p.evaluation.subdivisions = e.integer("subdivisions", 1, 1, 64);
-    p.evaluation.grid_points = e.integer("grid_points", 100, 2, 1000000);
-    p.evaluation.interval_depth = e.integer("interval_depth", 4, 0, 20);
-    p.evaluation.threads = e.integer("threads", 0, 0, 256);
+    p.evaluation.taylor_order = e.taylorOrder("order", 10);
+    p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
+                                      {{"none", RemainderMode::none},
+                                       {"truncation", RemainderMode::truncation},
+                                       {"rigorous", RemainderMode::rigorous}});
+    p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
+    p.evaluation.grid_points = e.integer("grid_points", 100, ranges::kGridPoints);
+    p.evaluation.interval_depth = e.integer("interval_depth", 4, ranges::kIntervalDepth);
+    p.evaluation.threads = e.integer("threads", 0, ranges::kThreads);
   }
   if (r.has("solver")) {
     const auto s = r.child("solver");
@@ -414,9 +430,8 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
   if (r.has("certification")) {
     const auto c = r.child("certification");
     c.allowOnly({"order", "max_depth"});
-    p.certification.order = c.integer("order", 10, 5, 10);
-    if (p.certification.order != 5 && p.certification.order != 10) c.fail(c.raw("order"), "certification.order", "supported orders are 5 and 10");
-    p.certification.max_depth = c.integer("max_depth", 6, 0, 20);
+    p.certification.taylor_order = c.taylorOrder("order", 10);
+    p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
   }
   return p;
 }

@@ -1,5 +1,5 @@
 // Augmented-Lagrangian outer loop with Ceres inner solves (see alm.hpp).
-#include "sipline/sip/alm.hpp"
+#include "solve/alm.hpp"
 
 #include <ceres/ceres.h>
 
@@ -17,6 +17,8 @@ const char* toString(AlmStatus s) {
     default: return "time_limit";
   }
 }
+
+namespace detail {
 
 AlmProblem::AlmProblem(std::vector<int> block_sizes) : sizes_(std::move(block_sizes)) {
   for (int s : sizes_) {
@@ -48,13 +50,14 @@ void AlmProblem::add(std::shared_ptr<const ResidualBlock> block) {
   blocks_.push_back(std::move(block));
 }
 
-namespace {
-
-// Multipliers and penalty shared by the Ceres cost functions of one solve.
+// Multipliers and penalty of the current outer iteration, shared by the Ceres cost functions of
+// one solve.
 struct AlmState {
   double rho = 10.0;
   std::vector<Eigen::VectorXd> multipliers;  // per residual block, per row
 };
+
+namespace {
 
 class AlmCost final : public ceres::CostFunction {
  public:
@@ -158,38 +161,9 @@ std::vector<Eigen::VectorXd> AlmProblem::evaluate(const Eigen::VectorXd& x) cons
   return out;
 }
 
-AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options,
-                            const std::function<void(const AlmIteration&)>& on_iteration,
-                            const std::function<void(const Eigen::VectorXd&)>& before_outer) const {
-  if (x0.size() != n_) throw std::invalid_argument("AlmProblem::solve: wrong size of x0");
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  AlmResult result;
-  result.x = x0.cwiseMax(lower_).cwiseMin(upper_);
-  AlmState state;
-  state.rho = options.initial_penalty;
-  for (const auto& b : blocks_) state.multipliers.push_back(Eigen::VectorXd::Zero(b->numRows()));
+namespace {
 
-  ceres::Problem::Options popts;
-  popts.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem cp(popts);
-  for (int b = 0; b < numBlocks(); ++b) cp.AddParameterBlock(result.x.data() + offsets_[b], sizes_[b]);
-  for (std::size_t i = 0; i < blocks_.size(); ++i) {
-    std::vector<double*> ptrs;
-    for (int b : blocks_[i]->blocks()) ptrs.push_back(result.x.data() + offsets_[b]);
-    cp.AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), &state, *this), nullptr, ptrs);
-  }
-  for (int b = 0; b < numBlocks(); ++b) {
-    double* p = result.x.data() + offsets_[b];
-    for (int k = 0; k < sizes_[b]; ++k) {
-      const int i = offsets_[b] + k;
-      if (std::isfinite(lower_[i])) cp.SetParameterLowerBound(p, k, lower_[i]);
-      if (std::isfinite(upper_[i])) cp.SetParameterUpperBound(p, k, upper_[i]);
-    }
-  }
-
+ceres::Solver::Options innerSolverOptions(const AlmOptions& options) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(so.sparse_linear_algebra_library_type)) {
@@ -205,6 +179,81 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   // No Jacobi scaling: every joint value is in the same units (rad), and a minimum-norm step in
   // those units favours the joints with leverage (hips over ankles) instead of equalising them.
   so.jacobi_scaling = false;
+  return so;
+}
+
+// lambda_i <- max(0, lambda_i + rho g_i) for inequalities, mu_j <- mu_j + rho h_j for equalities.
+void updateMultipliers(const std::vector<std::shared_ptr<const ResidualBlock>>& blocks,
+                       const std::vector<Eigen::VectorXd>& values, AlmState* state) {
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    for (int r = 0; r < blocks[b]->numRows(); ++r) {
+      const double v = values[b][r];
+      double& l = state->multipliers[b][r];
+      switch (blocks[b]->kind(r)) {
+        case RowKind::inequality: l = std::max(0.0, l + state->rho * v); break;
+        case RowKind::equality: l += state->rho * v; break;
+        case RowKind::objective: break;
+      }
+    }
+  }
+}
+
+// The 20 worst violated rows at `values` (largest first).
+std::vector<AlmResult::Violation> worstRows(
+    const std::vector<std::shared_ptr<const ResidualBlock>>& blocks,
+    const std::vector<Eigen::VectorXd>& values, double tolerance) {
+  std::vector<AlmResult::Violation> worst;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    for (int r = 0; r < blocks[b]->numRows(); ++r) {
+      const RowKind k = blocks[b]->kind(r);
+      if (k == RowKind::objective) continue;
+      const double v = k == RowKind::equality ? std::fabs(values[b][r]) : values[b][r];
+      if (v > tolerance) worst.push_back({static_cast<int>(b), r, v});
+    }
+  }
+  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.value > b.value; });
+  if (worst.size() > 20) worst.resize(20);
+  return worst;
+}
+
+}  // namespace
+
+void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state) const {
+  for (int b = 0; b < numBlocks(); ++b) cp->AddParameterBlock(x->data() + offsets_[b], sizes_[b]);
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    std::vector<double*> ptrs;
+    for (int b : blocks_[i]->blocks()) ptrs.push_back(x->data() + offsets_[b]);
+    cp->AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), state, *this), nullptr,
+                         ptrs);
+  }
+  for (int b = 0; b < numBlocks(); ++b) {
+    double* p = x->data() + offsets_[b];
+    for (int k = 0; k < sizes_[b]; ++k) {
+      const int i = offsets_[b] + k;
+      if (std::isfinite(lower_[i])) cp->SetParameterLowerBound(p, k, lower_[i]);
+      if (std::isfinite(upper_[i])) cp->SetParameterUpperBound(p, k, upper_[i]);
+    }
+  }
+}
+
+AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options,
+                            const std::function<void(const AlmIteration&)>& on_iteration,
+                            const std::function<void(const Eigen::VectorXd&)>& before_outer) const {
+  if (x0.size() != n_) throw std::invalid_argument("AlmProblem::solve: wrong size of x0");
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  AlmResult result;
+  result.x = x0.cwiseMax(lower_).cwiseMin(upper_);
+  AlmState state;
+  state.rho = options.initial_penalty;
+  for (const auto& b : blocks_) state.multipliers.push_back(Eigen::VectorXd::Zero(b->numRows()));
+  ceres::Problem::Options popts;
+  popts.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem cp(popts);
+  addToCeres(&cp, &result.x, &state);
+  ceres::Solver::Options so = innerSolverOptions(options);
 
   double last_violation = std::numeric_limits<double>::infinity();
   double last_objective = std::numeric_limits<double>::infinity();
@@ -222,7 +271,8 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     it.max_violation = m.violation;
     it.penalty = state.rho;
     it.elapsed = elapsed();
-    it.evaluation_seconds = summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
+    it.evaluation_seconds =
+        summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
     it.linear_solver_seconds = summary.linear_solver_time_in_seconds;
     if (m.block >= 0) it.worst = blocks_[static_cast<std::size_t>(m.block)]->label(m.row);
     result.history.push_back(it);
@@ -231,9 +281,9 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     result.objective = m.objective;
     result.max_violation = m.violation;
     if (on_iteration) on_iteration(it);
-    const bool stationary =
-        summary.termination_type == ceres::CONVERGENCE ||
-        std::fabs(m.objective - last_objective) <= options.optimality_tolerance * std::fabs(m.objective);
+    const bool stationary = summary.termination_type == ceres::CONVERGENCE ||
+                            std::fabs(m.objective - last_objective) <=
+                                options.optimality_tolerance * std::fabs(m.objective);
     last_objective = m.objective;
     if (m.violation <= options.constraint_tolerance && stationary) {
       result.status = AlmStatus::converged;
@@ -243,45 +293,22 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
       result.status = AlmStatus::time_limit;
       break;
     }
-    // Multiplier updates.
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-      for (int r = 0; r < blocks_[b]->numRows(); ++r) {
-        const double v = values[b][r];
-        double& l = state.multipliers[b][r];
-        switch (blocks_[b]->kind(r)) {
-          case RowKind::inequality: l = std::max(0.0, l + state.rho * v); break;
-          case RowKind::equality: l += state.rho * v; break;
-          case RowKind::objective: break;
-        }
-      }
-    }
+    updateMultipliers(blocks_, values, &state);
     if (m.violation > 0.25 * last_violation) {
-      if (state.rho >= options.max_penalty) {
-        // The penalty is at its cap and the violation no longer shrinks: infeasible (or stalled).
-        if (m.violation > 1e3 * options.constraint_tolerance) {
-          result.status = AlmStatus::infeasible;
-          break;
-        }
+      // The penalty at its cap and the violation no longer shrinking: infeasible (or stalled).
+      if (state.rho >= options.max_penalty && m.violation > 1e3 * options.constraint_tolerance) {
+        result.status = AlmStatus::infeasible;
+        break;
       }
       state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
     }
     last_violation = m.violation;
   }
   result.seconds = elapsed();
-  // Worst rows at the end.
-  const auto values = evaluate(result.x);
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    for (int r = 0; r < blocks_[b]->numRows(); ++r) {
-      const RowKind k = blocks_[b]->kind(r);
-      if (k == RowKind::objective) continue;
-      const double v = k == RowKind::equality ? std::fabs(values[b][r]) : values[b][r];
-      if (v > options.constraint_tolerance) result.worst.push_back({static_cast<int>(b), r, v});
-    }
-  }
-  std::sort(result.worst.begin(), result.worst.end(),
-            [](const auto& a, const auto& b) { return a.value > b.value; });
-  if (result.worst.size() > 20) result.worst.resize(20);
+  result.worst = worstRows(blocks_, evaluate(result.x), options.constraint_tolerance);
   return result;
 }
+
+}  // namespace detail
 
 }  // namespace sipline::sip

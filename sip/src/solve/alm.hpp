@@ -1,4 +1,5 @@
-// Augmented-Lagrangian (PHR) solver around Ceres trust-region solves.
+// Augmented-Lagrangian (PHR) solver around Ceres trust-region solves (private to sip; the
+// options and reports users see are in sipline/sip/solver.hpp).
 //
 // The problem:   min_x  1/2 |r(x)|^2   s.t.  g_i(x) <= 0,  h_j(x) = 0,  lo <= x <= hi
 // with r the objective's least-squares residuals. Each outer iteration k solves with Ceres
@@ -11,7 +12,6 @@
 // only the blocks it depends on: Ceres then exploits the sparsity.
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -19,9 +19,17 @@
 
 #include <Eigen/Core>
 
-namespace sipline::sip {
+#include "sipline/sip/solver.hpp"
+
+namespace ceres {
+class Problem;
+}
+
+namespace sipline::sip::detail {
 
 enum class RowKind { inequality, equality, objective };
+
+struct AlmState;  // multipliers and penalty (alm.cpp)
 
 // A group of rows evaluated together, with their Jacobians w.r.t. the parameter blocks it uses.
 class ResidualBlock {
@@ -36,53 +44,6 @@ class ResidualBlock {
   // not requested. Returns false when the point cannot be evaluated (the step is rejected).
   virtual bool evaluate(const std::vector<const double*>& params, double* values,
                         const std::vector<double*>* jacobians) const = 0;
-};
-
-struct AlmOptions {
-  int max_outer_iterations = 30;
-  int max_inner_iterations = 50;
-  double constraint_tolerance = 1e-6;
-  // Converged: max violation <= constraint_tolerance, and the inner solve converged (Ceres'
-  // tolerances) or the objective changed by at most this fraction since the last outer iteration.
-  double optimality_tolerance = 1e-3;
-  double initial_penalty = 10.0;
-  double penalty_growth = 10.0;
-  double max_penalty = 1e9;
-  double time_limit = 600.0;
-  int threads = 1;
-  enum class Progress { text, quiet, json } progress = Progress::text;
-};
-
-enum class AlmStatus { converged, infeasible, iteration_limit, time_limit };
-const char* toString(AlmStatus s);
-
-struct AlmIteration {
-  int outer = 0;
-  int inner_iterations = 0;
-  double objective = 0.0;      // 1/2 |r|^2
-  double max_violation = 0.0;  // max(max_i g_i, max_j |h_j|)
-  double penalty = 0.0;
-  double elapsed = 0.0;        // s
-  std::string worst;           // label of the row with the largest violation ("" if none)
-  // Where the inner solve's time went (Ceres' summary): residuals and Jacobians, linear solves.
-  double evaluation_seconds = 0.0, linear_solver_seconds = 0.0;
-};
-
-struct AlmResult {
-  AlmStatus status = AlmStatus::iteration_limit;
-  Eigen::VectorXd x;
-  double objective = 0.0;
-  double max_violation = 0.0;
-  int outer_iterations = 0;
-  int total_inner_iterations = 0;
-  double seconds = 0.0;
-  std::vector<AlmIteration> history;
-  // Rows of the worst violations at the end: (block index, row, value).
-  struct Violation {
-    int block, row;
-    double value;
-  };
-  std::vector<Violation> worst;
 };
 
 class AlmProblem {
@@ -107,10 +68,13 @@ class AlmProblem {
                   const std::function<void(const Eigen::VectorXd&)>& before_outer = {}) const;
 
  private:
+  // Adds x's parameter blocks (with bounds) and one cost per residual block to `cp`.
+  void addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state) const;
+
   int n_ = 0;
   std::vector<int> sizes_, offsets_;
   Eigen::VectorXd lower_, upper_;
   std::vector<std::shared_ptr<const ResidualBlock>> blocks_;
 };
 
-}  // namespace sipline::sip
+}  // namespace sipline::sip::detail

@@ -13,7 +13,6 @@
 #include <stdexcept>
 
 #include "sipline/sip/evaluate.hpp"
-#include "sipline/sip/expressions.hpp"
 
 namespace sipline::sip {
 
@@ -50,8 +49,10 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
   j["duration"] = problem.duration(result.x);
   j["status"] = toString(result.status);
   j["objective"] = result.objective;
-  j["options"] = {{"method", toString(options.method)}, {"order", options.order},
-                  {"remainder", toString(options.remainder)}, {"grid_points", options.grid_points}};
+  j["options"] = {{"method", toString(options.method)},
+                  {"order", options.taylor_order},
+                  {"tighten_by_remainder", options.tighten_by_remainder},
+                  {"grid_points", options.grid_points}};
   j["solver"] = {{"outer_iterations", result.alm.outer_iterations},
                  {"inner_iterations", result.alm.total_inner_iterations},
                  {"max_violation", result.alm.max_violation},
@@ -96,8 +97,8 @@ SolutionFile readSolution(const std::string& path) {
     s.status = j.value("status", "");
     s.objective = j.value("objective", 0.0);
     if (j.contains("options")) {
-      s.order = j["options"].value("order", 10);
-      s.remainder = j["options"].value("remainder", "rigorous");
+      s.taylor_order = j["options"].value("order", 10);
+      s.tighten_by_remainder = j["options"].value("tighten_by_remainder", true);
       s.method = j["options"].value("method", "taylor");
     }
   } catch (const json::exception& e) {
@@ -110,7 +111,7 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
   json j;
   j["format"] = "sipline-certificate/1";
   j["problem_hash"] = problem.hash();
-  j["order"] = c.order;
+  j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
   j["summary"] = {{"proven", c.proven}, {"violated", c.violated}, {"undecided", c.undecided},
                   {"all_proven", c.allProven()}, {"seconds", c.seconds}};
@@ -130,105 +131,63 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
 std::string certificateSummary(const Certificate& c) {
   std::ostringstream s;
   s << c.proven << " proven, " << c.violated << " violated, " << c.undecided << " undecided ("
-    << c.entries.size() << " checks, order " << c.order << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
+    << c.entries.size() << " checks, order " << c.taylor_order << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
   return s.str();
 }
 
-void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
-                 const std::string& row_name) {
-  const auto& rows = problem.rows();
-  int row = -1;
-  if (!row_name.empty()) {
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (rows[r].name == row_name) row = static_cast<int>(r);
-    }
-    if (row < 0) throw std::invalid_argument("--row: no constraint row named '" + row_name + "'");
-  } else {
-    EvaluateOptions o;
-    o.order = 5;
-    o.remainder = Remainder::none;
-    const Evaluation ev = evaluate(problem, x, o);
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (rows[r].type != RowType::torque) continue;
-      const double rel = ev.worst_margin[r] * rows[r].scale;
-      if (rel < best) {
-        best = rel;
-        row = static_cast<int>(r);
-      }
-    }
-    if (row < 0) row = 0;
-  }
+void writeModels(const std::string& path, const Problem& problem, const FigureModels& models) {
   json j;
   j["format"] = "sipline-models/1";
-  j["row"] = rows[static_cast<std::size_t>(row)].name;
-  j["bounds"] = {number(rows[static_cast<std::size_t>(row)].lo), number(rows[static_cast<std::size_t>(row)].hi)};
-  json models = json::array();
-  for (int order : {5, 10}) {
-    for (Remainder rem : {Remainder::none, Remainder::rigorous}) {
-      json intervals = json::array();
-      for (const auto& m : rowModels(problem, x, row, order, rem)) {
-        intervals.push_back({{"t", {m.t0, m.t1}}, {"center", m.center}, {"half_width", m.half_width},
-                             {"coefficients", m.coefficients},
-                             {"remainder", {m.remainder.lower(), m.remainder.upper()}},
-                             {"enclosure", {m.enclosure.lower(), m.enclosure.upper()}},
-                             {"sampled", {m.sampled_min, m.sampled_max}}});
-      }
-      models.push_back({{"order", order}, {"remainder", toString(rem)}, {"intervals", intervals}});
-    }
+  json sets = json::array();
+  if (models.row >= 0) {
+    const Row& row = problem.rows()[static_cast<std::size_t>(models.row)];
+    j["row"] = row.name;
+    j["bounds"] = {number(row.lo), number(row.hi)};
+  } else {
+    j["row"] = nullptr;  // a problem without continuous rows
+    j["bounds"] = nullptr;
   }
-  j["models"] = models;
+  for (const auto& set : models.sets) {
+    json intervals = json::array();
+    for (const auto& m : set.intervals) {
+      intervals.push_back({{"t", {m.t0, m.t1}},
+                           {"center", m.center},
+                           {"half_width", m.half_width},
+                           {"coefficients", m.coefficients},
+                           {"remainder", {m.remainder.lower(), m.remainder.upper()}},
+                           {"enclosure", {m.enclosure.lower(), m.enclosure.upper()}},
+                           {"sampled", {m.sampled_min, m.sampled_max}}});
+    }
+    sets.push_back({{"order", set.taylor_order},
+                    {"remainder", toString(set.remainder)},
+                    {"intervals", intervals}});
+  }
+  j["models"] = sets;
   writeText(path, j.dump(1) + "\n");
 }
 
-void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x, int samples) {
-  const BSpline spline = problem.spline(x);
-  const double duration = problem.duration(x);
-  const Model& model = problem.model();
-  const auto names = model.jointNames();
+void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
+                 const std::string& row) {
+  writeModels(path, problem, figureModels(problem, x, row));
+}
+
+void writeTrajectory(const std::string& path, const MotionSamples& samples) {
   std::ostringstream out;
-  out << std::setprecision(17) << "t";
-  for (const char* pre : {"q", "qd", "qdd", "tau"}) {
-    for (const auto& n : names) out << ',' << pre << ':' << n;
-  }
-  out << ",Fx,Fy,Fz,Mx,My,Mz,zmp_x,zmp_y";
-  for (const auto& f : model.frames()) out << ",x:" << f.name << ",y:" << f.name << ",z:" << f.name;
-  for (const auto& r : problem.rows()) {
-    if (r.type == RowType::hold_position || r.type == RowType::hold_rotation) out << ",err:" << r.name;
+  out << std::setprecision(17);
+  for (std::size_t c = 0; c < samples.columns.size(); ++c) {
+    out << (c == 0 ? "" : ",") << samples.columns[c];
   }
   out << '\n';
-  Data<double> data(model);
-  Workspace<double> ws(model);
-  const Placement<double>& sole = problem.solePlacement();
-  for (int k = 0; k < std::max(2, samples); ++k) {
-    const double t = duration * k / (std::max(2, samples) - 1);
-    VectorX<double> q, v, a, jerk;
-    jointState(problem, spline, duration, t, &q, &v, &a, &jerk);
-    const VectorX<double> tau = rnea(model, data, q, v, a);
-    const Eigen::Vector3d f = data.root_wrench.linear, n = data.root_wrench.angular;
-    const Eigen::Vector3d F = sole.rotation.transpose() * f;
-    const Eigen::Vector3d M = sole.rotation.transpose() * (n - sole.translation.cross(f));
-    out << t;
-    const std::array<const VectorX<double>*, 4> columns = {&q, &v, &a, &tau};
-    for (const VectorX<double>* vec : columns) {
-      for (int j = 0; j < vec->size(); ++j) out << ',' << (*vec)[j];
-    }
-    out << ',' << F[0] << ',' << F[1] << ',' << F[2] << ',' << M[0] << ',' << M[1] << ',' << M[2];
-    out << ',' << (F[2] != 0.0 ? -M[1] / F[2] : 0.0) << ',' << (F[2] != 0.0 ? M[0] / F[2] : 0.0);
-    forwardKinematics(model, data, q);
-    updateFramePlacements(model, data);
-    for (const auto& pl : data.frame_placements) {
-      out << ',' << pl.translation[0] << ',' << pl.translation[1] << ',' << pl.translation[2];
-    }
-    Expressions<double> ex;
-    computeExpressions(problem, q, v, a, jerk, ws, &ex);
-    for (std::size_t r = 0; r < problem.rows().size(); ++r) {
-      const auto& row = problem.rows()[r];
-      if (row.type == RowType::hold_position || row.type == RowType::hold_rotation) out << ',' << ex.rows[r];
-    }
+  for (const auto& row : samples.values) {
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c == 0 ? "" : ",") << row[c];
     out << '\n';
   }
   writeText(path, out.str());
+}
+
+void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
+                     int samples) {
+  writeTrajectory(path, sampleMotion(problem, x, samples));
 }
 
 }  // namespace sipline::sip

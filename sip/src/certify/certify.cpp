@@ -5,11 +5,14 @@
 #include <chrono>
 #include <cmath>
 
+#include "certify/certify_interval.hpp"
 #include "sipline/bspline.hpp"
-#include "sipline/sip/evaluate.hpp"
-#include "sipline/sip/expressions.hpp"
+#include "taylor_dispatch.hpp"
+#include "util/parallel.hpp"
 
 namespace sipline::sip {
+
+using detail::BoxResult;
 
 const char* toString(Status s) {
   switch (s) {
@@ -21,111 +24,20 @@ const char* toString(Status s) {
 
 namespace {
 
-struct BoxResult {
-  Interval enclosure;
-  double margin;
-  Status status;
-  double witness_time = 0.0, witness_value = 0.0;
-  int depth = 0;
-};
-
-template <int N>
-class IntervalCertifier {
- public:
-  using TM = TaylorModel<N, RemainderMode::rigorous>;
-  IntervalCertifier(const Problem& p, const BSpline& spline, double duration, int interval, int max_depth)
-      : p_(p), spline_(spline), duration_(duration), interval_(interval), max_depth_(max_depth) {}
-
-  // Certifies `rows` on the time box [ta, tb]; fills results[row].
-  void run(double ta, double tb, const std::vector<int>& rows, int depth, std::vector<BoxResult>* results) {
-    const SpanBasis<N, RemainderMode::rigorous> basis(spline_, p_.intervalSpan(interval_), duration_, Interval(ta, tb));
-    const int n = p_.numJoints();
-    std::array<VectorX<TM>, 4> in;
-    for (int d = 0; d <= 3; ++d) {
-      in[d].resize(n);
-      for (int j = 0; j < n; ++j) in[d][j] = basis.combine(d, spline_.controlPoints(), j);
-    }
-    Expressions<TM> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p_.model()), &ex);
-    std::vector<int> pending;
-    for (int r : rows) {
-      const Row& row = p_.rows()[static_cast<std::size_t>(r)];
-      const Interval b = bernsteinBound(ex.rows[static_cast<std::size_t>(r)], 2);
-      const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
-      BoxResult& res = (*results)[static_cast<std::size_t>(r)];
-      res.enclosure = res.depth < 0 ? b : hull(res.enclosure, b);
-      if (res.depth < 0) res.depth = 0;
-      res.depth = std::max(res.depth, depth);
-      if (b.lower() >= row.lo && b.upper() <= row.hi) {
-        res.margin = std::min(res.margin, margin);
-        continue;
-      }
-      // A sample outside the bounds is a proof of violation.
-      bool violated = false;
-      for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double t = ta + f * (tb - ta);
-        const double v = sample(t, r);
-        if (v < row.lo || v > row.hi) {
-          res.status = Status::violated;
-          res.witness_time = t;
-          res.witness_value = v;
-          res.margin = std::min(res.margin, std::min(row.hi - v, v - row.lo));
-          violated = true;
-          break;
-        }
-      }
-      if (!violated) pending.push_back(r);
-    }
-    if (pending.empty()) return;
-    if (depth >= max_depth_) {
-      for (int r : pending) {
-        BoxResult& res = (*results)[static_cast<std::size_t>(r)];
-        if (res.status != Status::violated) res.status = Status::undecided;
-        const Row& row = p_.rows()[static_cast<std::size_t>(r)];
-        const Interval b = bernsteinBound(ex.rows[static_cast<std::size_t>(r)], 2);
-        res.margin = std::min(res.margin, std::min(row.hi - b.upper(), b.lower() - row.lo));
-      }
-      return;
-    }
-    const double tm = 0.5 * (ta + tb);
-    run(ta, tm, pending, depth + 1, results);
-    run(tm, tb, pending, depth + 1, results);
-  }
-
- private:
-  double sample(double t, int r) {
-    if (cached_t_ != t) {
-      VectorX<double> q, v, a, jerk;
-      jointState(p_, spline_, duration_, t, &q, &v, &a, &jerk);
-      computeExpressions(p_, q, v, a, jerk, threadWorkspace<double>(p_.model()), &cached_);
-      cached_t_ = t;
-    }
-    return cached_.rows[static_cast<std::size_t>(r)];
-  }
-
-  const Problem& p_;
-  const BSpline& spline_;
-  double duration_;
-  int interval_, max_depth_;
-  double cached_t_ = std::numeric_limits<double>::quiet_NaN();
-  Expressions<double> cached_;
-};
-
-template <int N>
-void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertificationSpec& spec, int threads,
+void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
                  Certificate* cert) {
   const BSpline spline = p.spline(x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals(), nr = static_cast<int>(p.rows().size());
   std::vector<std::vector<BoxResult>> results(static_cast<std::size_t>(ni));
-  parallelFor(ni, threads, [&](int i) {
-    auto& res = results[static_cast<std::size_t>(i)];
-    res.assign(static_cast<std::size_t>(nr), BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven, 0, 0, -1});
-    std::vector<int> rows(static_cast<std::size_t>(nr));
-    for (int r = 0; r < nr; ++r) rows[static_cast<std::size_t>(r)] = r;
-    const auto [ua, ub] = p.intervalParameter(i);
-    IntervalCertifier<N> c(p, spline, duration, i, spec.max_depth);
-    c.run(ua * duration, ub * duration, rows, 0, &res);
+  detail::withTaylorOrder(options.taylor_order, [&]<int N>() {
+    detail::parallelFor(ni, options.threads, [&](int i) {
+      auto& res = results[static_cast<std::size_t>(i)];
+      res.assign(static_cast<std::size_t>(nr),
+                 BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven,
+                           0, 0, -1});
+      detail::certifyInterval<N>(p, spline, duration, i, options.max_depth, &res);
+    });
   });
   for (int i = 0; i < ni; ++i) {
     const auto [ua, ub] = p.intervalParameter(i);
@@ -154,7 +66,7 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const Certification
 void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert) {
   const Eigen::MatrixXd cp = p.controlPoints(x);
   const double duration = p.duration(x);
-  const int n = p.numJoints(), m = p.numControlPoints(), k = p.order();
+  const int n = p.numJoints(), m = p.numControlPoints(), k = p.splineOrder();
   const auto& model = p.model();
   const Eigen::VectorXd lo = model.lowerPositionLimits(), hi = model.upperPositionLimits();
   const auto add = [&](const std::string& name, const std::string& kind, const Interval& enc, double l, double h) {
@@ -173,9 +85,9 @@ void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert
     cert->entries.push_back(e);
   };
   // The duration within its bounds (exact comparison).
-  add("duration", "duration", Interval(duration), p.spec().duration.min, p.spec().duration.max);
+  add("duration", "duration", Interval(duration), p.minDuration(), p.maxDuration());
   if (cert->entries.back().status != Status::proven) cert->entries.back().status = Status::violated;
-  if (p.spec().constraints.joint_limits.position) {
+  if (p.positionLimited()) {
     for (int j = 0; j < n; ++j) {
       const Interval enc(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
       add("position[" + model.joints()[static_cast<std::size_t>(j)].name + "]", "position_limit", enc, lo[j], hi[j]);
@@ -250,16 +162,12 @@ void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert
 
 }  // namespace
 
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertificationSpec& spec, int threads) {
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Certificate cert;
-  cert.order = spec.order;
-  cert.max_depth = spec.max_depth;
-  if (spec.order == 5) {
-    certifyRows<5>(problem, x, spec, threads, &cert);
-  } else {
-    certifyRows<10>(problem, x, spec, threads, &cert);
-  }
+  cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
+  cert.max_depth = checkRange(options.max_depth, ranges::kCertifyDepth, "certify: max_depth");
+  certifyRows(problem, x, options, &cert);
   certifyLimits(problem, x, &cert);
   for (const auto& e : cert.entries) {
     switch (e.status) {

@@ -1,7 +1,9 @@
-// Definitions of expressions.hpp.
+// Definitions of expressions.hpp; included only where a scalar type is instantiated.
 #pragma once
 
-namespace sipline::sip {
+#include "rows/expressions.hpp"
+
+namespace sipline::sip::detail {
 
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
@@ -49,7 +51,6 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     have_sole = true;
   };
 
-  const auto& c = problem.spec().constraints.contact;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& row = rows[r];
     S& e = out->rows[r];
@@ -58,13 +59,13 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
       case RowType::torque_change: e = tau_dot[row.joint]; break;
       case RowType::friction:
         sole();
-        e = (c.friction * c.friction) * (force[2] * force[2]) - force[0] * force[0] - force[1] * force[1];
+        e = row.param * (force[2] * force[2]) - force[0] * force[0] - force[1] * force[1];
         break;
       case RowType::normal_force: sole(); e = force[2]; break;
-      case RowType::zmp_x_min: sole(); e = -moment[1] - c.zmp_x_min * force[2]; break;
-      case RowType::zmp_x_max: sole(); e = c.zmp_x_max * force[2] + moment[1]; break;
-      case RowType::zmp_y_min: sole(); e = moment[0] - c.zmp_y_min * force[2]; break;
-      case RowType::zmp_y_max: sole(); e = c.zmp_y_max * force[2] - moment[0]; break;
+      case RowType::zmp_x_min: sole(); e = -moment[1] - row.param * force[2]; break;
+      case RowType::zmp_x_max: sole(); e = row.param * force[2] + moment[1]; break;
+      case RowType::zmp_y_min: sole(); e = moment[0] - row.param * force[2]; break;
+      case RowType::zmp_y_max: sole(); e = row.param * force[2] - moment[0]; break;
       case RowType::hold_position:
         e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].translation[row.component] - row.target;
         break;
@@ -77,11 +78,11 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
         break;
     }
   }
-  const bool on_change = problem.spec().objective.type == ObjectiveType::torque_change_squared;
+  const bool on_change = problem.objective().type == ObjectiveType::torque_change_squared;
   for (std::size_t k = 0; k < out->objective.size(); ++k) {
     const int j = problem.objectiveJoints()[k];
     out->objective[k] = on_change ? tau_dot[j] : tau[j];
   }
 }
 
-}  // namespace sipline::sip
+}  // namespace sipline::sip::detail

@@ -1,0 +1,60 @@
+// The optimiser's options and progress reports (public): what `plan` is told and what it says
+// after each outer iteration. The solver itself (an augmented-Lagrangian method around Ceres
+// trust-region solves, docs/method.md) is private to the sip layer.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace sipline::sip {
+
+struct AlmOptions {
+  int max_outer_iterations = 30;
+  int max_inner_iterations = 50;
+  double constraint_tolerance = 1e-6;
+  // Converged: max violation <= constraint_tolerance, and the inner solve converged (Ceres'
+  // tolerances) or the objective changed by at most this fraction since the last outer iteration.
+  double optimality_tolerance = 1e-3;
+  double initial_penalty = 10.0;
+  double penalty_growth = 10.0;
+  double max_penalty = 1e9;
+  double time_limit = 600.0;
+  int threads = 1;
+  enum class Progress { text, quiet, json } progress = Progress::text;
+};
+
+enum class AlmStatus { converged, infeasible, iteration_limit, time_limit };
+const char* toString(AlmStatus s);
+
+struct AlmIteration {
+  int outer = 0;
+  int inner_iterations = 0;
+  double objective = 0.0;      // 1/2 |r|^2
+  double max_violation = 0.0;  // max(max_i g_i, max_j |h_j|)
+  double penalty = 0.0;
+  double elapsed = 0.0;        // s
+  std::string worst;           // label of the row with the largest violation ("" if none)
+  // Where the inner solve's time went (Ceres' summary): residuals and Jacobians, linear solves.
+  double evaluation_seconds = 0.0, linear_solver_seconds = 0.0;
+};
+
+struct AlmResult {
+  AlmStatus status = AlmStatus::iteration_limit;
+  Eigen::VectorXd x;
+  double objective = 0.0;
+  double max_violation = 0.0;
+  int outer_iterations = 0;
+  int total_inner_iterations = 0;
+  double seconds = 0.0;
+  std::vector<AlmIteration> history;
+  // Rows of the worst violations at the end: (block index, row, value).
+  struct Violation {
+    int block, row;
+    double value;
+  };
+  std::vector<Violation> worst;
+};
+
+}  // namespace sipline::sip

@@ -1,0 +1,28 @@
+// Rigorous certification of the continuous rows on one evaluation interval (private to sip):
+// rigorous Taylor models of order N on the interval's time box, bisected where undecided.
+#pragma once
+
+#include <vector>
+
+#include "sipline/bspline.hpp"
+#include "sipline/sip/certify.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sip::detail {
+
+// The verdict of one row on one interval (hull of its boxes).
+struct BoxResult {
+  Interval enclosure;
+  double margin;
+  Status status;
+  double witness_time = 0.0, witness_value = 0.0;
+  int depth = 0;
+};
+
+// Certifies every row on evaluation interval `interval` (see certify.hpp for the rules); fills
+// results[row] (initialised by the caller: enclosure 0, margin +inf, proven, depth -1).
+template <int N>
+void certifyInterval(const Problem& p, const BSpline& spline, double duration, int interval,
+                     int max_depth, std::vector<BoxResult>* results);
+
+}  // namespace sipline::sip::detail

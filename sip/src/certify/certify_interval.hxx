@@ -1,0 +1,105 @@
+// Definitions of certify_interval.hpp; included only by the generated per-order instantiation.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+#include "certify/certify_interval.hpp"
+#include "rows/expressions.hxx"
+#include "rows/span_inputs.hpp"
+
+namespace sipline::sip::detail {
+
+template <int N>
+class IntervalCertifier {
+ public:
+  using TM = TaylorModel<N, RemainderMode::rigorous>;
+  IntervalCertifier(const Problem& p, const BSpline& spline, double duration, int interval, int max_depth)
+      : p_(p), spline_(spline), duration_(duration), interval_(interval), max_depth_(max_depth) {}
+
+  // Certifies `rows` on the time box [ta, tb]; fills results[row].
+  void run(double ta, double tb, const std::vector<int>& rows, int depth, std::vector<BoxResult>* results) {
+    const auto in = spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_,
+                                                           Interval(ta, tb));
+    Expressions<TM> ex;
+    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p_.model()), &ex);
+    std::vector<int> pending;
+    for (int r : rows) {
+      const Row& row = p_.rows()[static_cast<std::size_t>(r)];
+      const Interval b = bernsteinBound(ex.rows[static_cast<std::size_t>(r)], 2);
+      const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
+      BoxResult& res = (*results)[static_cast<std::size_t>(r)];
+      res.enclosure = res.depth < 0 ? b : hull(res.enclosure, b);
+      if (res.depth < 0) res.depth = 0;
+      res.depth = std::max(res.depth, depth);
+      if (b.lower() >= row.lo && b.upper() <= row.hi) {
+        res.margin = std::min(res.margin, margin);
+        continue;
+      }
+      // A sample outside the bounds is a proof of violation.
+      bool violated = false;
+      for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const double t = ta + f * (tb - ta);
+        const double v = sample(t, r);
+        if (v < row.lo || v > row.hi) {
+          res.status = Status::violated;
+          res.witness_time = t;
+          res.witness_value = v;
+          res.margin = std::min(res.margin, std::min(row.hi - v, v - row.lo));
+          violated = true;
+          break;
+        }
+      }
+      if (!violated) pending.push_back(r);
+    }
+    if (pending.empty()) return;
+    if (depth >= max_depth_) {
+      for (int r : pending) {
+        BoxResult& res = (*results)[static_cast<std::size_t>(r)];
+        if (res.status != Status::violated) res.status = Status::undecided;
+        const Row& row = p_.rows()[static_cast<std::size_t>(r)];
+        const Interval b = bernsteinBound(ex.rows[static_cast<std::size_t>(r)], 2);
+        res.margin = std::min(res.margin, std::min(row.hi - b.upper(), b.lower() - row.lo));
+      }
+      return;
+    }
+    const double tm = 0.5 * (ta + tb);
+    run(ta, tm, pending, depth + 1, results);
+    run(tm, tb, pending, depth + 1, results);
+  }
+
+ private:
+  double sample(double t, int r) {
+    if (cached_t_ != t) {
+      const auto in = jointStateAt(spline_, duration_, t);
+      computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<double>(p_.model()),
+                         &cached_);
+      cached_t_ = t;
+    }
+    return cached_.rows[static_cast<std::size_t>(r)];
+  }
+
+  const Problem& p_;
+  const BSpline& spline_;
+  double duration_;
+  int interval_, max_depth_;
+  double cached_t_ = std::numeric_limits<double>::quiet_NaN();
+  Expressions<double> cached_;
+};
+
+template <int N>
+void certifyInterval(const Problem& p, const BSpline& spline, double duration, int interval,
+                     int max_depth, std::vector<BoxResult>* results) {
+  const int nr = static_cast<int>(p.rows().size());
+  std::vector<int> rows(static_cast<std::size_t>(nr));
+  for (int r = 0; r < nr; ++r) rows[static_cast<std::size_t>(r)] = r;
+  const auto [ua, ub] = p.intervalParameter(interval);
+  IntervalCertifier<N> c(p, spline, duration, interval, max_depth);
+  c.run(ua * duration, ub * duration, rows, 0, results);
+}
+
+}  // namespace sipline::sip::detail
+
+#define SIPLINE_INSTANTIATE_CERTIFY_KERNEL(N)                                                  \
+  template void certifyInterval<N>(const Problem&, const BSpline&, double, int, int,          \
+                                   std::vector<BoxResult>*);

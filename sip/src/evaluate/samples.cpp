@@ -1,0 +1,79 @@
+// The motion sampled densely in double (see evaluate.hpp, sampleMotion).
+#include <algorithm>
+#include <Eigen/Geometry>
+
+#include <array>
+
+#include "rows/expressions.hpp"
+#include "rows/span_inputs.hpp"
+#include "sipline/sip/evaluate.hpp"
+
+namespace sipline::sip {
+
+namespace {
+
+bool isHoldRow(const Row& row) {
+  return row.type == RowType::hold_position || row.type == RowType::hold_rotation;
+}
+
+std::vector<std::string> sampleColumns(const Problem& problem) {
+  const Model& model = problem.model();
+  const auto names = model.jointNames();
+  std::vector<std::string> c{"t"};
+  for (const char* pre : {"q", "qd", "qdd", "tau"}) {
+    for (const auto& n : names) c.push_back(std::string(pre) + ":" + n);
+  }
+  for (const char* w : {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "zmp_x", "zmp_y"}) c.emplace_back(w);
+  for (const auto& f : model.frames()) {
+    for (const char* axis : {"x:", "y:", "z:"}) c.push_back(axis + f.name);
+  }
+  for (const auto& r : problem.rows()) {
+    if (isHoldRow(r)) c.push_back("err:" + r.name);
+  }
+  return c;
+}
+
+}  // namespace
+
+MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int samples) {
+  const BSpline spline = problem.spline(x);
+  const double duration = problem.duration(x);
+  const Model& model = problem.model();
+  MotionSamples out;
+  out.columns = sampleColumns(problem);
+  Data<double> data(model);
+  detail::Workspace<double> ws(model);
+  const Placement<double>& sole = problem.solePlacement();
+  const int count = std::max(2, samples);
+  for (int k = 0; k < count; ++k) {
+    const double t = duration * k / (count - 1);
+    const auto in = detail::jointStateAt(spline, duration, t);
+    std::vector<double> row{t};
+    row.reserve(out.columns.size());
+    const VectorX<double> tau = rnea(model, data, in[0], in[1], in[2]);
+    for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
+      for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
+    }
+    const Eigen::Vector3d f = data.root_wrench.linear, n = data.root_wrench.angular;
+    const Eigen::Vector3d force = sole.rotation.transpose() * f;
+    const Eigen::Vector3d moment = sole.rotation.transpose() * (n - sole.translation.cross(f));
+    for (int i = 0; i < 3; ++i) row.push_back(force[i]);
+    for (int i = 0; i < 3; ++i) row.push_back(moment[i]);
+    row.push_back(force[2] != 0.0 ? -moment[1] / force[2] : 0.0);
+    row.push_back(force[2] != 0.0 ? moment[0] / force[2] : 0.0);
+    forwardKinematics(model, data, in[0]);
+    updateFramePlacements(model, data);
+    for (const auto& pl : data.frame_placements) {
+      for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
+    }
+    detail::Expressions<double> ex;
+    detail::computeExpressions(problem, in[0], in[1], in[2], in[3], ws, &ex);
+    for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+      if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
+    }
+    out.values.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace sipline::sip

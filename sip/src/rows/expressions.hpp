@@ -1,0 +1,41 @@
+// The constraint expressions of one time interval, generic over the scalar type (private to sip).
+//
+// From the joint trajectories on an interval — q, q', q'', q''' as Scalars (double at an instant,
+// ceres::Jet at an instant for the optimiser's Jacobians, Interval over a time box,
+// TaylorModel<N, M> in normalised time) — compute every continuous row of the problem
+// (Problem::rows(), in that order) and the objective's integrand factors (d tau_j / dt or tau_j
+// of each objective joint). One rnea (on Dual<Scalar> when torque derivatives are needed) and one
+// forward-kinematics pass serve all rows:
+//   torque          tau_j
+//   torque_change   (d tau / dt)_j                       (rneaDerivative, exact time derivative)
+//   contact rows    from the ground wrench at the sole frame: F = R^T f, M = R^T (n - p x f)
+//                   with (R, p) the sole placement on the root body; friction
+//                   mu^2 Fz^2 - Fx^2 - Fy^2; Fz; ZMP forms -My - x_min Fz, x_max Fz + My,
+//                   Mx - y_min Fz, y_max Fz - Mx (all >= 0 when satisfied; division-free)
+//   hold rows       p_f(t)_k - p_f(0)_k and R_f(t)_ab - R_f(0)_ab
+//   frame_box       p_f(t)_k
+// The definitions (expressions.hxx) are instantiated once per scalar type: double and Interval
+// in instantiate_plain.cpp, the Jet in instantiate_jet.cpp, the Taylor models in the generated
+// instantiate_order_N.cpp (sip/cmake/instantiate_order.cpp.in).
+#pragma once
+
+#include <vector>
+
+#include "rows/workspace.hpp"
+#include "sipline/dynamics.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sip::detail {
+
+template <class S>
+struct Expressions {
+  std::vector<S> rows;       // one per Problem::rows()
+  std::vector<S> objective;  // one per Problem::objectiveJoints()
+};
+
+template <class S>
+void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
+                        const VectorX<S>& a, const VectorX<S>& jerk, Workspace<S>& ws,
+                        Expressions<S>* out);
+
+}  // namespace sipline::sip::detail
