@@ -53,6 +53,7 @@ install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
 
 add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp)
 target_compile_options(sipline PRIVATE ${SIPLINE_WARNINGS})
+target_include_directories(sipline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sipline PRIVATE SIPLINE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
                                            SIPLINE_VIEWER_BUNDLE="${PROJECT_BINARY_DIR}/viewer/sipline-view.html")
 target_link_libraries(sipline PRIVATE sipline::sip nlohmann_json::nlohmann_json CLI11::CLI11)

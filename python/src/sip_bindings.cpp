@@ -27,27 +27,17 @@ using sip::EvaluationMethod;
 using sip::PlanOptions;
 using sip::PlanResult;
 using sip::Problem;
-using sip::Remainder;
 
+// The C++ parsers and range checks (sipline/sip/options.hpp), their std::invalid_argument
+// becoming ValueError with the same message.
 EvaluationMethod parseMethod(const std::string& s, const char* where) {
-  if (s == "taylor") return EvaluationMethod::taylor;
-  if (s == "grid") return EvaluationMethod::grid;
-  if (s == "interval") return EvaluationMethod::interval;
-  throw py::value_error(std::string(where) + ": method: expected taylor, grid or interval, got '" +
-                        s + "'");
+  return sip::parseEvaluationMethod(s, std::string(where) + ": method");
 }
-Remainder parseRemainder(const std::string& s, const char* where) {
-  if (s == "none") return Remainder::none;
-  if (s == "rigorous") return Remainder::rigorous;
-  throw py::value_error(std::string(where) + ": remainder: expected none or rigorous, got '" + s +
-                        "'");
+RemainderMode parseRemainder(const std::string& s, const char* where) {
+  return sip::parseRemainderMode(s, std::string(where) + ": remainder");
 }
 int checkOrder(int order, const char* where) {
-  if (order != 5 && order != 10) {
-    throw py::value_error(std::string(where) + ": order: expected 5 or 10, got " +
-                          std::to_string(order));
-  }
-  return order;
+  return sip::checkTaylorOrder(order, std::string(where) + ": order");
 }
 
 // A JSON number as io.cpp writes it: finite values as numbers, the others as strings.
@@ -110,7 +100,7 @@ py::dict certificateDict(const PyCertificate& pc) {
   py::dict j;
   j["format"] = "sipline-certificate/1";
   j["problem_hash"] = pc.problem_hash;
-  j["order"] = c.order;
+  j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
   py::dict summary;
   summary["proven"] = c.proven;
@@ -169,8 +159,8 @@ py::dict solutionDict(const PyPlanResult& p) {
   j["objective"] = r.objective;
   py::dict o;
   o["method"] = sip::toString(p.options.method);
-  o["order"] = p.options.order;
-  o["remainder"] = sip::toString(p.options.remainder);
+  o["order"] = p.options.taylor_order;
+  o["tighten_by_remainder"] = p.options.tighten_by_remainder;
   o["grid_points"] = p.options.grid_points;
   j["options"] = o;
   py::dict s;
@@ -201,14 +191,11 @@ void bindOptions(py::module_& m) {
           },
           "taylor or grid")
       .def_property(
-          "order", [](const PlanOptions& p) { return p.order; },
-          [](PlanOptions& p, int v) { p.order = checkOrder(v, "PlanOptions"); }, "5 or 10")
-      .def_property(
-          "remainder", [](const PlanOptions& p) { return sip::toString(p.remainder); },
-          [](PlanOptions& p, const std::string& s) {
-            p.remainder = parseRemainder(s, "PlanOptions");
-          },
-          "none or rigorous")
+          "order", [](const PlanOptions& p) { return p.taylor_order; },
+          [](PlanOptions& p, int v) { p.taylor_order = checkOrder(v, "PlanOptions"); },
+          "Taylor order: one of sipline.built_taylor_orders()")
+      .def_readwrite("tighten_by_remainder", &PlanOptions::tighten_by_remainder,
+                     "constrain each coefficient plus the row's rigorous remainder")
       .def_readwrite("grid_points", &PlanOptions::grid_points)
       .def_readwrite("safety", &PlanOptions::safety)
       .def_readwrite("certify", &PlanOptions::certify)
@@ -229,7 +216,8 @@ void bindOptions(py::module_& m) {
           [](PlanOptions& p, double v) { p.alm.time_limit = v; }, "[s] for the whole solve")
       .def("__repr__", [](const PlanOptions& p) {
         return std::string("<sipline.PlanOptions method=") + sip::toString(p.method) +
-               " order=" + std::to_string(p.order) + " remainder=" + sip::toString(p.remainder) +
+               " order=" + std::to_string(p.taylor_order) +
+               " tighten_by_remainder=" + (p.tighten_by_remainder ? "True" : "False") +
                " threads=" + std::to_string(p.alm.threads) + ">";
       });
 }
@@ -242,7 +230,7 @@ void checkOptions(const PlanOptions& p) {
                             " must be a positive finite number, got " + std::to_string(v));
     }
   };
-  checkOrder(p.order, "plan");
+  checkOrder(p.taylor_order, "plan");
   if (p.grid_points < 2) throw py::value_error("plan: options.grid_points must be >= 2");
   if (!(p.safety >= 0.0 && p.safety < 1.0)) {
     throw py::value_error("plan: options.safety must be in [0, 1)");
@@ -283,7 +271,7 @@ void bindSip(py::module_& m) {
       .def_property_readonly("num_joints", &Problem::numJoints)
       .def_property_readonly("joint_names",
                              [](const Problem& pr) { return pr.model().jointNames(); })
-      .def_property_readonly("spline_order", &Problem::order)
+      .def_property_readonly("spline_order", &Problem::splineOrder)
       .def_property_readonly("num_control_points", &Problem::numControlPoints)
       .def_property_readonly("num_spans", &Problem::numSpans)
       .def_property_readonly("num_intervals", &Problem::numIntervals)
@@ -366,7 +354,7 @@ void bindSip(py::module_& m) {
       .def_property_readonly("certification",
                              [](const Problem& pr) {
                                py::dict d;
-                               d["order"] = pr.spec().certification.order;
+                               d["order"] = pr.spec().certification.taylor_order;
                                d["max_depth"] = pr.spec().certification.max_depth;
                                return d;
                              })
@@ -388,7 +376,7 @@ void bindSip(py::module_& m) {
       .def_property_readonly(
           "exit_code", [](const PyCertificate& c) { return c.certificate.exitCode(); },
           "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
-      .def_property_readonly("order", [](const PyCertificate& c) { return c.certificate.order; })
+      .def_property_readonly("order", [](const PyCertificate& c) { return c.certificate.taylor_order; })
       .def_property_readonly("seconds",
                              [](const PyCertificate& c) { return c.certificate.seconds; })
       .def_property_readonly("entries",
@@ -503,19 +491,18 @@ void bindSip(py::module_& m) {
       [](const std::shared_ptr<Problem>& problem, const py::handle& x, std::optional<int> order,
          std::optional<int> max_depth, int threads) {
         const Eigen::VectorXd v = decision(*problem, x, "certify");
-        sip::CertificationSpec spec = problem->spec().certification;
-        if (order) spec.order = checkOrder(*order, "certify");
+        sip::OptionOverrides overrides;
+        if (order) overrides.taylor_order = checkOrder(*order, "certify");
         if (max_depth) {
-          if (*max_depth < 0 || *max_depth > 24) {
-            throw py::value_error("certify: max_depth must be in [0, 24]");
-          }
-          spec.max_depth = *max_depth;
+          overrides.max_depth = sip::checkRange(*max_depth, sip::ranges::kCertifyDepth,
+                                                "certify: max_depth");
         }
-        if (threads < 0) throw py::value_error("certify: threads must be >= 0");
+        overrides.threads = sip::checkRange(threads, sip::ranges::kThreads, "certify: threads");
+        const sip::CertifyOptions options = sip::certifyOptions(problem->spec(), overrides);
         PyCertificate c;
         c.problem_hash = problem->hash();
         py::gil_scoped_release release;
-        c.certificate = sip::certify(*problem, v, spec, threads);
+        c.certificate = sip::certify(*problem, v, options);
         return c;
       },
       py::arg("problem"), py::arg("x"), py::arg("order") = py::none(),
@@ -531,7 +518,7 @@ void bindSip(py::module_& m) {
         const Eigen::VectorXd v = decision(*problem, x, "evaluate");
         sip::EvaluateOptions o;
         o.method = parseMethod(method, "evaluate");
-        o.order = checkOrder(order, "evaluate");
+        o.taylor_order = checkOrder(order, "evaluate");
         o.remainder = parseRemainder(remainder, "evaluate");
         if (grid_points < 2) throw py::value_error("evaluate: grid_points must be >= 2");
         if (interval_depth < 0 || interval_depth > 16) {
@@ -625,14 +612,14 @@ void bindSip(py::module_& m) {
         d["duration"] = s.duration;
         d["status"] = s.status;
         d["objective"] = s.objective;
-        d["order"] = s.order;
-        d["remainder"] = s.remainder;
+        d["order"] = s.taylor_order;
+        d["tighten_by_remainder"] = s.tighten_by_remainder;
         d["method"] = s.method;
         return d;
       },
       py::arg("path"),
       "Reads and checks solution.json: problem_file, problem_hash, control_points (array), "
-      "duration, status, objective, order, remainder, method. Bad file: ValueError naming it.");
+      "duration, status, objective, order, tighten_by_remainder, method. Bad file: ValueError naming it.");
 }
 
 }  // namespace sipline::python

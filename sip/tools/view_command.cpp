@@ -22,7 +22,8 @@
 #include <vector>
 
 #include "sipline/sip.hpp"
-#include "sipline/sip/expressions.hpp"
+#include "rows/expressions.hpp"  // the CLI is part of the sip layer: its row expressions
+#include "rows/span_inputs.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -378,16 +379,18 @@ std::string writeView(const ViewOptions& options) {
   json q_samples = json::array(), placements = json::array();
   std::vector<double> zmp_x, zmp_y;
   Data<double> data(model);
-  Workspace<double> ws(model);
+  sip::detail::Workspace<double> ws(model);
   const Placement<double>& sole = problem.solePlacement();
   for (auto& r : rows) r.values.reserve(static_cast<std::size_t>(ns));
   for (int k = 0; k < ns; ++k) {
     const double t = duration * k / (ns - 1);
     times[static_cast<std::size_t>(k)] = t;
-    VectorX<double> q, v, a, jerk;
-    jointState(problem, spline, duration, t, &q, &v, &a, &jerk);
-    Expressions<double> ex;
-    computeExpressions(problem, q, v, a, jerk, ws, &ex);
+    const auto in = sip::detail::jointStateAt(spline, duration, t);
+    const VectorX<double>& q = in[0];
+    const VectorX<double>& v = in[1];
+    const VectorX<double>& a = in[2];
+    sip::detail::Expressions<double> ex;
+    sip::detail::computeExpressions(problem, q, v, a, in[3], ws, &ex);
     rnea(model, data, q, v, a);
     const Eigen::Vector3d f = data.root_wrench.linear, m = data.root_wrench.angular;
     const Eigen::Vector3d F = sole.rotation.transpose() * f;

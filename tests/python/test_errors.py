@@ -169,7 +169,7 @@ def test_plan_certify_evaluate_arguments(problem):
         options.method = "foo"
     with pytest.raises(ValueError, match="plan supports taylor or grid"):
         options.method = "interval"
-    with pytest.raises(ValueError, match="order: expected 5 or 10, got 7"):
+    with pytest.raises(ValueError, match="order: Taylor order 7 is not built; this build has 5, 10"):
         options.order = 7
     with pytest.raises(TypeError):
         options.order = "7"
@@ -182,14 +182,14 @@ def test_plan_certify_evaluate_arguments(problem):
     x_neg[-1] = -1.0
     with pytest.raises(ValueError, match=r"certify: x\[-1\], the duration T, must be positive"):
         sipline.certify(problem, x_neg)
-    with pytest.raises(ValueError, match="certify: order: expected 5 or 10, got 3"):
+    with pytest.raises(ValueError, match="certify: order: Taylor order 3 is not built"):
         sipline.certify(problem, x, order=3)
-    with pytest.raises(ValueError, match="max_depth must be in"):
+    with pytest.raises(ValueError, match=r"max_depth: expected an integer in \[0, 20\]"):
         sipline.certify(problem, x, max_depth=-1)
     with pytest.raises(ValueError, match="evaluate: method: expected taylor, grid or interval"):
         sipline.evaluate(problem, x, method="bogus")
-    with pytest.raises(ValueError, match="evaluate: remainder: expected none or rigorous"):
-        sipline.evaluate(problem, x, remainder="truncation")
+    with pytest.raises(ValueError, match="evaluate: remainder: expected none, truncation or rigorous"):
+        sipline.evaluate(problem, x, remainder="sloppy")
     with pytest.raises(ValueError, match=r"evaluate: x must have shape \(5,\), got \(5, 1\)"):
         sipline.evaluate(problem, x.reshape(5, 1))
     with pytest.raises(ValueError, match=r"control_points must have shape \(2, 8\), got \(2, 3\)"):

@@ -41,7 +41,7 @@ def test_problem(problem):
     assert times.shape == (problem.num_intervals, 2)
     assert times[0, 0] == 0.0 and times[-1, 1] == pytest.approx(1.5)
     options = problem.plan_options()
-    assert (options.method, options.order, options.remainder) == ("taylor", 10, "rigorous")
+    assert (options.method, options.order, options.tighten_by_remainder) == ("taylor", 10, True)
     assert problem.certification == {"order": 10, "max_depth": 6}
 
 
@@ -130,7 +130,7 @@ def test_plan_with_options_and_start(problem):
     result = sipline.plan(problem, options, x0=problem.initial_guess())
     assert result.certificate is None
     assert result.to_dict()["options"] == {"method": "grid", "order": 10,
-                                           "remainder": "rigorous", "grid_points": 40}
+                                           "tighten_by_remainder": True, "grid_points": 40}
     # The grid plan certified afterwards: the verdict may be anything, but it is complete.
     cert = sipline.certify(problem, result.x, order=5, max_depth=2)
     assert cert.proven + cert.violated + cert.undecided == len(cert.entries) > 0
