@@ -8,6 +8,7 @@
 #include <memory>
 #include <sipline/dynamics.hpp>
 #include <sipline/taylor.hpp>
+#include <type_traits>
 
 #include "bindings.hpp"
 
@@ -106,14 +107,15 @@ py::dict bodyDict(const Body& b) {
 // A joint vector of Scalars from a sequence of nv entries, each a Scalar, an Interval or a float
 // (ValueError / TypeError naming the argument and the entry).
 template <class Scalar>
-VectorX<Scalar> scalars(const Model& model, const py::handle& h, const char* name) {
+VectorX<Scalar> scalars(const Model& model, const py::handle& h, const char* where,
+                        const char* name) {
   if (!py::isinstance<py::sequence>(h) || py::isinstance<py::str>(h)) {
-    throw py::type_error(std::string("rnea: ") + name + " must be a sequence of " +
+    throw py::type_error(std::string(where) + ": " + name + " must be a sequence of " +
                          std::to_string(model.nv()) + " models, intervals or numbers");
   }
   const auto seq = py::reinterpret_borrow<py::sequence>(h);
   if (static_cast<int>(seq.size()) != model.nv()) {
-    throw py::value_error(std::string("rnea: ") + name + " must have " +
+    throw py::value_error(std::string(where) + ": " + name + " must have " +
                           std::to_string(model.nv()) + " entries, got " +
                           std::to_string(seq.size()));
   }
@@ -127,12 +129,12 @@ VectorX<Scalar> scalars(const Model& model, const py::handle& h, const char* nam
     } else if (py::isinstance<py::float_>(e) || py::isinstance<py::int_>(e)) {
       const double v = e.cast<double>();
       if (!std::isfinite(v)) {
-        throw py::value_error(std::string("rnea: ") + name + "[" + std::to_string(j) + "] is " +
+        throw py::value_error(std::string(where) + ": " + name + "[" + std::to_string(j) + "] is " +
                               std::to_string(v) + " (every entry must be finite)");
       }
       out[j] = Scalar(v);
     } else {
-      throw py::type_error(std::string("rnea: ") + name + "[" + std::to_string(j) +
+      throw py::type_error(std::string(where) + ": " + name + "[" + std::to_string(j) +
                            "] must be a model of the same class as q[0], an Interval or a number");
     }
   }
@@ -143,8 +145,9 @@ VectorX<Scalar> scalars(const Model& model, const py::handle& h, const char* nam
 template <class Scalar>
 py::object rneaOn(const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
                   bool return_wrench) {
-  const VectorX<Scalar> qs = scalars<Scalar>(model, q, "q"), vs = scalars<Scalar>(model, v, "v"),
-                        as = scalars<Scalar>(model, a, "a");
+  const VectorX<Scalar> qs = scalars<Scalar>(model, q, "rnea", "q"),
+                        vs = scalars<Scalar>(model, v, "rnea", "v"),
+                        as = scalars<Scalar>(model, a, "rnea", "a");
   Data<Scalar> data(model);
   {
     py::gil_scoped_release release;
@@ -165,6 +168,62 @@ py::object firstEntry(const py::handle& q) {
   const auto seq = py::reinterpret_borrow<py::sequence>(q);
   if (seq.size() == 0) return {};
   return seq[0];
+}
+
+// frame_placement on Taylor models or intervals: (R as 3 lists of 3, p as a list of 3).
+template <class Scalar>
+py::object framePlacementOn(const Model& model, const py::handle& q, int frame) {
+  const VectorX<Scalar> qs = scalars<Scalar>(model, q, "frame_placement", "q");
+  Data<Scalar> data(model);
+  Placement<Scalar> p = Placement<Scalar>::identity();
+  {
+    py::gil_scoped_release release;
+    forwardKinematics(model, data, qs);
+    p = framePlacement(model, data, frame);
+  }
+  py::list rotation, translation;
+  for (int r = 0; r < 3; ++r) {
+    py::list row;
+    for (int c = 0; c < 3; ++c) row.append(p.rotation(r, c));
+    rotation.append(row);
+    translation.append(p.translation[r]);
+  }
+  return py::make_tuple(rotation, translation);
+}
+
+// center_of_mass on Taylor models or intervals: a list of 3.
+template <class Scalar>
+py::object centerOfMassOn(const Model& model, const py::handle& q) {
+  const VectorX<Scalar> qs = scalars<Scalar>(model, q, "center_of_mass", "q");
+  Data<Scalar> data(model);
+  {
+    py::gil_scoped_release release;
+    centerOfMass(model, data, qs);
+  }
+  py::list c;
+  for (int k = 0; k < 3; ++k) c.append(data.com[k]);
+  return c;
+}
+
+// Runs f(std::type_identity<Scalar>{}) for the Scalar of a sequence of rigorous Taylor models
+// (orders 5, 10) or Intervals; an empty object when q is not such a sequence (numbers, arrays).
+template <class F>
+py::object onRigorous(const py::handle& q, const char* where, F&& f) {
+  const py::object first = firstEntry(q);
+  if (!first) return {};
+  if (py::isinstance<TaylorModel<10>>(first)) return f(std::type_identity<TaylorModel<10>>{});
+  if (py::isinstance<TaylorModel<5>>(first)) return f(std::type_identity<TaylorModel<5>>{});
+  if (py::isinstance<Interval>(first)) return f(std::type_identity<Interval>{});
+  const py::module_ m = py::module_::import("sipline._sipline");
+  for (const char* name : {"TaylorModel5None", "TaylorModel10None", "TaylorModel5Truncation",
+                           "TaylorModel10Truncation"}) {
+    if (py::isinstance(first, m.attr(name))) {
+      throw py::type_error(std::string(where) +
+                           ": Taylor-model inputs must be rigorous (TaylorModel5 or "
+                           "TaylorModel10)");
+    }
+  }
+  return {};
 }
 
 }  // namespace
@@ -244,28 +303,10 @@ void bindDynamics(py::module_& m) {
       [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
          bool return_wrench) -> py::object {
         // Rigorous inputs: a list of Taylor models (orders 5, 10, rigorous) or of Intervals.
-        if (const py::object first = firstEntry(q)) {
-          if (py::isinstance<TaylorModel<10>>(first)) {
-            return rneaOn<TaylorModel<10>>(model, q, v, a, return_wrench);
-          }
-          if (py::isinstance<TaylorModel<5>>(first)) {
-            return rneaOn<TaylorModel<5>>(model, q, v, a, return_wrench);
-          }
-          if (py::isinstance<Interval>(first)) {
-            return rneaOn<Interval>(model, q, v, a, return_wrench);
-          }
-          if (py::isinstance(first,
-                             py::module_::import("sipline._sipline").attr("TaylorModel5None")) ||
-              py::isinstance(first,
-                             py::module_::import("sipline._sipline").attr("TaylorModel10None")) ||
-              py::isinstance(
-                  first, py::module_::import("sipline._sipline").attr("TaylorModel5Truncation")) ||
-              py::isinstance(
-                  first, py::module_::import("sipline._sipline").attr("TaylorModel10Truncation"))) {
-            throw py::type_error(
-                "rnea: Taylor-model inputs must be rigorous (TaylorModel5 or "
-                "TaylorModel10)");
-          }
+        if (py::object r = onRigorous(q, "rnea", [&](auto tag) {
+              return rneaOn<typename decltype(tag)::type>(model, q, v, a, return_wrench);
+            })) {
+          return r;
         }
         const JointInputs in = jointInputs(model, "rnea", {{"q", q}, {"v", v}, {"a", a}});
         std::vector<Eigen::VectorXd> tau(in.count), wrench(in.count);
@@ -315,8 +356,13 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "frame_placement",
-      [](const Model& model, const py::handle& q, const py::handle& frame) {
+      [](const Model& model, const py::handle& q, const py::handle& frame) -> py::object {
         const int f = frameOf(model, frame, "frame_placement");
+        if (py::object r = onRigorous(q, "frame_placement", [&](auto tag) {
+              return framePlacementOn<typename decltype(tag)::type>(model, q, f);
+            })) {
+          return r;
+        }
         const JointInputs in = jointInputs(model, "frame_placement", {{"q", q}});
         RowMatrix rot(in.count, 9);
         RowMatrix pos(in.count, 3);
@@ -343,7 +389,8 @@ void bindDynamics(py::module_& m) {
       },
       py::arg("model"), py::arg("q"), py::arg("frame"),
       "(R, p): rotation (3, 3) whose columns are the frame's axes and origin (3,) [m] of a frame "
-      "(name or index) in the root frame; batched q gives (k, 3, 3) and (k, 3).");
+      "(name or index) in the root frame; batched q gives (k, 3, 3) and (k, 3). A list of nv "
+      "rigorous Taylor models (or Intervals) gives enclosures: R as 3 lists of 3, p a list of 3.");
 
   m.def(
       "frame_velocity",
@@ -393,6 +440,13 @@ void bindDynamics(py::module_& m) {
   m.def(
       "center_of_mass",
       [](const Model& model, const py::handle& q, const py::handle& v) -> py::object {
+        if (v.is_none()) {
+          if (py::object r = onRigorous(q, "center_of_mass", [&](auto tag) {
+                return centerOfMassOn<typename decltype(tag)::type>(model, q);
+              })) {
+            return r;
+          }
+        }
         const bool with_v = !v.is_none();
         const JointInputs in = with_v ? jointInputs(model, "center_of_mass", {{"q", q}, {"v", v}})
                                       : jointInputs(model, "center_of_mass", {{"q", q}});
@@ -414,7 +468,8 @@ void bindDynamics(py::module_& m) {
         return py::make_tuple(stack(com, in.batched, 3), stack(vel, in.batched, 3));
       },
       py::arg("model"), py::arg("q"), py::arg("v") = py::none(),
-      "Centre of mass in the root frame [m], shape (3,) or (k, 3); with v, also its velocity.");
+      "Centre of mass in the root frame [m], shape (3,) or (k, 3); with v, also its velocity. A "
+      "list of nv rigorous Taylor models (or Intervals) gives its enclosure, a list of 3.");
 }
 
 }  // namespace sipline::python

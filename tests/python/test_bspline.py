@@ -152,3 +152,41 @@ def test_problem_spline_is_the_planned_motion():
     s = problem.spline(x)
     np.testing.assert_array_equal(s.control_points, problem.control_points(x))
     np.testing.assert_allclose(s.evaluate(0.0), [-1.2, 0.0])
+
+
+@pytest.mark.parametrize("order", [5, 10])
+def test_kinematics_on_taylor_models_enclose_true_values(order):
+    arm = sipline.Model.from_urdf(str(MODELS / "planar_2link.urdf"))
+    dom = (0.0, 0.5)
+    t = TaylorModel.identity(dom, order=order)
+    q = [0.3 + 1.1 * t, -0.5 + 0.4 * t * t]
+    R, p = sipline.frame_placement(arm, q, "tip")
+    com = sipline.center_of_mass(arm, q)
+    assert len(R) == 3 and len(R[0]) == 3 and len(p) == 3 and len(com) == 3
+    L1, L2 = mpmath.mpf("0.6"), mpmath.mpf("0.5")
+    for s in np.linspace(*dom, 9):
+        s_mp = mpmath.mpf(float(s))
+        q1, q2 = mpmath.mpf(0.3) + mpmath.mpf(1.1) * s_mp, \
+            mpmath.mpf(-0.5) + mpmath.mpf(0.4) * s_mp**2
+        tip = [L1 * mpmath.cos(q1) + L2 * mpmath.cos(q1 + q2), 0,
+               L1 * mpmath.sin(q1) + L2 * mpmath.sin(q1 + q2)]
+        # the tip frame's x axis lies along link 2: R[0][0] = cos(q1 + q2), R[2][0] = sin(q1 + q2)
+        axis = [mpmath.cos(q1 + q2), 0, mpmath.sin(q1 + q2)]
+        mass = mpmath.mpf("6.5")
+        c = [(mpmath.mpf(2) * mpmath.mpf("0.3") * mpmath.cos(q1)
+              + mpmath.mpf("1.5") * (mpmath.mpf("0.6") * mpmath.cos(q1)
+                                    + mpmath.mpf("0.25") * mpmath.cos(q1 + q2))) / mass, 0,
+             (mpmath.mpf(-3) * mpmath.mpf("0.05") + mpmath.mpf(2) * mpmath.mpf("0.3") * mpmath.sin(q1)
+              + mpmath.mpf("1.5") * (mpmath.mpf("0.6") * mpmath.sin(q1)
+                                    + mpmath.mpf("0.25") * mpmath.sin(q1 + q2))) / mass]
+        for k in range(3):
+            for model, truth in ((p[k], tip[k]), (R[k][0], axis[k]), (com[k], c[k])):
+                y = model.evaluate(float(s))
+                assert mpmath.mpf(y.lower) <= truth <= mpmath.mpf(y.upper), (order, s, k)
+    # Intervals: enclosures over a box of configurations.
+    Ri, pi = sipline.frame_placement(arm, [Interval(0.2, 0.3), Interval(-0.1, 0.1)], "tip")
+    assert isinstance(pi[0], Interval) and pi[0].contains(0.6 * np.cos(0.25) + 0.5 * np.cos(0.25))
+    with pytest.raises(TypeError, match="frame_placement: Taylor-model inputs must be rigorous"):
+        sipline.frame_placement(arm, [TaylorModel.identity(dom, mode="none")] * 2, "tip")
+    with pytest.raises(ValueError, match="center_of_mass: q must have 2 entries"):
+        sipline.center_of_mass(arm, [t])
