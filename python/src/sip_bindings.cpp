@@ -13,6 +13,7 @@
 #include <sipline/sip/certify.hpp>
 #include <sipline/sip/evaluate.hpp>
 #include <sipline/sip/io.hpp>
+#include <sipline/sip/options.hpp>
 #include <sipline/sip/plan.hpp>
 #include <sipline/sip/problem.hpp>
 
@@ -248,6 +249,9 @@ void checkOptions(const PlanOptions& p) {
 
 void bindSip(py::module_& m) {
   bindOptions(m);
+  m.def("built_taylor_orders", &sip::builtTaylorOrders,
+        "The Taylor orders this build's planner, evaluation and certification run (CMake "
+        "SIPLINE_SIP_ORDERS).");
 
   py::class_<Problem, std::shared_ptr<Problem>> p(
       m, "Problem", "A problem file resolved against its robot (docs/problem-format.md).");
@@ -376,7 +380,8 @@ void bindSip(py::module_& m) {
       .def_property_readonly(
           "exit_code", [](const PyCertificate& c) { return c.certificate.exitCode(); },
           "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
-      .def_property_readonly("order", [](const PyCertificate& c) { return c.certificate.taylor_order; })
+      .def_property_readonly("order",
+                             [](const PyCertificate& c) { return c.certificate.taylor_order; })
       .def_property_readonly("seconds",
                              [](const PyCertificate& c) { return c.certificate.seconds; })
       .def_property_readonly("entries",
@@ -494,8 +499,8 @@ void bindSip(py::module_& m) {
         sip::OptionOverrides overrides;
         if (order) overrides.taylor_order = checkOrder(*order, "certify");
         if (max_depth) {
-          overrides.max_depth = sip::checkRange(*max_depth, sip::ranges::kCertifyDepth,
-                                                "certify: max_depth");
+          overrides.max_depth =
+              sip::checkRange(*max_depth, sip::ranges::kCertifyDepth, "certify: max_depth");
         }
         overrides.threads = sip::checkRange(threads, sip::ranges::kThreads, "certify: threads");
         const sip::CertifyOptions options = sip::certifyOptions(problem->spec(), overrides);
@@ -619,7 +624,8 @@ void bindSip(py::module_& m) {
       },
       py::arg("path"),
       "Reads and checks solution.json: problem_file, problem_hash, control_points (array), "
-      "duration, status, objective, order, tighten_by_remainder, method. Bad file: ValueError naming it.");
+      "duration, status, objective, order, tighten_by_remainder, method. Bad file: ValueError "
+      "naming it.");
 }
 
 }  // namespace sipline::python

@@ -40,6 +40,7 @@ def test_problem(problem):
     times = problem.interval_times(x0)
     assert times.shape == (problem.num_intervals, 2)
     assert times[0, 0] == 0.0 and times[-1, 1] == pytest.approx(1.5)
+    assert 5 in sipline.built_taylor_orders() and 10 in sipline.built_taylor_orders()
     options = problem.plan_options()
     assert (options.method, options.order, options.tighten_by_remainder) == ("taylor", 10, True)
     assert problem.certification == {"order": 10, "max_depth": 6}
