@@ -234,6 +234,38 @@ try {
   check(plotPixels > 10000, "the selected row's plot is drawn", `${plotPixels} pixels`);
   await page.screenshot({ path: path.join(shots, `${name}_row.png`) });
 
+  // The pointer over the row plot reads out the value and the interval's certified enclosure.
+  const over = await page.$('#row-plot .u-over');
+  const box = await over.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.37, box.y + box.height / 2);
+  const readout = await page.$eval('#row-plot-readout', (e) => e.textContent);
+  const selected = await page.evaluate(() => window.siplineView.state.selected);
+  check(readout.includes('t = ') && readout.includes('enclosure [') &&
+    (selected.entries[0].interval < 0 || readout.includes('interval ')), 'the row plot reads out the enclosure under the pointer', readout);
+
+  // The name filter shows the rows whose names contain the text, the verdict filter by verdict.
+  const word = target.name.replace(/\[.*$/, '');
+  await page.type('#rows-search', word);
+  const visible = await page.$$eval('#rows .row', (ns) => ns.filter((n) => n.style.display !== 'none').map((n) => n.dataset.name));
+  check(visible.length === shown.filter(([n]) => n.includes(word)).length && visible.every((n) => n.includes(word)),
+    `the name filter '${word}' shows its ${visible.length} rows`);
+  await page.$eval('#rows-search', (e) => {
+    e.value = '';
+    e.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.click('.filter-proven');
+  const provenShown = await page.$$eval('#rows .row', (ns) => ns.filter((n) => n.style.display !== 'none').map((n) => n.dataset.status));
+  check(provenShown.length === shown.filter(([, s]) => s === 'proven').length && provenShown.every((s) => s === 'proven'),
+    'the proven filter shows the proven rows only');
+  await page.click('.filter-all');
+
+  // Arrow keys step one sample.
+  await page.evaluate(() => window.siplineView.setTime(0));
+  await page.focus('#play');
+  await page.keyboard.press('ArrowRight');
+  const stepped = await page.evaluate(() => [window.siplineView.state.time, window.siplineView.data.times[1]]);
+  check(Math.abs(stepped[0] - stepped[1]) < 1e-9, 'the right arrow steps one sample', JSON.stringify(stepped));
+
   if (expectNote) {
     const notes = await page.$$eval('#scene-notes .note', (ns) => ns.map((n) => n.textContent));
     check(notes.some((n) => n.includes(expectNote)), `the page notes "${expectNote}"`, notes.join(' | '));

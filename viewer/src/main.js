@@ -52,7 +52,7 @@ function header(data) {
 
 function transport(data, state) {
   const T = data.duration;
-  const play = el('button', { id: 'play', class: 'btn', title: 'play / pause (space)' }, '▶');
+  const play = el('button', { id: 'play', class: 'btn', title: 'play / pause (space); ← → step' }, '▶');
   const slider = el('input', { id: 'time', type: 'range', min: '0', max: '1000', step: '1', value: '0' });
   const readout = el('span', { id: 'time-readout', class: 'readout' });
   const speed = el('select', { id: 'speed', title: 'playback speed' },
@@ -69,10 +69,18 @@ function transport(data, state) {
     state.setTime((Number(slider.value) / 1000) * T);
   });
   play.addEventListener('click', () => (state.playing ? state.pause() : state.play()));
+  // Keys: space plays or pauses, the arrows step one sample (with shift, ten).
   document.addEventListener('keydown', (e) => {
-    if (e.code === 'Space' && e.target.tagName !== 'INPUT' && e.target.tagName !== 'SELECT') {
+    if (e.target.tagName === 'INPUT' && e.target.type !== 'range') return;
+    if (e.target.tagName === 'SELECT') return;
+    if (e.code === 'Space') {
       e.preventDefault();
       state.playing ? state.pause() : state.play();
+    } else if (e.code === 'ArrowLeft' || e.code === 'ArrowRight') {
+      e.preventDefault();
+      const dt = (T / (data.times.length - 1)) * (e.shiftKey ? 10 : 1);
+      state.pause();
+      state.setTime(state.time + (e.code === 'ArrowRight' ? dt : -dt));
     }
   });
   let last = null;

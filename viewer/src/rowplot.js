@@ -38,6 +38,8 @@ function yRange(row) {
 export function initRowPlot(data, state, container) {
   const title = document.getElementById('row-plot-title');
   const legend = document.getElementById('row-plot-legend');
+  const readout = el('div', { id: 'row-plot-readout' });
+  container.parentNode.insertBefore(readout, container);
   let plot = null;
   let row = null;
   let range = null;
@@ -126,7 +128,29 @@ export function initRowPlot(data, state, container) {
           values: (u, ticks) => ticks.map((v) => fmt(v, 4)) },
       ],
       series,
-      hooks: { draw: [drawOverlay] },
+      hooks: {
+        draw: [drawOverlay],
+        setCursor: [
+          (u) => {
+            const i = u.cursor.idx;
+            if (i === null || i === undefined || u.cursor.left < 0) {
+              readout.textContent = '';
+              return;
+            }
+            const t = u.posToVal(u.cursor.left, 'x');
+            const e = r.entries.find((x) => x.interval >= 0 && t >= x.t[0] && t <= x.t[1]) ||
+              r.entries.find((x) => x.interval < 0);
+            const parts = [`t = ${fmt(t, 4)} s`];
+            if (r.values) parts.push(`value ${fmt(r.values[i], 5)} ${r.unit}`);
+            if (e) {
+              parts.push(`${e.interval >= 0 ? `interval ${e.interval} [${fmt(e.t[0], 4)}, ${fmt(e.t[1], 4)}] s` : 'over [0, T]'}: ` +
+                `enclosure [${fmt(e.enclosure[0], 5)}, ${fmt(e.enclosure[1], 5)}], margin ${fmt(e.margin, 3)}, ${e.status}` +
+                `${e.depth ? `, depth ${e.depth}` : ''}${e.witness ? `, witness ${fmt(e.witness.value, 5)} at ${fmt(e.witness.t, 4)} s` : ''}`);
+            }
+            readout.textContent = parts.join(' · ');
+          },
+        ],
+      },
     }, cols, container);
     plot.over.addEventListener('click', (ev) => {
       const t = plot.posToVal(ev.offsetX, 'x');

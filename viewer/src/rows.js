@@ -70,16 +70,28 @@ export function initRows(data, state, container) {
   document.getElementById('rows-title').textContent =
     `Constraint rows — ${data.rows.length}, worst first (certificate: ${data.certificate.entries} checks)`;
   const filter = document.getElementById('rows-filter');
+  // Filters: by verdict, and by a part of the name.
+  let verdict = 'all';
+  const search = el('input', { id: 'rows-search', type: 'search', placeholder: 'filter names…' });
+  const apply = () => {
+    const text = search.value.trim().toLowerCase();
+    for (const item of items) {
+      const show = (verdict === 'all' || item.row.status === verdict) && (!text || item.row.name.toLowerCase().includes(text));
+      item.node.style.display = show ? '' : 'none';
+    }
+  };
   const buttons = ['all', 'violated', 'undecided', 'proven'].map((k) => {
     const b = el('button', { class: `filter filter-${k}`, 'data-filter': k }, `${k} ${counts[k]}`);
     b.addEventListener('click', () => {
+      verdict = k;
       for (const x of buttons) x.classList.toggle('active', x === b);
-      for (const item of items) item.node.style.display = k === 'all' || item.row.status === k ? '' : 'none';
+      apply();
     });
     return b;
   });
   buttons[0].classList.add('active');
-  filter.append(...buttons);
+  search.addEventListener('input', apply);
+  filter.append(...buttons, search);
 
   const items = data.rows.map((row) => {
     const canvas = el('canvas', { class: 'spark' });
