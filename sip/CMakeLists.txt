@@ -51,10 +51,24 @@ target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sipline/sip)
 
-add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp)
+# The files the command ships, in the build tree as in an installed prefix: share/sipline beside
+# the executable's folder (tools/data_dir.hpp), so neither has a path of the source tree.
+set(SIPLINE_DATA_BUILD_DIR "${PROJECT_BINARY_DIR}/share/sipline" CACHE INTERNAL "share/sipline of the build tree")
+set(_scripts "${PROJECT_SOURCE_DIR}/tools/plot.py" "${PROJECT_SOURCE_DIR}/tools/reproduce.py")
+set(_scripts_out "")
+foreach(_s IN LISTS _scripts)
+  get_filename_component(_name "${_s}" NAME)
+  add_custom_command(OUTPUT "${SIPLINE_DATA_BUILD_DIR}/tools/${_name}"
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_s}" "${SIPLINE_DATA_BUILD_DIR}/tools/${_name}"
+    DEPENDS "${_s}" VERBATIM)
+  list(APPEND _scripts_out "${SIPLINE_DATA_BUILD_DIR}/tools/${_name}")
+endforeach()
+add_custom_target(sipline_scripts ALL DEPENDS ${_scripts_out})
+install(PROGRAMS ${_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/sipline/tools)
+
+add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp tools/data_dir.cpp)
+add_dependencies(sipline sipline_scripts)
 target_compile_options(sipline PRIVATE ${SIPLINE_WARNINGS})
 target_include_directories(sipline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(sipline PRIVATE SIPLINE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
-                                           SIPLINE_VIEWER_BUNDLE="${PROJECT_BINARY_DIR}/viewer/sipline-view.html")
 target_link_libraries(sipline PRIVATE sipline::sip nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sipline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -23,7 +23,8 @@ add_custom_command(
   VERBATIM)
 
 file(GLOB viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
-set(SIPLINE_VIEWER_PAGE ${CMAKE_CURRENT_BINARY_DIR}/sipline-view.html)
+# Written into share/sipline of the build tree, where `sipline view` looks (sip/tools/data_dir.hpp).
+set(SIPLINE_VIEWER_PAGE ${PROJECT_BINARY_DIR}/share/sipline/viewer/sipline-view.html)
 add_custom_command(
   OUTPUT ${SIPLINE_VIEWER_PAGE}
   COMMAND ${SIPLINE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs --node-modules ${npm_dir}/node_modules

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "data_dir.hpp"
 #include "sipline/sip.hpp"
 #include "view_command.hpp"
 
@@ -200,8 +201,7 @@ int modelsCommand(const std::string& solution_path, const std::string& problem_o
 }
 
 int plotCommand(const std::string& dir, const std::string& out) {
-  const fs::path script = fs::path(SIPLINE_TOOLS_DIR) / "plot.py";
-  if (!fs::exists(script)) throw std::invalid_argument("plot: script " + script.string() + " not found");
+  const fs::path script = sipline::cli::dataFile("tools/plot.py", "plot: the script");
   const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" + (out.empty() ? "" : " --out '" + out + "'");
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 1;

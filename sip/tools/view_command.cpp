@@ -1,6 +1,8 @@
 // `sipline view DIR`: the plan's data for the viewer page, embedded into the built bundle.
 #include "view_command.hpp"
 
+#include "data_dir.hpp"
+
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
@@ -215,14 +217,7 @@ struct ViewRow {
 
 std::string defaultViewerBundle() {
   if (const char* env = std::getenv("SIPLINE_VIEWER_BUNDLE"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed =
-        exe.parent_path().parent_path() / "share" / "sipline" / "viewer" / "sipline-view.html";
-    if (fs::is_regular_file(installed, ec)) return installed.string();
-  }
-  return SIPLINE_VIEWER_BUNDLE;
+  return cli::dataFile("viewer/sipline-view.html", "view: the viewer bundle").string();
 }
 
 std::string writeView(const ViewOptions& options) {

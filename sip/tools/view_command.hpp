@@ -25,7 +25,7 @@ struct ViewOptions {
 std::string writeView(const ViewOptions& options);
 
 // The bundle template used when ViewOptions::bundle is empty: $SIPLINE_VIEWER_BUNDLE, else the
-// installed share/sipline/viewer/sipline-view.html beside the executable, else the build tree's.
+// share/sipline/viewer/sipline-view.html beside the executable (data_dir.hpp).
 std::string defaultViewerBundle();
 
 }  // namespace sipline::sip

@@ -29,3 +29,30 @@ add_test(NAME package.bspline_consumer
     --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
     --test-command bspline_consumer)
 set_tests_properties(package.bspline_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed LABELS package)
+
+# A consumer of the dynamics component alone: builds, runs, sees no other component nor Ceres.
+add_test(NAME package.dynamics_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+    ${CMAKE_CURRENT_SOURCE_DIR}/dynamics_consumer ${CMAKE_CURRENT_BINARY_DIR}/dynamics_consumer
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
+    --test-command dynamics_consumer)
+set_tests_properties(package.dynamics_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed LABELS package)
+
+# A consumer of the sip component: plans and certifies a tiny problem through the public API.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sip_consumer_work)
+add_test(NAME package.sip_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+    ${CMAKE_CURRENT_SOURCE_DIR}/sip_consumer ${CMAKE_CURRENT_BINARY_DIR}/sip_consumer
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
+    --test-command sip_consumer ${CMAKE_CURRENT_BINARY_DIR}/sip_consumer_work)
+set_tests_properties(package.sip_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed LABELS package
+  TIMEOUT 600)
+
+# The installed command, moved to another folder, plans, plots and views (no source-tree path).
+add_test(NAME package.relocated_cli
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/relocated
+          -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_cli.cmake)
+set_tests_properties(package.relocated_cli PROPERTIES FIXTURES_REQUIRED sipline_installed
+  LABELS package TIMEOUT 600)
