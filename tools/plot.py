@@ -123,6 +123,20 @@ def load_json(path):
         return None
 
 
+def same_problem(data, solution, name):
+    """`data` if its problem hash is the solution's (or either has none), else None with a note:
+    files of two different plans are never combined in one figure."""
+    if data is None or solution is None:
+        return data
+    want = (solution.get("problem") or {}).get("hash")
+    got = data.get("problem_hash")
+    if want and got and want != got:
+        note("ignored %s: its problem hash %s is not the solution's %s (a file of another plan)"
+             % (name, got, want))
+        return None
+    return data
+
+
 class Certificate:
     """certificate.json entries by kind and constraint."""
 
@@ -940,9 +954,11 @@ def main(argv):
     ctx.matplotlib, ctx.plt, ctx.traj = matplotlib, plt, traj
     ctx.out = args.out or os.path.join(args.dir, "plots")
     os.makedirs(ctx.out, exist_ok=True)
-    ctx.models = load_json(os.path.join(args.dir, "models.json"))
-    ctx.cert = Certificate(load_json(os.path.join(args.dir, "certificate.json")))
     ctx.solution = load_json(os.path.join(args.dir, "solution.json"))
+    ctx.models = same_problem(load_json(os.path.join(args.dir, "models.json")), ctx.solution,
+                              "models.json")
+    ctx.cert = Certificate(same_problem(load_json(os.path.join(args.dir, "certificate.json")),
+                                        ctx.solution, "certificate.json"))
     ctx.problem = ProblemInfo(ctx.solution)
     ctx.urdf_parents, ctx.joint_types = urdf_structure(ctx.problem.urdf) if ctx.problem.urdf else ({}, {})
     ctx.control_points = control_points(ctx.solution, ctx.problem)

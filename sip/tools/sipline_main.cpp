@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "data_dir.hpp"
 #include "sipline/sip.hpp"
@@ -63,6 +64,45 @@ void printIteration(const AlmIteration& it, const std::string& mode) {
                it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
+// The files of one output folder, written to temporary names in that folder and renamed into
+// place only once every one was written: a run that fails leaves the folder as it was. Files of
+// an earlier run that this one does not write (a certificate after --no-certify, a view.html of
+// another plan) are removed at the same commit, so no file of an earlier run survives beside the
+// new ones.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const fs::path& dir) : dir_(dir) { fs::create_directories(dir_); }
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  ~OutputFolder() {
+    std::error_code ec;
+    for (const auto& [tmp, final_path] : staged_) fs::remove(tmp, ec);  // not committed
+  }
+  // A temporary path for `name`, renamed to DIR/name by commit().
+  std::string stage(const std::string& name) {
+    const fs::path tmp = dir_ / ("." + name + ".tmp" + std::to_string(::getpid()));
+    staged_.emplace_back(tmp, dir_ / name);
+    return tmp.string();
+  }
+  // Renames every staged file into place and removes `stale` (names in DIR) if present.
+  void commit(const std::vector<std::string>& stale) {
+    for (const auto& [tmp, final_path] : staged_) {
+      if (fs::is_directory(final_path)) {
+        throw std::invalid_argument(final_path.string() +
+                                    " is a directory: nothing of the folder was changed");
+      }
+    }
+    for (const auto& [tmp, final_path] : staged_) fs::rename(tmp, final_path);
+    staged_.clear();
+    std::error_code ec;
+    for (const auto& name : stale) fs::remove(dir_ / name, ec);
+  }
+
+ private:
+  fs::path dir_;
+  std::vector<std::pair<fs::path, fs::path>> staged_;
+};
+
 int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
                 const std::string& progress, bool no_certify, int samples) {
   if (!cli.remainder.empty()) {
@@ -75,21 +115,24 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   OptionOverrides overrides = cli.overrides();
   overrides.certify = !no_certify;
   const PlanOptions options = planOptions(problem.spec(), overrides);
-  fs::create_directories(out_dir);
   if (progress != "quiet") {
     std::fprintf(stderr, "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu continuous rows, method %s, Taylor order %d, tightening by the remainder %s\n",
                  problem_path.c_str(), problem.numJoints(), problem.numControlPoints(), problem.numIntervals(),
                  problem.numParameters(), problem.rows().size(), toString(options.method), options.taylor_order,
                  options.tighten_by_remainder ? "on" : "off");
   }
+  OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
   const PlanResult r = plan(problem, options, nullptr, [&](const AlmIteration& it) { printIteration(it, progress); });
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
   const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
-  writeSolution(sol, problem, r, options);
-  if (options.certify) writeCertificate(cer, problem, r.certificate);
-  writeTrajectory(tra, problem, r.x, samples);
-  writeModels((fs::path(out_dir) / "models.json").string(), problem, r.x, "");
+  writeSolution(folder.stage("solution.json"), problem, r, options);
+  if (options.certify) writeCertificate(folder.stage("certificate.json"), problem, r.certificate);
+  writeTrajectory(folder.stage("trajectory.csv"), problem, r.x, samples);
+  writeModels(folder.stage("models.json"), problem, r.x, "");
+  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
+  if (!options.certify) stale.emplace_back("certificate.json");
+  folder.commit(stale);
   std::printf("status: %s\n", toString(r.status));
   std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n", problem.duration(r.x),
               r.objective, r.alm.outer_iterations, r.alm.total_inner_iterations, r.seconds);
@@ -137,9 +180,13 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   const Problem problem = problemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
-  const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "certificate.json").string() : out;
-  writeCertificate(path, problem, c);
-  std::printf("certificate: %s\nwrote %s\n", certificateSummary(c).c_str(), path.c_str());
+  const fs::path path = out.empty() ? fs::path(solution_path).parent_path() / "certificate.json" : fs::path(out);
+  {
+    OutputFolder folder(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+    writeCertificate(folder.stage(path.filename().string()), problem, c);
+    folder.commit({});
+  }
+  std::printf("certificate: %s\nwrote %s\n", certificateSummary(c).c_str(), path.string().c_str());
   int shown = 0;
   for (const auto& e : c.entries) {
     if (e.status == Status::proven || shown >= 10) continue;

@@ -339,6 +339,54 @@ EOF
     expect_out "^certificate: "
     ;;
 
+  output_folder)
+    # The output folder is replaced as a whole or not at all (files staged, then renamed), and
+    # no file of an earlier run survives beside the new ones.
+    cp -r "$root/plan_swing/out" out
+    echo '<html>an earlier page</html>' >out/view.html
+    before=$(md5sum out/solution.json out/trajectory.csv out/certificate.json)
+    # models.json made unwritable (a directory in its place): exit 4, the folder unchanged.
+    rm out/models.json && mkdir out/models.json
+    run 4 "$sipline" plan "$data/planar_swing.yaml" --out out --progress quiet
+    expect_err "models.json is a directory: nothing of the folder was changed"
+    [ "$before" = "$(md5sum out/solution.json out/trajectory.csv out/certificate.json)" ] ||
+      fail "a failed plan changed the folder"
+    [ -f out/view.html ] || fail "a failed plan removed view.html"
+    ls -a out | grep -q '\.tmp' && fail "temporary files left behind: $(ls -a out)"
+    rmdir out/models.json
+    # --no-certify: the earlier certificate (and page) are removed, not left beside the motion.
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out --progress quiet --no-certify
+    [ -e out/certificate.json ] && fail "plan --no-certify left the earlier certificate.json"
+    [ -e out/view.html ] && fail "plan left the earlier plan's view.html"
+    for f in solution.json trajectory.csv models.json; do
+      [ -s "out/$f" ] || fail "plan did not write out/$f"
+    done
+    grep -q '"problem_hash"' out/models.json || fail "models.json carries no problem hash"
+    ;;
+
+  option_ranges)
+    # One range per option, the YAML reader's (docs/problem-format.md): clear errors, no hang,
+    # no huge allocation.
+    write_problem good.yaml
+    run 4 "$sipline" evaluate good.yaml --method interval --depth 60
+    expect_err "--depth: expected an integer in \[0, 16\], got 60"
+    run 4 "$sipline" evaluate good.yaml --method grid --grid-points 2000000000
+    expect_err "--grid-points: expected an integer in \[2, 20000\]"
+    run 4 "$sipline" plan good.yaml --out out --samples 100000000
+    expect_err "--samples: expected an integer in \[2, 20001\]"
+    run 4 "$sipline" plan good.yaml --out out --threads 100000
+    expect_err "--threads: expected an integer in \[0, 256\]"
+    run 4 "$sipline" evaluate good.yaml --threads -5
+    expect_err "--threads: expected an integer in \[0, 256\], got -5"
+    run 4 "$sipline" certify "$swing_solution" --max-depth 99
+    expect_err "--max-depth: expected an integer in \[0, 20\]"
+    run 4 "$sipline" plan good.yaml --out out --remainder none
+    expect_err "--tighten-by-remainder"
+    run 4 "$sipline" plan good.yaml --out out --tighten-by-remainder maybe
+    expect_err "--tighten-by-remainder: expected on or off"
+    [ -e out ] && fail "a rejected plan created its output folder"
+    ;;
+
   *)
     echo "unknown case '$case_name'" >&2
     exit 1

@@ -103,6 +103,27 @@ TEST(ProblemSpec, WrongTypes) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"), HasSubstr("expected a list"));
 }
 
+TEST(ProblemSpec, DuplicateKeysSectionsAndDocumentsNameBothLines) {
+  // yaml-cpp keeps both entries of a repeated key and reads the first: an error instead.
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation:\n  order: 5\n  order: 12\n"),
+              AllOf(HasSubstr("p.yaml:6"), HasSubstr("evaluation.order"), HasSubstr("duplicate key"),
+                    HasSubstr("first at line 5, again at line 6")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "solver: {}\nsolver: {time_limit: 3}\n"),
+              AllOf(HasSubstr("key 'solver'"), HasSubstr("first at line 4, again at line 5")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "---\nrobot: {urdf: a.urdf, root: b}\n"),
+              AllOf(HasSubstr("p.yaml:5"), HasSubstr("second YAML document")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "? [a, b]\n: 3\n"), HasSubstr("complex key"));
+}
+
+TEST(ProblemSpec, ADirectoryIsNotAProblemFile) {
+  try {
+    sipline::sip::loadProblem("/tmp");
+    FAIL() << "a directory was read as a problem";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/tmp: is a directory"));
+  }
+}
+
 TEST(ProblemSpec, TruncationRemainderIsReachable) {
   const auto p = parseProblem(std::string(kMinimal) + "evaluation: {remainder: truncation}\n", "p.yaml", ".");
   EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::truncation);

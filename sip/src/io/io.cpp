@@ -28,6 +28,8 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": writing failed (disk full?)");
 }
 }  // namespace
 
@@ -138,6 +140,7 @@ std::string certificateSummary(const Certificate& c) {
 void writeModels(const std::string& path, const Problem& problem, const FigureModels& models) {
   json j;
   j["format"] = "sipline-models/1";
+  j["problem_hash"] = problem.hash();
   json sets = json::array();
   if (models.row >= 0) {
     const Row& row = problem.rows()[static_cast<std::size_t>(models.row)];

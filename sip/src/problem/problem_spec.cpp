@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +47,7 @@ class Reader {
   Reader(YAML::Node node, std::string path, const std::string* file)
       : node_(std::move(node)), path_(std::move(path)), file_(file) {
     if (!node_.IsMap()) fail(node_, path_, "expected a mapping");
+    checkKeys();
   }
 
   SourceLocation where(const std::string& key = "") const { return locate(key.empty() || !has(key) ? node_ : node_[key], join(key)); }
@@ -218,6 +220,22 @@ class Reader {
     return loc;
   }
 
+  // Every key a plain scalar, none twice (yaml-cpp keeps both and reads the first: silently).
+  void checkKeys() const {
+    std::map<std::string, int> seen;  // key -> line (1-based)
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) fail(kv.first, path_, "expected a plain key (a name), got a complex key");
+      const std::string name = kv.first.Scalar();
+      const int line = kv.first.Mark().line + 1;
+      if (const auto it = seen.find(name); it != seen.end()) {
+        fail(kv.first, join(name),
+             "duplicate key (first at line " + std::to_string(it->second) + ", again at line " +
+                 std::to_string(line) + ")");
+      }
+      seen.emplace(name, line);
+    }
+  }
+
   YAML::Node node_;
   std::string path_;
   const std::string* file_;
@@ -320,6 +338,101 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
   }
 }
 
+void readSpline(const Reader& s, ProblemSpec& p) {
+  s.allowOnly({"order", "control_points", "knots"});
+  p.spline.order = s.integer("order", 5, 1, 12);
+  p.spline.control_points = s.integer("control_points", 14, 1, 1000);
+  if (p.spline.control_points < p.spline.order) {
+    s.fail(s.raw("control_points"), "spline.control_points",
+           "needs at least 'order' (" + std::to_string(p.spline.order) + ") control points");
+  }
+  if (s.has("knots") && !(s.raw("knots").IsScalar() && s.raw("knots").Scalar() == "uniform")) {
+    p.spline.knots = s.get<std::vector<double>>("knots");
+    const auto need = static_cast<std::size_t>(p.spline.control_points + p.spline.order);
+    if (p.spline.knots.size() != need) {
+      s.fail(s.raw("knots"), "spline.knots", "expected " + std::to_string(need) + " knots (control_points + order), got " + std::to_string(p.spline.knots.size()));
+    }
+    for (std::size_t i = 1; i < p.spline.knots.size(); ++i) {
+      if (p.spline.knots[i] < p.spline.knots[i - 1]) s.fail(s.raw("knots"), "spline.knots", "knots must be non-decreasing");
+    }
+  }
+}
+
+void readDuration(const Reader& d, ProblemSpec& p) {
+  d.allowOnly({"min", "max", "initial"});
+  p.duration.min = d.number("min", 0.5, 1e-6, 1e6);
+  p.duration.max = d.number("max", 5.0, 1e-6, 1e6);
+  if (!(p.duration.min <= p.duration.max)) d.fail(d.node(), "duration", "needs min <= max");
+  p.duration.initial = d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
+}
+
+void readBoundary(const Reader& b, ProblemSpec& p) {
+  b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture", "end_posture"});
+  p.boundary.rest_at_start = b.get<bool>("rest_at_start", true);
+  p.boundary.rest_at_end = b.get<bool>("rest_at_end", true);
+  p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
+  p.boundary.end_at_start_posture = b.get<bool>("end_at_start_posture", true);
+  p.boundary.where = b.where("start_posture");
+  if (b.has("start_posture")) {
+    const auto sp = b.child("start_posture");
+    for (const auto& kv : sp.node()) {
+      const auto name = kv.first.as<std::string>();
+      p.boundary.start_posture[name] = sp.convert<double>(kv.second, sp.path() + "." + name);
+    }
+  }
+  if (b.has("end_posture")) {
+    const auto ep = b.child("end_posture");
+    for (const auto& kv : ep.node()) {
+      const auto name = kv.first.as<std::string>();
+      p.boundary.end_posture[name] = ep.convert<double>(kv.second, ep.path() + "." + name);
+    }
+  }
+}
+
+void readObjective(const Reader& o, ProblemSpec& p) {
+  o.allowOnly({"type", "weight", "joints"});
+  p.objective.type = o.choice("type", ObjectiveType::torque_change_squared,
+                              {{"torque_change_squared", ObjectiveType::torque_change_squared},
+                               {"torque_squared", ObjectiveType::torque_squared},
+                               {"none", ObjectiveType::none}});
+  p.objective.weight = o.number("weight", 1.0, 0.0, 1e12);
+  p.objective.joints = o.get<std::vector<std::string>>("joints", {});
+}
+
+void readEvaluation(const Reader& e, ProblemSpec& p) {
+  e.allowOnly({"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
+  p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
+                                 {{"taylor", EvaluationMethod::taylor}, {"grid", EvaluationMethod::grid}, {"interval", EvaluationMethod::interval}});
+  p.evaluation.taylor_order = e.taylorOrder("order", 10);
+  p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
+                                    {{"none", RemainderMode::none},
+                                     {"truncation", RemainderMode::truncation},
+                                     {"rigorous", RemainderMode::rigorous}});
+  p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
+  p.evaluation.grid_points = e.integer("grid_points", 100, ranges::kGridPoints);
+  p.evaluation.interval_depth = e.integer("interval_depth", 4, ranges::kIntervalDepth);
+  p.evaluation.threads = e.integer("threads", 0, ranges::kThreads);
+}
+
+void readSolver(const Reader& s, ProblemSpec& p) {
+  s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance", "initial_penalty", "penalty_growth", "max_penalty", "time_limit", "tighten_by_remainder"});
+  auto& o = p.solver;
+  o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
+  o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
+  o.constraint_tolerance = s.number("constraint_tolerance", o.constraint_tolerance, 1e-14, 1.0);
+  o.initial_penalty = s.number("initial_penalty", o.initial_penalty, 1e-12, 1e12);
+  o.penalty_growth = s.number("penalty_growth", o.penalty_growth, 1.0, 1e6);
+  o.max_penalty = s.number("max_penalty", o.max_penalty, 1.0, 1e20);
+  o.time_limit = s.number("time_limit", o.time_limit, 1e-3, 1e7);
+  o.tighten_by_remainder = s.get<bool>("tighten_by_remainder", true);
+}
+
+void readCertification(const Reader& c, ProblemSpec& p) {
+  c.allowOnly({"order", "max_depth"});
+  p.certification.taylor_order = c.taylorOrder("order", 10);
+  p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const std::string& base_dir) {
   ProblemSpec p;
   p.source = source;
@@ -337,102 +450,14 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
   p.robot.root_link = robot.get<std::string>("root");
   p.robot.where = robot.where("root");
 
-  if (r.has("spline")) {
-    const auto s = r.child("spline");
-    s.allowOnly({"order", "control_points", "knots"});
-    p.spline.order = s.integer("order", 5, 1, 12);
-    p.spline.control_points = s.integer("control_points", 14, 1, 1000);
-    if (p.spline.control_points < p.spline.order) {
-      s.fail(s.raw("control_points"), "spline.control_points",
-             "needs at least 'order' (" + std::to_string(p.spline.order) + ") control points");
-    }
-    if (s.has("knots") && !(s.raw("knots").IsScalar() && s.raw("knots").Scalar() == "uniform")) {
-      p.spline.knots = s.get<std::vector<double>>("knots");
-      const auto need = static_cast<std::size_t>(p.spline.control_points + p.spline.order);
-      if (p.spline.knots.size() != need) {
-        s.fail(s.raw("knots"), "spline.knots", "expected " + std::to_string(need) + " knots (control_points + order), got " + std::to_string(p.spline.knots.size()));
-      }
-      for (std::size_t i = 1; i < p.spline.knots.size(); ++i) {
-        if (p.spline.knots[i] < p.spline.knots[i - 1]) s.fail(s.raw("knots"), "spline.knots", "knots must be non-decreasing");
-      }
-    }
-  }
-  if (r.has("duration")) {
-    const auto d = r.child("duration");
-    d.allowOnly({"min", "max", "initial"});
-    p.duration.min = d.number("min", 0.5, 1e-6, 1e6);
-    p.duration.max = d.number("max", 5.0, 1e-6, 1e6);
-    if (!(p.duration.min <= p.duration.max)) d.fail(d.node(), "duration", "needs min <= max");
-    p.duration.initial = d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
-  }
-  if (r.has("boundary")) {
-    const auto b = r.child("boundary");
-    b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture", "end_posture"});
-    p.boundary.rest_at_start = b.get<bool>("rest_at_start", true);
-    p.boundary.rest_at_end = b.get<bool>("rest_at_end", true);
-    p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
-    p.boundary.end_at_start_posture = b.get<bool>("end_at_start_posture", true);
-    p.boundary.where = b.where("start_posture");
-    if (b.has("start_posture")) {
-      const auto sp = b.child("start_posture");
-      for (const auto& kv : sp.node()) {
-        const auto name = kv.first.as<std::string>();
-        p.boundary.start_posture[name] = sp.convert<double>(kv.second, sp.path() + "." + name);
-      }
-    }
-    if (b.has("end_posture")) {
-      const auto ep = b.child("end_posture");
-      for (const auto& kv : ep.node()) {
-        const auto name = kv.first.as<std::string>();
-        p.boundary.end_posture[name] = ep.convert<double>(kv.second, ep.path() + "." + name);
-      }
-    }
-  }
+  if (r.has("spline")) readSpline(r.child("spline"), p);
+  if (r.has("duration")) readDuration(r.child("duration"), p);
+  if (r.has("boundary")) readBoundary(r.child("boundary"), p);
   if (r.has("constraints")) readConstraints(r.child("constraints"), p.constraints);
-  if (r.has("objective")) {
-    const auto o = r.child("objective");
-    o.allowOnly({"type", "weight", "joints"});
-    p.objective.type = o.choice("type", ObjectiveType::torque_change_squared,
-                                {{"torque_change_squared", ObjectiveType::torque_change_squared},
-                                 {"torque_squared", ObjectiveType::torque_squared},
-                                 {"none", ObjectiveType::none}});
-    p.objective.weight = o.number("weight", 1.0, 0.0, 1e12);
-    p.objective.joints = o.get<std::vector<std::string>>("joints", {});
-  }
-  if (r.has("evaluation")) {
-    const auto e = r.child("evaluation");
-    e.allowOnly({"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
-    p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
-                                   {{"taylor", EvaluationMethod::taylor}, {"grid", EvaluationMethod::grid}, {"interval", EvaluationMethod::interval}});
-    p.evaluation.taylor_order = e.taylorOrder("order", 10);
-    p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
-                                      {{"none", RemainderMode::none},
-                                       {"truncation", RemainderMode::truncation},
-                                       {"rigorous", RemainderMode::rigorous}});
-    p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
-    p.evaluation.grid_points = e.integer("grid_points", 100, ranges::kGridPoints);
-    p.evaluation.interval_depth = e.integer("interval_depth", 4, ranges::kIntervalDepth);
-    p.evaluation.threads = e.integer("threads", 0, ranges::kThreads);
-  }
-  if (r.has("solver")) {
-    const auto s = r.child("solver");
-    s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance", "initial_penalty", "penalty_growth", "max_penalty", "time_limit", "tighten_by_remainder"});
-    auto& o = p.solver;
-    o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
-    o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
-    o.constraint_tolerance = s.number("constraint_tolerance", o.constraint_tolerance, 1e-14, 1.0);
-    o.initial_penalty = s.number("initial_penalty", o.initial_penalty, 1e-12, 1e12);
-    o.penalty_growth = s.number("penalty_growth", o.penalty_growth, 1.0, 1e6);
-    o.max_penalty = s.number("max_penalty", o.max_penalty, 1.0, 1e20);
-    o.time_limit = s.number("time_limit", o.time_limit, 1e-3, 1e7);
-    o.tighten_by_remainder = s.get<bool>("tighten_by_remainder", true);
-  }
-  if (r.has("certification")) {
-    const auto c = r.child("certification");
-    c.allowOnly({"order", "max_depth"});
-    p.certification.taylor_order = c.taylorOrder("order", 10);
-    p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
-  }
+  if (r.has("objective")) readObjective(r.child("objective"), p);
+  if (r.has("evaluation")) readEvaluation(r.child("evaluation"), p);
+  if (r.has("solver")) readSolver(r.child("solver"), p);
+  if (r.has("certification")) readCertification(r.child("certification"), p);
   return p;
 }
 
@@ -441,7 +466,12 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
 ProblemSpec parseProblem(const std::string& yaml, const std::string& source, const std::string& base_dir) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
+    if (documents.size() > 1) {
+      throw std::invalid_argument(source + ":" + std::to_string(documents[1].Mark().line + 1) +
+                                  ": a second YAML document (a problem file holds one)");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
                                 std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
@@ -457,6 +487,9 @@ ProblemSpec parseProblem(const std::string& yaml, const std::string& source, con
 }
 
 ProblemSpec loadProblem(const std::string& path) {
+  if (std::filesystem::is_directory(path)) {
+    throw std::invalid_argument(path + ": is a directory, not a problem file");
+  }
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the problem file");
   std::stringstream ss;
