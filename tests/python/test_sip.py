@@ -193,3 +193,27 @@ def test_sample_is_the_trajectory_file(planned, problem, tmp_path):
     assert np.all(np.abs(s["tau"]) <= limits)
     with pytest.raises(ValueError, match="samples must be an integer >= 2"):
         sipline.sample(problem, result.x, 1)
+
+
+def test_signals_interrupt_a_plan(problem, planned):
+    """A signal handler's exception (Ctrl-C's KeyboardInterrupt, here from SIGALRM) stops a plan
+    at its next progress report: the plan does not run to its end."""
+    import signal
+
+    class Interrupted(Exception):
+        pass
+
+    def handler(signum, frame):
+        raise Interrupted("alarm")
+
+    previous = signal.signal(signal.SIGALRM, handler)
+    try:
+        # 50 ms: after plan() has started (microseconds away), long before it ends (~0.5 s)
+        signal.setitimer(signal.ITIMER_REAL, 0.05)
+        reports = []
+        with pytest.raises(Interrupted):
+            sipline.plan(problem, on_iteration=reports.append)
+        assert len(reports) < len(planned[0].history)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
