@@ -11,6 +11,8 @@
 #   viewer_missing_file                     no certificate.json / solution.json: exit 4, named
 #   viewer_hash_mismatch                    a certificate of another problem, a changed problem
 #                                           file, a malformed certificate: exit 4, refused
+#   viewer_installed                        the installed sipline (tests/package's prefix) finds
+#                                           its installed page, share/sipline/viewer
 # Screenshots: build/tests/viewer/screenshots/*.png.
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(shots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
@@ -45,3 +47,9 @@ foreach(case missing_file hash_mismatch)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/view_test.cmake)
   set_tests_properties(viewer_${case} PROPERTIES LABELS viewer TIMEOUT 300 FIXTURES_REQUIRED viewer_plan_planar)
 endforeach()
+# The installed sipline, relocated: its page is found beside its bin/ (the prefix of tests/package).
+add_test(NAME viewer_installed
+         COMMAND ${CMAKE_COMMAND} -DSIPLINE=${CMAKE_BINARY_DIR}/package-prefix/bin/sipline -DWORK=${work}
+                 -DCASE=installed -DPLAN=planar -P ${CMAKE_CURRENT_SOURCE_DIR}/view_test.cmake)
+set_tests_properties(viewer_installed PROPERTIES LABELS "viewer;package" TIMEOUT 300
+                                                 FIXTURES_REQUIRED "viewer_plan_planar;sipline_installed")

@@ -1,5 +1,6 @@
 # One case of the `sipline view` tests (see CMakeLists.txt):
-#   cmake -DSIPLINE=... -DWORK=... -DPLAN=NAME [-DPROBLEM=...] -DCASE=plan|view|missing_file|hash_mismatch -P view_test.cmake
+#   cmake -DSIPLINE=... -DWORK=... -DPLAN=NAME [-DPROBLEM=...]
+#         -DCASE=plan|view|missing_file|hash_mismatch|installed -P view_test.cmake
 cmake_minimum_required(VERSION 3.22)
 foreach(v SIPLINE WORK CASE PLAN)
   if(NOT DEFINED ${v})
@@ -123,6 +124,32 @@ elseif(CASE STREQUAL "hash_mismatch")
   run_view(${WORK}/mismatch)
   if(NOT rc EQUAL 4 OR NOT err MATCHES "certificate.json: malformed JSON")
     message(FATAL_ERROR "a malformed certificate: expected exit 4 and a message naming it")
+  endif()
+
+elseif(CASE STREQUAL "installed")
+  # A copy of the installed prefix elsewhere: the page must come from the copy's share/.
+  get_filename_component(prefix ${SIPLINE} DIRECTORY)
+  get_filename_component(prefix ${prefix} DIRECTORY)
+  if(NOT EXISTS ${prefix}/share/sipline/viewer/sipline-view.html)
+    message(FATAL_ERROR "the install did not put the page at ${prefix}/share/sipline/viewer/sipline-view.html")
+  endif()
+  file(REMOVE_RECURSE ${WORK}/relocated)
+  file(MAKE_DIRECTORY ${WORK}/relocated/bin ${WORK}/relocated/share/sipline/viewer)
+  file(COPY ${SIPLINE} DESTINATION ${WORK}/relocated/bin)
+  file(READ ${prefix}/share/sipline/viewer/sipline-view.html page)
+  string(REPLACE "<title>sipline view</title>" "<title>sipline view (relocated)</title>" page "${page}")
+  file(WRITE ${WORK}/relocated/share/sipline/viewer/sipline-view.html "${page}")
+  set(ENV{SIPLINE_VIEWER_BUNDLE} "")
+  execute_process(COMMAND ${WORK}/relocated/bin/sipline view ${dir} --out ${WORK}/relocated/view.html
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "relocated sipline view: exit ${rc}\n${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the relocated sipline view failed with exit ${rc}")
+  endif()
+  file(READ ${WORK}/relocated/view.html written)
+  string(FIND "${written}" "sipline view (relocated)" found)
+  if(found EQUAL -1)
+    message(FATAL_ERROR "the relocated sipline did not use the page of its own prefix")
   endif()
 
 else()
