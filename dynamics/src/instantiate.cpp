@@ -7,7 +7,7 @@ namespace sipline {
 
 template struct Data<double>;
 
-namespace detail {
+namespace dynamics::detail {
 template void rneaImpl<double>(const Model&, Data<double>&,
                                const Eigen::Ref<const VectorX<double>>&,
                                const Eigen::Ref<const VectorX<double>>&,
@@ -16,6 +16,6 @@ template void forwardKinematicsImpl<double>(const Model&, Data<double>&,
                                             const Eigen::Ref<const VectorX<double>>&,
                                             const Eigen::Ref<const VectorX<double>>*,
                                             const Eigen::Ref<const VectorX<double>>*, bool);
-}  // namespace detail
+}  // namespace dynamics::detail
 
 }  // namespace sipline

@@ -115,18 +115,19 @@ Eigen::VectorXd Model::effortLimits() const {
   return r;
 }
 
-namespace detail {
+namespace dynamics::detail {
 
-unsigned omegaSquareUse(const Model& model, int body) {
-  unsigned use = 0;
-  const auto useFor = [&use](const Eigen::Vector3d& r) {  // Q r
+std::vector<unsigned> omegaSquareUses(const Model& model) {
+  std::vector<unsigned> uses(static_cast<std::size_t>(model.numBodies()), 0u);
+  const auto useFor = [](unsigned& use, const Eigen::Vector3d& r) {  // Q r
     if (r.x() != 0.0) use |= kSxx | kXy | kXz;
     if (r.y() != 0.0) use |= kXy | kSyy | kYz;
     if (r.z() != 0.0) use |= kXz | kYz | kSzz;
   };
-  const Inertia& inertia = model.body(body).inertia;
-  if (inertia.mass != 0.0) {
-    useFor(inertia.com);
+  for (int b = 0; b < model.numBodies(); ++b) {
+    unsigned& use = uses[static_cast<std::size_t>(b)];
+    const Inertia& inertia = model.body(b).inertia;
+    if (inertia.mass != 0.0) useFor(use, inertia.com);
     // w x (I w), see addGyroscopic.
     const Eigen::Matrix3d& i = inertia.rotational;
     if (i(2, 2) != i(1, 1)) use |= kYz;
@@ -136,14 +137,13 @@ unsigned omegaSquareUse(const Model& model, int body) {
     if (i(0, 2) != 0.0) use |= kXy | kYz | kSxx | kSzz;
     if (i(1, 2) != 0.0) use |= kXy | kXz | kSzz | kSyy;
   }
-  for (const Joint& j : model.joints()) {
-    if (j.parent_body == body) useFor(j.placement.translation);
+  for (const Joint& j : model.treeJoints()) {
+    unsigned& parent_use = uses[static_cast<std::size_t>(j.parent_body)];
+    useFor(parent_use, j.placement.translation);
+    if (j.type == JointType::prismatic) uses[static_cast<std::size_t>(j.body)] |= kXz | kYz | kSzz;
   }
-  if (model.body(body).joint >= 0 &&
-      model.joint(model.body(body).joint).type == JointType::prismatic) {
-    use |= kXz | kYz | kSzz;
-  }
-  return use;
+  uses[0] = kAllEntries;  // the root body is at rest: never read
+  return uses;
 }
 
 void throwSizeError(const char* function, const char* argument, Eigen::Index rows,
@@ -193,6 +193,6 @@ void checkContactParameters(const char* function, double mu, const SupportRectan
   }
 }
 
-}  // namespace detail
+}  // namespace dynamics::detail
 
 }  // namespace sipline

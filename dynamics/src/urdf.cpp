@@ -17,7 +17,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -146,6 +145,7 @@ class ModelBuilder {
 
   Model build(const std::string& root_link) {
     checkJoints();
+    checkTree();
     for (const auto& [joint_name, joint] : urdf_.joints_) {
       adjacency_[joint->parent_link_name].push_back({joint.get(), joint->child_link_name, false});
       adjacency_[joint->child_link_name].push_back({joint.get(), joint->parent_link_name, true});
@@ -167,7 +167,8 @@ class ModelBuilder {
     Body body;
     body.name = root;
     model_.bodies_.push_back(body);
-    visit(root, "", 0, Placement<double>::identity());
+    walk(root);
+    checkConnected(root);
     for (Joint& j : model_.joints_)
       j.placement.translation = snapTranslation(j.placement.translation);
     for (Frame& f : model_.frames_) {
@@ -252,56 +253,129 @@ class ModelBuilder {
     return l;
   }
 
-  void visit(const std::string& link_name, const std::string& from_joint, int body,
-             const Placement<double>& link_in_body) {
-    const bool fresh = visited_.insert(link_name).second;
-    assert(fresh && "the URDF graph is a tree");
-    (void)fresh;
-    const urdf::Link& link = *urdf_.links_.at(link_name);
-    model_.frames_.push_back(Frame{link_name, body, link_in_body});
-    Body& b = model_.bodies_[static_cast<std::size_t>(body)];
-    b.inertia = b.inertia + linkInertia(link, link_in_body);
-    b.links.push_back(link_name);
+  // One link of the walk: its frame, its body and the next of its edges to follow.
+  struct Visit {
+    std::string link;
+    std::string from_joint;
+    int body;
+    Placement<double> link_in_body;
+    std::size_t next_edge = 0;
+  };
 
-    for (const Edge& edge : adjacency_[link_name]) {
-      const urdf::Joint& joint = *edge.joint;
-      if (joint.name == from_joint) continue;
-      const Placement<double> origin = toPlacement(joint.parent_to_joint_origin_transform);
-      if (joint.type == urdf::Joint::FIXED) {
-        visit(edge.other, joint.name, body,
-              edge.reversed ? link_in_body * inverse(origin) : link_in_body * origin);
+  // Adds link `v.link` to its body: a frame, and its inertia merged into the body's.
+  void enter(const Visit& v) {
+    visited_.insert(v.link);
+    const urdf::Link& link = *urdf_.links_.at(v.link);
+    model_.frames_.push_back(Frame{v.link, v.body, v.link_in_body});
+    Body& b = model_.bodies_[static_cast<std::size_t>(v.body)];
+    b.inertia = b.inertia + linkInertia(link, v.link_in_body);
+    b.links.push_back(v.link);
+  }
+
+  // The walk from the link `from.link` along `edge`: a fixed joint continues the same body, a
+  // moving joint starts a new body (and a Joint) there.
+  Visit follow(const Visit& from, const Edge& edge) {
+    const urdf::Joint& joint = *edge.joint;
+    const Placement<double> origin = toPlacement(joint.parent_to_joint_origin_transform);
+    if (joint.type == urdf::Joint::FIXED) {
+      return Visit{
+          edge.other, joint.name, from.body,
+          edge.reversed ? from.link_in_body * inverse(origin) : from.link_in_body * origin};
+    }
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
+    const Eigen::Matrix3d to_axis = rotationFromZ(edge.reversed ? Eigen::Vector3d(-axis) : axis);
+    Joint j;
+    j.name = joint.name;
+    j.type = joint.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
+    j.continuous = joint.type == urdf::Joint::CONTINUOUS;
+    j.reversed = edge.reversed;
+    j.parent_body = from.body;
+    j.body = static_cast<int>(model_.bodies_.size());
+    j.urdf_axis = axis;
+    j.limits = limits(joint);
+    Placement<double> other_in_body;
+    if (edge.reversed) {
+      j.placement = from.link_in_body * rotationOnly(to_axis);
+      other_in_body = rotationOnly(to_axis.transpose()) * inverse(origin);
+    } else {
+      j.placement = from.link_in_body * origin * rotationOnly(to_axis);
+      other_in_body = rotationOnly(to_axis.transpose());
+    }
+    j.placement.rotation = snap(j.placement.rotation);
+    other_in_body.rotation = snap(other_in_body.rotation);
+    Body child;
+    child.name = edge.other;
+    child.parent = from.body;
+    child.joint = static_cast<int>(model_.joints_.size());
+    model_.joints_.push_back(j);
+    model_.bodies_.push_back(child);
+    return Visit{edge.other, joint.name, j.body, other_in_body};
+  }
+
+  // Depth-first pre-order walk from the root link with an explicit stack (no recursion: a chain
+  // of any length fits), in the joint order documented in model.hpp. checkTree() made the graph
+  // a forest, so meeting a visited link again means a cycle through the root's component.
+  void walk(const std::string& root) {
+    std::vector<Visit> stack;
+    stack.push_back(Visit{root, "", 0, Placement<double>::identity()});
+    enter(stack.back());
+    while (!stack.empty()) {
+      Visit& top = stack.back();
+      const std::vector<Edge>& edges = adjacency_[top.link];
+      if (top.next_edge == edges.size()) {
+        stack.pop_back();
         continue;
       }
-      const Eigen::Vector3d axis =
-          Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
-      const Eigen::Matrix3d to_axis = rotationFromZ(edge.reversed ? Eigen::Vector3d(-axis) : axis);
-      Joint j;
-      j.name = joint.name;
-      j.type = joint.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
-      j.continuous = joint.type == urdf::Joint::CONTINUOUS;
-      j.reversed = edge.reversed;
-      j.parent_body = body;
-      j.body = static_cast<int>(model_.bodies_.size());
-      j.urdf_axis = axis;
-      j.limits = limits(joint);
-      Placement<double> other_in_body;
-      if (edge.reversed) {
-        j.placement = link_in_body * rotationOnly(to_axis);
-        other_in_body = rotationOnly(to_axis.transpose()) * inverse(origin);
-      } else {
-        j.placement = link_in_body * origin * rotationOnly(to_axis);
-        other_in_body = rotationOnly(to_axis.transpose());
+      const Edge& edge = edges[top.next_edge++];
+      if (edge.joint->name == top.from_joint) continue;
+      if (visited_.count(edge.other) != 0) {
+        fail(source_, "joint '" + edge.joint->name + "' closes a cycle: link '" + edge.other +
+                          "' is reached twice from the root link '" + root +
+                          "' (a URDF must be a tree)");
       }
-      j.placement.rotation = snap(j.placement.rotation);
-      other_in_body.rotation = snap(other_in_body.rotation);
-      Body child;
-      child.name = edge.other;
-      child.parent = body;
-      child.joint = static_cast<int>(model_.joints_.size());
-      model_.joints_.push_back(j);
-      model_.bodies_.push_back(child);
-      visit(edge.other, joint.name, j.body, other_in_body);
+      Visit next = follow(top, edge);  // `top` may dangle after the push
+      stack.push_back(std::move(next));
+      enter(stack.back());
     }
+  }
+
+  // The URDF graph must be a tree: every joint names two distinct existing links, no link has
+  // two parent joints, and (checked after the walk) every link is reached from the root.
+  void checkTree() const {
+    std::map<std::string, std::string> parent_joint;  // child link -> joint
+    for (const auto& [name, joint] : urdf_.joints_) {
+      const std::string where = "joint '" + name + "'";
+      for (const std::string* l : {&joint->parent_link_name, &joint->child_link_name}) {
+        if (urdf_.links_.find(*l) == urdf_.links_.end()) {
+          fail(source_, where + ": no link named '" + *l + "'");
+        }
+      }
+      if (joint->parent_link_name == joint->child_link_name) {
+        fail(source_, where + ": its parent and child are the same link '" +
+                          joint->child_link_name + "' (a self-loop; a URDF must be a tree)");
+      }
+      const auto [it, fresh] = parent_joint.emplace(joint->child_link_name, name);
+      if (!fresh) {
+        fail(source_, "link '" + joint->child_link_name + "' has two parent joints, '" +
+                          it->second + "' and '" + name + "' (a URDF must be a tree)");
+      }
+    }
+  }
+
+  // After the walk: every link must have been reached from the root.
+  void checkConnected(const std::string& root) const {
+    std::string missing;
+    std::size_t count = 0;
+    for (const auto& [name, link] : urdf_.links_) {
+      if (visited_.count(name) != 0) continue;
+      if (++count <= 10) missing += (missing.empty() ? "'" : ", '") + name + "'";
+    }
+    if (count == 0) return;
+    if (count > 10) missing += ", ... (" + std::to_string(count) + " links)";
+    fail(source_, "link " + missing + " not connected to the root link '" + root +
+                      "' (a URDF must be one tree; a cycle of joints also leaves its links "
+                      "without a path to the root)");
   }
 
   const urdf::ModelInterface& urdf_;
@@ -356,6 +430,17 @@ Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
     fail(source, "urdfdom could not parse the URDF" +
                      (messages.empty() ? std::string() : ": " + messages) + where);
   }
+  // urdfdom's links own their children (shared pointers), so destroying a long chain recurses
+  // once per link: cut those edges first (the links are also owned by the model's link map).
+  struct ReleaseTree {
+    urdf::ModelInterface& urdf;
+    ~ReleaseTree() {
+      for (auto& [name, link] : urdf.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } release{*parsed};
   return ModelBuilder(*parsed, source).build(root_link);
 }
 

@@ -8,7 +8,7 @@
 
 namespace sipline {
 
-namespace detail {
+namespace dynamics::detail {
 
 [[noreturn]] void throwMasslessModel(const char* function, const Model& model);
 
@@ -56,13 +56,13 @@ void centerOfMassFromKinematics(const Model& model, Data<Scalar>& data, int leve
   if (level >= 2) data.com_acceleration = constScale(inv_total, rate);
 }
 
-}  // namespace detail
+}  // namespace dynamics::detail
 
 template <class Scalar, class DerivedQ>
 const Vector3<Scalar>& centerOfMass(const Model& model, Data<Scalar>& data,
                                     const Eigen::MatrixBase<DerivedQ>& q) {
   forwardKinematics(model, data, q);
-  detail::centerOfMassFromKinematics(model, data, 0);
+  dynamics::detail::centerOfMassFromKinematics(model, data, 0);
   return data.com;
 }
 
@@ -71,7 +71,7 @@ const Vector3<Scalar>& centerOfMass(const Model& model, Data<Scalar>& data,
                                     const Eigen::MatrixBase<DerivedQ>& q,
                                     const Eigen::MatrixBase<DerivedV>& v) {
   forwardKinematics(model, data, q, v);
-  detail::centerOfMassFromKinematics(model, data, 1);
+  dynamics::detail::centerOfMassFromKinematics(model, data, 1);
   return data.com;
 }
 
@@ -81,7 +81,7 @@ const Vector3<Scalar>& centerOfMass(const Model& model, Data<Scalar>& data,
                                     const Eigen::MatrixBase<DerivedV>& v,
                                     const Eigen::MatrixBase<DerivedA>& a) {
   forwardKinematics(model, data, q, v, a);
-  detail::centerOfMassFromKinematics(model, data, 2);
+  dynamics::detail::centerOfMassFromKinematics(model, data, 2);
   return data.com;
 }
 
@@ -91,7 +91,7 @@ Force<Scalar> centroidalMomentum(const Model& model, Data<Scalar>& data,
                                  const Eigen::MatrixBase<DerivedV>& v) {
   using S = Scalar;
   centerOfMass(model, data, q, v);
-  Vector3<S> angular = detail::zero3<S>();
+  Vector3<S> angular = dynamics::detail::zero3<S>();
   for (int i = 1; i < model.numBodies(); ++i) {
     const Inertia& inertia = model.bodies()[i].inertia;
     if (inertia.mass == 0.0) continue;
@@ -99,15 +99,16 @@ Force<Scalar> centroidalMomentum(const Model& model, Data<Scalar>& data,
     const Motion<S>& bv = data.body_velocities[i];
     const Eigen::Vector3d h = inertia.mass * inertia.com;
     // Spin about the body's centre of mass, then the moment of its momentum about c.
-    const Vector3<S> spin =
-        detail::mul(m.rotation, detail::constMul(inertia.rotational, bv.angular));
-    const Vector3<S> pc = detail::mulByConst(m.rotation, inertia.com) + m.translation - data.com;
-    const Vector3<S> momentum =
-        detail::mul(m.rotation, Vector3<S>(detail::constScale(inertia.mass, bv.linear) +
-                                           detail::crossConst(bv.angular, h)));
-    angular += spin + detail::cross(pc, momentum);
+    const Vector3<S> spin = dynamics::detail::mul(
+        m.rotation, dynamics::detail::constMul(inertia.rotational, bv.angular));
+    const Vector3<S> pc =
+        dynamics::detail::mulByConst(m.rotation, inertia.com) + m.translation - data.com;
+    const Vector3<S> momentum = dynamics::detail::mul(
+        m.rotation, Vector3<S>(dynamics::detail::constScale(inertia.mass, bv.linear) +
+                               dynamics::detail::crossConst(bv.angular, h)));
+    angular += spin + dynamics::detail::cross(pc, momentum);
   }
-  return Force<S>{detail::constScale(model.totalMass(), data.com_velocity), angular};
+  return Force<S>{dynamics::detail::constScale(model.totalMass(), data.com_velocity), angular};
 }
 
 }  // namespace sipline

@@ -6,17 +6,17 @@
 
 namespace sipline {
 
-namespace detail {
+namespace dynamics::detail {
 [[noreturn]] void throwFrameNotOnRoot(const char* function, int frame, const Model& model);
 void checkContactParameters(const char* function, double mu, const SupportRectangle& support);
-}  // namespace detail
+}  // namespace dynamics::detail
 
 template <class Scalar>
 Force<Scalar> rootWrenchAt(const Model& model, const Data<Scalar>& data, int frame) {
-  detail::checkData("sipline::rootWrenchAt", model, data);
-  detail::checkFrame("sipline::rootWrenchAt", model, frame);
+  dynamics::detail::checkData("sipline::rootWrenchAt", model, data);
+  dynamics::detail::checkFrame("sipline::rootWrenchAt", model, frame);
   const Frame& fr = model.frames()[frame];
-  if (fr.body != 0) detail::throwFrameNotOnRoot("sipline::rootWrenchAt", frame, model);
+  if (fr.body != 0) dynamics::detail::throwFrameNotOnRoot("sipline::rootWrenchAt", frame, model);
   return actInv(fr.placement, data.root_wrench);
 }
 
@@ -30,7 +30,7 @@ Vector3<Scalar> zmp(const Force<Scalar>& wrench_at_sole) {
 template <class Scalar>
 ContactConstraints<Scalar> contactConstraints(const Force<Scalar>& wrench_at_sole, double mu,
                                               const SupportRectangle& support) {
-  detail::checkContactParameters("sipline::contactConstraints", mu, support);
+  dynamics::detail::checkContactParameters("sipline::contactConstraints", mu, support);
   const Vector3<Scalar>& f = wrench_at_sole.linear;
   const Vector3<Scalar>& n = wrench_at_sole.angular;
   const Scalar mu_fz = mu * f.z();

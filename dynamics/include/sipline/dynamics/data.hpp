@@ -53,9 +53,9 @@ struct Data {
     std::vector<Vector3<Scalar>> domega;         // angular acceleration
     std::vector<Vector3<Scalar>> acc;            // classical acceleration of the origin - gravity
     std::vector<Vector3<Scalar>> force, moment;  // wrench from the parent, body axes, at origin
-    std::vector<detail::OmegaSquare<Scalar>> omega_square;  // Q(w) of each body
-    std::vector<unsigned> omega_square_use;                 // the entries of Q each body reads
-    VectorX<Scalar> q, v, a;                                // inputs built by rneaDerivative
+    std::vector<dynamics::detail::OmegaSquare<Scalar>> omega_square;  // Q(w) of each body
+    std::vector<unsigned> omega_square_use;  // the entries of Q each body reads
+    VectorX<Scalar> q, v, a;                 // inputs built by rneaDerivative
     Vector3<Scalar> scratch;
   } workspace;
 
@@ -68,7 +68,7 @@ template <class Scalar>
 Data<Scalar>::Data(const Model& model)
     : num_joints(model.numJoints()), num_bodies(model.numBodies()), num_frames(model.numFrames()) {
   const Scalar zero(0.0);
-  const Vector3<Scalar> zero3 = detail::zero3<Scalar>();
+  const Vector3<Scalar> zero3 = dynamics::detail::zero3<Scalar>();
   const Motion<Scalar> zero_motion{zero3, zero3};
   const Placement<Scalar> identity = Placement<Scalar>::identity();
   tau = VectorX<Scalar>::Constant(num_joints, zero);
@@ -87,12 +87,9 @@ Data<Scalar>::Data(const Model& model)
   workspace.acc.assign(num_bodies, zero3);
   workspace.force.assign(num_bodies, zero3);
   workspace.moment.assign(num_bodies, zero3);
-  workspace.omega_square.assign(num_bodies,
-                                detail::OmegaSquare<Scalar>{zero, zero, zero, zero, zero, zero});
-  workspace.omega_square_use.assign(num_bodies, detail::kAllEntries);
-  for (int b = 1; b < num_bodies; ++b) {
-    workspace.omega_square_use[b] = detail::omegaSquareUse(model, b);
-  }
+  workspace.omega_square.assign(
+      num_bodies, dynamics::detail::OmegaSquare<Scalar>{zero, zero, zero, zero, zero, zero});
+  workspace.omega_square_use = dynamics::detail::omegaSquareUses(model);
   workspace.scratch = zero3;
   workspace.q = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.v = VectorX<Scalar>::Constant(num_joints, zero);

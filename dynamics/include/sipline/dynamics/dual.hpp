@@ -20,7 +20,7 @@
 
 namespace sipline {
 
-namespace detail {
+namespace dynamics::detail {
 // sin and cos of x together: uses the Scalar's own `sincos(x, &s, &c)` when argument-dependent
 // lookup finds one (TaylorModel and Dual provide it: about the cost of one of them), otherwise
 // sin and cos. Nothing here branches on a value.
@@ -35,7 +35,7 @@ inline void sinCos(const S& x, S& s, S& c) {
     c = cos(x);
   }
 }
-}  // namespace detail
+}  // namespace dynamics::detail
 
 template <class T>
 struct Dual {
@@ -149,21 +149,21 @@ Dual<T> operator-(double c, const Dual<T>& x) {
 template <class T>
 Dual<T> sin(const Dual<T>& x) {
   T s(0.0), c(0.0);
-  detail::sinCos(x.value, s, c);
+  dynamics::detail::sinCos(x.value, s, c);
   return Dual<T>(std::move(s), c * x.tangent);
 }
 // cos(a + a' e) = cos(a) - sin(a) a' e
 template <class T>
 Dual<T> cos(const Dual<T>& x) {
   T s(0.0), c(0.0);
-  detail::sinCos(x.value, s, c);
+  dynamics::detail::sinCos(x.value, s, c);
   return Dual<T>(std::move(c), -(s * x.tangent));
 }
 // Both at once: one sin/cos pair of the value.
 template <class T>
 void sincos(const Dual<T>& x, Dual<T>* s, Dual<T>* c) {
   T sv(0.0), cv(0.0);
-  detail::sinCos(x.value, sv, cv);
+  dynamics::detail::sinCos(x.value, sv, cv);
   T st = cv * x.tangent;
   T ct = -(sv * x.tangent);
   *s = Dual<T>(std::move(sv), std::move(st));

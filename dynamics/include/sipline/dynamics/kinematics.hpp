@@ -60,7 +60,7 @@ Motion<Scalar> frameVelocity(const Model& model, const Data<Scalar>& data, int f
 template <class Scalar>
 Motion<Scalar> frameAcceleration(const Model& model, const Data<Scalar>& data, int frame);
 
-namespace detail {
+namespace dynamics::detail {
 // The algorithm proper: v and a may be null (placements only, or placements and velocities);
 // with sincos_given, data.workspace.sin_q / cos_q already hold sin q and cos q.
 template <class Scalar>
@@ -73,7 +73,7 @@ extern template void forwardKinematicsImpl<double>(const Model&, Data<double>&,
                                                    const Eigen::Ref<const VectorX<double>>&,
                                                    const Eigen::Ref<const VectorX<double>>*,
                                                    const Eigen::Ref<const VectorX<double>>*, bool);
-}  // namespace detail
+}  // namespace dynamics::detail
 
 }  // namespace sipline
 

@@ -99,6 +99,9 @@ class Model {
   int numFrames() const { return static_cast<int>(frames_.size()); }
 
   const std::vector<Joint>& joints() const { return joints_; }
+  // The joints of the tree, one per moving body: tree joint j moves body j + 1 (the algorithms
+  // walk these). Today every tree joint is a generalized coordinate, so this is joints().
+  const std::vector<Joint>& treeJoints() const { return joints_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Frame>& frames() const { return frames_; }
   // Precondition (assert): 0 <= index < size.

@@ -69,7 +69,7 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
                                         const Eigen::MatrixBase<DerivedA>& a,
                                         const Eigen::MatrixBase<DerivedJ>& jerk);
 
-namespace detail {
+namespace dynamics::detail {
 // The algorithm proper, on Scalar vectors (explicitly instantiated for double in src/).
 template <class Scalar>
 void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
@@ -80,7 +80,7 @@ extern template void rneaImpl<double>(const Model&, Data<double>&,
                                       const Eigen::Ref<const VectorX<double>>&,
                                       const Eigen::Ref<const VectorX<double>>&,
                                       const Eigen::Ref<const VectorX<double>>&);
-}  // namespace detail
+}  // namespace dynamics::detail
 
 }  // namespace sipline
 

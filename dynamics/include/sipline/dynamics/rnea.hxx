@@ -10,128 +10,154 @@
 
 namespace sipline {
 
-namespace detail {
+namespace dynamics::detail {
 
-template <class Scalar>
-void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
-              const Eigen::Ref<const VectorX<Scalar>>& v,
-              const Eigen::Ref<const VectorX<Scalar>>& a) {
-  using S = Scalar;
+// Forward pass, joint j whose parent is the root body (at rest: w_p = w'_p = 0, a_p = -g, so
+// the terms are constants times q's sine and cosine): w, w', a and Q(w) of body j + 1.
+template <class S>
+void rneaForwardFromRoot(const Model& model, Data<S>& data, int j, const S& q, const S& v,
+                         const S& a) {
   auto& ws = data.workspace;
-  const int n = model.numJoints();
-  const std::vector<Joint>& joints = model.joints();
-  const std::vector<Body>& bodies = model.bodies();
-  // The root body is at rest; gravity enters as the upward acceleration -g of the root.
+  const int i = j + 1;
+  const Joint& joint = model.treeJoints()[j];
   const Eigen::Vector3d minus_g = -model.gravity();
-  Vector3<S>& point_acc = ws.scratch;  // acceleration of the joint origin, parent axes
+  const Eigen::Vector3d aj = joint.placement.rotation.transpose() * minus_g;
+  Vector3<S>& acc = ws.acc[i];
+  if (joint.type == JointType::revolute) {
+    sinCos(q, ws.sin_q[j], ws.cos_q[j]);
+    const S& s = ws.sin_q[j];
+    const S& c = ws.cos_q[j];
+    ws.omega[i] = Vector3<S>(S(0.0), S(0.0), v);
+    ws.domega[i] = Vector3<S>(S(0.0), S(0.0), a);
+    // Rz(q)^T aj
+    acc.x() = aj.x() * c;
+    addTerm(acc.x(), aj.y(), s);
+    acc.y() = aj.y() * c;
+    addTerm(acc.y(), -aj.x(), s);
+    acc.z() = S(aj.z());
+    setOmegaSquareAboutZ(ws.omega_square[i], v);
+  } else {
+    ws.omega[i] = zero3<S>();
+    ws.domega[i] = zero3<S>();
+    acc = Vector3<S>(S(aj.x()), S(aj.y()), aj.z() + a);
+    ws.omega_square[i] = OmegaSquare<S>{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
+  }
+}
 
+// Forward pass, joint j whose parent p is a moving body: w, w', a and Q(w) of body j + 1 from
+// those of p through the constant placement (R, t) and the joint motion.
+template <class S>
+void rneaForwardFromBody(const Model& model, Data<S>& data, int j, const S& q, const S& v,
+                         const S& a) {
+  auto& ws = data.workspace;
+  const int i = j + 1;
+  const Joint& joint = model.treeJoints()[j];
+  const int p = joint.parent_body;
+  const Eigen::Matrix3d& rot = joint.placement.rotation;
+  const Eigen::Vector3d& t = joint.placement.translation;
+  Vector3<S>& w = ws.omega[i];
+  Vector3<S>& dw = ws.domega[i];
+  Vector3<S>& acc = ws.acc[i];
+  OmegaSquare<S>& wsq = ws.omega_square[i];
+  // The joint frame at q = 0 is fixed in the parent: its angular velocity and acceleration
+  // R^T w_p, R^T w'_p and its origin's acceleration R^T (a_p + w'_p x t + w_p x (w_p x t)).
+  setConstMulT(w, rot, ws.omega[p]);
+  setConstMulT(dw, rot, ws.domega[p]);
+  if (t.x() == 0.0 && t.y() == 0.0 && t.z() == 0.0) {
+    setConstMulT(acc, rot, ws.acc[p]);
+  } else {
+    Vector3<S>& point_acc = ws.scratch;  // acceleration of the joint origin, parent axes
+    point_acc = ws.acc[p];
+    addCrossConst(point_acc, ws.domega[p], t);
+    addOmegaSquare(point_acc, ws.omega_square[p], t);
+    setConstMulT(acc, rot, point_acc);
+  }
+  if (joint.type == JointType::revolute) {
+    sinCos(q, ws.sin_q[j], ws.cos_q[j]);
+    const S& s = ws.sin_q[j];
+    const S& c = ws.cos_q[j];
+    rotateZTransposed(w, c, s);
+    w.z() += v;
+    rotateZTransposed(dw, c, s);
+    dw.x() += w.y() * v;  // + w x z q'
+    dw.y() -= w.x() * v;
+    dw.z() += a;
+    rotateZTransposed(acc, c, s);
+    setOmegaSquare(wsq, w, ws.omega_square_use[i]);
+  } else {
+    setOmegaSquare(wsq, w, ws.omega_square_use[i]);
+    // The origin slides by q along z: + w' x z q + w x (w x z q) + 2 w x z q' + z q''.
+    const S two_v = 2.0 * v;
+    S kx = dw.y();
+    kx += wsq.xz;
+    acc.x() += kx * q;
+    acc.x() += w.y() * two_v;
+    S ky = wsq.yz;
+    ky -= dw.x();
+    acc.y() += ky * q;
+    acc.y() -= w.x() * two_v;
+    acc.z() -= wsq.szz * q;
+    acc.z() += a;
+  }
+}
+
+// Newton-Euler equations of moving body i at its origin, from its w, w', a and Q(w):
+//   F = m a + w' x (m c) + w x (w x (m c)),  N = I_c w' + w x (I_c w) + c x F.
+template <class S>
+void rneaBodyWrench(const Model& model, Data<S>& data, int i) {
+  auto& ws = data.workspace;
+  const Inertia& inertia = model.bodies()[i].inertia;
+  Vector3<S>& force = ws.force[i];
+  Vector3<S>& moment = ws.moment[i];
+  if (inertia.mass == 0.0) {  // massless (the model build rejects inertia without mass)
+    force = zero3<S>();
+    moment = zero3<S>();
+    return;
+  }
+  const Eigen::Vector3d h = inertia.mass * inertia.com;
+  setScaled(force, inertia.mass, ws.acc[i]);
+  addCrossConst(force, ws.domega[i], h);
+  addOmegaSquare(force, ws.omega_square[i], h);
+  setConstMul(moment, inertia.rotational, ws.domega[i]);
+  addGyroscopic(moment, ws.omega_square[i], inertia.rotational);
+  addConstCross(moment, inertia.com, force);
+}
+
+// Forward pass: the motion of every body from its parent's (parents precede children), then
+// its own Newton-Euler wrench. The root body is at rest; gravity enters as the upward
+// acceleration -g of the root.
+template <class S>
+void rneaForwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const VectorX<S>>& q,
+                     const Eigen::Ref<const VectorX<S>>& v, const Eigen::Ref<const VectorX<S>>& a) {
+  const int n = model.numJoints();
   for (int j = 0; j < n; ++j) {
-    const Joint& joint = joints[j];
-    const int i = j + 1;
-    const int p = joint.parent_body;
-    const Eigen::Matrix3d& rot = joint.placement.rotation;
-    const Eigen::Vector3d& t = joint.placement.translation;
-    Vector3<S>& w = ws.omega[i];
-    Vector3<S>& dw = ws.domega[i];
-    Vector3<S>& acc = ws.acc[i];
-    OmegaSquare<S>& wsq = ws.omega_square[i];
-    const bool revolute = joint.type == JointType::revolute;
-
-    if (p == 0) {
-      // Parent at rest: w_p = w'_p = 0 and a_p = -g, constant.
-      const Eigen::Vector3d aj = rot.transpose() * minus_g;
-      if (revolute) {
-        sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
-        const S& s = ws.sin_q[j];
-        const S& c = ws.cos_q[j];
-        w = Vector3<S>(S(0.0), S(0.0), v(j));
-        dw = Vector3<S>(S(0.0), S(0.0), a(j));
-        // Rz(q)^T aj
-        acc.x() = aj.x() * c;
-        addTerm(acc.x(), aj.y(), s);
-        acc.y() = aj.y() * c;
-        addTerm(acc.y(), -aj.x(), s);
-        acc.z() = S(aj.z());
-        setOmegaSquareAboutZ(wsq, v(j));
-      } else {
-        w = zero3<S>();
-        dw = zero3<S>();
-        acc = Vector3<S>(S(aj.x()), S(aj.y()), aj.z() + a(j));
-        wsq = OmegaSquare<S>{S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};
-      }
+    if (model.treeJoints()[j].parent_body == 0) {
+      rneaForwardFromRoot(model, data, j, q(j), v(j), a(j));
     } else {
-      // The joint frame at q = 0 is fixed in the parent: its angular velocity and acceleration
-      // R^T w_p, R^T w'_p and its origin's acceleration R^T (a_p + w'_p x t + w_p x (w_p x t)).
-      setConstMulT(w, rot, ws.omega[p]);
-      setConstMulT(dw, rot, ws.domega[p]);
-      if (t.x() == 0.0 && t.y() == 0.0 && t.z() == 0.0) {
-        setConstMulT(acc, rot, ws.acc[p]);
-      } else {
-        point_acc = ws.acc[p];
-        addCrossConst(point_acc, ws.domega[p], t);
-        addOmegaSquare(point_acc, ws.omega_square[p], t);
-        setConstMulT(acc, rot, point_acc);
-      }
-      if (revolute) {
-        sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
-        const S& s = ws.sin_q[j];
-        const S& c = ws.cos_q[j];
-        rotateZTransposed(w, c, s);
-        w.z() += v(j);
-        rotateZTransposed(dw, c, s);
-        dw.x() += w.y() * v(j);  // + w x z q'
-        dw.y() -= w.x() * v(j);
-        dw.z() += a(j);
-        rotateZTransposed(acc, c, s);
-        setOmegaSquare(wsq, w, ws.omega_square_use[i]);
-      } else {
-        setOmegaSquare(wsq, w, ws.omega_square_use[i]);
-        // The origin slides by q along z: + w' x z q + w x (w x z q) + 2 w x z q' + z q''.
-        const S two_v = 2.0 * v(j);
-        S kx = dw.y();
-        kx += wsq.xz;
-        acc.x() += kx * q(j);
-        acc.x() += w.y() * two_v;
-        S ky = wsq.yz;
-        ky -= dw.x();
-        acc.y() += ky * q(j);
-        acc.y() -= w.x() * two_v;
-        acc.z() -= wsq.szz * q(j);
-        acc.z() += a(j);
-      }
+      rneaForwardFromBody(model, data, j, q(j), v(j), a(j));
     }
-
-    // Newton-Euler equations of body i at its origin:
-    //   F = m a + w' x (m c) + w x (w x (m c)),  N = I_c w' + w x (I_c w) + c x F.
-    const Inertia& inertia = bodies[i].inertia;
-    Vector3<S>& force = ws.force[i];
-    Vector3<S>& moment = ws.moment[i];
-    if (inertia.mass == 0.0) {  // massless (the model build rejects inertia without mass)
-      force = zero3<S>();
-      moment = zero3<S>();
-    } else {
-      const Eigen::Vector3d h = inertia.mass * inertia.com;
-      setScaled(force, inertia.mass, acc);
-      addCrossConst(force, dw, h);
-      addOmegaSquare(force, wsq, h);
-      setConstMul(moment, inertia.rotational, dw);
-      addGyroscopic(moment, wsq, inertia.rotational);
-      addConstCross(moment, inertia.com, force);
-    }
+    rneaBodyWrench(model, data, j + 1);
   }
+}
 
-  // The root body: at rest, its weight only.
-  {
-    const Inertia& inertia = bodies[0].inertia;
-    const Eigen::Vector3d f0 = inertia.mass * minus_g;
-    ws.force[0] = constant3<S>(f0);
-    ws.moment[0] = constant3<S>(cross<double>(inertia.com, f0));
-  }
+// The root body's own wrench: at rest, its weight only.
+template <class S>
+void rneaRootBodyWrench(const Model& model, Data<S>& data) {
+  const Inertia& inertia = model.bodies()[0].inertia;
+  const Eigen::Vector3d minus_g = -model.gravity();
+  const Eigen::Vector3d f0 = inertia.mass * minus_g;
+  data.workspace.force[0] = constant3<S>(f0);
+  data.workspace.moment[0] = constant3<S>(cross<double>(inertia.com, f0));
+}
 
-  // Backward pass: the wrench from the parent on body i is its own plus its children's; move it
-  // to the parent's frame and add it there. The children (higher indices) are done first.
-  for (int j = n - 1; j >= 0; --j) {
-    const Joint& joint = joints[j];
+// Backward pass: the wrench from the parent on body i is its own plus its children's; read the
+// joint torque from it, move it to the parent's frame and add it there. The children (higher
+// indices) are done first.
+template <class S>
+void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const VectorX<S>>& q) {
+  auto& ws = data.workspace;
+  for (int j = model.numJoints() - 1; j >= 0; --j) {
+    const Joint& joint = model.treeJoints()[j];
     const int i = j + 1;
     const int p = joint.parent_body;
     Vector3<S>& f = ws.force[i];
@@ -154,11 +180,21 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
     addConstMul(ws.force[p], joint.placement.rotation, f);
     addConstMul(ws.moment[p], joint.placement.rotation, m);
   }
-  data.root_wrench.linear = ws.force[0];
-  data.root_wrench.angular = ws.moment[0];
 }
 
-}  // namespace detail
+template <class Scalar>
+void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
+              const Eigen::Ref<const VectorX<Scalar>>& v,
+              const Eigen::Ref<const VectorX<Scalar>>& a) {
+  rneaForwardPass(model, data, q, v, a);
+  rneaRootBodyWrench(model, data);
+  rneaBackwardPass(model, data, q);
+  // The root wrench: what the ground exerts on the root body, the sum of all.
+  data.root_wrench.linear = data.workspace.force[0];
+  data.root_wrench.angular = data.workspace.moment[0];
+}
+
+}  // namespace dynamics::detail
 
 template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
 const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
@@ -169,11 +205,11 @@ const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
                     std::is_same_v<typename DerivedV::Scalar, Scalar> &&
                     std::is_same_v<typename DerivedA::Scalar, Scalar>,
                 "rnea: q, v, a must have the Data's Scalar type");
-  detail::checkData("sipline::rnea", model, data);
-  detail::checkVector("sipline::rnea", "q", q, model.nq());
-  detail::checkVector("sipline::rnea", "v", v, model.nv());
-  detail::checkVector("sipline::rnea", "a", a, model.nv());
-  detail::rneaImpl<Scalar>(model, data, q, v, a);
+  dynamics::detail::checkData("sipline::rnea", model, data);
+  dynamics::detail::checkVector("sipline::rnea", "q", q, model.nq());
+  dynamics::detail::checkVector("sipline::rnea", "v", v, model.nv());
+  dynamics::detail::checkVector("sipline::rnea", "a", a, model.nv());
+  dynamics::detail::rneaImpl<Scalar>(model, data, q, v, a);
   return data.tau;
 }
 
@@ -188,11 +224,11 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
                     std::is_same_v<typename DerivedA::Scalar, Scalar> &&
                     std::is_same_v<typename DerivedJ::Scalar, Scalar>,
                 "rneaDerivative: q, v, a, jerk must have the Scalar type of Data<Dual<Scalar>>");
-  detail::checkData("sipline::rneaDerivative", model, data);
-  detail::checkVector("sipline::rneaDerivative", "q", q, model.nq());
-  detail::checkVector("sipline::rneaDerivative", "v", v, model.nv());
-  detail::checkVector("sipline::rneaDerivative", "a", a, model.nv());
-  detail::checkVector("sipline::rneaDerivative", "jerk", jerk, model.nv());
+  dynamics::detail::checkData("sipline::rneaDerivative", model, data);
+  dynamics::detail::checkVector("sipline::rneaDerivative", "q", q, model.nq());
+  dynamics::detail::checkVector("sipline::rneaDerivative", "v", v, model.nv());
+  dynamics::detail::checkVector("sipline::rneaDerivative", "a", a, model.nv());
+  dynamics::detail::checkVector("sipline::rneaDerivative", "jerk", jerk, model.nv());
   auto& ws = data.workspace;
   const int n = model.nv();
   for (int j = 0; j < n; ++j) {
@@ -200,7 +236,7 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
     ws.v(j) = Dual<Scalar>(v(j), a(j));
     ws.a(j) = Dual<Scalar>(a(j), jerk(j));
   }
-  detail::rneaImpl<Dual<Scalar>>(model, data, ws.q, ws.v, ws.a);
+  dynamics::detail::rneaImpl<Dual<Scalar>>(model, data, ws.q, ws.v, ws.a);
   TorqueDerivative<Scalar> r;
   r.tau.resize(n);
   r.tau_dot.resize(n);

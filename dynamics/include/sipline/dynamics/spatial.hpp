@@ -6,11 +6,11 @@
 // assignments), products and quotients with double, and a constructor from double: double,
 // ceres::Jet, sipline::Interval, sipline::TaylorModel<N> and sipline::Dual<...> of those. Nothing
 // branches on a Scalar's value. Eigen expressions never mix double and Scalar: a constant (double)
-// matrix applied to a Scalar vector is written out by hand (detail::constMul and friends), so it
-// costs double x Scalar products only. For Scalars other than plain floating point, zero
-// coefficients are skipped and coefficients +-1 cost an addition: the constant rotations of URDF
-// models are mostly 0 and +-1, and a TaylorModel product with a double costs about as much as an
-// addition.
+// matrix applied to a Scalar vector is written out by hand (dynamics::detail::constMul and
+// friends), so it costs double x Scalar products only. For Scalars other than plain floating point,
+// zero coefficients are skipped and coefficients +-1 cost an addition: the constant rotations of
+// URDF models are mostly 0 and +-1, and a TaylorModel product with a double costs about as much as
+// an addition.
 #pragma once
 
 #include <Eigen/Core>
@@ -116,7 +116,7 @@ Force<S> actInv(const Placement<P>& m, const Force<S>& f);
 template <class S>
 Placement<S> castPlacement(const Placement<double>& m);
 
-namespace detail {
+namespace dynamics::detail {
 
 // Plain floating point: dense products, no tests on coefficients.
 template <class S>
@@ -318,7 +318,7 @@ inline Matrix3<S> constMulMatrix(const Eigen::Matrix3d& c, const Matrix3<S>& m) 
   return r;
 }
 
-}  // namespace detail
+}  // namespace dynamics::detail
 
 // ---- definitions ----
 
@@ -337,9 +337,9 @@ Placement<S> operator*(const Placement<S>& a, const Placement<S>& b) {
   Placement<S> r;
   for (int j = 0; j < 3; ++j) {
     const Vector3<S> col = b.rotation.col(j);
-    r.rotation.col(j) = detail::anyMul(a.rotation, col);
+    r.rotation.col(j) = dynamics::detail::anyMul(a.rotation, col);
   }
-  r.translation = detail::anyMul(a.rotation, b.translation) + a.translation;
+  r.translation = dynamics::detail::anyMul(a.rotation, b.translation) + a.translation;
   return r;
 }
 
@@ -347,11 +347,11 @@ template <class S>
 requires(!std::is_same_v<S, double>) Placement<S>
 operator*(const Placement<S>& a, const Placement<double>& b) {
   Placement<S> r;
-  r.rotation = detail::mulConst(a.rotation, b.rotation);
+  r.rotation = dynamics::detail::mulConst(a.rotation, b.rotation);
   Vector3<S> t;
   for (int i = 0; i < 3; ++i) {
-    t(i) = detail::lin3(b.translation.x(), a.rotation(i, 0), b.translation.y(), a.rotation(i, 1),
-                        b.translation.z(), a.rotation(i, 2));
+    t(i) = dynamics::detail::lin3(b.translation.x(), a.rotation(i, 0), b.translation.y(),
+                                  a.rotation(i, 1), b.translation.z(), a.rotation(i, 2));
   }
   r.translation = t + a.translation;
   return r;
@@ -361,8 +361,8 @@ template <class S>
 requires(!std::is_same_v<S, double>) Placement<S>
 operator*(const Placement<double>& a, const Placement<S>& b) {
   Placement<S> r;
-  r.rotation = detail::constMulMatrix(a.rotation, b.rotation);
-  const Vector3<S> t = detail::constMul(a.rotation, b.translation);
+  r.rotation = dynamics::detail::constMulMatrix(a.rotation, b.rotation);
+  const Vector3<S> t = dynamics::detail::constMul(a.rotation, b.translation);
   r.translation =
       Vector3<S>(t.x() + a.translation.x(), t.y() + a.translation.y(), t.z() + a.translation.z());
   return r;
@@ -372,7 +372,7 @@ template <class S>
 Placement<S> inverse(const Placement<S>& m) {
   Placement<S> r;
   r.rotation = m.rotation.transpose();
-  const Vector3<S> t = detail::mulT(m.rotation, m.translation);
+  const Vector3<S> t = dynamics::detail::mulT(m.rotation, m.translation);
   r.translation = Vector3<S>(-t.x(), -t.y(), -t.z());
   return r;
 }
@@ -382,32 +382,33 @@ Placement<S> relativePlacement(const Placement<S>& a, const Placement<S>& b) {
   Placement<S> r;
   for (int j = 0; j < 3; ++j) {
     const Vector3<S> col = b.rotation.col(j);
-    r.rotation.col(j) = detail::mulT(a.rotation, col);
+    r.rotation.col(j) = dynamics::detail::mulT(a.rotation, col);
   }
   const Vector3<S> d = b.translation - a.translation;
-  r.translation = detail::mulT(a.rotation, d);
+  r.translation = dynamics::detail::mulT(a.rotation, d);
   return r;
 }
 
 template <class S>
 Vector3<S> act(const Placement<S>& m, const Vector3<S>& p) {
-  return detail::mul(m.rotation, p) + m.translation;
+  return dynamics::detail::mul(m.rotation, p) + m.translation;
 }
 
 template <class P, class S>
 Force<S> act(const Placement<P>& m, const Force<S>& f) {
   Force<S> r;
-  r.linear = detail::anyMul(m.rotation, f.linear);
-  r.angular = detail::anyMul(m.rotation, f.angular) + detail::anyCross(m.translation, r.linear);
+  r.linear = dynamics::detail::anyMul(m.rotation, f.linear);
+  r.angular = dynamics::detail::anyMul(m.rotation, f.angular) +
+              dynamics::detail::anyCross(m.translation, r.linear);
   return r;
 }
 
 template <class P, class S>
 Force<S> actInv(const Placement<P>& m, const Force<S>& f) {
   Force<S> r;
-  r.linear = detail::anyMulT(m.rotation, f.linear);
-  const Vector3<S> n = f.angular - detail::anyCross(m.translation, f.linear);
-  r.angular = detail::anyMulT(m.rotation, n);
+  r.linear = dynamics::detail::anyMulT(m.rotation, f.linear);
+  const Vector3<S> n = f.angular - dynamics::detail::anyCross(m.translation, f.linear);
+  r.angular = dynamics::detail::anyMulT(m.rotation, n);
   return r;
 }
 

@@ -4,12 +4,13 @@
 
 #include <Eigen/Core>
 #include <utility>
+#include <vector>
 
 #include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/fwd.hpp"
 #include "sipline/dynamics/spatial.hpp"
 
-namespace sipline::detail {
+namespace sipline::dynamics::detail {
 
 // The products of w = (x, y, z) that make Q(w) = w w^T - |w|^2 1, so that
 // w x (w x r) = Q(w) r:
@@ -39,7 +40,7 @@ inline void setOmegaSquare(OmegaSquare<S>& q, const Vector3<S>& w) {
 }
 
 // Which entries of Q a body's algorithms read (a bit mask): the model fixes it, see
-// omegaSquareUse. Entries not read are set to 0 without computing them.
+// omegaSquareUses. Entries not read are set to 0 without computing them.
 enum OmegaSquareEntry : unsigned {
   kSxx = 1u,
   kSyy = 2u,
@@ -50,10 +51,11 @@ enum OmegaSquareEntry : unsigned {
   kAllEntries = 63u
 };
 
-// The entries of Q(w_b) that rnea and forwardKinematics read for body b > 0: those multiplied
-// by a non-zero coefficient in Q h (h = m c), in Q t for the joint offsets t of b's children, in
-// w x (I w), and in the prismatic terms of b's own joint. (Defined in model.cpp.)
-unsigned omegaSquareUse(const Model& model, int body);
+// The entries of Q(w_b) that rnea and forwardKinematics read, for every body b (index b; all
+// entries for the root): those multiplied by a non-zero coefficient in Q h (h = m c), in Q t for
+// the joint offsets t of b's children, in w x (I w), and in the prismatic terms of b's own
+// joint. One pass over the joints. (Defined in model.cpp.)
+std::vector<unsigned> omegaSquareUses(const Model& model);
 
 template <class S>
 inline void setOmegaSquare(OmegaSquare<S>& q, const Vector3<S>& w, unsigned use) {
@@ -156,4 +158,4 @@ inline void addGyroscopic(Vector3<S>& acc, const OmegaSquare<S>& q,
   addTerm(acc.z(), -d, q.sxx);
 }
 
-}  // namespace sipline::detail
+}  // namespace sipline::dynamics::detail

@@ -7,7 +7,7 @@
 #include "sipline/dynamics/data.hpp"
 #include "sipline/dynamics/model.hpp"
 
-namespace sipline::detail {
+namespace sipline::dynamics::detail {
 
 [[noreturn]] void throwSizeError(const char* function, const char* argument, Eigen::Index rows,
                                  Eigen::Index cols, Eigen::Index expected);
@@ -37,4 +37,4 @@ inline void checkFrame(const char* function, const Model& model, int frame) {
   if (frame < 0 || frame >= model.numFrames()) throwFrameError(function, frame, model);
 }
 
-}  // namespace sipline::detail
+}  // namespace sipline::dynamics::detail

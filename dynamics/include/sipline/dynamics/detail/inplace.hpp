@@ -11,7 +11,7 @@
 
 #include "sipline/dynamics/spatial.hpp"
 
-namespace sipline::detail {
+namespace sipline::dynamics::detail {
 
 // acc += c x
 template <class S>
@@ -130,4 +130,4 @@ inline void rotateZ(Vector3<S>& x, const S& c, const S& s) {
   x.x() = std::move(nx);
 }
 
-}  // namespace sipline::detail
+}  // namespace sipline::dynamics::detail
