@@ -5,7 +5,8 @@
 //    inside the interval — the method's point;
 //  - bisection decides what one box leaves undecided;
 //  - joint limits: control-point hulls hold the sampled q, q', q''; a control point outside a
-//    position limit is undecided (sufficient, not necessary), a too fast motion is not proven;
+//    position limit is proven on the curve (span polynomials) when the curve stays inside, a
+//    sample outside a limit is a witness (violated), a too fast motion is violated;
 //  - instants: proven within the tolerance, violated outside it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -347,10 +348,11 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   EXPECT_EQ(findEntry(bad, "position[tip].z")->status, Status::violated);
 }
 
-TEST(Certify, ControlPointOutsideAPositionLimitIsUndecidedNotViolated) {
+TEST(Certify, ControlPointOutsideAPositionLimitIsProvenOnTheCurve) {
   // Joint 2's interior control points at 3.2 rad, beyond its 3.14159 limit, while the curve
-  // (a weighted average of the control points) stays well inside: the convex-hull test cannot
-  // prove the limit, and a control point is no witness of a violation.
+  // (a weighted average of the control points) stays inside: the convex hull cannot prove the
+  // limit, the span polynomials can (Bernstein bounds with subdivision), and their enclosure
+  // contains every sample of the curve.
   ProblemSpec spec = test::dataSpec("planar_reach.yaml");
   spec.constraints.torque_limits.enabled = false;
   spec.constraints.at_instants.clear();
@@ -366,10 +368,73 @@ TEST(Certify, ControlPointOutsideAPositionLimitIsUndecidedNotViolated) {
   const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
   const CertificateEntry* e = findEntry(c, "position[joint2]");
   ASSERT_NE(e, nullptr);
-  EXPECT_EQ(e->status, Status::undecided);
-  EXPECT_DOUBLE_EQ(e->enclosure.upper(), 3.2);
-  EXPECT_EQ(c.exitCode(), 2) << notProven(c);
-  EXPECT_EQ(c.undecided, 1) << notProven(c);
+  EXPECT_EQ(e->status, Status::proven) << notProven(c);
+  EXPECT_GE(e->enclosure.upper(), qmax);
+  EXPECT_LE(e->enclosure.upper(), e->hi);
+  EXPECT_GT(e->margin, 0.0);
+  EXPECT_EQ(c.exitCode(), 0) << notProven(c);
+}
+
+TEST(Certify, ALimitLeftByTheCurveIsViolatedWithAWitness) {
+  // A sample of the curve outside a limit is a proof of violation: a control-point column moved
+  // 0.05 rad past joint 2's position limit (the curve follows it out), and a swing 1.5x faster
+  // than joint 1's velocity limit allows. Each entry names a witness time and value outside.
+  ProblemSpec spec = test::dataSpec("planar_reach.yaml");
+  spec.constraints.torque_limits.enabled = false;
+  spec.constraints.at_instants.clear();
+  spec.duration.max = 6.0;
+  const Problem p(spec);
+  Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
+  const double limit = p.model().upperPositionLimits()[1];
+  for (int c = 3; c < cp.cols(); ++c) cp(1, c) = limit + 0.05;  // the free columns
+  const Certificate c = certify(p, p.decisionVector(cp, 5.0), certifyOptions(p.spec(), {.threads = 1}));
+  const CertificateEntry* e = findEntry(c, "position[joint2]");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->status, Status::violated);
+  EXPECT_GT(e->witness_value, limit);
+  EXPECT_GE(e->witness_time, 0.0);
+  EXPECT_LE(e->witness_time, 5.0);
+  EXPECT_NEAR(p.spline(p.decisionVector(cp, 5.0)).evaluateAtTime(e->witness_time, 5.0)[1],
+              e->witness_value, 1e-12);
+  EXPECT_EQ(c.exitCode(), 1);
+
+  // Velocity: the same swing in a duration that makes joint 1 peak at 1.5x its limit.
+  const Problem q = dataProblem("planar_reach.yaml");
+  const double vlim = q.velocityLimits()[0];
+  double peak = 0.0;
+  const Eigen::VectorXd slow = planarMotion(q, 1.5, 1.5, 3.0);
+  for (int k = 0; k <= 2000; ++k) {
+    peak = std::max(peak, std::fabs(q.spline(slow).evaluateAtTime(3.0 * k / 2000, 3.0, 1)[0]));
+  }
+  const double T = 3.0 * peak / (1.5 * vlim);  // velocities scale with 1 / T
+  const Certificate cv = certify(q, planarMotion(q, 1.5, 1.5, T), certifyOptions(q.spec(), {.threads = 1}));
+  const CertificateEntry* v = findEntry(cv, "velocity[joint1]");
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(v->status, Status::violated);
+  EXPECT_GT(std::fabs(v->witness_value), vlim);
+}
+
+TEST(Certify, AMotionThatOverflowsIsAVerdictNotAnException) {
+  // A control point of 1e300 rad: the dynamics overflow on the intervals it touches. certify
+  // returns a certificate (no exception): nothing there is proven, a row is violated by a witness
+  // or undecided with a note saying why it could not be evaluated.
+  const Problem p = dataProblem("planar_swing.yaml");
+  Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
+  cp(0, 3) = 1e300;
+  const Eigen::VectorXd x = p.decisionVector(cp, 1.5);
+  Certificate c;
+  ASSERT_NO_THROW(c = certify(p, x, certifyOptions(p.spec(), {.threads = 1})));
+  EXPECT_EQ(findEntry(c, "position[joint1]")->status, Status::violated);
+  int notes = 0, touched = 0;
+  for (const auto& e : c.entries) {
+    if (e.interval < 0 || e.kind != "torque") continue;
+    ++touched;
+    EXPECT_NE(e.status, Status::proven) << e.constraint << " interval " << e.interval;
+    if (e.status == Status::undecided && e.note.rfind("cannot evaluate", 0) == 0) ++notes;
+  }
+  EXPECT_GT(touched, 0);
+  EXPECT_NE(c.exitCode(), 0);
+  EXPECT_GT(notes, 0) << "no entry records why it could not be evaluated";
 }
 
 TEST(Certify, VelocityAndAccelerationEnclosuresHoldTheMotion) {
@@ -407,7 +472,7 @@ TEST(Certify, VelocityAndAccelerationEnclosuresHoldTheMotion) {
       const bool exceeds = std::max(vmax[j], -vmin[j]) > 5.0;
       fast = fast || exceeds;
       if (exceeds) {
-        EXPECT_NE(v->status, Status::proven) << name;
+        EXPECT_EQ(v->status, Status::violated) << name << ": a sample past the limit is a witness";
       }
       if (v->status == Status::proven) {
         EXPECT_LE(std::max(vmax[j], -vmin[j]), 5.0);

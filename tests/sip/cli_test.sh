@@ -364,6 +364,19 @@ EOF
     grep -q '"problem_hash"' out/models.json || fail "models.json carries no problem hash"
     ;;
 
+  no_rows)
+    # A valid problem without any continuous row (no torque limits, no contact, hold or box):
+    # plan, certify, models and plot all work (models.json names no row).
+    write_problem norows.yaml "boundary:" "  start_posture: {joint1: -1.2, joint2: 0.0}" \
+      "  end_posture: {joint1: 0.3, joint2: 0.6}" "constraints:" "  torque_limits: {enabled: false}" \
+      "objective: {type: none}"
+    run 0 "$sipline" plan norows.yaml --out out --progress quiet
+    expect_out "^status: converged_certified"
+    grep -q '"row": null' out/models.json || fail "models.json of a row-less problem should name no row"
+    run 0 "$sipline" certify out/solution.json
+    run 0 "$sipline" models out/solution.json
+    ;;
+
   option_ranges)
     # One range per option, the YAML reader's (docs/problem-format.md): clear errors, no hang,
     # no huge allocation.

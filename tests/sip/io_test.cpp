@@ -103,7 +103,13 @@ TEST(Io, ReadSolutionErrorsNameTheFileAndField) {
               HasSubstr("list of rows"));
   EXPECT_THAT(readError("duration.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
                                              ", \"control_points\": [[1]], \"duration\": -1}"),
-              HasSubstr("'duration' must be positive"));
+              HasSubstr("field 'duration' -1 s outside [1e-06, 1e+06]"));
+  EXPECT_THAT(readError("tiny.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                         ", \"control_points\": [[1]], \"duration\": 1e-300}"),
+              AllOf(HasSubstr("tiny.json"), HasSubstr("field 'duration'")));
+  EXPECT_THAT(readError("overflow.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
+                                             ", \"control_points\": [[1e400]], \"duration\": 1}"),
+              AllOf(HasSubstr("overflow.json"), HasSubstr("1e400")));
   EXPECT_THAT(readError("durtype.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
                                             ", \"control_points\": [[1]], \"duration\": \"long\"}"),
               HasSubstr("durtype.json"));
@@ -137,7 +143,10 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
     EXPECT_EQ(je["interval"], e.interval);
     EXPECT_EQ(je["enclosure"][0].get<double>(), e.enclosure.lower());
     EXPECT_EQ(je["enclosure"][1].get<double>(), e.enclosure.upper());
-    EXPECT_EQ(je.contains("witness"), e.status == Status::violated && e.interval >= 0);
+    // Continuous rows and joint limits give a witness when violated (instants and the duration
+    // are decided by their value).
+    EXPECT_EQ(je.contains("witness"),
+              e.status == Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit")));
     if (je.contains("witness")) {
       EXPECT_EQ(je["witness"]["t"].get<double>(), e.witness_time);
     }

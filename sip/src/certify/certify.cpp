@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
 
 #include "certify/certify_interval.hpp"
 #include "sipline/bspline.hpp"
@@ -36,7 +39,17 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
       res.assign(static_cast<std::size_t>(nr),
                  BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven,
                            0, 0, -1});
-      detail::certifyInterval<N>(p, spline, duration, i, options.max_depth, &res);
+      try {
+        detail::certifyInterval<N>(p, spline, duration, i, options.max_depth, &res);
+      } catch (const std::exception& error) {
+        // The evaluation itself failed on this interval (non-finite values: an overflowing
+        // motion): no row is proven there, and the reason is recorded.
+        for (auto& r : res) {
+          if (r.status == Status::violated) continue;
+          r.status = Status::undecided;
+          r.note = std::string("cannot evaluate: ") + error.what();
+        }
+      }
     });
   });
   for (int i = 0; i < ni; ++i) {
@@ -58,41 +71,96 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
       e.witness_time = b.witness_time;
       e.witness_value = b.witness_value;
       e.depth = std::max(0, b.depth);
+      e.note = b.note;
       cert->entries.push_back(e);
     }
   }
 }
 
-void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert) {
+// The d-th time derivative of joint j's trajectory within [lo, hi] for all t (d = 0 position,
+// 1 velocity, 2 acceleration). `hull` encloses it (the derivative spline's control points:
+// the convex hull); when the hull is not inside, each span's exact polynomial is bounded
+// rigorously (span models, Bernstein coefficients with up to `max_depth` subdivisions, at most
+// kMaxCurveDepth), and a double sample outside the bounds is a witness of violation. Undecided
+// only when neither proof nor witness is found.
+constexpr int kMaxCurveDepth = 10;
+constexpr int kWitnessSamples = 64;
+
+void curveVerdict(const BSpline& spline, double duration, int j, int d, const Interval& hull_enc,
+                  int max_depth, CertificateEntry* e) {
+  e->enclosure = hull_enc;
+  e->margin = std::min(e->hi - hull_enc.upper(), hull_enc.lower() - e->lo);
+  if (hull_enc.lower() >= e->lo && hull_enc.upper() <= e->hi) {
+    e->status = Status::proven;
+    return;
+  }
+  bool proven = true, witness = false;
+  std::optional<Interval> enc;
+  double margin = std::numeric_limits<double>::infinity();
+  const int depth_cap = std::min(max_depth, kMaxCurveDepth);
+  for (int span = 0; span < spline.numSpans(); ++span) {
+    const SpanBasis<10, RemainderMode::rigorous> basis(spline, span, duration);
+    const auto tm = basis.combine(d, spline.controlPoints(), j);
+    Interval b = bernsteinBound(tm, 0);
+    int depth = 0;
+    while (!(b.lower() >= e->lo && b.upper() <= e->hi) && depth < depth_cap) {
+      b = bernsteinBound(tm, ++depth);
+    }
+    enc = enc ? hull(*enc, b) : b;
+    e->depth = std::max(e->depth, depth);
+    margin = std::min(margin, std::min(e->hi - b.upper(), b.lower() - e->lo));
+    if (b.lower() >= e->lo && b.upper() <= e->hi) continue;
+    proven = false;
+    const auto [ta, tb] = spline.spanTimeInterval(span, duration);
+    for (int k = 0; k <= kWitnessSamples && !witness; ++k) {
+      const double t = ta + (tb - ta) * k / kWitnessSamples;
+      const double v = spline.evaluateAtTime(std::min(t, duration), duration, d)[j];
+      if (v < e->lo || v > e->hi || !std::isfinite(v)) {
+        witness = true;
+        e->witness_time = t;
+        e->witness_value = v;
+      }
+    }
+  }
+  e->enclosure = *enc;
+  e->margin = margin;
+  e->status = proven ? Status::proven : (witness ? Status::violated : Status::undecided);
+}
+
+void certifyDuration(const Problem& p, double duration, Certificate* cert) {
+  CertificateEntry e;
+  e.constraint = "duration";
+  e.kind = "duration";
+  e.enclosure = Interval(duration);
+  e.lo = p.minDuration();
+  e.hi = p.maxDuration();
+  e.t1 = duration;
+  e.margin = std::min(e.hi - duration, duration - e.lo);
+  // Exact comparisons: the duration is a number, not a range.
+  e.status = duration >= e.lo && duration <= e.hi ? Status::proven : Status::violated;
+  if (e.status == Status::violated) e.witness_value = duration;
+  cert->entries.push_back(e);
+}
+
+void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_depth,
+                        Certificate* cert) {
   const Eigen::MatrixXd cp = p.controlPoints(x);
+  const BSpline spline = p.spline(x);
   const double duration = p.duration(x);
   const int n = p.numJoints(), m = p.numControlPoints(), k = p.splineOrder();
   const auto& model = p.model();
   const Eigen::VectorXd lo = model.lowerPositionLimits(), hi = model.upperPositionLimits();
-  const auto add = [&](const std::string& name, const std::string& kind, const Interval& enc, double l, double h) {
+  const auto add = [&](const std::string& name, const std::string& kind, int j, int d,
+                       const Interval& hull_enc, double l, double h) {
     CertificateEntry e;
     e.constraint = name;
     e.kind = kind;
-    e.enclosure = enc;
     e.lo = l;
     e.hi = h;
-    e.t0 = 0.0;
     e.t1 = duration;
-    e.margin = std::min(h - enc.upper(), enc.lower() - l);
-    // Control points outside the limits do not prove the trajectory leaves them (the convex
-    // hull is sufficient, not necessary): such a limit is undecided, not violated.
-    e.status = (enc.lower() >= l && enc.upper() <= h) ? Status::proven : Status::undecided;
+    curveVerdict(spline, duration, j, d, hull_enc, max_depth, &e);
     cert->entries.push_back(e);
   };
-  // The duration within its bounds (exact comparison).
-  add("duration", "duration", Interval(duration), p.minDuration(), p.maxDuration());
-  if (cert->entries.back().status != Status::proven) cert->entries.back().status = Status::violated;
-  if (p.positionLimited()) {
-    for (int j = 0; j < n; ++j) {
-      const Interval enc(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
-      add("position[" + model.joints()[static_cast<std::size_t>(j)].name + "]", "position_limit", enc, lo[j], hi[j]);
-    }
-  }
   const Eigen::VectorXd& u = p.knots();
   const Interval t(duration);
   const auto coef = [&](int i, int kk, int off) {  // (kk) / (u_{i+K} - u_{i+off}), enclosed
@@ -101,28 +169,41 @@ void certifyLimits(const Problem& p, const Eigen::VectorXd& x, Certificate* cert
   const Eigen::VectorXd& vmax = p.velocityLimits();
   const Eigen::VectorXd& amax = p.accelerationLimits();
   for (int j = 0; j < n; ++j) {
+    const std::string name = model.joints()[static_cast<std::size_t>(j)].name;
+    if (p.positionLimited()) {
+      const Interval enc(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
+      add("position[" + name + "]", "position_limit", j, 0, enc, lo[j], hi[j]);
+    }
+    // The derivative splines' control points (interval arithmetic): the convex hull.
     std::vector<Interval> q1;
     for (int i = 0; i + 1 < m; ++i) {
       const double gap = u[i + k] - u[i + 1];
-      q1.push_back(gap > 0.0 ? coef(i, k - 1, 1) * (Interval(cp(j, i + 1)) - Interval(cp(j, i))) / t : Interval(0.0));
+      q1.push_back(gap > 0.0 ? coef(i, k - 1, 1) * (Interval(cp(j, i + 1)) - Interval(cp(j, i))) / t
+                             : Interval(0.0));
     }
-    const std::string name = model.joints()[static_cast<std::size_t>(j)].name;
     if (std::isfinite(vmax[j])) {
       Interval enc = q1.front();
       for (const auto& v : q1) enc = hull(enc, v);
-      add("velocity[" + name + "]", "velocity_limit", enc, -vmax[j], vmax[j]);
+      add("velocity[" + name + "]", "velocity_limit", j, 1, enc, -vmax[j], vmax[j]);
     }
     if (std::isfinite(amax[j]) && k >= 3) {
       std::optional<Interval> enc;
       for (int i = 0; i + 2 < m; ++i) {
         const double gap = u[i + k] - u[i + 2];
         if (!(gap > 0.0)) continue;
-        const Interval a = coef(i, k - 2, 2) * (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) / t;
+        const Interval a = coef(i, k - 2, 2) *
+                           (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) / t;
         enc = enc ? hull(*enc, a) : a;
       }
-      if (enc) add("acceleration[" + name + "]", "acceleration_limit", *enc, -amax[j], amax[j]);
+      if (enc) add("acceleration[" + name + "]", "acceleration_limit", j, 2, *enc, -amax[j], amax[j]);
     }
   }
+}
+
+void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* cert) {
+  const double duration = p.duration(x);
+  const int n = p.numJoints();
+  const auto& model = p.model();
   // Instants: interval arithmetic on the exact spline values at t = alpha T.
   for (const auto& ir : p.instantRows()) {
     const BSpline spline = p.spline(x);
@@ -168,7 +249,9 @@ Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const Cert
   cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
   cert.max_depth = checkRange(options.max_depth, ranges::kCertifyDepth, "certify: max_depth");
   certifyRows(problem, x, options, &cert);
-  certifyLimits(problem, x, &cert);
+  certifyDuration(problem, problem.duration(x), &cert);
+  certifyJointLimits(problem, x, cert.max_depth, &cert);
+  certifyInstants(problem, x, &cert);
   for (const auto& e : cert.entries) {
     switch (e.status) {
       case Status::proven: ++cert.proven; break;

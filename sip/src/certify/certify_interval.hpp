@@ -2,6 +2,7 @@
 // rigorous Taylor models of order N on the interval's time box, bisected where undecided.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "sipline/bspline.hpp"
@@ -17,6 +18,7 @@ struct BoxResult {
   Status status;
   double witness_time = 0.0, witness_value = 0.0;
   int depth = 0;
+  std::string note;  // why the interval could not be evaluated (empty: it could)
 };
 
 // Certifies every row on evaluation interval `interval` (see certify.hpp for the rules); fills

@@ -69,7 +69,7 @@ SolutionFile readSolution(const std::string& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax, and numbers out of double range (1e999)
     throw std::invalid_argument(path + ": malformed JSON: " + e.what());
   }
   const auto need = [&](const json& obj, const char* key, const std::string& where) -> const json& {
@@ -91,11 +91,22 @@ SolutionFile readSolution(const std::string& path) {
       if (!cp[r].is_array() || cp[r].size() != cp[0].size()) throw std::invalid_argument(path + ": 'control_points' rows differ in length");
       for (std::size_t c = 0; c < cp[r].size(); ++c) {
         if (!cp[r][c].is_number()) throw std::invalid_argument(path + ": 'control_points' has a non-number");
+        const double v = cp[r][c].get<double>();
+        if (!std::isfinite(v)) {
+          throw std::invalid_argument(path + ": 'control_points'[" + std::to_string(r) + "][" +
+                                      std::to_string(c) + "] is not a finite number");
+        }
         s.control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = cp[r][c].get<double>();
       }
     }
     s.duration = need(j, "duration", "").get<double>();
-    if (!(s.duration > 0.0) || !std::isfinite(s.duration)) throw std::invalid_argument(path + ": 'duration' must be positive");
+    // The range of a problem file's durations (problem-format.md): a motion of 1e-300 s has
+    // derivatives beyond double range.
+    if (!(s.duration >= 1e-6 && s.duration <= 1e6)) {
+      std::ostringstream msg;
+      msg << path << ": field 'duration' " << s.duration << " s outside [1e-06, 1e+06]";
+      throw std::invalid_argument(msg.str());
+    }
     s.status = j.value("status", "");
     s.objective = j.value("objective", 0.0);
     if (j.contains("options")) {
@@ -123,7 +134,10 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
               {"t", {e.t0, e.t1}}, {"enclosure", {number(e.enclosure.lower()), number(e.enclosure.upper())}},
               {"bounds", {number(e.lo), number(e.hi)}}, {"margin", number(e.margin)},
               {"status", toString(e.status)}, {"depth", e.depth}};
-    if (e.status == Status::violated && e.interval >= 0) x["witness"] = {{"t", e.witness_time}, {"value", e.witness_value}};
+    if (e.status == Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
+      x["witness"] = {{"t", e.witness_time}, {"value", number(e.witness_value)}};
+    }
+    if (!e.note.empty()) x["note"] = e.note;
     entries.push_back(x);
   }
   j["entries"] = entries;

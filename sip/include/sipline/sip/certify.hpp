@@ -8,9 +8,10 @@
 //   undecided otherwise, after bisecting the time box up to `max_depth` times (each half gets
 //             its own exact span polynomials).
 // The margin of a proven row is min(hi - upper, lower - lo) over its boxes (row units).
-// Joint position limits: every control point within the URDF limits (convex hull, exact
-// comparisons). Velocity / acceleration limits: the derivative splines' control points, in
-// interval arithmetic, within vmax T / amax T^2. Instant rows: the value at t = alpha T in
+// Joint position / velocity / acceleration limits: proven by the convex hull of the (derivative)
+// spline's control points (interval arithmetic), else on the curve itself: each span's exact
+// polynomial bounded rigorously with Bernstein subdivision; a double sample outside the limit is
+// a witness (violated); undecided only with neither. A witness always wins over undecided. Instant rows: the value at t = alpha T in
 // interval arithmetic within the tolerance.
 #pragma once
 
@@ -39,6 +40,7 @@ struct CertificateEntry {
   Status status = Status::undecided;
   double witness_time = 0.0, witness_value = 0.0;  // violated: a sample outside the bounds
   int depth = 0;           // bisection depth used
+  std::string note;        // undecided because the motion cannot be evaluated there: why
 };
 
 struct Certificate {
