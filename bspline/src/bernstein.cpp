@@ -19,11 +19,12 @@ std::int64_t binomial(int n, int k) {
 
 void checkEntry(const char* fn, int order, int j, int k) {
   if (order < 0 || order > kMaxBernsteinOrder) {
-    detail::throwInvalidArgument(fn, "order", "0 <= order <= 40", std::to_string(order));
+    bspline::detail::throwInvalidArgument(fn, "order", "0 <= order <= 40", std::to_string(order));
   }
   if (j < 0 || j > order || k < 0 || k > order) {
-    detail::throwInvalidArgument(fn, "j / k", "0 <= j, k <= order = " + std::to_string(order),
-                                 std::to_string(j) + " / " + std::to_string(k));
+    bspline::detail::throwInvalidArgument(fn, "j / k",
+                                          "0 <= j, k <= order = " + std::to_string(order),
+                                          std::to_string(j) + " / " + std::to_string(k));
   }
 }
 
@@ -53,7 +54,7 @@ Eigen::MatrixXd bernsteinMatrix(int order) {
   return b;
 }
 
-namespace detail {
+namespace bspline::detail {
 
 void fillBernsteinMatrix(int order, double* transposed, double* column_max) {
   const Eigen::MatrixXd b = bernsteinMatrix(order);
@@ -66,6 +67,6 @@ void fillBernsteinMatrix(int order, double* transposed, double* column_max) {
   }
 }
 
-}  // namespace detail
+}  // namespace bspline::detail
 
 }  // namespace sipline

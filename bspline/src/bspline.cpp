@@ -11,13 +11,13 @@
 
 namespace sipline {
 
-namespace detail {
+namespace bspline::detail {
 void checkDuration(const char* function, double duration) {
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throwInvalidArgument(function, "duration", "T > 0 and finite", numberText(duration));
   }
 }
-}  // namespace detail
+}  // namespace bspline::detail
 
 namespace {
 
@@ -25,9 +25,10 @@ void checkControlPoints(const char* function, const Eigen::MatrixXd& p) {
   for (Eigen::Index j = 0; j < p.rows(); ++j) {
     for (Eigen::Index i = 0; i < p.cols(); ++i) {
       if (!std::isfinite(p(j, i))) {
-        detail::throwInvalidArgument(function, "control_points", "finite values",
-                                     detail::numberText(p(j, i)) + " at (joint " +
-                                         std::to_string(j) + ", point " + std::to_string(i) + ")");
+        bspline::detail::throwInvalidArgument(function, "control_points", "finite values",
+                                              bspline::detail::numberText(p(j, i)) + " at (joint " +
+                                                  std::to_string(j) + ", point " +
+                                                  std::to_string(i) + ")");
       }
     }
   }
@@ -37,11 +38,12 @@ void checkControlPoints(const char* function, const Eigen::MatrixXd& p) {
 
 Eigen::VectorXd BSpline::uniformKnots(int order, int num_control_points) {
   const char* fn = "sipline::BSpline::uniformKnots";
-  if (order < 1) detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order));
+  if (order < 1)
+    bspline::detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order));
   if (num_control_points < order) {
-    detail::throwInvalidArgument(fn, "num_control_points",
-                                 "at least order = " + std::to_string(order),
-                                 std::to_string(num_control_points));
+    bspline::detail::throwInvalidArgument(fn, "num_control_points",
+                                          "at least order = " + std::to_string(order),
+                                          std::to_string(num_control_points));
   }
   const int m = num_control_points, k = order;
   Eigen::VectorXd u(m + k);
@@ -59,9 +61,10 @@ Eigen::VectorXd BSpline::uniformKnots(int order, int num_control_points) {
 BSpline::BSpline(int order, Eigen::MatrixXd control_points)
     : order_(order), control_points_(std::move(control_points)) {
   const char* fn = "sipline::BSpline";
-  if (order_ < 1) detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order_));
+  if (order_ < 1)
+    bspline::detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order_));
   if (control_points_.cols() < order_) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "control_points",
         "at least order = " + std::to_string(order_) + " control points (columns)",
         std::to_string(control_points_.cols()));
@@ -77,52 +80,53 @@ BSpline::BSpline(int order, Eigen::VectorXd knots, Eigen::MatrixXd control_point
 
 void BSpline::validate(const char* fn) {
   const int k = order_;
-  if (k < 1) detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(k));
+  if (k < 1) bspline::detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(k));
   const auto m = static_cast<int>(control_points_.cols());
   if (m < k) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "control_points", "at least order = " + std::to_string(k) + " control points (columns)",
         std::to_string(m));
   }
   if (control_points_.rows() < 1) {
-    detail::throwInvalidArgument(fn, "control_points", "at least one joint (row)", "0 rows");
+    bspline::detail::throwInvalidArgument(fn, "control_points", "at least one joint (row)",
+                                          "0 rows");
   }
   checkControlPoints(fn, control_points_);
   if (knots_.size() != m + k) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "knots", "m + K = " + std::to_string(m + k) + " knots (m control points, order K)",
         std::to_string(knots_.size()));
   }
   for (int i = 0; i < m + k; ++i) {
     if (!std::isfinite(knots_[i])) {
-      detail::throwInvalidArgument(
+      bspline::detail::throwInvalidArgument(
           fn, "knots", "finite values",
-          detail::numberText(knots_[i]) + " at index " + std::to_string(i));
+          bspline::detail::numberText(knots_[i]) + " at index " + std::to_string(i));
     }
     if (i > 0 && knots_[i] < knots_[i - 1]) {
-      detail::throwInvalidArgument(fn, "knots", "a non-decreasing vector",
-                                   "knots[" + std::to_string(i - 1) +
-                                       "] = " + detail::numberText(knots_[i - 1]) + " > knots[" +
-                                       std::to_string(i) + "] = " + detail::numberText(knots_[i]));
+      bspline::detail::throwInvalidArgument(
+          fn, "knots", "a non-decreasing vector",
+          "knots[" + std::to_string(i - 1) + "] = " + bspline::detail::numberText(knots_[i - 1]) +
+              " > knots[" + std::to_string(i) + "] = " + bspline::detail::numberText(knots_[i]));
     }
   }
   for (int i = 0; i < k; ++i) {
     if (knots_[i] != 0.0 || knots_[m + i] != 1.0) {
       const int bad = knots_[i] != 0.0 ? i : m + i;
-      detail::throwInvalidArgument(
+      bspline::detail::throwInvalidArgument(
           fn, "knots",
           "a clamped vector on [0, 1] (first K = " + std::to_string(k) +
               " knots 0, last K knots 1)",
-          "knots[" + std::to_string(bad) + "] = " + detail::numberText(knots_[bad]));
+          "knots[" + std::to_string(bad) + "] = " + bspline::detail::numberText(knots_[bad]));
     }
   }
   // The ends have multiplicity exactly K (so S(0) = p_0, S(1) = p_{m-1}); interior knots may
   // repeat.
   if (!(knots_[k] > 0.0) || !(knots_[m - 1] < 1.0)) {
     const int bad = !(knots_[k] > 0.0) ? k : m - 1;
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "knots", "end knots of multiplicity exactly K = " + std::to_string(k),
-        "knots[" + std::to_string(bad) + "] = " + detail::numberText(knots_[bad]));
+        "knots[" + std::to_string(bad) + "] = " + bspline::detail::numberText(knots_[bad]));
   }
   spans_.clear();
   for (int mu = k - 1; mu <= m - 1; ++mu) {
@@ -135,7 +139,7 @@ void BSpline::setControlPoints(const Eigen::MatrixXd& control_points) {
   const char* fn = "sipline::BSpline::setControlPoints";
   if (control_points.rows() != control_points_.rows() ||
       control_points.cols() != control_points_.cols()) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "control_points",
         std::to_string(control_points_.rows()) + " x " + std::to_string(control_points_.cols()),
         std::to_string(control_points.rows()) + " x " + std::to_string(control_points.cols()));
@@ -146,8 +150,9 @@ void BSpline::setControlPoints(const Eigen::MatrixXd& control_points) {
 
 int BSpline::spanKnotIndex(int span) const {
   if (span < 0 || span >= numSpans()) {
-    detail::throwInvalidArgument("sipline::BSpline::spanKnotIndex", "span",
-                                 "0 <= span < " + std::to_string(numSpans()), std::to_string(span));
+    bspline::detail::throwInvalidArgument("sipline::BSpline::spanKnotIndex", "span",
+                                          "0 <= span < " + std::to_string(numSpans()),
+                                          std::to_string(span));
   }
   return spans_[static_cast<std::size_t>(span)];
 }
@@ -158,15 +163,15 @@ std::pair<double, double> BSpline::spanParameterInterval(int span) const {
 }
 
 std::pair<double, double> BSpline::spanTimeInterval(int span, double duration) const {
-  detail::checkDuration("sipline::BSpline::spanTimeInterval", duration);
+  bspline::detail::checkDuration("sipline::BSpline::spanTimeInterval", duration);
   const auto [a, b] = spanParameterInterval(span);
   return {a * duration, b * duration};
 }
 
 int BSpline::findSpan(double u) const {
   if (!(u >= 0.0 && u <= 1.0)) {
-    detail::throwInvalidArgument("sipline::BSpline::findSpan", "u", "a value in [0, 1]",
-                                 detail::numberText(u));
+    bspline::detail::throwInvalidArgument("sipline::BSpline::findSpan", "u", "a value in [0, 1]",
+                                          bspline::detail::numberText(u));
   }
   // The last span whose left knot is <= u.
   const auto it = std::upper_bound(spans_.begin(), spans_.end(), u,
@@ -199,10 +204,12 @@ Eigen::VectorXd BSpline::basisFunctions(double u, int* first) const {
 Eigen::VectorXd BSpline::evaluate(double u, int derivative_order) const {
   const char* fn = "sipline::BSpline::evaluate";
   if (derivative_order < 0) {
-    detail::throwInvalidArgument(fn, "derivative_order", ">= 0", std::to_string(derivative_order));
+    bspline::detail::throwInvalidArgument(fn, "derivative_order", ">= 0",
+                                          std::to_string(derivative_order));
   }
   if (!(u >= 0.0 && u <= 1.0)) {
-    detail::throwInvalidArgument(fn, "u", "a value in [0, 1]", detail::numberText(u));
+    bspline::detail::throwInvalidArgument(fn, "u", "a value in [0, 1]",
+                                          bspline::detail::numberText(u));
   }
   const int k = order_;
   const int d = derivative_order;
@@ -235,12 +242,13 @@ Eigen::VectorXd BSpline::evaluate(double u, int derivative_order) const {
 
 Eigen::VectorXd BSpline::evaluateAtTime(double t, double duration, int derivative_order) const {
   const char* fn = "sipline::BSpline::evaluateAtTime";
-  detail::checkDuration(fn, duration);
+  bspline::detail::checkDuration(fn, duration);
   // t up to 4 ulps past T (as t = T i / n may round) is read as T.
   const double slack = 4.0 * std::numeric_limits<double>::epsilon() * duration;
   if (!(t >= 0.0 && t <= duration + slack)) {
-    detail::throwInvalidArgument(fn, "t", "a time in [0, T = " + detail::numberText(duration) + "]",
-                                 detail::numberText(t));
+    bspline::detail::throwInvalidArgument(
+        fn, "t", "a time in [0, T = " + bspline::detail::numberText(duration) + "]",
+        bspline::detail::numberText(t));
   }
   const double u = std::min(1.0, t / duration);
   return evaluate(u, derivative_order) / std::pow(duration, derivative_order);
@@ -248,8 +256,9 @@ Eigen::VectorXd BSpline::evaluateAtTime(double t, double duration, int derivativ
 
 BSpline BSpline::derivative() const {
   if (order_ < 2) {
-    detail::throwInvalidArgument("sipline::BSpline::derivative", "order",
-                                 "K >= 2 (the derivative has order K - 1)", std::to_string(order_));
+    bspline::detail::throwInvalidArgument("sipline::BSpline::derivative", "order",
+                                          "K >= 2 (the derivative has order K - 1)",
+                                          std::to_string(order_));
   }
   const int k = order_, m = numControlPoints();
   Eigen::MatrixXd r(numJoints(), m - 1);

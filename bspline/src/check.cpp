@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-namespace sipline::detail {
+namespace sipline::bspline::detail {
 
 void throwInvalidArgument(const std::string& function, const std::string& argument,
                           const std::string& expected, const std::string& got) {
@@ -18,4 +18,4 @@ std::string numberText(double v) {
   return os.str();
 }
 
-}  // namespace sipline::detail
+}  // namespace sipline::bspline::detail

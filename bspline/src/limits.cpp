@@ -14,16 +14,16 @@ namespace {
 void checkLimitPair(const char* fn, const char* name, const Eigen::VectorXd& lo,
                     const Eigen::VectorXd& hi, int n) {
   if (lo.size() != n || hi.size() != n) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, name, std::to_string(n) + " values (one per joint)",
         std::to_string(lo.size()) + " lower and " + std::to_string(hi.size()) + " upper values");
   }
   for (int j = 0; j < n; ++j) {
     if (std::isnan(lo[j]) || std::isnan(hi[j]) || !(lo[j] <= hi[j])) {
-      detail::throwInvalidArgument(fn, name, "lower <= upper, no NaN",
-                                   std::string("[").append(detail::numberText(lo[j])) + ", " +
-                                       detail::numberText(hi[j]) + "] at joint " +
-                                       std::to_string(j));
+      bspline::detail::throwInvalidArgument(
+          fn, name, "lower <= upper, no NaN",
+          std::string("[").append(bspline::detail::numberText(lo[j])) + ", " +
+              bspline::detail::numberText(hi[j]) + "] at joint " + std::to_string(j));
     }
   }
 }
@@ -40,14 +40,15 @@ TrajectoryLimits TrajectoryLimits::symmetric(const Eigen::VectorXd& position_low
 
 Eigen::MatrixXd derivativeOperator(int order, const Eigen::VectorXd& knots, int derivative_order) {
   const char* fn = "sipline::derivativeOperator";
-  if (order < 1) detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order));
+  if (order < 1)
+    bspline::detail::throwInvalidArgument(fn, "order", "K >= 1", std::to_string(order));
   const auto m = static_cast<int>(knots.size()) - order;
   // Validates the knots as BSpline does.
   const BSpline structure(order, knots, Eigen::MatrixXd::Zero(1, std::max(m, 0)));
   if (derivative_order < 0 || derivative_order > order - 1) {
-    detail::throwInvalidArgument(fn, "derivative_order",
-                                 "0 <= d <= order - 1 = " + std::to_string(order - 1),
-                                 std::to_string(derivative_order));
+    bspline::detail::throwInvalidArgument(fn, "derivative_order",
+                                          "0 <= d <= order - 1 = " + std::to_string(order - 1),
+                                          std::to_string(derivative_order));
   }
   Eigen::MatrixXd d = Eigen::MatrixXd::Identity(m, m);
   for (int l = 1; l <= derivative_order; ++l) {
@@ -79,12 +80,12 @@ LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
   const char* fn = "sipline::LimitConstraints";
   const int n = param_.numJoints(), m = param_.numControlPoints();
   if (order != param_.order()) {
-    detail::throwInvalidArgument(fn, "order",
-                                 "the parameterisation's order " + std::to_string(param_.order()),
-                                 std::to_string(order));
+    bspline::detail::throwInvalidArgument(
+        fn, "order", "the parameterisation's order " + std::to_string(param_.order()),
+        std::to_string(order));
   }
   if (knots.size() != m + order) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "knots", std::to_string(m + order) + " knots (m + K of the parameterisation)",
         std::to_string(knots.size()));
   }
@@ -99,10 +100,11 @@ LimitConstraints::LimitConstraints(int order, const Eigen::VectorXd& knots,
     for (int j = 0; j < n; ++j) {
       const double s = start[j * m];
       if (!(q_lo_[j] <= s && s <= q_hi_[j])) {
-        detail::throwInvalidArgument(
+        bspline::detail::throwInvalidArgument(
             fn, "limits.position", "the fixed start posture inside the position limits",
-            "start " + detail::numberText(s) + " at joint " + std::to_string(j) + " outside [" +
-                detail::numberText(q_lo_[j]) + ", " + detail::numberText(q_hi_[j]) + "]");
+            "start " + bspline::detail::numberText(s) + " at joint " + std::to_string(j) +
+                " outside [" + bspline::detail::numberText(q_lo_[j]) + ", " +
+                bspline::detail::numberText(q_hi_[j]) + "]");
       }
     }
   }
@@ -145,9 +147,10 @@ void LimitConstraints::bounds(double duration_lower, double duration_upper, Eige
   const char* fn = "sipline::LimitConstraints::bounds";
   if (!(duration_lower > 0.0) || !(duration_lower <= duration_upper) ||
       std::isnan(duration_upper)) {
-    detail::throwInvalidArgument(
-        fn, "duration_lower / duration_upper", "0 < duration_lower <= duration_upper",
-        detail::numberText(duration_lower) + " / " + detail::numberText(duration_upper));
+    bspline::detail::throwInvalidArgument(fn, "duration_lower / duration_upper",
+                                          "0 < duration_lower <= duration_upper",
+                                          bspline::detail::numberText(duration_lower) + " / " +
+                                              bspline::detail::numberText(duration_upper));
   }
   const int nx = param_.size();
   lower->setConstant(nx, -std::numeric_limits<double>::infinity());
@@ -168,11 +171,11 @@ Eigen::VectorXd LimitConstraints::evaluate(const Eigen::VectorXd& x,
                                            Eigen::MatrixXd* jacobian) const {
   const char* fn = "sipline::LimitConstraints::evaluate";
   if (x.size() != param_.size()) {
-    detail::throwInvalidArgument(fn, "x", std::to_string(param_.size()) + " entries",
-                                 std::to_string(x.size()));
+    bspline::detail::throwInvalidArgument(fn, "x", std::to_string(param_.size()) + " entries",
+                                          std::to_string(x.size()));
   }
   const double t = x[param_.durationIndex()];
-  detail::checkDuration(fn, t);
+  bspline::detail::checkDuration(fn, t);
   Eigen::VectorXd g(size());
   if (jacobian != nullptr) jacobian->setZero(size(), x.size());
   for (int r = 0; r < size(); ++r) {

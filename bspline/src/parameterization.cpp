@@ -23,7 +23,7 @@ RestParameterization::RestParameterization(int num_joints, int num_control_point
       rest_(rest_derivatives),
       free_per_joint_(0),
       start_(std::move(start_posture)) {
-  using detail::throwInvalidArgument;
+  using bspline::detail::throwInvalidArgument;
   if (num_joints < 1)
     throwInvalidArgument(kClass, "num_joints", ">= 1", std::to_string(num_joints));
   if (order < 1) throwInvalidArgument(kClass, "order", "K >= 1", std::to_string(order));
@@ -45,8 +45,9 @@ RestParameterization::RestParameterization(int num_joints, int num_control_point
     }
     for (Eigen::Index j = 0; j < start_->size(); ++j) {
       if (!std::isfinite((*start_)[j])) {
-        throwInvalidArgument(kClass, "start_posture", "finite values",
-                             detail::numberText((*start_)[j]) + " at joint " + std::to_string(j));
+        throwInvalidArgument(
+            kClass, "start_posture", "finite values",
+            bspline::detail::numberText((*start_)[j]) + " at joint " + std::to_string(j));
       }
     }
   }
@@ -67,10 +68,11 @@ RestParameterization::RestParameterization(int num_joints, int num_control_point
 
 int RestParameterization::decisionIndex(int joint, int point) const {
   if (joint < 0 || joint >= num_joints_ || point < 0 || point >= num_points_) {
-    detail::throwInvalidArgument("sipline::RestParameterization::decisionIndex", "joint / point",
-                                 "joint in [0, " + std::to_string(num_joints_) +
-                                     "), point in [0, " + std::to_string(num_points_) + ")",
-                                 std::to_string(joint) + " / " + std::to_string(point));
+    bspline::detail::throwInvalidArgument(
+        "sipline::RestParameterization::decisionIndex", "joint / point",
+        "joint in [0, " + std::to_string(num_joints_) + "), point in [0, " +
+            std::to_string(num_points_) + ")",
+        std::to_string(joint) + " / " + std::to_string(point));
   }
   const int base = joint * free_per_joint_;
   const int d = rest_, m = num_points_;
@@ -83,13 +85,14 @@ int RestParameterization::decisionIndex(int joint, int point) const {
 Eigen::MatrixXd RestParameterization::controlPoints(const Eigen::VectorXd& x) const {
   const char* fn = "sipline::RestParameterization::controlPoints";
   if (x.size() != size()) {
-    detail::throwInvalidArgument(fn, "x", std::to_string(size()) + " entries",
-                                 std::to_string(x.size()));
+    bspline::detail::throwInvalidArgument(fn, "x", std::to_string(size()) + " entries",
+                                          std::to_string(x.size()));
   }
   for (Eigen::Index k = 0; k < x.size(); ++k) {
     if (!std::isfinite(x[k])) {
-      detail::throwInvalidArgument(fn, "x", "finite values",
-                                   detail::numberText(x[k]) + " at index " + std::to_string(k));
+      bspline::detail::throwInvalidArgument(
+          fn, "x", "finite values",
+          bspline::detail::numberText(x[k]) + " at index " + std::to_string(k));
     }
   }
   Eigen::MatrixXd p(num_joints_, num_points_);
@@ -104,8 +107,9 @@ Eigen::MatrixXd RestParameterization::controlPoints(const Eigen::VectorXd& x) co
 
 double RestParameterization::duration(const Eigen::VectorXd& x) const {
   if (x.size() != size()) {
-    detail::throwInvalidArgument("sipline::RestParameterization::duration", "x",
-                                 std::to_string(size()) + " entries", std::to_string(x.size()));
+    bspline::detail::throwInvalidArgument("sipline::RestParameterization::duration", "x",
+                                          std::to_string(size()) + " entries",
+                                          std::to_string(x.size()));
   }
   return x[durationIndex()];
 }
@@ -114,15 +118,17 @@ Eigen::VectorXd RestParameterization::decisionVector(const Eigen::MatrixXd& cont
                                                      double duration) const {
   const char* fn = "sipline::RestParameterization::decisionVector";
   if (control_points.rows() != num_joints_ || control_points.cols() != num_points_) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         fn, "control_points", std::to_string(num_joints_) + " x " + std::to_string(num_points_),
         std::to_string(control_points.rows()) + " x " + std::to_string(control_points.cols()));
   }
   if (!control_points.allFinite()) {
-    detail::throwInvalidArgument(fn, "control_points", "finite values", "a NaN or infinity");
+    bspline::detail::throwInvalidArgument(fn, "control_points", "finite values",
+                                          "a NaN or infinity");
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
-    detail::throwInvalidArgument(fn, "duration", "T > 0 and finite", detail::numberText(duration));
+    bspline::detail::throwInvalidArgument(fn, "duration", "T > 0 and finite",
+                                          bspline::detail::numberText(duration));
   }
   Eigen::VectorXd x = Eigen::VectorXd::Constant(size(), std::nan(""));
   for (int j = 0; j < num_joints_; ++j) {
@@ -133,13 +139,13 @@ Eigen::VectorXd RestParameterization::decisionVector(const Eigen::MatrixXd& cont
       if (k >= 0 && std::isnan(x[k])) {
         x[k] = v;
       } else if (v != expected) {
-        detail::throwInvalidArgument(
+        bspline::detail::throwInvalidArgument(
             fn, "control_points",
             "the rest conditions (p_0 = ... = p_d, p_{m-1-d} = ... = p_{m-1}" +
                 std::string(start_ ? ", p_0 = start posture" : "") +
                 ") with d = " + std::to_string(rest_),
-            "P(" + std::to_string(j) + ", " + std::to_string(i) + ") = " + detail::numberText(v) +
-                " != " + detail::numberText(expected));
+            "P(" + std::to_string(j) + ", " + std::to_string(i) + ") = " +
+                bspline::detail::numberText(v) + " != " + bspline::detail::numberText(expected));
       }
     }
   }

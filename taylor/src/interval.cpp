@@ -11,7 +11,7 @@
 
 namespace sipline {
 
-namespace detail {
+namespace taylor::detail {
 
 void throwDomain(const std::string& what) { throw std::domain_error("sipline::" + what); }
 
@@ -54,17 +54,19 @@ constexpr double kPiLo = 3.141592653589793115997963468544185161590576171875;
 constexpr double kPiHi = 3.141592653589793560087173318606801331043243408203125;
 
 }  // namespace
-}  // namespace detail
+}  // namespace taylor::detail
 
-using detail::kPiHi;
-using detail::kPiLo;
+using taylor::detail::kPiHi;
+using taylor::detail::kPiLo;
 
-Interval Interval::whole() noexcept { return {-detail::kInf, detail::kInf, Unchecked{}}; }
+Interval Interval::whole() noexcept {
+  return {-taylor::detail::kInf, taylor::detail::kInf, Unchecked{}};
+}
 
 double Interval::midSlow() const noexcept {
   const double lo = lower(), hi = upper();
-  if (lo == -detail::kInf && hi == detail::kInf) return 0.0;
-  if (lo == -detail::kInf) return hi > 0.0 ? 0.0 : hi;
+  if (lo == -taylor::detail::kInf && hi == taylor::detail::kInf) return 0.0;
+  if (lo == -taylor::detail::kInf) return hi > 0.0 ? 0.0 : hi;
   return lo < 0.0 ? 0.0 : lo;  // hi == +inf
 }
 
@@ -76,14 +78,15 @@ Interval intersect(const Interval& a, const Interval& b) {
   const double lo = std::fmax(a.lower(), b.lower());
   const double hi = std::fmin(a.upper(), b.upper());
   if (!(lo <= hi)) {
-    detail::throwDomain("intersect: " + toString(a) + " and " + toString(b) + " are disjoint");
+    taylor::detail::throwDomain("intersect: " + toString(a) + " and " + toString(b) +
+                                " are disjoint");
   }
   return {lo, hi};
 }
 
 Interval operator/(const Interval& x, const Interval& y) {
   if (containsZero(y)) {
-    detail::throwDomain("Interval: division by " + toString(y) + ", which contains 0");
+    taylor::detail::throwDomain("Interval: division by " + toString(y) + ", which contains 0");
   }
   return Interval::fromBoost(x.boost() / y.boost(), "division");
 }
@@ -100,8 +103,8 @@ Interval pow(const Interval& x, int n) {
   if (n == 0) return Interval(1.0);
   if (n < 0) {
     if (containsZero(x)) {
-      detail::throwDomain("Interval: pow(" + toString(x) + ", " + std::to_string(n) +
-                          ") of an interval containing 0");
+      taylor::detail::throwDomain("Interval: pow(" + toString(x) + ", " + std::to_string(n) +
+                                  ") of an interval containing 0");
     }
     return inv(pow(x, -n));
   }
@@ -112,23 +115,24 @@ Interval inv(const Interval& x) { return Interval(1.0) / x; }
 
 Interval sqrt(const Interval& x) {
   if (x.lower() < 0.0) {
-    detail::throwDomain("Interval: sqrt of " + toString(x) + ", which has a negative part");
+    taylor::detail::throwDomain("Interval: sqrt of " + toString(x) + ", which has a negative part");
   }
-  const double lo = x.lower() == 0.0 ? 0.0 : std::fmax(0.0, detail::nextDown(std::sqrt(x.lower())));
-  return {lo, detail::nextUp(std::sqrt(x.upper()))};
+  const double lo =
+      x.lower() == 0.0 ? 0.0 : std::fmax(0.0, rounding::nextDown(std::sqrt(x.lower())));
+  return {lo, rounding::nextUp(std::sqrt(x.upper()))};
 }
 
 Interval exp(const Interval& x) {
-  return detail::increasing(
-      x, [](double v) { return std::exp(v); }, 0.0, detail::kInf);
+  return taylor::detail::increasing(
+      x, [](double v) { return std::exp(v); }, 0.0, taylor::detail::kInf);
 }
 
 Interval log(const Interval& x) {
   if (!(x.lower() > 0.0)) {
-    detail::throwDomain("Interval: log of " + toString(x) + ", which is not positive");
+    taylor::detail::throwDomain("Interval: log of " + toString(x) + ", which is not positive");
   }
-  return detail::increasing(
-      x, [](double v) { return std::log(v); }, -detail::kInf, detail::kInf);
+  return taylor::detail::increasing(
+      x, [](double v) { return std::log(v); }, -taylor::detail::kInf, taylor::detail::kInf);
 }
 
 Interval pi() { return {kPiLo, kPiHi}; }
@@ -146,20 +150,21 @@ Interval trig(const Interval& x, bool is_sin) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) return unit;
   if (lo == hi) {
     const double v = f(lo);
-    return {std::fmax(-1.0, detail::libmDown(v)), std::fmin(1.0, detail::libmUp(v))};
+    return {std::fmax(-1.0, taylor::detail::libmDown(v)),
+            std::fmin(1.0, taylor::detail::libmUp(v))};
   }
   // A full period, or magnitudes where the candidate search below would lose its precision.
   if (hi - lo >= 6.28 || std::fmax(std::fabs(lo), std::fabs(hi)) > 0x1p40) return unit;
-  double fmin = std::fmin(detail::libmDown(f(lo)), detail::libmDown(f(hi)));
-  double fmax = std::fmax(detail::libmUp(f(lo)), detail::libmUp(f(hi)));
+  double fmin = std::fmin(taylor::detail::libmDown(f(lo)), taylor::detail::libmDown(f(hi)));
+  double fmax = std::fmax(taylor::detail::libmUp(f(lo)), taylor::detail::libmUp(f(hi)));
   const double offset = is_sin ? 0.5 : 0.0;
   const auto m0 = static_cast<long long>(std::floor(lo / kPiLo - offset)) - 1;
   const auto m1 = static_cast<long long>(std::floor(hi / kPiLo - offset)) + 1;
   for (long long m = m0; m <= m1; ++m) {
     // Enclosure [e_lo, e_hi] of (m + offset) * pi (m + offset is exact below 2^51).
     const double k = static_cast<double>(m) + offset;
-    const double e_lo = k >= 0.0 ? detail::nextDown(k * kPiLo) : detail::nextDown(k * kPiHi);
-    const double e_hi = k >= 0.0 ? detail::nextUp(k * kPiHi) : detail::nextUp(k * kPiLo);
+    const double e_lo = k >= 0.0 ? rounding::nextDown(k * kPiLo) : rounding::nextDown(k * kPiHi);
+    const double e_hi = k >= 0.0 ? rounding::nextUp(k * kPiHi) : rounding::nextUp(k * kPiLo);
     if (e_hi >= lo && e_lo <= hi) {
       if (m % 2 == 0) {
         fmax = 1.0;
@@ -180,60 +185,60 @@ Interval tan(const Interval& x) {
   const double lo = x.lower(), hi = x.upper();
   if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo >= 3.14 ||
       std::fmax(std::fabs(lo), std::fabs(hi)) > 0x1p40) {
-    detail::throwDomain("Interval: tan of " + toString(x) + ", which may contain a pole");
+    taylor::detail::throwDomain("Interval: tan of " + toString(x) + ", which may contain a pole");
   }
   const auto m0 = static_cast<long long>(std::floor(lo / kPiLo)) - 2;
   const auto m1 = static_cast<long long>(std::floor(hi / kPiLo)) + 2;
   for (long long m = m0; m <= m1; ++m) {
     const Interval pole = Interval(static_cast<double>(m) + 0.5) * pi();
     if (pole.upper() >= lo && pole.lower() <= hi) {
-      detail::throwDomain("Interval: tan of " + toString(x) + ", which may contain a pole");
+      taylor::detail::throwDomain("Interval: tan of " + toString(x) + ", which may contain a pole");
     }
   }
-  return detail::increasing(
-      x, [](double v) { return std::tan(v); }, -detail::kInf, detail::kInf);
+  return taylor::detail::increasing(
+      x, [](double v) { return std::tan(v); }, -taylor::detail::kInf, taylor::detail::kInf);
 }
 
 Interval atan(const Interval& x) {
-  const double half_pi = detail::nextUp(0.5 * kPiHi);
-  return detail::increasing(
+  const double half_pi = rounding::nextUp(0.5 * kPiHi);
+  return taylor::detail::increasing(
       x, [](double v) { return std::atan(v); }, -half_pi, half_pi);
 }
 
 Interval asin(const Interval& x) {
   if (x.lower() < -1.0 || x.upper() > 1.0) {
-    detail::throwDomain("Interval: asin of " + toString(x) + ", which leaves [-1, 1]");
+    taylor::detail::throwDomain("Interval: asin of " + toString(x) + ", which leaves [-1, 1]");
   }
-  const double half_pi = detail::nextUp(0.5 * kPiHi);
-  return detail::increasing(
+  const double half_pi = rounding::nextUp(0.5 * kPiHi);
+  return taylor::detail::increasing(
       x, [](double v) { return std::asin(v); }, -half_pi, half_pi);
 }
 
 Interval acos(const Interval& x) {
   if (x.lower() < -1.0 || x.upper() > 1.0) {
-    detail::throwDomain("Interval: acos of " + toString(x) + ", which leaves [-1, 1]");
+    taylor::detail::throwDomain("Interval: acos of " + toString(x) + ", which leaves [-1, 1]");
   }
   // Decreasing.
-  const double lo = std::fmax(0.0, detail::libmDown(std::acos(x.upper())));
-  const double hi = std::fmin(kPiHi, detail::libmUp(std::acos(x.lower())));
+  const double lo = std::fmax(0.0, taylor::detail::libmDown(std::acos(x.upper())));
+  const double hi = std::fmin(kPiHi, taylor::detail::libmUp(std::acos(x.lower())));
   return {lo, hi};
 }
 
 Interval sinh(const Interval& x) {
-  return detail::increasing(
-      x, [](double v) { return std::sinh(v); }, -detail::kInf, detail::kInf);
+  return taylor::detail::increasing(
+      x, [](double v) { return std::sinh(v); }, -taylor::detail::kInf, taylor::detail::kInf);
 }
 
 Interval cosh(const Interval& x) {
   const double a = std::fabs(x.lower()), b = std::fabs(x.upper());
-  const double hi = detail::libmUp(std::cosh(std::fmax(a, b)));
+  const double hi = taylor::detail::libmUp(std::cosh(std::fmax(a, b)));
   const double lo =
-      containsZero(x) ? 1.0 : std::fmax(1.0, detail::libmDown(std::cosh(std::fmin(a, b))));
+      containsZero(x) ? 1.0 : std::fmax(1.0, taylor::detail::libmDown(std::cosh(std::fmin(a, b))));
   return {lo, hi};
 }
 
 Interval tanh(const Interval& x) {
-  return detail::increasing(
+  return taylor::detail::increasing(
       x, [](double v) { return std::tanh(v); }, -1.0, 1.0);
 }
 

@@ -10,15 +10,15 @@ namespace sipline {
 
 TimeDomain::TimeDomain(const Interval& t) : lo_(t.lower()), hi_(t.upper()), set_(true) {
   if (!std::isfinite(lo_) || !std::isfinite(hi_) || !(lo_ < hi_)) {
-    detail::throwDomain("TimeDomain: the domain " + toString(t) +
-                        " must be finite with lower < upper");
+    taylor::detail::throwDomain("TimeDomain: the domain " + toString(t) +
+                                " must be finite with lower < upper");
   }
   center_ = t.mid();
   // Rounded up, so that [lo, hi] lies within [center - half, center + half].
-  half_ = detail::nextUp(std::fmax(hi_ - center_, center_ - lo_));
+  half_ = rounding::nextUp(std::fmax(hi_ - center_, center_ - lo_));
 }
 
-namespace detail {
+namespace taylor::detail {
 
 void throwDifferentDomains(const TimeDomain& a, const TimeDomain& b) {
   throwDomain("TaylorModel: operands on different time domains " + toString(a.interval()) +
@@ -30,7 +30,7 @@ void throwTaylorDomain(const char* function, const Interval& range, const char* 
               toString(range) + " " + why);
 }
 
-}  // namespace detail
+}  // namespace taylor::detail
 
 const Interval& inverseFactorial(int k) {
   static const std::array<Interval, 65> table = [] {
@@ -39,7 +39,8 @@ const Interval& inverseFactorial(int k) {
     for (int i = 1; i <= 64; ++i) t[i] = t[i - 1] / Interval(static_cast<double>(i));
     return t;
   }();
-  if (k < 0 || k > 64) detail::throwDomain("inverseFactorial: k = " + std::to_string(k) + " outside [0, 64]");
+  if (k < 0 || k > 64)
+    taylor::detail::throwDomain("inverseFactorial: k = " + std::to_string(k) + " outside [0, 64]");
   return table[static_cast<std::size_t>(k)];
 }
 

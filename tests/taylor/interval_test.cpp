@@ -24,7 +24,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Bounds of elementary functions may sit kLibmUlps outside libm's result, which is itself within
 // about one ulp of the exact value; allow that plus one.
-constexpr double kFunctionUlps = detail::kLibmUlps + 2;
+constexpr double kFunctionUlps = rounding::kLibmUlps + 2;
 
 // The message of the std::domain_error that f throws ("no exception" / "other exception" else).
 std::string domainError(const std::function<void()>& f) {
@@ -316,7 +316,7 @@ TEST(Interval, RoundsOutward) {
   const Interval third = Interval(1.0) / Interval(3.0);
   EXPECT_TRUE(inside(third, Mp(1.0) / Mp(3.0)));
   EXPECT_LT(third.lower(), third.upper());
-  EXPECT_GE(detail::stepUp(third.lower(), 2), third.upper());  // at most 2 ulps wide
+  EXPECT_GE(rounding::stepUp(third.lower(), 2), third.upper());  // at most 2 ulps wide
   // Overflow: the upper bound becomes +inf, the lower bound stays a valid finite bound.
   const Interval big = Interval(1e308) * Interval(10.0);
   EXPECT_EQ(big.upper(), kInf);
@@ -521,7 +521,7 @@ TEST(Interval, TightBoundsOfPointsAndNarrowIntervals) {
     const Interval e = exp(Interval(v));
     EXPECT_TRUE(inside(e, exp(Mp(v)))) << v;
     // A few ulps wide (libm's result widened by kLibmUlps on each side).
-    EXPECT_LE(ulpsFrom(e.upper(), Mp(e.lower())), 2 * detail::kLibmUlps + 1) << v;
+    EXPECT_LE(ulpsFrom(e.upper(), Mp(e.lower())), 2 * rounding::kLibmUlps + 1) << v;
   }
   const Interval s = sin(Interval(0.1, 0.2));
   const Mp s1 = sin(Mp(0.1)), s2 = sin(Mp(0.2));
@@ -596,8 +596,8 @@ TEST(Interval, ElementaryFunctionsAtRangeLimits) {
   for (const Case& c : cases) {
     const Interval r = c.f(c.x);
     for (int i = 0; i < 64; ++i) {
-      const double t = i < 8 ? (i % 2 == 0 ? detail::stepUp(c.x.lower(), i / 2)
-                                           : detail::stepDown(c.x.upper(), i / 2))
+      const double t = i < 8 ? (i % 2 == 0 ? rounding::stepUp(c.x.lower(), i / 2)
+                                           : rounding::stepDown(c.x.upper(), i / 2))
                              : pointOf(c.x, i, rng);
       if (!contains(c.x, t)) continue;
       EXPECT_TRUE(inside(r, c.exact(Mp(t)))) << c.name << c.x << " = " << r << " at " << describe(t)
@@ -614,7 +614,7 @@ TEST(Interval, ElementaryFunctionsAtRangeLimits) {
 // An interval a few ulps around the double nearest (k + offset) pi, so it surely contains it.
 Interval aroundMultipleOfPi(double k, double offset) {
   const double d = ((Mp(k) + offset) * mpPi()).toDouble();
-  return {detail::stepDown(d, 3), detail::stepUp(d, 3)};
+  return {rounding::stepDown(d, 3), rounding::stepUp(d, 3)};
 }
 
 TEST(Interval, SinCosAtStraddledExtrema) {
@@ -637,7 +637,7 @@ TEST(Interval, SinCosAtStraddledExtrema) {
     EXPECT_TRUE(containsZero(zs) && containsZero(zc)) << k;
     EXPECT_LT(mag(zs), 1e-14 * std::fmax(1.0, std::fabs(k) * 4)) << k;
     for (int j = 0; j < 7; ++j) {
-      const double tc = detail::stepUp(xc.lower(), j), ts = detail::stepUp(xs.lower(), j);
+      const double tc = rounding::stepUp(xc.lower(), j), ts = rounding::stepUp(xs.lower(), j);
       EXPECT_TRUE(inside(c, cos(Mp(tc))) && inside(zs, sin(Mp(tc)))) << tc;
       EXPECT_TRUE(inside(s, sin(Mp(ts))) && inside(zc, cos(Mp(ts)))) << ts;
     }

@@ -8,4 +8,3 @@
 #include "sipline/taylor/interval.hpp"
 #include "sipline/taylor/taylor_model.hpp"
 #include "sipline/taylor/eigen.hpp"
-#include "sipline/taylor/series.hpp"

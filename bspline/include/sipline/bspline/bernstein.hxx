@@ -5,11 +5,11 @@
 #include <string>
 
 #include "sipline/bspline/detail/check.hpp"
-#include "sipline/taylor/detail/rounding.hpp"
+#include "sipline/taylor/rounding.hpp"
 
 namespace sipline {
 
-namespace detail {
+namespace bspline::detail {
 
 // Fills the transposed double matrix (column k of B~ at t[k (n+1) .. k (n+1) + n]) and the column
 // maxima of |B~| for order n. Defined in bernstein.cpp.
@@ -46,7 +46,7 @@ double toBernstein(const std::array<double, N + 1>& a, std::array<double, N + 1>
     const double* col = t.transposed.data() + k * (N + 1);
     for (int j = 0; j <= N; ++j) (*b)[j] += col[j] * ak;
   }
-  return errorBound((N + 3) * kUnitRoundoff * s);
+  return rounding::errorBound((N + 3) * rounding::kUnitRoundoff * s);
 }
 
 // de Casteljau at the midpoint: the coefficients of the left and right halves.
@@ -135,21 +135,21 @@ inline void checkDepth(const char* fn, int depth) {
 
 // [lo - err, hi + err] rounded outward, plus the remainder; the whole line if anything overflowed.
 inline Interval widenedBound(double lo, double hi, double err, const Interval& remainder) {
-  const double l = nextDown(lo - err), h = nextUp(hi + err);
+  const double l = rounding::nextDown(lo - err), h = rounding::nextUp(hi + err);
   if (!(l <= h)) return Interval::whole();
   return Interval(l, h) + remainder;
 }
 
-}  // namespace detail
+}  // namespace bspline::detail
 
 template <int N>
 Interval BernsteinCoefficients<N>::coefficient(int j) const {
   if (j < 0 || j > N) {
-    detail::throwInvalidArgument("sipline::BernsteinCoefficients::coefficient", "j",
-                                 "0 <= j <= " + std::to_string(N), std::to_string(j));
+    bspline::detail::throwInvalidArgument("sipline::BernsteinCoefficients::coefficient", "j",
+                                          "0 <= j <= " + std::to_string(N), std::to_string(j));
   }
   const double v = value[static_cast<std::size_t>(j)];
-  const double l = detail::nextDown(v - error), h = detail::nextUp(v + error);
+  const double l = rounding::nextDown(v - error), h = rounding::nextUp(v + error);
   return l <= h ? Interval(l, h) : Interval::whole();
 }
 
@@ -160,13 +160,13 @@ Interval BernsteinCoefficients<N>::enclosure() const {
     lo = std::fmin(lo, v);
     hi = std::fmax(hi, v);
   }
-  return detail::widenedBound(lo, hi, error, remainder);
+  return bspline::detail::widenedBound(lo, hi, error, remainder);
 }
 
 template <int N, RemainderMode M>
 BernsteinCoefficients<N> bernsteinCoefficients(const TaylorModel<N, M>& tm) {
   BernsteinCoefficients<N> r;
-  r.error = detail::toBernstein<N>(tm.coefficients(), &r.value);
+  r.error = bspline::detail::toBernstein<N>(tm.coefficients(), &r.value);
   r.remainder = tm.remainder();
   return r;
 }
@@ -174,19 +174,20 @@ BernsteinCoefficients<N> bernsteinCoefficients(const TaylorModel<N, M>& tm) {
 template <int N, RemainderMode M>
 BernsteinRange bernsteinRange(const TaylorModel<N, M>& tm, int depth) {
   std::array<double, N + 1> b;
-  double err = detail::toBernstein<N>(tm.coefficients(), &b);
-  detail::Extremes e{b[0], b[0], 0, 0, 0, 0};
+  double err = bspline::detail::toBernstein<N>(tm.coefficients(), &b);
+  bspline::detail::Extremes e{b[0], b[0], 0, 0, 0, 0};
   if (depth == 0) {
-    detail::scanPiece<N>(b, 0, &e);
+    bspline::detail::scanPiece<N>(b, 0, &e);
   } else {
-    detail::checkDepth("sipline::bernsteinRange", depth);
+    bspline::detail::checkDepth("sipline::bernsteinRange", depth);
     double big = 0.0;
     for (double v : b) big = std::fmax(big, std::fabs(v));
-    err = detail::errorBound(err + detail::errorBound(depth * N * detail::kUnitRoundoff * big));
-    detail::subdivide<N>(b, depth, 0, &e);
+    err =
+        rounding::errorBound(err + rounding::errorBound(depth * N * rounding::kUnitRoundoff * big));
+    bspline::detail::subdivide<N>(b, depth, 0, &e);
   }
   BernsteinRange r;
-  r.bound = detail::widenedBound(e.lo, e.hi, err, tm.remainder());
+  r.bound = bspline::detail::widenedBound(e.lo, e.hi, err, tm.remainder());
   r.arg_min = e.arg_lo;
   r.arg_max = e.arg_hi;
   r.piece_min = e.piece_lo;
@@ -199,21 +200,22 @@ BernsteinRange bernsteinRange(const TaylorModel<N, M>& tm, int depth) {
 template <int N>
 std::array<double, N + 1> bernsteinGradient(int depth, std::int64_t piece, int index) {
   const char* fn = "sipline::bernsteinGradient";
-  detail::checkDepth(fn, depth);
+  bspline::detail::checkDepth(fn, depth);
   if (piece < 0 || piece >= (std::int64_t{1} << depth)) {
-    detail::throwInvalidArgument(fn, "piece", "0 <= piece < 2^depth", std::to_string(piece));
+    bspline::detail::throwInvalidArgument(fn, "piece", "0 <= piece < 2^depth",
+                                          std::to_string(piece));
   }
   if (index < 0 || index > N) {
-    detail::throwInvalidArgument(fn, "index", "0 <= index <= " + std::to_string(N),
-                                 std::to_string(index));
+    bspline::detail::throwInvalidArgument(fn, "index", "0 <= index <= " + std::to_string(N),
+                                          std::to_string(index));
   }
-  const auto& t = detail::bernsteinTable<N>();
+  const auto& t = bspline::detail::bernsteinTable<N>();
   std::array<double, N + 1> g{};
   for (int k = 0; k <= N; ++k) {
     std::array<double, N + 1> c, left, right;
     for (int j = 0; j <= N; ++j) c[j] = t.transposed[k * (N + 1) + j];
     for (int level = depth - 1; level >= 0; --level) {
-      detail::splitHalf<N>(c, &left, &right);
+      bspline::detail::splitHalf<N>(c, &left, &right);
       c = ((piece >> level) & 1) ? right : left;
     }
     g[k] = c[index];

@@ -99,9 +99,9 @@ class BSpline {
   std::vector<int> spans_;  // knot index mu of each non-empty span
 };
 
-namespace detail {
+namespace bspline::detail {
 // Checks T > 0 and finite (argument name "duration"), else std::invalid_argument.
 void checkDuration(const char* function, double duration);
-}  // namespace detail
+}  // namespace bspline::detail
 
 }  // namespace sipline

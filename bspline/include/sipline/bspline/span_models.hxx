@@ -7,11 +7,11 @@
 #include <string>
 
 #include "sipline/bspline/detail/check.hpp"
-#include "sipline/taylor/detail/rounding.hpp"
+#include "sipline/taylor/rounding.hpp"
 
 namespace sipline {
 
-namespace detail {
+namespace bspline::detail {
 
 // The span's time interval [u_mu T, u_{mu+1} T], checked.
 inline Interval spanTime(const BSpline& spline, int span, double duration) {
@@ -31,11 +31,11 @@ inline void checkSpanTime(const BSpline& spline, int span, double duration, cons
   }
 }
 
-}  // namespace detail
+}  // namespace bspline::detail
 
 template <int N, RemainderMode M>
 SpanBasis<N, M>::SpanBasis(const BSpline& spline, int span, double duration)
-    : SpanBasis(spline, span, duration, detail::spanTime(spline, span, duration)) {}
+    : SpanBasis(spline, span, duration, bspline::detail::spanTime(spline, span, duration)) {}
 
 template <int N, RemainderMode M>
 SpanBasis<N, M>::SpanBasis(const BSpline& spline, int span, double duration, const Interval& time)
@@ -44,8 +44,8 @@ SpanBasis<N, M>::SpanBasis(const BSpline& spline, int span, double duration, con
       first_(spline.spanFirstControlPoint(span)),
       duration_(duration),
       time_(time) {
-  detail::checkDuration("sipline::SpanBasis", duration);
-  detail::checkSpanTime(spline, span, duration, time);
+  bspline::detail::checkDuration("sipline::SpanBasis", duration);
+  bspline::detail::checkSpanTime(spline, span, duration, time);
   build(spline);
 }
 
@@ -107,7 +107,7 @@ void SpanBasis<N, M>::build(const BSpline& spline) {
     scale = scale * inv_t;
   }
 
-  constexpr double kU = detail::kUnitRoundoff;
+  constexpr double kU = rounding::kUnitRoundoff;
   for (int d = 0; d <= kMaxDerivative; ++d) {
     auto& w = weight_[static_cast<std::size_t>(d)];
     w.resize(static_cast<std::size_t>(k_order));
@@ -117,7 +117,7 @@ void SpanBasis<N, M>::build(const BSpline& spline) {
       for (double c : b.coefficients()) abs_sum += std::fabs(c);
       double e = mag(b.remainder());
       if constexpr (M == RemainderMode::rigorous) e += (k_order + 1) * kU * abs_sum;
-      w[static_cast<std::size_t>(i)] = detail::errorBound(e);
+      w[static_cast<std::size_t>(i)] = rounding::errorBound(e);
     }
   }
 }
@@ -126,8 +126,8 @@ template <int N, RemainderMode M>
 const std::vector<typename SpanBasis<N, M>::Model>& SpanBasis<N, M>::basis(
     int derivative_order) const {
   if (derivative_order < 0 || derivative_order > kMaxDerivative) {
-    detail::throwInvalidArgument("sipline::SpanBasis::basis", "derivative_order", "0, 1, 2 or 3",
-                                 std::to_string(derivative_order));
+    bspline::detail::throwInvalidArgument("sipline::SpanBasis::basis", "derivative_order",
+                                          "0, 1, 2 or 3", std::to_string(derivative_order));
   }
   return basis_[static_cast<std::size_t>(derivative_order)];
 }
@@ -139,7 +139,7 @@ typename SpanBasis<N, M>::Model SpanBasis<N, M>::combine(int derivative_order,
   const auto& b = basis(derivative_order);
   const auto& w = weight_[static_cast<std::size_t>(derivative_order)];
   if (control_points.cols() < first_ + order_ || joint < 0 || joint >= control_points.rows()) {
-    detail::throwInvalidArgument(
+    bspline::detail::throwInvalidArgument(
         "sipline::SpanBasis::combine", "control_points / joint",
         "at least " + std::to_string(first_ + order_) + " columns and joint < rows",
         std::to_string(control_points.rows()) + " x " + std::to_string(control_points.cols()) +
@@ -156,7 +156,7 @@ typename SpanBasis<N, M>::Model SpanBasis<N, M>::combine(int derivative_order,
   }
   Interval rem(0.0);
   if constexpr (M != RemainderMode::none) {
-    const double e = detail::errorBound(err);
+    const double e = rounding::errorBound(err);
     rem = Interval(-e, e);
   }
   return Model(c, rem, b.front().domain());

@@ -4,10 +4,10 @@
 // a <= x <= b. Every operation returns an interval that contains the exact result of the real
 // operation applied to every pair of points of its arguments (inclusion property). Storage and
 // the less frequent operations are Boost.Interval with sipline's rounding policy
-// (detail/rounding.hpp: round-to-nearest, then one ulp outward); the hot + - * apply the same rule
+// (rounding.hpp: round-to-nearest, then one ulp outward); the hot + - * apply the same rule
 // inline on the bounds, with bit-identical results to Boost's. The elementary functions widen
-// libm's results outward by detail::kLibmUlps and split the argument into monotonic pieces (sin/cos
-// locate the extrema inside the argument rigorously, for any width and magnitude).
+// libm's results outward by rounding::kLibmUlps and split the argument into monotonic pieces
+// (sin/cos locate the extrema inside the argument rigorously, for any width and magnitude).
 //
 // Checking policy: an operation never returns a silently wrong bound. Building an empty interval
 // (a > b), a NaN bound, division by an interval containing 0, log of an interval reaching 0 or
@@ -19,12 +19,16 @@
 #include <iosfwd>
 #include <string>
 
-#include "sipline/taylor/detail/rounding.hpp"
 #include "sipline/taylor/fwd.hpp"
+#include "sipline/taylor/rounding.hpp"
 
 namespace sipline {
 
-namespace detail {
+// The taylor layer's private helpers (installed, not part of the API). They round with the public
+// helpers of rounding.hpp.
+namespace taylor::detail {
+using namespace sipline::rounding;  // NOLINT(google-build-using-namespace)
+
 // Boost.Interval checking policy: creating an empty interval or a NaN bound is an error.
 struct CheckingThrow {
   // NOLINTBEGIN(readability-identifier-naming): names fixed by Boost.Interval.
@@ -45,7 +49,7 @@ using BoostInterval = boost::numeric::interval<
 [[noreturn]] void throwBadBounds(double lo, double hi);
 // The error of an operation `op` whose bound became NaN.
 [[noreturn]] void throwNanBound(const char* op);
-}  // namespace detail
+}  // namespace taylor::detail
 
 class Interval {
  public:
@@ -55,7 +59,7 @@ class Interval {
   Interval(double v);  // NOLINT(google-explicit-constructor)
   // [lo, hi]. Requires lo <= hi and neither NaN, else domain_error.
   Interval(double lo, double hi) : v_(lo, hi, true) {
-    if (!(lo <= hi)) detail::throwBadBounds(lo, hi);  // one comparison: false for NaN too
+    if (!(lo <= hi)) taylor::detail::throwBadBounds(lo, hi);  // one comparison: false for NaN too
   }
 
   // The real line [-inf, +inf].
@@ -78,14 +82,14 @@ class Interval {
   Interval& operator*=(const Interval& y);
   Interval& operator/=(const Interval& y);
 
-  const detail::BoostInterval& boost() const noexcept { return v_; }
+  const taylor::detail::BoostInterval& boost() const noexcept { return v_; }
   // Wraps a Boost result; checks that no bound became NaN (names `op` in the error).
-  static Interval fromBoost(const detail::BoostInterval& v, const char* op);
+  static Interval fromBoost(const taylor::detail::BoostInterval& v, const char* op);
   // [nextDown(lo), nextUp(hi)]: encloses exact bounds whose round-to-nearest values (one rounding
   // each) are lo <= hi. A NaN bound or lo > hi: domain_error.
   SIPLINE_HOT_INLINE static Interval outward(double lo, double hi) {
-    if (!(lo <= hi)) detail::throwBadBounds(lo, hi);
-    return {detail::nextDown(lo), detail::nextUp(hi), Unchecked{}};
+    if (!(lo <= hi)) taylor::detail::throwBadBounds(lo, hi);
+    return {rounding::nextDown(lo), rounding::nextUp(hi), Unchecked{}};
   }
 
  private:
@@ -94,15 +98,15 @@ class Interval {
   // [lo, hi] moved one ulp outward, for round-to-nearest results lo <= hi of the exact bounds;
   // domain_error naming `op` when a bound is NaN (then !(lo <= hi)).
   SIPLINE_HOT_INLINE static Interval outward(double lo, double hi, const char* op) {
-    if (!(lo <= hi)) detail::throwNanBound(op);
-    return {detail::nextDown(lo), detail::nextUp(hi), Unchecked{}};
+    if (!(lo <= hi)) taylor::detail::throwNanBound(op);
+    return {rounding::nextDown(lo), rounding::nextUp(hi), Unchecked{}};
   }
   double midSlow() const noexcept;  // mid() of an interval with an infinite bound
   friend Interval operator-(const Interval& x);
   friend Interval operator+(const Interval& x, const Interval& y);
   friend Interval operator-(const Interval& x, const Interval& y);
   friend Interval operator*(const Interval& x, const Interval& y);
-  detail::BoostInterval v_;
+  taylor::detail::BoostInterval v_;
 };
 
 // Accessors (free functions, as in Boost.Interval).
@@ -111,7 +115,7 @@ inline double upper(const Interval& x) noexcept { return x.upper(); }
 inline double mid(const Interval& x) noexcept { return x.mid(); }
 inline double rad(const Interval& x) noexcept { return x.rad(); }
 // Upper bound of b - a.
-inline double width(const Interval& x) noexcept { return detail::nextUp(x.upper() - x.lower()); }
+inline double width(const Interval& x) noexcept { return rounding::nextUp(x.upper() - x.lower()); }
 // Upper bound of max |x|.
 inline double mag(const Interval& x) noexcept { return x.mag(); }
 // The smallest interval containing both.
@@ -170,13 +174,13 @@ std::string toString(const Interval& x);
 // ---- inline definitions of the hot arithmetic ----
 
 inline Interval::Interval(double v) : v_(v, v, true) {
-  if (v != v) detail::throwDomain("Interval: NaN value");
+  if (v != v) taylor::detail::throwDomain("Interval: NaN value");
 }
 
-inline Interval Interval::fromBoost(const detail::BoostInterval& v, const char* op) {
+inline Interval Interval::fromBoost(const taylor::detail::BoostInterval& v, const char* op) {
   if (v.lower() != v.lower() || v.upper() != v.upper()) {
-    detail::throwDomain(std::string("Interval: ") + op +
-                        " produced a NaN bound (inf - inf or 0 * inf)");
+    taylor::detail::throwDomain(std::string("Interval: ") + op +
+                                " produced a NaN bound (inf - inf or 0 * inf)");
   }
   return {v.lower(), v.upper(), Unchecked{}};
 }
@@ -194,7 +198,7 @@ inline double Interval::mid() const noexcept {
 inline double Interval::rad() const noexcept {
   const double m = mid();
   const double a = upper() - m, b = m - lower();
-  return detail::nextUp(a > b ? a : b);
+  return rounding::nextUp(a > b ? a : b);
 }
 
 // The hot arithmetic, inline on the bounds: each bound's round-to-nearest value moved one ulp
@@ -213,10 +217,10 @@ SIPLINE_HOT_INLINE Interval operator+(const Interval& x, const Interval& y) {
 SIPLINE_HOT_INLINE Interval operator-(const Interval& x, const Interval& y) {
   return Interval::outward(x.lower() - y.upper(), x.upper() - y.lower(), "subtraction");
 }
-namespace detail {
+namespace taylor::detail {
 // Boost.Interval's sign-case analysis (interval.cpp), for the cases the four-product rule leaves.
 Interval multiplyCases(const Interval& x, const Interval& y);
-}  // namespace detail
+}  // namespace taylor::detail
 // The product's bounds are the min and max of the four corner products (x y is bilinear), and
 // rounding to nearest is monotonic, so the min/max of the rounded corners are the rounded bounds:
 // the bounds Boost's case analysis picks by sign. That analysis still takes the rare cases: a NaN
@@ -226,13 +230,13 @@ Interval multiplyCases(const Interval& x, const Interval& y);
 SIPLINE_HOT_INLINE Interval operator*(const Interval& x, const Interval& y) {
   const double a = x.lower() * y.lower(), b = x.lower() * y.upper();
   const double c = x.upper() * y.lower(), d = x.upper() * y.upper();
-  const double lo = detail::minOf(detail::minOf(a, b), detail::minOf(c, d));
-  const double hi = detail::maxOf(detail::maxOf(a, b), detail::maxOf(c, d));
+  const double lo = rounding::minOf(rounding::minOf(a, b), rounding::minOf(c, d));
+  const double hi = rounding::maxOf(rounding::maxOf(a, b), rounding::maxOf(c, d));
   // One test for the rare cases: q > 0 fails when the corners' sum is not finite or lo = hi = 0.
   const double sum = a + b + c + d;
   const double q = (std::fabs(lo) + std::fabs(hi)) + (sum - sum);
-  if (!(q > 0.0)) return detail::multiplyCases(x, y);
-  return {detail::nextDown(lo), detail::nextUp(hi), Interval::Unchecked{}};
+  if (!(q > 0.0)) return taylor::detail::multiplyCases(x, y);
+  return {rounding::nextDown(lo), rounding::nextUp(hi), Interval::Unchecked{}};
 }
 SIPLINE_HOT_INLINE Interval& Interval::operator+=(const Interval& y) { return *this = *this + y; }
 SIPLINE_HOT_INLINE Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }

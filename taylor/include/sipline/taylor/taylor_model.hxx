@@ -7,7 +7,7 @@
 
 namespace sipline {
 
-namespace detail {
+namespace taylor::detail {
 [[noreturn]] void throwDifferentDomains(const TimeDomain& a, const TimeDomain& b);
 [[noreturn]] void throwTaylorDomain(const char* function, const Interval& range, const char* why);
 
@@ -118,9 +118,9 @@ void convolve(const std::array<double, L>& x, const std::array<double, L>& y,
 }
 
 inline void checkFinite(double v, const char* op) {
-  if (v != v) detail::throwDomain(std::string("TaylorModel: NaN operand in ") + op);
+  if (v != v) taylor::detail::throwDomain(std::string("TaylorModel: NaN operand in ") + op);
 }
-}  // namespace detail
+}  // namespace taylor::detail
 
 inline Interval TimeDomain::normalize(const Interval& t) const {
   return (t - Interval(center_)) / Interval(half_);
@@ -132,18 +132,19 @@ struct TaylorModel<N, M>::Access {
   using TM = TaylorModel<N, M>;
   static constexpr bool kRem = M != RemainderMode::none;
   static constexpr bool kRound = M == RemainderMode::rigorous;
-  static constexpr double kU = detail::kUnitRoundoff;
+  static constexpr double kU = rounding::kUnitRoundoff;
 
   static const TimeDomain& merge(const TimeDomain& a, const TimeDomain& b) {
     if (!a.isSet()) return b;
     if (!b.isSet() || a == b) return a;
-    detail::throwDifferentDomains(a, b);
+    taylor::detail::throwDifferentDomains(a, b);
   }
 
   // Rounding error of coefficients each computed with relative error <= f * u.
   static void addRounding(TM& r, double f) {
     if constexpr (kRound)
-      r.rem_ += detail::symmetric(detail::errorBound(f * kU * detail::sumAbs(r.c_)));
+      r.rem_ +=
+          taylor::detail::symmetric(rounding::errorBound(f * kU * taylor::detail::sumAbs(r.c_)));
   }
 
   // y times a model without domain (a constant a + S): (P + R)(a + S) = aP + R(a + S) + P S.
@@ -161,9 +162,9 @@ struct TaylorModel<N, M>::Access {
   static TM mul(const TM& x, const TM& y) {
     if (!x.dom_.isSet()) return mulConstant(y, x);
     if (!y.dom_.isSet()) return mulConstant(x, y);
-    if (!(x.dom_ == y.dom_)) detail::throwDifferentDomains(x.dom_, y.dom_);
+    if (!(x.dom_ == y.dom_)) taylor::detail::throwDifferentDomains(x.dom_, y.dom_);
     std::array<double, 2 * N + 1> full;
-    detail::convolve(x.c_, y.c_, full);
+    taylor::detail::convolve(x.c_, y.c_, full);
     TM r;
     r.dom_ = x.dom_;
     for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
@@ -172,15 +173,15 @@ struct TaylorModel<N, M>::Access {
       // ranges B1, B2 of P1, P2 the cross terms lie in (B1 + R1) R2 + B2 R1: one interval product
       // fewer than B1 R2 + B2 R1 + R1 R2, and no wider (subdistributivity, up to rounding).
       double ax = 0.0, ay = 0.0;
-      const Interval bx = detail::polynomialRange(x.c_, &ax);
-      const Interval by = detail::polynomialRange(y.c_, &ay);
+      const Interval bx = taylor::detail::polynomialRange(x.c_, &ax);
+      const Interval by = taylor::detail::polynomialRange(y.c_, &ay);
       // The truncated terms' extents and (rigorous) the rounding of every coefficient of the full
       // product, sum_k |err_k| <= (N + 2) u (sum|x_i|)(sum|y_j|), added as non-negative terms of
       // the same float sums: [-errorBound(dn + e), errorBound(up + e)].
-      const detail::Extents t = detail::extents(full, N + 1, 2 * N);
+      const taylor::detail::Extents t = taylor::detail::extents(full, N + 1, 2 * N);
       double e = 0.0;
       if constexpr (kRound) e = (N + 2) * kU * ax * ay;
-      Interval rem(-detail::errorBound(t.dn + e), detail::errorBound(t.up + e));
+      Interval rem(-rounding::errorBound(t.dn + e), rounding::errorBound(t.up + e));
       rem += (bx + x.rem_) * y.rem_;
       rem += by * x.rem_;
       r.rem_ = rem;
@@ -202,7 +203,7 @@ struct TaylorModel<N, M>::Access {
       const TM& pk = p[k];
       for (int j = 0; j <= N; ++j) r.c_[j] += m * pk.c_[j];
       if constexpr (kRem) {
-        const double a = detail::sumAbs(pk.c_);
+        const double a = taylor::detail::sumAbs(pk.c_);
         spread += f[k].rad() * a + mag(f[k]) * mag(pk.rem_);
         if constexpr (kRound) rounding += std::fabs(m) * a;
       }
@@ -210,7 +211,7 @@ struct TaylorModel<N, M>::Access {
     if constexpr (kRem) {
       double e = spread;
       if constexpr (kRound) e += (N + 2) * kU * rounding;
-      r.rem_ = detail::symmetric(detail::errorBound(e));
+      r.rem_ = taylor::detail::symmetric(rounding::errorBound(e));
     }
     return r;
   }
@@ -220,18 +221,18 @@ struct TaylorModel<N, M>::Access {
   // A = sum |coefficients| >= max |P| on [-1, 1]. Used for the powers inside the intrinsics.
   static TM mulSymmetric(const TM& x, const TM& y) {
     std::array<double, 2 * N + 1> full;
-    detail::convolve(x.c_, y.c_, full);
+    taylor::detail::convolve(x.c_, y.c_, full);
     TM r;
     r.dom_ = x.dom_;
     for (int k = 0; k <= N; ++k) r.c_[k] = full[k];
     if constexpr (kRem) {
       double trunc = 0.0;
       for (int k = N + 1; k <= 2 * N; ++k) trunc += std::fabs(full[k]);
-      const double ax = detail::sumAbs(x.c_), ay = detail::sumAbs(y.c_);
+      const double ax = taylor::detail::sumAbs(x.c_), ay = taylor::detail::sumAbs(y.c_);
       const double rx = mag(x.rem_), ry = mag(y.rem_);
       double e = trunc + ax * ry + ay * rx + rx * ry;
       if constexpr (kRound) e += (N + 2) * kU * ax * ay;
-      r.rem_ = detail::symmetric(detail::errorBound(e));
+      r.rem_ = taylor::detail::symmetric(rounding::errorBound(e));
     }
     return r;
   }
@@ -296,7 +297,7 @@ struct TaylorModel<N, M>::Access {
 
 template <int N, RemainderMode M>
 TaylorModel<N, M>::TaylorModel(double c) : c_{}, rem_(0.0) {
-  detail::checkFinite(c, "construction");
+  taylor::detail::checkFinite(c, "construction");
   c_[0] = c;
 }
 
@@ -310,7 +311,7 @@ template <int N, RemainderMode M>
 TaylorModel<N, M>::TaylorModel(const Coefficients& c, const Interval& remainder,
                                const TimeDomain& domain)
     : c_(c), rem_(M == RemainderMode::none ? Interval(0.0) : remainder), dom_(domain) {
-  for (double v : c_) detail::checkFinite(v, "construction from coefficients");
+  for (double v : c_) taylor::detail::checkFinite(v, "construction from coefficients");
 }
 
 template <int N, RemainderMode M>
@@ -335,16 +336,16 @@ TaylorModel<N, M> TaylorModel<N, M>::constant(double c, const Interval& domain) 
 template <int N, RemainderMode M>
 Interval TaylorModel<N, M>::polynomialBound() const {
   double abs_sum;  // unused: the compiler drops its sum
-  return detail::polynomialRange(c_, &abs_sum);
+  return taylor::detail::polynomialRange(c_, &abs_sum);
 }
 
 template <int N, RemainderMode M>
 Interval TaylorModel<N, M>::evaluate(double t) const {
-  detail::checkFinite(t, "evaluate");
+  taylor::detail::checkFinite(t, "evaluate");
   if (!dom_.isSet()) return Interval(c_[0]) + rem_;
   if (t < dom_.lower() || t > dom_.upper()) {
-    detail::throwDomain("TaylorModel::evaluate: t = " + std::to_string(t) + " outside the domain " +
-                        toString(dom_.interval()));
+    taylor::detail::throwDomain("TaylorModel::evaluate: t = " + std::to_string(t) +
+                                " outside the domain " + toString(dom_.interval()));
   }
   const Interval s = dom_.normalize(Interval(t));
   Interval v(c_[N]);
@@ -354,7 +355,8 @@ Interval TaylorModel<N, M>::evaluate(double t) const {
 
 template <int N, RemainderMode M>
 Interval TaylorModel<N, M>::integral() const {
-  if (!dom_.isSet()) detail::throwDomain("TaylorModel::integral: constant without a time domain");
+  if (!dom_.isSet())
+    taylor::detail::throwDomain("TaylorModel::integral: constant without a time domain");
   const Interval s0 = dom_.normalize(Interval(dom_.lower()));
   const Interval s1 = dom_.normalize(Interval(dom_.upper()));
   Interval sum(0.0);
@@ -395,7 +397,8 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const TaylorModel& y) {
     c_[0] += y.c_[0];
     if constexpr (Access::kRem) rem_ += y.rem_;
     if constexpr (Access::kRound)
-      rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+      rem_ += taylor::detail::symmetric(
+          rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
     return *this;
   }
   for (int k = 0; k <= N; ++k) c_[k] += y.c_[k];
@@ -421,10 +424,11 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator/=(const TaylorModel& y) {
 
 template <int N, RemainderMode M>
 TaylorModel<N, M>& TaylorModel<N, M>::operator+=(double y) {
-  detail::checkFinite(y, "addition");
+  taylor::detail::checkFinite(y, "addition");
   c_[0] += y;
   if constexpr (Access::kRound)
-    rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+    rem_ +=
+        taylor::detail::symmetric(rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
   return *this;
 }
 
@@ -435,7 +439,7 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator-=(double y) {
 
 template <int N, RemainderMode M>
 TaylorModel<N, M>& TaylorModel<N, M>::operator*=(double y) {
-  detail::checkFinite(y, "multiplication");
+  taylor::detail::checkFinite(y, "multiplication");
   for (auto& v : c_) v *= y;
   if constexpr (Access::kRem) rem_ *= Interval(y);
   Access::addRounding(*this, 1.0);
@@ -444,8 +448,8 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator*=(double y) {
 
 template <int N, RemainderMode M>
 TaylorModel<N, M>& TaylorModel<N, M>::operator/=(double y) {
-  detail::checkFinite(y, "division");
-  if (y == 0.0) detail::throwDomain("TaylorModel: division by the double 0");
+  taylor::detail::checkFinite(y, "division");
+  if (y == 0.0) taylor::detail::throwDomain("TaylorModel: division by the double 0");
   for (auto& v : c_) v /= y;
   if constexpr (Access::kRem) rem_ /= Interval(y);
   Access::addRounding(*this, 1.0);
@@ -458,7 +462,8 @@ TaylorModel<N, M>& TaylorModel<N, M>::operator+=(const Interval& y) {
   c_[0] += m;
   if constexpr (Access::kRem) rem_ += y - Interval(m);
   if constexpr (Access::kRound)
-    rem_ += detail::symmetric(detail::errorBound(detail::kUnitRoundoff * std::fabs(c_[0])));
+    rem_ +=
+        taylor::detail::symmetric(rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
   return *this;
 }
 
@@ -536,7 +541,7 @@ TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {
   using A = typename TaylorModel<N, M>::Access;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (containsZero(xi)) detail::throwTaylorDomain("inv", xi, "contains 0");
+  if (containsZero(xi)) taylor::detail::throwTaylorDomain("inv", xi, "contains 0");
   const Interval ic = inv(Interval(x.coefficients()[0]));
   std::array<Interval, N + 1> f;
   f[0] = ic;
@@ -553,7 +558,7 @@ TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
   using A = typename TaylorModel<N, M>::Access;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) detail::throwTaylorDomain("sqrt", xi, "is not positive");
+  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("sqrt", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -594,7 +599,7 @@ TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
   using A = typename TaylorModel<N, M>::Access;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) detail::throwTaylorDomain("log", xi, "is not positive");
+  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -619,7 +624,7 @@ TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
     }
     if (u.lower() < 0.0) {
       const Interval d = Interval(1.0) + Interval(u.lower());
-      if (!(d.lower() > 0.0)) detail::throwTaylorDomain("log", xi, "is not positive");
+      if (!(d.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
       const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
       const Interval side(-b, 0.0);
       rem = any ? hull(rem, side) : side;
@@ -628,7 +633,7 @@ TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
   return A::series(x, h, f, rem);
 }
 
-namespace detail {
+namespace taylor::detail {
 // The k-th derivative of sin (phase 0) or cos (phase 1) from enclosures of sin and cos:
 // sin^(k) = sin(. + k pi/2).
 inline Interval trigDerivative(int k, int phase, const Interval& s, const Interval& c) {
@@ -643,7 +648,7 @@ inline Interval trigDerivative(int k, int phase, const Interval& s, const Interv
       return -c;
   }
 }
-}  // namespace detail
+}  // namespace taylor::detail
 
 // sin(c0 + h) = sum_k sin^(k)(c0)/k! h^k;  Lagrange: sin^(N+1)(xi)/(N+1)!  (likewise cos).
 template <int N, RemainderMode M>
@@ -655,8 +660,8 @@ void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>*
   const Interval sc0 = sin(c0), cc0 = cos(c0);
   std::array<Interval, N + 1> fs, fc;
   for (int k = 0; k <= N; ++k) {
-    fs[k] = detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
-    fc[k] = detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
+    fs[k] = taylor::detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
+    fc[k] = taylor::detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
   }
   const auto p = A::powers(h);
   if (s != nullptr) *s = A::combine(p, fs, x.domain());
@@ -667,8 +672,10 @@ void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>*
     const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
     // Into the remainders only: the polynomial part stays the truncated series (the same in
     // every remainder mode), which the objective and the optimiser's coefficients rely on.
-    if (s != nullptr) A::addToRemainder(*s, detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
-    if (c != nullptr) A::addToRemainder(*c, detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
+    if (s != nullptr)
+      A::addToRemainder(*s, taylor::detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
+    if (c != nullptr)
+      A::addToRemainder(*c, taylor::detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
   }
 }
 

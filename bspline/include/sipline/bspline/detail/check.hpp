@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-namespace sipline::detail {
+namespace sipline::bspline::detail {
 
 // Throws std::invalid_argument with the message above.
 [[noreturn]] void throwInvalidArgument(const std::string& function, const std::string& argument,
@@ -17,4 +17,4 @@ std::string numberText(double v);
 inline std::string numberText(int v) { return std::to_string(v); }
 inline std::string numberText(long v) { return std::to_string(v); }
 
-}  // namespace sipline::detail
+}  // namespace sipline::bspline::detail

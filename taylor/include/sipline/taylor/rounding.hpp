@@ -1,4 +1,7 @@
-// Outward rounding without changing the FPU rounding mode.
+// sipline::rounding — outward rounding of double bounds without changing the FPU rounding mode.
+//
+// Public: the layers above taylor (bspline's Bernstein bounds, span models) round their own
+// bounds with these helpers, so that one place decides how a bound is rounded.
 //
 // Every bound sipline computes is first computed in the default round-to-nearest mode and then
 // moved outward: by one ulp for the IEEE-754 basic operations (whose round-to-nearest result is
@@ -34,7 +37,7 @@ static_assert(std::numeric_limits<double>::is_iec559, "sipline needs IEEE-754 do
 #define SIPLINE_HOT_INLINE inline
 #endif
 
-namespace sipline::detail {
+namespace sipline::rounding {
 
 // Unit roundoff of round-to-nearest binary64.
 inline constexpr double kUnitRoundoff = 0x1p-53;
@@ -107,4 +110,4 @@ struct RoundNearestOutward {
   using unprotected_rounding = RoundNearestOutward;  // NOLINT(readability-identifier-naming)
 };
 
-}  // namespace sipline::detail
+}  // namespace sipline::rounding
