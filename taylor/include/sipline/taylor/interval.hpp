@@ -5,9 +5,11 @@
 // operation applied to every pair of points of its arguments (inclusion property). Storage and
 // the less frequent operations are Boost.Interval with sipline's rounding policy
 // (rounding.hpp: round-to-nearest, then one ulp outward); the hot + - * apply the same rule
-// inline on the bounds, with bit-identical results to Boost's. The elementary functions widen
-// libm's results outward by rounding::kLibmUlps and split the argument into monotonic pieces
-// (sin/cos locate the extrema inside the argument rigorously, for any width and magnitude).
+// inline on the bounds, with bit-identical results to Boost's. The elementary functions split the
+// argument into monotonic pieces (sin/cos locate the extrema inside the argument rigorously, for
+// any width and magnitude) and take each piece's end values from the calling thread's backend
+// (elementary.hpp): libm widened by rounding::kLibmUlps (the default), or MPFR correctly rounded
+// with directed rounding.
 //
 // Checking policy: an operation never returns a silently wrong bound. Building an empty interval
 // (a > b), a NaN bound, division by an interval containing 0, log of an interval reaching 0 or
@@ -19,6 +21,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "sipline/taylor/elementary.hpp"
 #include "sipline/taylor/fwd.hpp"
 #include "sipline/taylor/rounding.hpp"
 
@@ -159,6 +162,12 @@ Interval sin(const Interval& x);
 Interval cos(const Interval& x);
 Interval tan(const Interval& x);  // no pole k pi + pi/2 inside x
 Interval atan(const Interval& x);
+// The angle of the point (x, y) in [-pi, pi] (C's atan2 convention, atan2(0, 0) = 0), over the
+// box y x x. A box that crosses or touches the negative x axis from below (the branch cut), and
+// so every box with the origin inside, gives [-pi, pi].
+Interval atan2(const Interval& y, const Interval& x);
+// x^y for real y: x > 0, or x >= 0 with y > 0.
+Interval pow(const Interval& x, const Interval& y);
 Interval asin(const Interval& x);  // x within [-1, 1]
 Interval acos(const Interval& x);  // x within [-1, 1]
 Interval sinh(const Interval& x);
