@@ -3,6 +3,7 @@
 #include "sipline/dynamics/model.hpp"
 
 #include <cassert>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +25,10 @@ Eigen::Matrix3d Inertia::aboutOrigin() const { return rotational + mass * parall
 Inertia Inertia::operator+(const Inertia& other) const {
   Inertia r;
   r.mass = mass + other.mass;
-  if (r.mass == 0.0) return r;
+  if (r.mass == 0.0) {  // massless parts: a rotational inertia is the same about any point
+    r.rotational = rotational + other.rotational;
+    return r;
+  }
   r.com = (mass * com + other.mass * other.com) / r.mass;
   r.rotational = rotational + mass * parallelAxis(com - r.com) + other.rotational +
                  other.mass * parallelAxis(other.com - r.com);
@@ -72,8 +76,104 @@ int Model::jointIndex(std::string_view name) const {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     if (joints_[i].name == name) return static_cast<int>(i);
   }
+  for (const Joint& j : tree_joints_) {
+    if (j.name == name && j.mimic) {
+      throw std::invalid_argument("sipline::Model::jointIndex: joint '" + std::string(name) +
+                                  "' in " + source_ + " is a mimic of '" +
+                                  joints_[static_cast<std::size_t>(j.coordinate)].name +
+                                  "' and has no index in q (see treeJointIndex)");
+    }
+  }
   throw std::invalid_argument("sipline::Model::jointIndex: no joint named '" + std::string(name) +
                               "' in " + source_ + " (fixed joints are merged and have no index)");
+}
+
+int Model::treeJointIndex(std::string_view name) const {
+  for (std::size_t i = 0; i < tree_joints_.size(); ++i) {
+    if (tree_joints_[i].name == name) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("sipline::Model::treeJointIndex: no moving joint named '" +
+                              std::string(name) + "' in " + source_);
+}
+
+ModelSummary Model::summary() const {
+  ModelSummary s;
+  s.name = name_;
+  s.source = source_;
+  s.root_link = root_link_;
+  s.nq = nq();
+  s.total_mass = total_mass_;
+  s.fixed_joints = fixed_joints_;
+  s.floating_joint = floating_joint_;
+  s.world_link = world_link_;
+  for (const Joint& j : tree_joints_) {
+    ModelSummary::JointRow r;
+    r.name = j.name;
+    r.type = j.type == JointType::prismatic ? "prismatic"
+             : j.continuous                 ? "continuous"
+                                            : "revolute";
+    r.parent_link = j.parent_link;
+    r.child_link = j.child_link;
+    r.axis = j.urdf_axis;
+    r.limits = j.limits;
+    r.reversed = j.reversed;
+    r.coordinate = j.coordinate;
+    if (j.mimic) {
+      r.mimicked = j.mimicked;
+      r.driven_by = joints_[static_cast<std::size_t>(j.coordinate)].name;
+      r.multiplier = j.multiplier;
+      r.offset = j.offset;
+    }
+    s.joints.push_back(r);
+  }
+  for (const Body& b : bodies_) s.bodies.push_back({b.name, b.inertia.mass, b.links});
+  return s;
+}
+
+namespace {
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+std::string ModelSummary::text() const {
+  std::ostringstream os;
+  os << "robot '" << name << "' (" << source << "), root link '" << root_link << "'\n";
+  os << nq << " coordinates, " << joints.size() << " moving joints, " << bodies.size()
+     << " bodies, total mass " << num(total_mass) << " kg\n";
+  if (!floating_joint.empty()) {
+    os << "free base: floating joint '" << floating_joint << "' from link '" << world_link
+       << "' dropped\n";
+  }
+  os << "joints:\n";
+  for (const JointRow& j : joints) {
+    os << "  " << (j.mimicked.empty() ? "q[" + std::to_string(j.coordinate) + "] " : "mimic ")
+       << j.name << ": " << j.type << ", " << j.parent_link << " -> " << j.child_link << ", axis ("
+       << num(j.axis.x()) << ", " << num(j.axis.y()) << ", " << num(j.axis.z()) << ")"
+       << (j.reversed ? " reversed" : "") << ", position [" << num(j.limits.lower) << ", "
+       << num(j.limits.upper) << "], velocity " << num(j.limits.velocity) << ", effort "
+       << num(j.limits.effort);
+    if (!j.mimicked.empty()) {
+      os << ", q = " << num(j.multiplier) << " q(" << j.driven_by << ") + " << num(j.offset)
+         << " (mimics " << j.mimicked << ")";
+    }
+    os << "\n";
+  }
+  os << "bodies:\n";
+  for (const BodyRow& b : bodies) {
+    os << "  " << b.name << ": mass " << num(b.mass) << " kg, links";
+    for (const std::string& l : b.links) os << " " << l;
+    os << "\n";
+  }
+  if (!fixed_joints.empty()) {
+    os << "merged fixed joints:";
+    for (const std::string& f : fixed_joints) os << " " << f;
+    os << "\n";
+  }
+  return os.str();
 }
 
 int Model::frameIndex(std::string_view name) const {

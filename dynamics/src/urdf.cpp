@@ -26,6 +26,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sipline/dynamics/model.hpp"
@@ -144,9 +145,10 @@ class ModelBuilder {
       : urdf_(urdf), source_(std::move(source)) {}
 
   Model build(const std::string& root_link) {
-    checkJoints();
     checkTree();
+    checkJoints();
     for (const auto& [joint_name, joint] : urdf_.joints_) {
+      if (joint.get() == floating_) continue;  // the free base: dropped with its world link
       adjacency_[joint->parent_link_name].push_back({joint.get(), joint->child_link_name, false});
       adjacency_[joint->child_link_name].push_back({joint.get(), joint->parent_link_name, true});
     }
@@ -154,7 +156,14 @@ class ModelBuilder {
     std::string root = root_link;
     if (root.empty()) {
       if (!urdf_.getRoot()) fail(source_, "the URDF has no root link");
-      root = urdf_.getRoot()->name;
+      root = floating_ ? floating_->child_link_name : urdf_.getRoot()->name;
+    }
+    if (floating_ && root == floating_->parent_link_name) {
+      fail(source_, "link '" + root + "' is the world side of the floating joint '" +
+                        floating_->name +
+                        "' (the free base), not a link of the robot: choose "
+                        "another root link (e.g. '" +
+                        floating_->child_link_name + "')");
     }
     if (urdf_.links_.find(root) == urdf_.links_.end()) {
       std::string names;
@@ -169,8 +178,16 @@ class ModelBuilder {
     model_.bodies_.push_back(body);
     walk(root);
     checkConnected(root);
-    for (Joint& j : model_.joints_)
+    resolveMimics();
+    if (floating_) {
+      model_.floating_joint_ = floating_->name;
+      model_.world_link_ = floating_->parent_link_name;
+    }
+    for (Joint& j : model_.tree_joints_)
       j.placement.translation = snapTranslation(j.placement.translation);
+    for (const Joint& j : model_.tree_joints_) {
+      if (!j.mimic) model_.joints_.push_back(j);
+    }
     for (Frame& f : model_.frames_) {
       f.placement.rotation = snap(f.placement.rotation);
       f.placement.translation = snapTranslation(f.placement.translation);
@@ -183,10 +200,52 @@ class ModelBuilder {
   }
 
  private:
-  void checkJoints() const {
+  // A floating joint is the free base when its parent is a massless URDF root link with no other
+  // joint (a simulator's "world"); any other floating joint is refused.
+  void checkFloating(const urdf::Joint& joint) {
+    const std::string where = "joint '" + joint.name + "'";
+    const urdf::Link& world = *urdf_.links_.at(joint.parent_link_name);
+    std::size_t joints_at_world = 0;
+    for (const auto& [name, other] : urdf_.joints_) {
+      if (other->parent_link_name == world.name || other->child_link_name == world.name) {
+        ++joints_at_world;
+      }
+    }
+    const bool massless = !world.inertial || world.inertial->mass == 0.0;
+    if (floating_ || joints_at_world != 1 || !massless) {
+      fail(source_, where +
+                        ": a floating joint is supported only as the free base, from a "
+                        "massless root link with no other joint (as 'world'); got parent "
+                        "link '" +
+                        world.name + "'" + (floating_ ? " and a second floating joint" : ""));
+    }
+    floating_ = &joint;
+  }
+
+  void checkMimic(const urdf::Joint& joint) const {
+    const std::string where = "joint '" + joint.name + "'";
+    const urdf::JointMimic& m = *joint.mimic;
+    if (joint.type == urdf::Joint::FIXED) fail(source_, where + ": a fixed joint cannot mimic");
+    const auto target = urdf_.joints_.find(m.joint_name);
+    if (target == urdf_.joints_.end()) {
+      fail(source_, where + ": <mimic joint=\"" + m.joint_name + "\"> names no joint");
+    }
+    const int type = target->second->type;
+    if (type != urdf::Joint::REVOLUTE && type != urdf::Joint::CONTINUOUS &&
+        type != urdf::Joint::PRISMATIC) {
+      fail(source_, where + ": mimics joint '" + m.joint_name +
+                        "', which is not revolute, continuous or prismatic");
+    }
+    if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset)) {
+      fail(source_, where + ": mimic multiplier " + str(m.multiplier) + " and offset " +
+                        str(m.offset) + " must be finite");
+    }
+  }
+
+  void checkJoints() {
     for (const auto& [name, joint] : urdf_.joints_) {
       const std::string where = "joint '" + name + "'";
-      if (joint->mimic) fail(source_, where + ": mimic joints are not supported");
+      if (joint->mimic) checkMimic(*joint);
       switch (joint->type) {
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
@@ -194,7 +253,8 @@ class ModelBuilder {
         case urdf::Joint::FIXED:
           break;
         case urdf::Joint::FLOATING:
-          fail(source_, where + ": floating joints are not supported (the root is fixed)");
+          checkFloating(*joint);
+          continue;
         case urdf::Joint::PLANAR:
           fail(source_, where + ": planar joints are not supported");
         default:
@@ -220,18 +280,29 @@ class ModelBuilder {
     if (!link.inertial) return r;
     const urdf::Inertial& in = *link.inertial;
     const std::string where = "link '" + link.name + "'";
-    if (!(in.mass > 0.0) || !std::isfinite(in.mass)) {
-      fail(source_, where + ": the inertial mass must be positive, got " + str(in.mass) +
-                        " (omit <inertial> for a massless link)");
+    if (!std::isfinite(in.mass) || in.mass < 0.0) {
+      fail(source_, where + ": <inertial> field 'mass' must be finite and >= 0, got " +
+                        str(in.mass) + " (0 or no <inertial> for a massless link)");
+    }
+    const std::pair<const char*, double> fields[] = {{"ixx", in.ixx}, {"ixy", in.ixy},
+                                                     {"ixz", in.ixz}, {"iyy", in.iyy},
+                                                     {"iyz", in.iyz}, {"izz", in.izz}};
+    for (const auto& [field, value] : fields) {
+      if (!std::isfinite(value)) {
+        fail(source_,
+             where + ": <inertia> field '" + field + "' must be finite, got " + str(value));
+      }
     }
     Eigen::Matrix3d inertia;
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    // Positive semi-definite, up to the rounding of the printed entries (1e-12 of the largest).
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-    if (!inertia.allFinite() || !(eig.eigenvalues().minCoeff() > 0.0)) {
-      fail(source_, where + ": the inertia is not positive definite (ixx " + str(in.ixx) +
+    const double smallest = eig.eigenvalues().minCoeff();
+    if (!(smallest >= -1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff())) {
+      fail(source_, where + ": <inertia> is not positive semi-definite (ixx " + str(in.ixx) +
                         ", iyy " + str(in.iyy) + ", izz " + str(in.izz) + ", ixy " + str(in.ixy) +
                         ", ixz " + str(in.ixz) + ", iyz " + str(in.iyz) + "; smallest eigenvalue " +
-                        str(eig.eigenvalues().minCoeff()) + ")");
+                        str(smallest) + ")");
     }
     const Placement<double> com = link_in_body * toPlacement(in.origin);
     r.mass = in.mass;
@@ -278,6 +349,7 @@ class ModelBuilder {
     const urdf::Joint& joint = *edge.joint;
     const Placement<double> origin = toPlacement(joint.parent_to_joint_origin_transform);
     if (joint.type == urdf::Joint::FIXED) {
+      model_.fixed_joints_.push_back(joint.name);
       return Visit{
           edge.other, joint.name, from.body,
           edge.reversed ? from.link_in_body * inverse(origin) : from.link_in_body * origin};
@@ -294,6 +366,8 @@ class ModelBuilder {
     j.body = static_cast<int>(model_.bodies_.size());
     j.urdf_axis = axis;
     j.limits = limits(joint);
+    j.parent_link = joint.parent_link_name;
+    j.child_link = joint.child_link_name;
     Placement<double> other_in_body;
     if (edge.reversed) {
       j.placement = from.link_in_body * rotationOnly(to_axis);
@@ -307,8 +381,8 @@ class ModelBuilder {
     Body child;
     child.name = edge.other;
     child.parent = from.body;
-    child.joint = static_cast<int>(model_.joints_.size());
-    model_.joints_.push_back(j);
+    child.joint = static_cast<int>(model_.tree_joints_.size());
+    model_.tree_joints_.push_back(j);
     model_.bodies_.push_back(child);
     return Visit{edge.other, joint.name, j.body, other_in_body};
   }
@@ -363,12 +437,49 @@ class ModelBuilder {
     }
   }
 
+  // Coordinates: the tree joints that are not mimic joints, in tree order; a mimic joint follows
+  // the independent joint at the end of its <mimic> chain, q = multiplier q_k + offset with the
+  // coefficients composed along the chain (q_a = c1 q_b + d1, q_b = c2 q_k + d2 gives
+  // q_a = c1 c2 q_k + c1 d2 + d1). A chain that comes back to itself is refused.
+  void resolveMimics() {
+    std::vector<Joint>& tree = model_.tree_joints_;
+    std::map<std::string, int> index;
+    for (std::size_t j = 0; j < tree.size(); ++j) index[tree[j].name] = static_cast<int>(j);
+    int coordinate = 0;
+    for (Joint& j : tree) {
+      if (!urdf_.joints_.at(j.name)->mimic) j.coordinate = coordinate++;
+    }
+    for (Joint& j : tree) {
+      const urdf::JointMimic* m = urdf_.joints_.at(j.name)->mimic.get();
+      if (m == nullptr) continue;
+      j.mimic = true;
+      j.mimicked = m->joint_name;
+      double c = 1.0, d = 0.0;
+      std::set<std::string> seen{j.name};
+      std::string at = j.name;
+      while (m != nullptr) {
+        d = c * m->offset + d;
+        c = c * m->multiplier;
+        at = m->joint_name;
+        if (!seen.insert(at).second) {
+          fail(source_, "joint '" + j.name + "': its <mimic> chain comes back to joint '" + at +
+                            "' (a cycle of mimic joints)");
+        }
+        m = urdf_.joints_.at(at)->mimic.get();
+      }
+      j.multiplier = c;
+      j.offset = d;
+      j.coordinate = tree[static_cast<std::size_t>(index.at(at))].coordinate;
+    }
+  }
+
   // After the walk: every link must have been reached from the root.
   void checkConnected(const std::string& root) const {
     std::string missing;
     std::size_t count = 0;
     for (const auto& [name, link] : urdf_.links_) {
       if (visited_.count(name) != 0) continue;
+      if (floating_ && name == floating_->parent_link_name) continue;
       if (++count <= 10) missing += (missing.empty() ? "'" : ", '") + name + "'";
     }
     if (count == 0) return;
@@ -382,6 +493,7 @@ class ModelBuilder {
   std::string source_;
   std::map<std::string, std::vector<Edge>> adjacency_;
   std::set<std::string> visited_;
+  const urdf::Joint* floating_ = nullptr;  // the free-base joint, if any
   Model model_;
 };
 

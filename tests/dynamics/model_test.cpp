@@ -252,44 +252,58 @@ TEST(ModelErrors, UnknownRootLink) {
                 {"hrp2_like.urdf", "unknown root link 'r_foot'", "r_sole"});
 }
 
-TEST(ModelErrors, NonPositiveMass) {
-  for (const char* mass : {"0", "-1.5"}) {
+TEST(ModelErrors, NegativeOrNaNMass) {
+  for (const char* mass : {"-1.5", "-2"}) {
     const std::string xml = robot(
         link("a") + "<link name=\"b\"><inertial><mass value=\"" + std::string(mass) +
         "\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>"
         "</link>" +
         revolute("j", "a", "b"));
-    expectInvalid([&] { Model::fromUrdf(xml); }, {"link 'b'", "mass must be positive", mass});
+    expectInvalid([&] { Model::fromUrdf(xml); }, {"link 'b'", "'mass'", mass});
   }
 }
 
-TEST(ModelErrors, InertiaNotPositiveDefinite) {
+TEST(ModelErrors, InertiaNotPositiveSemiDefinite) {
   const std::string xml = robot(
       link("a") +
       "<link name=\"bad_link\"><inertial><mass value=\"1\"/>"
       "<inertia ixx=\"1\" ixy=\"2\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>" +
       revolute("j", "a", "bad_link"));
-  expectInvalid([&] { Model::fromUrdf(xml); }, {"link 'bad_link'", "not positive definite"});
-  const std::string zero = robot(
-      link("a") +
-      "<link name=\"flat\"><inertial><mass value=\"1\"/>"
-      "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>" +
-      revolute("j", "a", "flat"));
-  expectInvalid([&] { Model::fromUrdf(zero); }, {"link 'flat'", "not positive definite"});
+  expectInvalid([&] { Model::fromUrdf(xml); },
+                {"link 'bad_link'", "not positive semi-definite", "smallest eigenvalue -0.99999"});
+  const std::string negative = robot(link("a") +
+                                     "<link name=\"neg\"><inertial><mass value=\"1\"/>"
+                                     "<inertia ixx=\"-0.1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
+                                     "iyz=\"0\" izz=\"1\"/></inertial></link>" +
+                                     revolute("j", "a", "neg"));
+  expectInvalid([&] { Model::fromUrdf(negative); }, {"link 'neg'", "not positive semi-definite"});
 }
 
 TEST(ModelErrors, UnsupportedJoints) {
+  // A floating joint is the free base only from a massless root link without other joints.
   const std::string floating = robot(link("a") + link("b") +
                                      "<joint name=\"free\" type=\"floating\"><parent link=\"a\"/>"
                                      "<child link=\"b\"/></joint>");
-  expectInvalid([&] { Model::fromUrdf(floating); }, {"joint 'free'", "floating"});
+  expectInvalid([&] { Model::fromUrdf(floating); }, {"joint 'free'", "floating", "'a'"});
   const std::string planar = robot(link("a") + link("b") +
                                    "<joint name=\"flat\" type=\"planar\"><parent link=\"a\"/>"
                                    "<child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>");
   expectInvalid([&] { Model::fromUrdf(planar); }, {"joint 'flat'", "planar"});
-  const std::string mimic = robot(link("a") + link("b") + link("c") + revolute("j1", "a", "b") +
-                                  revolute("j2", "b", "c", "<mimic joint=\"j1\"/>"));
-  expectInvalid([&] { Model::fromUrdf(mimic); }, {"joint 'j2'", "mimic"});
+}
+
+TEST(ModelErrors, BadMimic) {
+  const std::string unknown = robot(link("a") + link("b") + link("c") + revolute("j1", "a", "b") +
+                                    revolute("j2", "b", "c", "<mimic joint=\"nope\"/>"));
+  expectInvalid([&] { Model::fromUrdf(unknown); }, {"joint 'j2'", "nope", "names no joint"});
+  const std::string cycle =
+      robot(link("a") + link("b") + link("c") + revolute("j1", "a", "b", "<mimic joint=\"j2\"/>") +
+            revolute("j2", "b", "c", "<mimic joint=\"j1\"/>"));
+  expectInvalid([&] { Model::fromUrdf(cycle); }, {"<mimic> chain", "cycle of mimic joints"});
+  const std::string of_fixed =
+      robot(link("a") + link("b") + link("c") +
+            "<joint name=\"weld\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>" +
+            revolute("j2", "b", "c", "<mimic joint=\"weld\"/>"));
+  expectInvalid([&] { Model::fromUrdf(of_fixed); }, {"joint 'j2'", "'weld'", "not revolute"});
 }
 
 TEST(ModelErrors, ZeroAxisAndInvertedLimits) {
@@ -311,6 +325,10 @@ TEST(ModelErrors, UnknownNames) {
   const Model model = Model::fromUrdf(modelPath("planar_2link.urdf"));
   expectInvalid([&] { model.jointIndex("elbow"); }, {"elbow", "planar_2link.urdf"});
   expectInvalid([&] { model.frameIndex("hand"); }, {"hand", "planar_2link.urdf"});
+  const Model gripper = Model::fromUrdf(dataPath("gripper_mimic.urdf"));
+  expectInvalid([&] { gripper.jointIndex("tip_joint"); },
+                {"tip_joint", "mimic of 'proximal_joint'", "treeJointIndex"});
+  expectInvalid([&] { gripper.treeJointIndex("nope"); }, {"nope", "gripper_mimic.urdf"});
 }
 
 }  // namespace

@@ -70,6 +70,7 @@ std::vector<S> outputs(const Model& model, Data<S>& data, const VectorX<S>& q, c
   centerOfMass(model, data, q, v, a);
   updateFramePlacements(model, data);
   std::vector<S> r(data.tau.data(), data.tau.data() + data.tau.size());
+  r.insert(r.end(), data.tree_tau.data(), data.tree_tau.data() + data.tree_tau.size());
   for (int k = 0; k < 3; ++k) r.push_back(data.root_wrench.linear(k));
   for (int k = 0; k < 3; ++k) r.push_back(data.root_wrench.angular(k));
   for (const Placement<S>& m : data.frame_placements) {
@@ -100,7 +101,10 @@ const std::vector<ModelCase>& cases() {
   static const std::vector<ModelCase> c = {{modelPath("hrp2_like.urdf"), "r_sole"},
                                            {dataPath("branchy.urdf"), "foot"},
                                            {dataPath("sparse_chain.urdf"), "l7"},
-                                           {modelPath("arm7.urdf"), ""}};
+                                           {modelPath("arm7.urdf"), ""},
+                                           // mimic joints (some reversed), massless links
+                                           {dataPath("gripper_mimic.urdf"), "tip"},
+                                           {dataPath("floating_biped.urdf"), "l_ankle"}};
   return c;
 }
 

@@ -11,7 +11,8 @@
 namespace sipline {
 
 // Results of the algorithms, and their workspace. Sizes are fixed by the model at construction:
-// n = model.numJoints(), b = model.numBodies() = n + 1, f = model.numFrames(). Each member says
+// n = model.numJoints() (coordinates), t = model.numTreeJoints(), b = model.numBodies() = t + 1,
+// f = model.numFrames(). Each member says
 // which algorithm fills it; the others leave it alone. Index 0 of the body arrays is the root
 // body (fixed: identity placement, zero velocity and acceleration).
 //
@@ -24,8 +25,12 @@ template <class Scalar>
 struct Data {
   explicit Data(const Model& model);
 
-  // rnea: joint torques [N m or N], size n.
+  // rnea: generalized forces [N m or N], size n: for a model without mimic joints the joint
+  // torques; with mimic joints, tau_k + sum of multiplier_m tau_m over the mimics m of k.
   VectorX<Scalar> tau;
+  // rnea: every tree joint's own torque (model.treeJoints(), size t): a mimic joint's is what its
+  // coupling transmits (for its effort limit).
+  VectorX<Scalar> tree_tau;
   // rnea: the wrench the ground exerts on the root body (force [N], moment [N m] about the root
   // frame's origin), in the root frame axes.
   Force<Scalar> root_wrench;
@@ -48,7 +53,7 @@ struct Data {
 
   // ---- workspace (contents unspecified between calls) ----
   struct Workspace {
-    std::vector<Scalar> sin_q, cos_q;            // per joint
+    std::vector<Scalar> sin_q, cos_q;            // per tree joint
     std::vector<Vector3<Scalar>> omega;          // per body: angular velocity, body axes
     std::vector<Vector3<Scalar>> domega;         // angular acceleration
     std::vector<Vector3<Scalar>> acc;            // classical acceleration of the origin - gravity
@@ -56,6 +61,7 @@ struct Data {
     std::vector<dynamics::detail::OmegaSquare<Scalar>> omega_square;  // Q(w) of each body
     std::vector<unsigned> omega_square_use;  // the entries of Q each body reads
     VectorX<Scalar> q, v, a;                 // inputs built by rneaDerivative
+    VectorX<Scalar> tree_q, tree_v, tree_a;  // per tree joint, with mimic joints (else empty)
     Vector3<Scalar> scratch;
   } workspace;
 
@@ -71,7 +77,9 @@ Data<Scalar>::Data(const Model& model)
   const Vector3<Scalar> zero3 = dynamics::detail::zero3<Scalar>();
   const Motion<Scalar> zero_motion{zero3, zero3};
   const Placement<Scalar> identity = Placement<Scalar>::identity();
+  const int num_tree = model.numTreeJoints();
   tau = VectorX<Scalar>::Constant(num_joints, zero);
+  tree_tau = VectorX<Scalar>::Constant(num_tree, zero);
   root_wrench = Force<Scalar>{zero3, zero3};
   body_placements.assign(num_bodies, identity);
   body_velocities.assign(num_bodies, zero_motion);
@@ -80,8 +88,8 @@ Data<Scalar>::Data(const Model& model)
   com = zero3;
   com_velocity = zero3;
   com_acceleration = zero3;
-  workspace.sin_q.assign(num_joints, zero);
-  workspace.cos_q.assign(num_joints, zero);
+  workspace.sin_q.assign(num_tree, zero);
+  workspace.cos_q.assign(num_tree, zero);
   workspace.omega.assign(num_bodies, zero3);
   workspace.domega.assign(num_bodies, zero3);
   workspace.acc.assign(num_bodies, zero3);
@@ -94,6 +102,11 @@ Data<Scalar>::Data(const Model& model)
   workspace.q = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.v = VectorX<Scalar>::Constant(num_joints, zero);
   workspace.a = VectorX<Scalar>::Constant(num_joints, zero);
+  if (model.hasMimicJoints()) {
+    workspace.tree_q = VectorX<Scalar>::Constant(num_tree, zero);
+    workspace.tree_v = VectorX<Scalar>::Constant(num_tree, zero);
+    workspace.tree_a = VectorX<Scalar>::Constant(num_tree, zero);
+  }
 }
 
 extern template struct Data<double>;

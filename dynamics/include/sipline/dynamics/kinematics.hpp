@@ -28,11 +28,12 @@ template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
 void forwardKinematics(const Model& model, Data<Scalar>& data, const Eigen::MatrixBase<DerivedQ>& q,
                        const Eigen::MatrixBase<DerivedV>& v, const Eigen::MatrixBase<DerivedA>& a);
 
-// forwardKinematics(model, data, q) with sin q_j and cos q_j given (entries of prismatic joints
-// are ignored), e.g. those an rnea or rneaDerivative computed for the same q
-// (data.workspace.sin_q / cos_q, or their .value for a Dual): saves one sin/cos pair per joint,
-// the dearest operation for Taylor models. Precondition (not checked): they are sin and cos of
-// q. Throws std::invalid_argument on wrong sizes.
+// forwardKinematics(model, data, q) with sin and cos of every tree joint's position given (size
+// model.numTreeJoints(), = nq without mimic joints; entries of prismatic joints are ignored), e.g.
+// those an rnea or rneaDerivative computed for the same q (data.workspace.sin_q / cos_q, or their
+// .value for a Dual): saves one sin/cos pair per joint, the dearest operation for Taylor models.
+// Precondition (not checked): they are sin and cos of q. Throws std::invalid_argument on wrong
+// sizes.
 template <class Scalar, class DerivedQ, class DerivedS, class DerivedC>
 void forwardKinematicsWithSinCos(const Model& model, Data<Scalar>& data,
                                  const Eigen::MatrixBase<DerivedQ>& q,

@@ -5,6 +5,7 @@
 
 #include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
+#include "sipline/dynamics/detail/coordinates.hpp"
 #include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/dual.hpp"
 #include "sipline/dynamics/kinematics.hpp"
@@ -156,13 +157,14 @@ void fkAcceleration(const Model& model, Data<S>& data, int j, const S& q, const 
   ma.linear.z() += aj;
 }
 
+// The passes on tree-joint vectors (one value per tree joint).
 template <class Scalar>
-void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
+void forwardKinematicsTree(const Model& model, Data<Scalar>& data,
                            const Eigen::Ref<const VectorX<Scalar>>& q,
                            const Eigen::Ref<const VectorX<Scalar>>* v,
                            const Eigen::Ref<const VectorX<Scalar>>* a, bool sincos_given) {
   auto& ws = data.workspace;
-  for (int j = 0; j < model.numJoints(); ++j) {
+  for (int j = 0; j < model.numTreeJoints(); ++j) {
     if (model.treeJoints()[j].type == JointType::revolute && !sincos_given) {
       sinCos(q(j), ws.sin_q[j], ws.cos_q[j]);
     }
@@ -174,6 +176,25 @@ void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
     if (a == nullptr) continue;
     fkAcceleration(model, data, j, q(j), (*v)(j), (*a)(j), s, c);
   }
+}
+
+template <class Scalar>
+void forwardKinematicsImpl(const Model& model, Data<Scalar>& data,
+                           const Eigen::Ref<const VectorX<Scalar>>& q,
+                           const Eigen::Ref<const VectorX<Scalar>>* v,
+                           const Eigen::Ref<const VectorX<Scalar>>* a, bool sincos_given) {
+  if (!model.hasMimicJoints()) {
+    forwardKinematicsTree(model, data, q, v, a, sincos_given);
+    return;
+  }
+  auto& ws = data.workspace;
+  expandCoordinates(model, q, ws.tree_q, true);
+  const Eigen::Ref<const VectorX<Scalar>> tq(ws.tree_q);
+  if (v != nullptr) expandCoordinates(model, *v, ws.tree_v, false);
+  if (a != nullptr) expandCoordinates(model, *a, ws.tree_a, false);
+  const Eigen::Ref<const VectorX<Scalar>> tv(ws.tree_v), ta(ws.tree_a);
+  forwardKinematicsTree(model, data, tq, v != nullptr ? &tv : nullptr, a != nullptr ? &ta : nullptr,
+                        sincos_given);
 }
 
 }  // namespace dynamics::detail
@@ -231,9 +252,11 @@ void forwardKinematicsWithSinCos(const Model& model, Data<Scalar>& data,
                 "forwardKinematicsWithSinCos: q, sin_q, cos_q must have the Data's Scalar type");
   dynamics::detail::checkData("sipline::forwardKinematicsWithSinCos", model, data);
   dynamics::detail::checkVector("sipline::forwardKinematicsWithSinCos", "q", q, model.nq());
-  dynamics::detail::checkVector("sipline::forwardKinematicsWithSinCos", "sin_q", sin_q, model.nq());
-  dynamics::detail::checkVector("sipline::forwardKinematicsWithSinCos", "cos_q", cos_q, model.nq());
-  for (int j = 0; j < model.nq(); ++j) {
+  dynamics::detail::checkVector("sipline::forwardKinematicsWithSinCos", "sin_q", sin_q,
+                                model.numTreeJoints());
+  dynamics::detail::checkVector("sipline::forwardKinematicsWithSinCos", "cos_q", cos_q,
+                                model.numTreeJoints());
+  for (int j = 0; j < model.numTreeJoints(); ++j) {
     if (model.treeJoints()[j].type != JointType::revolute) continue;
     data.workspace.sin_q[j] = sin_q(j);
     data.workspace.cos_q[j] = cos_q(j);

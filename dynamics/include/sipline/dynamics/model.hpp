@@ -36,6 +36,12 @@ struct JointLimits {
 // URDF child link to the URDF parent link: axis negated and placement inverted. q keeps the URDF
 // meaning — the same q gives the same relative placement of the two URDF links as in the
 // URDF-rooted model — and so does the torque (tau q' is the power the actuator delivers).
+//
+// Mimic joints (URDF <mimic>) are tree joints without a generalized coordinate of their own:
+//   q_this = multiplier * q(coordinate) + offset,  v_this = multiplier * v(coordinate), ...
+// with `coordinate` the index in q of the independent joint they follow (a mimic of a mimic is
+// resolved to that independent joint, the coefficients composed). For an independent joint,
+// coordinate is its own index in q, multiplier 1 and offset 0.
 struct Joint {
   std::string name;
   JointType type = JointType::revolute;
@@ -46,15 +52,23 @@ struct Joint {
   Placement<double> placement = Placement<double>::identity();
   Eigen::Vector3d urdf_axis = Eigen::Vector3d::UnitZ();  // unit axis in the URDF child link frame
   JointLimits limits{};
+  std::string parent_link;  // the URDF parent and child links
+  std::string child_link;
+  int coordinate = -1;  // index in q (and in joints()) of the generalized coordinate driving it
+  bool mimic = false;   // a URDF mimic joint
+  double multiplier = 1.0;
+  double offset = 0.0;
+  std::string mimicked;  // the joint its URDF <mimic> names ("" if none)
 };
 
 // A rigid body: URDF links welded together by fixed joints. Body 0 is the root body (fixed to the
 // ground), whose frame is the root link's frame; the frame of body b > 0 is the joint frame of
-// joint b - 1. The inertia is the combined inertia of its links, in the body frame.
+// tree joint b - 1 (treeJoints()). The inertia is the combined inertia of its links, in the body
+// frame.
 struct Body {
   std::string name;  // the link the body starts with (the root link, or the link its joint moves)
   int parent = -1;   // parent body, -1 for the root
-  int joint = -1;    // the joint that moves it (= index - 1), -1 for the root
+  int joint = -1;    // the tree joint that moves it (= index - 1), -1 for the root
   Inertia inertia;
   std::vector<std::string> links;  // the URDF links merged into it
 };
@@ -66,11 +80,48 @@ struct Frame {
   Placement<double> placement = Placement<double>::identity();  // frame in the body frame
 };
 
+class Model;
+
+// A structured description of a model: its joints (type, axis, limits, coupling), its bodies
+// (mass, merged links), total mass, the merged fixed joints and the dropped floating joint.
+// text() renders it for a terminal, one line per joint and per body.
+struct ModelSummary {
+  struct JointRow {
+    std::string name;
+    std::string type;  // "revolute", "continuous" or "prismatic"
+    std::string parent_link, child_link;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the URDF child link frame
+    JointLimits limits{};
+    bool reversed = false;
+    int coordinate = -1;      // index in q of the coordinate driving it
+    std::string mimicked;     // "" unless a mimic joint: the joint its <mimic> names
+    std::string driven_by;    // the independent joint it follows ("" unless a mimic joint)
+    double multiplier = 1.0;  // q = multiplier * q(driven_by) + offset
+    double offset = 0.0;
+  };
+  struct BodyRow {
+    std::string name;
+    double mass = 0.0;
+    std::vector<std::string> links;  // the URDF links merged into it
+  };
+  std::string name, source, root_link;
+  int nq = 0;
+  double total_mass = 0.0;
+  std::vector<JointRow> joints;  // every moving joint, tree order
+  std::vector<BodyRow> bodies;
+  std::vector<std::string> fixed_joints;   // merged
+  std::string floating_joint, world_link;  // dropped free-base joint and link ("" if none)
+
+  std::string text() const;
+};
+
 // The kinematic tree.
 //
-// Indices. Bodies 0..n (0 = root); joints 0..n-1, joint j moves body j + 1; q, v, a and tau are
-// indexed by joint (nq = nv = n). Parents precede children, so one forward loop over the joints
-// visits every body after its parent.
+// Indices. Bodies 0..n (0 = root); tree joints 0..n-1 (treeJoints()), tree joint j moves body
+// j + 1. Parents precede children, so one forward loop over the tree joints visits every body
+// after its parent. The generalized coordinates are the tree joints that are not mimic joints,
+// in the same order: joints() (size nq = nv), and q, v, a and tau are indexed by them. Without
+// mimic joints, joints() and treeJoints() are the same list.
 //
 // Joint order (stable, documented): depth-first pre-order of the tree rooted at the root link;
 // the joints leaving a link are taken in lexicographic order of their names (urdfdom's order),
@@ -84,24 +135,33 @@ class Model {
  public:
   // Builds the tree from a URDF file path or a URDF XML string (a string whose first
   // non-blank character is '<' is XML), rooted at `root_link` (empty: the URDF's root link).
-  // Joints: revolute, continuous, prismatic, fixed (merged). Mimic, floating and planar
-  // joints are rejected. Links without <inertial> are massless; an inertial needs mass > 0 and a
-  // positive definite inertia. Throws std::invalid_argument naming the file (or "<URDF string>")
-  // and the offending link or joint: missing file, malformed XML, unknown root link, unsupported
-  // joint, bad inertia, zero axis, lower limit above upper limit.
+  // Joints: revolute, continuous, prismatic, fixed (merged), mimic (see Joint), and one floating
+  // joint from a massless URDF root link with no other joint (a simulator's "world"): the free
+  // base, dropped with that link (the model's root is still the caller's choice; empty: the
+  // floating joint's child). Planar joints and other floating joints are rejected. Links
+  // without <inertial>, or with mass 0, are massless; an inertia must be positive
+  // semi-definite. Meshes are never read. The URDF graph must be a tree. Throws
+  // std::invalid_argument naming the file (or "<URDF string>") and the offending link or joint
+  // (and field): missing file, malformed XML, unknown root link, a graph that is not a tree,
+  // unsupported joint, bad mimic, negative or NaN mass, NaN or non-PSD inertia, zero axis, lower
+  // limit above upper limit.
   static Model fromUrdf(const std::string& urdf, const std::string& root_link = "");
 
-  // Sizes: nq = nv = number of joints = numBodies() - 1.
+  // Sizes: nq = nv = number of generalized coordinates (joints()) = numTreeJoints() minus the
+  // mimic joints; numTreeJoints() = numBodies() - 1.
   int nq() const { return static_cast<int>(joints_.size()); }
   int nv() const { return static_cast<int>(joints_.size()); }
   int numJoints() const { return static_cast<int>(joints_.size()); }
+  int numTreeJoints() const { return static_cast<int>(tree_joints_.size()); }
+  bool hasMimicJoints() const { return tree_joints_.size() != joints_.size(); }
   int numBodies() const { return static_cast<int>(bodies_.size()); }
   int numFrames() const { return static_cast<int>(frames_.size()); }
 
+  // The generalized coordinates (independent joints), size nq.
   const std::vector<Joint>& joints() const { return joints_; }
   // The joints of the tree, one per moving body: tree joint j moves body j + 1 (the algorithms
-  // walk these). Today every tree joint is a generalized coordinate, so this is joints().
-  const std::vector<Joint>& treeJoints() const { return joints_; }
+  // walk these), mimic joints included.
+  const std::vector<Joint>& treeJoints() const { return tree_joints_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Frame>& frames() const { return frames_; }
   // Precondition (assert): 0 <= index < size.
@@ -109,8 +169,11 @@ class Model {
   const Body& body(int index) const;
   const Frame& frame(int index) const;
 
-  // Index of the joint / frame with this name; std::invalid_argument if there is none.
+  // Index of the joint (in joints(), i.e. in q) / frame with this name; std::invalid_argument if
+  // there is none (a mimic joint has no index in q: see treeJointIndex).
   int jointIndex(std::string_view name) const;
+  // Index in treeJoints() of the moving joint with this name; std::invalid_argument if none.
+  int treeJointIndex(std::string_view name) const;
   int frameIndex(std::string_view name) const;
   bool hasJoint(std::string_view name) const;
   bool hasFrame(std::string_view name) const;
@@ -131,6 +194,13 @@ class Model {
   // Sum of all body masses [kg].
   double totalMass() const { return total_mass_; }
 
+  // The floating joint dropped as the free base and its world-side link ("" if none).
+  const std::string& floatingJoint() const { return floating_joint_; }
+  const std::string& worldLink() const { return world_link_; }
+
+  // What a user checks first (`sipline inspect`): see ModelSummary.
+  ModelSummary summary() const;
+
   // Gravity acceleration in the root frame [m/s^2].
   const Eigen::Vector3d& gravity() const { return gravity_; }
   void setGravity(const Eigen::Vector3d& gravity) { gravity_ = gravity; }
@@ -142,9 +212,13 @@ class Model {
   std::string root_link_;
   std::string source_;
   std::vector<Joint> joints_;
+  std::vector<Joint> tree_joints_;
   std::vector<Body> bodies_;
   std::vector<Frame> frames_;
   double total_mass_ = 0.0;
+  std::string floating_joint_;
+  std::string world_link_;
+  std::vector<std::string> fixed_joints_;
   Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
 };
 

@@ -29,7 +29,8 @@ namespace sipline {
 //   N_i = I_c w'_i + w_i x (I_c w_i) + c x F_i
 // Backward pass: f_i = F_i + sum over children k of X_k f_k (the wrench from the parent on body
 // i), tau_j = z . n_i (revolute) or z . f_i (prismatic), and the root's total is the wrench from
-// the ground.
+// the ground. Mimic joints (q_m = c q_k + d) run the passes on the tree joints' values; the
+// generalized force of coordinate k is then tau_k + sum_m c_m tau_m (virtual work).
 //
 // Cost with Scalar = TaylorModel: one sin/cos pair per revolute joint and about 25
 // Scalar x Scalar products per joint (733 for hrp2_like's 30): 4 per rotation Rz(q) of
@@ -40,7 +41,8 @@ namespace sipline {
 //
 // Inputs q [rad or m], v = q' [rad/s or m/s], a = q'' [rad/s^2 or m/s^2], each of size
 // model.nv() and of the Data's Scalar, indexed by joint (model.joints()). Fills data.tau
-// (size nv, N m or N) and data.root_wrench (force [N] and moment [N m] the ground exerts on the
+// (size nv, N m or N; generalized forces with mimic joints), data.tree_tau (every tree joint's
+// own torque) and data.root_wrench (force [N] and moment [N m] the ground exerts on the
 // root body, in the root frame's axes, about its origin: for a model rooted at a sole frame, the
 // contact wrench at the sole) and returns data.tau. Throws std::invalid_argument on wrong sizes.
 template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
@@ -56,6 +58,10 @@ struct TorqueDerivative {
   VectorX<Scalar> tau_dot;    // d tau / dt [N m/s or N/s]
   Force<Scalar> root_wrench;  // as Data::root_wrench
   Force<Scalar> root_wrench_dot;
+  // As Data::tree_tau, and its derivative: filled only for a model with mimic joints (otherwise
+  // empty: tau is the tree joints' torque).
+  VectorX<Scalar> tree_tau;
+  VectorX<Scalar> tree_tau_dot;
 };
 
 // rnea and its exact time derivative for q(t) with q' = v, q'' = a and q''' = jerk at one

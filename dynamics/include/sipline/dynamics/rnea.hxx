@@ -5,6 +5,7 @@
 
 #include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
+#include "sipline/dynamics/detail/coordinates.hpp"
 #include "sipline/dynamics/detail/inplace.hpp"
 #include "sipline/dynamics/rnea.hpp"
 
@@ -109,7 +110,7 @@ void rneaBodyWrench(const Model& model, Data<S>& data, int i) {
   const Inertia& inertia = model.bodies()[i].inertia;
   Vector3<S>& force = ws.force[i];
   Vector3<S>& moment = ws.moment[i];
-  if (inertia.mass == 0.0) {  // massless (the model build rejects inertia without mass)
+  if (inertia.mass == 0.0 && inertia.rotational == Eigen::Matrix3d::Zero()) {  // no inertia
     force = zero3<S>();
     moment = zero3<S>();
     return;
@@ -129,7 +130,7 @@ void rneaBodyWrench(const Model& model, Data<S>& data, int i) {
 template <class S>
 void rneaForwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const VectorX<S>>& q,
                      const Eigen::Ref<const VectorX<S>>& v, const Eigen::Ref<const VectorX<S>>& a) {
-  const int n = model.numJoints();
+  const int n = model.numTreeJoints();
   for (int j = 0; j < n; ++j) {
     if (model.treeJoints()[j].parent_body == 0) {
       rneaForwardFromRoot(model, data, j, q(j), v(j), a(j));
@@ -151,12 +152,13 @@ void rneaRootBodyWrench(const Model& model, Data<S>& data) {
 }
 
 // Backward pass: the wrench from the parent on body i is its own plus its children's; read the
-// joint torque from it, move it to the parent's frame and add it there. The children (higher
-// indices) are done first.
+// tree joint's torque from it (into `tau`), move it to the parent's frame and add it there. The
+// children (higher indices) are done first.
 template <class S>
-void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const VectorX<S>>& q) {
+void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const VectorX<S>>& q,
+                      VectorX<S>& tau) {
   auto& ws = data.workspace;
-  for (int j = model.numJoints() - 1; j >= 0; --j) {
+  for (int j = model.numTreeJoints() - 1; j >= 0; --j) {
     const Joint& joint = model.treeJoints()[j];
     const int i = j + 1;
     const int p = joint.parent_body;
@@ -164,11 +166,11 @@ void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const 
     Vector3<S>& m = ws.moment[i];
     // To the joint frame at q = 0 (in place: the body's wrench is not needed afterwards).
     if (joint.type == JointType::revolute) {
-      data.tau(j) = m.z();
+      tau(j) = m.z();
       rotateZ(f, ws.cos_q[j], ws.sin_q[j]);
       rotateZ(m, ws.cos_q[j], ws.sin_q[j]);
     } else {
-      data.tau(j) = f.z();
+      tau(j) = f.z();
       // Moment about the joint frame's origin: n + (z q) x f.
       m.x() -= q(j) * f.y();
       m.y() += q(j) * f.x();
@@ -182,13 +184,38 @@ void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const 
   }
 }
 
+// The generalized forces of a model with mimic joints, by virtual work: the tree torques tau_t
+// do work tau_t . dq_t = sum_k (tau_t[k] + sum over mimics m of k: multiplier_m tau_t[m]) dq_k.
+template <class S>
+void rneaGeneralizedForces(const Model& model, Data<S>& data) {
+  const std::vector<Joint>& tree = model.treeJoints();
+  for (int k = 0; k < model.nv(); ++k) data.tau(k) = data.tree_tau(model.joints()[k].body - 1);
+  for (std::size_t j = 0; j < tree.size(); ++j) {
+    if (!tree[j].mimic) continue;
+    addTerm(data.tau(tree[j].coordinate), tree[j].multiplier,
+            data.tree_tau(static_cast<Eigen::Index>(j)));
+  }
+}
+
 template <class Scalar>
 void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
               const Eigen::Ref<const VectorX<Scalar>>& v,
               const Eigen::Ref<const VectorX<Scalar>>& a) {
-  rneaForwardPass(model, data, q, v, a);
-  rneaRootBodyWrench(model, data);
-  rneaBackwardPass(model, data, q);
+  if (model.hasMimicJoints()) {
+    auto& ws = data.workspace;
+    expandCoordinates(model, q, ws.tree_q, true);
+    expandCoordinates(model, v, ws.tree_v, false);
+    expandCoordinates(model, a, ws.tree_a, false);
+    rneaForwardPass<Scalar>(model, data, ws.tree_q, ws.tree_v, ws.tree_a);
+    rneaRootBodyWrench(model, data);
+    rneaBackwardPass<Scalar>(model, data, ws.tree_q, data.tree_tau);
+    rneaGeneralizedForces(model, data);
+  } else {
+    rneaForwardPass(model, data, q, v, a);
+    rneaRootBodyWrench(model, data);
+    rneaBackwardPass(model, data, q, data.tau);
+    data.tree_tau = data.tau;
+  }
   // The root wrench: what the ground exerts on the root body, the sum of all.
   data.root_wrench.linear = data.workspace.force[0];
   data.root_wrench.angular = data.workspace.moment[0];
@@ -243,6 +270,15 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
   for (int j = 0; j < n; ++j) {
     r.tau(j) = data.tau(j).value;
     r.tau_dot(j) = data.tau(j).tangent;
+  }
+  if (model.hasMimicJoints()) {
+    const int t = model.numTreeJoints();
+    r.tree_tau.resize(t);
+    r.tree_tau_dot.resize(t);
+    for (int j = 0; j < t; ++j) {
+      r.tree_tau(j) = data.tree_tau(j).value;
+      r.tree_tau_dot(j) = data.tree_tau(j).tangent;
+    }
   }
   r.root_wrench.linear =
       Vector3<Scalar>(data.root_wrench.linear.x().value, data.root_wrench.linear.y().value,
