@@ -24,6 +24,16 @@ if(SIPLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer harnesses (tests/fuzz, scripts/fuzz.sh): clang only; every target gets coverage
+# instrumentation and ASan/UBSan, the fuzz_<name> binaries link libFuzzer.
+option(SIPLINE_FUZZ "Build the libFuzzer harnesses (needs clang++)" OFF)
+if(SIPLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SIPLINE_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Layers. Each one is a target sipline::<layer>, installed as its own export set.
 set(SIPLINE_COMPONENTS "")
