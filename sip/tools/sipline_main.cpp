@@ -30,6 +30,7 @@ struct CliOptions {
   std::string method, remainder, tighten;
   int order = 0, grid_points = 0, threads = -1;
   int depth = -1;  // evaluate --depth / certify --max-depth: range-checked by the command
+  bool fast_libm = false;
 
   // Checked and converted once; the ranges are the problem file's (options.hpp).
   OptionOverrides overrides() const {
@@ -45,6 +46,7 @@ struct CliOptions {
     }
     if (grid_points != 0) o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
     if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
+    if (fast_libm) o.fast_libm = true;
     return o;
   }
 };
@@ -199,6 +201,30 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   return c.exitCode();
 }
 
+// certify --check CERTIFICATE SOLUTION: exit 0 when the certificate proves the solution's own
+// motion (same problem hash, same motion digest), 1 naming what differs.
+int checkCommand(const std::string& certificate_path, const std::string& solution_path) {
+  const CertificateFile c = readCertificate(certificate_path);
+  const SolutionFile s = readSolution(solution_path);
+  const std::string digest = motionDigest(s.problem_hash, s.control_points, s.duration);
+  std::vector<std::string> differs;
+  if (c.problem_hash != s.problem_hash) {
+    differs.push_back("the problem (certificate " + c.problem_hash + ", solution " + s.problem_hash + ")");
+  }
+  if (c.motion_digest != digest) {
+    differs.push_back("the motion: control points or duration (certificate digest " + c.motion_digest +
+                      ", solution's motion " + digest + ")");
+  }
+  if (differs.empty()) {
+    std::printf("%s belongs to %s (motion %s)%s\n", certificate_path.c_str(), solution_path.c_str(),
+                digest.c_str(), c.all_proven ? ", all proven" : ", NOT all proven");
+    return 0;
+  }
+  std::printf("%s does not belong to %s:\n", certificate_path.c_str(), solution_path.c_str());
+  for (const auto& d : differs) std::printf("  differs: %s\n", d.c_str());
+  return 1;
+}
+
 int evaluateCommand(const std::string& problem_path, const CliOptions& cli, const std::string& solution,
                     int repeat) {
   OptionOverrides overrides = cli.overrides();
@@ -284,14 +310,22 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
       ->check(CLI::IsMember({"text", "quiet", "json"}));
   plan_cmd->add_flag("--no-certify", no_certify, "skip the certification");
+  plan_cmd->add_flag("--fast-libm", cli.fast_libm,
+                     "certify with libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
   plan_cmd->add_option("--samples", samples, "instants in trajectory.csv")->capture_default_str();
 
   auto* cert_cmd = app.add_subcommand("certify", "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided)");
   cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
   cert_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
   cert_cmd->add_option("--out", out, "certificate file (default: certificate.json next to the solution)");
+  std::string check;
+  cert_cmd->add_option("--check", check,
+                       "CERTIFICATE: only say whether this certificate proves the solution's motion (exit 0) or not (1)")
+      ->check(CLI::ExistingFile);
   cert_cmd->add_option("--order", cli.order, orders_help);
   cert_cmd->add_option("--max-depth", cli.depth, "bisection depth for undecided intervals");
+  cert_cmd->add_flag("--fast-libm", cli.fast_libm,
+                     "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
   cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
 
   auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
@@ -335,6 +369,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan_cmd) return planCommand(problem, out_dir, cli, progress, no_certify, samples);
+    if (*cert_cmd && !check.empty()) return checkCommand(check, solution);
     if (*cert_cmd) return certifyCommand(solution, problem_override, out, cli);
     if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);

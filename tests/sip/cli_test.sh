@@ -364,6 +364,40 @@ EOF
     grep -q '"problem_hash"' out/models.json || fail "models.json carries no problem hash"
     ;;
 
+  certificate_binding)
+    # A certificate is bound to the motion it proves; certify --check says whether it belongs.
+    cp "$root/plan_swing/out/solution.json" "$root/plan_swing/out/certificate.json" .
+    run 0 "$sipline" certify --check certificate.json solution.json
+    expect_out "belongs to solution.json"
+    grep -q '"motion_digest"' solution.json || fail "solution.json records no motion digest"
+    grep -q '"elementary_functions": "mpfr"' certificate.json || fail "the default certificate is not on MPFR"
+    run 0 "$sipline" certify solution.json --out fast.json --fast-libm
+    grep -q '"elementary_functions": "libm+4ulp"' fast.json || fail "--fast-libm is not recorded"
+    run 0 "$sipline" certify --check fast.json solution.json
+    # An edited interior control point: the certificate no longer belongs (exit 1, naming it);
+    # certifying the edit is a feature and gives a certificate of the edited motion.
+    python3 - <<'PY'
+import json
+s = json.load(open("solution.json"))
+s["control_points"][0][4] += 0.01  # an interior column: a free decision variable of its own
+json.dump(s, open("edited.json", "w"))
+PY
+    run 1 "$sipline" certify --check certificate.json edited.json
+    expect_out "differs: the motion"
+    run "0|1|2" "$sipline" certify edited.json --out edited_cert.json
+    run 0 "$sipline" certify --check edited_cert.json edited.json
+    # A tied column edited alone (rest at start: columns 0..2 equal) is rejected, never repaired.
+    python3 - <<'PY'
+import json
+s = json.load(open("solution.json"))
+s["control_points"][0][1] += 1.5
+json.dump(s, open("tied.json", "w"))
+PY
+    run 4 "$sipline" certify tied.json --out tied_cert.json
+    expect_err "tied.json: .*joint joint1: (column 1 must equal the fixed start posture|columns 0 and 1 are tied)"
+    expect_err "difference"
+    ;;
+
   no_rows)
     # A valid problem without any continuous row (no torque limits, no contact, hold or box):
     # plan, certify, models and plot all work (models.json names no row).

@@ -11,6 +11,7 @@
 #include "certify/certify_interval.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
+#include "util/hash.hpp"
 #include "util/parallel.hpp"
 
 namespace sipline::sip {
@@ -35,6 +36,7 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
   std::vector<std::vector<BoxResult>> results(static_cast<std::size_t>(ni));
   detail::withTaylorOrder(options.taylor_order, [&]<int N>() {
     detail::parallelFor(ni, options.threads, [&](int i) {
+      const ScopedElementaryBackend backend(options.elementary);  // per worker thread
       auto& res = results[static_cast<std::size_t>(i)];
       res.assign(static_cast<std::size_t>(nr),
                  BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven,
@@ -243,11 +245,26 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
 
 }  // namespace
 
+std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
+                         double duration) {
+  detail::Fnv1a h;
+  h.add(problem_hash).add("|");
+  h.add(static_cast<double>(control_points.rows())).add(static_cast<double>(control_points.cols()));
+  for (Eigen::Index r = 0; r < control_points.rows(); ++r) {
+    for (Eigen::Index c = 0; c < control_points.cols(); ++c) h.add(control_points(r, c));
+  }
+  return h.add(duration).hex();
+}
+
 Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Certificate cert;
   cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
   cert.max_depth = checkRange(options.max_depth, ranges::kCertifyDepth, "certify: max_depth");
+  const ScopedElementaryBackend backend(options.elementary);  // the limits and instants below
+  cert.elementary_functions = elementaryBackendName(options.elementary);
+  cert.problem_hash = problem.hash();
+  cert.motion_digest = motionDigest(problem.hash(), problem.controlPoints(x), problem.duration(x));
   certifyRows(problem, x, options, &cert);
   certifyDuration(problem, problem.duration(x), &cert);
   certifyJointLimits(problem, x, cert.max_depth, &cert);

@@ -49,6 +49,7 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
   j["joints"] = problem.model().jointNames();
   j["control_points"] = rows;
   j["duration"] = problem.duration(result.x);
+  j["motion_digest"] = motionDigest(problem.hash(), cp, problem.duration(result.x));
   j["status"] = toString(result.status);
   j["objective"] = result.objective;
   j["options"] = {{"method", toString(options.method)},
@@ -124,6 +125,8 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
   json j;
   j["format"] = "sipline-certificate/1";
   j["problem_hash"] = problem.hash();
+  j["motion_digest"] = c.motion_digest;
+  j["elementary_functions"] = c.elementary_functions;
   j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
   j["summary"] = {{"proven", c.proven}, {"violated", c.violated}, {"undecided", c.undecided},
@@ -144,10 +147,36 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
   writeText(path, j.dump(1) + "\n");
 }
 
+CertificateFile readCertificate(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the certificate file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": malformed JSON: " + e.what());
+  }
+  CertificateFile c;
+  try {
+    if (!j.is_object() || j.value("format", "") != "sipline-certificate/1") {
+      throw std::invalid_argument(path + ": field 'format' must be \"sipline-certificate/1\"");
+    }
+    for (const char* key : {"problem_hash", "motion_digest", "summary"}) {
+      if (!j.contains(key)) throw std::invalid_argument(path + ": missing field '" + key + "'");
+    }
+    c.problem_hash = j["problem_hash"].get<std::string>();
+    c.motion_digest = j["motion_digest"].get<std::string>();
+    c.all_proven = j["summary"].value("all_proven", false);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return c;
+}
+
 std::string certificateSummary(const Certificate& c) {
   std::ostringstream s;
   s << c.proven << " proven, " << c.violated << " violated, " << c.undecided << " undecided ("
-    << c.entries.size() << " checks, order " << c.taylor_order << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
+    << c.entries.size() << " checks, order " << c.taylor_order << ", " << c.elementary_functions << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
   return s.str();
 }
 

@@ -77,6 +77,7 @@ CertifyOptions certifyOptions(const ProblemSpec& spec, const OptionOverrides& o)
                            ranges::kCertifyDepth, "--max-depth");
   c.threads = checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads,
                          "--threads");
+  c.elementary = o.fast_libm.value_or(false) ? ElementaryBackend::libm_4ulp : ElementaryBackend::mpfr;
   return c;
 }
 

@@ -1,10 +1,13 @@
 // Resolution of a problem spec against its robot (see problem.hpp).
 #include "sipline/sip/problem.hpp"
 
+#include "util/hash.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,15 +33,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kAxis[3] = {"x", "y", "z"};
 
+// The problem hash as solution files have always recorded it (no zero padding).
 std::string fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  std::ostringstream s;
-  s << std::hex << h;
-  return s.str();
+  std::string h = detail::Fnv1a().add(text).hex();
+  const auto first = h.find_first_not_of('0');
+  return first == std::string::npos ? "0" : h.substr(first);
 }
 
 std::string readFile(const std::string& path) {
@@ -204,16 +203,48 @@ BSpline Problem::spline(const Eigen::VectorXd& x) const {
 
 Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration) const {
   const int m = numControlPoints(), n = numJoints();
-  if (p.rows() != n || p.cols() != m) throw std::invalid_argument("Problem::decisionVector: wrong control-point matrix size: expected " + std::to_string(n) + " x " + std::to_string(m) + " (joints x control points), got " + std::to_string(p.rows()) + " x " + std::to_string(p.cols()));
+  if (p.rows() != n || p.cols() != m) {
+    throw std::invalid_argument(
+        "Problem::decisionVector: wrong control-point matrix size: expected " + std::to_string(n) +
+        " x " + std::to_string(m) + " (joints x control points), got " + std::to_string(p.rows()) +
+        " x " + std::to_string(p.cols()));
+  }
+  // The matrix must satisfy the parameterisation exactly (fixed postures, tied columns): the
+  // motion certified is the matrix's own, never a repaired one.
+  const auto mismatch = [&](int j, const std::string& what, double got, double want) {
+    std::ostringstream msg;
+    msg << std::setprecision(17) << "Problem::decisionVector: joint " << model_->joints()[j].name
+        << ": " << what << " (got " << got << ", expected " << want << ", difference "
+        << got - want << ")";
+    throw std::invalid_argument(msg.str());
+  };
   Eigen::VectorXd x(num_parameters_);
+  std::vector<int> first_column(block_sizes_.size(), -1);
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
     if (b < 0) {
-      if ((p.col(c) - (c < m / 2 ? start_ : end_)).cwiseAbs().maxCoeff() > 1e-12) {
-        throw std::invalid_argument("Problem::decisionVector: column " + std::to_string(c) + " must equal the fixed posture");
+      const Eigen::VectorXd& posture = c < m / 2 ? start_ : end_;
+      for (int j = 0; j < n; ++j) {
+        if (p(j, c) != posture[j]) {
+          mismatch(j, "column " + std::to_string(c) + " must equal the fixed " +
+                          (c < m / 2 ? "start" : "end") + " posture",
+                   p(j, c), posture[j]);
+        }
       }
       continue;
     }
+    const int first = first_column[static_cast<std::size_t>(b)];
+    if (first >= 0) {
+      for (int j = 0; j < n; ++j) {
+        if (p(j, c) != p(j, first)) {
+          mismatch(j, "columns " + std::to_string(first) + " and " + std::to_string(c) +
+                          " are tied by the rest conditions and must be equal",
+                   p(j, c), p(j, first));
+        }
+      }
+      continue;
+    }
+    first_column[static_cast<std::size_t>(b)] = c;
     x.segment(block_offsets_[b], n) = p.col(c);
   }
   x[num_parameters_ - 1] = duration;

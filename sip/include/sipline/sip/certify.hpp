@@ -45,6 +45,10 @@ struct CertificateEntry {
 
 struct Certificate {
   std::vector<CertificateEntry> entries;
+  // The motion it proves: motionDigest of the problem hash, the control points and T.
+  std::string problem_hash, motion_digest;
+  // The elementary functions the proof rests on: "mpfr" or "libm+4ulp" (elementary.hpp).
+  std::string elementary_functions = "mpfr";
   int proven = 0, violated = 0, undecided = 0;
   int taylor_order = 10, max_depth = 6;
   double seconds = 0.0;
@@ -52,6 +56,12 @@ struct Certificate {
   // 0 all proven, 1 any violated, 2 else undecided.
   int exitCode() const { return violated > 0 ? 1 : (undecided > 0 ? 2 : 0); }
 };
+
+// A digest of one motion (FNV-1a, 64 bit, hex): the problem hash, every control point and T,
+// as stored. A certificate records the digest of the motion it proves; a solution file records
+// the digest of its own; `sipline certify --check` compares the two.
+std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
+                         double duration);
 
 // Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
 Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options);

@@ -32,6 +32,13 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
 // Reads and validates a solution file (std::invalid_argument naming the file and field).
 SolutionFile readSolution(const std::string& path);
 
+// What binds a certificate file to a motion (std::invalid_argument naming the file and field).
+struct CertificateFile {
+  std::string problem_hash, motion_digest;
+  bool all_proven = false;
+};
+CertificateFile readCertificate(const std::string& path);
+
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& certificate);
 std::string certificateSummary(const Certificate& certificate);
 

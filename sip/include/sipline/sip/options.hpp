@@ -18,6 +18,7 @@
 
 #include "sipline/sip/problem_spec.hpp"
 #include "sipline/sip/solver.hpp"
+#include "sipline/taylor/elementary.hpp"
 #include "sipline/taylor/fwd.hpp"
 
 namespace sipline::sip {
@@ -70,6 +71,9 @@ struct CertifyOptions {
   int taylor_order = 10;  // rigorous Taylor models of this order
   int max_depth = 6;      // bisection depth of an undecided interval
   int threads = 0;        // 0: all cores
+  // Who computes sin, cos, exp, ... bounds: MPFR (correctly rounded, directed rounding: rests on
+  // no unproven error bound) by default; libm_4ulp (libm widened by 4 ulps) with --fast-libm.
+  ElementaryBackend elementary = ElementaryBackend::mpfr;
 };
 
 struct PlanOptions {
@@ -96,6 +100,7 @@ struct OptionOverrides {
   std::optional<bool> tighten_by_remainder;
   std::optional<int> grid_points, interval_depth, max_depth, threads;
   std::optional<bool> certify;
+  std::optional<bool> fast_libm;  // the certificate's elementary functions from libm + 4 ulps
 };
 
 PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& overrides = {});
