@@ -24,7 +24,10 @@ struct Scratch {
     mpfr_init2(y, 53);
     mpfr_init2(r, 53);
   }
+  // At thread exit: also MPFR's caches of this thread (constants such as pi and log 2), which
+  // would otherwise outlive the thread (LeakSanitizer reports them).
   ~Scratch() {
+    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
     mpfr_clear(x);
     mpfr_clear(y);
     mpfr_clear(r);
