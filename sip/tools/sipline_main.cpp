@@ -273,6 +273,14 @@ int modelsCommand(const std::string& solution_path, const std::string& problem_o
   return 0;
 }
 
+// inspect ROBOT.urdf: the tree as sipline reads it (joints, limits, masses, merged links, mimic
+// couplings), what a user checks before writing a problem.
+int inspectCommand(const std::string& urdf, const std::string& root) {
+  const sipline::Model model = sipline::Model::fromUrdf(urdf, root);
+  std::printf("%s", model.summary().text().c_str());
+  return 0;
+}
+
 int plotCommand(const std::string& dir, const std::string& out) {
   const fs::path script = sipline::cli::dataFile("tools/plot.py", "plot: the script");
   const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" + (out.empty() ? "" : " --out '" + out + "'");
@@ -346,6 +354,11 @@ int main(int argc, char** argv) {
   models_cmd->add_option("--row", row, "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
   models_cmd->add_option("--out", out, "output file (default: models.json next to the solution)");
 
+  std::string inspect_urdf, inspect_root;
+  auto* inspect_cmd = app.add_subcommand("inspect", "print a URDF's tree as sipline reads it: joints, limits, masses, merged links, mimic couplings");
+  inspect_cmd->add_option("urdf", inspect_urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  inspect_cmd->add_option("--root", inspect_root, "re-root the tree at this link (default: the URDF's root)");
+
   auto* plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
   plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")->required()->check(CLI::ExistingDirectory);
   plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
@@ -374,6 +387,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);
+    if (*inspect_cmd) return inspectCommand(inspect_urdf, inspect_root);
     if (*view_cmd) {
       std::printf("wrote %s\n", writeView(view).c_str());
       return 0;

@@ -398,6 +398,17 @@ PY
     expect_err "difference"
     ;;
 
+  inspect)
+    # The tree as sipline reads it, re-rootable; a bad URDF is exit 4 naming the file.
+    run 0 "$sipline" inspect "$models/hrp2_like.urdf"
+    expect_out "RLEG_JOINT0"
+    expect_out "[Tt]otal mass"
+    run 0 "$sipline" inspect "$models/hrp2_like.urdf" --root r_sole
+    expect_out "RLEG_JOINT5"
+    run 4 "$sipline" inspect "$models/hrp2_like.urdf" --root no_such_link
+    expect_err "no_such_link"
+    ;;
+
   no_rows)
     # A valid problem without any continuous row (no torque limits, no contact, hold or box):
     # plan, certify, models and plot all work (models.json names no row).
