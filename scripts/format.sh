@@ -10,7 +10,7 @@ if ! command -v "$format" >/dev/null; then
   echo "format.sh: $format not found (Debian: apt-get install clang-format)" >&2
   exit 2
 fi
-mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.hxx' '*.cpp.in' '*.hpp.in' | grep -v '^viewer/npm/')
+mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.hxx' | grep -v '^viewer/npm/')
 if [ "${1:-}" = "--check" ]; then
   bad=()
   for f in "${files[@]}"; do

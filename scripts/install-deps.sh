@@ -6,7 +6,8 @@ packages=(
   libeigen3-dev libboost-dev            # taylor: Eigen, Boost.Interval
   liburdfdom-dev                        # dynamics: URDF parsing
   libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev   # sip: solver, problem files, CLI
-  libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks
+  libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks (MPFR: also taylor's rigorous elementary functions)
+  clang-format                          # scripts/format.sh --check, the first step of scripts/test.sh
   python3-matplotlib                    # plots
   nodejs chromium                       # viewer: bundle the page (npm ci + esbuild), test it headless
   pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-mpmath python3-distributed  # Python module, its tests, sweeps

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Runs the whole test suite from a fresh clone: installs what is missing, builds, runs ctest.
+# 0) Formatting: every C++ file as .clang-format says (scripts/format.sh --check; fix with
+#    scripts/format.sh).
 # 1) Release build: every test (unit, package consumer, CLI).
 # 2) AddressSanitizer + UndefinedBehaviorSanitizer build: the unit tests once more (not the
 #    package consumers, nor the kick end to end, label e2e: 10-20x slower under the sanitizers,
@@ -9,6 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${SIPLINE_JOBS:-2}
 scripts/install-deps.sh
+scripts/format.sh --check
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSIPLINE_BUILD_BENCH=OFF
 cmake --build build -j"$jobs"

@@ -48,7 +48,8 @@ double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int r
   ResidualOptions ro;
   ro.taylor_order = order;
   std::vector<std::shared_ptr<ResidualBlock>> blocks;
-  for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, nullptr));
+  for (int i = 0; i < p.numIntervals(); ++i)
+    blocks.push_back(makeIntervalResidual(p, i, ro, nullptr));
   std::vector<double> t;
   for (int r = 0; r <= repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
@@ -64,7 +65,8 @@ double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int r
       std::vector<double> values(static_cast<std::size_t>(b->numRows()));
       b->evaluate(params, values.data(), &jp);
     }
-    if (r > 0) t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (r > 0)
+      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return median(t);
 }
@@ -77,14 +79,17 @@ int main(int argc, char** argv) {
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
   const Problem p = Problem::load(path);
   const Eigen::VectorXd x = motion(p);
-  std::printf("Table I — one evaluation of all constraints: %s, %d joints, %d intervals, %zu continuous rows, %d threads, median of %d\n",
-              path.c_str(), p.numJoints(), p.numIntervals(), p.rows().size(), threads, repeats);
+  std::printf(
+      "Table I — one evaluation of all constraints: %s, %d joints, %d intervals, %zu continuous "
+      "rows, %d threads, median of %d\n",
+      path.c_str(), p.numJoints(), p.numIntervals(), p.rows().size(), threads, repeats);
   EvaluateOptions g;
   g.method = EvaluationMethod::grid;
   g.grid_points = 100;
   g.threads = threads;
   const double grid = timeEvaluate(p, x, g, repeats);
-  std::printf("%-34s %12s %12s %12s\n", "configuration", "paper [ms]", "sipline [ms]", "vs grid100");
+  std::printf("%-34s %12s %12s %12s\n", "configuration", "paper [ms]", "sipline [ms]",
+              "vs grid100");
   const double paper[2][2] = {{310, 530}, {560, 980}};
   for (int oi = 0; oi < 2; ++oi) {
     for (int ri = 0; ri < 2; ++ri) {
@@ -94,11 +99,13 @@ int main(int argc, char** argv) {
       o.threads = threads;
       const double t = timeEvaluate(p, x, o, repeats);
       char name[64];
-      std::snprintf(name, sizeof name, "taylor order %d, remainder %s", o.taylor_order, ri == 0 ? "none" : "rigorous");
+      std::snprintf(name, sizeof name, "taylor order %d, remainder %s", o.taylor_order,
+                    ri == 0 ? "none" : "rigorous");
       std::printf("%-34s %12.0f %12.3f %11.1fx\n", name, paper[oi][ri], 1e3 * t, t / grid);
     }
   }
-  std::printf("%-34s %12s %12.3f %11.1fx\n", "grid, 100 instants (no guarantee)", "-", 1e3 * grid, 1.0);
+  std::printf("%-34s %12s %12.3f %11.1fx\n", "grid, 100 instants (no guarantee)", "-", 1e3 * grid,
+              1.0);
   // The interval method at increasing bisection depth, until it proves as many (row, interval)
   // pairs within their bounds as the order-10 rigorous Taylor models do.
   const auto proven = [&](const Evaluation& ev) {
@@ -114,8 +121,8 @@ int main(int argc, char** argv) {
   tr.threads = threads;
   const int pairs = p.numIntervals() * static_cast<int>(p.rows().size());
   const int taylor_proven = proven(evaluate(p, x, tr));
-  std::printf("%-34s %12s %12s %12s   proves %d of %d (row, interval) pairs\n", "taylor order 10, rigorous", "", "", "",
-              taylor_proven, pairs);
+  std::printf("%-34s %12s %12s %12s   proves %d of %d (row, interval) pairs\n",
+              "taylor order 10, rigorous", "", "", "", taylor_proven, pairs);
   for (int depth = 0; depth <= 10; depth += 2) {
     EvaluateOptions o;
     o.method = EvaluationMethod::interval;
@@ -125,7 +132,8 @@ int main(int argc, char** argv) {
     const int n = proven(evaluate(p, x, o));
     char name[64];
     std::snprintf(name, sizeof name, "interval, bisection depth %d", depth);
-    std::printf("%-34s %12s %12.3f %11.1fx   proves %d of %d\n", name, "-", 1e3 * t, t / grid, n, pairs);
+    std::printf("%-34s %12s %12.3f %11.1fx   proves %d of %d\n", name, "-", 1e3 * t, t / grid, n,
+                pairs);
     if (n >= taylor_proven) break;
   }
   for (int order : {5, 10}) {

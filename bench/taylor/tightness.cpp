@@ -88,18 +88,23 @@ int main(int argc, char** argv) {
       make("0.1x^3 - 0.5x^2 + 1", 3.0, {{0.0, 6.0}},
            [](const auto& x) { return 0.1 * pow(x, 3) - 0.5 * pow(x, 2) + 1.0; }),
       make("sin(3t) exp(t)", 1.0, {}, [](const auto& t) { return sin(3.0 * t) * exp(t); }),
-      make("torque-like mix", 0.8, {}, [](const auto& t) {
-        // Products of joint-angle sines/cosines as in rigid-body dynamics.
-        const auto q1 = 0.3 + 1.2 * t - 0.4 * t * t;
-        const auto q2 = -0.5 + 0.8 * t;
-        return 12.0 * sin(q1) * cos(q2) + 3.5 * cos(q1) * cos(q1) * sin(q2) - 2.0 * sin(q1 + q2);
-      }),
+      make("torque-like mix", 0.8, {},
+           [](const auto& t) {
+             // Products of joint-angle sines/cosines as in rigid-body dynamics.
+             const auto q1 = 0.3 + 1.2 * t - 0.4 * t * t;
+             const auto q2 = -0.5 + 0.8 * t;
+             return 12.0 * sin(q1) * cos(q2) + 3.5 * cos(q1) * cos(q1) * sin(q2) -
+                    2.0 * sin(q1 + q2);
+           }),
   };
 
-  std::printf("Overestimation width(enclosure)/width(true range) - 1  (true range: %d-point MPFR sampling)\n", samples);
+  std::printf(
+      "Overestimation width(enclosure)/width(true range) - 1  (true range: %d-point MPFR "
+      "sampling)\n",
+      samples);
   std::printf("%-24s %-18s %11s | %10s | %10s %10s %10s | %10s %10s %10s\n", "function", "domain",
-              "true width", "interval", "bound() 3", "bound() 5", "bound() 10", "model 3", "model 5",
-              "model 10");
+              "true width", "interval", "bound() 3", "bound() 5", "bound() 10", "model 3",
+              "model 5", "model 10");
   for (const auto& f : table) {
     std::vector<std::pair<double, double>> domains = f.extra_domains;
     for (double w : {1.0, 0.1, 0.01}) {
@@ -125,6 +130,8 @@ int main(int argc, char** argv) {
                   overestimate(modelRange(tm10, samples).width(), tw).c_str());
     }
   }
-  std::printf("\nbound() is the cheap Horner-like bound; the Bernstein bounder of the bspline layer tightens it.\n");
+  std::printf(
+      "\nbound() is the cheap Horner-like bound; the Bernstein bounder of the bspline layer "
+      "tightens it.\n");
   return 0;
 }

@@ -30,9 +30,15 @@ template <class F>
 void withTaylorModel(int order, RemainderMode mode, F&& f) {
   withTaylorOrder(order, [&]<int N>() {
     switch (mode) {
-      case RemainderMode::none: f.template operator()<N, RemainderMode::none>(); return;
-      case RemainderMode::truncation: f.template operator()<N, RemainderMode::truncation>(); return;
-      case RemainderMode::rigorous: f.template operator()<N, RemainderMode::rigorous>(); return;
+      case RemainderMode::none:
+        f.template operator()<N, RemainderMode::none>();
+        return;
+      case RemainderMode::truncation:
+        f.template operator()<N, RemainderMode::truncation>();
+        return;
+      case RemainderMode::rigorous:
+        f.template operator()<N, RemainderMode::rigorous>();
+        return;
     }
   });
 }

@@ -6,13 +6,13 @@
 // (infeasible, iteration or time limit), 4 bad input (message on stderr naming the place).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "data_dir.hpp"
 #include "sipline/sip.hpp"
@@ -40,11 +40,13 @@ struct CliOptions {
     if (!remainder.empty()) o.remainder = parseRemainderMode(remainder, "--remainder");
     if (!tighten.empty()) {
       if (tighten != "on" && tighten != "off") {
-        throw std::invalid_argument("--tighten-by-remainder: expected on or off, got '" + tighten + "'");
+        throw std::invalid_argument("--tighten-by-remainder: expected on or off, got '" + tighten +
+                                    "'");
       }
       o.tighten_by_remainder = tighten == "on";
     }
-    if (grid_points != 0) o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
+    if (grid_points != 0)
+      o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
     if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
     if (fast_libm) o.fast_libm = true;
     return o;
@@ -54,16 +56,22 @@ struct CliOptions {
 void printIteration(const AlmIteration& it, const std::string& mode) {
   if (mode == "quiet") return;
   if (mode == "json") {
-    nlohmann::json j = {{"outer", it.outer}, {"inner_iterations", it.inner_iterations}, {"objective", it.objective},
-                        {"max_violation", it.max_violation}, {"penalty", it.penalty}, {"elapsed", it.elapsed},
-                        {"worst", it.worst}, {"evaluation_seconds", it.evaluation_seconds},
+    nlohmann::json j = {{"outer", it.outer},
+                        {"inner_iterations", it.inner_iterations},
+                        {"objective", it.objective},
+                        {"max_violation", it.max_violation},
+                        {"penalty", it.penalty},
+                        {"elapsed", it.elapsed},
+                        {"worst", it.worst},
+                        {"evaluation_seconds", it.evaluation_seconds},
                         {"linear_solver_seconds", it.linear_solver_seconds}};
     std::cerr << j.dump() << std::endl;
     return;
   }
-  std::fprintf(stderr, "outer %3d  inner %4d  cost %.6e  max violation %.3e  rho %.1e  %.2f s%s%s\n", it.outer,
-               it.inner_iterations, it.objective, it.max_violation, it.penalty, it.elapsed,
-               it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
+  std::fprintf(stderr,
+               "outer %3d  inner %4d  cost %.6e  max violation %.3e  rho %.1e  %.2f s%s%s\n",
+               it.outer, it.inner_iterations, it.objective, it.max_violation, it.penalty,
+               it.elapsed, it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
 // The files of one output folder, written to temporary names in that folder and renamed into
@@ -118,13 +126,18 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   overrides.certify = !no_certify;
   const PlanOptions options = planOptions(problem.spec(), overrides);
   if (progress != "quiet") {
-    std::fprintf(stderr, "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu continuous rows, method %s, Taylor order %d, tightening by the remainder %s\n",
-                 problem_path.c_str(), problem.numJoints(), problem.numControlPoints(), problem.numIntervals(),
-                 problem.numParameters(), problem.rows().size(), toString(options.method), options.taylor_order,
-                 options.tighten_by_remainder ? "on" : "off");
+    std::fprintf(
+        stderr,
+        "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu "
+        "continuous rows, method %s, Taylor order %d, tightening by the remainder %s\n",
+        problem_path.c_str(), problem.numJoints(), problem.numControlPoints(),
+        problem.numIntervals(), problem.numParameters(), problem.rows().size(),
+        toString(options.method), options.taylor_order,
+        options.tighten_by_remainder ? "on" : "off");
   }
   OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
-  const PlanResult r = plan(problem, options, nullptr, [&](const AlmIteration& it) { printIteration(it, progress); });
+  const PlanResult r = plan(problem, options, nullptr,
+                            [&](const AlmIteration& it) { printIteration(it, progress); });
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
   const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
@@ -136,30 +149,39 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   if (!options.certify) stale.emplace_back("certificate.json");
   folder.commit(stale);
   std::printf("status: %s\n", toString(r.status));
-  std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n", problem.duration(r.x),
-              r.objective, r.alm.outer_iterations, r.alm.total_inner_iterations, r.seconds);
+  std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n",
+              problem.duration(r.x), r.objective, r.alm.outer_iterations,
+              r.alm.total_inner_iterations, r.seconds);
   if (options.certify) std::printf("certificate: %s\n", certificateSummary(r.certificate).c_str());
-  for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i) std::printf("  worst: %s\n", r.worst[i].c_str());
-  std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)", tra.c_str());
+  for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i)
+    std::printf("  worst: %s\n", r.worst[i].c_str());
+  std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)",
+              tra.c_str());
   switch (r.status) {
     case PlanStatus::converged_certified:
-    case PlanStatus::certified_not_converged: return 0;
-    case PlanStatus::converged_not_certified: return r.certificate.exitCode() == 0 ? 0 : r.certificate.exitCode();
-    default: return 3;
+    case PlanStatus::certified_not_converged:
+      return 0;
+    case PlanStatus::converged_not_certified:
+      return r.certificate.exitCode() == 0 ? 0 : r.certificate.exitCode();
+    default:
+      return 3;
   }
 }
 
 // Loads the problem of a solution file and checks that it is the same problem.
-Problem problemOf(const SolutionFile& s, const std::string& solution_path, const std::string& override_problem) {
+Problem problemOf(const SolutionFile& s, const std::string& solution_path,
+                  const std::string& override_problem) {
   std::string path = override_problem.empty() ? s.problem_path : override_problem;
   if (!fs::exists(path)) {
     // A moved checkout: try the file name next to the solution, then relative to the cwd.
-    throw std::invalid_argument(solution_path + ": its problem file '" + path + "' does not exist (use --problem)");
+    throw std::invalid_argument(solution_path + ": its problem file '" + path +
+                                "' does not exist (use --problem)");
   }
   Problem p = Problem::load(path);
   if (p.hash() != s.problem_hash) {
-    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash + " does not match " + path +
-                                " (hash " + p.hash() + "): the problem or its URDF changed");
+    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash +
+                                " does not match " + path + " (hash " + p.hash() +
+                                "): the problem or its URDF changed");
   }
   return p;
 }
@@ -173,16 +195,18 @@ Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const 
   }
 }
 
-int certifyCommand(const std::string& solution_path, const std::string& problem_override, const std::string& out,
-                   const CliOptions& cli) {
+int certifyCommand(const std::string& solution_path, const std::string& problem_override,
+                   const std::string& out, const CliOptions& cli) {
   OptionOverrides overrides = cli.overrides();
-  if (cli.depth != -1) overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
+  if (cli.depth != -1)
+    overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
   if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
   const Problem problem = problemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
-  const fs::path path = out.empty() ? fs::path(solution_path).parent_path() / "certificate.json" : fs::path(out);
+  const fs::path path =
+      out.empty() ? fs::path(solution_path).parent_path() / "certificate.json" : fs::path(out);
   {
     OutputFolder folder(path.parent_path().empty() ? fs::path(".") : path.parent_path());
     writeCertificate(folder.stage(path.filename().string()), problem, c);
@@ -193,9 +217,11 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   for (const auto& e : c.entries) {
     if (e.status == Status::proven || shown >= 10) continue;
     ++shown;
-    std::printf("  %s %s on [%.4f, %.4f] s: enclosure [%.6g, %.6g], bounds [%.6g, %.6g]", toString(e.status),
-                e.constraint.c_str(), e.t0, e.t1, e.enclosure.lower(), e.enclosure.upper(), e.lo, e.hi);
-    if (e.status == Status::violated && e.interval >= 0) std::printf(", witness t = %.5f value %.6g", e.witness_time, e.witness_value);
+    std::printf("  %s %s on [%.4f, %.4f] s: enclosure [%.6g, %.6g], bounds [%.6g, %.6g]",
+                toString(e.status), e.constraint.c_str(), e.t0, e.t1, e.enclosure.lower(),
+                e.enclosure.upper(), e.lo, e.hi);
+    if (e.status == Status::violated && e.interval >= 0)
+      std::printf(", witness t = %.5f value %.6g", e.witness_time, e.witness_value);
     std::printf("\n");
   }
   return c.exitCode();
@@ -209,11 +235,12 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   const std::string digest = motionDigest(s.problem_hash, s.control_points, s.duration);
   std::vector<std::string> differs;
   if (c.problem_hash != s.problem_hash) {
-    differs.push_back("the problem (certificate " + c.problem_hash + ", solution " + s.problem_hash + ")");
+    differs.push_back("the problem (certificate " + c.problem_hash + ", solution " +
+                      s.problem_hash + ")");
   }
   if (c.motion_digest != digest) {
-    differs.push_back("the motion: control points or duration (certificate digest " + c.motion_digest +
-                      ", solution's motion " + digest + ")");
+    differs.push_back("the motion: control points or duration (certificate digest " +
+                      c.motion_digest + ", solution's motion " + digest + ")");
   }
   if (differs.empty()) {
     std::printf("%s belongs to %s (motion %s)%s\n", certificate_path.c_str(), solution_path.c_str(),
@@ -225,10 +252,11 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   return 1;
 }
 
-int evaluateCommand(const std::string& problem_path, const CliOptions& cli, const std::string& solution,
-                    int repeat) {
+int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
+                    const std::string& solution, int repeat) {
   OptionOverrides overrides = cli.overrides();
-  if (cli.depth != -1) overrides.interval_depth = checkRange(cli.depth, ranges::kIntervalDepth, "--depth");
+  if (cli.depth != -1)
+    overrides.interval_depth = checkRange(cli.depth, ranges::kIntervalDepth, "--depth");
   checkRange(repeat, {1, 10000}, "--repeat");
   const Problem problem = Problem::load(problem_path);
   const EvaluateOptions o = evaluateOptions(problem.spec(), overrides);
@@ -248,26 +276,31 @@ int evaluateCommand(const std::string& problem_path, const CliOptions& cli, cons
   for (std::size_t r = 0; r < problem.rows().size(); ++r) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& enc : ev.enclosures) {
-      if (r >= enc.size() || (std::isinf(enc[r].lower()) && std::isinf(enc[r].upper()))) continue;  // no grid sample
+      if (r >= enc.size() || (std::isinf(enc[r].lower()) && std::isinf(enc[r].upper())))
+        continue;  // no grid sample
       lo = std::min(lo, enc[r].lower());
       hi = std::max(hi, enc[r].upper());
     }
-    std::printf("%-44s %14.6g %14.6g %12.4g\n", problem.rows()[r].name.c_str(), lo, hi, ev.worst_margin[r]);
+    std::printf("%-44s %14.6g %14.6g %12.4g\n", problem.rows()[r].name.c_str(), lo, hi,
+                ev.worst_margin[r]);
   }
   for (std::size_t i = 0; i < problem.instantRows().size(); ++i) {
-    std::printf("%-44s %14.6g %14s %12.4g\n", problem.instantRows()[i].name.c_str(), ev.instant_values[i], "", ev.instant_margin[i]);
+    std::printf("%-44s %14.6g %14s %12.4g\n", problem.instantRows()[i].name.c_str(),
+                ev.instant_values[i], "", ev.instant_margin[i]);
   }
-  std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n", toString(o.method), o.taylor_order,
-              toString(o.remainder), problem.numIntervals(), 1e3 * times[times.size() / 2], times.size());
+  std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n",
+              toString(o.method), o.taylor_order, toString(o.remainder), problem.numIntervals(),
+              1e3 * times[times.size() / 2], times.size());
   return 0;
 }
 
-int modelsCommand(const std::string& solution_path, const std::string& problem_override, const std::string& row,
-                  const std::string& out) {
+int modelsCommand(const std::string& solution_path, const std::string& problem_override,
+                  const std::string& row, const std::string& out) {
   const SolutionFile s = readSolution(solution_path);
   const Problem problem = problemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  const std::string path = out.empty() ? (fs::path(solution_path).parent_path() / "models.json").string() : out;
+  const std::string path =
+      out.empty() ? (fs::path(solution_path).parent_path() / "models.json").string() : out;
   writeModels(path, problem, x, row);
   std::printf("wrote %s\n", path.c_str());
   return 0;
@@ -283,7 +316,8 @@ int inspectCommand(const std::string& urdf, const std::string& root) {
 
 int plotCommand(const std::string& dir, const std::string& out) {
   const fs::path script = sipline::cli::dataFile("tools/plot.py", "plot: the script");
-  const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" + (out.empty() ? "" : " --out '" + out + "'");
+  const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" +
+                          (out.empty() ? "" : " --out '" + out + "'");
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 1;
 }
@@ -291,7 +325,9 @@ int plotCommand(const std::string& dir, const std::string& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sipline — robot motions whose constraints hold at every instant (B-splines + Taylor models)"};
+  CLI::App app{
+      "sipline — robot motions whose constraints hold at every instant (B-splines + Taylor "
+      "models)"};
   app.require_subcommand(1);
 
   std::string problem, out_dir = "out", solution, progress = "text", out, problem_override;
@@ -299,19 +335,22 @@ int main(int argc, char** argv) {
   int repeat = 1, samples = 401;
   bool no_certify = false;
 
-  auto* plan_cmd = app.add_subcommand("plan", "solve the problem, certify the result, write solution/certificate/trajectory");
-  plan_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
+  auto* plan_cmd = app.add_subcommand(
+      "plan", "solve the problem, certify the result, write solution/certificate/trajectory");
+  plan_cmd->add_option("problem", problem, "problem file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   plan_cmd->add_option("--out", out_dir, "output directory")->capture_default_str();
-  const std::string orders_help = "Taylor order: one of the built orders (" +
-                                  [] {
-                                    std::string s;
-                                    for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
-                                    return s;
-                                  }() + ")";
+  const std::string orders_help = "Taylor order: one of the built orders (" + [] {
+    std::string s;
+    for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
+    return s;
+  }() + ")";
   plan_cmd->add_option("--method", cli.method, "constraint evaluation: taylor (default) or grid");
   plan_cmd->add_option("--order", cli.order, orders_help);
   plan_cmd->add_option("--tighten-by-remainder", cli.tighten,
-                       "on or off: constrain each coefficient plus the rigorous remainder (default: the problem's solver.tighten_by_remainder)");
+                       "on or off: constrain each coefficient plus the rigorous remainder "
+                       "(default: the problem's solver.tighten_by_remainder)");
   plan_cmd->add_option("--remainder", cli.remainder, "(evaluate only; rejected with a hint)");
   plan_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
   plan_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
@@ -319,48 +358,71 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "quiet", "json"}));
   plan_cmd->add_flag("--no-certify", no_certify, "skip the certification");
   plan_cmd->add_flag("--fast-libm", cli.fast_libm,
-                     "certify with libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
+                     "certify with libm widened by 4 ulps instead of MPFR (faster; rests on "
+                     "glibc's error bounds)");
   plan_cmd->add_option("--samples", samples, "instants in trajectory.csv")->capture_default_str();
 
-  auto* cert_cmd = app.add_subcommand("certify", "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided)");
+  auto* cert_cmd = app.add_subcommand(
+      "certify", "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided)");
   cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
-  cert_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
-  cert_cmd->add_option("--out", out, "certificate file (default: certificate.json next to the solution)");
+  cert_cmd->add_option("--problem", problem_override,
+                       "problem file (default: the one named in the solution)");
+  cert_cmd->add_option("--out", out,
+                       "certificate file (default: certificate.json next to the solution)");
   std::string check;
-  cert_cmd->add_option("--check", check,
-                       "CERTIFICATE: only say whether this certificate proves the solution's motion (exit 0) or not (1)")
+  cert_cmd
+      ->add_option("--check", check,
+                   "CERTIFICATE: only say whether this certificate proves the solution's motion "
+                   "(exit 0) or not (1)")
       ->check(CLI::ExistingFile);
   cert_cmd->add_option("--order", cli.order, orders_help);
   cert_cmd->add_option("--max-depth", cli.depth, "bisection depth for undecided intervals");
-  cert_cmd->add_flag("--fast-libm", cli.fast_libm,
-                     "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
+  cert_cmd->add_flag(
+      "--fast-libm", cli.fast_libm,
+      "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
   cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
 
   auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
-  eval_cmd->add_option("problem", problem, "problem file (YAML)")->required()->check(CLI::ExistingFile);
+  eval_cmd->add_option("problem", problem, "problem file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   eval_cmd->add_option("--method", cli.method, "taylor, grid or interval");
   eval_cmd->add_option("--order", cli.order, orders_help);
   eval_cmd->add_option("--remainder", cli.remainder, "none, truncation or rigorous");
-  eval_cmd->add_option("--solution", solution, "evaluate at this solution (default: the initial guess)")->check(CLI::ExistingFile);
+  eval_cmd
+      ->add_option("--solution", solution, "evaluate at this solution (default: the initial guess)")
+      ->check(CLI::ExistingFile);
   eval_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
   eval_cmd->add_option("--depth", cli.depth, "bisection depth of the interval method");
   eval_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
-  eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")->capture_default_str();
+  eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")
+      ->capture_default_str();
 
   std::string row;
-  auto* models_cmd = app.add_subcommand("models", "write one constraint's per-interval Taylor models (orders 5, 10) to JSON");
-  models_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
-  models_cmd->add_option("--problem", problem_override, "problem file (default: the one named in the solution)");
-  models_cmd->add_option("--row", row, "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
+  auto* models_cmd = app.add_subcommand(
+      "models", "write one constraint's per-interval Taylor models (orders 5, 10) to JSON");
+  models_cmd->add_option("solution", solution, "solution.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  models_cmd->add_option("--problem", problem_override,
+                         "problem file (default: the one named in the solution)");
+  models_cmd->add_option(
+      "--row", row,
+      "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
   models_cmd->add_option("--out", out, "output file (default: models.json next to the solution)");
 
   std::string inspect_urdf, inspect_root;
-  auto* inspect_cmd = app.add_subcommand("inspect", "print a URDF's tree as sipline reads it: joints, limits, masses, merged links, mimic couplings");
+  auto* inspect_cmd = app.add_subcommand("inspect",
+                                         "print a URDF's tree as sipline reads it: joints, limits, "
+                                         "masses, merged links, mimic couplings");
   inspect_cmd->add_option("urdf", inspect_urdf, "URDF file")->required()->check(CLI::ExistingFile);
-  inspect_cmd->add_option("--root", inspect_root, "re-root the tree at this link (default: the URDF's root)");
+  inspect_cmd->add_option("--root", inspect_root,
+                          "re-root the tree at this link (default: the URDF's root)");
 
   auto* plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
-  plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")->required()->check(CLI::ExistingDirectory);
+  plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
 
   ViewOptions view;

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "sipline/sip.hpp"
 #include "rows/expressions.hpp"  // the CLI is part of the sip layer: its row expressions
 #include "rows/span_inputs.hpp"
+#include "sipline/sip.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;

@@ -27,8 +27,8 @@ solver: {max_outer_iterations: 20, constraint_tolerance: 1.0e-4, time_limit: 60}
   // One evaluation at the initial guess, three ways: Taylor models (order 10, rigorous),
   // a 100-instant grid, and the natural interval extension.
   const Eigen::VectorXd x0 = problem.initialGuess();
-  for (const EvaluationMethod method : {EvaluationMethod::taylor, EvaluationMethod::grid,
-                                        EvaluationMethod::interval}) {
+  for (const EvaluationMethod method :
+       {EvaluationMethod::taylor, EvaluationMethod::grid, EvaluationMethod::interval}) {
     EvaluateOptions options;
     options.method = method;
     const Evaluation ev = evaluate(problem, x0, options);

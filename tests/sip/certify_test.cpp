@@ -24,7 +24,8 @@ using test::kDenseSamples;
 
 using test::feasibleKick;
 
-const CertificateEntry* findEntry(const Certificate& c, const std::string& name, int interval = -1) {
+const CertificateEntry* findEntry(const Certificate& c, const std::string& name,
+                                  int interval = -1) {
   for (const auto& e : c.entries) {
     if (e.constraint == name && (interval < 0 || e.interval == interval)) return &e;
   }
@@ -35,9 +36,10 @@ std::string notProven(const Certificate& c) {
   std::string s;
   for (const auto& e : c.entries) {
     if (e.status != Status::proven) {
-      s += "\n  " + std::string(toString(e.status)) + " " + e.constraint + " interval " + std::to_string(e.interval) +
-           " [" + std::to_string(e.enclosure.lower()) + ", " + std::to_string(e.enclosure.upper()) + "] bounds [" +
-           std::to_string(e.lo) + ", " + std::to_string(e.hi) + "]";
+      s += "\n  " + std::string(toString(e.status)) + " " + e.constraint + " interval " +
+           std::to_string(e.interval) + " [" + std::to_string(e.enclosure.lower()) + ", " +
+           std::to_string(e.enclosure.upper()) + "] bounds [" + std::to_string(e.lo) + ", " +
+           std::to_string(e.hi) + "]";
     }
   }
   return s;
@@ -48,7 +50,8 @@ class KickCertification : public ::testing::Test {
   static void SetUpTestSuite() {
     problem_ = new Problem(dataProblem("kick_continuous.yaml"));
     x_ = new Eigen::VectorXd(feasibleKick(*problem_));
-    certificate_ = new Certificate(certify(*problem_, *x_, certifyOptions(problem_->spec(), {.threads = 2})));
+    certificate_ =
+        new Certificate(certify(*problem_, *x_, certifyOptions(problem_->spec(), {.threads = 2})));
   }
   static void TearDownTestSuite() {
     delete certificate_;
@@ -104,7 +107,8 @@ TEST_F(KickCertification, CertifiedEnclosuresHoldTheDenseSamples) {
   ASSERT_EQ(by.size(), rows.size() * problem().numIntervals());
   test::Sampler s(problem(), x());
   int misses = 0;
-  std::vector<std::vector<double>> sampled_margin(problem().numIntervals(), std::vector<double>(rows.size(), HUGE_VAL));
+  std::vector<std::vector<double>> sampled_margin(problem().numIntervals(),
+                                                  std::vector<double>(rows.size(), HUGE_VAL));
   for (int k = 0; k < kDenseSamples; ++k) {
     const double t = s.duration * k / (kDenseSamples - 1);
     const auto& ex = s.at(t);
@@ -112,17 +116,20 @@ TEST_F(KickCertification, CertifiedEnclosuresHoldTheDenseSamples) {
       for (std::size_t r = 0; r < rows.size(); ++r) {
         const CertificateEntry* e = by.at({rows[r].name, i});
         if (!contains(e->enclosure, ex.rows[r]) && misses++ < 5) {
-          ADD_FAILURE() << rows[r].name << " at t = " << t << ": " << ex.rows[r] << " outside the certified ["
-                        << e->enclosure.lower() << ", " << e->enclosure.upper() << "]";
+          ADD_FAILURE() << rows[r].name << " at t = " << t << ": " << ex.rows[r]
+                        << " outside the certified [" << e->enclosure.lower() << ", "
+                        << e->enclosure.upper() << "]";
         }
-        sampled_margin[i][r] = std::min(sampled_margin[i][r], std::min(rows[r].hi - ex.rows[r], ex.rows[r] - rows[r].lo));
+        sampled_margin[i][r] = std::min(sampled_margin[i][r],
+                                        std::min(rows[r].hi - ex.rows[r], ex.rows[r] - rows[r].lo));
       }
     }
   }
   EXPECT_EQ(misses, 0);
   for (int i = 0; i < problem().numIntervals(); ++i) {
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      EXPECT_LE(by.at({rows[r].name, i})->margin, sampled_margin[i][r]) << rows[r].name << " interval " << i;
+      EXPECT_LE(by.at({rows[r].name, i})->margin, sampled_margin[i][r])
+          << rows[r].name << " interval " << i;
     }
   }
 }
@@ -132,7 +139,8 @@ TEST_F(KickCertification, JointLimitEnclosuresHoldTheSampledMotion) {
   const BSpline spline = problem().spline(x());
   const double T = problem().duration(x());
   const int n = problem().numJoints();
-  Eigen::VectorXd qmin = Eigen::VectorXd::Constant(n, HUGE_VAL), qmax = -qmin, vmin = qmin, vmax = qmax;
+  Eigen::VectorXd qmin = Eigen::VectorXd::Constant(n, HUGE_VAL), qmax = -qmin, vmin = qmin,
+                  vmax = qmax;
   const int samples = kDenseSamples / 10;
   for (int k = 0; k < samples; ++k) {
     const double t = T * k / (samples - 1);
@@ -162,7 +170,8 @@ TEST_F(KickCertification, JointLimitEnclosuresHoldTheSampledMotion) {
 }
 
 TEST_F(KickCertification, ParallelEqualsSerial) {
-  const Certificate serial = certify(problem(), x(), certifyOptions(problem().spec(), {.threads = 1}));
+  const Certificate serial =
+      certify(problem(), x(), certifyOptions(problem().spec(), {.threads = 1}));
   const Certificate& two = certificate();
   ASSERT_EQ(serial.entries.size(), two.entries.size());
   for (std::size_t k = 0; k < serial.entries.size(); ++k) {
@@ -243,7 +252,8 @@ TEST_F(KickCertification, TorquePeakBetweenGridSamplesIsViolatedButMissedByTheGr
     // The witness is a true sample of the row.
     test::Sampler s(p, x);
     EXPECT_EQ(s.at(e.witness_time).rows[r], e.witness_value);
-    for (int k = 0; k < 10; ++k) EXPECT_NE(e.witness_time, p.duration(x) * k / 9) << "witness on a grid instant";
+    for (int k = 0; k < 10; ++k)
+      EXPECT_NE(e.witness_time, p.duration(x) * k / 9) << "witness on a grid instant";
   }
   EXPECT_GE(violated, 1);
   EXPECT_EQ(c.violated, violated);
@@ -253,7 +263,7 @@ TEST_F(KickCertification, BisectionDecidesWhatOneBoxLeavesUndecided) {
   // A limit just above the true peak of a torque row: the single-box enclosure of the peak's
   // interval crosses it, no sample does. Depth 0 leaves it undecided; bisection proves it.
   const Problem& p0 = problem();
-  EvaluateOptions o;  // taylor order 10 rigorous, one box per interval
+  EvaluateOptions o;      // taylor order 10 rigorous, one box per interval
   o.bernstein_depth = 2;  // as certify bounds each box
   const Evaluation ev = evaluate(p0, x(), o);
   const auto dense = test::sampleRows(p0, x(), kDenseSamples | 1);
@@ -261,7 +271,8 @@ TEST_F(KickCertification, BisectionDecidesWhatOneBoxLeavesUndecided) {
   double best_ratio = 0.0;
   for (std::size_t r = 0; r < p0.rows().size(); ++r) {
     // A loaded joint whose peak is its positive maximum (the limit is symmetric).
-    if (p0.rows()[r].type != RowType::torque || dense.max[r] < 1.0 || dense.max[r] < -dense.min[r]) continue;
+    if (p0.rows()[r].type != RowType::torque || dense.max[r] < 1.0 || dense.max[r] < -dense.min[r])
+      continue;
     double upper = -HUGE_VAL;
     for (const auto& enc : ev.enclosures) upper = std::max(upper, enc[r].upper());
     const double ratio = (upper - dense.max[r]) / dense.max[r];  // overestimation of the peak
@@ -274,7 +285,8 @@ TEST_F(KickCertification, BisectionDecidesWhatOneBoxLeavesUndecided) {
   ASSERT_GT(best_ratio, 1e-9) << "no row overestimates its peak";
   const Row& row0 = p0.rows()[static_cast<std::size_t>(best)];
   double upper = -HUGE_VAL;
-  for (const auto& enc : ev.enclosures) upper = std::max(upper, enc[static_cast<std::size_t>(best)].upper());
+  for (const auto& enc : ev.enclosures)
+    upper = std::max(upper, enc[static_cast<std::size_t>(best)].upper());
   const double limit = dense.max[best] + 0.25 * (upper - dense.max[best]);
   ASSERT_GT(limit, std::fabs(dense.min[best]));
 
@@ -331,18 +343,21 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   const Problem p(spec);
   ASSERT_EQ(p.instantRows().size(), 2u);  // tip x and z at t = T
   // q = (0.3, 0.6) puts the tip at (0.88403, 0.56899): within 1e-3 of the target (0.884, 0.569).
-  const Certificate ok = certify(p, planarMotion(p, 0.3, 0.6, 3.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate ok =
+      certify(p, planarMotion(p, 0.3, 0.6, 3.0), certifyOptions(p.spec(), {.threads = 1}));
   for (const char* name : {"position[tip].x", "position[tip].z"}) {
     const CertificateEntry* e = findEntry(ok, name);
     ASSERT_NE(e, nullptr) << name;
     EXPECT_EQ(e->kind, "instant_position");
-    EXPECT_EQ(e->status, Status::proven) << name << " [" << e->enclosure.lower() << ", " << e->enclosure.upper() << "]";
+    EXPECT_EQ(e->status, Status::proven)
+        << name << " [" << e->enclosure.lower() << ", " << e->enclosure.upper() << "]";
     EXPECT_GE(e->margin, 0.0);
     EXPECT_DOUBLE_EQ(e->t0, 3.0);
   }
   EXPECT_EQ(ok.exitCode(), 0) << notProven(ok);
   // The elbow 0.1 rad further: the tip misses by centimetres.
-  const Certificate bad = certify(p, planarMotion(p, 0.3, 0.7, 3.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate bad =
+      certify(p, planarMotion(p, 0.3, 0.7, 3.0), certifyOptions(p.spec(), {.threads = 1}));
   EXPECT_EQ(bad.exitCode(), 1);
   EXPECT_EQ(findEntry(bad, "position[tip].x")->status, Status::violated);
   EXPECT_EQ(findEntry(bad, "position[tip].z")->status, Status::violated);
@@ -387,7 +402,8 @@ TEST(Certify, ALimitLeftByTheCurveIsViolatedWithAWitness) {
   Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
   const double limit = p.model().upperPositionLimits()[1];
   for (int c = 3; c < cp.cols(); ++c) cp(1, c) = limit + 0.05;  // the free columns
-  const Certificate c = certify(p, p.decisionVector(cp, 5.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c =
+      certify(p, p.decisionVector(cp, 5.0), certifyOptions(p.spec(), {.threads = 1}));
   const CertificateEntry* e = findEntry(c, "position[joint2]");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->status, Status::violated);
@@ -407,7 +423,8 @@ TEST(Certify, ALimitLeftByTheCurveIsViolatedWithAWitness) {
     peak = std::max(peak, std::fabs(q.spline(slow).evaluateAtTime(3.0 * k / 2000, 3.0, 1)[0]));
   }
   const double T = 3.0 * peak / (1.5 * vlim);  // velocities scale with 1 / T
-  const Certificate cv = certify(q, planarMotion(q, 1.5, 1.5, T), certifyOptions(q.spec(), {.threads = 1}));
+  const Certificate cv =
+      certify(q, planarMotion(q, 1.5, 1.5, T), certifyOptions(q.spec(), {.threads = 1}));
   const CertificateEntry* v = findEntry(cv, "velocity[joint1]");
   ASSERT_NE(v, nullptr);
   EXPECT_EQ(v->status, Status::violated);
@@ -446,7 +463,8 @@ TEST(Certify, VelocityAndAccelerationEnclosuresHoldTheMotion) {
     SCOPED_TRACE("T = " + std::to_string(T));
     const Eigen::VectorXd x = planarMotion(p, 1.5, 1.5, T);
     const BSpline spline = p.spline(x);
-    Eigen::Vector2d vmax = Eigen::Vector2d::Constant(-HUGE_VAL), vmin = -vmax, amax = vmax, amin = vmin;
+    Eigen::Vector2d vmax = Eigen::Vector2d::Constant(-HUGE_VAL), vmin = -vmax, amax = vmax,
+                    amin = vmin;
     for (int k = 0; k <= 2000; ++k) {
       const double t = T * k / 2000;
       const Eigen::VectorXd v = spline.evaluateAtTime(t, T, 1), a = spline.evaluateAtTime(t, T, 2);
@@ -498,8 +516,10 @@ TEST(Certify, DurationOutsideItsBoundsIsNotProven) {
   const Eigen::VectorXd slow = planarMotion(p, 0.0, 0.0, 3.0);
   EXPECT_EQ(certify(p, slow, certifyOptions(p.spec(), {.threads = 1})).exitCode(), 0);
   for (double T : {0.3, 4.0}) {
-    const Certificate c = certify(p, planarMotion(p, 0.0, 0.0, T), certifyOptions(p.spec(), {.threads = 1}));
-    EXPECT_NE(c.exitCode(), 0) << "T = " << T << " outside [0.6, 3.0] certified: " << certificateSummary(c);
+    const Certificate c =
+        certify(p, planarMotion(p, 0.0, 0.0, T), certifyOptions(p.spec(), {.threads = 1}));
+    EXPECT_NE(c.exitCode(), 0) << "T = " << T
+                               << " outside [0.6, 3.0] certified: " << certificateSummary(c);
   }
 }
 

@@ -11,9 +11,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <set>
-#include <cmath>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -32,8 +32,8 @@ Eigen::VectorXd wobblyKick(const Problem& p) { return test::wobbleMotion(p, 0.05
 // Checks that every dense sample of every row lies in the enclosure of each interval holding its
 // instant. Samples are double computations of the exact value, which the rigorous enclosure
 // holds: `slack` (relative to the row's magnitude) is the sample's own rounding error.
-void expectEnclosuresContainSamples(const Problem& p, const Eigen::VectorXd& x, const Evaluation& ev,
-                                    int samples, double slack = 0.0) {
+void expectEnclosuresContainSamples(const Problem& p, const Eigen::VectorXd& x,
+                                    const Evaluation& ev, int samples, double slack = 0.0) {
   test::Sampler s(p, x);
   const auto& rows = p.rows();
   ASSERT_EQ(ev.enclosures.size(), static_cast<std::size_t>(p.numIntervals()));
@@ -53,14 +53,15 @@ void expectEnclosuresContainSamples(const Problem& p, const Eigen::VectorXd& x, 
         const double tol = slack * std::max(1.0, std::fabs(v));
         if (!(enc[r].lower() - tol <= v && v <= enc[r].upper() + tol)) {
           if (misses++ < 5) {
-            first << "\n  " << rows[r].name << " at t = " << t << " (interval " << i << "): " << v << " outside ["
-                  << enc[r].lower() << ", " << enc[r].upper() << "]";
+            first << "\n  " << rows[r].name << " at t = " << t << " (interval " << i << "): " << v
+                  << " outside [" << enc[r].lower() << ", " << enc[r].upper() << "]";
           }
         }
       }
     }
   }
-  EXPECT_EQ(misses, 0) << misses << " of " << checks << " samples outside their enclosure:" << first.str();
+  EXPECT_EQ(misses, 0) << misses << " of " << checks
+                       << " samples outside their enclosure:" << first.str();
 }
 
 class KickEvaluation : public ::testing::Test {
@@ -79,9 +80,10 @@ TEST_F(KickEvaluation, ProblemHasEveryRowKind) {
   // The containment tests below cover every continuous row type of the catalogue.
   std::set<RowType> kinds;
   for (const auto& r : problem().rows()) kinds.insert(r.type);
-  for (RowType t : {RowType::torque, RowType::torque_change, RowType::friction, RowType::normal_force,
-                    RowType::zmp_x_min, RowType::zmp_x_max, RowType::zmp_y_min, RowType::zmp_y_max,
-                    RowType::hold_position, RowType::hold_rotation, RowType::frame_box}) {
+  for (RowType t :
+       {RowType::torque, RowType::torque_change, RowType::friction, RowType::normal_force,
+        RowType::zmp_x_min, RowType::zmp_x_max, RowType::zmp_y_min, RowType::zmp_y_max,
+        RowType::hold_position, RowType::hold_rotation, RowType::frame_box}) {
     EXPECT_TRUE(kinds.count(t)) << toString(t);
   }
   EXPECT_EQ(problem().numJoints(), 30);
@@ -89,7 +91,8 @@ TEST_F(KickEvaluation, ProblemHasEveryRowKind) {
 }
 
 TEST_F(KickEvaluation, TaylorRigorousEnclosuresContainDenseSamples) {
-  for (const auto& [label, x] : {std::pair{"feasible", feasibleKick(problem())}, std::pair{"wobbly", wobblyKick(problem())}}) {
+  for (const auto& [label, x] : {std::pair{"feasible", feasibleKick(problem())},
+                                 std::pair{"wobbly", wobblyKick(problem())}}) {
     for (int order : {5, 10}) {
       SCOPED_TRACE(std::string(label) + " motion, order " + std::to_string(order));
       EvaluateOptions o;
@@ -164,7 +167,8 @@ TEST_F(KickEvaluation, GridHullsAreTheSampleHullsAndLieInsideTheTaylorEnclosures
     }
   }
   // Worst margins: the grid is optimistic, never more pessimistic than the proof.
-  for (std::size_t r = 0; r < rows.size(); ++r) EXPECT_GE(grid.worst_margin[r], taylor.worst_margin[r]) << rows[r].name;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    EXPECT_GE(grid.worst_margin[r], taylor.worst_margin[r]) << rows[r].name;
 }
 
 TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
@@ -178,7 +182,8 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
     SCOPED_TRACE(row.name);
     for (int order : {5, 10}) {
       const auto none = rowModels(problem(), x, static_cast<int>(r), order, RemainderMode::none, 4);
-      const auto rig = rowModels(problem(), x, static_cast<int>(r), order, RemainderMode::rigorous, 4);
+      const auto rig =
+          rowModels(problem(), x, static_cast<int>(r), order, RemainderMode::rigorous, 4);
       ASSERT_EQ(none.size(), static_cast<std::size_t>(problem().numIntervals()));
       ASSERT_EQ(rig.size(), none.size());
       for (std::size_t i = 0; i < none.size(); ++i) {
@@ -188,7 +193,8 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
         ASSERT_EQ(rig[i].coefficients.size(), none[i].coefficients.size());
         const double mag = 1.0 / row.scale;
         for (std::size_t k = 0; k < none[i].coefficients.size(); ++k) {
-          EXPECT_NEAR(none[i].coefficients[k], rig[i].coefficients[k], 1e-9 * mag) << "interval " << i << " s^" << k;
+          EXPECT_NEAR(none[i].coefficients[k], rig[i].coefficients[k], 1e-9 * mag)
+              << "interval " << i << " s^" << k;
         }
         EXPECT_EQ(none[i].t0, rig[i].t0);
         EXPECT_EQ(none[i].t1, rig[i].t1);
@@ -216,9 +222,12 @@ TEST_F(KickEvaluation, RemainderNoneIsThePolynomialOnlyAndCloseToRigorous) {
         const Interval& a = none.enclosures[i][r];
         const Interval& b = rig.enclosures[i][r];
         const double unit = 1.0 / problem().rows()[r].scale;
-        worst = std::max(worst, std::max(std::fabs(a.lower() - b.lower()), std::fabs(a.upper() - b.upper())) / unit);
-        EXPECT_TRUE(contains(b, a)) << problem().rows()[r].name << " interval " << i << ": none [" << a.lower() << ", "
-                                    << a.upper() << "] rigorous [" << b.lower() << ", " << b.upper() << "]";
+        worst = std::max(
+            worst,
+            std::max(std::fabs(a.lower() - b.lower()), std::fabs(a.upper() - b.upper())) / unit);
+        EXPECT_TRUE(contains(b, a))
+            << problem().rows()[r].name << " interval " << i << ": none [" << a.lower() << ", "
+            << a.upper() << "] rigorous [" << b.lower() << ", " << b.upper() << "]";
       }
     }
     return worst;
@@ -296,16 +305,19 @@ void expectBitwiseEqual(const Evaluation& a, const Evaluation& b) {
     ASSERT_EQ(a.enclosures[i].size(), b.enclosures[i].size());
     for (std::size_t r = 0; r < a.enclosures[i].size(); ++r) {
       // Bitwise: == on doubles would let -0 == +0 pass; compare the representations.
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].lower()), std::bit_cast<std::uint64_t>(b.enclosures[i][r].lower()))
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].lower()),
+                std::bit_cast<std::uint64_t>(b.enclosures[i][r].lower()))
           << "interval " << i << " row " << r;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].upper()), std::bit_cast<std::uint64_t>(b.enclosures[i][r].upper()))
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.enclosures[i][r].upper()),
+                std::bit_cast<std::uint64_t>(b.enclosures[i][r].upper()))
           << "interval " << i << " row " << r;
     }
   }
   EXPECT_EQ(std::bit_cast<std::uint64_t>(a.objective), std::bit_cast<std::uint64_t>(b.objective));
   ASSERT_EQ(a.worst_margin.size(), b.worst_margin.size());
   for (std::size_t r = 0; r < a.worst_margin.size(); ++r) {
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.worst_margin[r]), std::bit_cast<std::uint64_t>(b.worst_margin[r]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.worst_margin[r]),
+              std::bit_cast<std::uint64_t>(b.worst_margin[r]));
   }
   EXPECT_EQ(a.instant_values, b.instant_values);
 }
@@ -317,10 +329,14 @@ TEST_F(KickEvaluation, ParallelEqualsSerialBitwise) {
     int order;
     RemainderMode remainder;
   };
-  for (const Case& c : {Case{EvaluationMethod::taylor, 5, RemainderMode::none}, Case{EvaluationMethod::taylor, 5, RemainderMode::rigorous},
-                        Case{EvaluationMethod::taylor, 10, RemainderMode::none}, Case{EvaluationMethod::taylor, 10, RemainderMode::rigorous},
-                        Case{EvaluationMethod::grid, 10, RemainderMode::rigorous}, Case{EvaluationMethod::interval, 10, RemainderMode::rigorous}}) {
-    SCOPED_TRACE(std::string(toString(c.method)) + " order " + std::to_string(c.order) + " " + toString(c.remainder));
+  for (const Case& c : {Case{EvaluationMethod::taylor, 5, RemainderMode::none},
+                        Case{EvaluationMethod::taylor, 5, RemainderMode::rigorous},
+                        Case{EvaluationMethod::taylor, 10, RemainderMode::none},
+                        Case{EvaluationMethod::taylor, 10, RemainderMode::rigorous},
+                        Case{EvaluationMethod::grid, 10, RemainderMode::rigorous},
+                        Case{EvaluationMethod::interval, 10, RemainderMode::rigorous}}) {
+    SCOPED_TRACE(std::string(toString(c.method)) + " order " + std::to_string(c.order) + " " +
+                 toString(c.remainder));
     EvaluateOptions o;
     o.method = c.method;
     o.taylor_order = c.order;
@@ -391,7 +407,8 @@ TEST(Evaluate, InstantRowsAreTheFramePositionAndVelocityAtAlphaT) {
   };
   const double fd = (pos(t + h) - pos(t - h)) / (2 * h);
   EXPECT_NEAR(ev.instant_values[0], fd, 1e-6 * std::max(1.0, std::fabs(fd)));
-  EXPECT_DOUBLE_EQ(ev.instant_margin[0], ir.tolerance - std::fabs(ev.instant_values[0] - ir.target));
+  EXPECT_DOUBLE_EQ(ev.instant_margin[0],
+                   ir.tolerance - std::fabs(ev.instant_values[0] - ir.target));
 }
 
 TEST(Evaluate, CoarseGridWithEmptyIntervalsReportsNoFalseViolation) {

@@ -14,9 +14,9 @@
 namespace sipline::sip {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
 using test::dataProblem;
+using ::testing::HasSubstr;
 
 std::string tempDir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "sip_io_" + name;
@@ -76,19 +76,23 @@ std::string readError(const std::string& name, const std::string& text) {
 }
 
 TEST(Io, ReadSolutionErrorsNameTheFileAndField) {
-  EXPECT_THAT([] {
-    try {
-      readSolution("/nonexistent/solution.json");
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  }(), HasSubstr("/nonexistent/solution.json: cannot open"));
+  EXPECT_THAT(
+      [] {
+        try {
+          readSolution("/nonexistent/solution.json");
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+        return std::string("(no error)");
+      }(),
+      HasSubstr("/nonexistent/solution.json: cannot open"));
   const std::string good_problem = R"("problem": {"file": "/p.yaml", "hash": "abc"})";
-  EXPECT_THAT(readError("malformed.json", "{\"format\": \"sipline-solution/1\", "), HasSubstr("malformed.json: malformed JSON"));
+  EXPECT_THAT(readError("malformed.json", "{\"format\": \"sipline-solution/1\", "),
+              HasSubstr("malformed.json: malformed JSON"));
   EXPECT_THAT(readError("format.json", "{\"format\": \"other/2\"}"), HasSubstr("'format'"));
   EXPECT_THAT(readError("noformat.json", "{}"), HasSubstr("missing field 'format'"));
-  EXPECT_THAT(readError("nohash.json", R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml"}})"),
+  EXPECT_THAT(readError("nohash.json",
+                        R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml"}})"),
               HasSubstr("missing field 'problem.hash'"));
   EXPECT_THAT(readError("nocp.json", "{\"format\": \"sipline-solution/1\", " + good_problem + "}"),
               HasSubstr("missing field 'control_points'"));
@@ -113,8 +117,10 @@ TEST(Io, ReadSolutionErrorsNameTheFileAndField) {
   EXPECT_THAT(readError("durtype.json", "{\"format\": \"sipline-solution/1\", " + good_problem +
                                             ", \"control_points\": [[1]], \"duration\": \"long\"}"),
               HasSubstr("durtype.json"));
-  EXPECT_THAT(readError("hashtype.json", R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml", "hash": 7}})"),
-              HasSubstr("hashtype.json"));
+  EXPECT_THAT(
+      readError("hashtype.json",
+                R"({"format": "sipline-solution/1", "problem": {"file": "/p.yaml", "hash": 7}})"),
+      HasSubstr("hashtype.json"));
 }
 
 TEST(Io, CertificateFileHoldsEveryEntry) {
@@ -236,7 +242,8 @@ TEST(Io, TrajectoryCsvSamplesTheMotion) {
   Data<double> data(p.model());
   for (const auto& row : rows) {
     const double t = row[0];
-    const Eigen::VectorXd q = spline.evaluateAtTime(t, 2.0, 0), v = spline.evaluateAtTime(t, 2.0, 1),
+    const Eigen::VectorXd q = spline.evaluateAtTime(t, 2.0, 0),
+                          v = spline.evaluateAtTime(t, 2.0, 1),
                           a = spline.evaluateAtTime(t, 2.0, 2);
     const Eigen::VectorXd tau = rnea(p.model(), data, q, v, a);
     for (int j = 0; j < n; ++j) {

@@ -17,10 +17,11 @@
 namespace sipline::sip {
 namespace {
 
-using ::testing::HasSubstr;
 using test::dataProblem;
+using ::testing::HasSubstr;
 
-PlanResult quietPlan(const Problem& p, PlanOptions o, std::vector<AlmIteration>* history = nullptr) {
+PlanResult quietPlan(const Problem& p, PlanOptions o,
+                     std::vector<AlmIteration>* history = nullptr) {
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.threads = 2;
   return plan(p, o, nullptr, [&](const AlmIteration& it) {
@@ -29,9 +30,11 @@ PlanResult quietPlan(const Problem& p, PlanOptions o, std::vector<AlmIteration>*
 }
 
 std::string describe(const PlanResult& r) {
-  std::string s = std::string(toString(r.status)) + " after " + std::to_string(r.alm.outer_iterations) + " outer / " +
-                  std::to_string(r.alm.total_inner_iterations) + " inner iterations, max violation " +
-                  std::to_string(r.alm.max_violation) + "; certificate " + certificateSummary(r.certificate);
+  std::string s = std::string(toString(r.status)) + " after " +
+                  std::to_string(r.alm.outer_iterations) + " outer / " +
+                  std::to_string(r.alm.total_inner_iterations) +
+                  " inner iterations, max violation " + std::to_string(r.alm.max_violation) +
+                  "; certificate " + certificateSummary(r.certificate);
   for (const auto& w : r.worst) s += "\n  worst: " + w;
   return s;
 }
@@ -39,7 +42,8 @@ std::string describe(const PlanResult& r) {
 // The optimiser reached its tolerance (certified or not); other outcomes skip a test that
 // needs a converged plan.
 bool converged(const PlanResult& r) {
-  return r.status == PlanStatus::converged_certified || r.status == PlanStatus::converged_not_certified;
+  return r.status == PlanStatus::converged_certified ||
+         r.status == PlanStatus::converged_not_certified;
 }
 
 // Dense double samples of the motion: max |tau_j| / limit_j over all torque rows.
@@ -48,7 +52,8 @@ double maxTorqueRatio(const Problem& p, const Eigen::VectorXd& x) {
   double worst = 0.0;
   for (std::size_t r = 0; r < p.rows().size(); ++r) {
     if (p.rows()[r].type != RowType::torque) continue;
-    worst = std::max(worst, std::max(std::fabs(range.min[r]), std::fabs(range.max[r])) / p.rows()[r].hi);
+    worst = std::max(worst,
+                     std::max(std::fabs(range.min[r]), std::fabs(range.max[r])) / p.rows()[r].hi);
   }
   return worst;
 }
@@ -60,14 +65,16 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   EXPECT_TRUE(o.tighten_by_remainder);
   std::vector<AlmIteration> history;
   const PlanResult r = quietPlan(p, o, &history);
-  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_swing.yaml: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_swing.yaml: "
+                            << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   EXPECT_TRUE(r.certificate.allProven());
   EXPECT_TRUE(r.worst.empty()) << describe(r);
   // Progress reports: one per outer iteration, in order, with growing elapsed time.
   ASSERT_EQ(static_cast<int>(history.size()), r.alm.outer_iterations);
   EXPECT_EQ(r.alm.history.size(), history.size());
-  for (std::size_t k = 1; k < history.size(); ++k) EXPECT_GE(history[k].elapsed, history[k - 1].elapsed);
+  for (std::size_t k = 1; k < history.size(); ++k)
+    EXPECT_GE(history[k].elapsed, history[k - 1].elapsed);
   // From rest, far from the target posture, some row is violated and the report names it (a
   // label of the optimiser's rows); the time split is filled in.
   EXPECT_GT(history.front().max_violation, 0.0);
@@ -108,14 +115,16 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   // The end posture is a decision block; the tip position at t = T (an instant row) fixes it.
   const Problem p = dataProblem("planar_reach.yaml");
   const PlanResult r = quietPlan(p, planOptions(p.spec()));
-  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_reach.yaml: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_reach.yaml: "
+                            << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   // The tip at T, by forward kinematics of the planned end posture.
   const double T = p.duration(r.x);
   const Eigen::VectorXd q = p.spline(r.x).evaluateAtTime(T, T, 0);
   Data<double> data(p.model());
   forwardKinematics(p.model(), data, q);
-  const Eigen::Vector3d tip = framePlacement(p.model(), data, p.model().frameIndex("tip")).translation;
+  const Eigen::Vector3d tip =
+      framePlacement(p.model(), data, p.model().frameIndex("tip")).translation;
   EXPECT_NEAR(tip.x(), 0.884, 1e-3);
   EXPECT_NEAR(tip.z(), 0.569, 1e-3);
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
@@ -127,7 +136,8 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
   // and the free foot above the ground at dense samples.
   const Problem p = dataProblem("humanoid_lift.yaml");
   const PlanResult r = quietPlan(p, planOptions(p.spec()));
-  ASSERT_TRUE(converged(r)) << "the planner does not converge on humanoid_lift.yaml: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on humanoid_lift.yaml: "
+                            << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   const BSpline spline = p.spline(r.x);
   const double T = p.duration(r.x);
@@ -147,7 +157,8 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
     const auto& h = data.frame_placements[static_cast<std::size_t>(hand)];
     EXPECT_LE((h.translation - hand0.translation).cwiseAbs().maxCoeff(), 0.005) << "t = " << t;
     EXPECT_LE((h.rotation - hand0.rotation).cwiseAbs().maxCoeff(), 0.02) << "t = " << t;
-    EXPECT_GE(data.frame_placements[static_cast<std::size_t>(foot)].translation.z(), -0.002) << "t = " << t;
+    EXPECT_GE(data.frame_placements[static_cast<std::size_t>(foot)].translation.z(), -0.002)
+        << "t = " << t;
   }
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
 }
@@ -159,7 +170,8 @@ TEST(Plan, InfeasibleTorqueLimitsEndWithAStatusNamingTheTorqueRows) {
   const Problem p = dataProblem("planar_infeasible.yaml");
   std::vector<AlmIteration> history;
   const PlanResult r = quietPlan(p, planOptions(p.spec()), &history);
-  EXPECT_TRUE(r.status == PlanStatus::infeasible || r.status == PlanStatus::iteration_limit) << describe(r);
+  EXPECT_TRUE(r.status == PlanStatus::infeasible || r.status == PlanStatus::iteration_limit)
+      << describe(r);
   EXPECT_LE(r.alm.outer_iterations, p.spec().solver.max_outer_iterations) << describe(r);
   EXPECT_GT(r.alm.max_violation, 10.0) << describe(r);
   ASSERT_FALSE(r.worst.empty());
@@ -169,7 +181,8 @@ TEST(Plan, InfeasibleTorqueLimitsEndWithAStatusNamingTheTorqueRows) {
   EXPECT_GT(r.certificate.violated, 0);
   bool torque_violated = false;
   for (const auto& e : r.certificate.entries) {
-    torque_violated = torque_violated || (e.constraint == "torque[joint1]" && e.status == Status::violated);
+    torque_violated =
+        torque_violated || (e.constraint == "torque[joint1]" && e.status == Status::violated);
   }
   EXPECT_TRUE(torque_violated);
 }
@@ -183,7 +196,8 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   o.method = EvaluationMethod::grid;
   o.grid_points = 10;
   const PlanResult r = quietPlan(p, o);
-  ASSERT_TRUE(converged(r)) << "the grid-method planner does not converge on planar_swing.yaml: " << describe(r);
+  ASSERT_TRUE(converged(r)) << "the grid-method planner does not converge on planar_swing.yaml: "
+                            << describe(r);
   const Certificate c = certify(p, r.x, certifyOptions(p.spec(), {.threads = 1}));
   EXPECT_EQ(r.certificate.allProven(), c.allProven());
   EXPECT_EQ(r.status == PlanStatus::converged_certified, c.allProven()) << describe(r);

@@ -86,7 +86,8 @@ TEST(ProblemSpec, UnknownTopLevelKeyNamesKeyAndLine) {
 }
 
 TEST(ProblemSpec, UnknownNestedKey) {
-  const std::string e = errorOf(std::string(kMinimal) + "constraints:\n  contact:\n    frame: s\n    frictoin: 0.3\n");
+  const std::string e = errorOf(std::string(kMinimal) +
+                                "constraints:\n  contact:\n    frame: s\n    frictoin: 0.3\n");
   EXPECT_THAT(e, HasSubstr("constraints.contact.frictoin"));
   EXPECT_THAT(e, HasSubstr(":7:"));
 }
@@ -97,17 +98,21 @@ TEST(ProblemSpec, MissingRequiredKey) {
 }
 
 TEST(ProblemSpec, WrongTypes) {
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: five}\n"), HasSubstr("expected an integer"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: [1]}\n"), HasSubstr("expected a number"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {rest_at_start: maybe}\n"), HasSubstr("expected true or false"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"), HasSubstr("expected a list"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: five}\n"),
+              HasSubstr("expected an integer"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: [1]}\n"),
+              HasSubstr("expected a number"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {rest_at_start: maybe}\n"),
+              HasSubstr("expected true or false"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"),
+              HasSubstr("expected a list"));
 }
 
 TEST(ProblemSpec, DuplicateKeysSectionsAndDocumentsNameBothLines) {
   // yaml-cpp keeps both entries of a repeated key and reads the first: an error instead.
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation:\n  order: 5\n  order: 12\n"),
-              AllOf(HasSubstr("p.yaml:6"), HasSubstr("evaluation.order"), HasSubstr("duplicate key"),
-                    HasSubstr("first at line 5, again at line 6")));
+              AllOf(HasSubstr("p.yaml:6"), HasSubstr("evaluation.order"),
+                    HasSubstr("duplicate key"), HasSubstr("first at line 5, again at line 6")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "solver: {}\nsolver: {time_limit: 3}\n"),
               AllOf(HasSubstr("key 'solver'"), HasSubstr("first at line 4, again at line 5")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "---\nrobot: {urdf: a.urdf, root: b}\n"),
@@ -125,7 +130,8 @@ TEST(ProblemSpec, ADirectoryIsNotAProblemFile) {
 }
 
 TEST(ProblemSpec, TruncationRemainderIsReachable) {
-  const auto p = parseProblem(std::string(kMinimal) + "evaluation: {remainder: truncation}\n", "p.yaml", ".");
+  const auto p =
+      parseProblem(std::string(kMinimal) + "evaluation: {remainder: truncation}\n", "p.yaml", ".");
   EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::truncation);
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {remainder: sloppy}\n"),
               AllOf(HasSubstr("none"), HasSubstr("truncation"), HasSubstr("rigorous")));
@@ -134,8 +140,10 @@ TEST(ProblemSpec, TruncationRemainderIsReachable) {
 TEST(ProblemSpec, NaNAndOutOfRangeValues) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: .nan}\n"), HasSubstr("NaN"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: -1}\n"), HasSubstr("outside"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: 3, max: 2}\n"), HasSubstr("min <= max"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: 5, control_points: 3}\n"), HasSubstr("at least"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "duration: {min: 3, max: 2}\n"),
+              HasSubstr("min <= max"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: 5, control_points: 3}\n"),
+              HasSubstr("at least"));
   // A Taylor order must be in 2..12 and one the build instantiates (SIPLINE_SIP_ORDERS).
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {order: 7}\n"),
               AllOf(HasSubstr("evaluation.order"), HasSubstr("not built"), HasSubstr("5, 10"),
@@ -144,8 +152,9 @@ TEST(ProblemSpec, NaNAndOutOfRangeValues) {
               AllOf(HasSubstr("certification.order"), HasSubstr("outside [2, 12]")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {grid_points: 2000000000}\n"),
               HasSubstr("outside [2, 20000]"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {contact: {frame: s, zmp_x: [0.1, -0.1]}}\n"),
-              HasSubstr("min < max"));
+  EXPECT_THAT(
+      errorOf(std::string(kMinimal) + "constraints: {contact: {frame: s, zmp_x: [0.1, -0.1]}}\n"),
+      HasSubstr("min < max"));
 }
 
 TEST(ProblemSpec, BadEnumValueListsChoices) {
@@ -155,7 +164,9 @@ TEST(ProblemSpec, BadEnumValueListsChoices) {
 }
 
 TEST(ProblemSpec, DecreasingKnots) {
-  const std::string e = errorOf(std::string(kMinimal) + "spline: {order: 2, control_points: 3, knots: [0, 0, 0.6, 0.4, 1]}\n");
+  const std::string e =
+      errorOf(std::string(kMinimal) +
+              "spline: {order: 2, control_points: 3, knots: [0, 0, 0.6, 0.4, 1]}\n");
   EXPECT_THAT(e, HasSubstr("non-decreasing"));
 }
 
@@ -175,16 +186,20 @@ TEST(ProblemSpec, MissingFile) {
 }
 
 TEST(ProblemSpec, InstantNeedsPositionOrVelocity) {
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {at_instants: [{frame: f, at: 0.5}]}\n"),
-              HasSubstr("'position' or 'velocity'"));
+  EXPECT_THAT(
+      errorOf(std::string(kMinimal) + "constraints: {at_instants: [{frame: f, at: 0.5}]}\n"),
+      HasSubstr("'position' or 'velocity'"));
 }
 
 TEST(ProblemSpec, ReadsTheEndPosture) {
-  const auto p = parseProblem(std::string(kMinimal) + "boundary:\n  end_posture: {j1: 0.5, j2: -0.25}\n", "p.yaml", ".");
+  const auto p = parseProblem(
+      std::string(kMinimal) + "boundary:\n  end_posture: {j1: 0.5, j2: -0.25}\n", "p.yaml", ".");
   ASSERT_EQ(p.boundary.end_posture.size(), 2u);
   EXPECT_DOUBLE_EQ(p.boundary.end_posture.at("j2"), -0.25);
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: [1, 2]}\n"), HasSubstr("boundary.end_posture"));
-  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: {j1: high}}\n"), HasSubstr("boundary.end_posture.j1"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: [1, 2]}\n"),
+              HasSubstr("boundary.end_posture"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "boundary: {end_posture: {j1: high}}\n"),
+              HasSubstr("boundary.end_posture.j1"));
 }
 
 // The keys the reader accepts where `yaml` puts the unknown key `zzz`, from its error message
@@ -193,7 +208,8 @@ std::vector<std::string> acceptedKeys(const std::string& yaml) {
   const std::string e = errorOf(yaml);
   const std::string tag = "expected one of: ";
   const auto at = e.find(tag);
-  if (at == std::string::npos || e.find("'") == std::string::npos) return {"<no list in: " + e + ">"};
+  if (at == std::string::npos || e.find("'") == std::string::npos)
+    return {"<no list in: " + e + ">"};
   std::string list = e.substr(at + tag.size());
   list = list.substr(0, list.find(')'));
   std::vector<std::string> keys;
@@ -232,12 +248,15 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
     EXPECT_THAT(text, HasSubstr("### `" + top + "`")) << "section '" << top << "' not documented";
   }
   for (const auto& top : acceptedKeys(m + "constraints: {zzz: 1}\n")) {
-    EXPECT_THAT(text, HasSubstr("#### `constraints." + top + "`")) << "section 'constraints." << top << "' not documented";
+    EXPECT_THAT(text, HasSubstr("#### `constraints." + top + "`"))
+        << "section 'constraints." << top << "' not documented";
   }
   for (const auto& [section, yaml] : sections) {
     const auto keys = acceptedKeys(yaml);
     EXPECT_FALSE(keys.empty()) << section;
-    for (const auto& k : keys) EXPECT_THAT(text, HasSubstr("| `" + k + "` |")) << "key '" << section << "." << k << "' not documented";
+    for (const auto& k : keys)
+      EXPECT_THAT(text, HasSubstr("| `" + k + "` |"))
+          << "key '" << section << "." << k << "' not documented";
   }
 }
 

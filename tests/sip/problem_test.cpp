@@ -12,9 +12,9 @@
 namespace sipline::sip {
 namespace {
 
-using ::testing::HasSubstr;
 using test::dataProblem;
 using test::dataSpec;
+using ::testing::HasSubstr;
 
 TEST(Problem, KickLayoutFollowsTheRestConditions) {
   const Problem p = dataProblem("kick_continuous.yaml");
@@ -27,7 +27,8 @@ TEST(Problem, KickLayoutFollowsTheRestConditions) {
   EXPECT_EQ(p.numParameters(), 8 * n + 1);
   EXPECT_EQ(p.durationBlock(), 8);
   EXPECT_EQ(p.blockSizes().back(), 1);
-  for (int c = 0; c < m; ++c) EXPECT_EQ(p.columnBlock(c), (c < 3 || c > 10) ? -1 : c - 3) << "column " << c;
+  for (int c = 0; c < m; ++c)
+    EXPECT_EQ(p.columnBlock(c), (c < 3 || c > 10) ? -1 : c - 3) << "column " << c;
   for (int b = 0; b < p.numBlocks(); ++b) EXPECT_EQ(p.blockOffset(b), b * n);
   // Span i uses columns i..i+4: its free blocks, sorted, T last.
   EXPECT_EQ(p.intervalBlocks(0), (std::vector<int>{0, 1, 8}));
@@ -146,7 +147,8 @@ TEST(Problem, HashCoversTextAndUrdf) {
   heavier.replace(at, 19, "<mass value=\"2.5\"/>");
   std::ofstream(dir + "/a/robot.urdf") << urdf.str();
   std::ofstream(dir + "/b/robot.urdf") << heavier;
-  const std::string text = "robot: {urdf: robot.urdf, root: base}\nboundary: {start_posture: {joint1: 0.5}}\n";
+  const std::string text =
+      "robot: {urdf: robot.urdf, root: base}\nboundary: {start_posture: {joint1: 0.5}}\n";
   const Problem a(parseProblem(text, "p.yaml", dir + "/a"));
   const Problem a2(parseProblem(text, "q.yaml", dir + "/a"));
   const Problem b(parseProblem(text, "p.yaml", dir + "/b"));
@@ -171,39 +173,47 @@ const char* kPlanar = "robot:\n  urdf: planar_2link.urdf\n  root: base\n";
 
 TEST(Problem, UnknownNamesNameTheFileLineAndKey) {
   {
-    const std::string e = problemError(std::string(kPlanar) + "boundary:\n  start_posture: {joint1: 0.1, elbow: 0.2}\n");
+    const std::string e = problemError(std::string(kPlanar) +
+                                       "boundary:\n  start_posture: {joint1: 0.1, elbow: 0.2}\n");
     EXPECT_THAT(e, HasSubstr("bad.yaml:5:"));
     EXPECT_THAT(e, HasSubstr("boundary.start_posture.elbow"));
     EXPECT_THAT(e, HasSubstr("unknown joint 'elbow'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "boundary:\n  end_posture: {wrist: 0.2}\n");
+    const std::string e =
+        problemError(std::string(kPlanar) + "boundary:\n  end_posture: {wrist: 0.2}\n");
     EXPECT_THAT(e, HasSubstr("boundary.end_posture.wrist"));
     EXPECT_THAT(e, HasSubstr("unknown joint 'wrist'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  hold_pose:\n    - frame: hand\n");
+    const std::string e =
+        problemError(std::string(kPlanar) + "constraints:\n  hold_pose:\n    - frame: hand\n");
     EXPECT_THAT(e, HasSubstr("bad.yaml:6:"));
     EXPECT_THAT(e, HasSubstr("hold_pose[0].frame"));
     EXPECT_THAT(e, HasSubstr("unknown frame 'hand'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  frame_box: [{frame: toe, max: [1, 1, 1]}]\n");
+    const std::string e = problemError(
+        std::string(kPlanar) + "constraints:\n  frame_box: [{frame: toe, max: [1, 1, 1]}]\n");
     EXPECT_THAT(e, HasSubstr("frame_box[0].frame"));
     EXPECT_THAT(e, HasSubstr("'toe'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  at_instants: [{frame: nose, velocity: [0, 0, 0]}]\n");
+    const std::string e =
+        problemError(std::string(kPlanar) +
+                     "constraints:\n  at_instants: [{frame: nose, velocity: [0, 0, 0]}]\n");
     EXPECT_THAT(e, HasSubstr("at_instants[0].frame"));
     EXPECT_THAT(e, HasSubstr("'nose'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  torque_limits: {limits: {knee: 3}}\n");
+    const std::string e =
+        problemError(std::string(kPlanar) + "constraints:\n  torque_limits: {limits: {knee: 3}}\n");
     EXPECT_THAT(e, HasSubstr("constraints.torque_limits.limits.knee"));
     EXPECT_THAT(e, HasSubstr("bad.yaml:5:"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  torque_change: {joints: [joint1, hip], max: 5}\n");
+    const std::string e = problemError(
+        std::string(kPlanar) + "constraints:\n  torque_change: {joints: [joint1, hip], max: 5}\n");
     EXPECT_THAT(e, HasSubstr("constraints.torque_change"));
     EXPECT_THAT(e, HasSubstr("unknown joint 'hip'"));
   }
@@ -213,7 +223,8 @@ TEST(Problem, UnknownNamesNameTheFileLineAndKey) {
     EXPECT_THAT(e, HasSubstr("unknown joint 'shoulder'"));
   }
   {
-    const std::string e = problemError(std::string(kPlanar) + "constraints:\n  contact: {frame: tip}\n");
+    const std::string e =
+        problemError(std::string(kPlanar) + "constraints:\n  contact: {frame: tip}\n");
     EXPECT_THAT(e, HasSubstr("constraints.contact.frame"));
     EXPECT_THAT(e, HasSubstr("must be on the root"));
   }
@@ -250,7 +261,8 @@ TEST(Problem, PosturesOutsideTheLimitsAndInconsistentBoundaries) {
               HasSubstr("outside its limits"));
   EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {end_posture: {joint2: -4.0}}\n"),
               HasSubstr("end posture of joint 'joint2'"));
-  EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {fix_start_posture: false, end_posture: {joint2: 1.0}}\n"),
+  EXPECT_THAT(problemError(std::string(kPlanar) +
+                           "boundary: {fix_start_posture: false, end_posture: {joint2: 1.0}}\n"),
               HasSubstr("boundary.end_posture"));
   EXPECT_THAT(problemError(std::string(kPlanar) + "spline: {order: 5, control_points: 5}\n"),
               HasSubstr("too few control points"));

@@ -36,7 +36,8 @@ Eigen::VectorXd randomX(const Problem& p, double amplitude, unsigned seed) {
   return x;
 }
 
-std::vector<const double*> paramsOf(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x) {
+std::vector<const double*> paramsOf(const Problem& p, const ResidualBlock& block,
+                                    const Eigen::VectorXd& x) {
   std::vector<const double*> params;
   for (int b : block.blocks()) params.push_back(x.data() + p.blockOffset(b));
   return params;
@@ -50,8 +51,8 @@ Eigen::VectorXd valuesAt(const Problem& p, const ResidualBlock& block, const Eig
 
 // Jacobian of `block` at x by its own evaluate() (dense: rows x numParameters(), zero outside
 // the blocks it uses), and its values.
-Eigen::MatrixXd analyticJacobian(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x,
-                                 Eigen::VectorXd* values) {
+Eigen::MatrixXd analyticJacobian(const Problem& p, const ResidualBlock& block,
+                                 const Eigen::VectorXd& x, Eigen::VectorXd* values) {
   const int rows = block.numRows();
   std::vector<std::vector<double>> storage;
   std::vector<double*> jac;
@@ -65,7 +66,8 @@ Eigen::MatrixXd analyticJacobian(const Problem& p, const ResidualBlock& block, c
   for (std::size_t k = 0; k < block.blocks().size(); ++k) {
     const int b = block.blocks()[k], bs = p.blockSizes()[b];
     for (int r = 0; r < rows; ++r) {
-      for (int e = 0; e < bs; ++e) J(r, p.blockOffset(b) + e) = storage[k][static_cast<std::size_t>(r * bs + e)];
+      for (int e = 0; e < bs; ++e)
+        J(r, p.blockOffset(b) + e) = storage[k][static_cast<std::size_t>(r * bs + e)];
     }
   }
   return J;
@@ -75,8 +77,8 @@ Eigen::MatrixXd analyticJacobian(const Problem& p, const ResidualBlock& block, c
 // |J - J_fd| <= rtol * max(|J|, 1e-3 * (largest |J| of the row)) + noise entry-wise, noise =
 // 1e-8 max(1, |value|) the difference quotient's own rounding (~1e-11 |value| / h). Also checks
 // that the values with and without Jacobians agree and that the blocks' list is sorted, T last.
-void expectJacobianMatchesFiniteDifferences(const Problem& p, const ResidualBlock& block, const Eigen::VectorXd& x,
-                                            double rtol = 1e-5) {
+void expectJacobianMatchesFiniteDifferences(const Problem& p, const ResidualBlock& block,
+                                            const Eigen::VectorXd& x, double rtol = 1e-5) {
   const auto& used = block.blocks();
   ASSERT_FALSE(used.empty());
   EXPECT_TRUE(std::is_sorted(used.begin(), used.end()));
@@ -112,7 +114,8 @@ void expectJacobianMatchesFiniteDifferences(const Problem& p, const ResidualBloc
       const double err = std::fabs(J(r, i) - fd(r, i));
       if (err > rtol * std::max(std::fabs(J(r, i)), 1e-3 * row_mag) + noise) {
         if (bad++ < 5) {
-          first << "\n  " << describeRow(block, r) << " d/dx[" << i << "]: jet " << J(r, i) << " fd " << fd(r, i);
+          first << "\n  " << describeRow(block, r) << " d/dx[" << i << "]: jet " << J(r, i)
+                << " fd " << fd(r, i);
         }
       }
     }
@@ -157,7 +160,8 @@ TEST(Residuals, TiedAndFixedColumnsJacobiansMatchFiniteDifferences) {
     s.boundary.end_at_start_posture = true;
     specs.emplace_back("arm7, free start tied to the end", s);
   }
-  specs.emplace_back("arm7, free end block (torque_squared objective)", dataSpec("arm7_reach.yaml"));
+  specs.emplace_back("arm7, free end block (torque_squared objective)",
+                     dataSpec("arm7_reach.yaml"));
   specs.emplace_back("planar, fixed end posture", dataSpec("planar_swing.yaml"));
   for (const auto& [label, spec] : specs) {
     SCOPED_TRACE(label);
@@ -170,13 +174,15 @@ TEST(Residuals, TiedAndFixedColumnsJacobiansMatchFiniteDifferences) {
       expectJacobianMatchesFiniteDifferences(p, *makeIntervalResidual(p, i, o, nullptr), x);
     }
     for (const auto& b : makeInstantResiduals(p)) expectJacobianMatchesFiniteDifferences(p, *b, x);
-    for (const auto& b : makeDerivativeLimitResiduals(p, 1e-3)) expectJacobianMatchesFiniteDifferences(p, *b, x);
+    for (const auto& b : makeDerivativeLimitResiduals(p, 1e-3))
+      expectJacobianMatchesFiniteDifferences(p, *b, x);
   }
 }
 
 TEST(Residuals, InstantJacobiansMatchFiniteDifferences) {
   // The kick's foot velocity at T / 2 (examples/kick.yaml) and the planar tip position at T.
-  for (const std::string& file : {test::examplePath("kick.yaml"), test::dataPath("planar_reach.yaml")}) {
+  for (const std::string& file :
+       {test::examplePath("kick.yaml"), test::dataPath("planar_reach.yaml")}) {
     SCOPED_TRACE(file);
     const Problem p = Problem::load(file);
     const Eigen::VectorXd x = randomX(p, 0.2, 3u);
@@ -226,7 +232,8 @@ TEST(Residuals, DerivativeLimitRowsAreTheCertificateHulls) {
   for (int j = 0; j < p.numJoints(); ++j) {
     const std::string joint = p.model().joints()[j].name;
     for (const char* what : {"velocity", "acceleration"}) {
-      const double limit = std::string(what) == "velocity" ? p.velocityLimits()[j] : p.accelerationLimits()[j];
+      const double limit =
+          std::string(what) == "velocity" ? p.velocityLimits()[j] : p.accelerationLimits()[j];
       double most = -HUGE_VAL;
       for (const auto& b : makeDerivativeLimitResiduals(p, 0.0)) {
         if (describeRow(*b, 0).rfind(what, 0) != 0) continue;
@@ -238,7 +245,8 @@ TEST(Residuals, DerivativeLimitRowsAreTheCertificateHulls) {
         if (en.constraint == std::string(what) + "[" + joint + "]") e = &en;
       }
       ASSERT_NE(e, nullptr) << what << " " << joint;
-      EXPECT_NEAR(most, std::max(-e->enclosure.lower(), e->enclosure.upper()), 1e-9 * limit) << what << " " << joint;
+      EXPECT_NEAR(most, std::max(-e->enclosure.lower(), e->enclosure.upper()), 1e-9 * limit)
+          << what << " " << joint;
     }
   }
 }
@@ -253,11 +261,13 @@ TEST(Residuals, EveryFiniteVelocityLimitHasRows) {
   ASSERT_FALSE(std::isfinite(p.velocityLimits()[1]));
   const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 1}));
   bool certified_joint1 = false;
-  for (const auto& e : c.entries) certified_joint1 = certified_joint1 || e.constraint == "velocity[joint1]";
+  for (const auto& e : c.entries)
+    certified_joint1 = certified_joint1 || e.constraint == "velocity[joint1]";
   ASSERT_TRUE(certified_joint1);
   int rows = 0;
   for (const auto& b : makeDerivativeLimitResiduals(p, 0.0)) {
-    for (int r = 0; r < b->numRows(); ++r) rows += describeRow(*b, r).rfind("velocity[joint1]", 0) == 0;
+    for (int r = 0; r < b->numRows(); ++r)
+      rows += describeRow(*b, r).rfind("velocity[joint1]", 0) == 0;
   }
   EXPECT_GT(rows, 0) << "joint1's velocity limit is certified but never given to the optimiser";
 }
@@ -301,7 +311,8 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
     ASSERT_EQ(block->kind(k), RowKind::objective);
     const auto [ua, ub] = p.intervalParameter(i);
     for (int node = 0; node <= o.taylor_order; ++node) {
-      const double sk = std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.taylor_order + 1)));
+      const double sk =
+          std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.taylor_order + 1)));
       const auto& ex = s.at((0.5 * (ua + ub) + 0.5 * (ub - ua) * sk) * T);
       for (std::size_t r = 0; r < p.rows().size(); ++r) {
         const double unit = 1.0 / p.rows()[r].scale;
@@ -311,7 +322,9 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
     }
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       const Interval& e = ev.enclosures[i][r];
-      worst = std::max(worst, std::max(std::fabs(bmax[r] - e.upper()), std::fabs(bmin[r] - e.lower())) * p.rows()[r].scale);
+      worst =
+          std::max(worst, std::max(std::fabs(bmax[r] - e.upper()), std::fabs(bmin[r] - e.lower())) *
+                              p.rows()[r].scale);
     }
   }
   EXPECT_LT(worst, 1e-3) << "the optimiser's Bernstein hull strays from the rigorous enclosure";
@@ -341,7 +354,8 @@ TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
       EvaluateOptions eo;
       eo.taylor_order = order;
       eo.remainder = RemainderMode::none;
-      EXPECT_NEAR(evaluate(p, x, eo).objective, sum, (order == 10 ? 1e-6 : 1e-2) * sum) << "order " << order;
+      EXPECT_NEAR(evaluate(p, x, eo).objective, sum, (order == 10 ? 1e-6 : 1e-2) * sum)
+          << "order " << order;
     }
   }
 }

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <cmath>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -49,7 +49,9 @@ inline constexpr bool kSanitized = false;
 // Dense reference instants of the containment tests (the issue asks for 10^4).
 inline constexpr int kDenseSamples = kSanitized ? 2000 : 10000;
 
-inline std::string dataPath(const std::string& name) { return std::string(SIPLINE_SIP_TEST_DATA) + "/" + name; }
+inline std::string dataPath(const std::string& name) {
+  return std::string(SIPLINE_SIP_TEST_DATA) + "/" + name;
+}
 inline std::string examplePath(const std::string& name) {
   return std::string(SIPLINE_SIP_TEST_EXAMPLES) + "/" + name;
 }
@@ -81,7 +83,8 @@ inline Eigen::VectorXd bumpMotion(const Problem& p, const std::map<std::string, 
 
 // A less regular motion: every free column gets a deterministic pseudo-random offset of at most
 // `amplitude` per joint (interior columns only, rest kept).
-inline Eigen::VectorXd wobbleMotion(const Problem& p, double amplitude, double duration, unsigned seed) {
+inline Eigen::VectorXd wobbleMotion(const Problem& p, double amplitude, double duration,
+                                    unsigned seed) {
   Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
   const int m = p.numControlPoints();
   unsigned s = seed;

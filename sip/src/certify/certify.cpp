@@ -20,9 +20,12 @@ using detail::BoxResult;
 
 const char* toString(Status s) {
   switch (s) {
-    case Status::proven: return "proven";
-    case Status::violated: return "violated";
-    default: return "undecided";
+    case Status::proven:
+      return "proven";
+    case Status::violated:
+      return "violated";
+    default:
+      return "undecided";
   }
 }
 
@@ -194,10 +197,12 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
         const double gap = u[i + k] - u[i + 2];
         if (!(gap > 0.0)) continue;
         const Interval a = coef(i, k - 2, 2) *
-                           (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) / t;
+                           (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) /
+                           t;
         enc = enc ? hull(*enc, a) : a;
       }
-      if (enc) add("acceleration[" + name + "]", "acceleration_limit", j, 2, *enc, -amax[j], amax[j]);
+      if (enc)
+        add("acceleration[" + name + "]", "acceleration_limit", j, 2, *enc, -amax[j], amax[j]);
     }
   }
 }
@@ -227,8 +232,9 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
     }
     Data<Interval> data(model);
     forwardKinematics(model, data, q, v);
-    const Interval e = ir.type == InstantType::position ? framePlacement(model, data, ir.frame).translation[ir.component]
-                                                        : frameVelocity(model, data, ir.frame).linear[ir.component];
+    const Interval e = ir.type == InstantType::position
+                           ? framePlacement(model, data, ir.frame).translation[ir.component]
+                           : frameVelocity(model, data, ir.frame).linear[ir.component];
     CertificateEntry c;
     c.constraint = ir.name;
     c.kind = ir.type == InstantType::position ? "instant_position" : "instant_velocity";
@@ -238,7 +244,8 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
     c.t0 = c.t1 = tt;
     c.margin = std::min(c.hi - e.upper(), e.lower() - c.lo);
     c.status = (e.lower() >= c.lo && e.upper() <= c.hi) ? Status::proven : Status::violated;
-    if (c.status == Status::violated && e.lower() < c.hi && e.upper() > c.lo) c.status = Status::undecided;
+    if (c.status == Status::violated && e.lower() < c.hi && e.upper() > c.lo)
+      c.status = Status::undecided;
     cert->entries.push_back(c);
   }
 }
@@ -256,7 +263,8 @@ std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd&
   return h.add(duration).hex();
 }
 
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options) {
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
+                    const CertifyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Certificate cert;
   cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
@@ -271,9 +279,15 @@ Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const Cert
   certifyInstants(problem, x, &cert);
   for (const auto& e : cert.entries) {
     switch (e.status) {
-      case Status::proven: ++cert.proven; break;
-      case Status::violated: ++cert.violated; break;
-      case Status::undecided: ++cert.undecided; break;
+      case Status::proven:
+        ++cert.proven;
+        break;
+      case Status::violated:
+        ++cert.violated;
+        break;
+      case Status::undecided:
+        ++cert.undecided;
+        break;
     }
   }
   cert.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

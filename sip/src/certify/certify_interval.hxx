@@ -14,13 +14,15 @@ template <int N>
 class IntervalCertifier {
  public:
   using TM = TaylorModel<N, RemainderMode::rigorous>;
-  IntervalCertifier(const Problem& p, const BSpline& spline, double duration, int interval, int max_depth)
+  IntervalCertifier(const Problem& p, const BSpline& spline, double duration, int interval,
+                    int max_depth)
       : p_(p), spline_(spline), duration_(duration), interval_(interval), max_depth_(max_depth) {}
 
   // Certifies `rows` on the time box [ta, tb]; fills results[row].
-  void run(double ta, double tb, const std::vector<int>& rows, int depth, std::vector<BoxResult>* results) {
-    const auto in = spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_,
-                                                           Interval(ta, tb));
+  void run(double ta, double tb, const std::vector<int>& rows, int depth,
+           std::vector<BoxResult>* results) {
+    const auto in =
+        spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_, Interval(ta, tb));
     Expressions<TM> ex;
     computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p_.model()), &ex);
     std::vector<int> pending;
@@ -100,6 +102,6 @@ void certifyInterval(const Problem& p, const BSpline& spline, double duration, i
 
 }  // namespace sipline::sip::detail
 
-#define SIPLINE_INSTANTIATE_CERTIFY_KERNEL(N)                                                  \
-  template void certifyInterval<N>(const Problem&, const BSpline&, double, int, int,          \
+#define SIPLINE_INSTANTIATE_CERTIFY_KERNEL(N)                                        \
+  template void certifyInterval<N>(const Problem&, const BSpline&, double, int, int, \
                                    std::vector<BoxResult>*);

@@ -85,7 +85,8 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
   // Trapezoid rule for the objective (the grid method's own approximation).
   for (int k = 0; k < m; ++k) {
     const double w = (k == 0 || k == m - 1) ? 0.5 : 1.0;
-    ev->objective += w * obj[static_cast<std::size_t>(k)] * duration / (m - 1) * p.objective().weight;
+    ev->objective +=
+        w * obj[static_cast<std::size_t>(k)] * duration / (m - 1) * p.objective().weight;
   }
 }
 
@@ -104,8 +105,8 @@ void intervalMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOp
       const double tb = b == boxes - 1 ? time.upper() : time.lower() + w * (b + 1) / boxes;
       // Inputs: rigorous enclosures of q, q', q'', q''' over the box (Bernstein bounds of the
       // exact span polynomials); the dynamics then runs in plain Interval arithmetic.
-      const auto tin = detail::spanInputs<5, RemainderMode::rigorous>(p, spline, duration, i,
-                                                                      Interval(ta, tb));
+      const auto tin =
+          detail::spanInputs<5, RemainderMode::rigorous>(p, spline, duration, i, Interval(ta, tb));
       detail::JointInputs<Interval> in;
       for (int d = 0; d <= 3; ++d) {
         in[d].resize(p.numJoints());
@@ -146,9 +147,15 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const Eval
   ev.enclosures.resize(static_cast<std::size_t>(problem.numIntervals()));
   const auto start = std::chrono::steady_clock::now();
   switch (o.method) {
-    case EvaluationMethod::taylor: taylorMethod(problem, x, o, &ev); break;
-    case EvaluationMethod::grid: gridMethod(problem, x, o, &ev); break;
-    case EvaluationMethod::interval: intervalMethod(problem, x, o, &ev); break;
+    case EvaluationMethod::taylor:
+      taylorMethod(problem, x, o, &ev);
+      break;
+    case EvaluationMethod::grid:
+      gridMethod(problem, x, o, &ev);
+      break;
+    case EvaluationMethod::interval:
+      intervalMethod(problem, x, o, &ev);
+      break;
   }
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& rows = problem.rows();

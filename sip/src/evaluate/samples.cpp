@@ -1,6 +1,6 @@
 // The motion sampled densely in double (see evaluate.hpp, sampleMotion).
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include <array>
 

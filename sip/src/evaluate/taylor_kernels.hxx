@@ -14,7 +14,8 @@ template <int N, RemainderMode M>
 void taylorIntervalRows(const Problem& p, const BSpline& spline, double duration, int interval,
                         int bernstein_depth, std::vector<Interval>* enclosures, double* objective) {
   using TM = TaylorModel<N, M>;
-  const auto in = spanInputs<N, M>(p, spline, duration, interval, intervalTime(p, interval, duration));
+  const auto in =
+      spanInputs<N, M>(p, spline, duration, interval, intervalTime(p, interval, duration));
   Expressions<TM> ex;
   computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p.model()), &ex);
   enclosures->resize(ex.rows.size());
@@ -79,13 +80,13 @@ RowModel taylorRowModel(const Problem& p, const BSpline& spline, double duration
 }  // namespace sipline::sip::detail
 
 // Explicit instantiations for Taylor order N in every remainder mode.
-#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, M)                                           \
-  template void taylorIntervalRows<N, M>(const Problem&, const BSpline&, double, int, int,     \
-                                         std::vector<Interval>*, double*);                     \
+#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, M)                                      \
+  template void taylorIntervalRows<N, M>(const Problem&, const BSpline&, double, int, int, \
+                                         std::vector<Interval>*, double*);                 \
   template RowModel taylorRowModel<N, M>(const Problem&, const BSpline&, double, int, int, int);
-#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS(N)                                                   \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::none)                               \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::truncation)                         \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::rigorous)                           \
-  template void rigorousRowRemainders<N>(const Problem&, const BSpline&, double, int,           \
+#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS(N)                                         \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::none)                     \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::truncation)               \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::rigorous)                 \
+  template void rigorousRowRemainders<N>(const Problem&, const BSpline&, double, int, \
                                          std::vector<Interval>*);

@@ -37,8 +37,9 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
                    const PlanOptions& options) {
   json j;
   j["format"] = "sipline-solution/1";
-  j["problem"] = {{"file", std::filesystem::absolute(problem.spec().source).lexically_normal().string()},
-                  {"hash", problem.hash()}};
+  j["problem"] = {
+      {"file", std::filesystem::absolute(problem.spec().source).lexically_normal().string()},
+      {"hash", problem.hash()}};
   const Eigen::MatrixXd cp = problem.controlPoints(result.x);
   json rows = json::array();
   for (int r = 0; r < cp.rows(); ++r) {
@@ -74,7 +75,8 @@ SolutionFile readSolution(const std::string& path) {
     throw std::invalid_argument(path + ": malformed JSON: " + e.what());
   }
   const auto need = [&](const json& obj, const char* key, const std::string& where) -> const json& {
-    if (!obj.is_object() || !obj.contains(key)) throw std::invalid_argument(path + ": missing field '" + where + key + "'");
+    if (!obj.is_object() || !obj.contains(key))
+      throw std::invalid_argument(path + ": missing field '" + where + key + "'");
     return obj.at(key);
   };
   SolutionFile s;
@@ -86,18 +88,23 @@ SolutionFile readSolution(const std::string& path) {
     s.problem_path = need(p, "file", "problem.").get<std::string>();
     s.problem_hash = need(p, "hash", "problem.").get<std::string>();
     const json& cp = need(j, "control_points", "");
-    if (!cp.is_array() || cp.empty() || !cp[0].is_array()) throw std::invalid_argument(path + ": 'control_points' must be a list of rows");
-    s.control_points.resize(static_cast<Eigen::Index>(cp.size()), static_cast<Eigen::Index>(cp[0].size()));
+    if (!cp.is_array() || cp.empty() || !cp[0].is_array())
+      throw std::invalid_argument(path + ": 'control_points' must be a list of rows");
+    s.control_points.resize(static_cast<Eigen::Index>(cp.size()),
+                            static_cast<Eigen::Index>(cp[0].size()));
     for (std::size_t r = 0; r < cp.size(); ++r) {
-      if (!cp[r].is_array() || cp[r].size() != cp[0].size()) throw std::invalid_argument(path + ": 'control_points' rows differ in length");
+      if (!cp[r].is_array() || cp[r].size() != cp[0].size())
+        throw std::invalid_argument(path + ": 'control_points' rows differ in length");
       for (std::size_t c = 0; c < cp[r].size(); ++c) {
-        if (!cp[r][c].is_number()) throw std::invalid_argument(path + ": 'control_points' has a non-number");
+        if (!cp[r][c].is_number())
+          throw std::invalid_argument(path + ": 'control_points' has a non-number");
         const double v = cp[r][c].get<double>();
         if (!std::isfinite(v)) {
           throw std::invalid_argument(path + ": 'control_points'[" + std::to_string(r) + "][" +
                                       std::to_string(c) + "] is not a finite number");
         }
-        s.control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = cp[r][c].get<double>();
+        s.control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+            cp[r][c].get<double>();
       }
     }
     s.duration = need(j, "duration", "").get<double>();
@@ -129,14 +136,22 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
   j["elementary_functions"] = c.elementary_functions;
   j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
-  j["summary"] = {{"proven", c.proven}, {"violated", c.violated}, {"undecided", c.undecided},
-                  {"all_proven", c.allProven()}, {"seconds", c.seconds}};
+  j["summary"] = {{"proven", c.proven},
+                  {"violated", c.violated},
+                  {"undecided", c.undecided},
+                  {"all_proven", c.allProven()},
+                  {"seconds", c.seconds}};
   json entries = json::array();
   for (const auto& e : c.entries) {
-    json x = {{"constraint", e.constraint}, {"kind", e.kind}, {"interval", e.interval},
-              {"t", {e.t0, e.t1}}, {"enclosure", {number(e.enclosure.lower()), number(e.enclosure.upper())}},
-              {"bounds", {number(e.lo), number(e.hi)}}, {"margin", number(e.margin)},
-              {"status", toString(e.status)}, {"depth", e.depth}};
+    json x = {{"constraint", e.constraint},
+              {"kind", e.kind},
+              {"interval", e.interval},
+              {"t", {e.t0, e.t1}},
+              {"enclosure", {number(e.enclosure.lower()), number(e.enclosure.upper())}},
+              {"bounds", {number(e.lo), number(e.hi)}},
+              {"margin", number(e.margin)},
+              {"status", toString(e.status)},
+              {"depth", e.depth}};
     if (e.status == Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
       x["witness"] = {{"t", e.witness_time}, {"value", number(e.witness_value)}};
     }
@@ -176,7 +191,8 @@ CertificateFile readCertificate(const std::string& path) {
 std::string certificateSummary(const Certificate& c) {
   std::ostringstream s;
   s << c.proven << " proven, " << c.violated << " violated, " << c.undecided << " undecided ("
-    << c.entries.size() << " checks, order " << c.taylor_order << ", " << c.elementary_functions << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
+    << c.entries.size() << " checks, order " << c.taylor_order << ", " << c.elementary_functions
+    << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
   return s.str();
 }
 

@@ -49,9 +49,12 @@ int checkTaylorOrder(int order, const std::string& where) {
 
 const char* toString(RemainderMode m) {
   switch (m) {
-    case RemainderMode::none: return "none";
-    case RemainderMode::truncation: return "truncation";
-    default: return "rigorous";
+    case RemainderMode::none:
+      return "none";
+    case RemainderMode::truncation:
+      return "truncation";
+    default:
+      return "rigorous";
   }
 }
 
@@ -75,9 +78,10 @@ CertifyOptions certifyOptions(const ProblemSpec& spec, const OptionOverrides& o)
                                     o.taylor_order ? "--order" : "certification.order");
   c.max_depth = checkRange(o.max_depth.value_or(spec.certification.max_depth),
                            ranges::kCertifyDepth, "--max-depth");
-  c.threads = checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads,
-                         "--threads");
-  c.elementary = o.fast_libm.value_or(false) ? ElementaryBackend::libm_4ulp : ElementaryBackend::mpfr;
+  c.threads =
+      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
+  c.elementary =
+      o.fast_libm.value_or(false) ? ElementaryBackend::libm_4ulp : ElementaryBackend::mpfr;
   return c;
 }
 
@@ -87,13 +91,12 @@ EvaluateOptions evaluateOptions(const ProblemSpec& spec, const OptionOverrides& 
   e.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.evaluation.taylor_order),
                                     o.taylor_order ? "--order" : "evaluation.order");
   e.remainder = o.remainder.value_or(spec.evaluation.remainder);
-  e.grid_points =
-      checkRange(o.grid_points.value_or(spec.evaluation.grid_points), ranges::kGridPoints,
-                 "--grid-points");
+  e.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
+                             ranges::kGridPoints, "--grid-points");
   e.interval_depth = checkRange(o.interval_depth.value_or(spec.evaluation.interval_depth),
                                 ranges::kIntervalDepth, "--depth");
-  e.threads = checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads,
-                         "--threads");
+  e.threads =
+      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
   return e;
 }
 
@@ -117,8 +120,8 @@ PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
   p.alm.penalty_growth = spec.solver.penalty_growth;
   p.alm.max_penalty = spec.solver.max_penalty;
   p.alm.time_limit = spec.solver.time_limit;
-  p.alm.threads = checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads,
-                             "--threads");
+  p.alm.threads =
+      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
   p.certify = o.certify.value_or(true);
   p.certification = certifyOptions(spec, o);
   // The certificate at the end of a plan always uses the problem's certification order.

@@ -15,17 +15,28 @@ namespace sipline::sip {
 
 const char* toString(RowType t) {
   switch (t) {
-    case RowType::torque: return "torque";
-    case RowType::torque_change: return "torque_change";
-    case RowType::friction: return "friction";
-    case RowType::normal_force: return "normal_force";
-    case RowType::zmp_x_min: return "zmp_x_min";
-    case RowType::zmp_x_max: return "zmp_x_max";
-    case RowType::zmp_y_min: return "zmp_y_min";
-    case RowType::zmp_y_max: return "zmp_y_max";
-    case RowType::hold_position: return "hold_position";
-    case RowType::hold_rotation: return "hold_rotation";
-    default: return "frame_box";
+    case RowType::torque:
+      return "torque";
+    case RowType::torque_change:
+      return "torque_change";
+    case RowType::friction:
+      return "friction";
+    case RowType::normal_force:
+      return "normal_force";
+    case RowType::zmp_x_min:
+      return "zmp_x_min";
+    case RowType::zmp_x_max:
+      return "zmp_x_max";
+    case RowType::zmp_y_min:
+      return "zmp_y_min";
+    case RowType::zmp_y_max:
+      return "zmp_y_max";
+    case RowType::hold_position:
+      return "hold_position";
+    case RowType::hold_rotation:
+      return "hold_rotation";
+    default:
+      return "frame_box";
   }
 }
 
@@ -64,16 +75,17 @@ int Problem::resolveFrame(const std::string& name, const SourceLocation& where) 
 
 Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   try {
-    model_ = std::make_shared<const Model>(Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link));
+    model_ =
+        std::make_shared<const Model>(Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link));
   } catch (const std::invalid_argument& e) {
     fail(spec_.robot.where, std::string("cannot load the robot: ") + e.what());
   }
   const int m = spec_.spline.control_points, k = spec_.spline.order;
   try {
-    knots_ = spec_.spline.knots.empty()
-                 ? BSpline::uniformKnots(k, m)
-                 : Eigen::Map<const Eigen::VectorXd>(spec_.spline.knots.data(),
-                                                     static_cast<Eigen::Index>(spec_.spline.knots.size()));
+    knots_ = spec_.spline.knots.empty() ? BSpline::uniformKnots(k, m)
+                                        : Eigen::Map<const Eigen::VectorXd>(
+                                              spec_.spline.knots.data(),
+                                              static_cast<Eigen::Index>(spec_.spline.knots.size()));
     num_spans_ = BSpline(k, knots_, Eigen::MatrixXd::Zero(1, m)).numSpans();
   } catch (const std::invalid_argument& e) {
     SourceLocation w{spec_.source, 0, 0, "spline"};
@@ -98,8 +110,9 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
       const double v = (*posture)[j];
       if (v < lo[j] || v > hi[j]) {
         SourceLocation w = spec_.boundary.where;
-        fail(w, std::string(posture == &start_ ? "start" : "end") + " posture of joint '" + model_->joints()[j].name +
-                    "' (" + std::to_string(v) + ") is outside its limits [" + std::to_string(lo[j]) + ", " +
+        fail(w, std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
+                    model_->joints()[j].name + "' (" + std::to_string(v) +
+                    ") is outside its limits [" + std::to_string(lo[j]) + ", " +
                     std::to_string(hi[j]) + "]");
       }
     }
@@ -127,7 +140,8 @@ void Problem::buildLayout() {
   const int head = rest_start ? 3 : 1, tail = rest_end ? 3 : 1;
   if (m < head + tail) {
     SourceLocation w{spec_.source, 0, 0, "spline.control_points"};
-    fail(w, "too few control points for the boundary conditions (need >= " + std::to_string(head + tail) + ")");
+    fail(w, "too few control points for the boundary conditions (need >= " +
+                std::to_string(head + tail) + ")");
   }
   column_block_.assign(static_cast<std::size_t>(m), -1);
   int b = 0;
@@ -192,7 +206,8 @@ Eigen::MatrixXd Problem::controlPoints(const Eigen::VectorXd& x) const {
   Eigen::MatrixXd p(n, m);
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
-    p.col(c) = b < 0 ? (c < m / 2 ? start_ : end_) : Eigen::VectorXd(x.segment(block_offsets_[b], n));
+    p.col(c) =
+        b < 0 ? (c < m / 2 ? start_ : end_) : Eigen::VectorXd(x.segment(block_offsets_[b], n));
   }
   return p;
 }
@@ -214,8 +229,8 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
   const auto mismatch = [&](int j, const std::string& what, double got, double want) {
     std::ostringstream msg;
     msg << std::setprecision(17) << "Problem::decisionVector: joint " << model_->joints()[j].name
-        << ": " << what << " (got " << got << ", expected " << want << ", difference "
-        << got - want << ")";
+        << ": " << what << " (got " << got << ", expected " << want << ", difference " << got - want
+        << ")";
     throw std::invalid_argument(msg.str());
   };
   Eigen::VectorXd x(num_parameters_);
@@ -226,8 +241,9 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
       const Eigen::VectorXd& posture = c < m / 2 ? start_ : end_;
       for (int j = 0; j < n; ++j) {
         if (p(j, c) != posture[j]) {
-          mismatch(j, "column " + std::to_string(c) + " must equal the fixed " +
-                          (c < m / 2 ? "start" : "end") + " posture",
+          mismatch(j,
+                   "column " + std::to_string(c) + " must equal the fixed " +
+                       (c < m / 2 ? "start" : "end") + " posture",
                    p(j, c), posture[j]);
         }
       }
@@ -237,8 +253,9 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
     if (first >= 0) {
       for (int j = 0; j < n; ++j) {
         if (p(j, c) != p(j, first)) {
-          mismatch(j, "columns " + std::to_string(first) + " and " + std::to_string(c) +
-                          " are tied by the rest conditions and must be equal",
+          mismatch(j,
+                   "columns " + std::to_string(first) + " and " + std::to_string(c) +
+                       " are tied by the rest conditions and must be equal",
                    p(j, c), p(j, first));
         }
       }
@@ -273,7 +290,8 @@ Eigen::VectorXd Problem::initialGuess() const {
 
 Eigen::VectorXd Problem::lowerBounds() const {
   Eigen::VectorXd l = Eigen::VectorXd::Constant(num_parameters_, -kInf);
-  const Eigen::VectorXd lo = model_->lowerPositionLimits().array() + spec_.constraints.joint_limits.position_margin;
+  const Eigen::VectorXd lo =
+      model_->lowerPositionLimits().array() + spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
     for (int b = 0; b < durationBlock(); ++b) l.segment(block_offsets_[b], numJoints()) = lo;
   }
@@ -283,7 +301,8 @@ Eigen::VectorXd Problem::lowerBounds() const {
 
 Eigen::VectorXd Problem::upperBounds() const {
   Eigen::VectorXd u = Eigen::VectorXd::Constant(num_parameters_, kInf);
-  const Eigen::VectorXd hi = model_->upperPositionLimits().array() - spec_.constraints.joint_limits.position_margin;
+  const Eigen::VectorXd hi =
+      model_->upperPositionLimits().array() - spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
     for (int b = 0; b < durationBlock(); ++b) u.segment(block_offsets_[b], numJoints()) = hi;
   }
@@ -341,8 +360,8 @@ void Problem::addTorqueRows() {
     }
     const double max = c.torque_change.max;
     for (int j : joints) {
-      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]",
-                       j, -1, -1, -max, max, 1.0 / max, 0.0});
+      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]", j,
+                       -1, -1, -max, max, 1.0 / max, 0.0});
     }
     needs_tau_dot_ = true;
   }
@@ -363,8 +382,8 @@ void Problem::addContactRows(const Data<double>& data) {
   const double zs = 1.0 / (0.1 * mg);
   rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0,
                    s.friction * s.friction});
-  rows_.push_back({RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf,
-                   1.0 / mg, 0.0});
+  rows_.push_back(
+      {RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf, 1.0 / mg, 0.0});
   rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_min});
   rows_.push_back({RowType::zmp_x_max, "zmp_x_max", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_max});
   rows_.push_back({RowType::zmp_y_min, "zmp_y_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_y_min});
@@ -387,10 +406,10 @@ void Problem::addHoldPoseRows(const Data<double>& data) {
       const double tol = h.orientation_tolerance;
       for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b) {
-          rows_.push_back({RowType::hold_rotation,
-                           "hold_rotation[" + h.frame + "]." + std::to_string(a) +
-                               std::to_string(b),
-                           -1, f, 3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
+          rows_.push_back(
+              {RowType::hold_rotation,
+               "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), -1, f,
+               3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
         }
       }
     }

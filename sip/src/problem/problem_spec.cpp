@@ -24,16 +24,22 @@ std::string SourceLocation::describe() const {
 
 const char* toString(EvaluationMethod m) {
   switch (m) {
-    case EvaluationMethod::taylor: return "taylor";
-    case EvaluationMethod::grid: return "grid";
-    default: return "interval";
+    case EvaluationMethod::taylor:
+      return "taylor";
+    case EvaluationMethod::grid:
+      return "grid";
+    default:
+      return "interval";
   }
 }
 const char* toString(ObjectiveType t) {
   switch (t) {
-    case ObjectiveType::torque_change_squared: return "torque_change_squared";
-    case ObjectiveType::torque_squared: return "torque_squared";
-    default: return "none";
+    case ObjectiveType::torque_change_squared:
+      return "torque_change_squared";
+    case ObjectiveType::torque_squared:
+      return "torque_squared";
+    default:
+      return "none";
   }
 }
 
@@ -50,7 +56,9 @@ class Reader {
     checkKeys();
   }
 
-  SourceLocation where(const std::string& key = "") const { return locate(key.empty() || !has(key) ? node_ : node_[key], join(key)); }
+  SourceLocation where(const std::string& key = "") const {
+    return locate(key.empty() || !has(key) ? node_ : node_[key], join(key));
+  }
 
   // Every key of the mapping must be among `known`.
   void allowOnly(std::initializer_list<const char*> known) const {
@@ -83,11 +91,13 @@ class Reader {
     return has(key) ? convert<T>(node_[key], join(key)) : fallback;
   }
 
-  double number(const std::string& key, double fallback, double lo = -kInf, double hi = kInf) const {
+  double number(const std::string& key, double fallback, double lo = -kInf,
+                double hi = kInf) const {
     const double v = get<double>(key, fallback);
     if (has(key) && !(v >= lo && v <= hi)) {
-      fail(node_[key], join(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) +
-                                      ", " + std::to_string(hi) + "]");
+      fail(node_[key], join(key),
+           "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]");
     }
     return v;
   }
@@ -108,8 +118,9 @@ class Reader {
   int integer(const std::string& key, int fallback, int lo, int hi) const {
     const int v = get<int>(key, fallback);
     if (!(v >= lo && v <= hi)) {
-      fail(node_[key], join(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) +
-                                      ", " + std::to_string(hi) + "]");
+      fail(node_[key], join(key),
+           "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]");
     }
     return v;
   }
@@ -121,7 +132,8 @@ class Reader {
       const auto s = n.Scalar();
       if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return kInf;
       if (s == "-inf" || s == "-.inf") return -kInf;
-      if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == "nan" || s == "NaN") fail(n, path, "NaN is not allowed");
+      if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == "nan" || s == "NaN")
+        fail(n, path, "NaN is not allowed");
       double v = 0.0;
       try {
         std::size_t used = 0;
@@ -154,12 +166,14 @@ class Reader {
     } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
       if (!n.IsSequence()) fail(n, path, "expected a list of names");
       std::vector<std::string> r;
-      for (std::size_t i = 0; i < n.size(); ++i) r.push_back(convert<std::string>(n[i], path + "[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < n.size(); ++i)
+        r.push_back(convert<std::string>(n[i], path + "[" + std::to_string(i) + "]"));
       return r;
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       if (!n.IsSequence()) fail(n, path, "expected a list of numbers");
       std::vector<double> r;
-      for (std::size_t i = 0; i < n.size(); ++i) r.push_back(convert<double>(n[i], path + "[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < n.size(); ++i)
+        r.push_back(convert<double>(n[i], path + "[" + std::to_string(i) + "]"));
       return r;
     } else {
       static_assert(sizeof(T) == 0, "unsupported type");
@@ -168,7 +182,8 @@ class Reader {
 
   Eigen::Vector3d vector3(const std::string& key, bool allow_null_components) const {
     const auto n = node_[key];
-    if (!n.IsSequence() || n.size() != 3) fail(n ? n : node_, join(key), "expected a list of 3 numbers");
+    if (!n.IsSequence() || n.size() != 3)
+      fail(n ? n : node_, join(key), "expected a list of 3 numbers");
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
       const auto e = n[static_cast<std::size_t>(i)];
@@ -182,7 +197,8 @@ class Reader {
   }
 
   template <class E>
-  E choice(const std::string& key, E fallback, std::initializer_list<std::pair<const char*, E>> options) const {
+  E choice(const std::string& key, E fallback,
+           std::initializer_list<std::pair<const char*, E>> options) const {
     if (!has(key)) return fallback;
     const auto s = get<std::string>(key);
     std::string list;
@@ -197,7 +213,8 @@ class Reader {
   const std::string& path() const { return path_; }
   const std::string* file() const { return file_; }
 
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& what) const {
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path,
+                         const std::string& what) const {
     throw std::invalid_argument(locate(n, path).describe() + ": " + what);
   }
 
@@ -224,7 +241,8 @@ class Reader {
   void checkKeys() const {
     std::map<std::string, int> seen;  // key -> line (1-based)
     for (const auto& kv : node_) {
-      if (!kv.first.IsScalar()) fail(kv.first, path_, "expected a plain key (a name), got a complex key");
+      if (!kv.first.IsScalar())
+        fail(kv.first, path_, "expected a plain key (a name), got a complex key");
       const std::string name = kv.first.Scalar();
       const int line = kv.first.Mark().line + 1;
       if (const auto it = seen.find(name); it != seen.end()) {
@@ -247,12 +265,14 @@ std::vector<Reader> listOfMaps(const Reader& r, const std::string& key) {
   const auto n = r.raw(key);
   const std::string path = r.path().empty() ? key : r.path() + "." + key;
   if (!n.IsSequence()) r.fail(n, path, "expected a list");
-  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], path + "[" + std::to_string(i) + "]", r.file());
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.emplace_back(n[i], path + "[" + std::to_string(i) + "]", r.file());
   return out;
 }
 
 void readConstraints(const Reader& c, ConstraintsSpec& out) {
-  c.allowOnly({"joint_limits", "torque_limits", "torque_change", "contact", "hold_pose", "frame_box", "at_instants"});
+  c.allowOnly({"joint_limits", "torque_limits", "torque_change", "contact", "hold_pose",
+               "frame_box", "at_instants"});
   if (c.has("joint_limits")) {
     const auto j = c.child("joint_limits");
     j.allowOnly({"position", "velocity", "acceleration", "position_margin"});
@@ -296,13 +316,15 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
     for (const char* axis : {"zmp_x", "zmp_y"}) {
       if (!k.has(axis)) continue;
       const auto v = k.get<std::vector<double>>(axis);
-      if (v.size() != 2 || !(v[0] < v[1])) k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
+      if (v.size() != 2 || !(v[0] < v[1]))
+        k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
       (axis[4] == 'x' ? s.zmp_x_min : s.zmp_y_min) = v[0];
       (axis[4] == 'x' ? s.zmp_x_max : s.zmp_y_max) = v[1];
     }
   }
   for (const auto& h : listOfMaps(c, "hold_pose")) {
-    h.allowOnly({"frame", "position", "orientation", "position_tolerance", "orientation_tolerance"});
+    h.allowOnly(
+        {"frame", "position", "orientation", "position_tolerance", "orientation_tolerance"});
     HoldPoseSpec s;
     s.frame = h.get<std::string>("frame");
     s.where = h.where("frame");
@@ -320,7 +342,8 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
     if (b.has("min")) s.min = b.vector3("min", false);
     if (b.has("max")) s.max = b.vector3("max", false);
     for (int i = 0; i < 3; ++i) {
-      if (!(s.min[i] < s.max[i])) b.fail(b.node(), b.path(), "frame_box needs min < max on every axis");
+      if (!(s.min[i] < s.max[i]))
+        b.fail(b.node(), b.path(), "frame_box needs min < max on every axis");
     }
     out.frame_box.push_back(s);
   }
@@ -332,7 +355,8 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
     s.at = a.number("at", 0.5, 0.0, 1.0);
     if (a.has("position")) s.position = a.vector3("position", true);
     if (a.has("velocity")) s.velocity = a.vector3("velocity", true);
-    if (!s.position && !s.velocity) a.fail(a.node(), a.path(), "an instant constraint needs 'position' or 'velocity'");
+    if (!s.position && !s.velocity)
+      a.fail(a.node(), a.path(), "an instant constraint needs 'position' or 'velocity'");
     s.tolerance = a.number("tolerance", 1e-3, 1e-12, 10.0);
     out.at_instants.push_back(s);
   }
@@ -350,10 +374,13 @@ void readSpline(const Reader& s, ProblemSpec& p) {
     p.spline.knots = s.get<std::vector<double>>("knots");
     const auto need = static_cast<std::size_t>(p.spline.control_points + p.spline.order);
     if (p.spline.knots.size() != need) {
-      s.fail(s.raw("knots"), "spline.knots", "expected " + std::to_string(need) + " knots (control_points + order), got " + std::to_string(p.spline.knots.size()));
+      s.fail(s.raw("knots"), "spline.knots",
+             "expected " + std::to_string(need) + " knots (control_points + order), got " +
+                 std::to_string(p.spline.knots.size()));
     }
     for (std::size_t i = 1; i < p.spline.knots.size(); ++i) {
-      if (p.spline.knots[i] < p.spline.knots[i - 1]) s.fail(s.raw("knots"), "spline.knots", "knots must be non-decreasing");
+      if (p.spline.knots[i] < p.spline.knots[i - 1])
+        s.fail(s.raw("knots"), "spline.knots", "knots must be non-decreasing");
     }
   }
 }
@@ -363,11 +390,13 @@ void readDuration(const Reader& d, ProblemSpec& p) {
   p.duration.min = d.number("min", 0.5, 1e-6, 1e6);
   p.duration.max = d.number("max", 5.0, 1e-6, 1e6);
   if (!(p.duration.min <= p.duration.max)) d.fail(d.node(), "duration", "needs min <= max");
-  p.duration.initial = d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
+  p.duration.initial =
+      d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
 }
 
 void readBoundary(const Reader& b, ProblemSpec& p) {
-  b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture", "end_at_start_posture", "end_posture"});
+  b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture",
+               "end_at_start_posture", "end_posture"});
   p.boundary.rest_at_start = b.get<bool>("rest_at_start", true);
   p.boundary.rest_at_end = b.get<bool>("rest_at_end", true);
   p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
@@ -400,9 +429,12 @@ void readObjective(const Reader& o, ProblemSpec& p) {
 }
 
 void readEvaluation(const Reader& e, ProblemSpec& p) {
-  e.allowOnly({"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
+  e.allowOnly(
+      {"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
   p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
-                                 {{"taylor", EvaluationMethod::taylor}, {"grid", EvaluationMethod::grid}, {"interval", EvaluationMethod::interval}});
+                                 {{"taylor", EvaluationMethod::taylor},
+                                  {"grid", EvaluationMethod::grid},
+                                  {"interval", EvaluationMethod::interval}});
   p.evaluation.taylor_order = e.taylorOrder("order", 10);
   p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
                                     {{"none", RemainderMode::none},
@@ -415,7 +447,9 @@ void readEvaluation(const Reader& e, ProblemSpec& p) {
 }
 
 void readSolver(const Reader& s, ProblemSpec& p) {
-  s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance", "initial_penalty", "penalty_growth", "max_penalty", "time_limit", "tighten_by_remainder"});
+  s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance",
+               "initial_penalty", "penalty_growth", "max_penalty", "time_limit",
+               "tighten_by_remainder"});
   auto& o = p.solver;
   o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
   o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
@@ -433,18 +467,21 @@ void readCertification(const Reader& c, ProblemSpec& p) {
   p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
 }
 
-ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const std::string& base_dir) {
+ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
+                        const std::string& base_dir) {
   ProblemSpec p;
   p.source = source;
   p.base_dir = base_dir;
   p.text = "";
   const Reader r(root, "", &p.source);
-  r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation", "solver", "certification"});
+  r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation",
+               "solver", "certification"});
 
   const auto robot = r.child("robot");
   robot.allowOnly({"urdf", "root"});
   p.robot.urdf = robot.get<std::string>("urdf");
-  if (!p.robot.urdf.empty() && p.robot.urdf.front() != '<' && std::filesystem::path(p.robot.urdf).is_relative()) {
+  if (!p.robot.urdf.empty() && p.robot.urdf.front() != '<' &&
+      std::filesystem::path(p.robot.urdf).is_relative()) {
     p.robot.urdf = (std::filesystem::path(base_dir) / p.robot.urdf).lexically_normal().string();
   }
   p.robot.root_link = robot.get<std::string>("root");
@@ -463,7 +500,8 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source, const
 
 }  // namespace
 
-ProblemSpec parseProblem(const std::string& yaml, const std::string& source, const std::string& base_dir) {
+ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
+                         const std::string& base_dir) {
   YAML::Node root;
   try {
     const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
@@ -476,7 +514,8 @@ ProblemSpec parseProblem(const std::string& yaml, const std::string& source, con
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
                                 std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) throw std::invalid_argument(source + ": a problem file must be a YAML mapping");
+  if (!root.IsMap())
+    throw std::invalid_argument(source + ": a problem file must be a YAML mapping");
   try {
     ProblemSpec p = readProblem(root, source, base_dir);
     p.text = yaml;

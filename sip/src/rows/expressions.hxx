@@ -55,26 +55,49 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     const Row& row = rows[r];
     S& e = out->rows[r];
     switch (row.type) {
-      case RowType::torque: e = tau[row.joint]; break;
-      case RowType::torque_change: e = tau_dot[row.joint]; break;
+      case RowType::torque:
+        e = tau[row.joint];
+        break;
+      case RowType::torque_change:
+        e = tau_dot[row.joint];
+        break;
       case RowType::friction:
         sole();
         e = row.param * (force[2] * force[2]) - force[0] * force[0] - force[1] * force[1];
         break;
-      case RowType::normal_force: sole(); e = force[2]; break;
-      case RowType::zmp_x_min: sole(); e = -moment[1] - row.param * force[2]; break;
-      case RowType::zmp_x_max: sole(); e = row.param * force[2] + moment[1]; break;
-      case RowType::zmp_y_min: sole(); e = moment[0] - row.param * force[2]; break;
-      case RowType::zmp_y_max: sole(); e = row.param * force[2] - moment[0]; break;
+      case RowType::normal_force:
+        sole();
+        e = force[2];
+        break;
+      case RowType::zmp_x_min:
+        sole();
+        e = -moment[1] - row.param * force[2];
+        break;
+      case RowType::zmp_x_max:
+        sole();
+        e = row.param * force[2] + moment[1];
+        break;
+      case RowType::zmp_y_min:
+        sole();
+        e = moment[0] - row.param * force[2];
+        break;
+      case RowType::zmp_y_max:
+        sole();
+        e = row.param * force[2] - moment[0];
+        break;
       case RowType::hold_position:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].translation[row.component] - row.target;
+        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)]
+                .translation[row.component] -
+            row.target;
         break;
       case RowType::hold_rotation:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].rotation(row.component / 3, row.component % 3) -
+        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].rotation(
+                row.component / 3, row.component % 3) -
             row.target;
         break;
       case RowType::frame_box:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].translation[row.component];
+        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)]
+                .translation[row.component];
         break;
     }
   }

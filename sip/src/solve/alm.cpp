@@ -11,10 +11,14 @@ namespace sipline::sip {
 
 const char* toString(AlmStatus s) {
   switch (s) {
-    case AlmStatus::converged: return "converged";
-    case AlmStatus::infeasible: return "infeasible";
-    case AlmStatus::iteration_limit: return "iteration_limit";
-    default: return "time_limit";
+    case AlmStatus::converged:
+      return "converged";
+    case AlmStatus::infeasible:
+      return "infeasible";
+    case AlmStatus::iteration_limit:
+      return "iteration_limit";
+    default:
+      return "time_limit";
   }
 }
 
@@ -32,11 +36,13 @@ AlmProblem::AlmProblem(std::vector<int> block_sizes) : sizes_(std::move(block_si
 
 void AlmProblem::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   if (lower.size() != n_ || upper.size() != n_) {
-    throw std::invalid_argument("AlmProblem::setBounds: expected " + std::to_string(n_) + " bounds");
+    throw std::invalid_argument("AlmProblem::setBounds: expected " + std::to_string(n_) +
+                                " bounds");
   }
   for (int i = 0; i < n_; ++i) {
     if (!(lower[i] <= upper[i])) {
-      throw std::invalid_argument("AlmProblem::setBounds: lower > upper at entry " + std::to_string(i));
+      throw std::invalid_argument("AlmProblem::setBounds: lower > upper at entry " +
+                                  std::to_string(i));
     }
   }
   lower_ = lower;
@@ -45,7 +51,8 @@ void AlmProblem::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& 
 
 void AlmProblem::add(std::shared_ptr<const ResidualBlock> block) {
   for (int b : block->blocks()) {
-    if (b < 0 || b >= numBlocks()) throw std::invalid_argument("AlmProblem::add: unknown parameter block");
+    if (b < 0 || b >= numBlocks())
+      throw std::invalid_argument("AlmProblem::add: unknown parameter block");
   }
   blocks_.push_back(std::move(block));
 }
@@ -67,7 +74,8 @@ class AlmCost final : public ceres::CostFunction {
     for (int b : block->blocks()) mutable_parameter_block_sizes()->push_back(problem.blockSize(b));
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     const int rows = block_->numRows();
     const auto& used = block_->blocks();
     std::vector<const double*> params(used.size());
@@ -155,7 +163,8 @@ std::vector<Eigen::VectorXd> AlmProblem::evaluate(const Eigen::VectorXd& x) cons
     std::vector<const double*> params;
     for (int b : block->blocks()) params.push_back(x.data() + offsets_[b]);
     Eigen::VectorXd v(block->numRows());
-    if (!block->evaluate(params, v.data(), nullptr)) v.setConstant(std::numeric_limits<double>::infinity());
+    if (!block->evaluate(params, v.data(), nullptr))
+      v.setConstant(std::numeric_limits<double>::infinity());
     out.push_back(v);
   }
   return out;
@@ -190,9 +199,14 @@ void updateMultipliers(const std::vector<std::shared_ptr<const ResidualBlock>>& 
       const double v = values[b][r];
       double& l = state->multipliers[b][r];
       switch (blocks[b]->kind(r)) {
-        case RowKind::inequality: l = std::max(0.0, l + state->rho * v); break;
-        case RowKind::equality: l += state->rho * v; break;
-        case RowKind::objective: break;
+        case RowKind::inequality:
+          l = std::max(0.0, l + state->rho * v);
+          break;
+        case RowKind::equality:
+          l += state->rho * v;
+          break;
+        case RowKind::objective:
+          break;
       }
     }
   }
@@ -211,7 +225,8 @@ std::vector<AlmResult::Violation> worstRows(
       if (v > tolerance) worst.push_back({static_cast<int>(b), r, v});
     }
   }
-  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.value > b.value; });
+  std::sort(worst.begin(), worst.end(),
+            [](const auto& a, const auto& b) { return a.value > b.value; });
   if (worst.size() > 20) worst.resize(20);
   return worst;
 }

@@ -56,7 +56,9 @@ class AlmProblem {
   int blockOffset(int b) const { return offsets_[b]; }
   void setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
   void add(std::shared_ptr<const ResidualBlock> block);
-  const std::vector<std::shared_ptr<const ResidualBlock>>& residualBlocks() const { return blocks_; }
+  const std::vector<std::shared_ptr<const ResidualBlock>>& residualBlocks() const {
+    return blocks_;
+  }
 
   // Values of every block at x (for reporting); rows in block order.
   std::vector<Eigen::VectorXd> evaluate(const Eigen::VectorXd& x) const;

@@ -63,8 +63,8 @@ inline std::vector<int> parameterBlocksOf(const Problem& p, const std::vector<in
 
 // Local variables of a block set: entries of each used parameter block, in order.
 struct LocalLayout {
-  std::vector<int> blocks;       // parameter blocks (T last)
-  std::vector<int> offset;       // local offset of each used block
+  std::vector<int> blocks;  // parameter blocks (T last)
+  std::vector<int> offset;  // local offset of each used block
   int size = 0;
   explicit LocalLayout(const Problem& p, std::vector<int> used) : blocks(std::move(used)) {
     for (int b : blocks) {
@@ -80,8 +80,8 @@ struct LocalLayout {
 
 // Writes the derivative parts of `values` (pass covering locals [start, start + kJetChunk)).
 template <class T>
-inline void scatterJacobian(const std::vector<T>& values, const LocalLayout& layout, const Problem& p,
-                     int start, const std::vector<double*>& jacobians) {
+inline void scatterJacobian(const std::vector<T>& values, const LocalLayout& layout,
+                            const Problem& p, int start, const std::vector<double*>& jacobians) {
   if constexpr (!std::is_same_v<T, double>) {
     const int rows = static_cast<int>(values.size());
     for (std::size_t bp = 0; bp < layout.blocks.size(); ++bp) {
@@ -101,8 +101,8 @@ inline void scatterJacobian(const std::vector<T>& values, const LocalLayout& lay
 // values only in double; with Jacobians, in passes of kJetChunk seeded locals (starting at
 // `start`), values from the first pass. False when a value is not finite (Ceres rejects the step).
 template <class Run>
-inline bool evaluateInPasses(const Run& run, const LocalLayout& layout, const Problem& p, int rows, double* values,
-                      const std::vector<double*>* jacobians) {
+inline bool evaluateInPasses(const Run& run, const LocalLayout& layout, const Problem& p, int rows,
+                             double* values, const std::vector<double*>* jacobians) {
   if (jacobians == nullptr) {
     std::vector<double> v;
     run(&v, 0);

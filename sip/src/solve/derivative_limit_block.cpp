@@ -13,11 +13,17 @@ namespace {
 // Velocity / acceleration limits on a window of control-point columns.
 class DerivativeLimitResidual final : public LabelledBlock {
  public:
-  // weights: value_j = sum_c w_c P(j, first + c) / T^power; rows (+value/limit - 1), (-value/limit - 1).
+  // weights: value_j = sum_c w_c P(j, first + c) / T^power; rows (+value/limit - 1), (-value/limit
+  // - 1).
   DerivativeLimitResidual(const Problem& p, int first, std::vector<double> weights, int power,
                           Eigen::VectorXd limits, std::string what)
-      : p_(p), first_(first), w_(std::move(weights)), power_(power), limits_(std::move(limits)),
-        what_(std::move(what)), layout_(p, blocksOf(p, first, static_cast<int>(w_.size()))) {}
+      : p_(p),
+        first_(first),
+        w_(std::move(weights)),
+        power_(power),
+        limits_(std::move(limits)),
+        what_(std::move(what)),
+        layout_(p, blocksOf(p, first, static_cast<int>(w_.size()))) {}
 
   static std::vector<int> blocksOf(const Problem& p, int first, int count) {
     std::vector<int> cols(static_cast<std::size_t>(count));
@@ -29,8 +35,8 @@ class DerivativeLimitResidual final : public LabelledBlock {
   const std::vector<int>& blocks() const override { return layout_.blocks; }
   RowKind kind(int) const override { return RowKind::inequality; }
   std::string label(int row) const override {
-    return what_ + "[" + p_.model().joints()[static_cast<std::size_t>(row / 2)].name + "] control point " +
-           std::to_string(first_) + (row % 2 == 0 ? " <= max" : " >= -max");
+    return what_ + "[" + p_.model().joints()[static_cast<std::size_t>(row / 2)].name +
+           "] control point " + std::to_string(first_) + (row % 2 == 0 ? " <= max" : " >= -max");
   }
 
   bool evaluate(const std::vector<const double*>& params, double* values,
@@ -42,7 +48,8 @@ class DerivativeLimitResidual final : public LabelledBlock {
     if (jacobians != nullptr) {
       for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
         if ((*jacobians)[bp] != nullptr) {
-          std::fill((*jacobians)[bp], (*jacobians)[bp] + numRows() * p_.blockSizes()[layout_.blocks[bp]], 0.0);
+          std::fill((*jacobians)[bp],
+                    (*jacobians)[bp] + numRows() * p_.blockSizes()[layout_.blocks[bp]], 0.0);
         }
       }
     }
@@ -51,7 +58,8 @@ class DerivativeLimitResidual final : public LabelledBlock {
       for (std::size_t c = 0; c < w_.size(); ++c) {
         const int col = first_ + static_cast<int>(c);
         const int b = p_.columnBlock(col);
-        const double pj = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(layout_.position(b))][j];
+        const double pj = b < 0 ? p_.fixedValue(col, j)
+                                : params[static_cast<std::size_t>(layout_.position(b))][j];
         value += w_[c] * pj;
       }
       const double lim = limits_[j];
@@ -89,7 +97,8 @@ class DerivativeLimitResidual final : public LabelledBlock {
 
 }  // namespace
 
-std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem, double safety) {
+std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem,
+                                                                         double safety) {
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int k = problem.splineOrder(), m = problem.numControlPoints();
   const Eigen::VectorXd& u = problem.knots();
@@ -110,8 +119,9 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
   if (vel && k >= 2) {
     for (int i = 0; i + 1 < m; ++i) {
       if (!touchesFree(i, 2) || c(i) == 0.0) continue;
-      out.push_back(std::make_shared<DerivativeLimitResidual>(problem, i, std::vector<double>{-c(i), c(i)}, 1,
-                                                              problem.velocityLimits() * (1.0 - safety), "velocity"));
+      out.push_back(std::make_shared<DerivativeLimitResidual>(
+          problem, i, std::vector<double>{-c(i), c(i)}, 1,
+          problem.velocityLimits() * (1.0 - safety), "velocity"));
     }
   }
   if (acc && k >= 3) {
@@ -128,8 +138,6 @@ std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const P
   return out;
 }
 
-std::string describeRow(const ResidualBlock& block, int row) {
-  return block.label(row);
-}
+std::string describeRow(const ResidualBlock& block, int row) { return block.label(row); }
 
 }  // namespace sipline::sip::detail

@@ -15,14 +15,21 @@ namespace {
 class GridResidual final : public LabelledBlock {
  public:
   GridResidual(const Problem& p, double u, double weight, std::shared_ptr<const Tightening> state)
-      : p_(p), u_(u), weight_(weight), state_(std::move(state)), b_(basisAt(p, u)), cols_(columnsOf(b_)),
+      : p_(p),
+        u_(u),
+        weight_(weight),
+        state_(std::move(state)),
+        b_(basisAt(p, u)),
+        cols_(columnsOf(b_)),
         layout_(p, parameterBlocksOf(p, cols_)) {
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       if (std::isfinite(p.rows()[r].hi)) entries_.push_back({static_cast<int>(r), +1});
       if (std::isfinite(p.rows()[r].lo)) entries_.push_back({static_cast<int>(r), -1});
     }
   }
-  int numRows() const override { return static_cast<int>(entries_.size() + p_.objectiveJoints().size()); }
+  int numRows() const override {
+    return static_cast<int>(entries_.size() + p_.objectiveJoints().size());
+  }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
   RowKind kind(int row) const override {
     return row < static_cast<int>(entries_.size()) ? RowKind::inequality : RowKind::objective;
@@ -30,12 +37,15 @@ class GridResidual final : public LabelledBlock {
   std::string label(int row) const override {
     if (row >= static_cast<int>(entries_.size())) return "objective at u = " + std::to_string(u_);
     const auto& e = entries_[static_cast<std::size_t>(row)];
-    return p_.rows()[static_cast<std::size_t>(e.row)].name + (e.side > 0 ? " <= hi" : " >= lo") + " at u = " + std::to_string(u_);
+    return p_.rows()[static_cast<std::size_t>(e.row)].name + (e.side > 0 ? " <= hi" : " >= lo") +
+           " at u = " + std::to_string(u_);
   }
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
     return evaluateInPasses(
-        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        [&](auto* out, int start) {
+          run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out);
+        },
         layout_, p_, numRows(), values, jacobians);
   }
 
@@ -47,7 +57,8 @@ class GridResidual final : public LabelledBlock {
   void run(const std::vector<const double*>& params, int start, std::vector<T>* out) const {
     const int n = p_.numJoints();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
-    const T t_dur = variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
+    const T t_dur =
+        variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
     const T inv_t = constant<T>(1.0) / t_dur;
     std::array<VectorX<T>, 4> in;
     for (auto& x : in) x = VectorX<T>::Constant(n, constant<T>(0.0));
@@ -56,7 +67,8 @@ class GridResidual final : public LabelledBlock {
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
         const T pj = b < 0 ? constant<T>(p_.fixedValue(c, j))
-                           : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
+                           : variable<T>(params[static_cast<std::size_t>(bp)][j],
+                                         layout_.offset[bp] + j, start);
         for (int d = 0; d <= 3; ++d) in[d][j] += b_[d][c] * pj;
       }
     }
@@ -75,7 +87,8 @@ class GridResidual final : public LabelledBlock {
     using std::sqrt;
     const double scale = state_ != nullptr ? state_->objective_scale : 1.0;
     const T f = std::sqrt(2.0 * p_.objective().weight * scale * weight_) * sqrt(t_dur);
-    for (std::size_t k = 0; k < ex.objective.size(); ++k) (*out)[entries_.size() + k] = f * ex.objective[k];
+    for (std::size_t k = 0; k < ex.objective.size(); ++k)
+      (*out)[entries_.size() + k] = f * ex.objective[k];
   }
 
   // Values of every basis function's u-derivatives d = 0..3 at u.
@@ -107,8 +120,8 @@ class GridResidual final : public LabelledBlock {
 
 }  // namespace
 
-std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(const Problem& problem, int points,
-                                                              std::shared_ptr<const Tightening> state) {
+std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
+    const Problem& problem, int points, std::shared_ptr<const Tightening> state) {
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int m = std::max(2, points);
   for (int k = 0; k < m; ++k) {

@@ -15,7 +15,10 @@ namespace {
 class InstantResidual final : public LabelledBlock {
  public:
   InstantResidual(const Problem& p, double at, std::vector<int> rows)
-      : p_(p), at_(at), rows_(std::move(rows)), cols_(columnsAt(p, at)),
+      : p_(p),
+        at_(at),
+        rows_(std::move(rows)),
+        cols_(columnsAt(p, at)),
         layout_(p, parameterBlocksOf(p, cols_)) {
     const int m = p.numControlPoints();
     const BSpline unit(p.splineOrder(), p.knots(), Eigen::MatrixXd::Identity(m, m));
@@ -27,14 +30,17 @@ class InstantResidual final : public LabelledBlock {
   const std::vector<int>& blocks() const override { return layout_.blocks; }
   RowKind kind(int) const override { return RowKind::equality; }
   std::string label(int row) const override {
-    const auto& r = p_.instantRows()[static_cast<std::size_t>(rows_[static_cast<std::size_t>(row)])];
+    const auto& r =
+        p_.instantRows()[static_cast<std::size_t>(rows_[static_cast<std::size_t>(row)])];
     return r.name + " at t = " + std::to_string(at_) + " T";
   }
 
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
     return evaluateInPasses(
-        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        [&](auto* out, int start) {
+          run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out);
+        },
         layout_, p_, numRows(), values, jacobians);
   }
 
@@ -55,7 +61,8 @@ class InstantResidual final : public LabelledBlock {
   void run(const std::vector<const double*>& params, int start, std::vector<T>* out) const {
     const int n = p_.numJoints();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
-    const T t_dur = variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
+    const T t_dur =
+        variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
     const T inv_t = constant<T>(1.0) / t_dur;
     VectorX<T> q = VectorX<T>::Constant(n, constant<T>(0.0)), v = q;
     for (int c : cols_) {
@@ -63,7 +70,8 @@ class InstantResidual final : public LabelledBlock {
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
         const T pj = b < 0 ? constant<T>(p_.fixedValue(c, j))
-                           : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
+                           : variable<T>(params[static_cast<std::size_t>(bp)][j],
+                                         layout_.offset[bp] + j, start);
         q[j] += b0_[c] * pj;
         v[j] += b1_[c] * pj;
       }

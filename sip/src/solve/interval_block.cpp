@@ -30,7 +30,9 @@ class IntervalResidual final : public LabelledBlock {
  public:
   IntervalResidual(const Problem& p, int interval, const ResidualOptions& /*options*/,
                    std::shared_ptr<const Tightening> tightening)
-      : p_(p), interval_(interval), layout_(p, p.intervalBlocks(interval)),
+      : p_(p),
+        interval_(interval),
+        layout_(p, p.intervalBlocks(interval)),
         tightening_(std::move(tightening)) {
     const int k = p.splineOrder(), m = p.numControlPoints();
     const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
@@ -86,7 +88,9 @@ class IntervalResidual final : public LabelledBlock {
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
     return evaluateInPasses(
-        [&](auto* out, int start) { run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out); },
+        [&](auto* out, int start) {
+          run<typename std::decay_t<decltype(*out)>::value_type>(params, start, out);
+        },
         layout_, p_, numRows(), values, jacobians);
   }
 
@@ -99,7 +103,8 @@ class IntervalResidual final : public LabelledBlock {
   void run(const std::vector<const double*>& params, int start, std::vector<T>* out) const {
     const int n = p_.numJoints(), k = p_.splineOrder();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
-    const T t_dur = variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
+    const T t_dur =
+        variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
     const T inv_t = constant<T>(1.0) / t_dur;
     const T scale_d[4] = {constant<T>(1.0), inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
     // Control points of the span's K columns, as scalars.
@@ -111,7 +116,8 @@ class IntervalResidual final : public LabelledBlock {
       for (int j = 0; j < n; ++j) {
         cp[static_cast<std::size_t>(i * n + j)] =
             b < 0 ? constant<T>(p_.fixedValue(col, j))
-                  : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j, start);
+                  : variable<T>(params[static_cast<std::size_t>(bp)][j], layout_.offset[bp] + j,
+                                start);
       }
     }
     const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
@@ -155,7 +161,8 @@ class IntervalResidual final : public LabelledBlock {
         }
         rl = rh = 0.0;
         if (have_rem) {
-          const Interval& r = tight->remainder[static_cast<std::size_t>(interval_)][static_cast<std::size_t>(en.row)];
+          const Interval& r = tight->remainder[static_cast<std::size_t>(interval_)]
+                                              [static_cast<std::size_t>(en.row)];
           rl = r.lower();
           rh = r.upper();
         }
@@ -165,7 +172,8 @@ class IntervalResidual final : public LabelledBlock {
         lo = std::isfinite(row.lo) ? row.lo + sf * std::max(std::fabs(row.lo), unit) : row.lo;
         hi = std::isfinite(row.hi) ? row.hi - sf * std::max(std::fabs(row.hi), unit) : row.hi;
       }
-      (*out)[e] = en.side > 0 ? row.scale * (b[en.index] + (rh - hi)) : row.scale * ((lo - rl) - b[en.index]);
+      (*out)[e] = en.side > 0 ? row.scale * (b[en.index] + (rh - hi))
+                              : row.scale * ((lo - rl) - b[en.index]);
     }
     // Objective: r = sqrt(2 w T hw) L^T c, c = V^-1 f.
     if (num_objective_ > 0) {
@@ -204,7 +212,8 @@ std::shared_ptr<ResidualBlock> makeIntervalResidual(const Problem& problem, int 
                                                     std::shared_ptr<const Tightening> tightening) {
   std::shared_ptr<ResidualBlock> block;
   withTaylorOrder(options.taylor_order, [&]<int N>() {
-    block = std::make_shared<IntervalResidual<N>>(problem, interval, options, std::move(tightening));
+    block =
+        std::make_shared<IntervalResidual<N>>(problem, interval, options, std::move(tightening));
   });
   return block;
 }

@@ -16,12 +16,18 @@ namespace sipline::sip {
 
 const char* toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::converged_certified: return "converged_certified";
-    case PlanStatus::converged_not_certified: return "converged_not_certified";
-    case PlanStatus::certified_not_converged: return "certified_not_converged";
-    case PlanStatus::infeasible: return "infeasible";
-    case PlanStatus::iteration_limit: return "iteration_limit";
-    default: return "time_limit";
+    case PlanStatus::converged_certified:
+      return "converged_certified";
+    case PlanStatus::converged_not_certified:
+      return "converged_not_certified";
+    case PlanStatus::certified_not_converged:
+      return "certified_not_converged";
+    case PlanStatus::infeasible:
+      return "infeasible";
+    case PlanStatus::iteration_limit:
+      return "iteration_limit";
+    default:
+      return "time_limit";
   }
 }
 
@@ -59,10 +65,14 @@ void addBlocks(const Problem& problem, const PlanOptions& options,
 
 PlanStatus statusOf(AlmStatus s) {
   switch (s) {
-    case AlmStatus::converged: return PlanStatus::converged_not_certified;
-    case AlmStatus::infeasible: return PlanStatus::infeasible;
-    case AlmStatus::iteration_limit: return PlanStatus::iteration_limit;
-    default: return PlanStatus::time_limit;
+    case AlmStatus::converged:
+      return PlanStatus::converged_not_certified;
+    case AlmStatus::infeasible:
+      return PlanStatus::infeasible;
+    case AlmStatus::iteration_limit:
+      return PlanStatus::iteration_limit;
+    default:
+      return PlanStatus::time_limit;
   }
 }
 
@@ -107,7 +117,8 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     if (co.threads <= 0) co.threads = ao.threads;
     r.certificate = certify(problem, r.x, co);
     if (r.certificate.allProven()) {
-      if (r.status == PlanStatus::converged_not_certified) r.status = PlanStatus::converged_certified;
+      if (r.status == PlanStatus::converged_not_certified)
+        r.status = PlanStatus::converged_certified;
       if (r.status == PlanStatus::iteration_limit || r.status == PlanStatus::time_limit) {
         r.status = PlanStatus::certified_not_converged;
       }

@@ -21,7 +21,9 @@ class Fnv1a {
     return *this;
   }
   // The bytes of a double, as stored (so -0.0 and 0.0, or two NaNs, differ as in the file).
-  Fnv1a& add(double v) { return add(std::string_view(reinterpret_cast<const char*>(&v), sizeof v)); }
+  Fnv1a& add(double v) {
+    return add(std::string_view(reinterpret_cast<const char*>(&v), sizeof v));
+  }
   std::string hex() const {
     std::ostringstream s;
     s << std::hex << std::setw(16) << std::setfill('0') << h_;

@@ -33,6 +33,7 @@ solver: {max_outer_iterations: 20, max_inner_iterations: 30}
   options.alm.threads = 1;
   const auto result = sipline::sip::plan(problem, options);
   std::printf("status %s, T = %.3f s, certificate: %s\n", sipline::sip::toString(result.status),
-              problem.duration(result.x), sipline::sip::certificateSummary(result.certificate).c_str());
+              problem.duration(result.x),
+              sipline::sip::certificateSummary(result.certificate).c_str());
   return result.status == sipline::sip::PlanStatus::converged_certified ? 0 : 1;
 }

@@ -11,8 +11,8 @@
 // Joint position / velocity / acceleration limits: proven by the convex hull of the (derivative)
 // spline's control points (interval arithmetic), else on the curve itself: each span's exact
 // polynomial bounded rigorously with Bernstein subdivision; a double sample outside the limit is
-// a witness (violated); undecided only with neither. A witness always wins over undecided. Instant rows: the value at t = alpha T in
-// interval arithmetic within the tolerance.
+// a witness (violated); undecided only with neither. A witness always wins over undecided. Instant
+// rows: the value at t = alpha T in interval arithmetic within the tolerance.
 #pragma once
 
 #include <string>
@@ -30,17 +30,17 @@ enum class Status { proven, violated, undecided };
 const char* toString(Status s);
 
 struct CertificateEntry {
-  std::string constraint;  // row name
-  std::string kind;        // row type ("torque", "velocity_limit", "instant", ...)
-  int interval = -1;       // evaluation interval (-1: not interval-based)
+  std::string constraint;     // row name
+  std::string kind;           // row type ("torque", "velocity_limit", "instant", ...)
+  int interval = -1;          // evaluation interval (-1: not interval-based)
   double t0 = 0.0, t1 = 0.0;  // time box [s]
-  Interval enclosure;      // rigorous enclosure of the expression (hull over boxes)
+  Interval enclosure;         // rigorous enclosure of the expression (hull over boxes)
   double lo = 0.0, hi = 0.0;  // bounds
-  double margin = 0.0;     // certified margin (proven), else the worst margin seen
+  double margin = 0.0;        // certified margin (proven), else the worst margin seen
   Status status = Status::undecided;
   double witness_time = 0.0, witness_value = 0.0;  // violated: a sample outside the bounds
-  int depth = 0;           // bisection depth used
-  std::string note;        // undecided because the motion cannot be evaluated there: why
+  int depth = 0;                                   // bisection depth used
+  std::string note;  // undecided because the motion cannot be evaluated there: why
 };
 
 struct Certificate {
@@ -64,6 +64,7 @@ std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd&
                          double duration);
 
 // Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options);
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
+                    const CertifyOptions& options);
 
 }  // namespace sipline::sip

@@ -33,7 +33,8 @@ struct Evaluation {
   double seconds = 0.0;    // wall time of the evaluation proper
 };
 
-Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const EvaluateOptions& options);
+Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x,
+                    const EvaluateOptions& options);
 
 // One row's Taylor model on every interval (for figures): time box, normalisation, coefficients
 // in s, remainder and Bernstein enclosure; plus the row's sampled extrema (dense double samples).

@@ -1,7 +1,8 @@
 // Files that `sipline` writes and reads (formats in docs/certificate-format.md):
 //   solution.json     everything needed to re-create and re-certify the motion
 //   certificate.json  per constraint and interval: enclosure, bounds, margin, status
-//   trajectory.csv    the motion sampled densely: q, q', q'', tau, ground wrench, ZMP, held-pose error
+//   trajectory.csv    the motion sampled densely: q, q', q'', tau, ground wrench, ZMP, held-pose
+//   error
 #pragma once
 
 #include <string>
@@ -39,7 +40,8 @@ struct CertificateFile {
 };
 CertificateFile readCertificate(const std::string& path);
 
-void writeCertificate(const std::string& path, const Problem& problem, const Certificate& certificate);
+void writeCertificate(const std::string& path, const Problem& problem,
+                      const Certificate& certificate);
 std::string certificateSummary(const Certificate& certificate);
 
 // models.json: one row's per-interval Taylor models for every built Taylor order, remainder none

@@ -32,8 +32,8 @@ struct PlanResult {
   Eigen::VectorXd x;
   AlmResult alm;
   Certificate certificate;
-  double objective = 0.0;           // integral of the objective integrand at x
-  std::vector<std::string> worst;   // the binding / worst constraints (optimiser rows)
+  double objective = 0.0;          // integral of the objective integrand at x
+  std::vector<std::string> worst;  // the binding / worst constraints (optimiser rows)
   double seconds = 0.0;
 };
 
@@ -44,7 +44,8 @@ struct PlanResult {
 // out, and 1 when nothing is left.
 double objectiveReference(const Problem& problem);
 
-PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0 = nullptr,
+PlanResult plan(const Problem& problem, const PlanOptions& options,
+                const Eigen::VectorXd* x0 = nullptr,
                 const std::function<void(const AlmIteration&)>& on_iteration = {});
 
 }  // namespace sipline::sip

@@ -7,8 +7,9 @@
 // both ends (zero velocity and acceleration, order K >= 3) columns 0..2 are equal and so are
 // columns m-3..m-1 (bspline/parameterization.hpp gives the proof); the start columns are the
 // fixed start posture unless `boundary.fix_start_posture` is false, the end columns are one free
-// block (or fixed: the start posture with `end_at_start_posture`, or `boundary.end_posture`). Every interior column is its own
-// block; T is the last block (size 1). A knot span depends on K consecutive columns and T only.
+// block (or fixed: the start posture with `end_at_start_posture`, or `boundary.end_posture`). Every
+// interior column is its own block; T is the last block (size 1). A knot span depends on K
+// consecutive columns and T only.
 //
 // Rows: every continuous constraint is a row "expression e(t) in [lo, hi] for all t" with a
 // scale (1 / typical magnitude) for the optimiser. Discrete constraints are instant rows

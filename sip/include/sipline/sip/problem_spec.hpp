@@ -23,8 +23,8 @@ namespace sipline::sip {
 // Where a value came from in the problem file, for error messages ("kick.yaml:12:5: key 'x'").
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
+  int line = 0;     // 1-based; 0 when unknown
+  int column = 0;   // 1-based
   std::string key;  // dotted path, e.g. "constraints.torque_change.joints"
   std::string describe() const;
 };
@@ -39,8 +39,8 @@ struct RobotSpec {
 };
 
 struct SplineSpec {
-  int order = 5;            // spline order K (degree K - 1); not the Taylor order
-  int control_points = 14;  // per joint
+  int order = 5;              // spline order K (degree K - 1); not the Taylor order
+  int control_points = 14;    // per joint
   std::vector<double> knots;  // empty: uniform clamped knots on [0, 1]
 };
 
@@ -53,7 +53,7 @@ struct BoundarySpec {
   bool rest_at_end = true;    // ... and at t = T
   // Joint values of the start posture (rad or m), by joint name; joints not named are 0.
   std::map<std::string, double> start_posture;
-  bool fix_start_posture = true;  // the start posture is given, not optimised
+  bool fix_start_posture = true;     // the start posture is given, not optimised
   bool end_at_start_posture = true;  // the final posture equals the start posture
   // Joint values of a fixed end posture, by joint name (joints not named: the start posture's
   // value). When given, the motion ends there (end_at_start_posture is then ignored).
@@ -62,29 +62,29 @@ struct BoundarySpec {
 };
 
 struct JointLimitSpec {
-  bool position = true;        // URDF position limits via control-point bounds
-  bool velocity = true;        // URDF velocity limits, linear in control points and T
+  bool position = true;  // URDF position limits via control-point bounds
+  bool velocity = true;  // URDF velocity limits, linear in control points and T
   double acceleration = std::numeric_limits<double>::infinity();  // |q''| bound, rad/s^2
   double position_margin = 0.0;  // rad, shrinks the URDF position range on both sides
 };
 
 struct TorqueLimitSpec {
   bool enabled = true;
-  double scale = 1.0;  // fraction of the URDF effort limit
+  double scale = 1.0;                             // fraction of the URDF effort limit
   std::map<std::string, double> override_limits;  // N m, by joint name
   SourceLocation where;
 };
 
 struct TorqueChangeSpec {
-  std::vector<std::string> joints;  // empty: all joints
+  std::vector<std::string> joints;                       // empty: all joints
   double max = std::numeric_limits<double>::infinity();  // |dtau/dt| bound, N m / s
   SourceLocation where;
 };
 
 struct ContactSpec {
   bool enabled = false;
-  std::string frame;           // sole frame of the support foot (z up, origin on the sole)
-  double friction = 0.7;       // Coulomb mu: Fx^2 + Fy^2 <= mu^2 Fz^2
+  std::string frame;              // sole frame of the support foot (z up, origin on the sole)
+  double friction = 0.7;          // Coulomb mu: Fx^2 + Fy^2 <= mu^2 Fz^2
   double min_normal_force = 0.0;  // Fz >= this, N
   // ZMP bounds in the sole frame: x_min Fz <= -My <= x_max Fz, y_min Fz <= Mx <= y_max Fz.
   double zmp_x_min = -0.1, zmp_x_max = 0.1, zmp_y_min = -0.05, zmp_y_max = 0.05;
@@ -111,7 +111,7 @@ struct FrameBoxSpec {
 // A frame's origin position and/or linear velocity (root frame) at t = at * T.
 struct InstantSpec {
   std::string frame;
-  double at = 0.5;  // fraction of the duration, in [0, 1]
+  double at = 0.5;                          // fraction of the duration, in [0, 1]
   std::optional<Eigen::Vector3d> position;  // m
   std::optional<Eigen::Vector3d> velocity;  // m/s
   // Components that are free (NaN in the file or 'null') are not constrained.
@@ -137,12 +137,12 @@ struct ObjectiveSpec {
 
 struct EvaluationSpec {
   EvaluationMethod method = EvaluationMethod::taylor;
-  int taylor_order = 10;          // Taylor order N (key `order`; one of the built orders)
+  int taylor_order = 10;  // Taylor order N (key `order`; one of the built orders)
   RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
-  int subdivisions = 1;           // time intervals per knot span
-  int grid_points = 100;          // instants of the grid method
-  int interval_depth = 4;         // bisection depth of the interval method
-  int threads = 0;                // 0: all cores
+  int subdivisions = 1;                               // time intervals per knot span
+  int grid_points = 100;                              // instants of the grid method
+  int interval_depth = 4;                             // bisection depth of the interval method
+  int threads = 0;                                    // 0: all cores
 };
 
 struct SolverSpec {
@@ -152,17 +152,17 @@ struct SolverSpec {
   double initial_penalty = 10.0;
   double penalty_growth = 10.0;
   double max_penalty = 1e9;
-  double time_limit = 600.0;  // s, wall clock for the whole solve
+  double time_limit = 600.0;         // s, wall clock for the whole solve
   bool tighten_by_remainder = true;  // constrain coefficient + sup(remainder) <= limit
 };
 
 struct CertificationSpec {
   int taylor_order = 10;  // Taylor order N (key `order`)
-  int max_depth = 6;  // bisection depth of an undecided interval
+  int max_depth = 6;      // bisection depth of an undecided interval
 };
 
 struct ProblemSpec {
-  std::string source;  // file the spec was read from ("<string>" when parsed from text)
+  std::string source;    // file the spec was read from ("<string>" when parsed from text)
   std::string base_dir;  // directory relative paths are resolved against
   std::string text;      // the problem text as read (hashed into solution files)
   RobotSpec robot;

@@ -34,8 +34,8 @@ struct AlmIteration {
   double objective = 0.0;      // 1/2 |r|^2
   double max_violation = 0.0;  // max(max_i g_i, max_j |h_j|)
   double penalty = 0.0;
-  double elapsed = 0.0;        // s
-  std::string worst;           // label of the row with the largest violation ("" if none)
+  double elapsed = 0.0;  // s
+  std::string worst;     // label of the row with the largest violation ("" if none)
   // Where the inner solve's time went (Ceres' summary): residuals and Jacobians, linear solves.
   double evaluation_seconds = 0.0, linear_solver_seconds = 0.0;
 };

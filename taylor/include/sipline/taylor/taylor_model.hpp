@@ -7,8 +7,8 @@
 //     f(t) in P(s(t)) + R   for every t in D.
 // Every operation maps enclosures of its arguments to an enclosure of the result:
 //   sum        (P1 + R1) + (P2 + R2) = (P1 + P2) + (R1 + R2)
-//   product    (P1 + R1)(P2 + R2)    = [P1 P2]_{<=N} + B([P1 P2]_{>N}) + B(P1) R2 + B(P2) R1 + R1 R2
-//   intrinsic  f(c0 + h) = sum_{k<=N} f^(k)(c0)/k! h^k + f^(N+1)(c0 + B(h))/(N+1)! B(h)^(N+1)
+//   product    (P1 + R1)(P2 + R2)    = [P1 P2]_{<=N} + B([P1 P2]_{>N}) + B(P1) R2 + B(P2) R1 + R1
+//   R2 intrinsic  f(c0 + h) = sum_{k<=N} f^(k)(c0)/k! h^k + f^(N+1)(c0 + B(h))/(N+1)! B(h)^(N+1)
 // with B(.) a rigorous range bound over s in [-1, 1] and c0 the constant coefficient of the
 // argument (Lagrange remainder). The remainder mode M decides what R accounts for:
 //   none       R = 0 always: the polynomial arithmetic of the paper's fast mode (no guarantee);
@@ -125,43 +125,115 @@ class TaylorModel {
 };
 
 // ---- free functions (ADL), each with its rule ----
-template <int N, RemainderMode M> Interval bound(const TaylorModel<N, M>& x) { return x.bound(); }
-template <int N, RemainderMode M> Interval evaluate(const TaylorModel<N, M>& x, double t) { return x.evaluate(t); }
-template <int N, RemainderMode M> Interval integral(const TaylorModel<N, M>& x) { return x.integral(); }
-template <int N, RemainderMode M> TaylorModel<N, M> derivative(const TaylorModel<N, M>& x) { return x.derivative(); }
+template <int N, RemainderMode M>
+Interval bound(const TaylorModel<N, M>& x) {
+  return x.bound();
+}
+template <int N, RemainderMode M>
+Interval evaluate(const TaylorModel<N, M>& x, double t) {
+  return x.evaluate(t);
+}
+template <int N, RemainderMode M>
+Interval integral(const TaylorModel<N, M>& x) {
+  return x.integral();
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> derivative(const TaylorModel<N, M>& x) {
+  return x.derivative();
+}
 
-template <int N, RemainderMode M> TaylorModel<N, M> operator+(TaylorModel<N, M> x, const TaylorModel<N, M>& y) { return x += y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator-(TaylorModel<N, M> x, const TaylorModel<N, M>& y) { return x -= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator*(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y);
-template <int N, RemainderMode M> TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y);
-template <int N, RemainderMode M> TaylorModel<N, M> operator+(TaylorModel<N, M> x, double y) { return x += y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator+(double x, TaylorModel<N, M> y) { return y += x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator-(TaylorModel<N, M> x, double y) { return x -= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator-(double x, const TaylorModel<N, M>& y) { auto r = -y; return r += x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator*(TaylorModel<N, M> x, double y) { return x *= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator*(double x, TaylorModel<N, M> y) { return y *= x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator/(TaylorModel<N, M> x, double y) { return x /= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator/(double x, const TaylorModel<N, M>& y);
-template <int N, RemainderMode M> TaylorModel<N, M> operator+(TaylorModel<N, M> x, const Interval& y) { return x += y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator+(const Interval& x, TaylorModel<N, M> y) { return y += x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator-(TaylorModel<N, M> x, const Interval& y) { return x -= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator-(const Interval& x, const TaylorModel<N, M>& y) { auto r = -y; return r += x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator*(TaylorModel<N, M> x, const Interval& y) { return x *= y; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator*(const Interval& x, TaylorModel<N, M> y) { return y *= x; }
-template <int N, RemainderMode M> TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const Interval& y);
-template <int N, RemainderMode M> TaylorModel<N, M> operator/(const Interval& x, const TaylorModel<N, M>& y);
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator+(TaylorModel<N, M> x, const TaylorModel<N, M>& y) {
+  return x += y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator-(TaylorModel<N, M> x, const TaylorModel<N, M>& y) {
+  return x -= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y);
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const TaylorModel<N, M>& y);
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator+(TaylorModel<N, M> x, double y) {
+  return x += y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator+(double x, TaylorModel<N, M> y) {
+  return y += x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator-(TaylorModel<N, M> x, double y) {
+  return x -= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator-(double x, const TaylorModel<N, M>& y) {
+  auto r = -y;
+  return r += x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(TaylorModel<N, M> x, double y) {
+  return x *= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(double x, TaylorModel<N, M> y) {
+  return y *= x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(TaylorModel<N, M> x, double y) {
+  return x /= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(double x, const TaylorModel<N, M>& y);
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator+(TaylorModel<N, M> x, const Interval& y) {
+  return x += y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator+(const Interval& x, TaylorModel<N, M> y) {
+  return y += x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator-(TaylorModel<N, M> x, const Interval& y) {
+  return x -= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator-(const Interval& x, const TaylorModel<N, M>& y) {
+  auto r = -y;
+  return r += x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(TaylorModel<N, M> x, const Interval& y) {
+  return x *= y;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator*(const Interval& x, TaylorModel<N, M> y) {
+  return y *= x;
+}
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const TaylorModel<N, M>& x, const Interval& y);
+template <int N, RemainderMode M>
+TaylorModel<N, M> operator/(const Interval& x, const TaylorModel<N, M>& y);
 
 // Intrinsics: Taylor series around the argument's constant coefficient c0 with a Lagrange
 // remainder over c0 + B(h). Their domains: inv, log and sqrt need the argument's bound to be
 // away from 0 (inv) or positive (log, sqrt) — else std::domain_error naming the bound.
-template <int N, RemainderMode M> TaylorModel<N, M> square(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n);
-template <int N, RemainderMode M> TaylorModel<N, M> inv(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> exp(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> log(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> sin(const TaylorModel<N, M>& x);
-template <int N, RemainderMode M> TaylorModel<N, M> cos(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> square(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n);
+template <int N, RemainderMode M>
+TaylorModel<N, M> inv(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> exp(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> log(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> sin(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> cos(const TaylorModel<N, M>& x);
 // sin and cos together (one set of powers of the argument): the cost of about one of them.
 template <int N, RemainderMode M>
 void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>* c);
