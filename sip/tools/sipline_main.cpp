@@ -263,6 +263,11 @@ int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
   Eigen::VectorXd x = problem.initialGuess();
   if (!solution.empty()) {
     const SolutionFile s = readSolution(solution);
+    if (s.problem_hash != problem.hash()) {
+      throw std::invalid_argument(solution + ": a solution of another problem (hash " +
+                                  s.problem_hash + ", " + problem_path + " has " + problem.hash() +
+                                  ")");
+    }
     x = decisionOf(problem, s, solution);
   }
   Evaluation ev;

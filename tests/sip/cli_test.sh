@@ -440,6 +440,8 @@ PY
     expect_err "--max-depth: expected an integer in \[0, 20\]"
     run 4 "$sipline" plan good.yaml --out out --remainder none
     expect_err "--tighten-by-remainder"
+    run 4 "$sipline" evaluate good.yaml --solution "$swing_solution"
+    expect_err "a solution of another problem"
     run 4 "$sipline" plan good.yaml --out out --tighten-by-remainder maybe
     expect_err "--tighten-by-remainder: expected on or off"
     [ -e out ] && fail "a rejected plan created its output folder"

@@ -118,6 +118,10 @@ TEST(ProblemSpec, DuplicateKeysSectionsAndDocumentsNameBothLines) {
   EXPECT_THAT(errorOf(std::string(kMinimal) + "---\nrobot: {urdf: a.urdf, root: b}\n"),
               AllOf(HasSubstr("p.yaml:5"), HasSubstr("second YAML document")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "? [a, b]\n: 3\n"), HasSubstr("complex key"));
+  // Deep nesting: a clear message with the place, no stack overflow.
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: " + std::string(20000, '[') +
+                      std::string(20000, ']') + "\n"),
+              AllOf(HasSubstr("p.yaml:4:"), HasSubstr("nesting deeper")));
 }
 
 TEST(ProblemSpec, ADirectoryIsNotAProblemFile) {

@@ -1,4 +1,5 @@
 // Problem files: strict YAML reading (yaml-cpp) with the place of every error.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -510,6 +511,10 @@ ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
                                   ": a second YAML document (a problem file holds one)");
     }
     if (!documents.empty()) root = documents.front();
+  } catch (const YAML::DeepRecursion& e) {
+    throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                std::to_string(e.mark.column + 1) +
+                                ": malformed YAML: nesting deeper than the reader allows");
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
                                 std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
