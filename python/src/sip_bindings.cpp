@@ -87,12 +87,13 @@ py::dict entryDict(const sip::CertificateEntry& e) {
   x["margin"] = number(e.margin);
   x["status"] = sip::toString(e.status);
   x["depth"] = e.depth;
-  if (e.status == sip::Status::violated && e.interval >= 0) {
+  if (e.status == sip::Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
     py::dict w;
     w["t"] = e.witness_time;
-    w["value"] = e.witness_value;
+    w["value"] = number(e.witness_value);
     x["witness"] = w;
   }
+  if (!e.note.empty()) x["note"] = e.note;
   return x;
 }
 
@@ -101,6 +102,8 @@ py::dict certificateDict(const PyCertificate& pc) {
   py::dict j;
   j["format"] = "sipline-certificate/1";
   j["problem_hash"] = pc.problem_hash;
+  j["motion_digest"] = c.motion_digest;
+  j["elementary_functions"] = c.elementary_functions;
   j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
   py::dict summary;
@@ -156,6 +159,7 @@ py::dict solutionDict(const PyPlanResult& p) {
   j["joints"] = problem.model().jointNames();
   j["control_points"] = rows;
   j["duration"] = problem.duration(r.x);
+  j["motion_digest"] = sip::motionDigest(problem.hash(), cp, problem.duration(r.x));
   j["status"] = sip::toString(r.status);
   j["objective"] = r.objective;
   py::dict o;

@@ -194,7 +194,7 @@ def test_plan_certify_evaluate_arguments(problem):
         sipline.evaluate(problem, x.reshape(5, 1))
     with pytest.raises(ValueError, match=r"control_points must have shape \(2, 8\), got \(2, 3\)"):
         problem.decision_vector(np.zeros((2, 3)), 1.0)
-    with pytest.raises(ValueError, match="column 0 must equal the fixed posture"):
+    with pytest.raises(ValueError, match="column 0 must equal the fixed start posture"):
         problem.decision_vector(np.zeros((2, 8)), 1.0)
     with pytest.raises(ValueError, match="samples must be >= 2"):
         sipline.write_trajectory("/nonexistent/t.csv", problem, x, 1)
