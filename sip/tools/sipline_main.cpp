@@ -168,24 +168,6 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   }
 }
 
-// Loads the problem of a solution file and checks that it is the same problem.
-Problem problemOf(const SolutionFile& s, const std::string& solution_path,
-                  const std::string& override_problem) {
-  std::string path = override_problem.empty() ? s.problem_path : override_problem;
-  if (!fs::exists(path)) {
-    // A moved checkout: try the file name next to the solution, then relative to the cwd.
-    throw std::invalid_argument(solution_path + ": its problem file '" + path +
-                                "' does not exist (use --problem)");
-  }
-  Problem p = Problem::load(path);
-  if (p.hash() != s.problem_hash) {
-    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash +
-                                " does not match " + path + " (hash " + p.hash() +
-                                "): the problem or its URDF changed");
-  }
-  return p;
-}
-
 // X of a solution file; errors name the file.
 Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const std::string& path) {
   try {
@@ -202,7 +184,7 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
     overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
   if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
-  const Problem problem = problemOf(s, solution_path, problem_override);
+  const Problem problem = loadProblemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
   const fs::path path =
@@ -302,7 +284,7 @@ int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
 int modelsCommand(const std::string& solution_path, const std::string& problem_override,
                   const std::string& row, const std::string& out) {
   const SolutionFile s = readSolution(solution_path);
-  const Problem problem = problemOf(s, solution_path, problem_override);
+  const Problem problem = loadProblemOf(s, solution_path, problem_override);
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const std::string path =
       out.empty() ? (fs::path(solution_path).parent_path() / "models.json").string() : out;

@@ -160,23 +160,6 @@ UrdfInfo readUrdf(const std::string& urdf_path) {
   return info;
 }
 
-// Loads the problem named by the solution and checks that the problem's hash matches.
-Problem problemOf(const SolutionFile& s, const std::string& solution_path,
-                  const std::string& override_path) {
-  const std::string path = override_path.empty() ? s.problem_path : override_path;
-  if (!fs::exists(path)) {
-    throw std::invalid_argument(solution_path + ": its problem file '" + path +
-                                "' does not exist (use --problem)");
-  }
-  Problem p = Problem::load(path);
-  if (p.hash() != s.problem_hash) {
-    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash +
-                                " does not match " + path + " (hash " + p.hash() +
-                                "): the problem or its URDF changed");
-  }
-  return p;
-}
-
 int statusRank(const std::string& s) { return s == "violated" ? 0 : (s == "undecided" ? 1 : 2); }
 
 std::string rowUnit(const std::string& kind) {
@@ -268,7 +251,7 @@ std::string writeView(const ViewOptions& options) {
   if (!cert.contains("entries") || !cert["entries"].is_array())
     throw std::invalid_argument(cpath + ": missing field 'entries'");
 
-  const Problem problem = problemOf(solution, solution_path.string(), options.problem);
+  const Problem problem = loadProblemOf(solution, solution_path.string(), options.problem);
   Eigen::VectorXd x;
   try {
     x = problem.decisionVector(solution.control_points, solution.duration);

@@ -128,6 +128,22 @@ SolutionFile readSolution(const std::string& path) {
   return s;
 }
 
+Problem loadProblemOf(const SolutionFile& s, const std::string& solution_path,
+                      const std::string& override_problem) {
+  const std::string path = override_problem.empty() ? s.problem_path : override_problem;
+  if (!std::filesystem::exists(path)) {
+    throw std::invalid_argument(solution_path + ": its problem file '" + path +
+                                "' does not exist (use --problem)");
+  }
+  Problem p = Problem::load(path);
+  if (p.hash() != s.problem_hash) {
+    throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash +
+                                " does not match " + path + " (hash " + p.hash() +
+                                "): the problem or its URDF changed");
+  }
+  return p;
+}
+
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& c) {
   json j;
   j["format"] = "sipline-certificate/1";

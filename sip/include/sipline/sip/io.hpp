@@ -32,6 +32,11 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
                    const PlanOptions& options);
 // Reads and validates a solution file (std::invalid_argument naming the file and field).
 SolutionFile readSolution(const std::string& path);
+// The problem of a solution file (`override_problem` when not empty: a moved problem file),
+// loaded and checked to be the same problem (hash of the problem text and URDF); errors name
+// `solution_path`.
+Problem loadProblemOf(const SolutionFile& solution, const std::string& solution_path,
+                      const std::string& override_problem = "");
 
 // What binds a certificate file to a motion (std::invalid_argument naming the file and field).
 struct CertificateFile {
