@@ -4,6 +4,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 
 sipline_add_layer(NAME dynamics
-  SOURCES src/model.cpp src/urdf.cpp src/instantiate.cpp
+  SOURCES src/model.cpp src/urdf.cpp src/instantiate.cpp src/instantiate_derivatives.cpp
   PUBLIC_DEPS Eigen3::Eigen urdfdom::urdfdom_model
   FIND_DEPS "find_dependency(Eigen3 3.3 NO_MODULE)" "find_dependency(urdfdom)")
