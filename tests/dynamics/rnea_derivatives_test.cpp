@@ -145,9 +145,12 @@ std::vector<Derivatives> analytic(const Model& model, const State& s) {
   rneaDerivatives(model, dd, s.q, s.v, s.a);
   const int n = model.nv();
   std::vector<Derivatives> d(3);
-  d[0] = {dd.dtau_dq, dd.dtree_tau_dq, dd.dwrench_dq, {}};
-  d[1] = {dd.dtau_dv, dd.dtree_tau_dv, dd.dwrench_dv, {}};
-  d[2] = {dd.dtau_da, dd.dtree_tau_da, dd.dwrench_da, {}};
+  // Without mimic joints the tree joints' derivatives are not stored: they are the same.
+  const bool mimic = model.hasMimicJoints();
+  EXPECT_EQ(dd.dtree_tau_dq.size(), mimic ? model.numTreeJoints() * n : 0);
+  d[0] = {dd.dtau_dq, mimic ? dd.dtree_tau_dq : dd.dtau_dq, dd.dwrench_dq, {}};
+  d[1] = {dd.dtau_dv, mimic ? dd.dtree_tau_dv : dd.dtau_dv, dd.dwrench_dv, {}};
+  d[2] = {dd.dtau_da, mimic ? dd.dtree_tau_da : dd.dtau_da, dd.dwrench_da, {}};
   for (int f = 0; f < model.numFrames(); ++f) {
     const Matrix6X<double> jac = frameJacobian(model, dd, f);
     const Eigen::Matrix<double, 9, Eigen::Dynamic> rot = frameRotationJacobian(model, dd, f);

@@ -65,9 +65,9 @@ struct DerivativeData {
   VectorX<Scalar> tau;
   Force<Scalar> root_wrench;
   MatrixX<Scalar> dtau_dq, dtau_dv, dtau_da;
-  // rneaDerivatives: the tree joints' own torques (rnea's data.tree_tau) and their derivatives
-  // w.r.t. the generalized coordinates, t x n (for the effort limits of mimic joints; equal to
-  // tau and dtau_* without mimic joints).
+  // rneaDerivatives: the tree joints' own torques (rnea's data.tree_tau, = tau without mimic
+  // joints) and, for a model with mimic joints only (otherwise empty: they would be dtau_*),
+  // their derivatives w.r.t. the generalized coordinates, t x n (for mimic joints' effort limits).
   VectorX<Scalar> tree_tau;
   MatrixX<Scalar> dtree_tau_dq, dtree_tau_dv, dtree_tau_da;
   // rneaDerivatives: derivatives of the root wrench, 6 x n: rows 0-2 the force [N], 3-5 the
@@ -87,8 +87,8 @@ struct DerivativeData {
     std::vector<Vector6<Scalar>> force;           // f_b, then the composite F_b, per body
     std::vector<Matrix6<Scalar>> inertia;         // I_b, then Ic_b, per body
     std::vector<Matrix6<Scalar>> inertia_change;  // B_b, then Bc_b, per body
-    MatrixX<Scalar> tree_dq, tree_dv, tree_da;    // t x t, tree joints
-    Matrix6X<Scalar> tree_wq, tree_wv, tree_wa;   // 6 x t
+    MatrixX<Scalar> tree_dq, tree_dv, tree_da;    // t x t, tree joints (mimic joints only)
+    Matrix6X<Scalar> tree_wq, tree_wv, tree_wa;   // 6 x t (mimic joints only)
     bool have_velocity = false;
   } workspace;
 

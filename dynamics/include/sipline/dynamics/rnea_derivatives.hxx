@@ -28,7 +28,9 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
   tree_tau = VectorX<Scalar>::Constant(t, zero);
   root_wrench = Force<Scalar>{zero3, zero3};
   dtau_dq = dtau_dv = dtau_da = MatrixX<Scalar>::Constant(n, n, zero);
-  dtree_tau_dq = dtree_tau_dv = dtree_tau_da = MatrixX<Scalar>::Constant(t, n, zero);
+  if (model.hasMimicJoints()) {
+    dtree_tau_dq = dtree_tau_dv = dtree_tau_da = MatrixX<Scalar>::Constant(t, n, zero);
+  }
   dwrench_dq = dwrench_dv = dwrench_da = Matrix6X<Scalar>::Constant(6, n, zero);
   body_placements.assign(num_bodies, Placement<Scalar>::identity());
   auto& ws = workspace;
@@ -41,8 +43,10 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
   ws.force.assign(num_bodies, zero6);
   ws.inertia.assign(num_bodies, zero66);
   ws.inertia_change.assign(num_bodies, zero66);
-  ws.tree_dq = ws.tree_dv = ws.tree_da = MatrixX<Scalar>::Constant(t, t, zero);
-  ws.tree_wq = ws.tree_wv = ws.tree_wa = Matrix6X<Scalar>::Constant(6, t, zero);
+  if (model.hasMimicJoints()) {
+    ws.tree_dq = ws.tree_dv = ws.tree_da = MatrixX<Scalar>::Constant(t, t, zero);
+    ws.tree_wq = ws.tree_wv = ws.tree_wa = Matrix6X<Scalar>::Constant(6, t, zero);
+  }
 }
 
 namespace dynamics::detail {
@@ -326,9 +330,17 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
   const S zero(0.0);
   const std::vector<Joint>& tree = model.treeJoints();
   const int t = model.numTreeJoints();
-  ws.tree_dq.setConstant(zero);
-  ws.tree_dv.setConstant(zero);
-  ws.tree_da.setConstant(zero);
+  // Without mimic joints the tree joints are the coordinates: write the results in place.
+  const bool mimic = model.hasMimicJoints();
+  MatrixX<S>& dq = mimic ? ws.tree_dq : data.dtau_dq;
+  MatrixX<S>& dv = mimic ? ws.tree_dv : data.dtau_dv;
+  MatrixX<S>& da = mimic ? ws.tree_da : data.dtau_da;
+  Matrix6X<S>& wq = mimic ? ws.tree_wq : data.dwrench_dq;
+  Matrix6X<S>& wv = mimic ? ws.tree_wv : data.dwrench_dv;
+  Matrix6X<S>& wa = mimic ? ws.tree_wa : data.dwrench_da;
+  dq.setConstant(zero);
+  dv.setConstant(zero);
+  da.setConstant(zero);
   for (int j = t - 1; j >= 0; --j) {
     const int i = j + 1;
     const int p = tree[j].parent_body;
@@ -344,19 +356,18 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
         forceCross<S>(axis, f) + mul6<S>(ic, ws.alpha[j]) + mul6<S>(bc, ws.psi[j]);
     const Vector6<S> u = fa;  // Ic S_j (Ic symmetric)
     const Vector6<S> w = mul6T<S>(bc, axis);
-    ws.tree_wq.col(j) = fq;
-    ws.tree_wv.col(j) = fv;
-    ws.tree_wa.col(j) = fa;
+    wq.col(j) = fq;
+    wv.col(j) = fv;
+    wa.col(j) = fa;
     for (int k = j; k >= 0; k = tree[k].parent_body - 1) {
       const Vector6<S>& sk = ws.axis[k];
-      ws.tree_dq(k, j) = dot6<S>(sk, fq);
-      ws.tree_dv(k, j) = dot6<S>(sk, fv);
-      ws.tree_da(k, j) = dot6<S>(sk, fa);
+      dq(k, j) = dot6<S>(sk, fq);
+      dv(k, j) = dot6<S>(sk, fv);
+      da(k, j) = dot6<S>(sk, fa);
       if (k == j) continue;
-      ws.tree_dq(j, k) = dot6<S>(u, ws.alpha[k]) + dot6<S>(w, ws.psi[k]);
-      const Vector6<S> two_psi_k = ws.psi[k] * S(2.0);
-      ws.tree_dv(j, k) = dot6<S>(u, two_psi_k) + dot6<S>(w, sk);
-      ws.tree_da(j, k) = dot6<S>(u, sk);
+      dq(j, k) = dot6<S>(u, ws.alpha[k]) + dot6<S>(w, ws.psi[k]);
+      dv(j, k) = S(2.0) * dot6<S>(u, ws.psi[k]) + dot6<S>(w, sk);
+      da(j, k) = dot6<S>(u, sk);
     }
     ws.force[p] += f;
     if (p != 0) {
@@ -369,17 +380,8 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
     data.root_wrench.angular(k) = ws.force[0](3 + k);
   }
   // To the generalized coordinates: columns times E, then rows times E^T.
-  if (!model.hasMimicJoints()) {
+  if (!mimic) {
     data.tau = data.tree_tau;
-    data.dtau_dq = ws.tree_dq;
-    data.dtau_dv = ws.tree_dv;
-    data.dtau_da = ws.tree_da;
-    data.dtree_tau_dq = ws.tree_dq;
-    data.dtree_tau_dv = ws.tree_dv;
-    data.dtree_tau_da = ws.tree_da;
-    data.dwrench_dq = ws.tree_wq;
-    data.dwrench_dv = ws.tree_wv;
-    data.dwrench_da = ws.tree_wa;
     return;
   }
   const int n = model.nv();
