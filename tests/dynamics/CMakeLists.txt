@@ -15,7 +15,7 @@ target_compile_definitions(dynamics_test PRIVATE ${_dyn_test_defs})
 
 if(TARGET sipline::taylor AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/taylor_scalar_test.cpp")
   sipline_add_test(NAME dynamics_taylor_test
-    SOURCES taylor_scalar_test.cpp
+    SOURCES taylor_scalar_test.cpp rnea_derivatives_taylor_test.cpp
     LIBS sipline::dynamics sipline::taylor
     LABELS dynamics)
   target_compile_definitions(dynamics_taylor_test PRIVATE ${_dyn_test_defs})
