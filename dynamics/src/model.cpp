@@ -2,7 +2,9 @@
 
 #include "sipline/dynamics/model.hpp"
 
+#include <Eigen/Geometry>
 #include <cassert>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -96,6 +98,56 @@ int Model::treeJointIndex(std::string_view name) const {
                               std::string(name) + "' in " + source_);
 }
 
+Placement<double> placementFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  if (!xyz.allFinite() || !rpy.allFinite()) {
+    throw std::invalid_argument("sipline::placementFromXyzRpy: non-finite xyz or rpy");
+  }
+  Placement<double> m;
+  m.rotation = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  m.translation = xyz;
+  return m;
+}
+
+int Model::addFrame(const std::string& name, const std::string& parent,
+                    const Placement<double>& placement_in_parent) {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("sipline::Model::addFrame: frame '" + name + "' (" + source_ +
+                                "): " + what);
+  };
+  if (name.empty()) fail("the name is empty");
+  if (hasFrame(name)) {
+    const Frame& f = frames_[static_cast<std::size_t>(frameIndex(name))];
+    fail("the name is taken by " + (f.parent.empty() ? std::string("a link of the URDF")
+                                                     : "a frame added on '" + f.parent + "'"));
+  }
+  if (!hasFrame(parent)) {
+    fail("unknown parent '" + parent + "' (a URDF link or a frame added before)");
+  }
+  const Eigen::Matrix3d& r = placement_in_parent.rotation;
+  if (!r.allFinite()) fail("the rotation has a non-finite entry");
+  if (!placement_in_parent.translation.allFinite()) fail("the translation has a non-finite entry");
+  const double defect = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(defect <= 1e-9)) {
+    fail("the rotation is not orthonormal (largest entry of R^T R - 1: " + std::to_string(defect) +
+         ")");
+  }
+  if (!(r.determinant() > 0.0)) fail("the rotation is a reflection (determinant < 0)");
+  const Frame& p = frames_[static_cast<std::size_t>(frameIndex(parent))];
+  Frame f;
+  f.name = name;
+  f.body = p.body;
+  f.placement.rotation = p.placement.rotation * r;
+  f.placement.translation =
+      p.placement.rotation * placement_in_parent.translation + p.placement.translation;
+  f.parent = parent;
+  f.placement_in_parent = placement_in_parent;
+  frames_.push_back(f);
+  return numFrames() - 1;
+}
+
 ModelSummary Model::summary() const {
   ModelSummary s;
   s.name = name_;
@@ -127,6 +179,12 @@ ModelSummary Model::summary() const {
     s.joints.push_back(r);
   }
   for (const Body& b : bodies_) s.bodies.push_back({b.name, b.inertia.mass, b.links});
+  for (const Frame& f : frames_) {
+    if (!f.parent.empty()) {
+      s.added_frames.push_back({f.name, f.parent, bodies_[static_cast<std::size_t>(f.body)].name,
+                                f.placement_in_parent});
+    }
+  }
   return s;
 }
 
@@ -167,6 +225,14 @@ std::string ModelSummary::text() const {
     os << "  " << b.name << ": mass " << num(b.mass) << " kg, links";
     for (const std::string& l : b.links) os << " " << l;
     os << "\n";
+  }
+  if (!added_frames.empty()) {
+    os << "added frames:\n";
+    for (const FrameRow& f : added_frames) {
+      const Eigen::Vector3d& t = f.placement_in_parent.translation;
+      os << "  " << f.name << ": on " << f.parent << " (body " << f.body << "), xyz (" << num(t.x())
+         << ", " << num(t.y()) << ", " << num(t.z()) << ")\n";
+    }
   }
   if (!fixed_joints.empty()) {
     os << "merged fixed joints:";

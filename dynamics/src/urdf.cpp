@@ -337,7 +337,8 @@ class ModelBuilder {
   void enter(const Visit& v) {
     visited_.insert(v.link);
     const urdf::Link& link = *urdf_.links_.at(v.link);
-    model_.frames_.push_back(Frame{v.link, v.body, v.link_in_body});
+    model_.frames_.push_back(
+        Frame{v.link, v.body, v.link_in_body, "", Placement<double>::identity()});
     Body& b = model_.bodies_[static_cast<std::size_t>(v.body)];
     b.inertia = b.inertia + linkInertia(link, v.link_in_body);
     b.links.push_back(v.link);

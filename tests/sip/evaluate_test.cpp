@@ -13,6 +13,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -459,6 +460,52 @@ TEST(Evaluate, SmallProblemsContainDenseSamples) {
     EvaluateOptions o;
     o.method = EvaluationMethod::interval;
     o.interval_depth = 3;
+    expectEnclosuresContainSamples(p, x, evaluate(p, x, o), kDenseSamples);
+  }
+}
+
+// robot.frames: the rows on declared frames (the biped's soles and a toe on a sole) are the
+// kinematics of those frames written into the URDF as links on fixed joints (urdfdom's reading,
+// the URDF walk's placement: none of addFrame), and their enclosures hold dense samples.
+TEST(Evaluate, RowsOnDeclaredFramesAreTheirKinematics) {
+  const Problem p = dataProblem("ankle_biped_step.yaml");
+  std::ifstream in(std::string(SIPLINE_SIP_TEST_DATA) + "/../../dynamics/data/ankle_biped.urdf");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  std::string urdf = xml.str();
+  urdf.replace(
+      urdf.find("</robot>"), 8,
+      "<link name=\"r_sole\"/><joint name=\"rs\" type=\"fixed\"><parent link=\"r_ankle\"/>"
+      "<child link=\"r_sole\"/><origin xyz=\"0.03 0 -0.08\"/></joint>"
+      "<link name=\"l_sole\"/><joint name=\"ls\" type=\"fixed\"><parent link=\"l_ankle\"/>"
+      "<child link=\"l_sole\"/><origin xyz=\"0.03 0 -0.08\" rpy=\"-0.03 -0.05 0\"/></joint>"
+      "<link name=\"l_toe\"/><joint name=\"lt\" type=\"fixed\"><parent link=\"l_sole\"/>"
+      "<child link=\"l_toe\"/><origin xyz=\"0.08 0 0\"/></joint></robot>");
+  const Model ref = Model::fromUrdf(urdf, "r_ankle");
+  ASSERT_EQ(ref.jointNames(), p.model().jointNames());
+  const Eigen::VectorXd x = test::wobbleMotion(p, 0.15, 1.2, 5u);
+  test::Sampler s(p, x);
+  Data<double> data(ref);
+  const int box = test::rowIndex(p, "frame_box[l_toe].z");
+  ASSERT_GE(box, 0);
+  for (int k = 0; k <= 50; ++k) {
+    const double t = s.duration * k / 50;
+    const auto in_t = jointStateAt(s.spline, s.duration, t);
+    const auto& ex = s.at(t);
+    forwardKinematics(ref, data, in_t[0], in_t[1]);
+    EXPECT_NEAR(ex.rows[static_cast<std::size_t>(box)],
+                framePlacement(ref, data, ref.frameIndex("l_toe")).translation.z(), 1e-14);
+  }
+  // The instant row: the declared l_sole's velocity at T / 2.
+  const Evaluation ev = evaluate(p, x, EvaluateOptions{});
+  const auto in_mid = jointStateAt(s.spline, s.duration, 0.5 * s.duration);
+  forwardKinematics(ref, data, in_mid[0], in_mid[1]);
+  ASSERT_EQ(ev.instant_values.size(), 1u);
+  EXPECT_NEAR(ev.instant_values[0], frameVelocity(ref, data, ref.frameIndex("l_sole")).linear.x(),
+              1e-12);
+  for (int order : {5, 10}) {
+    EvaluateOptions o;
+    o.taylor_order = order;
     expectEnclosuresContainSamples(p, x, evaluate(p, x, o), kDenseSamples);
   }
 }

@@ -4,13 +4,16 @@
 //  - the planar arm reaches a tip position given as a frame instant constraint;
 //  - the humanoid lifts its free foot while holding the hand still (a short, easy kick);
 //  - torque limits far too low end with a non-converged status naming the torque rows, quickly;
-//  - a grid-method plan gets the rigorous certificate's verdict.
+//  - a grid-method plan gets the rigorous certificate's verdict;
+//  - a biped whose soles are declared in the problem file (robot.frames) swings its free foot.
 // A problem the planner does not solve yet is skipped with its status printed, not weakened.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -127,6 +130,42 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
       framePlacement(p.model(), data, p.model().frameIndex("tip")).translation;
   EXPECT_NEAR(tip.x(), 0.884, 1e-3);
   EXPECT_NEAR(tip.z(), 0.569, 1e-3);
+  EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
+}
+
+TEST(Plan, BipedWithDeclaredSolesConvergesAndCertifies) {
+  // A URDF with ankle links only; the soles (and a toe on the left sole) come from robot.frames.
+  // The left sole's velocity at T / 2 and the toe's height at dense samples are checked on the
+  // robot with those frames written into the URDF (fixed links), not through addFrame.
+  const Problem p = dataProblem("ankle_biped_step.yaml");
+  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  ASSERT_TRUE(converged(r)) << "the planner does not converge on ankle_biped_step.yaml: "
+                            << describe(r);
+  ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
+  std::ifstream in(std::string(SIPLINE_SIP_TEST_DATA) + "/../../dynamics/data/ankle_biped.urdf");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  std::string urdf = xml.str();
+  urdf.replace(
+      urdf.find("</robot>"), 8,
+      "<link name=\"l_sole\"/><joint name=\"ls\" type=\"fixed\"><parent link=\"l_ankle\"/>"
+      "<child link=\"l_sole\"/><origin xyz=\"0.03 0 -0.08\" rpy=\"-0.03 -0.05 0\"/></joint>"
+      "<link name=\"l_toe\"/><joint name=\"lt\" type=\"fixed\"><parent link=\"l_sole\"/>"
+      "<child link=\"l_toe\"/><origin xyz=\"0.08 0 0\"/></joint></robot>");
+  const Model ref = Model::fromUrdf(urdf, "r_ankle");
+  Data<double> data(ref);
+  const BSpline spline = p.spline(r.x);
+  const double T = p.duration(r.x);
+  forwardKinematics(ref, data, Eigen::VectorXd(spline.evaluateAtTime(0.5 * T, T, 0)),
+                    Eigen::VectorXd(spline.evaluateAtTime(0.5 * T, T, 1)));
+  EXPECT_NEAR(frameVelocity(ref, data, ref.frameIndex("l_sole")).linear.x(), 0.3, 1e-3);
+  const int samples = test::kDenseSamples / 20;
+  for (int k = 0; k < samples; ++k) {
+    const double t = T * k / (samples - 1);
+    forwardKinematics(ref, data, Eigen::VectorXd(spline.evaluateAtTime(t, T, 0)));
+    EXPECT_GE(framePlacement(ref, data, ref.frameIndex("l_toe")).translation.z(), -0.078)
+        << "t = " << t;
+  }
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
 }
 

@@ -222,6 +222,47 @@ std::vector<std::string> acceptedKeys(const std::string& yaml) {
   return keys;
 }
 
+TEST(ProblemSpec, ReadsRobotFrames) {
+  const auto p = parseProblem(std::string(kMinimal) +
+                                  "  frames:\n"
+                                  "    - {name: r_sole, parent: r_ankle, xyz: [0.03, 0, -0.08]}\n"
+                                  "    - name: l_sole\n"
+                                  "      parent: l_ankle\n"
+                                  "      rpy: [0.1, -0.2, 0.3]\n",
+                              "p.yaml", "/tmp");
+  ASSERT_EQ(p.robot.frames.size(), 2u);
+  EXPECT_EQ(p.robot.frames[0].name, "r_sole");
+  EXPECT_EQ(p.robot.frames[0].parent, "r_ankle");
+  EXPECT_EQ(p.robot.frames[0].xyz, Eigen::Vector3d(0.03, 0.0, -0.08));
+  EXPECT_EQ(p.robot.frames[0].rpy, Eigen::Vector3d::Zero());
+  EXPECT_EQ(p.robot.frames[1].xyz, Eigen::Vector3d::Zero());
+  EXPECT_EQ(p.robot.frames[1].rpy, Eigen::Vector3d(0.1, -0.2, 0.3));
+  EXPECT_EQ(p.robot.frames[1].where.line, 6);
+  EXPECT_EQ(p.robot.frames[1].where.key, "robot.frames[1].name");
+  EXPECT_EQ(p.robot.frames[1].where_parent.line, 7);
+  EXPECT_TRUE(parseProblem(kMinimal, "p.yaml", "/tmp").robot.frames.empty());
+}
+
+TEST(ProblemSpec, BadRobotFramesNameTheKeyAndLine) {
+  const std::string m = std::string(kMinimal) + "  frames:\n";
+  EXPECT_THAT(errorOf(m + "    - {name: s, parent: a, xyz: [0, 1]}\n"),
+              HasSubstr("p.yaml:5:33: key 'robot.frames[0].xyz': expected a list of 3 numbers"));
+  EXPECT_THAT(errorOf(m + "    - {name: s, parent: a, rpy: [0, .nan, 0]}\n"),
+              HasSubstr("key 'robot.frames[0].rpy[1]': NaN is not allowed"));
+  EXPECT_THAT(errorOf(m + "    - {name: s, parent: a, xyz: [0, inf, 0]}\n"),
+              HasSubstr("key 'robot.frames[0].xyz': expected finite numbers"));
+  EXPECT_THAT(errorOf(m + "    - {name: s, xyz: [0, 0, 0]}\n"),
+              HasSubstr("p.yaml:5:7: key 'robot.frames[0].parent': missing required key"));
+  EXPECT_THAT(errorOf(m + "    - {parent: a}\n"), HasSubstr("'robot.frames[0].name': missing"));
+  EXPECT_THAT(errorOf(m + "    - {name: \"\", parent: a}\n"),
+              HasSubstr("'robot.frames[0].name': a frame needs a name"));
+  EXPECT_THAT(errorOf(m + "    - {name: s, parent: a, pos: [0, 0, 0]}\n"),
+              HasSubstr("'robot.frames[0].pos': unknown key (expected one of: name, parent, rpy, "
+                        "xyz)"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "  frames: {name: s}\n"),
+              HasSubstr("'robot.frames': expected a list"));
+}
+
 TEST(ProblemSpec, EveryKeyIsDocumented) {
   // docs/problem-format.md has a table row "| `key` |" for every key the reader accepts, and a
   // heading for every section.
@@ -233,6 +274,7 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
   const std::string m = kMinimal;
   const std::vector<std::pair<std::string, std::string>> sections = {
       {"robot", "robot: {urdf: a.urdf, root: b, zzz: 1}\n"},
+      {"robot.frames", "robot: {urdf: a.urdf, root: b, frames: [{zzz: 1}]}\n"},
       {"spline", m + "spline: {zzz: 1}\n"},
       {"duration", m + "duration: {zzz: 1}\n"},
       {"boundary", m + "boundary: {zzz: 1}\n"},

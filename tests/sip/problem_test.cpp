@@ -270,3 +270,63 @@ TEST(Problem, PosturesOutsideTheLimitsAndInconsistentBoundaries) {
 
 }  // namespace
 }  // namespace sipline::sip
+
+namespace sipline::sip {
+namespace {
+
+// robot.frames: soles declared on a URDF that has only ankle links, used by the rows.
+TEST(Problem, DeclaredFramesAreOnTheModelBeforeRowsResolveNames) {
+  const Problem p = dataProblem("ankle_biped_step.yaml");
+  const Model& model = p.model();
+  ASSERT_TRUE(model.hasFrame("r_sole"));
+  ASSERT_TRUE(model.hasFrame("l_toe"));
+  EXPECT_EQ(model.frame(model.frameIndex("r_sole")).body, 0);  // on the root (support) link
+  EXPECT_EQ(model.frame(model.frameIndex("l_toe")).parent, "l_sole");
+  EXPECT_EQ(model.frame(model.frameIndex("l_toe")).body,
+            model.frame(model.frameIndex("l_ankle")).body);
+  EXPECT_GE(test::rowIndex(p, "zmp_y_max"), 0);
+  EXPECT_GE(test::rowIndex(p, "frame_box[l_toe].z"), 0);
+  ASSERT_EQ(p.instantRows().size(), 1u);
+  EXPECT_EQ(p.instantRows()[0].frame, model.frameIndex("l_sole"));
+  // The sole placement of the contact rows is the declared one: r_ankle is the root frame.
+  const Placement<double> sole =
+      placementFromXyzRpy(Eigen::Vector3d(0.03, 0.0, -0.08), Eigen::Vector3d::Zero());
+  EXPECT_EQ(p.solePlacement().translation, sole.translation);
+  EXPECT_EQ(p.solePlacement().rotation, sole.rotation);
+}
+
+TEST(Problem, DeclaredFrameErrorsNameTheFileLineAndKey) {
+  const std::string head =
+      "robot:\n  urdf: planar_2link.urdf\n  root: base\n  frames:\n    - {name: hand, parent: "
+      "tip, xyz: [0.1, 0, 0]}\n";
+  {
+    const std::string e = problemError(head + "    - {name: palm, parent: wrist}\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:6:"));
+    EXPECT_THAT(e, HasSubstr("robot.frames[1].parent"));
+    EXPECT_THAT(e, HasSubstr("unknown parent 'wrist' of frame 'palm'"));
+  }
+  {
+    const std::string e = problemError(head + "    - {name: tip, parent: hand}\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:6:"));
+    EXPECT_THAT(e, HasSubstr("robot.frames[1].name"));
+    EXPECT_THAT(e, HasSubstr("taken by a link"));
+  }
+  {
+    const std::string e = problemError(head + "    - {name: hand, parent: base}\n");
+    EXPECT_THAT(e, HasSubstr("robot.frames[1].name"));
+    EXPECT_THAT(e, HasSubstr("taken by a frame added on 'tip'"));
+  }
+  // A frame used by a row but declared nowhere is still an unknown frame.
+  EXPECT_THAT(problemError(head + "constraints:\n  frame_box: [{frame: finger, max: [1, 1, 1]}]\n"),
+              HasSubstr("unknown frame 'finger'"));
+  // Declared frames can be used by every row, on a frame declared on a frame.
+  const Problem p(parseProblem(head + "    - {name: nail, parent: hand, rpy: [0, 0, 1.5]}\n"
+                                      "constraints:\n  frame_box: [{frame: nail, max: [1, 1, 1]}]\n"
+                                      "  hold_pose: [{frame: hand}]\n",
+                               "ok.yaml", SIPLINE_SIP_TEST_MODELS));
+  EXPECT_GE(test::rowIndex(p, "frame_box[nail].x"), 0);
+  EXPECT_GE(test::rowIndex(p, "hold_position[hand].x"), 0);
+}
+
+}  // namespace
+}  // namespace sipline::sip

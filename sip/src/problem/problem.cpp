@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,13 +74,30 @@ int Problem::resolveFrame(const std::string& name, const SourceLocation& where) 
   return model_->frameIndex(name);
 }
 
+// robot.frames, in the order declared (a frame may sit on one declared before it).
+void Problem::addFrames(Model& model) const {
+  for (const FrameSpec& f : spec_.robot.frames) {
+    if (!model.hasFrame(f.parent)) {
+      fail(f.where_parent, "unknown parent '" + f.parent + "' of frame '" + f.name + "' in " +
+                               spec_.robot.urdf + " (a link or a frame declared above it)");
+    }
+    try {
+      model.addFrame(f.name, f.parent, placementFromXyzRpy(f.xyz, f.rpy));
+    } catch (const std::invalid_argument& e) {
+      fail(f.where, e.what());
+    }
+  }
+}
+
 Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
+  std::optional<Model> model;
   try {
-    model_ =
-        std::make_shared<const Model>(Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link));
+    model = Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link);
   } catch (const std::invalid_argument& e) {
     fail(spec_.robot.where, std::string("cannot load the robot: ") + e.what());
   }
+  addFrames(*model);
+  model_ = std::make_shared<const Model>(std::move(*model));
   const int m = spec_.spline.control_points, k = spec_.spline.order;
   try {
     knots_ = spec_.spline.knots.empty() ? BSpline::uniformKnots(k, m)

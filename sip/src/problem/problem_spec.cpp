@@ -468,6 +468,26 @@ void readCertification(const Reader& c, ProblemSpec& p) {
   p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
 }
 
+// robot.frames: a list of {name, parent, xyz, rpy}, the URDF <origin> convention.
+void readFrames(const Reader& robot, RobotSpec& out) {
+  for (const auto& f : listOfMaps(robot, "frames")) {
+    f.allowOnly({"name", "parent", "xyz", "rpy"});
+    FrameSpec s;
+    s.name = f.get<std::string>("name");
+    if (s.name.empty()) f.fail(f.raw("name"), f.path() + ".name", "a frame needs a name");
+    s.parent = f.get<std::string>("parent");
+    s.where = f.where("name");
+    s.where_parent = f.where("parent");
+    for (const char* key : {"xyz", "rpy"}) {
+      if (!f.has(key)) continue;
+      const Eigen::Vector3d v = f.vector3(key, false);
+      if (!v.allFinite()) f.fail(f.raw(key), f.path() + "." + key, "expected finite numbers");
+      (key[0] == 'x' ? s.xyz : s.rpy) = v;
+    }
+    out.frames.push_back(s);
+  }
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                         const std::string& base_dir) {
   ProblemSpec p;
@@ -479,7 +499,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                "solver", "certification"});
 
   const auto robot = r.child("robot");
-  robot.allowOnly({"urdf", "root"});
+  robot.allowOnly({"urdf", "root", "frames"});
   p.robot.urdf = robot.get<std::string>("urdf");
   if (!p.robot.urdf.empty() && p.robot.urdf.front() != '<' &&
       std::filesystem::path(p.robot.urdf).is_relative()) {
@@ -487,6 +507,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   }
   p.robot.root_link = robot.get<std::string>("root");
   p.robot.where = robot.where("root");
+  readFrames(robot, p.robot);
 
   if (r.has("spline")) readSpline(r.child("spline"), p);
   if (r.has("duration")) readDuration(r.child("duration"), p);

@@ -73,12 +73,22 @@ struct Body {
   std::vector<std::string> links;  // the URDF links merged into it
 };
 
-// A named frame rigidly attached to a body: every URDF link is one (e.g. a sole or a hand).
+// A named frame rigidly attached to a body: every URDF link is one (e.g. a sole or a hand), and
+// so is every frame added by Model::addFrame.
 struct Frame {
   std::string name;
   int body = 0;
   Placement<double> placement = Placement<double>::identity();  // frame in the body frame
+  // Added frames (addFrame): the frame it was declared on and its placement there ("" and the
+  // identity for a URDF link).
+  std::string parent;
+  Placement<double> placement_in_parent = Placement<double>::identity();
 };
+
+// A placement in the URDF convention of <origin xyz rpy>: translation xyz [m] and fixed-axis
+// roll, pitch, yaw [rad], R = Rz(yaw) Ry(pitch) Rx(roll). Throws std::invalid_argument on a
+// non-finite entry.
+Placement<double> placementFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
 
 class Model;
 
@@ -104,11 +114,16 @@ struct ModelSummary {
     double mass = 0.0;
     std::vector<std::string> links;  // the URDF links merged into it
   };
+  struct FrameRow {  // a frame added by Model::addFrame
+    std::string name, parent, body;
+    Placement<double> placement_in_parent = Placement<double>::identity();
+  };
   std::string name, source, root_link;
   int nq = 0;
   double total_mass = 0.0;
   std::vector<JointRow> joints;  // every moving joint, tree order
   std::vector<BodyRow> bodies;
+  std::vector<FrameRow> added_frames;      // Model::addFrame, in the order added
   std::vector<std::string> fixed_joints;   // merged
   std::string floating_joint, world_link;  // dropped free-base joint and link ("" if none)
 
@@ -197,6 +212,16 @@ class Model {
   // The floating joint dropped as the free base and its world-side link ("" if none).
   const std::string& floatingJoint() const { return floating_joint_; }
   const std::string& worldLink() const { return world_link_; }
+
+  // Adds a frame named `name` rigidly attached to `parent` (a URDF link or a frame added
+  // before), placed by `placement_in_parent` (the new frame in the parent frame): it moves with
+  // the parent's body, at parent placement * placement_in_parent. Returns its index (the last
+  // frame). Use it before building a Data: a Data built before no longer fits the model (the
+  // algorithms refuse it). Throws std::invalid_argument naming the frame and the cause: empty
+  // name, a name already taken by a link or frame, unknown parent, a non-finite entry, a
+  // rotation that is not orthonormal (|R^T R - 1| > 1e-9 in some entry) or not proper (det < 0).
+  int addFrame(const std::string& name, const std::string& parent,
+               const Placement<double>& placement_in_parent);
 
   // What a user checks first (`sipline inspect`): see ModelSummary.
   ModelSummary summary() const;

@@ -142,6 +142,7 @@ class Problem {
   [[noreturn]] void fail(const SourceLocation& where, const std::string& what) const;
   int resolveJoint(const std::string& name, const SourceLocation& where) const;
   int resolveFrame(const std::string& name, const SourceLocation& where) const;
+  void addFrames(Model& model) const;
   void buildLayout();
   void buildRows();
   void addRowFrame(int frame);

@@ -32,10 +32,21 @@ struct SourceLocation {
 enum class EvaluationMethod { taylor, grid, interval };
 enum class ObjectiveType { torque_change_squared, torque_squared, none };
 
+// A frame added to the robot (robot.frames): `name` rigidly attached to `parent` (a URDF link or
+// a frame declared before it), at translation xyz [m] and URDF roll-pitch-yaw rpy [rad] in the
+// parent frame (Model::addFrame, placementFromXyzRpy).
+struct FrameSpec {
+  std::string name, parent;
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  SourceLocation where, where_parent;  // the entry's `name` and `parent` keys
+};
+
 struct RobotSpec {
   std::string urdf;       // path, resolved relative to the problem file
   std::string root_link;  // support link fixed to the ground (the paper: the right foot)
   SourceLocation where;
+  std::vector<FrameSpec> frames;  // added to the model before any name is resolved
 };
 
 struct SplineSpec {
