@@ -91,8 +91,9 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
 constexpr int kMaxCurveDepth = 10;
 constexpr int kWitnessSamples = 64;
 
+// With multiplier c and offset o, the curve is c q_j^(d) + o (a mimic joint's, o = 0 for d > 0).
 void curveVerdict(const BSpline& spline, double duration, int j, int d, const Interval& hull_enc,
-                  int max_depth, CertificateEntry* e) {
+                  int max_depth, CertificateEntry* e, double c = 1.0, double o = 0.0) {
   e->enclosure = hull_enc;
   e->margin = std::min(e->hi - hull_enc.upper(), hull_enc.lower() - e->lo);
   if (hull_enc.lower() >= e->lo && hull_enc.upper() <= e->hi) {
@@ -105,7 +106,11 @@ void curveVerdict(const BSpline& spline, double duration, int j, int d, const In
   const int depth_cap = std::min(max_depth, kMaxCurveDepth);
   for (int span = 0; span < spline.numSpans(); ++span) {
     const SpanBasis<10, RemainderMode::rigorous> basis(spline, span, duration);
-    const auto tm = basis.combine(d, spline.controlPoints(), j);
+    auto tm = basis.combine(d, spline.controlPoints(), j);
+    if (c != 1.0 || o != 0.0) {
+      tm *= c;
+      tm += o;
+    }
     Interval b = bernsteinBound(tm, 0);
     int depth = 0;
     while (!(b.lower() >= e->lo && b.upper() <= e->hi) && depth < depth_cap) {
@@ -119,7 +124,7 @@ void curveVerdict(const BSpline& spline, double duration, int j, int d, const In
     const auto [ta, tb] = spline.spanTimeInterval(span, duration);
     for (int k = 0; k <= kWitnessSamples && !witness; ++k) {
       const double t = ta + (tb - ta) * k / kWitnessSamples;
-      const double v = spline.evaluateAtTime(std::min(t, duration), duration, d)[j];
+      const double v = c * spline.evaluateAtTime(std::min(t, duration), duration, d)[j] + o;
       if (v < e->lo || v > e->hi || !std::isfinite(v)) {
         witness = true;
         e->witness_time = t;
@@ -203,6 +208,39 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
       }
       if (enc)
         add("acceleration[" + name + "]", "acceleration_limit", j, 2, *enc, -amax[j], amax[j]);
+    }
+  }
+  // Mimic joints: position and velocity through the coupling q_m = c q_k + o (hull of k's
+  // control points, or of its derivative's, mapped in interval arithmetic).
+  for (const MimicLimit& ml : p.mimicLimits()) {
+    const int j = ml.coordinate;
+    const Interval c(ml.multiplier), o(ml.offset);
+    const auto mimicEntry = [&](const std::string& kind, int d, const Interval& enc, double l,
+                                double h) {
+      CertificateEntry e;
+      e.constraint = (d == 0 ? "position[" : "velocity[") + ml.name + "]";
+      e.kind = kind;
+      e.lo = l;
+      e.hi = h;
+      e.t1 = duration;
+      curveVerdict(spline, duration, j, d, enc, max_depth, &e, ml.multiplier,
+                   d == 0 ? ml.offset : 0.0);
+      cert->entries.push_back(e);
+    };
+    if (p.positionLimited() && (std::isfinite(ml.lower) || std::isfinite(ml.upper))) {
+      const Interval hull_q(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
+      mimicEntry("position_limit", 0, c * hull_q + o, ml.lower, ml.upper);
+    }
+    if (std::isfinite(ml.velocity)) {
+      std::optional<Interval> enc;
+      for (int i = 0; i + 1 < m; ++i) {
+        const double gap = u[i + k] - u[i + 1];
+        const Interval v =
+            gap > 0.0 ? coef(i, k - 1, 1) * (Interval(cp(j, i + 1)) - Interval(cp(j, i))) / t
+                      : Interval(0.0);
+        enc = enc ? hull(*enc, v) : v;
+      }
+      if (enc) mimicEntry("velocity_limit", 1, c * *enc, -ml.velocity, ml.velocity);
     }
   }
 }

@@ -23,6 +23,7 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
   for (const char* pre : {"q", "qd", "qdd", "tau"}) {
     for (const auto& n : names) c.push_back(std::string(pre) + ":" + n);
   }
+  for (const auto& ml : problem.mimicLimits()) c.push_back("tau:" + ml.name);  // own torque
   for (const char* w : {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "zmp_x", "zmp_y"}) c.emplace_back(w);
   for (const auto& f : model.frames()) {
     for (const char* axis : {"x:", "y:", "z:"}) c.push_back(axis + f.name);
@@ -54,6 +55,7 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
     for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
       for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
     }
+    for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
     const Eigen::Vector3d f = data.root_wrench.linear, n = data.root_wrench.angular;
     const Eigen::Vector3d force = sole.rotation.transpose() * f;
     const Eigen::Vector3d moment = sole.rotation.transpose() * (n - sole.translation.cross(f));

@@ -3,11 +3,14 @@
 
 #include "util/hash.hpp"
 
+#include "sipline/taylor.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +23,8 @@ const char* toString(RowType t) {
       return "torque";
     case RowType::torque_change:
       return "torque_change";
+    case RowType::mimic_torque:
+      return "mimic_torque";
     case RowType::friction:
       return "friction";
     case RowType::normal_force:
@@ -141,10 +146,89 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     if (!(vel_limits_[j] > 0.0)) vel_limits_[j] = kInf;
   }
   acc_limits_ = Eigen::VectorXd::Constant(n, spec_.constraints.joint_limits.acceleration);
+  resolveMimicLimits();
   buildLayout();
   buildRows();
   hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
+}
+
+// Mimic joints: q_m = a q_k + b on coordinate k's spline. Position: q_m in [lo_m, hi_m] for
+// every q_k in [L, U] with L, U the mapped bounds, (lo_m - b) / a and (hi_m - b) / a (swapped for
+// a < 0), enclosed in interval arithmetic and rounded inwards, then intersected with k's range.
+// a = 0: a constant joint, its value b must lie within its limits. Velocity: |v_m| = |a| |v_k|.
+void Problem::resolveMimicLimits() {
+  pos_lo_ = model_->lowerPositionLimits();
+  pos_hi_ = model_->upperPositionLimits();
+  const bool vel = spec_.constraints.joint_limits.velocity;
+  for (int t = 0; t < model_->numTreeJoints(); ++t) {
+    const Joint& m = model_->treeJoints()[static_cast<std::size_t>(t)];
+    if (!m.mimic) continue;
+    const int k = m.coordinate;
+    const double a = m.multiplier, b = m.offset;
+    MimicLimit ml{t,
+                  k,
+                  a,
+                  b,
+                  m.limits.lower,
+                  m.limits.upper,
+                  vel && m.limits.velocity > 0.0 ? m.limits.velocity : kInf,
+                  m.name};
+    mimics_.push_back(ml);
+    const std::string& kname = model_->joints()[static_cast<std::size_t>(k)].name;
+    if (a == 0.0) {
+      if (b < m.limits.lower || b > m.limits.upper) {
+        fail(spec_.robot.where, "mimic joint '" + m.name + "' is held at " + std::to_string(b) +
+                                    " (multiplier 0), outside its limits [" +
+                                    std::to_string(m.limits.lower) + ", " +
+                                    std::to_string(m.limits.upper) + "]");
+      }
+      continue;
+    }
+    // Bounds on q_k from one mimic bound: q_k >= (x - b) / a (a > 0) or <= (a < 0) for the
+    // mimic's lower bound x, the other way round for its upper bound.
+    const auto mapped = [&](double x) { return (Interval(x) - Interval(b)) / Interval(a); };
+    if (std::isfinite(m.limits.lower)) {
+      const Interval q = mapped(m.limits.lower);
+      if (a > 0.0) {
+        pos_lo_[k] = std::max(pos_lo_[k], q.upper());
+      } else {
+        pos_hi_[k] = std::min(pos_hi_[k], q.lower());
+      }
+    }
+    if (std::isfinite(m.limits.upper)) {
+      const Interval q = mapped(m.limits.upper);
+      if (a > 0.0) {
+        pos_hi_[k] = std::min(pos_hi_[k], q.lower());
+      } else {
+        pos_lo_[k] = std::max(pos_lo_[k], q.upper());
+      }
+    }
+    if (!(pos_lo_[k] <= pos_hi_[k])) {
+      fail(spec_.robot.where, "no position of joint '" + kname + "' keeps its mimic joint '" +
+                                  m.name + "' (q = " + std::to_string(a) + " q(" + kname + ") + " +
+                                  std::to_string(b) + ") within its limits [" +
+                                  std::to_string(m.limits.lower) + ", " +
+                                  std::to_string(m.limits.upper) + "]");
+    }
+    if (std::isfinite(ml.velocity)) {
+      vel_limits_[k] =
+          std::min(vel_limits_[k], (Interval(ml.velocity) / Interval(std::fabs(a))).lower());
+    }
+  }
+  for (const MimicLimit& ml : mimics_) {
+    for (const auto* posture : {&start_, &end_}) {
+      const double v = ml.multiplier * (*posture)[ml.coordinate] + ml.offset;
+      if (v < ml.lower || v > ml.upper) {
+        fail(spec_.boundary.where,
+             std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
+                 model_->joints()[static_cast<std::size_t>(ml.coordinate)].name + "' (" +
+                 std::to_string((*posture)[ml.coordinate]) + ") puts its mimic joint '" + ml.name +
+                 "' at " + std::to_string(v) + ", outside its limits [" + std::to_string(ml.lower) +
+                 ", " + std::to_string(ml.upper) + "]");
+      }
+    }
+  }
 }
 
 void Problem::buildLayout() {
@@ -308,8 +392,7 @@ Eigen::VectorXd Problem::initialGuess() const {
 
 Eigen::VectorXd Problem::lowerBounds() const {
   Eigen::VectorXd l = Eigen::VectorXd::Constant(num_parameters_, -kInf);
-  const Eigen::VectorXd lo =
-      model_->lowerPositionLimits().array() + spec_.constraints.joint_limits.position_margin;
+  const Eigen::VectorXd lo = pos_lo_.array() + spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
     for (int b = 0; b < durationBlock(); ++b) l.segment(block_offsets_[b], numJoints()) = lo;
   }
@@ -319,8 +402,7 @@ Eigen::VectorXd Problem::lowerBounds() const {
 
 Eigen::VectorXd Problem::upperBounds() const {
   Eigen::VectorXd u = Eigen::VectorXd::Constant(num_parameters_, kInf);
-  const Eigen::VectorXd hi =
-      model_->upperPositionLimits().array() - spec_.constraints.joint_limits.position_margin;
+  const Eigen::VectorXd hi = pos_hi_.array() - spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
     for (int b = 0; b < durationBlock(); ++b) u.segment(block_offsets_[b], numJoints()) = hi;
   }
@@ -357,15 +439,34 @@ void Problem::addTorqueRows() {
   const int n = numJoints();
   if (c.torque_limits.enabled) {
     Eigen::VectorXd lim = model_->effortLimits() * c.torque_limits.scale;
+    // Mimic joints: their own torque (tree_tau) against their own effort limit.
+    std::map<int, double> mimic_lim;
+    for (const MimicLimit& ml : mimics_) {
+      mimic_lim[ml.tree_joint] =
+          model_->treeJoints()[static_cast<std::size_t>(ml.tree_joint)].limits.effort *
+          c.torque_limits.scale;
+    }
     for (const auto& [name, v] : c.torque_limits.override_limits) {
       SourceLocation w = c.torque_limits.where;
       w.key = "constraints.torque_limits.limits." + name;
-      lim[resolveJoint(name, w)] = v;
+      const auto mimic = std::find_if(mimics_.begin(), mimics_.end(),
+                                      [&](const MimicLimit& ml) { return ml.name == name; });
+      if (mimic != mimics_.end()) {
+        mimic_lim[mimic->tree_joint] = v;
+      } else {
+        lim[resolveJoint(name, w)] = v;
+      }
     }
     for (int j = 0; j < n; ++j) {
       if (!(lim[j] > 0.0) || !std::isfinite(lim[j])) continue;
       rows_.push_back({RowType::torque, "torque[" + model_->joints()[j].name + "]", j, -1, -1,
                        -lim[j], lim[j], 1.0 / lim[j], 0.0});
+    }
+    for (const auto& [t, l] : mimic_lim) {
+      if (!(l > 0.0) || !std::isfinite(l)) continue;
+      rows_.push_back({RowType::mimic_torque,
+                       "torque[" + model_->treeJoints()[static_cast<std::size_t>(t)].name + "]", t,
+                       -1, -1, -l, l, 1.0 / l, 0.0});
     }
   }
   if (std::isfinite(c.torque_change.max)) {

@@ -14,16 +14,18 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
   out->rows.assign(rows.size(), S(0.0));
   out->objective.assign(problem.objectiveJoints().size(), S(0.0));
 
-  VectorX<S> tau, tau_dot;
+  VectorX<S> tau, tau_dot, tree_tau;  // tree_tau: every tree joint's own torque (mimic joints)
   Force<S> wrench;
   if (problem.needsTorqueDerivative()) {
     auto d = rneaDerivative(model, ws.dual, q, v, a, jerk);
     tau = std::move(d.tau);
     tau_dot = std::move(d.tau_dot);
     wrench = std::move(d.root_wrench);
+    if (model.hasMimicJoints()) tree_tau = std::move(d.tree_tau);
   } else {
     tau = rnea(model, ws.plain, q, v, a);
     wrench = ws.plain.root_wrench;
+    if (model.hasMimicJoints()) tree_tau = ws.plain.tree_tau;
   }
   const bool frames = !problem.rowFrames().empty();
   if (frames) {
@@ -60,6 +62,9 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
         break;
       case RowType::torque_change:
         e = tau_dot[row.joint];
+        break;
+      case RowType::mimic_torque:
+        e = tree_tau[row.joint];
         break;
       case RowType::friction:
         sole();

@@ -32,6 +32,7 @@ namespace sipline::sip {
 enum class RowType {
   torque,         // tau_j
   torque_change,  // d tau_j / dt
+  mimic_torque,   // tau_m, the own torque of mimic joint m (row.joint: index in treeJoints())
   friction,       // mu^2 Fz^2 - Fx^2 - Fy^2 >= 0 (ground wrench at the sole frame)
   normal_force,   // Fz >= f_min
   zmp_x_min,      // -My - x_min Fz >= 0
@@ -61,6 +62,18 @@ struct InstantRow {
   int frame = -1, component = 0;
   double at = 0.5;  // fraction of T
   double target = 0.0, tolerance = 1e-3;
+};
+
+// The limits of a mimic joint m (q_m = multiplier q_k + offset, k = coordinate), enforced on the
+// spline of coordinate k through the coupling: position and velocity (the convex hull of the
+// control points and of the derivative's control points, mapped by the affine coupling), and the
+// effort limit as a continuous row (RowType::mimic_torque). velocity is +inf when the velocity
+// limits are off or the URDF has none.
+struct MimicLimit {
+  int tree_joint = -1, coordinate = -1;
+  double multiplier = 1.0, offset = 0.0;
+  double lower = 0.0, upper = 0.0, velocity = 0.0;
+  std::string name;
 };
 
 class Problem {
@@ -107,6 +120,8 @@ class Problem {
   // X from control points and T (the columns must satisfy the tied structure).
   Eigen::VectorXd decisionVector(const Eigen::MatrixXd& control_points, double duration) const;
   // Bounds of X: control points within the joint position limits (convex hull), T in bounds.
+  // With mimic joints, a coordinate's range is also narrowed to where its mimics stay within
+  // theirs (positionLowerLimits / positionUpperLimits, before the position margin).
   Eigen::VectorXd lowerBounds() const;
   Eigen::VectorXd upperBounds() const;
 
@@ -131,7 +146,15 @@ class Problem {
   const Placement<double>& solePlacement() const { return sole_; }
   // Frames whose placement the rows need (forward kinematics on each interval).
   const std::vector<int>& rowFrames() const { return row_frames_; }
-  // Velocity / acceleration limit vectors (per joint; +inf when unlimited).
+  // The position range of each coordinate: its URDF range intersected with the ranges its mimic
+  // joints' limits map to through their couplings (rounded inwards: every point of it keeps
+  // every mimic within its limits exactly).
+  const Eigen::VectorXd& positionLowerLimits() const { return pos_lo_; }
+  const Eigen::VectorXd& positionUpperLimits() const { return pos_hi_; }
+  // The mimic joints (of a model with any), in tree order.
+  const std::vector<MimicLimit>& mimicLimits() const { return mimics_; }
+  // Velocity / acceleration limit vectors (per joint; +inf when unlimited). A coordinate that
+  // mimic joints follow has the smallest of its own velocity limit and |v_m| / |multiplier|.
   const Eigen::VectorXd& velocityLimits() const { return vel_limits_; }
   const Eigen::VectorXd& accelerationLimits() const { return acc_limits_; }
 
@@ -143,6 +166,7 @@ class Problem {
   int resolveJoint(const std::string& name, const SourceLocation& where) const;
   int resolveFrame(const std::string& name, const SourceLocation& where) const;
   void addFrames(Model& model) const;
+  void resolveMimicLimits();
   void buildLayout();
   void buildRows();
   void addRowFrame(int frame);
@@ -160,7 +184,8 @@ class Problem {
   std::vector<int> block_sizes_, block_offsets_, column_block_;
   std::vector<std::vector<int>> interval_blocks_;
   int num_parameters_ = 0;
-  Eigen::VectorXd start_, end_, vel_limits_, acc_limits_;
+  Eigen::VectorXd start_, end_, vel_limits_, acc_limits_, pos_lo_, pos_hi_;
+  std::vector<MimicLimit> mimics_;
   std::vector<Row> rows_;
   std::vector<InstantRow> instants_;
   std::vector<int> objective_joints_, row_frames_;
