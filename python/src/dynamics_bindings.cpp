@@ -92,6 +92,99 @@ py::dict jointDict(const Joint& j) {
   return d;
 }
 
+// A tree joint (model.treeJoints()): the joint dict plus its coupling (coordinate = index in q of
+// the coordinate driving it; a mimic joint: q = multiplier q[coordinate] + offset).
+py::dict treeJointDict(const Model& model, const Joint& j) {
+  py::dict d = jointDict(j);
+  d["mimic"] = j.mimic;
+  d["coordinate"] = j.coordinate;
+  d["multiplier"] = j.multiplier;
+  d["offset"] = j.offset;
+  d["mimicked"] = j.mimicked;
+  d["driven_by"] = model.joints()[static_cast<std::size_t>(j.coordinate)].name;
+  return d;
+}
+
+// A float64 array of `n` entries (or rows x cols), without the finiteness check: the model's
+// own validation names a non-finite entry (the same message as from C++).
+Eigen::MatrixXd anyArray(const py::handle& h, const char* where, const char* name,
+                         Eigen::Index rows, Eigen::Index cols) {
+  py::array_t<double, py::array::c_style | py::array::forcecast> a;
+  try {
+    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+  } catch (const py::error_already_set&) {
+    a = {};
+  }
+  const bool vector = cols == 1;
+  if (!a || (vector ? !(a.ndim() == 1 && a.shape(0) == rows)
+                    : !(a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == cols))) {
+    throw py::value_error(
+        std::string(where) + ": " + name + " must be " +
+        (vector ? "a sequence of " + std::to_string(rows) + " numbers"
+                : "a " + std::to_string(rows) + "x" + std::to_string(cols) + " array"));
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = a.data()[r * cols + c];
+  }
+  return m;
+}
+
+py::dict summaryDict(const ModelSummary& s) {
+  py::dict d;
+  d["name"] = s.name;
+  d["source"] = s.source;
+  d["root_link"] = s.root_link;
+  d["nq"] = s.nq;
+  d["total_mass"] = s.total_mass;
+  py::list joints;
+  for (const ModelSummary::JointRow& j : s.joints) {
+    py::dict r;
+    r["name"] = j.name;
+    r["type"] = j.type;
+    r["parent_link"] = j.parent_link;
+    r["child_link"] = j.child_link;
+    r["axis"] = toNumpy(Eigen::VectorXd(j.axis));
+    r["lower"] = j.limits.lower;
+    r["upper"] = j.limits.upper;
+    r["velocity"] = j.limits.velocity;
+    r["effort"] = j.limits.effort;
+    r["reversed"] = j.reversed;
+    r["coordinate"] = j.coordinate;
+    r["mimicked"] = j.mimicked;
+    r["driven_by"] = j.driven_by;
+    r["multiplier"] = j.multiplier;
+    r["offset"] = j.offset;
+    joints.append(r);
+  }
+  d["joints"] = joints;
+  py::list bodies;
+  for (const ModelSummary::BodyRow& b : s.bodies) {
+    py::dict r;
+    r["name"] = b.name;
+    r["mass"] = b.mass;
+    r["links"] = b.links;
+    bodies.append(r);
+  }
+  d["bodies"] = bodies;
+  py::list frames;
+  for (const ModelSummary::FrameRow& f : s.added_frames) {
+    py::dict r;
+    r["name"] = f.name;
+    r["parent"] = f.parent;
+    r["body"] = f.body;
+    r["translation"] = toNumpy(Eigen::VectorXd(f.placement_in_parent.translation));
+    r["rotation"] = toNumpy(Eigen::MatrixXd(f.placement_in_parent.rotation));
+    frames.append(r);
+  }
+  d["added_frames"] = frames;
+  d["fixed_joints"] = s.fixed_joints;
+  d["floating_joint"] = s.floating_joint;
+  d["world_link"] = s.world_link;
+  d["text"] = s.text();
+  return d;
+}
+
 py::dict bodyDict(const Body& b) {
   py::dict d;
   d["name"] = b.name;
@@ -272,6 +365,59 @@ void bindDynamics(py::module_& m) {
                                for (const Body& b : model.bodies()) l.append(bodyDict(b));
                                return l;
                              })
+      .def_property_readonly("num_tree_joints", &Model::numTreeJoints)
+      .def_property_readonly("has_mimic_joints", &Model::hasMimicJoints)
+      .def_property_readonly(
+          "tree_joint_names",
+          [](const Model& model) {
+            std::vector<std::string> names;
+            for (const Joint& j : model.treeJoints()) names.push_back(j.name);
+            return names;
+          },
+          "Every moving joint, mimic joints included, in tree order (tree_torques' order).")
+      .def_property_readonly(
+          "tree_joints",
+          [](const Model& model) {
+            py::list l;
+            for (const Joint& j : model.treeJoints()) l.append(treeJointDict(model, j));
+            return l;
+          },
+          "One dict per tree joint (joints plus mimic, coordinate, multiplier, offset, "
+          "mimicked, driven_by): q_j = multiplier q[coordinate] + offset.")
+      .def("tree_joint_index", &Model::treeJointIndex, py::arg("name"))
+      .def(
+          "add_frame",
+          [](Model& model, const std::string& name, const std::string& parent,
+             const py::handle& xyz, const py::handle& rpy, const py::handle& rotation) {
+            const Eigen::Vector3d t = anyArray(xyz, "Model.add_frame", "xyz", 3, 1).col(0);
+            Placement<double> pl = Placement<double>::identity();
+            if (!rotation.is_none()) {
+              if (!rpy.is_none()) {
+                throw py::value_error("Model.add_frame: give rpy or rotation, not both");
+              }
+              pl.rotation = anyArray(rotation, "Model.add_frame", "rotation", 3, 3);
+              pl.translation = t;
+            } else {
+              const Eigen::Vector3d r =
+                  rpy.is_none()
+                      ? Eigen::Vector3d::Zero()
+                      : Eigen::Vector3d(anyArray(rpy, "Model.add_frame", "rpy", 3, 1).col(0));
+              pl = placementFromXyzRpy(t, r);  // its message on a non-finite entry
+            }
+            return model.addFrame(name, parent, pl);
+          },
+          py::arg("name"), py::arg("parent"), py::arg("xyz") = std::vector<double>{0.0, 0.0, 0.0},
+          py::arg("rpy") = py::none(), py::arg("rotation") = py::none(),
+          "Adds frame `name` rigidly attached to `parent` (a link or a frame added before) at "
+          "translation xyz [m] and URDF roll-pitch-yaw rpy [rad] (R = Rz(yaw) Ry(pitch) Rx(roll)) "
+          "or a 3x3 rotation matrix in the parent frame; returns its index. ValueError (the C++ "
+          "message) on an empty or taken name, an unknown parent, a non-finite entry, a rotation "
+          "that is not orthonormal or is a reflection.")
+      .def(
+          "summary", [](const Model& model) { return summaryDict(model.summary()); },
+          "What `sipline inspect` prints, as a dict: joints (with mimic couplings), bodies "
+          "(masses, merged links), added frames, merged fixed joints, the dropped floating "
+          "joint; 'text' is the printed form.")
       .def("joint_index", &Model::jointIndex, py::arg("name"))
       .def("frame_index", &Model::frameIndex, py::arg("name"))
       .def("has_joint", &Model::hasJoint, py::arg("name"))
@@ -330,6 +476,27 @@ void bindDynamics(py::module_& m) {
       "Rigorous: q, v, a as lists of nv TaylorModel5/TaylorModel10 (or Intervals; numbers and "
       "Intervals may stand for constant entries) give lists of models (Intervals): enclosures "
       "of the torques (and wrench) over the models' time domain.");
+
+  m.def(
+      "tree_torques",
+      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a) {
+        const JointInputs in = jointInputs(model, "tree_torques", {{"q", q}, {"v", v}, {"a", a}});
+        std::vector<Eigen::VectorXd> tau(in.count);
+        {
+          py::gil_scoped_release release;
+          Data<double> data(model);
+          for (Eigen::Index i = 0; i < in.count; ++i) {
+            rnea(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i));
+            tau[i] = data.tree_tau;
+          }
+        }
+        return stack(tau, in.batched, model.numTreeJoints());
+      },
+      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"),
+      "Every tree joint's own torque [N m or N] (Model.tree_joint_names order, mimic joints "
+      "included: what each joint transmits, against its own effort limit), for coordinates q, "
+      "v, a of shape (nv,) or (k, nv); shape (num_tree_joints,) or (k, num_tree_joints). Without "
+      "mimic joints, rnea's torques.");
 
   m.def(
       "rnea_derivative",

@@ -275,7 +275,10 @@ void bindSip(py::module_& m) {
           "base_dir.")
       .def_property_readonly("source", [](const Problem& pr) { return pr.spec().source; })
       .def_property_readonly("hash", &Problem::hash)
-      .def_property_readonly("model", &Problem::model, py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "model", [](const Problem& pr) { return std::make_shared<Model>(pr.model()); },
+          "A copy of the problem's model (its robot.frames included): frames added to it do not "
+          "change the problem (declare them under robot.frames).")
       .def_property_readonly("num_joints", &Problem::numJoints)
       .def_property_readonly("joint_names",
                              [](const Problem& pr) { return pr.model().jointNames(); })

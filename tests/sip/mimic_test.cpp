@@ -225,6 +225,15 @@ TEST(Mimic, ConstantAndUnsatisfiableMimicsAreErrorsNamingTheJoints) {
                         "'right_slide' at -0.035000, outside its limits [-0.030000, -0.010000]"));
 }
 
+TEST(Mimic, NamingAMimicJointWhereACoordinateIsExpectedSaysWhichOneToName) {
+  const std::string e = gripperError(narrowed(), "", "{right_slide: -0.02}");
+  EXPECT_THAT(e, HasSubstr("key 'boundary.start_posture.right_slide'"));
+  EXPECT_THAT(e, HasSubstr("joint 'right_slide' is a mimic of 'left_slide'"));
+  EXPECT_THAT(
+      gripperError(narrowed(), "constraints: {torque_change: {joints: [tip_joint], max: 5}}\n"),
+      HasSubstr("joint 'tip_joint' is a mimic of 'proximal_joint'"));
+}
+
 TEST(Mimic, CertificateListsTheMimicRows) {
   const Problem p = dataProblem("gripper_close.yaml");
   const Eigen::VectorXd x = p.initialGuess();

@@ -70,6 +70,14 @@ void Problem::fail(const SourceLocation& where, const std::string& what) const {
 }
 
 int Problem::resolveJoint(const std::string& name, const SourceLocation& where) const {
+  for (const Joint& j : model_->treeJoints()) {
+    if (j.mimic && j.name == name) {
+      fail(where, "joint '" + name + "' is a mimic of '" +
+                      model_->joints()[static_cast<std::size_t>(j.coordinate)].name +
+                      "' and follows it (q = " + std::to_string(j.multiplier) + " q + " +
+                      std::to_string(j.offset) + "): name that joint instead");
+    }
+  }
   if (!model_->hasJoint(name)) fail(where, "unknown joint '" + name + "' in " + spec_.robot.urdf);
   return model_->jointIndex(name);
 }
