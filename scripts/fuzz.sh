@@ -3,6 +3,7 @@
 #
 # Configures a clang build with -DSIPLINE_FUZZ=ON in build-fuzz/ (coverage, ASan, UBSan), builds
 # fuzz_problem, fuzz_urdf and fuzz_solution (or the HARNESS names given: problem, urdf, solution),
+# (the loaders do not depend on the Taylor order: one order is built, no Python module, no viewer)
 # and runs each for SECONDS (default 60) on one core with a seed corpus from the repo's own files:
 # examples/*.yaml and tests/*/data/*.yaml (problem), models/*.urdf and tests/*/data/*.urdf (urdf),
 # tests/fuzz/corpus/solution (solution), plus every regression input. The corpus grows in
@@ -24,7 +25,8 @@ launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DSIPLINE_FUZZ=ON -DSIPLINE_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+    -DSIPLINE_FUZZ=ON -DSIPLINE_BUILD_BENCH=OFF -DSIPLINE_SIP_ORDERS=5 -DSIPLINE_PYTHON=OFF \
+    -DSIPLINE_BUILD_VIEWER=OFF "${launcher[@]}" > /dev/null
 fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done

@@ -335,6 +335,15 @@ Interval atan2(const Interval& y, const Interval& x) {
   return {std::fmax(lo, -kPiHi), std::fmin(hi, kPiHi)};
 }
 
+Interval pow(const Interval& x, double y) {
+  if (!std::isfinite(y)) {
+    taylor::detail::throwDomain("Interval: pow(" + toString(x) + ", " + std::to_string(y) +
+                                ") needs a finite exponent");
+  }
+  if (y == std::trunc(y) && std::fabs(y) <= 1.0e9) return pow(x, static_cast<int>(y));
+  return pow(x, Interval(y));
+}
+
 Interval pow(const Interval& x, const Interval& y) {
   if (x.lower() < 0.0 || (x.lower() == 0.0 && !(y.lower() > 0.0))) {
     taylor::detail::throwDomain("Interval: pow(" + toString(x) + ", " + toString(y) +

@@ -15,6 +15,7 @@ namespace {
 using test::dataProblem;
 using test::dataSpec;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(Problem, KickLayoutFollowsTheRestConditions) {
   const Problem p = dataProblem("kick_continuous.yaml");
@@ -238,9 +239,30 @@ TEST(Problem, RobotErrorsNameTheRobotKey) {
     EXPECT_THAT(e, HasSubstr("shoulder"));
   }
   {
+    // A missing file is the fault of robot.urdf (line 2), not of the root link (line 3).
     const std::string e = problemError("robot:\n  urdf: no_such_robot.urdf\n  root: base\n");
-    EXPECT_THAT(e, HasSubstr("bad.yaml:"));
+    EXPECT_THAT(e, HasSubstr("bad.yaml:2:"));
+    EXPECT_THAT(e, HasSubstr("robot.urdf"));
+    EXPECT_THAT(e, Not(HasSubstr("robot.root")));
     EXPECT_THAT(e, HasSubstr("no_such_robot.urdf"));
+  }
+  {
+    // An unsupported joint type: the file's fault, whatever the root.
+    const std::string dir = ::testing::TempDir() + "sip_problem_planar_urdf";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/planar.urdf")
+        << "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"arm\"/>\n"
+           "  <joint name=\"slide\" type=\"planar\">\n    <parent link=\"base\"/>\n"
+           "    <child link=\"arm\"/>\n  </joint>\n</robot>\n";
+    try {
+      Problem(parseProblem("robot:\n  root: base\n  urdf: planar.urdf\n", "bad.yaml", dir));
+      ADD_FAILURE() << "a planar joint was accepted";
+    } catch (const std::invalid_argument& ex) {
+      const std::string m = ex.what();
+      EXPECT_THAT(m, HasSubstr("bad.yaml:3:"));
+      EXPECT_THAT(m, HasSubstr("robot.urdf"));
+      EXPECT_THAT(m, HasSubstr("planar joints are not supported"));
+    }
   }
   {
     const std::string dir = ::testing::TempDir() + "sip_problem_bad_urdf";

@@ -367,6 +367,34 @@ TEST(ElementaryContainment, RealPower) {
   EXPECT_TRUE(correctlyRounded(pow(Interval(3.0), Interval(0.5)), sqrt(Mp(3.0))));
 }
 
+// pow with a double exponent: 2.5 is the real power (not the int 2 it would convert to), an
+// integral double is the integer power (negative bases allowed), a NaN exponent is an error.
+TEST(ElementaryContainment, RealPowerWithADoubleExponent) {
+  for (const ElementaryBackend backend : kBackends) {
+    ScopedElementaryBackend guard(backend);
+    Containment check(std::string("elementary ") + elementaryBackendName());
+    Rng rng(17);
+    for (int i = 0; i < 100; ++i) {
+      const double xa = logUniform(rng, 1e-2, 1e2), xb = xa * (1 + logUniform(rng, 1e-9, 1));
+      const double y = uniform(rng, -4, 4);
+      const Interval r = pow(Interval(xa, xb), y);
+      for (const double xt : samplePoints(rng, xa, xb, 6)) {
+        check.check(r, pow(Mp(xt), Mp(y)),
+                    [&] { return "pow(" + describe(xt) + ", " + describe(y) + ")"; });
+      }
+    }
+    EXPECT_EQ(check.misses(), 0);
+    // 4^2.5 = 32, far from 4^2 = 16.
+    EXPECT_TRUE(inside(pow(Interval(4.0), 2.5), Mp(32.0)));
+    EXPECT_FALSE(inside(pow(Interval(4.0), 2.5), Mp(16.0)));
+    EXPECT_TRUE(inside(pow(Interval(-3.0, -2.0), 2.0), Mp(9.0)));  // integral: negative base
+    EXPECT_TRUE(inside(pow(Interval(-3.0, -2.0), -1.0), Mp(-0.5)));
+    EXPECT_THROW(pow(Interval(-1.0, 2.0), 0.5), std::domain_error);
+    EXPECT_THROW(pow(Interval(1.0, 2.0), std::nan("")), std::domain_error);
+    EXPECT_THROW(pow(Interval(1.0, 2.0), HUGE_VAL), std::domain_error);
+  }
+}
+
 // Taylor models under the MPFR backend: the intrinsics' coefficients and Lagrange terms use it,
 // and the enclosures still contain the true function.
 TEST(ElementaryContainment, TaylorModelsUnderMpfr) {

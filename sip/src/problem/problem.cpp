@@ -107,7 +107,16 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   try {
     model = Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link);
   } catch (const std::invalid_argument& e) {
-    fail(spec_.robot.where, std::string("cannot load the robot: ") + e.what());
+    // Blame the key that is wrong: if the URDF loads at its own root, the file is fine and the
+    // root link is the problem; otherwise the file is (missing, malformed, unsupported).
+    bool file_loads = true;
+    try {
+      (void)Model::fromUrdf(spec_.robot.urdf);
+    } catch (const std::invalid_argument&) {
+      file_loads = false;
+    }
+    fail(file_loads ? spec_.robot.where : spec_.robot.urdf_where,
+         std::string("cannot load the robot: ") + e.what());
   }
   addFrames(*model);
   model_ = std::make_shared<const Model>(std::move(*model));

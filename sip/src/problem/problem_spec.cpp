@@ -507,6 +507,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   }
   p.robot.root_link = robot.get<std::string>("root");
   p.robot.where = robot.where("root");
+  p.robot.urdf_where = robot.where("urdf");
   readFrames(robot, p.robot);
 
   if (r.has("spline")) readSpline(r.child("spline"), p);

@@ -43,9 +43,10 @@ struct FrameSpec {
 };
 
 struct RobotSpec {
-  std::string urdf;       // path, resolved relative to the problem file
-  std::string root_link;  // support link fixed to the ground (the paper: the right foot)
-  SourceLocation where;
+  std::string urdf;               // path, resolved relative to the problem file
+  std::string root_link;          // support link fixed to the ground (the paper: the right foot)
+  SourceLocation where;           // of robot.root: an unknown or unusable root link
+  SourceLocation urdf_where;      // of robot.urdf: a missing, malformed or unsupported URDF
   std::vector<FrameSpec> frames;  // added to the model before any name is resolved
 };
 

@@ -154,8 +154,12 @@ Interval operator/(const Interval& x, const Interval& y);
 Interval abs(const Interval& x);
 Interval square(const Interval& x);      // x^2 (a dependency-free square: [0, ...] for 0 in x)
 Interval pow(const Interval& x, int n);  // integer power; n < 0 needs 0 not in x
-Interval inv(const Interval& x);         // 1/x, 0 not in x
-Interval sqrt(const Interval& x);        // x >= 0
+// x^y for a double y: an integral y (as 2.0) is the integer power above, any other y the real
+// power below (x > 0, or x >= 0 with y > 0); a NaN or infinite y is a domain_error. Without it
+// pow(x, 2.5) would silently convert 2.5 to the int 2.
+Interval pow(const Interval& x, double y);
+Interval inv(const Interval& x);   // 1/x, 0 not in x
+Interval sqrt(const Interval& x);  // x >= 0
 Interval exp(const Interval& x);
 Interval log(const Interval& x);  // x > 0
 Interval sin(const Interval& x);

@@ -222,6 +222,9 @@ template <int N, RemainderMode M>
 TaylorModel<N, M> square(const TaylorModel<N, M>& x);
 template <int N, RemainderMode M>
 TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n);
+// No real power of a Taylor model: without this, pow(x, 2.5) would silently call pow(x, 2).
+template <int N, RemainderMode M>
+TaylorModel<N, M> pow(const TaylorModel<N, M>& x, double y) = delete;
 template <int N, RemainderMode M>
 TaylorModel<N, M> inv(const TaylorModel<N, M>& x);
 template <int N, RemainderMode M>
