@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "sipline/dynamics/model.hpp"
+#include "urdf_load.hpp"
 
 namespace sipline {
 
@@ -498,17 +499,20 @@ class ModelBuilder {
   Model model_;
 };
 
-Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
+namespace detail {
+
+urdf::ModelInterfaceSharedPtr loadUrdf(const std::string& urdf, const std::string& who,
+                                       std::string& source) {
   const auto first = urdf.find_first_not_of(" \t\r\n");
   const bool is_xml = first != std::string::npos && urdf[first] == '<';
-  std::string source = "<URDF string>";
+  source = "<URDF string>";
   std::string xml;
   if (is_xml) {
     xml = urdf;
   } else {
     source = urdf;
     std::ifstream file(urdf, std::ios::binary);
-    if (!file) fail(source, "cannot open the URDF file");
+    if (!file) throw std::invalid_argument(who + ": " + source + ": cannot open the URDF file");
     std::ostringstream content;
     content << file.rdbuf();
     xml = content.str();
@@ -540,20 +544,26 @@ Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
       where = " (XML error at line " + std::to_string(doc.ErrorRow()) + ", column " +
               std::to_string(doc.ErrorCol()) + ": " + doc.ErrorDesc() + ")";
     }
-    fail(source, "urdfdom could not parse the URDF" +
-                     (messages.empty() ? std::string() : ": " + messages) + where);
+    throw std::invalid_argument(who + ": " + source + ": urdfdom could not parse the URDF" +
+                                (messages.empty() ? std::string() : ": " + messages) + where);
   }
-  // urdfdom's links own their children (shared pointers), so destroying a long chain recurses
-  // once per link: cut those edges first (the links are also owned by the model's link map).
-  struct ReleaseTree {
-    urdf::ModelInterface& urdf;
-    ~ReleaseTree() {
-      for (auto& [name, link] : urdf.links_) {
-        link->child_links.clear();
-        link->child_joints.clear();
-      }
-    }
-  } release{*parsed};
+  return parsed;
+}
+
+UrdfTreeRelease::~UrdfTreeRelease() {
+  for (auto& [name, link] : urdf.links_) {
+    link->child_links.clear();
+    link->child_joints.clear();
+  }
+}
+
+}  // namespace detail
+
+Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
+  std::string source;
+  const urdf::ModelInterfaceSharedPtr parsed =
+      detail::loadUrdf(urdf, "sipline::Model::fromUrdf", source);
+  const detail::UrdfTreeRelease release{*parsed};
   return ModelBuilder(*parsed, source).build(root_link);
 }
 
