@@ -342,6 +342,7 @@ ROW_UNITS = {
     "torque": "N m", "torque_change": "N m/s", "friction": "N^2", "normal_force": "N",
     "zmp_x_min": "N m", "zmp_x_max": "N m", "zmp_y_min": "N m", "zmp_y_max": "N m",
     "hold_position": "m", "hold_rotation": "1", "frame_box": "m",
+    "clearance": "m^2 (m: plane)",
 }
 
 

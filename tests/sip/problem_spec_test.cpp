@@ -289,6 +289,20 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
       {"evaluation", m + "evaluation: {zzz: 1}\n"},
       {"solver", m + "solver: {zzz: 1}\n"},
       {"certification", m + "certification: {zzz: 1}\n"},
+      {"collisions", m + "collisions: {zzz: 1}\n"},
+      {"collisions.geometry", m + "collisions: {geometry: [{zzz: 1}]}\n"},
+      {"collisions.geometry.spheres",
+       m + "collisions: {geometry: [{link: a, spheres: [{zzz: 1}]}]}\n"},
+      {"collisions.geometry.capsules",
+       m + "collisions: {geometry: [{link: a, capsules: [{zzz: 1}]}]}\n"},
+      {"collisions.obstacles.plane",
+       m + "collisions: {obstacles: [{name: o, type: plane, zzz: 1}]}\n"},
+      {"collisions.obstacles.sphere",
+       m + "collisions: {obstacles: [{name: o, type: sphere, zzz: 1}]}\n"},
+      {"collisions.obstacles.capsule",
+       m + "collisions: {obstacles: [{name: o, type: capsule, zzz: 1}]}\n"},
+      {"collisions.pairs", m + "collisions: {pairs: [{zzz: 1}]}\n"},
+      {"collisions.self", m + "collisions: {self: {zzz: 1}}\n"},
   };
   for (const auto& top : acceptedKeys(m + "zzz: 1\n")) {
     EXPECT_THAT(text, HasSubstr("### `" + top + "`")) << "section '" << top << "' not documented";

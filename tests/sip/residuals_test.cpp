@@ -360,5 +360,25 @@ TEST(Residuals, ObjectiveRowsIntegrateTheSquaredIntegrand) {
   }
 }
 
+TEST(Residuals, ClearanceRowJacobiansMatchFiniteDifferences) {
+  // The collision pairs of every kind (sphere pairs, plane, obstacle sphere, capsule line) on the
+  // planar arm: the interval rows (Bernstein coefficients) and grid rows.
+  const Problem p = dataProblem("planar_collide.yaml");
+  const Eigen::VectorXd x = randomX(p, 0.3, 5u);
+  for (int i : someIntervals(p)) {
+    SCOPED_TRACE("interval " + std::to_string(i));
+    ResidualOptions o;
+    o.taylor_order = 10;
+    expectJacobianMatchesFiniteDifferences(p, *makeIntervalResidual(p, i, o, nullptr), x);
+  }
+  auto state = std::make_shared<Tightening>();
+  state->objective_scale = 0.01;
+  const auto blocks = makeGridResiduals(p, 5, state);
+  for (std::size_t k : {std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
+    SCOPED_TRACE("grid instant " + std::to_string(k));
+    expectJacobianMatchesFiniteDifferences(p, *blocks[k], x);
+  }
+}
+
 }  // namespace
 }  // namespace sipline::sip

@@ -41,8 +41,10 @@ const char* toString(RowType t) {
       return "hold_position";
     case RowType::hold_rotation:
       return "hold_rotation";
-    default:
+    case RowType::frame_box:
       return "frame_box";
+    default:
+      return "clearance";
   }
 }
 
@@ -441,6 +443,7 @@ void Problem::buildRows() {
   addContactRows(data);
   addHoldPoseRows(data);
   addFrameBoxRows();
+  addCollisionRows(data);
   addInstantRows();
   resolveObjective();
 }

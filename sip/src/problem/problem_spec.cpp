@@ -488,6 +488,126 @@ void readFrames(const Reader& robot, RobotSpec& out) {
   }
 }
 
+// collisions: (docs/problem-format.md, "collisions").
+double positiveRadius(const Reader& r, const std::string& key) {
+  const double v = r.get<double>(key);
+  if (!(std::isfinite(v) && v > 0.0)) {
+    r.fail(r.raw(key), r.path() + "." + key,
+           "a radius must be finite and > 0, got " + std::to_string(v));
+  }
+  return v;
+}
+
+void readCollisions(const Reader& c, CollisionsSpec& out) {
+  c.allowOnly({"clearance", "max_excess", "geometry", "obstacles", "pairs", "self"});
+  out.where = c.where();
+  out.clearance = c.number("clearance", 0.0, 0.0, 10.0);
+  out.max_excess = c.number("max_excess", 0.01, 1e-6, 1.0);
+  for (const auto& g : listOfMaps(c, "geometry")) {
+    g.allowOnly({"link", "replace", "spheres", "capsules"});
+    LinkGeometrySpec s;
+    s.link = g.get<std::string>("link");
+    s.where = g.where("link");
+    s.replace = g.get<bool>("replace", false);
+    for (const auto& sp : listOfMaps(g, "spheres")) {
+      sp.allowOnly({"centre", "radius"});
+      s.sphere_centres.push_back(sp.vector3("centre", false));
+      s.sphere_radii.push_back(positiveRadius(sp, "radius"));
+    }
+    for (const auto& cp : listOfMaps(g, "capsules")) {
+      cp.allowOnly({"a", "b", "radius"});
+      const Eigen::Vector3d a = cp.vector3("a", false), b = cp.vector3("b", false);
+      if (!((a - b).norm() > 0.0)) {
+        cp.fail(cp.raw("b"), cp.path() + ".b",
+                "degenerate capsule: a and b are the same point (give a sphere)");
+      }
+      s.capsule_a.push_back(a);
+      s.capsule_b.push_back(b);
+      s.capsule_radii.push_back(positiveRadius(cp, "radius"));
+    }
+    if (s.replace && s.sphere_radii.empty() && s.capsule_radii.empty()) {
+      g.fail(g.raw("replace"), g.path() + ".replace", "replace: true needs spheres or capsules");
+    }
+    out.geometry.push_back(std::move(s));
+  }
+  std::set<std::string> names;
+  for (const auto& o : listOfMaps(c, "obstacles")) {
+    ObstacleSpec s;
+    s.name = o.get<std::string>("name");
+    s.where = o.where("name");
+    if (!names.insert(s.name).second)
+      o.fail(o.raw("name"), o.path() + ".name", "duplicate obstacle name '" + s.name + "'");
+    s.type = o.choice<ObstacleType>("type", ObstacleType::sphere,
+                                    {{"plane", ObstacleType::plane},
+                                     {"sphere", ObstacleType::sphere},
+                                     {"capsule", ObstacleType::capsule}});
+    if (!o.has("type")) o.get<std::string>("type");  // required: the missing-key error
+    switch (s.type) {
+      case ObstacleType::plane:
+        o.allowOnly({"name", "type", "point", "normal"});
+        s.point = o.vector3("point", false);
+        s.normal = o.vector3("normal", false);
+        if (!(s.normal.norm() > 0.0))
+          o.fail(o.raw("normal"), o.path() + ".normal", "the normal must not be zero");
+        s.normal.normalize();
+        break;
+      case ObstacleType::sphere:
+        o.allowOnly({"name", "type", "centre", "radius"});
+        s.point = o.vector3("centre", false);
+        s.radius = positiveRadius(o, "radius");
+        break;
+      case ObstacleType::capsule:
+        o.allowOnly({"name", "type", "a", "b", "radius"});
+        s.point = o.vector3("a", false);
+        s.b = o.vector3("b", false);
+        if (!((s.point - s.b).norm() > 0.0)) {
+          o.fail(o.raw("b"), o.path() + ".b",
+                 "degenerate capsule: a and b are the same point (give a sphere)");
+        }
+        s.radius = positiveRadius(o, "radius");
+        break;
+    }
+    out.obstacles.push_back(std::move(s));
+  }
+  for (const auto& p : listOfMaps(c, "pairs")) {
+    p.allowOnly({"a", "b", "clearance"});
+    CollisionPairSpec s;
+    s.a = p.get<std::string>("a");
+    s.b = p.get<std::string>("b");
+    s.where = p.where();
+    s.where_a = p.where("a");
+    s.where_b = p.where("b");
+    if (p.has("clearance")) s.clearance = p.number("clearance", 0.0, 0.0, 10.0);
+    out.pairs.push_back(std::move(s));
+  }
+  if (c.has("self")) {
+    const auto self = c.child("self");
+    self.allowOnly({"all", "except", "clearance"});
+    out.self_all = self.get<bool>("all", false);
+    if (self.has("clearance")) out.self_clearance = self.number("clearance", 0.0, 0.0, 10.0);
+    if (self.has("except")) {
+      const YAML::Node list = self.raw("except");
+      const std::string path = self.path() + ".except";
+      if (!list.IsSequence()) self.fail(list, path, "expected a list of [link, link] pairs");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const YAML::Node e = list[i];
+        const std::string at = path + "[" + std::to_string(i) + "]";
+        if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar()) {
+          self.fail(e, at, "expected a pair of link names [a, b]");
+        }
+        out.self_except.emplace_back(e[0].Scalar(), e[1].Scalar());
+        SourceLocation w = self.where("except");
+        w.key = at;
+        if (e.Mark().line >= 0) {
+          w.line = e.Mark().line + 1;
+          w.column = e.Mark().column + 1;
+        }
+        out.where_except.push_back(w);
+      }
+    }
+  }
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                         const std::string& base_dir) {
   ProblemSpec p;
@@ -496,7 +616,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   p.text = "";
   const Reader r(root, "", &p.source);
   r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation",
-               "solver", "certification"});
+               "solver", "certification", "collisions"});
 
   const auto robot = r.child("robot");
   robot.allowOnly({"urdf", "root", "frames"});
@@ -518,6 +638,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   if (r.has("evaluation")) readEvaluation(r.child("evaluation"), p);
   if (r.has("solver")) readSolver(r.child("solver"), p);
   if (r.has("certification")) readCertification(r.child("certification"), p);
+  if (r.has("collisions")) readCollisions(r.child("collisions"), p.collisions);
   return p;
 }
 

@@ -14,6 +14,7 @@
 //                   Mx - y_min Fz, y_max Fz - Mx (all >= 0 when satisfied; division-free)
 //   hold rows       p_f(t)_k - p_f(0)_k and R_f(t)_ab - R_f(0)_ab
 //   frame_box       p_f(t)_k
+//   clearance       a collision pair's clearance term (rows/clearance.hpp)
 // The definitions (expressions.hxx) are instantiated once per scalar type: double and Interval
 // in instantiate_plain.cpp, the Jet in instantiate_jet.cpp, the Taylor models in the generated
 // instantiate_order_N.cpp (sip/cmake/instantiate_order.cpp.in).

@@ -1,6 +1,7 @@
 // Definitions of expressions.hpp; included only where a scalar type is instantiated.
 #pragma once
 
+#include "rows/clearance.hpp"
 #include "rows/expressions.hpp"
 
 namespace sipline::sip::detail {
@@ -103,6 +104,10 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
       case RowType::frame_box:
         e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)]
                 .translation[row.component];
+        break;
+      case RowType::clearance:
+        e = clearanceValue(problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)],
+                           ws.plain.frame_placements);
         break;
     }
   }

@@ -25,6 +25,7 @@
 
 #include "sipline/bspline.hpp"
 #include "sipline/dynamics.hpp"
+#include "sipline/sip/collisions.hpp"
 #include "sipline/sip/problem_spec.hpp"
 
 namespace sipline::sip {
@@ -42,6 +43,8 @@ enum class RowType {
   hold_position,  // p_f(t)_k - p_f(0)_k in [-tol, tol]
   hold_rotation,  // R_f(t)_{ab} - R_f(0)_{ab} in [-tol, tol]
   frame_box,      // p_f(t)_k in [min_k, max_k]
+  clearance,      // g >= 0: a collision pair's clearance term
+                  // (Problem::clearanceTerms()[row.clearance])
 };
 const char* toString(RowType t);
 
@@ -53,6 +56,7 @@ struct Row {
   double scale = 1.0;                          // 1 / typical magnitude, for the optimiser
   double target = 0.0;                         // hold rows: the held value
   double param = 0.0;  // friction: mu^2; zmp_*: the row's ZMP bound (x_min, ..., in m)
+  int clearance = -1;  // clearance rows: index in Problem::clearanceTerms()
 };
 
 enum class InstantType { position, velocity };
@@ -128,6 +132,8 @@ class Problem {
   // ---- constraints ----
   const std::vector<Row>& rows() const { return rows_; }
   const std::vector<InstantRow>& instantRows() const { return instants_; }
+  // The collision pairs' clearance terms (docs/method.md, section 8), one per clearance row.
+  const std::vector<ClearanceTerm>& clearanceTerms() const { return clearance_terms_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
   // The objective's integrand (d tau / dt or tau of the objective joints) and weight.
@@ -174,6 +180,7 @@ class Problem {
   void addContactRows(const Data<double>& data);
   void addHoldPoseRows(const Data<double>& data);
   void addFrameBoxRows();
+  void addCollisionRows(const Data<double>& data);  // sip/src/problem/collisions.cpp
   void addInstantRows();
   void resolveObjective();
 
@@ -188,6 +195,7 @@ class Problem {
   std::vector<MimicLimit> mimics_;
   std::vector<Row> rows_;
   std::vector<InstantRow> instants_;
+  std::vector<ClearanceTerm> clearance_terms_;
   std::vector<int> objective_joints_, row_frames_;
   bool needs_tau_dot_ = false;
   Objective objective_;

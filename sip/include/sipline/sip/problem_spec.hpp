@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sipline/taylor/fwd.hpp"
@@ -173,6 +174,54 @@ struct CertificationSpec {
   int max_depth = 6;      // bisection depth of an undecided interval
 };
 
+// collisions: (docs/method.md, section 8). Geometry in a link's frame [m], adding to the covering
+// spheres of the URDF's <collision> primitives or replacing them (replace: true).
+struct LinkGeometrySpec {
+  std::string link;
+  bool replace = false;
+  std::vector<Eigen::Vector3d> sphere_centres;
+  std::vector<double> sphere_radii;
+  std::vector<Eigen::Vector3d> capsule_a, capsule_b;
+  std::vector<double> capsule_radii;
+  SourceLocation where;  // of the entry's `link` key
+};
+
+enum class ObstacleType { plane, sphere, capsule };
+
+// An obstacle fixed in the root frame (the support link's frame):
+//   plane:   the half-space normal . (x - point) <= 0 (normal normalised, into free space)
+//   sphere:  centre `point`, radius;   capsule: the segment point-b swept by radius.
+struct ObstacleSpec {
+  std::string name;
+  ObstacleType type = ObstacleType::sphere;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double radius = 0.0;
+  SourceLocation where;
+};
+
+// Link a against link b (a self pair) or obstacle b, with its minimum clearance [m].
+struct CollisionPairSpec {
+  std::string a, b;
+  double clearance = std::numeric_limits<double>::quiet_NaN();  // NaN: collisions.clearance
+  SourceLocation where, where_a, where_b;
+};
+
+struct CollisionsSpec {
+  double clearance = 0.0;    // default minimum clearance [m]
+  double max_excess = 0.01;  // capsule coverings: sphere radius <= capsule radius + this [m]
+  std::vector<LinkGeometrySpec> geometry;
+  std::vector<ObstacleSpec> obstacles;
+  std::vector<CollisionPairSpec> pairs;
+  // self_all: every pair of links with geometry, except links of one body, a joint's parent and
+  // child links' bodies, and self_except.
+  bool self_all = false;
+  std::vector<std::pair<std::string, std::string>> self_except;
+  std::vector<SourceLocation> where_except;
+  double self_clearance = std::numeric_limits<double>::quiet_NaN();  // NaN: clearance
+  SourceLocation where;
+};
+
 struct ProblemSpec {
   std::string source;    // file the spec was read from ("<string>" when parsed from text)
   std::string base_dir;  // directory relative paths are resolved against
@@ -186,6 +235,7 @@ struct ProblemSpec {
   EvaluationSpec evaluation;
   SolverSpec solver;
   CertificationSpec certification;
+  CollisionsSpec collisions;
 };
 
 // Reads a problem file. Throws std::invalid_argument naming file, line and key on bad input.
