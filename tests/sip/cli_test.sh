@@ -223,6 +223,27 @@ case "$case_name" in
     expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
     ;;
 
+  plan_reach_around)
+    # Collision avoidance end to end (label e2e): examples/reach_around.yaml plans the hand round
+    # the pole and every clearance is certified; planned on a 10-instant grid instead, the hand
+    # cuts through the pole between instants and the certificate says so (violated clearance
+    # entries with a witness).
+    run 0 "$sipline" plan "$data/../../../examples/reach_around.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    grep -q '"kind": "clearance"' out/certificate.json || fail "no clearance entry in the certificate"
+    run 1 "$sipline" plan "$data/../../../examples/reach_around.yaml" --method grid \
+      --grid-points 10 --out grid10 --threads 2 --progress quiet
+    expect_out "^status: converged_not_certified"
+    python3 - grid10/certificate.json <<'PY' || fail "the grid plan's certificate has no violated clearance"
+import json, sys
+c = json.load(open(sys.argv[1]))
+bad = [e for e in c["entries"] if e["kind"] == "clearance" and e["status"] == "violated"]
+assert bad and all(e["witness"]["value"] < 0 for e in bad), bad
+PY
+    ;;
+
   plan_kick_infeasible)
     # The kick with torque limits at 5 % of the URDF's (below the standing posture's gravity
     # torques): the infeasible status, the binding torque rows named, exit 3, in bounded time
