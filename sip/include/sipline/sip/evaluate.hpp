@@ -65,9 +65,10 @@ FigureModels figureModels(const Problem& problem, const Eigen::VectorXd& x,
                           const std::string& row_name);
 
 // The motion sampled in double at `samples` evenly spaced instants (at least 2): the columns of
-// trajectory.csv — t, q:J, qd:J, qdd:J, tau:J per joint J, the ground wrench at the sole frame in
-// sole axes (Fx, Fy, Fz, Mx, My, Mz), the ZMP (zmp_x, zmp_y; 0 when Fz = 0), every frame's origin
-// in the root frame (x:F, y:F, z:F) and every held-pose row's error (err:ROW).
+// trajectory.csv — t, q:J, qd:J, qdd:J, tau:J per joint J, then tau:M per mimic joint M (its own
+// torque), the ground wrench at the sole frame in sole axes (Fx, Fy, Fz, Mx, My, Mz), the ZMP
+// (zmp_x, zmp_y; 0 when Fz = 0), every frame's origin in the root frame (x:F, y:F, z:F) and every
+// held-pose row's error (err:ROW).
 struct MotionSamples {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> values;  // [sample][column]
