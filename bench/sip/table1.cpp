@@ -13,7 +13,8 @@
 
 #include <sipline/sip.hpp>
 
-#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
+#include "solve/analytic_blocks.hpp"  // the prototype with analytic Jacobians
+#include "solve/blocks.hpp"           // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
 using namespace sipline::sip;
@@ -44,12 +45,15 @@ double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, EvaluateOptions 
   return median(t);
 }
 
-double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats) {
+// analytic: the prototype block of analytic_blocks.hpp instead of the Jet one.
+double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats,
+                    bool analytic = false) {
   ResidualOptions ro;
   ro.taylor_order = order;
   std::vector<std::shared_ptr<ResidualBlock>> blocks;
   for (int i = 0; i < p.numIntervals(); ++i)
-    blocks.push_back(makeIntervalResidual(p, i, ro, nullptr));
+    blocks.push_back(analytic ? makeAnalyticIntervalResidual(p, i, ro, nullptr)
+                              : makeIntervalResidual(p, i, ro, nullptr));
   std::vector<double> t;
   for (int r = 0; r <= repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
@@ -141,6 +145,10 @@ int main(int argc, char** argv) {
     char name[64];
     std::snprintf(name, sizeof name, "Jacobian dvalues/dX, order %d", order);
     std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
+    const double ta = timeJacobian(p, x, order, std::max(1, repeats / 2), true);
+    std::snprintf(name, sizeof name, "  analytic (prototype), order %d", order);
+    std::printf("%-34s %12s %12.3f %11.1fx   %.1fx faster\n", name, "-", 1e3 * ta, ta / grid,
+                t / ta);
   }
   return 0;
 }

@@ -1,0 +1,447 @@
+// The interval residual block with analytic Jacobians (analytic_blocks.hpp): per Chebyshev node
+// the rows' derivatives w.r.t. (q, q', q'', q''') from rneaDerivatives (on Dual<double> when a
+// row needs dtau/dt) and the frame Jacobians, then the chain rule through the span's basis table
+// and the duration scaling, then the fixed Bernstein and objective maps (double matrix products).
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "sipline/bspline.hpp"
+#include "sipline/dynamics/rnea_derivatives.hpp"
+#include "solve/analytic_blocks.hpp"
+#include "solve/block_common.hpp"
+#include "taylor_dispatch.hpp"
+
+namespace sipline::sip::detail {
+
+namespace {
+
+// Per-thread buffers of the node derivatives.
+struct NodeWorkspace {
+  explicit NodeWorkspace(const Model& model) : dual(model), plain(model), kin(model) {}
+  DerivativeData<Dual<double>> dual;
+  DerivativeData<double> plain;
+  DerivativeData<double> kin;
+};
+
+NodeWorkspace& nodeWorkspace(const Model& model) {
+  thread_local std::unique_ptr<NodeWorkspace> ws;
+  thread_local const Model* key = nullptr;
+  thread_local int joints = -1, frames = -1;
+  if (!ws || key != &model || joints != model.nv() || frames != model.numFrames()) {
+    ws = std::make_unique<NodeWorkspace>(model);
+    key = &model;
+    joints = model.nv();
+    frames = model.numFrames();
+  }
+  return *ws;
+}
+
+// Every continuous row and objective factor at one instant (values f, size nr + no) and their
+// derivatives w.r.t. x = (q, q', q'', q''') (d, (nr + no) x 4n, column d n + j for x_d[j]).
+void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x, NodeWorkspace& ws,
+                  Eigen::VectorXd* f, Eigen::MatrixXd* d) {
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  const auto& rows = p.rows();
+  const std::size_t nr = rows.size(), no = p.objectiveJoints().size();
+  f->setZero(static_cast<Eigen::Index>(nr + no));
+  d->setZero(static_cast<Eigen::Index>(nr + no), 4 * n);
+  // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
+  // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run.
+  Eigen::VectorXd tau, tau_dot;
+  Eigen::MatrixXd dtau(n, 4 * n), dtau_dot(n, 4 * n);
+  Eigen::Matrix<double, 6, 1> wrench;
+  Eigen::MatrixXd dwrench = Eigen::MatrixXd::Zero(6, 4 * n);
+  dtau.setZero();
+  // The tree joints' own torques and their derivatives (mimic_torque rows; mimic models only).
+  const bool mimic = model.hasMimicJoints();
+  const int t = model.numTreeJoints();
+  Eigen::VectorXd tree_tau;
+  Eigen::MatrixXd dtree_tau;
+  if (mimic) dtree_tau.setZero(t, 4 * n);
+  if (p.needsTorqueDerivative()) {
+    using D = Dual<double>;
+    VectorX<D> q(n), v(n), a(n);
+    for (int j = 0; j < n; ++j) {
+      q(j) = D(x[0](j), x[1](j));
+      v(j) = D(x[1](j), x[2](j));
+      a(j) = D(x[2](j), x[3](j));
+    }
+    DerivativeData<D>& dd = ws.dual;
+    rneaDerivatives(model, dd, q, v, a);
+    tau.resize(n);
+    tau_dot.resize(n);
+    dtau_dot.setZero();
+    for (int i = 0; i < n; ++i) {
+      tau(i) = dd.tau(i).value;
+      tau_dot(i) = dd.tau(i).tangent;
+      for (int k = 0; k < n; ++k) {
+        const D* m[3] = {&dd.dtau_dq(i, k), &dd.dtau_dv(i, k), &dd.dtau_da(i, k)};
+        for (int e = 0; e < 3; ++e) {
+          dtau(i, e * n + k) = m[e]->value;
+          dtau_dot(i, e * n + k) += m[e]->tangent;
+          dtau_dot(i, (e + 1) * n + k) += m[e]->value;
+        }
+      }
+    }
+    if (mimic) {
+      tree_tau.resize(t);
+      for (int i = 0; i < t; ++i) {
+        tree_tau(i) = dd.tree_tau(i).value;
+        for (int k = 0; k < n; ++k) {
+          dtree_tau(i, k) = dd.dtree_tau_dq(i, k).value;
+          dtree_tau(i, n + k) = dd.dtree_tau_dv(i, k).value;
+          dtree_tau(i, 2 * n + k) = dd.dtree_tau_da(i, k).value;
+        }
+      }
+    }
+    for (int r = 0; r < 6; ++r) {
+      wrench(r) = r < 3 ? dd.root_wrench.linear(r).value : dd.root_wrench.angular(r - 3).value;
+      for (int k = 0; k < n; ++k) {
+        dwrench(r, k) = dd.dwrench_dq(r, k).value;
+        dwrench(r, n + k) = dd.dwrench_dv(r, k).value;
+        dwrench(r, 2 * n + k) = dd.dwrench_da(r, k).value;
+      }
+    }
+  } else {
+    DerivativeData<double>& dd = ws.plain;
+    rneaDerivatives(model, dd, x[0], x[1], x[2]);
+    tau = dd.tau;
+    dtau << dd.dtau_dq, dd.dtau_dv, dd.dtau_da, Eigen::MatrixXd::Zero(n, n);
+    wrench << dd.root_wrench.linear, dd.root_wrench.angular;
+    dwrench << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da, Eigen::MatrixXd::Zero(6, n);
+    if (mimic) {
+      tree_tau = dd.tree_tau;
+      dtree_tau << dd.dtree_tau_dq, dd.dtree_tau_dv, dd.dtree_tau_da, Eigen::MatrixXd::Zero(t, n);
+    }
+  }
+  // The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it.
+  const Placement<double>& sole = p.solePlacement();
+  const auto toSole = [&](const Eigen::Matrix<double, 6, 1>& w) {
+    const Eigen::Vector3d fo = w.head<3>(), no3 = w.tail<3>();
+    const Eigen::Vector3d& pt = sole.translation;
+    const Eigen::Vector3d pxf(pt.y() * fo.z() - pt.z() * fo.y(), pt.z() * fo.x() - pt.x() * fo.z(),
+                              pt.x() * fo.y() - pt.y() * fo.x());
+    Eigen::Matrix<double, 6, 1> r;
+    r << sole.rotation.transpose() * fo, sole.rotation.transpose() * (no3 - pxf);
+    return r;
+  };
+  const Eigen::Matrix<double, 6, 1> sw = toSole(wrench);
+  Eigen::MatrixXd dsw(6, 4 * n);
+  for (int c = 0; c < 4 * n; ++c) dsw.col(c) = toSole(dwrench.col(c));
+  // Frames: placements and their q-derivatives.
+  const bool frames = !p.rowFrames().empty();
+  if (frames) kinematicsDerivatives(model, ws.kin, x[0]);
+  for (std::size_t r = 0; r < nr; ++r) {
+    const Row& row = rows[r];
+    const auto ri = static_cast<Eigen::Index>(r);
+    const double c = row.param;
+    switch (row.type) {
+      case RowType::torque:
+        (*f)(ri) = tau(row.joint);
+        d->row(ri) = dtau.row(row.joint);
+        break;
+      case RowType::torque_change:
+        (*f)(ri) = tau_dot(row.joint);
+        d->row(ri) = dtau_dot.row(row.joint);
+        break;
+      case RowType::mimic_torque:
+        (*f)(ri) = tree_tau(row.joint);
+        d->row(ri) = dtree_tau.row(row.joint);
+        break;
+      case RowType::friction:
+        (*f)(ri) = c * sw(2) * sw(2) - sw(0) * sw(0) - sw(1) * sw(1);
+        d->row(ri) =
+            2.0 * c * sw(2) * dsw.row(2) - 2.0 * sw(0) * dsw.row(0) - 2.0 * sw(1) * dsw.row(1);
+        break;
+      case RowType::normal_force:
+        (*f)(ri) = sw(2);
+        d->row(ri) = dsw.row(2);
+        break;
+      case RowType::zmp_x_min:
+        (*f)(ri) = -sw(4) - c * sw(2);
+        d->row(ri) = -dsw.row(4) - c * dsw.row(2);
+        break;
+      case RowType::zmp_x_max:
+        (*f)(ri) = c * sw(2) + sw(4);
+        d->row(ri) = c * dsw.row(2) + dsw.row(4);
+        break;
+      case RowType::zmp_y_min:
+        (*f)(ri) = sw(3) - c * sw(2);
+        d->row(ri) = dsw.row(3) - c * dsw.row(2);
+        break;
+      case RowType::zmp_y_max:
+        (*f)(ri) = c * sw(2) - sw(3);
+        d->row(ri) = c * dsw.row(2) - dsw.row(3);
+        break;
+      case RowType::hold_position:
+      case RowType::frame_box: {
+        const Frame& fr = model.frames()[static_cast<std::size_t>(row.frame)];
+        const Placement<double> m = ws.kin.body_placements[fr.body] * fr.placement;
+        (*f)(ri) =
+            m.translation(row.component) - (row.type == RowType::hold_position ? row.target : 0.0);
+        d->row(ri).head(n) = frameJacobian(model, ws.kin, row.frame).row(row.component);
+        break;
+      }
+      case RowType::hold_rotation: {
+        const Frame& fr = model.frames()[static_cast<std::size_t>(row.frame)];
+        const Placement<double> m = ws.kin.body_placements[fr.body] * fr.placement;
+        (*f)(ri) = m.rotation(row.component / 3, row.component % 3) - row.target;
+        d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
+        break;
+      }
+      default:
+        throw std::logic_error("analytic interval Jacobian: row type " +
+                               std::string(toString(row.type)) + " is not supported yet");
+    }
+  }
+  const bool on_change = p.objective().type == ObjectiveType::torque_change_squared;
+  for (std::size_t k = 0; k < no; ++k) {
+    const int j = p.objectiveJoints()[k];
+    const auto ri = static_cast<Eigen::Index>(nr + k);
+    (*f)(ri) = on_change ? tau_dot(j) : tau(j);
+    d->row(ri) = on_change ? dtau_dot.row(j) : dtau.row(j);
+  }
+}
+
+// The row types nodeJacobian differentiates (clearance rows are not done yet).
+bool supported(RowType type) {
+  switch (type) {
+    case RowType::torque:
+    case RowType::torque_change:
+    case RowType::mimic_torque:
+    case RowType::friction:
+    case RowType::normal_force:
+    case RowType::zmp_x_min:
+    case RowType::zmp_x_max:
+    case RowType::zmp_y_min:
+    case RowType::zmp_y_max:
+    case RowType::hold_position:
+    case RowType::hold_rotation:
+    case RowType::frame_box:
+      return true;
+    default:
+      return false;
+  }
+}
+
+template <int N>
+class AnalyticIntervalResidual final : public LabelledBlock {
+ public:
+  AnalyticIntervalResidual(const Problem& p, int interval,
+                           std::shared_ptr<const Tightening> tightening)
+      : p_(p),
+        interval_(interval),
+        layout_(p, p.intervalBlocks(interval)),
+        tightening_(std::move(tightening)) {
+    for (const Row& row : p.rows()) {
+      if (!supported(row.type)) {
+        throw std::invalid_argument("analytic interval Jacobian: row " + row.name + " (" +
+                                    toString(row.type) + ") is not supported yet");
+      }
+    }
+    // The same node table and maps as IntervalResidual (interval_block.cpp).
+    const int k = p.splineOrder(), m = p.numControlPoints();
+    const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
+    first_ = unit.spanFirstControlPoint(p.intervalSpan(interval));
+    const auto [ua, ub] = p.intervalParameter(interval);
+    half_u_ = 0.5 * (ub - ua);
+    const double mid_u = 0.5 * (ua + ub);
+    Eigen::MatrixXd vandermonde(N + 1, N + 1);
+    for (int d = 0; d <= 3; ++d) basis_[d].resize(N + 1, k);
+    for (int node = 0; node <= N; ++node) {
+      const double sk = std::cos((2.0 * node + 1.0) * M_PI / (2.0 * (N + 1)));
+      for (int c = 0; c <= N; ++c) vandermonde(node, c) = std::pow(sk, c);
+      for (int d = 0; d <= 3; ++d) {
+        const Eigen::VectorXd all = unit.evaluate(mid_u + half_u_ * sk, d);
+        for (int i = 0; i < k; ++i) basis_[d](node, i) = all[first_ + i];
+      }
+    }
+    const Eigen::MatrixXd inv_v = vandermonde.inverse();
+    bern_ = bernsteinMatrix(N) * inv_v;
+    Eigen::MatrixXd gram(N + 1, N + 1);
+    for (int a = 0; a <= N; ++a) {
+      for (int b = 0; b <= N; ++b) gram(a, b) = (a + b) % 2 == 0 ? 2.0 / (a + b + 1) : 0.0;
+    }
+    const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(gram).matrixL();
+    objective_map_ = lower.transpose() * inv_v;
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      const Row& row = p.rows()[r];
+      for (int i = 0; i <= N; ++i) {
+        if (std::isfinite(row.hi)) entries_.push_back({static_cast<int>(r), i, +1});
+        if (std::isfinite(row.lo)) entries_.push_back({static_cast<int>(r), i, -1});
+      }
+    }
+    num_objective_ = static_cast<int>(p.objectiveJoints().size()) * (N + 1);
+  }
+
+  int numRows() const override { return static_cast<int>(entries_.size()) + num_objective_; }
+  const std::vector<int>& blocks() const override { return layout_.blocks; }
+  RowKind kind(int row) const override {
+    return row < static_cast<int>(entries_.size()) ? RowKind::inequality : RowKind::objective;
+  }
+  std::string label(int row) const override {
+    return "analytic interval " + std::to_string(interval_) + " row " + std::to_string(row);
+  }
+
+  bool evaluate(const std::vector<const double*>& params, double* values,
+                const std::vector<double*>* jacobians) const override {
+    const int n = p_.numJoints(), k = p_.splineOrder(), nl = layout_.size;
+    const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
+    const double t_dur = params[static_cast<std::size_t>(tpos)][0];
+    const int t_local = layout_.offset[tpos];
+    // Control points of the span's columns and their local variable (-1: fixed).
+    Eigen::MatrixXd cp(k, n);
+    std::vector<int> local(static_cast<std::size_t>(k * n), -1);
+    for (int i = 0; i < k; ++i) {
+      const int col = first_ + i;
+      const int b = p_.columnBlock(col);
+      const int bp = b < 0 ? -1 : layout_.position(b);
+      for (int j = 0; j < n; ++j) {
+        cp(i, j) = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(bp)][j];
+        if (b >= 0) local[static_cast<std::size_t>(i * n + j)] = layout_.offset[bp] + j;
+      }
+    }
+    const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
+    const auto nf = static_cast<Eigen::Index>(nr + no);
+    Eigen::MatrixXd fv(nf, N + 1);           // node values
+    std::vector<Eigen::MatrixXd> gk(N + 1);  // node Jacobians, nf x nl
+    NodeWorkspace& ws = nodeWorkspace(p_.model());
+    const double scale_d[4] = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
+                               1.0 / (t_dur * t_dur * t_dur)};
+    std::array<Eigen::VectorXd, 4> x;
+    Eigen::VectorXd f;
+    Eigen::MatrixXd d;
+    for (int node = 0; node <= N; ++node) {
+      for (int e = 0; e <= 3; ++e) {
+        x[e] = scale_d[e] * (basis_[e].row(node) * cp).transpose();
+      }
+      nodeJacobian(p_, x, ws, &f, &d);
+      fv.col(node) = f;
+      if (jacobians == nullptr) continue;
+      // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
+      // - sum_e (e / T) d(:, e n ..) x_e.
+      Eigen::MatrixXd& g = gk[node];
+      g.setZero(nf, nl);
+      for (int i = 0; i < k; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const int l = local[static_cast<std::size_t>(i * n + j)];
+          if (l < 0) continue;
+          for (int e = 0; e <= 3; ++e) {
+            const double w = basis_[e](node, i) * scale_d[e];
+            if (w != 0.0) g.col(l) += w * d.col(e * n + j);
+          }
+        }
+      }
+      for (int e = 1; e <= 3; ++e) {
+        g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
+      }
+    }
+    // Bernstein rows and objective residuals: the IntervalResidual maps of the node values.
+    const Tightening* tight = tightening_.get();
+    const bool have_rem = tight != nullptr && !tight->remainder.empty();
+    const Eigen::MatrixXd b = fv.topRows(static_cast<Eigen::Index>(nr)) * bern_.transpose();
+    using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    RowMatrix jac;
+    if (jacobians != nullptr) jac.setZero(numRows(), nl);
+    // The node Jacobians of row r stacked, (N + 1) x nl, and their image under a fixed map.
+    RowMatrix stacked(N + 1, nl), mapped(N + 1, nl);
+    const auto stack = [&](Eigen::Index r) {
+      for (int s = 0; s <= N; ++s) stacked.row(s) = gk[s].row(r);
+    };
+    int current = -1;
+    for (std::size_t e = 0; e < entries_.size(); ++e) {
+      const Entry& en = entries_[e];
+      const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
+      double rl = 0.0, rh = 0.0;
+      if (have_rem) {
+        const Interval& r =
+            tight->remainder[static_cast<std::size_t>(interval_)][static_cast<std::size_t>(en.row)];
+        rl = r.lower();
+        rh = r.upper();
+      }
+      const double sf = tight != nullptr ? tight->safety : 0.0;
+      const double unit = 1.0 / row.scale;
+      const double lo =
+          std::isfinite(row.lo) ? row.lo + sf * std::max(std::fabs(row.lo), unit) : row.lo;
+      const double hi =
+          std::isfinite(row.hi) ? row.hi - sf * std::max(std::fabs(row.hi), unit) : row.hi;
+      const double bi = b(en.row, en.index);
+      values[e] = en.side > 0 ? row.scale * (bi + (rh - hi)) : row.scale * ((lo - rl) - bi);
+      if (jacobians == nullptr) continue;
+      if (en.row != current) {  // the Bernstein map of the row's node Jacobians, once per row
+        current = en.row;
+        stack(en.row);
+        mapped.noalias() = bern_ * stacked;
+      }
+      jac.row(static_cast<Eigen::Index>(e)) =
+          (en.side > 0 ? row.scale : -row.scale) * mapped.row(en.index);
+    }
+    if (num_objective_ > 0) {
+      const double scale = tight != nullptr ? tight->objective_scale : 1.0;
+      const double fac =
+          std::sqrt(2.0 * p_.objective().weight * scale * half_u_) * std::sqrt(t_dur);
+      std::size_t o = entries_.size();
+      for (std::size_t q = 0; q < no; ++q) {
+        const auto fr = static_cast<Eigen::Index>(nr + q);
+        if (jacobians != nullptr) {
+          stack(fr);
+          mapped.noalias() = objective_map_ * stacked;
+        }
+        for (int a = 0; a <= N; ++a, ++o) {
+          const double acc = objective_map_.row(a).dot(fv.row(fr));
+          values[o] = fac * acc;
+          if (jacobians == nullptr) continue;
+          jac.row(static_cast<Eigen::Index>(o)) = fac * mapped.row(a);
+          jac(static_cast<Eigen::Index>(o), t_local) += fac / (2.0 * t_dur) * acc;
+        }
+      }
+    }
+    if (jacobians != nullptr) {
+      for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
+        double* out = (*jacobians)[bp];
+        if (out == nullptr) continue;
+        const int bs = p_.blockSizes()[layout_.blocks[bp]];
+        for (int r = 0; r < numRows(); ++r) {
+          for (int e = 0; e < bs; ++e) out[r * bs + e] = jac(r, layout_.offset[bp] + e);
+        }
+      }
+    }
+    return std::all_of(values, values + numRows(), [](double v) { return std::isfinite(v); });
+  }
+
+ private:
+  struct Entry {
+    int row, index, side;
+  };
+
+  const Problem& p_;
+  int interval_;
+  LocalLayout layout_;
+  std::shared_ptr<const Tightening> tightening_;
+  int first_ = 0;
+  double half_u_ = 0.5;
+  std::array<Eigen::MatrixXd, 4> basis_;  // basis_[d](node, i), as IntervalResidual's
+  Eigen::MatrixXd bern_, objective_map_;
+  std::vector<Entry> entries_;
+  int num_objective_ = 0;
+};
+
+}  // namespace
+
+std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
+    const Problem& problem, int interval, const ResidualOptions& options,
+    std::shared_ptr<const Tightening> tightening) {
+  std::shared_ptr<ResidualBlock> block;
+  withTaylorOrder(options.taylor_order, [&]<int N>() {
+    block = std::make_shared<AnalyticIntervalResidual<N>>(problem, interval, std::move(tightening));
+  });
+  return block;
+}
+
+}  // namespace sipline::sip::detail
