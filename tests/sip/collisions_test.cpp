@@ -219,6 +219,49 @@ TEST(Collisions, ACutThroughBetweenGridInstantsIsFoundByTheCertificate) {
   EXPECT_GT(proven, 0);
 }
 
+TEST(Collisions, UrdfCollisionPrimitivesBecomeTheLinksCoverings) {
+  // tests/dynamics/data/collision_arm.urdf: a box on the base, a cylinder and a sphere on the
+  // upper arm, a box and a mesh on the hand, nothing on the tip. Each link's rows are its
+  // primitives' coverings (coverPrimitive), in the link's frame; the mesh is skipped.
+  const std::string urdf =
+      std::string(SIPLINE_SIP_TEST_DATA) + "/../../dynamics/data/collision_arm.urdf";
+  const std::string text =
+      "robot: {urdf: " + urdf +
+      ", root: base}\n"
+      "collisions:\n"
+      "  obstacles: [{name: floor, type: plane, point: [0, 0, -0.01], normal: [0, 0, 1]}]\n"
+      "  pairs: [{a: upper, b: floor}, {a: hand, b: floor}]\n"
+      "  self: {all: true}\n";
+  const Problem p(parseProblem(text, "urdf_collide.yaml", SIPLINE_SIP_TEST_DATA));
+  std::map<std::string, std::vector<CollisionSphere>> cover;
+  for (const LinkCollisions& lc : readUrdfCollisions(urdf)) {
+    for (const CollisionPrimitive& prim : lc.primitives) {
+      if (prim.kind == CollisionPrimitive::Kind::mesh) continue;
+      for (const CollisionSphere& sp : coverPrimitive(prim)) cover[lc.link].push_back(sp);
+    }
+  }
+  std::map<std::string, std::vector<const ClearanceTerm*>> terms;
+  for (const ClearanceTerm& t : p.clearanceTerms()) terms[t.a + "," + t.b].push_back(&t);
+  ASSERT_EQ(terms.size(), 3u);  // upper-floor, hand-floor and the one self pair base-hand
+  ASSERT_EQ(terms["upper,floor"].size(), cover["upper"].size());
+  ASSERT_EQ(terms["hand,floor"].size(), cover["hand"].size());
+  ASSERT_EQ(terms["base,hand"].size(), cover["base"].size() * cover["hand"].size());
+  for (std::size_t k = 0; k < cover["upper"].size(); ++k) {
+    const ClearanceTerm& t = *terms["upper,floor"][k];
+    EXPECT_EQ(t.kind, ClearanceKind::plane);
+    EXPECT_EQ(t.frame_a, p.model().frameIndex("upper"));
+    EXPECT_EQ(t.centre_a, cover["upper"][k].centre);
+    EXPECT_EQ(t.radius_a, cover["upper"][k].radius);
+  }
+  EXPECT_THAT(
+      errorOf("robot: {urdf: " + urdf +
+              ", root: base}\n"
+              "collisions:\n"
+              "  obstacles: [{name: ball, type: sphere, centre: [1, 0, 0], radius: 0.1}]\n"
+              "  pairs: [{a: tip, b: ball}]\n"),
+      AllOf(HasSubstr("collisions.pairs[0].a"), HasSubstr("'tip' has no collision geometry")));
+}
+
 TEST(Collisions, BadInputNamesTheKeyAndThePair) {
   const std::string base = readData("planar_collide.yaml");
   EXPECT_EQ(errorOf(base), "");
