@@ -466,7 +466,10 @@ void Problem::addTorqueRows() {
           model_->treeJoints()[static_cast<std::size_t>(ml.tree_joint)].limits.effort *
           c.torque_limits.scale;
     }
-    for (const auto& [name, v] : c.torque_limits.override_limits) {
+    for (const auto& override_limit : c.torque_limits.override_limits) {
+      // (not a structured binding: clang before 16 cannot capture one in the lambda below)
+      const std::string& name = override_limit.first;
+      const double v = override_limit.second;
       SourceLocation w = c.torque_limits.where;
       w.key = "constraints.torque_limits.limits." + name;
       const auto mimic = std::find_if(mimics_.begin(), mimics_.end(),
