@@ -11,7 +11,8 @@ namespace dynamics::detail {
 template void rneaImpl<double>(const Model&, Data<double>&,
                                const Eigen::Ref<const VectorX<double>>&,
                                const Eigen::Ref<const VectorX<double>>&,
-                               const Eigen::Ref<const VectorX<double>>&);
+                               const Eigen::Ref<const VectorX<double>>&,
+                               std::span<const ExternalWrench<double>>);
 template void forwardKinematicsImpl<double>(const Model&, Data<double>&,
                                             const Eigen::Ref<const VectorX<double>>&,
                                             const Eigen::Ref<const VectorX<double>>*,

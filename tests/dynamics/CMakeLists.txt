@@ -10,6 +10,7 @@ sipline_add_test(NAME dynamics_test
   SOURCES model_test.cpp kinematics_test.cpp rnea_test.cpp jet_test.cpp contact_test.cpp
     tree_test.cpp passes_test.cpp mimic_test.cpp rnea_derivatives_test.cpp frames_test.cpp
     collision_test.cpp
+    external_wrench_test.cpp
   LIBS sipline::dynamics Ceres::ceres
   LABELS dynamics)
 target_compile_definitions(dynamics_test PRIVATE ${_dyn_test_defs})
@@ -17,6 +18,7 @@ target_compile_definitions(dynamics_test PRIVATE ${_dyn_test_defs})
 if(TARGET sipline::taylor AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/taylor_scalar_test.cpp")
   sipline_add_test(NAME dynamics_taylor_test
     SOURCES taylor_scalar_test.cpp rnea_derivatives_taylor_test.cpp
+      external_wrench_taylor_test.cpp
     LIBS sipline::dynamics sipline::taylor
     LABELS dynamics)
   target_compile_definitions(dynamics_taylor_test PRIVATE ${_dyn_test_defs})

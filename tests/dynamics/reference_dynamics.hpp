@@ -26,9 +26,18 @@ struct ReferenceResult {
 inline Mat3L toLong(const Eigen::Matrix3d& m) { return m.cast<long double>(); }
 inline Vec3L toLong(const Eigen::Vector3d& v) { return v.cast<long double>(); }
 
-// q, v, a: one value per tree joint (model.treeJoints()).
+// A wrench the environment exerts at model frame `frame` (force, moment about the frame's
+// origin, in the frame's axes), as rnea's ExternalWrench.
+struct ReferenceExternal {
+  int frame = -1;
+  Vec3L force = Vec3L::Zero(), moment = Vec3L::Zero();
+};
+
+// q, v, a: one value per tree joint (model.treeJoints()). `external`: wrenches subtracted from
+// their bodies' Newton-Euler wrenches (in the world frame, about the body origin).
 inline ReferenceResult referenceRnea(const Model& model, const Eigen::VectorXd& q,
-                                     const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+                                     const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                                     const std::vector<ReferenceExternal>& external = {}) {
   const std::vector<Joint>& joints = model.treeJoints();
   const std::size_t nb = static_cast<std::size_t>(model.numBodies());
   const Vec3L g = toLong(model.gravity());
@@ -85,6 +94,15 @@ inline ReferenceResult referenceRnea(const Model& model, const Eigen::VectorXd& 
     const Mat3L iw = r.rotation[i] * toLong(in.rotational) * r.rotation[i].transpose();
     f[i] = m * (ac - g);
     n[i] = iw * dw[i] + w[i].cross(iw * w[i]) + c.cross(f[i]);
+  }
+  for (const ReferenceExternal& e : external) {
+    const Frame& fr = model.frames()[static_cast<std::size_t>(e.frame)];
+    const std::size_t b = static_cast<std::size_t>(fr.body);
+    const Mat3L rot = r.rotation[b] * toLong(fr.placement.rotation);  // frame axes, world
+    const Vec3L arm = r.rotation[b] * toLong(fr.placement.translation);
+    const Vec3L force = rot * e.force;
+    f[b] -= force;
+    n[b] -= rot * e.moment + arm.cross(force);
   }
   r.tau.resize(static_cast<Eigen::Index>(joints.size()));
   for (std::size_t j = joints.size(); j-- > 0;) {

@@ -6,12 +6,24 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
+#include <type_traits>
 
 #include "sipline/dynamics/data.hpp"
 #include "sipline/dynamics/dual.hpp"
 #include "sipline/dynamics/model.hpp"
 
 namespace sipline {
+
+// A wrench the environment exerts on the robot at a model frame (a contact other than the root
+// body's): force [N] and moment [N m] about the frame's origin, in the frame's axes. The frame is
+// fixed to its body, so the change to body axes is a constant map (no product of Scalars). Any
+// body may carry one, the root body included; several may act on one body.
+template <class Scalar>
+struct ExternalWrench {
+  int frame = -1;  // index in model.frames()
+  Force<Scalar> wrench;
+};
 
 // Recursive Newton-Euler with a fixed root body (Luh-Walker-Paul form, body axes).
 //
@@ -51,6 +63,21 @@ const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
                             const Eigen::MatrixBase<DerivedV>& v,
                             const Eigen::MatrixBase<DerivedA>& a);
 
+// rnea with external wrenches (several contacts): each is subtracted from its body's
+// Newton-Euler wrench before the backward pass, as the body's equation of motion says
+// (m a = f_parent + f_external + m g), so the torques are those that produce the motion with
+// the external wrenches acting, and data.root_wrench is what remains for the root's contact:
+//   root_wrench + sum_e X_e^* wrench_e = (rate of change of the momentum about the root
+//   origin) - (gravity's wrench),   X_e^*: frame e's wrench to the root frame.
+// Cost per wrench: constant 3x3 maps only (at most 36 double x Scalar products). Throws
+// std::invalid_argument on wrong sizes or a frame index out of range.
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
+const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
+                            const Eigen::MatrixBase<DerivedQ>& q,
+                            const Eigen::MatrixBase<DerivedV>& v,
+                            const Eigen::MatrixBase<DerivedA>& a,
+                            std::type_identity_t<std::span<const ExternalWrench<Scalar>>> external);
+
 // Torques, root wrench and their time derivatives along a trajectory.
 template <class Scalar>
 struct TorqueDerivative {
@@ -75,17 +102,31 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
                                         const Eigen::MatrixBase<DerivedA>& a,
                                         const Eigen::MatrixBase<DerivedJ>& jerk);
 
+// rneaDerivative with external wrenches along the trajectory: each wrench as a Dual, its value
+// the wrench and its tangent the wrench's time derivative (in the frame's axes: the frame is
+// fixed to its body). The derivatives of torques and root wrench then include the wrenches'
+// rates. Throws std::invalid_argument on wrong sizes or a frame index out of range.
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA, class DerivedJ>
+TorqueDerivative<Scalar> rneaDerivative(
+    const Model& model, Data<Dual<Scalar>>& data, const Eigen::MatrixBase<DerivedQ>& q,
+    const Eigen::MatrixBase<DerivedV>& v, const Eigen::MatrixBase<DerivedA>& a,
+    const Eigen::MatrixBase<DerivedJ>& jerk,
+    std::type_identity_t<std::span<const ExternalWrench<Dual<Scalar>>>> external);
+
 namespace dynamics::detail {
 // The algorithm proper, on Scalar vectors (explicitly instantiated for double in src/).
+// `external`: the wrenches of rnea's second form (frames already checked).
 template <class Scalar>
 void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
               const Eigen::Ref<const VectorX<Scalar>>& v,
-              const Eigen::Ref<const VectorX<Scalar>>& a);
+              const Eigen::Ref<const VectorX<Scalar>>& a,
+              std::span<const ExternalWrench<Scalar>> external = {});
 
 extern template void rneaImpl<double>(const Model&, Data<double>&,
                                       const Eigen::Ref<const VectorX<double>>&,
                                       const Eigen::Ref<const VectorX<double>>&,
-                                      const Eigen::Ref<const VectorX<double>>&);
+                                      const Eigen::Ref<const VectorX<double>>&,
+                                      std::span<const ExternalWrench<double>>);
 }  // namespace dynamics::detail
 
 }  // namespace sipline

@@ -1,6 +1,8 @@
 // Definitions of rnea.hpp (included at its bottom).
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <type_traits>
 
 #include "sipline/dynamics/detail/body_terms.hpp"
@@ -197,10 +199,38 @@ void rneaGeneralizedForces(const Model& model, Data<S>& data) {
   }
 }
 
+// The external wrenches, subtracted from the Newton-Euler wrench of their bodies (body axes,
+// about the body origin): with the frame at (R, p) in its body, the wrench (f, n) at the frame
+// is (R f, R n + p x R f) at the body origin. Constant maps: no Scalar x Scalar product.
+template <class S>
+void rneaSubtractExternal(const Model& model, Data<S>& data,
+                          std::span<const ExternalWrench<S>> external) {
+  auto& ws = data.workspace;
+  for (const ExternalWrench<S>& e : external) {
+    const Frame& frame = model.frames()[static_cast<std::size_t>(e.frame)];
+    const std::size_t b = static_cast<std::size_t>(frame.body);
+    const Eigen::Matrix3d minus_r = -frame.placement.rotation;
+    const Eigen::Vector3d& p = frame.placement.translation;
+    Eigen::Matrix3d p_cross;
+    p_cross << 0.0, -p.z(), p.y(), p.z(), 0.0, -p.x(), -p.y(), p.x(), 0.0;
+    const Eigen::Matrix3d minus_pr = p_cross * minus_r;  // -(p x R .)
+    addConstMul(ws.force[b], minus_r, e.wrench.linear);
+    addConstMul(ws.moment[b], minus_r, e.wrench.angular);
+    addConstMul(ws.moment[b], minus_pr, e.wrench.linear);
+  }
+}
+
+template <class Scalar>
+void checkExternal(const char* function, const Model& model,
+                   std::span<const ExternalWrench<Scalar>> external) {
+  for (const ExternalWrench<Scalar>& e : external) checkFrame(function, model, e.frame);
+}
+
 template <class Scalar>
 void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const VectorX<Scalar>>& q,
               const Eigen::Ref<const VectorX<Scalar>>& v,
-              const Eigen::Ref<const VectorX<Scalar>>& a) {
+              const Eigen::Ref<const VectorX<Scalar>>& a,
+              std::span<const ExternalWrench<Scalar>> external) {
   if (model.hasMimicJoints()) {
     auto& ws = data.workspace;
     expandCoordinates(model, q, ws.tree_q, true);
@@ -208,15 +238,18 @@ void rneaImpl(const Model& model, Data<Scalar>& data, const Eigen::Ref<const Vec
     expandCoordinates(model, a, ws.tree_a, false);
     rneaForwardPass<Scalar>(model, data, ws.tree_q, ws.tree_v, ws.tree_a);
     rneaRootBodyWrench(model, data);
+    rneaSubtractExternal(model, data, external);
     rneaBackwardPass<Scalar>(model, data, ws.tree_q, data.tree_tau);
     rneaGeneralizedForces(model, data);
   } else {
     rneaForwardPass(model, data, q, v, a);
     rneaRootBodyWrench(model, data);
+    rneaSubtractExternal(model, data, external);
     rneaBackwardPass(model, data, q, data.tau);
     data.tree_tau = data.tau;
   }
-  // The root wrench: what the ground exerts on the root body, the sum of all.
+  // The root wrench: what the ground exerts on the root body, the sum of all (less the external
+  // wrenches).
   data.root_wrench.linear = data.workspace.force[0];
   data.root_wrench.angular = data.workspace.moment[0];
 }
@@ -240,12 +273,40 @@ const VectorX<Scalar>& rnea(const Model& model, Data<Scalar>& data,
   return data.tau;
 }
 
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
+const VectorX<Scalar>& rnea(
+    const Model& model, Data<Scalar>& data, const Eigen::MatrixBase<DerivedQ>& q,
+    const Eigen::MatrixBase<DerivedV>& v, const Eigen::MatrixBase<DerivedA>& a,
+    std::type_identity_t<std::span<const ExternalWrench<Scalar>>> external) {
+  static_assert(std::is_same_v<typename DerivedQ::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedV::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedA::Scalar, Scalar>,
+                "rnea: q, v, a must have the Data's Scalar type");
+  dynamics::detail::checkData("sipline::rnea", model, data);
+  dynamics::detail::checkVector("sipline::rnea", "q", q, model.nq());
+  dynamics::detail::checkVector("sipline::rnea", "v", v, model.nv());
+  dynamics::detail::checkVector("sipline::rnea", "a", a, model.nv());
+  dynamics::detail::checkExternal("sipline::rnea", model, external);
+  dynamics::detail::rneaImpl<Scalar>(model, data, q, v, a, external);
+  return data.tau;
+}
+
 template <class Scalar, class DerivedQ, class DerivedV, class DerivedA, class DerivedJ>
 TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& data,
                                         const Eigen::MatrixBase<DerivedQ>& q,
                                         const Eigen::MatrixBase<DerivedV>& v,
                                         const Eigen::MatrixBase<DerivedA>& a,
                                         const Eigen::MatrixBase<DerivedJ>& jerk) {
+  return rneaDerivative(model, data, q, v, a, jerk,
+                        std::span<const ExternalWrench<Dual<Scalar>>>{});
+}
+
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA, class DerivedJ>
+TorqueDerivative<Scalar> rneaDerivative(
+    const Model& model, Data<Dual<Scalar>>& data, const Eigen::MatrixBase<DerivedQ>& q,
+    const Eigen::MatrixBase<DerivedV>& v, const Eigen::MatrixBase<DerivedA>& a,
+    const Eigen::MatrixBase<DerivedJ>& jerk,
+    std::type_identity_t<std::span<const ExternalWrench<Dual<Scalar>>>> external) {
   static_assert(std::is_same_v<typename DerivedQ::Scalar, Scalar> &&
                     std::is_same_v<typename DerivedV::Scalar, Scalar> &&
                     std::is_same_v<typename DerivedA::Scalar, Scalar> &&
@@ -256,6 +317,7 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
   dynamics::detail::checkVector("sipline::rneaDerivative", "v", v, model.nv());
   dynamics::detail::checkVector("sipline::rneaDerivative", "a", a, model.nv());
   dynamics::detail::checkVector("sipline::rneaDerivative", "jerk", jerk, model.nv());
+  dynamics::detail::checkExternal("sipline::rneaDerivative", model, external);
   auto& ws = data.workspace;
   const int n = model.nv();
   for (int j = 0; j < n; ++j) {
@@ -263,7 +325,7 @@ TorqueDerivative<Scalar> rneaDerivative(const Model& model, Data<Dual<Scalar>>& 
     ws.v(j) = Dual<Scalar>(v(j), a(j));
     ws.a(j) = Dual<Scalar>(a(j), jerk(j));
   }
-  dynamics::detail::rneaImpl<Dual<Scalar>>(model, data, ws.q, ws.v, ws.a);
+  dynamics::detail::rneaImpl<Dual<Scalar>>(model, data, ws.q, ws.v, ws.a, external);
   TorqueDerivative<Scalar> r;
   r.tau.resize(n);
   r.tau_dot.resize(n);
