@@ -446,6 +446,7 @@ void Problem::buildRows() {
   addCollisionRows(data);
   addInstantRows();
   resolveObjective();
+  resolveContacts(data);
 }
 
 void Problem::addRowFrame(int frame) {
@@ -599,6 +600,88 @@ void Problem::resolveObjective() {
     for (int j = 0; j < numJoints(); ++j) objective_joints_.push_back(j);
   }
   if (spec_.objective.type == ObjectiveType::torque_change_squared) needs_tau_dot_ = true;
+}
+
+namespace {
+// R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
+Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
+  const double cr = std::cos(rpy.x()), sr = std::sin(rpy.x());
+  const double cp = std::cos(rpy.y()), sp = std::sin(rpy.y());
+  const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
+  Eigen::Matrix3d r;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+      -sp, cp * sr, cp * cr;
+  return r;
+}
+}  // namespace
+
+// The top-level `contacts` (docs/method.md, section 7): frames, windows on knots, the wrench and
+// envelope control points, the phase's intervals, the targets.
+void Problem::resolveContacts(const Data<double>& start_data) {
+  const int m = numControlPoints(), k = splineOrder();
+  std::vector<double> knot_values;
+  for (Eigen::Index i = 0; i < knots_.size(); ++i) {
+    if (knot_values.empty() || knots_[i] != knot_values.back()) knot_values.push_back(knots_[i]);
+  }
+  const auto snap = [&](double value, const ExtraContactSpec& c, const char* which) {
+    for (double u : knot_values) {
+      if (std::abs(value - u) <= 1e-9) return u;
+    }
+    std::ostringstream msg;
+    msg << "the window's " << which << " " << value
+        << " is not on a knot of the spline (the knots are";
+    for (double u : knot_values) msg << ' ' << u;
+    msg << "): every evaluation interval must lie in one contact phase";
+    fail(c.where_window, msg.str());
+  };
+  for (const ExtraContactSpec& c : spec_.contacts) {
+    ExtraContact x;
+    x.index = static_cast<int>(contacts_.size());
+    x.type = c.type;
+    x.frame = resolveFrame(c.frame, c.where);
+    if (model_->frame(x.frame).body == 0) {
+      fail(c.where, "frame '" + c.frame + "' is on the root body (" + model_->rootLink() +
+                        "), whose contact is constraints.contact; an extra contact must be on a "
+                        "moving body");
+    }
+    x.start = snap(c.start, c, "start");
+    x.end = snap(c.end, c, "end");
+    for (int i = 0; i < m; ++i) {
+      const double lo = knots_[i], hi = knots_[i + k];
+      if (lo < x.end && hi > x.start) x.wrench_points.push_back(i);
+      if (lo >= x.start && hi <= x.end) x.envelope_points.push_back(i);
+    }
+    if (x.envelope_points.empty()) {
+      fail(c.where_window,
+           "the window [" + std::to_string(c.start) + ", " + std::to_string(c.end) +
+               "] is too short for a wrench that vanishes smoothly at touch-down and lift-off: "
+               "a window inside (0, 1) needs at least " +
+               std::to_string(k) + " knot spans (the spline order)");
+    }
+    x.first_interval = numIntervals();
+    x.last_interval = -1;
+    for (int i = 0; i < numIntervals(); ++i) {
+      const auto [ua, ub] = intervalParameter(i);
+      if (ua >= x.start && ub <= x.end) {
+        x.first_interval = std::min(x.first_interval, i);
+        x.last_interval = std::max(x.last_interval, i);
+      }
+    }
+    if (c.target_position) {
+      x.target.translation = *c.target_position;
+      if (c.target_rpy) x.target.rotation = rotationFromRpy(*c.target_rpy);
+    } else {
+      x.target = start_data.frame_placements[static_cast<std::size_t>(x.frame)];
+    }
+    contacts_.push_back(x);
+  }
+  if (!contacts_.empty()) {
+    fail(spec_.contacts.front().where,
+         "extra contacts are not available yet: the section is valid, but the planner, evaluate "
+         "and certify do not take the contacts' wrenches yet (docs/problem-format.md, "
+         "'contacts')");
+  }
 }
 
 }  // namespace sipline::sip

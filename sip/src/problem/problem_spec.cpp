@@ -2,6 +2,7 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +34,7 @@ const char* toString(EvaluationMethod m) {
       return "interval";
   }
 }
+const char* toString(ContactType t) { return t == ContactType::planar ? "planar" : "point"; }
 const char* toString(ObjectiveType t) {
   switch (t) {
     case ObjectiveType::torque_change_squared:
@@ -608,6 +610,125 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
   }
 }
 
+// A list of [x, y] pairs: a convex polygon with at least 3 vertices and positive area, returned
+// counter-clockwise (a clockwise list is reversed).
+std::vector<Eigen::Vector2d> readPolygon(const Reader& r, const std::string& key) {
+  const YAML::Node n = r.raw(key);
+  const std::string path = r.path() + "." + key;
+  if (!n.IsSequence() || n.size() < 3)
+    r.fail(n, path, "expected a list of at least 3 vertices [x, y] (m)");
+  std::vector<Eigen::Vector2d> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string at = path + "[" + std::to_string(i) + "]";
+    if (!n[i].IsSequence() || n[i].size() != 2) r.fail(n[i], at, "expected a vertex [x, y] (m)");
+    const double x = r.convert<double>(n[i][0], at + "[0]");
+    const double y = r.convert<double>(n[i][1], at + "[1]");
+    if (!std::isfinite(x) || !std::isfinite(y)) r.fail(n[i], at, "a vertex must be finite");
+    v.emplace_back(x, y);
+  }
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  double area = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    area += cross(Eigen::Vector2d::Zero(), v[i], v[(i + 1) % v.size()]);
+  if (area < 0.0) std::reverse(v.begin(), v.end());
+  // Convex: every vertex not on an edge strictly left of it (no collinear or repeated vertex).
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d& a = v[i];
+    const Eigen::Vector2d& b = v[(i + 1) % v.size()];
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (k == i || k == (i + 1) % v.size()) continue;
+      if (!(cross(a, b, v[k]) > 0.0))
+        r.fail(n, path, "the polygon must be convex, with no repeated or collinear vertices");
+    }
+  }
+  return v;
+}
+
+// The top-level list `contacts` (docs/problem-format.md): the contacts besides the root's.
+void readContacts(const Reader& r, ProblemSpec& p) {
+  for (const auto& c : listOfMaps(r, "contacts")) {
+    c.allowOnly({"frame", "window", "target", "planar", "point", "min_normal_force",
+                 "position_tolerance", "orientation_tolerance"});
+    ExtraContactSpec s;
+    s.frame = c.get<std::string>("frame");
+    s.where = c.where("frame");
+    s.where_window = c.where("window");
+    const auto w = c.get<std::vector<double>>("window");
+    if (w.size() != 2) c.fail(c.raw("window"), c.path() + ".window", "expected [start, end]");
+    s.start = w[0];
+    s.end = w[1];
+    if (!(s.start >= 0.0 && s.end <= 1.0))
+      c.fail(c.raw("window"), c.path() + ".window",
+             "the window must lie in [0, 1] (fractions of T)");
+    if (!(s.start < s.end))
+      c.fail(c.raw("window"), c.path() + ".window", "empty window: needs start < end");
+    if (c.has("planar") == c.has("point"))
+      c.fail(c.node(), c.path(), "a contact needs exactly one of 'planar' or 'point'");
+    const std::string type_key = c.has("planar") ? "planar" : "point";
+    const Reader t = c.child(type_key);
+    s.type = c.has("planar") ? ContactType::planar : ContactType::point;
+    if (s.type == ContactType::planar) {
+      t.allowOnly({"polygon", "mu"});
+      if (!t.has("polygon")) t.fail(t.node(), t.path() + ".polygon", "missing required key");
+      s.polygon = readPolygon(t, "polygon");
+    } else {
+      t.allowOnly({"mu"});
+    }
+    s.friction = t.number("mu", 0.7, -kInf, 10.0);
+    if (!(s.friction > 0.0))
+      t.fail(t.raw("mu"), t.path() + ".mu", "the friction coefficient mu must be > 0");
+    s.min_normal_force = c.number("min_normal_force", 0.0, 0.0, 1e9);
+    s.position_tolerance = c.number("position_tolerance", 1e-3, 1e-12, 10.0);
+    s.orientation_tolerance = c.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
+    s.where_target = c.where("target");
+    if (!c.has("target")) {
+      c.fail(c.node(), c.path() + ".target",
+             "missing required key (a pose {position, rpy} or 'window_start')");
+    }
+    if (c.raw("target").IsScalar()) {
+      if (c.get<std::string>("target") != "window_start") {
+        c.fail(c.raw("target"), c.path() + ".target",
+               "expected a pose {position: [x, y, z], rpy: [roll, pitch, yaw]} or 'window_start'");
+      }
+      if (s.start != 0.0) {
+        c.fail(c.raw("target"), c.path() + ".target",
+               "'window_start' needs a window starting at 0 (where the pose is the start "
+               "posture's); give the touch-down pose");
+      }
+    } else {
+      const Reader g = c.child("target");
+      g.allowOnly({"position", "rpy"});
+      if (!g.has("position")) g.fail(g.node(), g.path() + ".position", "missing required key");
+      s.target_position = g.vector3("position", false);
+      if (s.type == ContactType::planar) {
+        if (!g.has("rpy"))
+          g.fail(g.node(), g.path() + ".rpy",
+                 "missing required key (a planar contact's orientation)");
+        s.target_rpy = g.vector3("rpy", false);
+      } else if (g.has("rpy")) {
+        g.fail(g.raw("rpy"), g.path() + ".rpy",
+               "a point contact holds its position only (no orientation)");
+      }
+      for (const auto* v : {&s.target_position, &s.target_rpy}) {
+        if (*v && !(*v)->allFinite()) g.fail(g.node(), g.path(), "the target must be finite");
+      }
+    }
+    // Windows of one frame must not overlap (they may touch).
+    for (const ExtraContactSpec& o : p.contacts) {
+      if (o.frame == s.frame && s.start < o.end && o.start < s.end) {
+        c.fail(c.raw("window"), c.path() + ".window",
+               "overlaps the window [" + std::to_string(o.start) + ", " + std::to_string(o.end) +
+                   "] of frame '" + s.frame + "' (line " + std::to_string(o.where_window.line) +
+                   ")");
+      }
+    }
+    p.contacts.push_back(std::move(s));
+  }
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                         const std::string& base_dir) {
   ProblemSpec p;
@@ -616,7 +737,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   p.text = "";
   const Reader r(root, "", &p.source);
   r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation",
-               "solver", "certification", "collisions"});
+               "solver", "certification", "collisions", "contacts"});
 
   const auto robot = r.child("robot");
   robot.allowOnly({"urdf", "root", "frames"});
@@ -639,6 +760,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   if (r.has("solver")) readSolver(r.child("solver"), p);
   if (r.has("certification")) readCertification(r.child("certification"), p);
   if (r.has("collisions")) readCollisions(r.child("collisions"), p.collisions);
+  readContacts(r, p);
   return p;
 }
 

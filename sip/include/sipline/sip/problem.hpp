@@ -80,6 +80,22 @@ struct MimicLimit {
   std::string name;
 };
 
+// A contact besides the root's, resolved against the robot and the knots (docs/method.md,
+// section 7): the window snapped to knots, the control points of its wrench spline and of its
+// envelope, the evaluation intervals of its phase and the held target pose.
+struct ExtraContact {
+  int frame = -1;  // model frame (on a moving body)
+  ContactType type = ContactType::planar;
+  double start = 0.0, end = 1.0;  // window in u = t / T, each a knot value
+  // Evaluation intervals inside the window: first .. last (inclusive).
+  int first_interval = 0, last_interval = -1;
+  // J_c: the basis functions (control-point indices) whose support meets the window's interior,
+  // the wrench spline's; I_c: those whose support lies in the window, the envelope's.
+  std::vector<int> wrench_points, envelope_points;
+  Placement<double> target = Placement<double>::identity();  // in the root frame
+  int index = -1;  // its entry in Problem::spec().contacts
+};
+
 class Problem {
  public:
   // Resolves the spec (loads the URDF, checks names). Errors: std::invalid_argument naming the
@@ -134,6 +150,9 @@ class Problem {
   const std::vector<InstantRow>& instantRows() const { return instants_; }
   // The collision pairs' clearance terms (docs/method.md, section 8), one per clearance row.
   const std::vector<ClearanceTerm>& clearanceTerms() const { return clearance_terms_; }
+  // The contacts besides the root's, resolved (docs/method.md, section 7). The planner does not
+  // take them yet: a Problem with any is rejected at construction after they are checked.
+  const std::vector<ExtraContact>& contacts() const { return contacts_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
   // The objective's integrand (d tau / dt or tau of the objective joints) and weight.
@@ -183,6 +202,7 @@ class Problem {
   void addCollisionRows(const Data<double>& data);  // sip/src/problem/collisions.cpp
   void addInstantRows();
   void resolveObjective();
+  void resolveContacts(const Data<double>& start_data);
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
@@ -201,6 +221,7 @@ class Problem {
   Objective objective_;
   Placement<double> sole_ = Placement<double>::identity();
   std::string hash_;
+  std::vector<ExtraContact> contacts_;
 };
 
 }  // namespace sipline::sip

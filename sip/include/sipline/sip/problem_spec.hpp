@@ -132,6 +132,32 @@ struct InstantSpec {
   SourceLocation where;
 };
 
+// A contact besides the root's (docs/method.md, section 7; top-level list `contacts`): `frame`
+// touches the environment during its window [start, end] (fractions of T, each a knot of the
+// spline), held at a target pose; its wrench is a decision variable that vanishes at an interior
+// window end (touch-down, lift-off).
+enum class ContactType { planar, point };
+struct ExtraContactSpec {
+  std::string frame;
+  double start = 0.0, end = 1.0;  // the window, fractions of the duration
+  ContactType type = ContactType::planar;
+  double friction = 0.7;          // Coulomb mu > 0: F_x^2 + F_y^2 <= mu^2 F_z^2 (contact frame)
+  double min_normal_force = 0.0;  // N, on the window's core (ramped at touch-down and lift-off)
+  // planar: the centre-of-pressure region, a convex polygon of the frame's x-y plane [m],
+  // counter-clockwise (a clockwise list is reversed on reading).
+  std::vector<Eigen::Vector2d> polygon;
+  // The target pose in the root frame: position [m] and, planar only, roll-pitch-yaw [rad]
+  // (R = Rz(yaw) Ry(pitch) Rx(roll)). Unset (`target: window_start`): the frame's pose in the
+  // start posture, for a window starting at 0.
+  std::optional<Eigen::Vector3d> target_position;
+  std::optional<Eigen::Vector3d> target_rpy;
+  double position_tolerance = 1e-3;     // m, certified bound per axis of the held position
+  double orientation_tolerance = 1e-2;  // certified bound per rotation-matrix entry
+  SourceLocation where;                 // the `frame` key
+  SourceLocation where_window;          // the `window` key
+  SourceLocation where_target;          // the `target` key (or the entry)
+};
+
 struct ConstraintsSpec {
   JointLimitSpec joint_limits;
   TorqueLimitSpec torque_limits;
@@ -236,6 +262,7 @@ struct ProblemSpec {
   SolverSpec solver;
   CertificationSpec certification;
   CollisionsSpec collisions;
+  std::vector<ExtraContactSpec> contacts;  // the contacts besides the root's (`contacts`)
 };
 
 // Reads a problem file. Throws std::invalid_argument naming file, line and key on bad input.
@@ -246,5 +273,6 @@ ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
 
 const char* toString(EvaluationMethod m);
 const char* toString(ObjectiveType t);
+const char* toString(ContactType t);
 
 }  // namespace sipline::sip
