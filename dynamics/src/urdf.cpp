@@ -501,6 +501,87 @@ class ModelBuilder {
 
 namespace detail {
 
+namespace {
+
+// urdfdom links its tree with shared pointers (a link owns its children) before it checks the
+// whole file; a cycle of joints there, in a file it then refuses, leaks the cycle (the model is
+// dropped with the links still owning each other). So a self-loop or a cycle of joints is refused
+// here, before urdfdom sees the file, by a scan of the <joint> elements' parent and child links.
+// Returns the error ("" if none); the text of a file that is not XML is left to urdfdom.
+std::string jointCycleError(const std::string& xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (robot == nullptr) return "";
+  struct Edge {
+    std::string joint, child;
+  };
+  std::map<std::string, std::vector<Edge>> children;  // parent link -> (joint, child link)
+  const auto linkOf = [](const TiXmlElement* joint, const char* which) {
+    const TiXmlElement* e = joint->FirstChildElement(which);
+    const char* name = e == nullptr ? nullptr : e->Attribute("link");
+    return std::string(name == nullptr ? "" : name);
+  };
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const std::string joint = name == nullptr ? "" : name;
+    const std::string parent = linkOf(j, "parent"), child = linkOf(j, "child");
+    if (parent.empty() || child.empty()) continue;  // urdfdom names what is missing
+    if (parent == child) {
+      return "joint '" + joint + "': its parent and child are the same link '" + child +
+             "' (a self-loop; a URDF must be a tree)";
+    }
+    children[parent].push_back(Edge{joint, child});
+  }
+  // Depth-first search with an explicit stack (no recursion: any chain length); a link met
+  // again while it is on the current path closes a cycle.
+  enum class Mark { unseen, on_path, done };
+  std::map<std::string, Mark> mark;
+  struct Frame {
+    std::string link;
+    std::size_t next = 0;
+    std::string via;  // the joint that led here
+  };
+  for (const auto& [start, unused] : children) {
+    if (mark[start] != Mark::unseen) continue;
+    std::vector<Frame> path{Frame{start, 0, ""}};
+    mark[start] = Mark::on_path;
+    while (!path.empty()) {
+      Frame& top = path.back();
+      const auto it = children.find(top.link);
+      if (it == children.end() || top.next == it->second.size()) {
+        mark[top.link] = Mark::done;
+        path.pop_back();
+        continue;
+      }
+      const Edge edge = it->second[top.next++];
+      const Mark m = mark[edge.child];
+      if (m == Mark::on_path) {
+        std::string links, joints;
+        bool in_cycle = false;
+        for (const Frame& f : path) {
+          in_cycle = in_cycle || f.link == edge.child;
+          if (!in_cycle) continue;
+          links += "'" + f.link + "' -> ";
+          if (!f.via.empty() && f.link != edge.child) joints += "'" + f.via + "', ";
+        }
+        joints += "'" + edge.joint + "'";
+        return "joint '" + edge.joint + "' closes a cycle of joints (" + joints + "): links " +
+               links + "'" + edge.child + "' (link '" + edge.child +
+               "' is reached twice; a URDF must be a tree)";
+      }
+      if (m == Mark::unseen) {
+        mark[edge.child] = Mark::on_path;
+        path.push_back(Frame{edge.child, 0, edge.joint});
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 urdf::ModelInterfaceSharedPtr loadUrdf(const std::string& urdf, const std::string& who,
                                        std::string& source) {
   const auto first = urdf.find_first_not_of(" \t\r\n");
@@ -516,6 +597,10 @@ urdf::ModelInterfaceSharedPtr loadUrdf(const std::string& urdf, const std::strin
     std::ostringstream content;
     content << file.rdbuf();
     xml = content.str();
+  }
+
+  if (const std::string cycle = jointCycleError(xml); !cycle.empty()) {
+    throw std::invalid_argument(who + ": " + source + ": " + cycle);
   }
 
   urdf::ModelInterfaceSharedPtr parsed;

@@ -54,10 +54,10 @@ TEST(Tree, SelfLoopJointIsRefused) {
 }
 
 TEST(Tree, CycleBesideTheTreeIsRefused) {
-  // From the URDF root, the ring is not reached: its links are named.
-  expectParts(loadError(dataPath("cycle.urdf")), {"cycle.urdf", "'ring_a'", "'ring_b'", "'ring_c'",
-                                                  "not connected to the root link "
-                                                  "'base'"});
+  // Whatever the root, the cycle is named with its joints and links (found before urdfdom links
+  // the tree: it would leak a cycle in a file it then refuses).
+  expectParts(loadError(dataPath("cycle.urdf")), {"cycle.urdf", "closes a cycle", "'ring_a'",
+                                                  "'ring_b'", "'ring_c'", "'ab'", "'bc'", "'ca'"});
   // From a link of the ring, the walk comes back to it: the closing joint is named.
   for (const char* root : {"ring_a", "ring_b", "ring_c"}) {
     const std::string what = loadError(dataPath("cycle.urdf"), root);
@@ -70,10 +70,35 @@ TEST(Tree, CycleBesideTheTreeIsRefused) {
 }
 
 TEST(Tree, TwoLinkCycleIsRefused) {
-  expectParts(loadError(dataPath("disconnected.urdf")),
-              {"disconnected.urdf", "'island'", "'islet'", "not connected"});
-  expectParts(loadError(dataPath("disconnected.urdf"), "island"),
-              {"disconnected.urdf", "closes a cycle", "link 'island'", "joint 'lost_mount'"});
+  for (const char* root : {"", "island", "base"}) {
+    expectParts(loadError(dataPath("disconnected.urdf"), root),
+                {"disconnected.urdf", "closes a cycle", "'island'", "'islet'", "'lost_mount'",
+                 "'lost_back'"});
+  }
+}
+
+// A cycle of joints in a file urdfdom refuses for another reason (here a joint without a child
+// link, checked after the cycle is linked): refused cleanly, and (in the sanitizer build) nothing
+// leaks. Found by the URDF fuzzer (tests/fuzz/regressions/urdf).
+TEST(Tree, CycleInAFileUrdfdomRefusesIsRefusedWithoutALeak) {
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
+      "iyz=\"0\" izz=\"1\"/></inertial>";
+  const std::string revolute =
+      "type=\"revolute\"><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+      "velocity=\"1\"/>";
+  const std::string urdf = "<robot name=\"r\"><link name=\"base\">" + inertial +
+                           "</link><link name=\"arm\">" + inertial + "</link><link name=\"a\">" +
+                           inertial + "</link><link name=\"b\">" + inertial +
+                           "</link><joint name=\"shoulder\" " + revolute +
+                           "<parent link=\"base\"/></joint><joint name=\"ab\" " + revolute +
+                           "<parent link=\"a\"/><child link=\"b\"/></joint><joint name=\"ba\" " +
+                           revolute + "<parent link=\"b\"/><child link=\"a\"/></joint></robot>";
+  expectParts(loadError(urdf), {"<URDF string>", "closes a cycle", "'ab'", "'ba'", "'a'", "'b'"});
+  // The same file without the cycle: urdfdom's own refusal of the childless joint.
+  std::string acyclic = urdf;
+  acyclic.replace(acyclic.find("<child link=\"a\"/>"), 17, "");
+  EXPECT_THROW(Model::fromUrdf(acyclic), std::invalid_argument);
 }
 
 TEST(Tree, LinkWithoutJointsIsRefused) {
