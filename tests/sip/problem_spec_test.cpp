@@ -10,7 +10,9 @@
 namespace {
 
 using sipline::sip::parseProblem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const char* kMinimal = R"(robot:
   urdf: robot.urdf
@@ -106,6 +108,35 @@ TEST(ProblemSpec, WrongTypes) {
               HasSubstr("expected true or false"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "constraints: {hold_pose: {frame: x}}\n"),
               HasSubstr("expected a list"));
+}
+
+TEST(ProblemSpec, ACommaOutsideAFlowCollectionIsRefusedNamingItsPlace) {
+  // yaml-cpp 0.7's LoadAll never returns on these (found by the problem fuzzer): each must be a
+  // clear error at the ','.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {", a", "p.yaml:1:1"},
+      {",", "p.yaml:1:1"},
+      {"- a\n, b", "p.yaml:2:1"},
+      {"# c\n  , a", "p.yaml:2:3"},
+      {"---\n, a", "p.yaml:2:1"},
+      {"a: 1\n---\n, b", "p.yaml:3:1"},
+      {"a: 1\n...\n, b", "p.yaml:3:1"},
+      {"--- , a", "p.yaml:1:5"},
+      {std::string(kMinimal) + "---\n, b", "p.yaml:5:1"},
+  };
+  for (const auto& [yaml, place] : cases) {
+    SCOPED_TRACE(yaml);
+    EXPECT_THAT(errorOf(yaml), AllOf(HasSubstr(place), HasSubstr("outside a flow collection")));
+  }
+  // yaml-cpp refuses these itself; the place is kept.
+  EXPECT_THAT(errorOf(std::string(kMinimal) + ", a\n"),
+              AllOf(HasSubstr("p.yaml:4:1"), HasSubstr("malformed YAML")));
+  EXPECT_THAT(errorOf("a:\n  , b"), AllOf(HasSubstr("p.yaml:2:3"), HasSubstr("malformed YAML")));
+  // A ',' inside a flow collection or a block scalar is no error of the reader.
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "spline: {order: 5\n  , control_points: 9}\n"),
+              Not(HasSubstr("flow collection")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "notes: |\n  , a\n"),
+              AllOf(HasSubstr("notes"), Not(HasSubstr("flow collection"))));
 }
 
 TEST(ProblemSpec, DuplicateKeysSectionsAndDocumentsNameBothLines) {

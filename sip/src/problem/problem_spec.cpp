@@ -1,5 +1,6 @@
 // Problem files: strict YAML reading (yaml-cpp) with the place of every error.
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -764,18 +765,90 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   return p;
 }
 
+// Records where each document of a YAML stream starts, where its first node is, and how many
+// node events it has.
+class DocumentScan final : public YAML::EventHandler {
+ public:
+  YAML::Mark start;
+  YAML::Mark first;  // the first node's place
+  bool first_is_null = false;
+  int events = 0;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    start = mark;
+    events = 0;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, true); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, false); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark, false);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark, bool is_null) {
+    if (events++ == 0) {
+      first = mark;
+      first_is_null = is_null;
+    }
+  }
+};
+
+std::string placeOf(const std::string& source, const YAML::Mark& mark) {
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// Reads the stream's documents with yaml-cpp's parser, at most two of them (a problem file holds
+// one). yaml-cpp 0.7's YAML::LoadAll never returns on a ',' outside a flow collection ([...] or
+// {...}): its parser then yields empty documents forever without consuming the ','. Such a
+// document is refused here, naming its place, and so is any document that starts where the
+// previous one started (the parser made no progress).
+void checkDocuments(const std::string& yaml, const std::string& source) {
+  std::istringstream in(yaml);
+  YAML::Parser parser(in);
+  DocumentScan scan;
+  int documents = 0;
+  int previous_start = -1;
+  while (parser.HandleNextDocument(scan)) {
+    const bool bare_null = scan.events == 1 && scan.first_is_null;
+    const auto at = static_cast<std::size_t>(scan.first.pos);
+    if (bare_null && scan.first.pos >= 0 && at < yaml.size() && yaml[at] == ',') {
+      throw std::invalid_argument(
+          placeOf(source, scan.first) +
+          ": malformed YAML: a ',' outside a flow collection (a ',' separates entries only "
+          "inside [...] or {...})");
+    }
+    if (scan.start.pos == previous_start) {
+      throw std::invalid_argument(placeOf(source, scan.start) +
+                                  ": malformed YAML: the reader cannot go past this point");
+    }
+    previous_start = scan.start.pos;
+    if (++documents == 2) {
+      throw std::invalid_argument(source + ":" + std::to_string(scan.first.line + 1) +
+                                  ": a second YAML document (a problem file holds one)");
+    }
+  }
+}
+
 }  // namespace
 
 ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
                          const std::string& base_dir) {
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
-    if (documents.size() > 1) {
-      throw std::invalid_argument(source + ":" + std::to_string(documents[1].Mark().line + 1) +
-                                  ": a second YAML document (a problem file holds one)");
-    }
-    if (!documents.empty()) root = documents.front();
+    checkDocuments(yaml, source);
+    root = YAML::Load(yaml);
   } catch (const YAML::DeepRecursion& e) {
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
                                 std::to_string(e.mark.column + 1) +
