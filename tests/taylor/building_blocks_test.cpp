@@ -6,11 +6,14 @@
 // 200-bit MPFR evaluation:
 //   mulSymmetric(x, y), mul(x, y)  enclose (P_x + R_x)(P_y + R_y) for every s in [-1, 1]
 //   combine(p, F)                  encloses sum_k F_k (P_k + R_k) for point and interval F_k
+//   polynomialBound()              encloses P(s) for every s in [-1, 1], also where the float
+//                                  sums of the coefficients' magnitudes round down
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "mpfr_reference.hpp"
 
@@ -142,6 +145,46 @@ TEST(BuildingBlocks, CombineEnclosesTheSeries) {
   checkCombine<8>(true, 0.0);
   checkCombine<12>(true, 0.0);
   checkCombine<8>(false, 1e-13);
+}
+
+// Checks P(s) in m.polynomialBound() at s = -1, 0, 1 and random s, P evaluated in MPFR.
+template <int N>
+void checkPolynomialBound(Containment& check, Rng& rng, const TM<N>& m) {
+  const Interval b = m.polynomialBound();
+  std::vector<double> points = samplePoints(rng, -1.0, 1.0, 16);
+  points.insert(points.end(), {-1.0, 0.0, 1.0});
+  for (const double s : points) {
+    check.check(b, poly<N>(m, s), [&] {
+      return "polynomialBound N=" + std::to_string(N) + " at s = " + describe(s) + ": " +
+             toString(b);
+    });
+  }
+}
+
+TEST(BuildingBlocks, PolynomialBoundEnclosesTheRangeWhereItsSumsRound) {
+  const TimeDomain dom(Interval(0.0, 1.0));
+  Containment check("building blocks polynomialBound");
+  Rng rng(77);
+  // c1 = +-1 and nine tiny terms 2^-54: each float addition to the running sum 1 rounds the term
+  // away, so the float sums are 1 while P(1) = 1 + 9 2^-54 (P(-1) = -1 - 9 2^-54 for the
+  // mirror). One outward ulp (2^-52 = 4 2^-54) does not cover it: only the sums' error bound does.
+  for (const double sign : {1.0, -1.0}) {
+    for (const double c0 : {0.0, 1.0, -3.0}) {
+      TM<10>::Coefficients c{};
+      c[0] = c0;
+      c[1] = 1.0;
+      for (std::size_t k = 2; k <= 10; ++k) c[k] = sign * 0x1p-54;
+      checkPolynomialBound<10>(check, rng, TM<10>(c, Interval(0.0), dom));
+    }
+  }
+  // Random full-mantissa coefficients of mixed signs and magnitudes 1e-18 .. 10.
+  for (int trial = 0; trial < 300; ++trial) {
+    TM<12>::Coefficients c{};
+    for (auto& v : c) v = randomSign(rng) * logUniform(rng, 1e-18, 10.0) * (1.0 + 0x1p-30);
+    checkPolynomialBound<12>(check, rng, TM<12>(c, Interval(0.0), dom));
+  }
+  EXPECT_EQ(check.misses(), 0);
+  EXPECT_GT(check.checked(), 0);
 }
 
 }  // namespace
