@@ -1,0 +1,776 @@
+// Implementation of sipline::TaylorModelN (included by taylor_model_n.hpp).
+#pragma once
+
+#include <cmath>
+#include <ostream>
+#include <stdexcept>
+
+#include "sipline/taylor/rounding.hpp"
+
+namespace sipline {
+
+// ---- the box ----
+
+template <int D>
+BoxDomain<D>::BoxDomain(const std::array<Interval, D>& axes) : set_(true) {
+  for (int i = 0; i < D; ++i) axes_[static_cast<std::size_t>(i)] = TimeDomain(axes[i]);
+}
+
+template <int D>
+std::array<Interval, D> BoxDomain<D>::intervals() const {
+  std::array<Interval, D> r{};
+  for (int i = 0; i < D; ++i) r[i] = axes_[i].interval();
+  return r;
+}
+
+template <int D>
+bool BoxDomain<D>::contains(const std::array<double, D>& x) const {
+  for (int i = 0; i < D; ++i) {
+    if (!(x[i] >= axes_[i].lower() && x[i] <= axes_[i].upper())) return false;
+  }
+  return true;
+}
+
+template <int D>
+bool BoxDomain<D>::contains(const std::array<Interval, D>& x) const {
+  for (int i = 0; i < D; ++i) {
+    if (!(x[i].lower() >= axes_[i].lower() && x[i].upper() <= axes_[i].upper())) return false;
+  }
+  return true;
+}
+
+// ---- the monomial table ----
+
+namespace taylor::detail {
+template <int N, int D>
+const MonomialTable<N, D>& MonomialTable<N, D>::get() {
+  static const MonomialTable table = [] {
+    MonomialTable t;
+    // Graded lexicographic: by degree, then by decreasing exponent of x_1, x_2, ...
+    for (int deg = 0; deg <= N; ++deg) {
+      std::array<int, D> a{};
+      a[0] = deg;
+      while (true) {
+        t.exponents.push_back(a);
+        t.degree.push_back(deg);
+        // Next composition of deg into D parts in lexicographically decreasing order.
+        int j = D - 2;
+        while (j >= 0 && a[static_cast<std::size_t>(j)] == 0) --j;
+        if (j < 0) break;
+        --a[static_cast<std::size_t>(j)];
+        int rest = 0;
+        for (int m = j + 1; m < D; ++m) rest += a[static_cast<std::size_t>(m)];
+        for (int m = j + 1; m < D; ++m) a[static_cast<std::size_t>(m)] = 0;
+        a[static_cast<std::size_t>(j + 1)] = rest + 1;
+      }
+    }
+    int codes = 1;
+    for (int i = 0; i < D; ++i) codes *= N + 1;
+    t.index.assign(static_cast<std::size_t>(codes), -1);
+    const auto code = [](const std::array<int, D>& a) {
+      int c = 0;
+      for (int i = 0; i < D; ++i) c = c * (N + 1) + a[static_cast<std::size_t>(i)];
+      return c;
+    };
+    for (int k = 0; k < static_cast<int>(t.exponents.size()); ++k)
+      t.index[static_cast<std::size_t>(code(t.exponents[static_cast<std::size_t>(k)]))] = k;
+    std::vector<int> terms(t.exponents.size(), 0);
+    for (int i = 0; i < kSize; ++i) {
+      for (int j = 0; j < kSize; ++j) {
+        if (t.degree[static_cast<std::size_t>(i)] + t.degree[static_cast<std::size_t>(j)] > N)
+          continue;
+        std::array<int, D> a{};
+        for (int m = 0; m < D; ++m) {
+          a[static_cast<std::size_t>(m)] = t.exponents[static_cast<std::size_t>(i)][m] +
+                                           t.exponents[static_cast<std::size_t>(j)][m];
+        }
+        const int k = t.index[static_cast<std::size_t>(code(a))];
+        t.products.push_back({i, j, k});
+        ++terms[static_cast<std::size_t>(k)];
+      }
+    }
+    for (int n : terms) t.max_terms = n > t.max_terms ? n : t.max_terms;
+    return t;
+  }();
+  return table;
+}
+
+template <int N, int D>
+int MonomialTable<N, D>::indexOf(const std::array<int, D>& alpha) const {
+  int c = 0, deg = 0;
+  for (int i = 0; i < D; ++i) {
+    const int a = alpha[static_cast<std::size_t>(i)];
+    if (a < 0 || a > N) throw std::out_of_range("TaylorModelN: exponent outside [0, N]");
+    deg += a;
+    c = c * (N + 1) + a;
+  }
+  if (deg > N) throw std::out_of_range("TaylorModelN: total degree above N");
+  return index[static_cast<std::size_t>(c)];
+}
+
+// Whether monomial alpha is even in every variable (then s^alpha >= 0 on [-1, 1]^D).
+template <int D>
+bool allEven(const std::array<int, D>& alpha) {
+  for (int a : alpha)
+    if (a % 2 != 0) return false;
+  return true;
+}
+
+template <int D>
+[[noreturn]] void throwDifferentBoxes() {
+  throwDomain("TaylorModelN: operands on different boxes");
+}
+}  // namespace taylor::detail
+
+// ---- private helpers ----
+
+template <int N, int D, RemainderMode M>
+struct TaylorModelN<N, D, M>::Access {
+  using TM = TaylorModelN<N, D, M>;
+  using Table = taylor::detail::MonomialTable<N, D>;
+  static constexpr bool kRem = M != RemainderMode::none;
+  static constexpr bool kRound = M == RemainderMode::rigorous;
+  static constexpr double kU = rounding::kUnitRoundoff;
+
+  static const BoxDomain<D>& merge(const BoxDomain<D>& a, const BoxDomain<D>& b) {
+    if (!a.isSet()) return b;
+    if (!b.isSet() || a == b) return a;
+    taylor::detail::throwDifferentBoxes<D>();
+  }
+
+  static double sumAbs(const Coefficients& c) {
+    double s = 0.0;
+    for (double v : c) s += std::fabs(v);
+    return s;
+  }
+
+  // Rounding error of coefficients each computed with relative error <= f * u.
+  static void addRounding(TM& r, double f) {
+    if constexpr (kRound)
+      r.rem_ += taylor::detail::symmetric(rounding::errorBound(f * kU * sumAbs(r.c_)));
+  }
+
+  // The extents of sum_{k >= 1} c_k s^alpha_k over the box: [-dn, up], float sums of
+  // non-negative terms (errorBound of each bounds its exact sum).
+  static void extents(const Coefficients& c, double* up, double* dn) {
+    const Table& t = Table::get();
+    double u = 0.0, d = 0.0;
+    for (int k = 1; k < kSize; ++k) {
+      const double v = c[static_cast<std::size_t>(k)];
+      if (taylor::detail::allEven<D>(t.exponents[static_cast<std::size_t>(k)])) {
+        u += rounding::maxOf(v, 0.0);
+        d += rounding::maxOf(v, 0.0) - v;  // max(-v, 0), exactly
+      } else {
+        u += std::fabs(v);
+        d += std::fabs(v);
+      }
+    }
+    *up = u;
+    *dn = d;
+  }
+
+  // y times a model without domain (a constant a + S).
+  static TM mulConstant(const TM& y, const TM& x) {
+    TM r = y;
+    const double a = x.c_[0];
+    for (auto& v : r.c_) v *= a;
+    if constexpr (kRem) {
+      r.rem_ = y.rem_ * (Interval(a) + x.rem_) + y.polynomialBound() * x.rem_;
+      addRounding(r, 1.0);
+    }
+    return r;
+  }
+
+  // (P1 + R1)(P2 + R2) = [P1 P2]_{<=N} + [P1 P2]_{>N} + (B1 + R1) R2 + B2 R1. The truncated
+  // part is bounded by sum_{d + e > N} X_d Y_e with X_d = sum of |x_i| over the monomials of
+  // degree d (|s^alpha| <= 1 on the box); each kept coefficient is a float sum of at most
+  // max_terms products: its rounding is <= (max_terms + 1) u times the sum of their magnitudes,
+  // and those sums over all coefficients are <= A_x A_y (A = sum of |coefficients|).
+  static TM mul(const TM& x, const TM& y) {
+    if (!x.dom_.isSet()) return mulConstant(y, x);
+    if (!y.dom_.isSet()) return mulConstant(x, y);
+    if (!(x.dom_ == y.dom_)) taylor::detail::throwDifferentBoxes<D>();
+    const Table& t = Table::get();
+    TM r;
+    r.dom_ = x.dom_;
+    for (const auto& p : t.products) {
+      r.c_[static_cast<std::size_t>(p.k)] +=
+          x.c_[static_cast<std::size_t>(p.i)] * y.c_[static_cast<std::size_t>(p.j)];
+    }
+    if constexpr (kRem) {
+      std::array<double, N + 1> xd{}, yd{};
+      for (int k = 0; k < kSize; ++k) {
+        xd[static_cast<std::size_t>(t.degree[static_cast<std::size_t>(k)])] +=
+            std::fabs(x.c_[static_cast<std::size_t>(k)]);
+        yd[static_cast<std::size_t>(t.degree[static_cast<std::size_t>(k)])] +=
+            std::fabs(y.c_[static_cast<std::size_t>(k)]);
+      }
+      double e = 0.0;
+      for (int d = 1; d <= N; ++d) {
+        for (int g = N + 1 - d; g <= N; ++g)
+          e += xd[static_cast<std::size_t>(d)] * yd[static_cast<std::size_t>(g)];
+      }
+      if constexpr (kRound) e += (t.max_terms + 1) * kU * sumAbs(x.c_) * sumAbs(y.c_);
+      Interval rem = taylor::detail::symmetric(rounding::errorBound(e));
+      rem += (x.polynomialBound() + x.rem_) * y.rem_;
+      rem += y.polynomialBound() * x.rem_;
+      r.rem_ = rem;
+    }
+    return r;
+  }
+
+  // sum_k F[k] p[k] (p[0] = 1): the series of an intrinsic, as the univariate combine().
+  static TM combine(const std::array<TM, N + 1>& p, const std::array<Interval, N + 1>& f,
+                    const BoxDomain<D>& dom) {
+    TM r;
+    r.dom_ = dom;
+    double spread = 0.0, rounding = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const double m = f[static_cast<std::size_t>(k)].mid();
+      const TM& pk = p[static_cast<std::size_t>(k)];
+      for (int j = 0; j < kSize; ++j)
+        r.c_[static_cast<std::size_t>(j)] += m * pk.c_[static_cast<std::size_t>(j)];
+      if constexpr (kRem) {
+        const double a = sumAbs(pk.c_);
+        spread += f[static_cast<std::size_t>(k)].rad() * a +
+                  mag(f[static_cast<std::size_t>(k)]) * mag(pk.rem_);
+        if constexpr (kRound) rounding += std::fabs(m) * a;
+      }
+    }
+    if constexpr (kRem) {
+      double e = spread;
+      if constexpr (kRound) e += (N + 2) * kU * rounding;
+      r.rem_ = taylor::detail::symmetric(rounding::errorBound(e));
+    }
+    return r;
+  }
+
+  // Powers h^0..h^N of h (h^0 = 1 on h's box).
+  static std::array<TM, N + 1> powers(const TM& h) {
+    std::array<TM, N + 1> p;
+    p[0] = TM(1.0);
+    p[0].dom_ = h.dom_;
+    if constexpr (N >= 1) p[1] = h;
+    for (int k = 2; k <= N; ++k) {
+      p[static_cast<std::size_t>(k)] =
+          (k % 2 == 0) ? mul(p[static_cast<std::size_t>(k / 2)], p[static_cast<std::size_t>(k / 2)])
+                       : mul(p[static_cast<std::size_t>(k - 1)], h);
+    }
+    return p;
+  }
+
+  // Splits y into c0 + h; bh = B(h), xi = c0 + B(h).
+  static TM center(const TM& y, Interval* bh, Interval* xi) {
+    TM h = y;
+    h.c_[0] = 0.0;
+    *bh = h.bound();
+    *xi = Interval(y.c_[0]) + *bh;
+    return h;
+  }
+
+  // The Lagrange term f^(N+1)(xi)/(N+1)! h^(N+1), both signs of h bounded apart.
+  template <class Derivative>
+  static Interval lagrange(double c0, const Interval& bh, Derivative derivative) {
+    Interval r(0.0);
+    bool any = false;
+    const auto side = [&](const Interval& hs) {
+      const Interval z = Interval(c0) + hull(Interval(0.0), hs);
+      const Interval term = derivative(z) * pow(hs, N + 1);
+      r = any ? hull(r, term) : term;
+      any = true;
+    };
+    if (bh.lower() < 0.0) side(Interval(bh.lower(), std::fmin(bh.upper(), 0.0)));
+    if (bh.upper() > 0.0) side(Interval(std::fmax(bh.lower(), 0.0), bh.upper()));
+    return r;
+  }
+
+  static TM series(const TM& y, const TM& h, const std::array<Interval, N + 1>& f,
+                   const Interval& remainder) {
+    TM r = combine(powers(h), f, y.dom_);
+    if constexpr (kRem) r.rem_ += remainder;
+    return r;
+  }
+
+  static void addToRemainder(TM& r, const Interval& term) { r.rem_ += term; }
+
+  // Enclosures of s_i^e, e = 0..N, for s_i in the normalised range of x_i.
+  static std::array<std::array<Interval, N + 1>, D> powerTable(const BoxDomain<D>& dom,
+                                                               const Box& x) {
+    std::array<std::array<Interval, N + 1>, D> pw{};
+    for (int i = 0; i < D; ++i) {
+      const Interval s =
+          intersect(dom.axis(i).normalize(x[static_cast<std::size_t>(i)]), Interval(-1.0, 1.0));
+      pw[static_cast<std::size_t>(i)][0] = Interval(1.0);
+      for (int e = 1; e <= N; ++e)
+        pw[static_cast<std::size_t>(i)][static_cast<std::size_t>(e)] = pow(s, e);
+    }
+    return pw;
+  }
+
+  static Interval evaluate(const TM& m, const Box& x) {
+    if (!m.dom_.isSet()) return Interval(m.c_[0]) + m.rem_;
+    if (!m.dom_.contains(x)) taylor::detail::throwDomain("TaylorModelN::evaluate: outside the box");
+    const Table& t = Table::get();
+    const auto pw = powerTable(m.dom_, x);
+    Interval v(0.0);
+    for (int k = 0; k < kSize; ++k) {
+      Interval term(m.c_[static_cast<std::size_t>(k)]);
+      for (int i = 0; i < D; ++i) {
+        const int e = t.exponents[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        if (e > 0) term *= pw[static_cast<std::size_t>(i)][static_cast<std::size_t>(e)];
+      }
+      v += term;
+    }
+    return v + m.rem_;
+  }
+};
+
+// ---- construction ----
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>::TaylorModelN(double c) : c_{}, rem_(0.0) {
+  taylor::detail::checkFinite(c, "construction");
+  c_[0] = c;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>::TaylorModelN(const Interval& c) : c_{}, rem_(0.0) {
+  c_[0] = c.mid();
+  if constexpr (M != RemainderMode::none) rem_ = c - Interval(c_[0]);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>::TaylorModelN(const Coefficients& c, const Interval& remainder,
+                                    const BoxDomain<D>& domain)
+    : c_(c), rem_(M == RemainderMode::none ? Interval(0.0) : remainder), dom_(domain) {
+  for (double v : c_) taylor::detail::checkFinite(v, "construction from coefficients");
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::variable(int i, const BoxDomain<D>& domain) {
+  static_assert(N >= 1, "variable needs order >= 1");
+  if (i < 0 || i >= D) throw std::out_of_range("TaylorModelN::variable: no such variable");
+  if (!domain.isSet()) taylor::detail::throwDomain("TaylorModelN::variable: no box");
+  TaylorModelN r;
+  r.dom_ = domain;
+  r.c_[0] = domain.axis(i).center();
+  r.c_[static_cast<std::size_t>(1 + i)] = domain.axis(i).halfWidth();  // degree 1: x_1 .. x_D
+  return r;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::constant(double c, const BoxDomain<D>& domain) {
+  TaylorModelN r(c);
+  r.dom_ = domain;
+  return r;
+}
+
+template <int N, int D, RemainderMode M>
+const typename TaylorModelN<N, D, M>::Exponents& TaylorModelN<N, D, M>::exponents(int k) {
+  return Access::Table::get().exponents.at(static_cast<std::size_t>(k));
+}
+
+template <int N, int D, RemainderMode M>
+int TaylorModelN<N, D, M>::indexOf(const Exponents& alpha) {
+  return Access::Table::get().indexOf(alpha);
+}
+
+// ---- range, evaluation, calculus ----
+
+template <int N, int D, RemainderMode M>
+Interval TaylorModelN<N, D, M>::polynomialBound() const {
+  double up = 0.0, dn = 0.0;
+  Access::extents(c_, &up, &dn);
+  return Interval::outward(c_[0] - rounding::errorBound(dn), c_[0] + rounding::errorBound(up));
+}
+
+template <int N, int D, RemainderMode M>
+Interval TaylorModelN<N, D, M>::evaluate(const Point& x) const {
+  Box b{};
+  for (int i = 0; i < D; ++i) {
+    taylor::detail::checkFinite(x[static_cast<std::size_t>(i)], "evaluate");
+    b[static_cast<std::size_t>(i)] = Interval(x[static_cast<std::size_t>(i)]);
+  }
+  return Access::evaluate(*this, b);
+}
+
+template <int N, int D, RemainderMode M>
+Interval TaylorModelN<N, D, M>::evaluate(const Box& x) const {
+  return Access::evaluate(*this, x);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::derivative(int i) const {
+  if (i < 0 || i >= D) throw std::out_of_range("TaylorModelN::derivative: no such variable");
+  TaylorModelN r;
+  if (!dom_.isSet()) return r;
+  r.dom_ = dom_;
+  const auto& t = Access::Table::get();
+  const double h = dom_.axis(i).halfWidth();
+  for (int k = 0; k < kSize; ++k) {
+    Exponents a = t.exponents[static_cast<std::size_t>(k)];
+    const int e = a[static_cast<std::size_t>(i)];
+    if (e == 0) continue;
+    --a[static_cast<std::size_t>(i)];
+    r.c_[static_cast<std::size_t>(t.indexOf(a))] = (e * c_[static_cast<std::size_t>(k)]) / h;
+  }
+  Access::addRounding(r, 3.0);
+  return r;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::integral(int i) const {
+  if (i < 0 || i >= D) throw std::out_of_range("TaylorModelN::integral: no such variable");
+  if (!dom_.isSet()) taylor::detail::throwDomain("TaylorModelN::integral: constant without a box");
+  const auto& t = Access::Table::get();
+  const TimeDomain& ax = dom_.axis(i);
+  const Interval s0 = ax.normalize(Interval(ax.lower())), s1 = ax.normalize(Interval(ax.upper()));
+  // int_{x_i} s_i^e dx_i = r_i (s1^(e+1) - s0^(e+1)) / (e + 1), enclosed.
+  std::array<Interval, N + 1> w{};
+  Interval p0 = s0, p1 = s1;
+  for (int e = 0; e <= N; ++e) {
+    w[static_cast<std::size_t>(e)] =
+        Interval(ax.halfWidth()) * (p1 - p0) / Interval(static_cast<double>(e + 1));
+    p0 *= s0;
+    p1 *= s1;
+  }
+  std::array<Interval, kSize> sums{};
+  for (auto& v : sums) v = Interval(0.0);
+  for (int k = 0; k < kSize; ++k) {
+    Exponents a = t.exponents[static_cast<std::size_t>(k)];
+    const int e = a[static_cast<std::size_t>(i)];
+    a[static_cast<std::size_t>(i)] = 0;
+    sums[static_cast<std::size_t>(t.indexOf(a))] +=
+        Interval(c_[static_cast<std::size_t>(k)]) * w[static_cast<std::size_t>(e)];
+  }
+  TaylorModelN r;
+  r.dom_ = dom_;
+  // Each coefficient is the midpoint of its enclosure; the rest multiplies a monomial bounded by
+  // 1 on the box and goes to the remainder, with the remainder integrated over x_i's length.
+  double spread = 0.0;
+  for (int k = 0; k < kSize; ++k) {
+    const Interval& s = sums[static_cast<std::size_t>(k)];
+    r.c_[static_cast<std::size_t>(k)] = s.mid();
+    spread += mag(s - Interval(s.mid()));
+  }
+  const Interval length = Interval(ax.upper()) - Interval(ax.lower());
+  if constexpr (Access::kRem) {
+    r.rem_ = rem_ * length;
+    if constexpr (Access::kRound) r.rem_ += taylor::detail::symmetric(rounding::errorBound(spread));
+  }
+  return r;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::substitute(int i, const TaylorModelN& g) const {
+  if (i < 0 || i >= D) throw std::out_of_range("TaylorModelN::substitute: no such variable");
+  if (!dom_.isSet()) return *this;
+  const BoxDomain<D>& box = Access::merge(dom_, g.dom_);
+  const TimeDomain& ax = box.axis(i);
+  const Interval range = g.bound();
+  if (!(range.lower() >= ax.lower() && range.upper() <= ax.upper())) {
+    taylor::detail::throwDomain("TaylorModelN::substitute: the model's range " + toString(range) +
+                                " leaves the variable's interval " + toString(ax.interval()));
+  }
+  // s_i = (g - c_i) / r_i, then Horner in s_i over the parts Q_e of P of degree e in s_i.
+  TaylorModelN s = g;
+  s.dom_ = box;
+  s -= ax.center();
+  s *= inv(Interval(ax.halfWidth()));
+  const auto& t = Access::Table::get();
+  std::array<TaylorModelN, N + 1> q;
+  for (auto& m : q) m = TaylorModelN::constant(0.0, box);
+  for (int k = 0; k < kSize; ++k) {
+    Exponents a = t.exponents[static_cast<std::size_t>(k)];
+    const int e = a[static_cast<std::size_t>(i)];
+    a[static_cast<std::size_t>(i)] = 0;
+    q[static_cast<std::size_t>(e)].c_[static_cast<std::size_t>(t.indexOf(a))] =
+        c_[static_cast<std::size_t>(k)];  // exact: a copy
+  }
+  TaylorModelN r = q[N];
+  for (int e = N - 1; e >= 0; --e) r = Access::mul(r, s) + q[static_cast<std::size_t>(e)];
+  if constexpr (Access::kRem) r.rem_ += rem_;
+  return r;
+}
+
+// ---- arithmetic ----
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> TaylorModelN<N, D, M>::operator-() const {
+  TaylorModelN r = *this;
+  for (auto& v : r.c_) v = -v;
+  r.rem_ = -rem_;
+  return r;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator+=(const TaylorModelN& y) {
+  const bool constant = !y.dom_.isSet();
+  dom_ = Access::merge(dom_, y.dom_);
+  if (constant) {
+    c_[0] += y.c_[0];
+    if constexpr (Access::kRem) rem_ += y.rem_;
+    if constexpr (Access::kRound)
+      rem_ += taylor::detail::symmetric(
+          rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
+    return *this;
+  }
+  for (int k = 0; k < kSize; ++k)
+    c_[static_cast<std::size_t>(k)] += y.c_[static_cast<std::size_t>(k)];
+  if constexpr (Access::kRem) rem_ += y.rem_;
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator-=(const TaylorModelN& y) {
+  return *this += -y;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator*=(const TaylorModelN& y) {
+  return *this = Access::mul(*this, y);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator/=(const TaylorModelN& y) {
+  return *this = Access::mul(*this, inv(y));
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator+=(double y) {
+  taylor::detail::checkFinite(y, "addition");
+  c_[0] += y;
+  if constexpr (Access::kRound)
+    rem_ +=
+        taylor::detail::symmetric(rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator-=(double y) {
+  return *this += -y;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator*=(double y) {
+  taylor::detail::checkFinite(y, "multiplication");
+  for (auto& v : c_) v *= y;
+  if constexpr (Access::kRem) rem_ *= Interval(y);
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator/=(double y) {
+  taylor::detail::checkFinite(y, "division");
+  if (y == 0.0) taylor::detail::throwDomain("TaylorModelN: division by the double 0");
+  for (auto& v : c_) v /= y;
+  if constexpr (Access::kRem) rem_ /= Interval(y);
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator+=(const Interval& y) {
+  const double m = y.mid();
+  c_[0] += m;
+  if constexpr (Access::kRem) rem_ += y - Interval(m);
+  if constexpr (Access::kRound)
+    rem_ +=
+        taylor::detail::symmetric(rounding::errorBound(rounding::kUnitRoundoff * std::fabs(c_[0])));
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator-=(const Interval& y) {
+  return *this += -y;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator*=(const Interval& y) {
+  const double m = y.mid();
+  Interval spread(0.0);
+  if constexpr (Access::kRem) spread = polynomialBound() * (y - Interval(m));
+  for (auto& v : c_) v *= m;
+  if constexpr (Access::kRem) rem_ = rem_ * y + spread;
+  Access::addRounding(*this, 1.0);
+  return *this;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> operator*(const TaylorModelN<N, D, M>& x, const TaylorModelN<N, D, M>& y) {
+  return TaylorModelN<N, D, M>::Access::mul(x, y);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> operator/(const TaylorModelN<N, D, M>& x, const TaylorModelN<N, D, M>& y) {
+  return TaylorModelN<N, D, M>::Access::mul(x, inv(y));
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> operator/(double x, const TaylorModelN<N, D, M>& y) {
+  return inv(y) * x;
+}
+
+// ---- intrinsics (the univariate series and remainders, taylor_model.hxx) ----
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> square(const TaylorModelN<N, D, M>& x) {
+  return x * x;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> pow(const TaylorModelN<N, D, M>& x, int n) {
+  const auto power = [](const TaylorModelN<N, D, M>& y, unsigned m) {
+    TaylorModelN<N, D, M> result(1.0), base = y;
+    result += 0.0 * y;  // takes y's box
+    while (m > 0) {
+      if (m & 1u) result *= base;
+      m >>= 1;
+      if (m > 0) base *= base;
+    }
+    return result;
+  };
+  if (n < 0) return power(inv(x), 0u - static_cast<unsigned>(n));
+  return power(x, static_cast<unsigned>(n));
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> inv(const TaylorModelN<N, D, M>& x) {
+  using A = typename TaylorModelN<N, D, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (containsZero(xi)) taylor::detail::throwTaylorDomain("inv", xi, "contains 0");
+  const Interval ic = inv(Interval(x.coefficients()[0]));
+  std::array<Interval, N + 1> f;
+  f[0] = ic;
+  for (int k = 1; k <= N; ++k) f[k] = -(f[k - 1] * ic);
+  Interval rem(0.0);
+  if constexpr (A::kRem) rem = pow(-bh, N + 1) * pow(ic, N + 1) * inv(xi);
+  return A::series(x, h, f, rem);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> sqrt(const TaylorModelN<N, D, M>& x) {
+  using A = typename TaylorModelN<N, D, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("sqrt", xi, "is not positive");
+  const Interval c0(x.coefficients()[0]);
+  const Interval ic = inv(c0);
+  std::array<Interval, N + 1> f;
+  Interval binom(1.0), power = sqrt(c0);
+  for (int k = 0; k <= N; ++k) {
+    f[k] = binom * power;
+    binom = binom * Interval(0.5 - k) / Interval(static_cast<double>(k + 1));
+    power = power * ic;
+  }
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = A::lagrange(x.coefficients()[0], bh,
+                      [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), N + 1); });
+  }
+  return A::series(x, h, f, rem);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> exp(const TaylorModelN<N, D, M>& x) {
+  using A = typename TaylorModelN<N, D, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  const Interval e = exp(Interval(x.coefficients()[0]));
+  std::array<Interval, N + 1> f;
+  for (int k = 0; k <= N; ++k) f[k] = e * inverseFactorial(k);
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = A::lagrange(x.coefficients()[0], bh,
+                      [](const Interval& z) { return exp(z) * inverseFactorial(N + 1); });
+  }
+  return A::series(x, h, f, rem);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> log(const TaylorModelN<N, D, M>& x) {
+  using A = typename TaylorModelN<N, D, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
+  const Interval c0(x.coefficients()[0]);
+  const Interval ic = inv(c0);
+  std::array<Interval, N + 1> f;
+  f[0] = log(c0);
+  Interval power(1.0);
+  for (int k = 1; k <= N; ++k) {
+    power = power * ic;
+    f[k] = (k % 2 == 1 ? 1.0 : -1.0) * power / Interval(static_cast<double>(k));
+  }
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    const Interval u = bh * ic;
+    const Interval n1(static_cast<double>(N + 1));
+    bool any = false;
+    if (u.upper() > 0.0) {
+      const double b = (pow(Interval(u.upper()), N + 1) / n1).upper();
+      rem = N % 2 == 0 ? Interval(0.0, b) : Interval(-b, 0.0);
+      any = true;
+    }
+    if (u.lower() < 0.0) {
+      const Interval d = Interval(1.0) + Interval(u.lower());
+      if (!(d.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
+      const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
+      const Interval side(-b, 0.0);
+      rem = any ? hull(rem, side) : side;
+    }
+  }
+  return A::series(x, h, f, rem);
+}
+
+template <int N, int D, RemainderMode M>
+void sincos(const TaylorModelN<N, D, M>& x, TaylorModelN<N, D, M>* s, TaylorModelN<N, D, M>* c) {
+  using A = typename TaylorModelN<N, D, M>::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi);
+  const Interval c0(x.coefficients()[0]);
+  const Interval sc0 = sin(c0), cc0 = cos(c0);
+  std::array<Interval, N + 1> fs, fc;
+  for (int k = 0; k <= N; ++k) {
+    fs[k] = taylor::detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
+    fc[k] = taylor::detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
+  }
+  const auto p = A::powers(h);
+  if (s != nullptr) *s = A::combine(p, fs, x.domain());
+  if (c != nullptr) *c = A::combine(p, fc, x.domain());
+  if constexpr (A::kRem) {
+    const Interval sxi = sin(xi), cxi = cos(xi);
+    const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
+    if (s != nullptr)
+      A::addToRemainder(*s, taylor::detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
+    if (c != nullptr)
+      A::addToRemainder(*c, taylor::detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
+  }
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> sin(const TaylorModelN<N, D, M>& x) {
+  TaylorModelN<N, D, M> s;
+  sincos(x, &s, static_cast<TaylorModelN<N, D, M>*>(nullptr));
+  return s;
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> cos(const TaylorModelN<N, D, M>& x) {
+  TaylorModelN<N, D, M> c;
+  sincos(x, static_cast<TaylorModelN<N, D, M>*>(nullptr), &c);
+  return c;
+}
+
+template <int N, int D, RemainderMode M>
+std::ostream& operator<<(std::ostream& os, const TaylorModelN<N, D, M>& x) {
+  os << "TaylorModelN<" << N << ", " << D << ">{";
+  for (int k = 0; k < TaylorModelN<N, D, M>::kSize; ++k)
+    os << (k ? ", " : "") << x.coefficients()[k];
+  return os << " | R = " << x.remainder() << '}';
+}
+
+}  // namespace sipline
