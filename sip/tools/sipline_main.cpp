@@ -27,7 +27,7 @@ constexpr int kExitInput = 4;
 
 // The command line's options, as given (unset: the problem file decides).
 struct CliOptions {
-  std::string method, remainder, tighten;
+  std::string method, remainder, tighten, jacobian;
   int order = 0, grid_points = 0, threads = -1;
   int depth = -1;  // evaluate --depth / certify --max-depth: range-checked by the command
   bool fast_libm = false;
@@ -45,6 +45,7 @@ struct CliOptions {
       }
       o.tighten_by_remainder = tighten == "on";
     }
+    if (!jacobian.empty()) o.jacobian = parseJacobianMode(jacobian, "--jacobian");
     if (grid_points != 0)
       o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
     if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
@@ -340,6 +341,9 @@ int main(int argc, char** argv) {
                        "(default: the problem's solver.tighten_by_remainder)");
   plan_cmd->add_option("--remainder", cli.remainder, "(evaluate only; rejected with a hint)");
   plan_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
+  plan_cmd->add_option("--jacobian", cli.jacobian,
+                       "the optimiser's interval Jacobians: auto (default: analytic where every "
+                       "row has one, else Jets), analytic or jet");
   plan_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
   plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
       ->check(CLI::IsMember({"text", "quiet", "json"}));

@@ -5,6 +5,7 @@
 // double matrix products), on every interval of problems with every row kind, both objectives,
 // trees rooted at a sole, a fixed-base arm, a gripper with mimic joints (their own-torque rows),
 // tied and fixed columns.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,7 +76,10 @@ void expectSameBlock(const Problem& p, const ResidualBlock& jet, const ResidualB
                      const Eigen::VectorXd& x) {
   ASSERT_EQ(jet.numRows(), analytic.numRows());
   ASSERT_EQ(jet.blocks(), analytic.blocks());
-  for (int r = 0; r < jet.numRows(); ++r) ASSERT_EQ(jet.kind(r), analytic.kind(r));
+  for (int r = 0; r < jet.numRows(); ++r) {
+    ASSERT_EQ(jet.kind(r), analytic.kind(r));
+    ASSERT_EQ(jet.label(r), analytic.label(r));  // the plan's worst-row report is the same
+  }
   const Evaluated a = evaluateBlock(p, jet, x), b = evaluateBlock(p, analytic, x);
   for (int r = 0; r < jet.numRows(); ++r) {
     EXPECT_NEAR(b.values(r), a.values(r), 1e-9 * std::max(1.0, std::abs(a.values(r))))
@@ -138,6 +142,46 @@ TEST(AnalyticJacobian, TiedFixedColumnsAndTorqueObjectiveMatchJets) {
 }
 
 // Rows the prototype does not differentiate yet are refused when the block is made, naming one.
+TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewhere) {
+  // The kick's rows all have analytic Jacobians: auto builds the analytic block (its values and
+  // Jacobian are the analytic block's to the last bit); planar_collide has clearance rows: auto
+  // builds the Jet block, and analytic is refused naming the row.
+  const Problem kick = dataProblem("kick_continuous.yaml");
+  const Eigen::VectorXd x = randomX(kick, 0.1, 3u);
+  ResidualOptions o;
+  o.taylor_order = 5;
+  for (int i = 0; i < kick.numIntervals(); ++i) {
+    EXPECT_EQ(analyticJacobianSupport(kick, i), "");
+    o.jacobian = JacobianMode::automatic;
+    const Evaluated a = evaluateBlock(kick, *makeIntervalResidual(kick, i, o, nullptr), x);
+    o.jacobian = JacobianMode::analytic;
+    const Evaluated b = evaluateBlock(kick, *makeIntervalResidual(kick, i, o, nullptr), x);
+    o.jacobian = JacobianMode::jet;
+    const Evaluated c = evaluateBlock(kick, *makeIntervalResidual(kick, i, o, nullptr), x);
+    EXPECT_EQ(a.values, b.values);
+    double jet_vs_analytic = 0.0;
+    for (std::size_t k = 0; k < a.jacobians.size(); ++k) {
+      EXPECT_EQ(a.jacobians[k], b.jacobians[k]) << "interval " << i << " block " << k;
+      jet_vs_analytic =
+          std::max(jet_vs_analytic, (c.jacobians[k] - b.jacobians[k]).cwiseAbs().maxCoeff());
+    }
+    // The two paths round differently: the comparison above tells them apart.
+    EXPECT_GT(jet_vs_analytic, 0.0) << "interval " << i;
+  }
+  const Problem collide = dataProblem("planar_collide.yaml");
+  EXPECT_THAT(analyticJacobianSupport(collide, 0), ::testing::HasSubstr("clearance"));
+  o.jacobian = JacobianMode::automatic;
+  const auto block = makeIntervalResidual(collide, 0, o, nullptr);
+  o.jacobian = JacobianMode::jet;
+  const auto jet = makeIntervalResidual(collide, 0, o, nullptr);
+  const Eigen::VectorXd xc = randomX(collide, 0.1, 4u);
+  const Evaluated a = evaluateBlock(collide, *block, xc), c = evaluateBlock(collide, *jet, xc);
+  EXPECT_EQ(a.values, c.values);
+  for (std::size_t k = 0; k < a.jacobians.size(); ++k) EXPECT_EQ(a.jacobians[k], c.jacobians[k]);
+  o.jacobian = JacobianMode::analytic;
+  EXPECT_THROW(makeIntervalResidual(collide, 0, o, nullptr), std::invalid_argument);
+}
+
 TEST(AnalyticJacobian, ClearanceRowsAreRefused) {
   const Problem p = dataProblem("planar_collide.yaml");
   ResidualOptions o;

@@ -223,6 +223,28 @@ case "$case_name" in
     expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
     ;;
 
+  plan_kick_jacobians)
+    # The kick planned with the analytic Jacobians (the default, auto) and with Jets: the same
+    # certified plan (label e2e). The Jacobians agree to rounding, so the iterations may differ
+    # by a step or two; the cost agrees to 1e-6 relative, the certificate is all proven.
+    for j in analytic jet; do
+      run 0 "$sipline" plan "$data/../../../examples/kick.yaml" --out "$j" --threads 2 \
+        --progress quiet --jacobian "$j"
+      expect_out "^status: converged_certified"
+      expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    done
+    python3 - analytic/solution.json jet/solution.json <<'PY' || fail "the two plans differ"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["options"]["jacobian"] == "analytic" and b["options"]["jacobian"] == "jet"
+assert a["solver"]["outer_iterations"] == b["solver"]["outer_iterations"], (a["solver"], b["solver"])
+ia, ib = a["solver"]["inner_iterations"], b["solver"]["inner_iterations"]
+assert abs(ia - ib) <= max(2, ib // 20), (ia, ib)
+assert abs(a["objective"] - b["objective"]) <= 1e-6 * abs(b["objective"]), (a["objective"], b["objective"])
+assert abs(a["duration"] - b["duration"]) <= 1e-6 * b["duration"], (a["duration"], b["duration"])
+PY
+    ;;
+
   plan_reach_around)
     # Collision avoidance end to end (label e2e): examples/reach_around.yaml plans the hand round
     # the pole and every clearance is certified; planned on a 10-instant grid instead, the hand
@@ -465,6 +487,8 @@ PY
     expect_err "a solution of another problem"
     run 4 "$sipline" plan good.yaml --out out --tighten-by-remainder maybe
     expect_err "--tighten-by-remainder: expected on or off"
+    run 4 "$sipline" plan good.yaml --out out --jacobian numeric
+    expect_err "--jacobian: expected auto, analytic or jet, got 'numeric'"
     [ -e out ] && fail "a rejected plan created its output folder"
     ;;
 

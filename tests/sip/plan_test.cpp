@@ -250,6 +250,52 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   }
 }
 
+TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotion) {
+  // The 30-joint humanoid lift (torque, torque change, contact, held pose, frame box, instant
+  // rows): the optimiser differentiated analytically and with Jets reaches the same certified
+  // motion. The Jacobians agree to rounding (analytic_jacobian_test.cpp), so the iterations may
+  // differ by a step or two, never the outcome.
+  const Problem p = dataProblem("humanoid_lift.yaml");
+  PlanOptions o = planOptions(p.spec());
+  EXPECT_EQ(o.jacobian, JacobianMode::automatic);
+  o.jacobian = JacobianMode::jet;
+  const PlanResult jet = quietPlan(p, o);
+  o.jacobian = JacobianMode::analytic;
+  const PlanResult analytic = quietPlan(p, o);
+  ASSERT_EQ(jet.status, PlanStatus::converged_certified) << describe(jet);
+  ASSERT_EQ(analytic.status, PlanStatus::converged_certified) << describe(analytic);
+  EXPECT_EQ(analytic.alm.outer_iterations, jet.alm.outer_iterations);
+  EXPECT_LE(std::abs(analytic.alm.total_inner_iterations - jet.alm.total_inner_iterations),
+            std::max(2, jet.alm.total_inner_iterations / 20))
+      << describe(jet) << "\n"
+      << describe(analytic);
+  EXPECT_NEAR(analytic.objective, jet.objective, 1e-6 * std::abs(jet.objective));
+  EXPECT_EQ(analytic.certificate.entries.size(), jet.certificate.entries.size());
+  EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Plan, AnalyticJacobiansOnAProblemWithClearanceRowsAreRefusedNamingTheRow) {
+  // jacobian: analytic where a row has none is bad input naming the row and the option; auto
+  // falls back to Jets on those intervals and plans.
+  const Problem p = dataProblem("planar_collide.yaml");
+  PlanOptions o = planOptions(p.spec());
+  o.jacobian = JacobianMode::analytic;
+  o.certify = false;
+  try {
+    quietPlan(p, o);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("clearance"));
+    EXPECT_THAT(e.what(), HasSubstr("solver.jacobian"));
+  }
+  ProblemSpec spec = p.spec();
+  spec.solver.max_outer_iterations = 1;
+  const Problem one(spec);
+  o = planOptions(spec);
+  o.certify = false;
+  EXPECT_EQ(quietPlan(one, o).alm.outer_iterations, 1);
+}
+
 TEST(Plan, OptionsComeFromTheProblemFile) {
   ProblemSpec spec = test::dataSpec("planar_infeasible.yaml");
   spec.solver.tighten_by_remainder = false;
@@ -261,6 +307,14 @@ TEST(Plan, OptionsComeFromTheProblemFile) {
   EXPECT_EQ(o.alm.max_outer_iterations, 12);
   EXPECT_EQ(o.alm.max_inner_iterations, 20);
   EXPECT_DOUBLE_EQ(o.alm.time_limit, 600.0);
+  EXPECT_EQ(o.jacobian, JacobianMode::automatic);
+  spec.solver.jacobian = JacobianMode::jet;
+  EXPECT_EQ(planOptions(spec).jacobian, JacobianMode::jet);
+  OptionOverrides flag;
+  flag.jacobian = parseJacobianMode("analytic", "--jacobian");
+  EXPECT_EQ(planOptions(spec, flag).jacobian, JacobianMode::analytic);
+  EXPECT_THAT([] { parseJacobianMode("fd", "--jacobian"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("--jacobian")));
 }
 
 }  // namespace

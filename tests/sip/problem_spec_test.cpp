@@ -38,6 +38,7 @@ TEST(ProblemSpec, MinimalFileGetsDefaults) {
   EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::rigorous);
   EXPECT_TRUE(p.boundary.rest_at_start);
   EXPECT_FALSE(p.constraints.contact.enabled);
+  EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::automatic);
   EXPECT_EQ(p.text, kMinimal);
 }
 
@@ -57,7 +58,7 @@ constraints:
   at_instants: [{frame: foot, at: 0.5, velocity: [0.5, free, null]}]
 objective: {type: torque_squared, weight: 2}
 evaluation: {method: grid, order: 5, remainder: none, grid_points: 20}
-solver: {max_outer_iterations: 3}
+solver: {max_outer_iterations: 3, jacobian: jet}
 certification: {max_depth: 2}
 )";
   const auto p = parseProblem(yaml, "p.yaml", ".");
@@ -77,6 +78,7 @@ certification: {max_depth: 2}
   EXPECT_EQ(p.objective.type, sipline::sip::ObjectiveType::torque_squared);
   EXPECT_EQ(p.evaluation.method, sipline::sip::EvaluationMethod::grid);
   EXPECT_EQ(p.solver.max_outer_iterations, 3);
+  EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::jet);
   EXPECT_EQ(p.certification.max_depth, 2);
 }
 
@@ -196,6 +198,10 @@ TEST(ProblemSpec, BadEnumValueListsChoices) {
   const std::string e = errorOf(std::string(kMinimal) + "evaluation: {method: magic}\n");
   EXPECT_THAT(e, HasSubstr("'magic'"));
   EXPECT_THAT(e, HasSubstr("taylor, grid, interval"));
+  const std::string j = errorOf(std::string(kMinimal) + "solver: {jacobian: numeric}\n");
+  EXPECT_THAT(j, HasSubstr("solver.jacobian"));
+  EXPECT_THAT(j, HasSubstr("'numeric'"));
+  EXPECT_THAT(j, HasSubstr("auto, analytic, jet"));
 }
 
 TEST(ProblemSpec, DecreasingKnots) {

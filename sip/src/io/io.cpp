@@ -56,7 +56,8 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
   j["options"] = {{"method", toString(options.method)},
                   {"order", options.taylor_order},
                   {"tighten_by_remainder", options.tighten_by_remainder},
-                  {"grid_points", options.grid_points}};
+                  {"grid_points", options.grid_points},
+                  {"jacobian", toString(options.jacobian)}};
   j["solver"] = {{"outer_iterations", result.alm.outer_iterations},
                  {"inner_iterations", result.alm.total_inner_iterations},
                  {"max_violation", result.alm.max_violation},

@@ -72,6 +72,24 @@ EvaluationMethod parseEvaluationMethod(const std::string& s, const std::string& 
   throw std::invalid_argument(where + ": expected taylor, grid or interval, got '" + s + "'");
 }
 
+const char* toString(JacobianMode m) {
+  switch (m) {
+    case JacobianMode::automatic:
+      return "auto";
+    case JacobianMode::analytic:
+      return "analytic";
+    default:
+      return "jet";
+  }
+}
+
+JacobianMode parseJacobianMode(const std::string& s, const std::string& where) {
+  if (s == "auto") return JacobianMode::automatic;
+  if (s == "analytic") return JacobianMode::analytic;
+  if (s == "jet") return JacobianMode::jet;
+  throw std::invalid_argument(where + ": expected auto, analytic or jet, got '" + s + "'");
+}
+
 CertifyOptions certifyOptions(const ProblemSpec& spec, const OptionOverrides& o) {
   CertifyOptions c;
   c.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.certification.taylor_order),
@@ -111,6 +129,7 @@ PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
   p.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.evaluation.taylor_order),
                                     o.taylor_order ? "--order" : "evaluation.order");
   p.tighten_by_remainder = o.tighten_by_remainder.value_or(spec.solver.tighten_by_remainder);
+  p.jacobian = o.jacobian.value_or(spec.solver.jacobian);
   p.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
                              ranges::kGridPoints, "--grid-points");
   p.alm.max_outer_iterations = spec.solver.max_outer_iterations;

@@ -453,7 +453,7 @@ void readEvaluation(const Reader& e, ProblemSpec& p) {
 void readSolver(const Reader& s, ProblemSpec& p) {
   s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance",
                "initial_penalty", "penalty_growth", "max_penalty", "time_limit",
-               "tighten_by_remainder"});
+               "tighten_by_remainder", "jacobian"});
   auto& o = p.solver;
   o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
   o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
@@ -463,6 +463,10 @@ void readSolver(const Reader& s, ProblemSpec& p) {
   o.max_penalty = s.number("max_penalty", o.max_penalty, 1.0, 1e20);
   o.time_limit = s.number("time_limit", o.time_limit, 1e-3, 1e7);
   o.tighten_by_remainder = s.get<bool>("tighten_by_remainder", true);
+  o.jacobian = s.choice("jacobian", JacobianMode::automatic,
+                        {{"auto", JacobianMode::automatic},
+                         {"analytic", JacobianMode::analytic},
+                         {"jet", JacobianMode::jet}});
 }
 
 void readCertification(const Reader& c, ProblemSpec& p) {

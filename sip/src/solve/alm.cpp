@@ -22,6 +22,21 @@ const char* toString(AlmStatus s) {
   }
 }
 
+const char* toString(LinearSolver s) {
+  switch (s) {
+    case LinearSolver::sparse_normal_cholesky:
+      return "sparse_normal_cholesky";
+    case LinearSolver::sparse_normal_cholesky_eigen:
+      return "sparse_normal_cholesky_eigen";
+    case LinearSolver::dense_normal_cholesky:
+      return "dense_normal_cholesky";
+    case LinearSolver::dense_qr:
+      return "dense_qr";
+    default:
+      return "cgnr";
+  }
+}
+
 namespace detail {
 
 AlmProblem::AlmProblem(std::vector<int> block_sizes) : sizes_(std::move(block_sizes)) {
@@ -174,8 +189,27 @@ namespace {
 
 ceres::Solver::Options innerSolverOptions(const AlmOptions& options) {
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(so.sparse_linear_algebra_library_type)) {
+  switch (options.linear_solver) {
+    case LinearSolver::sparse_normal_cholesky:
+      so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+      so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+      break;
+    case LinearSolver::sparse_normal_cholesky_eigen:
+      so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+      so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+      break;
+    case LinearSolver::dense_normal_cholesky:
+      so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+      break;
+    case LinearSolver::dense_qr:
+      so.linear_solver_type = ceres::DENSE_QR;
+      break;
+    case LinearSolver::cgnr:
+      so.linear_solver_type = ceres::CGNR;
+      break;
+  }
+  if (so.linear_solver_type == ceres::SPARSE_NORMAL_CHOLESKY &&
+      !ceres::IsSparseLinearAlgebraLibraryTypeAvailable(so.sparse_linear_algebra_library_type)) {
     so.linear_solver_type = ceres::DENSE_QR;
   }
   so.num_threads = std::max(1, options.threads);

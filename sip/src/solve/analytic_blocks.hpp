@@ -1,17 +1,24 @@
-// Prototype (issue 14, step 2): the interval residual block of blocks.hpp with its Jacobian
-// assembled from the analytic dynamics derivatives (dynamics/rnea_derivatives.hpp) instead of
-// Jets — the design of docs/method.md, section 5, "Analytic Jacobians". Same rows, same values as
-// makeIntervalResidual; not used by plan() yet (tests compare it with the Jet block).
-// Clearance rows are not supported yet: std::invalid_argument naming the first such row.
+// The interval residual block of blocks.hpp with its Jacobian assembled from the analytic
+// dynamics derivatives (dynamics/rnea_derivatives.hpp) instead of Jets — docs/method.md,
+// section 5, "Analytic Jacobians". Same rows, same values, same labels as the Jet block (both
+// are built on interval_setup.hpp); makeIntervalResidual chooses between them by
+// ResidualOptions::jacobian (plan: solver.jacobian, default auto). Tests compare it with the Jet
+// block. Clearance rows are not supported yet: std::invalid_argument naming the first such row.
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "sipline/sip/problem.hpp"
 #include "solve/blocks.hpp"
 
 namespace sipline::sip::detail {
 
+// Why interval `interval` cannot have analytic Jacobians ("" when it can): a row type without
+// one (clearance), contacts besides the root's, or parameters besides control points and T.
+std::string analyticJacobianSupport(const Problem& problem, int interval);
+
+// std::invalid_argument with analyticJacobianSupport's reason when it is not "".
 std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
     const Problem& problem, int interval, const ResidualOptions& options,
     std::shared_ptr<const Tightening> tightening);

@@ -3,17 +3,15 @@
 // row needs dtau/dt) and the frame Jacobians, then the chain rule through the span's basis table
 // and the duration scaling, then the fixed Bernstein and objective maps (double matrix products).
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include "sipline/bspline.hpp"
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
+#include "solve/interval_setup.hpp"
 #include "taylor_dispatch.hpp"
 
 namespace sipline::sip::detail {
@@ -236,58 +234,14 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   AnalyticIntervalResidual(const Problem& p, int interval,
                            std::shared_ptr<const Tightening> tightening)
       : p_(p),
-        interval_(interval),
+        setup_(p, interval, N),
         layout_(p, p.intervalBlocks(interval)),
-        tightening_(std::move(tightening)) {
-    for (const Row& row : p.rows()) {
-      if (!supported(row.type)) {
-        throw std::invalid_argument("analytic interval Jacobian: row " + row.name + " (" +
-                                    toString(row.type) + ") is not supported yet");
-      }
-    }
-    // The same node table and maps as IntervalResidual (interval_block.cpp).
-    const int k = p.splineOrder(), m = p.numControlPoints();
-    const BSpline unit(k, p.knots(), Eigen::MatrixXd::Identity(m, m));
-    first_ = unit.spanFirstControlPoint(p.intervalSpan(interval));
-    const auto [ua, ub] = p.intervalParameter(interval);
-    half_u_ = 0.5 * (ub - ua);
-    const double mid_u = 0.5 * (ua + ub);
-    Eigen::MatrixXd vandermonde(N + 1, N + 1);
-    for (int d = 0; d <= 3; ++d) basis_[d].resize(N + 1, k);
-    for (int node = 0; node <= N; ++node) {
-      const double sk = std::cos((2.0 * node + 1.0) * M_PI / (2.0 * (N + 1)));
-      for (int c = 0; c <= N; ++c) vandermonde(node, c) = std::pow(sk, c);
-      for (int d = 0; d <= 3; ++d) {
-        const Eigen::VectorXd all = unit.evaluate(mid_u + half_u_ * sk, d);
-        for (int i = 0; i < k; ++i) basis_[d](node, i) = all[first_ + i];
-      }
-    }
-    const Eigen::MatrixXd inv_v = vandermonde.inverse();
-    bern_ = bernsteinMatrix(N) * inv_v;
-    Eigen::MatrixXd gram(N + 1, N + 1);
-    for (int a = 0; a <= N; ++a) {
-      for (int b = 0; b <= N; ++b) gram(a, b) = (a + b) % 2 == 0 ? 2.0 / (a + b + 1) : 0.0;
-    }
-    const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(gram).matrixL();
-    objective_map_ = lower.transpose() * inv_v;
-    for (std::size_t r = 0; r < p.rows().size(); ++r) {
-      const Row& row = p.rows()[r];
-      for (int i = 0; i <= N; ++i) {
-        if (std::isfinite(row.hi)) entries_.push_back({static_cast<int>(r), i, +1});
-        if (std::isfinite(row.lo)) entries_.push_back({static_cast<int>(r), i, -1});
-      }
-    }
-    num_objective_ = static_cast<int>(p.objectiveJoints().size()) * (N + 1);
-  }
+        tightening_(std::move(tightening)) {}
 
-  int numRows() const override { return static_cast<int>(entries_.size()) + num_objective_; }
+  int numRows() const override { return setup_.numRows(); }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
-  RowKind kind(int row) const override {
-    return row < static_cast<int>(entries_.size()) ? RowKind::inequality : RowKind::objective;
-  }
-  std::string label(int row) const override {
-    return "analytic interval " + std::to_string(interval_) + " row " + std::to_string(row);
-  }
+  RowKind kind(int row) const override { return setup_.kind(row); }
+  std::string label(int row) const override { return setup_.label(p_, row); }
 
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
@@ -299,7 +253,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     Eigen::MatrixXd cp(k, n);
     std::vector<int> local(static_cast<std::size_t>(k * n), -1);
     for (int i = 0; i < k; ++i) {
-      const int col = first_ + i;
+      const int col = setup_.first + i;
       const int b = p_.columnBlock(col);
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
@@ -319,7 +273,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     Eigen::MatrixXd d;
     for (int node = 0; node <= N; ++node) {
       for (int e = 0; e <= 3; ++e) {
-        x[e] = scale_d[e] * (basis_[e].row(node) * cp).transpose();
+        x[e] = scale_d[e] * (setup_.basis[e].row(node) * cp).transpose();
       }
       nodeJacobian(p_, x, ws, &f, &d);
       fv.col(node) = f;
@@ -333,7 +287,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
           const int l = local[static_cast<std::size_t>(i * n + j)];
           if (l < 0) continue;
           for (int e = 0; e <= 3; ++e) {
-            const double w = basis_[e](node, i) * scale_d[e];
+            const double w = setup_.basis[e](node, i) * scale_d[e];
             if (w != 0.0) g.col(l) += w * d.col(e * n + j);
           }
         }
@@ -344,8 +298,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     }
     // Bernstein rows and objective residuals: the IntervalResidual maps of the node values.
     const Tightening* tight = tightening_.get();
-    const bool have_rem = tight != nullptr && !tight->remainder.empty();
-    const Eigen::MatrixXd b = fv.topRows(static_cast<Eigen::Index>(nr)) * bern_.transpose();
+    const Eigen::MatrixXd b = fv.topRows(static_cast<Eigen::Index>(nr)) * setup_.bern.transpose();
     using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     RowMatrix jac;
     if (jacobians != nullptr) jac.setZero(numRows(), nl);
@@ -355,46 +308,33 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       for (int s = 0; s <= N; ++s) stacked.row(s) = gk[s].row(r);
     };
     int current = -1;
-    for (std::size_t e = 0; e < entries_.size(); ++e) {
-      const Entry& en = entries_[e];
+    for (std::size_t e = 0; e < setup_.entries.size(); ++e) {
+      const IntervalEntry& en = setup_.entries[e];
       const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
-      double rl = 0.0, rh = 0.0;
-      if (have_rem) {
-        const Interval& r =
-            tight->remainder[static_cast<std::size_t>(interval_)][static_cast<std::size_t>(en.row)];
-        rl = r.lower();
-        rh = r.upper();
-      }
-      const double sf = tight != nullptr ? tight->safety : 0.0;
-      const double unit = 1.0 / row.scale;
-      const double lo =
-          std::isfinite(row.lo) ? row.lo + sf * std::max(std::fabs(row.lo), unit) : row.lo;
-      const double hi =
-          std::isfinite(row.hi) ? row.hi - sf * std::max(std::fabs(row.hi), unit) : row.hi;
+      const TightenedLimits lim = setup_.limits(p_, en.row, tight);
+      const double rl = lim.rl, rh = lim.rh, lo = lim.lo, hi = lim.hi;
       const double bi = b(en.row, en.index);
       values[e] = en.side > 0 ? row.scale * (bi + (rh - hi)) : row.scale * ((lo - rl) - bi);
       if (jacobians == nullptr) continue;
       if (en.row != current) {  // the Bernstein map of the row's node Jacobians, once per row
         current = en.row;
         stack(en.row);
-        mapped.noalias() = bern_ * stacked;
+        mapped.noalias() = setup_.bern * stacked;
       }
       jac.row(static_cast<Eigen::Index>(e)) =
           (en.side > 0 ? row.scale : -row.scale) * mapped.row(en.index);
     }
-    if (num_objective_ > 0) {
-      const double scale = tight != nullptr ? tight->objective_scale : 1.0;
-      const double fac =
-          std::sqrt(2.0 * p_.objective().weight * scale * half_u_) * std::sqrt(t_dur);
-      std::size_t o = entries_.size();
+    if (setup_.num_objective > 0) {
+      const double fac = setup_.objectiveFactor(p_, tight) * std::sqrt(t_dur);
+      std::size_t o = setup_.entries.size();
       for (std::size_t q = 0; q < no; ++q) {
         const auto fr = static_cast<Eigen::Index>(nr + q);
         if (jacobians != nullptr) {
           stack(fr);
-          mapped.noalias() = objective_map_ * stacked;
+          mapped.noalias() = setup_.objective_map * stacked;
         }
         for (int a = 0; a <= N; ++a, ++o) {
-          const double acc = objective_map_.row(a).dot(fv.row(fr));
+          const double acc = setup_.objective_map.row(a).dot(fv.row(fr));
           values[o] = fac * acc;
           if (jacobians == nullptr) continue;
           jac.row(static_cast<Eigen::Index>(o)) = fac * mapped.row(a);
@@ -416,27 +356,38 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   }
 
  private:
-  struct Entry {
-    int row, index, side;
-  };
-
   const Problem& p_;
-  int interval_;
+  IntervalSetup setup_;
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
-  int first_ = 0;
-  double half_u_ = 0.5;
-  std::array<Eigen::MatrixXd, 4> basis_;  // basis_[d](node, i), as IntervalResidual's
-  Eigen::MatrixXd bern_, objective_map_;
-  std::vector<Entry> entries_;
-  int num_objective_ = 0;
 };
 
 }  // namespace
 
+std::string analyticJacobianSupport(const Problem& problem, int interval) {
+  // The chain rule covers the span's control-point columns and the duration: a block that uses
+  // any other parameter block (e.g. contact wrenches) is not differentiated here.
+  std::vector<int> cols;
+  const int first = IntervalSetup(problem, interval, 1).first;
+  for (int i = 0; i < problem.splineOrder(); ++i) cols.push_back(first + i);
+  if (parameterBlocksOf(problem, cols) != problem.intervalBlocks(interval)) {
+    return "interval " + std::to_string(interval) +
+           " depends on parameters other than its control points and the duration";
+  }
+  if (!problem.spec().contacts.empty()) return "the problem has contacts besides the root's";
+  for (const Row& row : problem.rows()) {
+    if (!supported(row.type)) {
+      return "row " + row.name + " (" + toString(row.type) + ") has no analytic Jacobian yet";
+    }
+  }
+  return {};
+}
+
 std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
     const Problem& problem, int interval, const ResidualOptions& options,
     std::shared_ptr<const Tightening> tightening) {
+  const std::string why = analyticJacobianSupport(problem, interval);
+  if (!why.empty()) throw std::invalid_argument("analytic interval Jacobian: " + why);
   std::shared_ptr<ResidualBlock> block;
   withTaylorOrder(options.taylor_order, [&]<int N>() {
     block = std::make_shared<AnalyticIntervalResidual<N>>(problem, interval, std::move(tightening));

@@ -16,8 +16,9 @@
 //    |Q_ji| / T <= vmax_j and acceleration |A_ji| / T^2 <= amax_j on the derivative control
 //    points (convex hull), with analytic Jacobians.
 // Jacobians: forward mode with ceres::Jet (chunks of kJetChunk directions per pass,
-// block_common.hpp); no finite differences. The certificate is always the rigorous Taylor
-// model's, never these polynomials.
+// block_common.hpp), or for the interval blocks the analytic dynamics derivatives
+// (analytic_blocks.hpp; ResidualOptions::jacobian); no finite differences. The certificate is
+// always the rigorous Taylor model's, never these polynomials.
 #pragma once
 
 #include <memory>
@@ -41,9 +42,13 @@ struct Tightening {
 
 struct ResidualOptions {
   int taylor_order = 10;  // degree of the rows' interpolants (one of the built Taylor orders)
+  // Jets (the reference), analytic (analytic_blocks.hpp), or analytic where supported.
+  JacobianMode jacobian = JacobianMode::jet;
 };
 
-// `tightening` may be null: no remainder, no safety margin, objective scale 1.
+// `tightening` may be null: no remainder, no safety margin, objective scale 1. The block's
+// Jacobian comes from Jets or from the analytic derivatives as `options.jacobian` says
+// (analytic: std::invalid_argument when the interval has a row without one).
 std::shared_ptr<ResidualBlock> makeIntervalResidual(const Problem& problem, int interval,
                                                     const ResidualOptions& options,
                                                     std::shared_ptr<const Tightening> tightening);

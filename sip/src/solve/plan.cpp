@@ -9,6 +9,7 @@
 #include "evaluate/remainders.hpp"
 #include "sipline/sip/evaluate.hpp"
 #include "solve/alm.hpp"
+#include "solve/analytic_blocks.hpp"
 #include "solve/blocks.hpp"
 #include "util/parallel.hpp"
 
@@ -55,6 +56,16 @@ void addBlocks(const Problem& problem, const PlanOptions& options,
   } else {
     detail::ResidualOptions ro;
     ro.taylor_order = options.taylor_order;
+    ro.jacobian = options.jacobian;
+    if (options.jacobian == JacobianMode::analytic) {
+      for (int i = 0; i < problem.numIntervals(); ++i) {
+        const std::string why = detail::analyticJacobianSupport(problem, i);
+        if (!why.empty()) {
+          throw std::invalid_argument("jacobian analytic (solver.jacobian or --jacobian): " + why +
+                                      "; use auto (analytic where possible) or jet");
+        }
+      }
+    }
     for (int i = 0; i < problem.numIntervals(); ++i) {
       alm->add(detail::makeIntervalResidual(problem, i, ro, tightening));
     }

@@ -56,6 +56,8 @@ int checkTaylorOrder(int order, const std::string& where);
 const char* toString(RemainderMode m);
 RemainderMode parseRemainderMode(const std::string& s, const std::string& where);
 EvaluationMethod parseEvaluationMethod(const std::string& s, const std::string& where);
+const char* toString(JacobianMode m);  // auto, analytic, jet
+JacobianMode parseJacobianMode(const std::string& s, const std::string& where);
 
 struct EvaluateOptions {
   EvaluationMethod method = EvaluationMethod::taylor;
@@ -86,6 +88,8 @@ struct PlanOptions {
   bool tighten_by_remainder = true;
   int grid_points = 100;
   double safety = 2e-3;  // fraction of each limit kept free for certification
+  // How the interval blocks are differentiated (taylor method; the grid blocks use Jets).
+  JacobianMode jacobian = JacobianMode::automatic;
   AlmOptions alm;
   bool certify = true;
   CertifyOptions certification;  // the certificate at the end of the plan
@@ -98,6 +102,7 @@ struct OptionOverrides {
   std::optional<int> taylor_order;  // --order
   std::optional<RemainderMode> remainder;
   std::optional<bool> tighten_by_remainder;
+  std::optional<JacobianMode> jacobian;  // --jacobian
   std::optional<int> grid_points, interval_depth, max_depth, threads;
   std::optional<bool> certify;
   std::optional<bool> fast_libm;  // the certificate's elementary functions from libm + 4 ulps

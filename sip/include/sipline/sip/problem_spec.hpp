@@ -32,6 +32,11 @@ struct SourceLocation {
 
 enum class EvaluationMethod { taylor, grid, interval };
 enum class ObjectiveType { torque_change_squared, torque_squared, none };
+// How the optimiser differentiates its interval residual blocks (key `solver.jacobian`):
+// automatic: analytically (rneaDerivatives and frame Jacobians, docs/method.md section 5) where
+// every row of the block has an analytic Jacobian, else with Jets, block by block; analytic:
+// analytically everywhere (an error when a row has none); jet: forward-mode Jets everywhere.
+enum class JacobianMode { automatic, analytic, jet };
 
 // A frame added to the robot (robot.frames): `name` rigidly attached to `parent` (a URDF link or
 // a frame declared before it), at translation xyz [m] and URDF roll-pitch-yaw rpy [rad] in the
@@ -193,6 +198,7 @@ struct SolverSpec {
   double max_penalty = 1e9;
   double time_limit = 600.0;         // s, wall clock for the whole solve
   bool tighten_by_remainder = true;  // constrain coefficient + sup(remainder) <= limit
+  JacobianMode jacobian = JacobianMode::automatic;  // key `jacobian`: auto, analytic or jet
 };
 
 struct CertificationSpec {

@@ -10,6 +10,18 @@
 
 namespace sipline::sip {
 
+// The linear solver of the Ceres inner solves (the Gauss-Newton step). The normal equations are
+// banded: each interval block touches the K control-point columns of its span and T. Measured on
+// the kick in docs/reproduction.md ("Linear solvers"); the default is the fastest there.
+enum class LinearSolver {
+  sparse_normal_cholesky,        // SuiteSparse CHOLMOD on J^T J
+  sparse_normal_cholesky_eigen,  // Eigen's sparse Cholesky on J^T J
+  dense_normal_cholesky,         // dense J^T J, Cholesky (Eigen)
+  dense_qr,                      // dense QR of J (Eigen)
+  cgnr,                          // conjugate gradients on the normal equations (Jacobi)
+};
+const char* toString(LinearSolver s);
+
 struct AlmOptions {
   int max_outer_iterations = 30;
   int max_inner_iterations = 50;
@@ -22,6 +34,8 @@ struct AlmOptions {
   double max_penalty = 1e9;
   double time_limit = 600.0;
   int threads = 1;
+  // Falls back to dense_qr when the build's Ceres lacks the sparse library asked for.
+  LinearSolver linear_solver = LinearSolver::sparse_normal_cholesky;
   enum class Progress { text, quiet, json } progress = Progress::text;
 };
 
