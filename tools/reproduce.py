@@ -124,7 +124,7 @@ def main():
     bench("rnea", [str(build / "bench" / "dynamics" / "dynamics_bench"), "--benchmark_filter=Rnea",
                    "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"])
     bench("taylor_tightness", [str(build / "bench" / "taylor" / "taylor_tightness")])
-    bench("taylor_n_tightness", [str(build / "bench" / "taylor" / "taylor_n_tightness")])
+    bench("multivariate_tightness", [str(build / "bench" / "bspline" / "multivariate_tightness")])
     bench("bspline_tightness", [str(build / "bench" / "bspline" / "bspline_tightness")])
 
     if not args.quick:

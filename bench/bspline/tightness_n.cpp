@@ -1,9 +1,11 @@
 // Tightness of multivariate Taylor models against the natural interval extension on classic
 // two-variable test functions (after Makino and Berz's benchmarks): the overestimation
-// width(enclosure) / width(true range) - 1 of each range enclosure over a box. The true range is
+// width(enclosure) / width(true range) - 1 of each range enclosure over a box — the natural
+// interval extension, TaylorModelN::bound() (cheap) and the tensor Bernstein bound at depths 0
+// and 8 (bernstein_n.hpp). The true range is
 // estimated from below by a 401 x 401 grid in long double, so each figure is an upper bound of
 // the overestimation. Prints a Markdown table.
-#include <sipline/taylor/taylor_model_n.hpp>
+#include <sipline/bspline/bernstein_n.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -70,11 +72,15 @@ double trueWidth(double x0, double y0, double w) {
 
 // The width of bound(): c0 plus the coefficients' magnitudes (evaluate() on the whole box, the
 // monomials' natural interval extension, gives the same: every power of s_i is within [-1, 1]).
+struct Widths {
+  double cheap, bernstein0, bernstein8;
+};
 template <int N, class F>
-double tmWidth(const BoxDomain<2>& box) {
+Widths tmWidths(const BoxDomain<2>& box) {
   using T = TaylorModelN<N, 2>;
   const T r = F::template f<T>(T::variable(0, box), T::variable(1, box));
-  return width(r.bound());
+  return {width(r.bound()), width(sipline::bernsteinBound(r, 0)),
+          width(sipline::bernsteinBound(r, 8))};
 }
 
 template <class F>
@@ -83,9 +89,12 @@ void row(double x0, double y0, double w) {
   const BoxDomain<2> box({X, Y});
   const double truth = trueWidth<F>(x0, y0, w);
   const double natural = width(F::template f<Interval>(X, Y));
-  std::printf("| %s | [%g, %g] x [%g, %g] | %.3g | %.3g | %.3g | %.3g | %.3g |\n", F::kName, x0,
-              x0 + w, y0, y0 + w, truth, natural / truth - 1.0, tmWidth<3, F>(box) / truth - 1.0,
-              tmWidth<5, F>(box) / truth - 1.0, tmWidth<10, F>(box) / truth - 1.0);
+  const Widths t5 = tmWidths<5, F>(box), t10 = tmWidths<10, F>(box);
+  const auto o = [truth](double enclosure) { return enclosure / truth - 1.0; };
+  std::printf(
+      "| %s | [%g, %g] x [%g, %g] | %.3g | %.3g | %.3g / %.3g / %.3g | %.3g / %.3g / %.3g |\n",
+      F::kName, x0, x0 + w, y0, y0 + w, truth, o(natural), o(t5.cheap), o(t5.bernstein0),
+      o(t5.bernstein8), o(t10.cheap), o(t10.bernstein0), o(t10.bernstein8));
 }
 
 template <class F>
@@ -98,8 +107,9 @@ void rows() {
 
 int main() {
   std::printf(
-      "| function | box | true width (grid) | natural interval | TM N=3 | TM N=5 | TM N=10 |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+      "| function | box | true width (grid) | natural interval | N=5: bound() / Bernstein d=0 / "
+      "d=8 | N=10: bound() / Bernstein d=0 / d=8 |\n");
+  std::printf("|---|---|---|---|---|---|\n");
   rows<Rosenbrock>();
   rows<Shekel>();
   rows<Trig>();
