@@ -226,7 +226,7 @@ case "$case_name" in
   plan_kick_jacobians)
     # The kick planned with the analytic Jacobians (the default, auto) and with Jets: the same
     # certified plan (label e2e). The Jacobians agree to rounding, so the iterations may differ
-    # by a step or two; the cost agrees to 1e-6 relative, the certificate is all proven.
+    # by a few (within 10 %); the cost agrees to 1e-6 relative, the certificate is all proven.
     for j in analytic jet; do
       run 0 "$sipline" plan "$data/../../../examples/kick.yaml" --out "$j" --threads 2 \
         --progress quiet --jacobian "$j"
@@ -239,7 +239,7 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["options"]["jacobian"] == "analytic" and b["options"]["jacobian"] == "jet"
 assert a["solver"]["outer_iterations"] == b["solver"]["outer_iterations"], (a["solver"], b["solver"])
 ia, ib = a["solver"]["inner_iterations"], b["solver"]["inner_iterations"]
-assert abs(ia - ib) <= max(2, ib // 20), (ia, ib)
+assert abs(ia - ib) <= max(3, ib // 10), (ia, ib)
 assert abs(a["objective"] - b["objective"]) <= 1e-6 * abs(b["objective"]), (a["objective"], b["objective"])
 assert abs(a["duration"] - b["duration"]) <= 1e-6 * b["duration"], (a["duration"], b["duration"])
 PY

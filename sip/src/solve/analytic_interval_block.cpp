@@ -231,20 +231,28 @@ bool supported(RowType type) {
 template <int N>
 class AnalyticIntervalResidual final : public LabelledBlock {
  public:
+  // `values`: the Jet block of the same interval, whose plain double pass gives the values.
   AnalyticIntervalResidual(const Problem& p, int interval,
-                           std::shared_ptr<const Tightening> tightening)
+                           std::shared_ptr<const Tightening> tightening,
+                           std::shared_ptr<const ResidualBlock> values)
       : p_(p),
         setup_(p, interval, N),
         layout_(p, p.intervalBlocks(interval)),
-        tightening_(std::move(tightening)) {}
+        tightening_(std::move(tightening)),
+        values_(std::move(values)) {}
 
   int numRows() const override { return setup_.numRows(); }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
   RowKind kind(int row) const override { return setup_.kind(row); }
   std::string label(int row) const override { return setup_.label(p_, row); }
 
+  // The values are the Jet block's plain double pass (one rnea per node: Ceres' values-only
+  // evaluations of trial steps cost no derivatives, and the values are the Jet block's to the
+  // last bit); the Jacobian comes from the analytic node derivatives.
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
+    if (!values_->evaluate(params, values, nullptr)) return false;
+    if (jacobians == nullptr) return true;
     const int n = p_.numJoints(), k = p_.splineOrder(), nl = layout_.size;
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
     const double t_dur = params[static_cast<std::size_t>(tpos)][0];
@@ -277,7 +285,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       }
       nodeJacobian(p_, x, ws, &f, &d);
       fv.col(node) = f;
-      if (jacobians == nullptr) continue;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
       Eigen::MatrixXd& g = gk[node];
@@ -296,12 +303,10 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
       }
     }
-    // Bernstein rows and objective residuals: the IntervalResidual maps of the node values.
+    // Bernstein rows and objective residuals: the IntervalResidual maps of the node Jacobians.
     const Tightening* tight = tightening_.get();
-    const Eigen::MatrixXd b = fv.topRows(static_cast<Eigen::Index>(nr)) * setup_.bern.transpose();
     using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    RowMatrix jac;
-    if (jacobians != nullptr) jac.setZero(numRows(), nl);
+    RowMatrix jac = RowMatrix::Zero(numRows(), nl);
     // The node Jacobians of row r stacked, (N + 1) x nl, and their image under a fixed map.
     RowMatrix stacked(N + 1, nl), mapped(N + 1, nl);
     const auto stack = [&](Eigen::Index r) {
@@ -311,11 +316,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (std::size_t e = 0; e < setup_.entries.size(); ++e) {
       const IntervalEntry& en = setup_.entries[e];
       const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
-      const TightenedLimits lim = setup_.limits(p_, en.row, tight);
-      const double rl = lim.rl, rh = lim.rh, lo = lim.lo, hi = lim.hi;
-      const double bi = b(en.row, en.index);
-      values[e] = en.side > 0 ? row.scale * (bi + (rh - hi)) : row.scale * ((lo - rl) - bi);
-      if (jacobians == nullptr) continue;
       if (en.row != current) {  // the Bernstein map of the row's node Jacobians, once per row
         current = en.row;
         stack(en.row);
@@ -329,30 +329,24 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       std::size_t o = setup_.entries.size();
       for (std::size_t q = 0; q < no; ++q) {
         const auto fr = static_cast<Eigen::Index>(nr + q);
-        if (jacobians != nullptr) {
-          stack(fr);
-          mapped.noalias() = setup_.objective_map * stacked;
-        }
+        stack(fr);
+        mapped.noalias() = setup_.objective_map * stacked;
         for (int a = 0; a <= N; ++a, ++o) {
           const double acc = setup_.objective_map.row(a).dot(fv.row(fr));
-          values[o] = fac * acc;
-          if (jacobians == nullptr) continue;
           jac.row(static_cast<Eigen::Index>(o)) = fac * mapped.row(a);
           jac(static_cast<Eigen::Index>(o), t_local) += fac / (2.0 * t_dur) * acc;
         }
       }
     }
-    if (jacobians != nullptr) {
-      for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
-        double* out = (*jacobians)[bp];
-        if (out == nullptr) continue;
-        const int bs = p_.blockSizes()[layout_.blocks[bp]];
-        for (int r = 0; r < numRows(); ++r) {
-          for (int e = 0; e < bs; ++e) out[r * bs + e] = jac(r, layout_.offset[bp] + e);
-        }
+    for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
+      double* out = (*jacobians)[bp];
+      if (out == nullptr) continue;
+      const int bs = p_.blockSizes()[layout_.blocks[bp]];
+      for (int r = 0; r < numRows(); ++r) {
+        for (int e = 0; e < bs; ++e) out[r * bs + e] = jac(r, layout_.offset[bp] + e);
       }
     }
-    return std::all_of(values, values + numRows(), [](double v) { return std::isfinite(v); });
+    return true;
   }
 
  private:
@@ -360,6 +354,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   IntervalSetup setup_;
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
+  std::shared_ptr<const ResidualBlock> values_;
 };
 
 }  // namespace
@@ -388,9 +383,13 @@ std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
     std::shared_ptr<const Tightening> tightening) {
   const std::string why = analyticJacobianSupport(problem, interval);
   if (!why.empty()) throw std::invalid_argument("analytic interval Jacobian: " + why);
+  ResidualOptions jet = options;
+  jet.jacobian = JacobianMode::jet;
+  auto values = makeIntervalResidual(problem, interval, jet, tightening);
   std::shared_ptr<ResidualBlock> block;
   withTaylorOrder(options.taylor_order, [&]<int N>() {
-    block = std::make_shared<AnalyticIntervalResidual<N>>(problem, interval, std::move(tightening));
+    block = std::make_shared<AnalyticIntervalResidual<N>>(problem, interval, std::move(tightening),
+                                                          std::move(values));
   });
   return block;
 }
