@@ -327,6 +327,7 @@ TEST(TaylorModelN, CalculusAndSubstitutionEnclose) {
 // sign of even powers; the univariate powers use the symmetric product).
 TEST(TaylorModelN, OneVariableHasTheUnivariateCoefficients) {
   Rng rng(41);
+  int compared = 0;
   for (int trial = 0; trial < 30; ++trial) {
     const Interval dom = randomDomain(rng, Width::wide);
     const Expr e = randomExpr(rng, 1, 3);
@@ -340,7 +341,42 @@ TEST(TaylorModelN, OneVariableHasTheUnivariateCoefficients) {
     }
     for (int k = 0; k <= 7; ++k) EXPECT_EQ(u.coefficients()[k], m.coefficients()[k]) << k;
     EXPECT_TRUE(std::isfinite(m.remainder().upper()));
+    ++compared;
   }
+  EXPECT_GT(compared, 20);
+}
+
+// The three remainder modes compute the same polynomial; none keeps R = 0, truncation's R lies
+// within the rigorous one (the rigorous remainder adds the rounding terms to the same sums).
+TEST(TaylorModelN, RemainderModesShareThePolynomial) {
+  Rng rng(51);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const BoxDomain<2> box = randomBox<2>(rng);
+    const Expr e = randomExpr(rng, 2, 3);
+    using R = TMN<6, 2, RemainderMode::rigorous>;
+    using T = TMN<6, 2, RemainderMode::truncation>;
+    using Z = TMN<6, 2, RemainderMode::none>;
+    R r;
+    T t;
+    Z z;
+    try {
+      r = eval<R>(e, [&](int i) { return R::variable(i, box); });
+      t = eval<T>(e, [&](int i) { return T::variable(i, box); });
+      z = eval<Z>(e, [&](int i) { return Z::variable(i, box); });
+    } catch (const std::domain_error&) {
+      continue;
+    }
+    for (int k = 0; k < R::kSize; ++k) {
+      EXPECT_EQ(r.coefficients()[k], t.coefficients()[k]) << k;
+      EXPECT_EQ(r.coefficients()[k], z.coefficients()[k]) << k;
+    }
+    EXPECT_EQ(z.remainder(), Interval(0.0));
+    EXPECT_TRUE(contains(r.remainder(), t.remainder()))
+        << toString(t.remainder()) << " not in " << toString(r.remainder());
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
 }
 
 TEST(TaylorModelN, BadInputIsAClearError) {
