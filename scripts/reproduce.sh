@@ -8,5 +8,5 @@ cd "$(dirname "$0")/.."
 jobs=${SIPLINE_JOBS:-2}
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSIPLINE_BUILD_BENCH=ON
-cmake --build build -j"$jobs" --target sipline sip_table1 dynamics_bench taylor_tightness bspline_tightness multivariate_tightness
+cmake --build build -j"$jobs" --target sipline sip_table1 sip_plan_bench dynamics_bench taylor_tightness bspline_tightness multivariate_tightness
 python3 tools/reproduce.py build "${SIPLINE_OUT:-out/reproduce}" "$@"

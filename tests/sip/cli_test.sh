@@ -245,6 +245,16 @@ assert abs(a["duration"] - b["duration"]) <= 1e-6 * b["duration"], (a["duration"
 PY
     ;;
 
+  plan_kick_paper)
+    # The paper's parameterisation (label e2e): start and end postures free, rest conditions
+    # only (301 variables, checked in problem_test.cpp); plans to convergence and every
+    # constraint is certified.
+    run 0 "$sipline" plan "$data/../../../examples/kick_paper.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    ;;
+
   plan_reach_around)
     # Collision avoidance end to end (label e2e): examples/reach_around.yaml plans the hand round
     # the pole and every clearance is certified; planned on a 10-instant grid instead, the hand

@@ -63,6 +63,25 @@ TEST(Problem, KickLayoutFollowsTheRestConditions) {
   }
 }
 
+TEST(Problem, KickPaperHasThePapersParameterisation) {
+  // examples/kick_paper.yaml: the kick with free start and end postures, rest conditions only:
+  // columns 0-2 tied (one block), 3-10 one block each, 11-13 tied, then T: 30 x 10 + 1 = 301
+  // variables (the paper's), and the same rows as examples/kick.yaml.
+  const Problem p = Problem::load(test::examplePath("kick_paper.yaml"));
+  const Problem kick = Problem::load(test::examplePath("kick.yaml"));
+  EXPECT_EQ(p.numParameters(), 301);
+  EXPECT_EQ(kick.numParameters(), 241);
+  EXPECT_EQ(p.numBlocks(), 11);
+  for (int c = 0; c < 14; ++c) {
+    EXPECT_EQ(p.columnBlock(c), c < 3 ? 0 : (c > 10 ? 9 : c - 2)) << "column " << c;
+  }
+  ASSERT_EQ(p.rows().size(), kick.rows().size());
+  for (std::size_t r = 0; r < p.rows().size(); ++r)
+    EXPECT_EQ(p.rows()[r].name, kick.rows()[r].name);
+  // Both ends start from kick.yaml's posture.
+  EXPECT_EQ(p.controlPoints(p.initialGuess()), kick.controlPoints(kick.initialGuess()));
+}
+
 TEST(Problem, KickRows) {
   const Problem p = dataProblem("kick_continuous.yaml");
   // 30 torques, 2 torque changes, 6 contact rows, 3 + 9 held-pose rows, 3 frame-box rows.

@@ -1,0 +1,190 @@
+// Whole plans, one run each (issue 14's figures, docs/reproduction.md "Planning time"): a
+// problem planned and certified with each Jacobian path, each Ceres linear solver, and the
+// scaling study (the kick with more control points, other models, 1 vs 2 threads). Each row:
+// status, iterations, cost, wall and process CPU time, where the optimiser's time went (Ceres'
+// residual + Jacobian evaluation, linear solves, the rest: remainders, multiplier updates) and
+// one inner iteration's cost; the Jacobian of all interval rows w.r.t. X at the plan's start
+// point (median of 5) and one evaluation of all rows (order 10 rigorous, median of 5).
+//
+// Usage: sip_plan_bench STUDY [PROBLEM.yaml ...]
+//   STUDY: jacobians (kick order 10 rigorous and order 5 none, analytic vs Jets),
+//          solvers (the kick with each linear solver),
+//          scaling (the given problems, default the kick, with 14, 24 and 44 control points,
+//          1 and 2 threads), or one (the given problems as they are, 2 threads).
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <sipline/sip.hpp>
+
+#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
+
+using namespace sipline;
+using namespace sipline::sip;
+using namespace sipline::sip::detail;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// The Jacobian of every interval block w.r.t. X at x (median of `repeats`), one thread.
+double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, JacobianMode mode,
+                    int repeats = 5) {
+  ResidualOptions ro;
+  ro.taylor_order = order;
+  ro.jacobian = mode;
+  std::vector<std::shared_ptr<ResidualBlock>> blocks;
+  for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, {}));
+  std::vector<double> t;
+  for (int r = 0; r <= repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& b : blocks) {
+      std::vector<const double*> params;
+      std::vector<std::vector<double>> jac;
+      for (int blk : b->blocks()) {
+        params.push_back(x.data() + p.blockOffset(blk));
+        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+      }
+      std::vector<double*> jp;
+      for (auto& j : jac) jp.push_back(j.data());
+      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
+      b->evaluate(params, values.data(), &jp);
+    }
+    if (r > 0)
+      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return median(t);
+}
+
+double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, int order, int threads) {
+  EvaluateOptions o;
+  o.taylor_order = order;
+  o.threads = threads;
+  std::vector<double> t;
+  evaluate(p, x, o);
+  for (int r = 0; r < 5; ++r) t.push_back(evaluate(p, x, o).seconds);
+  return median(t);
+}
+
+void header() {
+  std::printf(
+      "| problem | configuration | status | outer / inner | cost | wall [s] | CPU [s] | "
+      "eval [s] | linear [s] | rest [s] | per inner it. [ms] | cert. [s] | Jacobian of all "
+      "rows [ms] | evaluation [ms] | peak RSS [MB] |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+}
+
+void row(const std::string& name, const std::string& config, const Problem& p, PlanOptions o) {
+  o.alm.progress = AlmOptions::Progress::quiet;
+  const double jac = timeJacobian(p, p.initialGuess(), o.taylor_order, o.jacobian);
+  const double ev = timeEvaluate(p, p.initialGuess(), 10, o.alm.threads);
+  const double cpu0 = cpuSeconds();
+  const PlanResult r = plan(p, o);
+  const double cpu = cpuSeconds() - cpu0;
+  double eval = 0.0, linear = 0.0;
+  for (const AlmIteration& it : r.alm.history) {
+    eval += it.evaluation_seconds;
+    linear += it.linear_solver_seconds;
+  }
+  const double rest = r.alm.seconds - eval - linear;
+  const int inner = std::max(1, r.alm.total_inner_iterations);
+  std::printf(
+      "| %s | %s | %s | %d / %d | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.3f | %.2f | "
+      "%.3f | %.0f |\n",
+      name.c_str(), config.c_str(), toString(r.status), r.alm.outer_iterations,
+      r.alm.total_inner_iterations, r.objective, r.seconds, cpu, eval, linear, rest,
+      1e3 * (eval + linear) / inner, r.certificate.seconds, 1e3 * jac, 1e3 * ev, peakRssMb());
+  std::fflush(stdout);
+}
+
+std::string base(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: sip_plan_bench jacobians|solvers|scaling|one [PROBLEM.yaml ...]\n");
+    return 2;
+  }
+  const std::string study = argv[1];
+  std::vector<std::string> paths(argv + 2, argv + argc);
+  if (paths.empty()) paths.push_back("examples/kick.yaml");
+  std::printf("%s: one run each; evaluation: all rows, order 10 rigorous; Jacobian: one thread\n",
+              study.c_str());
+  header();
+  for (const std::string& path : paths) {
+    const ProblemSpec spec = loadProblem(path);
+    const Problem p(spec);
+    PlanOptions o = planOptions(spec);
+    o.alm.threads = 2;
+    if (study == "jacobians") {
+      for (int order : {10, 5}) {
+        PlanOptions oo = o;
+        oo.taylor_order = order;
+        oo.tighten_by_remainder = order == 10;
+        for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
+          oo.jacobian = m;
+          row(base(path),
+              "order " + std::to_string(order) + (order == 10 ? " rigorous" : " none") +
+                  ", Jacobian " + toString(m),
+              p, oo);
+        }
+      }
+    } else if (study == "solvers") {
+      for (LinearSolver s :
+           {LinearSolver::sparse_normal_cholesky, LinearSolver::sparse_normal_cholesky_eigen,
+            LinearSolver::dense_normal_cholesky, LinearSolver::dense_qr, LinearSolver::cgnr}) {
+        PlanOptions oo = o;
+        oo.alm.linear_solver = s;
+        row(base(path), toString(s), p, oo);
+      }
+    } else if (study == "scaling") {
+      for (int cps : {14, 24, 44}) {
+        ProblemSpec s = spec;
+        s.spline.control_points = cps;
+        s.spline.knots.clear();
+        const Problem q(s);
+        for (int threads : {1, 2}) {
+          PlanOptions oo = planOptions(s);
+          oo.alm.threads = threads;
+          oo.certification.threads = threads;
+          row(base(path),
+              std::to_string(cps) + " control points, " + std::to_string(q.numIntervals()) +
+                  " intervals, " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""),
+              q, oo);
+        }
+      }
+    } else if (study == "one") {
+      row(base(path), "as in the file, 2 threads", p, o);
+    } else {
+      std::fprintf(stderr, "unknown study '%s'\n", study.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
