@@ -159,7 +159,7 @@ py::dict solutionDict(const PyPlanResult& p) {
   j["joints"] = problem.model().jointNames();
   j["control_points"] = rows;
   j["duration"] = problem.duration(r.x);
-  j["motion_digest"] = sip::motionDigest(problem.hash(), cp, problem.duration(r.x));
+  j["motion_digest"] = sip::motionDigest(problem, r.x);
   j["status"] = sip::toString(r.status);
   j["objective"] = r.objective;
   py::dict o;

@@ -172,7 +172,7 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
 // X of a solution file; errors name the file.
 Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const std::string& path) {
   try {
-    return problem.decisionVector(s.control_points, s.duration);
+    return problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }
@@ -215,7 +215,8 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
 int checkCommand(const std::string& certificate_path, const std::string& solution_path) {
   const CertificateFile c = readCertificate(certificate_path);
   const SolutionFile s = readSolution(solution_path);
-  const std::string digest = motionDigest(s.problem_hash, s.control_points, s.duration);
+  const std::string digest =
+      motionDigest(s.problem_hash, s.control_points, s.duration, s.contact_control_points);
   std::vector<std::string> differs;
   if (c.problem_hash != s.problem_hash) {
     differs.push_back("the problem (certificate " + c.problem_hash + ", solution " +

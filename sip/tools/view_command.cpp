@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -254,7 +255,8 @@ std::string writeView(const ViewOptions& options) {
   const Problem problem = loadProblemOf(solution, solution_path.string(), options.problem);
   Eigen::VectorXd x;
   try {
-    x = problem.decisionVector(solution.control_points, solution.duration);
+    x = problem.decisionVector(solution.control_points, solution.duration,
+                               solution.contact_control_points);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(solution_path.string() + ": " + e.what());
   }
@@ -317,6 +319,7 @@ std::string writeView(const ViewOptions& options) {
 
   // ---- dense samples: q, frame placements, row values ----
   const BSpline spline = problem.spline(x);
+  const auto contact_spline = sip::detail::contactSplineOf(problem, x);
   std::map<std::string, int> problem_row, instant_row;
   for (std::size_t i = 0; i < problem.rows().size(); ++i)
     problem_row[problem.rows()[i].name] = static_cast<int>(i);
@@ -364,12 +367,15 @@ std::string writeView(const ViewOptions& options) {
     const double t = duration * k / (ns - 1);
     times[static_cast<std::size_t>(k)] = t;
     const auto in = sip::detail::jointStateAt(spline, duration, t);
+    const auto cin =
+        sip::detail::contactStateAt(problem, sip::detail::get(contact_spline), duration, t, -1);
+    const auto external = sip::detail::contactWrenches(problem, cin);
     const VectorX<double>& q = in[0];
     const VectorX<double>& v = in[1];
     const VectorX<double>& a = in[2];
     sip::detail::Expressions<double> ex;
-    sip::detail::computeExpressions(problem, q, v, a, in[3], ws, &ex);
-    rnea(model, data, q, v, a);
+    sip::detail::computeExpressions(problem, q, v, a, in[3], cin, ws, &ex);
+    rnea(model, data, q, v, a, std::span<const ExternalWrench<double>>(external));
     const Eigen::Vector3d f = data.root_wrench.linear, m = data.root_wrench.angular;
     const Eigen::Vector3d F = sole.rotation.transpose() * f;
     const Eigen::Vector3d M = sole.rotation.transpose() * (m - sole.translation.cross(f));

@@ -5,11 +5,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <cmath>
 #include <fstream>
+#include <random>
+#include <set>
 #include <sstream>
 
+#include "problem/unfinished_contacts.hpp"
+#include "sipline/sip/certify.hpp"
+#include "sipline/sip/io.hpp"
 #include "sipline/sip/problem.hpp"
 #include "sipline/sip/problem_spec.hpp"
+#include "test_support.hpp"
 
 namespace sipline::sip {
 namespace {
@@ -244,6 +253,426 @@ TEST(Contacts, FramesAndWindowsAreCheckedAgainstTheRobotAndTheKnots) {
     EXPECT_THAT(e, HasSubstr("contacts[0]")) << window;
     EXPECT_THAT(e, HasSubstr("not available yet")) << window << "\n" << e;
   }
+}
+
+// ---- the wrenches' decision variables (docs/method.md, section 7) ----
+
+// Double support on hrp2_like (rooted at the right sole, the left sole held where it starts) and
+// the left hand on a point from u = 0.5 on: 14 control points of order 5, knots at tenths.
+const std::string kTwoContacts = std::string(kHrp2) + R"(constraints:
+  contact: {frame: r_sole}
+contacts:
+  - frame: l_sole
+    window: [0, 1]
+    target: window_start
+    planar: {polygon: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]]}
+  - frame: l_hand
+    window: [0.5, 1]
+    target: {position: [0.3, 0.2, 0.8]}
+    point: {mu: 0.4}
+)";
+
+Problem contactProblem(const std::string& yaml = kTwoContacts) {
+  const detail::UnfinishedContacts allow;
+  return Problem(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+}
+
+TEST(ContactWrenches, OneBlockPerWrenchPointBetweenTheColumnsAndTheDuration) {
+  const Problem p = contactProblem();
+  Problem plain(parseProblem(std::string(kHrp2) + "constraints:\n  contact: {frame: r_sole}\n",
+                             "c.yaml", SIPLINE_SIP_TEST_MODELS));
+  ASSERT_EQ(p.contacts().size(), 2u);
+  const ExtraContact& sole = p.contacts()[0];
+  const ExtraContact& hand = p.contacts()[1];
+  // [0, 1]: every basis function meets it and lies in it; [0.5, 1]: the supports of functions
+  // 5..13 meet (0.5, 1) ((u_i, u_{i+5}) with u_i = (i - 4) / 10), 9..13 lie in it.
+  EXPECT_EQ(sole.wrench_points.size(), 14u);
+  EXPECT_EQ(sole.envelope_points.size(), 14u);
+  EXPECT_EQ(hand.wrench_points, (std::vector<int>{5, 6, 7, 8, 9, 10, 11, 12, 13}));
+  EXPECT_EQ(hand.envelope_points, (std::vector<int>{9, 10, 11, 12, 13}));
+  EXPECT_EQ(p.numColumnBlocks(), plain.numColumnBlocks());
+  EXPECT_EQ(p.numBlocks(), plain.numBlocks() + 14 + 9);
+  EXPECT_EQ(p.numParameters(), plain.numParameters() + 14 * 6 + 9 * 3);
+  EXPECT_EQ(p.blockSizes().back(), 1);
+  EXPECT_EQ(p.durationBlock(), p.numBlocks() - 1);
+  for (std::size_t w = 0; w < sole.wrench_blocks.size(); ++w) {
+    EXPECT_EQ(sole.wrench_blocks[w], p.numColumnBlocks() + static_cast<int>(w));
+    EXPECT_EQ(p.blockSizes()[static_cast<std::size_t>(sole.wrench_blocks[w])], 6);
+  }
+  for (int b : hand.wrench_blocks) EXPECT_EQ(p.blockSizes()[static_cast<std::size_t>(b)], 3);
+  EXPECT_EQ(sole.row, 0);
+  EXPECT_EQ(sole.envelopeRow(), 6);
+  EXPECT_EQ(hand.row, 7);
+  EXPECT_EQ(p.numContactRows(), 11);
+  EXPECT_EQ(p.contactRowNames()[2], "l_sole.Fz");
+  EXPECT_EQ(p.contactRowNames()[10], "l_hand.envelope");
+  // An interval depends on the wrench points of its span among the contacts in phase there.
+  EXPECT_EQ(hand.first_interval, 5);
+  EXPECT_EQ(hand.last_interval, 9);
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    const auto& used = p.intervalBlocks(i);
+    EXPECT_EQ(used.back(), p.durationBlock());
+    int sole_blocks = 0, hand_blocks = 0;
+    for (int b : used) {
+      sole_blocks += std::count(sole.wrench_blocks.begin(), sole.wrench_blocks.end(), b);
+      hand_blocks += std::count(hand.wrench_blocks.begin(), hand.wrench_blocks.end(), b);
+    }
+    EXPECT_EQ(sole_blocks, 5) << i;  // K = 5 basis functions on a span
+    EXPECT_EQ(hand_blocks, i >= 5 ? 5 : 0) << i;
+    EXPECT_TRUE(std::is_sorted(used.begin(), used.end()));
+  }
+}
+
+TEST(ContactWrenches, BoundsAndTheStaticSplitAsInitialGuess) {
+  const Problem p = contactProblem();
+  const Eigen::VectorXd x = p.initialGuess(), lo = p.lowerBounds(), hi = p.upperBounds();
+  const double mg = p.model().totalMass() * 9.81, unit = p.wrenchUnit();
+  // A power of two within a factor sqrt(2) of M g.
+  EXPECT_EQ(std::exp2(std::round(std::log2(unit))), unit);
+  EXPECT_LE(std::fabs(std::log2(unit / mg)), 0.5);
+  const Eigen::MatrixXd w = p.contactControlPoints(x);
+  ASSERT_EQ(w.rows(), 11);
+  ASSERT_EQ(w.cols(), 14);
+  for (const ExtraContact& c : p.contacts()) {
+    for (std::size_t k = 0; k < c.wrench_points.size(); ++k) {
+      const int b = c.wrench_blocks[k], off = p.blockOffset(b);
+      for (int e = 0; e < c.components; ++e) {
+        // The normal force cannot pull; the rest is free.
+        EXPECT_EQ(lo[off + e], e == 2 ? 0.0 : -std::numeric_limits<double>::infinity());
+        EXPECT_EQ(hi[off + e], std::numeric_limits<double>::infinity());
+        // One contact besides the root's at the start: half the weight each.
+        EXPECT_NEAR(w(c.row + e, c.wrench_points[k]), e == 2 ? 0.5 * mg : 0.0, 1e-12 * mg);
+      }
+    }
+    for (int i = 0; i < 14; ++i) {
+      const bool in = std::find(c.envelope_points.begin(), c.envelope_points.end(), i) !=
+                      c.envelope_points.end();
+      EXPECT_EQ(w(c.envelopeRow(), i), in ? 1.0 : 0.0);
+    }
+  }
+  // Outside its wrench points a contact's wrench is 0.
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(w(7 + 2, i), 0.0);
+  // The envelope: 0 before the window and at its interior start, 1 on the core.
+  const BSpline s = p.contactSpline(x);
+  EXPECT_EQ(s.evaluate(0.3, 0)[10], 0.0);
+  EXPECT_NEAR(s.evaluate(0.5, 0)[10], 0.0, 1e-15);
+  EXPECT_GT(s.evaluate(0.55, 0)[10], 0.0);
+  EXPECT_NEAR(s.evaluate(0.95, 0)[10], 1.0, 1e-12);
+  EXPECT_NEAR(s.evaluate(0.3, 0)[6], 1.0, 1e-12);  // l_sole: 1 all along
+}
+
+TEST(ContactWrenches, DecisionVectorRoundTripAndItsChecks) {
+  const Problem p = contactProblem();
+  Eigen::VectorXd x = p.initialGuess();
+  for (int k = p.blockOffset(p.numColumnBlocks()); k + 1 < x.size(); ++k) x[k] += 0.01 * k;
+  const Eigen::MatrixXd cp = p.controlPoints(x), w = p.contactControlPoints(x);
+  EXPECT_EQ(p.decisionVector(cp, p.duration(x), w), x);
+  const auto error = [&](const Eigen::MatrixXd& m) -> std::string {
+    try {
+      (void)p.decisionVector(cp, p.duration(x), m);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_THAT(error(Eigen::MatrixXd()), HasSubstr("expected 11 x 14, got 0 x 0"));
+  Eigen::MatrixXd bad = w;
+  bad(7 + 2, 0) = 1.0;  // the hand's wrench before its wrench points
+  EXPECT_THAT(error(bad), HasSubstr("contact control point (9, 0)"));
+  bad = w;
+  bad(10, 9) = 0.5;  // an envelope is fixed
+  EXPECT_THAT(error(bad), HasSubstr("contact control point (10, 9)"));
+}
+
+TEST(ContactWrenches, SolutionFilesCarryTheWrenchesAndTheDigestCoversThem) {
+  const Problem p = contactProblem();
+  PlanResult r;
+  r.x = p.initialGuess();
+  r.x[p.blockOffset(p.contacts()[1].wrench_blocks[3]) + 1] = 0.125;
+  const std::string path = ::testing::TempDir() + "/contacts_solution.json";
+  writeSolution(path, p, r, PlanOptions{});
+  const SolutionFile s = readSolution(path);
+  EXPECT_EQ(s.contact_rows, p.contactRowNames());
+  EXPECT_EQ(s.contact_control_points, p.contactControlPoints(r.x));
+  EXPECT_EQ(p.decisionVector(s.control_points, s.duration, s.contact_control_points), r.x);
+  const std::string digest = motionDigest(p, r.x);
+  EXPECT_EQ(motionDigest(s.problem_hash, s.control_points, s.duration, s.contact_control_points),
+            digest);
+  // Another wrench, same joints and duration: another motion.
+  Eigen::VectorXd y = r.x;
+  y[p.blockOffset(p.contacts()[0].wrench_blocks[7]) + 4] += 1e-3;
+  EXPECT_NE(motionDigest(p, y), digest);
+  // Without contacts the digest is unchanged by the new argument.
+  EXPECT_EQ(motionDigest("h", s.control_points, s.duration),
+            motionDigest("h", s.control_points, s.duration, Eigen::MatrixXd()));
+  // A malformed wrench entry names the file and field.
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  const auto at = t.find("\"contact_control_points\"");
+  ASSERT_NE(at, std::string::npos);
+  const auto open = t.find('[', t.find('[', at) + 1);
+  t.insert(open + 1, "\"x\", ");
+  const std::string bad_path = ::testing::TempDir() + "/contacts_bad_solution.json";
+  std::ofstream(bad_path) << t;
+  try {
+    (void)readSolution(bad_path);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr(bad_path));
+    EXPECT_THAT(e.what(), HasSubstr("contact_control_points"));
+  }
+}
+
+// ---- the wrenches in the dynamics and the contact rows ----
+
+// kTwoContacts with torque-change rows (d tau / dt takes the wrenches' rates).
+std::string withTorqueChange(const std::string& yaml) {
+  std::string s = yaml;
+  s.replace(s.find("  contact: {frame: r_sole}\n"),
+            std::string("  contact: {frame: r_sole}\n").size(),
+            "  contact: {frame: r_sole}\n  torque_change: {max: 1.0e4}\n");
+  return s;
+}
+
+// X: the initial guess with every free joint entry and every wrench entry moved by a
+// deterministic pseudo-random amount (joints +-amp rad, wrenches +-0.1 M g, normal forces kept
+// >= 0.2 M g), T = 1.5 s.
+Eigen::VectorXd shakenX(const Problem& p, double amp, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x = p.initialGuess();
+  for (int b = 0; b < p.numColumnBlocks(); ++b) {
+    for (int j = 0; j < p.numJoints(); ++j) x[p.blockOffset(b) + j] += amp * u(rng);
+  }
+  for (const ExtraContact& c : p.contacts()) {
+    for (int b : c.wrench_blocks) {
+      for (int e = 0; e < c.components; ++e) {
+        x[p.blockOffset(b) + e] = e == 2 ? 0.35 + 0.15 * u(rng) : (e < 3 ? 0.1 : 0.01) * u(rng);
+      }
+    }
+  }
+  x[x.size() - 1] = 1.5;
+  return x;
+}
+
+// Every basis function's value at u in long double (Cox-de Boor), the reference of the wrench
+// splines.
+std::vector<long double> basisLong(const Eigen::VectorXd& knots, int k, int m, long double u) {
+  std::vector<long double> t(static_cast<std::size_t>(knots.size()));
+  for (Eigen::Index i = 0; i < knots.size(); ++i) t[static_cast<std::size_t>(i)] = knots[i];
+  const int nk = static_cast<int>(t.size());
+  std::vector<long double> n(static_cast<std::size_t>(nk - 1), 0.0L);
+  int span = -1;
+  for (int i = 0; i + 1 < nk; ++i) {
+    if (t[i] < t[i + 1] && u >= t[i] && (u < t[i + 1] || (u == t[i + 1] && t[i + 1] == t.back())))
+      span = i;
+  }
+  if (span >= 0) n[static_cast<std::size_t>(span)] = 1.0L;
+  for (int d = 2; d <= k; ++d) {
+    for (int i = 0; i + d < nk; ++i) {
+      long double v = 0.0L;
+      if (t[i + d - 1] > t[i]) v += (u - t[i]) / (t[i + d - 1] - t[i]) * n[i];
+      if (t[i + d] > t[i + 1]) v += (t[i + d] - u) / (t[i + d] - t[i + 1]) * n[i + 1];
+      n[static_cast<std::size_t>(i)] = v;
+    }
+  }
+  n.resize(static_cast<std::size_t>(m));
+  return n;
+}
+
+// The wrench rows' values at u in long double, from the contact control points.
+long double wrenchRowLong(const Problem& p, const Row& row, const Eigen::MatrixXd& w,
+                          long double u) {
+  const ExtraContact& c = p.contacts()[static_cast<std::size_t>(row.contact)];
+  const auto n = basisLong(p.knots(), p.splineOrder(), p.numControlPoints(), u);
+  std::array<long double, 6> hat{};
+  for (int e = 0; e < c.components; ++e) {
+    for (int i = 0; i < p.numControlPoints(); ++i) hat[e] += n[i] * w(c.row + e, i);
+  }
+  switch (row.type) {
+    case RowType::contact_friction:
+      return static_cast<long double>(row.param) * hat[2] * hat[2] - hat[0] * hat[0] -
+             hat[1] * hat[1];
+    case RowType::contact_normal_force:
+      return hat[2];
+    default:  // contact_cop
+      return row.coef[0] * hat[3] + row.coef[1] * hat[4] + row.coef[2] * hat[2];
+  }
+}
+
+// Containment: every contact row's rigorous Taylor-model enclosure (orders 5 and 10) holds the
+// row's dense samples on every interval of its window (wrench rows in long double from the
+// control points, the held pose in double through the dynamics); outside the window the row is
+// not evaluated (the whole line) and the certificate has no entry for it there.
+TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
+  const Problem p = contactProblem();
+  const Eigen::VectorXd x = shakenX(p, 0.05, 7);
+  const Eigen::MatrixXd w = p.contactControlPoints(x);
+  const double duration = p.duration(x);
+  test::Sampler sampler(p, x);
+  int checked_types = 0;
+  for (int order : builtTaylorOrders()) {
+    EvaluateOptions o;
+    o.taylor_order = order;
+    o.remainder = RemainderMode::rigorous;
+    const Evaluation ev = evaluate(p, x, o);
+    std::set<RowType> types;
+    const int per_interval = test::kDenseSamples / p.numIntervals();
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      const Row& row = p.rows()[r];
+      if (row.contact < 0) continue;
+      types.insert(row.type);
+      const ExtraContact& c = p.contacts()[static_cast<std::size_t>(row.contact)];
+      for (int i = 0; i < p.numIntervals(); ++i) {
+        const Interval& enc = ev.enclosures[static_cast<std::size_t>(i)][r];
+        if (!c.activeOn(i)) {
+          EXPECT_EQ(enc, Interval::whole()) << row.name << " on " << i;
+          continue;
+        }
+        ASSERT_TRUE(std::isfinite(enc.lower()) && std::isfinite(enc.upper())) << row.name;
+        const auto [ua, ub] = p.intervalParameter(i);
+        for (int k = 0; k <= per_interval; ++k) {
+          const long double u = ua + (static_cast<long double>(ub) - ua) * k / per_interval;
+          long double v;
+          if (row.type == RowType::contact_position || row.type == RowType::contact_rotation) {
+            v = sampler.at(static_cast<double>(u) * duration, i).rows[r];
+          } else {
+            v = wrenchRowLong(p, row, w, u);
+          }
+          ASSERT_TRUE(v >= enc.lower() && v <= enc.upper())
+              << row.name << " order " << order << " interval " << i << " u " << (double)u << ": "
+              << (double)v << " outside [" << enc.lower() << ", " << enc.upper() << "]";
+        }
+      }
+    }
+    checked_types = static_cast<int>(types.size());
+  }
+  EXPECT_EQ(checked_types, 5);  // position, rotation, friction, normal force, CoP
+  // The certificate: a contact's rows on its window's intervals only.
+  CertifyOptions co;
+  co.taylor_order = builtTaylorOrders().front();
+  co.max_depth = 1;
+  const Certificate cert = certify(p, x, co);
+  const auto count = [&](const std::string& name) {
+    return std::count_if(cert.entries.begin(), cert.entries.end(),
+                         [&](const CertificateEntry& e) { return e.constraint == name; });
+  };
+  EXPECT_EQ(count("contact_friction[l_sole]"), 10);
+  EXPECT_EQ(count("contact_friction[l_hand]"), 5);
+  EXPECT_EQ(count("contact_position[l_hand].z"), 5);
+  for (const auto& e : cert.entries) {
+    if (e.constraint.find("[l_hand]") != std::string::npos) EXPECT_GE(e.interval, 5);
+  }
+}
+
+// The root's wrench is what remains: with the wrenches acting, the root rows read the ground
+// wrench of the motion without them minus every contact's wrench s w^ carried to the sole frame
+// (forward kinematics in double at the instant), to 1e-9 of M g.
+TEST(ContactDynamics, TheRootWrenchIsWhatTheContactsLeave) {
+  const Problem p = contactProblem();
+  const Problem alone(
+      parseProblem(std::string(kHrp2) + "constraints:\n  contact: {frame: r_sole}\n", "c.yaml",
+                   SIPLINE_SIP_TEST_MODELS));
+  const Eigen::VectorXd x = shakenX(p, 0.05, 11);
+  const Eigen::VectorXd xa = alone.decisionVector(p.controlPoints(x), p.duration(x));
+  test::Sampler with(p, x), without(alone, xa);
+  const BSpline joints = p.spline(x), wrenches = p.contactSpline(x);
+  const double mg = p.model().totalMass() * 9.81, duration = p.duration(x);
+  const Placement<double>& sole = p.solePlacement();
+  const int fz = test::rowIndex(p, "normal_force"), zx = test::rowIndex(p, "zmp_x_min"),
+            zy = test::rowIndex(p, "zmp_y_min"), fr = test::rowIndex(p, "friction");
+  ASSERT_GE(fz, 0);
+  Data<double> data(p.model());
+  for (double t : {0.0, 0.2, 0.61, 0.75, 1.1, 1.5}) {
+    const double u = t / duration;
+    forwardKinematics(p.model(), data, joints.evaluateAtTime(t, duration, 0));
+    updateFramePlacements(p.model(), data);
+    const Eigen::VectorXd cw = wrenches.evaluateAtTime(t, duration, 0);
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    for (const ExtraContact& c : p.contacts()) {
+      if (!c.activeAt(u)) continue;
+      const Placement<double>& pl = data.frame_placements[static_cast<std::size_t>(c.frame)];
+      const double s = cw[c.envelopeRow()];
+      Eigen::Vector3d fc(cw[c.row], cw[c.row + 1], cw[c.row + 2]), nc = Eigen::Vector3d::Zero();
+      if (c.components == 6) nc = Eigen::Vector3d(cw[c.row + 3], cw[c.row + 4], cw[c.row + 5]);
+      const Eigen::Vector3d fr0 = pl.rotation * (s * fc);
+      f += fr0;
+      n += pl.rotation * (s * nc) + pl.translation.cross(fr0);
+    }
+    // ... carried to the sole frame's axes, about its origin.
+    const Eigen::Vector3d F = sole.rotation.transpose() * f;
+    const Eigen::Vector3d M = sole.rotation.transpose() * (n - sole.translation.cross(f));
+    const auto& a = without.at(t).rows;
+    const auto& b = with.at(t).rows;
+    const double fz0 = a[fz], my0 = -(a[zx] + p.rows()[zx].param * a[fz]);
+    const double mx0 = a[zy] + p.rows()[zy].param * a[fz];
+    EXPECT_NEAR(b[fz], fz0 - F.z(), 1e-9 * mg) << t;
+    EXPECT_NEAR(-(b[zx] + p.rows()[zx].param * b[fz]), my0 - M.y(), 1e-9 * mg) << t;
+    EXPECT_NEAR(b[zy] + p.rows()[zy].param * b[fz], mx0 - M.x(), 1e-9 * mg) << t;
+    (void)fr;
+  }
+  // Static double support at the start posture with the initial split: the root carries what
+  // the left sole does not, M g / 2 (both soles flat on the ground).
+  const Eigen::VectorXd x0 = p.initialGuess();
+  test::Sampler still(p, x0);
+  EXPECT_NEAR(still.at(0.7).rows[fz], 0.5 * mg, 1e-9 * mg);
+}
+
+// d tau / dt with the wrenches acting includes their rates (s' w^ + s w^'): the torque-change
+// rows match central differences of the torque rows in time, across the hand's touch-down.
+TEST(ContactDynamics, TorqueChangeIncludesTheWrenchRates) {
+  const Problem p = contactProblem(withTorqueChange(kTwoContacts));
+  ASSERT_TRUE(p.needsTorqueDerivative());
+  const Eigen::VectorXd x = shakenX(p, 0.05, 3);
+  test::Sampler s(p, x);
+  const double duration = p.duration(x), h = 1e-5;
+  int compared = 0;
+  for (std::size_t r = 0; r < p.rows().size(); ++r) {
+    const Row& row = p.rows()[r];
+    if (row.type != RowType::torque_change) continue;
+    const int tau_row = test::rowIndex(p, "torque[" + p.model().joints()[row.joint].name + "]");
+    ASSERT_GE(tau_row, 0);
+    // Off the knots (tenths): the two spans' polynomials meet there only to rounding, and a central
+    // difference straddling a knot divides that by 2 h.
+    for (double u : {0.33, 0.47, 0.57, 0.66, 0.87}) {  // the hand's window starts at 0.5
+      const double t = u * duration;
+      const double fd = (s.at(t + h).rows[tau_row] - s.at(t - h).rows[tau_row]) / (2 * h);
+      const double v = s.at(t).rows[r];
+      EXPECT_NEAR(v, fd, 1e-5 * std::max(1.0, std::fabs(v)) + 1e-4) << row.name << " u " << u;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 20);
+}
+
+// A certificate case with a witness: a hand pushing sideways beyond its cone is found violated
+// on the hand's window, with a double sample outside the bounds; the left sole's rows of the
+// still posture with the static split are proven.
+TEST(ContactRows, CertificateProvesTheStillSoleAndFindsTheSlippingHand) {
+  const Problem p = contactProblem();
+  Eigen::VectorXd x = p.initialGuess();
+  for (int b : p.contacts()[1].wrench_blocks) x[p.blockOffset(b) + 0] = 0.5;  // Fx about Fz
+  CertifyOptions co;
+  co.taylor_order = builtTaylorOrders().front();
+  const Certificate cert = certify(p, x, co);
+  int sole = 0, slipping = 0;
+  for (const auto& e : cert.entries) {
+    if (e.constraint.find("[l_sole]") != std::string::npos) {
+      EXPECT_EQ(e.status, Status::proven) << e.constraint << " on " << e.interval;
+      ++sole;
+    }
+    if (e.constraint == "contact_friction[l_hand]") {
+      ++slipping;
+      EXPECT_EQ(e.status, Status::violated) << e.interval;
+      EXPECT_GE(e.witness_time, e.t0);
+      EXPECT_LE(e.witness_time, e.t1);
+      EXPECT_LT(e.witness_value, 0.0);
+    }
+  }
+  EXPECT_EQ(sole, 10 * (3 + 9 + 1 + 1 + 4));  // position, rotation, friction, normal, 4 edges
+  EXPECT_EQ(slipping, 5);
 }
 
 }  // namespace

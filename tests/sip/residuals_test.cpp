@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 
+#include "problem/unfinished_contacts.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -375,6 +376,46 @@ TEST(Residuals, ClearanceRowJacobiansMatchFiniteDifferences) {
   state->objective_scale = 0.01;
   const auto blocks = makeGridResiduals(p, 5, state);
   for (std::size_t k : {std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
+    SCOPED_TRACE("grid instant " + std::to_string(k));
+    expectJacobianMatchesFiniteDifferences(p, *blocks[k], x);
+  }
+}
+
+TEST(Residuals, ContactWrenchJacobiansMatchFiniteDifferences) {
+  // Double support (left sole) and a hand from u = 0.5 on (docs/method.md, section 7): the
+  // wrench points enter the root rows, the torques, their rates and the contact rows, on the
+  // intervals of each contact's phase; interval blocks before and inside the hand's window, and
+  // grid instants.
+  const std::string yaml = R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
+constraints:
+  contact: {frame: r_sole}
+  torque_change: {joints: [RLEG_JOINT3, LLEG_JOINT3, LARM_JOINT2], max: 1.0e4}
+objective: {type: torque_change_squared, joints: [RLEG_JOINT4, LARM_JOINT3]}
+contacts:
+  - frame: l_sole
+    window: [0, 1]
+    target: window_start
+    planar: {polygon: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]]}
+  - frame: l_hand
+    window: [0.5, 1]
+    target: {position: [0.3, 0.2, 0.8]}
+    point: {mu: 0.4}
+)";
+  const detail::UnfinishedContacts allow;
+  const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+  const Eigen::VectorXd x = randomX(p, 0.15, 6u);
+  for (int i : test::kSanitized ? std::vector<int>{6} : std::vector<int>{2, 6}) {
+    SCOPED_TRACE("interval " + std::to_string(i));
+    ResidualOptions o;
+    o.taylor_order = 5;
+    const auto block = makeIntervalResidual(p, i, o, nullptr);
+    EXPECT_EQ(block->blocks(), p.intervalBlocks(i));
+    expectJacobianMatchesFiniteDifferences(p, *block, x);
+  }
+  auto state = std::make_shared<Tightening>();
+  state->objective_scale = 0.01;
+  const auto blocks = makeGridResiduals(p, 11, state);
+  for (std::size_t k : {std::size_t{3}, std::size_t{7}}) {
     SCOPED_TRACE("grid instant " + std::to_string(k));
     expectJacobianMatchesFiniteDifferences(p, *blocks[k], x);
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,17 +99,24 @@ inline Eigen::VectorXd wobbleMotion(const Problem& p, double amplitude, double d
   return p.decisionVector(cp, duration);
 }
 
-// Every continuous row at t, in double (the classical evaluation at one instant).
+// Every continuous row at t, in double (the classical evaluation at one instant; the extra
+// contacts in their phase on evaluation interval `interval`, or at t / T when it is -1).
 struct Sampler {
   explicit Sampler(const Problem& problem, const Eigen::VectorXd& x)
-      : p(problem), spline(problem.spline(x)), duration(problem.duration(x)), ws(problem.model()) {}
-  const Expressions<double>& at(double t) {
+      : p(problem),
+        spline(problem.spline(x)),
+        contact_spline(contactSplineOf(problem, x)),
+        duration(problem.duration(x)),
+        ws(problem.model()) {}
+  const Expressions<double>& at(double t, int interval = -1) {
     const auto in = jointStateAt(spline, duration, t);
-    computeExpressions(p, in[0], in[1], in[2], in[3], ws, &ex);
+    computeExpressions(p, in[0], in[1], in[2], in[3],
+                       contactStateAt(p, get(contact_spline), duration, t, interval), ws, &ex);
     return ex;
   }
   const Problem& p;
   BSpline spline;
+  std::optional<BSpline> contact_spline;
   double duration;
   Workspace<double> ws;
   Expressions<double> ex;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "certify/certify_interval.hpp"
+#include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
 #include "util/hash.hpp"
@@ -34,6 +35,7 @@ namespace {
 void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
                  Certificate* cert) {
   const BSpline spline = p.spline(x);
+  const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals(), nr = static_cast<int>(p.rows().size());
   std::vector<std::vector<BoxResult>> results(static_cast<std::size_t>(ni));
@@ -45,7 +47,8 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
                  BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven,
                            0, 0, -1});
       try {
-        detail::certifyInterval<N>(p, spline, duration, i, options.max_depth, &res);
+        detail::certifyInterval<N>(p, spline, detail::get(contact_spline), duration, i,
+                                   options.max_depth, &res);
       } catch (const std::exception& error) {
         // The evaluation itself failed on this interval (non-finite values: an overflowing
         // motion): no row is proven there, and the reason is recorded.
@@ -60,6 +63,7 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
   for (int i = 0; i < ni; ++i) {
     const auto [ua, ub] = p.intervalParameter(i);
     for (int r = 0; r < nr; ++r) {
+      if (!p.rowActive(r, i)) continue;  // an extra contact's row outside its phase
       const Row& row = p.rows()[static_cast<std::size_t>(r)];
       const BoxResult& b = results[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
       CertificateEntry e;
@@ -291,14 +295,27 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
 }  // namespace
 
 std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
-                         double duration) {
+                         double duration, const Eigen::MatrixXd& contact_control_points) {
   detail::Fnv1a h;
   h.add(problem_hash).add("|");
   h.add(static_cast<double>(control_points.rows())).add(static_cast<double>(control_points.cols()));
   for (Eigen::Index r = 0; r < control_points.rows(); ++r) {
     for (Eigen::Index c = 0; c < control_points.cols(); ++c) h.add(control_points(r, c));
   }
-  return h.add(duration).hex();
+  h.add(duration);
+  if (contact_control_points.size() > 0) {
+    const Eigen::MatrixXd& w = contact_control_points;
+    h.add("|contacts|").add(static_cast<double>(w.rows())).add(static_cast<double>(w.cols()));
+    for (Eigen::Index r = 0; r < w.rows(); ++r) {
+      for (Eigen::Index c = 0; c < w.cols(); ++c) h.add(w(r, c));
+    }
+  }
+  return h.hex();
+}
+
+std::string motionDigest(const Problem& problem, const Eigen::VectorXd& x) {
+  return motionDigest(problem.hash(), problem.controlPoints(x), problem.duration(x),
+                      problem.contactControlPoints(x));
 }
 
 Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
@@ -310,7 +327,7 @@ Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
   const ScopedElementaryBackend backend(options.elementary);  // the limits and instants below
   cert.elementary_functions = elementaryBackendName(options.elementary);
   cert.problem_hash = problem.hash();
-  cert.motion_digest = motionDigest(problem.hash(), problem.controlPoints(x), problem.duration(x));
+  cert.motion_digest = motionDigest(problem, x);
   certifyRows(problem, x, options, &cert);
   certifyDuration(problem, problem.duration(x), &cert);
   certifyJointLimits(problem, x, cert.max_depth, &cert);

@@ -21,10 +21,12 @@ struct BoxResult {
   std::string note;  // why the interval could not be evaluated (empty: it could)
 };
 
-// Certifies every row on evaluation interval `interval` (see certify.hpp for the rules); fills
-// results[row] (initialised by the caller: enclosure 0, margin +inf, proven, depth -1).
+// Certifies every row active on evaluation interval `interval` (Problem::rowActive; see
+// certify.hpp for the rules); fills results[row] (initialised by the caller: enclosure 0,
+// margin +inf, proven, depth -1). `contact_spline`: Problem::contactSpline (null without extra
+// contacts).
 template <int N>
-void certifyInterval(const Problem& p, const BSpline& spline, double duration, int interval,
-                     int max_depth, std::vector<BoxResult>* results);
+void certifyInterval(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                     double duration, int interval, int max_depth, std::vector<BoxResult>* results);
 
 }  // namespace sipline::sip::detail

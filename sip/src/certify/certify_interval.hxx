@@ -14,17 +14,24 @@ template <int N>
 class IntervalCertifier {
  public:
   using TM = TaylorModel<N, RemainderMode::rigorous>;
-  IntervalCertifier(const Problem& p, const BSpline& spline, double duration, int interval,
-                    int max_depth)
-      : p_(p), spline_(spline), duration_(duration), interval_(interval), max_depth_(max_depth) {}
+  IntervalCertifier(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                    double duration, int interval, int max_depth)
+      : p_(p),
+        spline_(spline),
+        contact_spline_(contact_spline),
+        duration_(duration),
+        interval_(interval),
+        max_depth_(max_depth) {}
 
   // Certifies `rows` on the time box [ta, tb]; fills results[row].
   void run(double ta, double tb, const std::vector<int>& rows, int depth,
            std::vector<BoxResult>* results) {
-    const auto in =
-        spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_, Interval(ta, tb));
+    const Interval time(ta, tb);
+    const auto in = spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_, time);
+    const auto cin = spanContactInputs<N, RemainderMode::rigorous>(p_, contact_spline_, duration_,
+                                                                   interval_, time);
     Expressions<TM> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p_.model()), &ex);
+    computeExpressions(p_, in[0], in[1], in[2], in[3], cin, threadWorkspace<TM>(p_.model()), &ex);
     std::vector<int> pending;
     for (int r : rows) {
       const Row& row = p_.rows()[static_cast<std::size_t>(r)];
@@ -74,8 +81,9 @@ class IntervalCertifier {
   double sample(double t, int r) {
     if (cached_t_ != t) {
       const auto in = jointStateAt(spline_, duration_, t);
-      computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<double>(p_.model()),
-                         &cached_);
+      computeExpressions(p_, in[0], in[1], in[2], in[3],
+                         contactStateAt(p_, contact_spline_, duration_, t, interval_),
+                         threadWorkspace<double>(p_.model()), &cached_);
       cached_t_ = t;
     }
     return cached_.rows[static_cast<std::size_t>(r)];
@@ -83,6 +91,7 @@ class IntervalCertifier {
 
   const Problem& p_;
   const BSpline& spline_;
+  const BSpline* contact_spline_;
   double duration_;
   int interval_, max_depth_;
   double cached_t_ = std::numeric_limits<double>::quiet_NaN();
@@ -90,18 +99,21 @@ class IntervalCertifier {
 };
 
 template <int N>
-void certifyInterval(const Problem& p, const BSpline& spline, double duration, int interval,
-                     int max_depth, std::vector<BoxResult>* results) {
+void certifyInterval(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                     double duration, int interval, int max_depth,
+                     std::vector<BoxResult>* results) {
   const int nr = static_cast<int>(p.rows().size());
-  std::vector<int> rows(static_cast<std::size_t>(nr));
-  for (int r = 0; r < nr; ++r) rows[static_cast<std::size_t>(r)] = r;
+  std::vector<int> rows;
+  for (int r = 0; r < nr; ++r) {
+    if (p.rowActive(r, interval)) rows.push_back(r);
+  }
   const auto [ua, ub] = p.intervalParameter(interval);
-  IntervalCertifier<N> c(p, spline, duration, interval, max_depth);
+  IntervalCertifier<N> c(p, spline, contact_spline, duration, interval, max_depth);
   c.run(ua * duration, ub * duration, rows, 0, results);
 }
 
 }  // namespace sipline::sip::detail
 
-#define SIPLINE_INSTANTIATE_CERTIFY_KERNEL(N)                                        \
-  template void certifyInterval<N>(const Problem&, const BSpline&, double, int, int, \
-                                   std::vector<BoxResult>*);
+#define SIPLINE_INSTANTIATE_CERTIFY_KERNEL(N)                                                   \
+  template void certifyInterval<N>(const Problem&, const BSpline&, const BSpline*, double, int, \
+                                   int, std::vector<BoxResult>*);

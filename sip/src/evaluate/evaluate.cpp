@@ -28,14 +28,15 @@ namespace {
 void taylorMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
                   Evaluation* ev) {
   const BSpline spline = p.spline(x);
+  const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals();
   std::vector<double> objective(static_cast<std::size_t>(ni), 0.0);
   detail::withTaylorModel(o.taylor_order, o.remainder, [&]<int N, RemainderMode M>() {
     detail::parallelFor(ni, o.threads, [&](int i) {
       const auto k = static_cast<std::size_t>(i);
-      detail::taylorIntervalRows<N, M>(p, spline, duration, i, o.bernstein_depth,
-                                       &ev->enclosures[k], &objective[k]);
+      detail::taylorIntervalRows<N, M>(p, spline, detail::get(contact_spline), duration, i,
+                                       o.bernstein_depth, &ev->enclosures[k], &objective[k]);
     });
   });
   for (double v : objective) ev->objective += v * p.objective().weight;
@@ -44,6 +45,7 @@ void taylorMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOpti
 void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
                 Evaluation* ev) {
   const BSpline spline = p.spline(x);
+  const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int m = std::max(2, o.grid_points);
   const int nr = static_cast<int>(p.rows().size());
@@ -53,7 +55,9 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
     const double t = duration * k / (m - 1);
     const auto in = detail::jointStateAt(spline, duration, t);
     Expressions<double> ex;
-    computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<double>(p.model()), &ex);
+    computeExpressions(p, in[0], in[1], in[2], in[3],
+                       detail::contactStateAt(p, detail::get(contact_spline), duration, t, -1),
+                       threadWorkspace<double>(p.model()), &ex);
     values[static_cast<std::size_t>(k)] = ex.rows;
     for (double e : ex.objective) obj[static_cast<std::size_t>(k)] += e * e;
   });
@@ -67,6 +71,7 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
     while (i + 1 < p.numIntervals() && p.intervalParameter(i).second <= u && u < 1.0) ++i;
     while (i + 1 < p.numIntervals() && p.intervalParameter(i).second < u) ++i;
     for (int r = 0; r < nr; ++r) {
+      if (!p.rowActiveAt(r, u) || !p.rowActive(r, i)) continue;
       auto& h = hull[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
       const double val = values[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
       h.first = std::min(h.first, val);
@@ -93,6 +98,7 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
 void intervalMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
                     Evaluation* ev) {
   const BSpline spline = p.spline(x);
+  const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals();
   const int boxes = 1 << std::max(0, o.interval_depth);
@@ -112,8 +118,25 @@ void intervalMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOp
         in[d].resize(p.numJoints());
         for (int j = 0; j < p.numJoints(); ++j) in[d][j] = bernsteinBound(tin[d][j]);
       }
+      const auto tcin = detail::spanContactInputs<5, RemainderMode::rigorous>(
+          p, detail::get(contact_spline), duration, i, Interval(ta, tb));
+      detail::ContactInputs<Interval> cin;
+      cin.active = tcin.active;
+      cin.value.resize(tcin.value.size());
+      cin.rate.resize(tcin.rate.size());
+      for (const ExtraContact& c : p.contacts()) {
+        if (!c.activeOn(i)) continue;
+        for (int r = c.row; r <= c.envelopeRow(); ++r) {
+          cin.value[r] = bernsteinBound(tcin.value[r]);
+          cin.rate[r] = bernsteinBound(tcin.rate[r]);
+        }
+      }
       Expressions<Interval> ex;
-      computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<Interval>(p.model()), &ex);
+      computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<Interval>(p.model()),
+                         &ex);
+      for (std::size_t r = 0; r < ex.rows.size(); ++r) {
+        if (!p.rowActive(static_cast<int>(r), i)) ex.rows[r] = Interval::whole();
+      }
       if (b == 0) {
         enc = ex.rows;
       } else {
@@ -160,8 +183,10 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const Eval
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& rows = problem.rows();
   ev.worst_margin.assign(rows.size(), std::numeric_limits<double>::infinity());
-  for (const auto& enc : ev.enclosures) {
+  for (int interval = 0; interval < problem.numIntervals(); ++interval) {
+    const auto& enc = ev.enclosures[static_cast<std::size_t>(interval)];
     for (std::size_t r = 0; r < rows.size() && r < enc.size(); ++r) {
+      if (!problem.rowActive(static_cast<int>(r), interval)) continue;  // outside its phase
       if (o.method == EvaluationMethod::grid && enc[r] == Interval::whole()) continue;  // no sample
       const double m = std::min(rows[r].hi - enc[r].upper(), enc[r].lower() - rows[r].lo);
       ev.worst_margin[r] = std::min(ev.worst_margin[r], m);
@@ -176,11 +201,13 @@ namespace detail {
 std::vector<std::vector<Interval>> rowRemainders(const Problem& problem, const Eigen::VectorXd& x,
                                                  int taylor_order, int threads) {
   const BSpline spline = problem.spline(x);
+  const auto contact_spline = contactSplineOf(problem, x);
   const double duration = problem.duration(x);
   std::vector<std::vector<Interval>> out(static_cast<std::size_t>(problem.numIntervals()));
   withTaylorOrder(taylor_order, [&]<int N>() {
     parallelFor(problem.numIntervals(), threads, [&](int i) {
-      rigorousRowRemainders<N>(problem, spline, duration, i, &out[static_cast<std::size_t>(i)]);
+      rigorousRowRemainders<N>(problem, spline, get(contact_spline), duration, i,
+                               &out[static_cast<std::size_t>(i)]);
     });
   });
   return out;
@@ -196,12 +223,13 @@ std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x
                                 std::to_string(problem.rows().size()) + ")");
   }
   const BSpline spline = problem.spline(x);
+  const auto contact_spline = detail::contactSplineOf(problem, x);
   const double duration = problem.duration(x);
   std::vector<RowModel> out;
   detail::withTaylorModel(taylor_order, remainder, [&]<int N, RemainderMode M>() {
     for (int i = 0; i < problem.numIntervals(); ++i) {
-      out.push_back(
-          detail::taylorRowModel<N, M>(problem, spline, duration, i, row, samples_per_interval));
+      out.push_back(detail::taylorRowModel<N, M>(problem, spline, detail::get(contact_spline),
+                                                 duration, i, row, samples_per_interval));
     }
   });
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <array>
+#include <span>
 
 #include "rows/expressions.hpp"
 #include "rows/span_inputs.hpp"
@@ -25,6 +26,13 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
   }
   for (const auto& ml : problem.mimicLimits()) c.push_back("tau:" + ml.name);  // own torque
   for (const char* w : {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "zmp_x", "zmp_y"}) c.emplace_back(w);
+  // Each extra contact's wrench s w^ (0 outside its phase), in its frame's axes.
+  const auto contact_rows = problem.contactRowNames();
+  for (const ExtraContact& x : problem.contacts()) {
+    for (int k = 0; k < x.components; ++k) {
+      c.push_back("w:" + contact_rows[static_cast<std::size_t>(x.row + k)]);
+    }
+  }
   for (const auto& f : model.frames()) {
     for (const char* axis : {"x:", "y:", "z:"}) c.push_back(axis + f.name);
   }
@@ -38,6 +46,7 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
 
 MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int samples) {
   const BSpline spline = problem.spline(x);
+  const auto contact_spline = detail::contactSplineOf(problem, x);
   const double duration = problem.duration(x);
   const Model& model = problem.model();
   MotionSamples out;
@@ -49,9 +58,12 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
   for (int k = 0; k < count; ++k) {
     const double t = duration * k / (count - 1);
     const auto in = detail::jointStateAt(spline, duration, t);
+    const auto cin = detail::contactStateAt(problem, detail::get(contact_spline), duration, t, -1);
+    const auto external = detail::contactWrenches(problem, cin);
     std::vector<double> row{t};
     row.reserve(out.columns.size());
-    const VectorX<double> tau = rnea(model, data, in[0], in[1], in[2]);
+    const VectorX<double> tau =
+        rnea(model, data, in[0], in[1], in[2], std::span<const ExternalWrench<double>>(external));
     for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
       for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
     }
@@ -63,13 +75,19 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
     for (int i = 0; i < 3; ++i) row.push_back(moment[i]);
     row.push_back(force[2] != 0.0 ? -moment[1] / force[2] : 0.0);
     row.push_back(force[2] != 0.0 ? moment[0] / force[2] : 0.0);
+    for (const ExtraContact& c : problem.contacts()) {
+      const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
+      for (int e = 0; e < c.components; ++e) {
+        row.push_back(on ? cin.value[c.envelopeRow()] * cin.value[c.row + e] : 0.0);
+      }
+    }
     forwardKinematics(model, data, in[0]);
     updateFramePlacements(model, data);
     for (const auto& pl : data.frame_placements) {
       for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
     }
     detail::Expressions<double> ex;
-    detail::computeExpressions(problem, in[0], in[1], in[2], in[3], ws, &ex);
+    detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
     for (std::size_t r = 0; r < problem.rows().size(); ++r) {
       if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
     }

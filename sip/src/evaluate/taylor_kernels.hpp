@@ -13,21 +13,23 @@
 
 namespace sipline::sip::detail {
 
+// `contact_spline`: Problem::contactSpline of the same X (null without extra contacts).
 // Every row's Bernstein enclosure on interval i (subdivision depth `bernstein_depth`), and the
 // integral of the objective integrand's square over it (polynomial part).
 template <int N, RemainderMode M>
-void taylorIntervalRows(const Problem& p, const BSpline& spline, double duration, int interval,
-                        int bernstein_depth, std::vector<Interval>* enclosures, double* objective);
+void taylorIntervalRows(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                        double duration, int interval, int bernstein_depth,
+                        std::vector<Interval>* enclosures, double* objective);
 
 // Every row's rigorous remainder on interval i plus its Bernstein conversion error: what the
 // optimiser adds to a row's polynomial (the tightening).
 template <int N>
-void rigorousRowRemainders(const Problem& p, const BSpline& spline, double duration, int interval,
-                           std::vector<Interval>* remainders);
+void rigorousRowRemainders(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                           double duration, int interval, std::vector<Interval>* remainders);
 
 // Row `row`'s model on interval i, with its extrema over `samples` + 1 double samples.
 template <int N, RemainderMode M>
-RowModel taylorRowModel(const Problem& p, const BSpline& spline, double duration, int interval,
-                        int row, int samples);
+RowModel taylorRowModel(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                        double duration, int interval, int row, int samples);
 
 }  // namespace sipline::sip::detail

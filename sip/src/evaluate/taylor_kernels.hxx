@@ -11,16 +11,21 @@
 namespace sipline::sip::detail {
 
 template <int N, RemainderMode M>
-void taylorIntervalRows(const Problem& p, const BSpline& spline, double duration, int interval,
-                        int bernstein_depth, std::vector<Interval>* enclosures, double* objective) {
+void taylorIntervalRows(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                        double duration, int interval, int bernstein_depth,
+                        std::vector<Interval>* enclosures, double* objective) {
   using TM = TaylorModel<N, M>;
-  const auto in =
-      spanInputs<N, M>(p, spline, duration, interval, intervalTime(p, interval, duration));
+  const Interval time = intervalTime(p, interval, duration);
+  const auto in = spanInputs<N, M>(p, spline, duration, interval, time);
+  const auto cin = spanContactInputs<N, M>(p, contact_spline, duration, interval, time);
   Expressions<TM> ex;
-  computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p.model()), &ex);
+  computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<TM>(p.model()), &ex);
   enclosures->resize(ex.rows.size());
   for (std::size_t r = 0; r < ex.rows.size(); ++r) {
-    (*enclosures)[r] = bernsteinBound(ex.rows[r], bernstein_depth);
+    // A row outside its phase (an extra contact's) is not evaluated: the whole line.
+    (*enclosures)[r] = p.rowActive(static_cast<int>(r), interval)
+                           ? bernsteinBound(ex.rows[r], bernstein_depth)
+                           : Interval::whole();
   }
   double obj = 0.0;
   for (const auto& e : ex.objective) {
@@ -32,13 +37,15 @@ void taylorIntervalRows(const Problem& p, const BSpline& spline, double duration
 }
 
 template <int N>
-void rigorousRowRemainders(const Problem& p, const BSpline& spline, double duration, int interval,
-                           std::vector<Interval>* remainders) {
+void rigorousRowRemainders(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                           double duration, int interval, std::vector<Interval>* remainders) {
   using TM = TaylorModel<N, RemainderMode::rigorous>;
-  const auto in = spanInputs<N, RemainderMode::rigorous>(p, spline, duration, interval,
-                                                         intervalTime(p, interval, duration));
+  const Interval time = intervalTime(p, interval, duration);
+  const auto in = spanInputs<N, RemainderMode::rigorous>(p, spline, duration, interval, time);
+  const auto cin =
+      spanContactInputs<N, RemainderMode::rigorous>(p, contact_spline, duration, interval, time);
   Expressions<TM> ex;
-  computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p.model()), &ex);
+  computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<TM>(p.model()), &ex);
   remainders->clear();
   for (const auto& e : ex.rows) {
     const auto bc = bernsteinCoefficients(e);
@@ -47,13 +54,14 @@ void rigorousRowRemainders(const Problem& p, const BSpline& spline, double durat
 }
 
 template <int N, RemainderMode M>
-RowModel taylorRowModel(const Problem& p, const BSpline& spline, double duration, int interval,
-                        int row, int samples) {
+RowModel taylorRowModel(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                        double duration, int interval, int row, int samples) {
   using TM = TaylorModel<N, M>;
   const Interval time = intervalTime(p, interval, duration);
   const auto in = spanInputs<N, M>(p, spline, duration, interval, time);
+  const auto cin = spanContactInputs<N, M>(p, contact_spline, duration, interval, time);
   Expressions<TM> ex;
-  computeExpressions(p, in[0], in[1], in[2], in[3], threadWorkspace<TM>(p.model()), &ex);
+  computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<TM>(p.model()), &ex);
   const TM& e = ex.rows[static_cast<std::size_t>(row)];
   RowModel m;
   m.t0 = time.lower();
@@ -70,7 +78,8 @@ RowModel taylorRowModel(const Problem& p, const BSpline& spline, double duration
   for (int k = 0; k <= samples; ++k) {
     const double t = m.t0 + (m.t1 - m.t0) * k / samples;
     const auto s = jointStateAt(spline, duration, t);
-    computeExpressions(p, s[0], s[1], s[2], s[3], ws, &d);
+    computeExpressions(p, s[0], s[1], s[2], s[3],
+                       contactStateAt(p, contact_spline, duration, t, interval), ws, &d);
     m.sampled_min = std::min(m.sampled_min, d.rows[static_cast<std::size_t>(row)]);
     m.sampled_max = std::max(m.sampled_max, d.rows[static_cast<std::size_t>(row)]);
   }
@@ -80,13 +89,14 @@ RowModel taylorRowModel(const Problem& p, const BSpline& spline, double duration
 }  // namespace sipline::sip::detail
 
 // Explicit instantiations for Taylor order N in every remainder mode.
-#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, M)                                      \
-  template void taylorIntervalRows<N, M>(const Problem&, const BSpline&, double, int, int, \
-                                         std::vector<Interval>*, double*);                 \
-  template RowModel taylorRowModel<N, M>(const Problem&, const BSpline&, double, int, int, int);
-#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS(N)                                         \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::none)                     \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::truncation)               \
-  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::rigorous)                 \
-  template void rigorousRowRemainders<N>(const Problem&, const BSpline&, double, int, \
-                                         std::vector<Interval>*);
+#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, M)                                            \
+  template void taylorIntervalRows<N, M>(const Problem&, const BSpline&, const BSpline*, double, \
+                                         int, int, std::vector<Interval>*, double*);             \
+  template RowModel taylorRowModel<N, M>(const Problem&, const BSpline&, const BSpline*, double, \
+                                         int, int, int);
+#define SIPLINE_INSTANTIATE_TAYLOR_KERNELS(N)                                                    \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::none)                                \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::truncation)                          \
+  SIPLINE_INSTANTIATE_TAYLOR_KERNELS_MODE(N, RemainderMode::rigorous)                            \
+  template void rigorousRowRemainders<N>(const Problem&, const BSpline&, const BSpline*, double, \
+                                         int, std::vector<Interval>*);

@@ -50,7 +50,18 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
   j["joints"] = problem.model().jointNames();
   j["control_points"] = rows;
   j["duration"] = problem.duration(result.x);
-  j["motion_digest"] = motionDigest(problem.hash(), cp, problem.duration(result.x));
+  if (!problem.contacts().empty()) {
+    const Eigen::MatrixXd w = problem.contactControlPoints(result.x);
+    json wrows = json::array();
+    for (int r = 0; r < w.rows(); ++r) {
+      json row = json::array();
+      for (int c = 0; c < w.cols(); ++c) row.push_back(w(r, c));
+      wrows.push_back(row);
+    }
+    j["contact_rows"] = problem.contactRowNames();
+    j["contact_control_points"] = wrows;
+  }
+  j["motion_digest"] = motionDigest(problem, result.x);
   j["status"] = toString(result.status);
   j["objective"] = result.objective;
   j["options"] = {{"method", toString(options.method)},
@@ -106,6 +117,36 @@ SolutionFile readSolution(const std::string& path) {
         }
         s.control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
             cp[r][c].get<double>();
+      }
+    }
+    if (j.contains("contact_control_points")) {
+      const json& w = j["contact_control_points"];
+      if (!w.is_array() || w.empty() || !w[0].is_array() || w[0].size() != cp[0].size()) {
+        throw std::invalid_argument(path +
+                                    ": 'contact_control_points' must be a list of rows as long "
+                                    "as those of 'control_points'");
+      }
+      s.contact_control_points.resize(static_cast<Eigen::Index>(w.size()),
+                                      static_cast<Eigen::Index>(w[0].size()));
+      for (std::size_t r = 0; r < w.size(); ++r) {
+        if (!w[r].is_array() || w[r].size() != w[0].size())
+          throw std::invalid_argument(path + ": 'contact_control_points' rows differ in length");
+        for (std::size_t c = 0; c < w[r].size(); ++c) {
+          const double v = w[r][c].is_number() ? w[r][c].get<double>() : std::nan("");
+          if (!std::isfinite(v)) {
+            throw std::invalid_argument(path + ": 'contact_control_points'[" + std::to_string(r) +
+                                        "][" + std::to_string(c) + "] is not a finite number");
+          }
+          s.contact_control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v;
+        }
+      }
+      if (j.contains("contact_rows")) {
+        s.contact_rows = j["contact_rows"].get<std::vector<std::string>>();
+        if (s.contact_rows.size() != w.size()) {
+          throw std::invalid_argument(
+              path + ": 'contact_rows' names " + std::to_string(s.contact_rows.size()) +
+              " rows, 'contact_control_points' has " + std::to_string(w.size()));
+        }
       }
     }
     s.duration = need(j, "duration", "").get<double>();

@@ -1,6 +1,7 @@
 // Resolution of a problem spec against its robot (see problem.hpp).
 #include "sipline/sip/problem.hpp"
 
+#include "problem/unfinished_contacts.hpp"
 #include "util/hash.hpp"
 
 #include "sipline/taylor.hpp"
@@ -43,6 +44,16 @@ const char* toString(RowType t) {
       return "hold_rotation";
     case RowType::frame_box:
       return "frame_box";
+    case RowType::contact_position:
+      return "contact_position";
+    case RowType::contact_rotation:
+      return "contact_rotation";
+    case RowType::contact_friction:
+      return "contact_friction";
+    case RowType::contact_normal_force:
+      return "contact_normal_force";
+    case RowType::contact_cop:
+      return "contact_cop";
     default:
       return "clearance";
   }
@@ -166,8 +177,15 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   }
   acc_limits_ = Eigen::VectorXd::Constant(n, spec_.constraints.joint_limits.acceleration);
   resolveMimicLimits();
+  {
+    Data<double> data(*model_);
+    forwardKinematics(*model_, data, start_);
+    updateFramePlacements(*model_, data);
+    resolveContacts(data);
+  }
   buildLayout();
   buildRows();
+  refuseContacts();
   hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
 }
@@ -284,6 +302,15 @@ void Problem::buildLayout() {
   }
   if (!end_fixed) ++b;
   block_sizes_.assign(static_cast<std::size_t>(b), n);
+  num_column_blocks_ = b;
+  // The extra contacts' wrench points, one block each, between the columns and T.
+  for (ExtraContact& c : contacts_) {
+    c.wrench_blocks.clear();
+    for (std::size_t i = 0; i < c.wrench_points.size(); ++i) {
+      c.wrench_blocks.push_back(static_cast<int>(block_sizes_.size()));
+      block_sizes_.push_back(c.components);
+    }
+  }
   block_sizes_.push_back(1);  // T
   num_parameters_ = 0;
   for (int s : block_sizes_) {
@@ -298,6 +325,14 @@ void Problem::buildLayout() {
     std::vector<int> used;
     for (int c = first; c < first + k; ++c) {
       if (column_block_[c] >= 0) used.push_back(column_block_[c]);
+    }
+    for (const ExtraContact& x : contacts_) {
+      if (!x.activeOn(i)) continue;
+      for (std::size_t w = 0; w < x.wrench_points.size(); ++w) {
+        if (x.wrench_points[w] >= first && x.wrench_points[w] < first + k) {
+          used.push_back(x.wrench_blocks[w]);
+        }
+      }
     }
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
@@ -337,7 +372,55 @@ BSpline Problem::spline(const Eigen::VectorXd& x) const {
   return BSpline(splineOrder(), knots_, controlPoints(x));
 }
 
-Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration) const {
+Eigen::MatrixXd Problem::contactControlPoints(const Eigen::VectorXd& x) const {
+  if (x.size() != num_parameters_) {
+    throw std::invalid_argument("Problem::contactControlPoints: X has " + std::to_string(x.size()) +
+                                " entries, expected " + std::to_string(num_parameters_));
+  }
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(num_contact_rows_, numControlPoints());
+  for (const ExtraContact& c : contacts_) {
+    for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
+      const int off = block_offsets_[c.wrench_blocks[w]];
+      for (int e = 0; e < c.components; ++e) {
+        p(c.row + e, c.wrench_points[w]) = wrench_unit_ * x[off + e];
+      }
+    }
+    for (int i : c.envelope_points) p(c.envelopeRow(), i) = 1.0;
+  }
+  return p;
+}
+
+std::string Problem::contactName(int contact) const {
+  const ExtraContact& c = contacts_.at(static_cast<std::size_t>(contact));
+  const std::string& frame = model_->frame(c.frame).name;
+  const auto same = std::count_if(contacts_.begin(), contacts_.end(),
+                                  [&](const ExtraContact& o) { return o.frame == c.frame; });
+  if (same <= 1) return frame;
+  std::ostringstream s;
+  s << frame << '@' << c.start;
+  return s.str();
+}
+
+std::vector<std::string> Problem::contactRowNames() const {
+  static const char* kComponent[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  std::vector<std::string> names;
+  for (const ExtraContact& c : contacts_) {
+    const std::string name = contactName(c.index);
+    for (int e = 0; e < c.components; ++e) names.push_back(name + "." + kComponent[e]);
+    names.push_back(name + ".envelope");
+  }
+  return names;
+}
+
+BSpline Problem::contactSpline(const Eigen::VectorXd& x) const {
+  if (contacts_.empty()) {
+    throw std::invalid_argument("Problem::contactSpline: the problem has no extra contacts");
+  }
+  return BSpline(splineOrder(), knots_, contactControlPoints(x));
+}
+
+Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration,
+                                        const Eigen::MatrixXd& contact) const {
   const int m = numControlPoints(), n = numJoints();
   if (p.rows() != n || p.cols() != m) {
     throw std::invalid_argument(
@@ -386,6 +469,50 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
     x.segment(block_offsets_[b], n) = p.col(c);
   }
   x[num_parameters_ - 1] = duration;
+  if (contact.size() == 0 && num_contact_rows_ == 0) return x;
+  if (contact.rows() != num_contact_rows_ || contact.cols() != m) {
+    throw std::invalid_argument(
+        "Problem::decisionVector: wrong contact control-point matrix size: expected " +
+        std::to_string(num_contact_rows_) + " x " + std::to_string(m) + ", got " +
+        std::to_string(contact.rows()) + " x " + std::to_string(contact.cols()));
+  }
+  // Exactly the parameterisation again: zero outside the wrench points, the fixed envelopes.
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(num_contact_rows_, m);
+  for (const ExtraContact& c : contacts_) {
+    for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
+      const int off = block_offsets_[c.wrench_blocks[w]];
+      for (int e = 0; e < c.components; ++e) {
+        const double v = contact(c.row + e, c.wrench_points[w]);
+        x[off + e] = v / wrench_unit_;
+        expected(c.row + e, c.wrench_points[w]) = v;
+      }
+    }
+    for (int i : c.envelope_points) expected(c.envelopeRow(), i) = 1.0;
+  }
+  for (Eigen::Index r = 0; r < contact.rows(); ++r) {
+    for (int c = 0; c < m; ++c) {
+      if (contact(r, c) != expected(r, c)) {
+        std::ostringstream msg;
+        msg << std::setprecision(17) << "Problem::decisionVector: contact control point (" << r
+            << ", " << c << ") is " << contact(r, c) << ", expected " << expected(r, c)
+            << " (outside a contact's wrench points, or its envelope)";
+        throw std::invalid_argument(msg.str());
+      }
+    }
+  }
+  // The round trip through the unit must be exact (the certified motion is the file's).
+  const Eigen::MatrixXd back = contactControlPoints(x);
+  for (Eigen::Index r = 0; r < contact.rows(); ++r) {
+    for (int c = 0; c < m; ++c) {
+      if (back(r, c) != contact(r, c)) {
+        std::ostringstream msg;
+        msg << std::setprecision(17) << "Problem::decisionVector: contact control point (" << r
+            << ", " << c << ") " << contact(r, c) << " is not a double multiple of the wrench unit "
+            << wrench_unit_ << " N";
+        throw std::invalid_argument(msg.str());
+      }
+    }
+  }
   return x;
 }
 
@@ -406,14 +533,30 @@ Eigen::VectorXd Problem::initialGuess() const {
   for (int c = 0; c < m; ++c) {
     if (column_block_[c] < 0) p.col(c) = c < m / 2 ? start_ : end_;
   }
-  return decisionVector(p, spec_.duration.initial);
+  Eigen::VectorXd x = decisionVector(p, spec_.duration.initial,
+                                     contactControlPoints(Eigen::VectorXd::Zero(num_parameters_)));
+  // The static split: each wrench's normal force M g / (1 + contacts in place at the start),
+  // the root's included; the other components 0.
+  int at_start = 0;
+  for (const ExtraContact& c : contacts_) at_start += c.start == 0.0 ? 1 : 0;
+  for (const ExtraContact& c : contacts_) {
+    for (int b : c.wrench_blocks) {
+      x[block_offsets_[b] + 2] = model_->totalMass() * 9.81 / (1.0 + at_start) / wrench_unit_;
+    }
+  }
+  return x;
 }
 
 Eigen::VectorXd Problem::lowerBounds() const {
   Eigen::VectorXd l = Eigen::VectorXd::Constant(num_parameters_, -kInf);
   const Eigen::VectorXd lo = pos_lo_.array() + spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
-    for (int b = 0; b < durationBlock(); ++b) l.segment(block_offsets_[b], numJoints()) = lo;
+    for (int b = 0; b < numColumnBlocks(); ++b) l.segment(block_offsets_[b], numJoints()) = lo;
+  }
+  // A contact pushes, never pulls: the normal force's control points are >= 0 (so is the
+  // force, by the convex hull); the normal-force rows then ask for the minimum.
+  for (const ExtraContact& c : contacts_) {
+    for (int b : c.wrench_blocks) l[block_offsets_[b] + 2] = 0.0;
   }
   l[num_parameters_ - 1] = spec_.duration.min;
   return l;
@@ -423,7 +566,7 @@ Eigen::VectorXd Problem::upperBounds() const {
   Eigen::VectorXd u = Eigen::VectorXd::Constant(num_parameters_, kInf);
   const Eigen::VectorXd hi = pos_hi_.array() - spec_.constraints.joint_limits.position_margin;
   if (spec_.constraints.joint_limits.position) {
-    for (int b = 0; b < durationBlock(); ++b) u.segment(block_offsets_[b], numJoints()) = hi;
+    for (int b = 0; b < numColumnBlocks(); ++b) u.segment(block_offsets_[b], numJoints()) = hi;
   }
   u[num_parameters_ - 1] = spec_.duration.max;
   return u;
@@ -444,9 +587,9 @@ void Problem::buildRows() {
   addHoldPoseRows(data);
   addFrameBoxRows();
   addCollisionRows(data);
+  addExtraContactRows();
   addInstantRows();
   resolveObjective();
-  resolveContacts(data);
 }
 
 void Problem::addRowFrame(int frame) {
@@ -572,6 +715,61 @@ void Problem::addFrameBoxRows() {
   }
 }
 
+// The rows of each extra contact (docs/method.md, section 7), active on its window's intervals:
+// the held pose (scaled as hold_pose), the friction cone, the minimum normal force and, planar,
+// the CoP in the polygon, all on the free wrench spline w^ (provable at touch-down and lift-off,
+// where the wrench s w^ itself is 0).
+void Problem::addExtraContactRows() {
+  const double mg = model_->totalMass() * 9.81;
+  for (const ExtraContact& c : contacts_) {
+    const ExtraContactSpec& s = spec_.contacts[static_cast<std::size_t>(c.index)];
+    const std::string name = "[" + contactName(c.index) + "]";
+    addRowFrame(c.frame);
+    const auto push = [&](Row r) {
+      r.contact = c.index;
+      r.frame = c.frame;
+      rows_.push_back(r);
+    };
+    const double ptol = s.position_tolerance;
+    for (int k = 0; k < 3; ++k) {
+      push({RowType::contact_position, "contact_position" + name + "." + kAxis[k], -1, c.frame, k,
+            -ptol, ptol, kHoldScale / ptol, c.target.translation[k]});
+    }
+    if (c.type == ContactType::planar) {
+      const double rtol = s.orientation_tolerance;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          push({RowType::contact_rotation,
+                "contact_rotation" + name + "." + std::to_string(a) + std::to_string(b), -1,
+                c.frame, 3 * a + b, -rtol, rtol, kHoldScale / rtol, c.target.rotation(a, b)});
+        }
+      }
+    }
+    push({RowType::contact_friction, "contact_friction" + name, -1, c.frame, -1, 0.0, kInf,
+          1.0 / (mg * mg), 0.0, s.friction * s.friction});
+    push({RowType::contact_normal_force, "contact_normal_force" + name, -1, c.frame, -1,
+          s.min_normal_force, kInf, 1.0 / mg, 0.0});
+    if (c.type == ContactType::planar) {
+      const std::size_t nv = s.polygon.size();
+      for (std::size_t e = 0; e < nv; ++e) {
+        const Eigen::Vector2d a = s.polygon[e], b = s.polygon[(e + 1) % nv];
+        const Eigen::Vector2d d = (b - a).normalized();
+        Row r{RowType::contact_cop,
+              "contact_cop" + name + "." + std::to_string(e),
+              -1,
+              c.frame,
+              static_cast<int>(e),
+              0.0,
+              kInf,
+              1.0 / (0.1 * mg),
+              0.0};
+        r.coef = {d.x(), d.y(), d.y() * a.x() - d.x() * a.y()};
+        push(r);
+      }
+    }
+  }
+}
+
 void Problem::addInstantRows() {
   for (const auto& a : spec_.constraints.at_instants) {
     const int f = resolveFrame(a.frame, a.where);
@@ -639,6 +837,9 @@ void Problem::resolveContacts(const Data<double>& start_data) {
     ExtraContact x;
     x.index = static_cast<int>(contacts_.size());
     x.type = c.type;
+    x.components = c.type == ContactType::planar ? 6 : 3;
+    x.row = num_contact_rows_;
+    num_contact_rows_ += x.components + 1;
     x.frame = resolveFrame(c.frame, c.where);
     if (model_->frame(x.frame).body == 0) {
       fail(c.where, "frame '" + c.frame + "' is on the root body (" + model_->rootLink() +
@@ -676,7 +877,13 @@ void Problem::resolveContacts(const Data<double>& start_data) {
     }
     contacts_.push_back(x);
   }
-  if (!contacts_.empty()) {
+  // The power of two nearest M g: X and the contact control points convert exactly.
+  const double mg = model_->totalMass() * 9.81;
+  wrench_unit_ = mg > 0.0 && std::isfinite(mg) ? std::exp2(std::round(std::log2(mg))) : 1.0;
+}
+
+void Problem::refuseContacts() const {
+  if (!contacts_.empty() && !detail::UnfinishedContacts::allowed()) {
     fail(spec_.contacts.front().where,
          "extra contacts are not available yet: the section is valid, but the planner, evaluate "
          "and certify do not take the contacts' wrenches yet (docs/problem-format.md, "

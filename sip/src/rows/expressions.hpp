@@ -4,7 +4,10 @@
 // ceres::Jet at an instant for the optimiser's Jacobians, Interval over a time box,
 // TaylorModel<N, M> in normalised time) — compute every continuous row of the problem
 // (Problem::rows(), in that order) and the objective's integrand factors (d tau_j / dt or tau_j
-// of each objective joint). One rnea (on Dual<Scalar> when torque derivatives are needed) and one
+// of each objective joint). The extra contacts' wrenches (docs/method.md, section 7) enter the
+// dynamics as external wrenches w_c = s_c w^_c on their frames (ContactInputs: the free spline w^_c
+// and the envelope s_c, with their time derivatives for d tau / dt); the root's ground wrench is
+// then what remains. One rnea (on Dual<Scalar> when torque derivatives are needed) and one
 // forward-kinematics pass serve all rows:
 //   torque          tau_j
 //   torque_change   (d tau / dt)_j                       (rneaDerivative, exact time derivative)
@@ -28,6 +31,15 @@
 
 namespace sipline::sip::detail {
 
+// The contact spline (Problem::contactSpline) where the joints' inputs are: its rows' values and
+// time derivatives, and which contacts are in their phase there (a contact outside its phase
+// exerts no wrench and its rows are not evaluated: they read 0). Empty without extra contacts.
+template <class S>
+struct ContactInputs {
+  std::vector<char> active;  // per Problem::contacts()
+  VectorX<S> value, rate;    // per row of Problem::contactControlPoints()
+};
+
 template <class S>
 struct Expressions {
   std::vector<S> rows;       // one per Problem::rows()
@@ -36,7 +48,7 @@ struct Expressions {
 
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
-                        const VectorX<S>& a, const VectorX<S>& jerk, Workspace<S>& ws,
-                        Expressions<S>* out);
+                        const VectorX<S>& a, const VectorX<S>& jerk,
+                        const ContactInputs<S>& contacts, Workspace<S>& ws, Expressions<S>* out);
 
 }  // namespace sipline::sip::detail

@@ -1,30 +1,100 @@
 // Definitions of expressions.hpp; included only where a scalar type is instantiated.
 #pragma once
 
+#include <span>
+#include <stdexcept>
+
 #include "rows/clearance.hpp"
 #include "rows/expressions.hpp"
 
 namespace sipline::sip::detail {
 
+// An extra contact's row on its free wrench spline w^ (ContactInputs) and its frame's pose; 0
+// outside the contact's phase (the row is not evaluated there).
+template <class S>
+void contactRow(const Problem& problem, const Row& row, const ContactInputs<S>& contacts,
+                const std::vector<Placement<S>>& placements, S* e) {
+  const ExtraContact& c = problem.contacts()[static_cast<std::size_t>(row.contact)];
+  if (!contacts.active[static_cast<std::size_t>(row.contact)]) return;
+  const auto w = [&](int k) -> const S& { return contacts.value[c.row + k]; };
+  switch (row.type) {
+    case RowType::contact_position:
+      *e = placements[static_cast<std::size_t>(row.frame)].translation[row.component] - row.target;
+      break;
+    case RowType::contact_rotation:
+      *e = placements[static_cast<std::size_t>(row.frame)].rotation(row.component / 3,
+                                                                    row.component % 3) -
+           row.target;
+      break;
+    case RowType::contact_friction:
+      *e = row.param * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
+      break;
+    case RowType::contact_normal_force:
+      *e = w(2);
+      break;
+    case RowType::contact_cop:
+      *e = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
+      break;
+    default:
+      throw std::logic_error(std::string("computeExpressions: row type ") + toString(row.type) +
+                             " has no expression");
+  }
+}
+
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
-                        const VectorX<S>& a, const VectorX<S>& jerk, Workspace<S>& ws,
-                        Expressions<S>* out) {
+                        const VectorX<S>& a, const VectorX<S>& jerk,
+                        const ContactInputs<S>& contacts, Workspace<S>& ws, Expressions<S>* out) {
   const Model& model = problem.model();
   const auto& rows = problem.rows();
+  const auto& extra = problem.contacts();
   out->rows.assign(rows.size(), S(0.0));
   out->objective.assign(problem.objectiveJoints().size(), S(0.0));
+  if (contacts.active.size() != extra.size() ||
+      (!extra.empty() && (contacts.value.size() != problem.numContactRows() ||
+                          contacts.rate.size() != problem.numContactRows()))) {
+    throw std::logic_error("computeExpressions: the contact inputs do not match the problem's " +
+                           std::to_string(extra.size()) + " extra contacts");
+  }
+
+  // The extra contacts' wrenches w = s w^ (and w' = s' w^ + s w^'), in their frames' axes.
+  std::vector<ExternalWrench<S>> external;
+  std::vector<ExternalWrench<Dual<S>>> external_dual;
+  const bool with_rate = problem.needsTorqueDerivative();
+  for (const ExtraContact& c : extra) {
+    if (!contacts.active[static_cast<std::size_t>(c.index)]) continue;
+    const S& s = contacts.value[c.envelopeRow()];
+    const S& s_rate = contacts.rate[c.envelopeRow()];
+    ExternalWrench<S> e{c.frame, {}};
+    ExternalWrench<Dual<S>> ed{c.frame, {}};
+    for (int k = 0; k < 6; ++k) {
+      const bool has = k < c.components;
+      S w = has ? S(s * contacts.value[c.row + k]) : S(0.0);
+      if (with_rate) {
+        S wr = has ? S(s_rate * contacts.value[c.row + k] + s * contacts.rate[c.row + k]) : S(0.0);
+        (k < 3 ? ed.wrench.linear[k] : ed.wrench.angular[k - 3]) = Dual<S>(w, std::move(wr));
+      } else {
+        (k < 3 ? e.wrench.linear[k] : e.wrench.angular[k - 3]) = std::move(w);
+      }
+    }
+    if (with_rate) {
+      external_dual.push_back(std::move(ed));
+    } else {
+      external.push_back(std::move(e));
+    }
+  }
 
   VectorX<S> tau, tau_dot, tree_tau;  // tree_tau: every tree joint's own torque (mimic joints)
   Force<S> wrench;
   if (problem.needsTorqueDerivative()) {
-    auto d = rneaDerivative(model, ws.dual, q, v, a, jerk);
+    auto d = rneaDerivative(model, ws.dual, q, v, a, jerk,
+                            std::span<const ExternalWrench<Dual<S>>>(external_dual));
     tau = std::move(d.tau);
     tau_dot = std::move(d.tau_dot);
     wrench = std::move(d.root_wrench);
     if (model.hasMimicJoints()) tree_tau = std::move(d.tree_tau);
   } else {
-    tau = rnea(model, ws.plain, q, v, a);
+    tau = rnea(model, ws.plain, q, v, a, std::span<const ExternalWrench<S>>(external));
     wrench = ws.plain.root_wrench;
     if (model.hasMimicJoints()) tree_tau = ws.plain.tree_tau;
   }
@@ -108,6 +178,9 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
       case RowType::clearance:
         e = clearanceValue(problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)],
                            ws.plain.frame_placements);
+        break;
+      default:
+        contactRow(problem, row, contacts, ws.plain.frame_placements, &e);
         break;
     }
   }

@@ -6,7 +6,8 @@
 namespace sipline::sip::detail {
 
 template void computeExpressions<Jet>(const Problem&, const VectorX<Jet>&, const VectorX<Jet>&,
-                                      const VectorX<Jet>&, const VectorX<Jet>&, Workspace<Jet>&,
+                                      const VectorX<Jet>&, const VectorX<Jet>&,
+                                      const ContactInputs<Jet>&, Workspace<Jet>&,
                                       Expressions<Jet>*);
 
 }  // namespace sipline::sip::detail

@@ -7,11 +7,11 @@ namespace sipline::sip::detail {
 
 template void computeExpressions<double>(const Problem&, const VectorX<double>&,
                                          const VectorX<double>&, const VectorX<double>&,
-                                         const VectorX<double>&, Workspace<double>&,
-                                         Expressions<double>*);
+                                         const VectorX<double>&, const ContactInputs<double>&,
+                                         Workspace<double>&, Expressions<double>*);
 template void computeExpressions<Interval>(const Problem&, const VectorX<Interval>&,
                                            const VectorX<Interval>&, const VectorX<Interval>&,
-                                           const VectorX<Interval>&, Workspace<Interval>&,
-                                           Expressions<Interval>*);
+                                           const VectorX<Interval>&, const ContactInputs<Interval>&,
+                                           Workspace<Interval>&, Expressions<Interval>*);
 
 }  // namespace sipline::sip::detail

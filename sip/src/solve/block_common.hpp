@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "rows/expressions.hpp"
 #include "rows/jet.hpp"
 #include "sipline/sip/problem.hpp"
 #include "solve/alm.hpp"
@@ -61,6 +62,25 @@ inline std::vector<int> parameterBlocksOf(const Problem& p, const std::vector<in
   return used;
 }
 
+// With the wrench blocks of the extra contacts in their phase at u (those of their wrench points
+// among `cols`), sorted, T last.
+inline std::vector<int> parameterBlocksAt(const Problem& p, const std::vector<int>& cols,
+                                          double u) {
+  std::vector<int> used = parameterBlocksOf(p, cols);
+  used.pop_back();
+  for (const ExtraContact& c : p.contacts()) {
+    if (!c.activeAt(u)) continue;
+    for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
+      if (std::find(cols.begin(), cols.end(), c.wrench_points[w]) != cols.end()) {
+        used.push_back(c.wrench_blocks[w]);
+      }
+    }
+  }
+  std::sort(used.begin(), used.end());
+  used.push_back(p.durationBlock());
+  return used;
+}
+
 // Local variables of a block set: entries of each used parameter block, in order.
 struct LocalLayout {
   std::vector<int> blocks;  // parameter blocks (T last)
@@ -77,6 +97,49 @@ struct LocalLayout {
     return it == blocks.end() ? -1 : static_cast<int>(it - blocks.begin());
   }
 };
+
+// The extra contacts' inputs at one instant (computeExpressions): for the contacts with
+// active[c], the value and time derivative of each contact-spline row from the control points of
+// `cols` — a wrench point's entries as the scalars of its block (times Problem::wrenchUnit()),
+// the envelope's fixed 0 or 1 — with basis(d, col) the d-th u-derivative (d = 0, 1) of basis
+// function col there and inv_t = 1 / T.
+template <class T, class Basis>
+ContactInputs<T> contactInputsAt(const Problem& p, const std::vector<char>& active,
+                                 const std::vector<int>& cols, const Basis& basis, const T& inv_t,
+                                 const LocalLayout& layout,
+                                 const std::vector<const double*>& params, int start) {
+  ContactInputs<T> in;
+  in.active = active;
+  if (p.contacts().empty()) return in;
+  in.value = VectorX<T>::Constant(p.numContactRows(), constant<T>(0.0));
+  in.rate = VectorX<T>::Constant(p.numContactRows(), constant<T>(0.0));
+  for (const ExtraContact& c : p.contacts()) {
+    if (!active[static_cast<std::size_t>(c.index)]) continue;
+    for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
+      const int col = c.wrench_points[w];
+      if (std::find(cols.begin(), cols.end(), col) == cols.end()) continue;
+      const double b0 = basis(0, col), b1 = basis(1, col);
+      if (b0 == 0.0 && b1 == 0.0) continue;
+      const int bp = layout.position(c.wrench_blocks[w]);
+      for (int e = 0; e < c.components; ++e) {
+        const T v = p.wrenchUnit() * variable<T>(params[static_cast<std::size_t>(bp)][e],
+                                                 layout.offset[bp] + e, start);
+        in.value[c.row + e] += b0 * v;
+        in.rate[c.row + e] += b1 * v;
+      }
+    }
+    double s = 0.0, ds = 0.0;
+    for (int col : c.envelope_points) {
+      if (std::find(cols.begin(), cols.end(), col) == cols.end()) continue;
+      s += basis(0, col);
+      ds += basis(1, col);
+    }
+    in.value[c.envelopeRow()] = constant<T>(s);
+    in.rate[c.envelopeRow()] = constant<T>(ds);
+    for (int e = 0; e <= c.components; ++e) in.rate[c.row + e] = in.rate[c.row + e] * inv_t;
+  }
+  return in;
+}
 
 // Writes the derivative parts of `values` (pass covering locals [start, start + kJetChunk)).
 template <class T>

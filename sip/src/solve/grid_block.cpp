@@ -21,8 +21,10 @@ class GridResidual final : public LabelledBlock {
         state_(std::move(state)),
         b_(basisAt(p, u)),
         cols_(columnsOf(b_)),
-        layout_(p, parameterBlocksOf(p, cols_)) {
+        layout_(p, parameterBlocksAt(p, cols_, u)) {
+    for (const ExtraContact& c : p.contacts()) active_.push_back(c.activeAt(u) ? 1 : 0);
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      if (!p.rowActiveAt(static_cast<int>(r), u)) continue;  // outside its contact's phase
       if (std::isfinite(p.rows()[r].hi)) entries_.push_back({static_cast<int>(r), +1});
       if (std::isfinite(p.rows()[r].lo)) entries_.push_back({static_cast<int>(r), -1});
     }
@@ -76,8 +78,11 @@ class GridResidual final : public LabelledBlock {
     for (int d = 1; d <= 3; ++d, s = s * inv_t) {
       for (int j = 0; j < n; ++j) in[d][j] = in[d][j] * s;
     }
+    const auto basis = [&](int d, int col) { return b_[d][col]; };
+    const ContactInputs<T> cin =
+        contactInputsAt(p_, active_, cols_, basis, inv_t, layout_, params, start);
     Expressions<T> ex;
-    computeExpressions(p_, in[0], in[1], in[2], in[3], threadWorkspace<T>(p_.model()), &ex);
+    computeExpressions(p_, in[0], in[1], in[2], in[3], cin, threadWorkspace<T>(p_.model()), &ex);
     out->assign(static_cast<std::size_t>(numRows()), constant<T>(0.0));
     for (std::size_t e = 0; e < entries_.size(); ++e) {
       const Row& row = p_.rows()[static_cast<std::size_t>(entries_[e].row)];
@@ -115,6 +120,7 @@ class GridResidual final : public LabelledBlock {
   std::array<Eigen::VectorXd, 4> b_;
   std::vector<int> cols_;
   LocalLayout layout_;
+  std::vector<char> active_;  // per extra contact: in its phase at u
   std::vector<Entry> entries_;
 };
 

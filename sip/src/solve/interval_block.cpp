@@ -32,7 +32,10 @@ class IntervalResidual final : public LabelledBlock {
       : p_(p),
         setup_(p, interval, N),
         layout_(p, p.intervalBlocks(interval)),
-        tightening_(std::move(tightening)) {}
+        tightening_(std::move(tightening)) {
+    for (int c = setup_.first; c < setup_.first + p.splineOrder(); ++c) span_cols_.push_back(c);
+    for (const ExtraContact& c : p.contacts()) active_.push_back(c.activeOn(interval) ? 1 : 0);
+  }
 
   int numRows() const override { return setup_.numRows(); }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
@@ -87,7 +90,10 @@ class IntervalResidual final : public LabelledBlock {
           in[d][j] = d == 0 ? acc : acc * scale_d[d];
         }
       }
-      computeExpressions(p_, in[0], in[1], in[2], in[3], ws, &ex);
+      const auto basis = [&](int d, int col) { return setup_.basis[d](node, col - setup_.first); };
+      const ContactInputs<T> cin =
+          contactInputsAt(p_, active_, span_cols_, basis, inv_t, layout_, params, start);
+      computeExpressions(p_, in[0], in[1], in[2], in[3], cin, ws, &ex);
       for (std::size_t r = 0; r < nr; ++r) f[r * (N + 1) + node] = ex.rows[r];
       for (std::size_t o = 0; o < no; ++o) f[(nr + o) * (N + 1) + node] = ex.objective[o];
     }
@@ -133,6 +139,8 @@ class IntervalResidual final : public LabelledBlock {
   IntervalSetup setup_;
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
+  std::vector<int> span_cols_;  // the span's K columns
+  std::vector<char> active_;    // per extra contact: in its phase on this interval
 };
 
 }  // namespace

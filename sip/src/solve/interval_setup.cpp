@@ -39,6 +39,7 @@ IntervalSetup::IntervalSetup(const Problem& p, int interval_index, int n)
   objective_map = lower.transpose() * inv_v;
   for (std::size_t r = 0; r < p.rows().size(); ++r) {
     const Row& row = p.rows()[r];
+    if (!p.rowActive(static_cast<int>(r), interval)) continue;  // outside its contact's phase
     for (int i = 0; i <= n; ++i) {
       if (std::isfinite(row.hi)) entries.push_back({static_cast<int>(r), i, +1});
       if (std::isfinite(row.lo)) entries.push_back({static_cast<int>(r), i, -1});

@@ -58,10 +58,14 @@ struct Certificate {
 };
 
 // A digest of one motion (FNV-1a, 64 bit, hex): the problem hash, every control point and T,
-// as stored. A certificate records the digest of the motion it proves; a solution file records
-// the digest of its own; `sipline certify --check` compares the two.
+// as stored, and with extra contacts every contact control point (Problem::contactControlPoints:
+// the wrenches are part of the motion a certificate proves; without contacts the digest is what
+// it always was). A certificate records the digest of the motion it proves; a solution file
+// records the digest of its own; `sipline certify --check` compares the two.
 std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
-                         double duration);
+                         double duration, const Eigen::MatrixXd& contact_control_points = {});
+// The digest of X of `problem`.
+std::string motionDigest(const Problem& problem, const Eigen::VectorXd& x);
 
 // Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
 Certificate certify(const Problem& problem, const Eigen::VectorXd& x,

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -21,6 +22,10 @@ struct SolutionFile {
   std::string problem_hash;
   Eigen::MatrixXd control_points;  // joints x control points
   double duration = 0.0;
+  // With extra contacts: Problem::contactControlPoints (rows named by contact_rows, e.g.
+  // "l_sole.Fz", "l_sole.envelope"); empty without.
+  Eigen::MatrixXd contact_control_points;
+  std::vector<std::string> contact_rows;
   std::string status;
   double objective = 0.0;
   int taylor_order = 10;             // options.order: the optimiser's Taylor order

@@ -2,14 +2,18 @@
 // spline layout, the decision vector and the list of constraint rows.
 //
 // Decision vector X (what the optimiser moves), in parameter blocks of Ceres:
-//   [free control-point columns ..., T]
+//   [free control-point columns ..., wrench points of the extra contacts ..., T]
 // A column is the control points of all joints at one index i (one value per joint). With rest at
 // both ends (zero velocity and acceleration, order K >= 3) columns 0..2 are equal and so are
 // columns m-3..m-1 (bspline/parameterization.hpp gives the proof); the start columns are the
 // fixed start posture unless `boundary.fix_start_posture` is false, the end columns are one free
 // block (or fixed: the start posture with `end_at_start_posture`, or `boundary.end_posture`). Every
 // interior column is its own block; T is the last block (size 1). A knot span depends on K
-// consecutive columns and T only.
+// consecutive columns and T only, and on the wrench points among them of the contacts in their
+// phase there. Each extra contact's wrench spline (docs/method.md, section 7) has one block per
+// basis function whose support meets its window (ExtraContact::wrench_blocks), in units of
+// wrenchUnit() ~ M g (N for forces, N m for moments), so that they are of order 1 like the joint
+// angles.
 //
 // Rows: every continuous constraint is a row "expression e(t) in [lo, hi] for all t" with a
 // scale (1 / typical magnitude) for the optimiser. Discrete constraints are instant rows
@@ -17,6 +21,7 @@
 // limits are rows on the derivative splines' control points.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +50,13 @@ enum class RowType {
   frame_box,      // p_f(t)_k in [min_k, max_k]
   clearance,      // g >= 0: a collision pair's clearance term
                   // (Problem::clearanceTerms()[row.clearance])
+  // An extra contact's rows (row.contact), on the intervals of its window only, on its free
+  // wrench spline w^ (docs/method.md, section 7):
+  contact_position,      // p_f(t)_k - target_k in [-tol, tol] (the held pose)
+  contact_rotation,      // R_f(t)_ab - target_ab in [-tol, tol] (planar)
+  contact_friction,      // mu^2 w^_z^2 - w^_x^2 - w^_y^2 >= 0 (the exact cone)
+  contact_normal_force,  // w^_z >= f_min
+  contact_cop,           // coef . (w^_Mx, w^_My, w^_Fz) >= 0: the CoP left of a polygon edge
 };
 const char* toString(RowType t);
 
@@ -57,6 +69,10 @@ struct Row {
   double target = 0.0;                         // hold rows: the held value
   double param = 0.0;  // friction: mu^2; zmp_*: the row's ZMP bound (x_min, ..., in m)
   int clearance = -1;  // clearance rows: index in Problem::clearanceTerms()
+  int contact = -1;    // contact rows: index in Problem::contacts()
+  // contact_cop: e = coef[0] w^_Mx + coef[1] w^_My + coef[2] w^_Fz (edge a -> b of unit length
+  // d: (d_x, d_y, d_y a_x - d_x a_y)).
+  std::array<double, 3> coef{};
 };
 
 enum class InstantType { position, velocity };
@@ -94,6 +110,20 @@ struct ExtraContact {
   std::vector<int> wrench_points, envelope_points;
   Placement<double> target = Placement<double>::identity();  // in the root frame
   int index = -1;  // its entry in Problem::spec().contacts
+  // Decision variables: one parameter block per wrench point (parallel to wrench_points), of
+  // `components` entries (6: F then M for a planar contact, 3: F for a point contact), each in
+  // units of Problem::wrenchUnit().
+  int components = 6;
+  std::vector<int> wrench_blocks;
+  // Its rows in Problem::contactControlPoints(): the wrench's components from `row`, then the
+  // envelope s_c at row + components.
+  int row = -1;
+  int envelopeRow() const { return row + components; }
+  // Whether the contact acts on evaluation interval i (its phase), or at u = t / T.
+  bool activeOn(int interval) const {
+    return interval >= first_interval && interval <= last_interval;
+  }
+  bool activeAt(double u) const { return u >= start && u <= end; }
 };
 
 class Problem {
@@ -122,6 +152,8 @@ class Problem {
   const std::vector<int>& blockSizes() const { return block_sizes_; }
   int numParameters() const { return num_parameters_; }
   int durationBlock() const { return numBlocks() - 1; }
+  // The control-point column blocks are the first ones; the wrench blocks follow, T is last.
+  int numColumnBlocks() const { return num_column_blocks_; }
   int blockOffset(int b) const { return block_offsets_[b]; }
   // Block of control-point column c, or -1 when it is fixed (start posture).
   int columnBlock(int c) const { return column_block_[c]; }
@@ -137,8 +169,26 @@ class Problem {
   // Value of joint j in fixed column c (columnBlock(c) == -1): start or end posture.
   double fixedValue(int c, int j) const { return (c < numControlPoints() / 2 ? start_ : end_)[j]; }
   Eigen::VectorXd initialGuess() const;
-  // X from control points and T (the columns must satisfy the tied structure).
-  Eigen::VectorXd decisionVector(const Eigen::MatrixXd& control_points, double duration) const;
+  // X from control points and T (the columns must satisfy the tied structure) and, with extra
+  // contacts, the contacts' control points (contactControlPoints' layout: the wrench entries of
+  // the wrench points, zero elsewhere, and the envelopes exactly).
+  Eigen::VectorXd decisionVector(const Eigen::MatrixXd& control_points, double duration,
+                                 const Eigen::MatrixXd& contact_control_points = {}) const;
+  // ---- extra contacts' wrenches (docs/method.md, section 7) ----
+  // Rows of the contact spline: per contact its wrench components (N, N m; zero at the control
+  // points outside its wrench points) and its envelope (0 or 1). 0 without extra contacts.
+  int numContactRows() const { return num_contact_rows_; }
+  Eigen::MatrixXd contactControlPoints(const Eigen::VectorXd& x) const;  // rows x m
+  // The contact spline (same order and knots as the joints'); only with extra contacts.
+  BSpline contactSpline(const Eigen::VectorXd& x) const;
+  // The wrench variables' unit [N]: the power of two nearest M g (so that X and the contact
+  // control points convert exactly).
+  double wrenchUnit() const { return wrench_unit_; }
+  // A contact's name in rows and files: its frame, with "@start" when the frame has several
+  // windows (e.g. "l_sole", "l_sole@0.5").
+  std::string contactName(int contact) const;
+  // Names of the contact spline's rows ("l_sole.Fx" .. "l_sole.Mz", "l_sole.envelope").
+  std::vector<std::string> contactRowNames() const;
   // Bounds of X: control points within the joint position limits (convex hull), T in bounds.
   // With mimic joints, a coordinate's range is also narrowed to where its mimics stay within
   // theirs (positionLowerLimits / positionUpperLimits, before the position margin).
@@ -147,11 +197,22 @@ class Problem {
 
   // ---- constraints ----
   const std::vector<Row>& rows() const { return rows_; }
+  // Whether row r is evaluated on interval i, or at u = t / T: every row everywhere, except an
+  // extra contact's rows, in its phase only.
+  bool rowActive(int row, int interval) const {
+    const int c = rows_[static_cast<std::size_t>(row)].contact;
+    return c < 0 || contacts_[static_cast<std::size_t>(c)].activeOn(interval);
+  }
+  bool rowActiveAt(int row, double u) const {
+    const int c = rows_[static_cast<std::size_t>(row)].contact;
+    return c < 0 || contacts_[static_cast<std::size_t>(c)].activeAt(u);
+  }
   const std::vector<InstantRow>& instantRows() const { return instants_; }
   // The collision pairs' clearance terms (docs/method.md, section 8), one per clearance row.
   const std::vector<ClearanceTerm>& clearanceTerms() const { return clearance_terms_; }
   // The contacts besides the root's, resolved (docs/method.md, section 7). The planner does not
-  // take them yet: a Problem with any is rejected at construction after they are checked.
+  // take them yet: a Problem with any is rejected at construction after they are checked (the
+  // sip tests lift the refusal with detail::UnfinishedContacts, problem/unfinished_contacts.hpp).
   const std::vector<ExtraContact>& contacts() const { return contacts_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
@@ -200,9 +261,11 @@ class Problem {
   void addHoldPoseRows(const Data<double>& data);
   void addFrameBoxRows();
   void addCollisionRows(const Data<double>& data);  // sip/src/problem/collisions.cpp
+  void addExtraContactRows();
   void addInstantRows();
   void resolveObjective();
   void resolveContacts(const Data<double>& start_data);
+  void refuseContacts() const;
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
@@ -222,6 +285,8 @@ class Problem {
   Placement<double> sole_ = Placement<double>::identity();
   std::string hash_;
   std::vector<ExtraContact> contacts_;
+  int num_contact_rows_ = 0, num_column_blocks_ = 0;
+  double wrench_unit_ = 1.0;
 };
 
 }  // namespace sipline::sip
