@@ -128,7 +128,8 @@ std::string base(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: sip_plan_bench jacobians|solvers|scaling|one [PROBLEM.yaml ...]\n");
+    std::fprintf(stderr,
+                 "usage: sip_plan_bench jacobians|solvers|scaling|one [PROBLEM.yaml ...]\n");
     return 2;
   }
   const std::string study = argv[1];

@@ -13,7 +13,7 @@
 
 #include <sipline/sip.hpp>
 
-#include "solve/analytic_blocks.hpp"  // the prototype with analytic Jacobians
+#include "solve/analytic_blocks.hpp"  // the block with analytic Jacobians
 #include "solve/blocks.hpp"           // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
@@ -45,7 +45,7 @@ double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, EvaluateOptions 
   return median(t);
 }
 
-// analytic: the prototype block of analytic_blocks.hpp instead of the Jet one.
+// analytic: the block of analytic_blocks.hpp (what plan uses by default) instead of the Jet one.
 double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats,
                     bool analytic = false) {
   ResidualOptions ro;
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     std::snprintf(name, sizeof name, "Jacobian dvalues/dX, order %d", order);
     std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
     const double ta = timeJacobian(p, x, order, std::max(1, repeats / 2), true);
-    std::snprintf(name, sizeof name, "  analytic (prototype), order %d", order);
+    std::snprintf(name, sizeof name, "  analytic, order %d", order);
     std::printf("%-34s %12s %12.3f %11.1fx   %.1fx faster\n", name, "-", 1e3 * ta, ta / grid,
                 t / ta);
   }

@@ -1,4 +1,4 @@
-// The prototype interval block with analytic Jacobians (sip/src/solve/analytic_blocks.hpp) against
+// The interval block with analytic Jacobians (sip/src/solve/analytic_blocks.hpp) against
 // the optimiser's Jet block (makeIntervalResidual): the same values and the same Jacobian, to
 // 1e-9 relative to each row's largest entry (both are exact derivatives of the same function up
 // to rounding: the Jets carry it through rnea, the analytic block through rneaDerivatives and
@@ -141,7 +141,8 @@ TEST(AnalyticJacobian, TiedFixedColumnsAndTorqueObjectiveMatchJets) {
   }
 }
 
-// Rows the prototype does not differentiate yet are refused when the block is made, naming one.
+// Rows the analytic block does not differentiate yet are refused when the block is made, naming
+// one.
 TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewhere) {
   // The kick's rows all have analytic Jacobians: auto builds the analytic block (its values and
   // Jacobian are the analytic block's to the last bit); planar_collide has clearance rows: auto
