@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -75,11 +76,14 @@ struct MonomialTable {
   std::vector<std::array<int, D>> exponents;  // exponents[k]: alpha of monomial k
   std::vector<int> degree;                    // |alpha|
   std::vector<int> index;                     // mixed-radix (N + 1)^D code -> k, or -1
-  struct Triple {
-    int i, j, k;
+  // Every (i, j) with degree[i] + degree[j] <= N, grouped by their product's monomial k (in
+  // increasing k, and increasing i within a group): group k is pairs[first[k] .. first[k + 1]).
+  struct Pair {
+    std::uint16_t i, j;
   };
-  std::vector<Triple> products;  // every (i, j) with degree[i] + degree[j] <= N, k their product
-  int max_terms = 0;             // the most products summed into one coefficient
+  std::vector<Pair> pairs;
+  std::vector<int> first;
+  int max_terms = 0;  // the most products summed into one coefficient
 
   static const MonomialTable& get();
   int indexOf(const std::array<int, D>& alpha) const;

@@ -74,7 +74,7 @@ const MonomialTable<N, D>& MonomialTable<N, D>::get() {
     };
     for (int k = 0; k < static_cast<int>(t.exponents.size()); ++k)
       t.index[static_cast<std::size_t>(code(t.exponents[static_cast<std::size_t>(k)]))] = k;
-    std::vector<int> terms(t.exponents.size(), 0);
+    std::vector<std::vector<Pair>> groups(t.exponents.size());
     for (int i = 0; i < kSize; ++i) {
       for (int j = 0; j < kSize; ++j) {
         if (t.degree[static_cast<std::size_t>(i)] + t.degree[static_cast<std::size_t>(j)] > N)
@@ -85,11 +85,17 @@ const MonomialTable<N, D>& MonomialTable<N, D>::get() {
                                            t.exponents[static_cast<std::size_t>(j)][m];
         }
         const int k = t.index[static_cast<std::size_t>(code(a))];
-        t.products.push_back({i, j, k});
-        ++terms[static_cast<std::size_t>(k)];
+        groups[static_cast<std::size_t>(k)].push_back(
+            {static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j)});
       }
     }
-    for (int n : terms) t.max_terms = n > t.max_terms ? n : t.max_terms;
+    t.first.push_back(0);
+    for (const auto& g : groups) {
+      t.pairs.insert(t.pairs.end(), g.begin(), g.end());
+      t.first.push_back(static_cast<int>(t.pairs.size()));
+      t.max_terms =
+          static_cast<int>(g.size()) > t.max_terms ? static_cast<int>(g.size()) : t.max_terms;
+    }
     return t;
   }();
   return table;
@@ -193,9 +199,12 @@ struct TaylorModelN<N, D, M>::Access {
     const Table& t = Table::get();
     TM r;
     r.dom_ = x.dom_;
-    for (const auto& p : t.products) {
-      r.c_[static_cast<std::size_t>(p.k)] +=
-          x.c_[static_cast<std::size_t>(p.i)] * y.c_[static_cast<std::size_t>(p.j)];
+    const auto* pair = t.pairs.data();
+    for (int k = 0; k < kSize; ++k) {
+      double acc = 0.0;  // the products in increasing i, as the univariate convolution
+      const auto* end = t.pairs.data() + t.first[static_cast<std::size_t>(k) + 1];
+      for (; pair != end; ++pair) acc += x.c_[pair->i] * y.c_[pair->j];
+      r.c_[static_cast<std::size_t>(k)] = acc;
     }
     if constexpr (kRem) {
       std::array<double, N + 1> xd{}, yd{};
