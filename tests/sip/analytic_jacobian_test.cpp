@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "evaluate/remainders.hpp"
+#include "problem/unfinished_contacts.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "test_support.hpp"
 
@@ -181,6 +182,45 @@ TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewher
   for (std::size_t k = 0; k < a.jacobians.size(); ++k) EXPECT_EQ(a.jacobians[k], c.jacobians[k]);
   o.jacobian = JacobianMode::analytic;
   EXPECT_THROW(makeIntervalResidual(collide, 0, o, nullptr), std::invalid_argument);
+}
+
+TEST(AnalyticJacobian, IntervalsOutsideAnExtraContactsPhaseAreAnalyticTheOthersJets) {
+  // The hand on a point from u = 0.5 on: on the intervals before, neither its wrench nor its rows
+  // enter, and the analytic block is the Jet block's twin; on the intervals of its phase, auto
+  // falls back to Jets (the wrench is not differentiated analytically), naming the contact.
+  const std::string yaml = R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
+constraints:
+  contact: {frame: r_sole}
+  torque_change: {max: 500}
+contacts:
+  - frame: l_hand
+    window: [0.5, 1]
+    target: {position: [0.3, 0.2, 0.8]}
+    point: {mu: 0.4}
+)";
+  const detail::UnfinishedContacts allow;
+  const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+  const Eigen::VectorXd x = randomX(p, 0.1, 5u);
+  ResidualOptions o;
+  o.taylor_order = 5;
+  int analytic = 0, jets = 0;
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    const std::string why = analyticJacobianSupport(p, i);
+    if (!why.empty()) {
+      ++jets;
+      EXPECT_TRUE(p.contacts()[0].activeOn(i) || why.find("parameters") != std::string::npos)
+          << why;
+      EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, nullptr), std::invalid_argument);
+      continue;
+    }
+    ++analytic;
+    EXPECT_FALSE(p.contacts()[0].activeOn(i)) << "interval " << i;
+    SCOPED_TRACE("interval " + std::to_string(i));
+    expectSameBlock(p, *makeIntervalResidual(p, i, o, nullptr),
+                    *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
+  }
+  EXPECT_GE(analytic, 4);
+  EXPECT_GE(jets, 5);
 }
 
 TEST(AnalyticJacobian, ClearanceRowsAreRefused) {

@@ -14,8 +14,9 @@
 
 namespace sipline::sip::detail {
 
-// Why interval `interval` cannot have analytic Jacobians ("" when it can): a row type without
-// one (clearance), contacts besides the root's, or parameters besides control points and T.
+// Why interval `interval` cannot have analytic Jacobians ("" when it can): a row active there
+// without one (clearance), an extra contact in its phase there, or parameters besides the
+// span's control points and T.
 std::string analyticJacobianSupport(const Problem& problem, int interval);
 
 // std::invalid_argument with analyticJacobianSupport's reason when it is not "".

@@ -41,8 +41,10 @@ NodeWorkspace& nodeWorkspace(const Model& model) {
 
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
 // derivatives w.r.t. x = (q, q', q'', q''') (d, (nr + no) x 4n, column d n + j for x_d[j]).
-void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x, NodeWorkspace& ws,
-                  Eigen::VectorXd* f, Eigen::MatrixXd* d) {
+// Rows with active[r] == 0 (a contact's rows outside its phase) are left 0.
+void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                  const std::vector<char>& active, NodeWorkspace& ws, Eigen::VectorXd* f,
+                  Eigen::MatrixXd* d) {
   const Model& model = p.model();
   const int n = p.numJoints();
   const auto& rows = p.rows();
@@ -136,6 +138,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x, Nod
   const bool frames = !p.rowFrames().empty();
   if (frames) kinematicsDerivatives(model, ws.kin, x[0]);
   for (std::size_t r = 0; r < nr; ++r) {
+    if (active[r] == 0) continue;
     const Row& row = rows[r];
     const auto ri = static_cast<Eigen::Index>(r);
     const double c = row.param;
@@ -239,7 +242,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         setup_(p, interval, N),
         layout_(p, p.intervalBlocks(interval)),
         tightening_(std::move(tightening)),
-        values_(std::move(values)) {}
+        values_(std::move(values)) {
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      active_.push_back(p.rowActive(static_cast<int>(r), interval) ? 1 : 0);
+    }
+  }
 
   int numRows() const override { return setup_.numRows(); }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
@@ -283,7 +290,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       for (int e = 0; e <= 3; ++e) {
         x[e] = scale_d[e] * (setup_.basis[e].row(node) * cp).transpose();
       }
-      nodeJacobian(p_, x, ws, &f, &d);
+      nodeJacobian(p_, x, active_, ws, &f, &d);
       fv.col(node) = f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
@@ -355,6 +362,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
   std::shared_ptr<const ResidualBlock> values_;
+  std::vector<char> active_;  // per row: in its phase on this interval (rows outside: no entries)
 };
 
 }  // namespace
@@ -369,8 +377,17 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
     return "interval " + std::to_string(interval) +
            " depends on parameters other than its control points and the duration";
   }
-  if (!problem.spec().contacts.empty()) return "the problem has contacts besides the root's";
-  for (const Row& row : problem.rows()) {
+  // An extra contact in its phase adds its wrench to the dynamics (not differentiated here);
+  // outside their phases the contacts and their rows play no part on the interval.
+  for (const ExtraContact& c : problem.contacts()) {
+    if (c.activeOn(interval)) {
+      return "interval " + std::to_string(interval) + " is in the phase of the contact on " +
+             problem.model().frames()[static_cast<std::size_t>(c.frame)].name;
+    }
+  }
+  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+    if (!problem.rowActive(static_cast<int>(r), interval)) continue;
+    const Row& row = problem.rows()[r];
     if (!supported(row.type)) {
       return "row " + row.name + " (" + toString(row.type) + ") has no analytic Jacobian yet";
     }
