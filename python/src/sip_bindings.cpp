@@ -159,6 +159,17 @@ py::dict solutionDict(const PyPlanResult& p) {
   j["joints"] = problem.model().jointNames();
   j["control_points"] = rows;
   j["duration"] = problem.duration(r.x);
+  if (!problem.contacts().empty()) {  // as sip::writeSolution: the contact wrenches' control points
+    const Eigen::MatrixXd w = problem.contactControlPoints(r.x);
+    py::list wrows;
+    for (Eigen::Index i = 0; i < w.rows(); ++i) {
+      py::list row;
+      for (Eigen::Index c = 0; c < w.cols(); ++c) row.append(w(i, c));
+      wrows.append(row);
+    }
+    j["contact_rows"] = problem.contactRowNames();
+    j["contact_control_points"] = wrows;
+  }
   j["motion_digest"] = sip::motionDigest(problem, r.x);
   j["status"] = sip::toString(r.status);
   j["objective"] = r.objective;
@@ -167,6 +178,7 @@ py::dict solutionDict(const PyPlanResult& p) {
   o["order"] = p.options.taylor_order;
   o["tighten_by_remainder"] = p.options.tighten_by_remainder;
   o["grid_points"] = p.options.grid_points;
+  o["jacobian"] = sip::toString(p.options.jacobian);
   j["options"] = o;
   py::dict s;
   s["outer_iterations"] = r.alm.outer_iterations;
@@ -202,6 +214,16 @@ void bindOptions(py::module_& m) {
       .def_readwrite("tighten_by_remainder", &PlanOptions::tighten_by_remainder,
                      "constrain each coefficient plus the row's rigorous remainder")
       .def_readwrite("grid_points", &PlanOptions::grid_points)
+      .def_property(
+          "jacobian", [](const PlanOptions& p) { return sip::toString(p.jacobian); },
+          [](PlanOptions& p, const std::string& v) {
+            try {
+              p.jacobian = sip::parseJacobianMode(v, "PlanOptions.jacobian");
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+          },
+          "residual Jacobians: auto (analytic where every row has one), analytic or jet")
       .def_readwrite("safety", &PlanOptions::safety)
       .def_readwrite("certify", &PlanOptions::certify)
       .def_property(

@@ -128,10 +128,15 @@ def test_plan_with_options_and_start(problem):
     options.grid_points = 40
     options.threads = 1
     options.certify = False
+    assert options.jacobian == "auto"
+    options.jacobian = "jet"
+    with pytest.raises(ValueError, match="jacobian"):
+        options.jacobian = "symbolic"
     result = sipline.plan(problem, options, x0=problem.initial_guess())
     assert result.certificate is None
     assert result.to_dict()["options"] == {"method": "grid", "order": 10,
-                                           "tighten_by_remainder": True, "grid_points": 40}
+                                           "tighten_by_remainder": True, "grid_points": 40,
+                                           "jacobian": "jet"}
     # The grid plan certified afterwards: the verdict may be anything, but it is complete.
     cert = sipline.certify(problem, result.x, order=5, max_depth=2)
     assert cert.proven + cert.violated + cert.undecided == len(cert.entries) > 0
