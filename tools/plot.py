@@ -6,6 +6,7 @@ Reads what `sipline plan` wrote into DIR (formats: docs/certificate-format.md):
   models.json       Figs. 1-2: one row's per-interval Taylor models (orders 5, 10)
   certificate.json  limits, certified enclosures and tolerances
   solution.json     the problem file (support polygon, friction, URDF for the stick figure)
+  collisions.json   the covering spheres, obstacles and pairs of the collision rows (if any)
 and writes PNGs into PNGDIR (default DIR/plots):
   fig1_torque_enclosure.png  the row over time: true curve, order-N polynomial per interval and
                              polynomial +/- remainder (orders 5 and 10, rigorous); below, the
@@ -17,9 +18,13 @@ and writes PNGs into PNGDIR (default DIR/plots):
   torques.png                joint torques, certified per-interval enclosures, effort limits
   zmp.png                    ZMP path inside the support polygon, and over time
   hold_pose_error.png        the held frame's position and rotation error, tolerance, certified bound
-  stick_figure.png           the robot at 6 instants (3D, frame origins)
+  stick_figure.png           the robot at 6 instants (3D, frame origins; obstacles and covering
+                             spheres when the problem has collision rows)
   stick_overlay.png          9 instants overlaid: 3D, side and front views
   kick_overview.png          one picture: the motion (side view) and the row's certified enclosures
+  clearance.png              each collision pair over time: its least clearance row g with the
+                             certified enclosure per interval and the witnesses, and the true gap
+                             of the covering surfaces against the pair's minimum clearance
 A figure whose inputs are missing is skipped with a message. Exit status: 0 when at least one
 figure was written, 1 when none was, 2 on bad usage or when DIR has no trajectory.csv, 3 when
 matplotlib is missing. Only the standard library and matplotlib (Agg backend) are used.
@@ -812,6 +817,94 @@ def setup_3d(ax, centre, half):
         pass
 
 
+
+# ---------------------------------------------------------------------------------------------
+# Collision geometry (collisions.json; sphere centres from trajectory.csv's cx:/cy:/cz: columns)
+
+
+def sphere_mesh(c, r, n=10):
+    us = [2 * math.pi * i / n for i in range(n + 1)]
+    vs = [math.pi * j / (n // 2) for j in range(n // 2 + 1)]
+    x = [[c[0] + r * math.cos(u) * math.sin(v) for u in us] for v in vs]
+    y = [[c[1] + r * math.sin(u) * math.sin(v) for u in us] for v in vs]
+    z = [[c[2] + r * math.cos(v) for u in us] for v in vs]
+    return x, y, z
+
+
+def draw_wire_sphere(ax, c, r, color, alpha, lw=0.4, n=10):
+    import numpy  # matplotlib's own dependency
+    x, y, z = (numpy.array(v) for v in sphere_mesh(c, r, n))
+    ax.plot_wireframe(x, y, z, color=color, alpha=alpha, linewidth=lw)
+
+
+def box_edges(centre, half, rot):
+    """The 12 edges of a box (centre, half-extents, rotation rows) as point pairs."""
+    corners = {}
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            for sz in (-1, 1):
+                local = (sx * half[0], sy * half[1], sz * half[2])
+                corners[(sx, sy, sz)] = [centre[i] + sum(rot[i][j] * local[j] for j in range(3)) for i in range(3)]
+    edges = []
+    for a, pa in corners.items():
+        for b, pb in corners.items():
+            if a < b and sum(x != y for x, y in zip(a, b)) == 1:
+                edges.append((pa, pb))
+    return edges
+
+
+def draw_obstacles(ax, coll, centre, half):
+    """Obstacles of collisions.json in a 3D axis (a plane as a square patch of the view's size)."""
+    for o in coll.get("obstacles", []):
+        t = o.get("type")
+        if t == "sphere":
+            draw_wire_sphere(ax, o["centre"], number(o["radius"]), "tab:purple", 0.5, n=14)
+        elif t == "capsule":
+            a, b, r = o["a"], o["b"], number(o["radius"])
+            d = [b[i] - a[i] for i in range(3)]
+            length = math.sqrt(sum(v * v for v in d)) or 1.0
+            u = [v / length for v in d]
+            # Two unit vectors normal to the axis.
+            helper = [1.0, 0.0, 0.0] if abs(u[0]) < 0.9 else [0.0, 1.0, 0.0]
+            n1 = [u[1] * helper[2] - u[2] * helper[1], u[2] * helper[0] - u[0] * helper[2],
+                  u[0] * helper[1] - u[1] * helper[0]]
+            l1 = math.sqrt(sum(v * v for v in n1))
+            n1 = [v / l1 for v in n1]
+            n2 = [u[1] * n1[2] - u[2] * n1[1], u[2] * n1[0] - u[0] * n1[2], u[0] * n1[1] - u[1] * n1[0]]
+            for k in range(12):
+                ang = 2 * math.pi * k / 12
+                off = [r * (math.cos(ang) * n1[i] + math.sin(ang) * n2[i]) for i in range(3)]
+                ax.plot([a[0] + off[0], b[0] + off[0]], [a[1] + off[1], b[1] + off[1]],
+                        [a[2] + off[2], b[2] + off[2]], color="tab:purple", lw=0.6, alpha=0.6)
+            for e in (a, b):
+                draw_wire_sphere(ax, e, r, "tab:purple", 0.35, n=10)
+        elif t == "box":
+            for pa, pb in box_edges(o["centre"], o["half_extents"], o["rotation"]):
+                ax.plot([pa[0], pb[0]], [pa[1], pb[1]], [pa[2], pb[2]], color="tab:purple", lw=1.0, alpha=0.8)
+        elif t == "plane":
+            p, n = o["point"], o["normal"]
+            helper = [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0]
+            e1 = [n[1] * helper[2] - n[2] * helper[1], n[2] * helper[0] - n[0] * helper[2],
+                  n[0] * helper[1] - n[1] * helper[0]]
+            l1 = math.sqrt(sum(v * v for v in e1))
+            e1 = [v / l1 for v in e1]
+            e2 = [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]]
+            sq = [(-1, -1), (1, -1), (1, 1), (-1, 1), (-1, -1)]
+            pts = [[p[i] + half * (a * e1[i] + b * e2[i]) for i in range(3)] for a, b in sq]
+            ax.plot([q[0] for q in pts], [q[1] for q in pts], [q[2] for q in pts], color="tab:purple", lw=1.0,
+                    alpha=0.6)
+
+
+def draw_spheres(ax, coll, traj, k):
+    """The covering spheres of the collision pairs at sample k (their centres from trajectory.csv)."""
+    for s in coll.get("spheres", []):
+        name = s["name"]
+        if not all(traj.has(a + ":" + name) for a in ("cx", "cy", "cz")):
+            continue
+        c = [traj.get(a + ":" + name)[k] for a in ("cx", "cy", "cz")]
+        draw_wire_sphere(ax, c, number(s["radius"]), "tab:orange", 0.35, lw=0.3, n=8)
+
+
 def stick_fig(ctx):
     plt = ctx.plt
     frames, parents, how, picks, xs, ys, zs, centre, half = stick_data(ctx)
@@ -823,10 +916,14 @@ def stick_fig(ctx):
                 ax.plot(xs[f], ys[f], zs[f], color=limb_color(f), lw=0.6, alpha=0.35)
         draw_robot(ax, frames, parents, k, xs, ys, zs)
         draw_support(ax, ctx)
+        if ctx.collisions:
+            draw_obstacles(ax, ctx.collisions, centre, half)
+            draw_spheres(ax, ctx.collisions, ctx.traj, k)
         setup_3d(ax, centre, half)
         ax.set_title("t = %.3f s" % ctx.traj.t[k], fontsize=10)
-    fig.suptitle("The motion at %d instants (frame origins in the root frame; %s; left blue, right red)"
-                 % (len(picks), how))
+    extra = "; obstacles purple, covering spheres orange" if ctx.collisions else ""
+    fig.suptitle("The motion at %d instants (frame origins in the root frame; %s; left blue, right red%s)"
+                 % (len(picks), how, extra))
     fig.tight_layout()
     return save(fig, plt, ctx.out, "stick_figure.png")
 
@@ -848,6 +945,8 @@ def stick_overlay_fig(ctx):
     for k in picks:
         draw_robot(ax, frames, parents, k, xs, ys, zs, alpha=0.75, color=cmap(ctx.traj.t[k] / t_end))
     draw_support(ax, ctx)
+    if ctx.collisions:
+        draw_obstacles(ax, ctx.collisions, centre, half)
     setup_3d(ax, centre, half)
     ax.set_title("3D view", fontsize=10)
     for col, (h, hname, hd) in enumerate(((xs, "x", 0), (ys, "y", 1))):
@@ -928,8 +1027,81 @@ def overview_fig(ctx):
     return save(fig, plt, ctx.out, "kick_overview.png")
 
 
+def clearance_fig(ctx):
+    """Each collision pair over time: the least of its clearance rows g (the sampled value) with the
+    certified enclosure of that least value per interval ([min of lowers, min of uppers] over the
+    pair's rows) and the witnesses of violated entries; beside it the true gap of the covering
+    surfaces (trajectory.csv) against the pair's minimum clearance."""
+    plt, traj = ctx.plt, ctx.traj
+    if not ctx.collisions or not ctx.collisions.get("pairs"):
+        return None  # no collision rows: nothing to show (not a skipped figure)
+    pairs = [p for p in ctx.collisions["pairs"] if traj.has("g:%s|%s" % (p["a"], p["b"]))]
+    if not pairs:
+        raise Skip("trajectory.csv has no g: columns of the collision pairs")
+    by_name = {}
+    for e in ctx.cert.of_kind("clearance"):
+        by_name.setdefault(e.get("constraint"), []).append(e)
+    fig, axes = plt.subplots(len(pairs), 2, figsize=(14, 2.9 * len(pairs) + 0.8), squeeze=False, sharex=True)
+    for (ax, ax_gap), p in zip(axes, pairs):
+        key = "%s|%s" % (p["a"], p["b"])
+        rows = set(p.get("rows", []))
+        boxes = {}
+        witnesses = []
+        for name in rows:
+            for e in by_name.get(name, []):
+                t = e.get("t", [0, 0])
+                enc = e.get("enclosure", [None, None])
+                k = (number(t[0]), number(t[1]))
+                lo, hi = number(enc[0]), number(enc[1])
+                st = e.get("status", "")
+                old = boxes.get(k)
+                rank = {"violated": 2, "undecided": 1}.get(st, 0)
+                if old is None:
+                    boxes[k] = [lo, hi, rank]
+                else:
+                    old[0], old[1], old[2] = min(old[0], lo), min(old[1], hi), max(old[2], rank)
+                w = e.get("witness")
+                if st == "violated" and w:
+                    witnesses.append((number(w.get("t")), number(w.get("value")), number(w.get("depth", float("nan")))))
+        colours = {0: "tab:green", 1: "tab:orange", 2: "tab:red"}
+        seen = set()
+        for (t0, t1), (lo, hi, rank) in sorted(boxes.items()):
+            if finite(lo) and finite(hi):
+                label = {0: "certified enclosure (proven)", 1: "enclosure (undecided)",
+                         2: "enclosure (violated)"}[rank]
+                ax.fill_between([t0, t1], [lo, lo], [hi, hi], color=colours[rank], alpha=0.22, lw=0,
+                                label=label if rank not in seen else None)
+                seen.add(rank)
+        ax.plot(traj.t, traj.get("g:" + key), color="black", lw=1.2, label="least g of the pair's rows (sampled)")
+        ax.axhline(0.0, color="tab:red", ls="--", lw=1.0, label="g = 0")
+        if witnesses:
+            ax.plot([w[0] for w in witnesses], [w[1] for w in witnesses], "x", color="tab:red", ms=6,
+                    label="witnesses of violation")
+        ax.set_title("%s – %s: %d rows" % (p["a"], p["b"], len(rows)), fontsize=10)
+        ax.set_ylabel("g [m^2, m: plane, box]")
+        ax.legend(fontsize=7, loc="best")
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+        if traj.has("gap:" + key):
+            ax_gap.plot(traj.t, traj.get("gap:" + key), color="tab:blue", lw=1.2,
+                        label="least gap of the covering surfaces")
+            ax_gap.axhline(number(p.get("clearance", 0.0)), color="tab:red", ls="--", lw=1.0,
+                           label="minimum clearance %.3g m" % number(p.get("clearance", 0.0)))
+            deepest = [w for w in witnesses if finite(w[2])]
+            if deepest:
+                w = max(deepest, key=lambda w: w[2])
+                ax_gap.set_title("deepest witness: t = %.3f s, %.1f mm inside the clearance" % (w[0], 1e3 * w[2]),
+                                 fontsize=9)
+            ax_gap.set_ylabel("gap [m]")
+            ax_gap.legend(fontsize=7, loc="best")
+    for a in axes[-1]:
+        a.set_xlabel("t [s]")
+    fig.suptitle("Collision pairs: clearance rows with their certified enclosures, and the true gap")
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "clearance.png")
+
+
 FIGURES = [fig1, fig2, joints_fig, velocities_fig, torques_fig, zmp_fig, hold_fig, stick_fig, stick_overlay_fig,
-           overview_fig]
+           overview_fig, clearance_fig]
 
 
 class Context:
@@ -960,13 +1132,17 @@ def main(argv):
                               "models.json")
     ctx.cert = Certificate(same_problem(load_json(os.path.join(args.dir, "certificate.json")),
                                         ctx.solution, "certificate.json"))
+    ctx.collisions = same_problem(load_json(os.path.join(args.dir, "collisions.json")), ctx.solution,
+                                  "collisions.json")
     ctx.problem = ProblemInfo(ctx.solution)
     ctx.urdf_parents, ctx.joint_types = urdf_structure(ctx.problem.urdf) if ctx.problem.urdf else ({}, {})
     ctx.control_points = control_points(ctx.solution, ctx.problem)
     written = []
     for f in FIGURES:
         try:
-            written.append(f(ctx))
+            path = f(ctx)
+            if path:
+                written.append(path)
         except Skip as e:
             note("skipped %s: %s" % (f.__name__.replace("_fig", ""), e))
         except Exception as e:  # one broken figure must not cost the others

@@ -146,8 +146,11 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   if (options.certify) writeCertificate(folder.stage("certificate.json"), problem, r.certificate);
   writeTrajectory(folder.stage("trajectory.csv"), problem, r.x, samples);
   writeModels(folder.stage("models.json"), problem, r.x, "");
+  const bool collisions = !problem.clearanceTerms().empty();
+  if (collisions) writeCollisions(folder.stage("collisions.json"), problem);
   std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
   if (!options.certify) stale.emplace_back("certificate.json");
+  if (!collisions) stale.emplace_back("collisions.json");
   folder.commit(stale);
   std::printf("status: %s\n", toString(r.status));
   std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n",

@@ -273,6 +273,10 @@ import json, sys
 c = json.load(open(sys.argv[1]))
 bad = [e for e in c["entries"] if e["kind"] == "clearance" and e["status"] == "violated"]
 assert bad and all(e["witness"]["value"] < 0 for e in bad), bad
+# The deepest sample's true gap: below the pair's 2 cm clearance, depth = 0.02 - gap.
+w = [e["witness"] for e in bad]
+assert all(x["gap"] < 0.02 and abs(x["depth"] - (0.02 - x["gap"])) < 1e-12 for x in w), w
+assert all(x["penetration"] == max(0.0, -x["gap"]) for x in w), w
 PY
     ;;
 

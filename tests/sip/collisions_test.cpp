@@ -5,9 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -73,10 +78,10 @@ TEST(Collisions, PairsBecomeOneRowPerSphere) {
     return static_cast<int>(coverCapsule(c, 0.01).size());
   };
   const int n1 = spheres(0.5, 0.04), n2 = spheres(0.45, 0.03);
-  // link2-floor, link2-ball, link1-pole, link2-pole, and the one self pair (base, link2): link1
-  // is joined to both by a joint.
+  // link2-floor, link2-ball, link1-pole, link2-pole, link2-crate and the one self pair (base,
+  // link2): link1 is joined to both by a joint.
   const std::vector<int> rows = clearanceRows(p);
-  ASSERT_EQ(static_cast<int>(rows.size()), n2 + n2 + n1 + n2 + n2);
+  ASSERT_EQ(static_cast<int>(rows.size()), n2 + n2 + n1 + n2 + n2 + n2);
   ASSERT_EQ(p.clearanceTerms().size(), rows.size());
   std::map<std::string, int> per_pair;
   for (const ClearanceTerm& t : p.clearanceTerms()) ++per_pair[t.a + "," + t.b];
@@ -84,11 +89,75 @@ TEST(Collisions, PairsBecomeOneRowPerSphere) {
   EXPECT_EQ(per_pair["link2,ball"], n2);
   EXPECT_EQ(per_pair["link1,pole"], n1);
   EXPECT_EQ(per_pair["base,link2"], n2);
+  EXPECT_EQ(per_pair["link2,crate"], n2);
   EXPECT_EQ(per_pair.count("base,link1") + per_pair.count("link1,link2"), 0u);
   EXPECT_EQ(p.rows()[static_cast<std::size_t>(rows[0])].name, "clearance[link2,floor].0");
   for (const ClearanceTerm& t : p.clearanceTerms()) {
     EXPECT_EQ(t.clearance, t.b == "ball" ? 0.02 : 0.01);
+    if (t.b == "pole") {
+      EXPECT_EQ(t.kind, ClearanceKind::capsule);
+      EXPECT_NEAR(t.half_length, 0.5 * std::sqrt(0.2 * 0.2 + 2.0 * 2.0), 1e-15);
+      EXPECT_EQ(t.point, Eigen::Vector3d(-0.9, 0.0, -1.5));  // the end a
+    }
+    if (t.b == "crate") {
+      EXPECT_EQ(t.kind, ClearanceKind::box);
+      EXPECT_EQ(t.half_extents, Eigen::Vector3d(0.1, 0.2, 0.08));
+      EXPECT_NEAR((t.rotation.transpose() * t.rotation - Eigen::Matrix3d::Identity()).norm(), 0.0,
+                  1e-15);
+    }
   }
+}
+
+// The max of two terms (rows/clearance.hpp, maxTerm) on Taylor models: crossing polynomial and
+// non-polynomial functions of t, the max sampled in long double within the enclosure, whose
+// lower bound is the better term's; the Interval form likewise.
+TEST(Collisions, MaxOfTermsEnclosesTheMaxOnTaylorModels) {
+  using TM = TaylorModel<10, RemainderMode::rigorous>;
+  const Interval dom(0.2, 0.9);
+  const TM x = TM::identity(dom);
+  const TM a = x * x - 0.3, b = 0.5 - x, c = sin(3.0 * x) - 0.9;
+  const auto fa = [](long double t) { return t * t - 0.3L; };
+  const auto fb = [](long double t) { return 0.5L - t; };
+  const auto fc = [](long double t) { return std::sin(3.0L * t) - 0.9L; };
+  const TM ab = detail::maxTerm(a, b), abc = detail::maxTerm(ab, c), cb = detail::maxTerm(c, b);
+  int checks = 0;
+  for (int k = 0; k <= 4000; ++k) {
+    const double t = 0.2 + 0.7 * k / 4000.0;
+    const long double tl = t;
+    const long double m2 = std::max(fa(tl), fb(tl)), m3 = std::max(m2, fc(tl));
+    const long double m4 = std::max(fc(tl), fb(tl));
+    for (const auto& [tm, v] : {std::pair{&ab, m2}, std::pair{&abc, m3}, std::pair{&cb, m4}}) {
+      const Interval e = tm->evaluate(t);
+      EXPECT_LE(e.lower(), v) << t;
+      EXPECT_GE(e.upper(), v) << t;
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 3 * 4001);
+  // The lower bound is the better term's: a >= -0.26 on the domain, b >= -0.4, so a's
+  // polynomial is kept and the max's lower bound is a's.
+  const Interval ea = bernsteinBound(a), eb = bernsteinBound(b), e = bernsteinBound(ab);
+  EXPECT_GT(ea.lower(), eb.lower());
+  EXPECT_EQ(e.lower(), ea.lower());
+  EXPECT_EQ(ab.coefficients(), a.coefficients());
+  EXPECT_GT(ab.remainder().upper(), a.remainder().upper());  // raised to cover b
+  // A term below the other everywhere: the max is the other, unchanged.
+  const TM low = b - 2.0;
+  const TM top = detail::maxTerm(low, a);
+  EXPECT_EQ(top.coefficients(), a.coefficients());
+  EXPECT_EQ(top.remainder().lower(), a.remainder().lower());
+  EXPECT_EQ(top.remainder().upper(), a.remainder().upper());
+  // Intervals.
+  const Interval ia = Interval(-1.0, 0.5), ib = Interval(-0.2, 0.1);
+  const Interval im = detail::maxTerm(ia, ib);
+  EXPECT_EQ(im.lower(), -0.2);
+  EXPECT_EQ(im.upper(), 0.5);
+  // Plain numbers and Jets: the larger by value, with its derivative.
+  EXPECT_EQ(detail::maxTerm(-1.0, 2.0), 2.0);
+  ceres::Jet<double, 1> ja(1.0, 0), jb(3.0, 0);
+  ja.v[0] = 5.0;
+  jb.v[0] = -2.0;
+  EXPECT_EQ(detail::maxTerm(ja, jb).v[0], -2.0);
 }
 
 // Every dense sample of every row in the enclosure of each interval holding its instant.
@@ -200,6 +269,30 @@ TEST(Collisions, ACutThroughBetweenGridInstantsIsFoundByTheCertificate) {
       EXPECT_GE(e.witness_time, e.t0);
       EXPECT_LE(e.witness_time, e.t1);
       up += e.witness_time < T / 2;
+      // The penetration: the true gap at the witness, from the sphere's own centre (long
+      // double kinematics, independent of clearanceGap), below the clearance (0 here).
+      const ClearanceTerm* term = nullptr;
+      for (std::size_t r = 0; r < p.rows().size(); ++r) {
+        if (p.rows()[r].name == e.constraint) {
+          term = &p.clearanceTerms()[static_cast<std::size_t>(p.rows()[r].clearance)];
+        }
+      }
+      ASSERT_NE(term, nullptr);
+      Data<long double> dl(p.model());
+      forwardKinematics(p.model(), dl,
+                        Eigen::Matrix<long double, Eigen::Dynamic, 1>(
+                            p.spline(x).evaluateAtTime(e.witness_time, T).cast<long double>()));
+      updateFramePlacements(p.model(), dl);
+      const auto& pose = dl.frame_placements[static_cast<std::size_t>(term->frame_a)];
+      const Eigen::Matrix<long double, 3, 1> centre =
+          pose.translation + pose.rotation * term->centre_a.cast<long double>();
+      const long double gap =
+          (centre - post.point.cast<long double>()).norm() - term->radius_a - post.radius;
+      EXPECT_NEAR(e.witness_gap, static_cast<double>(gap), 1e-12);
+      EXPECT_LT(e.witness_gap, 0.0);
+      EXPECT_EQ(e.witness_clearance, 0.0);
+    } else {
+      EXPECT_TRUE(std::isnan(e.witness_gap));
     }
   }
   EXPECT_GT(violated, 0);
@@ -212,6 +305,174 @@ TEST(Collisions, ACutThroughBetweenGridInstantsIsFoundByTheCertificate) {
   const Certificate cc = certify(clear, x, certifyOptions(clear.spec(), {.threads = 1}));
   int proven = 0;
   for (const CertificateEntry& e : cc.entries) {
+    if (e.kind != "clearance") continue;
+    EXPECT_EQ(e.status, Status::proven) << e.constraint << " interval " << e.interval;
+    proven += e.status == Status::proven;
+  }
+  EXPECT_GT(proven, 0);
+}
+
+// The planar arm swinging up (joint 1 by +2 rad in 1 s, as above) past one obstacle `o` paired
+// with link 2 at clearance 0: the problem and the certificate of that motion.
+struct SwingPast {
+  ProblemSpec spec;
+  Eigen::VectorXd x;
+  Eigen::Vector3d tip;  // the tip's position at t_star = 2.5 / 9 s
+  SwingPast() : spec(test::dataSpec("planar_collide.yaml")) {
+    spec.collisions.pairs.clear();
+    spec.collisions.self_all = false;
+    spec.collisions.obstacles.clear();
+    spec.collisions.clearance = 0.0;
+    x = test::bumpMotion(Problem(spec), {{"joint1", 2.0}}, 1.0);
+    tip = framePosition(Problem(spec), x, "tip", 2.5 / 9.0);
+  }
+  Problem with(const ObstacleSpec& o) {
+    ProblemSpec s = spec;
+    s.collisions.obstacles.push_back(o);
+    CollisionPairSpec pair;
+    pair.a = "link2";
+    pair.b = o.name;
+    s.collisions.pairs.push_back(pair);
+    return Problem(s);
+  }
+};
+
+// The least true gap (clearanceGap) of the problem's clearance terms over dense samples of x.
+double leastGap(const Problem& p, const Eigen::VectorXd& x) {
+  Data<double> d(p.model());
+  double least = HUGE_VAL;
+  for (int k = 0; k <= 2000; ++k) {
+    forwardKinematics(p.model(), d,
+                      p.spline(x).evaluateAtTime(p.duration(x) * k / 2000.0, p.duration(x)));
+    updateFramePlacements(p.model(), d);
+    for (const ClearanceTerm& t : p.clearanceTerms()) {
+      least = std::min(least, detail::clearanceGap(t, d.frame_placements));
+    }
+  }
+  return least;
+}
+
+TEST(Collisions, ABoxEdgeBesideThePathIsProvenClearFaceByFace) {
+  // A tall box turned 45 degrees about z, its vertical edge 0.1 m beside the tip's path (out of
+  // the arm's plane): in front of the edge the two faces' separations cross (each 0.1 / sqrt(2)
+  // = 0.071 m there, falling to 0 for one face 0.1 m along the path), so no single face is
+  // positive over a whole interval near the edge; the max row is proven where one face is.
+  SwingPast s;
+  const double a = 0.05;
+  ObstacleSpec box;
+  box.name = "edge";
+  box.type = ObstacleType::box;
+  box.point = s.tip + Eigen::Vector3d(0.0, 0.1 + a * std::sqrt(2.0), 0.0);
+  box.half_extents = Eigen::Vector3d(a, a, 0.4);
+  box.rpy = Eigen::Vector3d(0.0, 0.0, std::numbers::pi / 4);
+  const Problem p = s.with(box);
+  const double gap = leastGap(p, s.x);
+  EXPECT_GT(gap, 0.0);
+  EXPECT_LT(gap, 0.08);  // the spheres (radius <= 0.04) pass within 0.1 m of the edge
+  const Certificate c = certify(p, s.x, certifyOptions(p.spec(), {.threads = 1}));
+  int proven = 0, bisected = 0;
+  for (const CertificateEntry& e : c.entries) {
+    if (e.kind != "clearance") continue;
+    EXPECT_EQ(e.status, Status::proven) << e.constraint << " interval " << e.interval;
+    proven += e.status == Status::proven;
+    bisected += e.depth > 0;
+  }
+  EXPECT_GT(proven, 0);
+  EXPECT_GT(bisected, 0);
+  // Proven entries whose interval sees the largest face change between samples: the max row
+  // proved what no single face row would have.
+  int switching = 0;
+  Data<double> d(p.model());
+  for (const CertificateEntry& e : c.entries) {
+    if (e.kind != "clearance" || e.status != Status::proven) continue;
+    const Row* row = nullptr;
+    for (const Row& r : p.rows()) {
+      if (r.name == e.constraint) row = &r;
+    }
+    ASSERT_NE(row, nullptr);
+    const ClearanceTerm& t = p.clearanceTerms()[static_cast<std::size_t>(row->clearance)];
+    std::set<int> faces;
+    for (int k = 0; k <= 200; ++k) {
+      const double time = e.t0 + (e.t1 - e.t0) * k / 200.0;
+      forwardKinematics(p.model(), d, p.spline(s.x).evaluateAtTime(time, 1.0));
+      updateFramePlacements(p.model(), d);
+      const Eigen::Vector3d xi =
+          t.rotation.transpose() *
+          (detail::pointInRoot(d.frame_placements[static_cast<std::size_t>(t.frame_a)],
+                               t.centre_a) -
+           t.point);
+      int best = 0;
+      double top = -HUGE_VAL;
+      for (int f = 0; f < 6; ++f) {
+        const double v = (f % 2 == 0 ? xi[f / 2] : -xi[f / 2]) - t.half_extents[f / 2];
+        if (v > top) {
+          top = v;
+          best = f;
+        }
+      }
+      faces.insert(best);
+    }
+    switching += faces.size() > 1;
+  }
+  EXPECT_GT(switching, 0);
+  // The box moved onto the path: between grid instants (as the post above), violated.
+  box.point = s.tip;
+  box.half_extents = Eigen::Vector3d(0.03, 0.03, 0.03);
+  const Problem hit = s.with(box);
+  EXPECT_LT(leastGap(hit, s.x), -0.03);
+  const Certificate ch = certify(hit, s.x, certifyOptions(hit.spec(), {.threads = 1}));
+  int violated = 0;
+  double deepest = HUGE_VAL;
+  for (const CertificateEntry& e : ch.entries) {
+    if (e.kind != "clearance" || e.status != Status::violated) continue;
+    ++violated;
+    EXPECT_LT(e.witness_value, 0.0) << e.constraint;
+    EXPECT_GE(e.witness_time, e.t0);
+    EXPECT_LE(e.witness_time, e.t1);
+    deepest = std::min(deepest, e.witness_gap);
+  }
+  EXPECT_GT(violated, 0);
+  EXPECT_EQ(ch.exitCode(), 1);
+  // The deepest witness (65 samples per interval) as deep as dense samples, within 1 cm.
+  EXPECT_LT(deepest, 0.0);
+  EXPECT_NEAR(deepest, leastGap(hit, s.x), 0.01);
+}
+
+TEST(Collisions, ACapsulesEndCapsProveAPathPastItsEnd) {
+  // A short rod along y whose line crosses the tip's path but whose near end stays 0.1 m out of
+  // the arm's plane: the distance to the line alone is negative where the arm crosses it (that
+  // bound would report a violation that is not there); with the end cap terms, proven.
+  SwingPast s;
+  ObstacleSpec rod;
+  rod.name = "rod";
+  rod.type = ObstacleType::capsule;
+  rod.point = s.tip + Eigen::Vector3d(0.0, 0.1, 0.0);
+  rod.b = s.tip + Eigen::Vector3d(0.0, 0.4, 0.0);
+  rod.radius = 0.02;
+  const Problem p = s.with(rod);
+  const double gap = leastGap(p, s.x);
+  EXPECT_GT(gap, 0.02);
+  EXPECT_LT(gap, 0.1);
+  // The radial term alone, sampled: negative.
+  test::Sampler sm(p, s.x);
+  double radial = HUGE_VAL;
+  Data<double> d(p.model());
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k / 2000.0;
+    forwardKinematics(p.model(), d, p.spline(s.x).evaluateAtTime(t, 1.0));
+    updateFramePlacements(p.model(), d);
+    for (const ClearanceTerm& t : p.clearanceTerms()) {
+      const Eigen::Vector3d w =
+          detail::pointInRoot(d.frame_placements[static_cast<std::size_t>(t.frame_a)], t.centre_a) -
+          t.point;
+      const double tau = t.direction.dot(w);
+      radial = std::min(radial, w.squaredNorm() - tau * tau - t.distance * t.distance);
+    }
+  }
+  EXPECT_LT(radial, 0.0);
+  const Certificate c = certify(p, s.x, certifyOptions(p.spec(), {.threads = 1}));
+  int proven = 0;
+  for (const CertificateEntry& e : c.entries) {
     if (e.kind != "clearance") continue;
     EXPECT_EQ(e.status, Status::proven) << e.constraint << " interval " << e.interval;
     proven += e.status == Status::proven;
@@ -285,6 +546,29 @@ TEST(Collisions, BadInputNamesTheKeyAndThePair) {
               AllOf(HasSubstr("collisions.obstacles[0].radius"), HasSubstr("unknown key")));
   EXPECT_THAT(errorOf(replaced(base, "type: plane,", "type: cube,")),
               AllOf(HasSubstr("collisions.obstacles[0].type"), HasSubstr("unknown value 'cube'")));
+  EXPECT_THAT(
+      errorOf(replaced(base, "half_extents: [0.1, 0.2, 0.08]", "half_extents: [0.1, 0, 0.08]")),
+      AllOf(HasSubstr("collisions.obstacles[3].half_extents"), HasSubstr("degenerate box"),
+            HasSubstr("component 1")));
+  EXPECT_THAT(
+      errorOf(replaced(base, "half_extents: [0.1, 0.2, 0.08]", "half_extents: [-0.1, 0.2, 0.08]")),
+      AllOf(HasSubstr("collisions.obstacles[3].half_extents"), HasSubstr("negative half-extent")));
+  EXPECT_THAT(errorOf(replaced(base, "half_extents: [0.1, 0.2, 0.08]", "half_extents: [0.1, 0.2]")),
+              AllOf(HasSubstr("collisions.obstacles[3].half_extents"), HasSubstr("3 numbers")));
+  EXPECT_THAT(errorOf(replaced(base, "centre: [0.75, 0.05, -0.55]", "centre: [.inf, 0.05, -0.55]")),
+              AllOf(HasSubstr("collisions.obstacles[3].centre"), HasSubstr("finite")));
+  EXPECT_THAT(errorOf(replaced(base, "rpy: [0.2, 0.3, 0.4]}", "rpy: [0.2, 0.3, 0.4], radius: 1}")),
+              AllOf(HasSubstr("collisions.obstacles[3].radius"), HasSubstr("unknown key")));
+  EXPECT_THAT(errorOf(replaced(base, "half_extents: [0.1, 0.2, 0.08], ", "")),
+              AllOf(HasSubstr("collide.yaml:"), HasSubstr("collisions.obstacles[3].half_extents"),
+                    HasSubstr("missing required key")));
+  EXPECT_THAT(errorOf(replaced(base, "centre: [0, 0, -0.05], ", "")),
+              AllOf(HasSubstr("collisions.geometry[0].spheres[0].centre"),
+                    HasSubstr("missing required key")));
+  // The start posture (the tip near (0.40, 0, -1.03)) inside a box.
+  EXPECT_THAT(errorOf(replaced(base, "centre: [0.75, 0.05, -0.55]", "centre: [0.4, 0.0, -1.0]")),
+              AllOf(HasSubstr("collisions.pairs[4]"),
+                    HasSubstr("start posture is already in collision: pair (link2, crate)")));
   EXPECT_THAT(errorOf(replaced(base, "{name: ball,", "{name: link1,")),
               AllOf(HasSubstr("collisions.obstacles[1].name"), HasSubstr("name of a link")));
   EXPECT_THAT(

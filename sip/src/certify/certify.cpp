@@ -9,6 +9,7 @@
 #include <string>
 
 #include "certify/certify_interval.hpp"
+#include "rows/clearance.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
@@ -31,6 +32,36 @@ const char* toString(Status s) {
 }
 
 namespace {
+
+// Samples of a violated clearance entry's interval searched for its deepest point.
+constexpr int kClearanceWitnessSamples = 64;
+
+// A violated clearance entry: its witness moved to the least of the row's values at the
+// certifier's witness and kClearanceWitnessSamples + 1 even samples of the interval (still a
+// value below 0: a witness), with the true gap of the pair's surfaces there.
+void deepestClearanceWitness(const Problem& p, const BSpline& spline, double duration,
+                             const ClearanceTerm& term, CertificateEntry* e) {
+  Data<double> d(p.model());
+  const auto at = [&](double t) {
+    forwardKinematics(p.model(), d, spline.evaluateAtTime(t, duration));
+    updateFramePlacements(p.model(), d);
+    return detail::clearanceValue(term, d.frame_placements);
+  };
+  double best_t = e->witness_time, best = e->witness_value;
+  for (int k = 0; k <= kClearanceWitnessSamples; ++k) {
+    const double t = e->t0 + (e->t1 - e->t0) * k / kClearanceWitnessSamples;
+    const double v = at(t);
+    if (v < best) {
+      best = v;
+      best_t = t;
+    }
+  }
+  at(best_t);
+  e->witness_time = best_t;
+  e->witness_value = best;
+  e->witness_gap = detail::clearanceGap(term, d.frame_placements);
+  e->witness_clearance = term.clearance;
+}
 
 void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
                  Certificate* cert) {
@@ -81,6 +112,10 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
       e.witness_value = b.witness_value;
       e.depth = std::max(0, b.depth);
       e.note = b.note;
+      if (row.type == RowType::clearance && e.status == Status::violated) {
+        deepestClearanceWitness(p, spline, duration,
+                                p.clearanceTerms()[static_cast<std::size_t>(row.clearance)], &e);
+      }
       cert->entries.push_back(e);
     }
   }

@@ -1,10 +1,13 @@
 // The motion sampled densely in double (see evaluate.hpp, sampleMotion).
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 #include <array>
 #include <span>
 
+#include "problem/collision_output.hpp"
+#include "rows/clearance.hpp"
 #include "rows/expressions.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/sip/evaluate.hpp"
@@ -39,6 +42,15 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
   for (const auto& r : problem.rows()) {
     if (isHoldRow(r)) c.push_back("err:" + r.name);
   }
+  // Collisions: each covering sphere's centre; each pair's least g over its rows and least
+  // true gap [m] over its spheres.
+  for (const auto& sp : detail::coveringSpheres(problem)) {
+    for (const char* axis : {"cx:", "cy:", "cz:"}) c.push_back(axis + sp.name);
+  }
+  for (const auto& pair : detail::collisionPairs(problem)) {
+    c.push_back("g:" + pair.a + "|" + pair.b);
+    c.push_back("gap:" + pair.a + "|" + pair.b);
+  }
   return c;
 }
 
@@ -55,6 +67,8 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
   detail::Workspace<double> ws(model);
   const Placement<double>& sole = problem.solePlacement();
   const int count = std::max(2, samples);
+  const auto spheres = detail::coveringSpheres(problem);
+  const auto pairs = detail::collisionPairs(problem);
   for (int k = 0; k < count; ++k) {
     const double t = duration * k / (count - 1);
     const auto in = detail::jointStateAt(spline, duration, t);
@@ -90,6 +104,23 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
     detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
     for (std::size_t r = 0; r < problem.rows().size(); ++r) {
       if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
+    }
+    for (const auto& sp : spheres) {
+      const Eigen::Vector3d c =
+          detail::pointInRoot(data.frame_placements[static_cast<std::size_t>(sp.frame)], sp.centre);
+      for (int i = 0; i < 3; ++i) row.push_back(c[i]);
+    }
+    for (const auto& pair : pairs) {
+      double g = HUGE_VAL, gap = HUGE_VAL;
+      for (int r : pair.rows) {
+        const Row& pr = problem.rows()[static_cast<std::size_t>(r)];
+        g = std::min(g, ex.rows[static_cast<std::size_t>(r)]);
+        gap = std::min(gap, detail::clearanceGap(
+                                problem.clearanceTerms()[static_cast<std::size_t>(pr.clearance)],
+                                data.frame_placements));
+      }
+      row.push_back(g);
+      row.push_back(gap);
     }
     out.values.push_back(std::move(row));
   }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "problem/collision_output.hpp"
 #include "sipline/sip/evaluate.hpp"
 
 namespace sipline::sip {
@@ -212,6 +214,11 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
               {"depth", e.depth}};
     if (e.status == Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
       x["witness"] = {{"t", e.witness_time}, {"value", number(e.witness_value)}};
+      if (std::isfinite(e.witness_gap)) {
+        x["witness"]["gap"] = e.witness_gap;
+        x["witness"]["depth"] = e.witness_clearance - e.witness_gap;
+        x["witness"]["penetration"] = std::max(0.0, -e.witness_gap);
+      }
     }
     if (!e.note.empty()) x["note"] = e.note;
     entries.push_back(x);
@@ -289,6 +296,59 @@ void writeModels(const std::string& path, const Problem& problem, const FigureMo
 void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
                  const std::string& row) {
   writeModels(path, problem, figureModels(problem, x, row));
+}
+
+void writeCollisions(const std::string& path, const Problem& problem) {
+  const auto vec = [](const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); };
+  json j;
+  j["format"] = "sipline-collisions/1";
+  j["problem_hash"] = problem.hash();
+  json spheres = json::array();
+  for (const auto& s : detail::coveringSpheres(problem)) {
+    spheres.push_back(
+        {{"name", s.name}, {"link", s.link}, {"centre", vec(s.centre)}, {"radius", s.radius}});
+  }
+  j["spheres"] = spheres;
+  json obstacles = json::array();
+  for (const ObstacleSpec& o : problem.spec().collisions.obstacles) {
+    json x = {{"name", o.name}};
+    switch (o.type) {
+      case ObstacleType::plane:
+        x["type"] = "plane";
+        x["point"] = vec(o.point);
+        x["normal"] = vec(o.normal);
+        break;
+      case ObstacleType::sphere:
+        x["type"] = "sphere";
+        x["centre"] = vec(o.point);
+        x["radius"] = o.radius;
+        break;
+      case ObstacleType::capsule:
+        x["type"] = "capsule";
+        x["a"] = vec(o.point);
+        x["b"] = vec(o.b);
+        x["radius"] = o.radius;
+        break;
+      case ObstacleType::box: {
+        x["type"] = "box";
+        x["centre"] = vec(o.point);
+        x["half_extents"] = vec(o.half_extents);
+        const Eigen::Matrix3d r = placementFromXyzRpy(o.point, o.rpy).rotation;
+        x["rotation"] = json::array({vec(r.row(0)), vec(r.row(1)), vec(r.row(2))});
+        break;
+      }
+    }
+    obstacles.push_back(x);
+  }
+  j["obstacles"] = obstacles;
+  json pairs = json::array();
+  for (const auto& p : detail::collisionPairs(problem)) {
+    json rows = json::array();
+    for (int r : p.rows) rows.push_back(problem.rows()[static_cast<std::size_t>(r)].name);
+    pairs.push_back({{"a", p.a}, {"b", p.b}, {"clearance", p.clearance}, {"rows", rows}});
+  }
+  j["pairs"] = pairs;
+  writeText(path, j.dump(1) + "\n");
 }
 
 void writeTrajectory(const std::string& path, const MotionSamples& samples) {

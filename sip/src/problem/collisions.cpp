@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "problem/collision_output.hpp"
 #include "rows/clearance.hpp"
 #include "sipline/dynamics/collision.hpp"
 #include "sipline/sip/problem.hpp"
@@ -25,8 +26,10 @@ const char* toString(ClearanceKind k) {
       return "obstacle_sphere";
     case ClearanceKind::plane:
       return "plane";
+    case ClearanceKind::capsule:
+      return "capsule";
     default:
-      return "line";
+      return "box";
   }
 }
 
@@ -39,14 +42,6 @@ std::string num(double x) {
   os.precision(6);
   os << x;
   return os.str();
-}
-
-// The gap between the two covering surfaces (or the sphere and the obstacle; for a capsule, the
-// distance to its line) from g: the true distance in double, for messages.
-double gap(const ClearanceTerm& t, double g) {
-  const double core = t.distance - t.clearance;  // radii (+ slack)
-  if (t.kind == ClearanceKind::plane) return g + t.distance - core;
-  return std::sqrt(std::max(0.0, g + t.distance * t.distance)) - core;
 }
 
 }  // namespace
@@ -236,10 +231,20 @@ void Problem::addCollisionRows(const Data<double>& data) {
           t.distance = sa.radius + o.radius + p.clearance + kCoveringSlack;
           break;
         case ObstacleType::capsule:
-          t.kind = ClearanceKind::line;
+          t.kind = ClearanceKind::capsule;
+          t.point = o.point;  // the end a
           t.direction = (o.b - o.point).normalized();
+          t.half_length = 0.5 * (o.b - o.point).norm();
           t.radius_b = o.radius;
           t.distance = sa.radius + o.radius + p.clearance + kCoveringSlack;
+          break;
+        case ObstacleType::box:
+          // The rotation of rpy in double: its rounding (~1e-16 of the distance) is within the
+          // covering slack.
+          t.kind = ClearanceKind::box;
+          t.rotation = placementFromXyzRpy(o.point, o.rpy).rotation;
+          t.half_extents = o.half_extents;
+          t.distance = sa.radius + p.clearance + kCoveringSlack;
           break;
       }
       terms.push_back(t);
@@ -253,11 +258,12 @@ void Problem::addCollisionRows(const Data<double>& data) {
         fail(p.where, "the start posture is already in collision: pair (" + p.name_a + ", " +
                           p.name_b + "), sphere at (" + num(t.centre_a[0]) + ", " +
                           num(t.centre_a[1]) + ", " + num(t.centre_a[2]) + ") of '" + p.name_a +
-                          "' (radius " + num(t.radius_a) + "): gap " + num(gap(t, g)) +
+                          "' (radius " + num(t.radius_a) + "): gap " +
+                          num(detail::clearanceGap(t, data.frame_placements)) +
                           " m, below the clearance " + num(p.clearance) +
                           " m (the start posture is fixed: no motion can repair it)");
       }
-      const double scale = t.kind == ClearanceKind::plane
+      const double scale = t.kind == ClearanceKind::plane || t.kind == ClearanceKind::box
                                ? 1.0 / std::max(t.distance, 0.05)
                                : 1.0 / (std::max(t.distance, 0.05) * std::max(t.distance, 0.05));
       Row row{RowType::clearance,
@@ -287,10 +293,51 @@ void Problem::addCollisionRows(const Data<double>& data) {
         SourceLocation w = spec_.boundary.where;
         w.key = "boundary.end_posture";
         fail(w, "the end posture is in collision: pair (" + t.a + ", " + t.b + "), gap " +
-                    num(gap(t, g)) + " m, below the clearance " + num(t.clearance) + " m");
+                    num(detail::clearanceGap(t, end.frame_placements)) +
+                    " m, below the clearance " + num(t.clearance) + " m");
       }
     }
   }
 }
 
 }  // namespace sipline::sip
+
+namespace sipline::sip::detail {
+
+std::vector<CoveringSphere> coveringSpheres(const Problem& problem) {
+  std::vector<CoveringSphere> out;
+  std::map<std::string, int> per_link;
+  const auto add = [&](int frame, const Eigen::Vector3d& centre, double radius) {
+    for (const CoveringSphere& s : out) {
+      if (s.frame == frame && s.centre == centre && s.radius == radius) return;
+    }
+    CoveringSphere s;
+    s.link = problem.model().frame(frame).name;
+    s.name = s.link + "." + std::to_string(per_link[s.link]++);
+    s.frame = frame;
+    s.centre = centre;
+    s.radius = radius;
+    out.push_back(s);
+  };
+  for (const ClearanceTerm& t : problem.clearanceTerms()) {
+    add(t.frame_a, t.centre_a, t.radius_a);
+    if (t.kind == ClearanceKind::spheres) add(t.frame_b, t.centre_b, t.radius_b);
+  }
+  return out;
+}
+
+std::vector<CollisionPair> collisionPairs(const Problem& problem) {
+  std::vector<CollisionPair> out;
+  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+    const Row& row = problem.rows()[r];
+    if (row.type != RowType::clearance) continue;
+    const ClearanceTerm& t = problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
+    if (out.empty() || out.back().a != t.a || out.back().b != t.b) {
+      out.push_back(CollisionPair{t.a, t.b, t.clearance, {}});
+    }
+    out.back().rows.push_back(static_cast<int>(r));
+  }
+  return out;
+}
+
+}  // namespace sipline::sip::detail

@@ -505,6 +505,14 @@ double positiveRadius(const Reader& r, const std::string& key) {
   return v;
 }
 
+// A point or direction of the collisions section: three finite numbers.
+Eigen::Vector3d finiteVector(const Reader& r, const std::string& key) {
+  if (!r.has(key)) r.fail(r.node(), r.path() + "." + key, "missing required key");
+  const Eigen::Vector3d v = r.vector3(key, false);
+  if (!v.allFinite()) r.fail(r.raw(key), r.path() + "." + key, "expected finite numbers");
+  return v;
+}
+
 void readCollisions(const Reader& c, CollisionsSpec& out) {
   c.allowOnly({"clearance", "max_excess", "geometry", "obstacles", "pairs", "self"});
   out.where = c.where();
@@ -518,12 +526,12 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
     s.replace = g.get<bool>("replace", false);
     for (const auto& sp : listOfMaps(g, "spheres")) {
       sp.allowOnly({"centre", "radius"});
-      s.sphere_centres.push_back(sp.vector3("centre", false));
+      s.sphere_centres.push_back(finiteVector(sp, "centre"));
       s.sphere_radii.push_back(positiveRadius(sp, "radius"));
     }
     for (const auto& cp : listOfMaps(g, "capsules")) {
       cp.allowOnly({"a", "b", "radius"});
-      const Eigen::Vector3d a = cp.vector3("a", false), b = cp.vector3("b", false);
+      const Eigen::Vector3d a = finiteVector(cp, "a"), b = finiteVector(cp, "b");
       if (!((a - b).norm() > 0.0)) {
         cp.fail(cp.raw("b"), cp.path() + ".b",
                 "degenerate capsule: a and b are the same point (give a sphere)");
@@ -547,31 +555,47 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
     s.type = o.choice<ObstacleType>("type", ObstacleType::sphere,
                                     {{"plane", ObstacleType::plane},
                                      {"sphere", ObstacleType::sphere},
-                                     {"capsule", ObstacleType::capsule}});
+                                     {"capsule", ObstacleType::capsule},
+                                     {"box", ObstacleType::box}});
     if (!o.has("type")) o.get<std::string>("type");  // required: the missing-key error
     switch (s.type) {
       case ObstacleType::plane:
         o.allowOnly({"name", "type", "point", "normal"});
-        s.point = o.vector3("point", false);
-        s.normal = o.vector3("normal", false);
+        s.point = finiteVector(o, "point");
+        s.normal = finiteVector(o, "normal");
         if (!(s.normal.norm() > 0.0))
           o.fail(o.raw("normal"), o.path() + ".normal", "the normal must not be zero");
         s.normal.normalize();
         break;
       case ObstacleType::sphere:
         o.allowOnly({"name", "type", "centre", "radius"});
-        s.point = o.vector3("centre", false);
+        s.point = finiteVector(o, "centre");
         s.radius = positiveRadius(o, "radius");
         break;
       case ObstacleType::capsule:
         o.allowOnly({"name", "type", "a", "b", "radius"});
-        s.point = o.vector3("a", false);
-        s.b = o.vector3("b", false);
+        s.point = finiteVector(o, "a");
+        s.b = finiteVector(o, "b");
         if (!((s.point - s.b).norm() > 0.0)) {
           o.fail(o.raw("b"), o.path() + ".b",
                  "degenerate capsule: a and b are the same point (give a sphere)");
         }
         s.radius = positiveRadius(o, "radius");
+        break;
+      case ObstacleType::box:
+        o.allowOnly({"name", "type", "centre", "half_extents", "rpy"});
+        s.point = finiteVector(o, "centre");
+        s.half_extents = finiteVector(o, "half_extents");
+        if (o.has("rpy")) s.rpy = finiteVector(o, "rpy");
+        for (int k = 0; k < 3; ++k) {
+          if (!(s.half_extents[k] > 0.0)) {
+            o.fail(o.raw("half_extents"), o.path() + ".half_extents",
+                   std::string(s.half_extents[k] < 0.0 ? "a negative half-extent"
+                                                       : "degenerate box: a half-extent of 0") +
+                       " (component " + std::to_string(k) +
+                       "); half-extents are half the box's size, each > 0 [m]");
+          }
+        }
         break;
     }
     out.obstacles.push_back(std::move(s));

@@ -1,15 +1,53 @@
 // The clearance term of a collision pair (ClearanceTerm, docs/method.md section 8), generic over
 // the scalar (double, ceres::Jet, Interval, TaylorModel): a polynomial of the frames' positions
-// and rotations, with no branch on a value (the switch is on the term's kind, a constant).
+// and rotations (the switch is on the term's kind, a constant), or for capsules and boxes the max
+// of a few such polynomials (maxTerm, one definition per scalar).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
+#include "sipline/bspline/bernstein.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/sip/collisions.hpp"
+#include "sipline/taylor.hpp"
 
 namespace sipline::sip::detail {
+
+// max(a, b) of two terms of a max row. Plain numbers (double, long double) and Jets: the larger
+// by value (for a Jet, the derivative of the term selected at the current iterate: the
+// piecewise-smooth selection of the optimiser's residual).
+template <class S>
+S maxTerm(const S& a, const S& b) {
+  return a < b ? b : a;
+}
+
+// Intervals: [max(a_lo, b_lo), max(a_hi, b_hi)] encloses max(a, b) wherever a and b are enclosed.
+inline Interval maxTerm(const Interval& a, const Interval& b) {
+  return Interval(std::max(a.lower(), b.lower()), std::max(a.upper(), b.upper()));
+}
+
+// Taylor models: the term whose rigorous Bernstein enclosure has the larger lower bound, say
+// a = P_a + R_a, keeps its polynomial; its remainder's upper end is raised to cover the other
+// term: on the domain max(a, b) >= a >= P_a + lo(R_a), and max(a, b) - P_a = max(a - P_a,
+// b - P_a) <= max(hi(R_a), sup(P_b - P_a + R_b)), the last a rigorous Bernstein bound of the
+// model b - P_a. So P_a + [lo(R_a), max(hi(R_a), sup(b - P_a))] encloses max(a, b) with the lower
+// bound of the better term: a max row is proven on a time box where one term is (bisection may
+// select different terms on different halves). When b lies below a everywhere (sup(b) <= inf(a))
+// the max is a itself.
+template <int N, RemainderMode M>
+TaylorModel<N, M> maxTerm(const TaylorModel<N, M>& a, const TaylorModel<N, M>& b) {
+  const Interval ea = bernsteinBound(a), eb = bernsteinBound(b);
+  const bool keep_a = !(ea.lower() < eb.lower());
+  const TaylorModel<N, M>& s = keep_a ? a : b;
+  const TaylorModel<N, M>& o = keep_a ? b : a;
+  if ((keep_a ? eb : ea).upper() <= (keep_a ? ea : eb).lower()) return s;
+  if (!s.domain().isSet()) return s;  // a constant term (no time dependence): never here
+  const TaylorModel<N, M> rest = o - TaylorModel<N, M>(s.coefficients(), Interval(0.0), s.domain());
+  const double hi = std::max(s.remainder().upper(), bernsteinBound(rest).upper());
+  return TaylorModel<N, M>(s.coefficients(), Interval(s.remainder().lower(), hi), s.domain());
+}
 
 // R c + p for the pose of a frame and a point c fixed in it.
 template <class S>
@@ -41,11 +79,58 @@ S clearanceValue(const ClearanceTerm& t, const std::vector<Placement<S>>& poses)
     case ClearanceKind::plane:
       return t.direction[0] * (ca[0] - t.point[0]) + t.direction[1] * (ca[1] - t.point[1]) +
              t.direction[2] * (ca[2] - t.point[2]) - t.distance;
-    case ClearanceKind::line:
-    default: {
+    case ClearanceKind::capsule: {
+      // w and tau from the end a (tau in [0, 2h] along the segment).
       const S x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
       const S tau = t.direction[0] * x + t.direction[1] * y + t.direction[2] * z;
-      return x * x + y * y + z * z - tau * tau - d2;
+      const double cap = 2.0 * t.distance;
+      const S radial = x * x + y * y + z * z - tau * tau - d2;
+      return maxTerm(radial, maxTerm(cap * (tau - (2.0 * t.half_length + t.distance)),
+                                     cap * (-tau - t.distance)));
+    }
+    case ClearanceKind::box:
+    default: {
+      const S x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
+      S g;
+      for (int k = 0; k < 3; ++k) {
+        const S xi = t.rotation(0, k) * x + t.rotation(1, k) * y + t.rotation(2, k) * z;
+        const double reach = t.half_extents[k] + t.distance;
+        const S out = maxTerm(xi - reach, -xi - reach);
+        g = k == 0 ? out : maxTerm(g, out);
+      }
+      return g;
+    }
+  }
+}
+
+// The true gap in double between the robot sphere's surface and the other volume's (the other
+// sphere's or the obstacle's), negative when they overlap (minus the penetration depth): not
+// the bound g, the geometry itself (the distance to the capsule's segment, the signed distance
+// to the box), for messages and witnesses. The pair is clear by its minimum clearance when
+// gap >= clearance.
+inline double clearanceGap(const ClearanceTerm& t, const std::vector<Placement<double>>& poses) {
+  const Eigen::Vector3d ca = pointInRoot(poses[static_cast<std::size_t>(t.frame_a)], t.centre_a);
+  switch (t.kind) {
+    case ClearanceKind::spheres: {
+      const Eigen::Vector3d cb =
+          pointInRoot(poses[static_cast<std::size_t>(t.frame_b)], t.centre_b);
+      return (ca - cb).norm() - t.radius_a - t.radius_b;
+    }
+    case ClearanceKind::obstacle_sphere:
+      return (ca - t.point).norm() - t.radius_a - t.radius_b;
+    case ClearanceKind::plane:
+      return t.direction.dot(ca - t.point) - t.radius_a;
+    case ClearanceKind::capsule: {
+      const Eigen::Vector3d w = ca - t.point;
+      const double tau = std::clamp(t.direction.dot(w), 0.0, 2.0 * t.half_length);
+      return (w - tau * t.direction).norm() - t.radius_a - t.radius_b;
+    }
+    case ClearanceKind::box:
+    default: {
+      const Eigen::Vector3d q =
+          (t.rotation.transpose() * (ca - t.point)).cwiseAbs() - t.half_extents;
+      const double outside = q.cwiseMax(0.0).norm(), inside = std::min(q.maxCoeff(), 0.0);
+      return outside + inside - t.radius_a;
     }
   }
 }

@@ -28,11 +28,13 @@ collisions:
     - {name: floor, type: plane, point: [0, 0, -1.4], normal: [0, 0, 1]}
     - {name: ball, type: sphere, centre: [-0.6, 0.1, -0.7], radius: 0.1}
     - {name: pole, type: capsule, a: [-0.9, 0.0, -1.5], b: [-0.9, 0.2, 0.5], radius: 0.05}
+    - {name: crate, type: box, centre: [0.75, 0.05, -0.55], half_extents: [0.1, 0.2, 0.08], rpy: [0.2, 0.3, 0.4]}
   pairs:
     - {a: link2, b: floor}
     - {a: link2, b: ball, clearance: 0.02}
     - {a: link1, b: pole}
     - {a: link2, b: pole}
+    - {a: link2, b: crate}
   self:
     all: true
 

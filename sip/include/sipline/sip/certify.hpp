@@ -15,6 +15,7 @@
 // rows: the value at t = alpha T in interval arithmetic within the tolerance.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,13 @@ struct CertificateEntry {
   double margin = 0.0;        // certified margin (proven), else the worst margin seen
   Status status = Status::undecided;
   double witness_time = 0.0, witness_value = 0.0;  // violated: a sample outside the bounds
-  int depth = 0;                                   // bisection depth used
+  // Violated clearance entries: at witness_time (the deepest of the interval's samples), the
+  // true gap between the pair's surfaces [m], negative when they overlap (clearanceGap, not the
+  // bound g), and the pair's minimum clearance [m]: the pair is clearance - gap inside it.
+  // NaN for every other entry.
+  double witness_gap = std::numeric_limits<double>::quiet_NaN();
+  double witness_clearance = std::numeric_limits<double>::quiet_NaN();
+  int depth = 0;     // bisection depth used
   std::string note;  // undecided because the motion cannot be evaluated there: why
 };
 

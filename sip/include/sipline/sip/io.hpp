@@ -61,6 +61,10 @@ void writeModels(const std::string& path, const Problem& problem, const FigureMo
 void writeModels(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
                  const std::string& row);
 
+// collisions.json: the geometry of the problem's collision rows (the covering spheres in their
+// links' frames, the obstacles in the root frame, the pairs and their rows), for the figures.
+void writeCollisions(const std::string& path, const Problem& problem);
+
 // The motion's samples (sampleMotion, evaluate.hpp) as a CSV file, 17 significant digits.
 void writeTrajectory(const std::string& path, const MotionSamples& samples);
 void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,

@@ -218,16 +218,19 @@ struct LinkGeometrySpec {
   SourceLocation where;  // of the entry's `link` key
 };
 
-enum class ObstacleType { plane, sphere, capsule };
+enum class ObstacleType { plane, sphere, capsule, box };
 
 // An obstacle fixed in the root frame (the support link's frame):
 //   plane:   the half-space normal . (x - point) <= 0 (normal normalised, into free space)
-//   sphere:  centre `point`, radius;   capsule: the segment point-b swept by radius.
+//   sphere:  centre `point`, radius;   capsule: the segment point-b swept by radius
+//   box:     centre `point`, axes rotated by rpy (URDF roll-pitch-yaw), half_extents > 0 along
+//            them: |R^T (x - point)|_k <= half_extents_k.
 struct ObstacleSpec {
   std::string name;
   ObstacleType type = ObstacleType::sphere;
   Eigen::Vector3d point = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
   double radius = 0.0;
   SourceLocation where;
 };
