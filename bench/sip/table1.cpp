@@ -3,11 +3,14 @@
 // remainder none / rigorous, the 100-instant grid, the interval method; and the Jacobian of the
 // optimiser's constraint values w.r.t. X (Jets through the templated dynamics).
 // Usage: sip_table1 [PROBLEM.yaml] [repeats] [threads]   (medians over `repeats` runs)
+// The cost of collision rows: run it on examples/kick.yaml and examples/kick_selfcollide.yaml
+// (the same kick with 37 self-collision rows; their Jacobians have Jets only).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -145,10 +148,14 @@ int main(int argc, char** argv) {
     char name[64];
     std::snprintf(name, sizeof name, "Jacobian dvalues/dX, order %d", order);
     std::printf("%-34s %12s %12.3f %11.1fx\n", name, "-", 1e3 * t, t / grid);
-    const double ta = timeJacobian(p, x, order, std::max(1, repeats / 2), true);
     std::snprintf(name, sizeof name, "  analytic, order %d", order);
-    std::printf("%-34s %12s %12.3f %11.1fx   %.1fx faster\n", name, "-", 1e3 * ta, ta / grid,
-                t / ta);
+    try {
+      const double ta = timeJacobian(p, x, order, std::max(1, repeats / 2), true);
+      std::printf("%-34s %12s %12.3f %11.1fx   %.1fx faster\n", name, "-", 1e3 * ta, ta / grid,
+                  t / ta);
+    } catch (const std::invalid_argument& e) {  // rows without an analytic Jacobian (clearance)
+      std::printf("%-34s %12s %12s %12s   none: %s\n", name, "-", "-", "-", e.what());
+    }
   }
   return 0;
 }

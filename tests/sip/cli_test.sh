@@ -280,6 +280,27 @@ assert all(x["penetration"] == max(0.0, -x["gap"]) for x in w), w
 PY
     ;;
 
+  plan_kick_selfcollide)
+    # examples/kick_selfcollide.yaml: the kick with self-collision rows between the swing foot and
+    # shin and the support leg, planned and certified; every clearance entry proven, the swing
+    # foot's least gap to the support leg within the trajectory (label e2e).
+    run 0 "$sipline" plan "$data/../../../examples/kick_selfcollide.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the self-collision rows are not all proven, or no gap column"
+import csv, json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+cl = [e for e in c["entries"] if e["kind"] == "clearance"]
+assert len(cl) == 370 and all(e["status"] == "proven" for e in cl), len(cl)
+rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
+gap = min(float(r["gap:LLEG_LINK5|RLEG_LINK3"]) for r in rows)
+assert 0.01 <= gap, gap
+coll = json.load(open(sys.argv[1] + "/collisions.json"))
+assert len(coll["pairs"]) == 3 and len(coll["spheres"]) == 14, coll
+PY
+    ;;
+
   plan_kick_infeasible)
     # The kick with torque limits at 5 % of the URDF's (below the standing posture's gravity
     # torques): the infeasible status, the binding torque rows named, exit 3, in bounded time
