@@ -675,5 +675,103 @@ TEST(ContactRows, CertificateProvesTheStillSoleAndFindsTheSlippingHand) {
   EXPECT_EQ(slipping, 5);
 }
 
+// ---- the contact-wrench objective term ----
+
+// objective.contact_wrench_weight: w_W / ((M g)^2 T0) * integral of |f|^2 + |n|^2 / l^2 over every
+// contact's wrench s w^ (here without a root contact, so the extra contacts' only), against
+// composite Simpson in long double on the wrench splines (Cox-de Boor) at 2001 instants; the
+// optimiser's interval blocks integrate the same term (their objective residuals' squares).
+TEST(ContactObjective, TheWrenchTermIsTheDocumentedIntegral) {
+  std::string yaml = kTwoContacts;
+  yaml.replace(yaml.find("constraints:\n  contact: {frame: r_sole}\n"),
+               std::string("constraints:\n  contact: {frame: r_sole}\n").size(),
+               "objective: {type: none, weight: 2.0, contact_wrench_weight: 3.0}\n"
+               "duration: {min: 1.0, max: 3.0, initial: 1.25}\n");
+  const Problem p = contactProblem(yaml);
+  ASSERT_EQ(p.numObjectiveFactors(), 6 + 3);
+  const Eigen::VectorXd x = shakenX(p, 0.05, 5);
+  const Eigen::MatrixXd w = p.contactControlPoints(x);
+  const double mg = p.model().totalMass() * 9.81, duration = p.duration(x);
+  const long double l2 = 0.1L * 0.1L + 0.05L * 0.05L;  // largest vertex distance, squared
+  const int n = 2000;
+  long double sum = 0.0L;
+  for (int k = 0; k <= n; ++k) {
+    const long double u = static_cast<long double>(k) / n;
+    const auto b = basisLong(p.knots(), p.splineOrder(), p.numControlPoints(), u);
+    long double f = 0.0L;
+    for (const ExtraContact& c : p.contacts()) {
+      if (!c.activeAt(static_cast<double>(u))) continue;
+      long double s = 0.0L;
+      for (int i = 0; i < p.numControlPoints(); ++i) s += b[i] * w(c.envelopeRow(), i);
+      for (int e = 0; e < c.components; ++e) {
+        long double hat = 0.0L;
+        for (int i = 0; i < p.numControlPoints(); ++i) hat += b[i] * w(c.row + e, i);
+        f += (s * hat) * (s * hat) / (e < 3 ? 1.0L : l2);
+      }
+    }
+    sum += (k == 0 || k == n ? 1 : (k % 2 == 1 ? 4 : 2)) * f;
+  }
+  const long double integral = sum * duration / n / 3.0L;
+  const double expected = static_cast<double>(3.0L / (mg * mg * 1.25L) * integral);
+  EvaluateOptions o;
+  o.taylor_order = builtTaylorOrders().back();
+  o.remainder = RemainderMode::none;
+  // evaluate integrates the polynomial part of the order-N square (documented): s w^ is of
+  // degree 2 (K - 1) per span, its square beyond order 10, so close, not exact.
+  const double got = evaluate(p, x, o).objective;
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(got, expected, 1e-2 * expected);
+  // The optimiser's objective residuals: |r|^2 / 2 summed over the intervals is the same
+  // integral (objective scale 1), exactly: the interpolant of s w^ is s w^ itself.
+  double residual = 0.0;
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    detail::ResidualOptions ro;
+    ro.taylor_order = builtTaylorOrders().back();
+    const auto block = detail::makeIntervalResidual(p, i, ro, nullptr);
+    std::vector<const double*> params;
+    for (int b : block->blocks()) params.push_back(x.data() + p.blockOffset(b));
+    std::vector<double> v(static_cast<std::size_t>(block->numRows()));
+    ASSERT_TRUE(block->evaluate(params, v.data(), nullptr));
+    for (int r = 0; r < block->numRows(); ++r) {
+      if (block->kind(r) == detail::RowKind::objective) residual += 0.5 * v[r] * v[r];
+    }
+  }
+  EXPECT_NEAR(residual, expected, 1e-6 * expected);
+}
+
+TEST(ContactObjective, TheRootsWrenchCountsAndBadSettingsAreRefused) {
+  std::string yaml = kTwoContacts + "objective: {contact_wrench_weight: 1.0}\n";
+  const Problem p = contactProblem(yaml);
+  // The root's 6 components (l = the farthest corner of its ZMP rectangle), then the contacts'.
+  ASSERT_EQ(p.objectiveWrenchFactors().size(), 6u + 6u + 3u);
+  const auto& f = p.objectiveWrenchFactors();
+  const double mg = p.model().totalMass() * 9.81;
+  const double gain = std::sqrt(1.0 / (mg * mg * p.spec().duration.initial));
+  EXPECT_EQ(f[0].contact, -1);
+  EXPECT_NEAR(f[0].gain, gain, 1e-15 * gain);
+  EXPECT_NEAR(f[3].gain, gain / std::hypot(0.1, 0.05), 1e-12 * gain);
+  EXPECT_EQ(f[6].contact, 0);
+  EXPECT_NEAR(f[9].gain, gain / std::hypot(0.1, 0.05), 1e-12 * gain);
+  EXPECT_EQ(f[12].contact, 1);
+  EXPECT_EQ(p.numObjectiveFactors(), static_cast<int>(p.objectiveJoints().size()) + 15);
+  const auto error = [](const std::string& text) {
+    try {
+      contactProblem(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_THAT(error(std::string(kHrp2) + "objective: {contact_wrench_weight: 1.0}\n"),
+              HasSubstr("objective.contact_wrench_weight"));
+  EXPECT_THAT(error(std::string(kHrp2) + "objective: {contact_wrench_weight: 1.0}\n"),
+              HasSubstr("needs extra contacts"));
+  EXPECT_THAT(error(kTwoContacts + "objective: {weight: 0, contact_wrench_weight: 1.0}\n"),
+              HasSubstr("objective.weight > 0"));
+  EXPECT_THAT(error(kTwoContacts + "objective: {contact_wrench_weight: -1}\n"),
+              HasSubstr("objective.contact_wrench_weight"));
+  EXPECT_EQ(error(kTwoContacts + "objective: {contact_wrench_weight: 0}\n"), "(no error)");
+}
+
 }  // namespace
 }  // namespace sipline::sip

@@ -384,13 +384,14 @@ TEST(Residuals, ClearanceRowJacobiansMatchFiniteDifferences) {
 TEST(Residuals, ContactWrenchJacobiansMatchFiniteDifferences) {
   // Double support (left sole) and a hand from u = 0.5 on (docs/method.md, section 7): the
   // wrench points enter the root rows, the torques, their rates and the contact rows, on the
-  // intervals of each contact's phase; interval blocks before and inside the hand's window, and
-  // grid instants.
+  // intervals of each contact's phase, and the contact-wrench objective term; interval blocks
+  // before and inside the hand's window, and grid instants.
   const std::string yaml = R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
 constraints:
   contact: {frame: r_sole}
   torque_change: {joints: [RLEG_JOINT3, LLEG_JOINT3, LARM_JOINT2], max: 1.0e4}
-objective: {type: torque_change_squared, joints: [RLEG_JOINT4, LARM_JOINT3]}
+objective: {type: torque_change_squared, joints: [RLEG_JOINT4, LARM_JOINT3],
+            contact_wrench_weight: 5.0}
 contacts:
   - frame: l_sole
     window: [0, 1]

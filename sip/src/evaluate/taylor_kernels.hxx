@@ -31,6 +31,13 @@ void taylorIntervalRows(const Problem& p, const BSpline& spline, const BSpline* 
   for (const auto& e : ex.objective) {
     // The polynomial part only (the documented objective, the same in every remainder mode).
     const TM sq = square(e);
+    // A factor that is the constant 0 (a contact's wrench outside its phase) adds nothing.
+    const auto& c = sq.coefficients();
+    if (!sq.domain().isSet() &&
+        std::all_of(c.begin(), c.end(), [](double v) { return v == 0.0; }) &&
+        sq.remainder() == Interval(0.0)) {
+      continue;
+    }
     obj += integral(TM(sq.coefficients(), Interval(0.0), sq.domain())).mid();
   }
   *objective = obj;

@@ -786,9 +786,48 @@ void Problem::addInstantRows() {
   }
 }
 
+// objective.contact_wrench_weight: w_W / ((M g)^2 T0) * integral of sum_c |f_c|^2 + |n_c|^2 / l_c^2
+// over the root's and the extra contacts' wrenches, as factors of the objective's sum of squares.
+void Problem::resolveWrenchObjective() {
+  const double ww = spec_.objective.contact_wrench_weight;
+  if (!(ww > 0.0)) return;
+  const SourceLocation where{spec_.source, 0, 0, "objective.contact_wrench_weight"};
+  if (contacts_.empty()) {
+    fail(where,
+         "the contact-wrench term needs extra contacts (top-level 'contacts'): the root's "
+         "wrench alone is fixed by the motion");
+  }
+  if (!(spec_.objective.weight > 0.0)) {
+    fail(where,
+         "the contact-wrench term needs objective.weight > 0 (the objective's weights "
+         "multiply it)");
+  }
+  const double mg = model_->totalMass() * 9.81;
+  const double gain = std::sqrt(ww / (mg * mg * spec_.duration.initial * spec_.objective.weight));
+  const auto reach = [](const std::vector<Eigen::Vector2d>& polygon) {
+    double l = 0.0;
+    for (const auto& v : polygon) l = std::max(l, v.norm());
+    return l > 0.0 ? l : 1.0;
+  };
+  if (spec_.constraints.contact.enabled) {
+    const auto& s = spec_.constraints.contact;
+    const double l = reach(
+        {Eigen::Vector2d(s.zmp_x_min, s.zmp_y_min), Eigen::Vector2d(s.zmp_x_max, s.zmp_y_min),
+         Eigen::Vector2d(s.zmp_x_max, s.zmp_y_max), Eigen::Vector2d(s.zmp_x_min, s.zmp_y_max)});
+    for (int k = 0; k < 6; ++k) wrench_factors_.push_back({-1, k, k < 3 ? gain : gain / l});
+  }
+  for (const ExtraContact& c : contacts_) {
+    const double l = reach(spec_.contacts[static_cast<std::size_t>(c.index)].polygon);
+    for (int k = 0; k < c.components; ++k) {
+      wrench_factors_.push_back({c.index, k, k < 3 ? gain : gain / l});
+    }
+  }
+}
+
 void Problem::resolveObjective() {
   objective_.type = spec_.objective.type;
   objective_.weight = spec_.objective.weight;
+  resolveWrenchObjective();
   if (spec_.objective.type == ObjectiveType::none) return;
   for (const auto& name : spec_.objective.joints) {
     SourceLocation w{spec_.source, 0, 0, "objective.joints"};

@@ -423,13 +423,14 @@ void readBoundary(const Reader& b, ProblemSpec& p) {
 }
 
 void readObjective(const Reader& o, ProblemSpec& p) {
-  o.allowOnly({"type", "weight", "joints"});
+  o.allowOnly({"type", "weight", "joints", "contact_wrench_weight"});
   p.objective.type = o.choice("type", ObjectiveType::torque_change_squared,
                               {{"torque_change_squared", ObjectiveType::torque_change_squared},
                                {"torque_squared", ObjectiveType::torque_squared},
                                {"none", ObjectiveType::none}});
   p.objective.weight = o.number("weight", 1.0, 0.0, 1e12);
   p.objective.joints = o.get<std::vector<std::string>>("joints", {});
+  p.objective.contact_wrench_weight = o.number("contact_wrench_weight", 0.0, 0.0, 1e12);
 }
 
 void readEvaluation(const Reader& e, ProblemSpec& p) {

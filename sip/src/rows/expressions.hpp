@@ -43,7 +43,7 @@ struct ContactInputs {
 template <class S>
 struct Expressions {
   std::vector<S> rows;       // one per Problem::rows()
-  std::vector<S> objective;  // one per Problem::objectiveJoints()
+  std::vector<S> objective;  // one per Problem::numObjectiveFactors()
 };
 
 template <class S>

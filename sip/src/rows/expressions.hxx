@@ -49,7 +49,7 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
   const auto& rows = problem.rows();
   const auto& extra = problem.contacts();
   out->rows.assign(rows.size(), S(0.0));
-  out->objective.assign(problem.objectiveJoints().size(), S(0.0));
+  out->objective.assign(static_cast<std::size_t>(problem.numObjectiveFactors()), S(0.0));
   if (contacts.active.size() != extra.size() ||
       (!extra.empty() && (contacts.value.size() != problem.numContactRows() ||
                           contacts.rate.size() != problem.numContactRows()))) {
@@ -185,9 +185,24 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     }
   }
   const bool on_change = problem.objective().type == ObjectiveType::torque_change_squared;
-  for (std::size_t k = 0; k < out->objective.size(); ++k) {
+  const std::size_t nj = problem.objectiveJoints().size();
+  for (std::size_t k = 0; k < nj; ++k) {
     const int j = problem.objectiveJoints()[k];
     out->objective[k] = on_change ? tau_dot[j] : tau[j];
+  }
+  // The contact-wrench term: the root's remainder at the sole, each extra contact's s w^.
+  const auto& factors = problem.objectiveWrenchFactors();
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const Problem::WrenchFactor& f = factors[k];
+    S& o = out->objective[nj + k];
+    if (f.contact < 0) {
+      sole();
+      o = f.gain * (f.component < 3 ? force[f.component] : moment[f.component - 3]);
+    } else {
+      const ExtraContact& c = extra[static_cast<std::size_t>(f.contact)];
+      if (!contacts.active[static_cast<std::size_t>(f.contact)]) continue;
+      o = f.gain * (contacts.value[c.envelopeRow()] * contacts.value[c.row + f.component]);
+    }
   }
 }
 

@@ -30,7 +30,7 @@ class GridResidual final : public LabelledBlock {
     }
   }
   int numRows() const override {
-    return static_cast<int>(entries_.size() + p_.objectiveJoints().size());
+    return static_cast<int>(entries_.size()) + p_.numObjectiveFactors();
   }
   const std::vector<int>& blocks() const override { return layout_.blocks; }
   RowKind kind(int row) const override {

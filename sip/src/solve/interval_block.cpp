@@ -73,7 +73,8 @@ class IntervalResidual final : public LabelledBlock {
                                 start);
       }
     }
-    const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
+    const std::size_t nr = p_.rows().size(),
+                      no = static_cast<std::size_t>(p_.numObjectiveFactors());
     std::vector<T> f((nr + no) * (N + 1), constant<T>(0.0));  // node values, row-major by row
     Workspace<T>& ws = threadWorkspace<T>(p_.model());
     Expressions<T> ex;

@@ -45,7 +45,7 @@ IntervalSetup::IntervalSetup(const Problem& p, int interval_index, int n)
       if (std::isfinite(row.lo)) entries.push_back({static_cast<int>(r), i, -1});
     }
   }
-  num_objective = static_cast<int>(p.objectiveJoints().size()) * (n + 1);
+  num_objective = p.numObjectiveFactors() * (n + 1);
 }
 
 std::string IntervalSetup::label(const Problem& p, int row) const {

@@ -42,7 +42,7 @@ struct IntervalSetup {
   Eigen::MatrixXd objective_map;  // (N+1) x (N+1): node values -> L^T c
   // Per continuous row and Bernstein coefficient, hi side then lo side (finite ones).
   std::vector<IntervalEntry> entries;
-  int num_objective = 0;  // objective joints x (N + 1)
+  int num_objective = 0;  // objective factors (Problem::numObjectiveFactors) x (N + 1)
 
   int numRows() const { return static_cast<int>(entries.size()) + num_objective; }
   RowKind kind(int row) const {

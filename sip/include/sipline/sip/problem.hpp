@@ -216,6 +216,19 @@ class Problem {
   const std::vector<ExtraContact>& contacts() const { return contacts_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
+  // The contact-wrench term's integrand factors (objective.contact_wrench_weight, docs/method.md
+  // section 7): gain * (component of the wrench), contact -1 the root's (at the sole frame) or an
+  // extra contact's s w^ (0 outside its phase). gain^2 * objective().weight = w_W / ((M g)^2 T0),
+  // divided by l_c^2 for a moment.
+  struct WrenchFactor {
+    int contact = -1, component = 0;
+    double gain = 0.0;
+  };
+  const std::vector<WrenchFactor>& objectiveWrenchFactors() const { return wrench_factors_; }
+  // Every objective factor: the joints' then the wrench components'.
+  int numObjectiveFactors() const {
+    return static_cast<int>(objective_joints_.size() + wrench_factors_.size());
+  }
   // The objective's integrand (d tau / dt or tau of the objective joints) and weight.
   struct Objective {
     ObjectiveType type = ObjectiveType::none;
@@ -264,6 +277,7 @@ class Problem {
   void addExtraContactRows();
   void addInstantRows();
   void resolveObjective();
+  void resolveWrenchObjective();
   void resolveContacts(const Data<double>& start_data);
   void refuseContacts() const;
 
@@ -285,6 +299,7 @@ class Problem {
   Placement<double> sole_ = Placement<double>::identity();
   std::string hash_;
   std::vector<ExtraContact> contacts_;
+  std::vector<WrenchFactor> wrench_factors_;
   int num_contact_rows_ = 0, num_column_blocks_ = 0;
   double wrench_unit_ = 1.0;
 };

@@ -177,6 +177,8 @@ struct ObjectiveSpec {
   ObjectiveType type = ObjectiveType::torque_change_squared;
   double weight = 1.0;
   std::vector<std::string> joints;  // empty: all
+  // w_W of the contact-wrench term (docs/method.md, section 7): 0 off; needs extra contacts.
+  double contact_wrench_weight = 0.0;
 };
 
 struct EvaluationSpec {
