@@ -140,6 +140,17 @@ py::dict iterationDict(const sip::AlmIteration& it) {
   return d;
 }
 
+// A matrix as a list of row lists of floats (the JSON form of the solution file).
+py::list rowLists(const Eigen::MatrixXd& m) {
+  py::list rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    py::list row;
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.append(m(i, c));
+    rows.append(row);
+  }
+  return rows;
+}
+
 py::dict solutionDict(const PyPlanResult& p) {
   const Problem& problem = *p.problem;
   const PlanResult& r = p.result;
@@ -149,26 +160,12 @@ py::dict solutionDict(const PyPlanResult& p) {
   pr["file"] = std::filesystem::absolute(problem.spec().source).lexically_normal().string();
   pr["hash"] = problem.hash();
   j["problem"] = pr;
-  const Eigen::MatrixXd cp = problem.controlPoints(r.x);
-  py::list rows;
-  for (Eigen::Index i = 0; i < cp.rows(); ++i) {
-    py::list row;
-    for (Eigen::Index c = 0; c < cp.cols(); ++c) row.append(cp(i, c));
-    rows.append(row);
-  }
   j["joints"] = problem.model().jointNames();
-  j["control_points"] = rows;
+  j["control_points"] = rowLists(problem.controlPoints(r.x));
   j["duration"] = problem.duration(r.x);
   if (!problem.contacts().empty()) {  // as sip::writeSolution: the contact wrenches' control points
-    const Eigen::MatrixXd w = problem.contactControlPoints(r.x);
-    py::list wrows;
-    for (Eigen::Index i = 0; i < w.rows(); ++i) {
-      py::list row;
-      for (Eigen::Index c = 0; c < w.cols(); ++c) row.append(w(i, c));
-      wrows.append(row);
-    }
     j["contact_rows"] = problem.contactRowNames();
-    j["contact_control_points"] = wrows;
+    j["contact_control_points"] = rowLists(problem.contactControlPoints(r.x));
   }
   j["motion_digest"] = sip::motionDigest(problem, r.x);
   j["status"] = sip::toString(r.status);
