@@ -74,9 +74,13 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
     detail::parallelFor(ni, options.threads, [&](int i) {
       const ScopedElementaryBackend backend(options.elementary);  // per worker thread
       auto& res = results[static_cast<std::size_t>(i)];
-      res.assign(static_cast<std::size_t>(nr),
-                 BoxResult{Interval(0.0), std::numeric_limits<double>::infinity(), Status::proven,
-                           0, 0, -1});
+      res.assign(static_cast<std::size_t>(nr), BoxResult{Interval(0.0),
+                                                         std::numeric_limits<double>::infinity(),
+                                                         Status::proven,
+                                                         0,
+                                                         0,
+                                                         -1,
+                                                         {}});
       try {
         detail::certifyInterval<N>(p, spline, detail::get(contact_spline), duration, i,
                                    options.max_depth, &res);
