@@ -22,18 +22,16 @@
 
 #include <sipline/sip.hpp>
 
+#include "block_timing.hpp"
 #include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
 using namespace sipline::sip;
 using namespace sipline::sip::detail;
+using sipline::sip::bench::median;
+using sipline::sip::bench::timeBlockJacobians;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 double cpuSeconds() {
   rusage u{};
@@ -56,25 +54,7 @@ double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, Jacob
   ro.jacobian = mode;
   std::vector<std::shared_ptr<ResidualBlock>> blocks;
   for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, {}));
-  std::vector<double> t;
-  for (int r = 0; r <= repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    for (const auto& b : blocks) {
-      std::vector<const double*> params;
-      std::vector<std::vector<double>> jac;
-      for (int blk : b->blocks()) {
-        params.push_back(x.data() + p.blockOffset(blk));
-        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
-      }
-      std::vector<double*> jp;
-      for (auto& j : jac) jp.push_back(j.data());
-      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
-      b->evaluate(params, values.data(), &jp);
-    }
-    if (r > 0)
-      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return median(t);
+  return timeBlockJacobians(p, x, blocks, repeats);
 }
 
 double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, int order, int threads) {

@@ -16,19 +16,17 @@
 
 #include <sipline/sip.hpp>
 
+#include "block_timing.hpp"
 #include "solve/analytic_blocks.hpp"  // the block with analytic Jacobians
 #include "solve/blocks.hpp"           // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
 using namespace sipline::sip;
 using namespace sipline::sip::detail;
+using sipline::sip::bench::median;
+using sipline::sip::bench::timeBlockJacobians;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // A small motion near the initial guess: interior columns perturbed (deterministic).
 Eigen::VectorXd motion(const Problem& p) {
@@ -57,25 +55,7 @@ double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int r
   for (int i = 0; i < p.numIntervals(); ++i)
     blocks.push_back(analytic ? makeAnalyticIntervalResidual(p, i, ro, nullptr)
                               : makeIntervalResidual(p, i, ro, nullptr));
-  std::vector<double> t;
-  for (int r = 0; r <= repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    for (const auto& b : blocks) {
-      std::vector<const double*> params;
-      std::vector<std::vector<double>> jac;
-      for (int blk : b->blocks()) {
-        params.push_back(x.data() + p.blockOffset(blk));
-        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
-      }
-      std::vector<double*> jp;
-      for (auto& j : jac) jp.push_back(j.data());
-      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
-      b->evaluate(params, values.data(), &jp);
-    }
-    if (r > 0)
-      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return median(t);
+  return timeBlockJacobians(p, x, blocks, repeats);
 }
 
 }  // namespace

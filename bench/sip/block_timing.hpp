@@ -1,0 +1,46 @@
+// Shared by the sip benchmarks: medians and the timing of residual blocks' Jacobians.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include <sipline/sip.hpp>
+
+#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
+
+namespace sipline::sip::bench {
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// One evaluation with Jacobians of every block at x, timed `repeats` times after a warm-up run;
+// the median in seconds (one thread).
+inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
+                                 const std::vector<std::shared_ptr<detail::ResidualBlock>>& blocks,
+                                 int repeats) {
+  std::vector<double> t;
+  for (int r = 0; r <= repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& b : blocks) {
+      std::vector<const double*> params;
+      std::vector<std::vector<double>> jac;
+      for (int blk : b->blocks()) {
+        params.push_back(x.data() + p.blockOffset(blk));
+        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+      }
+      std::vector<double*> jp;
+      for (auto& j : jac) jp.push_back(j.data());
+      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
+      b->evaluate(params, values.data(), &jp);
+    }
+    if (r > 0)
+      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return median(t);
+}
+
+}  // namespace sipline::sip::bench
