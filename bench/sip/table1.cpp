@@ -4,7 +4,7 @@
 // optimiser's constraint values w.r.t. X (Jets through the templated dynamics).
 // Usage: sip_table1 [PROBLEM.yaml] [repeats] [threads]   (medians over `repeats` runs)
 // The cost of collision rows: run it on examples/kick.yaml and examples/kick_selfcollide.yaml
-// (the same kick with 37 self-collision rows; their Jacobians have Jets only).
+// (the same kick with 37 self-collision rows).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
       const double ta = timeJacobian(p, x, order, std::max(1, repeats / 2), true);
       std::printf("%-34s %12s %12.3f %11.1fx   %.1fx faster\n", name, "-", 1e3 * ta, ta / grid,
                   t / ta);
-    } catch (const std::invalid_argument& e) {  // rows without an analytic Jacobian (clearance)
+    } catch (const std::invalid_argument& e) {  // no analytic Jacobian (an extra contact in phase)
       std::printf("%-34s %12s %12s %12s   none: %s\n", name, "-", "-", "-", e.what());
     }
   }

@@ -4,19 +4,23 @@
 // to rounding: the Jets carry it through rnea, the analytic block through rneaDerivatives and
 // double matrix products), on every interval of problems with every row kind, both objectives,
 // trees rooted at a sole, a fixed-base arm, a gripper with mimic joints (their own-torque rows),
-// tied and fixed columns.
+// tied and fixed columns, clearance rows of every kind (max rows: the selected term's gradient).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <ceres/jet.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "evaluate/remainders.hpp"
 #include "problem/unfinished_contacts.hpp"
+#include "rows/clearance.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "test_support.hpp"
 
@@ -142,12 +146,10 @@ TEST(AnalyticJacobian, TiedFixedColumnsAndTorqueObjectiveMatchJets) {
   }
 }
 
-// Rows the analytic block does not differentiate yet are refused when the block is made, naming
-// one.
 TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewhere) {
   // The kick's rows all have analytic Jacobians: auto builds the analytic block (its values and
-  // Jacobian are the analytic block's to the last bit); planar_collide has clearance rows: auto
-  // builds the Jet block, and analytic is refused naming the row.
+  // Jacobian are the analytic block's to the last bit), and it differs from the Jet block by
+  // rounding.
   const Problem kick = dataProblem("kick_continuous.yaml");
   const Eigen::VectorXd x = randomX(kick, 0.1, 3u);
   ResidualOptions o;
@@ -170,18 +172,19 @@ TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewher
     // The two paths round differently: the comparison above tells them apart.
     EXPECT_GT(jet_vs_analytic, 0.0) << "interval " << i;
   }
+  // Clearance rows have analytic Jacobians too: auto is analytic on every interval of
+  // planar_collide (the intervals in an extra contact's phase are the Jet fallback, below).
   const Problem collide = dataProblem("planar_collide.yaml");
-  EXPECT_THAT(analyticJacobianSupport(collide, 0), ::testing::HasSubstr("clearance"));
-  o.jacobian = JacobianMode::automatic;
-  const auto block = makeIntervalResidual(collide, 0, o, nullptr);
-  o.jacobian = JacobianMode::jet;
-  const auto jet = makeIntervalResidual(collide, 0, o, nullptr);
   const Eigen::VectorXd xc = randomX(collide, 0.1, 4u);
-  const Evaluated a = evaluateBlock(collide, *block, xc), c = evaluateBlock(collide, *jet, xc);
-  EXPECT_EQ(a.values, c.values);
-  for (std::size_t k = 0; k < a.jacobians.size(); ++k) EXPECT_EQ(a.jacobians[k], c.jacobians[k]);
-  o.jacobian = JacobianMode::analytic;
-  EXPECT_THROW(makeIntervalResidual(collide, 0, o, nullptr), std::invalid_argument);
+  for (int i = 0; i < collide.numIntervals(); ++i) {
+    EXPECT_EQ(analyticJacobianSupport(collide, i), "");
+    o.jacobian = JacobianMode::automatic;
+    const Evaluated a = evaluateBlock(collide, *makeIntervalResidual(collide, i, o, nullptr), xc);
+    o.jacobian = JacobianMode::analytic;
+    const Evaluated b = evaluateBlock(collide, *makeIntervalResidual(collide, i, o, nullptr), xc);
+    EXPECT_EQ(a.values, b.values);
+    for (std::size_t k = 0; k < a.jacobians.size(); ++k) EXPECT_EQ(a.jacobians[k], b.jacobians[k]);
+  }
 }
 
 TEST(AnalyticJacobian, IntervalsOutsideAnExtraContactsPhaseAreAnalyticTheOthersJets) {
@@ -199,39 +202,141 @@ contacts:
     point: {mu: 0.4}
 )";
   const detail::UnfinishedContacts allow;
-  const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
-  const Eigen::VectorXd x = randomX(p, 0.1, 5u);
-  ResidualOptions o;
-  o.taylor_order = 5;
-  int analytic = 0, jets = 0;
-  for (int i = 0; i < p.numIntervals(); ++i) {
-    const std::string why = analyticJacobianSupport(p, i);
-    if (!why.empty()) {
-      ++jets;
-      EXPECT_TRUE(p.contacts()[0].activeOn(i) || why.find("parameters") != std::string::npos)
-          << why;
-      EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, nullptr), std::invalid_argument);
-      continue;
+  // Also with the contact-wrench objective term: the root's wrench factors are in every
+  // interval's objective residuals, the contact's outside its phase 0.
+  for (const std::string objective : {"", "objective: {contact_wrench_weight: 2.0}\n"}) {
+    SCOPED_TRACE(objective);
+    const Problem p(parseProblem(yaml + objective, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    ASSERT_EQ(p.objectiveWrenchFactors().empty(), objective.empty());
+    const Eigen::VectorXd x = randomX(p, 0.1, 5u);
+    ResidualOptions o;
+    o.taylor_order = 5;
+    int analytic = 0, jets = 0;
+    for (int i = 0; i < p.numIntervals(); ++i) {
+      const std::string why = analyticJacobianSupport(p, i);
+      if (!why.empty()) {
+        ++jets;
+        EXPECT_TRUE(p.contacts()[0].activeOn(i) || why.find("parameters") != std::string::npos)
+            << why;
+        EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, nullptr), std::invalid_argument);
+        continue;
+      }
+      ++analytic;
+      EXPECT_FALSE(p.contacts()[0].activeOn(i)) << "interval " << i;
+      SCOPED_TRACE("interval " + std::to_string(i));
+      expectSameBlock(p, *makeIntervalResidual(p, i, o, nullptr),
+                      *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
     }
-    ++analytic;
-    EXPECT_FALSE(p.contacts()[0].activeOn(i)) << "interval " << i;
-    SCOPED_TRACE("interval " + std::to_string(i));
-    expectSameBlock(p, *makeIntervalResidual(p, i, o, nullptr),
-                    *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
+    EXPECT_GE(analytic, 4);
+    EXPECT_GE(jets, 5);
   }
-  EXPECT_GE(analytic, 4);
-  EXPECT_GE(jets, 5);
 }
 
-TEST(AnalyticJacobian, ClearanceRowsAreRefused) {
+TEST(AnalyticJacobian, ClearanceGradientIsTheJetDerivativeOfTheSelectedTerm) {
+  // clearanceGradient against clearanceValue on Jets (the Jet block's expression) for every term
+  // of planar_collide (a self pair of spheres, an obstacle sphere, a plane, capsules, a box), at
+  // random centres around the other volume: the same value to the last bit, the same gradient,
+  // and every term of the max rows is the selected one somewhere (both end caps and the side of
+  // a capsule, the six faces of the box).
+  using J6 = ceres::Jet<double, 6>;
   const Problem p = dataProblem("planar_collide.yaml");
-  ResidualOptions o;
-  o.taylor_order = 5;
-  try {
-    makeAnalyticIntervalResidual(p, 0, o, nullptr);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("clearance"), std::string::npos) << e.what();
+  std::mt19937 rng(11u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::set<ClearanceKind> kinds;
+  for (const ClearanceTerm& original : p.clearanceTerms()) {
+    ClearanceTerm t = original;  // centres at the frame origins: c_a is the pose's translation
+    t.centre_a.setZero();
+    t.centre_b.setZero();
+    kinds.insert(t.kind);
+    std::set<std::vector<long>> selected;  // the distinct gradient directions of a max row
+    const Eigen::Vector3d around = t.kind == ClearanceKind::capsule
+                                       ? Eigen::Vector3d(t.point + t.half_length * t.direction)
+                                       : t.point;
+    const double spread = 2.0 * (t.half_length + t.half_extents.maxCoeff() + t.distance) + 0.2;
+    for (int trial = 0; trial < 400; ++trial) {
+      Eigen::Vector3d ca = around + spread * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      if (t.kind == ClearanceKind::capsule && trial % 2 == 0) {
+        // Near the axis, past either end too (where an end cap's term is the larger).
+        const double tau = -t.distance - 0.2 + (t.half_length + t.distance + 0.2) * (1.0 + u(rng));
+        ca = t.point + tau * t.direction +
+             2.0 * t.distance * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      }
+      const Eigen::Vector3d cb = ca + 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      std::vector<Placement<double>> poses(static_cast<std::size_t>(p.model().numFrames()),
+                                           Placement<double>::identity());
+      std::vector<Placement<J6>> jets(poses.size());
+      for (auto& m : jets) {
+        m.rotation = Matrix3<J6>::Identity();
+        m.translation = Vector3<J6>::Zero();
+      }
+      const auto set = [&](int frame, const Eigen::Vector3d& c, int first) {
+        poses[static_cast<std::size_t>(frame)].translation = c;
+        for (int k = 0; k < 3; ++k)
+          jets[static_cast<std::size_t>(frame)].translation[k] = J6(c[k], first + k);
+      };
+      set(t.frame_a, ca, 0);
+      if (t.frame_b >= 0) set(t.frame_b, cb, 3);
+      Eigen::Vector3d ga, gb;
+      const double g = clearanceGradient(t, ca, cb, &ga, &gb);
+      EXPECT_EQ(g, clearanceValue(t, poses)) << toString(t.kind);
+      const J6 gj = clearanceValue(t, jets);
+      EXPECT_EQ(g, gj.a);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(ga[k], gj.v[k], 1e-12 * std::max(1.0, std::abs(gj.v[k]))) << toString(t.kind);
+        const double expect_b = t.frame_b >= 0 ? gj.v[3 + k] : 0.0;
+        EXPECT_NEAR(gb[k], expect_b, 1e-12 * std::max(1.0, std::abs(expect_b)));
+      }
+      std::vector<long> key;
+      for (int k = 0; k < 3; ++k) key.push_back(std::lround(ga[k] * 1e6));
+      if (t.kind == ClearanceKind::capsule) {
+        const double cap = 2.0 * t.distance;
+        const bool end_b = (ga - cap * t.direction).norm() < 1e-12;
+        const bool end_a = (ga + cap * t.direction).norm() < 1e-12;
+        key = {end_b ? 1L : end_a ? -1L : 0L};
+      }
+      selected.insert(key);
+    }
+    if (t.kind == ClearanceKind::capsule) EXPECT_EQ(selected.size(), 3u) << t.a << "-" << t.b;
+    if (t.kind == ClearanceKind::box) EXPECT_EQ(selected.size(), 6u) << t.a << "-" << t.b;
+  }
+  EXPECT_EQ(kinds.size(), 5u);
+}
+
+TEST(AnalyticJacobian, ClearanceRowsMatchJets) {
+  // Every interval of problems with clearance rows of every kind (planar_collide), capsule
+  // coverings against a capsule obstacle (reach_around) and self pairs on the 30-DoF model
+  // (kick_selfcollide), at random motions: the analytic block is the Jet block's twin.
+  struct Case {
+    std::string label;
+    Problem problem;
+    double amplitude;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"planar_collide", dataProblem("planar_collide.yaml"), 0.8});
+  cases.push_back({"reach_around", Problem::load(test::examplePath("reach_around.yaml")), 0.5});
+  cases.push_back(
+      {"kick_selfcollide", Problem::load(test::examplePath("kick_selfcollide.yaml")), 0.15});
+  for (const Case& c : cases) {
+    const Problem& p = c.problem;
+    const bool big = p.numJoints() > 10;
+    for (unsigned seed : {6u, 7u}) {
+      const Eigen::VectorXd x = randomX(p, c.amplitude, seed);
+      auto tight = std::make_shared<Tightening>();
+      tight->remainder = rowRemainders(p, x, 5, 2);
+      tight->safety = 2e-3;
+      tight->objective_scale = 1e-3;
+      for (int order : test::kSanitized || big ? std::vector<int>{5} : std::vector<int>{5, 10}) {
+        ResidualOptions o;
+        o.taylor_order = order;
+        for (int i = 0; i < p.numIntervals(); ++i) {
+          SCOPED_TRACE(c.label + " seed " + std::to_string(seed) + " order " +
+                       std::to_string(order) + " interval " + std::to_string(i));
+          EXPECT_EQ(analyticJacobianSupport(p, i), "");
+          expectSameBlock(p, *makeIntervalResidual(p, i, o, tight),
+                          *makeAnalyticIntervalResidual(p, i, o, tight), x);
+        }
+      }
+    }
   }
 }
 

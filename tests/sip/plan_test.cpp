@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "problem/unfinished_contacts.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -275,10 +276,41 @@ TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotion) {
   EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-4);
 }
 
-TEST(Plan, AnalyticJacobiansOnAProblemWithClearanceRowsAreRefusedNamingTheRow) {
-  // jacobian: analytic where a row has none is bad input naming the row and the option; auto
-  // falls back to Jets on those intervals and plans.
-  const Problem p = dataProblem("planar_collide.yaml");
+TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotionWithClearanceRows) {
+  // examples/reach_around.yaml (the arm round a pole: capsule max rows, binding) planned with
+  // analytic and with Jet Jacobians: the same certified motion (206 inner iterations both ways,
+  // cost equal to 4e-11 measured).
+  const Problem p = Problem::load(test::examplePath("reach_around.yaml"));
+  PlanOptions o = planOptions(p.spec());
+  o.jacobian = JacobianMode::jet;
+  const PlanResult jet = quietPlan(p, o);
+  o.jacobian = JacobianMode::analytic;
+  const PlanResult analytic = quietPlan(p, o);
+  ASSERT_EQ(jet.status, PlanStatus::converged_certified) << describe(jet);
+  EXPECT_EQ(analytic.status, jet.status) << describe(jet) << "\n" << describe(analytic);
+  EXPECT_EQ(analytic.certificate.allProven(), jet.certificate.allProven());
+  EXPECT_EQ(analytic.alm.outer_iterations, jet.alm.outer_iterations);
+  EXPECT_LE(std::abs(analytic.alm.total_inner_iterations - jet.alm.total_inner_iterations),
+            std::max(3, jet.alm.total_inner_iterations / 10));
+  EXPECT_NEAR(analytic.objective, jet.objective, 1e-6 * std::abs(jet.objective));
+  EXPECT_EQ(analytic.certificate.entries.size(), jet.certificate.entries.size());
+  EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Plan, AnalyticJacobiansInAnExtraContactsPhaseAreRefusedNamingTheInterval) {
+  // jacobian: analytic where an interval has no analytic Jacobian (an extra contact in its
+  // phase: its wrench's parameters) is bad input naming the interval and the option.
+  const detail::UnfinishedContacts allow;
+  const Problem p(parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
+constraints:
+  contact: {frame: r_sole}
+contacts:
+  - frame: l_hand
+    window: [0.5, 1]
+    target: {position: [0.3, 0.2, 0.8]}
+    point: {mu: 0.4}
+)",
+                               "c.yaml", SIPLINE_SIP_TEST_MODELS));
   PlanOptions o = planOptions(p.spec());
   o.jacobian = JacobianMode::analytic;
   o.certify = false;
@@ -286,15 +318,9 @@ TEST(Plan, AnalyticJacobiansOnAProblemWithClearanceRowsAreRefusedNamingTheRow) {
     quietPlan(p, o);
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("clearance"));
+    EXPECT_THAT(e.what(), HasSubstr("interval " + std::to_string(p.contacts()[0].first_interval)));
     EXPECT_THAT(e.what(), HasSubstr("solver.jacobian"));
   }
-  ProblemSpec spec = p.spec();
-  spec.solver.max_outer_iterations = 1;
-  const Problem one(spec);
-  o = planOptions(spec);
-  o.certify = false;
-  EXPECT_EQ(quietPlan(one, o).alm.outer_iterations, 1);
 }
 
 TEST(Plan, OptionsComeFromTheProblemFile) {

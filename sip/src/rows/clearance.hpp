@@ -103,6 +103,68 @@ S clearanceValue(const ClearanceTerm& t, const std::vector<Placement<S>>& poses)
   }
 }
 
+// clearanceValue in double from the sphere centres c_a (and c_b, self pairs) in the root frame,
+// with its gradient w.r.t. them (*grad_b is left 0 for an obstacle pair): for the analytic
+// Jacobians (solve/analytic_interval_block.cpp), which chain it with the frames' point
+// Jacobians. The same expressions as clearanceValue; a max row's gradient is that of the term
+// maxTerm selects for doubles and Jets (the larger by value, the first on a tie), so it is the
+// Jet path's derivative.
+inline double clearanceGradient(const ClearanceTerm& t, const Eigen::Vector3d& ca,
+                                const Eigen::Vector3d& cb, Eigen::Vector3d* grad_a,
+                                Eigen::Vector3d* grad_b) {
+  const double d2 = t.distance * t.distance;
+  grad_b->setZero();
+  // A term of a max row: its value and its gradient w.r.t. c_a.
+  struct Term {
+    double value;
+    Eigen::Vector3d grad;
+  };
+  const auto larger = [](const Term& a, const Term& b) { return a.value < b.value ? b : a; };
+  switch (t.kind) {
+    case ClearanceKind::spheres: {
+      const double x = ca[0] - cb[0], y = ca[1] - cb[1], z = ca[2] - cb[2];
+      *grad_a = Eigen::Vector3d(2.0 * x, 2.0 * y, 2.0 * z);
+      *grad_b = -*grad_a;
+      return x * x + y * y + z * z - d2;
+    }
+    case ClearanceKind::obstacle_sphere: {
+      const double x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
+      *grad_a = Eigen::Vector3d(2.0 * x, 2.0 * y, 2.0 * z);
+      return x * x + y * y + z * z - d2;
+    }
+    case ClearanceKind::plane:
+      *grad_a = t.direction;
+      return t.direction[0] * (ca[0] - t.point[0]) + t.direction[1] * (ca[1] - t.point[1]) +
+             t.direction[2] * (ca[2] - t.point[2]) - t.distance;
+    case ClearanceKind::capsule: {
+      const double x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
+      const double tau = t.direction[0] * x + t.direction[1] * y + t.direction[2] * z;
+      const double cap = 2.0 * t.distance;
+      const Term radial{x * x + y * y + z * z - tau * tau - d2,
+                        2.0 * Eigen::Vector3d(x, y, z) - 2.0 * tau * t.direction};
+      const Term end_b{cap * (tau - (2.0 * t.half_length + t.distance)), cap * t.direction};
+      const Term end_a{cap * (-tau - t.distance), -cap * t.direction};
+      const Term g = larger(radial, larger(end_b, end_a));
+      *grad_a = g.grad;
+      return g.value;
+    }
+    case ClearanceKind::box:
+    default: {
+      const double x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
+      Term g{0.0, Eigen::Vector3d::Zero()};
+      for (int k = 0; k < 3; ++k) {
+        const double xi = t.rotation(0, k) * x + t.rotation(1, k) * y + t.rotation(2, k) * z;
+        const double reach = t.half_extents[k] + t.distance;
+        const Eigen::Vector3d axis = t.rotation.col(k);
+        const Term out = larger(Term{xi - reach, axis}, Term{-xi - reach, -axis});
+        g = k == 0 ? out : larger(g, out);
+      }
+      *grad_a = g.grad;
+      return g.value;
+    }
+  }
+}
+
 // The true gap in double between the robot sphere's surface and the other volume's (the other
 // sphere's or the obstacle's), negative when they overlap (minus the penetration depth): not
 // the bound g, the geometry itself (the distance to the capsule's segment, the signed distance

@@ -3,7 +3,9 @@
 // section 5, "Analytic Jacobians". Same rows, same values, same labels as the Jet block (both
 // are built on interval_setup.hpp); makeIntervalResidual chooses between them by
 // ResidualOptions::jacobian (plan: solver.jacobian, default auto). Tests compare it with the Jet
-// block. Clearance rows are not supported yet: std::invalid_argument naming the first such row.
+// block. Every row type is supported (clearance rows through rows/clearance.hpp's
+// clearanceGradient) except on the intervals in an extra contact's phase: std::invalid_argument
+// naming the contact.
 #pragma once
 
 #include <memory>
@@ -15,8 +17,8 @@
 namespace sipline::sip::detail {
 
 // Why interval `interval` cannot have analytic Jacobians ("" when it can): a row active there
-// without one (clearance), an extra contact in its phase there, or parameters besides the
-// span's control points and T.
+// without one, an extra contact in its phase there, or parameters besides the span's control
+// points and T.
 std::string analyticJacobianSupport(const Problem& problem, int interval);
 
 // std::invalid_argument with analyticJacobianSupport's reason when it is not "".

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
+#include "rows/clearance.hpp"
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
@@ -20,10 +23,16 @@ namespace {
 
 // Per-thread buffers of the node derivatives.
 struct NodeWorkspace {
-  explicit NodeWorkspace(const Model& model) : dual(model), plain(model), kin(model) {}
+  explicit NodeWorkspace(const Model& model)
+      : dual(model),
+        plain(model),
+        kin(model),
+        jacobian(static_cast<std::size_t>(model.numFrames())) {}
   DerivativeData<Dual<double>> dual;
   DerivativeData<double> plain;
   DerivativeData<double> kin;
+  std::vector<Matrix6X<double>> jacobian;  // per frame, at the current node when have_jacobian
+  std::vector<char> have_jacobian;
 };
 
 NodeWorkspace& nodeWorkspace(const Model& model) {
@@ -48,7 +57,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   const Model& model = p.model();
   const int n = p.numJoints();
   const auto& rows = p.rows();
-  const std::size_t nr = rows.size(), no = p.objectiveJoints().size();
+  const std::size_t nr = rows.size(), no = static_cast<std::size_t>(p.numObjectiveFactors());
   f->setZero(static_cast<Eigen::Index>(nr + no));
   d->setZero(static_cast<Eigen::Index>(nr + no), 4 * n);
   // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
@@ -134,9 +143,31 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   const Eigen::Matrix<double, 6, 1> sw = toSole(wrench);
   Eigen::MatrixXd dsw(6, 4 * n);
   for (int c = 0; c < 4 * n; ++c) dsw.col(c) = toSole(dwrench.col(c));
-  // Frames: placements and their q-derivatives.
+  // Frames: placements and their q-derivatives (each frame's Jacobian once per node).
   const bool frames = !p.rowFrames().empty();
-  if (frames) kinematicsDerivatives(model, ws.kin, x[0]);
+  if (frames) {
+    kinematicsDerivatives(model, ws.kin, x[0]);
+    ws.have_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
+  }
+  const auto pose = [&](int frame) {
+    const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
+    return ws.kin.body_placements[fr.body] * fr.placement;
+  };
+  const auto jacobian = [&](int frame) -> const Matrix6X<double>& {
+    const auto i = static_cast<std::size_t>(frame);
+    if (ws.have_jacobian[i] == 0) {
+      ws.jacobian[i] = frameJacobian(model, ws.kin, frame);
+      ws.have_jacobian[i] = 1;
+    }
+    return ws.jacobian[i];
+  };
+  // g^T d c / d q for the point c = p + R c_local of a frame (r = R c_local): the point moves by
+  // J_lin + w x r, so g . (J_lin dq + (J_ang dq) x r) = g^T J_lin + (r x g)^T J_ang.
+  const auto pointGradient = [&](int frame, const Eigen::Vector3d& r, const Eigen::Vector3d& g) {
+    const Matrix6X<double>& j = jacobian(frame);
+    return Eigen::RowVectorXd(g.transpose() * j.topRows<3>() +
+                              r.cross(g).transpose() * j.bottomRows<3>());
+  };
   for (std::size_t r = 0; r < nr; ++r) {
     if (active[r] == 0) continue;
     const Row& row = rows[r];
@@ -182,18 +213,32 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         break;
       case RowType::hold_position:
       case RowType::frame_box: {
-        const Frame& fr = model.frames()[static_cast<std::size_t>(row.frame)];
-        const Placement<double> m = ws.kin.body_placements[fr.body] * fr.placement;
+        const Placement<double> m = pose(row.frame);
         (*f)(ri) =
             m.translation(row.component) - (row.type == RowType::hold_position ? row.target : 0.0);
-        d->row(ri).head(n) = frameJacobian(model, ws.kin, row.frame).row(row.component);
+        d->row(ri).head(n) = jacobian(row.frame).row(row.component);
         break;
       }
       case RowType::hold_rotation: {
-        const Frame& fr = model.frames()[static_cast<std::size_t>(row.frame)];
-        const Placement<double> m = ws.kin.body_placements[fr.body] * fr.placement;
+        const Placement<double> m = pose(row.frame);
         (*f)(ri) = m.rotation(row.component / 3, row.component % 3) - row.target;
         d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
+        break;
+      }
+      case RowType::clearance: {
+        // g(c_a, c_b) through the spheres' centres; a max row: the term selected here.
+        const ClearanceTerm& ct = p.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
+        const Placement<double> ma = pose(ct.frame_a);
+        const Eigen::Vector3d ra = ma.rotation * ct.centre_a;
+        Eigen::Vector3d rb = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero(), ga, gb;
+        if (ct.frame_b >= 0) {
+          const Placement<double> mb = pose(ct.frame_b);
+          rb = mb.rotation * ct.centre_b;
+          cb = mb.translation + rb;
+        }
+        (*f)(ri) = clearanceGradient(ct, ma.translation + ra, cb, &ga, &gb);
+        d->row(ri).head(n) = pointGradient(ct.frame_a, ra, ga);
+        if (ct.frame_b >= 0) d->row(ri).head(n) += pointGradient(ct.frame_b, rb, gb);
         break;
       }
       default:
@@ -202,15 +247,26 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     }
   }
   const bool on_change = p.objective().type == ObjectiveType::torque_change_squared;
-  for (std::size_t k = 0; k < no; ++k) {
+  const std::size_t nj = p.objectiveJoints().size();
+  for (std::size_t k = 0; k < nj; ++k) {
     const int j = p.objectiveJoints()[k];
     const auto ri = static_cast<Eigen::Index>(nr + k);
     (*f)(ri) = on_change ? tau_dot(j) : tau(j);
     d->row(ri) = on_change ? dtau_dot.row(j) : dtau.row(j);
   }
+  // The contact-wrench term's factors: the root's gain * (F, M at the sole); an extra contact's
+  // (s w^) is 0 outside its phase (and an interval in its phase is not analytic).
+  const auto& factors = p.objectiveWrenchFactors();
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const Problem::WrenchFactor& wf = factors[k];
+    if (wf.contact >= 0) continue;
+    const auto ri = static_cast<Eigen::Index>(nr + nj + k);
+    (*f)(ri) = wf.gain * sw(wf.component);
+    d->row(ri) = wf.gain * dsw.row(wf.component);
+  }
 }
 
-// The row types nodeJacobian differentiates (clearance rows are not done yet).
+// The row types nodeJacobian differentiates.
 bool supported(RowType type) {
   switch (type) {
     case RowType::torque:
@@ -225,6 +281,7 @@ bool supported(RowType type) {
     case RowType::hold_position:
     case RowType::hold_rotation:
     case RowType::frame_box:
+    case RowType::clearance:
       return true;
     default:
       return false;
@@ -276,7 +333,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         if (b >= 0) local[static_cast<std::size_t>(i * n + j)] = layout_.offset[bp] + j;
       }
     }
-    const std::size_t nr = p_.rows().size(), no = p_.objectiveJoints().size();
+    const std::size_t nr = p_.rows().size(),
+                      no = static_cast<std::size_t>(p_.numObjectiveFactors());
     const auto nf = static_cast<Eigen::Index>(nr + no);
     Eigen::MatrixXd fv(nf, N + 1);           // node values
     std::vector<Eigen::MatrixXd> gk(N + 1);  // node Jacobians, nf x nl
