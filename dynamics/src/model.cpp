@@ -111,6 +111,23 @@ Placement<double> placementFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::V
   return m;
 }
 
+void Model::setBodyInertia(int index, const Inertia& inertia) {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("sipline::Model::setBodyInertia: body " + std::to_string(index) +
+                                (index >= 0 && index < numBodies()
+                                     ? " '" + bodies_[static_cast<std::size_t>(index)].name + "'"
+                                     : std::string()) +
+                                " (" + source_ + "): " + what);
+  };
+  if (index < 0 || index >= numBodies()) fail("no such body");
+  if (!(inertia.mass >= 0.0) || !std::isfinite(inertia.mass)) fail("the mass must be finite, >= 0");
+  if (!inertia.com.allFinite() || !inertia.rotational.allFinite())
+    fail("the centre of mass and the rotational inertia must be finite");
+  bodies_[static_cast<std::size_t>(index)].inertia = inertia;
+  total_mass_ = 0.0;
+  for (const Body& b : bodies_) total_mass_ += b.inertia.mass;
+}
+
 int Model::addFrame(const std::string& name, const std::string& parent,
                     const Placement<double>& placement_in_parent) {
   const auto fail = [&](const std::string& what) {

@@ -331,5 +331,27 @@ TEST(ModelErrors, UnknownNames) {
   expectInvalid([&] { gripper.treeJointIndex("nope"); }, {"nope", "gripper_mimic.urdf"});
 }
 
+// A body's inertia replaced (a payload, a mass scale): the total mass follows; bad inertias and
+// indices are refused naming the body and the URDF.
+TEST(Model, SetBodyInertia) {
+  Model model = Model::fromUrdf(modelPath("hrp2_like.urdf"), "r_sole");
+  const double total = model.totalMass();
+  Inertia in = model.body(3).inertia;
+  const double before = in.mass;
+  in.mass += 1.25;
+  model.setBodyInertia(3, in);
+  EXPECT_DOUBLE_EQ(model.body(3).inertia.mass, before + 1.25);
+  EXPECT_NEAR(model.totalMass(), total + 1.25, 1e-12);
+  Inertia bad = in;
+  bad.mass = -1.0;
+  expectInvalid([&] { model.setBodyInertia(3, bad); },
+                {model.body(3).name, "hrp2_like.urdf", "mass"});
+  bad = in;
+  bad.com.x() = std::numeric_limits<double>::quiet_NaN();
+  expectInvalid([&] { model.setBodyInertia(3, bad); }, {"centre of mass"});
+  expectInvalid([&] { model.setBodyInertia(model.numBodies(), in); }, {"no such body"});
+  EXPECT_NEAR(model.totalMass(), total + 1.25, 1e-12);  // unchanged by the refusals
+}
+
 }  // namespace
 }  // namespace sipline

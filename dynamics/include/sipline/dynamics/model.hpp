@@ -223,6 +223,12 @@ class Model {
   int addFrame(const std::string& name, const std::string& parent,
                const Placement<double>& placement_in_parent);
 
+  // Replaces body `index`'s inertia (body frame), e.g. with a payload added or its mass scaled
+  // (sip's `uncertain:` parameters); totalMass() follows. Throws std::invalid_argument naming
+  // the body: an index out of range, a negative or non-finite mass, a non-finite centre of mass
+  // or rotational inertia.
+  void setBodyInertia(int index, const Inertia& inertia);
+
   // What a user checks first (`sipline inspect`): see ModelSummary.
   ModelSummary summary() const;
 
