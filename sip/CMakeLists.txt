@@ -35,6 +35,7 @@ endforeach()
 
 sipline_add_layer(NAME sip
   SOURCES src/problem/problem_spec.cpp src/problem/problem.cpp src/problem/options.cpp
+    src/problem/uncertain.cpp
     src/problem/collisions.cpp
           src/rows/instantiate_plain.cpp src/rows/instantiate_jet.cpp
           src/evaluate/evaluate.cpp src/evaluate/samples.cpp

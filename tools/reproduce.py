@@ -96,6 +96,46 @@ def plan_row(out, name, directory, code, wall, rss):
             f"{sol['objective']:.4g} | {sol['duration']:.3f} | {cert_text} | {wall:.1f} | {rss:.0f} |")
 
 
+def robust_payload(sipline, out, threads):
+    """The kick robust to the held ball's mass (docs/method.md, section 9): planned at both ends of
+    the range, and for the nominal ball only; each certified on the whole range, the nominal plan
+    also at three sampled payloads."""
+    problem = "examples/kick_payload.yaml"
+    md = ["## A certificate for a range of payloads (examples/kick_payload.yaml)", "",
+          "| plan | status | outer / inner iterations | objective | T [s] | "
+          "certificate proven / violated / undecided | wall [s] | peak RSS [MB] |",
+          "|---|---|---|---|---|---|---|---|"]
+    for name, sub, opts in [("robust (both ends of 0.1-1.0 kg)", "payload-corners", ["--uncertain", "corners"]),
+                            ("nominal ball (0.55 kg) only", "payload-nominal", ["--uncertain", "nominal"])]:
+        d = out / sub
+        cmd = [sipline, "plan", problem, "--out", str(d), "--threads", str(threads),
+               "--progress", "json"] + opts
+        code, wall, rss = run(cmd, out / f"{sub}.log")
+        md.append(plan_row(out, name, d, code, wall, rss))
+    md += ["", "The nominal plan's certificate on the whole range, and at three sampled payloads:", "",
+           "| certified for | proven / violated / undecided | violated rows (worst corner) |", "|---|---|---|"]
+    d = out / "payload-nominal"
+    if (d / "solution.json").exists():
+        checks = [("the range 0.1-1.0 kg", None)] + [(f"{m} kg only", m) for m in ("0.25", "0.55", "0.85")]
+        for label, mass in checks:
+            cert = d / ("certificate.json" if mass is None else f"certificate-{mass}.json")
+            if mass is not None:
+                run([sipline, "certify", str(d / "solution.json"), "--out", str(cert), "--threads",
+                     str(threads), "--at", f"payload[r_hand].mass={mass}"], out / f"payload-at-{mass}.log")
+            if not cert.exists():
+                md.append(f"| {label} | no certificate | |")
+                continue
+            c = json.loads(cert.read_text())
+            s = c["summary"]
+            bad = {}
+            for e in c["entries"]:
+                if e["status"] != "proven":
+                    bad.setdefault(e["constraint"], e.get("corner", ""))
+            rows = ", ".join(f"{k} ({v})" if v else k for k, v in sorted(bad.items())) or "none"
+            md.append(f"| {label} | {s['proven']} / {s['violated']} / {s['undecided']} | {rows} |")
+    return md + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build")
@@ -171,6 +211,8 @@ def main():
             models = out / "kick-10-rigorous" / "models.json"
             if models.exists():
                 md += figure_stats(models)
+    if not args.quick:
+        md += robust_payload(sipline, out, args.threads)
     text = "\n".join(md) + "\n"
     (out / "results.md").write_text(text)
     sys.stdout.write(text)

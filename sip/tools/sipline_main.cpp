@@ -27,7 +27,7 @@ constexpr int kExitInput = 4;
 
 // The command line's options, as given (unset: the problem file decides).
 struct CliOptions {
-  std::string method, remainder, tighten, jacobian;
+  std::string method, remainder, tighten, jacobian, uncertain;
   int order = 0, grid_points = 0, threads = -1;
   int depth = -1;  // evaluate --depth / certify --max-depth: range-checked by the command
   bool fast_libm = false;
@@ -46,6 +46,13 @@ struct CliOptions {
       o.tighten_by_remainder = tighten == "on";
     }
     if (!jacobian.empty()) o.jacobian = parseJacobianMode(jacobian, "--jacobian");
+    if (!uncertain.empty()) {
+      if (uncertain != "corners" && uncertain != "nominal") {
+        throw std::invalid_argument("--uncertain: expected corners or nominal, got '" + uncertain +
+                                    "'");
+      }
+      o.corners = uncertain == "corners";
+    }
     if (grid_points != 0)
       o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
     if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
@@ -182,13 +189,16 @@ Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const 
 }
 
 int certifyCommand(const std::string& solution_path, const std::string& problem_override,
-                   const std::string& out, const CliOptions& cli) {
+                   const std::string& out, const std::string& at, const CliOptions& cli) {
   OptionOverrides overrides = cli.overrides();
   if (cli.depth != -1)
     overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
   if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
-  const Problem problem = loadProblemOf(s, solution_path, problem_override);
+  const Problem loaded = loadProblemOf(s, solution_path, problem_override);
+  // --at: the model at these parameter values only (a point of the box, not the box).
+  const Problem problem =
+      at.empty() ? loaded : loaded.atParameters(loaded.parseParameterValues(at, "--at"));
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
   const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
   const fs::path path =
@@ -348,6 +358,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--jacobian", cli.jacobian,
                        "the optimiser's interval Jacobians: auto (default: analytic where every "
                        "row has one, else Jets), analytic or jet");
+  plan_cmd->add_option("--uncertain", cli.uncertain,
+                       "with uncertain parameters: corners (optimise every corner of their box) "
+                       "or nominal (the nominal model only); the certificate is the box's");
   plan_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
   plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
       ->check(CLI::IsMember({"text", "quiet", "json"}));
@@ -376,6 +389,10 @@ int main(int argc, char** argv) {
       "--fast-libm", cli.fast_libm,
       "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
   cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
+  std::string at;
+  cert_cmd->add_option("--at", at,
+                       "NAME=VALUE,...: certify the model at these uncertain parameter values "
+                       "only (the others nominal) instead of their whole box");
 
   auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
   eval_cmd->add_option("problem", problem, "problem file (YAML)")
@@ -440,7 +457,7 @@ int main(int argc, char** argv) {
   try {
     if (*plan_cmd) return planCommand(problem, out_dir, cli, progress, no_certify, samples);
     if (*cert_cmd && !check.empty()) return checkCommand(check, solution);
-    if (*cert_cmd) return certifyCommand(solution, problem_override, out, cli);
+    if (*cert_cmd) return certifyCommand(solution, problem_override, out, at, cli);
     if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);

@@ -7,7 +7,7 @@ sipline_add_test(NAME sip_test
   SOURCES problem_spec_test.cpp problem_test.cpp evaluate_test.cpp certify_test.cpp residuals_test.cpp
           plan_test.cpp io_test.cpp mimic_test.cpp collisions_test.cpp
           analytic_jacobian_test.cpp
-          contacts_test.cpp
+          contacts_test.cpp uncertain_test.cpp
   LIBS sipline::sip GTest::gmock nlohmann_json::nlohmann_json
   LABELS sip)
 # The tests also check sip's private parts (residual blocks, row expressions): sip/src.
@@ -32,7 +32,8 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
 endforeach()
 set_tests_properties(sip.cli.plan_swing PROPERTIES FIXTURES_SETUP sip_swing)
 # The kick end to end: Release only (scripts/test.sh leaves label e2e out of the sanitizer run).
-foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_infeasible plan_reach_around plan_kick_selfcollide)
+foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_infeasible plan_reach_around plan_kick_selfcollide
+             plan_kick_payload)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")

@@ -223,6 +223,33 @@ case "$case_name" in
     expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
     ;;
 
+  plan_kick_payload)
+    # examples/kick_payload.yaml: the kick robust to the held ball's mass (0.1-1.0 kg), planned at
+    # both ends of the range and certified for the whole range (label e2e). The certificate
+    # records the box; every payload-dependent entry names its worst corner; certify --at
+    # re-proves one payload, and a value outside the range is bad input (exit 4).
+    run 0 "$sipline" plan "$data/../../../examples/kick_payload.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided .*2 corners of 1 uncertain parameter"
+    python3 - out <<'PY' || fail "the payload certificate does not record its box or corners"
+import json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+u = c["uncertain"]
+assert u["corners"] == 2 and u["parameters"][0]["name"] == "payload[r_hand].mass", u
+assert u["parameters"][0]["range"] == [0.1, 1.0], u
+torques = [e for e in c["entries"] if e["kind"] == "torque"]
+assert torques and all(e["corner"].startswith("payload[r_hand].mass=") for e in torques)
+assert all(e["status"] == "proven" for e in c["entries"])
+assert not any("corner" in e for e in c["entries"] if e["kind"] == "hold_position")
+PY
+    run 0 "$sipline" certify out/solution.json --out "$work/at.json" --threads 2 \
+      --at "payload[r_hand].mass=0.25"
+    expect_out "1 corner of 1 uncertain parameter"
+    run 4 "$sipline" certify out/solution.json --out "$work/bad.json" --at "payload[r_hand].mass=3"
+    expect_err "--at: payload\[r_hand\].mass = 3 is outside its range \[0.1, 1\]"
+    ;;
+
   plan_kick_jacobians)
     # The kick planned with the analytic Jacobians (the default, auto) and with Jets: the same
     # certified plan (label e2e). The Jacobians agree to rounding, so the iterations may differ

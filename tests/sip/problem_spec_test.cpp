@@ -340,6 +340,10 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
        m + "collisions: {obstacles: [{name: o, type: capsule, zzz: 1}]}\n"},
       {"collisions.pairs", m + "collisions: {pairs: [{zzz: 1}]}\n"},
       {"collisions.self", m + "collisions: {self: {zzz: 1}}\n"},
+      {"uncertain", m + "uncertain: {zzz: 1}\n"},
+      {"uncertain.payload", m + "uncertain: {payload: [{zzz: 1}]}\n"},
+      {"uncertain.mass_scale", m + "uncertain: {mass_scale: [{zzz: 1}]}\n"},
+      {"uncertain.friction", m + "uncertain: {friction: [{zzz: 1}]}\n"},
   };
   for (const auto& top : acceptedKeys(m + "zzz: 1\n")) {
     EXPECT_THAT(text, HasSubstr("### `" + top + "`")) << "section '" << top << "' not documented";

@@ -63,8 +63,9 @@ void deepestClearanceWitness(const Problem& p, const BSpline& spline, double dur
   e->witness_clearance = term.clearance;
 }
 
+// `row_of` (optional) receives each entry's row index.
 void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
-                 Certificate* cert) {
+                 Certificate* cert, std::vector<int>* row_of = nullptr) {
   const BSpline spline = p.spline(x);
   const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
@@ -121,8 +122,84 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
                                 p.clearanceTerms()[static_cast<std::size_t>(row.clearance)], &e);
       }
       cert->entries.push_back(e);
+      if (row_of != nullptr) row_of->push_back(r);
     }
   }
+}
+
+// The rows at every corner of the uncertain parameters' box. A row that does not depend on them
+// is the nominal model's entry; one that does is proven when proven at every corner (its
+// enclosure the hull, its margin the least, `corner` the corner of that margin), violated when
+// some corner has a witness (that corner's), else undecided. The root contact's friction cone
+// mu^2 Fz^2 >= |F_t|^2 is a convex set of the parameters only where Fz >= 0, so a friction entry
+// is proven only beside a proven normal-force entry of its interval (min_normal_force >= 0).
+void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
+                       Certificate* cert) {
+  std::vector<int> row_of;
+  certifyRows(p, x, options, cert, &row_of);  // the nominal model: every row
+  const std::size_t count = cert->entries.size();
+  std::vector<std::size_t> dependent;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
+    if (Problem::dependsOnParameters(row.type)) dependent.push_back(k);
+  }
+  std::vector<bool> seen(count, false);
+  for (int c = 0; c < p.numCorners(); ++c) {
+    Certificate at;
+    std::vector<int> rows_at;
+    certifyRows(p.atCorner(c), x, options, &at, &rows_at);
+    if (at.entries.size() != count) {
+      throw std::logic_error("certify: corner " + p.cornerName(c) + " has " +
+                             std::to_string(at.entries.size()) + " entries, the nominal model " +
+                             std::to_string(count));
+    }
+    const std::string name = p.cornerName(c);
+    for (const std::size_t k : dependent) {
+      CertificateEntry& e = cert->entries[k];
+      const CertificateEntry& a = at.entries[k];
+      if (!seen[k]) {  // the corners replace the nominal model's verdict
+        seen[k] = true;
+        e = a;
+        e.corner = name;
+        continue;
+      }
+      e.enclosure = hull(e.enclosure, a.enclosure);
+      e.depth = std::max(e.depth, a.depth);
+      if (a.margin < e.margin) {
+        e.margin = a.margin;
+        if (e.status != Status::violated) e.corner = name;
+      }
+      if (a.status == Status::violated && e.status != Status::violated) {
+        e.status = Status::violated;
+        e.witness_time = a.witness_time;
+        e.witness_value = a.witness_value;
+        e.note = a.note;
+        e.corner = name;
+      } else if (a.status == Status::undecided && e.status == Status::proven) {
+        e.status = Status::undecided;
+        e.note = a.note;
+      }
+    }
+  }
+  for (const std::size_t k : dependent) {
+    CertificateEntry& e = cert->entries[k];
+    const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
+    if (row.type != RowType::friction || e.status != Status::proven) continue;
+    bool normal_proven = false;
+    for (const std::size_t n : dependent) {
+      const Row& other = p.rows()[static_cast<std::size_t>(row_of[n])];
+      if (other.type == RowType::normal_force && cert->entries[n].interval == e.interval)
+        normal_proven = cert->entries[n].status == Status::proven && other.lo >= 0.0;
+    }
+    if (!normal_proven) {
+      e.status = Status::undecided;
+      e.note =
+          "the friction cone at the corners proves the parameter box only where Fz >= 0 is "
+          "proven, and the normal force is not proven on this interval";
+    }
+  }
+  cert->parameters = p.uncertainParameters();
+  cert->corners = p.numCorners();
 }
 
 // The d-th time derivative of joint j's trajectory within [lo, hi] for all t (d = 0 position,
@@ -357,8 +434,8 @@ std::string motionDigest(const Problem& problem, const Eigen::VectorXd& x) {
                       problem.contactControlPoints(x));
 }
 
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
-                    const CertifyOptions& options) {
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options,
+                    bool nominal_only) {
   const auto start = std::chrono::steady_clock::now();
   Certificate cert;
   cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
@@ -367,7 +444,14 @@ Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
   cert.elementary_functions = elementaryBackendName(options.elementary);
   cert.problem_hash = problem.hash();
   cert.motion_digest = motionDigest(problem, x);
-  certifyRows(problem, x, options, &cert);
+  bool point_box = true;  // every range a point: the model is the box (certify --at)
+  for (const auto& u : problem.uncertainParameters()) point_box = point_box && u.lo == u.hi;
+  if (problem.uncertainParameters().empty() || nominal_only || point_box) {
+    certifyRows(problem, x, options, &cert);
+    if (!nominal_only) cert.parameters = problem.uncertainParameters();
+  } else {
+    certifyRowsRobust(problem, x, options, &cert);
+  }
   certifyDuration(problem, problem.duration(x), &cert);
   certifyJointLimits(problem, x, cert.max_depth, &cert);
   certifyInstants(problem, x, &cert);

@@ -189,13 +189,23 @@ Problem loadProblemOf(const SolutionFile& s, const std::string& solution_path,
 }
 
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& c) {
+  writeText(path, certificateText(problem.hash(), c));
+}
+
+std::string certificateText(const std::string& problem_hash, const Certificate& c) {
   json j;
   j["format"] = "sipline-certificate/1";
-  j["problem_hash"] = problem.hash();
+  j["problem_hash"] = problem_hash;
   j["motion_digest"] = c.motion_digest;
   j["elementary_functions"] = c.elementary_functions;
   j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
+  if (!c.parameters.empty()) {
+    json box = json::array();
+    for (const auto& u : c.parameters)
+      box.push_back({{"name", u.name}, {"range", {u.lo, u.hi}}, {"nominal", u.nominal}});
+    j["uncertain"] = {{"parameters", box}, {"corners", c.corners}, {"method", "corners"}};
+  }
   j["summary"] = {{"proven", c.proven},
                   {"violated", c.violated},
                   {"undecided", c.undecided},
@@ -221,10 +231,11 @@ void writeCertificate(const std::string& path, const Problem& problem, const Cer
       }
     }
     if (!e.note.empty()) x["note"] = e.note;
+    if (!e.corner.empty()) x["corner"] = e.corner;
     entries.push_back(x);
   }
   j["entries"] = entries;
-  writeText(path, j.dump(1) + "\n");
+  return j.dump(1) + "\n";
 }
 
 CertificateFile readCertificate(const std::string& path) {
@@ -257,7 +268,12 @@ std::string certificateSummary(const Certificate& c) {
   std::ostringstream s;
   s << c.proven << " proven, " << c.violated << " violated, " << c.undecided << " undecided ("
     << c.entries.size() << " checks, order " << c.taylor_order << ", " << c.elementary_functions
-    << ", " << std::fixed << std::setprecision(3) << c.seconds << " s)";
+    << ", " << std::fixed << std::setprecision(3) << c.seconds << " s";
+  if (!c.parameters.empty()) {
+    s << ", " << c.corners << (c.corners == 1 ? " corner" : " corners") << " of "
+      << c.parameters.size() << " uncertain parameter" << (c.parameters.size() == 1 ? "" : "s");
+  }
+  s << ")";
   return s.str();
 }
 

@@ -130,6 +130,7 @@ PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
                                     o.taylor_order ? "--order" : "evaluation.order");
   p.tighten_by_remainder = o.tighten_by_remainder.value_or(spec.solver.tighten_by_remainder);
   p.jacobian = o.jacobian.value_or(spec.solver.jacobian);
+  p.corners = o.corners.value_or(spec.uncertain.plan_corners);
   p.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
                              ranges::kGridPoints, "--grid-points");
   p.alm.max_outer_iterations = spec.solver.max_outer_iterations;

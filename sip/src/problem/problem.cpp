@@ -133,6 +133,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   }
   addFrames(*model);
   model_ = std::make_shared<const Model>(std::move(*model));
+  resolveUncertain();  // model_ becomes the nominal model (uncertain.cpp)
   const int m = spec_.spline.control_points, k = spec_.spline.order;
   try {
     knots_ = spec_.spline.knots.empty() ? BSpline::uniformKnots(k, m)
@@ -185,6 +186,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   }
   buildLayout();
   buildRows();
+  applyFrictionRanges();
   refuseContacts();
   hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/problem_spec.hpp"
@@ -759,6 +760,58 @@ void readContacts(const Reader& r, ProblemSpec& p) {
   }
 }
 
+// A range [lo, hi] (lo <= hi, both finite, within [min, max]) at key `key` of `r`.
+std::pair<double, double> readRange(const Reader& r, const std::string& key, double min,
+                                    double max) {
+  const auto v = r.get<std::vector<double>>(key);
+  const std::string path = r.path() + "." + key;
+  if (v.size() != 2) r.fail(r.raw(key), path, "expected a range [lo, hi]");
+  if (!(v[0] <= v[1]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+    r.fail(r.raw(key), path, "expected a finite range [lo, hi] with lo <= hi");
+  if (!(v[0] >= min && v[1] <= max)) {
+    r.fail(r.raw(key), path,
+           "the range must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return {v[0], v[1]};
+}
+
+void readUncertain(const Reader& u, UncertainSpec& out) {
+  u.allowOnly({"payload", "mass_scale", "friction", "plan"});
+  out.where = u.where();
+  for (const auto& e : listOfMaps(u, "payload")) {
+    e.allowOnly({"frame", "mass", "nominal", "offset"});
+    PayloadSpec s;
+    s.frame = e.get<std::string>("frame");
+    s.where = e.where("frame");
+    std::tie(s.lo, s.hi) = readRange(e, "mass", 0.0, 1e6);
+    if (e.has("nominal")) {
+      s.nominal = e.number("nominal", 0.0, s.lo, s.hi);
+    }
+    if (e.has("offset")) s.offset = finiteVector(e, "offset");
+    out.payloads.push_back(s);
+  }
+  for (const auto& e : listOfMaps(u, "mass_scale")) {
+    e.allowOnly({"link", "scale", "nominal"});
+    MassScaleSpec s;
+    s.link = e.get<std::string>("link");
+    s.where = e.where("link");
+    std::tie(s.lo, s.hi) = readRange(e, "scale", 0.0, 1e3);
+    if (e.has("nominal")) s.nominal = e.number("nominal", 1.0, s.lo, s.hi);
+    out.mass_scales.push_back(s);
+  }
+  for (const auto& e : listOfMaps(u, "friction")) {
+    e.allowOnly({"contact", "mu"});
+    FrictionRangeSpec s;
+    s.contact = e.get<std::string>("contact");
+    s.where = e.where("contact");
+    std::tie(s.lo, s.hi) = readRange(e, "mu", 0.0, 10.0);
+    if (!(s.lo > 0.0)) e.fail(e.raw("mu"), e.path() + ".mu", "the friction range must be > 0");
+    out.frictions.push_back(s);
+  }
+  out.plan_corners = u.choice<bool>("plan", true, {{"corners", true}, {"nominal", false}});
+  if (out.empty()) u.fail(u.node(), u.path(), "no parameter range (payload, mass_scale, friction)");
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                         const std::string& base_dir) {
   ProblemSpec p;
@@ -767,7 +820,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   p.text = "";
   const Reader r(root, "", &p.source);
   r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation",
-               "solver", "certification", "collisions", "contacts"});
+               "solver", "certification", "collisions", "contacts", "uncertain"});
 
   const auto robot = r.child("robot");
   robot.allowOnly({"urdf", "root", "frames"});
@@ -791,6 +844,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   if (r.has("certification")) readCertification(r.child("certification"), p);
   if (r.has("collisions")) readCollisions(r.child("collisions"), p.collisions);
   readContacts(r, p);
+  if (r.has("uncertain")) readUncertain(r.child("uncertain"), p.uncertain);
   return p;
 }
 

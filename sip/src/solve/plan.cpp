@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include "evaluate/remainders.hpp"
@@ -74,6 +75,39 @@ void addBlocks(const Problem& problem, const PlanOptions& options,
   for (auto& b : detail::makeDerivativeLimitResiduals(problem, options.safety)) alm->add(b);
 }
 
+// uncertain, plan: corners (docs/method.md, section 9): the rows that depend on the parameters
+// again at every corner of their box, as feasibility rows (no objective), each corner with its
+// own remainder enclosures. The corner problems must outlive the solve (the blocks refer to them).
+struct CornerRows {
+  std::vector<std::unique_ptr<Problem>> problems;
+  std::vector<std::shared_ptr<detail::Tightening>> tightening;
+};
+
+CornerRows addCornerBlocks(const Problem& problem, const PlanOptions& options,
+                           detail::AlmProblem* alm) {
+  CornerRows corners;
+  if (problem.uncertainParameters().empty() || !options.corners) return corners;
+  for (int c = 0; c < problem.numCorners(); ++c) {
+    auto p = std::make_unique<Problem>(problem.atCorner(c, true));
+    if (p->rows().empty()) continue;
+    auto t = std::make_shared<detail::Tightening>();
+    t->safety = options.safety;
+    t->objective_scale = 0.0;
+    if (options.method == EvaluationMethod::grid) {
+      for (auto& b : detail::makeGridResiduals(*p, options.grid_points, t)) alm->add(b);
+    } else {
+      detail::ResidualOptions ro;
+      ro.taylor_order = options.taylor_order;
+      ro.jacobian = options.jacobian;
+      for (int i = 0; i < p->numIntervals(); ++i)
+        alm->add(detail::makeIntervalResidual(*p, i, ro, t));
+    }
+    corners.problems.push_back(std::move(p));
+    corners.tightening.push_back(std::move(t));
+  }
+  return corners;
+}
+
 PlanStatus statusOf(AlmStatus s) {
   switch (s) {
     case AlmStatus::converged:
@@ -104,6 +138,7 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   // directions get almost no damping), and does not outweigh feasibility.
   tightening->objective_scale = 1.0 / objectiveReference(problem);
   addBlocks(problem, options, tightening, &alm);
+  const CornerRows corners = addCornerBlocks(problem, options, &alm);
 
   AlmOptions ao = options.alm;
   ao.threads = detail::resolveThreads(ao.threads);
@@ -111,6 +146,10 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   const auto before = [&](const Eigen::VectorXd& x) {
     if (tighten) {
       tightening->remainder = detail::rowRemainders(problem, x, options.taylor_order, ao.threads);
+      for (std::size_t c = 0; c < corners.problems.size(); ++c) {
+        corners.tightening[c]->remainder =
+            detail::rowRemainders(*corners.problems[c], x, options.taylor_order, ao.threads);
+      }
     }
   };
   PlanResult r;

@@ -48,6 +48,9 @@ struct CertificateEntry {
   double witness_clearance = std::numeric_limits<double>::quiet_NaN();
   int depth = 0;     // bisection depth used
   std::string note;  // undecided because the motion cannot be evaluated there: why
+  // With uncertain parameters, a row that depends on them: the corner of its least margin, or of
+  // its witness (Problem::cornerName). Empty otherwise.
+  std::string corner;
 };
 
 struct Certificate {
@@ -56,6 +59,10 @@ struct Certificate {
   std::string problem_hash, motion_digest;
   // The elementary functions the proof rests on: "mpfr" or "libm+4ulp" (elementary.hpp).
   std::string elementary_functions = "mpfr";
+  // The parameter box it proves (Problem::uncertainParameters; empty: the nominal model only)
+  // and the number of its corners certified (docs/method.md, section 9).
+  std::vector<UncertainParameter> parameters;
+  int corners = 1;
   int proven = 0, violated = 0, undecided = 0;
   int taylor_order = 10, max_depth = 6;
   double seconds = 0.0;
@@ -75,7 +82,11 @@ std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd&
 std::string motionDigest(const Problem& problem, const Eigen::VectorXd& x);
 
 // Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
-Certificate certify(const Problem& problem, const Eigen::VectorXd& x,
-                    const CertifyOptions& options);
+// With uncertain parameters, every row that depends on them is certified at every corner of
+// their box, and proven only when proven at each (docs/method.md, section 9: the rows are affine
+// in the inertial parameters, and each row's set of satisfying parameters is convex, so the
+// corners prove the box); `nominal_only` certifies the nominal model alone.
+Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const CertifyOptions& options,
+                    bool nominal_only = false);
 
 }  // namespace sipline::sip

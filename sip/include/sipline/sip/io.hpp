@@ -52,6 +52,8 @@ CertificateFile readCertificate(const std::string& path);
 
 void writeCertificate(const std::string& path, const Problem& problem,
                       const Certificate& certificate);
+// The text of certificate.json (what writeCertificate writes) for the problem of this hash.
+std::string certificateText(const std::string& problem_hash, const Certificate& certificate);
 std::string certificateSummary(const Certificate& certificate);
 
 // models.json: one row's per-interval Taylor models for every built Taylor order, remainder none

@@ -90,6 +90,10 @@ struct PlanOptions {
   double safety = 2e-3;  // fraction of each limit kept free for certification
   // How the interval blocks are differentiated (taylor method; the grid blocks use Jets).
   JacobianMode jacobian = JacobianMode::automatic;
+  // With uncertain parameters (docs/method.md, section 9): the rows that depend on them at every
+  // corner of their box (true: the plan is robust), or at the nominal model only. The
+  // certificate is the box's either way.
+  bool corners = true;
   AlmOptions alm;
   bool certify = true;
   CertifyOptions certification;  // the certificate at the end of the plan
@@ -105,6 +109,7 @@ struct OptionOverrides {
   std::optional<JacobianMode> jacobian;  // --jacobian
   std::optional<int> grid_points, interval_depth, max_depth, threads;
   std::optional<bool> certify;
+  std::optional<bool> corners;    // --uncertain corners | nominal
   std::optional<bool> fast_libm;  // the certificate's elementary functions from libm + 4 ulps
 };
 

@@ -126,6 +126,15 @@ struct ExtraContact {
   bool activeAt(double u) const { return u >= start && u <= end; }
 };
 
+// One uncertain model parameter (spec `uncertain`, docs/method.md section 9): a payload's mass
+// [kg] ("payload[r_hand].mass") or a body's mass scale ("mass_scale[BODY]"), with its range and
+// the nominal value the problem's model() has. Friction ranges are not parameters of the model:
+// the friction rows take the range's lower end (the cone only shrinks as mu does).
+struct UncertainParameter {
+  std::string name;
+  double lo = 0.0, hi = 0.0, nominal = 0.0;
+};
+
 class Problem {
  public:
   // Resolves the spec (loads the URDF, checks names). Errors: std::invalid_argument naming the
@@ -257,6 +266,34 @@ class Problem {
   const Eigen::VectorXd& velocityLimits() const { return vel_limits_; }
   const Eigen::VectorXd& accelerationLimits() const { return acc_limits_; }
 
+  // ---- uncertain parameters (docs/method.md, section 9) ----
+  // The model parameters with a range (empty without `uncertain`), and the corners of their box:
+  // 2^p with p the parameters whose range is not a point (1 without any).
+  const std::vector<UncertainParameter>& uncertainParameters() const { return uncertain_; }
+  int numCorners() const;
+  // The parameter values at corner k (bit i of k: parameter i at hi; a point range at lo).
+  std::vector<double> cornerValues(int corner) const;
+  // "payload[r_hand].mass=1, mass_scale[BODY]=0.9": corner k for messages and row names.
+  std::string cornerName(int corner) const;
+  // This problem with the model at corner k: the same decision vector, knots, rows and scales.
+  // only_dependent_rows: just the rows whose value depends on the parameters
+  // (dependsOnParameters), named "ROW @{cornerName}" (the planner's corner rows).
+  Problem atCorner(int corner, bool only_dependent_rows = false) const;
+  // This problem with the model at `values` (one per uncertainParameters(), each in its range),
+  // which become its parameters' point ranges and nominal values: its certificate is of that
+  // model alone.
+  Problem atParameters(const std::vector<double>& values) const;
+  // The values of "NAME=VALUE, ..." (names as in uncertainParameters(); the others nominal).
+  // std::invalid_argument naming `what` on an unknown name, a value outside its range or a
+  // malformed entry.
+  std::vector<double> parseParameterValues(const std::string& text, const std::string& what) const;
+  // The model with the parameters at `values` (one per uncertainParameters()).
+  std::shared_ptr<const Model> modelAt(const std::vector<double>& values) const;
+  // Whether a row type's value depends on the model's inertial parameters: the dynamics rows
+  // (torques, their rates, the root contact's wrench rows). Kinematic rows and an extra
+  // contact's rows (on its own wrench variables) do not.
+  static bool dependsOnParameters(RowType type);
+
   // A short hash of the problem (for solution files): FNV-1a of the canonical spec text.
   const std::string& hash() const { return hash_; }
 
@@ -280,6 +317,8 @@ class Problem {
   void resolveWrenchObjective();
   void resolveContacts(const Data<double>& start_data);
   void refuseContacts() const;
+  void resolveUncertain();
+  void applyFrictionRanges();
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
@@ -302,6 +341,15 @@ class Problem {
   std::vector<WrenchFactor> wrench_factors_;
   int num_contact_rows_ = 0, num_column_blocks_ = 0;
   double wrench_unit_ = 1.0;
+  // uncertain: the model without payloads and scales, and how each parameter changes it.
+  std::shared_ptr<const Model> base_model_;
+  std::vector<UncertainParameter> uncertain_;
+  struct ParameterEffect {
+    int body = -1;                                  // the body it changes
+    bool payload = true;                            // a payload's mass, else a mass scale
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  // payload: its point in the body frame
+  };
+  std::vector<ParameterEffect> effects_;
 };
 
 }  // namespace sipline::sip

@@ -259,6 +259,36 @@ struct CollisionsSpec {
   SourceLocation where;
 };
 
+// uncertain: (docs/method.md, section 9) ranges of model parameters that a certificate holds for.
+// The certificate (and the planner, `plan: corners`) takes every row at every corner of the box;
+// the model of the rows' scales, the objective and the figures is the nominal one.
+struct PayloadSpec {  // a point mass rigidly attached to `frame`, at `offset` in the frame [m]
+  std::string frame;
+  double lo = 0.0, hi = 0.0;                                  // mass range [kg], 0 <= lo <= hi
+  double nominal = std::numeric_limits<double>::quiet_NaN();  // NaN: the midpoint
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  SourceLocation where;  // the entry's `frame` key
+};
+struct MassScaleSpec {  // the inertia of the body starting at `link` scaled by s in [lo, hi]
+  std::string link;
+  double lo = 1.0, hi = 1.0;
+  double nominal = std::numeric_limits<double>::quiet_NaN();  // NaN: 1 if in range, else midpoint
+  SourceLocation where;
+};
+struct FrictionRangeSpec {  // a contact's Coulomb mu in [lo, hi] (the rows take lo)
+  std::string contact;      // the root contact's frame or an extra contact's name
+  double lo = 0.0, hi = 0.0;
+  SourceLocation where;
+};
+struct UncertainSpec {
+  std::vector<PayloadSpec> payloads;         // key `payload`
+  std::vector<MassScaleSpec> mass_scales;    // key `mass_scale`
+  std::vector<FrictionRangeSpec> frictions;  // key `friction`
+  bool plan_corners = true;  // key `plan`: corners (rows at every corner) or nominal
+  SourceLocation where;
+  bool empty() const { return payloads.empty() && mass_scales.empty() && frictions.empty(); }
+};
+
 struct ProblemSpec {
   std::string source;    // file the spec was read from ("<string>" when parsed from text)
   std::string base_dir;  // directory relative paths are resolved against
@@ -274,6 +304,7 @@ struct ProblemSpec {
   CertificationSpec certification;
   CollisionsSpec collisions;
   std::vector<ExtraContactSpec> contacts;  // the contacts besides the root's (`contacts`)
+  UncertainSpec uncertain;                 // parameter ranges (`uncertain`)
 };
 
 // Reads a problem file. Throws std::invalid_argument naming file, line and key on bad input.

@@ -1,0 +1,336 @@
+// Uncertain parameters (problem key `uncertain`, docs/method.md section 9): the payload model
+// against an independent oracle (the payload as a URDF link), the box certificate against the
+// true rows at parameter values inside the box (long-double Newton-Euler), the verdicts of the
+// corner split, and the errors of bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "../dynamics/reference_dynamics.hpp"
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using test::dataPath;
+using test::dataSpec;
+using ::testing::HasSubstr;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The kick test problem with a payload of [lo, hi] kg at the right hand, `offset` in its frame.
+ProblemSpec payloadSpec(double lo, double hi, const Eigen::Vector3d& offset) {
+  ProblemSpec spec = dataSpec("kick_continuous.yaml");
+  PayloadSpec pl;
+  pl.frame = "r_hand";
+  pl.lo = lo;
+  pl.hi = hi;
+  pl.offset = offset;
+  spec.uncertain.payloads.push_back(pl);
+  return spec;
+}
+
+const Eigen::Vector3d kOffset(0.02, -0.01, -0.06);
+
+TEST(Uncertain, APayloadIsAFixedLinkOfItsMass) {
+  const Problem p(payloadSpec(0.2, 1.5, kOffset));
+  ASSERT_EQ(p.uncertainParameters().size(), 1u);
+  EXPECT_EQ(p.uncertainParameters()[0].name, "payload[r_hand].mass");
+  EXPECT_DOUBLE_EQ(p.uncertainParameters()[0].nominal, 0.85);
+  EXPECT_EQ(p.numCorners(), 2);
+  // The oracle: the URDF with a link of mass m welded to r_hand at the offset.
+  const std::string urdf = readText(p.spec().robot.urdf);
+  const std::size_t end = urdf.rfind("</robot>");
+  ASSERT_NE(end, std::string::npos);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const double m : {0.2, 0.85, 1.5}) {
+    std::ostringstream link;
+    link.precision(17);
+    link << "<link name=\"payload\"><inertial><origin xyz=\"" << kOffset.x() << " " << kOffset.y()
+         << " " << kOffset.z() << "\"/><mass value=\"" << m
+         << "\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>"
+            "</inertial></link><joint name=\"payload_joint\" type=\"fixed\"><parent "
+            "link=\"r_hand\"/><child link=\"payload\"/></joint>";
+    const Model oracle =
+        Model::fromUrdf(urdf.substr(0, end) + link.str() + "</robot>", p.spec().robot.root_link);
+    const auto model = p.modelAt({m});
+    EXPECT_NEAR(model->totalMass(), p.modelAt({0.2})->totalMass() + (m - 0.2), 1e-12);
+    ASSERT_EQ(oracle.nv(), model->nv());
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::VectorXd q(model->nv()), v(model->nv()), a(model->nv());
+      for (int j = 0; j < model->nv(); ++j) {
+        q[j] = 0.5 * u(rng);
+        v[j] = u(rng);
+        a[j] = 3.0 * u(rng);
+      }
+      Data<double> d(*model);
+      const Eigen::VectorXd tau = rnea(*model, d, q, v, a);
+      const auto ref = sipline::test::referenceRnea(oracle, q, v, a);
+      for (int j = 0; j < model->nv(); ++j) {
+        const int jo = oracle.jointIndex(model->joints()[static_cast<std::size_t>(j)].name);
+        EXPECT_NEAR(tau[j], static_cast<double>(ref.tau[jo]), 1e-9 * (1.0 + std::abs(tau[j])))
+            << "m = " << m << ", joint " << model->joints()[static_cast<std::size_t>(j)].name;
+      }
+    }
+  }
+}
+
+TEST(Uncertain, CornersMassScalesAndPointRanges) {
+  ProblemSpec spec = payloadSpec(0.1, 1.0, Eigen::Vector3d::Zero());
+  MassScaleSpec s;
+  s.link = "CHEST_LINK1";
+  s.lo = 0.9;
+  s.hi = 1.2;
+  spec.uncertain.mass_scales.push_back(s);
+  PayloadSpec fixed;  // a point range: a fixed payload, no corner of its own
+  fixed.frame = "l_hand";
+  fixed.lo = fixed.hi = 0.3;
+  spec.uncertain.payloads.push_back(fixed);
+  const Problem p(spec);
+  ASSERT_EQ(p.uncertainParameters().size(), 3u);
+  EXPECT_EQ(p.uncertainParameters()[0].name, "mass_scale[CHEST_LINK1]");
+  EXPECT_DOUBLE_EQ(p.uncertainParameters()[0].nominal, 1.0);
+  EXPECT_EQ(p.numCorners(), 4);
+  EXPECT_EQ(p.cornerValues(3), (std::vector<double>{1.2, 1.0, 0.3}));
+  EXPECT_EQ(p.cornerValues(0), (std::vector<double>{0.9, 0.1, 0.3}));
+  const Problem base(dataSpec("kick_continuous.yaml"));
+  const int chest = [&] {
+    for (int b = 0; b < base.model().numBodies(); ++b)
+      if (base.model().body(b).name == "CHEST_LINK1") return b;
+    return -1;
+  }();
+  ASSERT_GE(chest, 0);
+  const auto m = p.modelAt({1.2, 0.0 + 0.1, 0.3});
+  EXPECT_NEAR(m->body(chest).inertia.mass, 1.2 * base.model().body(chest).inertia.mass, 1e-12);
+  EXPECT_NEAR(m->totalMass(),
+              base.model().totalMass() + 0.2 * base.model().body(chest).inertia.mass + 0.4, 1e-9);
+  // The nominal model is the problem's.
+  EXPECT_NEAR(p.model().totalMass(), base.model().totalMass() + 0.55 + 0.3, 1e-9);
+  // The planner's corner problems: the rows that depend on the parameters, named by corner.
+  const Problem c = p.atCorner(3, true);
+  ASSERT_FALSE(c.rows().empty());
+  for (const Row& r : c.rows()) {
+    EXPECT_TRUE(Problem::dependsOnParameters(r.type)) << r.name;
+    EXPECT_THAT(r.name, HasSubstr("@{mass_scale[CHEST_LINK1]=1.2, payload[r_hand].mass=1, "
+                                  "payload[l_hand].mass=0.3}"));
+  }
+  EXPECT_EQ(p.atCorner(1).rows().size(), p.rows().size());
+  EXPECT_THROW((void)p.modelAt({1.3, 0.5, 0.3}), std::invalid_argument);
+  EXPECT_EQ(p.parseParameterValues("payload[r_hand].mass=0.25", "--at"),
+            (std::vector<double>{1.0, 0.25, 0.3}));
+  for (const char* bad : {"payload[r_hand].mass=2", "nope=1", "payload[r_hand].mass", "=1",
+                          "payload[r_hand].mass=x"}) {
+    EXPECT_THROW((void)p.parseParameterValues(bad, "--at"), std::invalid_argument) << bad;
+  }
+}
+
+// The box certificate of a hand-made kick with a payload of 0.1-2 kg holds for every payload in
+// between: the torques and the normal force at dense instants, for payloads across the box, from
+// an independent long-double Newton-Euler of the URDF's model with the payload, lie within the
+// certified enclosures of their intervals.
+TEST(Uncertain, TheBoxCertificateContainsTheRowsAtEveryPayload) {
+  const double lo = 0.1, hi = 2.0;
+  const Problem p(payloadSpec(lo, hi, kOffset));
+  const Eigen::VectorXd x = test::feasibleKick(p);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  ASSERT_EQ(c.parameters.size(), 1u);
+  EXPECT_EQ(c.corners, 2);
+  const BSpline spline = p.spline(x);
+  const double duration = p.duration(x);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> masses = {lo, hi, 0.5 * (lo + hi)};
+  for (int k = 0; k < 4; ++k) masses.push_back(lo + (hi - lo) * unit(rng));
+  const int samples = test::kSanitized ? 150 : 1500;
+  // The samples outside their entry's enclosure, and how many were checked.
+  const auto misses = [&](const Certificate& cert, int* checked, std::string* first) {
+    std::map<std::pair<std::string, int>, const CertificateEntry*> entry;
+    for (const auto& e : cert.entries) entry[{e.constraint, e.interval}] = &e;
+    int missed = 0;
+    const auto check = [&](const std::string& row, int i, long double v, double t, double m) {
+      const auto it = entry.find({row, i});
+      if (it == entry.end()) return;
+      ++*checked;
+      const Interval& e = it->second->enclosure;
+      if (v >= e.lower() && v <= e.upper()) return;
+      if (missed++ == 0) {
+        std::ostringstream s;
+        s << row << " at t = " << t << ", m = " << m << ": " << static_cast<double>(v)
+          << " outside [" << e.lower() << ", " << e.upper() << "]";
+        *first = s.str();
+      }
+    };
+    for (const double m : masses) {
+      const auto model = p.modelAt({m});
+      for (int s = 0; s <= samples; ++s) {
+        const double t = duration * s / samples;
+        const Eigen::VectorXd q = spline.evaluateAtTime(t, duration, 0);
+        const Eigen::VectorXd v = spline.evaluateAtTime(t, duration, 1);
+        const Eigen::VectorXd a = spline.evaluateAtTime(t, duration, 2);
+        const auto ref = sipline::test::referenceRnea(*model, q, v, a);
+        for (const int i : test::intervalsAt(p, t, duration)) {
+          for (int j = 0; j < model->nv(); ++j)
+            check("torque[" + model->joints()[static_cast<std::size_t>(j)].name + "]", i,
+                  ref.tau[j], t, m);
+          // The ground's normal force on the support sole (the root frame is the sole's).
+          check("normal_force", i, ref.root_force.z(), t, m);
+        }
+      }
+    }
+    return missed;
+  };
+  int checked = 0;
+  std::string first;
+  EXPECT_EQ(misses(c, &checked, &first), 0) << first;
+  // The same check catches a certificate of the nominal payload alone.
+  int checked_nominal = 0;
+  const Certificate nominal = certify(p, x, certifyOptions(p.spec(), {.threads = 2}), true);
+  EXPECT_TRUE(nominal.parameters.empty());
+  EXPECT_GT(misses(nominal, &checked_nominal, &first), 0);
+  EXPECT_GT(checked, 1000);
+  // The box is wider than any one payload's: the hull over the corners.
+  const Certificate at_lo =
+      certify(p.atParameters({lo}), x, certifyOptions(p.spec(), {.threads = 2}));
+  ASSERT_EQ(at_lo.entries.size(), c.entries.size());
+  int wider = 0;
+  for (std::size_t k = 0; k < c.entries.size(); ++k) {
+    const auto& box = c.entries[k].enclosure;
+    const auto& pt = at_lo.entries[k].enclosure;
+    EXPECT_LE(box.lower(), pt.lower()) << c.entries[k].constraint;
+    EXPECT_GE(box.upper(), pt.upper()) << c.entries[k].constraint;
+    if (c.entries[k].kind == "torque" && box.upper() - box.lower() > pt.upper() - pt.lower() + 1e-6)
+      ++wider;
+  }
+  EXPECT_GT(wider, 0);
+}
+
+// A torque limit between what the lightest and the heaviest payload need: the certificate at the
+// light payload proves it, the box certificate finds it violated at the heavy corner.
+TEST(Uncertain, ThePointCertificateMissesWhatTheBoxFinds) {
+  const double lo = 0.1, hi = 2.0;
+  const Problem probe(payloadSpec(lo, hi, kOffset));
+  const Eigen::VectorXd x = test::feasibleKick(probe);
+  const auto opts = certifyOptions(probe.spec(), {.threads = 2});
+  const Certificate light = certify(probe.atParameters({lo}), x, opts);
+  const Certificate heavy = certify(probe.atParameters({hi}), x, opts);
+  // The torque row the payload changes most: its largest |tau| over the motion at each payload.
+  std::string joint;
+  double need_lo = 0.0, need_hi = 0.0, gap = 0.0;
+  for (const auto& m : probe.model().joints()) {
+    double a = 0.0, b = 0.0;
+    for (std::size_t k = 0; k < light.entries.size(); ++k) {
+      if (light.entries[k].constraint != "torque[" + m.name + "]") continue;
+      const auto mag = [](const Interval& e) {
+        return std::max(std::abs(e.lower()), std::abs(e.upper()));
+      };
+      a = std::max(a, mag(light.entries[k].enclosure));
+      b = std::max(b, mag(heavy.entries[k].enclosure));
+    }
+    if (b - a > gap) {
+      gap = b - a;
+      joint = m.name;
+      need_lo = a;
+      need_hi = b;
+    }
+  }
+  ASSERT_GT(gap, 0.1) << "no torque row depends on the payload";
+  ProblemSpec spec = payloadSpec(lo, hi, kOffset);
+  spec.constraints.torque_limits.override_limits[joint] = 0.5 * (need_lo + need_hi);
+  const Problem p(spec);
+  const Certificate at_light = certify(p.atParameters({lo}), x, opts);
+  const Certificate box = certify(p, x, opts);
+  const auto status = [&](const Certificate& c) {
+    Status worst = Status::proven;
+    std::string corner;
+    for (const auto& e : c.entries) {
+      if (e.constraint != "torque[" + joint + "]") continue;
+      if (e.status == Status::violated) {
+        worst = Status::violated;
+        corner = e.corner;
+      }
+    }
+    return std::pair{worst, corner};
+  };
+  EXPECT_EQ(status(at_light).first, Status::proven) << joint;
+  const auto [verdict, corner] = status(box);
+  EXPECT_EQ(verdict, Status::violated) << joint;
+  EXPECT_EQ(corner, "payload[r_hand].mass=2");
+  EXPECT_GT(box.violated, 0);
+}
+
+TEST(Uncertain, FrictionRangesTakeTheirLowerEnd) {
+  ProblemSpec spec = dataSpec("kick_continuous.yaml");
+  FrictionRangeSpec f;
+  f.contact = spec.constraints.contact.frame;
+  f.lo = 0.4;
+  f.hi = 0.9;
+  spec.uncertain.frictions.push_back(f);
+  const Problem p(spec);
+  EXPECT_TRUE(p.uncertainParameters().empty());
+  EXPECT_EQ(p.numCorners(), 1);
+  bool seen = false;
+  for (const Row& r : p.rows()) {
+    if (r.type != RowType::friction) continue;
+    seen = true;
+    EXPECT_DOUBLE_EQ(r.param, 0.4 * 0.4);
+  }
+  EXPECT_TRUE(seen);
+}
+
+std::string kickWith(const std::string& uncertain) {
+  std::string text = readText(dataPath("kick_continuous.yaml"));
+  return text + "\nuncertain:\n" + uncertain;
+}
+
+void expectError(const std::string& yaml, const std::string& what) {
+  try {
+    const Problem p(parseProblem(yaml, "u.yaml", SIPLINE_SIP_TEST_DATA));
+    ADD_FAILURE() << "accepted: " << what;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr(what)) << yaml;
+    EXPECT_THAT(e.what(), HasSubstr("u.yaml:")) << e.what();
+  }
+}
+
+TEST(Uncertain, BadInputIsRefusedNamingItsPlace) {
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [1.0, 0.5]}]\n"), "lo <= hi");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [0.5]}]\n"), "expected a range");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [-1, 0.5]}]\n"), "must lie in");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [0.1, .nan]}]\n"), "NaN");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [0.1, 1], nominal: 2}]\n"),
+              "uncertain.payload[0].nominal");
+  expectError(kickWith("  payload: [{frame: nowhere, mass: [0.1, 1]}]\n"),
+              "unknown frame 'nowhere'");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [0.1, 1], zzz: 1}]\n"), "unknown key");
+  expectError(kickWith("  payload: [{frame: r_hand, mass: [0.1, 1], offset: [0, 0]}]\n"),
+              "uncertain.payload[0].offset");
+  expectError(kickWith("  mass_scale: [{link: r_hand, scale: [0.9, 1.1]}]\n"),
+              "welded by fixed joints into body");
+  expectError(kickWith("  mass_scale: [{link: nope, scale: [0.9, 1.1]}]\n"), "unknown link 'nope'");
+  expectError(kickWith("  friction: [{contact: l_sole, mu: [0.4, 0.8]}]\n"),
+              "unknown contact 'l_sole'");
+  expectError(kickWith("  friction: [{contact: r_sole, mu: [0.2, 0.5]}]\n"),
+              "must contain its coefficient");
+  expectError(kickWith("  friction: [{contact: r_sole, mu: [0, 0.8]}]\n"), "must be > 0");
+  expectError(kickWith("  plan: sometimes\n  payload: [{frame: r_hand, mass: [0.1, 1]}]\n"),
+              "unknown value 'sometimes'");
+  expectError(kickWith("  plan: corners\n"), "no parameter range");
+  std::string many = "  payload:\n";
+  for (const char* f :
+       {"r_hand", "l_hand", "r_sole", "l_sole", "RARM_LINK3", "LARM_LINK3", "CHEST_LINK1"}) {
+    many += "    - {frame: " + std::string(f) + ", mass: [0.1, 0.2]}\n";
+  }
+  expectError(kickWith(many), "at most 6");
+}
+
+}  // namespace
+}  // namespace sipline::sip
