@@ -41,25 +41,6 @@ int checkOrder(int order, const char* where) {
   return sip::checkTaylorOrder(order, std::string(where) + ": order");
 }
 
-// A JSON number as io.cpp writes it: finite values as numbers, the others as strings.
-py::object number(double v) {
-  if (std::isfinite(v)) return py::float_(v);
-  return py::str(v > 0 ? "inf" : (v < 0 ? "-inf" : "nan"));
-}
-
-py::list pair(double a, double b) {
-  py::list l;
-  l.append(a);
-  l.append(b);
-  return l;
-}
-py::list numberPair(double a, double b) {
-  py::list l;
-  l.append(number(a));
-  l.append(number(b));
-  return l;
-}
-
 // A decision vector for `problem`: numParameters finite entries, a positive duration last.
 Eigen::VectorXd decision(const Problem& problem, const py::handle& x, const char* where) {
   Eigen::VectorXd v = toVector(x, where, "x", problem.numParameters());
@@ -76,47 +57,11 @@ struct PyCertificate {
   std::string problem_hash;
 };
 
-py::dict entryDict(const sip::CertificateEntry& e) {
-  py::dict x;
-  x["constraint"] = e.constraint;
-  x["kind"] = e.kind;
-  x["interval"] = e.interval;
-  x["t"] = pair(e.t0, e.t1);
-  x["enclosure"] = numberPair(e.enclosure.lower(), e.enclosure.upper());
-  x["bounds"] = numberPair(e.lo, e.hi);
-  x["margin"] = number(e.margin);
-  x["status"] = sip::toString(e.status);
-  x["depth"] = e.depth;
-  if (e.status == sip::Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
-    py::dict w;
-    w["t"] = e.witness_time;
-    w["value"] = number(e.witness_value);
-    x["witness"] = w;
-  }
-  if (!e.note.empty()) x["note"] = e.note;
-  return x;
-}
-
-py::dict certificateDict(const PyCertificate& pc) {
-  const Certificate& c = pc.certificate;
-  py::dict j;
-  j["format"] = "sipline-certificate/1";
-  j["problem_hash"] = pc.problem_hash;
-  j["motion_digest"] = c.motion_digest;
-  j["elementary_functions"] = c.elementary_functions;
-  j["order"] = c.taylor_order;
-  j["max_depth"] = c.max_depth;
-  py::dict summary;
-  summary["proven"] = c.proven;
-  summary["violated"] = c.violated;
-  summary["undecided"] = c.undecided;
-  summary["all_proven"] = c.allProven();
-  summary["seconds"] = c.seconds;
-  j["summary"] = summary;
-  py::list entries;
-  for (const auto& e : c.entries) entries.append(entryDict(e));
-  j["entries"] = entries;
-  return j;
+// certificate.json's content: the file's own text (io.cpp) read by Python's json module, so the
+// dict and the file cannot differ.
+py::object certificateDict(const PyCertificate& pc) {
+  return py::module_::import("json").attr("loads")(
+      sip::certificateText(pc.problem_hash, pc.certificate));
 }
 
 // A plan's result with what its solution file needs besides it.
@@ -410,12 +355,9 @@ void bindSip(py::module_& m) {
                              [](const PyCertificate& c) { return c.certificate.taylor_order; })
       .def_property_readonly("seconds",
                              [](const PyCertificate& c) { return c.certificate.seconds; })
-      .def_property_readonly("entries",
-                             [](const PyCertificate& c) {
-                               py::list l;
-                               for (const auto& e : c.certificate.entries) l.append(entryDict(e));
-                               return l;
-                             })
+      .def_property_readonly(
+          "entries",
+          [](const PyCertificate& c) { return py::object(certificateDict(c)["entries"]); })
       .def_property_readonly(
           "margins",
           [](const PyCertificate& c) {
