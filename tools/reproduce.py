@@ -172,6 +172,12 @@ def main():
         bench("plan_jacobians", [plan_bench, "jacobians", problem])
         bench("plan_solvers", [plan_bench, "solvers", problem])
         bench("plan_scaling", [plan_bench, "scaling", problem, "tests/sip/data/arm7_reach.yaml"])
+        # Optional (built only when IPOPT is installed): the peer baseline, IPOPT on a 100-instant
+        # grid beside sipline's certified plan, its solutions in OUT/peer-ipopt.
+        peer = build / "bench" / "peers" / "peer_ipopt"
+        if peer.exists():
+            bench("peer_ipopt", [str(peer), "run", problem, "--threads", str(args.threads),
+                                 "--out", str(out / "peer-ipopt")])
 
     if not args.quick:
         md += ["## Plans (Table II and grid versus certified)", "",
