@@ -51,8 +51,8 @@
 
 #include <sipline/sip.hpp>
 
-#include "solve/blocks.hpp"     // the optimiser's residual blocks (sip/src, private)
-#include "util/parallel.hpp"    // parallelFor
+#include "solve/blocks.hpp"   // the optimiser's residual blocks (sip/src, private)
+#include "util/parallel.hpp"  // parallelFor
 
 using namespace sipline;
 using namespace sipline::sip;
@@ -68,8 +68,7 @@ double cpuSeconds() {
 }
 
 double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // The rows of sipline's grid method as one NLP: objective residuals, inequality and equality
@@ -162,7 +161,8 @@ bool evaluateNlp(const CollocationNlp& nlp, const double* x, bool jacobian, int 
       const std::size_t bs = static_cast<std::size_t>(p.blockSizes()[b.blocks()[k]]);
       for (int r = 0; r < b.numRows(); ++r) {
         for (std::size_t e = 0; e < bs; ++e)
-          J[static_cast<std::size_t>(r) * locals + off + e] = jac[k][static_cast<std::size_t>(r) * bs + e];
+          J[static_cast<std::size_t>(r) * locals + off + e] =
+              jac[k][static_cast<std::size_t>(r) * bs + e];
       }
       off += bs;
     }
@@ -367,8 +367,8 @@ class CollocationTnlp final : public Ipopt::TNLP {
   // Evaluates at x unless the cache holds x (with Jacobians when `jacobian`).
   bool at(const double* x, bool jacobian) {
     const int n = nlp_.numVariables();
-    const bool same = cached_.size() == static_cast<std::size_t>(n) &&
-                      std::equal(x, x + n, cached_.begin());
+    const bool same =
+        cached_.size() == static_cast<std::size_t>(n) && std::equal(x, x + n, cached_.begin());
     if (same && valid_ && (have_jacobian_ || !jacobian)) return true;
     cached_.assign(x, x + n);
     valid_ = evaluateNlp(nlp_, x, jacobian, threads_, &values_);
@@ -402,8 +402,9 @@ std::vector<IpoptSetting> ipoptOptions(double time_limit) {
   return {
       {"hessian_approximation", "limited-memory", "no second derivatives (L-BFGS, 6 pairs)"},
       {"tol", "1e-6", "IPOPT's 1e-8 is not reached with an L-BFGS Hessian"},
-      {"constr_viol_tol", "1e-4", "IPOPT's default, on the scaled rows: 1e-4 of each limit "
-                                  "(sipline's ALM stops at 1e-3)"},
+      {"constr_viol_tol", "1e-4",
+       "IPOPT's default, on the scaled rows: 1e-4 of each limit "
+       "(sipline's ALM stops at 1e-3)"},
       {"mu_strategy", "adaptive", "the usual choice for trajectory optimisation"},
       {"max_iter", "3000", ""},
       {"max_cpu_time", cpu,
@@ -431,8 +432,7 @@ int settledAt(const std::vector<CollocationTnlp::Iterate>& h, double fraction) {
   const double final_f = h.back().f;
   int k = static_cast<int>(h.size());
   while (k > 0 && h[static_cast<std::size_t>(k - 1)].primal <= 1e-4 &&
-         std::fabs(h[static_cast<std::size_t>(k - 1)].f - final_f) <=
-             fraction * std::fabs(final_f))
+         std::fabs(h[static_cast<std::size_t>(k - 1)].f - final_f) <= fraction * std::fabs(final_f))
     --k;
   return k < static_cast<int>(h.size()) ? k : -1;
 }
@@ -494,11 +494,11 @@ IpoptRun solveWithIpopt(const CollocationNlp& nlp, int threads, double time_limi
 struct RowFinding {
   std::string row;
   int violated = 0;
-  double bound = 0.0;             // magnitude of the row's limit (tolerance)
-  double witness_excess = 0.0;    // the certificate's witnesses: most beyond the bound
+  double bound = 0.0;           // magnitude of the row's limit (tolerance)
+  double witness_excess = 0.0;  // the certificate's witnesses: most beyond the bound
   double witness_time = 0.0;
-  double dense_excess = 0.0;      // dense samples (40 per grid step): most beyond the bound
-  double grid_margin = 0.0;       // the row's worst margin at the M instants (row units)
+  double dense_excess = 0.0;  // dense samples (40 per grid step): most beyond the bound
+  double grid_margin = 0.0;   // the row's worst margin at the M instants (row units)
 };
 
 std::vector<RowFinding> findings(const Problem& p, const Eigen::VectorXd& x,
@@ -611,8 +611,7 @@ void printTable(const std::vector<Column>& cols, int grid_points) {
   });
 }
 
-void printFindings(const std::string& name, const std::vector<RowFinding>& found,
-                   int grid_points) {
+void printFindings(const std::string& name, const std::vector<RowFinding>& found, int grid_points) {
   if (found.empty()) {
     std::printf("\n%s: no certificate entry violated.\n", name.c_str());
     return;
@@ -751,7 +750,8 @@ int checkDerivatives(const CollocationNlp& nlp, const Eigen::VectorXd& x, int th
     std::size_t k = map.nnz_offset;
     for (int c : map.constraint) {
       if (c < 0) continue;
-      for (int col : map.column) dense[static_cast<std::size_t>(col)][static_cast<std::size_t>(c)] = jac[k++];
+      for (int col : map.column)
+        dense[static_cast<std::size_t>(col)][static_cast<std::size_t>(c)] = jac[k++];
     }
   }
   double worst_g = 0.0, worst_f = 0.0;
@@ -776,7 +776,8 @@ int checkDerivatives(const CollocationNlp& nlp, const Eigen::VectorXd& x, int th
     double colmax = 0.0, err = 0.0;
     for (int c = 0; c < m; ++c) {
       const double a = dense[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)];
-      const double fd = (gp[static_cast<std::size_t>(c)] - gm[static_cast<std::size_t>(c)]) / (2 * h);
+      const double fd =
+          (gp[static_cast<std::size_t>(c)] - gm[static_cast<std::size_t>(c)]) / (2 * h);
       colmax = std::max(colmax, std::fabs(a));
       err = std::max(err, std::fabs(fd - a));
     }
@@ -823,7 +824,8 @@ int run(const Args& a) {
               nlp.numVariables(), nlp.num_constraints,
               static_cast<int>(std::count(nlp.equality.begin(), nlp.equality.end(), 1)), nlp.nnz);
   std::printf("IPOPT options:");
-  for (const IpoptSetting& s : ipoptOptions(o.alm.time_limit)) std::printf(" %s %s;", s.name.c_str(), s.value.c_str());
+  for (const IpoptSetting& s : ipoptOptions(o.alm.time_limit))
+    std::printf(" %s %s;", s.name.c_str(), s.value.c_str());
   std::printf("\n");
   std::fflush(stdout);
 
@@ -831,7 +833,8 @@ int run(const Args& a) {
   {
     std::filesystem::create_directories(a.out + "/ipopt");
     const double w0 = wallSeconds(), c0 = cpuSeconds();
-    const IpoptRun ir = solveWithIpopt(nlp, a.threads, o.alm.time_limit, a.out + "/ipopt/ipopt.log");
+    const IpoptRun ir =
+        solveWithIpopt(nlp, a.threads, o.alm.time_limit, a.out + "/ipopt/ipopt.log");
     CertifyOptions co = o.certification;
     const Certificate cert = certify(problem, ir.x, co);
     Column c;
@@ -852,8 +855,7 @@ int run(const Args& a) {
     std::printf(
         "IPOPT: %s after %d iterations, max scaled violation %.2e, %.2f s (CPU %.2f s; "
         "evaluations and Jacobians %.2f s, the rest IPOPT's own: linear algebra, L-BFGS)\n",
-        c.status.c_str(), ir.iterations, ir.max_violation, ir.wall, ir.cpu,
-        ir.evaluation_seconds);
+        c.status.c_str(), ir.iterations, ir.max_violation, ir.wall, ir.cpu, ir.evaluation_seconds);
     for (double fraction : {0.10, 0.01}) {
       const int k = settledAt(ir.history, fraction);
       if (k < 0) continue;
@@ -899,9 +901,9 @@ int run(const Args& a) {
     PlanOptions g = o;
     g.method = EvaluationMethod::grid;
     g.grid_points = a.grid_points;
-    cols.push_back(siplinePlan("sipline ALM, the same " + std::to_string(a.grid_points) +
-                                   " instants",
-                               problem, g, a.out + "/alm-grid", a.grid_points));
+    cols.push_back(
+        siplinePlan("sipline ALM, the same " + std::to_string(a.grid_points) + " instants", problem,
+                    g, a.out + "/alm-grid", a.grid_points));
   }
   if (a.sipline) {
     cols.push_back(siplinePlan("sipline, certified plan (" + std::string(toString(o.method)) +
