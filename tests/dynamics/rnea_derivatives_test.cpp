@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -366,6 +367,116 @@ TEST(RneaDerivatives, RunOnDualsGiveTimeDerivatives) {
               1e-11 * std::max(1.0, td.tau_dot.cwiseAbs().maxCoeff()))
         << file;
   }
+}
+
+// External wrenches (rneaDerivatives' second form): values equal rnea's with the same wrenches,
+// the partials w.r.t. q, v, a equal Jets through rnea (the wrenches constant), the partials
+// w.r.t. each wrench equal -J^T (R f, R n) and -(R f, R n + p x R f), and on Duals (wrenches
+// with their time derivatives) the tangent of tau is rneaDerivative's d tau / dt.
+TEST(RneaDerivatives, ExternalWrenchesMatchJets) {
+  std::mt19937 gen(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (const NamedModel& nm : allModels()) {
+    const Model& model = nm.model;
+    const int n = model.nv();
+    if (n == 0) continue;
+    const State s = randomState(model, gen);
+    std::uniform_int_distribution<int> pick(0, model.numFrames() - 1);
+    std::vector<ExternalWrench<double>> ext(2);
+    std::vector<Vector6<double>> rate(2);
+    for (std::size_t c = 0; c < ext.size(); ++c) {
+      ext[c].frame = pick(gen);
+      for (int k = 0; k < 3; ++k) {
+        ext[c].wrench.linear(k) = 50.0 * u(gen);
+        ext[c].wrench.angular(k) = 5.0 * u(gen);
+      }
+      for (int k = 0; k < 6; ++k) rate[c](k) = 20.0 * u(gen);
+    }
+    DerivativeData<double> dd(model);
+    rneaDerivatives(model, dd, s.q, s.v, s.a, ext);
+    Data<double> data(model);
+    rnea(model, data, s.q, s.v, s.a, ext);
+    const double scale = std::max(1.0, data.tau.cwiseAbs().maxCoeff());
+    EXPECT_LE((dd.tau - data.tau).cwiseAbs().maxCoeff(), 1e-12 * scale) << nm.label;
+    EXPECT_LE((test::stack(dd.root_wrench) - test::stack(data.root_wrench)).cwiseAbs().maxCoeff(),
+              1e-12 * std::max(1.0, test::stack(data.root_wrench).cwiseAbs().maxCoeff()))
+        << nm.label;
+    // Partials w.r.t. q, v, a (columns 0..3n) and each wrench's six entries (3n + 6c + k).
+    Eigen::MatrixXd jtau(n, 3 * n + 12), jw(6, 3 * n + 12);
+    for (int col = 0; col < 3 * n + 12; ++col) {
+      VectorX<Jet1> qj = s.q.cast<Jet1>(), vj = s.v.cast<Jet1>(), aj = s.a.cast<Jet1>();
+      std::vector<ExternalWrench<Jet1>> ej(ext.size());
+      for (std::size_t c = 0; c < ext.size(); ++c) {
+        ej[c].frame = ext[c].frame;
+        ej[c].wrench.linear = ext[c].wrench.linear.cast<Jet1>();
+        ej[c].wrench.angular = ext[c].wrench.angular.cast<Jet1>();
+      }
+      if (col < 3 * n) {
+        (col < n ? qj : col < 2 * n ? vj : aj)(col % n).v(0) = 1.0;
+      } else {
+        const int c = (col - 3 * n) / 6, k = (col - 3 * n) % 6;
+        (k < 3 ? ej[c].wrench.linear(k) : ej[c].wrench.angular(k - 3)).v(0) = 1.0;
+      }
+      Data<Jet1> dj(model);
+      rnea(model, dj, qj, vj, aj, std::span<const ExternalWrench<Jet1>>(ej));
+      for (int i = 0; i < n; ++i) jtau(i, col) = dj.tau(i).v(0);
+      for (int i = 0; i < 3; ++i) {
+        jw(i, col) = dj.root_wrench.linear(i).v(0);
+        jw(3 + i, col) = dj.root_wrench.angular(i).v(0);
+      }
+    }
+    Eigen::MatrixXd atau(n, 3 * n + 12), aw(6, 3 * n + 12);
+    atau.leftCols(3 * n) << dd.dtau_dq, dd.dtau_dv, dd.dtau_da;
+    aw.leftCols(3 * n) << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da;
+    for (std::size_t c = 0; c < ext.size(); ++c) {
+      const Matrix6X<double> j = frameJacobian(model, dd, ext[c].frame);
+      const Frame& fr = model.frames()[static_cast<std::size_t>(ext[c].frame)];
+      const Placement<double> m = dd.body_placements[fr.body] * fr.placement;
+      Eigen::Matrix<double, 6, 6> x = Eigen::Matrix<double, 6, 6>::Zero();  // (f, n) -> root
+      x.topLeftCorner<3, 3>() = m.rotation;
+      x.bottomRightCorner<3, 3>() = m.rotation;
+      Eigen::Matrix3d p_cross;
+      p_cross << 0.0, -m.translation.z(), m.translation.y(), m.translation.z(), 0.0,
+          -m.translation.x(), -m.translation.y(), m.translation.x(), 0.0;
+      Eigen::Matrix<double, 6, 6> x_root = x;
+      x_root.bottomLeftCorner<3, 3>() = p_cross * m.rotation;
+      atau.middleCols(3 * n + 6 * static_cast<int>(c), 6) = -j.transpose() * x;
+      aw.middleCols(3 * n + 6 * static_cast<int>(c), 6) = -x_root;
+    }
+    expectClose(atau, jtau, kTol, nm.label + " tau");
+    expectClose(aw, jw, kTol, nm.label + " root wrench");
+    // Duals: the wrenches' rates as tangents.
+    using D = Dual<double>;
+    std::mt19937 g2(5);
+    const Eigen::VectorXd jerk = Eigen::VectorXd::NullaryExpr(n, [&] { return u(g2); });
+    VectorX<D> qd(n), vd(n), ad(n);
+    for (int j = 0; j < n; ++j) {
+      qd(j) = D(s.q(j), s.v(j));
+      vd(j) = D(s.v(j), s.a(j));
+      ad(j) = D(s.a(j), jerk(j));
+    }
+    std::vector<ExternalWrench<D>> ed(ext.size());
+    for (std::size_t c = 0; c < ext.size(); ++c) {
+      ed[c].frame = ext[c].frame;
+      for (int k = 0; k < 3; ++k) {
+        ed[c].wrench.linear(k) = D(ext[c].wrench.linear(k), rate[c](k));
+        ed[c].wrench.angular(k) = D(ext[c].wrench.angular(k), rate[c](3 + k));
+      }
+    }
+    DerivativeData<D> ddd(model);
+    rneaDerivatives(model, ddd, qd, vd, ad, ed);
+    Data<D> data_d(model);
+    const TorqueDerivative<double> td =
+        rneaDerivative(model, data_d, s.q, s.v, s.a, jerk, std::span<const ExternalWrench<D>>(ed));
+    Eigen::VectorXd tangent(n);
+    for (int i = 0; i < n; ++i) tangent(i) = ddd.tau(i).tangent;
+    EXPECT_LE((tangent - td.tau_dot).cwiseAbs().maxCoeff(),
+              1e-11 * std::max(1.0, td.tau_dot.cwiseAbs().maxCoeff()))
+        << nm.label;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3 * 7);
 }
 
 TEST(RneaDerivatives, BadInputIsRefused) {

@@ -173,7 +173,7 @@ TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewher
     EXPECT_GT(jet_vs_analytic, 0.0) << "interval " << i;
   }
   // Clearance rows have analytic Jacobians too: auto is analytic on every interval of
-  // planar_collide (the intervals in an extra contact's phase are the Jet fallback, below).
+  // planar_collide.
   const Problem collide = dataProblem("planar_collide.yaml");
   const Eigen::VectorXd xc = randomX(collide, 0.1, 4u);
   for (int i = 0; i < collide.numIntervals(); ++i) {
@@ -187,48 +187,60 @@ TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewher
   }
 }
 
-TEST(AnalyticJacobian, IntervalsOutsideAnExtraContactsPhaseAreAnalyticTheOthersJets) {
-  // The hand on a point from u = 0.5 on: on the intervals before, neither its wrench nor its rows
-  // enter, and the analytic block is the Jet block's twin; on the intervals of its phase, auto
-  // falls back to Jets (the wrench is not differentiated analytically), naming the contact.
-  const std::string yaml = R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
-constraints:
-  contact: {frame: r_sole}
-  torque_change: {max: 500}
+TEST(AnalyticJacobian, ContactPhasesMatchJets) {
+  // Extra contacts (docs/method.md section 7): a planar sole contact over the whole motion (six
+  // wrench components, its polygon's CoP rows) and a point hand contact from u = 0.5 on (three,
+  // friction cone, held position); their wrench points are parameters of the intervals of their
+  // phases and enter the dynamics as external wrenches w = s w^ (w' = s' w^ + s w^' in
+  // d tau / dt). Every interval is analytic and the Jet block's twin: with torque-change rows
+  // (the Dual pass) and the torque-change objective, with the torque objective and no
+  // torque-change rows (the plain pass), each with and without the contact-wrench term.
+  const std::string robot = R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
 contacts:
+  - frame: l_sole
+    window: [0, 1]
+    target: window_start
+    planar: {polygon: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]]}
   - frame: l_hand
     window: [0.5, 1]
     target: {position: [0.3, 0.2, 0.8]}
     point: {mu: 0.4}
 )";
+  const std::vector<std::string> variants = {
+      "constraints:\n  contact: {frame: r_sole}\n  torque_change: {max: 500}\n",
+      "constraints:\n  contact: {frame: r_sole}\n  torque_change: {max: 500}\n"
+      "objective: {contact_wrench_weight: 2.0}\n",
+      "constraints:\n  contact: {frame: r_sole}\nobjective: {type: torque_squared}\n",
+      "constraints:\n  contact: {frame: r_sole}\n"
+      "objective: {type: torque_squared, contact_wrench_weight: 2.0}\n",
+  };
   const detail::UnfinishedContacts allow;
-  // Also with the contact-wrench objective term: the root's wrench factors are in every
-  // interval's objective residuals, the contact's outside its phase 0.
-  for (const std::string objective : {"", "objective: {contact_wrench_weight: 2.0}\n"}) {
-    SCOPED_TRACE(objective);
-    const Problem p(parseProblem(yaml + objective, "c.yaml", SIPLINE_SIP_TEST_MODELS));
-    ASSERT_EQ(p.objectiveWrenchFactors().empty(), objective.empty());
-    const Eigen::VectorXd x = randomX(p, 0.1, 5u);
-    ResidualOptions o;
-    o.taylor_order = 5;
-    int analytic = 0, jets = 0;
-    for (int i = 0; i < p.numIntervals(); ++i) {
-      const std::string why = analyticJacobianSupport(p, i);
-      if (!why.empty()) {
-        ++jets;
-        EXPECT_TRUE(p.contacts()[0].activeOn(i) || why.find("parameters") != std::string::npos)
-            << why;
-        EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, nullptr), std::invalid_argument);
-        continue;
+  for (const std::string& v : variants) {
+    SCOPED_TRACE(v);
+    const Problem p(parseProblem(robot + v, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    ASSERT_EQ(p.contacts().size(), 2u);
+    // Wrench points away from 0 (the initial guess has none): random, of order 1 (M g).
+    Eigen::VectorXd x = randomX(p, 0.1, 5u);
+    std::mt19937 rng(9u);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const ExtraContact& c : p.contacts()) {
+      for (int b : c.wrench_blocks) {
+        for (int e = 0; e < p.blockSizes()[b]; ++e) x[p.blockOffset(b) + e] = 0.3 * u(rng);
       }
-      ++analytic;
-      EXPECT_FALSE(p.contacts()[0].activeOn(i)) << "interval " << i;
-      SCOPED_TRACE("interval " + std::to_string(i));
-      expectSameBlock(p, *makeIntervalResidual(p, i, o, nullptr),
-                      *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
     }
-    EXPECT_GE(analytic, 4);
-    EXPECT_GE(jets, 5);
+    int in_phase = 0;
+    for (int order : {5, 10}) {
+      ResidualOptions o;
+      o.taylor_order = order;
+      for (int i = 0; i < p.numIntervals(); ++i) {
+        SCOPED_TRACE("order " + std::to_string(order) + " interval " + std::to_string(i));
+        EXPECT_EQ(analyticJacobianSupport(p, i), "");
+        if (p.contacts()[1].activeOn(i)) ++in_phase;
+        expectSameBlock(p, *makeIntervalResidual(p, i, o, nullptr),
+                        *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
+      }
+    }
+    EXPECT_GE(in_phase, 2 * 4);
   }
 }
 
@@ -296,8 +308,12 @@ TEST(AnalyticJacobian, ClearanceGradientIsTheJetDerivativeOfTheSelectedTerm) {
       }
       selected.insert(key);
     }
-    if (t.kind == ClearanceKind::capsule) EXPECT_EQ(selected.size(), 3u) << t.a << "-" << t.b;
-    if (t.kind == ClearanceKind::box) EXPECT_EQ(selected.size(), 6u) << t.a << "-" << t.b;
+    if (t.kind == ClearanceKind::capsule) {
+      EXPECT_EQ(selected.size(), 3u) << t.a << "-" << t.b;
+    }
+    if (t.kind == ClearanceKind::box) {
+      EXPECT_EQ(selected.size(), 6u) << t.a << "-" << t.b;
+    }
   }
   EXPECT_EQ(kinds.size(), 5u);
 }

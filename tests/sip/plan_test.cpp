@@ -297,30 +297,36 @@ TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotionWithClearanceRows) {
   EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-4);
 }
 
-TEST(Plan, AnalyticJacobiansInAnExtraContactsPhaseAreRefusedNamingTheInterval) {
-  // jacobian: analytic where an interval has no analytic Jacobian (an extra contact in its
-  // phase: its wrench's parameters) is bad input naming the interval and the option.
+TEST(Plan, AnalyticAndJetJacobiansTakeTheSameStepsWithExtraContacts) {
+  // A hand contact over the whole motion, held where the hand starts (its wrench points decision
+  // variables, external wrenches in the dynamics): two outer iterations of 10 inner ones with
+  // analytic and with Jet Jacobians reach the same iterate (the Jacobians agree to rounding).
   const detail::UnfinishedContacts allow;
-  const Problem p(parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
+  ProblemSpec spec = parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
 constraints:
   contact: {frame: r_sole}
+  torque_change: {max: 500}
 contacts:
   - frame: l_hand
-    window: [0.5, 1]
-    target: {position: [0.3, 0.2, 0.8]}
+    window: [0, 1]
+    target: window_start
     point: {mu: 0.4}
+solver: {max_outer_iterations: 2, max_inner_iterations: 10}
 )",
-                               "c.yaml", SIPLINE_SIP_TEST_MODELS));
+                                  "c.yaml", SIPLINE_SIP_TEST_MODELS);
+  const Problem p(spec);
   PlanOptions o = planOptions(p.spec());
-  o.jacobian = JacobianMode::analytic;
   o.certify = false;
-  try {
-    quietPlan(p, o);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("interval " + std::to_string(p.contacts()[0].first_interval)));
-    EXPECT_THAT(e.what(), HasSubstr("solver.jacobian"));
-  }
+  o.jacobian = JacobianMode::jet;
+  const PlanResult jet = quietPlan(p, o);
+  o.jacobian = JacobianMode::analytic;
+  const PlanResult analytic = quietPlan(p, o);
+  EXPECT_EQ(analytic.status, jet.status) << describe(jet) << "\n" << describe(analytic);
+  EXPECT_EQ(analytic.alm.outer_iterations, jet.alm.outer_iterations);
+  EXPECT_EQ(analytic.alm.total_inner_iterations, jet.alm.total_inner_iterations);
+  EXPECT_NEAR(analytic.objective, jet.objective, 1e-6 * std::abs(jet.objective));
+  EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT((jet.x - p.initialGuess()).cwiseAbs().maxCoeff(), 1e-3);  // it moved
 }
 
 TEST(Plan, OptionsComeFromTheProblemFile) {

@@ -4,8 +4,9 @@
 // are built on interval_setup.hpp); makeIntervalResidual chooses between them by
 // ResidualOptions::jacobian (plan: solver.jacobian, default auto). Tests compare it with the Jet
 // block. Every row type is supported (clearance rows through rows/clearance.hpp's
-// clearanceGradient) except on the intervals in an extra contact's phase: std::invalid_argument
-// naming the contact.
+// clearanceGradient; the extra contacts' wrenches in their phases as external wrenches of
+// rneaDerivatives) except an extra contact in its phase on a model with mimic joints:
+// std::invalid_argument naming the interval.
 #pragma once
 
 #include <memory>
@@ -17,8 +18,8 @@
 namespace sipline::sip::detail {
 
 // Why interval `interval` cannot have analytic Jacobians ("" when it can): a row active there
-// without one, an extra contact in its phase there, or parameters besides the span's control
-// points and T.
+// without one, an extra contact in its phase there on a model with mimic joints, or parameters
+// besides the span's control points, its contacts' wrench points and T.
 std::string analyticJacobianSupport(const Problem& problem, int interval);
 
 // std::invalid_argument with analyticJacobianSupport's reason when it is not "".

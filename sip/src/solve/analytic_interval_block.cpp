@@ -1,7 +1,8 @@
 // The interval residual block with analytic Jacobians (analytic_blocks.hpp): per Chebyshev node
-// the rows' derivatives w.r.t. (q, q', q'', q''') from rneaDerivatives (on Dual<double> when a
-// row needs dtau/dt) and the frame Jacobians, then the chain rule through the span's basis table
-// and the duration scaling, then the fixed Bernstein and objective maps (double matrix products).
+// the rows' derivatives w.r.t. (q, q', q'', q''') and the inputs of the extra contacts in phase
+// (their wrenches external wrenches of rneaDerivatives, on Dual<double> when a row needs
+// dtau/dt) and the frame Jacobians, then the chain rule through the span's basis table and the
+// duration scaling, then the fixed Bernstein and objective maps (double matrix products).
 
 #include <algorithm>
 #include <array>
@@ -48,10 +49,23 @@ NodeWorkspace& nodeWorkspace(const Model& model) {
   return *ws;
 }
 
+// An extra contact in its phase at one node: its envelope s and s' = ds/dt, its free wrench w^
+// and w^' = dw^/dt (ContactInputs, `components` entries), and the first of its node input
+// columns in nodeJacobian's d: w^ (components), then w^' (components), then s'. Its wrench on
+// the robot is w = s w^, with w' = s' w^ + s w^'.
+struct NodeContact {
+  const ExtraContact* contact = nullptr;
+  double s = 0.0, s_rate = 0.0;
+  Eigen::VectorXd w, w_rate;
+  int column = 0;
+};
+
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
-// derivatives w.r.t. x = (q, q', q'', q''') (d, (nr + no) x 4n, column d n + j for x_d[j]).
+// derivatives (d, (nr + no) x columns) w.r.t. x = (q, q', q'', q''') (column d n + j for
+// x_d[j]) and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
 // Rows with active[r] == 0 (a contact's rows outside its phase) are left 0.
 void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                  const std::vector<NodeContact>& contacts, int columns,
                   const std::vector<char>& active, NodeWorkspace& ws, Eigen::VectorXd* f,
                   Eigen::MatrixXd* d) {
   const Model& model = p.model();
@@ -59,20 +73,82 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   const auto& rows = p.rows();
   const std::size_t nr = rows.size(), no = static_cast<std::size_t>(p.numObjectiveFactors());
   f->setZero(static_cast<Eigen::Index>(nr + no));
-  d->setZero(static_cast<Eigen::Index>(nr + no), 4 * n);
+  d->setZero(static_cast<Eigen::Index>(nr + no), columns);
   // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
   // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run.
   Eigen::VectorXd tau, tau_dot;
-  Eigen::MatrixXd dtau(n, 4 * n), dtau_dot(n, 4 * n);
+  Eigen::MatrixXd dtau = Eigen::MatrixXd::Zero(n, columns), dtau_dot;
   Eigen::Matrix<double, 6, 1> wrench;
-  Eigen::MatrixXd dwrench = Eigen::MatrixXd::Zero(6, 4 * n);
-  dtau.setZero();
+  Eigen::MatrixXd dwrench = Eigen::MatrixXd::Zero(6, columns);
+  // Per contact: A = d tau / d w = -J^T diag(R, R) (n x 6; J, R the frame's Jacobian and
+  // rotation in the root frame) and, from the Dual run, A' = dA/dt; Bw = d (root wrench) / d w
+  // = -[R 0; [p]x R R] (6 x 6; p the frame's origin).
+  std::vector<Eigen::MatrixXd> ext_a(contacts.size()), ext_a_rate(contacts.size()),
+      ext_b(contacts.size());
+  const auto externalMaps = [&](std::size_t c, const auto& dd) {
+    using S = typename std::decay_t<decltype(dd.tau)>::Scalar;
+    const auto value = [](const S& e) {
+      if constexpr (std::is_same_v<S, double>) {
+        return e;
+      } else {
+        return e.value;
+      }
+    };
+    const auto tangent = [](const S& e) {
+      if constexpr (std::is_same_v<S, double>) {
+        (void)e;
+        return 0.0;
+      } else {
+        return e.tangent;
+      }
+    };
+    const int frame = contacts[c].contact->frame;
+    const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
+    const Placement<S>& ob = dd.body_placements[static_cast<std::size_t>(fr.body)];
+    const Matrix6X<S> jf = frameJacobian(model, dd, frame);
+    Eigen::Matrix3d rv;
+    Eigen::Vector3d pv;
+    std::array<std::array<S, 3>, 3> rot;
+    for (int r = 0; r < 3; ++r) {
+      S t = ob.translation(r);
+      for (int k = 0; k < 3; ++k) {
+        S e = fr.placement.rotation(0, k) * ob.rotation(r, 0);
+        e += fr.placement.rotation(1, k) * ob.rotation(r, 1);
+        e += fr.placement.rotation(2, k) * ob.rotation(r, 2);
+        rv(r, k) = value(e);
+        rot[r][k] = e;
+        t += fr.placement.translation(k) * ob.rotation(r, k);
+      }
+      pv(r) = value(t);
+    }
+    Eigen::MatrixXd& a = ext_a[c];
+    Eigen::MatrixXd& a_rate = ext_a_rate[c];
+    a.resize(n, 6);
+    a_rate.resize(n, 6);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < 6; ++k) {
+        const int off = k < 3 ? 0 : 3, kk = k - off;
+        S acc = jf(off, i) * rot[0][kk];
+        acc += jf(off + 1, i) * rot[1][kk];
+        acc += jf(off + 2, i) * rot[2][kk];
+        a(i, k) = -value(acc);
+        a_rate(i, k) = -tangent(acc);
+      }
+    }
+    Eigen::Matrix3d p_cross;
+    p_cross << 0.0, -pv.z(), pv.y(), pv.z(), 0.0, -pv.x(), -pv.y(), pv.x(), 0.0;
+    Eigen::MatrixXd& b = ext_b[c];
+    b.setZero(6, 6);
+    b.topLeftCorner<3, 3>() = -rv;
+    b.bottomLeftCorner<3, 3>() = -p_cross * rv;
+    b.bottomRightCorner<3, 3>() = -rv;
+  };
   // The tree joints' own torques and their derivatives (mimic_torque rows; mimic models only).
   const bool mimic = model.hasMimicJoints();
   const int t = model.numTreeJoints();
   Eigen::VectorXd tree_tau;
   Eigen::MatrixXd dtree_tau;
-  if (mimic) dtree_tau.setZero(t, 4 * n);
+  if (mimic) dtree_tau.setZero(t, columns);
   if (p.needsTorqueDerivative()) {
     using D = Dual<double>;
     VectorX<D> q(n), v(n), a(n);
@@ -81,11 +157,24 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       v(j) = D(x[1](j), x[2](j));
       a(j) = D(x[2](j), x[3](j));
     }
+    std::vector<ExternalWrench<D>> external;
+    for (const NodeContact& nc : contacts) {
+      ExternalWrench<D> e{nc.contact->frame, {}};
+      for (int k = 0; k < 6; ++k) {
+        D w(0.0, 0.0);
+        if (k < nc.contact->components) {
+          w = D(nc.s * nc.w(k), nc.s_rate * nc.w(k) + nc.s * nc.w_rate(k));
+        }
+        (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
+      }
+      external.push_back(e);
+    }
     DerivativeData<D>& dd = ws.dual;
-    rneaDerivatives(model, dd, q, v, a);
+    rneaDerivatives(model, dd, q, v, a, external);
+    for (std::size_t c = 0; c < contacts.size(); ++c) externalMaps(c, dd);
     tau.resize(n);
     tau_dot.resize(n);
-    dtau_dot.setZero();
+    dtau_dot.setZero(n, columns);
     for (int i = 0; i < n; ++i) {
       tau(i) = dd.tau(i).value;
       tau_dot(i) = dd.tau(i).tangent;
@@ -118,15 +207,39 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       }
     }
   } else {
+    std::vector<ExternalWrench<double>> external;
+    for (const NodeContact& nc : contacts) {
+      ExternalWrench<double> e{nc.contact->frame, {}};
+      for (int k = 0; k < 6; ++k) {
+        const double w = k < nc.contact->components ? nc.s * nc.w(k) : 0.0;
+        (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
+      }
+      external.push_back(e);
+    }
     DerivativeData<double>& dd = ws.plain;
-    rneaDerivatives(model, dd, x[0], x[1], x[2]);
+    rneaDerivatives(model, dd, x[0], x[1], x[2], external);
+    for (std::size_t c = 0; c < contacts.size(); ++c) externalMaps(c, dd);
     tau = dd.tau;
-    dtau << dd.dtau_dq, dd.dtau_dv, dd.dtau_da, Eigen::MatrixXd::Zero(n, n);
+    dtau.leftCols(3 * n) << dd.dtau_dq, dd.dtau_dv, dd.dtau_da;
     wrench << dd.root_wrench.linear, dd.root_wrench.angular;
-    dwrench << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da, Eigen::MatrixXd::Zero(6, n);
+    dwrench.leftCols(3 * n) << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da;
     if (mimic) {
       tree_tau = dd.tree_tau;
-      dtree_tau << dd.dtree_tau_dq, dd.dtree_tau_dv, dd.dtree_tau_da, Eigen::MatrixXd::Zero(t, n);
+      dtree_tau.leftCols(3 * n) << dd.dtree_tau_dq, dd.dtree_tau_dv, dd.dtree_tau_da;
+    }
+  }
+  // The contacts' input columns: w = s w^ enters tau through A and the root wrench through Bw;
+  // d tau/dt = ... + A' w + A w' with w' = s' w^ + s w^'.
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const NodeContact& nc = contacts[c];
+    const int m = nc.contact->components, base = nc.column;
+    dtau.middleCols(base, m) = nc.s * ext_a[c].leftCols(m);
+    dwrench.middleCols(base, m) = nc.s * ext_b[c].leftCols(m);
+    if (p.needsTorqueDerivative()) {
+      dtau_dot.middleCols(base, m) =
+          nc.s * ext_a_rate[c].leftCols(m) + nc.s_rate * ext_a[c].leftCols(m);
+      dtau_dot.middleCols(base + m, m) = nc.s * ext_a[c].leftCols(m);
+      dtau_dot.col(base + 2 * m) = ext_a[c].leftCols(m) * nc.w;
     }
   }
   // The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it.
@@ -141,8 +254,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     return r;
   };
   const Eigen::Matrix<double, 6, 1> sw = toSole(wrench);
-  Eigen::MatrixXd dsw(6, 4 * n);
-  for (int c = 0; c < 4 * n; ++c) dsw.col(c) = toSole(dwrench.col(c));
+  Eigen::MatrixXd dsw(6, columns);
+  for (int c = 0; c < columns; ++c) dsw.col(c) = toSole(dwrench.col(c));
   // Frames: placements and their q-derivatives (each frame's Jacobian once per node).
   const bool frames = !p.rowFrames().empty();
   if (frames) {
@@ -241,6 +354,40 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         if (ct.frame_b >= 0) d->row(ri).head(n) += pointGradient(ct.frame_b, rb, gb);
         break;
       }
+      case RowType::contact_position:
+      case RowType::contact_rotation:
+      case RowType::contact_friction:
+      case RowType::contact_normal_force:
+      case RowType::contact_cop: {
+        const NodeContact* nc = nullptr;
+        for (const NodeContact& k : contacts) {
+          if (k.contact->index == row.contact) nc = &k;
+        }
+        if (nc == nullptr) break;  // not in its phase: no entries
+        const Eigen::VectorXd& w = nc->w;
+        const int base = nc->column;
+        if (row.type == RowType::contact_position) {
+          (*f)(ri) = pose(row.frame).translation(row.component) - row.target;
+          d->row(ri).head(n) = jacobian(row.frame).row(row.component);
+        } else if (row.type == RowType::contact_rotation) {
+          (*f)(ri) = pose(row.frame).rotation(row.component / 3, row.component % 3) - row.target;
+          d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
+        } else if (row.type == RowType::contact_friction) {
+          (*f)(ri) = row.param * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
+          (*d)(ri, base) = -2.0 * w(0);
+          (*d)(ri, base + 1) = -2.0 * w(1);
+          (*d)(ri, base + 2) = 2.0 * row.param * w(2);
+        } else if (row.type == RowType::contact_normal_force) {
+          (*f)(ri) = w(2);
+          (*d)(ri, base + 2) = 1.0;
+        } else {
+          (*f)(ri) = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
+          (*d)(ri, base + 3) = row.coef[0];
+          (*d)(ri, base + 4) = row.coef[1];
+          (*d)(ri, base + 2) = row.coef[2];
+        }
+        break;
+      }
       default:
         throw std::logic_error("analytic interval Jacobian: row type " +
                                std::string(toString(row.type)) + " is not supported yet");
@@ -255,14 +402,21 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     d->row(ri) = on_change ? dtau_dot.row(j) : dtau.row(j);
   }
   // The contact-wrench term's factors: the root's gain * (F, M at the sole); an extra contact's
-  // (s w^) is 0 outside its phase (and an interval in its phase is not analytic).
+  // gain * s w^_k (0 outside its phase).
   const auto& factors = p.objectiveWrenchFactors();
   for (std::size_t k = 0; k < factors.size(); ++k) {
     const Problem::WrenchFactor& wf = factors[k];
-    if (wf.contact >= 0) continue;
     const auto ri = static_cast<Eigen::Index>(nr + nj + k);
-    (*f)(ri) = wf.gain * sw(wf.component);
-    d->row(ri) = wf.gain * dsw.row(wf.component);
+    if (wf.contact < 0) {
+      (*f)(ri) = wf.gain * sw(wf.component);
+      d->row(ri) = wf.gain * dsw.row(wf.component);
+      continue;
+    }
+    for (const NodeContact& nc : contacts) {  // s w^_k in its phase, 0 outside
+      if (nc.contact->index != wf.contact) continue;
+      (*f)(ri) = wf.gain * (nc.s * nc.w(wf.component));
+      (*d)(ri, nc.column + wf.component) = wf.gain * nc.s;
+    }
   }
 }
 
@@ -282,6 +436,11 @@ bool supported(RowType type) {
     case RowType::hold_rotation:
     case RowType::frame_box:
     case RowType::clearance:
+    case RowType::contact_position:
+    case RowType::contact_rotation:
+    case RowType::contact_friction:
+    case RowType::contact_normal_force:
+    case RowType::contact_cop:
       return true;
     default:
       return false;
@@ -302,6 +461,14 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         values_(std::move(values)) {
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       active_.push_back(p.rowActive(static_cast<int>(r), interval) ? 1 : 0);
+    }
+    for (int c = setup_.first; c < setup_.first + p.splineOrder(); ++c) span_cols_.push_back(c);
+    columns_ = 4 * p.numJoints();
+    for (const ExtraContact& c : p.contacts()) {
+      contact_active_.push_back(c.activeOn(interval) ? 1 : 0);
+      if (!c.activeOn(interval)) continue;
+      contact_columns_.push_back(columns_);
+      columns_ += 2 * c.components + 1;
     }
   }
 
@@ -344,11 +511,30 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     std::array<Eigen::VectorXd, 4> x;
     Eigen::VectorXd f;
     Eigen::MatrixXd d;
+    std::vector<NodeContact> contacts;
+    const double unit = p_.wrenchUnit();
     for (int node = 0; node <= N; ++node) {
       for (int e = 0; e <= 3; ++e) {
         x[e] = scale_d[e] * (setup_.basis[e].row(node) * cp).transpose();
       }
-      nodeJacobian(p_, x, active_, ws, &f, &d);
+      // The contacts' inputs at the node, as the Jet block's (contactInputsAt in double).
+      const auto basis = [&](int e, int col) { return setup_.basis[e](node, col - setup_.first); };
+      const ContactInputs<double> cin = contactInputsAt<double>(
+          p_, contact_active_, span_cols_, basis, 1.0 / t_dur, layout_, params, 0);
+      contacts.clear();
+      for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
+        if (contact_active_[c] == 0) continue;
+        const ExtraContact& ec = p_.contacts()[c];
+        NodeContact nc;
+        nc.contact = &ec;
+        nc.s = cin.value[ec.envelopeRow()];
+        nc.s_rate = cin.rate[ec.envelopeRow()];
+        nc.w = cin.value.segment(ec.row, ec.components);
+        nc.w_rate = cin.rate.segment(ec.row, ec.components);
+        nc.column = contact_columns_[a++];
+        contacts.push_back(std::move(nc));
+      }
+      nodeJacobian(p_, x, contacts, columns_, active_, ws, &f, &d);
       fv.col(node) = f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
@@ -366,6 +552,24 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       }
       for (int e = 1; e <= 3; ++e) {
         g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
+      }
+      // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
+      // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
+      for (const NodeContact& nc : contacts) {
+        const ExtraContact& ec = *nc.contact;
+        const int m = ec.components;
+        for (std::size_t w = 0; w < ec.wrench_points.size(); ++w) {
+          const int col = ec.wrench_points[w];
+          if (col < setup_.first || col >= setup_.first + k) continue;
+          const int bp = layout_.position(ec.wrench_blocks[w]);
+          const double b0 = unit * basis(0, col), b1 = unit * basis(1, col) / t_dur;
+          for (int e = 0; e < m; ++e) {
+            g.col(layout_.offset[bp] + e) +=
+                b0 * d.col(nc.column + e) + b1 * d.col(nc.column + m + e);
+          }
+        }
+        g.col(t_local) -= (1.0 / t_dur) * (d.middleCols(nc.column + m, m) * nc.w_rate +
+                                           nc.s_rate * d.col(nc.column + 2 * m));
       }
     }
     // Bernstein rows and objective residuals: the IntervalResidual maps of the node Jacobians.
@@ -420,7 +624,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
   std::shared_ptr<const ResidualBlock> values_;
-  std::vector<char> active_;  // per row: in its phase on this interval (rows outside: no entries)
+  std::vector<char> active_;    // per row: in its phase on this interval (rows outside: no entries)
+  std::vector<int> span_cols_;  // the span's K columns
+  std::vector<char> contact_active_;  // per extra contact: in its phase on this interval
+  std::vector<int> contact_columns_;  // per contact in phase: its first node input column
+  int columns_ = 0;                   // node input columns: 4 n, then the contacts'
 };
 
 }  // namespace
@@ -431,17 +639,32 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
   std::vector<int> cols;
   const int first = IntervalSetup(problem, interval, 1).first;
   for (int i = 0; i < problem.splineOrder(); ++i) cols.push_back(first + i);
-  if (parameterBlocksOf(problem, cols) != problem.intervalBlocks(interval)) {
-    return "interval " + std::to_string(interval) +
-           " depends on parameters other than its control points and the duration";
-  }
-  // An extra contact in its phase adds its wrench to the dynamics (not differentiated here);
-  // outside their phases the contacts and their rows play no part on the interval.
+  // The span's columns, the wrench points among them of the extra contacts in their phase here
+  // (their wrenches enter the dynamics as external wrenches, their rows read them), and T.
+  std::vector<int> expected = parameterBlocksOf(problem, cols);
+  expected.pop_back();
+  bool in_phase = false;
   for (const ExtraContact& c : problem.contacts()) {
-    if (c.activeOn(interval)) {
-      return "interval " + std::to_string(interval) + " is in the phase of the contact on " +
-             problem.model().frames()[static_cast<std::size_t>(c.frame)].name;
+    if (!c.activeOn(interval)) continue;
+    in_phase = true;
+    for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
+      if (std::find(cols.begin(), cols.end(), c.wrench_points[w]) != cols.end()) {
+        expected.push_back(c.wrench_blocks[w]);
+      }
     }
+  }
+  std::sort(expected.begin(), expected.end());
+  expected.push_back(problem.durationBlock());
+  if (expected != problem.intervalBlocks(interval)) {
+    return "interval " + std::to_string(interval) +
+           " depends on parameters other than its control points, its contacts' wrench points "
+           "and the duration";
+  }
+  // The tree joints' own torques (mimic_torque rows) are not differentiated w.r.t. an external
+  // wrench.
+  if (in_phase && problem.model().hasMimicJoints()) {
+    return "interval " + std::to_string(interval) +
+           " is in an extra contact's phase on a model with mimic joints";
   }
   for (std::size_t r = 0; r < problem.rows().size(); ++r) {
     if (!problem.rowActive(static_cast<int>(r), interval)) continue;

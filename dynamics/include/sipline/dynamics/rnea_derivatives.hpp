@@ -35,9 +35,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include "sipline/dynamics/model.hpp"
+#include "sipline/dynamics/rnea.hpp"
 #include "sipline/dynamics/spatial.hpp"
 
 namespace sipline {
@@ -106,6 +109,21 @@ template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
 void rneaDerivatives(const Model& model, DerivativeData<Scalar>& data,
                      const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& v,
                      const Eigen::MatrixBase<DerivedA>& a);
+
+// The same with external wrenches acting on the robot (rnea's second form, rnea.hpp: each in
+// its frame's axes about its origin, held constant): tau, the root wrench and every derivative
+// above are those of rnea with these wrenches. A wrench fixed to its body varies with q only by
+// its body's rotation, so it enters as part of the body's wrench f_b (and the composites F_j):
+// the S_j x* F_j term carries its d/dq, it has no intrinsic part. The derivatives w.r.t. the
+// wrench (f, n) itself are -J^T (R f, R n) for tau (frameJacobian and R of the frame) and
+// -(R f, R n + p x R f) for the root wrench. On Dual<S> with the wrenches' time derivatives as
+// tangents, the tangents are again the exact time derivatives. Throws as rneaDerivatives, and
+// std::invalid_argument for a frame index out of range.
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
+void rneaDerivatives(const Model& model, DerivativeData<Scalar>& data,
+                     const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& v,
+                     const Eigen::MatrixBase<DerivedA>& a,
+                     std::type_identity_t<std::span<const ExternalWrench<Scalar>>> external);
 
 // The kinematic part only (body placements, joint axes and, with v, body velocities), for the
 // frame functions below without the dynamics. Throws as rneaDerivatives.

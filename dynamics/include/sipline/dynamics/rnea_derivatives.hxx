@@ -1,6 +1,7 @@
 // Definitions of rnea_derivatives.hpp (included at its bottom).
 #pragma once
 
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -462,7 +463,66 @@ void addTreeColumn(const Model& model, int j, const Eigen::Matrix<S, R, 1>& col,
   }
 }
 
+// The external wrenches (rneaDerivatives' second form), subtracted from their bodies' wrenches
+// f_b (root axes, about the root origin) between the passes: with the frame at (R_f, t_f) in its
+// body and the body at (R_b, p_b), the wrench (f, n) at the frame is (R_f f, R_f n + t_f x R_f f)
+// in body axes about the body origin (constant maps, as rnea's), then F = R_b f_b',
+// N = R_b n_b' + p_b x F.
+template <class S>
+void derivativesSubtractExternal(const Model& model, DerivativeData<S>& data,
+                                 std::span<const ExternalWrench<S>> external) {
+  auto& ws = data.workspace;
+  for (const ExternalWrench<S>& e : external) {
+    const Frame& frame = model.frames()[static_cast<std::size_t>(e.frame)];
+    const Eigen::Matrix3d& rf = frame.placement.rotation;
+    const Eigen::Vector3d& tf = frame.placement.translation;
+    Vector3<S> fb, nb;
+    for (int r = 0; r < 3; ++r) {
+      fb(r) = rf(r, 0) * e.wrench.linear(0) + rf(r, 1) * e.wrench.linear(1) +
+              rf(r, 2) * e.wrench.linear(2);
+      nb(r) = rf(r, 0) * e.wrench.angular(0) + rf(r, 1) * e.wrench.angular(1) +
+              rf(r, 2) * e.wrench.angular(2);
+    }
+    nb(0) += tf(1) * fb(2) - tf(2) * fb(1);
+    nb(1) += tf(2) * fb(0) - tf(0) * fb(2);
+    nb(2) += tf(0) * fb(1) - tf(1) * fb(0);
+    const Placement<S>& ob = data.body_placements[static_cast<std::size_t>(frame.body)];
+    Vector3<S> f, n;
+    for (int r = 0; r < 3; ++r) {
+      f(r) = ob.rotation(r, 0) * fb(0) + ob.rotation(r, 1) * fb(1) + ob.rotation(r, 2) * fb(2);
+      n(r) = ob.rotation(r, 0) * nb(0) + ob.rotation(r, 1) * nb(1) + ob.rotation(r, 2) * nb(2);
+    }
+    n += cross3<S>(ob.translation, f);
+    Vector6<S>& fo = ws.force[static_cast<std::size_t>(frame.body)];
+    for (int k = 0; k < 3; ++k) {
+      fo(k) -= f(k);
+      fo(3 + k) -= n(k);
+    }
+  }
+}
+
 }  // namespace dynamics::detail
+
+template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
+void rneaDerivatives(const Model& model, DerivativeData<Scalar>& data,
+                     const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedV>& v,
+                     const Eigen::MatrixBase<DerivedA>& a,
+                     std::type_identity_t<std::span<const ExternalWrench<Scalar>>> external) {
+  static_assert(std::is_same_v<typename DerivedQ::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedV::Scalar, Scalar> &&
+                    std::is_same_v<typename DerivedA::Scalar, Scalar>,
+                "rneaDerivatives: q, v, a must have the DerivativeData's Scalar type");
+  const char* fn = "sipline::rneaDerivatives";
+  dynamics::detail::checkDerivativeData(fn, model, data);
+  dynamics::detail::checkVector(fn, "q", q, model.nq());
+  dynamics::detail::checkVector(fn, "v", v, model.nv());
+  dynamics::detail::checkVector(fn, "a", a, model.nv());
+  for (const ExternalWrench<Scalar>& e : external) dynamics::detail::checkFrame(fn, model, e.frame);
+  const Eigen::Ref<const VectorX<Scalar>> qr(q), vr(v), ar(a);
+  dynamics::detail::derivativesForwardPass<Scalar>(model, data, qr, &vr, &ar);
+  dynamics::detail::derivativesSubtractExternal<Scalar>(model, data, external);
+  dynamics::detail::derivativesBackwardPass<Scalar>(model, data);
+}
 
 template <class Scalar, class DerivedQ, class DerivedV, class DerivedA>
 void rneaDerivatives(const Model& model, DerivativeData<Scalar>& data,
