@@ -20,7 +20,7 @@
 // BFGS. IPOPT's options are printed by the run (ipoptOptions below: why each).
 //
 // Usage: peer_ipopt [run] [PROBLEM.yaml] [--grid-points M] [--threads N] [--out DIR]
-//                   [--time-limit S] [--no-sipline] [--no-alm-grid]
+//                   [--time-limit S] [--ipopt NAME=VALUE ...] [--no-sipline] [--no-alm-grid]
 //          run: IPOPT, its certificate, sipline's ALM on the same grid and sipline's certified
 //               plan (taylor, the file's options); writes DIR/ipopt, DIR/alm-grid, DIR/sipline
 //               (solution.json, certificate.json, trajectory.csv, models.json: `sipline certify
@@ -33,6 +33,7 @@
 #include <sys/resource.h>
 
 #include <IpIpoptApplication.hpp>
+#include <IpRegOptions.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -396,10 +397,12 @@ class CollocationTnlp final : public Ipopt::TNLP {
 struct IpoptSetting {
   std::string name, value, why;
 };
-std::vector<IpoptSetting> ipoptOptions(double time_limit) {
+// `overrides` (--ipopt NAME=VALUE) replace a default's value or add an option.
+std::vector<IpoptSetting> ipoptOptions(
+    double time_limit, const std::vector<std::pair<std::string, std::string>>& overrides) {
   char cpu[32];
   std::snprintf(cpu, sizeof cpu, "%g", time_limit);
-  return {
+  std::vector<IpoptSetting> out = {
       {"hessian_approximation", "limited-memory", "no second derivatives (L-BFGS, 6 pairs)"},
       {"tol", "1e-6", "IPOPT's 1e-8 is not reached with an L-BFGS Hessian"},
       {"constr_viol_tol", "1e-4",
@@ -412,6 +415,47 @@ std::vector<IpoptSetting> ipoptOptions(double time_limit) {
        "time)"},
       {"linear_solver", "mumps", "Debian's IPOPT has no HSL solvers"},
   };
+  for (const auto& [name, value] : overrides) {
+    const auto it =
+        std::find_if(out.begin(), out.end(), [&](const IpoptSetting& s) { return s.name == name; });
+    if (it != out.end()) {
+      it->value = value;
+      it->why = "--ipopt";
+    } else {
+      out.push_back({name, value, "--ipopt"});
+    }
+  }
+  return out;
+}
+
+// Sets one option with the type IPOPT registered for it (integer, number or string).
+void setIpoptOption(Ipopt::IpoptApplication& app, const IpoptSetting& s) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(s.name);
+  bool ok = false;
+  if (Ipopt::IsValid(reg)) {
+    std::size_t used = 0;
+    try {
+      switch (reg->Type()) {
+        case Ipopt::OT_Integer: {
+          const int i = std::stoi(s.value, &used);
+          ok = used == s.value.size() && app.Options()->SetIntegerValue(s.name, i);
+          break;
+        }
+        case Ipopt::OT_Number: {
+          const double d = std::stod(s.value, &used);
+          ok = used == s.value.size() && app.Options()->SetNumericValue(s.name, d);
+          break;
+        }
+        default:
+          ok = app.Options()->SetStringValue(s.name, s.value);
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (ok) return;
+  throw std::invalid_argument("--ipopt " + s.name + "=" + s.value +
+                              ": IPOPT refuses the option or its value");
 }
 
 struct IpoptRun {
@@ -438,20 +482,12 @@ int settledAt(const std::vector<CollocationTnlp::Iterate>& h, double fraction) {
 }
 
 IpoptRun solveWithIpopt(const CollocationNlp& nlp, int threads, double time_limit,
-                        const std::string& log_file) {
+                        const std::vector<IpoptSetting>& settings, const std::string& log_file) {
   const double w0 = wallSeconds(), c0 = cpuSeconds();
   Ipopt::SmartPtr<CollocationTnlp> tnlp =
       new CollocationTnlp(nlp, nlp.problem.initialGuess(), threads, time_limit);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  for (const IpoptSetting& s : ipoptOptions(time_limit)) {
-    if (s.name == "max_iter") {
-      app->Options()->SetIntegerValue(s.name, std::stoi(s.value));
-    } else if (s.name == "tol" || s.name == "constr_viol_tol" || s.name == "max_cpu_time") {
-      app->Options()->SetNumericValue(s.name, std::stod(s.value));
-    } else {
-      app->Options()->SetStringValue(s.name, s.value);
-    }
-  }
+  for (const IpoptSetting& s : settings) setIpoptOption(*app, s);
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetStringValue("print_timing_statistics", "yes");
@@ -678,6 +714,7 @@ struct Args {
   std::string mode = "run", problem = "examples/kick.yaml", out = "out/peer-ipopt";
   int grid_points = 100, threads = 2;
   double time_limit = -1.0;  // s of CPU; < 0: the problem's solver.time_limit
+  std::vector<std::pair<std::string, std::string>> ipopt;  // --ipopt NAME=VALUE
   bool sipline = true, alm_grid = true;
 };
 
@@ -711,6 +748,13 @@ Args parseArgs(int argc, char** argv) {
     } else if (s == "--time-limit") {
       a.time_limit = integer("--time-limit");
       if (a.time_limit <= 0) throw std::invalid_argument("--time-limit: expected seconds > 0");
+    } else if (s == "--ipopt") {
+      const std::string v = i + 1 < argc ? argv[++i] : "";
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw std::invalid_argument("--ipopt: expected NAME=VALUE, got '" + v + "'");
+      }
+      a.ipopt.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (s == "--out") {
       if (i + 1 >= argc) throw std::invalid_argument("--out: expected a directory");
       a.out = argv[++i];
@@ -824,8 +868,8 @@ int run(const Args& a) {
               nlp.numVariables(), nlp.num_constraints,
               static_cast<int>(std::count(nlp.equality.begin(), nlp.equality.end(), 1)), nlp.nnz);
   std::printf("IPOPT options:");
-  for (const IpoptSetting& s : ipoptOptions(o.alm.time_limit))
-    std::printf(" %s %s;", s.name.c_str(), s.value.c_str());
+  const std::vector<IpoptSetting> settings = ipoptOptions(o.alm.time_limit, a.ipopt);
+  for (const IpoptSetting& s : settings) std::printf(" %s %s;", s.name.c_str(), s.value.c_str());
   std::printf("\n");
   std::fflush(stdout);
 
@@ -834,7 +878,7 @@ int run(const Args& a) {
     std::filesystem::create_directories(a.out + "/ipopt");
     const double w0 = wallSeconds(), c0 = cpuSeconds();
     const IpoptRun ir =
-        solveWithIpopt(nlp, a.threads, o.alm.time_limit, a.out + "/ipopt/ipopt.log");
+        solveWithIpopt(nlp, a.threads, o.alm.time_limit, settings, a.out + "/ipopt/ipopt.log");
     CertifyOptions co = o.certification;
     const Certificate cert = certify(problem, ir.x, co);
     Column c;
@@ -926,9 +970,10 @@ int main(int argc, char** argv) {
     return run(parseArgs(argc, argv));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "peer_ipopt: %s\n", e.what());
-    std::fprintf(stderr,
-                 "usage: peer_ipopt [run|check] [PROBLEM.yaml] [--grid-points M] [--threads N] "
-                 "[--out DIR] [--time-limit S] [--no-sipline] [--no-alm-grid]\n");
+    std::fprintf(
+        stderr,
+        "usage: peer_ipopt [run|check] [PROBLEM.yaml] [--grid-points M] [--threads N] "
+        "[--out DIR] [--time-limit S] [--ipopt NAME=VALUE] [--no-sipline] [--no-alm-grid]\n");
     return 2;
   }
 }
