@@ -168,6 +168,9 @@ void bindOptions(py::module_& m) {
           "residual Jacobians: auto (analytic where every row has one), analytic or jet")
       .def_readwrite("safety", &PlanOptions::safety)
       .def_readwrite("certify", &PlanOptions::certify)
+      .def_readwrite("corners", &PlanOptions::corners,
+                     "with uncertain parameters: optimise the rows that depend on them at every "
+                     "corner of their box (True) or at the nominal model only")
       .def_property(
           "threads", [](const PlanOptions& p) { return p.alm.threads; },
           [](PlanOptions& p, int v) { p.alm.threads = v; }, "threads (0: all cores)")
@@ -268,6 +271,22 @@ void bindSip(py::module_& m) {
             return l;
           },
           "The continuous constraint rows: name, type, bounds [lo, hi].")
+      .def_property_readonly(
+          "uncertain_parameters",
+          [](const Problem& pr) {
+            py::list l;
+            for (const auto& u : pr.uncertainParameters()) {
+              py::dict d;
+              d["name"] = u.name;
+              d["range"] = py::make_tuple(u.lo, u.hi);
+              d["nominal"] = u.nominal;
+              l.append(d);
+            }
+            return l;
+          },
+          "The model parameters with a range (key uncertain): name, range (lo, hi), nominal.")
+      .def_property_readonly("num_corners", &Problem::numCorners,
+                             "Corners of the uncertain parameters' box (1 without any).")
       .def_property_readonly("instant_rows",
                              [](const Problem& pr) {
                                std::vector<std::string> names;
@@ -462,8 +481,26 @@ void bindSip(py::module_& m) {
   m.def(
       "certify",
       [](const std::shared_ptr<Problem>& problem, const py::handle& x, std::optional<int> order,
-         std::optional<int> max_depth, int threads) {
+         std::optional<int> max_depth, int threads, const py::object& at) {
         const Eigen::VectorXd v = decision(*problem, x, "certify");
+        // at: {name: value} of uncertain parameters, the model at that point only.
+        std::optional<Problem> point;
+        if (!at.is_none()) {
+          if (!py::isinstance<py::dict>(at))
+            throw py::type_error("certify: at must be a dict {parameter name: value}");
+          std::string text;
+          for (const auto& [name, value] : at.cast<py::dict>()) {
+            text += (text.empty() ? "" : ",") + py::str(name).cast<std::string>() + "=" +
+                    py::str(py::float_(value.cast<double>())).cast<std::string>();
+          }
+          try {
+            point.emplace(
+                problem->atParameters(problem->parseParameterValues(text, "certify: at")));
+          } catch (const std::invalid_argument& e) {
+            throw py::value_error(e.what());
+          }
+        }
+        const Problem& target = point ? *point : *problem;
         sip::OptionOverrides overrides;
         if (order) overrides.taylor_order = checkOrder(*order, "certify");
         if (max_depth) {
@@ -475,13 +512,14 @@ void bindSip(py::module_& m) {
         PyCertificate c;
         c.problem_hash = problem->hash();
         py::gil_scoped_release release;
-        c.certificate = sip::certify(*problem, v, options);
+        c.certificate = sip::certify(target, v, options);
         return c;
       },
       py::arg("problem"), py::arg("x"), py::arg("order") = py::none(),
-      py::arg("max_depth") = py::none(), py::arg("threads") = 1,
+      py::arg("max_depth") = py::none(), py::arg("threads") = 1, py::arg("at") = py::none(),
       "Proves every constraint of x rigorously (order and depth: the problem's certification "
-      "section unless given).");
+      "section unless given); with uncertain parameters for every value in their box, or with "
+      "at={name: value} at that point only (the others nominal).");
 
   m.def(
       "evaluate",

@@ -222,3 +222,33 @@ def test_signals_interrupt_a_plan(problem, planned):
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+
+
+def test_uncertain_payload(planned, tmp_path):
+    """A payload of 0.05-0.3 kg at the tip (key uncertain): the box certificate of the planned
+    swing records the box and its 2 corners; at={...} certifies one payload; a value outside the
+    range is a ValueError naming it."""
+    result, _ = planned
+    text = SWING.read_text().replace("../../../models/", str(SIP_DATA.parent.parent.parent / "models") + "/")
+    path = tmp_path / "swing_payload.yaml"
+    path.write_text(text + "\nuncertain:\n  payload:\n    - {frame: tip, mass: [0.05, 0.3]}\n")
+    problem = sipline.Problem.load(str(path))
+    assert problem.uncertain_parameters == [
+        {"name": "payload[tip].mass", "range": (0.05, 0.3), "nominal": pytest.approx(0.175)}]
+    assert problem.num_corners == 2
+    assert problem.plan_options().corners
+    box = sipline.certify(problem, result.x).to_dict()
+    assert box["uncertain"]["corners"] == 2
+    assert box["uncertain"]["parameters"][0]["range"] == [0.05, 0.3]
+    torques = [e for e in box["entries"] if e["kind"] == "torque"]
+    assert torques and all(e["corner"].startswith("payload[tip].mass=") for e in torques)
+    point = sipline.certify(problem, result.x, at={"payload[tip].mass": 0.05}).to_dict()
+    assert point["uncertain"]["corners"] == 1
+    assert point["uncertain"]["parameters"][0]["range"] == [0.05, 0.05]
+    # The box's enclosures contain the point's.
+    for b, p in zip(box["entries"], point["entries"]):
+        assert b["enclosure"][0] <= p["enclosure"][0] and p["enclosure"][1] <= b["enclosure"][1]
+    with pytest.raises(ValueError, match=r"payload\[tip\]\.mass = 0.5 is outside its range"):
+        sipline.certify(problem, result.x, at={"payload[tip].mass": 0.5})
+    with pytest.raises(ValueError, match="unknown parameter 'nope'"):
+        sipline.certify(problem, result.x, at={"nope": 1.0})
