@@ -309,10 +309,29 @@ int modelsCommand(const std::string& solution_path, const std::string& problem_o
 }
 
 // inspect ROBOT.urdf: the tree as sipline reads it (joints, limits, masses, merged links, mimic
-// couplings), what a user checks before writing a problem.
-int inspectCommand(const std::string& urdf, const std::string& root) {
-  const sipline::Model model = sipline::Model::fromUrdf(urdf, root);
-  std::printf("%s", model.summary().text().c_str());
+// couplings), what a user checks before writing a problem. inspect PROBLEM.yaml: the model as
+// the problem resolves it (rooted at its support link, its frames added, its payloads at their
+// nominal values), its uncertain parameters and its rows.
+int inspectCommand(const std::string& file, const std::string& root) {
+  const std::string ext = fs::path(file).extension().string();
+  if (ext != ".yaml" && ext != ".yml") {
+    const sipline::Model model = sipline::Model::fromUrdf(file, root);
+    std::printf("%s", model.summary().text().c_str());
+    return 0;
+  }
+  if (!root.empty()) {
+    throw std::invalid_argument("inspect --root: a problem file names its root (robot.root)");
+  }
+  const Problem problem = Problem::load(file);
+  std::printf("%s", problem.model().summary().text().c_str());
+  for (const auto& u : problem.uncertainParameters()) {
+    std::printf("uncertain %s in [%g, %g], nominal %g\n", u.name.c_str(), u.lo, u.hi, u.nominal);
+  }
+  std::printf(
+      "%d control points per joint, %d intervals, %d decision variables, %zu continuous "
+      "rows, %zu instant rows\n",
+      problem.numControlPoints(), problem.numIntervals(), problem.numParameters(),
+      problem.rows().size(), problem.instantRows().size());
   return 0;
 }
 
@@ -424,10 +443,14 @@ int main(int argc, char** argv) {
   models_cmd->add_option("--out", out, "output file (default: models.json next to the solution)");
 
   std::string inspect_urdf, inspect_root;
-  auto* inspect_cmd = app.add_subcommand("inspect",
-                                         "print a URDF's tree as sipline reads it: joints, limits, "
-                                         "masses, merged links, mimic couplings");
-  inspect_cmd->add_option("urdf", inspect_urdf, "URDF file")->required()->check(CLI::ExistingFile);
+  auto* inspect_cmd = app.add_subcommand(
+      "inspect",
+      "print a URDF's tree as sipline reads it: joints, limits, masses, merged links, mimic "
+      "couplings; or a problem file's model (its root, frames and nominal payloads), uncertain "
+      "parameters and rows");
+  inspect_cmd->add_option("urdf", inspect_urdf, "URDF file, or a problem file (.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   inspect_cmd->add_option("--root", inspect_root,
                           "re-root the tree at this link (default: the URDF's root)");
 

@@ -12,6 +12,9 @@ sipline_add_test(NAME sip_test
   LABELS sip)
 # The tests also check sip's private parts (residual blocks, row expressions): sip/src.
 target_include_directories(sip_test PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
+# Options are set by designated initialisers ({.threads = 2}) that leave the other optional
+# fields unset on purpose; GCC 12 warns about each of them.
+target_compile_options(sip_test PRIVATE -Wno-missing-field-initializers)
 target_compile_definitions(sip_test PRIVATE
   SIPLINE_SIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SIPLINE_SIP_TEST_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"

@@ -512,6 +512,15 @@ PY
     expect_out "RLEG_JOINT5"
     run 4 "$sipline" inspect "$models/hrp2_like.urdf" --root no_such_link
     expect_err "no_such_link"
+    # A problem file: its model (frames added, the payload at its nominal mass), its uncertain
+    # parameters and rows.
+    sed -e "s#\.\./models/#$models/#" "$data/../../../examples/kick_payload.yaml" >payload.yaml
+    run 0 "$sipline" inspect payload.yaml
+    expect_out "RLEG_JOINT5"
+    expect_out "uncertain payload\[r_hand\]\.mass in \[0.1, 1\], nominal 0.55"
+    expect_out "14 control points per joint, 10 intervals"
+    run 4 "$sipline" inspect payload.yaml --root r_sole
+    expect_err "a problem file names its root"
     ;;
 
   no_rows)

@@ -461,12 +461,13 @@ TEST(Collisions, ACapsulesEndCapsProveAPathPastItsEnd) {
     const double t = k / 2000.0;
     forwardKinematics(p.model(), d, p.spline(s.x).evaluateAtTime(t, 1.0));
     updateFramePlacements(p.model(), d);
-    for (const ClearanceTerm& t : p.clearanceTerms()) {
+    for (const ClearanceTerm& term : p.clearanceTerms()) {
       const Eigen::Vector3d w =
-          detail::pointInRoot(d.frame_placements[static_cast<std::size_t>(t.frame_a)], t.centre_a) -
-          t.point;
-      const double tau = t.direction.dot(w);
-      radial = std::min(radial, w.squaredNorm() - tau * tau - t.distance * t.distance);
+          detail::pointInRoot(d.frame_placements[static_cast<std::size_t>(term.frame_a)],
+                              term.centre_a) -
+          term.point;
+      const double tau = term.direction.dot(w);
+      radial = std::min(radial, w.squaredNorm() - tau * tau - term.distance * term.distance);
     }
   }
   EXPECT_LT(radial, 0.0);

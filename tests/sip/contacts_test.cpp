@@ -563,7 +563,9 @@ TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
   EXPECT_EQ(count("contact_friction[l_hand]"), 5);
   EXPECT_EQ(count("contact_position[l_hand].z"), 5);
   for (const auto& e : cert.entries) {
-    if (e.constraint.find("[l_hand]") != std::string::npos) EXPECT_GE(e.interval, 5);
+    if (e.constraint.find("[l_hand]") != std::string::npos) {
+      EXPECT_GE(e.interval, 5);
+    }
   }
 }
 
