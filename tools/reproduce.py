@@ -219,6 +219,10 @@ def main():
                 md += figure_stats(models)
     if not args.quick:
         md += robust_payload(sipline, out, args.threads)
+        solution = out / "payload-corners" / "solution.json"
+        if solution.exists():
+            bench("payload_tightness", [str(build / "bench" / "sip" / "sip_payload_tightness"),
+                                        "examples/kick_payload.yaml", str(solution)])
     text = "\n".join(md) + "\n"
     (out / "results.md").write_text(text)
     sys.stdout.write(text)
