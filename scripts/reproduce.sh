@@ -12,7 +12,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSIPLINE_BUILD_BENCH=ON
 cmake --build build -j"$jobs" --target sipline sip_table1 sip_plan_bench dynamics_bench taylor_tightness bspline_tightness multivariate_tightness
 # Optional: the IPOPT peer baseline (bench/peers, configured only when IPOPT is installed:
 # apt-get install coinor-libipopt-dev); tools/reproduce.py runs it when it was built.
-if cmake --build build --target help | grep -q peer_ipopt; then
+if cmake --build build --target help | grep peer_ipopt > /dev/null; then
   cmake --build build -j"$jobs" --target peer_ipopt
 else
   echo "reproduce: IPOPT not found (coinor-libipopt-dev): the peer baseline is skipped"
