@@ -139,9 +139,10 @@ int main(int argc, char** argv) {
     }
     std::printf("%s, %s in [%g, %g] kg, %d intervals, order 10 rigorous, Bernstein depth 2\n",
                 argv[1], u.name.c_str(), u.lo, u.hi, ni);
-    std::printf("time per interval: corners %.3f ms (2 rnea), interval mass %.3f ms (1 rnea and "
-                "kinematics)\n",
-                1e3 * t_corner / ni, 1e3 * t_interval / ni);
+    std::printf(
+        "time per interval: corners %.3f ms (2 rnea), interval mass %.3f ms (1 rnea and "
+        "kinematics)\n",
+        1e3 * t_corner / ni, 1e3 * t_interval / ni);
     std::printf("%-14s %12s %12s %12s %10s\n", "joint", "sampled", "corners", "interval",
                 "med ratio");
     std::vector<double> all;

@@ -209,6 +209,20 @@ TEST(Io, ModelsFileHoldsTheFourModelsOfOneRow) {
   EXPECT_THAT(json::parse(slurp(path))["row"].get<std::string>(), HasSubstr("torque["));
 }
 
+// A column named after a frame with a comma and a quote in its name is one quoted CSV field
+// (RFC 4180), as Python's csv module reads it back.
+TEST(Io, TrajectoryCsvQuotesNamesWithCommas) {
+  MotionSamples m;
+  m.columns = {"t", "x:hand,left", "y:the \"tip\"", "z:plain"};
+  m.values = {{0.0, 1.0, 2.0, 3.0}};
+  const std::string path = tempDir("trajectory_quoted") + "/trajectory.csv";
+  writeTrajectory(path, m);
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,\"x:hand,left\",\"y:the \"\"tip\"\"\",z:plain");
+}
+
 TEST(Io, TrajectoryCsvSamplesTheMotion) {
   const Problem p = dataProblem("planar_swing.yaml");
   const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.5}, {"joint2", 0.2}}, 2.0);

@@ -367,11 +367,22 @@ void writeCollisions(const std::string& path, const Problem& problem) {
   writeText(path, j.dump(1) + "\n");
 }
 
+namespace {
+// A CSV field (RFC 4180): quoted, its quotes doubled, when it holds a comma, a quote or a line
+// break (a URDF name may).
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
 void writeTrajectory(const std::string& path, const MotionSamples& samples) {
   std::ostringstream out;
   out << std::setprecision(17);
   for (std::size_t c = 0; c < samples.columns.size(); ++c) {
-    out << (c == 0 ? "" : ",") << samples.columns[c];
+    out << (c == 0 ? "" : ",") << csvField(samples.columns[c]);
   }
   out << '\n';
   for (const auto& row : samples.values) {

@@ -165,7 +165,10 @@ std::string Problem::cornerName(int corner) const {
   const std::vector<double> v = cornerValues(corner);
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    s += (i == 0 ? "" : ", ") + uncertain_[i].name + "=" + shortNumber(v[i]);
+    if (i > 0) s += ", ";
+    s += uncertain_[i].name;
+    s += '=';
+    s += shortNumber(v[i]);
   }
   return s;
 }
@@ -204,7 +207,10 @@ std::vector<double> Problem::parseParameterValues(const std::string& text,
     while (i < uncertain_.size() && uncertain_[i].name != name) ++i;
     if (i == uncertain_.size()) {
       std::string names;
-      for (const auto& p : uncertain_) names += (names.empty() ? "" : ", ") + p.name;
+      for (const auto& p : uncertain_) {
+        if (!names.empty()) names += ", ";
+        names += p.name;
+      }
       throw std::invalid_argument(what + ": unknown parameter '" + name +
                                   "' (the problem's: " + (names.empty() ? "none" : names) + ")");
     }
@@ -250,7 +256,11 @@ Problem Problem::atCorner(int corner, bool only_dependent_rows) const {
 // the range.
 void Problem::applyFrictionRanges() {
   for (const FrictionRangeSpec& s : spec_.uncertain.frictions) {
-    const auto range = "[" + shortNumber(s.lo) + ", " + shortNumber(s.hi) + "]";
+    std::string range = "[";
+    range += shortNumber(s.lo);
+    range += ", ";
+    range += shortNumber(s.hi);
+    range += ']';
     bool found = false;
     const ContactSpec& root = spec_.constraints.contact;
     if (root.enabled && s.contact == root.frame) {
@@ -279,8 +289,10 @@ void Problem::applyFrictionRanges() {
     }
     if (!found) {
       std::string names = root.enabled ? root.frame : "";
-      for (std::size_t c = 0; c < contacts_.size(); ++c)
-        names += (names.empty() ? "" : ", ") + contactName(static_cast<int>(c));
+      for (std::size_t c = 0; c < contacts_.size(); ++c) {
+        if (!names.empty()) names += ", ";
+        names += contactName(static_cast<int>(c));
+      }
       fail(s.where, "unknown contact '" + s.contact +
                         "' (the problem's contacts: " + (names.empty() ? "none" : names) + ")");
     }
