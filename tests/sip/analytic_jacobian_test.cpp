@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "evaluate/remainders.hpp"
-#include "problem/unfinished_contacts.hpp"
 #include "rows/clearance.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "test_support.hpp"
@@ -214,7 +213,6 @@ contacts:
       "constraints:\n  contact: {frame: r_sole}\n"
       "objective: {type: torque_squared, contact_wrench_weight: 2.0}\n",
   };
-  const detail::UnfinishedContacts allow;
   for (const std::string& v : variants) {
     SCOPED_TRACE(v);
     const Problem p(parseProblem(robot + v, "c.yaml", SIPLINE_SIP_TEST_MODELS));

@@ -307,6 +307,36 @@ assert all(x["penetration"] == max(0.0, -x["gap"]) for x in w), w
 PY
     ;;
 
+  plan_squat)
+    # Several contacts end to end (label e2e): examples/squat.yaml, a squat on both feet (the left
+    # sole an extra planar contact held all along), plans and certifies; the certificate lists
+    # both feet's rows, all proven, the pelvis lowered by at least 10 cm at mid-duration, and
+    # `sipline certify` re-proves the file.
+    run 0 "$sipline" plan "$data/../../../examples/squat.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the squat's certificate lacks a contact's rows or the pelvis is not 10 cm down"
+import collections, csv, json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+kinds = collections.Counter(e["kind"] for e in c["entries"])
+for k in ("contact_position", "contact_rotation", "contact_friction", "contact_normal_force",
+          "contact_cop", "friction", "normal_force", "zmp_x_min", "zmp_y_max"):
+    assert kinds[k] > 0, (k, kinds)
+assert all(e["status"] == "proven" for e in c["entries"])
+# Every interval has the left sole's rows (window [0, 1]): 3 + 9 + 1 + 1 + 4 per interval.
+n = kinds["friction"]
+assert kinds["contact_position"] == 3 * n and kinds["contact_cop"] == 4 * n, kinds
+body = [e for e in c["entries"] if e["constraint"] == "position[BODY].z"]
+assert len(body) == 1 and body[0]["enclosure"][1] <= 0.678 - 0.10, body
+# Both feet carry weight all along (the samples: > 50 N each).
+rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
+assert min(float(r["Fz"]) for r in rows) > 50 and min(float(r["w:l_sole.Fz"]) for r in rows) > 50
+PY
+    run 0 "$sipline" certify out/solution.json
+    expect_out "0 violated, 0 undecided"
+    ;;
+
   plan_kick_selfcollide)
     # examples/kick_selfcollide.yaml: the kick with self-collision rows between the swing foot and
     # shin and the support leg, planned and certified; every clearance entry proven, the swing

@@ -7,13 +7,13 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <set>
 #include <sstream>
 
-#include "problem/unfinished_contacts.hpp"
 #include "sipline/sip/certify.hpp"
 #include "sipline/sip/io.hpp"
 #include "sipline/sip/problem.hpp"
@@ -245,14 +245,97 @@ TEST(Contacts, FramesAndWindowsAreCheckedAgainstTheRobotAndTheKnots) {
     EXPECT_THAT(e, HasSubstr("contacts[0].window"));
     EXPECT_THAT(e, HasSubstr("at least 5 knot spans"));
   }
-  for (const char* window : {"[0, 0.1]", "[0.9, 1]", "[0.3, 0.8]", "[0.30000000000001, 0.8]"}) {
-    // Valid: a window touching 0 or 1 needs one span. The planner does not take extra contacts
-    // yet, and says so.
-    const std::string e = problemError(base + "  - {frame: l_sole, window: " + window + ", " +
-                                       target + kSole + "}\n");
-    EXPECT_THAT(e, HasSubstr("contacts[0]")) << window;
-    EXPECT_THAT(e, HasSubstr("not available yet")) << window << "\n" << e;
+  const std::vector<std::pair<const char*, std::array<double, 2>>> valid = {
+      {"[0, 0.1]", {0.0, 0.1}},
+      {"[0.9, 1]", {0.9, 1.0}},
+      {"[0.3, 0.8]", {0.3, 0.8}},
+      {"[0.30000000000001, 0.8]", {0.3, 0.8}}};
+  for (const auto& [window, knots] : valid) {
+    // Valid: a window touching 0 or 1 needs one span; an end within 1e-9 of a knot becomes it.
+    const std::string yaml =
+        base + "  - {frame: l_sole, window: " + window + ", " + target + kSole + "}\n";
+    EXPECT_EQ(problemError(yaml), "(no error)") << window;
+    const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    ASSERT_EQ(p.contacts().size(), 1U);
+    const auto [ua, ub] = p.intervalParameter(p.contacts()[0].first_interval);
+    EXPECT_EQ(p.contacts()[0].start, ua) << window;
+    EXPECT_NEAR(p.contacts()[0].start, knots[0], 1e-15) << window;
+    EXPECT_NEAR(p.contacts()[0].end, knots[1], 1e-15) << window;
+    EXPECT_EQ(p.contacts()[0].end, p.intervalParameter(p.contacts()[0].last_interval).second)
+        << window;
   }
+}
+
+// ---- initial_guess: postures the initial guess passes by ----
+
+TEST(InitialGuess, BadPosturesNameTheFileLineAndKey) {
+  const std::string base = std::string(kHrp2) + "initial_guess:\n  postures:\n";
+  const struct {
+    std::string entries, where, words;
+    bool spec;  // the reader's error (else the Problem's, against the robot)
+  } cases[] = {
+      {"    - {at: 0, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at",
+       "(0.000000, 1]", true},
+      {"    - {at: 1.5, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at", "1]", true},
+      {"    - {at: 0.6, posture: {RLEG_JOINT3: 1}}\n    - {at: 0.4, posture: {RLEG_JOINT3: 1}}\n",
+       "initial_guess.postures[1].at", "increasing", true},
+      {"    - {posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at", "missing", true},
+      {"    - {at: 0.5}\n", "initial_guess.postures[0].posture", "missing", true},
+      {"    - {at: 0.5, posture: {RLEG_JOINT3: .nan}}\n", "initial_guess.postures[0].posture",
+       "NaN", true},
+      {"    - {at: 0.5, posture: {RLEG_JOINT3: 1}, hold: true}\n", "initial_guess.postures[0].hold",
+       "unknown key", true},
+      {"    - {at: 0.5, posture: {RLEG_JOINT9: 1}}\n",
+       "initial_guess.postures[0].posture.RLEG_JOINT9", "unknown joint", false},
+      {"    - {at: 0.5, posture: {RLEG_JOINT3: 3.5}}\n", "initial_guess.postures[0].posture",
+       "outside its limits", false},
+      {"    - {at: 1, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].posture",
+       "needs a free end posture", false},
+  };
+  for (const auto& c : cases) {
+    const std::string yaml = base + c.entries;
+    const std::string e = c.spec ? specError(yaml) : problemError(yaml);
+    EXPECT_THAT(e, HasSubstr("c.yaml:")) << c.entries;
+    EXPECT_THAT(e, HasSubstr("key '" + c.where)) << c.entries << "\n" << e;
+    EXPECT_THAT(e, HasSubstr(c.words)) << c.entries << "\n" << e;
+    if (!c.spec) EXPECT_EQ(specError(yaml), "(no error)") << c.entries;
+  }
+  EXPECT_THAT(specError(std::string(kHrp2) + "initial_guess: {postures: {at: 0.5}}\n"),
+              HasSubstr("expected a list"));
+}
+
+// The guess starts at the start posture, passes near each posture at its instant (the control
+// point there), ends at the end posture (or at a posture at 1 when the end is free), and moves
+// monotonically in every joint between consecutive postures (a smoothstep per stretch).
+TEST(InitialGuess, PassesByThePosturesInOrder) {
+  const std::string yaml = std::string(kHrp2) + R"(spline: {order: 5, control_points: 21}
+boundary:
+  start_posture: {RLEG_JOINT3: 0.6}
+  end_at_start_posture: false
+initial_guess:
+  postures:
+    - {at: 0.5, posture: {RLEG_JOINT3: 1.4, LLEG_JOINT3: 0.8}}
+    - {at: 1, posture: {RLEG_JOINT3: 1.0}}
+)";
+  const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+  const Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
+  const int r = p.model().jointIndex("RLEG_JOINT3"), l = p.model().jointIndex("LLEG_JOINT3");
+  ASSERT_EQ(cp.cols(), 21);
+  EXPECT_DOUBLE_EQ(cp(r, 0), 0.6);
+  EXPECT_DOUBLE_EQ(cp(r, 10), 1.4);  // u = 10 / 20 = 0.5
+  EXPECT_DOUBLE_EQ(cp(l, 10), 0.8);
+  EXPECT_DOUBLE_EQ(cp(r, 20), 1.0);  // the free end takes the posture at 1
+  EXPECT_DOUBLE_EQ(cp(l, 20), 0.0);  // not named: the start posture's value
+  for (int c = 1; c <= 10; ++c) EXPECT_GE(cp(r, c), cp(r, c - 1)) << c;
+  for (int c = 11; c <= 20; ++c) EXPECT_LE(cp(r, c), cp(r, c - 1)) << c;
+  EXPECT_GT(cp(r, 5), 0.6);
+  EXPECT_LT(cp(r, 5), 1.4);
+  // Without postures the guess is the start-to-end blend of before.
+  const Problem q(
+      parseProblem(std::string(kHrp2) + "boundary: {start_posture: {RLEG_JOINT3: 0.6}}\n", "c.yaml",
+                   SIPLINE_SIP_TEST_MODELS));
+  const Eigen::MatrixXd cq = q.controlPoints(q.initialGuess());
+  for (Eigen::Index c = 0; c < cq.cols(); ++c) EXPECT_DOUBLE_EQ(cq(r, c), 0.6) << c;
 }
 
 // ---- the wrenches' decision variables (docs/method.md, section 7) ----
@@ -273,7 +356,6 @@ contacts:
 )";
 
 Problem contactProblem(const std::string& yaml = kTwoContacts) {
-  const detail::UnfinishedContacts allow;
   return Problem(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
 }
 

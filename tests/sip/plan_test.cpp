@@ -15,7 +15,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "problem/unfinished_contacts.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -301,7 +300,6 @@ TEST(Plan, AnalyticAndJetJacobiansTakeTheSameStepsWithExtraContacts) {
   // A hand contact over the whole motion, held where the hand starts (its wrench points decision
   // variables, external wrenches in the dynamics): two outer iterations of 10 inner ones with
   // analytic and with Jet Jacobians reach the same iterate (the Jacobians agree to rounding).
-  const detail::UnfinishedContacts allow;
   ProblemSpec spec = parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
 constraints:
   contact: {frame: r_sole}

@@ -344,6 +344,8 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
       {"uncertain.payload", m + "uncertain: {payload: [{zzz: 1}]}\n"},
       {"uncertain.mass_scale", m + "uncertain: {mass_scale: [{zzz: 1}]}\n"},
       {"uncertain.friction", m + "uncertain: {friction: [{zzz: 1}]}\n"},
+      {"initial_guess", m + "initial_guess: {zzz: 1}\n"},
+      {"initial_guess.postures", m + "initial_guess: {postures: [{zzz: 1}]}\n"},
   };
   for (const auto& top : acceptedKeys(m + "zzz: 1\n")) {
     EXPECT_THAT(text, HasSubstr("### `" + top + "`")) << "section '" << top << "' not documented";

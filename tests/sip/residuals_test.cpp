@@ -15,7 +15,6 @@
 #include <random>
 #include <sstream>
 
-#include "problem/unfinished_contacts.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -402,7 +401,6 @@ contacts:
     target: {position: [0.3, 0.2, 0.8]}
     point: {mu: 0.4}
 )";
-  const detail::UnfinishedContacts allow;
   const Problem p(parseProblem(yaml, "c.yaml", SIPLINE_SIP_TEST_MODELS));
   const Eigen::VectorXd x = randomX(p, 0.15, 6u);
   for (int i : test::kSanitized ? std::vector<int>{6} : std::vector<int>{2, 6}) {

@@ -1,7 +1,6 @@
 // Resolution of a problem spec against its robot (see problem.hpp).
 #include "sipline/sip/problem.hpp"
 
-#include "problem/unfinished_contacts.hpp"
 #include "util/hash.hpp"
 
 #include "sipline/taylor.hpp"
@@ -171,6 +170,29 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
       }
     }
   }
+  const bool end_free = spec_.boundary.end_posture.empty() && !spec_.boundary.end_at_start_posture;
+  for (const GuessPostureSpec& g : spec_.initial_guess.postures) {
+    SourceLocation w = g.where;
+    if (g.at == 1.0 && !end_free) {
+      fail(w,
+           "a guess posture at 1 needs a free end posture (end_at_start_posture: false, no "
+           "end_posture): the end posture is given");
+    }
+    Eigen::VectorXd q = start_;
+    for (const auto& [name, value] : g.posture) {
+      w.key = g.where.key + "." + name;
+      q[resolveJoint(name, w)] = value;
+    }
+    for (int j = 0; j < n; ++j) {
+      if (q[j] < lo[j] || q[j] > hi[j]) {
+        w.key = g.where.key;
+        fail(w, "guess posture of joint '" + model_->joints()[j].name + "' (" +
+                    std::to_string(q[j]) + ") is outside its limits [" + std::to_string(lo[j]) +
+                    ", " + std::to_string(hi[j]) + "]");
+      }
+    }
+    guess_postures_.emplace_back(g.at, std::move(q));
+  }
   vel_limits_ = spec_.constraints.joint_limits.velocity ? model_->velocityLimits()
                                                         : Eigen::VectorXd::Constant(n, kInf);
   for (int j = 0; j < n; ++j) {
@@ -187,7 +209,6 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   buildLayout();
   buildRows();
   applyFrictionRanges();
-  refuseContacts();
   hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
 }
@@ -520,14 +541,27 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
 
 Eigen::VectorXd Problem::initialGuess() const {
   // Start posture at the start, end posture at the end, smooth blend between (rest at both ends).
+  // With initial_guess.postures, the blend goes start -> each posture -> end, one smoothstep per
+  // stretch between consecutive instants (a posture at 1 replaces the end).
   const int m = numControlPoints();
+  std::vector<std::pair<double, Eigen::VectorXd>> keys{{0.0, start_}};
+  for (const auto& g : guess_postures_) keys.push_back(g);
+  if (keys.back().first < 1.0) keys.emplace_back(1.0, end_);
   Eigen::MatrixXd p(numJoints(), m);
   for (int c = 0; c < m; ++c) {
     const double u = m > 1 ? static_cast<double>(c) / (m - 1) : 0.0;
-    const double w = u * u * (3.0 - 2.0 * u);
-    p.col(c) = (1.0 - w) * start_ + w * end_;
+    std::size_t k = 1;
+    while (k + 1 < keys.size() && u > keys[k].first) ++k;
+    const double s = (u - keys[k - 1].first) / (keys[k].first - keys[k - 1].first);
+    const double w = s * s * (3.0 - 2.0 * s);
+    p.col(c) = (1.0 - w) * keys[k - 1].second + w * keys[k].second;
   }
-  // Tied columns take one value: the first of the group.
+  // Tied columns take one value: the first of the group, or the last column's for the group that
+  // ends the spline (a free end posture: the guess's end).
+  for (int c = m - 2; c >= 0 && column_block_[c] >= 0 && column_block_[c] == column_block_[m - 1];
+       --c) {
+    p.col(c) = p.col(m - 1);
+  }
   for (int c = 1; c < m; ++c) {
     if (column_block_[c] >= 0 && column_block_[c] == column_block_[c - 1]) p.col(c) = p.col(c - 1);
     if (column_block_[c] < 0) p.col(c) = c < m / 2 ? start_ : end_;
@@ -921,15 +955,6 @@ void Problem::resolveContacts(const Data<double>& start_data) {
   // The power of two nearest M g: X and the contact control points convert exactly.
   const double mg = model_->totalMass() * 9.81;
   wrench_unit_ = mg > 0.0 && std::isfinite(mg) ? std::exp2(std::round(std::log2(mg))) : 1.0;
-}
-
-void Problem::refuseContacts() const {
-  if (!contacts_.empty() && !detail::UnfinishedContacts::allowed()) {
-    fail(spec_.contacts.front().where,
-         "extra contacts are not available yet: the section is valid, but the planner, evaluate "
-         "and certify do not take the contacts' wrenches yet (docs/problem-format.md, "
-         "'contacts')");
-  }
 }
 
 }  // namespace sipline::sip

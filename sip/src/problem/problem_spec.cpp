@@ -812,6 +812,33 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
   if (out.empty()) u.fail(u.node(), u.path(), "no parameter range (payload, mass_scale, friction)");
 }
 
+// The top-level `initial_guess` (docs/problem-format.md): postures the initial guess passes by.
+void readInitialGuess(const Reader& g, ProblemSpec& p) {
+  g.allowOnly({"postures"});
+  double last = 0.0;
+  for (const auto& e : listOfMaps(g, "postures")) {
+    e.allowOnly({"at", "posture"});
+    GuessPostureSpec s;
+    if (!e.has("at")) e.fail(e.node(), e.path() + ".at", "missing required key");
+    s.at = e.number("at", 0.5, -kInf, kInf);
+    if (!(s.at > last && s.at <= 1.0)) {
+      e.fail(e.raw("at"), e.path() + ".at",
+             "expected an instant in (" + std::to_string(last) +
+                 ", 1]: after 0 and after the posture above (increasing)");
+    }
+    last = s.at;
+    if (!e.has("posture")) e.fail(e.node(), e.path() + ".posture", "missing required key");
+    s.where = e.where("posture");
+    const auto q = e.child("posture");
+    if (!q.node().IsMap()) q.fail(q.node(), q.path(), "expected a map joint -> value");
+    for (const auto& kv : q.node()) {
+      const auto name = kv.first.as<std::string>();
+      s.posture[name] = q.convert<double>(kv.second, q.path() + "." + name);
+    }
+    p.initial_guess.postures.push_back(std::move(s));
+  }
+}
+
 ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                         const std::string& base_dir) {
   ProblemSpec p;
@@ -820,7 +847,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   p.text = "";
   const Reader r(root, "", &p.source);
   r.allowOnly({"robot", "spline", "duration", "boundary", "constraints", "objective", "evaluation",
-               "solver", "certification", "collisions", "contacts", "uncertain"});
+               "solver", "certification", "collisions", "contacts", "uncertain", "initial_guess"});
 
   const auto robot = r.child("robot");
   robot.allowOnly({"urdf", "root", "frames"});
@@ -845,6 +872,7 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   if (r.has("collisions")) readCollisions(r.child("collisions"), p.collisions);
   readContacts(r, p);
   if (r.has("uncertain")) readUncertain(r.child("uncertain"), p.uncertain);
+  if (r.has("initial_guess")) readInitialGuess(r.child("initial_guess"), p);
   return p;
 }
 

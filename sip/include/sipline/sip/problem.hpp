@@ -219,9 +219,7 @@ class Problem {
   const std::vector<InstantRow>& instantRows() const { return instants_; }
   // The collision pairs' clearance terms (docs/method.md, section 8), one per clearance row.
   const std::vector<ClearanceTerm>& clearanceTerms() const { return clearance_terms_; }
-  // The contacts besides the root's, resolved (docs/method.md, section 7). The planner does not
-  // take them yet: a Problem with any is rejected at construction after they are checked (the
-  // sip tests lift the refusal with detail::UnfinishedContacts, problem/unfinished_contacts.hpp).
+  // The contacts besides the root's, resolved (docs/method.md, section 7).
   const std::vector<ExtraContact>& contacts() const { return contacts_; }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
@@ -316,7 +314,6 @@ class Problem {
   void resolveObjective();
   void resolveWrenchObjective();
   void resolveContacts(const Data<double>& start_data);
-  void refuseContacts() const;
   void resolveUncertain();
   void applyFrictionRanges();
 
@@ -328,6 +325,8 @@ class Problem {
   std::vector<std::vector<int>> interval_blocks_;
   int num_parameters_ = 0;
   Eigen::VectorXd start_, end_, vel_limits_, acc_limits_, pos_lo_, pos_hi_;
+  // The initial guess's postures (initial_guess.postures): instant in (0, 1], joint values.
+  std::vector<std::pair<double, Eigen::VectorXd>> guess_postures_;
   std::vector<MimicLimit> mimics_;
   std::vector<Row> rows_;
   std::vector<InstantRow> instants_;

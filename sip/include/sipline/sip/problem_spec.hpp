@@ -79,6 +79,18 @@ struct BoundarySpec {
   SourceLocation where;
 };
 
+// The initial guess's postures besides the start and end (top-level `initial_guess`): the guess
+// blends start -> each posture at its instant -> end, smoothly over the control points. Joints not
+// named take the start posture's value. A seed only: nothing constrains the motion to pass there.
+struct GuessPostureSpec {
+  double at = 0.5;  // fraction of the duration, in (0, 1]; 1 only where the end posture is free
+  std::map<std::string, double> posture;
+  SourceLocation where;  // the `posture` key
+};
+struct InitialGuessSpec {
+  std::vector<GuessPostureSpec> postures;  // increasing `at`
+};
+
 struct JointLimitSpec {
   bool position = true;  // URDF position limits via control-point bounds
   bool velocity = true;  // URDF velocity limits, linear in control points and T
@@ -305,6 +317,7 @@ struct ProblemSpec {
   CollisionsSpec collisions;
   std::vector<ExtraContactSpec> contacts;  // the contacts besides the root's (`contacts`)
   UncertainSpec uncertain;                 // parameter ranges (`uncertain`)
+  InitialGuessSpec initial_guess;
 };
 
 // Reads a problem file. Throws std::invalid_argument naming file, line and key on bad input.
