@@ -19,12 +19,18 @@ and writes PNGs into PNGDIR (default DIR/plots):
   zmp.png                    ZMP path inside the support polygon, and over time
   hold_pose_error.png        the held frame's position and rotation error, tolerance, certified bound
   stick_figure.png           the robot at 6 instants (3D, frame origins; obstacles and covering
-                             spheres when the problem has collision rows)
+                             spheres when the problem has collision rows; the contacts in place
+                             marked when the problem has `contacts:`)
   stick_overlay.png          9 instants overlaid: 3D, side and front views
   kick_overview.png          one picture: the motion (side view) and the row's certified enclosures
   clearance.png              each collision pair over time: its least clearance row g with the
                              certified enclosure per interval and the witnesses, and the true gap
                              of the covering surfaces against the pair's minimum clearance
+  contacts.png               every contact (the root's and each of `contacts:`): its normal force
+                             with the certified enclosure of its normal-force row per interval,
+                             its friction ratio |F_t| / F_z with the certified bound per interval
+                             (from the friction and normal-force rows) against mu, and its centre
+                             of pressure in its polygon
 A figure whose inputs are missing is skipped with a message. Exit status: 0 when at least one
 figure was written, 1 when none was, 2 on bad usage or when DIR has no trajectory.csv, 3 when
 matplotlib is missing. Only the standard library and matplotlib (Agg backend) are used.
@@ -788,6 +794,23 @@ def draw_support(ax, ctx):
         ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], [0, 0, 0, 0, 0], color="tab:green", lw=1.2)
 
 
+def draw_contacts(ax, ctx, k, xs, ys, zs):
+    """The contacts in place at sample k: a green square at each extra contact's frame origin
+    (`contacts:`, while its window holds) and at the root's contact frame."""
+    T = ctx.traj.t[-1] if ctx.traj.t else 1.0
+    tk = ctx.traj.t[k]
+    marked = []
+    frame, _ = ctx.problem.contact_frame()
+    if frame and frame in xs:
+        marked.append(frame)
+    for f, windows, _, _, _ in extra_contacts(ctx):
+        if f in xs and any(a * T - 1e-12 <= tk <= b * T + 1e-12 for a, b in windows):
+            marked.append(f)
+    if marked:
+        ax.scatter([xs[f][k] for f in marked], [ys[f][k] for f in marked], [zs[f][k] for f in marked],
+                   marker="s", s=40, color="tab:green", depthshade=False)
+
+
 def draw_robot(ax, frames, parents, k, xs, ys, zs, alpha=1.0, color=None):
     for c, p in parents.items():
         ax.plot([xs[p][k], xs[c][k]], [ys[p][k], ys[c][k]], [zs[p][k], zs[c][k]],
@@ -916,12 +939,15 @@ def stick_fig(ctx):
                 ax.plot(xs[f], ys[f], zs[f], color=limb_color(f), lw=0.6, alpha=0.35)
         draw_robot(ax, frames, parents, k, xs, ys, zs)
         draw_support(ax, ctx)
+        draw_contacts(ax, ctx, k, xs, ys, zs)
         if ctx.collisions:
             draw_obstacles(ax, ctx.collisions, centre, half)
             draw_spheres(ax, ctx.collisions, ctx.traj, k)
         setup_3d(ax, centre, half)
         ax.set_title("t = %.3f s" % ctx.traj.t[k], fontsize=10)
     extra = "; obstacles purple, covering spheres orange" if ctx.collisions else ""
+    if extra_contacts(ctx):
+        extra += "; contacts in place green squares"
     fig.suptitle("The motion at %d instants (frame origins in the root frame; %s; left blue, right red%s)"
                  % (len(picks), how, extra))
     fig.tight_layout()
@@ -1100,8 +1126,151 @@ def clearance_fig(ctx):
     return save(fig, plt, ctx.out, "clearance.png")
 
 
+# ---------------------------------------------------------------------------------------------
+# Contacts (docs/method.md, section 7): the root's wrench (Fx..Mz, zmp_x/y) and each extra
+# contact's (w:FRAME.Fx..), with the certificate's per-interval enclosures.
+
+
+def extra_contacts(ctx):
+    """[(frame, [(start, end)], mu, polygon or None, min_normal_force)] of the problem's
+    `contacts:` list, one entry per frame (its windows merged), in the file's order."""
+    out = {}
+    order = []
+    for c in ((ctx.problem.spec or {}).get("contacts") or []):
+        if not isinstance(c, dict) or "frame" not in c:
+            continue
+        f = c["frame"]
+        kind = c.get("planar") if isinstance(c.get("planar"), dict) else c.get("point") or {}
+        poly = [[float(v[0]), float(v[1])] for v in kind.get("polygon", [])] if "planar" in c else None
+        w = c.get("window", [0, 1])
+        if f not in out:
+            order.append(f)
+            out[f] = [f, [], float(kind.get("mu", 0.7)), poly, float(c.get("min_normal_force", 0.0))]
+        out[f][1].append((float(w[0]), float(w[1])))
+    return [tuple(out[f]) for f in order]
+
+
+def row_boxes(ctx, kind, name):
+    """{(t0, t1): (lo, hi, status)} of one row's certificate entries, by interval."""
+    return {(t0, t1): (lo, hi, st) for (t0, t1, lo, hi, st) in ctx.cert.per_interval(kind, name)}
+
+
+def draw_boxes(ax, boxes, scale=1.0, label="certified enclosure per interval"):
+    colours = {"proven": "tab:green", "undecided": "tab:orange", "violated": "tab:red"}
+    seen = set()
+    for (t0, t1), (lo, hi, st) in sorted(boxes.items()):
+        if finite(lo) and finite(hi):
+            c = colours.get(st, "0.5")
+            ax.fill_between([t0, t1], [lo * scale] * 2, [hi * scale] * 2, color=c, alpha=0.22, lw=0,
+                            label=(label + (" (%s)" % st if st != "proven" else "")) if st not in seen else None)
+            seen.add(st)
+
+
+def ratio_bounds(friction, normal, mu):
+    """Per interval, an upper bound of |F_t| / F_z from the friction row g = mu^2 F_z^2 - |F_t|^2
+    (enclosure [a, b]) and the normal force (enclosure [f0, f1], f0 > 0): |F_t|^2 / F_z^2 =
+    mu^2 - g / F_z^2 <= mu^2 - a / f1^2 (a >= 0) or mu^2 - a / f0^2 (a < 0)."""
+    out = {}
+    for k, (a, _, st) in friction.items():
+        if k not in normal or not finite(a):
+            continue
+        f0, f1, _ = normal[k]
+        if not (finite(f0) and finite(f1) and f0 > 0):
+            continue
+        r2 = mu * mu - a / (f1 * f1 if a >= 0 else f0 * f0)
+        out[k] = (0.0, math.sqrt(max(0.0, r2)), st)
+    return out
+
+
+def contacts_fig(ctx):
+    """Every contact's normal force, friction ratio and centre of pressure, with the certified
+    enclosures of its rows per interval (the extra contacts' rows are on their wrench before the
+    envelope, w-hat: equal to the wrench on the window's core)."""
+    plt, traj = ctx.plt, ctx.traj
+    extras = [c for c in extra_contacts(ctx) if traj.has("w:%s.Fz" % c[0])]
+    root = ctx.problem.contact()
+    if not extras:
+        return None  # no extra contact: zmp.png shows the root's (not a skipped figure)
+    panels = []
+    if root and traj.has("Fz"):
+        mu, x0, x1, y0, y1 = root
+        frame, _ = ctx.problem.contact_frame()
+        c = ((ctx.problem.spec or {}).get("constraints") or {}).get("contact") or {}
+        panels.append(dict(name="%s (root)" % (frame or "root"), windows=[(0.0, 1.0)], mu=mu,
+                           poly=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]],
+                           fmin=float(c.get("min_normal_force", 0.0)),
+                           F=[traj.get(k) for k in ("Fx", "Fy", "Fz", "Mx", "My")],
+                           normal=row_boxes(ctx, "normal_force", "normal_force"),
+                           friction=row_boxes(ctx, "friction", "friction"),
+                           cop_kinds=("zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"), cop_names=None))
+    for frame, windows, mu, poly, fmin in extras:
+        cols = ["w:%s.%s" % (frame, k) for k in ("Fx", "Fy", "Fz", "Mx", "My")]
+        F = [traj.get(k) if traj.has(k) else [0.0] * len(traj.t) for k in cols]
+        panels.append(dict(name=frame, windows=windows, mu=mu, poly=poly, fmin=fmin, F=F,
+                           normal=row_boxes(ctx, "contact_normal_force", "contact_normal_force[%s]" % frame),
+                           friction=row_boxes(ctx, "contact_friction", "contact_friction[%s]" % frame),
+                           cop_kinds=("contact_cop",), cop_names="contact_cop[%s]." % frame))
+    T = traj.t[-1] if traj.t else 1.0
+    fig, axes = plt.subplots(len(panels), 3, figsize=(16, 3.4 * len(panels) + 0.8), squeeze=False,
+                             gridspec_kw={"width_ratios": [1.3, 1.3, 1]})
+    for (ax_n, ax_f, ax_c), pn in zip(axes, panels):
+        t = traj.t
+        fx, fy, fz, mx, my = pn["F"]
+        active = [any(a * T - 1e-12 <= tk <= b * T + 1e-12 for a, b in pn["windows"]) for tk in t]
+        # Normal force.
+        draw_boxes(ax_n, pn["normal"])
+        ax_n.plot(t, fz, color="black", lw=1.2, label="F_z (sampled)")
+        if pn["fmin"] > 0:
+            ax_n.axhline(pn["fmin"], color="tab:red", ls="--", lw=1.0, label="minimum %.3g N" % pn["fmin"])
+        for a, b in pn["windows"]:
+            ax_n.axvspan(a * T, b * T, color="tab:blue", alpha=0.05, lw=0)
+        proven, n = ctx.cert.status_count(("normal_force",) if "root" in pn["name"] else ("contact_normal_force",))
+        ax_n.set_title("%s: normal force [N]" % pn["name"], fontsize=10)
+        ax_n.set_ylabel("N")
+        ax_n.legend(fontsize=7, loc="best")
+        # Friction ratio.
+        ratio = [math.hypot(a, b) / c if act and c > 1e-9 else float("nan")
+                 for a, b, c, act in zip(fx, fy, fz, active)]
+        draw_boxes(ax_f, ratio_bounds(pn["friction"], pn["normal"], pn["mu"]),
+                   label="certified bound per interval")
+        ax_f.plot(t, ratio, color="black", lw=1.2, label="|F_t| / F_z (sampled)")
+        ax_f.axhline(pn["mu"], color="tab:red", ls="--", lw=1.0, label="mu = %.3g" % pn["mu"])
+        ax_f.set_ylim(0, pn["mu"] * 1.15)
+        ax_f.set_title("%s: friction ratio" % pn["name"], fontsize=10)
+        ax_f.legend(fontsize=7, loc="best")
+        # Centre of pressure.
+        if pn["poly"]:
+            xs = [v[0] for v in pn["poly"]] + [pn["poly"][0][0]]
+            ys = [v[1] for v in pn["poly"]] + [pn["poly"][0][1]]
+            ax_c.fill(xs, ys, color="tab:green", alpha=0.15)
+            ax_c.plot(xs, ys, color="tab:green", lw=1.2, label="polygon")
+            cx = [-b / c if act and c > 1e-9 else float("nan") for b, c, act in zip(my, fz, active)]
+            cy = [a / c if act and c > 1e-9 else float("nan") for a, c, act in zip(mx, fz, active)]
+            sc = ax_c.scatter(cx, cy, c=t, cmap="viridis", s=5, label="CoP (sampled)")
+            fig.colorbar(sc, ax=ax_c, label="t [s]")
+            if pn["cop_names"]:
+                es = [e for e in ctx.cert.of_kind("contact_cop") if str(e.get("constraint", "")).startswith(pn["cop_names"])]
+            else:
+                es = [e for k in pn["cop_kinds"] for e in ctx.cert.of_kind(k)]
+            proven = sum(e.get("status") == "proven" for e in es)
+            ax_c.set_title("%s: CoP in its polygon (%d/%d entries proven)" % (pn["name"], proven, len(es)),
+                           fontsize=10)
+            ax_c.set_aspect("equal", adjustable="datalim")
+            ax_c.set_xlabel("x [m] (contact frame)")
+            ax_c.legend(fontsize=7, loc="best")
+        else:
+            ax_c.axis("off")
+            ax_c.set_title("%s: point contact (no CoP)" % pn["name"], fontsize=10)
+    for a in axes[-1][:2]:
+        a.set_xlabel("t [s]")
+    fig.suptitle("Contacts: normal force, friction ratio and centre of pressure, certified per interval "
+                 "(windows shaded)")
+    fig.tight_layout()
+    return save(fig, plt, ctx.out, "contacts.png")
+
+
 FIGURES = [fig1, fig2, joints_fig, velocities_fig, torques_fig, zmp_fig, hold_fig, stick_fig, stick_overlay_fig,
-           overview_fig, clearance_fig]
+           overview_fig, clearance_fig, contacts_fig]
 
 
 class Context:

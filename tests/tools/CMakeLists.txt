@@ -7,12 +7,15 @@
 #   tools_plot_no_trajectory   a directory without trajectory.csv: non-zero exit, clear message
 #   tools_plot_collisions      a plan with collision rows (tests/sip/data/planar_collide.yaml):
 #                              collisions.json written, clearance.png and the stick figures drawn
+#   tools_plot_contacts        a plan with an extra contact (data/planar_contact.yaml): contacts.png
+#                              and the stick figure with the contacts marked
 #   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(args -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/kick_short.yaml
-         -DCOLLIDE=${PROJECT_SOURCE_DIR}/tests/sip/data/planar_collide.yaml -DWORK=${work})
-foreach(case plan plot plot_partial plot_no_trajectory plot_collisions)
+         -DCOLLIDE=${PROJECT_SOURCE_DIR}/tests/sip/data/planar_collide.yaml
+         -DCONTACT=${CMAKE_CURRENT_SOURCE_DIR}/data/planar_contact.yaml -DWORK=${work})
+foreach(case plan plot plot_partial plot_no_trajectory plot_collisions plot_contacts)
   add_test(NAME tools_${case}
            COMMAND ${CMAKE_COMMAND} ${args} -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.cmake)
   set_tests_properties(tools_${case} PROPERTIES LABELS tools TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIP: ")

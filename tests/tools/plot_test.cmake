@@ -1,8 +1,9 @@
 # One case of the `sipline plot` tests (see CMakeLists.txt): cmake -DSIPLINE=... -DPROBLEM=...
-# -DCOLLIDE=... -DWORK=... -DCASE=plan|plot|plot_partial|plot_no_trajectory|plot_collisions
+# -DCOLLIDE=... -DCONTACT=... -DWORK=... -DCASE=plan|plot|plot_partial|plot_no_trajectory|
+# plot_collisions|plot_contacts
 # -P plot_test.cmake
 cmake_minimum_required(VERSION 3.22)
-foreach(v SIPLINE PROBLEM COLLIDE WORK CASE)
+foreach(v SIPLINE PROBLEM COLLIDE CONTACT WORK CASE)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "plot_test.cmake: -D${v}=... is required")
   endif()
@@ -103,6 +104,28 @@ elseif(CASE STREQUAL "plot_collisions")
   endforeach()
   if(err MATCHES "skipped (clearance|stick)")
     message(FATAL_ERROR "a collision figure was skipped")
+  endif()
+
+elseif(CASE STREQUAL "plot_contacts")
+  # A plan with an extra contact: contacts.png (normal force, friction ratio, per contact) and
+  # the stick figure with the contacts marked.
+  set(dir ${WORK}/contact)
+  file(REMOVE_RECURSE ${dir})
+  execute_process(COMMAND ${SIPLINE} plan ${CONTACT} --out ${dir} --threads 2 --progress quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "sipline plan: exit ${rc}\n${out}${err}")
+  if(NOT rc MATCHES "^[0-3]$")
+    message(FATAL_ERROR "sipline plan failed with exit ${rc}")
+  endif()
+  run_plot(${dir} ${dir}/plots)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sipline plot failed with exit ${rc}")
+  endif()
+  foreach(f contacts stick_figure)
+    check_png(${dir}/plots/${f}.png)
+  endforeach()
+  if(err MATCHES "skipped (contacts|stick)")
+    message(FATAL_ERROR "a contact figure was skipped")
   endif()
 
 elseif(CASE STREQUAL "plot_partial")
