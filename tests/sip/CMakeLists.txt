@@ -27,7 +27,7 @@ set(_sip_cli_root "${CMAKE_CURRENT_BINARY_DIR}/cli")
 foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf unknown_root unknown_joint
              unknown_frame bad_options missing_solution malformed_solution plan_swing certify_solution
              tampered_solution solution_wrong_size problem_changed infeasible evaluate_methods
-             evaluate_coarse_grid plan_grid output_folder option_ranges no_rows certificate_binding inspect)
+             evaluate_coarse_grid contact_unreachable plan_grid output_folder option_ranges no_rows certificate_binding inspect)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")

@@ -446,6 +446,21 @@ EOF
     grep -q '"status": "\(infeasible\|iteration_limit\)"' out/solution.json || fail "solution.json status"
     ;;
 
+  contact_unreachable)
+    # A contact target the robot cannot reach (the planar arm's tip, 1.1 m long, held at 2 m
+    # from its base from T/2 on): the plan stops infeasible (exit 3: the penalty at its cap, the
+    # violation not shrinking), naming the contact's held-position rows as the binding ones, and
+    # writes its files.
+    write_problem far.yaml "boundary: {start_posture: {joint1: 0.3, joint2: 0.3}}" \
+      "contacts:" "  - {frame: tip, window: [0.5, 1], target: {position: [2.0, 0.0, 0.0]}, point: {mu: 0.5}}" \
+      "objective: {type: none}" "evaluation: {order: 5}" \
+      "solver: {max_outer_iterations: 14, max_inner_iterations: 20}"
+    run 3 "$sipline" plan far.yaml --out out --threads 2 --progress quiet
+    expect_out "^status: infeasible"
+    expect_out "worst: contact_position\[tip\]\.x"
+    [ -s out/solution.json ] || fail "no solution.json for the failed plan"
+    ;;
+
   evaluate_methods)
     for args in "--method taylor --order 5 --remainder none" "--method taylor --order 10" \
       "--method grid --grid-points 7" "--method interval --depth 2"; do
