@@ -803,7 +803,7 @@ def draw_contacts(ax, ctx, k, xs, ys, zs):
     frame, _ = ctx.problem.contact_frame()
     if frame and frame in xs:
         marked.append(frame)
-    for f, windows, _, _, _ in extra_contacts(ctx):
+    for _, f, windows, _, _, _ in extra_contacts(ctx):
         if f in xs and any(a * T - 1e-12 <= tk <= b * T + 1e-12 for a, b in windows):
             marked.append(f)
     if marked:
@@ -1132,22 +1132,26 @@ def clearance_fig(ctx):
 
 
 def extra_contacts(ctx):
-    """[(frame, [(start, end)], mu, polygon or None, min_normal_force)] of the problem's
-    `contacts:` list, one entry per frame (its windows merged), in the file's order."""
-    out = {}
-    order = []
-    for c in ((ctx.problem.spec or {}).get("contacts") or []):
-        if not isinstance(c, dict) or "frame" not in c:
-            continue
+    """[(name, frame, [(start, end)], mu, polygon or None, min_normal_force)] of the problem's
+    `contacts:` list, one per entry, in the file's order. The name is the one of its rows and
+    trajectory columns: the frame, or FRAME@START when the frame has several windows."""
+    entries = [c for c in ((ctx.problem.spec or {}).get("contacts") or []) if isinstance(c, dict) and "frame" in c]
+    count = {}
+    for c in entries:
+        count[c["frame"]] = count.get(c["frame"], 0) + 1
+    columns = {n[2:-3] for n in ctx.traj.columns if n.startswith("w:") and n.endswith(".Fz")}
+    out = []
+    for c in entries:
         f = c["frame"]
         kind = c.get("planar") if isinstance(c.get("planar"), dict) else c.get("point") or {}
         poly = [[float(v[0]), float(v[1])] for v in kind.get("polygon", [])] if "planar" in c else None
-        w = c.get("window", [0, 1])
-        if f not in out:
-            order.append(f)
-            out[f] = [f, [], float(kind.get("mu", 0.7)), poly, float(c.get("min_normal_force", 0.0))]
-        out[f][1].append((float(w[0]), float(w[1])))
-    return [tuple(out[f]) for f in order]
+        w = [float(v) for v in c.get("window", [0, 1])]
+        name = f
+        if count[f] > 1:  # the column whose @START is this window's start
+            name = next((n for n in columns if n.startswith(f + "@") and abs(float(n[len(f) + 1:]) - w[0]) < 1e-6),
+                        "%s@%g" % (f, w[0]))
+        out.append((name, f, [(w[0], w[1])], float(kind.get("mu", 0.7)), poly, float(c.get("min_normal_force", 0.0))))
+    return out
 
 
 def row_boxes(ctx, kind, name):
@@ -1203,7 +1207,7 @@ def contacts_fig(ctx):
                            normal=row_boxes(ctx, "normal_force", "normal_force"),
                            friction=row_boxes(ctx, "friction", "friction"),
                            cop_kinds=("zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"), cop_names=None))
-    for frame, windows, mu, poly, fmin in extras:
+    for frame, _, windows, mu, poly, fmin in extras:
         cols = ["w:%s.%s" % (frame, k) for k in ("Fx", "Fy", "Fz", "Mx", "My")]
         F = [traj.get(k) if traj.has(k) else [0.0] * len(traj.t) for k in cols]
         panels.append(dict(name=frame, windows=windows, mu=mu, poly=poly, fmin=fmin, F=F,
@@ -1249,7 +1253,8 @@ def contacts_fig(ctx):
             sc = ax_c.scatter(cx, cy, c=t, cmap="viridis", s=5, label="CoP (sampled)")
             fig.colorbar(sc, ax=ax_c, label="t [s]")
             if pn["cop_names"]:
-                es = [e for e in ctx.cert.of_kind("contact_cop") if str(e.get("constraint", "")).startswith(pn["cop_names"])]
+                es = [e for e in ctx.cert.of_kind("contact_cop")
+                      if str(e.get("constraint", "")).startswith(pn["cop_names"])]
             else:
                 es = [e for k in pn["cop_kinds"] for e in ctx.cert.of_kind(k)]
             proven = sum(e.get("status") == "proven" for e in es)
