@@ -252,3 +252,25 @@ def test_uncertain_payload(planned, tmp_path):
         sipline.certify(problem, result.x, at={"payload[tip].mass": 0.5})
     with pytest.raises(ValueError, match="unknown parameter 'nope'"):
         sipline.certify(problem, result.x, at={"nope": 1.0})
+
+
+def test_collision_problem():
+    """A problem with collision rows from Python: the clearance rows are listed, the plan is
+    certified with every clearance entry proven, and a motion swung through the crate is
+    violated with the witness's gap, depth and penetration, as certificate.json has them."""
+    problem = sipline.Problem.load(str(SIP_DATA / "planar_collide.yaml"))
+    assert any(r["type"] == "clearance" for r in problem.rows)
+    result = sipline.plan(problem)
+    assert result.status == "converged_certified"
+    entries = result.certificate.to_dict()["entries"]
+    clearance = [e for e in entries if e["kind"] == "clearance"]
+    assert clearance and all(e["status"] == "proven" for e in clearance)
+    x0 = problem.initial_guess()
+    cp = problem.control_points(x0)
+    cp[0, 3:cp.shape[1] - 3] += 0.8  # the interior columns of joint 1: through the crate
+    through = sipline.certify(problem, problem.decision_vector(cp, problem.duration(x0)))
+    bad = [e for e in through.entries if e["kind"] == "clearance" and e["status"] == "violated"]
+    assert bad and through.exit_code == 1
+    w = bad[0]["witness"]
+    assert w["value"] < 0 and w["penetration"] == max(0.0, -w["gap"])
+    assert any(e["witness"]["penetration"] > 0 for e in bad)
