@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "data_dir.hpp"
@@ -121,8 +122,36 @@ class OutputFolder {
   std::vector<std::pair<fs::path, fs::path>> staged_;
 };
 
+// plan --start SOLUTION: the decision vector of an earlier solution's motion as the initial
+// point (its layout must fit the problem, and it must lie within the problem's bounds).
+Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
+  const SolutionFile s = readSolution(path);
+  Eigen::VectorXd x0;
+  try {
+    x0 = problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--start " + path + ": " + e.what());
+  }
+  const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
+  for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    if (!(x0[i] >= lo[i] && x0[i] <= hi[i])) {
+      throw std::invalid_argument(
+          "--start " + path + ": decision variable " + std::to_string(i) + " (" +
+          std::to_string(x0[i]) + ") is outside this problem's bounds [" + std::to_string(lo[i]) +
+          ", " + std::to_string(hi[i]) + "]" +
+          (i == x0.size() - 1 ? " (the duration T)" : " (a control point: the joint limits)"));
+    }
+  }
+  if (s.problem_hash != problem.hash()) {
+    std::fprintf(stderr, "sipline plan: --start %s is a solution of another problem (hash %s)\n",
+                 path.c_str(), s.problem_hash.c_str());
+  }
+  return x0;
+}
+
 int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
-                const std::string& progress, bool no_certify, int samples) {
+                const std::string& progress, bool no_certify, int samples,
+                const std::string& start_path) {
   if (!cli.remainder.empty()) {
     throw std::invalid_argument(
         "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
@@ -143,8 +172,11 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
         toString(options.method), options.taylor_order,
         options.tighten_by_remainder ? "on" : "off");
   }
+  const std::optional<Eigen::VectorXd> start =
+      start_path.empty() ? std::nullopt
+                         : std::optional<Eigen::VectorXd>(startingPoint(problem, start_path));
   OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
-  const PlanResult r = plan(problem, options, nullptr,
+  const PlanResult r = plan(problem, options, start ? &*start : nullptr,
                             [&](const AlmIteration& it) { printIteration(it, progress); });
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
@@ -362,6 +394,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   plan_cmd->add_option("--out", out_dir, "output directory")->capture_default_str();
+  std::string start_path;
+  plan_cmd
+      ->add_option("--start", start_path,
+                   "SOLUTION.json: start from this solution's motion instead of standing still "
+                   "(e.g. a grid plan of the same problem)")
+      ->check(CLI::ExistingFile);
   const std::string orders_help = "Taylor order: one of the built orders (" + [] {
     std::string s;
     for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
@@ -478,7 +516,8 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitInput;
   }
   try {
-    if (*plan_cmd) return planCommand(problem, out_dir, cli, progress, no_certify, samples);
+    if (*plan_cmd)
+      return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path);
     if (*cert_cmd && !check.empty()) return checkCommand(check, solution);
     if (*cert_cmd) return certifyCommand(solution, problem_override, out, at, cli);
     if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);

@@ -385,6 +385,20 @@ PY
     expect_err "torque\[elbow\]"
     ;;
 
+  plan_start)
+    # plan --start SOLUTION: the swing planned again from its own certified solution converges
+    # and certifies; a start of the wrong layout or outside the bounds is bad input (exit 4)
+    # naming the flag and the file.
+    need_swing
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out --progress quiet --start "$swing_solution"
+    expect_out "^status: converged_certified"
+    sed -e 's/"duration": [0-9.eE+-]*/"duration": 99.0/' "$swing_solution" >slow.json
+    run 4 "$sipline" plan "$data/planar_swing.yaml" --out out2 --progress quiet --start slow.json
+    expect_err "--start slow.json: decision variable [0-9]+ \(99\.0+\) is outside this problem's bounds .*the duration T"
+    run 4 "$sipline" plan "$data/arm7_reach.yaml" --out out3 --progress quiet --start "$swing_solution"
+    expect_err "--start .*solution.json: "
+    ;;
+
   tampered_solution)
     need_swing
     # Five times faster: torques and velocities far past their limits.
