@@ -5,9 +5,12 @@
 # until lift-off at 0.3 T, held at its touch-down pose from 0.7 T on. Both feet's wrenches are
 # certified in their friction cones, above their minimum normal forces and with their centres of
 # pressure in their soles, while in contact.
-# Status: this problem does not plan yet (the optimiser stalls at a worst scaled violation of
-# about 4e-3 on the swing foot's rows; docs/method.md, section 7). It is the step's problem for
-# the grid-versus-certified comparison (tools/grid_vs_certified.py, docs/reproduction.md).
+# It plans and certifies in two runs (docs/method.md, section 7): a 20-instant grid plan, then the
+# certified plan started from it:
+#   sipline plan examples/step.yaml --method grid --grid-points 20 --out out/step-grid
+#   sipline plan examples/step.yaml --start out/step-grid/solution.json --out out/step
+# (started from standing still the certified plan stops at its iteration limit). It is also the
+# step's problem for the grid-versus-certified comparison (tools/grid_vs_certified.py).
 robot:
   urdf: ../models/hrp2_like.urdf
   root: r_sole
