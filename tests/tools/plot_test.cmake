@@ -34,19 +34,23 @@ macro(run_plot dir out_dir)
   endif()
 endmacro()
 
+# Plans `problem` into `dir` (emptied first). Exit 0-2: converged (certified or not), 3: not
+# converged; any of them writes the files. 4 (bad input) or a crash is a failure.
+macro(run_plan problem dir)
+  file(REMOVE_RECURSE ${dir})
+  execute_process(COMMAND ${SIPLINE} plan ${problem} --out ${dir} --threads 2 --progress quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "sipline plan: exit ${rc}\n${out}${err}")
+  if(NOT rc MATCHES "^[0-3]$")
+    message(FATAL_ERROR "sipline plan failed with exit ${rc}")
+  endif()
+endmacro()
+
 set(all_figures fig1_torque_enclosure fig2_interval_extrema joints joint_velocities torques zmp
     hold_pose_error stick_figure stick_overlay kick_overview)
 
 if(CASE STREQUAL "plan")
-  file(REMOVE_RECURSE ${plan_dir})
-  execute_process(COMMAND ${SIPLINE} plan ${PROBLEM} --out ${plan_dir} --threads 2 --progress quiet
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message(STATUS "sipline plan: exit ${rc}\n${out}${err}")
-  # 0-2: converged (certified or not), 3: not converged. The cut-short problem gives 3; any of
-  # them writes the files. 4 (bad input) or a crash is a failure.
-  if(NOT rc MATCHES "^[0-3]$")
-    message(FATAL_ERROR "sipline plan failed with exit ${rc}")
-  endif()
+  run_plan(${PROBLEM} ${plan_dir})  # the cut-short problem gives 3
   foreach(f solution.json certificate.json trajectory.csv models.json)
     if(NOT EXISTS ${plan_dir}/${f})
       message(FATAL_ERROR "sipline plan did not write ${f}")
@@ -75,13 +79,7 @@ elseif(CASE STREQUAL "plot_collisions")
   # A plan with collision rows: collisions.json beside the other files, the clearance figure,
   # and the stick figures with obstacles and covering spheres.
   set(dir ${WORK}/collide)
-  file(REMOVE_RECURSE ${dir})
-  execute_process(COMMAND ${SIPLINE} plan ${COLLIDE} --out ${dir} --threads 2 --progress quiet
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message(STATUS "sipline plan: exit ${rc}\n${out}${err}")
-  if(NOT rc MATCHES "^[0-3]$")
-    message(FATAL_ERROR "sipline plan failed with exit ${rc}")
-  endif()
+  run_plan(${COLLIDE} ${dir})
   file(READ ${dir}/collisions.json coll)
   foreach(key "\"spheres\"" "\"obstacles\"" "\"pairs\"" "\"box\"" "\"capsule\"" "\"plane\"")
     if(NOT coll MATCHES "${key}")
@@ -110,13 +108,7 @@ elseif(CASE STREQUAL "plot_contacts")
   # A plan with an extra contact: contacts.png (normal force, friction ratio, per contact) and
   # the stick figure with the contacts marked.
   set(dir ${WORK}/contact)
-  file(REMOVE_RECURSE ${dir})
-  execute_process(COMMAND ${SIPLINE} plan ${CONTACT} --out ${dir} --threads 2 --progress quiet
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message(STATUS "sipline plan: exit ${rc}\n${out}${err}")
-  if(NOT rc MATCHES "^[0-3]$")
-    message(FATAL_ERROR "sipline plan failed with exit ${rc}")
-  endif()
+  run_plan(${CONTACT} ${dir})
   run_plot(${dir} ${dir}/plots)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "sipline plot failed with exit ${rc}")
