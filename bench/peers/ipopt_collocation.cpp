@@ -52,21 +52,16 @@
 
 #include <sipline/sip.hpp>
 
-#include "solve/blocks.hpp"   // the optimiser's residual blocks (sip/src, private)
-#include "util/parallel.hpp"  // parallelFor
+#include "../sip/block_timing.hpp"  // cpuSeconds
+#include "solve/blocks.hpp"         // the optimiser's residual blocks (sip/src, private)
+#include "util/parallel.hpp"        // parallelFor
 
 using namespace sipline;
 using namespace sipline::sip;
 using namespace sipline::sip::detail;
+using sipline::sip::bench::cpuSeconds;
 
 namespace {
-
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 double wallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -1,5 +1,8 @@
-// Shared by the sip benchmarks: medians and the timing of residual blocks' Jacobians.
+// Shared by the sip and peer benchmarks: medians, process CPU time and the timing of residual
+// blocks' Jacobians.
 #pragma once
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +14,14 @@
 #include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
 
 namespace sipline::sip::bench {
+
+// CPU time of this process so far (user + system) [s].
+inline double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

@@ -28,17 +28,11 @@
 using namespace sipline;
 using namespace sipline::sip;
 using namespace sipline::sip::detail;
+using sipline::sip::bench::cpuSeconds;
 using sipline::sip::bench::median;
 using sipline::sip::bench::timeBlockJacobians;
 
 namespace {
-
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 double peakRssMb() {
   rusage u{};
