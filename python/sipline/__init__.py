@@ -17,6 +17,7 @@ wrong argument types raise TypeError. See docs/python.md.
 """
 
 from ._sipline import *  # noqa: F401,F403
+from ._sipline import _contact_dynamics
 from ._sipline import (Interval, TaylorModel5, TaylorModel5None, TaylorModel5Truncation,
                        TaylorModel10, TaylorModel10None, TaylorModel10Truncation)
 
@@ -80,7 +81,10 @@ def sample(problem, x, samples=101):
     """The motion of decision vector x sampled at `samples` (>= 2) evenly spaced instants of
     [0, T], as numpy arrays (double precision, no guarantee between samples):
     t (samples,), q, v, a, tau (samples, joints) and wrench (samples, 6), the ground's wrench on
-    the root [force, moment] -- the columns of trajectory.csv."""
+    the root [force, moment] -- the columns of trajectory.csv. With extra contacts (key
+    contacts), tau and wrench have their wrenches applied (the root's wrench is what remains of
+    the ground's share) and contacts is {name: (samples, components)}, each contact's wrench in
+    its frame's axes (Problem.contact_wrenches)."""
     from numpy import linspace
 
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
@@ -89,5 +93,10 @@ def sample(problem, x, samples=101):
     T = problem.duration(x)
     t = linspace(0.0, T, samples)
     q, v, a = (spline.evaluate_at_time(t, T, d) for d in range(3))
-    tau, wrench = rnea(problem.model, q, v, a, return_wrench=True)  # noqa: F405
-    return {"t": t, "q": q, "v": v, "a": a, "tau": tau, "wrench": wrench}
+    out = {"t": t, "q": q, "v": v, "a": a}
+    if problem.contacts:
+        out["tau"], out["wrench"] = _contact_dynamics(problem, x, t)
+        out["contacts"] = problem.contact_wrenches(x, t)
+    else:
+        out["tau"], out["wrench"] = rnea(problem.model, q, v, a, return_wrench=True)  # noqa: F405
+    return out

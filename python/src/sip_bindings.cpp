@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <sipline/dynamics.hpp>
 #include <sipline/sip/certify.hpp>
 #include <sipline/sip/evaluate.hpp>
 #include <sipline/sip/io.hpp>
@@ -130,6 +131,76 @@ py::dict solutionDict(const PyPlanResult& p) {
   j["solver"] = s;
   j["worst_constraints"] = r.worst;
   return j;
+}
+
+// ---- extra contacts (docs/method.md, section 7) ----
+constexpr const char* kWrenchComponent[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+
+// Each extra contact's wrench-spline control points w^ [N, N m] (components x control points,
+// zero outside its wrench points), by contact name.
+py::dict contactControlPointsDict(const Problem& pr, const Eigen::VectorXd& x) {
+  py::dict d;
+  if (pr.contacts().empty()) return d;
+  const Eigen::MatrixXd cp = pr.contactControlPoints(x);
+  for (std::size_t i = 0; i < pr.contacts().size(); ++i) {
+    const sip::ExtraContact& c = pr.contacts()[i];
+    d[py::str(pr.contactName(static_cast<int>(i)))] =
+        toNumpy(Eigen::MatrixXd(cp.middleRows(c.row, c.components)));
+  }
+  return d;
+}
+
+// Instants t [s] in [0, T], finite.
+Eigen::VectorXd instants(const py::handle& t, double duration, const char* where) {
+  Eigen::VectorXd v;
+  if (py::isinstance<py::float_>(t) || py::isinstance<py::int_>(t)) {
+    v = Eigen::VectorXd::Constant(1, t.cast<double>());
+  } else {
+    v = toVector(t, where, "t");
+  }
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    if (!(v[k] >= 0.0 && v[k] <= duration)) {
+      throw py::value_error(std::string(where) + ": t[" + std::to_string(k) +
+                            "] = " + std::to_string(v[k]) + " lies outside [0, T] = [0, " +
+                            std::to_string(duration) + "]");
+    }
+  }
+  return v;
+}
+
+// The extra contacts' wrenches w = s w^ at the instants t, one (len(t), components) matrix per
+// contact (0 outside its window), as the trajectory file's w: columns.
+std::vector<Eigen::MatrixXd> contactWrenchesAt(const Problem& pr, const Eigen::VectorXd& x,
+                                               const Eigen::VectorXd& t) {
+  std::vector<Eigen::MatrixXd> out;
+  if (pr.contacts().empty()) return out;
+  const BSpline spline = pr.contactSpline(x);
+  const double T = pr.duration(x);
+  for (const sip::ExtraContact& c : pr.contacts()) {
+    out.emplace_back(Eigen::MatrixXd::Zero(t.size(), c.components));
+  }
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    const Eigen::VectorXd v = spline.evaluateAtTime(t[k], T, 0);
+    for (std::size_t i = 0; i < pr.contacts().size(); ++i) {
+      const sip::ExtraContact& c = pr.contacts()[i];
+      if (!c.activeAt(t[k] / T)) continue;
+      for (int e = 0; e < c.components; ++e) {
+        out[i](k, e) = v[c.envelopeRow()] * v[c.row + e];
+      }
+    }
+  }
+  return out;
+}
+
+py::dict contactWrenchesDict(const Problem& pr, const Eigen::VectorXd& x, const py::handle& t,
+                             const char* where) {
+  const Eigen::VectorXd times = instants(t, pr.duration(x), where);
+  const auto w = contactWrenchesAt(pr, x, times);
+  py::dict d;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    d[py::str(pr.contactName(static_cast<int>(i)))] = toNumpy(w[i]);
+  }
+  return d;
 }
 
 // Thrown through sip::plan when the Python callback raised; the Python error is kept aside.
@@ -312,6 +383,46 @@ void bindSip(py::module_& m) {
             return pr.spline(decision(pr, x, "Problem.spline"));
           },
           py::arg("x"), "The joint trajectories of x as a BSpline (u = t / T).")
+      .def_property_readonly(
+          "contacts",
+          [](const Problem& pr) {
+            py::list l;
+            for (std::size_t i = 0; i < pr.contacts().size(); ++i) {
+              const sip::ExtraContact& c = pr.contacts()[i];
+              py::dict d;
+              d["name"] = pr.contactName(static_cast<int>(i));
+              d["frame"] = pr.model().frame(c.frame).name;
+              d["type"] = c.type == sip::ContactType::planar ? "planar" : "point";
+              d["window"] = py::make_tuple(c.start, c.end);
+              d["intervals"] = py::make_tuple(c.first_interval, c.last_interval);
+              std::vector<std::string> comps(kWrenchComponent, kWrenchComponent + c.components);
+              d["components"] = comps;
+              l.append(d);
+            }
+            return l;
+          },
+          "The contacts besides the root's (key contacts): name (as in rows and files), frame, "
+          "type (planar or point), window (fractions of T, on knots), intervals (the first and "
+          "last evaluation interval of its phase), components (Fx .. Mz or Fx, Fy, Fz).")
+      .def(
+          "contact_control_points",
+          [](const Problem& pr, const py::handle& x) {
+            return contactControlPointsDict(pr, decision(pr, x, "Problem.contact_control_points"));
+          },
+          py::arg("x"),
+          "Each extra contact's wrench-spline control points w^ [N, N m], {name: (components, "
+          "control points)}, zero outside its wrench points; the wrench is w = s w^, s the "
+          "contact's envelope (docs/method.md, section 7). {} without extra contacts.")
+      .def(
+          "contact_wrenches",
+          [](const Problem& pr, const py::handle& x, const py::handle& t) {
+            const Eigen::VectorXd v = decision(pr, x, "Problem.contact_wrenches");
+            return contactWrenchesDict(pr, v, t, "Problem.contact_wrenches");
+          },
+          py::arg("x"), py::arg("t"),
+          "Each extra contact's wrench w = s w^ at the instants t [s] (in [0, T]), {name: "
+          "(len(t), components)} [N, N m], in the contact frame's axes, what the environment "
+          "exerts on the robot; 0 outside its window (the trajectory file's w: columns).")
       .def("initial_guess", [](const Problem& pr) { return toNumpy(pr.initialGuess()); })
       .def("lower_bounds", [](const Problem& pr) { return toNumpy(pr.lowerBounds()); })
       .def("upper_bounds", [](const Problem& pr) { return toNumpy(pr.upperBounds()); })
@@ -402,6 +513,17 @@ void bindSip(py::module_& m) {
       .def_property_readonly(
           "control_points",
           [](const PyPlanResult& r) { return toNumpy(r.problem->controlPoints(r.result.x)); })
+      .def_property_readonly(
+          "contact_control_points",
+          [](const PyPlanResult& r) { return contactControlPointsDict(*r.problem, r.result.x); },
+          "Problem.contact_control_points of the result: {contact name: (components, control "
+          "points)} [N, N m].")
+      .def(
+          "contact_wrenches",
+          [](const PyPlanResult& r, const py::handle& t) {
+            return contactWrenchesDict(*r.problem, r.result.x, t, "PlanResult.contact_wrenches");
+          },
+          py::arg("t"), "Problem.contact_wrenches of the result at the instants t [s].")
       .def_property_readonly("objective", [](const PyPlanResult& r) { return r.result.objective; })
       .def_property_readonly("worst", [](const PyPlanResult& r) { return r.result.worst; })
       .def_property_readonly("seconds", [](const PyPlanResult& r) { return r.result.seconds; })
@@ -584,6 +706,42 @@ void bindSip(py::module_& m) {
       py::arg("interval_depth") = 4, py::arg("bernstein_depth") = 0, py::arg("threads") = 1,
       "One evaluation of every constraint: enclosures (intervals x rows x [lower, upper]), the "
       "worst margin per row (< 0: violated), the instant rows and the objective.");
+
+  m.def(
+      "_contact_dynamics",
+      [](const std::shared_ptr<Problem>& problem, const py::handle& x, const py::handle& t) {
+        const Eigen::VectorXd v = decision(*problem, x, "sample");
+        const Eigen::VectorXd times = instants(t, problem->duration(v), "sample");
+        const BSpline spline = problem->spline(v);
+        const double T = problem->duration(v);
+        const auto w = contactWrenchesAt(*problem, v, times);
+        const Model& model = problem->model();
+        Eigen::MatrixXd tau(times.size(), model.nv()), wrench(times.size(), 6);
+        Data<double> data(model);
+        for (Eigen::Index k = 0; k < times.size(); ++k) {
+          std::vector<ExternalWrench<double>> external;
+          for (std::size_t i = 0; i < problem->contacts().size(); ++i) {
+            const sip::ExtraContact& c = problem->contacts()[i];
+            ExternalWrench<double> e{c.frame, {}};
+            e.wrench.linear = w[i].row(k).head(3).transpose();
+            e.wrench.angular.setZero();
+            if (c.components == 6) e.wrench.angular = w[i].row(k).tail(3).transpose();
+            external.push_back(e);
+          }
+          const VectorX<double> q = spline.evaluateAtTime(times[k], T, 0),
+                                qd = spline.evaluateAtTime(times[k], T, 1),
+                                qdd = spline.evaluateAtTime(times[k], T, 2);
+          tau.row(k) =
+              rnea(model, data, q, qd, qdd, std::span<const ExternalWrench<double>>(external))
+                  .transpose();
+          wrench.row(k).head(3) = data.root_wrench.linear.transpose();
+          wrench.row(k).tail(3) = data.root_wrench.angular.transpose();
+        }
+        return py::make_tuple(toNumpy(tau), toNumpy(wrench));
+      },
+      py::arg("problem"), py::arg("x"), py::arg("t"),
+      "sample()'s torques and root wrench with the extra contacts' wrenches applied: (tau, "
+      "wrench) at the instants t.");
 
   m.def(
       "write_solution",

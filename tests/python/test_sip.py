@@ -1,6 +1,8 @@
 """Problem, plan, certify, evaluate and the result files from Python, on the planar 2-link swing
-of tests/sip/data (plans in about a second)."""
+of tests/sip/data (plans in about a second); a contact problem on examples/squat.yaml (about
+15 s)."""
 
+import collections
 import csv
 import json
 
@@ -8,7 +10,7 @@ import numpy as np
 import pytest
 
 import sipline
-from conftest import SIP_DATA
+from conftest import EXAMPLES, SIP_DATA
 
 SWING = SIP_DATA / "planar_swing.yaml"
 
@@ -274,3 +276,64 @@ def test_collision_problem():
     w = bad[0]["witness"]
     assert w["value"] < 0 and w["penetration"] == max(0.0, -w["gap"])
     assert any(e["witness"]["penetration"] > 0 for e in bad)
+
+
+def test_contact_problem(tmp_path):
+    """examples/squat.yaml (both feet down, the left sole an extra planar contact all along) from
+    Python: it plans and certifies with every contact row proven; the result exposes the left
+    sole's wrench control points and its wrench at any instant, as the solution and trajectory
+    files have them; at rest the feet's normal forces add up to the weight."""
+    problem = sipline.Problem.load(str(EXAMPLES / "squat.yaml"))
+    assert problem.contacts == [{
+        "name": "l_sole", "frame": "l_sole", "type": "planar", "window": (0.0, 1.0),
+        "intervals": (0, problem.num_intervals - 1),
+        "components": ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]}]
+    result = sipline.plan(problem)
+    assert result.status == "converged_certified"
+    entries = result.certificate.to_dict()["entries"]
+    kinds = collections.Counter(e["kind"] for e in entries)
+    # The left sole's rows on every interval (3 position, 9 rotation, friction, normal force,
+    # 4 CoP edges), the root's (friction, normal force, ZMP) too, every one proven.
+    n = problem.num_intervals
+    assert kinds["contact_position"] == 3 * n and kinds["contact_rotation"] == 9 * n
+    assert kinds["contact_friction"] == n and kinds["contact_normal_force"] == n
+    assert kinds["contact_cop"] == 4 * n and kinds["friction"] == n and kinds["normal_force"] == n
+    assert all(e["status"] == "proven" for e in entries)
+    contact = [e for e in entries if e["kind"].startswith("contact_")]
+    assert all("[l_sole]" in e["constraint"] for e in contact)
+
+    # Control points: the solution file's rows, in N and N m.
+    cp = result.contact_control_points
+    assert list(cp) == ["l_sole"] and cp["l_sole"].shape == (6, problem.num_control_points)
+    assert problem.contact_control_points(result.x)["l_sole"] == pytest.approx(cp["l_sole"])
+    sipline.write_solution(tmp_path / "solution.json", result)
+    stored = json.loads((tmp_path / "solution.json").read_text())
+    for k, c in enumerate(["Fx", "Fy", "Fz", "Mx", "My", "Mz"]):
+        row = stored["contact_control_points"][stored["contact_rows"].index("l_sole." + c)]
+        assert cp["l_sole"][k] == pytest.approx(row, abs=1e-9)
+    # The wrench at instants: the trajectory file's w: columns; the left sole carries more than
+    # its 50 N minimum everywhere (the certified normal-force row says so between samples too).
+    s = sipline.sample(problem, result.x, 41)
+    w = result.contact_wrenches(s["t"])["l_sole"]
+    assert w.shape == (41, 6) and np.array_equal(w, s["contacts"]["l_sole"])
+    sipline.write_trajectory(tmp_path / "trajectory.csv", problem, result.x, 41)
+    with open(tmp_path / "trajectory.csv") as f:
+        rows = list(csv.DictReader(f))
+    for i, row in enumerate(rows):
+        for k, c in enumerate(["Fx", "Fy", "Fz", "Mx", "My", "Mz"]):
+            assert w[i, k] == pytest.approx(float(row["w:l_sole." + c]), abs=1e-9)
+        assert s["wrench"][i, 2] == pytest.approx(float(row["Fz"]), abs=1e-9)
+        for j, name in enumerate(problem.joint_names):
+            assert s["tau"][i, j] == pytest.approx(float(row[f"tau:{name}"]), abs=1e-9)
+    assert w[:, 2].min() > 50.0 and s["wrench"][:, 2].min() > 50.0
+    # At rest (t = 0 and T, both soles flat): the two normal forces carry the weight, the
+    # tangential forces cancel.
+    weight = problem.model.total_mass * np.linalg.norm(problem.model.gravity)
+    for i in (0, -1):
+        assert s["wrench"][i, 2] + w[i, 2] == pytest.approx(weight, rel=1e-9)
+        assert abs(s["wrench"][i, 0] + w[i, 0]) < 1e-9 * weight
+    with pytest.raises(ValueError, match=r"outside \[0, T\]"):
+        result.contact_wrenches([result.duration * 1.5])
+    # A problem without extra contacts: none listed, no wrench.
+    swing = sipline.Problem.load(str(SWING))
+    assert swing.contacts == [] and swing.contact_control_points(swing.initial_guess()) == {}
