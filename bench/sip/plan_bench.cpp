@@ -9,6 +9,8 @@
 // Usage: sip_plan_bench STUDY [PROBLEM.yaml ...]
 //   STUDY: jacobians (kick order 10 rigorous and order 5 none, analytic vs Jets),
 //          solvers (the kick with each linear solver),
+//          compress (the given problems, order 10 rigorous and order 5 none, with each block
+//          handed to Ceres compressed to its QR factor and as it is: AlmOptions::compress_blocks),
 //          scaling (the given problems, default the kick, with 14, 24 and 44 control points,
 //          1 and 2 threads), or one (the given problems as they are, 2 threads).
 #include <sys/resource.h>
@@ -102,8 +104,9 @@ std::string base(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr,
-                 "usage: sip_plan_bench jacobians|solvers|scaling|one [PROBLEM.yaml ...]\n");
+    std::fprintf(
+        stderr,
+        "usage: sip_plan_bench jacobians|solvers|compress|scaling|one [PROBLEM.yaml ...]\n");
     return 2;
   }
   const std::string study = argv[1];
@@ -137,6 +140,19 @@ int main(int argc, char** argv) {
         PlanOptions oo = o;
         oo.alm.linear_solver = s;
         row(base(path), toString(s), p, oo);
+      }
+    } else if (study == "compress") {
+      for (int order : {10, 5}) {
+        for (bool compress : {true, false}) {
+          PlanOptions oo = o;
+          oo.taylor_order = order;
+          oo.tighten_by_remainder = order == 10;
+          oo.alm.compress_blocks = compress;
+          row(base(path),
+              "order " + std::to_string(order) + (order == 10 ? " rigorous" : " none") +
+                  (compress ? ", blocks compressed" : ", blocks as they are"),
+              p, oo);
+        }
       }
     } else if (study == "scaling") {
       for (int cps : {14, 24, 44}) {

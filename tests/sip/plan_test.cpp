@@ -323,7 +323,9 @@ solver: {max_outer_iterations: 2, max_inner_iterations: 10}
   EXPECT_EQ(analytic.alm.outer_iterations, jet.alm.outer_iterations);
   EXPECT_EQ(analytic.alm.total_inner_iterations, jet.alm.total_inner_iterations);
   EXPECT_NEAR(analytic.objective, jet.objective, 1e-6 * std::abs(jet.objective));
-  EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-6);
+  // 20 trust-region steps amplify the paths' rounding differences (1.6e-6 with the blocks
+  // compressed to their QR factors, below 1e-6 without).
+  EXPECT_LE((analytic.x - jet.x).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_GT((jet.x - p.initialGuess()).cwiseAbs().maxCoeff(), 1e-3);  // it moved
 }
 

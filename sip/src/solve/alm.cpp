@@ -3,6 +3,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -81,16 +83,43 @@ struct AlmState {
 
 namespace {
 
+// One residual block as a Ceres cost: the block's rows with the augmented-Lagrangian transform
+// (alm.hpp), r_i = scale_i (v_i + shift_i), J_i = scale_i dv_i/dx (scale 0 for an inactive
+// inequality row: its residual and Jacobian row are exactly zero at this point).
+//
+// Compressed (AlmOptions::compress_blocks, when the block has m > n + 1 rows for its n local
+// variables): Ceres gets the n + 1 rows of the upper-triangular factor R of the QR
+// decomposition [J_a r_a] = Q R over the rows a that are not identically zero, residuals R's last
+// column and Jacobian its first n columns. Then |r~|^2 = |r|^2 (Q orthogonal), J~^T r~ = J^T r and
+// J~^T J~ = J^T J: the cost, the gradient and the Gauss-Newton matrix are the block's own, and so
+// is every trust-region model Ceres builds from them (m(d) = 1/2 |r + J d|^2 = 1/2 |r~ + J~ d|^2).
+// No row is dropped from the problem: a trial point's cost is the norm of all its rows (then the
+// residual vector is (|r|, 0, ..., 0)), and the factor is rebuilt wherever Ceres asks for a
+// Jacobian. The normal equations Ceres forms are (n + 1) x n per block instead of m x n.
 class AlmCost final : public ceres::CostFunction {
  public:
-  AlmCost(const ResidualBlock* block, int index, const AlmState* state, const AlmProblem& problem)
+  AlmCost(const ResidualBlock* block, int index, const AlmState* state, const AlmProblem& problem,
+          bool compress)
       : block_(block), index_(index), state_(state) {
-    set_num_residuals(block->numRows());
-    for (int b : block->blocks()) mutable_parameter_block_sizes()->push_back(problem.blockSize(b));
+    for (int b : block->blocks()) {
+      mutable_parameter_block_sizes()->push_back(problem.blockSize(b));
+      local_ += problem.blockSize(b);
+    }
+    compressed_ = compress && block->numRows() > local_ + 1;
+    set_num_residuals(compressed_ ? local_ + 1 : block->numRows());
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    return compressed_ ? evaluateCompressed(parameters, residuals, jacobians)
+                       : evaluateRows(parameters, residuals, jacobians, nullptr);
+  }
+
+ private:
+  // The transformed rows into residuals / jacobians (row-major per parameter block, Ceres'
+  // layout); active[r] (if given) says whether row r is not identically zero.
+  bool evaluateRows(double const* const* parameters, double* residuals, double** jacobians,
+                    std::vector<char>* active) const {
     const int rows = block_->numRows();
     const auto& used = block_->blocks();
     std::vector<const double*> params(used.size());
@@ -101,6 +130,7 @@ class AlmCost final : public ceres::CostFunction {
       for (std::size_t i = 0; i < used.size(); ++i) jac[i] = jacobians[i];
     }
     if (!block_->evaluate(params, residuals, jacobians ? &jac : nullptr)) return false;
+    if (active != nullptr) active->assign(static_cast<std::size_t>(rows), 1);
     const double rho = state_->rho, sr = std::sqrt(rho);
     const Eigen::VectorXd& lam = state_->multipliers[static_cast<std::size_t>(index_)];
     for (int r = 0; r < rows; ++r) {
@@ -120,11 +150,13 @@ class AlmCost final : public ceres::CostFunction {
           } else {
             residuals[r] = 0.0;
             scale = 0.0;
+            if (active != nullptr) (*active)[static_cast<std::size_t>(r)] = 0;
           }
           break;
         }
       }
-      if (jacobians != nullptr && scale != 1.0) {
+      // (Compressed, an inactive row is left out of the factor and need not be zeroed.)
+      if (jacobians != nullptr && scale != 1.0 && (scale != 0.0 || active == nullptr)) {
         for (std::size_t i = 0; i < used.size(); ++i) {
           if (jacobians[i] == nullptr) continue;
           const int bs = parameter_block_sizes()[i];
@@ -136,10 +168,80 @@ class AlmCost final : public ceres::CostFunction {
     return true;
   }
 
- private:
+  bool evaluateCompressed(double const* const* parameters, double* residuals,
+                          double** jacobians) const {
+    const int rows = block_->numRows();
+    const int out = local_ + 1;
+    // Scratch of this thread (Ceres evaluates blocks in parallel), kept between calls.
+    thread_local std::vector<double> values, jac;
+    thread_local std::vector<char> active;
+    thread_local Eigen::MatrixXd a;
+    values.resize(static_cast<std::size_t>(rows));
+    const auto& sizes = parameter_block_sizes();
+    const std::size_t nb = sizes.size();
+    std::vector<double*> full(nb, nullptr);
+    if (jacobians != nullptr) {
+      jac.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(local_));
+      std::size_t off = 0;
+      for (std::size_t i = 0; i < nb; ++i) {
+        full[i] = jac.data() + off;
+        off += static_cast<std::size_t>(rows) * static_cast<std::size_t>(sizes[i]);
+      }
+    }
+    if (!evaluateRows(parameters, values.data(), jacobians ? full.data() : nullptr,
+                      jacobians ? &active : nullptr)) {
+      return false;
+    }
+    std::fill(residuals, residuals + out, 0.0);
+    if (jacobians == nullptr) {
+      residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
+      return true;
+    }
+    // [J_a r_a] over the active rows, the requested blocks' columns (column-major).
+    std::vector<int> col0(nb, -1);
+    int n = 0;
+    for (std::size_t i = 0; i < nb; ++i) {
+      if (jacobians[i] == nullptr) continue;
+      col0[i] = n;
+      n += sizes[i];
+    }
+    int m = 0;
+    for (int r = 0; r < rows; ++r) m += active[static_cast<std::size_t>(r)] != 0;
+    a.resize(m, n + 1);
+    for (int r = 0, k = 0; r < rows; ++r) {
+      if (!active[static_cast<std::size_t>(r)]) continue;
+      for (std::size_t i = 0; i < nb; ++i) {
+        if (col0[i] < 0) continue;
+        const double* src = full[i] + static_cast<std::ptrdiff_t>(r) * sizes[i];
+        for (int c = 0; c < sizes[i]; ++c) a(k, col0[i] + c) = src[c];
+      }
+      a(k, n) = values[static_cast<std::size_t>(r)];
+      ++k;
+    }
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(a);
+    const auto& f = qr.matrixQR();  // R in its upper triangle
+    const int kept = std::min(m, n + 1);
+    for (int i = 0; i < kept; ++i) residuals[i] = f(i, n);
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (jacobians[b] == nullptr) continue;
+      const int bs = sizes[b];
+      std::fill(jacobians[b], jacobians[b] + static_cast<std::ptrdiff_t>(out) * bs, 0.0);
+      for (int i = 0; i < kept; ++i) {
+        double* row = jacobians[b] + static_cast<std::ptrdiff_t>(i) * bs;
+        for (int c = 0; c < bs; ++c) {
+          const int col = col0[b] + c;
+          if (col >= i) row[c] = f(i, col);
+        }
+      }
+    }
+    return true;
+  }
+
   const ResidualBlock* block_;
   int index_;
   const AlmState* state_;
+  int local_ = 0;
+  bool compressed_ = false;
 };
 
 struct Measures {
@@ -267,13 +369,14 @@ std::vector<AlmResult::Violation> worstRows(
 
 }  // namespace
 
-void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state) const {
+void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state,
+                            bool compress) const {
   for (int b = 0; b < numBlocks(); ++b) cp->AddParameterBlock(x->data() + offsets_[b], sizes_[b]);
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
     std::vector<double*> ptrs;
     for (int b : blocks_[i]->blocks()) ptrs.push_back(x->data() + offsets_[b]);
-    cp->AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), state, *this), nullptr,
-                         ptrs);
+    cp->AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), state, *this, compress),
+                         nullptr, ptrs);
   }
   for (int b = 0; b < numBlocks(); ++b) {
     double* p = x->data() + offsets_[b];
@@ -301,7 +404,7 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   ceres::Problem::Options popts;
   popts.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem cp(popts);
-  addToCeres(&cp, &result.x, &state);
+  addToCeres(&cp, &result.x, &state, options.compress_blocks);
   ceres::Solver::Options so = innerSolverOptions(options);
 
   double last_violation = std::numeric_limits<double>::infinity();

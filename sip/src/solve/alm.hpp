@@ -70,8 +70,9 @@ class AlmProblem {
                   const std::function<void(const Eigen::VectorXd&)>& before_outer = {}) const;
 
  private:
-  // Adds x's parameter blocks (with bounds) and one cost per residual block to `cp`.
-  void addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state) const;
+  // Adds x's parameter blocks (with bounds) and one cost per residual block to `cp` (compressed:
+  // AlmOptions::compress_blocks).
+  void addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state, bool compress) const;
 
   int n_ = 0;
   std::vector<int> sizes_, offsets_;

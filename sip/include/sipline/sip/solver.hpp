@@ -36,6 +36,11 @@ struct AlmOptions {
   int threads = 1;
   // Falls back to dense_qr when the build's Ceres lacks the sparse library asked for.
   LinearSolver linear_solver = LinearSolver::sparse_normal_cholesky;
+  // Hand Ceres each residual block with more rows than variables (+1) as the triangular factor
+  // R of [J r] over its rows that are not identically zero (QR), n + 1 rows instead of m: the
+  // same cost, gradient and Gauss-Newton matrix (R^T R = J^T J), so the same trust-region steps,
+  // for a fraction of the linear solver's work. Off: the rows as they are (the reference).
+  bool compress_blocks = true;
   enum class Progress { text, quiet, json } progress = Progress::text;
 };
 

@@ -1,0 +1,135 @@
+// The augmented-Lagrangian solver (sip/src/solve/alm.hpp) with residual blocks handed to Ceres
+// compressed (AlmOptions::compress_blocks: the QR factor of [J r] over the rows that are not
+// identically zero) and as they are: the two give the same steps, so the same iterations and the
+// same solution, on a small nonlinear least-squares problem with equality and inequality rows
+// (many of them inactive) and on a real plan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "solve/alm.hpp"
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using detail::AlmProblem;
+using detail::ResidualBlock;
+using detail::RowKind;
+
+// x in R^7 as blocks {3, 4}. Rows: 40 nonlinear objective rows a_k^T x + 0.3 sin(x_k) - b_k,
+// one equality x_0 + x_3 = 0.5, the inequality |x|^2 <= 1.2 and 30 linear inequalities
+// c_k^T x <= d_k, most of them inactive at the solution.
+class ToyBlock final : public ResidualBlock {
+ public:
+  ToyBlock() {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    a_ = Eigen::MatrixXd::NullaryExpr(40, 7, [&] { return n(rng); });
+    b_ = Eigen::VectorXd::NullaryExpr(40, [&] { return 2.0 * n(rng); });
+    c_ = Eigen::MatrixXd::NullaryExpr(30, 7, [&] { return n(rng); });
+    d_ = Eigen::VectorXd::NullaryExpr(30, [&] { return 0.5 + std::fabs(n(rng)); });
+  }
+  int numRows() const override { return 40 + 1 + 1 + 30; }
+  const std::vector<int>& blocks() const override { return blocks_; }
+  RowKind kind(int row) const override {
+    if (row < 40) return RowKind::objective;
+    return row == 40 ? RowKind::equality : RowKind::inequality;
+  }
+  bool evaluate(const std::vector<const double*>& params, double* values,
+                const std::vector<double*>* jacobians) const override {
+    Eigen::VectorXd x(7);
+    for (int i = 0; i < 3; ++i) x[i] = params[0][i];
+    for (int i = 0; i < 4; ++i) x[3 + i] = params[1][i];
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(numRows(), 7);
+    for (int k = 0; k < 40; ++k) {
+      values[k] = a_.row(k).dot(x) + 0.3 * std::sin(x[k % 7]) - b_[k];
+      j.row(k) = a_.row(k);
+      j(k, k % 7) += 0.3 * std::cos(x[k % 7]);
+    }
+    values[40] = x[0] + x[3] - 0.5;
+    j(40, 0) = j(40, 3) = 1.0;
+    values[41] = x.squaredNorm() - 1.2;
+    j.row(41) = 2.0 * x.transpose();
+    for (int k = 0; k < 30; ++k) {
+      values[42 + k] = c_.row(k).dot(x) - d_[k];
+      j.row(42 + k) = c_.row(k);
+    }
+    if (jacobians != nullptr) {
+      for (int r = 0; r < numRows(); ++r) {
+        for (int i = 0; i < 3; ++i) (*jacobians)[0][r * 3 + i] = j(r, i);
+        for (int i = 0; i < 4; ++i) (*jacobians)[1][r * 4 + i] = j(r, 3 + i);
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::vector<int> blocks_{0, 1};
+  Eigen::MatrixXd a_, c_;
+  Eigen::VectorXd b_, d_;
+};
+
+AlmResult solveToy(bool compress, double lower = -10.0) {
+  AlmProblem problem({3, 4});
+  problem.setBounds(Eigen::VectorXd::Constant(7, lower), Eigen::VectorXd::Constant(7, 10.0));
+  problem.add(std::make_shared<ToyBlock>());
+  AlmOptions o;
+  o.progress = AlmOptions::Progress::quiet;
+  o.compress_blocks = compress;
+  o.constraint_tolerance = 1e-5;
+  return problem.solve(Eigen::VectorXd::Constant(7, 0.1), o);
+}
+
+TEST(Alm, CompressedBlocksTakeTheSameStepsAsTheRows) {
+  const AlmResult rows = solveToy(false), compressed = solveToy(true);
+  ASSERT_EQ(rows.status, AlmStatus::converged)
+      << rows.outer_iterations << " outer, violation " << rows.max_violation << ", objective "
+      << rows.objective;
+  EXPECT_EQ(compressed.status, rows.status);
+  EXPECT_EQ(compressed.outer_iterations, rows.outer_iterations);
+  EXPECT_EQ(compressed.total_inner_iterations, rows.total_inner_iterations);
+  EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-8);
+  EXPECT_NEAR(compressed.objective, rows.objective, 1e-9 * std::fabs(rows.objective));
+  // The equality holds, some inequality binds and many are inactive (rows the compressed factor
+  // leaves out).
+  const ToyBlock toy;
+  Eigen::VectorXd v(toy.numRows());
+  ASSERT_TRUE(toy.evaluate({rows.x.data(), rows.x.data() + 3}, v.data(), nullptr));
+  EXPECT_NEAR(v[40], 0.0, 1e-5);
+  const Eigen::VectorXd g = v.tail(31);
+  EXPECT_NEAR(g.maxCoeff(), 0.0, 1e-5);
+  EXPECT_GE((g.array() < -0.1).count(), 10);
+}
+
+TEST(Alm, CompressedBlocksKeepActiveBounds) {
+  // A lower bound that binds: Ceres' bound handling sees the same model either way.
+  const AlmResult rows = solveToy(false, -0.2), compressed = solveToy(true, -0.2);
+  EXPECT_EQ(compressed.status, rows.status);
+  EXPECT_EQ(compressed.total_inner_iterations, rows.total_inner_iterations);
+  EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-8);
+  EXPECT_GE(rows.x.minCoeff(), -0.2);
+  EXPECT_NEAR(rows.x.minCoeff(), -0.2, 1e-9);
+}
+
+TEST(Alm, CompressedBlocksPlanTheSameMotion) {
+  // A real plan: the planar arm's swing (one interval block per span, many inactive rows).
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  PlanOptions o = planOptions(p.spec());
+  o.alm.progress = AlmOptions::Progress::quiet;
+  o.alm.compress_blocks = false;
+  const PlanResult rows = plan(p, o);
+  o.alm.compress_blocks = true;
+  const PlanResult compressed = plan(p, o);
+  ASSERT_EQ(rows.status, PlanStatus::converged_certified);
+  EXPECT_EQ(compressed.status, rows.status);
+  EXPECT_EQ(compressed.alm.outer_iterations, rows.alm.outer_iterations);
+  EXPECT_EQ(compressed.alm.total_inner_iterations, rows.alm.total_inner_iterations);
+  EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-7);
+  EXPECT_NEAR(compressed.objective, rows.objective, 1e-8 * std::fabs(rows.objective));
+}
+
+}  // namespace
+}  // namespace sipline::sip
