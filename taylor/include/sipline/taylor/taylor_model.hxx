@@ -263,24 +263,6 @@ struct TaylorModel<N, M>::Access {
     return h;
   }
 
-  // The Lagrange term f^(N+1)(xi)/(N+1)! h^(N+1) for h in bh, xi between c0 and c0 + h. The two
-  // signs of h are bounded apart (xi in c0 + [h_lo, 0], resp. c0 + [0, h_hi]), which keeps h and
-  // xi coupled: derivative(xiRange) encloses f^(N+1)(xi)/(N+1)! over xiRange.
-  template <class Derivative>
-  static Interval lagrange(double c0, const Interval& bh, Derivative derivative) {
-    Interval r(0.0);
-    bool any = false;
-    const auto side = [&](const Interval& hs) {
-      const Interval xi = Interval(c0) + hull(Interval(0.0), hs);
-      const Interval term = derivative(xi) * pow(hs, N + 1);
-      r = any ? hull(r, term) : term;
-      any = true;
-    };
-    if (bh.lower() < 0.0) side(Interval(bh.lower(), std::fmin(bh.upper(), 0.0)));
-    if (bh.upper() > 0.0) side(Interval(std::fmax(bh.lower(), 0.0), bh.upper()));
-    return r;
-  }
-
   // The full series: sum_{k<=N} F_k h^k + remainder.
   static TM series(const TM& y, const TM& h, const std::array<Interval, N + 1>& f,
                    const Interval& remainder) {
@@ -535,13 +517,38 @@ TaylorModel<N, M> pow(const TaylorModel<N, M>& x, int n) {
   return power(x, static_cast<unsigned>(n));
 }
 
+namespace taylor::detail {
+// The Lagrange term f^(N+1)(xi)/(N+1)! h^(N+1) for h in bh, xi between c0 and c0 + h. The two
+// signs of h are bounded apart (xi in c0 + [h_lo, 0], resp. c0 + [0, h_hi]), which keeps h and
+// xi coupled: derivative(xiRange) encloses f^(N+1)(xi)/(N+1)! over xiRange.
+template <int N, class Derivative>
+Interval lagrangeTerm(double c0, const Interval& bh, Derivative derivative) {
+  Interval r(0.0);
+  bool any = false;
+  const auto side = [&](const Interval& hs) {
+    const Interval xi = Interval(c0) + hull(Interval(0.0), hs);
+    const Interval term = derivative(xi) * pow(hs, N + 1);
+    r = any ? hull(r, term) : term;
+    any = true;
+  };
+  if (bh.lower() < 0.0) side(Interval(bh.lower(), std::fmin(bh.upper(), 0.0)));
+  if (bh.upper() > 0.0) side(Interval(std::fmax(bh.lower(), 0.0), bh.upper()));
+  return r;
+}
+
+// The intrinsics' series, written once for both model types (TaylorModel<N, M> and
+// TaylorModelN<N, D, M>): each splits x into c0 + h (Access::center), takes the series
+// coefficients F_k as intervals around c0 and a remainder bound for h in B(h), and sums
+// F_k h^k with the type's own powers and combine (Access::series). TM::kOrder is N.
+
 // 1/(c0 + h) = sum_k (-1)^k h^k / c0^(k+1);  remainder (-h)^(N+1) / (c0^(N+1) (c0 + h)).
-template <int N, RemainderMode M>
-TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {
-  using A = typename TaylorModel<N, M>::Access;
+template <class TM>
+TM seriesInv(const TM& x) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (containsZero(xi)) taylor::detail::throwTaylorDomain("inv", xi, "contains 0");
+  if (containsZero(xi)) throwTaylorDomain("inv", xi, "contains 0");
   const Interval ic = inv(Interval(x.coefficients()[0]));
   std::array<Interval, N + 1> f;
   f[0] = ic;
@@ -553,12 +560,13 @@ TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {
 }
 
 // sqrt(c0 + h) = sum_k binom(1/2, k) c0^(1/2 - k) h^k;  Lagrange: binom(1/2, N+1) xi^(1/2-N-1).
-template <int N, RemainderMode M>
-TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
-  using A = typename TaylorModel<N, M>::Access;
+template <class TM>
+TM seriesSqrt(const TM& x) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("sqrt", xi, "is not positive");
+  if (!(xi.lower() > 0.0)) throwTaylorDomain("sqrt", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -570,16 +578,17 @@ TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
   }
   Interval rem(0.0);
   if constexpr (A::kRem) {
-    rem = A::lagrange(x.coefficients()[0], bh,
-                      [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), N + 1); });
+    rem = lagrangeTerm<N>(x.coefficients()[0], bh,
+                          [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), N + 1); });
   }
   return A::series(x, h, f, rem);
 }
 
 // exp(c0 + h) = exp(c0) sum_k h^k / k!;  Lagrange: exp(xi) / (N+1)!.
-template <int N, RemainderMode M>
-TaylorModel<N, M> exp(const TaylorModel<N, M>& x) {
-  using A = typename TaylorModel<N, M>::Access;
+template <class TM>
+TM seriesExp(const TM& x) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
   const Interval e = exp(Interval(x.coefficients()[0]));
@@ -587,19 +596,20 @@ TaylorModel<N, M> exp(const TaylorModel<N, M>& x) {
   for (int k = 0; k <= N; ++k) f[k] = e * inverseFactorial(k);
   Interval rem(0.0);
   if constexpr (A::kRem) {
-    rem = A::lagrange(x.coefficients()[0], bh,
-                      [](const Interval& z) { return exp(z) * inverseFactorial(N + 1); });
+    rem = lagrangeTerm<N>(x.coefficients()[0], bh,
+                          [](const Interval& z) { return exp(z) * inverseFactorial(N + 1); });
   }
   return A::series(x, h, f, rem);
 }
 
 // log(c0 + h) = log(c0) + sum_{k>=1} (-1)^(k+1) h^k / (k c0^k);  remainder in integral form.
-template <int N, RemainderMode M>
-TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
-  using A = typename TaylorModel<N, M>::Access;
+template <class TM>
+TM seriesLog(const TM& x) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
+  if (!(xi.lower() > 0.0)) throwTaylorDomain("log", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -624,7 +634,7 @@ TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
     }
     if (u.lower() < 0.0) {
       const Interval d = Interval(1.0) + Interval(u.lower());
-      if (!(d.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
+      if (!(d.lower() > 0.0)) throwTaylorDomain("log", xi, "is not positive");
       const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
       const Interval side(-b, 0.0);
       rem = any ? hull(rem, side) : side;
@@ -633,7 +643,6 @@ TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
   return A::series(x, h, f, rem);
 }
 
-namespace taylor::detail {
 // The k-th derivative of sin (phase 0) or cos (phase 1) from enclosures of sin and cos:
 // sin^(k) = sin(. + k pi/2).
 inline Interval trigDerivative(int k, int phase, const Interval& s, const Interval& c) {
@@ -648,20 +657,20 @@ inline Interval trigDerivative(int k, int phase, const Interval& s, const Interv
       return -c;
   }
 }
-}  // namespace taylor::detail
 
 // sin(c0 + h) = sum_k sin^(k)(c0)/k! h^k;  Lagrange: sin^(N+1)(xi)/(N+1)!  (likewise cos).
-template <int N, RemainderMode M>
-void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>* c) {
-  using A = typename TaylorModel<N, M>::Access;
+template <class TM>
+void seriesSinCos(const TM& x, TM* s, TM* c) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
   Interval bh, xi;
   const auto h = A::center(x, &bh, &xi);
   const Interval c0(x.coefficients()[0]);
   const Interval sc0 = sin(c0), cc0 = cos(c0);
   std::array<Interval, N + 1> fs, fc;
   for (int k = 0; k <= N; ++k) {
-    fs[k] = taylor::detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
-    fc[k] = taylor::detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
+    fs[k] = trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
+    fc[k] = trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
   }
   const auto p = A::powers(h);
   if (s != nullptr) *s = A::combine(p, fs, x.domain());
@@ -672,11 +681,35 @@ void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>*
     const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
     // Into the remainders only: the polynomial part stays the truncated series (the same in
     // every remainder mode), which the objective and the optimiser's coefficients rely on.
-    if (s != nullptr)
-      A::addToRemainder(*s, taylor::detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
-    if (c != nullptr)
-      A::addToRemainder(*c, taylor::detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
+    if (s != nullptr) A::addToRemainder(*s, trigDerivative(N + 1, 0, sxi, cxi) * hn);
+    if (c != nullptr) A::addToRemainder(*c, trigDerivative(N + 1, 1, sxi, cxi) * hn);
   }
+}
+}  // namespace taylor::detail
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesInv(x);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> sqrt(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesSqrt(x);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> exp(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesExp(x);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> log(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesLog(x);
+}
+
+template <int N, RemainderMode M>
+void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>* c) {
+  taylor::detail::seriesSinCos(x, s, c);
 }
 
 template <int N, RemainderMode M>

@@ -277,22 +277,6 @@ struct TaylorModelN<N, D, M>::Access {
     return h;
   }
 
-  // The Lagrange term f^(N+1)(xi)/(N+1)! h^(N+1), both signs of h bounded apart.
-  template <class Derivative>
-  static Interval lagrange(double c0, const Interval& bh, Derivative derivative) {
-    Interval r(0.0);
-    bool any = false;
-    const auto side = [&](const Interval& hs) {
-      const Interval z = Interval(c0) + hull(Interval(0.0), hs);
-      const Interval term = derivative(z) * pow(hs, N + 1);
-      r = any ? hull(r, term) : term;
-      any = true;
-    };
-    if (bh.lower() < 0.0) side(Interval(bh.lower(), std::fmin(bh.upper(), 0.0)));
-    if (bh.upper() > 0.0) side(Interval(std::fmax(bh.lower(), 0.0), bh.upper()));
-    return r;
-  }
-
   static TM series(const TM& y, const TM& h, const std::array<Interval, N + 1>& f,
                    const Interval& remainder) {
     TM r = combine(powers(h), f, y.dom_);
@@ -647,117 +631,27 @@ TaylorModelN<N, D, M> pow(const TaylorModelN<N, D, M>& x, int n) {
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> inv(const TaylorModelN<N, D, M>& x) {
-  using A = typename TaylorModelN<N, D, M>::Access;
-  Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (containsZero(xi)) taylor::detail::throwTaylorDomain("inv", xi, "contains 0");
-  const Interval ic = inv(Interval(x.coefficients()[0]));
-  std::array<Interval, N + 1> f;
-  f[0] = ic;
-  for (int k = 1; k <= N; ++k) f[k] = -(f[k - 1] * ic);
-  Interval rem(0.0);
-  if constexpr (A::kRem) rem = pow(-bh, N + 1) * pow(ic, N + 1) * inv(xi);
-  return A::series(x, h, f, rem);
+  return taylor::detail::seriesInv(x);
 }
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> sqrt(const TaylorModelN<N, D, M>& x) {
-  using A = typename TaylorModelN<N, D, M>::Access;
-  Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("sqrt", xi, "is not positive");
-  const Interval c0(x.coefficients()[0]);
-  const Interval ic = inv(c0);
-  std::array<Interval, N + 1> f;
-  Interval binom(1.0), power = sqrt(c0);
-  for (int k = 0; k <= N; ++k) {
-    f[k] = binom * power;
-    binom = binom * Interval(0.5 - k) / Interval(static_cast<double>(k + 1));
-    power = power * ic;
-  }
-  Interval rem(0.0);
-  if constexpr (A::kRem) {
-    rem = A::lagrange(x.coefficients()[0], bh,
-                      [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), N + 1); });
-  }
-  return A::series(x, h, f, rem);
+  return taylor::detail::seriesSqrt(x);
 }
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> exp(const TaylorModelN<N, D, M>& x) {
-  using A = typename TaylorModelN<N, D, M>::Access;
-  Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  const Interval e = exp(Interval(x.coefficients()[0]));
-  std::array<Interval, N + 1> f;
-  for (int k = 0; k <= N; ++k) f[k] = e * inverseFactorial(k);
-  Interval rem(0.0);
-  if constexpr (A::kRem) {
-    rem = A::lagrange(x.coefficients()[0], bh,
-                      [](const Interval& z) { return exp(z) * inverseFactorial(N + 1); });
-  }
-  return A::series(x, h, f, rem);
+  return taylor::detail::seriesExp(x);
 }
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> log(const TaylorModelN<N, D, M>& x) {
-  using A = typename TaylorModelN<N, D, M>::Access;
-  Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
-  const Interval c0(x.coefficients()[0]);
-  const Interval ic = inv(c0);
-  std::array<Interval, N + 1> f;
-  f[0] = log(c0);
-  Interval power(1.0);
-  for (int k = 1; k <= N; ++k) {
-    power = power * ic;
-    f[k] = (k % 2 == 1 ? 1.0 : -1.0) * power / Interval(static_cast<double>(k));
-  }
-  Interval rem(0.0);
-  if constexpr (A::kRem) {
-    const Interval u = bh * ic;
-    const Interval n1(static_cast<double>(N + 1));
-    bool any = false;
-    if (u.upper() > 0.0) {
-      const double b = (pow(Interval(u.upper()), N + 1) / n1).upper();
-      rem = N % 2 == 0 ? Interval(0.0, b) : Interval(-b, 0.0);
-      any = true;
-    }
-    if (u.lower() < 0.0) {
-      const Interval d = Interval(1.0) + Interval(u.lower());
-      if (!(d.lower() > 0.0)) taylor::detail::throwTaylorDomain("log", xi, "is not positive");
-      const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
-      const Interval side(-b, 0.0);
-      rem = any ? hull(rem, side) : side;
-    }
-  }
-  return A::series(x, h, f, rem);
+  return taylor::detail::seriesLog(x);
 }
 
 template <int N, int D, RemainderMode M>
 void sincos(const TaylorModelN<N, D, M>& x, TaylorModelN<N, D, M>* s, TaylorModelN<N, D, M>* c) {
-  using A = typename TaylorModelN<N, D, M>::Access;
-  Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  const Interval c0(x.coefficients()[0]);
-  const Interval sc0 = sin(c0), cc0 = cos(c0);
-  std::array<Interval, N + 1> fs, fc;
-  for (int k = 0; k <= N; ++k) {
-    fs[k] = taylor::detail::trigDerivative(k, 0, sc0, cc0) * inverseFactorial(k);
-    fc[k] = taylor::detail::trigDerivative(k, 1, sc0, cc0) * inverseFactorial(k);
-  }
-  const auto p = A::powers(h);
-  if (s != nullptr) *s = A::combine(p, fs, x.domain());
-  if (c != nullptr) *c = A::combine(p, fc, x.domain());
-  if constexpr (A::kRem) {
-    const Interval sxi = sin(xi), cxi = cos(xi);
-    const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
-    if (s != nullptr)
-      A::addToRemainder(*s, taylor::detail::trigDerivative(N + 1, 0, sxi, cxi) * hn);
-    if (c != nullptr)
-      A::addToRemainder(*c, taylor::detail::trigDerivative(N + 1, 1, sxi, cxi) * hn);
-  }
+  taylor::detail::seriesSinCos(x, s, c);
 }
 
 template <int N, int D, RemainderMode M>
