@@ -22,9 +22,11 @@ using detail::RowKind;
 // x in R^7 as blocks {3, 4}. Rows: 40 nonlinear objective rows a_k^T x + 0.3 sin(x_k) - b_k,
 // one equality x_0 + x_3 = 0.5, the inequality |x|^2 <= 1.2 and 30 linear inequalities
 // c_k^T x <= d_k, most of them inactive at the solution.
+// Coupled: x_5 and x_6 enter only as their sum (J has two equal columns: the Gram matrix is
+// singular and the compressed factor comes from the QR fallback).
 class ToyBlock final : public ResidualBlock {
  public:
-  ToyBlock() {
+  explicit ToyBlock(bool coupled = false) : coupled_(coupled) {
     std::mt19937 rng(7);
     std::normal_distribution<double> n(0.0, 1.0);
     a_ = Eigen::MatrixXd::NullaryExpr(40, 7, [&] { return n(rng); });
@@ -43,6 +45,10 @@ class ToyBlock final : public ResidualBlock {
     Eigen::VectorXd x(7);
     for (int i = 0; i < 3; ++i) x[i] = params[0][i];
     for (int i = 0; i < 4; ++i) x[3 + i] = params[1][i];
+    if (coupled_) {
+      x[5] += x[6];
+      x[6] = 0.0;
+    }
     Eigen::MatrixXd j = Eigen::MatrixXd::Zero(numRows(), 7);
     for (int k = 0; k < 40; ++k) {
       values[k] = a_.row(k).dot(x) + 0.3 * std::sin(x[k % 7]) - b_[k];
@@ -57,6 +63,7 @@ class ToyBlock final : public ResidualBlock {
       values[42 + k] = c_.row(k).dot(x) - d_[k];
       j.row(42 + k) = c_.row(k);
     }
+    if (coupled_) j.col(6) = j.col(5);
     if (jacobians != nullptr) {
       for (int r = 0; r < numRows(); ++r) {
         for (int i = 0; i < 3; ++i) (*jacobians)[0][r * 3 + i] = j(r, i);
@@ -67,15 +74,16 @@ class ToyBlock final : public ResidualBlock {
   }
 
  private:
+  bool coupled_;
   std::vector<int> blocks_{0, 1};
   Eigen::MatrixXd a_, c_;
   Eigen::VectorXd b_, d_;
 };
 
-AlmResult solveToy(bool compress, double lower = -10.0) {
+AlmResult solveToy(bool compress, double lower = -10.0, bool coupled = false) {
   AlmProblem problem({3, 4});
   problem.setBounds(Eigen::VectorXd::Constant(7, lower), Eigen::VectorXd::Constant(7, 10.0));
-  problem.add(std::make_shared<ToyBlock>());
+  problem.add(std::make_shared<ToyBlock>(coupled));
   AlmOptions o;
   o.progress = AlmOptions::Progress::quiet;
   o.compress_blocks = compress;
@@ -112,6 +120,14 @@ TEST(Alm, CompressedBlocksKeepActiveBounds) {
   EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-8);
   EXPECT_GE(rows.x.minCoeff(), -0.2);
   EXPECT_NEAR(rows.x.minCoeff(), -0.2, 1e-9);
+}
+
+TEST(Alm, CompressedRankDeficientBlocksTakeTheSameSteps) {
+  const AlmResult rows = solveToy(false, -10.0, true), compressed = solveToy(true, -10.0, true);
+  EXPECT_EQ(compressed.status, rows.status);
+  EXPECT_EQ(compressed.total_inner_iterations, rows.total_inner_iterations);
+  EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-7);
+  EXPECT_NEAR(compressed.objective, rows.objective, 1e-9 * std::fabs(rows.objective));
 }
 
 TEST(Alm, CompressedBlocksPlanTheSameMotion) {

@@ -3,6 +3,7 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -88,14 +89,15 @@ namespace {
 // inequality row: its residual and Jacobian row are exactly zero at this point).
 //
 // Compressed (AlmOptions::compress_blocks, when the block has m > n + 1 rows for its n local
-// variables): Ceres gets the n + 1 rows of the upper-triangular factor R of the QR
-// decomposition [J_a r_a] = Q R over the rows a that are not identically zero, residuals R's last
-// column and Jacobian its first n columns. Then |r~|^2 = |r|^2 (Q orthogonal), J~^T r~ = J^T r and
-// J~^T J~ = J^T J: the cost, the gradient and the Gauss-Newton matrix are the block's own, and so
-// is every trust-region model Ceres builds from them (m(d) = 1/2 |r + J d|^2 = 1/2 |r~ + J~ d|^2).
-// No row is dropped from the problem: a trial point's cost is the norm of all its rows (then the
-// residual vector is (|r|, 0, ..., 0)), and the factor is rebuilt wherever Ceres asks for a
-// Jacobian. The normal equations Ceres forms are (n + 1) x n per block instead of m x n.
+// variables): Ceres gets the n + 1 rows of an upper-triangular R with R^T R = A^T A for
+// A = [J_a r_a], the rows a that are not identically zero (R is A's QR factor up to signs; see
+// triangularFactor), residuals R's last column and Jacobian its first n columns. Then
+// |r~|^2 = |r|^2, J~^T r~ = J^T r and J~^T J~ = J^T J: the cost, the gradient and the
+// Gauss-Newton matrix are the block's own, and so is every trust-region model Ceres builds from
+// them (m(d) = 1/2 |r + J d|^2 = 1/2 |r~ + J~ d|^2). No row is dropped from the problem: a trial
+// point's cost is the norm of all its rows (then the residual vector is (|r|, 0, ..., 0)), and
+// the factor is rebuilt wherever Ceres asks for a Jacobian. The normal equations Ceres forms are
+// (n + 1) x n per block instead of m x n.
 class AlmCost final : public ceres::CostFunction {
  public:
   AlmCost(const ResidualBlock* block, int index, const AlmState* state, const AlmProblem& problem,
@@ -218,8 +220,8 @@ class AlmCost final : public ceres::CostFunction {
       a(k, n) = values[static_cast<std::size_t>(r)];
       ++k;
     }
-    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(a);
-    const auto& f = qr.matrixQR();  // R in its upper triangle
+    thread_local Eigen::MatrixXd f;
+    triangularFactor(a, &f);
     const int kept = std::min(m, n + 1);
     for (int i = 0; i < kept; ++i) residuals[i] = f(i, n);
     for (std::size_t b = 0; b < nb; ++b) {
@@ -235,6 +237,48 @@ class AlmCost final : public ceres::CostFunction {
       }
     }
     return true;
+  }
+
+  // F (min(m, n + 1) x (n + 1), upper triangular) with F^T F = A^T A for A = [J r] (m x (n + 1)),
+  // by the Cholesky factor of the Gram matrix: G = A^T A (4x fewer flops than a QR of A, the
+  // normal equations Ceres would form from A itself), F = [L^T y; 0 rho] with L L^T = J^T J,
+  // L y = J^T r, rho^2 = |r|^2 - |y|^2, so that F's last column has the norm of r exactly.
+  // Columns of J that are zero stay out of the factor. When the Gram matrix is not positive
+  // definite to rounding (rank-deficient J) or |y| exceeds |r|: Householder QR of A.
+  static void triangularFactor(Eigen::Ref<Eigen::MatrixXd> a, Eigen::MatrixXd* f) {
+    const Eigen::Index m = a.rows(), n = a.cols() - 1;
+    thread_local Eigen::MatrixXd g, gk;
+    thread_local Eigen::VectorXd y;
+    thread_local std::vector<Eigen::Index> keep;
+    g.setZero(n + 1, n + 1);
+    g.selfadjointView<Eigen::Lower>().rankUpdate(a.transpose());
+    keep.clear();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (g(i, i) > 0.0) keep.push_back(i);
+    }
+    const auto k = static_cast<Eigen::Index>(keep.size());
+    gk.resize(k, k);
+    y.resize(k);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      for (Eigen::Index i = j; i < k; ++i) gk(i, j) = g(keep[i], keep[j]);
+      y[j] = g(n, keep[j]);
+    }
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(gk);
+    if (llt.info() == Eigen::Success) {
+      llt.matrixL().solveInPlace(y);
+      const double rho2 = g(n, n) - y.squaredNorm();
+      if (rho2 >= -1e-10 * g(n, n)) {
+        f->setZero(std::min(m, n + 1), n + 1);
+        for (Eigen::Index i = 0; i < k && i < f->rows(); ++i) {
+          for (Eigen::Index j = i; j < k; ++j) (*f)(i, keep[j]) = gk(j, i);
+          (*f)(i, n) = y[i];
+        }
+        if (k < f->rows()) (*f)(k, n) = std::sqrt(std::max(0.0, rho2));
+        return;
+      }
+    }
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(a);
+    *f = qr.matrixQR().topRows(std::min(m, n + 1)).triangularView<Eigen::Upper>();
   }
 
   const ResidualBlock* block_;
