@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Every figure of docs/reproduction.md from a fresh clone: installs what is missing, builds
-# sipline and the benchmarks (Release), runs Table I, the rnea rows, the tightness tables, the two
-# Table II plans and the grid-versus-certified plans (and, when IPOPT is installed, the peer
-# baseline), then writes out/reproduce/results.md.
+# sipline and the benchmarks (Release), runs Table I, the rnea rows, the tightness tables, the
+# Table II plans (kick.yaml's two configurations, kick_paper.yaml, kick_fast.yaml) and the
+# grid-versus-certified plans (and, when IPOPT is installed, the peer baseline), then writes
+# out/reproduce/results.md.
 # Arguments go to tools/reproduce.py (--threads N, --quick for the benchmarks only).
 set -euo pipefail
 cd "$(dirname "$0")/.."

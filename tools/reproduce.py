@@ -17,15 +17,31 @@ import time
 from pathlib import Path
 
 
-def run(cmd, log):
-    """Runs cmd, output to log; returns (exit code, wall seconds, peak RSS in MB)."""
+def run_timed(cmd, log):
+    """Runs cmd, output to log; returns (exit code, wall seconds, peak RSS in MB, CPU seconds)."""
     start = time.monotonic()
     with open(log, "w") as f:
         p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT)
         _, status, usage = os.wait4(p.pid, 0)
     wall = time.monotonic() - start
     code = os.waitstatus_to_exitcode(status)
-    return code, wall, usage.ru_maxrss / 1024.0
+    return code, wall, usage.ru_maxrss / 1024.0, usage.ru_utime + usage.ru_stime
+
+
+def run(cmd, log):
+    """Runs cmd, output to log; returns (exit code, wall seconds, peak RSS in MB)."""
+    return run_timed(cmd, log)[:3]
+
+
+def torque_range(directory, joint):
+    """The sampled range of joint's torque in directory's trajectory.csv, or None."""
+    path = Path(directory) / "trajectory.csv"
+    if not path.exists():
+        return None
+    import csv
+    with open(path) as f:
+        values = [float(r["tau:" + joint]) for r in csv.DictReader(f)]
+    return (min(values), max(values)) if values else None
 
 
 def machine():
@@ -218,6 +234,25 @@ def main():
             if models.exists():
                 md += figure_stats(models)
     if not args.quick:
+        # Table II's other rows: the paper's parameterisation (free postures) and the harder kick
+        # (1 m/s at impact, self-collision rows), one thread each, with the support hip's torques.
+        md += ["## Plans (Table II: kick_paper.yaml and kick_fast.yaml)", "",
+               "| problem | status | outer / inner iterations | objective | T [s] | "
+               "certificate proven / violated / undecided | wall [s] | peak RSS [MB] | CPU [s] | "
+               "support hip roll torque (RLEG_JOINT1) [N m] | support hip pitch torque (RLEG_JOINT2) [N m] |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for sub, file in [("kick-paper", "examples/kick_paper.yaml"), ("kick-fast", "examples/kick_fast.yaml")]:
+            d = out / sub
+            cmd = [sipline, "plan", file, "--out", str(d), "--threads", "1", "--progress", "json"]
+            load = " ".join(f"{x:.1f}" for x in os.getloadavg())
+            code, wall, rss, cpu = run_timed(cmd, out / f"{sub}.log")
+            hips = []
+            for joint in ("RLEG_JOINT1", "RLEG_JOINT2"):
+                r = torque_range(d, joint)
+                hips.append("–" if r is None else f"{r[0]:.2f} to {r[1]:.2f} ({r[1] - r[0]:.2f})")
+            md.append(plan_row(out, file, d, code, wall, rss) + f" {cpu:.1f} | {hips[0]} | {hips[1]} |")
+            md[-1] = md[-1].replace(f"| {file} |", f"| {file} (load {load}) |", 1)
+        md += [""]
         md += robust_payload(sipline, out, args.threads)
         solution = out / "payload-corners" / "solution.json"
         if solution.exists():

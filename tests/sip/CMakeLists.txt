@@ -35,7 +35,7 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
 endforeach()
 set_tests_properties(sip.cli.plan_swing PROPERTIES FIXTURES_SETUP sip_swing)
 # The kick end to end: Release only (scripts/test.sh leaves label e2e out of the sanitizer run).
-foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_infeasible plan_reach_around plan_kick_selfcollide
+foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_fast plan_kick_infeasible plan_reach_around plan_kick_selfcollide
              plan_kick_payload plan_squat)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>

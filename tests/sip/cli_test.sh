@@ -282,6 +282,41 @@ PY
     expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
     ;;
 
+  plan_kick_fast)
+    # The harder kick (label e2e): examples/kick_fast.yaml, the swing foot at 1 m/s forward at
+    # impact, free postures and self-collision rows between the legs. Plans to convergence with
+    # every entry proven; the certificate's impact velocity lies within its 1e-3 m/s of 1 m/s and
+    # its clearance entries are all proven; every torque sample of trajectory.csv lies inside the
+    # certificate's enclosure of its interval, and the kicking sole stays above the ground.
+    run 0 "$sipline" plan "$data/../../../examples/kick_fast.yaml" --out out --threads 1 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out/certificate.json out/trajectory.csv <<'PY' || fail "the fast kick's certificate or samples"
+import csv, json, sys
+entries = json.load(open(sys.argv[1]))["entries"]
+impact = [e for e in entries if e["constraint"] == "velocity[l_sole].x"]
+assert len(impact) == 1 and impact[0]["status"] == "proven", impact
+lo, hi = impact[0]["enclosure"]
+assert 0.999 <= lo <= hi <= 1.001, impact[0]
+clearance = [e for e in entries if e["kind"] == "clearance"]
+assert clearance and all(e["status"] == "proven" for e in clearance), len(clearance)
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert min(float(r["z:l_sole"]) for r in rows) >= 0.0
+checked = 0
+for e in (e for e in entries if e["kind"] == "torque"):
+    joint = e["constraint"][len("torque["):-1]
+    (t0, t1), (a, b) = e["t"], e["enclosure"]
+    for r in rows:
+        t, v = float(r["t"]), float(r["tau:" + joint])
+        if t0 <= t <= t1:
+            slack = 1e-9 * max(1.0, abs(v))  # the samples' own double rounding
+            assert a - slack <= v <= b + slack, (e["constraint"], t, v, a, b)
+            checked += 1
+assert checked >= 30 * 400, checked
+PY
+    ;;
+
   plan_reach_around)
     # Collision avoidance end to end (label e2e): examples/reach_around.yaml plans the hand round
     # the pole and every clearance is certified; planned on a 10-instant grid instead, the hand

@@ -82,6 +82,38 @@ TEST(Problem, KickPaperHasThePapersParameterisation) {
   EXPECT_EQ(p.controlPoints(p.initialGuess()), kick.controlPoints(kick.initialGuess()));
 }
 
+TEST(Problem, KickFastIsTheFreePostureKickWithTheHarderImpactAndTheLegsApart) {
+  // examples/kick_fast.yaml: kick_paper.yaml's 301 variables, kick_selfcollide.yaml's rows
+  // (kick.yaml's and the legs' clearance rows), the kicking sole at or above the ground, a
+  // 0.5-2 s duration, and at mid-duration 1 m/s forward at the point x = 0, z = 0.02 m.
+  const Problem p = Problem::load(test::examplePath("kick_fast.yaml"));
+  const Problem selfcollide = Problem::load(test::examplePath("kick_selfcollide.yaml"));
+  EXPECT_EQ(p.numParameters(), 301);
+  EXPECT_EQ(p.minDuration(), 0.5);
+  EXPECT_EQ(p.maxDuration(), 2.0);
+  ASSERT_EQ(p.rows().size(), selfcollide.rows().size());
+  for (std::size_t r = 0; r < p.rows().size(); ++r)
+    EXPECT_EQ(p.rows()[r].name, selfcollide.rows()[r].name);
+  const int z = test::rowIndex(p, "frame_box[l_sole].z");
+  ASSERT_GE(z, 0);
+  EXPECT_EQ(p.rows()[z].lo, 0.0);
+  ASSERT_EQ(p.instantRows().size(), 3u);
+  const auto& v = p.instantRows()[0];
+  EXPECT_EQ(v.type, InstantType::velocity);
+  EXPECT_EQ(v.component, 0);
+  EXPECT_EQ(v.at, 0.5);
+  EXPECT_EQ(v.target, 1.0);
+  EXPECT_EQ(v.tolerance, 1e-3);
+  for (int k = 1; k < 3; ++k) {
+    const auto& q = p.instantRows()[k];
+    EXPECT_EQ(q.type, InstantType::position);
+    EXPECT_EQ(q.at, 0.5);
+    EXPECT_EQ(q.tolerance, 0.005);
+    EXPECT_EQ(q.target, q.component == 0 ? 0.0 : 0.02) << q.name;
+    EXPECT_NE(q.component, 1) << "y is free";
+  }
+}
+
 TEST(Problem, KickRows) {
   const Problem p = dataProblem("kick_continuous.yaml");
   // 30 torques, 2 torque changes, 6 contact rows, 3 + 9 held-pose rows, 3 frame-box rows.

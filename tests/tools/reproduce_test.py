@@ -34,6 +34,20 @@ row = reproduce.plan_row(None, "short", plan, 0, 1.5, 20.0)
 check(row.startswith("| short | " + sol["status"] + " |"), f"plan_row status: {row}")
 check(f"{sol['solver']['outer_iterations']} / {sol['solver']['inner_iterations']}" in row, f"plan_row iterations: {row}")
 
+# torque_range: the sampled range of one joint's torque column of trajectory.csv (the hip
+# torques of the Table II rows), and nothing for a directory without one.
+import csv  # noqa: E402
+with open(plan / "trajectory.csv") as f:
+    samples = list(csv.DictReader(f))
+joints = [k[len("tau:"):] for k in samples[0] if k.startswith("tau:")]
+check(len(joints) > 0, "trajectory.csv has no torque column")
+for joint in joints:
+    values = [float(r["tau:" + joint]) for r in samples]
+    got = reproduce.torque_range(plan, joint)
+    check(got == (min(values), max(values)), f"torque_range({joint}): {got}")
+with tempfile.TemporaryDirectory() as d:
+    check(reproduce.torque_range(d, joints[0]) is None, "torque_range without trajectory.csv")
+
 stats = reproduce.figure_stats(plan / "models.json")
 models = json.loads((plan / "models.json").read_text())
 table = [r for r in stats if r.startswith("| ") and r[2].isdigit()]
