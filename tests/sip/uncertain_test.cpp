@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -267,6 +268,216 @@ TEST(Uncertain, ThePointCertificateMissesWhatTheBoxFinds) {
   EXPECT_GT(box.violated, 0);
 }
 
+// ---- a payload's offset box (docs/method.md, section 9) ----
+
+// The kick test problem with a payload of [lo, hi] kg at the right hand anywhere in the box
+// [box_lo, box_hi] of its frame.
+ProblemSpec offsetBoxSpec(double lo, double hi, const Eigen::Vector3d& box_lo,
+                          const Eigen::Vector3d& box_hi) {
+  ProblemSpec spec = payloadSpec(lo, hi, 0.5 * (box_lo + box_hi));
+  PayloadSpec& pl = spec.uncertain.payloads.back();
+  pl.offset_box = true;
+  pl.offset_lo = box_lo;
+  pl.offset_hi = box_hi;
+  return spec;
+}
+
+const Eigen::Vector3d kBoxLo(-0.02, -0.04, -0.12), kBoxHi(0.06, 0.02, 0.0);
+
+TEST(Uncertain, AnOffsetBoxAddsItsAxesAsParameters) {
+  const Problem p(parseProblem(
+      readText(dataPath("kick_continuous.yaml")) +
+          "\nuncertain:\n  payload: [{frame: r_hand, mass: [0.2, 1.5], offset: [[-0.02, 0.06], "
+          "[-0.04, 0.02], [-0.12, 0]]}]\n",
+      "u.yaml", SIPLINE_SIP_TEST_DATA));
+  const auto& u = p.uncertainParameters();
+  ASSERT_EQ(u.size(), 4u);
+  EXPECT_EQ(u[0].name, "payload[r_hand].mass");
+  EXPECT_EQ(u[0].offset_axis, -1);
+  const char* names[] = {"payload[r_hand].offset.x", "payload[r_hand].offset.y",
+                         "payload[r_hand].offset.z"};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(u[static_cast<std::size_t>(a + 1)].name, names[a]);
+    EXPECT_EQ(u[static_cast<std::size_t>(a + 1)].offset_axis, a);
+    EXPECT_DOUBLE_EQ(u[static_cast<std::size_t>(a + 1)].lo, kBoxLo[a]);
+    EXPECT_DOUBLE_EQ(u[static_cast<std::size_t>(a + 1)].hi, kBoxHi[a]);
+    EXPECT_DOUBLE_EQ(u[static_cast<std::size_t>(a + 1)].nominal, 0.5 * (kBoxLo[a] + kBoxHi[a]));
+  }
+  EXPECT_EQ(p.numCorners(), 16);  // the planner's corners: the mass's and the box's
+  EXPECT_EQ(p.cornerName(15),
+            "payload[r_hand].mass=1.5, payload[r_hand].offset.x=0.06, "
+            "payload[r_hand].offset.y=0.02, payload[r_hand].offset.z=0");
+  // The model at (m, c) is the fixed payload's model at that offset.
+  const Eigen::Vector3d c(0.01, -0.03, -0.05);
+  const Problem fixed(payloadSpec(0.2, 1.5, c));
+  const auto a = p.modelAt({0.7, c.x(), c.y(), c.z()});
+  const auto b = fixed.modelAt({0.7});
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(a->nv(), 0.3), v = q, acc = q;
+  Data<double> da(*a), db(*b);
+  const Eigen::VectorXd ta = rnea(*a, da, q, v, acc), tb = rnea(*b, db, q, v, acc);
+  EXPECT_LT((ta - tb).norm(), 1e-12 * (1.0 + tb.norm()));
+  EXPECT_EQ(p.parseParameterValues("payload[r_hand].offset.z=-0.1", "--at"),
+            (std::vector<double>{0.85, 0.5 * (kBoxLo.x() + kBoxHi.x()),
+                                 0.5 * (kBoxLo.y() + kBoxHi.y()), -0.1}));
+  EXPECT_THROW((void)p.parseParameterValues("payload[r_hand].offset.z=0.1", "--at"),
+               std::invalid_argument);
+}
+
+// The offset-box certificate holds for every payload mass and every offset in the box: the torques
+// and the normal force at dense instants, for (m, c) sampled across the box (its corners, its
+// centre, random points), from the independent long-double Newton-Euler of the model with the
+// payload there, lie within the certified enclosures of their intervals. The same check finds
+// misses in the certificate of the fixed payload at the box's centre.
+TEST(Uncertain, TheOffsetBoxCertificateContainsTheRowsAtEveryOffset) {
+  const double lo = 0.1, hi = 2.0;
+  const Problem p(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
+  const Eigen::VectorXd x = test::feasibleKick(p);
+  const auto opts = certifyOptions(p.spec(), {.threads = 2});
+  const Certificate c = certify(p, x, opts);
+  ASSERT_EQ(c.parameters.size(), 4u);
+  EXPECT_EQ(c.corners, 2);  // the mass's; the box is proven whole at each
+  EXPECT_THAT(certificateText(p.hash(), c), HasSubstr("corners+taylor_model_n"));
+  const Problem centre(payloadSpec(lo, hi, 0.5 * (kBoxLo + kBoxHi)));
+  const Certificate point = certify(centre, x, opts);
+  ASSERT_EQ(point.entries.size(), c.entries.size());
+  const BSpline spline = p.spline(x);
+  const double duration = p.duration(x);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<double>> values;
+  for (int k = 0; k < 16; ++k) {  // the box's corners
+    values.push_back({(k & 1) ? hi : lo, (k & 2) ? kBoxHi.x() : kBoxLo.x(),
+                      (k & 4) ? kBoxHi.y() : kBoxLo.y(), (k & 8) ? kBoxHi.z() : kBoxLo.z()});
+  }
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> v = {lo + (hi - lo) * unit(rng)};
+    for (int a = 0; a < 3; ++a) v.push_back(kBoxLo[a] + (kBoxHi[a] - kBoxLo[a]) * unit(rng));
+    values.push_back(v);
+  }
+  const int samples = test::kSanitized ? 80 : 400;
+  const auto misses = [&](const Certificate& cert, int* checked, std::string* first) {
+    std::map<std::pair<std::string, int>, const CertificateEntry*> entry;
+    for (const auto& e : cert.entries) entry[{e.constraint, e.interval}] = &e;
+    int missed = 0;
+    for (const auto& v : values) {
+      const auto model = p.modelAt(v);
+      for (int s = 0; s <= samples; ++s) {
+        const double t = duration * s / samples;
+        const auto ref = sipline::test::referenceRnea(*model, spline.evaluateAtTime(t, duration, 0),
+                                                      spline.evaluateAtTime(t, duration, 1),
+                                                      spline.evaluateAtTime(t, duration, 2));
+        const auto check = [&](const std::string& row, int i, long double value) {
+          const auto it = entry.find({row, i});
+          if (it == entry.end()) return;
+          ++*checked;
+          const Interval& e = it->second->enclosure;
+          if (value >= e.lower() && value <= e.upper()) return;
+          if (missed++ == 0) {
+            std::ostringstream o;
+            o << row << " at t = " << t << ", m = " << v[0] << ", c = (" << v[1] << ", " << v[2]
+              << ", " << v[3] << "): " << static_cast<double>(value) << " outside [" << e.lower()
+              << ", " << e.upper() << "]";
+            *first = o.str();
+          }
+        };
+        for (const int i : test::intervalsAt(p, t, duration)) {
+          for (int j = 0; j < model->nv(); ++j)
+            check("torque[" + model->joints()[static_cast<std::size_t>(j)].name + "]", i,
+                  ref.tau[j]);
+          check("normal_force", i, ref.root_force.z());
+        }
+      }
+    }
+    return missed;
+  };
+  int checked = 0, checked_point = 0;
+  std::string first, first_point;
+  EXPECT_EQ(misses(c, &checked, &first), 0) << first;
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(misses(point, &checked_point, &first_point), 0);
+  // The box's enclosures are wider than the centre's where the offset matters.
+  int wider = 0;
+  for (std::size_t k = 0; k < c.entries.size(); ++k) {
+    const auto& box = c.entries[k].enclosure;
+    const auto& pt = point.entries[k].enclosure;
+    if (c.entries[k].kind == "torque" && box.upper() - box.lower() > pt.upper() - pt.lower() + 1e-3)
+      ++wider;
+  }
+  EXPECT_GT(wider, 0);
+}
+
+// A torque limit between what the fixed payload at the box's centre needs and what the box's
+// worst offset needs: the fixed-offset certificate proves it, the box certificate finds it
+// violated, with a witness offset in the box.
+TEST(Uncertain, ThePointOffsetCertificateMissesWhatTheBoxFinds) {
+  const double lo = 0.1, hi = 2.0;
+  const Problem probe(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
+  const Eigen::VectorXd x = test::feasibleKick(probe);
+  const auto opts = certifyOptions(probe.spec(), {.threads = 2});
+  const Problem centre_probe(payloadSpec(lo, hi, 0.5 * (kBoxLo + kBoxHi)));
+  const Certificate at_centre = certify(centre_probe, x, opts);
+  // What each torque needs: at the centre (its certificate's enclosures), and over the box
+  // (sampled at its corners with the heavy payload).
+  const BSpline spline = probe.spline(x);
+  const double duration = probe.duration(x);
+  const auto& joints = probe.model().joints();
+  std::vector<double> need_box(joints.size(), 0.0);
+  for (int k = 0; k < 8; ++k) {
+    const auto model =
+        probe.modelAt({hi, (k & 1) ? kBoxHi.x() : kBoxLo.x(), (k & 2) ? kBoxHi.y() : kBoxLo.y(),
+                       (k & 4) ? kBoxHi.z() : kBoxLo.z()});
+    Data<double> d(*model);
+    for (int s = 0; s <= 400; ++s) {
+      const double t = duration * s / 400;
+      const Eigen::VectorXd tau =
+          rnea(*model, d, spline.evaluateAtTime(t, duration, 0),
+               spline.evaluateAtTime(t, duration, 1), spline.evaluateAtTime(t, duration, 2));
+      for (std::size_t j = 0; j < joints.size(); ++j)
+        need_box[j] = std::max(need_box[j], std::abs(tau[static_cast<Eigen::Index>(j)]));
+    }
+  }
+  std::string joint;
+  double need_centre = 0.0, need_worst = 0.0, gap = 0.0;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    double a = 0.0;
+    for (const auto& e : at_centre.entries) {
+      if (e.constraint != "torque[" + joints[j].name + "]") continue;
+      a = std::max({a, std::abs(e.enclosure.lower()), std::abs(e.enclosure.upper())});
+    }
+    if (need_box[j] - a > gap) {
+      gap = need_box[j] - a;
+      joint = joints[j].name;
+      need_centre = a;
+      need_worst = need_box[j];
+    }
+  }
+  ASSERT_GT(gap, 0.05) << "no torque row depends on the offset";
+  const double limit = 0.5 * (need_centre + need_worst);
+  ProblemSpec spec = offsetBoxSpec(lo, hi, kBoxLo, kBoxHi);
+  spec.constraints.torque_limits.override_limits[joint] = limit;
+  ProblemSpec fixed_spec = payloadSpec(lo, hi, 0.5 * (kBoxLo + kBoxHi));
+  fixed_spec.constraints.torque_limits.override_limits[joint] = limit;
+  const Certificate fixed = certify(Problem(fixed_spec), x, opts);
+  const Certificate box = certify(Problem(spec), x, opts);
+  const auto verdict = [&](const Certificate& c, std::string* corner) {
+    Status worst = Status::proven;
+    for (const auto& e : c.entries) {
+      if (e.constraint != "torque[" + joint + "]") continue;
+      if (e.status == Status::violated) {
+        worst = Status::violated;
+        *corner = e.corner;
+      } else if (e.status == Status::undecided && worst == Status::proven) {
+        worst = Status::undecided;
+      }
+    }
+    return worst;
+  };
+  std::string corner;
+  EXPECT_EQ(verdict(fixed, &corner), Status::proven) << joint << " limit " << limit;
+  EXPECT_EQ(verdict(box, &corner), Status::violated) << joint << " limit " << limit;
+  EXPECT_THAT(corner, HasSubstr("payload[r_hand].mass=2, payload[r_hand].offset.x="));
+}
+
 TEST(Uncertain, FrictionRangesTakeTheirLowerEnd) {
   ProblemSpec spec = dataSpec("kick_continuous.yaml");
   FrictionRangeSpec f;
@@ -330,6 +541,24 @@ TEST(Uncertain, BadInputIsRefusedNamingItsPlace) {
     many += "    - {frame: " + std::string(f) + ", mass: [0.1, 0.2]}\n";
   }
   expectError(kickWith(many), "at most 6");
+}
+
+TEST(Uncertain, BadOffsetBoxesAreRefusedNamingTheKey) {
+  const auto box = [](const std::string& offset, const std::string& mass = "[0.1, 1]") {
+    return kickWith("  payload: [{frame: r_hand, mass: " + mass + ", offset: " + offset + "}]\n");
+  };
+  expectError(box("[[0, 0.1], [0.1, 0], [0, 0]]"), "uncertain.payload[0].offset[1]");
+  expectError(box("[[0, 0.1], [0.1, 0], [0, 0]]"), "empty range of axis y");
+  expectError(box("[[0, .nan], [0, 0], [0, 0]]"), "NaN");
+  expectError(box("[[0, .inf], [0, 0], [0, 0]]"), "finite");
+  expectError(box("[[0, 0.1], [0, 0]]"), "uncertain.payload[0].offset");
+  expectError(box("[[0, 0.1], [0], [0, 0]]"), "range [lo, hi] of axis y");
+  expectError(box("[[0, 0.1], 0, [0, 0]]"), "uncertain.payload[0].offset[1]");
+  expectError(box("[[0, 0.1], [0, 0], [0, 0]]", "[0.5, 0.5]"), "uncertain.payload[0].mass");
+  expectError(kickWith("  payload:\n    - {frame: r_hand, mass: [0.1, 1], offset: [[0, 0.1], [0, "
+                       "0], [0, 0]]}\n    - {frame: l_hand, mass: [0.1, 1], offset: [[0, 0.1], "
+                       "[0, 0], [0, 0]]}\n"),
+              "a second payload with an offset box");
 }
 
 }  // namespace

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "certify/certify_interval.hpp"
+#include "certify/offset_box.hpp"
 #include "rows/clearance.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
@@ -63,6 +65,26 @@ void deepestClearanceWitness(const Problem& p, const BSpline& spline, double dur
   e->witness_clearance = term.clearance;
 }
 
+// The entry of row `row` on interval i ([t0, t1]) from its verdict.
+CertificateEntry entryOf(const Row& row, int i, double t0, double t1, const BoxResult& b) {
+  CertificateEntry e;
+  e.constraint = row.name;
+  e.kind = toString(row.type);
+  e.interval = i;
+  e.t0 = t0;
+  e.t1 = t1;
+  e.enclosure = b.enclosure;
+  e.lo = row.lo;
+  e.hi = row.hi;
+  e.margin = b.margin;
+  e.status = b.status;
+  e.witness_time = b.witness_time;
+  e.witness_value = b.witness_value;
+  e.depth = std::max(0, b.depth);
+  e.note = b.note;
+  return e;
+}
+
 // `row_of` (optional) receives each entry's row index.
 void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
                  Certificate* cert, std::vector<int>* row_of = nullptr) {
@@ -101,22 +123,9 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
     for (int r = 0; r < nr; ++r) {
       if (!p.rowActive(r, i)) continue;  // an extra contact's row outside its phase
       const Row& row = p.rows()[static_cast<std::size_t>(r)];
-      const BoxResult& b = results[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
-      CertificateEntry e;
-      e.constraint = row.name;
-      e.kind = toString(row.type);
-      e.interval = i;
-      e.t0 = ua * duration;
-      e.t1 = ub * duration;
-      e.enclosure = b.enclosure;
-      e.lo = row.lo;
-      e.hi = row.hi;
-      e.margin = b.margin;
-      e.status = b.status;
-      e.witness_time = b.witness_time;
-      e.witness_value = b.witness_value;
-      e.depth = std::max(0, b.depth);
-      e.note = b.note;
+      CertificateEntry e =
+          entryOf(row, i, ua * duration, ub * duration,
+                  results[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)]);
       if (row.type == RowType::clearance && e.status == Status::violated) {
         deepestClearanceWitness(p, spline, duration,
                                 p.clearanceTerms()[static_cast<std::size_t>(row.clearance)], &e);
@@ -144,42 +153,82 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
     if (Problem::dependsOnParameters(row.type)) dependent.push_back(k);
   }
   std::vector<bool> seen(count, false);
-  for (int c = 0; c < p.numCorners(); ++c) {
-    Certificate at;
-    std::vector<int> rows_at;
-    certifyRows(p.atCorner(c), x, options, &at, &rows_at);
-    if (at.entries.size() != count) {
-      throw std::logic_error("certify: corner " + p.cornerName(c) + " has " +
-                             std::to_string(at.entries.size()) + " entries, the nominal model " +
-                             std::to_string(count));
+  // Entry k's verdict at one corner: `name` the corner, `witness_name` where a witness is.
+  const auto merge = [&](std::size_t k, const CertificateEntry& a, const std::string& name,
+                         const std::string& witness_name) {
+    CertificateEntry& e = cert->entries[k];
+    if (!seen[k]) {  // the corners replace the nominal model's verdict
+      seen[k] = true;
+      e = a;
+      e.corner = a.status == Status::violated ? witness_name : name;
+      return;
     }
-    const std::string name = p.cornerName(c);
-    for (const std::size_t k : dependent) {
-      CertificateEntry& e = cert->entries[k];
-      const CertificateEntry& a = at.entries[k];
-      if (!seen[k]) {  // the corners replace the nominal model's verdict
-        seen[k] = true;
-        e = a;
-        e.corner = name;
-        continue;
+    e.enclosure = hull(e.enclosure, a.enclosure);
+    e.depth = std::max(e.depth, a.depth);
+    if (a.margin < e.margin) {
+      e.margin = a.margin;
+      if (e.status != Status::violated) e.corner = name;
+    }
+    if (a.status == Status::violated && e.status != Status::violated) {
+      e.status = Status::violated;
+      e.witness_time = a.witness_time;
+      e.witness_value = a.witness_value;
+      e.note = a.note;
+      e.corner = witness_name;
+    } else if (a.status == Status::undecided && e.status == Status::proven) {
+      e.status = Status::undecided;
+      e.note = a.note;
+    }
+  };
+  if (detail::hasOffsetBox(p)) {
+    // A payload's offset box: the rows are quadratic in the offset. At each corner of the other
+    // (affine) parameters, every dependent row is proven over the whole offset box.
+    const auto& u = p.uncertainParameters();
+    std::vector<std::size_t> ranged;
+    for (std::size_t j = 0; j < u.size(); ++j)
+      if (u[j].offset_axis < 0 && u[j].lo < u[j].hi) ranged.push_back(j);
+    const double duration = p.duration(x);
+    for (int c = 0; c < (1 << ranged.size()); ++c) {
+      std::vector<double> values;
+      for (const auto& v : u) values.push_back(v.offset_axis < 0 ? v.lo : v.nominal);
+      for (std::size_t b = 0; b < ranged.size(); ++b)
+        values[ranged[b]] = (c >> b) & 1 ? u[ranged[b]].hi : u[ranged[b]].lo;
+      std::string name;
+      for (std::size_t j = 0; j < u.size(); ++j) {
+        if (u[j].offset_axis >= 0) continue;
+        std::ostringstream s;
+        s.precision(6);
+        s << (name.empty() ? "" : ", ") << u[j].name << '=' << values[j];
+        name += s.str();
       }
-      e.enclosure = hull(e.enclosure, a.enclosure);
-      e.depth = std::max(e.depth, a.depth);
-      if (a.margin < e.margin) {
-        e.margin = a.margin;
-        if (e.status != Status::violated) e.corner = name;
-      }
-      if (a.status == Status::violated && e.status != Status::violated) {
-        e.status = Status::violated;
-        e.witness_time = a.witness_time;
-        e.witness_value = a.witness_value;
-        e.note = a.note;
-        e.corner = name;
-      } else if (a.status == Status::undecided && e.status == Status::proven) {
-        e.status = Status::undecided;
-        e.note = a.note;
+      std::vector<std::vector<detail::BoxResult>> results;
+      std::vector<std::vector<std::string>> where;
+      detail::certifyOnOffsetBox(p, x, options, values, &results, &where);
+      for (const std::size_t k : dependent) {
+        const auto r = static_cast<std::size_t>(row_of[k]);
+        const auto i = static_cast<std::size_t>(cert->entries[k].interval);
+        const auto [ua, ub] = p.intervalParameter(static_cast<int>(i));
+        const CertificateEntry a =
+            entryOf(p.rows()[r], static_cast<int>(i), ua * duration, ub * duration, results[i][r]);
+        const std::string offset = where[i][r];
+        merge(k, a, name, offset.empty() ? name : name + ", " + offset);
       }
     }
+    cert->corners = 1 << ranged.size();
+  } else {
+    for (int c = 0; c < p.numCorners(); ++c) {
+      Certificate at;
+      std::vector<int> rows_at;
+      certifyRows(p.atCorner(c), x, options, &at, &rows_at);
+      if (at.entries.size() != count) {
+        throw std::logic_error("certify: corner " + p.cornerName(c) + " has " +
+                               std::to_string(at.entries.size()) + " entries, the nominal model " +
+                               std::to_string(count));
+      }
+      const std::string name = p.cornerName(c);
+      for (const std::size_t k : dependent) merge(k, at.entries[k], name, name);
+    }
+    cert->corners = p.numCorners();
   }
   for (const std::size_t k : dependent) {
     CertificateEntry& e = cert->entries[k];
@@ -199,7 +248,6 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
     }
   }
   cert->parameters = p.uncertainParameters();
-  cert->corners = p.numCorners();
 }
 
 // The d-th time derivative of joint j's trajectory within [lo, hi] for all t (d = 0 position,

@@ -204,7 +204,13 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
     json box = json::array();
     for (const auto& u : c.parameters)
       box.push_back({{"name", u.name}, {"range", {u.lo, u.hi}}, {"nominal", u.nominal}});
-    j["uncertain"] = {{"parameters", box}, {"corners", c.corners}, {"method", "corners"}};
+    bool offset_box = false;
+    for (const auto& u : c.parameters) offset_box = offset_box || u.offset_axis >= 0;
+    // With a payload's offset box: the corners of the other parameters, and at each the rows
+    // over the whole offset box by Taylor models in (t, offset) (docs/method.md, section 9).
+    j["uncertain"] = {{"parameters", box},
+                      {"corners", c.corners},
+                      {"method", offset_box ? "corners+taylor_model_n" : "corners"}};
   }
   j["summary"] = {{"proven", c.proven},
                   {"violated", c.violated},

@@ -775,6 +775,62 @@ std::pair<double, double> readRange(const Reader& r, const std::string& key, dou
   return {v[0], v[1]};
 }
 
+// A payload's `offset`: [x, y, z], or a box [[xlo, xhi], [ylo, yhi], [zlo, zhi]] (each axis
+// finite, lo <= hi; a box needs a mass range with lo < hi).
+void readPayloadOffset(const Reader& e, PayloadSpec& s) {
+  const YAML::Node o = e.raw("offset");
+  const std::string path = e.path() + ".offset";
+  bool box = false;
+  if (o.IsSequence()) {
+    for (std::size_t i = 0; i < o.size(); ++i) box = box || o[i].IsSequence();
+  }
+  if (!box) {
+    s.offset = finiteVector(e, "offset");
+    return;
+  }
+  if (o.size() != 3) {
+    e.fail(o, path,
+           "expected [x, y, z] or an offset box [[xlo, xhi], [ylo, yhi], [zlo, zhi]] (three "
+           "ranges, m in the frame)");
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string axis = path + "[" + std::to_string(i) + "]";
+    if (!o[i].IsSequence() || o[i].size() != 2) {
+      e.fail(o[i], axis, std::string("expected the range [lo, hi] of axis ") + "xyz"[i]);
+    }
+    double v[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const YAML::Node n = o[i][k];
+      const std::string t = n.IsScalar() ? n.Scalar() : std::string();
+      if (t == ".nan" || t == ".NaN" || t == ".NAN" || t == "nan" || t == "NaN")
+        e.fail(n, axis, "NaN is not allowed");
+      if (t.find("inf") != std::string::npos || t.find("Inf") != std::string::npos)
+        e.fail(n, axis, "expected a finite number, got '" + t + "'");
+      try {
+        std::size_t used = 0;
+        v[k] = std::stod(t, &used);
+        if (used != t.size()) throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        e.fail(n, axis, "expected a number, got '" + t + "'");
+      }
+      if (!std::isfinite(v[k])) e.fail(n, axis, "expected a finite number");
+    }
+    if (!(v[0] <= v[1])) {
+      e.fail(o[i], axis,
+             std::string("empty range of axis ") + "xyz"[i] + ": expected [lo, hi] with lo <= hi");
+    }
+    s.offset_lo[static_cast<Eigen::Index>(i)] = v[0];
+    s.offset_hi[static_cast<Eigen::Index>(i)] = v[1];
+    s.offset[static_cast<Eigen::Index>(i)] = 0.5 * (v[0] + v[1]);
+  }
+  s.offset_box = true;
+  if (!(s.lo < s.hi)) {
+    e.fail(e.raw("mass"), e.path() + ".mass",
+           "an offset box needs a mass range [lo, hi] with lo < hi (the box is certified with the "
+           "mass at both ends of its range)");
+  }
+}
+
 void readUncertain(const Reader& u, UncertainSpec& out) {
   u.allowOnly({"payload", "mass_scale", "friction", "plan"});
   out.where = u.where();
@@ -787,7 +843,7 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
     if (e.has("nominal")) {
       s.nominal = e.number("nominal", 0.0, s.lo, s.hi);
     }
-    if (e.has("offset")) s.offset = finiteVector(e, "offset");
+    if (e.has("offset")) readPayloadOffset(e, s);
     out.payloads.push_back(s);
   }
   for (const auto& e : listOfMaps(u, "mass_scale")) {

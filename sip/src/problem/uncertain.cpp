@@ -63,7 +63,7 @@ void Problem::resolveUncertain() {
       fail(s.where, "unknown link '" + s.link + "' in " + spec_.robot.urdf);
     }
     for (const ParameterEffect& e : effects_) {
-      if (!e.payload && e.body == body)
+      if (!e.payload && !e.axis && e.body == body)
         fail(s.where, "a second mass scale of body '" + s.link + "'");
     }
     if (!(model_->body(body).inertia.mass > 0.0)) {
@@ -87,8 +87,38 @@ void Problem::resolveUncertain() {
     p.hi = s.hi;
     p.nominal = std::isnan(s.nominal) ? 0.5 * (s.lo + s.hi) : s.nominal;
     uncertain_.push_back(p);
-    effects_.push_back(
-        {frame.body, true, frame.placement.rotation * s.offset + frame.placement.translation});
+    ParameterEffect effect{frame.body, true,
+                           frame.placement.rotation * s.offset + frame.placement.translation};
+    effect.rotation = frame.placement.rotation;
+    effect.translation = frame.placement.translation;
+    if (s.offset_box) {
+      for (const auto& q : uncertain_) {
+        if (q.offset_axis >= 0) {
+          fail(s.where,
+               "a second payload with an offset box: at most one (the rows are certified with "
+               "Taylor models in t and its offset)");
+        }
+      }
+      effects_.push_back(effect);
+      for (int a = 0; a < 3; ++a) {
+        UncertainParameter q;
+        q.name = "payload[" + s.frame + "].offset." + "xyz"[a];
+        q.lo = s.offset_lo[a];
+        q.hi = s.offset_hi[a];
+        q.nominal = s.offset[a];
+        q.offset_axis = a;
+        effects_.back().offset_param[static_cast<std::size_t>(a)] =
+            static_cast<int>(uncertain_.size());
+        uncertain_.push_back(q);
+      }
+      for (int a = 0; a < 3; ++a) {
+        ParameterEffect axis{frame.body, false, Eigen::Vector3d::Zero()};
+        axis.axis = true;
+        effects_.push_back(axis);
+      }
+      continue;
+    }
+    effects_.push_back(effect);
   }
   int ranged = 0;
   for (const auto& p : uncertain_) ranged += p.lo < p.hi ? 1 : 0;
@@ -122,7 +152,7 @@ std::shared_ptr<const Model> Problem::modelAt(const std::vector<double>& values)
                                   shortNumber(uncertain_[i].lo) + ", " +
                                   shortNumber(uncertain_[i].hi) + "]");
     }
-    if (e.payload) continue;
+    if (e.payload || e.axis) continue;
     Inertia in = m.body(e.body).inertia;
     in.mass *= v;
     in.rotational *= v;
@@ -134,6 +164,12 @@ std::shared_ptr<const Model> Problem::modelAt(const std::vector<double>& values)
     Inertia point;
     point.mass = values[i];
     point.com = e.com;
+    if (e.offset_param[0] >= 0) {  // the offset box's axes: the point rotation * c + translation
+      Eigen::Vector3d c;
+      for (int a = 0; a < 3; ++a)
+        c[a] = values[static_cast<std::size_t>(e.offset_param[static_cast<std::size_t>(a)])];
+      point.com = e.rotation * c + e.translation;
+    }
     m.setBodyInertia(e.body, m.body(e.body).inertia + point);
   }
   return std::make_shared<const Model>(std::move(m));

@@ -130,9 +130,13 @@ struct ExtraContact {
 // [kg] ("payload[r_hand].mass") or a body's mass scale ("mass_scale[BODY]"), with its range and
 // the nominal value the problem's model() has. Friction ranges are not parameters of the model:
 // the friction rows take the range's lower end (the cone only shrinks as mu does).
+// A payload's offset box adds one parameter per axis ("payload[r_hand].offset.x", m in the
+// frame, offset_axis 0..2): the rows are quadratic in the offset, so the certificate proves them
+// over the whole box with Taylor models in (t, offset) instead of at its corners.
 struct UncertainParameter {
   std::string name;
   double lo = 0.0, hi = 0.0, nominal = 0.0;
+  int offset_axis = -1;  // 0, 1, 2: an axis of a payload's offset box; -1: a mass or a scale
 };
 
 class Problem {
@@ -270,6 +274,8 @@ class Problem {
   const std::vector<UncertainParameter>& uncertainParameters() const { return uncertain_; }
   int numCorners() const;
   // The parameter values at corner k (bit i of k: parameter i at hi; a point range at lo).
+  // An offset box's axes count as ranged parameters here: the planner's corners (`plan:
+  // corners`) are the box's corners too; the certificate proves the offset's whole box.
   std::vector<double> cornerValues(int corner) const;
   // "payload[r_hand].mass=1, mass_scale[BODY]=0.9": corner k for messages and row names.
   std::string cornerName(int corner) const;
@@ -347,6 +353,12 @@ class Problem {
     int body = -1;                                  // the body it changes
     bool payload = true;                            // a payload's mass, else a mass scale
     Eigen::Vector3d com = Eigen::Vector3d::Zero();  // payload: its point in the body frame
+    // payload with an offset box: its frame's placement on the body, and the parameters of its
+    // offset's axes (the point is rotation * offset + translation).
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+    std::array<int, 3> offset_param{-1, -1, -1};
+    bool axis = false;  // an offset box's axis: changes nothing itself (its payload reads it)
   };
   std::vector<ParameterEffect> effects_;
 };

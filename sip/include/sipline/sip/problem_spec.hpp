@@ -278,7 +278,11 @@ struct PayloadSpec {  // a point mass rigidly attached to `frame`, at `offset` i
   std::string frame;
   double lo = 0.0, hi = 0.0;                                  // mass range [kg], 0 <= lo <= hi
   double nominal = std::numeric_limits<double>::quiet_NaN();  // NaN: the midpoint
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();           // fixed; with a box: the box's centre
+  // An offset box (`offset: [[xlo, xhi], [ylo, yhi], [zlo, zhi]]`): the point anywhere in
+  // [offset_lo, offset_hi] (per axis, lo <= hi), parameters payload[FRAME].offset.x/y/z.
+  bool offset_box = false;
+  Eigen::Vector3d offset_lo = Eigen::Vector3d::Zero(), offset_hi = Eigen::Vector3d::Zero();
   SourceLocation where;  // the entry's `frame` key
 };
 struct MassScaleSpec {  // the inertia of the body starting at `link` scaled by s in [lo, hi]

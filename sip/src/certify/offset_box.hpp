@@ -1,0 +1,123 @@
+// The rows that depend on the parameters certified over a payload's offset box (private to sip;
+// docs/method.md, section 9): for every t of each interval and every offset c in the box, with
+// the other parameters (masses, scales) at given values. The rows are quadratic in c, so each is
+// interpolated exactly from its Taylor models in t at ten offsets and lifted into a
+// TaylorModelN<N, 4> in (t, s), s the offset normalised to [-1, 1]^3, which is bounded by the
+// tensor Bernstein bound; the friction cone, quadratic in a wrench affine in c, at the box's eight
+// corners (it is convex in c where Fz >= 0).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "certify/certify_interval.hpp"
+#include "sipline/sip/certify.hpp"
+#include "sipline/sip/problem.hpp"
+#include "sipline/taylor.hpp"
+
+namespace sipline::sip::detail {
+
+// Whether the problem has a payload with an offset box (its axes among uncertainParameters()).
+bool hasOffsetBox(const Problem& p);
+
+// The ten interpolation offsets in normalised coordinates s in {-1, 0, 1}^3: the centre, the
+// ends of each axis, and the three faces' corners s_i = s_j = 1. A quadratic
+//   G(s) = g0 + sum_i g_i s_i + sum_i g_ii s_i^2 + sum_{i<j} g_ij s_i s_j
+// is determined by its values there (Q = G at the node):
+//   g0 = Q0, g_i = (Q(+e_i) - Q(-e_i)) / 2, g_ii = (Q(+e_i) + Q(-e_i)) / 2 - Q0,
+//   g_ij = Q(e_i + e_j) - Q(e_i) - Q(e_j) + Q0.
+constexpr std::array<std::array<int, 3>, 10> kNodes = {{{0, 0, 0},
+                                                        {1, 0, 0},
+                                                        {-1, 0, 0},
+                                                        {0, 1, 0},
+                                                        {0, -1, 0},
+                                                        {0, 0, 1},
+                                                        {0, 0, -1},
+                                                        {1, 1, 0},
+                                                        {1, 0, 1},
+                                                        {0, 1, 1}}};
+inline int nodePlus(int i) { return 1 + 2 * i; }
+inline int nodeMinus(int i) { return 2 + 2 * i; }
+inline int nodePair(int i, int j) { return i == 0 ? 6 + j : 9; }  // (0,1) 7, (0,2) 8, (1,2) 9
+
+// The quadratic's coefficient functions g_alpha(t) from the rows' models at the nodes, lifted
+// into a model in (t, s): the coefficient of t^k s^alpha is g_alpha's k-th (the same normalised
+// time), the terms of total degree above N go to the remainder (|t^k s^alpha| <= 1 on the box),
+// and each g_alpha's remainder enters times the range of s^alpha. The TaylorModel arithmetic
+// that forms g_alpha encloses the exact combinations (halving is exact, sums rounded into the
+// remainder), so the lifted model encloses the row for every t in the box and every s in
+// [-1, 1]^3.
+template <int N>
+TaylorModelN<N, 4> liftQuadratic(
+    const std::array<const TaylorModel<N, RemainderMode::rigorous>*, 10>& q,
+    const BoxDomain<4>& box) {
+  using TM = TaylorModel<N, RemainderMode::rigorous>;
+  using TMN = TaylorModelN<N, 4>;
+  struct Term {
+    TM g;
+    std::array<int, 3> alpha;
+  };
+  std::vector<Term> terms;
+  terms.push_back({*q[0], {0, 0, 0}});
+  for (int i = 0; i < 3; ++i) {
+    std::array<int, 3> a{0, 0, 0};
+    a[static_cast<std::size_t>(i)] = 1;
+    const TM& p = *q[static_cast<std::size_t>(nodePlus(i))];
+    const TM& m = *q[static_cast<std::size_t>(nodeMinus(i))];
+    terms.push_back({(p - m) * 0.5, a});
+    a[static_cast<std::size_t>(i)] = 2;
+    terms.push_back({(p + m) * 0.5 - *q[0], a});
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      std::array<int, 3> a{0, 0, 0};
+      a[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(j)] = 1;
+      terms.push_back({*q[static_cast<std::size_t>(nodePair(i, j))] -
+                           *q[static_cast<std::size_t>(nodePlus(i))] -
+                           *q[static_cast<std::size_t>(nodePlus(j))] + *q[0],
+                       a});
+    }
+  }
+  typename TMN::Coefficients c{};
+  Interval rem(0.0);
+  double truncated = 0.0;
+  for (const Term& t : terms) {
+    // The same normalised time, or the coefficients would be of another variable.
+    if (t.g.domain().isSet() && !(t.g.domain() == box.axis(0)))
+      throw std::logic_error("liftQuadratic: a row's model is not on the box's time axis");
+    const int d = t.alpha[0] + t.alpha[1] + t.alpha[2];
+    for (int k = 0; k <= N; ++k) {
+      const double v = t.g.coefficients()[static_cast<std::size_t>(k)];
+      if (k + d <= N) {
+        c[static_cast<std::size_t>(TMN::indexOf({k, t.alpha[0], t.alpha[1], t.alpha[2]}))] = v;
+      } else {
+        truncated += std::fabs(v);
+      }
+    }
+    Interval range(1.0);  // of s^alpha on [-1, 1]^3
+    for (int a : t.alpha) {
+      if (a == 1) range *= Interval(-1.0, 1.0);
+      if (a == 2) range *= Interval(0.0, 1.0);
+    }
+    rem += t.g.remainder() * range;
+  }
+  const double e = rounding::errorBound(truncated);
+  rem += Interval(-e, e);
+  return TMN(c, rem, box);
+}
+
+
+
+// The dependent rows (Problem::dependsOnParameters) at parameter values `values` (one per
+// uncertainParameters(); those of the offset's axes are ignored: the whole box is taken).
+// results[i][r] for each dependent row r active on interval i (the others keep depth -1);
+// witness_at[i][r]: for a violated row, the offset of its witness ("payload[F].offset.x=..., ...").
+void certifyOnOffsetBox(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
+                        const std::vector<double>& values,
+                        std::vector<std::vector<BoxResult>>* results,
+                        std::vector<std::vector<std::string>>* witness_at);
+
+}  // namespace sipline::sip::detail
