@@ -12,16 +12,31 @@
 // a lower bound of the true width. Prints per joint the largest width over the intervals, the
 // median per-interval ratio interval / corners, and the time per interval of each way.
 //
+// With an offset box (`offset: [[xlo, xhi], ...]`, docs/method.md section 9) the comparison is
+// over (t, offset) at each end of the mass range:
+//   taylor_n  what `sipline certify` does: the torques' models at the ten interpolation offsets,
+//             the exact quadratic in the offset lifted into TaylorModelN<10, 4> in (t, s), its
+//             tensor Bernstein bound (4 splits);
+//   interval  one Taylor model in t with the offset an interval vector: the model with the
+//             payload at the box's centre plus the change of the payload's wrench on its frame,
+//             m (g - a_c) at the point c and its moment c x m (g - a_c), for c = c0 + delta with
+//             delta in the box minus its centre as intervals (the univariate models' way).
+// Both are checked against samples (the box's 8 corners, its centre and 4 random offsets x 41
+// instants per interval, each mass end).
+//
 // Usage: sip_payload_tightness PROBLEM.yaml SOLUTION.json
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "certify/offset_box.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
+#include "sipline/bspline/bernstein_n.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/sip.hpp"
 
@@ -35,6 +50,195 @@ double secondsSince(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
 }
 
+// The offset-box comparison (see the top of the file).
+int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::VectorXd& x) {
+  const auto& u = problem.uncertainParameters();
+  const PayloadSpec& ps = problem.spec().uncertain.payloads[0];
+  const int frame = problem.model().frameIndex(ps.frame);
+  const BSpline spline = problem.spline(x);
+  const double duration = problem.duration(x);
+  const int n = problem.numJoints(), ni = problem.numIntervals();
+  const auto nz = static_cast<std::size_t>(n);
+  const Eigen::Vector3d g = problem.model().gravity();
+  const Eigen::Vector3d c0 = ps.offset;
+  std::array<Interval, 3> delta;
+  for (int a = 0; a < 3; ++a)
+    delta[static_cast<std::size_t>(a)] = hull(Interval(ps.offset_lo[a]) - Interval(c0[a]),
+                                              Interval(ps.offset_hi[a]) - Interval(c0[a]));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> offsets;
+  for (int k = 0; k < 8; ++k) {
+    offsets.emplace_back((k & 1) ? ps.offset_hi.x() : ps.offset_lo.x(),
+                         (k & 2) ? ps.offset_hi.y() : ps.offset_lo.y(),
+                         (k & 4) ? ps.offset_hi.z() : ps.offset_lo.z());
+  }
+  offsets.push_back(c0);
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Vector3d c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = ps.offset_lo[a] + (ps.offset_hi[a] - ps.offset_lo[a]) * unit(rng);
+    offsets.push_back(c);
+  }
+  std::vector<std::vector<double>> w_n(nz), w_interval(nz), w_sampled(nz);
+  double t_n = 0.0, t_interval = 0.0;
+  int misses = 0;
+  for (const double m : {u[0].lo, u[0].hi}) {
+    const auto at = [&](const Eigen::Vector3d& c) {
+      return problem.modelAt({m, c.x(), c.y(), c.z()});
+    };
+    std::vector<std::shared_ptr<const Model>> nodes;
+    for (const auto& s : detail::kNodes) {
+      Eigen::Vector3d c;
+      for (int a = 0; a < 3; ++a) {
+        const auto az = static_cast<std::size_t>(a);
+        c[a] = s[az] < 0 ? ps.offset_lo[a] : (s[az] > 0 ? ps.offset_hi[a] : c0[a]);
+      }
+      nodes.push_back(at(c));
+    }
+    const auto centre = at(c0);
+    for (int i = 0; i < ni; ++i) {
+      const Interval time = detail::intervalTime(problem, i, duration);
+      const auto in =
+          detail::spanInputs<10, RemainderMode::rigorous>(problem, spline, duration, i, time);
+      auto start = std::chrono::steady_clock::now();
+      std::vector<VectorX<TM>> tau_nodes;
+      for (const auto& model : nodes) {
+        Data<TM> d(*model);
+        tau_nodes.push_back(rnea(*model, d, in[0], in[1], in[2]));
+      }
+      const BoxDomain<4> domain(std::array<Interval, 4>{time, Interval(-1.0, 1.0),
+                                                        Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
+      std::vector<Interval> by_n(nz);
+      for (std::size_t j = 0; j < nz; ++j) {
+        std::array<const TM*, 10> q{};
+        for (std::size_t k = 0; k < 10; ++k) q[k] = &tau_nodes[k][static_cast<Eigen::Index>(j)];
+        by_n[j] = bernsteinRange(detail::liftQuadratic<10>(q, domain), 4).bound;
+      }
+      t_n += secondsSince(start);
+
+      start = std::chrono::steady_clock::now();
+      Data<TM> k(*centre);
+      forwardKinematics(*centre, k, in[0], in[1], in[2]);
+      updateFramePlacements(*centre, k);
+      const Motion<TM> vel = frameVelocity(*centre, k, frame);
+      const Motion<TM> acc = frameAcceleration(*centre, k, frame);
+      const Placement<TM> place = framePlacement(*centre, k, frame);
+      using V = std::array<TM, 3>;
+      const auto cross = [](const V& a, const V& b) {
+        return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      };
+      // The payload's wrench on its frame (root axes, about the frame's origin) at the point c.
+      const auto wrench = [&](const V& rc, V* f, V* nm) {
+        V w, a;
+        for (int c = 0; c < 3; ++c) {
+          w[static_cast<std::size_t>(c)] = vel.angular[c];
+          a[static_cast<std::size_t>(c)] = acc.angular[c];
+        }
+        const V ar = cross(a, rc), wwr = cross(w, cross(w, rc));
+        for (std::size_t c = 0; c < 3; ++c) {
+          (*f)[c] = (TM::constant(g[static_cast<int>(c)], time) - acc.linear[static_cast<int>(c)] -
+                     ar[c] - wwr[c]) *
+                    m;
+        }
+        *nm = cross(rc, *f);
+      };
+      V r0, r1;
+      for (int a = 0; a < 3; ++a) {
+        r0[static_cast<std::size_t>(a)] = TM::constant(0.0, time);
+        r1[static_cast<std::size_t>(a)] = TM::constant(0.0, time);
+        for (int b = 0; b < 3; ++b) {
+          r0[static_cast<std::size_t>(a)] += place.rotation(a, b) * c0[b];
+          r1[static_cast<std::size_t>(a)] +=
+              place.rotation(a, b) * (Interval(c0[b]) + delta[static_cast<std::size_t>(b)]);
+        }
+      }
+      V f0, n0, f1, n1;
+      wrench(r0, &f0, &n0);
+      wrench(r1, &f1, &n1);
+      ExternalWrench<TM> w{frame, {}};
+      for (int c = 0; c < 3; ++c) {  // the change, in the frame's axes
+        w.wrench.linear[c] = TM::constant(0.0, time);
+        w.wrench.angular[c] = TM::constant(0.0, time);
+        for (int b = 0; b < 3; ++b) {
+          const auto bz = static_cast<std::size_t>(b);
+          w.wrench.linear[c] += place.rotation(b, c) * (f1[bz] - f0[bz]);
+          w.wrench.angular[c] += place.rotation(b, c) * (n1[bz] - n0[bz]);
+        }
+      }
+      const std::vector<ExternalWrench<TM>> external{w};
+      Data<TM> d(*centre);
+      const VectorX<TM>& tau =
+          rnea(*centre, d, in[0], in[1], in[2], std::span<const ExternalWrench<TM>>(external));
+      std::vector<Interval> by_interval(nz);
+      for (std::size_t j = 0; j < nz; ++j)
+        by_interval[j] = bernsteinBound(tau[static_cast<Eigen::Index>(j)], 2);
+      t_interval += secondsSince(start);
+
+      std::vector<double> smin(nz, 1e300), smax(nz, -1e300);
+      for (const auto& c : offsets) {
+        const auto model = at(c);
+        Data<double> dd(*model);
+        for (int kt = 0; kt <= 40; ++kt) {
+          const double t = time.lower() + (time.upper() - time.lower()) * kt / 40.0;
+          const auto st = detail::jointStateAt(spline, duration, t);
+          const Eigen::VectorXd& tq = rnea(*model, dd, st[0], st[1], st[2]);
+          for (std::size_t j = 0; j < nz; ++j) {
+            smin[j] = std::min(smin[j], tq[static_cast<Eigen::Index>(j)]);
+            smax[j] = std::max(smax[j], tq[static_cast<Eigen::Index>(j)]);
+          }
+        }
+      }
+      for (std::size_t j = 0; j < nz; ++j) {
+        if (!(by_interval[j].lower() <= smin[j] && smax[j] <= by_interval[j].upper()) ||
+            !(by_n[j].lower() <= smin[j] && smax[j] <= by_n[j].upper())) {
+          std::fprintf(stderr, "containment miss: joint %zu, interval %d, m = %g\n", j, i, m);
+          ++misses;
+        }
+        w_n[j].push_back(by_n[j].upper() - by_n[j].lower());
+        w_interval[j].push_back(by_interval[j].upper() - by_interval[j].lower());
+        w_sampled[j].push_back(smax[j] - smin[j]);
+      }
+    }
+  }
+  if (misses > 0) return 1;
+  std::printf(
+      "%s, %s in [%g, %g] kg, offset box [%g, %g] x [%g, %g] x [%g, %g] m, %d intervals x 2 "
+      "masses, order 10 rigorous\n",
+      file, u[0].name.c_str(), u[0].lo, u[0].hi, ps.offset_lo.x(), ps.offset_hi.x(),
+      ps.offset_lo.y(), ps.offset_hi.y(), ps.offset_lo.z(), ps.offset_hi.z(), ni);
+  const double runs = 2.0 * ni;
+  std::printf(
+      "time per interval and mass: taylor_n %.3f ms (10 rnea, lift, Bernstein in 4 variables), "
+      "interval offset %.3f ms (1 rnea and kinematics)\n",
+      1e3 * t_n / runs, 1e3 * t_interval / runs);
+  std::printf("%-14s %12s %12s %12s %10s %10s\n", "joint", "sampled", "taylor_n", "interval",
+              "med ratio", "n/sampled");
+  std::vector<double> all;
+  for (std::size_t j = 0; j < nz; ++j) {
+    std::vector<double> ratio;
+    double sn = 0.0, si = 0.0, ss = 0.0;
+    for (std::size_t i = 0; i < w_n[j].size(); ++i) {
+      sn = std::max(sn, w_n[j][i]);
+      si = std::max(si, w_interval[j][i]);
+      ss = std::max(ss, w_sampled[j][i]);
+      if (w_n[j][i] > 0.0) ratio.push_back(w_interval[j][i] / w_n[j][i]);
+    }
+    std::sort(ratio.begin(), ratio.end());
+    all.insert(all.end(), ratio.begin(), ratio.end());
+    std::printf("%-14s %12.4g %12.4g %12.4g %10.3f %10.3f\n",
+                problem.model().joints()[j].name.c_str(), ss, sn, si,
+                ratio.empty() ? 0.0 : ratio[ratio.size() / 2], ss > 0.0 ? sn / ss : 0.0);
+  }
+  std::sort(all.begin(), all.end());
+  if (!all.empty()) {
+    std::printf(
+        "every joint, interval and mass: width interval / taylor_n, median %.3f, max %.3f\n",
+        all[all.size() / 2], all.back());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,13 +248,19 @@ int main(int argc, char** argv) {
   }
   try {
     const Problem problem = Problem::load(argv[1]);
-    if (problem.uncertainParameters().size() != 1 ||
-        problem.spec().uncertain.payloads.size() != 1) {
-      throw std::invalid_argument(std::string(argv[1]) + ": needs exactly one payload range");
-    }
     const SolutionFile s = readSolution(argv[2]);
     const Eigen::VectorXd x =
         problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
+    if (problem.spec().uncertain.payloads.size() == 1 &&
+        problem.spec().uncertain.payloads[0].offset_box &&
+        problem.uncertainParameters().size() == 4) {
+      return offsetBoxComparison(argv[1], problem, x);
+    }
+    if (problem.uncertainParameters().size() != 1 ||
+        problem.spec().uncertain.payloads.size() != 1) {
+      throw std::invalid_argument(std::string(argv[1]) +
+                                  ": needs exactly one payload range (and an offset box or none)");
+    }
     const UncertainParameter& u = problem.uncertainParameters()[0];
     const int frame = problem.model().frameIndex(problem.spec().uncertain.payloads[0].frame);
     if (problem.spec().uncertain.payloads[0].offset.norm() != 0.0) {

@@ -250,6 +250,33 @@ PY
     expect_err "--at: payload\[r_hand\].mass = 3 is outside its range \[0.1, 1\]"
     ;;
 
+  plan_kick_payload_box)
+    # examples/kick_payload_box.yaml: the ball's mass in 0.1-1.0 kg and its centre anywhere in a
+    # box of the hand (label e2e): planned for the nominal ball, certified for the mass range and
+    # the whole box. The certificate lists the box's axes and its method; certify --at re-proves
+    # one offset, and an offset outside the box is bad input (exit 4).
+    run 0 "$sipline" plan "$data/../../../examples/kick_payload_box.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided .*2 corners of 4 uncertain parameters"
+    python3 - out <<'PY' || fail "the offset-box certificate does not record its box"
+import json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+u = c["uncertain"]
+assert u["method"] == "corners+taylor_model_n" and u["corners"] == 2, u
+names = [p["name"] for p in u["parameters"]]
+assert names == ["payload[r_hand].mass", "payload[r_hand].offset.x", "payload[r_hand].offset.y",
+                 "payload[r_hand].offset.z"], names
+assert u["parameters"][3]["range"] == [-0.08, 0.0], u
+assert all(e["status"] == "proven" for e in c["entries"])
+PY
+    run 0 "$sipline" certify out/solution.json --out "$work/at.json" --threads 2 \
+      --at "payload[r_hand].offset.z=-0.08, payload[r_hand].mass=1"
+    expect_out "1 corner of 4 uncertain parameters"
+    run 4 "$sipline" certify out/solution.json --out "$work/bad.json" --at "payload[r_hand].offset.x=0.05"
+    expect_err "--at: payload\[r_hand\].offset.x = 0.05 is outside its range \[-0.03, 0.03\]"
+    ;;
+
   plan_kick_jacobians)
     # The kick planned with the analytic Jacobians (the default, auto) and with Jets: the same
     # certified plan (label e2e). The Jacobians agree to rounding, so the iterations may differ

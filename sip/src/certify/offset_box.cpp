@@ -106,8 +106,8 @@ class OffsetBoxCertifier {
     const auto cin = spanContactInputs<N, RemainderMode::rigorous>(p_, contact_spline_, duration_,
                                                                    interval_, time);
     bool friction = false;
-    for (int r : rows) friction = friction || p_.rows()[static_cast<std::size_t>(r)].type ==
-                                                  RowType::friction;
+    for (int r : rows)
+      friction = friction || p_.rows()[static_cast<std::size_t>(r)].type == RowType::friction;
     std::vector<Expressions<TM>> nodes(m_.nodes.size()), corners;
     for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
       Workspace<TM> ws(m_.nodes[k].model());
@@ -120,7 +120,8 @@ class OffsetBoxCertifier {
         computeExpressions(m_.corners[k], in[0], in[1], in[2], in[3], cin, ws, &corners[k]);
       }
     }
-    const BoxDomain<4> domain(std::array<Interval, 4>{time, Interval(-1.0, 1.0), Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
+    const BoxDomain<4> domain(std::array<Interval, 4>{time, Interval(-1.0, 1.0),
+                                                      Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
     std::vector<int> pending;
     for (int r : rows) {
       const auto rz = static_cast<std::size_t>(r);
@@ -136,7 +137,12 @@ class OffsetBoxCertifier {
       } else {
         std::array<const TM*, 10> q{};
         for (std::size_t k = 0; k < 10; ++k) q[k] = &nodes[k].rows[rz];
-        b = bernsteinRange(liftQuadratic<N>(q, domain), kBernsteinDepth).bound;
+        // The lifted model's cheap bound first (its coefficients' magnitudes); the tensor
+        // Bernstein bound, (N + 1)^4 coefficients, only where that does not decide the row.
+        const TaylorModelN<N, 4> lifted = liftQuadratic<N>(q, domain);
+        b = lifted.bound();
+        if (!(b.lower() >= row.lo && b.upper() <= row.hi))
+          b = bernsteinRange(lifted, kBernsteinDepth).bound;
       }
       const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
       BoxResult& res = (*results)[rz];
@@ -158,8 +164,8 @@ class OffsetBoxCertifier {
             res.witness_time = t;
             res.witness_value = v;
             res.margin = std::min(res.margin, std::min(row.hi - v, v - row.lo));
-            (*where)[rz] = offsetText(box_, k < 0 ? box_.centre
-                                                  : m_.offsets[static_cast<std::size_t>(k)]);
+            (*where)[rz] =
+                offsetText(box_, k < 0 ? box_.centre : m_.offsets[static_cast<std::size_t>(k)]);
             violated = true;
           }
         }
@@ -249,7 +255,8 @@ void certifyOnOffsetBox(const Problem& p, const Eigen::VectorXd& x, const Certif
       (*witness_at)[static_cast<std::size_t>(i)].assign(static_cast<std::size_t>(nr), {});
       std::vector<int> rows;
       for (int r = 0; r < nr; ++r) {
-        if (p.rowActive(r, i) && Problem::dependsOnParameters(p.rows()[static_cast<std::size_t>(r)].type))
+        if (p.rowActive(r, i) &&
+            Problem::dependsOnParameters(p.rows()[static_cast<std::size_t>(r)].type))
           rows.push_back(r);
       }
       try {

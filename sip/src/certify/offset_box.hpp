@@ -109,8 +109,6 @@ TaylorModelN<N, 4> liftQuadratic(
   return TMN(c, rem, box);
 }
 
-
-
 // The dependent rows (Problem::dependsOnParameters) at parameter values `values` (one per
 // uncertainParameters(); those of the offset's axes are ignored: the whole box is taken).
 // results[i][r] for each dependent row r active on interval i (the others keep depth -1);
