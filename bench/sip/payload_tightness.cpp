@@ -80,8 +80,8 @@ int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::V
       c[a] = ps.offset_lo[a] + (ps.offset_hi[a] - ps.offset_lo[a]) * unit(rng);
     offsets.push_back(c);
   }
-  std::vector<std::vector<double>> w_n(nz), w_interval(nz), w_sampled(nz);
-  double t_n = 0.0, t_interval = 0.0;
+  std::vector<std::vector<double>> w_n(nz), w_interval(nz), w_sampled(nz), w_full(nz);
+  double t_n = 0.0, t_interval = 0.0, t_full = 0.0;
   int misses = 0;
   for (const double m : {u[0].lo, u[0].hi}) {
     const auto at = [&](const Eigen::Vector3d& c) {
@@ -110,12 +110,20 @@ int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::V
       const BoxDomain<4> domain(std::array<Interval, 4>{time, Interval(-1.0, 1.0),
                                                         Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
       std::vector<Interval> by_n(nz);
+      std::vector<TaylorModelN<10, 4>> lifted;
       for (std::size_t j = 0; j < nz; ++j) {
         std::array<const TM*, 10> q{};
         for (std::size_t k = 0; k < 10; ++k) q[k] = &tau_nodes[k][static_cast<Eigen::Index>(j)];
-        by_n[j] = bernsteinRange(detail::liftQuadratic<10>(q, domain), 4).bound;
+        lifted.push_back(detail::liftQuadratic<10>(q, domain));
+        by_n[j] = intersect(detail::quadraticBernsteinBound(lifted.back()), lifted.back().bound());
       }
       t_n += secondsSince(start);
+      start = std::chrono::steady_clock::now();
+      for (std::size_t j = 0; j < nz; ++j) {
+        const Interval full = bernsteinRange(lifted[j], 4).bound;
+        w_full[j].push_back(full.upper() - full.lower());
+      }
+      t_full += secondsSince(start);
 
       start = std::chrono::steady_clock::now();
       Data<TM> k(*centre);
@@ -209,25 +217,27 @@ int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::V
       ps.offset_lo.y(), ps.offset_hi.y(), ps.offset_lo.z(), ps.offset_hi.z(), ni);
   const double runs = 2.0 * ni;
   std::printf(
-      "time per interval and mass: taylor_n %.3f ms (10 rnea, lift, Bernstein in 4 variables), "
-      "interval offset %.3f ms (1 rnea and kinematics)\n",
-      1e3 * t_n / runs, 1e3 * t_interval / runs);
-  std::printf("%-14s %12s %12s %12s %10s %10s\n", "joint", "sampled", "taylor_n", "interval",
-              "med ratio", "n/sampled");
+      "time per interval and mass: taylor_n %.3f ms (10 rnea, lift, Bernstein of degrees (10, 2, "
+      "2, 2)), interval offset %.3f ms (1 rnea and kinematics); the full tensor Bernstein bound "
+      "(11^4, 4 splits) of the same models %.3f ms more\n",
+      1e3 * t_n / runs, 1e3 * t_interval / runs, 1e3 * t_full / runs);
+  std::printf("%-14s %12s %12s %12s %12s %10s %10s\n", "joint", "sampled", "taylor_n", "full 11^4",
+              "interval", "med ratio", "n/sampled");
   std::vector<double> all;
   for (std::size_t j = 0; j < nz; ++j) {
     std::vector<double> ratio;
-    double sn = 0.0, si = 0.0, ss = 0.0;
+    double sn = 0.0, si = 0.0, ss = 0.0, sf = 0.0;
     for (std::size_t i = 0; i < w_n[j].size(); ++i) {
       sn = std::max(sn, w_n[j][i]);
+      sf = std::max(sf, w_full[j][i]);
       si = std::max(si, w_interval[j][i]);
       ss = std::max(ss, w_sampled[j][i]);
       if (w_n[j][i] > 0.0) ratio.push_back(w_interval[j][i] / w_n[j][i]);
     }
     std::sort(ratio.begin(), ratio.end());
     all.insert(all.end(), ratio.begin(), ratio.end());
-    std::printf("%-14s %12.4g %12.4g %12.4g %10.3f %10.3f\n",
-                problem.model().joints()[j].name.c_str(), ss, sn, si,
+    std::printf("%-14s %12.4g %12.4g %12.4g %12.4g %10.3f %10.3f\n",
+                problem.model().joints()[j].name.c_str(), ss, sn, sf, si,
                 ratio.empty() ? 0.0 : ratio[ratio.size() / 2], ss > 0.0 ? sn / ss : 0.0);
   }
   std::sort(all.begin(), all.end());

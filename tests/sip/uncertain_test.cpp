@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../dynamics/reference_dynamics.hpp"
+#include "certify/offset_box.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -321,6 +322,58 @@ TEST(Uncertain, AnOffsetBoxAddsItsAxesAsParameters) {
                                  0.5 * (kBoxLo.y() + kBoxHi.y()), -0.1}));
   EXPECT_THROW((void)p.parseParameterValues("payload[r_hand].offset.z=0.1", "--at"),
                std::invalid_argument);
+}
+
+// The range bound of the lifted models (degrees (N, 2, 2, 2)): random polynomials of degree <= 2
+// in each offset variable, their values at random points and the box's corners in long double
+// inside the bound, the bound no more than 10 % wider than the full tensor bound's (11^4
+// coefficients, 4 splits) on these random polynomials (on the kick's rows they agree to 4
+// digits), and a model of degree 3 in an offset refused.
+TEST(Uncertain, TheQuadraticBernsteinBoundContainsTheLiftedPolynomial) {
+  using TMN = TaylorModelN<10, 4>;
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const BoxDomain<4> box(std::array<Interval, 4>{Interval(0.2, 0.3), Interval(-1.0, 1.0),
+                                                 Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
+  for (int trial = 0; trial < 20; ++trial) {
+    TMN::Coefficients c{};
+    for (int k = 0; k < TMN::kSize; ++k) {
+      const auto& e = TMN::exponents(k);
+      if (e[1] <= 2 && e[2] <= 2 && e[3] <= 2)
+        c[static_cast<std::size_t>(k)] = u(rng) * std::pow(0.5, e[0]);
+    }
+    const TMN m(c, Interval(-1e-9, 1e-9), box);
+    const Interval b = detail::quadraticBernsteinBound(m);
+    const Interval full = bernsteinRange(m, 4).bound;
+    long double lo = INFINITY, hi = -INFINITY;
+    for (int s = 0; s < 2000; ++s) {
+      std::array<long double, 4> x;
+      for (auto& v : x) v = u(rng);
+      if (s < 16) {  // the box's corners (in t and s)
+        for (int a = 0; a < 4; ++a) x[static_cast<std::size_t>(a)] = (s >> a) & 1 ? 1.0L : -1.0L;
+      }
+      long double value = 0.0L;
+      for (int k = 0; k < TMN::kSize; ++k) {
+        const auto& e = TMN::exponents(k);
+        long double term = c[static_cast<std::size_t>(k)];
+        for (int a = 0; a < 4; ++a) {
+          for (int p = 0; p < e[static_cast<std::size_t>(a)]; ++p)
+            term *= x[static_cast<std::size_t>(a)];
+        }
+        value += term;
+      }
+      lo = std::min(lo, value);
+      hi = std::max(hi, value);
+      ASSERT_GE(value, b.lower()) << "trial " << trial;
+      ASSERT_LE(value, b.upper()) << "trial " << trial;
+    }
+    EXPECT_LE(b.upper() - b.lower(), 1.1 * (full.upper() - full.lower())) << "trial " << trial;
+    EXPECT_GE(b.upper() - b.lower(), static_cast<double>(hi - lo)) << "trial " << trial;
+  }
+  TMN::Coefficients cubic{};
+  cubic[static_cast<std::size_t>(TMN::indexOf({0, 3, 0, 0}))] = 1.0;
+  EXPECT_THROW((void)detail::quadraticBernsteinBound(TMN(cubic, Interval(0.0), box)),
+               std::logic_error);
 }
 
 // The offset-box certificate holds for every payload mass and every offset in the box: the torques

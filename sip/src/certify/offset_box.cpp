@@ -19,9 +19,6 @@ namespace sipline::sip::detail {
 
 namespace {
 
-// Splits of the (t, s) box the tensor Bernstein bound may take per row and time box.
-constexpr int kBernsteinDepth = 4;
-
 // The payload's offset box: the parameters of its axes and their ranges.
 struct OffsetBox {
   std::array<int, 3> param{-1, -1, -1};
@@ -137,12 +134,10 @@ class OffsetBoxCertifier {
       } else {
         std::array<const TM*, 10> q{};
         for (std::size_t k = 0; k < 10; ++k) q[k] = &nodes[k].rows[rz];
-        // The lifted model's cheap bound first (its coefficients' magnitudes); the tensor
-        // Bernstein bound, (N + 1)^4 coefficients, only where that does not decide the row.
+        // The tensor Bernstein bound of degrees (N, 2, 2, 2), met with the cheap bound (both
+        // enclose the row: so does their intersection).
         const TaylorModelN<N, 4> lifted = liftQuadratic<N>(q, domain);
-        b = lifted.bound();
-        if (!(b.lower() >= row.lo && b.upper() <= row.hi))
-          b = bernsteinRange(lifted, kBernsteinDepth).bound;
+        b = intersect(quadraticBernsteinBound(lifted), lifted.bound());
       }
       const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
       BoxResult& res = (*results)[rz];

@@ -7,6 +7,7 @@
 // corners (it is convex in c where Fz >= 0).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "certify/certify_interval.hpp"
+#include "sipline/bspline/bernstein_n.hpp"
 #include "sipline/sip/certify.hpp"
 #include "sipline/sip/problem.hpp"
 #include "sipline/taylor.hpp"
@@ -117,5 +119,84 @@ void certifyOnOffsetBox(const Problem& p, const Eigen::VectorXd& x, const Certif
                         const std::vector<double>& values,
                         std::vector<std::vector<BoxResult>>* results,
                         std::vector<std::vector<std::string>>* witness_at);
+
+// Rigorous range of a lifted model over its box, from its tensor Bernstein coefficients of
+// degrees (N, 2, 2, 2): the lifted model has degree <= 2 in each s_i (std::logic_error
+// otherwise), so 27 (N + 1) coefficients suffice where bernsteinRange takes (N + 1)^4. The
+// conversions are bernstein_n's enclosed exact matrices (orders N and 2) in interval arithmetic;
+// then each axis is halved once (de Casteljau at the midpoint, interval averages): 16 pieces,
+// whose coefficients' hull, plus the remainder, is the bound.
+template <int N>
+Interval quadraticBernsteinBound(const TaylorModelN<N, 4>& m) {
+  using TMN = TaylorModelN<N, 4>;
+  constexpr int kL = N + 1;
+  constexpr int kSize = kL * 27;
+  const std::array<int, 4> degree = {N, 2, 2, 2};
+  const std::array<int, 4> stride = {1, kL, 3 * kL, 9 * kL};
+  std::vector<Interval> b(static_cast<std::size_t>(kSize), Interval(0.0));
+  for (int k = 0; k < TMN::kSize; ++k) {
+    const double c = m.coefficients()[static_cast<std::size_t>(k)];
+    if (c == 0.0) continue;
+    const auto& e = TMN::exponents(k);
+    if (e[1] > 2 || e[2] > 2 || e[3] > 2)
+      throw std::logic_error("quadraticBernsteinBound: degree above 2 in the offset");
+    b[static_cast<std::size_t>(e[0] + stride[1] * e[1] + stride[2] * e[2] + stride[3] * e[3])] =
+        Interval(c);
+  }
+  const auto convert = [&](std::vector<Interval>& t, int axis, const Interval* matrix) {
+    const int d = degree[static_cast<std::size_t>(axis)],
+              st = stride[static_cast<std::size_t>(axis)];
+    std::array<Interval, N + 1> line{};
+    for (int base = 0; base < kSize; ++base) {
+      if ((base / st) % (d + 1) != 0) continue;  // not the first element of a line
+      for (int k = 0; k <= d; ++k)
+        line[static_cast<std::size_t>(k)] = t[static_cast<std::size_t>(base + k * st)];
+      for (int j = 0; j <= d; ++j) {
+        Interval sum(0.0);
+        for (int k = 0; k <= d; ++k)
+          sum += matrix[j * (d + 1) + k] * line[static_cast<std::size_t>(k)];
+        t[static_cast<std::size_t>(base + j * st)] = sum;
+      }
+    }
+  };
+  convert(b, 0, bspline::detail::bernsteinMatrixEnclosed<N>().data());
+  for (int a = 1; a < 4; ++a) convert(b, a, bspline::detail::bernsteinMatrixEnclosed<2>().data());
+  // Halve `lower` along `axis`: it becomes the lower half, the result the upper one.
+  const auto split = [&](std::vector<Interval>& lower, int axis) {
+    std::vector<Interval> upper = lower;
+    const int d = degree[static_cast<std::size_t>(axis)],
+              st = stride[static_cast<std::size_t>(axis)];
+    const Interval half(0.5);
+    std::array<Interval, N + 1> w{};
+    for (int base = 0; base < kSize; ++base) {
+      if ((base / st) % (d + 1) != 0) continue;
+      for (int k = 0; k <= d; ++k)
+        w[static_cast<std::size_t>(k)] = lower[static_cast<std::size_t>(base + k * st)];
+      upper[static_cast<std::size_t>(base + d * st)] = w[static_cast<std::size_t>(d)];
+      for (int level = 1; level <= d; ++level) {
+        for (int k = 0; k + level <= d; ++k)
+          w[static_cast<std::size_t>(k)] =
+              (w[static_cast<std::size_t>(k)] + w[static_cast<std::size_t>(k + 1)]) * half;
+        lower[static_cast<std::size_t>(base + level * st)] = w[0];
+        upper[static_cast<std::size_t>(base + (d - level) * st)] =
+            w[static_cast<std::size_t>(d - level)];
+      }
+    }
+    return upper;
+  };
+  std::vector<std::vector<Interval>> pieces{std::move(b)};
+  for (int a = 0; a < 4; ++a) {
+    const std::size_t count = pieces.size();
+    for (std::size_t p = 0; p < count; ++p) pieces.push_back(split(pieces[p], a));
+  }
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& p : pieces) {
+    for (const Interval& v : p) {
+      lo = std::min(lo, v.lower());
+      hi = std::max(hi, v.upper());
+    }
+  }
+  return Interval(lo, hi) + m.remainder();
+}
 
 }  // namespace sipline::sip::detail
