@@ -212,10 +212,28 @@ contacts:
       "constraints:\n  contact: {frame: r_sole}\nobjective: {type: torque_squared}\n",
       "constraints:\n  contact: {frame: r_sole}\n"
       "objective: {type: torque_squared, contact_wrench_weight: 2.0}\n",
+      // The linear friction pyramids (friction_model: pyramid) in place of the three cones.
+      "constraints:\n  contact: {frame: r_sole, friction_model: pyramid}\n"
+      "  torque_change: {max: 500}\n",
   };
   for (const std::string& v : variants) {
     SCOPED_TRACE(v);
-    const Problem p(parseProblem(robot + v, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    std::string text = robot + v;
+    if (v.find("pyramid") != std::string::npos) {
+      text.replace(text.find("planar: {"), 9, "planar: {friction_model: pyramid, ");
+      text.replace(text.find("point: {mu: 0.4}"), 16,
+                   "point: {mu: 0.4, friction_model: pyramid, pyramid_sides: 6}");
+    }
+    const Problem p(parseProblem(text, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    if (v.find("pyramid") != std::string::npos) {
+      int faces = 0;
+      for (const Row& r : p.rows()) {
+        faces += r.type == RowType::friction_pyramid || r.type == RowType::contact_friction_pyramid;
+        EXPECT_NE(r.type, RowType::friction);
+        EXPECT_NE(r.type, RowType::contact_friction);
+      }
+      EXPECT_EQ(faces, 4 + 4 + 6);
+    }
     ASSERT_EQ(p.contacts().size(), 2u);
     // Wrench points away from 0 (the initial guess has none): random, of order 1 (M g).
     Eigen::VectorXd x = randomX(p, 0.1, 5u);

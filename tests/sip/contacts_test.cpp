@@ -10,6 +10,8 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <numbers>
 #include <random>
 #include <set>
 #include <sstream>
@@ -154,6 +156,19 @@ TEST(Contacts, BadEntriesNameTheFileLineAndKey) {
        "contacts[0].min_normal_force", "outside"},
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", " + kSole + ", wrench: 1}",
        "contacts[0].wrench", "unknown key"},
+      {"{frame: l_hand, window: [0, 1], target: {position: [0, 0, 0]}, point: {friction_model: "
+       "wedge}}",
+       "contacts[0].point.friction_model",
+       "unknown value 'wedge' (expected one of: cone, pyramid)"},
+      {"{frame: l_hand, window: [0, 1], target: {position: [0, 0, 0]}, point: {pyramid_sides: 6}}",
+       "contacts[0].point.pyramid_sides", "needs friction_model: pyramid"},
+      {"{frame: l_hand, window: [0, 1], target: {position: [0, 0, 0]}, point: {friction_model: "
+       "pyramid, pyramid_sides: 2}}",
+       "contacts[0].point.pyramid_sides", "outside [3, 64]"},
+      {"{frame: l_sole, window: [0, 1], " + ok_target +
+           ", planar: {friction_model: pyramid, pyramid_sides: 65, polygon: [[0, 0], [1, 0], "
+           "[0, 1]]}}",
+       "contacts[0].planar.pyramid_sides", "outside [3, 64]"},
   };
   for (const auto& c : cases) {
     const std::string e = specError(base + "  - " + c.entry + "\n");
@@ -579,6 +594,8 @@ long double wrenchRowLong(const Problem& p, const Row& row, const Eigen::MatrixX
              hat[1] * hat[1];
     case RowType::contact_normal_force:
       return hat[2];
+    case RowType::contact_friction_pyramid:
+      return row.coef[0] * hat[0] + row.coef[1] * hat[1] + row.coef[2] * hat[2];
     default:  // contact_cop
       return row.coef[0] * hat[3] + row.coef[1] * hat[4] + row.coef[2] * hat[2];
   }
@@ -649,6 +666,167 @@ TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
       EXPECT_GE(e.interval, 5);
     }
   }
+}
+
+// ---- the linear friction pyramid (friction_model: pyramid, docs/method.md section 2) ----
+
+// kTwoContacts with the pyramid for the root (5 faces), the sole (the default 4) and the hand (7).
+std::string withPyramids(std::string s) {
+  s.replace(s.find("contact: {frame: r_sole}"), 24,
+            "contact: {frame: r_sole, friction: 0.6, friction_model: pyramid, pyramid_sides: 5}");
+  s.replace(s.find("planar: {"), 9, "planar: {mu: 0.8, friction_model: pyramid, ");
+  s.replace(s.find("point: {mu: 0.4}"), 16,
+            "point: {mu: 0.4, friction_model: pyramid, pyramid_sides: 7}");
+  return s;
+}
+
+// The faces replace the cone's row, one row per face; each face is a unit normal in the
+// tangential plane at distance mu cos(pi / n) (1 - 1e-12) F_z from the axis; in long double the
+// pyramid lies inside the cone (every wrench that passes all faces passes the cone; a pyramid's
+// corner, the farthest it admits, lies on the cone) and holds the inscribed circle of its faces.
+TEST(FrictionPyramid, FacesReplaceTheConeAndLieInsideIt) {
+  const Problem p = contactProblem(withPyramids(kTwoContacts));
+  std::map<std::string, std::vector<const Row*>> faces;  // by contact: root "", or the frame
+  for (const Row& r : p.rows()) {
+    EXPECT_NE(r.type, RowType::friction) << r.name;
+    EXPECT_NE(r.type, RowType::contact_friction) << r.name;
+    if (r.type == RowType::friction_pyramid) faces[""].push_back(&r);
+    if (r.type == RowType::contact_friction_pyramid) {
+      faces[r.name.substr(r.name.find('[') + 1, r.name.find(']') - r.name.find('[') - 1)].push_back(
+          &r);
+    }
+  }
+  ASSERT_EQ(faces.size(), 3u);
+  const std::map<std::string, std::pair<int, double>> expect = {
+      {"", {5, 0.6}}, {"l_sole", {4, 0.8}}, {"l_hand", {7, 0.4}}};
+  EXPECT_EQ(faces[""][0]->name, "friction_pyramid.0");
+  EXPECT_EQ(faces["l_hand"][6]->name, "contact_friction_pyramid[l_hand].6");
+  std::mt19937 rng(3u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const auto& [name, rows] : faces) {
+    const auto [n, mu] = expect.at(name);
+    ASSERT_EQ(static_cast<int>(rows.size()), n) << name;
+    const long double pi = std::numbers::pi_v<long double>;
+    const long double inner = mu * std::cos(pi / n);
+    for (int k = 0; k < n; ++k) {
+      const Row& r = *rows[static_cast<std::size_t>(k)];
+      EXPECT_EQ(r.component, k);
+      EXPECT_NEAR(std::hypot(r.coef[0], r.coef[1]), 1.0, 1e-15) << r.name;
+      EXPECT_NEAR(std::atan2(-r.coef[1], -r.coef[0]),
+                  std::remainder(2.0 * std::numbers::pi * k / n, 2.0 * std::numbers::pi), 1e-14);
+      EXPECT_LT(r.coef[2], static_cast<double>(inner));
+      EXPECT_NEAR(r.coef[2], static_cast<double>(inner), 1e-11 * mu);
+    }
+    const auto passes = [&](long double fx, long double fy, long double fz) {
+      for (const Row* r : rows) {
+        if (r->coef[0] * fx + r->coef[1] * fy + r->coef[2] * fz < 0.0L) return false;
+      }
+      return true;
+    };
+    int admitted = 0;
+    for (int s = 0; s < 20000; ++s) {
+      const long double fz = 0.5L + 0.5L * u(rng);
+      const long double fx = 1.2L * mu * fz * u(rng), fy = 1.2L * mu * fz * u(rng);
+      if (!passes(fx, fy, fz)) continue;
+      ++admitted;
+      ASSERT_GE(mu * mu * fz * fz - fx * fx - fy * fy, 0.0L)
+          << name << " " << (double)fx << ", " << (double)fy << ", " << (double)fz;
+    }
+    EXPECT_GT(admitted, 2000) << name;
+    for (int k = 0; k < n; ++k) {
+      // A corner (between faces k and k + 1) on the cone, scaled in by 1e-9: admitted; scaled
+      // out by 1e-9: refused. The inscribed circle, shrunk by 1e-9: admitted all round.
+      const long double a = 2.0L * pi * (k + 0.5L) / n;
+      const long double rc = mu, rin = inner;
+      EXPECT_TRUE(passes((1 - 1e-9L) * rc * std::cos(a), (1 - 1e-9L) * rc * std::sin(a), 1.0L));
+      EXPECT_FALSE(passes((1 + 1e-9L) * rc * std::cos(a), (1 + 1e-9L) * rc * std::sin(a), 1.0L));
+      for (int j = 0; j < 16; ++j) {
+        const long double b = 2.0L * pi * j / 16;
+        EXPECT_TRUE(passes((1 - 1e-9L) * rin * std::cos(b), (1 - 1e-9L) * rin * std::sin(b), 1.0L));
+      }
+    }
+  }
+  // The root's keys are checked as an extra contact's.
+  const std::string root = std::string(kHrp2) + "constraints:\n  contact: {frame: r_sole, ";
+  EXPECT_THAT(specError(root + "pyramid_sides: 4}\n"),
+              HasSubstr("key 'constraints.contact.pyramid_sides': pyramid_sides needs "
+                        "friction_model: pyramid"));
+  EXPECT_THAT(specError(root + "friction_model: cones}\n"),
+              HasSubstr("key 'constraints.contact.friction_model': unknown value 'cones'"));
+  // The cone again by default, and a friction range takes its least mu on the pyramid's faces.
+  const Problem cone = contactProblem();
+  EXPECT_EQ(std::count_if(cone.rows().begin(), cone.rows().end(),
+                          [](const Row& r) { return r.type == RowType::contact_friction; }),
+            2);
+  const Problem ranged = contactProblem(withPyramids(kTwoContacts) +
+                                        "uncertain:\n  friction:\n    - {contact: l_hand, mu: "
+                                        "[0.3, 0.5]}\n    - {contact: r_sole, mu: [0.5, 0.7]}\n");
+  for (const Row& r : ranged.rows()) {
+    if (r.type == RowType::contact_friction_pyramid &&
+        r.name.find("[l_hand]") != std::string::npos) {
+      EXPECT_NEAR(r.coef[2], 0.3 * std::cos(std::numbers::pi / 7), 1e-12) << r.name;
+    }
+    if (r.type == RowType::friction_pyramid) {
+      EXPECT_NEAR(r.coef[2], 0.5 * std::cos(std::numbers::pi / 5), 1e-12) << r.name;
+    }
+  }
+}
+
+// Containment: the faces' rigorous Taylor-model enclosures (orders 5 and 10) hold their dense
+// samples on every interval of their phase: an extra contact's faces in long double from the
+// control points, the root's on the ground wrench of the double dynamics (as the cone's rows).
+TEST(FrictionPyramid, TaylorEnclosuresContainDenseSamples) {
+  const Problem p = contactProblem(withPyramids(kTwoContacts));
+  const Eigen::VectorXd x = shakenX(p, 0.05, 11);
+  const Eigen::MatrixXd w = p.contactControlPoints(x);
+  const double duration = p.duration(x);
+  test::Sampler sampler(p, x);
+  int checked = 0;
+  for (int order : builtTaylorOrders()) {
+    EvaluateOptions o;
+    o.taylor_order = order;
+    o.remainder = RemainderMode::rigorous;
+    const Evaluation ev = evaluate(p, x, o);
+    const int per_interval = test::kDenseSamples / p.numIntervals();
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      const Row& row = p.rows()[r];
+      if (row.type != RowType::friction_pyramid && row.type != RowType::contact_friction_pyramid)
+        continue;
+      for (int i = 0; i < p.numIntervals(); ++i) {
+        const Interval& enc = ev.enclosures[static_cast<std::size_t>(i)][r];
+        if (row.contact >= 0 && !p.contacts()[static_cast<std::size_t>(row.contact)].activeOn(i)) {
+          EXPECT_EQ(enc, Interval::whole()) << row.name << " on " << i;
+          continue;
+        }
+        ASSERT_TRUE(std::isfinite(enc.lower()) && std::isfinite(enc.upper())) << row.name;
+        const auto [ua, ub] = p.intervalParameter(i);
+        for (int k = 0; k <= per_interval; ++k) {
+          const long double uu = ua + (static_cast<long double>(ub) - ua) * k / per_interval;
+          const long double v = row.contact >= 0
+                                    ? wrenchRowLong(p, row, w, uu)
+                                    : sampler.at(static_cast<double>(uu) * duration, i).rows[r];
+          ASSERT_TRUE(v >= enc.lower() && v <= enc.upper())
+              << row.name << " order " << order << " interval " << i << " u " << (double)uu << ": "
+              << (double)v << " outside [" << enc.lower() << ", " << enc.upper() << "]";
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 12 * test::kDenseSamples * static_cast<int>(builtTaylorOrders().size()));
+  // The certificate: every face an entry per interval of its phase (root all along, the hand on
+  // its 5 intervals).
+  CertifyOptions co;
+  co.taylor_order = builtTaylorOrders().front();
+  co.max_depth = 1;
+  const Certificate cert = certify(p, x, co);
+  const auto count = [&](const std::string& kind) {
+    return std::count_if(cert.entries.begin(), cert.entries.end(),
+                         [&](const CertificateEntry& e) { return e.kind == kind; });
+  };
+  EXPECT_EQ(count("friction_pyramid"), 5 * 10);
+  EXPECT_EQ(count("contact_friction_pyramid"), 4 * 10 + 7 * 5);
+  EXPECT_EQ(count("friction") + count("contact_friction"), 0);
 }
 
 // The root's wrench is what remains: with the wrenches acting, the root rows read the ground

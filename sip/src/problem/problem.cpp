@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -53,6 +54,10 @@ const char* toString(RowType t) {
       return "contact_normal_force";
     case RowType::contact_cop:
       return "contact_cop";
+    case RowType::friction_pyramid:
+      return "friction_pyramid";
+    case RowType::contact_friction_pyramid:
+      return "contact_friction_pyramid";
     default:
       return "clearance";
   }
@@ -61,6 +66,16 @@ const char* toString(RowType t) {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+// Face k of the n-sided friction pyramid inscribed in the cone |F_t| <= mu F_z:
+// coef . (F_x, F_y, F_z) >= 0, coef = (-cos a_k, -sin a_k, mu cos(pi / n) (1 - 1e-12)), a_k =
+// 2 pi k / n (docs/method.md, section 2). The face's distance mu cos(pi / n) F_z from the axis
+// puts the polygon's corners on the cone; the relative 1e-12 keeps the pyramid of the rounded
+// coefficients (each within 1e-16 of its value) inside the cone.
+std::array<double, 3> pyramidFace(double mu, int n, int k) {
+  const double a = 2.0 * std::numbers::pi * k / n;
+  return {-std::cos(a), -std::sin(a), mu * std::cos(std::numbers::pi / n) * (1.0 - 1e-12)};
+}
 
 // The problem hash as solution files have always recorded it (no zero padding).
 std::string fnv1a(const std::string& text) {
@@ -689,6 +704,16 @@ void Problem::addTorqueRows() {
   }
 }
 
+// The mu of a contact's friction pyramid: its coefficient, or the least of its range where the
+// problem gives one (uncertain.friction): that pyramid lies inside the pyramid of every mu of
+// the range, so proving it proves them all (the cone's rows take the least mu likewise).
+double Problem::pyramidFriction(const std::string& contact, double mu) const {
+  for (const auto& r : spec_.uncertain.frictions) {
+    if (r.contact == contact) return r.lo;
+  }
+  return mu;
+}
+
 // Friction, normal force and the ZMP of the ground wrench at the sole frame; each row carries
 // the coefficient its expression needs (mu^2, or the ZMP bound).
 void Problem::addContactRows(const Data<double>& data) {
@@ -702,8 +727,25 @@ void Problem::addContactRows(const Data<double>& data) {
   sole_ = data.frame_placements[static_cast<std::size_t>(f)];
   const double mg = model_->totalMass() * 9.81;
   const double zs = 1.0 / (0.1 * mg);
-  rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0,
-                   s.friction * s.friction});
+  if (s.friction_model == FrictionModel::cone) {
+    rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0,
+                     s.friction * s.friction});
+  } else {
+    const double mu = pyramidFriction(s.frame, s.friction);
+    for (int k = 0; k < s.pyramid_sides; ++k) {
+      Row r{RowType::friction_pyramid,
+            "friction_pyramid." + std::to_string(k),
+            -1,
+            f,
+            k,
+            0.0,
+            kInf,
+            1.0 / mg,
+            0.0};
+      r.coef = pyramidFace(mu, s.pyramid_sides, k);
+      rows_.push_back(r);
+    }
+  }
   rows_.push_back(
       {RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf, 1.0 / mg, 0.0});
   rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_min});
@@ -781,8 +823,25 @@ void Problem::addExtraContactRows() {
         }
       }
     }
-    push({RowType::contact_friction, "contact_friction" + name, -1, c.frame, -1, 0.0, kInf,
-          1.0 / (mg * mg), 0.0, s.friction * s.friction});
+    if (s.friction_model == FrictionModel::cone) {
+      push({RowType::contact_friction, "contact_friction" + name, -1, c.frame, -1, 0.0, kInf,
+            1.0 / (mg * mg), 0.0, s.friction * s.friction});
+    } else {
+      const double mu = pyramidFriction(contactName(c.index), s.friction);
+      for (int k = 0; k < s.pyramid_sides; ++k) {
+        Row r{RowType::contact_friction_pyramid,
+              "contact_friction_pyramid" + name + "." + std::to_string(k),
+              -1,
+              c.frame,
+              k,
+              0.0,
+              kInf,
+              1.0 / mg,
+              0.0};
+        r.coef = pyramidFace(mu, s.pyramid_sides, k);
+        push(r);
+      }
+    }
     push({RowType::contact_normal_force, "contact_normal_force" + name, -1, c.frame, -1,
           s.min_normal_force, kInf, 1.0 / mg, 0.0});
     if (c.type == ContactType::planar) {

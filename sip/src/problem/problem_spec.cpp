@@ -275,6 +275,19 @@ std::vector<Reader> listOfMaps(const Reader& r, const std::string& key) {
   return out;
 }
 
+// friction_model (cone | pyramid) and pyramid_sides (3 .. 64, only with the pyramid) of a
+// contact's map.
+template <class Spec>
+void readFrictionModel(const Reader& r, Spec& s) {
+  s.friction_model = r.choice("friction_model", FrictionModel::cone,
+                              {{"cone", FrictionModel::cone}, {"pyramid", FrictionModel::pyramid}});
+  if (r.has("pyramid_sides") && s.friction_model != FrictionModel::pyramid) {
+    r.fail(r.raw("pyramid_sides"), r.path() + ".pyramid_sides",
+           "pyramid_sides needs friction_model: pyramid");
+  }
+  s.pyramid_sides = r.integer("pyramid_sides", 4, 3, 64);
+}
+
 void readConstraints(const Reader& c, ConstraintsSpec& out) {
   c.allowOnly({"joint_limits", "torque_limits", "torque_change", "contact", "hold_pose",
                "frame_box", "at_instants"});
@@ -311,12 +324,14 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
   }
   if (c.has("contact")) {
     const auto k = c.child("contact");
-    k.allowOnly({"frame", "friction", "min_normal_force", "zmp_x", "zmp_y"});
+    k.allowOnly({"frame", "friction", "friction_model", "pyramid_sides", "min_normal_force",
+                 "zmp_x", "zmp_y"});
     auto& s = out.contact;
     s.enabled = true;
     s.frame = k.get<std::string>("frame");
     s.where = k.where("frame");
     s.friction = k.number("friction", 0.7, 0.0, 10.0);
+    readFrictionModel(k, s);
     s.min_normal_force = k.number("min_normal_force", 0.0, 0.0, kInf);
     for (const char* axis : {"zmp_x", "zmp_y"}) {
       if (!k.has(axis)) continue;
@@ -702,12 +717,13 @@ void readContacts(const Reader& r, ProblemSpec& p) {
     const Reader t = c.child(type_key);
     s.type = c.has("planar") ? ContactType::planar : ContactType::point;
     if (s.type == ContactType::planar) {
-      t.allowOnly({"polygon", "mu"});
+      t.allowOnly({"polygon", "mu", "friction_model", "pyramid_sides"});
       if (!t.has("polygon")) t.fail(t.node(), t.path() + ".polygon", "missing required key");
       s.polygon = readPolygon(t, "polygon");
     } else {
-      t.allowOnly({"mu"});
+      t.allowOnly({"mu", "friction_model", "pyramid_sides"});
     }
+    readFrictionModel(t, s);
     s.friction = t.number("mu", 0.7, -kInf, 10.0);
     if (!(s.friction > 0.0))
       t.fail(t.raw("mu"), t.path() + ".mu", "the friction coefficient mu must be > 0");

@@ -29,6 +29,7 @@ bool Problem::dependsOnParameters(RowType type) {
     case RowType::torque_change:
     case RowType::mimic_torque:
     case RowType::friction:
+    case RowType::friction_pyramid:
     case RowType::normal_force:
     case RowType::zmp_x_min:
     case RowType::zmp_x_max:

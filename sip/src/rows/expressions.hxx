@@ -35,6 +35,9 @@ void contactRow(const Problem& problem, const Row& row, const ContactInputs<S>& 
     case RowType::contact_cop:
       *e = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
       break;
+    case RowType::contact_friction_pyramid:
+      *e = row.coef[0] * w(0) + row.coef[1] * w(1) + row.coef[2] * w(2);
+      break;
     default:
       throw std::logic_error(std::string("computeExpressions: row type ") + toString(row.type) +
                              " has no expression");
@@ -144,6 +147,10 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
       case RowType::normal_force:
         sole();
         e = force[2];
+        break;
+      case RowType::friction_pyramid:
+        sole();
+        e = row.coef[0] * force[0] + row.coef[1] * force[1] + row.coef[2] * force[2];
         break;
       case RowType::zmp_x_min:
         sole();

@@ -308,6 +308,10 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         (*f)(ri) = sw(2);
         d->row(ri) = dsw.row(2);
         break;
+      case RowType::friction_pyramid:
+        (*f)(ri) = row.coef[0] * sw(0) + row.coef[1] * sw(1) + row.coef[2] * sw(2);
+        d->row(ri) = row.coef[0] * dsw.row(0) + row.coef[1] * dsw.row(1) + row.coef[2] * dsw.row(2);
+        break;
       case RowType::zmp_x_min:
         (*f)(ri) = -sw(4) - c * sw(2);
         d->row(ri) = -dsw.row(4) - c * dsw.row(2);
@@ -358,7 +362,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       case RowType::contact_rotation:
       case RowType::contact_friction:
       case RowType::contact_normal_force:
-      case RowType::contact_cop: {
+      case RowType::contact_cop:
+      case RowType::contact_friction_pyramid: {
         const NodeContact* nc = nullptr;
         for (const NodeContact& k : contacts) {
           if (k.contact->index == row.contact) nc = &k;
@@ -380,6 +385,11 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         } else if (row.type == RowType::contact_normal_force) {
           (*f)(ri) = w(2);
           (*d)(ri, base + 2) = 1.0;
+        } else if (row.type == RowType::contact_friction_pyramid) {
+          (*f)(ri) = row.coef[0] * w(0) + row.coef[1] * w(1) + row.coef[2] * w(2);
+          (*d)(ri, base) = row.coef[0];
+          (*d)(ri, base + 1) = row.coef[1];
+          (*d)(ri, base + 2) = row.coef[2];
         } else {
           (*f)(ri) = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
           (*d)(ri, base + 3) = row.coef[0];
@@ -428,6 +438,7 @@ bool supported(RowType type) {
     case RowType::mimic_torque:
     case RowType::friction:
     case RowType::normal_force:
+    case RowType::friction_pyramid:
     case RowType::zmp_x_min:
     case RowType::zmp_x_max:
     case RowType::zmp_y_min:
@@ -441,6 +452,7 @@ bool supported(RowType type) {
     case RowType::contact_friction:
     case RowType::contact_normal_force:
     case RowType::contact_cop:
+    case RowType::contact_friction_pyramid:
       return true;
     default:
       return false;

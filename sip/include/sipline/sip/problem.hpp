@@ -57,6 +57,11 @@ enum class RowType {
   contact_friction,      // mu^2 w^_z^2 - w^_x^2 - w^_y^2 >= 0 (the exact cone)
   contact_normal_force,  // w^_z >= f_min
   contact_cop,           // coef . (w^_Mx, w^_My, w^_Fz) >= 0: the CoP left of a polygon edge
+  // The linear friction pyramid (friction_model: pyramid) in place of the cone, one row per face
+  // k of n: coef . (F_x, F_y, F_z) >= 0, coef = (-cos a_k, -sin a_k, mu cos(pi / n)), a_k =
+  // 2 pi k / n (docs/method.md, sections 2 and 7).
+  friction_pyramid,          // the root's, on the ground wrench at the sole frame
+  contact_friction_pyramid,  // an extra contact's, on w^
 };
 const char* toString(RowType t);
 
@@ -71,7 +76,8 @@ struct Row {
   int clearance = -1;  // clearance rows: index in Problem::clearanceTerms()
   int contact = -1;    // contact rows: index in Problem::contacts()
   // contact_cop: e = coef[0] w^_Mx + coef[1] w^_My + coef[2] w^_Fz (edge a -> b of unit length
-  // d: (d_x, d_y, d_y a_x - d_x a_y)).
+  // d: (d_x, d_y, d_y a_x - d_x a_y)); friction_pyramid, contact_friction_pyramid: e = coef[0]
+  // F_x + coef[1] F_y + coef[2] F_z (a face of the pyramid).
   std::array<double, 3> coef{};
 };
 
@@ -312,6 +318,7 @@ class Problem {
   void addRowFrame(int frame);
   void addTorqueRows();
   void addContactRows(const Data<double>& data);
+  double pyramidFriction(const std::string& contact, double mu) const;
   void addHoldPoseRows(const Data<double>& data);
   void addFrameBoxRows();
   void addCollisionRows(const Data<double>& data);  // sip/src/problem/collisions.cpp

@@ -111,10 +111,17 @@ struct TorqueChangeSpec {
   SourceLocation where;
 };
 
+// How a contact's friction is constrained (docs/method.md, sections 2 and 7): the exact quadratic
+// cone |F_t| <= mu F_z, or the inscribed linear pyramid of `pyramid_sides` faces (inside the
+// cone: every wrench it admits the cone admits).
+enum class FrictionModel { cone, pyramid };
+
 struct ContactSpec {
   bool enabled = false;
-  std::string frame;              // sole frame of the support foot (z up, origin on the sole)
-  double friction = 0.7;          // Coulomb mu: Fx^2 + Fy^2 <= mu^2 Fz^2
+  std::string frame;      // sole frame of the support foot (z up, origin on the sole)
+  double friction = 0.7;  // Coulomb mu: Fx^2 + Fy^2 <= mu^2 Fz^2
+  FrictionModel friction_model = FrictionModel::cone;  // the friction rows: cone or pyramid
+  int pyramid_sides = 4;          // pyramid only: faces of the inscribed pyramid, 3 .. 64
   double min_normal_force = 0.0;  // Fz >= this, N
   // ZMP bounds in the sole frame: x_min Fz <= -My <= x_max Fz, y_min Fz <= Mx <= y_max Fz.
   double zmp_x_min = -0.1, zmp_x_max = 0.1, zmp_y_min = -0.05, zmp_y_max = 0.05;
@@ -158,7 +165,9 @@ struct ExtraContactSpec {
   std::string frame;
   double start = 0.0, end = 1.0;  // the window, fractions of the duration
   ContactType type = ContactType::planar;
-  double friction = 0.7;          // Coulomb mu > 0: F_x^2 + F_y^2 <= mu^2 F_z^2 (contact frame)
+  double friction = 0.7;  // Coulomb mu > 0: F_x^2 + F_y^2 <= mu^2 F_z^2 (contact frame)
+  FrictionModel friction_model = FrictionModel::cone;  // the friction rows: cone or pyramid
+  int pyramid_sides = 4;          // pyramid only: faces of the inscribed pyramid, 3 .. 64
   double min_normal_force = 0.0;  // N, on the window's core (ramped at touch-down and lift-off)
   // planar: the centre-of-pressure region, a convex polygon of the frame's x-y plane [m],
   // counter-clockwise (a clockwise list is reversed on reading).
