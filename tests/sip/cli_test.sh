@@ -399,6 +399,47 @@ PY
     expect_out "0 violated, 0 undecided"
     ;;
 
+  plan_lean_reach)
+    # A hand contact end to end (label e2e): examples/lean_reach.yaml, both feet down and the left
+    # hand leaning on a table (a planar contact all along) while the right hand reaches a point
+    # 1.2 m ahead, beyond the standing reach. It plans and certifies; the certificate lists the
+    # three contacts' rows (the root's, the left sole's, the hand's), all proven; the table
+    # carries the lean at the reach (its normal force well above its 20 N minimum); `sipline
+    # certify` re-proves the file and `sipline plot` draws each contact.
+    run 0 "$sipline" plan "$data/../../../examples/lean_reach.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the lean's certificate lacks a contact's rows or the table carries no lean"
+import collections, csv, json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+assert all(e["status"] == "proven" for e in c["entries"])
+n = sum(1 for e in c["entries"] if e["kind"] == "friction")
+assert n > 0
+for frame in ("l_sole", "l_hand"):
+    kinds = collections.Counter(e["kind"] for e in c["entries"] if "[%s]" % frame in e["constraint"])
+    assert kinds["contact_position"] == 3 * n and kinds["contact_rotation"] == 9 * n, (frame, kinds)
+    assert kinds["contact_friction"] == n and kinds["contact_normal_force"] == n, (frame, kinds)
+    assert kinds["contact_cop"] == 4 * n, (frame, kinds)
+reach = [e for e in c["entries"] if e["constraint"] == "position[r_hand].x"]
+assert len(reach) == 1 and reach[0]["enclosure"][0] >= 1.18, reach
+rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
+mid = min(rows, key=lambda r: abs(float(r["t"]) - float(rows[-1]["t"]) / 2))
+assert float(mid["w:l_hand.Fz"]) > 100.0, mid["w:l_hand.Fz"]
+assert min(float(r["w:l_hand.Fz"]) for r in rows) > 20.0
+PY
+    run 0 "$sipline" certify out/solution.json
+    expect_out "0 violated, 0 undecided"
+    "$sipline" plot out --out plots > plot.log 2>&1
+    if grep -q "matplotlib is not available" plot.log; then
+      echo "SKIP plot: matplotlib is not installed"
+    else
+      for f in contacts.png stick_figure.png; do
+        [ -s "plots/$f" ] || { cat plot.log; fail "sipline plot wrote no plots/$f"; }
+      done
+    fi
+    ;;
+
   plan_kick_selfcollide)
     # examples/kick_selfcollide.yaml: the kick with self-collision rows between the swing foot and
     # shin and the support leg, planned and certified; every clearance entry proven, the swing
