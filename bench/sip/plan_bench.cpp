@@ -9,8 +9,9 @@
 // Usage: sip_plan_bench STUDY [PROBLEM.yaml ...]
 //   STUDY: jacobians (kick order 10 rigorous and order 5 none, analytic vs Jets),
 //          solvers (the kick with each linear solver),
-//          compress (the given problems, order 10 rigorous and order 5 none, with each block
-//          handed to Ceres compressed to its QR factor and as it is: AlmOptions::compress_blocks),
+//          compress (the given problems, order 10 rigorous and order 5 none: each block handed to
+//          Ceres as it is or compressed to its triangular factor, AlmOptions::compress_blocks,
+//          and the line search's cubic or bisection steps, AlmOptions::line_search),
 //          scaling (the given problems, default the kick, with 14, 24 and 44 control points,
 //          1 and 2 threads), or one (the given problems as they are, 2 threads).
 #include <sys/resource.h>
@@ -142,15 +143,23 @@ int main(int argc, char** argv) {
         row(base(path), toString(s), p, oo);
       }
     } else if (study == "compress") {
+      struct Config {
+        bool compress;
+        LineSearch line_search;
+        const char* name;
+      };
       for (int order : {10, 5}) {
-        for (bool compress : {true, false}) {
+        for (const Config& c :
+             {Config{false, LineSearch::cubic, "blocks as they are, cubic"},
+              Config{true, LineSearch::cubic, "blocks compressed, cubic"},
+              Config{true, LineSearch::bisection, "blocks compressed, bisection"}}) {
           PlanOptions oo = o;
           oo.taylor_order = order;
           oo.tighten_by_remainder = order == 10;
-          oo.alm.compress_blocks = compress;
+          oo.alm.compress_blocks = c.compress;
+          oo.alm.line_search = c.line_search;
           row(base(path),
-              "order " + std::to_string(order) + (order == 10 ? " rigorous" : " none") +
-                  (compress ? ", blocks compressed" : ", blocks as they are"),
+              "order " + std::to_string(order) + (order == 10 ? " rigorous, " : " none, ") + c.name,
               p, oo);
         }
       }

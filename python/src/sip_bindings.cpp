@@ -122,6 +122,7 @@ py::dict solutionDict(const PyPlanResult& p) {
   o["tighten_by_remainder"] = p.options.tighten_by_remainder;
   o["grid_points"] = p.options.grid_points;
   o["jacobian"] = sip::toString(p.options.jacobian);
+  o["line_search"] = sip::toString(p.options.alm.line_search);
   j["options"] = o;
   py::dict s;
   s["outer_iterations"] = r.alm.outer_iterations;

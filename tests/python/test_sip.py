@@ -138,7 +138,7 @@ def test_plan_with_options_and_start(problem):
     assert result.certificate is None
     assert result.to_dict()["options"] == {"method": "grid", "order": 10,
                                            "tighten_by_remainder": True, "grid_points": 40,
-                                           "jacobian": "jet"}
+                                           "jacobian": "jet", "line_search": "bisection"}
     # The grid plan certified afterwards: the verdict may be anything, but it is complete.
     cert = sipline.certify(problem, result.x, order=5, max_depth=2)
     assert cert.proven + cert.violated + cert.undecided == len(cert.entries) > 0

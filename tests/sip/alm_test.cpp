@@ -80,9 +80,9 @@ class ToyBlock final : public ResidualBlock {
   Eigen::VectorXd b_, d_;
 };
 
-AlmResult solveToy(bool compress, double lower = -10.0, bool coupled = false) {
+AlmResult solveToy(bool compress, double lower = -10.0, bool coupled = false, double upper = 10.0) {
   AlmProblem problem({3, 4});
-  problem.setBounds(Eigen::VectorXd::Constant(7, lower), Eigen::VectorXd::Constant(7, 10.0));
+  problem.setBounds(Eigen::VectorXd::Constant(7, lower), Eigen::VectorXd::Constant(7, upper));
   problem.add(std::make_shared<ToyBlock>(coupled));
   AlmOptions o;
   o.progress = AlmOptions::Progress::quiet;
@@ -128,6 +128,46 @@ TEST(Alm, CompressedRankDeficientBlocksTakeTheSameSteps) {
   EXPECT_EQ(compressed.total_inner_iterations, rows.total_inner_iterations);
   EXPECT_LE((compressed.x - rows.x).lpNorm<Eigen::Infinity>(), 1e-7);
   EXPECT_NEAR(compressed.objective, rows.objective, 1e-9 * std::fabs(rows.objective));
+}
+
+// Rows c^T x <= 100 on a box of half-width 1: every row inactive at every point.
+class SlackBlock final : public ResidualBlock {
+ public:
+  int numRows() const override { return 20; }
+  const std::vector<int>& blocks() const override { return blocks_; }
+  RowKind kind(int) const override { return RowKind::inequality; }
+  bool evaluate(const std::vector<const double*>& params, double* values,
+                const std::vector<double*>* jacobians) const override {
+    for (int r = 0; r < numRows(); ++r) {
+      values[r] = params[0][r % 3] - 100.0;
+      if (jacobians != nullptr) {
+        for (int i = 0; i < 3; ++i) (*jacobians)[0][r * 3 + i] = i == r % 3 ? 1.0 : 0.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::vector<int> blocks_{0};
+};
+
+TEST(Alm, CompressedBlocksWithEveryRowInactive) {
+  // A block of 20 rows for 3 variables, none of them ever active: its factor is empty.
+  for (bool compress : {false, true}) {
+    AlmProblem problem({3, 4});
+    problem.setBounds(Eigen::VectorXd::Constant(7, -1.0), Eigen::VectorXd::Constant(7, 1.0));
+    problem.add(std::make_shared<ToyBlock>());
+    problem.add(std::make_shared<SlackBlock>());
+    AlmOptions o;
+    o.progress = AlmOptions::Progress::quiet;
+    o.compress_blocks = compress;
+    o.constraint_tolerance = 1e-5;
+    const AlmResult r = problem.solve(Eigen::VectorXd::Constant(7, 0.1), o);
+    const AlmResult ref = solveToy(compress, -1.0, false, 1.0);
+    EXPECT_EQ(r.status, ref.status);
+    EXPECT_EQ(r.total_inner_iterations, ref.total_inner_iterations);
+    EXPECT_LE((r.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-9);
+  }
 }
 
 TEST(Alm, CompressedBlocksPlanTheSameMotion) {

@@ -281,6 +281,9 @@ TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotionWithClearanceRows) {
   // cost equal to 4e-11 measured).
   const Problem p = Problem::load(test::examplePath("reach_around.yaml"));
   PlanOptions o = planOptions(p.spec());
+  // The path measured with the cubic line search; with bisection the two paths part after a few
+  // hundred steps (rounding decides some trial steps) and the Jet one stops short of converging.
+  o.alm.line_search = LineSearch::cubic;
   o.jacobian = JacobianMode::jet;
   const PlanResult jet = quietPlan(p, o);
   o.jacobian = JacobianMode::analytic;

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sipline/sip/options.hpp>
 #include <sipline/sip/problem_spec.hpp>
 
 #include <fstream>
@@ -39,6 +40,7 @@ TEST(ProblemSpec, MinimalFileGetsDefaults) {
   EXPECT_TRUE(p.boundary.rest_at_start);
   EXPECT_FALSE(p.constraints.contact.enabled);
   EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::automatic);
+  EXPECT_EQ(p.solver.line_search, sipline::sip::LineSearch::bisection);
   EXPECT_EQ(p.text, kMinimal);
 }
 
@@ -58,7 +60,7 @@ constraints:
   at_instants: [{frame: foot, at: 0.5, velocity: [0.5, free, null]}]
 objective: {type: torque_squared, weight: 2}
 evaluation: {method: grid, order: 5, remainder: none, grid_points: 20}
-solver: {max_outer_iterations: 3, jacobian: jet}
+solver: {max_outer_iterations: 3, jacobian: jet, line_search: cubic}
 certification: {max_depth: 2}
 )";
   const auto p = parseProblem(yaml, "p.yaml", ".");
@@ -79,6 +81,8 @@ certification: {max_depth: 2}
   EXPECT_EQ(p.evaluation.method, sipline::sip::EvaluationMethod::grid);
   EXPECT_EQ(p.solver.max_outer_iterations, 3);
   EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::jet);
+  EXPECT_EQ(p.solver.line_search, sipline::sip::LineSearch::cubic);
+  EXPECT_EQ(sipline::sip::planOptions(p).alm.line_search, sipline::sip::LineSearch::cubic);
   EXPECT_EQ(p.certification.max_depth, 2);
 }
 
@@ -202,6 +206,10 @@ TEST(ProblemSpec, BadEnumValueListsChoices) {
   EXPECT_THAT(j, HasSubstr("solver.jacobian"));
   EXPECT_THAT(j, HasSubstr("'numeric'"));
   EXPECT_THAT(j, HasSubstr("auto, analytic, jet"));
+  const std::string l = errorOf(std::string(kMinimal) + "solver: {line_search: wolfe}\n");
+  EXPECT_THAT(l, HasSubstr("solver.line_search"));
+  EXPECT_THAT(l, HasSubstr("'wolfe'"));
+  EXPECT_THAT(l, HasSubstr("bisection, cubic, quadratic"));
 }
 
 TEST(ProblemSpec, DecreasingKnots) {

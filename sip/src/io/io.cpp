@@ -70,7 +70,8 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
                   {"order", options.taylor_order},
                   {"tighten_by_remainder", options.tighten_by_remainder},
                   {"grid_points", options.grid_points},
-                  {"jacobian", toString(options.jacobian)}};
+                  {"jacobian", toString(options.jacobian)},
+                  {"line_search", toString(options.alm.line_search)}};
   j["solver"] = {{"outer_iterations", result.alm.outer_iterations},
                  {"inner_iterations", result.alm.total_inner_iterations},
                  {"max_violation", result.alm.max_violation},

@@ -140,6 +140,7 @@ PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
   p.alm.penalty_growth = spec.solver.penalty_growth;
   p.alm.max_penalty = spec.solver.max_penalty;
   p.alm.time_limit = spec.solver.time_limit;
+  p.alm.line_search = spec.solver.line_search;
   p.alm.threads =
       checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
   p.certify = o.certify.value_or(true);

@@ -470,7 +470,7 @@ void readEvaluation(const Reader& e, ProblemSpec& p) {
 void readSolver(const Reader& s, ProblemSpec& p) {
   s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance",
                "initial_penalty", "penalty_growth", "max_penalty", "time_limit",
-               "tighten_by_remainder", "jacobian"});
+               "tighten_by_remainder", "jacobian", "line_search"});
   auto& o = p.solver;
   o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
   o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
@@ -484,6 +484,10 @@ void readSolver(const Reader& s, ProblemSpec& p) {
                         {{"auto", JacobianMode::automatic},
                          {"analytic", JacobianMode::analytic},
                          {"jet", JacobianMode::jet}});
+  o.line_search = s.choice("line_search", LineSearch::bisection,
+                           {{"bisection", LineSearch::bisection},
+                            {"cubic", LineSearch::cubic},
+                            {"quadratic", LineSearch::quadratic}});
 }
 
 void readCertification(const Reader& c, ProblemSpec& p) {

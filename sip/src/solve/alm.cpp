@@ -25,6 +25,17 @@ const char* toString(AlmStatus s) {
   }
 }
 
+const char* toString(LineSearch s) {
+  switch (s) {
+    case LineSearch::bisection:
+      return "bisection";
+    case LineSearch::cubic:
+      return "cubic";
+    default:
+      return "quadratic";
+  }
+}
+
 const char* toString(LinearSolver s) {
   switch (s) {
     case LinearSolver::sparse_normal_cholesky:
@@ -209,6 +220,15 @@ class AlmCost final : public ceres::CostFunction {
     }
     int m = 0;
     for (int r = 0; r < rows; ++r) m += active[static_cast<std::size_t>(r)] != 0;
+    if (m == 0 || n == 0) {  // every row inactive (zero), or no Jacobian asked for: r~ = (|r|, 0..)
+      residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
+      for (std::size_t b = 0; b < nb; ++b) {
+        if (jacobians[b] != nullptr) {
+          std::fill(jacobians[b], jacobians[b] + static_cast<std::ptrdiff_t>(out) * sizes[b], 0.0);
+        }
+      }
+      return true;
+    }
     a.resize(m, n + 1);
     for (int r = 0, k = 0; r < rows; ++r) {
       if (!active[static_cast<std::size_t>(r)]) continue;
@@ -257,6 +277,11 @@ class AlmCost final : public ceres::CostFunction {
       if (g(i, i) > 0.0) keep.push_back(i);
     }
     const auto k = static_cast<Eigen::Index>(keep.size());
+    if (k == 0) {  // J = 0: only the norm of r
+      f->setZero(std::min(m, n + 1), n + 1);
+      (*f)(0, n) = std::sqrt(g(n, n));
+      return;
+    }
     gk.resize(k, k);
     y.resize(k);
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -368,6 +393,20 @@ ceres::Solver::Options innerSolverOptions(const AlmOptions& options) {
   // No Jacobi scaling: every joint value is in the same units (rad), and a minimum-norm step in
   // those units favours the joints with leverage (hips over ankles) instead of equalising them.
   so.jacobi_scaling = false;
+  // With bounds, Ceres' trust-region minimizer follows each step by a projected Armijo line
+  // search (LineSearch in solver.hpp). Bisection and quadratic need only the cost at a trial
+  // step, cubic its gradient too: every block's Jacobian.
+  switch (options.line_search) {
+    case LineSearch::bisection:
+      so.line_search_interpolation_type = ceres::BISECTION;
+      break;
+    case LineSearch::cubic:
+      so.line_search_interpolation_type = ceres::CUBIC;
+      break;
+    case LineSearch::quadratic:
+      so.line_search_interpolation_type = ceres::QUADRATIC;
+      break;
+  }
   return so;
 }
 

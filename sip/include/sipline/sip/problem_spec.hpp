@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "sipline/sip/solver.hpp"
 #include "sipline/taylor/fwd.hpp"
 
 namespace sipline::sip {
@@ -222,6 +223,7 @@ struct SolverSpec {
   double time_limit = 600.0;         // s, wall clock for the whole solve
   bool tighten_by_remainder = true;  // constrain coefficient + sup(remainder) <= limit
   JacobianMode jacobian = JacobianMode::automatic;  // key `jacobian`: auto, analytic or jet
+  LineSearch line_search = LineSearch::bisection;   // key `line_search`
 };
 
 struct CertificationSpec {

@@ -13,6 +13,16 @@ namespace sipline::sip {
 // The linear solver of the Ceres inner solves (the Gauss-Newton step). The normal equations are
 // banded: each interval block touches the K control-point columns of its span and T. Measured on
 // the kick in docs/reproduction.md ("Linear solvers"); the default is the fastest there.
+// The projected line search that follows each trust-region step inside the bounds (Ceres'
+// Armijo search): how it picks the next trial step length after a rejected one.
+//  - bisection: halves it; each trial costs one evaluation of the residuals (the default);
+//  - cubic: Ceres' default, a cubic fit that needs the gradient, i.e. every block's Jacobian, at
+//    each trial (about 5x the CPU time of bisection on the kick, docs/reproduction.md);
+//  - quadratic: a quadratic fit to the trial costs.
+// Each is a different path to a (local) solution; the certificate does not depend on it.
+enum class LineSearch { bisection, cubic, quadratic };
+const char* toString(LineSearch s);
+
 enum class LinearSolver {
   sparse_normal_cholesky,        // SuiteSparse CHOLMOD on J^T J
   sparse_normal_cholesky_eigen,  // Eigen's sparse Cholesky on J^T J
@@ -41,6 +51,7 @@ struct AlmOptions {
   // same cost, gradient and Gauss-Newton matrix (R^T R = J^T J), so the same trust-region steps,
   // for a fraction of the linear solver's work. Off: the rows as they are (the reference).
   bool compress_blocks = true;
+  LineSearch line_search = LineSearch::bisection;
   enum class Progress { text, quiet, json } progress = Progress::text;
 };
 
