@@ -120,6 +120,9 @@ solver:
   max_inner_iterations: 15
   constraint_tolerance: 1.0e-3
   time_limit: 900
+  # Cubic: with the default bisection this lean ends with its support sole's friction and pose
+  # rows violated (measured 2026-12-21); the cubic steps converge certified.
+  line_search: cubic
 
 certification:
   order: 10
