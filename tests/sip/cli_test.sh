@@ -399,6 +399,33 @@ PY
     expect_out "0 violated, 0 undecided"
     ;;
 
+  plan_step)
+    # A step end to end (label e2e): examples/step.yaml, double support -> single support on the
+    # right foot -> double support with the left sole landed at its target 17 cm ahead, planned
+    # from standing still in one run; every contact's rows proven, the left sole's only in its
+    # two windows, the swing foot 5 cm up at mid-swing, and `sipline certify` re-proves the file.
+    run 0 "$sipline" plan "$data/../../../examples/step.yaml" --out out --threads 2 \
+      --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the step's certificate lacks a window's rows or the swing foot is low"
+import json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+assert all(e["status"] == "proven" for e in c["entries"])
+lift = {e["interval"] for e in c["entries"] if e["kind"] == "contact_position" and "@0]" in e["constraint"]}
+land = {e["interval"] for e in c["entries"] if e["kind"] == "contact_position" and "@0.7]" in e["constraint"]}
+# Ten intervals: the windows [0, 0.3] and [0.7, 1] snapped to knots, nothing in single support.
+assert lift == {0, 1, 2} and land == {7, 8, 9}, (lift, land)
+for e in c["entries"]:
+    if e["kind"] == "contact_position":
+        assert -0.005 <= e["enclosure"][0] and e["enclosure"][1] <= 0.005, e
+up = [e for e in c["entries"] if e["constraint"] == "position[l_sole].z"]
+assert len(up) == 1 and up[0]["enclosure"][0] >= 0.03, up
+PY
+    run 0 "$sipline" certify out/solution.json
+    expect_out "0 violated, 0 undecided"
+    ;;
+
   plan_lean_reach)
     # A hand contact end to end (label e2e): examples/lean_reach.yaml, both feet down and the left
     # hand leaning on a table (a planar contact all along) while the right hand reaches a point
