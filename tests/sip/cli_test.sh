@@ -43,6 +43,17 @@ run() {
 # expect_err / expect_out REGEX: the last command's stderr / stdout matches REGEX (grep -E).
 expect_err() { grep -Eq -- "$1" "$work/err.txt" || fail "stderr does not match /$1/"; }
 expect_out() { grep -Eq -- "$1" "$work/out.txt" || fail "stdout does not match /$1/"; }
+# Plans examples/NAME.yaml into out/ with THREADS threads: converged, every entry proven.
+plan_certified() {
+  run 0 "$sipline" plan "$data/../../../examples/$1.yaml" --out out --threads "$2" --progress quiet
+  expect_out "^status: converged_certified"
+  expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+}
+# `sipline certify` re-proves out/solution.json.
+recertify() {
+  run 0 "$sipline" certify out/solution.json
+  expect_out "0 violated, 0 undecided"
+}
 
 # A small valid problem (planar arm) written to $work/NAME with extra YAML lines appended; the
 # URDF path is absolute so that the file can live in the work directory.
@@ -303,10 +314,7 @@ PY
     # The paper's parameterisation (label e2e): start and end postures free, rest conditions
     # only (301 variables, checked in problem_test.cpp); plans to convergence and every
     # constraint is certified.
-    run 0 "$sipline" plan "$data/../../../examples/kick_paper.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified kick_paper 2
     ;;
 
   plan_kick_fast)
@@ -315,10 +323,7 @@ PY
     # every entry proven; the certificate's impact velocity lies within its 1e-3 m/s of 1 m/s and
     # its clearance entries are all proven; every torque sample of trajectory.csv lies inside the
     # certificate's enclosure of its interval, and the kicking sole stays above the ground.
-    run 0 "$sipline" plan "$data/../../../examples/kick_fast.yaml" --out out --threads 1 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified kick_fast 1
     python3 - out/certificate.json out/trajectory.csv <<'PY' || fail "the fast kick's certificate or samples"
 import csv, json, sys
 entries = json.load(open(sys.argv[1]))["entries"]
@@ -349,10 +354,7 @@ PY
     # the pole and every clearance is certified; planned on a 10-instant grid instead, the hand
     # cuts through the pole between instants and the certificate says so (violated clearance
     # entries with a witness).
-    run 0 "$sipline" plan "$data/../../../examples/reach_around.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified reach_around 2
     grep -q '"kind": "clearance"' out/certificate.json || fail "no clearance entry in the certificate"
     run 1 "$sipline" plan "$data/../../../examples/reach_around.yaml" --method grid \
       --grid-points 10 --out grid10 --threads 2 --progress quiet
@@ -374,10 +376,7 @@ PY
     # sole an extra planar contact held all along), plans and certifies; the certificate lists
     # both feet's rows, all proven, the pelvis lowered by at least 10 cm at mid-duration, and
     # `sipline certify` re-proves the file.
-    run 0 "$sipline" plan "$data/../../../examples/squat.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified squat 2
     python3 - out <<'PY' || fail "the squat's certificate lacks a contact's rows or the pelvis is not 10 cm down"
 import collections, csv, json, sys
 c = json.load(open(sys.argv[1] + "/certificate.json"))
@@ -395,8 +394,7 @@ assert len(body) == 1 and body[0]["enclosure"][1] <= 0.678 - 0.10, body
 rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
 assert min(float(r["Fz"]) for r in rows) > 50 and min(float(r["w:l_sole.Fz"]) for r in rows) > 50
 PY
-    run 0 "$sipline" certify out/solution.json
-    expect_out "0 violated, 0 undecided"
+    recertify
     ;;
 
   plan_step)
@@ -404,10 +402,7 @@ PY
     # right foot -> double support with the left sole landed at its target 17 cm ahead, planned
     # from standing still in one run; every contact's rows proven, the left sole's only in its
     # two windows, the swing foot 5 cm up at mid-swing, and `sipline certify` re-proves the file.
-    run 0 "$sipline" plan "$data/../../../examples/step.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified step 2
     python3 - out <<'PY' || fail "the step's certificate lacks a window's rows or the swing foot is low"
 import json, sys
 c = json.load(open(sys.argv[1] + "/certificate.json"))
@@ -422,8 +417,7 @@ for e in c["entries"]:
 up = [e for e in c["entries"] if e["constraint"] == "position[l_sole].z"]
 assert len(up) == 1 and up[0]["enclosure"][0] >= 0.03, up
 PY
-    run 0 "$sipline" certify out/solution.json
-    expect_out "0 violated, 0 undecided"
+    recertify
     ;;
 
   plan_lean_reach)
@@ -433,10 +427,7 @@ PY
     # three contacts' rows (the root's, the left sole's, the hand's), all proven; the table
     # carries the lean at the reach (its normal force well above its 20 N minimum); `sipline
     # certify` re-proves the file and `sipline plot` draws each contact.
-    run 0 "$sipline" plan "$data/../../../examples/lean_reach.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified lean_reach 2
     python3 - out <<'PY' || fail "the lean's certificate lacks a contact's rows or the table carries no lean"
 import collections, csv, json, sys
 c = json.load(open(sys.argv[1] + "/certificate.json"))
@@ -455,8 +446,7 @@ mid = min(rows, key=lambda r: abs(float(r["t"]) - float(rows[-1]["t"]) / 2))
 assert float(mid["w:l_hand.Fz"]) > 100.0, mid["w:l_hand.Fz"]
 assert min(float(r["w:l_hand.Fz"]) for r in rows) > 20.0
 PY
-    run 0 "$sipline" certify out/solution.json
-    expect_out "0 violated, 0 undecided"
+    recertify
     "$sipline" plot out --out plots > plot.log 2>&1
     if grep -q "matplotlib is not available" plot.log; then
       echo "SKIP plot: matplotlib is not installed"
@@ -471,10 +461,7 @@ PY
     # examples/kick_selfcollide.yaml: the kick with self-collision rows between the swing foot and
     # shin and the support leg, planned and certified; every clearance entry proven, the swing
     # foot's least gap to the support leg within the trajectory (label e2e).
-    run 0 "$sipline" plan "$data/../../../examples/kick_selfcollide.yaml" --out out --threads 2 \
-      --progress quiet
-    expect_out "^status: converged_certified"
-    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    plan_certified kick_selfcollide 2
     python3 - out <<'PY' || fail "the self-collision rows are not all proven, or no gap column"
 import csv, json, sys
 c = json.load(open(sys.argv[1] + "/certificate.json"))
