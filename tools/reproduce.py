@@ -183,8 +183,10 @@ def main():
     bench("multivariate_tightness", [str(build / "bench" / "bspline" / "multivariate_tightness")])
     bench("bspline_tightness", [str(build / "bench" / "bspline" / "bspline_tightness")])
     if not args.quick:
-        # Whole plans, one run each: analytic vs Jet Jacobians, the linear solvers, the scaling.
+        # Whole plans, one run each: compressed blocks and the line search, analytic vs Jet
+        # Jacobians, the linear solvers, the scaling.
         plan_bench = str(build / "bench" / "sip" / "sip_plan_bench")
+        bench("plan_compress", [plan_bench, "compress", problem])
         bench("plan_jacobians", [plan_bench, "jacobians", problem])
         bench("plan_solvers", [plan_bench, "solvers", problem])
         bench("plan_scaling", [plan_bench, "scaling", problem, "tests/sip/data/arm7_reach.yaml"])
