@@ -17,7 +17,7 @@ namespace sipline::sip {
 // Armijo search): how it picks the next trial step length after a rejected one.
 //  - bisection: halves it; each trial costs one evaluation of the residuals (the default);
 //  - cubic: Ceres' default, a cubic fit that needs the gradient, i.e. every block's Jacobian, at
-//    each trial (about 5x the CPU time of bisection on the kick, docs/reproduction.md);
+//    each trial (2.5-6x the CPU time of bisection on the examples, docs/reproduction.md);
 //  - quadratic: a quadratic fit to the trial costs.
 // Each is a different path to a (local) solution; the certificate does not depend on it.
 enum class LineSearch { bisection, cubic, quadratic };
