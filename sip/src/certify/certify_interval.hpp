@@ -2,6 +2,7 @@
 // rigorous Taylor models of order N on the interval's time box, bisected where undecided.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,20 @@ struct BoxResult {
   int depth = 0;
   std::string note;  // why the interval could not be evaluated (empty: it could)
 };
+
+// Records the bound b of `row` on one box at bisection depth `depth` into res (the enclosure the
+// hull over the boxes, the deepest depth); true, and the margin updated, when b lies within the
+// row's bounds.
+inline bool recordBound(BoxResult& res, const Interval& b, const Row& row, int depth) {
+  res.enclosure = res.depth < 0 ? b : hull(res.enclosure, b);
+  if (res.depth < 0) res.depth = 0;
+  res.depth = std::max(res.depth, depth);
+  if (b.lower() >= row.lo && b.upper() <= row.hi) {
+    res.margin = std::min(res.margin, std::min(row.hi - b.upper(), b.lower() - row.lo));
+    return true;
+  }
+  return false;
+}
 
 // Certifies every row active on evaluation interval `interval` (Problem::rowActive; see
 // certify.hpp for the rules); fills results[row] (initialised by the caller: enclosure 0,

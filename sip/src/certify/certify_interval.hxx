@@ -36,15 +36,8 @@ class IntervalCertifier {
     for (int r : rows) {
       const Row& row = p_.rows()[static_cast<std::size_t>(r)];
       const Interval b = bernsteinBound(ex.rows[static_cast<std::size_t>(r)], 2);
-      const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
       BoxResult& res = (*results)[static_cast<std::size_t>(r)];
-      res.enclosure = res.depth < 0 ? b : hull(res.enclosure, b);
-      if (res.depth < 0) res.depth = 0;
-      res.depth = std::max(res.depth, depth);
-      if (b.lower() >= row.lo && b.upper() <= row.hi) {
-        res.margin = std::min(res.margin, margin);
-        continue;
-      }
+      if (recordBound(res, b, row, depth)) continue;
       // A sample outside the bounds is a proof of violation.
       bool violated = false;
       for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {

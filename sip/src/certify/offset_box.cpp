@@ -139,15 +139,8 @@ class OffsetBoxCertifier {
         const TaylorModelN<N, 4> lifted = liftQuadratic<N>(q, domain);
         b = intersect(quadraticBernsteinBound(lifted), lifted.bound());
       }
-      const double margin = std::min(row.hi - b.upper(), b.lower() - row.lo);
       BoxResult& res = (*results)[rz];
-      res.enclosure = res.depth < 0 ? b : hull(res.enclosure, b);
-      if (res.depth < 0) res.depth = 0;
-      res.depth = std::max(res.depth, depth);
-      if (b.lower() >= row.lo && b.upper() <= row.hi) {
-        res.margin = std::min(res.margin, margin);
-        continue;
-      }
+      if (recordBound(res, b, row, depth)) continue;
       // A sample outside the bounds, at the box's centre or a corner, is a proof of violation.
       bool violated = false;
       for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
@@ -169,7 +162,7 @@ class OffsetBoxCertifier {
       if (!violated) {
         if (depth >= max_depth_) {
           if (res.status != Status::violated) res.status = Status::undecided;
-          res.margin = std::min(res.margin, margin);
+          res.margin = std::min(res.margin, std::min(row.hi - b.upper(), b.lower() - row.lo));
         } else {
           pending.push_back(r);
         }
