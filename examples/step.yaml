@@ -5,12 +5,10 @@
 # until lift-off at 0.3 T, held at its touch-down pose from 0.7 T on. Both feet's wrenches are
 # certified in their friction cones, above their minimum normal forces and with their centres of
 # pressure in their soles, while in contact.
-# It plans and certifies in two runs (docs/method.md, section 7): a 20-instant grid plan, then the
-# certified plan started from it:
-#   sipline plan examples/step.yaml --method grid --grid-points 20 --out out/step-grid
-#   sipline plan examples/step.yaml --start out/step-grid/solution.json --out out/step
-# (started from standing still the certified plan stops at its iteration limit). It is also the
-# step's problem for the grid-versus-certified comparison (tools/grid_vs_certified.py).
+# It plans and certifies in one run from standing still (docs/method.md, section 7):
+#   sipline plan examples/step.yaml --out out/step
+# It is also the step's problem for the grid-versus-certified comparison
+# (tools/grid_vs_certified.py).
 robot:
   urdf: ../models/hrp2_like.urdf
   root: r_sole
@@ -118,7 +116,10 @@ contacts:
 
 objective:
   type: torque_change_squared
-  contact_wrench_weight: 1.0
+  # The feet's wrenches at 3 % of the objective: at weight 1 they were 0.02 % of it, the
+  # internal force between the feet in double support all but free (12 outer iterations from
+  # standing still at weight 1, 5 at 100; docs/reproduction.md, "The step").
+  contact_wrench_weight: 100.0
 
 evaluation:
   method: taylor
