@@ -29,7 +29,8 @@ and writes PNGs into PNGDIR (default DIR/plots):
   contacts.png               every contact (the root's and each of `contacts:`): its normal force
                              with the certified enclosure of its normal-force row per interval,
                              its friction ratio |F_t| / F_z with the certified bound per interval
-                             (from the friction and normal-force rows) against mu, and its centre
+                             (from the friction cone's row, or the friction pyramid's rows, and the
+                             normal-force row) against mu (and a pyramid's faces), and its centre
                              of pressure in its polygon
 A figure whose inputs are missing is skipped with a message. Exit status: 0 when at least one
 figure was written, 1 when none was, 2 on bad usage or when DIR has no trajectory.csv, 3 when
@@ -803,7 +804,7 @@ def draw_contacts(ax, ctx, k, xs, ys, zs):
     frame, _ = ctx.problem.contact_frame()
     if frame and frame in xs:
         marked.append(frame)
-    for _, f, windows, _, _, _ in extra_contacts(ctx):
+    for _, f, windows, _, _, _, _ in extra_contacts(ctx):
         if f in xs and any(a * T - 1e-12 <= tk <= b * T + 1e-12 for a, b in windows):
             marked.append(f)
     if marked:
@@ -1131,10 +1132,29 @@ def clearance_fig(ctx):
 # contact's (w:FRAME.Fx..), with the certificate's per-interval enclosures.
 
 
+def friction_model(spec):
+    """(model, sides) of a contact's mapping (`constraints.contact`, or `planar` / `point` of a
+    `contacts:` entry): ("cone", 0) or ("pyramid", pyramid_sides)."""
+    if str(spec.get("friction_model", "cone")) != "pyramid":
+        return ("cone", 0)
+    return ("pyramid", int(spec.get("pyramid_sides", 4)))
+
+
+def pyramid_friction(ctx, contact, mu):
+    """The mu of a contact's friction pyramid: its coefficient, or the least of its range where
+    the problem gives one (`uncertain.friction`), as sipline's rows take it."""
+    for r in (((ctx.problem.spec or {}).get("uncertain") or {}).get("friction") or []):
+        if isinstance(r, dict) and r.get("contact") == contact:
+            m = r.get("mu")
+            return float(m[0]) if isinstance(m, list) else float(m)
+    return mu
+
+
 def extra_contacts(ctx):
-    """[(name, frame, [(start, end)], mu, polygon or None, min_normal_force)] of the problem's
-    `contacts:` list, one per entry, in the file's order. The name is the one of its rows and
-    trajectory columns: the frame, or FRAME@START when the frame has several windows."""
+    """[(name, frame, [(start, end)], mu, polygon or None, min_normal_force, (model, sides))] of
+    the problem's `contacts:` list, one per entry, in the file's order. The name is the one of
+    its rows and trajectory columns: the frame, or FRAME@START when the frame has several
+    windows; (model, sides) its friction model (friction_model)."""
     entries = [c for c in ((ctx.problem.spec or {}).get("contacts") or []) if isinstance(c, dict) and "frame" in c]
     count = {}
     for c in entries:
@@ -1150,7 +1170,8 @@ def extra_contacts(ctx):
         if count[f] > 1:  # the column whose @START is this window's start
             name = next((n for n in columns if n.startswith(f + "@") and abs(float(n[len(f) + 1:]) - w[0]) < 1e-6),
                         "%s@%g" % (f, w[0]))
-        out.append((name, f, [(w[0], w[1])], float(kind.get("mu", 0.7)), poly, float(c.get("min_normal_force", 0.0))))
+        out.append((name, f, [(w[0], w[1])], float(kind.get("mu", 0.7)), poly, float(c.get("min_normal_force", 0.0)),
+                    friction_model(kind)))
     return out
 
 
@@ -1170,9 +1191,38 @@ def draw_boxes(ax, boxes, scale=1.0, label="certified enclosure per interval"):
             seen.add(st)
 
 
+def row_lower_bounds(ctx, kind, name):
+    """{(t0, t1): (lo, hi, status)} of one row by interval, lo its certified lower bound: the
+    enclosure's, or for a proven row g >= lower (upper bound inf) the row's lower bound plus the
+    certificate's margin where that is higher (the enclosure is the hull over the boxes of the
+    bisection, the coarse ones included; the margin is the least distance of the proving boxes'
+    bounds to the limit)."""
+    out = {}
+    for e in ctx.cert.entries:
+        if e.get("kind") != kind or e.get("constraint") != name or e.get("interval", -1) < 0:
+            continue
+        t = e.get("t", [0, 0])
+        enc = e.get("enclosure", [None, None])
+        lo, hi = number(enc[0]), number(enc[1])
+        b = e.get("bounds", [None, None])
+        if e.get("status") == "proven" and number(b[1]) == math.inf and finite(number(b[0])):
+            m = number(e.get("margin"))
+            if finite(m) and m >= 0 and not (lo >= number(b[0]) + m):
+                lo = number(b[0]) + m
+        out[(number(t[0]), number(t[1]))] = (lo, hi, e.get("status", ""))
+    return out
+
+
+def worst_status(statuses):
+    for s in ("violated", "undecided"):
+        if s in statuses:
+            return s
+    return "proven"
+
+
 def ratio_bounds(friction, normal, mu):
     """Per interval, an upper bound of |F_t| / F_z from the friction row g = mu^2 F_z^2 - |F_t|^2
-    (enclosure [a, b]) and the normal force (enclosure [f0, f1], f0 > 0): |F_t|^2 / F_z^2 =
+    (certified lower bound a) and the normal force (enclosure [f0, f1], f0 > 0): |F_t|^2 / F_z^2 =
     mu^2 - g / F_z^2 <= mu^2 - a / f1^2 (a >= 0) or mu^2 - a / f0^2 (a < 0)."""
     out = {}
     for k, (a, _, st) in friction.items():
@@ -1184,6 +1234,74 @@ def ratio_bounds(friction, normal, mu):
         r2 = mu * mu - a / (f1 * f1 if a >= 0 else f0 * f0)
         out[k] = (0.0, math.sqrt(max(0.0, r2)), st)
     return out
+
+
+def pyramid_mu(mu, sides):
+    """mu_n of the pyramid's faces (docs/method.md, section 2): the pyramid inscribed in the cone."""
+    return mu * math.cos(math.pi / sides) * (1.0 - 1e-12)
+
+
+def clip_polygon(poly, c, h):
+    """The part of the convex polygon `poly` ([(x, y)]) where c . v <= h (Sutherland-Hodgman)."""
+    out = []
+    for i, p in enumerate(poly):
+        q = poly[(i + 1) % len(poly)]
+        dp, dq = c[0] * p[0] + c[1] * p[1] - h, c[0] * q[0] + c[1] * q[1] - h
+        if dp <= 0:
+            out.append(p)
+        if (dp < 0 < dq) or (dq < 0 < dp):
+            s = dp / (dp - dq)
+            out.append((p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])))
+    return out
+
+
+def pyramid_ratio_bounds(faces, normal, mu_n):
+    """Per interval, an upper bound of |F_t| / F_z from the n faces of the friction pyramid,
+    g_k = mu_n F_z - c_k . F_t with c_k = (cos a_k, sin a_k), a_k = 2 pi k / n (faces[k]: certified
+    lower bound a_k per interval), and the normal force (enclosure [f0, f1], f0 > 0): with
+    v = F_t / F_z, c_k . v = mu_n - g_k / F_z <= h_k = mu_n - a_k / f1 (a_k >= 0) or
+    mu_n - a_k / f0 (a_k < 0), so v lies in the polygon {v : c_k . v <= h_k for every k} and |v|
+    is at most its farthest vertex's norm. Intervals where a face or the normal force lacks a
+    bound are left out, and so are those where the polygon is empty (rows violated)."""
+    n = len(faces)
+    out = {}
+    if n < 3:
+        return out
+    for k, (f0, f1, st_n) in normal.items():
+        if not (finite(f0) and finite(f1) and f0 > 0) or any(k not in f for f in faces):
+            continue
+        hs = []
+        for face in faces:
+            a = face[k][0]
+            hs.append(mu_n - a / (f1 if a >= 0 else f0) if finite(a) else math.inf)
+        if not all(finite(h) for h in hs):
+            continue
+        r = 2.0 * max(abs(h) for h in hs) + 1.0
+        poly = [(-r, -r), (r, -r), (r, r), (-r, r)]
+        for i, h in enumerate(hs):
+            a = 2.0 * math.pi * i / n
+            poly = clip_polygon(poly, (math.cos(a), math.sin(a)), h)
+            if not poly:
+                break
+        if not poly:
+            continue
+        st = worst_status([face[k][2] for face in faces])
+        out[k] = (0.0, max(math.hypot(x, y) for x, y in poly), st)
+    return out
+
+
+def friction_ratio_bounds(ctx, model, contact, mu, normal_kind, friction_kind, suffix):
+    """{(t0, t1): (0, bound, status)}: the certified bound of |F_t| / F_z per interval of one
+    contact, from its cone's row (friction_kind, e.g. `contact_friction[l_sole]`) or its pyramid's
+    rows (`<friction_kind>_pyramid<suffix>.k`), and its normal-force row."""
+    normal_name = normal_kind + suffix
+    normal = row_lower_bounds(ctx, normal_kind, normal_name)
+    kind, sides = model
+    if kind == "cone":
+        return ratio_bounds(row_lower_bounds(ctx, friction_kind, friction_kind + suffix), normal, mu)
+    pk = friction_kind + "_pyramid"
+    faces = [row_lower_bounds(ctx, pk, "%s%s.%d" % (pk, suffix, k)) for k in range(sides)]
+    return pyramid_ratio_bounds(faces, normal, pyramid_mu(pyramid_friction(ctx, contact, mu), sides))
 
 
 def contacts_fig(ctx):
@@ -1205,14 +1323,18 @@ def contacts_fig(ctx):
                            fmin=float(c.get("min_normal_force", 0.0)),
                            F=[traj.get(k) for k in ("Fx", "Fy", "Fz", "Mx", "My")],
                            normal=row_boxes(ctx, "normal_force", "normal_force"),
-                           friction=row_boxes(ctx, "friction", "friction"),
+                           ratio=friction_ratio_bounds(ctx, friction_model(c), frame or "", mu, "normal_force",
+                                                       "friction", ""),
+                           model=friction_model(c), contact=frame or "",
                            cop_kinds=("zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"), cop_names=None))
-    for frame, _, windows, mu, poly, fmin in extras:
+    for frame, _, windows, mu, poly, fmin, model in extras:
         cols = ["w:%s.%s" % (frame, k) for k in ("Fx", "Fy", "Fz", "Mx", "My")]
         F = [traj.get(k) if traj.has(k) else [0.0] * len(traj.t) for k in cols]
         panels.append(dict(name=frame, windows=windows, mu=mu, poly=poly, fmin=fmin, F=F,
                            normal=row_boxes(ctx, "contact_normal_force", "contact_normal_force[%s]" % frame),
-                           friction=row_boxes(ctx, "contact_friction", "contact_friction[%s]" % frame),
+                           ratio=friction_ratio_bounds(ctx, model, frame, mu, "contact_normal_force",
+                                                       "contact_friction", "[%s]" % frame),
+                           model=model, contact=frame,
                            cop_kinds=("contact_cop",), cop_names="contact_cop[%s]." % frame))
     T = traj.t[-1] if traj.t else 1.0
     fig, axes = plt.subplots(len(panels), 3, figsize=(16, 3.4 * len(panels) + 0.8), squeeze=False,
@@ -1235,12 +1357,17 @@ def contacts_fig(ctx):
         # Friction ratio.
         ratio = [math.hypot(a, b) / c if act and c > 1e-9 else float("nan")
                  for a, b, c, act in zip(fx, fy, fz, active)]
-        draw_boxes(ax_f, ratio_bounds(pn["friction"], pn["normal"], pn["mu"]),
-                   label="certified bound per interval")
+        model, sides = pn["model"]
+        draw_boxes(ax_f, pn["ratio"], label="certified bound per interval")
         ax_f.plot(t, ratio, color="black", lw=1.2, label="|F_t| / F_z (sampled)")
         ax_f.axhline(pn["mu"], color="tab:red", ls="--", lw=1.0, label="mu = %.3g" % pn["mu"])
+        if model == "pyramid":
+            mu_n = pyramid_mu(pyramid_friction(ctx, pn["contact"], pn["mu"]), sides)
+            ax_f.axhline(mu_n, color="tab:red", ls=":", lw=1.0,
+                         label="the pyramid's faces: mu cos(pi/%d) = %.3g" % (sides, mu_n))
         ax_f.set_ylim(0, pn["mu"] * 1.15)
-        ax_f.set_title("%s: friction ratio" % pn["name"], fontsize=10)
+        ax_f.set_title("%s: friction ratio (%s)" % (pn["name"], "cone" if model == "cone" else
+                                                     "%d-sided pyramid" % sides), fontsize=10)
         ax_f.legend(fontsize=7, loc="best")
         # Centre of pressure.
         if pn["poly"]:

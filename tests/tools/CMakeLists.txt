@@ -9,6 +9,9 @@
 #                              collisions.json written, clearance.png and the stick figures drawn
 #   tools_plot_contacts        a plan with an extra contact (data/planar_contact.yaml): contacts.png
 #                              and the stick figure with the contacts marked
+#   tools_plot_contacts_pyramid  a plan with friction pyramids (data/planar_contact_pyramid.yaml):
+#                              contacts.png's certified bound of |F_t| / F_z from the pyramid's rows,
+#                              against brute force and the plan's samples (plot_contacts_test.py)
 #   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -28,3 +31,8 @@ add_test(NAME tools_reproduce_tables
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py ${PROJECT_SOURCE_DIR}/tools
                  ${work}/plan)
 set_tests_properties(tools_reproduce_tables PROPERTIES LABELS tools FIXTURES_REQUIRED tools_plan_output)
+# contacts.png's friction bound of a pyramid (tools/plot.py): its own plan, then the bounds.
+add_test(NAME tools_plot_contacts_pyramid
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_contacts_test.py $<TARGET_FILE:sipline>
+                 ${PROJECT_SOURCE_DIR}/tools ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_contact_pyramid.yaml ${work})
+set_tests_properties(tools_plot_contacts_pyramid PROPERTIES LABELS tools TIMEOUT 300)
