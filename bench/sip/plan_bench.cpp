@@ -105,9 +105,9 @@ std::string base(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(
-        stderr,
-        "usage: sip_plan_bench jacobians|solvers|compress|scaling|one [PROBLEM.yaml ...]\n");
+    std::fprintf(stderr,
+                 "usage: sip_plan_bench jacobians|jacobian|solvers|compress|scaling|one "
+                 "[PROBLEM.yaml ...]\n");
     return 2;
   }
   const std::string study = argv[1];
@@ -177,6 +177,15 @@ int main(int argc, char** argv) {
               std::to_string(cps) + " control points, " + std::to_string(q.numIntervals()) +
                   " intervals, " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""),
               q, oo);
+        }
+      }
+    } else if (study == "jacobian") {  // one Jacobian of all interval rows, analytic and Jets
+      for (int order : {10, 5}) {
+        for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
+          std::printf(
+              "| %s | Jacobian of all rows, order %d, %s, one thread, median of 21 | %.2f ms |\n",
+              base(path).c_str(), order, toString(m),
+              1e3 * timeJacobian(p, p.initialGuess(), order, m, 21));
         }
       }
     } else if (study == "one") {

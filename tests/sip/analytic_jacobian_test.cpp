@@ -73,6 +73,43 @@ Evaluated evaluateBlock(const Problem& p, const ResidualBlock& block, const Eige
   Eigen::VectorXd alone(block.numRows());
   EXPECT_TRUE(block.evaluate(params, alone.data(), nullptr));
   EXPECT_EQ(alone, e.values);
+  // The rows evaluatePicked chooses (every third, and every row whose value is above -1) have the
+  // Jacobian rows of the full evaluation, the values are the same, and the extra column is left.
+  std::vector<int> sizes;
+  for (int b : block.blocks()) sizes.push_back(p.blockSizes()[b]);
+  Eigen::VectorXd picked_values(block.numRows());
+  std::vector<int> rows;
+  Eigen::MatrixXd chosen_jac;
+  const auto pick = [&](double* v, std::vector<int>* chosen) {
+    for (int r = 0; r < block.numRows(); ++r) {
+      if (r % 3 == 0 || v[r] > -1.0) chosen->push_back(r);
+    }
+  };
+  EXPECT_TRUE(
+      block.evaluatePicked(params, sizes, picked_values.data(), pick, 2, &rows, &chosen_jac));
+  EXPECT_EQ(picked_values, e.values);
+  EXPECT_GT(rows.size(), 0u);
+  EXPECT_EQ(chosen_jac.rows(), static_cast<Eigen::Index>(rows.size()));
+  int local = 0;
+  for (int s : sizes) local += s;
+  EXPECT_EQ(chosen_jac.cols(), local + 2);
+  // (To rounding, relative to the block's largest entry: the analytic block maps one Bernstein
+  // coefficient at a time when few are chosen, and a row's coefficients cancel.)
+  double largest = 0.0;
+  for (const Eigen::MatrixXd& m : e.jacobians) largest = std::max(largest, m.cwiseAbs().maxCoeff());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    double err = 0.0, scale = 0.0;
+    for (std::size_t b = 0, col = 0; b < e.jacobians.size(); col += e.jacobians[b].cols(), ++b) {
+      const auto full = e.jacobians[b].row(rows[k]);
+      scale = std::max(scale, full.cwiseAbs().maxCoeff());
+      err = std::max(err, (chosen_jac.row(static_cast<Eigen::Index>(k))
+                               .segment(static_cast<Eigen::Index>(col), full.size()) -
+                           full)
+                              .cwiseAbs()
+                              .maxCoeff());
+    }
+    EXPECT_LE(err, 1e-13 * largest) << block.label(rows[k]) << ": row scale " << scale;
+  }
   return e;
 }
 

@@ -53,6 +53,36 @@ const char* toString(LinearSolver s) {
 
 namespace detail {
 
+bool ResidualBlock::evaluatePicked(const std::vector<const double*>& params,
+                                   const std::vector<int>& sizes, double* values,
+                                   const RowPicker& pick, int extra, std::vector<int>* rows,
+                                   Eigen::MatrixXd* jac) const {
+  const auto m = static_cast<std::size_t>(numRows());
+  thread_local std::vector<double> full;  // row-major per block, as evaluate writes them
+  std::size_t local = 0;
+  for (int s : sizes) local += static_cast<std::size_t>(s);
+  full.resize(m * local);
+  std::vector<double*> out;
+  for (std::size_t b = 0, off = 0; b < sizes.size();
+       off += m * static_cast<std::size_t>(sizes[b]), ++b) {
+    out.push_back(full.data() + off);
+  }
+  if (!evaluate(params, values, &out)) return false;
+  pick(values, rows);
+  jac->resize(static_cast<Eigen::Index>(rows->size()), static_cast<Eigen::Index>(local) + extra);
+  for (std::size_t k = 0; k < rows->size(); ++k) {
+    const auto r = static_cast<std::size_t>((*rows)[k]);
+    for (std::size_t b = 0, col = 0; b < sizes.size();
+         col += static_cast<std::size_t>(sizes[b]), ++b) {
+      const double* src = out[b] + r * static_cast<std::size_t>(sizes[b]);
+      for (int c = 0; c < sizes[b]; ++c) {
+        (*jac)(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(col) + c) = src[c];
+      }
+    }
+  }
+  return true;
+}
+
 AlmProblem::AlmProblem(std::vector<int> block_sizes) : sizes_(std::move(block_sizes)) {
   for (int s : sizes_) {
     if (s <= 0) throw std::invalid_argument("AlmProblem: parameter block sizes must be positive");
@@ -129,6 +159,30 @@ class AlmCost final : public ceres::CostFunction {
   }
 
  private:
+  // Row r's value v into its augmented-Lagrangian residual (in place); returns the factor of its
+  // Jacobian row (0: an inactive inequality, identically zero here).
+  double transform(int r, double* v) const {
+    const double rho = state_->rho, sr = std::sqrt(rho);
+    const Eigen::VectorXd& lam = state_->multipliers[static_cast<std::size_t>(index_)];
+    switch (block_->kind(r)) {
+      case RowKind::objective:
+        return 1.0;
+      case RowKind::equality:
+        *v = sr * (*v + lam[r] / rho);
+        return sr;
+      case RowKind::inequality: {
+        const double shifted = *v + lam[r] / rho;
+        if (shifted > 0.0) {
+          *v = sr * shifted;
+          return sr;
+        }
+        *v = 0.0;
+        return 0.0;
+      }
+    }
+    return 1.0;
+  }
+
   // The transformed rows into residuals / jacobians (row-major per parameter block, Ceres'
   // layout); active[r] (if given) says whether row r is not identically zero.
   bool evaluateRows(double const* const* parameters, double* residuals, double** jacobians,
@@ -144,30 +198,9 @@ class AlmCost final : public ceres::CostFunction {
     }
     if (!block_->evaluate(params, residuals, jacobians ? &jac : nullptr)) return false;
     if (active != nullptr) active->assign(static_cast<std::size_t>(rows), 1);
-    const double rho = state_->rho, sr = std::sqrt(rho);
-    const Eigen::VectorXd& lam = state_->multipliers[static_cast<std::size_t>(index_)];
     for (int r = 0; r < rows; ++r) {
-      double scale = 1.0;
-      switch (block_->kind(r)) {
-        case RowKind::objective:
-          break;
-        case RowKind::equality:
-          residuals[r] = sr * (residuals[r] + lam[r] / rho);
-          scale = sr;
-          break;
-        case RowKind::inequality: {
-          const double shifted = residuals[r] + lam[r] / rho;
-          if (shifted > 0.0) {
-            residuals[r] = sr * shifted;
-            scale = sr;
-          } else {
-            residuals[r] = 0.0;
-            scale = 0.0;
-            if (active != nullptr) (*active)[static_cast<std::size_t>(r)] = 0;
-          }
-          break;
-        }
-      }
+      const double scale = transform(r, &residuals[r]);
+      if (scale == 0.0 && active != nullptr) (*active)[static_cast<std::size_t>(r)] = 0;
       // (Compressed, an inactive row is left out of the factor and need not be zeroed.)
       if (jacobians != nullptr && scale != 1.0 && (scale != 0.0 || active == nullptr)) {
         for (std::size_t i = 0; i < used.size(); ++i) {
@@ -186,31 +219,19 @@ class AlmCost final : public ceres::CostFunction {
     const int rows = block_->numRows();
     const int out = local_ + 1;
     // Scratch of this thread (Ceres evaluates blocks in parallel), kept between calls.
-    thread_local std::vector<double> values, jac;
+    thread_local std::vector<double> values, jac, scales;
     thread_local std::vector<char> active;
+    thread_local std::vector<int> picked;
     thread_local Eigen::MatrixXd a;
     values.resize(static_cast<std::size_t>(rows));
     const auto& sizes = parameter_block_sizes();
     const std::size_t nb = sizes.size();
-    std::vector<double*> full(nb, nullptr);
-    if (jacobians != nullptr) {
-      jac.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(local_));
-      std::size_t off = 0;
-      for (std::size_t i = 0; i < nb; ++i) {
-        full[i] = jac.data() + off;
-        off += static_cast<std::size_t>(rows) * static_cast<std::size_t>(sizes[i]);
-      }
-    }
-    if (!evaluateRows(parameters, values.data(), jacobians ? full.data() : nullptr,
-                      jacobians ? &active : nullptr)) {
-      return false;
-    }
-    std::fill(residuals, residuals + out, 0.0);
     if (jacobians == nullptr) {
+      if (!evaluateRows(parameters, values.data(), nullptr, nullptr)) return false;
+      std::fill(residuals, residuals + out, 0.0);
       residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
       return true;
     }
-    // [J_a r_a] over the active rows, the requested blocks' columns (column-major).
     std::vector<int> col0(nb, -1);
     int n = 0;
     for (std::size_t i = 0; i < nb; ++i) {
@@ -218,8 +239,52 @@ class AlmCost final : public ceres::CostFunction {
       col0[i] = n;
       n += sizes[i];
     }
-    int m = 0;
-    for (int r = 0; r < rows; ++r) m += active[static_cast<std::size_t>(r)] != 0;
+    if (n == local_) {
+      // Every block's Jacobian: the block computes only the rows that are not identically zero,
+      // straight into [J_a r_a].
+      const std::vector<const double*> params(parameters, parameters + nb);
+      const auto pick = [&](double* v, std::vector<int>* chosen) {
+        chosen->clear();
+        scales.clear();
+        for (int r = 0; r < rows; ++r) {
+          const double scale = transform(r, &v[r]);
+          if (scale == 0.0) continue;
+          chosen->push_back(r);
+          scales.push_back(scale);
+        }
+      };
+      if (!block_->evaluatePicked(params, sizes, values.data(), pick, 1, &picked, &a)) {
+        return false;
+      }
+      const auto m = static_cast<Eigen::Index>(picked.size());
+      a.leftCols(n).array().colwise() *= Eigen::Map<const Eigen::ArrayXd>(scales.data(), m);
+      for (Eigen::Index k = 0; k < m; ++k) a(k, n) = values[static_cast<std::size_t>(picked[k])];
+    } else {
+      std::vector<double*> full(nb, nullptr);
+      jac.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(local_));
+      std::size_t off = 0;
+      for (std::size_t i = 0; i < nb; ++i) {
+        full[i] = jac.data() + off;
+        off += static_cast<std::size_t>(rows) * static_cast<std::size_t>(sizes[i]);
+      }
+      if (!evaluateRows(parameters, values.data(), full.data(), &active)) return false;
+      // [J_a r_a] over the active rows, the requested blocks' columns (column-major).
+      int m = 0;
+      for (int r = 0; r < rows; ++r) m += active[static_cast<std::size_t>(r)] != 0;
+      a.resize(m, n + 1);
+      for (int r = 0, k = 0; r < rows; ++r) {
+        if (!active[static_cast<std::size_t>(r)]) continue;
+        for (std::size_t i = 0; i < nb; ++i) {
+          if (col0[i] < 0) continue;
+          const double* src = full[i] + static_cast<std::ptrdiff_t>(r) * sizes[i];
+          for (int c = 0; c < sizes[i]; ++c) a(k, col0[i] + c) = src[c];
+        }
+        a(k, n) = values[static_cast<std::size_t>(r)];
+        ++k;
+      }
+    }
+    std::fill(residuals, residuals + out, 0.0);
+    const auto m = a.rows();
     if (m == 0 || n == 0) {  // every row inactive (zero), or no Jacobian asked for: r~ = (|r|, 0..)
       residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
       for (std::size_t b = 0; b < nb; ++b) {
@@ -229,27 +294,16 @@ class AlmCost final : public ceres::CostFunction {
       }
       return true;
     }
-    a.resize(m, n + 1);
-    for (int r = 0, k = 0; r < rows; ++r) {
-      if (!active[static_cast<std::size_t>(r)]) continue;
-      for (std::size_t i = 0; i < nb; ++i) {
-        if (col0[i] < 0) continue;
-        const double* src = full[i] + static_cast<std::ptrdiff_t>(r) * sizes[i];
-        for (int c = 0; c < sizes[i]; ++c) a(k, col0[i] + c) = src[c];
-      }
-      a(k, n) = values[static_cast<std::size_t>(r)];
-      ++k;
-    }
     thread_local Eigen::MatrixXd f;
     triangularFactor(a, &f);
-    const int kept = std::min(m, n + 1);
-    for (int i = 0; i < kept; ++i) residuals[i] = f(i, n);
+    const auto kept = std::min<Eigen::Index>(m, n + 1);
+    for (Eigen::Index i = 0; i < kept; ++i) residuals[i] = f(i, n);
     for (std::size_t b = 0; b < nb; ++b) {
       if (jacobians[b] == nullptr) continue;
       const int bs = sizes[b];
       std::fill(jacobians[b], jacobians[b] + static_cast<std::ptrdiff_t>(out) * bs, 0.0);
-      for (int i = 0; i < kept; ++i) {
-        double* row = jacobians[b] + static_cast<std::ptrdiff_t>(i) * bs;
+      for (Eigen::Index i = 0; i < kept; ++i) {
+        double* row = jacobians[b] + i * bs;
         for (int c = 0; c < bs; ++c) {
           const int col = col0[b] + c;
           if (col >= i) row[c] = f(i, col);

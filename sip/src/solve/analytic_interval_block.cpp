@@ -475,7 +475,25 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       active_.push_back(p.rowActive(static_cast<int>(r), interval) ? 1 : 0);
     }
     for (int c = setup_.first; c < setup_.first + p.splineOrder(); ++c) span_cols_.push_back(c);
-    columns_ = 4 * p.numJoints();
+    // Each span control point's local variable (-1: fixed) and whether it is the first to use it
+    // (tied columns share one); the local columns no control point or T writes.
+    const int n = p.numJoints();
+    std::vector<char> written(static_cast<std::size_t>(layout_.size), 0);
+    for (int i = 0; i < p.splineOrder(); ++i) {
+      const int b = p.columnBlock(setup_.first + i);
+      const int bp = b < 0 ? -1 : layout_.position(b);
+      for (int j = 0; j < n; ++j) {
+        const int l = b < 0 ? -1 : layout_.offset[bp] + j;
+        local_.push_back(l);
+        first_use_.push_back(l >= 0 && written[static_cast<std::size_t>(l)] == 0 ? 1 : 0);
+        if (l >= 0) written[static_cast<std::size_t>(l)] = 1;
+      }
+    }
+    written[static_cast<std::size_t>(layout_.offset[layout_.blocks.size() - 1])] = 1;
+    for (int l = 0; l < layout_.size; ++l) {
+      if (written[static_cast<std::size_t>(l)] == 0) other_columns_.push_back(l);
+    }
+    columns_ = 4 * n;
     for (const ExtraContact& c : p.contacts()) {
       contact_active_.push_back(c.activeOn(interval) ? 1 : 0);
       if (!c.activeOn(interval)) continue;
@@ -491,39 +509,112 @@ class AnalyticIntervalResidual final : public LabelledBlock {
 
   // The values are the Jet block's plain double pass (one rnea per node: Ceres' values-only
   // evaluations of trial steps cost no derivatives, and the values are the Jet block's to the
-  // last bit); the Jacobian comes from the analytic node derivatives.
+  // last bit — a trial point's cost and the same point's cost with Jacobians agree exactly,
+  // which Ceres' step acceptance needs: values from the derivatives' run, equal to rounding,
+  // made the step plan stall). The Jacobian comes from the analytic node derivatives, every
+  // row written straight into Ceres' row-major blocks.
   bool evaluate(const std::vector<const double*>& params, double* values,
                 const std::vector<double*>* jacobians) const override {
     if (!values_->evaluate(params, values, nullptr)) return false;
     if (jacobians == nullptr) return true;
+    Scratch& s = scratch();
+    nodes(params, s);
+    std::vector<int>& all = s.rows;
+    all.resize(static_cast<std::size_t>(numRows()));
+    for (int r = 0; r < numRows(); ++r) all[static_cast<std::size_t>(r)] = r;
+    jacobianRows(all, s, [&](int k, const Eigen::Ref<const Eigen::RowVectorXd>& line) {
+      for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
+        double* out = (*jacobians)[bp];
+        if (out == nullptr) continue;
+        const int bs = p_.blockSizes()[layout_.blocks[bp]];
+        std::copy_n(line.data() + layout_.offset[bp], bs,
+                    out + static_cast<std::ptrdiff_t>(k) * bs);
+      }
+    });
+    return true;
+  }
+
+  // Only the chosen rows' Jacobians: the Bernstein and objective maps of the node Jacobians of
+  // the rows with a chosen entry (an inequality that is inactive at this point costs nothing).
+  bool evaluatePicked(const std::vector<const double*>& params, const std::vector<int>& sizes,
+                      double* values, const RowPicker& pick, int extra, std::vector<int>* rows,
+                      Eigen::MatrixXd* jac) const override {
+    if (!values_->evaluate(params, values, nullptr)) return false;
+    pick(values, rows);
+    Scratch& s = scratch();
+    nodes(params, s);
+    int local = 0;
+    for (int b : sizes) local += b;
+    if (local != layout_.size) throw std::logic_error("evaluatePicked: block sizes differ");
+    jac->resize(static_cast<Eigen::Index>(rows->size()), layout_.size + extra);
+    jacobianRows(*rows, s, [&](int k, const Eigen::Ref<const Eigen::RowVectorXd>& line) {
+      jac->row(k).head(layout_.size) = line;
+    });
+    return true;
+  }
+
+ private:
+  // Per-thread buffers of the Jacobian evaluations, kept between calls (sized for the largest
+  // block seen).
+  struct Scratch {
+    std::vector<double> fv, g;        // node values nf x (N + 1); node Jacobians (nf (N + 1)) x nl
+    Eigen::MatrixXd stacked, mapped;  // a row's node Jacobians, (N + 1) x nl, and their image
+    Eigen::MatrixXd d;                // one node's derivatives
+    Eigen::RowVectorXd line;
+    Eigen::VectorXd f;
+    std::vector<NodeContact> contacts;
+    std::vector<int> rows;
+    double t_dur = 0.0;
+  };
+  static Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
+  }
+  Eigen::Index nf() const {
+    return static_cast<Eigen::Index>(p_.rows().size()) + p_.numObjectiveFactors();
+  }
+  // Column-major views of the scratch: fv(r, node), and G with row node * nf + r, so that row r's
+  // node Jacobians are the rows r, r + nf, ... (a strided (N + 1) x nl view).
+  Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), nf(), N + 1}; }
+  Eigen::Map<Eigen::MatrixXd> nodeJacobians(Scratch& s) const {
+    return {s.g.data(), nf() * (N + 1), layout_.size};
+  }
+  using Strided =
+      Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
+  Strided rowNodeJacobians(const Scratch& s, Eigen::Index r) const {
+    return {s.g.data() + r, N + 1, layout_.size,
+            Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(nf() * (N + 1), nf())};
+  }
+
+  // The rows' values and derivatives at the N + 1 nodes (rneaDerivatives and the frame
+  // Jacobians), and the chain rule through the span's basis table and the duration into the node
+  // Jacobians G.
+  void nodes(const std::vector<const double*>& params, Scratch& s) const {
     const int n = p_.numJoints(), k = p_.splineOrder(), nl = layout_.size;
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
     const double t_dur = params[static_cast<std::size_t>(tpos)][0];
+    s.t_dur = t_dur;
     const int t_local = layout_.offset[tpos];
-    // Control points of the span's columns and their local variable (-1: fixed).
+    // Control points of the span's columns.
     Eigen::MatrixXd cp(k, n);
-    std::vector<int> local(static_cast<std::size_t>(k * n), -1);
     for (int i = 0; i < k; ++i) {
       const int col = setup_.first + i;
       const int b = p_.columnBlock(col);
       const int bp = b < 0 ? -1 : layout_.position(b);
       for (int j = 0; j < n; ++j) {
         cp(i, j) = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(bp)][j];
-        if (b >= 0) local[static_cast<std::size_t>(i * n + j)] = layout_.offset[bp] + j;
       }
     }
-    const std::size_t nr = p_.rows().size(),
-                      no = static_cast<std::size_t>(p_.numObjectiveFactors());
-    const auto nf = static_cast<Eigen::Index>(nr + no);
-    Eigen::MatrixXd fv(nf, N + 1);           // node values
-    std::vector<Eigen::MatrixXd> gk(N + 1);  // node Jacobians, nf x nl
+    const Eigen::Index rows = nf();
+    s.fv.resize(static_cast<std::size_t>(rows * (N + 1)));
+    s.g.resize(static_cast<std::size_t>(rows * (N + 1) * nl));
+    auto fv = nodeValues(s);
+    auto gall = nodeJacobians(s);
     NodeWorkspace& ws = nodeWorkspace(p_.model());
     const double scale_d[4] = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
                                1.0 / (t_dur * t_dur * t_dur)};
     std::array<Eigen::VectorXd, 4> x;
-    Eigen::VectorXd f;
-    Eigen::MatrixXd d;
-    std::vector<NodeContact> contacts;
+    const Eigen::MatrixXd& d = s.d;
     const double unit = p_.wrenchUnit();
     for (int node = 0; node <= N; ++node) {
       for (int e = 0; e <= 3; ++e) {
@@ -533,7 +624,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       const auto basis = [&](int e, int col) { return setup_.basis[e](node, col - setup_.first); };
       const ContactInputs<double> cin = contactInputsAt<double>(
           p_, contact_active_, span_cols_, basis, 1.0 / t_dur, layout_, params, 0);
-      contacts.clear();
+      s.contacts.clear();
       for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
         if (contact_active_[c] == 0) continue;
         const ExtraContact& ec = p_.contacts()[c];
@@ -544,30 +635,35 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         nc.w = cin.value.segment(ec.row, ec.components);
         nc.w_rate = cin.rate.segment(ec.row, ec.components);
         nc.column = contact_columns_[a++];
-        contacts.push_back(std::move(nc));
+        s.contacts.push_back(std::move(nc));
       }
-      nodeJacobian(p_, x, contacts, columns_, active_, ws, &f, &d);
-      fv.col(node) = f;
+      nodeJacobian(p_, x, s.contacts, columns_, active_, ws, &s.f, &s.d);
+      fv.col(node) = s.f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
-      Eigen::MatrixXd& g = gk[node];
-      g.setZero(nf, nl);
+      auto g = gall.middleRows(node * rows, rows);
+      for (const int c : other_columns_) g.col(c).setZero();
       for (int i = 0; i < k; ++i) {
+        double w[4];
+        for (int e = 0; e <= 3; ++e) w[e] = setup_.basis[e](node, i) * scale_d[e];
         for (int j = 0; j < n; ++j) {
-          const int l = local[static_cast<std::size_t>(i * n + j)];
+          const auto at = static_cast<std::size_t>(i * n + j);
+          const int l = local_[at];
           if (l < 0) continue;
-          for (int e = 0; e <= 3; ++e) {
-            const double w = setup_.basis[e](node, i) * scale_d[e];
-            if (w != 0.0) g.col(l) += w * d.col(e * n + j);
+          const auto sum = w[0] * d.col(j) + w[1] * d.col(n + j) + w[2] * d.col(2 * n + j) +
+                           w[3] * d.col(3 * n + j);
+          if (first_use_[at] != 0) {
+            g.col(l) = sum;
+          } else {
+            g.col(l) += sum;
           }
         }
       }
-      for (int e = 1; e <= 3; ++e) {
-        g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
-      }
+      g.col(t_local) = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
+      for (int e = 2; e <= 3; ++e) g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
       // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
       // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
-      for (const NodeContact& nc : contacts) {
+      for (const NodeContact& nc : s.contacts) {
         const ExtraContact& ec = *nc.contact;
         const int m = ec.components;
         for (std::size_t w = 0; w < ec.wrench_points.size(); ++w) {
@@ -584,50 +680,63 @@ class AnalyticIntervalResidual final : public LabelledBlock {
                                            nc.s_rate * d.col(nc.column + 2 * m));
       }
     }
-    // Bernstein rows and objective residuals: the IntervalResidual maps of the node Jacobians.
+  }
+
+  // The Jacobian rows `rows` (ascending block rows), each handed to emit(k, line) (k its place in
+  // `rows`, line its nl entries): an entry row is +-scale times Bernstein coefficient `index` of
+  // its row's node Jacobians, an objective residual fac L^T-row times the factor's plus the
+  // duration's sqrt(T) term.
+  template <class Emit>
+  void jacobianRows(const std::vector<int>& rows, Scratch& s, const Emit& emit) const {
     const Tightening* tight = tightening_.get();
-    using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    RowMatrix jac = RowMatrix::Zero(numRows(), nl);
-    // The node Jacobians of row r stacked, (N + 1) x nl, and their image under a fixed map.
-    RowMatrix stacked(N + 1, nl), mapped(N + 1, nl);
-    const auto stack = [&](Eigen::Index r) {
-      for (int s = 0; s <= N; ++s) stacked.row(s) = gk[s].row(r);
-    };
-    int current = -1;
-    for (std::size_t e = 0; e < setup_.entries.size(); ++e) {
-      const IntervalEntry& en = setup_.entries[e];
-      const Row& row = p_.rows()[static_cast<std::size_t>(en.row)];
-      if (en.row != current) {  // the Bernstein map of the row's node Jacobians, once per row
-        current = en.row;
-        stack(en.row);
-        mapped.noalias() = setup_.bern * stacked;
+    const int ne = static_cast<int>(setup_.entries.size());
+    const int nl = layout_.size;
+    const int t_local = layout_.offset[layout_.blocks.size() - 1];
+    const Eigen::Index nr = static_cast<Eigen::Index>(p_.rows().size());
+    s.line.resize(nl);
+    s.mapped.resize(N + 1, nl);
+    s.stacked.resize(N + 1, nl);
+    std::size_t k = 0;
+    while (k < rows.size() && rows[k] < ne) {
+      // The chosen entries of one continuous row: its Bernstein map once when many are chosen,
+      // else one coefficient at a time.
+      const int row_index = setup_.entries[static_cast<std::size_t>(rows[k])].row;
+      std::size_t end = k;
+      while (end < rows.size() && rows[end] < ne &&
+             setup_.entries[static_cast<std::size_t>(rows[end])].row == row_index) {
+        ++end;
       }
-      jac.row(static_cast<Eigen::Index>(e)) =
-          (en.side > 0 ? row.scale : -row.scale) * mapped.row(en.index);
-    }
-    if (setup_.num_objective > 0) {
-      const double fac = setup_.objectiveFactor(p_, tight) * std::sqrt(t_dur);
-      std::size_t o = setup_.entries.size();
-      for (std::size_t q = 0; q < no; ++q) {
-        const auto fr = static_cast<Eigen::Index>(nr + q);
-        stack(fr);
-        mapped.noalias() = setup_.objective_map * stacked;
-        for (int a = 0; a <= N; ++a, ++o) {
-          const double acc = setup_.objective_map.row(a).dot(fv.row(fr));
-          jac.row(static_cast<Eigen::Index>(o)) = fac * mapped.row(a);
-          jac(static_cast<Eigen::Index>(o), t_local) += fac / (2.0 * t_dur) * acc;
+      s.stacked = rowNodeJacobians(s, row_index);  // contiguous for the products below
+      const bool whole = end - k > static_cast<std::size_t>(N + 1) / 2;
+      if (whole) s.mapped.noalias() = setup_.bern * s.stacked;
+      const double scale = p_.rows()[static_cast<std::size_t>(row_index)].scale;
+      for (; k < end; ++k) {
+        const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
+        const double sign = en.side > 0 ? scale : -scale;
+        if (whole) {
+          s.line.noalias() = sign * s.mapped.row(en.index);
+        } else {
+          s.line.noalias() = sign * (setup_.bern.row(en.index) * s.stacked);
         }
+        emit(static_cast<int>(k), s.line);
       }
     }
-    for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
-      double* out = (*jacobians)[bp];
-      if (out == nullptr) continue;
-      const int bs = p_.blockSizes()[layout_.blocks[bp]];
-      for (int r = 0; r < numRows(); ++r) {
-        for (int e = 0; e < bs; ++e) out[r * bs + e] = jac(r, layout_.offset[bp] + e);
+    if (k == rows.size()) return;
+    const double fac = setup_.objectiveFactor(p_, tight) * std::sqrt(s.t_dur);
+    const auto fv = nodeValues(s);
+    int current = -1;
+    for (; k < rows.size(); ++k) {
+      const int o = rows[k] - ne, q = o / (N + 1), a = o % (N + 1);
+      const Eigen::Index fr = nr + q;
+      if (q != current) {
+        current = q;
+        s.stacked = rowNodeJacobians(s, fr);
+        s.mapped.noalias() = setup_.objective_map * s.stacked;
       }
+      s.line.noalias() = fac * s.mapped.row(a);
+      s.line(t_local) += fac / (2.0 * s.t_dur) * setup_.objective_map.row(a).dot(fv.row(fr));
+      emit(static_cast<int>(k), s.line);
     }
-    return true;
   }
 
  private:
@@ -640,6 +749,9 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   std::vector<int> span_cols_;  // the span's K columns
   std::vector<char> contact_active_;  // per extra contact: in its phase on this interval
   std::vector<int> contact_columns_;  // per contact in phase: its first node input column
+  std::vector<int> local_;            // per span control point (i n + j): local variable or -1
+  std::vector<char> first_use_;       // per span control point: the first to write its variable
+  std::vector<int> other_columns_;    // local variables no control point or T writes (wrenches)
   int columns_ = 0;                   // node input columns: 4 n, then the contacts'
 };
 
