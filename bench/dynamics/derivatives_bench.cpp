@@ -58,6 +58,29 @@ void BM_RneaJacobianAnalytic(benchmark::State& st) {
   st.SetLabel(st.range(0) == 0 ? "hrp2_like (30 DoF)" : "arm7 (7 DoF)");
 }
 BENCHMARK(BM_RneaJacobianAnalytic)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+// The same on Dual<double> inputs (q, q'), (q', q''), (q'', q'''): the derivatives and their
+// time derivatives, what the optimiser's torque-change rows need at each node.
+void BM_RneaJacobianAnalyticDual(benchmark::State& st) {
+  using D = sipline::Dual<double>;
+  const Model& model = benchModel(static_cast<int>(st.range(0)));
+  const State s = benchState(model);
+  const int n = model.nv();
+  VectorX<D> q(n), v(n), a(n);
+  for (int j = 0; j < n; ++j) {
+    q(j) = D(s.q(j), s.v(j));
+    v(j) = D(s.v(j), s.a(j));
+    a(j) = D(s.a(j), 0.1);
+  }
+  DerivativeData<D> dd(model);
+  for (auto _ : st) {
+    sipline::rneaDerivatives(model, dd, q, v, a);
+    benchmark::DoNotOptimize(dd.dtau_dq.data());
+    benchmark::DoNotOptimize(dd.dwrench_dq.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetLabel(st.range(0) == 0 ? "hrp2_like (30 DoF)" : "arm7 (7 DoF)");
+}
+BENCHMARK(BM_RneaJacobianAnalyticDual)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_RneaJacobianJet32(benchmark::State& st) {
   const Model& model = benchModel(static_cast<int>(st.range(0)));

@@ -122,6 +122,15 @@ namespace dynamics::detail {
 template <class S>
 inline constexpr bool kPlainScalar = std::is_floating_point_v<S>;
 
+// Scalars whose operations cost a few flops: plain floating point and Dual over it. The scalar
+// helpers (lin2..4, addTerm, setLin3) compute c x for every constant c instead of testing c for
+// 0 and +-1, which costs them more than it saves (the same results for finite values: 0 x,
+// 1 x and -1 x are exact). Dense Eigen products stay kPlainScalar's.
+template <class S>
+inline constexpr bool kCheapScalar = kPlainScalar<S>;
+template <class T>
+inline constexpr bool kCheapScalar<Dual<T>> = kPlainScalar<T>;
+
 // sum_k c_k x_k with constant coefficients c_k, for a non-plain Scalar: zero terms are skipped,
 // +-1 terms cost an addition. Empty sums are Scalar(0).
 template <class S>

@@ -16,7 +16,7 @@ namespace sipline::dynamics::detail {
 // acc += c x
 template <class S>
 inline void addTerm(S& acc, double c, const S& x) {
-  if constexpr (kPlainScalar<S>) {
+  if constexpr (kCheapScalar<S>) {
     acc += c * x;
   } else {
     if (c == 0.0) return;
@@ -46,7 +46,7 @@ inline void setTerm(S& out, double c, const S& x) {
 template <class S>
 inline void setLin3(S& out, double c0, const S& x0, double c1, const S& x1, double c2,
                     const S& x2) {
-  if constexpr (kPlainScalar<S>) {
+  if constexpr (kCheapScalar<S>) {
     out = c0 * x0 + c1 * x1 + c2 * x2;
   } else if (c0 != 0.0) {
     setTerm(out, c0, x0);
