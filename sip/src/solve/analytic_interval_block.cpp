@@ -63,17 +63,19 @@ struct NodeContact {
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
 // derivatives (d, (nr + no) x columns) w.r.t. x = (q, q', q'', q''') (column d n + j for
 // x_d[j]) and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
-// Rows with active[r] == 0 (a contact's rows outside its phase) are left 0.
+// Only the rows with slot[r] >= 0 (continuous rows, then objective factors) are computed, into
+// f and d's row slot[r] (f, d have as many rows as there are slots); the others (a contact's rows
+// outside its phase, rows whose Jacobian is not needed) are skipped.
 void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                   const std::vector<NodeContact>& contacts, int columns,
-                  const std::vector<char>& active, NodeWorkspace& ws, Eigen::VectorXd* f,
+                  const std::vector<int>& slot, int slots, NodeWorkspace& ws, Eigen::VectorXd* f,
                   Eigen::MatrixXd* d) {
   const Model& model = p.model();
   const int n = p.numJoints();
   const auto& rows = p.rows();
-  const std::size_t nr = rows.size(), no = static_cast<std::size_t>(p.numObjectiveFactors());
-  f->setZero(static_cast<Eigen::Index>(nr + no));
-  d->setZero(static_cast<Eigen::Index>(nr + no), columns);
+  const std::size_t nr = rows.size();
+  f->setZero(slots);
+  d->setZero(slots, columns);
   // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
   // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run.
   Eigen::VectorXd tau, tau_dot;
@@ -282,9 +284,9 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                               r.cross(g).transpose() * j.bottomRows<3>());
   };
   for (std::size_t r = 0; r < nr; ++r) {
-    if (active[r] == 0) continue;
+    if (slot[r] < 0) continue;
     const Row& row = rows[r];
-    const auto ri = static_cast<Eigen::Index>(r);
+    const auto ri = static_cast<Eigen::Index>(slot[r]);
     const double c = row.param;
     switch (row.type) {
       case RowType::torque:
@@ -407,7 +409,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   const std::size_t nj = p.objectiveJoints().size();
   for (std::size_t k = 0; k < nj; ++k) {
     const int j = p.objectiveJoints()[k];
-    const auto ri = static_cast<Eigen::Index>(nr + k);
+    const auto ri = static_cast<Eigen::Index>(slot[nr + k]);
+    if (ri < 0) continue;
     (*f)(ri) = on_change ? tau_dot(j) : tau(j);
     d->row(ri) = on_change ? dtau_dot.row(j) : dtau.row(j);
   }
@@ -416,7 +419,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   const auto& factors = p.objectiveWrenchFactors();
   for (std::size_t k = 0; k < factors.size(); ++k) {
     const Problem::WrenchFactor& wf = factors[k];
-    const auto ri = static_cast<Eigen::Index>(nr + nj + k);
+    const auto ri = static_cast<Eigen::Index>(slot[nr + nj + k]);
+    if (ri < 0) continue;
     if (wf.contact < 0) {
       (*f)(ri) = wf.gain * sw(wf.component);
       d->row(ri) = wf.gain * dsw.row(wf.component);
@@ -471,9 +475,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         layout_(p, p.intervalBlocks(interval)),
         tightening_(std::move(tightening)),
         values_(std::move(values)) {
-    for (std::size_t r = 0; r < p.rows().size(); ++r) {
-      active_.push_back(p.rowActive(static_cast<int>(r), interval) ? 1 : 0);
-    }
     for (int c = setup_.first; c < setup_.first + p.splineOrder(); ++c) span_cols_.push_back(c);
     // Each span control point's local variable (-1: fixed) and whether it is the first to use it
     // (tied columns share one); the local columns no control point or T writes.
@@ -518,10 +519,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     if (!values_->evaluate(params, values, nullptr)) return false;
     if (jacobians == nullptr) return true;
     Scratch& s = scratch();
-    nodes(params, s);
     std::vector<int>& all = s.rows;
     all.resize(static_cast<std::size_t>(numRows()));
     for (int r = 0; r < numRows(); ++r) all[static_cast<std::size_t>(r)] = r;
+    assignSlots(all, s);
+    nodes(params, s);
     jacobianRows(all, s, [&](int k, const Eigen::Ref<const Eigen::RowVectorXd>& line) {
       for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
         double* out = (*jacobians)[bp];
@@ -542,6 +544,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     if (!values_->evaluate(params, values, nullptr)) return false;
     pick(values, rows);
     Scratch& s = scratch();
+    assignSlots(*rows, s);
     nodes(params, s);
     int local = 0;
     for (int b : sizes) local += b;
@@ -564,26 +567,49 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     Eigen::VectorXd f;
     std::vector<NodeContact> contacts;
     std::vector<int> rows;
+    // Per continuous row and objective factor: its row in f, d, fv and G, or -1 (no chosen entry:
+    // not computed); `slots` of them.
+    std::vector<int> slot;
+    int slots = 0;
     double t_dur = 0.0;
   };
+
+  // The node rows the chosen block rows need: the continuous rows with a chosen entry and the
+  // objective factors of chosen objective residuals.
+  void assignSlots(const std::vector<int>& rows, Scratch& s) const {
+    const int nr = static_cast<int>(p_.rows().size()), ne = static_cast<int>(setup_.entries.size());
+    s.slot.assign(static_cast<std::size_t>(nr + p_.numObjectiveFactors()), -1);
+    for (const int r : rows) {
+      const int f =
+          r < ne ? setup_.entries[static_cast<std::size_t>(r)].row : nr + (r - ne) / (N + 1);
+      s.slot[static_cast<std::size_t>(f)] = 0;
+    }
+    s.slots = 0;
+    for (int& v : s.slot) {
+      if (v == 0) v = s.slots++;
+    }
+  }
   static Scratch& scratch() {
     thread_local Scratch s;
     return s;
   }
-  Eigen::Index nf() const {
-    return static_cast<Eigen::Index>(p_.rows().size()) + p_.numObjectiveFactors();
+  // Column-major views of the scratch (nf = s.slots rows per node): fv(slot, node), and G with
+  // row node * nf + slot, so that a row's node Jacobians are the rows slot, slot + nf, ... (a
+  // strided (N + 1) x nl view).
+  Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), s.slots, N + 1}; }
+  Eigen::Map<const Eigen::MatrixXd> nodeValues(const Scratch& s) const {
+    return {s.fv.data(), s.slots, N + 1};
   }
-  // Column-major views of the scratch: fv(r, node), and G with row node * nf + r, so that row r's
-  // node Jacobians are the rows r, r + nf, ... (a strided (N + 1) x nl view).
-  Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), nf(), N + 1}; }
   Eigen::Map<Eigen::MatrixXd> nodeJacobians(Scratch& s) const {
-    return {s.g.data(), nf() * (N + 1), layout_.size};
+    return {s.g.data(), s.slots * (N + 1), layout_.size};
   }
   using Strided =
       Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
-  Strided rowNodeJacobians(const Scratch& s, Eigen::Index r) const {
-    return {s.g.data() + r, N + 1, layout_.size,
-            Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(nf() * (N + 1), nf())};
+  // The node Jacobians of continuous row / objective factor r (which has a slot).
+  Strided rowNodeJacobians(const Scratch& s, int r) const {
+    const Eigen::Index nf = s.slots;
+    return {s.g.data() + s.slot[static_cast<std::size_t>(r)], N + 1, layout_.size,
+            Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(nf * (N + 1), nf)};
   }
 
   // The rows' values and derivatives at the N + 1 nodes (rneaDerivatives and the frame
@@ -605,7 +631,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         cp(i, j) = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(bp)][j];
       }
     }
-    const Eigen::Index rows = nf();
+    const Eigen::Index rows = s.slots;
     s.fv.resize(static_cast<std::size_t>(rows * (N + 1)));
     s.g.resize(static_cast<std::size_t>(rows * (N + 1) * nl));
     auto fv = nodeValues(s);
@@ -637,7 +663,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         nc.column = contact_columns_[a++];
         s.contacts.push_back(std::move(nc));
       }
-      nodeJacobian(p_, x, s.contacts, columns_, active_, ws, &s.f, &s.d);
+      nodeJacobian(p_, x, s.contacts, columns_, s.slot, s.slots, ws, &s.f, &s.d);
       fv.col(node) = s.f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
@@ -727,14 +753,16 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     int current = -1;
     for (; k < rows.size(); ++k) {
       const int o = rows[k] - ne, q = o / (N + 1), a = o % (N + 1);
-      const Eigen::Index fr = nr + q;
+      const int fr = static_cast<int>(nr) + q;
       if (q != current) {
         current = q;
         s.stacked = rowNodeJacobians(s, fr);
         s.mapped.noalias() = setup_.objective_map * s.stacked;
       }
       s.line.noalias() = fac * s.mapped.row(a);
-      s.line(t_local) += fac / (2.0 * s.t_dur) * setup_.objective_map.row(a).dot(fv.row(fr));
+      s.line(t_local) +=
+          fac / (2.0 * s.t_dur) *
+          setup_.objective_map.row(a).dot(fv.row(s.slot[static_cast<std::size_t>(fr)]));
       emit(static_cast<int>(k), s.line);
     }
   }
@@ -745,8 +773,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   LocalLayout layout_;
   std::shared_ptr<const Tightening> tightening_;
   std::shared_ptr<const ResidualBlock> values_;
-  std::vector<char> active_;    // per row: in its phase on this interval (rows outside: no entries)
-  std::vector<int> span_cols_;  // the span's K columns
+  std::vector<int> span_cols_;        // the span's K columns
   std::vector<char> contact_active_;  // per extra contact: in its phase on this interval
   std::vector<int> contact_columns_;  // per contact in phase: its first node input column
   std::vector<int> local_;            // per span control point (i n + j): local variable or -1
