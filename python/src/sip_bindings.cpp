@@ -86,52 +86,11 @@ py::dict iterationDict(const sip::AlmIteration& it) {
   return d;
 }
 
-// A matrix as a list of row lists of floats (the JSON form of the solution file).
-py::list rowLists(const Eigen::MatrixXd& m) {
-  py::list rows;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    py::list row;
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.append(m(i, c));
-    rows.append(row);
-  }
-  return rows;
-}
-
-py::dict solutionDict(const PyPlanResult& p) {
-  const Problem& problem = *p.problem;
-  const PlanResult& r = p.result;
-  py::dict j;
-  j["format"] = "sipline-solution/1";
-  py::dict pr;
-  pr["file"] = std::filesystem::absolute(problem.spec().source).lexically_normal().string();
-  pr["hash"] = problem.hash();
-  j["problem"] = pr;
-  j["joints"] = problem.model().jointNames();
-  j["control_points"] = rowLists(problem.controlPoints(r.x));
-  j["duration"] = problem.duration(r.x);
-  if (!problem.contacts().empty()) {  // as sip::writeSolution: the contact wrenches' control points
-    j["contact_rows"] = problem.contactRowNames();
-    j["contact_control_points"] = rowLists(problem.contactControlPoints(r.x));
-  }
-  j["motion_digest"] = sip::motionDigest(problem, r.x);
-  j["status"] = sip::toString(r.status);
-  j["objective"] = r.objective;
-  py::dict o;
-  o["method"] = sip::toString(p.options.method);
-  o["order"] = p.options.taylor_order;
-  o["tighten_by_remainder"] = p.options.tighten_by_remainder;
-  o["grid_points"] = p.options.grid_points;
-  o["jacobian"] = sip::toString(p.options.jacobian);
-  o["line_search"] = sip::toString(p.options.alm.line_search);
-  j["options"] = o;
-  py::dict s;
-  s["outer_iterations"] = r.alm.outer_iterations;
-  s["inner_iterations"] = r.alm.total_inner_iterations;
-  s["max_violation"] = r.alm.max_violation;
-  s["seconds"] = r.seconds;
-  j["solver"] = s;
-  j["worst_constraints"] = r.worst;
-  return j;
+// solution.json's content: the file's own text (io.cpp) read by Python's json module, so the
+// dict and the file cannot differ.
+py::object solutionDict(const PyPlanResult& p) {
+  return py::module_::import("json").attr("loads")(
+      sip::solutionText(*p.problem, p.result, p.options));
 }
 
 // ---- extra contacts (docs/method.md, section 7) ----

@@ -313,7 +313,9 @@ TEST(InitialGuess, BadPosturesNameTheFileLineAndKey) {
     EXPECT_THAT(e, HasSubstr("c.yaml:")) << c.entries;
     EXPECT_THAT(e, HasSubstr("key '" + c.where)) << c.entries << "\n" << e;
     EXPECT_THAT(e, HasSubstr(c.words)) << c.entries << "\n" << e;
-    if (!c.spec) EXPECT_EQ(specError(yaml), "(no error)") << c.entries;
+    if (!c.spec) {
+      EXPECT_EQ(specError(yaml), "(no error)") << c.entries;
+    }
   }
   EXPECT_THAT(specError(std::string(kHrp2) + "initial_guess: {postures: {at: 0.5}}\n"),
               HasSubstr("expected a list"));

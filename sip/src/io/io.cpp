@@ -37,6 +37,11 @@ void writeText(const std::string& path, const std::string& text) {
 
 void writeSolution(const std::string& path, const Problem& problem, const PlanResult& result,
                    const PlanOptions& options) {
+  writeText(path, solutionText(problem, result, options));
+}
+
+std::string solutionText(const Problem& problem, const PlanResult& result,
+                         const PlanOptions& options) {
   json j;
   j["format"] = "sipline-solution/1";
   j["problem"] = {
@@ -77,7 +82,7 @@ void writeSolution(const std::string& path, const Problem& problem, const PlanRe
                  {"max_violation", result.alm.max_violation},
                  {"seconds", result.seconds}};
   j["worst_constraints"] = result.worst;
-  writeText(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 SolutionFile readSolution(const std::string& path) {

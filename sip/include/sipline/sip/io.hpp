@@ -35,6 +35,9 @@ struct SolutionFile {
 
 void writeSolution(const std::string& path, const Problem& problem, const PlanResult& result,
                    const PlanOptions& options);
+// The text of solution.json (what writeSolution writes).
+std::string solutionText(const Problem& problem, const PlanResult& result,
+                         const PlanOptions& options);
 // Reads and validates a solution file (std::invalid_argument naming the file and field).
 SolutionFile readSolution(const std::string& path);
 // The problem of a solution file (`override_problem` when not empty: a moved problem file),
