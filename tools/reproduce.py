@@ -186,6 +186,7 @@ def main():
         # Whole plans, one run each: compressed blocks and the line search, analytic vs Jet
         # Jacobians, the linear solvers, the scaling.
         plan_bench = str(build / "bench" / "sip" / "sip_plan_bench")
+        bench("plan_jacobian", [plan_bench, "jacobian", problem])
         bench("plan_compress", [plan_bench, "compress", problem])
         bench("plan_jacobians", [plan_bench, "jacobians", problem])
         bench("plan_solvers", [plan_bench, "solvers", problem])

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include <sipline/sip.hpp>
@@ -29,14 +30,14 @@ inline double median(std::vector<double> v) {
 }
 
 // One evaluation with Jacobians of every block at x, timed `repeats` times after a warm-up run;
-// the median in seconds (one thread).
+// the median in seconds. With threads > 1 the blocks are split into that many contiguous runs,
+// each evaluated on its own thread (as Ceres' parallel evaluation splits them).
 inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
                                  const std::vector<std::shared_ptr<detail::ResidualBlock>>& blocks,
-                                 int repeats) {
-  std::vector<double> t;
-  for (int r = 0; r <= repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    for (const auto& b : blocks) {
+                                 int repeats, int threads = 1) {
+  const auto run = [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      const auto& b = blocks[i];
       std::vector<const double*> params;
       std::vector<std::vector<double>> jac;
       for (int blk : b->blocks()) {
@@ -48,6 +49,17 @@ inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
       std::vector<double> values(static_cast<std::size_t>(b->numRows()));
       b->evaluate(params, values.data(), &jp);
     }
+  };
+  const auto parts = static_cast<std::size_t>(std::max(1, threads));
+  std::vector<double> t;
+  for (int r = 0; r <= repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (std::size_t k = 1; k < parts; ++k) {
+      pool.emplace_back(run, k * blocks.size() / parts, (k + 1) * blocks.size() / parts);
+    }
+    run(0, blocks.size() / parts);
+    for (auto& th : pool) th.join();
     if (r > 0)
       t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }

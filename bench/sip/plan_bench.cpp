@@ -45,13 +45,13 @@ double peakRssMb() {
 
 // The Jacobian of every interval block w.r.t. X at x (median of `repeats`), one thread.
 double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, JacobianMode mode,
-                    int repeats = 5) {
+                    int repeats = 5, int threads = 1) {
   ResidualOptions ro;
   ro.taylor_order = order;
   ro.jacobian = mode;
   std::vector<std::shared_ptr<ResidualBlock>> blocks;
   for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, {}));
-  return timeBlockJacobians(p, x, blocks, repeats);
+  return timeBlockJacobians(p, x, blocks, repeats, threads);
 }
 
 double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, int order, int threads) {
@@ -115,7 +115,11 @@ int main(int argc, char** argv) {
   if (paths.empty()) paths.push_back("examples/kick.yaml");
   std::printf("%s: one run each; evaluation: all rows, order 10 rigorous; Jacobian: one thread\n",
               study.c_str());
-  header();
+  if (study == "jacobian") {
+    std::printf("| problem | configuration | time |\n|---|---|---|\n");
+  } else {
+    header();
+  }
   for (const std::string& path : paths) {
     const ProblemSpec spec = loadProblem(path);
     const Problem p(spec);
@@ -182,10 +186,11 @@ int main(int argc, char** argv) {
     } else if (study == "jacobian") {  // one Jacobian of all interval rows, analytic and Jets
       for (int order : {10, 5}) {
         for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
-          std::printf(
-              "| %s | Jacobian of all rows, order %d, %s, one thread, median of 21 | %.2f ms |\n",
-              base(path).c_str(), order, toString(m),
-              1e3 * timeJacobian(p, p.initialGuess(), order, m, 21));
+          for (int threads : {1, 2}) {
+            std::printf("| %s | Jacobian of all rows, order %d, %s, %d thread%s, median of 21 | %.2f ms |\n",
+                        base(path).c_str(), order, toString(m), threads, threads > 1 ? "s" : "",
+                        1e3 * timeJacobian(p, p.initialGuess(), order, m, 21, threads));
+          }
         }
       }
     } else if (study == "one") {
