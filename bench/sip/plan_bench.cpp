@@ -187,9 +187,11 @@ int main(int argc, char** argv) {
       for (int order : {10, 5}) {
         for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
           for (int threads : {1, 2}) {
-            std::printf("| %s | Jacobian of all rows, order %d, %s, %d thread%s, median of 21 | %.2f ms |\n",
-                        base(path).c_str(), order, toString(m), threads, threads > 1 ? "s" : "",
-                        1e3 * timeJacobian(p, p.initialGuess(), order, m, 21, threads));
+            std::printf(
+                "| %s | Jacobian of all rows, order %d, %s, %d thread%s, median of 21 | %.2f ms "
+                "|\n",
+                base(path).c_str(), order, toString(m), threads, threads > 1 ? "s" : "",
+                1e3 * timeJacobian(p, p.initialGuess(), order, m, 21, threads));
           }
         }
       }
