@@ -187,5 +187,36 @@ TEST(Alm, CompressedBlocksPlanTheSameMotion) {
   EXPECT_NEAR(compressed.objective, rows.objective, 1e-8 * std::fabs(rows.objective));
 }
 
+TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
+  // The planar arm's swing with 3 Ceres iterations per outer iteration: most inner solves stop
+  // while still descending. The classical rule raises rho at every outer iteration whose
+  // violation did not shrink 4x: rho reaches its cap with the violation still large and the
+  // feasible problem ends infeasible. Safeguarded, those iterations keep rho, and the plan
+  // converges and certifies.
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  PlanOptions o = planOptions(p.spec());
+  o.alm.progress = AlmOptions::Progress::quiet;
+  o.alm.max_inner_iterations = 3;
+  o.alm.safeguard_penalty = false;
+  const PlanResult naive = plan(p, o);
+  EXPECT_EQ(naive.alm.status, AlmStatus::infeasible) << toString(naive.alm.status);
+  EXPECT_EQ(naive.alm.history.back().penalty, o.alm.max_penalty);
+  o.alm.safeguard_penalty = true;
+  const PlanResult guarded = plan(p, o);
+  EXPECT_EQ(guarded.status, PlanStatus::converged_certified)
+      << toString(guarded.alm.status) << " after " << guarded.alm.outer_iterations
+      << " outer iterations, violation " << guarded.alm.max_violation;
+  // An increase waits for an inner solve that met its tolerance, or for 3 deferred outer
+  // iterations in a row: some outer iteration kept rho although its violation did not shrink 4x.
+  bool kept = false;
+  for (std::size_t k = 1; k + 1 < guarded.alm.history.size(); ++k) {
+    const auto& h = guarded.alm.history;
+    if (h[k].max_violation > 0.25 * h[k - 1].max_violation && h[k + 1].penalty == h[k].penalty) {
+      kept = true;
+    }
+  }
+  EXPECT_TRUE(kept);
+}
+
 }  // namespace
 }  // namespace sipline::sip

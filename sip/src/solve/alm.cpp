@@ -464,6 +464,20 @@ ceres::Solver::Options innerSolverOptions(const AlmOptions& options) {
   return so;
 }
 
+// Whether the inner solve met its tolerance, i.e. its end point tells whether rho is too small:
+// Ceres converged, the augmented Lagrangian stagnated (fell by at most 1 % over the last three
+// iterations, or all of them if fewer), or it fell tenfold over the solve (a relative tolerance).
+// An inner solve stopped at max_inner_iterations while still descending does not: a violation
+// that did not shrink there says how far the solve got, not that rho is too small.
+bool innerSolveMetTolerance(const ceres::Solver::Summary& summary) {
+  if (summary.termination_type == ceres::CONVERGENCE) return true;
+  if (summary.final_cost <= 0.1 * summary.initial_cost) return true;
+  const auto& its = summary.iterations;  // iteration 0 is the start point
+  if (its.size() < 2) return true;
+  const std::size_t back = std::min<std::size_t>(3, its.size() - 1);
+  return its[its.size() - 1 - back].cost - its.back().cost <= 1e-2 * its.back().cost;
+}
+
 // lambda_i <- max(0, lambda_i + rho g_i) for inequalities, mu_j <- mu_j + rho h_j for equalities.
 void updateMultipliers(const std::vector<std::shared_ptr<const ResidualBlock>>& blocks,
                        const std::vector<Eigen::VectorXd>& values, AlmState* state) {
@@ -546,6 +560,7 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
 
   double last_violation = std::numeric_limits<double>::infinity();
   double last_objective = std::numeric_limits<double>::infinity();
+  int deferred = 0;  // outer iterations in a row whose penalty increase was deferred
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     if (before_outer) before_outer(result.x);
     so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
@@ -583,15 +598,30 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
       break;
     }
     updateMultipliers(blocks_, values, &state);
+    // Safeguarded (AlmOptions::safeguard_penalty): the violation's failure to shrink counts only
+    // where the inner solve met its tolerance, or near feasibility (within 10 tolerances), and
+    // for at most kMaxDeferrals outer iterations in a row; a deferred iteration keeps the
+    // violation it is compared with, unless it improved on it.
+    constexpr int kMaxDeferrals = 3;
+    const bool judged = !options.safeguard_penalty || deferred >= kMaxDeferrals ||
+                        m.violation <= 10.0 * options.constraint_tolerance ||
+                        innerSolveMetTolerance(summary);
     if (m.violation > 0.25 * last_violation) {
-      // The penalty at its cap and the violation no longer shrinking: infeasible (or stalled).
-      if (state.rho >= options.max_penalty && m.violation > 1e3 * options.constraint_tolerance) {
-        result.status = AlmStatus::infeasible;
-        break;
+      if (judged) {
+        // The penalty at its cap and the violation no longer shrinking: infeasible (or stalled).
+        if (state.rho >= options.max_penalty && m.violation > 1e3 * options.constraint_tolerance) {
+          result.status = AlmStatus::infeasible;
+          break;
+        }
+        state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
+        deferred = 0;
+      } else {
+        ++deferred;
       }
-      state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
+    } else {
+      deferred = 0;
     }
-    last_violation = m.violation;
+    if (judged || m.violation < last_violation) last_violation = m.violation;
   }
   result.seconds = elapsed();
   result.worst = worstRows(blocks_, evaluate(result.x), options.constraint_tolerance);

@@ -7,7 +7,7 @@
 //                       + 1/2 sum_j rho (h_j + mu_j / rho)^2,      lo <= x <= hi (native bounds)
 // i.e. residuals sqrt(rho) max(0, g + lambda/rho) and sqrt(rho) (h + mu/rho), then updates
 //   lambda_i <- max(0, lambda_i + rho g_i),   mu_j <- mu_j + rho h_j,
-// and multiplies rho by `penalty_growth` when the violation did not shrink by 4x. The decision
+// and multiplies rho by `penalty_growth` as AlmOptions::safeguard_penalty says. The decision
 // vector is split into parameter blocks so that a residual block (one per time interval) touches
 // only the blocks it depends on: Ceres then exploits the sparsity.
 #pragma once

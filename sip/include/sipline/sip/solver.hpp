@@ -41,6 +41,13 @@ struct AlmOptions {
   double optimality_tolerance = 1e-3;
   double initial_penalty = 10.0;
   double penalty_growth = 10.0;
+  // Safeguarded penalty update (docs/method.md section 5): rho grows only when the violation did
+  // not shrink by 4x AND the inner solve met its tolerance (Ceres converged, the augmented
+  // Lagrangian stagnated or fell tenfold over the solve), or the violation is within 10
+  // tolerances; an inner solve stopped at max_inner_iterations while still descending keeps rho
+  // (at most 3 outer iterations in a row). Off: rho grows whenever the violation did not shrink
+  // by 4x (the classical rule).
+  bool safeguard_penalty = true;
   double max_penalty = 1e9;
   double time_limit = 600.0;
   int threads = 1;
