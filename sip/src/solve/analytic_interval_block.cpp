@@ -597,9 +597,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // row node * nf + slot, so that a row's node Jacobians are the rows slot, slot + nf, ... (a
   // strided (N + 1) x nl view).
   Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), s.slots, N + 1}; }
-  Eigen::Map<const Eigen::MatrixXd> nodeValues(const Scratch& s) const {
-    return {s.fv.data(), s.slots, N + 1};
-  }
   Eigen::Map<Eigen::MatrixXd> nodeJacobians(Scratch& s) const {
     return {s.g.data(), s.slots * (N + 1), layout_.size};
   }
