@@ -54,6 +54,34 @@ using Matrix6X = Eigen::Matrix<S, 6, Eigen::Dynamic>;
 template <class S>
 using MatrixX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 
+namespace dynamics::detail {
+
+// A spatial inertia in the root frame about the root origin ((linear, angular) order), by its
+// independent entries:
+//   I = [[m 1, -[c]x], [[c]x, J]],
+// m the mass, c = m times the centre of mass (the first moment of mass), J the rotational inertia
+// about the origin (symmetric). Composite inertias are sums of these; the 6 x 6 products cost 21
+// Scalar products instead of 36.
+template <class Scalar>
+struct RootInertia {
+  double mass = 0.0;
+  Vector3<Scalar> first_moment;
+  Scalar xx, yy, zz, xy, xz, yz;  // J
+};
+
+// B = v x* I - I (v x) + (h)x*, h = I v (B_k of the derivation above), by its non-zero blocks: its
+// left half vanishes and the upper right is -2 [p]x for p the linear part of h (the linear
+// momentum; the block algebra at setInertiaChange in rnea_derivatives.hxx), so
+//   B = [[0, -[two_momentum]x], [0, angular]].
+// Composites are sums.
+template <class Scalar>
+struct InertiaChange {
+  Vector3<Scalar> two_momentum;  // 2 p
+  Matrix3<Scalar> angular;
+};
+
+}  // namespace dynamics::detail
+
 // Results and workspace of rneaDerivatives / kinematicsDerivatives for one Model (sizes fixed at
 // construction: n = model.nv(), t = model.numTreeJoints(), b = model.numBodies()). Build once per
 // model and Scalar, reuse for every call; one per thread. Every root-frame 6-vector is ordered
@@ -82,16 +110,16 @@ struct DerivativeData {
 
   // ---- workspace (contents unspecified between calls; the frame functions read it) ----
   struct Workspace {
-    VectorX<Scalar> tree_q, tree_v, tree_a;       // per tree joint
-    std::vector<Vector6<Scalar>> axis;            // S_j, root frame, per tree joint
-    std::vector<Vector6<Scalar>> psi, alpha;      // per tree joint
-    std::vector<Vector6<Scalar>> velocity;        // v_b, per body (root: 0)
-    std::vector<Vector6<Scalar>> acceleration;    // a_b with -g at the root, per body
-    std::vector<Vector6<Scalar>> force;           // f_b, then the composite F_b, per body
-    std::vector<Matrix6<Scalar>> inertia;         // I_b, then Ic_b, per body
-    std::vector<Matrix6<Scalar>> inertia_change;  // B_b, then Bc_b, per body
-    MatrixX<Scalar> tree_dq, tree_dv, tree_da;    // t x t, tree joints (mimic joints only)
-    Matrix6X<Scalar> tree_wq, tree_wv, tree_wa;   // 6 x t (mimic joints only)
+    VectorX<Scalar> tree_q, tree_v, tree_a;     // per tree joint
+    std::vector<Vector6<Scalar>> axis;          // S_j, root frame, per tree joint
+    std::vector<Vector6<Scalar>> psi, alpha;    // per tree joint
+    std::vector<Vector6<Scalar>> velocity;      // v_b, per body (root: 0)
+    std::vector<Vector6<Scalar>> acceleration;  // a_b with -g at the root, per body
+    std::vector<Vector6<Scalar>> force;         // f_b, then the composite F_b, per body
+    std::vector<dynamics::detail::RootInertia<Scalar>> inertia;           // I_b, then Ic_b
+    std::vector<dynamics::detail::InertiaChange<Scalar>> inertia_change;  // B_b, then Bc_b
+    MatrixX<Scalar> tree_dq, tree_dv, tree_da;   // t x t, tree joints (mimic joints only)
+    Matrix6X<Scalar> tree_wq, tree_wv, tree_wa;  // 6 x t (mimic joints only)
     bool have_velocity = false;
   } workspace;
 

@@ -23,7 +23,6 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
   const int n = num_joints;
   const int t = num_tree_joints;
   const Vector6<Scalar> zero6 = Vector6<Scalar>::Constant(zero);
-  const Matrix6<Scalar> zero66 = Matrix6<Scalar>::Constant(zero);
   const Vector3<Scalar> zero3(zero, zero, zero);
   tau = VectorX<Scalar>::Constant(n, zero);
   tree_tau = VectorX<Scalar>::Constant(t, zero);
@@ -42,8 +41,10 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
   ws.velocity.assign(num_bodies, zero6);
   ws.acceleration.assign(num_bodies, zero6);
   ws.force.assign(num_bodies, zero6);
-  ws.inertia.assign(num_bodies, zero66);
-  ws.inertia_change.assign(num_bodies, zero66);
+  ws.inertia.assign(num_bodies, dynamics::detail::RootInertia<Scalar>{0.0, zero3, zero, zero, zero,
+                                                                      zero, zero, zero});
+  ws.inertia_change.assign(
+      num_bodies, dynamics::detail::InertiaChange<Scalar>{zero3, Matrix3<Scalar>::Constant(zero)});
   if (model.hasMimicJoints()) {
     ws.tree_dq = ws.tree_dv = ws.tree_da = MatrixX<Scalar>::Constant(t, t, zero);
     ws.tree_wq = ws.tree_wv = ws.tree_wa = Matrix6X<Scalar>::Constant(6, t, zero);
@@ -97,40 +98,120 @@ inline S dot6(const Vector6<S>& x, const Vector6<S>& y) {
   return r;
 }
 
-// m x, and m^T x (dense products for plain floating point, coefficient loops otherwise).
+// x . y_w for the angular part y_w (tail) of a 6-vector y.
 template <class S>
-inline Vector6<S> mul6(const Matrix6<S>& m, const Vector6<S>& x) {
-  if constexpr (kPlainScalar<S>) {
-    return m * x;
-  } else {
-    Vector6<S> r;
-    for (int i = 0; i < 6; ++i) {
-      S s = m(i, 0) * x(0);
-      for (int k = 1; k < 6; ++k) s += m(i, k) * x(k);
-      r(i) = std::move(s);
-    }
-    return r;
-  }
-}
-template <class S>
-inline Vector6<S> mul6T(const Matrix6<S>& m, const Vector6<S>& x) {
-  if constexpr (kPlainScalar<S>) {
-    return m.transpose() * x;
-  } else {
-    Vector6<S> r;
-    for (int i = 0; i < 6; ++i) {
-      S s = m(0, i) * x(0);
-      for (int k = 1; k < 6; ++k) s += m(k, i) * x(k);
-      r(i) = std::move(s);
-    }
-    return r;
-  }
+inline S dotAngular(const Vector3<S>& x, const Vector6<S>& y) {
+  S r = x(0) * y(3);
+  r += x(1) * y(4);
+  r += x(2) * y(5);
+  return r;
 }
 
-// The spatial inertia of body b in the root frame at the root origin, (linear, angular) order:
-//   [[m 1, -m [c]x], [m [c]x, I_c - m [c]x [c]x]],  c and I_c in root axes.
+// I x for a motion x = (x_v, x_w): (m x_v + x_w x c, c x x_v + J x_w), c = first_moment; 21
+// products instead of the dense 36.
 template <class S>
-Matrix6<S> rootFrameInertia(const Inertia& inertia, const Placement<S>& placement) {
+inline Vector6<S> inertiaMul(const RootInertia<S>& in, const Vector6<S>& x) {
+  const Vector3<S>& c = in.first_moment;
+  Vector6<S> r;
+  r(0) = in.mass * x(0);
+  r(0) += x(4) * c.z();
+  r(0) -= x(5) * c.y();
+  r(1) = in.mass * x(1);
+  r(1) += x(5) * c.x();
+  r(1) -= x(3) * c.z();
+  r(2) = in.mass * x(2);
+  r(2) += x(3) * c.y();
+  r(2) -= x(4) * c.x();
+  r(3) = c.y() * x(2);
+  r(3) -= c.z() * x(1);
+  r(3) += in.xx * x(3);
+  r(3) += in.xy * x(4);
+  r(3) += in.xz * x(5);
+  r(4) = c.z() * x(0);
+  r(4) -= c.x() * x(2);
+  r(4) += in.xy * x(3);
+  r(4) += in.yy * x(4);
+  r(4) += in.yz * x(5);
+  r(5) = c.x() * x(1);
+  r(5) -= c.y() * x(0);
+  r(5) += in.xz * x(3);
+  r(5) += in.yz * x(4);
+  r(5) += in.zz * x(5);
+  return r;
+}
+
+// B x = (x_w x 2p, N x_w) for B = [[0, -[2p]x], [0, N]]: only x's angular part enters.
+template <class S>
+inline Vector6<S> changeMul(const InertiaChange<S>& b, const Vector6<S>& x) {
+  const Vector3<S>& p = b.two_momentum;
+  const Matrix3<S>& n = b.angular;
+  Vector6<S> r;
+  r(0) = x(4) * p.z();
+  r(0) -= x(5) * p.y();
+  r(1) = x(5) * p.x();
+  r(1) -= x(3) * p.z();
+  r(2) = x(3) * p.y();
+  r(2) -= x(4) * p.x();
+  for (int i = 0; i < 3; ++i) {
+    S s = n(i, 0) * x(3);
+    s += n(i, 1) * x(4);
+    s += n(i, 2) * x(5);
+    r(3 + i) = std::move(s);
+  }
+  return r;
+}
+
+// The angular part of B^T y = (0, 2p x y_v + N^T y_w) (its linear part is zero).
+template <class S>
+inline Vector3<S> changeMulTAngular(const InertiaChange<S>& b, const Vector6<S>& y) {
+  const Vector3<S>& p = b.two_momentum;
+  const Matrix3<S>& n = b.angular;
+  Vector3<S> r;
+  r(0) = p.y() * y(2);
+  r(0) -= p.z() * y(1);
+  r(1) = p.z() * y(0);
+  r(1) -= p.x() * y(2);
+  r(2) = p.x() * y(1);
+  r(2) -= p.y() * y(0);
+  for (int i = 0; i < 3; ++i) {
+    r(i) += n(0, i) * y(3);
+    r(i) += n(1, i) * y(4);
+    r(i) += n(2, i) * y(5);
+  }
+  return r;
+}
+
+// acc += x, for the composites.
+template <class S>
+inline void addInertia(RootInertia<S>& acc, const RootInertia<S>& x) {
+  acc.mass += x.mass;
+  acc.first_moment += x.first_moment;
+  acc.xx += x.xx;
+  acc.yy += x.yy;
+  acc.zz += x.zz;
+  acc.xy += x.xy;
+  acc.xz += x.xz;
+  acc.yz += x.yz;
+}
+template <class S>
+inline void addInertiaChange(InertiaChange<S>& acc, const InertiaChange<S>& x) {
+  acc.two_momentum += x.two_momentum;
+  acc.angular += x.angular;
+}
+
+template <class S>
+inline void setZero(RootInertia<S>& in) {
+  const S zero(0.0);
+  in.mass = 0.0;
+  in.first_moment = Vector3<S>(zero, zero, zero);
+  in.xx = in.yy = in.zz = in.xy = in.xz = in.yz = zero;
+}
+
+// The spatial inertia of body b in the root frame at the root origin: h = m c and
+// J = R I_c R^T + m (|c|^2 1 - c c^T), c and I_c in root axes.
+template <class S>
+void setRootFrameInertia(RootInertia<S>& out, const Inertia& inertia,
+                         const Placement<S>& placement) {
   const Matrix3<S>& rot = placement.rotation;
   const double m = inertia.mass;
   Vector3<S> c;
@@ -148,83 +229,94 @@ Matrix6<S> rootFrameInertia(const Inertia& inertia, const Placement<S>& placemen
       tmp(r, k) = std::move(x);
     }
   }
-  Matrix6<S> out;
-  const Vector3<S> mc(m * c.x(), m * c.y(), m * c.z());
+  out.mass = m;
+  Vector3<S>& mc = out.first_moment;
+  for (int r = 0; r < 3; ++r) mc(r) = m * c(r);
   S mc_dot_c = mc.x() * c.x();
   mc_dot_c += mc.y() * c.y();
   mc_dot_c += mc.z() * c.z();
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      S x = tmp(r, 0) * rot(k, 0);  // (R I_c R^T)(r, k)
-      x += tmp(r, 1) * rot(k, 1);
-      x += tmp(r, 2) * rot(k, 2);
-      // - m [c]x [c]x = m (|c|^2 1 - c c^T)
-      x -= mc(r) * c(k);
-      if (r == k) x += mc_dot_c;
-      out(3 + r, 3 + k) = std::move(x);
-      out(r, k) = S(r == k ? m : 0.0);
-    }
-  }
-  // m [c]x in the lower-left block, its transpose -m [c]x upper right.
-  const S zero(0.0);
-  Matrix3<S> mcx;
-  mcx(0, 0) = zero;
-  mcx(0, 1) = -mc.z();
-  mcx(0, 2) = mc.y();
-  mcx(1, 0) = mc.z();
-  mcx(1, 1) = zero;
-  mcx(1, 2) = -mc.x();
-  mcx(2, 0) = -mc.y();
-  mcx(2, 1) = mc.x();
-  mcx(2, 2) = zero;
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      out(3 + r, k) = mcx(r, k);
-      out(r, 3 + k) = -mcx(r, k);
-    }
-  }
-  return out;
+  // (R I_c R^T)(r, k) - m c_r c_k (+ m |c|^2 on the diagonal)
+  const auto entry = [&](int r, int k) {
+    S x = tmp(r, 0) * rot(k, 0);
+    x += tmp(r, 1) * rot(k, 1);
+    x += tmp(r, 2) * rot(k, 2);
+    x -= mc(r) * c(k);
+    if (r == k) x += mc_dot_c;
+    return x;
+  };
+  out.xx = entry(0, 0);
+  out.yy = entry(1, 1);
+  out.zz = entry(2, 2);
+  out.xy = entry(0, 1);
+  out.xz = entry(0, 2);
+  out.yz = entry(1, 2);
 }
 
-// B = v x* I - I (v x) + (h)x*, h = I v: as (v x*) I + ((v x*) I)^T (I symmetric) plus the
-// momentum's force-cross matrix [[0, -[h_f]x], [-[h_f]x, -[h_n]x]].
+// B = v x* I - I (v x) + (h)x* for a body's I = [[m 1, -[c]x], [[c]x, J]] (c = m times the centre
+// of mass), twist v = (v_l, w) and momentum h = I v = (p, h_n), p = m v_l + w x c. B is
+// P + P^T + [[0, -[p]x], [-[p]x, -[h_n]x]] with P = (v x*) I, v x* = [[[w]x, 0], [[v_l]x, [w]x]];
+// by [a]x [b]x - [b]x [a]x = [a x b]x its blocks are: upper left m ([w]x + [w]x^T) = 0; lower
+// left m [v_l]x + [w x c]x - [p]x = 0; upper right -[w x c]x - m [v_l]x - [p]x = -2 [p]x; lower
+// right
+//   N = 2 (v_l . c) 1 - (c v_l^T + v_l c^T) + K + K^T - [h_n]x,   K = [w]x J.
 template <class S>
-Matrix6<S> inertiaChange(const Matrix6<S>& inertia, const Vector6<S>& v, const Vector6<S>& h) {
-  Matrix6<S> p;
-  for (int c = 0; c < 6; ++c) {
-    const Vector6<S> col = inertia.col(c);
-    p.col(c) = forceCross<S>(v, col);
-  }
-  Matrix6<S> out;
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) out(r, c) = p(r, c) + p(c, r);
-  }
-  const S& fx = h(0);
-  const S& fy = h(1);
-  const S& fz = h(2);
-  const S& nx = h(3);
-  const S& ny = h(4);
-  const S& nz = h(5);
-  // -[h_f]x at (0..2, 3..5) and (3..5, 0..2); -[h_n]x at (3..5, 3..5).
-  out(0, 4) += fz;
-  out(0, 5) -= fy;
-  out(1, 3) -= fz;
-  out(1, 5) += fx;
-  out(2, 3) += fy;
-  out(2, 4) -= fx;
-  out(3, 1) += fz;
-  out(3, 2) -= fy;
-  out(4, 0) -= fz;
-  out(4, 2) += fx;
-  out(5, 0) += fy;
-  out(5, 1) -= fx;
-  out(3, 4) += nz;
-  out(3, 5) -= ny;
-  out(4, 3) -= nz;
-  out(4, 5) += nx;
-  out(5, 3) += ny;
-  out(5, 4) -= nx;
-  return out;
+void setInertiaChange(InertiaChange<S>& out, const RootInertia<S>& in, const Vector6<S>& v,
+                      const Vector6<S>& h) {
+  for (int k = 0; k < 3; ++k) out.two_momentum(k) = 2.0 * h(k);
+  const Vector3<S>& mc = in.first_moment;
+  const S& w0 = v(3);
+  const S& w1 = v(4);
+  const S& w2 = v(5);
+  // K(r, c) = (w x J(:, c))_r, J = [xx xy xz; xy yy yz; xz yz zz].
+  S k00 = w1 * in.xz;
+  k00 -= w2 * in.xy;
+  S k11 = w2 * in.xy;
+  k11 -= w0 * in.yz;
+  S k22 = w0 * in.yz;
+  k22 -= w1 * in.xz;
+  S k01 = w1 * in.yz;
+  k01 -= w2 * in.yy;
+  S k10 = w2 * in.xx;
+  k10 -= w0 * in.xz;
+  S k02 = w1 * in.zz;
+  k02 -= w2 * in.yz;
+  S k20 = w0 * in.xy;
+  k20 -= w1 * in.xx;
+  S k12 = w2 * in.xz;
+  k12 -= w0 * in.zz;
+  S k21 = w0 * in.yy;
+  k21 -= w1 * in.xy;
+  // Products of the linear velocity and the first moment c.
+  const S p00 = v(0) * mc.x();
+  const S p11 = v(1) * mc.y();
+  const S p22 = v(2) * mc.z();
+  Matrix3<S>& n = out.angular;
+  // Diagonal: 2 (K_rr + v_l . c - v_r c_r) = 2 (K_rr + the other two products).
+  n(0, 0) = k00 + p11;
+  n(0, 0) += p22;
+  n(0, 0) *= 2.0;
+  n(1, 1) = k11 + p00;
+  n(1, 1) += p22;
+  n(1, 1) *= 2.0;
+  n(2, 2) = k22 + p00;
+  n(2, 2) += p11;
+  n(2, 2) *= 2.0;
+  // Off the diagonal: K_rc + K_cr - (c_r v_c + v_r c_c) -+ the entries of [h_n]x.
+  S s01 = k01 + k10;
+  s01 -= mc.x() * v(1);
+  s01 -= v(0) * mc.y();
+  S s02 = k02 + k20;
+  s02 -= mc.x() * v(2);
+  s02 -= v(0) * mc.z();
+  S s12 = k12 + k21;
+  s12 -= mc.y() * v(2);
+  s12 -= v(1) * mc.z();
+  n(0, 1) = s01 + h(5);
+  n(1, 0) = s01 - h(5);
+  n(0, 2) = s02 - h(4);
+  n(2, 0) = s02 + h(4);
+  n(1, 2) = s12 + h(3);
+  n(2, 1) = s12 - h(3);
 }
 
 template <class S>
@@ -310,16 +402,19 @@ void derivativesForwardPass(const Model& model, DerivativeData<S>& data,
     ws.alpha[j] =
         motionCross<S>(ws.acceleration[p], axis) + motionCross<S>(ws.velocity[p], ws.psi[j]);
     const Inertia& inertia = model.bodies()[i].inertia;
+    RootInertia<S>& in = ws.inertia[i];
+    InertiaChange<S>& change = ws.inertia_change[i];
     if (inertia.mass == 0.0 && inertia.rotational == Eigen::Matrix3d::Zero()) {
-      ws.inertia[i] = Matrix6<S>::Constant(zero);
-      ws.inertia_change[i] = Matrix6<S>::Constant(zero);
+      setZero(in);
+      change.two_momentum = Vector3<S>(zero, zero, zero);
+      change.angular.setConstant(zero);
       ws.force[i] = Vector6<S>::Constant(zero);
       continue;
     }
-    ws.inertia[i] = rootFrameInertia<S>(inertia, om);
-    const Vector6<S> h = mul6<S>(ws.inertia[i], ws.velocity[i]);
-    ws.force[i] = mul6<S>(ws.inertia[i], ws.acceleration[i]) + forceCross<S>(ws.velocity[i], h);
-    ws.inertia_change[i] = inertiaChange<S>(ws.inertia[i], ws.velocity[i], h);
+    setRootFrameInertia<S>(in, inertia, om);
+    const Vector6<S> h = inertiaMul<S>(in, ws.velocity[i]);
+    ws.force[i] = inertiaMul<S>(in, ws.acceleration[i]) + forceCross<S>(ws.velocity[i], h);
+    setInertiaChange<S>(change, in, ws.velocity[i], h);
   }
 }
 
@@ -347,16 +442,20 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
     const int p = tree[j].parent_body;
     const Vector6<S>& axis = ws.axis[j];
     const Vector6<S>& f = ws.force[i];
-    const Matrix6<S>& ic = ws.inertia[i];
-    const Matrix6<S>& bc = ws.inertia_change[i];
+    const RootInertia<S>& ic = ws.inertia[i];
+    const InertiaChange<S>& bc = ws.inertia_change[i];
+    const Vector6<S>& psi = ws.psi[j];
     data.tree_tau(j) = dot6<S>(axis, f);
-    const Vector6<S> two_psi = ws.psi[j] * S(2.0);
-    const Vector6<S> fa = mul6<S>(ic, axis);
-    const Vector6<S> fv = mul6<S>(ic, two_psi) + mul6<S>(bc, axis);
+    const Vector6<S> fa = inertiaMul<S>(ic, axis);  // Ic S_j, also u_j (Ic symmetric)
+    Vector6<S> fv = inertiaMul<S>(ic, psi);
+    for (int k = 0; k < 6; ++k) fv(k) *= 2.0;
+    fv += changeMul<S>(bc, axis);
     const Vector6<S> fq =
-        forceCross<S>(axis, f) + mul6<S>(ic, ws.alpha[j]) + mul6<S>(bc, ws.psi[j]);
-    const Vector6<S> u = fa;  // Ic S_j (Ic symmetric)
-    const Vector6<S> w = mul6T<S>(bc, axis);
+        forceCross<S>(axis, f) + inertiaMul<S>(ic, ws.alpha[j]) + changeMul<S>(bc, psi);
+    Vector6<S> two_u;
+    for (int k = 0; k < 6; ++k) two_u(k) = 2.0 * fa(k);
+    // w_j = Bc^T S_j has no linear part: w = (0, w_n).
+    const Vector3<S> w_n = changeMulTAngular<S>(bc, axis);
     wq.col(j) = fq;
     wv.col(j) = fv;
     wa.col(j) = fa;
@@ -366,14 +465,14 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
       dv(k, j) = dot6<S>(sk, fv);
       da(k, j) = dot6<S>(sk, fa);
       if (k == j) continue;
-      dq(j, k) = dot6<S>(u, ws.alpha[k]) + dot6<S>(w, ws.psi[k]);
-      dv(j, k) = S(2.0) * dot6<S>(u, ws.psi[k]) + dot6<S>(w, sk);
-      da(j, k) = dot6<S>(u, sk);
+      dq(j, k) = dot6<S>(fa, ws.alpha[k]) + dotAngular<S>(w_n, ws.psi[k]);
+      dv(j, k) = dot6<S>(two_u, ws.psi[k]) + dotAngular<S>(w_n, sk);
+      da(j, k) = da(k, j);  // the mass matrix is symmetric: (Ic_j S_j) . S_k both ways
     }
     ws.force[p] += f;
     if (p != 0) {
-      ws.inertia[p] += ic;
-      ws.inertia_change[p] += bc;
+      addInertia(ws.inertia[p], ic);
+      addInertiaChange(ws.inertia_change[p], bc);
     }
   }
   for (int k = 0; k < 3; ++k) {
