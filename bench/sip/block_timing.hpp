@@ -30,24 +30,32 @@ inline double median(std::vector<double> v) {
 }
 
 // One evaluation with Jacobians of every block at x, timed `repeats` times after a warm-up run;
-// the median in seconds. With threads > 1 the blocks are split into that many contiguous runs,
-// each evaluated on its own thread (as Ceres' parallel evaluation splits them).
+// the median in seconds. The output (values and Jacobian blocks, ~1 MB per interval block) is
+// allocated once, outside the timed runs, as Ceres allocates its own. With threads > 1 the blocks
+// are split into that many contiguous runs, each evaluated on its own thread (as Ceres' parallel
+// evaluation splits them).
 inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
                                  const std::vector<std::shared_ptr<detail::ResidualBlock>>& blocks,
                                  int repeats, int threads = 1) {
+  struct Output {
+    std::vector<const double*> params;
+    std::vector<std::vector<double>> jac;
+    std::vector<double*> jp;
+    std::vector<double> values;
+  };
+  std::vector<Output> out(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const auto& b = blocks[i];
+    for (int blk : b->blocks()) {
+      out[i].params.push_back(x.data() + p.blockOffset(blk));
+      out[i].jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+    }
+    for (auto& j : out[i].jac) out[i].jp.push_back(j.data());
+    out[i].values.resize(static_cast<std::size_t>(b->numRows()));
+  }
   const auto run = [&](std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) {
-      const auto& b = blocks[i];
-      std::vector<const double*> params;
-      std::vector<std::vector<double>> jac;
-      for (int blk : b->blocks()) {
-        params.push_back(x.data() + p.blockOffset(blk));
-        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
-      }
-      std::vector<double*> jp;
-      for (auto& j : jac) jp.push_back(j.data());
-      std::vector<double> values(static_cast<std::size_t>(b->numRows()));
-      b->evaluate(params, values.data(), &jp);
+      blocks[i]->evaluate(out[i].params, out[i].values.data(), &out[i].jp);
     }
   };
   const auto parts = static_cast<std::size_t>(std::max(1, threads));

@@ -21,6 +21,7 @@
 #include "evaluate/remainders.hpp"
 #include "rows/clearance.hpp"
 #include "solve/analytic_blocks.hpp"
+#include "solve/jacobian_kernels.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -73,42 +74,47 @@ Evaluated evaluateBlock(const Problem& p, const ResidualBlock& block, const Eige
   Eigen::VectorXd alone(block.numRows());
   EXPECT_TRUE(block.evaluate(params, alone.data(), nullptr));
   EXPECT_EQ(alone, e.values);
-  // The rows evaluatePicked chooses (every third, and every row whose value is above -1) have the
-  // Jacobian rows of the full evaluation, the values are the same, and the extra column is left.
+  // The rows evaluatePicked chooses have the Jacobian rows of the full evaluation, the values are
+  // the same, and the extra column is left: many rows (every third, and every row whose value is
+  // above -1: the analytic block maps all Bernstein coefficients at once) and few (every 40th:
+  // one coefficient at a time).
   std::vector<int> sizes;
   for (int b : block.blocks()) sizes.push_back(p.blockSizes()[b]);
-  Eigen::VectorXd picked_values(block.numRows());
-  std::vector<int> rows;
-  Eigen::MatrixXd chosen_jac;
-  const auto pick = [&](double* v, std::vector<int>* chosen) {
-    for (int r = 0; r < block.numRows(); ++r) {
-      if (r % 3 == 0 || v[r] > -1.0) chosen->push_back(r);
-    }
-  };
-  EXPECT_TRUE(
-      block.evaluatePicked(params, sizes, picked_values.data(), pick, 2, &rows, &chosen_jac));
-  EXPECT_EQ(picked_values, e.values);
-  EXPECT_GT(rows.size(), 0u);
-  EXPECT_EQ(chosen_jac.rows(), static_cast<Eigen::Index>(rows.size()));
   int local = 0;
   for (int s : sizes) local += s;
-  EXPECT_EQ(chosen_jac.cols(), local + 2);
-  // (To rounding, relative to the block's largest entry: the analytic block maps one Bernstein
-  // coefficient at a time when few are chosen, and a row's coefficients cancel.)
   double largest = 0.0;
   for (const Eigen::MatrixXd& m : e.jacobians) largest = std::max(largest, m.cwiseAbs().maxCoeff());
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    double err = 0.0, scale = 0.0;
-    for (std::size_t b = 0, col = 0; b < e.jacobians.size(); col += e.jacobians[b].cols(), ++b) {
-      const auto full = e.jacobians[b].row(rows[k]);
-      scale = std::max(scale, full.cwiseAbs().maxCoeff());
-      err = std::max(err, (chosen_jac.row(static_cast<Eigen::Index>(k))
-                               .segment(static_cast<Eigen::Index>(col), full.size()) -
-                           full)
-                              .cwiseAbs()
-                              .maxCoeff());
+  for (const bool many : {true, false}) {
+    SCOPED_TRACE(many ? "many rows picked" : "few rows picked");
+    Eigen::VectorXd picked_values(block.numRows());
+    std::vector<int> rows;
+    Eigen::MatrixXd chosen_jac;
+    const auto pick = [&](double* v, std::vector<int>* chosen) {
+      for (int r = 0; r < block.numRows(); ++r) {
+        if (many ? (r % 3 == 0 || v[r] > -1.0) : r % 40 == 7) chosen->push_back(r);
+      }
+    };
+    EXPECT_TRUE(
+        block.evaluatePicked(params, sizes, picked_values.data(), pick, 2, &rows, &chosen_jac));
+    EXPECT_EQ(picked_values, e.values);
+    EXPECT_GT(rows.size(), 0u);
+    EXPECT_EQ(chosen_jac.rows(), static_cast<Eigen::Index>(rows.size()));
+    EXPECT_EQ(chosen_jac.cols(), local + 2);
+    // (To rounding, relative to the block's largest entry: the two ways of mapping the
+    // coefficients round differently, and a row's coefficients cancel.)
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      double err = 0.0, scale = 0.0;
+      for (std::size_t b = 0, col = 0; b < e.jacobians.size(); col += e.jacobians[b].cols(), ++b) {
+        const auto full = e.jacobians[b].row(rows[k]);
+        scale = std::max(scale, full.cwiseAbs().maxCoeff());
+        err = std::max(err, (chosen_jac.row(static_cast<Eigen::Index>(k))
+                                 .segment(static_cast<Eigen::Index>(col), full.size()) -
+                             full)
+                                .cwiseAbs()
+                                .maxCoeff());
+      }
+      EXPECT_LE(err, 1e-13 * largest) << block.label(rows[k]) << ": row scale " << scale;
     }
-    EXPECT_LE(err, 1e-13 * largest) << block.label(rows[k]) << ": row scale " << scale;
   }
   return e;
 }
@@ -131,6 +137,70 @@ void expectSameBlock(const Problem& p, const ResidualBlock& jet, const ResidualB
       err = std::max(err, (a.jacobians[k].row(r) - b.jacobians[k].row(r)).cwiseAbs().maxCoeff());
     }
     EXPECT_LE(err, 1e-9 * scale) << jet.label(r) << ": scale " << scale;
+  }
+}
+
+// The dense loops of the analytic Jacobian against long-double sums, on sizes with and without
+// their vector blocks' tails (16 for the node maps, 4 for the others) and strided operands.
+TEST(JacobianKernels, MapNodesCombine4AndScaledCopyAgreeWithLongDoubleSums) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int length : {1, 15, 16, 17, 121, 250}) {
+    for (const int nodes : {1, 6, 11}) {
+      const int outs = nodes + 1;
+      const std::ptrdiff_t in_stride = length + 3, out_stride = length + 5;
+      std::vector<double> in(static_cast<std::size_t>(nodes * in_stride)), map;
+      for (double& v : in) v = u(rng);
+      for (int k = 0; k < outs * nodes; ++k) map.push_back(u(rng));
+      std::vector<double> out(static_cast<std::size_t>(outs * out_stride), 42.0);
+      kernels::mapNodes(in.data(), in_stride, nodes, map.data(), outs, out.data(), out_stride,
+                        length);
+      for (int i = 0; i < outs; ++i) {
+        for (int r = 0; r < out_stride; ++r) {
+          const double got = out[static_cast<std::size_t>(i * out_stride + r)];
+          if (r >= length) {  // past `length`: untouched
+            EXPECT_EQ(got, 42.0);
+            continue;
+          }
+          long double sum = 0.0L;
+          for (int k = 0; k < nodes; ++k) {
+            sum += static_cast<long double>(map[static_cast<std::size_t>(i * nodes + k)]) *
+                   in[static_cast<std::size_t>(k * in_stride + r)];
+          }
+          EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << length << " " << nodes;
+        }
+      }
+    }
+  }
+  for (const int n : {1, 3, 4, 5, 30}) {
+    const int rows = 3, in_stride = 4 * n + 2, out_stride = n + 7;
+    std::vector<double> in(static_cast<std::size_t>(rows * in_stride));
+    for (double& v : in) v = u(rng);
+    const double w[4] = {u(rng), u(rng), u(rng), u(rng)};
+    for (const bool accumulate : {false, true}) {
+      std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
+      kernels::combine4(in.data(), in_stride, n, w, rows, out.data() + 2, out_stride, accumulate);
+      for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < out_stride; ++c) {
+          const double got = out[static_cast<std::size_t>(r * out_stride + c)];
+          if (c < 2 || c >= n + 2) {
+            EXPECT_EQ(got, 0.5);
+            continue;
+          }
+          long double sum = accumulate ? 0.5L : 0.0L;
+          for (int e = 0; e < 4; ++e) {
+            sum += static_cast<long double>(w[e]) *
+                   in[static_cast<std::size_t>(r * in_stride + e * n + c - 2)];
+          }
+          EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " " << accumulate;
+        }
+      }
+    }
+    std::vector<double> copy(static_cast<std::size_t>(n + 1), 9.0);
+    kernels::scaledCopy(in.data(), n, -2.5, copy.data());
+    for (int c = 0; c < n; ++c)
+      EXPECT_EQ(copy[static_cast<std::size_t>(c)], -2.5 * in[static_cast<std::size_t>(c)]);
+    EXPECT_EQ(copy.back(), 9.0);
   }
 }
 

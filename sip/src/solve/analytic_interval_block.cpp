@@ -16,13 +16,18 @@
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
 #include "solve/interval_setup.hpp"
+#include "solve/jacobian_kernels.hpp"
 #include "taylor_dispatch.hpp"
 
 namespace sipline::sip::detail {
 
 namespace {
 
-// Per-thread buffers of the node derivatives.
+using RowMajorXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMajor6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Per-thread buffers of the node derivatives (nodeJacobian's, kept between nodes; row-major, so
+// that a row's derivatives are contiguous).
 struct NodeWorkspace {
   explicit NodeWorkspace(const Model& model)
       : dual(model),
@@ -34,6 +39,13 @@ struct NodeWorkspace {
   DerivativeData<double> kin;
   std::vector<Matrix6X<double>> jacobian;  // per frame, at the current node when have_jacobian
   std::vector<char> have_jacobian;
+  Eigen::VectorXd tau, tau_dot, tree_tau;
+  RowMajorXd dtau, dtau_dot, dtree_tau;
+  RowMajor6Xd dwrench, dsw;
+  std::vector<Eigen::MatrixXd> ext_a, ext_a_rate, ext_b;
+  VectorX<Dual<double>> q, v, a;
+  std::vector<ExternalWrench<Dual<double>>> external_dual;
+  std::vector<ExternalWrench<double>> external;
 };
 
 NodeWorkspace& nodeWorkspace(const Model& model) {
@@ -61,7 +73,7 @@ struct NodeContact {
 };
 
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
-// derivatives (d, (nr + no) x columns) w.r.t. x = (q, q', q'', q''') (column d n + j for
+// derivatives (d, (nr + no) x columns, row-major) w.r.t. x = (q, q', q'', q''') (column d n + j for
 // x_d[j]) and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
 // Only the rows with slot[r] >= 0 (continuous rows, then objective factors) are computed, into
 // f and d's row slot[r] (f, d have as many rows as there are slots); the others (a contact's rows
@@ -69,24 +81,36 @@ struct NodeContact {
 void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                   const std::vector<NodeContact>& contacts, int columns,
                   const std::vector<int>& slot, int slots, NodeWorkspace& ws, Eigen::VectorXd* f,
-                  Eigen::MatrixXd* d) {
+                  RowMajorXd* d) {
   const Model& model = p.model();
   const int n = p.numJoints();
   const auto& rows = p.rows();
   const std::size_t nr = rows.size();
   f->setZero(slots);
-  d->setZero(slots, columns);
+  d->resize(slots, columns);  // every computed row is written whole below
   // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
-  // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run.
-  Eigen::VectorXd tau, tau_dot;
-  Eigen::MatrixXd dtau = Eigen::MatrixXd::Zero(n, columns), dtau_dot;
+  // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run. The columns from 3 n on (x_3
+  // and the contacts' inputs) are zero for tau and the root wrench but for the contacts' part
+  // below.
+  Eigen::VectorXd& tau = ws.tau;
+  Eigen::VectorXd& tau_dot = ws.tau_dot;
+  RowMajorXd& dtau = ws.dtau;
+  RowMajorXd& dtau_dot = ws.dtau_dot;
+  dtau.resize(n, columns);
+  dtau.rightCols(columns - 3 * n).setZero();
   Eigen::Matrix<double, 6, 1> wrench;
-  Eigen::MatrixXd dwrench = Eigen::MatrixXd::Zero(6, columns);
+  RowMajor6Xd& dwrench = ws.dwrench;
+  dwrench.resize(6, columns);
+  dwrench.rightCols(columns - 3 * n).setZero();
   // Per contact: A = d tau / d w = -J^T diag(R, R) (n x 6; J, R the frame's Jacobian and
   // rotation in the root frame) and, from the Dual run, A' = dA/dt; Bw = d (root wrench) / d w
   // = -[R 0; [p]x R R] (6 x 6; p the frame's origin).
-  std::vector<Eigen::MatrixXd> ext_a(contacts.size()), ext_a_rate(contacts.size()),
-      ext_b(contacts.size());
+  std::vector<Eigen::MatrixXd>& ext_a = ws.ext_a;
+  std::vector<Eigen::MatrixXd>& ext_a_rate = ws.ext_a_rate;
+  std::vector<Eigen::MatrixXd>& ext_b = ws.ext_b;
+  ext_a.resize(contacts.size());
+  ext_a_rate.resize(contacts.size());
+  ext_b.resize(contacts.size());
   const auto externalMaps = [&](std::size_t c, const auto& dd) {
     using S = typename std::decay_t<decltype(dd.tau)>::Scalar;
     const auto value = [](const S& e) {
@@ -148,18 +172,24 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   // The tree joints' own torques and their derivatives (mimic_torque rows; mimic models only).
   const bool mimic = model.hasMimicJoints();
   const int t = model.numTreeJoints();
-  Eigen::VectorXd tree_tau;
-  Eigen::MatrixXd dtree_tau;
+  Eigen::VectorXd& tree_tau = ws.tree_tau;
+  RowMajorXd& dtree_tau = ws.dtree_tau;
   if (mimic) dtree_tau.setZero(t, columns);
   if (p.needsTorqueDerivative()) {
     using D = Dual<double>;
-    VectorX<D> q(n), v(n), a(n);
+    VectorX<D>& q = ws.q;
+    VectorX<D>& v = ws.v;
+    VectorX<D>& a = ws.a;
+    q.resize(n);
+    v.resize(n);
+    a.resize(n);
     for (int j = 0; j < n; ++j) {
       q(j) = D(x[0](j), x[1](j));
       v(j) = D(x[1](j), x[2](j));
       a(j) = D(x[2](j), x[3](j));
     }
-    std::vector<ExternalWrench<D>> external;
+    std::vector<ExternalWrench<D>>& external = ws.external_dual;
+    external.clear();
     for (const NodeContact& nc : contacts) {
       ExternalWrench<D> e{nc.contact->frame, {}};
       for (int k = 0; k < 6; ++k) {
@@ -176,17 +206,21 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     for (std::size_t c = 0; c < contacts.size(); ++c) externalMaps(c, dd);
     tau.resize(n);
     tau_dot.resize(n);
-    dtau_dot.setZero(n, columns);
+    dtau_dot.resize(n, columns);  // every column written: x's here, the contacts' further down
     for (int i = 0; i < n; ++i) {
       tau(i) = dd.tau(i).value;
       tau_dot(i) = dd.tau(i).tangent;
       for (int k = 0; k < n; ++k) {
-        const D* m[3] = {&dd.dtau_dq(i, k), &dd.dtau_dv(i, k), &dd.dtau_da(i, k)};
-        for (int e = 0; e < 3; ++e) {
-          dtau(i, e * n + k) = m[e]->value;
-          dtau_dot(i, e * n + k) += m[e]->tangent;
-          dtau_dot(i, (e + 1) * n + k) += m[e]->value;
-        }
+        const D& mq = dd.dtau_dq(i, k);
+        const D& mv = dd.dtau_dv(i, k);
+        const D& ma = dd.dtau_da(i, k);
+        dtau(i, k) = mq.value;
+        dtau(i, n + k) = mv.value;
+        dtau(i, 2 * n + k) = ma.value;
+        dtau_dot(i, k) = mq.tangent;
+        dtau_dot(i, n + k) = mq.value + mv.tangent;
+        dtau_dot(i, 2 * n + k) = mv.value + ma.tangent;
+        dtau_dot(i, 3 * n + k) = ma.value;
       }
     }
     if (mimic) {
@@ -209,7 +243,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       }
     }
   } else {
-    std::vector<ExternalWrench<double>> external;
+    std::vector<ExternalWrench<double>>& external = ws.external;
+    external.clear();
     for (const NodeContact& nc : contacts) {
       ExternalWrench<double> e{nc.contact->frame, {}};
       for (int k = 0; k < 6; ++k) {
@@ -244,20 +279,19 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       dtau_dot.col(base + 2 * m) = ext_a[c].leftCols(m) * nc.w;
     }
   }
-  // The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it.
+  // The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it:
+  // (F, M) = S (f, n) with S = [R^T 0; -R^T [p]x R^T].
   const Placement<double>& sole = p.solePlacement();
-  const auto toSole = [&](const Eigen::Matrix<double, 6, 1>& w) {
-    const Eigen::Vector3d fo = w.head<3>(), no3 = w.tail<3>();
-    const Eigen::Vector3d& pt = sole.translation;
-    const Eigen::Vector3d pxf(pt.y() * fo.z() - pt.z() * fo.y(), pt.z() * fo.x() - pt.x() * fo.z(),
-                              pt.x() * fo.y() - pt.y() * fo.x());
-    Eigen::Matrix<double, 6, 1> r;
-    r << sole.rotation.transpose() * fo, sole.rotation.transpose() * (no3 - pxf);
-    return r;
-  };
-  const Eigen::Matrix<double, 6, 1> sw = toSole(wrench);
-  Eigen::MatrixXd dsw(6, columns);
-  for (int c = 0; c < columns; ++c) dsw.col(c) = toSole(dwrench.col(c));
+  const Eigen::Vector3d& pt = sole.translation;
+  Eigen::Matrix3d p_cross;
+  p_cross << 0.0, -pt.z(), pt.y(), pt.z(), 0.0, -pt.x(), -pt.y(), pt.x(), 0.0;
+  Eigen::Matrix<double, 6, 6> to_sole = Eigen::Matrix<double, 6, 6>::Zero();
+  to_sole.topLeftCorner<3, 3>() = sole.rotation.transpose();
+  to_sole.bottomRightCorner<3, 3>() = sole.rotation.transpose();
+  to_sole.bottomLeftCorner<3, 3>() = -sole.rotation.transpose() * p_cross;
+  const Eigen::Matrix<double, 6, 1> sw = to_sole * wrench;
+  RowMajor6Xd& dsw = ws.dsw;
+  dsw.noalias() = to_sole * dwrench;
   // Frames: placements and their q-derivatives (each frame's Jacobian once per node).
   const bool frames = !p.rowFrames().empty();
   if (frames) {
@@ -332,6 +366,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         break;
       case RowType::hold_position:
       case RowType::frame_box: {
+        d->row(ri).setZero();
         const Placement<double> m = pose(row.frame);
         (*f)(ri) =
             m.translation(row.component) - (row.type == RowType::hold_position ? row.target : 0.0);
@@ -339,6 +374,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         break;
       }
       case RowType::hold_rotation: {
+        d->row(ri).setZero();
         const Placement<double> m = pose(row.frame);
         (*f)(ri) = m.rotation(row.component / 3, row.component % 3) - row.target;
         d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
@@ -346,6 +382,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       }
       case RowType::clearance: {
         // g(c_a, c_b) through the spheres' centres; a max row: the term selected here.
+        d->row(ri).setZero();
         const ClearanceTerm& ct = p.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
         const Placement<double> ma = pose(ct.frame_a);
         const Eigen::Vector3d ra = ma.rotation * ct.centre_a;
@@ -366,6 +403,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       case RowType::contact_normal_force:
       case RowType::contact_cop:
       case RowType::contact_friction_pyramid: {
+        d->row(ri).setZero();
         const NodeContact* nc = nullptr;
         for (const NodeContact& k : contacts) {
           if (k.contact->index == row.contact) nc = &k;
@@ -426,6 +464,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       d->row(ri) = wf.gain * dsw.row(wf.component);
       continue;
     }
+    d->row(ri).setZero();
     for (const NodeContact& nc : contacts) {  // s w^_k in its phase, 0 outside
       if (nc.contact->index != wf.contact) continue;
       (*f)(ri) = wf.gain * (nc.s * nc.w(wf.component));
@@ -482,17 +521,20 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     std::vector<char> written(static_cast<std::size_t>(layout_.size), 0);
     for (int i = 0; i < p.splineOrder(); ++i) {
       const int b = p.columnBlock(setup_.first + i);
-      const int bp = b < 0 ? -1 : layout_.position(b);
-      for (int j = 0; j < n; ++j) {
-        const int l = b < 0 ? -1 : layout_.offset[bp] + j;
-        local_.push_back(l);
-        first_use_.push_back(l >= 0 && written[static_cast<std::size_t>(l)] == 0 ? 1 : 0);
-        if (l >= 0) written[static_cast<std::size_t>(l)] = 1;
-      }
+      const int l = b < 0 ? -1 : layout_.offset[layout_.position(b)];
+      local_.push_back(l);
+      first_use_.push_back(l >= 0 && written[static_cast<std::size_t>(l)] == 0 ? 1 : 0);
+      if (l >= 0) std::fill_n(written.begin() + l, n, 1);
     }
     written[static_cast<std::size_t>(layout_.offset[layout_.blocks.size() - 1])] = 1;
     for (int l = 0; l < layout_.size; ++l) {
       if (written[static_cast<std::size_t>(l)] == 0) other_columns_.push_back(l);
+    }
+    for (const Eigen::MatrixXd* m : {&setup_.bern, &setup_.objective_map}) {
+      std::vector<double>& rm = m == &setup_.bern ? bern_ : objective_map_;
+      for (int i = 0; i <= N; ++i) {
+        for (int k = 0; k <= N; ++k) rm.push_back((*m)(i, k));
+      }
     }
     columns_ = 4 * n;
     for (const ExtraContact& c : p.contacts()) {
@@ -524,13 +566,15 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (int r = 0; r < numRows(); ++r) all[static_cast<std::size_t>(r)] = r;
     assignSlots(all, s);
     nodes(params, s);
-    jacobianRows(all, s, [&](int k, const Eigen::Ref<const Eigen::RowVectorXd>& line) {
+    const std::size_t last = layout_.blocks.size() - 1;  // the duration, one column
+    jacobianRows(all, s, [&](int k, double scale, const double* line, double t_add) {
       for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
         double* out = (*jacobians)[bp];
         if (out == nullptr) continue;
         const int bs = p_.blockSizes()[layout_.blocks[bp]];
-        std::copy_n(line.data() + layout_.offset[bp], bs,
-                    out + static_cast<std::ptrdiff_t>(k) * bs);
+        out += static_cast<std::ptrdiff_t>(k) * bs;
+        kernels::scaledCopy(line + layout_.offset[bp], bs, scale, out);
+        if (bp == last) out[0] += t_add;
       }
     });
     return true;
@@ -550,8 +594,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (int b : sizes) local += b;
     if (local != layout_.size) throw std::logic_error("evaluatePicked: block sizes differ");
     jac->resize(static_cast<Eigen::Index>(rows->size()), layout_.size + extra);
-    jacobianRows(*rows, s, [&](int k, const Eigen::Ref<const Eigen::RowVectorXd>& line) {
-      jac->row(k).head(layout_.size) = line;
+    const int t_local = layout_.offset[layout_.blocks.size() - 1];
+    jacobianRows(*rows, s, [&](int k, double scale, const double* line, double t_add) {
+      jac->row(k).head(layout_.size) =
+          scale * Eigen::Map<const Eigen::RowVectorXd>(line, layout_.size);
+      (*jac)(k, t_local) += t_add;
     });
     return true;
   }
@@ -560,11 +607,12 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // Per-thread buffers of the Jacobian evaluations, kept between calls (sized for the largest
   // block seen).
   struct Scratch {
-    std::vector<double> fv, g;        // node values nf x (N + 1); node Jacobians (nf (N + 1)) x nl
-    Eigen::MatrixXd stacked, mapped;  // a row's node Jacobians, (N + 1) x nl, and their image
-    Eigen::MatrixXd d;                // one node's derivatives
-    Eigen::RowVectorXd line;
-    Eigen::VectorXd f;
+    std::vector<double> fv, g;  // node values nf x (N + 1); node Jacobians (nf nl) x (N + 1)
+    Eigen::MatrixXd mapped;     // the Bernstein / objective images of g, (nf nl) x (N + 1)
+    RowMajorXd d;               // one node's derivatives
+    Eigen::VectorXd line, f, t_column;
+    std::array<Eigen::VectorXd, 4> x;
+    Eigen::MatrixXd cp;
     std::vector<NodeContact> contacts;
     std::vector<int> rows;
     // Per continuous row and objective factor: its row in f, d, fv and G, or -1 (no chosen entry:
@@ -594,19 +642,12 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     return s;
   }
   // Column-major views of the scratch (nf = s.slots rows per node): fv(slot, node), and G with
-  // row node * nf + slot, so that a row's node Jacobians are the rows slot, slot + nf, ... (a
-  // strided (N + 1) x nl view).
+  // column `node` the node's Jacobians, slot after slot (entry slot nl + l: d f_slot / d local l),
+  // so that one product maps every row's node Jacobians to its Bernstein coefficients' and a
+  // coefficient's Jacobian is a contiguous nl-segment of a column of the image.
   Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), s.slots, N + 1}; }
   Eigen::Map<Eigen::MatrixXd> nodeJacobians(Scratch& s) const {
-    return {s.g.data(), s.slots * (N + 1), layout_.size};
-  }
-  using Strided =
-      Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
-  // The node Jacobians of continuous row / objective factor r (which has a slot).
-  Strided rowNodeJacobians(const Scratch& s, int r) const {
-    const Eigen::Index nf = s.slots;
-    return {s.g.data() + s.slot[static_cast<std::size_t>(r)], N + 1, layout_.size,
-            Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(nf * (N + 1), nf)};
+    return {s.g.data(), s.slots * layout_.size, N + 1};
   }
 
   // The rows' values and derivatives at the N + 1 nodes (rneaDerivatives and the frame
@@ -619,7 +660,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     s.t_dur = t_dur;
     const int t_local = layout_.offset[tpos];
     // Control points of the span's columns.
-    Eigen::MatrixXd cp(k, n);
+    Eigen::MatrixXd& cp = s.cp;
+    cp.resize(k, n);
     for (int i = 0; i < k; ++i) {
       const int col = setup_.first + i;
       const int b = p_.columnBlock(col);
@@ -632,12 +674,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     s.fv.resize(static_cast<std::size_t>(rows * (N + 1)));
     s.g.resize(static_cast<std::size_t>(rows * (N + 1) * nl));
     auto fv = nodeValues(s);
-    auto gall = nodeJacobians(s);
     NodeWorkspace& ws = nodeWorkspace(p_.model());
     const double scale_d[4] = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
                                1.0 / (t_dur * t_dur * t_dur)};
-    std::array<Eigen::VectorXd, 4> x;
-    const Eigen::MatrixXd& d = s.d;
+    std::array<Eigen::VectorXd, 4>& x = s.x;
+    const RowMajorXd& d = s.d;
     const double unit = p_.wrenchUnit();
     for (int node = 0; node <= N; ++node) {
       for (int e = 0; e <= 3; ++e) {
@@ -664,26 +705,21 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       fv.col(node) = s.f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
       // - sum_e (e / T) d(:, e n ..) x_e.
-      auto g = gall.middleRows(node * rows, rows);
+      Eigen::Map<RowMajorXd> g(s.g.data() + static_cast<std::ptrdiff_t>(node) * rows * nl, rows,
+                               nl);
       for (const int c : other_columns_) g.col(c).setZero();
       for (int i = 0; i < k; ++i) {
+        const int l = local_[static_cast<std::size_t>(i)];
+        if (l < 0) continue;
         double w[4];
         for (int e = 0; e <= 3; ++e) w[e] = setup_.basis[e](node, i) * scale_d[e];
-        for (int j = 0; j < n; ++j) {
-          const auto at = static_cast<std::size_t>(i * n + j);
-          const int l = local_[at];
-          if (l < 0) continue;
-          const auto sum = w[0] * d.col(j) + w[1] * d.col(n + j) + w[2] * d.col(2 * n + j) +
-                           w[3] * d.col(3 * n + j);
-          if (first_use_[at] != 0) {
-            g.col(l) = sum;
-          } else {
-            g.col(l) += sum;
-          }
-        }
+        kernels::combine4(d.data(), d.outerStride(), n, w, static_cast<int>(rows), g.data() + l,
+                          g.outerStride(), first_use_[static_cast<std::size_t>(i)] == 0);
       }
-      g.col(t_local) = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
-      for (int e = 2; e <= 3; ++e) g.col(t_local) -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
+      Eigen::VectorXd& tc = s.t_column;
+      tc.noalias() = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
+      for (int e = 2; e <= 3; ++e) tc.noalias() -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
+      g.col(t_local) = tc;
       // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
       // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
       for (const NodeContact& nc : s.contacts) {
@@ -705,62 +741,55 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     }
   }
 
-  // The Jacobian rows `rows` (ascending block rows), each handed to emit(k, line) (k its place in
-  // `rows`, line its nl entries): an entry row is +-scale times Bernstein coefficient `index` of
-  // its row's node Jacobians, an objective residual fac L^T-row times the factor's plus the
-  // duration's sqrt(T) term.
+  // The Jacobian rows `rows` (ascending block rows), each handed to emit(k, scale, line, t_add):
+  // block row k (its place in `rows`) is scale * line[0, nl) with t_add added in the duration's
+  // column. An entry row is +-scale times Bernstein coefficient `index` of its row's node
+  // Jacobians, an objective residual fac L^T-row times the factor's plus the duration's sqrt(T)
+  // term. When many entries are chosen, one product maps every continuous row's node Jacobians
+  // (G's first slots) at once; else each chosen coefficient is one matrix-vector product.
   template <class Emit>
   void jacobianRows(const std::vector<int>& rows, Scratch& s, const Emit& emit) const {
     const Tightening* tight = tightening_.get();
     const int ne = static_cast<int>(setup_.entries.size());
-    const int nl = layout_.size;
-    const int t_local = layout_.offset[layout_.blocks.size() - 1];
-    const Eigen::Index nr = static_cast<Eigen::Index>(p_.rows().size());
-    s.line.resize(nl);
-    s.mapped.resize(N + 1, nl);
-    s.stacked.resize(N + 1, nl);
-    std::size_t k = 0;
-    while (k < rows.size() && rows[k] < ne) {
-      // The chosen entries of one continuous row: its Bernstein map once when many are chosen,
-      // else one coefficient at a time.
-      const int row_index = setup_.entries[static_cast<std::size_t>(rows[k])].row;
-      std::size_t end = k;
-      while (end < rows.size() && rows[end] < ne &&
-             setup_.entries[static_cast<std::size_t>(rows[end])].row == row_index) {
-        ++end;
-      }
-      s.stacked = rowNodeJacobians(s, row_index);  // contiguous for the products below
-      const bool whole = end - k > static_cast<std::size_t>(N + 1) / 2;
-      if (whole) s.mapped.noalias() = setup_.bern * s.stacked;
-      const double scale = p_.rows()[static_cast<std::size_t>(row_index)].scale;
-      for (; k < end; ++k) {
-        const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
-        const double sign = en.side > 0 ? scale : -scale;
-        if (whole) {
-          s.line.noalias() = sign * s.mapped.row(en.index);
-        } else {
-          s.line.noalias() = sign * (setup_.bern.row(en.index) * s.stacked);
-        }
-        emit(static_cast<int>(k), s.line);
-      }
+    const Eigen::Index nl = layout_.size, nf = s.slots;
+    const auto nr = static_cast<int>(p_.rows().size());
+    const auto gall = nodeJacobians(s);
+    // The slots of continuous rows come first (assignSlots).
+    Eigen::Index continuous = 0;
+    for (int r = 0; r < nr; ++r) continuous += s.slot[static_cast<std::size_t>(r)] >= 0 ? 1 : 0;
+    const auto entries_end =
+        static_cast<std::size_t>(std::lower_bound(rows.begin(), rows.end(), ne) - rows.begin());
+    const bool batch = 3 * entries_end > static_cast<std::size_t>(continuous * (N + 1));
+    s.mapped.resize(nf * nl, N + 1);
+    if (batch && continuous > 0) {
+      kernels::mapNodes(gall.data(), gall.outerStride(), N + 1, bern_.data(), N + 1,
+                        s.mapped.data(), s.mapped.outerStride(), continuous * nl);
     }
-    if (k == rows.size()) return;
+    for (std::size_t k = 0; k < entries_end; ++k) {
+      const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
+      const Eigen::Index at = s.slot[static_cast<std::size_t>(en.row)] * nl;
+      const double scale = p_.rows()[static_cast<std::size_t>(en.row)].scale;
+      const double* line = nullptr;
+      if (batch) {
+        line = s.mapped.col(en.index).data() + at;
+      } else {
+        s.line.noalias() = gall.middleRows(at, nl) * setup_.bern.row(en.index).transpose();
+        line = s.line.data();
+      }
+      emit(static_cast<int>(k), en.side > 0 ? scale : -scale, line, 0.0);
+    }
+    if (entries_end == rows.size()) return;
+    const Eigen::Index objective = nf - continuous;
+    kernels::mapNodes(gall.data() + continuous * nl, gall.outerStride(), N + 1,
+                      objective_map_.data(), N + 1, s.mapped.data() + continuous * nl,
+                      s.mapped.outerStride(), objective * nl);
     const double fac = setup_.objectiveFactor(p_, tight) * std::sqrt(s.t_dur);
     const auto fv = nodeValues(s);
-    int current = -1;
-    for (; k < rows.size(); ++k) {
+    for (std::size_t k = entries_end; k < rows.size(); ++k) {
       const int o = rows[k] - ne, q = o / (N + 1), a = o % (N + 1);
-      const int fr = static_cast<int>(nr) + q;
-      if (q != current) {
-        current = q;
-        s.stacked = rowNodeJacobians(s, fr);
-        s.mapped.noalias() = setup_.objective_map * s.stacked;
-      }
-      s.line.noalias() = fac * s.mapped.row(a);
-      s.line(t_local) +=
-          fac / (2.0 * s.t_dur) *
-          setup_.objective_map.row(a).dot(fv.row(s.slot[static_cast<std::size_t>(fr)]));
-      emit(static_cast<int>(k), s.line);
+      const int slot = s.slot[static_cast<std::size_t>(nr + q)];
+      const double t_add = fac / (2.0 * s.t_dur) * setup_.objective_map.row(a).dot(fv.row(slot));
+      emit(static_cast<int>(k), fac, s.mapped.col(a).data() + slot * nl, t_add);
     }
   }
 
@@ -773,10 +802,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   std::vector<int> span_cols_;        // the span's K columns
   std::vector<char> contact_active_;  // per extra contact: in its phase on this interval
   std::vector<int> contact_columns_;  // per contact in phase: its first node input column
-  std::vector<int> local_;            // per span control point (i n + j): local variable or -1
-  std::vector<char> first_use_;       // per span control point: the first to write its variable
-  std::vector<int> other_columns_;    // local variables no control point or T writes (wrenches)
-  int columns_ = 0;                   // node input columns: 4 n, then the contacts'
+  std::vector<int> local_;       // per span control point: its first local variable (then j), or -1
+  std::vector<char> first_use_;  // per span control point: the first to write its variables
+  std::vector<int> other_columns_;  // local variables no control point or T writes (wrenches)
+  int columns_ = 0;                 // node input columns: 4 n, then the contacts'
+  std::vector<double> bern_, objective_map_;  // setup_'s maps, row-major
 };
 
 }  // namespace

@@ -1,0 +1,121 @@
+#include "solve/jacobian_kernels.hpp"
+
+#include <cstring>
+
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(SIPLINE_NO_TARGET_CLONES)
+#define SIPLINE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SIPLINE_CLONES
+#endif
+
+namespace sipline::sip::detail::kernels {
+
+namespace {
+
+#if defined(__GNUC__) || defined(__clang__)
+// Four doubles; each clone lowers it to its own vector width (two SSE2 registers, one AVX2).
+// The helpers below are internal and inlined: no V4 crosses a call, whatever -Wpsabi says about
+// the baseline clone's calling convention.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+using V4 = double __attribute__((vector_size(32)));
+inline V4 load(const double* p) {
+  V4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, const V4& v) { std::memcpy(p, &v, sizeof v); }
+inline V4 splat(double x) { return V4{x, x, x, x}; }
+
+// 16 consecutive r for every output: each input's block (nodes x 16 doubles) stays in the
+// first-level cache while the outputs are formed, the 16 sums in registers.
+inline void mapBlock16(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map,
+                       int outs, double* out, std::ptrdiff_t out_stride) {
+  for (int i = 0; i < outs; ++i) {
+    const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
+    V4 m0 = splat(m[0]);
+    V4 a0 = m0 * load(in), a1 = m0 * load(in + 4), a2 = m0 * load(in + 8), a3 = m0 * load(in + 12);
+    for (int k = 1; k < nodes; ++k) {
+      const double* ink = in + k * in_stride;
+      const V4 mk = splat(m[k]);
+      a0 += mk * load(ink);
+      a1 += mk * load(ink + 4);
+      a2 += mk * load(ink + 8);
+      a3 += mk * load(ink + 12);
+    }
+    double* o = out + i * out_stride;
+    store(o, a0);
+    store(o + 4, a1);
+    store(o + 8, a2);
+    store(o + 12, a3);
+  }
+}
+constexpr int kBlock = 16;
+#else
+constexpr int kBlock = 0;  // no vector block: every r by the scalar loop
+inline void mapBlock16(const double*, std::ptrdiff_t, int, const double*, int, double*,
+                       std::ptrdiff_t) {}
+#endif
+
+// One r for every output.
+inline void mapOne(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map,
+                   int outs, double* out, std::ptrdiff_t out_stride) {
+  for (int i = 0; i < outs; ++i) {
+    const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
+    double acc = m[0] * in[0];
+    for (int k = 1; k < nodes; ++k) acc += m[k] * in[k * in_stride];
+    out[i * out_stride] = acc;
+  }
+}
+
+}  // namespace
+
+SIPLINE_CLONES
+void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map, int outs,
+              double* out, std::ptrdiff_t out_stride, std::ptrdiff_t length) {
+  std::ptrdiff_t r0 = 0;
+  if (kBlock > 0) {
+    for (; r0 + kBlock <= length; r0 += kBlock) {
+      mapBlock16(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
+    }
+  }
+  for (; r0 < length; ++r0) mapOne(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
+}
+
+SIPLINE_CLONES
+void combine4(const double* in, std::ptrdiff_t in_stride, int n, const double* w, int rows,
+              double* out, std::ptrdiff_t out_stride, bool accumulate) {
+  const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+  for (int r = 0; r < rows; ++r) {
+    const double* a = in + r * in_stride;
+    double* o = out + r * out_stride;
+    int c = 0;
+#if defined(__GNUC__) || defined(__clang__)
+    const V4 v0 = splat(w0), v1 = splat(w1), v2 = splat(w2), v3 = splat(w3);
+    for (; c + 4 <= n; c += 4) {
+      V4 sum = v0 * load(a + c) + v1 * load(a + n + c) + v2 * load(a + 2 * n + c) +
+               v3 * load(a + 3 * n + c);
+      if (accumulate) sum += load(o + c);
+      store(o + c, sum);
+    }
+#endif
+    for (; c < n; ++c) {
+      const double sum = w0 * a[c] + w1 * a[n + c] + w2 * a[2 * n + c] + w3 * a[3 * n + c];
+      o[c] = accumulate ? o[c] + sum : sum;
+    }
+  }
+}
+
+SIPLINE_CLONES
+void scaledCopy(const double* in, int n, double scale, double* out) {
+  int c = 0;
+#if defined(__GNUC__) || defined(__clang__)
+  const V4 v = splat(scale);
+  for (; c + 4 <= n; c += 4) store(out + c, v * load(in + c));
+#endif
+  for (; c < n; ++c) out[c] = scale * in[c];
+}
+
+}  // namespace sipline::sip::detail::kernels
