@@ -42,7 +42,7 @@ sipline_add_layer(NAME sip
           src/solve/alm.cpp src/solve/interval_block.cpp src/solve/instant_block.cpp
           src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
-          src/solve/jacobian_kernels.cpp
+          src/solve/dense_kernels.cpp
           src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/util/parallel.cpp
           ${_order_sources}
   PUBLIC_DEPS sipline::bspline sipline::dynamics Ceres::ceres

@@ -21,7 +21,7 @@
 #include "evaluate/remainders.hpp"
 #include "rows/clearance.hpp"
 #include "solve/analytic_blocks.hpp"
-#include "solve/jacobian_kernels.hpp"
+#include "solve/dense_kernels.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -201,6 +201,36 @@ TEST(JacobianKernels, MapNodesCombine4AndScaledCopyAgreeWithLongDoubleSums) {
     for (int c = 0; c < n; ++c)
       EXPECT_EQ(copy[static_cast<std::size_t>(c)], -2.5 * in[static_cast<std::size_t>(c)]);
     EXPECT_EQ(copy.back(), 9.0);
+  }
+}
+
+// The Gram matrix's lower triangle against long-double dot products; the upper one untouched.
+TEST(JacobianKernels, GramLowerAgreesWithLongDoubleDotProducts) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int m : {1, 3, 4, 7, 333}) {
+    for (const int n : {1, 2, 5, 8, 122}) {
+      const std::ptrdiff_t lda = m + 1, ldg = n + 2;
+      std::vector<double> a(static_cast<std::size_t>(lda * n));
+      for (double& v : a) v = u(rng);
+      std::vector<double> g(static_cast<std::size_t>(ldg * n), 42.0);
+      kernels::gramLower(a.data(), lda, m, n, g.data(), ldg);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < ldg; ++i) {
+          const double got = g[static_cast<std::size_t>(j * ldg + i)];
+          if (i < j || i >= n) {
+            EXPECT_EQ(got, 42.0);
+            continue;
+          }
+          long double dot = 0.0L;
+          for (int r = 0; r < m; ++r) {
+            dot += static_cast<long double>(a[static_cast<std::size_t>(i * lda + r)]) *
+                   a[static_cast<std::size_t>(j * lda + r)];
+          }
+          EXPECT_NEAR(got, static_cast<double>(dot), 1e-12) << m << " x " << n;
+        }
+      }
+    }
   }
 }
 

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solve/dense_kernels.hpp"
+
 namespace sipline::sip {
 
 const char* toString(AlmStatus s) {
@@ -324,8 +326,9 @@ class AlmCost final : public ceres::CostFunction {
     thread_local Eigen::MatrixXd g, gk;
     thread_local Eigen::VectorXd y;
     thread_local std::vector<Eigen::Index> keep;
-    g.setZero(n + 1, n + 1);
-    g.selfadjointView<Eigen::Lower>().rankUpdate(a.transpose());
+    g.resize(n + 1, n + 1);  // its lower triangle: all that is read below
+    kernels::gramLower(a.data(), a.outerStride(), static_cast<int>(m), static_cast<int>(n + 1),
+                       g.data(), g.outerStride());
     keep.clear();
     for (Eigen::Index i = 0; i < n; ++i) {
       if (g(i, i) > 0.0) keep.push_back(i);

@@ -15,8 +15,8 @@
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
+#include "solve/dense_kernels.hpp"
 #include "solve/interval_setup.hpp"
-#include "solve/jacobian_kernels.hpp"
 #include "taylor_dispatch.hpp"
 
 namespace sipline::sip::detail {

@@ -1,5 +1,6 @@
-#include "solve/jacobian_kernels.hpp"
+#include "solve/dense_kernels.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__) && \
@@ -116,6 +117,48 @@ void scaledCopy(const double* in, int n, double scale, double* out) {
   for (; c + 4 <= n; c += 4) store(out + c, v * load(in + c));
 #endif
   for (; c < n; ++c) out[c] = scale * in[c];
+}
+
+SIPLINE_CLONES
+void gramLower(const double* a, std::ptrdiff_t lda, int m, int n, double* g, std::ptrdiff_t ldg) {
+  // Blocks of 4 x 2 entries (columns i..i+3 against j, j+1): 6 column loads feed 8 sums. Past
+  // the last column a block repeats it and drops those sums.
+  const auto col = [&](int c) { return a + static_cast<std::ptrdiff_t>(std::min(c, n - 1)) * lda; };
+  for (int j = 0; j < n; j += 2) {
+    const double* bj[2] = {col(j), col(j + 1)};
+    for (int i = j; i < n; i += 4) {
+      const double* ai[4] = {col(i), col(i + 1), col(i + 2), col(i + 3)};
+      double sum[4][2] = {};
+      int r = 0;
+#if defined(__GNUC__) || defined(__clang__)
+      V4 acc[4][2] = {};
+      for (; r + 4 <= m; r += 4) {
+        const V4 b0 = load(bj[0] + r), b1 = load(bj[1] + r);
+        for (int p = 0; p < 4; ++p) {
+          const V4 x = load(ai[p] + r);
+          acc[p][0] += x * b0;
+          acc[p][1] += x * b1;
+        }
+      }
+      for (int p = 0; p < 4; ++p) {
+        for (int q = 0; q < 2; ++q) {
+          sum[p][q] = (acc[p][q][0] + acc[p][q][1]) + (acc[p][q][2] + acc[p][q][3]);
+        }
+      }
+#endif
+      for (; r < m; ++r) {
+        for (int p = 0; p < 4; ++p) {
+          sum[p][0] += ai[p][r] * bj[0][r];
+          sum[p][1] += ai[p][r] * bj[1][r];
+        }
+      }
+      for (int q = 0; q < 2 && j + q < n; ++q) {
+        for (int p = 0; p < 4 && i + p < n; ++p) {
+          if (i + p >= j + q) g[static_cast<std::ptrdiff_t>(j + q) * ldg + i + p] = sum[p][q];
+        }
+      }
+    }
+  }
 }
 
 }  // namespace sipline::sip::detail::kernels

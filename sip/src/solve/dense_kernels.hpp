@@ -1,9 +1,10 @@
-// The dense double loops of the analytic interval Jacobian (analytic_interval_block.cpp): the
-// chain rule at a node and the Bernstein / objective maps over the nodes. They are compiled for
-// the baseline x86-64 and for x86-64-v3 (AVX2, FMA), the copy the CPU can run chosen when the
-// library is loaded (GCC's and Clang's target_clones; other compilers and targets: the baseline
-// only). They compute the optimiser's Jacobian, never a certified bound: which copy ran changes
-// its last bits (fused multiply-adds), not its soundness.
+// The optimiser's hot dense double loops: the analytic interval Jacobian's chain rule at a node
+// and its Bernstein / objective maps over the nodes (analytic_interval_block.cpp), and the Gram
+// matrices of the compressed blocks (alm.cpp). They are compiled for the baseline x86-64 and for
+// x86-64-v3 (AVX2, FMA), the copy the CPU can run chosen when the library is loaded (GCC's and
+// Clang's target_clones; other compilers and targets: the baseline only). They compute the
+// optimiser's Jacobians and steps, never a certified bound: which copy ran changes their last
+// bits (fused multiply-adds), not the certificate's soundness.
 #pragma once
 
 #include <cstddef>
@@ -22,5 +23,9 @@ void combine4(const double* in, std::ptrdiff_t in_stride, int n, const double* w
 
 // out[c] = scale in[c] for c < n.
 void scaledCopy(const double* in, int n, double scale, double* out);
+
+// The lower triangle (i >= j) of G = A^T A for A column-major m x n (leading dimension lda), into
+// G column-major (leading dimension ldg); the strict upper triangle is left as it is.
+void gramLower(const double* a, std::ptrdiff_t lda, int m, int n, double* g, std::ptrdiff_t ldg);
 
 }  // namespace sipline::sip::detail::kernels
