@@ -9,6 +9,12 @@
 #else
 #define SIPLINE_CLONES
 #endif
+// The helpers below must be inlined into each clone, to be compiled for its instruction set.
+#if defined(__GNUC__) || defined(__clang__)
+#define SIPLINE_INLINE inline __attribute__((always_inline))
+#else
+#define SIPLINE_INLINE inline
+#endif
 
 namespace sipline::sip::detail::kernels {
 
@@ -22,18 +28,19 @@ namespace {
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 using V4 = double __attribute__((vector_size(32)));
-inline V4 load(const double* p) {
+SIPLINE_INLINE V4 load(const double* p) {
   V4 v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store(double* p, const V4& v) { std::memcpy(p, &v, sizeof v); }
-inline V4 splat(double x) { return V4{x, x, x, x}; }
+SIPLINE_INLINE void store(double* p, const V4& v) { std::memcpy(p, &v, sizeof v); }
+SIPLINE_INLINE V4 splat(double x) { return V4{x, x, x, x}; }
 
 // 16 consecutive r for every output: each input's block (nodes x 16 doubles) stays in the
 // first-level cache while the outputs are formed, the 16 sums in registers.
-inline void mapBlock16(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map,
-                       int outs, double* out, std::ptrdiff_t out_stride) {
+SIPLINE_INLINE void mapBlock16(const double* in, std::ptrdiff_t in_stride, int nodes,
+                               const double* map, int outs, double* out,
+                               std::ptrdiff_t out_stride) {
   for (int i = 0; i < outs; ++i) {
     const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
     V4 m0 = splat(m[0]);
@@ -56,13 +63,13 @@ inline void mapBlock16(const double* in, std::ptrdiff_t in_stride, int nodes, co
 constexpr int kBlock = 16;
 #else
 constexpr int kBlock = 0;  // no vector block: every r by the scalar loop
-inline void mapBlock16(const double*, std::ptrdiff_t, int, const double*, int, double*,
-                       std::ptrdiff_t) {}
+SIPLINE_INLINE void mapBlock16(const double*, std::ptrdiff_t, int, const double*, int, double*,
+                               std::ptrdiff_t) {}
 #endif
 
 // One r for every output.
-inline void mapOne(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map,
-                   int outs, double* out, std::ptrdiff_t out_stride) {
+SIPLINE_INLINE void mapOne(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map,
+                           int outs, double* out, std::ptrdiff_t out_stride) {
   for (int i = 0; i < outs; ++i) {
     const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
     double acc = m[0] * in[0];
