@@ -572,8 +572,10 @@ void bindSip(py::module_& m) {
             throw py::type_error("certify: at must be a dict {parameter name: value}");
           std::string text;
           for (const auto& [name, value] : at.cast<py::dict>()) {
-            text += (text.empty() ? "" : ",") + py::str(name).cast<std::string>() + "=" +
-                    py::str(py::float_(value.cast<double>())).cast<std::string>();
+            if (!text.empty()) text += ',';
+            text += py::str(name).cast<std::string>();
+            text += '=';
+            text += py::str(py::float_(value.cast<double>())).cast<std::string>();
           }
           try {
             point.emplace(
