@@ -479,6 +479,32 @@ TEST(RneaDerivatives, ExternalWrenchesMatchJets) {
   EXPECT_GE(checked, 3 * 7);
 }
 
+// The pairs of unrelated joints (zero entries, not rewritten per call) belong to the tree: a
+// DerivativeData used for a model of the same size rooted elsewhere (other ancestors) still
+// gives a fresh DerivativeData's results, and back again.
+TEST(RneaDerivatives, DataReusedOnAnotherTreeOfTheSameSize) {
+  const Model a = Model::fromUrdf(modelPath("hrp2_like.urdf"), "r_sole");
+  const Model b = Model::fromUrdf(modelPath("hrp2_like.urdf"));
+  ASSERT_EQ(a.numTreeJoints(), b.numTreeJoints());
+  bool other_parents = false;
+  for (int j = 0; j < a.numTreeJoints(); ++j) {
+    other_parents |= a.treeJoints()[j].parent_body != b.treeJoints()[j].parent_body;
+  }
+  ASSERT_TRUE(other_parents);
+  std::mt19937 gen(5);
+  DerivativeData<double> shared(a);
+  for (const Model* m : {&a, &b, &a}) {
+    const State s = randomState(*m, gen);
+    rneaDerivatives(*m, shared, s.q, s.v, s.a);
+    DerivativeData<double> fresh(*m);
+    rneaDerivatives(*m, fresh, s.q, s.v, s.a);
+    EXPECT_EQ(shared.dtau_dq, fresh.dtau_dq);
+    EXPECT_EQ(shared.dtau_dv, fresh.dtau_dv);
+    EXPECT_EQ(shared.dtau_da, fresh.dtau_da);
+    EXPECT_EQ(shared.dwrench_dq, fresh.dwrench_dq);
+  }
+}
+
 TEST(RneaDerivatives, BadInputIsRefused) {
   const Model arm = Model::fromUrdf(modelPath("arm7.urdf"));
   const Model planar = Model::fromUrdf(modelPath("planar_2link.urdf"));

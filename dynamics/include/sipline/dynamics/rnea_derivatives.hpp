@@ -120,6 +120,11 @@ struct DerivativeData {
     std::vector<dynamics::detail::InertiaChange<Scalar>> inertia_change;  // B_b, then Bc_b
     MatrixX<Scalar> tree_dq, tree_dv, tree_da;   // t x t, tree joints (mimic joints only)
     Matrix6X<Scalar> tree_wq, tree_wv, tree_wa;  // 6 x t (mimic joints only)
+    // The entries (column-major indices) of the t x t tree-joint matrices that no pass writes:
+    // the pairs of joints neither of which is an ancestor of the other (always zero), for the
+    // tree whose joints' parent bodies are unrelated_parents.
+    std::vector<int> unrelated;
+    std::vector<int> unrelated_parents;
     bool have_velocity = false;
   } workspace;
 

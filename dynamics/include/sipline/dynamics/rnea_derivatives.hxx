@@ -13,6 +13,32 @@
 
 namespace sipline {
 
+namespace dynamics::detail {
+
+// The column-major indices of the entries (k, j) of a t x t matrix over the tree joints for
+// which neither k nor j is an ancestor of (or equal to) the other, and the joints' parent bodies
+// they were computed for.
+inline void setUnrelatedPairs(const Model& model, std::vector<int>& unrelated,
+                              std::vector<int>& parents) {
+  const int t = model.numTreeJoints();
+  const std::vector<Joint>& tree = model.treeJoints();
+  std::vector<char> related(static_cast<std::size_t>(t) * static_cast<std::size_t>(t), 0);
+  parents.resize(static_cast<std::size_t>(t));
+  for (int j = 0; j < t; ++j) {
+    parents[static_cast<std::size_t>(j)] = tree[static_cast<std::size_t>(j)].parent_body;
+    for (int k = j; k >= 0; k = tree[static_cast<std::size_t>(k)].parent_body - 1) {
+      related[static_cast<std::size_t>(k + j * t)] = 1;
+      related[static_cast<std::size_t>(j + k * t)] = 1;
+    }
+  }
+  unrelated.clear();
+  for (int e = 0; e < t * t; ++e) {
+    if (related[static_cast<std::size_t>(e)] == 0) unrelated.push_back(e);
+  }
+}
+
+}  // namespace dynamics::detail
+
 template <class Scalar>
 DerivativeData<Scalar>::DerivativeData(const Model& model)
     : num_joints(model.nv()),
@@ -45,6 +71,7 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
                                                                       zero, zero, zero});
   ws.inertia_change.assign(
       num_bodies, dynamics::detail::InertiaChange<Scalar>{zero3, Matrix3<Scalar>::Constant(zero)});
+  dynamics::detail::setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents);
   if (model.hasMimicJoints()) {
     ws.tree_dq = ws.tree_dv = ws.tree_da = MatrixX<Scalar>::Constant(t, t, zero);
     ws.tree_wq = ws.tree_wv = ws.tree_wa = Matrix6X<Scalar>::Constant(6, t, zero);
@@ -434,9 +461,18 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
   Matrix6X<S>& wq = mimic ? ws.tree_wq : data.dwrench_dq;
   Matrix6X<S>& wv = mimic ? ws.tree_wv : data.dwrench_dv;
   Matrix6X<S>& wa = mimic ? ws.tree_wa : data.dwrench_da;
-  dq.setConstant(zero);
-  dv.setConstant(zero);
-  da.setConstant(zero);
+  // The entries of related pairs are all written below; the others are zero. (The list is the
+  // constructor's unless the data is used with a tree of the same size but other parents.)
+  bool same_tree = static_cast<int>(ws.unrelated_parents.size()) == t;
+  for (int j = 0; same_tree && j < t; ++j) {
+    same_tree = ws.unrelated_parents[static_cast<std::size_t>(j)] == tree[j].parent_body;
+  }
+  if (!same_tree) setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents);
+  for (const int e : ws.unrelated) {
+    dq.data()[e] = zero;
+    dv.data()[e] = zero;
+    da.data()[e] = zero;
+  }
   for (int j = t - 1; j >= 0; --j) {
     const int i = j + 1;
     const int p = tree[j].parent_body;
