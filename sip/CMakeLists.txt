@@ -52,6 +52,10 @@ target_include_directories(sipline_sip
   PUBLIC $<BUILD_INTERFACE:${_generated}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+# The optimiser's dense loops (never a certified bound, src/solve/dense_kernels.hpp) may fuse
+# multiply-adds; everything else keeps taylor's -ffp-contract=off.
+set_source_files_properties(src/solve/dense_kernels.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast>")
 install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sipline/sip)
 

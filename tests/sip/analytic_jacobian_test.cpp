@@ -142,7 +142,7 @@ void expectSameBlock(const Problem& p, const ResidualBlock& jet, const ResidualB
 
 // The dense loops of the analytic Jacobian against long-double sums, on sizes with and without
 // their vector blocks' tails (16 for the node maps, 4 for the others) and strided operands.
-TEST(JacobianKernels, MapNodesCombine4AndScaledCopyAgreeWithLongDoubleSums) {
+TEST(JacobianKernels, MapNodesChainRuleAndScaledCopiesAgreeWithLongDoubleSums) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const int length : {1, 15, 16, 17, 121, 250}) {
@@ -173,34 +173,49 @@ TEST(JacobianKernels, MapNodesCombine4AndScaledCopyAgreeWithLongDoubleSums) {
     }
   }
   for (const int n : {1, 3, 4, 5, 30}) {
-    const int rows = 3, in_stride = 4 * n + 2, out_stride = n + 7;
+    // Three targets: one written, one skipped (offset -1), one added to; each at its own offset
+    // in rows wider than the targets.
+    const int rows = 3, in_stride = 4 * n + 2, out_stride = 3 * n + 7;
     std::vector<double> in(static_cast<std::size_t>(rows * in_stride));
     for (double& v : in) v = u(rng);
-    const double w[4] = {u(rng), u(rng), u(rng), u(rng)};
-    for (const bool accumulate : {false, true}) {
-      std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
-      kernels::combine4(in.data(), in_stride, n, w, rows, out.data() + 2, out_stride, accumulate);
-      for (int r = 0; r < rows; ++r) {
-        for (int c = 0; c < out_stride; ++c) {
-          const double got = out[static_cast<std::size_t>(r * out_stride + c)];
-          if (c < 2 || c >= n + 2) {
-            EXPECT_EQ(got, 0.5);
-            continue;
-          }
-          long double sum = accumulate ? 0.5L : 0.0L;
-          for (int e = 0; e < 4; ++e) {
-            sum += static_cast<long double>(w[e]) *
-                   in[static_cast<std::size_t>(r * in_stride + e * n + c - 2)];
-          }
-          EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " " << accumulate;
+    std::vector<double> w(12);
+    for (double& v : w) v = u(rng);
+    const int offset[3] = {1, -1, 2 + n};
+    const unsigned char accumulate[3] = {0, 0, 1};
+    std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
+    kernels::chainRule(in.data(), in_stride, n, 3, w.data(), offset, accumulate, rows, out.data(),
+                       out_stride);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < out_stride; ++c) {
+        const double got = out[static_cast<std::size_t>(r * out_stride + c)];
+        int t = -1;
+        if (c >= 1 && c < 1 + n) t = 0;
+        if (c >= 2 + n && c < 2 + 2 * n) t = 2;
+        if (t < 0) {
+          EXPECT_EQ(got, 0.5) << n << " column " << c;
+          continue;
         }
+        const int j = c - offset[t];
+        long double sum = accumulate[t] != 0 ? 0.5L : 0.0L;
+        for (int e = 0; e < 4; ++e) {
+          sum += static_cast<long double>(w[static_cast<std::size_t>(4 * t + e)]) *
+                 in[static_cast<std::size_t>(r * in_stride + e * n + j)];
+        }
+        EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " target " << t;
       }
     }
-    std::vector<double> copy(static_cast<std::size_t>(n + 1), 9.0);
-    kernels::scaledCopy(in.data(), n, -2.5, copy.data());
-    for (int c = 0; c < n; ++c)
-      EXPECT_EQ(copy[static_cast<std::size_t>(c)], -2.5 * in[static_cast<std::size_t>(c)]);
-    EXPECT_EQ(copy.back(), 9.0);
+    for (const int shift : {0, 1}) {  // 16-byte aligned and not
+      std::vector<double> copy(static_cast<std::size_t>(n + 2), 9.0), streamed = copy;
+      kernels::scaledCopy(in.data(), n, -2.5, copy.data() + shift);
+      kernels::scaledCopyStreaming(in.data(), n, -2.5, streamed.data() + shift);
+      kernels::streamFence();
+      for (int c = 0; c < n + 2; ++c) {
+        const double want =
+            c >= shift && c < n + shift ? -2.5 * in[static_cast<std::size_t>(c - shift)] : 9.0;
+        EXPECT_EQ(copy[static_cast<std::size_t>(c)], want);
+        EXPECT_EQ(streamed[static_cast<std::size_t>(c)], want);
+      }
+    }
   }
 }
 

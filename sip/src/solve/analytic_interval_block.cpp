@@ -523,7 +523,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       const int b = p.columnBlock(setup_.first + i);
       const int l = b < 0 ? -1 : layout_.offset[layout_.position(b)];
       local_.push_back(l);
-      first_use_.push_back(l >= 0 && written[static_cast<std::size_t>(l)] == 0 ? 1 : 0);
+      accumulate_.push_back(l >= 0 && written[static_cast<std::size_t>(l)] != 0 ? 1 : 0);
       if (l >= 0) std::fill_n(written.begin() + l, n, 1);
     }
     written[static_cast<std::size_t>(layout_.offset[layout_.blocks.size() - 1])] = 1;
@@ -573,10 +573,14 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         if (out == nullptr) continue;
         const int bs = p_.blockSizes()[layout_.blocks[bp]];
         out += static_cast<std::ptrdiff_t>(k) * bs;
-        kernels::scaledCopy(line + layout_.offset[bp], bs, scale, out);
-        if (bp == last) out[0] += t_add;
+        if (bp == last) {
+          out[0] = scale * line[layout_.offset[bp]] + t_add;
+        } else {
+          kernels::scaledCopyStreaming(line + layout_.offset[bp], bs, scale, out);
+        }
       }
     });
+    kernels::streamFence();
     return true;
   }
 
@@ -611,6 +615,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     Eigen::MatrixXd mapped;     // the Bernstein / objective images of g, (nf nl) x (N + 1)
     RowMajorXd d;               // one node's derivatives
     Eigen::VectorXd line, f, t_column;
+    std::vector<double> weights;  // the chain rule's, 4 per span control point
     std::array<Eigen::VectorXd, 4> x;
     Eigen::MatrixXd cp;
     std::vector<NodeContact> contacts;
@@ -678,6 +683,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     const double scale_d[4] = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
                                1.0 / (t_dur * t_dur * t_dur)};
     std::array<Eigen::VectorXd, 4>& x = s.x;
+    s.weights.resize(static_cast<std::size_t>(4 * k));
     const RowMajorXd& d = s.d;
     const double unit = p_.wrenchUnit();
     for (int node = 0; node <= N; ++node) {
@@ -708,14 +714,12 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       Eigen::Map<RowMajorXd> g(s.g.data() + static_cast<std::ptrdiff_t>(node) * rows * nl, rows,
                                nl);
       for (const int c : other_columns_) g.col(c).setZero();
+      double* weights = s.weights.data();
       for (int i = 0; i < k; ++i) {
-        const int l = local_[static_cast<std::size_t>(i)];
-        if (l < 0) continue;
-        double w[4];
-        for (int e = 0; e <= 3; ++e) w[e] = setup_.basis[e](node, i) * scale_d[e];
-        kernels::combine4(d.data(), d.outerStride(), n, w, static_cast<int>(rows), g.data() + l,
-                          g.outerStride(), first_use_[static_cast<std::size_t>(i)] == 0);
+        for (int e = 0; e <= 3; ++e) weights[4 * i + e] = setup_.basis[e](node, i) * scale_d[e];
       }
+      kernels::chainRule(d.data(), d.outerStride(), n, k, weights, local_.data(),
+                         accumulate_.data(), static_cast<int>(rows), g.data(), g.outerStride());
       Eigen::VectorXd& tc = s.t_column;
       tc.noalias() = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
       for (int e = 2; e <= 3; ++e) tc.noalias() -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
@@ -745,13 +749,13 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // block row k (its place in `rows`) is scale * line[0, nl) with t_add added in the duration's
   // column. An entry row is +-scale times Bernstein coefficient `index` of its row's node
   // Jacobians, an objective residual fac L^T-row times the factor's plus the duration's sqrt(T)
-  // term. When many entries are chosen, one product maps every continuous row's node Jacobians
-  // (G's first slots) at once; else each chosen coefficient is one matrix-vector product.
+  // term. A row with many chosen entries has all its coefficients mapped at once; else each
+  // chosen coefficient is one matrix-vector product.
   template <class Emit>
   void jacobianRows(const std::vector<int>& rows, Scratch& s, const Emit& emit) const {
     const Tightening* tight = tightening_.get();
     const int ne = static_cast<int>(setup_.entries.size());
-    const Eigen::Index nl = layout_.size, nf = s.slots;
+    const Eigen::Index nl = layout_.size;
     const auto nr = static_cast<int>(p_.rows().size());
     const auto gall = nodeJacobians(s);
     // The slots of continuous rows come first (assignSlots).
@@ -759,37 +763,50 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (int r = 0; r < nr; ++r) continuous += s.slot[static_cast<std::size_t>(r)] >= 0 ? 1 : 0;
     const auto entries_end =
         static_cast<std::size_t>(std::lower_bound(rows.begin(), rows.end(), ne) - rows.begin());
-    const bool batch = 3 * entries_end > static_cast<std::size_t>(continuous * (N + 1));
-    s.mapped.resize(nf * nl, N + 1);
-    if (batch && continuous > 0) {
-      kernels::mapNodes(gall.data(), gall.outerStride(), N + 1, bern_.data(), N + 1,
-                        s.mapped.data(), s.mapped.outerStride(), continuous * nl);
-    }
-    for (std::size_t k = 0; k < entries_end; ++k) {
-      const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
-      const Eigen::Index at = s.slot[static_cast<std::size_t>(en.row)] * nl;
-      const double scale = p_.rows()[static_cast<std::size_t>(en.row)].scale;
-      const double* line = nullptr;
-      if (batch) {
-        line = s.mapped.col(en.index).data() + at;
-      } else {
-        s.line.noalias() = gall.middleRows(at, nl) * setup_.bern.row(en.index).transpose();
-        line = s.line.data();
+    // One row's image at a time (nl x (N + 1), in the first-level cache while its entries are
+    // emitted): column i is Bernstein coefficient i's Jacobian.
+    s.mapped.resize(nl, N + 1);
+    std::size_t k = 0;
+    while (k < entries_end) {
+      const int row_index = setup_.entries[static_cast<std::size_t>(rows[k])].row;
+      std::size_t end = k;
+      while (end < entries_end &&
+             setup_.entries[static_cast<std::size_t>(rows[end])].row == row_index) {
+        ++end;
       }
-      emit(static_cast<int>(k), en.side > 0 ? scale : -scale, line, 0.0);
+      const Eigen::Index at = s.slot[static_cast<std::size_t>(row_index)] * nl;
+      const bool whole = 3 * (end - k) > static_cast<std::size_t>(N + 1);
+      if (whole) {
+        kernels::mapNodes(gall.data() + at, gall.outerStride(), N + 1, bern_.data(), N + 1,
+                          s.mapped.data(), s.mapped.outerStride(), nl);
+      }
+      const double scale = p_.rows()[static_cast<std::size_t>(row_index)].scale;
+      for (; k < end; ++k) {
+        const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
+        const double* line = nullptr;
+        if (whole) {
+          line = s.mapped.col(en.index).data();
+        } else {
+          s.line.noalias() = gall.middleRows(at, nl) * setup_.bern.row(en.index).transpose();
+          line = s.line.data();
+        }
+        emit(static_cast<int>(k), en.side > 0 ? scale : -scale, line, 0.0);
+      }
     }
     if (entries_end == rows.size()) return;
-    const Eigen::Index objective = nf - continuous;
-    kernels::mapNodes(gall.data() + continuous * nl, gall.outerStride(), N + 1,
-                      objective_map_.data(), N + 1, s.mapped.data() + continuous * nl,
-                      s.mapped.outerStride(), objective * nl);
     const double fac = setup_.objectiveFactor(p_, tight) * std::sqrt(s.t_dur);
     const auto fv = nodeValues(s);
-    for (std::size_t k = entries_end; k < rows.size(); ++k) {
+    int current = -1;
+    for (; k < rows.size(); ++k) {
       const int o = rows[k] - ne, q = o / (N + 1), a = o % (N + 1);
       const int slot = s.slot[static_cast<std::size_t>(nr + q)];
+      if (q != current) {
+        current = q;
+        kernels::mapNodes(gall.data() + slot * nl, gall.outerStride(), N + 1, objective_map_.data(),
+                          N + 1, s.mapped.data(), s.mapped.outerStride(), nl);
+      }
       const double t_add = fac / (2.0 * s.t_dur) * setup_.objective_map.row(a).dot(fv.row(slot));
-      emit(static_cast<int>(k), fac, s.mapped.col(a).data() + slot * nl, t_add);
+      emit(static_cast<int>(k), fac, s.mapped.col(a).data(), t_add);
     }
   }
 
@@ -802,8 +819,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   std::vector<int> span_cols_;        // the span's K columns
   std::vector<char> contact_active_;  // per extra contact: in its phase on this interval
   std::vector<int> contact_columns_;  // per contact in phase: its first node input column
-  std::vector<int> local_;       // per span control point: its first local variable (then j), or -1
-  std::vector<char> first_use_;  // per span control point: the first to write its variables
+  std::vector<int> local_;  // per span control point: its first local variable (then j), or -1
+  std::vector<unsigned char> accumulate_;  // per span control point: not the first to write them
   std::vector<int> other_columns_;  // local variables no control point or T writes (wrenches)
   int columns_ = 0;                 // node input columns: 4 n, then the contacts'
   std::vector<double> bern_, objective_map_;  // setup_'s maps, row-major

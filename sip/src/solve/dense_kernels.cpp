@@ -1,7 +1,12 @@
 #include "solve/dense_kernels.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__) && \
     !defined(SIPLINE_NO_TARGET_CLONES)
@@ -60,11 +65,23 @@ SIPLINE_INLINE void mapBlock16(const double* in, std::ptrdiff_t in_stride, int n
     store(o + 12, a3);
   }
 }
+// 4 consecutive r (the tail of a length that is not a multiple of 16).
+SIPLINE_INLINE void mapBlock4(const double* in, std::ptrdiff_t in_stride, int nodes,
+                              const double* map, int outs, double* out, std::ptrdiff_t out_stride) {
+  for (int i = 0; i < outs; ++i) {
+    const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
+    V4 a = splat(m[0]) * load(in);
+    for (int k = 1; k < nodes; ++k) a += splat(m[k]) * load(in + k * in_stride);
+    store(out + i * out_stride, a);
+  }
+}
 constexpr int kBlock = 16;
 #else
 constexpr int kBlock = 0;  // no vector block: every r by the scalar loop
 SIPLINE_INLINE void mapBlock16(const double*, std::ptrdiff_t, int, const double*, int, double*,
                                std::ptrdiff_t) {}
+SIPLINE_INLINE void mapBlock4(const double*, std::ptrdiff_t, int, const double*, int, double*,
+                              std::ptrdiff_t) {}
 #endif
 
 // One r for every output.
@@ -88,30 +105,40 @@ void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const doubl
     for (; r0 + kBlock <= length; r0 += kBlock) {
       mapBlock16(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
     }
+    for (; r0 + 4 <= length; r0 += 4) {
+      mapBlock4(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
+    }
   }
   for (; r0 < length; ++r0) mapOne(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
 }
 
 SIPLINE_CLONES
-void combine4(const double* in, std::ptrdiff_t in_stride, int n, const double* w, int rows,
-              double* out, std::ptrdiff_t out_stride, bool accumulate) {
-  const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, const double* w,
+               const int* offset, const unsigned char* accumulate, int rows, double* out,
+               std::ptrdiff_t out_stride) {
   for (int r = 0; r < rows; ++r) {
-    const double* a = in + r * in_stride;
-    double* o = out + r * out_stride;
-    int c = 0;
+    const double* a = in + r * in_stride;  // its 4 n entries stay in the first-level cache
+    double* o_row = out + r * out_stride;
+    for (int t = 0; t < targets; ++t) {
+      if (offset[t] < 0) continue;
+      double* o = o_row + offset[t];
+      const double* wt = w + 4 * t;
+      const bool add = accumulate[t] != 0;
+      int c = 0;
 #if defined(__GNUC__) || defined(__clang__)
-    const V4 v0 = splat(w0), v1 = splat(w1), v2 = splat(w2), v3 = splat(w3);
-    for (; c + 4 <= n; c += 4) {
-      V4 sum = v0 * load(a + c) + v1 * load(a + n + c) + v2 * load(a + 2 * n + c) +
-               v3 * load(a + 3 * n + c);
-      if (accumulate) sum += load(o + c);
-      store(o + c, sum);
-    }
+      const V4 v0 = splat(wt[0]), v1 = splat(wt[1]), v2 = splat(wt[2]), v3 = splat(wt[3]);
+      for (; c + 4 <= n; c += 4) {
+        V4 sum = v0 * load(a + c) + v1 * load(a + n + c) + v2 * load(a + 2 * n + c) +
+                 v3 * load(a + 3 * n + c);
+        if (add) sum += load(o + c);
+        store(o + c, sum);
+      }
 #endif
-    for (; c < n; ++c) {
-      const double sum = w0 * a[c] + w1 * a[n + c] + w2 * a[2 * n + c] + w3 * a[3 * n + c];
-      o[c] = accumulate ? o[c] + sum : sum;
+      for (; c < n; ++c) {
+        const double sum =
+            wt[0] * a[c] + wt[1] * a[n + c] + wt[2] * a[2 * n + c] + wt[3] * a[3 * n + c];
+        o[c] = add ? o[c] + sum : sum;
+      }
     }
   }
 }
@@ -124,6 +151,25 @@ void scaledCopy(const double* in, int n, double scale, double* out) {
   for (; c + 4 <= n; c += 4) store(out + c, v * load(in + c));
 #endif
   for (; c < n; ++c) out[c] = scale * in[c];
+}
+
+void scaledCopyStreaming(const double* in, int n, double scale, double* out) {
+  int c = 0;
+#if defined(__SSE2__)
+  if (n > 0 && (reinterpret_cast<std::uintptr_t>(out) & 15U) != 0) {
+    out[0] = scale * in[0];  // to the next 16-byte boundary
+    c = 1;
+  }
+  const __m128d v = _mm_set1_pd(scale);
+  for (; c + 2 <= n; c += 2) _mm_stream_pd(out + c, _mm_mul_pd(v, _mm_loadu_pd(in + c)));
+#endif
+  for (; c < n; ++c) out[c] = scale * in[c];
+}
+
+void streamFence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
 }
 
 SIPLINE_CLONES

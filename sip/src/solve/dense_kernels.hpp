@@ -4,7 +4,9 @@
 // x86-64-v3 (AVX2, FMA), the copy the CPU can run chosen when the library is loaded (GCC's and
 // Clang's target_clones; other compilers and targets: the baseline only). They compute the
 // optimiser's Jacobians and steps, never a certified bound: which copy ran changes their last
-// bits (fused multiply-adds), not the certificate's soundness.
+// bits (fused multiply-adds), not the certificate's soundness. This file alone is compiled with
+// floating-point contraction on (sip/CMakeLists.txt; the rest of the project has it off, which
+// the directed-rounding arithmetic of the taylor layer needs).
 #pragma once
 
 #include <cstddef>
@@ -16,13 +18,21 @@ namespace sipline::sip::detail::kernels {
 void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map, int outs,
               double* out, std::ptrdiff_t out_stride, std::ptrdiff_t length);
 
-// For each of `rows` rows (row-major, strides in_stride and out_stride):
-// out[c] = sum_e w[e] in[e n + c] for c < n, or out[c] += that when `accumulate`.
-void combine4(const double* in, std::ptrdiff_t in_stride, int n, const double* w, int rows,
-              double* out, std::ptrdiff_t out_stride, bool accumulate);
+// The chain rule at a node: for each of `rows` rows (row-major, strides in_stride and
+// out_stride) and each target t < targets with offset[t] >= 0:
+// out[offset[t] + c] = sum_e w[4 t + e] in[e n + c] for c < n, or += that when accumulate[t].
+// A row's 4 n inputs are read once for all targets.
+void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, const double* w,
+               const int* offset, const unsigned char* accumulate, int rows, double* out,
+               std::ptrdiff_t out_stride);
 
 // out[c] = scale in[c] for c < n.
 void scaledCopy(const double* in, int n, double scale, double* out);
+// The same with non-temporal stores (x86: straight to memory, no read of the destination's cache
+// lines), for output that is large and not read again soon; streamFence() orders them before
+// anything is read from them (call it once, after the last).
+void scaledCopyStreaming(const double* in, int n, double scale, double* out);
+void streamFence();
 
 // The lower triangle (i >= j) of G = A^T A for A column-major m x n (leading dimension lda), into
 // G column-major (leading dimension ldg); the strict upper triangle is left as it is.
