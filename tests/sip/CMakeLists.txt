@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 sipline_add_test(NAME sip_test
   SOURCES problem_spec_test.cpp problem_test.cpp evaluate_test.cpp certify_test.cpp residuals_test.cpp
           plan_test.cpp io_test.cpp mimic_test.cpp collisions_test.cpp
-          analytic_jacobian_test.cpp alm_test.cpp
+          analytic_jacobian_test.cpp dense_kernels_test.cpp alm_test.cpp
           contacts_test.cpp uncertain_test.cpp
   LIBS sipline::sip GTest::gmock nlohmann_json::nlohmann_json
   LABELS sip)
@@ -20,6 +20,13 @@ target_compile_definitions(sip_test PRIVATE
   SIPLINE_SIP_TEST_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   SIPLINE_SIP_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
   SIPLINE_SIP_TEST_DOCS="${PROJECT_SOURCE_DIR}/docs")
+# The dense kernels once more, compiled for the baseline x86-64 only (sip_test runs the copy the
+# CPU chooses): dense_kernels_test.cpp.
+sipline_add_test(NAME dense_kernels_baseline_test
+  SOURCES dense_kernels_test.cpp "${PROJECT_SOURCE_DIR}/sip/src/solve/dense_kernels.cpp"
+  LABELS sip)
+target_include_directories(dense_kernels_baseline_test PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
+target_compile_definitions(dense_kernels_baseline_test PRIVATE SIPLINE_NO_TARGET_CLONES)
 
 # Command-line tests: exit codes and messages of `sipline` (cli_test.sh CASE SIPLINE DATA ROOT).
 # plan_swing plans the planar swing once (fixture sip_swing); the certify/tamper cases use it.

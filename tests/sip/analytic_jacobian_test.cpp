@@ -21,7 +21,6 @@
 #include "evaluate/remainders.hpp"
 #include "rows/clearance.hpp"
 #include "solve/analytic_blocks.hpp"
-#include "solve/dense_kernels.hpp"
 #include "test_support.hpp"
 
 namespace sipline::sip {
@@ -137,115 +136,6 @@ void expectSameBlock(const Problem& p, const ResidualBlock& jet, const ResidualB
       err = std::max(err, (a.jacobians[k].row(r) - b.jacobians[k].row(r)).cwiseAbs().maxCoeff());
     }
     EXPECT_LE(err, 1e-9 * scale) << jet.label(r) << ": scale " << scale;
-  }
-}
-
-// The dense loops of the analytic Jacobian against long-double sums, on sizes with and without
-// their vector blocks' tails (16 for the node maps, 4 for the others) and strided operands.
-TEST(JacobianKernels, MapNodesChainRuleAndScaledCopiesAgreeWithLongDoubleSums) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const int length : {1, 15, 16, 17, 121, 250}) {
-    for (const int nodes : {1, 6, 11}) {
-      const int outs = nodes + 1;
-      const std::ptrdiff_t in_stride = length + 3, out_stride = length + 5;
-      std::vector<double> in(static_cast<std::size_t>(nodes * in_stride)), map;
-      for (double& v : in) v = u(rng);
-      for (int k = 0; k < outs * nodes; ++k) map.push_back(u(rng));
-      std::vector<double> out(static_cast<std::size_t>(outs * out_stride), 42.0);
-      kernels::mapNodes(in.data(), in_stride, nodes, map.data(), outs, out.data(), out_stride,
-                        length);
-      for (int i = 0; i < outs; ++i) {
-        for (int r = 0; r < out_stride; ++r) {
-          const double got = out[static_cast<std::size_t>(i * out_stride + r)];
-          if (r >= length) {  // past `length`: untouched
-            EXPECT_EQ(got, 42.0);
-            continue;
-          }
-          long double sum = 0.0L;
-          for (int k = 0; k < nodes; ++k) {
-            sum += static_cast<long double>(map[static_cast<std::size_t>(i * nodes + k)]) *
-                   in[static_cast<std::size_t>(k * in_stride + r)];
-          }
-          EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << length << " " << nodes;
-        }
-      }
-    }
-  }
-  for (const int n : {1, 3, 4, 5, 30}) {
-    // Three targets: one written, one skipped (offset -1), one added to; each at its own offset
-    // in rows wider than the targets.
-    const int rows = 3, in_stride = 4 * n + 2, out_stride = 3 * n + 7;
-    std::vector<double> in(static_cast<std::size_t>(rows * in_stride));
-    for (double& v : in) v = u(rng);
-    std::vector<double> w(12);
-    for (double& v : w) v = u(rng);
-    const int offset[3] = {1, -1, 2 + n};
-    const unsigned char accumulate[3] = {0, 0, 1};
-    std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
-    kernels::chainRule(in.data(), in_stride, n, 3, w.data(), offset, accumulate, rows, out.data(),
-                       out_stride);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < out_stride; ++c) {
-        const double got = out[static_cast<std::size_t>(r * out_stride + c)];
-        int t = -1;
-        if (c >= 1 && c < 1 + n) t = 0;
-        if (c >= 2 + n && c < 2 + 2 * n) t = 2;
-        if (t < 0) {
-          EXPECT_EQ(got, 0.5) << n << " column " << c;
-          continue;
-        }
-        const int j = c - offset[t];
-        long double sum = accumulate[t] != 0 ? 0.5L : 0.0L;
-        for (int e = 0; e < 4; ++e) {
-          sum += static_cast<long double>(w[static_cast<std::size_t>(4 * t + e)]) *
-                 in[static_cast<std::size_t>(r * in_stride + e * n + j)];
-        }
-        EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " target " << t;
-      }
-    }
-    for (const int shift : {0, 1}) {  // 16-byte aligned and not
-      std::vector<double> copy(static_cast<std::size_t>(n + 2), 9.0), streamed = copy;
-      kernels::scaledCopy(in.data(), n, -2.5, copy.data() + shift);
-      kernels::scaledCopyStreaming(in.data(), n, -2.5, streamed.data() + shift);
-      kernels::streamFence();
-      for (int c = 0; c < n + 2; ++c) {
-        const double want =
-            c >= shift && c < n + shift ? -2.5 * in[static_cast<std::size_t>(c - shift)] : 9.0;
-        EXPECT_EQ(copy[static_cast<std::size_t>(c)], want);
-        EXPECT_EQ(streamed[static_cast<std::size_t>(c)], want);
-      }
-    }
-  }
-}
-
-// The Gram matrix's lower triangle against long-double dot products; the upper one untouched.
-TEST(JacobianKernels, GramLowerAgreesWithLongDoubleDotProducts) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const int m : {1, 3, 4, 7, 333}) {
-    for (const int n : {1, 2, 5, 8, 122}) {
-      const std::ptrdiff_t lda = m + 1, ldg = n + 2;
-      std::vector<double> a(static_cast<std::size_t>(lda * n));
-      for (double& v : a) v = u(rng);
-      std::vector<double> g(static_cast<std::size_t>(ldg * n), 42.0);
-      kernels::gramLower(a.data(), lda, m, n, g.data(), ldg);
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < ldg; ++i) {
-          const double got = g[static_cast<std::size_t>(j * ldg + i)];
-          if (i < j || i >= n) {
-            EXPECT_EQ(got, 42.0);
-            continue;
-          }
-          long double dot = 0.0L;
-          for (int r = 0; r < m; ++r) {
-            dot += static_cast<long double>(a[static_cast<std::size_t>(i * lda + r)]) *
-                   a[static_cast<std::size_t>(j * lda + r)];
-          }
-          EXPECT_NEAR(got, static_cast<double>(dot), 1e-12) << m << " x " << n;
-        }
-      }
-    }
   }
 }
 
