@@ -612,7 +612,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // block seen).
   struct Scratch {
     std::vector<double> fv, g;  // node values nf x (N + 1); node Jacobians (nf nl) x (N + 1)
-    Eigen::MatrixXd mapped;     // the Bernstein / objective images of g, (nf nl) x (N + 1)
+    Eigen::MatrixXd mapped;     // one row's Bernstein / objective image, nl x (N + 1)
     RowMajorXd d;               // one node's derivatives
     Eigen::VectorXd line, f, t_column;
     std::vector<double> weights;  // the chain rule's, 4 per span control point
@@ -648,8 +648,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   }
   // Column-major views of the scratch (nf = s.slots rows per node): fv(slot, node), and G with
   // column `node` the node's Jacobians, slot after slot (entry slot nl + l: d f_slot / d local l),
-  // so that one product maps every row's node Jacobians to its Bernstein coefficients' and a
-  // coefficient's Jacobian is a contiguous nl-segment of a column of the image.
+  // so that a row's node Jacobians are an nl x (N + 1) block (stride nf nl) that one pass maps to
+  // its image, in which each coefficient's Jacobian is a contiguous column.
   Eigen::Map<Eigen::MatrixXd> nodeValues(Scratch& s) const { return {s.fv.data(), s.slots, N + 1}; }
   Eigen::Map<Eigen::MatrixXd> nodeJacobians(Scratch& s) const {
     return {s.g.data(), s.slots * layout_.size, N + 1};
@@ -758,9 +758,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     const Eigen::Index nl = layout_.size;
     const auto nr = static_cast<int>(p_.rows().size());
     const auto gall = nodeJacobians(s);
-    // The slots of continuous rows come first (assignSlots).
-    Eigen::Index continuous = 0;
-    for (int r = 0; r < nr; ++r) continuous += s.slot[static_cast<std::size_t>(r)] >= 0 ? 1 : 0;
     const auto entries_end =
         static_cast<std::size_t>(std::lower_bound(rows.begin(), rows.end(), ne) - rows.begin());
     // One row's image at a time (nl x (N + 1), in the first-level cache while its entries are
