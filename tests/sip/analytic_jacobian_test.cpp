@@ -96,6 +96,18 @@ Evaluated evaluateBlock(const Problem& p, const ResidualBlock& block, const Eige
     EXPECT_TRUE(
         block.evaluatePicked(params, sizes, picked_values.data(), pick, 2, &rows, &chosen_jac));
     EXPECT_EQ(picked_values, e.values);
+    // Given the values (values_known, as the optimiser passes those of a values-only evaluation
+    // at the same point): the same rows and Jacobian, bit for bit.
+    {
+      Eigen::VectorXd given = e.values;
+      std::vector<int> given_rows;
+      Eigen::MatrixXd given_jac;
+      EXPECT_TRUE(block.evaluatePicked(params, sizes, given.data(), pick, 2, &given_rows,
+                                       &given_jac, true));
+      EXPECT_EQ(given, picked_values);
+      EXPECT_EQ(given_rows, rows);
+      EXPECT_TRUE(given_jac.leftCols(local) == chosen_jac.leftCols(local));
+    }
     EXPECT_GT(rows.size(), 0u);
     EXPECT_EQ(chosen_jac.rows(), static_cast<Eigen::Index>(rows.size()));
     EXPECT_EQ(chosen_jac.cols(), local + 2);

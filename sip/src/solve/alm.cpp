@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "solve/dense_kernels.hpp"
@@ -58,7 +59,7 @@ namespace detail {
 bool ResidualBlock::evaluatePicked(const std::vector<const double*>& params,
                                    const std::vector<int>& sizes, double* values,
                                    const RowPicker& pick, int extra, std::vector<int>* rows,
-                                   Eigen::MatrixXd* jac) const {
+                                   Eigen::MatrixXd* jac, bool /*values_known*/) const {
   const auto m = static_cast<std::size_t>(numRows());
   thread_local std::vector<double> full;  // row-major per block, as evaluate writes them
   std::size_t local = 0;
@@ -123,6 +124,9 @@ void AlmProblem::add(std::shared_ptr<const ResidualBlock> block) {
 struct AlmState {
   double rho = 10.0;
   std::vector<Eigen::VectorXd> multipliers;  // per residual block, per row
+  // Counts the outer iterations' starts: the blocks' constants (Tightening) may change there, so
+  // values cached before are not reused after.
+  long epoch = 0;
 };
 
 namespace {
@@ -229,7 +233,18 @@ class AlmCost final : public ceres::CostFunction {
     const auto& sizes = parameter_block_sizes();
     const std::size_t nb = sizes.size();
     if (jacobians == nullptr) {
-      if (!evaluateRows(parameters, values.data(), nullptr, nullptr)) return false;
+      // The block's values, kept with the point: Ceres asks for the Jacobian at an accepted
+      // trial point right after its values (a step evaluates the cost first), and then they need
+      // not be computed again (to the last bit the same: the same code at the same point).
+      const std::vector<const double*> params(parameters, parameters + nb);
+      if (!block_->evaluate(params, values.data(), nullptr)) return false;
+      cache_.values.assign(values.begin(), values.end());
+      cache_.point.clear();
+      for (std::size_t i = 0; i < nb; ++i) {
+        cache_.point.insert(cache_.point.end(), parameters[i], parameters[i] + sizes[i]);
+      }
+      cache_.epoch = state_->epoch;
+      for (int r = 0; r < rows; ++r) transform(r, &values[static_cast<std::size_t>(r)]);
       std::fill(residuals, residuals + out, 0.0);
       residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
       return true;
@@ -255,7 +270,9 @@ class AlmCost final : public ceres::CostFunction {
           scales.push_back(scale);
         }
       };
-      if (!block_->evaluatePicked(params, sizes, values.data(), pick, 1, &picked, &a)) {
+      const bool known = cachedAt(parameters);
+      if (known) std::copy(cache_.values.begin(), cache_.values.end(), values.begin());
+      if (!block_->evaluatePicked(params, sizes, values.data(), pick, 1, &picked, &a, known)) {
         return false;
       }
       const auto m = static_cast<Eigen::Index>(picked.size());
@@ -363,11 +380,34 @@ class AlmCost final : public ceres::CostFunction {
     *f = qr.matrixQR().topRows(std::min(m, n + 1)).triangularView<Eigen::Upper>();
   }
 
+  // Whether cache_ holds the block's values at this point (the same parameters, bit for bit, and
+  // the same outer iteration).
+  bool cachedAt(double const* const* parameters) const {
+    if (cache_.epoch != state_->epoch || cache_.values.empty()) return false;
+    std::size_t at = 0;
+    const auto& sizes = parameter_block_sizes();
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      const auto bs = static_cast<std::size_t>(sizes[i]);
+      if (at + bs > cache_.point.size() ||
+          std::memcmp(parameters[i], cache_.point.data() + at, bs * sizeof(double)) != 0) {
+        return false;
+      }
+      at += bs;
+    }
+    return at == cache_.point.size();
+  }
+
   const ResidualBlock* block_;
   int index_;
   const AlmState* state_;
   int local_ = 0;
   bool compressed_ = false;
+  // The last values-only evaluation's point and the block's values there (Ceres evaluates a
+  // block from one thread at a time).
+  mutable struct {
+    std::vector<double> point, values;
+    long epoch = -1;
+  } cache_;
 };
 
 struct Measures {
@@ -566,6 +606,7 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   int deferred = 0;  // outer iterations in a row whose penalty increase was deferred
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     if (before_outer) before_outer(result.x);
+    ++state.epoch;
     so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
     ceres::Solver::Summary summary;
     ceres::Solve(so, &cp, &summary);

@@ -48,13 +48,16 @@ class ResidualBlock {
   // The values of every row, then pick(values, rows) chooses rows (ascending; it may rewrite the
   // values), then the Jacobian of the chosen rows: `jac` is resized to rows->size() x (local +
   // extra), local = the sum of `sizes` (the used blocks' sizes, blocks() order), columns in
-  // blocks() order; the `extra` last columns are the caller's. The default evaluates every
-  // Jacobian row and copies the chosen ones; a block that computes some rows for less (the
-  // analytic interval block) overrides it. Returns false as evaluate does.
+  // blocks() order; the `extra` last columns are the caller's. With values_known, `values`
+  // already holds the block's values at params (from a values-only evaluate at the same point),
+  // which a block may use instead of computing them again. The default evaluates every Jacobian
+  // row (and the values) and copies the chosen rows; a block that computes some rows for less
+  // (the analytic interval block) overrides it. Returns false as evaluate does.
   using RowPicker = std::function<void(double* values, std::vector<int>* rows)>;
   virtual bool evaluatePicked(const std::vector<const double*>& params,
                               const std::vector<int>& sizes, double* values, const RowPicker& pick,
-                              int extra, std::vector<int>* rows, Eigen::MatrixXd* jac) const;
+                              int extra, std::vector<int>* rows, Eigen::MatrixXd* jac,
+                              bool values_known = false) const;
 };
 
 class AlmProblem {

@@ -588,8 +588,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // the rows with a chosen entry (an inequality that is inactive at this point costs nothing).
   bool evaluatePicked(const std::vector<const double*>& params, const std::vector<int>& sizes,
                       double* values, const RowPicker& pick, int extra, std::vector<int>* rows,
-                      Eigen::MatrixXd* jac) const override {
-    if (!values_->evaluate(params, values, nullptr)) return false;
+                      Eigen::MatrixXd* jac, bool values_known) const override {
+    if (!values_known && !values_->evaluate(params, values, nullptr)) return false;
     pick(values, rows);
     Scratch& s = scratch();
     assignSlots(*rows, s);
