@@ -21,7 +21,7 @@ namespace {
 
 // The dense loops of the analytic Jacobian against long-double sums, on sizes with and without
 // their vector blocks' tails (16 for the node maps, 4 for the others) and strided operands.
-TEST(KERNELS_SUITE, MapNodesChainRuleAndScaledCopiesAgreeWithLongDoubleSums) {
+TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const int length : {1, 15, 16, 17, 121, 250}) {
@@ -84,14 +84,12 @@ TEST(KERNELS_SUITE, MapNodesChainRuleAndScaledCopiesAgreeWithLongDoubleSums) {
       }
     }
     for (const int shift : {0, 1}) {  // 16-byte aligned and not
-      std::vector<double> copy(static_cast<std::size_t>(n + 2), 9.0), streamed = copy;
-      kernels::scaledCopy(in.data(), n, -2.5, copy.data() + shift);
+      std::vector<double> streamed(static_cast<std::size_t>(n + 2), 9.0);
       kernels::scaledCopyStreaming(in.data(), n, -2.5, streamed.data() + shift);
       kernels::streamFence();
       for (int c = 0; c < n + 2; ++c) {
         const double want =
             c >= shift && c < n + shift ? -2.5 * in[static_cast<std::size_t>(c - shift)] : 9.0;
-        EXPECT_EQ(copy[static_cast<std::size_t>(c)], want);
         EXPECT_EQ(streamed[static_cast<std::size_t>(c)], want);
       }
     }

@@ -143,16 +143,6 @@ void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, c
   }
 }
 
-SIPLINE_CLONES
-void scaledCopy(const double* in, int n, double scale, double* out) {
-  int c = 0;
-#if defined(__GNUC__) || defined(__clang__)
-  const V4 v = splat(scale);
-  for (; c + 4 <= n; c += 4) store(out + c, v * load(in + c));
-#endif
-  for (; c < n; ++c) out[c] = scale * in[c];
-}
-
 void scaledCopyStreaming(const double* in, int n, double scale, double* out) {
   int c = 0;
 #if defined(__SSE2__)

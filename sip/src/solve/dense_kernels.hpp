@@ -26,11 +26,9 @@ void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, c
                const int* offset, const unsigned char* accumulate, int rows, double* out,
                std::ptrdiff_t out_stride);
 
-// out[c] = scale in[c] for c < n.
-void scaledCopy(const double* in, int n, double scale, double* out);
-// The same with non-temporal stores (x86: straight to memory, no read of the destination's cache
-// lines), for output that is large and not read again soon; streamFence() orders them before
-// anything is read from them (call it once, after the last).
+// out[c] = scale in[c] for c < n, by non-temporal stores (x86: straight to memory, no read of the
+// destination's cache lines), for output that is large and not read again soon; streamFence()
+// orders them before anything is read from them (call it once, after the last).
 void scaledCopyStreaming(const double* in, int n, double scale, double* out);
 void streamFence();
 
