@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "solve/dense_kernels.hpp"
@@ -24,7 +25,7 @@ namespace {
 TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const int length : {1, 15, 16, 17, 121, 250}) {
+  for (const int length : {1, 8, 12, 15, 16, 17, 29, 121, 250}) {
     for (const int nodes : {1, 6, 11}) {
       const int outs = nodes + 1;
       const std::ptrdiff_t in_stride = length + 3, out_stride = length + 5;
@@ -53,7 +54,7 @@ TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
   }
   for (const int n : {1, 3, 4, 5, 30}) {
     // Three targets: one written, one skipped (offset -1), one added to; each at its own offset
-    // in rows wider than the targets.
+    // in rows wider than the targets; all n columns, then a run of them (columns c0..c0 + count).
     const int rows = 3, in_stride = 4 * n + 2, out_stride = 3 * n + 7;
     std::vector<double> in(static_cast<std::size_t>(rows * in_stride));
     for (double& v : in) v = u(rng);
@@ -61,26 +62,29 @@ TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
     for (double& v : w) v = u(rng);
     const int offset[3] = {1, -1, 2 + n};
     const unsigned char accumulate[3] = {0, 0, 1};
-    std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
-    kernels::chainRule(in.data(), in_stride, n, 3, w.data(), offset, accumulate, rows, out.data(),
-                       out_stride);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < out_stride; ++c) {
-        const double got = out[static_cast<std::size_t>(r * out_stride + c)];
-        int t = -1;
-        if (c >= 1 && c < 1 + n) t = 0;
-        if (c >= 2 + n && c < 2 + 2 * n) t = 2;
-        if (t < 0) {
-          EXPECT_EQ(got, 0.5) << n << " column " << c;
-          continue;
+    for (const auto& [c0, count] : {std::pair{0, n}, std::pair{n / 3, n - n / 3 - n / 4}}) {
+      std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
+      kernels::chainRule(in.data() + c0, in_stride, n, count, 3, w.data(), offset, accumulate, rows,
+                         out.data() + c0, out_stride);
+      for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < out_stride; ++c) {
+          const double got = out[static_cast<std::size_t>(r * out_stride + c)];
+          int t = -1;
+          for (const int target : {0, 2}) {
+            if (c >= offset[target] + c0 && c < offset[target] + c0 + count) t = target;
+          }
+          if (t < 0) {
+            EXPECT_EQ(got, 0.5) << n << " run " << c0 << " column " << c;
+            continue;
+          }
+          const int j = c - offset[t];
+          long double sum = accumulate[t] != 0 ? 0.5L : 0.0L;
+          for (int e = 0; e < 4; ++e) {
+            sum += static_cast<long double>(w[static_cast<std::size_t>(4 * t + e)]) *
+                   in[static_cast<std::size_t>(r * in_stride + e * n + j)];
+          }
+          EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " target " << t;
         }
-        const int j = c - offset[t];
-        long double sum = accumulate[t] != 0 ? 0.5L : 0.0L;
-        for (int e = 0; e < 4; ++e) {
-          sum += static_cast<long double>(w[static_cast<std::size_t>(4 * t + e)]) *
-                 in[static_cast<std::size_t>(r * in_stride + e * n + j)];
-        }
-        EXPECT_NEAR(got, static_cast<double>(sum), 1e-14) << n << " target " << t;
       }
     }
     for (const int shift : {0, 1}) {  // 16-byte aligned and not

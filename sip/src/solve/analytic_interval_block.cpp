@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -502,6 +503,115 @@ bool supported(RowType type) {
   }
 }
 
+// The joints whose (q, q', q'', q''') the node derivatives of continuous row or objective factor
+// f (nodeJacobian's numbering) can depend on, ascending: a joint's torque or its rate depends
+// only on the joints on its own branch (its ancestors and descendants: the others' derivatives
+// are structurally zero, rneaDerivatives), a frame's pose only on its body's ancestors, an extra
+// contact's own wrench rows on none; the rest (the root wrench's rows) and every row of a model
+// with mimic joints on all of them. The columns of the other joints are exact zeros at every
+// node: skipping them changes nothing but the work.
+std::vector<int> rowSupport(const Problem& p, int f) {
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) all[static_cast<std::size_t>(j)] = j;
+  if (model.hasMimicJoints()) return all;
+  const std::vector<Joint>& tree = model.treeJoints();
+  std::vector<char> mark(static_cast<std::size_t>(n), 0);
+  const auto ancestors = [&](int body) {  // the joints moving body and its ancestors
+    for (int b = body; b > 0; b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
+      mark[static_cast<std::size_t>(b - 1)] = 1;
+    }
+  };
+  const auto branch = [&](int joint) {  // its ancestors, itself and its descendants
+    ancestors(joint + 1);
+    for (int k = joint + 1; k < n; ++k) {
+      for (int b = k + 1; b > 0; b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
+        if (b == joint + 1) mark[static_cast<std::size_t>(k)] = 1;
+      }
+    }
+  };
+  const auto frameBody = [&](int frame) {
+    return model.frames()[static_cast<std::size_t>(frame)].body;
+  };
+  const auto nr = static_cast<int>(p.rows().size());
+  const auto nj = static_cast<int>(p.objectiveJoints().size());
+  if (f >= nr) {
+    const int k = f - nr;
+    if (k < nj) {
+      branch(p.objectiveJoints()[static_cast<std::size_t>(k)]);
+    } else if (p.objectiveWrenchFactors()[static_cast<std::size_t>(k - nj)].contact < 0) {
+      return all;  // the root wrench
+    }
+  } else {
+    const Row& row = p.rows()[static_cast<std::size_t>(f)];
+    switch (row.type) {
+      case RowType::torque:
+      case RowType::torque_change:
+        branch(row.joint);
+        break;
+      case RowType::hold_position:
+      case RowType::hold_rotation:
+      case RowType::frame_box:
+      case RowType::contact_position:
+      case RowType::contact_rotation:
+        ancestors(frameBody(row.frame));
+        break;
+      case RowType::clearance: {
+        const ClearanceTerm& ct = p.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
+        ancestors(frameBody(ct.frame_a));
+        if (ct.frame_b >= 0) ancestors(frameBody(ct.frame_b));
+        break;
+      }
+      case RowType::contact_friction:
+      case RowType::contact_normal_force:
+      case RowType::contact_cop:
+      case RowType::contact_friction_pyramid:
+        break;  // the contact's wrench only
+      default:
+        return all;
+    }
+  }
+  std::vector<int> joints;
+  for (int j = 0; j < n; ++j) {
+    if (mark[static_cast<std::size_t>(j)] != 0) joints.push_back(j);
+  }
+  return joints;
+}
+
+// The runs [first, first + count) of consecutive joints in `joints` (ascending, < n), each widened
+// to a multiple of 4 joints where it fits (the vector kernels' width; the joints added are
+// outside the support, their columns exact zeros), touching runs merged.
+std::vector<std::array<int, 2>> jointRuns(const std::vector<int>& joints, int n) {
+  std::vector<char> on(static_cast<std::size_t>(n), 0);
+  for (const int j : joints) on[static_cast<std::size_t>(j)] = 1;
+  std::vector<std::array<int, 2>> runs;
+  for (int pass = 0; pass < 4; ++pass) {
+    runs.clear();
+    for (int j = 0; j < n;) {
+      if (on[static_cast<std::size_t>(j)] == 0) {
+        ++j;
+        continue;
+      }
+      int e = j;
+      while (e < n && on[static_cast<std::size_t>(e)] != 0) ++e;
+      runs.push_back({j, e - j});
+      j = e;
+    }
+    bool widened = false;
+    for (const std::array<int, 2>& r : runs) {
+      const int width = std::min(n, (r[1] + 3) / 4 * 4);
+      const int end = std::min(n, r[0] + width), first = end - width;
+      for (int j = first; j < end; ++j) {
+        widened = widened || on[static_cast<std::size_t>(j)] == 0;
+        on[static_cast<std::size_t>(j)] = 1;
+      }
+    }
+    if (!widened) break;
+  }
+  return runs;
+}
+
 template <int N>
 class AnalyticIntervalResidual final : public LabelledBlock {
  public:
@@ -529,6 +639,48 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     written[static_cast<std::size_t>(layout_.offset[layout_.blocks.size() - 1])] = 1;
     for (int l = 0; l < layout_.size; ++l) {
       if (written[static_cast<std::size_t>(l)] == 0) other_columns_.push_back(l);
+    }
+    // The support patterns of the rows and objective factors: the chain rule's joint runs, and
+    // the local column spans they fill in G (the runs in each span control point's columns, T and
+    // the columns no control point writes; other_columns_ holds those).
+    const int nf = static_cast<int>(p.rows().size()) + p.numObjectiveFactors();
+    std::vector<char> distinct_local(static_cast<std::size_t>(layout_.size), 0);
+    for (int i = 0; i < p.splineOrder(); ++i) {
+      if (local_[static_cast<std::size_t>(i)] >= 0 &&
+          accumulate_[static_cast<std::size_t>(i)] == 0) {
+        distinct_local[static_cast<std::size_t>(local_[static_cast<std::size_t>(i)])] = 1;
+      }
+    }
+    for (int f = 0; f < nf; ++f) {
+      std::vector<std::array<int, 2>> runs = jointRuns(rowSupport(p, f), n);
+      auto it = std::find_if(patterns_.begin(), patterns_.end(),
+                             [&](const Pattern& q) { return q.runs == runs; });
+      if (it == patterns_.end()) {
+        Pattern q;
+        std::vector<char> on(static_cast<std::size_t>(layout_.size), 0);
+        on[static_cast<std::size_t>(layout_.offset[layout_.blocks.size() - 1])] = 1;
+        for (const int c : other_columns_) on[static_cast<std::size_t>(c)] = 1;
+        for (int l = 0; l < layout_.size; ++l) {
+          if (distinct_local[static_cast<std::size_t>(l)] == 0) continue;
+          for (const std::array<int, 2>& r : runs) {
+            std::fill_n(on.begin() + l + r[0], r[1], 1);
+          }
+        }
+        for (int l = 0; l < layout_.size;) {
+          if (on[static_cast<std::size_t>(l)] == 0) {
+            ++l;
+            continue;
+          }
+          int e = l;
+          while (e < layout_.size && on[static_cast<std::size_t>(e)] != 0) ++e;
+          q.spans.push_back({l, e - l});
+          l = e;
+        }
+        q.runs = std::move(runs);
+        patterns_.push_back(std::move(q));
+        it = patterns_.end() - 1;
+      }
+      row_pattern_.push_back(static_cast<int>(it - patterns_.begin()));
     }
     for (const Eigen::MatrixXd* m : {&setup_.bern, &setup_.objective_map}) {
       std::vector<double>& rm = m == &setup_.bern ? bern_ : objective_map_;
@@ -608,11 +760,25 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   }
 
  private:
+  // The local columns a row's node Jacobians can be non-zero in (rowSupport): `runs` of joints
+  // (first, count) in each span control point's columns, and the `spans` of local columns
+  // (first, count) these and the other columns (T's, and those no control point writes) fill.
+  struct Pattern {
+    std::vector<std::array<int, 2>> runs, spans;
+  };
+  // A pattern's image buffer (nl x (N + 1)): only its spans are ever written, the rest stays
+  // zero while `block` (this block's id) and `pattern` own it.
+  struct Image {
+    Eigen::MatrixXd mapped;
+    long block = -1;
+    int pattern = -1;
+  };
+
   // Per-thread buffers of the Jacobian evaluations, kept between calls (sized for the largest
   // block seen).
   struct Scratch {
     std::vector<double> fv, g;  // node values nf x (N + 1); node Jacobians (nf nl) x (N + 1)
-    Eigen::MatrixXd mapped;     // one row's Bernstein / objective image, nl x (N + 1)
+    std::vector<Image> images;  // per pattern: a row's Bernstein / objective image
     RowMajorXd d;               // one node's derivatives
     Eigen::VectorXd line, f, t_column;
     std::vector<double> weights;  // the chain rule's, 4 per span control point
@@ -623,6 +789,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     // Per continuous row and objective factor: its row in f, d, fv and G, or -1 (no chosen entry:
     // not computed); `slots` of them.
     std::vector<int> slot;
+    std::vector<int> slot_row;  // per slot: its row or objective factor
     int slots = 0;
     double t_dur = 0.0;
   };
@@ -641,10 +808,34 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (int& v : s.slot) {
       if (v == 0) v = s.slots++;
     }
+    s.slot_row.resize(static_cast<std::size_t>(s.slots));
+    for (std::size_t f = 0; f < s.slot.size(); ++f) {
+      if (s.slot[f] >= 0) s.slot_row[static_cast<std::size_t>(s.slot[f])] = static_cast<int>(f);
+    }
   }
   static Scratch& scratch() {
     thread_local Scratch s;
     return s;
+  }
+  // Pattern q's image buffer, zero outside its spans.
+  Eigen::MatrixXd& image(Scratch& s, int q) const {
+    if (s.images.size() < patterns_.size()) s.images.resize(patterns_.size());
+    Image& im = s.images[static_cast<std::size_t>(q)];
+    if (im.block != id_ || im.pattern != q) {
+      im.mapped.setZero(layout_.size, N + 1);
+      im.block = id_;
+      im.pattern = q;
+    }
+    return im.mapped;
+  }
+  // The image of the node Jacobians at `at` in G (stride `stride`) by the row-major map `map`
+  // (outs x (N + 1)) over pattern q's spans, into `out` (leading dimension nl).
+  void mapSpans(const double* g, std::ptrdiff_t stride, const double* map, int outs, int q,
+                Eigen::MatrixXd& out) const {
+    for (const std::array<int, 2>& sp : patterns_[static_cast<std::size_t>(q)].spans) {
+      kernels::mapNodes(g + sp[0], stride, N + 1, map, outs, out.data() + sp[0], out.outerStride(),
+                        sp[1]);
+    }
   }
   // Column-major views of the scratch (nf = s.slots rows per node): fv(slot, node), and G with
   // column `node` the node's Jacobians, slot after slot (entry slot nl + l: d f_slot / d local l),
@@ -718,8 +909,24 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       for (int i = 0; i < k; ++i) {
         for (int e = 0; e <= 3; ++e) weights[4 * i + e] = setup_.basis[e](node, i) * scale_d[e];
       }
-      kernels::chainRule(d.data(), d.outerStride(), n, k, weights, local_.data(),
-                         accumulate_.data(), static_cast<int>(rows), g.data(), g.outerStride());
+      // Over each batch of consecutive slots of one pattern, the pattern's joint runs.
+      for (Eigen::Index r0 = 0; r0 < rows;) {
+        const int q =
+            row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r0)])];
+        Eigen::Index r1 = r0 + 1;
+        while (r1 < rows &&
+               row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r1)])] ==
+                   q) {
+          ++r1;
+        }
+        for (const std::array<int, 2>& run : patterns_[static_cast<std::size_t>(q)].runs) {
+          kernels::chainRule(d.data() + r0 * d.outerStride() + run[0], d.outerStride(), n, run[1],
+                             k, weights, local_.data(), accumulate_.data(),
+                             static_cast<int>(r1 - r0), g.data() + r0 * g.outerStride() + run[0],
+                             g.outerStride());
+        }
+        r0 = r1;
+      }
       Eigen::VectorXd& tc = s.t_column;
       tc.noalias() = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
       for (int e = 2; e <= 3; ++e) tc.noalias() -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
@@ -762,7 +969,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         static_cast<std::size_t>(std::lower_bound(rows.begin(), rows.end(), ne) - rows.begin());
     // One row's image at a time (nl x (N + 1), in the first-level cache while its entries are
     // emitted): column i is Bernstein coefficient i's Jacobian.
-    s.mapped.resize(nl, N + 1);
     std::size_t k = 0;
     while (k < entries_end) {
       const int row_index = setup_.entries[static_cast<std::size_t>(rows[k])].row;
@@ -772,22 +978,20 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         ++end;
       }
       const Eigen::Index at = s.slot[static_cast<std::size_t>(row_index)] * nl;
+      const int q = row_pattern_[static_cast<std::size_t>(row_index)];
+      Eigen::MatrixXd& mapped = image(s, q);
       const bool whole = 3 * (end - k) > static_cast<std::size_t>(N + 1);
-      if (whole) {
-        kernels::mapNodes(gall.data() + at, gall.outerStride(), N + 1, bern_.data(), N + 1,
-                          s.mapped.data(), s.mapped.outerStride(), nl);
-      }
+      if (whole) mapSpans(gall.data() + at, gall.outerStride(), bern_.data(), N + 1, q, mapped);
       const double scale = p_.rows()[static_cast<std::size_t>(row_index)].scale;
       for (; k < end; ++k) {
         const IntervalEntry& en = setup_.entries[static_cast<std::size_t>(rows[k])];
-        const double* line = nullptr;
-        if (whole) {
-          line = s.mapped.col(en.index).data();
-        } else {
-          s.line.noalias() = gall.middleRows(at, nl) * setup_.bern.row(en.index).transpose();
-          line = s.line.data();
+        int column = en.index;
+        if (!whole) {  // the one coefficient, into column 0
+          mapSpans(gall.data() + at, gall.outerStride(), bern_.data() + en.index * (N + 1), 1, q,
+                   mapped);
+          column = 0;
         }
-        emit(static_cast<int>(k), en.side > 0 ? scale : -scale, line, 0.0);
+        emit(static_cast<int>(k), en.side > 0 ? scale : -scale, mapped.col(column).data(), 0.0);
       }
     }
     if (entries_end == rows.size()) return;
@@ -797,13 +1001,15 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (; k < rows.size(); ++k) {
       const int o = rows[k] - ne, q = o / (N + 1), a = o % (N + 1);
       const int slot = s.slot[static_cast<std::size_t>(nr + q)];
+      const int pattern = row_pattern_[static_cast<std::size_t>(nr + q)];
+      Eigen::MatrixXd& mapped = image(s, pattern);
       if (q != current) {
         current = q;
-        kernels::mapNodes(gall.data() + slot * nl, gall.outerStride(), N + 1, objective_map_.data(),
-                          N + 1, s.mapped.data(), s.mapped.outerStride(), nl);
+        mapSpans(gall.data() + slot * nl, gall.outerStride(), objective_map_.data(), N + 1, pattern,
+                 mapped);
       }
       const double t_add = fac / (2.0 * s.t_dur) * setup_.objective_map.row(a).dot(fv.row(slot));
-      emit(static_cast<int>(k), fac, s.mapped.col(a).data(), t_add);
+      emit(static_cast<int>(k), fac, mapped.col(a).data(), t_add);
     }
   }
 
@@ -819,7 +1025,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   std::vector<int> local_;  // per span control point: its first local variable (then j), or -1
   std::vector<unsigned char> accumulate_;  // per span control point: not the first to write them
   std::vector<int> other_columns_;  // local variables no control point or T writes (wrenches)
-  int columns_ = 0;                 // node input columns: 4 n, then the contacts'
+  std::vector<Pattern> patterns_;
+  std::vector<int> row_pattern_;     // per continuous row and objective factor: its pattern
+  long id_ = next_id_.fetch_add(1);  // tells this block's image buffers from another's
+  static inline std::atomic<long> next_id_{0};
+  int columns_ = 0;                           // node input columns: 4 n, then the contacts'
   std::vector<double> bern_, objective_map_;  // setup_'s maps, row-major
 };
 

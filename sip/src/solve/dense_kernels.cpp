@@ -65,7 +65,25 @@ SIPLINE_INLINE void mapBlock16(const double* in, std::ptrdiff_t in_stride, int n
     store(o + 12, a3);
   }
 }
-// 4 consecutive r (the tail of a length that is not a multiple of 16).
+// 8 consecutive r (a tail of 8 or more; a support's run of joints).
+SIPLINE_INLINE void mapBlock8(const double* in, std::ptrdiff_t in_stride, int nodes,
+                              const double* map, int outs, double* out, std::ptrdiff_t out_stride) {
+  for (int i = 0; i < outs; ++i) {
+    const double* m = map + static_cast<std::ptrdiff_t>(i) * nodes;
+    V4 m0 = splat(m[0]);
+    V4 a0 = m0 * load(in), a1 = m0 * load(in + 4);
+    for (int k = 1; k < nodes; ++k) {
+      const double* ink = in + k * in_stride;
+      const V4 mk = splat(m[k]);
+      a0 += mk * load(ink);
+      a1 += mk * load(ink + 4);
+    }
+    double* o = out + i * out_stride;
+    store(o, a0);
+    store(o + 4, a1);
+  }
+}
+// 4 consecutive r (the tail of a length that is not a multiple of 8).
 SIPLINE_INLINE void mapBlock4(const double* in, std::ptrdiff_t in_stride, int nodes,
                               const double* map, int outs, double* out, std::ptrdiff_t out_stride) {
   for (int i = 0; i < outs; ++i) {
@@ -80,6 +98,8 @@ constexpr int kBlock = 16;
 constexpr int kBlock = 0;  // no vector block: every r by the scalar loop
 SIPLINE_INLINE void mapBlock16(const double*, std::ptrdiff_t, int, const double*, int, double*,
                                std::ptrdiff_t) {}
+SIPLINE_INLINE void mapBlock8(const double*, std::ptrdiff_t, int, const double*, int, double*,
+                              std::ptrdiff_t) {}
 SIPLINE_INLINE void mapBlock4(const double*, std::ptrdiff_t, int, const double*, int, double*,
                               std::ptrdiff_t) {}
 #endif
@@ -105,19 +125,24 @@ void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const doubl
     for (; r0 + kBlock <= length; r0 += kBlock) {
       mapBlock16(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
     }
-    for (; r0 + 4 <= length; r0 += 4) {
+    if (r0 + 8 <= length) {
+      mapBlock8(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
+      r0 += 8;
+    }
+    if (r0 + 4 <= length) {
       mapBlock4(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
+      r0 += 4;
     }
   }
   for (; r0 < length; ++r0) mapOne(in + r0, in_stride, nodes, map, outs, out + r0, out_stride);
 }
 
 SIPLINE_CLONES
-void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, const double* w,
-               const int* offset, const unsigned char* accumulate, int rows, double* out,
-               std::ptrdiff_t out_stride) {
+void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int count, int targets,
+               const double* w, const int* offset, const unsigned char* accumulate, int rows,
+               double* out, std::ptrdiff_t out_stride) {
   for (int r = 0; r < rows; ++r) {
-    const double* a = in + r * in_stride;  // its 4 n entries stay in the first-level cache
+    const double* a = in + r * in_stride;  // its inputs stay in the first-level cache
     double* o_row = out + r * out_stride;
     for (int t = 0; t < targets; ++t) {
       if (offset[t] < 0) continue;
@@ -127,14 +152,14 @@ void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, c
       int c = 0;
 #if defined(__GNUC__) || defined(__clang__)
       const V4 v0 = splat(wt[0]), v1 = splat(wt[1]), v2 = splat(wt[2]), v3 = splat(wt[3]);
-      for (; c + 4 <= n; c += 4) {
+      for (; c + 4 <= count; c += 4) {
         V4 sum = v0 * load(a + c) + v1 * load(a + n + c) + v2 * load(a + 2 * n + c) +
                  v3 * load(a + 3 * n + c);
         if (add) sum += load(o + c);
         store(o + c, sum);
       }
 #endif
-      for (; c < n; ++c) {
+      for (; c < count; ++c) {
         const double sum =
             wt[0] * a[c] + wt[1] * a[n + c] + wt[2] * a[2 * n + c] + wt[3] * a[3 * n + c];
         o[c] = add ? o[c] + sum : sum;

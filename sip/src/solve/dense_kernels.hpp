@@ -20,11 +20,12 @@ void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const doubl
 
 // The chain rule at a node: for each of `rows` rows (row-major, strides in_stride and
 // out_stride) and each target t < targets with offset[t] >= 0:
-// out[offset[t] + c] = sum_e w[4 t + e] in[e n + c] for c < n, or += that when accumulate[t].
-// A row's 4 n inputs are read once for all targets.
-void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int targets, const double* w,
-               const int* offset, const unsigned char* accumulate, int rows, double* out,
-               std::ptrdiff_t out_stride);
+// out[offset[t] + c] = sum_e w[4 t + e] in[e n + c] for c < count, or += that when
+// accumulate[t]. A row's inputs are read once for all targets. (A run of columns c0.. of rows
+// of 4 n inputs: in + c0, out + c0, count <= n - c0.)
+void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int count, int targets,
+               const double* w, const int* offset, const unsigned char* accumulate, int rows,
+               double* out, std::ptrdiff_t out_stride);
 
 // out[c] = scale in[c] for c < n, by non-temporal stores (x86: straight to memory, no read of the
 // destination's cache lines), for output that is large and not read again soon; streamFence()
