@@ -22,6 +22,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sipline/dynamics.hpp"
@@ -482,6 +483,79 @@ TEST(RneaDerivatives, ExternalWrenchesMatchJets) {
 // The pairs of unrelated joints (zero entries, not rewritten per call) belong to the tree: a
 // DerivativeData used for a model of the same size rooted elsewhere (other ancestors) still
 // gives a fresh DerivativeData's results, and back again.
+// The parts (value, tangent) of a matrix of double or Dual<double>, side by side.
+Eigen::MatrixXd parts(const MatrixX<double>& m) { return m; }
+Eigen::MatrixXd parts(const MatrixX<Dual<double>>& m) {
+  Eigen::MatrixXd r(m.rows(), 2 * m.cols());
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index k = 0; k < m.cols(); ++k) {
+      r(i, 2 * k) = m(i, k).value;
+      r(i, 2 * k + 1) = m(i, k).tangent;
+    }
+  }
+  return r;
+}
+
+// For double and Dual<double> on a tree in the Model's (pre-)order, the entries of ancestor
+// pairs are computed by rows and columns of the subtrees (two joints at a time); with the
+// workspace's subtree ranges removed they come from the walk up each joint's chain, the path of
+// every other Scalar. Both compute every entry with the same operations in the same order, so
+// they agree bit for bit (to a few ulps when the compiler may contract products into FMAs, which
+// it can do differently in the two loops).
+template <class S>
+void expectPairsByRowsEqualTheChainWalk(const Model& model, const State& s, const State& ds) {
+  const int n = model.nv();
+  VectorX<S> q(n), v(n), a(n);
+  for (int j = 0; j < n; ++j) {
+    if constexpr (std::is_same_v<S, double>) {
+      q(j) = s.q(j);
+      v(j) = s.v(j);
+      a(j) = s.a(j);
+    } else {
+      q(j) = S(s.q(j), ds.q(j));
+      v(j) = S(s.v(j), ds.v(j));
+      a(j) = S(s.a(j), ds.a(j));
+    }
+  }
+  DerivativeData<S> by_rows(model), by_chain(model);
+  ASSERT_FALSE(by_rows.workspace.subtree_end.empty()) << "not in pre-order: the rows path is off";
+  by_chain.workspace.subtree_end.clear();
+  rneaDerivatives(model, by_rows, q, v, a);
+  rneaDerivatives(model, by_chain, q, v, a);
+  const auto expectEqual = [&](const MatrixX<S>& got, const MatrixX<S>& want, const char* what) {
+    const Eigen::MatrixXd g = parts(got), w = parts(want);
+#ifdef __FP_FAST_FMA
+    EXPECT_LE((g - w).cwiseAbs().maxCoeff(), 1e-14 * scaleOf(w)) << what;
+#else
+    EXPECT_TRUE(g == w) << what << ": max difference " << (g - w).cwiseAbs().maxCoeff();
+#endif
+  };
+  const bool mimic = model.hasMimicJoints();
+  expectEqual(by_rows.dtau_dq, by_chain.dtau_dq, "dtau_dq");
+  expectEqual(by_rows.dtau_dv, by_chain.dtau_dv, "dtau_dv");
+  expectEqual(by_rows.dtau_da, by_chain.dtau_da, "dtau_da");
+  if (mimic) {
+    expectEqual(by_rows.dtree_tau_dq, by_chain.dtree_tau_dq, "dtree_tau_dq");
+    expectEqual(by_rows.dtree_tau_dv, by_chain.dtree_tau_dv, "dtree_tau_dv");
+    expectEqual(by_rows.dtree_tau_da, by_chain.dtree_tau_da, "dtree_tau_da");
+  }
+}
+
+TEST(RneaDerivatives, PairsByRowsEqualTheChainWalk) {
+  std::mt19937 gen(11);
+  int checked = 0;
+  for (const NamedModel& nm : allModels()) {
+    if (nm.model.numTreeJoints() == 0) continue;
+    SCOPED_TRACE(nm.label);
+    const State s = randomState(nm.model, gen);
+    const State ds = randomState(nm.model, gen);
+    expectPairsByRowsEqualTheChainWalk<double>(nm.model, s, ds);
+    expectPairsByRowsEqualTheChainWalk<Dual<double>>(nm.model, s, ds);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
 TEST(RneaDerivatives, DataReusedOnAnotherTreeOfTheSameSize) {
   const Model a = Model::fromUrdf(modelPath("hrp2_like.urdf"), "r_sole");
   const Model b = Model::fromUrdf(modelPath("hrp2_like.urdf"));

@@ -80,6 +80,26 @@ struct InertiaChange {
   Matrix3<Scalar> angular;
 };
 
+// A cheap Scalar (kCheapScalar: plain floating point R, or Dual<R>) as its real parts, for the
+// kernels that run on plain arrays of R (vectorisable loops): the value and, for a Dual, the
+// tangent. For other Scalars only Real is used (as the element type of empty buffers).
+template <class S>
+struct CheapParts {
+  using Real = S;
+  static constexpr bool kTangent = false;
+  static const Real& value(const S& x) { return x; }
+  static Real tangent(const S& /*x*/) { return Real(0); }
+  static S make(const Real& value, const Real& /*tangent*/) { return value; }
+};
+template <class T>
+struct CheapParts<Dual<T>> {
+  using Real = T;
+  static constexpr bool kTangent = true;
+  static const Real& value(const Dual<T>& x) { return x.value; }
+  static const Real& tangent(const Dual<T>& x) { return x.tangent; }
+  static Dual<T> make(const Real& value, const Real& tangent) { return Dual<T>(value, tangent); }
+};
+
 }  // namespace dynamics::detail
 
 // Results and workspace of rneaDerivatives / kinematicsDerivatives for one Model (sizes fixed at
@@ -125,6 +145,12 @@ struct DerivativeData {
     // tree whose joints' parent bodies are unrelated_parents.
     std::vector<int> unrelated;
     std::vector<int> unrelated_parents;
+    // Per tree joint k, for a tree in depth-first pre-order (the Model's order): its subtree is
+    // the tree joints [k, subtree_end[k]); empty for another order.
+    std::vector<int> subtree_end;
+    // Cheap Scalars (kCheapScalar): the per-joint columns of the backward pass by component,
+    // value and tangent apart (component c of joint j at c t + j), for the ancestor-pair loops.
+    std::vector<typename dynamics::detail::CheapParts<Scalar>::Real> column_value, column_tangent;
     bool have_velocity = false;
   } workspace;
 

@@ -1,6 +1,9 @@
 // Definitions of rnea_derivatives.hpp (included at its bottom).
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -16,10 +19,11 @@ namespace sipline {
 namespace dynamics::detail {
 
 // The column-major indices of the entries (k, j) of a t x t matrix over the tree joints for
-// which neither k nor j is an ancestor of (or equal to) the other, and the joints' parent bodies
-// they were computed for.
+// which neither k nor j is an ancestor of (or equal to) the other, the joints' parent bodies
+// they were computed for and, for a tree in depth-first pre-order, the end of every joint's
+// subtree (its descendants are the joints after it up to there; empty for another order).
 inline void setUnrelatedPairs(const Model& model, std::vector<int>& unrelated,
-                              std::vector<int>& parents) {
+                              std::vector<int>& parents, std::vector<int>& subtree_end) {
   const int t = model.numTreeJoints();
   const std::vector<Joint>& tree = model.treeJoints();
   std::vector<char> related(static_cast<std::size_t>(t) * static_cast<std::size_t>(t), 0);
@@ -34,6 +38,28 @@ inline void setUnrelatedPairs(const Model& model, std::vector<int>& unrelated,
   unrelated.clear();
   for (int e = 0; e < t * t; ++e) {
     if (related[static_cast<std::size_t>(e)] == 0) unrelated.push_back(e);
+  }
+  // Parents precede children, so the last descendant and the size of every subtree follow in
+  // one backward sweep; the subtree is [k, end) exactly when that range holds only descendants,
+  // i.e. when its length is the subtree's size.
+  std::vector<int> end(static_cast<std::size_t>(t)), size(static_cast<std::size_t>(t), 1);
+  for (int j = 0; j < t; ++j) end[static_cast<std::size_t>(j)] = j + 1;
+  for (int j = t - 1; j >= 0; --j) {
+    const int p = tree[static_cast<std::size_t>(j)].parent_body - 1;
+    if (p < 0) continue;
+    end[static_cast<std::size_t>(p)] =
+        std::max(end[static_cast<std::size_t>(p)], end[static_cast<std::size_t>(j)]);
+    size[static_cast<std::size_t>(p)] += size[static_cast<std::size_t>(j)];
+  }
+  bool preorder = true;
+  for (int j = 0; j < t; ++j) {
+    preorder =
+        preorder && end[static_cast<std::size_t>(j)] - j == size[static_cast<std::size_t>(j)];
+  }
+  if (preorder) {
+    subtree_end = std::move(end);
+  } else {
+    subtree_end.clear();
   }
 }
 
@@ -71,7 +97,7 @@ DerivativeData<Scalar>::DerivativeData(const Model& model)
                                                                       zero, zero, zero});
   ws.inertia_change.assign(
       num_bodies, dynamics::detail::InertiaChange<Scalar>{zero3, Matrix3<Scalar>::Constant(zero)});
-  dynamics::detail::setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents);
+  dynamics::detail::setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents, ws.subtree_end);
   if (model.hasMimicJoints()) {
     ws.tree_dq = ws.tree_dv = ws.tree_da = MatrixX<Scalar>::Constant(t, t, zero);
     ws.tree_wq = ws.tree_wv = ws.tree_wa = Matrix6X<Scalar>::Constant(6, t, zero);
@@ -445,6 +471,148 @@ void derivativesForwardPass(const Model& model, DerivativeData<S>& data,
   }
 }
 
+// The backward pass's per-joint columns in DerivativeData::Workspace::column_value/_tangent
+// (component c of joint j at c t + j): Fq, Fv, Fa, 2 u = 2 Ic S and w = Bc^T S (angular part).
+inline constexpr int kColumnFq = 0;
+inline constexpr int kColumnFv = 6;
+inline constexpr int kColumnFa = 12;
+inline constexpr int kColumnTwoU = 18;
+inline constexpr int kColumnW = 24;
+inline constexpr int kColumns = 27;
+// Padding after them: the pair loops' second lane may read one joint past the last.
+inline constexpr int kColumnPadding = 2;
+
+#if defined(__GNUC__)
+// Two doubles, one per lane (GCC's vector extension; SSE2 on x86-64): the pair loops below run
+// on two joints j at a time. Each lane rounds every operation as the scalar operation does, so
+// the results are those of the scalar loop.
+using Double2 = double __attribute__((vector_size(16)));
+inline constexpr bool kHaveDouble2 = true;
+
+inline Double2 load2(const double* p) {
+  Double2 x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+inline Double2 splat2(double c) { return Double2{c, c}; }
+
+// sum_r x_r y_r, r = 0..N-1, for two joints at once, with x_r's parts at x_value[r * stride]
+// (x_tangent) and y's parts y_value[r], y_tangent[r] (each the same in both lanes): term by term
+// as dot6 on the Scalar, the value sum_r x_r y_r from r = 0 and the tangent
+// sum_r (x_r y'_r + x'_r y_r) in that order — or, with kXFirst false, as dot6(y, x): the
+// tangent's terms y_r x'_r + y'_r x_r (the same products, added in the other order).
+template <int N, bool kTangent, bool kXFirst>
+inline void partsDot2(const double* x_value, const double* x_tangent, std::ptrdiff_t stride,
+                      const Double2* y_value, const Double2* y_tangent, Double2& value,
+                      Double2& tangent) {
+  Double2 xv = load2(x_value);
+  value = xv * y_value[0];
+  if constexpr (kTangent) {
+    const Double2 xt = load2(x_tangent);
+    tangent = kXFirst ? xv * y_tangent[0] + xt * y_value[0] : y_value[0] * xt + y_tangent[0] * xv;
+  }
+  for (int r = 1; r < N; ++r) {
+    xv = load2(x_value + r * stride);
+    value += xv * y_value[r];
+    if constexpr (kTangent) {
+      const Double2 xt = load2(x_tangent + r * stride);
+      tangent +=
+          kXFirst ? xv * y_tangent[r] + xt * y_value[r] : y_value[r] * xt + y_tangent[r] * xv;
+    }
+  }
+}
+#else
+inline constexpr bool kHaveDouble2 = false;
+#endif
+
+// Whether derivativesBackwardPass computes the ancestor pairs by rows and columns
+// (ancestorPairsByRows): double and Dual<double>, with the vector extension.
+template <class S>
+inline constexpr bool kPairsByRows =
+    kHaveDouble2&& std::is_same_v<typename CheapParts<S>::Real, double>&& kCheapScalar<S>;
+
+// The entries of the ancestor pairs (k, j), k an ancestor of j or j itself, for kPairsByRows
+// Scalars and a tree in depth-first pre-order: those of derivativesBackwardPass's chain loop,
+// each computed with the same operations in the same order (the same results), but by rows and
+// columns: the subtree [k, end) of each k is contiguous, so row k (S_k . Fq_j, ...) and column k
+// (Fa_j . alpha_k + w_j . psi_k, ...) are loops over j on the parts stored by component, two
+// joints at a time, instead of one walk up the chain per j.
+template <class S>
+void ancestorPairsByRows(DerivativeData<S>& data, MatrixX<S>& dq, MatrixX<S>& dv, MatrixX<S>& da) {
+#if defined(__GNUC__)
+  using P = CheapParts<S>;
+  constexpr bool kTangent = P::kTangent;
+  auto& ws = data.workspace;
+  const int t = data.num_tree_joints;
+  const std::ptrdiff_t st = t;
+  const double* const value = ws.column_value.data();
+  const double* const tangent = kTangent ? ws.column_tangent.data() : value;
+  S* const pq = dq.data();
+  S* const pv = dv.data();
+  S* const pa = da.data();
+  const auto make = [](const Double2& v, const Double2& tg, int lane) {
+    if constexpr (kTangent) {
+      return P::make(v[lane], tg[lane]);
+    } else {
+      return P::make(v[lane], 0.0);
+    }
+  };
+  for (int k = 0; k < t; ++k) {
+    const int end = ws.subtree_end[static_cast<std::size_t>(k)];
+    // S_k, alpha_k, psi_k by parts, each in both lanes.
+    Double2 sv[6], stg[6], av[6], atg[6], psv[6], pst[6];
+    for (int r = 0; r < 6; ++r) {
+      sv[r] = splat2(P::value(ws.axis[k](r)));
+      av[r] = splat2(P::value(ws.alpha[k](r)));
+      psv[r] = splat2(P::value(ws.psi[k](r)));
+      stg[r] = splat2(P::tangent(ws.axis[k](r)));
+      atg[r] = splat2(P::tangent(ws.alpha[k](r)));
+      pst[r] = splat2(P::tangent(ws.psi[k](r)));
+    }
+    // Row k: (k, j) = S_k . F_j for F = Fq, Fv, Fa, j in the subtree (k itself included). The
+    // second lane of the last pair may run past the subtree (to the next component or the
+    // padding): not stored.
+    for (int j = k; j < end; j += 2) {
+      Double2 q_value, v_value, a_value, q_tangent{}, v_tangent{}, a_tangent{};
+      const std::ptrdiff_t fq = kColumnFq * st + j, fv = kColumnFv * st + j,
+                           fa = kColumnFa * st + j;
+      partsDot2<6, kTangent, false>(value + fq, tangent + fq, st, sv, stg, q_value, q_tangent);
+      partsDot2<6, kTangent, false>(value + fv, tangent + fv, st, sv, stg, v_value, v_tangent);
+      partsDot2<6, kTangent, false>(value + fa, tangent + fa, st, sv, stg, a_value, a_tangent);
+      for (int lane = 0; lane < 2 && j + lane < end; ++lane) {
+        const std::ptrdiff_t e = k + (j + lane) * st;
+        pq[e] = make(q_value, q_tangent, lane);
+        pv[e] = make(v_value, v_tangent, lane);
+        pa[e] = make(a_value, a_tangent, lane);
+      }
+    }
+    // Column k: (j, k) = Fa_j . alpha_k + w_j . psi_k,w and 2 u_j . psi_k + w_j . S_k,w for the
+    // descendants j; (j, k) of the mass matrix is (k, j).
+    for (int j = k + 1; j < end; j += 2) {
+      Double2 x_value, y_value, x_tangent{}, y_tangent{};
+      const std::ptrdiff_t fa = kColumnFa * st + j, u = kColumnTwoU * st + j, w = kColumnW * st + j;
+      partsDot2<6, kTangent, true>(value + fa, tangent + fa, st, av, atg, x_value, x_tangent);
+      partsDot2<3, kTangent, true>(value + w, tangent + w, st, psv + 3, pst + 3, y_value,
+                                   y_tangent);
+      const Double2 q_value = x_value + y_value;
+      const Double2 q_tangent = x_tangent + y_tangent;
+      partsDot2<6, kTangent, true>(value + u, tangent + u, st, psv, pst, x_value, x_tangent);
+      partsDot2<3, kTangent, true>(value + w, tangent + w, st, sv + 3, stg + 3, y_value, y_tangent);
+      const Double2 v_value = x_value + y_value;
+      const Double2 v_tangent = x_tangent + y_tangent;
+      for (int lane = 0; lane < 2 && j + lane < end; ++lane) {
+        const std::ptrdiff_t e = (j + lane) + k * st;
+        pq[e] = make(q_value, q_tangent, lane);
+        pv[e] = make(v_value, v_tangent, lane);
+        pa[e] = pa[k + (j + lane) * st];
+      }
+    }
+  }
+#else
+  (void)data, (void)dq, (void)dv, (void)da;
+#endif
+}
+
 // Columns Fq, Fv, Fa of joint j (the derivatives of its subtree's wrench), then the entries of
 // row and column j against every ancestor; composites accumulated into the parent.
 template <class S>
@@ -467,11 +635,20 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
   for (int j = 0; same_tree && j < t; ++j) {
     same_tree = ws.unrelated_parents[static_cast<std::size_t>(j)] == tree[j].parent_body;
   }
-  if (!same_tree) setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents);
+  if (!same_tree) setUnrelatedPairs(model, ws.unrelated, ws.unrelated_parents, ws.subtree_end);
   for (const int e : ws.unrelated) {
     dq.data()[e] = zero;
     dv.data()[e] = zero;
     da.data()[e] = zero;
+  }
+  // Cheap Scalars on a pre-order tree: the pairs after the sweep, by rows and columns
+  // (ancestorPairsByRows), from the columns stored by component.
+  using Parts = CheapParts<S>;
+  const bool by_rows = kPairsByRows<S> && !ws.subtree_end.empty();
+  if (by_rows) {
+    const std::size_t size = static_cast<std::size_t>(kColumns * t + kColumnPadding);
+    ws.column_value.resize(size);
+    if (Parts::kTangent) ws.column_tangent.resize(size);
   }
   for (int j = t - 1; j >= 0; --j) {
     const int i = j + 1;
@@ -495,7 +672,24 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
     wq.col(j) = fq;
     wv.col(j) = fv;
     wa.col(j) = fa;
-    for (int k = j; k >= 0; k = tree[k].parent_body - 1) {
+    if constexpr (kPairsByRows<S>) {
+      if (by_rows) {
+        auto* const value = ws.column_value.data();
+        auto* const tangent = ws.column_tangent.data();
+        const auto put = [&](int c, const S& x) {
+          value[c * t + j] = Parts::value(x);
+          if constexpr (Parts::kTangent) tangent[c * t + j] = Parts::tangent(x);
+        };
+        for (int r = 0; r < 6; ++r) {
+          put(kColumnFq + r, fq(r));
+          put(kColumnFv + r, fv(r));
+          put(kColumnFa + r, fa(r));
+          put(kColumnTwoU + r, two_u(r));
+        }
+        for (int r = 0; r < 3; ++r) put(kColumnW + r, w_n(r));
+      }
+    }
+    for (int k = j; !by_rows && k >= 0; k = tree[k].parent_body - 1) {
       const Vector6<S>& sk = ws.axis[k];
       dq(k, j) = dot6<S>(sk, fq);
       dv(k, j) = dot6<S>(sk, fv);
@@ -510,6 +704,9 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
       addInertia(ws.inertia[p], ic);
       addInertiaChange(ws.inertia_change[p], bc);
     }
+  }
+  if constexpr (kPairsByRows<S>) {
+    if (by_rows) ancestorPairsByRows<S>(data, dq, dv, da);
   }
   for (int k = 0; k < 3; ++k) {
     data.root_wrench.linear(k) = ws.force[0](k);
