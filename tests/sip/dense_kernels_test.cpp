@@ -64,7 +64,9 @@ TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
     const unsigned char accumulate[3] = {0, 0, 1};
     for (const auto& [c0, count] : {std::pair{0, n}, std::pair{n / 3, n - n / 3 - n / 4}}) {
       std::vector<double> out(static_cast<std::size_t>(rows * out_stride), 0.5);
-      kernels::chainRule(in.data() + c0, in_stride, n, count, 3, w.data(), offset, accumulate, rows,
+      std::vector<const double*> row_inputs;
+      for (int r = 0; r < rows; ++r) row_inputs.push_back(in.data() + r * in_stride);
+      kernels::chainRule(row_inputs.data(), c0, n, count, 3, w.data(), offset, accumulate, rows,
                          out.data() + c0, out_stride);
       for (int r = 0; r < rows; ++r) {
         for (int c = 0; c < out_stride; ++c) {
@@ -88,13 +90,22 @@ TEST(KERNELS_SUITE, MapNodesChainRuleAndStreamingCopyAgreeWithLongDoubleSums) {
       }
     }
     for (const int shift : {0, 1}) {  // 16-byte aligned and not
-      std::vector<double> streamed(static_cast<std::size_t>(n + 2), 9.0);
-      kernels::scaledCopyStreaming(in.data(), n, -2.5, streamed.data() + shift);
+      // Two pieces of the line: its first n entries, and its n - 1 entries from the second on
+      // (none when n = 1), into two outputs.
+      std::vector<double> first(static_cast<std::size_t>(n + 2), 9.0);
+      std::vector<double> second(static_cast<std::size_t>(n + 2), 9.0);
+      const int piece_offset[2] = {0, 1}, piece_size[2] = {n, n - 1};
+      double* const out[2] = {first.data() + shift, second.data() + 1 - shift};
+      kernels::scaledCopiesStreaming(in.data(), 2, piece_offset, piece_size, out, -2.5);
       kernels::streamFence();
       for (int c = 0; c < n + 2; ++c) {
         const double want =
             c >= shift && c < n + shift ? -2.5 * in[static_cast<std::size_t>(c - shift)] : 9.0;
-        EXPECT_EQ(streamed[static_cast<std::size_t>(c)], want);
+        EXPECT_EQ(first[static_cast<std::size_t>(c)], want);
+        const int at = c - (1 - shift);
+        const double want2 =
+            at >= 0 && at < n - 1 ? -2.5 * in[static_cast<std::size_t>(at + 1)] : 9.0;
+        EXPECT_EQ(second[static_cast<std::size_t>(c)], want2);
       }
     }
   }

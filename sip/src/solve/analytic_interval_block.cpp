@@ -34,12 +34,14 @@ struct NodeWorkspace {
       : dual(model),
         plain(model),
         kin(model),
-        jacobian(static_cast<std::size_t>(model.numFrames())) {}
+        jacobian(static_cast<std::size_t>(model.numFrames())),
+        rotation_jacobian(static_cast<std::size_t>(model.numFrames())) {}
   DerivativeData<Dual<double>> dual;
   DerivativeData<double> plain;
   DerivativeData<double> kin;
   std::vector<Matrix6X<double>> jacobian;  // per frame, at the current node when have_jacobian
-  std::vector<char> have_jacobian;
+  std::vector<Eigen::Matrix<double, 9, Eigen::Dynamic>> rotation_jacobian;  // likewise
+  std::vector<char> have_jacobian, have_rotation_jacobian;
   Eigen::VectorXd tau, tau_dot, tree_tau;
   RowMajorXd dtau, dtau_dot, dtree_tau;
   RowMajor6Xd dwrench, dsw;
@@ -74,21 +76,24 @@ struct NodeContact {
 };
 
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
-// derivatives (d, (nr + no) x columns, row-major) w.r.t. x = (q, q', q'', q''') (column d n + j for
-// x_d[j]) and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
+// derivatives (`columns` entries each) w.r.t. x = (q, q', q'', q''') (column d n + j for x_d[j])
+// and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
 // Only the rows with slot[r] >= 0 (continuous rows, then objective factors) are computed, into
-// f and d's row slot[r] (f, d have as many rows as there are slots); the others (a contact's rows
-// outside its phase, rows whose Jacobian is not needed) are skipped.
+// f's entry slot[r] and the derivatives at (*line)[slot[r]]: a row of the workspace's torque
+// derivatives for a joint's torque (or its rate), else d's row slot[r] (f, d and line have as many
+// rows as there are slots); the others (a contact's rows outside its phase, rows whose Jacobian is
+// not needed) are skipped.
 void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                   const std::vector<NodeContact>& contacts, int columns,
                   const std::vector<int>& slot, int slots, NodeWorkspace& ws, Eigen::VectorXd* f,
-                  RowMajorXd* d) {
+                  RowMajorXd* d, std::vector<const double*>* line) {
   const Model& model = p.model();
   const int n = p.numJoints();
   const auto& rows = p.rows();
   const std::size_t nr = rows.size();
   f->setZero(slots);
-  d->resize(slots, columns);  // every computed row is written whole below
+  d->resize(slots, columns);  // every row of d that a line points to is written whole below
+  line->assign(static_cast<std::size_t>(slots), nullptr);
   // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
   // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run. The columns from 3 n on (x_3
   // and the contacts' inputs) are zero for tau and the root wrench but for the contacts' part
@@ -298,6 +303,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   if (frames) {
     kinematicsDerivatives(model, ws.kin, x[0]);
     ws.have_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
+    ws.have_rotation_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
   }
   const auto pose = [&](int frame) {
     const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
@@ -310,6 +316,14 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       ws.have_jacobian[i] = 1;
     }
     return ws.jacobian[i];
+  };
+  const auto rotationJacobian = [&](int frame) -> const Eigen::Matrix<double, 9, Eigen::Dynamic>& {
+    const auto i = static_cast<std::size_t>(frame);
+    if (ws.have_rotation_jacobian[i] == 0) {
+      ws.rotation_jacobian[i] = frameRotationJacobian(model, ws.kin, frame);
+      ws.have_rotation_jacobian[i] = 1;
+    }
+    return ws.rotation_jacobian[i];
   };
   // g^T d c / d q for the point c = p + R c_local of a frame (r = R c_local): the point moves by
   // J_lin + w x r, so g . (J_lin dq + (J_ang dq) x r) = g^T J_lin + (r x g)^T J_ang.
@@ -326,15 +340,15 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     switch (row.type) {
       case RowType::torque:
         (*f)(ri) = tau(row.joint);
-        d->row(ri) = dtau.row(row.joint);
+        (*line)[static_cast<std::size_t>(ri)] = dtau.row(row.joint).data();
         break;
       case RowType::torque_change:
         (*f)(ri) = tau_dot(row.joint);
-        d->row(ri) = dtau_dot.row(row.joint);
+        (*line)[static_cast<std::size_t>(ri)] = dtau_dot.row(row.joint).data();
         break;
       case RowType::mimic_torque:
         (*f)(ri) = tree_tau(row.joint);
-        d->row(ri) = dtree_tau.row(row.joint);
+        (*line)[static_cast<std::size_t>(ri)] = dtree_tau.row(row.joint).data();
         break;
       case RowType::friction:
         (*f)(ri) = c * sw(2) * sw(2) - sw(0) * sw(0) - sw(1) * sw(1);
@@ -378,7 +392,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
         d->row(ri).setZero();
         const Placement<double> m = pose(row.frame);
         (*f)(ri) = m.rotation(row.component / 3, row.component % 3) - row.target;
-        d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
+        d->row(ri).head(n) = rotationJacobian(row.frame).row(row.component);
         break;
       }
       case RowType::clearance: {
@@ -417,7 +431,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
           d->row(ri).head(n) = jacobian(row.frame).row(row.component);
         } else if (row.type == RowType::contact_rotation) {
           (*f)(ri) = pose(row.frame).rotation(row.component / 3, row.component % 3) - row.target;
-          d->row(ri).head(n) = frameRotationJacobian(model, ws.kin, row.frame).row(row.component);
+          d->row(ri).head(n) = rotationJacobian(row.frame).row(row.component);
         } else if (row.type == RowType::contact_friction) {
           (*f)(ri) = row.param * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
           (*d)(ri, base) = -2.0 * w(0);
@@ -451,7 +465,7 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     const auto ri = static_cast<Eigen::Index>(slot[nr + k]);
     if (ri < 0) continue;
     (*f)(ri) = on_change ? tau_dot(j) : tau(j);
-    d->row(ri) = on_change ? dtau_dot.row(j) : dtau.row(j);
+    (*line)[static_cast<std::size_t>(ri)] = on_change ? dtau_dot.row(j).data() : dtau.row(j).data();
   }
   // The contact-wrench term's factors: the root's gain * (F, M at the sole); an extra contact's
   // gain * s w^_k (0 outside its phase).
@@ -470,6 +484,11 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
       if (nc.contact->index != wf.contact) continue;
       (*f)(ri) = wf.gain * (nc.s * nc.w(wf.component));
       (*d)(ri, nc.column + wf.component) = wf.gain * nc.s;
+    }
+  }
+  for (int ri = 0; ri < slots; ++ri) {
+    if ((*line)[static_cast<std::size_t>(ri)] == nullptr) {
+      (*line)[static_cast<std::size_t>(ri)] = d->row(ri).data();
     }
   }
 }
@@ -718,19 +737,33 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     for (int r = 0; r < numRows(); ++r) all[static_cast<std::size_t>(r)] = r;
     assignSlots(all, s);
     nodes(params, s);
-    const std::size_t last = layout_.blocks.size() - 1;  // the duration, one column
+    // The wanted blocks but the duration's (one column, last): their local offsets, sizes and
+    // outputs; row k of block b starts at base[b] + k size[b].
+    const std::size_t last = layout_.blocks.size() - 1;
+    std::vector<int>& offset = s.copy_offset;
+    std::vector<int>& size = s.copy_size;
+    std::vector<double*>& base = s.copy_base;
+    std::vector<double*>& out = s.copy_out;
+    offset.clear();
+    size.clear();
+    base.clear();
+    for (std::size_t bp = 0; bp < last; ++bp) {
+      if ((*jacobians)[bp] == nullptr) continue;
+      offset.push_back(layout_.offset[bp]);
+      size.push_back(p_.blockSizes()[layout_.blocks[bp]]);
+      base.push_back((*jacobians)[bp]);
+    }
+    out.resize(base.size());
+    const int copies = static_cast<int>(base.size());
+    double* const t_out = (*jacobians)[last];
+    const int t_local = layout_.offset[last];
     jacobianRows(all, s, [&](int k, double scale, const double* line, double t_add) {
-      for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
-        double* out = (*jacobians)[bp];
-        if (out == nullptr) continue;
-        const int bs = p_.blockSizes()[layout_.blocks[bp]];
-        out += static_cast<std::ptrdiff_t>(k) * bs;
-        if (bp == last) {
-          out[0] = scale * line[layout_.offset[bp]] + t_add;
-        } else {
-          kernels::scaledCopyStreaming(line + layout_.offset[bp], bs, scale, out);
-        }
+      for (int b = 0; b < copies; ++b) {
+        const auto i = static_cast<std::size_t>(b);
+        out[i] = base[i] + static_cast<std::ptrdiff_t>(k) * size[i];
       }
+      kernels::scaledCopiesStreaming(line, copies, offset.data(), size.data(), out.data(), scale);
+      if (t_out != nullptr) t_out[k] = scale * line[t_local] + t_add;
     });
     kernels::streamFence();
     return true;
@@ -777,10 +810,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // Per-thread buffers of the Jacobian evaluations, kept between calls (sized for the largest
   // block seen).
   struct Scratch {
-    std::vector<double> fv, g;  // node values nf x (N + 1); node Jacobians (nf nl) x (N + 1)
-    std::vector<Image> images;  // per pattern: a row's Bernstein / objective image
-    RowMajorXd d;               // one node's derivatives
-    Eigen::VectorXd line, f, t_column;
+    std::vector<double> fv, g;         // node values nf x (N + 1); node Jacobians (nf nl) x (N + 1)
+    std::vector<Image> images;         // per pattern: a row's Bernstein / objective image
+    RowMajorXd d;                      // one node's derivatives (the rows nodeJacobian forms)
+    std::vector<const double*> lines;  // per slot: its derivatives at the node
+    Eigen::VectorXd f;
     std::vector<double> weights;  // the chain rule's, 4 per span control point
     std::array<Eigen::VectorXd, 4> x;
     Eigen::MatrixXd cp;
@@ -790,6 +824,9 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     // not computed); `slots` of them.
     std::vector<int> slot;
     std::vector<int> slot_row;  // per slot: its row or objective factor
+    // evaluate's block outputs (scaledCopiesStreaming).
+    std::vector<int> copy_offset, copy_size;
+    std::vector<double*> copy_base, copy_out;
     int slots = 0;
     double t_dur = 0.0;
   };
@@ -875,7 +912,6 @@ class AnalyticIntervalResidual final : public LabelledBlock {
                                1.0 / (t_dur * t_dur * t_dur)};
     std::array<Eigen::VectorXd, 4>& x = s.x;
     s.weights.resize(static_cast<std::size_t>(4 * k));
-    const RowMajorXd& d = s.d;
     const double unit = p_.wrenchUnit();
     for (int node = 0; node <= N; ++node) {
       for (int e = 0; e <= 3; ++e) {
@@ -898,10 +934,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         nc.column = contact_columns_[a++];
         s.contacts.push_back(std::move(nc));
       }
-      nodeJacobian(p_, x, s.contacts, columns_, s.slot, s.slots, ws, &s.f, &s.d);
+      nodeJacobian(p_, x, s.contacts, columns_, s.slot, s.slots, ws, &s.f, &s.d, &s.lines);
+      const std::vector<const double*>& line = s.lines;
       fv.col(node) = s.f;
       // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
-      // - sum_e (e / T) d(:, e n ..) x_e.
+      // - sum_e (e / T) d(:, e n ..) x_e (d's rows: `line`).
       Eigen::Map<RowMajorXd> g(s.g.data() + static_cast<std::ptrdiff_t>(node) * rows * nl, rows,
                                nl);
       for (const int c : other_columns_) g.col(c).setZero();
@@ -920,17 +957,19 @@ class AnalyticIntervalResidual final : public LabelledBlock {
           ++r1;
         }
         for (const std::array<int, 2>& run : patterns_[static_cast<std::size_t>(q)].runs) {
-          kernels::chainRule(d.data() + r0 * d.outerStride() + run[0], d.outerStride(), n, run[1],
-                             k, weights, local_.data(), accumulate_.data(),
-                             static_cast<int>(r1 - r0), g.data() + r0 * g.outerStride() + run[0],
-                             g.outerStride());
+          kernels::chainRule(line.data() + r0, run[0], n, run[1], k, weights, local_.data(),
+                             accumulate_.data(), static_cast<int>(r1 - r0),
+                             g.data() + r0 * g.outerStride() + run[0], g.outerStride());
         }
         r0 = r1;
       }
-      Eigen::VectorXd& tc = s.t_column;
-      tc.noalias() = -(1.0 / t_dur) * (d.middleCols(n, n) * x[1]);
-      for (int e = 2; e <= 3; ++e) tc.noalias() -= (e / t_dur) * (d.middleCols(e * n, n) * x[e]);
-      g.col(t_local) = tc;
+      using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+      for (Eigen::Index r = 0; r < rows; ++r) {
+        const double* a = line[static_cast<std::size_t>(r)];
+        double t = -(1.0 / t_dur) * ConstMap(a + n, n).dot(x[1]);
+        for (int e = 2; e <= 3; ++e) t -= (e / t_dur) * ConstMap(a + e * n, n).dot(x[e]);
+        g(r, t_local) = t;
+      }
       // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
       // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
       for (const NodeContact& nc : s.contacts) {
@@ -942,12 +981,17 @@ class AnalyticIntervalResidual final : public LabelledBlock {
           const int bp = layout_.position(ec.wrench_blocks[w]);
           const double b0 = unit * basis(0, col), b1 = unit * basis(1, col) / t_dur;
           for (int e = 0; e < m; ++e) {
-            g.col(layout_.offset[bp] + e) +=
-                b0 * d.col(nc.column + e) + b1 * d.col(nc.column + m + e);
+            for (Eigen::Index r = 0; r < rows; ++r) {
+              const double* a = line[static_cast<std::size_t>(r)];
+              g(r, layout_.offset[bp] + e) += b0 * a[nc.column + e] + b1 * a[nc.column + m + e];
+            }
           }
         }
-        g.col(t_local) -= (1.0 / t_dur) * (d.middleCols(nc.column + m, m) * nc.w_rate +
-                                           nc.s_rate * d.col(nc.column + 2 * m));
+        for (Eigen::Index r = 0; r < rows; ++r) {
+          const double* a = line[static_cast<std::size_t>(r)];
+          g(r, t_local) -= (1.0 / t_dur) * (ConstMap(a + nc.column + m, m).dot(nc.w_rate) +
+                                            nc.s_rate * a[nc.column + 2 * m]);
+        }
       }
     }
   }

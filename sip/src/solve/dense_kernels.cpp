@@ -138,11 +138,11 @@ void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const doubl
 }
 
 SIPLINE_CLONES
-void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int count, int targets,
-               const double* w, const int* offset, const unsigned char* accumulate, int rows,
-               double* out, std::ptrdiff_t out_stride) {
+void chainRule(const double* const* in, int c0, int n, int count, int targets, const double* w,
+               const int* offset, const unsigned char* accumulate, int rows, double* out,
+               std::ptrdiff_t out_stride) {
   for (int r = 0; r < rows; ++r) {
-    const double* a = in + r * in_stride;  // its inputs stay in the first-level cache
+    const double* a = in[r] + c0;  // its inputs stay in the first-level cache
     double* o_row = out + r * out_stride;
     for (int t = 0; t < targets; ++t) {
       if (offset[t] < 0) continue;
@@ -168,17 +168,25 @@ void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int count, int
   }
 }
 
-void scaledCopyStreaming(const double* in, int n, double scale, double* out) {
-  int c = 0;
+void scaledCopiesStreaming(const double* in, int copies, const int* offset, const int* size,
+                           double* const* out, double scale) {
 #if defined(__SSE2__)
-  if (n > 0 && (reinterpret_cast<std::uintptr_t>(out) & 15U) != 0) {
-    out[0] = scale * in[0];  // to the next 16-byte boundary
-    c = 1;
-  }
   const __m128d v = _mm_set1_pd(scale);
-  for (; c + 2 <= n; c += 2) _mm_stream_pd(out + c, _mm_mul_pd(v, _mm_loadu_pd(in + c)));
 #endif
-  for (; c < n; ++c) out[c] = scale * in[c];
+  for (int b = 0; b < copies; ++b) {
+    const double* i = in + offset[b];
+    double* o = out[b];
+    const int n = size[b];
+    int c = 0;
+#if defined(__SSE2__)
+    if (n > 0 && (reinterpret_cast<std::uintptr_t>(o) & 15U) != 0) {
+      o[0] = scale * i[0];  // to the next 16-byte boundary
+      c = 1;
+    }
+    for (; c + 2 <= n; c += 2) _mm_stream_pd(o + c, _mm_mul_pd(v, _mm_loadu_pd(i + c)));
+#endif
+    for (; c < n; ++c) o[c] = scale * i[c];
+  }
 }
 
 void streamFence() {

@@ -18,19 +18,21 @@ namespace sipline::sip::detail::kernels {
 void mapNodes(const double* in, std::ptrdiff_t in_stride, int nodes, const double* map, int outs,
               double* out, std::ptrdiff_t out_stride, std::ptrdiff_t length);
 
-// The chain rule at a node: for each of `rows` rows (row-major, strides in_stride and
-// out_stride) and each target t < targets with offset[t] >= 0:
-// out[offset[t] + c] = sum_e w[4 t + e] in[e n + c] for c < count, or += that when
-// accumulate[t]. A row's inputs are read once for all targets. (A run of columns c0.. of rows
-// of 4 n inputs: in + c0, out + c0, count <= n - c0.)
-void chainRule(const double* in, std::ptrdiff_t in_stride, int n, int count, int targets,
-               const double* w, const int* offset, const unsigned char* accumulate, int rows,
-               double* out, std::ptrdiff_t out_stride);
+// The chain rule at a node: for each of `rows` rows, its inputs a = in[r] + c0 and its outputs
+// o = out + r out_stride, and each target t < targets with offset[t] >= 0:
+// o[offset[t] + c] = sum_e w[4 t + e] a[e n + c] for c < count, or += that when accumulate[t].
+// A row's inputs are read once for all targets. (A run of columns c0.. of rows of 4 n inputs:
+// count <= n - c0, out already offset by c0.)
+void chainRule(const double* const* in, int c0, int n, int count, int targets, const double* w,
+               const int* offset, const unsigned char* accumulate, int rows, double* out,
+               std::ptrdiff_t out_stride);
 
-// out[c] = scale in[c] for c < n, by non-temporal stores (x86: straight to memory, no read of the
-// destination's cache lines), for output that is large and not read again soon; streamFence()
-// orders them before anything is read from them (call it once, after the last).
-void scaledCopyStreaming(const double* in, int n, double scale, double* out);
+// out[b][c] = scale in[offset[b] + c] for c < size[b], b < copies (pieces of one line into
+// several outputs), by non-temporal stores (x86: straight to memory, no read of the destination's
+// cache lines), for output that is large and not read again soon; streamFence() orders them
+// before anything is read from them (call it once, after the last).
+void scaledCopiesStreaming(const double* in, int copies, const int* offset, const int* size,
+                           double* const* out, double scale);
 void streamFence();
 
 // The lower triangle (i >= j) of G = A^T A for A column-major m x n (leading dimension lda), into
