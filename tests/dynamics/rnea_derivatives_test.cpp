@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <random>
 #include <span>
@@ -497,7 +498,7 @@ Eigen::MatrixXd parts(const MatrixX<Dual<double>>& m) {
 }
 
 // For double and Dual<double> on a tree in the Model's (pre-)order, the entries of ancestor
-// pairs are computed by rows and columns of the subtrees (two joints at a time); with the
+// pairs are computed by rows and columns of the subtrees (2 or 4 joints at a time); with the
 // workspace's subtree ranges removed they come from the walk up each joint's chain, the path of
 // every other Scalar. Both compute every entry with the same operations in the same order, so
 // they agree bit for bit (to a few ulps when the compiler may contract products into FMAs, which
@@ -539,6 +540,38 @@ void expectPairsByRowsEqualTheChainWalk(const Model& model, const State& s, cons
     expectEqual(by_rows.dtree_tau_dv, by_chain.dtree_tau_dv, "dtree_tau_dv");
     expectEqual(by_rows.dtree_tau_da, by_chain.dtree_tau_da, "dtree_tau_da");
   }
+#if defined(SIPLINE_PAIRS_BY_ROWS)
+  // Each width of the kernel (the processor runs the widest it has) rewrites the tree joints'
+  // matrices from the columns the pass left in the workspace: the same entries again.
+  MatrixX<S>& dq = mimic ? by_rows.workspace.tree_dq : by_rows.dtau_dq;
+  MatrixX<S>& dv = mimic ? by_rows.workspace.tree_dv : by_rows.dtau_dv;
+  MatrixX<S>& da = mimic ? by_rows.workspace.tree_da : by_rows.dtau_da;
+  const MatrixX<S>& want_q = mimic ? by_chain.workspace.tree_dq : by_chain.dtau_dq;
+  const MatrixX<S>& want_v = mimic ? by_chain.workspace.tree_dv : by_chain.dtau_dv;
+  const MatrixX<S>& want_a = mimic ? by_chain.workspace.tree_da : by_chain.dtau_da;
+  // NaN in the entries the kernel writes (the ancestor pairs), zeros elsewhere, as the pass does.
+  const auto poison = [&] {
+    for (MatrixX<S>* m : {&dq, &dv, &da}) {
+      m->setConstant(S(std::numeric_limits<double>::quiet_NaN()));
+      for (const int e : by_rows.workspace.unrelated) m->data()[e] = S(0.0);
+    }
+  };
+  const auto expectWidth = [&](const char* what) {
+    expectEqual(dq, want_q, what);
+    expectEqual(dv, want_v, what);
+    expectEqual(da, want_a, what);
+  };
+  poison();
+  dynamics::detail::ancestorPairsByRows2<S>(by_rows, dq, dv, da);
+  expectWidth("2 lanes");
+#if defined(SIPLINE_PAIRS_AVX2)
+  if (dynamics::detail::haveAvx2()) {
+    poison();
+    dynamics::detail::ancestorPairsByRows4<S>(by_rows, dq, dv, da);
+    expectWidth("4 lanes (AVX2)");
+  }
+#endif
+#endif
 }
 
 TEST(RneaDerivatives, PairsByRowsEqualTheChainWalk) {
