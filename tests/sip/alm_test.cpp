@@ -1,8 +1,9 @@
 // The augmented-Lagrangian solver (sip/src/solve/alm.hpp) with residual blocks handed to Ceres
 // compressed (AlmOptions::compress_blocks: the QR factor of [J r] over the rows that are not
-// identically zero) and as they are: the two give the same steps, so the same iterations and the
-// same solution, on a small nonlinear least-squares problem with equality and inequality rows
-// (many of them inactive) and on a real plan.
+// identically zero, handed to Ceres in bands, one per parameter block) and as they are: the two
+// give the same steps, so the same iterations and the same solution, on a small nonlinear
+// least-squares problem with equality and inequality rows (many of them inactive) and on a real
+// plan.
 #include <gtest/gtest.h>
 
 #include <cmath>

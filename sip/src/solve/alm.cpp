@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "solve/dense_kernels.hpp"
@@ -127,41 +129,89 @@ struct AlmState {
   // Counts the outer iterations' starts: the blocks' constants (Tightening) may change there, so
   // values cached before are not reused after.
   long epoch = 0;
+  // Counts Ceres' evaluation points (solve()'s evaluation callback): a compressed block's bands
+  // share one factor per point.
+  long generation = 0;
 };
 
 namespace {
 
-// One residual block as a Ceres cost: the block's rows with the augmented-Lagrangian transform
+// One residual block as Ceres costs: the block's rows with the augmented-Lagrangian transform
 // (alm.hpp), r_i = scale_i (v_i + shift_i), J_i = scale_i dv_i/dx (scale 0 for an inactive
 // inequality row: its residual and Jacobian row are exactly zero at this point).
 //
 // Compressed (AlmOptions::compress_blocks, when the block has m > n + 1 rows for its n local
-// variables): Ceres gets the n + 1 rows of an upper-triangular R with R^T R = A^T A for
-// A = [J_a r_a], the rows a that are not identically zero (R is A's QR factor up to signs; see
-// triangularFactor), residuals R's last column and Jacobian its first n columns. Then
+// variables): Ceres gets the n + 1 rows of an upper-triangular F with F^T F = A^T A for
+// A = [J_a r_a], the rows a that are not identically zero (F is A's QR factor up to signs; see
+// triangularFactor), residuals F's last column and Jacobian its first n columns. Then
 // |r~|^2 = |r|^2, J~^T r~ = J^T r and J~^T J~ = J^T J: the cost, the gradient and the
 // Gauss-Newton matrix are the block's own, and so is every trust-region model Ceres builds from
 // them (m(d) = 1/2 |r + J d|^2 = 1/2 |r~ + J~ d|^2). No row is dropped from the problem: a trial
 // point's cost is the norm of all its rows (then the residual vector is (|r|, 0, ..., 0)), and
 // the factor is rebuilt wherever Ceres asks for a Jacobian. The normal equations Ceres forms are
 // (n + 1) x n per block instead of m x n.
+//
+// F's rows come to Ceres in bands, one cost per parameter block b of the block (blocks() order):
+// the rows from b's first local column to the next block's (the last band, the duration's, also
+// has the norm row n). F is upper triangular, so band b depends only on blocks b, b + 1, ...:
+// Ceres' normal equations skip the cells below the diagonal (about half of a block's products).
+// The bands share one factor per evaluation point (CompressedFactor).
+
+// A compressed block's factor, shared by its bands. The first band Ceres evaluates with
+// Jacobians at an evaluation point (AlmState::generation, counted by solve()'s evaluation
+// callback, which also puts the point into x: the bands read every block's values from there)
+// computes it; each band copies its rows.
+struct CompressedFactor {
+  std::mutex mutex;
+  long generation = -1;  // of f
+  bool ok = false;       // the block could be evaluated at f's point
+  Eigen::MatrixXd f;     // (n + 1) x (n + 1), upper triangular
+  // The last values-only evaluation's point and the block's values there (Ceres asks for the
+  // Jacobian at an accepted trial point right after its values).
+  std::vector<double> point, values;
+  long epoch = -1;
+};
+
 class AlmCost final : public ceres::CostFunction {
  public:
+  // The whole block, its rows as they are (factor null), or band `band` of its compressed
+  // factor; `x` holds every block's values at the point being evaluated (x_blocks: the block's
+  // blocks() there).
   AlmCost(const ResidualBlock* block, int index, const AlmState* state, const AlmProblem& problem,
-          bool compress)
-      : block_(block), index_(index), state_(state) {
-    for (int b : block->blocks()) {
-      mutable_parameter_block_sizes()->push_back(problem.blockSize(b));
-      local_ += problem.blockSize(b);
+          std::shared_ptr<CompressedFactor> factor, int band, std::vector<const double*> x_blocks)
+      : block_(block),
+        index_(index),
+        state_(state),
+        factor_(std::move(factor)),
+        band_(band),
+        x_blocks_(std::move(x_blocks)) {
+    const auto& used = block->blocks();
+    for (std::size_t b = 0; b < used.size(); ++b) {
+      if (factor_ == nullptr || static_cast<int>(b) >= band) {
+        mutable_parameter_block_sizes()->push_back(problem.blockSize(used[b]));
+      }
+      if (static_cast<int>(b) == band) first_ = local_;
+      local_ += problem.blockSize(used[b]);
+      sizes_.push_back(problem.blockSize(used[b]));
     }
-    compressed_ = compress && block->numRows() > local_ + 1;
-    set_num_residuals(compressed_ ? local_ + 1 : block->numRows());
+    if (factor_ == nullptr) {
+      set_num_residuals(block->numRows());
+    } else {
+      const bool last = band == static_cast<int>(used.size()) - 1;
+      end_ = last ? local_ + 1 : first_ + problem.blockSize(used[static_cast<std::size_t>(band)]);
+      set_num_residuals(end_ - first_);
+    }
+  }
+
+  // Whether a block with these many local variables is compressed (AlmOptions::compress_blocks).
+  static bool compresses(const ResidualBlock& block, int local) {
+    return block.numRows() > local + 1;
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    return compressed_ ? evaluateCompressed(parameters, residuals, jacobians)
-                       : evaluateRows(parameters, residuals, jacobians, nullptr);
+    return factor_ != nullptr ? evaluateBand(parameters, residuals, jacobians)
+                              : evaluateRows(parameters, residuals, jacobians);
   }
 
  private:
@@ -190,145 +240,110 @@ class AlmCost final : public ceres::CostFunction {
   }
 
   // The transformed rows into residuals / jacobians (row-major per parameter block, Ceres'
-  // layout); active[r] (if given) says whether row r is not identically zero.
-  bool evaluateRows(double const* const* parameters, double* residuals, double** jacobians,
-                    std::vector<char>* active) const {
+  // layout).
+  bool evaluateRows(double const* const* parameters, double* residuals, double** jacobians) const {
     const int rows = block_->numRows();
     const auto& used = block_->blocks();
-    std::vector<const double*> params(used.size());
-    for (std::size_t i = 0; i < used.size(); ++i) params[i] = parameters[i];
+    std::vector<const double*> params(parameters, parameters + used.size());
     std::vector<double*> jac;
-    if (jacobians != nullptr) {
-      jac.resize(used.size());
-      for (std::size_t i = 0; i < used.size(); ++i) jac[i] = jacobians[i];
-    }
+    if (jacobians != nullptr) jac.assign(jacobians, jacobians + used.size());
     if (!block_->evaluate(params, residuals, jacobians ? &jac : nullptr)) return false;
-    if (active != nullptr) active->assign(static_cast<std::size_t>(rows), 1);
     for (int r = 0; r < rows; ++r) {
       const double scale = transform(r, &residuals[r]);
-      if (scale == 0.0 && active != nullptr) (*active)[static_cast<std::size_t>(r)] = 0;
-      // (Compressed, an inactive row is left out of the factor and need not be zeroed.)
-      if (jacobians != nullptr && scale != 1.0 && (scale != 0.0 || active == nullptr)) {
-        for (std::size_t i = 0; i < used.size(); ++i) {
-          if (jacobians[i] == nullptr) continue;
-          const int bs = parameter_block_sizes()[i];
-          double* row = jacobians[i] + static_cast<std::ptrdiff_t>(r) * bs;
-          for (int c = 0; c < bs; ++c) row[c] *= scale;
-        }
+      if (jacobians == nullptr || scale == 1.0) continue;
+      for (std::size_t i = 0; i < used.size(); ++i) {
+        if (jacobians[i] == nullptr) continue;
+        const int bs = sizes_[i];
+        double* row = jacobians[i] + static_cast<std::ptrdiff_t>(r) * bs;
+        for (int c = 0; c < bs; ++c) row[c] *= scale;
       }
     }
     return true;
   }
 
-  bool evaluateCompressed(double const* const* parameters, double* residuals,
-                          double** jacobians) const {
-    const int rows = block_->numRows();
-    const int out = local_ + 1;
-    // Scratch of this thread (Ceres evaluates blocks in parallel), kept between calls.
-    thread_local std::vector<double> values, jac, scales;
-    thread_local std::vector<char> active;
-    thread_local std::vector<int> picked;
-    thread_local Eigen::MatrixXd a;
-    values.resize(static_cast<std::size_t>(rows));
-    const auto& sizes = parameter_block_sizes();
-    const std::size_t nb = sizes.size();
+  // Band band_: a trial point's cost (no Jacobians) is the first band's, |r|; with Jacobians,
+  // the band's rows of the shared factor at this point.
+  bool evaluateBand(double const* const* parameters, double* residuals, double** jacobians) const {
+    const int rows_out = end_ - first_;
+    std::fill(residuals, residuals + rows_out, 0.0);
     if (jacobians == nullptr) {
-      // The block's values, kept with the point: Ceres asks for the Jacobian at an accepted
-      // trial point right after its values (a step evaluates the cost first), and then they need
-      // not be computed again (to the last bit the same: the same code at the same point).
-      const std::vector<const double*> params(parameters, parameters + nb);
+      if (band_ != 0) return true;
+      const int rows = block_->numRows();
+      thread_local std::vector<double> values;
+      values.resize(static_cast<std::size_t>(rows));
+      const std::vector<const double*> params(parameters, parameters + sizes_.size());
       if (!block_->evaluate(params, values.data(), nullptr)) return false;
-      cache_.values.assign(values.begin(), values.end());
-      cache_.point.clear();
-      for (std::size_t i = 0; i < nb; ++i) {
-        cache_.point.insert(cache_.point.end(), parameters[i], parameters[i] + sizes[i]);
+      {
+        const std::lock_guard<std::mutex> lock(factor_->mutex);
+        factor_->values.assign(values.begin(), values.end());
+        factor_->point.clear();
+        for (std::size_t i = 0; i < sizes_.size(); ++i) {
+          factor_->point.insert(factor_->point.end(), parameters[i], parameters[i] + sizes_[i]);
+        }
+        factor_->epoch = state_->epoch;
       }
-      cache_.epoch = state_->epoch;
       for (int r = 0; r < rows; ++r) transform(r, &values[static_cast<std::size_t>(r)]);
-      std::fill(residuals, residuals + out, 0.0);
       residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
       return true;
     }
-    std::vector<int> col0(nb, -1);
-    int n = 0;
-    for (std::size_t i = 0; i < nb; ++i) {
-      if (jacobians[i] == nullptr) continue;
-      col0[i] = n;
-      n += sizes[i];
+    const std::lock_guard<std::mutex> lock(factor_->mutex);
+    if (factor_->generation != state_->generation) {
+      factor_->ok = computeFactor(x_blocks_.data(), &factor_->f);
+      factor_->generation = state_->generation;
     }
-    if (n == local_) {
-      // Every block's Jacobian: the block computes only the rows that are not identically zero,
-      // straight into [J_a r_a].
-      const std::vector<const double*> params(parameters, parameters + nb);
-      const auto pick = [&](double* v, std::vector<int>* chosen) {
-        chosen->clear();
-        scales.clear();
-        for (int r = 0; r < rows; ++r) {
-          const double scale = transform(r, &v[r]);
-          if (scale == 0.0) continue;
-          chosen->push_back(r);
-          scales.push_back(scale);
-        }
-      };
-      const bool known = cachedAt(parameters);
-      if (known) std::copy(cache_.values.begin(), cache_.values.end(), values.begin());
-      if (!block_->evaluatePicked(params, sizes, values.data(), pick, 1, &picked, &a, known)) {
-        return false;
-      }
-      const auto m = static_cast<Eigen::Index>(picked.size());
-      a.leftCols(n).array().colwise() *= Eigen::Map<const Eigen::ArrayXd>(scales.data(), m);
-      for (Eigen::Index k = 0; k < m; ++k) a(k, n) = values[static_cast<std::size_t>(picked[k])];
-    } else {
-      std::vector<double*> full(nb, nullptr);
-      jac.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(local_));
-      std::size_t off = 0;
-      for (std::size_t i = 0; i < nb; ++i) {
-        full[i] = jac.data() + off;
-        off += static_cast<std::size_t>(rows) * static_cast<std::size_t>(sizes[i]);
-      }
-      if (!evaluateRows(parameters, values.data(), full.data(), &active)) return false;
-      // [J_a r_a] over the active rows, the requested blocks' columns (column-major).
-      int m = 0;
-      for (int r = 0; r < rows; ++r) m += active[static_cast<std::size_t>(r)] != 0;
-      a.resize(m, n + 1);
-      for (int r = 0, k = 0; r < rows; ++r) {
-        if (!active[static_cast<std::size_t>(r)]) continue;
-        for (std::size_t i = 0; i < nb; ++i) {
-          if (col0[i] < 0) continue;
-          const double* src = full[i] + static_cast<std::ptrdiff_t>(r) * sizes[i];
-          for (int c = 0; c < sizes[i]; ++c) a(k, col0[i] + c) = src[c];
-        }
-        a(k, n) = values[static_cast<std::size_t>(r)];
-        ++k;
+    if (!factor_->ok) return false;
+    const Eigen::MatrixXd& f = factor_->f;
+    for (int i = first_; i < end_; ++i) residuals[i - first_] = f(i, local_);
+    for (std::size_t k = 0; k + static_cast<std::size_t>(band_) < sizes_.size(); ++k) {
+      if (jacobians[k] == nullptr) continue;
+      const std::size_t b = k + static_cast<std::size_t>(band_);
+      const int bs = sizes_[b];
+      int col0 = 0;
+      for (std::size_t j = 0; j < b; ++j) col0 += sizes_[j];
+      for (int i = first_; i < end_; ++i) {
+        double* row = jacobians[k] + static_cast<std::ptrdiff_t>(i - first_) * bs;
+        for (int c = 0; c < bs; ++c) row[c] = f(i, col0 + c);
       }
     }
-    std::fill(residuals, residuals + out, 0.0);
-    const auto m = a.rows();
-    if (m == 0 || n == 0) {  // every row inactive (zero), or no Jacobian asked for: r~ = (|r|, 0..)
-      residuals[0] = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
-      for (std::size_t b = 0; b < nb; ++b) {
-        if (jacobians[b] != nullptr) {
-          std::fill(jacobians[b], jacobians[b] + static_cast<std::ptrdiff_t>(out) * sizes[b], 0.0);
-        }
+    return true;
+  }
+
+  // The block's factor F ((n + 1) x (n + 1), upper triangular, rows past its rank zero) at the
+  // point `params` (every block): the block computes only the rows that are not identically
+  // zero, straight into [J_a r_a]. False when the block cannot be evaluated there.
+  bool computeFactor(const double* const* params_in, Eigen::MatrixXd* out) const {
+    const int rows = block_->numRows();
+    const int n = local_;
+    thread_local std::vector<double> values, scales;
+    thread_local std::vector<int> picked;
+    thread_local Eigen::MatrixXd a, f;
+    values.resize(static_cast<std::size_t>(rows));
+    const std::vector<const double*> params(params_in, params_in + sizes_.size());
+    const auto pick = [&](double* v, std::vector<int>* chosen) {
+      chosen->clear();
+      scales.clear();
+      for (int r = 0; r < rows; ++r) {
+        const double scale = transform(r, &v[r]);
+        if (scale == 0.0) continue;
+        chosen->push_back(r);
+        scales.push_back(scale);
       }
+    };
+    const bool known = cachedAt(params_in);
+    if (known) std::copy(factor_->values.begin(), factor_->values.end(), values.begin());
+    if (!block_->evaluatePicked(params, sizes_, values.data(), pick, 1, &picked, &a, known)) {
+      return false;
+    }
+    const auto m = static_cast<Eigen::Index>(picked.size());
+    a.leftCols(n).array().colwise() *= Eigen::Map<const Eigen::ArrayXd>(scales.data(), m);
+    for (Eigen::Index k = 0; k < m; ++k) a(k, n) = values[static_cast<std::size_t>(picked[k])];
+    out->setZero(n + 1, n + 1);
+    if (m == 0) {  // every row inactive (zero): r~ = (|r|, 0..)
+      (*out)(0, n) = Eigen::Map<const Eigen::VectorXd>(values.data(), rows).stableNorm();
       return true;
     }
-    thread_local Eigen::MatrixXd f;
     triangularFactor(a, &f);
-    const auto kept = std::min<Eigen::Index>(m, n + 1);
-    for (Eigen::Index i = 0; i < kept; ++i) residuals[i] = f(i, n);
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (jacobians[b] == nullptr) continue;
-      const int bs = sizes[b];
-      std::fill(jacobians[b], jacobians[b] + static_cast<std::ptrdiff_t>(out) * bs, 0.0);
-      for (Eigen::Index i = 0; i < kept; ++i) {
-        double* row = jacobians[b] + i * bs;
-        for (int c = 0; c < bs; ++c) {
-          const int col = col0[b] + c;
-          if (col >= i) row[c] = f(i, col);
-        }
-      }
-    }
+    out->topRows(f.rows()) = f;
     return true;
   }
 
@@ -380,34 +395,32 @@ class AlmCost final : public ceres::CostFunction {
     *f = qr.matrixQR().topRows(std::min(m, n + 1)).triangularView<Eigen::Upper>();
   }
 
-  // Whether cache_ holds the block's values at this point (the same parameters, bit for bit, and
-  // the same outer iteration).
+  // Whether the factor's cache holds the block's values at this point (the same parameters, bit
+  // for bit, and the same outer iteration).
   bool cachedAt(double const* const* parameters) const {
-    if (cache_.epoch != state_->epoch || cache_.values.empty()) return false;
+    const CompressedFactor& c = *factor_;
+    if (c.epoch != state_->epoch || c.values.empty()) return false;
     std::size_t at = 0;
-    const auto& sizes = parameter_block_sizes();
-    for (std::size_t i = 0; i < sizes.size(); ++i) {
-      const auto bs = static_cast<std::size_t>(sizes[i]);
-      if (at + bs > cache_.point.size() ||
-          std::memcmp(parameters[i], cache_.point.data() + at, bs * sizeof(double)) != 0) {
+    for (std::size_t i = 0; i < sizes_.size(); ++i) {
+      const auto bs = static_cast<std::size_t>(sizes_[i]);
+      if (at + bs > c.point.size() ||
+          std::memcmp(parameters[i], c.point.data() + at, bs * sizeof(double)) != 0) {
         return false;
       }
       at += bs;
     }
-    return at == cache_.point.size();
+    return at == c.point.size();
   }
 
   const ResidualBlock* block_;
   int index_;
   const AlmState* state_;
-  int local_ = 0;
-  bool compressed_ = false;
-  // The last values-only evaluation's point and the block's values there (Ceres evaluates a
-  // block from one thread at a time).
-  mutable struct {
-    std::vector<double> point, values;
-    long epoch = -1;
-  } cache_;
+  std::shared_ptr<CompressedFactor> factor_;  // null: the rows as they are
+  int band_ = -1;
+  std::vector<const double*> x_blocks_;
+  std::vector<int> sizes_;   // every block's size (blocks() order)
+  int local_ = 0;            // their sum
+  int first_ = 0, end_ = 0;  // the band's rows of the factor
 };
 
 struct Measures {
@@ -567,10 +580,26 @@ void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* st
                             bool compress) const {
   for (int b = 0; b < numBlocks(); ++b) cp->AddParameterBlock(x->data() + offsets_[b], sizes_[b]);
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    const ResidualBlock* block = blocks_[i].get();
     std::vector<double*> ptrs;
-    for (int b : blocks_[i]->blocks()) ptrs.push_back(x->data() + offsets_[b]);
-    cp->AddResidualBlock(new AlmCost(blocks_[i].get(), static_cast<int>(i), state, *this, compress),
-                         nullptr, ptrs);
+    int local = 0;
+    for (int b : block->blocks()) {
+      ptrs.push_back(x->data() + offsets_[b]);
+      local += sizes_[b];
+    }
+    const auto index = static_cast<int>(i);
+    if (!compress || !AlmCost::compresses(*block, local)) {
+      cp->AddResidualBlock(new AlmCost(block, index, state, *this, nullptr, -1, {}), nullptr, ptrs);
+      continue;
+    }
+    const std::vector<const double*> x_blocks(ptrs.begin(), ptrs.end());
+    auto factor = std::make_shared<CompressedFactor>();
+    for (std::size_t band = 0; band < ptrs.size(); ++band) {
+      cp->AddResidualBlock(
+          new AlmCost(block, index, state, *this, factor, static_cast<int>(band), x_blocks),
+          nullptr,
+          std::vector<double*>(ptrs.begin() + static_cast<std::ptrdiff_t>(band), ptrs.end()));
+    }
   }
   for (int b = 0; b < numBlocks(); ++b) {
     double* p = x->data() + offsets_[b];
@@ -595,8 +624,16 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   AlmState state;
   state.rho = options.initial_penalty;
   for (const auto& b : blocks_) state.multipliers.push_back(Eigen::VectorXd::Zero(b->numRows()));
+  // Counts Ceres' evaluation points for the compressed blocks' bands; with a callback, Ceres also
+  // copies each point into result.x before evaluating there (the bands read it).
+  struct Points final : ceres::EvaluationCallback {
+    AlmState* state = nullptr;
+    void PrepareForEvaluation(bool, bool) override { ++state->generation; }
+  } points;
+  points.state = &state;
   ceres::Problem::Options popts;
   popts.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  popts.evaluation_callback = &points;
   ceres::Problem cp(popts);
   addToCeres(&cp, &result.x, &state, options.compress_blocks);
   ceres::Solver::Options so = innerSolverOptions(options);
@@ -609,7 +646,11 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     ++state.epoch;
     so.max_solver_time_in_seconds = std::max(1.0, options.time_limit - elapsed());
     ceres::Solver::Summary summary;
+    const Eigen::VectorXd start_x = result.x;
     ceres::Solve(so, &cp, &summary);
+    // The evaluation callback has Ceres copy every point it evaluates into result.x; Ceres puts
+    // its solution there only when it is usable (else: back to where the solve started).
+    if (!summary.IsSolutionUsable()) result.x = start_x;
     const auto values = evaluate(result.x);
     const Measures m = measure(blocks_, values);
     AlmIteration it;
