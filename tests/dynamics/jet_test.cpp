@@ -4,7 +4,12 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -114,6 +119,79 @@ TEST(Jet, DualOfJetAgreesWithDualOfDouble) {
     EXPECT_NEAR(d.tau(j).a, ref.tau(j), 1e-12 * (1 + std::abs(ref.tau(j))));
     EXPECT_NEAR(d.tau_dot(j).a, ref.tau_dot(j), 1e-12 * (1 + std::abs(ref.tau_dot(j))));
   }
+}
+
+// rnea on double and Dual<double> (kCheapScalar: every constant product computed, whole blocks
+// of zero terms dropped for a centre of mass at the origin or a diagonal inertia) and on Jets
+// and Dual<Jet> (zero coefficients skipped and +-1 ones added, term by term): the same sums,
+// so the values agree bit for bit (to a few ulps where the compiler may contract products into
+// FMAs) on every model that loads, at random states.
+TEST(Jet, CheapScalarsComputeTheSameSumsAsJets) {
+  using Jet1 = ceres::Jet<double, 1>;
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const std::string& dir : {modelPath(""), dataPath("")}) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() == ".urdf") files.emplace_back(entry.path().string(), "");
+    }
+  }
+  std::sort(files.begin(), files.end());
+  files.emplace_back(modelPath("hrp2_like.urdf"), "r_sole");
+  const auto same = [](double got, double want) {
+#ifdef __FP_FAST_FMA
+    return std::abs(got - want) <= 1e-13 * (1.0 + std::abs(want));
+#else
+    return got == want;
+#endif
+  };
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  int checked = 0;
+  for (const auto& [file, root] : files) {
+    std::optional<Model> loaded;
+    try {
+      loaded.emplace(Model::fromUrdf(file, root));
+    } catch (const std::invalid_argument&) {
+      continue;  // the deliberately broken files
+    }
+    const Model& model = *loaded;
+    const int n = model.nv();
+    Eigen::VectorXd q(n), v(n), a(n), jerk(n);
+    for (int j = 0; j < n; ++j) {
+      q(j) = u(gen);
+      v(j) = u(gen);
+      a(j) = u(gen);
+      jerk(j) = u(gen);
+    }
+    Data<double> data(model);
+    rnea(model, data, q, v, a);
+    Data<Jet1> jet_data(model);
+    VectorX<Jet1> qj(n), vj(n), aj(n), jerk_j(n);
+    for (int j = 0; j < n; ++j) {
+      qj(j) = Jet1(q(j));
+      vj(j) = Jet1(v(j));
+      aj(j) = Jet1(a(j));
+      jerk_j(j) = Jet1(jerk(j));
+    }
+    rnea(model, jet_data, qj, vj, aj);
+    Data<Dual<double>> dual_data(model);
+    const TorqueDerivative<double> dual = rneaDerivative(model, dual_data, q, v, a, jerk);
+    Data<Dual<Jet1>> dual_jet_data(model);
+    const TorqueDerivative<Jet1> dual_jet =
+        rneaDerivative(model, dual_jet_data, qj, vj, aj, jerk_j);
+    for (int j = 0; j < n; ++j) {
+      EXPECT_TRUE(same(data.tau(j), jet_data.tau(j).a)) << file << " tau " << j;
+      EXPECT_TRUE(same(dual.tau(j), dual_jet.tau(j).a)) << file << " Dual tau " << j;
+      EXPECT_TRUE(same(dual.tau_dot(j), dual_jet.tau_dot(j).a)) << file << " Dual tau' " << j;
+    }
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(same(data.root_wrench.linear(k), jet_data.root_wrench.linear(k).a)) << file;
+      EXPECT_TRUE(same(data.root_wrench.angular(k), jet_data.root_wrench.angular(k).a)) << file;
+      EXPECT_TRUE(same(dual.root_wrench_dot.angular(k), dual_jet.root_wrench_dot.angular(k).a))
+          << file;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ void rneaForwardFromRoot(const Model& model, Data<S>& data, int j, const S& q, c
   const int i = j + 1;
   const Joint& joint = model.treeJoints()[j];
   const Eigen::Vector3d minus_g = -model.gravity();
-  const Eigen::Vector3d aj = joint.placement.rotation.transpose() * minus_g;
+  const Eigen::Vector3d aj = constTransposeTimes(joint.placement.rotation, minus_g);
   Vector3<S>& acc = ws.acc[i];
   if (joint.type == JointType::revolute) {
     sinCos(q, ws.sin_q[j], ws.cos_q[j]);
@@ -118,6 +118,39 @@ void rneaBodyWrench(const Model& model, Data<S>& data, int i) {
     return;
   }
   const Eigen::Vector3d h = inertia.mass * inertia.com;
+  if constexpr (kCheapScalar<S>) {
+    // Cheap Scalars compute every constant product (no per-coefficient tests); a centre of
+    // mass at the origin or a diagonal inertia (the usual URDF inertials) drop whole blocks of
+    // zero terms instead, with the same sums (adding 0 x changes nothing but a zero's sign).
+    const Eigen::Matrix3d& rot = inertia.rotational;
+    const bool at_origin =
+        inertia.com.x() == 0.0 && inertia.com.y() == 0.0 && inertia.com.z() == 0.0;
+    const bool diagonal = rot(0, 1) == 0.0 && rot(0, 2) == 0.0 && rot(1, 2) == 0.0 &&
+                          rot(1, 0) == 0.0 && rot(2, 0) == 0.0 && rot(2, 1) == 0.0;
+    setScaled(force, inertia.mass, ws.acc[i]);
+    if (!at_origin) {
+      addCrossConst(force, ws.domega[i], h);
+      addOmegaSquare(force, ws.omega_square[i], h);
+    }
+    if (diagonal) {
+      // I w' + w x (I w) for I = diag(a, b, c): (a w'_x + (c - b) yz, b w'_y + (a - c) xz,
+      // c w'_z + (b - a) xy), addGyroscopic's terms without its zero coefficients.
+      const OmegaSquare<S>& q = ws.omega_square[i];
+      const Vector3<S>& dw = ws.domega[i];
+      const double a = rot(0, 0), b = rot(1, 1), c = rot(2, 2);
+      moment.x() = a * dw.x();
+      moment.x() += (c - b) * q.yz;
+      moment.y() = b * dw.y();
+      moment.y() += (a - c) * q.xz;
+      moment.z() = c * dw.z();
+      moment.z() += (b - a) * q.xy;
+    } else {
+      setConstMul(moment, rot, ws.domega[i]);
+      addGyroscopic(moment, ws.omega_square[i], rot);
+    }
+    if (!at_origin) addConstCross(moment, inertia.com, force);
+    return;
+  }
   setScaled(force, inertia.mass, ws.acc[i]);
   addCrossConst(force, ws.domega[i], h);
   addOmegaSquare(force, ws.omega_square[i], h);
@@ -179,7 +212,7 @@ void rneaBackwardPass(const Model& model, Data<S>& data, const Eigen::Ref<const 
     }
     // To the parent: f_p += R f, n_p += R n + t x (R f) = R (n + (R^T t) x f).
     const Eigen::Vector3d t_local =
-        joint.placement.rotation.transpose() * joint.placement.translation;
+        constTransposeTimes(joint.placement.rotation, joint.placement.translation);
     addConstCross(m, t_local, f);
     addConstMul(ws.force[p], joint.placement.rotation, f);
     addConstMul(ws.moment[p], joint.placement.rotation, m);

@@ -82,6 +82,14 @@ inline void addConstMul(Vector3<S>& acc, const Eigen::Matrix3d& m, const Vector3
   }
 }
 
+// m^T x for a constant m and x, written out: the constant vectors of the passes (a joint's
+// translation and gravity in joint axes), per joint and call, inline.
+inline Eigen::Vector3d constTransposeTimes(const Eigen::Matrix3d& m, const Eigen::Vector3d& x) {
+  return Eigen::Vector3d(m(0, 0) * x.x() + m(1, 0) * x.y() + m(2, 0) * x.z(),
+                         m(0, 1) * x.x() + m(1, 1) * x.y() + m(2, 1) * x.z(),
+                         m(0, 2) * x.x() + m(1, 2) * x.y() + m(2, 2) * x.z());
+}
+
 // out = c x
 template <class S>
 inline void setScaled(Vector3<S>& out, double c, const Vector3<S>& x) {
