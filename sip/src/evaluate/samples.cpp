@@ -70,7 +70,9 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
   const auto spheres = detail::coveringSpheres(problem);
   const auto pairs = detail::collisionPairs(problem);
   for (int k = 0; k < count; ++k) {
-    const double t = duration * k / (count - 1);
+    // The last sample at T itself: duration * k / (count - 1) can round past it, and then
+    // t / T > 1 puts the instant outside a contact phase that ends at T.
+    const double t = k == count - 1 ? duration : duration * k / (count - 1);
     const auto in = detail::jointStateAt(spline, duration, t);
     const auto cin = detail::contactStateAt(problem, detail::get(contact_spline), duration, t, -1);
     const auto external = detail::contactWrenches(problem, cin);
