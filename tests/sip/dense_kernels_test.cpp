@@ -4,6 +4,7 @@
 // the baseline only (SIPLINE_NO_TARGET_CLONES), so that both copies are tested on any machine.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <utility>
@@ -138,6 +139,52 @@ TEST(KERNELS_SUITE, GramLowerAgreesWithLongDoubleDotProducts) {
         }
       }
     }
+  }
+}
+
+// The Cholesky factor of random symmetric positive definite matrices (B^T B + n I, the upper
+// triangle holding a marker): L L^T equals A to rounding against long-double sums, L is lower
+// triangular with a positive diagonal, the marker is untouched; a matrix with a negative
+// eigenvalue and one with a NaN are refused.
+TEST(KERNELS_SUITE, CholeskyLowerAgreesWithLongDoubleProducts) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int n : {1, 2, 3, 4, 5, 7, 8, 9, 16, 33, 151}) {
+    const std::ptrdiff_t lda = n + 3;
+    std::vector<double> b(static_cast<std::size_t>(n * n));
+    for (double& v : b) v = u(rng);
+    std::vector<double> a(static_cast<std::size_t>(lda * n), 7.0), a0;
+    for (int j = 0; j < n; ++j) {
+      for (int i = j; i < n; ++i) {
+        long double sum = i == j ? n : 0;
+        for (int k = 0; k < n; ++k) {
+          sum += static_cast<long double>(b[static_cast<std::size_t>(k * n + i)]) *
+                 b[static_cast<std::size_t>(k * n + j)];
+        }
+        a[static_cast<std::size_t>(j * lda + i)] = static_cast<double>(sum);
+      }
+    }
+    a0 = a;
+    ASSERT_TRUE(kernels::choleskyLower(a.data(), lda, n)) << n;
+    const auto l = [&](int i, int j) { return a[static_cast<std::size_t>(j * lda + i)]; };
+    for (int j = 0; j < n; ++j) {
+      EXPECT_GT(l(j, j), 0.0);
+      for (int i = 0; i < j; ++i) EXPECT_EQ(l(i, j), 7.0) << n << " upper " << i << " " << j;
+      for (int i = j; i < n; ++i) {
+        long double sum = 0;
+        for (int k = 0; k <= j; ++k) sum += static_cast<long double>(l(i, k)) * l(j, k);
+        const double want = a0[static_cast<std::size_t>(j * lda + i)];
+        EXPECT_NEAR(static_cast<double>(sum), want, 1e-13 * n)
+            << n << " (" << i << ", " << j << ")";
+      }
+    }
+    if (n < 2) continue;
+    std::vector<double> bad = a0;
+    bad[static_cast<std::size_t>((n - 1) * lda + n - 1)] = -1.0;  // the last pivot negative
+    EXPECT_FALSE(kernels::choleskyLower(bad.data(), lda, n)) << n;
+    bad = a0;
+    bad[static_cast<std::size_t>(n - 1)] = std::nan("");  // entry (n - 1, 0)
+    EXPECT_FALSE(kernels::choleskyLower(bad.data(), lda, n)) << n;
   }
 }
 

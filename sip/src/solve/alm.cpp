@@ -3,7 +3,6 @@
 
 #include <ceres/ceres.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -377,9 +376,8 @@ class AlmCost final : public ceres::CostFunction {
       for (Eigen::Index i = j; i < k; ++i) gk(i, j) = g(keep[i], keep[j]);
       y[j] = g(n, keep[j]);
     }
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(gk);
-    if (llt.info() == Eigen::Success) {
-      llt.matrixL().solveInPlace(y);
+    if (kernels::choleskyLower(gk.data(), gk.outerStride(), static_cast<int>(k))) {
+      gk.triangularView<Eigen::Lower>().solveInPlace(y);
       const double rho2 = g(n, n) - y.squaredNorm();
       if (rho2 >= -1e-10 * g(n, n)) {
         f->setZero(std::min(m, n + 1), n + 1);

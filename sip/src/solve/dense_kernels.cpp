@@ -1,6 +1,7 @@
 #include "solve/dense_kernels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -193,6 +194,62 @@ void streamFence() {
 #if defined(__SSE2__)
   _mm_sfence();
 #endif
+}
+
+SIPLINE_CLONES
+bool choleskyLower(double* a, std::ptrdiff_t lda, int n) {
+  // Left-looking by panels of 4 columns: a panel's columns get the updates of every column left
+  // of it (4 rows x 4 columns of sums at a time), then the panel is factored column by column.
+  const auto at = [&](int i, int j) -> double& {
+    return a[static_cast<std::ptrdiff_t>(j) * lda + i];
+  };
+  for (int j0 = 0; j0 < n; j0 += 4) {
+    const int w = std::min(4, n - j0);
+    if (j0 > 0) {
+      const auto scalarRow = [&](int i) {
+        for (int p = 0; p < w; ++p) {
+          if (i < j0 + p) continue;  // the upper triangle
+          double sum = 0.0;
+          for (int k = 0; k < j0; ++k) sum += at(i, k) * at(j0 + p, k);
+          at(i, j0 + p) -= sum;
+        }
+      };
+      for (int i = j0; i < j0 + w; ++i) scalarRow(i);  // the panel's diagonal block
+      int i = j0 + w;
+#if defined(__GNUC__) || defined(__clang__)
+      if (w == 4) {
+        for (; i + 4 <= n; i += 4) {
+          V4 acc[4] = {};
+          for (int k = 0; k < j0; ++k) {
+            const double* col = a + static_cast<std::ptrdiff_t>(k) * lda;
+            const V4 x = load(col + i);
+            for (int p = 0; p < 4; ++p) acc[p] += x * splat(col[j0 + p]);
+          }
+          for (int p = 0; p < 4; ++p) {
+            double* c = a + static_cast<std::ptrdiff_t>(j0 + p) * lda + i;
+            store(c, load(c) - acc[p]);
+          }
+        }
+      }
+#endif
+      for (; i < n; ++i) scalarRow(i);
+    }
+    for (int p = 0; p < w; ++p) {
+      const int j = j0 + p;
+      const double d = at(j, j);
+      if (!(d > 0.0)) return false;
+      const double l = std::sqrt(d);
+      at(j, j) = l;
+      const double inv = 1.0 / l;
+      for (int i = j + 1; i < n; ++i) at(i, j) *= inv;
+      for (int q = p + 1; q < w; ++q) {
+        const int c = j0 + q;
+        const double f = at(c, j);
+        for (int i = c; i < n; ++i) at(i, c) -= at(i, j) * f;
+      }
+    }
+  }
+  return true;
 }
 
 SIPLINE_CLONES

@@ -35,6 +35,13 @@ void scaledCopiesStreaming(const double* in, int copies, const int* offset, cons
                            double* const* out, double scale);
 void streamFence();
 
+// The Cholesky factor L (lower triangular, L L^T = A) of the symmetric n x n matrix A, in place:
+// A column-major (leading dimension lda), only its lower triangle (i >= j) read and overwritten
+// by L's; the strict upper triangle is left as it is. Returns false (A's lower triangle then
+// partly overwritten) when a pivot is not positive: A is not positive definite to rounding, or
+// holds a NaN.
+bool choleskyLower(double* a, std::ptrdiff_t lda, int n);
+
 // The lower triangle (i >= j) of G = A^T A for A column-major m x n (leading dimension lda), into
 // G column-major (leading dimension ldg); the strict upper triangle is left as it is.
 void gramLower(const double* a, std::ptrdiff_t lda, int m, int n, double* g, std::ptrdiff_t ldg);
