@@ -577,6 +577,17 @@ std::vector<AlmResult::Violation> worstRows(
 void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* state,
                             bool compress) const {
   for (int b = 0; b < numBlocks(); ++b) cp->AddParameterBlock(x->data() + offsets_[b], sizes_[b]);
+  // The uncompressed blocks and the compressed blocks' first bands in block order, then their
+  // second bands, and so on: Ceres' threads take the blocks in this order, and a band waits
+  // for its block's factor, which the first band evaluated computes (so that the factors are
+  // computed in parallel and the other bands, copies, rarely wait).
+  struct Band {
+    const ResidualBlock* block;
+    int index;
+    std::vector<double*> ptrs;
+    std::shared_ptr<CompressedFactor> factor;
+  };
+  std::vector<Band> bands;
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
     const ResidualBlock* block = blocks_[i].get();
     std::vector<double*> ptrs;
@@ -590,14 +601,20 @@ void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* st
       cp->AddResidualBlock(new AlmCost(block, index, state, *this, nullptr, -1, {}), nullptr, ptrs);
       continue;
     }
-    const std::vector<const double*> x_blocks(ptrs.begin(), ptrs.end());
-    auto factor = std::make_shared<CompressedFactor>();
-    for (std::size_t band = 0; band < ptrs.size(); ++band) {
+    bands.push_back({block, index, std::move(ptrs), std::make_shared<CompressedFactor>()});
+  }
+  for (std::size_t band = 0;; ++band) {
+    bool any = false;
+    for (const Band& b : bands) {
+      if (band >= b.ptrs.size()) continue;
+      any = true;
+      const std::vector<const double*> x_blocks(b.ptrs.begin(), b.ptrs.end());
       cp->AddResidualBlock(
-          new AlmCost(block, index, state, *this, factor, static_cast<int>(band), x_blocks),
+          new AlmCost(b.block, b.index, state, *this, b.factor, static_cast<int>(band), x_blocks),
           nullptr,
-          std::vector<double*>(ptrs.begin() + static_cast<std::ptrdiff_t>(band), ptrs.end()));
+          std::vector<double*>(b.ptrs.begin() + static_cast<std::ptrdiff_t>(band), b.ptrs.end()));
     }
+    if (!any) break;
   }
   for (int b = 0; b < numBlocks(); ++b) {
     double* p = x->data() + offsets_[b];
