@@ -1001,7 +1001,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // column. An entry row is +-scale times Bernstein coefficient `index` of its row's node
   // Jacobians, an objective residual fac L^T-row times the factor's plus the duration's sqrt(T)
   // term. A row with many chosen entries has all its coefficients mapped at once; else each
-  // chosen coefficient is one matrix-vector product.
+  // chosen coefficient is one map over the spans, into the buffer's column 0.
   template <class Emit>
   void jacobianRows(const std::vector<int>& rows, Scratch& s, const Emit& emit) const {
     const Tightening* tight = tightening_.get();
@@ -1011,7 +1011,8 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     const auto gall = nodeJacobians(s);
     const auto entries_end =
         static_cast<std::size_t>(std::lower_bound(rows.begin(), rows.end(), ne) - rows.begin());
-    // One row's image at a time (nl x (N + 1), in the first-level cache while its entries are
+    // One row's image at a time, in its support pattern's buffer (nl x (N + 1), only the
+    // pattern's spans written, the rest zero; in the first-level cache while its entries are
     // emitted): column i is Bernstein coefficient i's Jacobian.
     std::size_t k = 0;
     while (k < entries_end) {
