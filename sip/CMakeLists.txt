@@ -37,7 +37,7 @@ sipline_add_layer(NAME sip
   SOURCES src/problem/problem_spec.cpp src/problem/problem.cpp src/problem/options.cpp
     src/problem/uncertain.cpp
     src/problem/collisions.cpp
-          src/rows/instantiate_plain.cpp src/rows/instantiate_jet.cpp
+          src/rows/instantiate_plain.cpp src/rows/instantiate_jet.cpp src/rows/rows.cpp
           src/evaluate/evaluate.cpp src/evaluate/samples.cpp
           src/solve/alm.cpp src/solve/interval_block.cpp src/solve/instant_block.cpp
           src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
@@ -52,6 +52,9 @@ target_include_directories(sipline_sip
   PUBLIC $<BUILD_INTERFACE:${_generated}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+# A switch over a closed enum has no default: a missing case is an error (the row families'
+# dispatch, src/rows/rows.hpp, is the one switch over RowType).
+target_compile_options(sipline_sip PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Werror=switch>)
 # The optimiser's dense loops (never a certified bound, src/solve/dense_kernels.hpp) may fuse
 # multiply-adds; everything else keeps taylor's -ffp-contract=off.
 set_source_files_properties(src/solve/dense_kernels.cpp PROPERTIES

@@ -592,7 +592,7 @@ long double wrenchRowLong(const Problem& p, const Row& row, const Eigen::MatrixX
   }
   switch (row.type) {
     case RowType::contact_friction:
-      return static_cast<long double>(row.param) * hat[2] * hat[2] - hat[0] * hat[0] -
+      return static_cast<long double>(row.mu * row.mu) * hat[2] * hat[2] - hat[0] * hat[0] -
              hat[1] * hat[1];
     case RowType::contact_normal_force:
       return hat[2];
@@ -870,11 +870,11 @@ TEST(ContactDynamics, TheRootWrenchIsWhatTheContactsLeave) {
     const Eigen::Vector3d M = sole.rotation.transpose() * (n - sole.translation.cross(f));
     const auto& a = without.at(t).rows;
     const auto& b = with.at(t).rows;
-    const double fz0 = a[fz], my0 = -(a[zx] + p.rows()[zx].param * a[fz]);
-    const double mx0 = a[zy] + p.rows()[zy].param * a[fz];
+    const double fz0 = a[fz], my0 = -(a[zx] + p.rows()[zx].zmp_bound * a[fz]);
+    const double mx0 = a[zy] + p.rows()[zy].zmp_bound * a[fz];
     EXPECT_NEAR(b[fz], fz0 - F.z(), 1e-9 * mg) << t;
-    EXPECT_NEAR(-(b[zx] + p.rows()[zx].param * b[fz]), my0 - M.y(), 1e-9 * mg) << t;
-    EXPECT_NEAR(b[zy] + p.rows()[zy].param * b[fz], mx0 - M.x(), 1e-9 * mg) << t;
+    EXPECT_NEAR(-(b[zx] + p.rows()[zx].zmp_bound * b[fz]), my0 - M.y(), 1e-9 * mg) << t;
+    EXPECT_NEAR(b[zy] + p.rows()[zy].zmp_bound * b[fz], mx0 - M.x(), 1e-9 * mg) << t;
     (void)fr;
   }
   // Static double support at the start posture with the initial split: the root carries what

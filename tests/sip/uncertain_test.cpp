@@ -545,7 +545,7 @@ TEST(Uncertain, FrictionRangesTakeTheirLowerEnd) {
   for (const Row& r : p.rows()) {
     if (r.type != RowType::friction) continue;
     seen = true;
-    EXPECT_DOUBLE_EQ(r.param, 0.4 * 0.4);
+    EXPECT_DOUBLE_EQ(r.mu, 0.4);
   }
   EXPECT_TRUE(seen);
 }

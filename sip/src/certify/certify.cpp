@@ -126,7 +126,7 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
       CertificateEntry e =
           entryOf(row, i, ua * duration, ub * duration,
                   results[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)]);
-      if (row.type == RowType::clearance && e.status == Status::violated) {
+      if (rowTraits(row.type).family == RowFamily::clearance && e.status == Status::violated) {
         deepestClearanceWitness(p, spline, duration,
                                 p.clearanceTerms()[static_cast<std::size_t>(row.clearance)], &e);
       }
@@ -233,11 +233,14 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
   for (const std::size_t k : dependent) {
     CertificateEntry& e = cert->entries[k];
     const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
-    if (row.type != RowType::friction || e.status != Status::proven) continue;
+    if (rowTraits(row.type).uncertain != UncertainPolicy::cone_corners ||
+        e.status != Status::proven)
+      continue;
     bool normal_proven = false;
     for (const std::size_t n : dependent) {
       const Row& other = p.rows()[static_cast<std::size_t>(row_of[n])];
-      if (other.type == RowType::normal_force && cert->entries[n].interval == e.interval)
+      if (rowTraits(other.type).normal_force && other.contact == row.contact &&
+          cert->entries[n].interval == e.interval)
         normal_proven = cert->entries[n].status == Status::proven && other.lo >= 0.0;
     }
     if (!normal_proven) {

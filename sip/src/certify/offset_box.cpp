@@ -19,6 +19,11 @@ namespace sipline::sip::detail {
 
 namespace {
 
+// A friction cone: over the offset box at its corners only (UncertainPolicy::cone_corners).
+bool coneCorners(const Row& row) {
+  return rowTraits(row.type).uncertain == UncertainPolicy::cone_corners;
+}
+
 // The payload's offset box: the parameters of its axes and their ranges.
 struct OffsetBox {
   std::array<int, 3> param{-1, -1, -1};
@@ -103,8 +108,7 @@ class OffsetBoxCertifier {
     const auto cin = spanContactInputs<N, RemainderMode::rigorous>(p_, contact_spline_, duration_,
                                                                    interval_, time);
     bool friction = false;
-    for (int r : rows)
-      friction = friction || p_.rows()[static_cast<std::size_t>(r)].type == RowType::friction;
+    for (int r : rows) friction = friction || coneCorners(p_.rows()[static_cast<std::size_t>(r)]);
     std::vector<Expressions<TM>> nodes(m_.nodes.size()), corners;
     for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
       Workspace<TM> ws(m_.nodes[k].model());
@@ -124,7 +128,7 @@ class OffsetBoxCertifier {
       const auto rz = static_cast<std::size_t>(r);
       const Row& row = p_.rows()[rz];
       Interval b;
-      if (row.type == RowType::friction) {
+      if (coneCorners(row)) {
         // mu^2 Fz^2 - |F_t|^2 with F affine in the offset: at the box's corners (convexity of
         // the cone where Fz >= 0; certifyRowsRobust asks for the normal force's proof).
         for (std::size_t k = 0; k < corners.size(); ++k) {

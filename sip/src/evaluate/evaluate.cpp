@@ -12,6 +12,7 @@
 #include "evaluate/remainders.hpp"
 #include "evaluate/taylor_kernels.hpp"
 #include "rows/expressions.hpp"
+#include "rows/joint_torque.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
@@ -251,7 +252,7 @@ FigureModels figureModels(const Problem& problem, const Eigen::VectorXd& x,
     const Evaluation ev = evaluate(problem, x, o);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (rows[r].type != RowType::torque) continue;
+      if (!detail::isJointTorque(rows[r])) continue;
       const double rel = ev.worst_margin[r] * rows[r].scale;
       if (rel < best) {
         best = rel;

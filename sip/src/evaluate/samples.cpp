@@ -16,9 +16,7 @@ namespace sipline::sip {
 
 namespace {
 
-bool isHoldRow(const Row& row) {
-  return row.type == RowType::hold_position || row.type == RowType::hold_rotation;
-}
+bool isHoldRow(const Row& row) { return rowTraits(row.type).pose_error; }
 
 std::vector<std::string> sampleColumns(const Problem& problem) {
   const Model& model = problem.model();

@@ -28,9 +28,10 @@ const char* toString(ClearanceKind k) {
       return "plane";
     case ClearanceKind::capsule:
       return "capsule";
-    default:
+    case ClearanceKind::box:
       return "box";
   }
+  detail::badEnumerator("toString(ClearanceKind)");
 }
 
 namespace {
@@ -266,16 +267,13 @@ void Problem::addCollisionRows(const Data<double>& data) {
       const double scale = t.kind == ClearanceKind::plane || t.kind == ClearanceKind::box
                                ? 1.0 / std::max(t.distance, 0.05)
                                : 1.0 / (std::max(t.distance, 0.05) * std::max(t.distance, 0.05));
-      Row row{RowType::clearance,
-              terms.size() == 1 ? base : base + "." + std::to_string(k),
-              -1,
-              t.frame_a,
-              -1,
-              0.0,
-              kInf,
-              scale,
-              0.0};
-      row.clearance = static_cast<int>(clearance_terms_.size());
+      Row row{.type = RowType::clearance,
+              .name = terms.size() == 1 ? base : base + "." + std::to_string(k),
+              .lo = 0.0,
+              .hi = kInf,
+              .scale = scale,
+              .frame = t.frame_a,
+              .clearance = static_cast<int>(clearance_terms_.size())};
       clearance_terms_.push_back(t);
       rows_.push_back(row);
       addRowFrame(t.frame_a);
@@ -330,7 +328,7 @@ std::vector<CollisionPair> collisionPairs(const Problem& problem) {
   std::vector<CollisionPair> out;
   for (std::size_t r = 0; r < problem.rows().size(); ++r) {
     const Row& row = problem.rows()[r];
-    if (row.type != RowType::clearance) continue;
+    if (rowTraits(row.type).family != RowFamily::clearance) continue;
     const ClearanceTerm& t = problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
     if (out.empty() || out.back().a != t.a || out.back().b != t.b) {
       out.push_back(CollisionPair{t.a, t.b, t.clearance, {}});

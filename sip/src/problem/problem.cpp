@@ -1,6 +1,10 @@
 // Resolution of a problem spec against its robot (see problem.hpp).
 #include "sipline/sip/problem.hpp"
 
+#include "rows/extra_contact.hpp"
+#include "rows/frame_pose.hpp"
+#include "rows/ground_wrench.hpp"
+#include "rows/joint_torque.hpp"
 #include "util/hash.hpp"
 
 #include "sipline/taylor.hpp"
@@ -18,64 +22,9 @@
 
 namespace sipline::sip {
 
-const char* toString(RowType t) {
-  switch (t) {
-    case RowType::torque:
-      return "torque";
-    case RowType::torque_change:
-      return "torque_change";
-    case RowType::mimic_torque:
-      return "mimic_torque";
-    case RowType::friction:
-      return "friction";
-    case RowType::normal_force:
-      return "normal_force";
-    case RowType::zmp_x_min:
-      return "zmp_x_min";
-    case RowType::zmp_x_max:
-      return "zmp_x_max";
-    case RowType::zmp_y_min:
-      return "zmp_y_min";
-    case RowType::zmp_y_max:
-      return "zmp_y_max";
-    case RowType::hold_position:
-      return "hold_position";
-    case RowType::hold_rotation:
-      return "hold_rotation";
-    case RowType::frame_box:
-      return "frame_box";
-    case RowType::contact_position:
-      return "contact_position";
-    case RowType::contact_rotation:
-      return "contact_rotation";
-    case RowType::contact_friction:
-      return "contact_friction";
-    case RowType::contact_normal_force:
-      return "contact_normal_force";
-    case RowType::contact_cop:
-      return "contact_cop";
-    case RowType::friction_pyramid:
-      return "friction_pyramid";
-    case RowType::contact_friction_pyramid:
-      return "contact_friction_pyramid";
-    default:
-      return "clearance";
-  }
-}
-
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kAxis[3] = {"x", "y", "z"};
-
-// Face k of the n-sided friction pyramid inscribed in the cone |F_t| <= mu F_z:
-// coef . (F_x, F_y, F_z) >= 0, coef = (-cos a_k, -sin a_k, mu cos(pi / n) (1 - 1e-12)), a_k =
-// 2 pi k / n (docs/method.md, section 2). The face's distance mu cos(pi / n) F_z from the axis
-// puts the polygon's corners on the cone; the relative 1e-12 keeps the pyramid of the rounded
-// coefficients (each within 1e-16 of its value) inside the cone.
-std::array<double, 3> pyramidFace(double mu, int n, int k) {
-  const double a = 2.0 * std::numbers::pi * k / n;
-  return {-std::cos(a), -std::sin(a), mu * std::cos(std::numbers::pi / n) * (1.0 - 1e-12)};
-}
 
 // The problem hash as solution files have always recorded it (no zero padding).
 std::string fnv1a(const std::string& text) {
@@ -223,7 +172,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   }
   buildLayout();
   buildRows();
-  applyFrictionRanges();
+  checkFrictionRanges();
   hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
 }
@@ -677,14 +626,14 @@ void Problem::addTorqueRows() {
     }
     for (int j = 0; j < n; ++j) {
       if (!(lim[j] > 0.0) || !std::isfinite(lim[j])) continue;
-      rows_.push_back({RowType::torque, "torque[" + model_->joints()[j].name + "]", j, -1, -1,
-                       -lim[j], lim[j], 1.0 / lim[j], 0.0});
+      rows_.push_back(
+          detail::jointRow(RowType::torque, "torque[" + model_->joints()[j].name + "]", j, lim[j]));
     }
     for (const auto& [t, l] : mimic_lim) {
       if (!(l > 0.0) || !std::isfinite(l)) continue;
-      rows_.push_back({RowType::mimic_torque,
-                       "torque[" + model_->treeJoints()[static_cast<std::size_t>(t)].name + "]", t,
-                       -1, -1, -l, l, 1.0 / l, 0.0});
+      rows_.push_back(detail::jointRow(
+          RowType::mimic_torque,
+          "torque[" + model_->treeJoints()[static_cast<std::size_t>(t)].name + "]", t, l));
     }
   }
   if (std::isfinite(c.torque_change.max)) {
@@ -697,25 +646,29 @@ void Problem::addTorqueRows() {
     }
     const double max = c.torque_change.max;
     for (int j : joints) {
-      rows_.push_back({RowType::torque_change, "torque_change[" + model_->joints()[j].name + "]", j,
-                       -1, -1, -max, max, 1.0 / max, 0.0});
+      rows_.push_back(detail::jointRow(RowType::torque_change,
+                                       "torque_change[" + model_->joints()[j].name + "]", j, max));
     }
     needs_tau_dot_ = true;
   }
 }
 
-// The mu of a contact's friction pyramid: its coefficient, or the least of its range where the
-// problem gives one (uncertain.friction): that pyramid lies inside the pyramid of every mu of
-// the range, so proving it proves them all (the cone's rows take the least mu likewise).
-double Problem::pyramidFriction(const std::string& contact, double mu) const {
+// The mu a contact's friction rows prove (cone and pyramid alike): its coefficient, or the least
+// of its ranges where the problem gives any (uncertain.friction): mu^2 Fz^2 - |F_t|^2 grows with
+// mu, and the pyramid of the least mu lies inside the pyramid of every mu of the range, so
+// proving it proves them all. The one place that decides a friction row's mu.
+double Problem::frictionCoefficient(const std::string& contact, double mu) const {
+  bool ranged = false;
+  double least = mu;
   for (const auto& r : spec_.uncertain.frictions) {
-    if (r.contact == contact) return r.lo;
+    if (r.contact != contact) continue;
+    least = ranged ? std::min(least, r.lo) : r.lo;
+    ranged = true;
   }
-  return mu;
+  return least;
 }
 
-// Friction, normal force and the ZMP of the ground wrench at the sole frame; each row carries
-// the coefficient its expression needs (mu^2, or the ZMP bound).
+// Friction, normal force and the ZMP of the ground wrench at the sole frame.
 void Problem::addContactRows(const Data<double>& data) {
   const auto& s = spec_.constraints.contact;
   if (!s.enabled) return;
@@ -726,32 +679,13 @@ void Problem::addContactRows(const Data<double>& data) {
   }
   sole_ = data.frame_placements[static_cast<std::size_t>(f)];
   const double mg = model_->totalMass() * 9.81;
-  const double zs = 1.0 / (0.1 * mg);
-  if (s.friction_model == FrictionModel::cone) {
-    rows_.push_back({RowType::friction, "friction", -1, f, -1, 0.0, kInf, 1.0 / (mg * mg), 0.0,
-                     s.friction * s.friction});
-  } else {
-    const double mu = pyramidFriction(s.frame, s.friction);
-    for (int k = 0; k < s.pyramid_sides; ++k) {
-      Row r{RowType::friction_pyramid,
-            "friction_pyramid." + std::to_string(k),
-            -1,
-            f,
-            k,
-            0.0,
-            kInf,
-            1.0 / mg,
-            0.0};
-      r.coef = pyramidFace(mu, s.pyramid_sides, k);
-      rows_.push_back(r);
-    }
+  const int sides = s.friction_model == FrictionModel::cone ? 0 : s.pyramid_sides;
+  for (Row& r : detail::frictionRows(RowType::friction, RowType::friction_pyramid, "friction",
+                                     "friction_pyramid", f,
+                                     frictionCoefficient(s.frame, s.friction), sides, mg)) {
+    rows_.push_back(std::move(r));
   }
-  rows_.push_back(
-      {RowType::normal_force, "normal_force", -1, f, -1, s.min_normal_force, kInf, 1.0 / mg, 0.0});
-  rows_.push_back({RowType::zmp_x_min, "zmp_x_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_min});
-  rows_.push_back({RowType::zmp_x_max, "zmp_x_max", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_x_max});
-  rows_.push_back({RowType::zmp_y_min, "zmp_y_min", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_y_min});
-  rows_.push_back({RowType::zmp_y_max, "zmp_y_max", -1, f, -1, 0.0, kInf, zs, 0.0, s.zmp_y_max});
+  for (Row& r : detail::supportRows(s, f, mg)) rows_.push_back(std::move(r));
 }
 
 void Problem::addHoldPoseRows(const Data<double>& data) {
@@ -762,18 +696,19 @@ void Problem::addHoldPoseRows(const Data<double>& data) {
     if (h.position) {
       const double tol = h.position_tolerance;
       for (int k = 0; k < 3; ++k) {
-        rows_.push_back({RowType::hold_position, "hold_position[" + h.frame + "]." + kAxis[k], -1,
-                         f, k, -tol, tol, kHoldScale / tol, pl.translation[k]});
+        rows_.push_back(detail::poseRow(RowType::hold_position,
+                                        "hold_position[" + h.frame + "]." + kAxis[k], f, k, -tol,
+                                        tol, kHoldScale / tol, pl.translation[k]));
       }
     }
     if (h.orientation) {
       const double tol = h.orientation_tolerance;
       for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b) {
-          rows_.push_back(
-              {RowType::hold_rotation,
-               "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), -1, f,
-               3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)});
+          rows_.push_back(detail::poseRow(
+              RowType::hold_rotation,
+              "hold_rotation[" + h.frame + "]." + std::to_string(a) + std::to_string(b), f,
+              3 * a + b, -tol, tol, kHoldScale / tol, pl.rotation(a, b)));
         }
       }
     }
@@ -787,8 +722,8 @@ void Problem::addFrameBoxRows() {
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(b.min[k]) && !std::isfinite(b.max[k])) continue;
       const double span = std::isfinite(b.max[k] - b.min[k]) ? b.max[k] - b.min[k] : 1.0;
-      rows_.push_back({RowType::frame_box, "frame_box[" + b.frame + "]." + kAxis[k], -1, f, k,
-                       b.min[k], b.max[k], 1.0 / span, 0.0});
+      rows_.push_back(detail::poseRow(RowType::frame_box, "frame_box[" + b.frame + "]." + kAxis[k],
+                                      f, k, b.min[k], b.max[k], 1.0 / span, 0.0));
     }
   }
 }
@@ -810,57 +745,34 @@ void Problem::addExtraContactRows() {
     };
     const double ptol = s.position_tolerance;
     for (int k = 0; k < 3; ++k) {
-      push({RowType::contact_position, "contact_position" + name + "." + kAxis[k], -1, c.frame, k,
-            -ptol, ptol, kHoldScale / ptol, c.target.translation[k]});
+      push(detail::poseRow(RowType::contact_position, "contact_position" + name + "." + kAxis[k],
+                           c.frame, k, -ptol, ptol, kHoldScale / ptol, c.target.translation[k]));
     }
     if (c.type == ContactType::planar) {
       const double rtol = s.orientation_tolerance;
       for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b) {
-          push({RowType::contact_rotation,
-                "contact_rotation" + name + "." + std::to_string(a) + std::to_string(b), -1,
-                c.frame, 3 * a + b, -rtol, rtol, kHoldScale / rtol, c.target.rotation(a, b)});
+          push(detail::poseRow(
+              RowType::contact_rotation,
+              "contact_rotation" + name + "." + std::to_string(a) + std::to_string(b), c.frame,
+              3 * a + b, -rtol, rtol, kHoldScale / rtol, c.target.rotation(a, b)));
         }
       }
     }
-    if (s.friction_model == FrictionModel::cone) {
-      push({RowType::contact_friction, "contact_friction" + name, -1, c.frame, -1, 0.0, kInf,
-            1.0 / (mg * mg), 0.0, s.friction * s.friction});
-    } else {
-      const double mu = pyramidFriction(contactName(c.index), s.friction);
-      for (int k = 0; k < s.pyramid_sides; ++k) {
-        Row r{RowType::contact_friction_pyramid,
-              "contact_friction_pyramid" + name + "." + std::to_string(k),
-              -1,
-              c.frame,
-              k,
-              0.0,
-              kInf,
-              1.0 / mg,
-              0.0};
-        r.coef = pyramidFace(mu, s.pyramid_sides, k);
-        push(r);
-      }
+    const int sides = s.friction_model == FrictionModel::cone ? 0 : s.pyramid_sides;
+    for (Row& r :
+         detail::frictionRows(RowType::contact_friction, RowType::contact_friction_pyramid,
+                              "contact_friction" + name, "contact_friction_pyramid" + name, c.frame,
+                              frictionCoefficient(contactName(c.index), s.friction), sides, mg)) {
+      push(std::move(r));
     }
-    push({RowType::contact_normal_force, "contact_normal_force" + name, -1, c.frame, -1,
-          s.min_normal_force, kInf, 1.0 / mg, 0.0});
+    push(Row{.type = RowType::contact_normal_force,
+             .name = "contact_normal_force" + name,
+             .lo = s.min_normal_force,
+             .hi = kInf,
+             .scale = 1.0 / mg});
     if (c.type == ContactType::planar) {
-      const std::size_t nv = s.polygon.size();
-      for (std::size_t e = 0; e < nv; ++e) {
-        const Eigen::Vector2d a = s.polygon[e], b = s.polygon[(e + 1) % nv];
-        const Eigen::Vector2d d = (b - a).normalized();
-        Row r{RowType::contact_cop,
-              "contact_cop" + name + "." + std::to_string(e),
-              -1,
-              c.frame,
-              static_cast<int>(e),
-              0.0,
-              kInf,
-              1.0 / (0.1 * mg),
-              0.0};
-        r.coef = {d.x(), d.y(), d.y() * a.x() - d.x() * a.y()};
-        push(r);
-      }
+      for (Row& r : detail::copRows(s.polygon, name, c.index, c.frame, mg)) push(std::move(r));
     }
   }
 }

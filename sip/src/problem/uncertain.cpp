@@ -23,24 +23,6 @@ std::string shortNumber(double v) {
 
 }  // namespace
 
-bool Problem::dependsOnParameters(RowType type) {
-  switch (type) {
-    case RowType::torque:
-    case RowType::torque_change:
-    case RowType::mimic_torque:
-    case RowType::friction:
-    case RowType::friction_pyramid:
-    case RowType::normal_force:
-    case RowType::zmp_x_min:
-    case RowType::zmp_x_max:
-    case RowType::zmp_y_min:
-    case RowType::zmp_y_max:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // Payloads and mass scales resolved against the model (a frame, a body's first link); model_
 // becomes the model at the nominal values, base_model_ keeps the URDF's.
 void Problem::resolveUncertain() {
@@ -288,10 +270,9 @@ Problem Problem::atCorner(int corner, bool only_dependent_rows) const {
   return p;
 }
 
-// Friction ranges: the named contact's friction rows take mu = lo (mu^2 Fz^2 - |F_t|^2 grows
-// with mu, so the row at lo implies it at every mu of the range). The declared mu must lie in
-// the range.
-void Problem::applyFrictionRanges() {
+// Friction ranges: each names a contact of the problem, and the contact's declared mu lies in the
+// range (its friction rows prove the range's least mu: frictionCoefficient).
+void Problem::checkFrictionRanges() const {
   for (const FrictionRangeSpec& s : spec_.uncertain.frictions) {
     std::string range = "[";
     range += shortNumber(s.lo);
@@ -307,9 +288,6 @@ void Problem::applyFrictionRanges() {
                           "' must contain its coefficient constraints.contact.friction (" +
                           shortNumber(root.friction) + ")");
       }
-      for (Row& r : rows_) {
-        if (r.type == RowType::friction) r.param = s.lo * s.lo;
-      }
     }
     for (std::size_t c = 0; c < contacts_.size(); ++c) {
       if (contactName(static_cast<int>(c)) != s.contact) continue;
@@ -318,10 +296,6 @@ void Problem::applyFrictionRanges() {
       if (!(cs.friction >= s.lo && cs.friction <= s.hi)) {
         fail(s.where, "the friction range " + range + " of contact '" + s.contact +
                           "' must contain its coefficient mu (" + shortNumber(cs.friction) + ")");
-      }
-      for (Row& r : rows_) {
-        if (r.type == RowType::contact_friction && r.contact == static_cast<int>(c))
-          r.param = s.lo * s.lo;
       }
     }
     if (!found) {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "rows/row_inputs.hpp"
 #include "sipline/bspline/bernstein.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/sip/collisions.hpp"
@@ -88,8 +89,7 @@ S clearanceValue(const ClearanceTerm& t, const std::vector<Placement<S>>& poses)
       return maxTerm(radial, maxTerm(cap * (tau - (2.0 * t.half_length + t.distance)),
                                      cap * (-tau - t.distance)));
     }
-    case ClearanceKind::box:
-    default: {
+    case ClearanceKind::box: {
       const S x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
       S g;
       for (int k = 0; k < 3; ++k) {
@@ -101,6 +101,7 @@ S clearanceValue(const ClearanceTerm& t, const std::vector<Placement<S>>& poses)
       return g;
     }
   }
+  badEnumerator("clearanceValue");
 }
 
 // clearanceValue in double from the sphere centres c_a (and c_b, self pairs) in the root frame,
@@ -148,8 +149,7 @@ inline double clearanceGradient(const ClearanceTerm& t, const Eigen::Vector3d& c
       *grad_a = g.grad;
       return g.value;
     }
-    case ClearanceKind::box:
-    default: {
+    case ClearanceKind::box: {
       const double x = ca[0] - t.point[0], y = ca[1] - t.point[1], z = ca[2] - t.point[2];
       Term g{0.0, Eigen::Vector3d::Zero()};
       for (int k = 0; k < 3; ++k) {
@@ -163,6 +163,7 @@ inline double clearanceGradient(const ClearanceTerm& t, const Eigen::Vector3d& c
       return g.value;
     }
   }
+  badEnumerator("clearanceGradient");
 }
 
 // The true gap in double between the robot sphere's surface and the other volume's (the other
@@ -187,14 +188,45 @@ inline double clearanceGap(const ClearanceTerm& t, const std::vector<Placement<d
       const double tau = std::clamp(t.direction.dot(w), 0.0, 2.0 * t.half_length);
       return (w - tau * t.direction).norm() - t.radius_a - t.radius_b;
     }
-    case ClearanceKind::box:
-    default: {
+    case ClearanceKind::box: {
       const Eigen::Vector3d q =
           (t.rotation.transpose() * (ca - t.point)).cwiseAbs() - t.half_extents;
       const double outside = q.cwiseMax(0.0).norm(), inside = std::min(q.maxCoeff(), 0.0);
       return outside + inside - t.radius_a;
     }
   }
+  badEnumerator("clearanceGap");
 }
+
+// The clearance family's row: g of its collision pair's term (Problem::clearanceTerms()).
+struct ClearanceRow {
+  template <class S>
+  static S value(const Row& row, const RowInputs<S>& in) {
+    return clearanceValue(in.problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)],
+                          in.placements);
+  }
+  // g(c_a, c_b) through the spheres' centres; a max row: the term selected here.
+  static void node(const Row& row, const NodeValues& in, NodeRow& out) {
+    out.d.setZero();
+    const ClearanceTerm& ct = in.problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
+    const Placement<double> ma = in.frames.pose(ct.frame_a);
+    const Eigen::Vector3d ra = ma.rotation * ct.centre_a;
+    Eigen::Vector3d rb = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero(), ga, gb;
+    if (ct.frame_b >= 0) {
+      const Placement<double> mb = in.frames.pose(ct.frame_b);
+      rb = mb.rotation * ct.centre_b;
+      cb = mb.translation + rb;
+    }
+    out.value = clearanceGradient(ct, ma.translation + ra, cb, &ga, &gb);
+    out.d.head(in.joints) = in.frames.pointGradient(ct.frame_a, ra, ga);
+    if (ct.frame_b >= 0) out.d.head(in.joints) += in.frames.pointGradient(ct.frame_b, rb, gb);
+  }
+  static void support(const Row& row, SupportMarks& marks) {
+    const ClearanceTerm& ct =
+        marks.problem().clearanceTerms()[static_cast<std::size_t>(row.clearance)];
+    marks.frameAncestors(ct.frame_a);
+    if (ct.frame_b >= 0) marks.frameAncestors(ct.frame_b);
+  }
+};
 
 }  // namespace sipline::sip::detail

@@ -8,16 +8,9 @@
 // dynamics as external wrenches w_c = s_c w^_c on their frames (ContactInputs: the free spline w^_c
 // and the envelope s_c, with their time derivatives for d tau / dt); the root's ground wrench is
 // then what remains. One rnea (on Dual<Scalar> when torque derivatives are needed) and one
-// forward-kinematics pass serve all rows:
-//   torque          tau_j
-//   torque_change   (d tau / dt)_j                       (rneaDerivative, exact time derivative)
-//   contact rows    from the ground wrench at the sole frame: F = R^T f, M = R^T (n - p x f)
-//                   with (R, p) the sole placement on the root body; friction
-//                   mu^2 Fz^2 - Fx^2 - Fy^2; Fz; ZMP forms -My - x_min Fz, x_max Fz + My,
-//                   Mx - y_min Fz, y_max Fz - Mx (all >= 0 when satisfied; division-free)
-//   hold rows       p_f(t)_k - p_f(0)_k and R_f(t)_ab - R_f(0)_ab
-//   frame_box       p_f(t)_k
-//   clearance       a collision pair's clearance term (rows/clearance.hpp)
+// forward-kinematics pass serve all rows; the ground wrench at the sole frame is F = R^T f,
+// M = R^T (n - p x f) with (R, p) the sole placement on the root body. Each row's expression is
+// its family's (rows/rows.hpp: rowValue).
 // The definitions (expressions.hxx) are instantiated once per scalar type: double and Interval
 // in instantiate_plain.cpp, the Jet in instantiate_jet.cpp, the Taylor models in the generated
 // instantiate_order_N.cpp (sip/cmake/instantiate_order.cpp.in).
@@ -25,20 +18,12 @@
 
 #include <vector>
 
+#include "rows/row_inputs.hpp"
 #include "rows/workspace.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/sip/problem.hpp"
 
 namespace sipline::sip::detail {
-
-// The contact spline (Problem::contactSpline) where the joints' inputs are: its rows' values and
-// time derivatives, and which contacts are in their phase there (a contact outside its phase
-// exerts no wrench and its rows are not evaluated: they read 0). Empty without extra contacts.
-template <class S>
-struct ContactInputs {
-  std::vector<char> active;  // per Problem::contacts()
-  VectorX<S> value, rate;    // per row of Problem::contactControlPoints()
-};
 
 template <class S>
 struct Expressions {

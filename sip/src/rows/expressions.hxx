@@ -4,45 +4,10 @@
 #include <span>
 #include <stdexcept>
 
-#include "rows/clearance.hpp"
 #include "rows/expressions.hpp"
+#include "rows/rows.hpp"
 
 namespace sipline::sip::detail {
-
-// An extra contact's row on its free wrench spline w^ (ContactInputs) and its frame's pose; 0
-// outside the contact's phase (the row is not evaluated there).
-template <class S>
-void contactRow(const Problem& problem, const Row& row, const ContactInputs<S>& contacts,
-                const std::vector<Placement<S>>& placements, S* e) {
-  const ExtraContact& c = problem.contacts()[static_cast<std::size_t>(row.contact)];
-  if (!contacts.active[static_cast<std::size_t>(row.contact)]) return;
-  const auto w = [&](int k) -> const S& { return contacts.value[c.row + k]; };
-  switch (row.type) {
-    case RowType::contact_position:
-      *e = placements[static_cast<std::size_t>(row.frame)].translation[row.component] - row.target;
-      break;
-    case RowType::contact_rotation:
-      *e = placements[static_cast<std::size_t>(row.frame)].rotation(row.component / 3,
-                                                                    row.component % 3) -
-           row.target;
-      break;
-    case RowType::contact_friction:
-      *e = row.param * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
-      break;
-    case RowType::contact_normal_force:
-      *e = w(2);
-      break;
-    case RowType::contact_cop:
-      *e = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
-      break;
-    case RowType::contact_friction_pyramid:
-      *e = row.coef[0] * w(0) + row.coef[1] * w(1) + row.coef[2] * w(2);
-      break;
-    default:
-      throw std::logic_error(std::string("computeExpressions: row type ") + toString(row.type) +
-                             " has no expression");
-  }
-}
 
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
@@ -126,71 +91,16 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     }
     have_sole = true;
   };
-
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const Row& row = rows[r];
-    S& e = out->rows[r];
-    switch (row.type) {
-      case RowType::torque:
-        e = tau[row.joint];
-        break;
-      case RowType::torque_change:
-        e = tau_dot[row.joint];
-        break;
-      case RowType::mimic_torque:
-        e = tree_tau[row.joint];
-        break;
-      case RowType::friction:
-        sole();
-        e = row.param * (force[2] * force[2]) - force[0] * force[0] - force[1] * force[1];
-        break;
-      case RowType::normal_force:
-        sole();
-        e = force[2];
-        break;
-      case RowType::friction_pyramid:
-        sole();
-        e = row.coef[0] * force[0] + row.coef[1] * force[1] + row.coef[2] * force[2];
-        break;
-      case RowType::zmp_x_min:
-        sole();
-        e = -moment[1] - row.param * force[2];
-        break;
-      case RowType::zmp_x_max:
-        sole();
-        e = row.param * force[2] + moment[1];
-        break;
-      case RowType::zmp_y_min:
-        sole();
-        e = moment[0] - row.param * force[2];
-        break;
-      case RowType::zmp_y_max:
-        sole();
-        e = row.param * force[2] - moment[0];
-        break;
-      case RowType::hold_position:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)]
-                .translation[row.component] -
-            row.target;
-        break;
-      case RowType::hold_rotation:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)].rotation(
-                row.component / 3, row.component % 3) -
-            row.target;
-        break;
-      case RowType::frame_box:
-        e = ws.plain.frame_placements[static_cast<std::size_t>(row.frame)]
-                .translation[row.component];
-        break;
-      case RowType::clearance:
-        e = clearanceValue(problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)],
-                           ws.plain.frame_placements);
-        break;
-      default:
-        contactRow(problem, row, contacts, ws.plain.frame_placements, &e);
-        break;
+  for (const Row& row : rows) {
+    if (rowTraits(row.type).family == RowFamily::ground_wrench) {
+      sole();
+      break;
     }
   }
+
+  const RowInputs<S> in{problem, tau, tau_dot, tree_tau, force, moment, ws.plain.frame_placements,
+                        contacts};
+  for (std::size_t r = 0; r < rows.size(); ++r) out->rows[r] = rowValue(rows[r], in);
   const bool on_change = problem.objective().type == ObjectiveType::torque_change_squared;
   const std::size_t nj = problem.objectiveJoints().size();
   for (std::size_t k = 0; k < nj; ++k) {

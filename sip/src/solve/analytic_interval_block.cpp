@@ -12,7 +12,7 @@
 
 #include <Eigen/Geometry>
 
-#include "rows/clearance.hpp"
+#include "rows/rows.hpp"
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
@@ -23,9 +23,6 @@
 namespace sipline::sip::detail {
 
 namespace {
-
-using RowMajorXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using RowMajor6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Per-thread buffers of the node derivatives (nodeJacobian's, kept between nodes; row-major, so
 // that a row's derivatives are contiguous).
@@ -63,17 +60,6 @@ NodeWorkspace& nodeWorkspace(const Model& model) {
   }
   return *ws;
 }
-
-// An extra contact in its phase at one node: its envelope s and s' = ds/dt, its free wrench w^
-// and w^' = dw^/dt (ContactInputs, `components` entries), and the first of its node input
-// columns in nodeJacobian's d: w^ (components), then w^' (components), then s'. Its wrench on
-// the robot is w = s w^, with w' = s' w^ + s w^'.
-struct NodeContact {
-  const ExtraContact* contact = nullptr;
-  double s = 0.0, s_rate = 0.0;
-  Eigen::VectorXd w, w_rate;
-  int column = 0;
-};
 
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
 // derivatives (`columns` entries each) w.r.t. x = (q, q', q'', q''') (column d n + j for x_d[j])
@@ -305,158 +291,15 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
     ws.have_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
     ws.have_rotation_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
   }
-  const auto pose = [&](int frame) {
-    const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
-    return ws.kin.body_placements[fr.body] * fr.placement;
-  };
-  const auto jacobian = [&](int frame) -> const Matrix6X<double>& {
-    const auto i = static_cast<std::size_t>(frame);
-    if (ws.have_jacobian[i] == 0) {
-      ws.jacobian[i] = frameJacobian(model, ws.kin, frame);
-      ws.have_jacobian[i] = 1;
-    }
-    return ws.jacobian[i];
-  };
-  const auto rotationJacobian = [&](int frame) -> const Eigen::Matrix<double, 9, Eigen::Dynamic>& {
-    const auto i = static_cast<std::size_t>(frame);
-    if (ws.have_rotation_jacobian[i] == 0) {
-      ws.rotation_jacobian[i] = frameRotationJacobian(model, ws.kin, frame);
-      ws.have_rotation_jacobian[i] = 1;
-    }
-    return ws.rotation_jacobian[i];
-  };
-  // g^T d c / d q for the point c = p + R c_local of a frame (r = R c_local): the point moves by
-  // J_lin + w x r, so g . (J_lin dq + (J_ang dq) x r) = g^T J_lin + (r x g)^T J_ang.
-  const auto pointGradient = [&](int frame, const Eigen::Vector3d& r, const Eigen::Vector3d& g) {
-    const Matrix6X<double>& j = jacobian(frame);
-    return Eigen::RowVectorXd(g.transpose() * j.topRows<3>() +
-                              r.cross(g).transpose() * j.bottomRows<3>());
-  };
+  const NodeFrames node_frames(model, ws.kin, ws.jacobian, ws.rotation_jacobian, ws.have_jacobian,
+                               ws.have_rotation_jacobian);
+  const NodeValues values{p,        n,         tau, tau_dot, tree_tau,    dtau,
+                          dtau_dot, dtree_tau, sw,  dsw,     node_frames, contacts};
   for (std::size_t r = 0; r < nr; ++r) {
     if (slot[r] < 0) continue;
-    const Row& row = rows[r];
     const auto ri = static_cast<Eigen::Index>(slot[r]);
-    const double c = row.param;
-    switch (row.type) {
-      case RowType::torque:
-        (*f)(ri) = tau(row.joint);
-        (*line)[static_cast<std::size_t>(ri)] = dtau.row(row.joint).data();
-        break;
-      case RowType::torque_change:
-        (*f)(ri) = tau_dot(row.joint);
-        (*line)[static_cast<std::size_t>(ri)] = dtau_dot.row(row.joint).data();
-        break;
-      case RowType::mimic_torque:
-        (*f)(ri) = tree_tau(row.joint);
-        (*line)[static_cast<std::size_t>(ri)] = dtree_tau.row(row.joint).data();
-        break;
-      case RowType::friction:
-        (*f)(ri) = c * sw(2) * sw(2) - sw(0) * sw(0) - sw(1) * sw(1);
-        d->row(ri) =
-            2.0 * c * sw(2) * dsw.row(2) - 2.0 * sw(0) * dsw.row(0) - 2.0 * sw(1) * dsw.row(1);
-        break;
-      case RowType::normal_force:
-        (*f)(ri) = sw(2);
-        d->row(ri) = dsw.row(2);
-        break;
-      case RowType::friction_pyramid:
-        (*f)(ri) = row.coef[0] * sw(0) + row.coef[1] * sw(1) + row.coef[2] * sw(2);
-        d->row(ri) = row.coef[0] * dsw.row(0) + row.coef[1] * dsw.row(1) + row.coef[2] * dsw.row(2);
-        break;
-      case RowType::zmp_x_min:
-        (*f)(ri) = -sw(4) - c * sw(2);
-        d->row(ri) = -dsw.row(4) - c * dsw.row(2);
-        break;
-      case RowType::zmp_x_max:
-        (*f)(ri) = c * sw(2) + sw(4);
-        d->row(ri) = c * dsw.row(2) + dsw.row(4);
-        break;
-      case RowType::zmp_y_min:
-        (*f)(ri) = sw(3) - c * sw(2);
-        d->row(ri) = dsw.row(3) - c * dsw.row(2);
-        break;
-      case RowType::zmp_y_max:
-        (*f)(ri) = c * sw(2) - sw(3);
-        d->row(ri) = c * dsw.row(2) - dsw.row(3);
-        break;
-      case RowType::hold_position:
-      case RowType::frame_box: {
-        d->row(ri).setZero();
-        const Placement<double> m = pose(row.frame);
-        (*f)(ri) =
-            m.translation(row.component) - (row.type == RowType::hold_position ? row.target : 0.0);
-        d->row(ri).head(n) = jacobian(row.frame).row(row.component);
-        break;
-      }
-      case RowType::hold_rotation: {
-        d->row(ri).setZero();
-        const Placement<double> m = pose(row.frame);
-        (*f)(ri) = m.rotation(row.component / 3, row.component % 3) - row.target;
-        d->row(ri).head(n) = rotationJacobian(row.frame).row(row.component);
-        break;
-      }
-      case RowType::clearance: {
-        // g(c_a, c_b) through the spheres' centres; a max row: the term selected here.
-        d->row(ri).setZero();
-        const ClearanceTerm& ct = p.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
-        const Placement<double> ma = pose(ct.frame_a);
-        const Eigen::Vector3d ra = ma.rotation * ct.centre_a;
-        Eigen::Vector3d rb = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero(), ga, gb;
-        if (ct.frame_b >= 0) {
-          const Placement<double> mb = pose(ct.frame_b);
-          rb = mb.rotation * ct.centre_b;
-          cb = mb.translation + rb;
-        }
-        (*f)(ri) = clearanceGradient(ct, ma.translation + ra, cb, &ga, &gb);
-        d->row(ri).head(n) = pointGradient(ct.frame_a, ra, ga);
-        if (ct.frame_b >= 0) d->row(ri).head(n) += pointGradient(ct.frame_b, rb, gb);
-        break;
-      }
-      case RowType::contact_position:
-      case RowType::contact_rotation:
-      case RowType::contact_friction:
-      case RowType::contact_normal_force:
-      case RowType::contact_cop:
-      case RowType::contact_friction_pyramid: {
-        d->row(ri).setZero();
-        const NodeContact* nc = nullptr;
-        for (const NodeContact& k : contacts) {
-          if (k.contact->index == row.contact) nc = &k;
-        }
-        if (nc == nullptr) break;  // not in its phase: no entries
-        const Eigen::VectorXd& w = nc->w;
-        const int base = nc->column;
-        if (row.type == RowType::contact_position) {
-          (*f)(ri) = pose(row.frame).translation(row.component) - row.target;
-          d->row(ri).head(n) = jacobian(row.frame).row(row.component);
-        } else if (row.type == RowType::contact_rotation) {
-          (*f)(ri) = pose(row.frame).rotation(row.component / 3, row.component % 3) - row.target;
-          d->row(ri).head(n) = rotationJacobian(row.frame).row(row.component);
-        } else if (row.type == RowType::contact_friction) {
-          (*f)(ri) = row.param * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
-          (*d)(ri, base) = -2.0 * w(0);
-          (*d)(ri, base + 1) = -2.0 * w(1);
-          (*d)(ri, base + 2) = 2.0 * row.param * w(2);
-        } else if (row.type == RowType::contact_normal_force) {
-          (*f)(ri) = w(2);
-          (*d)(ri, base + 2) = 1.0;
-        } else if (row.type == RowType::contact_friction_pyramid) {
-          (*f)(ri) = row.coef[0] * w(0) + row.coef[1] * w(1) + row.coef[2] * w(2);
-          (*d)(ri, base) = row.coef[0];
-          (*d)(ri, base + 1) = row.coef[1];
-          (*d)(ri, base + 2) = row.coef[2];
-        } else {
-          (*f)(ri) = row.coef[0] * w(3) + row.coef[1] * w(4) + row.coef[2] * w(2);
-          (*d)(ri, base + 3) = row.coef[0];
-          (*d)(ri, base + 4) = row.coef[1];
-          (*d)(ri, base + 2) = row.coef[2];
-        }
-        break;
-      }
-      default:
-        throw std::logic_error("analytic interval Jacobian: row type " +
-                               std::string(toString(row.type)) + " is not supported yet");
-    }
+    NodeRow out{(*f)(ri), d->row(ri), (*line)[static_cast<std::size_t>(ri)]};
+    rowNode(rows[r], values, out);
   }
   const bool on_change = p.objective().type == ObjectiveType::torque_change_squared;
   const std::size_t nj = p.objectiveJoints().size();
@@ -493,35 +336,6 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   }
 }
 
-// The row types nodeJacobian differentiates.
-bool supported(RowType type) {
-  switch (type) {
-    case RowType::torque:
-    case RowType::torque_change:
-    case RowType::mimic_torque:
-    case RowType::friction:
-    case RowType::normal_force:
-    case RowType::friction_pyramid:
-    case RowType::zmp_x_min:
-    case RowType::zmp_x_max:
-    case RowType::zmp_y_min:
-    case RowType::zmp_y_max:
-    case RowType::hold_position:
-    case RowType::hold_rotation:
-    case RowType::frame_box:
-    case RowType::clearance:
-    case RowType::contact_position:
-    case RowType::contact_rotation:
-    case RowType::contact_friction:
-    case RowType::contact_normal_force:
-    case RowType::contact_cop:
-    case RowType::contact_friction_pyramid:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // The joints whose (q, q', q'', q''') the node derivatives of continuous row or objective factor
 // f (nodeJacobian's numbering) can depend on, ascending: a joint's torque or its rate depends
 // only on the joints on its own branch (its ancestors and descendants: the others' derivatives
@@ -529,67 +343,21 @@ bool supported(RowType type) {
 // contact's own wrench rows on none; the rest (the root wrench's rows) and every row of a model
 // with mimic joints on all of them. The columns of the other joints are exact zeros at every
 // node: skipping them changes nothing but the work.
-std::vector<int> rowSupport(const Problem& p, int f) {
+std::vector<int> factorSupport(const Problem& p, int f) {
   const Model& model = p.model();
   const int n = p.numJoints();
-  std::vector<int> all(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) all[static_cast<std::size_t>(j)] = j;
-  if (model.hasMimicJoints()) return all;
-  const std::vector<Joint>& tree = model.treeJoints();
   std::vector<char> mark(static_cast<std::size_t>(n), 0);
-  const auto ancestors = [&](int body) {  // the joints moving body and its ancestors
-    for (int b = body; b > 0; b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
-      mark[static_cast<std::size_t>(b - 1)] = 1;
-    }
-  };
-  const auto branch = [&](int joint) {  // its ancestors, itself and its descendants
-    ancestors(joint + 1);
-    for (int k = joint + 1; k < n; ++k) {
-      for (int b = k + 1; b > 0; b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
-        if (b == joint + 1) mark[static_cast<std::size_t>(k)] = 1;
-      }
-    }
-  };
-  const auto frameBody = [&](int frame) {
-    return model.frames()[static_cast<std::size_t>(frame)].body;
-  };
+  SupportMarks marks(p, mark);
   const auto nr = static_cast<int>(p.rows().size());
   const auto nj = static_cast<int>(p.objectiveJoints().size());
-  if (f >= nr) {
-    const int k = f - nr;
-    if (k < nj) {
-      branch(p.objectiveJoints()[static_cast<std::size_t>(k)]);
-    } else if (p.objectiveWrenchFactors()[static_cast<std::size_t>(k - nj)].contact < 0) {
-      return all;  // the root wrench
-    }
-  } else {
-    const Row& row = p.rows()[static_cast<std::size_t>(f)];
-    switch (row.type) {
-      case RowType::torque:
-      case RowType::torque_change:
-        branch(row.joint);
-        break;
-      case RowType::hold_position:
-      case RowType::hold_rotation:
-      case RowType::frame_box:
-      case RowType::contact_position:
-      case RowType::contact_rotation:
-        ancestors(frameBody(row.frame));
-        break;
-      case RowType::clearance: {
-        const ClearanceTerm& ct = p.clearanceTerms()[static_cast<std::size_t>(row.clearance)];
-        ancestors(frameBody(ct.frame_a));
-        if (ct.frame_b >= 0) ancestors(frameBody(ct.frame_b));
-        break;
-      }
-      case RowType::contact_friction:
-      case RowType::contact_normal_force:
-      case RowType::contact_cop:
-      case RowType::contact_friction_pyramid:
-        break;  // the contact's wrench only
-      default:
-        return all;
-    }
+  if (model.hasMimicJoints()) {
+    marks.all();
+  } else if (f < nr) {
+    rowSupport(p.rows()[static_cast<std::size_t>(f)], marks);
+  } else if (f - nr < nj) {
+    marks.branch(p.objectiveJoints()[static_cast<std::size_t>(f - nr)]);
+  } else if (p.objectiveWrenchFactors()[static_cast<std::size_t>(f - nr - nj)].contact < 0) {
+    marks.all();  // the root wrench
   }
   std::vector<int> joints;
   for (int j = 0; j < n; ++j) {
@@ -671,7 +439,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       }
     }
     for (int f = 0; f < nf; ++f) {
-      std::vector<std::array<int, 2>> runs = jointRuns(rowSupport(p, f), n);
+      std::vector<std::array<int, 2>> runs = jointRuns(factorSupport(p, f), n);
       auto it = std::find_if(patterns_.begin(), patterns_.end(),
                              [&](const Pattern& q) { return q.runs == runs; });
       if (it == patterns_.end()) {
@@ -793,7 +561,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   }
 
  private:
-  // The local columns a row's node Jacobians can be non-zero in (rowSupport): `runs` of joints
+  // The local columns a row's node Jacobians can be non-zero in (factorSupport): `runs` of joints
   // (first, count) in each span control point's columns, and the `spans` of local columns
   // (first, count) these and the other columns (T's, and those no control point writes) fill.
   struct Pattern {
@@ -1112,13 +880,6 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
   if (in_phase && problem.model().hasMimicJoints()) {
     return "interval " + std::to_string(interval) +
            " is in an extra contact's phase on a model with mimic joints";
-  }
-  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
-    if (!problem.rowActive(static_cast<int>(r), interval)) continue;
-    const Row& row = problem.rows()[r];
-    if (!supported(row.type)) {
-      return "row " + row.name + " (" + toString(row.type) + ") has no analytic Jacobian yet";
-    }
   }
   return {};
 }

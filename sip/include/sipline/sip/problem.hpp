@@ -32,54 +32,9 @@
 #include "sipline/dynamics.hpp"
 #include "sipline/sip/collisions.hpp"
 #include "sipline/sip/problem_spec.hpp"
+#include "sipline/sip/row.hpp"
 
 namespace sipline::sip {
-
-enum class RowType {
-  torque,         // tau_j
-  torque_change,  // d tau_j / dt
-  mimic_torque,   // tau_m, the own torque of mimic joint m (row.joint: index in treeJoints())
-  friction,       // mu^2 Fz^2 - Fx^2 - Fy^2 >= 0 (ground wrench at the sole frame)
-  normal_force,   // Fz >= f_min
-  zmp_x_min,      // -My - x_min Fz >= 0
-  zmp_x_max,      // x_max Fz + My >= 0
-  zmp_y_min,      // Mx - y_min Fz >= 0
-  zmp_y_max,      // y_max Fz - Mx >= 0
-  hold_position,  // p_f(t)_k - p_f(0)_k in [-tol, tol]
-  hold_rotation,  // R_f(t)_{ab} - R_f(0)_{ab} in [-tol, tol]
-  frame_box,      // p_f(t)_k in [min_k, max_k]
-  clearance,      // g >= 0: a collision pair's clearance term
-                  // (Problem::clearanceTerms()[row.clearance])
-  // An extra contact's rows (row.contact), on the intervals of its window only, on its free
-  // wrench spline w^ (docs/method.md, section 7):
-  contact_position,      // p_f(t)_k - target_k in [-tol, tol] (the held pose)
-  contact_rotation,      // R_f(t)_ab - target_ab in [-tol, tol] (planar)
-  contact_friction,      // mu^2 w^_z^2 - w^_x^2 - w^_y^2 >= 0 (the exact cone)
-  contact_normal_force,  // w^_z >= f_min
-  contact_cop,           // coef . (w^_Mx, w^_My, w^_Fz) >= 0: the CoP left of a polygon edge
-  // The linear friction pyramid (friction_model: pyramid) in place of the cone, one row per face
-  // k of n: coef . (F_x, F_y, F_z) >= 0, coef = (-cos a_k, -sin a_k, mu cos(pi / n)), a_k =
-  // 2 pi k / n (docs/method.md, sections 2 and 7).
-  friction_pyramid,          // the root's, on the ground wrench at the sole frame
-  contact_friction_pyramid,  // an extra contact's, on w^
-};
-const char* toString(RowType t);
-
-struct Row {
-  RowType type;
-  std::string name;  // e.g. "torque[RLEG_JOINT3]", "hold_position[r_hand].x"
-  int joint = -1, frame = -1, component = -1;  // component: axis k, or 3a+b for rotation entries
-  double lo = -1e300, hi = 1e300;              // bounds of the expression (SI units)
-  double scale = 1.0;                          // 1 / typical magnitude, for the optimiser
-  double target = 0.0;                         // hold rows: the held value
-  double param = 0.0;  // friction: mu^2; zmp_*: the row's ZMP bound (x_min, ..., in m)
-  int clearance = -1;  // clearance rows: index in Problem::clearanceTerms()
-  int contact = -1;    // contact rows: index in Problem::contacts()
-  // contact_cop: e = coef[0] w^_Mx + coef[1] w^_My + coef[2] w^_Fz (edge a -> b of unit length
-  // d: (d_x, d_y, d_y a_x - d_x a_y)); friction_pyramid, contact_friction_pyramid: e = coef[0]
-  // F_x + coef[1] F_y + coef[2] F_z (a face of the pyramid).
-  std::array<double, 3> coef{};
-};
 
 enum class InstantType { position, velocity };
 struct InstantRow {
@@ -301,8 +256,10 @@ class Problem {
   std::shared_ptr<const Model> modelAt(const std::vector<double>& values) const;
   // Whether a row type's value depends on the model's inertial parameters: the dynamics rows
   // (torques, their rates, the root contact's wrench rows). Kinematic rows and an extra
-  // contact's rows (on its own wrench variables) do not.
-  static bool dependsOnParameters(RowType type);
+  // contact's rows (on its own wrench variables) do not (rowTraits(type).uncertain).
+  static bool dependsOnParameters(RowType type) {
+    return rowTraits(type).uncertain != UncertainPolicy::independent;
+  }
 
   // A short hash of the problem (for solution files): FNV-1a of the canonical spec text.
   const std::string& hash() const { return hash_; }
@@ -318,7 +275,7 @@ class Problem {
   void addRowFrame(int frame);
   void addTorqueRows();
   void addContactRows(const Data<double>& data);
-  double pyramidFriction(const std::string& contact, double mu) const;
+  double frictionCoefficient(const std::string& contact, double mu) const;
   void addHoldPoseRows(const Data<double>& data);
   void addFrameBoxRows();
   void addCollisionRows(const Data<double>& data);  // sip/src/problem/collisions.cpp
@@ -328,7 +285,7 @@ class Problem {
   void resolveWrenchObjective();
   void resolveContacts(const Data<double>& start_data);
   void resolveUncertain();
-  void applyFrictionRanges();
+  void checkFrictionRanges() const;
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
