@@ -325,6 +325,43 @@ TEST(Certify, KickExampleStandingStillProvesEverythingButTheKick) {
   EXPECT_DOUBLE_EQ(kick->t0, 0.5 * p.spec().duration.initial);
 }
 
+TEST(Certify, JointPowerAboveItsLimitIsViolatedWithAWitnessAndProvenBelow) {
+  // A joint's power tau_j q'_j (rows/joint_power.hpp) on the kick's wobbly motion: with the
+  // limit below the motion's peak power some interval has a witness beyond it (a sampled
+  // tau q' outside the bounds), with a limit far above every interval is proven, and the rows'
+  // enclosures hold the witness.
+  ProblemSpec spec = test::dataSpec("kick_continuous.yaml");
+  spec.constraints.power_limits.joints = {"RLEG_JOINT3"};
+  spec.constraints.power_limits.max = 1e9;
+  const Problem loose(spec);
+  const Eigen::VectorXd x = test::wobbleMotion(loose, 0.05, 1.3, 7u);
+  const Certificate proven = certify(loose, x, certifyOptions(loose.spec(), {.threads = 2}));
+  double peak = 0.0;
+  int rows = 0;
+  for (const CertificateEntry& e : proven.entries) {
+    if (e.kind != "joint_power") continue;
+    ++rows;
+    EXPECT_EQ(e.status, Status::proven) << e.constraint << " interval " << e.interval;
+    peak = std::max({peak, std::fabs(e.enclosure.lower()), std::fabs(e.enclosure.upper())});
+  }
+  EXPECT_EQ(rows, loose.numIntervals());
+  ASSERT_GT(peak, 1e-3);
+
+  spec.constraints.power_limits.max = 0.25 * peak;
+  const Problem tight(spec);
+  const Certificate c = certify(tight, x, certifyOptions(tight.spec(), {.threads = 2}));
+  int violated = 0;
+  for (const CertificateEntry& e : c.entries) {
+    if (e.kind != "joint_power" || e.status != Status::violated) continue;
+    ++violated;
+    EXPECT_GT(std::fabs(e.witness_value), 0.25 * peak) << e.constraint;
+    EXPECT_TRUE(contains(e.enclosure, e.witness_value)) << e.constraint;
+    EXPECT_GE(e.witness_time, e.t0);
+    EXPECT_LE(e.witness_time, e.t1);
+  }
+  EXPECT_GE(violated, 1) << notProven(c);
+}
+
 // The planar arm's end posture as the motion's last columns (a free block).
 Eigen::VectorXd planarMotion(const Problem& p, double q1_end, double q2_end, double duration) {
   Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());

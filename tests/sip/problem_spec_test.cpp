@@ -326,6 +326,7 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
       {"constraints.joint_limits", m + "constraints: {joint_limits: {zzz: 1}}\n"},
       {"constraints.torque_limits", m + "constraints: {torque_limits: {zzz: 1}}\n"},
       {"constraints.torque_change", m + "constraints: {torque_change: {zzz: 1}}\n"},
+      {"constraints.power_limits", m + "constraints: {power_limits: {zzz: 1}}\n"},
       {"constraints.contact", m + "constraints: {contact: {zzz: 1}}\n"},
       {"constraints.hold_pose", m + "constraints: {hold_pose: [{zzz: 1}]}\n"},
       {"constraints.frame_box", m + "constraints: {frame_box: [{zzz: 1}]}\n"},

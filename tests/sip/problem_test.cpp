@@ -116,8 +116,14 @@ TEST(Problem, KickFastIsTheFreePostureKickWithTheHarderImpactAndTheLegsApart) {
 
 TEST(Problem, KickRows) {
   const Problem p = dataProblem("kick_continuous.yaml");
-  // 30 torques, 2 torque changes, 6 contact rows, 3 + 9 held-pose rows, 3 frame-box rows.
-  EXPECT_EQ(p.rows().size(), 30u + 2 + 6 + 12 + 3);
+  // 30 torques, 2 torque changes, 3 joint powers, 6 contact rows, 3 + 9 held-pose rows, 3
+  // frame-box rows.
+  EXPECT_EQ(p.rows().size(), 30u + 2 + 3 + 6 + 12 + 3);
+  const int power = test::rowIndex(p, "joint_power[RLEG_JOINT3]");
+  ASSERT_GE(power, 0);
+  EXPECT_EQ(p.rows()[power].type, RowType::joint_power);
+  EXPECT_EQ(p.rows()[power].hi, 800.0);
+  EXPECT_EQ(p.rows()[power].lo, -800.0);
   const int r = test::rowIndex(p, "torque_change[RLEG_JOINT4]");
   ASSERT_GE(r, 0);
   EXPECT_EQ(p.rows()[r].hi, 600.0);
@@ -268,6 +274,17 @@ TEST(Problem, UnknownNamesNameTheFileLineAndKey) {
         std::string(kPlanar) + "constraints:\n  torque_change: {joints: [joint1, hip], max: 5}\n");
     EXPECT_THAT(e, HasSubstr("constraints.torque_change"));
     EXPECT_THAT(e, HasSubstr("unknown joint 'hip'"));
+  }
+  {
+    const std::string e = problemError(
+        std::string(kPlanar) + "constraints:\n  power_limits: {joints: [joint1, hip], max: 5}\n");
+    EXPECT_THAT(e, HasSubstr("constraints.power_limits"));
+    EXPECT_THAT(e, HasSubstr("unknown joint 'hip'"));
+  }
+  {
+    const std::string e =
+        problemError(std::string(kPlanar) + "constraints:\n  power_limits: {max: -5}\n");
+    EXPECT_THAT(e, HasSubstr("constraints.power_limits.max"));
   }
   {
     const std::string e = problemError(std::string(kPlanar) + "objective: {joints: [shoulder]}\n");

@@ -4,6 +4,7 @@
 #include "rows/extra_contact.hpp"
 #include "rows/frame_pose.hpp"
 #include "rows/ground_wrench.hpp"
+#include "rows/joint_power.hpp"
 #include "rows/joint_torque.hpp"
 #include "util/hash.hpp"
 
@@ -583,6 +584,12 @@ void Problem::buildRows() {
   forwardKinematics(*model_, data, start_);
   updateFramePlacements(*model_, data);
   addTorqueRows();
+  if (const PowerLimitSpec& s = spec_.constraints.power_limits; std::isfinite(s.max)) {
+    std::vector<int> joints;
+    for (const auto& name : s.joints) joints.push_back(resolveJoint(name, s.where));
+    for (int j = 0; s.joints.empty() && j < numJoints(); ++j) joints.push_back(j);
+    for (Row& r : detail::jointPowerRows(*model_, joints, s.max)) rows_.push_back(std::move(r));
+  }
   addContactRows(data);
   addHoldPoseRows(data);
   addFrameBoxRows();

@@ -289,8 +289,8 @@ void readFrictionModel(const Reader& r, Spec& s) {
 }
 
 void readConstraints(const Reader& c, ConstraintsSpec& out) {
-  c.allowOnly({"joint_limits", "torque_limits", "torque_change", "contact", "hold_pose",
-               "frame_box", "at_instants"});
+  c.allowOnly({"joint_limits", "torque_limits", "torque_change", "power_limits", "contact",
+               "hold_pose", "frame_box", "at_instants"});
   if (c.has("joint_limits")) {
     const auto j = c.child("joint_limits");
     j.allowOnly({"position", "velocity", "acceleration", "position_margin"});
@@ -321,6 +321,13 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
     out.torque_change.joints = t.get<std::vector<std::string>>("joints", {});
     out.torque_change.max = t.number("max", kInf, 1e-12, kInf);
     out.torque_change.where = t.where("joints");
+  }
+  if (c.has("power_limits")) {
+    const auto t = c.child("power_limits");
+    t.allowOnly({"joints", "max"});
+    out.power_limits.joints = t.get<std::vector<std::string>>("joints", {});
+    out.power_limits.max = t.number("max", kInf, 1e-12, kInf);
+    out.power_limits.where = t.where("joints");
   }
   if (c.has("contact")) {
     const auto k = c.child("contact");

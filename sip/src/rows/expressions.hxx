@@ -98,8 +98,8 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     }
   }
 
-  const RowInputs<S> in{problem, tau, tau_dot, tree_tau, force, moment, ws.plain.frame_placements,
-                        contacts};
+  const RowInputs<S> in{
+      problem, v, tau, tau_dot, tree_tau, force, moment, ws.plain.frame_placements, contacts};
   for (std::size_t r = 0; r < rows.size(); ++r) out->rows[r] = rowValue(rows[r], in);
   const bool on_change = problem.objective().type == ObjectiveType::torque_change_squared;
   const std::size_t nj = problem.objectiveJoints().size();

@@ -23,8 +23,8 @@ namespace sipline::sip::detail {
 // The CoP rows of a planar contact with support polygon `polygon` (counter-clockwise, in the
 // contact frame): edge e from vertex e to e + 1 of unit direction d, coef = (d_x, d_y, d_y a_x -
 // d_x a_y), so e = d x (CoP - a) Fz: >= 0 when the CoP lies left of the edge.
-inline std::vector<Row> copRows(const std::vector<Eigen::Vector2d>& polygon, const std::string& name,
-                                int contact, int frame, double mg) {
+inline std::vector<Row> copRows(const std::vector<Eigen::Vector2d>& polygon,
+                                const std::string& name, int contact, int frame, double mg) {
   std::vector<Row> rows;
   const std::size_t nv = polygon.size();
   for (std::size_t e = 0; e < nv; ++e) {

@@ -13,8 +13,8 @@ namespace sipline::sip::detail {
 
 // A pose row: e = (entry `component` of the frame's position, or of its rotation 3a + b) -
 // target in [lo, hi].
-inline Row poseRow(RowType type, std::string name, int frame, int component, double lo,
-                   double hi, double scale, double target) {
+inline Row poseRow(RowType type, std::string name, int frame, int component, double lo, double hi,
+                   double scale, double target) {
   return Row{.type = type,
              .name = std::move(name),
              .lo = lo,

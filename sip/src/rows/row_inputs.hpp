@@ -8,6 +8,7 @@
 // and rows/rows.hpp maps a RowType to its struct (visitRowType), the one switch over RowType.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,7 @@ struct ContactInputs {
 template <class S>
 struct RowInputs {
   const Problem& problem;
+  const VectorX<S>& v;         // joint velocities q' [rad/s, m/s]
   const VectorX<S>& tau;       // joint torques (Model::joints())
   const VectorX<S>& tau_dot;   // d tau / dt (empty unless Problem::needsTorqueDerivative())
   const VectorX<S>& tree_tau;  // every tree joint's own torque (models with mimic joints)
@@ -117,7 +119,8 @@ class NodeFrames {
 // x_d[j]) and the extra contacts' inputs (NodeContact::column).
 struct NodeValues {
   const Problem& problem;
-  int joints;  // n
+  int joints;                               // n
+  const std::array<Eigen::VectorXd, 4>& x;  // (q, q', q'', q''') at the node
   const Eigen::VectorXd& tau;
   const Eigen::VectorXd& tau_dot;
   const Eigen::VectorXd& tree_tau;
@@ -170,7 +173,8 @@ class SupportMarks {
     const std::vector<Joint>& tree = model_.treeJoints();
     ancestors(joint + 1);
     for (std::size_t k = static_cast<std::size_t>(joint) + 1; k < mark_.size(); ++k) {
-      for (int b = static_cast<int>(k) + 1; b > 0; b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
+      for (int b = static_cast<int>(k) + 1; b > 0;
+           b = tree[static_cast<std::size_t>(b - 1)].parent_body) {
         if (b == joint + 1) mark_[k] = 1;
       }
     }

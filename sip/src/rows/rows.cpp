@@ -13,8 +13,7 @@ std::string rowUnit(const Problem& problem, const Row& row) {
     if (j.type == JointType::prismatic) return row.type == RowType::torque_change ? "N/s" : "N";
   }
   if (t.family == RowFamily::clearance) {
-    const ClearanceKind k =
-        problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)].kind;
+    const ClearanceKind k = problem.clearanceTerms()[static_cast<std::size_t>(row.clearance)].kind;
     return k == ClearanceKind::plane || k == ClearanceKind::box ? "m" : "m^2";
   }
   return std::string(t.unit);

@@ -10,6 +10,7 @@
 #include "rows/extra_contact.hpp"
 #include "rows/frame_pose.hpp"
 #include "rows/ground_wrench.hpp"
+#include "rows/joint_power.hpp"
 #include "rows/joint_torque.hpp"
 #include "rows/row_inputs.hpp"
 
@@ -60,6 +61,8 @@ decltype(auto) visitRowType(RowType type, Fn&& fn) {
       return fn.template operator()<FrictionPyramidRow>();
     case RowType::contact_friction_pyramid:
       return fn.template operator()<ContactFrictionPyramidRow>();
+    case RowType::joint_power:
+      return fn.template operator()<JointPowerRow>();
   }
   badEnumerator("visitRowType");
 }
@@ -67,7 +70,8 @@ decltype(auto) visitRowType(RowType type, Fn&& fn) {
 // e(t) of `row` from one evaluation's quantities.
 template <class S>
 S rowValue(const Row& row, const RowInputs<S>& in) {
-  return visitRowType(row.type, [&]<class Impl>() -> S { return Impl::template value<S>(row, in); });
+  return visitRowType(row.type,
+                      [&]<class Impl>() -> S { return Impl::template value<S>(row, in); });
 }
 
 // e and its derivatives at a node of the analytic Jacobian.

@@ -293,8 +293,8 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   }
   const NodeFrames node_frames(model, ws.kin, ws.jacobian, ws.rotation_jacobian, ws.have_jacobian,
                                ws.have_rotation_jacobian);
-  const NodeValues values{p,        n,         tau, tau_dot, tree_tau,    dtau,
-                          dtau_dot, dtree_tau, sw,  dsw,     node_frames, contacts};
+  const NodeValues values{p,        n,         x,  tau, tau_dot,     tree_tau, dtau,
+                          dtau_dot, dtree_tau, sw, dsw, node_frames, contacts};
   for (std::size_t r = 0; r < nr; ++r) {
     if (slot[r] < 0) continue;
     const auto ri = static_cast<Eigen::Index>(slot[r]);

@@ -40,6 +40,9 @@ constraints:
   torque_change:                           # the ankle's compliance: bounded torque variation
     joints: [RLEG_JOINT4, RLEG_JOINT5]
     max: 600.0                             # N m / s
+  power_limits:                            # the knees' and the supporting hip's actuators
+    joints: [RLEG_JOINT2, RLEG_JOINT3, LLEG_JOINT3]
+    max: 800.0                             # W
   contact:
     frame: r_sole
     friction: 0.7

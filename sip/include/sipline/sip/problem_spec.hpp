@@ -112,6 +112,13 @@ struct TorqueChangeSpec {
   SourceLocation where;
 };
 
+// constraints.power_limits: |tau_j q'_j| <= max, a joint's mechanical power [W].
+struct PowerLimitSpec {
+  std::vector<std::string> joints;                       // empty: all joints
+  double max = std::numeric_limits<double>::infinity();  // W; rows only when finite
+  SourceLocation where;
+};
+
 // How a contact's friction is constrained (docs/method.md, sections 2 and 7): the exact quadratic
 // cone |F_t| <= mu F_z, or the inscribed linear pyramid of `pyramid_sides` faces (inside the
 // cone: every wrench it admits the cone admits).
@@ -189,6 +196,7 @@ struct ConstraintsSpec {
   JointLimitSpec joint_limits;
   TorqueLimitSpec torque_limits;
   TorqueChangeSpec torque_change;
+  PowerLimitSpec power_limits;
   ContactSpec contact;
   std::vector<HoldPoseSpec> hold_pose;
   std::vector<FrameBoxSpec> frame_box;

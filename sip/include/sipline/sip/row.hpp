@@ -43,6 +43,7 @@ enum class RowType {
   // 2 pi k / n (docs/method.md, sections 2 and 7).
   friction_pyramid,          // the root's, on the ground wrench at the sole frame
   contact_friction_pyramid,  // an extra contact's, on w^
+  joint_power,               // tau_j q'_j in [-max, max]: a joint's mechanical power
 };
 
 // The file under sip/src/rows/ that owns a row type.
@@ -52,6 +53,7 @@ enum class RowFamily {
   frame_pose,     // rows/frame_pose.hpp: held poses and position boxes of frames
   clearance,      // rows/clearance.hpp: collision pairs
   extra_contact,  // rows/extra_contact.hpp: a contact besides the root's, on its own wrench
+  joint_power,    // rows/joint_power.hpp: a joint's mechanical power
 };
 
 // How a row meets the box of uncertain parameters (docs/method.md, section 9).
@@ -114,20 +116,21 @@ inline constexpr std::array kRowTraits{
               UncertainPolicy::independent, false, false, true},
     RowTraits{RowType::contact_friction, "contact_friction", "N^2", RowFamily::extra_contact,
               UncertainPolicy::independent, false, false, true},
-    RowTraits{RowType::contact_normal_force, "contact_normal_force", "N",
-              RowFamily::extra_contact, UncertainPolicy::independent, true, false, true},
+    RowTraits{RowType::contact_normal_force, "contact_normal_force", "N", RowFamily::extra_contact,
+              UncertainPolicy::independent, true, false, true},
     RowTraits{RowType::contact_cop, "contact_cop", "N m", RowFamily::extra_contact,
               UncertainPolicy::independent, false, false, true},
     RowTraits{RowType::friction_pyramid, "friction_pyramid", "N", RowFamily::ground_wrench,
               UncertainPolicy::corners, false, false, false},
     RowTraits{RowType::contact_friction_pyramid, "contact_friction_pyramid", "N",
               RowFamily::extra_contact, UncertainPolicy::independent, false, false, true},
+    RowTraits{RowType::joint_power, "joint_power", "W", RowFamily::joint_power,
+              UncertainPolicy::corners, false, false, false},
 };
 
 // The number of row types: the last enumerator's index + 1 (a new type goes last, or the check
 // below fails where the table's entries and the enumerators part).
-inline constexpr std::size_t kNumRowTypes =
-    static_cast<std::size_t>(RowType::contact_friction_pyramid) + 1;
+inline constexpr std::size_t kNumRowTypes = static_cast<std::size_t>(RowType::joint_power) + 1;
 
 namespace detail {
 consteval bool rowTraitsInEnumOrder() {
@@ -148,11 +151,11 @@ inline const char* toString(RowType t) { return rowTraits(t).name.data(); }
 // their defaults).
 struct Row {
   RowType type = RowType::torque;
-  std::string name;  // e.g. "torque[RLEG_JOINT3]", "hold_position[r_hand].x"
+  std::string name;                // e.g. "torque[RLEG_JOINT3]", "hold_position[r_hand].x"
   double lo = -1e300, hi = 1e300;  // bounds of the expression (SI units, rowTraits(type).unit)
   double scale = 1.0;              // 1 / typical magnitude, for the optimiser
-  // joint_torque: the joint (torque, torque_change: index in Model::joints(); mimic_torque: in
-  // Model::treeJoints()).
+  // joint_torque, joint_power: the joint (torque, torque_change, joint_power: index in
+  // Model::joints(); mimic_torque: in Model::treeJoints()).
   int joint = -1;
   // The model frame the row reads: frame_pose, extra_contact (the contact's frame), ground_wrench
   // (the sole frame).
