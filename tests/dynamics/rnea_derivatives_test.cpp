@@ -562,15 +562,12 @@ void expectPairsByRowsEqualTheChainWalk(const Model& model, const State& s, cons
     expectEqual(da, want_a, what);
   };
   poison();
-  dynamics::detail::ancestorPairsByRows2<S>(by_rows, dq, dv, da);
+  ASSERT_TRUE(dynamics::detail::ancestorPairsByRowsAt<S>(2, by_rows, dq, dv, da));
   expectWidth("2 lanes");
-#if defined(SIPLINE_PAIRS_AVX2)
-  if (dynamics::detail::haveAvx2()) {
-    poison();
-    dynamics::detail::ancestorPairsByRows4<S>(by_rows, dq, dv, da);
+  poison();
+  if (dynamics::detail::ancestorPairsByRowsAt<S>(4, by_rows, dq, dv, da)) {
     expectWidth("4 lanes (AVX2)");
   }
-#endif
 #endif
 }
 
