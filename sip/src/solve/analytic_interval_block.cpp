@@ -61,6 +61,240 @@ NodeWorkspace& nodeWorkspace(const Model& model) {
   return *ws;
 }
 
+// Per contact c at a node: A = d tau / d w = -J^T diag(R, R) (n x 6; J, R the frame's Jacobian and
+// rotation in the root frame) and, from a Dual run, A' = dA/dt; Bw = d (root wrench) / d w =
+// -[R 0; [p]x R R] (6 x 6; p the frame's origin). dd: the derivative data of the node's rnea
+// (double, or Dual<double> with the tangents along the motion).
+template <class S>
+void externalMaps(const Model& model, const NodeContact& nc, const DerivativeData<S>& dd,
+                  Eigen::MatrixXd& a, Eigen::MatrixXd& a_rate, Eigen::MatrixXd& b) {
+  const auto value = [](const S& e) {
+    if constexpr (std::is_same_v<S, double>) {
+      return e;
+    } else {
+      return e.value;
+    }
+  };
+  const auto tangent = [](const S& e) {
+    if constexpr (std::is_same_v<S, double>) {
+      (void)e;
+      return 0.0;
+    } else {
+      return e.tangent;
+    }
+  };
+  const int n = model.nv();
+  const int frame = nc.contact->frame;
+  const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
+  const Placement<S>& ob = dd.body_placements[static_cast<std::size_t>(fr.body)];
+  const Matrix6X<S> jf = frameJacobian(model, dd, frame);
+  Eigen::Matrix3d rv;
+  Eigen::Vector3d pv;
+  std::array<std::array<S, 3>, 3> rot;
+  for (int r = 0; r < 3; ++r) {
+    S t = ob.translation(r);
+    for (int k = 0; k < 3; ++k) {
+      S e = fr.placement.rotation(0, k) * ob.rotation(r, 0);
+      e += fr.placement.rotation(1, k) * ob.rotation(r, 1);
+      e += fr.placement.rotation(2, k) * ob.rotation(r, 2);
+      rv(r, k) = value(e);
+      rot[r][k] = e;
+      t += fr.placement.translation(k) * ob.rotation(r, k);
+    }
+    pv(r) = value(t);
+  }
+  a.resize(n, 6);
+  a_rate.resize(n, 6);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 6; ++k) {
+      const int off = k < 3 ? 0 : 3, kk = k - off;
+      S acc = jf(off, i) * rot[0][kk];
+      acc += jf(off + 1, i) * rot[1][kk];
+      acc += jf(off + 2, i) * rot[2][kk];
+      a(i, k) = -value(acc);
+      a_rate(i, k) = -tangent(acc);
+    }
+  }
+  Eigen::Matrix3d p_cross;
+  p_cross << 0.0, -pv.z(), pv.y(), pv.z(), 0.0, -pv.x(), -pv.y(), pv.x(), 0.0;
+  b.setZero(6, 6);
+  b.topLeftCorner<3, 3>() = -rv;
+  b.bottomLeftCorner<3, 3>() = -p_cross * rv;
+  b.bottomRightCorner<3, 3>() = -rv;
+}
+
+// tau, d tau / dt, the tree joints' own torques, the root wrench and their derivatives w.r.t.
+// x's first three parts, from one rnea on Dual<double> ((q, q'), (q', q''), (q'', q''')):
+// d/dx_e (dtau/dt) = (dtau/dx_e)' + dtau/dx_{e-1}. Also each contact's maps (externalMaps).
+void dualNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                      const std::vector<NodeContact>& contacts, int columns, NodeWorkspace& ws,
+                      Eigen::Matrix<double, 6, 1>& wrench) {
+  using D = Dual<double>;
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  ws.q.resize(n);
+  ws.v.resize(n);
+  ws.a.resize(n);
+  for (int j = 0; j < n; ++j) {
+    ws.q(j) = D(x[0](j), x[1](j));
+    ws.v(j) = D(x[1](j), x[2](j));
+    ws.a(j) = D(x[2](j), x[3](j));
+  }
+  ws.external_dual.clear();
+  for (const NodeContact& nc : contacts) {
+    ExternalWrench<D> e{nc.contact->frame, {}};
+    for (int k = 0; k < 6; ++k) {
+      D w(0.0, 0.0);
+      if (k < nc.contact->components) {
+        w = D(nc.s * nc.w(k), nc.s_rate * nc.w(k) + nc.s * nc.w_rate(k));
+      }
+      (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
+    }
+    ws.external_dual.push_back(e);
+  }
+  DerivativeData<D>& dd = ws.dual;
+  rneaDerivatives(model, dd, ws.q, ws.v, ws.a, ws.external_dual);
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    externalMaps(model, contacts[c], dd, ws.ext_a[c], ws.ext_a_rate[c], ws.ext_b[c]);
+  }
+  ws.tau.resize(n);
+  ws.tau_dot.resize(n);
+  ws.dtau_dot.resize(n, columns);  // every column written: x's here, the contacts' further on
+  for (int i = 0; i < n; ++i) {
+    ws.tau(i) = dd.tau(i).value;
+    ws.tau_dot(i) = dd.tau(i).tangent;
+    for (int k = 0; k < n; ++k) {
+      const D& mq = dd.dtau_dq(i, k);
+      const D& mv = dd.dtau_dv(i, k);
+      const D& ma = dd.dtau_da(i, k);
+      ws.dtau(i, k) = mq.value;
+      ws.dtau(i, n + k) = mv.value;
+      ws.dtau(i, 2 * n + k) = ma.value;
+      ws.dtau_dot(i, k) = mq.tangent;
+      ws.dtau_dot(i, n + k) = mq.value + mv.tangent;
+      ws.dtau_dot(i, 2 * n + k) = mv.value + ma.tangent;
+      ws.dtau_dot(i, 3 * n + k) = ma.value;
+    }
+  }
+  if (model.hasMimicJoints()) {
+    const int t = model.numTreeJoints();
+    ws.tree_tau.resize(t);
+    for (int i = 0; i < t; ++i) {
+      ws.tree_tau(i) = dd.tree_tau(i).value;
+      for (int k = 0; k < n; ++k) {
+        ws.dtree_tau(i, k) = dd.dtree_tau_dq(i, k).value;
+        ws.dtree_tau(i, n + k) = dd.dtree_tau_dv(i, k).value;
+        ws.dtree_tau(i, 2 * n + k) = dd.dtree_tau_da(i, k).value;
+      }
+    }
+  }
+  for (int r = 0; r < 6; ++r) {
+    wrench(r) = r < 3 ? dd.root_wrench.linear(r).value : dd.root_wrench.angular(r - 3).value;
+    for (int k = 0; k < n; ++k) {
+      ws.dwrench(r, k) = dd.dwrench_dq(r, k).value;
+      ws.dwrench(r, n + k) = dd.dwrench_dv(r, k).value;
+      ws.dwrench(r, 2 * n + k) = dd.dwrench_da(r, k).value;
+    }
+  }
+}
+
+// The same without d tau / dt: one rnea on double.
+void plainNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                       const std::vector<NodeContact>& contacts, NodeWorkspace& ws,
+                       Eigen::Matrix<double, 6, 1>& wrench) {
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  ws.external.clear();
+  for (const NodeContact& nc : contacts) {
+    ExternalWrench<double> e{nc.contact->frame, {}};
+    for (int k = 0; k < 6; ++k) {
+      const double w = k < nc.contact->components ? nc.s * nc.w(k) : 0.0;
+      (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
+    }
+    ws.external.push_back(e);
+  }
+  DerivativeData<double>& dd = ws.plain;
+  rneaDerivatives(model, dd, x[0], x[1], x[2], ws.external);
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    externalMaps(model, contacts[c], dd, ws.ext_a[c], ws.ext_a_rate[c], ws.ext_b[c]);
+  }
+  ws.tau = dd.tau;
+  ws.dtau.leftCols(3 * n) << dd.dtau_dq, dd.dtau_dv, dd.dtau_da;
+  wrench << dd.root_wrench.linear, dd.root_wrench.angular;
+  ws.dwrench.leftCols(3 * n) << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da;
+  if (model.hasMimicJoints()) {
+    ws.tree_tau = dd.tree_tau;
+    ws.dtree_tau.leftCols(3 * n) << dd.dtree_tau_dq, dd.dtree_tau_dv, dd.dtree_tau_da;
+  }
+}
+
+// The contacts' input columns: w = s w^ enters tau through A and the root wrench through Bw;
+// d tau/dt = ... + A' w + A w' with w' = s' w^ + s w^'.
+void contactColumns(const Problem& p, const std::vector<NodeContact>& contacts, NodeWorkspace& ws) {
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const NodeContact& nc = contacts[c];
+    const int m = nc.contact->components, base = nc.column;
+    ws.dtau.middleCols(base, m) = nc.s * ws.ext_a[c].leftCols(m);
+    ws.dwrench.middleCols(base, m) = nc.s * ws.ext_b[c].leftCols(m);
+    if (p.needsTorqueDerivative()) {
+      ws.dtau_dot.middleCols(base, m) =
+          nc.s * ws.ext_a_rate[c].leftCols(m) + nc.s_rate * ws.ext_a[c].leftCols(m);
+      ws.dtau_dot.middleCols(base + m, m) = nc.s * ws.ext_a[c].leftCols(m);
+      ws.dtau_dot.col(base + 2 * m) = ws.ext_a[c].leftCols(m) * nc.w;
+    }
+  }
+}
+
+// The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it
+// (ws.dsw): (F, M) = S (f, n) with S = [R^T 0; -R^T [p]x R^T].
+Eigen::Matrix<double, 6, 1> soleWrench(const Problem& p, const Eigen::Matrix<double, 6, 1>& wrench,
+                                       NodeWorkspace& ws) {
+  const Placement<double>& sole = p.solePlacement();
+  const Eigen::Vector3d& pt = sole.translation;
+  Eigen::Matrix3d p_cross;
+  p_cross << 0.0, -pt.z(), pt.y(), pt.z(), 0.0, -pt.x(), -pt.y(), pt.x(), 0.0;
+  Eigen::Matrix<double, 6, 6> to_sole = Eigen::Matrix<double, 6, 6>::Zero();
+  to_sole.topLeftCorner<3, 3>() = sole.rotation.transpose();
+  to_sole.bottomRightCorner<3, 3>() = sole.rotation.transpose();
+  to_sole.bottomLeftCorner<3, 3>() = -sole.rotation.transpose() * p_cross;
+  ws.dsw.noalias() = to_sole * ws.dwrench;
+  return to_sole * wrench;
+}
+
+// The objective's factors at a node (slots from slot[nr]): a joint's d tau / dt or tau (a line of
+// the torque derivatives); the contact-wrench term's, the root's gain * (F, M at the sole) and an
+// extra contact's gain * s w^_k (0 outside its phase).
+void objectiveNode(const Problem& p, const NodeValues& in, const std::vector<int>& slot,
+                   Eigen::VectorXd* f, RowMajorXd* d, std::vector<const double*>* line) {
+  const std::size_t nr = p.rows().size();
+  const bool on_change = p.objective().type == ObjectiveType::torque_change_squared;
+  const std::size_t nj = p.objectiveJoints().size();
+  for (std::size_t k = 0; k < nj; ++k) {
+    const int j = p.objectiveJoints()[k];
+    const auto ri = static_cast<Eigen::Index>(slot[nr + k]);
+    if (ri < 0) continue;
+    (*f)(ri) = on_change ? in.tau_dot(j) : in.tau(j);
+    (*line)[static_cast<std::size_t>(ri)] =
+        on_change ? in.dtau_dot.row(j).data() : in.dtau.row(j).data();
+  }
+  const auto& factors = p.objectiveWrenchFactors();
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const Problem::WrenchFactor& wf = factors[k];
+    const auto ri = static_cast<Eigen::Index>(slot[nr + nj + k]);
+    if (ri < 0) continue;
+    if (wf.contact < 0) {
+      (*f)(ri) = wf.gain * in.sole_wrench(wf.component);
+      d->row(ri) = wf.gain * in.dsole_wrench.row(wf.component);
+      continue;
+    }
+    d->row(ri).setZero();
+    if (const NodeContact* nc = in.contact(wf.contact)) {  // s w^_k in its phase, 0 outside
+      (*f)(ri) = wf.gain * (nc->s * nc->w(wf.component));
+      (*d)(ri, nc->column + wf.component) = wf.gain * nc->s;
+    }
+  }
+}
+
 // Every continuous row and objective factor at one instant (values f, size nr + no) and their
 // derivatives (`columns` entries each) w.r.t. x = (q, q', q'', q''') (column d n + j for x_d[j])
 // and the inputs of the extra contacts in phase (`contacts`, NodeContact::column).
@@ -75,260 +309,46 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                   RowMajorXd* d, std::vector<const double*>* line) {
   const Model& model = p.model();
   const int n = p.numJoints();
-  const auto& rows = p.rows();
-  const std::size_t nr = rows.size();
   f->setZero(slots);
   d->resize(slots, columns);  // every row of d that a line points to is written whole below
   line->assign(static_cast<std::size_t>(slots), nullptr);
-  // tau and its derivatives (values); with dtau/dt: its derivatives, d/dx_e (dtau/dt) =
-  // (dtau/dx_e)' + dtau/dx_{e-1}, from the tangents of a Dual run. The columns from 3 n on (x_3
-  // and the contacts' inputs) are zero for tau and the root wrench but for the contacts' part
-  // below.
-  Eigen::VectorXd& tau = ws.tau;
-  Eigen::VectorXd& tau_dot = ws.tau_dot;
-  RowMajorXd& dtau = ws.dtau;
-  RowMajorXd& dtau_dot = ws.dtau_dot;
-  dtau.resize(n, columns);
-  dtau.rightCols(columns - 3 * n).setZero();
+  // The columns from 3 n on (x_3 and the contacts' inputs) are zero for tau and the root wrench
+  // but for the contacts' part (contactColumns).
+  ws.dtau.resize(n, columns);
+  ws.dtau.rightCols(columns - 3 * n).setZero();
+  ws.dwrench.resize(6, columns);
+  ws.dwrench.rightCols(columns - 3 * n).setZero();
+  ws.ext_a.resize(contacts.size());
+  ws.ext_a_rate.resize(contacts.size());
+  ws.ext_b.resize(contacts.size());
+  if (model.hasMimicJoints()) ws.dtree_tau.setZero(model.numTreeJoints(), columns);
   Eigen::Matrix<double, 6, 1> wrench;
-  RowMajor6Xd& dwrench = ws.dwrench;
-  dwrench.resize(6, columns);
-  dwrench.rightCols(columns - 3 * n).setZero();
-  // Per contact: A = d tau / d w = -J^T diag(R, R) (n x 6; J, R the frame's Jacobian and
-  // rotation in the root frame) and, from the Dual run, A' = dA/dt; Bw = d (root wrench) / d w
-  // = -[R 0; [p]x R R] (6 x 6; p the frame's origin).
-  std::vector<Eigen::MatrixXd>& ext_a = ws.ext_a;
-  std::vector<Eigen::MatrixXd>& ext_a_rate = ws.ext_a_rate;
-  std::vector<Eigen::MatrixXd>& ext_b = ws.ext_b;
-  ext_a.resize(contacts.size());
-  ext_a_rate.resize(contacts.size());
-  ext_b.resize(contacts.size());
-  const auto externalMaps = [&](std::size_t c, const auto& dd) {
-    using S = typename std::decay_t<decltype(dd.tau)>::Scalar;
-    const auto value = [](const S& e) {
-      if constexpr (std::is_same_v<S, double>) {
-        return e;
-      } else {
-        return e.value;
-      }
-    };
-    const auto tangent = [](const S& e) {
-      if constexpr (std::is_same_v<S, double>) {
-        (void)e;
-        return 0.0;
-      } else {
-        return e.tangent;
-      }
-    };
-    const int frame = contacts[c].contact->frame;
-    const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
-    const Placement<S>& ob = dd.body_placements[static_cast<std::size_t>(fr.body)];
-    const Matrix6X<S> jf = frameJacobian(model, dd, frame);
-    Eigen::Matrix3d rv;
-    Eigen::Vector3d pv;
-    std::array<std::array<S, 3>, 3> rot;
-    for (int r = 0; r < 3; ++r) {
-      S t = ob.translation(r);
-      for (int k = 0; k < 3; ++k) {
-        S e = fr.placement.rotation(0, k) * ob.rotation(r, 0);
-        e += fr.placement.rotation(1, k) * ob.rotation(r, 1);
-        e += fr.placement.rotation(2, k) * ob.rotation(r, 2);
-        rv(r, k) = value(e);
-        rot[r][k] = e;
-        t += fr.placement.translation(k) * ob.rotation(r, k);
-      }
-      pv(r) = value(t);
-    }
-    Eigen::MatrixXd& a = ext_a[c];
-    Eigen::MatrixXd& a_rate = ext_a_rate[c];
-    a.resize(n, 6);
-    a_rate.resize(n, 6);
-    for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < 6; ++k) {
-        const int off = k < 3 ? 0 : 3, kk = k - off;
-        S acc = jf(off, i) * rot[0][kk];
-        acc += jf(off + 1, i) * rot[1][kk];
-        acc += jf(off + 2, i) * rot[2][kk];
-        a(i, k) = -value(acc);
-        a_rate(i, k) = -tangent(acc);
-      }
-    }
-    Eigen::Matrix3d p_cross;
-    p_cross << 0.0, -pv.z(), pv.y(), pv.z(), 0.0, -pv.x(), -pv.y(), pv.x(), 0.0;
-    Eigen::MatrixXd& b = ext_b[c];
-    b.setZero(6, 6);
-    b.topLeftCorner<3, 3>() = -rv;
-    b.bottomLeftCorner<3, 3>() = -p_cross * rv;
-    b.bottomRightCorner<3, 3>() = -rv;
-  };
-  // The tree joints' own torques and their derivatives (mimic_torque rows; mimic models only).
-  const bool mimic = model.hasMimicJoints();
-  const int t = model.numTreeJoints();
-  Eigen::VectorXd& tree_tau = ws.tree_tau;
-  RowMajorXd& dtree_tau = ws.dtree_tau;
-  if (mimic) dtree_tau.setZero(t, columns);
   if (p.needsTorqueDerivative()) {
-    using D = Dual<double>;
-    VectorX<D>& q = ws.q;
-    VectorX<D>& v = ws.v;
-    VectorX<D>& a = ws.a;
-    q.resize(n);
-    v.resize(n);
-    a.resize(n);
-    for (int j = 0; j < n; ++j) {
-      q(j) = D(x[0](j), x[1](j));
-      v(j) = D(x[1](j), x[2](j));
-      a(j) = D(x[2](j), x[3](j));
-    }
-    std::vector<ExternalWrench<D>>& external = ws.external_dual;
-    external.clear();
-    for (const NodeContact& nc : contacts) {
-      ExternalWrench<D> e{nc.contact->frame, {}};
-      for (int k = 0; k < 6; ++k) {
-        D w(0.0, 0.0);
-        if (k < nc.contact->components) {
-          w = D(nc.s * nc.w(k), nc.s_rate * nc.w(k) + nc.s * nc.w_rate(k));
-        }
-        (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
-      }
-      external.push_back(e);
-    }
-    DerivativeData<D>& dd = ws.dual;
-    rneaDerivatives(model, dd, q, v, a, external);
-    for (std::size_t c = 0; c < contacts.size(); ++c) externalMaps(c, dd);
-    tau.resize(n);
-    tau_dot.resize(n);
-    dtau_dot.resize(n, columns);  // every column written: x's here, the contacts' further down
-    for (int i = 0; i < n; ++i) {
-      tau(i) = dd.tau(i).value;
-      tau_dot(i) = dd.tau(i).tangent;
-      for (int k = 0; k < n; ++k) {
-        const D& mq = dd.dtau_dq(i, k);
-        const D& mv = dd.dtau_dv(i, k);
-        const D& ma = dd.dtau_da(i, k);
-        dtau(i, k) = mq.value;
-        dtau(i, n + k) = mv.value;
-        dtau(i, 2 * n + k) = ma.value;
-        dtau_dot(i, k) = mq.tangent;
-        dtau_dot(i, n + k) = mq.value + mv.tangent;
-        dtau_dot(i, 2 * n + k) = mv.value + ma.tangent;
-        dtau_dot(i, 3 * n + k) = ma.value;
-      }
-    }
-    if (mimic) {
-      tree_tau.resize(t);
-      for (int i = 0; i < t; ++i) {
-        tree_tau(i) = dd.tree_tau(i).value;
-        for (int k = 0; k < n; ++k) {
-          dtree_tau(i, k) = dd.dtree_tau_dq(i, k).value;
-          dtree_tau(i, n + k) = dd.dtree_tau_dv(i, k).value;
-          dtree_tau(i, 2 * n + k) = dd.dtree_tau_da(i, k).value;
-        }
-      }
-    }
-    for (int r = 0; r < 6; ++r) {
-      wrench(r) = r < 3 ? dd.root_wrench.linear(r).value : dd.root_wrench.angular(r - 3).value;
-      for (int k = 0; k < n; ++k) {
-        dwrench(r, k) = dd.dwrench_dq(r, k).value;
-        dwrench(r, n + k) = dd.dwrench_dv(r, k).value;
-        dwrench(r, 2 * n + k) = dd.dwrench_da(r, k).value;
-      }
-    }
+    dualNodeDynamics(p, x, contacts, columns, ws, wrench);
   } else {
-    std::vector<ExternalWrench<double>>& external = ws.external;
-    external.clear();
-    for (const NodeContact& nc : contacts) {
-      ExternalWrench<double> e{nc.contact->frame, {}};
-      for (int k = 0; k < 6; ++k) {
-        const double w = k < nc.contact->components ? nc.s * nc.w(k) : 0.0;
-        (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
-      }
-      external.push_back(e);
-    }
-    DerivativeData<double>& dd = ws.plain;
-    rneaDerivatives(model, dd, x[0], x[1], x[2], external);
-    for (std::size_t c = 0; c < contacts.size(); ++c) externalMaps(c, dd);
-    tau = dd.tau;
-    dtau.leftCols(3 * n) << dd.dtau_dq, dd.dtau_dv, dd.dtau_da;
-    wrench << dd.root_wrench.linear, dd.root_wrench.angular;
-    dwrench.leftCols(3 * n) << dd.dwrench_dq, dd.dwrench_dv, dd.dwrench_da;
-    if (mimic) {
-      tree_tau = dd.tree_tau;
-      dtree_tau.leftCols(3 * n) << dd.dtree_tau_dq, dd.dtree_tau_dv, dd.dtree_tau_da;
-    }
+    plainNodeDynamics(p, x, contacts, ws, wrench);
   }
-  // The contacts' input columns: w = s w^ enters tau through A and the root wrench through Bw;
-  // d tau/dt = ... + A' w + A w' with w' = s' w^ + s w^'.
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    const NodeContact& nc = contacts[c];
-    const int m = nc.contact->components, base = nc.column;
-    dtau.middleCols(base, m) = nc.s * ext_a[c].leftCols(m);
-    dwrench.middleCols(base, m) = nc.s * ext_b[c].leftCols(m);
-    if (p.needsTorqueDerivative()) {
-      dtau_dot.middleCols(base, m) =
-          nc.s * ext_a_rate[c].leftCols(m) + nc.s_rate * ext_a[c].leftCols(m);
-      dtau_dot.middleCols(base + m, m) = nc.s * ext_a[c].leftCols(m);
-      dtau_dot.col(base + 2 * m) = ext_a[c].leftCols(m) * nc.w;
-    }
-  }
-  // The ground wrench at the sole, in sole axes: F = R^T f, M = R^T (n - p x f), and d of it:
-  // (F, M) = S (f, n) with S = [R^T 0; -R^T [p]x R^T].
-  const Placement<double>& sole = p.solePlacement();
-  const Eigen::Vector3d& pt = sole.translation;
-  Eigen::Matrix3d p_cross;
-  p_cross << 0.0, -pt.z(), pt.y(), pt.z(), 0.0, -pt.x(), -pt.y(), pt.x(), 0.0;
-  Eigen::Matrix<double, 6, 6> to_sole = Eigen::Matrix<double, 6, 6>::Zero();
-  to_sole.topLeftCorner<3, 3>() = sole.rotation.transpose();
-  to_sole.bottomRightCorner<3, 3>() = sole.rotation.transpose();
-  to_sole.bottomLeftCorner<3, 3>() = -sole.rotation.transpose() * p_cross;
-  const Eigen::Matrix<double, 6, 1> sw = to_sole * wrench;
-  RowMajor6Xd& dsw = ws.dsw;
-  dsw.noalias() = to_sole * dwrench;
+  contactColumns(p, contacts, ws);
+  const Eigen::Matrix<double, 6, 1> sw = soleWrench(p, wrench, ws);
   // Frames: placements and their q-derivatives (each frame's Jacobian once per node).
-  const bool frames = !p.rowFrames().empty();
-  if (frames) {
+  if (!p.rowFrames().empty()) {
     kinematicsDerivatives(model, ws.kin, x[0]);
     ws.have_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
     ws.have_rotation_jacobian.assign(static_cast<std::size_t>(model.numFrames()), 0);
   }
-  const NodeFrames node_frames(model, ws.kin, ws.jacobian, ws.rotation_jacobian, ws.have_jacobian,
-                               ws.have_rotation_jacobian);
-  const NodeValues values{p,        n,         x,  tau, tau_dot,     tree_tau, dtau,
-                          dtau_dot, dtree_tau, sw, dsw, node_frames, contacts};
+  const NodeFrames frames(model, ws.kin, ws.jacobian, ws.rotation_jacobian, ws.have_jacobian,
+                          ws.have_rotation_jacobian);
+  const NodeValues values{p,           n,       x,           ws.tau,       ws.tau_dot,
+                          ws.tree_tau, ws.dtau, ws.dtau_dot, ws.dtree_tau, sw,
+                          ws.dsw,      frames,  contacts};
+  const std::size_t nr = p.rows().size();
   for (std::size_t r = 0; r < nr; ++r) {
     if (slot[r] < 0) continue;
     const auto ri = static_cast<Eigen::Index>(slot[r]);
     NodeRow out{(*f)(ri), d->row(ri), (*line)[static_cast<std::size_t>(ri)]};
-    rowNode(rows[r], values, out);
+    rowNode(p.rows()[r], values, out);
   }
-  const bool on_change = p.objective().type == ObjectiveType::torque_change_squared;
-  const std::size_t nj = p.objectiveJoints().size();
-  for (std::size_t k = 0; k < nj; ++k) {
-    const int j = p.objectiveJoints()[k];
-    const auto ri = static_cast<Eigen::Index>(slot[nr + k]);
-    if (ri < 0) continue;
-    (*f)(ri) = on_change ? tau_dot(j) : tau(j);
-    (*line)[static_cast<std::size_t>(ri)] = on_change ? dtau_dot.row(j).data() : dtau.row(j).data();
-  }
-  // The contact-wrench term's factors: the root's gain * (F, M at the sole); an extra contact's
-  // gain * s w^_k (0 outside its phase).
-  const auto& factors = p.objectiveWrenchFactors();
-  for (std::size_t k = 0; k < factors.size(); ++k) {
-    const Problem::WrenchFactor& wf = factors[k];
-    const auto ri = static_cast<Eigen::Index>(slot[nr + nj + k]);
-    if (ri < 0) continue;
-    if (wf.contact < 0) {
-      (*f)(ri) = wf.gain * sw(wf.component);
-      d->row(ri) = wf.gain * dsw.row(wf.component);
-      continue;
-    }
-    d->row(ri).setZero();
-    for (const NodeContact& nc : contacts) {  // s w^_k in its phase, 0 outside
-      if (nc.contact->index != wf.contact) continue;
-      (*f)(ri) = wf.gain * (nc.s * nc.w(wf.component));
-      (*d)(ri, nc.column + wf.component) = wf.gain * nc.s;
-    }
-  }
+  objectiveNode(p, values, slot, f, d, line);
   for (int ri = 0; ri < slots; ++ri) {
     if ((*line)[static_cast<std::size_t>(ri)] == nullptr) {
       (*line)[static_cast<std::size_t>(ri)] = d->row(ri).data();
