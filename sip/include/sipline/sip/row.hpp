@@ -56,6 +56,14 @@ enum class RowFamily {
   joint_power,    // rows/joint_power.hpp: a joint's mechanical power
 };
 
+inline constexpr std::array<std::string_view, 6> kRowFamilyNames{
+    "joint_torque", "ground_wrench", "frame_pose", "clearance", "extra_contact", "joint_power"};
+static_assert(kRowFamilyNames.size() == static_cast<std::size_t>(RowFamily::joint_power) + 1,
+              "kRowFamilyNames: one name per RowFamily");
+inline const char* toString(RowFamily f) {
+  return kRowFamilyNames[static_cast<std::size_t>(f)].data();
+}
+
 // How a row meets the box of uncertain parameters (docs/method.md, section 9).
 enum class UncertainPolicy {
   // The row does not read the model's inertias: certified once, at the nominal model.
