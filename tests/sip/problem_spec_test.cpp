@@ -5,12 +5,18 @@
 #include <sipline/sip/options.hpp>
 #include <sipline/sip/problem_spec.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 namespace {
 
+using sipline::sip::builtTaylorOrders;
+using sipline::sip::checkTaylorOrder;
+using sipline::sip::kDefaultTaylorOrder;
 using sipline::sip::parseProblem;
+using sipline::sip::PlanOptions;
+using sipline::sip::planOptions;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -35,7 +41,17 @@ TEST(ProblemSpec, MinimalFileGetsDefaults) {
   EXPECT_EQ(p.robot.root_link, "base");
   EXPECT_EQ(p.spline.order, 5);
   EXPECT_EQ(p.spline.control_points, 14);
-  EXPECT_EQ(p.evaluation.taylor_order, 10);
+  // The default order is a built one (10 in the default build; with -DSIPLINE_SIP_ORDERS=5 a
+  // problem without `order:` runs at 5 instead of being refused).
+  EXPECT_EQ(p.evaluation.taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(p.certification.taylor_order, kDefaultTaylorOrder);
+  EXPECT_NO_THROW(checkTaylorOrder(kDefaultTaylorOrder, "default"));
+  EXPECT_EQ(PlanOptions{}.taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(planOptions(p).taylor_order, kDefaultTaylorOrder);
+  const std::vector<int>& built = builtTaylorOrders();
+  if (std::find(built.begin(), built.end(), 10) != built.end()) {
+    EXPECT_EQ(kDefaultTaylorOrder, 10);
+  }
   EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::rigorous);
   EXPECT_TRUE(p.boundary.rest_at_start);
   EXPECT_FALSE(p.constraints.contact.enabled);

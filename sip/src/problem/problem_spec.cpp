@@ -463,7 +463,7 @@ void readEvaluation(const Reader& e, ProblemSpec& p) {
                                  {{"taylor", EvaluationMethod::taylor},
                                   {"grid", EvaluationMethod::grid},
                                   {"interval", EvaluationMethod::interval}});
-  p.evaluation.taylor_order = e.taylorOrder("order", 10);
+  p.evaluation.taylor_order = e.taylorOrder("order", kDefaultTaylorOrder);
   p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
                                     {{"none", RemainderMode::none},
                                      {"truncation", RemainderMode::truncation},
@@ -499,7 +499,7 @@ void readSolver(const Reader& s, ProblemSpec& p) {
 
 void readCertification(const Reader& c, ProblemSpec& p) {
   c.allowOnly({"order", "max_depth"});
-  p.certification.taylor_order = c.taylorOrder("order", 10);
+  p.certification.taylor_order = c.taylorOrder("order", kDefaultTaylorOrder);
   p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
 }
 

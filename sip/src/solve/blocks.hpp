@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor.hpp"
 #include "solve/alm.hpp"
 
@@ -41,7 +42,8 @@ struct Tightening {
 };
 
 struct ResidualOptions {
-  int taylor_order = 10;  // degree of the rows' interpolants (one of the built Taylor orders)
+  int taylor_order =
+      kDefaultTaylorOrder;  // degree of the rows' interpolants (one of the built Taylor orders)
   // Jets (the reference), analytic (analytic_blocks.hpp), or analytic where supported.
   JacobianMode jacobian = JacobianMode::jet;
 };

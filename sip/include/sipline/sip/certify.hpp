@@ -23,6 +23,7 @@
 
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor.hpp"
 
 namespace sipline::sip {
@@ -64,7 +65,7 @@ struct Certificate {
   std::vector<UncertainParameter> parameters;
   int corners = 1;
   int proven = 0, violated = 0, undecided = 0;
-  int taylor_order = 10, max_depth = 6;
+  int taylor_order = kDefaultTaylorOrder, max_depth = 6;
   double seconds = 0.0;
   bool allProven() const { return violated == 0 && undecided == 0; }
   // 0 all proven, 1 any violated, 2 else undecided.

@@ -16,6 +16,7 @@
 
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor.hpp"
 
 namespace sipline::sip {
@@ -55,7 +56,7 @@ std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x
 struct FigureModels {
   int row = -1;
   struct Set {
-    int taylor_order = 10;
+    int taylor_order = kDefaultTaylorOrder;
     RemainderMode remainder = RemainderMode::rigorous;
     std::vector<RowModel> intervals;
   };

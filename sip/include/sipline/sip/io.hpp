@@ -14,6 +14,7 @@
 #include "sipline/sip/evaluate.hpp"
 #include "sipline/sip/plan.hpp"
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 
 namespace sipline::sip {
 
@@ -28,8 +29,8 @@ struct SolutionFile {
   std::vector<std::string> contact_rows;
   std::string status;
   double objective = 0.0;
-  int taylor_order = 10;             // options.order: the optimiser's Taylor order
-  bool tighten_by_remainder = true;  // options.tighten_by_remainder
+  int taylor_order = kDefaultTaylorOrder;  // options.order: the optimiser's Taylor order
+  bool tighten_by_remainder = true;        // options.tighten_by_remainder
   std::string method;
 };
 

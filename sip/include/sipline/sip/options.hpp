@@ -18,6 +18,7 @@
 
 #include "sipline/sip/problem_spec.hpp"
 #include "sipline/sip/solver.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor/elementary.hpp"
 #include "sipline/taylor/fwd.hpp"
 
@@ -61,7 +62,7 @@ JacobianMode parseJacobianMode(const std::string& s, const std::string& where);
 
 struct EvaluateOptions {
   EvaluationMethod method = EvaluationMethod::taylor;
-  int taylor_order = 10;
+  int taylor_order = kDefaultTaylorOrder;
   RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
   int grid_points = 100;
   int interval_depth = 4;
@@ -70,9 +71,9 @@ struct EvaluateOptions {
 };
 
 struct CertifyOptions {
-  int taylor_order = 10;  // rigorous Taylor models of this order
-  int max_depth = 6;      // bisection depth of an undecided interval
-  int threads = 0;        // 0: all cores
+  int taylor_order = kDefaultTaylorOrder;  // rigorous Taylor models of this order
+  int max_depth = 6;                       // bisection depth of an undecided interval
+  int threads = 0;                         // 0: all cores
   // Who computes sin, cos, exp, ... bounds: MPFR (correctly rounded, directed rounding: rests on
   // no unproven error bound) by default; libm_4ulp (libm widened by 4 ulps) with --fast-libm.
   ElementaryBackend elementary = ElementaryBackend::mpfr;
@@ -82,7 +83,7 @@ struct PlanOptions {
   EvaluationMethod method = EvaluationMethod::taylor;  // taylor or grid
   // Degree of the optimiser's row polynomials, and the order of the rigorous models whose
   // remainders tighten the rows.
-  int taylor_order = 10;
+  int taylor_order = kDefaultTaylorOrder;
   // Constrain each Bernstein coefficient plus the row's rigorous remainder (refreshed every outer
   // iteration) instead of the coefficient alone (taylor method only).
   bool tighten_by_remainder = true;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sipline/sip/solver.hpp"
+#include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor/fwd.hpp"
 
 namespace sipline::sip {
@@ -213,7 +214,7 @@ struct ObjectiveSpec {
 
 struct EvaluationSpec {
   EvaluationMethod method = EvaluationMethod::taylor;
-  int taylor_order = 10;  // Taylor order N (key `order`; one of the built orders)
+  int taylor_order = kDefaultTaylorOrder;  // Taylor order N (key `order`; one of the built orders)
   RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
   int subdivisions = 1;                               // time intervals per knot span
   int grid_points = 100;                              // instants of the grid method
@@ -235,8 +236,8 @@ struct SolverSpec {
 };
 
 struct CertificationSpec {
-  int taylor_order = 10;  // Taylor order N (key `order`)
-  int max_depth = 6;      // bisection depth of an undecided interval
+  int taylor_order = kDefaultTaylorOrder;  // Taylor order N (key `order`)
+  int max_depth = 6;                       // bisection depth of an undecided interval
 };
 
 // collisions: (docs/method.md, section 8). Geometry in a link's frame [m], adding to the covering
