@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libboost-dev            # taylor: Eigen, Boost.Interval
   liburdfdom-dev                        # dynamics: URDF parsing
   libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev   # sip: solver, problem files, CLI
+  libssl-dev                            # sip: SHA-256 (libcrypto) of the problem hash and motion digest
   libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks (MPFR: also taylor's rigorous elementary functions)
   clang-format                          # scripts/format.sh --check, the first step of scripts/test.sh
   python3-matplotlib                    # plots

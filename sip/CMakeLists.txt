@@ -8,6 +8,7 @@ find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the problem hash and motion digest
 
 # The Taylor orders sip instantiates: each costs one heavy translation unit (the dynamics on
 # TaylorModel<N, M> in three remainder modes).
@@ -54,14 +55,16 @@ sipline_add_layer(NAME sip
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
           src/solve/dense_kernels.cpp
           src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/util/parallel.cpp
+          src/util/hash.cpp
           ${_order_sources}
   PUBLIC_DEPS sipline::bspline sipline::dynamics Ceres::ceres
   COMPONENT_DEPS "taylor;bspline;dynamics"
-  FIND_DEPS "find_dependency(Ceres)" "find_dependency(yaml-cpp)" "find_dependency(nlohmann_json 3)")
+  FIND_DEPS "find_dependency(Ceres)" "find_dependency(yaml-cpp)" "find_dependency(nlohmann_json 3)"
+            "find_dependency(OpenSSL COMPONENTS Crypto)")
 target_include_directories(sipline_sip
   PUBLIC $<BUILD_INTERFACE:${_generated}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(sipline_sip PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto)
 # A switch over a closed enum has no default: a missing case is an error (the row families'
 # dispatch, src/rows/rows.hpp, is the one switch over RowType).
 target_compile_options(sipline_sip PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Werror=switch>)

@@ -4,12 +4,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "test_support.hpp"
+#include "util/hash.hpp"
 
 namespace sipline::sip {
 namespace {
@@ -86,7 +88,8 @@ TEST(Io, ReadSolutionErrorsNameTheFileAndField) {
         return std::string("(no error)");
       }(),
       HasSubstr("/nonexistent/solution.json: cannot open"));
-  const std::string good_problem = R"("problem": {"file": "/p.yaml", "hash": "abc"})";
+  const std::string good_problem =
+      R"("problem": {"file": "/p.yaml", "hash": "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef"})";
   EXPECT_THAT(readError("malformed.json", "{\"format\": \"sipline-solution/1\", "),
               HasSubstr("malformed.json: malformed JSON"));
   EXPECT_THAT(readError("format.json", "{\"format\": \"other/2\"}"), HasSubstr("'format'"));
@@ -158,6 +161,40 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
     }
   }
   EXPECT_THAT(certificateSummary(c), HasSubstr(std::to_string(c.violated) + " violated"));
+}
+
+// The digests are SHA-256 (a known answer), 64 hex digits; files of an older sipline (16-digit
+// FNV-1a digests) are refused naming the file and the field, with what to do.
+TEST(Io, DigestsAreSha256AndLegacyDigestsAreRefused) {
+  EXPECT_EQ(detail::Sha256().add("abc").hex(),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(detail::Sha256().hex(),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  const Problem p = dataProblem("planar_reach.yaml");
+  EXPECT_EQ(p.hash().size(), 64u);
+  const Eigen::VectorXd x = p.initialGuess();
+  const std::string d = motionDigest(p, x);
+  EXPECT_EQ(d.size(), 64u);
+  EXPECT_EQ(d.find_first_not_of("0123456789abcdef"), std::string::npos);
+  Eigen::VectorXd y = x;
+  y[1] = std::nextafter(y[1], 10.0);  // one ulp of one control point
+  EXPECT_NE(motionDigest(p, y), d);
+
+  const std::string dir = tempDir("legacy");
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  std::string text = certificateText(p.hash(), c);
+  const auto at = text.find(c.motion_digest);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, c.motion_digest.size(), "5e0c41d7a9b2c3f1");
+  std::ofstream(dir + "/old.json") << text;
+  try {
+    readCertificate(dir + "/old.json");
+    ADD_FAILURE() << "a 16-digit digest was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("old.json: field 'motion_digest' '5e0c41d7a9b2c3f1' is a "
+                                    "64-bit FNV-1a digest"));
+    EXPECT_THAT(e.what(), HasSubstr("certify the solution again"));
+  }
 }
 
 TEST(Io, InfiniteBoundsAreWrittenAsStrings) {

@@ -463,7 +463,7 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
 
 std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
                          double duration, const Eigen::MatrixXd& contact_control_points) {
-  detail::Fnv1a h;
+  detail::Sha256 h;
   h.add(problem_hash).add("|");
   h.add(static_cast<double>(control_points.rows())).add(static_cast<double>(control_points.cols()));
   for (Eigen::Index r = 0; r < control_points.rows(); ++r) {

@@ -15,6 +15,7 @@
 
 #include "problem/collision_output.hpp"
 #include "sipline/sip/evaluate.hpp"
+#include "util/hash.hpp"
 
 namespace sipline::sip {
 
@@ -24,6 +25,24 @@ namespace {
 json number(double v) {
   if (std::isfinite(v)) return v;
   return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
+}
+
+// A digest or hash of a file (`what` at `where`) made by an older sipline (64-bit FNV-1a, which
+// binds nothing: colliding files are found in minutes) is refused with what to do instead.
+void refuseLegacyDigest(const std::string& digest, const std::string& where,
+                        const std::string& what, const std::string& remedy) {
+  if (!detail::isLegacyDigest(digest)) {
+    if (digest.size() == detail::kDigestHexDigits &&
+        digest.find_first_not_of("0123456789abcdef") == std::string::npos)
+      return;
+    throw std::invalid_argument(where + ": field '" + what + "' must be a SHA-256 digest (" +
+                                std::to_string(detail::kDigestHexDigits) +
+                                " lower-case hex digits), got '" + digest + "'");
+  }
+  throw std::invalid_argument(where + ": field '" + what + "' '" + digest +
+                              "' is a 64-bit FNV-1a digest of an older sipline, which no longer "
+                              "binds a file (SHA-256 now): " +
+                              remedy);
 }
 
 void writeText(const std::string& path, const std::string& text) {
@@ -107,6 +126,13 @@ SolutionFile readSolution(const std::string& path) {
     const json& p = need(j, "problem", "");
     s.problem_path = need(p, "file", "problem.").get<std::string>();
     s.problem_hash = need(p, "hash", "problem.").get<std::string>();
+    refuseLegacyDigest(s.problem_hash, path, "problem.hash",
+                       "plan the problem again (sipline plan) to get a solution with a SHA-256 "
+                       "problem hash");
+    if (j.contains("motion_digest")) {
+      refuseLegacyDigest(j["motion_digest"].get<std::string>(), path, "motion_digest",
+                         "plan the problem again (sipline plan)");
+    }
     const json& cp = need(j, "control_points", "");
     if (!cp.is_array() || cp.empty() || !cp[0].is_array())
       throw std::invalid_argument(path + ": 'control_points' must be a list of rows");
@@ -268,7 +294,12 @@ CertificateFile readCertificate(const std::string& path) {
       if (!j.contains(key)) throw std::invalid_argument(path + ": missing field '" + key + "'");
     }
     c.problem_hash = j["problem_hash"].get<std::string>();
+    refuseLegacyDigest(c.problem_hash, path, "problem_hash",
+                       "certify the solution again (sipline certify SOLUTION) after planning it "
+                       "again");
     c.motion_digest = j["motion_digest"].get<std::string>();
+    refuseLegacyDigest(c.motion_digest, path, "motion_digest",
+                       "certify the solution again (sipline certify SOLUTION)");
     c.all_proven = j["summary"].value("all_proven", false);
   } catch (const json::exception& e) {
     throw std::invalid_argument(path + ": " + e.what());

@@ -27,12 +27,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kAxis[3] = {"x", "y", "z"};
 
-// The problem hash as solution files have always recorded it (no zero padding).
-std::string fnv1a(const std::string& text) {
-  std::string h = detail::Fnv1a().add(text).hex();
-  const auto first = h.find_first_not_of('0');
-  return first == std::string::npos ? "0" : h.substr(first);
-}
+// The problem hash: SHA-256 of the text, 64 hex digits (util/hash.hpp).
+std::string problemHash(const std::string& text) { return detail::Sha256().add(text).hex(); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -174,7 +170,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   buildLayout();
   buildRows();
   checkFrictionRanges();
-  hash_ = fnv1a(spec_.text + "\n--urdf--\n" +
+  hash_ = problemHash(spec_.text + "\n--urdf--\n" +
                 (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
 }
 

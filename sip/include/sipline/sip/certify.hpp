@@ -72,11 +72,12 @@ struct Certificate {
   int exitCode() const { return violated > 0 ? 1 : (undecided > 0 ? 2 : 0); }
 };
 
-// A digest of one motion (FNV-1a, 64 bit, hex): the problem hash, every control point and T,
-// as stored, and with extra contacts every contact control point (Problem::contactControlPoints:
-// the wrenches are part of the motion a certificate proves; without contacts the digest is what
-// it always was). A certificate records the digest of the motion it proves; a solution file
-// records the digest of its own; `sipline certify --check` compares the two.
+// A digest of one motion (SHA-256, 64 hex digits): the problem hash, every control point and T,
+// as stored (their IEEE-754 bytes), and with extra contacts every contact control point
+// (Problem::contactControlPoints: the wrenches are part of the motion a certificate proves; without
+// contacts the digest is what it always was). A certificate records the digest of the motion it
+// proves; a solution file records the digest of its own; `sipline certify --check` compares the
+// two.
 std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd& control_points,
                          double duration, const Eigen::MatrixXd& contact_control_points = {});
 // The digest of X of `problem`.

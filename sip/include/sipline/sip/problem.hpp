@@ -261,7 +261,8 @@ class Problem {
     return rowTraits(type).uncertain != UncertainPolicy::independent;
   }
 
-  // A short hash of the problem (for solution files): FNV-1a of the canonical spec text.
+  // The hash of the problem (for solution files): SHA-256 of the canonical spec text and the
+  // URDF, 64 hex digits.
   const std::string& hash() const { return hash_; }
 
  private:
