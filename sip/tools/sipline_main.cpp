@@ -1,22 +1,35 @@
 // sipline — command-line tool: plan, certify, evaluate, plot.
 //
 // Exit codes: 0 success (plan: certified — converged, or stopped by a limit with every
-// constraint proven; certify: every constraint proven),
-// 1 a constraint is violated, 2 a constraint is undecided, 3 the optimiser did not converge
-// (infeasible, iteration or time limit), 4 bad input (message on stderr naming the place).
+// constraint proven; certify: every constraint proven; certify --check: verified),
+// 1 a constraint is violated (certify --check: not verified — the certificate belongs to another
+// motion or problem, disagrees with the re-derived one, does not prove every constraint, or is a
+// point certificate where the box's is asked), 2 a constraint is undecided, 3 the optimiser did
+// not converge (infeasible, iteration or time limit), 4 bad input (message on stderr naming the
+// place). The same table is in docs/certificate-format.md ("Exit codes").
 #include <CLI/CLI.hpp>
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
 #include "data_dir.hpp"
 #include "sipline/sip.hpp"
+#include "util/number_text.hpp"
 #include "view_command.hpp"
 
 namespace fs = std::filesystem;
@@ -220,6 +233,45 @@ Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const 
   }
 }
 
+// --at NAME=VALUE,...: each parameter named once (the library reads the values; a name given
+// twice would silently take its last value).
+void rejectRepeatedParameters(const std::string& text, const std::string& what) {
+  std::vector<std::string> seen;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find(',', at), text.size());
+    const std::string entry = text.substr(at, end - at);
+    at = end + 1;
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos) continue;  // the library's message names a malformed entry
+    std::string name = entry.substr(0, eq);
+    const auto a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
+    name = a == std::string::npos ? std::string() : name.substr(a, b - a + 1);
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      throw std::invalid_argument(what + ": parameter '" + name + "' is named twice in '" + text +
+                                  "'");
+    }
+    seen.push_back(name);
+  }
+}
+
+// The model of `loaded` at the parameter values `text` ("NAME=VALUE, ..."), and the canonical
+// text of that point (every parameter, shortest round-trip numbers): Certificate::point.
+std::pair<Problem, std::string> problemAtPoint(const Problem& loaded, const std::string& text,
+                                               const std::string& what) {
+  rejectRepeatedParameters(text, what);
+  Problem p = loaded.atParameters(loaded.parseParameterValues(text, what));
+  std::string point;
+  for (const auto& u : p.uncertainParameters())
+    point += (point.empty() ? "" : ", ") + u.name + "=" + detail::numberText(u.nominal);
+  if (point.empty()) {
+    throw std::invalid_argument(what +
+                                ": the problem has no uncertain parameters (nothing to "
+                                "certify at a point)");
+  }
+  return {std::move(p), point};
+}
+
 int certifyCommand(const std::string& solution_path, const std::string& problem_override,
                    const std::string& out, const std::string& at, const CliOptions& cli) {
   OptionOverrides overrides = cli.overrides();
@@ -228,19 +280,30 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
   const Problem loaded = loadProblemOf(s, solution_path, problem_override);
-  // --at: the model at these parameter values only (a point of the box, not the box).
-  const Problem problem =
-      at.empty() ? loaded : loaded.atParameters(loaded.parseParameterValues(at, "--at"));
+  // --at: the model at these parameter values only (a point of the box, not the box): a point
+  // certificate, written to its own file by default so that it never replaces the box's.
+  std::string point;
+  std::optional<Problem> at_point;
+  if (!at.empty()) {
+    auto [p, text] = problemAtPoint(loaded, at, "--at");
+    at_point.emplace(std::move(p));
+    point = text;
+  }
+  const Problem& problem = at_point ? *at_point : loaded;
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  const Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
-  const fs::path path =
-      out.empty() ? fs::path(solution_path).parent_path() / "certificate.json" : fs::path(out);
+  Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
+  c.point = point;
+  const fs::path path = out.empty()
+                            ? fs::path(solution_path).parent_path() /
+                                  (point.empty() ? "certificate.json" : "certificate_at.json")
+                            : fs::path(out);
   {
     OutputFolder folder(path.parent_path().empty() ? fs::path(".") : path.parent_path());
     writeCertificate(folder.stage(path.filename().string()), problem, c);
     folder.commit({});
   }
-  std::printf("certificate: %s\nwrote %s\n", certificateSummary(c).c_str(), path.string().c_str());
+  std::printf("certificate: %s\ncertified: %s\nwrote %s\n", certificateSummary(c).c_str(),
+              certificateScope(c).c_str(), path.string().c_str());
   int shown = 0;
   for (const auto& e : c.entries) {
     if (e.status == Status::proven || shown >= 10) continue;
@@ -250,14 +313,21 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
                 e.enclosure.upper(), e.lo, e.hi);
     if (e.status == Status::violated && e.interval >= 0)
       std::printf(", witness t = %.5f value %.6g", e.witness_time, e.witness_value);
+    if (!e.note.empty()) std::printf(" (%s)", e.note.c_str());
     std::printf("\n");
   }
   return c.exitCode();
 }
 
-// certify --check CERTIFICATE SOLUTION: exit 0 when the certificate proves the solution's own
-// motion (same problem hash, same motion digest), 1 naming what differs.
-int checkCommand(const std::string& certificate_path, const std::string& solution_path) {
+// certify --check CERTIFICATE SOLUTION: trusts nothing the certificate says. Exit 0 (verified)
+// only when the certificate belongs to the solution's motion (same problem hash, same motion
+// digest), re-certifying that motion with the certificate's recorded settings (order, depth,
+// elementary functions, its point) gives every entry, the box and the summary exactly as
+// recorded, every constraint is proven, and it is a certificate of the whole box — or, with
+// --at P, a point certificate made at P. Else exit 1 (not verified), naming what differs.
+int checkCommand(const std::string& certificate_path, const std::string& solution_path,
+                 const std::string& problem_override, const std::string& at,
+                 const CliOptions& cli) {
   const CertificateFile c = readCertificate(certificate_path);
   const SolutionFile s = readSolution(solution_path);
   const std::string digest =
@@ -271,14 +341,81 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
     differs.push_back("the motion: control points or duration (certificate digest " +
                       c.motion_digest + ", solution's motion " + digest + ")");
   }
-  if (differs.empty()) {
-    std::printf("%s belongs to %s (motion %s)%s\n", certificate_path.c_str(), solution_path.c_str(),
-                digest.c_str(), c.all_proven ? ", all proven" : ", NOT all proven");
+  if (!differs.empty()) {
+    std::printf("not verified: %s does not belong to %s:\n", certificate_path.c_str(),
+                solution_path.c_str());
+    for (const auto& d : differs) std::printf("  differs: %s\n", d.c_str());
+    return 1;
+  }
+  const Problem loaded = loadProblemOf(s, solution_path, problem_override);
+  // The settings it records, checked as the command line's would be.
+  OptionOverrides overrides;
+  overrides.taylor_order = checkTaylorOrder(c.taylor_order, certificate_path + ": field 'order'");
+  overrides.max_depth =
+      checkRange(c.max_depth, ranges::kCertifyDepth, certificate_path + ": field 'max_depth'");
+  if (c.elementary_functions != "mpfr" && c.elementary_functions != "libm+4ulp") {
+    throw std::invalid_argument(certificate_path +
+                                ": field 'elementary_functions': expected \"mpfr\" or "
+                                "\"libm+4ulp\", got '" +
+                                c.elementary_functions + "'");
+  }
+  overrides.fast_libm = c.elementary_functions == "libm+4ulp";
+  overrides.threads =
+      cli.threads != -1 ? checkRange(cli.threads, ranges::kThreads, "--threads") : 0;
+  std::string point;
+  std::optional<Problem> at_point;
+  if (!c.point.empty()) {
+    auto [p, text] =
+        problemAtPoint(loaded, c.point, certificate_path + ": field 'point_certificate_at'");
+    at_point.emplace(std::move(p));
+    point = text;
+  }
+  const Problem& problem = at_point ? *at_point : loaded;
+  const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
+  Certificate d = certify(problem, x, certifyOptions(problem.spec(), overrides));
+  d.point = point;
+  std::printf("%s belongs to %s (motion %s)\n", certificate_path.c_str(), solution_path.c_str(),
+              digest.c_str());
+  std::printf("certified: %s\n", certificateScope(d).c_str());
+  std::printf("re-derived: %s\n", certificateSummary(d).c_str());
+  const std::vector<std::string> disagree = certificateDisagreements(certificate_path, c, d);
+  if (!disagree.empty()) {
+    std::printf("not verified: the certificate disagrees with the re-derived one:\n");
+    for (const auto& line : disagree) std::printf("  %s\n", line.c_str());
+    return 1;
+  }
+  if (!d.allProven()) {
+    std::printf("not verified: NOT all proven (%d violated, %d undecided)\n", d.violated,
+                d.undecided);
+    return 1;
+  }
+  if (!at.empty()) {
+    if (c.point.empty()) {
+      std::printf(
+          "not verified: --at %s: this is the certificate of the box, not a point "
+          "certificate\n",
+          at.c_str());
+      return 1;
+    }
+    const std::string asked = problemAtPoint(loaded, at, "--at").second;
+    if (asked != point) {
+      std::printf("not verified: point certificate at %s, not at %s\n", point.c_str(),
+                  asked.c_str());
+      return 1;
+    }
+    std::printf("verified: point certificate at %s, every constraint proven at that point\n",
+                point.c_str());
     return 0;
   }
-  std::printf("%s does not belong to %s:\n", certificate_path.c_str(), solution_path.c_str());
-  for (const auto& d : differs) std::printf("  differs: %s\n", d.c_str());
-  return 1;
+  if (!c.point.empty()) {
+    std::printf(
+        "not verified: point certificate at %s proves that model only, not the uncertain "
+        "box (check it as a point certificate with --at \"%s\")\n",
+        point.c_str(), point.c_str());
+    return 1;
+  }
+  std::printf("verified: every constraint proven for %s\n", certificateScope(d).c_str());
+  return 0;
 }
 
 int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
@@ -428,17 +565,22 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--samples", samples, "instants in trajectory.csv")->capture_default_str();
 
   auto* cert_cmd = app.add_subcommand(
-      "certify", "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided)");
+      "certify",
+      "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided, 4 bad "
+      "input; with --check: 0 verified, 1 not verified, 4 bad input)");
   cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
   cert_cmd->add_option("--problem", problem_override,
                        "problem file (default: the one named in the solution)");
   cert_cmd->add_option("--out", out,
-                       "certificate file (default: certificate.json next to the solution)");
+                       "certificate file (default: certificate.json next to the solution; "
+                       "with --at: certificate_at.json, never the box's certificate.json)");
   std::string check;
   cert_cmd
       ->add_option("--check", check,
-                   "CERTIFICATE: only say whether this certificate proves the solution's motion "
-                   "(exit 0) or not (1)")
+                   "CERTIFICATE: verify it against the solution: re-certify the solution's motion "
+                   "with the certificate's recorded settings and compare every entry; exit 0 "
+                   "verified (it belongs, agrees, proves every constraint over the whole box, or "
+                   "with --at at that point), 1 not verified")
       ->check(CLI::ExistingFile);
   cert_cmd->add_option("--order", cli.order, orders_help);
   cert_cmd->add_option("--max-depth", cli.depth, "bisection depth for undecided intervals");
@@ -449,7 +591,8 @@ int main(int argc, char** argv) {
   std::string at;
   cert_cmd->add_option("--at", at,
                        "NAME=VALUE,...: certify the model at these uncertain parameter values "
-                       "only (the others nominal) instead of their whole box");
+                       "only (the others nominal) instead of their whole box: a point certificate "
+                       "(with --check: verify a point certificate made at these values)");
 
   auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
   eval_cmd->add_option("problem", problem, "problem file (YAML)")
@@ -518,7 +661,14 @@ int main(int argc, char** argv) {
   try {
     if (*plan_cmd)
       return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path);
-    if (*cert_cmd && !check.empty()) return checkCommand(check, solution);
+    if (*cert_cmd && !check.empty()) {
+      if (cli.order != 0 || cli.depth != -1 || cli.fast_libm || !out.empty()) {
+        throw std::invalid_argument(
+            "--check re-certifies with the certificate's recorded settings and writes nothing: "
+            "--order, --max-depth, --fast-libm and --out do not apply");
+      }
+      return checkCommand(check, solution, problem_override, at, cli);
+    }
     if (*cert_cmd) return certifyCommand(solution, problem_override, out, at, cli);
     if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);

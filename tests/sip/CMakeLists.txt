@@ -34,7 +34,8 @@ set(_sip_cli_root "${CMAKE_CURRENT_BINARY_DIR}/cli")
 foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf unknown_root unknown_joint
              unknown_frame bad_options missing_solution malformed_solution plan_swing certify_solution
              tampered_solution solution_wrong_size problem_changed infeasible evaluate_methods
-             evaluate_coarse_grid contact_unreachable plan_grid plan_start output_folder option_ranges no_rows certificate_binding inspect)
+             evaluate_coarse_grid contact_unreachable plan_grid plan_start output_folder option_ranges no_rows certificate_binding inspect
+             check_rederives point_certificate)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")
@@ -51,4 +52,5 @@ foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_fast plan_k
 endforeach()
 set_tests_properties(sip.cli.certify_solution sip.cli.plan_start sip.cli.tampered_solution sip.cli.solution_wrong_size
                      sip.cli.problem_changed sip.cli.output_folder sip.cli.option_ranges sip.cli.certificate_binding
+                     sip.cli.check_rederives
                      PROPERTIES FIXTURES_REQUIRED sip_swing)

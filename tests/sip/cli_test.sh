@@ -739,6 +739,107 @@ PY
     [ -e out ] && fail "a rejected plan created its output folder"
     ;;
 
+  check_rederives)
+    # certify --check trusts nothing the certificate says (issue 31): it re-certifies the
+    # solution with the certificate's recorded settings and fails on any entry that disagrees,
+    # on a certificate that does not prove every constraint, and on pre-SHA-256 digests.
+    need_swing
+    cp "$root/plan_swing/out/solution.json" "$root/plan_swing/out/certificate.json" .
+    run 0 "$sipline" certify --check certificate.json solution.json
+    expect_out "^certified: the problem's model \(no uncertain parameters\)"
+    expect_out "^verified: every constraint proven"
+    # A violated motion, certified honestly: --check re-derives it and says NOT all proven.
+    tamper_cp solution.json swung.json 1 4 2.5
+    run 1 "$sipline" certify swung.json --out swung_cert.json
+    run 1 "$sipline" certify --check swung_cert.json swung.json
+    expect_out "^not verified: NOT all proven \([1-9][0-9]* violated"
+    # The same certificate forged: every entry "proven", the summary all proven.
+    python3 - <<'PY2'
+import json
+c = json.load(open("swung_cert.json"))
+for e in c["entries"]:
+    e["status"] = "proven"
+    e.pop("witness", None)
+n = len(c["entries"])
+c["summary"].update(proven=n, violated=0, undecided=0, all_proven=True)
+json.dump(c, open("forged.json", "w"), indent=1)
+# A proven certificate with one enclosure narrowed: the verdicts are right, the numbers are not.
+c = json.load(open("certificate.json"))
+e = next(e for e in c["entries"] if e["kind"] == "torque")
+e["enclosure"][1] = e["enclosure"][1] - 0.5
+json.dump(c, open("narrowed.json", "w"), indent=1)
+# A certificate of the solution's motion under another order: the recorded settings are used.
+PY2
+    run 1 "$sipline" certify --check forged.json swung.json
+    expect_out "^not verified: the certificate disagrees with the re-derived one"
+    expect_out "entries\[[0-9]+\] \(torque\[joint2\], interval [0-9]+\): status proven, re-derived violated"
+    expect_out "summary .* all proven; re-derived"
+    run 1 "$sipline" certify --check narrowed.json solution.json
+    expect_out "entries\[[0-9]+\] \(torque\[joint[12]\], interval [0-9]+\): enclosure \["
+    # A certificate made with other settings is re-derived with them (order 5, depth 8).
+    run 0 "$sipline" certify solution.json --out order5.json --order 5 --max-depth 8
+    run 0 "$sipline" certify --check order5.json solution.json
+    expect_out "re-derived: .*order 5"
+    # --check takes its settings from the certificate: flags that would change them are refused.
+    run 4 "$sipline" certify --check certificate.json solution.json --order 5
+    expect_err "--check re-certifies with the certificate's recorded settings"
+    # Digests of an older sipline (16 hex digits, 64-bit FNV-1a) bind nothing: refused, with
+    # what to do.
+    sed -E 's/"motion_digest": "[0-9a-f]+"/"motion_digest": "5e0c41d7a9b2c3f1"/' certificate.json >old_cert.json
+    run 4 "$sipline" certify --check old_cert.json solution.json
+    expect_err "old_cert\.json: field 'motion_digest' '5e0c41d7a9b2c3f1' is a 64-bit FNV-1a digest .*certify the solution again"
+    sed -E 's/^(    "hash": )"[0-9a-f]+"/\1"f98c24962819f2a2"/' solution.json >old_solution.json
+    run 4 "$sipline" certify old_solution.json
+    expect_err "old_solution\.json: field 'problem\.hash' 'f98c24962819f2a2' is a 64-bit FNV-1a digest .*plan the problem again"
+    grep -Eq '"motion_digest": "[0-9a-f]{64}"' certificate.json || fail "the motion digest is not SHA-256 (64 hex digits)"
+    grep -Eq '"hash": "[0-9a-f]{64}"' solution.json || fail "the problem hash is not SHA-256 (64 hex digits)"
+    grep -q '"scope": "box"' certificate.json || fail "certificate.json does not say it is the box's"
+    ;;
+
+  point_certificate)
+    # certify --at P: a point certificate, in its own file (certificate_at.json by default),
+    # saying so in the text, the JSON and --check; never passing for the box's certificate.
+    sed -e "s|urdf: ../../../models/|urdf: $models/|" -e 's/joint2: 3.78}/joint2: 10.0}/' \
+      "$data/planar_swing.yaml" >payload.yaml
+    printf 'uncertain:\n  payload:\n    - {frame: tip, mass: [0.0, 0.1]}\n' >>payload.yaml
+    run 0 "$sipline" plan payload.yaml --out out --progress quiet
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    box=$(md5sum out/certificate.json)
+    run 0 "$sipline" certify out/solution.json --at "payload[tip].mass=0.05"
+    expect_out "^certificate: point certificate at payload\[tip\]\.mass=0\.05: "
+    expect_out "^certified: point certificate at payload\[tip\]\.mass=0\.05 \(that model only, not the uncertain box\)"
+    expect_out "wrote out/certificate_at\.json"
+    [ "$box" = "$(md5sum out/certificate.json)" ] || fail "certify --at replaced the box's certificate.json"
+    grep -q '"scope": "point"' out/certificate_at.json || fail "certificate_at.json does not say it is a point certificate"
+    grep -q '"point_certificate_at": "payload\[tip\].mass=0.05"' out/certificate_at.json ||
+      fail "certificate_at.json does not name its point"
+    # As the box's certificate: not verified, and told why.
+    run 1 "$sipline" certify --check out/certificate_at.json out/solution.json
+    expect_out "^certified: point certificate at payload\[tip\]\.mass=0\.05"
+    expect_out "^not verified: point certificate at payload\[tip\]\.mass=0\.05 proves that model only, not the uncertain box"
+    # As a point certificate at its own point: verified; at another point: not.
+    run 0 "$sipline" certify --check out/certificate_at.json out/solution.json --at "payload[tip].mass=0.05"
+    expect_out "^verified: point certificate at payload\[tip\]\.mass=0\.05"
+    run 1 "$sipline" certify --check out/certificate_at.json out/solution.json --at "payload[tip].mass=0.06"
+    expect_out "not at payload\[tip\]\.mass=0\.06"
+    run 0 "$sipline" certify --check out/certificate.json out/solution.json
+    expect_out "^certified: the whole uncertain box \(payload\[tip\]\.mass in \[0, 0\.1\]\)"
+    # The point certificate relabelled as the box's: the re-derivation over the box disagrees.
+    python3 - <<'PY2'
+import json
+c = json.load(open("out/certificate_at.json"))
+c["scope"] = "box"
+del c["point_certificate_at"]
+json.dump(c, open("relabelled.json", "w"), indent=1)
+PY2
+    run 1 "$sipline" certify --check relabelled.json out/solution.json
+    expect_out "disagrees with the re-derived one"
+    # One parameter named twice.
+    run 4 "$sipline" certify out/solution.json --out twice.json --at "payload[tip].mass=0.05, payload[tip].mass=0.02"
+    expect_err "--at: parameter 'payload\[tip\]\.mass' is named twice"
+    [ -e twice.json ] && fail "a rejected --at wrote a certificate"
+    ;;
+
   *)
     echo "unknown case '$case_name'" >&2
     exit 1

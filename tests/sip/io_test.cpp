@@ -197,6 +197,56 @@ TEST(Io, DigestsAreSha256AndLegacyDigestsAreRefused) {
   }
 }
 
+// readCertificate reads back every entry exactly, and certificateDisagreements finds every
+// forged field: a status, an enclosure end, the summary, a point relabelled as the box.
+TEST(Io, DisagreementsFindEveryForgedField) {
+  const Problem p = dataProblem("planar_reach.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 1.5}, {"joint2", -1.0}}, 0.7);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  ASSERT_GT(c.violated, 0);
+  const std::string dir = tempDir("forged");
+  writeCertificate(dir + "/c.json", p, c);
+  const CertificateFile honest = readCertificate(dir + "/c.json");
+  ASSERT_EQ(honest.entries.size(), c.entries.size());
+  EXPECT_TRUE(certificateDisagreements("c.json", honest, c).empty());
+  EXPECT_EQ(honest.taylor_order, c.taylor_order);
+  EXPECT_EQ(honest.max_depth, c.max_depth);
+  EXPECT_TRUE(honest.point.empty());
+
+  std::size_t v = 0;
+  while (c.entries[v].status != Status::violated) ++v;
+  CertificateFile forged = honest;
+  forged.entries[v].status = "proven";
+  auto lines = certificateDisagreements("c.json", forged, c);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_THAT(lines[0],
+              HasSubstr("c.json: entries[" + std::to_string(v) + "] (" + c.entries[v].constraint));
+  EXPECT_THAT(lines[0], HasSubstr("status proven, re-derived violated"));
+
+  forged = honest;
+  forged.entries[0].enclosure_hi = std::nextafter(forged.entries[0].enclosure_hi, -1e300);
+  lines = certificateDisagreements("c.json", forged, c);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_THAT(lines[0], HasSubstr("enclosure"));
+
+  forged = honest;
+  forged.violated = 0;
+  forged.all_proven = true;
+  lines = certificateDisagreements("c.json", forged, c);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_THAT(lines[0], HasSubstr("summary"));
+
+  forged = honest;
+  forged.point = "payload[tip].mass=0.1";
+  lines = certificateDisagreements("c.json", forged, c);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_THAT(lines[0], HasSubstr("certified at payload[tip].mass=0.1, re-derived for the box"));
+
+  forged = honest;
+  forged.entries.pop_back();
+  EXPECT_FALSE(certificateDisagreements("c.json", forged, c).empty());
+}
+
 TEST(Io, InfiniteBoundsAreWrittenAsStrings) {
   // Contact rows have one infinite bound (friction >= 0): JSON has no infinity.
   const Problem p = dataProblem("arm7_reach.yaml");

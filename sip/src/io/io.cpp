@@ -10,12 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "problem/collision_output.hpp"
 #include "sipline/sip/evaluate.hpp"
 #include "util/hash.hpp"
+#include "util/number_text.hpp"
 
 namespace sipline::sip {
 
@@ -232,6 +235,9 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
   j["elementary_functions"] = c.elementary_functions;
   j["order"] = c.taylor_order;
   j["max_depth"] = c.max_depth;
+  // What it proves: the whole box (or the only model), or one point of it (certify --at).
+  j["scope"] = c.point.empty() ? "box" : "point";
+  if (!c.point.empty()) j["point_certificate_at"] = c.point;
   if (!c.parameters.empty()) {
     json box = json::array();
     for (const auto& u : c.parameters)
@@ -276,6 +282,31 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
   return j.dump(1) + "\n";
 }
 
+namespace {
+// A number of a certificate field: a JSON number, or "inf", "-inf", "nan" as written.
+double certificateNumber(const json& v, const std::string& where) {
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string()) {
+    const std::string t = v.get<std::string>();
+    if (t == "inf") return std::numeric_limits<double>::infinity();
+    if (t == "-inf") return -std::numeric_limits<double>::infinity();
+    if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
+  }
+  throw std::invalid_argument(where + ": expected a number (or \"inf\", \"-inf\", \"nan\"), got " +
+                              v.dump());
+}
+// A pair [a, b] of certificate numbers.
+std::pair<double, double> certificatePair(const json& e, const char* key,
+                                          const std::string& where) {
+  const std::string at = where + "." + key;
+  if (!e.contains(key)) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  const json& v = e[key];
+  if (!v.is_array() || v.size() != 2)
+    throw std::invalid_argument(at + ": expected a pair [a, b], got " + v.dump());
+  return {certificateNumber(v[0], at + "[0]"), certificateNumber(v[1], at + "[1]")};
+}
+}  // namespace
+
 CertificateFile readCertificate(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the certificate file");
@@ -286,29 +317,198 @@ CertificateFile readCertificate(const std::string& path) {
     throw std::invalid_argument(path + ": malformed JSON: " + e.what());
   }
   CertificateFile c;
+  std::string where = path;  // the field being read, for nlohmann's type errors
   try {
     if (!j.is_object() || j.value("format", "") != "sipline-certificate/1") {
       throw std::invalid_argument(path + ": field 'format' must be \"sipline-certificate/1\"");
     }
-    for (const char* key : {"problem_hash", "motion_digest", "summary"}) {
+    for (const char* key : {"problem_hash", "motion_digest", "summary", "entries"}) {
       if (!j.contains(key)) throw std::invalid_argument(path + ": missing field '" + key + "'");
     }
+    where = path + ": field 'problem_hash'";
     c.problem_hash = j["problem_hash"].get<std::string>();
     refuseLegacyDigest(c.problem_hash, path, "problem_hash",
                        "certify the solution again (sipline certify SOLUTION) after planning it "
                        "again");
+    where = path + ": field 'motion_digest'";
     c.motion_digest = j["motion_digest"].get<std::string>();
     refuseLegacyDigest(c.motion_digest, path, "motion_digest",
                        "certify the solution again (sipline certify SOLUTION)");
-    c.all_proven = j["summary"].value("all_proven", false);
+    where = path + ": field 'summary'";
+    const json& summary = j["summary"];
+    if (!summary.is_object()) throw std::invalid_argument(where + ": expected an object");
+    c.all_proven = summary.value("all_proven", false);
+    c.proven = summary.value("proven", 0);
+    c.violated = summary.value("violated", 0);
+    c.undecided = summary.value("undecided", 0);
+    where = path + ": field 'order'";
+    c.taylor_order = j.value("order", 10);
+    where = path + ": field 'max_depth'";
+    c.max_depth = j.value("max_depth", 6);
+    where = path + ": field 'elementary_functions'";
+    c.elementary_functions = j.value("elementary_functions", "mpfr");
+    where = path + ": field 'scope'";
+    const std::string scope = j.value("scope", "box");
+    if (scope != "box" && scope != "point")
+      throw std::invalid_argument(where + ": expected \"box\" or \"point\", got '" + scope + "'");
+    where = path + ": field 'point_certificate_at'";
+    c.point = j.value("point_certificate_at", "");
+    if ((scope == "point") != !c.point.empty()) {
+      throw std::invalid_argument(path +
+                                  ": field 'scope' \"point\" goes with a non-empty "
+                                  "'point_certificate_at', \"box\" without one");
+    }
+    if (j.contains("uncertain")) {
+      where = path + ": field 'uncertain'";
+      const json& u = j["uncertain"];
+      c.corners = u.value("corners", 1);
+      if (u.contains("parameters")) {
+        for (std::size_t i = 0; i < u["parameters"].size(); ++i) {
+          where = path + ": uncertain.parameters[" + std::to_string(i) + "]";
+          const json& p = u["parameters"][i];
+          UncertainParameter q;
+          q.name = p.at("name").get<std::string>();
+          std::tie(q.lo, q.hi) = certificatePair(p, "range", where);
+          c.parameters.push_back(q);
+        }
+      }
+    }
+    const json& entries = j["entries"];
+    if (!entries.is_array()) throw std::invalid_argument(path + ": field 'entries' must be a list");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const json& e = entries[i];
+      where = path + ": entries[" + std::to_string(i) + "]";
+      if (!e.is_object()) throw std::invalid_argument(where + ": expected an object");
+      for (const char* key : {"constraint", "status", "t", "enclosure", "bounds"}) {
+        if (!e.contains(key)) throw std::invalid_argument(where + ": missing field '" + key + "'");
+      }
+      CertificateFileEntry x;
+      x.constraint = e["constraint"].get<std::string>();
+      where += " (" + x.constraint + ")";
+      x.kind = e.value("kind", "");
+      x.status = e["status"].get<std::string>();
+      if (x.status != "proven" && x.status != "violated" && x.status != "undecided") {
+        throw std::invalid_argument(where + ": status '" + x.status +
+                                    "' is not proven, violated or undecided");
+      }
+      x.interval = e.value("interval", -1);
+      std::tie(x.t0, x.t1) = certificatePair(e, "t", where);
+      std::tie(x.enclosure_lo, x.enclosure_hi) = certificatePair(e, "enclosure", where);
+      std::tie(x.lo, x.hi) = certificatePair(e, "bounds", where);
+      x.margin = e.contains("margin") ? certificateNumber(e["margin"], where + ".margin") : 0.0;
+      c.entries.push_back(x);
+    }
   } catch (const json::exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
+    throw std::invalid_argument(where + ": " + e.what());
   }
   return c;
 }
 
+namespace {
+bool sameNumber(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+std::string pairText(double a, double b) {
+  return "[" + detail::numberText(a) + ", " + detail::numberText(b) + "]";
+}
+}  // namespace
+
+std::vector<std::string> certificateDisagreements(const std::string& path,
+                                                  const CertificateFile& recorded,
+                                                  const Certificate& derived, int max_lines) {
+  std::vector<std::string> out;
+  int more = 0;
+  const auto add = [&](const std::string& line) {
+    if (static_cast<int>(out.size()) < max_lines) {
+      out.push_back(line);
+    } else {
+      ++more;
+    }
+  };
+  if (recorded.point != derived.point) {
+    add(path + ": certified " + (recorded.point.empty() ? "the box" : "at " + recorded.point) +
+        ", re-derived " + (derived.point.empty() ? "for the box" : "at " + derived.point));
+  }
+  if (recorded.parameters.size() != derived.parameters.size()) {
+    add(path + ": records " + std::to_string(recorded.parameters.size()) +
+        " uncertain parameters, the problem has " + std::to_string(derived.parameters.size()));
+  } else {
+    for (std::size_t i = 0; i < recorded.parameters.size(); ++i) {
+      const auto& a = recorded.parameters[i];
+      const auto& b = derived.parameters[i];
+      if (a.name != b.name || !sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
+        add(path + ": uncertain.parameters[" + std::to_string(i) + "]: records " + a.name + " in " +
+            pairText(a.lo, a.hi) + ", re-derived " + b.name + " in " + pairText(b.lo, b.hi));
+      }
+    }
+  }
+  if (recorded.entries.size() != derived.entries.size()) {
+    add(path + ": " + std::to_string(recorded.entries.size()) + " entries, the re-derived " +
+        "certificate has " + std::to_string(derived.entries.size()));
+  }
+  const std::size_t n = std::min(recorded.entries.size(), derived.entries.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const CertificateFileEntry& a = recorded.entries[i];
+    const CertificateEntry& b = derived.entries[i];
+    const std::string at = path + ": entries[" + std::to_string(i) + "] (" + b.constraint +
+                           (b.interval >= 0 ? ", interval " + std::to_string(b.interval) : "") +
+                           ")";
+    std::vector<std::string> what;
+    if (a.constraint != b.constraint) what.push_back("constraint '" + a.constraint + "'");
+    if (!a.kind.empty() && a.kind != b.kind) what.push_back("kind '" + a.kind + "'");
+    if (a.interval != b.interval) what.push_back("interval " + std::to_string(a.interval));
+    if (a.status != toString(b.status)) {
+      what.push_back(std::string("status ") + a.status + ", re-derived " + toString(b.status));
+    }
+    if (!sameNumber(a.enclosure_lo, b.enclosure.lower()) ||
+        !sameNumber(a.enclosure_hi, b.enclosure.upper())) {
+      what.push_back("enclosure " + pairText(a.enclosure_lo, a.enclosure_hi) + ", re-derived " +
+                     pairText(b.enclosure.lower(), b.enclosure.upper()));
+    }
+    if (!sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
+      what.push_back("bounds " + pairText(a.lo, a.hi) + ", re-derived " + pairText(b.lo, b.hi));
+    }
+    if (!sameNumber(a.t0, b.t0) || !sameNumber(a.t1, b.t1)) {
+      what.push_back("t " + pairText(a.t0, a.t1) + ", re-derived " + pairText(b.t0, b.t1));
+    }
+    if (!sameNumber(a.margin, b.margin)) {
+      what.push_back("margin " + detail::numberText(a.margin) + ", re-derived " +
+                     detail::numberText(b.margin));
+    }
+    if (what.empty()) continue;
+    std::string line = at + ":";
+    for (std::size_t k = 0; k < what.size(); ++k) line += (k == 0 ? " " : "; ") + what[k];
+    add(line);
+  }
+  if (recorded.proven != derived.proven || recorded.violated != derived.violated ||
+      recorded.undecided != derived.undecided || recorded.all_proven != derived.allProven()) {
+    add(path + ": summary " + std::to_string(recorded.proven) + " proven, " +
+        std::to_string(recorded.violated) + " violated, " + std::to_string(recorded.undecided) +
+        " undecided" + (recorded.all_proven ? ", all proven" : "") + "; re-derived " +
+        std::to_string(derived.proven) + " proven, " + std::to_string(derived.violated) +
+        " violated, " + std::to_string(derived.undecided) + " undecided");
+  }
+  if (recorded.corners != derived.corners && !derived.parameters.empty()) {
+    add(path + ": " + std::to_string(recorded.corners) + " corners, re-derived " +
+        std::to_string(derived.corners));
+  }
+  if (more > 0) out.push_back("... and " + std::to_string(more) + " more");
+  return out;
+}
+
+std::string certificateScope(const Certificate& c) {
+  if (!c.point.empty())
+    return "point certificate at " + c.point + " (that model only, not the uncertain box)";
+  if (c.parameters.empty()) return "the problem's model (no uncertain parameters)";
+  std::string s = "the whole uncertain box (";
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    const auto& u = c.parameters[i];
+    s += (i == 0 ? "" : ", ") + u.name + " in " + pairText(u.lo, u.hi);
+  }
+  return s + ")";
+}
+
 std::string certificateSummary(const Certificate& c) {
   std::ostringstream s;
+  if (!c.point.empty()) s << "point certificate at " << c.point << ": ";
   s << c.proven << " proven, " << c.violated << " violated, " << c.undecided << " undecided ("
     << c.entries.size() << " checks, order " << c.taylor_order << ", " << c.elementary_functions
     << ", " << std::fixed << std::setprecision(3) << c.seconds << " s";

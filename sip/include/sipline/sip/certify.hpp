@@ -64,6 +64,10 @@ struct Certificate {
   // and the number of its corners certified (docs/method.md, section 9).
   std::vector<UncertainParameter> parameters;
   int corners = 1;
+  // A point certificate (certify --at): the parameter values it was made at, "NAME=VALUE, ..."
+  // (every parameter, shortest round-trip numbers); it proves that model only, never the box.
+  // Empty: the certificate of the whole box (or of a problem without uncertain parameters).
+  std::string point;
   int proven = 0, violated = 0, undecided = 0;
   int taylor_order = kDefaultTaylorOrder, max_depth = 6;
   double seconds = 0.0;

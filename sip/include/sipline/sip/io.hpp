@@ -47,12 +47,45 @@ SolutionFile readSolution(const std::string& path);
 Problem loadProblemOf(const SolutionFile& solution, const std::string& solution_path,
                       const std::string& override_problem = "");
 
-// What binds a certificate file to a motion (std::invalid_argument naming the file and field).
+// A certificate file as recorded (std::invalid_argument naming the file, the entry and the field).
+// Nothing in it is trusted: `sipline certify --check` re-derives the certificate with its
+// recorded settings and compares (certificateDisagreements).
+struct CertificateFileEntry {
+  std::string constraint, kind, status;
+  int interval = -1;
+  double t0 = 0.0, t1 = 0.0;
+  // As recorded ("inf", "-inf", "nan" read back; not checked to be an interval).
+  double enclosure_lo = 0.0, enclosure_hi = 0.0;
+  double lo = 0.0, hi = 0.0, margin = 0.0;
+};
 struct CertificateFile {
   std::string problem_hash, motion_digest;
   bool all_proven = false;
+  int proven = 0, violated = 0, undecided = 0;
+  // The settings it was made with: re-certifying with them gives the same entries.
+  int taylor_order = 10, max_depth = 6;
+  std::string elementary_functions = "mpfr";
+  // Certificate::point: the parameter values of a point certificate (certify --at); empty: the
+  // certificate of the whole box.
+  std::string point;
+  std::vector<UncertainParameter> parameters;  // the box it records (name, range)
+  int corners = 1;
+  std::vector<CertificateFileEntry> entries;
 };
 CertificateFile readCertificate(const std::string& path);
+
+// Where a recorded certificate (read from `path`) differs from `derived`, the certificate
+// re-derived for the same motion with the recorded settings: one line per difference (at most
+// `max_lines`, then a count of the rest), each naming the entry index and constraint. Empty:
+// every entry, the box and the summary agree.
+std::vector<std::string> certificateDisagreements(const std::string& path,
+                                                  const CertificateFile& recorded,
+                                                  const Certificate& derived, int max_lines = 10);
+
+// Text naming what a certificate proves: "the whole uncertain box (NAME in [lo, hi], ...)", "the
+// problem's model (no uncertain parameters)" or "point certificate at NAME=VALUE, ... (that model
+// only, not the uncertain box)".
+std::string certificateScope(const Certificate& certificate);
 
 void writeCertificate(const std::string& path, const Problem& problem,
                       const Certificate& certificate);
