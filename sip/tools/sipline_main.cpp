@@ -649,6 +649,11 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--problem", view.problem,
                        "problem file (default: the one named in the solution)");
   view_cmd->add_option("--samples", view.samples, "instants in [0, T]")->capture_default_str();
+  view_cmd->add_option(
+      "--package-root", view.package_roots,
+      "DIR (repeatable): a folder whose mesh files the page may embed besides the "
+      "URDF's own (package://PKG/... is searched as DIR/PKG/...); meshes elsewhere "
+      "are refused");
   view_cmd->add_option("--bundle", view.bundle,
                        "viewer page template (default: the built or installed one)");
 

@@ -104,9 +104,34 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// A mesh file name of the URDF on disk: relative to the URDF's folder, absolute, file:// or
-// package://PKG/REL (searched as PKG/REL and REL in the URDF's folder and its parents).
-std::optional<fs::path> resolveMesh(const std::string& filename, const fs::path& urdf_dir) {
+// Whether `path` (made absolute, `..` and symbolic links resolved) lies under `root`.
+bool under(const fs::path& path, const fs::path& root) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  if (ec) return false;
+  const fs::path r = fs::weakly_canonical(fs::absolute(root), ec);
+  if (ec) return false;
+  auto pi = p.begin();
+  for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
+    if (ri->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *ri) return false;
+  }
+  return true;
+}
+
+// A mesh file of the URDF on disk: relative to the URDF's folder, absolute, file:// or
+// package://PKG/REL (searched as PKG/REL and REL in each package root, then in the URDF's folder).
+// Only a file under the URDF's folder or a package root is read; any other — an absolute path
+// elsewhere, file:///etc/..., package://x/../../../etc/hostname — is refused: the page embeds the
+// files it reads, so it reads only the robot's own.
+struct MeshFile {
+  std::optional<fs::path> path;  // the file, when found and allowed
+  std::string refused;           // why not, when the name points outside every root
+};
+MeshFile resolveMesh(const std::string& filename, const fs::path& urdf_dir,
+                     const std::vector<std::string>& package_roots) {
+  std::vector<fs::path> roots = {urdf_dir.empty() ? fs::path(".") : urdf_dir};
+  for (const auto& r : package_roots) roots.emplace_back(r);
   std::string name = filename;
   if (name.rfind("file://", 0) == 0) name = name.substr(7);
   std::vector<fs::path> candidates;
@@ -114,27 +139,37 @@ std::optional<fs::path> resolveMesh(const std::string& filename, const fs::path&
     const std::string rest = name.substr(10);
     const auto slash = rest.find('/');
     const std::string rel = slash == std::string::npos ? rest : rest.substr(slash + 1);
-    for (fs::path d = urdf_dir; !d.empty(); d = d.parent_path()) {
-      candidates.push_back(d / rest);
-      candidates.push_back(d / rel);
-      if (d == d.parent_path()) break;
+    for (std::size_t k = roots.size(); k-- > 0;) {  // the declared roots first, the URDF's last
+      candidates.push_back(roots[k] / rest);
+      candidates.push_back(roots[k] / rel);
     }
   } else {
     const fs::path p(name);
-    candidates.push_back(p.is_absolute() ? p : urdf_dir / p);
+    candidates.push_back(p.is_absolute() ? p : roots[0] / p);
   }
+  MeshFile m;
   for (const auto& c : candidates) {
+    bool allowed = false;
+    for (const auto& r : roots) allowed = allowed || under(c, r);
+    if (!allowed) {
+      if (m.refused.empty()) m.refused = c.lexically_normal().string();
+      continue;
+    }
     std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return c;
+    if (fs::is_regular_file(c, ec)) {
+      m.path = c;
+      m.refused.clear();
+      return m;
+    }
   }
-  return std::nullopt;
+  return m;
 }
 
 // Link tree edges (URDF parent, child) and the mesh files of the visual and collision elements.
 struct UrdfInfo {
   std::string text;
   std::vector<std::pair<std::string, std::string>> edges;
-  std::set<std::string> meshes;
+  std::map<std::string, std::string> meshes;  // file name -> the first link that names it
   int primitives = 0;
 };
 
@@ -146,17 +181,17 @@ UrdfInfo readUrdf(const std::string& urdf_path) {
   for (const auto& [name, joint] : model->joints_) {
     info.edges.emplace_back(joint->parent_link_name, joint->child_link_name);
   }
-  const auto visit = [&](const urdf::GeometrySharedPtr& g) {
+  const auto visit = [&](const urdf::GeometrySharedPtr& g, const std::string& link) {
     if (!g) return;
     if (g->type == urdf::Geometry::MESH) {
-      info.meshes.insert(std::static_pointer_cast<urdf::Mesh>(g)->filename);
+      info.meshes.try_emplace(std::static_pointer_cast<urdf::Mesh>(g)->filename, link);
     } else {
       ++info.primitives;
     }
   };
   for (const auto& [name, link] : model->links_) {
-    for (const auto& v : link->visual_array) visit(v ? v->geometry : nullptr);
-    for (const auto& c : link->collision_array) visit(c ? c->geometry : nullptr);
+    for (const auto& v : link->visual_array) visit(v ? v->geometry : nullptr, name);
+    for (const auto& c : link->collision_array) visit(c ? c->geometry : nullptr, name);
   }
   return info;
 }
@@ -219,9 +254,7 @@ std::string writeView(const ViewOptions& options) {
                                 " not found (planned with --no-certify? run 'sipline certify " +
                                 solution_path.string() + "')");
   }
-  if (options.samples < 2)
-    throw std::invalid_argument("--samples: expected at least 2, got " +
-                                std::to_string(options.samples));
+  checkRange(options.samples, ranges::kSamples, "--samples");
   const std::string bundle_path = options.bundle.empty() ? defaultViewerBundle() : options.bundle;
   if (!fs::is_regular_file(bundle_path)) {
     throw std::invalid_argument(
@@ -235,356 +268,381 @@ std::string writeView(const ViewOptions& options) {
 
   const SolutionFile solution = readSolution(solution_path.string());
   const json solution_json = readJson(solution_path);
-  const json cert = readJson(certificate_path);
   const std::string cpath = certificate_path.string();
-  if (!cert.is_object() || cert.value("format", "") != "sipline-certificate/1") {
-    throw std::invalid_argument(cpath + ": field 'format' must be \"sipline-certificate/1\"");
-  }
-  if (!cert.contains("problem_hash") || !cert["problem_hash"].is_string()) {
-    throw std::invalid_argument(cpath + ": missing field 'problem_hash'");
-  }
-  const std::string cert_hash = cert["problem_hash"].get<std::string>();
-  if (cert_hash != solution.problem_hash) {
-    throw std::invalid_argument(cpath + ": problem hash " + cert_hash +
+  // Every field and entry checked (placed messages), the digests of this sipline.
+  const CertificateFile recorded = readCertificate(cpath);
+  const json cert = readJson(certificate_path);
+  if (recorded.problem_hash != solution.problem_hash) {
+    throw std::invalid_argument(cpath + ": problem hash " + recorded.problem_hash +
                                 " differs from the solution's (" + solution_path.string() + ": " +
                                 solution.problem_hash + "): the certificate is of another problem");
   }
-  if (!cert.contains("entries") || !cert["entries"].is_array())
-    throw std::invalid_argument(cpath + ": missing field 'entries'");
-
-  const Problem problem = loadProblemOf(solution, solution_path.string(), options.problem);
-  Eigen::VectorXd x;
+  const std::string digest = motionDigest(solution.problem_hash, solution.control_points,
+                                          solution.duration, solution.contact_control_points);
+  if (recorded.motion_digest != digest) {
+    throw std::invalid_argument(
+        cpath + ": the certificate is stale: it proves the motion " + recorded.motion_digest +
+        ", not the motion of " + solution_path.string() + " (" + digest +
+        "): the solution changed after it was certified; run 'sipline certify " +
+        solution_path.string() + "'");
+  }
+  if (!recorded.point.empty()) {
+    throw std::invalid_argument(cpath + ": a point certificate at " + recorded.point +
+                                " (that model only, not the uncertain box): the page shows the "
+                                "box's certificate; run 'sipline certify " +
+                                solution_path.string() + "' without --at");
+  }
+  std::string where = cpath;  // the entry being read, for nlohmann's type errors
+  json d;                     // the page's data
   try {
-    x = problem.decisionVector(solution.control_points, solution.duration,
-                               solution.contact_control_points);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(solution_path.string() + ": " + e.what());
-  }
-  const Model& model = problem.model();
-  const int n = model.nv(), nf = model.numFrames(), ns = options.samples;
-  const double duration = problem.duration(x);
+    const Problem problem = loadProblemOf(solution, solution_path.string(), options.problem);
+    Eigen::VectorXd x;
+    try {
+      x = problem.decisionVector(solution.control_points, solution.duration,
+                                 solution.contact_control_points);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(solution_path.string() + ": " + e.what());
+    }
+    const Model& model = problem.model();
+    const int n = model.nv(), nf = model.numFrames(), ns = options.samples;
+    const double duration = problem.duration(x);
 
-  // ---- rows from the certificate, in its order of first appearance ----
-  std::vector<ViewRow> rows;
-  std::map<std::string, std::size_t> row_index;
-  for (std::size_t i = 0; i < cert["entries"].size(); ++i) {
-    const json& e = cert["entries"][i];
-    const std::string where = cpath + ": entries[" + std::to_string(i) + "]";
-    if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
-        !e.contains("status") || !e.contains("enclosure") || !e.contains("bounds") ||
-        !e.contains("t")) {
-      throw std::invalid_argument(where +
-                                  ": needs 'constraint', 'status', 'enclosure', 'bounds' and 't'");
+    // ---- rows from the certificate, in its order of first appearance ----
+    std::vector<ViewRow> rows;
+    std::map<std::string, std::size_t> row_index;
+    for (std::size_t i = 0; i < cert["entries"].size(); ++i) {
+      const json& e = cert["entries"][i];
+      where = cpath + ": entries[" + std::to_string(i) + "]";
+      if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
+          !e.contains("status") || !e.contains("enclosure") || !e.contains("bounds") ||
+          !e.contains("t")) {
+        throw std::invalid_argument(
+            where + ": needs 'constraint', 'status', 'enclosure', 'bounds' and 't'");
+      }
+      const std::string name = e["constraint"].get<std::string>();
+      const std::string status = e["status"].get<std::string>();
+      if (status != "proven" && status != "violated" && status != "undecided") {
+        throw std::invalid_argument(where + ": status '" + status +
+                                    "' is not proven, violated or undecided");
+      }
+      auto [it, fresh] = row_index.try_emplace(name, rows.size());
+      if (fresh) {
+        ViewRow r;
+        r.name = name;
+        r.kind = e.value("kind", "");
+        r.lo = jsonNumber(e["bounds"][0], where + ".bounds[0]");
+        r.hi = jsonNumber(e["bounds"][1], where + ".bounds[1]");
+        rows.push_back(r);
+      }
+      ViewRow& r = rows[it->second];
+      const double t0 = jsonNumber(e["t"][0], where + ".t[0]"),
+                   t1 = jsonNumber(e["t"][1], where + ".t[1]");
+      const double margin = e.contains("margin") ? jsonNumber(e["margin"], where + ".margin") : 0.0;
+      json v = {{"interval", e.value("interval", -1)},
+                {"t", {num(t0, 10), num(t1, 10)}},
+                {"enclosure",
+                 {num(jsonNumber(e["enclosure"][0], where), 12),
+                  num(jsonNumber(e["enclosure"][1], where), 12)}},
+                {"margin", num(margin, 6)},
+                {"status", status},
+                {"depth", e.value("depth", 0)}};
+      if (e.contains("witness") && e["witness"].is_object()) {
+        v["witness"] = {
+            {"t", num(jsonNumber(e["witness"]["t"], where + ".witness.t"), 10)},
+            {"value", num(jsonNumber(e["witness"]["value"], where + ".witness.value"), 10)}};
+      }
+      if (statusRank(status) < statusRank(r.status)) r.status = status;
+      if (margin < r.margin) {
+        r.margin = margin;
+        r.worst_t = 0.5 * (t0 + t1);
+      }
+      if (r.kind.rfind("instant", 0) == 0) r.at = t0;
+      r.entries.push_back(v);
     }
-    const std::string name = e["constraint"].get<std::string>();
-    const std::string status = e["status"].get<std::string>();
-    if (status != "proven" && status != "violated" && status != "undecided") {
-      throw std::invalid_argument(where + ": status '" + status +
-                                  "' is not proven, violated or undecided");
-    }
-    auto [it, fresh] = row_index.try_emplace(name, rows.size());
-    if (fresh) {
-      ViewRow r;
-      r.name = name;
-      r.kind = e.value("kind", "");
-      r.lo = jsonNumber(e["bounds"][0], where + ".bounds[0]");
-      r.hi = jsonNumber(e["bounds"][1], where + ".bounds[1]");
-      rows.push_back(r);
-    }
-    ViewRow& r = rows[it->second];
-    const double t0 = jsonNumber(e["t"][0], where + ".t[0]"),
-                 t1 = jsonNumber(e["t"][1], where + ".t[1]");
-    const double margin = e.contains("margin") ? jsonNumber(e["margin"], where + ".margin") : 0.0;
-    json v = {{"interval", e.value("interval", -1)},
-              {"t", {num(t0, 10), num(t1, 10)}},
-              {"enclosure",
-               {num(jsonNumber(e["enclosure"][0], where), 12),
-                num(jsonNumber(e["enclosure"][1], where), 12)}},
-              {"margin", num(margin, 6)},
-              {"status", status},
-              {"depth", e.value("depth", 0)}};
-    if (e.contains("witness") && e["witness"].is_object()) {
-      v["witness"] = {
-          {"t", num(jsonNumber(e["witness"]["t"], where + ".witness.t"), 10)},
-          {"value", num(jsonNumber(e["witness"]["value"], where + ".witness.value"), 10)}};
-    }
-    if (statusRank(status) < statusRank(r.status)) r.status = status;
-    if (margin < r.margin) {
-      r.margin = margin;
-      r.worst_t = 0.5 * (t0 + t1);
-    }
-    if (r.kind.rfind("instant", 0) == 0) r.at = t0;
-    r.entries.push_back(v);
-  }
 
-  // ---- dense samples: q, frame placements, row values ----
-  const BSpline spline = problem.spline(x);
-  const auto contact_spline = sip::detail::contactSplineOf(problem, x);
-  std::map<std::string, int> problem_row, instant_row;
-  for (std::size_t i = 0; i < problem.rows().size(); ++i)
-    problem_row[problem.rows()[i].name] = static_cast<int>(i);
-  for (std::size_t i = 0; i < problem.instantRows().size(); ++i)
-    instant_row[problem.instantRows()[i].name] = static_cast<int>(i);
-  const auto names = model.jointNames();
-  std::map<std::string, int> joint_of;
-  for (int j = 0; j < n; ++j) joint_of[names[static_cast<std::size_t>(j)]] = j;
-  const auto argOf = [](const std::string& name) {
-    const auto a = name.find('['), b = name.find(']');
-    return (a == std::string::npos || b == std::string::npos || b < a)
-               ? std::string()
-               : name.substr(a + 1, b - a - 1);
-  };
-  // Source of each row's value: a continuous row, q/q'/q'' of a joint, or an instant row.
-  struct Source {
-    int kind = -1;  // 0 row, 1 q, 2 qd, 3 qdd, 4 instant
-    int index = -1;
-  };
-  std::vector<Source> sources(rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const ViewRow& vr = rows[r];
-    if (auto it = problem_row.find(vr.name); it != problem_row.end() &&
-                                             vr.kind.find("limit") == std::string::npos &&
-                                             vr.kind.rfind("instant", 0) != 0) {
-      sources[r] = {0, it->second};
-    } else if (vr.kind == "position_limit" || vr.kind == "velocity_limit" ||
-               vr.kind == "acceleration_limit") {
-      if (auto jt = joint_of.find(argOf(vr.name)); jt != joint_of.end()) {
-        sources[r] = {vr.kind == "position_limit" ? 1 : (vr.kind == "velocity_limit" ? 2 : 3),
-                      jt->second};
-      }
-    } else if (auto kt = instant_row.find(vr.name); kt != instant_row.end()) {
-      sources[r] = {4, kt->second};
-    }
-  }
-  std::vector<double> times(static_cast<std::size_t>(ns));
-  json q_samples = json::array(), placements = json::array();
-  std::vector<double> zmp_x, zmp_y;
-  Data<double> data(model);
-  sip::detail::Workspace<double> ws(model);
-  const Placement<double>& sole = problem.solePlacement();
-  for (auto& r : rows) r.values.reserve(static_cast<std::size_t>(ns));
-  for (int k = 0; k < ns; ++k) {
-    const double t = duration * k / (ns - 1);
-    times[static_cast<std::size_t>(k)] = t;
-    const auto in = sip::detail::jointStateAt(spline, duration, t);
-    const auto cin =
-        sip::detail::contactStateAt(problem, sip::detail::get(contact_spline), duration, t, -1);
-    const auto external = sip::detail::contactWrenches(problem, cin);
-    const VectorX<double>& q = in[0];
-    const VectorX<double>& v = in[1];
-    const VectorX<double>& a = in[2];
-    sip::detail::Expressions<double> ex;
-    sip::detail::computeExpressions(problem, q, v, a, in[3], cin, ws, &ex);
-    rnea(model, data, q, v, a, std::span<const ExternalWrench<double>>(external));
-    const Eigen::Vector3d f = data.root_wrench.linear, m = data.root_wrench.angular;
-    const Eigen::Vector3d F = sole.rotation.transpose() * f;
-    const Eigen::Vector3d M = sole.rotation.transpose() * (m - sole.translation.cross(f));
-    zmp_x.push_back(F[2] != 0.0 ? -M[1] / F[2] : 0.0);
-    zmp_y.push_back(F[2] != 0.0 ? M[0] / F[2] : 0.0);
-    forwardKinematics(model, data, q, v);
-    updateFramePlacements(model, data);
-    json qk = json::array(), pk = json::array();
-    for (int j = 0; j < n; ++j) qk.push_back(num(q[j]));
-    for (const auto& pl : data.frame_placements) {
-      for (int i = 0; i < 3; ++i) pk.push_back(num(pl.translation[i], 7));
-      for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 3; ++c) pk.push_back(num(pl.rotation(i, c), 7));
-      }
-    }
-    q_samples.push_back(qk);
-    placements.push_back(pk);
+    where = cpath;
+    // ---- dense samples: q, frame placements, row values ----
+    const BSpline spline = problem.spline(x);
+    const auto contact_spline = sip::detail::contactSplineOf(problem, x);
+    std::map<std::string, int> problem_row, instant_row;
+    for (std::size_t i = 0; i < problem.rows().size(); ++i)
+      problem_row[problem.rows()[i].name] = static_cast<int>(i);
+    for (std::size_t i = 0; i < problem.instantRows().size(); ++i)
+      instant_row[problem.instantRows()[i].name] = static_cast<int>(i);
+    const auto names = model.jointNames();
+    std::map<std::string, int> joint_of;
+    for (int j = 0; j < n; ++j) joint_of[names[static_cast<std::size_t>(j)]] = j;
+    const auto argOf = [](const std::string& name) {
+      const auto a = name.find('['), b = name.find(']');
+      return (a == std::string::npos || b == std::string::npos || b < a)
+                 ? std::string()
+                 : name.substr(a + 1, b - a - 1);
+    };
+    // Source of each row's value: a continuous row, q/q'/q'' of a joint, or an instant row.
+    struct Source {
+      int kind = -1;  // 0 row, 1 q, 2 qd, 3 qdd, 4 instant
+      int index = -1;
+    };
+    std::vector<Source> sources(rows.size());
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      const Source& s = sources[r];
-      double value = std::numeric_limits<double>::quiet_NaN();
-      if (s.kind == 0) value = ex.rows[static_cast<std::size_t>(s.index)];
-      if (s.kind == 1) value = q[s.index];
-      if (s.kind == 2) value = v[s.index];
-      if (s.kind == 3) value = a[s.index];
-      if (s.kind == 4) {
-        const InstantRow& ir = problem.instantRows()[static_cast<std::size_t>(s.index)];
-        value = ir.type == InstantType::position
-                    ? framePlacement(model, data, ir.frame).translation[ir.component]
-                    : frameVelocity(model, data, ir.frame).linear[ir.component];
-      }
-      if (s.kind >= 0) rows[r].values.push_back(value);
-    }
-  }
-  // Worst instant of each row: its witness when violated, else where the sampled margin is least.
-  for (auto& r : rows) {
-    if (r.kind.rfind("instant", 0) == 0) {
-      r.worst_t = r.at;
-      continue;
-    }
-    // The witness of the entry violated the most (its margin is the worst margin seen).
-    bool witness = false;
-    double worst_margin = std::numeric_limits<double>::infinity();
-    for (const auto& e : r.entries) {
-      if (!e.contains("witness") || r.status != "violated") continue;
-      const double m = e["margin"].is_number() ? e["margin"].get<double>()
-                                               : -std::numeric_limits<double>::infinity();
-      if (!witness || m < worst_margin) {
-        r.worst_t = e["witness"]["t"].get<double>();
-        worst_margin = m;
-        witness = true;
+      const ViewRow& vr = rows[r];
+      if (auto it = problem_row.find(vr.name); it != problem_row.end() &&
+                                               vr.kind.find("limit") == std::string::npos &&
+                                               vr.kind.rfind("instant", 0) != 0) {
+        sources[r] = {0, it->second};
+      } else if (vr.kind == "position_limit" || vr.kind == "velocity_limit" ||
+                 vr.kind == "acceleration_limit") {
+        if (auto jt = joint_of.find(argOf(vr.name)); jt != joint_of.end()) {
+          sources[r] = {vr.kind == "position_limit" ? 1 : (vr.kind == "velocity_limit" ? 2 : 3),
+                        jt->second};
+        }
+      } else if (auto kt = instant_row.find(vr.name); kt != instant_row.end()) {
+        sources[r] = {4, kt->second};
       }
     }
-    if (witness || r.values.empty()) continue;
-    double best = std::numeric_limits<double>::infinity();
+    std::vector<double> times(static_cast<std::size_t>(ns));
+    json q_samples = json::array(), placements = json::array();
+    std::vector<double> zmp_x, zmp_y;
+    Data<double> data(model);
+    sip::detail::Workspace<double> ws(model);
+    const Placement<double>& sole = problem.solePlacement();
+    for (auto& r : rows) r.values.reserve(static_cast<std::size_t>(ns));
     for (int k = 0; k < ns; ++k) {
-      const double v = r.values[static_cast<std::size_t>(k)];
-      const double m = std::min(r.hi - v, v - r.lo);
-      if (m < best) {
-        best = m;
-        r.worst_t = times[static_cast<std::size_t>(k)];
+      const double t = duration * k / (ns - 1);
+      times[static_cast<std::size_t>(k)] = t;
+      const auto in = sip::detail::jointStateAt(spline, duration, t);
+      const auto cin =
+          sip::detail::contactStateAt(problem, sip::detail::get(contact_spline), duration, t, -1);
+      const auto external = sip::detail::contactWrenches(problem, cin);
+      const VectorX<double>& q = in[0];
+      const VectorX<double>& v = in[1];
+      const VectorX<double>& a = in[2];
+      sip::detail::Expressions<double> ex;
+      sip::detail::computeExpressions(problem, q, v, a, in[3], cin, ws, &ex);
+      rnea(model, data, q, v, a, std::span<const ExternalWrench<double>>(external));
+      const Eigen::Vector3d f = data.root_wrench.linear, m = data.root_wrench.angular;
+      const Eigen::Vector3d F = sole.rotation.transpose() * f;
+      const Eigen::Vector3d M = sole.rotation.transpose() * (m - sole.translation.cross(f));
+      zmp_x.push_back(F[2] != 0.0 ? -M[1] / F[2] : 0.0);
+      zmp_y.push_back(F[2] != 0.0 ? M[0] / F[2] : 0.0);
+      forwardKinematics(model, data, q, v);
+      updateFramePlacements(model, data);
+      json qk = json::array(), pk = json::array();
+      for (int j = 0; j < n; ++j) qk.push_back(num(q[j]));
+      for (const auto& pl : data.frame_placements) {
+        for (int i = 0; i < 3; ++i) pk.push_back(num(pl.translation[i], 7));
+        for (int i = 0; i < 3; ++i) {
+          for (int c = 0; c < 3; ++c) pk.push_back(num(pl.rotation(i, c), 7));
+        }
+      }
+      q_samples.push_back(qk);
+      placements.push_back(pk);
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const Source& s = sources[r];
+        double value = std::numeric_limits<double>::quiet_NaN();
+        if (s.kind == 0) value = ex.rows[static_cast<std::size_t>(s.index)];
+        if (s.kind == 1) value = q[s.index];
+        if (s.kind == 2) value = v[s.index];
+        if (s.kind == 3) value = a[s.index];
+        if (s.kind == 4) {
+          const InstantRow& ir = problem.instantRows()[static_cast<std::size_t>(s.index)];
+          value = ir.type == InstantType::position
+                      ? framePlacement(model, data, ir.frame).translation[ir.component]
+                      : frameVelocity(model, data, ir.frame).linear[ir.component];
+        }
+        if (s.kind >= 0) rows[r].values.push_back(value);
       }
     }
-  }
-  // Worst first: by verdict, then by the margin relative to the row's scale (its bounds' span
-  // when finite, else its largest value).
-  const auto relative = [&](const ViewRow& r) {
-    double scale = std::isfinite(r.hi - r.lo) ? r.hi - r.lo : 0.0;
-    if (scale <= 0.0) {
-      for (double v : r.values) scale = std::max(scale, std::abs(v));
-      if (std::isfinite(r.lo)) scale = std::max(scale, std::abs(r.lo));
-      if (std::isfinite(r.hi)) scale = std::max(scale, std::abs(r.hi));
-    }
-    return r.margin / std::max(scale, 1e-300);
-  };
-  std::vector<std::size_t> order(rows.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const int ra = statusRank(rows[a].status), rb = statusRank(rows[b].status);
-    if (ra != rb) return ra < rb;
-    return relative(rows[a]) < relative(rows[b]);
-  });
-
-  // ---- the page's data ----
-  json d;
-  d["format"] = "sipline-view/1";
-  const fs::path problem_file =
-      options.problem.empty() ? fs::path(solution.problem_path) : fs::path(options.problem);
-  d["problem"] = {{"file", problem_file.string()},
-                  {"name", problem_file.stem().string()},
-                  {"hash", problem.hash()}};
-  d["status"] = solution.status;
-  d["duration"] = duration;
-  d["objective"] = solution.objective;
-  if (solution_json.contains("solver")) d["solver"] = solution_json["solver"];
-  if (solution_json.contains("options")) d["options"] = solution_json["options"];
-  d["certificate"] = {{"order", cert.value("order", 0)},
-                      {"max_depth", cert.value("max_depth", 0)},
-                      {"summary", cert.value("summary", json::object())},
-                      {"entries", cert["entries"].size()}};
-  json tj = json::array();
-  for (double t : times) tj.push_back(num(t, 10));
-  d["times"] = tj;
-  json jl = json::array();
-  const Eigen::VectorXd qlo = model.lowerPositionLimits(), qhi = model.upperPositionLimits(),
-                        eff = model.effortLimits();
-  for (int j = 0; j < n; ++j) {
-    jl.push_back({{"name", names[static_cast<std::size_t>(j)]},
-                  {"lower", num(qlo[j])},
-                  {"upper", num(qhi[j])},
-                  {"effort", num(eff[j])}});
-  }
-  d["joints"] = jl;
-  d["q"] = q_samples;
-  json fj = json::array();
-  std::map<std::string, int> frame_of;
-  for (int f = 0; f < nf; ++f) {
-    fj.push_back(model.frame(f).name);
-    frame_of[model.frame(f).name] = f;
-  }
-  d["frames"] = fj;
-  d["placements"] = placements;  // [sample][frame * 12]: x y z, then R row by row (root frame)
-  json rj = json::array();
-  for (std::size_t i : order) {
-    const ViewRow& r = rows[i];
-    json v = {{"name", r.name},
-              {"kind", r.kind},
-              {"unit", rowUnit(r.kind)},
-              {"bounds", {num(r.lo, 12), num(r.hi, 12)}},
-              {"status", r.status},
-              {"margin", num(r.margin, 6)},
-              {"relative_margin", num(relative(r), 4)},
-              {"worst_t", num(r.worst_t, 10)},
-              {"entries", r.entries}};
-    if (r.at >= 0.0) v["at"] = num(r.at, 10);
-    if (!r.values.empty()) {
-      json vals = json::array();
-      for (double value : r.values) vals.push_back(num(value, 10));
-      v["values"] = vals;
-    }
-    rj.push_back(v);
-  }
-  d["rows"] = rj;
-
-  // Robot geometry: the URDF (link tree, visuals), its mesh files where they exist.
-  const std::string urdf_path = problem.spec().robot.urdf;
-  json notes = json::array();
-  json robot = {{"name", model.name()}, {"root", model.rootLink()}, {"urdf_file", urdf_path}};
-  if (fs::is_regular_file(urdf_path)) {
-    const UrdfInfo info = readUrdf(urdf_path);
-    robot["urdf"] = info.text;
-    json edges = json::array();
-    for (const auto& [p, c] : info.edges) {
-      if (frame_of.count(p) && frame_of.count(c)) edges.push_back({frame_of[p], frame_of[c]});
-    }
-    robot["edges"] = edges;
-    json meshes = json::object(), missing = json::array();
-    for (const auto& m : info.meshes) {
-      if (const auto path = resolveMesh(m, fs::path(urdf_path).parent_path())) {
-        meshes[m] = base64(readText(*path, "the mesh file"));
-      } else {
-        missing.push_back(m);
+    // Worst instant of each row: its witness when violated, else where the sampled margin is least.
+    for (auto& r : rows) {
+      if (r.kind.rfind("instant", 0) == 0) {
+        r.worst_t = r.at;
+        continue;
+      }
+      // The witness of the entry violated the most (its margin is the worst margin seen).
+      bool witness = false;
+      double worst_margin = std::numeric_limits<double>::infinity();
+      for (const auto& e : r.entries) {
+        if (!e.contains("witness") || r.status != "violated") continue;
+        const double m = e["margin"].is_number() ? e["margin"].get<double>()
+                                                 : -std::numeric_limits<double>::infinity();
+        if (!witness || m < worst_margin) {
+          r.worst_t = e["witness"]["t"].get<double>();
+          worst_margin = m;
+          witness = true;
+        }
+      }
+      if (witness || r.values.empty()) continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < ns; ++k) {
+        const double v = r.values[static_cast<std::size_t>(k)];
+        const double m = std::min(r.hi - v, v - r.lo);
+        if (m < best) {
+          best = m;
+          r.worst_t = times[static_cast<std::size_t>(k)];
+        }
       }
     }
-    robot["meshes"] = meshes;
-    robot["missing_meshes"] = missing;
-    if (!missing.empty()) {
-      notes.push_back(std::to_string(missing.size()) +
-                      " mesh file(s) of the URDF not found (e.g. " + missing[0].get<std::string>() +
-                      "): drawn as the stick figure");
+    // Worst first: by verdict, then by the margin relative to the row's scale (its bounds' span
+    // when finite, else its largest value).
+    const auto relative = [&](const ViewRow& r) {
+      double scale = std::isfinite(r.hi - r.lo) ? r.hi - r.lo : 0.0;
+      if (scale <= 0.0) {
+        for (double v : r.values) scale = std::max(scale, std::abs(v));
+        if (std::isfinite(r.lo)) scale = std::max(scale, std::abs(r.lo));
+        if (std::isfinite(r.hi)) scale = std::max(scale, std::abs(r.hi));
+      }
+      return r.margin / std::max(scale, 1e-300);
+    };
+    std::vector<std::size_t> order(rows.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const int ra = statusRank(rows[a].status), rb = statusRank(rows[b].status);
+      if (ra != rb) return ra < rb;
+      return relative(rows[a]) < relative(rows[b]);
+    });
+
+    // ---- the page's data ----
+    d["format"] = "sipline-view/1";
+    const fs::path problem_file =
+        options.problem.empty() ? fs::path(solution.problem_path) : fs::path(options.problem);
+    d["problem"] = {{"file", problem_file.string()},
+                    {"name", problem_file.stem().string()},
+                    {"hash", problem.hash()}};
+    d["status"] = solution.status;
+    d["duration"] = duration;
+    d["objective"] = solution.objective;
+    if (solution_json.contains("solver")) d["solver"] = solution_json["solver"];
+    if (solution_json.contains("options")) d["options"] = solution_json["options"];
+    d["certificate"] = {{"order", cert.value("order", 0)},
+                        {"max_depth", cert.value("max_depth", 0)},
+                        {"summary", cert.value("summary", json::object())},
+                        {"entries", cert["entries"].size()}};
+    json tj = json::array();
+    for (double t : times) tj.push_back(num(t, 10));
+    d["times"] = tj;
+    json jl = json::array();
+    const Eigen::VectorXd qlo = model.lowerPositionLimits(), qhi = model.upperPositionLimits(),
+                          eff = model.effortLimits();
+    for (int j = 0; j < n; ++j) {
+      jl.push_back({{"name", names[static_cast<std::size_t>(j)]},
+                    {"lower", num(qlo[j])},
+                    {"upper", num(qhi[j])},
+                    {"effort", num(eff[j])}});
     }
-    if (info.meshes.empty() && info.primitives == 0) {
-      notes.push_back(
-          "the URDF has no visual or collision geometry: the robot is drawn as its stick figure");
+    d["joints"] = jl;
+    d["q"] = q_samples;
+    json fj = json::array();
+    std::map<std::string, int> frame_of;
+    for (int f = 0; f < nf; ++f) {
+      fj.push_back(model.frame(f).name);
+      frame_of[model.frame(f).name] = f;
     }
-  } else {
-    notes.push_back("the URDF " + urdf_path +
-                    " is not a file: the robot is drawn as its stick figure");
+    d["frames"] = fj;
+    d["placements"] = placements;  // [sample][frame * 12]: x y z, then R row by row (root frame)
+    json rj = json::array();
+    for (std::size_t i : order) {
+      const ViewRow& r = rows[i];
+      json v = {{"name", r.name},
+                {"kind", r.kind},
+                {"unit", rowUnit(r.kind)},
+                {"bounds", {num(r.lo, 12), num(r.hi, 12)}},
+                {"status", r.status},
+                {"margin", num(r.margin, 6)},
+                {"relative_margin", num(relative(r), 4)},
+                {"worst_t", num(r.worst_t, 10)},
+                {"entries", r.entries}};
+      if (r.at >= 0.0) v["at"] = num(r.at, 10);
+      if (!r.values.empty()) {
+        json vals = json::array();
+        for (double value : r.values) vals.push_back(num(value, 10));
+        v["values"] = vals;
+      }
+      rj.push_back(v);
+    }
+    d["rows"] = rj;
+
+    // Robot geometry: the URDF (link tree, visuals), its mesh files where they exist.
+    const std::string urdf_path = problem.spec().robot.urdf;
+    json notes = json::array();
+    json robot = {{"name", model.name()}, {"root", model.rootLink()}, {"urdf_file", urdf_path}};
+    if (fs::is_regular_file(urdf_path)) {
+      const UrdfInfo info = readUrdf(urdf_path);
+      robot["urdf"] = info.text;
+      json edges = json::array();
+      for (const auto& [p, c] : info.edges) {
+        if (frame_of.count(p) && frame_of.count(c)) edges.push_back({frame_of[p], frame_of[c]});
+      }
+      robot["edges"] = edges;
+      json meshes = json::object(), missing = json::array();
+      for (const auto& [m, link] : info.meshes) {
+        const MeshFile file =
+            resolveMesh(m, fs::path(urdf_path).parent_path(), options.package_roots);
+        if (file.path) {
+          meshes[m] = base64(readText(*file.path, "the mesh file"));
+        } else if (!file.refused.empty()) {
+          throw std::invalid_argument(
+              urdf_path + ": link '" + link + "': mesh '" + m + "' resolves to " + file.refused +
+              ", outside the URDF's folder " + fs::path(urdf_path).parent_path().string() +
+              (options.package_roots.empty() ? std::string()
+                                             : std::string(" and every --package-root")) +
+              ": not read (declare its folder with --package-root DIR)");
+        } else {
+          missing.push_back(m);
+        }
+      }
+      robot["meshes"] = meshes;
+      robot["missing_meshes"] = missing;
+      if (!missing.empty()) {
+        notes.push_back(std::to_string(missing.size()) +
+                        " mesh file(s) of the URDF not found (e.g. " +
+                        missing[0].get<std::string>() + "): drawn as the stick figure");
+      }
+      if (info.meshes.empty() && info.primitives == 0) {
+        notes.push_back(
+            "the URDF has no visual or collision geometry: the robot is drawn as its stick figure");
+      }
+    } else {
+      notes.push_back("the URDF " + urdf_path +
+                      " is not a file: the robot is drawn as its stick figure");
+    }
+    d["robot"] = robot;
+    const auto& contact = problem.spec().constraints.contact;
+    if (contact.enabled) {
+      json sp = json::array();
+      for (int i = 0; i < 3; ++i) sp.push_back(num(sole.translation[i], 10));
+      for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 3; ++c) sp.push_back(num(sole.rotation(i, c), 10));
+      }
+      json zx = json::array(), zy = json::array();
+      for (int k = 0; k < ns; ++k) {
+        zx.push_back(num(zmp_x[static_cast<std::size_t>(k)]));
+        zy.push_back(num(zmp_y[static_cast<std::size_t>(k)]));
+      }
+      d["contacts"] = json::array(
+          {{{"frame", contact.frame},
+            {"placement", sp},
+            {"friction", contact.friction},
+            {"polygon",
+             {contact.zmp_x_min, contact.zmp_x_max, contact.zmp_y_min, contact.zmp_y_max}},
+            {"zmp_x", zx},
+            {"zmp_y", zy}}});
+    } else {
+      d["contacts"] = json::array();
+    }
+    // Frames whose path the page draws: those the rows name (the swing foot, a held hand), never
+    // the support frame itself.
+    std::set<int> path_frames;
+    for (int f : problem.rowFrames()) path_frames.insert(f);
+    for (const auto& ir : problem.instantRows()) path_frames.insert(ir.frame);
+    if (contact.enabled && frame_of.count(contact.frame))
+      path_frames.erase(frame_of[contact.frame]);
+    d["path_frames"] = json(std::vector<int>(path_frames.begin(), path_frames.end()));
+    d["notes"] = notes;
+
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(where + ": " + e.what());
   }
-  d["robot"] = robot;
-  const auto& contact = problem.spec().constraints.contact;
-  if (contact.enabled) {
-    json sp = json::array();
-    for (int i = 0; i < 3; ++i) sp.push_back(num(sole.translation[i], 10));
-    for (int i = 0; i < 3; ++i) {
-      for (int c = 0; c < 3; ++c) sp.push_back(num(sole.rotation(i, c), 10));
-    }
-    json zx = json::array(), zy = json::array();
-    for (int k = 0; k < ns; ++k) {
-      zx.push_back(num(zmp_x[static_cast<std::size_t>(k)]));
-      zy.push_back(num(zmp_y[static_cast<std::size_t>(k)]));
-    }
-    d["contacts"] = json::array(
-        {{{"frame", contact.frame},
-          {"placement", sp},
-          {"friction", contact.friction},
-          {"polygon", {contact.zmp_x_min, contact.zmp_x_max, contact.zmp_y_min, contact.zmp_y_max}},
-          {"zmp_x", zx},
-          {"zmp_y", zy}}});
-  } else {
-    d["contacts"] = json::array();
-  }
-  // Frames whose path the page draws: those the rows name (the swing foot, a held hand), never
-  // the support frame itself.
-  std::set<int> path_frames;
-  for (int f : problem.rowFrames()) path_frames.insert(f);
-  for (const auto& ir : problem.instantRows()) path_frames.insert(ir.frame);
-  if (contact.enabled && frame_of.count(contact.frame)) path_frames.erase(frame_of[contact.frame]);
-  d["path_frames"] = json(std::vector<int>(path_frames.begin(), path_frames.end()));
-  d["notes"] = notes;
 
   // '<' only occurs inside JSON strings: \u003c keeps "</script>" of the URDF text out of the page.
   std::string text = d.dump();

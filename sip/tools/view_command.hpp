@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace sipline::sip {
 
@@ -16,12 +17,17 @@ struct ViewOptions {
   std::string out;      // page to write (default DIR/view.html)
   std::string problem;  // problem file replacing the one named in solution.json (moved checkout)
   std::string bundle;   // the viewer's page template (default: the built or installed bundle)
-  int samples = 301;    // instants in [0, T] (>= 2)
+  int samples = 301;    // instants in [0, T] (ranges::kSamples)
+  // Folders besides the URDF's whose mesh files the page may embed (package:// names are
+  // searched in them; no other file is read).
+  std::vector<std::string> package_roots;
 };
 
 // Writes the page and returns its path. Throws std::invalid_argument naming the file: a missing
-// solution.json or certificate.json, malformed JSON, a certificate or solution whose problem
-// hash differs from the problem's, a missing bundle.
+// solution.json or certificate.json, malformed JSON or a malformed entry (file and entry named),
+// a certificate or solution whose problem hash differs from the problem's, a stale certificate
+// (its motion digest is not the solution's: the motion changed after certifying), a mesh file
+// outside the URDF's folder and the package roots, a missing bundle.
 std::string writeView(const ViewOptions& options);
 
 // The bundle template used when ViewOptions::bundle is empty: $SIPLINE_VIEWER_BUNDLE, else the

@@ -840,6 +840,75 @@ PY2
     [ -e twice.json ] && fail "a rejected --at wrote a certificate"
     ;;
 
+  view_checks)
+    # view refuses what it cannot show truthfully: a stale certificate (the motion edited after
+    # certifying), malformed entries (placed, no crash), --samples beyond the shared range.
+    need_swing
+    printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
+    cp -r "$root/plan_swing/out" v
+    run 0 "$sipline" view v --bundle bundle.html
+    grep -q '"format":"sipline-view/1"' v/view.html || fail "the page has no data"
+    run 4 "$sipline" view v --bundle bundle.html --samples 100000000
+    expect_err "--samples: expected an integer in \[2, 20001\]"
+    cp -r v stale
+    python3 - <<'PY2'
+import json
+s = json.load(open("stale/solution.json"))
+s["control_points"][0][4] += 0.01
+json.dump(s, open("stale/solution.json", "w"), indent=2)
+PY2
+    rm -f stale/view.html
+    run 4 "$sipline" view stale --bundle bundle.html
+    expect_err "stale/certificate\.json: the certificate is stale: it proves the motion [0-9a-f]{64}, not the motion of stale/solution\.json"
+    [ -e stale/view.html ] && fail "view wrote a page for a stale certificate"
+    # Malformed entries: each refused naming the file and the entry, never a crash.
+    for edit in 'bounds=[]' 't=[]' 'enclosure=[]' 'status=5' 'kind=5' 'interval="x"' 'depth="x"' \
+      'witness={"t": "x"}' 'margin=[1]'; do
+      rm -rf bad && cp -r v bad
+      python3 - "$edit" <<'PY2'
+import json, sys
+key, value = sys.argv[1].split("=", 1)
+c = json.load(open("bad/certificate.json"))
+c["entries"][3][key] = json.loads(value)
+json.dump(c, open("bad/certificate.json", "w"), indent=1)
+PY2
+      run 4 "$sipline" view bad --bundle bundle.html
+      expect_err "bad/certificate\.json: entries\[3\]"
+    done
+    ;;
+
+  view_meshes)
+    # view embeds mesh files only from the URDF's folder and --package-root folders; a mesh
+    # outside them is refused naming the link and the path.
+    mkdir -p robot/meshes pkgs/planar_pkg
+    printf 'solid link1\nendsolid link1\n' >robot/meshes/link1.stl
+    printf 'solid pkg\nendsolid pkg\n' >pkgs/planar_pkg/link2.stl
+    printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
+    mesh_urdf() {  # mesh_urdf OUT LINK1_MESH LINK2_MESH
+      sed -e "s#<link name=\"link1\">#<link name=\"link1\"><visual><geometry><mesh filename=\"$2\"/></geometry></visual>#" \
+        -e "s#<link name=\"link2\">#<link name=\"link2\"><visual><geometry><mesh filename=\"$3\"/></geometry></visual>#" \
+        "$models/planar_2link.urdf" >"robot/$1"
+    }
+    mesh_plan() {  # mesh_plan URDF OUT
+      sed -e "s|urdf: ../../../models/planar_2link.urdf|urdf: $work/robot/$1|" "$data/planar_swing.yaml" >"robot/$2.yaml"
+      run 0 "$sipline" plan "robot/$2.yaml" --out "$2" --progress quiet
+    }
+    mesh_urdf good.urdf meshes/link1.stl package://planar_pkg/link2.stl
+    mesh_plan good.urdf good
+    run 0 "$sipline" view good --bundle bundle.html --package-root pkgs
+    grep -q '"package://planar_pkg/link2.stl":"' good/view.html || fail "the mesh under --package-root was not embedded"
+    grep -q '"meshes/link1.stl":"' good/view.html || fail "the mesh beside the URDF was not embedded"
+    mesh_urdf etc.urdf file:///etc/hostname meshes/link1.stl
+    mesh_plan etc.urdf etc
+    run 4 "$sipline" view etc --bundle bundle.html
+    expect_err "etc\.urdf: link 'link1': mesh 'file:///etc/hostname' resolves to /etc/hostname, outside the URDF's folder"
+    [ -e etc/view.html ] && fail "view wrote a page embedding /etc/hostname"
+    mesh_urdf up.urdf meshes/link1.stl 'package://x/../../../../../../../../etc/hostname'
+    mesh_plan up.urdf up
+    run 4 "$sipline" view up --bundle bundle.html --package-root pkgs
+    expect_err "up\.urdf: link 'link2': mesh 'package://x/\.\./.*etc/hostname' resolves to .*etc/hostname, outside the URDF's folder .* and every --package-root"
+    ;;
+
   *)
     echo "unknown case '$case_name'" >&2
     exit 1
