@@ -1427,7 +1427,14 @@ def main(argv):
     ctx = Context()
     ctx.matplotlib, ctx.plt, ctx.traj = matplotlib, plt, traj
     ctx.out = args.out or os.path.join(args.dir, "plots")
-    os.makedirs(ctx.out, exist_ok=True)
+    if os.path.exists(ctx.out) and not os.path.isdir(ctx.out):
+        note("error: %s exists and is not a directory: remove it or choose another --out" % ctx.out)
+        return 2
+    try:
+        os.makedirs(ctx.out, exist_ok=True)
+    except OSError as e:
+        note("error: cannot create the figure directory %s: %s" % (ctx.out, e.strerror or e))
+        return 2
     ctx.solution = load_json(os.path.join(args.dir, "solution.json"))
     ctx.models = same_problem(load_json(os.path.join(args.dir, "models.json")), ctx.solution,
                               "models.json")

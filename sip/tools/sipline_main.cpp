@@ -504,12 +504,36 @@ int inspectCommand(const std::string& file, const std::string& root) {
   return 0;
 }
 
+// plot DIR: tools/plot.py run by python3 without a shell (posix_spawnp with an argument
+// vector), so no character of DIR or --out is ever interpreted. Exit 0 when the plotter wrote
+// its figures, 1 when it failed (its message on stderr), 4 when it cannot be started.
 int plotCommand(const std::string& dir, const std::string& out) {
   const fs::path script = sipline::cli::dataFile("tools/plot.py", "plot: the script");
-  const std::string cmd = "python3 '" + script.string() + "' '" + dir + "'" +
-                          (out.empty() ? "" : " --out '" + out + "'");
-  const int rc = std::system(cmd.c_str());
-  return rc == 0 ? 0 : 1;
+  std::vector<std::string> args = {"python3", script.string()};
+  if (!out.empty()) {
+    args.emplace_back("--out");
+    args.push_back(out);
+  }
+  args.emplace_back("--");  // DIR is positional even when it starts with '-'
+  args.push_back(dir);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ);
+  if (spawned != 0) {
+    throw std::invalid_argument(std::string("plot: cannot start python3: ") +
+                                std::strerror(spawned));
+  }
+  int wstatus = 0;
+  while (waitpid(pid, &wstatus, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error(std::string("plot: waiting for python3: ") + std::strerror(errno));
+    }
+  }
+  return WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 ? 0 : 1;
 }
 
 }  // namespace

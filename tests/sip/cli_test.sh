@@ -840,6 +840,24 @@ PY2
     [ -e twice.json ] && fail "a rejected --at wrote a certificate"
     ;;
 
+  plot_no_shell)
+    # plot starts python3 without a shell: a folder name with quotes and $(...) runs nothing.
+    need_swing
+    dir="pl'\$(touch INJECTED)'x"
+    cp -r "$root/plan_swing/out" "$dir"
+    run "0|1" "$sipline" plot "$dir" --out figs
+    [ -e INJECTED ] && fail "sipline plot ran a command from the folder's name"
+    [ -e "$dir/INJECTED" ] && fail "sipline plot ran a command from the folder's name"
+    # DIR/plots a file: a message, not a Python traceback.
+    cp -r "$root/plan_swing/out" plotfile
+    echo "not a folder" >plotfile/plots
+    run 1 "$sipline" plot plotfile
+    if ! grep -q "matplotlib is not available" err.txt; then
+      expect_err "plotfile/plots exists and is not a directory"
+      grep -q "Traceback" err.txt && fail "plot printed a Python traceback"
+    fi
+    ;;
+
   view_checks)
     # view refuses what it cannot show truthfully: a stale certificate (the motion edited after
     # certifying), malformed entries (placed, no crash), --samples beyond the shared range.
