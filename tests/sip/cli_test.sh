@@ -840,6 +840,28 @@ PY2
     [ -e twice.json ] && fail "a rejected --at wrote a certificate"
     ;;
 
+  nonfinite_rows)
+    # Rows whose enclosure is not finite (a capsule obstacle from x = -1e200 to 1e200: its
+    # clearance rows overflow, their samples are NaN) are undecided at once with the reason, not
+    # bisected 2^20 times at --max-depth 20.
+    sed -e "s|../../../models/|$models/|" \
+      -e 's/{name: pole, type: capsule, a: \[-0.9, 0.0, -1.5\], b: \[-0.9, 0.2, 0.5\]/{name: pole, type: capsule, a: [-1e200, 0.0, 0.9], b: [1e200, 0.0, 0.9]/' \
+      "$data/planar_collide.yaml" >overflow.yaml
+    grep -q "1e200" overflow.yaml || fail "could not place the overflowing capsule"
+    run "0|1|2|3" "$sipline" plan overflow.yaml --out out --progress quiet --no-certify
+    run 2 "$sipline" certify out/solution.json --out cert.json --max-depth 20 --threads 2
+    expect_out "undecided clearance\[link[12],pole\]\.[0-9]+ .*\(the enclosure is not finite \(\[.*inf\] at depth 0\): undecided without bisecting\)"
+    python3 - <<'PY2' || fail "a non-finite row was bisected or left without a reason"
+import json
+c = json.load(open("cert.json"))
+pole = [e for e in c["entries"] if ",pole]" in e["constraint"]]
+assert pole, "no clearance entry of the pole"
+for e in pole:
+    assert e["status"] == "undecided" and e["depth"] == 0, e
+    assert "the enclosure is not finite" in e["note"], e
+PY2
+    ;;
+
   plot_no_shell)
     # plot starts python3 without a shell: a folder name with quotes and $(...) runs nothing.
     need_swing

@@ -2,11 +2,14 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "certify/certify_interval.hpp"
 #include "rows/expressions.hxx"
 #include "rows/span_inputs.hpp"
+#include "util/number_text.hpp"
 
 namespace sipline::sip::detail {
 
@@ -52,7 +55,18 @@ class IntervalCertifier {
           break;
         }
       }
-      if (!violated) pending.push_back(r);
+      if (violated) continue;
+      // A non-finite enclosure (NaN or an infinite end: the row's arithmetic overflows, e.g. a
+      // capsule from -1e200 to 1e200) does not become finite by bisection, which would only
+      // repeat it 2^max_depth times: undecided at once, with the reason.
+      if (!std::isfinite(b.lower()) || !std::isfinite(b.upper())) {
+        res.status = Status::undecided;
+        res.note = "the enclosure is not finite ([" + numberText(b.lower()) + ", " +
+                   numberText(b.upper()) + "] at depth " + std::to_string(depth) +
+                   "): undecided without bisecting";
+        continue;
+      }
+      pending.push_back(r);
     }
     if (pending.empty()) return;
     if (depth >= max_depth_) {
