@@ -150,8 +150,8 @@ Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
     if (!(x0[i] >= lo[i] && x0[i] <= hi[i])) {
       throw std::invalid_argument(
           "--start " + path + ": decision variable " + std::to_string(i) + " (" +
-          std::to_string(x0[i]) + ") is outside this problem's bounds [" + std::to_string(lo[i]) +
-          ", " + std::to_string(hi[i]) + "]" +
+          detail::numberText(x0[i]) + ") is outside this problem's bounds [" +
+          detail::numberText(lo[i]) + ", " + detail::numberText(hi[i]) + "]" +
           (i == x0.size() - 1 ? " (the duration T)" : " (a control point: the joint limits)"));
     }
   }

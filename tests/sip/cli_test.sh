@@ -511,7 +511,7 @@ PY
     expect_out "^status: converged_certified"
     sed -e 's/"duration": [0-9.eE+-]*/"duration": 99.0/' "$swing_solution" >slow.json
     run 4 "$sipline" plan "$data/planar_swing.yaml" --out out2 --progress quiet --start slow.json
-    expect_err "--start slow.json: decision variable [0-9]+ \(99\.0+\) is outside this problem's bounds .*the duration T"
+    expect_err "--start slow.json: decision variable [0-9]+ \(99\) is outside this problem's bounds .*the duration T"
     run 4 "$sipline" plan "$data/arm7_reach.yaml" --out out3 --progress quiet --start "$swing_solution"
     expect_err "--start .*solution.json: "
     ;;

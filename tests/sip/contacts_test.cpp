@@ -124,9 +124,9 @@ TEST(Contacts, BadEntriesNameTheFileLineAndKey) {
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", " + kSole + ", point: {}}",
        "contacts[0]", "exactly one of 'planar' or 'point'"},
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", point: {mu: 0}}", "contacts[0].point.mu",
-       "mu must be > 0"},
+       "mu must be in (0, 10], got 0"},
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", point: {mu: -0.5}}",
-       "contacts[0].point.mu", "mu must be > 0"},
+       "contacts[0].point.mu", "mu must be in (0, 10], got -0.5"},
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", point: {mu: .nan}}",
        "contacts[0].point.mu", "NaN"},
       {"{frame: l_sole, window: [0, 1], " + ok_target + ", planar: {polygon: [[0, 0], [1, 0]]}}",
@@ -187,7 +187,7 @@ TEST(Contacts, WindowsOfOneFrameMustNotOverlap) {
       specError(base + first + "  - {frame: l_sole, window: [0.2, 1], " + target + kSole + "}\n");
   EXPECT_THAT(e, HasSubstr("c.yaml:4:"));
   EXPECT_THAT(e, HasSubstr("contacts[1].window"));
-  EXPECT_THAT(e, HasSubstr("overlaps the window [0.000000, 0.300000] of frame 'l_sole' (line 3)"));
+  EXPECT_THAT(e, HasSubstr("overlaps the window [0, 0.3] of frame 'l_sole' (line 3)"));
   // Touching windows and overlapping windows of different frames are fine.
   EXPECT_EQ(
       specError(base + first + "  - {frame: l_sole, window: [0.3, 1], " + target + kSole + "}\n"),
@@ -289,8 +289,8 @@ TEST(InitialGuess, BadPosturesNameTheFileLineAndKey) {
     std::string entries, where, words;
     bool spec;  // the reader's error (else the Problem's, against the robot)
   } cases[] = {
-      {"    - {at: 0, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at",
-       "(0.000000, 1]", true},
+      {"    - {at: 0, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at", "(0, 1]",
+       true},
       {"    - {at: 1.5, posture: {RLEG_JOINT3: 1}}\n", "initial_guess.postures[0].at", "1]", true},
       {"    - {at: 0.6, posture: {RLEG_JOINT3: 1}}\n    - {at: 0.4, posture: {RLEG_JOINT3: 1}}\n",
        "initial_guess.postures[1].at", "increasing", true},

@@ -389,3 +389,43 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
 }
 
 }  // namespace
+
+namespace {
+
+// Duplicates are refused at the key of the second, naming the first's line (issue 31): two
+// ranges of one contact's mu, two payloads on one frame, two mass scales of one link, and a
+// self-collision exception of a link with itself.
+TEST(ProblemSpec, RejectsDuplicateParametersAndPairs) {
+  const std::string m = kMinimal;
+  EXPECT_THAT(errorOf(m + "uncertain:\n  friction:\n    - {contact: sole, mu: [0.5, 0.7]}\n"
+                          "    - {contact: sole, mu: [0.2, 0.9]}\n"),
+              AllOf(HasSubstr("p.yaml:7:"), HasSubstr("uncertain.friction[1].contact"),
+                    HasSubstr("a second friction range of contact 'sole' (the first at line 6)")));
+  EXPECT_THAT(errorOf(m + "uncertain:\n  payload:\n    - {frame: hand, mass: [0.1, 1]}\n"
+                          "    - {frame: hand, mass: [0.2, 0.3]}\n"),
+              AllOf(HasSubstr("p.yaml:7:"), HasSubstr("uncertain.payload[1].frame"),
+                    HasSubstr("a second payload on frame 'hand' (the first at line 6)")));
+  EXPECT_THAT(errorOf(m + "uncertain:\n  mass_scale:\n    - {link: arm, scale: [0.9, 1.1]}\n"
+                          "    - {link: arm, scale: [0.8, 1.2]}\n"),
+              AllOf(HasSubstr("p.yaml:7:"), HasSubstr("uncertain.mass_scale[1].link"),
+                    HasSubstr("a second mass scale of link 'arm'")));
+  EXPECT_THAT(errorOf(m + "collisions:\n  self:\n    all: true\n    except: [[a, b], [c, c]]\n"),
+              AllOf(HasSubstr("p.yaml:7:"), HasSubstr("collisions.self.except[1]"),
+                    HasSubstr("a pair of one link with itself ('c')")));
+  // Distinct entries are fine.
+  EXPECT_EQ(errorOf(m + "uncertain:\n  friction:\n    - {contact: sole, mu: [0.5, 0.7]}\n"
+                        "    - {contact: hand, mu: [0.2, 0.9]}\n"),
+            "");
+}
+
+// Numbers in messages are the shortest text that reads back (no "%f" padding, no 300 digits).
+TEST(ProblemSpec, MessagesPrintShortestNumbers) {
+  const std::string m = kMinimal;
+  EXPECT_THAT(errorOf(m + "duration: {min: 1e300}\n"),
+              AllOf(HasSubstr("1e+300"), Not(HasSubstr("000000"))));
+  EXPECT_EQ(errorOf(m + "constraints:\n  contact: {frame: sole, friction: 0}\n"), "");
+  EXPECT_THAT(errorOf(m + "constraints:\n  contact: {frame: sole, friction: 11}\n"),
+              HasSubstr("value 11 outside [0, 10]"));
+}
+
+}  // namespace

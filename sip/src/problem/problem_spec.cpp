@@ -15,6 +15,7 @@
 
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/problem_spec.hpp"
+#include "util/number_text.hpp"
 
 namespace sipline::sip {
 
@@ -101,8 +102,8 @@ class Reader {
     const double v = get<double>(key, fallback);
     if (has(key) && !(v >= lo && v <= hi)) {
       fail(node_[key], join(key),
-           "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
-               std::to_string(hi) + "]");
+           "value " + detail::numberText(v) + " outside [" + detail::numberText(lo) + ", " +
+               detail::numberText(hi) + "]");
     }
     return v;
   }
@@ -528,7 +529,7 @@ double positiveRadius(const Reader& r, const std::string& key) {
   const double v = r.get<double>(key);
   if (!(std::isfinite(v) && v > 0.0)) {
     r.fail(r.raw(key), r.path() + "." + key,
-           "a radius must be finite and > 0, got " + std::to_string(v));
+           "a radius must be finite and > 0, got " + detail::numberText(v));
   }
   return v;
 }
@@ -654,6 +655,11 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
         if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar()) {
           self.fail(e, at, "expected a pair of link names [a, b]");
         }
+        if (e[0].Scalar() == e[1].Scalar()) {
+          self.fail(e, at,
+                    "a pair of one link with itself ('" + e[0].Scalar() +
+                        "'): a link is never checked against itself; name two links");
+        }
         out.self_except.emplace_back(e[0].Scalar(), e[1].Scalar());
         SourceLocation w = self.where("except");
         w.key = at;
@@ -735,9 +741,12 @@ void readContacts(const Reader& r, ProblemSpec& p) {
       t.allowOnly({"mu", "friction_model", "pyramid_sides"});
     }
     readFrictionModel(t, s);
-    s.friction = t.number("mu", 0.7, -kInf, 10.0);
-    if (!(s.friction > 0.0))
-      t.fail(t.raw("mu"), t.path() + ".mu", "the friction coefficient mu must be > 0");
+    s.friction = t.number("mu", 0.7);
+    if (!(s.friction > 0.0 && s.friction <= 10.0)) {
+      t.fail(
+          t.raw("mu"), t.path() + ".mu",
+          "the friction coefficient mu must be in (0, 10], got " + detail::numberText(s.friction));
+    }
     s.min_normal_force = c.number("min_normal_force", 0.0, 0.0, 1e9);
     s.position_tolerance = c.number("position_tolerance", 1e-3, 1e-12, 10.0);
     s.orientation_tolerance = c.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
@@ -778,9 +787,9 @@ void readContacts(const Reader& r, ProblemSpec& p) {
     for (const ExtraContactSpec& o : p.contacts) {
       if (o.frame == s.frame && s.start < o.end && o.start < s.end) {
         c.fail(c.raw("window"), c.path() + ".window",
-               "overlaps the window [" + std::to_string(o.start) + ", " + std::to_string(o.end) +
-                   "] of frame '" + s.frame + "' (line " + std::to_string(o.where_window.line) +
-                   ")");
+               "overlaps the window [" + detail::numberText(o.start) + ", " +
+                   detail::numberText(o.end) + "] of frame '" + s.frame + "' (line " +
+                   std::to_string(o.where_window.line) + ")");
       }
     }
     p.contacts.push_back(std::move(s));
@@ -796,8 +805,9 @@ std::pair<double, double> readRange(const Reader& r, const std::string& key, dou
   if (!(v[0] <= v[1]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
     r.fail(r.raw(key), path, "expected a finite range [lo, hi] with lo <= hi");
   if (!(v[0] >= min && v[1] <= max)) {
-    r.fail(r.raw(key), path,
-           "the range must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    r.fail(
+        r.raw(key), path,
+        "the range must lie in [" + detail::numberText(min) + ", " + detail::numberText(max) + "]");
   }
   return {v[0], v[1]};
 }
@@ -871,6 +881,14 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
       s.nominal = e.number("nominal", 0.0, s.lo, s.hi);
     }
     if (e.has("offset")) readPayloadOffset(e, s);
+    for (const PayloadSpec& o : out.payloads) {
+      if (o.frame == s.frame) {
+        e.fail(e.raw("frame"), e.path() + ".frame",
+               "a second payload on frame '" + s.frame + "' (the first at line " +
+                   std::to_string(o.where.line) +
+                   "): one payload per frame, its parameters would share one name");
+      }
+    }
     out.payloads.push_back(s);
   }
   for (const auto& e : listOfMaps(u, "mass_scale")) {
@@ -880,6 +898,13 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
     s.where = e.where("link");
     std::tie(s.lo, s.hi) = readRange(e, "scale", 0.0, 1e3);
     if (e.has("nominal")) s.nominal = e.number("nominal", 1.0, s.lo, s.hi);
+    for (const MassScaleSpec& o : out.mass_scales) {
+      if (o.link == s.link) {
+        e.fail(e.raw("link"), e.path() + ".link",
+               "a second mass scale of link '" + s.link + "' (the first at line " +
+                   std::to_string(o.where.line) + "): one range per link");
+      }
+    }
     out.mass_scales.push_back(s);
   }
   for (const auto& e : listOfMaps(u, "friction")) {
@@ -889,6 +914,14 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
     s.where = e.where("contact");
     std::tie(s.lo, s.hi) = readRange(e, "mu", 0.0, 10.0);
     if (!(s.lo > 0.0)) e.fail(e.raw("mu"), e.path() + ".mu", "the friction range must be > 0");
+    for (const FrictionRangeSpec& o : out.frictions) {
+      if (o.contact == s.contact) {
+        e.fail(e.raw("contact"), e.path() + ".contact",
+               "a second friction range of contact '" + s.contact + "' (the first at line " +
+                   std::to_string(o.where.line) +
+                   "): one range per contact, so that one place decides its mu");
+      }
+    }
     out.frictions.push_back(s);
   }
   out.plan_corners = u.choice<bool>("plan", true, {{"corners", true}, {"nominal", false}});
@@ -906,7 +939,7 @@ void readInitialGuess(const Reader& g, ProblemSpec& p) {
     s.at = e.number("at", 0.5, -kInf, kInf);
     if (!(s.at > last && s.at <= 1.0)) {
       e.fail(e.raw("at"), e.path() + ".at",
-             "expected an instant in (" + std::to_string(last) +
+             "expected an instant in (" + detail::numberText(last) +
                  ", 1]: after 0 and after the posture above (increasing)");
     }
     last = s.at;
