@@ -96,24 +96,77 @@ void printIteration(const AlmIteration& it, const std::string& mode) {
                it.elapsed, it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
+// What a SIGINT or SIGTERM must undo (async-signal-safe: fixed buffers, unlink and rmdir only):
+// the temporary files staged so far, and an output folder this run created (removed only when
+// still empty). The handler then re-raises the signal with its default action.
+namespace interrupted {
+constexpr int kMaxFiles = 16;
+constexpr std::size_t kMaxPath = 4096;
+char files[kMaxFiles][kMaxPath];
+volatile std::sig_atomic_t file_count = 0;
+char created_dir[kMaxPath];
+volatile std::sig_atomic_t has_created_dir = 0;
+
+extern "C" void onSignal(int sig) {
+  for (int i = 0; i < file_count; ++i) ::unlink(files[i]);
+  if (has_created_dir) ::rmdir(created_dir);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+bool copyPath(char* to, const std::string& from) {
+  if (from.size() + 1 > kMaxPath) return false;
+  std::memcpy(to, from.c_str(), from.size() + 1);
+  return true;
+}
+void addFile(const std::string& path) {
+  if (file_count < kMaxFiles && copyPath(files[file_count], path)) file_count = file_count + 1;
+}
+void clearFiles() { file_count = 0; }
+void setCreatedDir(const std::string& path) {
+  if (copyPath(created_dir, path)) has_created_dir = 1;
+}
+void clearCreatedDir() { has_created_dir = 0; }
+// A signal the caller ignores (nohup, a background job's SIGINT) stays ignored.
+void install() {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    if (std::signal(sig, onSignal) == SIG_IGN) std::signal(sig, SIG_IGN);
+  }
+}
+}  // namespace interrupted
+
 // The files of one output folder, written to temporary names in that folder and renamed into
 // place only once every one was written: a run that fails leaves the folder as it was. Files of
 // an earlier run that this one does not write (a certificate after --no-certify, a view.html of
 // another plan) are removed at the same commit, so no file of an earlier run survives beside the
-// new ones.
+// new ones. Temporary files of an earlier run that was killed (".NAME.tmpPID" of a process that
+// no longer exists) are removed too; a SIGINT or SIGTERM removes this run's own, and the folder
+// when this run created it and it is still empty.
 class OutputFolder {
  public:
-  explicit OutputFolder(const fs::path& dir) : dir_(dir) { fs::create_directories(dir_); }
+  explicit OutputFolder(const fs::path& dir) : dir_(dir) {
+    std::error_code ec;
+    const bool existed = fs::exists(dir_, ec);
+    fs::create_directories(dir_);
+    created_ = !existed;
+    if (created_) interrupted::setCreatedDir(dir_.string());
+    interrupted::install();
+    removeDeadTemporaries();
+  }
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
   ~OutputFolder() {
     std::error_code ec;
     for (const auto& [tmp, final_path] : staged_) fs::remove(tmp, ec);  // not committed
+    interrupted::clearFiles();
+    if (created_ && !committed_) fs::remove(dir_, ec);  // only when empty (remove: rmdir)
+    interrupted::clearCreatedDir();
   }
   // A temporary path for `name`, renamed to DIR/name by commit().
   std::string stage(const std::string& name) {
     const fs::path tmp = dir_ / ("." + name + ".tmp" + std::to_string(::getpid()));
     staged_.emplace_back(tmp, dir_ / name);
+    interrupted::addFile(tmp.string());
     return tmp.string();
   }
   // Renames every staged file into place and removes `stale` (names in DIR) if present.
@@ -124,15 +177,36 @@ class OutputFolder {
                                     " is a directory: nothing of the folder was changed");
       }
     }
+    committed_ = true;
+    interrupted::clearCreatedDir();
     for (const auto& [tmp, final_path] : staged_) fs::rename(tmp, final_path);
     staged_.clear();
+    interrupted::clearFiles();
     std::error_code ec;
     for (const auto& name : stale) fs::remove(dir_ / name, ec);
   }
 
  private:
+  // ".NAME.tmpPID" files whose process is gone (kill(PID, 0) says no such process).
+  void removeDeadTemporaries() {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir_, ec)) {
+      const std::string name = entry.path().filename().string();
+      const auto at = name.rfind(".tmp");
+      if (name.empty() || name[0] != '.' || at == std::string::npos || at + 4 >= name.size())
+        continue;
+      const std::string digits = name.substr(at + 4);
+      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        continue;
+      const pid_t pid = static_cast<pid_t>(std::stol(digits));
+      if (pid == ::getpid() || pid <= 0) continue;
+      if (::kill(pid, 0) == -1 && errno == ESRCH) fs::remove(entry.path(), ec);
+    }
+  }
+
   fs::path dir_;
   std::vector<std::pair<fs::path, fs::path>> staged_;
+  bool created_ = false, committed_ = false;
 };
 
 // plan --start SOLUTION: the decision vector of an earlier solution's motion as the initial
@@ -483,6 +557,21 @@ int modelsCommand(const std::string& solution_path, const std::string& problem_o
 // nominal values), its uncertain parameters and its rows.
 int inspectCommand(const std::string& file, const std::string& root) {
   const std::string ext = fs::path(file).extension().string();
+  {
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+      throw std::invalid_argument(file +
+                                  ": the file is empty: inspect reads a URDF robot description "
+                                  "(XML) or a problem file (.yaml)");
+    }
+  }
+  if (ext == ".json") {
+    throw std::invalid_argument(file +
+                                ": a JSON file: inspect reads a URDF robot description (XML) or a "
+                                "problem file (.yaml); a solution or certificate is read by "
+                                "'sipline certify' and 'sipline view'");
+  }
   if (ext != ".yaml" && ext != ".yml") {
     const sipline::Model model = sipline::Model::fromUrdf(file, root);
     std::printf("%s", model.summary().text().c_str());

@@ -697,6 +697,15 @@ PY
     expect_out "14 control points per joint, 10 intervals"
     run 4 "$sipline" inspect payload.yaml --root r_sole
     expect_err "a problem file names its root"
+    # Empty files and JSON files: what inspect reads, not the XML parser's "document empty".
+    for f in empty.yaml empty.urdf blank.json; do printf ' \n' >"$f"; done
+    for f in empty.yaml empty.urdf blank.json; do
+      run 4 "$sipline" inspect "$f"
+      expect_err "$f: the file is empty: inspect reads a URDF robot description \(XML\) or a problem file"
+    done
+    printf '{"format": "sipline-solution/1"}\n' >solution.json
+    run 4 "$sipline" inspect solution.json
+    expect_err "solution\.json: a JSON file: inspect reads a URDF"
     ;;
 
   no_rows)
@@ -947,6 +956,39 @@ PY2
     mesh_plan up.urdf up
     run 4 "$sipline" view up --bundle bundle.html --package-root pkgs
     expect_err "up\.urdf: link 'link2': mesh 'package://x/\.\./.*etc/hostname' resolves to .*etc/hostname, outside the URDF's folder .* and every --package-root"
+    ;;
+
+  interrupted_plan)
+    # A plan interrupted by SIGINT or SIGTERM during its solve leaves no new --out folder behind
+    # (the folder it made, still empty, is removed); the temporary files of a plan that was killed
+    # (".NAME.tmpPID" of a process that is gone) are removed by the next plan into that folder,
+    # those of a running process are not.
+    sed -e "s#\.\./models/#$models/#" "$data/../../../examples/kick.yaml" >kick.yaml
+    for sig in INT TERM; do
+      # SIGINT of a background job is ignored by default: restore it before exec.
+      python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])' \
+        "$sipline" plan kick.yaml --out "fresh_$sig" --threads 1 --progress quiet >out.txt 2>err.txt &
+      pid=$!
+      for _ in $(seq 1 1200); do [ -d "fresh_$sig" ] && break; sleep 0.05; done
+      [ -d "fresh_$sig" ] || fail "plan never created fresh_$sig"
+      sleep 0.3
+      kill -s "$sig" "$pid"
+      wait "$pid"
+      echo "plan after SIG$sig: exit $?"
+      [ -e "fresh_$sig" ] && fail "a plan interrupted by SIG$sig left its new --out folder fresh_$sig"
+    done
+    need_swing
+    cp -r "$root/plan_swing/out" out
+    sleep 0 &
+    dead=$!
+    wait "$dead"
+    echo partial >"out/.solution.json.tmp$dead"
+    echo partial >"out/.trajectory.csv.tmp$dead"
+    echo running >"out/.solution.json.tmp$$"
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out --progress quiet
+    [ -e "out/.solution.json.tmp$dead" ] && fail "a killed plan's temporary solution file survived the next plan"
+    [ -e "out/.trajectory.csv.tmp$dead" ] && fail "a killed plan's temporary trajectory survived the next plan"
+    [ -e "out/.solution.json.tmp$$" ] || fail "the next plan removed a running process's temporary file"
     ;;
 
   *)
