@@ -407,7 +407,12 @@ CertificateFile readCertificate(const std::string& path) {
 namespace {
 bool sameNumber(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 std::string pairText(double a, double b) {
-  return "[" + detail::numberText(a) + ", " + detail::numberText(b) + "]";
+  std::string s = "[";
+  s += detail::numberText(a);
+  s += ", ";
+  s += detail::numberText(b);
+  s += "]";
+  return s;
 }
 }  // namespace
 
