@@ -213,12 +213,7 @@ class OutputFolder {
 // point (its layout must fit the problem, and it must lie within the problem's bounds).
 Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
   const SolutionFile s = readSolution(path);
-  Eigen::VectorXd x0;
-  try {
-    x0 = problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("--start " + path + ": " + e.what());
-  }
+  const Eigen::VectorXd x0 = decisionVectorOf(problem, s, "--start " + path);
   const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
   for (Eigen::Index i = 0; i < x0.size(); ++i) {
     if (!(x0[i] >= lo[i] && x0[i] <= hi[i])) {
@@ -300,11 +295,7 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
 
 // X of a solution file; errors name the file.
 Eigen::VectorXd decisionOf(const Problem& problem, const SolutionFile& s, const std::string& path) {
-  try {
-    return problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
+  return decisionVectorOf(problem, s, path);
 }
 
 // --at NAME=VALUE,...: each parameter named once (the library reads the values; a name given

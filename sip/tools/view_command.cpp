@@ -296,13 +296,7 @@ std::string writeView(const ViewOptions& options) {
   json d;                     // the page's data
   try {
     const Problem problem = loadProblemOf(solution, solution_path.string(), options.problem);
-    Eigen::VectorXd x;
-    try {
-      x = problem.decisionVector(solution.control_points, solution.duration,
-                                 solution.contact_control_points);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(solution_path.string() + ": " + e.what());
-    }
+    const Eigen::VectorXd x = decisionVectorOf(problem, solution, solution_path.string());
     const Model& model = problem.model();
     const int n = model.nv(), nf = model.numFrames(), ns = options.samples;
     const double duration = problem.duration(x);

@@ -590,6 +590,26 @@ EOF
     expect_out "^status: infeasible"
     expect_out "worst: contact_position\[tip\]\.x"
     [ -s out/solution.json ] || fail "no solution.json for the failed plan"
+    # The contact rows of a solution are checked by name and order: permuted labels would give
+    # each wrench row another's control points (issue 31).
+    run "1|2" "$sipline" certify out/solution.json --out cert.json
+    python3 - <<'PY2'
+import json
+s = json.load(open("out/solution.json"))
+rows = s["contact_rows"]
+assert rows[0] == "tip.Fx" and rows[1] == "tip.Fy", rows
+rows[0], rows[1] = rows[1], rows[0]
+json.dump(s, open("permuted.json", "w"), indent=2)
+del s["contact_rows"]
+json.dump(s, open("unlabelled.json", "w"), indent=2)
+PY2
+    run 4 "$sipline" certify permuted.json --out cert2.json
+    expect_err "permuted\.json: 'contact_rows'\[0\] is 'tip\.Fy', the problem's row 0 is 'tip\.Fx'"
+    [ -e cert2.json ] && fail "a solution with permuted contact rows was certified"
+    run 4 "$sipline" certify unlabelled.json --out cert3.json
+    expect_err "unlabelled\.json: missing field 'contact_rows'"
+    run 4 "$sipline" plan far.yaml --out out2 --progress quiet --start permuted.json
+    expect_err "--start permuted\.json: 'contact_rows'\[0\]"
     ;;
 
   evaluate_methods)

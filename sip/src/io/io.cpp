@@ -223,6 +223,38 @@ Problem loadProblemOf(const SolutionFile& s, const std::string& solution_path,
   return p;
 }
 
+Eigen::VectorXd decisionVectorOf(const Problem& problem, const SolutionFile& s,
+                                 const std::string& where) {
+  const std::vector<std::string> expected = problem.contactRowNames();
+  if (s.contact_rows != expected) {
+    const auto list = [](const std::vector<std::string>& v) {
+      std::string t;
+      for (const auto& n : v) t += (t.empty() ? "" : ", ") + n;
+      return "[" + t + "]";
+    };
+    std::string what;
+    if (s.contact_rows.empty() && s.contact_control_points.size() > 0) {
+      what = "missing field 'contact_rows' (the names of the rows of 'contact_control_points')";
+    } else if (s.contact_rows.size() != expected.size()) {
+      what = "'contact_rows' names " + std::to_string(s.contact_rows.size()) +
+             " rows, the problem's contacts have " + std::to_string(expected.size());
+    } else {
+      std::size_t k = 0;
+      while (s.contact_rows[k] == expected[k]) ++k;
+      what = "'contact_rows'[" + std::to_string(k) + "] is '" + s.contact_rows[k] +
+             "', the problem's row " + std::to_string(k) + " is '" + expected[k] + "'";
+    }
+    throw std::invalid_argument(where + ": " + what +
+                                ": the contact control points' rows must be " + list(expected) +
+                                " in this order");
+  }
+  try {
+    return problem.decisionVector(s.control_points, s.duration, s.contact_control_points);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+}
+
 void writeCertificate(const std::string& path, const Problem& problem, const Certificate& c) {
   writeText(path, certificateText(problem.hash(), c));
 }

@@ -47,6 +47,13 @@ SolutionFile readSolution(const std::string& path);
 Problem loadProblemOf(const SolutionFile& solution, const std::string& solution_path,
                       const std::string& override_problem = "");
 
+// The decision vector X of a solution file's motion for `problem` (Problem::decisionVector),
+// its contact rows checked to be the problem's, by name and in order (a permuted
+// 'contact_rows' would give each wrench row another's control points); std::invalid_argument
+// prefixed with `where` (the file, or the flag and the file).
+Eigen::VectorXd decisionVectorOf(const Problem& problem, const SolutionFile& solution,
+                                 const std::string& where);
+
 // A certificate file as recorded (std::invalid_argument naming the file, the entry and the field).
 // Nothing in it is trusted: `sipline certify --check` re-derives the certificate with its
 // recorded settings and compares (certificateDisagreements).
