@@ -7,6 +7,7 @@
 // point certificate where the box's is asked), 2 a constraint is undecided, 3 the optimiser did
 // not converge (infeasible, iteration or time limit), 4 bad input (message on stderr naming the
 // place). The same table is in docs/certificate-format.md ("Exit codes").
+#include <glog/logging.h>
 #include <CLI/CLI.hpp>
 
 #include <spawn.h>
@@ -619,6 +620,10 @@ int plotCommand(const std::string& dir, const std::string& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ceres logs a failed inner solve ("Terminating: Residual and Jacobian evaluation failed.")
+  // at ERROR level, one line per outer iteration; the command reports the plan's status and its
+  // worst rows itself, so glog shows only fatal messages.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   CLI::App app{
       "sipline — robot motions whose constraints hold at every instant (B-splines + Taylor "
       "models)"};

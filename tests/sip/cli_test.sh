@@ -878,6 +878,9 @@ PY2
       "$data/planar_collide.yaml" >overflow.yaml
     grep -q "1e200" overflow.yaml || fail "could not place the overflowing capsule"
     run "0|1|2|3" "$sipline" plan overflow.yaml --out out --progress quiet --no-certify
+    # Ceres' failed inner solves are the plan's status, not 30 lines of its log on stderr.
+    grep -q "Terminating: Residual and Jacobian evaluation failed" err.txt &&
+      fail "Ceres' log reached stderr"
     run 2 "$sipline" certify out/solution.json --out cert.json --max-depth 20 --threads 2
     expect_out "undecided clearance\[link[12],pole\]\.[0-9]+ .*\(the enclosure is not finite \(\[.*inf\] at depth 0\): undecided without bisecting\)"
     python3 - <<'PY2' || fail "a non-finite row was bisected or left without a reason"
