@@ -35,7 +35,8 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
              unknown_frame bad_options missing_solution malformed_solution plan_swing certify_solution
              tampered_solution solution_wrong_size problem_changed infeasible evaluate_methods
              evaluate_coarse_grid contact_unreachable plan_grid plan_start output_folder option_ranges no_rows certificate_binding inspect
-             check_rederives point_certificate nonfinite_rows plot_no_shell view_checks view_meshes interrupted_plan)
+             check_rederives point_certificate nonfinite_rows plot_no_shell view_checks view_meshes interrupted_plan
+             unknown_geometry_link)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")

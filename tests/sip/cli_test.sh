@@ -162,6 +162,15 @@ case "$case_name" in
     expect_err "p\.yaml:7:[0-9]+: key 'boundary\.start_posture\.elbow': unknown joint 'elbow'"
     ;;
 
+  unknown_geometry_link)
+    # A link of collisions.geometry that the URDF lacks is an error at its key even when no pair
+    # uses the geometry yet.
+    write_problem geo.yaml "collisions:" "  geometry:" "    - link: link9" \
+      "      spheres: [{centre: [0, 0, 0], radius: 0.1}]"
+    run 4 "$sipline" evaluate geo.yaml
+    expect_err "geo\.yaml:8:13: key 'collisions\.geometry\[0\]\.link': unknown link 'link9'"
+    ;;
+
   unknown_frame)
     write_problem p.yaml "constraints:" "  hold_pose:" "    - frame: hand"
     run 4 "$sipline" evaluate p.yaml

@@ -49,7 +49,15 @@ std::string num(double x) {
 
 void Problem::addCollisionRows(const Data<double>& data) {
   const CollisionsSpec& c = spec_.collisions;
-  if (c.pairs.empty() && !c.self_all) return;
+  if (c.pairs.empty() && !c.self_all) {
+    // No pair uses the geometry, but its names are checked all the same (a typo is an error
+    // now, not once a pair is added).
+    for (const LinkGeometrySpec& g : c.geometry) {
+      if (!model_->hasFrame(g.link))
+        fail(g.where, "unknown link '" + g.link + "' in " + spec_.robot.urdf);
+    }
+    return;
+  }
 
   // Covering spheres per frame: the URDF's <collision> primitives, then collisions.geometry.
   std::map<int, std::vector<CollisionSphere>> spheres;
