@@ -429,3 +429,24 @@ TEST(ProblemSpec, MessagesPrintShortestNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+// Lists that size the problem are bounded, refused before any entry is read (issue 31: a
+// million obstacles grew the problem to 7.5 GB).
+TEST(ProblemSpec, RefusesListsBeyondTheirLimits) {
+  std::string obstacles = std::string(kMinimal) + "collisions:\n  obstacles:\n";
+  for (int i = 0; i < 1001; ++i) obstacles += "    - {}\n";
+  EXPECT_THAT(errorOf(obstacles), AllOf(HasSubstr("p.yaml:6:"), HasSubstr("collisions.obstacles"),
+                                        HasSubstr("at most 1000 entries, got 1001")));
+  std::string frames = R"(robot:
+  urdf: robot.urdf
+  root: base
+  frames:
+)";
+  for (int i = 0; i < 1001; ++i) frames += "    - {}\n";
+  EXPECT_THAT(errorOf(frames),
+              AllOf(HasSubstr("robot.frames"), HasSubstr("at most 1000 entries, got 1001")));
+}
+
+}  // namespace

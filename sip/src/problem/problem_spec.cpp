@@ -52,6 +52,10 @@ const char* toString(ObjectiveType t) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Size limits (docs/problem-format.md): a million obstacles grew the problem to 7.5 GB, 20,000
+// frames gave a 345 MB trajectory.csv.
+constexpr std::size_t kMaxFrames = 1000;
+constexpr std::size_t kMaxObstacles = 1000;
 
 // A YAML mapping being read: knows its dotted path and file, rejects unknown keys.
 class Reader {
@@ -265,12 +269,19 @@ class Reader {
   const std::string* file_;
 };
 
-std::vector<Reader> listOfMaps(const Reader& r, const std::string& key) {
+// `max_entries`: the most entries the list may have (docs/problem-format.md), checked before any
+// is read, so that a huge list is refused before the problem allocates for it.
+std::vector<Reader> listOfMaps(const Reader& r, const std::string& key,
+                               std::size_t max_entries = static_cast<std::size_t>(-1)) {
   std::vector<Reader> out;
   if (!r.has(key)) return out;
   const auto n = r.raw(key);
   const std::string path = r.path().empty() ? key : r.path() + "." + key;
   if (!n.IsSequence()) r.fail(n, path, "expected a list");
+  if (n.size() > max_entries) {
+    r.fail(n, path,
+           "at most " + std::to_string(max_entries) + " entries, got " + std::to_string(n.size()));
+  }
   for (std::size_t i = 0; i < n.size(); ++i)
     out.emplace_back(n[i], path + "[" + std::to_string(i) + "]", r.file());
   return out;
@@ -506,7 +517,7 @@ void readCertification(const Reader& c, ProblemSpec& p) {
 
 // robot.frames: a list of {name, parent, xyz, rpy}, the URDF <origin> convention.
 void readFrames(const Reader& robot, RobotSpec& out) {
-  for (const auto& f : listOfMaps(robot, "frames")) {
+  for (const auto& f : listOfMaps(robot, "frames", kMaxFrames)) {
     f.allowOnly({"name", "parent", "xyz", "rpy"});
     FrameSpec s;
     s.name = f.get<std::string>("name");
@@ -575,7 +586,7 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
     out.geometry.push_back(std::move(s));
   }
   std::set<std::string> names;
-  for (const auto& o : listOfMaps(c, "obstacles")) {
+  for (const auto& o : listOfMaps(c, "obstacles", kMaxObstacles)) {
     ObstacleSpec s;
     s.name = o.get<std::string>("name");
     s.where = o.where("name");
