@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool grid = std::strcmp(argv[1], "grid") == 0;
-  std::printf("| problem | motion | family | rows x intervals | median | 95th pct | worst | worst row |\n");
+  std::printf(
+      "| problem | motion | family | rows x intervals | median | 95th pct | worst | worst row |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int a = 2; a < argc; ++a) {
     try {
@@ -98,8 +99,9 @@ void measure(const char* path, bool grid) {
     for (const auto& [family, ratios] : by_family) {
       std::vector<double> v;
       for (const Ratio& r : ratios) v.push_back(r.value);
-      const auto worst = std::max_element(ratios.begin(), ratios.end(),
-                                          [](const Ratio& x, const Ratio& y) { return x.value < y.value; });
+      const auto worst =
+          std::max_element(ratios.begin(), ratios.end(),
+                           [](const Ratio& x, const Ratio& y) { return x.value < y.value; });
       std::printf("| %s | %s (%s) | %s | %zu | %.3g | %.3g | %.3g | %s |\n", name.c_str(),
                   grid ? "grid plan, 20 instants" : "certified plan", toString(plan_result.status),
                   toString(family), v.size(), quantile(v, 0.5), quantile(v, 0.95), worst->value,

@@ -189,7 +189,6 @@ void ancestorPairsByRows(DerivativeData<S>& data, MatrixX<S>& dq, MatrixX<S>& dv
 #endif
 }
 
-
 template <class S>
 bool ancestorPairsByRowsAt(int lanes, DerivativeData<S>& data, MatrixX<S>& dq, MatrixX<S>& dv,
                            MatrixX<S>& da) {

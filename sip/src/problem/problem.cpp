@@ -170,8 +170,9 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   buildLayout();
   buildRows();
   checkFrictionRanges();
-  hash_ = problemHash(spec_.text + "\n--urdf--\n" +
-                (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
+  hash_ = problemHash(
+      spec_.text + "\n--urdf--\n" +
+      (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
 }
 
 // Mimic joints: q_m = a q_k + b on coordinate k's spline. Position: q_m in [lo_m, hi_m] for
