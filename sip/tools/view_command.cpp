@@ -198,31 +198,17 @@ UrdfInfo readUrdf(const std::string& urdf_path) {
 
 int statusRank(const std::string& s) { return s == "violated" ? 0 : (s == "undecided" ? 1 : 2); }
 
-std::string rowUnit(const std::string& kind) {
-  static const std::map<std::string, std::string> units = {{"torque", "N m"},
-                                                           {"torque_change", "N m/s"},
-                                                           {"friction", "N²"},
-                                                           {"normal_force", "N"},
-                                                           {"zmp_x_min", "N m"},
-                                                           {"zmp_x_max", "N m"},
-                                                           {"zmp_y_min", "N m"},
-                                                           {"zmp_y_max", "N m"},
-                                                           {"hold_position", "m"},
-                                                           {"hold_rotation", "1"},
-                                                           {"frame_box", "m"},
-                                                           {"position_limit", "rad"},
-                                                           {"velocity_limit", "rad/s"},
-                                                           {"acceleration_limit", "rad/s²"},
-                                                           {"instant_position", "m"},
-                                                           {"instant_velocity", "m/s"},
-                                                           {"duration", "s"}};
-  const auto it = units.find(kind);
-  return it == units.end() ? "" : it->second;
+// A unit for the page: the certificate's ("N^2", "rad/s^2") with superscripts.
+std::string pageUnit(std::string unit) {
+  for (std::size_t at = unit.find("^2"); at != std::string::npos; at = unit.find("^2", at)) {
+    unit.replace(at, 2, "\u00b2");
+  }
+  return unit;
 }
 
 // One row of the page: a certificate constraint with its entries, and its value over time.
 struct ViewRow {
-  std::string name, kind;
+  std::string name, kind, unit;
   double lo = 0.0, hi = 0.0;
   std::vector<json> entries;
   std::vector<double> values;  // at the sample times (empty: no value series)
@@ -324,6 +310,7 @@ std::string writeView(const ViewOptions& options) {
         ViewRow r;
         r.name = name;
         r.kind = e.value("kind", "");
+        r.unit = pageUnit(e.value("unit", ""));
         r.lo = jsonNumber(e["bounds"][0], where + ".bounds[0]");
         r.hi = jsonNumber(e["bounds"][1], where + ".bounds[1]");
         rows.push_back(r);
@@ -539,7 +526,7 @@ std::string writeView(const ViewOptions& options) {
       const ViewRow& r = rows[i];
       json v = {{"name", r.name},
                 {"kind", r.kind},
-                {"unit", rowUnit(r.kind)},
+                {"unit", r.unit},
                 {"bounds", {num(r.lo, 12), num(r.hi, 12)}},
                 {"status", r.status},
                 {"margin", num(r.margin, 6)},

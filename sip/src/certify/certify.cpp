@@ -11,7 +11,7 @@
 
 #include "certify/certify_interval.hpp"
 #include "certify/offset_box.hpp"
-#include "rows/clearance.hpp"
+#include "rows/rows.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
@@ -65,11 +65,19 @@ void deepestClearanceWitness(const Problem& p, const BSpline& spline, double dur
   e->witness_clearance = term.clearance;
 }
 
+// The unit of a joint's position (d = 0), velocity (1) or acceleration (2).
+std::string jointUnit(JointType type, int d) {
+  const std::string base = type == JointType::prismatic ? "m" : "rad";
+  return d == 0 ? base : (d == 1 ? base + "/s" : base + "/s^2");
+}
+
 // The entry of row `row` on interval i ([t0, t1]) from its verdict.
-CertificateEntry entryOf(const Row& row, int i, double t0, double t1, const BoxResult& b) {
+CertificateEntry entryOf(const Problem& p, const Row& row, int i, double t0, double t1,
+                         const BoxResult& b) {
   CertificateEntry e;
   e.constraint = row.name;
   e.kind = toString(row.type);
+  e.unit = detail::rowUnit(p, row);
   e.interval = i;
   e.t0 = t0;
   e.t1 = t1;
@@ -124,7 +132,7 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
       if (!p.rowActive(r, i)) continue;  // an extra contact's row outside its phase
       const Row& row = p.rows()[static_cast<std::size_t>(r)];
       CertificateEntry e =
-          entryOf(row, i, ua * duration, ub * duration,
+          entryOf(p, row, i, ua * duration, ub * duration,
                   results[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)]);
       if (rowTraits(row.type).family == RowFamily::clearance && e.status == Status::violated) {
         deepestClearanceWitness(p, spline, duration,
@@ -208,8 +216,8 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
         const auto r = static_cast<std::size_t>(row_of[k]);
         const auto i = static_cast<std::size_t>(cert->entries[k].interval);
         const auto [ua, ub] = p.intervalParameter(static_cast<int>(i));
-        const CertificateEntry a =
-            entryOf(p.rows()[r], static_cast<int>(i), ua * duration, ub * duration, results[i][r]);
+        const CertificateEntry a = entryOf(p, p.rows()[r], static_cast<int>(i), ua * duration,
+                                           ub * duration, results[i][r]);
         const std::string offset = where[i][r];
         merge(k, a, name, offset.empty() ? name : name + ", " + offset);
       }
@@ -312,6 +320,7 @@ void certifyDuration(const Problem& p, double duration, Certificate* cert) {
   CertificateEntry e;
   e.constraint = "duration";
   e.kind = "duration";
+  e.unit = "s";
   e.enclosure = Interval(duration);
   e.lo = p.minDuration();
   e.hi = p.maxDuration();
@@ -336,6 +345,7 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
     CertificateEntry e;
     e.constraint = name;
     e.kind = kind;
+    e.unit = jointUnit(model.joints()[static_cast<std::size_t>(j)].type, d);
     e.lo = l;
     e.hi = h;
     e.t1 = duration;
@@ -391,6 +401,7 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
       CertificateEntry e;
       e.constraint = (d == 0 ? "position[" : "velocity[") + ml.name + "]";
       e.kind = kind;
+      e.unit = jointUnit(model.treeJoints()[static_cast<std::size_t>(ml.tree_joint)].type, d);
       e.lo = l;
       e.hi = h;
       e.t1 = duration;
@@ -447,6 +458,7 @@ void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* ce
     CertificateEntry c;
     c.constraint = ir.name;
     c.kind = ir.type == InstantType::position ? "instant_position" : "instant_velocity";
+    c.unit = ir.type == InstantType::position ? "m" : "m/s";
     c.enclosure = e;
     c.lo = ir.target - ir.tolerance;
     c.hi = ir.target + ir.tolerance;

@@ -291,6 +291,7 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
   for (const auto& e : c.entries) {
     json x = {{"constraint", e.constraint},
               {"kind", e.kind},
+              {"unit", e.unit},
               {"interval", e.interval},
               {"t", {e.t0, e.t1}},
               {"enclosure", {number(e.enclosure.lower()), number(e.enclosure.upper())}},
@@ -418,6 +419,7 @@ CertificateFile readCertificate(const std::string& path) {
       x.constraint = e["constraint"].get<std::string>();
       where += " (" + x.constraint + ")";
       x.kind = e.value("kind", "");
+      x.unit = e.value("unit", "");
       x.status = e["status"].get<std::string>();
       if (x.status != "proven" && x.status != "violated" && x.status != "undecided") {
         throw std::invalid_argument(where + ": status '" + x.status +
@@ -491,6 +493,7 @@ std::vector<std::string> certificateDisagreements(const std::string& path,
     std::vector<std::string> what;
     if (a.constraint != b.constraint) what.push_back("constraint '" + a.constraint + "'");
     if (!a.kind.empty() && a.kind != b.kind) what.push_back("kind '" + a.kind + "'");
+    if (!a.unit.empty() && a.unit != b.unit) what.push_back("unit '" + a.unit + "'");
     if (a.interval != b.interval) what.push_back("interval " + std::to_string(a.interval));
     if (a.status != toString(b.status)) {
       what.push_back(std::string("status ") + a.status + ", re-derived " + toString(b.status));

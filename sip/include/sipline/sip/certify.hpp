@@ -32,8 +32,11 @@ enum class Status { proven, violated, undecided };
 const char* toString(Status s);
 
 struct CertificateEntry {
-  std::string constraint;     // row name
-  std::string kind;           // row type ("torque", "velocity_limit", "instant", ...)
+  std::string constraint;  // row name
+  std::string kind;        // row type ("torque", "velocity_limit", "instant", ...)
+  // The SI unit of the enclosure, bounds and margin ("N m", "N^2", "rad/s", "1": dimensionless):
+  // a row's is its family's (rowTraits), a joint limit's rad or m by the joint's type.
+  std::string unit;
   int interval = -1;          // evaluation interval (-1: not interval-based)
   double t0 = 0.0, t1 = 0.0;  // time box [s]
   Interval enclosure;         // rigorous enclosure of the expression (hull over boxes)

@@ -58,7 +58,7 @@ Eigen::VectorXd decisionVectorOf(const Problem& problem, const SolutionFile& sol
 // Nothing in it is trusted: `sipline certify --check` re-derives the certificate with its
 // recorded settings and compares (certificateDisagreements).
 struct CertificateFileEntry {
-  std::string constraint, kind, status;
+  std::string constraint, kind, unit, status;
   int interval = -1;
   double t0 = 0.0, t1 = 0.0;
   // As recorded ("inf", "-inf", "nan" read back; not checked to be an interval).
