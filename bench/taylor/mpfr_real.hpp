@@ -40,6 +40,9 @@ class MpfrReal {
   friend MpfrReal sin(const MpfrReal& a) { return apply(mpfr_sin, a); }
   friend MpfrReal cos(const MpfrReal& a) { return apply(mpfr_cos, a); }
   friend MpfrReal exp(const MpfrReal& a) { return apply(mpfr_exp, a); }
+  friend MpfrReal sqrt(const MpfrReal& a) { return apply(mpfr_sqrt, a); }
+  friend MpfrReal inv(const MpfrReal& a) { return MpfrReal(1.0) / a; }
+  friend MpfrReal square(const MpfrReal& a) { return a * a; }
   friend MpfrReal pow(const MpfrReal& a, int n) {
     MpfrReal r;
     mpfr_pow_si(r.v_, a.v_, n, MPFR_RNDN);

@@ -379,6 +379,118 @@ TEST(TaylorModelN, RemainderModesShareThePolynomial) {
   EXPECT_GT(compared, 30);
 }
 
+// The boxes of the issue-30 report: centres {-1, 0, 1}^2, widths 0.5 .. 6.
+std::vector<BoxDomain<2>> wideBoxes() {
+  std::vector<BoxDomain<2>> boxes;
+  for (double cx : {-1.0, 0.0, 1.0})
+    for (double cy : {-1.0, 0.0, 1.0})
+      for (double w : {0.5, 1.0, 2.0, 3.0, 4.0, 6.0})
+        boxes.emplace_back(std::array<Interval, 2>{Interval(cx - w / 2, cx + w / 2),
+                                                   Interval(cy - w / 2, cy + w / 2)});
+  return boxes;
+}
+
+// inv and sqrt of 1 + x^2 + y^2: the cheap bound of the argument (c0 - sum |c_k| for the odd and
+// negative terms) reaches 0 on most of these boxes, so they were refused; the Bernstein range
+// accepts every one, and the models enclose.
+template <int N>
+void checkWideBoxesAccepted() {
+  using T = TMN<N, 2>;
+  Rng rng(40 + N);
+  Containment check("wide boxes N=" + std::to_string(N));
+  int cheap_refuses = 0;
+  for (const auto& box : wideBoxes()) {
+    const auto x = T::variable(0, box), y = T::variable(1, box);
+    const T arg = 1.0 + x * x + y * y;
+    // What the old code judged: c0 + polynomialBound(arg - c0) + R.
+    T h = arg;
+    h -= arg.coefficients()[0];
+    const Interval cheap = Interval(arg.coefficients()[0]) + h.bound();
+    if (!(cheap.lower() > 0.0)) ++cheap_refuses;
+    T mi, ms;
+    ASSERT_NO_THROW(mi = inv(arg)) << toString(box.axis(0).interval());
+    ASSERT_NO_THROW(ms = sqrt(arg)) << toString(box.axis(0).interval());
+    for (int p = 0; p < 40; ++p) {
+      const std::array<double, 2> v{uniform(rng, box.axis(0).lower(), box.axis(0).upper()),
+                                    uniform(rng, box.axis(1).lower(), box.axis(1).upper())};
+      const Mp a = 1.0 + Mp(v[0]) * Mp(v[0]) + Mp(v[1]) * Mp(v[1]);
+      check.check(mi.evaluate(v), 1.0 / a, [&] { return "inv at " + describe(v[0]); });
+      check.check(ms.evaluate(v), sqrt(a), [&] { return "sqrt at " + describe(v[0]); });
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
+  EXPECT_GE(cheap_refuses, 30) << "the old domain test refused only " << cheap_refuses;
+}
+
+TEST(TaylorModelN, InvAndSqrtOfOnePlusSquaresAreAcceptedOnWideBoxes) {
+  checkWideBoxesAccepted<5>();
+  checkWideBoxesAccepted<10>();
+}
+
+// sqrt(2 + sin x cos y): the argument's true range is within [1, 3], its cheap bound far wider
+// on wide boxes, and the Lagrange remainder grew with it (xi near 0, B(h)^(N+1)). With the
+// Bernstein range the remainder is far smaller than the old Lagrange term alone.
+TEST(TaylorModelN, RemaindersShrinkWithTheTightArgumentRange) {
+  using T = TMN<6, 2>;
+  Rng rng(50);
+  Containment check("sqrt(2 + sin x cos y)");
+  int compared = 0, old_refused = 0;
+  for (double w : {1.5, 2.0, 2.5}) {
+    const BoxDomain<2> box(
+        {Interval(0.2 - w / 2, 0.2 + w / 2), Interval(-0.3 - w / 2, -0.3 + w / 2)});
+    const auto x = T::variable(0, box), y = T::variable(1, box);
+    const T arg = 2.0 + sin(x) * cos(y);
+    const T m = sqrt(arg);
+    T h = arg;
+    h -= arg.coefficients()[0];
+    const Interval bh = h.bound();  // the old B(h)
+    const double c0 = arg.coefficients()[0];
+    if ((Interval(c0) + bh).lower() > 0.0) {
+      // The old Lagrange term, binom(1/2, N+1) xi^(1/2 - N - 1) h^(N+1).
+      Interval binom(1.0);
+      for (int k = 0; k <= 6; ++k) binom = binom * Interval(0.5 - k) / Interval(k + 1.0);
+      const Interval old = taylor::detail::lagrangeTerm<6>(
+          c0, bh, [&](const Interval& z) { return binom * sqrt(z) * pow(inv(z), 7); });
+      // With the old code the remainder held this Lagrange term: the ratio would be < 1.
+      EXPECT_LT(10.0 * width(m.remainder()), width(old)) << "w = " << w;
+      std::cout << "[ ratio    ] w = " << w << ": old Lagrange term " << width(old)
+                << ", new remainder " << width(m.remainder()) << '\n';
+    } else {
+      ++old_refused;  // the old code refused the model outright
+    }
+    ++compared;
+    for (int p = 0; p < 60; ++p) {
+      const std::array<double, 2> v{uniform(rng, box.axis(0).lower(), box.axis(0).upper()),
+                                    uniform(rng, box.axis(1).lower(), box.axis(1).upper())};
+      check.check(m.evaluate(v), sqrt(2.0 + sin(Mp(v[0])) * cos(Mp(v[1]))),
+                  [&] { return "at " + describe(v[0]) + ", " + describe(v[1]); });
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
+  EXPECT_EQ(compared, 3);
+  EXPECT_LT(old_refused, 3);  // at least one box compares remainders
+}
+
+TEST(TaylorModelN, TightBoundEnclosesAndIsNoWiderThanTheCheapOne) {
+  using T = TMN<8, 2>;
+  Rng rng(60);
+  Containment check("tightBound");
+  for (const auto& box : wideBoxes()) {
+    const auto x = T::variable(0, box), y = T::variable(1, box);
+    const T m = sin(x) * cos(y) + 0.3 * x * y;
+    const Interval tight = m.tightBound(), cheap = m.bound();
+    EXPECT_GE(tight.lower(), cheap.lower());
+    EXPECT_LE(tight.upper(), cheap.upper());
+    for (int p = 0; p < 30; ++p) {
+      const std::array<double, 2> v{uniform(rng, box.axis(0).lower(), box.axis(0).upper()),
+                                    uniform(rng, box.axis(1).lower(), box.axis(1).upper())};
+      check.check(tight, sin(Mp(v[0])) * cos(Mp(v[1])) + 0.3 * Mp(v[0]) * Mp(v[1]),
+                  [&] { return "at " + describe(v[0]) + ", " + describe(v[1]); });
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
+}
+
 TEST(TaylorModelN, BadInputIsAClearError) {
   const BoxDomain<2> box({Interval(0.0, 1.0), Interval(0.0, 1.0)});
   const BoxDomain<2> other({Interval(0.0, 2.0), Interval(0.0, 1.0)});

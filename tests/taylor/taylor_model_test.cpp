@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mpfr_reference.hpp"
 
@@ -234,6 +236,61 @@ TEST(TaylorModel, SqrtNearZero) {
   // sqrt(t - t0 + eps): the argument's range reaches down to 1e-9.
   const auto g = [](const auto& x) { return sqrt((x - 1.0) + 1e-9); };
   expectEncloses<5>(Interval(1.0, 1.001), g, 1000, "sqrt(t - 1 + 1e-9)", rng);
+}
+
+// The cheap bound of an intrinsic's argument (c0 + sum |c_k|) can reach past the function's
+// domain where the argument's true range does not: then the Bernstein range decides (issue 30).
+// sqrt(2 + sin t cos 2t) on [-1, 1] (the argument stays within [1.2, 2.6]) was refused at every
+// order; now it is a model, and it encloses.
+TEST(TaylorModel, IntrinsicsJudgeTheirArgumentByItsBernsteinRangeWhenTheCheapBoundFails) {
+  Rng rng(150);
+  const auto f = [](const auto& t) { return sqrt(2.0 + sin(t) * cos(2.0 * t)); };
+  const auto g = [](const auto& t) { return log(2.0 + sin(t) * cos(2.0 * t)); };
+  const auto k = [](const auto& t) { return inv(2.0 + sin(t) * cos(2.0 * t)); };
+  const Interval dom(-1.0, 1.0);
+  const auto cheapRefuses = [&](const auto& arg) {
+    auto h = arg;
+    h -= arg.coefficients()[0];
+    return !((Interval(arg.coefficients()[0]) + h.bound()).lower() > 0.0);
+  };
+  EXPECT_TRUE(
+      cheapRefuses(2.0 + sin(Rigorous5::identity(dom)) * cos(2.0 * Rigorous5::identity(dom))));
+  EXPECT_TRUE(
+      cheapRefuses(2.0 + sin(Rigorous10::identity(dom)) * cos(2.0 * Rigorous10::identity(dom))));
+  for (const auto& [name, fn] :
+       std::vector<std::pair<std::string, std::function<Rigorous5(const Rigorous5&)>>>{
+           {"sqrt", f}, {"log", g}, {"inv", k}}) {
+    EXPECT_NO_THROW(fn(Rigorous5::identity(dom))) << name;
+  }
+  expectEncloses<5>(dom, f, 400, "sqrt(2 + sin t cos 2t)", rng);
+  expectEncloses<10>(dom, f, 400, "sqrt(2 + sin t cos 2t)", rng);
+  expectEncloses<5>(dom, g, 400, "log(2 + sin t cos 2t)", rng);
+  expectEncloses<10>(dom, k, 400, "inv(2 + sin t cos 2t)", rng);
+  // The tight bound itself encloses and is within the cheap one.
+  const auto m = f(Rigorous10::identity(dom));
+  EXPECT_GE(m.tightBound().lower(), m.bound().lower());
+  EXPECT_LE(m.tightBound().upper(), m.bound().upper());
+  for (double t : samplePoints(rng, -1.0, 1.0, 200)) EXPECT_TRUE(inside(m.tightBound(), f(Mp(t))));
+}
+
+// tightPolynomialBound(): rigorous on random polynomials (dense MPFR samples of P inside it) and
+// never wider than polynomialBound().
+TEST(TaylorModel, TightPolynomialBoundEnclosesRandomPolynomials) {
+  Rng rng(151);
+  Containment check("rigorous (bound)");
+  for (int trial = 0; trial < 300; ++trial) {
+    Rigorous10::Coefficients c{};
+    const double scale = logUniform(rng, 1e-3, 1e3);
+    for (auto& v : c) v = uniform(rng, -scale, scale) * (rng() % 4 == 0 ? 0.0 : 1.0);
+    const Rigorous10 m(c, Interval(0.0), TimeDomain(Interval(-1.0, 1.0)));
+    const Interval tight = m.tightPolynomialBound(), cheap = m.polynomialBound();
+    EXPECT_GE(tight.lower(), cheap.lower());
+    EXPECT_LE(tight.upper(), cheap.upper());
+    for (double s : samplePoints(rng, -1.0, 1.0, 60)) {
+      check.check(tight, polynomialValue(m, s), [&] { return "at s = " + describe(s); });
+    }
+  }
+  EXPECT_EQ(check.misses(), 0);
 }
 
 TEST(TaylorModel, InvNearZero) {

@@ -92,6 +92,15 @@ class TaylorModel {
   Interval polynomialBound() const;
   // polynomialBound() + remainder().
   Interval bound() const { return polynomialBound() + rem_; }
+  // Tighter rigorous range of the polynomial part over s in [-1, 1]: its Bernstein coefficients
+  // (the basis of x = (s + 1)/2 of degree N, computed in double with a proven error bound and
+  // rounded outward) after at most 3 pruned de Casteljau midpoint splits, met with
+  // polynomialBound(). Cost: an (N+1)^2 mat-vec plus N (N+1)/2 averages per split (at most 7).
+  // What the intrinsics fall back on when the cheap bound fails their domain or is loose;
+  // bspline's bernsteinRange offers deeper subdivision and the extremes' locations.
+  Interval tightPolynomialBound() const;
+  // tightPolynomialBound() + remainder().
+  Interval tightBound() const { return tightPolynomialBound() + rem_; }
   // Enclosure of f(t); t must lie in the domain (any t for a model without domain).
   Interval evaluate(double t) const;
   // Enclosure of the integral of f over the whole domain (needs a domain).
@@ -217,7 +226,9 @@ TaylorModel<N, M> operator/(const Interval& x, const TaylorModel<N, M>& y);
 
 // Intrinsics: Taylor series around the argument's constant coefficient c0 with a Lagrange
 // remainder over c0 + B(h). Their domains: inv, log and sqrt need the argument's bound to be
-// away from 0 (inv) or positive (log, sqrt) — else std::domain_error naming the bound.
+// away from 0 (inv) or positive (log, sqrt) — else std::domain_error naming the bound. B(h) is
+// the cheap polynomialBound() while it passes the domain test and is within 2x of h's sampled
+// range (h at s = -1, 0, 1), else the Bernstein range tightPolynomialBound() (Access::center).
 template <int N, RemainderMode M>
 TaylorModel<N, M> square(const TaylorModel<N, M>& x);
 template <int N, RemainderMode M>

@@ -2,14 +2,18 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <ostream>
+#include <utility>
 
 namespace sipline {
 
 namespace taylor::detail {
 [[noreturn]] void throwDifferentDomains(const TimeDomain& a, const TimeDomain& b);
-[[noreturn]] void throwTaylorDomain(const char* function, const Interval& range, const char* why);
+// "<type>: <function> of a model whose range <range> <why>" (type: TaylorModel, TaylorModelN).
+[[noreturn]] void throwTaylorDomain(const char* type, const char* function, const Interval& range,
+                                    const char* why);
 
 // [-e, e] for a non-negative error bound e.
 inline Interval symmetric(double e) { return {-e, e}; }
@@ -81,6 +85,122 @@ Interval polynomialRange(const std::array<double, L>& c, double* abs_sum) {
   }
 }
 
+// ---- the Bernstein range of a polynomial (tightPolynomialBound) ----
+//
+// With x = (s + 1) / 2 in [0, 1], P(s) = sum_k a_k s^k of degree <= N is
+//     P = sum_j b_j C(N, j) x^j (1 - x)^(N - j),   b = B a,
+//     B_jk = [ sum_i (-1)^(k-i) C(k, i) C(N-k, j-i) ] / C(N, j)       (exact rationals),
+// and the basis is non-negative and sums to 1, so min_j b_j <= P(s) <= max_j b_j on [-1, 1]
+// (the same conversion as bspline's bernstein.hpp, which the taylor layer may not include).
+// Rigour: with B~ the entries rounded to nearest (|B~ - B| <= u |B|), the double mat-vec
+// b~ = B~ a satisfies |b~_j - b_j| <= e0 = (N + 3) u sum_k colmax_k |a_k| (the products, the N + 1
+// additions and the entries' own rounding, each relative u; colmax_k = max_j |B~_jk|). De
+// Casteljau subdivision at the midpoint (averages, one rounding of relative size u each, of
+// convex combinations) adds at most N u max_j |b~_j| per level of depth.
+
+// The exact entry B_jk of order N as numerator / denominator (integers below 2^53, N <= 40).
+std::pair<std::int64_t, std::int64_t> bernsteinEntry(int order, int j, int k);
+// B~ by columns (transposed[k (N+1) + j] = B~_jk), the column maxima of |B~| and B enclosed
+// (enclosed[j (N+1) + k] contains B_jk). Defined in taylor_model.cpp.
+void fillBernsteinTable(int order, double* transposed, double* column_max, Interval* enclosed);
+
+template <int N>
+struct BernsteinTable {
+  std::array<double, (N + 1) * (N + 1)> transposed;
+  std::array<double, N + 1> column_max;
+  std::array<Interval, (N + 1) * (N + 1)> enclosed;
+};
+
+// Built once per order, on first use (thread-safe static initialisation).
+template <int N>
+const BernsteinTable<N>& bernsteinTable() {
+  static_assert(N >= 0 && N <= 40, "Bernstein order must be in [0, 40]");
+  static const BernsteinTable<N> table = [] {
+    BernsteinTable<N> t{};
+    fillBernsteinTable(N, t.transposed.data(), t.column_max.data(), t.enclosed.data());
+    return t;
+  }();
+  return table;
+}
+
+// de Casteljau at the midpoint: the Bernstein coefficients of the two halves of a piece.
+template <std::size_t L>
+void splitBernstein(const std::array<double, L>& b, std::array<double, L>* left,
+                    std::array<double, L>* right) {
+  constexpr std::size_t n = L - 1;
+  std::array<double, L> w = b;
+  (*left)[0] = w[0];
+  (*right)[n] = w[n];
+  for (std::size_t r = 1; r <= n; ++r) {
+    for (std::size_t i = 0; i + r <= n; ++i) w[i] = (w[i] + w[i + 1]) * 0.5;
+    (*left)[r] = w[0];
+    (*right)[n - r] = w[n - r];
+  }
+}
+
+// min/max of the coefficients of every piece after `depth` midpoint splits, pruned: a piece first
+// records its end coefficients (values of P); when all its coefficients then lie within the
+// extremes recorded so far, its sub-pieces' coefficients (convex combinations of its own) cannot
+// move them, and it is not split. The result equals full subdivision to `depth`.
+template <std::size_t L>
+void subdivideBernstein(const std::array<double, L>& b, int depth, double* lo, double* hi) {
+  double plo = b[0], phi = b[0];
+  for (double v : b) {
+    plo = minOf(plo, v);
+    phi = maxOf(phi, v);
+  }
+  if (depth == 0) {
+    *lo = minOf(*lo, plo);
+    *hi = maxOf(*hi, phi);
+    return;
+  }
+  *lo = minOf(*lo, minOf(b[0], b[L - 1]));
+  *hi = maxOf(*hi, maxOf(b[0], b[L - 1]));
+  if (plo >= *lo && phi <= *hi) return;
+  std::array<double, L> left, right;
+  splitBernstein(b, &left, &right);
+  subdivideBernstein(left, depth - 1, lo, hi);
+  subdivideBernstein(right, depth - 1, lo, hi);
+}
+
+// Rigorous range of P(s) = sum_k c[k] s^k over s in [-1, 1] from its Bernstein coefficients after
+// at most `depth` (pruned) midpoint subdivisions. Cost: one (N+1)^2 mat-vec, plus N (N+1)/2
+// averages per split (at most 2^depth - 1). The whole line if anything overflowed.
+template <std::size_t L>
+Interval bernsteinPolynomialRange(const std::array<double, L>& c, int depth) {
+  if constexpr (L == 1) {
+    return Interval(c[0]);
+  } else {
+    constexpr int n = static_cast<int>(L) - 1;
+    const auto& t = bernsteinTable<n>();
+    std::array<double, L> b{};
+    double s = 0.0;
+    for (std::size_t k = 0; k < L; ++k) {
+      const double ak = c[k];
+      s += t.column_max[k] * std::fabs(ak);
+      const double* col = t.transposed.data() + k * L;
+      for (std::size_t j = 0; j < L; ++j) b[j] += col[j] * ak;
+    }
+    double err = errorBound((n + 3) * kUnitRoundoff * s);
+    double lo = b[0], hi = b[0];
+    subdivideBernstein(b, depth, &lo, &hi);
+    if (depth > 0) {
+      double big = 0.0;
+      for (double v : b) big = maxOf(big, std::fabs(v));
+      err = errorBound(err + errorBound(depth * n * kUnitRoundoff * big));
+    }
+    const double l = nextDown(lo - err), h = nextUp(hi + err);
+    if (!(l <= h)) return Interval::whole();
+    return {l, h};
+  }
+}
+
+// How many times wider than a lower estimate of the true range (the values of P at sample points)
+// the cheap bound of an intrinsic's argument may be before the Bernstein range replaces it.
+inline constexpr double kTightenRatio = 2.0;
+// Subdivision depth of the intrinsics' Bernstein range (univariate: at most 2^depth - 1 splits).
+inline constexpr int kTightDepth = 3;
+
 // full[i + j] += x[i] y[j] for all i, j: the untruncated product of two coefficient arrays.
 // Each full[k] gets its terms in the order of increasing i, one rounding per product and per
 // addition (what the (N + 2) u bound of the products counts). Vectorised on pairs of doubles
@@ -117,8 +237,8 @@ void convolve(const std::array<double, L>& x, const std::array<double, L>& y,
   for (std::size_t k = 0; k < 2 * L - 1; ++k) full[k] = f[k / 2][k % 2];
 }
 
-inline void checkFinite(double v, const char* op) {
-  if (v != v) taylor::detail::throwDomain(std::string("TaylorModel: NaN operand in ") + op);
+inline void checkFinite(double v, const char* op, const char* type = "TaylorModel") {
+  if (v != v) taylor::detail::throwDomain(std::string(type) + ": NaN operand in " + op);
 }
 }  // namespace taylor::detail
 
@@ -253,13 +373,35 @@ struct TaylorModel<N, M>::Access {
     return p;
   }
 
-  // Splits y into c0 + h and returns h; xi = c0 + B(h) is where the Lagrange term's derivative
-  // is taken, bh = B(h).
-  static TM center(const TM& y, Interval* bh, Interval* xi) {
+  static constexpr const char* kName = "TaylorModel";
+
+  // Splits y into c0 + h and returns h; bh = B(h) + R and xi = c0 + bh (where the Lagrange term's
+  // derivative is taken). B is the cheap polynomialBound() of h while it suffices; the Bernstein
+  // range (tightPolynomialBound(), met with the cheap bound) replaces it when the cheap one fails
+  // the intrinsic's domain test ok(xi), or when it is more than kTightenRatio times wider than the
+  // hull of h(-1), h(0) = 0 and h(1), a lower estimate of h's true range. The common arguments
+  // (joint angles on a span: nearly monotone polynomials) keep the O(N) path; the Bernstein range
+  // costs O(N^2) per split.
+  template <class Ok>
+  static TM center(const TM& y, Interval* bh, Interval* xi, Ok ok) {
     TM h = y;
     h.c_[0] = 0.0;
-    *bh = h.bound();
+    Interval p = h.polynomialBound();
+    *bh = p + h.rem_;
     *xi = Interval(y.c_[0]) + *bh;
+    if constexpr (N >= 1) {
+      double even = 0.0, odd = 0.0;  // h(1) = even + odd, h(-1) = even - odd
+      for (int k = 1; k <= N; ++k) (k % 2 == 0 ? even : odd) += h.c_[k];
+      const double a = even + odd, b = even - odd;
+      const double inner =
+          rounding::maxOf(rounding::maxOf(a, b), 0.0) - rounding::minOf(rounding::minOf(a, b), 0.0);
+      if (!ok(*xi) || !(p.upper() - p.lower() <= taylor::detail::kTightenRatio * inner)) {
+        p = intersect(p,
+                      taylor::detail::bernsteinPolynomialRange(h.c_, taylor::detail::kTightDepth));
+        *bh = p + h.rem_;
+        *xi = Interval(y.c_[0]) + *bh;
+      }
+    }
     return h;
   }
 
@@ -319,6 +461,12 @@ template <int N, RemainderMode M>
 Interval TaylorModel<N, M>::polynomialBound() const {
   double abs_sum;  // unused: the compiler drops its sum
   return taylor::detail::polynomialRange(c_, &abs_sum);
+}
+
+template <int N, RemainderMode M>
+Interval TaylorModel<N, M>::tightPolynomialBound() const {
+  return intersect(polynomialBound(),
+                   taylor::detail::bernsteinPolynomialRange(c_, taylor::detail::kTightDepth));
 }
 
 template <int N, RemainderMode M>
@@ -536,6 +684,11 @@ Interval lagrangeTerm(double c0, const Interval& bh, Derivative derivative) {
   return r;
 }
 
+// Domain tests of the intrinsics' argument range xi (Access::center).
+inline bool anywhere(const Interval&) { return true; }
+inline bool awayFromZero(const Interval& xi) { return !containsZero(xi); }
+inline bool positive(const Interval& xi) { return xi.lower() > 0.0; }
+
 // The intrinsics' series, written once for both model types (TaylorModel<N, M> and
 // TaylorModelN<N, D, M>): each splits x into c0 + h (Access::center), takes the series
 // coefficients F_k as intervals around c0 and a remainder bound for h in B(h), and sums
@@ -547,8 +700,8 @@ TM seriesInv(const TM& x) {
   using A = typename TM::Access;
   constexpr int N = TM::kOrder;
   Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (containsZero(xi)) throwTaylorDomain("inv", xi, "contains 0");
+  const auto h = A::center(x, &bh, &xi, awayFromZero);
+  if (containsZero(xi)) throwTaylorDomain(A::kName, "inv", xi, "contains 0");
   const Interval ic = inv(Interval(x.coefficients()[0]));
   std::array<Interval, N + 1> f;
   f[0] = ic;
@@ -565,8 +718,8 @@ TM seriesSqrt(const TM& x) {
   using A = typename TM::Access;
   constexpr int N = TM::kOrder;
   Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) throwTaylorDomain("sqrt", xi, "is not positive");
+  const auto h = A::center(x, &bh, &xi, positive);
+  if (!(xi.lower() > 0.0)) throwTaylorDomain(A::kName, "sqrt", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -590,7 +743,7 @@ TM seriesExp(const TM& x) {
   using A = typename TM::Access;
   constexpr int N = TM::kOrder;
   Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
+  const auto h = A::center(x, &bh, &xi, anywhere);
   const Interval e = exp(Interval(x.coefficients()[0]));
   std::array<Interval, N + 1> f;
   for (int k = 0; k <= N; ++k) f[k] = e * inverseFactorial(k);
@@ -608,8 +761,8 @@ TM seriesLog(const TM& x) {
   using A = typename TM::Access;
   constexpr int N = TM::kOrder;
   Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
-  if (!(xi.lower() > 0.0)) throwTaylorDomain("log", xi, "is not positive");
+  const auto h = A::center(x, &bh, &xi, positive);
+  if (!(xi.lower() > 0.0)) throwTaylorDomain(A::kName, "log", xi, "is not positive");
   const Interval c0(x.coefficients()[0]);
   const Interval ic = inv(c0);
   std::array<Interval, N + 1> f;
@@ -634,7 +787,7 @@ TM seriesLog(const TM& x) {
     }
     if (u.lower() < 0.0) {
       const Interval d = Interval(1.0) + Interval(u.lower());
-      if (!(d.lower() > 0.0)) throwTaylorDomain("log", xi, "is not positive");
+      if (!(d.lower() > 0.0)) throwTaylorDomain(A::kName, "log", xi, "is not positive");
       const double b = (pow(Interval(-u.lower()), N + 1) / (n1 * d)).upper();
       const Interval side(-b, 0.0);
       rem = any ? hull(rem, side) : side;
@@ -664,7 +817,7 @@ void seriesSinCos(const TM& x, TM* s, TM* c) {
   using A = typename TM::Access;
   constexpr int N = TM::kOrder;
   Interval bh, xi;
-  const auto h = A::center(x, &bh, &xi);
+  const auto h = A::center(x, &bh, &xi, anywhere);
   const Interval c0(x.coefficients()[0]);
   const Interval sc0 = sin(c0), cc0 = cos(c0);
   std::array<Interval, N + 1> fs, fc;

@@ -75,6 +75,7 @@ struct MonomialTable {
   static constexpr int kSize = binomial(N + D, D);
   std::vector<std::array<int, D>> exponents;  // exponents[k]: alpha of monomial k
   std::vector<int> degree;                    // |alpha|
+  std::vector<unsigned> parity;               // bit i set when alpha_i is odd
   std::vector<int> index;                     // mixed-radix (N + 1)^D code -> k, or -1
   // Every (i, j) with degree[i] + degree[j] <= N, grouped by their product's monomial k (in
   // increasing k, and increasing i within a group): group k is pairs[first[k] .. first[k + 1]).
@@ -137,6 +138,17 @@ class TaylorModelN {
   Interval polynomialBound() const;
   // polynomialBound() + remainder().
   Interval bound() const { return polynomialBound() + rem_; }
+  // Tighter rigorous range of P over the box: its tensor-product Bernstein coefficients (degree N
+  // in each variable, converted in interval arithmetic from B's exact rational entries, so each
+  // encloses the exact coefficient) after at most 2 pruned midpoint splits per variable (the
+  // widest piece first, 16 pieces at most), met with polynomialBound(). Cost: D (N+1)^(D+1)
+  // interval multiply-adds, plus (N+1)^(D-1) N (N+1)/2 interval averages per split. For
+  // (N+1)^D > 2^15 coefficients it is polynomialBound(). What the intrinsics fall back on when
+  // the cheap bound fails their domain or is loose; bspline's bernsteinRange (bernstein_n.hpp)
+  // offers deeper subdivision.
+  Interval tightPolynomialBound() const;
+  // tightPolynomialBound() + remainder().
+  Interval tightBound() const { return tightPolynomialBound() + rem_; }
   // Enclosure of f(x) at a point of the box, or of f over a sub-box: the natural interval
   // extension of the monomial form (each variable's powers enclosed once, even powers
   // non-negative) plus the remainder. Outside the box: std::domain_error.
@@ -246,7 +258,9 @@ TaylorModelN<N, D, M> operator*(const Interval& x, TaylorModelN<N, D, M> y) {
 }
 
 // Intrinsics, with the univariate rules and domains (inv: the argument's bound must avoid 0;
-// sqrt, log: positive).
+// sqrt, log: positive), and the same choice of the argument's range: the cheap bound while it
+// passes the domain test and is within 2x of h's values at the box's corners, else the tensor
+// Bernstein range tightPolynomialBound().
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> square(const TaylorModelN<N, D, M>& x);
 template <int N, int D, RemainderMode M>

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 
@@ -53,6 +54,10 @@ const MonomialTable<N, D>& MonomialTable<N, D>::get() {
       while (true) {
         t.exponents.push_back(a);
         t.degree.push_back(deg);
+        unsigned odd = 0;
+        for (int i = 0; i < D; ++i)
+          odd |= static_cast<unsigned>(a[static_cast<std::size_t>(i)] % 2) << i;
+        t.parity.push_back(odd);
         // Next composition of deg into D parts in lexicographically decreasing order.
         int j = D - 2;
         while (j >= 0 && a[static_cast<std::size_t>(j)] == 0) --j;
@@ -120,6 +125,151 @@ bool allEven(const std::array<int, D>& alpha) {
   for (int a : alpha)
     if (a % 2 != 0) return false;
   return true;
+}
+
+// ---- the tensor Bernstein range of a multivariate polynomial (tightPolynomialBound) ----
+//
+// A polynomial of total degree <= N in s in [-1, 1]^D is of degree <= N in each variable, so it
+// has tensor-product Bernstein coefficients b_J, J in {0..N}^D (the univariate conversion B of
+// taylor_model.hxx along each axis in turn). The tensor basis is non-negative and sums to 1, so
+// min_J b_J <= P(s) <= max_J b_J on the box; the corner coefficients are P's values at the
+// corners. The conversion and the splits run in interval arithmetic (B's entries enclosed), so
+// each b_J encloses its exact value. A piece is split (along its least-split axis) only while its
+// coefficients reach beyond the corner values seen so far.
+template <int N, int D>
+struct BernsteinTensorN {
+  static constexpr int kLine = N + 1;
+  static constexpr long long sizeLL() {
+    long long s = 1;
+    for (int i = 0; i < D; ++i) s *= kLine;
+    return s;
+  }
+  static constexpr int stride(int axis) {
+    int s = 1;
+    for (int i = 0; i < axis; ++i) s *= kLine;
+    return s;
+  }
+  std::vector<Interval> b;
+  std::array<int, D> splits{};
+
+  void extremes(double* lo, double* hi) const {
+    double l = b[0].lower(), h = b[0].upper();
+    for (const Interval& v : b) {
+      l = minOf(l, v.lower());
+      h = maxOf(h, v.upper());
+    }
+    *lo = l;
+    *hi = h;
+  }
+  // min over the corners of the upper ends (>= min P) and max of the lower ends (<= max P).
+  void corners(double* lo_inner, double* hi_inner) const {
+    double l = b[0].upper(), h = b[0].lower();
+    for (int c = 0; c < (1 << D); ++c) {
+      int idx = 0;
+      for (int i = 0; i < D; ++i) idx += ((c >> i) & 1) * N * stride(i);
+      l = minOf(l, b[static_cast<std::size_t>(idx)].upper());
+      h = maxOf(h, b[static_cast<std::size_t>(idx)].lower());
+    }
+    *lo_inner = l;
+    *hi_inner = h;
+  }
+  // B along `axis` on every line.
+  void convert(int axis, const std::array<Interval, (N + 1) * (N + 1)>& m) {
+    const int st = stride(axis), size = static_cast<int>(b.size());
+    std::array<Interval, N + 1> line{};
+    for (int base = 0; base < size; ++base) {
+      if ((base / st) % (N + 1) != 0) continue;  // not the first element of a line
+      for (int k = 0; k <= N; ++k) line[k] = b[static_cast<std::size_t>(base + k * st)];
+      for (int j = 0; j <= N; ++j) {
+        Interval acc(0.0);
+        for (int k = 0; k <= N; ++k) acc += m[static_cast<std::size_t>(j * (N + 1) + k)] * line[k];
+        b[static_cast<std::size_t>(base + j * st)] = acc;
+      }
+    }
+  }
+  // de Casteljau at the midpoint of `axis`: *this becomes the lower half, the result the upper.
+  BernsteinTensorN split(int axis) {
+    BernsteinTensorN upper = *this;
+    const int st = stride(axis), size = static_cast<int>(b.size());
+    std::array<Interval, N + 1> w{};
+    const Interval half(0.5);
+    for (int base = 0; base < size; ++base) {
+      if ((base / st) % (N + 1) != 0) continue;
+      for (int k = 0; k <= N; ++k) w[k] = b[static_cast<std::size_t>(base + k * st)];
+      upper.b[static_cast<std::size_t>(base + N * st)] = w[N];
+      for (int level = 1; level <= N; ++level) {
+        for (int k = 0; k + level <= N; ++k) w[k] = (w[k] + w[k + 1]) * half;
+        b[static_cast<std::size_t>(base + level * st)] = w[0];
+        upper.b[static_cast<std::size_t>(base + (N - level) * st)] = w[N - level];
+      }
+    }
+    ++splits[static_cast<std::size_t>(axis)];
+    upper.splits = splits;
+    return upper;
+  }
+};
+
+// Tensor sizes above this keep the cheap bound (the conversion would cost more than it saves).
+inline constexpr long long kMaxTensorCoefficients = 1 << 15;
+
+// Rigorous range of the polynomial with coefficients c (graded lexicographic, exponents in
+// `table`) over [-1, 1]^D: tensor Bernstein coefficients after at most `depth` splits per piece
+// and `max_pieces` leaves; or the whole line when the tensor is too large or anything overflowed.
+template <int N, int D, class Table, std::size_t K>
+Interval tensorBernsteinRange(const std::array<double, K>& c, const Table& table, int depth,
+                              int max_pieces) {
+  using Tensor = BernsteinTensorN<N, D>;
+  if constexpr (Tensor::sizeLL() > kMaxTensorCoefficients) {
+    return Interval::whole();
+  } else {
+    Tensor t;
+    t.b.assign(static_cast<std::size_t>(Tensor::sizeLL()), Interval(0.0));
+    for (std::size_t k = 0; k < K; ++k) {
+      int idx = 0;
+      for (int i = 0; i < D; ++i)
+        idx += table.exponents[k][static_cast<std::size_t>(i)] * Tensor::stride(i);
+      t.b[static_cast<std::size_t>(idx)] = Interval(c[k]);
+    }
+    const auto& m = bernsteinTable<N>().enclosed;
+    for (int axis = 0; axis < D; ++axis) t.convert(axis, m);
+    double inner_lo = 0.0, inner_hi = 0.0;
+    t.corners(&inner_lo, &inner_hi);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    int leaves = 0, open = 1;
+    std::vector<Tensor> stack;
+    stack.push_back(std::move(t));
+    while (!stack.empty()) {
+      Tensor p = std::move(stack.back());
+      stack.pop_back();
+      --open;
+      double plo = 0.0, phi = 0.0;
+      p.extremes(&plo, &phi);
+      int used = 0;
+      for (int sp : p.splits) used += sp;
+      if ((plo >= inner_lo && phi <= inner_hi) || used >= depth || leaves + open + 2 > max_pieces) {
+        lo = minOf(lo, plo);
+        hi = maxOf(hi, phi);
+        ++leaves;
+        continue;
+      }
+      int axis = 0;
+      for (int i = 1; i < D; ++i)
+        if (p.splits[static_cast<std::size_t>(i)] < p.splits[static_cast<std::size_t>(axis)])
+          axis = i;
+      Tensor q = p.split(axis);
+      for (const Tensor* piece : {&p, &q}) {
+        double cl = 0.0, ch = 0.0;
+        piece->corners(&cl, &ch);
+        inner_lo = minOf(inner_lo, cl);
+        inner_hi = maxOf(inner_hi, ch);
+      }
+      stack.push_back(std::move(q));
+      stack.push_back(std::move(p));
+      open += 2;
+    }
+    if (!(lo <= hi)) return Interval::whole();
+    return {lo, hi};
+  }
 }
 
 template <int D>
@@ -268,12 +418,44 @@ struct TaylorModelN<N, D, M>::Access {
     return p;
   }
 
-  // Splits y into c0 + h; bh = B(h), xi = c0 + B(h).
-  static TM center(const TM& y, Interval* bh, Interval* xi) {
+  static constexpr const char* kName = "TaylorModelN";
+
+  // Splits y into c0 + h; bh = B(h) + R, xi = c0 + bh. As the univariate center(): the cheap
+  // polynomialBound() while it suffices, the tensor Bernstein range (tightPolynomialBound()) when
+  // the cheap one fails ok(xi) or is more than kTightenRatio times wider than the hull of 0 and h
+  // at the box's 2^D corners (a Walsh-Hadamard transform of the coefficients summed by parity:
+  // kSize + D 2^D additions).
+  template <class Ok>
+  static TM center(const TM& y, Interval* bh, Interval* xi, Ok ok) {
     TM h = y;
     h.c_[0] = 0.0;
-    *bh = h.bound();
+    Interval p = h.polynomialBound();
+    *bh = p + h.rem_;
     *xi = Interval(y.c_[0]) + *bh;
+    if constexpr (N >= 1) {
+      const Table& t = Table::get();
+      std::array<double, (1u << D)> v{};
+      for (int k = 1; k < kSize; ++k)
+        v[t.parity[static_cast<std::size_t>(k)]] += h.c_[static_cast<std::size_t>(k)];
+      for (unsigned bit = 1; bit < (1u << D); bit <<= 1) {
+        for (unsigned m = 0; m < (1u << D); ++m) {
+          if ((m & bit) != 0) continue;
+          const double a = v[m], b = v[m | bit];
+          v[m] = a + b;
+          v[m | bit] = a - b;
+        }
+      }
+      double lo = 0.0, hi = 0.0;  // h at the corners (v[m]: the corner with s_i = -1 for m's bits)
+      for (double c : v) {
+        lo = rounding::minOf(lo, c);
+        hi = rounding::maxOf(hi, c);
+      }
+      if (!ok(*xi) || !(p.upper() - p.lower() <= taylor::detail::kTightenRatio * (hi - lo))) {
+        p = h.tightPolynomialBound();
+        *bh = p + h.rem_;
+        *xi = Interval(y.c_[0]) + *bh;
+      }
+    }
     return h;
   }
 
@@ -322,7 +504,7 @@ struct TaylorModelN<N, D, M>::Access {
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M>::TaylorModelN(double c) : c_{}, rem_(0.0) {
-  taylor::detail::checkFinite(c, "construction");
+  taylor::detail::checkFinite(c, "construction", "TaylorModelN");
   c_[0] = c;
 }
 
@@ -336,7 +518,8 @@ template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M>::TaylorModelN(const Coefficients& c, const Interval& remainder,
                                     const BoxDomain<D>& domain)
     : c_(c), rem_(M == RemainderMode::none ? Interval(0.0) : remainder), dom_(domain) {
-  for (double v : c_) taylor::detail::checkFinite(v, "construction from coefficients");
+  for (double v : c_)
+    taylor::detail::checkFinite(v, "construction from coefficients", "TaylorModelN");
 }
 
 template <int N, int D, RemainderMode M>
@@ -378,10 +561,16 @@ Interval TaylorModelN<N, D, M>::polynomialBound() const {
 }
 
 template <int N, int D, RemainderMode M>
+Interval TaylorModelN<N, D, M>::tightPolynomialBound() const {
+  return intersect(polynomialBound(),
+                   taylor::detail::tensorBernsteinRange<N, D>(c_, Access::Table::get(), 2 * D, 16));
+}
+
+template <int N, int D, RemainderMode M>
 Interval TaylorModelN<N, D, M>::evaluate(const Point& x) const {
   Box b{};
   for (int i = 0; i < D; ++i) {
-    taylor::detail::checkFinite(x[static_cast<std::size_t>(i)], "evaluate");
+    taylor::detail::checkFinite(x[static_cast<std::size_t>(i)], "evaluate", "TaylorModelN");
     b[static_cast<std::size_t>(i)] = Interval(x[static_cast<std::size_t>(i)]);
   }
   return Access::evaluate(*this, b);
@@ -532,7 +721,7 @@ TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator/=(const TaylorModelN& y) 
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator+=(double y) {
-  taylor::detail::checkFinite(y, "addition");
+  taylor::detail::checkFinite(y, "addition", "TaylorModelN");
   c_[0] += y;
   if constexpr (Access::kRound)
     rem_ +=
@@ -547,7 +736,7 @@ TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator-=(double y) {
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator*=(double y) {
-  taylor::detail::checkFinite(y, "multiplication");
+  taylor::detail::checkFinite(y, "multiplication", "TaylorModelN");
   for (auto& v : c_) v *= y;
   if constexpr (Access::kRem) rem_ *= Interval(y);
   Access::addRounding(*this, 1.0);
@@ -556,7 +745,7 @@ TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator*=(double y) {
 
 template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M>& TaylorModelN<N, D, M>::operator/=(double y) {
-  taylor::detail::checkFinite(y, "division");
+  taylor::detail::checkFinite(y, "division", "TaylorModelN");
   if (y == 0.0) taylor::detail::throwDomain("TaylorModelN: division by the double 0");
   for (auto& v : c_) v /= y;
   if constexpr (Access::kRem) rem_ /= Interval(y);
