@@ -21,7 +21,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr ElementaryBackend kBackends[] = {ElementaryBackend::libm_4ulp, ElementaryBackend::mpfr};
 
-Mp atan2(const Mp& y, const Mp& x) { return Mp::apply(mpfr_atan2, y, x); }
 Mp pow(const Mp& x, const Mp& y) { return Mp::apply(mpfr_pow, x, y); }
 
 // Is [lo, hi] the correctly rounded pair around v: lo = v rounded down, hi = v rounded up?

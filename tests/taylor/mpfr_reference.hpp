@@ -127,6 +127,7 @@ inline Mp acos(const Mp& x) { return Mp::apply(mpfr_acos, x); }
 inline Mp sinh(const Mp& x) { return Mp::apply(mpfr_sinh, x); }
 inline Mp cosh(const Mp& x) { return Mp::apply(mpfr_cosh, x); }
 inline Mp tanh(const Mp& x) { return Mp::apply(mpfr_tanh, x); }
+inline Mp atan2(const Mp& y, const Mp& x) { return Mp::apply(mpfr_atan2, y, x); }
 inline Mp abs(const Mp& x) { return Mp::apply(mpfr_abs, x); }
 inline Mp square(const Mp& x) { return Mp::apply(mpfr_sqr, x); }
 inline Mp inv(const Mp& x) { return 1.0 / x; }

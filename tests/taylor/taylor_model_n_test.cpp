@@ -53,14 +53,41 @@ Mp polynomialAt(const TM& m, const std::array<double, TM::kVariables>& x, Mp* sc
 // node keeps the argument of sqrt, log and inv away from 0 by construction (2 + sin, 1.5 + cos,
 // 1 + square): the true function is defined on the whole box.
 struct Node {
-  enum Op { var, cst, add, sub, mul, scale, sin, cos, exp, sqrt, log, inv, sq, pw, div } op;
+  enum Op {
+    var,
+    cst,
+    add,
+    sub,
+    mul,
+    scale,
+    sin,
+    cos,
+    exp,
+    sqrt,
+    log,
+    inv,
+    sq,
+    pw,
+    div,
+    // The functions TaylorModelN has beside those (extended trees only).
+    tan,
+    atan,
+    asin,
+    acos,
+    sinh,
+    cosh,
+    atan2_right,  // atan2(a, 1.5 + cos b): x > 0
+    atan2_upper,  // atan2(1.5 + cos b, a): y > 0
+    atan2_lower,  // atan2(-1.5 - cos b, a): y < 0
+    atan2_left    // atan2(0.5 + 0.5 sin^2 b, -2 - sin a): x < 0 < y
+  } op;
   int index = 0;   // var: the variable; pw: the power
   double c = 0.0;  // cst, scale
   std::shared_ptr<Node> a, b;
 };
 using Expr = std::shared_ptr<Node>;
 
-Expr randomExpr(Rng& rng, int D, int depth) {
+Expr randomExpr(Rng& rng, int D, int depth, bool extended = false) {
   auto n = std::make_shared<Node>();
   if (depth == 0 || rng() % 5 == 0) {
     if (rng() % 4 == 0) {
@@ -75,10 +102,16 @@ Expr randomExpr(Rng& rng, int D, int depth) {
   static constexpr Node::Op kOps[] = {Node::add, Node::sub, Node::mul,  Node::scale, Node::sin,
                                       Node::cos, Node::exp, Node::sqrt, Node::log,   Node::inv,
                                       Node::sq,  Node::pw,  Node::div,  Node::mul,   Node::add};
-  n->op = kOps[rng() % (sizeof kOps / sizeof kOps[0])];
-  n->a = randomExpr(rng, D, depth - 1);
-  if (n->op == Node::add || n->op == Node::sub || n->op == Node::mul || n->op == Node::div)
-    n->b = randomExpr(rng, D, depth - 1);
+  static constexpr Node::Op kExtended[] = {
+      Node::tan,  Node::atan,        Node::asin,        Node::acos,        Node::sinh,
+      Node::cosh, Node::atan2_right, Node::atan2_upper, Node::atan2_lower, Node::atan2_left,
+      Node::add,  Node::mul,         Node::sin};
+  n->op = extended ? kExtended[rng() % (sizeof kExtended / sizeof kExtended[0])]
+                   : kOps[rng() % (sizeof kOps / sizeof kOps[0])];
+  n->a = randomExpr(rng, D, depth - 1, extended);
+  if (n->op == Node::add || n->op == Node::sub || n->op == Node::mul || n->op == Node::div ||
+      n->op >= Node::atan2_right)
+    n->b = randomExpr(rng, D, depth - 1, extended);
   n->c = uniform(rng, -1.5, 1.5);
   n->index = 2 + static_cast<int>(rng() % 3);
   return n;
@@ -118,6 +151,27 @@ T eval(const Expr& e, const Var& variable) {
       return square(eval<T>(e->a, variable));
     case Node::pw:
       return pow(sin(eval<T>(e->a, variable)), e->index);
+    case Node::tan:
+      return tan(0.7 * sin(eval<T>(e->a, variable)));
+    case Node::atan:
+      return atan(eval<T>(e->a, variable));
+    case Node::asin:
+      return asin(0.6 * sin(eval<T>(e->a, variable)));
+    case Node::acos:
+      return acos(0.6 * cos(eval<T>(e->a, variable)));
+    case Node::sinh:
+      return sinh(sin(eval<T>(e->a, variable)));
+    case Node::cosh:
+      return cosh(eval<T>(e->a, variable) * 0.5);
+    case Node::atan2_right:
+      return atan2(eval<T>(e->a, variable), 1.5 + cos(eval<T>(e->b, variable)));
+    case Node::atan2_upper:
+      return atan2(1.5 + cos(eval<T>(e->b, variable)), eval<T>(e->a, variable));
+    case Node::atan2_lower:
+      return atan2(-1.5 - cos(eval<T>(e->b, variable)), eval<T>(e->a, variable));
+    case Node::atan2_left:
+      return atan2(0.5 + 0.5 * sin(eval<T>(e->b, variable)) * sin(eval<T>(e->b, variable)),
+                   -2.0 - sin(eval<T>(e->a, variable)));
   }
   return T(0.0);
 }
@@ -129,13 +183,13 @@ struct Counts {
 // Random trees on random boxes: f(x) - P(s(x)) in R and f(x) in evaluate(x) at sampled points
 // (the corners included).
 template <int N, int D>
-void checkContract(Counts& counts, int trees, unsigned seed) {
+void checkContract(Counts& counts, int trees, unsigned seed, bool extended = false) {
   Rng rng(seed + 100u * N + D);
   Containment contract("TaylorModelN contract N=" + std::to_string(N) + " D=" + std::to_string(D));
   Containment evaluation("TaylorModelN evaluate N=" + std::to_string(N) +
                          " D=" + std::to_string(D));
   for (int tree = 0; tree < trees; ++tree) {
-    const Expr e = randomExpr(rng, D, 3);
+    const Expr e = randomExpr(rng, D, 3, extended);
     const BoxDomain<D> box = randomBox<D>(rng);
     TMN<N, D> m;
     try {
@@ -344,6 +398,23 @@ TEST(TaylorModelN, OneVariableHasTheUnivariateCoefficients) {
     ++compared;
   }
   EXPECT_GT(compared, 20);
+  // The same with tan, atan, asin, acos, sinh, cosh and atan2.
+  compared = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Interval dom = randomDomain(rng, Width::wide);
+    const Expr e = randomExpr(rng, 1, 3, true);
+    TaylorModel<7> u;
+    TMN<7, 1> m;
+    try {
+      u = eval<TaylorModel<7>>(e, [&](int) { return TaylorModel<7>::identity(dom); });
+      m = eval<TMN<7, 1>>(e, [&](int) { return TMN<7, 1>::variable(0, BoxDomain<1>({dom})); });
+    } catch (const std::domain_error&) {
+      continue;
+    }
+    for (int k = 0; k <= 7; ++k) EXPECT_EQ(u.coefficients()[k], m.coefficients()[k]) << k;
+    ++compared;
+  }
+  EXPECT_GT(compared, 15);
 }
 
 // The three remainder modes compute the same polynomial; none keeps R = 0, truncation's R lies
@@ -377,6 +448,71 @@ TEST(TaylorModelN, RemainderModesShareThePolynomial) {
     ++compared;
   }
   EXPECT_GT(compared, 30);
+}
+
+TEST(TaylorModelN, TheOtherFunctionsOfIntervalEncloseInMpfr) {
+  // tan, atan, asin, acos, sinh, cosh and atan2 (each of its branches) in random trees.
+  Counts counts;
+  checkContract<1, 1>(counts, 40, 21, true);
+  checkContract<5, 1>(counts, 40, 22, true);
+  checkContract<10, 1>(counts, 40, 23, true);
+  checkContract<2, 2>(counts, 40, 24, true);
+  checkContract<6, 2>(counts, 40, 25, true);
+  checkContract<10, 2>(counts, 20, 26, true);
+  checkContract<4, 3>(counts, 25, 27, true);
+  checkContract<3, 4>(counts, 15, 28, true);
+  EXPECT_GT(counts.checked, 10 * counts.skipped) << counts.skipped << " trees refused";
+  EXPECT_GT(counts.checked, 2000);
+}
+
+TEST(TaylorModelN, TheOtherFunctionsHaveTheirSeriesAndDomains) {
+  using T = TMN<6, 2>;
+  const BoxDomain<2> box({Interval(-0.3, 0.2), Interval(0.1, 0.4)});
+  const auto x = T::variable(0, box), y = T::variable(1, box);
+  Rng rng(31);
+  Containment check("TaylorModelN functions at points");
+  const auto at = [&](const T& m, const std::function<Mp(const Mp&, const Mp&)>& f) {
+    for (int p = 0; p < 50; ++p) {
+      const double a = uniform(rng, -0.3, 0.2), b = uniform(rng, 0.1, 0.4);
+      check.check(m.evaluate(std::array<double, 2>{a, b}), f(Mp(a), Mp(b)),
+                  [&] { return "at (" + describe(a) + ", " + describe(b) + ")"; });
+    }
+    EXPECT_LT(width(m.remainder()), 0.1);  // order 6 on a box of width 0.5
+  };
+  at(tan(x + y), [](const Mp& a, const Mp& b) { return tan(a + b); });
+  at(atan(3.0 * x * y), [](const Mp& a, const Mp& b) { return atan(3.0 * a * b); });
+  at(asin(x + y), [](const Mp& a, const Mp& b) { return asin(a + b); });
+  at(acos(x - y), [](const Mp& a, const Mp& b) { return acos(a - b); });
+  at(sinh(x + 2.0 * y), [](const Mp& a, const Mp& b) { return sinh(a + 2.0 * b); });
+  at(cosh(x * y + 1.0), [](const Mp& a, const Mp& b) { return cosh(a * b + 1.0); });
+  at(atan2(y, x + 1.0), [](const Mp& a, const Mp& b) { return atan2(b, a + 1.0); });
+  at(atan2(y + 1.0, x), [](const Mp& a, const Mp& b) { return atan2(b + 1.0, a); });
+  at(atan2(-y - 1.0, x), [](const Mp& a, const Mp& b) { return atan2(-b - 1.0, a); });
+  at(atan2(y + 1.0, x - 1.0), [](const Mp& a, const Mp& b) { return atan2(b + 1.0, a - 1.0); });
+  EXPECT_EQ(check.misses(), 0);
+  // Domains: std::domain_error naming TaylorModelN and the function.
+  const auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::domain_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message([&] { (void)asin(x + 1.0); }),
+              ::testing::AllOf(::testing::HasSubstr("TaylorModelN: asin"),
+                               ::testing::HasSubstr("(-1, 1)")));
+  EXPECT_THAT(message([&] { (void)acos(y * 10.0); }), ::testing::HasSubstr("TaylorModelN: acos"));
+  EXPECT_THAT(message([&] { (void)tan(x + 1.5); }), ::testing::HasSubstr("TaylorModelN: tan"));
+  EXPECT_THAT(message([&] { (void)atan2(x, x); }),
+              ::testing::HasSubstr("TaylorModelN: atan2"));  // the origin is in the box
+  EXPECT_THAT(message([&] { (void)atan2(x, y - 1.0); }),
+              ::testing::HasSubstr("branch cut"));  // x < 0, y across 0
+  EXPECT_THAT(message([&] { (void)inv(x); }), ::testing::HasSubstr("TaylorModelN: inv"));
+  EXPECT_THAT(message([&] { (void)log(x); }), ::testing::HasSubstr("TaylorModelN: log"));
+  EXPECT_THAT(message([&] { (void)sqrt(x); }), ::testing::HasSubstr("TaylorModelN: sqrt"));
+  EXPECT_THAT(message([&] { (void)(x * std::nan("")); }),
+              ::testing::HasSubstr("TaylorModelN: NaN operand"));
 }
 
 // The boxes of the issue-30 report: centres {-1, 0, 1}^2, widths 0.5 .. 6.

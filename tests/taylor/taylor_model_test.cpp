@@ -293,6 +293,36 @@ TEST(TaylorModel, TightPolynomialBoundEnclosesRandomPolynomials) {
   EXPECT_EQ(check.misses(), 0);
 }
 
+// tan, atan, asin, acos, sinh, cosh and atan2 on univariate models (the series of
+// taylor_model.hxx shared with TaylorModelN): MPFR at many points, narrow and wide domains.
+TEST(TaylorModel, TheOtherFunctionsOfIntervalEnclose) {
+  Rng rng(152);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Interval dom = randomDomain(rng, trial % 2 == 0 ? Width::narrow : Width::wide);
+    const auto run = [&](auto f, const std::string& name) {
+      expectEncloses<3>(dom, f, 64, name, rng);
+      expectEncloses<7>(dom, f, 64, name, rng);
+      expectEncloses<10>(dom, f, 64, name, rng);
+    };
+    run([](const auto& t) { return tan(0.6 * sin(t)); }, "tan(0.6 sin t)");
+    run([](const auto& t) { return atan(0.5 * cos(t)); }, "atan(0.5 cos t)");
+    run([](const auto& t) { return asin(0.4 * sin(t)); }, "asin(0.4 sin t)");
+    run([](const auto& t) { return acos(0.4 * cos(t)); }, "acos(0.4 cos t)");
+    run([](const auto& t) { return sinh(sin(t)); }, "sinh(sin t)");
+    run([](const auto& t) { return cosh(0.8 * cos(t)); }, "cosh(0.8 cos t)");
+    run([](const auto& t) { return atan2(sin(t), 2.0 + cos(t)); }, "atan2(sin t, 2 + cos t)");
+    run([](const auto& t) { return atan2(2.0 + cos(t), sin(t)); }, "atan2(2 + cos t, sin t)");
+    run([](const auto& t) { return atan2(-2.0 - cos(t), 0.5 * sin(t)); }, "atan2(-2 - cos t, .)");
+  }
+  // Domains: std::domain_error naming TaylorModel and the function.
+  const auto x = Rigorous5::identity(Interval(0.5, 2.0));
+  EXPECT_THAT(domainError([&] { (void)asin(x); }), HasSubstr("TaylorModel: asin"));
+  EXPECT_THAT(domainError([&] { (void)acos(x - 3.0); }), HasSubstr("TaylorModel: acos"));
+  EXPECT_THAT(domainError([&] { (void)tan(x); }), HasSubstr("TaylorModel: tan"));  // pi/2
+  EXPECT_THAT(domainError([&] { (void)atan2(x - 1.0, x - 1.0); }), HasSubstr("TaylorModel: atan2"));
+  EXPECT_THAT(domainError([&] { (void)atan2(x - 1.0, -x); }), HasSubstr("branch cut"));
+}
+
 TEST(TaylorModel, InvNearZero) {
   Rng rng(52);
   const auto f = [](const auto& x) { return inv(x); };

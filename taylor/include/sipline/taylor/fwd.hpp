@@ -10,6 +10,11 @@ class Interval;
 //  truncation: truncation error of products and of the intrinsic functions' series (the
 //              enclosure ignores floating-point rounding).
 //  rigorous:   truncation plus every floating-point rounding error: the enclosure is a proof.
+//              The elementary-function values it rests on (the intrinsics' series coefficients
+//              and Lagrange terms, Interval's sin, exp, ...) come from libm widened outward by
+//              rounding::kLibmUlps = 4 ulp per bound (rigorous on glibc's documented error
+//              bounds), unless a per-thread ScopedElementaryBackend (elementary.hpp) selects
+//              MPFR with directed rounding for the calling thread.
 enum class RemainderMode { none, truncation, rigorous };
 
 template <int N, RemainderMode M = RemainderMode::rigorous>

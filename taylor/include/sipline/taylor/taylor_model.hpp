@@ -252,6 +252,33 @@ TaylorModel<N, M> cos(const TaylorModel<N, M>& x);
 template <int N, RemainderMode M>
 void sincos(const TaylorModel<N, M>& x, TaylorModel<N, M>* s, TaylorModel<N, M>* c);
 
+// The other functions Interval has, by the same rule (series around c0, Lagrange remainder whose
+// derivative is enclosed from the series' own recurrence over xi), on TaylorModel and
+// TaylorModelN alike:
+//   tan         tan' = 1 + tan^2; the range must hold no pole k pi + pi/2 (cos of it avoids 0);
+//   atan        atan' = 1/(1 + x^2);
+//   asin, acos  asin' = -acos' = (1 - x^2)^(-1/2); the range must lie inside (-1, 1);
+//   sinh, cosh  each the other's derivative;
+//   atan2(y, x) the angle of (x, y) in [-pi, pi] (C's convention) from the ranges (tightBound):
+//               x > 0: atan(y/x); y > 0: pi/2 - atan(x/y); y < 0: -pi/2 - atan(x/y);
+//               anything else (the origin, or x < 0 with y's range holding 0: the branch
+//               cut) is refused.
+// Outside its domain each is a std::domain_error naming the type, the function and the range.
+template <int N, RemainderMode M>
+TaylorModel<N, M> tan(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> atan(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> asin(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> acos(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> sinh(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> cosh(const TaylorModel<N, M>& x);
+template <int N, RemainderMode M>
+TaylorModel<N, M> atan2(const TaylorModel<N, M>& y, const TaylorModel<N, M>& x);
+
 template <int N, RemainderMode M>
 std::ostream& operator<<(std::ostream& os, const TaylorModel<N, M>& x);
 

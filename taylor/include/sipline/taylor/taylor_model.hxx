@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <ostream>
+#include <type_traits>
 #include <utility>
 
 namespace sipline {
@@ -838,7 +839,204 @@ void seriesSinCos(const TM& x, TM* s, TM* c) {
     if (c != nullptr) A::addToRemainder(*c, trigDerivative(N + 1, 1, sxi, cxi) * hn);
   }
 }
+
+// sinh(c0 + h) = sum_k sinh^(k)(c0)/k! h^k (sinh^(k) = sinh for even k, cosh for odd; cosh the
+// other way round);  Lagrange: the (N+1)-th derivative at xi over (N+1)!.
+template <class TM>
+TM seriesHyperbolic(const TM& x, int phase) {  // phase 0: sinh, 1: cosh
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi, anywhere);
+  const Interval c0(x.coefficients()[0]);
+  const Interval sh = sinh(c0), ch = cosh(c0);
+  std::array<Interval, N + 1> f;
+  for (int k = 0; k <= N; ++k) f[k] = ((k + phase) % 2 == 0 ? sh : ch) * inverseFactorial(k);
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = lagrangeTerm<N>(x.coefficients()[0], bh, [phase](const Interval& z) {
+      return ((N + 1 + phase) % 2 == 0 ? sinh(z) : cosh(z)) * inverseFactorial(N + 1);
+    });
+  }
+  return A::series(x, h, f, rem);
+}
+
+// The Taylor coefficients a_k = f^(k)(z)/k!, k = 0..n, of atan, asin (sign +1) or acos (sign -1)
+// and tan at z, for an interval z: each is an arithmetic expression in z, so its interval
+// evaluation encloses a_k(z') for every z' in z (what the Lagrange terms need).
+// atan' = g = 1/(1 + z^2): (1 + z^2 + 2 z h + h^2) G(h) = 1, so G_0 = 1/(1 + z^2),
+//   G_k = -(2 z G_{k-1} + G_{k-2}) G_0;  a_0 = atan(z), a_k = G_{k-1}/k.
+template <int n>
+std::array<Interval, n + 1> atanCoefficients(const Interval& z) {
+  std::array<Interval, n + 1> a;
+  a[0] = atan(z);
+  if constexpr (n >= 1) {
+    const Interval g0 = inv(Interval(1.0) + square(z)), twice = Interval(2.0) * z;
+    Interval gm2(0.0), gm1 = g0;  // G_{k-2}, G_{k-1}
+    a[1] = g0;
+    for (int k = 2; k <= n; ++k) {
+      const Interval g = -((twice * gm1 + gm2) * g0);
+      a[k] = g / Interval(static_cast<double>(k));
+      gm2 = gm1;
+      gm1 = g;
+    }
+  }
+  return a;
+}
+// asin' = g = (1 - z^2)^(-1/2), (1 - z^2) g' = z g: G_0 = 1/sqrt(1 - z^2),
+//   G_{k+1} = ((2k + 1) z G_k + k G_{k-1}) / ((k + 1)(1 - z^2));  a_k = sign G_{k-1}/k (k >= 1),
+//   a_0 = asin(z) or acos(z). Needs z within (-1, 1).
+template <int n>
+std::array<Interval, n + 1> arcsinCoefficients(const Interval& z, int sign) {
+  std::array<Interval, n + 1> a;
+  a[0] = sign > 0 ? asin(z) : acos(z);
+  if constexpr (n >= 1) {
+    const Interval d = Interval(1.0) - square(z);  // > 0 on (-1, 1)
+    const Interval id = inv(d), sg(static_cast<double>(sign));
+    Interval gm1(0.0), g = inv(sqrt(d));  // G_{k-1}, G_k
+    a[1] = sg * g;
+    for (int k = 0; k + 2 <= n; ++k) {
+      const Interval next =
+          (Interval(2.0 * k + 1.0) * z * g + Interval(static_cast<double>(k)) * gm1) * id /
+          Interval(static_cast<double>(k + 1));
+      gm1 = g;
+      g = next;
+      a[k + 2] = sg * g / Interval(static_cast<double>(k + 2));
+    }
+  }
+  return a;
+}
+// tan' = 1 + tan^2: (k + 1) T_{k+1} = [k = 0] + sum_{i=0}^{k} T_i T_{k-i},  T_0 = tan(z).
+template <int n>
+std::array<Interval, n + 1> tanCoefficients(const Interval& z) {
+  std::array<Interval, n + 1> a;
+  a[0] = tan(z);
+  for (int k = 0; k + 1 <= n; ++k) {
+    Interval acc(k == 0 ? 1.0 : 0.0);
+    for (int i = 0; i <= k / 2; ++i) {
+      const Interval term = i == k - i ? square(a[i]) : Interval(2.0) * (a[i] * a[k - i]);
+      acc += term;
+    }
+    a[k + 1] = acc / Interval(static_cast<double>(k + 1));
+  }
+  return a;
+}
+
+// Domain tests of asin/acos (xi within (-1, 1)) and tan (no pole in xi: cos(xi) avoids 0).
+inline bool insideUnit(const Interval& xi) { return xi.lower() > -1.0 && xi.upper() < 1.0; }
+inline bool noTanPole(const Interval& xi) { return !containsZero(cos(xi)); }
+
+// f(c0 + h) = sum_k a_k(c0) h^k + a_{N+1}(xi) h^(N+1) for the coefficient generator `coeffs`
+// (atanCoefficients, ...): the series around c0 and the Lagrange term from the same recurrence.
+template <class TM, class Coeffs>
+TM seriesFromCoefficients(const TM& x, const Interval& bh, const TM& h, Coeffs coeffs) {
+  using A = typename TM::Access;
+  constexpr int N = TM::kOrder;
+  const auto c = coeffs(Interval(x.coefficients()[0]), std::integral_constant<int, N>{});
+  std::array<Interval, N + 1> f;
+  for (int k = 0; k <= N; ++k) f[k] = c[k];
+  Interval rem(0.0);
+  if constexpr (A::kRem) {
+    rem = lagrangeTerm<N>(x.coefficients()[0], bh, [&](const Interval& z) {
+      return coeffs(z, std::integral_constant<int, N + 1>{})[N + 1];
+    });
+  }
+  return A::series(x, h, f, rem);
+}
+
+// atan(c0 + h): no domain restriction.
+template <class TM>
+TM seriesAtan(const TM& x) {
+  using A = typename TM::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi, anywhere);
+  return seriesFromCoefficients(
+      x, bh, h, [](const Interval& z, auto n) { return atanCoefficients<decltype(n)::value>(z); });
+}
+
+// asin (sign +1) or acos (sign -1) of c0 + h: the range must lie inside (-1, 1) (the derivatives
+// are unbounded at +-1).
+template <class TM>
+TM seriesArcsin(const TM& x, int sign) {
+  using A = typename TM::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi, insideUnit);
+  if (!insideUnit(xi))
+    throwTaylorDomain(A::kName, sign > 0 ? "asin" : "acos", xi, "is not inside (-1, 1)");
+  return seriesFromCoefficients(x, bh, h, [sign](const Interval& z, auto n) {
+    return arcsinCoefficients<decltype(n)::value>(z, sign);
+  });
+}
+
+// tan(c0 + h): the range must hold no pole k pi + pi/2.
+template <class TM>
+TM seriesTan(const TM& x) {
+  using A = typename TM::Access;
+  Interval bh, xi;
+  const auto h = A::center(x, &bh, &xi, noTanPole);
+  if (!noTanPole(xi)) throwTaylorDomain(A::kName, "tan", xi, "may hold a pole k pi + pi/2");
+  return seriesFromCoefficients(
+      x, bh, h, [](const Interval& z, auto n) { return tanCoefficients<decltype(n)::value>(z); });
+}
+
+// atan2(y, x) from the ranges of x and y (tightBound()):  x > 0: atan(y/x);  y > 0:
+// pi/2 - atan(x/y);  y < 0: -pi/2 - atan(x/y). (x < 0 with y's range holding 0 would need y >= 0
+// proven, which an outward-rounded range never gives: refused.) The branch depends on the
+// remainders too, so near a branch boundary the polynomial part may differ between modes.
+template <class TM>
+TM seriesAtan2(const TM& y, const TM& x) {
+  using A = typename TM::Access;
+  const Interval bx = x.tightBound(), by = y.tightBound();
+  const Interval half_pi = pi() * Interval(0.5);
+  if (bx.lower() > 0.0) return seriesAtan(y / x);
+  if (by.lower() > 0.0) {
+    TM r = -seriesAtan(x / y);
+    return r += half_pi;
+  }
+  if (by.upper() < 0.0) {
+    TM r = -seriesAtan(x / y);
+    return r -= half_pi;
+  }
+  throwDomain(std::string(A::kName) + ": atan2 of models whose ranges y in " + toString(by) +
+              ", x in " + toString(bx) +
+              " may hold the origin or cross the branch cut (x < 0, y = 0)");
+}
 }  // namespace taylor::detail
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> tan(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesTan(x);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> atan(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesAtan(x);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> asin(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesArcsin(x, 1);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> acos(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesArcsin(x, -1);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> sinh(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesHyperbolic(x, 0);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> cosh(const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesHyperbolic(x, 1);
+}
+
+template <int N, RemainderMode M>
+TaylorModel<N, M> atan2(const TaylorModel<N, M>& y, const TaylorModel<N, M>& x) {
+  return taylor::detail::seriesAtan2(y, x);
+}
 
 template <int N, RemainderMode M>
 TaylorModel<N, M> inv(const TaylorModel<N, M>& x) {

@@ -281,6 +281,27 @@ template <int N, int D, RemainderMode M>
 TaylorModelN<N, D, M> cos(const TaylorModelN<N, D, M>& x);
 template <int N, int D, RemainderMode M>
 void sincos(const TaylorModelN<N, D, M>& x, TaylorModelN<N, D, M>* s, TaylorModelN<N, D, M>* c);
+// The other functions Interval has (tan, atan, asin, acos, sinh, cosh, atan2), with the rules and
+// domains of taylor_model.hpp; outside its domain each is a std::domain_error naming TaylorModelN,
+// the function and the range.
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> tan(const TaylorModelN<N, D, M>& x);
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> atan(const TaylorModelN<N, D, M>& x);
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> asin(const TaylorModelN<N, D, M>& x);
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> acos(const TaylorModelN<N, D, M>& x);
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> sinh(const TaylorModelN<N, D, M>& x);
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> cosh(const TaylorModelN<N, D, M>& x);
+// The angle of (x, y) in [-pi, pi] (C's convention), for models on the same box, from their
+// ranges (tightBound()):  x > 0: atan(y/x);  y > 0: pi/2 - atan(x/y);  y < 0: -pi/2 - atan(x/y);
+// x < 0 and y >= 0: pi + atan(y/x). A box whose ranges allow none of these (the origin, or the
+// branch cut x < 0, y = 0 crossed) is a std::domain_error.
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> atan2(const TaylorModelN<N, D, M>& y, const TaylorModelN<N, D, M>& x);
 
 template <int N, int D, RemainderMode M>
 std::ostream& operator<<(std::ostream& os, const TaylorModelN<N, D, M>& x);

@@ -858,6 +858,41 @@ TaylorModelN<N, D, M> cos(const TaylorModelN<N, D, M>& x) {
 }
 
 template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> tan(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesTan(x);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> atan(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesAtan(x);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> asin(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesArcsin(x, 1);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> acos(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesArcsin(x, -1);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> sinh(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesHyperbolic(x, 0);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> cosh(const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesHyperbolic(x, 1);
+}
+
+template <int N, int D, RemainderMode M>
+TaylorModelN<N, D, M> atan2(const TaylorModelN<N, D, M>& y, const TaylorModelN<N, D, M>& x) {
+  return taylor::detail::seriesAtan2(y, x);
+}
+
+template <int N, int D, RemainderMode M>
 std::ostream& operator<<(std::ostream& os, const TaylorModelN<N, D, M>& x) {
   os << "TaylorModelN<" << N << ", " << D << ">{";
   for (int k = 0; k < TaylorModelN<N, D, M>::kSize; ++k)
