@@ -273,6 +273,24 @@ TEST(TaylorModel, IntrinsicsJudgeTheirArgumentByItsBernsteinRangeWhenTheCheapBou
   for (double t : samplePoints(rng, -1.0, 1.0, 200)) EXPECT_TRUE(inside(m.tightBound(), f(Mp(t))));
 }
 
+// exp(2 sin 2t) on [-1.5, 1.5]: the argument's cheap bound is 10x wider than its Bernstein
+// range, and the Lagrange term grows like B(h)^(N+1): the remainder is now far below the old
+// Lagrange term alone (which the old remainder contained), and the model still encloses.
+TEST(TaylorModel, RemaindersShrinkWithTheTightArgumentRange) {
+  Rng rng(153);
+  const auto f = [](const auto& t) { return exp(2.0 * sin(2.0 * t)); };
+  const Interval dom(-1.5, 1.5);
+  const Rigorous10 arg = 2.0 * sin(2.0 * Rigorous10::identity(dom));
+  Rigorous10 h = arg;
+  h -= arg.coefficients()[0];
+  EXPECT_GT(width(h.bound()), 5.0 * width(h.tightBound()));
+  const Interval old = taylor::detail::lagrangeTerm<10>(
+      arg.coefficients()[0], h.bound(),
+      [](const Interval& z) { return exp(z) * inverseFactorial(11); });
+  const Rigorous10 m = expectEncloses<10>(dom, f, 400, "exp(2 sin 2t)", rng);
+  EXPECT_LT(1e3 * width(m.remainder()), width(old));
+}
+
 // tightPolynomialBound(): rigorous on random polynomials (dense MPFR samples of P inside it) and
 // never wider than polynomialBound().
 TEST(TaylorModel, TightPolynomialBoundEnclosesRandomPolynomials) {
