@@ -985,6 +985,16 @@ TEST(ContactObjective, TheWrenchTermIsTheDocumentedIntegral) {
   const double got = evaluate(p, x, o).objective;
   EXPECT_GT(expected, 0.0);
   EXPECT_NEAR(got, expected, 1e-2 * expected);
+  // The same polynomial in every remainder mode, so the same objective. The hand's window [0.5, 1]
+  // leaves its wrench factors the constant 0 before 0.5, whose square's rigorous remainder is not
+  // exactly 0: they once reached TaylorModel::integral without a time domain (issue 30).
+  for (const RemainderMode mode : {RemainderMode::truncation, RemainderMode::rigorous}) {
+    o.remainder = mode;
+    double in_mode = 0.0;
+    ASSERT_NO_THROW(in_mode = evaluate(p, x, o).objective);
+    EXPECT_EQ(in_mode, got);
+  }
+  o.remainder = RemainderMode::none;
   // The optimiser's objective residuals: |r|^2 / 2 summed over the intervals is the same
   // integral (objective scale 1), exactly: the interpolant of s w^ is s w^ itself.
   double residual = 0.0;

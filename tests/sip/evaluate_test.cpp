@@ -383,6 +383,28 @@ TEST_F(KickEvaluation, ObjectiveIsTheIntegralOfTheSquaredTorqueChange) {
   EXPECT_NEAR(evaluate(problem(), x, o).objective, simpson, 1e-4 * simpson);
 }
 
+// examples/step.yaml: the left sole's contact windows end and start inside (0, 1), so on some
+// intervals its wrench factors of the objective are constants without a time domain. Evaluating
+// it (rigorous remainders, as the file says) once failed with "TaylorModel::integral: constant
+// without a time domain"; its objective is the integral Simpson's rule gives from dense samples.
+TEST(Evaluate, AProblemWithAContactWindowInsideTheMotionEvaluates) {
+  const Problem p = Problem::load(test::examplePath("step.yaml"));
+  ASSERT_FALSE(p.contacts().empty());
+  ASSERT_GT(p.spec().objective.contact_wrench_weight, 0.0);
+  const Eigen::VectorXd x = p.initialGuess();
+  EvaluateOptions o;
+  o.taylor_order = builtTaylorOrders().back();
+  o.remainder = RemainderMode::rigorous;
+  Evaluation ev;
+  ASSERT_NO_THROW(ev = evaluate(p, x, o));
+  const double simpson = test::simpsonObjective(p, x);
+  ASSERT_GT(simpson, 0.0);
+  // The polynomial part of the order-N square (documented): close, not exact.
+  EXPECT_NEAR(ev.objective, simpson, 1e-2 * simpson);
+  o.remainder = RemainderMode::none;
+  EXPECT_EQ(evaluate(p, x, o).objective, ev.objective);
+}
+
 TEST(Evaluate, InstantRowsAreTheFramePositionAndVelocityAtAlphaT) {
   // examples/kick.yaml: the left sole's forward velocity at T / 2. Cross-check with a central
   // difference of the frame's position along the motion.

@@ -28,17 +28,18 @@ void taylorIntervalRows(const Problem& p, const BSpline& spline, const BSpline* 
                            : Interval::whole();
   }
   double obj = 0.0;
+  const TimeDomain span(time);
   for (const auto& e : ex.objective) {
     // The polynomial part only (the documented objective, the same in every remainder mode).
     const TM sq = square(e);
-    // A factor that is the constant 0 (a contact's wrench outside its phase) adds nothing.
-    const auto& c = sq.coefficients();
-    if (!sq.domain().isSet() &&
-        std::all_of(c.begin(), c.end(), [](double v) { return v == 0.0; }) &&
-        sq.remainder() == Interval(0.0)) {
-      continue;
-    }
-    obj += integral(TM(sq.coefficients(), Interval(0.0), sq.domain())).mid();
+    // A factor without a time domain is a constant on this interval (a contact's wrench outside
+    // its phase, the constant 0; a factor a zero mass or gain leaves constant): like any constant
+    // that meets a model it takes on the interval's domain, and integrates to c (tb - ta). (Its
+    // remainder is not 0 in the rigorous mode, whose rounding term holds an underflow slack even
+    // for 0 * 0; skipping only an all-zero remainder missed those and reached integral() without
+    // a domain.)
+    obj += integral(TM(sq.coefficients(), Interval(0.0), sq.domain().isSet() ? sq.domain() : span))
+               .mid();
   }
   *objective = obj;
 }
