@@ -268,6 +268,35 @@ TEST(Mimic, CertificateListsTheMimicRows) {
             c.entries.end());
 }
 
+// right_slide = -left_slide with right_slide's upper limit 0: left_slide standing still at 0 puts
+// the follower exactly on its limit for the whole motion, which the certificate proves (the
+// hull's image -0 is exact, not moved outward to the smallest subnormal past 0, where it was
+// undecided); left_slide's free control points at -1e-3 put it past the limit, which is violated
+// with a witness.
+TEST(Mimic, AFollowerOnItsLimitIsProvenAndOnePastItViolated) {
+  const Problem p = gripperProblem(gripperXml(), "", "{left_slide: 0.0}");
+  const auto entry = [&](const Eigen::VectorXd& x) {
+    const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+    for (const auto& e : c.entries)
+      if (e.constraint == "position[right_slide]") return e;
+    ADD_FAILURE() << "no position[right_slide] entry";
+    return CertificateEntry{};
+  };
+  const Eigen::VectorXd still = p.initialGuess();
+  const CertificateEntry on = entry(still);
+  EXPECT_EQ(on.hi, 0.0);
+  EXPECT_EQ(on.status, Status::proven) << toString(on.enclosure);
+  EXPECT_LE(on.enclosure.upper(), 0.0);
+  EXPECT_GE(on.margin, 0.0);
+  Eigen::VectorXd past = still;
+  const int left = p.model().jointIndex("left_slide");
+  for (int b = 0; b < p.numColumnBlocks(); ++b) past[p.blockOffset(b) + left] = -1e-3;
+  const CertificateEntry off = entry(past);
+  EXPECT_EQ(off.status, Status::violated) << toString(off.enclosure);
+  EXPECT_GT(off.witness_value, 0.0);
+  EXPECT_LE(off.witness_value, 1e-3 + 1e-15);
+}
+
 TEST(Mimic, PlanAgainstABindingMimicEffortLimitConvergesAndCertifies) {
   // Gravity alone pushes 0.348 N along the right pad's slide when the wrist passes 0; the limit
   // is 0.36 N and the duration at most 0.85 s: the plan has to shape the motion against it.

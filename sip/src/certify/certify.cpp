@@ -395,7 +395,21 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
   // control points, or of its derivative's, mapped in interval arithmetic).
   for (const MimicLimit& ml : p.mimicLimits()) {
     const int j = ml.coordinate;
-    const Interval c(ml.multiplier), o(ml.offset);
+    // The image c x + o of an interval x (an affine map: the hull of its ends' images). An end
+    // whose image is exact in double (the product's fma residual and the sum's TwoSum error both
+    // 0) stays a point; any other end is mapped in interval arithmetic. Interval arithmetic
+    // alone moves exact ends outward too: with c < 0 a hull end at 0 maps to -0, one step above
+    // which is the smallest subnormal, past a bound 0, so a follower at its limit was undecided.
+    const auto mapped = [](double c, const Interval& x, double o) {
+      const auto end = [&](double v) {
+        const double prod = c * v, rest = std::fma(c, v, -prod);
+        const double sum = prod + o, back = sum - prod;
+        const double error = (prod - (sum - back)) + (o - back);
+        if (std::isfinite(sum) && rest == 0.0 && error == 0.0) return Interval(sum);
+        return Interval(c) * Interval(v) + Interval(o);
+      };
+      return hull(end(x.lower()), end(x.upper()));
+    };
     const auto mimicEntry = [&](const std::string& kind, int d, const Interval& enc, double l,
                                 double h) {
       CertificateEntry e;
@@ -411,7 +425,7 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
     };
     if (p.positionLimited() && (std::isfinite(ml.lower) || std::isfinite(ml.upper))) {
       const Interval hull_q(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
-      mimicEntry("position_limit", 0, c * hull_q + o, ml.lower, ml.upper);
+      mimicEntry("position_limit", 0, mapped(ml.multiplier, hull_q, ml.offset), ml.lower, ml.upper);
     }
     if (std::isfinite(ml.velocity)) {
       std::optional<Interval> enc;
@@ -422,7 +436,9 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
                       : Interval(0.0);
         enc = enc ? hull(*enc, v) : v;
       }
-      if (enc) mimicEntry("velocity_limit", 1, c * *enc, -ml.velocity, ml.velocity);
+      if (enc)
+        mimicEntry("velocity_limit", 1, mapped(ml.multiplier, *enc, 0.0), -ml.velocity,
+                   ml.velocity);
     }
   }
 }
