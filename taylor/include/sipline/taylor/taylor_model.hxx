@@ -197,8 +197,21 @@ Interval bernsteinPolynomialRange(const std::array<double, L>& c, int depth) {
 }
 
 // How many times wider than a lower estimate of the true range (the values of P at sample points)
-// the cheap bound of an intrinsic's argument may be before the Bernstein range replaces it.
+// the cheap bound of an intrinsic's argument may be before the Bernstein range replaces it, and
+// below which width (relative to 1 + |c0|) the argument counts as constant: its Lagrange term is
+// then at rounding level whatever the bound, and a constant joint angle keeps its former model.
+// Joint angles on a span are smooth, nearly monotone polynomials whose cheap bound is within 2x
+// of their range (c1 s dominant): they keep the O(N) path; the Lagrange term grows like the bound
+// to the power N + 1, so a bound 2x too wide already costs 2^(N+1) in it.
 inline constexpr double kTightenRatio = 2.0;
+inline constexpr double kConstantWidth = 0x1p-40;
+
+// Whether the cheap bound p of h (h(0) = 0) is loose against the hull [lo, hi] of 0 and h's
+// sampled values, for an argument with constant coefficient c0.
+inline bool looseBound(const Interval& p, double lo, double hi, double c0) {
+  const double w = p.upper() - p.lower();
+  return !(w <= kTightenRatio * (hi - lo) || w <= kConstantWidth * (1.0 + std::fabs(c0)));
+}
 // Subdivision depth of the intrinsics' Bernstein range (univariate: at most 2^depth - 1 splits).
 inline constexpr int kTightDepth = 3;
 
@@ -380,9 +393,9 @@ struct TaylorModel<N, M>::Access {
   // derivative is taken). B is the cheap polynomialBound() of h while it suffices; the Bernstein
   // range (tightPolynomialBound(), met with the cheap bound) replaces it when the cheap one fails
   // the intrinsic's domain test ok(xi), or when it is more than kTightenRatio times wider than the
-  // hull of h(-1), h(0) = 0 and h(1), a lower estimate of h's true range. The common arguments
-  // (joint angles on a span: nearly monotone polynomials) keep the O(N) path; the Bernstein range
-  // costs O(N^2) per split.
+  // hull of h(-1), h(0) = 0 and h(1), a lower estimate of h's true range (looseBound). The common
+  // arguments (joint angles on a span: nearly monotone polynomials) keep the O(N) path; the
+  // Bernstein range costs O(N^2) per split.
   template <class Ok>
   static TM center(const TM& y, Interval* bh, Interval* xi, Ok ok) {
     TM h = y;
@@ -394,9 +407,9 @@ struct TaylorModel<N, M>::Access {
       double even = 0.0, odd = 0.0;  // h(1) = even + odd, h(-1) = even - odd
       for (int k = 1; k <= N; ++k) (k % 2 == 0 ? even : odd) += h.c_[k];
       const double a = even + odd, b = even - odd;
-      const double inner =
-          rounding::maxOf(rounding::maxOf(a, b), 0.0) - rounding::minOf(rounding::minOf(a, b), 0.0);
-      if (!ok(*xi) || !(p.upper() - p.lower() <= taylor::detail::kTightenRatio * inner)) {
+      const double lo = rounding::minOf(rounding::minOf(a, b), 0.0);
+      const double hi = rounding::maxOf(rounding::maxOf(a, b), 0.0);
+      if (!ok(*xi) || taylor::detail::looseBound(p, lo, hi, y.c_[0])) {
         p = intersect(p,
                       taylor::detail::bernsteinPolynomialRange(h.c_, taylor::detail::kTightDepth));
         *bh = p + h.rem_;

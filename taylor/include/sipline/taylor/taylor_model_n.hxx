@@ -450,7 +450,7 @@ struct TaylorModelN<N, D, M>::Access {
         lo = rounding::minOf(lo, c);
         hi = rounding::maxOf(hi, c);
       }
-      if (!ok(*xi) || !(p.upper() - p.lower() <= taylor::detail::kTightenRatio * (hi - lo))) {
+      if (!ok(*xi) || taylor::detail::looseBound(p, lo, hi, y.c_[0])) {
         p = h.tightPolynomialBound();
         *bh = p + h.rem_;
         *xi = Interval(y.c_[0]) + *bh;
