@@ -395,20 +395,24 @@ void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_dept
   // control points, or of its derivative's, mapped in interval arithmetic).
   for (const MimicLimit& ml : p.mimicLimits()) {
     const int j = ml.coordinate;
-    // The image c x + o of an interval x (an affine map: the hull of its ends' images). An end
-    // whose image is exact in double (the product's fma residual and the sum's TwoSum error both
-    // 0) stays a point; any other end is mapped in interval arithmetic. Interval arithmetic
+    // The image c x + o of an interval x = range (an affine map: the hull of its ends' images). An
+    // end whose image is exact in double (the product's fma residual and the sum's TwoSum error
+    // both 0) stays a point; any other end is mapped in interval arithmetic. Interval arithmetic
     // alone moves exact ends outward too: with c < 0 a hull end at 0 maps to -0, one step above
     // which is the smallest subnormal, past a bound 0, so a follower at its limit was undecided.
-    const auto mapped = [](double c, const Interval& x, double o) {
+    const auto mapped = [](double c, const Interval& range, double o) {
       const auto end = [&](double v) {
         const double prod = c * v, rest = std::fma(c, v, -prod);
         const double sum = prod + o, back = sum - prod;
         const double error = (prod - (sum - back)) + (o - back);
-        if (std::isfinite(sum) && rest == 0.0 && error == 0.0) return Interval(sum);
+        // The fma residual is the product's exact error only where that error is representable:
+        // a product far above the subnormal range, or an exact zero factor.
+        const bool product_exact =
+            rest == 0.0 && (c == 0.0 || v == 0.0 || std::fabs(prod) >= 0x1p-960);
+        if (std::isfinite(sum) && product_exact && error == 0.0) return Interval(sum);
         return Interval(c) * Interval(v) + Interval(o);
       };
-      return hull(end(x.lower()), end(x.upper()));
+      return hull(end(range.lower()), end(range.upper()));
     };
     const auto mimicEntry = [&](const std::string& kind, int d, const Interval& enc, double l,
                                 double h) {
