@@ -1,5 +1,6 @@
 # sipline — motions whose constraints hold at every instant.
-# Layers (an arrow means "may include"): taylor <- bspline <- sip ; dynamics <- sip.
+# Layers (an arrow means "may include"): taylor <- bspline <- sip ; dynamics <- sip ;
+# sip <- simulate (optional, with MuJoCo).
 cmake_minimum_required(VERSION 3.22)
 project(sipline VERSION 0.1.0 DESCRIPTION "Continuous-constraint motion planning with Taylor models" LANGUAGES CXX)
 
@@ -37,7 +38,7 @@ endif()
 
 # Layers. Each one is a target sipline::<layer>, installed as its own export set.
 set(SIPLINE_COMPONENTS "")
-foreach(layer taylor bspline dynamics sip)
+foreach(layer taylor bspline dynamics sip simulate)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

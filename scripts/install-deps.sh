@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libmpfr-dev                      # tests and benchmarks (MPFR: also taylor's rigorous elementary functions)
   clang-format                          # scripts/format.sh --check, the first step of scripts/test.sh
   python3-matplotlib                    # plots
+  libmujoco-dev                         # simulate: `sipline simulate` replays a plan in MuJoCo (optional layer)
   nodejs chromium                       # viewer: bundle the page (npm ci + esbuild), test it headless
   pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-mpmath python3-distributed  # Python module, its tests, sweeps
 )

@@ -2,7 +2,7 @@
 # (tests/<layer>/CMakeLists.txt), registered with sipline_add_test().
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(layer taylor bspline dynamics sip)
+foreach(layer taylor bspline dynamics sip simulate)
   if(TARGET sipline_${layer} AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -50,6 +50,18 @@ add_test(NAME package.sip_consumer
 set_tests_properties(package.sip_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed LABELS package
   TIMEOUT 600)
 
+# A consumer of the simulate component (built with MuJoCo): brings sip and MuJoCo along.
+if(TARGET sipline_simulate)
+  add_test(NAME package.simulate_consumer
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+      ${CMAKE_CURRENT_SOURCE_DIR}/simulate_consumer ${CMAKE_CURRENT_BINARY_DIR}/simulate_consumer
+      --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
+      --test-command simulate_consumer)
+  set_tests_properties(package.simulate_consumer PROPERTIES FIXTURES_REQUIRED sipline_installed
+    LABELS package)
+endif()
+
 # The installed command, moved to another folder, plans, plots and views (no source-tree path).
 add_test(NAME package.relocated_cli
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/relocated

@@ -1,0 +1,76 @@
+// MuJoCo models (MJCF text) written from sipline's own Model, and a problem's scene around it.
+//
+// The robot: one MJCF <body> per sipline body, named after its first link, nested as the
+// (possibly re-rooted) tree is; body b > 0 sits at its joint's constant placement in the parent
+// body's frame (pos, quat) and turns (slides) about (along) its frame's z axis, the joint named
+// as in the URDF: MuJoCo's q of every hinge is sipline's q, reversed joints included. Inertias are
+// sipline's (mass, centre of mass and rotational inertia in the body frame, <inertial
+// fullinertia>); geoms never add mass (compiler inertiafromgeom="false"), armature, damping and
+// friction loss are zero. Gravity is the Model's, in the root frame. A mimic joint is a joint of
+// its own held to its coordinate by an <equality joint> (q_m = offset + multiplier q_k).
+//
+// The root body is welded to the world (fixed base, the dynamics oracle) or carries a free joint
+// (a problem with ground contacts); either way the world frame is the model's root frame at
+// t = 0, so the plan's root-frame targets, obstacles and ground are world positions.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sipline/dynamics/model.hpp"
+#include "sipline/sip/problem.hpp"
+
+namespace sipline::sim {
+
+// How the MJCF is written.
+struct MjcfOptions {
+  bool free_base = false;    // a free joint on the root body (else welded to the world)
+  bool joint_limits = true;  // the URDF position limits as MuJoCo joint ranges
+  double timestep = 1e-3;    // s, <option timestep>
+  // Joint actuators (one per coordinate, named after its joint, in joints() order):
+  //   force = ctrl - kp q - kd v, clamped to the URDF effort limit (forcerange),
+  // so that ctrl = tau_ff + kp q_ref + kd v_ref is feedforward plus PD around (q_ref, v_ref),
+  // with the damping term integrated implicitly (integrator="implicit"). kp, kd >= 0 per joint
+  // (size nq) or empty (no actuators).
+  Eigen::VectorXd kp, kd;
+  // Visual sticks from each body's origin to its children's (no mass, no collision), so that the
+  // robot can be seen in MuJoCo's viewer.
+  bool sticks = true;
+};
+
+// Names the writer gives the scene's geoms (problemMjcf), for reading contacts back.
+struct SceneGeoms {
+  // One per contact: the root's first (when the problem has a root contact), then the extra
+  // contacts in Problem::contacts() order: the geom standing for its sole (a box per polygon, a
+  // sphere for a point contact) and the contact's name (Problem::contactName, or the root
+  // contact's frame).
+  struct Contact {
+    std::string geom, name, frame;
+    int extra = -1;  // index in Problem::contacts(); -1 for the root's contact
+  };
+  std::vector<Contact> contacts;
+  std::string floor;  // the ground plane's geom ("" without contacts)
+};
+
+// The robot alone, root welded to the world unless options.free_base. Throws
+// std::invalid_argument on a negative or non-finite gain or gains of the wrong size.
+std::string modelMjcf(const Model& model, const MjcfOptions& options = {});
+
+// The problem's scene: the robot (free base when the problem has a root contact or extra
+// contacts), a ground plane through the root contact's sole frame (the root frame's z = 0 plane
+// without one) with friction mu of the root contact, a box under each planar contact's polygon
+// (its bounding rectangle in the frame's x-y plane, 2 cm thick, its top face on the sole) and a
+// sphere of radius 5 mm for a point contact, each with its contact's mu; a support pad at the
+// target pose of each extra contact off the ground plane; the collision geometry of
+// `collisions:` (spheres and capsules in their links' frames) and the obstacles (plane, sphere,
+// capsule, box; fixed in the world). Robot geoms collide with world geoms only (never with each
+// other). Throws std::invalid_argument as modelMjcf.
+std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options,
+                        SceneGeoms* geoms = nullptr);
+
+// Whether the problem's robot floats (a root contact or extra contacts): problemMjcf's free base.
+bool hasFreeBase(const sip::Problem& problem);
+
+}  // namespace sipline::sim
