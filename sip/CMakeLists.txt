@@ -54,7 +54,8 @@ sipline_add_layer(NAME sip
           src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
           src/solve/dense_kernels.cpp
-          src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/util/parallel.cpp
+          src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/io/plan_files.cpp
+          src/util/parallel.cpp
           src/util/hash.cpp
           ${_order_sources}
   PUBLIC_DEPS sipline::bspline sipline::dynamics Ceres::ceres

@@ -5,12 +5,15 @@
 
 #include <array>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 #include "problem/collision_output.hpp"
 #include "rows/clearance.hpp"
 #include "rows/expressions.hpp"
 #include "rows/span_inputs.hpp"
 #include "sipline/sip/evaluate.hpp"
+#include "sipline/sip/plan_files.hpp"
 
 namespace sipline::sip {
 
@@ -55,6 +58,19 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
 }  // namespace
 
 MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int samples) {
+  const double duration = problem.duration(x);
+  const int count = std::max(2, samples);
+  std::vector<double> times(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    // The last sample at T itself: duration * k / (count - 1) can round past it, and then
+    // t / T > 1 puts the instant outside a contact phase that ends at T.
+    times[static_cast<std::size_t>(k)] = k == count - 1 ? duration : duration * k / (count - 1);
+  }
+  return sampleMotionAt(problem, x, times);
+}
+
+MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
+                             const std::vector<double>& times) {
   const BSpline spline = problem.spline(x);
   const auto contact_spline = detail::contactSplineOf(problem, x);
   const double duration = problem.duration(x);
@@ -64,13 +80,14 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
   Data<double> data(model);
   detail::Workspace<double> ws(model);
   const Placement<double>& sole = problem.solePlacement();
-  const int count = std::max(2, samples);
   const auto spheres = detail::coveringSpheres(problem);
   const auto pairs = detail::collisionPairs(problem);
-  for (int k = 0; k < count; ++k) {
-    // The last sample at T itself: duration * k / (count - 1) can round past it, and then
-    // t / T > 1 puts the instant outside a contact phase that ends at T.
-    const double t = k == count - 1 ? duration : duration * k / (count - 1);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double t = times[k];
+    if (!(t >= 0.0 && t <= duration)) {
+      throw std::invalid_argument("t[" + std::to_string(k) + "] = " + std::to_string(t) +
+                                  " lies outside [0, T] = [0, " + std::to_string(duration) + "]");
+    }
     const auto in = detail::jointStateAt(spline, duration, t);
     const auto cin = detail::contactStateAt(problem, detail::get(contact_spline), duration, t, -1);
     const auto external = detail::contactWrenches(problem, cin);
