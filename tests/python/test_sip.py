@@ -213,13 +213,19 @@ def test_signals_interrupt_a_plan(problem, planned):
     def handler(signum, frame):
         raise Interrupted("alarm")
 
+    reports = []
+
+    def first_report_arms_the_alarm(report):
+        # Armed from inside the plan (a timer started before it could fire before plan() is
+        # entered on a loaded machine): 1 ms, while the plan runs with the GIL released.
+        reports.append(report)
+        if len(reports) == 1:
+            signal.setitimer(signal.ITIMER_REAL, 0.001)
+
     previous = signal.signal(signal.SIGALRM, handler)
     try:
-        # 50 ms: after plan() has started (microseconds away), long before it ends (~0.5 s)
-        signal.setitimer(signal.ITIMER_REAL, 0.05)
-        reports = []
         with pytest.raises(Interrupted):
-            sipline.plan(problem, on_iteration=reports.append)
+            sipline.plan(problem, on_iteration=first_report_arms_the_alarm)
         assert len(reports) < len(planned[0].history)
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
