@@ -2,10 +2,9 @@
 # (one translation unit per layer, so the module compiles in a few units) and the pure-Python
 # package around it. In the build tree the package is build/python/sipline (PYTHONPATH=
 # build/python); installed, it goes to PREFIX/${SIPLINE_PYTHON_INSTALL_DIR}/sipline.
-#
-# The interpreter: Debian packages pybind11, numpy, pytest and dask for /usr/bin/python3, so that
-# one is used unless Python_EXECUTABLE is given (a pyenv or venv python earlier on PATH often
-# lacks numpy).
+# The package carries the command line too: PACKAGE/bin/sipline (in the build tree a symlink to
+# the built `sipline`, installed a copy beside PACKAGE/share/sipline, the data it reads), which
+# `python -m sipline` and sipline.cli() run. The interpreter: SiplinePython.cmake.
 # Install directory, relative to the prefix: where Debian's python3 looks, lib/python3/dist-packages
 # under /usr and lib/python3.X/dist-packages under any other prefix (/usr/local, /opt/...).
 if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
@@ -17,14 +16,16 @@ set(SIPLINE_PYTHON_INSTALL_DIR "${_sipline_python_dir}" CACHE STRING
     "Where the sipline Python package is installed, relative to the prefix")
 
 pybind11_add_module(_sipline MODULE NO_EXTRAS
-  src/module.cpp src/taylor_bindings.cpp src/bspline_bindings.cpp src/dynamics_bindings.cpp src/sip_bindings.cpp)
+  src/module.cpp src/taylor_bindings.cpp src/bspline_bindings.cpp src/dynamics_bindings.cpp
+  src/sip_bindings.cpp src/problem_bindings.cpp src/result_bindings.cpp)
 target_link_libraries(_sipline PRIVATE sipline::sip)
 target_compile_options(_sipline PRIVATE ${SIPLINE_WARNINGS})
 set(_sipline_package_dir "${CMAKE_CURRENT_BINARY_DIR}/sipline")
 set_target_properties(_sipline PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_sipline_package_dir}")
 
-# The pure-Python files of the package, copied next to the extension at build time.
-set(_sipline_py_sources sipline/__init__.py)
+# The pure-Python files of the package, copied next to the extension at build time, and
+# _version.py (the CMake project's version).
+set(_sipline_py_sources sipline/__init__.py sipline/__main__.py sipline/_cli.py sipline/_travel.py)
 set(_sipline_py_outputs "")
 foreach(f IN LISTS _sipline_py_sources)
   add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"
@@ -32,12 +33,29 @@ foreach(f IN LISTS _sipline_py_sources)
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${f}")
   list(APPEND _sipline_py_outputs "${CMAKE_CURRENT_BINARY_DIR}/${f}")
 endforeach()
-add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs})
+configure_file(sipline/_version.py.in "${_sipline_package_dir}/_version.py" @ONLY)
+# PACKAGE/bin/sipline in the build tree: a symlink, so that the command finds its data
+# (share/sipline beside its own bin/, resolved through /proc/self/exe) in the build tree.
+set(_sipline_cli_link "${_sipline_package_dir}/bin/sipline")
+add_custom_command(OUTPUT "${_sipline_cli_link}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${_sipline_package_dir}/bin"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "$<TARGET_FILE:sipline>" "${_sipline_cli_link}"
+  DEPENDS sipline VERBATIM)
+add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs} "${_sipline_cli_link}")
 
-# Component `python`: `cmake --install build --component python` installs the package alone.
-install(TARGETS _sipline LIBRARY DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline" COMPONENT python)
-install(FILES ${_sipline_py_sources} DESTINATION "${SIPLINE_PYTHON_INSTALL_DIR}/sipline"
-        COMPONENT python)
+# Component `python`: `cmake --install build --component python` installs the package alone,
+# with the command line and its data inside it (what pyproject.toml's wheel holds).
+set(_sipline_py_install "${SIPLINE_PYTHON_INSTALL_DIR}/sipline")
+install(TARGETS _sipline LIBRARY DESTINATION "${_sipline_py_install}" COMPONENT python)
+install(FILES ${_sipline_py_sources} "${_sipline_package_dir}/_version.py"
+        DESTINATION "${_sipline_py_install}" COMPONENT python)
+install(TARGETS sipline RUNTIME DESTINATION "${_sipline_py_install}/bin" COMPONENT python)
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot.py" "${PROJECT_SOURCE_DIR}/tools/reproduce.py"
+        DESTINATION "${_sipline_py_install}/share/sipline/tools" COMPONENT python)
+if(TARGET sipline_viewer)
+  install(FILES "${PROJECT_BINARY_DIR}/share/sipline/viewer/sipline-view.html"
+          DESTINATION "${_sipline_py_install}/share/sipline/viewer" COMPONENT python)
+endif()
 
 if(SIPLINE_BUILD_TESTS)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${PROJECT_BINARY_DIR}/tests/python)

@@ -1,27 +1,68 @@
 # Included by the top CMakeLists.txt: option SIPLINE_PYTHON (the pybind11 module in python/, its
-# pytest suite in tests/python), ON by default when pybind11 and a Python with numpy-ready
-# headers are found. Not built in a sanitizer build (an extension under ASan needs the runtime
-# preloaded into the interpreter; scripts/test.sh runs the python label in Release only).
+# pytest suite in tests/python), ON by default when pybind11 and a Python with numpy are found.
+# Not built in a sanitizer build (an extension under ASan needs the runtime preloaded into the
+# interpreter; scripts/test.sh runs the python label in Release only).
+#
+# The interpreter: -DPython_EXECUTABLE=... when given (it must have numpy), else the first of
+# /usr/bin/python3 (Debian packages numpy, pybind11, pytest and dask for it) and the python3 on
+# PATH (a pyenv or venv python) that imports numpy: a python3 earlier on PATH without numpy is
+# passed over, not built for.
 set(_sipline_python_default OFF)
+set(_sipline_python_why "")
+# The interpreter's numpy version in `out`, empty when it has none.
+function(_sipline_numpy_version python out)
+  execute_process(COMMAND "${python}" -c "import numpy; print(numpy.__version__)"
+                  RESULT_VARIABLE _rc OUTPUT_VARIABLE _v ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT _rc EQUAL 0)
+    set(_v "")
+  endif()
+  set(${out} "${_v}" PARENT_SCOPE)
+endfunction()
 if(NOT SIPLINE_SANITIZE)
-  # Debian packages pybind11/numpy/pytest for /usr/bin/python3: prefer it over a python3 earlier
-  # on PATH (pyenv, venv) unless Python_EXECUTABLE is given.
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)
+  if(DEFINED Python_EXECUTABLE)
+    _sipline_numpy_version("${Python_EXECUTABLE}" _numpy)
+    if(NOT _numpy)
+      set(_sipline_python_why "Python_EXECUTABLE=${Python_EXECUTABLE} cannot import numpy")
+    endif()
+  else()
+    find_program(_sipline_path_python3 NAMES python3 NO_CACHE)
+    set(_tried "")
+    foreach(_candidate /usr/bin/python3 ${_sipline_path_python3})
+      if(EXISTS "${_candidate}" AND NOT DEFINED Python_EXECUTABLE)
+        _sipline_numpy_version("${_candidate}" _numpy)
+        if(_numpy)
+          set(Python_EXECUTABLE "${_candidate}")
+        else()
+          list(APPEND _tried "${_candidate}")
+        endif()
+      endif()
+    endforeach()
+    if(NOT DEFINED Python_EXECUTABLE)
+      list(JOIN _tried ", " _tried)
+      set(_sipline_python_why "no python3 that imports numpy (tried: ${_tried}; Debian: apt-get install python3-numpy, or -DPython_EXECUTABLE=...)")
+    endif()
   endif()
-  find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
-  if(Python_FOUND)
-    find_package(pybind11 2.6 CONFIG QUIET)
-  endif()
-  if(Python_FOUND AND pybind11_FOUND)
-    set(_sipline_python_default ON)
+  if(NOT _sipline_python_why)
+    find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+    if(Python_FOUND)
+      find_package(pybind11 2.6 CONFIG QUIET)
+    endif()
+    if(Python_FOUND AND pybind11_FOUND)
+      set(_sipline_python_default ON)
+    endif()
   endif()
 endif()
 option(SIPLINE_PYTHON "Build the sipline Python module (pybind11)" ${_sipline_python_default})
 if(SIPLINE_PYTHON)
+  if(_sipline_python_why)
+    message(FATAL_ERROR "SIPLINE_PYTHON=ON: ${_sipline_python_why}")
+  endif()
   if(NOT pybind11_FOUND)
     find_package(Python 3.8 COMPONENTS Interpreter Development.Module REQUIRED)
     find_package(pybind11 2.6 CONFIG REQUIRED)
   endif()
+  message(STATUS "sipline Python module: ${Python_EXECUTABLE} (Python ${Python_VERSION}, numpy ${_numpy})")
   add_subdirectory(${CMAKE_CURRENT_LIST_DIR} ${PROJECT_BINARY_DIR}/python)
+elseif(_sipline_python_why)
+  message(STATUS "sipline Python module: off, ${_sipline_python_why}")
 endif()

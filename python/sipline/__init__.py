@@ -9,15 +9,31 @@ Dynamics (numpy in and out, a leading batch axis allowed):
     Model.from_urdf, rnea, rnea_derivative, frame_placement, frame_velocity, frame_acceleration,
     center_of_mass; rnea also on lists of rigorous Taylor models or Intervals.
 Planning:
-    Problem.load, Problem.from_yaml, PlanOptions, plan, certify, evaluate, write_solution,
-    write_certificate, write_trajectory, read_solution.
+    Problem.load, Problem.from_yaml, Problem.from_dict, PlanOptions, plan, certify, evaluate,
+    sample, write_solution, write_certificate, write_trajectory, read_solution; result.write(DIR)
+    writes the command line's output folder. Model, Problem, PlanOptions, PlanResult and
+    Certificate pickle and deep-copy.
+The command line: cli(...), `python -m sipline ...`, view(result_or_dir) (the browser page).
 
 Bad input raises ValueError with the C++ library's message (file, line, key / link, joint);
 wrong argument types raise TypeError. See docs/python.md.
 """
 
-from ._sipline import *  # noqa: F401,F403
-from ._sipline import _contact_dynamics
+import sys as _sys
+
+from ._version import __version__, _BUILT_FOR
+
+try:
+    import numpy as _numpy  # noqa: F401  (the module's arrays are numpy's)
+except ImportError as _e:
+    raise ImportError(
+        f"sipline needs numpy, which {_sys.executable} (Python {_sys.version.split()[0]}) cannot "
+        f"import ({_e}). Use the interpreter this build is for, {_BUILT_FOR} (CMake's "
+        "Python_EXECUTABLE), or install numpy for this one (Debian: apt-get install "
+        "python3-numpy; a venv: python3 -m venv --system-site-packages)") from None
+
+from ._sipline import *  # noqa: F401,F403,E402
+from ._sipline import _sample_motion  # noqa: E402
 from ._sipline import (Interval, TaylorModel5, TaylorModel5None, TaylorModel5Truncation,
                        TaylorModel10, TaylorModel10None, TaylorModel10Truncation)
 
@@ -79,24 +95,32 @@ class TaylorModel:
 
 def sample(problem, x, samples=101):
     """The motion of decision vector x sampled at `samples` (>= 2) evenly spaced instants of
-    [0, T], as numpy arrays (double precision, no guarantee between samples):
-    t (samples,), q, v, a, tau (samples, joints) and wrench (samples, 6), the ground's wrench on
-    the root [force, moment] -- the columns of trajectory.csv. With extra contacts (key
-    contacts), tau and wrench have their wrenches applied (the root's wrench is what remains of
-    the ground's share) and contacts is {name: (samples, components)}, each contact's wrench in
-    its frame's axes (Problem.contact_wrenches)."""
-    from numpy import linspace
-
+    [0, T], as numpy arrays (double precision, no guarantee between samples), the columns of
+    trajectory.csv (the library's samples): t (samples,), q, v, a, tau (samples, joints) and
+    wrench (samples, 6), the ground's wrench at the sole frame in its axes [force, moment]. With
+    extra contacts (key contacts), tau and wrench have their wrenches applied (the root's wrench
+    is what remains of the ground's share) and contacts is {name: (samples, components)}, each
+    contact's wrench in its frame's axes (Problem.contact_wrenches)."""
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
         raise ValueError(f"sample: samples must be an integer >= 2, got {samples!r}")
-    spline = problem.spline(x)
-    T = problem.duration(x)
-    t = linspace(0.0, T, samples)
-    q, v, a = (spline.evaluate_at_time(t, T, d) for d in range(3))
-    out = {"t": t, "q": q, "v": v, "a": a}
+    columns, values = _sample_motion(problem, x, samples)
+    index = {name: i for i, name in enumerate(columns)}
+
+    def take(names):
+        return values[:, [index[n] for n in names]]
+
+    joints = problem.joint_names
+    out = {"t": values[:, index["t"]]}
+    for key, prefix in (("q", "q:"), ("v", "qd:"), ("a", "qdd:"), ("tau", "tau:")):
+        out[key] = take([prefix + j for j in joints])
+    out["wrench"] = take(["Fx", "Fy", "Fz", "Mx", "My", "Mz"])
     if problem.contacts:
-        out["tau"], out["wrench"] = _contact_dynamics(problem, x, t)
-        out["contacts"] = problem.contact_wrenches(x, t)
-    else:
-        out["tau"], out["wrench"] = rnea(problem.model, q, v, a, return_wrench=True)  # noqa: F405
+        out["contacts"] = {c["name"]: take([f"w:{c['name']}.{k}" for k in c["components"]])
+                           for c in problem.contacts}
     return out
+
+
+from ._cli import cli, cli_path, view, View  # noqa: E402,F401
+from ._travel import install as _install_travel  # noqa: E402
+
+_install_travel()

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <sipline/dynamics/model.hpp>
 #include <string>
 
 namespace sipline::python {
@@ -16,6 +17,10 @@ void bindTaylor(py::module_& m);
 void bindBSpline(py::module_& m);
 void bindDynamics(py::module_& m);
 void bindSip(py::module_& m);
+
+// A Python sipline.Model owning `model`, remembering the URDF (a path, whose file is read, or
+// the XML text) and root link it was read with: what its pickle holds (sipline/_travel.py).
+py::object modelObject(Model model, const std::string& urdf, const std::string& root_link);
 
 // A float64 array of shape (n,) or (k, n) as rows of a row-major matrix, checked: the shape
 // (ValueError "where: name must have shape (n,) or (k, n) with n = ..., got (...)") and every

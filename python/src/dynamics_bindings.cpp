@@ -5,6 +5,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <sipline/dynamics.hpp>
 #include <sipline/taylor.hpp>
@@ -321,16 +323,32 @@ py::object onRigorous(const py::handle& q, const char* where, F&& f) {
 
 }  // namespace
 
+py::object modelObject(Model model, const std::string& urdf, const std::string& root_link) {
+  py::object o = py::cast(std::make_shared<Model>(std::move(model)));
+  std::string text = urdf;
+  const auto first = urdf.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || urdf[first] != '<') {  // a path: fromUrdf has read it
+    std::ifstream in(urdf, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  o.attr("_urdf_text") = py::bytes(text);
+  o.attr("_urdf_root") = root_link;
+  return o;
+}
+
 void bindDynamics(py::module_& m) {
+  // dynamic_attr: a model remembers the URDF text and root it was read with (pickling,
+  // sipline/_travel.py).
   py::class_<Model, std::shared_ptr<Model>> c(
-      m, "Model",
+      m, "Model", py::dynamic_attr(),
       "A kinematic tree read from a URDF, rooted at any link (the support link). Joint order: "
-      "depth-first from the root, see joint_names.");
+      "depth-first from the root, see joint_names. Pickles and deep-copies (its URDF text, root "
+      "and added frames).");
   c.def_static(
        "from_urdf",
        // A path (str or os.PathLike) or the XML text itself.
        [](const std::filesystem::path& urdf, const std::string& root_link) {
-         return std::make_shared<Model>(Model::fromUrdf(urdf.string(), root_link));
+         return modelObject(Model::fromUrdf(urdf.string(), root_link), urdf.string(), root_link);
        },
        py::arg("urdf"), py::arg("root_link") = "",
        "From a URDF file path or XML text, re-rooted at root_link (empty: the URDF's root). "
