@@ -120,14 +120,6 @@ solver:
   max_inner_iterations: 15
   constraint_tolerance: 1.0e-3
   time_limit: 900
-  # Cubic: with the default bisection this lean ends with its support sole's friction and pose
-  # rows violated (measured 2026-12-21); the cubic steps converge certified.
-  line_search: cubic
-  # A gentler penalty than the default 10x: with 10x the 15 capped inner iterations leave the
-  # lean near a point where the reach's x row stalls at ~1.05e-3 (tolerance 1e-3) under rounding-
-  # level changes of the steps (measured 2026-12-21: two builds of the same method, 1 and 2
-  # threads); with 4x it converges certified in 11 outer iterations in all four, and cheaper.
-  penalty_growth: 4
 
 certification:
   order: 10

@@ -38,9 +38,5 @@ collisions:
 objective: {type: torque_squared}
 
 evaluation: {order: 10, remainder: rigorous}
-# The cubic line search: the figures in docs/reproduction.md (the certified plan and the grid plans
-# that cut through the pole between their instants) were measured with it; with the default
-# bisection the 10-instant grid plan takes another path, which happens to pass the pole.
-solver: {max_outer_iterations: 20, max_inner_iterations: 50, constraint_tolerance: 1.0e-4, time_limit: 600,
-         line_search: cubic}
+solver: {max_outer_iterations: 20, max_inner_iterations: 50, constraint_tolerance: 1.0e-4, time_limit: 600}
 certification: {order: 10, max_depth: 6}

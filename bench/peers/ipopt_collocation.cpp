@@ -84,11 +84,12 @@ struct CollocationNlp {
   std::vector<char> equality;                   // per constraint
   std::vector<std::pair<int, int>> constraint;  // per constraint: (block, row)
 
-  CollocationNlp(const Problem& p, int grid_points, double safety) : problem(p) {
+  CollocationNlp(const Problem& p, int grid_points, double safety, double constraint_tolerance)
+      : problem(p) {
     tightening = std::make_shared<Tightening>();
     tightening->objective_scale = 1.0 / objectiveReference(p);
     for (auto& b : makeGridResiduals(p, grid_points, tightening)) blocks.push_back(b);
-    for (auto& b : makeInstantResiduals(p)) blocks.push_back(b);
+    for (auto& b : makeInstantResiduals(p, constraint_tolerance)) blocks.push_back(b);
     for (auto& b : makeDerivativeLimitResiduals(p, safety)) blocks.push_back(b);
     for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
       const ResidualBlock& b = *blocks[bi];
@@ -841,7 +842,7 @@ int run(const Args& a) {
   o.alm.threads = a.threads;
   o.certification.threads = a.threads;
   if (a.time_limit > 0) o.alm.time_limit = a.time_limit;
-  const CollocationNlp nlp(problem, a.grid_points, o.safety);
+  const CollocationNlp nlp(problem, a.grid_points, o.safety, o.alm.constraint_tolerance);
 
   if (a.mode == "check") {
     int rc = checkDerivatives(nlp, problem.initialGuess(), a.threads, "initial guess");

@@ -97,6 +97,37 @@ void printIteration(const AlmIteration& it, const std::string& mode) {
                it.elapsed, it.worst.empty() ? "" : "  worst: ", it.worst.c_str());
 }
 
+std::string printfText(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// Before a refined solve (plan.hpp): what the last one ended with and what comes next.
+void printRefinement(const PlanRefinement& next, const std::string& mode) {
+  if (mode == "quiet") return;
+  if (mode == "json") {
+    std::cerr << nlohmann::json({{"refine", next.subdivisions},
+                                 {"after", toString(next.status)},
+                                 {"max_violation", next.max_violation},
+                                 {"sampled_violation", next.sampled_violation}})
+                     .dump()
+              << std::endl;
+    return;
+  }
+  std::fprintf(
+      stderr,
+      "refine: %s with the rows' enclosures missed by %.3e but the motion's sampled values "
+      "by %.3e: the optimiser's rows again on %d intervals per knot span, from the start\n",
+      toString(next.status), next.max_violation, next.sampled_violation, next.subdivisions);
+}
+
+// The optimiser's Jacobian path (solver.jacobian, --jacobian), for the plan's header.
+std::string jacobianPath(JacobianMode m) {
+  return std::string(toString(m)) +
+         (m == JacobianMode::automatic ? " (analytic where every row has one, else jets)" : "");
+}
+
 // What a SIGINT or SIGTERM must undo (async-signal-safe: fixed buffers, unlink and rmdir only):
 // the temporary files staged so far, and an output folder this run created (removed only when
 // still empty). The handler then re-raises the signal with its default action.
@@ -249,18 +280,22 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
     std::fprintf(
         stderr,
         "sipline plan: %s — %d joints, %d control points, %d intervals, %d decision variables, %zu "
-        "continuous rows, method %s, Taylor order %d, tightening by the remainder %s\n",
+        "continuous rows, method %s, Taylor order %d, tightening by the remainder %s, Jacobian "
+        "%s, refinement up to %d intervals per knot span\n",
         problem_path.c_str(), problem.numJoints(), problem.numControlPoints(),
         problem.numIntervals(), problem.numParameters(), problem.rows().size(),
-        toString(options.method), options.taylor_order,
-        options.tighten_by_remainder ? "on" : "off");
+        toString(options.method), options.taylor_order, options.tighten_by_remainder ? "on" : "off",
+        jacobianPath(options.jacobian).c_str(),
+        std::max(options.max_subdivisions, problem.spec().evaluation.subdivisions));
   }
   const std::optional<Eigen::VectorXd> start =
       start_path.empty() ? std::nullopt
                          : std::optional<Eigen::VectorXd>(startingPoint(problem, start_path));
   OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
-  const PlanResult r = plan(problem, options, start ? &*start : nullptr,
-                            [&](const AlmIteration& it) { printIteration(it, progress); });
+  const PlanResult r = plan(
+      problem, options, start ? &*start : nullptr,
+      [&](const AlmIteration& it) { printIteration(it, progress); },
+      [&](const PlanRefinement& next) { printRefinement(next, progress); });
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
   const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
@@ -275,12 +310,20 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   if (!collisions) stale.emplace_back("collisions.json");
   folder.commit(stale);
   std::printf("status: %s\n", toString(r.status));
-  std::printf("duration T = %.4f s, objective = %.6e, %d outer / %d inner iterations, %.2f s\n",
-              problem.duration(r.x), r.objective, r.alm.outer_iterations,
+  const std::string objective = std::isfinite(r.objective)
+                                    ? printfText("%.6e", r.objective)
+                                    : std::string("n/a (not evaluable at this motion)");
+  std::printf("duration T = %.4f s, objective = %s, %d outer / %d inner iterations, %.2f s\n",
+              problem.duration(r.x), objective.c_str(), r.alm.outer_iterations,
               r.alm.total_inner_iterations, r.seconds);
+  if (r.refinements.size() > 1) {
+    std::printf("refinement: %zu solves, the optimiser's rows on %d interval%s per knot span\n",
+                r.refinements.size(), r.subdivisions, r.subdivisions == 1 ? "" : "s");
+  }
   if (options.certify) std::printf("certificate: %s\n", certificateSummary(r.certificate).c_str());
   for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i)
     std::printf("  worst: %s\n", r.worst[i].c_str());
+  if (!r.hint.empty()) std::printf("hint: %s\n", r.hint.c_str());
   std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)",
               tra.c_str());
   switch (r.status) {

@@ -199,6 +199,7 @@ TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.max_inner_iterations = 3;
   o.alm.safeguard_penalty = false;
+  o.max_subdivisions = 1;  // the ALM's rule alone: no refined solve after the first
   const PlanResult naive = plan(p, o);
   EXPECT_EQ(naive.alm.status, AlmStatus::infeasible) << toString(naive.alm.status);
   EXPECT_EQ(naive.alm.history.back().penalty, o.alm.max_penalty);

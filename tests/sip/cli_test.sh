@@ -49,6 +49,13 @@ plan_certified() {
   expect_out "^status: converged_certified"
   expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
 }
+# examples/NAME.yaml edited by the sed expression EXPR into FILE (the models' path made absolute);
+# fails unless FILE then contains CHECK.
+edited_example() {
+  local name=$1 expr=$2 file=$3 check=$4
+  sed -e "s#\.\./models/#$models/#" -e "$expr" "$data/../../../examples/$name.yaml" >"$file"
+  grep -q "$check" "$file" || fail "could not edit examples/$name.yaml ($check)"
+}
 # `sipline certify` re-proves out/solution.json.
 recertify() {
   run 0 "$sipline" certify out/solution.json
@@ -365,7 +372,11 @@ PY
     # entries with a witness).
     plan_certified reach_around 2
     grep -q '"kind": "clearance"' out/certificate.json || fail "no clearance entry in the certificate"
-    run 1 "$sipline" plan "$data/../../../examples/reach_around.yaml" --method grid \
+    # The grid plan with the cubic line search (docs/reproduction.md's figures: with the default
+    # bisection the 10-instant grid plan takes another path, which happens to pass the pole).
+    edited_example reach_around 's/^solver: {\(.*\)}$/solver: {\1, line_search: cubic}/' \
+      reach_cubic.yaml "line_search: cubic"
+    run 1 "$sipline" plan reach_cubic.yaml --method grid \
       --grid-points 10 --out grid10 --threads 2 --progress quiet
     expect_out "^status: converged_not_certified"
     python3 - grid10/certificate.json <<'PY' || fail "the grid plan's certificate has no violated clearance"
@@ -429,6 +440,19 @@ PY
     recertify
     ;;
 
+  plan_lean_unrefined)
+    # Honest statuses (label e2e): the lean without refinement (evaluation.max_subdivisions: 1)
+    # stops at the penalty cap with its enclosures missed but the motion's own samples giving no
+    # evidence of a conflict: not_converged (not infeasible), exit 3, a hint naming the budget.
+    edited_example lean_reach 's/^  remainder: rigorous$/  remainder: rigorous\n  max_subdivisions: 1/' \
+      lean1.yaml "max_subdivisions: 1"
+    run 3 "$sipline" plan lean1.yaml --out out --threads 2 --progress quiet
+    expect_out "^status: not_converged"
+    expect_out "^hint: .*enclosures are loose on 1 interval per knot span; allow more \(evaluation.max_subdivisions\)"
+    expect_out "objective = [0-9]"
+    grep -q '"status": "not_converged"' out/solution.json || fail "solution.json status"
+    ;;
+
   plan_lean_reach)
     # A hand contact end to end (label e2e): examples/lean_reach.yaml, both feet down and the left
     # hand leaning on a table (a planar contact all along) while the right hand reaches a point
@@ -454,7 +478,17 @@ rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
 mid = min(rows, key=lambda r: abs(float(r["t"]) - float(rows[-1]["t"]) / 2))
 assert float(mid["w:l_hand.Fz"]) > 100.0, mid["w:l_hand.Fz"]
 assert min(float(r["w:l_hand.Fz"]) for r in rows) > 20.0
+# Without solver tuning, one interval per knot span leaves the ZMP rows' enclosures loose (the
+# solve stops at the penalty cap, not_converged: the motion's samples give no evidence of a
+# conflict); the refined solve on 2 intervals per span certifies (docs/method.md, "Refinement").
+s = json.load(open(sys.argv[1] + "/solution.json"))
+solves = s["solver"]["solves"]
+assert [f["subdivisions"] for f in solves] == [1, 2], solves
+assert solves[0]["status"] == "not_converged" and solves[1]["status"] == "converged_certified", solves
+assert solves[0]["sampled_violation"] <= 1.0 < solves[0]["max_violation"], solves
+assert s["solver"]["subdivisions"] == 2 and "hint" not in s, s["solver"]
 PY
+    expect_out "^refinement: 2 solves, the optimiser's rows on 2 intervals per knot span"
     recertify
     "$sipline" plot out --out plots > plot.log 2>&1
     if grep -q "matplotlib is not available" plot.log; then
@@ -488,9 +522,8 @@ PY
     # The kick with torque limits at 5 % of the URDF's (below the standing posture's gravity
     # torques): the infeasible status, the binding torque rows named, exit 3, in bounded time
     # (the penalty reaches its cap in about ten outer iterations).
-    sed -e "s#\.\./models/#$models/#" -e 's/torque_limits: {scale: 1.0}/torque_limits: {scale: 0.05}/' \
-      "$data/../../../examples/kick.yaml" >kick_weak.yaml
-    grep -q "scale: 0.05" kick_weak.yaml || fail "could not weaken the torque limits"
+    edited_example kick 's/torque_limits: {scale: 1.0}/torque_limits: {scale: 0.05}/' \
+      kick_weak.yaml "scale: 0.05"
     run 3 "$sipline" plan kick_weak.yaml --out out --threads 2 --progress quiet
     expect_out "^status: infeasible"
     expect_out "worst: torque\[RLEG_JOINT"

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -133,6 +134,38 @@ TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
 }
 
+// at_instants.tolerance is |value - target| <= tolerance in the optimiser too: a second target
+// for the tip's x at T, 0.8 tolerance from the first, is satisfiable only as a range (as two
+// equalities it was infeasible, and the penalty grew to its cap). The plan converges and
+// certifies, and the penalty stays where the problem without it leaves it.
+TEST(Plan, InstantTargetsWithinTheirToleranceAreRangesNotEqualities) {
+  ProblemSpec spec = test::dataSpec("planar_reach.yaml");
+  ASSERT_EQ(spec.constraints.at_instants.size(), 1u);
+  const std::vector<AlmIteration> alone = [&] {
+    std::vector<AlmIteration> h;
+    quietPlan(Problem(spec), planOptions(spec), &h);
+    return h;
+  }();
+  InstantSpec second = spec.constraints.at_instants[0];
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  second.position = Eigen::Vector3d(0.884 + 0.8 * second.tolerance, nan, nan);
+  spec.constraints.at_instants.push_back(second);
+  const Problem p(spec);
+  ASSERT_EQ(p.instantRows().size(), 3u);
+  std::vector<AlmIteration> history;
+  const PlanResult r = quietPlan(p, planOptions(spec), &history);
+  ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
+  ASSERT_FALSE(history.empty());
+  ASSERT_FALSE(alone.empty());
+  EXPECT_LE(history.back().penalty, 10.0 * alone.back().penalty);
+  const double T = p.duration(r.x);
+  Data<double> data(p.model());
+  forwardKinematics(p.model(), data, p.spline(r.x).evaluateAtTime(T, T, 0));
+  const double x = framePlacement(p.model(), data, p.model().frameIndex("tip")).translation.x();
+  EXPECT_LE(std::fabs(x - 0.884), 1e-3);
+  EXPECT_LE(std::fabs(x - (0.884 + 0.8e-3)), 1e-3);
+}
+
 TEST(Plan, BipedWithDeclaredSolesConvergesAndCertifies) {
   // A URDF with ankle links only; the soles (and a toe on the left sole) come from robot.frames.
   // The left sole's velocity at T / 2 and the toe's height at dense samples are checked on the
@@ -202,6 +235,29 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
   EXPECT_LE(maxTorqueRatio(p, r.x), 1.0);
 }
 
+// sampledViolation (plan.hpp) measures the motion's own values against the rows, without an
+// enclosure: nothing is missed at a certified motion, while the planar arm held horizontal
+// under a 1 N m torque limit (it needs 18.4 N m) misses its torque row by 17 limits. A certified
+// first solve is not refined and needs no hint.
+TEST(Plan, SampledViolationMeasuresTheMotionNotItsEnclosures) {
+  const Problem p = dataProblem("planar_swing.yaml");
+  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
+  EXPECT_EQ(sampledViolation(p, r.x, 400), 0.0);
+  EXPECT_EQ(r.sampled_violation, 0.0);
+  ASSERT_EQ(r.refinements.size(), 1u);
+  EXPECT_EQ(r.refinements[0].subdivisions, 1);
+  EXPECT_EQ(r.refinements[0].status, PlanStatus::converged_certified);
+  EXPECT_EQ(r.subdivisions, 1);
+  EXPECT_TRUE(r.hint.empty()) << r.hint;
+  EXPECT_GE(r.objective, 0.0);
+
+  const Problem q = dataProblem("planar_infeasible.yaml");
+  const double v = sampledViolation(q, q.initialGuess(), 100);
+  EXPECT_GT(v, 15.0);
+  EXPECT_LT(v, 20.0);
+}
+
 TEST(Plan, InfeasibleTorqueLimitsEndWithAStatusNamingTheTorqueRows) {
   // 1 N m against the 18.4 N m that the fixed horizontal start posture needs: no motion is
   // feasible. The planner must say so as a status (not an exception), name the torque rows
@@ -211,6 +267,12 @@ TEST(Plan, InfeasibleTorqueLimitsEndWithAStatusNamingTheTorqueRows) {
   const PlanResult r = quietPlan(p, planOptions(p.spec()), &history);
   EXPECT_TRUE(r.status == PlanStatus::infeasible || r.status == PlanStatus::iteration_limit)
       << describe(r);
+  // The evidence of `infeasible`: the motion's own values miss the rows (no enclosure is loose),
+  // so the plan is not refined, and the hint says what conflicts.
+  EXPECT_GT(r.sampled_violation, std::max(1.0, 1e3 * p.spec().solver.constraint_tolerance))
+      << describe(r);
+  ASSERT_EQ(r.refinements.size(), 1u) << describe(r);
+  EXPECT_FALSE(r.hint.empty());
   EXPECT_LE(r.alm.outer_iterations, p.spec().solver.max_outer_iterations) << describe(r);
   EXPECT_GT(r.alm.max_violation, 10.0) << describe(r);
   ASSERT_FALSE(r.worst.empty());

@@ -214,6 +214,24 @@ TEST(ProblemSpec, NaNAndOutOfRangeValues) {
       HasSubstr("min < max"));
 }
 
+// The optimiser's refinement budget (evaluation.max_subdivisions): 4 by default, or the floor
+// `subdivisions` when that is more; a budget below the floor is refused naming the key and line.
+TEST(ProblemSpec, TheRefinementBudgetDefaultsToFourAndStartsAtTheFloor) {
+  const auto options = [](const std::string& extra) {
+    return planOptions(parseProblem(std::string(kMinimal) + extra, "p.yaml", "/tmp"));
+  };
+  EXPECT_EQ(options("").max_subdivisions, 4);
+  EXPECT_EQ(options("evaluation: {subdivisions: 8}\n").max_subdivisions, 8);
+  EXPECT_EQ(options("evaluation: {subdivisions: 2, max_subdivisions: 16}\n").max_subdivisions, 16);
+  EXPECT_EQ(options("evaluation: {max_subdivisions: 1}\n").max_subdivisions, 1);
+  EXPECT_THAT(
+      errorOf(std::string(kMinimal) + "evaluation: {subdivisions: 4, max_subdivisions: 2}\n"),
+      AllOf(HasSubstr("p.yaml:4"), HasSubstr("evaluation.max_subdivisions"),
+            HasSubstr("below evaluation.subdivisions (4)")));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {max_subdivisions: 0}\n"),
+              AllOf(HasSubstr("evaluation.max_subdivisions"), HasSubstr("outside [1, 64]")));
+}
+
 TEST(ProblemSpec, BadEnumValueListsChoices) {
   const std::string e = errorOf(std::string(kMinimal) + "evaluation: {method: magic}\n");
   EXPECT_THAT(e, HasSubstr("'magic'"));

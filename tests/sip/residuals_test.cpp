@@ -173,7 +173,8 @@ TEST(Residuals, TiedAndFixedColumnsJacobiansMatchFiniteDifferences) {
       o.taylor_order = 10;
       expectJacobianMatchesFiniteDifferences(p, *makeIntervalResidual(p, i, o, nullptr), x);
     }
-    for (const auto& b : makeInstantResiduals(p)) expectJacobianMatchesFiniteDifferences(p, *b, x);
+    for (const auto& b : makeInstantResiduals(p, 1e-4))
+      expectJacobianMatchesFiniteDifferences(p, *b, x);
     for (const auto& b : makeDerivativeLimitResiduals(p, 1e-3))
       expectJacobianMatchesFiniteDifferences(p, *b, x);
   }
@@ -186,12 +187,57 @@ TEST(Residuals, InstantJacobiansMatchFiniteDifferences) {
     SCOPED_TRACE(file);
     const Problem p = Problem::load(file);
     const Eigen::VectorXd x = randomX(p, 0.2, 3u);
-    const auto blocks = makeInstantResiduals(p);
+    const auto blocks = makeInstantResiduals(p, 1e-4);
     ASSERT_EQ(blocks.size(), 1u);  // one instant (alpha) each
-    EXPECT_EQ(blocks[0]->numRows(), static_cast<int>(p.instantRows().size()));
-    for (int r = 0; r < blocks[0]->numRows(); ++r) EXPECT_EQ(blocks[0]->kind(r), RowKind::equality);
+    EXPECT_EQ(blocks[0]->numRows(), 2 * static_cast<int>(p.instantRows().size()));
+    for (int r = 0; r < blocks[0]->numRows(); ++r)
+      EXPECT_EQ(blocks[0]->kind(r), RowKind::inequality);
     expectJacobianMatchesFiniteDifferences(p, *blocks[0], x);
   }
+}
+
+// at_instants.tolerance is documented as |value - target| <= tolerance: the optimiser's rows are
+// that range, less twice the solver's constraint tolerance c, so a value off its target by less is
+// feasible (both sides <= 0, no penalty), and one off by more violates exactly one side.
+TEST(Residuals, InstantRowsAreRangesOfTheirTolerance) {
+  const Problem base = Problem::load(test::examplePath("kick.yaml"));
+  const Eigen::VectorXd x = randomX(base, 0.2, 3u);
+  ASSERT_EQ(base.instantRows().size(), 1u);
+  const InstantRow& ir = base.instantRows()[0];
+  const double c = 1e-5;
+  const auto rows = [&](const Problem& p) {
+    const auto blocks = makeInstantResiduals(p, c);
+    EXPECT_EQ(blocks[0]->numRows(), 2);
+    std::vector<const double*> params;
+    for (int b : blocks[0]->blocks()) params.push_back(x.data() + p.blockOffset(b));
+    std::vector<double> v(static_cast<std::size_t>(blocks[0]->numRows()));
+    EXPECT_TRUE(blocks[0]->evaluate(params, v.data(), nullptr));
+    return v;
+  };
+  const auto withTarget = [&](double target) {
+    ProblemSpec spec = base.spec();
+    InstantSpec& in = spec.constraints.at_instants.at(0);
+    (ir.type == InstantType::position ? *in.position : *in.velocity)[ir.component] = target;
+    return Problem(spec);
+  };
+  const auto scaleOf = [](double target) { return 1.0 / std::max(std::fabs(target), 0.1); };
+  const auto halfWidth = [&](double target) { return ir.tolerance - 2.0 * c / scaleOf(target); };
+  // The value the row has at x, from the upper side with the file's target.
+  const std::vector<double> v0 = rows(base);
+  const double value = v0[0] / scaleOf(ir.target) + ir.target + halfWidth(ir.target);
+  EXPECT_NEAR(v0[1], ((ir.target - halfWidth(ir.target)) - value) * scaleOf(ir.target), 1e-12);
+  // A target half a tolerance away from the value: inside the range, both sides inactive (an
+  // equality would have been violated by 0.5 tolerance).
+  for (double off : {0.5, -0.5}) {
+    const auto inside = rows(withTarget(value + off * ir.tolerance));
+    EXPECT_LE(inside[0], 0.0) << off;
+    EXPECT_LE(inside[1], 0.0) << off;
+  }
+  // Off by twice the tolerance: the upper side is violated by the excess over the half-width.
+  const double far = value - 2.0 * ir.tolerance;
+  const auto outside = rows(withTarget(far));
+  EXPECT_NEAR(outside[0], (2.0 * ir.tolerance - halfWidth(far)) * scaleOf(far), 1e-9);
+  EXPECT_LT(outside[1], 0.0);
 }
 
 TEST(Residuals, GridJacobiansMatchFiniteDifferences) {

@@ -92,7 +92,8 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
   }
   j["motion_digest"] = motionDigest(problem, result.x);
   j["status"] = toString(result.status);
-  j["objective"] = result.objective;
+  // null when the objective could not be evaluated at the motion (PlanResult::objective NaN).
+  j["objective"] = std::isfinite(result.objective) ? json(result.objective) : json(nullptr);
   j["options"] = {{"method", toString(options.method)},
                   {"order", options.taylor_order},
                   {"tighten_by_remainder", options.tighten_by_remainder},
@@ -102,7 +103,19 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
   j["solver"] = {{"outer_iterations", result.alm.outer_iterations},
                  {"inner_iterations", result.alm.total_inner_iterations},
                  {"max_violation", result.alm.max_violation},
+                 {"sampled_violation", result.sampled_violation},
+                 {"subdivisions", result.subdivisions},
                  {"seconds", result.seconds}};
+  json solves = json::array();
+  for (const PlanRefinement& f : result.refinements) {
+    solves.push_back({{"subdivisions", f.subdivisions},
+                      {"status", toString(f.status)},
+                      {"outer_iterations", f.outer_iterations},
+                      {"max_violation", f.max_violation},
+                      {"sampled_violation", f.sampled_violation}});
+  }
+  j["solver"]["solves"] = solves;
+  if (!result.hint.empty()) j["hint"] = result.hint;
   j["worst_constraints"] = result.worst;
   return j.dump(2) + "\n";
 }
@@ -195,7 +208,9 @@ SolutionFile readSolution(const std::string& path) {
       throw std::invalid_argument(msg.str());
     }
     s.status = j.value("status", "");
-    s.objective = j.value("objective", 0.0);
+    s.objective = j.contains("objective") && j["objective"].is_null()
+                      ? std::numeric_limits<double>::quiet_NaN()
+                      : j.value("objective", 0.0);
     if (j.contains("options")) {
       s.taylor_order = j["options"].value("order", 10);
       s.tighten_by_remainder = j["options"].value("tighten_by_remainder", true);

@@ -1,6 +1,7 @@
 // Options derived in one place (see options.hpp).
 #include "sipline/sip/options.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -133,6 +134,9 @@ PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
   p.corners = o.corners.value_or(spec.uncertain.plan_corners);
   p.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
                              ranges::kGridPoints, "--grid-points");
+  p.max_subdivisions = spec.evaluation.max_subdivisions > 0
+                           ? spec.evaluation.max_subdivisions
+                           : std::max(4, spec.evaluation.subdivisions);
   p.alm.max_outer_iterations = spec.solver.max_outer_iterations;
   p.alm.max_inner_iterations = spec.solver.max_inner_iterations;
   p.alm.constraint_tolerance = spec.solver.constraint_tolerance;

@@ -469,8 +469,8 @@ void readObjective(const Reader& o, ProblemSpec& p) {
 }
 
 void readEvaluation(const Reader& e, ProblemSpec& p) {
-  e.allowOnly(
-      {"method", "order", "remainder", "subdivisions", "grid_points", "interval_depth", "threads"});
+  e.allowOnly({"method", "order", "remainder", "subdivisions", "max_subdivisions", "grid_points",
+               "interval_depth", "threads"});
   p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
                                  {{"taylor", EvaluationMethod::taylor},
                                   {"grid", EvaluationMethod::grid},
@@ -481,6 +481,14 @@ void readEvaluation(const Reader& e, ProblemSpec& p) {
                                      {"truncation", RemainderMode::truncation},
                                      {"rigorous", RemainderMode::rigorous}});
   p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
+  p.evaluation.max_subdivisions =
+      e.has("max_subdivisions") ? e.integer("max_subdivisions", 0, ranges::kSubdivisions) : 0;
+  if (e.has("max_subdivisions") && p.evaluation.max_subdivisions < p.evaluation.subdivisions) {
+    e.fail(e.raw("max_subdivisions"), "evaluation.max_subdivisions",
+           "value " + std::to_string(p.evaluation.max_subdivisions) +
+               " below evaluation.subdivisions (" + std::to_string(p.evaluation.subdivisions) +
+               "): the refinement budget starts at the floor");
+  }
   p.evaluation.grid_points = e.integer("grid_points", 100, ranges::kGridPoints);
   p.evaluation.interval_depth = e.integer("interval_depth", 4, ranges::kIntervalDepth);
   p.evaluation.threads = e.integer("threads", 0, ranges::kThreads);

@@ -10,7 +10,8 @@
 //    e(s) = sum_k c_k s^k on the interval, |r|^2 / 2 = w * int e(t)^2 dt exactly,
 //    r = sqrt(2 w T hw) L^T c with G = L L^T the Gram matrix of 1, s, .., s^N on [-1, 1] and
 //    hw the interval's half-width in u;
-//  - one per group of instant rows (instant_block.cpp): scaled equalities e(alpha T) = target;
+//  - one per group of instant rows (instant_block.cpp): scaled ranges |e(alpha T) - target| <=
+//    tolerance less twice the solver's constraint tolerance, two inequalities per row;
 //  - the grid method's blocks (grid_block.cpp): every continuous row at one instant;
 //  - one per column window of the derivative splines (derivative_limit_block.cpp): velocity
 //    |Q_ji| / T <= vmax_j and acceleration |A_ji| / T^2 <= amax_j on the derivative control
@@ -54,7 +55,10 @@ struct ResidualOptions {
 std::shared_ptr<ResidualBlock> makeIntervalResidual(const Problem& problem, int interval,
                                                     const ResidualOptions& options,
                                                     std::shared_ptr<const Tightening> tightening);
-std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& problem);
+// constraint_tolerance: the solver's (scaled) AlmOptions::constraint_tolerance, kept inside each
+// row's certified tolerance.
+std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& problem,
+                                                                 double constraint_tolerance);
 // The classical method: every continuous row at M instants t_k = k T / (M - 1) (scaled
 // inequalities), objective by the trapezoid rule on the same instants.
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -28,9 +30,12 @@ const char* toString(PlanStatus s) {
       return "infeasible";
     case PlanStatus::iteration_limit:
       return "iteration_limit";
-    default:
+    case PlanStatus::time_limit:
       return "time_limit";
+    case PlanStatus::not_converged:
+      return "not_converged";
   }
+  return "?";
 }
 
 double objectiveReference(const Problem& problem) {
@@ -71,7 +76,8 @@ void addBlocks(const Problem& problem, const PlanOptions& options,
       alm->add(detail::makeIntervalResidual(problem, i, ro, tightening));
     }
   }
-  for (auto& b : detail::makeInstantResiduals(problem)) alm->add(b);
+  for (auto& b : detail::makeInstantResiduals(problem, options.alm.constraint_tolerance))
+    alm->add(b);
   for (auto& b : detail::makeDerivativeLimitResiduals(problem, options.safety)) alm->add(b);
 }
 
@@ -123,29 +129,32 @@ PlanStatus statusOf(AlmStatus s) {
 
 }  // namespace
 
-PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0,
-                const std::function<void(const AlmIteration&)>& on_iteration) {
-  const auto start = std::chrono::steady_clock::now();
-  const Eigen::VectorXd xi = x0 != nullptr ? *x0 : problem.initialGuess();
-  checkTaylorOrder(options.taylor_order, "plan: Taylor order");
-  detail::AlmProblem alm(problem.blockSizes());
-  alm.setBounds(problem.lowerBounds(), problem.upperBounds());
+namespace {
+
+// One solve of the optimiser on `rows` (the problem, or its refinement: the same decision vector
+// on more intervals) from xi, certified on `problem` (its own intervals).
+PlanResult solveOnce(const Problem& problem, const Problem& rows, const PlanOptions& options,
+                     const Eigen::VectorXd& xi, double time_limit,
+                     const std::function<void(const AlmIteration&)>& on_iteration) {
+  detail::AlmProblem alm(rows.blockSizes());
+  alm.setBounds(rows.lowerBounds(), rows.upperBounds());
   auto tightening = std::make_shared<detail::Tightening>();
   tightening->safety = options.safety;
   // The objective is normalised a priori by a reference magnitude (objectiveReference), so that
   // it is a weak, smooth term beside the scaled constraints: it regularises the Gauss-Newton
   // steps in the directions the constraints leave free (without it, Ceres stalls: those
   // directions get almost no damping), and does not outweigh feasibility.
-  tightening->objective_scale = 1.0 / objectiveReference(problem);
-  addBlocks(problem, options, tightening, &alm);
-  const CornerRows corners = addCornerBlocks(problem, options, &alm);
+  tightening->objective_scale = 1.0 / objectiveReference(rows);
+  addBlocks(rows, options, tightening, &alm);
+  const CornerRows corners = addCornerBlocks(rows, options, &alm);
 
   AlmOptions ao = options.alm;
   ao.threads = detail::resolveThreads(ao.threads);
+  ao.time_limit = time_limit;
   const bool tighten = options.method == EvaluationMethod::taylor && options.tighten_by_remainder;
   const auto before = [&](const Eigen::VectorXd& x) {
     if (tighten) {
-      tightening->remainder = detail::rowRemainders(problem, x, options.taylor_order, ao.threads);
+      tightening->remainder = detail::rowRemainders(rows, x, options.taylor_order, ao.threads);
       for (std::size_t c = 0; c < corners.problems.size(); ++c) {
         corners.tightening[c]->remainder =
             detail::rowRemainders(*corners.problems[c], x, options.taylor_order, ao.threads);
@@ -156,12 +165,18 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   r.alm = alm.solve(xi, ao, on_iteration, before);
   r.x = r.alm.x;
   r.objective = objectiveValue(problem, r.x, options.taylor_order);
+  // Every objective is an integral of squares: a negative or non-finite value is the truncated
+  // Taylor integral far outside its expansions' range (a diverged motion), not the objective.
+  if (!(r.objective >= 0.0) || !std::isfinite(r.objective)) {
+    r.objective = std::numeric_limits<double>::quiet_NaN();
+  }
   for (const auto& w : r.alm.worst) {
     r.worst.push_back(
         detail::describeRow(*alm.residualBlocks()[static_cast<std::size_t>(w.block)], w.row) +
         " (scaled violation " + std::to_string(w.value) + ")");
   }
   r.status = statusOf(r.alm.status);
+  r.subdivisions = rows.spec().evaluation.subdivisions;
   if (options.certify) {
     CertifyOptions co = options.certification;
     if (co.threads <= 0) co.threads = ao.threads;
@@ -174,8 +189,180 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
       }
     }
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+// Whether a result is a certified motion (the plan's goal), then converged, then the least
+// violation of the optimiser's rows.
+bool better(const PlanResult& a, const PlanResult& b) {
+  const auto rank = [](const PlanResult& r) {
+    switch (r.status) {
+      case PlanStatus::converged_certified:
+        return 0;
+      case PlanStatus::certified_not_converged:
+        return 1;
+      case PlanStatus::converged_not_certified:
+        return 2;
+      case PlanStatus::infeasible:
+      case PlanStatus::not_converged:
+      case PlanStatus::iteration_limit:
+      case PlanStatus::time_limit:
+        return 3;
+    }
+    return 3;
+  };
+  if (rank(a) != rank(b)) return rank(a) < rank(b);
+  return a.alm.max_violation < b.alm.max_violation;
+}
+
+std::string scaled(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// What to do about a result, for the user (PlanResult::hint).
+std::string hintFor(const PlanResult& r, const PlanOptions& options) {
+  const std::string used = std::to_string(r.subdivisions) + " interval" +
+                           (r.subdivisions == 1 ? "" : "s") + " per knot span";
+  switch (r.status) {
+    case PlanStatus::converged_certified:
+      return "";
+    case PlanStatus::certified_not_converged:
+      return "the motion is certified (every constraint proven) but the optimiser stopped at its "
+             "iteration or time limit: it may not be optimal (solver.max_outer_iterations, "
+             "solver.time_limit)";
+    case PlanStatus::converged_not_certified:
+      return "the optimiser's rows are met but the certificate does not prove every constraint: "
+             "undecided entries need a deeper bisection (certification.max_depth), violated ones "
+             "a wider margin (a smaller limit, or more intervals: evaluation.subdivisions)";
+    case PlanStatus::infeasible:
+      return "at the penalty cap the motion's own sampled values still miss the rows by " +
+             scaled(r.sampled_violation) +
+             " (scaled): the constraints conflict near this motion; relax the worst rows listed, "
+             "or start from another motion (--start)";
+    case PlanStatus::not_converged:
+      return "the penalty reached its cap with the rows' enclosures missed by " +
+             scaled(r.alm.max_violation) + " but the motion's sampled values by only " +
+             scaled(r.sampled_violation) + " (scaled): the enclosures are loose on " + used +
+             (2 * r.subdivisions > options.max_subdivisions
+                  ? "; allow more (evaluation.max_subdivisions)"
+                  : "") +
+             ", or start from a grid plan of the problem (plan --method grid, then --start)";
+    case PlanStatus::iteration_limit:
+      return "the optimiser stopped at solver.max_outer_iterations before its rows were met; the "
+             "worst rows are listed";
+    case PlanStatus::time_limit:
+      return "the optimiser stopped at solver.time_limit before its rows were met";
+  }
+  return "";
+}
+
+}  // namespace
+
+double sampledViolation(const Problem& problem, const Eigen::VectorXd& x, int points) {
+  detail::AlmProblem alm(problem.blockSizes());
+  auto none = std::make_shared<detail::Tightening>();
+  none->objective_scale = 0.0;
+  for (auto& b : detail::makeGridResiduals(problem, points, none)) alm.add(b);
+  for (auto& b : detail::makeInstantResiduals(problem, 0.0)) alm.add(b);
+  for (auto& b : detail::makeDerivativeLimitResiduals(problem, 0.0)) alm.add(b);
+  const std::vector<Eigen::VectorXd> values = alm.evaluate(x);
+  double worst = 0.0;
+  for (std::size_t b = 0; b < values.size(); ++b) {
+    const auto& block = *alm.residualBlocks()[b];
+    for (int r = 0; r < block.numRows(); ++r) {
+      const double v = values[b][r];
+      switch (block.kind(r)) {
+        case detail::RowKind::inequality:
+          worst = std::max(worst, v);
+          break;
+        case detail::RowKind::equality:
+          worst = std::max(worst, std::fabs(v));
+          break;
+        case detail::RowKind::objective:
+          break;
+      }
+      if (std::isnan(v)) return std::numeric_limits<double>::infinity();
+    }
+  }
+  return worst;
+}
+
+PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0,
+                const std::function<void(const AlmIteration&)>& on_iteration,
+                const std::function<void(const PlanRefinement&)>& on_refinement) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const Eigen::VectorXd xi = x0 != nullptr ? *x0 : problem.initialGuess();
+  checkTaylorOrder(options.taylor_order, "plan: Taylor order");
+  // The evidence of a conflict: the motion's sampled values miss a row by more than its whole
+  // limit (a scaled violation of 1: a torque at twice its limit), or 1000 tolerances if more.
+  const double evidence = std::max(1.0, 1e3 * options.alm.constraint_tolerance);
+  // The motion's own values are checked on a grid of 4 instants per optimiser interval (at least
+  // 100): the evidence of what is loose (the enclosures) and what is not (the motion).
+  const auto sampled = [&](const Eigen::VectorXd& x, int subdivisions) {
+    return sampledViolation(problem, x, std::max(100, 4 * problem.numSpans() * subdivisions + 1));
+  };
+  std::unique_ptr<Problem> refined;
+  PlanResult best;
+  std::vector<PlanRefinement> refinements;
+  int total_outer = 0, total_inner = 0;
+  for (int s = problem.spec().evaluation.subdivisions;; s *= 2) {
+    if (s != problem.spec().evaluation.subdivisions) {
+      ProblemSpec spec = problem.spec();
+      spec.evaluation.subdivisions = s;
+      refined = std::make_unique<Problem>(std::move(spec));
+    }
+    const Problem& rows = refined != nullptr ? *refined : problem;
+    PlanResult r = solveOnce(problem, rows, options, xi,
+                             std::max(1.0, options.alm.time_limit - elapsed()), on_iteration);
+    total_outer += r.alm.outer_iterations;
+    total_inner += r.alm.total_inner_iterations;
+    PlanRefinement step;
+    step.subdivisions = s;
+    step.max_violation = r.alm.max_violation;
+    step.outer_iterations = r.alm.outer_iterations;
+    step.sampled_violation = sampled(r.x, s);
+    r.sampled_violation = step.sampled_violation;
+    // Honest statuses: the ALM stops at its penalty cap with the violation not shrinking. That
+    // is called infeasible only with evidence from the motion itself: its sampled values (no
+    // enclosure) still miss a row by more than `evidence`. Otherwise the enclosures may be what
+    // is loose: not_converged, with a hint.
+    if (r.status == PlanStatus::infeasible && !(r.sampled_violation > evidence)) {
+      r.status = PlanStatus::not_converged;
+    }
+    step.status = r.status;
+    refinements.push_back(step);
+    const bool first = refinements.size() == 1;
+    if (first || better(r, best)) best = std::move(r);
+    const PlanStatus got = step.status;
+    // Refine when no certified motion came out, the optimiser's rows are Taylor enclosures, the
+    // budget allows it, and the motion's own values give no evidence of a conflict (they miss no
+    // row by more than `evidence`): then the enclosures may be what is loose, and shorter
+    // intervals tighten them (their remainders shrink like h^(N+1), the Bernstein bounds like
+    // h^2). A motion whose values miss a row by a whole limit is not helped by tighter enclosures.
+    const bool certified =
+        got == PlanStatus::converged_certified || got == PlanStatus::certified_not_converged;
+    if (certified || options.method != EvaluationMethod::taylor || got == PlanStatus::time_limit ||
+        2 * s > options.max_subdivisions || step.sampled_violation > evidence ||
+        elapsed() >= options.alm.time_limit) {
+      break;
+    }
+    if (on_refinement) {
+      PlanRefinement next = step;
+      next.subdivisions = 2 * s;
+      on_refinement(next);
+    }
+  }
+  best.refinements = std::move(refinements);
+  best.alm.outer_iterations = total_outer;
+  best.alm.total_inner_iterations = total_inner;
+  best.hint = hintFor(best, options);
+  best.seconds = elapsed();
+  return best;
 }
 
 }  // namespace sipline::sip

@@ -95,6 +95,11 @@ struct PlanOptions {
   // corner of their box (true: the plan is robust), or at the nominal model only. The
   // certificate is the box's either way.
   bool corners = true;
+  // Refinement (plan.hpp): when a solve ends without a certified motion and the motion's sampled
+  // values give no evidence of a conflict, the optimiser's rows are built again on
+  // twice as many intervals per knot span (the certificate keeps the problem's intervals and
+  // bisects them itself), up to this many; 1 or less: no refinement.
+  int max_subdivisions = 4;
   AlmOptions alm;
   bool certify = true;
   CertifyOptions certification;  // the certificate at the end of the plan

@@ -217,9 +217,13 @@ struct EvaluationSpec {
   int taylor_order = kDefaultTaylorOrder;  // Taylor order N (key `order`; one of the built orders)
   RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
   int subdivisions = 1;                               // time intervals per knot span
-  int grid_points = 100;                              // instants of the grid method
-  int interval_depth = 4;                             // bisection depth of the interval method
-  int threads = 0;                                    // 0: all cores
+  // The optimiser's refinement budget: the intervals per knot span its rows may use when their
+  // enclosures are too loose to be met (plan.hpp, refinement); at least `subdivisions`. 0: not
+  // given (4, or `subdivisions` when that is more).
+  int max_subdivisions = 0;
+  int grid_points = 100;   // instants of the grid method
+  int interval_depth = 4;  // bisection depth of the interval method
+  int threads = 0;         // 0: all cores
 };
 
 struct SolverSpec {
