@@ -3,6 +3,7 @@
 #include "sipline/dynamics/model.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <sstream>
@@ -247,8 +248,16 @@ std::string ModelSummary::text() const {
     os << "added frames:\n";
     for (const FrameRow& f : added_frames) {
       const Eigen::Vector3d& t = f.placement_in_parent.translation;
+      // rpy as placementFromXyzRpy takes it: R = Rz(yaw) Ry(pitch) Rx(roll).
+      const Eigen::Matrix3d& r = f.placement_in_parent.rotation;
+      // Angles below 1e-15 rad are the conversion's rounding: printed 0 (and never -0).
+      const auto angle = [](double a) { return std::fabs(a) < 1e-15 ? 0.0 : a; };
+      const double pitch = angle(std::asin(std::clamp(-r(2, 0), -1.0, 1.0)));
+      const double roll = angle(std::atan2(r(2, 1), r(2, 2)));
+      const double yaw = angle(std::atan2(r(1, 0), r(0, 0)));
       os << "  " << f.name << ": on " << f.parent << " (body " << f.body << "), xyz (" << num(t.x())
-         << ", " << num(t.y()) << ", " << num(t.z()) << ")\n";
+         << ", " << num(t.y()) << ", " << num(t.z()) << "), rpy (" << num(roll) << ", "
+         << num(pitch) << ", " << num(yaw) << ")\n";
     }
   }
   if (!fixed_joints.empty()) {

@@ -620,6 +620,10 @@ int inspectCommand(const std::string& file, const std::string& root) {
   for (const auto& u : problem.uncertainParameters()) {
     std::printf("uncertain %s in [%g, %g], nominal %g\n", u.name.c_str(), u.lo, u.hi, u.nominal);
   }
+  for (const auto& f : problem.spec().uncertain.frictions) {
+    std::printf("uncertain friction[%s] mu in [%g, %g]: its friction rows take mu = %g\n",
+                f.contact.c_str(), f.lo, f.hi, f.lo);
+  }
   std::printf(
       "%d control points per joint, %d intervals, %d decision variables, %zu continuous "
       "rows, %zu instant rows\n",

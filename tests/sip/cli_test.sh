@@ -759,6 +759,12 @@ PY
     expect_out "14 control points per joint, 10 intervals"
     run 4 "$sipline" inspect payload.yaml --root r_sole
     expect_err "a problem file names its root"
+    # Added frames with their rpy; uncertain friction ranges and the mu their rows take.
+    sed -e "s#\.\./\.\./dynamics/#$data/../../dynamics/#" "$data/ankle_biped_step.yaml" >frames.yaml
+    printf 'uncertain:\n  friction:\n    - {contact: r_sole, mu: [0.5, 0.8]}\n' >>frames.yaml
+    run 0 "$sipline" inspect frames.yaml
+    expect_out "l_sole: on l_ankle .*xyz \(0.03, 0, -0.08\), rpy \(-0.03, -0.05, 0\)"
+    expect_out "uncertain friction\[r_sole\] mu in \[0.5, 0.8\]: its friction rows take mu = 0.5"
     # Empty files and JSON files: what inspect reads, not the XML parser's "document empty".
     for f in empty.yaml empty.urdf blank.json; do printf ' \n' >"$f"; done
     for f in empty.yaml empty.urdf blank.json; do
