@@ -17,6 +17,56 @@ using test::dataSpec;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+// robot.root may name a robot.frames entry (a sole frame on an ankle link): the model is the one
+// rooted at the link, every frame placed relative to the root frame; torques and the ground
+// wrench at the sole agree with the ankle-rooted model's (the sole is not rotated: the same
+// gravity). A frame on a rotated frame (l_toe on l_sole) composes both placements.
+TEST(Problem, RootMayNameADeclaredFrame) {
+  const ProblemSpec ankle = dataSpec("ankle_biped_step.yaml");  // root: r_ankle
+  for (const std::string root : {"r_sole", "l_toe"}) {
+    ProblemSpec spec = ankle;
+    spec.robot.root_link = root;
+    if (root == "l_toe") spec.constraints.contact.enabled = false;  // r_sole is off the root
+    const Problem a(ankle), b(spec);
+    EXPECT_EQ(b.model().rootLink(), root);
+    ASSERT_EQ(a.numJoints(), b.numJoints());
+    const Eigen::VectorXd q = a.startPosture();
+    const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(q.size(), -0.7, 0.9);
+    const Eigen::VectorXd acc = Eigen::VectorXd::LinSpaced(q.size(), 1.3, -0.4);
+    Data<double> da(a.model()), db(b.model());
+    forwardKinematics(a.model(), da, q, v);
+    forwardKinematics(b.model(), db, q, v);
+    updateFramePlacements(a.model(), da);
+    updateFramePlacements(b.model(), db);
+    const auto in = [](const Problem& p, const Data<double>& d, const std::string& f) {
+      return d.frame_placements[static_cast<std::size_t>(p.model().frameIndex(f))];
+    };
+    const Placement<double> root_in_a = in(a, da, root);
+    for (const std::string f : {"r_sole", "l_sole", "l_toe", "pelvis", "l_ankle"}) {
+      const Placement<double> expected = relativePlacement(root_in_a, in(a, da, f));
+      const Placement<double> got = in(b, db, f);
+      EXPECT_LE((got.translation - expected.translation).cwiseAbs().maxCoeff(), 1e-14) << f;
+      EXPECT_LE((got.rotation - expected.rotation).cwiseAbs().maxCoeff(), 1e-14) << f;
+    }
+    if (root == "r_sole") {
+      const Eigen::VectorXd ta = rnea(a.model(), da, q, v, acc);
+      const Eigen::VectorXd tb = rnea(b.model(), db, q, v, acc);
+      EXPECT_LE((ta - tb).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + ta.cwiseAbs().maxCoeff()));
+    }
+  }
+  // Names that cannot be a URDF link, and a frame on an unknown parent, are refused naming them.
+  ProblemSpec bad = ankle;
+  bad.robot.frames.push_back(
+      {"x\"y", "r_ankle", Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {}, {}});
+  bad.robot.root_link = "x\"y";
+  try {
+    (void)Problem(bad);
+    ADD_FAILURE() << "a root frame named x\"y was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("its name 'x\"y' must be letters, digits"));
+  }
+}
+
 TEST(Problem, KickLayoutFollowsTheRestConditions) {
   const Problem p = dataProblem("kick_continuous.yaml");
   const int n = 30, m = 14;

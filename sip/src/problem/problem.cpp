@@ -11,9 +11,11 @@
 #include "sipline/taylor.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <map>
 #include <numbers>
@@ -35,6 +37,60 @@ std::string readFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The robot.frames entry named `name`, or null.
+const FrameSpec* declaredFrame(const RobotSpec& robot, const std::string& name) {
+  for (const FrameSpec& f : robot.frames) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+// robot.root naming a robot.frames entry (a sole frame on an ankle link): the URDF's text with
+// that frame as a link, fixed to the URDF link its chain of frames sits on (their placements
+// composed; the entry's own xyz and rpy verbatim when it sits on a link), for Model::fromUrdf
+// to root there. Errors name the entry.
+std::string urdfWithRootFrame(
+    const RobotSpec& robot, const FrameSpec& root,
+    const std::function<void(const SourceLocation&, const std::string&)>& fail) {
+  const auto safe = [](const std::string& n) {
+    return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+  };
+  if (!safe(root.name)) {
+    fail(root.where, "a frame named by robot.root becomes a link of the URDF: its name '" +
+                         root.name + "' must be letters, digits, '_', '-' or '.'");
+  }
+  Placement<double> x = placementFromXyzRpy(root.xyz, root.rpy);
+  std::string link = root.parent;
+  bool composed = false;
+  for (int hops = 0; const FrameSpec* up = declaredFrame(robot, link); ++hops) {
+    if (hops > static_cast<int>(robot.frames.size())) {
+      fail(root.where, "the frames below robot.root '" + root.name + "' form a cycle");
+    }
+    x = placementFromXyzRpy(up->xyz, up->rpy) * x;
+    link = up->parent;
+    composed = true;
+  }
+  Eigen::Vector3d rpy = root.rpy;
+  if (composed) {  // R = Rz(yaw) Ry(pitch) Rx(roll), as placementFromXyzRpy builds it
+    const Eigen::Matrix3d& r = x.rotation;
+    rpy = {std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
+           std::atan2(r(1, 0), r(0, 0))};
+  }
+  const Eigen::Vector3d& t = composed ? x.translation : root.xyz;
+  std::string text = readFile(robot.urdf);
+  const std::size_t end = text.rfind("</robot>");
+  if (end == std::string::npos) fail(robot.urdf_where, "no </robot> in " + robot.urdf);
+  std::ostringstream joint;
+  joint << std::setprecision(17) << "<link name=\"" << root.name << "\"/><joint name=\""
+        << root.name << "__robot_root\" type=\"fixed\"><parent link=\"" << link
+        << "\"/><child link=\"" << root.name << "\"/><origin xyz=\"" << t.x() << " " << t.y() << " "
+        << t.z() << "\" rpy=\"" << rpy.x() << " " << rpy.y() << " " << rpy.z() << "\"/></joint>\n";
+  text.insert(end, joint.str());
+  return text;
 }
 }  // namespace
 
@@ -60,9 +116,11 @@ int Problem::resolveFrame(const std::string& name, const SourceLocation& where) 
   return model_->frameIndex(name);
 }
 
-// robot.frames, in the order declared (a frame may sit on one declared before it).
+// robot.frames, in the order declared (a frame may sit on one declared before it); the one
+// robot.root names is a link of the model already.
 void Problem::addFrames(Model& model) const {
   for (const FrameSpec& f : spec_.robot.frames) {
+    if (f.name == spec_.robot.root_link) continue;
     if (!model.hasFrame(f.parent)) {
       fail(f.where_parent, "unknown parent '" + f.parent + "' of frame '" + f.name + "' in " +
                                spec_.robot.urdf + " (a link or a frame declared above it)");
@@ -77,19 +135,36 @@ void Problem::addFrames(Model& model) const {
 
 Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   std::optional<Model> model;
-  try {
-    model = Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link);
-  } catch (const std::invalid_argument& e) {
-    // Blame the key that is wrong: if the URDF loads at its own root, the file is fine and the
-    // root link is the problem; otherwise the file is (missing, malformed, unsupported).
-    bool file_loads = true;
+  if (const FrameSpec* root = declaredFrame(spec_.robot, spec_.robot.root_link)) {
+    // robot.root names a robot.frames entry: the URDF gains it as a link, rooted there.
     try {
       (void)Model::fromUrdf(spec_.robot.urdf);
-    } catch (const std::invalid_argument&) {
-      file_loads = false;
+    } catch (const std::invalid_argument& e) {
+      fail(spec_.robot.urdf_where, std::string("cannot load the robot: ") + e.what());
     }
-    fail(file_loads ? spec_.robot.where : spec_.robot.urdf_where,
-         std::string("cannot load the robot: ") + e.what());
+    const auto blame = [&](const SourceLocation& w, const std::string& what) { fail(w, what); };
+    const std::string text = urdfWithRootFrame(spec_.robot, *root, blame);
+    try {
+      model = Model::fromUrdf(text, root->name);
+    } catch (const std::invalid_argument& e) {
+      fail(spec_.robot.where, "cannot root the robot at frame '" + root->name + "' (on '" +
+                                  root->parent + "'): " + e.what());
+    }
+  } else {
+    try {
+      model = Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link);
+    } catch (const std::invalid_argument& e) {
+      // Blame the key that is wrong: if the URDF loads at its own root, the file is fine and
+      // the root link is the problem; otherwise the file is (missing, malformed, unsupported).
+      bool file_loads = true;
+      try {
+        (void)Model::fromUrdf(spec_.robot.urdf);
+      } catch (const std::invalid_argument&) {
+        file_loads = false;
+      }
+      fail(file_loads ? spec_.robot.where : spec_.robot.urdf_where,
+           std::string("cannot load the robot: ") + e.what());
+    }
   }
   addFrames(*model);
   model_ = std::make_shared<const Model>(std::move(*model));
