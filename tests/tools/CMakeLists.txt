@@ -36,3 +36,9 @@ add_test(NAME tools_plot_contacts_pyramid
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_contacts_test.py $<TARGET_FILE:sipline>
                  ${PROJECT_SOURCE_DIR}/tools ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_contact_pyramid.yaml ${work})
 set_tests_properties(tools_plot_contacts_pyramid PROPERTIES LABELS tools TIMEOUT 300)
+# bench/zoo/zoo.py: a seeded generation of the problem zoo, every problem loaded by `sipline
+# inspect` (no planning: seconds).
+add_test(NAME tools_zoo_inspect
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/zoo_inspect_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/zoo/zoo.py $<TARGET_FILE:sipline> ${work})
+set_tests_properties(tools_zoo_inspect PROPERTIES LABELS tools TIMEOUT 120)
