@@ -391,6 +391,29 @@ assert all(x["penetration"] == max(0.0, -x["gap"]) for x in w), w
 PY
     ;;
 
+  plan_g1_squat)
+    # The G1-like biped (models/g1_like.urdf, label e2e): it loads (35 moving joints, 8 of them
+    # mimic finger joints, 34.5 kg), and a squat on it with the default solver settings
+    # (data/g1_squat.yaml) plans and certifies, the mimic joints' rows proven with the rest.
+    run 0 "$sipline" inspect "$models/g1_like.urdf"
+    expect_out "35 moving joints"
+    expect_out "total mass 34.5 kg"
+    expect_out "mimic left_hand_index_1_joint"
+    run 0 "$sipline" inspect "$data/g1_squat.yaml"
+    expect_out "right_sole"
+    run 0 "$sipline" plan "$data/g1_squat.yaml" --out out --threads 2 --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the G1 squat's certificate lacks the mimic joints' rows"
+import json, sys
+c = json.load(open(sys.argv[1] + "/certificate.json"))
+names = {e["constraint"] for e in c["entries"]}
+for n in ("position[left_hand_index_1_joint]", "velocity[right_hand_thumb_1_joint]",
+          "torque[left_hand_middle_1_joint]", "position[pelvis].z"):
+    assert any(x.startswith(n) for x in names), n
+PY
+    ;;
+
   plan_squat)
     # Several contacts end to end (label e2e): examples/squat.yaml, a squat on both feet (the left
     # sole an extra planar contact held all along), plans and certifies; the certificate lists
