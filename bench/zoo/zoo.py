@@ -397,6 +397,90 @@ def g1_step(rng: random.Random, models: str) -> tuple[Problem, Params]:
     return p, {"length": length, "width": width, "swing_height": height}
 
 
+# The solver keys each template carries (iteration caps and the constraint tolerance, no penalty
+# or line-search tuning), written only with `generate --template-solver`: the comparison run.
+_CAPS = {"max_outer_iterations": 40, "max_inner_iterations": 15, "constraint_tolerance": 1.0e-3}
+TEMPLATE_SOLVER: dict[str, dict[str, Any]] = {
+    "hrp2_squat": {**_CAPS, "time_limit": 600},
+    "hrp2_step": {**_CAPS, "time_limit": 900},
+    "hrp2_lean": {**_CAPS, "time_limit": 900},
+    "hrp2_kick": {**_CAPS, "max_outer_iterations": 60, "time_limit": 600},
+    "arm7_reach": {"max_outer_iterations": 10, "max_inner_iterations": 30,
+                   "constraint_tolerance": 1.0e-4, "time_limit": 600},
+    "arm7_reach_around": {"max_outer_iterations": 20, "max_inner_iterations": 50,
+                          "constraint_tolerance": 1.0e-4, "time_limit": 600},
+    "g1_squat": {**_CAPS, "time_limit": 600},
+    "g1_step": {**_CAPS, "time_limit": 900},
+    "g1_reach": {**_CAPS, "time_limit": 600},
+    "g1_kick": {**_CAPS, "max_outer_iterations": 60, "time_limit": 600},
+}
+
+G1_SHOULDER_Z = G1_PELVIS_Z0 + 0.05 + 0.30   # the shoulder pitch axis over the soles, q = 0
+G1_ARM = 0.03 + 0.18 + 0.18 + 0.08            # shoulder to fist, arm straight
+
+
+def g1_reach(rng: random.Random, models: str) -> tuple[Problem, Params]:
+    """Both feet down (the squat's stance), the right fist to a point ahead at mid-duration and
+    back: a target drawn ahead of the right shoulder within 85 % of the arm's length of it."""
+    a = uniform(rng, 0.21, 0.39)
+    legs = G1_THIGH + G1_SHANK
+    shoulder = (0.0, 0.065 - 0.18, G1_SHOULDER_Z - legs * (1 - math.cos(a)))  # right_sole frame
+    while True:
+        target = [uniform(rng, 0.25, 0.42), uniform(rng, -0.20, -0.03), uniform(rng, 0.75, 1.05)]
+        if math.dist(target, shoulder) <= 0.85 * G1_ARM:
+            break
+    p: Problem = {
+        **g1_base(models, 10),
+        "duration": {"min": 1.0, "max": 4.0, "initial": 2.0},
+        "boundary": {"rest_at_start": True, "rest_at_end": True, "fix_start_posture": True,
+                     "end_at_start_posture": True, "start_posture": {**g1_bent(a), **G1_ARMS}},
+        "constraints": {
+            "joint_limits": {"position": True, "velocity": True},
+            "torque_limits": {"scale": 1.0},
+            "contact": g1_contact(),
+            "at_instants": [{"frame": "right_hand", "at": 0.5, "position": target,
+                             "tolerance": 0.02}]},
+        "contacts": [{"frame": "left_sole", "window": [0, 1], "target": "window_start",
+                      "planar": {"polygon": G1_SOLE, "mu": 0.7}, "min_normal_force": 30.0,
+                      "position_tolerance": 0.005, "orientation_tolerance": 0.02}],
+        "objective": {"type": "torque_change_squared", "contact_wrench_weight": 1.0},
+        **standard_sections()}
+    return p, {"knee_bend": a, "target": target}
+
+
+def g1_kick(rng: random.Random, models: str) -> tuple[Problem, Params]:
+    """examples/kick.yaml on the G1-like model: on the right foot (both legs rolled 0.1 rad, the
+    pelvis over it), the left foot kicks, the right fist held still."""
+    a = uniform(rng, 0.32, 0.48)            # kick.yaml: 0.40
+    speed = uniform(rng, 0.35, 0.65)        # kick.yaml: 0.5 m/s
+    ball = uniform(rng, 0.02, 0.06)
+    start = {**g1_bent(a, roll=0.10), "right_shoulder_pitch_joint": -0.40,
+             "right_elbow_joint": -1.20, "left_elbow_joint": -0.30}
+    ankle = ["right_ankle_pitch_joint", "right_ankle_roll_joint"]
+    p: Problem = {
+        **g1_base(models, 14),
+        "duration": {"min": 0.8, "max": 3.0, "initial": 1.6},
+        "boundary": {"rest_at_start": True, "rest_at_end": True, "fix_start_posture": True,
+                     "end_at_start_posture": True, "start_posture": start},
+        "constraints": {
+            "joint_limits": {"position": True, "velocity": True},
+            "torque_limits": {"scale": 1.0},
+            # kick.yaml's 600 N m/s at the ankle, scaled by the ankles' effort (50 / 230 and
+            # 150 N m: about a quarter)
+            "torque_change": {"joints": ankle, "max": 150.0},
+            "contact": g1_contact(),
+            "hold_pose": [{"frame": "right_hand", "position_tolerance": 0.005,
+                           "orientation_tolerance": 0.02}],
+            "frame_box": [{"frame": "left_sole", "min": [-0.6, -0.6, -0.002],
+                           "max": [0.6, 0.6, 0.5]}],
+            "at_instants": [{"frame": "left_sole", "at": 0.5, "velocity": [speed, "free", "free"]},
+                            {"frame": "left_sole", "at": 0.5, "position": ["free", "free", ball],
+                             "tolerance": 0.01}]},
+        "objective": {"type": "torque_change_squared"},
+        **standard_sections()}
+    return p, {"knee_bend": a, "speed": speed, "ball_height": ball}
+
+
 Family = Callable[[random.Random, str], tuple[Problem, Params]]
 # name -> (generator, problems in the zoo, template)
 FAMILIES: dict[str, tuple[Family, int, str]] = {
@@ -408,6 +492,8 @@ FAMILIES: dict[str, tuple[Family, int, str]] = {
     "arm7_reach_around": (arm7_reach_around, 7, "examples/reach_around.yaml"),
     "g1_squat": (g1_squat, 8, "examples/squat.yaml on models/g1_like.urdf"),
     "g1_step": (g1_step, 6, "examples/step.yaml on models/g1_like.urdf"),
+    "g1_reach": (g1_reach, 6, "examples/squat.yaml's stance on models/g1_like.urdf, a hand target"),
+    "g1_kick": (g1_kick, 6, "examples/kick.yaml on models/g1_like.urdf"),
 }
 
 
@@ -456,6 +542,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
             name = f"{family}_{i:02d}"
             if only and family not in only:
                 continue
+            if args.template_solver:
+                p["solver"] = dict(TEMPLATE_SOLVER[family])
             text = yaml.dump(p, Dumper=FlowDumper, sort_keys=False, width=100)
             header = (f"# bench/zoo: {name} (family {family}, seed {args.seed}; template "
                       f"{template})\n# drawn: {json.dumps(params)}\n")
@@ -463,6 +551,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
             problems.append({"name": name, "family": family, "file": f"{name}.yaml",
                              "params": params})
     manifest = {"seed": args.seed, "generator_commit": git_commit(HERE), "models": models,
+                "solver": "template" if args.template_solver else "defaults",
                 "families": {f: {"count": args.count if args.count is not None else c,
                                  "template": t} for f, (_, c, t) in FAMILIES.items()
                              if not only or f in only},
@@ -552,6 +641,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     entries = manifest["problems"]
     if args.family:
         entries = [e for e in entries if e["family"] in args.family]
+    if args.name:
+        entries = [e for e in entries if e["name"] in args.name]
     info = {"sipline": sipline, "sipline_sha256": sha256(sipline), "jobs": args.jobs,
             "timeout": args.timeout, "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "binary_commit": args.binary_commit, "machine": args.machine}
@@ -600,7 +691,10 @@ def cmd_report(args: argparse.Namespace) -> int:
         path = directory / "runs" / e["name"] / "record.json"
         if path.exists():
             records.append(json.loads(path.read_text()))
-    lines = [f"Seed {manifest['seed']}, {len(records)} of {len(manifest['problems'])} problems "
+    solver = ("the defaults (no solver section)" if manifest.get("solver", "defaults") == "defaults"
+              else "the templates' caps (generate --template-solver)")
+    lines = [f"Seed {manifest['seed']}, solver settings: {solver}"
+             f", {len(records)} of {len(manifest['problems'])} problems "
              f"planned; sipline {run_info.get('binary_commit') or '?'} "
              f"(sha256 {run_info.get('sipline_sha256', '?')[:12]}), `--threads 1`, one plan at a "
              f"time ({run_info.get('jobs', '?')} job), timeout {run_info.get('timeout', '?')} s"
@@ -663,6 +757,9 @@ def main(argv: list[str] | None = None) -> int:
     g.add_argument("--models", help="the models folder (default: this repository's models/)")
     g.add_argument("--family", action="append", help="only this family (repeatable)")
     g.add_argument("--count", type=int, help="problems per family (default: each family's own)")
+    g.add_argument("--template-solver", action="store_true",
+                   help="write each template's solver caps (iterations, tolerance, time limit): "
+                        "the comparison with the defaults")
     g.set_defaults(func=cmd_generate)
     r = sub.add_parser("run", help="plan every problem of a generated folder")
     r.add_argument("dir")
@@ -670,6 +767,7 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--jobs", type=int, default=1, help="plans at once (default 1)")
     r.add_argument("--timeout", type=float, default=300.0, help="seconds per plan (default 300)")
     r.add_argument("--family", action="append", help="only this family (repeatable)")
+    r.add_argument("--name", action="append", help="only this problem (repeatable)")
     r.add_argument("--force", action="store_true", help="re-plan problems already recorded")
     r.add_argument("--binary-commit", default="", help="the commit the binary was built from")
     r.add_argument("--machine", default="", help="a note on the machine, for the report")
