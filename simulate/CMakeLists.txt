@@ -10,11 +10,13 @@ if(NOT TARGET mujoco::mujoco)
 endif()
 
 sipline_add_layer(NAME simulate
-  SOURCES src/mjcf.cpp src/mujoco_model.cpp
+  SOURCES src/mjcf.cpp src/mujoco_model.cpp src/simulate.cpp
   PUBLIC_DEPS sipline::sip mujoco::mujoco
   COMPONENT_DEPS "taylor;bspline;dynamics;sip"
   FIND_DEPS "include(\"\${CMAKE_CURRENT_LIST_DIR}/SiplineMujoco.cmake\")"
             "if(NOT TARGET mujoco::mujoco)\n  set(sipline_FOUND FALSE)\n  set(sipline_NOT_FOUND_MESSAGE \"sipline: component simulate needs MuJoCo (find_package(mujoco))\")\n  return()\nendif()")
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(sipline_simulate PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(sipline_simulate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 install(FILES ${PROJECT_SOURCE_DIR}/cmake/SiplineMujoco.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sipline)
 

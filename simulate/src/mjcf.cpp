@@ -10,15 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "number_text.hpp"
+
 namespace sipline::sim {
 namespace {
 
 // A double as MJCF reads it back exactly (17 significant digits; MuJoCo parses with strtod).
-std::string num(double x) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
-}
+std::string num(double x) { return detail::numberText(x, 17); }
 
 std::string vec(const Eigen::Vector3d& v) {
   return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
@@ -67,7 +65,24 @@ constexpr double kPadMargin = 0.05;      // m, a support pad beyond its polygon'
 
 std::string friction(double mu) { return " friction=\"" + num(mu) + " 0.005 0.0001\""; }
 
-void checkGains(const Model& model, const MjcfOptions& o) {
+void checkSteps(const MjcfOptions& o) {
+  if (!(o.timestep > 0.0) || !std::isfinite(o.timestep)) {
+    throw std::invalid_argument("MJCF: timestep: expected a finite value > 0, got " +
+                                num(o.timestep));
+  }
+  // MuJoCo replaces a time constant below two steps by two steps (mjDSBL_REFSAFE): refuse it.
+  if (!std::isfinite(o.contact_timeconst) || o.contact_timeconst < 2.0 * o.timestep) {
+    throw std::invalid_argument("MJCF: contact time constant: expected at least two steps (" +
+                                num(2.0 * o.timestep) + " s), got " + num(o.contact_timeconst));
+  }
+  if (!std::isfinite(o.contact_dampratio) || !(o.contact_dampratio > 0.0)) {
+    throw std::invalid_argument("MJCF: contact damping ratio: expected a finite value > 0, got " +
+                                num(o.contact_dampratio));
+  }
+}
+
+void checkOptions(const Model& model, const MjcfOptions& o) {
+  checkSteps(o);
   if (o.kp.size() == 0 && o.kd.size() == 0) return;
   if (o.kp.size() != model.nv() || o.kd.size() != model.nv()) {
     throw std::invalid_argument("MJCF actuators: expected " + std::to_string(model.nv()) +
@@ -84,10 +99,6 @@ void checkGains(const Model& model, const MjcfOptions& o) {
       }
     }
   }
-  if (!(o.timestep > 0.0) || !std::isfinite(o.timestep)) {
-    throw std::invalid_argument("MJCF: timestep: expected a finite value > 0, got " +
-                                num(o.timestep));
-  }
 }
 
 // Geoms attached to bodies, written inside their <body>.
@@ -97,7 +108,7 @@ class Writer {
  public:
   Writer(const Model& model, const MjcfOptions& options)
       : model_(model), options_(options), geoms_(static_cast<std::size_t>(model.numBodies())) {
-    checkGains(model, options);
+    checkOptions(model, options);
     children_.resize(static_cast<std::size_t>(model.numBodies()));
     for (int b = 1; b < model.numBodies(); ++b)
       children_[static_cast<std::size_t>(model.body(b).parent)].push_back(b);
@@ -123,6 +134,8 @@ class Writer {
     s << "  <option timestep=\"" << num(options_.timestep) << "\" gravity=\""
       << vec(model_.gravity()) << "\" integrator=\"implicit\" cone=\"elliptic\"/>\n";
     s << "  <size njmax=\"2000\" nconmax=\"500\"/>\n";
+    s << "  <default><geom solref=\"" << num(options_.contact_timeconst) << " "
+      << num(options_.contact_dampratio) << "\"/></default>\n";
     s << "  <visual><global offwidth=\"1280\" offheight=\"960\"/></visual>\n";
     s << "  <worldbody>\n";
     for (const std::string& g : world_) s << "    " << g << "\n";
@@ -229,12 +242,13 @@ class Writer {
   std::vector<std::string> world_;
 };
 
-// A box whose top face is the rectangle [x0, x1] x [y0, y1] of a frame's x-y plane (its
-// placement: `box_in_frame`), half extents returned.
-Placement<double> boxUnder(double x0, double x1, double y0, double y1, double thickness,
-                           Eigen::Vector3d* half) {
+// A box with one face on the rectangle [x0, x1] x [y0, y1] of a frame's x-y plane, on the side
+// `side` (+1: above, the frame's +z: a sole inside its foot; -1: below, a support pad under its
+// contact): its placement in the frame; its half extents in `half`.
+Placement<double> boxOn(double side, double x0, double x1, double y0, double y1, double thickness,
+                        Eigen::Vector3d* half) {
   Placement<double> p = Placement<double>::identity();
-  p.translation = Eigen::Vector3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), -0.5 * thickness);
+  p.translation = Eigen::Vector3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * side * thickness);
   *half = Eigen::Vector3d(0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * thickness);
   return p;
 }
@@ -289,8 +303,8 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
   // The root contact's sole: the box under its support polygon (the ZMP bounds).
   if (root.enabled) {
     Eigen::Vector3d half;
-    const Placement<double> box = boxUnder(root.zmp_x_min, root.zmp_x_max, root.zmp_y_min,
-                                           root.zmp_y_max, kSoleThickness, &half);
+    const Placement<double> box = boxOn(1.0, root.zmp_x_min, root.zmp_x_max, root.zmp_y_min,
+                                        root.zmp_y_max, kSoleThickness, &half);
     const std::string name = "sole:" + root.frame;
     w.onFrame(model.frameIndex(root.frame), box,
               boxAttributes(name, half) + friction(root.friction) + kRobotCollision +
@@ -319,13 +333,13 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
     if (!shared) {
       if (c.type == sip::ContactType::planar) {
         Eigen::Vector3d half;
-        const Placement<double> box = boxUnder(x0, x1, y0, y1, kSoleThickness, &half);
+        const Placement<double> box = boxOn(1.0, x0, x1, y0, y1, kSoleThickness, &half);
         w.onFrame(c.frame, box,
                   boxAttributes(name, half) + friction(s.friction) + kRobotCollision +
                       " rgba=\"0.2 0.5 0.9 1\"");
       } else {
         Placement<double> p = Placement<double>::identity();
-        p.translation = Eigen::Vector3d(0, 0, -kPointRadius);
+        p.translation = Eigen::Vector3d(0, 0, kPointRadius);  // touching the plane at the origin
         w.onFrame(c.frame, p,
                   " name=\"" + escape(name) + "\" type=\"sphere\" size=\"" + num(kPointRadius) +
                       "\"" + friction(s.friction) + kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
@@ -341,14 +355,14 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
       Eigen::Vector3d half;
       Placement<double> pad = Placement<double>::identity();
       if (c.type == sip::ContactType::planar) {
-        pad = c.target * boxUnder(x0 - kPadMargin, x1 + kPadMargin, y0 - kPadMargin,
-                                  y1 + kPadMargin, kSoleThickness, &half);
+        pad = c.target * boxOn(-1.0, x0 - kPadMargin, x1 + kPadMargin, y0 - kPadMargin,
+                               y1 + kPadMargin, kSoleThickness, &half);
       } else {
         // A point contact's pad: a square across the ground normal, its top at the target.
         pad.rotation = ground.rotation;
         pad.translation = c.target.translation;
-        pad =
-            pad * boxUnder(-kPadMargin, kPadMargin, -kPadMargin, kPadMargin, kSoleThickness, &half);
+        pad = pad *
+              boxOn(-1.0, -kPadMargin, kPadMargin, -kPadMargin, kPadMargin, kSoleThickness, &half);
       }
       w.world().push_back("<geom" + boxAttributes("pad:" + problem.contactName(c.index), half) +
                           pose(pad.translation, pad.rotation) + friction(s.friction) +

@@ -32,6 +32,9 @@
 #include "sipline/sip.hpp"
 #include "util/number_text.hpp"
 #include "view_command.hpp"
+#ifdef SIPLINE_HAVE_SIMULATE
+#include "sipline/simulate.hpp"
+#endif
 
 namespace fs = std::filesystem;
 using namespace sipline::sip;
@@ -664,6 +667,41 @@ int plotCommand(const std::string& dir, const std::string& out) {
   return WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 ? 0 : 1;
 }
 
+#ifdef SIPLINE_HAVE_SIMULATE
+// `sipline simulate DIR`: the plan replayed in MuJoCo (simulate/), or its scene's MJCF. Exit 0
+// when the robot stands (or a fixed base ran), 1 when it fell, 4 bad input.
+int simulateCommand(const sipline::sim::SimulateOptions& options, bool write_mjcf,
+                    const std::string& mjcf_path, const std::string& progress) {
+  if (write_mjcf || !mjcf_path.empty()) {
+    std::printf("wrote %s\n", sipline::sim::writeMjcf(options, mjcf_path).c_str());
+    return 0;
+  }
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  int last_quarter = -1;
+  auto bar = [&](int step, int steps) {
+    if (progress == "quiet" || steps <= 0) return;
+    const double done = static_cast<double>(step) / steps;
+    if (progress == "json") {
+      std::cerr << nlohmann::json{{"step", step}, {"steps", steps}}.dump() << std::endl;
+    } else if (tty) {
+      const int width = 40, filled = static_cast<int>(done * width);
+      std::fprintf(stderr, "\rsimulate [%s%s] %3d%%  step %d / %d",
+                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                   static_cast<int>(100 * done), step, steps);
+      if (step == steps) std::fputc('\n', stderr);
+    } else if (static_cast<int>(4 * done) > last_quarter) {
+      last_quarter = static_cast<int>(4 * done);
+      std::fprintf(stderr, "simulate: %3d%%  step %d / %d\n", 25 * last_quarter, step, steps);
+    }
+  };
+  const sipline::sim::SimulateResult r = sipline::sim::simulate(options, bar);
+  std::printf("%s\n", r.verdict.c_str());
+  std::printf("wrote %s, %s (%d steps of %.4g ms in %.2f s wall)\n", r.csv.c_str(),
+              r.metrics.c_str(), r.steps, 1e3 * r.timestep, r.wall_seconds);
+  return r.fell ? 1 : 0;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -813,6 +851,48 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--bundle", view.bundle,
                        "viewer page template (default: the built or installed one)");
 
+  auto* sim_cmd = app.add_subcommand(
+      "simulate",
+      "replay a plan in MuJoCo (feedforward torques + joint PD, 1 kHz): writes DIR/sim/sim.csv "
+      "and metrics.json and prints a verdict (exit 0 stands, 1 fell, 4 bad input); "
+      "--write-mjcf writes the scene for MuJoCo's own tools");
+#ifdef SIPLINE_HAVE_SIMULATE
+  sipline::sim::SimulateOptions sim;
+  bool write_mjcf = false;
+  std::string mjcf_path, sim_progress = "text";
+  sim_cmd->add_option("dir", sim.dir, "output directory of 'sipline plan'")->required();
+  sim_cmd->add_option("--problem", sim.problem,
+                      "problem file (default: the one named in the solution)");
+  sim_cmd->add_option("--out", sim.out, "output directory (default: DIR/sim)");
+  sim_cmd->add_option("--kp", sim.kp, "joint PD stiffness [N m/rad], every joint")
+      ->capture_default_str();
+  sim_cmd->add_option("--kd", sim.kd, "joint PD damping [N m s/rad], every joint")
+      ->capture_default_str();
+  sim_cmd
+      ->add_option("--contact-timeconst", sim.contact_timeconst,
+                   "time constant of MuJoCo's soft contacts [s] (MuJoCo's default: 0.02)")
+      ->capture_default_str();
+  sim_cmd
+      ->add_option("--settle", sim.settle,
+                   "stand in the start posture this long [s] before the replay")
+      ->capture_default_str();
+  sim_cmd->add_option("--timestep", sim.timestep, "largest step [s]")->capture_default_str();
+  sim_cmd->add_option("--duration", sim.duration, "replay the plan's first seconds (default: T)");
+  sim_cmd->add_option("--fall-tilt", sim.fall_tilt, "fallen: base tilted beyond this [rad]")
+      ->capture_default_str();
+  sim_cmd
+      ->add_option("--fall-distance", sim.fall_distance,
+                   "fallen: centre of mass this far from the plan's [m]")
+      ->capture_default_str();
+  sim_cmd->add_flag("--write-mjcf", write_mjcf,
+                    "write the scene's MJCF (OUT/scene.xml) instead of simulating");
+  sim_cmd->add_option("--mjcf", mjcf_path, "write the scene's MJCF to this file instead");
+  sim_cmd->add_option("--progress", sim_progress, "text, quiet or json (JSON lines on stderr)")
+      ->check(CLI::IsMember({"text", "quiet", "json"}));
+#else
+  sim_cmd->allow_extras();
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -835,6 +915,16 @@ int main(int argc, char** argv) {
     if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
     if (*plot_cmd) return plotCommand(out_dir, out);
     if (*inspect_cmd) return inspectCommand(inspect_urdf, inspect_root);
+    if (*sim_cmd) {
+#ifdef SIPLINE_HAVE_SIMULATE
+      return simulateCommand(sim, write_mjcf, mjcf_path, sim_progress);
+#else
+      throw std::invalid_argument(
+          "simulate: this sipline was built without MuJoCo. Install it (Debian 12: apt-get "
+          "install libmujoco-dev, or scripts/install-deps.sh), then re-run cmake -S . -B build "
+          "and rebuild: the simulate layer is built when MuJoCo's CMake package is found");
+#endif
+    }
     if (*view_cmd) {
       std::printf("wrote %s\n", writeView(view).c_str());
       return 0;

@@ -1,10 +1,14 @@
 # Tests of the simulate layer (MuJoCo): the dynamics oracle (mj_inverse against rnea on every
-# model of models/), the MJCF scenes, `sipline simulate`. Label simulate: the sanitizer run may
-# leave it out with -LE simulate.
+# model of models/), the scenes of the examples, `sipline simulate` on a planned motion and its
+# bad input. Label simulate: the sanitizer run may leave it out with -LE simulate.
+find_package(nlohmann_json 3 REQUIRED)
 sipline_add_test(NAME simulate_test
-  SOURCES oracle_test.cpp
-  LIBS sipline::simulate
+  SOURCES oracle_test.cpp simulate_test.cpp
+  LIBS sipline::simulate nlohmann_json::nlohmann_json
   LABELS simulate)
 target_compile_definitions(simulate_test PRIVATE
   SIPLINE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-  SIPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  SIPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  SIPLINE_SIP_DATA="${PROJECT_SOURCE_DIR}/tests/sip/data"
+  SIPLINE_CLI="$<TARGET_FILE:sipline>")
+add_dependencies(simulate_test sipline)

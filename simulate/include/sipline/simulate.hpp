@@ -5,3 +5,4 @@
 
 #include "sipline/simulate/mjcf.hpp"
 #include "sipline/simulate/mujoco_model.hpp"
+#include "sipline/simulate/simulate.hpp"

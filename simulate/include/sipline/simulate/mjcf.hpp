@@ -35,6 +35,9 @@ struct MjcfOptions {
   // with the damping term integrated implicitly (integrator="implicit"). kp, kd >= 0 per joint
   // (size nq) or empty (no actuators).
   Eigen::VectorXd kp, kd;
+  // The contacts' softness, every geom's solref [s, 1]: MuJoCo's default is 0.02 s, critically
+  // damped; the time constant must be at least two steps.
+  double contact_timeconst = 0.005, contact_dampratio = 1.0;
   // Visual sticks from each body's origin to its children's (no mass, no collision), so that the
   // robot can be seen in MuJoCo's viewer.
   bool sticks = true;
@@ -55,15 +58,18 @@ struct SceneGeoms {
 };
 
 // The robot alone, root welded to the world unless options.free_base. Throws
-// std::invalid_argument on a negative or non-finite gain or gains of the wrong size.
+// std::invalid_argument on a negative or non-finite gain, gains of the wrong size, a timestep
+// that is not > 0, a contact time constant below two steps or a damping ratio that is not > 0.
 std::string modelMjcf(const Model& model, const MjcfOptions& options = {});
 
 // The problem's scene: the robot (free base when the problem has a root contact or extra
 // contacts), a ground plane through the root contact's sole frame (the root frame's z = 0 plane
 // without one) with friction mu of the root contact, a box under each planar contact's polygon
-// (its bounding rectangle in the frame's x-y plane, 2 cm thick, its top face on the sole) and a
-// sphere of radius 5 mm for a point contact, each with its contact's mu; a support pad at the
-// target pose of each extra contact off the ground plane; the collision geometry of
+// (its bounding rectangle in the frame's x-y plane, 2 cm thick inside the foot: its bottom face
+// is the sole) and a sphere of radius 5 mm touching the frame's x-y plane at its origin for a
+// point contact, each with its contact's mu; a support pad (2 cm thick, 5 cm beyond the
+// polygon's rectangle, its top face at the target) at the target pose of each extra contact off
+// the ground plane; the collision geometry of
 // `collisions:` (spheres and capsules in their links' frames) and the obstacles (plane, sphere,
 // capsule, box; fixed in the world). Robot geoms collide with world geoms only (never with each
 // other). Throws std::invalid_argument as modelMjcf.

@@ -1,0 +1,614 @@
+// A plan replayed in MuJoCo (simulate.hpp).
+#include "sipline/simulate/simulate.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "number_text.hpp"
+#include "sipline/dynamics.hpp"
+#include "sipline/simulate/mjcf.hpp"
+#include "sipline/simulate/mujoco_model.hpp"
+#include "sipline/sip.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sipline::sim {
+namespace {
+
+std::string num(double x) { return detail::numberText(x, 6); }
+
+void requireFinite(double value, bool positive, const char* flag, const char* what) {
+  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+    throw std::invalid_argument(std::string(flag) + ": expected " + what + ", got " + num(value));
+  }
+}
+
+// The plan of a `sipline plan` folder: its problem (re-loaded and checked by hash) and motion.
+struct Plan {
+  std::string solution_path;
+  sip::Problem problem;
+  Eigen::VectorXd x;
+};
+
+Plan loadPlan(const SimulateOptions& o) {
+  if (o.dir.empty()) throw std::invalid_argument("simulate: DIR: expected a `sipline plan` folder");
+  if (!fs::is_directory(o.dir)) {
+    throw std::invalid_argument(o.dir +
+                                ": no such folder (expected the output folder of "
+                                "`sipline plan PROBLEM --out DIR`)");
+  }
+  const std::string path = (fs::path(o.dir) / "solution.json").string();
+  if (!fs::is_regular_file(path)) {
+    throw std::invalid_argument(o.dir +
+                                ": no plan here (solution.json is missing; `sipline plan PROBLEM "
+                                "--out " +
+                                o.dir + "` writes it)");
+  }
+  const sip::SolutionFile s = sip::readSolution(path);
+  sip::Problem problem = sip::loadProblemOf(s, path, o.problem);
+  Eigen::VectorXd x = sip::decisionVectorOf(problem, s, path);
+  return Plan{path, std::move(problem), std::move(x)};
+}
+
+std::string outDir(const SimulateOptions& o) {
+  return o.out.empty() ? (fs::path(o.dir) / "sim").string() : o.out;
+}
+
+MjcfOptions mjcfOptions(const SimulateOptions& o, const sip::Problem& problem, double h) {
+  MjcfOptions m;
+  m.timestep = h;
+  m.kp = Eigen::VectorXd::Constant(problem.numJoints(), o.kp);
+  m.kd = Eigen::VectorXd::Constant(problem.numJoints(), o.kd);
+  m.contact_timeconst = o.contact_timeconst;
+  return m;
+}
+
+MujocoModel compileScene(const sip::Problem& problem, const MjcfOptions& m, SceneGeoms* geoms,
+                         std::string* text) {
+  *text = problemMjcf(problem, m, geoms);
+  return MujocoModel::compile(
+      *text, "the robot of " + problem.spec().source + " (" + problem.model().source() + ")");
+}
+
+// Per interval of the certificate, the hull of a normal-force row's enclosures (every corner of
+// an uncertain box): [t0, t1] -> [lo, hi].
+struct Enclosures {
+  std::vector<std::array<double, 4>> boxes;  // t0, t1, lo, hi
+  bool empty() const { return boxes.empty(); }
+  // The enclosure at t (hull over the boxes that hold t); false when none does.
+  bool at(double t, double* lo, double* hi) const {
+    bool found = false;
+    for (const auto& b : boxes) {
+      if (t < b[0] - 1e-12 || t > b[1] + 1e-12) continue;
+      *lo = found ? std::min(*lo, b[2]) : b[2];
+      *hi = found ? std::max(*hi, b[3]) : b[3];
+      found = true;
+    }
+    return found;
+  }
+};
+
+Enclosures enclosuresOf(const sip::CertificateFile& c, const std::string& kind,
+                        const std::string& constraint) {
+  Enclosures e;
+  for (const auto& entry : c.entries) {
+    if (entry.kind != kind || entry.constraint != constraint || entry.interval < 0) continue;
+    e.boxes.push_back({entry.t0, entry.t1, entry.enclosure_lo, entry.enclosure_hi});
+  }
+  return e;
+}
+
+// Rotation angle [rad] between two rotations.
+double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double c = std::clamp(0.5 * ((a.transpose() * b).trace() - 1.0), -1.0, 1.0);
+  return std::acos(c);
+}
+
+Placement<double> bodyPose(const mjData* d, int body) {
+  Placement<double> p;
+  for (int r = 0; r < 3; ++r) {
+    p.translation[r] = d->xpos[3 * body + r];
+    for (int c = 0; c < 3; ++c) p.rotation(r, c) = d->xmat[9 * body + 3 * r + c];
+  }
+  return p;
+}
+
+// A simulated contact geom: where its frame is, which plan contacts it stands for, its wrench.
+struct SimContact {
+  std::string geom, frame_name;
+  int geom_id = -1, frame = -1, mj_body = -1;
+  std::vector<int> windows;  // indices in SceneGeoms::contacts (the plan's contacts on it)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();  // frame axes
+};
+
+}  // namespace
+
+void SimulateOptions::validate() const {
+  requireFinite(kp, false, "--kp", "a finite gain >= 0 [N m/rad]");
+  requireFinite(kd, false, "--kd", "a finite gain >= 0 [N m s/rad]");
+  requireFinite(settle, false, "--settle", "a time in [0, 10] s");
+  if (settle > 10.0) {
+    throw std::invalid_argument("--settle: expected a time in [0, 10] s, got " + num(settle));
+  }
+  requireFinite(timestep, true, "--timestep", "a step in (0, 0.01] s");
+  if (timestep > 0.01) {
+    throw std::invalid_argument("--timestep: expected a step in (0, 0.01] s, got " + num(timestep));
+  }
+  if (!std::isnan(duration)) requireFinite(duration, true, "--duration", "a duration > 0 s");
+  requireFinite(contact_timeconst, true, "--contact-timeconst", "a time constant > 0 s");
+  if (contact_timeconst < 2.0 * timestep) {
+    throw std::invalid_argument(
+        "--contact-timeconst: expected at least two steps (2 x --timestep = " +
+        num(2.0 * timestep) + " s), got " + num(contact_timeconst));
+  }
+  requireFinite(fall_tilt, true, "--fall-tilt", "an angle > 0 rad");
+  requireFinite(fall_distance, true, "--fall-distance", "a distance > 0 m");
+}
+
+std::string writeMjcf(const SimulateOptions& options, const std::string& path_in) {
+  options.validate();
+  const Plan plan = loadPlan(options);
+  const double T = plan.problem.duration(plan.x);
+  const int n = std::max(1, static_cast<int>(std::ceil(T / options.timestep - 1e-9)));
+  std::string text;
+  SceneGeoms geoms;
+  compileScene(plan.problem, mjcfOptions(options, plan.problem, T / n), &geoms, &text);
+  const std::string path =
+      path_in.empty() ? (fs::path(outDir(options)) / "scene.xml").string() : path_in;
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  std::ofstream f(path);
+  if (!(f << text)) throw std::invalid_argument(path + ": cannot write the MJCF");
+  return path;
+}
+
+SimulateResult simulate(const SimulateOptions& options,
+                        const std::function<void(int, int)>& progress) {
+  options.validate();
+  const Plan plan = loadPlan(options);
+  const sip::Problem& problem = plan.problem;
+  const Model& model = problem.model();
+  const double T = problem.duration(plan.x);
+  const double D = std::isnan(options.duration) ? T : options.duration;
+  if (D > T * (1.0 + 1e-12)) {
+    throw std::invalid_argument("--duration: " + num(D) + " s is beyond the plan (" +
+                                plan.solution_path + ": T = " + num(T) + " s)");
+  }
+  // Steps of h = T / N <= timestep, so that the plan's samples fall on them.
+  const int N = std::max(1, static_cast<int>(std::ceil(T / options.timestep - 1e-9)));
+  const double h = T / N;
+  const int K = std::min(N, static_cast<int>(std::llround(D / h)));
+
+  // The certificate (if any) of this very motion: its normal-force enclosures.
+  const std::string cert_path = (fs::path(options.dir) / "certificate.json").string();
+  std::optional<sip::CertificateFile> cert;
+  if (fs::is_regular_file(cert_path)) {
+    cert = sip::readCertificate(cert_path);
+    if (cert->problem_hash != problem.hash()) {
+      throw std::invalid_argument(cert_path +
+                                  ": the certificate of another problem (problem_hash " +
+                                  cert->problem_hash + ", the plan's " + problem.hash() + ")");
+    }
+    if (cert->motion_digest != sip::motionDigest(problem, plan.x)) {
+      throw std::invalid_argument(cert_path +
+                                  ": a stale certificate (its motion_digest is not the "
+                                  "solution's: the motion changed after certifying)");
+    }
+  }
+
+  // The plan, sampled by the library at the steps.
+  const sip::MotionSamples samples = sip::sampleMotion(problem, plan.x, N + 1);
+  std::map<std::string, int> col;
+  for (std::size_t c = 0; c < samples.columns.size(); ++c)
+    col[samples.columns[c]] = static_cast<int>(c);
+  auto column = [&](const std::string& name) {
+    const auto it = col.find(name);
+    if (it == col.end()) throw std::logic_error("sampleMotion: no column " + name);
+    return it->second;
+  };
+  const int nj = model.nv();
+  std::vector<int> cq(nj), cv(nj), ctau(nj);
+  for (int j = 0; j < nj; ++j) {
+    cq[j] = column("q:" + model.joint(j).name);
+    cv[j] = column("qd:" + model.joint(j).name);
+    ctau[j] = column("tau:" + model.joint(j).name);
+  }
+
+  // The scene.
+  SceneGeoms scene;
+  std::string mjcf;
+  const MjcfOptions mo = mjcfOptions(options, problem, h);
+  const MujocoModel mj = compileScene(problem, mo, &scene, &mjcf);
+  const Eigen::VectorXd& kp = mo.kp;
+  const Eigen::VectorXd& kd = mo.kd;
+  mjModel* m = mj.model();
+  mjData* d = mj.data();
+  const bool free_base = hasFreeBase(problem);
+  std::vector<int> qadr(nj), dadr(nj), act(nj);
+  for (int j = 0; j < nj; ++j) {
+    const int id = mj.id(mjOBJ_JOINT, model.joint(j).name);
+    qadr[j] = m->jnt_qposadr[id];
+    dadr[j] = m->jnt_dofadr[id];
+    act[j] = mj.id(mjOBJ_ACTUATOR, model.joint(j).name);
+  }
+  // Mimic joints start on their coupling.
+  std::vector<std::pair<int, int>> mimic_adr;  // (qpos of the mimic, its tree joint)
+  for (int t = 0; t < model.numTreeJoints(); ++t) {
+    if (model.treeJoints()[t].mimic) {
+      mimic_adr.emplace_back(m->jnt_qposadr[mj.id(mjOBJ_JOINT, model.treeJoints()[t].name)], t);
+    }
+  }
+  const int root_body = mj.id(mjOBJ_BODY, model.body(0).name);
+
+  // The contacts' geoms (one per sole; several windows of one frame share it).
+  std::vector<SimContact> contacts;
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const auto& c = scene.contacts[i];
+    auto it = std::find_if(contacts.begin(), contacts.end(),
+                           [&](const SimContact& s) { return s.geom == c.geom; });
+    if (it == contacts.end()) {
+      SimContact s;
+      s.geom = c.geom;
+      s.frame_name = c.frame;
+      s.geom_id = mj.id(mjOBJ_GEOM, c.geom);
+      s.frame = model.frameIndex(c.frame);
+      s.mj_body = mj.id(mjOBJ_BODY, model.body(model.frame(s.frame).body).name);
+      contacts.push_back(s);
+      it = contacts.end() - 1;
+    }
+    it->windows.push_back(static_cast<int>(i));
+  }
+
+  // Per plan contact: its window [s], planned normal force column, enclosure, planned pose.
+  struct Window {
+    double t0 = 0.0, t1 = 0.0;
+    int fz_column = -1;
+    Enclosures enclosure;
+    bool scaled = false;  // the enclosure is of w^ (an extra contact): s w^ lies in hull(0, it)
+    Eigen::Matrix3d planned_rotation = Eigen::Matrix3d::Identity();
+    std::array<int, 3> position_columns{};  // the planned sole origin (x:F, y:F, z:F)
+    // Measured.
+    bool started = false;
+    Eigen::Vector3d start_position = Eigen::Vector3d::Zero(),
+                    start_planned = Eigen::Vector3d::Zero();
+    ContactMetrics metrics;
+    int inside = 0, counted = 0;
+  };
+  std::vector<Window> windows(scene.contacts.size());
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const auto& c = scene.contacts[i];
+    Window& w = windows[i];
+    w.metrics.name = c.name;
+    w.metrics.geom = c.geom;
+    if (c.extra < 0) {
+      w.t0 = 0.0, w.t1 = T;
+      w.fz_column = column("Fz");
+      w.planned_rotation = problem.solePlacement().rotation;
+      if (cert) w.enclosure = enclosuresOf(*cert, "normal_force", "normal_force");
+    } else {
+      const sip::ExtraContact& x = problem.contacts()[static_cast<std::size_t>(c.extra)];
+      w.t0 = x.start * T, w.t1 = x.end * T;
+      w.fz_column = column("w:" + c.name + ".Fz");
+      w.planned_rotation = x.target.rotation;
+      w.scaled = true;
+      if (cert) {
+        w.enclosure =
+            enclosuresOf(*cert, "contact_normal_force", "contact_normal_force[" + c.name + "]");
+      }
+    }
+    w.metrics.start = w.t0, w.metrics.end = w.t1;
+    w.position_columns = {column("x:" + c.frame), column("y:" + c.frame), column("z:" + c.frame)};
+    w.metrics.min_normal_force = HUGE_VAL, w.metrics.max_normal_force = -HUGE_VAL;
+  }
+
+  // The output files.
+  const std::string out = outDir(options);
+  fs::create_directories(out);
+  SimulateResult r;
+  r.out_dir = out;
+  r.csv = (fs::path(out) / "sim.csv").string();
+  r.metrics = (fs::path(out) / "metrics.json").string();
+  r.kp = kp, r.kd = kd;
+  r.timestep = h, r.duration = K * h, r.plan_duration = T, r.steps = K, r.free_base = free_base;
+  std::ofstream csv(r.csv);
+  if (!csv) throw std::invalid_argument(r.csv + ": cannot write");
+  {
+    std::ostringstream head;
+    head << "t";
+    for (const char* pre : {"q:", "v:", "tau:", "err:"})
+      for (int j = 0; j < nj; ++j) head << "," << pre << model.joint(j).name;
+    for (const char* c : {"base:x", "base:y", "base:z", "base:tilt", "com:x", "com:y", "com:z",
+                          "com_plan:x", "com_plan:y", "com_plan:z"})
+      head << "," << c;
+    for (const SimContact& c : contacts) {
+      for (const char* k :
+           {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "cop_x", "cop_y", "Fz_plan", "x", "y", "z"})
+        head << "," << k << ":" << c.frame_name;
+    }
+    csv << head.str() << "\n";
+  }
+
+  // The start: the planned posture and velocity, the base where the plan has it (the world is
+  // the root frame at t = 0).
+  const auto& s0 = samples.values.front();
+  for (int j = 0; j < nj; ++j) {
+    d->qpos[qadr[j]] = s0[static_cast<std::size_t>(cq[j])];
+    d->qvel[dadr[j]] = s0[static_cast<std::size_t>(cv[j])];
+  }
+  for (const auto& [adr, t] : mimic_adr) {
+    const Joint& jt = model.treeJoints()[t];
+    d->qpos[adr] = jt.multiplier * s0[static_cast<std::size_t>(cq[jt.coordinate])] + jt.offset;
+  }
+
+  // Settling: the start posture held (references and feedforward of t = 0) for options.settle.
+  const int settle_steps = static_cast<int>(std::llround(options.settle / h));
+  for (int k = 0; k < settle_steps; ++k) {
+    for (int j = 0; j < nj; ++j) {
+      d->ctrl[act[j]] = s0[static_cast<std::size_t>(ctau[j])] +
+                        kp[j] * s0[static_cast<std::size_t>(cq[j])] +
+                        kd[j] * s0[static_cast<std::size_t>(cv[j])];
+    }
+    mj_step(m, d);
+  }
+  d->time = 0.0;
+
+  Data<double> pdata(model);
+  double sum_sq = 0.0;
+  long count_sq = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  char buf[64];
+  auto put = [&](std::ostringstream& s, double v) {
+    std::snprintf(buf, sizeof buf, ",%.9g", v);
+    s << buf;
+  };
+  const int report_every = std::max(1, K / 100);
+  for (int k = 0; k <= K; ++k) {
+    const auto& s = samples.values[static_cast<std::size_t>(k)];
+    const double t = k * h;
+    // Feedforward plus PD around the plan: ctrl = tau_ff + kp q_ref + kd v_ref.
+    Eigen::VectorXd q(nj), v(nj), command(nj);
+    for (int j = 0; j < nj; ++j) {
+      q[j] = d->qpos[qadr[j]];
+      v[j] = d->qvel[dadr[j]];
+      const double qr = s[static_cast<std::size_t>(cq[j])], vr = s[static_cast<std::size_t>(cv[j])];
+      const double ff = s[static_cast<std::size_t>(ctau[j])];
+      d->ctrl[act[j]] = ff + kp[j] * qr + kd[j] * vr;
+      command[j] = ff + kp[j] * (qr - q[j]) + kd[j] * (vr - v[j]);
+      const double excess = std::abs(command[j]) - model.joint(j).limits.effort;
+      if (excess > r.max_torque_excess) {
+        r.max_torque_excess = excess;
+        r.torque_excess_joint = model.joint(j).name;
+      }
+    }
+    // The forces at this state (mj_step's forward pass, then its integration to t + h).
+    if (k < K) {
+      mj_step(m, d);
+    } else {
+      mj_forward(m, d);
+    }
+    // The state the forces belong to is the one before the step: q, v (and the base's pose,
+    // read from xpos/xmat, which mj_step computed before integrating).
+    std::ostringstream row;
+    std::snprintf(buf, sizeof buf, "%.9g", t);
+    row << buf;
+    Eigen::VectorXd err(nj);
+    for (int j = 0; j < nj; ++j) {
+      err[j] = q[j] - s[static_cast<std::size_t>(cq[j])];
+      sum_sq += err[j] * err[j];
+      ++count_sq;
+      if (std::abs(err[j]) > r.max_tracking_error) {
+        r.max_tracking_error = std::abs(err[j]);
+        r.worst_joint = model.joint(j).name;
+        r.worst_tracking_at = t;
+      }
+    }
+    for (int j = 0; j < nj; ++j) put(row, q[j]);
+    for (int j = 0; j < nj; ++j) put(row, v[j]);
+    for (int j = 0; j < nj; ++j) put(row, d->actuator_force[act[j]]);
+    for (int j = 0; j < nj; ++j) put(row, err[j]);
+    // The base and the centre of mass against the plan's (the base is fixed there).
+    const Placement<double> base = bodyPose(d, root_body);
+    const double tilt = angleBetween(base.rotation, Eigen::Matrix3d::Identity());
+    Eigen::VectorXd qp(nj);
+    for (int j = 0; j < nj; ++j) qp[j] = s[static_cast<std::size_t>(cq[j])];
+    const Eigen::Vector3d com_plan = centerOfMass(model, pdata, qp);
+    const Eigen::Vector3d com(d->subtree_com[3 * root_body], d->subtree_com[3 * root_body + 1],
+                              d->subtree_com[3 * root_body + 2]);
+    for (int i = 0; i < 3; ++i) put(row, base.translation[i]);
+    put(row, tilt);
+    for (int i = 0; i < 3; ++i) put(row, com[i]);
+    for (int i = 0; i < 3; ++i) put(row, com_plan[i]);
+    const double com_error = (com - com_plan).norm();
+    r.max_base_error = std::max(r.max_base_error, com_error);
+    if (!r.fell && free_base && (tilt > options.fall_tilt || com_error > options.fall_distance)) {
+      r.fell = true;
+      r.fell_at = t;
+      r.fall_reason = tilt > options.fall_tilt
+                          ? "the base tilted by " + num(tilt) + " rad (--fall-tilt " +
+                                num(options.fall_tilt) + ")"
+                          : "the centre of mass " + num(com_error) +
+                                " m from the plan's (--fall-distance " +
+                                num(options.fall_distance) + ")";
+    }
+    // Contact wrenches on each sole, at its frame, in its axes.
+    for (SimContact& c : contacts) {
+      c.force.setZero();
+      c.moment.setZero();
+    }
+    std::vector<Placement<double>> frames(contacts.size());
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+      frames[i] = bodyPose(d, contacts[i].mj_body) * model.frame(contacts[i].frame).placement;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& con = d->contact[i];
+      for (std::size_t ci = 0; ci < contacts.size(); ++ci) {
+        const bool first = con.geom1 == contacts[ci].geom_id;
+        if (!first && con.geom2 != contacts[ci].geom_id) continue;
+        mjtNum f[6];
+        mj_contactForce(m, d, i, f);
+        // The contact frame's rows are its axes in the world (the first the normal, from geom1
+        // to geom2); the force acts on geom2 along it, on geom1 against it.
+        Eigen::Vector3d world = Eigen::Vector3d::Zero();
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) world[b] += f[a] * con.frame[3 * a + b];
+        if (first) world = -world;
+        const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
+        const Placement<double>& fr = frames[ci];
+        contacts[ci].force += fr.rotation.transpose() * world;
+        contacts[ci].moment += fr.rotation.transpose() * (p - fr.translation).cross(world);
+      }
+    }
+    for (std::size_t ci = 0; ci < contacts.size(); ++ci) {
+      const SimContact& c = contacts[ci];
+      const double fz = c.force.z();
+      double fz_plan = 0.0;
+      for (int wi : c.windows) {
+        Window& w = windows[static_cast<std::size_t>(wi)];
+        if (t < w.t0 - 1e-12 || t > w.t1 + 1e-12) continue;
+        fz_plan += s[static_cast<std::size_t>(w.fz_column)];
+        const Placement<double>& fr = frames[ci];
+        w.metrics.min_normal_force = std::min(w.metrics.min_normal_force, fz);
+        w.metrics.max_normal_force = std::max(w.metrics.max_normal_force, fz);
+        if (fz > 1.0) {  // loaded: slip, tilt and sink against the plan
+          ++w.metrics.loaded_steps;
+          Eigen::Vector3d planned;
+          for (int a = 0; a < 3; ++a)
+            planned[a] =
+                s[static_cast<std::size_t>(w.position_columns[static_cast<std::size_t>(a)])];
+          const Eigen::Vector3d offset = fr.translation - planned;
+          if (!w.started) {
+            w.started = true;
+            w.start_position = fr.translation;
+            w.start_planned = planned;
+          }
+          // The ground plane's normal is the planned sole's z axis.
+          const Eigen::Vector3d n = w.planned_rotation.col(2);
+          const Eigen::Vector3d delta = fr.translation - w.start_position;
+          const Eigen::Vector3d planned_delta = planned - w.start_planned;
+          w.metrics.max_slip = std::max(w.metrics.max_slip, (delta - n.dot(delta) * n).norm());
+          w.metrics.max_planned_motion = std::max(
+              w.metrics.max_planned_motion, (planned_delta - n.dot(planned_delta) * n).norm());
+          w.metrics.max_tilt = std::max(
+              w.metrics.max_tilt, std::acos(std::clamp(n.dot(fr.rotation.col(2)), -1.0, 1.0)));
+          w.metrics.max_sink = std::max(w.metrics.max_sink, -n.dot(offset));
+        }
+        double lo = 0.0, hi = 0.0;
+        if (w.enclosure.at(t, &lo, &hi)) {
+          if (w.scaled) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+          ++w.counted;
+          if (fz >= lo && fz <= hi) ++w.inside;
+        }
+      }
+      for (int a = 0; a < 3; ++a) put(row, c.force[a]);
+      for (int a = 0; a < 3; ++a) put(row, c.moment[a]);
+      put(row, fz > 1e-6 ? -c.moment.y() / fz : 0.0);
+      put(row, fz > 1e-6 ? c.moment.x() / fz : 0.0);
+      put(row, fz_plan);
+      for (int a = 0; a < 3; ++a) put(row, frames[ci].translation[a]);
+    }
+    csv << row.str() << "\n";
+    if (progress && (k % report_every == 0 || k == K)) progress(k, K);
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.rms_tracking_error = count_sq > 0 ? std::sqrt(sum_sq / count_sq) : 0.0;
+  for (Window& w : windows) {
+    if (w.counted > 0) w.metrics.normal_force_inside = static_cast<double>(w.inside) / w.counted;
+    if (!w.started) w.metrics.min_normal_force = w.metrics.max_normal_force = 0.0;
+    r.max_slip = std::max(r.max_slip, w.metrics.max_slip);
+    r.max_tilt = std::max(r.max_tilt, w.metrics.max_tilt);
+    r.contacts.push_back(w.metrics);
+  }
+  csv.close();
+  if (!csv) throw std::invalid_argument(r.csv + ": cannot write");
+
+  // The verdict.
+  std::ostringstream v;
+  if (!free_base) {
+    v << "fixed base";
+  } else if (r.fell) {
+    v << "FELL at t = " << num(r.fell_at) << " s (" << r.fall_reason << ")";
+  } else {
+    v << "stands";
+  }
+  v << "; joint tracking max " << num(r.max_tracking_error) << " rad (" << r.worst_joint
+    << " at t = " << num(r.worst_tracking_at) << " s), RMS " << num(r.rms_tracking_error);
+  if (!r.contacts.empty()) {
+    v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad";
+  }
+  if (r.max_torque_excess > 0.0) {
+    v << "; torque " << num(r.max_torque_excess) << " N m beyond the limit ("
+      << r.torque_excess_joint << ")";
+  } else {
+    v << "; torques within limits";
+  }
+  for (const ContactMetrics& c : r.contacts) {
+    if (!std::isnan(c.normal_force_inside)) {
+      v << "; " << c.name << " normal force in its certified enclosure "
+        << num(100.0 * c.normal_force_inside) << " % of the time";
+    }
+  }
+  r.verdict = v.str();
+
+  nlohmann::json j;
+  j["solution"] = plan.solution_path;
+  j["problem"] = problem.spec().source;
+  j["mujoco"] = mj_versionString();
+  j["timestep"] = h;
+  j["steps"] = K;
+  j["duration"] = r.duration;
+  j["plan_duration"] = T;
+  j["free_base"] = free_base;
+  nlohmann::json g = nlohmann::json::object();
+  for (int i = 0; i < nj; ++i) g[model.joint(i).name] = {{"kp", kp[i]}, {"kd", kd[i]}};
+  j["gains"] = g;
+  j["settle"] = settle_steps * h;
+  j["contact_timeconst"] = options.contact_timeconst;
+  j["tracking"] = {{"max", r.max_tracking_error},
+                   {"rms", r.rms_tracking_error},
+                   {"joint", r.worst_joint},
+                   {"at", r.worst_tracking_at}};
+  j["max_slip"] = r.max_slip;
+  j["max_tilt"] = r.max_tilt;
+  j["fell"] = r.fell;
+  j["fell_at"] = r.fell ? nlohmann::json(r.fell_at) : nlohmann::json(nullptr);
+  j["fall_reason"] = r.fall_reason;
+  j["fall_thresholds"] = {{"tilt", options.fall_tilt}, {"distance", options.fall_distance}};
+  j["max_com_error"] = r.max_base_error;
+  j["torque_beyond_limit"] = {{"max", std::max(0.0, r.max_torque_excess)},
+                              {"joint", r.torque_excess_joint}};
+  nlohmann::json cs = nlohmann::json::array();
+  for (const ContactMetrics& c : r.contacts) {
+    cs.push_back({{"name", c.name},
+                  {"geom", c.geom},
+                  {"window", {c.start, c.end}},
+                  {"max_slip", c.max_slip},
+                  {"max_tilt", c.max_tilt},
+                  {"max_sink", c.max_sink},
+                  {"loaded_steps", c.loaded_steps},
+                  {"max_planned_motion", c.max_planned_motion},
+                  {"normal_force", {c.min_normal_force, c.max_normal_force}},
+                  {"normal_force_inside_enclosure", std::isnan(c.normal_force_inside)
+                                                        ? nlohmann::json(nullptr)
+                                                        : nlohmann::json(c.normal_force_inside)}});
+  }
+  j["contacts"] = cs;
+  j["wall_seconds"] = r.wall_seconds;
+  j["verdict"] = r.verdict;
+  std::ofstream mf(r.metrics);
+  if (!(mf << j.dump(2) << "\n")) throw std::invalid_argument(r.metrics + ": cannot write");
+  return r;
+}
+
+}  // namespace sipline::sim
