@@ -27,6 +27,10 @@ std::vector<std::string> modelFiles() {
 
 // max |tau_mujoco - tau_rnea| / max |tau_rnea| over `states` random states (q inside the
 // limits, v and a in [-2, 2]); every passive force must be zero (armature, damping zero).
+// A mimic joint is a MuJoCo joint of its own (held by an equality constraint, disabled here):
+// it gets q_m = c q_k + d, v_m = c v_k, a_m = c a_k, and sipline's generalized force of
+// coordinate k is MuJoCo's tau_k + sum_m c_m tau_m (virtual work); each tree joint's own torque
+// (Data::tree_tau) is compared as well.
 double worstRelativeError(const Model& model, int states, unsigned seed) {
   sim::MjcfOptions options;
   options.sticks = false;
@@ -34,10 +38,10 @@ double worstRelativeError(const Model& model, int states, unsigned seed) {
       sim::MujocoModel::compile(sim::modelMjcf(model, options), model.source());
   mjModel* m = mj.model();
   mjData* d = mj.data();
-  m->opt.disableflags |= mjDSBL_CONSTRAINT;  // no limit or contact force: the rigid-body terms only
-  EXPECT_EQ(m->nv, model.nv());
-  std::vector<int> qadr, dadr;
-  for (const Joint& j : model.joints()) {
+  m->opt.disableflags |= mjDSBL_CONSTRAINT;  // no limit, contact or equality force
+  EXPECT_EQ(m->nv, model.numTreeJoints());
+  std::vector<int> qadr, dadr;  // per tree joint
+  for (const Joint& j : model.treeJoints()) {
     const int id = mj.id(mjOBJ_JOINT, j.name);
     qadr.push_back(m->jnt_qposadr[id]);
     dadr.push_back(m->jnt_dofadr[id]);
@@ -54,17 +58,26 @@ double worstRelativeError(const Model& model, int states, unsigned seed) {
       q[j] = bounded ? l.lower + (l.upper - l.lower) * unit(rng) : sym(rng);
       v[j] = sym(rng);
       a[j] = sym(rng);
-      d->qpos[qadr[static_cast<std::size_t>(j)]] = q[j];
-      d->qvel[dadr[static_cast<std::size_t>(j)]] = v[j];
-      d->qacc[dadr[static_cast<std::size_t>(j)]] = a[j];
+    }
+    for (int t = 0; t < model.numTreeJoints(); ++t) {
+      const Joint& jt = model.treeJoints()[static_cast<std::size_t>(t)];
+      const auto i = static_cast<std::size_t>(t);
+      d->qpos[qadr[i]] = jt.multiplier * q[jt.coordinate] + jt.offset;
+      d->qvel[dadr[i]] = jt.multiplier * v[jt.coordinate];
+      d->qacc[dadr[i]] = jt.multiplier * a[jt.coordinate];
     }
     mj_inverse(m, d);
     const Eigen::VectorXd tau = rnea(model, data, q, v, a);
+    Eigen::VectorXd generalized = Eigen::VectorXd::Zero(model.nv());
     double diff = 0.0;
-    for (int j = 0; j < model.nv(); ++j) {
-      diff = std::max(diff, std::abs(d->qfrc_inverse[dadr[static_cast<std::size_t>(j)]] - tau[j]));
-      EXPECT_EQ(d->qfrc_passive[dadr[static_cast<std::size_t>(j)]], 0.0) << model.joint(j).name;
+    for (int t = 0; t < model.numTreeJoints(); ++t) {
+      const Joint& jt = model.treeJoints()[static_cast<std::size_t>(t)];
+      const double mj_tau = d->qfrc_inverse[dadr[static_cast<std::size_t>(t)]];
+      generalized[jt.coordinate] += jt.multiplier * mj_tau;
+      if (model.hasMimicJoints()) diff = std::max(diff, std::abs(mj_tau - data.tree_tau[t]));
+      EXPECT_EQ(d->qfrc_passive[dadr[static_cast<std::size_t>(t)]], 0.0) << jt.name;
     }
+    for (int j = 0; j < model.nv(); ++j) diff = std::max(diff, std::abs(generalized[j] - tau[j]));
     worst = std::max(worst, diff / std::max(tau.cwiseAbs().maxCoeff(), 1e-300));
   }
   return worst;
@@ -72,7 +85,7 @@ double worstRelativeError(const Model& model, int states, unsigned seed) {
 
 TEST(MujocoOracle, InverseDynamicsMatchesRneaOnEveryModel) {
   const std::vector<std::string> files = modelFiles();
-  ASSERT_GE(files.size(), 3u);
+  ASSERT_GE(files.size(), 4u);  // arm7, g1_like (mimic joints), hrp2_like, planar_2link
   for (const std::string& file : files) {
     const Model model = Model::fromUrdf(file);
     const double err = worstRelativeError(model, 200, 7);
