@@ -18,6 +18,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,7 @@
 
 #include "data_dir.hpp"
 #include "sipline/sip.hpp"
+#include "sipline/sip/plan_files.hpp"
 #include "util/number_text.hpp"
 #include "view_command.hpp"
 #ifdef SIPLINE_HAVE_SIMULATE
@@ -302,16 +304,8 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
   const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
-  writeSolution(folder.stage("solution.json"), problem, r, options);
-  if (options.certify) writeCertificate(folder.stage("certificate.json"), problem, r.certificate);
-  writeTrajectory(folder.stage("trajectory.csv"), problem, r.x, samples);
-  writeModels(folder.stage("models.json"), problem, r.x, "");
-  const bool collisions = !problem.clearanceTerms().empty();
-  if (collisions) writeCollisions(folder.stage("collisions.json"), problem);
-  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
-  if (!options.certify) stale.emplace_back("certificate.json");
-  if (!collisions) stale.emplace_back("collisions.json");
-  folder.commit(stale);
+  folder.commit(writePlanFolder(problem, r, options, samples,
+                                [&](const std::string& name) { return folder.stage(name); }));
   std::printf("status: %s\n", toString(r.status));
   const std::string objective = std::isfinite(r.objective)
                                     ? printfText("%.6e", r.objective)
@@ -640,7 +634,11 @@ int inspectCommand(const std::string& file, const std::string& root) {
 // its figures, 1 when it failed (its message on stderr), 4 when it cannot be started.
 int plotCommand(const std::string& dir, const std::string& out) {
   const fs::path script = sipline::cli::dataFile("tools/plot.py", "plot: the script");
-  std::vector<std::string> args = {"python3", script.string()};
+  // The interpreter: $SIPLINE_PYTHON (`python -m sipline` sets its own), else python3 on PATH.
+  const char* env_python = std::getenv("SIPLINE_PYTHON");
+  const std::string python =
+      env_python != nullptr && *env_python != '\0' ? env_python : std::string("python3");
+  std::vector<std::string> args = {python, script.string()};
   if (!out.empty()) {
     args.emplace_back("--out");
     args.push_back(out);
@@ -653,15 +651,14 @@ int plotCommand(const std::string& dir, const std::string& out) {
   std::fflush(stdout);
   std::fflush(stderr);
   pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ);
+  const int spawned = posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawned != 0) {
-    throw std::invalid_argument(std::string("plot: cannot start python3: ") +
-                                std::strerror(spawned));
+    throw std::invalid_argument("plot: cannot start " + python + ": " + std::strerror(spawned));
   }
   int wstatus = 0;
   while (waitpid(pid, &wstatus, 0) < 0) {
     if (errno != EINTR) {
-      throw std::runtime_error(std::string("plot: waiting for python3: ") + std::strerror(errno));
+      throw std::runtime_error("plot: waiting for " + python + ": " + std::strerror(errno));
     }
   }
   return WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 ? 0 : 1;
