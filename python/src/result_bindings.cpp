@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 #include <sipline/sip/io.hpp>
 #include <sipline/sip/plan_files.hpp>
 
@@ -125,7 +126,7 @@ void bindResultMotion(py::class_<PyPlanResult>& c) {
           "points)} [N, N m].")
       .def(
           "contact_wrenches",
-          [](const PyPlanResult& r, const py::handle& t) {
+          [](const PyPlanResult& r, const ArrayLike& t) {
             return contactWrenchesDict(*r.problem, r.result.x, t, "PlanResult.contact_wrenches");
           },
           py::arg("t"), "Problem.contact_wrenches of the result at the instants t [s].")
@@ -203,7 +204,7 @@ void writeFolder(const PyPlanResult& r, const fs::path& dir, int samples) {
 // A PlanResult from what its pickle holds: x, the options, solution.json's text (status,
 // objective, solver counts, worst constraints), the certificate and the progress reports;
 // solution.json written from it must be the pickled text again.
-PyPlanResult restorePlanResult(const std::shared_ptr<Problem>& problem, const py::handle& x,
+PyPlanResult restorePlanResult(const std::shared_ptr<Problem>& problem, const ArrayLike& x,
                                const PlanOptions& options, const std::string& solution,
                                const std::optional<PyCertificate>& certificate,
                                const py::list& history) {
@@ -214,12 +215,28 @@ PyPlanResult restorePlanResult(const std::shared_ptr<Problem>& problem, const py
   const py::dict s = jsonObject(solution).cast<py::dict>();
   r.result.status =
       sip::parsePlanStatus(s["status"].cast<std::string>(), "PlanResult: solution.json");
-  r.result.objective = s["objective"].cast<double>();
+  // null: an objective that could not be evaluated (NaN).
+  r.result.objective = s["objective"].is_none() ? std::numeric_limits<double>::quiet_NaN()
+                                                : s["objective"].cast<double>();
   const py::dict solver = s["solver"].cast<py::dict>();
   r.result.alm.outer_iterations = solver["outer_iterations"].cast<int>();
   r.result.alm.total_inner_iterations = solver["inner_iterations"].cast<int>();
   r.result.alm.max_violation = solver["max_violation"].cast<double>();
+  r.result.sampled_violation = solver["sampled_violation"].cast<double>();
+  r.result.subdivisions = solver["subdivisions"].cast<int>();
+  for (const py::handle& h : solver["solves"].cast<py::list>()) {
+    const py::dict f = h.cast<py::dict>();
+    sip::PlanRefinement solve;
+    solve.subdivisions = f["subdivisions"].cast<int>();
+    solve.status = sip::parsePlanStatus(f["status"].cast<std::string>(),
+                                        "PlanResult: solution.json: solver.solves");
+    solve.outer_iterations = f["outer_iterations"].cast<int>();
+    solve.max_violation = f["max_violation"].cast<double>();
+    solve.sampled_violation = f["sampled_violation"].cast<double>();
+    r.result.refinements.push_back(solve);
+  }
   r.result.seconds = solver["seconds"].cast<double>();
+  if (s.contains("hint")) r.result.hint = s["hint"].cast<std::string>();
   r.result.worst = s["worst_constraints"].cast<std::vector<std::string>>();
   for (const py::handle& h : history) r.result.alm.history.push_back(iterationOf(h));
   if (certificate) {

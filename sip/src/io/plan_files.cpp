@@ -138,9 +138,10 @@ Certificate certificateFromText(const std::string& text, const std::string& wher
 }
 
 PlanStatus parsePlanStatus(const std::string& name, const std::string& where) {
-  for (const PlanStatus s : {PlanStatus::converged_certified, PlanStatus::converged_not_certified,
-                             PlanStatus::certified_not_converged, PlanStatus::infeasible,
-                             PlanStatus::iteration_limit, PlanStatus::time_limit}) {
+  for (const PlanStatus s :
+       {PlanStatus::converged_certified, PlanStatus::converged_not_certified,
+        PlanStatus::certified_not_converged, PlanStatus::infeasible, PlanStatus::iteration_limit,
+        PlanStatus::time_limit, PlanStatus::not_converged}) {
     if (name == toString(s)) return s;
   }
   throw std::invalid_argument(where + ": unknown plan status '" + name + "'");
