@@ -25,7 +25,8 @@ set_target_properties(_sipline PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_sipline_p
 
 # The pure-Python files of the package, copied next to the extension at build time, and
 # _version.py (the CMake project's version).
-set(_sipline_py_sources sipline/__init__.py sipline/__main__.py sipline/_cli.py sipline/_travel.py)
+set(_sipline_py_sources sipline/__init__.py sipline/__main__.py sipline/_cli.py sipline/_travel.py
+    sipline/py.typed)
 set(_sipline_py_outputs "")
 foreach(f IN LISTS _sipline_py_sources)
   add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"
@@ -41,13 +42,28 @@ add_custom_command(OUTPUT "${_sipline_cli_link}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${_sipline_package_dir}/bin"
   COMMAND ${CMAKE_COMMAND} -E create_symlink "$<TARGET_FILE:sipline>" "${_sipline_cli_link}"
   DEPENDS sipline VERBATIM)
-add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs} "${_sipline_cli_link}")
+# PACKAGE/_sipline.pyi: the extension's stubs, made by mypy's stubgen on the built module
+# (make_stubs.py; Debian python3-mypy), for help-less readers, IDEs and mypy (py.typed).
+execute_process(COMMAND "${Python_EXECUTABLE}" -c "import mypy.stubgen"
+                RESULT_VARIABLE _sipline_no_stubgen OUTPUT_QUIET ERROR_QUIET)
+set(_sipline_stubs "")
+if(_sipline_no_stubgen EQUAL 0)
+  set(_sipline_stubs "${_sipline_package_dir}/_sipline.pyi")
+  add_custom_command(OUTPUT "${_sipline_stubs}"
+    COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py" "${CMAKE_CURRENT_BINARY_DIR}"
+    DEPENDS _sipline ${_sipline_py_outputs} "${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py"
+    COMMENT "python: stubgen -> sipline/_sipline.pyi" VERBATIM)
+else()
+  message(STATUS "sipline Python module: no .pyi stubs (${Python_EXECUTABLE} lacks mypy: apt-get install python3-mypy)")
+endif()
+add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs} "${_sipline_cli_link}"
+                  ${_sipline_stubs})
 
 # Component `python`: `cmake --install build --component python` installs the package alone,
 # with the command line and its data inside it (what pyproject.toml's wheel holds).
 set(_sipline_py_install "${SIPLINE_PYTHON_INSTALL_DIR}/sipline")
 install(TARGETS _sipline LIBRARY DESTINATION "${_sipline_py_install}" COMPONENT python)
-install(FILES ${_sipline_py_sources} "${_sipline_package_dir}/_version.py"
+install(FILES ${_sipline_py_sources} "${_sipline_package_dir}/_version.py" ${_sipline_stubs}
         DESTINATION "${_sipline_py_install}" COMPONENT python)
 install(TARGETS sipline RUNTIME DESTINATION "${_sipline_py_install}/bin" COMPONENT python)
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot.py" "${PROJECT_SOURCE_DIR}/tools/reproduce.py"

@@ -10,12 +10,15 @@ the options, the progress reports). Each pickle names the sipline version that m
 version refuses it with a ValueError (re-create the object from its files instead).
 """
 
+from __future__ import annotations
+
 import copy
 import json
 import math
 import os
 import pathlib
 import re
+from typing import Any
 
 from . import _sipline as _s
 from ._version import __version__
@@ -175,7 +178,7 @@ def _yaml_loader():
     return Loader
 
 
-def _to_dict(self):
+def _to_dict(self) -> "Dict[str, Any]":
     """The problem text as a dict (PyYAML, python3-yaml): the keys of docs/problem-format.md."""
     try:
         import yaml
@@ -192,7 +195,8 @@ def _absolute_urdf(d, base_dir):
         robot["urdf"] = os.path.normpath(os.path.join(os.path.abspath(base_dir), urdf))
 
 
-def _from_dict(d, base_dir=".", source="<dict>"):
+def _from_dict(d: "Dict[str, Any]", base_dir: "Union[str, os.PathLike[str]]" = ".",
+               source: str = "<dict>") -> "Problem":
     """A Problem from a dict of the problem format's keys (docs/problem-format.md); relative
     paths resolve against base_dir, the URDF's is made absolute in the problem's text (so the text
     stands on its own: result.write(DIR) can put it beside the solution). Bad input: ValueError
@@ -221,7 +225,8 @@ def _number(value, where):
     return float(value)
 
 
-def _with_duration(self, min=None, max=None, initial=None):
+def _with_duration(self, min: "Optional[float]" = None, max: "Optional[float]" = None,
+                   initial: "Optional[float]" = None) -> "Problem":
     """A copy whose duration bounds (key duration: min, max, initial [s]) are changed where
     given."""
     given = {k: _number(v, f"Problem.with_duration: {k}")
@@ -232,7 +237,9 @@ def _with_duration(self, min=None, max=None, initial=None):
     return _edited(self, change)
 
 
-def _with_target(self, frame, at, position=None, velocity=None):
+def _with_target(self, frame: str, at: float,
+                 position: "Optional[Sequence[Optional[float]]]" = None,
+                 velocity: "Optional[Sequence[Optional[float]]]" = None) -> "Problem":
     """A copy with the target of `frame` at instant `at` (a fraction of T; key
     constraints.at_instants): position [m] and / or velocity [m/s], 3 entries each, None for a free
     axis. The entry of the same frame and instant is changed, else one is added."""
@@ -258,7 +265,8 @@ def _with_target(self, frame, at, position=None, velocity=None):
     return _edited(self, change)
 
 
-def _with_torque_limits(self, limits=None, scale=None):
+def _with_torque_limits(self, limits: "Optional[Mapping[str, float]]" = None,
+                        scale: "Optional[float]" = None) -> "Problem":
     """A copy whose torque limits (key constraints.torque_limits) are changed: limits {joint:
     N m} for single joints, scale for the URDF's effort limits."""
     def change(d):
@@ -271,7 +279,9 @@ def _with_torque_limits(self, limits=None, scale=None):
     return _edited(self, change)
 
 
-def _with_payload(self, frame, mass, nominal=None, offset=None):
+def _with_payload(self, frame: str, mass: "Union[float, Tuple[float, float]]",
+                  nominal: "Optional[float]" = None, offset: "Optional[Sequence[Any]]" = None
+                  ) -> "Problem":
     """A copy whose payload at `frame` (key uncertain.payload) has the mass range `mass`
     ((lo, hi) kg, or one number: a fixed payload), and `nominal` and `offset` where given; the
     payload is added when the frame has none."""
@@ -296,7 +306,7 @@ def _with_payload(self, frame, mass, nominal=None, offset=None):
 
 # ---- results: the output folder, tables ----
 
-def _write(self, dir, samples=201):
+def _write(self, dir: "Union[str, os.PathLike[str]]", samples: int = 201) -> "pathlib.Path":
     """Writes the command line's output folder of this plan into `dir` (created if needed):
     solution.json, certificate.json, trajectory.csv (`samples` instants), models.json, and
     collisions.json with clearance rows, by the library's writers, exactly as `sipline plan --out
@@ -325,7 +335,7 @@ def _write(self, dir, samples=201):
     return folder
 
 
-def _to_pandas(self, samples=201):
+def _to_pandas(self, samples: int = 201) -> Any:
     """The motion as a pandas DataFrame, the columns of trajectory.csv (needs pandas)."""
     try:
         import pandas
@@ -336,7 +346,7 @@ def _to_pandas(self, samples=201):
     return pandas.DataFrame(values, columns=columns)
 
 
-def _certificate_to_pandas(self):
+def _certificate_to_pandas(self) -> Any:
     """The certificate's entries as a pandas DataFrame (needs pandas)."""
     try:
         import pandas
@@ -346,7 +356,7 @@ def _certificate_to_pandas(self):
     return pandas.json_normalize(self.entries)
 
 
-def _result_html(self):
+def _result_html(self) -> str:
     cert = self.certificate
     verdict = cert.summary() if cert is not None else "not certified"
     return (f"<b>sipline.PlanResult</b>: {self.status}, T = {self.duration:.4f} s, objective "

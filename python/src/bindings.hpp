@@ -13,6 +13,15 @@ namespace sipline::python {
 
 namespace py = pybind11;
 
+// An argument that numpy turns into an array (a list, a tuple, an array of any dtype): checked
+// and converted by toRows / toVector / toMatrix, so that a bad one gets their messages. In
+// signatures (help(), the .pyi stubs) it is numpy.typing.ArrayLike.
+class ArrayLike : public py::object {
+ public:
+  static bool anyObject(PyObject* /*unused*/) { return true; }
+  PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, anyObject)
+};
+
 void bindTaylor(py::module_& m);
 void bindBSpline(py::module_& m);
 void bindDynamics(py::module_& m);
@@ -43,3 +52,10 @@ py::array_t<double> toNumpy(const Eigen::VectorXd& v);
 py::array_t<double> toNumpy(const Eigen::MatrixXd& m);
 
 }  // namespace sipline::python
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<sipline::python::ArrayLike> {
+  static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+}  // namespace pybind11::detail

@@ -65,7 +65,7 @@ void bindBSpline(py::module_& m) {
   py::class_<BSpline> c(m, "BSpline",
                         "A clamped B-spline of order K on u in [0, 1]: one row of control points "
                         "per joint (joints x control points).");
-  c.def(py::init([](int order, const py::handle& control_points, const py::handle& knots) {
+  c.def(py::init([](int order, const ArrayLike& control_points, const ArrayLike& knots) {
           const Eigen::MatrixXd cp = toMatrix(control_points, "BSpline", "control_points");
           if (knots.is_none()) return BSpline(order, cp);
           return BSpline(order, toVector(knots, "BSpline", "knots"), cp);
@@ -83,18 +83,22 @@ void bindBSpline(py::module_& m) {
             return toNumpy(BSpline::uniformKnots(order, num_control_points));
           },
           py::arg("order"), py::arg("num_control_points"))
-      .def_property_readonly("order", &BSpline::order)
-      .def_property_readonly("degree", &BSpline::degree)
-      .def_property_readonly("num_joints", &BSpline::numJoints)
-      .def_property_readonly("num_control_points", &BSpline::numControlPoints)
-      .def_property_readonly("num_spans", &BSpline::numSpans)
-      .def_property_readonly("knots", [](const BSpline& s) { return toNumpy(s.knots()); })
+      .def_property_readonly("order", &BSpline::order, "The order K (degree K - 1).")
+      .def_property_readonly("degree", &BSpline::degree, "The degree K - 1.")
+      .def_property_readonly("num_joints", &BSpline::numJoints,
+                             "Rows of control points (one per joint).")
+      .def_property_readonly("num_control_points", &BSpline::numControlPoints,
+                             "Control points per joint.")
+      .def_property_readonly("num_spans", &BSpline::numSpans, "Knot spans of non-zero length.")
+      .def_property_readonly(
+          "knots", [](const BSpline& s) { return toNumpy(s.knots()); }, "The knot vector in u.")
       .def_property(
           "control_points", [](const BSpline& s) { return toNumpy(s.controlPoints()); },
-          [](BSpline& s, const py::handle& cp) {
+          [](BSpline& s, const ArrayLike& cp) {
             s.setControlPoints(toMatrix(cp, "BSpline.control_points", "control_points",
                                         s.numJoints(), s.numControlPoints()));
-          })
+          },
+          "Joints x control points; set a matrix of the same shape.")
       .def("span_parameter_interval", &BSpline::spanParameterInterval, py::arg("span"))
       .def("span_time_interval", &BSpline::spanTimeInterval, py::arg("span"), py::arg("duration"))
       .def(
@@ -109,7 +113,7 @@ void bindBSpline(py::module_& m) {
           py::arg("u"))
       .def(
           "evaluate",
-          [](const BSpline& s, const py::handle& u, int derivative_order) {
+          [](const BSpline& s, const ArrayLike& u, int derivative_order) {
             if (derivative_order < 0) {
               throw py::value_error("BSpline.evaluate: derivative_order must be >= 0");
             }
@@ -125,7 +129,7 @@ void bindBSpline(py::module_& m) {
           "d^d S / du^d at u (a float: shape (joints,); an array: (len(u), joints)).")
       .def(
           "evaluate_at_time",
-          [](const BSpline& s, const py::handle& t, double duration, int derivative_order) {
+          [](const BSpline& s, const ArrayLike& t, double duration, int derivative_order) {
             if (derivative_order < 0) {
               throw py::value_error("BSpline.evaluate_at_time: derivative_order must be >= 0");
             }

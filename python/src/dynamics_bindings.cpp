@@ -353,22 +353,31 @@ void bindDynamics(py::module_& m) {
        py::arg("urdf"), py::arg("root_link") = "",
        "From a URDF file path or XML text, re-rooted at root_link (empty: the URDF's root). "
        "Bad input: ValueError naming the file and the link or joint.")
-      .def_property_readonly("nq", &Model::nq)
-      .def_property_readonly("nv", &Model::nv)
-      .def_property_readonly("num_joints", &Model::numJoints)
-      .def_property_readonly("num_bodies", &Model::numBodies)
-      .def_property_readonly("num_frames", &Model::numFrames)
-      .def_property_readonly("name", &Model::name)
-      .def_property_readonly("root_link", &Model::rootLink)
-      .def_property_readonly("source", &Model::source)
+      .def_property_readonly("nq", &Model::nq,
+                             "Generalized coordinates (nv: the same, no quaternions).")
+      .def_property_readonly("nv", &Model::nv,
+                             "Generalized velocities: the joints with a coordinate of their own.")
+      .def_property_readonly("num_joints", &Model::numJoints,
+                             "Joints with a coordinate (mimic joints have none).")
+      .def_property_readonly("num_bodies", &Model::numBodies,
+                             "Bodies, the root included (fixed joints merged).")
+      .def_property_readonly("num_frames", &Model::numFrames,
+                             "Frames: every URDF link and every added frame.")
+      .def_property_readonly("name", &Model::name, "The URDF's robot name.")
+      .def_property_readonly("root_link", &Model::rootLink,
+                             "The link the tree is rooted at (the support link).")
+      .def_property_readonly("source", &Model::source, "The URDF file, or \"<URDF string>\".")
       .def_property_readonly("total_mass", &Model::totalMass, "[kg]")
-      .def_property_readonly("joint_names", &Model::jointNames)
-      .def_property_readonly("frame_names",
-                             [](const Model& model) {
-                               std::vector<std::string> names;
-                               for (const Frame& f : model.frames()) names.push_back(f.name);
-                               return names;
-                             })
+      .def_property_readonly("joint_names", &Model::jointNames,
+                             "The joints with a coordinate, in the order of q.")
+      .def_property_readonly(
+          "frame_names",
+          [](const Model& model) {
+            std::vector<std::string> names;
+            for (const Frame& f : model.frames()) names.push_back(f.name);
+            return names;
+          },
+          "Every frame: the URDF's links, then the added frames.")
       .def_property_readonly(
           "joints",
           [](const Model& model) {
@@ -377,14 +386,18 @@ void bindDynamics(py::module_& m) {
             return l;
           },
           "One dict per joint: name, type, limits, axis, reversed, bodies.")
-      .def_property_readonly("bodies",
-                             [](const Model& model) {
-                               py::list l;
-                               for (const Body& b : model.bodies()) l.append(bodyDict(b));
-                               return l;
-                             })
-      .def_property_readonly("num_tree_joints", &Model::numTreeJoints)
-      .def_property_readonly("has_mimic_joints", &Model::hasMimicJoints)
+      .def_property_readonly(
+          "bodies",
+          [](const Model& model) {
+            py::list l;
+            for (const Body& b : model.bodies()) l.append(bodyDict(b));
+            return l;
+          },
+          "One dict per body: name, parent, joint, mass, com, inertia, links.")
+      .def_property_readonly("num_tree_joints", &Model::numTreeJoints,
+                             "Moving joints, mimic joints included.")
+      .def_property_readonly("has_mimic_joints", &Model::hasMimicJoints,
+                             "Whether a joint follows another (URDF <mimic>).")
       .def_property_readonly(
           "tree_joint_names",
           [](const Model& model) {
@@ -405,8 +418,8 @@ void bindDynamics(py::module_& m) {
       .def("tree_joint_index", &Model::treeJointIndex, py::arg("name"))
       .def(
           "add_frame",
-          [](Model& model, const std::string& name, const std::string& parent,
-             const py::handle& xyz, const py::handle& rpy, const py::handle& rotation) {
+          [](Model& model, const std::string& name, const std::string& parent, const ArrayLike& xyz,
+             const ArrayLike& rpy, const ArrayLike& rotation) {
             const Eigen::Vector3d t = anyArray(xyz, "Model.add_frame", "xyz", 3, 1).col(0);
             Placement<double> pl = Placement<double>::identity();
             if (!rotation.is_none()) {
@@ -442,17 +455,21 @@ void bindDynamics(py::module_& m) {
       .def("has_frame", &Model::hasFrame, py::arg("name"))
       .def_property_readonly(
           "lower_position_limits",
-          [](const Model& model) { return toNumpy(model.lowerPositionLimits()); })
+          [](const Model& model) { return toNumpy(model.lowerPositionLimits()); },
+          "Lower position limits of the coordinates [rad or m] (-inf: none).")
       .def_property_readonly(
           "upper_position_limits",
-          [](const Model& model) { return toNumpy(model.upperPositionLimits()); })
-      .def_property_readonly("velocity_limits",
-                             [](const Model& model) { return toNumpy(model.velocityLimits()); })
-      .def_property_readonly("effort_limits",
-                             [](const Model& model) { return toNumpy(model.effortLimits()); })
+          [](const Model& model) { return toNumpy(model.upperPositionLimits()); },
+          "Upper position limits of the coordinates [rad or m] (inf: none).")
+      .def_property_readonly(
+          "velocity_limits", [](const Model& model) { return toNumpy(model.velocityLimits()); },
+          "Velocity limits [rad/s or m/s] (inf: none).")
+      .def_property_readonly(
+          "effort_limits", [](const Model& model) { return toNumpy(model.effortLimits()); },
+          "Effort limits [N m or N] (inf: none).")
       .def_property(
           "gravity", [](const Model& model) { return toNumpy(Eigen::VectorXd(model.gravity())); },
-          [](Model& model, const py::handle& g) {
+          [](Model& model, const ArrayLike& g) {
             model.setGravity(toVector(g, "Model.gravity", "gravity", 3));
           },
           "Gravity acceleration in the root frame [m/s^2], shape (3,).")
@@ -464,7 +481,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "rnea",
-      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
          bool return_wrench) -> py::object {
         // Rigorous inputs: a list of Taylor models (orders 5, 10, rigorous) or of Intervals.
         if (py::object r = onRigorous(q, "rnea", [&](auto tag) {
@@ -497,7 +514,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "tree_torques",
-      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a) {
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a) {
         const JointInputs in = jointInputs(model, "tree_torques", {{"q", q}, {"v", v}, {"a", a}});
         std::vector<Eigen::VectorXd> tau(in.count);
         {
@@ -518,8 +535,8 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "rnea_derivative",
-      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
-         const py::handle& jerk) {
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
+         const ArrayLike& jerk) {
         const JointInputs in =
             jointInputs(model, "rnea_derivative", {{"q", q}, {"v", v}, {"a", a}, {"jerk", jerk}});
         std::vector<Eigen::VectorXd> tau(in.count), tau_dot(in.count);
@@ -541,7 +558,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "frame_placement",
-      [](const Model& model, const py::handle& q, const py::handle& frame) -> py::object {
+      [](const Model& model, const ArrayLike& q, const py::handle& frame) -> py::object {
         const int f = frameOf(model, frame, "frame_placement");
         if (py::object r = onRigorous(q, "frame_placement", [&](auto tag) {
               return framePlacementOn<typename decltype(tag)::type>(model, q, f);
@@ -579,7 +596,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "frame_velocity",
-      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& frame) {
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const py::handle& frame) {
         const int f = frameOf(model, frame, "frame_velocity");
         const JointInputs in = jointInputs(model, "frame_velocity", {{"q", q}, {"v", v}});
         std::vector<Eigen::VectorXd> out(in.count);
@@ -601,7 +618,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "frame_acceleration",
-      [](const Model& model, const py::handle& q, const py::handle& v, const py::handle& a,
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
          const py::handle& frame) {
         const int f = frameOf(model, frame, "frame_acceleration");
         const JointInputs in =
@@ -624,7 +641,7 @@ void bindDynamics(py::module_& m) {
 
   m.def(
       "center_of_mass",
-      [](const Model& model, const py::handle& q, const py::handle& v) -> py::object {
+      [](const Model& model, const ArrayLike& q, const ArrayLike& v) -> py::object {
         if (v.is_none()) {
           if (py::object r = onRigorous(q, "center_of_mass", [&](auto tag) {
                 return centerOfMassOn<typename decltype(tag)::type>(model, q);

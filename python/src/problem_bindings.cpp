@@ -130,7 +130,7 @@ void bindShape(ProblemClass& p) {
       });
 }
 
-py::array_t<double> intervalTimes(const Problem& pr, const py::handle& x) {
+py::array_t<double> intervalTimes(const Problem& pr, const ArrayLike& x) {
   const double T = pr.duration(decision(pr, x, "Problem.interval_times"));
   Eigen::MatrixXd t(pr.numIntervals(), 2);
   for (int i = 0; i < pr.numIntervals(); ++i) {
@@ -141,7 +141,7 @@ py::array_t<double> intervalTimes(const Problem& pr, const py::handle& x) {
   return toNumpy(t);
 }
 
-Eigen::VectorXd decisionVector(const Problem& pr, const py::handle& control_points,
+Eigen::VectorXd decisionVector(const Problem& pr, const ArrayLike& control_points,
                                double duration) {
   const Eigen::MatrixXd cp = toMatrix(control_points, "Problem.decision_vector", "control_points",
                                       pr.numJoints(), pr.numControlPoints());
@@ -156,7 +156,7 @@ void bindMotion(ProblemClass& p) {
         "The time box [t0, t1] [s] of every evaluation interval, (intervals, 2).")
       .def(
           "spline",
-          [](const Problem& pr, const py::handle& x) {
+          [](const Problem& pr, const ArrayLike& x) {
             return pr.spline(decision(pr, x, "Problem.spline"));
           },
           py::arg("x"), "The joint trajectories of x as a BSpline (u = t / T).")
@@ -171,19 +171,19 @@ void bindMotion(ProblemClass& p) {
           "Upper bounds of x.")
       .def(
           "control_points",
-          [](const Problem& pr, const py::handle& x) {
+          [](const Problem& pr, const ArrayLike& x) {
             return toNumpy(pr.controlPoints(decision(pr, x, "Problem.control_points")));
           },
           py::arg("x"), "The control points (joints x control points) of a decision vector.")
       .def(
           "duration",
-          [](const Problem& pr, const py::handle& x) {
+          [](const Problem& pr, const ArrayLike& x) {
             return pr.duration(decision(pr, x, "Problem.duration"));
           },
           py::arg("x"), "T [s] of a decision vector (its last entry).")
       .def(
           "decision_vector",
-          [](const Problem& pr, const py::handle& cp, double duration) {
+          [](const Problem& pr, const ArrayLike& cp, double duration) {
             return toNumpy(decisionVector(pr, cp, duration));
           },
           py::arg("control_points"), py::arg("duration"),
@@ -216,7 +216,7 @@ void bindContacts(ProblemClass& p) {
        "last evaluation interval of its phase), components (Fx .. Mz or Fx, Fy, Fz).")
       .def(
           "contact_control_points",
-          [](const Problem& pr, const py::handle& x) {
+          [](const Problem& pr, const ArrayLike& x) {
             return contactControlPointsDict(pr, decision(pr, x, "Problem.contact_control_points"));
           },
           py::arg("x"),
@@ -225,7 +225,7 @@ void bindContacts(ProblemClass& p) {
           "contact's envelope (docs/method.md, section 7). {} without extra contacts.")
       .def(
           "contact_wrenches",
-          [](const Problem& pr, const py::handle& x, const py::handle& t) {
+          [](const Problem& pr, const ArrayLike& x, const ArrayLike& t) {
             const Eigen::VectorXd v = decision(pr, x, "Problem.contact_wrenches");
             return contactWrenchesDict(pr, v, t, "Problem.contact_wrenches");
           },

@@ -229,7 +229,7 @@ Eigen::VectorXd startingPoint(const Problem& problem, const py::handle& x0) {
 }
 
 PyPlanResult planProblem(const std::shared_ptr<Problem>& problem,
-                         std::optional<PlanOptions> options, const py::handle& x0,
+                         std::optional<PlanOptions> options, const ArrayLike& x0,
                          const py::object& on_iteration) {
   PyPlanResult out;
   out.problem = problem;
@@ -277,7 +277,7 @@ Problem problemAt(const Problem& problem, const py::object& at) {
   return problem.atParameters(problem.parseParameterValues(text, "certify: at"));
 }
 
-PyCertificate certifyMotion(const std::shared_ptr<Problem>& problem, const py::handle& x,
+PyCertificate certifyMotion(const std::shared_ptr<Problem>& problem, const ArrayLike& x,
                             std::optional<int> order, std::optional<int> max_depth, int threads,
                             const py::object& at) {
   const Eigen::VectorXd v = decision(*problem, x, "certify");
@@ -366,7 +366,7 @@ void bindOperations(py::module_& m) {
         "at={name: value} at that point only (the others nominal).");
   m.def(
       "evaluate",
-      [](const std::shared_ptr<Problem>& problem, const py::handle& x, const std::string& method,
+      [](const std::shared_ptr<Problem>& problem, const ArrayLike& x, const std::string& method,
          int order, const std::string& remainder, int grid_points, int interval_depth,
          int bernstein_depth, int threads) {
         const Eigen::VectorXd v = decision(*problem, x, "evaluate");
@@ -386,7 +386,7 @@ void bindOperations(py::module_& m) {
       "worst margin per row (< 0: violated), the instant rows and the objective.");
   m.def(
       "_sample_motion",
-      [](const std::shared_ptr<Problem>& problem, const py::handle& x, int samples) {
+      [](const std::shared_ptr<Problem>& problem, const ArrayLike& x, int samples) {
         const Eigen::VectorXd v = decision(*problem, x, "sample");
         sip::MotionSamples s;
         {
@@ -436,7 +436,7 @@ void bindFiles(py::module_& m) {
   m.def(
       "write_trajectory",
       [](const std::filesystem::path& path, const std::shared_ptr<Problem>& problem,
-         const py::handle& x, int samples) {
+         const ArrayLike& x, int samples) {
         const Eigen::VectorXd v = decision(*problem, x, "write_trajectory");
         if (samples < 2) throw py::value_error("write_trajectory: samples must be >= 2");
         py::gil_scoped_release release;

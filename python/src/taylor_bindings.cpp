@@ -51,10 +51,10 @@ void bindInterval(py::module_& m) {
       .def(py::init<double, double>(), py::arg("lower"), py::arg("upper"),
            "[lower, upper]; lower > upper (empty) or a NaN bound: ValueError.")
       .def_static("whole", &Interval::whole, "(-inf, inf).")
-      .def_property_readonly("lower", &Interval::lower)
-      .def_property_readonly("upper", &Interval::upper)
-      .def_property_readonly("mid", &Interval::mid)
-      .def_property_readonly("rad", &Interval::rad)
+      .def_property_readonly("lower", &Interval::lower, "The lower bound.")
+      .def_property_readonly("upper", &Interval::upper, "The upper bound.")
+      .def_property_readonly("mid", &Interval::mid, "The midpoint (rounded to nearest).")
+      .def_property_readonly("rad", &Interval::rad, "The radius, rounded up.")
       .def_property_readonly(
           "width", [](const Interval& x) { return width(x); }, "upper - lower, rounded up")
       .def_property_readonly("mag", &Interval::mag, "max(|lower|, |upper|)")
@@ -121,7 +121,7 @@ void bindTaylorModel(py::module_& m, const char* name) {
   c.attr("mode") = modeName(M);
   c.def(py::init<double>(), py::arg("value"), "A constant without domain.")
       .def(py::init<const Interval&>(), py::arg("value"))
-      .def(py::init([name](const py::handle& coefficients, const Interval& remainder,
+      .def(py::init([name](const ArrayLike& coefficients, const Interval& remainder,
                            const Interval& domain) {
              const Eigen::VectorXd v = toVector(coefficients, name, "coefficients", N + 1);
              Coefficients cs{};
@@ -145,7 +145,8 @@ void bindTaylorModel(py::module_& m, const char* name) {
             return a;
           },
           "The coefficients of s^0 .. s^order, a new array.")
-      .def_property_readonly("remainder", &TM::remainder)
+      .def_property_readonly("remainder", &TM::remainder,
+                             "The interval remainder: the model is polynomial + remainder.")
       .def_property_readonly(
           "domain",
           [](const TM& x) -> py::object {
