@@ -24,9 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "rows/expressions.hpp"  // the CLI is part of the sip layer: its row expressions
-#include "rows/span_inputs.hpp"
 #include "sipline/sip.hpp"
+#include "sipline/sip/plan_files.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -343,8 +342,6 @@ std::string writeView(const ViewOptions& options) {
 
     where = cpath;
     // ---- dense samples: q, frame placements, row values ----
-    const BSpline spline = problem.spline(x);
-    const auto contact_spline = sip::detail::contactSplineOf(problem, x);
     std::map<std::string, int> problem_row, instant_row;
     for (std::size_t i = 0; i < problem.rows().size(); ++i)
       problem_row[problem.rows()[i].name] = static_cast<int>(i);
@@ -381,36 +378,20 @@ std::string writeView(const ViewOptions& options) {
         sources[r] = {4, kt->second};
       }
     }
+    // The motion sampled by the library (sampleRowsAt): the last sample at T itself.
     std::vector<double> times(static_cast<std::size_t>(ns));
-    json q_samples = json::array(), placements = json::array();
-    std::vector<double> zmp_x, zmp_y;
-    Data<double> data(model);
-    sip::detail::Workspace<double> ws(model);
-    const Placement<double>& sole = problem.solePlacement();
-    for (auto& r : rows) r.values.reserve(static_cast<std::size_t>(ns));
     for (int k = 0; k < ns; ++k) {
-      const double t = duration * k / (ns - 1);
-      times[static_cast<std::size_t>(k)] = t;
-      const auto in = sip::detail::jointStateAt(spline, duration, t);
-      const auto cin =
-          sip::detail::contactStateAt(problem, sip::detail::get(contact_spline), duration, t, -1);
-      const auto external = sip::detail::contactWrenches(problem, cin);
-      const VectorX<double>& q = in[0];
-      const VectorX<double>& v = in[1];
-      const VectorX<double>& a = in[2];
-      sip::detail::Expressions<double> ex;
-      sip::detail::computeExpressions(problem, q, v, a, in[3], cin, ws, &ex);
-      rnea(model, data, q, v, a, std::span<const ExternalWrench<double>>(external));
-      const Eigen::Vector3d f = data.root_wrench.linear, m = data.root_wrench.angular;
-      const Eigen::Vector3d F = sole.rotation.transpose() * f;
-      const Eigen::Vector3d M = sole.rotation.transpose() * (m - sole.translation.cross(f));
-      zmp_x.push_back(F[2] != 0.0 ? -M[1] / F[2] : 0.0);
-      zmp_y.push_back(F[2] != 0.0 ? M[0] / F[2] : 0.0);
-      forwardKinematics(model, data, q, v);
-      updateFramePlacements(model, data);
+      times[static_cast<std::size_t>(k)] = k == ns - 1 ? duration : duration * k / (ns - 1);
+    }
+    const RowSamples samples = sampleRowsAt(problem, x, times);
+    const std::vector<double>& zmp_x = samples.zmp_x;
+    const std::vector<double>& zmp_y = samples.zmp_y;
+    json q_samples = json::array(), placements = json::array();
+    for (int k = 0; k < ns; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
       json qk = json::array(), pk = json::array();
-      for (int j = 0; j < n; ++j) qk.push_back(num(q[j]));
-      for (const auto& pl : data.frame_placements) {
+      for (int j = 0; j < n; ++j) qk.push_back(num(samples.q[kk][j]));
+      for (const auto& pl : samples.frames[kk]) {
         for (int i = 0; i < 3; ++i) pk.push_back(num(pl.translation[i], 7));
         for (int i = 0; i < 3; ++i) {
           for (int c = 0; c < 3; ++c) pk.push_back(num(pl.rotation(i, c), 7));
@@ -418,20 +399,19 @@ std::string writeView(const ViewOptions& options) {
       }
       q_samples.push_back(qk);
       placements.push_back(pk);
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        const Source& s = sources[r];
-        double value = std::numeric_limits<double>::quiet_NaN();
-        if (s.kind == 0) value = ex.rows[static_cast<std::size_t>(s.index)];
-        if (s.kind == 1) value = q[s.index];
-        if (s.kind == 2) value = v[s.index];
-        if (s.kind == 3) value = a[s.index];
-        if (s.kind == 4) {
-          const InstantRow& ir = problem.instantRows()[static_cast<std::size_t>(s.index)];
-          value = ir.type == InstantType::position
-                      ? framePlacement(model, data, ir.frame).translation[ir.component]
-                      : frameVelocity(model, data, ir.frame).linear[ir.component];
-        }
-        if (s.kind >= 0) rows[r].values.push_back(value);
+    }
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const Source& src = sources[r];
+      const auto i = static_cast<std::size_t>(src.index);
+      auto& values = rows[r].values;
+      values.reserve(static_cast<std::size_t>(ns));
+      for (int k = 0; k < ns; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        if (src.kind == 0) values.push_back(samples.rows[i][kk]);
+        if (src.kind == 1) values.push_back(samples.q[kk][src.index]);
+        if (src.kind == 2) values.push_back(samples.v[kk][src.index]);
+        if (src.kind == 3) values.push_back(samples.a[kk][src.index]);
+        if (src.kind == 4) values.push_back(samples.instants[i][kk]);
       }
     }
     // Worst instant of each row: its witness when violated, else where the sampled margin is least.
@@ -454,9 +434,11 @@ std::string writeView(const ViewOptions& options) {
         }
       }
       if (witness || r.values.empty()) continue;
+      // Only where the row is evaluated: an extra contact's rows are NaN outside its phase.
       double best = std::numeric_limits<double>::infinity();
       for (int k = 0; k < ns; ++k) {
         const double v = r.values[static_cast<std::size_t>(k)];
+        if (std::isnan(v)) continue;
         const double m = std::min(r.hi - v, v - r.lo);
         if (m < best) {
           best = m;
@@ -590,6 +572,7 @@ std::string writeView(const ViewOptions& options) {
     d["robot"] = robot;
     const auto& contact = problem.spec().constraints.contact;
     if (contact.enabled) {
+      const Placement<double>& sole = problem.solePlacement();
       json sp = json::array();
       for (int i = 0; i < 3; ++i) sp.push_back(num(sole.translation[i], 10));
       for (int i = 0; i < 3; ++i) {

@@ -461,6 +461,21 @@ up = [e for e in c["entries"] if e["constraint"] == "position[l_sole].z"]
 assert len(up) == 1 and up[0]["enclosure"][0] >= 0.03, up
 PY
     recertify
+    # The page's rows of the touch-down window [0.7 T, T]: sampled only there ("nan" before), and
+    # their worst instant inside it.
+    printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
+    run 0 "$sipline" view out --bundle bundle.html
+    python3 - out/view.html <<'PY' || fail "a touch-down row of the page is sampled or worst outside its window"
+import json, re, sys
+d = json.loads(re.search(r"const data = (.*);</script>", open(sys.argv[1]).read(), re.S).group(1))
+T = d["times"][-1]
+late = [r for r in d["rows"] if "[l_sole@0.7]" in r["name"]]
+assert late, [r["name"] for r in d["rows"]][:20]
+for r in late:
+    assert 0.7 * T - 1e-9 <= r["worst_t"] <= T + 1e-9, (r["name"], r["worst_t"], T)
+    for t, v in zip(d["times"], r["values"]):
+        assert (v == "nan") == (t < 0.7 * T - 1e-9), (r["name"], t, v)
+PY
     ;;
 
   plan_lean_unrefined)

@@ -19,6 +19,8 @@ function readData() {
     r.bounds = r.bounds.map(number);
     r.margin = number(r.margin);
     for (const e of r.entries) e.enclosure = e.enclosure.map(number);
+    // "nan" where the row is not evaluated (an extra contact's rows outside its phase).
+    if (r.values) r.values = r.values.map(number);
   }
   for (const j of data.joints) {
     j.lower = number(j.lower);

@@ -108,7 +108,7 @@ export function initRowPlot(data, state, container) {
     const cols = [xs];
     if (r.values) {
       series.push({ label: `${r.name} (sampled)`, stroke: '#1f2d3d', width: 1.6, points: { show: false } });
-      cols.push(r.values);
+      cols.push(r.values.map((v) => (Number.isFinite(v) ? v : null)));  // a gap outside the row's phase
     }
     for (const [i, b] of range.shown.entries()) {
       series.push({ label: i === 0 && range.shown.length > 1 ? 'lower bound' : range.shown.length > 1 ? 'upper bound' : b === r.bounds[0] ? 'lower bound' : 'upper bound',
@@ -174,7 +174,7 @@ export function initRowPlot(data, state, container) {
     }
     if (r.at >= 0) parts.push(el('span', { class: 'key' }, `instant t = ${fmt(r.at, 4)} s: enclosure (bar) against target ± tolerance`));
     for (const b of range.off) {
-      const peak = Math.max(...(r.values || []).map(Math.abs), ...r.entries.flatMap((e) => e.enclosure.map(Math.abs)));
+      const peak = Math.max(...(r.values || []).filter(Number.isFinite).map(Math.abs), ...r.entries.flatMap((e) => e.enclosure.map(Math.abs)));
       parts.push(el('span', { class: 'key off' }, `bound ${fmt(b)} ${r.unit} off the plot (${((100 * peak) / Math.abs(b)).toFixed(0)} % used)`));
     }
     legend.replaceChildren(...parts);

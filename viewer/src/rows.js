@@ -58,7 +58,17 @@ function sparkline(data, row, canvas) {
     g.strokeStyle = '#1f2d3d';
     g.lineWidth = 1.2;
     g.beginPath();
-    row.values.forEach((v, k) => (k ? g.lineTo(X(data.times[k]), Y(v)) : g.moveTo(X(data.times[k]), Y(v))));
+    // A new stroke after each gap: the row is not evaluated there (NaN: outside its phase).
+    let drawing = false;
+    row.values.forEach((v, k) => {
+      if (!Number.isFinite(v)) {
+        drawing = false;
+        return;
+      }
+      if (drawing) g.lineTo(X(data.times[k]), Y(v));
+      else g.moveTo(X(data.times[k]), Y(v));
+      drawing = true;
+    });
     g.stroke();
   }
   return { X, Y };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <array>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,42 @@ namespace sipline::sip {
 namespace {
 
 bool isHoldRow(const Row& row) { return rowTraits(row.type).pose_error; }
+
+// The ground wrench at the sole frame, in its axes, and its ZMP (0 where Fz = 0).
+struct SoleWrench {
+  Eigen::Vector3d force, moment;
+  std::array<double, 2> zmp;
+};
+SoleWrench soleWrench(const Placement<double>& sole, const Force<double>& root_wrench) {
+  SoleWrench w;
+  const Eigen::Vector3d f = root_wrench.linear, n = root_wrench.angular;
+  w.force = sole.rotation.transpose() * f;
+  w.moment = sole.rotation.transpose() * (n - sole.translation.cross(f));
+  w.zmp = {w.force[2] != 0.0 ? -w.moment[1] / w.force[2] : 0.0,
+           w.force[2] != 0.0 ? w.moment[0] / w.force[2] : 0.0};
+  return w;
+}
+
+// visit(k, t, joint state, contact state, external wrenches) at each instant times[k], each
+// checked to lie in [0, T] (std::invalid_argument naming it otherwise).
+template <class Visit>
+void forEachInstant(const Problem& problem, const Eigen::VectorXd& x,
+                    const std::vector<double>& times, Visit&& visit) {
+  const BSpline spline = problem.spline(x);
+  const auto contact_spline = detail::contactSplineOf(problem, x);
+  const double duration = problem.duration(x);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double t = times[k];
+    if (!(t >= 0.0 && t <= duration)) {
+      throw std::invalid_argument("t[" + std::to_string(k) + "] = " + std::to_string(t) +
+                                  " lies outside [0, T] = [0, " + std::to_string(duration) + "]");
+    }
+    const auto in = detail::jointStateAt(spline, duration, t);
+    const auto cin = detail::contactStateAt(problem, detail::get(contact_spline), duration, t, -1);
+    const auto external = detail::contactWrenches(problem, cin);
+    visit(k, t, in, cin, external);
+  }
+}
 
 std::vector<std::string> sampleColumns(const Problem& problem) {
   const Model& model = problem.model();
@@ -71,9 +108,6 @@ MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int
 
 MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
                              const std::vector<double>& times) {
-  const BSpline spline = problem.spline(x);
-  const auto contact_spline = detail::contactSplineOf(problem, x);
-  const double duration = problem.duration(x);
   const Model& model = problem.model();
   MotionSamples out;
   out.columns = sampleColumns(problem);
@@ -82,65 +116,99 @@ MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
   const Placement<double>& sole = problem.solePlacement();
   const auto spheres = detail::coveringSpheres(problem);
   const auto pairs = detail::collisionPairs(problem);
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    const double t = times[k];
-    if (!(t >= 0.0 && t <= duration)) {
-      throw std::invalid_argument("t[" + std::to_string(k) + "] = " + std::to_string(t) +
-                                  " lies outside [0, T] = [0, " + std::to_string(duration) + "]");
-    }
-    const auto in = detail::jointStateAt(spline, duration, t);
-    const auto cin = detail::contactStateAt(problem, detail::get(contact_spline), duration, t, -1);
-    const auto external = detail::contactWrenches(problem, cin);
-    std::vector<double> row{t};
-    row.reserve(out.columns.size());
-    const VectorX<double> tau =
+  forEachInstant(
+      problem, x, times,
+      [&](std::size_t, double t, const auto& in, const auto& cin, const auto& external) {
+        std::vector<double> row{t};
+        row.reserve(out.columns.size());
+        const VectorX<double> tau = rnea(model, data, in[0], in[1], in[2],
+                                         std::span<const ExternalWrench<double>>(external));
+        for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
+          for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
+        }
+        for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
+        const SoleWrench w = soleWrench(sole, data.root_wrench);
+        for (int i = 0; i < 3; ++i) row.push_back(w.force[i]);
+        for (int i = 0; i < 3; ++i) row.push_back(w.moment[i]);
+        row.push_back(w.zmp[0]);
+        row.push_back(w.zmp[1]);
+        for (const ExtraContact& c : problem.contacts()) {
+          const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
+          for (int e = 0; e < c.components; ++e) {
+            row.push_back(on ? cin.value[c.envelopeRow()] * cin.value[c.row + e] : 0.0);
+          }
+        }
+        forwardKinematics(model, data, in[0]);
+        updateFramePlacements(model, data);
+        for (const auto& pl : data.frame_placements) {
+          for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
+        }
+        detail::Expressions<double> ex;
+        detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
+        for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+          if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
+        }
+        for (const auto& sp : spheres) {
+          const Eigen::Vector3d c = detail::pointInRoot(
+              data.frame_placements[static_cast<std::size_t>(sp.frame)], sp.centre);
+          for (int i = 0; i < 3; ++i) row.push_back(c[i]);
+        }
+        for (const auto& pair : pairs) {
+          double g = HUGE_VAL, gap = HUGE_VAL;
+          for (int r : pair.rows) {
+            const Row& pr = problem.rows()[static_cast<std::size_t>(r)];
+            g = std::min(g, ex.rows[static_cast<std::size_t>(r)]);
+            gap =
+                std::min(gap, detail::clearanceGap(
+                                  problem.clearanceTerms()[static_cast<std::size_t>(pr.clearance)],
+                                  data.frame_placements));
+          }
+          row.push_back(g);
+          row.push_back(gap);
+        }
+        out.values.push_back(std::move(row));
+      });
+  return out;
+}
+
+RowSamples sampleRowsAt(const Problem& problem, const Eigen::VectorXd& x,
+                        const std::vector<double>& times) {
+  const double duration = problem.duration(x);
+  const Model& model = problem.model();
+  RowSamples out;
+  out.times = times;
+  out.rows.assign(problem.rows().size(), std::vector<double>(times.size()));
+  out.instants.assign(problem.instantRows().size(), std::vector<double>(times.size()));
+  Data<double> data(model);
+  detail::Workspace<double> ws(model);
+  forEachInstant(
+      problem, x, times,
+      [&](std::size_t k, double t, const auto& in, const auto& cin, const auto& external) {
         rnea(model, data, in[0], in[1], in[2], std::span<const ExternalWrench<double>>(external));
-    for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
-      for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
-    }
-    for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
-    const Eigen::Vector3d f = data.root_wrench.linear, n = data.root_wrench.angular;
-    const Eigen::Vector3d force = sole.rotation.transpose() * f;
-    const Eigen::Vector3d moment = sole.rotation.transpose() * (n - sole.translation.cross(f));
-    for (int i = 0; i < 3; ++i) row.push_back(force[i]);
-    for (int i = 0; i < 3; ++i) row.push_back(moment[i]);
-    row.push_back(force[2] != 0.0 ? -moment[1] / force[2] : 0.0);
-    row.push_back(force[2] != 0.0 ? moment[0] / force[2] : 0.0);
-    for (const ExtraContact& c : problem.contacts()) {
-      const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
-      for (int e = 0; e < c.components; ++e) {
-        row.push_back(on ? cin.value[c.envelopeRow()] * cin.value[c.row + e] : 0.0);
-      }
-    }
-    forwardKinematics(model, data, in[0]);
-    updateFramePlacements(model, data);
-    for (const auto& pl : data.frame_placements) {
-      for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
-    }
-    detail::Expressions<double> ex;
-    detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
-    for (std::size_t r = 0; r < problem.rows().size(); ++r) {
-      if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
-    }
-    for (const auto& sp : spheres) {
-      const Eigen::Vector3d c =
-          detail::pointInRoot(data.frame_placements[static_cast<std::size_t>(sp.frame)], sp.centre);
-      for (int i = 0; i < 3; ++i) row.push_back(c[i]);
-    }
-    for (const auto& pair : pairs) {
-      double g = HUGE_VAL, gap = HUGE_VAL;
-      for (int r : pair.rows) {
-        const Row& pr = problem.rows()[static_cast<std::size_t>(r)];
-        g = std::min(g, ex.rows[static_cast<std::size_t>(r)]);
-        gap = std::min(gap, detail::clearanceGap(
-                                problem.clearanceTerms()[static_cast<std::size_t>(pr.clearance)],
-                                data.frame_placements));
-      }
-      row.push_back(g);
-      row.push_back(gap);
-    }
-    out.values.push_back(std::move(row));
-  }
+        const SoleWrench w = soleWrench(problem.solePlacement(), data.root_wrench);
+        out.zmp_x.push_back(w.zmp[0]);
+        out.zmp_y.push_back(w.zmp[1]);
+        detail::Expressions<double> ex;
+        detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
+        const double u = duration > 0.0 ? std::min(1.0, t / duration) : 0.0;
+        for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+          out.rows[r][k] = problem.rowActiveAt(static_cast<int>(r), u)
+                               ? ex.rows[r]
+                               : std::numeric_limits<double>::quiet_NaN();
+        }
+        forwardKinematics(model, data, in[0], in[1]);
+        updateFramePlacements(model, data);
+        for (std::size_t i = 0; i < problem.instantRows().size(); ++i) {
+          const InstantRow& ir = problem.instantRows()[i];
+          out.instants[i][k] = ir.type == InstantType::position
+                                   ? framePlacement(model, data, ir.frame).translation[ir.component]
+                                   : frameVelocity(model, data, ir.frame).linear[ir.component];
+        }
+        out.frames.push_back(data.frame_placements);
+        out.q.push_back(in[0]);
+        out.v.push_back(in[1]);
+        out.a.push_back(in[2]);
+      });
   return out;
 }
 

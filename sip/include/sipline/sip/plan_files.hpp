@@ -32,6 +32,23 @@ std::vector<std::string> writePlanFolder(
 MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
                              const std::vector<double>& times);
 
+// What a page or a plot draws of a motion at the instants `times` [s] (each in [0, T], else
+// std::invalid_argument naming it): the joints' q, q', q'', every frame's placement in the root
+// frame, every continuous row's value (problem.rows() order, row units; NaN where the row is not
+// evaluated: an extra contact's rows outside its phase) and the ZMP of the ground wrench at the
+// sole frame (0 where Fz = 0), the same values as sampleMotionAt's and the certificate's rows;
+// and every instant row's expression (a frame's position or velocity component) at every sample.
+struct RowSamples {
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> q, v, a;                // [sample]
+  std::vector<std::vector<Placement<double>>> frames;  // [sample][frame]
+  std::vector<std::vector<double>> rows;               // [row][sample]
+  std::vector<std::vector<double>> instants;           // [instant row][sample]
+  std::vector<double> zmp_x, zmp_y;                    // [sample]
+};
+RowSamples sampleRowsAt(const Problem& problem, const Eigen::VectorXd& x,
+                        const std::vector<double>& times);
+
 // The Certificate that certificate.json's `text` was written from: certificateText(hash, c) of
 // the result is `text` again, character for character (checked; `problem_hash` receives the
 // file's). std::invalid_argument prefixed with `where` on a malformed text or one that does not
