@@ -5,8 +5,8 @@
 // 1 a constraint is violated (certify --check: not verified — the certificate belongs to another
 // motion or problem, disagrees with the re-derived one, does not prove every constraint, or is a
 // point certificate where the box's is asked), 2 a constraint is undecided, 3 the optimiser did
-// not converge (infeasible, iteration or time limit), 4 bad input (message on stderr naming the
-// place). The same table is in docs/certificate-format.md ("Exit codes").
+// not converge (infeasible, not converged, iteration or time limit), 4 bad input (message on stderr
+// naming the place). The same table is in docs/certificate-format.md ("Exit codes").
 #include <glog/logging.h>
 #include <CLI/CLI.hpp>
 
