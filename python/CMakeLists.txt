@@ -17,7 +17,7 @@ set(SIPLINE_PYTHON_INSTALL_DIR "${_sipline_python_dir}" CACHE STRING
 
 pybind11_add_module(_sipline MODULE NO_EXTRAS
   src/module.cpp src/taylor_bindings.cpp src/bspline_bindings.cpp src/dynamics_bindings.cpp
-  src/sip_bindings.cpp src/problem_bindings.cpp src/result_bindings.cpp)
+  src/sip_bindings.cpp src/problem_bindings.cpp src/result_bindings.cpp src/motion_bindings.cpp)
 target_link_libraries(_sipline PRIVATE sipline::sip)
 target_compile_options(_sipline PRIVATE ${SIPLINE_WARNINGS})
 set(_sipline_package_dir "${CMAKE_CURRENT_BINARY_DIR}/sipline")

@@ -55,6 +55,7 @@ sipline_add_layer(NAME sip
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
           src/solve/dense_kernels.cpp
           src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/io/plan_files.cpp
+          src/io/motion.cpp
           src/util/parallel.cpp
           src/util/hash.cpp
           ${_order_sources}

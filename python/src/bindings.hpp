@@ -26,6 +26,7 @@ void bindTaylor(py::module_& m);
 void bindBSpline(py::module_& m);
 void bindDynamics(py::module_& m);
 void bindSip(py::module_& m);
+void bindMotion(py::module_& m);  // motion_bindings.cpp: motions planned elsewhere
 
 // A Python sipline.Model owning `model`, remembering the URDF (a path, whose file is read, or
 // the XML text) and root link it was read with: what its pickle holds (sipline/_travel.py).

@@ -119,4 +119,5 @@ PYBIND11_MODULE(_sipline, m) {
   sipline::python::bindBSpline(m);
   sipline::python::bindDynamics(m);
   sipline::python::bindSip(m);
+  sipline::python::bindMotion(m);
 }

@@ -378,6 +378,8 @@ std::pair<Problem, std::string> problemAtPoint(const Problem& loaded, const std:
   return {std::move(p), point};
 }
 
+void printUnproven(const Certificate& c);
+
 int certifyCommand(const std::string& solution_path, const std::string& problem_override,
                    const std::string& out, const std::string& at, const CliOptions& cli) {
   OptionOverrides overrides = cli.overrides();
@@ -410,6 +412,76 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   }
   std::printf("certificate: %s\ncertified: %s\nwrote %s\n", certificateSummary(c).c_str(),
               certificateScope(c).c_str(), path.string().c_str());
+  printUnproven(c);
+  return c.exitCode();
+}
+
+// certify PROBLEM --motion FILE: a motion planned elsewhere (motion.hpp), converted into the
+// B-spline its certificate proves; DIR gets solution.json (that B-spline, so that certify,
+// certify --check, view and plot read it like a plan), certificate.json, trajectory.csv and
+// models.json.
+int certifyMotionCommand(const std::string& problem_path, const std::string& motion_path,
+                         const std::string& interpolation, const std::string& out_dir,
+                         const CliOptions& cli, int samples) {
+  OptionOverrides overrides = cli.overrides();
+  if (cli.depth != -1)
+    overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
+  if (!overrides.threads) overrides.threads = 0;
+  checkRange(samples, ranges::kSamples, "--samples");
+  const Problem loaded = Problem::load(problem_path);
+  const MotionFit fit = fitMotion(loaded, readMotion(motion_path, interpolation));
+  const Certificate c = certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), overrides));
+  const auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream f(path);
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error(path + ": writing failed");
+  };
+  {
+    OutputFolder folder(out_dir);
+    write(folder.stage("solution.json"), motionSolutionText(fit, c.taylor_order));
+    write(folder.stage("certificate.json"), motionCertificateText(fit, c));
+    writeTrajectory(folder.stage("trajectory.csv"), fit.problem, fit.x, samples);
+    writeModels(folder.stage("models.json"), fit.problem, fit.x, "");
+    const bool collisions = !fit.problem.clearanceTerms().empty();
+    if (collisions) writeCollisions(folder.stage("collisions.json"), fit.problem);
+    std::vector<std::string> stale = {"view.html"};
+    if (!collisions) stale.emplace_back("collisions.json");
+    folder.commit(stale);
+  }
+  const MotionPieces& m = fit.pieces;
+  std::printf("motion: %s, %s, %zu pieces of degree %d, C^%d at the breakpoints, T = %.6g s\n",
+              motion_path.c_str(), toString(m.interpolation), m.breakpoints.size() - 1, m.degree,
+              m.continuity, m.breakpoints.back());
+  std::printf("certificate: %s\ncertified: %s\n", certificateSummary(c).c_str(),
+              certificateScope(c).c_str());
+  std::printf(
+      "certified motion: the B-spline of %s; the declared interpolant differs from it by at "
+      "most %.3g in q, %.3g in q', %.3g in q'' (rigorous bounds)\n",
+      (fs::path(out_dir) / "solution.json").string().c_str(), fit.deviation[0], fit.deviation[1],
+      fit.deviation[2]);
+  if (m.interpolation == Interpolation::euler_semi_implicit) {
+    std::printf(
+        "euler-semi-implicit: q integrated from the first knot with the steps' constant "
+        "accelerations departs from the file's knots by up to %.3g (joint %s at t = %.6g s)\n",
+        m.knot_drift, m.knot_drift_joint.c_str(), m.knot_drift_time);
+  }
+  if (!fit.acceleration_jumps.empty()) {
+    const auto worst = std::max_element(
+        fit.acceleration_jumps.begin(), fit.acceleration_jumps.end(),
+        [](const MotionFit::Jump& a, const MotionFit::Jump& b) { return a.size < b.size; });
+    std::printf(
+        "q'' jumps at %zu breakpoints (C^%d motion; largest %.4g at t = %.6g s, joint %s): the "
+        "torque rows are certified piece by piece (certificate.json: motion.acceleration_jumps)\n",
+        fit.acceleration_jumps.size(), m.continuity, worst->size, worst->t, worst->joint.c_str());
+  }
+  std::printf("wrote %s\n", out_dir.c_str());
+  printUnproven(c);
+  return c.exitCode();
+}
+
+// The entries not proven (the first 10), with their witnesses.
+void printUnproven(const Certificate& c) {
   int shown = 0;
   for (const auto& e : c.entries) {
     if (e.status == Status::proven || shown >= 10) continue;
@@ -422,7 +494,6 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
     if (!e.note.empty()) std::printf(" (%s)", e.note.c_str());
     std::printf("\n");
   }
-  return c.exitCode();
 }
 
 // certify --check CERTIFICATE SOLUTION: trusts nothing the certificate says. Exit 0 (verified)
@@ -759,7 +830,9 @@ int main(int argc, char** argv) {
       "certify",
       "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided, 4 bad "
       "input; with --check: 0 verified, 1 not verified, 4 bad input)");
-  cert_cmd->add_option("solution", solution, "solution.json")->required()->check(CLI::ExistingFile);
+  cert_cmd->add_option("solution", solution, "solution.json (with --motion: PROBLEM.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cert_cmd->add_option("--problem", problem_override,
                        "problem file (default: the one named in the solution)");
   cert_cmd->add_option("--out", out,
@@ -779,6 +852,19 @@ int main(int argc, char** argv) {
       "--fast-libm", cli.fast_libm,
       "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
   cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
+  std::string motion, interpolation;
+  cert_cmd
+      ->add_option("--motion", motion,
+                   "FILE: certify a motion planned elsewhere (knots as CSV with trajectory.csv's "
+                   "column names, or a piecewise polynomial as JSON) for the problem given as "
+                   "the positional argument (PROBLEM.yaml); --out is then a folder (default: out)")
+      ->check(CLI::ExistingFile);
+  cert_cmd->add_option("--interpolation", interpolation,
+                       "with --motion, a knot file's interpolation: cubic-hermite, quintic, "
+                       "natural-cubic, clamped-cubic, euler-semi-implicit");
+  auto* cert_samples =
+      cert_cmd->add_option("--samples", samples, "with --motion: instants in trajectory.csv")
+          ->capture_default_str();
   std::string at;
   cert_cmd->add_option("--at", at,
                        "NAME=VALUE,...: certify the model at these uncertain parameter values "
@@ -899,6 +985,19 @@ int main(int argc, char** argv) {
   try {
     if (*plan_cmd)
       return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path);
+    if (*cert_cmd && !motion.empty()) {
+      if (!check.empty() || !at.empty() || !problem_override.empty()) {
+        throw std::invalid_argument(
+            "--motion certifies a motion file for the problem given as the positional argument: "
+            "--check, --at and --problem do not apply (check the written certificate with "
+            "certify --check DIR/certificate.json DIR/solution.json)");
+      }
+      return certifyMotionCommand(solution, motion, interpolation, out.empty() ? "out" : out, cli,
+                                  samples);
+    }
+    if (*cert_cmd && (!interpolation.empty() || cert_samples->count() > 0)) {
+      throw std::invalid_argument("--interpolation and --samples apply to --motion FILE only");
+    }
     if (*cert_cmd && !check.empty()) {
       if (cli.order != 0 || cli.depth != -1 || cli.fast_libm || !out.empty()) {
         throw std::invalid_argument(

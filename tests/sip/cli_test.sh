@@ -1100,6 +1100,74 @@ PY2
     [ -e "out/.solution.json.tmp$$" ] || fail "the next plan removed a running process's temporary file"
     ;;
 
+  certify_motion)
+    # certify PROBLEM --motion FILE: the planned swing's trajectory.csv, every 20th sample kept,
+    # is a motion file; quintic pieces through q, q', q'' certify, the folder re-checks
+    # (certify --check), re-certifies and views like a plan's; cubic Hermite pieces report where
+    # q'' jumps. A fast hand-made swing violates its torque limits with witnesses (exit 1).
+    need_swing
+    awk 'NR == 1 || (NR - 2) % 20 == 0' "$root/plan_swing/out/trajectory.csv" >sub.csv
+    run 0 "$sipline" certify "$data/planar_swing.yaml" --motion sub.csv --interpolation quintic --out m --threads 2
+    expect_out "^motion: sub.csv, quintic, 20 pieces of degree 5, C\^2"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    expect_out "differs from it by at most [0-9.e+-]+ in q"
+    for f in solution.json certificate.json trajectory.csv models.json; do
+      [ -s "m/$f" ] || fail "certify --motion did not write m/$f"
+    done
+    grep -q '"interpolation": "quintic"' m/certificate.json || fail "certificate.json has no motion block"
+    grep -q '"sha256": "[0-9a-f]\{64\}"' m/solution.json || fail "solution.json has no motion sha256"
+    grep -q '"status": "motion"' m/solution.json || fail "solution.json status is not motion"
+    run 0 "$sipline" certify --check m/certificate.json m/solution.json
+    expect_out "^verified: every constraint proven"
+    run 0 "$sipline" certify m/solution.json --out m/again.json
+    run 0 "$sipline" view m
+    [ -s m/view.html ] || fail "view did not write m/view.html"
+    run 0 "$sipline" certify "$data/planar_swing.yaml" --motion sub.csv --interpolation cubic-hermite --out h --threads 2
+    expect_out "q'' jumps at 19 breakpoints \(C\^1 motion"
+    grep -q '"acceleration_jumps"' h/certificate.json || fail "a C^1 motion's certificate names no acceleration jumps"
+    printf 't,q:joint1,q:joint2,qd:joint1,qd:joint2\n0,-1.2,0,0,0\n0.3,0.3,0.6,0,0\n0.6,-1.2,0,0,0\n' >fast.csv
+    run 1 "$sipline" certify "$data/planar_swing.yaml" --motion fast.csv --interpolation cubic-hermite --out f
+    expect_out "violated torque\[joint1\] on .* witness t = "
+    grep -q '"witness"' f/certificate.json || fail "the violating motion's certificate has no witness"
+    ;;
+
+  certify_motion_bad_input)
+    # Each bad motion is exit 4 with a message naming the file and line (or key) and the column.
+    p="$data/planar_swing.yaml"
+    head='t,q:joint1,q:joint2,qd:joint1,qd:joint2'
+    printf '%s\n0,-1.2,0,0,0\n1,-1,0.2,0,0\n1,-1,0.2,0,0\n' "$head" >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation cubic-hermite
+    expect_err "m.csv:4: column 't': 1 s does not increase"
+    printf '%s\n0,-1.2,0,0,0\n1,nan,0.2,0,0\n' "$head" >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation cubic-hermite
+    expect_err "m.csv:3: column 2 'q:joint1': 'nan' is not a finite number"
+    printf 't,q:joint1\n0,-1.2\n1,-1\n' >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation natural-cubic
+    expect_err "m.csv: joint 'joint2' of the robot is missing"
+    printf 't,q:joint1,q:joint2,q:elbow\n0,-1.2,0,0\n1,-1,0,0\n' >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation natural-cubic
+    expect_err "m.csv: joint 'elbow' is not a joint of the robot"
+    printf '%s\n0,-1.2,0,0,0\n' "$head" >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation quintic
+    expect_err "m.csv: 1 knot\(s\): interpolation quintic needs at least 2 knots"
+    printf '%s\n0,-1.2,0,0,0\n5,-1,0.2,0,0\n' "$head" >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation cubic-hermite
+    expect_err "m.csv:3: the motion lasts 5 s, outside the problem's duration \[0.6, 3\] s"
+    printf '%s\n0,-1,0,0,0\n1,-1,0.2,0,0\n' "$head" >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation cubic-hermite
+    expect_err "m.csv:2: joint 'joint1' starts at -1, the problem's start posture has -1.2"
+    printf 't,q:joint1,q:joint2\n0,-1.2,0\n1,-1,0\n' >m.csv
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation cubic-hermite
+    expect_err "m.csv: interpolation cubic-hermite needs velocities \(qd\) at every knot"
+    run 4 "$sipline" certify "$p" --motion m.csv --interpolation linear
+    expect_err "--interpolation: unknown interpolation 'linear'"
+    run 4 "$sipline" certify "$p" --motion m.csv
+    expect_err "m.csv: a knot file needs --interpolation KIND"
+    printf '{"format": "sipline-ppoly/1", "breakpoints": [0, 1], "coefficient_order": "up", "joints": {}}' >m.json
+    run 4 "$sipline" certify "$p" --motion m.json
+    expect_err "m.json: key 'coefficient_order': expected \"descending\""
+    ;;
+
   *)
     echo "unknown case '$case_name'" >&2
     exit 1

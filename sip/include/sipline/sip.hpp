@@ -6,6 +6,7 @@
 #include "sipline/sip/certify.hpp"
 #include "sipline/sip/evaluate.hpp"
 #include "sipline/sip/io.hpp"
+#include "sipline/sip/motion.hpp"
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/plan.hpp"
 #include "sipline/sip/problem.hpp"

@@ -17,6 +17,7 @@
 
 #include "problem/collision_output.hpp"
 #include "sipline/sip/evaluate.hpp"
+#include "sipline/sip/motion.hpp"
 #include "util/hash.hpp"
 #include "util/number_text.hpp"
 
@@ -207,6 +208,18 @@ SolutionFile readSolution(const std::string& path) {
       msg << path << ": field 'duration' " << s.duration << " s outside [1e-06, 1e+06]";
       throw std::invalid_argument(msg.str());
     }
+    if (j.contains("spline")) {
+      const json& sp = j["spline"];
+      s.spline_order = need(sp, "order", "spline.").get<int>();
+      s.knots = need(sp, "knots", "spline.").get<std::vector<double>>();
+      const auto m = static_cast<Eigen::Index>(s.knots.size()) - s.spline_order;
+      if (s.spline_order < 1 || m != s.control_points.cols()) {
+        throw std::invalid_argument(path + ": 'spline': order " + std::to_string(s.spline_order) +
+                                    " and " + std::to_string(s.knots.size()) +
+                                    " knots do not fit " + std::to_string(s.control_points.cols()) +
+                                    " control points (knots = control points + order)");
+      }
+    }
     s.status = j.value("status", "");
     s.objective = j.contains("objective") && j["objective"].is_null()
                       ? std::numeric_limits<double>::quiet_NaN()
@@ -229,7 +242,8 @@ Problem loadProblemOf(const SolutionFile& s, const std::string& solution_path,
     throw std::invalid_argument(solution_path + ": its problem file '" + path +
                                 "' does not exist (use --problem)");
   }
-  Problem p = Problem::load(path);
+  Problem p = s.spline_order > 0 ? motionProblem(loadProblem(path), s.spline_order, s.knots)
+                                 : Problem::load(path);
   if (p.hash() != s.problem_hash) {
     throw std::invalid_argument(solution_path + ": problem hash " + s.problem_hash +
                                 " does not match " + path + " (hash " + p.hash() +

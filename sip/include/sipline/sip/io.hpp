@@ -32,6 +32,10 @@ struct SolutionFile {
   int taylor_order = kDefaultTaylorOrder;  // options.order: the optimiser's Taylor order
   bool tighten_by_remainder = true;        // options.tighten_by_remainder
   std::string method;
+  // A motion of another planner (certify --motion, motion.hpp): its B-spline's order and knots
+  // (the problem is motionProblem of the problem file with this layout). 0 and empty: a plan's.
+  int spline_order = 0;
+  std::vector<double> knots;
 };
 
 void writeSolution(const std::string& path, const Problem& problem, const PlanResult& result,
@@ -41,9 +45,9 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
                          const PlanOptions& options);
 // Reads and validates a solution file (std::invalid_argument naming the file and field).
 SolutionFile readSolution(const std::string& path);
-// The problem of a solution file (`override_problem` when not empty: a moved problem file),
-// loaded and checked to be the same problem (hash of the problem text and URDF); errors name
-// `solution_path`.
+// The problem of a solution file (`override_problem` when not empty: a moved problem file; a
+// motion's solution: motionProblem of it with the solution's spline layout), loaded and checked to
+// be the same problem (hash of the problem text and URDF); errors name `solution_path`.
 Problem loadProblemOf(const SolutionFile& solution, const std::string& solution_path,
                       const std::string& override_problem = "");
 

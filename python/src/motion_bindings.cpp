@@ -1,0 +1,183 @@
+// Python bindings of motions planned elsewhere (sip/motion.hpp, docs/motion-files.md):
+// certify_motion (numpy knots in) and certify_motion_file (a CSV knot file or a JSON piecewise
+// polynomial), each answering a MotionCertificate: the certificate of the B-spline built from the
+// motion, its representation error and acceleration jumps, and the texts of the files
+// `sipline certify --motion` writes.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "bindings.hpp"
+#include "sipline/sip.hpp"
+
+namespace sipline::python {
+
+namespace {
+
+using sip::Problem;
+
+struct MotionCertificate {
+  std::shared_ptr<sip::MotionFit> fit;
+  sip::Certificate certificate;
+};
+
+py::object loads(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+MotionCertificate certifyPieces(const Problem& problem, const sip::MotionPieces& pieces,
+                                std::optional<int> order, std::optional<int> max_depth, int threads,
+                                const char* where) {
+  auto fit = std::make_shared<sip::MotionFit>(sip::fitMotion(problem, pieces));
+  sip::OptionOverrides overrides;
+  if (order) overrides.taylor_order = sip::checkTaylorOrder(*order, std::string(where) + ": order");
+  if (max_depth) {
+    overrides.max_depth =
+        sip::checkRange(*max_depth, sip::ranges::kCertifyDepth, std::string(where) + ": max_depth");
+  }
+  overrides.threads =
+      sip::checkRange(threads, sip::ranges::kThreads, std::string(where) + ": threads");
+  const sip::CertifyOptions options = sip::certifyOptions(fit->problem.spec(), overrides);
+  MotionCertificate out{fit, {}};
+  py::gil_scoped_release release;
+  out.certificate = sip::certify(fit->problem, fit->x, options);
+  return out;
+}
+
+}  // namespace
+
+void bindMotion(py::module_& m) {
+  py::class_<MotionCertificate>(
+      m, "MotionCertificate",
+      "The certificate of a motion planned elsewhere: of the B-spline built from its pieces "
+      "(docs/motion-files.md, 'What the certificate proves').")
+      .def_property_readonly("proven",
+                             [](const MotionCertificate& c) { return c.certificate.proven; })
+      .def_property_readonly("violated",
+                             [](const MotionCertificate& c) { return c.certificate.violated; })
+      .def_property_readonly("undecided",
+                             [](const MotionCertificate& c) { return c.certificate.undecided; })
+      .def_property_readonly("all_proven",
+                             [](const MotionCertificate& c) { return c.certificate.allProven(); })
+      .def_property_readonly(
+          "exit_code", [](const MotionCertificate& c) { return c.certificate.exitCode(); },
+          "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
+      .def_property_readonly("seconds",
+                             [](const MotionCertificate& c) { return c.certificate.seconds; })
+      .def_property_readonly(
+          "problem",
+          [](const MotionCertificate& c) { return std::make_shared<Problem>(c.fit->problem); },
+          "The motion's problem: the problem with the motion's spline and its boundary ties "
+          "relaxed (motionProblem).")
+      .def_property_readonly(
+          "x", [](const MotionCertificate& c) { return toNumpy(c.fit->x); },
+          "The decision vector of the certified B-spline (of problem).")
+      .def_property_readonly(
+          "representation_error",
+          [](const MotionCertificate& c) {
+            py::dict d;
+            d["q"] = c.fit->deviation[0];
+            d["qd"] = c.fit->deviation[1];
+            d["qdd"] = c.fit->deviation[2];
+            return d;
+          },
+          "Rigorous upper bounds of |declared interpolant - certified B-spline| over every piece.")
+      .def_property_readonly(
+          "acceleration_jumps",
+          [](const MotionCertificate& c) {
+            py::list out;
+            for (const auto& j : c.fit->acceleration_jumps) {
+              py::dict d;
+              d["t"] = j.t;
+              d["max"] = j.size;
+              d["joint"] = j.joint;
+              out.append(d);
+            }
+            return out;
+          },
+          "Where q'' jumps (C^1 motions): each interior breakpoint, the largest jump, its joint.")
+      .def_property_readonly(
+          "entries",
+          [](const MotionCertificate& c) {
+            return py::object(loads(sip::motionCertificateText(*c.fit, c.certificate))["entries"]);
+          })
+      .def("summary",
+           [](const MotionCertificate& c) { return sip::certificateSummary(c.certificate); })
+      .def(
+          "to_dict",
+          [](const MotionCertificate& c) {
+            return loads(sip::motionCertificateText(*c.fit, c.certificate));
+          },
+          "The content of certificate.json (with its motion block).")
+      .def(
+          "write_certificate",
+          [](const MotionCertificate& c, const std::filesystem::path& path) {
+            writeText(path.string(), sip::motionCertificateText(*c.fit, c.certificate));
+          },
+          py::arg("path"))
+      .def(
+          "write_solution",
+          [](const MotionCertificate& c, const std::filesystem::path& path) {
+            writeText(path.string(), sip::motionSolutionText(*c.fit, c.certificate.taylor_order));
+          },
+          py::arg("path"),
+          "solution.json of the certified B-spline: `sipline certify`, `certify --check`, "
+          "`view` and `plot` read it like a plan's.");
+
+  m.def(
+      "certify_motion",
+      [](const std::shared_ptr<Problem>& problem, const py::handle& t, const py::handle& q,
+         const py::handle& v, const py::handle& a, const std::string& interpolation,
+         const std::optional<std::vector<std::string>>& joints, std::optional<int> order,
+         std::optional<int> max_depth, int threads) {
+        const char* where = "certify_motion";
+        sip::MotionKnots k;
+        k.source = where;
+        k.joints = joints ? *joints : problem->model().jointNames();
+        const auto n = static_cast<Eigen::Index>(k.joints.size());
+        const Eigen::VectorXd tv = toVector(t, where, "t");
+        k.t.assign(tv.data(), tv.data() + tv.size());
+        const auto knots = static_cast<Eigen::Index>(k.t.size());
+        k.q = toMatrix(q, where, "q", knots, n).transpose();
+        if (!v.is_none()) k.v = toMatrix(v, where, "v", knots, n).transpose();
+        if (!a.is_none()) k.a = toMatrix(a, where, "a", knots, n).transpose();
+        const sip::MotionPieces pieces = sip::interpolate(
+            k, sip::parseInterpolation(interpolation, "certify_motion: interpolation"));
+        return certifyPieces(*problem, pieces, order, max_depth, threads, where);
+      },
+      py::arg("problem"), py::arg("t"), py::arg("q"), py::arg("v") = py::none(),
+      py::arg("a") = py::none(), py::arg("interpolation") = "cubic-hermite",
+      py::arg("joints") = py::none(), py::arg("order") = py::none(),
+      py::arg("max_depth") = py::none(), py::arg("threads") = 1,
+      "Certifies a motion given as knots: t (K,) [s] from 0, q (K, joints) and, as the "
+      "interpolation needs, v and a (K, joints); joints: the column names (default the "
+      "problem's joint order). interpolation: cubic-hermite, quintic, natural-cubic, "
+      "clamped-cubic or euler-semi-implicit (docs/motion-files.md).");
+
+  m.def(
+      "certify_motion_file",
+      [](const std::shared_ptr<Problem>& problem, const std::filesystem::path& path,
+         const std::string& interpolation, std::optional<int> order, std::optional<int> max_depth,
+         int threads) {
+        const sip::MotionPieces pieces =
+            sip::readMotion(path.string(), interpolation, "certify_motion_file: interpolation");
+        return certifyPieces(*problem, pieces, order, max_depth, threads, "certify_motion_file");
+      },
+      py::arg("problem"), py::arg("path"), py::arg("interpolation") = "",
+      py::arg("order") = py::none(), py::arg("max_depth") = py::none(), py::arg("threads") = 1,
+      "Certifies a motion file: a CSV knot file (interpolation required) or a JSON piecewise "
+      "polynomial (sipline-ppoly/1, e.g. scipy's PPoly), as `sipline certify --motion`.");
+}
+
+}  // namespace sipline::python

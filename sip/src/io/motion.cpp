@@ -1,0 +1,900 @@
+// Motions planned elsewhere: knot files, piecewise polynomials, their conversion into the
+// B-spline a certificate proves (see motion.hpp).
+#include "sipline/sip/motion.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "sipline/bspline/bernstein.hpp"
+#include "sipline/bspline/span_models.hpp"
+#include "sipline/sip/io.hpp"
+#include "sipline/sip/options.hpp"
+#include "util/hash.hpp"
+#include "util/number_text.hpp"
+
+namespace sipline::sip {
+
+using detail::numberText;
+using nlohmann::json;
+
+namespace {
+
+// The Taylor order of the representation-error bound: exact for pieces up to degree 9 (the
+// largest a motion may have), so the remainders hold rounding only.
+constexpr int kFitOrder = 10;
+using FitModel = TaylorModel<kFitOrder, RemainderMode::rigorous>;
+constexpr int kMaxDegree = 9;
+// How far the motion's first knot may be from the problem's start posture (rad or m per joint).
+constexpr double kStartTolerance = 1e-6;
+
+constexpr std::array<std::pair<Interpolation, const char*>, 6> kKinds{{
+    {Interpolation::cubic_hermite, "cubic-hermite"},
+    {Interpolation::quintic, "quintic"},
+    {Interpolation::natural_cubic, "natural-cubic"},
+    {Interpolation::clamped_cubic, "clamped-cubic"},
+    {Interpolation::euler_semi_implicit, "euler-semi-implicit"},
+    {Interpolation::piecewise_polynomial, "piecewise-polynomial"},
+}};
+
+std::string readBytes(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the " + what);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string sha256(const std::string& bytes) {
+  detail::Sha256 h;
+  h.add(bytes);
+  return h.hex();
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// One CSV record: fields split at commas outside double quotes ("" inside quotes is a quote).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+
+// The columns of trajectory.csv that are outputs (what sipline computes), ignored on reading.
+bool outputColumn(const std::string& name) {
+  static const char* kPrefixes[] = {
+      "tau:", "w:", "x:", "y:", "z:", "err:", "cx:", "cy:", "cz:", "g:", "gap:"};
+  static const char* kNames[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "zmp_x", "zmp_y"};
+  for (const char* p : kPrefixes) {
+    if (name.starts_with(p)) return true;
+  }
+  return std::find_if(std::begin(kNames), std::end(kNames),
+                      [&](const char* n) { return name == n; }) != std::end(kNames);
+}
+
+// Blossom of p(x) = sum_k c_k (x - a)^k at (x_1 .. x_d), d = c.size() - 1:
+// sum_k c_k e_k(x_1 - a, ..., x_d - a) / binom(d, k), e_k the elementary symmetric polynomials.
+long double blossom(const std::vector<long double>& c, double a, const std::vector<double>& x) {
+  const int d = static_cast<int>(c.size()) - 1;
+  std::vector<long double> e(static_cast<std::size_t>(d) + 1, 0.0L);
+  e[0] = 1.0L;
+  for (int r = 0; r < d; ++r) {
+    const long double y = static_cast<long double>(x[static_cast<std::size_t>(r)]) - a;
+    for (int k = r + 1; k >= 1; --k) e[k] += e[k - 1] * y;
+  }
+  long double sum = 0.0L, binom = 1.0L;
+  for (int k = 0; k <= d; ++k) {
+    sum += c[static_cast<std::size_t>(k)] * e[static_cast<std::size_t>(k)] / binom;
+    binom = binom * static_cast<long double>(d - k) / static_cast<long double>(k + 1);
+  }
+  return sum;
+}
+
+// The polynomial with interval coefficients c (ascending powers of t - a) as a Taylor model on
+// `domain`, and its derivative of order `derivative` (coefficients k (k-1) .. c_k, exact).
+FitModel pieceModel(const std::vector<Interval>& c, double a, const Interval& domain,
+                    int derivative) {
+  std::vector<Interval> d(c);
+  for (int r = 0; r < derivative; ++r) {
+    if (d.size() == 1) {
+      d[0] = Interval(0.0);
+      continue;
+    }
+    for (std::size_t k = 1; k < d.size(); ++k) d[k - 1] = d[k] * Interval(static_cast<double>(k));
+    d.pop_back();
+  }
+  const FitModel s = FitModel::identity(domain) - Interval(a);
+  FitModel p = FitModel::constant(0.0, domain) + d.back();
+  for (std::size_t k = d.size() - 1; k-- > 0;) p = p * s + d[k];
+  return p;
+}
+
+long double evalMid(const std::vector<Interval>& c, long double s, int derivative) {
+  long double sum = 0.0L;
+  for (std::size_t k = c.size(); k-- > static_cast<std::size_t>(derivative);) {
+    long double f = 1.0L;
+    for (int r = 0; r < derivative; ++r) f *= static_cast<long double>(k - r);
+    sum = sum * s + f * static_cast<long double>(c[k].mid());
+  }
+  return sum;
+}
+
+std::string place(const MotionKnots& k, std::size_t knot) {
+  const int line = knot < k.lines.size() ? k.lines[knot] : 0;
+  return line > 0 ? k.source + ":" + std::to_string(line)
+                  : k.source + ": knot " + std::to_string(knot);
+}
+
+}  // namespace
+
+const char* toString(Interpolation kind) {
+  for (const auto& [k, name] : kKinds) {
+    if (k == kind) return name;
+  }
+  return "?";
+}
+
+Interpolation parseInterpolation(const std::string& text, const std::string& where) {
+  for (const auto& [k, name] : kKinds) {
+    if (text == name) return k;
+  }
+  std::string list;
+  for (const auto& [k, name] : kKinds) list += (list.empty() ? "" : ", ") + std::string(name);
+  throw std::invalid_argument(where + ": unknown interpolation '" + text + "' (expected one of " +
+                              list + ")");
+}
+
+MotionKnots readMotionKnots(const std::string& path) {
+  const std::string bytes = readBytes(path, "motion file");
+  MotionKnots out;
+  out.source = path;
+  out.digest = sha256(bytes);
+  std::istringstream in(bytes);
+  std::string line;
+  int number = 0;
+  std::vector<std::string> header;
+  int header_line = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim(line).empty()) continue;
+    header = csvFields(line);
+    header_line = number;
+    break;
+  }
+  if (header.empty()) throw std::invalid_argument(path + ": the motion file is empty");
+  // What each column is: -1 ignored, 0 t, 1 + 3 j + d: joint j's derivative d (q, qd, qdd).
+  const auto col = [&](std::size_t c) {
+    return path + ":" + std::to_string(header_line) + ": column " + std::to_string(c + 1) + " '" +
+           header[c] + "'";
+  };
+  std::vector<int> role(header.size(), -1);
+  std::map<std::string, int> joint_index;
+  std::array<std::vector<int>, 3> has;  // per derivative: the joints with a column
+  int t_col = -1;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const std::string& h = header[c];
+    for (std::size_t e = 0; e < c; ++e) {
+      if (header[e] == h) {
+        throw std::invalid_argument(col(c) + ": repeated (also column " + std::to_string(e + 1) +
+                                    ")");
+      }
+    }
+    if (h == "t") {
+      t_col = static_cast<int>(c);
+      role[c] = 0;
+      continue;
+    }
+    int d = -1;
+    std::string name;
+    for (const auto& [pre, deriv] :
+         {std::pair<const char*, int>{"q:", 0}, {"qd:", 1}, {"qdd:", 2}}) {
+      if (h.starts_with(pre)) {
+        d = deriv;
+        name = h.substr(std::string(pre).size());
+      }
+    }
+    if (d < 0) {
+      if (outputColumn(h)) continue;
+      throw std::invalid_argument(
+          col(c) +
+          ": unknown column (expected t, q:JOINT, qd:JOINT, qdd:JOINT, or a column of "
+          "trajectory.csv that sipline computes, which is ignored)");
+    }
+    if (name.empty()) throw std::invalid_argument(col(c) + ": no joint name after the prefix");
+    if (!joint_index.count(name)) {
+      if (d != 0) {
+        throw std::invalid_argument(col(c) + ": joint '" + name +
+                                    "' has no position column 'q:" + name + "' before it");
+      }
+      joint_index[name] = static_cast<int>(out.joints.size());
+      out.joints.push_back(name);
+    }
+    const int j = joint_index[name];
+    has[static_cast<std::size_t>(d)].push_back(j);
+    role[c] = 1 + 3 * j + d;
+  }
+  if (t_col < 0) {
+    throw std::invalid_argument(path + ":" + std::to_string(header_line) +
+                                ": no column 't' (the knot times, s)");
+  }
+  if (out.joints.empty()) {
+    throw std::invalid_argument(path + ":" + std::to_string(header_line) +
+                                ": no joint columns (q:JOINT)");
+  }
+  const std::size_t n = out.joints.size();
+  for (int d = 1; d <= 2; ++d) {
+    const auto& h = has[static_cast<std::size_t>(d)];
+    if (h.empty() || h.size() == n) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (std::find(h.begin(), h.end(), static_cast<int>(j)) == h.end()) {
+        throw std::invalid_argument(path + ":" + std::to_string(header_line) + ": column '" +
+                                    (d == 1 ? "qd:" : "qdd:") + out.joints[j] +
+                                    "' missing (the file gives " + (d == 1 ? "qd" : "qdd") +
+                                    " for other joints: give it for every joint or none)");
+      }
+    }
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> f = csvFields(line);
+    if (f.size() != header.size()) {
+      throw std::invalid_argument(path + ":" + std::to_string(number) + ": " +
+                                  std::to_string(f.size()) + " fields, the header has " +
+                                  std::to_string(header.size()));
+    }
+    std::vector<double> values(header.size(), 0.0);
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      if (role[c] < 0) continue;
+      double v = 0.0;
+      const char* b = f[c].data();
+      const char* e = b + f[c].size();
+      const auto [ptr, ec] = std::from_chars(b, e, v);
+      if (f[c].empty() || ec != std::errc() || ptr != e || !std::isfinite(v)) {
+        throw std::invalid_argument(path + ":" + std::to_string(number) + ": column " +
+                                    std::to_string(c + 1) + " '" + header[c] + "': '" + f[c] +
+                                    "' is not a finite number");
+      }
+      values[c] = v;
+    }
+    const double t = values[static_cast<std::size_t>(t_col)];
+    if (!out.t.empty() && !(t > out.t.back())) {
+      throw std::invalid_argument(
+          path + ":" + std::to_string(number) + ": column 't': " + numberText(t) +
+          " s does not increase (the knot before, line " + std::to_string(out.lines.back()) +
+          ", is at " + numberText(out.t.back()) + " s)");
+    }
+    out.t.push_back(t);
+    out.lines.push_back(number);
+    rows.push_back(std::move(values));
+  }
+  const auto k = static_cast<Eigen::Index>(rows.size());
+  out.q.setZero(static_cast<Eigen::Index>(n), k);
+  if (!has[1].empty()) out.v.setZero(static_cast<Eigen::Index>(n), k);
+  if (!has[2].empty()) out.a.setZero(static_cast<Eigen::Index>(n), k);
+  for (Eigen::Index r = 0; r < k; ++r) {
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (role[c] < 1) continue;
+      const int j = (role[c] - 1) / 3, d = (role[c] - 1) % 3;
+      Eigen::MatrixXd& m = d == 0 ? out.q : (d == 1 ? out.v : out.a);
+      m(j, r) = rows[static_cast<std::size_t>(r)][c];
+    }
+  }
+  return out;
+}
+
+MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
+  if (kind == Interpolation::piecewise_polynomial) {
+    throw std::invalid_argument(knots.source +
+                                ": piecewise-polynomial is the interpolation of a JSON motion "
+                                "file, not of knots");
+  }
+  const std::size_t nk = knots.t.size();
+  const auto n = static_cast<std::size_t>(knots.q.rows());
+  if (nk < 2) {
+    throw std::invalid_argument(knots.source + ": " + std::to_string(nk) +
+                                " knot(s): interpolation " + toString(kind) +
+                                " needs at least 2 knots");
+  }
+  if (knots.q.cols() != static_cast<Eigen::Index>(nk) || knots.joints.size() != n) {
+    throw std::invalid_argument(knots.source + ": q has " + std::to_string(knots.q.cols()) +
+                                " columns for " + std::to_string(nk) + " knots and " +
+                                std::to_string(knots.q.rows()) + " rows for " +
+                                std::to_string(knots.joints.size()) + " joints");
+  }
+  for (std::size_t i = 0; i < nk; ++i) {
+    if (!std::isfinite(knots.t[i]) || (i > 0 && !(knots.t[i] > knots.t[i - 1]))) {
+      throw std::invalid_argument(place(knots, i) + ": t = " + numberText(knots.t[i]) +
+                                  " s: the knot times must be finite and strictly increasing");
+    }
+  }
+  const auto need = [&](const Eigen::MatrixXd& m, const char* column, const char* what) {
+    if (m.size() == 0) {
+      throw std::invalid_argument(knots.source + ": interpolation " + toString(kind) + " needs " +
+                                  what + " at every knot: no '" + column + "JOINT' columns");
+    }
+    if (m.rows() != static_cast<Eigen::Index>(n) || m.cols() != static_cast<Eigen::Index>(nk)) {
+      throw std::invalid_argument(knots.source + ": " + column + " must be joints x knots");
+    }
+  };
+  for (const Eigen::MatrixXd* m : {&knots.q, &knots.v, &knots.a}) {
+    for (Eigen::Index j = 0; j < m->rows(); ++j) {
+      for (Eigen::Index i = 0; i < m->cols(); ++i) {
+        if (!std::isfinite((*m)(j, i))) {
+          throw std::invalid_argument(place(knots, static_cast<std::size_t>(i)) + ": joint '" +
+                                      knots.joints[static_cast<std::size_t>(j)] +
+                                      "': a value is not a finite number");
+        }
+      }
+    }
+  }
+  MotionPieces p;
+  p.source = knots.source;
+  p.interpolation = kind;
+  p.breakpoints = knots.t;
+  p.joints = knots.joints;
+  p.lines = knots.lines;
+  p.digest = knots.digest;
+  const std::size_t np = nk - 1;
+  p.coefficients.assign(n, std::vector<std::vector<Interval>>(np));
+  const auto I = [](double v) { return Interval(v); };
+  switch (kind) {
+    case Interpolation::cubic_hermite:
+      need(knots.v, "qd:", "velocities (qd)");
+      p.degree = 3;
+      p.continuity = 1;
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t i = 0; i < np; ++i) {
+          const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
+          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
+          const Interval q0 = I(knots.q(ji, ii)), q1 = I(knots.q(ji, ii + 1));
+          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
+          const Interval s = (q1 - q0) / h;  // the chord's slope
+          p.coefficients[j][i] = {q0, v0, (Interval(3.0) * s - Interval(2.0) * v0 - v1) / h,
+                                  (v0 + v1 - Interval(2.0) * s) / (h * h)};
+        }
+      }
+      break;
+    case Interpolation::quintic:
+      need(knots.v, "qd:", "velocities (qd)");
+      need(knots.a, "qdd:", "accelerations (qdd)");
+      p.degree = 5;
+      p.continuity = 2;
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t i = 0; i < np; ++i) {
+          const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
+          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
+          const Interval q0 = I(knots.q(ji, ii)), q1 = I(knots.q(ji, ii + 1));
+          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
+          const Interval a0 = I(knots.a(ji, ii)), a1 = I(knots.a(ji, ii + 1));
+          // The end conditions on c3 h^3 + c4 h^4 + c5 h^5 and its derivatives:
+          // D = q1 - q0 - v0 h - a0 h^2 / 2, E = v1 - v0 - a0 h, F = a1 - a0.
+          const Interval h2 = h * h;
+          const Interval D = q1 - q0 - v0 * h - a0 * h2 / Interval(2.0);
+          const Interval E = v1 - v0 - a0 * h;
+          const Interval F = a1 - a0;
+          const Interval c3 =
+              (Interval(10.0) * D - Interval(4.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h);
+          const Interval c4 = (Interval(-15.0) * D + Interval(7.0) * E * h - F * h2) / (h2 * h2);
+          const Interval c5 =
+              (Interval(6.0) * D - Interval(3.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h2 * h);
+          p.coefficients[j][i] = {q0, v0, a0 / Interval(2.0), c3, c4, c5};
+        }
+      }
+      break;
+    case Interpolation::natural_cubic:
+    case Interpolation::clamped_cubic: {
+      p.degree = 3;
+      p.continuity = 2;
+      const bool clamped = kind == Interpolation::clamped_cubic;
+      if (knots.v.size() != 0 && (knots.v.rows() != static_cast<Eigen::Index>(n) ||
+                                  knots.v.cols() != static_cast<Eigen::Index>(nk))) {
+        throw std::invalid_argument(knots.source + ": qd must be joints x knots");
+      }
+      std::vector<long double> h(np);
+      for (std::size_t i = 0; i < np; ++i)
+        h[i] = static_cast<long double>(knots.t[i + 1]) - knots.t[i];
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto ji = static_cast<Eigen::Index>(j);
+        const auto qv = [&](std::size_t i) {
+          return static_cast<long double>(knots.q(ji, static_cast<Eigen::Index>(i)));
+        };
+        // Second derivatives M_0 .. M_{nk-1}: the tridiagonal system (Thomas, long double).
+        std::vector<long double> lo(nk, 0.0L), di(nk, 1.0L), up(nk, 0.0L), rhs(nk, 0.0L);
+        for (std::size_t i = 1; i + 1 < nk; ++i) {
+          lo[i] = h[i - 1];
+          di[i] = 2.0L * (h[i - 1] + h[i]);
+          up[i] = h[i];
+          rhs[i] = 6.0L * ((qv(i + 1) - qv(i)) / h[i] - (qv(i) - qv(i - 1)) / h[i - 1]);
+        }
+        if (clamped) {
+          const long double s0 = knots.v.size() ? knots.v(ji, 0) : 0.0L;
+          const long double s1 =
+              knots.v.size() ? knots.v(ji, static_cast<Eigen::Index>(nk - 1)) : 0.0L;
+          di[0] = 2.0L * h[0];
+          up[0] = h[0];
+          rhs[0] = 6.0L * ((qv(1) - qv(0)) / h[0] - s0);
+          lo[nk - 1] = h[np - 1];
+          di[nk - 1] = 2.0L * h[np - 1];
+          rhs[nk - 1] = 6.0L * (s1 - (qv(nk - 1) - qv(nk - 2)) / h[np - 1]);
+        }
+        for (std::size_t i = 1; i < nk; ++i) {
+          const long double w = lo[i] / di[i - 1];
+          di[i] -= w * up[i - 1];
+          rhs[i] -= w * rhs[i - 1];
+        }
+        std::vector<double> M(nk);
+        long double next = rhs[nk - 1] / di[nk - 1];
+        M[nk - 1] = static_cast<double>(next);
+        for (std::size_t i = nk - 1; i-- > 0;) {
+          next = (rhs[i] - up[i] * next) / di[i];
+          M[i] = static_cast<double>(next);
+        }
+        // The cubic through q_i, q_{i+1} with q'' = M_i, M_{i+1} at its ends.
+        for (std::size_t i = 0; i < np; ++i) {
+          const Interval hi = I(knots.t[i + 1]) - I(knots.t[i]);
+          const Interval q0 = I(knots.q(ji, static_cast<Eigen::Index>(i)));
+          const Interval q1 = I(knots.q(ji, static_cast<Eigen::Index>(i + 1)));
+          const Interval m0 = I(M[i]), m1 = I(M[i + 1]);
+          p.coefficients[j][i] = {q0,
+                                  (q1 - q0) / hi - hi * (Interval(2.0) * m0 + m1) / Interval(6.0),
+                                  m0 / Interval(2.0), (m1 - m0) / (Interval(6.0) * hi)};
+        }
+      }
+      break;
+    }
+    case Interpolation::euler_semi_implicit: {
+      need(knots.v, "qd:", "velocities (qd)");
+      p.degree = 2;
+      p.continuity = 1;
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto ji = static_cast<Eigen::Index>(j);
+        Interval q = I(knots.q(ji, 0));
+        for (std::size_t i = 0; i < np; ++i) {
+          const auto ii = static_cast<Eigen::Index>(i);
+          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
+          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
+          const Interval a = (v1 - v0) / h;
+          p.coefficients[j][i] = {q, v0, a / Interval(2.0)};
+          q = q + v0 * h + a * h * h / Interval(2.0);
+          const double drift = mag(q - I(knots.q(ji, ii + 1)));
+          if (drift > p.knot_drift) {
+            p.knot_drift = drift;
+            p.knot_drift_joint = knots.joints[j];
+            p.knot_drift_time = knots.t[i + 1];
+          }
+        }
+      }
+      break;
+    }
+    case Interpolation::piecewise_polynomial:
+      break;  // rejected above
+  }
+  return p;
+}
+
+MotionPieces readPiecewisePolynomial(const std::string& path) {
+  const std::string bytes = readBytes(path, "motion file");
+  json j;
+  try {
+    j = json::parse(bytes);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": malformed JSON: " + e.what());
+  }
+  const auto fail = [&](const std::string& key, const std::string& what) -> void {
+    throw std::invalid_argument(path + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+  };
+  if (!j.is_object()) fail("", "expected an object (format sipline-ppoly/1)");
+  for (const auto& [key, value] : j.items()) {
+    static const char* kKeys[] = {"format", "breakpoints", "coefficient_order", "continuity",
+                                  "joints"};
+    if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; }) ==
+        std::end(kKeys)) {
+      fail(key,
+           "unknown key (expected format, breakpoints, coefficient_order, continuity, "
+           "joints)");
+    }
+  }
+  for (const char* key : {"format", "breakpoints", "coefficient_order", "joints"}) {
+    if (!j.contains(key)) fail(key, "missing");
+  }
+  if (j["format"] != "sipline-ppoly/1") fail("format", "expected \"sipline-ppoly/1\"");
+  const json& order = j["coefficient_order"];
+  if (order != "descending" && order != "ascending") {
+    fail("coefficient_order",
+         "expected \"descending\" (scipy PPoly.c: highest power first) or \"ascending\" (Drake, "
+         "CasADi: constant term first)");
+  }
+  const bool descending = order == "descending";
+  MotionPieces p;
+  p.source = path;
+  p.interpolation = Interpolation::piecewise_polynomial;
+  p.digest = sha256(bytes);
+  const json& bp = j["breakpoints"];
+  if (!bp.is_array() || bp.size() < 2) fail("breakpoints", "expected at least 2 numbers");
+  for (std::size_t i = 0; i < bp.size(); ++i) {
+    const std::string key = "breakpoints[" + std::to_string(i) + "]";
+    if (!bp[i].is_number()) fail(key, "not a number");
+    const double t = bp[i].get<double>();
+    if (!std::isfinite(t)) fail(key, "not a finite number");
+    if (!p.breakpoints.empty() && !(t > p.breakpoints.back())) {
+      fail(key, numberText(t) + " s does not increase (breakpoints[" + std::to_string(i - 1) +
+                    "] is " + numberText(p.breakpoints.back()) + " s)");
+    }
+    p.breakpoints.push_back(t);
+  }
+  const std::size_t np = p.breakpoints.size() - 1;
+  p.continuity = 0;
+  if (j.contains("continuity")) {
+    if (!j["continuity"].is_number_integer() || j["continuity"].get<int>() < 0)
+      fail("continuity", "expected an integer >= 0");
+    p.continuity = j["continuity"].get<int>();
+  }
+  const json& joints = j["joints"];
+  if (!joints.is_object() || joints.empty()) fail("joints", "expected an object NAME: pieces");
+  int degree = -1;
+  for (const auto& [name, pieces] : joints.items()) {
+    const std::string key = "joints." + name;
+    if (!pieces.is_array() || pieces.size() != np) {
+      fail(key, "expected " + std::to_string(np) + " pieces (one per interval of breakpoints)");
+    }
+    std::vector<std::vector<Interval>> cs;
+    for (std::size_t i = 0; i < np; ++i) {
+      const std::string pk = key + "[" + std::to_string(i) + "]";
+      const json& c = pieces[i];
+      if (!c.is_array() || c.empty()) fail(pk, "expected a list of coefficients");
+      if (degree < 0) degree = static_cast<int>(c.size()) - 1;
+      if (static_cast<int>(c.size()) != degree + 1) {
+        fail(pk, std::to_string(c.size()) + " coefficients, the first piece has " +
+                     std::to_string(degree + 1) + " (every piece of every joint: as many)");
+      }
+      std::vector<Interval> row(c.size());
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        const std::string ck = pk + "[" + std::to_string(k) + "]";
+        if (!c[k].is_number()) fail(ck, "not a number");
+        const double v = c[k].get<double>();
+        if (!std::isfinite(v)) fail(ck, "not a finite number");
+        row[descending ? c.size() - 1 - k : k] = Interval(v);
+      }
+      cs.push_back(std::move(row));
+    }
+    p.joints.push_back(name);
+    p.coefficients.push_back(std::move(cs));
+  }
+  if (degree > kMaxDegree) {
+    fail("joints", "degree " + std::to_string(degree) + " pieces: at most degree " +
+                       std::to_string(kMaxDegree));
+  }
+  p.degree = degree;
+  if (p.continuity >= degree && degree > 0) {
+    fail("continuity", "C^" + std::to_string(p.continuity) + " pieces of degree " +
+                           std::to_string(degree) + " are one polynomial: at most " +
+                           std::to_string(degree - 1));
+  }
+  // The declared continuity holds at every interior breakpoint (up to rounding of the file's
+  // numbers: a relative 1e-8).
+  for (std::size_t jn = 0; jn < p.joints.size(); ++jn) {
+    for (std::size_t i = 1; i < np; ++i) {
+      const long double h = static_cast<long double>(p.breakpoints[i]) - p.breakpoints[i - 1];
+      for (int d = 0; d <= p.continuity; ++d) {
+        const long double left = evalMid(p.coefficients[jn][i - 1], h, d);
+        const long double right = evalMid(p.coefficients[jn][i], 0.0L, d);
+        const long double scale = 1.0L + std::max(std::fabs(left), std::fabs(right));
+        if (std::fabs(left - right) > 1e-8L * scale) {
+          std::ostringstream msg;
+          msg << std::setprecision(17) << "derivative " << d << " jumps at breakpoint "
+              << p.breakpoints[i] << " s: piece " << i - 1 << " ends at "
+              << static_cast<double>(left) << ", piece " << i << " starts at "
+              << static_cast<double>(right) << " (declared continuity C^" << p.continuity << ")";
+          fail("joints." + p.joints[jn] + "[" + std::to_string(i) + "]", msg.str());
+        }
+      }
+    }
+  }
+  return p;
+}
+
+MotionPieces readMotion(const std::string& path, const std::string& interpolation,
+                        const std::string& where) {
+  bool is_json = std::filesystem::path(path).extension() == ".json";
+  if (!is_json) {
+    std::ifstream in(path);
+    if (!in) throw std::invalid_argument(path + ": cannot open the motion file");
+    char c = 0;
+    while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
+    }
+    is_json = c == '{';
+  }
+  if (is_json) {
+    if (!interpolation.empty() && interpolation != "piecewise-polynomial") {
+      throw std::invalid_argument(where + " " + interpolation + ": " + path +
+                                  " is a piecewise polynomial (JSON): its pieces are given "
+                                  "(omit the flag or give piecewise-polynomial)");
+    }
+    return readPiecewisePolynomial(path);
+  }
+  if (interpolation.empty()) {
+    throw std::invalid_argument(path + ": a knot file needs " + where +
+                                " KIND (cubic-hermite, quintic, natural-cubic, clamped-cubic, "
+                                "euler-semi-implicit)");
+  }
+  const Interpolation kind = parseInterpolation(interpolation, where);
+  return interpolate(readMotionKnots(path), kind);
+}
+
+Problem motionProblem(const ProblemSpec& spec, int order, const std::vector<double>& knots) {
+  ProblemSpec s = spec;
+  s.spline.order = order;
+  s.spline.knots = knots;
+  s.spline.control_points = static_cast<int>(knots.size()) - order;
+  s.boundary.rest_at_start = false;
+  s.boundary.rest_at_end = false;
+  s.boundary.fix_start_posture = false;
+  s.boundary.end_at_start_posture = false;
+  s.boundary.end_posture.clear();
+  std::ostringstream layout;
+  layout << "\n# sipline motion layout: order " << order << ", knots";
+  for (double u : knots) layout << ' ' << numberText(u);
+  s.text += layout.str();
+  s.text += '\n';
+  return Problem(std::move(s));
+}
+
+MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
+  const Model& model = problem.model();
+  const std::vector<std::string> names = model.jointNames();
+  const ProblemSpec& spec = problem.spec();
+  const std::string& src = motion.source;
+  const auto lineOf = [&](std::size_t i) {
+    return i < motion.lines.size() && motion.lines[i] > 0
+               ? src + ":" + std::to_string(motion.lines[i])
+               : src;
+  };
+  // Joints: each of the model's, none other.
+  std::vector<int> row_of(names.size(), -1);
+  for (std::size_t r = 0; r < motion.joints.size(); ++r) {
+    const auto it = std::find(names.begin(), names.end(), motion.joints[r]);
+    if (it == names.end()) {
+      std::string list;
+      for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
+      throw std::invalid_argument(src + ": joint '" + motion.joints[r] +
+                                  "' is not a joint of the robot (" + list + ")");
+    }
+    row_of[static_cast<std::size_t>(it - names.begin())] = static_cast<int>(r);
+  }
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    if (row_of[j] < 0) {
+      throw std::invalid_argument(src + ": joint '" + names[j] +
+                                  "' of the robot is missing (column 'q:" + names[j] +
+                                  "', or key 'joints." + names[j] + "')");
+    }
+  }
+  if (!problem.contacts().empty()) {
+    std::string missing;
+    for (const auto& r : problem.contactRowNames()) {
+      if (!r.ends_with(".envelope")) missing += (missing.empty() ? "" : ", ") + ("w:" + r);
+    }
+    SourceLocation w = spec.contacts.front().where;
+    throw std::invalid_argument(
+        src + ": the problem has extra contacts (" + w.describe() + "): their wrench columns (" +
+        missing +
+        ") are needed, and sipline does not certify motions of problems with extra contacts yet");
+  }
+  const std::vector<double>& bp = motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  if (bp.size() < 2) throw std::invalid_argument(src + ": fewer than 2 breakpoints");
+  if (bp.front() != 0.0) {
+    throw std::invalid_argument(lineOf(0) + ": the motion starts at t = " + numberText(bp.front()) +
+                                " s: it must start at 0");
+  }
+  const double T = bp.back();
+  if (!(T >= spec.duration.min && T <= spec.duration.max)) {
+    throw std::invalid_argument(
+        lineOf(np) + ": the motion lasts " + numberText(T) +
+        " s, outside the problem's duration [" + numberText(spec.duration.min) + ", " +
+        numberText(spec.duration.max) + "] s (" + spec.source + ": key 'duration')");
+  }
+  const int d = motion.degree, c = motion.continuity;
+  if (d < 1 || d > kMaxDegree || c < 0 || c >= d) {
+    throw std::invalid_argument(src + ": pieces of degree " + std::to_string(d) +
+                                " and continuity " + std::to_string(c) +
+                                ": need degree 1 .. 9 and continuity < degree");
+  }
+  const int n = static_cast<int>(names.size());
+  const auto coef = [&](int joint, std::size_t piece) -> const std::vector<Interval>& {
+    return motion
+        .coefficients[static_cast<std::size_t>(row_of[static_cast<std::size_t>(joint)])][piece];
+  };
+  if (spec.boundary.fix_start_posture) {
+    for (int j = 0; j < n; ++j) {
+      const double q0 = coef(j, 0)[0].mid(), want = problem.startPosture()[j];
+      if (!(std::fabs(q0 - want) <= kStartTolerance)) {
+        throw std::invalid_argument(lineOf(0) + ": joint '" + names[static_cast<std::size_t>(j)] +
+                                    "' starts at " + numberText(q0) +
+                                    ", the problem's start posture has " + numberText(want) +
+                                    " (boundary.start_posture, " + spec.source + "; tolerance " +
+                                    numberText(kStartTolerance) + ")");
+      }
+    }
+  }
+  // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1).
+  const int K = d + 1, mult = d - c;
+  std::vector<double> tk(static_cast<std::size_t>(K), 0.0);
+  for (std::size_t i = 1; i < np; ++i) tk.insert(tk.end(), static_cast<std::size_t>(mult), bp[i]);
+  tk.insert(tk.end(), static_cast<std::size_t>(K), T);
+  std::vector<double> uk(tk.size());
+  for (std::size_t i = 0; i < tk.size(); ++i) uk[i] = tk[i] == T ? 1.0 : tk[i] / T;
+  for (std::size_t i = 1; i < np; ++i) {
+    if (!(bp[i] / T > bp[i - 1] / T) || !(bp[i] / T < 1.0)) {
+      throw std::invalid_argument(lineOf(i) + ": breakpoint " + numberText(bp[i]) +
+                                  " s is too close to its neighbour: t / T does not increase");
+    }
+  }
+  const int m = static_cast<int>(tk.size()) - K;
+  // Control point i: the blossom of a piece in its support at (tau_{i+1} .. tau_{i+d}).
+  Eigen::MatrixXd P(n, m);
+  std::vector<double> args(static_cast<std::size_t>(d));
+  for (int i = 0; i < m; ++i) {
+    for (int r = 0; r < d; ++r)
+      args[static_cast<std::size_t>(r)] = tk[static_cast<std::size_t>(i + 1 + r)];
+    const double middle = 0.5 * (args.front() + args.back());
+    std::size_t piece =
+        static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), middle) - bp.begin());
+    piece = std::min(np - 1, piece == 0 ? 0 : piece - 1);
+    for (int j = 0; j < n; ++j) {
+      const std::vector<Interval>& cj = coef(j, piece);
+      std::vector<long double> mid(cj.size());
+      for (std::size_t k = 0; k < cj.size(); ++k) mid[k] = cj[k].mid();
+      // A polynomial of lower degree than d: pad (the blossom is of degree d).
+      mid.resize(static_cast<std::size_t>(d) + 1, 0.0L);
+      P(j, i) = static_cast<double>(blossom(mid, bp[piece], args));
+    }
+  }
+  MotionFit fit{motionProblem(spec, K, uk), Eigen::VectorXd(), {}, {}, {}, motion};
+  fit.x = fit.problem.decisionVector(P, T);
+  // The representation error: on each span's time domain, |declared piece - B-spline| for q, q',
+  // q'' (span i is piece i: one non-empty span per piece).
+  const BSpline spline = fit.problem.spline(fit.x);
+  if (spline.numSpans() != static_cast<int>(np)) {
+    throw std::logic_error("fitMotion: the B-spline has " + std::to_string(spline.numSpans()) +
+                           " spans for " + std::to_string(np) + " pieces");
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const SpanModels<kFitOrder> s = spanModels<kFitOrder>(spline, static_cast<int>(i), T);
+    const Interval domain = s.q.front().domain().interval();
+    for (int j = 0; j < n; ++j) {
+      const auto& cj = coef(j, i);
+      const std::array<const FitModel*, 3> sm{&s.q[static_cast<std::size_t>(j)],
+                                              &s.v[static_cast<std::size_t>(j)],
+                                              &s.a[static_cast<std::size_t>(j)]};
+      for (int der = 0; der < 3; ++der) {
+        const FitModel diff =
+            pieceModel(cj, bp[i], domain, der) - *sm[static_cast<std::size_t>(der)];
+        const double e = mag(bernsteinBound(diff));
+        const auto k = static_cast<std::size_t>(der);
+        if (fit.deviation_at[k].empty() || e > fit.deviation[k]) {
+          fit.deviation[k] = e;
+          fit.deviation_at[k] = names[static_cast<std::size_t>(j)] + " on [" + numberText(bp[i]) +
+                                ", " + numberText(bp[i + 1]) + "] s";
+        }
+      }
+    }
+  }
+  if (c < 2) {
+    for (std::size_t i = 1; i < np; ++i) {
+      MotionFit::Jump jump{bp[i], 0.0, ""};
+      const long double h = static_cast<long double>(bp[i]) - bp[i - 1];
+      for (int j = 0; j < n; ++j) {
+        const double size = static_cast<double>(
+            std::fabs(evalMid(coef(j, i), 0.0L, 2) - evalMid(coef(j, i - 1), h, 2)));
+        if (size > jump.size || jump.joint.empty()) {
+          jump.size = std::max(size, jump.size);
+          jump.joint = names[static_cast<std::size_t>(j)];
+        }
+      }
+      fit.acceleration_jumps.push_back(jump);
+    }
+  }
+  return fit;
+}
+
+namespace {
+json motionJson(const MotionFit& fit) {
+  const MotionPieces& m = fit.pieces;
+  json j = {
+      {"file", m.source.empty() || m.source.front() == '<'
+                   ? m.source
+                   : std::filesystem::absolute(m.source).lexically_normal().string()},
+      {"sha256", m.digest},
+      {"interpolation", toString(m.interpolation)},
+      {"pieces", m.breakpoints.size() - 1},
+      {"degree", m.degree},
+      {"continuity", m.continuity},
+      // What the certificate proves: the B-spline of solution.json; the declared interpolant
+      // differs from it by at most these (rigorous upper bounds over every piece).
+      {"certified", "the B-spline of solution.json (order degree + 1, the breakpoints as knots)"},
+      {"representation_error",
+       {{"q", fit.deviation[0]},
+        {"qd", fit.deviation[1]},
+        {"qdd", fit.deviation[2]},
+        {"q_at", fit.deviation_at[0]},
+        {"qd_at", fit.deviation_at[1]},
+        {"qdd_at", fit.deviation_at[2]}}}};
+  if (m.interpolation == Interpolation::euler_semi_implicit) {
+    j["knot_drift"] = {
+        {"max", m.knot_drift}, {"joint", m.knot_drift_joint}, {"t", m.knot_drift_time}};
+  }
+  if (m.continuity < 2) {
+    // The torque rows are certified piece by piece; q'' jumps at these breakpoints.
+    json jumps = json::array();
+    for (const auto& jp : fit.acceleration_jumps)
+      jumps.push_back({{"t", jp.t}, {"max", jp.size}, {"joint", jp.joint}});
+    j["acceleration_jumps"] = jumps;
+  }
+  return j;
+}
+}  // namespace
+
+std::string motionSummaryJson(const MotionFit& fit) { return motionJson(fit).dump(); }
+
+std::string motionSolutionText(const MotionFit& fit, int taylor_order) {
+  PlanResult r;
+  r.status = PlanStatus::converged_certified;
+  r.x = fit.x;
+  PlanOptions options = planOptions(fit.problem.spec());
+  options.taylor_order = taylor_order;
+  json j = json::parse(solutionText(fit.problem, r, options));
+  j["status"] = "motion";
+  j.erase("objective");
+  j.erase("solver");
+  j.erase("worst_constraints");
+  const Eigen::VectorXd& knots = fit.problem.knots();
+  j["spline"] = {{"order", fit.problem.splineOrder()},
+                 {"knots", std::vector<double>(knots.data(), knots.data() + knots.size())}};
+  j["motion"] = motionJson(fit);
+  return j.dump(2) + "\n";
+}
+
+std::string motionCertificateText(const MotionFit& fit, const Certificate& certificate) {
+  json j = json::parse(certificateText(fit.problem.hash(), certificate));
+  j["motion"] = motionJson(fit);
+  return j.dump(1) + "\n";
+}
+
+}  // namespace sipline::sip

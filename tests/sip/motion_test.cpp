@@ -1,0 +1,491 @@
+// Motions planned elsewhere (motion.hpp): every interpolation kind converted into the B-spline
+// its certificate proves, checked against the interpolant computed independently in long
+// double: the reported representation error bounds |interpolant - B-spline| at dense samples,
+// and the certificate's enclosures hold every row at the interpolant's samples. Bad input is a
+// placed std::invalid_argument.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+
+#include <Eigen/LU>
+
+#include "test_support.hpp"
+
+namespace sipline::sip {
+namespace {
+
+using ::testing::HasSubstr;
+using State = std::array<long double, 4>;  // q, q', q'', q'''
+// The interpolant of joint j at t, computed independently of motion.cpp.
+using Interpolant = std::function<State(int joint, long double t)>;
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The knots' piece of t: i with t_i <= t <= t_{i+1}.
+std::size_t pieceOf(const std::vector<double>& t, long double x) {
+  std::size_t i = 0;
+  while (i + 2 < t.size() && x > t[i + 1]) ++i;
+  return i;
+}
+
+// A polynomial in s = (t - t_i) / h given by ascending coefficients, with its derivatives in t.
+State evalScaled(const std::vector<long double>& c, long double s, long double h) {
+  State out{0, 0, 0, 0};
+  for (int d = 0; d < 4; ++d) {
+    long double sum = 0.0L;
+    for (std::size_t k = c.size(); k-- > static_cast<std::size_t>(d);) {
+      long double f = 1.0L;
+      for (int r = 0; r < d; ++r) f *= static_cast<long double>(k - r);
+      sum = sum * s + f * c[k];
+    }
+    out[static_cast<std::size_t>(d)] = sum / std::pow(h, static_cast<long double>(d));
+  }
+  return out;
+}
+
+// Cubic Hermite from the basis h00, h10, h01, h11 (in s).
+Interpolant hermite(const MotionKnots& k) {
+  return [k](int j, long double t) {
+    const std::size_t i = pieceOf(k.t, t);
+    const long double h = static_cast<long double>(k.t[i + 1]) - k.t[i], s = (t - k.t[i]) / h;
+    const long double q0 = k.q(j, i), q1 = k.q(j, i + 1), v0 = h * k.v(j, i),
+                      v1 = h * k.v(j, i + 1);
+    std::vector<long double> c(4, 0.0L);
+    const long double h00[] = {1, 0, -3, 2}, h10[] = {0, 1, -2, 1}, h01[] = {0, 0, 3, -2},
+                      h11[] = {0, 0, -1, 1};
+    for (int p = 0; p < 4; ++p) c[p] = h00[p] * q0 + h10[p] * v0 + h01[p] * q1 + h11[p] * v1;
+    return evalScaled(c, s, h);
+  };
+}
+
+// Quintic Hermite from its six basis polynomials (in s).
+Interpolant quinticHermite(const MotionKnots& k) {
+  return [k](int j, long double t) {
+    const std::size_t i = pieceOf(k.t, t);
+    const long double h = static_cast<long double>(k.t[i + 1]) - k.t[i], s = (t - k.t[i]) / h;
+    const long double w[6] = {k.q(j, i),         h * k.v(j, i),
+                              h * h * k.a(j, i), h * h * k.a(j, i + 1),
+                              h * k.v(j, i + 1), k.q(j, i + 1)};
+    const long double B[6][6] = {
+        {1, 0, 0, -10, 15, -6},    {0, 1, 0, -6, 8, -3}, {0, 0, 0.5L, -1.5L, 1.5L, -0.5L},
+        {0, 0, 0, 0.5L, -1, 0.5L}, {0, 0, 0, -4, 7, -3}, {0, 0, 0, 10, -15, 6}};
+    std::vector<long double> c(6, 0.0L);
+    for (int b = 0; b < 6; ++b) {
+      for (int p = 0; p < 6; ++p) c[p] += B[b][p] * w[b];
+    }
+    return evalScaled(c, s, h);
+  };
+}
+
+// Natural or clamped cubic spline: the second derivatives from the full system (dense LU in long
+// double), the pieces in their symmetric form.
+Interpolant cubicSpline(const MotionKnots& k, bool clamped) {
+  const int nk = static_cast<int>(k.t.size()), n = static_cast<int>(k.q.rows());
+  using MatL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  MatL M(n, nk);
+  for (int j = 0; j < n; ++j) {
+    MatL A = MatL::Zero(nk, nk);
+    Eigen::Matrix<long double, Eigen::Dynamic, 1> b =
+        Eigen::Matrix<long double, Eigen::Dynamic, 1>::Zero(nk);
+    const auto h = [&](int i) { return static_cast<long double>(k.t[i + 1]) - k.t[i]; };
+    const auto slope = [&](int i) {
+      return (k.q(j, i + 1) - static_cast<long double>(k.q(j, i))) / h(i);
+    };
+    for (int i = 1; i + 1 < nk; ++i) {
+      A(i, i - 1) = h(i - 1);
+      A(i, i) = 2 * (h(i - 1) + h(i));
+      A(i, i + 1) = h(i);
+      b[i] = 6 * (slope(i) - slope(i - 1));
+    }
+    if (clamped) {
+      const long double s0 = k.v.size() ? k.v(j, 0) : 0.0, s1 = k.v.size() ? k.v(j, nk - 1) : 0.0;
+      A(0, 0) = 2 * h(0);
+      A(0, 1) = h(0);
+      b[0] = 6 * (slope(0) - s0);
+      A(nk - 1, nk - 2) = h(nk - 2);
+      A(nk - 1, nk - 1) = 2 * h(nk - 2);
+      b[nk - 1] = 6 * (s1 - slope(nk - 2));
+    } else {
+      A(0, 0) = 1;
+      A(nk - 1, nk - 1) = 1;
+    }
+    M.row(j) = A.partialPivLu().solve(b).transpose();
+  }
+  return [k, M](int j, long double t) {
+    const std::size_t i = pieceOf(k.t, t);
+    const long double h = static_cast<long double>(k.t[i + 1]) - k.t[i];
+    const long double A = k.t[i + 1] - t, B = t - k.t[i];
+    const long double m0 = M(j, i), m1 = M(j, i + 1);
+    const long double c0 = k.q(j, i) / h - m0 * h / 6, c1 = k.q(j, i + 1) / h - m1 * h / 6;
+    return State{m0 * A * A * A / (6 * h) + m1 * B * B * B / (6 * h) + c0 * A + c1 * B,
+                 -m0 * A * A / (2 * h) + m1 * B * B / (2 * h) - c0 + c1, m0 * A / h + m1 * B / h,
+                 (m1 - m0) / h};
+  };
+}
+
+// Piecewise-constant acceleration (v_{k+1} - v_k) / h_k, q integrated from q_0.
+Interpolant euler(const MotionKnots& k) {
+  return [k](int j, long double t) {
+    long double q = k.q(j, 0);
+    for (std::size_t i = 0;; ++i) {
+      const long double h = static_cast<long double>(k.t[i + 1]) - k.t[i];
+      const long double v0 = k.v(j, i), a = (k.v(j, i + 1) - v0) / h;
+      if (t <= k.t[i + 1] || i + 2 == k.t.size()) {
+        const long double s = t - k.t[i];
+        return State{q + v0 * s + a * s * s / 2, v0 + a * s, a, 0.0L};
+      }
+      q += v0 * h + a * h * h / 2;
+    }
+  };
+}
+
+// Knots of a smooth analytic motion of the planar swing (start posture (-1.2, 0), T = 2 s) on
+// non-uniform times, with exact q, q', q''.
+MotionKnots swingKnots(int count) {
+  MotionKnots k;
+  k.source = "<test>";
+  k.joints = {"joint1", "joint2"};
+  const double T = 2.0;
+  for (int i = 0; i < count; ++i) {
+    const double s = static_cast<double>(i) / (count - 1);
+    k.t.push_back(i == count - 1 ? T : T * (s + 0.04 * std::sin(2 * std::numbers::pi * s)));
+  }
+  k.q.resize(2, count);
+  k.v.resize(2, count);
+  k.a.resize(2, count);
+  const double w = std::numbers::pi / T;
+  for (int i = 0; i < count; ++i) {
+    const double t = k.t[static_cast<std::size_t>(i)];
+    const double amp[2] = {0.75, 0.3}, base[2] = {-1.2, 0.0};
+    for (int j = 0; j < 2; ++j) {
+      k.q(j, i) = base[j] + amp[j] * (1 - std::cos(w * t));
+      k.v(j, i) = amp[j] * w * std::sin(w * t);
+      k.a(j, i) = amp[j] * w * w * std::cos(w * t);
+    }
+  }
+  return k;
+}
+
+// The containment checks of one motion: (1) at dense instants the interpolant's q, q', q''
+// lie in the certified B-spline's rigorous span enclosure widened by the reported deviation,
+// (2) every row at the interpolant's state (double, from the long-double samples) lies in the
+// certificate's enclosure of each interval whose box holds the instant.
+void expectContainment(const Problem& base, const MotionPieces& pieces, const Interpolant& f,
+                       int samples) {
+  const MotionFit fit = fitMotion(base, pieces);
+  const Problem& p = fit.problem;
+  const Certificate c = certify(p, fit.x, certifyOptions(p.spec(), {.threads = 2}));
+  std::map<std::pair<std::string, int>, const CertificateEntry*> by;
+  for (const auto& e : c.entries) {
+    if (e.interval >= 0) by[{e.constraint, e.interval}] = &e;
+  }
+  const BSpline spline = p.spline(fit.x);
+  const double T = p.duration(fit.x);
+  const int n = p.numJoints();
+  Workspace<double> ws(p.model());
+  Expressions<double> ex;
+  int misses = 0;
+  for (int s = 0; s < samples; ++s) {
+    const long double t = static_cast<long double>(T) * s / (samples - 1);
+    const double td = static_cast<double>(t);
+    std::array<Eigen::VectorXd, 4> in;
+    for (auto& v : in) v.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const State st = f(j, t);
+      for (int d = 0; d < 4; ++d) in[d][j] = static_cast<double>(st[d]);
+    }
+    // (1) the representation error.
+    for (int span = 0; span < spline.numSpans(); ++span) {
+      const auto [t0, t1] = spline.spanTimeInterval(span, T);
+      if (td < t0 || td > t1) continue;
+      const auto m = spanModels<10>(spline, span, T);
+      for (int j = 0; j < n; ++j) {
+        const State st = f(j, t);
+        const std::array<const TaylorModel<10>*, 3> tm{&m.q[j], &m.v[j], &m.a[j]};
+        for (int d = 0; d < 3; ++d) {
+          const Interval e = tm[d]->evaluate(td);
+          const long double dev = fit.deviation[d];
+          // The sample instant td is t rounded: the interpolant moves by |f'| ulp(t) there.
+          const long double slack = 1e-15L * (1 + std::fabs(st[d + 1]));
+          if ((st[d] < e.lower() - dev - slack || st[d] > e.upper() + dev + slack) &&
+              misses++ < 5) {
+            ADD_FAILURE() << toString(pieces.interpolation) << " joint " << j << " derivative " << d
+                          << " at t = " << td << ": " << static_cast<double>(st[d])
+                          << " outside the B-spline's [" << e.lower() << ", " << e.upper()
+                          << "] +- " << fit.deviation[d];
+          }
+        }
+      }
+    }
+    // (2) the rows.
+    computeExpressions(p, in[0], in[1], in[2], in[3], contactStateAt(p, nullptr, T, td, -1), ws,
+                       &ex);
+    for (int i : test::intervalsAt(p, td, T)) {
+      for (std::size_t r = 0; r < p.rows().size(); ++r) {
+        const CertificateEntry* e = by.at({p.rows()[r].name, i});
+        if (!contains(e->enclosure, ex.rows[r]) && misses++ < 5) {
+          ADD_FAILURE() << toString(pieces.interpolation) << " " << p.rows()[r].name
+                        << " at t = " << td << ": " << ex.rows[r] << " outside ["
+                        << e->enclosure.lower() << ", " << e->enclosure.upper() << "]";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(misses, 0);
+  for (double d : fit.deviation) EXPECT_LT(d, 1e-8);
+}
+
+TEST(Motion, EveryKnotInterpolationHoldsTheLongDoubleInterpolant) {
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  const MotionKnots k = swingKnots(13);
+  const int samples = test::kSanitized ? 400 : 3000;
+  expectContainment(p, interpolate(k, Interpolation::cubic_hermite), hermite(k), samples);
+  expectContainment(p, interpolate(k, Interpolation::quintic), quinticHermite(k), samples);
+  expectContainment(p, interpolate(k, Interpolation::natural_cubic), cubicSpline(k, false),
+                    samples);
+  expectContainment(p, interpolate(k, Interpolation::clamped_cubic), cubicSpline(k, true), samples);
+  MotionKnots no_v = k;
+  no_v.v.resize(0, 0);
+  expectContainment(p, interpolate(no_v, Interpolation::clamped_cubic), cubicSpline(no_v, true),
+                    samples);
+  expectContainment(p, interpolate(k, Interpolation::euler_semi_implicit), euler(k), samples);
+}
+
+TEST(Motion, PiecewisePolynomialJsonHoldsItsPieces) {
+  // A C^1 piecewise cubic of scipy's layout (descending powers of t - t_i): the Hermite pieces of
+  // the swing knots, written with 17 digits.
+  const MotionKnots k = swingKnots(7);
+  const MotionPieces h = interpolate(k, Interpolation::cubic_hermite);
+  std::ostringstream json;
+  json << std::setprecision(17) << R"({"format": "sipline-ppoly/1", "breakpoints": [)";
+  for (std::size_t i = 0; i < k.t.size(); ++i) json << (i ? ", " : "") << k.t[i];
+  json << R"(], "coefficient_order": "descending", "continuity": 1, "joints": {)";
+  std::vector<std::vector<std::vector<double>>> coef(2);
+  for (int j = 0; j < 2; ++j) {
+    json << (j ? ", " : "") << '"' << k.joints[j] << "\": [";
+    for (std::size_t i = 0; i + 1 < k.t.size(); ++i) {
+      json << (i ? ", " : "") << "[";
+      std::vector<double> c;
+      for (int p = 3; p >= 0; --p) {
+        c.push_back(h.coefficients[j][i][p].mid());
+        json << (p < 3 ? ", " : "") << c.back();
+      }
+      coef[j].push_back(c);
+      json << "]";
+    }
+    json << "]";
+  }
+  json << "}}";
+  const std::string path = writeFile("sipline_motion_ppoly.json", json.str());
+  const MotionPieces pp = readMotion(path, "");
+  EXPECT_EQ(pp.interpolation, Interpolation::piecewise_polynomial);
+  EXPECT_EQ(pp.degree, 3);
+  EXPECT_EQ(pp.continuity, 1);
+  const Interpolant f = [k, coef](int j, long double t) {
+    const std::size_t i = pieceOf(k.t, t);
+    std::vector<long double> c(coef[j][i].rbegin(), coef[j][i].rend());
+    return evalScaled(c, t - k.t[i], 1.0L);
+  };
+  expectContainment(test::dataProblem("planar_swing.yaml"), pp, f, 2000);
+}
+
+TEST(Motion, A30DofCubicHermiteKickHoldsItsInterpolant) {
+  // The hand-made feasible kick sampled at 41 knots (q, q' of its B-spline) and joined by cubic
+  // Hermite pieces: every row of the kick (torques, friction, ZMP, held poses) at the
+  // interpolant's samples lies in the certificate's enclosures.
+  const Problem kick = Problem::load(test::examplePath("kick.yaml"));
+  const Eigen::VectorXd x = test::feasibleKick(kick);
+  const BSpline s = kick.spline(x);
+  const double T = kick.duration(x);
+  MotionKnots k;
+  k.source = "<kick>";
+  k.joints = kick.model().jointNames();
+  const int count = 41, n = kick.numJoints();
+  k.q.resize(n, count);
+  k.v.resize(n, count);
+  for (int i = 0; i < count; ++i) {
+    const double t = i == count - 1 ? T : T * i / (count - 1);
+    k.t.push_back(t);
+    k.q.col(i) = s.evaluateAtTime(t, T, 0);
+    k.v.col(i) = s.evaluateAtTime(t, T, 1);
+  }
+  k.q.col(0) = kick.startPosture();
+  expectContainment(kick, interpolate(k, Interpolation::cubic_hermite), hermite(k),
+                    test::kSanitized ? 100 : 600);
+}
+
+TEST(Motion, ASubsampledTrajectoryCsvIsAMotionFile) {
+  // A planned motion's samples as trajectory.csv, every 8th row kept: read back with its names,
+  // quintic pieces through q, q', q'' of the plan differ from the plan by the interpolation
+  // error only, and the file's other columns are ignored.
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.3}, {"joint2", 0.2}}, 2.0);
+  ASSERT_TRUE(certify(p, x, certifyOptions(p.spec(), {.threads = 2})).allProven());
+  const MotionSamples samples = sampleMotion(p, x, 81);
+  MotionSamples sub = samples;
+  sub.values.clear();
+  for (std::size_t r = 0; r < samples.values.size(); r += 8)
+    sub.values.push_back(samples.values[r]);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "sipline_motion_sub.csv").string();
+  writeTrajectory(path, sub);
+  const MotionKnots k = readMotionKnots(path);
+  EXPECT_EQ(k.t.size(), 11u);
+  EXPECT_EQ(k.joints, (std::vector<std::string>{"joint1", "joint2"}));
+  EXPECT_EQ(k.digest.size(), 64u);
+  const MotionFit fit = fitMotion(p, interpolate(k, Interpolation::quintic));
+  const BSpline planned = p.spline(x), got = fit.problem.spline(fit.x);
+  for (int s = 0; s <= 200; ++s) {
+    const double t = 2.0 * s / 200;
+    EXPECT_LT(
+        (planned.evaluateAtTime(t, 2.0) - got.evaluateAtTime(t, 2.0, 0)).cwiseAbs().maxCoeff(),
+        1e-4);
+  }
+  const Certificate c =
+      certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), {.threads = 2}));
+  EXPECT_TRUE(c.allProven()) << certificateSummary(c);
+  // The solution written for it reads back as the same problem and motion.
+  const std::string sol = writeFile("sipline_motion_solution.json", motionSolutionText(fit, 10));
+  const SolutionFile f = readSolution(sol);
+  EXPECT_EQ(f.spline_order, 6);
+  const Problem again = loadProblemOf(f, sol);
+  EXPECT_EQ(again.hash(), fit.problem.hash());
+  EXPECT_EQ(decisionVectorOf(again, f, sol), fit.x);
+  EXPECT_EQ(motionDigest(again, fit.x), c.motion_digest);
+}
+
+// The message of a bad motion: std::invalid_argument whose text has every `parts`.
+void expectBad(const std::function<void()>& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    for (const auto& part : parts) EXPECT_THAT(e.what(), HasSubstr(part));
+  }
+}
+
+TEST(Motion, BadKnotFilesNameTheLineAndColumn) {
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  const auto csv = [](const std::string& body) {
+    return writeFile("sipline_bad_motion.csv", "t,q:joint1,q:joint2,qd:joint1,qd:joint2\n" + body);
+  };
+  const std::string ok = "0,-1.2,0,0,0\n1,-1,0.2,0,0\n";
+  expectBad([&] { readMotionKnots(csv(ok + "1,-1,0.2,0,0\n")); },
+            {"sipline_bad_motion.csv:4", "column 't'", "does not increase"});
+  expectBad([&] { readMotionKnots(csv("0,-1.2,0,0,0\n1,nan,0.2,0,0\n")); },
+            {"sipline_bad_motion.csv:3", "column 2 'q:joint1'", "not a finite number"});
+  expectBad([&] { readMotionKnots(csv("0,-1.2,0,0\n")); }, {":2", "4 fields"});
+  expectBad(
+      [&] { readMotionKnots(writeFile("sipline_bad_motion.csv", "t,q:joint1,qq:x\n0,1,2\n")); },
+      {":1", "column 3 'qq:x'", "unknown column"});
+  expectBad(
+      [&] { readMotionKnots(writeFile("sipline_bad_motion.csv", "t,q:a,q:b,qd:a\n0,1,2,3\n")); },
+      {":1", "'qd:b' missing"});
+  expectBad(
+      [&] { interpolate(readMotionKnots(csv("0,-1.2,0,0,0\n")), Interpolation::cubic_hermite); },
+      {"1 knot(s)", "at least 2"});
+  expectBad(
+      [&] {
+        interpolate(readMotionKnots(writeFile(
+                        "sipline_bad_motion.csv",
+                        "t,q:joint1,q:joint2\n" + ok.substr(0, 0) + "0,-1.2,0\n1,-1,0\n")),
+                    Interpolation::quintic);
+      },
+      {"quintic needs velocities", "qd:"});
+  // Against the problem: an unknown joint, a missing joint, the duration, the start posture.
+  expectBad(
+      [&] {
+        fitMotion(p, interpolate(readMotionKnots(writeFile(
+                                     "sipline_bad_motion.csv",
+                                     "t,q:joint1,q:joint2,q:elbow\n0,-1.2,0,0\n1,-1,0,0\n")),
+                                 Interpolation::natural_cubic));
+      },
+      {"joint 'elbow' is not a joint of the robot"});
+  expectBad(
+      [&] {
+        fitMotion(p, interpolate(readMotionKnots(writeFile("sipline_bad_motion.csv",
+                                                           "t,q:joint1\n0,-1.2\n1,-1\n")),
+                                 Interpolation::natural_cubic));
+      },
+      {"joint 'joint2' of the robot is missing", "q:joint2"});
+  expectBad(
+      [&] {
+        fitMotion(p, interpolate(readMotionKnots(csv("0,-1.2,0,0,0\n9,-1,0.2,0,0\n")),
+                                 Interpolation::cubic_hermite));
+      },
+      {"sipline_bad_motion.csv:3", "lasts 9 s", "duration [0.6, 3]"});
+  expectBad(
+      [&] {
+        fitMotion(p, interpolate(readMotionKnots(csv("0.1,-1.2,0,0,0\n1,-1,0.2,0,0\n")),
+                                 Interpolation::cubic_hermite));
+      },
+      {"sipline_bad_motion.csv:2", "must start at 0"});
+  expectBad(
+      [&] {
+        fitMotion(p, interpolate(readMotionKnots(csv("0,-1.1,0,0,0\n1,-1,0.2,0,0\n")),
+                                 Interpolation::cubic_hermite));
+      },
+      {"sipline_bad_motion.csv:2", "joint 'joint1' starts at -1.1", "start posture has -1.2"});
+  expectBad([&] { readMotion(csv(ok), "cubic"); },
+            {"--interpolation", "unknown interpolation 'cubic'"});
+  expectBad([&] { readMotion(csv(ok), ""); }, {"needs --interpolation KIND"});
+}
+
+TEST(Motion, BadPiecewisePolynomialsNameTheKey) {
+  const auto ppoly = [](const std::string& joints, const std::string& extra = "") {
+    return writeFile("sipline_bad_ppoly.json",
+                     R"({"format": "sipline-ppoly/1", "breakpoints": [0, 1, 2], )"
+                     R"("coefficient_order": "ascending", )" +
+                         extra + R"("joints": )" + joints + "}");
+  };
+  expectBad(
+      [&] {
+        readPiecewisePolynomial(ppoly(R"({"joint1": [[0, 1], [1, 1]]})", R"("colour": 1, )"));
+      },
+      {"key 'colour'", "unknown key"});
+  expectBad([&] { readPiecewisePolynomial(ppoly(R"({"joint1": [[0, 1]]})")); },
+            {"key 'joints.joint1'", "expected 2 pieces"});
+  expectBad([&] { readPiecewisePolynomial(ppoly(R"({"joint1": [[0, 1], [1, 1, 0]]})")); },
+            {"key 'joints.joint1[1]'", "3 coefficients"});
+  expectBad([&] { readPiecewisePolynomial(ppoly(R"({"joint1": [[0, 1], [1.5, 1]]})")); },
+            {"key 'joints.joint1[1]'", "derivative 0 jumps at breakpoint 1"});
+  expectBad(
+      [&] {
+        readPiecewisePolynomial(ppoly(R"({"joint1": [[0, 1], [1, 2]]})", R"("continuity": 1, )"));
+      },
+      {"continuity", "at most 0"});
+  expectBad([&] { readPiecewisePolynomial(ppoly(R"({"joint1": [[0, "x"], [1, 1]]})")); },
+            {"key 'joints.joint1[0][1]'", "not a number"});
+  expectBad(
+      [&] {
+        readPiecewisePolynomial(writeFile(
+            "sipline_bad_ppoly.json", R"({"format": "sipline-ppoly/1", "breakpoints": [0, 1, 1],)"
+                                      R"( "coefficient_order": "ascending", "joints": {}})"));
+      },
+      {"key 'breakpoints[2]'", "does not increase"});
+}
+
+TEST(Motion, AContactProblemNamesTheMissingWrenchColumns) {
+  const Problem step = Problem::load(test::examplePath("step.yaml"));
+  MotionKnots k;
+  k.source = "step_motion.csv";
+  k.joints = step.model().jointNames();
+  k.t = {0.0, step.spec().duration.initial};
+  k.q.resize(step.numJoints(), 2);
+  k.q.col(0) = step.startPosture();
+  k.q.col(1) = step.startPosture();
+  expectBad([&] { fitMotion(step, interpolate(k, Interpolation::natural_cubic)); },
+            {"step_motion.csv", "extra contacts", "w:"});
+}
+
+}  // namespace
+}  // namespace sipline::sip
