@@ -1,0 +1,124 @@
+// The cost of certifying a motion planned elsewhere (issue 32's target: a 30-DoF, 100-knot
+// cubic-Hermite kick motion certified in <= 50 ms): the kick of examples/kick.yaml as knots (q, q'
+// of a smooth feasible motion at K instants), joined by cubic Hermite pieces, converted
+// (fitMotion: the B-spline and its representation-error bound) and certified (every row of the
+// kick on every piece). Prints the medians over the repetitions, per thread count.
+//
+// Usage: sip_motion_bench [PROBLEM.yaml] [--knots K] [--repeat R] [--solution SOLUTION.json]
+//   PROBLEM defaults to examples/kick.yaml, K to 100, R to 21. The motion: SOLUTION's (a planned
+//   kick) when given, else the start posture plus one smooth bump of the kicking leg, the left
+//   arm and the head that peaks at T / 2 (the certify tests' feasible kick), T = 1.6 s.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <sipline/sip.hpp>
+
+using namespace sipline;
+using namespace sipline::sip;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Columns 3 .. m - 4 of the start posture, each joint moved by amplitude sin(pi (c - 2)/(m - 5)).
+Eigen::VectorXd bumpKick(const Problem& p) {
+  Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
+  const int m = p.numControlPoints();
+  const std::pair<const char*, double> amp[] = {{"LLEG_JOINT2", -0.2},
+                                                {"LLEG_JOINT3", 0.4},
+                                                {"LLEG_JOINT4", -0.2},
+                                                {"LARM_JOINT0", -0.3},
+                                                {"HEAD_JOINT0", 0.2}};
+  for (const auto& [name, a] : amp) {
+    const int j = p.model().jointIndex(name);
+    for (int c = 3; c <= m - 4; ++c) cp(j, c) += a * std::sin(std::numbers::pi * (c - 2) / (m - 5));
+  }
+  return p.decisionVector(cp, 1.6);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string problem_path = "examples/kick.yaml", solution;
+  int knots = 100, repeat = 21;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--knots") && i + 1 < argc) {
+      knots = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
+      repeat = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--solution") && i + 1 < argc) {
+      solution = argv[++i];
+    } else {
+      problem_path = argv[i];
+    }
+  }
+  try {
+    const Problem problem = Problem::load(problem_path);
+    Eigen::VectorXd x;
+    if (solution.empty()) {
+      x = bumpKick(problem);
+    } else {
+      const SolutionFile s = readSolution(solution);
+      x = decisionVectorOf(problem, s, solution);
+    }
+    const BSpline spline = problem.spline(x);
+    const double T = problem.duration(x);
+    MotionKnots k;
+    k.source = "<bench>";
+    k.joints = problem.model().jointNames();
+    const int n = problem.numJoints();
+    k.q.resize(n, knots);
+    k.v.resize(n, knots);
+    for (int i = 0; i < knots; ++i) {
+      const double t = i == knots - 1 ? T : T * i / (knots - 1);
+      k.t.push_back(t);
+      k.q.col(i) = spline.evaluateAtTime(t, T, 0);
+      k.v.col(i) = spline.evaluateAtTime(t, T, 1);
+    }
+    k.q.col(0) = problem.startPosture();
+    const MotionPieces pieces = interpolate(k, Interpolation::cubic_hermite);
+    std::printf("%s: %d joints, %d knots (cubic Hermite), T = %.3f s, %zu rows\n",
+                problem_path.c_str(), n, knots, T, problem.rows().size());
+    std::vector<double> fit_times;
+    std::optional<MotionFit> fit;
+    for (int r = 0; r < repeat; ++r) {
+      const double t0 = now();
+      fit.emplace(fitMotion(problem, pieces));
+      fit_times.push_back(now() - t0);
+    }
+    std::printf("fitMotion (B-spline + representation-error bound): median %.2f ms over %d\n",
+                1e3 * median(fit_times), repeat);
+    for (int threads : {1, 2}) {
+      OptionOverrides o;
+      o.threads = threads;
+      const CertifyOptions options = certifyOptions(fit->problem.spec(), o);
+      std::vector<double> times;
+      Certificate c;
+      for (int r = 0; r < repeat; ++r) {
+        const double t0 = now();
+        c = certify(fit->problem, fit->x, options);
+        times.push_back(now() - t0);
+      }
+      std::printf("certify, %d thread(s): median %.2f ms over %d (%s)\n", threads,
+                  1e3 * median(times), repeat, certificateSummary(c).c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sip_motion_bench: %s\n", e.what());
+    return 4;
+  }
+  return 0;
+}
