@@ -12,7 +12,7 @@ packages=(
   python3-matplotlib                    # plots
   libmujoco-dev                         # simulate: `sipline simulate` replays a plan in MuJoCo (optional layer)
   nodejs chromium                       # viewer: bundle the page (npm ci + esbuild), test it headless
-  pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-mpmath python3-distributed  # Python module, its tests, sweeps
+  pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-mpmath python3-scipy python3-distributed  # Python module, its tests (scipy: motion files), sweeps
   python3-yaml python3-mypy             # Python: Problem.to_dict and the edits; the .pyi stubs (stubgen) and their mypy test
   python3-venv python3-pip python3-setuptools python3-wheel   # Python: pip install of pyproject.toml (its test, offline)
 )

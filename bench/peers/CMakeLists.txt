@@ -24,3 +24,10 @@ if(SIPLINE_BUILD_TESTS)
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(peers.ipopt_derivatives PROPERTIES LABELS peers TIMEOUT 600)
 endif()
+
+# The peer in the usual transcription (issue 32): Hermite–Simpson collocation (states at knots,
+# torques as variables) with IPOPT, exported as knot files and certified by certify --motion.
+add_executable(peer_collocation hermite_simpson.cpp)
+target_compile_options(peer_collocation PRIVATE ${SIPLINE_WARNINGS})
+target_link_libraries(peer_collocation PRIVATE sipline::sip PkgConfig::IPOPT)
+target_include_directories(peer_collocation PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
