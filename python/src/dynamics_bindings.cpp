@@ -336,10 +336,15 @@ py::object modelObject(Model model, const std::string& urdf, const std::string& 
   return o;
 }
 
-void bindDynamics(py::module_& m) {
+namespace {
+
+using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
+
+// The Model class: reading a URDF, its sizes, names, joints and bodies.
+ModelClass bindModel(py::module_& m) {
   // dynamic_attr: a model remembers the URDF text and root it was read with (pickling,
   // sipline/_travel.py).
-  py::class_<Model, std::shared_ptr<Model>> c(
+  ModelClass c(
       m, "Model", py::dynamic_attr(),
       "A kinematic tree read from a URDF, rooted at any link (the support link). Joint order: "
       "depth-first from the root, see joint_names. Pickles and deep-copies (its URDF text, root "
@@ -414,8 +419,13 @@ void bindDynamics(py::module_& m) {
             return l;
           },
           "One dict per tree joint (joints plus mimic, coordinate, multiplier, offset, "
-          "mimicked, driven_by): q_j = multiplier q[coordinate] + offset.")
-      .def("tree_joint_index", &Model::treeJointIndex, py::arg("name"))
+          "mimicked, driven_by): q_j = multiplier q[coordinate] + offset.");
+  return c;
+}
+
+// Model: tree joints, added frames, the summary and the name lookups.
+void bindModelFrames(ModelClass& c) {
+  c.def("tree_joint_index", &Model::treeJointIndex, py::arg("name"))
       .def(
           "add_frame",
           [](Model& model, const std::string& name, const std::string& parent, const ArrayLike& xyz,
@@ -452,11 +462,15 @@ void bindDynamics(py::module_& m) {
       .def("joint_index", &Model::jointIndex, py::arg("name"))
       .def("frame_index", &Model::frameIndex, py::arg("name"))
       .def("has_joint", &Model::hasJoint, py::arg("name"))
-      .def("has_frame", &Model::hasFrame, py::arg("name"))
-      .def_property_readonly(
-          "lower_position_limits",
-          [](const Model& model) { return toNumpy(model.lowerPositionLimits()); },
-          "Lower position limits of the coordinates [rad or m] (-inf: none).")
+      .def("has_frame", &Model::hasFrame, py::arg("name"));
+}
+
+// Model: the limits, gravity and repr.
+void bindModelLimits(ModelClass& c) {
+  c.def_property_readonly(
+       "lower_position_limits",
+       [](const Model& model) { return toNumpy(model.lowerPositionLimits()); },
+       "Lower position limits of the coordinates [rad or m] (-inf: none).")
       .def_property_readonly(
           "upper_position_limits",
           [](const Model& model) { return toNumpy(model.upperPositionLimits()); },
@@ -478,7 +492,10 @@ void bindDynamics(py::module_& m) {
                std::to_string(model.nv()) + " joints, " + std::to_string(model.totalMass()) +
                " kg>";
       });
+}
 
+// rnea (numbers, Taylor models, Intervals), its time derivative and the tree torques.
+void bindInverseDynamics(py::module_& m) {
   m.def(
       "rnea",
       [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
@@ -555,7 +572,10 @@ void bindDynamics(py::module_& m) {
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("jerk"),
       "(tau, dtau/dt) along a trajectory with q' = v, q'' = a, q''' = jerk.");
+}
 
+// Frame placements, velocities and accelerations.
+void bindKinematics(py::module_& m) {
   m.def(
       "frame_placement",
       [](const Model& model, const ArrayLike& q, const py::handle& frame) -> py::object {
@@ -638,7 +658,10 @@ void bindDynamics(py::module_& m) {
       },
       py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("frame"),
       "[angular acceleration, classical acceleration of the origin] in root axes (no gravity).");
+}
 
+// The centre of mass and its velocity (numbers, Taylor models, Intervals).
+void bindCenterOfMass(py::module_& m) {
   m.def(
       "center_of_mass",
       [](const Model& model, const ArrayLike& q, const ArrayLike& v) -> py::object {
@@ -672,6 +695,17 @@ void bindDynamics(py::module_& m) {
       py::arg("model"), py::arg("q"), py::arg("v") = py::none(),
       "Centre of mass in the root frame [m], shape (3,) or (k, 3); with v, also its velocity. A "
       "list of nv rigorous Taylor models (or Intervals) gives its enclosure, a list of 3.");
+}
+
+}  // namespace
+
+void bindDynamics(py::module_& m) {
+  ModelClass c = bindModel(m);
+  bindModelFrames(c);
+  bindModelLimits(c);
+  bindInverseDynamics(m);
+  bindKinematics(m);
+  bindCenterOfMass(m);
 }
 
 }  // namespace sipline::python
