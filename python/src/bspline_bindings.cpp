@@ -59,9 +59,8 @@ void checkSpan(const BSpline& spline, int span, double duration, const char* whe
   }
 }
 
-}  // namespace
-
-void bindBSpline(py::module_& m) {
+// The BSpline class: construction, its shape and control points.
+py::class_<BSpline> bindSplineClass(py::module_& m) {
   py::class_<BSpline> c(m, "BSpline",
                         "A clamped B-spline of order K on u in [0, 1]: one row of control points "
                         "per joint (joints x control points).");
@@ -98,8 +97,13 @@ void bindBSpline(py::module_& m) {
             s.setControlPoints(toMatrix(cp, "BSpline.control_points", "control_points",
                                         s.numJoints(), s.numControlPoints()));
           },
-          "Joints x control points; set a matrix of the same shape.")
-      .def("span_parameter_interval", &BSpline::spanParameterInterval, py::arg("span"))
+          "Joints x control points; set a matrix of the same shape.");
+  return c;
+}
+
+// BSpline: spans, evaluation, derivative.
+void bindSplineEvaluation(py::class_<BSpline>& c) {
+  c.def("span_parameter_interval", &BSpline::spanParameterInterval, py::arg("span"))
       .def("span_time_interval", &BSpline::spanTimeInterval, py::arg("span"), py::arg("duration"))
       .def(
           "find_span",
@@ -145,7 +149,10 @@ void bindBSpline(py::module_& m) {
                std::to_string(s.numJoints()) + " joints x " + std::to_string(s.numControlPoints()) +
                " control points>";
       });
+}
 
+// span_models: q, q', q'' of a span as Taylor models.
+void bindSpanModels(py::module_& m) {
   m.def(
       "span_models",
       [](const BSpline& spline, int span, double duration, std::optional<Interval> time, int order,
@@ -178,6 +185,14 @@ void bindBSpline(py::module_& m) {
       py::arg("order") = 10, py::arg("mode") = "rigorous",
       "q, q', q'' of every joint on knot span `span` of a motion of duration T (or on the "
       "sub-interval `time` of it) as Taylor models: a dict of lists 'q', 'v', 'a'.");
+}
+
+}  // namespace
+
+void bindBSpline(py::module_& m) {
+  py::class_<BSpline> c = bindSplineClass(m);
+  bindSplineEvaluation(c);
+  bindSpanModels(m);
 }
 
 }  // namespace sipline::python

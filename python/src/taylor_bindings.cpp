@@ -109,8 +109,9 @@ void bindInterval(py::module_& m) {
   m.def("hull", [](const Interval& a, const Interval& b) { return hull(a, b); });
 }
 
+// TaylorModel<N, M>: construction, coefficients, remainder, domain.
 template <int N, RemainderMode M>
-void bindTaylorModel(py::module_& m, const char* name) {
+py::class_<TaylorModel<N, M>> bindModelClass(py::module_& m, const char* name) {
   using TM = TaylorModel<N, M>;
   using Coefficients = typename TM::Coefficients;
   py::class_<TM> c(m, name);
@@ -153,8 +154,15 @@ void bindTaylorModel(py::module_& m, const char* name) {
             if (!x.domain().isSet()) return py::none();
             return py::cast(x.domain().interval());
           },
-          "The time domain [t0, t1], or None for a constant without one.")
-      .def("bound", &TM::bound, "A cheap rigorous bound of the model over its domain.")
+          "The time domain [t0, t1], or None for a constant without one.");
+  return c;
+}
+
+// TaylorModel<N, M>: bounds, evaluation, integral, derivative.
+template <int N, RemainderMode M>
+void bindModelQueries(py::class_<TaylorModel<N, M>>& c) {
+  using TM = TaylorModel<N, M>;
+  c.def("bound", &TM::bound, "A cheap rigorous bound of the model over its domain.")
       .def("polynomial_bound", &TM::polynomialBound)
       .def(
           "bernstein_bound",
@@ -197,8 +205,14 @@ void bindTaylorModel(py::module_& m, const char* name) {
           py::arg("t"), "Enclosures at many instants: an array of shape (len(t), 2).")
       .def("integral", &TM::integral)
       .def("derivative", &TM::derivative)
-      .def("__repr__", [](const TM& x) { return text(x); })
-      .def(-py::self)
+      .def("__repr__", [](const TM& x) { return text(x); });
+}
+
+// TaylorModel<N, M>: arithmetic with models, numbers and Intervals.
+template <int N, RemainderMode M>
+void bindModelArithmetic(py::class_<TaylorModel<N, M>>& c) {
+  using TM = TaylorModel<N, M>;
+  c.def(-py::self)
       .def(py::self + py::self)
       .def(py::self - py::self)
       .def(py::self * py::self)
@@ -221,6 +235,14 @@ void bindTaylorModel(py::module_& m, const char* name) {
       .def(Interval() / py::self)
       .def(
           "__pow__", [](const TM& x, int n) { return pow(x, n); }, py::is_operator());
+}
+
+template <int N, RemainderMode M>
+void bindTaylorModel(py::module_& m, const char* name) {
+  using TM = TaylorModel<N, M>;
+  py::class_<TM> c = bindModelClass<N, M>(m, name);
+  bindModelQueries<N, M>(c);
+  bindModelArithmetic<N, M>(c);
 
   m.def("sin", [](const TM& x) { return sin(x); });
   m.def("cos", [](const TM& x) { return cos(x); });
