@@ -62,19 +62,24 @@ void bindMotion(py::module_& m) {
       m, "MotionCertificate",
       "The certificate of a motion planned elsewhere: of the B-spline built from its pieces "
       "(docs/motion-files.md, 'What the certificate proves').")
-      .def_property_readonly("proven",
-                             [](const MotionCertificate& c) { return c.certificate.proven; })
-      .def_property_readonly("violated",
-                             [](const MotionCertificate& c) { return c.certificate.violated; })
-      .def_property_readonly("undecided",
-                             [](const MotionCertificate& c) { return c.certificate.undecided; })
-      .def_property_readonly("all_proven",
-                             [](const MotionCertificate& c) { return c.certificate.allProven(); })
+      .def_property_readonly(
+          "proven", [](const MotionCertificate& c) { return c.certificate.proven; },
+          "Entries proven.")
+      .def_property_readonly(
+          "violated", [](const MotionCertificate& c) { return c.certificate.violated; },
+          "Entries violated (a sample outside the bounds).")
+      .def_property_readonly(
+          "undecided", [](const MotionCertificate& c) { return c.certificate.undecided; },
+          "Entries neither proven nor violated at the depth allowed.")
+      .def_property_readonly(
+          "all_proven", [](const MotionCertificate& c) { return c.certificate.allProven(); },
+          "No entry violated or undecided.")
       .def_property_readonly(
           "exit_code", [](const MotionCertificate& c) { return c.certificate.exitCode(); },
           "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
-      .def_property_readonly("seconds",
-                             [](const MotionCertificate& c) { return c.certificate.seconds; })
+      .def_property_readonly(
+          "seconds", [](const MotionCertificate& c) { return c.certificate.seconds; },
+          "[s] the certification took.")
       .def_property_readonly(
           "problem",
           [](const MotionCertificate& c) { return std::make_shared<Problem>(c.fit->problem); },
@@ -111,7 +116,9 @@ void bindMotion(py::module_& m) {
           "entries",
           [](const MotionCertificate& c) {
             return py::object(loads(sip::motionCertificateText(*c.fit, c.certificate))["entries"]);
-          })
+          },
+          "certificate.json's entries (dicts: constraint, kind, unit, interval, t, enclosure, "
+          "bounds, margin, status, ...).")
       .def("summary",
            [](const MotionCertificate& c) { return sip::certificateSummary(c.certificate); })
       .def(
@@ -137,8 +144,8 @@ void bindMotion(py::module_& m) {
 
   m.def(
       "certify_motion",
-      [](const std::shared_ptr<Problem>& problem, const py::handle& t, const py::handle& q,
-         const py::handle& v, const py::handle& a, const std::string& interpolation,
+      [](const std::shared_ptr<Problem>& problem, const ArrayLike& t, const ArrayLike& q,
+         const ArrayLike& v, const ArrayLike& a, const std::string& interpolation,
          const std::optional<std::vector<std::string>>& joints, std::optional<int> order,
          std::optional<int> max_depth, int threads) {
         const char* where = "certify_motion";

@@ -68,10 +68,15 @@ def test_mypy_on_the_docs_snippets(tmp_path):
     pytest.importorskip("mypy")
     snippets = tmp_path / "python_md.py"
     snippets.write_text("\n".join(python_blocks(ROOT / "docs" / "python.md")))
+    # Third-party packages without types that the snippets use (scipy) are Any; sipline is not.
+    config = tmp_path / "mypy.ini"
+    config.write_text("[mypy]\n[mypy-scipy.*]\nignore_missing_imports = True\n"
+                      "[mypy-pandas.*]\nignore_missing_imports = True\n")
     env = dict(os.environ)
     env["MYPYPATH"] = str(PACKAGE.parent)
-    r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir",
-                        os.devnull, "--python-executable", sys.executable, str(snippets)],
+    r = subprocess.run([sys.executable, "-m", "mypy", "--config-file", str(config),
+                        "--no-incremental", "--cache-dir", os.devnull, "--python-executable",
+                        sys.executable, str(snippets)],
                        capture_output=True, text=True, env=env, cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "Success: no issues found" in r.stdout
