@@ -270,7 +270,8 @@ Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
 
 int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
                 const std::string& progress, bool no_certify, int samples,
-                const std::string& start_path) {
+                const std::string& start_path, const std::string& from_motion,
+                const std::string& interpolation) {
   if (!cli.remainder.empty()) {
     throw std::invalid_argument(
         "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
@@ -293,9 +294,25 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
         jacobianPath(options.jacobian).c_str(),
         std::max(options.max_subdivisions, problem.spec().evaluation.subdivisions));
   }
-  const std::optional<Eigen::VectorXd> start =
-      start_path.empty() ? std::nullopt
-                         : std::optional<Eigen::VectorXd>(startingPoint(problem, start_path));
+  if (!start_path.empty() && !from_motion.empty()) {
+    throw std::invalid_argument("--start and --from-motion: give one starting point");
+  }
+  if (from_motion.empty() && !interpolation.empty()) {
+    throw std::invalid_argument("--interpolation applies to --from-motion FILE only");
+  }
+  // --from-motion: the problem's B-spline fitted to the motion (least squares), the start.
+  std::optional<MotionPieces> motion;
+  std::optional<Eigen::VectorXd> start;
+  if (!start_path.empty()) start = startingPoint(problem, start_path);
+  if (!from_motion.empty()) {
+    motion = readMotion(from_motion, interpolation);
+    start = fitProblemToMotion(problem, *motion);
+    const MotionDeviation fitted = motionDeviation(problem, *start, *motion);
+    std::printf(
+        "from motion %s: the problem's B-spline fitted to it (least squares), largest deviation "
+        "%.4g (joint %s at t = %.4g s)\n",
+        from_motion.c_str(), fitted.max, fitted.joint.c_str(), fitted.t);
+  }
   OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
   const PlanResult r = plan(
       problem, options, start ? &*start : nullptr,
@@ -321,6 +338,13 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i)
     std::printf("  worst: %s\n", r.worst[i].c_str());
   if (!r.hint.empty()) std::printf("hint: %s\n", r.hint.c_str());
+  if (motion) {
+    const MotionDeviation d = motionDeviation(problem, r.x, *motion);
+    std::printf(
+        "deviation from the motion: largest |q - q_motion| = %.4g (joint %s at t = %.4g s of the "
+        "motion; compared at equal fractions of the durations, %.4g s and %.4g s)\n",
+        d.max, d.joint.c_str(), d.t, motion->breakpoints.back(), problem.duration(r.x));
+  }
   std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)",
               tra.c_str());
   switch (r.status) {
@@ -804,6 +828,15 @@ int main(int argc, char** argv) {
     for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
     return s;
   }() + ")";
+  std::string from_motion, plan_interpolation;
+  plan_cmd
+      ->add_option("--from-motion", from_motion,
+                   "FILE: start from a motion planned elsewhere (a knot file or a piecewise "
+                   "polynomial, as certify --motion reads): the problem's B-spline fitted to it "
+                   "by least squares; the plan reports its largest deviation from the motion")
+      ->check(CLI::ExistingFile);
+  plan_cmd->add_option("--interpolation", plan_interpolation,
+                       "with --from-motion, a knot file's interpolation (as certify --motion)");
   plan_cmd->add_option("--method", cli.method, "constraint evaluation: taylor (default) or grid");
   plan_cmd->add_option("--order", cli.order, orders_help);
   plan_cmd->add_option("--tighten-by-remainder", cli.tighten,
@@ -984,7 +1017,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan_cmd)
-      return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path);
+      return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path,
+                         from_motion, plan_interpolation);
     if (*cert_cmd && !motion.empty()) {
       if (!check.empty() || !at.empty() || !problem_override.empty()) {
         throw std::invalid_argument(

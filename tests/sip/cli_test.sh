@@ -1131,6 +1131,26 @@ PY2
     grep -q '"witness"' f/certificate.json || fail "the violating motion's certificate has no witness"
     ;;
 
+  plan_from_motion)
+    # plan --from-motion FILE: the swing planned from a motion file (its subsampled
+    # trajectory.csv, and a fast swing that violates its torque limits): the problem's B-spline
+    # fitted to it starts the plan, which certifies and reports its deviation from the motion.
+    need_swing
+    awk 'NR == 1 || (NR - 2) % 20 == 0' "$root/plan_swing/out/trajectory.csv" >sub.csv
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out --progress quiet --from-motion sub.csv --interpolation quintic
+    expect_out "^from motion sub.csv: the problem's B-spline fitted to it \(least squares\), largest deviation"
+    expect_out "^status: converged_certified"
+    expect_out "^deviation from the motion: largest \|q - q_motion\| = "
+    printf 't,q:joint1,q:joint2,qd:joint1,qd:joint2\n0,-1.2,0,0,0\n0.3,0.3,0.6,0,0\n0.6,-1.2,0,0,0\n' >fast.csv
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out2 --progress quiet --from-motion fast.csv --interpolation cubic-hermite
+    expect_out "^status: converged_certified"
+    expect_out "^deviation from the motion: largest"
+    run 4 "$sipline" plan "$data/planar_swing.yaml" --out out3 --from-motion fast.csv
+    expect_err "fast.csv: a knot file needs --interpolation KIND"
+    run 4 "$sipline" plan "$data/planar_swing.yaml" --out out3 --from-motion fast.csv --interpolation quintic --start "$swing_solution"
+    expect_err "--start and --from-motion: give one starting point"
+    ;;
+
   certify_motion_bad_input)
     # Each bad motion is exit 4 with a message naming the file and line (or key) and the column.
     p="$data/planar_swing.yaml"

@@ -489,3 +489,47 @@ TEST(Motion, AContactProblemNamesTheMissingWrenchColumns) {
 
 }  // namespace
 }  // namespace sipline::sip
+
+namespace sipline::sip {
+namespace {
+
+TEST(Motion, TheProblemsBSplineFitsAMotionOfItsOwnLayout) {
+  // A motion that is the problem's own B-spline (sampled as quintic knots) is fitted back by
+  // least squares to within the interpolation error; the deviation is measured on the motion.
+  const Problem p = test::dataProblem("planar_swing.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.3}, {"joint2", 0.2}}, 2.0);
+  const BSpline s = p.spline(x);
+  MotionKnots k;
+  k.source = "<own>";
+  k.joints = {"joint1", "joint2"};
+  const int count = 41;
+  k.q.resize(2, count);
+  k.v.resize(2, count);
+  k.a.resize(2, count);
+  for (int i = 0; i < count; ++i) {
+    const double t = i == count - 1 ? 2.0 : 2.0 * i / (count - 1);
+    k.t.push_back(t);
+    k.q.col(i) = s.evaluateAtTime(t, 2.0, 0);
+    k.v.col(i) = s.evaluateAtTime(t, 2.0, 1);
+    k.a.col(i) = s.evaluateAtTime(t, 2.0, 2);
+  }
+  const MotionPieces m = interpolate(k, Interpolation::quintic);
+  const Eigen::VectorXd fitted = fitProblemToMotion(p, m);
+  EXPECT_EQ(fitted.size(), x.size());
+  EXPECT_LT((fitted - x).cwiseAbs().maxCoeff(), 1e-6);
+  const MotionDeviation d = motionDeviation(p, fitted, m);
+  EXPECT_LT(d.max, 1e-7);
+  EXPECT_FALSE(d.joint.empty());
+  // A motion elsewhere: the deviation names its joint and time.
+  MotionKnots far = k;
+  far.q.row(1).array() += 0.1;
+  far.q(1, 0) = 0.0;  // still at the start posture
+  const MotionDeviation dfar = motionDeviation(p, x, interpolate(far, Interpolation::quintic));
+  EXPECT_NEAR(dfar.max, 0.1, 1e-6);
+  EXPECT_EQ(dfar.joint, "joint2");
+  expectBad([&] { fitProblemToMotion(p, interpolate(far, Interpolation::quintic), 1); },
+            {"samples must be >= 2"});
+}
+
+}  // namespace
+}  // namespace sipline::sip

@@ -2,6 +2,7 @@
 // B-spline a certificate proves (see motion.hpp).
 #include "sipline/sip/motion.hpp"
 
+#include <Eigen/QR>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -676,16 +677,22 @@ Problem motionProblem(const ProblemSpec& spec, int order, const std::vector<doub
   return Problem(std::move(s));
 }
 
-MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
+namespace {
+// "FILE:LINE" of breakpoint i (the file alone when its line is unknown).
+std::string breakpointPlace(const MotionPieces& m, std::size_t i) {
+  return i < m.lines.size() && m.lines[i] > 0 ? m.source + ":" + std::to_string(m.lines[i])
+                                              : m.source;
+}
+
+// The checks every motion passes against a problem (fitMotion, fitProblemToMotion): each joint of
+// the model given and none other (the answer: the motion's row of each model joint), t_0 = 0, the
+// duration within the problem's bounds, the start at the problem's start posture (when fixed).
+std::vector<int> checkedMotionRows(const Problem& problem, const MotionPieces& motion) {
   const Model& model = problem.model();
   const std::vector<std::string> names = model.jointNames();
   const ProblemSpec& spec = problem.spec();
   const std::string& src = motion.source;
-  const auto lineOf = [&](std::size_t i) {
-    return i < motion.lines.size() && motion.lines[i] > 0
-               ? src + ":" + std::to_string(motion.lines[i])
-               : src;
-  };
+  const auto lineOf = [&](std::size_t i) { return breakpointPlace(motion, i); };
   // Joints: each of the model's, none other.
   std::vector<int> row_of(names.size(), -1);
   for (std::size_t r = 0; r < motion.joints.size(); ++r) {
@@ -704,17 +711,6 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
                                   "' of the robot is missing (column 'q:" + names[j] +
                                   "', or key 'joints." + names[j] + "')");
     }
-  }
-  if (!problem.contacts().empty()) {
-    std::string missing;
-    for (const auto& r : problem.contactRowNames()) {
-      if (!r.ends_with(".envelope")) missing += (missing.empty() ? "" : ", ") + ("w:" + r);
-    }
-    SourceLocation w = spec.contacts.front().where;
-    throw std::invalid_argument(
-        src + ": the problem has extra contacts (" + w.describe() + "): their wrench columns (" +
-        missing +
-        ") are needed, and sipline does not certify motions of problems with extra contacts yet");
   }
   const std::vector<double>& bp = motion.breakpoints;
   const std::size_t np = bp.size() - 1;
@@ -753,6 +749,36 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
       }
     }
   }
+  return row_of;
+}
+}  // namespace
+
+MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
+  const std::vector<int> row_of = checkedMotionRows(problem, motion);
+  const std::vector<std::string> names = problem.model().jointNames();
+  const ProblemSpec& spec = problem.spec();
+  const std::string& src = motion.source;
+  const auto lineOf = [&](std::size_t i) { return breakpointPlace(motion, i); };
+  if (!problem.contacts().empty()) {
+    std::string missing;
+    for (const auto& r : problem.contactRowNames()) {
+      if (!r.ends_with(".envelope")) missing += (missing.empty() ? "" : ", ") + ("w:" + r);
+    }
+    SourceLocation w = spec.contacts.front().where;
+    throw std::invalid_argument(
+        src + ": the problem has extra contacts (" + w.describe() + "): their wrench columns (" +
+        missing +
+        ") are needed, and sipline does not certify motions of problems with extra contacts yet");
+  }
+  const std::vector<double>& bp = motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  const double T = bp.back();
+  const int d = motion.degree, c = motion.continuity;
+  const int n = static_cast<int>(names.size());
+  const auto coef = [&](int joint, std::size_t piece) -> const std::vector<Interval>& {
+    return motion
+        .coefficients[static_cast<std::size_t>(row_of[static_cast<std::size_t>(joint)])][piece];
+  };
   // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1).
   const int K = d + 1, mult = d - c;
   std::vector<double> tk(static_cast<std::size_t>(K), 0.0);
@@ -832,6 +858,75 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
     }
   }
   return fit;
+}
+
+namespace {
+// Joint `row` of the motion at t (midpoint coefficients, long double), t in [0, T].
+double motionValue(const MotionPieces& m, std::size_t row, double t) {
+  const auto& bp = m.breakpoints;
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), t) - bp.begin());
+  i = std::min(bp.size() - 2, i == 0 ? 0 : i - 1);
+  return static_cast<double>(
+      evalMid(m.coefficients[row][i], static_cast<long double>(t) - bp[i], 0));
+}
+}  // namespace
+
+Eigen::VectorXd fitProblemToMotion(const Problem& problem, const MotionPieces& motion,
+                                   int samples) {
+  const std::vector<int> row_of = checkedMotionRows(problem, motion);
+  if (samples < 2) throw std::invalid_argument("fitProblemToMotion: samples must be >= 2");
+  const int n = problem.numJoints(), m = problem.numControlPoints(), K = problem.splineOrder();
+  const int blocks = problem.numColumnBlocks();
+  const double T = motion.breakpoints.back();
+  const BSpline probe(K, problem.knots(), Eigen::MatrixXd::Zero(1, m));
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(samples, blocks), R(samples, n);
+  for (int s = 0; s < samples; ++s) {
+    const double u = s == samples - 1 ? 1.0 : static_cast<double>(s) / (samples - 1);
+    const double t = s == samples - 1 ? T : u * T;
+    for (int j = 0; j < n; ++j)
+      R(s, j) =
+          motionValue(motion, static_cast<std::size_t>(row_of[static_cast<std::size_t>(j)]), t);
+    int first = 0;
+    const Eigen::VectorXd N = probe.basisFunctions(u, &first);
+    for (int i = 0; i < K; ++i) {
+      const int col = first + i, b = problem.columnBlock(col);
+      if (b >= 0) {
+        A(s, b) += N[i];
+      } else {
+        for (int j = 0; j < n; ++j) R(s, j) -= N[i] * problem.fixedValue(col, j);
+      }
+    }
+  }
+  const Eigen::MatrixXd P = A.colPivHouseholderQr().solve(R);  // blocks x joints
+  Eigen::VectorXd x = problem.initialGuess();
+  for (int b = 0; b < blocks; ++b) x.segment(problem.blockOffset(b), n) = P.row(b).transpose();
+  x[x.size() - 1] = T;
+  const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
+  return x.cwiseMax(lo).cwiseMin(hi);
+}
+
+MotionDeviation motionDeviation(const Problem& problem, const Eigen::VectorXd& x,
+                                const MotionPieces& motion, int samples) {
+  const std::vector<int> row_of = checkedMotionRows(problem, motion);
+  const BSpline spline = problem.spline(x);
+  const double T = motion.breakpoints.back();
+  const auto names = problem.model().jointNames();
+  MotionDeviation out;
+  for (int s = 0; s < samples; ++s) {
+    const double u = s == samples - 1 ? 1.0 : static_cast<double>(s) / (samples - 1);
+    const Eigen::VectorXd q = spline.evaluate(u);
+    for (int j = 0; j < problem.numJoints(); ++j) {
+      const double e = std::fabs(
+          q[j] - motionValue(motion, static_cast<std::size_t>(row_of[static_cast<std::size_t>(j)]),
+                             u * T));
+      if (e > out.max || out.joint.empty()) {
+        out.max = std::max(e, out.max);
+        out.joint = names[static_cast<std::size_t>(j)];
+        out.t = u * T;
+      }
+    }
+  }
+  return out;
 }
 
 namespace {

@@ -147,6 +147,26 @@ struct MotionFit {
 // std::invalid_argument naming the motion's source, line and joint.
 MotionFit fitMotion(const Problem& problem, const MotionPieces& motion);
 
+// ---- repair: the problem's own B-spline near a motion (plan --from-motion) ----
+
+// The decision vector of `problem` (its order, knots and boundary ties) whose joint B-spline is
+// the least-squares fit of the motion's q at `samples` instants of [0, T], T the motion's
+// duration (the motion checked as fitMotion checks it: every joint, t_0 = 0, T within the
+// duration bounds, the start posture), the extra contacts' wrenches as in the problem's initial
+// guess, clipped into the problem's bounds. A starting point for the planner, not a certificate.
+Eigen::VectorXd fitProblemToMotion(const Problem& problem, const MotionPieces& motion,
+                                   int samples = 400);
+
+// The largest |q_x(u T_x) - q_motion(u T)| over `samples` fractions u of the durations (rad or
+// m), its joint and the motion's time there: how far a plan (x of `problem`) is from the motion.
+struct MotionDeviation {
+  double max = 0.0;
+  std::string joint;
+  double t = 0.0;
+};
+MotionDeviation motionDeviation(const Problem& problem, const Eigen::VectorXd& x,
+                                const MotionPieces& motion, int samples = 1000);
+
 // The motion block of solution.json and certificate.json (JSON text of one object): the file,
 // its SHA-256, the interpolation, the B-spline's continuity, the representation error and the
 // acceleration jumps.
