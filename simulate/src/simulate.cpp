@@ -481,7 +481,7 @@ SimulateResult simulate(const SimulateOptions& options,
         const Placement<double>& fr = frames[ci];
         w.metrics.min_normal_force = std::min(w.metrics.min_normal_force, fz);
         w.metrics.max_normal_force = std::max(w.metrics.max_normal_force, fz);
-        if (fz > 1.0) {  // loaded: slip, tilt and sink against the plan
+        if (fz > 1.0 && !r.fell) {  // loaded and standing: slip, tilt and sink
           ++w.metrics.loaded_steps;
           Eigen::Vector3d planned;
           for (int a = 0; a < 3; ++a)
@@ -545,7 +545,8 @@ SimulateResult simulate(const SimulateOptions& options,
   v << "; joint tracking max " << num(r.max_tracking_error) << " rad (" << r.worst_joint
     << " at t = " << num(r.worst_tracking_at) << " s), RMS " << num(r.rms_tracking_error);
   if (!r.contacts.empty()) {
-    v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad";
+    v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad"
+      << (r.fell ? " (until the fall)" : "");
   }
   if (r.max_torque_excess > 0.0) {
     v << "; torque " << num(r.max_torque_excess) << " N m beyond the limit ("

@@ -12,3 +12,10 @@ target_compile_definitions(simulate_test PRIVATE
   SIPLINE_SIP_DATA="${PROJECT_SOURCE_DIR}/tests/sip/data"
   SIPLINE_CLI="$<TARGET_FILE:sipline>")
 add_dependencies(simulate_test sipline)
+
+# The certified kick planned and simulated from the command line: the issue's targets (stand,
+# slip <= 1 mm, tracking <= 1e-2 rad). Labels simulate and e2e.
+add_test(NAME simulate.kick_e2e
+  COMMAND ${CMAKE_COMMAND} -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${PROJECT_SOURCE_DIR}/examples/kick.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/kick_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/kick_e2e.cmake)
+set_tests_properties(simulate.kick_e2e PROPERTIES LABELS "simulate;e2e" TIMEOUT 300)

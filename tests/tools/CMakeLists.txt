@@ -12,6 +12,8 @@
 #   tools_plot_contacts_pyramid  a plan with friction pyramids (data/planar_contact_pyramid.yaml):
 #                              contacts.png's certified bound of |F_t| / F_z from the pyramid's rows,
 #                              against brute force and the plan's samples (plot_contacts_test.py)
+#   tools_plot_simulation      sipline simulate on a copy of that plan (MuJoCo builds): simulation.png
+#                              and tools/simulate_table.py's row
 #   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -25,6 +27,15 @@ foreach(case plan plot plot_partial plot_no_trajectory plot_collisions plot_cont
 endforeach()
 set_tests_properties(tools_plan PROPERTIES FIXTURES_SETUP tools_plan_output)
 set_tests_properties(tools_plot tools_plot_partial PROPERTIES FIXTURES_REQUIRED tools_plan_output)
+# `sipline simulate` on that plan, its figure (simulation.png) and tools/simulate_table.py: with
+# MuJoCo only (the simulate layer).
+if(TARGET sipline_simulate)
+  add_test(NAME tools_plot_simulation
+           COMMAND ${CMAKE_COMMAND} ${args} -DCASE=plot_simulation -DTOOLS=${PROJECT_SOURCE_DIR}/tools
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.cmake)
+  set_tests_properties(tools_plot_simulation PROPERTIES LABELS tools TIMEOUT 300
+    SKIP_REGULAR_EXPRESSION "SKIP: " FIXTURES_REQUIRED tools_plan_output)
+endif()
 # tools/reproduce.py (scripts/reproduce.sh): its tables against the files they summarise.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME tools_reproduce_tables

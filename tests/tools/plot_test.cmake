@@ -1,6 +1,6 @@
 # One case of the `sipline plot` tests (see CMakeLists.txt): cmake -DSIPLINE=... -DPROBLEM=...
 # -DCOLLIDE=... -DCONTACT=... -DWORK=... -DCASE=plan|plot|plot_partial|plot_no_trajectory|
-# plot_collisions|plot_contacts
+# plot_collisions|plot_contacts|plot_simulation [-DTOOLS=tools/]
 # -P plot_test.cmake
 cmake_minimum_required(VERSION 3.22)
 foreach(v SIPLINE PROBLEM COLLIDE CONTACT WORK CASE)
@@ -48,6 +48,33 @@ endmacro()
 
 set(all_figures fig1_torque_enclosure fig2_interval_extrema joints joint_velocities torques zmp
     hold_pose_error stick_figure stick_overlay kick_overview)
+
+if(CASE STREQUAL "plot_simulation")
+  # `sipline simulate` on a copy of the plan (MuJoCo builds only), then its figure; and the
+  # side-by-side table of tools/simulate_table.py from the same run's metrics.
+  set(dir ${WORK}/simulated)
+  file(REMOVE_RECURSE ${dir})
+  file(MAKE_DIRECTORY ${dir})
+  file(COPY ${plan_dir}/solution.json ${plan_dir}/certificate.json ${plan_dir}/trajectory.csv
+       ${plan_dir}/models.json DESTINATION ${dir})
+  execute_process(COMMAND ${SIPLINE} simulate ${dir} --progress quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "sipline simulate: exit ${rc}\n${out}${err}")
+  if(NOT rc MATCHES "^[01]$" OR NOT EXISTS ${dir}/sim/sim.csv OR NOT EXISTS ${dir}/sim/metrics.json)
+    message(FATAL_ERROR "sipline simulate failed with exit ${rc}")
+  endif()
+  run_plot(${dir} ${dir}/plots)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sipline plot failed with exit ${rc}")
+  endif()
+  check_png(${dir}/plots/simulation.png)
+  execute_process(COMMAND python3 ${TOOLS}/simulate_table.py ${SIPLINE} ${dir}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "\\| simulated \\| [0-9]+ / [0-9]+ / [0-9]+ \\| (stands|FELL)")
+    message(FATAL_ERROR "simulate_table.py: exit ${rc}\n${out}${err}")
+  endif()
+  return()
+endif()
 
 if(CASE STREQUAL "plan")
   run_plan(${PROBLEM} ${plan_dir})  # the cut-short problem gives 3

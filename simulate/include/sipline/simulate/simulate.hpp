@@ -64,7 +64,8 @@ struct ContactMetrics {
   std::string name;               // the contact (the root's: its frame; an extra contact's name)
   std::string geom;               // the MJCF geom of its sole
   double start = 0.0, end = 0.0;  // s, the window the plan holds it in
-  // Measured at the steps of its window where it carries load (simulated normal force > 1 N):
+  // Measured at the steps of its window where it carries load (simulated normal force > 1 N),
+  // until the robot falls:
   //   slip: the largest displacement in the ground plane of the simulated sole origin from
   //         where it was at the first loaded step [m];
   //   planned_motion: the same for the planned sole over the same steps [m] (a held sole may
