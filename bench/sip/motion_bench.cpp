@@ -2,12 +2,15 @@
 // cubic-Hermite kick motion certified in <= 50 ms): the kick of examples/kick.yaml as knots (q, q'
 // of a smooth feasible motion at K instants), joined by cubic Hermite pieces, converted
 // (fitMotion: the B-spline and its representation-error bound) and certified (every row of the
-// kick on every piece). Prints the medians over the repetitions, per thread count.
+// kick on every piece). Prints the medians over the repetitions, per thread count: wall time and
+// the process's CPU time (user + system, the cost on an idle core with one thread).
 //
 // Usage: sip_motion_bench [PROBLEM.yaml] [--knots K] [--repeat R] [--solution SOLUTION.json]
 //   PROBLEM defaults to examples/kick.yaml, K to 100, R to 21. The motion: SOLUTION's (a planned
 //   kick) when given, else the start posture plus one smooth bump of the kicking leg, the left
 //   arm and the head that peaks at T / 2 (the certify tests' feasible kick), T = 1.6 s.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +29,15 @@ namespace {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// User + system CPU time of the process [s]: on a loaded machine closer to an idle core's wall
+// time than the wall clock (one thread).
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double median(std::vector<double> v) {
@@ -105,15 +117,16 @@ int main(int argc, char** argv) {
       OptionOverrides o;
       o.threads = threads;
       const CertifyOptions options = certifyOptions(fit->problem.spec(), o);
-      std::vector<double> times;
+      std::vector<double> times, cpu;
       Certificate c;
       for (int r = 0; r < repeat; ++r) {
-        const double t0 = now();
+        const double t0 = now(), c0 = cpuSeconds();
         c = certify(fit->problem, fit->x, options);
         times.push_back(now() - t0);
+        cpu.push_back(cpuSeconds() - c0);
       }
-      std::printf("certify, %d thread(s): median %.2f ms over %d (%s)\n", threads,
-                  1e3 * median(times), repeat, certificateSummary(c).c_str());
+      std::printf("certify, %d thread(s): median %.2f ms wall, %.2f ms CPU over %d (%s)\n", threads,
+                  1e3 * median(times), 1e3 * median(cpu), repeat, certificateSummary(c).c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sip_motion_bench: %s\n", e.what());
