@@ -673,12 +673,36 @@ def percentile(values: list[float], q: float) -> float:
 
 
 def cause(rec: dict[str, Any]) -> str:
+    """The status, the kinds of the certificate's entries not proven (violated or undecided) and
+    the family of the plan's worst row."""
     status = rec["status"]
     if status in ("timeout", "error"):
         return status
-    fams = rec.get("worst_families") or sorted(rec.get("certificate", {}).get(
-        "not_proven_kinds", {}))
-    return f"{status}: {', '.join(fams) if fams else 'no rows named'}"
+    kinds = sorted(rec.get("certificate", {}).get("not_proven_kinds", {}))
+    worst = rec.get("worst") or []
+    parts = [status]
+    if kinds:
+        parts.append(f"not proven: {', '.join(kinds)}")
+    if worst:
+        parts.append(f"worst row: {row_family(worst[0])}")
+    return "; ".join(parts)
+
+
+def not_proven(directory: Path, name: str, limit: int = 3) -> str:
+    """The certificate's first entries not proven: 'ROW STATUS ENCLOSURE vs BOUNDS'."""
+    path = directory / "runs" / name / "certificate.json"
+    if not path.exists():
+        return ""
+    out = []
+    for e in json.loads(path.read_text()).get("entries", []):
+        if e.get("status") == "proven":
+            continue
+        enc, b = e.get("enclosure", [math.nan, math.nan]), e.get("bounds", [math.nan, math.nan])
+        out.append(f"{e['constraint']} {e['status']}: [{enc[0]:.6g}, {enc[1]:.6g}] vs "
+                   f"[{b[0]:.6g}, {b[1]:.6g}] {e.get('unit', '')}".rstrip())
+        if len(out) == limit:
+            break
+    return "; ".join(out)
 
 
 def cmd_report(args: argparse.Namespace) -> int:
@@ -723,8 +747,9 @@ def cmd_report(args: argparse.Namespace) -> int:
     if records:
         lines.append(row("**all**", records))
     failures = [r for r in records if r["status"] not in SUCCESS]
-    lines += ["", f"Failures by cause ({len(failures)}): the status and the families of the "
-              "worst rows the plan names (timeout: killed at the timeout, no files).", ""]
+    lines += ["", f"Failures by cause ({len(failures)}): the status, the kinds of the "
+              "certificate's entries not proven and the family of the plan's worst row "
+              "(timeout: killed at the timeout, no files).", ""]
     if failures:
         by_cause: dict[str, list[str]] = {}
         for r in failures:
@@ -733,14 +758,16 @@ def cmd_report(args: argparse.Namespace) -> int:
         for why, names in sorted(by_cause.items(), key=lambda kv: -len(kv[1])):
             lines.append(f"| {why} | {len(names)} | {', '.join(names)} |")
         lines += ["", "| problem | status | wall s | solves (subdivisions: status) | "
-                  "certificate proven/undecided/violated | hint |", "|---|---|---|---|---|---|"]
+                  "certificate proven/undecided/violated | not proven | hint |",
+                  "|---|---|---|---|---|---|---|"]
         for r in failures:
             solves = "; ".join(f"{s['subdivisions']}: {s['status']}" for s in r.get("solves", []))
             cs = r.get("certificate", {})
             cert = f"{cs.get('proven')}/{cs.get('undecided')}/{cs.get('violated')}" if cs else "–"
             hint = (r.get("hint") or r.get("error") or "").replace("|", "\\|")
             lines.append(f"| {r['name']} | {r['status']} | {r['wall_seconds']:.1f} | "
-                         f"{solves or '–'} | {cert} | {hint} |")
+                         f"{solves or '–'} | {cert} | {not_proven(directory, r['name'])} | "
+                         f"{hint} |")
     text = "\n".join(lines) + "\n"
     if args.out:
         Path(args.out).write_text(text)
