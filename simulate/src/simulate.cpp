@@ -330,8 +330,9 @@ SimulateResult simulate(const SimulateOptions& options,
     head << "t";
     for (const char* pre : {"q:", "v:", "tau:", "err:"})
       for (int j = 0; j < nj; ++j) head << "," << pre << model.joint(j).name;
-    for (const char* c : {"base:x", "base:y", "base:z", "base:tilt", "com:x", "com:y", "com:z",
-                          "com_plan:x", "com_plan:y", "com_plan:z"})
+    for (const char* c :
+         {"base:x", "base:y", "base:z", "base:qw", "base:qx", "base:qy", "base:qz", "base:tilt",
+          "com:x", "com:y", "com:z", "com_plan:x", "com_plan:y", "com_plan:z"})
       head << "," << c;
     for (const SimContact& c : contacts) {
       for (const char* k :
@@ -428,6 +429,8 @@ SimulateResult simulate(const SimulateOptions& options,
     const Eigen::Vector3d com(d->subtree_com[3 * root_body], d->subtree_com[3 * root_body + 1],
                               d->subtree_com[3 * root_body + 2]);
     for (int i = 0; i < 3; ++i) put(row, base.translation[i]);
+    const Eigen::Quaterniond base_q(base.rotation);
+    for (double c : {base_q.w(), base_q.x(), base_q.y(), base_q.z()}) put(row, c);
     put(row, tilt);
     for (int i = 0; i < 3; ++i) put(row, com[i]);
     for (int i = 0; i < 3; ++i) put(row, com_plan[i]);
