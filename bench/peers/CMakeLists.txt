@@ -31,3 +31,12 @@ add_executable(peer_collocation hermite_simpson.cpp)
 target_compile_options(peer_collocation PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(peer_collocation PRIVATE sipline::sip PkgConfig::IPOPT)
 target_include_directories(peer_collocation PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
+# A smoke run of the peer on the planar swing (4 intervals): it solves, writes its knot file and
+# certifies it (exit 0; the table on stdout).
+if(SIPLINE_BUILD_TESTS)
+  add_test(NAME peers.collocation_smoke
+           COMMAND peer_collocation "${PROJECT_SOURCE_DIR}/tests/sip/data/planar_swing.yaml"
+                   --intervals 4 --out "${CMAKE_CURRENT_BINARY_DIR}/collocation_smoke")
+  set_tests_properties(peers.collocation_smoke PROPERTIES LABELS peers TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\\| planar_swing \\| 5 \\| solved")
+endif()

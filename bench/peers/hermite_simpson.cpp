@@ -17,8 +17,9 @@
 //               force, held poses, frame boxes, ...), scaled by its row scale; the torque
 //               limits as bounds of tau_k; torque-change limits as (tau_{i+1} - tau_i) / h;
 //               the instant rows at the knot nearest their instant
-//   bounds      q in the joint limits, |v| within the velocity limits; rest at both ends
-//               (v = a = 0), the start posture at both ends (the kick's end_at_start_posture)
+//   bounds      q in the joint limits, |v|, |a| within the velocity and acceleration limits
+//               (at the knots and midpoints); the problem file's
+//               boundary: its start and end postures, rest (v = a = 0) at the ends that have it
 //   objective   w / ref sum_i sum_j (tau_{i+1,j} - tau_{i,j})^2 / h (the torque-change integral
 //               by finite differences; ref: objectiveReference, as sipline's optimiser)
 // Derivatives: the row expressions on sipline's optimiser Jet (forward mode, chunks of 32
@@ -144,17 +145,35 @@ class HermiteSimpson final : public Ipopt::TNLP {
     const Eigen::VectorXd& qlo = p_.positionLowerLimits();
     const Eigen::VectorXd& qhi = p_.positionUpperLimits();
     const Eigen::VectorXd& vlim = p_.velocityLimits();
+    const Eigen::VectorXd& alim = p_.accelerationLimits();
+    for (int i = 0; i < L_.intervals; ++i) {
+      for (int j = 0; j < nj; ++j) {
+        const double al = std::isfinite(alim[j]) ? alim[j] : kInf;
+        x_l[L_.am(i) + j] = -al;
+        x_u[L_.am(i) + j] = al;
+      }
+    }
     for (int k = 0; k < L_.knots(); ++k) {
-      const bool end = k == 0 || k == L_.intervals;
+      // The boundary conditions of the problem file: the start posture (when fixed) and the end
+      // posture (the start's with end_at_start_posture, or boundary.end_posture), rest (v = a = 0)
+      // at the ends that have it.
+      const auto& b = p_.spec().boundary;
+      const bool first = k == 0, last = k == L_.intervals;
+      const bool fixed = (first && b.fix_start_posture) ||
+                         (last && (b.end_at_start_posture || !b.end_posture.empty()));
+      const bool rest = (first && b.rest_at_start) || (last && b.rest_at_end);
+      const Eigen::VectorXd& posture = first ? p_.startPosture() : p_.endPosture();
       for (int j = 0; j < nj; ++j) {
         const Row& tr =
             p_.rows()[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
-        x_l[L_.q(k) + j] = end ? p_.startPosture()[j] : qlo[j];
-        x_u[L_.q(k) + j] = end ? p_.startPosture()[j] : qhi[j];
-        const double vl = end ? 0.0 : (std::isfinite(vlim[j]) ? vlim[j] : kInf);
+        x_l[L_.q(k) + j] = fixed ? posture[j] : qlo[j];
+        x_u[L_.q(k) + j] = fixed ? posture[j] : qhi[j];
+        const double vl = rest ? 0.0 : (std::isfinite(vlim[j]) ? vlim[j] : kInf);
         x_l[L_.v(k) + j] = -vl;
         x_u[L_.v(k) + j] = vl;
-        if (end) x_l[L_.a(k) + j] = x_u[L_.a(k) + j] = 0.0;
+        const double al = rest ? 0.0 : (std::isfinite(alim[j]) ? alim[j] : kInf);
+        x_l[L_.a(k) + j] = -al;
+        x_u[L_.a(k) + j] = al;
         x_l[L_.tau(k) + j] = std::max(tr.lo, -kInf);
         x_u[L_.tau(k) + j] = std::min(tr.hi, kInf);
       }
