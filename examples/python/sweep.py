@@ -171,16 +171,25 @@ def connect(args):
     return Client(cluster), cluster
 
 
+def dashboard_text(client, cluster, args):
+    """Where the Dask dashboard is, or why there is none."""
+    if cluster is not None and args.dashboard in ("", "none", "off"):
+        return "no dashboard (--dashboard none)"
+    try:
+        import bokeh  # noqa: F401  (the dashboard's web server)
+    except ImportError:
+        return "no dashboard here (Dask's needs bokeh, which Debian 12 does not package)"
+    return f"dashboard {client.dashboard_link}"
+
+
 def run_on_dask(tasks, out, args):
     """Runs the tasks on the cluster: (their rows, the number that raised)."""
     from dask.distributed import as_completed, progress
 
     client, cluster = connect(args)
     workers = len(client.scheduler_info()["workers"])
-    link = client.dashboard_link if cluster is None or args.dashboard not in ("none", "") \
-        else None
     print(f"sweep: {len(tasks)} tasks on {client.scheduler.address} ({workers} workers), output "
-          f"in {out}" + (f", dashboard {link}" if link else ""), flush=True)
+          f"in {out}, {dashboard_text(client, cluster, args)}", flush=True)
     rows, failed = [], 0
     try:
         futures = {client.submit(run_task, name, problem, str(out), args.threads, args.dry_run,

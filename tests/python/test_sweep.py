@@ -55,6 +55,7 @@ def test_planar_family_on_a_local_cluster(local_run):
     rows = json.loads((out / "summary.json").read_text())
     assert [row["task"] for row in rows] == PLANAR
     assert "Completed" in r.stdout  # Dask's progress bar
+    assert "dashboard" in r.stdout.splitlines()[0]  # where it is, or why there is none
     for row in rows:
         assert row["status"] == "converged_certified", row
         assert row["violated"] == 0 and row["undecided"] == 0 and row["proven"] > 0

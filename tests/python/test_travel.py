@@ -82,6 +82,14 @@ def test_model_pickles(problem):
     assert arm.nv == 2 and copy.deepcopy(problem.model).total_mass == problem.model.total_mass
 
 
+def test_a_model_its_urdf_does_not_give_back_is_refused_at_once(problem):
+    loaded = problem.with_payload("tip", (0.05, 0.3))  # the nominal model holds 0.175 kg more
+    with pytest.raises(TypeError, match="cannot pickle a model that its URDF and added frames do "
+                                        "not give back"):
+        pickle.dumps(loaded.model)
+    assert pickle.loads(pickle.dumps(loaded)).hash == loaded.hash  # the problem travels
+
+
 def test_a_pickle_of_another_version_is_refused(problem, result):
     for obj, kind in ((problem, "Problem"), (result, "PlanResult"),
                       (result.certificate, "Certificate")):
