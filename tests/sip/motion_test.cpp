@@ -379,6 +379,12 @@ TEST(Motion, BadKnotFilesNameTheLineAndColumn) {
     return writeFile("sipline_bad_motion.csv", "t,q:joint1,q:joint2,qd:joint1,qd:joint2\n" + body);
   };
   const std::string ok = "0,-1.2,0,0,0\n1,-1,0.2,0,0\n";
+  // A byte-order mark, CRLF line ends and quoted names read as plain ones.
+  const MotionKnots bom = readMotionKnots(writeFile(
+      "sipline_bom_motion.csv", "\xEF\xBB\xBFt,\"q:joint1\",q:joint2\r\n0,-1.2,0\r\n1,-1,0.2\r\n"));
+  EXPECT_EQ(bom.joints, (std::vector<std::string>{"joint1", "joint2"}));
+  EXPECT_EQ(bom.t, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(bom.q(1, 1), 0.2);
   expectBad([&] { readMotionKnots(csv(ok + "1,-1,0.2,0,0\n")); },
             {"sipline_bad_motion.csv:4", "column 't'", "does not increase"});
   expectBad([&] { readMotionKnots(csv("0,-1.2,0,0,0\n1,nan,0.2,0,0\n")); },

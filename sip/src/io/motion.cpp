@@ -192,6 +192,8 @@ MotionKnots readMotionKnots(const std::string& path) {
   int header_line = 0;
   while (std::getline(in, line)) {
     ++number;
+    // A UTF-8 byte-order mark (spreadsheets and some writers put one first) is not a column name.
+    if (number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
     if (trim(line).empty()) continue;
     header = csvFields(line);
     header_line = number;
