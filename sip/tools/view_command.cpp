@@ -26,6 +26,9 @@
 
 #include "sipline/sip.hpp"
 #include "sipline/sip/plan_files.hpp"
+#ifdef SIPLINE_HAVE_SIMULATE
+#include "sipline/simulate/simulate.hpp"
+#endif
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -503,6 +506,33 @@ std::string writeView(const ViewOptions& options) {
     }
     d["frames"] = fj;
     d["placements"] = placements;  // [sample][frame * 12]: x y z, then R row by row (root frame)
+#ifdef SIPLINE_HAVE_SIMULATE
+    // The simulated robot (DIR/sim/sim.csv of `sipline simulate`), overlaid: at each of the
+    // page's instants, the step nearest it, every frame's origin in the world (= the root frame
+    // at t = 0): the simulated base's placement times the frame's for the simulated q.
+    const fs::path sim_csv = dir / "sim" / "sim.csv";
+    if (fs::is_regular_file(sim_csv)) {
+      const sim::SimulatedMotion sm = sim::readSimulation(sim_csv.string(), model);
+      Data<double> sdata(model);
+      json sp = json::array();
+      std::size_t row = 0;
+      for (int k = 0; k < ns; ++k) {
+        const double tk = times[static_cast<std::size_t>(k)];
+        while (row + 1 < sm.t.size() && std::abs(sm.t[row + 1] - tk) <= std::abs(sm.t[row] - tk))
+          ++row;
+        forwardKinematics(model, sdata, sm.q[row]);
+        updateFramePlacements(model, sdata);
+        json pk = json::array();
+        for (const auto& pl : sdata.frame_placements) {
+          const Eigen::Vector3d w =
+              sm.base[row].rotation * pl.translation + sm.base[row].translation;
+          for (int i = 0; i < 3; ++i) pk.push_back(num(w[i], 7));
+        }
+        sp.push_back(pk);
+      }
+      d["simulation"] = {{"source", sim_csv.string()}, {"positions", sp}};  // [sample][frame * 3]
+    }
+#endif
     json rj = json::array();
     for (std::size_t i : order) {
       const ViewRow& r = rows[i];
@@ -602,6 +632,11 @@ std::string writeView(const ViewOptions& options) {
     if (contact.enabled && frame_of.count(contact.frame))
       path_frames.erase(frame_of[contact.frame]);
     d["path_frames"] = json(std::vector<int>(path_frames.begin(), path_frames.end()));
+    if (d.contains("simulation")) {
+      notes.push_back("orange: the robot as MuJoCo moved it (" +
+                      d["simulation"]["source"].get<std::string>() +
+                      ", sipline simulate), over the planned one");
+    }
     d["notes"] = notes;
 
   } catch (const json::exception& e) {

@@ -12,6 +12,11 @@ target_compile_definitions(simulate_test PRIVATE
   SIPLINE_SIP_DATA="${PROJECT_SOURCE_DIR}/tests/sip/data"
   SIPLINE_CLI="$<TARGET_FILE:sipline>")
 add_dependencies(simulate_test sipline)
+# `sipline view` overlays a simulation: tested where the page is bundled.
+if(TARGET sipline_viewer)
+  target_compile_definitions(simulate_test PRIVATE SIPLINE_HAS_VIEWER=1)
+  add_dependencies(simulate_test sipline_viewer)
+endif()
 
 # The certified kick planned and simulated from the command line: the issue's targets (stand,
 # slip <= 1 mm, tracking <= 1e-2 rad). Labels simulate and e2e.

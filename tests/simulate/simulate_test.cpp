@@ -228,4 +228,29 @@ TEST(SimulateCli, BadInputExitsWith4AndAPlacedMessage) {
   EXPECT_TRUE(fs::exists(swingPlan() / "sim_cli" / "metrics.json"));
 }
 
+#ifdef SIPLINE_HAS_VIEWER
+TEST(SimulateCli, TheViewOverlaysTheSimulatedRobot) {
+  const fs::path dir = freshDir("view");
+  fs::copy(swingPlan() / "solution.json", dir / "solution.json");
+  fs::copy(swingPlan() / "certificate.json", dir / "certificate.json");
+  std::string err;
+  ASSERT_EQ(run("simulate " + dir.string() + " --progress quiet", &err), 0) << err;
+  ASSERT_EQ(run("view " + dir.string(), &err), 0) << err;
+  std::ifstream f(dir / "view.html");
+  std::stringstream s;
+  s << f.rdbuf();
+  const std::string page = s.str();
+  EXPECT_NE(page.find("\"simulation\""), std::string::npos);
+  EXPECT_NE(page.find("orange: the robot as MuJoCo moved it"), std::string::npos);
+  // A sim.csv of another robot is refused, naming the file and the missing joint column.
+  std::ofstream(dir / "sim" / "sim.csv") << "t,q:elbow\n0,0\n0.001,0\n";
+  EXPECT_EQ(run("view " + dir.string(), &err), 4);
+  EXPECT_NE(err.find("sim.csv: line 1: no column 'q:joint1'"), std::string::npos) << err;
+  // One without the base's placement (an older simulate's) too: run it again.
+  std::ofstream(dir / "sim" / "sim.csv") << "t,q:joint1,q:joint2\n0,0,0\n0.001,0,0\n";
+  EXPECT_EQ(run("view " + dir.string(), &err), 4);
+  EXPECT_NE(err.find("no base placement"), std::string::npos) << err;
+}
+#endif
+
 }  // namespace

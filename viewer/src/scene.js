@@ -124,6 +124,17 @@ export function initScene(data, state, container) {
     scene.add(m);
     return m;
   });
+  // The simulated robot (sipline simulate DIR; data.simulation), overlaid as an orange ghost of
+  // the stick figure: every frame's origin as MuJoCo moved it.
+  const sim = data.simulation ? data.simulation.positions.map((p) => data.frames.map((_, f) => new THREE.Vector3(p[3 * f], p[3 * f + 1], p[3 * f + 2]))) : null;
+  const ghostMat = new THREE.MeshStandardMaterial({ color: 0xe8891c, roughness: 0.6, transparent: true, opacity: 0.6 });
+  const ghostBones = sim ? edges.map(() => {
+    const m = new THREE.Mesh(cyl, ghostMat);
+    m.name = 'simulated';
+    scene.add(m);
+    return m;
+  }) : [];
+  const G = data.frames.map(() => new THREE.Vector3());
   // Paths of the frames the rows name.
   for (const f of pathFrames) {
     const pts = pos.map((P) => P[f]);
@@ -222,6 +233,17 @@ export function initScene(data, state, container) {
 
   const tmp = new THREE.Vector3();
   const P = data.frames.map(() => new THREE.Vector3());
+  // Each bone along its edge between the frames' origins X.
+  const placeBones = (list, X) => edges.forEach(([p, c], i) => {
+    const m = list[i];
+    tmp.subVectors(X[c], X[p]);
+    const len = tmp.length();
+    m.visible = len > 1e-6;
+    if (!m.visible) return;
+    m.position.addVectors(X[p], X[c]).multiplyScalar(0.5);
+    m.scale.set(1, 1, len);
+    m.lookAt(X[c]);
+  });
   const place = (t) => {
     const [k, a] = sampleAt(data, t);
     for (let f = 0; f < nf; ++f) {
@@ -230,16 +252,11 @@ export function initScene(data, state, container) {
       groups[f].quaternion.copy(quat[k][f]).slerp(quat[k + 1][f], a);
       balls[f].position.copy(P[f]);
     }
-    edges.forEach(([p, c], i) => {
-      const m = bones[i];
-      tmp.subVectors(P[c], P[p]);
-      const len = tmp.length();
-      m.visible = len > 1e-6;
-      if (!m.visible) return;
-      m.position.addVectors(P[p], P[c]).multiplyScalar(0.5);
-      m.scale.set(1, 1, len);
-      m.lookAt(P[c]);
-    });
+    placeBones(bones, P);
+    if (sim) {
+      for (let f = 0; f < nf; ++f) G[f].copy(sim[k][f]).lerp(sim[k + 1][f], a);
+      placeBones(ghostBones, G);
+    }
     if (zmpMarker) {
       zmpMarker.position.set(contact.zmp_x[k] * (1 - a) + contact.zmp_x[k + 1] * a, contact.zmp_y[k] * (1 - a) + contact.zmp_y[k + 1] * a, 0.002);
     }

@@ -21,6 +21,8 @@
 
 #include <Eigen/Core>
 
+#include "sipline/dynamics/model.hpp"
+
 namespace sipline::sim {
 
 // What `sipline simulate` does, validated once (validate()); every field names its flag in
@@ -113,5 +115,19 @@ SimulateResult simulate(const SimulateOptions& options,
 // Writes the scene's MJCF of the plan of options.dir to `path` ("" : OUT/scene.xml, OUT as in
 // simulate) after compiling it in MuJoCo; returns the path. Errors as simulate.
 std::string writeMjcf(const SimulateOptions& options, const std::string& path = "");
+
+// A simulation's motion as sim.csv records it: per step the time [s], the joint positions in
+// `model`'s joint order (columns q:JOINT) and the base's placement in the world (base:x/y/z,
+// base:qw/qx/qy/qz; the identity for a fixed base). For `sipline view`'s overlay.
+struct SimulatedMotion {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Placement<double>> base;
+};
+
+// Reads a sim.csv written by simulate() for the robot `model`. Throws std::invalid_argument
+// naming the file: it cannot be read, a joint's or the base's column is missing, a row has the
+// wrong number of fields or a field that is not a number (its line), fewer than two rows.
+SimulatedMotion readSimulation(const std::string& path, const Model& model);
 
 }  // namespace sipline::sim
