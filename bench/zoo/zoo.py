@@ -697,9 +697,12 @@ def not_proven(directory: Path, name: str, limit: int = 3) -> str:
     for e in json.loads(path.read_text()).get("entries", []):
         if e.get("status") == "proven":
             continue
-        enc, b = e.get("enclosure", [math.nan, math.nan]), e.get("bounds", [math.nan, math.nan])
-        out.append(f"{e['constraint']} {e['status']}: [{enc[0]:.6g}, {enc[1]:.6g}] vs "
-                   f"[{b[0]:.6g}, {b[1]:.6g}] {e.get('unit', '')}".rstrip())
+        def num(v: Any) -> str:  # a number, or the certificate's text for a non-finite one
+            return f"{v:.6g}" if isinstance(v, (int, float)) else str(v)
+
+        enc, b = e.get("enclosure", ["?", "?"]), e.get("bounds", ["?", "?"])
+        out.append(f"{e['constraint']} {e['status']}: [{num(enc[0])}, {num(enc[1])}] vs "
+                   f"[{num(b[0])}, {num(b[1])}] {e.get('unit', '')}".rstrip())
         if len(out) == limit:
             break
     return "; ".join(out)
