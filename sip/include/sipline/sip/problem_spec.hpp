@@ -229,7 +229,9 @@ struct EvaluationSpec {
 struct SolverSpec {
   int max_outer_iterations = 30;
   int max_inner_iterations = 50;
-  double constraint_tolerance = 1e-6;  // scaled violation accepted at convergence
+  // Scaled violation accepted at convergence: 1e-3 is 0.1 % of a limit, inside the 0.2 % safety
+  // margin the optimiser keeps for the certificate (PlanOptions::safety).
+  double constraint_tolerance = 1e-3;
   double initial_penalty = 10.0;
   double penalty_growth = 10.0;
   double max_penalty = 1e9;

@@ -35,7 +35,7 @@ const char* toString(LinearSolver s);
 struct AlmOptions {
   int max_outer_iterations = 30;
   int max_inner_iterations = 50;
-  double constraint_tolerance = 1e-6;
+  double constraint_tolerance = 1e-3;  // as SolverSpec's (problem_spec.hpp)
   // Converged: max violation <= constraint_tolerance, and the inner solve converged (Ceres'
   // tolerances) or the objective changed by at most this fraction since the last outer iteration.
   double optimality_tolerance = 1e-3;
