@@ -1120,8 +1120,11 @@ PY2
     run 0 "$sipline" certify --check m/certificate.json m/solution.json
     expect_out "^verified: every constraint proven"
     run 0 "$sipline" certify m/solution.json --out m/again.json
-    run 0 "$sipline" view m
+    # A stub page (the sanitizer build bundles no viewer): the page's data is what is checked.
+    printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
+    run 0 "$sipline" view m --bundle bundle.html
     [ -s m/view.html ] || fail "view did not write m/view.html"
+    grep -q '"format":"sipline-view/1"' m/view.html || fail "the motion's page has no data"
     run 0 "$sipline" certify "$data/planar_swing.yaml" --motion sub.csv --interpolation cubic-hermite --out h --threads 2
     expect_out "q'' jumps at 19 breakpoints \(C\^1 motion"
     grep -q '"acceleration_jumps"' h/certificate.json || fail "a C^1 motion's certificate names no acceleration jumps"
