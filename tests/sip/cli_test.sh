@@ -486,7 +486,8 @@ PY
       lean1.yaml "max_subdivisions: 1"
     run 3 "$sipline" plan lean1.yaml --out out --threads 2 --progress quiet
     expect_out "^status: not_converged"
-    expect_out "^hint: .*enclosures are loose on 1 interval per knot span; allow more \(evaluation.max_subdivisions\)"
+    # Its first solve diverges (the violation grows from 0.04 to 1.1): no evidence of a conflict.
+    expect_out "^hint: .*enclosures (are|may be) loose on 1 interval per knot span; allow more \(evaluation.max_subdivisions\)"
     expect_out "objective = [0-9]"
     grep -q '"status": "not_converged"' out/solution.json || fail "solution.json status"
     ;;

@@ -222,7 +222,7 @@ std::string scaled(double v) {
 }
 
 // What to do about a result, for the user (PlanResult::hint).
-std::string hintFor(const PlanResult& r, const PlanOptions& options) {
+std::string hintFor(const PlanResult& r, const PlanOptions& options, bool diverged) {
   const std::string used = std::to_string(r.subdivisions) + " interval" +
                            (r.subdivisions == 1 ? "" : "s") + " per knot span";
   switch (r.status) {
@@ -242,6 +242,17 @@ std::string hintFor(const PlanResult& r, const PlanOptions& options) {
              " (scaled): the constraints conflict near this motion; relax the worst rows listed, "
              "or start from another motion (--start)";
     case PlanStatus::not_converged:
+      if (diverged) {
+        return "the solve diverged (its violation grew to " + scaled(r.alm.max_violation) +
+               ", scaled, ten times its least): no evidence of a conflict; the enclosures may be "
+               "loose on " +
+               used +
+               (2 * r.subdivisions > options.max_subdivisions
+                    ? "; allow more (evaluation.max_subdivisions)"
+                    : "") +
+               ", or start from another motion (a grid plan: plan --method grid, then --start), "
+               "or narrow the duration (duration.min) if T ran to a bound";
+      }
       return "the penalty reached its cap with the rows' enclosures missed by " +
              scaled(r.alm.max_violation) + " but the motion's sampled values by only " +
              scaled(r.sampled_violation) + " (scaled): the enclosures are loose on " + used +
@@ -300,7 +311,8 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   checkTaylorOrder(options.taylor_order, "plan: Taylor order");
   // The evidence of a conflict: the motion's sampled values miss a row by more than its whole
   // limit (a scaled violation of 1: a torque at twice its limit), or 1000 tolerances if more.
-  const double evidence = std::max(1.0, 1e3 * options.alm.constraint_tolerance);
+  const double tolerance = options.alm.constraint_tolerance;
+  const double evidence = std::max(1.0, 1e3 * tolerance);
   // The motion's own values are checked on a grid of 4 instants per optimiser interval (at least
   // 100): the evidence of what is loose (the enclosures) and what is not (the motion).
   const auto sampled = [&](const Eigen::VectorXd& x, int subdivisions) {
@@ -308,6 +320,7 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   };
   std::unique_ptr<Problem> refined;
   PlanResult best;
+  bool best_diverged = false;
   std::vector<PlanRefinement> refinements;
   int total_outer = 0, total_inner = 0;
   for (int s = problem.spec().evaluation.subdivisions;; s *= 2) {
@@ -331,13 +344,20 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     // is called infeasible only with evidence from the motion itself: its sampled values (no
     // enclosure) still miss a row by more than `evidence`. Otherwise the enclosures may be what
     // is loose: not_converged, with a hint.
-    if (r.status == PlanStatus::infeasible && !(r.sampled_violation > evidence)) {
-      r.status = PlanStatus::not_converged;
-    }
+    // A diverged solve (its violation at the end ten times its least one) gives no evidence:
+    // the motion it ends at is not the one the constraints were closest to.
+    double least = std::numeric_limits<double>::infinity();
+    for (const AlmIteration& h : r.alm.history) least = std::min(least, h.max_violation);
+    const bool diverged = r.alm.max_violation > 10.0 * std::max(least, tolerance);
+    const bool conflict = r.sampled_violation > evidence && !diverged;
+    if (r.status == PlanStatus::infeasible && !conflict) r.status = PlanStatus::not_converged;
     step.status = r.status;
     refinements.push_back(step);
     const bool first = refinements.size() == 1;
-    if (first || better(r, best)) best = std::move(r);
+    if (first || better(r, best)) {
+      best = std::move(r);
+      best_diverged = diverged;
+    }
     const PlanStatus got = step.status;
     // Refine when no certified motion came out, the optimiser's rows are Taylor enclosures, the
     // budget allows it, and the motion's own values give no evidence of a conflict (they miss no
@@ -347,8 +367,7 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     const bool certified =
         got == PlanStatus::converged_certified || got == PlanStatus::certified_not_converged;
     if (certified || options.method != EvaluationMethod::taylor || got == PlanStatus::time_limit ||
-        2 * s > options.max_subdivisions || step.sampled_violation > evidence ||
-        elapsed() >= options.alm.time_limit) {
+        2 * s > options.max_subdivisions || conflict || elapsed() >= options.alm.time_limit) {
       break;
     }
     if (on_refinement) {
@@ -360,7 +379,7 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   best.refinements = std::move(refinements);
   best.alm.outer_iterations = total_outer;
   best.alm.total_inner_iterations = total_inner;
-  best.hint = hintFor(best, options);
+  best.hint = hintFor(best, options, best_diverged);
   best.seconds = elapsed();
   return best;
 }

@@ -23,8 +23,8 @@ enum class PlanStatus {
                             // a safe motion, possibly not optimal
   // The penalty reached its cap with the violation not shrinking, and the motion's own sampled
   // values (no enclosure) still miss a row by more than its whole limit (a scaled violation of
-  // 1, or 1000 tolerances if more): local evidence that the constraints conflict (a stationary
-  // point of the violation), not a proof.
+  // 1, or 1000 tolerances if more) and the solve did not diverge (its final violation at most
+  // ten times its least): local evidence that the constraints conflict, not a proof.
   infeasible,
   iteration_limit,  // outer iterations exhausted before feasibility
   time_limit,
