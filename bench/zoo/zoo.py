@@ -81,18 +81,25 @@ HRP2_SOLE = sole_polygon((-0.08, 0.12), (-0.06, 0.06))
 HRP2_BODY_Z0 = 0.705  # pelvis (BODY) height over the soles, straight legs (thigh = shank = 0.3)
 
 
-def hrp2_bent(a: float, roll: float = 0.0) -> dict[str, float]:
-    """Both legs bent by a (hip -a, knee 2a, ankle -a: trunk upright, soles flat), rolled."""
+def bent_legs(legs: list[tuple[str, str, str, str, str]], a: float,
+              roll: float = 0.0) -> dict[str, float]:
+    """Both legs bent by a (hip -a, knee 2a, ankle -a: trunk upright, soles flat), rolled; each
+    leg's joints named (hip roll, hip pitch, knee, ankle pitch, ankle roll)."""
     p: dict[str, float] = {}
-    for leg in ("RLEG", "LLEG"):
+    for hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll in legs:
         if roll:
-            p[f"{leg}_JOINT1"] = roll
-        p[f"{leg}_JOINT2"] = round(-a, 4)
-        p[f"{leg}_JOINT3"] = round(2 * a, 4)
-        p[f"{leg}_JOINT4"] = round(-a, 4)
+            p[hip_roll] = roll
+        p[hip_pitch] = round(-a, 4)
+        p[knee] = round(2 * a, 4)
+        p[ankle_pitch] = round(-a, 4)
         if roll:
-            p[f"{leg}_JOINT5"] = -roll
+            p[ankle_roll] = -roll
     return p
+
+
+def hrp2_bent(a: float, roll: float = 0.0) -> dict[str, float]:
+    return bent_legs([tuple(f"{leg}_JOINT{k}" for k in range(1, 6)) for leg in ("RLEG", "LLEG")],
+                     a, roll)
 
 
 def hrp2_squat(rng: random.Random, models: str) -> tuple[Problem, Params]:
@@ -300,16 +307,9 @@ G1_THIGH, G1_SHANK = 0.28, 0.30
 
 
 def g1_bent(a: float, roll: float = 0.0) -> dict[str, float]:
-    p: dict[str, float] = {}
-    for leg in ("left", "right"):
-        if roll:
-            p[f"{leg}_hip_roll_joint"] = roll
-        p[f"{leg}_hip_pitch_joint"] = round(-a, 4)
-        p[f"{leg}_knee_joint"] = round(2 * a, 4)
-        p[f"{leg}_ankle_pitch_joint"] = round(-a, 4)
-        if roll:
-            p[f"{leg}_ankle_roll_joint"] = -roll
-    return p
+    return bent_legs([tuple(f"{leg}_{j}_joint" for j in ("hip_roll", "hip_pitch", "knee",
+                                                         "ankle_pitch", "ankle_roll"))
+                      for leg in ("left", "right")], a, roll)
 
 
 G1_ARMS = {"left_elbow_joint": -0.30, "right_elbow_joint": -0.30}
