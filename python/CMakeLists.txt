@@ -26,7 +26,7 @@ set_target_properties(_sipline PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_sipline_p
 # The pure-Python files of the package, copied next to the extension at build time, and
 # _version.py (the CMake project's version).
 set(_sipline_py_sources sipline/__init__.py sipline/__main__.py sipline/_cli.py sipline/_travel.py
-    sipline/py.typed)
+    sipline/_signatures.py sipline/py.typed)
 set(_sipline_py_outputs "")
 foreach(f IN LISTS _sipline_py_sources)
   add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"

@@ -118,6 +118,7 @@ def attached(package):
     import sipline
     from sipline import _sipline
 
+    sipline._signatures.uninstall()  # the builtins, not their wrappers: stubgen has them
     out = {}
     for cls_name in ("Model", "Problem", "PlanOptions", "PlanResult", "Certificate"):
         cls = getattr(_sipline, cls_name)
@@ -155,7 +156,10 @@ def main():
     build_python = pathlib.Path(sys.argv[1]).resolve()
     package = build_python / "sipline"
     with tempfile.TemporaryDirectory() as tmp:
-        code = ("import sys; from mypy.stubgen import main; "
+        # stubgen reads pybind11's builtins (their docstrings' signatures), not the package's
+        # wrappers that give them __signature__ (sipline/_signatures.py).
+        code = ("import sys, sipline; sipline._signatures.uninstall(); "
+                "from mypy.stubgen import main; "
                 "sys.argv = ['stubgen', '-m', 'sipline._sipline', '-o', sys.argv[1]]; main()")
         subprocess.run([sys.executable, "-c", code, tmp], check=True, stdout=subprocess.DEVNULL,
                        env={"PYTHONPATH": str(build_python), "PATH": "/usr/bin:/bin"})

@@ -126,3 +126,8 @@ from ._cli import cli, cli_path, view, View  # noqa: E402,F401
 from ._travel import install as _install_travel  # noqa: E402
 
 _install_travel()
+
+from . import _signatures  # noqa: E402
+from . import _sipline as _extension  # noqa: E402
+
+_signatures.install(globals(), _extension)  # inspect.signature and help() for every callable

@@ -382,3 +382,20 @@ def install():
     _s.PlanResult.to_pandas = _to_pandas
     _s.PlanResult._repr_html_ = _result_html
     _s.Certificate.to_pandas = _certificate_to_pandas
+    for cls in (_s.Model, _s.Problem, _s.PlanOptions, _s.Certificate, _s.PlanResult):
+        for name, value in vars(cls).items():
+            fn = value.__func__ if isinstance(value, staticmethod) else value
+            if getattr(fn, "__module__", None) == __name__:
+                _name_and_annotations(fn, cls.__name__, name)
+
+
+def _name_and_annotations(fn, cls_name, name):
+    """An attached function named as its class's method (help(), pickling by reference), its
+    quoted annotations unquoted (this module's `from __future__ import annotations` keeps the
+    quotes: inspect.signature would show "'Problem'")."""
+    fn.__name__ = name
+    fn.__qualname__ = f"{cls_name}.{name}"
+    fn.__module__ = "sipline"  # where pickle finds sipline.Problem.with_duration
+    for key, text in fn.__annotations__.items():
+        if isinstance(text, str) and len(text) > 1 and text[0] == text[-1] and text[0] in "'\"":
+            fn.__annotations__[key] = text[1:-1]
