@@ -21,6 +21,27 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = pathlib.Path(__file__).resolve().parent
+
+
+def missing_modules():
+    """The modules the build needs that this interpreter cannot import: numpy (the module's
+    arrays; CMake builds for this interpreter) and wheel (setuptools' bdist_wheel, which pip's
+    --no-build-isolation takes from here)."""
+    missing = []
+    for name in ("numpy", "wheel"):
+        try:
+            __import__(name)
+        except ImportError:
+            missing.append(name)
+    return missing
+
+
+if missing_modules():
+    sys.exit(f"sipline: {sys.executable} (Python {sys.version.split()[0]}) cannot import "
+             f"{' and '.join(missing_modules())}, which the build needs. Make the venv from "
+             "Debian's interpreter, which has them (apt-get install python3-numpy python3-wheel): "
+             "/usr/bin/python3 -m venv --system-site-packages VENV, then VENV/bin/pip install "
+             "--no-build-isolation . (docs/python.md, \"Install with pip\")")
 VERSION = re.search(r"project\(sipline VERSION ([0-9.]+)",
                     (ROOT / "CMakeLists.txt").read_text()).group(1)
 

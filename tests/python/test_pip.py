@@ -57,3 +57,17 @@ def test_pip_install_in_a_fresh_venv(tmp_path):
     r = subprocess.run([str(python), "-m", "pip", "show", "sipline"], capture_output=True,
                        text=True, env=env)
     assert re.search(r"^Version: \d+\.\d+\.\d+$", r.stdout, re.M), r.stdout
+
+
+def test_setup_names_the_interpreter_that_lacks_a_module(tmp_path):
+    """An interpreter without wheel (or numpy), e.g. a pyenv python3 first on PATH: setup.py says
+    which interpreter and what to use, not setuptools' "invalid command 'bdist_wheel'"."""
+    blocker = tmp_path / "block"
+    blocker.mkdir()
+    (blocker / "wheel.py").write_text("raise ImportError('no wheel here')\n")
+    env = dict(os.environ, PYTHONPATH=str(blocker))
+    r = subprocess.run([sys.executable, str(ROOT / "setup.py"), "--version"], capture_output=True,
+                       text=True, env=env, cwd=tmp_path)
+    assert r.returncode != 0
+    assert f"sipline: {sys.executable} (Python " in r.stderr and "cannot import wheel" in r.stderr
+    assert "/usr/bin/python3 -m venv --system-site-packages" in r.stderr, r.stderr
