@@ -58,6 +58,11 @@ else()
 endif()
 add_custom_target(sipline_python ALL DEPENDS _sipline ${_sipline_py_outputs} "${_sipline_cli_link}"
                   ${_sipline_stubs})
+# The package carries the viewer's page (installed below): setup.py builds the target
+# sipline_python alone, which must bring everything the component `python` installs.
+if(TARGET sipline_viewer)
+  add_dependencies(sipline_python sipline_viewer)
+endif()
 
 # Component `python`: `cmake --install build --component python` installs the package alone,
 # with the command line and its data inside it (what pyproject.toml's wheel holds).
