@@ -81,7 +81,9 @@ py::class_<BSpline> bindSplineClass(py::module_& m) {
             }
             return toNumpy(BSpline::uniformKnots(order, num_control_points));
           },
-          py::arg("order"), py::arg("num_control_points"))
+          py::arg("order"), py::arg("num_control_points"),
+          "The uniform clamped knot vector of this order with num_control_points control points "
+          "(num_control_points + order knots on [0, 1]).")
       .def_property_readonly("order", &BSpline::order, "The order K (degree K - 1).")
       .def_property_readonly("degree", &BSpline::degree, "The degree K - 1.")
       .def_property_readonly("num_joints", &BSpline::numJoints,
@@ -103,8 +105,10 @@ py::class_<BSpline> bindSplineClass(py::module_& m) {
 
 // BSpline: spans, evaluation, derivative.
 void bindSplineEvaluation(py::class_<BSpline>& c) {
-  c.def("span_parameter_interval", &BSpline::spanParameterInterval, py::arg("span"))
-      .def("span_time_interval", &BSpline::spanTimeInterval, py::arg("span"), py::arg("duration"))
+  c.def("span_parameter_interval", &BSpline::spanParameterInterval, py::arg("span"),
+        "(u_start, u_end) of knot span `span` in normalised time [0, 1].")
+      .def("span_time_interval", &BSpline::spanTimeInterval, py::arg("span"), py::arg("duration"),
+           "(t_start, t_end) [s] of knot span `span` for a motion of this duration [s] (> 0).")
       .def(
           "find_span",
           [](const BSpline& s, double u) {
@@ -114,7 +118,7 @@ void bindSplineEvaluation(py::class_<BSpline>& c) {
             }
             return s.findSpan(u);
           },
-          py::arg("u"))
+          py::arg("u"), "The knot span containing u in [0, 1] (u = 1: the last span).")
       .def(
           "evaluate",
           [](const BSpline& s, const ArrayLike& u, int derivative_order) {

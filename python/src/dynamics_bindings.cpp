@@ -425,7 +425,9 @@ ModelClass bindModel(py::module_& m) {
 
 // Model: tree joints, added frames, the summary and the name lookups.
 void bindModelFrames(ModelClass& c) {
-  c.def("tree_joint_index", &Model::treeJointIndex, py::arg("name"))
+  c.def("tree_joint_index", &Model::treeJointIndex, py::arg("name"),
+        "Index in `tree_joints` of the moving joint `name` (mimic joints included); ValueError if "
+        "there is none.")
       .def(
           "add_frame",
           [](Model& model, const std::string& name, const std::string& parent, const ArrayLike& xyz,
@@ -459,10 +461,13 @@ void bindModelFrames(ModelClass& c) {
           "What `sipline inspect` prints, as a dict: joints (with mimic couplings), bodies "
           "(masses, merged links), added frames, merged fixed joints, the dropped floating "
           "joint; 'text' is the printed form.")
-      .def("joint_index", &Model::jointIndex, py::arg("name"))
-      .def("frame_index", &Model::frameIndex, py::arg("name"))
-      .def("has_joint", &Model::hasJoint, py::arg("name"))
-      .def("has_frame", &Model::hasFrame, py::arg("name"));
+      .def("joint_index", &Model::jointIndex, py::arg("name"),
+           "Index in q of the joint `name`; ValueError if there is none (a mimic joint has no "
+           "index in q: tree_joint_index).")
+      .def("frame_index", &Model::frameIndex, py::arg("name"),
+           "Index of the frame `name` (links and added frames); ValueError if there is none.")
+      .def("has_joint", &Model::hasJoint, py::arg("name"), "Whether a joint has this name.")
+      .def("has_frame", &Model::hasFrame, py::arg("name"), "Whether a frame has this name.");
 }
 
 // Model: the limits, gravity and repr.

@@ -63,9 +63,12 @@ void bindInterval(py::module_& m) {
       .def(
           "contains", [](const Interval& x, const Interval& y) { return contains(x, y); },
           py::arg("other"))
-      .def("contains_zero", [](const Interval& x) { return containsZero(x); })
       .def(
-          "hull", [](const Interval& a, const Interval& b) { return hull(a, b); }, py::arg("other"))
+          "contains_zero", [](const Interval& x) { return containsZero(x); },
+          "Whether 0 lies in the interval.")
+      .def(
+          "hull", [](const Interval& a, const Interval& b) { return hull(a, b); }, py::arg("other"),
+          "The smallest interval holding both.")
       .def(
           "intersect", [](const Interval& a, const Interval& b) { return intersect(a, b); },
           py::arg("other"), "The common part; disjoint intervals: ValueError.")
@@ -106,7 +109,9 @@ void bindInterval(py::module_& m) {
   py::implicitly_convertible<double, Interval>();
   py::implicitly_convertible<int, Interval>();
   m.def("pi", &pi, "An enclosure of pi.");
-  m.def("hull", [](const Interval& a, const Interval& b) { return hull(a, b); });
+  m.def(
+      "hull", [](const Interval& a, const Interval& b) { return hull(a, b); },
+      "The smallest interval holding both arguments.");
 }
 
 // TaylorModel<N, M>: construction, coefficients, remainder, domain.
@@ -137,7 +142,7 @@ py::class_<TaylorModel<N, M>> bindModelClass(py::module_& m, const char* name) {
           [](double v, const Interval& domain) {
             return TM::constant(finite(v, "constant"), domain);
           },
-          py::arg("value"), py::arg("domain"))
+          py::arg("value"), py::arg("domain"), "The constant `value` on the domain [t0, t1].")
       .def_property_readonly(
           "coefficients",
           [](const TM& x) {
@@ -163,7 +168,8 @@ template <int N, RemainderMode M>
 void bindModelQueries(py::class_<TaylorModel<N, M>>& c) {
   using TM = TaylorModel<N, M>;
   c.def("bound", &TM::bound, "A cheap rigorous bound of the model over its domain.")
-      .def("polynomial_bound", &TM::polynomialBound)
+      .def("polynomial_bound", &TM::polynomialBound,
+           "A cheap rigorous range of the polynomial part alone over the domain (no remainder).")
       .def(
           "bernstein_bound",
           [](const TM& x, int depth) {
@@ -203,8 +209,12 @@ void bindModelQueries(py::class_<TaylorModel<N, M>>& c) {
             return out;
           },
           py::arg("t"), "Enclosures at many instants: an array of shape (len(t), 2).")
-      .def("integral", &TM::integral)
-      .def("derivative", &TM::derivative)
+      .def("integral", &TM::integral,
+           "An enclosure of the model's integral over its whole domain (needs a domain).")
+      .def("derivative", &TM::derivative,
+           "d/dt of the polynomial part, a model of the same order. It does not enclose f' (a "
+           "remainder says nothing of a derivative): its remainder is the differentiation's "
+           "rounding only.")
       .def("__repr__", [](const TM& x) { return text(x); });
 }
 
@@ -277,20 +287,28 @@ void bindTaylor(py::module_& m) {
 
   m.def("sin", [](const Interval& x) { return sin(x); });
   m.def("cos", [](const Interval& x) { return cos(x); });
-  m.def("tan", [](const Interval& x) { return tan(x); });
+  m.def(
+      "tan", [](const Interval& x) { return tan(x); }, "Rigorous enclosure of tan.");
   m.def("exp", [](const Interval& x) { return exp(x); });
   m.def("log", [](const Interval& x) { return log(x); });
   m.def("sqrt", [](const Interval& x) { return sqrt(x); });
   m.def("inv", [](const Interval& x) { return inv(x); });
   m.def("square", [](const Interval& x) { return square(x); });
   m.def("pow", [](const Interval& x, int n) { return pow(x, n); });
-  m.def("abs", [](const Interval& x) { return abs(x); });
-  m.def("atan", [](const Interval& x) { return atan(x); });
-  m.def("asin", [](const Interval& x) { return asin(x); });
-  m.def("acos", [](const Interval& x) { return acos(x); });
-  m.def("sinh", [](const Interval& x) { return sinh(x); });
-  m.def("cosh", [](const Interval& x) { return cosh(x); });
-  m.def("tanh", [](const Interval& x) { return tanh(x); });
+  m.def(
+      "abs", [](const Interval& x) { return abs(x); }, "Rigorous enclosure of |x|.");
+  m.def(
+      "atan", [](const Interval& x) { return atan(x); }, "Rigorous enclosure of atan.");
+  m.def(
+      "asin", [](const Interval& x) { return asin(x); }, "Rigorous enclosure of asin.");
+  m.def(
+      "acos", [](const Interval& x) { return acos(x); }, "Rigorous enclosure of acos.");
+  m.def(
+      "sinh", [](const Interval& x) { return sinh(x); }, "Rigorous enclosure of sinh.");
+  m.def(
+      "cosh", [](const Interval& x) { return cosh(x); }, "Rigorous enclosure of cosh.");
+  m.def(
+      "tanh", [](const Interval& x) { return tanh(x); }, "Rigorous enclosure of tanh.");
 }
 
 }  // namespace sipline::python

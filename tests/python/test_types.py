@@ -100,6 +100,14 @@ def normal(text):
     return ast.unparse(ast.parse(text, mode="eval"))
 
 
+def test_every_public_callable_has_a_docstring():
+    # MotionCertificate's two methods: python/src/motion_bindings.cpp, being reworked (issue 32).
+    pending = {"MotionCertificate.summary", "MotionCertificate.write_certificate"}
+    missing = [name for name, f in public_callables().items()
+               if not (f.__doc__ or "").strip() and name not in pending]
+    assert not missing, missing
+
+
 @needs_stubs
 def test_every_public_callable_has_the_stubs_signature():
     stubs = stub_signatures()
