@@ -228,6 +228,11 @@ PyPlanResult restorePlanResult(const std::shared_ptr<Problem>& problem, const Ar
     const py::dict f = h.cast<py::dict>();
     sip::PlanRefinement solve;
     solve.subdivisions = f["subdivisions"].cast<int>();
+    if (f.contains("method")) {
+      solve.method = sip::parseEvaluationMethod(f["method"].cast<std::string>(),
+                                                "PlanResult: solution.json: solver.solves");
+    }
+    if (f.contains("warm_start")) solve.warm_start = f["warm_start"].cast<bool>();
     solve.status = sip::parsePlanStatus(f["status"].cast<std::string>(),
                                         "PlanResult: solution.json: solver.solves");
     solve.outer_iterations = f["outer_iterations"].cast<int>();

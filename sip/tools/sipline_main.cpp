@@ -113,6 +113,8 @@ void printRefinement(const PlanRefinement& next, const std::string& mode) {
   if (mode == "quiet") return;
   if (mode == "json") {
     std::cerr << nlohmann::json({{"refine", next.subdivisions},
+                                 {"method", toString(next.method)},
+                                 {"warm_start", next.warm_start},
                                  {"after", toString(next.status)},
                                  {"max_violation", next.max_violation},
                                  {"sampled_violation", next.sampled_violation}})
@@ -120,11 +122,21 @@ void printRefinement(const PlanRefinement& next, const std::string& mode) {
               << std::endl;
     return;
   }
+  if (next.method == EvaluationMethod::grid) {
+    std::fprintf(stderr,
+                 "continue: %s with the rows missed by %.3e, the motion's sampled values by "
+                 "%.3e, and more intervals no help: a grid solve from the start, then the "
+                 "optimiser's rows on %d interval%s per knot span from its motion\n",
+                 toString(next.status), next.max_violation, next.sampled_violation,
+                 next.subdivisions, next.subdivisions == 1 ? "" : "s");
+    return;
+  }
   std::fprintf(
       stderr,
       "refine: %s with the rows' enclosures missed by %.3e but the motion's sampled values "
-      "by %.3e: the optimiser's rows again on %d intervals per knot span, from the start\n",
-      toString(next.status), next.max_violation, next.sampled_violation, next.subdivisions);
+      "by %.3e: the optimiser's rows again on %d intervals per knot span, from %s\n",
+      toString(next.status), next.max_violation, next.sampled_violation, next.subdivisions,
+      next.warm_start ? "the grid solve's motion" : "the start");
 }
 
 // The optimiser's Jacobian path (solver.jacobian, --jacobian), for the plan's header.

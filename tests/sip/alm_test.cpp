@@ -199,10 +199,21 @@ TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.max_inner_iterations = 3;
   o.alm.safeguard_penalty = false;
-  o.max_subdivisions = 1;  // the ALM's rule alone: no refined solve after the first
-  const PlanResult naive = plan(p, o);
-  EXPECT_EQ(naive.alm.status, AlmStatus::infeasible) << toString(naive.alm.status);
-  EXPECT_EQ(naive.alm.history.back().penalty, o.alm.max_penalty);
+  o.max_subdivisions = 1;  // no refined solve after the first
+  // The ALM's rule alone: the first solve's iterations (a continuation may follow it).
+  std::vector<AlmIteration> first;
+  bool later = false;
+  const PlanResult naive = plan(p, o, nullptr, [&](const AlmIteration& it) {
+    later = later || (!first.empty() && it.outer == 1);
+    if (!later) first.push_back(it);
+  });
+  ASSERT_FALSE(naive.refinements.empty());
+  // Stopped at the penalty cap with the violation not shrinking (AlmStatus::infeasible), without
+  // evidence of a conflict in the motion's samples: not_converged.
+  EXPECT_EQ(naive.refinements.front().status, PlanStatus::not_converged)
+      << toString(naive.refinements.front().status);
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first.back().penalty, o.alm.max_penalty);
   o.alm.safeguard_penalty = true;
   const PlanResult guarded = plan(p, o);
   EXPECT_EQ(guarded.status, PlanStatus::converged_certified)

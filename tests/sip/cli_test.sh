@@ -391,6 +391,25 @@ assert all(x["penetration"] == max(0.0, -x["gap"]) for x in w), w
 PY
     ;;
 
+  plan_arm7_continuation)
+    # Continuation (label e2e): data/arm7_reach_stall.yaml's Taylor solve stalls at the penalty
+    # cap with only a point row unproven (the target, an at_instants row, 3 cm short), so the
+    # plan refines nothing: it stops that solve early (the violation no longer falls), solves
+    # with the grid method from the same start, and certifies that motion: converged_certified,
+    # the solves in solution.json, each at 1 interval per knot span.
+    run 0 "$sipline" plan "$data/arm7_reach_stall.yaml" --out out --threads 2
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    expect_err "^continue: not_converged .* a grid solve from the start"
+    python3 - out/solution.json <<'PY' || fail "solution.json's solves do not show the continuation"
+import json, sys
+s = json.load(open(sys.argv[1]))["solver"]["solves"]
+assert [f["method"] for f in s[:2]] == ["taylor", "grid"], s
+assert all(f["subdivisions"] == 1 for f in s), s
+assert s[0]["status"] == "not_converged" and s[0]["outer_iterations"] < 30, s[0]
+PY
+    ;;
+
   plan_g1_squat)
     # The G1-like biped (models/g1_like.urdf, label e2e): it loads (35 moving joints, 8 of them
     # mimic finger joints, 34.5 kg), and a squat on it with the default solver settings

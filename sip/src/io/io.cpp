@@ -110,6 +110,8 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
   json solves = json::array();
   for (const PlanRefinement& f : result.refinements) {
     solves.push_back({{"subdivisions", f.subdivisions},
+                      {"method", toString(f.method)},
+                      {"warm_start", f.warm_start},
                       {"status", toString(f.status)},
                       {"outer_iterations", f.outer_iterations},
                       {"max_violation", f.max_violation},

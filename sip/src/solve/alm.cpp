@@ -656,6 +656,10 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
   double last_violation = std::numeric_limits<double>::infinity();
   double last_objective = std::numeric_limits<double>::infinity();
   int deferred = 0;  // outer iterations in a row whose penalty increase was deferred
+  // At the penalty cap: the least violation there, and the judged iterations since it last fell
+  // by 1 % (a stagnant iterate: the inner solves no longer move it).
+  double least_at_cap = std::numeric_limits<double>::infinity();
+  int stagnant = 0;
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     if (before_outer) before_outer(result.x);
     ++state.epoch;
@@ -709,9 +713,17 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     if (m.violation > 0.25 * last_violation) {
       if (judged) {
         // The penalty at its cap and the violation no longer shrinking: infeasible (or stalled).
-        if (state.rho >= options.max_penalty && m.violation > 1e3 * options.constraint_tolerance) {
-          result.status = AlmStatus::infeasible;
-          break;
+        // A violation above 1000 tolerances stops at once; a smaller one after kMaxStagnant
+        // judged iterations at the cap in which it did not fall by 1 % (more would repeat the
+        // same inner solve: the cost stays constant to many digits while time runs).
+        if (state.rho >= options.max_penalty) {
+          constexpr int kMaxStagnant = 3;
+          stagnant = m.violation < 0.99 * least_at_cap ? 0 : stagnant + 1;
+          least_at_cap = std::min(least_at_cap, m.violation);
+          if (m.violation > 1e3 * options.constraint_tolerance || stagnant >= kMaxStagnant) {
+            result.status = AlmStatus::infeasible;
+            break;
+          }
         }
         state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
         deferred = 0;

@@ -269,6 +269,19 @@ std::string hintFor(const PlanResult& r, const PlanOptions& options, bool diverg
   return "";
 }
 
+// Whether every entry the certificate does not prove is a point entry (an instant row, a limit on
+// the control points, the duration: interval -1), exact up to rounding: shorter intervals do not
+// change those, so refinement cannot help.
+bool onlyPointEntriesUnproven(const Certificate& c) {
+  bool any = false;
+  for (const CertificateEntry& e : c.entries) {
+    if (e.status == Status::proven) continue;
+    if (e.interval >= 0) return false;
+    any = true;
+  }
+  return any;
+}
+
 }  // namespace
 
 double sampledViolation(const Problem& problem, const Eigen::VectorXd& x, int points) {
@@ -323,19 +336,19 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
   bool best_diverged = false;
   std::vector<PlanRefinement> refinements;
   int total_outer = 0, total_inner = 0;
-  for (int s = problem.spec().evaluation.subdivisions;; s *= 2) {
-    if (s != problem.spec().evaluation.subdivisions) {
-      ProblemSpec spec = problem.spec();
-      spec.evaluation.subdivisions = s;
-      refined = std::make_unique<Problem>(std::move(spec));
-    }
-    const Problem& rows = refined != nullptr ? *refined : problem;
-    PlanResult r = solveOnce(problem, rows, options, xi,
+  // One solve and its bookkeeping: the honest status (evidence or not), the solve's record, the
+  // best result so far. Returns whether the motion's sampled values show a conflict.
+  const auto attempt = [&](const Problem& rows, const PlanOptions& o, const Eigen::VectorXd& from,
+                           bool warm, PlanResult* out) {
+    PlanResult r = solveOnce(problem, rows, o, from,
                              std::max(1.0, options.alm.time_limit - elapsed()), on_iteration);
     total_outer += r.alm.outer_iterations;
     total_inner += r.alm.total_inner_iterations;
+    const int s = rows.spec().evaluation.subdivisions;
     PlanRefinement step;
     step.subdivisions = s;
+    step.method = o.method;
+    step.warm_start = warm;
     step.max_violation = r.alm.max_violation;
     step.outer_iterations = r.alm.outer_iterations;
     step.sampled_violation = sampled(r.x, s);
@@ -355,26 +368,69 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     refinements.push_back(step);
     const bool first = refinements.size() == 1;
     if (first || better(r, best)) {
-      best = std::move(r);
+      best = r;
       best_diverged = diverged;
     }
-    const PlanStatus got = step.status;
-    // Refine when no certified motion came out, the optimiser's rows are Taylor enclosures, the
-    // budget allows it, and the motion's own values give no evidence of a conflict (they miss no
-    // row by more than `evidence`): then the enclosures may be what is loose, and shorter
-    // intervals tighten them (their remainders shrink like h^(N+1), the Bernstein bounds like
-    // h^2). A motion whose values miss a row by a whole limit is not helped by tighter enclosures.
-    const bool certified =
-        got == PlanStatus::converged_certified || got == PlanStatus::certified_not_converged;
-    if (certified || options.method != EvaluationMethod::taylor || got == PlanStatus::time_limit ||
-        2 * s > options.max_subdivisions || conflict || elapsed() >= options.alm.time_limit) {
+    *out = std::move(r);
+    return conflict;
+  };
+  const auto certified = [](PlanStatus s) {
+    return s == PlanStatus::converged_certified || s == PlanStatus::certified_not_converged;
+  };
+  // Announces the next solve: its intervals per knot span and method (grid: the continuation).
+  const auto report = [&](int subdivisions, EvaluationMethod method, bool warm) {
+    if (!on_refinement) return;
+    PlanRefinement next = refinements.back();
+    next.subdivisions = subdivisions;
+    next.method = method;
+    next.warm_start = warm;
+    on_refinement(next);
+  };
+  Eigen::VectorXd from = xi;
+  bool warm = false;
+  for (int s = problem.spec().evaluation.subdivisions;;) {
+    const Problem* rows = &problem;
+    if (s != problem.spec().evaluation.subdivisions) {
+      if (refined == nullptr || refined->spec().evaluation.subdivisions != s) {
+        ProblemSpec spec = problem.spec();
+        spec.evaluation.subdivisions = s;
+        refined = std::make_unique<Problem>(std::move(spec));
+      }
+      rows = refined.get();
+    }
+    PlanResult r;
+    const bool conflict = attempt(*rows, options, from, warm, &r);
+    const PlanStatus got = r.status;
+    if (certified(got) || options.method != EvaluationMethod::taylor ||
+        got == PlanStatus::time_limit || conflict || elapsed() >= options.alm.time_limit) {
       break;
     }
-    if (on_refinement) {
-      PlanRefinement next = step;
-      next.subdivisions = 2 * s;
-      on_refinement(next);
+    // Refine when no certified motion came out, the optimiser's rows are Taylor enclosures, the
+    // budget allows it, the motion's own values give no evidence of a conflict (they miss no
+    // row by more than `evidence`), and some interval entry is not proven: then the enclosures
+    // may be what is loose, and shorter intervals tighten them (their remainders shrink like
+    // h^(N+1), the Bernstein bounds like h^2). A motion whose values miss a row by a whole limit
+    // is not helped by tighter enclosures, nor one whose unproven entries are all point rows.
+    const bool point_only = options.certify && onlyPointEntriesUnproven(r.certificate);
+    if (!point_only && 2 * s <= options.max_subdivisions) {
+      report(2 * s, EvaluationMethod::taylor, warm);
+      s *= 2;
+      continue;
     }
+    if (warm) break;
+    // Continuation, once: the grid method's solve from the same start (its rows are the motion's
+    // values at instants, no enclosure: it reaches the point rows a Taylor solve stalled short
+    // of), certified like any plan; then the Taylor rows again, from the grid's motion.
+    report(s, EvaluationMethod::grid, false);
+    PlanOptions grid = options;
+    grid.method = EvaluationMethod::grid;
+    PlanResult g;
+    if (attempt(problem, grid, xi, false, &g) || certified(g.status) ||
+        elapsed() >= options.alm.time_limit) {
+      break;
+    }
+    from = g.x;
+    warm = true;
   }
   best.refinements = std::move(refinements);
   best.alm.outer_iterations = total_outer;

@@ -38,6 +38,10 @@ const char* toString(PlanStatus s);
 // the largest scaled violation of its rows (enclosures) and of the motion's sampled values.
 struct PlanRefinement {
   int subdivisions = 1;
+  // The solve's rows (taylor; grid: the continuation's solve) and whether it started from the
+  // previous grid solve's motion instead of the plan's start.
+  EvaluationMethod method = EvaluationMethod::taylor;
+  bool warm_start = false;
   PlanStatus status = PlanStatus::iteration_limit;
   double max_violation = 0.0, sampled_violation = 0.0;
   int outer_iterations = 0;
