@@ -165,6 +165,19 @@ def test_an_unreachable_scheduler_is_a_message(tmp_path):
     assert time.monotonic() - start < 100  # returned, not hung (the bound is the test's timeout)
 
 
+def test_a_listener_that_never_answers_is_a_message(tmp_path):
+    # Something listens (the kernel completes the TCP handshake) but never speaks Dask's
+    # protocol, as at a wrong port: the handshake times out, the run ends with the message.
+    with socket.socket() as silent:
+        silent.bind(("127.0.0.1", 0))
+        silent.listen(16)
+        address = f"tcp://127.0.0.1:{silent.getsockname()[1]}"
+        r = run("--family", "planar", "--scheduler", address, "--connect-timeout", "2",
+                "--out", str(tmp_path / "sweep"), timeout=120)
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert f"no Dask scheduler answers at {address} within 2 s" in r.stderr, r.stderr
+
+
 def test_serial_runs_without_dask(tmp_path):
     r = run("--family", "planar", "--only", "planar_reach", "--serial", "--out",
             str(tmp_path / "serial"))
