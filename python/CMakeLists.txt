@@ -73,6 +73,10 @@ install(FILES ${_sipline_py_sources} "${_sipline_package_dir}/_version.py" ${_si
 install(TARGETS sipline RUNTIME DESTINATION "${_sipline_py_install}/bin" COMPONENT python)
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot.py" "${PROJECT_SOURCE_DIR}/tools/reproduce.py"
         DESTINATION "${_sipline_py_install}/share/sipline/tools" COMPONENT python)
+foreach(_m IN LISTS SIPLINE_PLOT_MODULES)
+  install(FILES "${PROJECT_SOURCE_DIR}/tools/sipline_plot/${_m}.py"
+          DESTINATION "${_sipline_py_install}/share/sipline/tools/sipline_plot" COMPONENT python)
+endforeach()
 if(TARGET sipline_viewer)
   install(FILES "${PROJECT_BINARY_DIR}/share/sipline/viewer/sipline-view.html"
           DESTINATION "${_sipline_py_install}/share/sipline/viewer" COMPONENT python)

@@ -54,7 +54,7 @@ sipline_add_layer(NAME sip
           src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
           src/solve/dense_kernels.cpp
-          src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/io/plan_files.cpp
+          src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/io/plan_files.cpp src/io/figure_facts.cpp
           src/io/motion.cpp
           src/util/parallel.cpp
           src/util/hash.cpp
@@ -80,10 +80,17 @@ install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
 # The files the command ships, in the build tree as in an installed prefix: share/sipline beside
 # the executable's folder (tools/data_dir.hpp), so neither has a path of the source tree.
 set(SIPLINE_DATA_BUILD_DIR "${PROJECT_BINARY_DIR}/share/sipline" CACHE INTERNAL "share/sipline of the build tree")
+# tools/plot.py is the entry point of the package tools/sipline_plot (SIPLINE_PLOT_MODULES).
 set(_scripts "${PROJECT_SOURCE_DIR}/tools/plot.py" "${PROJECT_SOURCE_DIR}/tools/reproduce.py")
+set(SIPLINE_PLOT_MODULES __init__ clearance common contacts geometry inputs joints models poses rows
+    simulation stick zmp CACHE INTERNAL "the modules of tools/sipline_plot")
+set(_plot_package "")
+foreach(_m IN LISTS SIPLINE_PLOT_MODULES)
+  list(APPEND _plot_package "${PROJECT_SOURCE_DIR}/tools/sipline_plot/${_m}.py")
+endforeach()
 set(_scripts_out "")
-foreach(_s IN LISTS _scripts)
-  get_filename_component(_name "${_s}" NAME)
+foreach(_s IN LISTS _scripts _plot_package)
+  file(RELATIVE_PATH _name "${PROJECT_SOURCE_DIR}/tools" "${_s}")
   add_custom_command(OUTPUT "${SIPLINE_DATA_BUILD_DIR}/tools/${_name}"
     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_s}" "${SIPLINE_DATA_BUILD_DIR}/tools/${_name}"
     DEPENDS "${_s}" VERBATIM)
@@ -91,6 +98,7 @@ foreach(_s IN LISTS _scripts)
 endforeach()
 add_custom_target(sipline_scripts ALL DEPENDS ${_scripts_out})
 install(PROGRAMS ${_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/sipline/tools)
+install(FILES ${_plot_package} DESTINATION ${CMAKE_INSTALL_DATADIR}/sipline/tools/sipline_plot)
 
 add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp tools/data_dir.cpp)
 add_dependencies(sipline sipline_scripts)

@@ -454,8 +454,8 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
 
 // certify PROBLEM --motion FILE: a motion planned elsewhere (motion.hpp), converted into the
 // B-spline its certificate proves; DIR gets solution.json (that B-spline, so that certify,
-// certify --check, view and plot read it like a plan), certificate.json, trajectory.csv and
-// models.json.
+// certify --check, view and plot read it like a plan), certificate.json, trajectory.csv,
+// models.json and figures.json.
 int certifyMotionCommand(const std::string& problem_path, const std::string& motion_path,
                          const std::string& interpolation, const std::string& out_dir,
                          const CliOptions& cli, int samples) {
@@ -481,6 +481,7 @@ int certifyMotionCommand(const std::string& problem_path, const std::string& mot
     writeModels(folder.stage("models.json"), fit.problem, fit.x, "");
     const bool collisions = !fit.problem.clearanceTerms().empty();
     if (collisions) writeCollisions(folder.stage("collisions.json"), fit.problem);
+    writeFigureFacts(folder.stage("figures.json"), fit.problem);
     std::vector<std::string> stale = {"view.html"};
     if (!collisions) stale.emplace_back("collisions.json");
     folder.commit(stale);

@@ -50,6 +50,7 @@ def test_pip_install_in_a_fresh_venv(tmp_path):
     assert "converged_certified" in r.stdout
     assert (package / "bin" / "sipline").is_file() and not (package / "bin" / "sipline").is_symlink()
     assert (package / "share" / "sipline" / "tools" / "plot.py").is_file()
+    assert (package / "share" / "sipline" / "tools" / "sipline_plot" / "__init__.py").is_file()
     if (pathlib.Path(BINARY_DIR) / "viewer").is_dir():  # built with the viewer: its page too
         assert (package / "share" / "sipline" / "viewer" / "sipline-view.html").is_file()
     r = subprocess.run([str(python), "-m", "sipline", "inspect",

@@ -150,7 +150,7 @@ def test_a_target_at_an_instant():
 def test_write_is_the_command_lines_folder(problem, result, tmp_path):
     out = result.write(tmp_path / "swing")
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["certificate.json", "models.json", "solution.json", "trajectory.csv"]
+    assert names == ["certificate.json", "figures.json", "models.json", "solution.json", "trajectory.csv"]
     cli = tmp_path / "cli"
     sipline.cli("plan", str(SWING), "--out", str(cli), "--progress", "quiet",
                 capture_output=True)

@@ -14,6 +14,9 @@
 #                              against brute force and the plan's samples (plot_contacts_test.py)
 #   tools_plot_simulation      sipline simulate on a copy of that plan (MuJoCo builds): simulation.png
 #                              and tools/simulate_table.py's row
+#   tools_plot_sources         each panel's numbers from the files the library writes: units from
+#                              certificate.json (else figures.json), zmp.png's support phases
+#                              (plot_sources_test.py)
 #   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -36,8 +39,13 @@ if(TARGET sipline_simulate)
   set_tests_properties(tools_plot_simulation PROPERTIES LABELS tools TIMEOUT 300
     SKIP_REGULAR_EXPRESSION "SKIP: " FIXTURES_REQUIRED tools_plan_output)
 endif()
-# tools/reproduce.py (scripts/reproduce.sh): its tables against the files they summarise.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The figures' data sources: the plan's files, marked (plot_sources_test.py).
+add_test(NAME tools_plot_sources
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_sources_test.py ${PROJECT_SOURCE_DIR}/tools
+                 ${work}/plan ${work})
+set_tests_properties(tools_plot_sources PROPERTIES LABELS tools FIXTURES_REQUIRED tools_plan_output)
+# tools/reproduce.py (scripts/reproduce.sh): its tables against the files they summarise.
 add_test(NAME tools_reproduce_tables
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py ${PROJECT_SOURCE_DIR}/tools
                  ${work}/plan)

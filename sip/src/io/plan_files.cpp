@@ -24,6 +24,7 @@ std::vector<std::string> writePlanFolder(
   writeModels(path_of("models.json"), problem, result.x, "");
   const bool collisions = !problem.clearanceTerms().empty();
   if (collisions) writeCollisions(path_of("collisions.json"), problem);
+  writeFigureFacts(path_of("figures.json"), problem);
   std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
   if (!options.certify) stale.emplace_back("certificate.json");
   if (!collisions) stale.emplace_back("collisions.json");

@@ -1,8 +1,10 @@
 // What a plan's files hold, for the tools (the command line, the Python package): the output
-// folder (what `sipline plan --out DIR` writes) written by one function, the motion sampled at
-// any instants, and a certificate read back whole from its text (Python's pickling).
+// folder (what `sipline plan --out DIR` writes) written by one function, the contacts' facts the
+// figures draw, the motion sampled at any instants, and a certificate read back whole from its
+// text (Python's pickling).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,15 +19,52 @@
 namespace sipline::sip {
 
 // Writes the files of a plan's output folder: solution.json, certificate.json (when
-// options.certify), trajectory.csv (`samples` instants), models.json, and collisions.json (when
-// the problem has clearance rows), each to `path_of(name)` (the command line stages them in
-// temporary files renamed once all are written). Returns the names of the files of an earlier
-// plan that this one does not write and that must go (view.html of another plan, a certificate
-// after --no-certify, collisions.json of a problem without clearance rows). Errors: those of the
-// writers (std::runtime_error naming the path, std::invalid_argument on bad `samples`).
+// options.certify), trajectory.csv (`samples` instants), models.json, collisions.json (when
+// the problem has clearance rows) and figures.json (writeFigureFacts), each to `path_of(name)` (the
+// command line stages them in temporary files renamed once all are written). Returns the names of
+// the files of an earlier plan that this one does not write and that must go (view.html of another
+// plan, a certificate after --no-certify, collisions.json of a problem without clearance rows).
+// Errors: those of the writers (std::runtime_error naming the path, std::invalid_argument on bad
+// `samples`).
 std::vector<std::string> writePlanFolder(
     const Problem& problem, const PlanResult& result, const PlanOptions& options, int samples,
     const std::function<std::string(const std::string&)>& path_of);
+
+// What the figures and the page draw of the resolved problem that solution.json, certificate.json
+// and trajectory.csv do not hold (figures.json, docs/certificate-format.md): each contact — the
+// root's (contact:) and every extra one (contacts:) — with the numbers its rows use.
+struct ContactFacts {
+  std::string
+      name;  // as in its rows and trajectory columns (Problem::contactName; the root's frame)
+  std::string frame;              // the contact frame
+  bool root = false;              // the root's contact (the ground wrench at the sole frame)
+  bool planar = true;             // planar (a CoP polygon) or point
+  double start = 0.0, end = 1.0;  // window in u = t / T (the knots the rows use)
+  std::string friction_model;     // "cone" or "pyramid"
+  double mu = 0.0;                // the friction coefficient its rows prove (Row::mu)
+  std::vector<std::array<double, 3>> faces;  // pyramid: each face's Row::coef, in face order
+  double min_normal_force = 0.0;             // N: its normal-force row's lower bound
+  std::vector<Eigen::Vector2d> polygon;      // planar: the CoP polygon in the contact frame [m]
+  // The polygon (a point contact: its origin) at the contact's held pose, in the root contact's
+  // sole frame [m] (x, y): where the ZMP panel draws it.
+  std::vector<Eigen::Vector2d> in_sole_frame;
+};
+std::vector<ContactFacts> contactFacts(const Problem& problem);
+
+// The support polygon over time: between consecutive window ends, the contacts in place and the
+// convex hull of their polygons in the sole frame (ContactFacts::in_sole_frame), counter-clockwise.
+// Empty without a root contact.
+struct SupportPhase {
+  double start = 0.0, end = 1.0;      // in u = t / T
+  std::vector<std::string> contacts;  // ContactFacts::name of those in place
+  std::vector<Eigen::Vector2d> hull;  // [m], sole frame
+};
+std::vector<SupportPhase> supportPhases(const Problem& problem);
+
+// Writes figures.json: the spline (order, knots), the URDF and the root, every joint's type,
+// every continuous row's name, kind and unit, contactFacts and supportPhases. Errors:
+// std::runtime_error naming the path.
+void writeFigureFacts(const std::string& path, const Problem& problem);
 
 // sampleMotion's columns (evaluate.hpp: those of trajectory.csv) at the instants `times` [s],
 // each in [0, T] (std::invalid_argument naming the instant otherwise).
