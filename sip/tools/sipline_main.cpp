@@ -807,6 +807,281 @@ int simulateCommand(const sipline::sim::SimulateOptions& options, bool write_mjc
 }
 #endif
 
+// The command line's values, filled by CLI11 as it parses (each add*Command binds its options to
+// these fields), then read by dispatch.
+struct CommandLine {
+  std::string problem, out_dir = "out", solution, progress = "text", out, problem_override;
+  CliOptions cli;
+  int repeat = 1, samples = 401;
+  bool no_certify = false;
+  std::string start_path, from_motion, plan_interpolation;  // plan
+  std::string check, motion, interpolation, at;             // certify
+  std::string row;                                          // models
+  std::string inspect_urdf, inspect_root;                   // inspect
+  ViewOptions view;                                         // view
+#ifdef SIPLINE_HAVE_SIMULATE
+  sipline::sim::SimulateOptions sim;  // simulate
+  bool write_mjcf = false;
+  std::string mjcf_path, sim_progress = "text";
+#endif
+  CLI::App *plan_cmd = nullptr, *cert_cmd = nullptr, *eval_cmd = nullptr, *models_cmd = nullptr,
+           *inspect_cmd = nullptr, *plot_cmd = nullptr, *view_cmd = nullptr, *sim_cmd = nullptr;
+  CLI::Option* cert_samples = nullptr;
+};
+
+std::string ordersHelp() {
+  std::string s;
+  for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
+  return "Taylor order: one of the built orders (" + s + ")";
+}
+
+void addPlanCommand(CLI::App& app, CommandLine& a) {
+  a.plan_cmd = app.add_subcommand(
+      "plan", "solve the problem, certify the result, write solution/certificate/trajectory");
+  a.plan_cmd->add_option("problem", a.problem, "problem file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a.plan_cmd->add_option("--out", a.out_dir, "output directory")->capture_default_str();
+  a.plan_cmd
+      ->add_option("--start", a.start_path,
+                   "SOLUTION.json: start from this solution's motion instead of standing still "
+                   "(e.g. a grid plan of the same problem)")
+      ->check(CLI::ExistingFile);
+  a.plan_cmd
+      ->add_option("--from-motion", a.from_motion,
+                   "FILE: start from a motion planned elsewhere (a knot file or a piecewise "
+                   "polynomial, as certify --motion reads): the problem's B-spline fitted to it "
+                   "by least squares; the plan reports its largest deviation from the motion")
+      ->check(CLI::ExistingFile);
+  a.plan_cmd->add_option("--interpolation", a.plan_interpolation,
+                         "with --from-motion, a knot file's interpolation (as certify --motion)");
+  a.plan_cmd->add_option("--method", a.cli.method,
+                         "constraint evaluation: taylor (default) or grid");
+  a.plan_cmd->add_option("--order", a.cli.order, ordersHelp());
+  a.plan_cmd->add_option("--tighten-by-remainder", a.cli.tighten,
+                         "on or off: constrain each coefficient plus the rigorous remainder "
+                         "(default: the problem's solver.tighten_by_remainder)");
+  a.plan_cmd->add_option("--remainder", a.cli.remainder, "(evaluate only; rejected with a hint)");
+  a.plan_cmd->add_option("--grid-points", a.cli.grid_points, "instants of the grid method");
+  a.plan_cmd->add_option("--jacobian", a.cli.jacobian,
+                         "the optimiser's interval Jacobians: auto (default: analytic where every "
+                         "row has one, else Jets), analytic or jet");
+  a.plan_cmd->add_option("--uncertain", a.cli.uncertain,
+                         "with uncertain parameters: corners (optimise every corner of their box) "
+                         "or nominal (the nominal model only); the certificate is the box's");
+  a.plan_cmd->add_option("--threads", a.cli.threads, "threads (0: all cores)");
+  a.plan_cmd->add_option("--progress", a.progress, "text, quiet or json (JSON lines on stderr)")
+      ->check(CLI::IsMember({"text", "quiet", "json"}));
+  a.plan_cmd->add_flag("--no-certify", a.no_certify, "skip the certification");
+  a.plan_cmd->add_flag("--fast-libm", a.cli.fast_libm,
+                       "certify with libm widened by 4 ulps instead of MPFR (faster; rests on "
+                       "glibc's error bounds)");
+  a.plan_cmd->add_option("--samples", a.samples, "instants in trajectory.csv")
+      ->capture_default_str();
+}
+
+void addCertifyCommand(CLI::App& app, CommandLine& a) {
+  a.cert_cmd = app.add_subcommand(
+      "certify",
+      "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided, 4 bad "
+      "input; with --check: 0 verified, 1 not verified, 4 bad input)");
+  a.cert_cmd->add_option("solution", a.solution, "solution.json (with --motion: PROBLEM.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a.cert_cmd->add_option("--problem", a.problem_override,
+                         "problem file (default: the one named in the solution)");
+  a.cert_cmd->add_option("--out", a.out,
+                         "certificate file (default: certificate.json next to the solution; "
+                         "with --at: certificate_at.json, never the box's certificate.json)");
+  a.cert_cmd
+      ->add_option("--check", a.check,
+                   "CERTIFICATE: verify it against the solution: re-certify the solution's motion "
+                   "with the certificate's recorded settings and compare every entry; exit 0 "
+                   "verified (it belongs, agrees, proves every constraint over the whole box, or "
+                   "with --at at that point), 1 not verified")
+      ->check(CLI::ExistingFile);
+  a.cert_cmd->add_option("--order", a.cli.order, ordersHelp());
+  a.cert_cmd->add_option("--max-depth", a.cli.depth, "bisection depth for undecided intervals");
+  a.cert_cmd->add_flag(
+      "--fast-libm", a.cli.fast_libm,
+      "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
+  a.cert_cmd->add_option("--threads", a.cli.threads, "threads (0: all cores)");
+  a.cert_cmd
+      ->add_option("--motion", a.motion,
+                   "FILE: certify a motion planned elsewhere (knots as CSV with trajectory.csv's "
+                   "column names, or a piecewise polynomial as JSON) for the problem given as "
+                   "the positional argument (PROBLEM.yaml); --out is then a folder (default: out)")
+      ->check(CLI::ExistingFile);
+  a.cert_cmd->add_option("--interpolation", a.interpolation,
+                         "with --motion, a knot file's interpolation: cubic-hermite, quintic, "
+                         "natural-cubic, clamped-cubic, euler-semi-implicit");
+  a.cert_samples =
+      a.cert_cmd->add_option("--samples", a.samples, "with --motion: instants in trajectory.csv")
+          ->capture_default_str();
+  a.cert_cmd->add_option(
+      "--at", a.at,
+      "NAME=VALUE,...: certify the model at these uncertain parameter values "
+      "only (the others nominal) instead of their whole box: a point certificate "
+      "(with --check: verify a point certificate made at these values)");
+}
+
+// evaluate, models, inspect and plot.
+void addSmallCommands(CLI::App& app, CommandLine& a) {
+  a.eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
+  a.eval_cmd->add_option("problem", a.problem, "problem file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a.eval_cmd->add_option("--method", a.cli.method, "taylor, grid or interval");
+  a.eval_cmd->add_option("--order", a.cli.order, ordersHelp());
+  a.eval_cmd->add_option("--remainder", a.cli.remainder, "none, truncation or rigorous");
+  a.eval_cmd
+      ->add_option("--solution", a.solution,
+                   "evaluate at this solution (default: the initial guess)")
+      ->check(CLI::ExistingFile);
+  a.eval_cmd->add_option("--grid-points", a.cli.grid_points, "instants of the grid method");
+  a.eval_cmd->add_option("--depth", a.cli.depth, "bisection depth of the interval method");
+  a.eval_cmd->add_option("--threads", a.cli.threads, "threads (0: all cores)");
+  a.eval_cmd->add_option("--repeat", a.repeat, "repeat and report the median time")
+      ->capture_default_str();
+
+  a.models_cmd = app.add_subcommand(
+      "models", "write one constraint's per-interval Taylor models (orders 5, 10) to JSON");
+  a.models_cmd->add_option("solution", a.solution, "solution.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a.models_cmd->add_option("--problem", a.problem_override,
+                           "problem file (default: the one named in the solution)");
+  a.models_cmd->add_option(
+      "--row", a.row,
+      "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
+  a.models_cmd->add_option("--out", a.out,
+                           "output file (default: models.json next to the solution)");
+
+  a.inspect_cmd = app.add_subcommand(
+      "inspect",
+      "print a URDF's tree as sipline reads it: joints, limits, masses, merged links, mimic "
+      "couplings; or a problem file's model (its root, frames and nominal payloads), uncertain "
+      "parameters and rows");
+  a.inspect_cmd->add_option("urdf", a.inspect_urdf, "URDF file, or a problem file (.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a.inspect_cmd->add_option("--root", a.inspect_root,
+                            "re-root the tree at this link (default: the URDF's root)");
+
+  a.plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
+  a.plot_cmd->add_option("dir", a.out_dir, "output directory of 'sipline plan'")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  a.plot_cmd->add_option("--out", a.out, "directory for the PNGs (default: DIR/plots)");
+}
+
+void addViewCommand(CLI::App& app, CommandLine& a) {
+  a.view_cmd = app.add_subcommand(
+      "view", "write DIR/view.html: the motion in 3D and every row with its certified enclosures");
+  a.view_cmd->add_option("dir", a.view.dir, "output directory of 'sipline plan'")->required();
+  a.view_cmd->add_option("--out", a.view.out, "page to write (default: DIR/view.html)");
+  a.view_cmd->add_option("--problem", a.view.problem,
+                         "problem file (default: the one named in the solution)");
+  a.view_cmd->add_option("--samples", a.view.samples, "instants in [0, T]")->capture_default_str();
+  a.view_cmd->add_option(
+      "--package-root", a.view.package_roots,
+      "DIR (repeatable): a folder whose mesh files the page may embed besides the "
+      "URDF's own (package://PKG/... is searched as DIR/PKG/...); meshes elsewhere "
+      "are refused");
+  a.view_cmd->add_option("--bundle", a.view.bundle,
+                         "viewer page template (default: the built or installed one)");
+}
+
+void addSimulateCommand(CLI::App& app, CommandLine& a) {
+  a.sim_cmd = app.add_subcommand(
+      "simulate",
+      "replay a plan in MuJoCo (feedforward torques + joint PD, 1 kHz): writes DIR/sim/sim.csv "
+      "and metrics.json and prints a verdict (exit 0 stands, 1 fell, 4 bad input); "
+      "--write-mjcf writes the scene for MuJoCo's own tools");
+#ifdef SIPLINE_HAVE_SIMULATE
+  a.sim_cmd->add_option("dir", a.sim.dir, "output directory of 'sipline plan'")->required();
+  a.sim_cmd->add_option("--problem", a.sim.problem,
+                        "problem file (default: the one named in the solution)");
+  a.sim_cmd->add_option("--out", a.sim.out, "output directory (default: DIR/sim)");
+  a.sim_cmd->add_option("--kp", a.sim.kp, "joint PD stiffness [N m/rad], every joint")
+      ->capture_default_str();
+  a.sim_cmd->add_option("--kd", a.sim.kd, "joint PD damping [N m s/rad], every joint")
+      ->capture_default_str();
+  a.sim_cmd
+      ->add_option("--contact-timeconst", a.sim.contact_timeconst,
+                   "time constant of MuJoCo's soft contacts [s] (MuJoCo's default: 0.02)")
+      ->capture_default_str();
+  a.sim_cmd
+      ->add_option("--settle", a.sim.settle,
+                   "stand in the start posture this long [s] before the replay")
+      ->capture_default_str();
+  a.sim_cmd->add_option("--timestep", a.sim.timestep, "largest step [s]")->capture_default_str();
+  a.sim_cmd->add_option("--duration", a.sim.duration,
+                        "replay the plan's first seconds (default: T)");
+  a.sim_cmd->add_option("--fall-tilt", a.sim.fall_tilt, "fallen: base tilted beyond this [rad]")
+      ->capture_default_str();
+  a.sim_cmd
+      ->add_option("--fall-distance", a.sim.fall_distance,
+                   "fallen: centre of mass this far from the plan's [m]")
+      ->capture_default_str();
+  a.sim_cmd->add_flag("--write-mjcf", a.write_mjcf,
+                      "write the scene's MJCF (OUT/scene.xml) instead of simulating");
+  a.sim_cmd->add_option("--mjcf", a.mjcf_path, "write the scene's MJCF to this file instead");
+  a.sim_cmd->add_option("--progress", a.sim_progress, "text, quiet or json (JSON lines on stderr)")
+      ->check(CLI::IsMember({"text", "quiet", "json"}));
+#else
+  a.sim_cmd->allow_extras();
+#endif
+}
+
+// Runs the parsed subcommand; bad input throws (main turns it into kExitInput).
+int dispatch(CommandLine& a) {
+  if (*a.plan_cmd)
+    return planCommand(a.problem, a.out_dir, a.cli, a.progress, a.no_certify, a.samples,
+                       a.start_path, a.from_motion, a.plan_interpolation);
+  if (*a.cert_cmd && !a.motion.empty()) {
+    if (!a.check.empty() || !a.at.empty() || !a.problem_override.empty()) {
+      throw std::invalid_argument(
+          "--motion certifies a motion file for the problem given as the positional argument: "
+          "--check, --at and --problem do not apply (check the written certificate with "
+          "certify --check DIR/certificate.json DIR/solution.json)");
+    }
+    return certifyMotionCommand(a.solution, a.motion, a.interpolation,
+                                a.out.empty() ? "out" : a.out, a.cli, a.samples);
+  }
+  if (*a.cert_cmd && (!a.interpolation.empty() || a.cert_samples->count() > 0)) {
+    throw std::invalid_argument("--interpolation and --samples apply to --motion FILE only");
+  }
+  if (*a.cert_cmd && !a.check.empty()) {
+    if (a.cli.order != 0 || a.cli.depth != -1 || a.cli.fast_libm || !a.out.empty()) {
+      throw std::invalid_argument(
+          "--check re-certifies with the certificate's recorded settings and writes nothing: "
+          "--order, --max-depth, --fast-libm and --out do not apply");
+    }
+    return checkCommand(a.check, a.solution, a.problem_override, a.at, a.cli);
+  }
+  if (*a.cert_cmd) return certifyCommand(a.solution, a.problem_override, a.out, a.at, a.cli);
+  if (*a.eval_cmd) return evaluateCommand(a.problem, a.cli, a.solution, a.repeat);
+  if (*a.models_cmd) return modelsCommand(a.solution, a.problem_override, a.row, a.out);
+  if (*a.plot_cmd) return plotCommand(a.out_dir, a.out);
+  if (*a.inspect_cmd) return inspectCommand(a.inspect_urdf, a.inspect_root);
+  if (*a.sim_cmd) {
+#ifdef SIPLINE_HAVE_SIMULATE
+    return simulateCommand(a.sim, a.write_mjcf, a.mjcf_path, a.sim_progress);
+#else
+    throw std::invalid_argument(
+        "simulate: this sipline was built without MuJoCo. Install it (Debian 12: apt-get "
+        "install libmujoco-dev, or scripts/install-deps.sh), then re-run cmake -S . -B build "
+        "and rebuild: the simulate layer is built when MuJoCo's CMake package is found");
+#endif
+  }
+  if (*a.view_cmd) {
+    std::printf("wrote %s\n", writeView(a.view).c_str());
+    return 0;
+  }
+  return kExitInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -818,210 +1093,12 @@ int main(int argc, char** argv) {
       "sipline — robot motions whose constraints hold at every instant (B-splines + Taylor "
       "models)"};
   app.require_subcommand(1);
-
-  std::string problem, out_dir = "out", solution, progress = "text", out, problem_override;
-  CliOptions cli;
-  int repeat = 1, samples = 401;
-  bool no_certify = false;
-
-  auto* plan_cmd = app.add_subcommand(
-      "plan", "solve the problem, certify the result, write solution/certificate/trajectory");
-  plan_cmd->add_option("problem", problem, "problem file (YAML)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  plan_cmd->add_option("--out", out_dir, "output directory")->capture_default_str();
-  std::string start_path;
-  plan_cmd
-      ->add_option("--start", start_path,
-                   "SOLUTION.json: start from this solution's motion instead of standing still "
-                   "(e.g. a grid plan of the same problem)")
-      ->check(CLI::ExistingFile);
-  const std::string orders_help = "Taylor order: one of the built orders (" + [] {
-    std::string s;
-    for (int o : builtTaylorOrders()) s += (s.empty() ? "" : ", ") + std::to_string(o);
-    return s;
-  }() + ")";
-  std::string from_motion, plan_interpolation;
-  plan_cmd
-      ->add_option("--from-motion", from_motion,
-                   "FILE: start from a motion planned elsewhere (a knot file or a piecewise "
-                   "polynomial, as certify --motion reads): the problem's B-spline fitted to it "
-                   "by least squares; the plan reports its largest deviation from the motion")
-      ->check(CLI::ExistingFile);
-  plan_cmd->add_option("--interpolation", plan_interpolation,
-                       "with --from-motion, a knot file's interpolation (as certify --motion)");
-  plan_cmd->add_option("--method", cli.method, "constraint evaluation: taylor (default) or grid");
-  plan_cmd->add_option("--order", cli.order, orders_help);
-  plan_cmd->add_option("--tighten-by-remainder", cli.tighten,
-                       "on or off: constrain each coefficient plus the rigorous remainder "
-                       "(default: the problem's solver.tighten_by_remainder)");
-  plan_cmd->add_option("--remainder", cli.remainder, "(evaluate only; rejected with a hint)");
-  plan_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
-  plan_cmd->add_option("--jacobian", cli.jacobian,
-                       "the optimiser's interval Jacobians: auto (default: analytic where every "
-                       "row has one, else Jets), analytic or jet");
-  plan_cmd->add_option("--uncertain", cli.uncertain,
-                       "with uncertain parameters: corners (optimise every corner of their box) "
-                       "or nominal (the nominal model only); the certificate is the box's");
-  plan_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
-  plan_cmd->add_option("--progress", progress, "text, quiet or json (JSON lines on stderr)")
-      ->check(CLI::IsMember({"text", "quiet", "json"}));
-  plan_cmd->add_flag("--no-certify", no_certify, "skip the certification");
-  plan_cmd->add_flag("--fast-libm", cli.fast_libm,
-                     "certify with libm widened by 4 ulps instead of MPFR (faster; rests on "
-                     "glibc's error bounds)");
-  plan_cmd->add_option("--samples", samples, "instants in trajectory.csv")->capture_default_str();
-
-  auto* cert_cmd = app.add_subcommand(
-      "certify",
-      "re-check a saved solution rigorously (exit 0 proven, 1 violated, 2 undecided, 4 bad "
-      "input; with --check: 0 verified, 1 not verified, 4 bad input)");
-  cert_cmd->add_option("solution", solution, "solution.json (with --motion: PROBLEM.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cert_cmd->add_option("--problem", problem_override,
-                       "problem file (default: the one named in the solution)");
-  cert_cmd->add_option("--out", out,
-                       "certificate file (default: certificate.json next to the solution; "
-                       "with --at: certificate_at.json, never the box's certificate.json)");
-  std::string check;
-  cert_cmd
-      ->add_option("--check", check,
-                   "CERTIFICATE: verify it against the solution: re-certify the solution's motion "
-                   "with the certificate's recorded settings and compare every entry; exit 0 "
-                   "verified (it belongs, agrees, proves every constraint over the whole box, or "
-                   "with --at at that point), 1 not verified")
-      ->check(CLI::ExistingFile);
-  cert_cmd->add_option("--order", cli.order, orders_help);
-  cert_cmd->add_option("--max-depth", cli.depth, "bisection depth for undecided intervals");
-  cert_cmd->add_flag(
-      "--fast-libm", cli.fast_libm,
-      "libm widened by 4 ulps instead of MPFR (faster; rests on glibc's error bounds)");
-  cert_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
-  std::string motion, interpolation;
-  cert_cmd
-      ->add_option("--motion", motion,
-                   "FILE: certify a motion planned elsewhere (knots as CSV with trajectory.csv's "
-                   "column names, or a piecewise polynomial as JSON) for the problem given as "
-                   "the positional argument (PROBLEM.yaml); --out is then a folder (default: out)")
-      ->check(CLI::ExistingFile);
-  cert_cmd->add_option("--interpolation", interpolation,
-                       "with --motion, a knot file's interpolation: cubic-hermite, quintic, "
-                       "natural-cubic, clamped-cubic, euler-semi-implicit");
-  auto* cert_samples =
-      cert_cmd->add_option("--samples", samples, "with --motion: instants in trajectory.csv")
-          ->capture_default_str();
-  std::string at;
-  cert_cmd->add_option("--at", at,
-                       "NAME=VALUE,...: certify the model at these uncertain parameter values "
-                       "only (the others nominal) instead of their whole box: a point certificate "
-                       "(with --check: verify a point certificate made at these values)");
-
-  auto* eval_cmd = app.add_subcommand("evaluate", "evaluate every constraint once and time it");
-  eval_cmd->add_option("problem", problem, "problem file (YAML)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  eval_cmd->add_option("--method", cli.method, "taylor, grid or interval");
-  eval_cmd->add_option("--order", cli.order, orders_help);
-  eval_cmd->add_option("--remainder", cli.remainder, "none, truncation or rigorous");
-  eval_cmd
-      ->add_option("--solution", solution, "evaluate at this solution (default: the initial guess)")
-      ->check(CLI::ExistingFile);
-  eval_cmd->add_option("--grid-points", cli.grid_points, "instants of the grid method");
-  eval_cmd->add_option("--depth", cli.depth, "bisection depth of the interval method");
-  eval_cmd->add_option("--threads", cli.threads, "threads (0: all cores)");
-  eval_cmd->add_option("--repeat", repeat, "repeat and report the median time")
-      ->capture_default_str();
-
-  std::string row;
-  auto* models_cmd = app.add_subcommand(
-      "models", "write one constraint's per-interval Taylor models (orders 5, 10) to JSON");
-  models_cmd->add_option("solution", solution, "solution.json")
-      ->required()
-      ->check(CLI::ExistingFile);
-  models_cmd->add_option("--problem", problem_override,
-                         "problem file (default: the one named in the solution)");
-  models_cmd->add_option(
-      "--row", row,
-      "constraint row name, e.g. 'torque[RLEG_JOINT2]' (default: the tightest torque)");
-  models_cmd->add_option("--out", out, "output file (default: models.json next to the solution)");
-
-  std::string inspect_urdf, inspect_root;
-  auto* inspect_cmd = app.add_subcommand(
-      "inspect",
-      "print a URDF's tree as sipline reads it: joints, limits, masses, merged links, mimic "
-      "couplings; or a problem file's model (its root, frames and nominal payloads), uncertain "
-      "parameters and rows");
-  inspect_cmd->add_option("urdf", inspect_urdf, "URDF file, or a problem file (.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  inspect_cmd->add_option("--root", inspect_root,
-                          "re-root the tree at this link (default: the URDF's root)");
-
-  auto* plot_cmd = app.add_subcommand("plot", "turn a plan's output directory into PNG figures");
-  plot_cmd->add_option("dir", out_dir, "output directory of 'sipline plan'")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  plot_cmd->add_option("--out", out, "directory for the PNGs (default: DIR/plots)");
-
-  ViewOptions view;
-  auto* view_cmd = app.add_subcommand(
-      "view", "write DIR/view.html: the motion in 3D and every row with its certified enclosures");
-  view_cmd->add_option("dir", view.dir, "output directory of 'sipline plan'")->required();
-  view_cmd->add_option("--out", view.out, "page to write (default: DIR/view.html)");
-  view_cmd->add_option("--problem", view.problem,
-                       "problem file (default: the one named in the solution)");
-  view_cmd->add_option("--samples", view.samples, "instants in [0, T]")->capture_default_str();
-  view_cmd->add_option(
-      "--package-root", view.package_roots,
-      "DIR (repeatable): a folder whose mesh files the page may embed besides the "
-      "URDF's own (package://PKG/... is searched as DIR/PKG/...); meshes elsewhere "
-      "are refused");
-  view_cmd->add_option("--bundle", view.bundle,
-                       "viewer page template (default: the built or installed one)");
-
-  auto* sim_cmd = app.add_subcommand(
-      "simulate",
-      "replay a plan in MuJoCo (feedforward torques + joint PD, 1 kHz): writes DIR/sim/sim.csv "
-      "and metrics.json and prints a verdict (exit 0 stands, 1 fell, 4 bad input); "
-      "--write-mjcf writes the scene for MuJoCo's own tools");
-#ifdef SIPLINE_HAVE_SIMULATE
-  sipline::sim::SimulateOptions sim;
-  bool write_mjcf = false;
-  std::string mjcf_path, sim_progress = "text";
-  sim_cmd->add_option("dir", sim.dir, "output directory of 'sipline plan'")->required();
-  sim_cmd->add_option("--problem", sim.problem,
-                      "problem file (default: the one named in the solution)");
-  sim_cmd->add_option("--out", sim.out, "output directory (default: DIR/sim)");
-  sim_cmd->add_option("--kp", sim.kp, "joint PD stiffness [N m/rad], every joint")
-      ->capture_default_str();
-  sim_cmd->add_option("--kd", sim.kd, "joint PD damping [N m s/rad], every joint")
-      ->capture_default_str();
-  sim_cmd
-      ->add_option("--contact-timeconst", sim.contact_timeconst,
-                   "time constant of MuJoCo's soft contacts [s] (MuJoCo's default: 0.02)")
-      ->capture_default_str();
-  sim_cmd
-      ->add_option("--settle", sim.settle,
-                   "stand in the start posture this long [s] before the replay")
-      ->capture_default_str();
-  sim_cmd->add_option("--timestep", sim.timestep, "largest step [s]")->capture_default_str();
-  sim_cmd->add_option("--duration", sim.duration, "replay the plan's first seconds (default: T)");
-  sim_cmd->add_option("--fall-tilt", sim.fall_tilt, "fallen: base tilted beyond this [rad]")
-      ->capture_default_str();
-  sim_cmd
-      ->add_option("--fall-distance", sim.fall_distance,
-                   "fallen: centre of mass this far from the plan's [m]")
-      ->capture_default_str();
-  sim_cmd->add_flag("--write-mjcf", write_mjcf,
-                    "write the scene's MJCF (OUT/scene.xml) instead of simulating");
-  sim_cmd->add_option("--mjcf", mjcf_path, "write the scene's MJCF to this file instead");
-  sim_cmd->add_option("--progress", sim_progress, "text, quiet or json (JSON lines on stderr)")
-      ->check(CLI::IsMember({"text", "quiet", "json"}));
-#else
-  sim_cmd->allow_extras();
-#endif
-
+  CommandLine a;
+  addPlanCommand(app, a);
+  addCertifyCommand(app, a);
+  addSmallCommands(app, a);
+  addViewCommand(app, a);
+  addSimulateCommand(app, a);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -1029,49 +1106,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitInput;
   }
   try {
-    if (*plan_cmd)
-      return planCommand(problem, out_dir, cli, progress, no_certify, samples, start_path,
-                         from_motion, plan_interpolation);
-    if (*cert_cmd && !motion.empty()) {
-      if (!check.empty() || !at.empty() || !problem_override.empty()) {
-        throw std::invalid_argument(
-            "--motion certifies a motion file for the problem given as the positional argument: "
-            "--check, --at and --problem do not apply (check the written certificate with "
-            "certify --check DIR/certificate.json DIR/solution.json)");
-      }
-      return certifyMotionCommand(solution, motion, interpolation, out.empty() ? "out" : out, cli,
-                                  samples);
-    }
-    if (*cert_cmd && (!interpolation.empty() || cert_samples->count() > 0)) {
-      throw std::invalid_argument("--interpolation and --samples apply to --motion FILE only");
-    }
-    if (*cert_cmd && !check.empty()) {
-      if (cli.order != 0 || cli.depth != -1 || cli.fast_libm || !out.empty()) {
-        throw std::invalid_argument(
-            "--check re-certifies with the certificate's recorded settings and writes nothing: "
-            "--order, --max-depth, --fast-libm and --out do not apply");
-      }
-      return checkCommand(check, solution, problem_override, at, cli);
-    }
-    if (*cert_cmd) return certifyCommand(solution, problem_override, out, at, cli);
-    if (*eval_cmd) return evaluateCommand(problem, cli, solution, repeat);
-    if (*models_cmd) return modelsCommand(solution, problem_override, row, out);
-    if (*plot_cmd) return plotCommand(out_dir, out);
-    if (*inspect_cmd) return inspectCommand(inspect_urdf, inspect_root);
-    if (*sim_cmd) {
-#ifdef SIPLINE_HAVE_SIMULATE
-      return simulateCommand(sim, write_mjcf, mjcf_path, sim_progress);
-#else
-      throw std::invalid_argument(
-          "simulate: this sipline was built without MuJoCo. Install it (Debian 12: apt-get "
-          "install libmujoco-dev, or scripts/install-deps.sh), then re-run cmake -S . -B build "
-          "and rebuild: the simulate layer is built when MuJoCo's CMake package is found");
-#endif
-    }
-    if (*view_cmd) {
-      std::printf("wrote %s\n", writeView(view).c_str());
-      return 0;
-    }
+    return dispatch(a);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sipline: error: %s\n", e.what());
     return kExitInput;
@@ -1082,5 +1117,4 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sipline: error: %s\n", e.what());
     return kExitInput;
   }
-  return kExitInput;
 }
