@@ -620,6 +620,20 @@ json contactsJson(const Problem& problem, const RowSamples& samples) {
         {"zmp_y", zy}}});
 }
 
+// The support polygon over time (supportPhases): each phase's interval [s], the contacts in place
+// and their hull in the sole frame [m].
+json supportJson(const Problem& problem, double duration) {
+  json phases = json::array();
+  for (const SupportPhase& p : supportPhases(problem)) {
+    json hull = json::array();
+    for (const Eigen::Vector2d& v : p.hull) hull.push_back({num(v.x()), num(v.y())});
+    phases.push_back({{"t", {num(p.start * duration, 10), num(p.end * duration, 10)}},
+                      {"contacts", p.contacts},
+                      {"hull", hull}});
+  }
+  return phases;
+}
+
 // Frames whose path the page draws: those the rows name (the swing foot, a held hand), never the
 // support frame itself.
 json pathFrames(const Problem& problem) {
@@ -652,6 +666,7 @@ json pageData(const ViewOptions& options, const ViewInputs& in, const Problem& p
   json notes = json::array();
   d["robot"] = robotJson(problem, options, notes);
   d["contacts"] = contactsJson(problem, samples);
+  d["support"] = supportJson(problem, duration);
   d["path_frames"] = pathFrames(problem);
   if (d.contains("simulation")) {
     notes.push_back("orange: the robot as MuJoCo moved it (" +

@@ -8,6 +8,10 @@
 #                                           samples inside the proven enclosures, screenshots
 #   viewer_browser_planar                   an arm with a box, an STL mesh, a missing mesh and a
 #                                           sphere: drawn, with a note naming the missing mesh
+#   viewer_plan_contact, viewer_view_contact, viewer_browser_contact
+#                                           a root contact and a point contact from mid-motion on
+#                                           (tests/tools/data/planar_contact_pyramid.yaml): the ZMP
+#                                           panel draws each support phase while it holds
 #   viewer_missing_file                     no certificate.json / solution.json: exit 4, named
 #   viewer_hash_mismatch                    a certificate of another problem, a changed problem
 #                                           file, a malformed certificate: exit 4, refused
@@ -19,7 +23,8 @@ set(shots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set(common -DSIPLINE=$<TARGET_FILE:sipline> -DWORK=${work})
 set(problem_kick ${PROJECT_SOURCE_DIR}/tests/tools/data/kick_short.yaml)
 set(problem_planar ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_geometry.yaml)
-foreach(plan kick planar)
+set(problem_contact ${PROJECT_SOURCE_DIR}/tests/tools/data/planar_contact_pyramid.yaml)
+foreach(plan kick planar contact)
   add_test(NAME viewer_plan_${plan}
            COMMAND ${CMAKE_COMMAND} ${common} -DCASE=plan -DPLAN=${plan} -DPROBLEM=${problem_${plan}}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/view_test.cmake)
@@ -37,7 +42,10 @@ add_test(NAME viewer_browser_planar
          COMMAND ${SIPLINE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs --node-modules ${SIPLINE_VIEWER_NODE_MODULES}
                  --page ${work}/planar/view.html --certificate ${work}/planar/certificate.json --shots ${shots}
                  --expect-note "link2_missing.stl")
-foreach(plan kick planar)
+add_test(NAME viewer_browser_contact
+         COMMAND ${SIPLINE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs --node-modules ${SIPLINE_VIEWER_NODE_MODULES}
+                 --page ${work}/contact/view.html --certificate ${work}/contact/certificate.json --shots ${shots})
+foreach(plan kick planar contact)
   set_tests_properties(viewer_browser_${plan} PROPERTIES LABELS viewer TIMEOUT 300 FIXTURES_REQUIRED viewer_page_${plan}
                                                          RESOURCE_LOCK chromium)
 endforeach()

@@ -12,6 +12,7 @@
 //   every sampled row value inside a proven interval entry's time box lies in its enclosure (the
 //   samples and the certificate agree; the samples are the page's data, written by sipline);
 //   clicking a row selects it and moves the time to its worst instant;
+//   the ZMP panel draws each support phase's polygon (data.support) while the time is in it;
 //   --expect-note: the page shows a note containing TEXT (e.g. missing meshes).
 // Screenshots go to --shots. Exit 0 when every check passed, 1 otherwise; the last line is
 // "N passed, M failed".
@@ -233,6 +234,20 @@ try {
   const plotPixels = await page.$eval('#row-plot canvas', (c) => c.width * c.height);
   check(plotPixels > 10000, "the selected row's plot is drawn", `${plotPixels} pixels`);
   await page.screenshot({ path: path.join(shots, `${name}_row.png`) });
+
+  // The ZMP panel draws the support polygon of the contacts in place (data.support, one phase
+  // after the other): at each phase's middle, the panel names that phase's contacts.
+  const phases = await page.evaluate(() => (window.siplineView.data.support || []).map((p) => ({ t: p.t, contacts: p.contacts })));
+  for (const p of phases) {
+    const shown = await page.evaluate(async (t) => {
+      window.siplineView.setTime(t);
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      return document.getElementById('zmp').dataset.contacts;
+    }, 0.5 * (p.t[0] + p.t[1]));
+    check(shown === p.contacts.join(', '), `the ZMP panel at t in [${p.t}] s draws the support of ${p.contacts.join(', ')}`,
+      `it draws ${shown}`);
+  }
+  if (phases.length > 1) await page.screenshot({ path: path.join(shots, `${name}_support.png`) });
 
   // The pointer over the row plot reads out the value and the interval's certified enclosure.
   const over = await page.$('#row-plot .u-over');

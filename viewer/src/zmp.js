@@ -1,5 +1,6 @@
-// The ZMP in the support polygon, in the sole frame (x forward, y left): the polygon, the ZMP's
-// path over [0, T] and where it is now. Hidden without a contact.
+// The ZMP in the support polygon, in the sole frame (x forward, y left): the support polygon of
+// the contacts in place now (data.support: one hull per phase, the others dashed), the ZMP's path
+// over [0, T] and where it is now. Hidden without a contact.
 import { fmt, niceStep, sampleAt } from './util.js';
 
 export function initZmp(data, state, canvas) {
@@ -9,6 +10,22 @@ export function initZmp(data, state, canvas) {
     return;
   }
   const [x0, x1, y0, y1] = contact.polygon;
+  const phases = data.support && data.support.length
+    ? data.support
+    : [{ t: [0, data.duration], contacts: [contact.frame], hull: [[x0, y0], [x1, y0], [x1, y1], [x0, y1]] }];
+  const hullX = phases.flatMap((p) => p.hull.map((v) => v[0]));
+  const hullY = phases.flatMap((p) => p.hull.map((v) => v[1]));
+  // The phase in place at t (the later one at a boundary, where the next contact touches down).
+  const phaseAt = (t) => {
+    let k = 0;
+    phases.forEach((p, i) => { if (t >= p.t[0]) k = i; });
+    return k;
+  };
+  const outline = (g, X, Y, hull) => {
+    g.beginPath();
+    hull.forEach(([x, y], i) => (i ? g.lineTo(X(x), Y(y)) : g.moveTo(X(x), Y(y))));
+    g.closePath();
+  };
   const draw = (t) => {
     const dpr = window.devicePixelRatio || 1;
     const w = canvas.clientWidth, h = canvas.clientHeight;
@@ -20,8 +37,8 @@ export function initZmp(data, state, canvas) {
     g.setTransform(dpr, 0, 0, dpr, 0, 0);
     g.clearRect(0, 0, w, h);
     // Extent: the polygon and the path, same scale on both axes; x to the right, y up.
-    let ax = Math.min(x0, ...contact.zmp_x), bx = Math.max(x1, ...contact.zmp_x);
-    let ay = Math.min(y0, ...contact.zmp_y), by = Math.max(y1, ...contact.zmp_y);
+    let ax = Math.min(...hullX, ...contact.zmp_x), bx = Math.max(...hullX, ...contact.zmp_x);
+    let ay = Math.min(...hullY, ...contact.zmp_y), by = Math.max(...hullY, ...contact.zmp_y);
     const m = 0.15 * Math.max(bx - ax, by - ay);
     ax -= m;
     bx += m;
@@ -52,11 +69,23 @@ export function initZmp(data, state, canvas) {
     }
     g.fillText('x [m]', w - 40, h - 10);
     g.fillText('y [m]', 4, 12);
+    const now = phaseAt(t);
+    g.strokeStyle = '#1d7a4466';
+    g.lineWidth = 1;
+    g.setLineDash([4, 3]);
+    phases.forEach((p, i) => {
+      if (i === now) return;
+      outline(g, X, Y, p.hull);
+      g.stroke();
+    });
+    g.setLineDash([]);
     g.fillStyle = '#2e9e5b33';
     g.strokeStyle = '#1d7a44';
     g.lineWidth = 1.5;
-    g.fillRect(X(x0), Y(y1), (x1 - x0) * s, (y1 - y0) * s);
-    g.strokeRect(X(x0), Y(y1), (x1 - x0) * s, (y1 - y0) * s);
+    outline(g, X, Y, phases[now].hull);
+    g.fill();
+    g.stroke();
+    canvas.dataset.contacts = phases[now].contacts.join(', ');
     g.strokeStyle = '#c2410c';
     g.lineWidth = 1.3;
     g.beginPath();
@@ -71,6 +100,7 @@ export function initZmp(data, state, canvas) {
     g.fill();
     g.fillStyle = '#1f2d3d';
     g.fillText(`ZMP (${fmt(zx, 3)}, ${fmt(zy, 3)}) m`, X(ax) + 4, Y(by) + 12);
+    if (phases.length > 1) g.fillText(`support: ${phases[now].contacts.join(', ')}`, X(ax) + 4, Y(by) + 26);
   };
   state.onTime.push(draw);
   new ResizeObserver(() => draw(state.time)).observe(canvas);
