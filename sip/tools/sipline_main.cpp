@@ -533,36 +533,10 @@ void printUnproven(const Certificate& c) {
   }
 }
 
-// certify --check CERTIFICATE SOLUTION: trusts nothing the certificate says. Exit 0 (verified)
-// only when the certificate belongs to the solution's motion (same problem hash, same motion
-// digest), re-certifying that motion with the certificate's recorded settings (order, depth,
-// elementary functions, its point) gives every entry, the box and the summary exactly as
-// recorded, every constraint is proven, and it is a certificate of the whole box — or, with
-// --at P, a point certificate made at P. Else exit 1 (not verified), naming what differs.
-int checkCommand(const std::string& certificate_path, const std::string& solution_path,
-                 const std::string& problem_override, const std::string& at,
-                 const CliOptions& cli) {
-  const CertificateFile c = readCertificate(certificate_path);
-  const SolutionFile s = readSolution(solution_path);
-  const std::string digest =
-      motionDigest(s.problem_hash, s.control_points, s.duration, s.contact_control_points);
-  std::vector<std::string> differs;
-  if (c.problem_hash != s.problem_hash) {
-    differs.push_back("the problem (certificate " + c.problem_hash + ", solution " +
-                      s.problem_hash + ")");
-  }
-  if (c.motion_digest != digest) {
-    differs.push_back("the motion: control points or duration (certificate digest " +
-                      c.motion_digest + ", solution's motion " + digest + ")");
-  }
-  if (!differs.empty()) {
-    std::printf("not verified: %s does not belong to %s:\n", certificate_path.c_str(),
-                solution_path.c_str());
-    for (const auto& d : differs) std::printf("  differs: %s\n", d.c_str());
-    return 1;
-  }
-  const Problem loaded = loadProblemOf(s, solution_path, problem_override);
-  // The settings it records, checked as the command line's would be.
+// The settings a certificate records (order, depth, elementary functions), checked as the command
+// line's would be, and the threads of --threads.
+OptionOverrides recordedSettings(const CertificateFile& c, const std::string& certificate_path,
+                                 const CliOptions& cli) {
   OptionOverrides overrides;
   overrides.taylor_order = checkTaylorOrder(c.taylor_order, certificate_path + ": field 'order'");
   overrides.max_depth =
@@ -576,28 +550,13 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   overrides.fast_libm = c.elementary_functions == "libm+4ulp";
   overrides.threads =
       cli.threads != -1 ? checkRange(cli.threads, ranges::kThreads, "--threads") : 0;
-  std::string point;
-  std::optional<Problem> at_point;
-  if (!c.point.empty()) {
-    auto [p, text] =
-        problemAtPoint(loaded, c.point, certificate_path + ": field 'point_certificate_at'");
-    at_point.emplace(std::move(p));
-    point = text;
-  }
-  const Problem& problem = at_point ? *at_point : loaded;
-  const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  Certificate d = certify(problem, x, certifyOptions(problem.spec(), overrides));
-  d.point = point;
-  std::printf("%s belongs to %s (motion %s)\n", certificate_path.c_str(), solution_path.c_str(),
-              digest.c_str());
-  std::printf("certified: %s\n", certificateScope(d).c_str());
-  std::printf("re-derived: %s\n", certificateSummary(d).c_str());
-  const std::vector<std::string> disagree = certificateDisagreements(certificate_path, c, d);
-  if (!disagree.empty()) {
-    std::printf("not verified: the certificate disagrees with the re-derived one:\n");
-    for (const auto& line : disagree) std::printf("  %s\n", line.c_str());
-    return 1;
-  }
+  return overrides;
+}
+
+// check's verdict once the re-derived certificate d agrees with the recorded one c: every
+// constraint proven, and the box's certificate (or, with --at, a point certificate made there).
+int verdict(const CertificateFile& c, const Certificate& d, const Problem& loaded,
+            const std::string& point, const std::string& at) {
   if (!d.allProven()) {
     std::printf("not verified: NOT all proven (%d violated, %d undecided)\n", d.violated,
                 d.undecided);
@@ -630,6 +589,61 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   }
   std::printf("verified: every constraint proven for %s\n", certificateScope(d).c_str());
   return 0;
+}
+
+// certify --check CERTIFICATE SOLUTION: trusts nothing the certificate says. Exit 0 (verified)
+// only when the certificate belongs to the solution's motion (same problem hash, same motion
+// digest), re-certifying that motion with the certificate's recorded settings (order, depth,
+// elementary functions, its point) gives every entry, the box and the summary exactly as
+// recorded, every constraint is proven, and it is a certificate of the whole box — or, with
+// --at P, a point certificate made at P. Else exit 1 (not verified), naming what differs.
+int checkCommand(const std::string& certificate_path, const std::string& solution_path,
+                 const std::string& problem_override, const std::string& at,
+                 const CliOptions& cli) {
+  const CertificateFile c = readCertificate(certificate_path);
+  const SolutionFile s = readSolution(solution_path);
+  const std::string digest =
+      motionDigest(s.problem_hash, s.control_points, s.duration, s.contact_control_points);
+  std::vector<std::string> differs;
+  if (c.problem_hash != s.problem_hash) {
+    differs.push_back("the problem (certificate " + c.problem_hash + ", solution " +
+                      s.problem_hash + ")");
+  }
+  if (c.motion_digest != digest) {
+    differs.push_back("the motion: control points or duration (certificate digest " +
+                      c.motion_digest + ", solution's motion " + digest + ")");
+  }
+  if (!differs.empty()) {
+    std::printf("not verified: %s does not belong to %s:\n", certificate_path.c_str(),
+                solution_path.c_str());
+    for (const auto& d : differs) std::printf("  differs: %s\n", d.c_str());
+    return 1;
+  }
+  const Problem loaded = loadProblemOf(s, solution_path, problem_override);
+  const OptionOverrides overrides = recordedSettings(c, certificate_path, cli);
+  std::string point;
+  std::optional<Problem> at_point;
+  if (!c.point.empty()) {
+    auto [p, text] =
+        problemAtPoint(loaded, c.point, certificate_path + ": field 'point_certificate_at'");
+    at_point.emplace(std::move(p));
+    point = text;
+  }
+  const Problem& problem = at_point ? *at_point : loaded;
+  const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
+  Certificate d = certify(problem, x, certifyOptions(problem.spec(), overrides));
+  d.point = point;
+  std::printf("%s belongs to %s (motion %s)\n", certificate_path.c_str(), solution_path.c_str(),
+              digest.c_str());
+  std::printf("certified: %s\n", certificateScope(d).c_str());
+  std::printf("re-derived: %s\n", certificateSummary(d).c_str());
+  const std::vector<std::string> disagree = certificateDisagreements(certificate_path, c, d);
+  if (!disagree.empty()) {
+    std::printf("not verified: the certificate disagrees with the re-derived one:\n");
+    for (const auto& line : disagree) std::printf("  %s\n", line.c_str());
+    return 1;
+  }
+  return verdict(c, d, loaded, point, at);
 }
 
 int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
