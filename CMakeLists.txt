@@ -23,6 +23,12 @@ include(SiplineHelpers)
 
 if(SIPLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1, as AddressSanitizer's documentation advises, and line tables only (-g1: what its stack
+  # traces print): these come after the build type's -O2 -g and win. The largest test file then
+  # compiles in 94 s of CPU against 141 s at -O2 -g1.
+  if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    add_compile_options(-O1 -g1)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer harnesses (tests/fuzz, scripts/fuzz.sh): clang only; every target gets coverage
