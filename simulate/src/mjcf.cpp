@@ -56,14 +56,19 @@ std::string pose(const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot) {
 }
 
 // Robot geoms collide with world geoms only: contype 1 / conaffinity 2 on the robot, 2 / 1 in
-// the world (a pair collides when contype & conaffinity of either side is non-zero).
-constexpr const char* kRobotCollision = " contype=\"1\" conaffinity=\"2\" condim=\"3\"";
-constexpr const char* kWorldCollision = " contype=\"2\" conaffinity=\"1\" condim=\"3\"";
+// the world (a pair collides when contype & conaffinity of either side is non-zero). Their condim
+// is the <default>'s (3, or 4 with a torsional friction).
+constexpr const char* kRobotCollision = " contype=\"1\" conaffinity=\"2\"";
+constexpr const char* kWorldCollision = " contype=\"2\" conaffinity=\"1\"";
 constexpr double kSoleThickness = 0.02;  // m, the box under a sole polygon
 constexpr double kPointRadius = 0.005;   // m, the sphere of a point contact
 constexpr double kPadMargin = 0.05;      // m, a support pad beyond its polygon's rectangle
 
-std::string friction(double mu) { return " friction=\"" + num(mu) + " 0.005 0.0001\""; }
+// A geom's friction: sliding mu, torsional (a length, used when condim is 4) and rolling
+// (unused at condim 3 and 4), MuJoCo's defaults for the last two.
+std::string friction(double mu, double torsional) {
+  return " friction=\"" + num(mu) + " " + num(torsional > 0.0 ? torsional : 0.005) + " 0.0001\"";
+}
 
 void checkSteps(const MjcfOptions& o) {
   if (!(o.timestep > 0.0) || !std::isfinite(o.timestep)) {
@@ -74,6 +79,18 @@ void checkSteps(const MjcfOptions& o) {
   if (!std::isfinite(o.contact_timeconst) || o.contact_timeconst < 2.0 * o.timestep) {
     throw std::invalid_argument("MJCF: contact time constant: expected at least two steps (" +
                                 num(2.0 * o.timestep) + " s), got " + num(o.contact_timeconst));
+  }
+  if (!std::isfinite(o.impratio) || !(o.impratio >= 1.0)) {
+    throw std::invalid_argument("MJCF: impratio: expected a finite value >= 1, got " +
+                                num(o.impratio));
+  }
+  if (!std::isfinite(o.torsional_friction) || o.torsional_friction < 0.0) {
+    throw std::invalid_argument("MJCF: torsional friction: expected a finite length >= 0, got " +
+                                num(o.torsional_friction));
+  }
+  if (o.noslip_iterations < 0) {
+    throw std::invalid_argument("MJCF: noslip iterations: expected a count >= 0, got " +
+                                std::to_string(o.noslip_iterations));
   }
   if (!std::isfinite(o.contact_dampratio) || !(o.contact_dampratio > 0.0)) {
     throw std::invalid_argument("MJCF: contact damping ratio: expected a finite value > 0, got " +
@@ -132,10 +149,13 @@ class Writer {
       << escape(model_.rootLink()) << " -->\n";
     s << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" coordinate=\"local\"/>\n";
     s << "  <option timestep=\"" << num(options_.timestep) << "\" gravity=\""
-      << vec(model_.gravity()) << "\" integrator=\"implicit\" cone=\"elliptic\"/>\n";
+      << vec(model_.gravity()) << "\" integrator=\"implicit\" cone=\"elliptic\" impratio=\""
+      << num(options_.impratio) << "\" noslip_iterations=\"" << options_.noslip_iterations
+      << "\"/>\n";
     s << "  <size njmax=\"2000\" nconmax=\"500\"/>\n";
     s << "  <default><geom solref=\"" << num(options_.contact_timeconst) << " "
-      << num(options_.contact_dampratio) << "\"/></default>\n";
+      << num(options_.contact_dampratio) << "\" condim=\""
+      << (options_.torsional_friction > 0.0 ? 4 : 3) << "\"/></default>\n";
     s << "  <visual><global offwidth=\"1280\" offheight=\"960\"/></visual>\n";
     s << "  <worldbody>\n";
     for (const std::string& g : world_) s << "    " << g << "\n";
@@ -297,8 +317,9 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
     // The pair's friction is the larger of the two geoms': the floor takes the smallest mu of
     // the contacts, each sole its own.
     w.world().push_back("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\"" +
-                        pose(ground.translation, ground.rotation) + friction(floor_mu) +
-                        kWorldCollision + " rgba=\"0.8 0.8 0.8 1\"/>");
+                        pose(ground.translation, ground.rotation) +
+                        friction(floor_mu, options.torsional_friction) + kWorldCollision +
+                        " rgba=\"0.8 0.8 0.8 1\"/>");
   }
   // The root contact's sole: the box under its support polygon (the ZMP bounds).
   if (root.enabled) {
@@ -307,8 +328,8 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
                                         root.zmp_y_max, kSoleThickness, &half);
     const std::string name = "sole:" + root.frame;
     w.onFrame(model.frameIndex(root.frame), box,
-              boxAttributes(name, half) + friction(root.friction) + kRobotCollision +
-                  " rgba=\"0.2 0.5 0.9 1\"");
+              boxAttributes(name, half) + friction(root.friction, options.torsional_friction) +
+                  kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
     scene.contacts.push_back({name, root.frame, root.frame, -1});
   }
   // The extra contacts: a box per polygon (a sphere for a point contact), and a support pad at
@@ -335,14 +356,15 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
         Eigen::Vector3d half;
         const Placement<double> box = boxOn(1.0, x0, x1, y0, y1, kSoleThickness, &half);
         w.onFrame(c.frame, box,
-                  boxAttributes(name, half) + friction(s.friction) + kRobotCollision +
-                      " rgba=\"0.2 0.5 0.9 1\"");
+                  boxAttributes(name, half) + friction(s.friction, options.torsional_friction) +
+                      kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
       } else {
         Placement<double> p = Placement<double>::identity();
         p.translation = Eigen::Vector3d(0, 0, kPointRadius);  // touching the plane at the origin
         w.onFrame(c.frame, p,
                   " name=\"" + escape(name) + "\" type=\"sphere\" size=\"" + num(kPointRadius) +
-                      "\"" + friction(s.friction) + kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
+                      "\"" + friction(s.friction, options.torsional_friction) + kRobotCollision +
+                      " rgba=\"0.2 0.5 0.9 1\"");
       }
     }
     scene.contacts.push_back({name, problem.contactName(c.index), frame_name, static_cast<int>(k)});
@@ -365,8 +387,9 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
               boxOn(-1.0, -kPadMargin, kPadMargin, -kPadMargin, kPadMargin, kSoleThickness, &half);
       }
       w.world().push_back("<geom" + boxAttributes("pad:" + problem.contactName(c.index), half) +
-                          pose(pad.translation, pad.rotation) + friction(s.friction) +
-                          kWorldCollision + " rgba=\"0.6 0.45 0.3 1\"/>");
+                          pose(pad.translation, pad.rotation) +
+                          friction(s.friction, options.torsional_friction) + kWorldCollision +
+                          " rgba=\"0.6 0.45 0.3 1\"/>");
     }
   }
   // Collision geometry of `collisions:` on the robot's links.

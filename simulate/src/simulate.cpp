@@ -73,6 +73,9 @@ MjcfOptions mjcfOptions(const SimulateOptions& o, const sip::Problem& problem, d
   m.kp = Eigen::VectorXd::Constant(problem.numJoints(), o.kp);
   m.kd = Eigen::VectorXd::Constant(problem.numJoints(), o.kd);
   m.contact_timeconst = o.contact_timeconst;
+  m.impratio = o.impratio;
+  m.noslip_iterations = o.noslip_iterations;
+  m.torsional_friction = o.torsional_friction;
   return m;
 }
 
@@ -154,6 +157,14 @@ void SimulateOptions::validate() const {
         "--contact-timeconst: expected at least two steps (2 x --timestep = " +
         num(2.0 * timestep) + " s), got " + num(contact_timeconst));
   }
+  if (!std::isfinite(impratio) || !(impratio >= 1.0)) {
+    throw std::invalid_argument("--impratio: expected a finite ratio >= 1, got " + num(impratio));
+  }
+  if (noslip_iterations < 0 || noslip_iterations > 1000) {
+    throw std::invalid_argument("--noslip-iterations: expected a count in [0, 1000], got " +
+                                std::to_string(noslip_iterations));
+  }
+  requireFinite(torsional_friction, false, "--torsional-friction", "a finite length >= 0 [m]");
   requireFinite(fall_tilt, true, "--fall-tilt", "an angle > 0 rad");
   requireFinite(fall_distance, true, "--fall-distance", "a distance > 0 m");
 }
@@ -579,6 +590,9 @@ SimulateResult simulate(const SimulateOptions& options,
   j["gains"] = g;
   j["settle"] = settle_steps * h;
   j["contact_timeconst"] = options.contact_timeconst;
+  j["impratio"] = options.impratio;
+  j["noslip_iterations"] = options.noslip_iterations;
+  j["torsional_friction"] = options.torsional_friction;
   j["tracking"] = {{"max", r.max_tracking_error},
                    {"rms", r.rms_tracking_error},
                    {"joint", r.worst_joint},

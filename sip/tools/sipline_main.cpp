@@ -1026,6 +1026,18 @@ void addSimulateCommand(CLI::App& app, CommandLine& a) {
                    "time constant of MuJoCo's soft contacts [s] (MuJoCo's default: 0.02)")
       ->capture_default_str();
   a.sim_cmd
+      ->add_option("--impratio", a.sim.impratio,
+                   "MuJoCo's impratio: friction stiffness over normal stiffness (>= 1)")
+      ->capture_default_str();
+  a.sim_cmd
+      ->add_option("--noslip-iterations", a.sim.noslip_iterations,
+                   "MuJoCo's noslip_iterations: the no-slip post-solver's passes (0: none)")
+      ->capture_default_str();
+  a.sim_cmd
+      ->add_option("--torsional-friction", a.sim.torsional_friction,
+                   "MuJoCo's torsional friction [m] on every contact (condim 4; 0: condim 3)")
+      ->capture_default_str();
+  a.sim_cmd
       ->add_option("--settle", a.sim.settle,
                    "stand in the start posture this long [s] before the replay")
       ->capture_default_str();

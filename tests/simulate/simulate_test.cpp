@@ -109,6 +109,34 @@ TEST(SimulateScene, EveryExampleCompilesInMujoco) {
     EXPECT_NE(text.find("obstacle:" + o.name), std::string::npos) << o.name;
 }
 
+// The contact settings reach MuJoCo: condim 3 (sliding friction only) by default, condim 4 with
+// the torsional friction given; impratio and the no-slip iterations in <option>.
+TEST(SimulateScene, TheContactSettingsReachMujoco) {
+  const sip::Problem problem = sip::Problem::load(example("step.yaml"));
+  sim::SceneGeoms geoms;
+  const sim::MujocoModel plain =
+      sim::MujocoModel::compile(sim::problemMjcf(problem, {}, &geoms), "step");
+  const int g = plain.id(mjOBJ_GEOM, geoms.contacts[0].geom);
+  EXPECT_EQ(plain.model()->geom_condim[g], 3);
+  EXPECT_EQ(plain.model()->opt.impratio, 1.0);
+  EXPECT_EQ(plain.model()->opt.noslip_iterations, 0);
+  sim::MjcfOptions o;
+  o.torsional_friction = 0.03;
+  o.impratio = 10.0;
+  o.noslip_iterations = 5;
+  const sim::MujocoModel set = sim::MujocoModel::compile(sim::problemMjcf(problem, o), "step");
+  for (const auto& c : geoms.contacts) {
+    const int k = set.id(mjOBJ_GEOM, c.geom);
+    EXPECT_EQ(set.model()->geom_condim[k], 4) << c.geom;
+    EXPECT_EQ(set.model()->geom_friction[3 * k + 1], 0.03) << c.geom;
+  }
+  EXPECT_EQ(set.model()->geom_condim[set.id(mjOBJ_GEOM, geoms.floor)], 4);
+  EXPECT_EQ(set.model()->opt.impratio, 10.0);
+  EXPECT_EQ(set.model()->opt.noslip_iterations, 5);
+  o.impratio = 0.5;
+  EXPECT_THROW(sim::problemMjcf(problem, o), std::invalid_argument);
+}
+
 TEST(SimulateScene, TheKickStandsOnItsSoleOnTheGround) {
   const sip::Problem problem = sip::Problem::load(example("kick.yaml"));
   sim::SceneGeoms geoms;
@@ -212,6 +240,19 @@ TEST(Simulate, BadInputIsNamed) {
   o.duration = std::numeric_limits<double>::quiet_NaN();
   o.contact_timeconst = 1e-3;  // below two steps
   EXPECT_NE(message(o).find("--contact-timeconst"), std::string::npos) << message(o);
+  o.contact_timeconst = 0.005;
+  o.impratio = 0.5;  // MuJoCo's friction impedance ratio is >= 1
+  EXPECT_NE(message(o).find("--impratio"), std::string::npos) << message(o);
+  o.impratio = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(o).find("--impratio"), std::string::npos) << message(o);
+  o.impratio = 1.0;
+  o.noslip_iterations = -1;
+  EXPECT_NE(message(o).find("--noslip-iterations"), std::string::npos) << message(o);
+  o.noslip_iterations = 0;
+  o.torsional_friction = -0.01;
+  EXPECT_NE(message(o).find("--torsional-friction"), std::string::npos) << message(o);
+  o.torsional_friction = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(o).find("--torsional-friction"), std::string::npos) << message(o);
 }
 
 TEST(SimulateCli, BadInputExitsWith4AndAPlacedMessage) {
@@ -222,6 +263,10 @@ TEST(SimulateCli, BadInputExitsWith4AndAPlacedMessage) {
   EXPECT_NE(err.find("--kp"), std::string::npos) << err;
   EXPECT_EQ(run("simulate " + swingPlan().string() + " --duration 1e9", &err), 4);
   EXPECT_NE(err.find("--duration"), std::string::npos) << err;
+  EXPECT_EQ(run("simulate " + swingPlan().string() + " --kd -1", &err), 4);
+  EXPECT_NE(err.find("--kd: expected a finite gain >= 0"), std::string::npos) << err;
+  EXPECT_EQ(run("simulate " + swingPlan().string() + " --impratio inf", &err), 4);
+  EXPECT_NE(err.find("--impratio"), std::string::npos) << err;
   EXPECT_EQ(run("simulate " + swingPlan().string() + " --progress quiet --out " +
                 (swingPlan() / "sim_cli").string()),
             0);

@@ -38,6 +38,16 @@ struct MjcfOptions {
   // The contacts' softness, every geom's solref [s, 1]: MuJoCo's default is 0.02 s, critically
   // damped; the time constant must be at least two steps.
   double contact_timeconst = 0.005, contact_dampratio = 1.0;
+  // <option impratio> (MuJoCo's default 1: friction as soft as the normal direction; > 1 makes
+  // the elliptic cones' friction stiffer) and <option noslip_iterations> (MuJoCo's default 0;
+  // > 0 runs its post-solver that removes the slip the soft friction constraint lets creep).
+  double impratio = 1.0;
+  int noslip_iterations = 0;
+  // Torsional friction of the contacts [m] (MuJoCo's friction[1], the largest moment about the
+  // normal per newton of normal force): 0 is condim 3, sliding friction at each contact point
+  // only (a sole's moment about its normal comes from its corners' sliding friction); > 0 is
+  // condim 4 on every geom.
+  double torsional_friction = 0.0;
   // Visual sticks from each body's origin to its children's (no mass, no collision), so that the
   // robot can be seen in MuJoCo's viewer.
   bool sticks = true;

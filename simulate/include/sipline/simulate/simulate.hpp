@@ -44,6 +44,11 @@ struct SimulateOptions {
   // --contact-timeconst, at least two steps). MuJoCo's default, 0.02 s, is a soft floor: the
   // certified step falls on it (docs/simulate.md).
   double contact_timeconst = 0.005;
+  double impratio = 1.0;      // MuJoCo's <option impratio> (--impratio, finite, >= 1)
+  int noslip_iterations = 0;  // MuJoCo's <option noslip_iterations> (--noslip-iterations, >= 0)
+  // m, MuJoCo's torsional friction on every contact (condim 4; --torsional-friction, finite,
+  // >= 0; 0: condim 3, none).
+  double torsional_friction = 0.0;
   // s, the robot first stands this long in the plan's start posture (references and
   // feedforward of t = 0) so that it settles on MuJoCo's soft contacts; the replay, its files
   // and its metrics start after it (--settle, in [0, 10]).
