@@ -152,6 +152,23 @@ def robust_payload(sipline, out, threads):
     return md + [""]
 
 
+def simulation(sipline, out):
+    """The plans replayed in MuJoCo (docs/simulate.md): tools/simulate_table.py --plan's table,
+    when sipline was built with MuJoCo (otherwise a line saying so)."""
+    md = ["## In a physics engine: certified and grid plans in MuJoCo (tools/simulate_table.py)", ""]
+    probe = subprocess.run([sipline, "simulate", "--help"], capture_output=True, text=True)
+    if "--kp" not in probe.stdout:
+        return md + ["Not run: this sipline was built without MuJoCo (`sipline simulate` says how "
+                     "to get it).", ""]
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import simulate_table
+    dirs = simulate_table.plan_all(sipline, str(out / "sim"))
+    lines, _ = simulate_table.table(sipline, dirs, [])
+    simulate_table.figure(str(out / "sim" / "step_certified_vs_grid10.png"),
+                          [str(out / "sim" / "step"), str(out / "sim" / "step-grid-10")])
+    return md + lines + ["", f"Figure: {out / 'sim' / 'step_certified_vs_grid10.png'}", ""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build")
@@ -261,6 +278,8 @@ def main():
         if solution.exists():
             bench("payload_tightness", [str(build / "bench" / "sip" / "sip_payload_tightness"),
                                         "examples/kick_payload.yaml", str(solution)])
+    if not args.quick:
+        md += simulation(sipline, out)
     text = "\n".join(md) + "\n"
     (out / "results.md").write_text(text)
     sys.stdout.write(text)

@@ -186,6 +186,24 @@ std::string writeMjcf(const SimulateOptions& options, const std::string& path_in
   return path;
 }
 
+double torsionBound(const std::array<double, 4>& rect, double mu, double fz, double px, double py) {
+  const double u = (px - rect[0]) / (rect[1] - rect[0]), v = (py - rect[2]) / (rect[3] - rect[2]);
+  if (!(u >= -1e-9 && u <= 1.0 + 1e-9 && v >= -1e-9 && v <= 1.0 + 1e-9)) return std::nan("");
+  const double a = std::clamp(u, 0.0, 1.0), b = std::clamp(v, 0.0, 1.0);
+  const std::array<double, 4> w{(1 - a) * (1 - b), a * (1 - b), a * b, (1 - a) * b};
+  const std::array<std::array<double, 2>, 4> corner{
+      {{rect[0], rect[2]}, {rect[1], rect[2]}, {rect[1], rect[3]}, {rect[0], rect[3]}}};
+  std::array<double, 4> dist{};
+  for (int i = 0; i < 4; ++i) dist[i] = std::hypot(corner[i][0] - px, corner[i][1] - py);
+  // w + t (1, -1, 1, -1) >= 0: t in [-min(w0, w2), min(w1, w3)]; the sum is linear in t.
+  double best = 0.0;
+  for (double t : {-std::min(w[0], w[2]), std::min(w[1], w[3])}) {
+    best = std::max(best, (w[0] + t) * dist[0] + (w[1] - t) * dist[1] + (w[2] + t) * dist[2] +
+                              (w[3] - t) * dist[3]);
+  }
+  return mu * fz * best;
+}
+
 SimulateResult simulate(const SimulateOptions& options,
                         const std::function<void(int, int)>& progress) {
   options.validate();
@@ -291,6 +309,12 @@ SimulateResult simulate(const SimulateOptions& options,
     bool scaled = false;  // the enclosure is of w^ (an extra contact): s w^ lies in hull(0, it)
     Eigen::Matrix3d planned_rotation = Eigen::Matrix3d::Identity();
     std::array<int, 3> position_columns{};  // the planned sole origin (x:F, y:F, z:F)
+    // The planned wrench on the sole (F, M at its frame, its axes), its rectangle and mu: the
+    // moment about the normal a rigid sole can take by friction (torsionBound). -1: none.
+    std::array<int, 6> wrench_columns{-1, -1, -1, -1, -1, -1};
+    std::array<double, 4> rect{};
+    double mu = 0.0;
+    int torsion_beyond = 0, torsion_counted = 0;
     // Measured.
     bool started = false;
     Eigen::Vector3d start_position = Eigen::Vector3d::Zero(),
@@ -308,6 +332,11 @@ SimulateResult simulate(const SimulateOptions& options,
       w.t0 = 0.0, w.t1 = T;
       w.fz_column = column("Fz");
       w.planned_rotation = problem.solePlacement().rotation;
+      const sip::ContactSpec& root = problem.spec().constraints.contact;
+      w.wrench_columns = {column("Fx"), column("Fy"), column("Fz"),
+                          column("Mx"), column("My"), column("Mz")};
+      w.rect = {root.zmp_x_min, root.zmp_x_max, root.zmp_y_min, root.zmp_y_max};
+      w.mu = root.friction;
       if (cert) w.enclosure = enclosuresOf(*cert, "normal_force", "normal_force");
     } else {
       const sip::ExtraContact& x = problem.contacts()[static_cast<std::size_t>(c.extra)];
@@ -315,6 +344,19 @@ SimulateResult simulate(const SimulateOptions& options,
       w.fz_column = column("w:" + c.name + ".Fz");
       w.planned_rotation = x.target.rotation;
       w.scaled = true;
+      const sip::ExtraContactSpec& xs = problem.spec().contacts[static_cast<std::size_t>(x.index)];
+      if (x.type == sip::ContactType::planar && col.count("w:" + c.name + ".Mz") > 0) {
+        int k = 0;
+        for (const char* a : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
+          w.wrench_columns[static_cast<std::size_t>(k++)] = column("w:" + c.name + "." + a);
+        w.rect = {xs.polygon.front().x(), xs.polygon.front().x(), xs.polygon.front().y(),
+                  xs.polygon.front().y()};
+        for (const Eigen::Vector2d& p : xs.polygon) {
+          w.rect = {std::min(w.rect[0], p.x()), std::max(w.rect[1], p.x()),
+                    std::min(w.rect[2], p.y()), std::max(w.rect[3], p.y())};
+        }
+        w.mu = xs.friction;
+      }
       if (cert) {
         w.enclosure =
             enclosuresOf(*cert, "contact_normal_force", "contact_normal_force[" + c.name + "]");
@@ -492,6 +534,24 @@ SimulateResult simulate(const SimulateOptions& options,
         Window& w = windows[static_cast<std::size_t>(wi)];
         if (t < w.t0 - 1e-12 || t > w.t1 + 1e-12) continue;
         fz_plan += s[static_cast<std::size_t>(w.fz_column)];
+        if (w.wrench_columns[0] >= 0) {
+          std::array<double, 6> pw{};
+          for (std::size_t a = 0; a < 6; ++a)
+            pw[a] = s[static_cast<std::size_t>(w.wrench_columns[a])];
+          if (pw[2] > 10.0) {  // a loaded plan: its moment about the normal at its CoP
+            const double px = -pw[4] / pw[2], py = pw[3] / pw[2];
+            const double torsion = std::abs(pw[5] - (px * pw[1] - py * pw[0]));
+            const double bound = torsionBound(w.rect, w.mu, pw[2], px, py);
+            ++w.torsion_counted;
+            if (!(torsion <= bound * (1.0 + 1e-9) + 1e-9)) {
+              ++w.torsion_beyond;
+              if (!std::isnan(bound)) {
+                w.metrics.max_torsion_ratio =
+                    std::max(w.metrics.max_torsion_ratio, torsion / std::max(bound, 1e-300));
+              }
+            }
+          }
+        }
         const Placement<double>& fr = frames[ci];
         w.metrics.min_normal_force = std::min(w.metrics.min_normal_force, fz);
         w.metrics.max_normal_force = std::max(w.metrics.max_normal_force, fz);
@@ -539,6 +599,9 @@ SimulateResult simulate(const SimulateOptions& options,
   r.rms_tracking_error = count_sq > 0 ? std::sqrt(sum_sq / count_sq) : 0.0;
   for (Window& w : windows) {
     if (w.counted > 0) w.metrics.normal_force_inside = static_cast<double>(w.inside) / w.counted;
+    if (w.torsion_counted > 0) {
+      w.metrics.torsion_beyond_friction = static_cast<double>(w.torsion_beyond) / w.torsion_counted;
+    }
     if (!w.started) w.metrics.min_normal_force = w.metrics.max_normal_force = 0.0;
     r.max_slip = std::max(r.max_slip, w.metrics.max_slip);
     r.max_tilt = std::max(r.max_tilt, w.metrics.max_tilt);
@@ -567,6 +630,14 @@ SimulateResult simulate(const SimulateOptions& options,
       << r.torque_excess_joint << ")";
   } else {
     v << "; torques within limits";
+  }
+  for (const ContactMetrics& c : r.contacts) {
+    if (c.torsion_beyond_friction > 0.0) {
+      v << "; the plan asks " << c.name
+        << " for a moment about its normal beyond what friction gives a rigid sole "
+        << num(100.0 * c.torsion_beyond_friction) << " % of the time";
+      if (c.max_torsion_ratio > 0.0) v << " (up to " << num(c.max_torsion_ratio) << "x)";
+    }
   }
   for (const ContactMetrics& c : r.contacts) {
     if (!std::isnan(c.normal_force_inside)) {
@@ -608,18 +679,23 @@ SimulateResult simulate(const SimulateOptions& options,
                               {"joint", r.torque_excess_joint}};
   nlohmann::json cs = nlohmann::json::array();
   for (const ContactMetrics& c : r.contacts) {
-    cs.push_back({{"name", c.name},
-                  {"geom", c.geom},
-                  {"window", {c.start, c.end}},
-                  {"max_slip", c.max_slip},
-                  {"max_tilt", c.max_tilt},
-                  {"max_sink", c.max_sink},
-                  {"loaded_steps", c.loaded_steps},
-                  {"max_planned_motion", c.max_planned_motion},
-                  {"normal_force", {c.min_normal_force, c.max_normal_force}},
-                  {"normal_force_inside_enclosure", std::isnan(c.normal_force_inside)
-                                                        ? nlohmann::json(nullptr)
-                                                        : nlohmann::json(c.normal_force_inside)}});
+    cs.push_back(
+        {{"name", c.name},
+         {"geom", c.geom},
+         {"window", {c.start, c.end}},
+         {"max_slip", c.max_slip},
+         {"max_tilt", c.max_tilt},
+         {"max_sink", c.max_sink},
+         {"loaded_steps", c.loaded_steps},
+         {"max_planned_motion", c.max_planned_motion},
+         {"normal_force", {c.min_normal_force, c.max_normal_force}},
+         {"planned_torsion_beyond_friction", std::isnan(c.torsion_beyond_friction)
+                                                 ? nlohmann::json(nullptr)
+                                                 : nlohmann::json(c.torsion_beyond_friction)},
+         {"planned_torsion_ratio_max", c.max_torsion_ratio},
+         {"normal_force_inside_enclosure", std::isnan(c.normal_force_inside)
+                                               ? nlohmann::json(nullptr)
+                                               : nlohmann::json(c.normal_force_inside)}});
   }
   j["contacts"] = cs;
   j["wall_seconds"] = r.wall_seconds;

@@ -35,6 +35,13 @@ endforeach()
 if(NOT fell STREQUAL "OFF" AND NOT fell STREQUAL "false")
   message(FATAL_ERROR "metrics.json: fell = ${fell}")
 endif()
+# The kick's planned sole wrench is one a rigid sole takes by friction (its moment about the
+# normal within torsionBound at every loaded step).
+string(JSON torsion GET "${metrics}" contacts 0 planned_torsion_beyond_friction)
+if(NOT torsion EQUAL 0)
+  message(FATAL_ERROR "metrics.json: the kick's plan asks r_sole for a moment beyond friction "
+                      "(planned_torsion_beyond_friction ${torsion})")
+endif()
 if(steps LESS 1600)
   message(FATAL_ERROR "metrics.json: ${steps} steps, expected the whole 1.65 s at 1 ms")
 endif()

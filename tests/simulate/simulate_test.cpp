@@ -137,6 +137,22 @@ TEST(SimulateScene, TheContactSettingsReachMujoco) {
   EXPECT_THROW(sim::problemMjcf(problem, o), std::invalid_argument);
 }
 
+// The moment about the normal a rigid rectangular sole can take by friction: mu fz times the
+// largest mean distance of a pressure distribution averaging to the CoP from its points.
+TEST(Simulate, TorsionBoundOfARigidSole) {
+  const std::array<double, 4> square{-0.1, 0.1, -0.1, 0.1};
+  EXPECT_NEAR(sim::torsionBound(square, 0.5, 100.0, 0.0, 0.0), 0.5 * 100.0 * 0.1 * std::sqrt(2.0),
+              1e-12);
+  EXPECT_NEAR(sim::torsionBound(square, 0.5, 100.0, 0.1, 0.1), 0.0, 1e-12);  // all on a corner
+  // On an edge's midpoint: half the load on each of its corners, 0.1 m away.
+  EXPECT_NEAR(sim::torsionBound(square, 0.5, 100.0, 0.1, 0.0), 0.5 * 100.0 * 0.1, 1e-12);
+  // A rectangle off its frame's origin: the bound moves with it.
+  const std::array<double, 4> sole{-0.08, 0.12, -0.06, 0.06};
+  EXPECT_NEAR(sim::torsionBound(sole, 0.7, 500.0, 0.02, 0.0), 0.7 * 500.0 * std::hypot(0.1, 0.06),
+              1e-12);
+  EXPECT_TRUE(std::isnan(sim::torsionBound(sole, 0.7, 500.0, 0.13, 0.0)));  // CoP outside
+}
+
 TEST(SimulateScene, TheKickStandsOnItsSoleOnTheGround) {
   const sip::Problem problem = sip::Problem::load(example("kick.yaml"));
   sim::SceneGeoms geoms;

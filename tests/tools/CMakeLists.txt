@@ -18,6 +18,8 @@
 #                              certificate.json (else figures.json), zmp.png's support phases
 #                              (plot_sources_test.py)
 #   tools_reproduce_tables     tools/reproduce.py's tables agree with the plan's JSON files
+#   tools_simulate_held        tools/simulate_table.py's held-sole copies of the squat and the step
+#                              load in sipline, only their tolerances replaced
 # Without matplotlib the plot cases are skipped (plot.py exits 3, the script prints "SKIP:").
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(args -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/kick_short.yaml
@@ -50,6 +52,11 @@ add_test(NAME tools_reproduce_tables
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py ${PROJECT_SOURCE_DIR}/tools
                  ${work}/plan)
 set_tests_properties(tools_reproduce_tables PROPERTIES LABELS tools FIXTURES_REQUIRED tools_plan_output)
+# tools/simulate_table.py --plan's copies of the examples with tightened held soles.
+add_test(NAME tools_simulate_held
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/simulate_table_test.py ${PROJECT_SOURCE_DIR}/tools
+                 $<TARGET_FILE:sipline> ${work}/held)
+set_tests_properties(tools_simulate_held PROPERTIES LABELS tools TIMEOUT 120)
 # contacts.png's friction bound of a pyramid (tools/plot.py): its own plan, then the bounds.
 add_test(NAME tools_plot_contacts_pyramid
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_contacts_test.py $<TARGET_FILE:sipline>

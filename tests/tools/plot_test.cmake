@@ -73,6 +73,13 @@ if(CASE STREQUAL "plot_simulation")
   if(NOT rc EQUAL 0 OR NOT out MATCHES "\\| simulated \\| [0-9]+ / [0-9]+ / [0-9]+ \\| (stands|FELL)")
     message(FATAL_ERROR "simulate_table.py: exit ${rc}\n${out}${err}")
   endif()
+  # Its figure of two simulated plans side by side (here the same one twice).
+  execute_process(COMMAND python3 ${TOOLS}/simulate_table.py --figure ${dir}/side_by_side.png ${dir} ${dir}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "simulate_table.py --figure: exit ${rc}\n${out}${err}")
+  endif()
+  check_png(${dir}/side_by_side.png)
   return()
 endif()
 

@@ -14,6 +14,7 @@
 // contact frame, in its axes, and its centre of pressure.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <string>
@@ -86,6 +87,15 @@ struct ContactMetrics {
   // certificate or without such rows).
   double normal_force_inside = std::numeric_limits<double>::quiet_NaN();
   double min_normal_force = 0.0, max_normal_force = 0.0;  // N, over the window
+  // The plan's own wrench on this sole against what a rigid flat sole can take by friction: the
+  // share of the window's loaded samples (planned F_z > 10 N) whose moment about the normal at
+  // their centre of pressure exceeds mu F_z max sum_i w_i |r_i - p| (the pressure on the
+  // rectangle's corners averaging to the CoP, each corner's tangential force at most mu times
+  // its pressure: a necessary condition, which sipline's contact rows do not impose), or whose
+  // CoP lies outside the rectangle; and the largest ratio of the moment to that bound (0 when
+  // within). NaN without a planned wrench (a point contact).
+  double torsion_beyond_friction = std::numeric_limits<double>::quiet_NaN();
+  double max_torsion_ratio = 0.0;
 };
 
 struct SimulateResult {
@@ -108,6 +118,15 @@ struct SimulateResult {
   double wall_seconds = 0.0;  // the simulation loop alone
   std::string verdict;        // one line
 };
+
+// The largest moment about the normal [N m] a rigid rectangular sole rect = {x0, x1, y0, y1}
+// can take by friction mu under the normal force fz with its centre of pressure at (px, py): the
+// pressure is a distribution on the rectangle averaging to p, whose extreme points put it on the
+// corners (weights w_i >= 0, bilinear in p, plus t (1, -1, 1, -1)), and each point's tangential
+// force is at most mu times its pressure, so |M_n at p| <= mu fz max_w sum_i w_i |r_i - p|: a
+// necessary condition (the net tangential force is not accounted for). mu fz a sqrt(2) at the
+// centre of a square of half side a, 0 at a corner; NaN when p lies outside the rectangle.
+double torsionBound(const std::array<double, 4>& rect, double mu, double fz, double px, double py);
 
 // Replays the plan of options.dir and writes OUT/sim.csv and OUT/metrics.json (formats in
 // docs/simulate.md). `progress(step, steps)` is called every few steps. Throws
