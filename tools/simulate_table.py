@@ -105,14 +105,16 @@ def plan_all(sipline, out):
 def table(sipline, dirs, extra):
     """The Markdown table's lines and whether every simulation ran."""
     lines = ["| plan | certificate (proven / violated / undecided) | in MuJoCo | joint tracking max / RMS "
-             "[rad] | sole slip max [mm] (contact; the plan's own motion of it) | sole tilt max [rad] "
-             "| torque beyond limit [N m] | normal force inside its enclosure | simulate wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "[rad] | sole slip max [mm] (contact) | a held sole's planned motion max [mm] (contact) "
+             "| sole tilt max [rad] | torque beyond limit [N m] | planned moment about a sole's normal "
+             "beyond friction (share of time, worst ratio) | normal force inside its enclosure "
+             "| simulate wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     ok = True
     for d in dirs:
         name = os.path.basename(os.path.normpath(d))
         if not os.path.isfile(os.path.join(d, "solution.json")):
-            lines.append("| %s | no plan (see %s.log) | | | | | | | |" % (name, os.path.normpath(d)))
+            lines.append("| %s | no plan (see %s.log) | | | | | | | | | |" % (name, os.path.normpath(d)))
             ok = False
             continue
         t0 = time.time()
@@ -122,7 +124,7 @@ def table(sipline, dirs, extra):
         path = os.path.join(d, "sim", "metrics.json")
         if p.returncode not in (0, 1) or not os.path.isfile(path):
             print("error: sipline simulate %s: exit %d\n%s" % (d, p.returncode, p.stderr), file=sys.stderr)
-            lines.append("| %s | %s | simulate failed (exit %d) | | | | | | |" % (
+            lines.append("| %s | %s | simulate failed (exit %d) | | | | | | | | |" % (
                 name, certificate_summary(d), p.returncode))
             ok = False
             continue
@@ -132,12 +134,17 @@ def table(sipline, dirs, extra):
         slip = max(m["contacts"], key=lambda c: c["max_slip"]) if m["contacts"] else None
         inside = ", ".join("%s %.0f %%" % (c["name"], 100 * c["normal_force_inside_enclosure"])
                            for c in m["contacts"] if c["normal_force_inside_enclosure"] is not None)
-        lines.append("| %s | %s | %s | %.2g / %.2g | %s | %.3f | %s | %s | %.2f |" % (
+        moved = max(m["contacts"], key=lambda c: c["max_planned_motion"]) if m["contacts"] else None
+        torsion = ", ".join("%s %.0f %% (%.1fx)" % (c["name"], 100 * c["planned_torsion_beyond_friction"],
+                                                   c["planned_torsion_ratio_max"])
+                            for c in m["contacts"] if c.get("planned_torsion_beyond_friction"))
+        lines.append("| %s | %s | %s | %.2g / %.2g | %s | %s | %.3f | %s | %s | %s | %.2f |" % (
             name, certificate_summary(d), stood, m["tracking"]["max"], m["tracking"]["rms"],
-            "%s (%s; %s)" % (mm(slip["max_slip"]), slip["name"], mm(slip["max_planned_motion"]))
-            if slip else "–",
+            "%s (%s)" % (mm(slip["max_slip"]), slip["name"]) if slip else "–",
+            "%s (%s)" % (mm(moved["max_planned_motion"]), moved["name"])
+            if moved and moved["max_planned_motion"] > 0 else "0",
             m["max_tilt"], "%.1f" % m["torque_beyond_limit"]["max"] if m["torque_beyond_limit"]["max"] > 0 else "0",
-            inside or "–", wall))
+            torsion or "none", inside or "–", wall))
     return lines, ok
 
 
