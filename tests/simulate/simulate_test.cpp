@@ -271,6 +271,52 @@ TEST(Simulate, BadInputIsNamed) {
   EXPECT_NE(message(o).find("--torsional-friction"), std::string::npos) << message(o);
 }
 
+// A plan whose robot MuJoCo does not compile (a massless link on a moving joint, which sipline's
+// dynamics take): simulate names the link, and so does the CLI (exit 4).
+TEST(Simulate, ARobotMujocoDoesNotCompileIsNamedByItsLink) {
+  const fs::path d = freshDir("ghost");
+  std::ifstream in(std::string(SIPLINE_MODELS_DIR) + "/planar_2link.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::size_t end = urdf.rfind("</robot>");
+  ASSERT_NE(end, std::string::npos);
+  urdf.insert(end, R"(  <link name="ghost_link"/>
+  <joint name="ghost" type="revolute"><parent link="link2"/><child link="ghost_link"/>
+    <origin xyz="0.1 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+)");
+  std::ofstream(d / "ghost.urdf") << urdf;
+  std::ifstream yin(std::string(SIPLINE_SIP_DATA) + "/planar_swing.yaml");
+  std::stringstream ytext;
+  ytext << yin.rdbuf();
+  std::string yaml = ytext.str();
+  const std::string from = "../../../models/planar_2link.urdf";
+  const std::size_t at = yaml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, from.size(), (d / "ghost.urdf").string());
+  std::ofstream(d / "ghost.yaml") << yaml;
+  const sip::Problem problem = sip::Problem::load((d / "ghost.yaml").string());
+  sip::PlanOptions po = sip::planOptions(problem.spec());
+  po.alm.progress = sip::AlmOptions::Progress::quiet;
+  po.alm.threads = 2;
+  po.certify = false;
+  const sip::PlanResult r = sip::plan(problem, po);
+  sip::writeSolution((d / "solution.json").string(), problem, r, po);
+  sim::SimulateOptions o;
+  o.dir = d.string();
+  try {
+    sim::simulate(o);
+    FAIL() << "simulated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ghost_link"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not compile in MuJoCo"), std::string::npos)
+        << e.what();
+  }
+  std::string err;
+  EXPECT_EQ(run("simulate " + d.string() + " --progress quiet", &err), 4);
+  EXPECT_NE(err.find("ghost_link"), std::string::npos) << err;
+}
+
 TEST(SimulateCli, BadInputExitsWith4AndAPlacedMessage) {
   std::string err;
   EXPECT_EQ(run("simulate " + freshDir("cli_empty").string(), &err), 4);
