@@ -280,20 +280,9 @@ Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
   return x0;
 }
 
-int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
-                const std::string& progress, bool no_certify, int samples,
-                const std::string& start_path, const std::string& from_motion,
-                const std::string& interpolation) {
-  if (!cli.remainder.empty()) {
-    throw std::invalid_argument(
-        "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
-        "use --tighten-by-remainder on|off for the optimiser's tightening");
-  }
-  checkRange(samples, ranges::kSamples, "--samples");
-  const Problem problem = Problem::load(problem_path);
-  OptionOverrides overrides = cli.overrides();
-  overrides.certify = !no_certify;
-  const PlanOptions options = planOptions(problem.spec(), overrides);
+// plan's first line on stderr: the problem's size and the solve's settings.
+void printPlanHeader(const std::string& problem_path, const Problem& problem,
+                     const PlanOptions& options, const std::string& progress) {
   if (progress != "quiet") {
     std::fprintf(
         stderr,
@@ -306,14 +295,20 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
         jacobianPath(options.jacobian).c_str(),
         std::max(options.max_subdivisions, problem.spec().evaluation.subdivisions));
   }
+}
+
+// Where the plan starts: --start's solution, --from-motion's fit (the motion kept in `motion`,
+// its deviation printed), or nothing (the problem's own initial guess).
+std::optional<Eigen::VectorXd> planStart(const Problem& problem, const std::string& start_path,
+                                         const std::string& from_motion,
+                                         const std::string& interpolation,
+                                         std::optional<MotionPieces>& motion) {
   if (!start_path.empty() && !from_motion.empty()) {
     throw std::invalid_argument("--start and --from-motion: give one starting point");
   }
   if (from_motion.empty() && !interpolation.empty()) {
     throw std::invalid_argument("--interpolation applies to --from-motion FILE only");
   }
-  // --from-motion: the problem's B-spline fitted to the motion (least squares), the start.
-  std::optional<MotionPieces> motion;
   std::optional<Eigen::VectorXd> start;
   if (!start_path.empty()) start = startingPoint(problem, start_path);
   if (!from_motion.empty()) {
@@ -325,16 +320,16 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
         "%.4g (joint %s at t = %.4g s)\n",
         from_motion.c_str(), fitted.max, fitted.joint.c_str(), fitted.t);
   }
-  OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
-  const PlanResult r = plan(
-      problem, options, start ? &*start : nullptr,
-      [&](const AlmIteration& it) { printIteration(it, progress); },
-      [&](const PlanRefinement& next) { printRefinement(next, progress); });
+  return start;
+}
+
+// plan's report on stdout: the status, the motion's numbers, the certificate, the worst rows, the
+// hint, the deviation from --from-motion's motion and the files written.
+void printPlanResult(const Problem& problem, const PlanResult& r, const PlanOptions& options,
+                     const std::optional<MotionPieces>& motion, const std::string& out_dir) {
   const std::string sol = (fs::path(out_dir) / "solution.json").string();
   const std::string cer = (fs::path(out_dir) / "certificate.json").string();
   const std::string tra = (fs::path(out_dir) / "trajectory.csv").string();
-  folder.commit(writePlanFolder(problem, r, options, samples,
-                                [&](const std::string& name) { return folder.stage(name); }));
   std::printf("status: %s\n", toString(r.status));
   const std::string objective = std::isfinite(r.objective)
                                     ? printfText("%.6e", r.objective)
@@ -359,6 +354,35 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   }
   std::printf("wrote %s, %s, %s\n", sol.c_str(), options.certify ? cer.c_str() : "(no certificate)",
               tra.c_str());
+}
+
+int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
+                const std::string& progress, bool no_certify, int samples,
+                const std::string& start_path, const std::string& from_motion,
+                const std::string& interpolation) {
+  if (!cli.remainder.empty()) {
+    throw std::invalid_argument(
+        "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
+        "use --tighten-by-remainder on|off for the optimiser's tightening");
+  }
+  checkRange(samples, ranges::kSamples, "--samples");
+  const Problem problem = Problem::load(problem_path);
+  OptionOverrides overrides = cli.overrides();
+  overrides.certify = !no_certify;
+  const PlanOptions options = planOptions(problem.spec(), overrides);
+  printPlanHeader(problem_path, problem, options, progress);
+  // --from-motion: the problem's B-spline fitted to the motion (least squares), the start.
+  std::optional<MotionPieces> motion;
+  const std::optional<Eigen::VectorXd> start =
+      planStart(problem, start_path, from_motion, interpolation, motion);
+  OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
+  const PlanResult r = plan(
+      problem, options, start ? &*start : nullptr,
+      [&](const AlmIteration& it) { printIteration(it, progress); },
+      [&](const PlanRefinement& next) { printRefinement(next, progress); });
+  folder.commit(writePlanFolder(problem, r, options, samples,
+                                [&](const std::string& name) { return folder.stage(name); }));
+  printPlanResult(problem, r, options, motion, out_dir);
   switch (r.status) {
     case PlanStatus::converged_certified:
     case PlanStatus::certified_not_converged:
