@@ -24,8 +24,9 @@ include(SiplineHelpers)
 if(SIPLINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # -O1, as AddressSanitizer's documentation advises, and line tables only (-g1: what its stack
-  # traces print): these come after the build type's -O2 -g and win. The largest test file then
-  # compiles in 94 s of CPU against 141 s at -O2 -g1.
+  # traces print): these come after the build type's -O2 -g and win. The largest test file
+  # (taylor_model_n_test.cpp) then compiles in 99 s of CPU, against 147 s at -O2 -g1 and 220 s
+  # (2.7 GB) at -O2 -g.
   if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     add_compile_options(-O1 -g1)
   endif()
