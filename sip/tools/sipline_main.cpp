@@ -389,9 +389,13 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
       return 0;
     case PlanStatus::converged_not_certified:
       return r.certificate.exitCode() == 0 ? 0 : r.certificate.exitCode();
-    default:
+    case PlanStatus::infeasible:
+    case PlanStatus::iteration_limit:
+    case PlanStatus::time_limit:
+    case PlanStatus::not_converged:
       return 3;
   }
+  return 3;
 }
 
 // X of a solution file; errors name the file.

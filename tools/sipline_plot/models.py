@@ -51,10 +51,10 @@ def fig1(ctx):
                         ev.append(f - horner(coef, (t - c) / h))
                 ax_err.plot(et, ev, ".", color="black", ms=2, label="f(t) - P(s(t))" if k == 0 else None)
         if truth and ctx.rows.kind(row) != "torque_change":
-            # trajectory.csv holds 10 significant digits of t and f: below that the error is CSV rounding.
+            # trajectory.csv holds 17 significant digits of t and f: below that the error is CSV rounding.
             eps = csv_rounding(truth[0], truth[1])
             ax_err.fill_between(truth[0], [-e for e in eps], eps, color="0.8", alpha=0.5, lw=0,
-                                label="CSV rounding (10 digits)")
+                                label="CSV rounding (17 digits)")
         ax.set_title("%s, order %d, remainder rigorous\nmax width of R: %.2g %s" % (row, order, max_rem, unit))
         ax.set_xlabel("t [s]")
         ax.set_ylabel("%s [%s]" % (row, unit))

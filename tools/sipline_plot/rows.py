@@ -78,13 +78,14 @@ def half_digit(v, digits=10):
     return 0.5 * 10.0 ** (math.floor(math.log10(abs(v))) - digits + 1)
 
 
-def csv_rounding(t, f):
-    """Per sample, a bound of the error that writing t and f(t) with 10 digits causes in f."""
+def csv_rounding(t, f, digits=17):
+    """Per sample, a bound of the error that writing t and f(t) with `digits` significant digits
+    (trajectory.csv's 17) causes in f."""
     out = []
     for k in range(len(t)):
         a, b = max(0, k - 1), min(len(t) - 1, k + 1)
         slope = (f[b] - f[a]) / (t[b] - t[a]) if t[b] > t[a] else 0.0
-        out.append(half_digit(f[k]) + abs(slope) * half_digit(t[k]))
+        out.append(half_digit(f[k], digits) + abs(slope) * half_digit(t[k], digits))
     return out
 
 
