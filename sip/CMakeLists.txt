@@ -51,7 +51,8 @@ sipline_add_layer(NAME sip
           src/rows/instantiate_plain.cpp src/rows/instantiate_jet.cpp src/rows/rows.cpp
           src/evaluate/evaluate.cpp src/evaluate/samples.cpp
           src/solve/alm.cpp src/solve/interval_block.cpp src/solve/instant_block.cpp
-          src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/plan.cpp
+          src/solve/grid_block.cpp src/solve/derivative_limit_block.cpp src/solve/track_block.cpp
+          src/solve/plan.cpp
           src/solve/analytic_interval_block.cpp src/solve/interval_setup.cpp
           src/solve/dense_kernels.cpp
           src/certify/certify.cpp src/certify/offset_box.cpp src/io/io.cpp src/io/plan_files.cpp src/io/figure_facts.cpp

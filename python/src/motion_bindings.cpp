@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -176,15 +177,23 @@ void bindMotion(py::module_& m) {
       "certify_motion_file",
       [](const std::shared_ptr<Problem>& problem, const std::filesystem::path& path,
          const std::string& interpolation, std::optional<int> order, std::optional<int> max_depth,
-         int threads) {
-        const sip::MotionPieces pieces =
-            sip::readMotion(path.string(), interpolation, "certify_motion_file: interpolation");
+         int threads, std::optional<double> step) {
+        if (step && !(*step > 0.0 && std::isfinite(*step))) {
+          throw std::invalid_argument("certify_motion_file: step " + std::to_string(*step) +
+                                      ": the knots' step must be a positive finite number of "
+                                      "seconds");
+        }
+        const sip::MotionPieces pieces = sip::readMotion(
+            path.string(), interpolation, "certify_motion_file: interpolation", step ? *step : 0.0);
         return certifyPieces(*problem, pieces, order, max_depth, threads, "certify_motion_file");
       },
       py::arg("problem"), py::arg("path"), py::arg("interpolation") = "",
       py::arg("order") = py::none(), py::arg("max_depth") = py::none(), py::arg("threads") = 1,
+      py::arg("step") = py::none(),
       "Certifies a motion file: a CSV knot file (interpolation required) or a JSON piecewise "
-      "polynomial (sipline-ppoly/1, e.g. scipy's PPoly), as `sipline certify --motion`.");
+      "polynomial (sipline-ppoly/1, e.g. scipy's PPoly), as `sipline certify --motion`. step "
+      "[s]: the knots are step apart (knot k at k step; the file's t column then optional), "
+      "as `--step`.");
 }
 
 }  // namespace sipline::python

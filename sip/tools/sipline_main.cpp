@@ -301,18 +301,18 @@ void printPlanHeader(const std::string& problem_path, const Problem& problem,
 // its deviation printed), or nothing (the problem's own initial guess).
 std::optional<Eigen::VectorXd> planStart(const Problem& problem, const std::string& start_path,
                                          const std::string& from_motion,
-                                         const std::string& interpolation,
+                                         const std::string& interpolation, double step,
                                          std::optional<MotionPieces>& motion) {
   if (!start_path.empty() && !from_motion.empty()) {
     throw std::invalid_argument("--start and --from-motion: give one starting point");
   }
-  if (from_motion.empty() && !interpolation.empty()) {
-    throw std::invalid_argument("--interpolation applies to --from-motion FILE only");
+  if (from_motion.empty() && (!interpolation.empty() || step > 0.0)) {
+    throw std::invalid_argument("--interpolation and --step apply to --from-motion FILE only");
   }
   std::optional<Eigen::VectorXd> start;
   if (!start_path.empty()) start = startingPoint(problem, start_path);
   if (!from_motion.empty()) {
-    motion = readMotion(from_motion, interpolation);
+    motion = readMotion(from_motion, interpolation, "--interpolation", step);
     start = fitProblemToMotion(problem, *motion);
     const MotionDeviation fitted = motionDeviation(problem, *start, *motion);
     std::printf(
@@ -345,7 +345,19 @@ void printPlanResult(const Problem& problem, const PlanResult& r, const PlanOpti
   for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i)
     std::printf("  worst: %s\n", r.worst[i].c_str());
   if (!r.hint.empty()) std::printf("hint: %s\n", r.hint.c_str());
-  if (motion) {
+  if (const TrackTerm* track = problem.track()) {
+    // objective.track: the nearest certified motion to the tracked one (when certified).
+    const MotionDeviation d = motionDeviation(problem, r.x, *track->motion);
+    std::printf(
+        "track: deviation from %s: largest |q - q_motion| = %.4g (joint %s at t = %.4g s of the "
+        "motion; at equal fractions of the durations, %.4g s and %.4g s); the term w int |q - "
+        "q_motion|^2 dt = %.4g (weight %g; solution.json: track)\n",
+        track->motion->source.c_str(), d.max, d.joint.c_str(), d.t, track->duration,
+        problem.duration(r.x), trackValue(problem, r.x), track->weight);
+  }
+  if (motion &&
+      (problem.track() == nullptr || fs::weakly_canonical(problem.track()->motion->source) !=
+                                         fs::weakly_canonical(motion->source))) {
     const MotionDeviation d = motionDeviation(problem, r.x, *motion);
     std::printf(
         "deviation from the motion: largest |q - q_motion| = %.4g (joint %s at t = %.4g s of the "
@@ -359,7 +371,7 @@ void printPlanResult(const Problem& problem, const PlanResult& r, const PlanOpti
 int planCommand(const std::string& problem_path, const std::string& out_dir, const CliOptions& cli,
                 const std::string& progress, bool no_certify, int samples,
                 const std::string& start_path, const std::string& from_motion,
-                const std::string& interpolation) {
+                const std::string& interpolation, double step) {
   if (!cli.remainder.empty()) {
     throw std::invalid_argument(
         "--remainder: plan does not take a remainder mode (its certificate is always rigorous); "
@@ -374,7 +386,7 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   // --from-motion: the problem's B-spline fitted to the motion (least squares), the start.
   std::optional<MotionPieces> motion;
   const std::optional<Eigen::VectorXd> start =
-      planStart(problem, start_path, from_motion, interpolation, motion);
+      planStart(problem, start_path, from_motion, interpolation, step, motion);
   OutputFolder folder(out_dir);  // created before the solve: a bad --out fails at once
   const PlanResult r = plan(
       problem, options, start ? &*start : nullptr,
@@ -486,33 +498,20 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
 // models.json and figures.json.
 int certifyMotionCommand(const std::string& problem_path, const std::string& motion_path,
                          const std::string& interpolation, const std::string& out_dir,
-                         const CliOptions& cli, int samples) {
+                         const CliOptions& cli, int samples, double step) {
   OptionOverrides overrides = cli.overrides();
   if (cli.depth != -1)
     overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
   if (!overrides.threads) overrides.threads = 0;
   checkRange(samples, ranges::kSamples, "--samples");
   const Problem loaded = Problem::load(problem_path);
-  const MotionFit fit = fitMotion(loaded, readMotion(motion_path, interpolation));
+  const MotionFit fit =
+      fitMotion(loaded, readMotion(motion_path, interpolation, "--interpolation", step));
   const Certificate c = certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), overrides));
-  const auto write = [](const std::string& path, const std::string& text) {
-    std::ofstream f(path);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error(path + ": writing failed");
-  };
   {
     OutputFolder folder(out_dir);
-    write(folder.stage("solution.json"), motionSolutionText(fit, c.taylor_order));
-    write(folder.stage("certificate.json"), motionCertificateText(fit, c));
-    writeTrajectory(folder.stage("trajectory.csv"), fit.problem, fit.x, samples);
-    writeModels(folder.stage("models.json"), fit.problem, fit.x, "");
-    const bool collisions = !fit.problem.clearanceTerms().empty();
-    if (collisions) writeCollisions(folder.stage("collisions.json"), fit.problem);
-    writeFigureFacts(folder.stage("figures.json"), fit.problem);
-    std::vector<std::string> stale = {"view.html"};
-    if (!collisions) stale.emplace_back("collisions.json");
-    folder.commit(stale);
+    folder.commit(writePlanFolder(fit, c, samples,
+                                  [&](const std::string& name) { return folder.stage(name); }));
   }
   const MotionPieces& m = fit.pieces;
   std::printf("motion: %s, %s, %zu pieces of degree %d, C^%d at the breakpoints, T = %.6g s\n",
@@ -525,6 +524,12 @@ int certifyMotionCommand(const std::string& problem_path, const std::string& mot
       "most %.3g in q, %.3g in q', %.3g in q'' (rigorous bounds)\n",
       (fs::path(out_dir) / "solution.json").string().c_str(), fit.deviation[0], fit.deviation[1],
       fit.deviation[2]);
+  if (!m.wrenches.empty()) {
+    std::printf(
+        "the extra contacts' wrenches: linear between the breakpoints (C^0 B-spline), the "
+        "certified ones differ from them by at most %.3g (rigorous bound, %s)\n",
+        fit.wrench_deviation, fit.wrench_deviation_at.c_str());
+  }
   if (m.interpolation == Interpolation::euler_semi_implicit) {
     std::printf(
         "euler-semi-implicit: q integrated from the first knot with the steps' constant "
@@ -869,6 +874,8 @@ struct CommandLine {
   CLI::App *plan_cmd = nullptr, *cert_cmd = nullptr, *eval_cmd = nullptr, *models_cmd = nullptr,
            *inspect_cmd = nullptr, *plot_cmd = nullptr, *view_cmd = nullptr, *sim_cmd = nullptr;
   CLI::Option* cert_samples = nullptr;
+  double plan_step = 0.0, cert_step = 0.0;  // --step H (plan --from-motion, certify --motion)
+  CLI::Option *plan_step_opt = nullptr, *cert_step_opt = nullptr;
 };
 
 std::string ordersHelp() {
@@ -897,6 +904,9 @@ void addPlanCommand(CLI::App& app, CommandLine& a) {
       ->check(CLI::ExistingFile);
   a.plan_cmd->add_option("--interpolation", a.plan_interpolation,
                          "with --from-motion, a knot file's interpolation (as certify --motion)");
+  a.plan_step_opt = a.plan_cmd->add_option(
+      "--step", a.plan_step,
+      "H [s]: with --from-motion, the knots' fixed step (as certify --motion)");
   a.plan_cmd->add_option("--method", a.cli.method,
                          "constraint evaluation: taylor (default) or grid");
   a.plan_cmd->add_option("--order", a.cli.order, ordersHelp());
@@ -957,6 +967,11 @@ void addCertifyCommand(CLI::App& app, CommandLine& a) {
   a.cert_cmd->add_option("--interpolation", a.interpolation,
                          "with --motion, a knot file's interpolation: cubic-hermite, quintic, "
                          "natural-cubic, clamped-cubic, euler-semi-implicit");
+  a.cert_step_opt = a.cert_cmd->add_option(
+      "--step", a.cert_step,
+      "H [s]: with --motion, the knots are H apart (knot k at k H: a fixed-step integrator's or "
+      "DDP's nodes, as euler-semi-implicit joins them); the file's t column is then optional "
+      "(checked when given)");
   a.cert_samples =
       a.cert_cmd->add_option("--samples", a.samples, "with --motion: instants in trajectory.csv")
           ->capture_default_str();
@@ -1090,9 +1105,16 @@ void addSimulateCommand(CLI::App& app, CommandLine& a) {
 
 // Runs the parsed subcommand; bad input throws (main turns it into kExitInput).
 int dispatch(CommandLine& a) {
+  for (const auto& [opt, value] :
+       {std::pair{a.plan_step_opt, a.plan_step}, {a.cert_step_opt, a.cert_step}}) {
+    if (opt->count() > 0 && !(value > 0.0 && std::isfinite(value))) {
+      throw std::invalid_argument("--step " + detail::numberText(value) +
+                                  ": the knots' step must be a positive finite number of seconds");
+    }
+  }
   if (*a.plan_cmd)
     return planCommand(a.problem, a.out_dir, a.cli, a.progress, a.no_certify, a.samples,
-                       a.start_path, a.from_motion, a.plan_interpolation);
+                       a.start_path, a.from_motion, a.plan_interpolation, a.plan_step);
   if (*a.cert_cmd && !a.motion.empty()) {
     if (!a.check.empty() || !a.at.empty() || !a.problem_override.empty()) {
       throw std::invalid_argument(
@@ -1101,10 +1123,12 @@ int dispatch(CommandLine& a) {
           "certify --check DIR/certificate.json DIR/solution.json)");
     }
     return certifyMotionCommand(a.solution, a.motion, a.interpolation,
-                                a.out.empty() ? "out" : a.out, a.cli, a.samples);
+                                a.out.empty() ? "out" : a.out, a.cli, a.samples, a.cert_step);
   }
-  if (*a.cert_cmd && (!a.interpolation.empty() || a.cert_samples->count() > 0)) {
-    throw std::invalid_argument("--interpolation and --samples apply to --motion FILE only");
+  if (*a.cert_cmd &&
+      (!a.interpolation.empty() || a.cert_samples->count() > 0 || a.cert_step_opt->count() > 0)) {
+    throw std::invalid_argument(
+        "--interpolation, --step and --samples apply to --motion FILE only");
   }
   if (*a.cert_cmd && !a.check.empty()) {
     if (a.cli.order != 0 || a.cli.depth != -1 || a.cli.fast_libm || !a.out.empty()) {

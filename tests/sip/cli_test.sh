@@ -1168,6 +1168,39 @@ PY2
     run 0 "$sipline" plan "$data/planar_swing.yaml" --out out2 --progress quiet --from-motion fast.csv --interpolation cubic-hermite
     expect_out "^status: converged_certified"
     expect_out "^deviation from the motion: largest"
+    # objective.track: the certified motion nearest a fast swing that ends at the end posture (no
+    # torque term), its deviation printed and in solution.json, and smaller than that of the plan
+    # merely started there (1.40 and 0.52 rad when written).
+    printf 't,q:joint1,q:joint2,qd:joint1,qd:joint2\n0,-1.2,0,0,0\n0.35,0.6,1.0,0,0\n0.7,0.3,0.6,0,0\n' >fast2.csv
+    run 0 "$sipline" plan "$data/planar_swing.yaml" --out out2 --progress quiet --from-motion fast2.csv --interpolation cubic-hermite
+    free=$(sed -nE 's/^deviation from the motion: largest \|q - q_motion\| = ([^ ]+) .*/\1/p' "$work/out.txt")
+    sed -e "s#^  urdf: .*#  urdf: $data/../../../models/planar_2link.urdf#" \
+        -e 's/^  type: torque_change_squared$/  type: none\n  track: {motion: fast2.csv, weight: 100, interpolation: cubic-hermite}/' \
+        "$data/planar_swing.yaml" >track.yaml
+    run 0 "$sipline" plan track.yaml --out out4 --progress quiet --from-motion fast2.csv --interpolation cubic-hermite
+    expect_out "^status: converged_certified"
+    expect_out "^track: deviation from .*fast2.csv: largest \|q - q_motion\| = "
+    tracked=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["track"]["deviation"]["max"])' out4/solution.json)
+    echo "deviation from fast2.csv: $free started there, $tracked tracked"
+    python3 -c 'import sys; a, b = map(float, sys.argv[1:]); sys.exit(0 if a < 0.5 * b else 1)' "$tracked" "$free" ||
+      fail "the tracked plan's deviation $tracked is not below half the untracked one's $free"
+    sed -e 's/weight: 100/weight: 0/' track.yaml >bad_track.yaml
+    run 4 "$sipline" plan bad_track.yaml --out out5
+    expect_err "bad_track.yaml:[0-9]+:[0-9]+: key 'objective.track.weight': value 0 is not in \(0, 1e12\]"
+    sed -e 's/motion: fast2.csv/motion: gone.csv/' track.yaml >bad_track.yaml
+    run 4 "$sipline" plan bad_track.yaml --out out5
+    expect_err "bad_track.yaml:[0-9]+:[0-9]+: key 'objective.track.motion': .*gone.csv: cannot open the motion file"
+    # --step: knots without times (a fixed-step integrator's states), H apart.
+    printf 'q:joint1,q:joint2,qd:joint1,qd:joint2\n-1.2,0,0,0\n-1,0.2,0.5,0.5\n-0.9,0.3,0,0\n' >steps.csv
+    run "0|1|2" "$sipline" certify "$data/planar_swing.yaml" --motion steps.csv --interpolation euler-semi-implicit --step 0.5 --out out6
+    expect_out "^motion: steps.csv, euler-semi-implicit, 2 pieces of degree 2, C\^1 at the breakpoints, T = 1 s"
+    run 4 "$sipline" certify "$data/planar_swing.yaml" --motion steps.csv --interpolation euler-semi-implicit --step -1 --out out6
+    expect_err "--step -1: the knots' step must be a positive finite number of seconds"
+    run 4 "$sipline" certify "$data/planar_swing.yaml" --motion steps.csv --interpolation euler-semi-implicit --out out6
+    expect_err "steps.csv:1: no column 't' \(the knot times, s; or give the fixed step: --step H\)"
+    printf 't,q:joint1,q:joint2,qd:joint1,qd:joint2\n0,-1.2,0,0,0\n0.5,-1,0.2,0.5,0.5\n1.1,-0.9,0.3,0,0\n' >steps.csv
+    run 4 "$sipline" certify "$data/planar_swing.yaml" --motion steps.csv --interpolation euler-semi-implicit --step 0.5 --out out6
+    expect_err "steps.csv:4: column 't': 1.1 s, but knot 2 of step 0.5 s \(--step\) is at 1 s"
     run 4 "$sipline" plan "$data/planar_swing.yaml" --out out3 --from-motion fast.csv
     expect_err "fast.csv: a knot file needs --interpolation KIND"
     run 4 "$sipline" plan "$data/planar_swing.yaml" --out out3 --from-motion fast.csv --interpolation quintic --start "$swing_solution"

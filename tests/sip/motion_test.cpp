@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include <Eigen/LU>
+#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 
@@ -480,6 +483,120 @@ TEST(Motion, BadPiecewisePolynomialsNameTheKey) {
       {"key 'breakpoints[2]'", "does not increase"});
 }
 
+TEST(Motion, AStepsWrenchesAreTheFilesOnTheirWindows) {
+  // The step (two windows of the left sole, [0, 0.3] and [0.7, 1]) standing still with linear
+  // wrenches between 11 knots: the certified wrench spline is the file's on every window's
+  // piece (rigorous bound), and the certificate's enclosures hold every active row at dense
+  // samples of the motion computed independently (the wrenches interpolated in long double).
+  const Problem step = Problem::load(test::examplePath("step.yaml"));
+  MotionKnots k;
+  k.source = "step_motion.csv";
+  k.joints = step.model().jointNames();
+  const int count = 11;
+  const double T = 2.5;
+  for (int i = 0; i < count; ++i) k.t.push_back(i == count - 1 ? T : T * i / (count - 1));
+  k.q.resize(step.numJoints(), count);
+  k.v = Eigen::MatrixXd::Zero(step.numJoints(), count);
+  for (int i = 0; i < count; ++i) k.q.col(i) = step.startPosture();
+  for (const auto& r : step.contactRowNames()) {
+    if (!r.ends_with(".envelope")) k.wrenches.push_back(r);
+  }
+  const auto rows = static_cast<Eigen::Index>(k.wrenches.size());
+  k.w = Eigen::MatrixXd::Zero(rows, count);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (int i = 0; i < count; ++i) {
+      const std::string& name = k.wrenches[static_cast<std::size_t>(r)];
+      k.w(r, i) = name.ends_with(".Fz") ? 150.0 + 7.0 * i
+                                        : (name.ends_with(".Fx") ? 3.0 * std::sin(i) : 0.1 * i);
+    }
+  }
+  const MotionPieces pieces = interpolate(k, Interpolation::cubic_hermite);
+  const MotionFit fit = fitMotion(step, pieces);
+  EXPECT_LT(fit.wrench_deviation, 1e-9) << fit.wrench_deviation_at;
+  EXPECT_FALSE(fit.wrench_deviation_at.empty());
+  const Problem& p = fit.problem;
+  ASSERT_EQ(p.contacts().size(), 2u);
+  // The file's wrench, linear in long double.
+  const auto wrenchAt = [&](Eigen::Index r, long double t) {
+    const std::size_t i = pieceOf(k.t, t);
+    const long double s = (t - k.t[i]) / (static_cast<long double>(k.t[i + 1]) - k.t[i]);
+    return std::pair{
+        (1 - s) * k.w(r, static_cast<Eigen::Index>(i)) +
+            s * k.w(r, static_cast<Eigen::Index>(i + 1)),
+        (k.w(r, static_cast<Eigen::Index>(i + 1)) - k.w(r, static_cast<Eigen::Index>(i))) /
+            (static_cast<long double>(k.t[i + 1]) - k.t[i])};
+  };
+  const Certificate c = certify(p, fit.x, certifyOptions(p.spec(), {.threads = 2}));
+  std::map<std::pair<std::string, int>, const CertificateEntry*> by;
+  for (const auto& e : c.entries) {
+    if (e.interval >= 0) by[{e.constraint, e.interval}] = &e;
+  }
+  const BSpline ws = p.contactSpline(fit.x);
+  const auto names = p.contactRowNames();
+  Workspace<double> work(p.model());
+  Expressions<double> ex;
+  const int n = p.numJoints(), samples = test::kSanitized ? 150 : 700;
+  int misses = 0, checked = 0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  for (int smp = 0; smp < samples; ++smp) {
+    const long double t = static_cast<long double>(T) * (smp + 0.5L) / samples;
+    const double td = static_cast<double>(t);
+    for (int i : test::intervalsAt(p, td, T)) {
+      ContactInputs<double> in;
+      in.value = Eigen::VectorXd::Zero(p.numContactRows());
+      in.rate = Eigen::VectorXd::Zero(p.numContactRows());
+      for (const ExtraContact& xc : p.contacts()) {
+        in.active.push_back(xc.activeOn(i) ? 1 : 0);
+        if (!xc.activeOn(i)) continue;
+        in.value[xc.envelopeRow()] = 1.0;
+        for (int e = 0; e < xc.components; ++e) {
+          const auto r =
+              static_cast<Eigen::Index>(std::find(k.wrenches.begin(), k.wrenches.end(),
+                                                  names[static_cast<std::size_t>(xc.row + e)]) -
+                                        k.wrenches.begin());
+          const auto [w, dw] = wrenchAt(r, t);
+          in.value[xc.row + e] = static_cast<double>(w);
+          in.rate[xc.row + e] = static_cast<double>(dw);
+          // The certified wrench spline is the file's wrench.
+          const double got = ws.evaluateAtTime(td, T, 0)[xc.row + e];
+          if (std::fabs(got - static_cast<double>(w)) > 1e-9 && misses++ < 5) {
+            ADD_FAILURE() << names[static_cast<std::size_t>(xc.row + e)] << " at t = " << td
+                          << ": spline " << got << ", file " << static_cast<double>(w);
+          }
+        }
+      }
+      computeExpressions(p, Eigen::VectorXd(step.startPosture()), zero, zero, zero, in, work, &ex);
+      for (std::size_t r = 0; r < p.rows().size(); ++r) {
+        if (!p.rowActive(static_cast<int>(r), i)) continue;
+        const CertificateEntry* e = by.at({p.rows()[r].name, i});
+        ++checked;
+        if (!contains(e->enclosure, ex.rows[r]) && misses++ < 5) {
+          ADD_FAILURE() << p.rows()[r].name << " at t = " << td << ": " << ex.rows[r]
+                        << " outside [" << e->enclosure.lower() << ", " << e->enclosure.upper()
+                        << "]";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_GT(checked, samples * 10);
+  // A wrench column the problem does not have, and a window end between breakpoints.
+  MotionKnots extra = k;
+  extra.wrenches.push_back("r_hand.Fx");
+  extra.w.conservativeResize(rows + 1, count);
+  extra.w.row(rows).setZero();
+  expectBad([&] { fitMotion(step, interpolate(extra, Interpolation::cubic_hermite)); },
+            {"step_motion.csv",
+             "column 'w:r_hand.Fx' is not a wrench of the problem's extra "
+             "contacts"});
+  MotionKnots shifted = k;
+  shifted.t[3] = 0.8;  // the breakpoint at 0.3 T = 0.75 s moved
+  expectBad([&] { fitMotion(step, interpolate(shifted, Interpolation::cubic_hermite)); },
+            {"step_motion.csv", "the contact window of 'l_sole'",
+             "ends at 0.3 T = 0.75 s, not at "
+             "a breakpoint of the motion"});
+}
+
 TEST(Motion, AContactProblemNamesTheMissingWrenchColumns) {
   const Problem step = Problem::load(test::examplePath("step.yaml"));
   MotionKnots k;
@@ -535,6 +652,227 @@ TEST(Motion, TheProblemsBSplineFitsAMotionOfItsOwnLayout) {
   EXPECT_EQ(dfar.joint, "joint2");
   expectBad([&] { fitProblemToMotion(p, interpolate(far, Interpolation::quintic), 1); },
             {"samples must be >= 2"});
+}
+
+}  // namespace
+}  // namespace sipline::sip
+
+// objective.track (problem.hpp, TrackTerm): the term is the integral of the squared deviation
+// (checked against a long-double Simpson sum of the independently computed interpolant), the
+// optimiser's residual blocks add up to it, a motion of the problem's own spline is its own
+// projection, and bad entries are placed errors.
+namespace sipline::sip {
+namespace {
+
+// A knot file (t, q:, qd:, qdd: of every joint given) of `k`.
+std::string knotFile(const std::string& name, const MotionKnots& k) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "t";
+  for (const char* pre : {"q:", "qd:", "qdd:"}) {
+    for (const auto& j : k.joints) s << "," << pre << j;
+  }
+  s << "\n";
+  for (std::size_t i = 0; i < k.t.size(); ++i) {
+    s << k.t[i];
+    for (const Eigen::MatrixXd* m : {&k.q, &k.v, &k.a}) {
+      for (Eigen::Index j = 0; j < m->rows(); ++j)
+        s << "," << (*m)(j, static_cast<Eigen::Index>(i));
+    }
+    s << "\n";
+  }
+  return writeFile(name, s.str());
+}
+
+// The planar swing with `objective: {type: TYPE, track: TRACK}` (TRACK a YAML flow mapping).
+ProblemSpec trackSpec(const std::string& track, const std::string& type = "torque_change_squared") {
+  std::ifstream in(test::dataPath("planar_swing.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string old = "objective:\n  type: torque_change_squared\n";
+  const auto at = yaml.find(old);
+  EXPECT_NE(at, std::string::npos);
+  yaml.replace(at, old.size(), "objective:\n  type: " + type + "\n  track: " + track + "\n");
+  return parseProblem(yaml, test::dataPath("planar_swing.yaml"),
+                      std::filesystem::path(test::dataPath("planar_swing.yaml")).parent_path());
+}
+
+TEST(MotionTrack, TheTermIsTheIntegralOfTheSquaredDeviation) {
+  const MotionKnots k = swingKnots(13);
+  const std::string file = knotFile("sipline_track_swing.csv", k);
+  const Problem p(trackSpec("{motion: " + file + ", weight: 3.5, interpolation: cubic-hermite}"));
+  ASSERT_NE(p.track(), nullptr);
+  EXPECT_EQ(p.track()->duration, 2.0);
+  const Interpolant f = hermite(k);
+  const long double T_ref = 2.0L;
+  std::vector<double> offsets;
+  for (const auto& [amplitude, T] : {std::pair{0.3, 2.0}, {0.8, 2.7}, {-0.2, 1.1}}) {
+    const Eigen::VectorXd x =
+        test::wobbleMotion(Problem(test::dataSpec("planar_swing.yaml")), amplitude, T, 7u);
+    const BSpline s = p.spline(x);
+    // Simpson on [0, T_ref]: q at the same fraction u = t / T_ref of the plan's duration.
+    const int panels = 2 * 20000;
+    long double sum = 0.0L;
+    for (int i = 0; i <= panels; ++i) {
+      const long double t = T_ref * i / panels;
+      const double u = i == panels ? 1.0 : static_cast<double>(t / T_ref);
+      const Eigen::VectorXd q = s.evaluate(u);
+      long double e = 0.0L;
+      for (int j = 0; j < 2; ++j) {
+        const long double d = q[j] - f(j, t)[0];
+        e += d * d;
+      }
+      sum += (i == 0 || i == panels ? 1 : (i % 2 == 1 ? 4 : 2)) * e;
+    }
+    const double truth = static_cast<double>(3.5L * sum * (T_ref / panels) / 3.0L);
+    const double value = trackValue(p, x);
+    EXPECT_NEAR(value, truth, 1e-9 * truth + 1e-13) << "amplitude " << amplitude;
+    // The optimiser's blocks: half their sum of squares is the term less its floor, and their
+    // Jacobians are the (constant) slopes of their values.
+    double half = 0.0;
+    for (const auto& b : detail::makeTrackResiduals(p)) {
+      std::vector<const double*> params;
+      for (int blk : b->blocks()) params.push_back(x.data() + p.blockOffset(blk));
+      std::vector<double> v(static_cast<std::size_t>(b->numRows()));
+      std::vector<std::vector<double>> jac;
+      std::vector<double*> jp;
+      for (int blk : b->blocks()) {
+        jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+      }
+      for (auto& j : jac) jp.push_back(j.data());
+      ASSERT_TRUE(b->evaluate(params, v.data(), &jp));
+      for (double r : v) half += 0.5 * r * r;
+      for (std::size_t bi = 0; bi < b->blocks().size(); ++bi) {
+        const int blk = b->blocks()[bi], size = p.blockSizes()[blk];
+        for (int e = 0; e < size; ++e) {
+          Eigen::VectorXd xp = x;
+          xp[p.blockOffset(blk) + e] += 1e-3;
+          std::vector<const double*> pp;
+          for (int b2 : b->blocks()) pp.push_back(xp.data() + p.blockOffset(b2));
+          std::vector<double> vp(v.size());
+          ASSERT_TRUE(b->evaluate(pp, vp.data(), nullptr));
+          for (int r = 0; r < b->numRows(); ++r) {
+            EXPECT_NEAR(jac[bi][static_cast<std::size_t>(r * size + e)],
+                        (vp[static_cast<std::size_t>(r)] - v[static_cast<std::size_t>(r)]) / 1e-3,
+                        1e-8);
+          }
+        }
+      }
+    }
+    // The rows of U on fixed columns only (no block) and the floor are constants.
+    offsets.push_back(value - half);
+  }
+  const TrackTerm& t = *p.track();
+  EXPECT_GE(offsets[0], t.weight * t.duration * t.floor);
+  for (double o : offsets) EXPECT_NEAR(o, offsets[0], 1e-10);
+}
+
+TEST(MotionTrack, AMotionOfTheProblemsOwnSplineIsItsOwnProjection) {
+  // Quintic knots of the problem's own B-spline (degree 4, its knots among the knot times)
+  // reproduce it exactly: the projection is the control points, the floor and the term 0.
+  const Problem base = test::dataProblem("planar_swing.yaml");
+  const Eigen::VectorXd x = test::bumpMotion(base, {{"joint1", 0.3}, {"joint2", 0.2}}, 2.0);
+  const BSpline s = base.spline(x);
+  MotionKnots k;
+  k.joints = {"joint1", "joint2"};
+  const int count = 41;
+  k.q.resize(2, count);
+  k.v.resize(2, count);
+  k.a.resize(2, count);
+  for (int i = 0; i < count; ++i) {
+    const double t = i == count - 1 ? 2.0 : 2.0 * i / (count - 1);
+    k.t.push_back(t);
+    k.q.col(i) = s.evaluateAtTime(t, 2.0, 0);
+    k.v.col(i) = s.evaluateAtTime(t, 2.0, 1);
+    k.a.col(i) = s.evaluateAtTime(t, 2.0, 2);
+  }
+  const std::string file = knotFile("sipline_track_own.csv", k);
+  const Problem p(trackSpec("{motion: " + file + ", weight: 1, interpolation: quintic}"));
+  EXPECT_LT((p.track()->reference - base.controlPoints(x)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(p.track()->floor, 1e-18);
+  EXPECT_LT(trackValue(p, x), 1e-16);
+  EXPECT_GT(trackValue(p, test::bumpMotion(base, {{"joint1", 0.31}}, 2.0)), 0.0);
+  // solution.json's track block: the deviation of x from the motion (0 here).
+  PlanResult r;
+  r.x = x;
+  const auto j = nlohmann::json::parse(solutionText(p, r, planOptions(p.spec())));
+  ASSERT_TRUE(j.contains("track"));
+  EXPECT_LT(j["track"]["deviation"]["max"].get<double>(), 1e-9);
+  EXPECT_EQ(j["track"]["weight"].get<double>(), 1.0);
+  EXPECT_EQ(j["track"]["interpolation"].get<std::string>(), "quintic");
+  // The motion's bytes are part of the problem's hash.
+  MotionKnots other = k;
+  other.q(0, 20) += 1e-3;
+  const std::string file2 = knotFile("sipline_track_own2.csv", other);
+  std::filesystem::copy_file(file2, file, std::filesystem::copy_options::overwrite_existing);
+  EXPECT_NE(Problem(trackSpec("{motion: " + file + ", weight: 1, interpolation: quintic}")).hash(),
+            p.hash());
+}
+
+TEST(Motion, AFixedStepGivesTheKnotTimes) {
+  // --step H: states without times (crocoddyl's xs) are knots k H apart; given times are checked.
+  const std::string states = writeFile("sipline_steps.csv",
+                                       "q:joint1,q:joint2,qd:joint1,qd:joint2\n-1.2,0,0,0\n"
+                                       "-1,0.2,0.5,0.5\n-0.9,0.3,0,0\n-0.8,0.3,0,0\n");
+  const MotionPieces m = readMotion(states, "euler-semi-implicit", "--interpolation", 0.1);
+  EXPECT_EQ(m.breakpoints, (std::vector<double>{0.0, 0.1, 0.2, 0.30000000000000004}));
+  EXPECT_EQ(m.lines, (std::vector<int>{2, 3, 4, 5}));
+  // The same knots with their times: the same pieces.
+  const std::string timed = writeFile("sipline_steps_timed.csv",
+                                      "t,q:joint1,q:joint2,qd:joint1,qd:joint2\n0,-1.2,0,0,0\n"
+                                      "0.1,-1,0.2,0.5,0.5\n0.2,-0.9,0.3,0,0\n0.3,-0.8,0.3,0,0\n");
+  const MotionPieces mt = readMotion(timed, "euler-semi-implicit", "--interpolation", 0.1);
+  EXPECT_EQ(mt.breakpoints, m.breakpoints);
+  EXPECT_EQ(mt.coefficients[1][2][2].mid(), m.coefficients[1][2][2].mid());
+  expectBad([&] { readMotion(timed, "euler-semi-implicit", "--interpolation", 0.2); },
+            {"sipline_steps_timed.csv:3: column 't': 0.1 s, but knot 1 of step 0.2 s (--step) is "
+             "at 0.2 s"});
+  expectBad([&] { readMotion(states, "euler-semi-implicit"); },
+            {"sipline_steps.csv:1: no column 't'", "--step H"});
+  expectBad([&] { readMotionKnots(states, -0.1); }, {"--step -0.1", "positive finite"});
+  const std::string json = writeFile(
+      "sipline_steps.json",
+      R"({"format": "sipline-ppoly/1", "breakpoints": [0, 1], "coefficient_order": "ascending",
+          "joints": {"joint1": [[-1.2]], "joint2": [[0]]}})");
+  expectBad([&] { readMotion(json, "", "--interpolation", 0.1); },
+            {"--step", "sipline_steps.json is a piecewise polynomial"});
+}
+
+TEST(MotionTrack, BadTrackEntriesArePlaced) {
+  const std::string file = knotFile("sipline_track_bad.csv", swingKnots(5));
+  const std::string where = "planar_swing.yaml:";
+  for (const std::string weight : {"0", "-1", ".inf", "1e13"}) {
+    expectBad([&] { trackSpec("{motion: " + file + ", weight: " + weight + "}"); },
+              {where, "key 'objective.track.weight'", "is not in (0, 1e12]"});
+  }
+  expectBad([&] { trackSpec("{motion: " + file + ", weight: .nan}"); },
+            {where, "key 'objective.track.weight'", "NaN is not allowed"});
+  expectBad([&] { trackSpec("{motion: " + file + "}"); },
+            {where, "objective.track.weight", "missing required key"});
+  expectBad([&] { trackSpec("{weight: 1}"); },
+            {where, "objective.track.motion", "missing required key"});
+  expectBad([&] { trackSpec("{motion: " + file + ", weight: 1, wieght: 2}"); },
+            {where, "objective.track.wieght", "unknown key"});
+  expectBad([&] { Problem(trackSpec("{motion: no_such_motion.csv, weight: 1}")); },
+            {where, "key 'objective.track.motion'", "no_such_motion.csv: cannot open"});
+  expectBad(
+      [&] { Problem(trackSpec("{motion: " + file + ", weight: 1}")); },
+      {where, "key 'objective.track.motion'", "a knot file needs objective.track.interpolation"});
+  expectBad([&] { Problem(trackSpec("{motion: " + file + ", weight: 1, interpolation: cubic}")); },
+            {where, "key 'objective.track.motion'", "unknown interpolation 'cubic'"});
+  // Joints that do not match the robot's, a motion that does not start at the start posture.
+  MotionKnots k = swingKnots(5);
+  k.joints[1] = "elbow";
+  const std::string wrong = knotFile("sipline_track_joints.csv", k);
+  expectBad(
+      [&] { Problem(trackSpec("{motion: " + wrong + ", weight: 1, interpolation: quintic}")); },
+      {where, "key 'objective.track.motion'", "joint 'elbow' is not a joint of the robot"});
+  k = swingKnots(5);
+  k.q(0, 0) += 0.1;
+  const std::string moved = knotFile("sipline_track_start.csv", k);
+  expectBad(
+      [&] { Problem(trackSpec("{motion: " + moved + ", weight: 1, interpolation: quintic}")); },
+      {where, "key 'objective.track.motion'", "joint 'joint1' starts at"});
 }
 
 }  // namespace

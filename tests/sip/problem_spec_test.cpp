@@ -366,6 +366,7 @@ TEST(ProblemSpec, EveryKeyIsDocumented) {
       {"constraints.frame_box", m + "constraints: {frame_box: [{zzz: 1}]}\n"},
       {"constraints.at_instants", m + "constraints: {at_instants: [{zzz: 1}]}\n"},
       {"objective", m + "objective: {zzz: 1}\n"},
+      {"objective.track", m + "objective: {track: {zzz: 1}}\n"},
       {"evaluation", m + "evaluation: {zzz: 1}\n"},
       {"solver", m + "solver: {zzz: 1}\n"},
       {"certification", m + "certification: {zzz: 1}\n"},

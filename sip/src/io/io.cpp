@@ -95,6 +95,8 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
   j["status"] = toString(result.status);
   // null when the objective could not be evaluated at the motion (PlanResult::objective NaN).
   j["objective"] = std::isfinite(result.objective) ? json(result.objective) : json(nullptr);
+  // objective.track: the term's value and the motion's largest joint deviation from the motion.
+  if (problem.track() != nullptr) j["track"] = json::parse(trackSummaryJson(problem, result.x));
   j["options"] = {{"method", toString(options.method)},
                   {"order", options.taylor_order},
                   {"tighten_by_remainder", options.tighten_by_remainder},

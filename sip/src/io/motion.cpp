@@ -2,6 +2,7 @@
 // B-spline a certificate proves (see motion.hpp).
 #include "sipline/sip/motion.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <nlohmann/json.hpp>
 
@@ -99,7 +100,7 @@ std::vector<std::string> csvFields(const std::string& line) {
 // The columns of trajectory.csv that are outputs (what sipline computes), ignored on reading.
 bool outputColumn(const std::string& name) {
   static const char* kPrefixes[] = {
-      "tau:", "w:", "x:", "y:", "z:", "err:", "cx:", "cy:", "cz:", "g:", "gap:"};
+      "tau:", "x:", "y:", "z:", "err:", "cx:", "cy:", "cz:", "g:", "gap:"};
   static const char* kNames[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "zmp_x", "zmp_y"};
   for (const char* p : kPrefixes) {
     if (name.starts_with(p)) return true;
@@ -155,6 +156,40 @@ long double evalMid(const std::vector<Interval>& c, long double s, int derivativ
   return sum;
 }
 
+// The ends of knot interval i of one joint, each number of the file enclosed: h = t_{i+1} - t_i,
+// q, q' and q'' at both ends (q' and q'' 0 when the knots have none).
+struct PieceEnds {
+  Interval h, q0, q1, v0, v1, a0, a1;
+};
+
+// coefficients[j][i] = piece(ends, j, i) for every joint j and piece i: every kind's pieces from
+// their knot interval's ends (a joint's pieces in order, i ascending).
+template <class Piece>
+void fillPieces(const MotionKnots& k, MotionPieces& p, const Piece& piece) {
+  const auto I = [](double v) { return Interval(v); };
+  const std::size_t n = k.joints.size(), np = k.t.size() - 1;
+  // The kinds that need q' or q'' have checked their shape (interpolate, need).
+  const auto shaped = [&](const Eigen::MatrixXd& m) {
+    return m.rows() == static_cast<Eigen::Index>(n) &&
+           m.cols() == static_cast<Eigen::Index>(np + 1);
+  };
+  const bool has_v = shaped(k.v), has_a = shaped(k.a);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto ji = static_cast<Eigen::Index>(j);
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      PieceEnds e{I(k.t[i + 1]) - I(k.t[i]),
+                  I(k.q(ji, ii)),
+                  I(k.q(ji, ii + 1)),
+                  I(has_v ? k.v(ji, ii) : 0.0),
+                  I(has_v ? k.v(ji, ii + 1) : 0.0),
+                  I(has_a ? k.a(ji, ii) : 0.0),
+                  I(has_a ? k.a(ji, ii + 1) : 0.0)};
+      p.coefficients[j][i] = piece(e, j, i);
+    }
+  }
+}
+
 std::string place(const MotionKnots& k, std::size_t knot) {
   const int line = knot < k.lines.size() ? k.lines[knot] : 0;
   return line > 0 ? k.source + ":" + std::to_string(line)
@@ -180,7 +215,11 @@ Interpolation parseInterpolation(const std::string& text, const std::string& whe
                               list + ")");
 }
 
-MotionKnots readMotionKnots(const std::string& path) {
+MotionKnots readMotionKnots(const std::string& path, double step) {
+  if (!(step >= 0.0) || !std::isfinite(step)) {
+    throw std::invalid_argument("--step " + numberText(step) +
+                                ": the step must be a positive finite number of seconds");
+  }
   const std::string bytes = readBytes(path, "motion file");
   MotionKnots out;
   out.source = path;
@@ -206,6 +245,7 @@ MotionKnots readMotionKnots(const std::string& path) {
            header[c] + "'";
   };
   std::vector<int> role(header.size(), -1);
+  std::vector<int> wrench_of(header.size(), -1);  // a w: column's wrench row
   std::map<std::string, int> joint_index;
   std::array<std::vector<int>, 3> has;  // per derivative: the joints with a column
   int t_col = -1;
@@ -220,6 +260,13 @@ MotionKnots readMotionKnots(const std::string& path) {
     if (h == "t") {
       t_col = static_cast<int>(c);
       role[c] = 0;
+      continue;
+    }
+    if (h.starts_with("w:")) {
+      // An extra contact's wrench component (fitMotion checks the names against the problem).
+      if (h.size() == 2) throw std::invalid_argument(col(c) + ": no wrench row after the prefix");
+      wrench_of[c] = static_cast<int>(out.wrenches.size());
+      out.wrenches.push_back(h.substr(2));
       continue;
     }
     int d = -1;
@@ -251,9 +298,10 @@ MotionKnots readMotionKnots(const std::string& path) {
     has[static_cast<std::size_t>(d)].push_back(j);
     role[c] = 1 + 3 * j + d;
   }
-  if (t_col < 0) {
+  if (t_col < 0 && step == 0.0) {
     throw std::invalid_argument(path + ":" + std::to_string(header_line) +
-                                ": no column 't' (the knot times, s)");
+                                ": no column 't' (the knot times, s; or give the fixed step: "
+                                "--step H)");
   }
   if (out.joints.empty()) {
     throw std::invalid_argument(path + ":" + std::to_string(header_line) +
@@ -284,7 +332,7 @@ MotionKnots readMotionKnots(const std::string& path) {
     }
     std::vector<double> values(header.size(), 0.0);
     for (std::size_t c = 0; c < f.size(); ++c) {
-      if (role[c] < 0) continue;
+      if (role[c] < 0 && wrench_of[c] < 0) continue;
       double v = 0.0;
       const char* b = f[c].data();
       const char* e = b + f[c].size();
@@ -296,7 +344,18 @@ MotionKnots readMotionKnots(const std::string& path) {
       }
       values[c] = v;
     }
-    const double t = values[static_cast<std::size_t>(t_col)];
+    double t = t_col >= 0 ? values[static_cast<std::size_t>(t_col)] : 0.0;
+    if (step > 0.0) {
+      // Knot k at k H (one rounding); a given time must be that one.
+      const double at = static_cast<double>(out.t.size()) * step;
+      if (t_col >= 0 && !(std::fabs(t - at) <= 1e-9 * std::max(at, step))) {
+        throw std::invalid_argument(path + ":" + std::to_string(number) +
+                                    ": column 't': " + numberText(t) + " s, but knot " +
+                                    std::to_string(out.t.size()) + " of step " + numberText(step) +
+                                    " s (--step) is at " + numberText(at) + " s");
+      }
+      t = at;
+    }
     if (!out.t.empty() && !(t > out.t.back())) {
       throw std::invalid_argument(
           path + ":" + std::to_string(number) + ": column 't': " + numberText(t) +
@@ -311,8 +370,10 @@ MotionKnots readMotionKnots(const std::string& path) {
   out.q.setZero(static_cast<Eigen::Index>(n), k);
   if (!has[1].empty()) out.v.setZero(static_cast<Eigen::Index>(n), k);
   if (!has[2].empty()) out.a.setZero(static_cast<Eigen::Index>(n), k);
+  if (!out.wrenches.empty()) out.w.setZero(static_cast<Eigen::Index>(out.wrenches.size()), k);
   for (Eigen::Index r = 0; r < k; ++r) {
     for (std::size_t c = 0; c < header.size(); ++c) {
+      if (wrench_of[c] >= 0) out.w(wrench_of[c], r) = rows[static_cast<std::size_t>(r)][c];
       if (role[c] < 1) continue;
       const int j = (role[c] - 1) / 3, d = (role[c] - 1) % 3;
       Eigen::MatrixXd& m = d == 0 ? out.q : (d == 1 ? out.v : out.a);
@@ -356,13 +417,19 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
       throw std::invalid_argument(knots.source + ": " + column + " must be joints x knots");
     }
   };
-  for (const Eigen::MatrixXd* m : {&knots.q, &knots.v, &knots.a}) {
+  if (knots.w.rows() != static_cast<Eigen::Index>(knots.wrenches.size()) ||
+      (knots.w.size() != 0 && knots.w.cols() != static_cast<Eigen::Index>(nk))) {
+    throw std::invalid_argument(knots.source + ": the wrenches must be wrench rows x knots");
+  }
+  for (const Eigen::MatrixXd* m : {&knots.q, &knots.v, &knots.a, &knots.w}) {
     for (Eigen::Index j = 0; j < m->rows(); ++j) {
       for (Eigen::Index i = 0; i < m->cols(); ++i) {
         if (!std::isfinite((*m)(j, i))) {
-          throw std::invalid_argument(place(knots, static_cast<std::size_t>(i)) + ": joint '" +
-                                      knots.joints[static_cast<std::size_t>(j)] +
-                                      "': a value is not a finite number");
+          throw std::invalid_argument(
+              place(knots, static_cast<std::size_t>(i)) +
+              (m == &knots.w ? ": wrench '" + knots.wrenches[static_cast<std::size_t>(j)]
+                             : ": joint '" + knots.joints[static_cast<std::size_t>(j)]) +
+              "': a value is not a finite number");
         }
       }
     }
@@ -376,50 +443,49 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
   p.digest = knots.digest;
   const std::size_t np = nk - 1;
   p.coefficients.assign(n, std::vector<std::vector<Interval>>(np));
+  // The wrenches: linear between the knots, whatever joins the joints.
+  p.wrenches = knots.wrenches;
+  p.wrench_coefficients.assign(knots.wrenches.size(), std::vector<std::vector<Interval>>(np));
+  for (std::size_t r = 0; r < knots.wrenches.size(); ++r) {
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto ri = static_cast<Eigen::Index>(r), ii = static_cast<Eigen::Index>(i);
+      const Interval w0(knots.w(ri, ii)), w1(knots.w(ri, ii + 1));
+      p.wrench_coefficients[r][i] = {w0,
+                                     (w1 - w0) / (Interval(knots.t[i + 1]) - Interval(knots.t[i]))};
+    }
+  }
   const auto I = [](double v) { return Interval(v); };
   switch (kind) {
     case Interpolation::cubic_hermite:
       need(knots.v, "qd:", "velocities (qd)");
       p.degree = 3;
       p.continuity = 1;
-      for (std::size_t j = 0; j < n; ++j) {
-        for (std::size_t i = 0; i < np; ++i) {
-          const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
-          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
-          const Interval q0 = I(knots.q(ji, ii)), q1 = I(knots.q(ji, ii + 1));
-          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
-          const Interval s = (q1 - q0) / h;  // the chord's slope
-          p.coefficients[j][i] = {q0, v0, (Interval(3.0) * s - Interval(2.0) * v0 - v1) / h,
-                                  (v0 + v1 - Interval(2.0) * s) / (h * h)};
-        }
-      }
+      fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
+        const Interval s = (e.q1 - e.q0) / e.h;  // the chord's slope
+        return std::vector<Interval>{e.q0, e.v0,
+                                     (Interval(3.0) * s - Interval(2.0) * e.v0 - e.v1) / e.h,
+                                     (e.v0 + e.v1 - Interval(2.0) * s) / (e.h * e.h)};
+      });
       break;
     case Interpolation::quintic:
       need(knots.v, "qd:", "velocities (qd)");
       need(knots.a, "qdd:", "accelerations (qdd)");
       p.degree = 5;
       p.continuity = 2;
-      for (std::size_t j = 0; j < n; ++j) {
-        for (std::size_t i = 0; i < np; ++i) {
-          const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
-          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
-          const Interval q0 = I(knots.q(ji, ii)), q1 = I(knots.q(ji, ii + 1));
-          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
-          const Interval a0 = I(knots.a(ji, ii)), a1 = I(knots.a(ji, ii + 1));
-          // The end conditions on c3 h^3 + c4 h^4 + c5 h^5 and its derivatives:
-          // D = q1 - q0 - v0 h - a0 h^2 / 2, E = v1 - v0 - a0 h, F = a1 - a0.
-          const Interval h2 = h * h;
-          const Interval D = q1 - q0 - v0 * h - a0 * h2 / Interval(2.0);
-          const Interval E = v1 - v0 - a0 * h;
-          const Interval F = a1 - a0;
-          const Interval c3 =
-              (Interval(10.0) * D - Interval(4.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h);
-          const Interval c4 = (Interval(-15.0) * D + Interval(7.0) * E * h - F * h2) / (h2 * h2);
-          const Interval c5 =
-              (Interval(6.0) * D - Interval(3.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h2 * h);
-          p.coefficients[j][i] = {q0, v0, a0 / Interval(2.0), c3, c4, c5};
-        }
-      }
+      fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
+        // The end conditions on c3 h^3 + c4 h^4 + c5 h^5 and its derivatives:
+        // D = q1 - q0 - v0 h - a0 h^2 / 2, E = v1 - v0 - a0 h, F = a1 - a0.
+        const Interval h = e.h, h2 = h * h;
+        const Interval D = e.q1 - e.q0 - e.v0 * h - e.a0 * h2 / Interval(2.0);
+        const Interval E = e.v1 - e.v0 - e.a0 * h;
+        const Interval F = e.a1 - e.a0;
+        const Interval c3 =
+            (Interval(10.0) * D - Interval(4.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h);
+        const Interval c4 = (Interval(-15.0) * D + Interval(7.0) * E * h - F * h2) / (h2 * h2);
+        const Interval c5 =
+            (Interval(6.0) * D - Interval(3.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h2 * h);
+        return std::vector<Interval>{e.q0, e.v0, e.a0 / Interval(2.0), c3, c4, c5};
+      });
       break;
     case Interpolation::natural_cubic:
     case Interpolation::clamped_cubic: {
@@ -433,12 +499,14 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
       std::vector<long double> h(np);
       for (std::size_t i = 0; i < np; ++i)
         h[i] = static_cast<long double>(knots.t[i + 1]) - knots.t[i];
+      // Second derivatives M (joints x knots): per joint the tridiagonal system (Thomas, long
+      // double), in floating point; the pieces are then the cubics through the knots with them.
+      Eigen::MatrixXd M(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nk));
       for (std::size_t j = 0; j < n; ++j) {
         const auto ji = static_cast<Eigen::Index>(j);
         const auto qv = [&](std::size_t i) {
           return static_cast<long double>(knots.q(ji, static_cast<Eigen::Index>(i)));
         };
-        // Second derivatives M_0 .. M_{nk-1}: the tridiagonal system (Thomas, long double).
         std::vector<long double> lo(nk, 0.0L), di(nk, 1.0L), up(nk, 0.0L), rhs(nk, 0.0L);
         for (std::size_t i = 1; i + 1 < nk; ++i) {
           lo[i] = h[i - 1];
@@ -462,48 +530,43 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
           di[i] -= w * up[i - 1];
           rhs[i] -= w * rhs[i - 1];
         }
-        std::vector<double> M(nk);
         long double next = rhs[nk - 1] / di[nk - 1];
-        M[nk - 1] = static_cast<double>(next);
+        M(ji, static_cast<Eigen::Index>(nk - 1)) = static_cast<double>(next);
         for (std::size_t i = nk - 1; i-- > 0;) {
           next = (rhs[i] - up[i] * next) / di[i];
-          M[i] = static_cast<double>(next);
-        }
-        // The cubic through q_i, q_{i+1} with q'' = M_i, M_{i+1} at its ends.
-        for (std::size_t i = 0; i < np; ++i) {
-          const Interval hi = I(knots.t[i + 1]) - I(knots.t[i]);
-          const Interval q0 = I(knots.q(ji, static_cast<Eigen::Index>(i)));
-          const Interval q1 = I(knots.q(ji, static_cast<Eigen::Index>(i + 1)));
-          const Interval m0 = I(M[i]), m1 = I(M[i + 1]);
-          p.coefficients[j][i] = {q0,
-                                  (q1 - q0) / hi - hi * (Interval(2.0) * m0 + m1) / Interval(6.0),
-                                  m0 / Interval(2.0), (m1 - m0) / (Interval(6.0) * hi)};
+          M(ji, static_cast<Eigen::Index>(i)) = static_cast<double>(next);
         }
       }
+      // The cubic through q_i, q_{i+1} with q'' = M_i, M_{i+1} at its ends.
+      fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
+        const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
+        const Interval m0 = I(M(ji, ii)), m1 = I(M(ji, ii + 1));
+        return std::vector<Interval>{
+            e.q0, (e.q1 - e.q0) / e.h - e.h * (Interval(2.0) * m0 + m1) / Interval(6.0),
+            m0 / Interval(2.0), (m1 - m0) / (Interval(6.0) * e.h)};
+      });
       break;
     }
     case Interpolation::euler_semi_implicit: {
       need(knots.v, "qd:", "velocities (qd)");
       p.degree = 2;
       p.continuity = 1;
-      for (std::size_t j = 0; j < n; ++j) {
-        const auto ji = static_cast<Eigen::Index>(j);
-        Interval q = I(knots.q(ji, 0));
-        for (std::size_t i = 0; i < np; ++i) {
-          const auto ii = static_cast<Eigen::Index>(i);
-          const Interval h = I(knots.t[i + 1]) - I(knots.t[i]);
-          const Interval v0 = I(knots.v(ji, ii)), v1 = I(knots.v(ji, ii + 1));
-          const Interval a = (v1 - v0) / h;
-          p.coefficients[j][i] = {q, v0, a / Interval(2.0)};
-          q = q + v0 * h + a * h * h / Interval(2.0);
-          const double drift = mag(q - I(knots.q(ji, ii + 1)));
-          if (drift > p.knot_drift) {
-            p.knot_drift = drift;
-            p.knot_drift_joint = knots.joints[j];
-            p.knot_drift_time = knots.t[i + 1];
-          }
+      // q integrated from q_0 along the pieces of each joint (fillPieces goes through a joint's
+      // pieces in order): its value at the piece's start.
+      Interval q(0.0);
+      fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
+        if (i == 0) q = e.q0;
+        const Interval a = (e.v1 - e.v0) / e.h;
+        std::vector<Interval> c{q, e.v0, a / Interval(2.0)};
+        q = q + e.v0 * e.h + a * e.h * e.h / Interval(2.0);
+        const double drift = mag(q - e.q1);
+        if (drift > p.knot_drift) {
+          p.knot_drift = drift;
+          p.knot_drift_joint = knots.joints[j];
+          p.knot_drift_time = knots.t[i + 1];
         }
-      }
+        return c;
+      });
       break;
     }
     case Interpolation::piecewise_polynomial:
@@ -634,7 +697,7 @@ MotionPieces readPiecewisePolynomial(const std::string& path) {
 }
 
 MotionPieces readMotion(const std::string& path, const std::string& interpolation,
-                        const std::string& where) {
+                        const std::string& where, double step) {
   bool is_json = std::filesystem::path(path).extension() == ".json";
   if (!is_json) {
     std::ifstream in(path);
@@ -650,6 +713,10 @@ MotionPieces readMotion(const std::string& path, const std::string& interpolatio
                                   " is a piecewise polynomial (JSON): its pieces are given "
                                   "(omit the flag or give piecewise-polynomial)");
     }
+    if (step != 0.0) {
+      throw std::invalid_argument("--step: " + path +
+                                  " is a piecewise polynomial (JSON): its breakpoints are given");
+    }
     return readPiecewisePolynomial(path);
   }
   if (interpolation.empty()) {
@@ -658,7 +725,7 @@ MotionPieces readMotion(const std::string& path, const std::string& interpolatio
                                 "euler-semi-implicit)");
   }
   const Interpolation kind = parseInterpolation(interpolation, where);
-  return interpolate(readMotionKnots(path), kind);
+  return interpolate(readMotionKnots(path, step), kind);
 }
 
 Problem motionProblem(const ProblemSpec& spec, int order, const std::vector<double>& knots) {
@@ -674,6 +741,9 @@ Problem motionProblem(const ProblemSpec& spec, int order, const std::vector<doub
   std::ostringstream layout;
   layout << "\n# sipline motion layout: order " << order << ", knots";
   for (double u : knots) layout << ' ' << numberText(u);
+  // The extra contacts' wrenches are the motion's own on their whole windows (fitMotion).
+  for (ExtraContactSpec& c : s.contacts) c.envelope_whole_window = true;
+  if (!s.contacts.empty()) layout << "; contact envelopes 1 on their whole windows";
   s.text += layout.str();
   s.text += '\n';
   return Problem(std::move(s));
@@ -761,16 +831,40 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
   const ProblemSpec& spec = problem.spec();
   const std::string& src = motion.source;
   const auto lineOf = [&](std::size_t i) { return breakpointPlace(motion, i); };
+  // The extra contacts' wrenches: one for every wrench row of the problem, none other.
+  std::vector<int> wrench_row_of;  // per contact row (envelopes -1): its row in the motion
   if (!problem.contacts().empty()) {
     std::string missing;
     for (const auto& r : problem.contactRowNames()) {
-      if (!r.ends_with(".envelope")) missing += (missing.empty() ? "" : ", ") + ("w:" + r);
+      const auto it = std::find(motion.wrenches.begin(), motion.wrenches.end(), r);
+      if (r.ends_with(".envelope")) {
+        wrench_row_of.push_back(-1);
+      } else if (it == motion.wrenches.end()) {
+        missing += (missing.empty() ? "" : ", ") + ("w:" + r);
+      } else {
+        wrench_row_of.push_back(static_cast<int>(it - motion.wrenches.begin()));
+      }
     }
-    SourceLocation w = spec.contacts.front().where;
-    throw std::invalid_argument(
-        src + ": the problem has extra contacts (" + w.describe() + "): their wrench columns (" +
-        missing +
-        ") are needed, and sipline does not certify motions of problems with extra contacts yet");
+    if (!missing.empty()) {
+      SourceLocation w = spec.contacts.front().where;
+      throw std::invalid_argument(src + ": the problem has extra contacts (" + w.describe() +
+                                  "): their wrench columns are missing: " + missing +
+                                  " (N, N m in the contact frame's axes, as trajectory.csv "
+                                  "writes them)");
+    }
+  }
+  const auto names_rows = problem.contactRowNames();
+  for (const auto& r : motion.wrenches) {
+    if (std::find(names_rows.begin(), names_rows.end(), r) == names_rows.end() ||
+        r.ends_with(".envelope")) {
+      std::string list;
+      for (const auto& x : names_rows) {
+        if (!x.ends_with(".envelope")) list += (list.empty() ? "" : ", ") + ("w:" + x);
+      }
+      throw std::invalid_argument(src + ": column 'w:" + r +
+                                  "' is not a wrench of the problem's extra contacts (" +
+                                  (list.empty() ? std::string("it has none") : list) + ")");
+    }
   }
   const std::vector<double>& bp = motion.breakpoints;
   const std::size_t np = bp.size() - 1;
@@ -781,8 +875,26 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
     return motion
         .coefficients[static_cast<std::size_t>(row_of[static_cast<std::size_t>(joint)])][piece];
   };
-  // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1).
-  const int K = d + 1, mult = d - c;
+  // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1). With
+  // extra contacts d times (C^0: the wrenches are linear pieces; the joints' pieces are still
+  // exactly the B-spline's).
+  const bool contacts = !problem.contacts().empty();
+  const int K = d + 1, mult = contacts ? d : d - c;
+  // Each window's ends at breakpoints (the motion problem's knots).
+  for (const ExtraContactSpec& cs : spec.contacts) {
+    for (const double e : {cs.start, cs.end}) {
+      if (e == 0.0 || e == 1.0) continue;
+      const bool on =
+          std::any_of(bp.begin(), bp.end(), [&](double t) { return std::fabs(t / T - e) <= 1e-9; });
+      if (!on) {
+        throw std::invalid_argument(src + ": the contact window of '" + cs.frame + "' (" +
+                                    cs.where_window.describe() + ") ends at " + numberText(e) +
+                                    " T = " + numberText(e * T) +
+                                    " s, not at a breakpoint of the motion: every piece must lie "
+                                    "in one contact phase");
+      }
+    }
+  }
   std::vector<double> tk(static_cast<std::size_t>(K), 0.0);
   for (std::size_t i = 1; i < np; ++i) tk.insert(tk.end(), static_cast<std::size_t>(mult), bp[i]);
   tk.insert(tk.end(), static_cast<std::size_t>(K), T);
@@ -814,8 +926,44 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
       P(j, i) = static_cast<double>(blossom(mid, bp[piece], args));
     }
   }
-  MotionFit fit{motionProblem(spec, K, uk), Eigen::VectorXd(), {}, {}, {}, motion};
-  fit.x = fit.problem.decisionVector(P, T);
+  MotionFit fit{motionProblem(spec, K, uk), Eigen::VectorXd(), {}, {}, 0.0, {}, {}, motion};
+  // The contacts' control points: on each wrench point, the blossom of the wrench's piece in its
+  // support inside the window (the file's wrench on the window; outside it no row reads it); the
+  // envelope 1 on the wrench points (motionProblem).
+  Eigen::MatrixXd W;
+  if (contacts) {
+    const Problem& mp = fit.problem;
+    W = Eigen::MatrixXd::Zero(mp.numContactRows(), m);
+    for (const ExtraContact& xc : mp.contacts()) {
+      const double ts = xc.start * T, te = xc.end * T;
+      std::size_t first = np, last = 0;  // the pieces inside the window
+      for (std::size_t i = 0; i < np; ++i) {
+        if (bp[i] >= ts - 1e-9 * T && bp[i + 1] <= te + 1e-9 * T) {
+          first = std::min(first, i);
+          last = std::max(last, i);
+        }
+      }
+      for (int i : xc.wrench_points) {
+        for (int r = 0; r < d; ++r)
+          args[static_cast<std::size_t>(r)] = tk[static_cast<std::size_t>(i + 1 + r)];
+        const double middle = 0.5 * (args.front() + args.back());
+        std::size_t piece =
+            static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), middle) - bp.begin());
+        piece = std::clamp(piece == 0 ? std::size_t{0} : piece - 1, first, last);
+        for (int e = 0; e < xc.components; ++e) {
+          const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
+          const auto& cw = motion.wrench_coefficients[static_cast<std::size_t>(row)][piece];
+          std::vector<long double> mid(cw.size());
+          for (std::size_t k = 0; k < cw.size(); ++k) mid[k] = cw[k].mid();
+          mid.resize(static_cast<std::size_t>(d) + 1, 0.0L);
+          // Rounded to the wrench unit's multiples that double holds (a power of two: exact).
+          W(xc.row + e, i) = static_cast<double>(blossom(mid, bp[piece], args));
+        }
+      }
+      for (int i : xc.envelope_points) W(xc.envelopeRow(), i) = 1.0;
+    }
+  }
+  fit.x = fit.problem.decisionVector(P, T, W);
   // The representation error: on each span's time domain, |declared piece - B-spline| for q, q',
   // q'' (span i is piece i: one non-empty span per piece).
   const BSpline spline = fit.problem.spline(fit.x);
@@ -840,6 +988,31 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
           fit.deviation[k] = e;
           fit.deviation_at[k] = names[static_cast<std::size_t>(j)] + " on [" + numberText(bp[i]) +
                                 ", " + numberText(bp[i + 1]) + "] s";
+        }
+      }
+    }
+  }
+  // The wrenches' representation error on the pieces inside each window.
+  if (contacts) {
+    const BSpline ws = fit.problem.contactSpline(fit.x);
+    for (const ExtraContact& xc : fit.problem.contacts()) {
+      for (std::size_t i = 0; i < np; ++i) {
+        const double ua = bp[i] / T, ub = bp[i + 1] == T ? 1.0 : bp[i + 1] / T;
+        if (ua < xc.start - 1e-9 || ub > xc.end + 1e-9) continue;
+        const SpanModels<kFitOrder> sm = spanModels<kFitOrder>(ws, static_cast<int>(i), T);
+        const Interval domain = sm.q.front().domain().interval();
+        for (int e = 0; e < xc.components; ++e) {
+          const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
+          const auto& cw = motion.wrench_coefficients[static_cast<std::size_t>(row)][i];
+          const FitModel diff =
+              pieceModel(cw, bp[i], domain, 0) - sm.q[static_cast<std::size_t>(xc.row + e)];
+          const double err = mag(bernsteinBound(diff));
+          if (fit.wrench_deviation_at.empty() || err > fit.wrench_deviation) {
+            fit.wrench_deviation = err;
+            fit.wrench_deviation_at = "w:" + motion.wrenches[static_cast<std::size_t>(row)] +
+                                      " on [" + numberText(bp[i]) + ", " + numberText(bp[i + 1]) +
+                                      "] s";
+          }
         }
       }
     }
@@ -931,6 +1104,153 @@ MotionDeviation motionDeviation(const Problem& problem, const Eigen::VectorXd& x
   return out;
 }
 
+// ---- objective.track ----
+
+namespace {
+// The n-point Gauss-Legendre rule on [0, 1] (nodes and weights, long double): exact for
+// polynomials of degree up to 2 n - 1.
+struct GaussRule {
+  std::vector<long double> x, w;
+};
+GaussRule gaussLegendre(int n) {
+  GaussRule g;
+  for (int i = 0; i < n; ++i) {
+    // Newton on P_n from the Chebyshev-like guess; P_n and P_n' by the three-term recurrence.
+    long double z = std::cos(3.14159265358979323846264338327950288L * (i + 0.75L) / (n + 0.5L));
+    long double dp = 0.0L;
+    for (int it = 0; it < 100; ++it) {
+      long double p0 = 1.0L, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const long double p2 = ((2.0L * k - 1.0L) * z * p1 - (k - 1.0L) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0L);
+      const long double step = p1 / dp;
+      z -= step;
+      if (std::fabs(step) < 1e-19L) break;
+    }
+    g.x.push_back((1.0L - z) / 2.0L);
+    g.w.push_back(1.0L / ((1.0L - z * z) * dp * dp));  // 2 / ((1 - z^2) P'^2), halved for [0, 1]
+  }
+  return g;
+}
+
+// The subintervals of [0, 1] on which both the problem's B-spline (its knots) and the motion
+// (its breakpoints over T_ref) are single polynomials, and the motion's piece on each.
+struct CommonPiece {
+  double a = 0.0, b = 0.0;
+  std::size_t piece = 0;
+};
+std::vector<CommonPiece> commonPieces(const Eigen::VectorXd& knots, const MotionPieces& m) {
+  const std::vector<double>& bp = m.breakpoints;
+  const double T = bp.back();
+  std::vector<double> cuts(knots.data(), knots.data() + knots.size());
+  for (double t : bp) cuts.push_back(t == T ? 1.0 : t / T);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<CommonPiece> out;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double a = std::max(cuts[i], 0.0), b = std::min(cuts[i + 1], 1.0);
+    if (!(b > a)) continue;
+    const double mid = 0.5 * (a + b) * T;
+    std::size_t p =
+        static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), mid) - bp.begin());
+    p = std::min(bp.size() - 2, p == 0 ? 0 : p - 1);
+    out.push_back({a, b, p});
+  }
+  return out;
+}
+
+// Enough Gauss-Legendre points for the products of a basis function (degree K - 1) or of the
+// motion (degree d) with either.
+int trackRulePoints(int order, int degree) { return std::max(order - 1, degree) + 1; }
+}  // namespace
+
+void Problem::resolveTrack() {
+  const TrackSpec& ts = spec_.objective.track;
+  if (ts.motion.empty()) return;
+  auto term = std::make_shared<TrackTerm>();
+  auto motion = std::make_shared<MotionPieces>();
+  try {
+    *motion = readMotion(ts.motion, ts.interpolation, "objective.track.interpolation");
+    term->motion_rows = checkedMotionRows(*this, *motion);
+  } catch (const std::invalid_argument& e) {
+    fail(ts.where_motion, e.what());
+  }
+  term->weight = ts.weight;
+  term->duration = motion->breakpoints.back();
+  const int n = numJoints(), m = numControlPoints(), K = splineOrder();
+  const BSpline probe(K, knots_, Eigen::MatrixXd::Zero(1, m));
+  const GaussRule rule = gaussLegendre(trackRulePoints(K, motion->degree));
+  // G = int N N^T du, B(:, j) = int N r_j du, rr_j = int r_j^2 du (long double sums).
+  Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> G =
+      Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>::Zero(m, m);
+  Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> B =
+      Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>::Zero(m, n);
+  std::vector<long double> rr(static_cast<std::size_t>(n), 0.0L);
+  const long double T = term->duration;
+  for (const CommonPiece& c : commonPieces(knots_, *motion)) {
+    const long double h = static_cast<long double>(c.b) - c.a;
+    const long double t0 = motion->breakpoints[c.piece];
+    for (std::size_t g = 0; g < rule.x.size(); ++g) {
+      const long double u = c.a + h * rule.x[g], wg = h * rule.w[g];
+      int first = 0;
+      const Eigen::VectorXd N = probe.basisFunctions(static_cast<double>(u), &first);
+      for (int a = 0; a < K; ++a) {
+        for (int b = 0; b < K; ++b) G(first + a, first + b) += wg * N[a] * N[b];
+      }
+      for (int j = 0; j < n; ++j) {
+        const auto& coef =
+            motion->coefficients[static_cast<std::size_t>(term->motion_rows[j])][c.piece];
+        const long double r = evalMid(coef, u * T - t0, 0);
+        for (int a = 0; a < K; ++a) B(first + a, j) += wg * N[a] * r;
+        rr[static_cast<std::size_t>(j)] += wg * r * r;
+      }
+    }
+  }
+  const Eigen::MatrixXd Gd = G.cast<double>();
+  const Eigen::LLT<Eigen::MatrixXd> llt(Gd);
+  if (llt.info() != Eigen::Success) {
+    fail(ts.where, "the Gram matrix of the spline's basis is not positive definite");
+  }
+  term->gram_factor = llt.matrixU();
+  term->reference = llt.solve(B.cast<double>()).transpose();  // n x m
+  double floor = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const Eigen::VectorXd rj = term->reference.row(j).transpose();
+    floor += static_cast<double>(rr[static_cast<std::size_t>(j)]) - rj.dot(Gd * rj);
+  }
+  term->floor = std::max(0.0, floor);
+  term->motion = std::move(motion);
+  track_ = std::move(term);
+}
+
+double trackValue(const Problem& problem, const Eigen::VectorXd& x) {
+  const TrackTerm* t = problem.track();
+  if (t == nullptr) return 0.0;
+  const Eigen::MatrixXd d = problem.controlPoints(x) - t->reference;  // n x m
+  const double quad = (t->gram_factor * d.transpose()).squaredNorm();
+  return t->weight * t->duration * (quad + t->floor);
+}
+
+std::string trackSummaryJson(const Problem& problem, const Eigen::VectorXd& x) {
+  const TrackTerm* t = problem.track();
+  if (t == nullptr) return "null";
+  const MotionPieces& m = *t->motion;
+  const MotionDeviation d = motionDeviation(problem, x, m);
+  const json j = {{"motion", std::filesystem::absolute(m.source).lexically_normal().string()},
+                  {"sha256", m.digest},
+                  {"interpolation", toString(m.interpolation)},
+                  {"weight", t->weight},
+                  {"motion_duration", t->duration},
+                  {"value", trackValue(problem, x)},
+                  {"floor", t->weight * t->duration * t->floor},
+                  // The largest |q(u T) - q_motion(u T_ref)| at 1000 fractions u of the durations.
+                  {"deviation", {{"max", d.max}, {"joint", d.joint}, {"t", d.t}}}};
+  return j.dump();
+}
+
 namespace {
 json motionJson(const MotionFit& fit) {
   const MotionPieces& m = fit.pieces;
@@ -953,6 +1273,11 @@ json motionJson(const MotionFit& fit) {
         {"q_at", fit.deviation_at[0]},
         {"qd_at", fit.deviation_at[1]},
         {"qdd_at", fit.deviation_at[2]}}}};
+  if (!m.wrenches.empty()) {
+    // The extra contacts' wrenches: linear between the breakpoints, the same kind of bound.
+    j["wrench_representation_error"] = {{"max", fit.wrench_deviation},
+                                        {"at", fit.wrench_deviation_at}};
+  }
   if (m.interpolation == Interpolation::euler_semi_implicit) {
     j["knot_drift"] = {
         {"max", m.knot_drift}, {"joint", m.knot_drift_joint}, {"t", m.knot_drift_time}};
@@ -979,6 +1304,7 @@ std::string motionSolutionText(const MotionFit& fit, int taylor_order) {
   json j = json::parse(solutionText(fit.problem, r, options));
   j["status"] = "motion";
   j.erase("objective");
+  j.erase("track");
   j.erase("solver");
   j.erase("worst_constraints");
   const Eigen::VectorXd& knots = fit.problem.knots();

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -14,21 +15,46 @@ namespace sipline::sip {
 
 using nlohmann::json;
 
+namespace {
+// The files every folder has besides solution.json and certificate.json, and the stale ones.
+std::vector<std::string> writeMotionFiles(
+    const Problem& problem, const Eigen::VectorXd& x, bool certified, int samples,
+    const std::function<std::string(const std::string&)>& path_of) {
+  writeTrajectory(path_of("trajectory.csv"), problem, x, samples);
+  writeModels(path_of("models.json"), problem, x, "");
+  const bool collisions = !problem.clearanceTerms().empty();
+  if (collisions) writeCollisions(path_of("collisions.json"), problem);
+  writeFigureFacts(path_of("figures.json"), problem);
+  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
+  if (!certified) stale.emplace_back("certificate.json");
+  if (!collisions) stale.emplace_back("collisions.json");
+  return stale;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (!f) throw std::runtime_error(path + ": writing failed");
+}
+}  // namespace
+
 std::vector<std::string> writePlanFolder(
     const Problem& problem, const PlanResult& result, const PlanOptions& options, int samples,
     const std::function<std::string(const std::string&)>& path_of) {
   checkRange(samples, ranges::kSamples, "samples");
   writeSolution(path_of("solution.json"), problem, result, options);
   if (options.certify) writeCertificate(path_of("certificate.json"), problem, result.certificate);
-  writeTrajectory(path_of("trajectory.csv"), problem, result.x, samples);
-  writeModels(path_of("models.json"), problem, result.x, "");
-  const bool collisions = !problem.clearanceTerms().empty();
-  if (collisions) writeCollisions(path_of("collisions.json"), problem);
-  writeFigureFacts(path_of("figures.json"), problem);
-  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
-  if (!options.certify) stale.emplace_back("certificate.json");
-  if (!collisions) stale.emplace_back("collisions.json");
-  return stale;
+  return writeMotionFiles(problem, result.x, options.certify, samples, path_of);
+}
+
+std::vector<std::string> writePlanFolder(
+    const MotionFit& fit, const Certificate& certificate, int samples,
+    const std::function<std::string(const std::string&)>& path_of) {
+  checkRange(samples, ranges::kSamples, "samples");
+  writeText(path_of("solution.json"), motionSolutionText(fit, certificate.taylor_order));
+  writeText(path_of("certificate.json"), motionCertificateText(fit, certificate));
+  return writeMotionFiles(fit.problem, fit.x, true, samples, path_of);
 }
 
 namespace {

@@ -1,5 +1,6 @@
 // Resolution of a problem spec against its robot (see problem.hpp).
 #include "sipline/sip/problem.hpp"
+#include "sipline/sip/motion.hpp"
 
 #include "rows/extra_contact.hpp"
 #include "rows/frame_pose.hpp"
@@ -245,9 +246,12 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   buildLayout();
   buildRows();
   checkFrictionRanges();
+  resolveTrack();
+  // objective.track: the tracked motion's bytes are part of the problem (its objective).
   hash_ = problemHash(
       spec_.text + "\n--urdf--\n" +
-      (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)));
+      (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)) +
+      (track_ ? "\n--track--\n" + track_->motion->digest : std::string()));
 }
 
 // Mimic joints: q_m = a q_k + b on coordinate k's spline. Position: q_m in [lo_m, hi_m] for
@@ -976,7 +980,8 @@ void Problem::resolveContacts(const Data<double>& start_data) {
     for (int i = 0; i < m; ++i) {
       const double lo = knots_[i], hi = knots_[i + k];
       if (lo < x.end && hi > x.start) x.wrench_points.push_back(i);
-      if (lo >= x.start && hi <= x.end) x.envelope_points.push_back(i);
+      if (c.envelope_whole_window ? lo < x.end && hi > x.start : lo >= x.start && hi <= x.end)
+        x.envelope_points.push_back(i);
     }
     if (x.envelope_points.empty()) {
       fail(c.where_window,

@@ -458,7 +458,7 @@ void readBoundary(const Reader& b, ProblemSpec& p) {
 }
 
 void readObjective(const Reader& o, ProblemSpec& p) {
-  o.allowOnly({"type", "weight", "joints", "contact_wrench_weight"});
+  o.allowOnly({"type", "weight", "joints", "contact_wrench_weight", "track"});
   p.objective.type = o.choice("type", ObjectiveType::torque_change_squared,
                               {{"torque_change_squared", ObjectiveType::torque_change_squared},
                                {"torque_squared", ObjectiveType::torque_squared},
@@ -466,6 +466,32 @@ void readObjective(const Reader& o, ProblemSpec& p) {
   p.objective.weight = o.number("weight", 1.0, 0.0, 1e12);
   p.objective.joints = o.get<std::vector<std::string>>("joints", {});
   p.objective.contact_wrench_weight = o.number("contact_wrench_weight", 0.0, 0.0, 1e12);
+  if (o.has("track")) {
+    // objective.track: {motion: FILE, weight: w, interpolation: KIND}; the file is read (and its
+    // joints, duration and start checked) when the problem is resolved.
+    const Reader t = o.child("track");
+    t.allowOnly({"motion", "weight", "interpolation"});
+    TrackSpec& track = p.objective.track;
+    track.where = t.where();
+    track.motion = t.get<std::string>("motion");
+    track.where_motion = t.where("motion");
+    if (track.motion.empty()) {
+      throw std::invalid_argument(track.where_motion.describe() + ": an empty file name");
+    }
+    if (std::filesystem::path(track.motion).is_relative()) {
+      track.motion = (std::filesystem::path(p.base_dir) / track.motion).lexically_normal().string();
+    }
+    track.interpolation = t.get<std::string>("interpolation", "");
+    track.where_interpolation = t.where("interpolation");
+    const SourceLocation where_weight = t.where("weight");
+    track.weight = t.get<double>("weight");
+    if (!(track.weight > 0.0) || !std::isfinite(track.weight) || track.weight > 1e12) {
+      throw std::invalid_argument(where_weight.describe() + ": value " +
+                                  detail::numberText(track.weight) +
+                                  " is not in (0, 1e12] (the weight of the deviation from the "
+                                  "motion, 1 / (rad^2 s))");
+    }
+  }
 }
 
 void readEvaluation(const Reader& e, ProblemSpec& p) {

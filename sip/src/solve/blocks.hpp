@@ -68,6 +68,10 @@ std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
 std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem,
                                                                          double safety = 0.0);
 
+// objective.track (problem.hpp, TrackTerm): one block per row of the Gram factor U, on the
+// columns of its band; none without objective.track.
+std::vector<std::shared_ptr<ResidualBlock>> makeTrackResiduals(const Problem& problem);
+
 // Row labels of a block made above (for reporting the worst constraints).
 std::string describeRow(const ResidualBlock& block, int row);
 

@@ -79,6 +79,7 @@ void addBlocks(const Problem& problem, const PlanOptions& options,
   for (auto& b : detail::makeInstantResiduals(problem, options.alm.constraint_tolerance))
     alm->add(b);
   for (auto& b : detail::makeDerivativeLimitResiduals(problem, options.safety)) alm->add(b);
+  for (auto& b : detail::makeTrackResiduals(problem)) alm->add(b);
 }
 
 // uncertain, plan: corners (docs/method.md, section 9): the rows that depend on the parameters

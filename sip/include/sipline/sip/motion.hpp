@@ -61,6 +61,11 @@ struct MotionKnots {
   std::vector<double> t;
   std::vector<std::string> joints;
   Eigen::MatrixXd q, v, a;  // joints x knots; v and a 0 x 0 when not given
+  // The extra contacts' wrenches (columns "w:ROW", ROW one of Problem::contactRowNames() but the
+  // envelopes, e.g. "l_sole@0.7.Fz"; N or N m in the contact frame's axes, as trajectory.csv
+  // writes them): wrench rows x knots, 0 x 0 when the file has none. Linear between knots.
+  std::vector<std::string> wrenches;
+  Eigen::MatrixXd w;
   std::vector<int> lines;
   std::string digest;  // SHA-256 of the file's bytes (empty: not from a file)
 };
@@ -72,7 +77,10 @@ struct MotionKnots {
 // (std::invalid_argument naming FILE:LINE and the column): an unknown column, a repeated column,
 // a field that is not a finite number, a row of the wrong length, knots not increasing, qd or
 // qdd columns given for some joints only.
-MotionKnots readMotionKnots(const std::string& path);
+// step > 0 (--step H: a fixed-step integrator's or DDP's nodes, H apart): knot k is at k H, and
+// the `t` column is optional (a file of states alone, as crocoddyl's xs); when given, each of
+// its times must be k H (to 1e-9 relative: the file line and both times named otherwise).
+MotionKnots readMotionKnots(const std::string& path, double step = 0.0);
 
 // A motion as polynomial pieces on breakpoints 0 = t_0 < ... < t_P = T: joint j on piece i is
 // p(t) = sum_k c_k (t - t_i)^k, c = coefficients[j][i] (degree + 1 intervals, ascending powers;
@@ -85,6 +93,10 @@ struct MotionPieces {
   std::vector<std::string> joints;
   int degree = 3, continuity = 1;
   std::vector<std::vector<std::vector<Interval>>> coefficients;
+  // The extra contacts' wrench rows (MotionKnots::wrenches) and their pieces, [row][piece] as
+  // `coefficients` (linear: C^0 at the breakpoints).
+  std::vector<std::string> wrenches;
+  std::vector<std::vector<std::vector<Interval>>> wrench_coefficients;
   std::vector<int> lines;  // file line of each breakpoint (0: unknown)
   std::string digest;      // of the file (empty: not from a file)
   // euler_semi_implicit: the largest |q_file(t_k) - q(t_k)| over the knots (rad or m, an upper
@@ -110,9 +122,10 @@ MotionPieces readPiecewisePolynomial(const std::string& path);
 
 // A motion file: JSON (a '.json' name or text starting with '{') read as a piecewise polynomial
 // (`interpolation` empty or "piecewise-polynomial"), else a knot file joined by `interpolation`
-// (required). `where` names the flag in messages ("--interpolation").
+// (required). `where` names the flag in messages ("--interpolation"). step > 0: the knots' fixed
+// step (readMotionKnots); a JSON file has no knots (std::invalid_argument).
 MotionPieces readMotion(const std::string& path, const std::string& interpolation,
-                        const std::string& where = "--interpolation");
+                        const std::string& where = "--interpolation", double step = 0.0);
 
 // The problem `spec` with the spline of a motion: order K, m control points, the knots (u = t/T,
 // clamped on [0, 1]) given, and every boundary tie relaxed (no rest, start and end postures
@@ -130,6 +143,9 @@ struct MotionFit {
   // q, q', q'' (rad, rad/s, rad/s^2 or m ...), and where each is largest ("JOINT on [t0, t1] s").
   std::array<double, 3> deviation{0.0, 0.0, 0.0};
   std::array<std::string, 3> deviation_at;
+  // With extra contacts: the same bound for the wrenches (N or N m) over their windows' pieces.
+  double wrench_deviation = 0.0;
+  std::string wrench_deviation_at;
   // Where q'' jumps (continuity < 2): each interior breakpoint [s] and the largest jump
   // |q''(t+) - q''(t-)| over the joints there (midpoint values) and its joint.
   struct Jump {
@@ -142,8 +158,12 @@ struct MotionFit {
 
 // Checks `motion` against `problem` and builds the B-spline: every joint of the model given
 // (none unknown), t_0 = 0, the duration t_P within the problem's duration bounds, the start at
-// the problem's start posture (when fixed; within 1e-6 rad or m per joint), no extra contacts
-// (their wrenches are not read yet: the message says so, and names the missing w: columns).
+// the problem's start posture (when fixed; within 1e-6 rad or m per joint),
+// and, for a problem with extra contacts, a wrench for each of their rows (the message names the
+// missing w: columns) and none other, each window's ends at breakpoints of the motion. With extra
+// contacts the B-spline is C^0 at every breakpoint (the wrenches' pieces are linear), its wrench
+// spline the motion's wrenches on each window (motionProblem: the envelope 1 on the whole window,
+// so that the wrench certified is the file's, not one vanishing at the window's ends).
 // std::invalid_argument naming the motion's source, line and joint.
 MotionFit fitMotion(const Problem& problem, const MotionPieces& motion);
 
@@ -166,6 +186,17 @@ struct MotionDeviation {
 };
 MotionDeviation motionDeviation(const Problem& problem, const Eigen::VectorXd& x,
                                 const MotionPieces& motion, int samples = 1000);
+
+// ---- objective.track (problem.hpp, TrackTerm) ----
+
+// The track term at x: w * integral over [0, T_ref] of sum_j (q_j(t T / T_ref) - q_ref_j(t))^2 dt
+// (rad^2 s times w; its floor included: what no motion of the problem's spline can fit). 0
+// without objective.track.
+double trackValue(const Problem& problem, const Eigen::VectorXd& x);
+// The track block of solution.json (JSON text of one object; "null" without objective.track):
+// the motion file, its SHA-256, interpolation, weight, the term's value and floor, and the
+// largest joint deviation of x from the motion (motionDeviation).
+std::string trackSummaryJson(const Problem& problem, const Eigen::VectorXd& x);
 
 // The motion block of solution.json and certificate.json (JSON text of one object): the file,
 // its SHA-256, the interpolation, the B-spline's continuity, the representation error and the

@@ -13,6 +13,7 @@
 
 #include "sipline/sip/certify.hpp"
 #include "sipline/sip/evaluate.hpp"
+#include "sipline/sip/motion.hpp"
 #include "sipline/sip/plan.hpp"
 #include "sipline/sip/problem.hpp"
 
@@ -28,6 +29,12 @@ namespace sipline::sip {
 // `samples`).
 std::vector<std::string> writePlanFolder(
     const Problem& problem, const PlanResult& result, const PlanOptions& options, int samples,
+    const std::function<std::string(const std::string&)>& path_of);
+// The folder of a motion planned elsewhere (`sipline certify PROBLEM --motion FILE --out DIR`):
+// the same files of fit.problem and fit.x, solution.json and certificate.json those of the motion
+// (motionSolutionText, motionCertificateText: the motion block with its representation error).
+std::vector<std::string> writePlanFolder(
+    const MotionFit& fit, const Certificate& certificate, int samples,
     const std::function<std::string(const std::string&)>& path_of);
 
 // What the figures and the page draw of the resolved problem that solution.json, certificate.json

@@ -100,6 +100,26 @@ struct UncertainParameter {
   int offset_axis = -1;  // 0, 1, 2: an axis of a payload's offset box; -1: a mass or a scale
 };
 
+struct MotionPieces;  // motion.hpp
+
+// objective.track resolved (TrackSpec): the tracked motion r(u) = q_ref(u T_ref), u = t / T, and
+// the term as a quadratic form in the control points P (numJoints x m):
+//   w T_ref int_0^1 sum_j (q_j(u) - r_j(u))^2 du
+//     = w T_ref (sum_j (P_j - R_j)^T G (P_j - R_j) + floor),
+// G the Gram matrix of the B-spline basis on [0, 1] (G = U^T U, U upper triangular), R the L2
+// projection of r onto the spline's space (G R_j = int N r_j) and floor what no spline of the
+// problem can fit (sum_j int r_j^2 - R_j^T G R_j). The integrals are Gauss-Legendre sums exact for
+// the polynomial pieces of the common refinement of the knots and the motion's breakpoints (up to
+// rounding).
+struct TrackTerm {
+  std::shared_ptr<const MotionPieces> motion;
+  std::vector<int> motion_rows;         // per joint of the model: its row in the motion
+  double weight = 0.0, duration = 0.0;  // w, T_ref
+  Eigen::MatrixXd gram_factor;          // U (m x m, upper triangular)
+  Eigen::MatrixXd reference;            // R (numJoints x m)
+  double floor = 0.0;
+};
+
 class Problem {
  public:
   // Resolves the spec (loads the URDF, checks names). Errors: std::invalid_argument naming the
@@ -207,6 +227,8 @@ class Problem {
     double weight = 1.0;
   };
   const Objective& objective() const { return objective_; }
+  // objective.track resolved (null without it).
+  const TrackTerm* track() const { return track_ ? track_.get() : nullptr; }
   // Duration bounds [s], and whether the joint position limits are constraints.
   double minDuration() const { return spec_.duration.min; }
   double maxDuration() const { return spec_.duration.max; }
@@ -284,6 +306,7 @@ class Problem {
   void addInstantRows();
   void resolveObjective();
   void resolveWrenchObjective();
+  void resolveTrack();  // sip/src/io/motion.cpp (it reads the motion)
   void resolveContacts(const Data<double>& start_data);
   void resolveUncertain();
   void checkFrictionRanges() const;
@@ -305,6 +328,7 @@ class Problem {
   std::vector<int> objective_joints_, row_frames_;
   bool needs_tau_dot_ = false;
   Objective objective_;
+  std::shared_ptr<const TrackTerm> track_;
   Placement<double> sole_ = Placement<double>::identity();
   std::string hash_;
   std::vector<ExtraContact> contacts_;

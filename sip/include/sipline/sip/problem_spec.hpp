@@ -188,9 +188,13 @@ struct ExtraContactSpec {
   std::optional<Eigen::Vector3d> target_rpy;
   double position_tolerance = 1e-3;     // m, certified bound per axis of the held position
   double orientation_tolerance = 1e-2;  // certified bound per rotation-matrix entry
-  SourceLocation where;                 // the `frame` key
-  SourceLocation where_window;          // the `window` key
-  SourceLocation where_target;          // the `target` key (or the entry)
+  // Not a key of the file: a motion planned elsewhere (motionProblem, docs/motion-files.md) gives
+  // the wrench on the whole window, not vanishing at its ends: the envelope s_c is then 1 on the
+  // window (its control points are the wrench points), so that w_c = w^_c there.
+  bool envelope_whole_window = false;
+  SourceLocation where;         // the `frame` key
+  SourceLocation where_window;  // the `window` key
+  SourceLocation where_target;  // the `target` key (or the entry)
 };
 
 struct ConstraintsSpec {
@@ -204,12 +208,23 @@ struct ConstraintsSpec {
   std::vector<InstantSpec> at_instants;
 };
 
+// objective.track (docs/motion-files.md, Repair): the deviation from a motion planned elsewhere,
+// w * integral over [0, T_ref] of sum_j (q_j(t T / T_ref) - q_ref_j(t))^2 dt (T_ref the motion's
+// duration, T the plan's: compared at equal fractions of the durations), beside the objective.
+struct TrackSpec {
+  std::string motion;         // the motion file (resolved against the problem file); empty: none
+  std::string interpolation;  // a knot file's (motion.hpp, Interpolation); empty for JSON
+  double weight = 0.0;        // w > 0 [1 / (rad^2 s)]
+  SourceLocation where, where_motion, where_interpolation;
+};
+
 struct ObjectiveSpec {
   ObjectiveType type = ObjectiveType::torque_change_squared;
   double weight = 1.0;
   std::vector<std::string> joints;  // empty: all
   // w_W of the contact-wrench term (docs/method.md, section 7): 0 off; needs extra contacts.
   double contact_wrench_weight = 0.0;
+  TrackSpec track;  // objective.track
 };
 
 struct EvaluationSpec {
