@@ -7,8 +7,11 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 
 #include "elementary_impl.hpp"
 
@@ -88,7 +91,48 @@ double mpfrBound(Elementary f, double v, bool up) {
   return mpfr_get_d(s.r, rnd);
 }
 
+namespace {
+// sin and cos of one argument come in pairs (a Taylor model's sin and cos at its centre and at its
+// range's ends: seriesSinCos): one mpfr_sin_cos gives both, each correctly rounded in the
+// direction asked (the same numbers as mpfr_sin and mpfr_cos; its ternary value is s + 4 c, each
+// 0 when exact), about 0.65 of the two calls' time. The other's bounds wait in a small per-thread
+// memo keyed by the argument's bits (direct-mapped: the last arguments of one evaluation).
+struct SinCosMemo {
+  std::uint64_t bits = 0;
+  bool valid = false;
+  double sin_lo = 0.0, sin_hi = 0.0, cos_lo = 0.0, cos_hi = 0.0;
+};
+constexpr std::size_t kMemoSlots = 8;
+
+const SinCosMemo& sinCosBounds(double v) {
+  thread_local std::array<SinCosMemo, kMemoSlots> memo{};
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  SinCosMemo& m = memo[(bits ^ (bits >> 29) ^ (bits >> 47)) % kMemoSlots];
+  if (m.valid && m.bits == bits) return m;
+  Scratch& s = scratch();
+  mpfr_set_d(s.x, v, MPFR_RNDN);  // exact
+  // y = the largest 53-bit number <= sin v, r = the same for cos v; unless exact, the next ones
+  // are above.
+  const int ternary = mpfr_sin_cos(s.y, s.r, s.x, MPFR_RNDD);
+  m.sin_lo = mpfr_get_d(s.y, MPFR_RNDD);
+  if ((ternary & 3) != 0) mpfr_nextabove(s.y);
+  m.sin_hi = mpfr_get_d(s.y, MPFR_RNDU);
+  m.cos_lo = mpfr_get_d(s.r, MPFR_RNDD);
+  if ((ternary >> 2) != 0) mpfr_nextabove(s.r);
+  m.cos_hi = mpfr_get_d(s.r, MPFR_RNDU);
+  m.bits = bits;
+  m.valid = true;
+  return m;
+}
+}  // namespace
+
 void mpfrBounds(Elementary f, double v, double* lo, double* hi) {
+  if ((f == Elementary::sin || f == Elementary::cos) && std::isfinite(v)) {
+    const SinCosMemo& m = sinCosBounds(v);
+    *lo = f == Elementary::sin ? m.sin_lo : m.cos_lo;
+    *hi = f == Elementary::sin ? m.sin_hi : m.cos_hi;
+    return;
+  }
   Scratch& s = scratch();
   mpfr_set_d(s.x, v, MPFR_RNDN);
   // r = the largest 53-bit number <= f(v); unless exact, the next one is > f(v).

@@ -134,6 +134,49 @@ TEST(ElementaryContainment, UnaryFunctionsInBothBackends) {
   }
 }
 
+// MPFR computes sin and cos of one argument together (mpfr_sin_cos) and keeps the other for the
+// next call: interleaved sin and cos of many arguments (some sharing the memo's slots, each asked
+// several times and in both orders), points and intervals, are still correctly rounded and
+// contain the truth.
+TEST(ElementaryContainment, MpfrSinAndCosInAnyOrderOfArguments) {
+  ScopedElementaryBackend guard(ElementaryBackend::mpfr);
+  Rng rng(20261225);
+  Containment check("sin/cos order");
+  std::vector<double> args;
+  for (int i = 0; i < 64; ++i) args.push_back(uniform(rng, -7.0, 7.0));
+  args.push_back(0.0);
+  args.push_back(-0.0);
+  args.push_back(1e-5);
+  int points = 0, rounded = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const double a = args[(i * 37 + static_cast<std::size_t>(pass) * 11) % args.size()];
+      const double b = args[(i * 13 + 5) % args.size()];
+      const bool sin_first = (i + static_cast<std::size_t>(pass)) % 2 == 0;
+      for (int k = 0; k < 2; ++k) {
+        const bool is_sin = (k == 0) == sin_first;
+        const Interval p = is_sin ? sin(Interval(a)) : cos(Interval(a));
+        const Mp truth = is_sin ? sin(Mp(a)) : cos(Mp(a));
+        ++points;
+        rounded += correctlyRounded(p, truth) ? 1 : 0;
+        if (!correctlyRounded(p, truth)) {
+          ADD_FAILURE() << (is_sin ? "sin " : "cos ") << describe(a) << ": " << toString(p)
+                        << " vs [" << describe(truth.toDouble(MPFR_RNDD)) << ", "
+                        << describe(truth.toDouble(MPFR_RNDU)) << "]";
+        }
+        const Interval x(std::min(a, b), std::max(a, b));
+        const Interval r = is_sin ? sin(x) : cos(x);
+        for (const double t : samplePoints(rng, x.lower(), x.upper(), 4)) {
+          check.check(r, is_sin ? sin(Mp(t)) : cos(Mp(t)),
+                      [&] { return std::string(is_sin ? "sin" : "cos") + " of " + toString(x); });
+        }
+      }
+    }
+  }
+  EXPECT_EQ(rounded, points);
+  EXPECT_EQ(check.misses(), 0);
+}
+
 // Intervals of a few ulps around huge arguments: the endpoint values are exact reductions, and an
 // extremum inside is found (MPFR) or the result is the sound [-1, 1] (libm beyond 2^40).
 TEST(ElementaryContainment, SinCosOfHugeArguments) {
