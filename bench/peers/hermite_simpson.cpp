@@ -21,14 +21,17 @@
 //               (at the knots and midpoints); the problem file's
 //               boundary: its start and end postures, rest (v = a = 0) at the ends that have it
 //   objective   w / ref sum_i sum_j (tau_{i+1,j} - tau_{i,j})^2 / h (the torque-change integral
-//               by finite differences; ref: objectiveReference, as sipline's optimiser)
+//               by finite differences; ref: objectiveReference, as sipline's optimiser), and
+//               the extra contacts' wrench term (trapezoid) when contact_wrench_weight is set
 // Derivatives: the row expressions on sipline's optimiser Jet (forward mode, chunks of 32
 // directions); the Hessian of the Lagrangian by IPOPT's L-BFGS.
 //
 // Usage: peer_collocation [PROBLEM.yaml] [--intervals N,...] [--out DIR] [--max-iter I]
 //   PROBLEM defaults to examples/kick.yaml, N to 20,50,100, DIR to out/peer-collocation, I to
-//   1000. A problem with extra contacts (examples/step.yaml) is refused: certify --motion does not
-//   read contact wrenches yet (docs/motion-files.md).
+//   1000. A problem with extra contacts (examples/step.yaml): their wrenches are variables at the
+//   knots (0 outside their windows, each window's rows at its knots), exported as w: columns
+//   (linear between the knots); the objective's contact-wrench term on them (the root's wrench,
+//   not a variable here, is left out of it).
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -64,13 +67,15 @@ double wallSeconds() {
 
 struct Layout {
   int n = 0, intervals = 0;
+  int nw = 0;  // the extra contacts' wrench components (all contacts), per knot
   int knots() const { return intervals + 1; }
   int q(int k) const { return 4 * n * k; }
   int v(int k) const { return 4 * n * k + n; }
   int a(int k) const { return 4 * n * k + 2 * n; }
   int tau(int k) const { return 4 * n * k + 3 * n; }
   int am(int i) const { return 4 * n * knots() + n * i; }
-  int size() const { return 4 * n * knots() + n * intervals; }
+  int w(int k) const { return 4 * n * knots() + n * intervals + nw * k; }
+  int size() const { return 4 * n * knots() + n * intervals + nw * knots(); }
 };
 
 class HermiteSimpson final : public Ipopt::TNLP {
@@ -78,6 +83,23 @@ class HermiteSimpson final : public Ipopt::TNLP {
   HermiteSimpson(const Problem& p, int intervals) : p_(p), ws_(p.model()) {
     L_.n = p.numJoints();
     L_.intervals = intervals;
+    // The extra contacts' wrenches at the knots (units of Problem::wrenchUnit(), 0 outside their
+    // windows): per contact its components, the rows of contactControlPoints but the envelopes.
+    for (const ExtraContact& c : p.contacts()) {
+      for (int e = 0; e < c.components; ++e) wrench_rows_.push_back({c.index, c.row + e});
+    }
+    L_.nw = static_cast<int>(wrench_rows_.size());
+    // The objective's contact-wrench term (objective.contact_wrench_weight) on the extra
+    // contacts' wrenches: gain^2 (unit x)^2 per wrench variable, by the trapezoid rule.
+    wrench_gain2_.assign(wrench_rows_.size(), 0.0);
+    for (const Problem::WrenchFactor& f : p.objectiveWrenchFactors()) {
+      if (f.contact < 0) continue;  // the root's wrench: not a variable of this transcription
+      const ExtraContact& c = p.contacts()[static_cast<std::size_t>(f.contact)];
+      for (std::size_t w = 0; w < wrench_rows_.size(); ++w) {
+        if (wrench_rows_[w].second == c.row + f.component)
+          wrench_gain2_[w] = f.gain * f.gain * p.wrenchUnit() * p.wrenchUnit();
+      }
+    }
     T_ = p.initialDuration();
     h_ = T_ / intervals;
     const int n = L_.n;
@@ -178,14 +200,21 @@ class HermiteSimpson final : public Ipopt::TNLP {
         x_u[L_.tau(k) + j] = std::min(tr.hi, kInf);
       }
     }
+    for (int k = 0; k < L_.knots(); ++k) {
+      for (int w = 0; w < L_.nw; ++w) {
+        if (!active(wrench_rows_[static_cast<std::size_t>(w)].first, k))
+          x_l[L_.w(k) + w] = x_u[L_.w(k) + w] = 0.0;
+      }
+    }
     std::fill(g_l, g_l + m, 0.0);
     std::fill(g_u, g_u + m, 0.0);
     for (int k = 0; k < L_.knots(); ++k) {
       int c = knot_offset_[static_cast<std::size_t>(k)] + nj;
       for (int r : path_rows_) {
         const Row& row = p_.rows()[static_cast<std::size_t>(r)];
-        g_l[c] = row.lo <= -1e299 ? -kInf : row.scale * row.lo;
-        g_u[c] = row.hi >= 1e299 ? kInf : row.scale * row.hi;
+        const bool on = p_.rowActiveAt(r, u(k));  // an extra contact's rows: in its window
+        g_l[c] = !on || row.lo <= -1e299 ? -kInf : row.scale * row.lo;
+        g_u[c] = !on || row.hi >= 1e299 ? kInf : row.scale * row.hi;
         ++c;
       }
       // instant rows: equalities (0)
@@ -210,8 +239,21 @@ class HermiteSimpson final : public Ipopt::TNLP {
     VectorX<double> q = p_.startPosture(), z = VectorX<double>::Zero(nj);
     Workspace<double> ws(p_.model());
     Expressions<double> ex;
-    computeExpressions(p_, q, z, z, z, ContactInputs<double>{}, ws, &ex);
+    // The wrenches: the problem's initial guess's (its static split, s w^), per knot.
+    const Eigen::VectorXd x0 = p_.initialGuess();
     for (int k = 0; k < L_.knots(); ++k) {
+      Eigen::VectorXd wk;
+      if (L_.nw > 0) {
+        const Eigen::VectorXd cs = p_.contactSpline(x0).evaluate(u(k));
+        wk.resize(L_.nw);
+        for (int w = 0; w < L_.nw; ++w) {
+          const auto& [c, row] = wrench_rows_[static_cast<std::size_t>(w)];
+          const ExtraContact& xc = p_.contacts()[static_cast<std::size_t>(c)];
+          wk[w] = active(c, k) ? cs[xc.envelopeRow()] * cs[row] / p_.wrenchUnit() : 0.0;
+          x[L_.w(k) + w] = wk[w];
+        }
+      }
+      computeExpressions(p_, q, z, z, z, contactInputs<double>(k, x), ws, &ex);
       for (int j = 0; j < nj; ++j) {
         x[L_.q(k) + j] = q[j];
         x[L_.tau(k) + j] =
@@ -229,6 +271,13 @@ class HermiteSimpson final : public Ipopt::TNLP {
         f += d * d / h_;
       }
     }
+    for (int k = 0; k < L_.knots(); ++k) {
+      const double c = (k == 0 || k == L_.intervals ? 0.5 : 1.0) * h_;
+      for (int w = 0; w < L_.nw; ++w) {
+        const double x_w = x[L_.w(k) + w];
+        f += c * wrench_gain2_[static_cast<std::size_t>(w)] * x_w * x_w;
+      }
+    }
     f *= weight_;
     return true;
   }
@@ -239,6 +288,13 @@ class HermiteSimpson final : public Ipopt::TNLP {
         const double d = 2.0 * weight_ * (x[L_.tau(i + 1) + j] - x[L_.tau(i) + j]) / h_;
         g[L_.tau(i + 1) + j] += d;
         g[L_.tau(i) + j] -= d;
+      }
+    }
+    for (int k = 0; k < L_.knots(); ++k) {
+      const double c = (k == 0 || k == L_.intervals ? 0.5 : 1.0) * h_;
+      for (int w = 0; w < L_.nw; ++w) {
+        g[L_.w(k) + w] +=
+            2.0 * weight_ * c * wrench_gain2_[static_cast<std::size_t>(w)] * x[L_.w(k) + w];
       }
     }
     return true;
@@ -264,15 +320,16 @@ class HermiteSimpson final : public Ipopt::TNLP {
       }
       Workspace<double> ws(p_.model());
       Expressions<double> ex;
-      computeExpressions(p_, q, v, a, z, ContactInputs<double>{}, ws, &ex);
+      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x), ws, &ex);
       int c = knot_offset_[static_cast<std::size_t>(k)];
       for (int j = 0; j < nj; ++j) {
         g[c++] = x[L_.tau(k) + j] -
                  ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
       }
       for (int r : path_rows_) {
-        g[c++] =
-            p_.rows()[static_cast<std::size_t>(r)].scale * ex.rows[static_cast<std::size_t>(r)];
+        g[c++] = p_.rowActiveAt(r, u(k)) ? p_.rows()[static_cast<std::size_t>(r)].scale *
+                                               ex.rows[static_cast<std::size_t>(r)]
+                                         : 0.0;
       }
       for (const auto& [ir, kk] : instants_) {
         if (kk == k) g[c++] = instantValue<double>(ir, q, v);
@@ -310,7 +367,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
         for (double w : {1.0, -1.0, -h_ / 6, -4 * h_ / 6, -h_ / 6}) values[e++] = w;
       }
     }
-    const int nin = 3 * nj;
+    const int nin = 3 * nj + L_.nw;
     for (int k = 0; k < L_.knots(); ++k) {
       // Rows of this knot x the 3 n inputs (q, v, a), by Jet chunks.
       const int c0 = knot_offset_[static_cast<std::size_t>(k)];
@@ -324,12 +381,19 @@ class HermiteSimpson final : public Ipopt::TNLP {
           a[j] = Jet(x[L_.a(k) + j]);
           z[j] = Jet(0.0);
         }
+        ContactInputs<Jet> in = contactInputs<Jet>(k, x);
         for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) {
+          if (d >= 3 * nj) {
+            // A wrench variable: its contact row, in units of the wrench unit.
+            in.value[wrench_rows_[static_cast<std::size_t>(d - 3 * nj)].second].v[d - chunk] =
+                p_.wrenchUnit();
+            continue;
+          }
           VectorX<Jet>& target = d < nj ? q : (d < 2 * nj ? v : a);
           target[d % nj].v[d - chunk] = 1.0;
         }
         Expressions<Jet> ex;
-        computeExpressions(p_, q, v, a, z, ContactInputs<Jet>{}, ws_, &ex);
+        computeExpressions(p_, q, v, a, z, in, ws_, &ex);
         int c = 0;
         const auto put = [&](const Jet& value, double scale) {
           for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d)
@@ -338,8 +402,10 @@ class HermiteSimpson final : public Ipopt::TNLP {
         };
         for (int j = 0; j < nj; ++j)
           put(ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])], -1.0);
-        for (int r : path_rows_)
-          put(ex.rows[static_cast<std::size_t>(r)], p_.rows()[static_cast<std::size_t>(r)].scale);
+        for (int r : path_rows_) {
+          put(ex.rows[static_cast<std::size_t>(r)],
+              p_.rowActiveAt(r, u(k)) ? p_.rows()[static_cast<std::size_t>(r)].scale : 0.0);
+        }
         for (const auto& [ir, kk] : instants_) {
           if (kk == k) put(instantValue<Jet>(ir, q, v), 1.0);
         }
@@ -380,7 +446,32 @@ class HermiteSimpson final : public Ipopt::TNLP {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
   }
 
+ public:
+  // The wrench rows (contact, row of contactControlPoints) of the wrench variables.
+  const std::vector<std::pair<int, int>>& wrenchRows() const { return wrench_rows_; }
+
  private:
+  double u(int k) const { return k == L_.intervals ? 1.0 : static_cast<double>(k) / L_.intervals; }
+  bool active(int contact, int k) const {
+    return p_.contacts()[static_cast<std::size_t>(contact)].activeAt(u(k));
+  }
+  // The contacts' inputs at knot k: the wrench variables (times the unit), the envelope 1 on a
+  // window (a collocation's wrench is its own at the knots), no rates (the torque-change rows
+  // are differences of the torque variables).
+  template <class S>
+  ContactInputs<S> contactInputs(int k, const Ipopt::Number* x) const {
+    ContactInputs<S> in;
+    for (const ExtraContact& c : p_.contacts()) in.active.push_back(active(c.index, k) ? 1 : 0);
+    if (p_.contacts().empty()) return in;
+    in.value = VectorX<S>::Constant(p_.numContactRows(), S(0.0));
+    in.rate = VectorX<S>::Constant(p_.numContactRows(), S(0.0));
+    for (const ExtraContact& c : p_.contacts()) in.value[c.envelopeRow()] = S(1.0);
+    for (int w = 0; w < L_.nw; ++w)
+      in.value[wrench_rows_[static_cast<std::size_t>(w)].second] =
+          S(p_.wrenchUnit() * x[L_.w(k) + w]);
+    return in;
+  }
+
   // An instant row's scaled residual (value - target) / max(|target|, 0.1) at (q, v).
   template <class S>
   S instantValue(int row, const VectorX<S>& q, const VectorX<S>& v) {
@@ -413,6 +504,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
       const int c0 = knot_offset_[static_cast<std::size_t>(k)];
       for (int r = 0; r < per_knot_[static_cast<std::size_t>(k)]; ++r) {
         for (int d = 0; d < 3 * nj; ++d) pattern_.emplace_back(c0 + r, L_.q(k) + d);
+        for (int w = 0; w < L_.nw; ++w) pattern_.emplace_back(c0 + r, L_.w(k) + w);
         if (r < nj) pattern_.emplace_back(c0 + r, L_.tau(k) + r);
       }
     }
@@ -432,7 +524,9 @@ class HermiteSimpson final : public Ipopt::TNLP {
   Layout L_;
   double T_ = 1.0, h_ = 1.0, weight_ = 1.0;
   std::vector<int> torque_row_, change_rows_, path_rows_, objective_joints_;
-  std::vector<std::pair<int, int>> instants_;  // (instant row, knot)
+  std::vector<std::pair<int, int>> instants_;     // (instant row, knot)
+  std::vector<std::pair<int, int>> wrench_rows_;  // per wrench variable: (contact, row)
+  std::vector<double> wrench_gain2_;              // its objective factor's gain^2 unit^2
   std::vector<int> per_knot_, knot_offset_;
   int m_defects_ = 0, change_offset_ = 0, m_ = 0;
   std::vector<std::pair<int, int>> pattern_;
@@ -479,11 +573,6 @@ int main(int argc, char** argv) {
   }
   try {
     const Problem problem = Problem::load(problem_path);
-    if (!problem.contacts().empty()) {
-      throw std::invalid_argument(problem_path +
-                                  ": extra contacts: certify --motion does not read contact "
-                                  "wrenches yet (docs/motion-files.md)");
-    }
     std::filesystem::create_directories(out);
     const std::string stem = std::filesystem::path(problem_path).stem().string();
     std::printf(
@@ -514,11 +603,15 @@ int main(int argc, char** argv) {
         f << std::setprecision(17) << "t";
         for (const char* pre : {"q:", "qd:", "qdd:"})
           for (const auto& nm : names) f << ',' << pre << nm;
+        const auto rows = problem.contactRowNames();
+        for (const auto& [c, row] : nlp->wrenchRows())
+          f << ",w:" << rows[static_cast<std::size_t>(row)];
         f << '\n';
         for (int k = 0; k < L.knots(); ++k) {
           f << (k == L.intervals ? nlp->duration() : nlp->duration() * k / L.intervals);
           for (int base : {L.q(k), L.v(k), L.a(k)})
             for (int j = 0; j < L.n; ++j) f << ',' << x[base + j];
+          for (int w = 0; w < L.nw; ++w) f << ',' << problem.wrenchUnit() * x[L.w(k) + w];
           f << '\n';
         }
       }
