@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -20,11 +21,10 @@ namespace sipline {
 
 namespace {
 
-std::string str(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
+std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
 }
 
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }

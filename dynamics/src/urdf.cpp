@@ -17,7 +17,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -57,11 +60,10 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   throw std::invalid_argument("sipline::Model::fromUrdf: " + source + ": " + what);
 }
 
-std::string str(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
+std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
 }
 
 // Rounds rotation entries within 1e-14 of 0 or +-1 to them: URDF angles like 1.5708 or pi/2
@@ -592,6 +594,16 @@ urdf::ModelInterfaceSharedPtr loadUrdf(const std::string& urdf, const std::strin
     xml = urdf;
   } else {
     source = urdf;
+    std::error_code ec;
+    if (std::filesystem::exists(urdf, ec) && !std::filesystem::is_regular_file(urdf, ec)) {
+      // A device or a pipe (/dev/zero) never ends or never holds a URDF.
+      throw std::invalid_argument(who + ": " + source + ": not a regular file, not a URDF file");
+    }
+    constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
+    if (const auto bytes = std::filesystem::file_size(urdf, ec); !ec && bytes > kMaxBytes) {
+      throw std::invalid_argument(who + ": " + source + ": " + std::to_string(bytes) +
+                                  " bytes, more than the 64 MiB a URDF file may have");
+    }
     std::ifstream file(urdf, std::ios::binary);
     if (!file) throw std::invalid_argument(who + ": " + source + ": cannot open the URDF file");
     std::ostringstream content;

@@ -2,6 +2,7 @@
 // the bounds at the pieces' ends from the calling thread's backend (elementary.hpp): libm widened
 // outward, or MPFR with directed rounding. See interval.hpp for the contract.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -19,10 +20,17 @@ namespace taylor::detail {
 
 void throwDomain(const std::string& what) { throw std::domain_error("sipline::" + what); }
 
+namespace {
+std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
 void throwBadBounds(double lo, double hi) {
   if (lo != lo || hi != hi) throwDomain("Interval: NaN bound");
-  throwDomain("Interval: empty interval [" + std::to_string(lo) + ", " + std::to_string(hi) +
-              "] (lower > upper)");
+  throwDomain("Interval: empty interval [" + str(lo) + ", " + str(hi) + "] (lower > upper)");
 }
 
 void throwNanBound(const char* op) {

@@ -976,27 +976,28 @@ PY2
     ;;
 
   nonfinite_rows)
-    # Rows whose enclosure is not finite (a capsule obstacle from x = -1e200 to 1e200: its
-    # clearance rows overflow, their samples are NaN) are undecided at once with the reason, not
-    # bisected 2^20 times at --max-depth 20.
-    sed -e "s|../../../models/|$models/|" \
-      -e 's/{name: pole, type: capsule, a: \[-0.9, 0.0, -1.5\], b: \[-0.9, 0.2, 0.5\]/{name: pole, type: capsule, a: [-1e200, 0.0, 0.9], b: [1e200, 0.0, 0.9]/' \
-      "$data/planar_collide.yaml" >overflow.yaml
-    grep -q "1e200" overflow.yaml || fail "could not place the overflowing capsule"
-    run "0|1|2|3" "$sipline" plan overflow.yaml --out out --progress quiet --no-certify
-    # Ceres' failed inner solves are the plan's status, not 30 lines of its log on stderr.
-    grep -q "Terminating: Residual and Jacobian evaluation failed" err.txt &&
-      fail "Ceres' log reached stderr"
-    run 2 "$sipline" certify out/solution.json --out cert.json --max-depth 20 --threads 2
-    expect_out "undecided clearance\[link[12],pole\]\.[0-9]+ .*\(the enclosure is not finite \(\[.*inf\] at depth 0\): undecided without bisecting\)"
+    # Rows that cannot be evaluated or whose enclosure is not finite (a control point of 1e200:
+    # the torques square velocities of ~1e200, inf - inf = NaN) are undecided at once with the
+    # reason, not bisected 2^20 times at --max-depth 20. (This case used to plan a capsule
+    # obstacle from x = -1e200 to 1e200; such geometry is now refused at load:
+    # geometry_overflow.)
+    need_swing
+    cp -r "$root/plan_swing/out" big
+    python3 - <<'PY2'
+import json
+s = json.load(open("big/solution.json"))
+s["control_points"][1][4] = 1e200
+json.dump(s, open("big/solution.json", "w"), indent=1)
+PY2
+    run 1 "$sipline" certify big/solution.json --out cert.json --max-depth 20 --threads 2
+    expect_out "undecided torque\[joint[12]\] .*\((cannot evaluate: |the enclosure is not finite)"
     python3 - <<'PY2' || fail "a non-finite row was bisected or left without a reason"
 import json
 c = json.load(open("cert.json"))
-pole = [e for e in c["entries"] if ",pole]" in e["constraint"]]
-assert pole, "no clearance entry of the pole"
-for e in pole:
-    assert e["status"] == "undecided" and e["depth"] == 0, e
-    assert "the enclosure is not finite" in e["note"], e
+torque = [e for e in c["entries"] if e["kind"] == "torque"]
+assert torque, "no torque entry"
+for e in torque:
+    assert e["status"] == "undecided" and e["depth"] == 0 and e.get("note"), e
 PY2
     ;;
 
@@ -1242,6 +1243,102 @@ PY2
     printf '{"format": "sipline-ppoly/1", "breakpoints": [0, 1], "coefficient_order": "up", "joints": {}}' >m.json
     run 4 "$sipline" certify "$p" --motion m.json
     expect_err "m.json: key 'coefficient_order': expected \"descending\""
+    ;;
+
+  geometry_overflow)
+    # Geometry whose squares and products overflow is refused at load, placed: the rod from
+    # -1e154 to 1e154 through the start posture was certified (|b - a|^2 = inf), the same rod at
+    # +-10 m is refused as a collision; a plane normal of 1e300 normalised to 0; a payload offset
+    # of 1e300 met the model's own finiteness check, unplaced.
+    rod() {
+      write_problem "$1" "boundary: {start_posture: {joint1: 0.0}}" "collisions:" "  geometry:" \
+        "    - {link: link2, spheres: [{centre: [0.25, 0, 0], radius: 0.05}]}" "  obstacles:" \
+        "    - {name: rod, type: capsule, a: [-$2, 0, 0], b: [$2, 0, 0], radius: 0.1}" \
+        "  pairs: [{a: link2, b: rod}]"
+    }
+    rod rod10.yaml 10
+    run 4 "$sipline" plan rod10.yaml --out out --progress quiet
+    expect_err "rod10\.yaml:[0-9]+:[0-9]+: key 'collisions\.pairs\[0\]': the start posture is already in collision: .*gap -0\.15[0-9]* m, below the clearance 0 m"
+    for x in 1e154 1e200; do
+      rod "rod$x.yaml" "$x"
+      run 4 "$sipline" plan "rod$x.yaml" --out out --progress quiet
+      expect_err "rod$x\.yaml:11:[0-9]+: key 'collisions\.obstacles\[0\]\.a': -${x/e/e\\+} is too large: every point, length, radius and angle of the geometry is at most 1e\+06 in magnitude"
+    done
+    write_problem plane.yaml "collisions:" "  geometry:" \
+      "    - {link: link2, spheres: [{centre: [0.25, 0, 0], radius: 0.05}]}" "  obstacles:" \
+      "    - {name: floor, type: plane, point: [0, 0, -1], normal: [0, 0, 1e300]}" \
+      "  pairs: [{a: link2, b: floor}]"
+    run 4 "$sipline" plan plane.yaml --out out --progress quiet
+    expect_err "key 'collisions\.obstacles\[0\]\.normal': 1e\+300 is too large"
+    write_problem ball.yaml "collisions:" "  geometry:" \
+      "    - {link: link2, spheres: [{centre: [0.25, 0, 0], radius: 1e200}]}" "  obstacles:" \
+      "    - {name: ball, type: sphere, centre: [0, 0, 3], radius: 0.1}" \
+      "  pairs: [{a: link2, b: ball}]"
+    run 4 "$sipline" plan ball.yaml --out out --progress quiet
+    expect_err "key 'collisions\.geometry\[0\]\.spheres\[0\]\.radius': 1e\+200 is too large"
+    write_problem capsule.yaml "collisions:" "  geometry:" \
+      "    - {link: link2, capsules: [{a: [-1e200, 0, 0], b: [1e200, 0, 0], radius: 0.05}]}"
+    run 4 "$sipline" plan capsule.yaml --out out --progress quiet
+    expect_err "key 'collisions\.geometry\[0\]\.capsules\[0\]\.a': -1e\+200 is too large"
+    write_problem frame.yaml "constraints:" "  frame_box: [{frame: far, min: [-1, -1, -1], max: [1, 1, 1]}]"
+    sed -i 's/^  root: base$/  root: base\n  frames: [{name: far, parent: link2, xyz: [1e300, 0, 0]}]/' frame.yaml
+    run 4 "$sipline" plan frame.yaml --out out --progress quiet
+    expect_err "key 'robot\.frames\[0\]\.xyz': 1e\+300 is too large"
+    write_problem payload.yaml "uncertain:" "  payload: [{frame: tip, mass: [0.1, 1], offset: [1e300, 0, 0]}]"
+    run 4 "$sipline" plan payload.yaml --out out --progress quiet
+    expect_err "payload\.yaml:[0-9]+:[0-9]+: key 'uncertain\.payload\[0\]\.offset': 1e\+300 is too large"
+    grep -q "setBodyInertia" err.txt && fail "the payload offset reached the model's own check"
+    write_problem box.yaml "uncertain:" "  payload: [{frame: tip, mass: [0.1, 1], offset: [[0, 1e300], [0, 0], [0, 0]]}]"
+    run 4 "$sipline" plan box.yaml --out out --progress quiet
+    expect_err "key 'uncertain\.payload\[0\]\.offset\[0\]': 1e\+300 is too large"
+    # A URDF <collision> cylinder too long to cover: placed at robot.urdf, naming the link.
+    sed 's#<link name="link2">#<link name="link2"><collision><geometry><cylinder radius="0.05" length="1e200"/></geometry></collision>#' \
+      "$models/planar_2link.urdf" >long.urdf
+    write_problem long.yaml "collisions:" "  obstacles: [{name: ball, type: sphere, centre: [0, 0, 3], radius: 0.1}]" \
+      "  pairs: [{a: link2, b: ball}]"
+    sed -i "s#urdf: .*#urdf: $work/long.urdf#" long.yaml
+    run 4 "$sipline" plan long.yaml --out out --progress quiet
+    expect_err "long\.yaml:2:[0-9]+: key 'robot\.urdf': link 'link2': its <collision> geometry: "
+    ;;
+
+  resource_limits)
+    # Files beyond the documented sizes are refused before they are parsed; a device never read.
+    write_problem big.yaml "# padding"
+    head -c 5000000 /dev/zero | tr '\0' '#' >>big.yaml
+    run 4 "$sipline" plan big.yaml --out out --progress quiet
+    expect_err "big\.yaml: the problem file has [0-9]+ bytes, more than the 4194304 \(4 MiB\) a problem file may have"
+    write_problem dev.yaml
+    sed -i "s#urdf: .*#urdf: /dev/zero#" dev.yaml
+    run 4 timeout 60 "$sipline" plan dev.yaml --out out --progress quiet
+    expect_err "key 'robot\.urdf': .*/dev/zero: not a regular file, not a URDF file"
+    write_problem ok.yaml
+    run 0 "$sipline" plan ok.yaml --out ok --progress quiet
+    python3 - <<'PY2'
+import json
+s = json.load(open("ok/solution.json"))
+s["problem"]["file"] = "/dev/zero"
+json.dump(s, open("ok/solution.json", "w"), indent=1)
+PY2
+    run 4 timeout 60 "$sipline" certify ok/solution.json
+    expect_err "/dev/zero: not a regular file, not a problem file"
+    ;;
+
+  message_places)
+    # Each message at the key that is wrong, numbers in their shortest round-trip form.
+    write_problem end.yaml "boundary:" "  start_posture: {joint1: 0.1}" "  end_posture: {joint1: 9}"
+    run 4 "$sipline" plan end.yaml --out out --progress quiet
+    expect_err "end\.yaml:[0-9]+:[0-9]+: key 'boundary\.end_posture': end posture of joint 'joint1' \(9\) is outside its limits \[-3\.14159, 3\.14159\]"
+    write_problem start.yaml "boundary:" "  start_posture: {joint1: 9}"
+    run 4 "$sipline" plan start.yaml --out out --progress quiet
+    expect_err "key 'boundary\.start_posture': start posture of joint 'joint1' \(9\) is outside its limits \[-3\.14159, 3\.14159\]"
+    grep -Eq "[0-9]\.[0-9]{6}\b" err.txt && fail "a number printed with %f"
+    # A mimic joint held outside its limits: the URDF's fault, at robot.urdf (not robot.root).
+    sed 's#<child link="link2"/>#<child link="link2"/>\n    <mimic joint="joint1" multiplier="0" offset="5"/>#' \
+      "$models/planar_2link.urdf" >mimic.urdf
+    write_problem mimic.yaml
+    sed -i "s#urdf: .*#urdf: $work/mimic.urdf#" mimic.yaml
+    run 4 "$sipline" plan mimic.yaml --out out --progress quiet
+    expect_err "mimic\.yaml:2:[0-9]+: key 'robot\.urdf': mimic joint 'joint2' is held at 5 \(multiplier 0\), outside its limits \[-3\.14159, 3\.14159\]"
     ;;
 
   *)

@@ -211,7 +211,7 @@ TEST(Mimic, ConstantAndUnsatisfiableMimicsAreErrorsNamingTheJoints) {
   std::string xml = narrowed(0.0);
   xml = std::regex_replace(xml, std::regex(R"(offset="0.3")"), R"(offset="1.3")");
   EXPECT_THAT(gripperError(xml), HasSubstr("mimic joint 'tip_joint' is held at 1.3"));
-  EXPECT_THAT(gripperError(xml), HasSubstr("key 'robot.root'"));
+  EXPECT_THAT(gripperError(xml), HasSubstr("key 'robot.urdf'"));  // the URDF's limits, not the root
   // tip = prox + 0.3 in [-0.9, 1.2] and distal forcing prox <= 0.6: make tip need prox >= 0.7.
   xml = std::regex_replace(narrowed(), std::regex(R"(lower="-0.9" upper="1.2")"),
                            R"(lower="1.0" upper="1.2")");
@@ -219,10 +219,9 @@ TEST(Mimic, ConstantAndUnsatisfiableMimicsAreErrorsNamingTheJoints) {
               HasSubstr("no position of joint 'proximal_joint' keeps its mimic joint 'tip_joint'"));
   // The start posture puts a mimic outside its limits.
   const std::string e = gripperError(narrowed(), "", "{left_slide: 0.035}");
-  EXPECT_THAT(e, HasSubstr("key 'boundary"));
-  EXPECT_THAT(e,
-              HasSubstr("start posture of joint 'left_slide' (0.035000) puts its mimic joint "
-                        "'right_slide' at -0.035000, outside its limits [-0.030000, -0.010000]"));
+  EXPECT_THAT(e, HasSubstr("key 'boundary.start_posture'"));
+  EXPECT_THAT(e, HasSubstr("start posture of joint 'left_slide' (0.035) puts its mimic joint "
+                           "'right_slide' at -0.035, outside its limits [-0.03, -0.01]"));
 }
 
 TEST(Mimic, NamingAMimicJointWhereACoordinateIsExpectedSaysWhichOneToName) {

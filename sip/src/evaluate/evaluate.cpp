@@ -207,8 +207,15 @@ std::vector<std::vector<Interval>> rowRemainders(const Problem& problem, const E
   std::vector<std::vector<Interval>> out(static_cast<std::size_t>(problem.numIntervals()));
   withTaylorOrder(taylor_order, [&]<int N>() {
     parallelFor(problem.numIntervals(), threads, [&](int i) {
-      rigorousRowRemainders<N>(problem, spline, get(contact_spline), duration, i,
-                               &out[static_cast<std::size_t>(i)]);
+      auto& r = out[static_cast<std::size_t>(i)];
+      try {
+        rigorousRowRemainders<N>(problem, spline, get(contact_spline), duration, i, &r);
+      } catch (const std::domain_error&) {
+        // The motion overflows there (inf - inf in the rigorous models): no remainder to
+        // tighten by on this interval. The optimiser's rows meet the NaN themselves; the
+        // certificate leaves such rows undecided.
+        r.assign(problem.rows().size(), Interval(0.0));
+      }
     });
   });
   return out;
@@ -275,7 +282,11 @@ double objectiveValue(const Problem& problem, const Eigen::VectorXd& x, int tayl
   o.taylor_order = taylor_order;
   o.remainder = RemainderMode::none;
   o.threads = 1;
-  return evaluate(problem, x, o).objective;
+  try {
+    return evaluate(problem, x, o).objective;
+  } catch (const std::domain_error&) {  // the motion overflows (inf - inf): not evaluable
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 }  // namespace sipline::sip

@@ -15,6 +15,7 @@
 #include "rows/clearance.hpp"
 #include "sipline/dynamics/collision.hpp"
 #include "sipline/sip/problem.hpp"
+#include "util/number_text.hpp"
 
 namespace sipline::sip {
 
@@ -38,12 +39,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return detail::numberText(x); }
 
 }  // namespace
 
@@ -76,7 +72,12 @@ void Problem::addCollisionRows(const Data<double>& data) {
         meshes[f] = p.mesh;
         continue;
       }
-      for (const CollisionSphere& s : coverPrimitive(p, c.max_excess)) spheres[f].push_back(s);
+      try {
+        for (const CollisionSphere& s : coverPrimitive(p, c.max_excess)) spheres[f].push_back(s);
+      } catch (const std::invalid_argument& e) {
+        fail(spec_.robot.urdf_where,
+             "link '" + lc.link + "': its <collision> geometry: " + e.what());
+      }
     }
   }
   for (const LinkGeometrySpec& g : c.geometry) {
@@ -263,6 +264,11 @@ void Problem::addCollisionRows(const Data<double>& data) {
       const ClearanceTerm& t = terms[k];
       // The fixed start posture (and a fixed end posture) must already be clear.
       const double g = detail::clearanceValue(t, data.frame_placements);
+      if (!std::isfinite(g)) {
+        fail(p.where, "the clearance of pair (" + p.name_a + ", " + p.name_b + ") is " + num(g) +
+                          " at the start posture: the pair's geometry cannot be evaluated "
+                          "(a value overflows)");
+      }
       if (spec_.boundary.fix_start_posture && !(g >= 0.0)) {
         fail(p.where, "the start posture is already in collision: pair (" + p.name_a + ", " +
                           p.name_b + "), sphere at (" + num(t.centre_a[0]) + ", " +
@@ -296,8 +302,7 @@ void Problem::addCollisionRows(const Data<double>& data) {
     for (const ClearanceTerm& t : clearance_terms_) {
       const double g = detail::clearanceValue(t, end.frame_placements);
       if (!(g >= 0.0)) {
-        SourceLocation w = spec_.boundary.where;
-        w.key = "boundary.end_posture";
+        const SourceLocation w = spec_.boundary.where_end;
         fail(w, "the end posture is in collision: pair (" + t.a + ", " + t.b + "), gap " +
                     num(detail::clearanceGap(t, end.frame_placements)) +
                     " m, below the clearance " + num(t.clearance) + " m");

@@ -8,6 +8,7 @@
 #include "rows/joint_power.hpp"
 #include "rows/joint_torque.hpp"
 #include "util/hash.hpp"
+#include "util/number_text.hpp"
 
 #include "sipline/taylor.hpp"
 
@@ -199,11 +200,12 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     for (const auto* posture : {&start_, &end_}) {
       const double v = (*posture)[j];
       if (v < lo[j] || v > hi[j]) {
-        SourceLocation w = spec_.boundary.where;
+        const SourceLocation& w =
+            posture == &start_ ? spec_.boundary.where : spec_.boundary.where_end;
         fail(w, std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
-                    model_->joints()[j].name + "' (" + std::to_string(v) +
-                    ") is outside its limits [" + std::to_string(lo[j]) + ", " +
-                    std::to_string(hi[j]) + "]");
+                    model_->joints()[j].name + "' (" + detail::numberText(v) +
+                    ") is outside its limits [" + detail::numberText(lo[j]) + ", " +
+                    detail::numberText(hi[j]) + "]");
       }
     }
   }
@@ -224,8 +226,8 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
       if (q[j] < lo[j] || q[j] > hi[j]) {
         w.key = g.where.key;
         fail(w, "guess posture of joint '" + model_->joints()[j].name + "' (" +
-                    std::to_string(q[j]) + ") is outside its limits [" + std::to_string(lo[j]) +
-                    ", " + std::to_string(hi[j]) + "]");
+                    detail::numberText(q[j]) + ") is outside its limits [" +
+                    detail::numberText(lo[j]) + ", " + detail::numberText(hi[j]) + "]");
       }
     }
     guess_postures_.emplace_back(g.at, std::move(q));
@@ -279,10 +281,10 @@ void Problem::resolveMimicLimits() {
     const std::string& kname = model_->joints()[static_cast<std::size_t>(k)].name;
     if (a == 0.0) {
       if (b < m.limits.lower || b > m.limits.upper) {
-        fail(spec_.robot.where, "mimic joint '" + m.name + "' is held at " + std::to_string(b) +
-                                    " (multiplier 0), outside its limits [" +
-                                    std::to_string(m.limits.lower) + ", " +
-                                    std::to_string(m.limits.upper) + "]");
+        fail(spec_.robot.urdf_where,
+             "mimic joint '" + m.name + "' is held at " + detail::numberText(b) +
+                 " (multiplier 0), outside its limits [" + detail::numberText(m.limits.lower) +
+                 ", " + detail::numberText(m.limits.upper) + "]");
       }
       continue;
     }
@@ -306,11 +308,11 @@ void Problem::resolveMimicLimits() {
       }
     }
     if (!(pos_lo_[k] <= pos_hi_[k])) {
-      fail(spec_.robot.where, "no position of joint '" + kname + "' keeps its mimic joint '" +
-                                  m.name + "' (q = " + std::to_string(a) + " q(" + kname + ") + " +
-                                  std::to_string(b) + ") within its limits [" +
-                                  std::to_string(m.limits.lower) + ", " +
-                                  std::to_string(m.limits.upper) + "]");
+      fail(spec_.robot.urdf_where, "no position of joint '" + kname + "' keeps its mimic joint '" +
+                                       m.name + "' (q = " + detail::numberText(a) + " q(" + kname +
+                                       ") + " + detail::numberText(b) + ") within its limits [" +
+                                       detail::numberText(m.limits.lower) + ", " +
+                                       detail::numberText(m.limits.upper) + "]");
     }
     if (std::isfinite(ml.velocity)) {
       vel_limits_[k] =
@@ -321,12 +323,12 @@ void Problem::resolveMimicLimits() {
     for (const auto* posture : {&start_, &end_}) {
       const double v = ml.multiplier * (*posture)[ml.coordinate] + ml.offset;
       if (v < ml.lower || v > ml.upper) {
-        fail(spec_.boundary.where,
+        fail(posture == &start_ ? spec_.boundary.where : spec_.boundary.where_end,
              std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
                  model_->joints()[static_cast<std::size_t>(ml.coordinate)].name + "' (" +
-                 std::to_string((*posture)[ml.coordinate]) + ") puts its mimic joint '" + ml.name +
-                 "' at " + std::to_string(v) + ", outside its limits [" + std::to_string(ml.lower) +
-                 ", " + std::to_string(ml.upper) + "]");
+                 detail::numberText((*posture)[ml.coordinate]) + ") puts its mimic joint '" +
+                 ml.name + "' at " + detail::numberText(v) + ", outside its limits [" +
+                 detail::numberText(ml.lower) + ", " + detail::numberText(ml.upper) + "]");
       }
     }
   }

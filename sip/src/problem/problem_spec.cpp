@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -56,6 +57,23 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // frames gave a 345 MB trajectory.csv.
 constexpr std::size_t kMaxFrames = 1000;
 constexpr std::size_t kMaxObstacles = 1000;
+// Every point, length, radius and angle of the geometry (robot.frames, collisions, a payload's
+// offset) is at most this in magnitude [m or rad]: the rows square and multiply them (|b - a|^2 of
+// a capsule, D^2 of a sphere pair, m c^2 of a payload), and past ~1e154 those overflow to inf and
+// inf - inf = NaN. Far beyond any robot's workspace, far below overflow.
+constexpr double kMaxLength = 1e6;
+// A problem file's size [bytes]: refused beyond it before it is parsed (a YAML document holds
+// ~100 times its size in memory; the largest sections allowed, 1000 frames and 1000 obstacles,
+// take a few hundred kB).
+constexpr std::uintmax_t kMaxProblemBytes = 4u << 20;
+
+void checkProblemSize(std::uintmax_t bytes, const std::string& source) {
+  if (bytes > kMaxProblemBytes) {
+    throw std::invalid_argument(source + ": the problem file has " + std::to_string(bytes) +
+                                " bytes, more than the " + std::to_string(kMaxProblemBytes) +
+                                " (4 MiB) a problem file may have");
+  }
+}
 
 // A YAML mapping being read: knows its dotted path and file, rejects unknown keys.
 class Reader {
@@ -441,6 +459,7 @@ void readBoundary(const Reader& b, ProblemSpec& p) {
   p.boundary.fix_start_posture = b.get<bool>("fix_start_posture", true);
   p.boundary.end_at_start_posture = b.get<bool>("end_at_start_posture", true);
   p.boundary.where = b.where("start_posture");
+  p.boundary.where_end = b.where("end_posture");
   if (b.has("start_posture")) {
     const auto sp = b.child("start_posture");
     for (const auto& kv : sp.node()) {
@@ -549,6 +568,40 @@ void readCertification(const Reader& c, ProblemSpec& p) {
   p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
 }
 
+// A length or coordinate of the geometry within [-kMaxLength, kMaxLength] (finite), else an error
+// at `node` naming `path`.
+void checkLength(const Reader& r, const YAML::Node& node, const std::string& path, double v) {
+  if (!std::isfinite(v)) r.fail(node, path, "expected finite numbers");
+  if (std::fabs(v) > kMaxLength) {
+    r.fail(node, path,
+           detail::numberText(v) +
+               " is too large: every point, length, radius and angle of the "
+               "geometry is at most " +
+               detail::numberText(kMaxLength) +
+               " in magnitude (m or rad; their squares and products must not overflow)");
+  }
+}
+
+// collisions: (docs/problem-format.md, "collisions").
+double positiveRadius(const Reader& r, const std::string& key) {
+  const double v = r.get<double>(key);
+  if (!(std::isfinite(v) && v > 0.0)) {
+    r.fail(r.raw(key), r.path() + "." + key,
+           "a radius must be finite and > 0, got " + detail::numberText(v));
+  }
+  checkLength(r, r.raw(key), r.path() + "." + key, v);
+  return v;
+}
+
+// A point or direction of the geometry (collisions, robot.frames, a payload's offset): three
+// finite numbers, each at most kMaxLength in magnitude.
+Eigen::Vector3d finiteVector(const Reader& r, const std::string& key) {
+  if (!r.has(key)) r.fail(r.node(), r.path() + "." + key, "missing required key");
+  const Eigen::Vector3d v = r.vector3(key, false);
+  for (int k = 0; k < 3; ++k) checkLength(r, r.raw(key), r.path() + "." + key, v[k]);
+  return v;
+}
+
 // robot.frames: a list of {name, parent, xyz, rpy}, the URDF <origin> convention.
 void readFrames(const Reader& robot, RobotSpec& out) {
   for (const auto& f : listOfMaps(robot, "frames", kMaxFrames)) {
@@ -561,30 +614,10 @@ void readFrames(const Reader& robot, RobotSpec& out) {
     s.where_parent = f.where("parent");
     for (const char* key : {"xyz", "rpy"}) {
       if (!f.has(key)) continue;
-      const Eigen::Vector3d v = f.vector3(key, false);
-      if (!v.allFinite()) f.fail(f.raw(key), f.path() + "." + key, "expected finite numbers");
-      (key[0] == 'x' ? s.xyz : s.rpy) = v;
+      (key[0] == 'x' ? s.xyz : s.rpy) = finiteVector(f, key);
     }
     out.frames.push_back(s);
   }
-}
-
-// collisions: (docs/problem-format.md, "collisions").
-double positiveRadius(const Reader& r, const std::string& key) {
-  const double v = r.get<double>(key);
-  if (!(std::isfinite(v) && v > 0.0)) {
-    r.fail(r.raw(key), r.path() + "." + key,
-           "a radius must be finite and > 0, got " + detail::numberText(v));
-  }
-  return v;
-}
-
-// A point or direction of the collisions section: three finite numbers.
-Eigen::Vector3d finiteVector(const Reader& r, const std::string& key) {
-  if (!r.has(key)) r.fail(r.node(), r.path() + "." + key, "missing required key");
-  const Eigen::Vector3d v = r.vector3(key, false);
-  if (!v.allFinite()) r.fail(r.raw(key), r.path() + "." + key, "expected finite numbers");
-  return v;
 }
 
 void readCollisions(const Reader& c, CollisionsSpec& out) {
@@ -896,6 +929,7 @@ void readPayloadOffset(const Reader& e, PayloadSpec& s) {
         e.fail(n, axis, "expected a number, got '" + t + "'");
       }
       if (!std::isfinite(v[k])) e.fail(n, axis, "expected a finite number");
+      checkLength(e, n, axis, v[k]);
     }
     if (!(v[0] <= v[1])) {
       e.fail(o[i], axis,
@@ -1117,6 +1151,7 @@ void checkDocuments(const std::string& yaml, const std::string& source) {
 
 ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
                          const std::string& base_dir) {
+  checkProblemSize(yaml.size(), source);
   YAML::Node root;
   try {
     checkDocuments(yaml, source);
@@ -1144,8 +1179,15 @@ ProblemSpec loadProblem(const std::string& path) {
   if (std::filesystem::is_directory(path)) {
     throw std::invalid_argument(path + ": is a directory, not a problem file");
   }
+  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path)) {
+    // A device or a pipe (/dev/zero, /dev/stdin) never ends or never holds a problem.
+    throw std::invalid_argument(path + ": not a regular file, not a problem file");
+  }
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the problem file");
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec) checkProblemSize(bytes, path);
   std::stringstream ss;
   ss << in.rdbuf();
   const auto dir = std::filesystem::path(path).parent_path().string();

@@ -113,7 +113,11 @@ void Problem::resolveUncertain() {
   if (uncertain_.empty()) return;
   std::vector<double> nominal;
   for (const auto& p : uncertain_) nominal.push_back(p.nominal);
-  model_ = modelAt(nominal);
+  try {
+    model_ = modelAt(nominal);
+  } catch (const std::invalid_argument& e) {  // a payload the model's inertias cannot take
+    fail(u.where, std::string("the nominal model cannot be built: ") + e.what());
+  }
 }
 
 // The inertias at `values`: each scaled body's inertia times its scale, then each payload's point

@@ -14,6 +14,7 @@
 #include "solve/alm.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/blocks.hpp"
+#include "util/number_text.hpp"
 #include "util/parallel.hpp"
 
 namespace sipline::sip {
@@ -174,7 +175,7 @@ PlanResult solveOnce(const Problem& problem, const Problem& rows, const PlanOpti
   for (const auto& w : r.alm.worst) {
     r.worst.push_back(
         detail::describeRow(*alm.residualBlocks()[static_cast<std::size_t>(w.block)], w.row) +
-        " (scaled violation " + std::to_string(w.value) + ")");
+        " (scaled violation " + detail::numberText(w.value) + ")");
   }
   r.status = statusOf(r.alm.status);
   r.subdivisions = rows.spec().evaluation.subdivisions;

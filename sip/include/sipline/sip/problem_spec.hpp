@@ -78,7 +78,8 @@ struct BoundarySpec {
   // Joint values of a fixed end posture, by joint name (joints not named: the start posture's
   // value). When given, the motion ends there (end_at_start_posture is then ignored).
   std::map<std::string, double> end_posture;
-  SourceLocation where;
+  SourceLocation where;      // the `start_posture` key (the section's when absent)
+  SourceLocation where_end;  // the `end_posture` key (the section's when absent)
 };
 
 // The initial guess's postures besides the start and end (top-level `initial_guess`): the guess
