@@ -81,6 +81,8 @@ struct CliOptions {
   }
 };
 
+void printOneSided(const Certificate& c);
+
 void printIteration(const AlmIteration& it, const std::string& mode) {
   if (mode == "quiet") return;
   if (mode == "json") {
@@ -341,7 +343,10 @@ void printPlanResult(const Problem& problem, const PlanResult& r, const PlanOpti
     std::printf("refinement: %zu solves, the optimiser's rows on %d interval%s per knot span\n",
                 r.refinements.size(), r.subdivisions, r.subdivisions == 1 ? "" : "s");
   }
-  if (options.certify) std::printf("certificate: %s\n", certificateSummary(r.certificate).c_str());
+  if (options.certify) {
+    std::printf("certificate: %s\n", certificateSummary(r.certificate).c_str());
+    printOneSided(r.certificate);
+  }
   for (std::size_t i = 0; i < r.worst.size() && i < 5; ++i)
     std::printf("  worst: %s\n", r.worst[i].c_str());
   if (!r.hint.empty()) std::printf("hint: %s\n", r.hint.c_str());
@@ -488,6 +493,7 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   }
   std::printf("certificate: %s\ncertified: %s\nwrote %s\n", certificateSummary(c).c_str(),
               certificateScope(c).c_str(), path.string().c_str());
+  printOneSided(c);
   printUnproven(c);
   return c.exitCode();
 }
@@ -550,15 +556,27 @@ int certifyMotionCommand(const std::string& problem_path, const std::string& mot
   return c.exitCode();
 }
 
+// The entries that claim only their enclosure's lower end over the uncertain box (the friction
+// cone, certified at the box's corners: CertificateEntry::one_sided).
+void printOneSided(const Certificate& c) {
+  int n = 0;
+  for (const auto& e : c.entries) n += e.one_sided.empty() ? 0 : 1;
+  if (n == 0) return;
+  std::printf(
+      "one-sided: %d friction entr%s certified at the box's corners: only the enclosure's lower "
+      "end bounds the row over the box (the upper end is the corners' hull)\n",
+      n, n == 1 ? "y" : "ies");
+}
+
 // The entries not proven (the first 10), with their witnesses.
 void printUnproven(const Certificate& c) {
   int shown = 0;
   for (const auto& e : c.entries) {
     if (e.status == Status::proven || shown >= 10) continue;
     ++shown;
-    std::printf("  %s %s on [%.4f, %.4f] s: enclosure [%.6g, %.6g], bounds [%.6g, %.6g]",
+    std::printf("  %s %s on [%.4f, %.4f] s: enclosure [%.6g, %.6g]%s, bounds [%.6g, %.6g]",
                 toString(e.status), e.constraint.c_str(), e.t0, e.t1, e.enclosure.lower(),
-                e.enclosure.upper(), e.lo, e.hi);
+                e.enclosure.upper(), e.one_sided.empty() ? "" : " (lower end only)", e.lo, e.hi);
     if (e.status == Status::violated && e.interval >= 0)
       std::printf(", witness t = %.5f value %.6g", e.witness_time, e.witness_value);
     if (!e.note.empty()) std::printf(" (%s)", e.note.c_str());
@@ -669,6 +687,7 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   std::printf("%s belongs to %s (motion %s)\n", certificate_path.c_str(), solution_path.c_str(),
               digest.c_str());
   std::printf("certified: %s\n", certificateScope(d).c_str());
+  printOneSided(d);
   std::printf("re-derived: %s\n", certificateSummary(d).c_str());
   const std::vector<std::string> disagree = certificateDisagreements(certificate_path, c, d);
   if (!disagree.empty()) {
@@ -769,12 +788,26 @@ int inspectCommand(const std::string& file, const std::string& root) {
   }
   const Problem problem = Problem::load(file);
   std::printf("%s", problem.model().summary().text().c_str());
+  using sipline::sip::detail::numberText;
+  bool ranged = false;
   for (const auto& u : problem.uncertainParameters()) {
-    std::printf("uncertain %s in [%g, %g], nominal %g\n", u.name.c_str(), u.lo, u.hi, u.nominal);
+    std::printf("uncertain %s in [%s, %s], nominal %s\n", u.name.c_str(), numberText(u.lo).c_str(),
+                numberText(u.hi).c_str(), numberText(u.nominal).c_str());
+    ranged = ranged || u.lo < u.hi;
   }
   for (const auto& f : problem.spec().uncertain.frictions) {
-    std::printf("uncertain friction[%s] mu in [%g, %g]: its friction rows take mu = %g\n",
-                f.contact.c_str(), f.lo, f.hi, f.lo);
+    std::printf("uncertain friction[%s] mu in [%s, %s]: its friction rows take mu = %s\n",
+                f.contact.c_str(), numberText(f.lo).c_str(), numberText(f.hi).c_str(),
+                numberText(f.lo).c_str());
+  }
+  int cone = 0;
+  for (const Row& row : problem.rows())
+    cone += rowTraits(row.type).uncertain == UncertainPolicy::cone_corners ? 1 : 0;
+  if (ranged && cone > 0) {
+    std::printf(
+        "one-sided: the friction cone (%d row%s) is certified at the box's corners: its "
+        "certificate entries claim only their enclosure's lower end over the box\n",
+        cone, cone == 1 ? "" : "s");
   }
   std::printf(
       "%d control points per joint, %d intervals, %d decision variables, %zu continuous "

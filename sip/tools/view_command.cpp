@@ -752,6 +752,7 @@ std::string writeView(const ViewOptions& options) {
                 {"margin", num(margin, 6)},
                 {"status", status},
                 {"depth", e.value("depth", 0)}};
+      if (e.contains("one_sided")) v["one_sided"] = e["one_sided"];  // "lower" (readCertificate)
       if (e.contains("witness") && e["witness"].is_object()) {
         v["witness"] = {
             {"t", num(jsonNumber(e["witness"]["t"], where + ".witness.t"), 10)},

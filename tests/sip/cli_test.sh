@@ -1054,6 +1054,27 @@ PY2
       run 4 "$sipline" view bad --bundle bundle.html
       expect_err "bad/certificate\.json: entries\[3\]"
     done
+    # Fields of the wrong type: the file, the entry and the field named, what it holds, never
+    # the JSON library's own type_error text.
+    for edit in 'entries.3.constraint=5' 'entries.3.unit=[1]' 'entries.3.kind={}' \
+      'entries.3.witness={"value": 1}' 'entries.3.one_sided="upper"' 'entries.3.note=5' \
+      'summary.proven="x"' 'scope=5' 'order=1.5' 'uncertain=[]'; do
+      rm -rf bad && cp -r v bad
+      python3 - "$edit" <<'PY2'
+import json, sys
+path, value = sys.argv[1].split("=", 1)
+c = json.load(open("bad/certificate.json"))
+node, keys = c, path.split(".")
+for k in keys[:-1]:
+    node = node[int(k)] if k.isdigit() else node[k]
+node[keys[-1]] = json.loads(value)
+json.dump(c, open("bad/certificate.json", "w"), indent=1)
+PY2
+      run 4 "$sipline" view bad --bundle bundle.html
+      expect_err "bad/certificate\.json: "
+      expect_err "field '|missing field|expected"
+      grep -q "json.exception" err.txt && fail "view $edit: the JSON library's message, not a placed one"
+    done
     ;;
 
   view_meshes)
@@ -1321,6 +1342,45 @@ json.dump(s, open("ok/solution.json", "w"), indent=1)
 PY2
     run 4 timeout 60 "$sipline" certify ok/solution.json
     expect_err "/dev/zero: not a regular file, not a problem file"
+    ;;
+
+  one_sided)
+    # Over an uncertain box the friction cone is certified at the box's corners: its entries
+    # claim only their enclosure's lower end ("one_sided": "lower"), said by plan, certify,
+    # inspect, --check (which re-derives the field) and the page's data.
+    write_problem pay.yaml "boundary: {start_posture: {joint1: -1.2}, end_posture: {joint1: -0.9}}" \
+      "constraints:" "  torque_limits: {limits: {joint1: 40, joint2: 20}}" \
+      "  contact: {frame: base, friction: 0.7, zmp_x: [-1, 1], zmp_y: [-1, 1]}" \
+      "uncertain:" "  payload: [{frame: tip, mass: [0.1, 3.0]}]"
+    run 0 "$sipline" plan pay.yaml --out out --progress quiet
+    expect_out "^one-sided: [0-9]+ friction entries certified at the box's corners: only the enclosure's lower end bounds the row over the box"
+    run 0 "$sipline" inspect pay.yaml
+    expect_out "^one-sided: the friction cone \(1 row\) is certified at the box's corners"
+    python3 - <<'PY2' || fail "certificate.json: the friction entries are not marked one-sided, or others are"
+import json, sys
+c = json.load(open("out/certificate.json"))
+marked = [e for e in c["entries"] if e.get("one_sided") == "lower"]
+others = [e for e in c["entries"] if "one_sided" in e and e["kind"] != "friction"]
+sys.exit(0 if marked and all(e["kind"] == "friction" for e in marked) and not others else 1)
+PY2
+    run 0 "$sipline" certify --check out/certificate.json out/solution.json
+    expect_out "^one-sided: "
+    python3 - <<'PY2'
+import json
+c = json.load(open("out/certificate.json"))
+for e in c["entries"]:
+    e.pop("one_sided", None)
+json.dump(c, open("out/unmarked.json", "w"), indent=1)
+PY2
+    run 1 "$sipline" certify --check out/unmarked.json out/solution.json
+    expect_out "entries\[[0-9]+\] \(friction, interval 0\): one_sided '', re-derived 'lower'"
+    printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
+    run 0 "$sipline" view out --bundle bundle.html
+    grep -q '"one_sided":"lower"' out/view.html || fail "the page's entries lack one_sided"
+    # Without a range (a point mass): both ends claimed, no mark.
+    sed -i 's/mass: \[0.1, 3.0\]/mass: [0.5, 0.5]/' pay.yaml
+    run 0 "$sipline" plan pay.yaml --out point --progress quiet
+    grep -q one_sided point/certificate.json && fail "a certificate without a range marks entries one-sided"
     ;;
 
   message_places)

@@ -459,6 +459,84 @@ TEST(Uncertain, TheOffsetBoxCertificateContainsTheRowsAtEveryOffset) {
   EXPECT_GT(wider, 0);
 }
 
+// The friction cone over an uncertain box is certified at the box's corners (the cone is convex
+// in the wrench where Fz >= 0 is proven): its enclosure is the corners' hull, so the certificate
+// marks those entries one-sided ("lower") and claims only the lower end. Sampled inside the box
+// (long-double Newton-Euler at random (m, c) and instants), the row is never below a proven entry's
+// lower end; above the upper end it may be, which is why that end is not claimed. Every other
+// entry, and every entry of a certificate without a ranged parameter, claims both ends.
+TEST(Uncertain, FrictionEntriesOverABoxClaimOnlyTheirLowerEnd) {
+  const double lo = 0.1, hi = 2.0;
+  const Problem p(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
+  const Eigen::VectorXd x = test::feasibleKick(p);
+  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  std::map<int, const CertificateEntry*> friction;
+  for (const auto& e : c.entries) {
+    if (e.kind == "friction") {
+      EXPECT_EQ(e.one_sided, "lower") << e.constraint << " interval " << e.interval;
+      friction[e.interval] = &e;
+    } else {
+      EXPECT_EQ(e.one_sided, "") << e.constraint << " interval " << e.interval;
+    }
+  }
+  ASSERT_FALSE(friction.empty());
+  EXPECT_THAT(certificateText(p.hash(), c), HasSubstr("\"one_sided\": \"lower\""));
+  // The mass range alone (corners only): the same cone, the same mark.
+  const Problem mass_only(payloadSpec(lo, hi, Eigen::Vector3d(0.0, 0.0, -0.05)));
+  for (const auto& e :
+       certify(mass_only, x, certifyOptions(mass_only.spec(), {.threads = 2})).entries)
+    EXPECT_EQ(e.one_sided, e.kind == "friction" ? "lower" : "") << e.constraint;
+  // A point range is no box: both ends are claimed.
+  const Problem fixed(payloadSpec(0.5, 0.5, Eigen::Vector3d(0.0, 0.0, -0.05)));
+  for (const auto& e : certify(fixed, x, certifyOptions(fixed.spec(), {.threads = 2})).entries)
+    EXPECT_EQ(e.one_sided, "") << e.constraint;
+
+  const long double mu = p.spec().constraints.contact.friction;
+  const BSpline spline = p.spline(x);
+  const double duration = p.duration(x);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int points = test::kSanitized ? 6 : 24, samples = test::kSanitized ? 60 : 300;
+  int checked = 0, below = 0, above = 0;
+  long double worst_above = 0.0L;
+  std::string first;
+  for (int k = 0; k < points; ++k) {
+    std::vector<double> v = {lo + (hi - lo) * unit(rng)};
+    for (int a = 0; a < 3; ++a) v.push_back(kBoxLo[a] + (kBoxHi[a] - kBoxLo[a]) * unit(rng));
+    const auto model = p.modelAt(v);
+    for (int s = 0; s <= samples; ++s) {
+      const double t = duration * s / samples;
+      const auto ref = sipline::test::referenceRnea(*model, spline.evaluateAtTime(t, duration, 0),
+                                                    spline.evaluateAtTime(t, duration, 1),
+                                                    spline.evaluateAtTime(t, duration, 2));
+      const auto& f = ref.root_force;
+      const long double value = mu * mu * f.z() * f.z() - f.x() * f.x() - f.y() * f.y();
+      for (const int i : test::intervalsAt(p, t, duration)) {
+        const auto it = friction.find(i);
+        if (it == friction.end() || it->second->status != Status::proven) continue;
+        ++checked;
+        const Interval& e = it->second->enclosure;
+        if (value < e.lower() && below++ == 0) {
+          std::ostringstream o;
+          o << "friction at t = " << t << ", m = " << v[0] << ": " << static_cast<double>(value)
+            << " below the claimed lower end " << e.lower();
+          first = o.str();
+        }
+        if (value > e.upper()) {
+          ++above;
+          worst_above = std::max(worst_above, value - e.upper());
+        }
+      }
+    }
+  }
+  EXPECT_EQ(below, 0) << first;
+  EXPECT_GT(checked, 1000);
+  // Not claimed, so not asserted: how far inside the box the row exceeds the corners' hull.
+  RecordProperty("samples_above_the_unclaimed_upper_end", above);
+  RecordProperty("most_above_the_unclaimed_upper_end_N2",
+                 std::to_string(static_cast<double>(worst_above)));
+}
+
 // A torque limit between what the fixed payload at the box's centre needs and what the box's
 // worst offset needs: the fixed-offset certificate proves it, the box certificate finds it
 // violated, with a witness offset in the box.

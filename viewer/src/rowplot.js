@@ -144,7 +144,7 @@ export function initRowPlot(data, state, container) {
             if (r.values) parts.push(`value ${fmt(r.values[i], 5)} ${r.unit}`);
             if (e) {
               parts.push(`${e.interval >= 0 ? `interval ${e.interval} [${fmt(e.t[0], 4)}, ${fmt(e.t[1], 4)}] s` : 'over [0, T]'}: ` +
-                `enclosure [${fmt(e.enclosure[0], 5)}, ${fmt(e.enclosure[1], 5)}], margin ${fmt(e.margin, 3)}, ${e.status}` +
+                `enclosure [${fmt(e.enclosure[0], 5)}, ${fmt(e.enclosure[1], 5)}]${e.one_sided === 'lower' ? ' (lower end only)' : ''}, margin ${fmt(e.margin, 3)}, ${e.status}` +
                 `${e.depth ? `, depth ${e.depth}` : ''}${e.witness ? `, witness ${fmt(e.witness.value, 5)} at ${fmt(e.witness.t, 4)} s` : ''}`);
             }
             readout.textContent = parts.join(' · ');
@@ -173,6 +173,9 @@ export function initRowPlot(data, state, container) {
       parts.push(el('span', { class: 'key' }, 'band: the enclosure over [0, T] (control points, convex hull)'));
     }
     if (r.at >= 0) parts.push(el('span', { class: 'key' }, `instant t = ${fmt(r.at, 4)} s: enclosure (bar) against target ± tolerance`));
+    if (r.entries.some((e) => e.one_sided === 'lower')) {
+      parts.push(el('span', { class: 'key' }, 'one-sided: only the enclosures\' lower ends bound the row over the uncertain box (their upper ends are the corners\' hull)'));
+    }
     for (const b of range.off) {
       const peak = Math.max(...(r.values || []).filter(Number.isFinite).map(Math.abs), ...r.entries.flatMap((e) => e.enclosure.map(Math.abs)));
       parts.push(el('span', { class: 'key off' }, `bound ${fmt(b)} ${r.unit} off the plot (${((100 * peak) / Math.abs(b)).toFixed(0)} % used)`));

@@ -238,6 +238,15 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
     }
     cert->corners = p.numCorners();
   }
+  // A friction cone certified at the box's corners: its enclosure is the corners' hull. Its lower
+  // end bounds the row over the box where the entry is proven (the cone's convexity, method.md
+  // section 9); its upper end does not (the quadratic can exceed its corners' values inside).
+  const bool ranged = cert->corners > 1 || detail::hasOffsetBox(p);
+  for (const std::size_t k : dependent) {
+    const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
+    if (ranged && rowTraits(row.type).uncertain == UncertainPolicy::cone_corners)
+      cert->entries[k].one_sided = "lower";
+  }
   for (const std::size_t k : dependent) {
     CertificateEntry& e = cert->entries[k];
     const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];

@@ -342,6 +342,7 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
     }
     if (!e.note.empty()) x["note"] = e.note;
     if (!e.corner.empty()) x["corner"] = e.corner;
+    if (!e.one_sided.empty()) x["one_sided"] = e.one_sided;
     entries.push_back(x);
   }
   j["entries"] = entries;
@@ -371,6 +372,33 @@ std::pair<double, double> certificatePair(const json& e, const char* key,
     throw std::invalid_argument(at + ": expected a pair [a, b], got " + v.dump());
   return {certificateNumber(v[0], at + "[0]"), certificateNumber(v[1], at + "[1]")};
 }
+// Field `key` of the object `o` (`where` names o) as a string, an integer or a bool; `fallback`
+// when absent. A value of another type is an error naming the field and what it holds.
+[[noreturn]] void wrongType(const std::string& where, const char* key, const char* want,
+                            const json& v) {
+  std::string got = v.dump();
+  if (got.size() > 60) got = got.substr(0, 57) + "...";
+  throw std::invalid_argument(where + ": field '" + key + "': expected " + want + ", got " + got);
+}
+std::string stringField(const json& o, const char* key, const std::string& where,
+                        const std::string& fallback) {
+  if (!o.contains(key)) return fallback;
+  if (!o[key].is_string()) wrongType(where, key, "a string", o[key]);
+  return o[key].get<std::string>();
+}
+int intField(const json& o, const char* key, const std::string& where, int fallback) {
+  if (!o.contains(key)) return fallback;
+  const json& v = o[key];
+  if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+      v.get<long long>() > std::numeric_limits<int>::max())
+    wrongType(where, key, "an integer", v);
+  return v.get<int>();
+}
+bool boolField(const json& o, const char* key, const std::string& where, bool fallback) {
+  if (!o.contains(key)) return fallback;
+  if (!o[key].is_boolean()) wrongType(where, key, "true or false", o[key]);
+  return o[key].get<bool>();
+}
 }  // namespace
 
 CertificateFile readCertificate(const std::string& path) {
@@ -385,40 +413,35 @@ CertificateFile readCertificate(const std::string& path) {
   CertificateFile c;
   std::string where = path;  // the field being read, for nlohmann's type errors
   try {
-    if (!j.is_object() || j.value("format", "") != "sipline-certificate/1") {
+    if (!j.is_object() || !j.contains("format") || j["format"] != "sipline-certificate/1") {
       throw std::invalid_argument(path + ": field 'format' must be \"sipline-certificate/1\"");
     }
     for (const char* key : {"problem_hash", "motion_digest", "summary", "entries"}) {
       if (!j.contains(key)) throw std::invalid_argument(path + ": missing field '" + key + "'");
     }
-    where = path + ": field 'problem_hash'";
-    c.problem_hash = j["problem_hash"].get<std::string>();
+    c.problem_hash = stringField(j, "problem_hash", path, "");
     refuseLegacyDigest(c.problem_hash, path, "problem_hash",
                        "certify the solution again (sipline certify SOLUTION) after planning it "
                        "again");
-    where = path + ": field 'motion_digest'";
-    c.motion_digest = j["motion_digest"].get<std::string>();
+    c.motion_digest = stringField(j, "motion_digest", path, "");
     refuseLegacyDigest(c.motion_digest, path, "motion_digest",
                        "certify the solution again (sipline certify SOLUTION)");
     where = path + ": field 'summary'";
     const json& summary = j["summary"];
     if (!summary.is_object()) throw std::invalid_argument(where + ": expected an object");
-    c.all_proven = summary.value("all_proven", false);
-    c.proven = summary.value("proven", 0);
-    c.violated = summary.value("violated", 0);
-    c.undecided = summary.value("undecided", 0);
-    where = path + ": field 'order'";
-    c.taylor_order = j.value("order", 10);
-    where = path + ": field 'max_depth'";
-    c.max_depth = j.value("max_depth", 6);
-    where = path + ": field 'elementary_functions'";
-    c.elementary_functions = j.value("elementary_functions", "mpfr");
+    c.all_proven = boolField(summary, "all_proven", where, false);
+    c.proven = intField(summary, "proven", where, 0);
+    c.violated = intField(summary, "violated", where, 0);
+    c.undecided = intField(summary, "undecided", where, 0);
+    where = path;
+    c.taylor_order = intField(j, "order", path, 10);
+    c.max_depth = intField(j, "max_depth", path, 6);
+    c.elementary_functions = stringField(j, "elementary_functions", path, "mpfr");
+    const std::string scope = stringField(j, "scope", path, "box");
     where = path + ": field 'scope'";
-    const std::string scope = j.value("scope", "box");
     if (scope != "box" && scope != "point")
       throw std::invalid_argument(where + ": expected \"box\" or \"point\", got '" + scope + "'");
-    where = path + ": field 'point_certificate_at'";
-    c.point = j.value("point_certificate_at", "");
+    c.point = stringField(j, "point_certificate_at", path, "");
     if ((scope == "point") != !c.point.empty()) {
       throw std::invalid_argument(path +
                                   ": field 'scope' \"point\" goes with a non-empty "
@@ -427,13 +450,18 @@ CertificateFile readCertificate(const std::string& path) {
     if (j.contains("uncertain")) {
       where = path + ": field 'uncertain'";
       const json& u = j["uncertain"];
-      c.corners = u.value("corners", 1);
+      if (!u.is_object()) throw std::invalid_argument(where + ": expected an object");
+      c.corners = intField(u, "corners", where, 1);
       if (u.contains("parameters")) {
+        if (!u["parameters"].is_array())
+          throw std::invalid_argument(where + ".parameters: expected a list");
         for (std::size_t i = 0; i < u["parameters"].size(); ++i) {
           where = path + ": uncertain.parameters[" + std::to_string(i) + "]";
           const json& p = u["parameters"][i];
+          if (!p.is_object()) throw std::invalid_argument(where + ": expected an object");
           UncertainParameter q;
-          q.name = p.at("name").get<std::string>();
+          if (!p.contains("name")) throw std::invalid_argument(where + ": missing field 'name'");
+          q.name = stringField(p, "name", where, "");
           std::tie(q.lo, q.hi) = certificatePair(p, "range", where);
           c.parameters.push_back(q);
         }
@@ -449,16 +477,35 @@ CertificateFile readCertificate(const std::string& path) {
         if (!e.contains(key)) throw std::invalid_argument(where + ": missing field '" + key + "'");
       }
       CertificateFileEntry x;
-      x.constraint = e["constraint"].get<std::string>();
+      x.constraint = stringField(e, "constraint", where, "");
       where += " (" + x.constraint + ")";
-      x.kind = e.value("kind", "");
-      x.unit = e.value("unit", "");
-      x.status = e["status"].get<std::string>();
+      x.kind = stringField(e, "kind", where, "");
+      x.unit = stringField(e, "unit", where, "");
+      x.status = stringField(e, "status", where, "");
       if (x.status != "proven" && x.status != "violated" && x.status != "undecided") {
         throw std::invalid_argument(where + ": status '" + x.status +
                                     "' is not proven, violated or undecided");
       }
-      x.interval = e.value("interval", -1);
+      x.interval = intField(e, "interval", where, -1);
+      x.depth = intField(e, "depth", where, 0);
+      x.one_sided = stringField(e, "one_sided", where, "");
+      if (!x.one_sided.empty() && x.one_sided != "lower") {
+        throw std::invalid_argument(where +
+                                    ": field 'one_sided': expected \"lower\" (or no "
+                                    "field), got '" +
+                                    x.one_sided + "'");
+      }
+      (void)stringField(e, "note", where, "");
+      (void)stringField(e, "corner", where, "");
+      if (e.contains("witness")) {
+        const json& w = e["witness"];
+        if (!w.is_object()) wrongType(where, "witness", "an object", w);
+        for (const char* key : {"t", "value"}) {
+          if (!w.contains(key))
+            throw std::invalid_argument(where + ".witness: missing field '" + key + "'");
+          (void)certificateNumber(w[key], where + ".witness." + key);
+        }
+      }
       std::tie(x.t0, x.t1) = certificatePair(e, "t", where);
       std::tie(x.enclosure_lo, x.enclosure_hi) = certificatePair(e, "enclosure", where);
       std::tie(x.lo, x.hi) = certificatePair(e, "bounds", where);
@@ -541,6 +588,9 @@ std::vector<std::string> certificateDisagreements(const std::string& path,
     }
     if (!sameNumber(a.t0, b.t0) || !sameNumber(a.t1, b.t1)) {
       what.push_back("t " + pairText(a.t0, a.t1) + ", re-derived " + pairText(b.t0, b.t1));
+    }
+    if (a.one_sided != b.one_sided) {
+      what.push_back("one_sided '" + a.one_sided + "', re-derived '" + b.one_sided + "'");
     }
     if (!sameNumber(a.margin, b.margin)) {
       what.push_back("margin " + detail::numberText(a.margin) + ", re-derived " +

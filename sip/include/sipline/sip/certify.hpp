@@ -55,6 +55,10 @@ struct CertificateEntry {
   // With uncertain parameters, a row that depends on them: the corner of its least margin, or of
   // its witness (Problem::cornerName). Empty otherwise.
   std::string corner;
+  // "lower" when only the enclosure's lower end is claimed over the uncertain box: a friction
+  // cone (UncertainPolicy::cone_corners) certified at the box's corners, whose upper end is the
+  // corners' hull, not a bound over the box (docs/method.md, section 9). Empty: both ends are.
+  std::string one_sided;
 };
 
 struct Certificate {

@@ -68,6 +68,10 @@ struct CertificateFileEntry {
   // As recorded ("inf", "-inf", "nan" read back; not checked to be an interval).
   double enclosure_lo = 0.0, enclosure_hi = 0.0;
   double lo = 0.0, hi = 0.0, margin = 0.0;
+  int depth = 0;
+  // CertificateEntry::one_sided: "lower" when only the enclosure's lower end is claimed over the
+  // box, else empty.
+  std::string one_sided;
 };
 struct CertificateFile {
   std::string problem_hash, motion_digest;
