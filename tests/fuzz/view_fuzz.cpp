@@ -1,7 +1,8 @@
 // libFuzzer harness: what `sipline view DIR` reads — solution.json, certificate.json and the
-// simulation DIR/sim/sim.csv — through the tool's own reader (writeView, sip/tools/view_command.cpp:
-// readSolution, readCertificate, the problem and its URDF, sim::readSimulation when simulate is
-// built). The input is those files one after the other, each but the last ended by a line
+// simulation DIR/sim/sim.csv — through the tool's own reader (writeView,
+// sip/tools/view_command.cpp: readSolution, readCertificate, the problem and its URDF,
+// sim::readSimulation when simulate is built). The input is those files one after the other, each
+// but the last ended by a line
 // "--8<--" (solution, certificate, then an optional sim.csv). They are written to a per-process
 // folder and the page is written there from a stub bundle. The problem is the repo's file of the
 // name the solution records (examples/, tests/sip/data/; a solution naming another is refused as

@@ -231,5 +231,20 @@ TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
   EXPECT_TRUE(kept);
 }
 
+TEST(Alm, AFixedDurationIsHeldWhileTheRestMoves) {
+  // duration.min = duration.max: T's bounds meet. Ceres takes no step in a box of width 0 (its
+  // solves ended at once, 0 inner iterations, and the plan stalled); the coordinate is held
+  // constant instead and the others are optimised.
+  ProblemSpec s = test::dataSpec("planar_swing.yaml");
+  s.duration.min = s.duration.max = s.duration.initial = 1.5;
+  const Problem p(std::move(s));
+  PlanOptions o = planOptions(p.spec());
+  o.alm.progress = AlmOptions::Progress::quiet;
+  const PlanResult r = plan(p, o);
+  EXPECT_EQ(r.status, PlanStatus::converged_certified) << toString(r.status);
+  EXPECT_GT(r.alm.total_inner_iterations, 0);
+  EXPECT_EQ(p.duration(r.x), 1.5);
+}
+
 }  // namespace
 }  // namespace sipline::sip

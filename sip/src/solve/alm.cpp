@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "solve/dense_kernels.hpp"
 
@@ -618,10 +619,22 @@ void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* st
   }
   for (int b = 0; b < numBlocks(); ++b) {
     double* p = x->data() + offsets_[b];
+    // A coordinate whose bounds meet (duration.min = duration.max) is held constant: Ceres
+    // takes no step in a box of width 0 (its solve then ends at once, 0 iterations).
+    std::vector<int> fixed;
     for (int k = 0; k < sizes_[b]; ++k) {
       const int i = offsets_[b] + k;
+      if (lower_[i] == upper_[i]) {
+        fixed.push_back(k);
+        continue;
+      }
       if (std::isfinite(lower_[i])) cp->SetParameterLowerBound(p, k, lower_[i]);
       if (std::isfinite(upper_[i])) cp->SetParameterUpperBound(p, k, upper_[i]);
+    }
+    if (fixed.size() == static_cast<std::size_t>(sizes_[b])) {
+      cp->SetParameterBlockConstant(p);
+    } else if (!fixed.empty()) {
+      cp->SetManifold(p, new ceres::SubsetManifold(sizes_[b], fixed));
     }
   }
 }
