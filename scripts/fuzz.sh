@@ -2,11 +2,14 @@
 # scripts/fuzz.sh [SECONDS] [HARNESS...] — runs the libFuzzer harnesses of tests/fuzz.
 #
 # Configures a clang build with -DSIPLINE_FUZZ=ON in build-fuzz/ (coverage, ASan, UBSan), builds
-# fuzz_problem, fuzz_urdf and fuzz_solution (or the HARNESS names given: problem, urdf, solution),
-# (the loaders do not depend on the Taylor order: one order is built, no Python module, no viewer)
-# and runs each for SECONDS (default 60) on one core with a seed corpus from the repo's own files:
-# examples/*.yaml and tests/*/data/*.yaml (problem), models/*.urdf and tests/*/data/*.urdf (urdf),
-# tests/fuzz/corpus/solution (solution), plus every regression input. The corpus grows in
+# fuzz_problem, fuzz_urdf, fuzz_solution and fuzz_view (or the HARNESS names given: problem, urdf,
+# solution, view) (the loaders do not depend on the Taylor order: one order is built, no Python
+# module, no viewer bundle) and runs each for SECONDS (default 60) on one core with a seed corpus
+# from the repo's own files: examples/*.yaml, tests/*/data/*.yaml and tests/fuzz/corpus/problem
+# (problem), models/*.urdf and tests/*/data/*.urdf (urdf), tests/fuzz/corpus/solution (solution),
+# tests/fuzz/corpus/view (view: solution, certificate and sim.csv of a plan, cut by "--8<--"
+# lines), plus every regression input, and the dictionary tests/fuzz/<name>.dict where there is
+# one (the problem file's keys; the output files' fields). The corpus grows in
 # build-fuzz/corpus/<name>/ (kept between runs). A crash, an uncaught exception, a leak or a
 # timeout leaves its input in build-fuzz/findings/<name>/; copy it to tests/fuzz/pending/<name>/
 # (not replayed) or, once fixed, to tests/fuzz/regressions/<name>/ (replayed by ctest).
@@ -17,7 +20,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(problem urdf solution)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(problem urdf solution view)
 build="${SIPLINE_FUZZ_BUILD:-$root/build-fuzz}"
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 2; }
@@ -34,9 +37,10 @@ cmake --build "$build" -j2 --target "${targets[@]}"
 
 seeds() {
   case "$1" in
-    problem) ls "$root"/examples/*.yaml "$root"/tests/*/data/*.yaml ;;
+    problem) ls "$root"/examples/*.yaml "$root"/tests/*/data/*.yaml "$root"/tests/fuzz/corpus/problem/* ;;
     urdf) ls "$root"/models/*.urdf "$root"/tests/*/data/*.urdf ;;
     solution) ls "$root"/tests/fuzz/corpus/solution/* ;;
+    view) ls "$root"/tests/fuzz/corpus/view/* ;;
   esac
   find "$root/tests/fuzz/regressions/$1" -type f ! -name '.*' 2> /dev/null || true
 }
@@ -49,11 +53,15 @@ for h in "${harnesses[@]}"; do
   mkdir -p "$corpus" "$findings"
   seeds "$h" | while read -r f; do cp "$f" "$corpus/seed_$(basename "$f")"; done
   log="$build/fuzz_$h.log"
+  max_len=65536
+  [ "$h" != view ] || max_len=400000  # a kick's certificate is 200 kB
+  dict=()
+  if [ -f "$root/tests/fuzz/$h.dict" ]; then dict=(-dict="$root/tests/fuzz/$h.dict"); fi
   echo "== fuzz_$h for ${seconds}s (log $log)" >&2
   set +e
   ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1" \
     "$build/tests/fuzz/fuzz_$h" "$corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" ${SIPLINE_FUZZ_ARGS:-} \
+    -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" ${SIPLINE_FUZZ_ARGS:-} \
     > "$log" 2>&1
   rc=$?
   set -e

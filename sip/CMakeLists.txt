@@ -75,6 +75,12 @@ target_compile_options(sipline_sip PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Werro
 # multiply-adds; everything else keeps taylor's -ffp-contract=off.
 set_source_files_properties(src/solve/dense_kernels.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast>")
+# The fuzz build (clang, sanitizers) refuses the x86-64-v3 clone's AVX vector returns: one plain
+# version there (the loaders it fuzzes never run the optimiser's kernels).
+if(SIPLINE_FUZZ)
+  set_source_files_properties(src/solve/dense_kernels.cpp PROPERTIES
+    COMPILE_DEFINITIONS SIPLINE_NO_TARGET_CLONES)
+endif()
 install(FILES "${_generated}/include/sipline/sip/taylor_orders.hpp"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sipline/sip)
 

@@ -9,6 +9,7 @@
 // missing): no other file is read. Clean rejection: std::invalid_argument.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -30,6 +31,10 @@ const fs::path& folder() {
         fs::temp_directory_path() / ("sipline_fuzz_view_" + std::to_string(::getpid()));
     fs::create_directories(d);
     std::ofstream(d / "bundle.html") << "<html><script>const DATA = @SIPLINE_VIEW_DATA@;</script>";
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(folder(), ec);
+    });
     return d;
   }();
   return dir;

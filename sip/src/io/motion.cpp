@@ -590,8 +590,9 @@ MotionPieces readPiecewisePolynomial(const std::string& path) {
   for (const auto& [key, value] : j.items()) {
     static const char* kKeys[] = {"format", "breakpoints", "coefficient_order", "continuity",
                                   "joints"};
-    if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; }) ==
-        std::end(kKeys)) {
+    const std::string& name = key;  // clang 14 cannot capture a structured binding
+    if (std::find_if(std::begin(kKeys), std::end(kKeys),
+                     [&](const char* k) { return name == k; }) == std::end(kKeys)) {
       fail(key,
            "unknown key (expected format, breakpoints, coefficient_order, continuity, "
            "joints)");
