@@ -25,7 +25,7 @@ def problem():
 
 
 def test_intervals():
-    with pytest.raises(ValueError, match=r"empty interval \[2.0+, 1.0+\]"):
+    with pytest.raises(ValueError, match=r"empty interval \[2, 1\]"):
         Interval(2.0, 1.0)
     with pytest.raises(ValueError, match="NaN"):
         Interval(NAN)
