@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "io/json_number.hpp"
 #include "rows/rows.hpp"
 #include "sipline/sip/plan_files.hpp"
 
@@ -16,11 +17,6 @@ namespace sipline::sip {
 using nlohmann::json;
 
 namespace {
-
-json number(double v) {
-  if (std::isfinite(v)) return v;
-  return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
-}
 
 // A contact's numbers from its rows (contact: Row::contact, -1 the root's at `frame`): the
 // friction rows' payload (Row::mu, a pyramid face's Row::coef) and the normal-force row's lower
@@ -159,7 +155,7 @@ json contactJson(const ContactFacts& c) {
             {"window", {c.start, c.end}},
             {"friction_model", c.friction_model},
             {"mu", c.mu},
-            {"min_normal_force", number(c.min_normal_force)},
+            {"min_normal_force", detail::jsonNumber(c.min_normal_force)},
             {"in_sole_frame", points(c.in_sole_frame)}};
   if (c.planar) j["polygon"] = points(c.polygon);
   if (!c.faces.empty()) j["faces"] = c.faces;

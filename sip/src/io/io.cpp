@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "io/json_number.hpp"
 #include "problem/collision_output.hpp"
 #include "sipline/sip/evaluate.hpp"
 #include "sipline/sip/motion.hpp"
@@ -26,10 +27,6 @@ namespace sipline::sip {
 using nlohmann::json;
 
 namespace {
-json number(double v) {
-  if (std::isfinite(v)) return v;
-  return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
-}
 
 // A digest or hash of a file (`what` at `where`) made by an older sipline (64-bit FNV-1a, which
 // binds nothing: colliding files are found in minutes) is refused with what to do instead.
@@ -327,13 +324,14 @@ std::string certificateText(const std::string& problem_hash, const Certificate& 
               {"unit", e.unit},
               {"interval", e.interval},
               {"t", {e.t0, e.t1}},
-              {"enclosure", {number(e.enclosure.lower()), number(e.enclosure.upper())}},
-              {"bounds", {number(e.lo), number(e.hi)}},
-              {"margin", number(e.margin)},
+              {"enclosure",
+               {detail::jsonNumber(e.enclosure.lower()), detail::jsonNumber(e.enclosure.upper())}},
+              {"bounds", {detail::jsonNumber(e.lo), detail::jsonNumber(e.hi)}},
+              {"margin", detail::jsonNumber(e.margin)},
               {"status", toString(e.status)},
               {"depth", e.depth}};
     if (e.status == Status::violated && (e.interval >= 0 || e.kind.ends_with("_limit"))) {
-      x["witness"] = {{"t", e.witness_time}, {"value", number(e.witness_value)}};
+      x["witness"] = {{"t", e.witness_time}, {"value", detail::jsonNumber(e.witness_value)}};
       if (std::isfinite(e.witness_gap)) {
         x["witness"]["gap"] = e.witness_gap;
         x["witness"]["depth"] = e.witness_clearance - e.witness_gap;
@@ -651,7 +649,7 @@ void writeModels(const std::string& path, const Problem& problem, const FigureMo
   if (models.row >= 0) {
     const Row& row = problem.rows()[static_cast<std::size_t>(models.row)];
     j["row"] = row.name;
-    j["bounds"] = {number(row.lo), number(row.hi)};
+    j["bounds"] = {detail::jsonNumber(row.lo), detail::jsonNumber(row.hi)};
   } else {
     j["row"] = nullptr;  // a problem without continuous rows
     j["bounds"] = nullptr;
