@@ -530,7 +530,7 @@ TEST(Uncertain, FrictionEntriesOverABoxClaimOnlyTheirLowerEnd) {
     }
   }
   EXPECT_EQ(below, 0) << first;
-  EXPECT_GT(checked, 1000);
+  EXPECT_GT(checked, test::kSanitized ? 300 : 1000);  // 6 x 61 samples under the sanitizers
   // Not claimed, so not asserted: how far inside the box the row exceeds the corners' hull.
   RecordProperty("samples_above_the_unclaimed_upper_end", above);
   RecordProperty("most_above_the_unclaimed_upper_end_N2",
