@@ -567,6 +567,28 @@ def row_family(name: str) -> str:
     return m.group(0) if m else name
 
 
+def run_timed(cmd: list[str], timeout: float, log_path: Path) -> tuple[int | None, str, float]:
+    """Runs cmd with its output in log_path; returns (exit code or None if killed at the
+    timeout, the output, the child's own CPU seconds from wait4, exact with --jobs > 1 too)."""
+    with open(log_path, "w") as log_file:
+        proc = subprocess.Popen(cmd, stdout=log_file, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + timeout
+        killed = False
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid == proc.pid:
+                break
+            if time.monotonic() > deadline:
+                proc.kill()
+                killed = True
+                pid, status, usage = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.05)
+        proc.returncode = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait again
+    return (None if killed else proc.returncode, log_path.read_text(errors="replace"),
+            usage.ru_utime + usage.ru_stime)
+
+
 def plan_one(directory: Path, entry: dict[str, Any], sipline: str, timeout: float,
              force: bool) -> dict[str, Any]:
     run_dir = directory / "runs" / entry["name"]
@@ -579,17 +601,12 @@ def plan_one(directory: Path, entry: dict[str, Any], sipline: str, timeout: floa
     cmd = [sipline, "plan", str(directory / entry["file"]), "--out", str(run_dir),
            "--threads", "1", "--progress", "quiet"]
     t0 = time.monotonic()
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-        code: int | None = proc.returncode
-        log = proc.stdout + proc.stderr
-    except subprocess.TimeoutExpired as e:
-        code = None
-        log = (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+    code, log, cpu = run_timed(cmd, timeout, run_dir / "plan.log")
     wall = time.monotonic() - t0
-    (run_dir / "plan.log").write_text(log)
+    # CPU seconds of the plan (user + system): on a shared machine a plan's wall time grows with
+    # the load, its CPU time much less.
     rec: dict[str, Any] = {"name": entry["name"], "family": entry["family"], "exit": code,
-                           "wall_seconds": round(wall, 3)}
+                           "wall_seconds": round(wall, 3), "cpu_seconds": round(cpu, 3)}
     sol_path = run_dir / "solution.json"
     if code is None:
         rec["status"] = "timeout"
@@ -727,7 +744,8 @@ def cmd_report(args: argparse.Namespace) -> int:
              f"time ({run_info.get('jobs', '?')} job), timeout {run_info.get('timeout', '?')} s"
              f"{', ' + run_info['machine'] if run_info.get('machine') else ''}.", ""]
     lines += ["| family | problems | certified | rate | median plan s | p95 plan s | "
-              "refined (solves > 1) | statuses |", "|---|---|---|---|---|---|---|---|"]
+              "median CPU s | p95 CPU s | refined (solves > 1) | statuses |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     groups: dict[str, list[dict[str, Any]]] = {}
     for r in records:
         groups.setdefault(r["family"], []).append(r)
@@ -735,13 +753,15 @@ def cmd_report(args: argparse.Namespace) -> int:
     def row(name: str, rs: list[dict[str, Any]]) -> str:
         ok = sum(r["status"] in SUCCESS for r in rs)
         times = [r["wall_seconds"] for r in rs]
+        cpus = [r.get("cpu_seconds", float("nan")) for r in rs]
         refined = sum(len(r.get("solves", [])) > 1 for r in rs)
         statuses: dict[str, int] = {}
         for r in rs:
             statuses[r["status"]] = statuses.get(r["status"], 0) + 1
         st = ", ".join(f"{k} {v}" for k, v in sorted(statuses.items()))
         return (f"| {name} | {len(rs)} | {ok} | {100 * ok / len(rs):.0f} % | "
-                f"{statistics.median(times):.1f} | {percentile(times, 0.95):.1f} | {refined} | "
+                f"{statistics.median(times):.1f} | {percentile(times, 0.95):.1f} | "
+                f"{statistics.median(cpus):.1f} | {percentile(cpus, 0.95):.1f} | {refined} | "
                 f"{st} |")
 
     for fam in manifest["families"]:
