@@ -299,7 +299,10 @@ contacts:
       }
     }
     int in_phase = 0;
-    for (int order : {5, 10}) {
+    // Order 5 only under the sanitizers (the same code; both orders took 73 s there).
+    const std::vector<int> orders =
+        test::kSanitized ? std::vector<int>{5} : std::vector<int>{5, 10};
+    for (int order : orders) {
       ResidualOptions o;
       o.taylor_order = order;
       for (int i = 0; i < p.numIntervals(); ++i) {
@@ -310,7 +313,7 @@ contacts:
                         *makeAnalyticIntervalResidual(p, i, o, nullptr), x);
       }
     }
-    EXPECT_GE(in_phase, 2 * 4);
+    EXPECT_GE(in_phase, static_cast<int>(orders.size()) * 4);
   }
 }
 

@@ -365,6 +365,11 @@ TEST(Plan, AnalyticAndJetJacobiansTakeTheSameStepsWithExtraContacts) {
   // A hand contact over the whole motion, held where the hand starts (its wrench points decision
   // variables, external wrenches in the dynamics): two outer iterations of 10 inner ones with
   // analytic and with Jet Jacobians reach the same iterate (the Jacobians agree to rounding).
+  // Under the sanitizers one outer iteration of 4 (the same code paths; the Jet solve alone took
+  // 230 s there, the largest share of the sanitizer run).
+  const std::string iterations = test::kSanitized
+                                     ? "{max_outer_iterations: 1, max_inner_iterations: 4}"
+                                     : "{max_outer_iterations: 2, max_inner_iterations: 10}";
   ProblemSpec spec = parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
 constraints:
   contact: {frame: r_sole}
@@ -374,8 +379,7 @@ contacts:
     window: [0, 1]
     target: window_start
     point: {mu: 0.4}
-solver: {max_outer_iterations: 2, max_inner_iterations: 10}
-)",
+solver: )" + iterations + "\n",
                                   "c.yaml", SIPLINE_SIP_TEST_MODELS);
   const Problem p(spec);
   PlanOptions o = planOptions(p.spec());
