@@ -56,17 +56,6 @@ json num(double v, int digits = 7) {
   return std::strtod(buf, nullptr);
 }
 
-double jsonNumber(const json& v, const std::string& where) {
-  if (v.is_number()) return v.get<double>();
-  if (v.is_string()) {
-    const std::string s = v.get<std::string>();
-    if (s == "inf") return std::numeric_limits<double>::infinity();
-    if (s == "-inf") return -std::numeric_limits<double>::infinity();
-    if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
-  }
-  throw std::invalid_argument(where + ": expected a number");
-}
-
 json readJson(const fs::path& path) {
   const std::string text = readText(path, "the file");
   try {
@@ -235,7 +224,8 @@ struct ViewInputs {
   std::string page;
   std::size_t marker = 0;
   SolutionFile solution;
-  json solution_json, cert;
+  json solution_json;
+  CertificateFile cert;  // every field and entry checked (readCertificate: placed messages)
   std::string solution_path, certificate_path;
 };
 
@@ -274,8 +264,8 @@ ViewInputs readViewInputs(const ViewOptions& options) {
   in.certificate_path = certificate_path.string();
   const std::string& cpath = in.certificate_path;
   // Every field and entry checked (placed messages), the digests of this sipline.
-  const CertificateFile recorded = readCertificate(cpath);
-  in.cert = readJson(certificate_path);
+  in.cert = readCertificate(cpath);
+  const CertificateFile& recorded = in.cert;
   if (recorded.problem_hash != solution.problem_hash) {
     throw std::invalid_argument(cpath + ": problem hash " + recorded.problem_hash +
                                 " differs from the solution's (" + solution_path.string() + ": " +
@@ -465,10 +455,16 @@ json pageHeader(const ViewOptions& options, const ViewInputs& in, const Problem&
   d["objective"] = in.solution.objective;
   if (in.solution_json.contains("solver")) d["solver"] = in.solution_json["solver"];
   if (in.solution_json.contains("options")) d["options"] = in.solution_json["options"];
-  d["certificate"] = {{"order", in.cert.value("order", 0)},
-                      {"max_depth", in.cert.value("max_depth", 0)},
-                      {"summary", in.cert.value("summary", json::object())},
-                      {"entries", in.cert["entries"].size()}};
+  const CertificateFile& c = in.cert;
+  d["certificate"] = {{"order", c.taylor_order},
+                      {"max_depth", c.max_depth},
+                      {"summary",
+                       {{"proven", c.proven},
+                        {"violated", c.violated},
+                        {"undecided", c.undecided},
+                        {"all_proven", c.all_proven},
+                        {"seconds", c.seconds}}},
+                      {"entries", c.entries.size()}};
   json tj = json::array();
   for (double t : times) tj.push_back(num(t, 10));
   d["times"] = tj;
@@ -700,78 +696,51 @@ std::string writePage(const ViewOptions& options, const ViewInputs& in, const js
   return out;
 }
 
+// The page's rows: the certificate's constraints in their order of first appearance, each with
+// its entries (the certificate's numbers, rounded for the page).
+std::vector<ViewRow> certificateRows(const CertificateFile& cert) {
+  std::vector<ViewRow> rows;
+  std::map<std::string, std::size_t> row_index;
+  for (const CertificateFileEntry& e : cert.entries) {
+    auto [it, fresh] = row_index.try_emplace(e.constraint, rows.size());
+    if (fresh) {
+      ViewRow r;
+      r.name = e.constraint;
+      r.kind = e.kind;
+      r.unit = pageUnit(e.unit);
+      r.lo = e.lo;
+      r.hi = e.hi;
+      rows.push_back(r);
+    }
+    ViewRow& r = rows[it->second];
+    json v = {{"interval", e.interval},
+              {"t", {num(e.t0, 10), num(e.t1, 10)}},
+              {"enclosure", {num(e.enclosure_lo, 12), num(e.enclosure_hi, 12)}},
+              {"margin", num(e.margin, 6)},
+              {"status", e.status},
+              {"depth", e.depth}};
+    if (!e.one_sided.empty()) v["one_sided"] = e.one_sided;
+    if (e.has_witness)
+      v["witness"] = {{"t", num(e.witness_t, 10)}, {"value", num(e.witness_value, 10)}};
+    if (statusRank(e.status) < statusRank(r.status)) r.status = e.status;
+    if (e.margin < r.margin) {
+      r.margin = e.margin;
+      r.worst_t = 0.5 * (e.t0 + e.t1);
+    }
+    if (r.kind.rfind("instant", 0) == 0) r.at = e.t0;
+    r.entries.push_back(v);
+  }
+  return rows;
+}
+
 }  // namespace
 
 std::string writeView(const ViewOptions& options) {
   const ViewInputs in = readViewInputs(options);
-  const json& cert = in.cert;
-  const std::string& cpath = in.certificate_path;
-  std::string where = cpath;  // the entry being read, for nlohmann's type errors
-  json d;                     // the page's data
-  try {
-    const Problem problem = loadProblemOf(in.solution, in.solution_path, options.problem);
-    const Eigen::VectorXd x = decisionVectorOf(problem, in.solution, in.solution_path);
-
-    // ---- rows from the certificate, in its order of first appearance ----
-    std::vector<ViewRow> rows;
-    std::map<std::string, std::size_t> row_index;
-    for (std::size_t i = 0; i < cert["entries"].size(); ++i) {
-      const json& e = cert["entries"][i];
-      where = cpath + ": entries[" + std::to_string(i) + "]";
-      if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
-          !e.contains("status") || !e.contains("enclosure") || !e.contains("bounds") ||
-          !e.contains("t")) {
-        throw std::invalid_argument(
-            where + ": needs 'constraint', 'status', 'enclosure', 'bounds' and 't'");
-      }
-      const std::string name = e["constraint"].get<std::string>();
-      const std::string status = e["status"].get<std::string>();
-      if (status != "proven" && status != "violated" && status != "undecided") {
-        throw std::invalid_argument(where + ": status '" + status +
-                                    "' is not proven, violated or undecided");
-      }
-      auto [it, fresh] = row_index.try_emplace(name, rows.size());
-      if (fresh) {
-        ViewRow r;
-        r.name = name;
-        r.kind = e.value("kind", "");
-        r.unit = pageUnit(e.value("unit", ""));
-        r.lo = jsonNumber(e["bounds"][0], where + ".bounds[0]");
-        r.hi = jsonNumber(e["bounds"][1], where + ".bounds[1]");
-        rows.push_back(r);
-      }
-      ViewRow& r = rows[it->second];
-      const double t0 = jsonNumber(e["t"][0], where + ".t[0]"),
-                   t1 = jsonNumber(e["t"][1], where + ".t[1]");
-      const double margin = e.contains("margin") ? jsonNumber(e["margin"], where + ".margin") : 0.0;
-      json v = {{"interval", e.value("interval", -1)},
-                {"t", {num(t0, 10), num(t1, 10)}},
-                {"enclosure",
-                 {num(jsonNumber(e["enclosure"][0], where), 12),
-                  num(jsonNumber(e["enclosure"][1], where), 12)}},
-                {"margin", num(margin, 6)},
-                {"status", status},
-                {"depth", e.value("depth", 0)}};
-      if (e.contains("one_sided")) v["one_sided"] = e["one_sided"];  // "lower" (readCertificate)
-      if (e.contains("witness") && e["witness"].is_object()) {
-        v["witness"] = {
-            {"t", num(jsonNumber(e["witness"]["t"], where + ".witness.t"), 10)},
-            {"value", num(jsonNumber(e["witness"]["value"], where + ".witness.value"), 10)}};
-      }
-      if (statusRank(status) < statusRank(r.status)) r.status = status;
-      if (margin < r.margin) {
-        r.margin = margin;
-        r.worst_t = 0.5 * (t0 + t1);
-      }
-      if (r.kind.rfind("instant", 0) == 0) r.at = t0;
-      r.entries.push_back(v);
-    }
-
-    where = cpath;
-    d = pageData(options, in, problem, x, rows);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(where + ": " + e.what());
-  }
+  const Problem problem = loadProblemOf(in.solution, in.solution_path, options.problem);
+  const Eigen::VectorXd x = decisionVectorOf(problem, in.solution, in.solution_path);
+  std::vector<ViewRow> rows = certificateRows(in.cert);
+  const json d = pageData(options, in, problem, x, rows);
   return writePage(options, in, d);
 }
 

@@ -431,6 +431,7 @@ CertificateFile readCertificate(const std::string& path) {
     c.proven = intField(summary, "proven", where, 0);
     c.violated = intField(summary, "violated", where, 0);
     c.undecided = intField(summary, "undecided", where, 0);
+    if (summary.contains("seconds")) c.seconds = certificateNumber(summary["seconds"], where);
     where = path;
     c.taylor_order = intField(j, "order", path, 10);
     c.max_depth = intField(j, "max_depth", path, 6);
@@ -501,8 +502,10 @@ CertificateFile readCertificate(const std::string& path) {
         for (const char* key : {"t", "value"}) {
           if (!w.contains(key))
             throw std::invalid_argument(where + ".witness: missing field '" + key + "'");
-          (void)certificateNumber(w[key], where + ".witness." + key);
         }
+        x.has_witness = true;
+        x.witness_t = certificateNumber(w["t"], where + ".witness.t");
+        x.witness_value = certificateNumber(w["value"], where + ".witness.value");
       }
       std::tie(x.t0, x.t1) = certificatePair(e, "t", where);
       std::tie(x.enclosure_lo, x.enclosure_hi) = certificatePair(e, "enclosure", where);

@@ -72,11 +72,15 @@ struct CertificateFileEntry {
   // CertificateEntry::one_sided: "lower" when only the enclosure's lower end is claimed over the
   // box, else empty.
   std::string one_sided;
+  // A violated entry's witness: a sample outside the bounds (instant [s], value).
+  bool has_witness = false;
+  double witness_t = 0.0, witness_value = 0.0;
 };
 struct CertificateFile {
   std::string problem_hash, motion_digest;
   bool all_proven = false;
   int proven = 0, violated = 0, undecided = 0;
+  double seconds = 0.0;  // the certification's wall time
   // The settings it was made with: re-certifying with them gives the same entries.
   int taylor_order = 10, max_depth = 6;
   std::string elementary_functions = "mpfr";
