@@ -8,7 +8,8 @@
 //
 // Usage: sip_row_tightness [grid|certified] PROBLEM.yaml ...
 // Prints per problem and row family: rows x intervals measured, median and worst ratio, the
-// worst row and interval.
+// worst row and interval; then, with more than one problem, the same per row family pooled over
+// all of them (the zoo's table: bench/zoo/README.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,7 +39,14 @@ double quantile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
-void measure(const char* path, bool grid);
+// Every ratio of every problem measured, by row family (the pooled table).
+struct Pool {
+  std::map<RowFamily, std::vector<Ratio>> ratios;
+  std::map<RowFamily, int> problems;
+};
+
+void measure(const char* path, bool grid, Pool& pool);
+void printPooled(const Pool& pool);
 
 }  // namespace
 
@@ -51,18 +59,20 @@ int main(int argc, char** argv) {
   std::printf(
       "| problem | motion | family | rows x intervals | median | 95th pct | worst | worst row |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
+  Pool pool;
   for (int a = 2; a < argc; ++a) {
     try {
-      measure(argv[a], grid);
+      measure(argv[a], grid, pool);
     } catch (const std::exception& e) {
       std::printf("| %s | – | – | – | – | – | – | failed: %s |\n", argv[a], e.what());
     }
   }
+  if (argc > 3) printPooled(pool);
   return 0;
 }
 
 namespace {
-void measure(const char* path, bool grid) {
+void measure(const char* path, bool grid, Pool& pool) {
   {
     const Problem p = Problem::load(path);
     PlanOptions po = planOptions(p.spec());
@@ -97,6 +107,8 @@ void measure(const char* path, bool grid) {
     }
     const std::string name = std::strrchr(path, '/') ? std::strrchr(path, '/') + 1 : path;
     for (const auto& [family, ratios] : by_family) {
+      ++pool.problems[family];
+      for (const Ratio& r : ratios) pool.ratios[family].push_back({r.value, name + ": " + r.where});
       std::vector<double> v;
       for (const Ratio& r : ratios) v.push_back(r.value);
       const auto worst =
@@ -108,6 +120,22 @@ void measure(const char* path, bool grid) {
                   worst->where.c_str());
     }
     std::fflush(stdout);
+  }
+}
+
+void printPooled(const Pool& pool) {
+  std::printf(
+      "\n| family | problems | rows x intervals | median | 95th pct | worst | worst row |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& [family, ratios] : pool.ratios) {
+    std::vector<double> v;
+    for (const Ratio& r : ratios) v.push_back(r.value);
+    const auto worst =
+        std::max_element(ratios.begin(), ratios.end(),
+                         [](const Ratio& x, const Ratio& y) { return x.value < y.value; });
+    std::printf("| %s | %d | %zu | %.3g | %.3g | %.3g | %s |\n", toString(family),
+                pool.problems.at(family), v.size(), quantile(v, 0.5), quantile(v, 0.95),
+                worst->value, worst->where.c_str());
   }
 }
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -122,6 +123,77 @@ std::string solutionText(const Problem& problem, const PlanResult& result,
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// The rows of a matrix field `key` of a solution file: a non-empty list of rows of `cols` finite
+// numbers each (cols < 0: as long as the first row). `shape`: what the message asks for.
+Eigen::MatrixXd solutionMatrix(const json& rows, const std::string& key, long cols,
+                               const std::string& shape, const std::string& path) {
+  if (!rows.is_array() || rows.empty() || !rows[0].is_array() ||
+      (cols >= 0 && static_cast<long>(rows[0].size()) != cols))
+    throw std::invalid_argument(path + ": '" + key + "' must be " + shape);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows[0].size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (!rows[r].is_array() || rows[r].size() != rows[0].size())
+      throw std::invalid_argument(path + ": '" + key + "' rows differ in length");
+    for (std::size_t c = 0; c < rows[r].size(); ++c) {
+      if (!rows[r][c].is_number())
+        throw std::invalid_argument(path + ": '" + key + "' has a non-number");
+      const double v = rows[r][c].get<double>();
+      if (!std::isfinite(v)) {
+        throw std::invalid_argument(path + ": '" + key + "'[" + std::to_string(r) + "][" +
+                                    std::to_string(c) + "] is not a finite number");
+      }
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v;
+    }
+  }
+  return m;
+}
+
+// The contact wrenches' control points and the rows they name (both optional).
+void readContactControlPoints(const json& j, SolutionFile& s, const std::string& path) {
+  if (!j.contains("contact_control_points")) return;
+  const json& w = j["contact_control_points"];
+  s.contact_control_points =
+      solutionMatrix(w, "contact_control_points", s.control_points.cols(),
+                     "a list of rows as long as those of 'control_points'", path);
+  if (j.contains("contact_rows")) {
+    s.contact_rows = j["contact_rows"].get<std::vector<std::string>>();
+    if (s.contact_rows.size() != w.size()) {
+      throw std::invalid_argument(
+          path + ": 'contact_rows' names " + std::to_string(s.contact_rows.size()) +
+          " rows, 'contact_control_points' has " + std::to_string(w.size()));
+    }
+  }
+}
+
+// The duration (in the problem files' range: a motion of 1e-300 s has derivatives beyond double
+// range) and the spline's knots, which must fit the control points.
+void readSolutionTiming(
+    const json& j, SolutionFile& s, const std::string& path,
+    const std::function<const json&(const json&, const char*, const std::string&)>& need) {
+  s.duration = need(j, "duration", "").get<double>();
+  if (!(s.duration >= 1e-6 && s.duration <= 1e6)) {
+    std::ostringstream msg;
+    msg << path << ": field 'duration' " << s.duration << " s outside [1e-06, 1e+06]";
+    throw std::invalid_argument(msg.str());
+  }
+  if (!j.contains("spline")) return;
+  const json& sp = j["spline"];
+  s.spline_order = need(sp, "order", "spline.").get<int>();
+  s.knots = need(sp, "knots", "spline.").get<std::vector<double>>();
+  const auto m = static_cast<Eigen::Index>(s.knots.size()) - s.spline_order;
+  if (s.spline_order < 1 || m != s.control_points.cols()) {
+    throw std::invalid_argument(path + ": 'spline': order " + std::to_string(s.spline_order) +
+                                " and " + std::to_string(s.knots.size()) + " knots do not fit " +
+                                std::to_string(s.control_points.cols()) +
+                                " control points (knots = control points + order)");
+  }
+}
+
+}  // namespace
+
 SolutionFile readSolution(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the solution file");
@@ -151,76 +223,10 @@ SolutionFile readSolution(const std::string& path) {
       refuseLegacyDigest(j["motion_digest"].get<std::string>(), path, "motion_digest",
                          "plan the problem again (sipline plan)");
     }
-    const json& cp = need(j, "control_points", "");
-    if (!cp.is_array() || cp.empty() || !cp[0].is_array())
-      throw std::invalid_argument(path + ": 'control_points' must be a list of rows");
-    s.control_points.resize(static_cast<Eigen::Index>(cp.size()),
-                            static_cast<Eigen::Index>(cp[0].size()));
-    for (std::size_t r = 0; r < cp.size(); ++r) {
-      if (!cp[r].is_array() || cp[r].size() != cp[0].size())
-        throw std::invalid_argument(path + ": 'control_points' rows differ in length");
-      for (std::size_t c = 0; c < cp[r].size(); ++c) {
-        if (!cp[r][c].is_number())
-          throw std::invalid_argument(path + ": 'control_points' has a non-number");
-        const double v = cp[r][c].get<double>();
-        if (!std::isfinite(v)) {
-          throw std::invalid_argument(path + ": 'control_points'[" + std::to_string(r) + "][" +
-                                      std::to_string(c) + "] is not a finite number");
-        }
-        s.control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-            cp[r][c].get<double>();
-      }
-    }
-    if (j.contains("contact_control_points")) {
-      const json& w = j["contact_control_points"];
-      if (!w.is_array() || w.empty() || !w[0].is_array() || w[0].size() != cp[0].size()) {
-        throw std::invalid_argument(path +
-                                    ": 'contact_control_points' must be a list of rows as long "
-                                    "as those of 'control_points'");
-      }
-      s.contact_control_points.resize(static_cast<Eigen::Index>(w.size()),
-                                      static_cast<Eigen::Index>(w[0].size()));
-      for (std::size_t r = 0; r < w.size(); ++r) {
-        if (!w[r].is_array() || w[r].size() != w[0].size())
-          throw std::invalid_argument(path + ": 'contact_control_points' rows differ in length");
-        for (std::size_t c = 0; c < w[r].size(); ++c) {
-          const double v = w[r][c].is_number() ? w[r][c].get<double>() : std::nan("");
-          if (!std::isfinite(v)) {
-            throw std::invalid_argument(path + ": 'contact_control_points'[" + std::to_string(r) +
-                                        "][" + std::to_string(c) + "] is not a finite number");
-          }
-          s.contact_control_points(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v;
-        }
-      }
-      if (j.contains("contact_rows")) {
-        s.contact_rows = j["contact_rows"].get<std::vector<std::string>>();
-        if (s.contact_rows.size() != w.size()) {
-          throw std::invalid_argument(
-              path + ": 'contact_rows' names " + std::to_string(s.contact_rows.size()) +
-              " rows, 'contact_control_points' has " + std::to_string(w.size()));
-        }
-      }
-    }
-    s.duration = need(j, "duration", "").get<double>();
-    // The range of a problem file's durations (problem-format.md): a motion of 1e-300 s has
-    // derivatives beyond double range.
-    if (!(s.duration >= 1e-6 && s.duration <= 1e6)) {
-      std::ostringstream msg;
-      msg << path << ": field 'duration' " << s.duration << " s outside [1e-06, 1e+06]";
-      throw std::invalid_argument(msg.str());
-    }
-    if (j.contains("spline")) {
-      const json& sp = j["spline"];
-      s.spline_order = need(sp, "order", "spline.").get<int>();
-      s.knots = need(sp, "knots", "spline.").get<std::vector<double>>();
-      const auto m = static_cast<Eigen::Index>(s.knots.size()) - s.spline_order;
-      if (s.spline_order < 1 || m != s.control_points.cols()) {
-        throw std::invalid_argument(path + ": 'spline': order " + std::to_string(s.spline_order) +
-                                    " and " + std::to_string(s.knots.size()) +
-                                    " knots do not fit " + std::to_string(s.control_points.cols()) +
-                                    " control points (knots = control points + order)");
-      }
-    }
+    s.control_points =
+        solutionMatrix(need(j, "control_points", ""), "control_points", -1, "a list of rows", path);
+    readContactControlPoints(j, s, path);
+    readSolutionTiming(j, s, path, need);
     s.status = j.value("status", "");
     s.objective = j.contains("objective") && j["objective"].is_null()
                       ? std::numeric_limits<double>::quiet_NaN()
@@ -399,6 +405,80 @@ bool boolField(const json& o, const char* key, const std::string& where, bool fa
 }
 }  // namespace
 
+namespace {
+
+// The uncertain box a certificate records (field `uncertain`, optional); `where`: the field
+// being read, for the caller's message on a type error.
+void readCertificateBox(const json& j, const std::string& path, CertificateFile& c,
+                        std::string& where) {
+  if (!j.contains("uncertain")) return;
+  where = path + ": field 'uncertain'";
+  const json& u = j["uncertain"];
+  if (!u.is_object()) throw std::invalid_argument(where + ": expected an object");
+  c.corners = intField(u, "corners", where, 1);
+  if (u.contains("parameters")) {
+    if (!u["parameters"].is_array())
+      throw std::invalid_argument(where + ".parameters: expected a list");
+    for (std::size_t i = 0; i < u["parameters"].size(); ++i) {
+      where = path + ": uncertain.parameters[" + std::to_string(i) + "]";
+      const json& p = u["parameters"][i];
+      if (!p.is_object()) throw std::invalid_argument(where + ": expected an object");
+      UncertainParameter q;
+      if (!p.contains("name")) throw std::invalid_argument(where + ": missing field 'name'");
+      q.name = stringField(p, "name", where, "");
+      std::tie(q.lo, q.hi) = certificatePair(p, "range", where);
+      c.parameters.push_back(q);
+    }
+  }
+}
+
+// One entry of a certificate, every field type-checked; `where` names it ("PATH: entries[i]").
+CertificateFileEntry readCertificateEntry(const json& e, std::string& where) {
+  if (!e.is_object()) throw std::invalid_argument(where + ": expected an object");
+  for (const char* key : {"constraint", "status", "t", "enclosure", "bounds"}) {
+    if (!e.contains(key)) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  }
+  CertificateFileEntry x;
+  x.constraint = stringField(e, "constraint", where, "");
+  where += " (" + x.constraint + ")";
+  x.kind = stringField(e, "kind", where, "");
+  x.unit = stringField(e, "unit", where, "");
+  x.status = stringField(e, "status", where, "");
+  if (x.status != "proven" && x.status != "violated" && x.status != "undecided") {
+    throw std::invalid_argument(where + ": status '" + x.status +
+                                "' is not proven, violated or undecided");
+  }
+  x.interval = intField(e, "interval", where, -1);
+  x.depth = intField(e, "depth", where, 0);
+  x.one_sided = stringField(e, "one_sided", where, "");
+  if (!x.one_sided.empty() && x.one_sided != "lower") {
+    throw std::invalid_argument(where +
+                                ": field 'one_sided': expected \"lower\" (or no "
+                                "field), got '" +
+                                x.one_sided + "'");
+  }
+  (void)stringField(e, "note", where, "");
+  (void)stringField(e, "corner", where, "");
+  if (e.contains("witness")) {
+    const json& w = e["witness"];
+    if (!w.is_object()) wrongType(where, "witness", "an object", w);
+    for (const char* key : {"t", "value"}) {
+      if (!w.contains(key))
+        throw std::invalid_argument(where + ".witness: missing field '" + key + "'");
+    }
+    x.has_witness = true;
+    x.witness_t = certificateNumber(w["t"], where + ".witness.t");
+    x.witness_value = certificateNumber(w["value"], where + ".witness.value");
+  }
+  std::tie(x.t0, x.t1) = certificatePair(e, "t", where);
+  std::tie(x.enclosure_lo, x.enclosure_hi) = certificatePair(e, "enclosure", where);
+  std::tie(x.lo, x.hi) = certificatePair(e, "bounds", where);
+  x.margin = e.contains("margin") ? certificateNumber(e["margin"], where + ".margin") : 0.0;
+  return x;
+}
+
+}  // namespace
+
 CertificateFile readCertificate(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the certificate file");
@@ -446,72 +526,12 @@ CertificateFile readCertificate(const std::string& path) {
                                   ": field 'scope' \"point\" goes with a non-empty "
                                   "'point_certificate_at', \"box\" without one");
     }
-    if (j.contains("uncertain")) {
-      where = path + ": field 'uncertain'";
-      const json& u = j["uncertain"];
-      if (!u.is_object()) throw std::invalid_argument(where + ": expected an object");
-      c.corners = intField(u, "corners", where, 1);
-      if (u.contains("parameters")) {
-        if (!u["parameters"].is_array())
-          throw std::invalid_argument(where + ".parameters: expected a list");
-        for (std::size_t i = 0; i < u["parameters"].size(); ++i) {
-          where = path + ": uncertain.parameters[" + std::to_string(i) + "]";
-          const json& p = u["parameters"][i];
-          if (!p.is_object()) throw std::invalid_argument(where + ": expected an object");
-          UncertainParameter q;
-          if (!p.contains("name")) throw std::invalid_argument(where + ": missing field 'name'");
-          q.name = stringField(p, "name", where, "");
-          std::tie(q.lo, q.hi) = certificatePair(p, "range", where);
-          c.parameters.push_back(q);
-        }
-      }
-    }
+    readCertificateBox(j, path, c, where);
     const json& entries = j["entries"];
     if (!entries.is_array()) throw std::invalid_argument(path + ": field 'entries' must be a list");
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const json& e = entries[i];
       where = path + ": entries[" + std::to_string(i) + "]";
-      if (!e.is_object()) throw std::invalid_argument(where + ": expected an object");
-      for (const char* key : {"constraint", "status", "t", "enclosure", "bounds"}) {
-        if (!e.contains(key)) throw std::invalid_argument(where + ": missing field '" + key + "'");
-      }
-      CertificateFileEntry x;
-      x.constraint = stringField(e, "constraint", where, "");
-      where += " (" + x.constraint + ")";
-      x.kind = stringField(e, "kind", where, "");
-      x.unit = stringField(e, "unit", where, "");
-      x.status = stringField(e, "status", where, "");
-      if (x.status != "proven" && x.status != "violated" && x.status != "undecided") {
-        throw std::invalid_argument(where + ": status '" + x.status +
-                                    "' is not proven, violated or undecided");
-      }
-      x.interval = intField(e, "interval", where, -1);
-      x.depth = intField(e, "depth", where, 0);
-      x.one_sided = stringField(e, "one_sided", where, "");
-      if (!x.one_sided.empty() && x.one_sided != "lower") {
-        throw std::invalid_argument(where +
-                                    ": field 'one_sided': expected \"lower\" (or no "
-                                    "field), got '" +
-                                    x.one_sided + "'");
-      }
-      (void)stringField(e, "note", where, "");
-      (void)stringField(e, "corner", where, "");
-      if (e.contains("witness")) {
-        const json& w = e["witness"];
-        if (!w.is_object()) wrongType(where, "witness", "an object", w);
-        for (const char* key : {"t", "value"}) {
-          if (!w.contains(key))
-            throw std::invalid_argument(where + ".witness: missing field '" + key + "'");
-        }
-        x.has_witness = true;
-        x.witness_t = certificateNumber(w["t"], where + ".witness.t");
-        x.witness_value = certificateNumber(w["value"], where + ".witness.value");
-      }
-      std::tie(x.t0, x.t1) = certificatePair(e, "t", where);
-      std::tie(x.enclosure_lo, x.enclosure_hi) = certificatePair(e, "enclosure", where);
-      std::tie(x.lo, x.hi) = certificatePair(e, "bounds", where);
-      x.margin = e.contains("margin") ? certificateNumber(e["margin"], where + ".margin") : 0.0;
-      c.entries.push_back(x);
+      c.entries.push_back(readCertificateEntry(entries[i], where));
     }
   } catch (const json::exception& e) {
     throw std::invalid_argument(where + ": " + e.what());
