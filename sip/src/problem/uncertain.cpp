@@ -1,6 +1,7 @@
 // The problem's uncertain parameters (spec `uncertain`, docs/method.md section 9): payloads and
 // mass scales change the model's inertias, friction ranges the friction rows.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -23,28 +24,72 @@ std::string shortNumber(double v) {
 
 }  // namespace
 
+namespace {
+
+[[noreturn]] void failAt(const SourceLocation& where, const std::string& what) {
+  throw std::invalid_argument(where.describe() + ": " + what);
+}
+
+// The body a mass scale names: a body's first link (a link welded into another body, or an
+// unknown one, is an error naming the entry).
+int massScaleBody(const Model& model, const MassScaleSpec& s, const std::string& urdf) {
+  for (int b = 0; b < model.numBodies(); ++b) {
+    if (model.body(b).name == s.link) return b;
+  }
+  for (int b = 0; b < model.numBodies(); ++b) {
+    for (const auto& l : model.body(b).links) {
+      if (l == s.link) {
+        failAt(s.where, "link '" + s.link + "' is welded by fixed joints into body '" +
+                            model.body(b).name +
+                            "': a mass scale scales a whole body, name that link");
+      }
+    }
+  }
+  failAt(s.where, "unknown link '" + s.link + "' in " + urdf);
+}
+
+UncertainParameter massScaleParameter(const MassScaleSpec& s) {
+  UncertainParameter p;
+  p.name = "mass_scale[" + s.link + "]";
+  p.lo = s.lo;
+  p.hi = s.hi;
+  p.nominal =
+      std::isnan(s.nominal) ? (s.lo <= 1.0 && 1.0 <= s.hi ? 1.0 : 0.5 * (s.lo + s.hi)) : s.nominal;
+  return p;
+}
+
+UncertainParameter payloadMassParameter(const PayloadSpec& s) {
+  UncertainParameter p;
+  p.name = "payload[" + s.frame + "].mass";
+  p.lo = s.lo;
+  p.hi = s.hi;
+  p.nominal = std::isnan(s.nominal) ? 0.5 * (s.lo + s.hi) : s.nominal;
+  return p;
+}
+
+// A payload's offset box: one parameter per axis (x, y, z).
+std::array<UncertainParameter, 3> payloadOffsetParameters(const PayloadSpec& s) {
+  std::array<UncertainParameter, 3> out;
+  for (int a = 0; a < 3; ++a) {
+    UncertainParameter& q = out[static_cast<std::size_t>(a)];
+    q.name = "payload[" + s.frame + "].offset." + "xyz"[a];
+    q.lo = s.offset_lo[a];
+    q.hi = s.offset_hi[a];
+    q.nominal = s.offset[a];
+    q.offset_axis = a;
+  }
+  return out;
+}
+
+}  // namespace
+
 // Payloads and mass scales resolved against the model (a frame, a body's first link); model_
 // becomes the model at the nominal values, base_model_ keeps the URDF's.
 void Problem::resolveUncertain() {
   base_model_ = model_;
   const UncertainSpec& u = spec_.uncertain;
   for (const MassScaleSpec& s : u.mass_scales) {
-    int body = -1;
-    for (int b = 0; b < model_->numBodies(); ++b) {
-      if (model_->body(b).name == s.link) body = b;
-    }
-    if (body < 0) {
-      for (int b = 0; b < model_->numBodies(); ++b) {
-        for (const auto& l : model_->body(b).links) {
-          if (l == s.link) {
-            fail(s.where, "link '" + s.link + "' is welded by fixed joints into body '" +
-                              model_->body(b).name +
-                              "': a mass scale scales a whole body, name that link");
-          }
-        }
-      }
-      fail(s.where, "unknown link '" + s.link + "' in " + spec_.robot.urdf);
-    }
+    const int body = massScaleBody(*model_, s, spec_.robot.urdf);
     for (const ParameterEffect& e : effects_) {
       if (!e.payload && !e.axis && e.body == body)
         fail(s.where, "a second mass scale of body '" + s.link + "'");
@@ -52,56 +97,37 @@ void Problem::resolveUncertain() {
     if (!(model_->body(body).inertia.mass > 0.0)) {
       fail(s.where, "body '" + s.link + "' is massless: scaling its mass changes nothing");
     }
-    UncertainParameter p;
-    p.name = "mass_scale[" + s.link + "]";
-    p.lo = s.lo;
-    p.hi = s.hi;
-    p.nominal = std::isnan(s.nominal) ? (s.lo <= 1.0 && 1.0 <= s.hi ? 1.0 : 0.5 * (s.lo + s.hi))
-                                      : s.nominal;
-    uncertain_.push_back(p);
+    uncertain_.push_back(massScaleParameter(s));
     effects_.push_back({body, false, Eigen::Vector3d::Zero()});
   }
   for (const PayloadSpec& s : u.payloads) {
-    const int f = resolveFrame(s.frame, s.where);
-    const Frame& frame = model_->frame(f);
-    UncertainParameter p;
-    p.name = "payload[" + s.frame + "].mass";
-    p.lo = s.lo;
-    p.hi = s.hi;
-    p.nominal = std::isnan(s.nominal) ? 0.5 * (s.lo + s.hi) : s.nominal;
-    uncertain_.push_back(p);
+    const Frame& frame = model_->frame(resolveFrame(s.frame, s.where));
+    uncertain_.push_back(payloadMassParameter(s));
     ParameterEffect effect{frame.body, true,
                            frame.placement.rotation * s.offset + frame.placement.translation};
     effect.rotation = frame.placement.rotation;
     effect.translation = frame.placement.translation;
-    if (s.offset_box) {
-      for (const auto& q : uncertain_) {
-        if (q.offset_axis >= 0) {
-          fail(s.where,
-               "a second payload with an offset box: at most one (the rows are certified with "
-               "Taylor models in t and its offset)");
-        }
-      }
+    if (!s.offset_box) {
       effects_.push_back(effect);
-      for (int a = 0; a < 3; ++a) {
-        UncertainParameter q;
-        q.name = "payload[" + s.frame + "].offset." + "xyz"[a];
-        q.lo = s.offset_lo[a];
-        q.hi = s.offset_hi[a];
-        q.nominal = s.offset[a];
-        q.offset_axis = a;
-        effects_.back().offset_param[static_cast<std::size_t>(a)] =
-            static_cast<int>(uncertain_.size());
-        uncertain_.push_back(q);
-      }
-      for (int a = 0; a < 3; ++a) {
-        ParameterEffect axis{frame.body, false, Eigen::Vector3d::Zero()};
-        axis.axis = true;
-        effects_.push_back(axis);
-      }
       continue;
     }
+    for (const auto& q : uncertain_) {
+      if (q.offset_axis >= 0) {
+        fail(s.where,
+             "a second payload with an offset box: at most one (the rows are certified with "
+             "Taylor models in t and its offset)");
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      effect.offset_param[static_cast<std::size_t>(a)] = static_cast<int>(uncertain_.size()) + a;
+    }
     effects_.push_back(effect);
+    for (const UncertainParameter& q : payloadOffsetParameters(s)) uncertain_.push_back(q);
+    for (int a = 0; a < 3; ++a) {
+      ParameterEffect axis{frame.body, false, Eigen::Vector3d::Zero()};
+      axis.axis = true;
+      effects_.push_back(axis);
+    }
   }
   int ranged = 0;
   for (const auto& p : uncertain_) ranged += p.lo < p.hi ? 1 : 0;
