@@ -675,12 +675,36 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   // Jacobians), and the chain rule through the span's basis table and the duration into the node
   // Jacobians G.
   void nodes(const std::vector<const double*>& params, Scratch& s) const {
-    const int n = p_.numJoints(), k = p_.splineOrder(), nl = layout_.size;
+    const int k = p_.splineOrder();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
     const double t_dur = params[static_cast<std::size_t>(tpos)][0];
     s.t_dur = t_dur;
-    const int t_local = layout_.offset[tpos];
-    // Control points of the span's columns.
+    spanControlPoints(params, s);
+    const Eigen::Index rows = s.slots;
+    s.fv.resize(static_cast<std::size_t>(rows * (N + 1)));
+    s.g.resize(static_cast<std::size_t>(rows * (N + 1) * layout_.size));
+    auto fv = nodeValues(s);
+    NodeWorkspace& ws = nodeWorkspace(p_.model());
+    const std::array<double, 4> scale_d = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
+                                           1.0 / (t_dur * t_dur * t_dur)};
+    s.weights.resize(static_cast<std::size_t>(4 * k));
+    for (int node = 0; node <= N; ++node) {
+      for (int e = 0; e <= 3; ++e) {
+        s.x[e] = scale_d[e] * (setup_.basis[e].row(node) * s.cp).transpose();
+      }
+      nodeContacts(node, params, s);
+      nodeJacobian(p_, s.x, s.contacts, columns_, s.slot, s.slots, ws, &s.f, &s.d, &s.lines);
+      fv.col(node) = s.f;
+      Eigen::Map<RowMajorXd> g(s.g.data() + static_cast<std::ptrdiff_t>(node) * rows * layout_.size,
+                               rows, layout_.size);
+      nodeChainRule(node, scale_d, s, g);
+      nodeWrenchColumns(node, s, g);
+    }
+  }
+
+  // Control points of the span's columns (k x n): the parameters', or the problem's fixed values.
+  void spanControlPoints(const std::vector<const double*>& params, Scratch& s) const {
+    const int n = p_.numJoints(), k = p_.splineOrder();
     Eigen::MatrixXd& cp = s.cp;
     cp.resize(k, n);
     for (int i = 0; i < k; ++i) {
@@ -691,95 +715,96 @@ class AnalyticIntervalResidual final : public LabelledBlock {
         cp(i, j) = b < 0 ? p_.fixedValue(col, j) : params[static_cast<std::size_t>(bp)][j];
       }
     }
+  }
+
+  // The contacts' inputs at the node, as the Jet block's (contactInputsAt in double).
+  void nodeContacts(int node, const std::vector<const double*>& params, Scratch& s) const {
+    const auto basis = [&](int e, int col) { return setup_.basis[e](node, col - setup_.first); };
+    const ContactInputs<double> cin = contactInputsAt<double>(
+        p_, contact_active_, span_cols_, basis, 1.0 / s.t_dur, layout_, params, 0);
+    s.contacts.clear();
+    for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
+      if (contact_active_[c] == 0) continue;
+      const ExtraContact& ec = p_.contacts()[c];
+      NodeContact nc;
+      nc.contact = &ec;
+      nc.s = cin.value[ec.envelopeRow()];
+      nc.s_rate = cin.rate[ec.envelopeRow()];
+      nc.w = cin.value.segment(ec.row, ec.components);
+      nc.w_rate = cin.rate.segment(ec.row, ec.components);
+      nc.column = contact_columns_[a++];
+      s.contacts.push_back(std::move(nc));
+    }
+  }
+
+  // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
+  // - sum_e (e / T) d(:, e n ..) x_e (d's rows: s.lines).
+  void nodeChainRule(int node, const std::array<double, 4>& scale_d, Scratch& s,
+                     Eigen::Map<RowMajorXd>& g) const {
+    const int n = p_.numJoints(), k = p_.splineOrder();
+    const int t_local = layout_.offset[static_cast<int>(layout_.blocks.size()) - 1];
     const Eigen::Index rows = s.slots;
-    s.fv.resize(static_cast<std::size_t>(rows * (N + 1)));
-    s.g.resize(static_cast<std::size_t>(rows * (N + 1) * nl));
-    auto fv = nodeValues(s);
-    NodeWorkspace& ws = nodeWorkspace(p_.model());
-    const double scale_d[4] = {1.0, 1.0 / t_dur, 1.0 / (t_dur * t_dur),
-                               1.0 / (t_dur * t_dur * t_dur)};
-    std::array<Eigen::VectorXd, 4>& x = s.x;
-    s.weights.resize(static_cast<std::size_t>(4 * k));
-    const double unit = p_.wrenchUnit();
-    for (int node = 0; node <= N; ++node) {
-      for (int e = 0; e <= 3; ++e) {
-        x[e] = scale_d[e] * (setup_.basis[e].row(node) * cp).transpose();
+    const std::vector<const double*>& line = s.lines;
+    for (const int c : other_columns_) g.col(c).setZero();
+    double* weights = s.weights.data();
+    for (int i = 0; i < k; ++i) {
+      for (int e = 0; e <= 3; ++e) weights[4 * i + e] = setup_.basis[e](node, i) * scale_d[e];
+    }
+    // Over each batch of consecutive slots of one pattern, the pattern's joint runs.
+    for (Eigen::Index r0 = 0; r0 < rows;) {
+      const int q =
+          row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r0)])];
+      Eigen::Index r1 = r0 + 1;
+      while (r1 < rows &&
+             row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r1)])] ==
+                 q) {
+        ++r1;
       }
-      // The contacts' inputs at the node, as the Jet block's (contactInputsAt in double).
-      const auto basis = [&](int e, int col) { return setup_.basis[e](node, col - setup_.first); };
-      const ContactInputs<double> cin = contactInputsAt<double>(
-          p_, contact_active_, span_cols_, basis, 1.0 / t_dur, layout_, params, 0);
-      s.contacts.clear();
-      for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
-        if (contact_active_[c] == 0) continue;
-        const ExtraContact& ec = p_.contacts()[c];
-        NodeContact nc;
-        nc.contact = &ec;
-        nc.s = cin.value[ec.envelopeRow()];
-        nc.s_rate = cin.rate[ec.envelopeRow()];
-        nc.w = cin.value.segment(ec.row, ec.components);
-        nc.w_rate = cin.rate.segment(ec.row, ec.components);
-        nc.column = contact_columns_[a++];
-        s.contacts.push_back(std::move(nc));
+      for (const std::array<int, 2>& run : patterns_[static_cast<std::size_t>(q)].runs) {
+        kernels::chainRule(line.data() + r0, run[0], n, run[1], k, weights, local_.data(),
+                           accumulate_.data(), static_cast<int>(r1 - r0),
+                           g.data() + r0 * g.outerStride() + run[0], g.outerStride());
       }
-      nodeJacobian(p_, x, s.contacts, columns_, s.slot, s.slots, ws, &s.f, &s.d, &s.lines);
-      const std::vector<const double*>& line = s.lines;
-      fv.col(node) = s.f;
-      // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
-      // - sum_e (e / T) d(:, e n ..) x_e (d's rows: `line`).
-      Eigen::Map<RowMajorXd> g(s.g.data() + static_cast<std::ptrdiff_t>(node) * rows * nl, rows,
-                               nl);
-      for (const int c : other_columns_) g.col(c).setZero();
-      double* weights = s.weights.data();
-      for (int i = 0; i < k; ++i) {
-        for (int e = 0; e <= 3; ++e) weights[4 * i + e] = setup_.basis[e](node, i) * scale_d[e];
-      }
-      // Over each batch of consecutive slots of one pattern, the pattern's joint runs.
-      for (Eigen::Index r0 = 0; r0 < rows;) {
-        const int q =
-            row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r0)])];
-        Eigen::Index r1 = r0 + 1;
-        while (r1 < rows &&
-               row_pattern_[static_cast<std::size_t>(s.slot_row[static_cast<std::size_t>(r1)])] ==
-                   q) {
-          ++r1;
-        }
-        for (const std::array<int, 2>& run : patterns_[static_cast<std::size_t>(q)].runs) {
-          kernels::chainRule(line.data() + r0, run[0], n, run[1], k, weights, local_.data(),
-                             accumulate_.data(), static_cast<int>(r1 - r0),
-                             g.data() + r0 * g.outerStride() + run[0], g.outerStride());
-        }
-        r0 = r1;
-      }
-      using ConstMap = Eigen::Map<const Eigen::VectorXd>;
-      for (Eigen::Index r = 0; r < rows; ++r) {
-        const double* a = line[static_cast<std::size_t>(r)];
-        double t = -(1.0 / t_dur) * ConstMap(a + n, n).dot(x[1]);
-        for (int e = 2; e <= 3; ++e) t -= (e / t_dur) * ConstMap(a + e * n, n).dot(x[e]);
-        g(r, t_local) = t;
-      }
-      // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
-      // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
-      for (const NodeContact& nc : s.contacts) {
-        const ExtraContact& ec = *nc.contact;
-        const int m = ec.components;
-        for (std::size_t w = 0; w < ec.wrench_points.size(); ++w) {
-          const int col = ec.wrench_points[w];
-          if (col < setup_.first || col >= setup_.first + k) continue;
-          const int bp = layout_.position(ec.wrench_blocks[w]);
-          const double b0 = unit * basis(0, col), b1 = unit * basis(1, col) / t_dur;
-          for (int e = 0; e < m; ++e) {
-            for (Eigen::Index r = 0; r < rows; ++r) {
-              const double* a = line[static_cast<std::size_t>(r)];
-              g(r, layout_.offset[bp] + e) += b0 * a[nc.column + e] + b1 * a[nc.column + m + e];
-            }
+      r0 = r1;
+    }
+    using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const double* a = line[static_cast<std::size_t>(r)];
+      double t = -(1.0 / s.t_dur) * ConstMap(a + n, n).dot(s.x[1]);
+      for (int e = 2; e <= 3; ++e) t -= (e / s.t_dur) * ConstMap(a + e * n, n).dot(s.x[e]);
+      g(r, t_local) = t;
+    }
+  }
+
+  // The wrench points: w^ = unit sum_w B_0[node][w] W_w, w^' = unit sum_w B_1[node][w] W_w / T;
+  // s' = B_1 / T as well: d/dT of w^' and s' is -(1/T) times them.
+  void nodeWrenchColumns(int node, Scratch& s, Eigen::Map<RowMajorXd>& g) const {
+    const int k = p_.splineOrder();
+    const int t_local = layout_.offset[static_cast<int>(layout_.blocks.size()) - 1];
+    const Eigen::Index rows = s.slots;
+    const std::vector<const double*>& line = s.lines;
+    const double unit = p_.wrenchUnit(), t_dur = s.t_dur;
+    using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+    for (const NodeContact& nc : s.contacts) {
+      const ExtraContact& ec = *nc.contact;
+      const int m = ec.components;
+      for (std::size_t w = 0; w < ec.wrench_points.size(); ++w) {
+        const int col = ec.wrench_points[w];
+        if (col < setup_.first || col >= setup_.first + k) continue;
+        const int bp = layout_.position(ec.wrench_blocks[w]);
+        const double b0 = unit * setup_.basis[0](node, col - setup_.first);
+        const double b1 = unit * setup_.basis[1](node, col - setup_.first) / t_dur;
+        for (int e = 0; e < m; ++e) {
+          for (Eigen::Index r = 0; r < rows; ++r) {
+            const double* a = line[static_cast<std::size_t>(r)];
+            g(r, layout_.offset[bp] + e) += b0 * a[nc.column + e] + b1 * a[nc.column + m + e];
           }
         }
-        for (Eigen::Index r = 0; r < rows; ++r) {
-          const double* a = line[static_cast<std::size_t>(r)];
-          g(r, t_local) -= (1.0 / t_dur) * (ConstMap(a + nc.column + m, m).dot(nc.w_rate) +
-                                            nc.s_rate * a[nc.column + 2 * m]);
-        }
+      }
+      for (Eigen::Index r = 0; r < rows; ++r) {
+        const double* a = line[static_cast<std::size_t>(r)];
+        g(r, t_local) -= (1.0 / t_dur) * (ConstMap(a + nc.column + m, m).dot(nc.w_rate) +
+                                          nc.s_rate * a[nc.column + 2 * m]);
       }
     }
   }
