@@ -59,6 +59,7 @@ sipline_add_layer(NAME sip
           src/io/motion.cpp
           src/util/parallel.cpp
           src/util/hash.cpp
+          src/testing.cpp
           ${_order_sources}
   PUBLIC_DEPS sipline::bspline sipline::dynamics Ceres::ceres
   COMPONENT_DEPS "taylor;bspline;dynamics"

@@ -1,12 +1,10 @@
 add_executable(sip_table1 table1.cpp)
 target_compile_options(sip_table1 PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(sip_table1 PRIVATE sipline::sip)
-target_include_directories(sip_table1 PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 
 add_executable(sip_plan_bench plan_bench.cpp)
 target_compile_options(sip_plan_bench PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(sip_plan_bench PRIVATE sipline::sip)
-target_include_directories(sip_plan_bench PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 
 add_executable(sip_payload_tightness payload_tightness.cpp)
 target_compile_options(sip_payload_tightness PRIVATE ${SIPLINE_WARNINGS})

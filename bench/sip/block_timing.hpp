@@ -12,7 +12,7 @@
 
 #include <sipline/sip.hpp>
 
-#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
+#include <sipline/sip/testing.hpp>  // the optimiser's residual blocks
 
 namespace sipline::sip::bench {
 
@@ -35,8 +35,8 @@ inline double median(std::vector<double> v) {
 // are split into that many contiguous runs, each evaluated on its own thread (as Ceres' parallel
 // evaluation splits them).
 inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
-                                 const std::vector<std::shared_ptr<detail::ResidualBlock>>& blocks,
-                                 int repeats, int threads = 1) {
+                                 const std::vector<testing::IntervalBlock>& blocks, int repeats,
+                                 int threads = 1) {
   struct Output {
     std::vector<const double*> params;
     std::vector<std::vector<double>> jac;
@@ -46,16 +46,16 @@ inline double timeBlockJacobians(const Problem& p, const Eigen::VectorXd& x,
   std::vector<Output> out(blocks.size());
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const auto& b = blocks[i];
-    for (int blk : b->blocks()) {
+    for (int blk : b.blocks()) {
       out[i].params.push_back(x.data() + p.blockOffset(blk));
-      out[i].jac.emplace_back(static_cast<std::size_t>(b->numRows() * p.blockSizes()[blk]));
+      out[i].jac.emplace_back(static_cast<std::size_t>(b.numRows() * p.blockSizes()[blk]));
     }
     for (auto& j : out[i].jac) out[i].jp.push_back(j.data());
-    out[i].values.resize(static_cast<std::size_t>(b->numRows()));
+    out[i].values.resize(static_cast<std::size_t>(b.numRows()));
   }
   const auto run = [&](std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) {
-      blocks[i]->evaluate(out[i].params, out[i].values.data(), &out[i].jp);
+      blocks[i].evaluate(out[i].params, out[i].values.data(), &out[i].jp);
     }
   };
   const auto parts = static_cast<std::size_t>(std::max(1, threads));

@@ -26,11 +26,9 @@
 #include <sipline/sip.hpp>
 
 #include "block_timing.hpp"
-#include "solve/blocks.hpp"  // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
 using namespace sipline::sip;
-using namespace sipline::sip::detail;
 using sipline::sip::bench::cpuSeconds;
 using sipline::sip::bench::median;
 using sipline::sip::bench::timeBlockJacobians;
@@ -46,11 +44,8 @@ double peakRssMb() {
 // The Jacobian of every interval block w.r.t. X at x (median of `repeats`), one thread.
 double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, JacobianMode mode,
                     int repeats = 5, int threads = 1) {
-  ResidualOptions ro;
-  ro.taylor_order = order;
-  ro.jacobian = mode;
-  std::vector<std::shared_ptr<ResidualBlock>> blocks;
-  for (int i = 0; i < p.numIntervals(); ++i) blocks.push_back(makeIntervalResidual(p, i, ro, {}));
+  std::vector<testing::IntervalBlock> blocks;
+  for (int i = 0; i < p.numIntervals(); ++i) blocks.emplace_back(p, i, order, mode);
   return timeBlockJacobians(p, x, blocks, repeats, threads);
 }
 

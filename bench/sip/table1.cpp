@@ -17,12 +17,9 @@
 #include <sipline/sip.hpp>
 
 #include "block_timing.hpp"
-#include "solve/analytic_blocks.hpp"  // the block with analytic Jacobians
-#include "solve/blocks.hpp"           // the optimiser's residual blocks (sip/src, private)
 
 using namespace sipline;
 using namespace sipline::sip;
-using namespace sipline::sip::detail;
 using sipline::sip::bench::median;
 using sipline::sip::bench::timeBlockJacobians;
 
@@ -49,12 +46,9 @@ double timeEvaluate(const Problem& p, const Eigen::VectorXd& x, EvaluateOptions 
 // analytic: the block of analytic_blocks.hpp (what plan uses by default) instead of the Jet one.
 double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int repeats,
                     bool analytic = false) {
-  ResidualOptions ro;
-  ro.taylor_order = order;
-  std::vector<std::shared_ptr<ResidualBlock>> blocks;
+  std::vector<testing::IntervalBlock> blocks;
   for (int i = 0; i < p.numIntervals(); ++i)
-    blocks.push_back(analytic ? makeAnalyticIntervalResidual(p, i, ro, nullptr)
-                              : makeIntervalResidual(p, i, ro, nullptr));
+    blocks.emplace_back(p, i, order, analytic ? JacobianMode::analytic : JacobianMode::jet);
   return timeBlockJacobians(p, x, blocks, repeats);
 }
 
