@@ -94,6 +94,61 @@ std::string urdfWithRootFrame(
   text.insert(end, joint.str());
   return text;
 }
+
+[[noreturn]] void failAt(const SourceLocation& where, const std::string& what) {
+  throw std::invalid_argument(where.describe() + ": " + what);
+}
+
+// The robot of `robot`: the URDF rooted at robot.root (a link, or a robot.frames entry the URDF
+// gains as a link). Errors blame the key that is wrong: the file (missing, malformed,
+// unsupported) or the root.
+Model loadRobot(const RobotSpec& robot) {
+  if (const FrameSpec* root = declaredFrame(robot, robot.root_link)) {
+    try {
+      (void)Model::fromUrdf(robot.urdf);
+    } catch (const std::invalid_argument& e) {
+      failAt(robot.urdf_where, std::string("cannot load the robot: ") + e.what());
+    }
+    const std::string text = urdfWithRootFrame(robot, *root, failAt);
+    try {
+      return Model::fromUrdf(text, root->name);
+    } catch (const std::invalid_argument& e) {
+      failAt(robot.where, "cannot root the robot at frame '" + root->name + "' (on '" +
+                              root->parent + "'): " + e.what());
+    }
+  }
+  try {
+    return Model::fromUrdf(robot.urdf, robot.root_link);
+  } catch (const std::invalid_argument& e) {
+    // If the URDF loads at its own root, the file is fine and the root link is the problem.
+    bool file_loads = true;
+    try {
+      (void)Model::fromUrdf(robot.urdf);
+    } catch (const std::invalid_argument&) {
+      file_loads = false;
+    }
+    failAt(file_loads ? robot.where : robot.urdf_where,
+           std::string("cannot load the robot: ") + e.what());
+  }
+}
+
+// The start and end postures inside the joints' position limits.
+void checkBoundaryPostures(const Model& model, const BoundarySpec& boundary,
+                           const Eigen::VectorXd& start, const Eigen::VectorXd& end) {
+  const Eigen::VectorXd lo = model.lowerPositionLimits(), hi = model.upperPositionLimits();
+  for (Eigen::Index j = 0; j < start.size(); ++j) {
+    for (const auto* posture : {&start, &end}) {
+      const double v = (*posture)[j];
+      if (v < lo[j] || v > hi[j]) {
+        const SourceLocation& w = posture == &start ? boundary.where : boundary.where_end;
+        failAt(w, std::string(posture == &start ? "start" : "end") + " posture of joint '" +
+                      model.joints()[static_cast<std::size_t>(j)].name + "' (" +
+                      detail::numberText(v) + ") is outside its limits [" +
+                      detail::numberText(lo[j]) + ", " + detail::numberText(hi[j]) + "]");
+      }
+    }
+  }
+}
 }  // namespace
 
 void Problem::fail(const SourceLocation& where, const std::string& what) const {
@@ -136,40 +191,9 @@ void Problem::addFrames(Model& model) const {
 }
 
 Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
-  std::optional<Model> model;
-  if (const FrameSpec* root = declaredFrame(spec_.robot, spec_.robot.root_link)) {
-    // robot.root names a robot.frames entry: the URDF gains it as a link, rooted there.
-    try {
-      (void)Model::fromUrdf(spec_.robot.urdf);
-    } catch (const std::invalid_argument& e) {
-      fail(spec_.robot.urdf_where, std::string("cannot load the robot: ") + e.what());
-    }
-    const auto blame = [&](const SourceLocation& w, const std::string& what) { fail(w, what); };
-    const std::string text = urdfWithRootFrame(spec_.robot, *root, blame);
-    try {
-      model = Model::fromUrdf(text, root->name);
-    } catch (const std::invalid_argument& e) {
-      fail(spec_.robot.where, "cannot root the robot at frame '" + root->name + "' (on '" +
-                                  root->parent + "'): " + e.what());
-    }
-  } else {
-    try {
-      model = Model::fromUrdf(spec_.robot.urdf, spec_.robot.root_link);
-    } catch (const std::invalid_argument& e) {
-      // Blame the key that is wrong: if the URDF loads at its own root, the file is fine and
-      // the root link is the problem; otherwise the file is (missing, malformed, unsupported).
-      bool file_loads = true;
-      try {
-        (void)Model::fromUrdf(spec_.robot.urdf);
-      } catch (const std::invalid_argument&) {
-        file_loads = false;
-      }
-      fail(file_loads ? spec_.robot.where : spec_.robot.urdf_where,
-           std::string("cannot load the robot: ") + e.what());
-    }
-  }
-  addFrames(*model);
-  model_ = std::make_shared<const Model>(std::move(*model));
+  Model model = loadRobot(spec_.robot);
+  addFrames(model);
+  model_ = std::make_shared<const Model>(std::move(model));
   resolveUncertain();  // model_ becomes the nominal model (uncertain.cpp)
   const int m = spec_.spline.control_points, k = spec_.spline.order;
   try {
@@ -195,20 +219,8 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     w.key = "boundary.end_posture." + name;
     end_[resolveJoint(name, w)] = value;
   }
+  checkBoundaryPostures(*model_, spec_.boundary, start_, end_);
   const Eigen::VectorXd lo = model_->lowerPositionLimits(), hi = model_->upperPositionLimits();
-  for (int j = 0; j < n; ++j) {
-    for (const auto* posture : {&start_, &end_}) {
-      const double v = (*posture)[j];
-      if (v < lo[j] || v > hi[j]) {
-        const SourceLocation& w =
-            posture == &start_ ? spec_.boundary.where : spec_.boundary.where_end;
-        fail(w, std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
-                    model_->joints()[j].name + "' (" + detail::numberText(v) +
-                    ") is outside its limits [" + detail::numberText(lo[j]) + ", " +
-                    detail::numberText(hi[j]) + "]");
-      }
-    }
-  }
   const bool end_free = spec_.boundary.end_posture.empty() && !spec_.boundary.end_at_start_posture;
   for (const GuessPostureSpec& g : spec_.initial_guess.postures) {
     SourceLocation w = g.where;
