@@ -269,6 +269,9 @@ contacts:
       // The linear friction pyramids (friction_model: pyramid) in place of the three cones.
       "constraints:\n  contact: {frame: r_sole, friction_model: pyramid}\n"
       "  torque_change: {max: 500}\n",
+      // The soles' wrench cones (torsion) and CoP margins (cop_margin).
+      "constraints:\n  contact: {frame: r_sole, torsion: true, cop_margin: 0.01}\n"
+      "  torque_change: {max: 500}\n",
   };
   for (const std::string& v : variants) {
     SCOPED_TRACE(v);
@@ -278,7 +281,18 @@ contacts:
       text.replace(text.find("point: {mu: 0.4}"), 16,
                    "point: {mu: 0.4, friction_model: pyramid, pyramid_sides: 6}");
     }
+    if (v.find("torsion") != std::string::npos) {
+      text.replace(text.find("planar: {"), 9, "planar: {torsion: true, cop_margin: 0.01, ");
+    }
     const Problem p(parseProblem(text, "c.yaml", SIPLINE_SIP_TEST_MODELS));
+    if (v.find("torsion") != std::string::npos) {
+      EXPECT_EQ(std::count_if(p.rows().begin(), p.rows().end(),
+                              [](const Row& r) {
+                                return r.type == RowType::torsion ||
+                                       r.type == RowType::contact_torsion;
+                              }),
+                24);
+    }
     if (v.find("pyramid") != std::string::npos) {
       int faces = 0;
       for (const Row& r : p.rows()) {

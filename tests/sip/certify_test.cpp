@@ -362,6 +362,68 @@ TEST(Certify, JointPowerAboveItsLimitIsViolatedWithAWitnessAndProvenBelow) {
   EXPECT_GE(violated, 1) << notProven(c);
 }
 
+TEST(Certify, TorsionBeyondTheSolesFrictionIsViolatedWithAWitness) {
+  // The sole's wrench-cone rows torsion.k (rows/ground_wrench.hpp, torsionFaces) on the kick's
+  // feasible motion: at the kick's mu 0.7 the standing sole's moment about its normal is within
+  // what friction gives (every entry proven); at mu 0.002 the sole can take at most m (X + Y) F_z
+  // = 0.00024 F_z ~ 0.5 N m by friction, less than the swinging leg asks: an entry is violated,
+  // with a sampled witness below 0 inside its enclosure and its interval.
+  ProblemSpec spec = test::dataSpec("kick_continuous.yaml");
+  ASSERT_TRUE(spec.constraints.contact.torsion);
+  const Problem loose(spec);
+  const Eigen::VectorXd x = feasibleKick(loose);
+  const auto torsion = [](const Certificate& c, Status status) {
+    int n = 0;
+    for (const CertificateEntry& e : c.entries) n += e.kind == "torsion" && e.status == status;
+    return n;
+  };
+  const Certificate proven = certify(loose, x, certifyOptions(loose.spec(), {.threads = 2}));
+  EXPECT_EQ(torsion(proven, Status::proven), 12 * loose.numIntervals()) << notProven(proven);
+  spec.constraints.contact.friction = 0.002;
+  const Problem tight(spec);
+  const Certificate c = certify(tight, x, certifyOptions(tight.spec(), {.threads = 2}));
+  EXPECT_GE(torsion(c, Status::violated), 1) << notProven(c);
+  for (const CertificateEntry& e : c.entries) {
+    if (e.kind != "torsion" || e.status != Status::violated) continue;
+    EXPECT_EQ(e.unit, "N m");
+    EXPECT_LT(e.witness_value, 0.0) << e.constraint;
+    EXPECT_TRUE(contains(e.enclosure, e.witness_value)) << e.constraint;
+    EXPECT_GE(e.witness_time, e.t0);
+    EXPECT_LE(e.witness_time, e.t1);
+  }
+}
+
+TEST(Certify, ACopMarginShrinksTheZmpRowsByMarginTimesTheNormalForce) {
+  // cop_margin m (constraints.contact): each ZMP row is the margin-free row minus m F_z (checked
+  // at samples of the feasible kick), the kick's CoP proven inside the sole at m = 0 and, at
+  // m = 0.059 (1 mm of room across the sole's 12 cm width), a ZMP entry violated with a witness.
+  ProblemSpec spec = test::dataSpec("kick_continuous.yaml");
+  const Problem plain(spec);
+  const Eigen::VectorXd x = feasibleKick(plain);
+  spec.constraints.contact.cop_margin = 0.059;
+  const Problem shrunk(spec);
+  test::Sampler a(plain, x), b(shrunk, x);
+  const int fz = test::rowIndex(plain, "normal_force");
+  for (const char* zmp : {"zmp_x_min", "zmp_x_max", "zmp_y_min", "zmp_y_max"}) {
+    const int r = test::rowIndex(plain, zmp);
+    ASSERT_EQ(r, test::rowIndex(shrunk, zmp));
+    for (int k = 0; k <= 20; ++k) {
+      const double t = a.duration * k / 20.0;
+      const double v = a.at(t).rows[r], f = a.at(t).rows[fz];
+      EXPECT_NEAR(b.at(t).rows[r], v - 0.059 * f, 1e-9 * (std::fabs(v) + f)) << zmp << " t " << t;
+    }
+  }
+  const Certificate c = certify(shrunk, x, certifyOptions(shrunk.spec(), {.threads = 2}));
+  int violated = 0;
+  for (const CertificateEntry& e : c.entries) {
+    if (e.kind.rfind("zmp_", 0) != 0 || e.status != Status::violated) continue;
+    ++violated;
+    EXPECT_LT(e.witness_value, 0.0) << e.constraint;
+    EXPECT_TRUE(contains(e.enclosure, e.witness_value)) << e.constraint;
+  }
+  EXPECT_GE(violated, 1) << notProven(c);
+}
+
 // The planar arm's end posture as the motion's last columns (a free block).
 Eigen::VectorXd planarMotion(const Problem& p, double q1_end, double q2_end, double duration) {
   Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());

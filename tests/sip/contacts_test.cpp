@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "rows/ground_wrench.hpp"
 #include "sipline/sip/certify.hpp"
 #include "sipline/sip/io.hpp"
 #include "sipline/sip/problem.hpp"
@@ -598,6 +599,11 @@ long double wrenchRowLong(const Problem& p, const Row& row, const Eigen::MatrixX
       return hat[2];
     case RowType::contact_friction_pyramid:
       return row.coef[0] * hat[0] + row.coef[1] * hat[1] + row.coef[2] * hat[2];
+    case RowType::contact_torsion: {
+      long double e = 0.0L;
+      for (std::size_t k = 0; k < 6; ++k) e += row.wrench_coef[k] * hat[k];
+      return e;
+    }
     default:  // contact_cop
       return row.coef[0] * hat[3] + row.coef[1] * hat[4] + row.coef[2] * hat[2];
   }
@@ -608,7 +614,11 @@ long double wrenchRowLong(const Problem& p, const Row& row, const Eigen::MatrixX
 // control points, the held pose in double through the dynamics); outside the window the row is
 // not evaluated (the whole line) and the certificate has no entry for it there.
 TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
-  const Problem p = contactProblem();
+  // The sole with its wrench cone's torsion rows and a CoP margin (contacts[].planar.torsion,
+  // cop_margin).
+  std::string yaml = kTwoContacts;
+  yaml.replace(yaml.find("planar: {"), 9, "planar: {torsion: true, cop_margin: 0.01, ");
+  const Problem p = contactProblem(yaml);
   const Eigen::VectorXd x = shakenX(p, 0.05, 7);
   const Eigen::MatrixXd w = p.contactControlPoints(x);
   const double duration = p.duration(x);
@@ -650,7 +660,7 @@ TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
     }
     checked_types = static_cast<int>(types.size());
   }
-  EXPECT_EQ(checked_types, 5);  // position, rotation, friction, normal force, CoP
+  EXPECT_EQ(checked_types, 6);  // position, rotation, friction, normal force, CoP, torsion
   // The certificate: a contact's rows on its window's intervals only.
   CertifyOptions co;
   co.taylor_order = builtTaylorOrders().front();
@@ -667,6 +677,114 @@ TEST(ContactRows, TaylorEnclosuresContainDenseSamplesInTheirPhaseOnly) {
     if (e.constraint.find("[l_hand]") != std::string::npos) {
       EXPECT_GE(e.interval, 5);
     }
+  }
+}
+
+// ---- the sole's wrench cone (torsion: true) and the CoP margin (cop_margin) ----
+
+// The twelve faces of torsionFaces, in long double, on a sole off its frame's origin: every
+// wrench of four corner forces in the pyramid |f_x|, |f_y| <= mu f_z / sqrt(2) meets them (random
+// corner forces), and they are tight: the pure twist of the corners' largest tangential forces,
+// m (X + Y) F_z about the centre, meets them; 1e-6 more fails one (docs/method.md section 2).
+TEST(Torsion, FacesAreTheWrenchConeOfTheSolesCornerForces) {
+  const std::array<double, 4> rect{-0.08, 0.12, -0.06, 0.05};
+  const double mu = 0.7, m = mu / std::sqrt(2.0), mi = m * (1.0 - 1e-9);
+  const auto faces = detail::torsionFaces(rect, mu);
+  const std::array<std::array<long double, 2>, 4> corner{
+      {{rect[0], rect[2]}, {rect[1], rect[2]}, {rect[1], rect[3]}, {rect[0], rect[3]}}};
+  const auto least = [&](const std::array<long double, 6>& w) {
+    long double worst = 1e300L;
+    for (const auto& c : faces) {
+      long double e = 0.0L;
+      for (std::size_t k = 0; k < 6; ++k) e += c[k] * w[k];
+      worst = std::min(worst, e);
+    }
+    return worst;
+  };
+  std::mt19937 rng(33u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  for (int s = 0; s < 2000; ++s) {
+    std::array<long double, 6> w{};
+    for (const auto& c : corner) {
+      const long double fz = pos(rng), fx = mi * fz * u(rng), fy = mi * fz * u(rng);
+      w[0] += fx, w[1] += fy, w[2] += fz;
+      w[3] += c[1] * fz, w[4] -= c[0] * fz, w[5] += c[0] * fy - c[1] * fx;
+    }
+    ASSERT_GE(least(w), -1e-15L * w[2]) << "sample " << s;
+  }
+  const long double cx = 0.02L, cy = -0.005L, twist = m * (0.1L + 0.055L);
+  for (const long double sign : {1.0L, -1.0L}) {
+    // F = (0, 0, 1) at the centre c: M = c x F = (c_y, -c_x, 0), plus the twist about the normal.
+    EXPECT_GE(least({0.0L, 0.0L, 1.0L, cy, -cx, sign * twist * (1.0L - 1e-6L)}), 0.0L);
+    EXPECT_LT(least({0.0L, 0.0L, 1.0L, cy, -cx, sign * twist * (1.0L + 1e-6L)}), 0.0L);
+  }
+}
+
+TEST(Torsion, RowsAndMarginsOfTheRootAndThePlanarContacts) {
+  std::string yaml = kTwoContacts;
+  yaml.replace(yaml.find("contact: {frame: r_sole}"), 24,
+               "contact: {frame: r_sole, torsion: true, cop_margin: 0.02}");
+  yaml.replace(yaml.find("planar: {"), 9, "planar: {torsion: true, cop_margin: 0.01, ");
+  const Problem p = contactProblem(yaml);
+  const Problem plain = contactProblem();
+  int root = 0, sole = 0;
+  for (const Row& r : p.rows()) {
+    root += r.type == RowType::torsion;
+    sole += r.type == RowType::contact_torsion;
+    if (r.type == RowType::torsion) {
+      EXPECT_EQ(r.name.rfind("torsion.", 0), 0u) << r.name;
+    }
+    if (r.type == RowType::contact_torsion) {
+      EXPECT_EQ(r.name.rfind("contact_torsion[l_sole].", 0), 0u) << r.name;
+    }
+  }
+  EXPECT_EQ(root, 12);
+  EXPECT_EQ(sole, 12);
+  // The root's ZMP bounds move in by the margin (the sole itself stays: the spec's ranges).
+  EXPECT_DOUBLE_EQ(p.rows()[test::rowIndex(p, "zmp_x_min")].zmp_bound, -0.1 + 0.02);
+  EXPECT_DOUBLE_EQ(p.rows()[test::rowIndex(p, "zmp_y_max")].zmp_bound, 0.05 - 0.02);
+  EXPECT_DOUBLE_EQ(p.spec().constraints.contact.zmp_x_min, -0.1);
+  // Each CoP edge's F_z coefficient moves by the margin (unit edge directions).
+  for (int e = 0; e < 4; ++e) {
+    const std::string name = "contact_cop[l_sole]." + std::to_string(e);
+    EXPECT_NEAR(p.rows()[test::rowIndex(p, name)].coef[2],
+                plain.rows()[test::rowIndex(plain, name)].coef[2] - 0.01, 1e-15);
+  }
+}
+
+TEST(Torsion, BadMarginsAndPolygonsNameTheFileLineAndKey) {
+  const std::string root = std::string(kHrp2) + "constraints:\n  contact: {frame: r_sole, ";
+  const struct {
+    std::string text, where, words;
+  } cases[] = {
+      {root + "cop_margin: 0.05}\n", "constraints.contact.cop_margin",
+       "less than half the ZMP range's narrower side (0.05 m), got 0.05"},
+      {root + "cop_margin: -0.001}\n", "constraints.contact.cop_margin", "outside"},
+      {root + "cop_margin: .nan}\n", "constraints.contact.cop_margin", "NaN"},
+      {root + "torsion: maybe}\n", "constraints.contact.torsion", "torsion"},
+      {std::string(kHrp2) +
+           "contacts:\n  - {frame: l_sole, window: [0, 1], target: window_start, planar: "
+           "{cop_margin: 0.05, polygon: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, "
+           "0.05]]}}\n",
+       "contacts[0].planar.cop_margin", "nearest edge (0.05 m), got 0.05"},
+      {std::string(kHrp2) +
+           "contacts:\n  - {frame: l_sole, window: [0, 1], target: window_start, planar: "
+           "{torsion: true, polygon: [[0, 0], [0.1, 0], [0, 0.1]]}}\n",
+       "contacts[0].planar.torsion", "rectangular polygon"},
+      {std::string(kHrp2) +
+           "contacts:\n  - {frame: l_sole, window: [0, 1], target: window_start, planar: "
+           "{torsion: true, polygon: [[0, 0], [0.1, 0.02], [0.1, 0.1], [0, 0.1]]}}\n",
+       "contacts[0].planar.torsion", "sides along the frame's x and y axes"},
+      {std::string(kHrp2) +
+           "contacts:\n  - {frame: l_hand, window: [0, 1], target: {position: [0, 0, 0]}, "
+           "point: {torsion: true}}\n",
+       "contacts[0].point.torsion", "unknown key"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = specError(c.text);
+    EXPECT_THAT(e, HasSubstr("c.yaml:")) << c.text;
+    EXPECT_THAT(e, HasSubstr("key '" + c.where + "'")) << c.text << "\n" << e;
+    EXPECT_THAT(e, HasSubstr(c.words)) << c.text << "\n" << e;
   }
 }
 

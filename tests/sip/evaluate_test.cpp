@@ -84,7 +84,8 @@ TEST_F(KickEvaluation, ProblemHasEveryRowKind) {
   for (RowType t :
        {RowType::torque, RowType::torque_change, RowType::friction, RowType::normal_force,
         RowType::zmp_x_min, RowType::zmp_x_max, RowType::zmp_y_min, RowType::zmp_y_max,
-        RowType::hold_position, RowType::hold_rotation, RowType::frame_box, RowType::joint_power}) {
+        RowType::hold_position, RowType::hold_rotation, RowType::frame_box, RowType::joint_power,
+        RowType::torsion}) {
     EXPECT_TRUE(kinds.count(t)) << toString(t);
   }
   EXPECT_EQ(problem().numJoints(), 30);

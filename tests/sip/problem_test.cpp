@@ -166,9 +166,9 @@ TEST(Problem, KickFastIsTheFreePostureKickWithTheHarderImpactAndTheLegsApart) {
 
 TEST(Problem, KickRows) {
   const Problem p = dataProblem("kick_continuous.yaml");
-  // 30 torques, 2 torque changes, 3 joint powers, 6 contact rows, 3 + 9 held-pose rows, 3
-  // frame-box rows.
-  EXPECT_EQ(p.rows().size(), 30u + 2 + 3 + 6 + 12 + 3);
+  // 30 torques, 2 torque changes, 3 joint powers, 6 contact rows and 12 of its sole's wrench
+  // cone (torsion), 3 + 9 held-pose rows, 3 frame-box rows.
+  EXPECT_EQ(p.rows().size(), 30u + 2 + 3 + 6 + 12 + 12 + 3);
   const int power = test::rowIndex(p, "joint_power[RLEG_JOINT3]");
   ASSERT_GE(power, 0);
   EXPECT_EQ(p.rows()[power].type, RowType::joint_power);

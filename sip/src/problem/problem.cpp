@@ -783,6 +783,13 @@ void Problem::addContactRows(const Data<double>& data) {
     rows_.push_back(std::move(r));
   }
   for (Row& r : detail::supportRows(s, f, mg)) rows_.push_back(std::move(r));
+  if (s.torsion) {
+    for (Row& r : detail::torsionRows(RowType::torsion, "torsion", f,
+                                      {s.zmp_x_min, s.zmp_x_max, s.zmp_y_min, s.zmp_y_max},
+                                      frictionCoefficient(s.frame, s.friction), mg)) {
+      rows_.push_back(std::move(r));
+    }
+  }
 }
 
 void Problem::addHoldPoseRows(const Data<double>& data) {
@@ -827,8 +834,9 @@ void Problem::addFrameBoxRows() {
 
 // The rows of each extra contact (docs/method.md, section 7), active on its window's intervals:
 // the held pose (scaled as hold_pose), the friction cone, the minimum normal force and, planar,
-// the CoP in the polygon, all on the free wrench spline w^ (provable at touch-down and lift-off,
-// where the wrench s w^ itself is 0).
+// the CoP in the polygon (shrunk by cop_margin) and, with torsion, the sole's wrench cone, all on
+// the free wrench spline w^ (provable at touch-down and lift-off, where the wrench s w^ itself is
+// 0).
 void Problem::addExtraContactRows() {
   const double mg = model_->totalMass() * 9.81;
   for (const ExtraContact& c : contacts_) {
@@ -869,7 +877,21 @@ void Problem::addExtraContactRows() {
              .hi = kInf,
              .scale = 1.0 / mg});
     if (c.type == ContactType::planar) {
-      for (Row& r : detail::copRows(s.polygon, name, c.index, c.frame, mg)) push(std::move(r));
+      for (Row& r : detail::copRows(s.polygon, name, c.index, c.frame, mg, s.cop_margin)) {
+        push(std::move(r));
+      }
+    }
+    if (c.type == ContactType::planar && s.torsion) {
+      std::array<double, 4> rect{kInf, -kInf, kInf, -kInf};
+      for (const Eigen::Vector2d& v : s.polygon) {
+        rect = {std::min(rect[0], v.x()), std::max(rect[1], v.x()), std::min(rect[2], v.y()),
+                std::max(rect[3], v.y())};
+      }
+      for (Row& r :
+           detail::torsionRows(RowType::contact_torsion, "contact_torsion" + name, c.frame, rect,
+                               frictionCoefficient(contactName(c.index), s.friction), mg)) {
+        push(std::move(r));
+      }
     }
   }
 }

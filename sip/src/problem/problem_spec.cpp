@@ -362,7 +362,7 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
   if (c.has("contact")) {
     const auto k = c.child("contact");
     k.allowOnly({"frame", "friction", "friction_model", "pyramid_sides", "min_normal_force",
-                 "zmp_x", "zmp_y"});
+                 "zmp_x", "zmp_y", "cop_margin", "torsion"});
     auto& s = out.contact;
     s.enabled = true;
     s.frame = k.get<std::string>("frame");
@@ -377,6 +377,14 @@ void readConstraints(const Reader& c, ConstraintsSpec& out) {
         k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
       (axis[4] == 'x' ? s.zmp_x_min : s.zmp_y_min) = v[0];
       (axis[4] == 'x' ? s.zmp_x_max : s.zmp_y_max) = v[1];
+    }
+    s.torsion = k.get<bool>("torsion", false);
+    s.cop_margin = k.number("cop_margin", 0.0, 0.0, 1.0);
+    const double half = 0.5 * std::min(s.zmp_x_max - s.zmp_x_min, s.zmp_y_max - s.zmp_y_min);
+    if (!(s.cop_margin < half)) {
+      k.fail(k.raw("cop_margin"), k.path() + ".cop_margin",
+             "the margin must be less than half the ZMP range's narrower side (" +
+                 detail::numberText(half) + " m), got " + detail::numberText(s.cop_margin));
     }
   }
   for (const auto& h : listOfMaps(c, "hold_pose")) {
@@ -788,6 +796,40 @@ std::vector<Eigen::Vector2d> readPolygon(const Reader& r, const std::string& key
   return v;
 }
 
+// A planar contact's cop_margin (less than the distance of the polygon's vertex mean, inside a
+// convex polygon, to its nearest edge: the shrunk polygon then holds that point) and torsion (the
+// closed form needs a rectangle along the frame's axes).
+void readPlanarMargins(const Reader& t, ExtraContactSpec& s) {
+  s.cop_margin = t.number("cop_margin", 0.0, 0.0, 1.0);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& v : s.polygon) mean += v / static_cast<double>(s.polygon.size());
+  double room = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < s.polygon.size(); ++e) {
+    const Eigen::Vector2d a = s.polygon[e];
+    const Eigen::Vector2d d = (s.polygon[(e + 1) % s.polygon.size()] - a).normalized();
+    room = std::min(room, std::abs(d.x() * (mean - a).y() - d.y() * (mean - a).x()));
+  }
+  if (!(s.cop_margin < room)) {
+    t.fail(
+        t.raw("cop_margin"), t.path() + ".cop_margin",
+        "the margin must be less than the distance of the polygon's centre to its nearest edge (" +
+            detail::numberText(room) + " m), got " + detail::numberText(s.cop_margin));
+  }
+  s.torsion = t.get<bool>("torsion", false);
+  if (!s.torsion) return;
+  const auto [xl, xh] = std::minmax({s.polygon[0].x(), s.polygon[1].x(), s.polygon.back().x()});
+  const auto [yl, yh] = std::minmax({s.polygon[0].y(), s.polygon[1].y(), s.polygon.back().y()});
+  bool rectangle = s.polygon.size() == 4;
+  for (const Eigen::Vector2d& v : s.polygon) {
+    rectangle = rectangle && (v.x() == xl || v.x() == xh) && (v.y() == yl || v.y() == yh);
+  }
+  if (!rectangle) {
+    t.fail(t.raw("torsion"), t.path() + ".torsion",
+           "the torsion rows need a rectangular polygon with sides along the frame's x and y axes "
+           "(4 vertices, each at [x_min or x_max, y_min or y_max])");
+  }
+}
+
 // The top-level list `contacts` (docs/problem-format.md): the contacts besides the root's.
 void readContacts(const Reader& r, ProblemSpec& p) {
   for (const auto& c : listOfMaps(r, "contacts")) {
@@ -812,9 +854,10 @@ void readContacts(const Reader& r, ProblemSpec& p) {
     const Reader t = c.child(type_key);
     s.type = c.has("planar") ? ContactType::planar : ContactType::point;
     if (s.type == ContactType::planar) {
-      t.allowOnly({"polygon", "mu", "friction_model", "pyramid_sides"});
+      t.allowOnly({"polygon", "mu", "friction_model", "pyramid_sides", "cop_margin", "torsion"});
       if (!t.has("polygon")) t.fail(t.node(), t.path() + ".polygon", "missing required key");
       s.polygon = readPolygon(t, "polygon");
+      readPlanarMargins(t, s);
     } else {
       t.allowOnly({"mu", "friction_model", "pyramid_sides"});
     }

@@ -9,6 +9,8 @@
 //   contact_friction_pyramid  coef . (w^_x, w^_y, w^_z) >= 0          (a face of the pyramid)
 //   contact_normal_force      w^_z >= f_min
 //   contact_cop               coef . (w^_Mx, w^_My, w^_Fz) >= 0       (CoP left of an edge)
+//   contact_torsion           c_k . w^ >= 0                           (face k of the sole's wrench
+//                                                                     cone, ground_wrench.hpp)
 // The wrench rows read the contact's own variables only (no joint, no inertial parameter).
 #pragma once
 
@@ -16,15 +18,18 @@
 #include <vector>
 
 #include "rows/frame_pose.hpp"
+#include "rows/ground_wrench.hpp"
 #include "rows/row_inputs.hpp"
 
 namespace sipline::sip::detail {
 
 // The CoP rows of a planar contact with support polygon `polygon` (counter-clockwise, in the
 // contact frame): edge e from vertex e to e + 1 of unit direction d, coef = (d_x, d_y, d_y a_x -
-// d_x a_y), so e = d x (CoP - a) Fz: >= 0 when the CoP lies left of the edge.
+// d_x a_y - margin), so e = (d x (CoP - a) - margin) Fz: >= 0 when the CoP lies left of the edge
+// by at least `margin` [m] (cop_margin: the polygon shrunk by it).
 inline std::vector<Row> copRows(const std::vector<Eigen::Vector2d>& polygon,
-                                const std::string& name, int contact, int frame, double mg) {
+                                const std::string& name, int contact, int frame, double mg,
+                                double margin) {
   std::vector<Row> rows;
   const std::size_t nv = polygon.size();
   for (std::size_t e = 0; e < nv; ++e) {
@@ -38,7 +43,7 @@ inline std::vector<Row> copRows(const std::vector<Eigen::Vector2d>& polygon,
                        .frame = frame,
                        .component = static_cast<int>(e),
                        .contact = contact,
-                       .coef = {d.x(), d.y(), d.y() * a.x() - d.x() * a.y()}});
+                       .coef = {d.x(), d.y(), d.y() * a.x() - d.x() * a.y() - margin}});
   }
   return rows;
 }
@@ -141,5 +146,26 @@ struct ContactLinearRow : ContactWrenchSupport {
 };
 using ContactFrictionPyramidRow = ContactLinearRow<0>;
 using ContactCopRow = ContactLinearRow<3>;
+
+// A face of the sole's wrench cone on the whole w^ (torsionFaces): e = wrench_coef . w^.
+struct ContactTorsionRow : ContactWrenchSupport {
+  template <class S>
+  static S value(const Row& row, const RowInputs<S>& in) {
+    if (!contactActive(row, in)) return S(0.0);
+    const auto& c = row.wrench_coef;
+    const auto w = [&](int k) -> const S& { return contactWrench(row, in, k); };
+    return c[0] * w(0) + c[1] * w(1) + c[2] * w(2) + c[3] * w(3) + c[4] * w(4) + c[5] * w(5);
+  }
+  static void node(const Row& row, const NodeValues& in, NodeRow& out) {
+    out.d.setZero();
+    out.value = 0.0;
+    const NodeContact* nc = in.contact(row.contact);
+    if (nc == nullptr) return;
+    for (int k = 0; k < 6; ++k) {
+      out.value += row.wrench_coef[static_cast<std::size_t>(k)] * nc->w(k);
+      out.d(nc->column + k) = row.wrench_coef[static_cast<std::size_t>(k)];
+    }
+  }
+};
 
 }  // namespace sipline::sip::detail

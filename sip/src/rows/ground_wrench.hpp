@@ -6,6 +6,9 @@
 //   zmp_x_min         -My - x_min Fz >= 0            (the ZMP in the support polygon,
 //   division-free) zmp_x_max         x_max Fz + My >= 0 zmp_y_min         Mx - y_min Fz >= 0
 //   zmp_y_max         y_max Fz - Mx >= 0
+//   torsion           c_k . (F, M) >= 0              (face k of a rectangular sole's wrench cone:
+//                                                    the moment about the normal, torsion: true)
+// With cop_margin m the ZMP rows take the polygon shrunk by m (x_min + m, x_max - m, ...).
 // Every one reads the root wrench, hence every joint; each is affine in the inertial parameters
 // but the cone (UncertainPolicy::cone_corners).
 #pragma once
@@ -61,7 +64,67 @@ inline std::vector<Row> frictionRows(RowType cone, RowType pyramid, const std::s
   return rows;
 }
 
-// The root contact's normal-force and ZMP rows on sole frame `frame` (s: constraints.contact).
+// The faces of the contact wrench cone of a rigid rectangular sole rect = {x0, x1, y0, y1} (its
+// frame's x-y plane) whose corners each carry a force in the pyramid |f_x|, |f_y| <= m f_z, m =
+// mu cos(pi / 4) (1 - 1e-12) (inscribed in the cone of mu), beyond its CoP rows (Caron, Pham,
+// Nakamura, "Stability of surface contacts for humanoid robots", ICRA 2015, eq. 17; docs/method.md
+// section 2, "Torsion"). With the wrench (F, M) at the frame's origin and tau = M - c x F at the
+// rectangle's centre c, of half sides X, Y:
+//   faces 0..3   m (X + Y) F_z - tau_z - s1 (Y F_x + m tau_x) - s2 (X F_y + m tau_y) >= 0
+//   faces 4..7   m (X + Y) F_z + tau_z - s1 (Y F_x - m tau_x) - s2 (X F_y - m tau_y) >= 0
+//   faces 8..11  (X + Y) (m F_z -+ F_x) >= 0, (X + Y) (m F_z -+ F_y) >= 0 (the pyramid)
+// for (s1, s2) in {(1, 1), (1, -1), (-1, 1), (-1, -1)}: each face is coef . (F, M) >= 0. Together
+// with the CoP rows they are exactly the wrenches of four such corner forces, so a wrench proven in
+// them is one a rigid sole can take by Coulomb friction. The F_z coefficient is lowered by 1e-9 of
+// m (X + Y): the other coefficients are within a few ulps of their values, so the rounded faces
+// keep that set's inside (the rounding costs at most ~1e-15 (X + Y + |c|) (1 + mu) F_z where the
+// friction and CoP rows hold).
+inline std::array<std::array<double, 6>, 12> torsionFaces(const std::array<double, 4>& rect,
+                                                          double mu) {
+  const double m = mu * std::cos(std::numbers::pi / 4.0) * (1.0 - 1e-12);
+  const double cx = 0.5 * (rect[0] + rect[1]), cy = 0.5 * (rect[2] + rect[3]);
+  const double hx = 0.5 * (rect[1] - rect[0]), hy = 0.5 * (rect[3] - rect[2]);
+  const double r = m * (hx + hy), safe = 1e-9 * r;
+  std::array<std::array<double, 6>, 12> faces{};
+  const std::array<std::pair<double, double>, 4> signs{{{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
+  // tau_x = M_x - c_y F_z, tau_y = M_y + c_x F_z, tau_z = M_z + c_y F_x - c_x F_y.
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto [s1, s2] = signs[k];
+    faces[k] = {-cy - s1 * hy, cx - s2 * hx, r + s1 * m * cy - s2 * m * cx - safe,
+                -s1 * m,       -s2 * m,      -1.0};
+    faces[k + 4] = {cy - s1 * hy, -cx - s2 * hx, r - s1 * m * cy + s2 * m * cx - safe,
+                    s1 * m,       s2 * m,        1.0};
+  }
+  const double l = hx + hy;
+  faces[8] = {-l, 0.0, r - safe, 0.0, 0.0, 0.0};
+  faces[9] = {l, 0.0, r - safe, 0.0, 0.0, 0.0};
+  faces[10] = {0.0, -l, r - safe, 0.0, 0.0, 0.0};
+  faces[11] = {0.0, l, r - safe, 0.0, 0.0, 0.0};
+  return faces;
+}
+
+// The torsion rows of a rectangular sole `rect` with friction mu (the least of its range) on frame
+// `frame`, of type `type`, named `prefix` + ".k", scaled as the ZMP rows (1 / (0.1 m g)).
+inline std::vector<Row> torsionRows(RowType type, const std::string& prefix, int frame,
+                                    const std::array<double, 4>& rect, double mu, double mg) {
+  std::vector<Row> rows;
+  const auto faces = torsionFaces(rect, mu);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    rows.push_back(Row{.type = type,
+                       .name = prefix + "." + std::to_string(k),
+                       .lo = 0.0,
+                       .hi = std::numeric_limits<double>::infinity(),
+                       .scale = 1.0 / (0.1 * mg),
+                       .frame = frame,
+                       .component = static_cast<int>(k),
+                       .mu = mu,
+                       .wrench_coef = faces[k]});
+  }
+  return rows;
+}
+
+// The root contact's normal-force and ZMP rows on sole frame `frame` (s: constraints.contact),
+// the ZMP's polygon shrunk by s.cop_margin.
 inline std::vector<Row> supportRows(const ContactSpec& s, int frame, double mg) {
   const double inf = std::numeric_limits<double>::infinity(), zs = 1.0 / (0.1 * mg);
   std::vector<Row> rows;
@@ -71,10 +134,11 @@ inline std::vector<Row> supportRows(const ContactSpec& s, int frame, double mg) 
                      .hi = inf,
                      .scale = 1.0 / mg,
                      .frame = frame});
-  const std::array<std::pair<RowType, double>, 4> zmp{{{RowType::zmp_x_min, s.zmp_x_min},
-                                                       {RowType::zmp_x_max, s.zmp_x_max},
-                                                       {RowType::zmp_y_min, s.zmp_y_min},
-                                                       {RowType::zmp_y_max, s.zmp_y_max}}};
+  const double m = s.cop_margin;
+  const std::array<std::pair<RowType, double>, 4> zmp{{{RowType::zmp_x_min, s.zmp_x_min + m},
+                                                       {RowType::zmp_x_max, s.zmp_x_max - m},
+                                                       {RowType::zmp_y_min, s.zmp_y_min + m},
+                                                       {RowType::zmp_y_max, s.zmp_y_max - m}}};
   for (const auto& [type, bound] : zmp) {
     rows.push_back(Row{.type = type,
                        .name = toString(type),
@@ -178,6 +242,21 @@ struct ZmpYMaxRow : GroundWrenchSupport {  // y_max Fz - Mx
     const double c = row.zmp_bound;
     out.value = c * in.sole_wrench(2) - in.sole_wrench(3);
     out.d = c * in.dsole_wrench.row(2) - in.dsole_wrench.row(3);
+  }
+};
+
+// A face of the sole's wrench cone: coef . (F, M) (torsionFaces).
+struct TorsionRow : GroundWrenchSupport {
+  template <class S>
+  static S value(const Row& row, const RowInputs<S>& in) {
+    const auto& c = row.wrench_coef;
+    return c[0] * in.force[0] + c[1] * in.force[1] + c[2] * in.force[2] + c[3] * in.moment[0] +
+           c[4] * in.moment[1] + c[5] * in.moment[2];
+  }
+  static void node(const Row& row, const NodeValues& in, NodeRow& out) {
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> c(row.wrench_coef.data());
+    out.value = c.dot(in.sole_wrench);
+    out.d = c.transpose() * in.dsole_wrench;
   }
 };
 

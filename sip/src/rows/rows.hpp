@@ -63,6 +63,10 @@ decltype(auto) visitRowType(RowType type, Fn&& fn) {
       return fn.template operator()<ContactFrictionPyramidRow>();
     case RowType::joint_power:
       return fn.template operator()<JointPowerRow>();
+    case RowType::torsion:
+      return fn.template operator()<TorsionRow>();
+    case RowType::contact_torsion:
+      return fn.template operator()<ContactTorsionRow>();
   }
   badEnumerator("visitRowType");
 }

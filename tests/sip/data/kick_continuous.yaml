@@ -49,6 +49,7 @@ constraints:
     min_normal_force: 50.0                 # N
     zmp_x: [-0.08, 0.12]                   # support polygon in the sole frame, m
     zmp_y: [-0.06, 0.06]
+    torsion: true                          # the moment about the normal (rows torsion.k)
   hold_pose:
     - frame: r_hand
       position_tolerance: 0.005            # m

@@ -135,6 +135,12 @@ struct ContactSpec {
   double min_normal_force = 0.0;  // Fz >= this, N
   // ZMP bounds in the sole frame: x_min Fz <= -My <= x_max Fz, y_min Fz <= Mx <= y_max Fz.
   double zmp_x_min = -0.1, zmp_x_max = 0.1, zmp_y_min = -0.05, zmp_y_max = 0.05;
+  // The ZMP rows keep the CoP this far inside the polygon above [m] (0 <= m < half its narrower
+  // side): the sole stays physical (the simulator's, the figures'), the plan keeps a margin.
+  double cop_margin = 0.0;
+  // The moment about the normal bounded by what friction on the rigid rectangular sole can give
+  // (rows `torsion.k`, docs/method.md section 2, "Torsion").
+  bool torsion = false;
   SourceLocation where;
 };
 
@@ -182,6 +188,11 @@ struct ExtraContactSpec {
   // planar: the centre-of-pressure region, a convex polygon of the frame's x-y plane [m],
   // counter-clockwise (a clockwise list is reversed on reading).
   std::vector<Eigen::Vector2d> polygon;
+  // planar: the CoP rows keep the CoP this far inside the polygon [m] (less than the distance of
+  // its vertices' mean to its nearest edge); torsion: the moment about the normal bounded as the
+  // root's (ContactSpec::torsion; the polygon must then be a rectangle along the frame's axes).
+  double cop_margin = 0.0;
+  bool torsion = false;
   // The target pose in the root frame: position [m] and, planar only, roll-pitch-yaw [rad]
   // (R = Rz(yaw) Ry(pitch) Rx(roll)). Unset (`target: window_start`): the frame's pose in the
   // start posture, for a window starting at 0.

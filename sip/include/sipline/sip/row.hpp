@@ -44,6 +44,12 @@ enum class RowType {
   friction_pyramid,          // the root's, on the ground wrench at the sole frame
   contact_friction_pyramid,  // an extra contact's, on w^
   joint_power,               // tau_j q'_j in [-max, max]: a joint's mechanical power
+  // The moment about the normal of a rigid rectangular sole (torsion: true), one row per face k
+  // of its contact wrench cone beyond the CoP rows (Caron, Pham, Nakamura, ICRA 2015; the
+  // corners' friction pyramid inscribed in the cone): wrench_coef . (F, M) >= 0
+  // (docs/method.md, section 2, "Torsion").
+  torsion,          // the root's, on the ground wrench at the sole frame
+  contact_torsion,  // an extra planar contact's, on w^
 };
 
 // The file under sip/src/rows/ that owns a row type.
@@ -134,11 +140,15 @@ inline constexpr std::array kRowTraits{
               RowFamily::extra_contact, UncertainPolicy::independent, false, false, true},
     RowTraits{RowType::joint_power, "joint_power", "W", RowFamily::joint_power,
               UncertainPolicy::corners, false, false, false},
+    RowTraits{RowType::torsion, "torsion", "N m", RowFamily::ground_wrench,
+              UncertainPolicy::corners, false, false, false},
+    RowTraits{RowType::contact_torsion, "contact_torsion", "N m", RowFamily::extra_contact,
+              UncertainPolicy::independent, false, false, true},
 };
 
 // The number of row types: the last enumerator's index + 1 (a new type goes last, or the check
 // below fails where the table's entries and the enumerators part).
-inline constexpr std::size_t kNumRowTypes = static_cast<std::size_t>(RowType::joint_power) + 1;
+inline constexpr std::size_t kNumRowTypes = static_cast<std::size_t>(RowType::contact_torsion) + 1;
 
 namespace detail {
 consteval bool rowTraitsInEnumOrder() {
@@ -169,7 +179,8 @@ struct Row {
   // (the sole frame).
   int frame = -1;
   // frame_pose, contact_position, contact_rotation: the axis k, or 3a + b for rotation entries;
-  // friction_pyramid, contact_friction_pyramid: the face k; contact_cop: the polygon's edge.
+  // friction_pyramid, contact_friction_pyramid, torsion, contact_torsion: the face k;
+  // contact_cop: the polygon's edge.
   int component = -1;
   double target = 0.0;  // hold_* and contact_position / contact_rotation: the held value
   // friction, contact_friction, the pyramids: the friction coefficient the row proves (the
@@ -182,6 +193,9 @@ struct Row {
   // coef[1] F_y + coef[2] F_z (a face of the pyramid); contact_cop: e = coef[0] w^_Mx + coef[1]
   // w^_My + coef[2] w^_Fz (edge a -> b of unit direction d: (d_x, d_y, d_y a_x - d_x a_y)).
   std::array<double, 3> coef{};
+  // torsion, contact_torsion: e = wrench_coef . (F_x, F_y, F_z, M_x, M_y, M_z) (the root's ground
+  // wrench at the sole frame, or the contact's w^), a face of the sole's wrench cone.
+  std::array<double, 6> wrench_coef{};
 };
 
 }  // namespace sipline::sip
