@@ -3,8 +3,6 @@
 
 #include "data_dir.hpp"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -24,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "sipline/dynamics/appearance.hpp"
 #include "sipline/sip.hpp"
 #include "sipline/sip/plan_files.hpp"
 #ifdef SIPLINE_HAVE_SIMULATE
@@ -156,33 +155,20 @@ MeshFile resolveMesh(const std::string& filename, const fs::path& urdf_dir,
   return m;
 }
 
-// Link tree edges (URDF parent, child) and the mesh files of the visual and collision elements.
+// The URDF's text (the page draws its visuals) and what the library reads of its appearance:
+// the link tree's edges, the mesh files of the visual and collision elements.
 struct UrdfInfo {
   std::string text;
-  std::vector<std::pair<std::string, std::string>> edges;
-  std::map<std::string, std::string> meshes;  // file name -> the first link that names it
-  int primitives = 0;
+  UrdfAppearance appearance;
 };
 
 UrdfInfo readUrdf(const std::string& urdf_path) {
   UrdfInfo info;
   info.text = readText(urdf_path, "the URDF");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(info.text);
-  if (!model) throw std::invalid_argument(urdf_path + ": the URDF cannot be parsed");
-  for (const auto& [name, joint] : model->joints_) {
-    info.edges.emplace_back(joint->parent_link_name, joint->child_link_name);
-  }
-  const auto visit = [&](const urdf::GeometrySharedPtr& g, const std::string& link) {
-    if (!g) return;
-    if (g->type == urdf::Geometry::MESH) {
-      info.meshes.try_emplace(std::static_pointer_cast<urdf::Mesh>(g)->filename, link);
-    } else {
-      ++info.primitives;
-    }
-  };
-  for (const auto& [name, link] : model->links_) {
-    for (const auto& v : link->visual_array) visit(v ? v->geometry : nullptr, name);
-    for (const auto& c : link->collision_array) visit(c ? c->geometry : nullptr, name);
+  try {
+    info.appearance = readUrdfAppearance(urdf_path);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(urdf_path + ": the URDF cannot be parsed (" + e.what() + ")");
   }
   return info;
 }
@@ -543,7 +529,7 @@ json simulationJson(const fs::path& dir, const Model& model, const std::vector<d
 void embedMeshes(json& robot, json& notes, const UrdfInfo& info, const std::string& urdf_path,
                  const ViewOptions& options) {
   json meshes = json::object(), missing = json::array();
-  for (const auto& [m, link] : info.meshes) {
+  for (const auto& [m, link] : info.appearance.meshes) {
     const MeshFile file = resolveMesh(m, fs::path(urdf_path).parent_path(), options.package_roots);
     if (file.path) {
       meshes[m] = base64(readText(*file.path, "the mesh file"));
@@ -580,12 +566,12 @@ json robotJson(const Problem& problem, const ViewOptions& options, json& notes) 
   robot["urdf"] = info.text;
   std::map<std::string, int> frame_of = frameIndex(model);
   json edges = json::array();
-  for (const auto& [p, c] : info.edges) {
+  for (const auto& [p, c] : info.appearance.edges) {
     if (frame_of.count(p) && frame_of.count(c)) edges.push_back({frame_of[p], frame_of[c]});
   }
   robot["edges"] = edges;
   embedMeshes(robot, notes, info, urdf_path, options);
-  if (info.meshes.empty() && info.primitives == 0) {
+  if (info.appearance.meshes.empty() && info.appearance.primitives == 0) {
     notes.push_back(
         "the URDF has no visual or collision geometry: the robot is drawn as its stick figure");
   }
