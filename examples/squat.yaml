@@ -2,8 +2,10 @@
 # rooted at the right sole, the left sole is an extra planar contact held where it starts for the
 # whole motion (window [0, 1]); the pelvis (BODY) goes down by 10-14 cm at mid-duration and back
 # up, the hands free. Each foot's wrench is certified inside its friction cone, above its minimum
-# normal force and with its centre of pressure inside its sole; the left sole's pose is certified
-# held.
+# normal force and with its centre of pressure at least 1 cm inside its sole, each sole's moment
+# about its normal within what friction on the rigid sole can give (torsion); the left sole's pose
+# is certified held within 0.5 mm and 0.002 rad, so that the motion stands in MuJoCo without
+# sliding a foot (docs/simulate.md: sole slip 0.65 mm, against 1.95 mm at the 5 mm tolerance).
 robot:
   urdf: ../models/hrp2_like.urdf
   root: r_sole
@@ -56,6 +58,8 @@ constraints:
     min_normal_force: 50.0                 # N
     zmp_x: [-0.08, 0.12]                   # m, sole frame
     zmp_y: [-0.06, 0.06]
+    cop_margin: 0.01                       # m: the CoP 1 cm inside the sole
+    torsion: true                          # the moment about the normal (rows torsion.k)
   at_instants:
     - frame: BODY
       at: 0.5
@@ -69,9 +73,11 @@ contacts:
     planar:
       polygon: [[-0.08, -0.06], [0.12, -0.06], [0.12, 0.06], [-0.08, 0.06]]   # m, sole frame
       mu: 0.7
+      cop_margin: 0.01                     # m
+      torsion: true
     min_normal_force: 50.0                 # N
-    position_tolerance: 0.005              # m
-    orientation_tolerance: 0.02
+    position_tolerance: 0.0005             # m: MuJoCo's ground does not let a loaded foot move
+    orientation_tolerance: 0.002
 
 objective:
   type: torque_change_squared

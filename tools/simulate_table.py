@@ -11,8 +11,9 @@
       metrics.json.
   python3 tools/simulate_table.py SIPLINE --plan OUT [-- SIMULATE_ARGS]
       plans the comparison of docs/simulate.md into OUT first — kick, squat, step and lean
-      certified and on 10- and 20-instant grids, and the squat and the step with their held
-      soles' tolerances tightened (OUT/held-*.yaml: copies of the examples) — then prints the
+      certified and on 10- and 20-instant grids, the squat with its held sole's old 5 mm tolerance
+      and the step with its held soles' tolerances tightened (OUT/*-held-*.yaml: copies of the
+      examples) — then prints the
       table of all of them (a plan that fails to plan is a row saying so).
   python3 tools/simulate_table.py --figure PNG CERTIFIED_DIR GRID_DIR
       one figure of two simulated plans side by side (their DIR/sim, after the table's runs):
@@ -30,11 +31,13 @@ import time
 
 # The comparison's plans: (folder, example, `sipline plan` arguments).
 EXAMPLES = ["kick", "squat", "step", "lean_reach"]
-# Held soles tightened: position tolerance [m], orientation tolerance [rad], and the folder whose
-# solution seeds the plan (--start; None: from standing still). A tolerance below the 1 mm slip
-# target of issue 33; the step's at 0.5 mm did not converge in 120 outer iterations from
-# standing still and is started from the step's own plan.
-HELD = [("squat", 0.0005, 0.002, None), ("step", 0.001, 0.005, None),
+# Held soles' tolerances changed: position tolerance [m], orientation tolerance [rad], and the
+# folder whose solution seeds the plan (--start; None: from standing still). The squat at the
+# 5 mm / 0.02 rad it had before its file took 0.5 mm / 0.002 rad (issue 33: the 1 mm slip
+# target); the step tightened below the 1 mm slip target (the step's at 0.5 mm did not converge in
+# 120 outer iterations from standing still without the torsion rows and is started from the
+# step's own plan).
+HELD = [("squat", 0.005, 0.02, None), ("step", 0.001, 0.005, None),
         ("step", 0.0005, 0.002, "step")]
 
 

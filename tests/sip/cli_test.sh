@@ -444,12 +444,23 @@ import collections, csv, json, sys
 c = json.load(open(sys.argv[1] + "/certificate.json"))
 kinds = collections.Counter(e["kind"] for e in c["entries"])
 for k in ("contact_position", "contact_rotation", "contact_friction", "contact_normal_force",
-          "contact_cop", "friction", "normal_force", "zmp_x_min", "zmp_y_max"):
+          "contact_cop", "contact_torsion", "friction", "normal_force", "zmp_x_min", "zmp_y_max",
+          "torsion"):
     assert kinds[k] > 0, (k, kinds)
 assert all(e["status"] == "proven" for e in c["entries"])
-# Every interval has the left sole's rows (window [0, 1]): 3 + 9 + 1 + 1 + 4 per interval.
+# Every interval has the left sole's rows (window [0, 1]): 3 + 9 + 1 + 1 + 4 + 12 per interval,
+# and the root's 12 torsion rows.
 n = kinds["friction"]
 assert kinds["contact_position"] == 3 * n and kinds["contact_cop"] == 4 * n, kinds
+assert kinds["contact_torsion"] == 12 * n and kinds["torsion"] == 12 * n, kinds
+# cop_margin 0.01: the sampled ZMP and the left sole's CoP stay 1 cm inside the soles.
+rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
+for r in rows:
+    px, py = float(r["zmp_x"]), float(r["zmp_y"])
+    assert -0.07 - 1e-9 <= px <= 0.11 + 1e-9 and abs(py) <= 0.05 + 1e-9, (r["t"], px, py)
+    fz = float(r["w:l_sole.Fz"])
+    lx, ly = -float(r["w:l_sole.My"]) / fz, float(r["w:l_sole.Mx"]) / fz
+    assert -0.07 - 1e-9 <= lx <= 0.11 + 1e-9 and abs(ly) <= 0.05 + 1e-9, (r["t"], lx, ly)
 body = [e for e in c["entries"] if e["constraint"] == "position[BODY].z"]
 assert len(body) == 1 and body[0]["enclosure"][1] <= 0.678 - 0.10, body
 # Both feet carry weight all along (the samples: > 50 N each).
