@@ -5,8 +5,11 @@
 // but the last ended by a line
 // "--8<--" (solution, certificate, then an optional sim.csv). They are written to a per-process
 // folder and the page is written there from a stub bundle. The problem is the repo's file of the
-// name the solution records (examples/, tests/sip/data/; a solution naming another is refused as
-// missing): no other file is read. Clean rejection: std::invalid_argument.
+// name the solution records (tests/fuzz/corpus/problem/, examples/, tests/sip/data/; a solution
+// naming another is refused as missing): no other file is read. The seeds (corpus/view) are plans
+// of corpus/problem's planar_everything.yaml and planar_root_frame.yaml, which ask for Taylor
+// order 5, the fuzz build's only order (a seed asking for an order not built stops at the
+// problem's load and covers only the readers). Clean rejection: std::invalid_argument.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -25,19 +28,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Never destroyed: the atexit handler that removes it runs after the statics' destructors.
 const fs::path& folder() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("sipline_fuzz_view_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    std::ofstream(d / "bundle.html") << "<html><script>const DATA = @SIPLINE_VIEW_DATA@;</script>";
+  static const fs::path* const dir = [] {
+    const auto* d = new fs::path(fs::temp_directory_path() /
+                                 ("sipline_fuzz_view_" + std::to_string(::getpid())));
+    fs::create_directories(*d);
+    std::ofstream(*d / "bundle.html") << "<html><script>const DATA = @SIPLINE_VIEW_DATA@;</script>";
     std::atexit([] {
       std::error_code ec;
       fs::remove_all(folder(), ec);
     });
     return d;
   }();
-  return dir;
+  return *dir;
 }
 
 void write(const fs::path& path, const std::string& text) {
@@ -54,7 +58,7 @@ std::string repoProblem(const std::string& solution) {
   } catch (const std::exception&) {
     return "/nonexistent/problem.yaml";
   }
-  for (const char* dir : {"/examples/", "/tests/sip/data/"}) {
+  for (const char* dir : {"/tests/fuzz/corpus/problem/", "/examples/", "/tests/sip/data/"}) {
     const fs::path p = fs::path(SIPLINE_FUZZ_SOURCE_DIR + std::string(dir) + name);
     std::error_code ec;
     if (!name.empty() && fs::is_regular_file(p, ec)) return p.string();

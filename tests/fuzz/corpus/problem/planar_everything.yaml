@@ -1,8 +1,9 @@
 # Every section the problem builder resolves, on the planar arm: frames (chained), the root
 # contact, an extra contact, collisions (all obstacle types, capsules, self pairs with except),
-# uncertain parameters (a payload's offset box, a mass scale, a friction range).
+# uncertain parameters (a payload's offset box, a mass scale, a friction range). Taylor order 5,
+# the fuzz build's only order: the view harness's seeds are this problem's plan (corpus/view).
 robot:
-  urdf: planar_2link.urdf
+  urdf: ../../../../models/planar_2link.urdf
   root: base
   frames:
     - {name: palm, parent: link2, xyz: [0.45, 0, 0], rpy: [0, 0.1, 0]}
@@ -52,3 +53,5 @@ uncertain:
     - {contact: base, mu: [0.5, 0.7]}
     - {contact: tip, mu: [0.6, 0.8]}
   plan: nominal
+evaluation: {order: 5}
+certification: {order: 5}

@@ -1,6 +1,7 @@
-# A root in a declared frame (the sole case), a payload at a fixed offset, mimic-free arm.
+# A root in a declared frame (the sole case), a payload at a fixed offset, mimic-free arm. Taylor
+# order 5 (the fuzz build's only order): a seed of the view harness too (corpus/view).
 robot:
-  urdf: planar_2link.urdf
+  urdf: ../../../../models/planar_2link.urdf
   root: foot
   frames:
     - {name: foot, parent: base, xyz: [0, 0, -0.1], rpy: [0, 0, 0.5]}
@@ -17,3 +18,5 @@ uncertain:
     - {frame: tip, mass: [0.2, 0.2], offset: [0.01, 0, 0]}
     - {frame: link1, mass: [0, 1], nominal: 0.3}
   plan: corners
+evaluation: {order: 5}
+certification: {order: 5}
