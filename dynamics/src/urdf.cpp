@@ -41,6 +41,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The ranges of a URDF's numbers (model.hpp, docs/problem-format.md "robot"). The dynamics
+// multiply masses by lengths and by accelerations, inertias by angular velocities, and the
+// objective and the rows square the torques and their rates: a 1e200 kg link or a joint origin of
+// 1e300 m made those inf, then inf - inf = NaN inside the Taylor models, an error that named
+// nothing. With masses at most 1e6 kg, inertias at most 1e12 kg m^2 (1e6 kg at 1e3 m from its
+// axis), every origin coordinate, position limit and mimic offset at most 1e6 in magnitude (m or
+// rad, the problem file's geometry limit) and durations of at least 1e-6 s, the largest torque
+// rate's square stays below ~1e100, far from overflow (~1.8e308); and the heaviest links built
+// weigh ~1e5 kg. A mimic multiplier, composed along its chain, is at most 1e6 in magnitude too.
+constexpr double kMaxLength = 1e6;      // m or rad
+constexpr double kMaxMass = 1e6;        // kg
+constexpr double kMaxInertia = 1e12;    // kg m^2
+constexpr double kMaxMultiplier = 1e6;  // mimic q_m = multiplier q_k + offset
+
 // Collects urdfdom's error messages (it reports through console_bridge) during one parse.
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
@@ -98,6 +112,17 @@ void snapInertia(Inertia& inertia) {
     if (std::abs(i(k)) < 1e-14 * scale) i(k) = 0.0;
   }
   inertia.com = snapTranslation(inertia.com);
+}
+
+// The text of a URDF <origin>'s xyz, for messages.
+std::string xyzText(const urdf::Vector3& v) {
+  return "(" + str(v.x) + ", " + str(v.y) + ", " + str(v.z) + ")";
+}
+
+// Every coordinate of `v` is finite and at most kMaxLength in magnitude.
+bool withinLength(const urdf::Vector3& v) {
+  return std::fabs(v.x) <= kMaxLength && std::fabs(v.y) <= kMaxLength &&
+         std::fabs(v.z) <= kMaxLength;
 }
 
 Placement<double> toPlacement(const urdf::Pose& pose) {
@@ -239,9 +264,10 @@ class ModelBuilder {
       fail(source_, where + ": mimics joint '" + m.joint_name +
                         "', which is not revolute, continuous or prismatic");
     }
-    if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset)) {
+    if (!(std::fabs(m.multiplier) <= kMaxMultiplier) || !(std::fabs(m.offset) <= kMaxLength)) {
       fail(source_, where + ": mimic multiplier " + str(m.multiplier) + " and offset " +
-                        str(m.offset) + " must be finite");
+                        str(m.offset) + " must be finite, each at most " + str(kMaxMultiplier) +
+                        " in magnitude (larger ones overflow the dynamics' products)");
     }
   }
 
@@ -249,6 +275,12 @@ class ModelBuilder {
     for (const auto& [name, joint] : urdf_.joints_) {
       const std::string where = "joint '" + name + "'";
       if (joint->mimic) checkMimic(*joint);
+      if (const urdf::Vector3& o = joint->parent_to_joint_origin_transform.position;
+          !withinLength(o)) {
+        fail(source_, where + ": <origin> xyz " + xyzText(o) +
+                          " must be finite, each coordinate at most " + str(kMaxLength) +
+                          " m in magnitude (larger ones overflow the dynamics' products)");
+      }
       switch (joint->type) {
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
@@ -274,6 +306,15 @@ class ModelBuilder {
         fail(source_, where + ": lower limit " + str(joint->limits->lower) +
                           " is above upper limit " + str(joint->limits->upper));
       }
+      if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+          !(std::fabs(joint->limits->lower) <= kMaxLength &&
+            std::fabs(joint->limits->upper) <= kMaxLength)) {
+        fail(source_, where + ": <limit> lower " + str(joint->limits->lower) + " and upper " +
+                          str(joint->limits->upper) + " must be within [-" + str(kMaxLength) +
+                          ", " + str(kMaxLength) +
+                          "] (m or rad: positions beyond overflow the dynamics' products; a "
+                          "revolute joint without limits is a continuous joint)");
+      }
     }
   }
 
@@ -283,17 +324,25 @@ class ModelBuilder {
     if (!link.inertial) return r;
     const urdf::Inertial& in = *link.inertial;
     const std::string where = "link '" + link.name + "'";
-    if (!std::isfinite(in.mass) || in.mass < 0.0) {
-      fail(source_, where + ": <inertial> field 'mass' must be finite and >= 0, got " +
-                        str(in.mass) + " (0 or no <inertial> for a massless link)");
+    if (!(in.mass >= 0.0 && in.mass <= kMaxMass)) {
+      fail(source_, where + ": <inertial> field 'mass' must be finite and in [0, " + str(kMaxMass) +
+                        "] kg, got " + str(in.mass) +
+                        " (0 or no <inertial> for a massless link; a larger mass overflows the "
+                        "dynamics' products)");
+    }
+    if (!withinLength(in.origin.position)) {
+      fail(source_, where + ": <inertial> <origin> xyz " + xyzText(in.origin.position) +
+                        " must be finite, each coordinate at most " + str(kMaxLength) +
+                        " m in magnitude (larger ones overflow the dynamics' products)");
     }
     const std::pair<const char*, double> fields[] = {{"ixx", in.ixx}, {"ixy", in.ixy},
                                                      {"ixz", in.ixz}, {"iyy", in.iyy},
                                                      {"iyz", in.iyz}, {"izz", in.izz}};
     for (const auto& [field, value] : fields) {
-      if (!std::isfinite(value)) {
-        fail(source_,
-             where + ": <inertia> field '" + field + "' must be finite, got " + str(value));
+      if (!(std::fabs(value) <= kMaxInertia)) {
+        fail(source_, where + ": <inertia> field '" + field + "' must be finite, at most " +
+                          str(kMaxInertia) + " kg m^2 in magnitude, got " + str(value) +
+                          " (a larger one overflows the dynamics' products)");
       }
     }
     Eigen::Matrix3d inertia;
@@ -470,6 +519,11 @@ class ModelBuilder {
                             "' (a cycle of mimic joints)");
         }
         m = urdf_.joints_.at(at)->mimic.get();
+      }
+      if (!(std::fabs(c) <= kMaxMultiplier && std::fabs(d) <= kMaxLength)) {
+        fail(source_, "joint '" + j.name + "': its <mimic> chain to joint '" + at +
+                          "' composes to multiplier " + str(c) + " and offset " + str(d) +
+                          ", beyond " + str(kMaxMultiplier) + " in magnitude");
       }
       j.multiplier = c;
       j.offset = d;

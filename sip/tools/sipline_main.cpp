@@ -732,6 +732,7 @@ int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
       lo = std::min(lo, enc[r].lower());
       hi = std::max(hi, enc[r].upper());
     }
+    if (lo > hi) std::swap(lo, hi);  // no bound on any interval (or no sample): (-inf, inf)
     std::printf("%-44s %14.6g %14.6g %12.4g\n", problem.rows()[r].name.c_str(), lo, hi,
                 ev.worst_margin[r]);
   }
@@ -739,6 +740,7 @@ int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
     std::printf("%-44s %14.6g %14s %12.4g\n", problem.instantRows()[i].name.c_str(),
                 ev.instant_values[i], "", ev.instant_margin[i]);
   }
+  for (const std::string& note : ev.notes) std::printf("not evaluable: %s\n", note.c_str());
   std::printf("method %s, order %d, remainder %s: %d intervals, median %.3f ms over %zu runs\n",
               toString(o.method), o.taylor_order, toString(o.remainder), problem.numIntervals(),
               1e3 * times[times.size() / 2], times.size());

@@ -263,6 +263,53 @@ TEST(ModelErrors, NegativeOrNaNMass) {
   }
 }
 
+// Numbers whose products overflow the dynamics (torques, their rates and squares past 1e308: a
+// 1e200 kg link made the Taylor models NaN) are refused, naming the link or joint, the field and
+// its range; the bounds themselves are accepted.
+TEST(ModelErrors, NumbersBeyondTheirRanges) {
+  const auto body = [&](const std::string& mass, const std::string& xyz, const std::string& ixx) {
+    return "<link name=\"b\"><inertial><origin xyz=\"" + xyz + "\"/><mass value=\"" + mass +
+           "\"/><inertia ixx=\"" + ixx +
+           "\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>";
+  };
+  const auto joint = [](const std::string& xyz, const std::string& lower,
+                        const std::string& extra) {
+    return "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+           "<origin xyz=\"" +
+           xyz + "\"/><axis xyz=\"0 0 1\"/><limit lower=\"" + lower +
+           "\" upper=\"1\" effort=\"1\" velocity=\"1\"/>" + extra + "</joint>";
+  };
+  const auto xml = [&](const std::string& b, const std::string& j) {
+    return robot(link("a") + b + j);
+  };
+  const std::string ok_body = body("1", "0 0 0", "1"), ok_joint = joint("0 0 0", "-1", "");
+  expectInvalid([&] { Model::fromUrdf(xml(body("1e200", "0 0 0", "1"), ok_joint)); },
+                {"link 'b'", "'mass'", "1e+200", "in [0, 1e+06] kg"});
+  expectInvalid([&] { Model::fromUrdf(xml(body("1", "0 0 0", "1e300"), ok_joint)); },
+                {"link 'b'", "'ixx'", "1e+300", "at most 1e+12 kg m^2"});
+  expectInvalid([&] { Model::fromUrdf(xml(body("1", "0 -1e300 0", "1"), ok_joint)); },
+                {"link 'b'", "<inertial> <origin> xyz (0, -1e+300, 0)", "at most 1e+06 m"});
+  expectInvalid([&] { Model::fromUrdf(xml(ok_body, joint("1e300 0 0", "-1", ""))); },
+                {"joint 'j'", "<origin> xyz (1e+300, 0, 0)", "at most 1e+06 m"});
+  expectInvalid([&] { Model::fromUrdf(xml(ok_body, joint("0 0 0", "-1e300", ""))); },
+                {"joint 'j'", "<limit> lower -1e+300 and upper 1", "within [-1e+06, 1e+06]"});
+  // Mimic coefficients, each and composed along a chain (1e4 x 1e4 = 1e8).
+  const std::string chain =
+      robot(link("a") + link("b") + link("c") + revolute("j1", "a", "b") +
+            revolute("j2", "b", "c", "<mimic joint=\"j1\" offset=\"1e300\"/>"));
+  expectInvalid([&] { Model::fromUrdf(chain); }, {"joint 'j2'", "offset 1e+300", "at most 1e+06"});
+  const std::string composed =
+      robot(link("a") + link("b") + link("c") + link("d") + revolute("j1", "a", "b") +
+            revolute("j2", "b", "c", "<mimic joint=\"j1\" multiplier=\"1e4\"/>") +
+            revolute("j3", "c", "d", "<mimic joint=\"j2\" multiplier=\"1e4\"/>"));
+  expectInvalid([&] { Model::fromUrdf(composed); },
+                {"joint 'j3'", "chain to joint 'j1'", "multiplier 1e+08"});
+  // The bounds themselves.
+  const Model heavy =
+      Model::fromUrdf(xml(body("1e6", "0 0 1e6", "1e12"), joint("-1e6 0 0", "-1e6", "")));
+  EXPECT_EQ(heavy.totalMass(), 1e6 + 1.0);
+}
+
 TEST(ModelErrors, InertiaNotPositiveSemiDefinite) {
   const std::string xml = robot(
       link("a") +

@@ -37,7 +37,7 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
              evaluate_coarse_grid contact_unreachable plan_grid plan_start output_folder option_ranges no_rows certificate_binding inspect
              check_rederives point_certificate nonfinite_rows plot_no_shell view_checks view_meshes interrupted_plan
              unknown_geometry_link certify_motion certify_motion_bad_input plan_from_motion
-             geometry_overflow resource_limits message_places one_sided)
+             geometry_overflow resource_limits message_places one_sided urdf_overflow ceres_quiet)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")

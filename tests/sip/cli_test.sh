@@ -1010,6 +1010,21 @@ assert torque, "no torque entry"
 for e in torque:
     assert e["status"] == "undecided" and e["depth"] == 0 and e.get("note"), e
 PY2
+    # evaluate names the intervals it cannot evaluate (taylor) or the rows whose samples are not
+    # finite (grid): it used to end with an unplaced "Interval: NaN bound", and the grid dropped
+    # the NaN samples and printed positive margins. The interval method's enclosures are the
+    # whole line there, rigorously, without a NaN.
+    for method in taylor interval grid; do
+      run 0 "$sipline" evaluate "$data/planar_swing.yaml" --solution big/solution.json --method "$method"
+      case $method in
+        taylor) expect_out "^not evaluable: interval 0 \[0, 0\.75\] s: cannot evaluate \(sipline::" ;;
+        grid) expect_out "^not evaluable: row torque\[joint1\]: (nan|-?inf) at t = [0-9.e+-]+ s \(interval 0\): unbounded on that interval" ;;
+      esac
+      expect_out "^torque\[joint1\] +-inf +inf +-inf$"
+    done
+    # models (the figure of one row's Taylor models): placed at the row and the interval.
+    run 4 "$sipline" models big/solution.json --out models.json
+    expect_err "row torque\[joint[12]\], interval [0-9]+ \[[0-9.e+-]+, [0-9.e+-]+\] s: cannot evaluate its Taylor model"
     ;;
 
   plot_no_shell)
@@ -1392,6 +1407,70 @@ PY2
     sed -i 's/mass: \[0.1, 3.0\]/mass: [0.5, 0.5]/' pay.yaml
     run 0 "$sipline" plan pay.yaml --out point --progress quiet
     grep -q one_sided point/certificate.json && fail "a certificate without a range marks entries one-sided"
+    ;;
+
+  urdf_overflow)
+    # URDF numbers whose products overflow the dynamics and postures of 1e100 rad on a continuous
+    # joint ended plan, evaluate and certify with an unplaced "TaylorModel: NaN operand": refused
+    # at load, at robot.urdf naming the link or joint and its field, or at the posture's key.
+    urdf_case() {  # NAME SED-EXPR MESSAGE-REGEX
+      sed "$2" "$models/planar_2link.urdf" >"$1.urdf"
+      grep -q "1e" "$1.urdf" || fail "could not edit planar_2link.urdf ($1)"
+      write_problem "$1.yaml" "boundary: {start_posture: {joint1: -1.2}, end_posture: {joint1: -0.9}}"
+      sed -i "s#urdf: .*#urdf: $work/$1.urdf#" "$1.yaml"
+      for cmd in "plan $1.yaml --out out --progress quiet" "evaluate $1.yaml" "inspect $1.yaml"; do
+        run 4 "$sipline" $cmd
+        expect_err "$1\.yaml:2:[0-9]+: key 'robot\.urdf': .*$3"
+        grep -q "NaN" err.txt && fail "$1: a NaN reached the message"
+      done
+      run 4 "$sipline" inspect "$1.urdf"
+      expect_err "$3"
+    }
+    urdf_case mass 's#<mass value="2.0"/>#<mass value="1e200"/>#' \
+      "link 'link1': <inertial> field 'mass' must be finite and in \[0, 1e\+06\] kg, got 1e\+200"
+    urdf_case inertia 's#iyy="0.06"#iyy="1e300"#' \
+      "link 'link1': <inertia> field 'iyy' must be finite, at most 1e\+12 kg m\^2 in magnitude, got 1e\+300"
+    urdf_case com 's#<origin xyz="0.3 0 0" rpy="0 0 0"/>#<origin xyz="1e300 0 0" rpy="0 0 0"/>#' \
+      "link 'link1': <inertial> <origin> xyz \(1e\+300, 0, 0\) must be finite"
+    urdf_case origin 's#<origin xyz="0.6 0 0" rpy="0 0 0"/>#<origin xyz="1e300 0 0" rpy="0 0 0"/>#' \
+      "joint 'joint2': <origin> xyz \(1e\+300, 0, 0\) must be finite, each coordinate at most 1e\+06 m"
+    urdf_case limit 's#lower="-3.14159" upper="3.14159" effort="100"#lower="-1e300" upper="1e300" effort="100"#' \
+      "joint 'joint1': <limit> lower -1e\+300 and upper 1e\+300 must be within \[-1e\+06, 1e\+06\]"
+    # A posture of 1e100 rad on a continuous joint: at its key, line and column.
+    sed '0,/type="revolute"/s//type="continuous"/' "$models/planar_2link.urdf" >cont.urdf
+    for key in start_posture end_posture; do
+      write_problem "$key.yaml" "boundary: {$key: {joint1: 1e100}}"
+      sed -i "s#urdf: .*#urdf: $work/cont.urdf#" "$key.yaml"
+      run 4 "$sipline" plan "$key.yaml" --out out --progress quiet
+      expect_err "$key\.yaml:6:[0-9]+: key 'boundary\.$key\.joint1': 1e\+100 is out of range: a joint position is at most 1e\+06 in magnitude"
+    done
+    write_problem guess.yaml "initial_guess: {postures: [{at: 0.5, posture: {joint1: 1e100}}]}"
+    sed -i "s#urdf: .*#urdf: $work/cont.urdf#" guess.yaml
+    run 4 "$sipline" evaluate guess.yaml
+    expect_err "guess\.yaml:6:[0-9]+: key 'initial_guess\.postures\[0\]\.posture\.joint1': 1e\+100 is out of range"
+    ;;
+
+  ceres_quiet)
+    # Ceres logs each failed inner solve through glog ("E20261225 05:40:48.364460 15971
+    # trust_region_minimizer.cc:71] Terminating: Residual and Jacobian evaluation failed.");
+    # sipline shows glog's fatal messages only. A plan started from a motion whose dynamics
+    # overflow (a control point of 1e200 on a continuous joint) makes every residual evaluation
+    # fail: stderr has no glog line, and the plan still reports its status. (With glog's default
+    # level, FLAGS_minloglevel set back to 0 in gdb, the same command printed 30 such lines.)
+    sed '0,/type="revolute"/s//type="continuous"/' "$models/planar_2link.urdf" >cont.urdf
+    write_problem cont.yaml "boundary: {start_posture: {joint1: -1.2}, end_posture: {joint1: -0.9}}"
+    sed -i "s#urdf: .*#urdf: $work/cont.urdf#" cont.yaml
+    run 0 "$sipline" plan cont.yaml --out good --progress quiet
+    python3 - <<'PY2'
+import json
+s = json.load(open("good/solution.json"))
+s["control_points"][0][4] = 1e200
+json.dump(s, open("wild.json", "w"), indent=1)
+PY2
+    run "1|2|3" "$sipline" plan cont.yaml --out wild --start wild.json --progress quiet
+    expect_out "^status: "
+    grep -Eq "^[IWEF][0-9]{4,8} [0-9:.]+ +[0-9]+ [^ ]+:[0-9]+\]" err.txt && fail "glog lines on stderr"
+    grep -q "Terminating" err.txt && fail "Ceres' termination message on stderr"
     ;;
 
   message_places)

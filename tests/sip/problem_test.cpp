@@ -396,6 +396,103 @@ TEST(Problem, RobotErrorsNameTheRobotKey) {
   }
 }
 
+// planar_2link.urdf with `from` replaced by `to`, written to the test's folder as NAME.urdf;
+// returns the folder.
+std::string editedPlanarUrdf(const std::string& name, const std::string& from,
+                             const std::string& to) {
+  std::ifstream in(std::string(SIPLINE_SIP_TEST_MODELS) + "/planar_2link.urdf");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string dir = ::testing::TempDir() + "sip_problem_overflow";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/" + name + ".urdf") << text;
+  return dir;
+}
+
+std::string errorIn(const std::string& dir, const std::string& yaml) {
+  try {
+    Problem(parseProblem(yaml, "bad.yaml", dir));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// URDF numbers whose products overflow the dynamics (a 1e200 kg link, an origin of 1e300 m) and
+// postures of 1e100 rad on a continuous joint made the Taylor models NaN on every interval, an
+// error that named nothing ("TaylorModel: NaN operand"). They are refused at load: the URDF's at
+// robot.urdf naming the link or joint and its field, a posture at its own key, each with its range.
+TEST(Problem, OverflowingUrdfValuesAndPosturesAreRefusedAtLoad) {
+  struct Case {
+    const char* name;
+    const char* from;
+    const char* to;
+    std::vector<std::string> parts;
+  };
+  const Case cases[] = {
+      {"mass",
+       "<mass value=\"2.0\"/>",
+       "<mass value=\"1e200\"/>",
+       {"link 'link1'", "'mass'", "1e+200", "[0, 1e+06] kg"}},
+      {"inertia",
+       "iyy=\"0.06\"",
+       "iyy=\"1e300\"",
+       {"link 'link1'", "'iyy'", "1e+300", "1e+12 kg m^2"}},
+      {"com",
+       "<origin xyz=\"0.3 0 0\" rpy=\"0 0 0\"/>",
+       "<origin xyz=\"1e300 0 0\" rpy=\"0 0 0\"/>",
+       {"link 'link1'", "<inertial> <origin> xyz (1e+300, 0, 0)", "1e+06 m"}},
+      {"origin",
+       "<origin xyz=\"0.6 0 0\" rpy=\"0 0 0\"/>",
+       "<origin xyz=\"1e300 0 0\" rpy=\"0 0 0\"/>",
+       {"joint 'joint2'", "<origin> xyz (1e+300, 0, 0)", "1e+06 m"}},
+      {"limit",
+       "lower=\"-3.14159\" upper=\"3.14159\" effort=\"100\"",
+       "lower=\"-1e300\" upper=\"1e300\" effort=\"100\"",
+       {"joint 'joint1'", "<limit> lower -1e+300 and upper 1e+300", "[-1e+06, 1e+06]"}},
+      {"mimic",
+       "<child link=\"link2\"/>",
+       "<child link=\"link2\"/><mimic joint=\"joint1\" multiplier=\"1e300\"/>",
+       {"joint 'joint2'", "mimic multiplier 1e+300", "at most 1e+06"}},
+  };
+  for (const Case& c : cases) {
+    const std::string dir = editedPlanarUrdf(c.name, c.from, c.to);
+    const std::string e =
+        errorIn(dir, "robot:\n  urdf: " + std::string(c.name) + ".urdf\n  root: base\n");
+    EXPECT_THAT(e, HasSubstr("bad.yaml:2:")) << c.name;
+    EXPECT_THAT(e, HasSubstr("robot.urdf")) << c.name;
+    for (const std::string& part : c.parts) EXPECT_THAT(e, HasSubstr(part)) << c.name;
+    EXPECT_THAT(e, Not(HasSubstr("NaN"))) << c.name;
+  }
+  // At the bounds: accepted.
+  const std::string ok =
+      editedPlanarUrdf("heavy", "<mass value=\"2.0\"/>", "<mass value=\"1e6\"/>");
+  EXPECT_EQ(errorIn(ok, "robot:\n  urdf: heavy.urdf\n  root: base\n"), "(no error)");
+  // Postures on a continuous joint (no limits to hold them): start, end and guess.
+  const std::string dir =
+      editedPlanarUrdf("continuous", "<joint name=\"joint1\" type=\"revolute\">",
+                       "<joint name=\"joint1\" type=\"continuous\">");
+  const std::string robot = "robot:\n  urdf: continuous.urdf\n  root: base\n";
+  const std::pair<std::string, std::string> postures[] = {
+      {"boundary: {start_posture: {joint1: 1e100}}\n",
+       "bad.yaml:4:36: key 'boundary.start_posture.joint1'"},
+      {"boundary: {end_posture: {joint1: -1e100}}\n",
+       "bad.yaml:4:34: key 'boundary.end_posture.joint1'"},
+      {"initial_guess: {postures: [{at: 0.5, posture: {joint1: inf}}]}\n",
+       "key 'initial_guess.postures[0].posture.joint1'"},
+  };
+  for (const auto& [yaml, place] : postures) {
+    const std::string e = errorIn(dir, robot + yaml);
+    EXPECT_THAT(e, HasSubstr(place));
+    EXPECT_THAT(e, HasSubstr("a joint position is at most 1e+06 in magnitude (rad or m"));
+  }
+  EXPECT_EQ(errorIn(dir, robot + "boundary: {start_posture: {joint1: 1e6}}\n"), "(no error)");
+}
+
 TEST(Problem, PosturesOutsideTheLimitsAndInconsistentBoundaries) {
   EXPECT_THAT(problemError(std::string(kPlanar) + "boundary: {start_posture: {joint1: 4.0}}\n"),
               HasSubstr("outside its limits"));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "evaluate/remainders.hpp"
 #include "evaluate/taylor_kernels.hpp"
@@ -16,6 +17,7 @@
 #include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "taylor_dispatch.hpp"
+#include "util/number_text.hpp"
 #include "util/parallel.hpp"
 
 namespace sipline::sip {
@@ -26,25 +28,50 @@ using detail::threadWorkspace;
 
 namespace {
 
+// [interval][row]: the enclosure is the whole line because the row could not be evaluated there
+// (Evaluation::notes says why), not because the grid has no sample there.
+using Failed = std::vector<std::vector<char>>;
+
+// Interval `i` could not be evaluated (the dynamics met NaN: an overflowing motion): its rows'
+// enclosures are the whole line, with a note naming the interval.
+void intervalFailed(const Problem& p, int i, double duration, const std::exception& error,
+                    std::vector<Interval>* enc, std::vector<char>* failed, std::string* note) {
+  const auto [ua, ub] = p.intervalParameter(i);
+  enc->assign(p.rows().size(), Interval::whole());
+  failed->assign(p.rows().size(), 1);
+  *note = "interval " + std::to_string(i) + " [" + detail::numberText(ua * duration) + ", " +
+          detail::numberText(ub * duration) + "] s: cannot evaluate (" + error.what() +
+          "): its rows are unbounded there";
+}
+
 void taylorMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
-                  Evaluation* ev) {
+                  Evaluation* ev, Failed* failed) {
   const BSpline spline = p.spline(x);
   const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals();
   std::vector<double> objective(static_cast<std::size_t>(ni), 0.0);
+  std::vector<std::string> notes(static_cast<std::size_t>(ni));
   detail::withTaylorModel(o.taylor_order, o.remainder, [&]<int N, RemainderMode M>() {
     detail::parallelFor(ni, o.threads, [&](int i) {
       const auto k = static_cast<std::size_t>(i);
-      detail::taylorIntervalRows<N, M>(p, spline, detail::get(contact_spline), duration, i,
-                                       o.bernstein_depth, &ev->enclosures[k], &objective[k]);
+      try {
+        detail::taylorIntervalRows<N, M>(p, spline, detail::get(contact_spline), duration, i,
+                                         o.bernstein_depth, &ev->enclosures[k], &objective[k]);
+      } catch (const std::domain_error& error) {
+        intervalFailed(p, i, duration, error, &ev->enclosures[k], &(*failed)[k], &notes[k]);
+        objective[k] = std::numeric_limits<double>::quiet_NaN();
+      }
     });
   });
   for (double v : objective) ev->objective += v * p.objective().weight;
+  for (auto& n : notes) {
+    if (!n.empty()) ev->notes.push_back(std::move(n));
+  }
 }
 
 void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
-                Evaluation* ev) {
+                Evaluation* ev, Failed* failed) {
   const BSpline spline = p.spline(x);
   const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
@@ -75,6 +102,17 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
       if (!p.rowActiveAt(r, u) || !p.rowActive(r, i)) continue;
       auto& h = hull[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
       const double val = values[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
+      if (!std::isfinite(val)) {  // an overflowing motion: no bound from this interval's samples
+        char& f = (*failed)[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
+        if (f == 0) {
+          ev->notes.push_back("row " + p.rows()[static_cast<std::size_t>(r)].name + ": " +
+                              detail::numberText(val) +
+                              " at t = " + detail::numberText(u * duration) + " s (interval " +
+                              std::to_string(i) + "): unbounded on that interval");
+        }
+        f = 1;
+        continue;
+      }
       h.first = std::min(h.first, val);
       h.second = std::max(h.second, val);
     }
@@ -84,8 +122,9 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
     enc.resize(static_cast<std::size_t>(nr));
     for (int r = 0; r < nr; ++r) {
       const auto& h = hull[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)];
+      const bool bad = (*failed)[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)] != 0;
       enc[static_cast<std::size_t>(r)] =
-          h.first <= h.second ? Interval(h.first, h.second) : Interval::whole();
+          h.first <= h.second && !bad ? Interval(h.first, h.second) : Interval::whole();
     }
   }
   // Trapezoid rule for the objective (the grid method's own approximation).
@@ -96,55 +135,71 @@ void gridMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOption
   }
 }
 
+// The interval method on interval `i`: the hull over its `boxes` time boxes of each row.
+void intervalBoxes(const Problem& p, const BSpline& spline, const BSpline* contact_spline,
+                   double duration, int boxes, int i, std::vector<Interval>* out) {
+  const Interval time = detail::intervalTime(p, i, duration);
+  auto& enc = *out;
+  for (int b = 0; b < boxes; ++b) {
+    const double w = time.upper() - time.lower();
+    const double ta = b == 0 ? time.lower() : time.lower() + w * b / boxes;
+    const double tb = b == boxes - 1 ? time.upper() : time.lower() + w * (b + 1) / boxes;
+    // Inputs: rigorous enclosures of q, q', q'', q''' over the box (Bernstein bounds of the
+    // exact span polynomials); the dynamics then runs in plain Interval arithmetic.
+    const auto tin =
+        detail::spanInputs<5, RemainderMode::rigorous>(p, spline, duration, i, Interval(ta, tb));
+    detail::JointInputs<Interval> in;
+    for (int d = 0; d <= 3; ++d) {
+      in[d].resize(p.numJoints());
+      for (int j = 0; j < p.numJoints(); ++j) in[d][j] = bernsteinBound(tin[d][j]);
+    }
+    const auto tcin = detail::spanContactInputs<5, RemainderMode::rigorous>(
+        p, contact_spline, duration, i, Interval(ta, tb));
+    detail::ContactInputs<Interval> cin;
+    cin.active = tcin.active;
+    cin.value.resize(tcin.value.size());
+    cin.rate.resize(tcin.rate.size());
+    for (const ExtraContact& c : p.contacts()) {
+      if (!c.activeOn(i)) continue;
+      for (int r = c.row; r <= c.envelopeRow(); ++r) {
+        cin.value[r] = bernsteinBound(tcin.value[r]);
+        cin.rate[r] = bernsteinBound(tcin.rate[r]);
+      }
+    }
+    Expressions<Interval> ex;
+    computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<Interval>(p.model()),
+                       &ex);
+    for (std::size_t r = 0; r < ex.rows.size(); ++r) {
+      if (!p.rowActive(static_cast<int>(r), i)) ex.rows[r] = Interval::whole();
+    }
+    if (b == 0) {
+      enc = ex.rows;
+    } else {
+      for (std::size_t r = 0; r < ex.rows.size(); ++r) enc[r] = hull(enc[r], ex.rows[r]);
+    }
+  }
+}
+
 void intervalMethod(const Problem& p, const Eigen::VectorXd& x, const EvaluateOptions& o,
-                    Evaluation* ev) {
+                    Evaluation* ev, Failed* failed) {
   const BSpline spline = p.spline(x);
   const auto contact_spline = detail::contactSplineOf(p, x);
   const double duration = p.duration(x);
   const int ni = p.numIntervals();
   const int boxes = 1 << std::max(0, o.interval_depth);
+  std::vector<std::string> notes(static_cast<std::size_t>(ni));
   detail::parallelFor(ni, o.threads, [&](int i) {
-    const Interval time = detail::intervalTime(p, i, duration);
-    auto& enc = ev->enclosures[static_cast<std::size_t>(i)];
-    for (int b = 0; b < boxes; ++b) {
-      const double w = time.upper() - time.lower();
-      const double ta = b == 0 ? time.lower() : time.lower() + w * b / boxes;
-      const double tb = b == boxes - 1 ? time.upper() : time.lower() + w * (b + 1) / boxes;
-      // Inputs: rigorous enclosures of q, q', q'', q''' over the box (Bernstein bounds of the
-      // exact span polynomials); the dynamics then runs in plain Interval arithmetic.
-      const auto tin =
-          detail::spanInputs<5, RemainderMode::rigorous>(p, spline, duration, i, Interval(ta, tb));
-      detail::JointInputs<Interval> in;
-      for (int d = 0; d <= 3; ++d) {
-        in[d].resize(p.numJoints());
-        for (int j = 0; j < p.numJoints(); ++j) in[d][j] = bernsteinBound(tin[d][j]);
-      }
-      const auto tcin = detail::spanContactInputs<5, RemainderMode::rigorous>(
-          p, detail::get(contact_spline), duration, i, Interval(ta, tb));
-      detail::ContactInputs<Interval> cin;
-      cin.active = tcin.active;
-      cin.value.resize(tcin.value.size());
-      cin.rate.resize(tcin.rate.size());
-      for (const ExtraContact& c : p.contacts()) {
-        if (!c.activeOn(i)) continue;
-        for (int r = c.row; r <= c.envelopeRow(); ++r) {
-          cin.value[r] = bernsteinBound(tcin.value[r]);
-          cin.rate[r] = bernsteinBound(tcin.rate[r]);
-        }
-      }
-      Expressions<Interval> ex;
-      computeExpressions(p, in[0], in[1], in[2], in[3], cin, threadWorkspace<Interval>(p.model()),
-                         &ex);
-      for (std::size_t r = 0; r < ex.rows.size(); ++r) {
-        if (!p.rowActive(static_cast<int>(r), i)) ex.rows[r] = Interval::whole();
-      }
-      if (b == 0) {
-        enc = ex.rows;
-      } else {
-        for (std::size_t r = 0; r < ex.rows.size(); ++r) enc[r] = hull(enc[r], ex.rows[r]);
-      }
+    try {
+      intervalBoxes(p, spline, detail::get(contact_spline), duration, boxes, i,
+                    &ev->enclosures[static_cast<std::size_t>(i)]);
+    } catch (const std::domain_error& error) {
+      const auto k = static_cast<std::size_t>(i);
+      intervalFailed(p, i, duration, error, &ev->enclosures[k], &(*failed)[k], &notes[k]);
     }
   });
+  for (auto& n : notes) {
+    if (!n.empty()) ev->notes.push_back(std::move(n));
+  }
 }
 
 void instantRows(const Problem& problem, const Eigen::VectorXd& x, Evaluation* ev) {
@@ -169,16 +224,18 @@ void instantRows(const Problem& problem, const Eigen::VectorXd& x, Evaluation* e
 Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const EvaluateOptions& o) {
   Evaluation ev;
   ev.enclosures.resize(static_cast<std::size_t>(problem.numIntervals()));
+  Failed failed(static_cast<std::size_t>(problem.numIntervals()),
+                std::vector<char>(problem.rows().size(), 0));
   const auto start = std::chrono::steady_clock::now();
   switch (o.method) {
     case EvaluationMethod::taylor:
-      taylorMethod(problem, x, o, &ev);
+      taylorMethod(problem, x, o, &ev, &failed);
       break;
     case EvaluationMethod::grid:
-      gridMethod(problem, x, o, &ev);
+      gridMethod(problem, x, o, &ev, &failed);
       break;
     case EvaluationMethod::interval:
-      intervalMethod(problem, x, o, &ev);
+      intervalMethod(problem, x, o, &ev, &failed);
       break;
   }
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -188,7 +245,9 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const Eval
     const auto& enc = ev.enclosures[static_cast<std::size_t>(interval)];
     for (std::size_t r = 0; r < rows.size() && r < enc.size(); ++r) {
       if (!problem.rowActive(static_cast<int>(r), interval)) continue;  // outside its phase
-      if (o.method == EvaluationMethod::grid && enc[r] == Interval::whole()) continue;  // no sample
+      const bool unsampled = o.method == EvaluationMethod::grid && enc[r] == Interval::whole() &&
+                             failed[static_cast<std::size_t>(interval)][r] == 0;
+      if (unsampled) continue;
       const double m = std::min(rows[r].hi - enc[r].upper(), enc[r].lower() - rows[r].lo);
       ev.worst_margin[r] = std::min(ev.worst_margin[r], m);
     }
@@ -236,8 +295,17 @@ std::vector<RowModel> rowModels(const Problem& problem, const Eigen::VectorXd& x
   std::vector<RowModel> out;
   detail::withTaylorModel(taylor_order, remainder, [&]<int N, RemainderMode M>() {
     for (int i = 0; i < problem.numIntervals(); ++i) {
-      out.push_back(detail::taylorRowModel<N, M>(problem, spline, detail::get(contact_spline),
-                                                 duration, i, row, samples_per_interval));
+      try {
+        out.push_back(detail::taylorRowModel<N, M>(problem, spline, detail::get(contact_spline),
+                                                   duration, i, row, samples_per_interval));
+      } catch (const std::domain_error& error) {  // the dynamics met NaN: an overflowing motion
+        const auto [ua, ub] = problem.intervalParameter(i);
+        throw std::invalid_argument(
+            "row " + problem.rows()[static_cast<std::size_t>(row)].name + ", interval " +
+            std::to_string(i) + " [" + detail::numberText(ua * duration) + ", " +
+            detail::numberText(ub * duration) + "] s: cannot evaluate its Taylor model (" +
+            error.what() + "): the motion overflows there");
+      }
     }
   });
   return out;

@@ -21,11 +21,16 @@ std::vector<std::string> writeMotionFiles(
     const Problem& problem, const Eigen::VectorXd& x, bool certified, int samples,
     const std::function<std::string(const std::string&)>& path_of) {
   writeTrajectory(path_of("trajectory.csv"), problem, x, samples);
-  writeModels(path_of("models.json"), problem, x, "");
+  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
+  try {
+    const FigureModels models = figureModels(problem, x, "");
+    writeModels(path_of("models.json"), problem, models);
+  } catch (const std::invalid_argument&) {
+    stale.emplace_back("models.json");  // the motion overflows: its Taylor models have no figure
+  }
   const bool collisions = !problem.clearanceTerms().empty();
   if (collisions) writeCollisions(path_of("collisions.json"), problem);
   writeFigureFacts(path_of("figures.json"), problem);
-  std::vector<std::string> stale = {"view.html"};  // a page of the earlier plan
   if (!certified) stale.emplace_back("certificate.json");
   if (!collisions) stale.emplace_back("collisions.json");
   return stale;

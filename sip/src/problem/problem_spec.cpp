@@ -58,9 +58,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxFrames = 1000;
 constexpr std::size_t kMaxObstacles = 1000;
 // Every point, length, radius and angle of the geometry (robot.frames, collisions, a payload's
-// offset) is at most this in magnitude [m or rad]: the rows square and multiply them (|b - a|^2 of
-// a capsule, D^2 of a sphere pair, m c^2 of a payload), and past ~1e154 those overflow to inf and
-// inf - inf = NaN. Far beyond any robot's workspace, far below overflow.
+// offset) and every joint position of a posture is at most this in magnitude [m or rad]: the rows
+// square and multiply them (|b - a|^2 of a capsule, D^2 of a sphere pair, m c^2 of a payload), and
+// past ~1e154 those overflow to inf and inf - inf = NaN. Far beyond any robot's workspace, far
+// below overflow. The URDF's origins and position limits have the same bound (urdf.cpp).
 constexpr double kMaxLength = 1e6;
 // A problem file's size [bytes]: refused beyond it before it is parsed (a YAML document holds
 // ~100 times its size in memory; the largest sections allowed, 1000 frames and 1000 obstacles,
@@ -459,6 +460,27 @@ void readDuration(const Reader& d, ProblemSpec& p) {
       d.number("initial", 0.5 * (p.duration.min + p.duration.max), p.duration.min, p.duration.max);
 }
 
+// A posture (boundary.start_posture, boundary.end_posture, an initial_guess posture): joint ->
+// position, each finite and at most kMaxLength in magnitude (rad or m). A URDF's position limits
+// are within that range too (urdf.cpp); a continuous joint has none, and a posture of 1e100 rad
+// there made sin and cos of the Taylor models NaN, an error that named nothing.
+std::map<std::string, double> readPosture(const Reader& q) {
+  std::map<std::string, double> out;
+  for (const auto& kv : q.node()) {
+    const auto name = kv.first.as<std::string>();
+    const std::string path = q.path() + "." + name;
+    const double v = q.convert<double>(kv.second, path);
+    if (!(std::fabs(v) <= kMaxLength)) {
+      q.fail(kv.second, path,
+             detail::numberText(v) + " is out of range: a joint position is at most " +
+                 detail::numberText(kMaxLength) +
+                 " in magnitude (rad or m; larger ones overflow the dynamics' products)");
+    }
+    out[name] = v;
+  }
+  return out;
+}
+
 void readBoundary(const Reader& b, ProblemSpec& p) {
   b.allowOnly({"rest_at_start", "rest_at_end", "start_posture", "fix_start_posture",
                "end_at_start_posture", "end_posture"});
@@ -468,20 +490,8 @@ void readBoundary(const Reader& b, ProblemSpec& p) {
   p.boundary.end_at_start_posture = b.get<bool>("end_at_start_posture", true);
   p.boundary.where = b.where("start_posture");
   p.boundary.where_end = b.where("end_posture");
-  if (b.has("start_posture")) {
-    const auto sp = b.child("start_posture");
-    for (const auto& kv : sp.node()) {
-      const auto name = kv.first.as<std::string>();
-      p.boundary.start_posture[name] = sp.convert<double>(kv.second, sp.path() + "." + name);
-    }
-  }
-  if (b.has("end_posture")) {
-    const auto ep = b.child("end_posture");
-    for (const auto& kv : ep.node()) {
-      const auto name = kv.first.as<std::string>();
-      p.boundary.end_posture[name] = ep.convert<double>(kv.second, ep.path() + "." + name);
-    }
-  }
+  if (b.has("start_posture")) p.boundary.start_posture = readPosture(b.child("start_posture"));
+  if (b.has("end_posture")) p.boundary.end_posture = readPosture(b.child("end_posture"));
 }
 
 void readObjective(const Reader& o, ProblemSpec& p) {
@@ -1067,12 +1077,7 @@ void readInitialGuess(const Reader& g, ProblemSpec& p) {
     last = s.at;
     if (!e.has("posture")) e.fail(e.node(), e.path() + ".posture", "missing required key");
     s.where = e.where("posture");
-    const auto q = e.child("posture");
-    if (!q.node().IsMap()) q.fail(q.node(), q.path(), "expected a map joint -> value");
-    for (const auto& kv : q.node()) {
-      const auto name = kv.first.as<std::string>();
-      s.posture[name] = q.convert<double>(kv.second, q.path() + "." + name);
-    }
+    s.posture = readPosture(e.child("posture"));
     p.initial_guess.postures.push_back(std::move(s));
   }
 }

@@ -154,12 +154,12 @@ class Model {
   // joint from a massless URDF root link with no other joint (a simulator's "world"): the free
   // base, dropped with that link (the model's root is still the caller's choice; empty: the
   // floating joint's child). Planar joints and other floating joints are rejected. Links
-  // without <inertial>, or with mass 0, are massless; an inertia must be positive
-  // semi-definite. Meshes are never read. The URDF graph must be a tree. Throws
-  // std::invalid_argument naming the file (or "<URDF string>") and the offending link or joint
-  // (and field): missing file, malformed XML, unknown root link, a graph that is not a tree,
-  // unsupported joint, bad mimic, negative or NaN mass, NaN or non-PSD inertia, zero axis, lower
-  // limit above upper limit.
+  // without <inertial>, or with mass 0, are massless; an inertia must be positive semi-definite.
+  // Ranges: mass <= 1e6 kg, inertia entries <= 1e12 kg m^2, origins, position limits, mimic
+  // offsets and multipliers <= 1e6 in magnitude (urdf.cpp). Meshes are never read. The graph must
+  // be a tree. Throws std::invalid_argument naming the file (or "<URDF string>") and the link or
+  // joint (and field): missing file, malformed XML, unknown root link, not a tree, unsupported
+  // joint, bad mimic, a number out of its range or NaN, non-PSD inertia, zero axis, lower > upper.
   static Model fromUrdf(const std::string& urdf, const std::string& root_link = "");
 
   // Sizes: nq = nv = number of generalized coordinates (joints()) = numTreeJoints() minus the

@@ -32,6 +32,10 @@ struct Evaluation {
   std::vector<double> instant_values, instant_margin;
   double objective = 0.0;  // integral of the objective integrand (polynomial part)
   double seconds = 0.0;    // wall time of the evaluation proper
+  // What could not be evaluated, one line each, naming the interval (taylor, interval: the
+  // dynamics met NaN there, an overflowing motion) or the row and instant (grid: a sample that is
+  // not finite). Those enclosures are the whole line, their margins -inf, the objective NaN.
+  std::vector<std::string> notes;
 };
 
 Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x,
@@ -39,6 +43,8 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x,
 
 // One row's Taylor model on every interval (for figures): time box, normalisation, coefficients
 // in s, remainder and Bernstein enclosure; plus the row's sampled extrema (dense double samples).
+// An interval where the dynamics meet NaN (an overflowing motion) is std::invalid_argument naming
+// the row and the interval.
 struct RowModel {
   double t0 = 0.0, t1 = 0.0, center = 0.0, half_width = 0.0;
   std::vector<double> coefficients;

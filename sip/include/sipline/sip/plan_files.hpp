@@ -24,9 +24,9 @@ namespace sipline::sip {
 // the problem has clearance rows) and figures.json (writeFigureFacts), each to `path_of(name)` (the
 // command line stages them in temporary files renamed once all are written). Returns the names of
 // the files of an earlier plan that this one does not write and that must go (view.html of another
-// plan, a certificate after --no-certify, collisions.json of a problem without clearance rows).
-// Errors: those of the writers (std::runtime_error naming the path, std::invalid_argument on bad
-// `samples`).
+// plan, a certificate after --no-certify, collisions.json without clearance rows, models.json of a
+// motion whose dynamics overflow). Errors: those of the writers (std::runtime_error naming the
+// path, std::invalid_argument on bad `samples`).
 std::vector<std::string> writePlanFolder(
     const Problem& problem, const PlanResult& result, const PlanOptions& options, int samples,
     const std::function<std::string(const std::string&)>& path_of);
