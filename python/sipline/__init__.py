@@ -15,7 +15,8 @@ Planning:
     Certificate pickle and deep-copy.
 The command line: cli(...), `python -m sipline ...`, view(result_or_dir) (the browser page).
 Motions planned elsewhere (docs/motion-files.md):
-    certify_motion (numpy knots), certify_motion_file (CSV knots, JSON piecewise polynomial).
+    certify_motion (numpy knots, with the extra contacts' wrenches w), certify_motion_file (CSV
+    knots, JSON piecewise polynomial).
 
 Bad input raises ValueError with the C++ library's message (file, line, key / link, joint);
 wrong argument types raise TypeError. See docs/python.md.

@@ -148,7 +148,8 @@ void bindMotion(py::module_& m) {
       [](const std::shared_ptr<Problem>& problem, const ArrayLike& t, const ArrayLike& q,
          const ArrayLike& v, const ArrayLike& a, const std::string& interpolation,
          const std::optional<std::vector<std::string>>& joints, std::optional<int> order,
-         std::optional<int> max_depth, int threads) {
+         std::optional<int> max_depth, int threads, const ArrayLike& w,
+         const std::optional<std::vector<std::string>>& wrenches) {
         const char* where = "certify_motion";
         sip::MotionKnots k;
         k.source = where;
@@ -160,6 +161,39 @@ void bindMotion(py::module_& m) {
         k.q = toMatrix(q, where, "q", knots, n).transpose();
         if (!v.is_none()) k.v = toMatrix(v, where, "v", knots, n).transpose();
         if (!a.is_none()) k.a = toMatrix(a, where, "a", knots, n).transpose();
+        // The extra contacts' wrenches: the knot file's w:ROW columns, ROW named by `wrenches`
+        // (default: every wrench row of the problem, in its order); fitMotion checks the names
+        // against the problem as for a file (missing ones, unknown ones).
+        if (wrenches && w.is_none()) {
+          throw std::invalid_argument(std::string(where) +
+                                      ": wrenches names the columns of w, but w is not given");
+        }
+        if (!w.is_none()) {
+          if (wrenches) {
+            for (std::size_t i = 0; i < wrenches->size(); ++i) {
+              std::string name = (*wrenches)[i];
+              if (name.starts_with("w:")) name = name.substr(2);
+              for (std::size_t e = 0; e < i; ++e) {
+                if (k.wrenches[e] == name) {
+                  throw std::invalid_argument(
+                      std::string(where) + ": wrenches[" + std::to_string(i) + "] '" + name +
+                      "': repeated (also wrenches[" + std::to_string(e) + "])");
+                }
+              }
+              k.wrenches.push_back(name);
+            }
+          } else {
+            for (const std::string& r : problem->contactRowNames())
+              if (!r.ends_with(".envelope")) k.wrenches.push_back(r);
+            if (k.wrenches.empty()) {
+              throw std::invalid_argument(std::string(where) +
+                                          ": w is given, but the problem has no extra contacts "
+                                          "(contacts:) whose wrenches it could be");
+            }
+          }
+          k.w = toMatrix(w, where, "w", knots, static_cast<Eigen::Index>(k.wrenches.size()))
+                    .transpose();
+        }
         const sip::MotionPieces pieces = sip::interpolate(
             k, sip::parseInterpolation(interpolation, "certify_motion: interpolation"));
         return certifyPieces(*problem, pieces, order, max_depth, threads, where);
@@ -167,11 +201,16 @@ void bindMotion(py::module_& m) {
       py::arg("problem"), py::arg("t"), py::arg("q"), py::arg("v") = py::none(),
       py::arg("a") = py::none(), py::arg("interpolation") = "cubic-hermite",
       py::arg("joints") = py::none(), py::arg("order") = py::none(),
-      py::arg("max_depth") = py::none(), py::arg("threads") = 1,
+      py::arg("max_depth") = py::none(), py::arg("threads") = 1, py::arg("w") = py::none(),
+      py::arg("wrenches") = py::none(),
       "Certifies a motion given as knots: t (K,) [s] from 0, q (K, joints) and, as the "
       "interpolation needs, v and a (K, joints); joints: the column names (default the "
       "problem's joint order). interpolation: cubic-hermite, quintic, natural-cubic, "
-      "clamped-cubic or euler-semi-implicit (docs/motion-files.md).");
+      "clamped-cubic or euler-semi-implicit (docs/motion-files.md). A problem with extra "
+      "contacts (contacts:) needs their wrenches: w (K, rows) [N, N m in the contact frame's "
+      "axes], linear between the knots, its columns named by wrenches as a knot file's w:ROW "
+      "columns (e.g. 'l_sole.Fz'; default every wrench row of the problem in its order, "
+      "Problem.contacts' components).");
 
   m.def(
       "certify_motion_file",

@@ -2,7 +2,9 @@
 JSON piecewise polynomial and certified, numpy knots certified with certify_motion, the files it
 writes read back by the CLI's readers, and bad input as ValueError naming the place."""
 
+import csv
 import json
+import pathlib
 import subprocess
 
 import numpy as np
@@ -10,7 +12,7 @@ import pytest
 from scipy.interpolate import CubicHermiteSpline, CubicSpline
 
 import sipline
-from conftest import SIP_DATA
+from conftest import EXAMPLES, SIP_DATA
 
 SWING = SIP_DATA / "planar_swing.yaml"
 NAMES = ["joint1", "joint2"]
@@ -124,3 +126,75 @@ def test_bad_input_names_the_place(problem):
         sipline.certify_motion(problem, t, q + 0.1, v)
     with pytest.raises(ValueError, match="not a joint of the robot"):
         sipline.certify_motion(problem, t, q, v, joints=["joint1", "elbow"])
+
+
+def sipline_cli(root):
+    exe = root / "build" / "sip" / "sipline"
+    if not exe.exists():
+        import os
+        exe = pathlib.Path(os.environ["SIPLINE_BINARY_DIR"]) / "sip" / "sipline"
+    return str(exe)
+
+
+def test_a_contact_motion_with_its_wrenches(root, tmp_path):
+    """examples/squat.yaml (double support: the left sole an extra contact all along): a plan's
+    trajectory.csv read back as knots — t, q:, qd: and the left sole's w: columns — certified
+    from Python with its wrenches gives the CLI's verdict on the same file, entry by entry."""
+    squat = sipline.Problem.load(str(EXAMPLES / "squat.yaml"))
+    options = squat.plan_options()
+    options.threads = 2
+    result = sipline.plan(squat, options)
+    assert result.status == "converged_certified"
+    csv_path = tmp_path / "trajectory.csv"
+    sipline.write_trajectory(csv_path, squat, result.x, 41)
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
+    names = squat.joint_names
+    wrenches = [f"{c['name']}.{k}" for c in squat.contacts for k in c["components"]]
+    assert wrenches == [f"l_sole.{k}" for k in ("Fx", "Fy", "Fz", "Mx", "My", "Mz")]
+    t = np.array([float(r["t"]) for r in rows])
+    q = np.array([[float(r[f"q:{n}"]) for n in names] for r in rows])
+    v = np.array([[float(r[f"qd:{n}"]) for n in names] for r in rows])
+    w = np.array([[float(r[f"w:{n}"]) for n in wrenches] for r in rows])
+    assert w.shape == (41, 6) and w[:, 2].min() > 50.0  # the left sole carries its load
+
+    c = sipline.certify_motion(squat, t, q, v, w=w, threads=2)
+    # The columns named (in another order, with the file's w: prefix): the same certificate.
+    order = [5, 2, 0, 1, 4, 3]
+    c2 = sipline.certify_motion(squat, t, q, v, w=w[:, order], threads=2,
+                                wrenches=["w:" + wrenches[i] for i in order])
+    assert np.array_equal(c2.x, c.x)
+    d = c.to_dict()
+    assert d["motion"]["wrench_representation_error"]["max"] < 1e-9
+    kinds = {e["kind"] for e in c.entries}
+    assert {"contact_friction", "contact_normal_force", "contact_cop"} <= kinds
+
+    out = tmp_path / "cli"
+    r = subprocess.run([sipline_cli(root), "certify", str(EXAMPLES / "squat.yaml"), "--motion",
+                        str(csv_path), "--interpolation", "cubic-hermite", "--threads", "2",
+                        "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == c.exit_code, r.stdout + r.stderr
+    cli = json.loads((out / "certificate.json").read_text())
+    assert [(e["constraint"], e["interval"], e["status"]) for e in cli["entries"]] == \
+        [(e["constraint"], e["interval"], e["status"]) for e in c.entries]
+    assert (c.proven, c.violated, c.undecided) == \
+        tuple(cli["summary"][k] for k in ("proven", "violated", "undecided"))
+
+    # Bad wrenches, placed as the CLI reader places them.
+    with pytest.raises(ValueError, match=r"squat\.yaml:\d+:\d+: key 'contacts\[0\]\.frame'\): "
+                                         r"their wrench columns are missing: w:l_sole\.Fx, "):
+        sipline.certify_motion(squat, t, q, v)
+    with pytest.raises(ValueError, match=r"certify_motion: w must have shape"):
+        sipline.certify_motion(squat, t, q, v, w=w[:, :5])
+    with pytest.raises(ValueError, match=r"column 'w:l_sole\.Fw' is not a wrench of the problem"):
+        sipline.certify_motion(squat, t, q, v, w=np.hstack([w, w[:, :1]]),
+                               wrenches=wrenches + ["l_sole.Fw"])
+    with pytest.raises(ValueError, match=r"wrenches\[5\] 'l_sole\.Fx': repeated"):
+        sipline.certify_motion(squat, t, q, v, w=w, wrenches=wrenches[:5] + ["l_sole.Fx"])
+    bad = w.copy()
+    bad[7, 2] = np.nan
+    with pytest.raises(ValueError, match=r"w\[7, 2\] is nan"):
+        sipline.certify_motion(squat, t, q, v, w=bad)
+    with pytest.raises(ValueError, match="no extra contacts"):
+        sipline.certify_motion(sipline.Problem.load(str(SWING)), *knots(5)[:3],
+                               w=np.zeros((5, 6)))
