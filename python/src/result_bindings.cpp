@@ -58,6 +58,16 @@ void bindCertificate(py::module_& m) {
           "undecided", [](const PyCertificate& c) { return c.certificate.undecided; },
           "Entries neither proven nor violated at the depth allowed.")
       .def_property_readonly(
+          "one_sided",
+          [](const PyCertificate& c) {
+            int n = 0;
+            for (const auto& e : c.certificate.entries) n += e.one_sided.empty() ? 0 : 1;
+            return n;
+          },
+          "Entries whose enclosure claims only its lower end over the uncertain box (their "
+          "'one_sided' is 'lower'): friction cones certified at the box's corners, the upper end "
+          "the corners' hull (docs/method.md, section 9). 0 without a parameter range.")
+      .def_property_readonly(
           "all_proven", [](const PyCertificate& c) { return c.certificate.allProven(); },
           "No entry violated or undecided.")
       .def_property_readonly(
@@ -78,7 +88,8 @@ void bindCertificate(py::module_& m) {
             return py::object(jsonObject(certificateJson(c))["entries"]);
           },
           "certificate.json's entries (dicts: constraint, kind, unit, interval, t, enclosure, "
-          "bounds, margin, status, ...).")
+          "bounds, margin, status, ...; one_sided: 'lower' where only the enclosure's lower end "
+          "bounds the row over the uncertain box).")
       .def_property_readonly(
           "margins",
           [](const PyCertificate& c) {

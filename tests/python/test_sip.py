@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import sipline
-from conftest import EXAMPLES, SIP_DATA
+from conftest import EXAMPLES, MODELS, SIP_DATA
 
 SWING = SIP_DATA / "planar_swing.yaml"
 
@@ -260,6 +260,34 @@ def test_uncertain_payload(planned, tmp_path):
         sipline.certify(problem, result.x, at={"payload[tip].mass": 0.5})
     with pytest.raises(ValueError, match="unknown parameter 'nope'"):
         sipline.certify(problem, result.x, at={"nope": 1.0})
+
+
+def test_one_sided_friction(tmp_path):
+    """Over an uncertain payload box the root's friction cone is certified at the box's corners:
+    Certificate.one_sided counts those entries, each a friction entry whose dict has
+    one_sided "lower" (as certificate.json); a point mass (no range) marks none."""
+    def certificate(mass):
+        path = tmp_path / "pay.yaml"
+        path.write_text(
+            f"robot: {{urdf: {MODELS / 'planar_2link.urdf'}, root: base}}\n"
+            "spline: {order: 5, control_points: 8}\n"
+            "duration: {min: 0.5, max: 2.0, initial: 1.0}\n"
+            "boundary: {start_posture: {joint1: -1.2}, end_posture: {joint1: -0.9}}\n"
+            "constraints:\n"
+            "  torque_limits: {limits: {joint1: 40, joint2: 20}}\n"
+            "  contact: {frame: base, friction: 0.7, zmp_x: [-1, 1], zmp_y: [-1, 1]}\n"
+            f"uncertain:\n  payload: [{{frame: tip, mass: {mass}}}]\n")
+        return sipline.plan(sipline.Problem.load(str(path))).certificate
+
+    box = certificate("[0.1, 3.0]")
+    marked = [e for e in box.entries if e.get("one_sided") == "lower"]
+    assert box.one_sided == len(marked) > 0
+    assert all(e["kind"] == "friction" for e in marked)
+    assert not any("one_sided" in e for e in box.entries if e["kind"] != "friction")
+    assert box.to_dict()["entries"] == box.entries
+    point = certificate("[0.5, 0.5]")
+    assert point.one_sided == 0
+    assert not any("one_sided" in e for e in point.entries)
 
 
 def test_collision_problem():
