@@ -27,11 +27,20 @@
 // directions); the Hessian of the Lagrangian by IPOPT's L-BFGS.
 //
 // Usage: peer_collocation [PROBLEM.yaml] [--intervals N,...] [--out DIR] [--max-iter I]
-//   PROBLEM defaults to examples/kick.yaml, N to 20,50,100, DIR to out/peer-collocation, I to
-//   1000. A problem with extra contacts (examples/step.yaml): their wrenches are variables at the
-//   knots (0 outside their windows, each window's rows at its knots), exported as w: columns
-//   (linear between the knots); the objective's contact-wrench term on them (the root's wrench,
-//   not a variable here, is left out of it).
+//                         [--seed standing|guess] [--refine] [--ipopt NAME=VALUE ...]
+//   PROBLEM defaults to examples/kick.yaml, N to 20,50,100 (N intervals: N + 1 knots), DIR to
+//   out/peer-collocation, I to 1000. The seed: standing (the start posture at every knot, v = a
+//   = 0) or guess (the problem's own initial guess, its B-spline through the problem file's
+//   initial_guess postures, sampled at the knots); --refine seeds each size after the first
+//   from the previous size's solution (mesh refinement: its cubic Hermite, its quadratic
+//   accelerations). --ipopt sets any IPOPT option (nlp_scaling_method=user-scaling: the torque
+//   variables and inverse-dynamics ties in units of the torque limits). A problem with extra
+//   contacts (examples/step.yaml): their wrenches are variables at the knots (0 outside their
+//   windows, each window's rows at its knots), exported as w: columns (linear between the
+//   knots); the objective's contact-wrench term on them (the root's wrench, not a variable here,
+//   is left out of it). A knot where a window starts or ends inside (0, T) — lift-off,
+//   touch-down — belongs to both phases: the rows hold there with and without that contact (a
+//   multi-phase collocation's shared node), as the certificate checks the pieces on either side.
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -80,7 +89,8 @@ struct Layout {
 
 class HermiteSimpson final : public Ipopt::TNLP {
  public:
-  HermiteSimpson(const Problem& p, int intervals) : p_(p), ws_(p.model()) {
+  HermiteSimpson(const Problem& p, int intervals, std::string seed, bool midpoint)
+      : p_(p), ws_(p.model()), seed_(std::move(seed)), midpoint_(midpoint) {
     L_.n = p.numJoints();
     L_.intervals = intervals;
     // The extra contacts' wrenches at the knots (units of Problem::wrenchUnit(), 0 outside their
@@ -127,6 +137,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
     m_defects_ = 2 * n * intervals;
     per_knot_.assign(static_cast<std::size_t>(L_.knots()), 0);
     knot_offset_.assign(static_cast<std::size_t>(L_.knots()), 0);
+    side_offset_.assign(static_cast<std::size_t>(L_.knots()), -1);
     int m = m_defects_;
     for (int k = 0; k < L_.knots(); ++k) {
       knot_offset_[static_cast<std::size_t>(k)] = m;
@@ -135,13 +146,35 @@ class HermiteSimpson final : public Ipopt::TNLP {
       per_knot_[static_cast<std::size_t>(k)] = c;
       m += c;
     }
+    // A knot where a contact's window starts or ends inside (0, 1) belongs to both phases: the
+    // knot's block has the contacts of its closed windows (activeAt), and a second block the
+    // other phase's (the contacts open on the piece after a lift-off or before a touch-down):
+    // the torques within their limits and the other rows then, on the same q, v, a. A
+    // multi-phase collocation's phase-boundary node, evaluated on both sides.
+    for (int k = 0; k < L_.knots(); ++k) {
+      if (sideActive(k) == knotActive(k)) continue;
+      side_offset_[static_cast<std::size_t>(k)] = m;
+      m += n + static_cast<int>(path_rows_.size());
+    }
     change_offset_ = m;
     m += static_cast<int>(change_rows_.size()) * intervals;
+    // --midpoint-dynamics: per interval the dynamics at the collocation point (Drake's
+    // DirectCollocation): (tau_i + tau_i+1) / 2 = rnea(q_c, v_c, a_m,i) with the Hermite-Simpson
+    // midpoint state q_c = (q_i + q_i+1)/2 + h/8 (v_i - v_i+1), v_c = (v_i + v_i+1)/2 + h/8 (a_i -
+    // a_i+1), the torque a first-order hold and the wrenches linear ((w_i + w_i+1) / 2) on the
+    // pieces inside their windows.
+    mid_offset_ = m;
+    if (midpoint_) m += n * intervals;
     m_ = m;
     objective_joints_ = p.objectiveJoints();
     weight_ = p.objective().weight / objectiveReference(p);
   }
 
+  // Seeds get_starting_point from a coarser solution of the same problem (mesh refinement).
+  void refineFrom(const Layout& layout, const Eigen::VectorXd& x) {
+    coarse_layout_ = layout;
+    coarse_x_ = x;
+  }
   int numVariables() const { return L_.size(); }
   const Layout& layout() const { return L_; }
   double duration() const { return T_; }
@@ -218,6 +251,23 @@ class HermiteSimpson final : public Ipopt::TNLP {
         ++c;
       }
       // instant rows: equalities (0)
+      if (side_offset_[static_cast<std::size_t>(k)] < 0) continue;
+      c = side_offset_[static_cast<std::size_t>(k)];
+      for (int j = 0; j < nj; ++j) {
+        const Row& tr =
+            p_.rows()[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        g_l[c] = tr.lo <= -1e299 ? -kInf : tr.scale * tr.lo;
+        g_u[c] = tr.hi >= 1e299 ? kInf : tr.scale * tr.hi;
+        ++c;
+      }
+      const std::vector<char> side = sideActive(k);
+      for (int r : path_rows_) {
+        const Row& row = p_.rows()[static_cast<std::size_t>(r)];
+        const bool on = rowOn(r, side);
+        g_l[c] = !on || row.lo <= -1e299 ? -kInf : row.scale * row.lo;
+        g_u[c] = !on || row.hi >= 1e299 ? kInf : row.scale * row.hi;
+        ++c;
+      }
     }
     for (std::size_t r = 0; r < change_rows_.size(); ++r) {
       const Row& row = p_.rows()[static_cast<std::size_t>(change_rows_[r])];
@@ -230,17 +280,130 @@ class HermiteSimpson final : public Ipopt::TNLP {
     return true;
   }
 
+  // With --ipopt nlp_scaling_method=user-scaling: the torque variables and their
+  // inverse-dynamics ties in units of their limits (the torque row's scale 1 / limit), the
+  // rest unscaled (the wrenches are in units of M g, the path rows carry their row scales).
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override {
+    obj_scaling = 1.0;
+    use_x_scaling = use_g_scaling = true;
+    std::fill(x_scaling, x_scaling + n, 1.0);
+    std::fill(g_scaling, g_scaling + m, 1.0);
+    for (int k = 0; k < L_.knots(); ++k) {
+      for (int j = 0; j < L_.n; ++j) {
+        const double s =
+            p_.rows()[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])].scale;
+        x_scaling[L_.tau(k) + j] = s;
+        g_scaling[knot_offset_[static_cast<std::size_t>(k)] + j] = s;
+        if (midpoint_ && k < L_.intervals) g_scaling[mid_offset_ + L_.n * k + j] = s;
+      }
+    }
+    return true;
+  }
+
+  // The constraint groups' largest violations at x (stderr): where an unconverged run is stuck.
+  void printViolations(const Eigen::VectorXd& x) {
+    std::vector<double> g(static_cast<std::size_t>(m_)), gl(g.size()), gu(g.size());
+    std::vector<double> xl(static_cast<std::size_t>(L_.size())), xu(xl.size());
+    get_bounds_info(L_.size(), xl.data(), xu.data(), m_, gl.data(), gu.data());
+    eval_g(L_.size(), x.data(), true, m_, g.data());
+    std::vector<std::pair<std::string, double>> worst;
+    const auto note = [&](const std::string& what, double v) {
+      for (auto& [name, w] : worst) {
+        if (name == what) {
+          w = std::max(w, v);
+          return;
+        }
+      }
+      worst.emplace_back(what, v);
+    };
+    for (int c = 0; c < m_; ++c) {
+      const auto i = static_cast<std::size_t>(c);
+      const double v = std::max({0.0, gl[i] - g[i], g[i] - gu[i]});
+      std::string what = "torque-change";
+      if (midpoint_ && c >= mid_offset_) {
+        what = "midpoint dynamics";
+      } else if (c < m_defects_) {
+        what = "defects";
+      } else if (c < change_offset_) {
+        what = "knot rows";
+        for (int k = 0; k < L_.knots(); ++k) {
+          const int o = knot_offset_[static_cast<std::size_t>(k)];
+          const int so = side_offset_[static_cast<std::size_t>(k)];
+          int r = -1;
+          bool side = false;
+          if (c >= o && c < o + per_knot_[static_cast<std::size_t>(k)]) r = c - o;
+          if (so >= 0 && c >= so && c < so + L_.n + static_cast<int>(path_rows_.size())) {
+            r = c - so;
+            side = true;
+          }
+          if (r < 0) continue;
+          const int np = static_cast<int>(path_rows_.size());
+          what = r < L_.n        ? (side ? "torque (other phase)" : "dynamics tau - rnea")
+                 : r < L_.n + np ? p_.rows()[static_cast<std::size_t>(
+                                                 path_rows_[static_cast<std::size_t>(r - L_.n)])]
+                                           .name +
+                                       (side ? " (other phase)" : "")
+                                 : "instant";
+        }
+      }
+      if (v > 0.0) note(what, v);
+    }
+    std::sort(worst.begin(), worst.end(),
+              [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (std::size_t i = 0; i < std::min<std::size_t>(6, worst.size()); ++i)
+      std::fprintf(stderr, "  violated at the knots: %s by %.3g\n", worst[i].first.c_str(),
+                   worst[i].second);
+  }
+
   bool get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*,
                           Ipopt::Number*, Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
     if (!init_x || init_z || init_lambda) return false;
     std::fill(x, x + L_.size(), 0.0);
-    // Standing still in the start posture, holding it against gravity.
     const int nj = L_.n;
-    VectorX<double> q = p_.startPosture(), z = VectorX<double>::Zero(nj);
     Workspace<double> ws(p_.model());
     Expressions<double> ex;
-    // The wrenches: the problem's initial guess's (its static split, s w^), per knot.
+    // seed_ guess: the problem's own initial guess (its B-spline through the problem file's
+    // initial_guess postures, as sipline's planner starts), sampled at the knots and midpoints:
+    // q, v, a; standing: the start posture at every knot, v = a = 0. Either way the torques
+    // hold the seed against gravity and the wrenches are the guess's (its static split s w^).
     const Eigen::VectorXd x0 = p_.initialGuess();
+    const BSpline spline = p_.spline(x0);
+    // With a coarser solution of the peer itself (--refine: mesh refinement, as collocation
+    // codes refine), its own interpolants instead: q, v the cubic Hermite through its knots, a
+    // the Hermite-Simpson quadratic through a_i, a_m,i, a_i+1, the wrenches linear.
+    const bool guess = seed_ == "guess";
+    const auto coarse = [&](double t, int d) -> Eigen::VectorXd {
+      const Layout& C = coarse_layout_;
+      const double H = T_ / C.intervals;
+      const int i = std::clamp(static_cast<int>(std::floor(t / H)), 0, C.intervals - 1);
+      const double s = std::clamp(t / H - i, 0.0, 1.0);
+      const auto seg = [&](int base) { return coarse_x_.segment(base, nj); };
+      if (d == 2) {  // Lagrange quadratic on s = 0, 1/2, 1
+        return (2 * (s - 0.5) * (s - 1)) * seg(C.a(i)) + (-4 * s * (s - 1)) * seg(C.am(i)) +
+               (2 * s * (s - 0.5)) * seg(C.a(i + 1));
+      }
+      const Eigen::VectorXd q0 = seg(C.q(i)), q1 = seg(C.q(i + 1));
+      const Eigen::VectorXd v0 = seg(C.v(i)), v1 = seg(C.v(i + 1));
+      if (d == 0) {
+        const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+        const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+        return h00 * q0 + h10 * H * v0 + h01 * q1 + h11 * H * v1;
+      }
+      const double d00 = (6 * s * s - 6 * s) / H, d10 = 3 * s * s - 4 * s + 1;
+      const double d01 = (-6 * s * s + 6 * s) / H, d11 = 3 * s * s - 2 * s;
+      return d00 * q0 + d10 * v0 + d01 * q1 + d11 * v1;
+    };
+    const auto sample = [&](double t, int d) -> Eigen::VectorXd {
+      if (coarse_x_.size() > 0) return coarse(t, d);
+      if (!guess) return d == 0 ? p_.startPosture() : Eigen::VectorXd::Zero(nj);
+      return spline.evaluateAtTime(std::clamp(t, 0.0, T_), T_, d);
+    };
+    for (int i = 0; i < L_.intervals; ++i) {
+      const Eigen::VectorXd am = sample((i + 0.5) * h_, 2);
+      for (int j = 0; j < nj; ++j) x[L_.am(i) + j] = am[j];
+    }
     for (int k = 0; k < L_.knots(); ++k) {
       Eigen::VectorXd wk;
       if (L_.nw > 0) {
@@ -250,16 +413,34 @@ class HermiteSimpson final : public Ipopt::TNLP {
           const auto& [c, row] = wrench_rows_[static_cast<std::size_t>(w)];
           const ExtraContact& xc = p_.contacts()[static_cast<std::size_t>(c)];
           wk[w] = active(c, k) ? cs[xc.envelopeRow()] * cs[row] / p_.wrenchUnit() : 0.0;
+          if (coarse_x_.size() > 0 && active(c, k)) {
+            // Linear between the coarse knots (a window's ends are knots of both meshes).
+            const Layout& C = coarse_layout_;
+            const double f = u(k) * C.intervals;
+            const int i = std::clamp(static_cast<int>(std::floor(f)), 0, C.intervals - 1);
+            const double s = std::clamp(f - i, 0.0, 1.0);
+            wk[w] = (1 - s) * coarse_x_[C.w(i) + w] + s * coarse_x_[C.w(i + 1) + w];
+          }
           x[L_.w(k) + w] = wk[w];
         }
       }
-      computeExpressions(p_, q, z, z, z, contactInputs<double>(k, x), ws, &ex);
+      const double t = u(k) * T_;
+      const VectorX<double> q = sample(t, 0), v = sample(t, 1), a = sample(t, 2);
+      const VectorX<double> z = VectorX<double>::Zero(nj);
+      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)), ws, &ex);
       for (int j = 0; j < nj; ++j) {
         x[L_.q(k) + j] = q[j];
+        x[L_.v(k) + j] = v[j];
+        x[L_.a(k) + j] = a[j];
         x[L_.tau(k) + j] =
             ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
       }
     }
+    // Into the variables' bounds (the rest and posture ties at the ends, the limits).
+    std::vector<double> lo(static_cast<std::size_t>(L_.size())), hi(lo.size()), gl(m_), gu(m_);
+    get_bounds_info(L_.size(), lo.data(), hi.data(), m_, gl.data(), gu.data());
+    for (int i = 0; i < L_.size(); ++i)
+      x[i] = std::clamp(x[i], lo[static_cast<std::size_t>(i)], hi[static_cast<std::size_t>(i)]);
     return true;
   }
 
@@ -320,7 +501,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
       }
       Workspace<double> ws(p_.model());
       Expressions<double> ex;
-      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x), ws, &ex);
+      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)), ws, &ex);
       int c = knot_offset_[static_cast<std::size_t>(k)];
       for (int j = 0; j < nj; ++j) {
         g[c++] = x[L_.tau(k) + j] -
@@ -334,12 +515,42 @@ class HermiteSimpson final : public Ipopt::TNLP {
       for (const auto& [ir, kk] : instants_) {
         if (kk == k) g[c++] = instantValue<double>(ir, q, v);
       }
+      if (side_offset_[static_cast<std::size_t>(k)] < 0) continue;
+      // The other phase at a phase-boundary knot: its torques and rows on the same q, v, a.
+      const std::vector<char> side = sideActive(k);
+      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, side), ws, &ex);
+      c = side_offset_[static_cast<std::size_t>(k)];
+      for (int j = 0; j < nj; ++j) {
+        const Row& tr =
+            p_.rows()[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        g[c++] =
+            tr.scale * ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+      }
+      for (int r : path_rows_) {
+        g[c++] = rowOn(r, side) ? p_.rows()[static_cast<std::size_t>(r)].scale *
+                                      ex.rows[static_cast<std::size_t>(r)]
+                                : 0.0;
+      }
     }
     for (std::size_t r = 0; r < change_rows_.size(); ++r) {
       const Row& row = p_.rows()[static_cast<std::size_t>(change_rows_[r])];
       for (int i = 0; i < L_.intervals; ++i) {
         g[change_offset_ + static_cast<int>(r) * L_.intervals + i] =
             row.scale * (x[L_.tau(i + 1) + row.joint] - x[L_.tau(i) + row.joint]) / h_;
+      }
+    }
+    if (midpoint_) {
+      Workspace<double> ws(p_.model());
+      Expressions<double> ex;
+      for (int i = 0; i < L_.intervals; ++i) {
+        VectorX<double> q, v, a, z;
+        midpointState<double>(i, x, &q, &v, &a, &z);
+        computeExpressions(p_, q, v, a, z, midpointInputs<double>(i, x), ws, &ex);
+        for (int j = 0; j < nj; ++j) {
+          g[mid_offset_ + nj * i + j] =
+              0.5 * (x[L_.tau(i) + j] + x[L_.tau(i + 1) + j]) -
+              ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        }
       }
     }
     return true;
@@ -369,58 +580,45 @@ class HermiteSimpson final : public Ipopt::TNLP {
     }
     const int nin = 3 * nj + L_.nw;
     for (int k = 0; k < L_.knots(); ++k) {
-      // Rows of this knot x the 3 n inputs (q, v, a), by Jet chunks.
-      const int c0 = knot_offset_[static_cast<std::size_t>(k)];
-      const int rows_k = per_knot_[static_cast<std::size_t>(k)];
-      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows_k, nin);
-      for (int chunk = 0; chunk < nin; chunk += kJetChunk) {
-        VectorX<Jet> q(nj), v(nj), a(nj), z(nj);
-        for (int j = 0; j < nj; ++j) {
-          q[j] = Jet(x[L_.q(k) + j]);
-          v[j] = Jet(x[L_.v(k) + j]);
-          a[j] = Jet(x[L_.a(k) + j]);
-          z[j] = Jet(0.0);
-        }
-        ContactInputs<Jet> in = contactInputs<Jet>(k, x);
-        for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) {
-          if (d >= 3 * nj) {
-            // A wrench variable: its contact row, in units of the wrench unit.
-            in.value[wrench_rows_[static_cast<std::size_t>(d - 3 * nj)].second].v[d - chunk] =
-                p_.wrenchUnit();
-            continue;
-          }
-          VectorX<Jet>& target = d < nj ? q : (d < 2 * nj ? v : a);
-          target[d % nj].v[d - chunk] = 1.0;
-        }
-        Expressions<Jet> ex;
-        computeExpressions(p_, q, v, a, z, in, ws_, &ex);
-        int c = 0;
-        const auto put = [&](const Jet& value, double scale) {
-          for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d)
-            J(c, d) = scale * value.v[d - chunk];
-          ++c;
-        };
-        for (int j = 0; j < nj; ++j)
-          put(ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])], -1.0);
-        for (int r : path_rows_) {
-          put(ex.rows[static_cast<std::size_t>(r)],
-              p_.rowActiveAt(r, u(k)) ? p_.rows()[static_cast<std::size_t>(r)].scale : 0.0);
-        }
-        for (const auto& [ir, kk] : instants_) {
-          if (kk == k) put(instantValue<Jet>(ir, q, v), 1.0);
-        }
-      }
-      (void)c0;
-      for (int r = 0; r < rows_k; ++r) {
+      // Rows of this knot x the 3 n inputs (q, v, a) and the wrenches, by Jet chunks.
+      const Eigen::MatrixXd J = knotJacobian(k, x, knotActive(k), true);
+      for (Eigen::Index r = 0; r < J.rows(); ++r) {
         for (int d = 0; d < nin; ++d) values[e++] = J(r, d);
         if (r < nj) values[e++] = 1.0;  // d (tau - rnea) / d tau
       }
+    }
+    for (int k = 0; k < L_.knots(); ++k) {
+      if (side_offset_[static_cast<std::size_t>(k)] < 0) continue;
+      const Eigen::MatrixXd J = knotJacobian(k, x, sideActive(k), false);
+      for (Eigen::Index r = 0; r < J.rows(); ++r)
+        for (int d = 0; d < nin; ++d) values[e++] = J(r, d);
     }
     for (std::size_t r = 0; r < change_rows_.size(); ++r) {
       const Row& row = p_.rows()[static_cast<std::size_t>(change_rows_[r])];
       for (int i = 0; i < L_.intervals; ++i) {
         values[e++] = row.scale / h_;
         values[e++] = -row.scale / h_;
+      }
+    }
+    if (midpoint_) {
+      // d/d(q_c, v_c, a_c, w_c) by Jets, then the chain rule onto the knots' variables (the
+      // layout of pattern()): q_i, q_i+1, v_i, v_i+1, a_i, a_i+1, a_m,i, w_i, w_i+1, tau_i,
+      // tau_i+1.
+      const double h8 = h_ / 8;
+      for (int i = 0; i < L_.intervals; ++i) {
+        const Eigen::MatrixXd J = midpointJacobian(i, x);
+        for (int r = 0; r < nj; ++r) {
+          for (int j = 0; j < nj; ++j) values[e++] = -0.5 * J(r, j);  // q_i
+          for (int j = 0; j < nj; ++j) values[e++] = -0.5 * J(r, j);  // q_i+1
+          for (int j = 0; j < nj; ++j) values[e++] = -(h8 * J(r, j) + 0.5 * J(r, nj + j));
+          for (int j = 0; j < nj; ++j) values[e++] = -(-h8 * J(r, j) + 0.5 * J(r, nj + j));
+          for (int j = 0; j < nj; ++j) values[e++] = -h8 * J(r, nj + j);  // a_i
+          for (int j = 0; j < nj; ++j) values[e++] = h8 * J(r, nj + j);   // a_i+1
+          for (int j = 0; j < nj; ++j) values[e++] = -J(r, 2 * nj + j);   // a_m,i
+          for (int w = 0; w < 2 * L_.nw; ++w) values[e++] = -0.5 * J(r, 3 * nj + w % L_.nw);
+          values[e++] = 0.5;
+          values[e++] = 0.5;
+        }
       }
     }
     return true;
@@ -459,9 +657,9 @@ class HermiteSimpson final : public Ipopt::TNLP {
   // window (a collocation's wrench is its own at the knots), no rates (the torque-change rows
   // are differences of the torque variables).
   template <class S>
-  ContactInputs<S> contactInputs(int k, const Ipopt::Number* x) const {
+  ContactInputs<S> contactInputs(int k, const Ipopt::Number* x, const std::vector<char>& on) const {
     ContactInputs<S> in;
-    for (const ExtraContact& c : p_.contacts()) in.active.push_back(active(c.index, k) ? 1 : 0);
+    in.active = on;
     if (p_.contacts().empty()) return in;
     in.value = VectorX<S>::Constant(p_.numContactRows(), S(0.0));
     in.rate = VectorX<S>::Constant(p_.numContactRows(), S(0.0));
@@ -470,6 +668,141 @@ class HermiteSimpson final : public Ipopt::TNLP {
       in.value[wrench_rows_[static_cast<std::size_t>(w)].second] =
           S(p_.wrenchUnit() * x[L_.w(k) + w]);
     return in;
+  }
+
+  // The Hermite-Simpson midpoint state of interval i (--midpoint-dynamics) and its contacts'
+  // inputs: the wrenches (w_i + w_i+1) / 2 of the contacts whose window holds the interval.
+  template <class S>
+  void midpointState(int i, const Ipopt::Number* x, VectorX<S>* q, VectorX<S>* v, VectorX<S>* a,
+                     VectorX<S>* z) const {
+    const int nj = L_.n;
+    q->resize(nj);
+    v->resize(nj);
+    a->resize(nj);
+    *z = VectorX<S>::Constant(nj, S(0.0));
+    for (int j = 0; j < nj; ++j) {
+      (*q)[j] = S(0.5 * (x[L_.q(i) + j] + x[L_.q(i + 1) + j]) +
+                  h_ / 8 * (x[L_.v(i) + j] - x[L_.v(i + 1) + j]));
+      (*v)[j] = S(0.5 * (x[L_.v(i) + j] + x[L_.v(i + 1) + j]) +
+                  h_ / 8 * (x[L_.a(i) + j] - x[L_.a(i + 1) + j]));
+      (*a)[j] = S(x[L_.am(i) + j]);
+    }
+  }
+  std::vector<char> pieceActive(int i) const {
+    std::vector<char> on;
+    for (const ExtraContact& c : p_.contacts())
+      on.push_back(c.start <= u(i) && c.end >= u(i + 1) ? 1 : 0);
+    return on;
+  }
+  template <class S>
+  ContactInputs<S> midpointInputs(int i, const Ipopt::Number* x) const {
+    ContactInputs<S> in = contactInputs<S>(i, x, pieceActive(i));
+    for (int w = 0; w < L_.nw; ++w)
+      in.value[wrench_rows_[static_cast<std::size_t>(w)].second] =
+          S(p_.wrenchUnit() * 0.5 * (x[L_.w(i) + w] + x[L_.w(i + 1) + w]));
+    return in;
+  }
+  // The Jet directions chunk .. chunk + kJetChunk - 1 of the inputs (q, v, a, then the wrench
+  // variables: their contact rows, in units of the wrench unit).
+  void seedDirections(int chunk, VectorX<Jet>* q, VectorX<Jet>* v, VectorX<Jet>* a,
+                      ContactInputs<Jet>* in) const {
+    const int nj = L_.n, nin = 3 * nj + L_.nw;
+    for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) {
+      if (d >= 3 * nj) {
+        in->value[wrench_rows_[static_cast<std::size_t>(d - 3 * nj)].second].v[d - chunk] =
+            p_.wrenchUnit();
+        continue;
+      }
+      VectorX<Jet>& target = d < nj ? *q : (d < 2 * nj ? *v : *a);
+      target[d % nj].v[d - chunk] = 1.0;
+    }
+  }
+  // d rnea(q_c, v_c, a_c, w_c) / d(q_c, v_c, a_c, w_c): n x (3 n + nw), w_c in wrench units.
+  Eigen::MatrixXd midpointJacobian(int i, const Ipopt::Number* x) {
+    const int nj = L_.n, nin = 3 * nj + L_.nw;
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nj, nin);
+    for (int chunk = 0; chunk < nin; chunk += kJetChunk) {
+      VectorX<Jet> q, v, a, z;
+      midpointState<Jet>(i, x, &q, &v, &a, &z);
+      ContactInputs<Jet> in = midpointInputs<Jet>(i, x);
+      seedDirections(chunk, &q, &v, &a, &in);
+      Expressions<Jet> ex;
+      computeExpressions(p_, q, v, a, z, in, ws_, &ex);
+      for (int j = 0; j < nj; ++j) {
+        const Jet& t = ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) J(j, d) = t.v[d - chunk];
+      }
+    }
+    return J;
+  }
+
+  // The rows of knot k's block (main: d(-rnea) / d(q, v, a, w) of the torque ties, the path and
+  // instant rows; else the other phase's block: the scaled torques and path rows) with the
+  // contacts `on` acting, by Jet chunks: rows x (3 n + nw).
+  Eigen::MatrixXd knotJacobian(int k, const Ipopt::Number* x, const std::vector<char>& on,
+                               bool main) {
+    const int nj = L_.n, nin = 3 * nj + L_.nw;
+    const int rows_k =
+        main ? per_knot_[static_cast<std::size_t>(k)] : nj + static_cast<int>(path_rows_.size());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows_k, nin);
+    for (int chunk = 0; chunk < nin; chunk += kJetChunk) {
+      VectorX<Jet> q(nj), v(nj), a(nj), z(nj);
+      for (int j = 0; j < nj; ++j) {
+        q[j] = Jet(x[L_.q(k) + j]);
+        v[j] = Jet(x[L_.v(k) + j]);
+        a[j] = Jet(x[L_.a(k) + j]);
+        z[j] = Jet(0.0);
+      }
+      ContactInputs<Jet> in = contactInputs<Jet>(k, x, on);
+      seedDirections(chunk, &q, &v, &a, &in);
+      Expressions<Jet> ex;
+      computeExpressions(p_, q, v, a, z, in, ws_, &ex);
+      int c = 0;
+      const auto put = [&](const Jet& value, double scale) {
+        for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d)
+          J(c, d) = scale * value.v[d - chunk];
+        ++c;
+      };
+      for (int j = 0; j < nj; ++j) {
+        const int tr = torque_row_[static_cast<std::size_t>(j)];
+        put(ex.rows[static_cast<std::size_t>(tr)],
+            main ? -1.0 : p_.rows()[static_cast<std::size_t>(tr)].scale);
+      }
+      for (int r : path_rows_) {
+        put(ex.rows[static_cast<std::size_t>(r)],
+            rowOn(r, on) ? p_.rows()[static_cast<std::size_t>(r)].scale : 0.0);
+      }
+      if (!main) continue;
+      for (const auto& [ir, kk] : instants_) {
+        if (kk == k) put(instantValue<Jet>(ir, q, v), 1.0);
+      }
+    }
+    return J;
+  }
+
+  // The contacts acting at knot k: those whose closed window holds u(k) (the knot's block).
+  std::vector<char> knotActive(int k) const {
+    std::vector<char> on;
+    for (const ExtraContact& c : p_.contacts()) on.push_back(active(c.index, k) ? 1 : 0);
+    return on;
+  }
+  // The other phase at knot k: the contacts open on the piece after it (a lift-off at u(k))
+  // or before it (a touch-down), whichever differs from knotActive; knotActive elsewhere.
+  std::vector<char> sideActive(int k) const {
+    const double uk = u(k);
+    std::vector<char> before, after;
+    for (const ExtraContact& c : p_.contacts()) {
+      before.push_back(k > 0 && c.start < uk && c.end >= uk ? 1 : 0);
+      after.push_back(k < L_.intervals && c.start <= uk && c.end > uk ? 1 : 0);
+    }
+    const std::vector<char> here = knotActive(k);
+    if (k < L_.intervals && after != here) return after;
+    if (k > 0 && before != here) return before;
+    return here;
+  }
+  bool rowOn(int r, const std::vector<char>& on) const {
+    const int c = p_.rows()[static_cast<std::size_t>(r)].contact;
+    return c < 0 || on[static_cast<std::size_t>(c)] != 0;
   }
 
   // An instant row's scaled residual (value - target) / max(|target|, 0.1) at (q, v).
@@ -508,6 +841,14 @@ class HermiteSimpson final : public Ipopt::TNLP {
         if (r < nj) pattern_.emplace_back(c0 + r, L_.tau(k) + r);
       }
     }
+    for (int k = 0; k < L_.knots(); ++k) {
+      const int c0 = side_offset_[static_cast<std::size_t>(k)];
+      if (c0 < 0) continue;
+      for (int r = 0; r < nj + static_cast<int>(path_rows_.size()); ++r) {
+        for (int d = 0; d < 3 * nj; ++d) pattern_.emplace_back(c0 + r, L_.q(k) + d);
+        for (int w = 0; w < L_.nw; ++w) pattern_.emplace_back(c0 + r, L_.w(k) + w);
+      }
+    }
     for (std::size_t r = 0; r < change_rows_.size(); ++r) {
       const int j = p_.rows()[static_cast<std::size_t>(change_rows_[r])].joint;
       for (int i = 0; i < L_.intervals; ++i) {
@@ -516,21 +857,39 @@ class HermiteSimpson final : public Ipopt::TNLP {
         pattern_.emplace_back(c, L_.tau(i) + j);
       }
     }
+    if (midpoint_) {
+      for (int i = 0; i < L_.intervals; ++i) {
+        for (int r = 0; r < nj; ++r) {
+          const int c = mid_offset_ + nj * i + r;
+          for (int base :
+               {L_.q(i), L_.q(i + 1), L_.v(i), L_.v(i + 1), L_.a(i), L_.a(i + 1), L_.am(i)})
+            for (int j = 0; j < nj; ++j) pattern_.emplace_back(c, base + j);
+          for (int k : {i, i + 1})
+            for (int w = 0; w < L_.nw; ++w) pattern_.emplace_back(c, L_.w(k) + w);
+          pattern_.emplace_back(c, L_.tau(i) + r);
+          pattern_.emplace_back(c, L_.tau(i + 1) + r);
+        }
+      }
+    }
     return pattern_;
   }
 
   const Problem& p_;
   Workspace<Jet> ws_;
+  std::string seed_;  // guess or standing (get_starting_point)
+  bool midpoint_ = false;
   Layout L_;
   double T_ = 1.0, h_ = 1.0, weight_ = 1.0;
   std::vector<int> torque_row_, change_rows_, path_rows_, objective_joints_;
-  std::vector<std::pair<int, int>> instants_;     // (instant row, knot)
-  std::vector<std::pair<int, int>> wrench_rows_;  // per wrench variable: (contact, row)
-  std::vector<double> wrench_gain2_;              // its objective factor's gain^2 unit^2
-  std::vector<int> per_knot_, knot_offset_;
-  int m_defects_ = 0, change_offset_ = 0, m_ = 0;
+  std::vector<std::pair<int, int>> instants_;              // (instant row, knot)
+  std::vector<std::pair<int, int>> wrench_rows_;           // per wrench variable: (contact, row)
+  std::vector<double> wrench_gain2_;                       // its objective factor's gain^2 unit^2
+  std::vector<int> per_knot_, knot_offset_, side_offset_;  // side: -1 none
+  int m_defects_ = 0, change_offset_ = 0, mid_offset_ = 0, m_ = 0;
   std::vector<std::pair<int, int>> pattern_;
   Eigen::VectorXd x_;
+  Layout coarse_layout_;
+  Eigen::VectorXd coarse_x_;  // empty: no coarser solution
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
 };
 
@@ -557,6 +916,12 @@ int main(int argc, char** argv) {
   std::string problem_path = "examples/kick.yaml", out = "out/peer-collocation";
   std::vector<int> sizes = {20, 50, 100};
   int max_iter = 1000;
+  std::string seed = "standing";
+  bool refine = false;  // seed each size from the previous size's solution
+  bool midpoint = false;
+  Layout coarse_layout;
+  Eigen::VectorXd coarse;
+  std::vector<std::pair<std::string, std::string>> ipopt_options;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--intervals") && i + 1 < argc) {
       sizes.clear();
@@ -567,6 +932,24 @@ int main(int argc, char** argv) {
       out = argv[++i];
     } else if (!std::strcmp(argv[i], "--max-iter") && i + 1 < argc) {
       max_iter = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--refine")) {
+      refine = true;
+    } else if (!std::strcmp(argv[i], "--midpoint-dynamics")) {
+      midpoint = true;
+    } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
+      seed = argv[++i];
+      if (seed != "guess" && seed != "standing") {
+        std::fprintf(stderr, "peer_collocation: --seed %s: guess or standing\n", seed.c_str());
+        return 4;
+      }
+    } else if (!std::strcmp(argv[i], "--ipopt") && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "peer_collocation: --ipopt %s: NAME=VALUE\n", kv.c_str());
+        return 4;
+      }
+      ipopt_options.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else {
       problem_path = argv[i];
     }
@@ -579,7 +962,8 @@ int main(int argc, char** argv) {
         "| problem | knots | IPOPT | iterations | peer time [s] | rows x pieces violated | "
         "undecided | worst witness (scaled excess) |\n|---|---|---|---|---|---|---|---|\n");
     for (int intervals : sizes) {
-      Ipopt::SmartPtr<HermiteSimpson> nlp = new HermiteSimpson(problem, intervals);
+      Ipopt::SmartPtr<HermiteSimpson> nlp = new HermiteSimpson(problem, intervals, seed, midpoint);
+      if (refine && coarse.size() > 0) nlp->refineFrom(coarse_layout, coarse);
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
       app->Options()->SetIntegerValue("print_level", 0);
       app->Options()->SetStringValue("sb", "yes");
@@ -589,10 +973,28 @@ int main(int argc, char** argv) {
       app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
       app->Options()->SetIntegerValue("max_iter", max_iter);
       app->Options()->SetStringValue("linear_solver", "mumps");
+      for (const auto& [name, value] : ipopt_options) {
+        // As the option is registered: a number, an integer or a text.
+        const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option =
+            app->RegOptions()->GetOption(name);
+        bool ok = false;
+        if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Number) {
+          ok = app->Options()->SetNumericValue(name, std::strtod(value.c_str(), nullptr));
+        } else if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Integer) {
+          ok = app->Options()->SetIntegerValue(name, std::atoi(value.c_str()));
+        } else if (Ipopt::IsValid(option)) {
+          ok = app->Options()->SetStringValue(name, value);
+        }
+        if (!ok)
+          throw std::invalid_argument("--ipopt " + name + "=" + value + ": IPOPT refuses it");
+      }
       if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT init");
       const double t0 = wallSeconds();
       app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
       const double seconds = wallSeconds() - t0;
+      nlp->printViolations(nlp->solution());
+      coarse_layout = nlp->layout();
+      coarse = nlp->solution();
       // The knot file: t, q, qd, qdd at the knots.
       const Layout& L = nlp->layout();
       const Eigen::VectorXd& x = nlp->solution();
