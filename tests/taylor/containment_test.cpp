@@ -21,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -649,6 +650,55 @@ void checkRandomExpressions() {
   EXPECT_EQ(residual_check.misses(), 0);
 }
 
+// sin and cos of a model whose range about its centre, B(h), is narrow (|h| <= 1/8: the Lagrange
+// term's sin and cos on xi = c0 + B(h) from sin c0 and cos c0 by a second-order bound, no further
+// elementary call) or just wider (the interval sin and cos of xi), in both backends: centres at
+// and near the extrema and zeros of sin and cos, and far out; u = c + a s + b s^2 on the domain
+// (s its normalised variable), |a| + |b| around 1/8. At low orders the remainder carries most of
+// the enclosure's width, so a remainder that misses shows.
+template <int N>
+void checkSinCosNarrowRanges() {
+  using TM = TaylorModel<N>;
+  Rng rng(0x51C05000u + N);
+  Containment evaluate_check("rigorous");
+  Containment residual_check("rigorous (exact residual)");
+  const double half_pi = 1.5707963267948966;
+  const double centres[] = {0.0,  0.7, half_pi, std::nextafter(half_pi, 4.0), 2.0, 3.14159265358979,
+                            -1.3, 1e3, 0x1p30};
+  const double spreads[] = {1e-6, 0.01, 0.1, 0.124, 0.125, 0.126, 0.2};
+  for (ElementaryBackend backend : {ElementaryBackend::mpfr, ElementaryBackend::libm_4ulp}) {
+    const ScopedElementaryBackend scoped(backend);
+    for (double c : centres) {
+      for (double rho : spreads) {
+        const Interval dom(0.25, 0.75);
+        const TM x = TM::identity(dom);
+        const double tc = x.domain().center(), r = x.domain().halfWidth();
+        const double b = N >= 2 ? 0.3 * rho : 0.0, a = rho - b;
+        const TM s = (x - tc) * (1.0 / r);  // exact: r is a power of two
+        const TM u = c + a * s + b * (s * s);
+        const TM su = sin(u), cu = cos(u);
+        for (double t : samplePoints(rng, dom.lower(), dom.upper(), 160)) {
+          const Mp st = (Mp(t) - tc) / r;
+          const Mp mu = Mp(c) + Mp(a) * st + Mp(b) * st * st;
+          for (const auto& [model, truth, name] :
+               {std::tuple<const TM&, Mp, const char*>{su, sin(mu), "sin"},
+                std::tuple<const TM&, Mp, const char*>{cu, cos(mu), "cos"}}) {
+            const auto what = [&, &name = name, &model = model] {
+              std::ostringstream o;
+              o << "order " << N << " " << name << "(" << describe(c) << " + " << describe(a)
+                << " s + " << describe(b) << " s^2) at t = " << describe(t) << ", "
+                << elementaryBackendName(backend) << "; model " << model;
+              return o.str();
+            };
+            evaluate_check.check(evaluate(model, t), truth, what);
+            checkModelResidual(residual_check, model, t, truth, what);
+          }
+        }
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------- the typed test over orders
 
 template <class Order>
@@ -674,6 +724,8 @@ TYPED_TEST_SUITE(ContainmentTest, Orders, OrderNames);
 TYPED_TEST(ContainmentTest, EveryOperation) { checkEveryOperation<TypeParam::value>(); }
 
 TYPED_TEST(ContainmentTest, RandomExpressions) { checkRandomExpressions<TypeParam::value>(); }
+
+TYPED_TEST(ContainmentTest, SinCosNarrowRanges) { checkSinCosNarrowRanges<TypeParam::value>(); }
 
 }  // namespace
 }  // namespace sipline::test

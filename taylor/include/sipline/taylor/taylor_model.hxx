@@ -825,6 +825,25 @@ inline Interval trigDerivative(int k, int phase, const Interval& s, const Interv
   }
 }
 
+// Enclosures of sin and cos on xi = c0 + B(h) (the Lagrange term's derivative bound), given
+// sc0, cc0 enclosing sin c0 and cos c0. For a narrow B(h) (|h| <= 1/8) without a further
+// elementary-function call: sin(c0 + h) = sin c0 + cos c0 h - sin(z) h^2/2 for some z, |sin z| <= 1
+// (cos(c0 + h) = cos c0 - sin c0 h - cos(z) h^2/2), within [-1, 1]; the bound is at most
+// |B(h)|^2 wider than sin(xi)'s, and enters the remainder times |B(h)|^(N+1)/(N+1)!. Wider: the
+// interval sin and cos of xi.
+inline void trigOnRange(const Interval& sc0, const Interval& cc0, const Interval& bh,
+                        const Interval& xi, Interval* sxi, Interval* cxi) {
+  if (bh.lower() >= -0.125 && bh.upper() <= 0.125) {
+    const double q = (square(bh) * Interval(0.5)).upper();  // >= h^2/2 on B(h)
+    const Interval quad(-q, q), unit(-1.0, 1.0);
+    *sxi = intersect(sc0 + cc0 * bh + quad, unit);
+    *cxi = intersect(cc0 - sc0 * bh + quad, unit);
+    return;
+  }
+  *sxi = sin(xi);
+  *cxi = cos(xi);
+}
+
 // sin(c0 + h) = sum_k sin^(k)(c0)/k! h^k;  Lagrange: sin^(N+1)(xi)/(N+1)!  (likewise cos).
 template <class TM>
 void seriesSinCos(const TM& x, TM* s, TM* c) {
@@ -844,7 +863,8 @@ void seriesSinCos(const TM& x, TM* s, TM* c) {
   if (c != nullptr) *c = A::combine(p, fc, x.domain());
   if constexpr (A::kRem) {
     // Lagrange term with sin and cos of xi = c0 + B(h) computed once for both functions.
-    const Interval sxi = sin(xi), cxi = cos(xi);
+    Interval sxi, cxi;
+    trigOnRange(sc0, cc0, bh, xi, &sxi, &cxi);
     const Interval hn = pow(bh, N + 1) * inverseFactorial(N + 1);
     // Into the remainders only: the polynomial part stays the truncated series (the same in
     // every remainder mode), which the objective and the optimiser's coefficients rely on.
