@@ -1019,9 +1019,9 @@ int main(int argc, char** argv) {
       }
       // certify --motion FILE --interpolation cubic-hermite.
       const MotionFit fit = fitMotion(problem, readMotion(path, "cubic-hermite"));
-      OptionOverrides o;
+      CertifyOptions o = fit.problem.spec().certify;
       o.threads = 2;
-      const Certificate c = certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), o));
+      const Certificate c = certify(fit.problem, fit.x, o);
       {
         std::ofstream f(out + "/" + stem + "_" + std::to_string(L.knots()) +
                         "knots.certificate.json");

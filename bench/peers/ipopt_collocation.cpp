@@ -838,7 +838,7 @@ int checkDerivatives(const CollocationNlp& nlp, const Eigen::VectorXd& x, int th
 int run(const Args& a) {
   const ProblemSpec spec = loadProblem(a.problem);
   const Problem problem(spec);
-  PlanOptions o = planOptions(spec);
+  PlanOptions o = spec.plan;
   o.alm.threads = a.threads;
   o.certification.threads = a.threads;
   if (a.time_limit > 0) o.alm.time_limit = a.time_limit;

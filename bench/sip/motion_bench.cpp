@@ -114,10 +114,9 @@ int main(int argc, char** argv) {
     std::printf("fitMotion (B-spline + representation-error bound): median %.2f ms over %d\n",
                 1e3 * median(fit_times), repeat);
     for (const auto& [threads, fast] : {std::pair{1, false}, {2, false}, {1, true}}) {
-      OptionOverrides o;
-      o.threads = threads;
-      if (fast) o.fast_libm = true;
-      const CertifyOptions options = certifyOptions(fit->problem.spec(), o);
+      CertifyOptions options = fit->problem.spec().certify;
+      options.threads = threads;
+      if (fast) options.elementary = ElementaryBackend::libm_4ulp;
       std::vector<double> times, cpu;
       Certificate c;
       for (int r = 0; r < repeat; ++r) {

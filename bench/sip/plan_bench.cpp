@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   for (const std::string& path : paths) {
     const ProblemSpec spec = loadProblem(path);
     const Problem p(spec);
-    PlanOptions o = planOptions(spec);
+    PlanOptions o = spec.plan;
     o.alm.threads = 2;
     if (study == "jacobians") {
       for (int order : {10, 5}) {
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
         s.spline.knots.clear();
         const Problem q(s);
         for (int threads : {1, 2}) {
-          PlanOptions oo = planOptions(s);
+          PlanOptions oo = s.plan;
           oo.alm.threads = threads;
           oo.certification.threads = threads;
           row(base(path),

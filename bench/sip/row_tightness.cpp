@@ -75,7 +75,7 @@ namespace {
 void measure(const char* path, bool grid, Pool& pool) {
   {
     const Problem p = Problem::load(path);
-    PlanOptions po = planOptions(p.spec());
+    PlanOptions po = p.spec().plan;
     po.alm.threads = 2;
     if (grid) {
       po.method = EvaluationMethod::grid;

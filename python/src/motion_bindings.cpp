@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "sip_bindings.hpp"
 #include "sipline/sip.hpp"
 
 namespace sipline::python {
@@ -41,15 +42,8 @@ MotionCertificate certifyPieces(const Problem& problem, const sip::MotionPieces&
                                 std::optional<int> order, std::optional<int> max_depth, int threads,
                                 const char* where) {
   auto fit = std::make_shared<sip::MotionFit>(sip::fitMotion(problem, pieces));
-  sip::OptionOverrides overrides;
-  if (order) overrides.taylor_order = sip::checkTaylorOrder(*order, std::string(where) + ": order");
-  if (max_depth) {
-    overrides.max_depth =
-        sip::checkRange(*max_depth, sip::ranges::kCertifyDepth, std::string(where) + ": max_depth");
-  }
-  overrides.threads =
-      sip::checkRange(threads, sip::ranges::kThreads, std::string(where) + ": threads");
-  const sip::CertifyOptions options = sip::certifyOptions(fit->problem.spec(), overrides);
+  const sip::CertifyOptions options =
+      certifyArguments(fit->problem, order, max_depth, threads, where);
   MotionCertificate out{fit, {}};
   py::gil_scoped_release release;
   out.certificate = sip::certify(fit->problem, fit->x, options);

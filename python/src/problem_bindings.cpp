@@ -54,14 +54,14 @@ void bindReading(ProblemClass& p) {
           "A copy of the problem's model (its robot.frames included): frames added to it do not "
           "change the problem (declare them under robot.frames).")
       .def(
-          "plan_options", [](const Problem& pr) { return sip::planOptions(pr.spec()); },
+          "plan_options", [](const Problem& pr) { return pr.spec().plan; },
           "The options of the problem file's evaluation and solver sections.")
       .def_property_readonly(
           "certification",
           [](const Problem& pr) {
             py::dict d;
-            d["order"] = pr.spec().certification.taylor_order;
-            d["max_depth"] = pr.spec().certification.max_depth;
+            d["order"] = pr.spec().certify.taylor_order;
+            d["max_depth"] = pr.spec().certify.max_depth;
             return d;
           },
           "The certification section: {'order', 'max_depth'}.");

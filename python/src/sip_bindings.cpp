@@ -106,10 +106,12 @@ py::dict contactWrenchesDict(const Problem& pr, const Eigen::VectorXd& x, const 
 
 namespace {
 
-// The C++ parsers and range checks (sipline/sip/options.hpp), their std::invalid_argument
-// becoming ValueError with the same message.
-int checkOrder(int order, const char* where) {
-  return sip::checkTaylorOrder(order, std::string(where) + ": order");
+// `o` if its one validation (sipline/sip/options.hpp) passes, else ValueError with its message
+// (naming each value's place: a keyword argument, a property, or the problem file's key).
+template <class Options>
+Options validated(const Options& o, const sip::OptionSources& sources) {
+  if (std::string error; !o.IsValid(&error, sources)) throw py::value_error(error);
+  return o;
 }
 
 // Thrown through sip::plan when the Python callback raised; the Python error is kept aside.
@@ -119,61 +121,81 @@ struct CallbackRaised {};
 // version that wrote them: sipline/_travel.py refuses another version's.
 static_assert(std::is_trivially_copyable_v<PlanOptions>);
 
-void bindOptionFields(py::class_<PlanOptions>& o) {
+// A property of PlanOptions whose setter writes a copy, validates it (the property's name as the
+// value's place: "PlanOptions.order: Taylor order 7 is not built; ...") and keeps it.
+template <class T, class Get, class Set>
+void optionProperty(py::class_<PlanOptions>& o, const char* name, const char* field, Get get,
+                    Set set, const char* doc) {
   o.def_property(
-       "method", [](const PlanOptions& p) { return sip::toString(p.method); },
-       [](PlanOptions& p, const std::string& s) {
-         p.method = sip::parseEvaluationMethod(s, "PlanOptions: method");
-         if (p.method == EvaluationMethod::interval) {
-           throw py::value_error("PlanOptions: method: plan supports taylor or grid");
-         }
-       },
-       "taylor or grid")
-      .def_property(
-          "order", [](const PlanOptions& p) { return p.taylor_order; },
-          [](PlanOptions& p, int v) { p.taylor_order = checkOrder(v, "PlanOptions"); },
-          "Taylor order: one of sipline.built_taylor_orders()")
-      .def_readwrite("tighten_by_remainder", &PlanOptions::tighten_by_remainder,
-                     "constrain each coefficient plus the row's rigorous remainder")
-      .def_readwrite("grid_points", &PlanOptions::grid_points,
-                     "instants per interval of the grid method")
-      .def_property(
-          "jacobian", [](const PlanOptions& p) { return sip::toString(p.jacobian); },
-          [](PlanOptions& p, const std::string& v) {
-            p.jacobian = sip::parseJacobianMode(v, "PlanOptions.jacobian");
-          },
-          "residual Jacobians: auto (analytic where every row has one), analytic or jet")
-      .def_readwrite("safety", &PlanOptions::safety,
-                     "fraction of each limit kept free for certification, in [0, 1)")
-      .def_readwrite("certify", &PlanOptions::certify, "certify the plan's motion at the end")
+      name, get,
+      [name, field, set](PlanOptions& p, T v) {
+        PlanOptions q = p;
+        set(q, v);
+        sip::OptionSources sources;
+        sources.set(std::string("PlanOptions::") + field, std::string("PlanOptions.") + name);
+        p = validated(q, sources);
+      },
+      doc);
+}
+
+void bindOptionFields(py::class_<PlanOptions>& o) {
+  optionProperty<std::string>(
+      o, "method", "method", [](const PlanOptions& p) { return sip::toString(p.method); },
+      [](PlanOptions& p, const std::string& s) {
+        p.method = sip::parseEvaluationMethod(s, "PlanOptions.method");
+      },
+      "taylor or grid");
+  optionProperty<int>(
+      o, "order", "taylor_order", [](const PlanOptions& p) { return p.taylor_order; },
+      [](PlanOptions& p, int v) { p.taylor_order = v; },
+      "Taylor order: one of sipline.built_taylor_orders()");
+  o.def_readwrite("tighten_by_remainder", &PlanOptions::tighten_by_remainder,
+                  "constrain each coefficient plus the row's rigorous remainder");
+  optionProperty<int>(
+      o, "grid_points", "grid_points", [](const PlanOptions& p) { return p.grid_points; },
+      [](PlanOptions& p, int v) { p.grid_points = v; }, "instants per interval of the grid method");
+  optionProperty<std::string>(
+      o, "jacobian", "jacobian", [](const PlanOptions& p) { return sip::toString(p.jacobian); },
+      [](PlanOptions& p, const std::string& v) {
+        p.jacobian = sip::parseJacobianMode(v, "PlanOptions.jacobian");
+      },
+      "residual Jacobians: auto (analytic where every row has one), analytic or jet");
+  optionProperty<double>(
+      o, "safety", "safety", [](const PlanOptions& p) { return p.safety; },
+      [](PlanOptions& p, double v) { p.safety = v; },
+      "fraction of each limit kept free for certification, in [0, 1)");
+  o.def_readwrite("certify", &PlanOptions::certify, "certify the plan's motion at the end")
       .def_readwrite("corners", &PlanOptions::corners,
                      "with uncertain parameters: optimise the rows that depend on them at every "
                      "corner of their box (True) or at the nominal model only");
 }
 
 void bindSolverFields(py::class_<PlanOptions>& o) {
-  o.def_property(
-       "threads", [](const PlanOptions& p) { return p.alm.threads; },
-       [](PlanOptions& p, int v) { p.alm.threads = v; }, "threads (0: all cores)")
-      .def_property(
-          "max_outer_iterations", [](const PlanOptions& p) { return p.alm.max_outer_iterations; },
-          [](PlanOptions& p, int v) { p.alm.max_outer_iterations = v; },
-          "outer (augmented-Lagrangian) iterations at most")
-      .def_property(
-          "max_inner_iterations", [](const PlanOptions& p) { return p.alm.max_inner_iterations; },
-          [](PlanOptions& p, int v) { p.alm.max_inner_iterations = v; },
-          "Ceres iterations per outer iteration at most")
-      .def_property(
-          "constraint_tolerance", [](const PlanOptions& p) { return p.alm.constraint_tolerance; },
-          [](PlanOptions& p, double v) { p.alm.constraint_tolerance = v; },
-          "converged when the scaled violation is at most this")
-      .def_property(
-          "time_limit", [](const PlanOptions& p) { return p.alm.time_limit; },
-          [](PlanOptions& p, double v) { p.alm.time_limit = v; }, "[s] for the whole solve")
-      .def("_to_bytes",
-           [](const PlanOptions& p) {
-             return py::bytes(reinterpret_cast<const char*>(&p), sizeof(PlanOptions));
-           })
+  optionProperty<int>(
+      o, "threads", "alm.threads", [](const PlanOptions& p) { return p.alm.threads; },
+      [](PlanOptions& p, int v) { p.alm.threads = v; }, "threads (0: all cores)");
+  optionProperty<int>(
+      o, "max_outer_iterations", "alm.max_outer_iterations",
+      [](const PlanOptions& p) { return p.alm.max_outer_iterations; },
+      [](PlanOptions& p, int v) { p.alm.max_outer_iterations = v; },
+      "outer (augmented-Lagrangian) iterations at most");
+  optionProperty<int>(
+      o, "max_inner_iterations", "alm.max_inner_iterations",
+      [](const PlanOptions& p) { return p.alm.max_inner_iterations; },
+      [](PlanOptions& p, int v) { p.alm.max_inner_iterations = v; },
+      "Ceres iterations per outer iteration at most");
+  optionProperty<double>(
+      o, "constraint_tolerance", "alm.constraint_tolerance",
+      [](const PlanOptions& p) { return p.alm.constraint_tolerance; },
+      [](PlanOptions& p, double v) { p.alm.constraint_tolerance = v; },
+      "converged when the scaled violation is at most this");
+  optionProperty<double>(
+      o, "time_limit", "alm.time_limit", [](const PlanOptions& p) { return p.alm.time_limit; },
+      [](PlanOptions& p, double v) { p.alm.time_limit = v; }, "[s] for the whole solve");
+  o.def("_to_bytes",
+        [](const PlanOptions& p) {
+          return py::bytes(reinterpret_cast<const char*>(&p), sizeof(PlanOptions));
+        })
       .def_static("_from_bytes",
                   [](const py::bytes& b) {
                     const std::string s = b;
@@ -190,28 +212,6 @@ void bindSolverFields(py::class_<PlanOptions>& o) {
                " tighten_by_remainder=" + (p.tighten_by_remainder ? "True" : "False") +
                " threads=" + std::to_string(p.alm.threads) + ">";
       });
-}
-
-// Checks the plain-number options before they reach the solver.
-void checkOptions(const PlanOptions& p) {
-  const auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      throw py::value_error(std::string("plan: options.") + name +
-                            " must be a positive finite number, got " + std::to_string(v));
-    }
-  };
-  checkOrder(p.taylor_order, "plan");
-  if (p.grid_points < 2) throw py::value_error("plan: options.grid_points must be >= 2");
-  if (!(p.safety >= 0.0 && p.safety < 1.0)) {
-    throw py::value_error("plan: options.safety must be in [0, 1)");
-  }
-  if (p.alm.max_outer_iterations < 1 || p.alm.max_inner_iterations < 1) {
-    throw py::value_error(
-        "plan: options.max_outer_iterations and max_inner_iterations must be >= 1");
-  }
-  if (p.alm.threads < 0) throw py::value_error("plan: options.threads must be >= 0");
-  positive(p.alm.constraint_tolerance, "constraint_tolerance");
-  positive(p.alm.time_limit, "time_limit");
 }
 
 // plan's x0: a decision vector within the problem's bounds.
@@ -233,8 +233,9 @@ PyPlanResult planProblem(const std::shared_ptr<Problem>& problem,
                          const py::object& on_iteration) {
   PyPlanResult out;
   out.problem = problem;
-  out.options = options ? *options : sip::planOptions(problem->spec());
-  checkOptions(out.options);
+  // The problem file's options (validated as they were read), or the caller's (validated by
+  // their properties as they were set, and again by sip::plan).
+  out.options = options ? *options : problem->spec().plan;
   std::optional<Eigen::VectorXd> start;
   if (!x0.is_none()) start = startingPoint(*problem, x0);
   if (!on_iteration.is_none() && !PyCallable_Check(on_iteration.ptr())) {
@@ -284,14 +285,8 @@ PyCertificate certifyMotion(const std::shared_ptr<Problem>& problem, const Array
   std::optional<Problem> point;
   if (!at.is_none()) point.emplace(problemAt(*problem, at));
   const Problem& target = point ? *point : *problem;
-  sip::OptionOverrides overrides;
-  if (order) overrides.taylor_order = checkOrder(*order, "certify");
-  if (max_depth) {
-    overrides.max_depth =
-        sip::checkRange(*max_depth, sip::ranges::kCertifyDepth, "certify: max_depth");
-  }
-  overrides.threads = sip::checkRange(threads, sip::ranges::kThreads, "certify: threads");
-  const sip::CertifyOptions options = sip::certifyOptions(problem->spec(), overrides);
+  const sip::CertifyOptions options =
+      certifyArguments(*problem, order, max_depth, threads, "certify");
   PyCertificate c;
   c.problem_hash = problem->hash();
   py::gil_scoped_release release;
@@ -299,27 +294,30 @@ PyCertificate certifyMotion(const std::shared_ptr<Problem>& problem, const Array
   return c;
 }
 
-sip::EvaluateOptions evaluateOptions(const std::string& method, int order,
-                                     const std::string& remainder, int grid_points,
-                                     int interval_depth, int bernstein_depth, int threads) {
-  sip::EvaluateOptions o;
-  o.method = sip::parseEvaluationMethod(method, "evaluate: method");
-  o.taylor_order = checkOrder(order, "evaluate");
-  o.remainder = sip::parseRemainderMode(remainder, "evaluate: remainder");
-  if (grid_points < 2) throw py::value_error("evaluate: grid_points must be >= 2");
-  if (interval_depth < 0 || interval_depth > 16) {
-    throw py::value_error("evaluate: interval_depth must be in [0, 16]");
+// evaluate's keyword arguments over the problem file's evaluation options (None: the file's).
+struct EvaluateArguments {
+  std::optional<std::string> method, remainder;
+  std::optional<int> order, grid_points, interval_depth, bernstein_depth;
+  int threads = 1;
+
+  sip::EvaluateOptions options(const Problem& problem) const {
+    sip::EvaluateOptions o = problem.spec().evaluate;
+    sip::OptionSources sources = problem.spec().option_sources;
+    const auto set = [&](auto& field, const auto& value, const char* name, const char* argument) {
+      if (!value) return;
+      field = *value;
+      sources.set(std::string("EvaluateOptions::") + name, std::string("evaluate: ") + argument);
+    };
+    if (method) o.method = sip::parseEvaluationMethod(*method, "evaluate: method");
+    if (remainder) o.remainder = sip::parseRemainderMode(*remainder, "evaluate: remainder");
+    set(o.taylor_order, order, "taylor_order", "order");
+    set(o.grid_points, grid_points, "grid_points", "grid_points");
+    set(o.interval_depth, interval_depth, "interval_depth", "interval_depth");
+    set(o.bernstein_depth, bernstein_depth, "bernstein_depth", "bernstein_depth");
+    set(o.threads, std::optional<int>(threads), "threads", "threads");
+    return validated(o, sources);
   }
-  if (bernstein_depth < 0 || bernstein_depth > 24) {
-    throw py::value_error("evaluate: bernstein_depth must be in [0, 24]");
-  }
-  if (threads < 0) throw py::value_error("evaluate: threads must be >= 0");
-  o.grid_points = grid_points;
-  o.interval_depth = interval_depth;
-  o.bernstein_depth = bernstein_depth;
-  o.threads = threads;
-  return o;
-}
+};
 
 py::array_t<double> vectorOf(const std::vector<double>& s) {
   return toNumpy(Eigen::VectorXd(
@@ -366,12 +364,15 @@ void bindOperations(py::module_& m) {
         "at={name: value} at that point only (the others nominal).");
   m.def(
       "evaluate",
-      [](const std::shared_ptr<Problem>& problem, const ArrayLike& x, const std::string& method,
-         int order, const std::string& remainder, int grid_points, int interval_depth,
-         int bernstein_depth, int threads) {
+      [](const std::shared_ptr<Problem>& problem, const ArrayLike& x,
+         std::optional<std::string> method, std::optional<int> order,
+         std::optional<std::string> remainder, std::optional<int> grid_points,
+         std::optional<int> interval_depth, std::optional<int> bernstein_depth, int threads) {
         const Eigen::VectorXd v = decision(*problem, x, "evaluate");
-        const sip::EvaluateOptions o = evaluateOptions(method, order, remainder, grid_points,
-                                                       interval_depth, bernstein_depth, threads);
+        const sip::EvaluateOptions o =
+            EvaluateArguments{method,         remainder,       order,  grid_points,
+                              interval_depth, bernstein_depth, threads}
+                .options(*problem);
         sip::Evaluation e;
         {
           py::gil_scoped_release release;
@@ -379,11 +380,14 @@ void bindOperations(py::module_& m) {
         }
         return evaluationDict(*problem, e);
       },
-      py::arg("problem"), py::arg("x"), py::arg("method") = "taylor", py::arg("order") = 10,
-      py::arg("remainder") = "rigorous", py::arg("grid_points") = 100,
-      py::arg("interval_depth") = 4, py::arg("bernstein_depth") = 0, py::arg("threads") = 1,
-      "One evaluation of every constraint: enclosures (intervals x rows x [lower, upper]), the "
-      "worst margin per row (< 0: violated), the instant rows and the objective.");
+      py::arg("problem"), py::arg("x"), py::arg("method") = py::none(),
+      py::arg("order") = py::none(), py::arg("remainder") = py::none(),
+      py::arg("grid_points") = py::none(), py::arg("interval_depth") = py::none(),
+      py::arg("bernstein_depth") = py::none(), py::arg("threads") = 1,
+      "One evaluation of every constraint (method, order, remainder, grid_points, "
+      "interval_depth, bernstein_depth: the problem file's evaluation section unless given): "
+      "enclosures (intervals x rows x [lower, upper]), the worst margin per row (< 0: "
+      "violated), the instant rows and the objective.");
   m.def(
       "_sample_motion",
       [](const std::shared_ptr<Problem>& problem, const ArrayLike& x, int samples) {
@@ -451,6 +455,24 @@ void bindFiles(py::module_& m) {
 }
 
 }  // namespace
+
+sip::CertifyOptions certifyArguments(const Problem& problem, std::optional<int> order,
+                                     std::optional<int> max_depth, int threads, const char* where) {
+  sip::CertifyOptions o = problem.spec().certify;
+  sip::OptionSources sources = problem.spec().option_sources;
+  const std::string prefix = std::string(where) + ": ";
+  if (order) {
+    o.taylor_order = *order;
+    sources.set("CertifyOptions::taylor_order", prefix + "order");
+  }
+  if (max_depth) {
+    o.max_depth = *max_depth;
+    sources.set("CertifyOptions::max_depth", prefix + "max_depth");
+  }
+  o.threads = threads;
+  sources.set("CertifyOptions::threads", prefix + "threads");
+  return validated(o, sources);
+}
 
 void bindSip(py::module_& m) {
   py::class_<PlanOptions> o(m, "PlanOptions",

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <sipline/sip/certify.hpp>
 #include <sipline/sip/options.hpp>
 #include <sipline/sip/plan.hpp>
@@ -34,6 +35,12 @@ struct PyPlanResult {
 // A decision vector for `problem`: numParameters finite entries, a positive duration last
 // (ValueError prefixed with `where`).
 Eigen::VectorXd decision(const sip::Problem& problem, const py::handle& x, const char* where);
+
+// certify's keyword arguments (None: the problem file's certification section) over the
+// problem's certification options, validated once: a wrong value is a ValueError naming its
+// argument, "WHERE: order" (certify, certify_motion_file).
+sip::CertifyOptions certifyArguments(const sip::Problem& problem, std::optional<int> order,
+                                     std::optional<int> max_depth, int threads, const char* where);
 
 // Python's json.loads(text): the dicts of the files' content.
 py::object jsonObject(const std::string& text);

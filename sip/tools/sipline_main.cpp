@@ -40,44 +40,109 @@
 
 namespace fs = std::filesystem;
 using namespace sipline::sip;
+using sipline::ElementaryBackend;
 
 namespace {
 
 constexpr int kExitInput = 4;
 
-// The command line's options, as given (unset: the problem file decides).
+// A field of an options object set by a flag: the value, and the flag as its source.
+template <class T>
+void setByFlag(T& field, const T& value, const std::string& name, const char* flag,
+               OptionSources& sources) {
+  field = value;
+  sources.set(name, flag);
+}
+
+// `o` if its one validation (options.hpp) passes; else the message, naming each value's place
+// (a flag, or the problem file's key).
+template <class Options>
+Options validated(const Options& o, const OptionSources& sources) {
+  if (std::string error; !o.IsValid(&error, sources)) throw std::invalid_argument(error);
+  return o;
+}
+
+// The command line's option flags, as given (unset: the problem file decides). Each command
+// sets the fields its flags name in a copy of the problem file's options (ProblemSpec::plan,
+// ::evaluate, ::certify), the flag their source, and validates the copy once.
 struct CliOptions {
   std::string method, remainder, tighten, jacobian, uncertain;
   int order = 0, grid_points = 0, threads = -1;
-  int depth = -1;  // evaluate --depth / certify --max-depth: range-checked by the command
+  int depth = -1;  // evaluate --depth / certify --max-depth
   bool fast_libm = false;
 
-  // Checked and converted once; the ranges are the problem file's (options.hpp).
-  OptionOverrides overrides() const {
-    OptionOverrides o;
-    if (!method.empty()) o.method = parseEvaluationMethod(method, "--method");
-    if (order != 0) o.taylor_order = checkTaylorOrder(order, "--order");
-    if (!remainder.empty()) o.remainder = parseRemainderMode(remainder, "--remainder");
+  // The flags plan and evaluate share into `o`, whose fields' names start with `type`.
+  template <class Options>
+  void setShared(Options& o, const std::string& type, OptionSources& s) const {
+    if (!method.empty()) {
+      setByFlag(o.method, parseEvaluationMethod(method, "--method"), type + "method", "--method",
+                s);
+    }
+    if (order != 0) setByFlag(o.taylor_order, order, type + "taylor_order", "--order", s);
+    if (grid_points != 0) {
+      setByFlag(o.grid_points, grid_points, type + "grid_points", "--grid-points", s);
+    }
+  }
+
+  PlanOptions planOptions(const ProblemSpec& spec, bool certify) const {
+    PlanOptions o = spec.plan;
+    OptionSources s = spec.option_sources;
+    setShared(o, "PlanOptions::", s);
     if (!tighten.empty()) {
       if (tighten != "on" && tighten != "off") {
         throw std::invalid_argument("--tighten-by-remainder: expected on or off, got '" + tighten +
                                     "'");
       }
-      o.tighten_by_remainder = tighten == "on";
+      setByFlag(o.tighten_by_remainder, tighten == "on", "PlanOptions::tighten_by_remainder",
+                "--tighten-by-remainder", s);
     }
-    if (!jacobian.empty()) o.jacobian = parseJacobianMode(jacobian, "--jacobian");
+    if (!jacobian.empty()) {
+      setByFlag(o.jacobian, parseJacobianMode(jacobian, "--jacobian"), "PlanOptions::jacobian",
+                "--jacobian", s);
+    }
     if (!uncertain.empty()) {
       if (uncertain != "corners" && uncertain != "nominal") {
         throw std::invalid_argument("--uncertain: expected corners or nominal, got '" + uncertain +
                                     "'");
       }
-      o.corners = uncertain == "corners";
+      setByFlag(o.corners, uncertain == "corners", "PlanOptions::corners", "--uncertain", s);
     }
-    if (grid_points != 0)
-      o.grid_points = checkRange(grid_points, ranges::kGridPoints, "--grid-points");
-    if (threads != -1) o.threads = checkRange(threads, ranges::kThreads, "--threads");
-    if (fast_libm) o.fast_libm = true;
-    return o;
+    if (threads != -1) {
+      setByFlag(o.alm.threads, threads, "PlanOptions::alm.threads", "--threads", s);
+      setByFlag(o.certification.threads, threads, "PlanOptions::certification.threads", "--threads",
+                s);
+    }
+    if (fast_libm) o.certification.elementary = ElementaryBackend::libm_4ulp;
+    o.certify = certify;
+    return validated(o, s);
+  }
+
+  EvaluateOptions evaluateOptions(const ProblemSpec& spec) const {
+    EvaluateOptions o = spec.evaluate;
+    OptionSources s = spec.option_sources;
+    setShared(o, "EvaluateOptions::", s);
+    if (!remainder.empty()) {
+      setByFlag(o.remainder, parseRemainderMode(remainder, "--remainder"),
+                "EvaluateOptions::remainder", "--remainder", s);
+    }
+    if (depth != -1) {
+      setByFlag(o.interval_depth, depth, "EvaluateOptions::interval_depth", "--depth", s);
+    }
+    if (threads != -1) setByFlag(o.threads, threads, "EvaluateOptions::threads", "--threads", s);
+    return validated(o, s);
+  }
+
+  // certify: all cores unless --threads says otherwise (the problem file's evaluation.threads is
+  // the plan's).
+  CertifyOptions certifyOptions(const ProblemSpec& spec) const {
+    CertifyOptions o = spec.certify;
+    OptionSources s = spec.option_sources;
+    if (order != 0) setByFlag(o.taylor_order, order, "CertifyOptions::taylor_order", "--order", s);
+    if (depth != -1) setByFlag(o.max_depth, depth, "CertifyOptions::max_depth", "--max-depth", s);
+    o.threads = 0;
+    if (threads != -1) setByFlag(o.threads, threads, "CertifyOptions::threads", "--threads", s);
+    if (fast_libm) o.elementary = ElementaryBackend::libm_4ulp;
+    return validated(o, s);
   }
 };
 
@@ -384,9 +449,7 @@ int planCommand(const std::string& problem_path, const std::string& out_dir, con
   }
   checkRange(samples, ranges::kSamples, "--samples");
   const Problem problem = Problem::load(problem_path);
-  OptionOverrides overrides = cli.overrides();
-  overrides.certify = !no_certify;
-  const PlanOptions options = planOptions(problem.spec(), overrides);
+  const PlanOptions options = cli.planOptions(problem.spec(), !no_certify);
   printPlanHeader(problem_path, problem, options, progress);
   // --from-motion: the problem's B-spline fitted to the motion (least squares), the start.
   std::optional<MotionPieces> motion;
@@ -463,10 +526,6 @@ void printUnproven(const Certificate& c);
 
 int certifyCommand(const std::string& solution_path, const std::string& problem_override,
                    const std::string& out, const std::string& at, const CliOptions& cli) {
-  OptionOverrides overrides = cli.overrides();
-  if (cli.depth != -1)
-    overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
-  if (!overrides.threads) overrides.threads = 0;  // certify: all cores unless told
   const SolutionFile s = readSolution(solution_path);
   const Problem loaded = loadProblemOf(s, solution_path, problem_override);
   // --at: the model at these parameter values only (a point of the box, not the box): a point
@@ -480,7 +539,7 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
   }
   const Problem& problem = at_point ? *at_point : loaded;
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  Certificate c = certify(problem, x, certifyOptions(problem.spec(), overrides));
+  Certificate c = certify(problem, x, cli.certifyOptions(problem.spec()));
   c.point = point;
   const fs::path path = out.empty()
                             ? fs::path(solution_path).parent_path() /
@@ -505,15 +564,11 @@ int certifyCommand(const std::string& solution_path, const std::string& problem_
 int certifyMotionCommand(const std::string& problem_path, const std::string& motion_path,
                          const std::string& interpolation, const std::string& out_dir,
                          const CliOptions& cli, int samples, double step) {
-  OptionOverrides overrides = cli.overrides();
-  if (cli.depth != -1)
-    overrides.max_depth = checkRange(cli.depth, ranges::kCertifyDepth, "--max-depth");
-  if (!overrides.threads) overrides.threads = 0;
   checkRange(samples, ranges::kSamples, "--samples");
   const Problem loaded = Problem::load(problem_path);
   const MotionFit fit =
       fitMotion(loaded, readMotion(motion_path, interpolation, "--interpolation", step));
-  const Certificate c = certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), overrides));
+  const Certificate c = certify(fit.problem, fit.x, cli.certifyOptions(fit.problem.spec()));
   {
     OutputFolder folder(out_dir);
     folder.commit(writePlanFolder(fit, c, samples,
@@ -584,24 +639,29 @@ void printUnproven(const Certificate& c) {
   }
 }
 
-// The settings a certificate records (order, depth, elementary functions), checked as the command
-// line's would be, and the threads of --threads.
-OptionOverrides recordedSettings(const CertificateFile& c, const std::string& certificate_path,
-                                 const CliOptions& cli) {
-  OptionOverrides overrides;
-  overrides.taylor_order = checkTaylorOrder(c.taylor_order, certificate_path + ": field 'order'");
-  overrides.max_depth =
-      checkRange(c.max_depth, ranges::kCertifyDepth, certificate_path + ": field 'max_depth'");
+// The certification options of `spec` with the settings a certificate records (order, depth,
+// elementary functions; validated naming the certificate's fields) and the threads of --threads.
+CertifyOptions recordedSettings(const ProblemSpec& spec, const CertificateFile& c,
+                                const std::string& certificate_path, const CliOptions& cli) {
+  CertifyOptions o = spec.certify;
+  OptionSources s = spec.option_sources;
+  const std::string field = certificate_path + ": field ";
+  s.set("CertifyOptions::taylor_order", field + "'order'");
+  s.set("CertifyOptions::max_depth", field + "'max_depth'");
+  o.taylor_order = c.taylor_order;
+  o.max_depth = c.max_depth;
   if (c.elementary_functions != "mpfr" && c.elementary_functions != "libm+4ulp") {
-    throw std::invalid_argument(certificate_path +
-                                ": field 'elementary_functions': expected \"mpfr\" or "
+    throw std::invalid_argument(field +
+                                "'elementary_functions': expected \"mpfr\" or "
                                 "\"libm+4ulp\", got '" +
                                 c.elementary_functions + "'");
   }
-  overrides.fast_libm = c.elementary_functions == "libm+4ulp";
-  overrides.threads =
-      cli.threads != -1 ? checkRange(cli.threads, ranges::kThreads, "--threads") : 0;
-  return overrides;
+  o.elementary = c.elementary_functions == "libm+4ulp" ? ElementaryBackend::libm_4ulp
+                                                       : ElementaryBackend::mpfr;
+  o.threads = 0;
+  if (cli.threads != -1)
+    setByFlag(o.threads, cli.threads, "CertifyOptions::threads", "--threads", s);
+  return validated(o, s);
 }
 
 // check's verdict once the re-derived certificate d agrees with the recorded one c: every
@@ -671,7 +731,6 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
     return 1;
   }
   const Problem loaded = loadProblemOf(s, solution_path, problem_override);
-  const OptionOverrides overrides = recordedSettings(c, certificate_path, cli);
   std::string point;
   std::optional<Problem> at_point;
   if (!c.point.empty()) {
@@ -682,7 +741,7 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
   }
   const Problem& problem = at_point ? *at_point : loaded;
   const Eigen::VectorXd x = decisionOf(problem, s, solution_path);
-  Certificate d = certify(problem, x, certifyOptions(problem.spec(), overrides));
+  Certificate d = certify(problem, x, recordedSettings(problem.spec(), c, certificate_path, cli));
   d.point = point;
   std::printf("%s belongs to %s (motion %s)\n", certificate_path.c_str(), solution_path.c_str(),
               digest.c_str());
@@ -700,12 +759,9 @@ int checkCommand(const std::string& certificate_path, const std::string& solutio
 
 int evaluateCommand(const std::string& problem_path, const CliOptions& cli,
                     const std::string& solution, int repeat) {
-  OptionOverrides overrides = cli.overrides();
-  if (cli.depth != -1)
-    overrides.interval_depth = checkRange(cli.depth, ranges::kIntervalDepth, "--depth");
   checkRange(repeat, {1, 10000}, "--repeat");
   const Problem problem = Problem::load(problem_path);
-  const EvaluateOptions o = evaluateOptions(problem.spec(), overrides);
+  const EvaluateOptions o = cli.evaluateOptions(problem.spec());
   Eigen::VectorXd x = problem.initialGuess();
   if (!solution.empty()) {
     const SolutionFile s = readSolution(solution);

@@ -16,7 +16,7 @@ int main() {
   Data<TaylorModel<10>> data(robot);                       // dynamics on any Scalar
 
   auto problem = sip::Problem::load("examples/kick.yaml");  // YAML problem, checked keys
-  auto result = sip::plan(problem, sip::planOptions(problem.spec()));
+  auto result = sip::plan(problem, problem.spec().plan);
   bool safe = result.certificate.allProven();  // every constraint, every instant
   std::cout << "sin(3t) exp(t) on [0, 0.1] lies in " << range << "; the kick is certified: " << safe
             << "\n";

@@ -36,7 +36,7 @@ solver: {max_outer_iterations: 20, constraint_tolerance: 1.0e-4, time_limit: 60}
   }
 
   // Plan: augmented Lagrangian on Ceres, then certification with rigorous Taylor models.
-  PlanOptions options = planOptions(problem.spec());
+  PlanOptions options = problem.spec().plan;
   options.alm.progress = AlmOptions::Progress::quiet;
   const PlanResult result = plan(problem, options);
   ASSERT_EQ(result.x.size(), problem.numParameters());

@@ -152,6 +152,34 @@ def test_problem_files(tmp_path):
         sipline.read_solution(str(bad))
 
 
+def test_option_errors_name_where_the_value_came_from(problem):
+    """One validation of the options (IsValid): a value from the problem file names its key, line
+    and column; a keyword argument names itself; a PlanOptions property names PlanOptions.NAME."""
+    text = (SIP_DATA / "planar_swing.yaml").read_text()
+    assert "evaluation: {order: 10," in text
+    with pytest.raises(ValueError, match=r"^swing.yaml:26:23: key 'evaluation.threads': "
+                       r"expected an integer in \[0, 256\], got 300$"):
+        sipline.Problem.from_yaml(text.replace("evaluation: {order: 10,",
+                                               "evaluation: {threads: 300, order: 10,"),
+                                  "swing.yaml", str(SIP_DATA))
+    x = problem.initial_guess()
+    with pytest.raises(ValueError,
+                       match=r"^evaluate: grid_points: expected an integer in \[2, 20000\], got 1$"):
+        sipline.evaluate(problem, x, method="grid", grid_points=1)
+    with pytest.raises(ValueError,
+                       match=r"^certify: threads: expected an integer in \[0, 256\], got -1$"):
+        sipline.certify(problem, x, threads=-1)
+    options = problem.plan_options()
+    with pytest.raises(ValueError,
+                       match=r"^PlanOptions.threads: expected an integer in \[0, 256\], got -1$"):
+        options.threads = -1
+    assert options.threads == 0
+    # evaluate's defaults are the problem file's (order 10 there), not a second copy.
+    np.testing.assert_array_equal(
+        sipline.evaluate(problem, x)["enclosures"],
+        sipline.evaluate(problem, x, method="taylor", order=10, remainder="rigorous")["enclosures"])
+
+
 def test_plan_certify_evaluate_arguments(problem):
     x = problem.initial_guess()
     with pytest.raises(ValueError, match=r"plan: x0: x must have shape \(5,\), got \(4,\)"):
@@ -167,15 +195,17 @@ def test_plan_certify_evaluate_arguments(problem):
     options = problem.plan_options()
     with pytest.raises(ValueError, match="method: expected taylor, grid or interval, got 'foo'"):
         options.method = "foo"
-    with pytest.raises(ValueError, match="plan supports taylor or grid"):
+    with pytest.raises(ValueError, match="PlanOptions.method: plan supports taylor or grid"):
         options.method = "interval"
-    with pytest.raises(ValueError, match="order: Taylor order 7 is not built; this build has 5, 10"):
+    with pytest.raises(ValueError,
+                       match="PlanOptions.order: Taylor order 7 is not built; this build has 5, 10"):
         options.order = 7
     with pytest.raises(TypeError):
         options.order = "7"
-    options.time_limit = -1.0
-    with pytest.raises(ValueError, match="options.time_limit must be a positive finite number"):
-        sipline.plan(problem, options)
+    with pytest.raises(ValueError,
+                       match=r"PlanOptions.time_limit: expected a number in \[0.001, 1e\+07\], got -1"):
+        options.time_limit = -1.0
+    assert options.time_limit == 600.0  # a refused value leaves the options as they were
     with pytest.raises(TypeError):
         sipline.plan(problem, options="fast")
     x_neg = x.copy()

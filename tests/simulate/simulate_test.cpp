@@ -41,7 +41,7 @@ const fs::path& swingPlan() {
   static const fs::path dir = [] {
     const fs::path d = freshDir("swing");
     const sip::Problem problem = sip::Problem::load(SIPLINE_SIP_DATA "/planar_swing.yaml");
-    sip::PlanOptions o = sip::planOptions(problem.spec());
+    sip::PlanOptions o = problem.spec().plan;
     o.alm.progress = sip::AlmOptions::Progress::quiet;
     o.alm.threads = 2;
     const sip::PlanResult r = sip::plan(problem, o);
@@ -296,7 +296,7 @@ TEST(Simulate, ARobotMujocoDoesNotCompileIsNamedByItsLink) {
   yaml.replace(at, from.size(), (d / "ghost.urdf").string());
   std::ofstream(d / "ghost.yaml") << yaml;
   const sip::Problem problem = sip::Problem::load((d / "ghost.yaml").string());
-  sip::PlanOptions po = sip::planOptions(problem.spec());
+  sip::PlanOptions po = problem.spec().plan;
   po.alm.progress = sip::AlmOptions::Progress::quiet;
   po.alm.threads = 2;
   po.certify = false;

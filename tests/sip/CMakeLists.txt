@@ -37,7 +37,8 @@ foreach(case help unknown_key wrong_type nan_value missing_urdf malformed_urdf u
              evaluate_coarse_grid contact_unreachable plan_grid plan_start output_folder option_ranges no_rows certificate_binding inspect
              check_rederives point_certificate nonfinite_rows plot_no_shell view_checks view_meshes interrupted_plan
              unknown_geometry_link certify_motion certify_motion_bad_input plan_from_motion
-             geometry_overflow resource_limits message_places one_sided urdf_overflow ceres_quiet)
+             geometry_overflow resource_limits message_places one_sided urdf_overflow ceres_quiet
+             option_sources)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")
@@ -54,6 +55,6 @@ foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_fast plan_k
   set_tests_properties(sip.cli.${case} PROPERTIES LABELS "sip;e2e" TIMEOUT 900)
 endforeach()
 set_tests_properties(sip.cli.certify_solution sip.cli.plan_start sip.cli.tampered_solution sip.cli.solution_wrong_size
-                     sip.cli.problem_changed sip.cli.output_folder sip.cli.option_ranges sip.cli.certificate_binding
+                     sip.cli.problem_changed sip.cli.output_folder sip.cli.option_ranges sip.cli.option_sources sip.cli.certificate_binding
                      sip.cli.check_rederives sip.cli.nonfinite_rows sip.cli.certify_motion sip.cli.plan_from_motion sip.cli.plot_no_shell sip.cli.interrupted_plan sip.cli.view_checks
                      PROPERTIES FIXTURES_REQUIRED sip_swing)

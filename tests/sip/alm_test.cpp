@@ -174,7 +174,7 @@ TEST(Alm, CompressedBlocksWithEveryRowInactive) {
 TEST(Alm, CompressedBlocksPlanTheSameMotion) {
   // A real plan: the planar arm's swing (one interval block per span, many inactive rows).
   const Problem p = test::dataProblem("planar_swing.yaml");
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.compress_blocks = false;
   const PlanResult rows = plan(p, o);
@@ -195,7 +195,7 @@ TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
   // feasible problem ends infeasible. Safeguarded, those iterations keep rho, and the plan
   // converges and certifies.
   const Problem p = test::dataProblem("planar_swing.yaml");
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.max_inner_iterations = 3;
   o.alm.safeguard_penalty = false;
@@ -238,7 +238,7 @@ TEST(Alm, AFixedDurationIsHeldWhileTheRestMoves) {
   ProblemSpec s = test::dataSpec("planar_swing.yaml");
   s.duration.min = s.duration.max = s.duration.initial = 1.5;
   const Problem p(std::move(s));
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.alm.progress = AlmOptions::Progress::quiet;
   const PlanResult r = plan(p, o);
   EXPECT_EQ(r.status, PlanStatus::converged_certified) << toString(r.status);

@@ -50,8 +50,7 @@ class KickCertification : public ::testing::Test {
   static void SetUpTestSuite() {
     problem_ = new Problem(dataProblem("kick_continuous.yaml"));
     x_ = new Eigen::VectorXd(feasibleKick(*problem_));
-    certificate_ =
-        new Certificate(certify(*problem_, *x_, certifyOptions(problem_->spec(), {.threads = 2})));
+    certificate_ = new Certificate(certify(*problem_, *x_, test::certifyOn(*problem_, 2)));
   }
   static void TearDownTestSuite() {
     delete certificate_;
@@ -170,8 +169,7 @@ TEST_F(KickCertification, JointLimitEnclosuresHoldTheSampledMotion) {
 }
 
 TEST_F(KickCertification, ParallelEqualsSerial) {
-  const Certificate serial =
-      certify(problem(), x(), certifyOptions(problem().spec(), {.threads = 1}));
+  const Certificate serial = certify(problem(), x(), test::certifyOn(problem(), 1));
   const Certificate& two = certificate();
   ASSERT_EQ(serial.entries.size(), two.entries.size());
   for (std::size_t k = 0; k < serial.entries.size(); ++k) {
@@ -234,7 +232,7 @@ TEST_F(KickCertification, TorquePeakBetweenGridSamplesIsViolatedButMissedByTheGr
 
   // Certification: this row is violated, with a witness inside its interval that is not a grid
   // instant; every other check stays proven.
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 2));
   EXPECT_EQ(c.exitCode(), 1);
   int violated = 0;
   for (const auto& e : c.entries) {
@@ -311,7 +309,7 @@ TEST(Certify, KickExampleStandingStillProvesEverythingButTheKick) {
   // examples/kick.yaml at its initial guess (standing still): every continuous constraint and
   // joint limit holds; the left foot's 0.5 m/s at T / 2 does not (it is still).
   const Problem p = Problem::load(test::examplePath("kick.yaml"));
-  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, p.initialGuess(), test::certifyOn(p, 2));
   EXPECT_EQ(c.exitCode(), 1);
   EXPECT_EQ(c.violated, 1) << notProven(c);
   EXPECT_EQ(c.undecided, 0) << notProven(c);
@@ -335,7 +333,7 @@ TEST(Certify, JointPowerAboveItsLimitIsViolatedWithAWitnessAndProvenBelow) {
   spec.constraints.power_limits.max = 1e9;
   const Problem loose(spec);
   const Eigen::VectorXd x = test::wobbleMotion(loose, 0.05, 1.3, 7u);
-  const Certificate proven = certify(loose, x, certifyOptions(loose.spec(), {.threads = 2}));
+  const Certificate proven = certify(loose, x, test::certifyOn(loose, 2));
   double peak = 0.0;
   int rows = 0;
   for (const CertificateEntry& e : proven.entries) {
@@ -349,7 +347,7 @@ TEST(Certify, JointPowerAboveItsLimitIsViolatedWithAWitnessAndProvenBelow) {
 
   spec.constraints.power_limits.max = 0.25 * peak;
   const Problem tight(spec);
-  const Certificate c = certify(tight, x, certifyOptions(tight.spec(), {.threads = 2}));
+  const Certificate c = certify(tight, x, test::certifyOn(tight, 2));
   int violated = 0;
   for (const CertificateEntry& e : c.entries) {
     if (e.kind != "joint_power" || e.status != Status::violated) continue;
@@ -377,11 +375,11 @@ TEST(Certify, TorsionBeyondTheSolesFrictionIsViolatedWithAWitness) {
     for (const CertificateEntry& e : c.entries) n += e.kind == "torsion" && e.status == status;
     return n;
   };
-  const Certificate proven = certify(loose, x, certifyOptions(loose.spec(), {.threads = 2}));
+  const Certificate proven = certify(loose, x, test::certifyOn(loose, 2));
   EXPECT_EQ(torsion(proven, Status::proven), 12 * loose.numIntervals()) << notProven(proven);
   spec.constraints.contact.friction = 0.002;
   const Problem tight(spec);
-  const Certificate c = certify(tight, x, certifyOptions(tight.spec(), {.threads = 2}));
+  const Certificate c = certify(tight, x, test::certifyOn(tight, 2));
   EXPECT_GE(torsion(c, Status::violated), 1) << notProven(c);
   for (const CertificateEntry& e : c.entries) {
     if (e.kind != "torsion" || e.status != Status::violated) continue;
@@ -413,7 +411,7 @@ TEST(Certify, ACopMarginShrinksTheZmpRowsByMarginTimesTheNormalForce) {
       EXPECT_NEAR(b.at(t).rows[r], v - 0.059 * f, 1e-9 * (std::fabs(v) + f)) << zmp << " t " << t;
     }
   }
-  const Certificate c = certify(shrunk, x, certifyOptions(shrunk.spec(), {.threads = 2}));
+  const Certificate c = certify(shrunk, x, test::certifyOn(shrunk, 2));
   int violated = 0;
   for (const CertificateEntry& e : c.entries) {
     if (e.kind.rfind("zmp_", 0) != 0 || e.status != Status::violated) continue;
@@ -442,8 +440,7 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   const Problem p(spec);
   ASSERT_EQ(p.instantRows().size(), 2u);  // tip x and z at t = T
   // q = (0.3, 0.6) puts the tip at (0.88403, 0.56899): within 1e-3 of the target (0.884, 0.569).
-  const Certificate ok =
-      certify(p, planarMotion(p, 0.3, 0.6, 3.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate ok = certify(p, planarMotion(p, 0.3, 0.6, 3.0), test::certifyOn(p, 1));
   for (const char* name : {"position[tip].x", "position[tip].z"}) {
     const CertificateEntry* e = findEntry(ok, name);
     ASSERT_NE(e, nullptr) << name;
@@ -455,8 +452,7 @@ TEST(Certify, InstantPositionWithinToleranceIsProvenOutsideViolated) {
   }
   EXPECT_EQ(ok.exitCode(), 0) << notProven(ok);
   // The elbow 0.1 rad further: the tip misses by centimetres.
-  const Certificate bad =
-      certify(p, planarMotion(p, 0.3, 0.7, 3.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate bad = certify(p, planarMotion(p, 0.3, 0.7, 3.0), test::certifyOn(p, 1));
   EXPECT_EQ(bad.exitCode(), 1);
   EXPECT_EQ(findEntry(bad, "position[tip].x")->status, Status::violated);
   EXPECT_EQ(findEntry(bad, "position[tip].z")->status, Status::violated);
@@ -479,7 +475,7 @@ TEST(Certify, ControlPointOutsideAPositionLimitIsProvenOnTheCurve) {
   double qmax = -HUGE_VAL;
   for (int k = 0; k <= 1000; ++k) qmax = std::max(qmax, spline.evaluate(k / 1000.0)[1]);
   ASSERT_LT(qmax, 3.14159);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   const CertificateEntry* e = findEntry(c, "position[joint2]");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->status, Status::proven) << notProven(c);
@@ -501,8 +497,7 @@ TEST(Certify, ALimitLeftByTheCurveIsViolatedWithAWitness) {
   Eigen::MatrixXd cp = p.controlPoints(p.initialGuess());
   const double limit = p.model().upperPositionLimits()[1];
   for (int c = 3; c < cp.cols(); ++c) cp(1, c) = limit + 0.05;  // the free columns
-  const Certificate c =
-      certify(p, p.decisionVector(cp, 5.0), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, p.decisionVector(cp, 5.0), test::certifyOn(p, 1));
   const CertificateEntry* e = findEntry(c, "position[joint2]");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->status, Status::violated);
@@ -522,8 +517,7 @@ TEST(Certify, ALimitLeftByTheCurveIsViolatedWithAWitness) {
     peak = std::max(peak, std::fabs(q.spline(slow).evaluateAtTime(3.0 * k / 2000, 3.0, 1)[0]));
   }
   const double T = 3.0 * peak / (1.5 * vlim);  // velocities scale with 1 / T
-  const Certificate cv =
-      certify(q, planarMotion(q, 1.5, 1.5, T), certifyOptions(q.spec(), {.threads = 1}));
+  const Certificate cv = certify(q, planarMotion(q, 1.5, 1.5, T), test::certifyOn(q, 1));
   const CertificateEntry* v = findEntry(cv, "velocity[joint1]");
   ASSERT_NE(v, nullptr);
   EXPECT_EQ(v->status, Status::violated);
@@ -539,7 +533,7 @@ TEST(Certify, AMotionThatOverflowsIsAVerdictNotAnException) {
   cp(0, 3) = 1e300;
   const Eigen::VectorXd x = p.decisionVector(cp, 1.5);
   Certificate c;
-  ASSERT_NO_THROW(c = certify(p, x, certifyOptions(p.spec(), {.threads = 1})));
+  ASSERT_NO_THROW(c = certify(p, x, test::certifyOn(p, 1)));
   EXPECT_EQ(findEntry(c, "position[joint1]")->status, Status::violated);
   int notes = 0, touched = 0;
   for (const auto& e : c.entries) {
@@ -572,7 +566,7 @@ TEST(Certify, VelocityAndAccelerationEnclosuresHoldTheMotion) {
       amax = amax.cwiseMax(a);
       amin = amin.cwiseMin(a);
     }
-    const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+    const Certificate c = certify(p, x, test::certifyOn(p, 1));
     bool fast = false;
     for (int j = 0; j < 2; ++j) {
       const std::string name = j == 0 ? "joint1" : "joint2";
@@ -613,10 +607,9 @@ TEST(Certify, DurationOutsideItsBoundsIsNotProven) {
   spec.constraints.joint_limits.acceleration = std::numeric_limits<double>::infinity();
   const Problem p(spec);
   const Eigen::VectorXd slow = planarMotion(p, 0.0, 0.0, 3.0);
-  EXPECT_EQ(certify(p, slow, certifyOptions(p.spec(), {.threads = 1})).exitCode(), 0);
+  EXPECT_EQ(certify(p, slow, test::certifyOn(p, 1)).exitCode(), 0);
   for (double T : {0.3, 4.0}) {
-    const Certificate c =
-        certify(p, planarMotion(p, 0.0, 0.0, T), certifyOptions(p.spec(), {.threads = 1}));
+    const Certificate c = certify(p, planarMotion(p, 0.0, 0.0, T), test::certifyOn(p, 1));
     EXPECT_NE(c.exitCode(), 0) << "T = " << T
                                << " outside [0.6, 3.0] certified: " << certificateSummary(c);
   }

@@ -858,6 +858,33 @@ PY
     run 0 "$sipline" models out/solution.json
     ;;
 
+  option_sources)
+    # A value out of range names where it came from: the problem file's key with its line and
+    # column, or the flag; a value of the file is never blamed on a flag.
+    write_problem threads.yaml "evaluation: {threads: 300}"
+    run 4 "$sipline" evaluate threads.yaml
+    expect_err "^sipline: error: threads.yaml:6:23: key 'evaluation.threads': expected an integer in \[0, 256\], got 300$"
+    run 4 "$sipline" plan threads.yaml --out out
+    expect_err "threads.yaml:6:23: key 'evaluation.threads'"
+    ! grep -q -- "--threads" err.txt || fail "the file's evaluation.threads blamed on --threads"
+    write_problem depth.yaml "certification: {max_depth: 25}"
+    run 4 "$sipline" plan depth.yaml --out out
+    expect_err "^sipline: error: depth.yaml:6:28: key 'certification.max_depth': expected an integer in \[0, 20\], got 25$"
+    ! grep -q -- "--max-depth" err.txt || fail "the file's certification.max_depth blamed on --max-depth"
+    write_problem order.yaml "evaluation: {order: 7}"
+    run 4 "$sipline" evaluate order.yaml
+    expect_err "^sipline: error: order.yaml:6:21: key 'evaluation.order': Taylor order 7 is not built"
+    write_problem good.yaml
+    run 4 "$sipline" evaluate good.yaml --order 7
+    expect_err "^sipline: error: --order: Taylor order 7 is not built"
+    run 4 "$sipline" plan good.yaml --out out --threads 300
+    expect_err "^sipline: error: --threads: expected an integer in \[0, 256\], got 300$"
+    run 4 "$sipline" certify "$swing_solution" --max-depth 25
+    expect_err "^sipline: error: --max-depth: expected an integer in \[0, 20\], got 25$"
+    run 4 "$sipline" plan good.yaml --out out --method interval
+    expect_err "^sipline: error: --method: plan supports taylor or grid, got interval$"
+    ;;
+
   option_ranges)
     # One range per option, the YAML reader's (docs/problem-format.md): clear errors, no hang,
     # no huge allocation.

@@ -254,7 +254,7 @@ TEST(Collisions, ACutThroughBetweenGridInstantsIsFoundByTheCertificate) {
   }
   EXPECT_LT(worst, 0.0);
 
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   // The bump is symmetric about T / 2: the arm passes the post on the way up, between instants
   // 2 and 3, and again on the way down, between instants 6 and 7.
   int violated = 0, up = 0;
@@ -302,7 +302,7 @@ TEST(Collisions, ACutThroughBetweenGridInstantsIsFoundByTheCertificate) {
   // The post moved 0.3 m out of the arm's plane: every clearance entry proven.
   spec.collisions.obstacles[0].point.y() += 0.3;
   const Problem clear(spec);
-  const Certificate cc = certify(clear, x, certifyOptions(clear.spec(), {.threads = 1}));
+  const Certificate cc = certify(clear, x, test::certifyOn(clear, 1));
   int proven = 0;
   for (const CertificateEntry& e : cc.entries) {
     if (e.kind != "clearance") continue;
@@ -369,7 +369,7 @@ TEST(Collisions, ABoxEdgeBesideThePathIsProvenClearFaceByFace) {
   const double gap = leastGap(p, s.x);
   EXPECT_GT(gap, 0.0);
   EXPECT_LT(gap, 0.08);  // the spheres (radius <= 0.04) pass within 0.1 m of the edge
-  const Certificate c = certify(p, s.x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, s.x, test::certifyOn(p, 1));
   int proven = 0, bisected = 0;
   for (const CertificateEntry& e : c.entries) {
     if (e.kind != "clearance") continue;
@@ -420,7 +420,7 @@ TEST(Collisions, ABoxEdgeBesideThePathIsProvenClearFaceByFace) {
   box.half_extents = Eigen::Vector3d(0.03, 0.03, 0.03);
   const Problem hit = s.with(box);
   EXPECT_LT(leastGap(hit, s.x), -0.03);
-  const Certificate ch = certify(hit, s.x, certifyOptions(hit.spec(), {.threads = 1}));
+  const Certificate ch = certify(hit, s.x, test::certifyOn(hit, 1));
   int violated = 0;
   double deepest = HUGE_VAL;
   for (const CertificateEntry& e : ch.entries) {
@@ -471,7 +471,7 @@ TEST(Collisions, ACapsulesEndCapsProveAPathPastItsEnd) {
     }
   }
   EXPECT_LT(radial, 0.0);
-  const Certificate c = certify(p, s.x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, s.x, test::certifyOn(p, 1));
   int proven = 0;
   for (const CertificateEntry& e : c.entries) {
     if (e.kind != "clearance") continue;

@@ -46,7 +46,7 @@ TEST(Io, SolutionRoundTripIsBitExact) {
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = test::wobbleMotion(p, 0.7, 1.234567890123, 13u);
   const std::string path = tempDir("roundtrip") + "/solution.json";
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   writeSolution(path, p, fakeResult(x), o);
   const SolutionFile s = readSolution(path);
   EXPECT_EQ(s.problem_hash, p.hash());
@@ -130,7 +130,7 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
   // The swing pushed too fast: some checks violated (with witnesses), some proven.
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 1.5}, {"joint2", -1.0}}, 0.7);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   ASSERT_GT(c.violated, 0);
   ASSERT_GT(c.proven, 0);
   const std::string path = tempDir("certificate") + "/certificate.json";
@@ -181,7 +181,7 @@ TEST(Io, DigestsAreSha256AndLegacyDigestsAreRefused) {
   EXPECT_NE(motionDigest(p, y), d);
 
   const std::string dir = tempDir("legacy");
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   std::string text = certificateText(p.hash(), c);
   const auto at = text.find(c.motion_digest);
   ASSERT_NE(at, std::string::npos);
@@ -202,7 +202,7 @@ TEST(Io, DigestsAreSha256AndLegacyDigestsAreRefused) {
 TEST(Io, DisagreementsFindEveryForgedField) {
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 1.5}, {"joint2", -1.0}}, 0.7);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   ASSERT_GT(c.violated, 0);
   const std::string dir = tempDir("forged");
   writeCertificate(dir + "/c.json", p, c);
@@ -250,7 +250,7 @@ TEST(Io, DisagreementsFindEveryForgedField) {
 TEST(Io, InfiniteBoundsAreWrittenAsStrings) {
   // Contact rows have one infinite bound (friction >= 0): JSON has no infinity.
   const Problem p = dataProblem("arm7_reach.yaml");
-  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, p.initialGuess(), test::certifyOn(p, 2));
   const std::string path = tempDir("inf") + "/certificate.json";
   writeCertificate(path, p, c);
   const json j = json::parse(slurp(path));

@@ -236,7 +236,7 @@ TEST(Mimic, NamingAMimicJointWhereACoordinateIsExpectedSaysWhichOneToName) {
 TEST(Mimic, CertificateListsTheMimicRows) {
   const Problem p = dataProblem("gripper_close.yaml");
   const Eigen::VectorXd x = p.initialGuess();
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 2));
   int torque = 0, position = 0, velocity = 0;
   for (const auto& e : c.entries) {
     if (e.constraint == "torque[right_slide]") {
@@ -275,7 +275,7 @@ TEST(Mimic, CertificateListsTheMimicRows) {
 TEST(Mimic, AFollowerOnItsLimitIsProvenAndOnePastItViolated) {
   const Problem p = gripperProblem(gripperXml(), "", "{left_slide: 0.0}");
   const auto entry = [&](const Eigen::VectorXd& x) {
-    const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+    const Certificate c = certify(p, x, test::certifyOn(p, 1));
     for (const auto& e : c.entries)
       if (e.constraint == "position[right_slide]") return e;
     ADD_FAILURE() << "no position[right_slide] entry";
@@ -300,7 +300,7 @@ TEST(Mimic, PlanAgainstABindingMimicEffortLimitConvergesAndCertifies) {
   // Gravity alone pushes 0.348 N along the right pad's slide when the wrist passes 0; the limit
   // is 0.36 N and the duration at most 0.85 s: the plan has to shape the motion against it.
   const Problem p = dataProblem("gripper_close.yaml");
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.alm.progress = AlmOptions::Progress::quiet;
   o.alm.threads = 2;
   const PlanResult r = plan(p, o, nullptr, [](const AlmIteration&) {});

@@ -186,7 +186,7 @@ void expectContainment(const Problem& base, const MotionPieces& pieces, const In
                        int samples) {
   const MotionFit fit = fitMotion(base, pieces);
   const Problem& p = fit.problem;
-  const Certificate c = certify(p, fit.x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, fit.x, test::certifyOn(p, 2));
   std::map<std::pair<std::string, int>, const CertificateEntry*> by;
   for (const auto& e : c.entries) {
     if (e.interval >= 0) by[{e.constraint, e.interval}] = &e;
@@ -332,7 +332,7 @@ TEST(Motion, ASubsampledTrajectoryCsvIsAMotionFile) {
   // error only, and the file's other columns are ignored.
   const Problem p = test::dataProblem("planar_swing.yaml");
   const Eigen::VectorXd x = test::bumpMotion(p, {{"joint1", 0.3}, {"joint2", 0.2}}, 2.0);
-  ASSERT_TRUE(certify(p, x, certifyOptions(p.spec(), {.threads = 2})).allProven());
+  ASSERT_TRUE(certify(p, x, test::certifyOn(p, 2)).allProven());
   const MotionSamples samples = sampleMotion(p, x, 81);
   MotionSamples sub = samples;
   sub.values.clear();
@@ -353,8 +353,7 @@ TEST(Motion, ASubsampledTrajectoryCsvIsAMotionFile) {
         (planned.evaluateAtTime(t, 2.0) - got.evaluateAtTime(t, 2.0, 0)).cwiseAbs().maxCoeff(),
         1e-4);
   }
-  const Certificate c =
-      certify(fit.problem, fit.x, certifyOptions(fit.problem.spec(), {.threads = 2}));
+  const Certificate c = certify(fit.problem, fit.x, test::certifyOn(fit.problem, 2));
   EXPECT_TRUE(c.allProven()) << certificateSummary(c);
   // The solution written for it reads back as the same problem and motion.
   const std::string sol = writeFile("sipline_motion_solution.json", motionSolutionText(fit, 10));
@@ -526,7 +525,7 @@ TEST(Motion, AStepsWrenchesAreTheFilesOnTheirWindows) {
         (k.w(r, static_cast<Eigen::Index>(i + 1)) - k.w(r, static_cast<Eigen::Index>(i))) /
             (static_cast<long double>(k.t[i + 1]) - k.t[i])};
   };
-  const Certificate c = certify(p, fit.x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, fit.x, test::certifyOn(p, 2));
   std::map<std::pair<std::string, int>, const CertificateEntry*> by;
   for (const auto& e : c.entries) {
     if (e.interval >= 0) by[{e.constraint, e.interval}] = &e;
@@ -795,7 +794,7 @@ TEST(MotionTrack, AMotionOfTheProblemsOwnSplineIsItsOwnProjection) {
   // solution.json's track block: the deviation of x from the motion (0 here).
   PlanResult r;
   r.x = x;
-  const auto j = nlohmann::json::parse(solutionText(p, r, planOptions(p.spec())));
+  const auto j = nlohmann::json::parse(solutionText(p, r, p.spec().plan));
   ASSERT_TRUE(j.contains("track"));
   EXPECT_LT(j["track"]["deviation"]["max"].get<double>(), 1e-9);
   EXPECT_EQ(j["track"]["weight"].get<double>(), 1.0);

@@ -22,6 +22,7 @@ namespace sipline::sip {
 namespace {
 
 using test::dataProblem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 PlanResult quietPlan(const Problem& p, PlanOptions o,
@@ -64,7 +65,7 @@ double maxTorqueRatio(const Problem& p, const Eigen::VectorXd& x) {
 
 TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   const Problem p = dataProblem("planar_swing.yaml");
-  const PlanOptions o = planOptions(p.spec());
+  const PlanOptions o = p.spec().plan;
   EXPECT_EQ(o.taylor_order, 10);
   EXPECT_TRUE(o.tighten_by_remainder);
   std::vector<AlmIteration> history;
@@ -89,7 +90,7 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
     EXPECT_GE(it.evaluation_seconds, 0.0);
     EXPECT_GE(it.linear_solver_seconds, 0.0);
   }
-  EXPECT_LE(history.back().max_violation, p.spec().solver.constraint_tolerance);
+  EXPECT_LE(history.back().max_violation, p.spec().plan.alm.constraint_tolerance);
 
   // Independent checks of the motion: the two postures, at rest at both ends, T in bounds,
   // torques within their limits at dense samples, and the certificate reproduced from scratch.
@@ -108,7 +109,7 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
   const auto range = test::sampleRows(p, r.x, 2001);
   const int r2 = test::rowIndex(p, "torque[joint2]");
   EXPECT_GT(range.max[r2], 0.95 * p.rows()[r2].hi);
-  const Certificate again = certify(p, r.x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate again = certify(p, r.x, test::certifyOn(p, 1));
   EXPECT_TRUE(again.allProven());
   EXPECT_EQ(again.entries.size(), r.certificate.entries.size());
   EXPECT_DOUBLE_EQ(r.objective, objectiveValue(p, r.x, o.taylor_order));
@@ -118,7 +119,7 @@ TEST(Plan, PlanarSwingBetweenTwoPosturesConvergesAndCertifies) {
 TEST(Plan, PlanarReachOfATipPositionConvergesAndCertifies) {
   // The end posture is a decision block; the tip position at t = T (an instant row) fixes it.
   const Problem p = dataProblem("planar_reach.yaml");
-  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  const PlanResult r = quietPlan(p, p.spec().plan);
   ASSERT_TRUE(converged(r)) << "the planner does not converge on planar_reach.yaml: "
                             << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
@@ -143,7 +144,7 @@ TEST(Plan, InstantTargetsWithinTheirToleranceAreRangesNotEqualities) {
   ASSERT_EQ(spec.constraints.at_instants.size(), 1u);
   const std::vector<AlmIteration> alone = [&] {
     std::vector<AlmIteration> h;
-    quietPlan(Problem(spec), planOptions(spec), &h);
+    quietPlan(Problem(spec), spec.plan, &h);
     return h;
   }();
   InstantSpec second = spec.constraints.at_instants[0];
@@ -153,7 +154,7 @@ TEST(Plan, InstantTargetsWithinTheirToleranceAreRangesNotEqualities) {
   const Problem p(spec);
   ASSERT_EQ(p.instantRows().size(), 3u);
   std::vector<AlmIteration> history;
-  const PlanResult r = quietPlan(p, planOptions(spec), &history);
+  const PlanResult r = quietPlan(p, spec.plan, &history);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   ASSERT_FALSE(history.empty());
   ASSERT_FALSE(alone.empty());
@@ -171,7 +172,7 @@ TEST(Plan, BipedWithDeclaredSolesConvergesAndCertifies) {
   // The left sole's velocity at T / 2 and the toe's height at dense samples are checked on the
   // robot with those frames written into the URDF (fixed links), not through addFrame.
   const Problem p = dataProblem("ankle_biped_step.yaml");
-  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  const PlanResult r = quietPlan(p, p.spec().plan);
   ASSERT_TRUE(converged(r)) << "the planner does not converge on ankle_biped_step.yaml: "
                             << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
@@ -207,7 +208,7 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
   // T / 2. Checked independently: the foot's height at T / 2 and the right hand's pose (held)
   // and the free foot above the ground at dense samples.
   const Problem p = dataProblem("humanoid_lift.yaml");
-  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  const PlanResult r = quietPlan(p, p.spec().plan);
   ASSERT_TRUE(converged(r)) << "the planner does not converge on humanoid_lift.yaml: "
                             << describe(r);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
@@ -241,7 +242,7 @@ TEST(Plan, HumanoidFootLiftConvergesAndCertifies) {
 // first solve is not refined and needs no hint.
 TEST(Plan, SampledViolationMeasuresTheMotionNotItsEnclosures) {
   const Problem p = dataProblem("planar_swing.yaml");
-  const PlanResult r = quietPlan(p, planOptions(p.spec()));
+  const PlanResult r = quietPlan(p, p.spec().plan);
   ASSERT_EQ(r.status, PlanStatus::converged_certified) << describe(r);
   EXPECT_EQ(sampledViolation(p, r.x, 400), 0.0);
   EXPECT_EQ(r.sampled_violation, 0.0);
@@ -264,16 +265,16 @@ TEST(Plan, InfeasibleTorqueLimitsEndWithAStatusNamingTheTorqueRows) {
   // among the worst constraints, and stop after its few outer iterations.
   const Problem p = dataProblem("planar_infeasible.yaml");
   std::vector<AlmIteration> history;
-  const PlanResult r = quietPlan(p, planOptions(p.spec()), &history);
+  const PlanResult r = quietPlan(p, p.spec().plan, &history);
   EXPECT_TRUE(r.status == PlanStatus::infeasible || r.status == PlanStatus::iteration_limit)
       << describe(r);
   // The evidence of `infeasible`: the motion's own values miss the rows (no enclosure is loose),
   // so the plan is not refined, and the hint says what conflicts.
-  EXPECT_GT(r.sampled_violation, std::max(1.0, 1e3 * p.spec().solver.constraint_tolerance))
+  EXPECT_GT(r.sampled_violation, std::max(1.0, 1e3 * p.spec().plan.alm.constraint_tolerance))
       << describe(r);
   ASSERT_EQ(r.refinements.size(), 1u) << describe(r);
   EXPECT_FALSE(r.hint.empty());
-  EXPECT_LE(r.alm.outer_iterations, p.spec().solver.max_outer_iterations) << describe(r);
+  EXPECT_LE(r.alm.outer_iterations, p.spec().plan.alm.max_outer_iterations) << describe(r);
   EXPECT_GT(r.alm.max_violation, 10.0) << describe(r);
   ASSERT_FALSE(r.worst.empty());
   EXPECT_THAT(r.worst.front(), HasSubstr("torque[joint1]"));
@@ -293,13 +294,13 @@ TEST(Plan, GridMethodPlanGetsTheRigorousVerdict) {
   // certificate of the result (certified only if every constraint is proven), whatever the grid
   // believed.
   const Problem p = dataProblem("planar_swing.yaml");
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.method = EvaluationMethod::grid;
   o.grid_points = 10;
   const PlanResult r = quietPlan(p, o);
   ASSERT_TRUE(converged(r)) << "the grid-method planner does not converge on planar_swing.yaml: "
                             << describe(r);
-  const Certificate c = certify(p, r.x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, r.x, test::certifyOn(p, 1));
   EXPECT_EQ(r.certificate.allProven(), c.allProven());
   EXPECT_EQ(r.status == PlanStatus::converged_certified, c.allProven()) << describe(r);
   // The grid is satisfied at its own instants.
@@ -319,7 +320,7 @@ TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotion) {
   // stops (Ceres' relative function tolerance) is sensitive to rounding, so the inner iterations
   // may differ by a few (164 and 151 measured), never the outcome.
   const Problem p = dataProblem("humanoid_lift.yaml");
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   EXPECT_EQ(o.jacobian, JacobianMode::automatic);
   o.jacobian = JacobianMode::jet;
   const PlanResult jet = quietPlan(p, o);
@@ -342,7 +343,7 @@ TEST(Plan, AnalyticAndJetJacobiansPlanTheSameCertifiedMotionWithClearanceRows) {
   // analytic and with Jet Jacobians: the same certified motion (206 inner iterations both ways,
   // cost equal to 4e-11 measured).
   const Problem p = Problem::load(test::examplePath("reach_around.yaml"));
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   // The path measured with the cubic line search; with bisection the two paths part after a few
   // hundred steps (rounding decides some trial steps) and the Jet one stops short of converging.
   o.alm.line_search = LineSearch::cubic;
@@ -382,7 +383,7 @@ contacts:
 solver: )" + iterations + "\n",
                                   "c.yaml", SIPLINE_SIP_TEST_MODELS);
   const Problem p(spec);
-  PlanOptions o = planOptions(p.spec());
+  PlanOptions o = p.spec().plan;
   o.certify = false;
   o.jacobian = JacobianMode::jet;
   const PlanResult jet = quietPlan(p, o);
@@ -399,24 +400,44 @@ solver: )" + iterations + "\n",
 }
 
 TEST(Plan, OptionsComeFromTheProblemFile) {
-  ProblemSpec spec = test::dataSpec("planar_infeasible.yaml");
-  spec.solver.tighten_by_remainder = false;
-  spec.evaluation.method = EvaluationMethod::interval;  // not a planning method: taylor is used
-  const PlanOptions o = planOptions(spec);
+  const ProblemSpec spec = test::dataSpec("planar_infeasible.yaml");
+  const PlanOptions& o = spec.plan;
   EXPECT_EQ(o.method, EvaluationMethod::taylor);
   EXPECT_EQ(o.taylor_order, 5);
-  EXPECT_FALSE(o.tighten_by_remainder);
+  EXPECT_TRUE(o.tighten_by_remainder);
   EXPECT_EQ(o.alm.max_outer_iterations, 12);
   EXPECT_EQ(o.alm.max_inner_iterations, 20);
   EXPECT_DOUBLE_EQ(o.alm.time_limit, 600.0);
   EXPECT_EQ(o.jacobian, JacobianMode::automatic);
-  spec.solver.jacobian = JacobianMode::jet;
-  EXPECT_EQ(planOptions(spec).jacobian, JacobianMode::jet);
-  OptionOverrides flag;
-  flag.jacobian = parseJacobianMode("analytic", "--jacobian");
-  EXPECT_EQ(planOptions(spec, flag).jacobian, JacobianMode::analytic);
   EXPECT_THAT([] { parseJacobianMode("fd", "--jacobian"); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("--jacobian")));
+}
+
+// plan's one validation (PlanOptions::IsValid) refuses a field set wrong in C++, naming it.
+TEST(Plan, RefusesOptionsSetWrongInCodeNamingTheField) {
+  const Problem p(test::dataSpec("planar_infeasible.yaml"));
+  PlanOptions o = p.spec().plan;
+  o.taylor_order = 7;
+  EXPECT_THAT([&] { quietPlan(p, o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("PlanOptions::taylor_order: Taylor order 7 is not built"),
+                        HasSubstr("SIPLINE_SIP_ORDERS"))));
+  o = p.spec().plan;
+  o.alm.threads = -1;
+  EXPECT_THAT([&] { plan(p, o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("PlanOptions::alm.threads: expected an integer in [0, 256], got -1")));
+  o = p.spec().plan;
+  o.certification.max_depth = 21;
+  EXPECT_THAT([&] { quietPlan(p, o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "PlanOptions::certification.max_depth: expected an integer in [0, 20], got 21")));
+  EXPECT_THAT([&] { certify(p, p.initialGuess(), CertifyOptions{.max_depth = 21}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("CertifyOptions::max_depth: expected an integer in [0, 20], got 21")));
+  EXPECT_THAT([&] { evaluate(p, p.initialGuess(), EvaluateOptions{.grid_points = 1}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "EvaluateOptions::grid_points: expected an integer in [2, 20000], got 1")));
 }
 
 }  // namespace

@@ -12,11 +12,12 @@
 namespace {
 
 using sipline::sip::builtTaylorOrders;
+using sipline::sip::CertifyOptions;
 using sipline::sip::checkTaylorOrder;
+using sipline::sip::EvaluateOptions;
 using sipline::sip::kDefaultTaylorOrder;
 using sipline::sip::parseProblem;
 using sipline::sip::PlanOptions;
-using sipline::sip::planOptions;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -43,20 +44,21 @@ TEST(ProblemSpec, MinimalFileGetsDefaults) {
   EXPECT_EQ(p.spline.control_points, 14);
   // The default order is a built one (10 in the default build; with -DSIPLINE_SIP_ORDERS=5 a
   // problem without `order:` runs at 5 instead of being refused).
-  EXPECT_EQ(p.evaluation.taylor_order, kDefaultTaylorOrder);
-  EXPECT_EQ(p.certification.taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(p.evaluate.taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(p.certify.taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(p.plan.certification.taylor_order, kDefaultTaylorOrder);
   EXPECT_NO_THROW(checkTaylorOrder(kDefaultTaylorOrder, "default"));
   EXPECT_EQ(PlanOptions{}.taylor_order, kDefaultTaylorOrder);
-  EXPECT_EQ(planOptions(p).taylor_order, kDefaultTaylorOrder);
+  EXPECT_EQ(p.plan.taylor_order, kDefaultTaylorOrder);
   const std::vector<int>& built = builtTaylorOrders();
   if (std::find(built.begin(), built.end(), 10) != built.end()) {
     EXPECT_EQ(kDefaultTaylorOrder, 10);
   }
-  EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::rigorous);
+  EXPECT_EQ(p.evaluate.remainder, sipline::RemainderMode::rigorous);
   EXPECT_TRUE(p.boundary.rest_at_start);
   EXPECT_FALSE(p.constraints.contact.enabled);
-  EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::automatic);
-  EXPECT_EQ(p.solver.line_search, sipline::sip::LineSearch::bisection);
+  EXPECT_EQ(p.plan.jacobian, sipline::sip::JacobianMode::automatic);
+  EXPECT_EQ(p.plan.alm.line_search, sipline::sip::LineSearch::bisection);
   EXPECT_EQ(p.text, kMinimal);
 }
 
@@ -94,12 +96,14 @@ certification: {max_depth: 2}
   EXPECT_TRUE(std::isnan(v[1]));
   EXPECT_TRUE(std::isnan(v[2]));
   EXPECT_EQ(p.objective.type, sipline::sip::ObjectiveType::torque_squared);
-  EXPECT_EQ(p.evaluation.method, sipline::sip::EvaluationMethod::grid);
-  EXPECT_EQ(p.solver.max_outer_iterations, 3);
-  EXPECT_EQ(p.solver.jacobian, sipline::sip::JacobianMode::jet);
-  EXPECT_EQ(p.solver.line_search, sipline::sip::LineSearch::cubic);
-  EXPECT_EQ(sipline::sip::planOptions(p).alm.line_search, sipline::sip::LineSearch::cubic);
-  EXPECT_EQ(p.certification.max_depth, 2);
+  EXPECT_EQ(p.evaluate.method, sipline::sip::EvaluationMethod::grid);
+  EXPECT_EQ(p.plan.method, sipline::sip::EvaluationMethod::grid);
+  EXPECT_EQ(p.plan.grid_points, 20);
+  EXPECT_EQ(p.plan.alm.max_outer_iterations, 3);
+  EXPECT_EQ(p.plan.jacobian, sipline::sip::JacobianMode::jet);
+  EXPECT_EQ(p.plan.alm.line_search, sipline::sip::LineSearch::cubic);
+  EXPECT_EQ(p.certify.max_depth, 2);
+  EXPECT_EQ(p.plan.certification.max_depth, 2);
 }
 
 TEST(ProblemSpec, UnknownTopLevelKeyNamesKeyAndLine) {
@@ -189,7 +193,7 @@ TEST(ProblemSpec, ADirectoryIsNotAProblemFile) {
 TEST(ProblemSpec, TruncationRemainderIsReachable) {
   const auto p =
       parseProblem(std::string(kMinimal) + "evaluation: {remainder: truncation}\n", "p.yaml", ".");
-  EXPECT_EQ(p.evaluation.remainder, sipline::RemainderMode::truncation);
+  EXPECT_EQ(p.evaluate.remainder, sipline::RemainderMode::truncation);
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {remainder: sloppy}\n"),
               AllOf(HasSubstr("none"), HasSubstr("truncation"), HasSubstr("rigorous")));
 }
@@ -206,9 +210,10 @@ TEST(ProblemSpec, NaNAndOutOfRangeValues) {
               AllOf(HasSubstr("evaluation.order"), HasSubstr("not built"), HasSubstr("5, 10"),
                     HasSubstr("SIPLINE_SIP_ORDERS")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "certification: {order: 13}\n"),
-              AllOf(HasSubstr("certification.order"), HasSubstr("outside [2, 12]")));
+              AllOf(HasSubstr("p.yaml:4:"), HasSubstr("key 'certification.order'"),
+                    HasSubstr("expected an integer in [2, 12], got 13")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {grid_points: 2000000000}\n"),
-              HasSubstr("outside [2, 20000]"));
+              HasSubstr("expected an integer in [2, 20000], got 2000000000"));
   EXPECT_THAT(
       errorOf(std::string(kMinimal) + "constraints: {contact: {frame: s, zmp_x: [0.1, -0.1]}}\n"),
       HasSubstr("min < max"));
@@ -218,7 +223,7 @@ TEST(ProblemSpec, NaNAndOutOfRangeValues) {
 // `subdivisions` when that is more; a budget below the floor is refused naming the key and line.
 TEST(ProblemSpec, TheRefinementBudgetDefaultsToFourAndStartsAtTheFloor) {
   const auto options = [](const std::string& extra) {
-    return planOptions(parseProblem(std::string(kMinimal) + extra, "p.yaml", "/tmp"));
+    return parseProblem(std::string(kMinimal) + extra, "p.yaml", "/tmp").plan;
   };
   EXPECT_EQ(options("").max_subdivisions, 4);
   EXPECT_EQ(options("evaluation: {subdivisions: 8}\n").max_subdivisions, 8);
@@ -229,7 +234,53 @@ TEST(ProblemSpec, TheRefinementBudgetDefaultsToFourAndStartsAtTheFloor) {
       AllOf(HasSubstr("p.yaml:4"), HasSubstr("evaluation.max_subdivisions"),
             HasSubstr("below evaluation.subdivisions (4)")));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "evaluation: {max_subdivisions: 0}\n"),
-              AllOf(HasSubstr("evaluation.max_subdivisions"), HasSubstr("outside [1, 64]")));
+              AllOf(HasSubstr("evaluation.max_subdivisions"),
+                    HasSubstr("expected an integer in [1, 64], got 0")));
+}
+
+// One validation of the options (IsValid, options.hpp), its messages naming where each value
+// came from: a key of the file with its line and column; a field set in C++ after reading names
+// the field itself.
+TEST(ProblemSpec, OptionErrorsNameTheFileKeyLineAndColumn) {
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "evaluation: {threads: 300}\n"),
+            "p.yaml:4:23: key 'evaluation.threads': expected an integer in [0, 256], got 300");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "certification:\n  max_depth: 30\n"),
+            "p.yaml:5:14: key 'certification.max_depth': expected an integer in [0, 20], got 30");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "solver: {constraint_tolerance: 2}\n"),
+            "p.yaml:4:32: key 'solver.constraint_tolerance': expected a number in [1e-14, 1], "
+            "got 2");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "evaluation: {interval_depth: 17}\n"),
+            "p.yaml:4:30: key 'evaluation.interval_depth': expected an integer in [0, 16], got 17");
+  // Read from the file, every copy of a value is valid; set wrong in C++, the field is named.
+  sipline::sip::ProblemSpec p =
+      parseProblem(std::string(kMinimal) + "evaluation: {threads: 3}\n", "p.yaml", ".");
+  EXPECT_EQ(p.plan.alm.threads, 3);
+  EXPECT_EQ(p.plan.certification.threads, 3);
+  EXPECT_EQ(p.evaluate.threads, 3);
+  EXPECT_EQ(p.certify.threads, 3);
+  std::string error;
+  EXPECT_TRUE(p.plan.IsValid(&error, p.option_sources)) << error;
+  p.plan.taylor_order = 7;
+  EXPECT_FALSE(p.plan.IsValid(&error));
+  EXPECT_THAT(error, AllOf(HasSubstr("PlanOptions::taylor_order: Taylor order 7 is not built"),
+                           HasSubstr("SIPLINE_SIP_ORDERS")));
+  p.evaluate.threads = 300;
+  EXPECT_FALSE(p.evaluate.IsValid(&error, p.option_sources));
+  EXPECT_EQ(error,
+            "p.yaml:4:23: key 'evaluation.threads': expected an integer in [0, 256], got 300");
+  EXPECT_FALSE(CertifyOptions{.threads = -1}.IsValid(&error));
+  EXPECT_EQ(error, "CertifyOptions::threads: expected an integer in [0, 256], got -1");
+  EXPECT_TRUE(PlanOptions{}.IsValid(&error) && EvaluateOptions{}.IsValid(&error) &&
+              CertifyOptions{}.IsValid(&error))
+      << error;
+}
+
+// evaluation.method interval evaluates; the optimiser then plans with taylor.
+TEST(ProblemSpec, TheIntervalMethodEvaluatesAndThePlanUsesTaylor) {
+  const auto p =
+      parseProblem(std::string(kMinimal) + "evaluation: {method: interval}\n", "p.yaml", ".");
+  EXPECT_EQ(p.evaluate.method, sipline::sip::EvaluationMethod::interval);
+  EXPECT_EQ(p.plan.method, sipline::sip::EvaluationMethod::taylor);
 }
 
 TEST(ProblemSpec, BadEnumValueListsChoices) {

@@ -274,7 +274,7 @@ TEST(Residuals, DerivativeLimitRowsAreTheCertificateHulls) {
   // point| / T — the certificate's velocity enclosure; same for acceleration.
   const Problem p = dataProblem("planar_reach.yaml");
   const Eigen::VectorXd x = randomX(p, 1.0, 6u);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 1));
   for (int j = 0; j < p.numJoints(); ++j) {
     const std::string joint = p.model().joints()[j].name;
     for (const char* what : {"velocity", "acceleration"}) {
@@ -305,7 +305,7 @@ TEST(Residuals, EveryFiniteVelocityLimitHasRows) {
   const Problem p(spec);
   ASSERT_TRUE(std::isfinite(p.velocityLimits()[0]));
   ASSERT_FALSE(std::isfinite(p.velocityLimits()[1]));
-  const Certificate c = certify(p, p.initialGuess(), certifyOptions(p.spec(), {.threads = 1}));
+  const Certificate c = certify(p, p.initialGuess(), test::certifyOn(p, 1));
   bool certified_joint1 = false;
   for (const auto& e : c.entries)
     certified_joint1 = certified_joint1 || e.constraint == "velocity[joint1]";

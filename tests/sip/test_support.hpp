@@ -50,6 +50,13 @@ inline constexpr bool kSanitized = false;
 // Dense reference instants of the containment tests (the issue asks for 10^4).
 inline constexpr int kDenseSamples = kSanitized ? 2000 : 10000;
 
+// The problem file's certification options of `p`, on `threads` threads.
+inline CertifyOptions certifyOn(const Problem& p, int threads) {
+  CertifyOptions o = p.spec().certify;
+  o.threads = threads;
+  return o;
+}
+
 inline std::string dataPath(const std::string& name) {
   return std::string(SIPLINE_SIP_TEST_DATA) + "/" + name;
 }

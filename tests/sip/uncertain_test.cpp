@@ -143,7 +143,7 @@ TEST(Uncertain, TheBoxCertificateContainsTheRowsAtEveryPayload) {
   const double lo = 0.1, hi = 2.0;
   const Problem p(payloadSpec(lo, hi, kOffset));
   const Eigen::VectorXd x = test::feasibleKick(p);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 2));
   ASSERT_EQ(c.parameters.size(), 1u);
   EXPECT_EQ(c.corners, 2);
   const BSpline spline = p.spline(x);
@@ -195,13 +195,12 @@ TEST(Uncertain, TheBoxCertificateContainsTheRowsAtEveryPayload) {
   EXPECT_EQ(misses(c, &checked, &first), 0) << first;
   // The same check catches a certificate of the nominal payload alone.
   int checked_nominal = 0;
-  const Certificate nominal = certify(p, x, certifyOptions(p.spec(), {.threads = 2}), true);
+  const Certificate nominal = certify(p, x, test::certifyOn(p, 2), true);
   EXPECT_TRUE(nominal.parameters.empty());
   EXPECT_GT(misses(nominal, &checked_nominal, &first), 0);
   EXPECT_GT(checked, 1000);
   // The box is wider than any one payload's: the hull over the corners.
-  const Certificate at_lo =
-      certify(p.atParameters({lo}), x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate at_lo = certify(p.atParameters({lo}), x, test::certifyOn(p, 2));
   ASSERT_EQ(at_lo.entries.size(), c.entries.size());
   int wider = 0;
   for (std::size_t k = 0; k < c.entries.size(); ++k) {
@@ -221,7 +220,7 @@ TEST(Uncertain, ThePointCertificateMissesWhatTheBoxFinds) {
   const double lo = 0.1, hi = 2.0;
   const Problem probe(payloadSpec(lo, hi, kOffset));
   const Eigen::VectorXd x = test::feasibleKick(probe);
-  const auto opts = certifyOptions(probe.spec(), {.threads = 2});
+  const auto opts = test::certifyOn(probe, 2);
   const Certificate light = certify(probe.atParameters({lo}), x, opts);
   const Certificate heavy = certify(probe.atParameters({hi}), x, opts);
   // The torque row the payload changes most: its largest |tau| over the motion at each payload.
@@ -385,7 +384,7 @@ TEST(Uncertain, TheOffsetBoxCertificateContainsTheRowsAtEveryOffset) {
   const double lo = 0.1, hi = 2.0;
   const Problem p(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
   const Eigen::VectorXd x = test::feasibleKick(p);
-  const auto opts = certifyOptions(p.spec(), {.threads = 2});
+  const auto opts = test::certifyOn(p, 2);
   const Certificate c = certify(p, x, opts);
   ASSERT_EQ(c.parameters.size(), 4u);
   EXPECT_EQ(c.corners, 2);  // the mass's; the box is proven whole at each
@@ -469,7 +468,7 @@ TEST(Uncertain, FrictionEntriesOverABoxClaimOnlyTheirLowerEnd) {
   const double lo = 0.1, hi = 2.0;
   const Problem p(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
   const Eigen::VectorXd x = test::feasibleKick(p);
-  const Certificate c = certify(p, x, certifyOptions(p.spec(), {.threads = 2}));
+  const Certificate c = certify(p, x, test::certifyOn(p, 2));
   std::map<int, const CertificateEntry*> friction;
   for (const auto& e : c.entries) {
     if (e.kind == "friction") {
@@ -483,12 +482,11 @@ TEST(Uncertain, FrictionEntriesOverABoxClaimOnlyTheirLowerEnd) {
   EXPECT_THAT(certificateText(p.hash(), c), HasSubstr("\"one_sided\": \"lower\""));
   // The mass range alone (corners only): the same cone, the same mark.
   const Problem mass_only(payloadSpec(lo, hi, Eigen::Vector3d(0.0, 0.0, -0.05)));
-  for (const auto& e :
-       certify(mass_only, x, certifyOptions(mass_only.spec(), {.threads = 2})).entries)
+  for (const auto& e : certify(mass_only, x, test::certifyOn(mass_only, 2)).entries)
     EXPECT_EQ(e.one_sided, e.kind == "friction" ? "lower" : "") << e.constraint;
   // A point range is no box: both ends are claimed.
   const Problem fixed(payloadSpec(0.5, 0.5, Eigen::Vector3d(0.0, 0.0, -0.05)));
-  for (const auto& e : certify(fixed, x, certifyOptions(fixed.spec(), {.threads = 2})).entries)
+  for (const auto& e : certify(fixed, x, test::certifyOn(fixed, 2)).entries)
     EXPECT_EQ(e.one_sided, "") << e.constraint;
 
   const long double mu = p.spec().constraints.contact.friction;
@@ -544,7 +542,7 @@ TEST(Uncertain, ThePointOffsetCertificateMissesWhatTheBoxFinds) {
   const double lo = 0.1, hi = 2.0;
   const Problem probe(offsetBoxSpec(lo, hi, kBoxLo, kBoxHi));
   const Eigen::VectorXd x = test::feasibleKick(probe);
-  const auto opts = certifyOptions(probe.spec(), {.threads = 2});
+  const auto opts = test::certifyOn(probe, 2);
   const Problem centre_probe(payloadSpec(lo, hi, 0.5 * (kBoxLo + kBoxHi)));
   const Certificate at_centre = certify(centre_probe, x, opts);
   // What each torque needs: at the centre (its certificate's enclosures), and over the box

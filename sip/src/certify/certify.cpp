@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "certify/certify_interval.hpp"
@@ -530,8 +531,9 @@ Certificate certify(const Problem& problem, const Eigen::VectorXd& x, const Cert
                     bool nominal_only) {
   const auto start = std::chrono::steady_clock::now();
   Certificate cert;
-  cert.taylor_order = checkTaylorOrder(options.taylor_order, "certify: Taylor order");
-  cert.max_depth = checkRange(options.max_depth, ranges::kCertifyDepth, "certify: max_depth");
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
+  cert.taylor_order = options.taylor_order;
+  cert.max_depth = options.max_depth;
   const ScopedElementaryBackend backend(options.elementary);  // the limits and instants below
   cert.elementary_functions = elementaryBackendName(options.elementary);
   cert.problem_hash = problem.hash();

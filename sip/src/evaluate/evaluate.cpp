@@ -222,6 +222,7 @@ void instantRows(const Problem& problem, const Eigen::VectorXd& x, Evaluation* e
 }  // namespace
 
 Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, const EvaluateOptions& o) {
+  if (std::string error; !o.IsValid(&error)) throw std::invalid_argument(error);
   Evaluation ev;
   ev.enclosures.resize(static_cast<std::size_t>(problem.numIntervals()));
   Failed failed(static_cast<std::size_t>(problem.numIntervals()),

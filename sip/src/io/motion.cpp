@@ -1300,7 +1300,7 @@ std::string motionSolutionText(const MotionFit& fit, int taylor_order) {
   PlanResult r;
   r.status = PlanStatus::converged_certified;
   r.x = fit.x;
-  PlanOptions options = planOptions(fit.problem.spec());
+  PlanOptions options = fit.problem.spec().plan;
   options.taylor_order = taylor_order;
   json j = json::parse(solutionText(fit.problem, r, options));
   j["status"] = "motion";

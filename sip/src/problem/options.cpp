@@ -1,11 +1,12 @@
-// Options derived in one place (see options.hpp).
+// The options' one validation (see options.hpp).
 #include "sipline/sip/options.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "sipline/sip/taylor_orders.hpp"
+#include "util/number_text.hpp"
 
 namespace sipline::sip {
 
@@ -22,7 +23,110 @@ std::string joined(const std::vector<int>& v) {
   return s;
 }
 
+// Checks fields one after the other; the first that fails writes the message (its place from the
+// sources, else the field's qualified name "Type::field") and every later check is skipped.
+class FieldCheck {
+ public:
+  // `prefix`: the qualified name before the field's, "PlanOptions::" or "PlanOptions::alm.".
+  FieldCheck(std::string prefix, const OptionSources& sources, std::string* error)
+      : prefix_(std::move(prefix)), sources_(&sources), error_(error) {}
+
+  // An integer field in `range`.
+  FieldCheck& range(const char* field, int v, OptionRange r) {
+    return require(field, v >= r.min && v <= r.max,
+                   "expected an integer in [" + std::to_string(r.min) + ", " +
+                       std::to_string(r.max) + "], got " + std::to_string(v));
+  }
+  // A number field in [lo, hi] (NaN is outside).
+  FieldCheck& number(const char* field, double v, double lo, double hi) {
+    return require(field, v >= lo && v <= hi,
+                   "expected a number in [" + detail::numberText(lo) + ", " +
+                       detail::numberText(hi) + "], got " + detail::numberText(v));
+  }
+  // A Taylor order this build instantiates.
+  FieldCheck& taylorOrder(const char* field, int v) {
+    range(field, v, ranges::kTaylorOrder);
+    if (ok_) {
+      try {
+        checkTaylorOrder(v, "");
+      } catch (const std::invalid_argument& e) {
+        fail(field, std::string(e.what()).substr(2));  // after checkTaylorOrder's ": "
+      }
+    }
+    return *this;
+  }
+  FieldCheck& require(const char* field, bool holds, const std::string& what) {
+    if (ok_ && !holds) fail(field, what);
+    return *this;
+  }
+  // The fields of a nested options object: "Type::member.field".
+  FieldCheck nested(const char* member) const {
+    FieldCheck c(prefix_ + member + ".", *sources_, error_);
+    c.ok_ = ok_;
+    return c;
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  void fail(const char* field, const std::string& what) {
+    ok_ = false;
+    if (error_ != nullptr) *error_ = sources_->of(prefix_ + field) + ": " + what;
+  }
+
+  std::string prefix_;
+  const OptionSources* sources_;
+  std::string* error_;
+  bool ok_ = true;
+};
+
+bool certifyValid(const CertifyOptions& o, FieldCheck c) {
+  return c.taylorOrder("taylor_order", o.taylor_order)
+      .range("max_depth", o.max_depth, ranges::kCertifyDepth)
+      .range("threads", o.threads, ranges::kThreads)
+      .ok();
+}
+
+bool almValid(const AlmOptions& o, FieldCheck c) {
+  return c.range("max_outer_iterations", o.max_outer_iterations, {1, 10000})
+      .range("max_inner_iterations", o.max_inner_iterations, {1, 100000})
+      .number("constraint_tolerance", o.constraint_tolerance, 1e-14, 1.0)
+      .number("optimality_tolerance", o.optimality_tolerance, 0.0, 1.0)
+      .number("initial_penalty", o.initial_penalty, 1e-12, 1e12)
+      .number("penalty_growth", o.penalty_growth, 1.0, 1e6)
+      .number("max_penalty", o.max_penalty, 1.0, 1e20)
+      .number("time_limit", o.time_limit, 1e-3, 1e7)
+      .range("threads", o.threads, ranges::kThreads)
+      .ok();
+}
+
 }  // namespace
+
+bool EvaluateOptions::IsValid(std::string* error, const OptionSources& sources) const {
+  return FieldCheck("EvaluateOptions::", sources, error)
+      .taylorOrder("taylor_order", taylor_order)
+      .range("grid_points", grid_points, ranges::kGridPoints)
+      .range("interval_depth", interval_depth, ranges::kIntervalDepth)
+      .range("bernstein_depth", bernstein_depth, ranges::kBernsteinDepth)
+      .range("threads", threads, ranges::kThreads)
+      .ok();
+}
+
+bool CertifyOptions::IsValid(std::string* error, const OptionSources& sources) const {
+  return certifyValid(*this, FieldCheck("CertifyOptions::", sources, error));
+}
+
+bool PlanOptions::IsValid(std::string* error, const OptionSources& sources) const {
+  FieldCheck c("PlanOptions::", sources, error);
+  c.require("method", method != EvaluationMethod::interval,
+            "plan supports taylor or grid, got interval")
+      .taylorOrder("taylor_order", taylor_order)
+      .range("grid_points", grid_points, ranges::kGridPoints)
+      .require("safety", safety >= 0.0 && safety < 1.0,
+               "expected a number in [0, 1), got " + detail::numberText(safety))
+      .range("max_subdivisions", max_subdivisions, ranges::kSubdivisions);
+  return c.ok() && almValid(alm, c.nested("alm")) &&
+         certifyValid(certification, c.nested("certification"));
+}
 
 int checkRange(int value, OptionRange range, const std::string& where) {
   if (value < range.min || value > range.max) {
@@ -46,6 +150,18 @@ int checkTaylorOrder(int order, const std::string& where) {
   throw std::invalid_argument(where + ": Taylor order " + std::to_string(order) +
                               " is not built; this build has " + joined(builtTaylorOrders()) +
                               " (CMake option SIPLINE_SIP_ORDERS, any subset of 2..12)");
+}
+
+const char* toString(EvaluationMethod m) {
+  switch (m) {
+    case EvaluationMethod::taylor:
+      return "taylor";
+    case EvaluationMethod::grid:
+      return "grid";
+    case EvaluationMethod::interval:
+      return "interval";
+  }
+  return "interval";
 }
 
 const char* toString(RemainderMode m) {
@@ -89,69 +205,6 @@ JacobianMode parseJacobianMode(const std::string& s, const std::string& where) {
   if (s == "analytic") return JacobianMode::analytic;
   if (s == "jet") return JacobianMode::jet;
   throw std::invalid_argument(where + ": expected auto, analytic or jet, got '" + s + "'");
-}
-
-CertifyOptions certifyOptions(const ProblemSpec& spec, const OptionOverrides& o) {
-  CertifyOptions c;
-  c.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.certification.taylor_order),
-                                    o.taylor_order ? "--order" : "certification.order");
-  c.max_depth = checkRange(o.max_depth.value_or(spec.certification.max_depth),
-                           ranges::kCertifyDepth, "--max-depth");
-  c.threads =
-      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
-  c.elementary =
-      o.fast_libm.value_or(false) ? ElementaryBackend::libm_4ulp : ElementaryBackend::mpfr;
-  return c;
-}
-
-EvaluateOptions evaluateOptions(const ProblemSpec& spec, const OptionOverrides& o) {
-  EvaluateOptions e;
-  e.method = o.method.value_or(spec.evaluation.method);
-  e.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.evaluation.taylor_order),
-                                    o.taylor_order ? "--order" : "evaluation.order");
-  e.remainder = o.remainder.value_or(spec.evaluation.remainder);
-  e.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
-                             ranges::kGridPoints, "--grid-points");
-  e.interval_depth = checkRange(o.interval_depth.value_or(spec.evaluation.interval_depth),
-                                ranges::kIntervalDepth, "--depth");
-  e.threads =
-      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
-  return e;
-}
-
-PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& o) {
-  PlanOptions p;
-  p.method = o.method.value_or(spec.evaluation.method == EvaluationMethod::grid
-                                   ? EvaluationMethod::grid
-                                   : EvaluationMethod::taylor);
-  if (p.method == EvaluationMethod::interval) {
-    throw std::invalid_argument("--method: plan supports taylor or grid, got interval");
-  }
-  p.taylor_order = checkTaylorOrder(o.taylor_order.value_or(spec.evaluation.taylor_order),
-                                    o.taylor_order ? "--order" : "evaluation.order");
-  p.tighten_by_remainder = o.tighten_by_remainder.value_or(spec.solver.tighten_by_remainder);
-  p.jacobian = o.jacobian.value_or(spec.solver.jacobian);
-  p.corners = o.corners.value_or(spec.uncertain.plan_corners);
-  p.grid_points = checkRange(o.grid_points.value_or(spec.evaluation.grid_points),
-                             ranges::kGridPoints, "--grid-points");
-  p.max_subdivisions = spec.evaluation.max_subdivisions > 0
-                           ? spec.evaluation.max_subdivisions
-                           : std::max(4, spec.evaluation.subdivisions);
-  p.alm.max_outer_iterations = spec.solver.max_outer_iterations;
-  p.alm.max_inner_iterations = spec.solver.max_inner_iterations;
-  p.alm.constraint_tolerance = spec.solver.constraint_tolerance;
-  p.alm.initial_penalty = spec.solver.initial_penalty;
-  p.alm.penalty_growth = spec.solver.penalty_growth;
-  p.alm.max_penalty = spec.solver.max_penalty;
-  p.alm.time_limit = spec.solver.time_limit;
-  p.alm.line_search = spec.solver.line_search;
-  p.alm.threads =
-      checkRange(o.threads.value_or(spec.evaluation.threads), ranges::kThreads, "--threads");
-  p.certify = o.certify.value_or(true);
-  p.certification = certifyOptions(spec, o);
-  // The certificate at the end of a plan always uses the problem's certification order.
-  p.certification.taylor_order = spec.certification.taylor_order;
-  return p;
 }
 
 }  // namespace sipline::sip

@@ -28,16 +28,6 @@ std::string SourceLocation::describe() const {
   return s.str();
 }
 
-const char* toString(EvaluationMethod m) {
-  switch (m) {
-    case EvaluationMethod::taylor:
-      return "taylor";
-    case EvaluationMethod::grid:
-      return "grid";
-    default:
-      return "interval";
-  }
-}
 const char* toString(ContactType t) { return t == ContactType::planar ? "planar" : "point"; }
 const char* toString(ObjectiveType t) {
   switch (t) {
@@ -132,17 +122,6 @@ class Reader {
   }
   int integer(const std::string& key, int fallback, OptionRange range) const {
     return integer(key, fallback, range.min, range.max);
-  }
-  // A Taylor order: in [2, 12] and one of the orders this build instantiates.
-  int taylorOrder(const std::string& key, int fallback) const {
-    const int v = integer(key, fallback, ranges::kTaylorOrder);
-    try {
-      checkTaylorOrder(v, "order");
-    } catch (const std::invalid_argument& e) {
-      const std::string what = e.what();
-      fail(has(key) ? node_[key] : node_, join(key), what.substr(what.find(": ") + 2));
-    }
-    return v;
   }
   int integer(const std::string& key, int fallback, int lo, int hi) const {
     const int v = get<int>(key, fallback);
@@ -531,59 +510,131 @@ void readObjective(const Reader& o, ProblemSpec& p) {
   }
 }
 
+// An option's key, when present: its value (checked for its type here, for its range by the
+// options' IsValid at the end of the reading) into each field of `fields`, and the key's place
+// into the sources under each field's qualified name (options.hpp).
+template <class T>
+void fillOption(const Reader& r, const std::string& key, const T& value, ProblemSpec& p,
+                std::initializer_list<std::pair<const char*, T*>> fields) {
+  for (const auto& [name, field] : fields) {
+    *field = value;
+    p.option_sources.set(name, r.where(key).describe());
+  }
+}
+template <class T>
+void fillOption(const Reader& r, const std::string& key, ProblemSpec& p,
+                std::initializer_list<std::pair<const char*, T*>> fields) {
+  if (r.has(key)) fillOption(r, key, r.get<T>(key), p, fields);
+}
+
+// evaluation: the problem's intervals (subdivisions) and the options of evaluate and plan.
 void readEvaluation(const Reader& e, ProblemSpec& p) {
   e.allowOnly({"method", "order", "remainder", "subdivisions", "max_subdivisions", "grid_points",
                "interval_depth", "threads"});
-  p.evaluation.method = e.choice("method", EvaluationMethod::taylor,
-                                 {{"taylor", EvaluationMethod::taylor},
-                                  {"grid", EvaluationMethod::grid},
-                                  {"interval", EvaluationMethod::interval}});
-  p.evaluation.taylor_order = e.taylorOrder("order", kDefaultTaylorOrder);
-  p.evaluation.remainder = e.choice("remainder", RemainderMode::rigorous,
-                                    {{"none", RemainderMode::none},
-                                     {"truncation", RemainderMode::truncation},
-                                     {"rigorous", RemainderMode::rigorous}});
-  p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
-  p.evaluation.max_subdivisions =
-      e.has("max_subdivisions") ? e.integer("max_subdivisions", 0, ranges::kSubdivisions) : 0;
-  if (e.has("max_subdivisions") && p.evaluation.max_subdivisions < p.evaluation.subdivisions) {
-    e.fail(e.raw("max_subdivisions"), "evaluation.max_subdivisions",
-           "value " + std::to_string(p.evaluation.max_subdivisions) +
-               " below evaluation.subdivisions (" + std::to_string(p.evaluation.subdivisions) +
-               "): the refinement budget starts at the floor");
+  PlanOptions& plan = p.plan;
+  EvaluateOptions& ev = p.evaluate;
+  if (e.has("method")) {
+    const auto m = e.choice("method", ev.method,
+                            {{"taylor", EvaluationMethod::taylor},
+                             {"grid", EvaluationMethod::grid},
+                             {"interval", EvaluationMethod::interval}});
+    fillOption(e, "method", m, p, {{"EvaluateOptions::method", &ev.method}});
+    // plan: taylor or grid (the interval method evaluates; the optimiser then uses taylor)
+    fillOption(e, "method", m == EvaluationMethod::grid ? m : EvaluationMethod::taylor, p,
+               {{"PlanOptions::method", &plan.method}});
   }
-  p.evaluation.grid_points = e.integer("grid_points", 100, ranges::kGridPoints);
-  p.evaluation.interval_depth = e.integer("interval_depth", 4, ranges::kIntervalDepth);
-  p.evaluation.threads = e.integer("threads", 0, ranges::kThreads);
+  fillOption<int>(e, "order", p,
+                  {{"PlanOptions::taylor_order", &plan.taylor_order},
+                   {"EvaluateOptions::taylor_order", &ev.taylor_order}});
+  if (e.has("remainder")) {
+    fillOption(e, "remainder",
+               e.choice("remainder", ev.remainder,
+                        {{"none", RemainderMode::none},
+                         {"truncation", RemainderMode::truncation},
+                         {"rigorous", RemainderMode::rigorous}}),
+               p, {{"EvaluateOptions::remainder", &ev.remainder}});
+  }
+  p.evaluation.subdivisions = e.integer("subdivisions", 1, ranges::kSubdivisions);
+  // The refinement budget: the key, else the default or the floor `subdivisions` if more.
+  plan.max_subdivisions = std::max(plan.max_subdivisions, p.evaluation.subdivisions);
+  fillOption<int>(e, "max_subdivisions", p,
+                  {{"PlanOptions::max_subdivisions", &plan.max_subdivisions}});
+  fillOption<int>(e, "grid_points", p,
+                  {{"PlanOptions::grid_points", &plan.grid_points},
+                   {"EvaluateOptions::grid_points", &ev.grid_points}});
+  fillOption<int>(e, "interval_depth", p,
+                  {{"EvaluateOptions::interval_depth", &ev.interval_depth}});
+  fillOption<int>(e, "threads", p,
+                  {{"PlanOptions::alm.threads", &plan.alm.threads},
+                   {"PlanOptions::certification.threads", &plan.certification.threads},
+                   {"EvaluateOptions::threads", &ev.threads},
+                   {"CertifyOptions::threads", &p.certify.threads}});
 }
 
+// solver: the optimiser's options (PlanOptions::alm and the plan's tightening and Jacobians).
 void readSolver(const Reader& s, ProblemSpec& p) {
   s.allowOnly({"max_outer_iterations", "max_inner_iterations", "constraint_tolerance",
                "initial_penalty", "penalty_growth", "max_penalty", "time_limit",
                "tighten_by_remainder", "jacobian", "line_search"});
-  auto& o = p.solver;
-  o.max_outer_iterations = s.integer("max_outer_iterations", o.max_outer_iterations, 1, 10000);
-  o.max_inner_iterations = s.integer("max_inner_iterations", o.max_inner_iterations, 1, 100000);
-  o.constraint_tolerance = s.number("constraint_tolerance", o.constraint_tolerance, 1e-14, 1.0);
-  o.initial_penalty = s.number("initial_penalty", o.initial_penalty, 1e-12, 1e12);
-  o.penalty_growth = s.number("penalty_growth", o.penalty_growth, 1.0, 1e6);
-  o.max_penalty = s.number("max_penalty", o.max_penalty, 1.0, 1e20);
-  o.time_limit = s.number("time_limit", o.time_limit, 1e-3, 1e7);
-  o.tighten_by_remainder = s.get<bool>("tighten_by_remainder", true);
-  o.jacobian = s.choice("jacobian", JacobianMode::automatic,
+  AlmOptions& a = p.plan.alm;
+  fillOption<int>(s, "max_outer_iterations", p,
+                  {{"PlanOptions::alm.max_outer_iterations", &a.max_outer_iterations}});
+  fillOption<int>(s, "max_inner_iterations", p,
+                  {{"PlanOptions::alm.max_inner_iterations", &a.max_inner_iterations}});
+  fillOption<double>(s, "constraint_tolerance", p,
+                     {{"PlanOptions::alm.constraint_tolerance", &a.constraint_tolerance}});
+  fillOption<double>(s, "initial_penalty", p,
+                     {{"PlanOptions::alm.initial_penalty", &a.initial_penalty}});
+  fillOption<double>(s, "penalty_growth", p,
+                     {{"PlanOptions::alm.penalty_growth", &a.penalty_growth}});
+  fillOption<double>(s, "max_penalty", p, {{"PlanOptions::alm.max_penalty", &a.max_penalty}});
+  fillOption<double>(s, "time_limit", p, {{"PlanOptions::alm.time_limit", &a.time_limit}});
+  fillOption<bool>(s, "tighten_by_remainder", p,
+                   {{"PlanOptions::tighten_by_remainder", &p.plan.tighten_by_remainder}});
+  if (s.has("jacobian")) {
+    fillOption(s, "jacobian",
+               s.choice("jacobian", p.plan.jacobian,
                         {{"auto", JacobianMode::automatic},
                          {"analytic", JacobianMode::analytic},
-                         {"jet", JacobianMode::jet}});
-  o.line_search = s.choice("line_search", LineSearch::bisection,
-                           {{"bisection", LineSearch::bisection},
-                            {"cubic", LineSearch::cubic},
-                            {"quadratic", LineSearch::quadratic}});
+                         {"jet", JacobianMode::jet}}),
+               p, {{"PlanOptions::jacobian", &p.plan.jacobian}});
+  }
+  if (s.has("line_search")) {
+    fillOption(s, "line_search",
+               s.choice("line_search", a.line_search,
+                        {{"bisection", LineSearch::bisection},
+                         {"cubic", LineSearch::cubic},
+                         {"quadratic", LineSearch::quadratic}}),
+               p, {{"PlanOptions::alm.line_search", &a.line_search}});
+  }
 }
 
+// certification: the options of certify, and of the certificate at the end of a plan.
 void readCertification(const Reader& c, ProblemSpec& p) {
   c.allowOnly({"order", "max_depth"});
-  p.certification.taylor_order = c.taylorOrder("order", kDefaultTaylorOrder);
-  p.certification.max_depth = c.integer("max_depth", 6, ranges::kCertifyDepth);
+  fillOption<int>(
+      c, "order", p,
+      {{"CertifyOptions::taylor_order", &p.certify.taylor_order},
+       {"PlanOptions::certification.taylor_order", &p.plan.certification.taylor_order}});
+  fillOption<int>(c, "max_depth", p,
+                  {{"CertifyOptions::max_depth", &p.certify.max_depth},
+                   {"PlanOptions::certification.max_depth", &p.plan.certification.max_depth}});
+}
+
+// The options' one validation (IsValid), its messages naming each value's key and place; then
+// the refinement budget against the floor (the problem's subdivisions).
+void checkOptions(const ProblemSpec& p) {
+  std::string error;
+  if (!p.plan.IsValid(&error, p.option_sources) || !p.evaluate.IsValid(&error, p.option_sources) ||
+      !p.certify.IsValid(&error, p.option_sources)) {
+    throw std::invalid_argument(error);
+  }
+  if (p.plan.max_subdivisions < p.evaluation.subdivisions) {
+    throw std::invalid_argument(
+        p.option_sources.of("PlanOptions::max_subdivisions") + ": value " +
+        std::to_string(p.plan.max_subdivisions) + " below evaluation.subdivisions (" +
+        std::to_string(p.evaluation.subdivisions) + "): the refinement budget starts at the floor");
+  }
 }
 
 // A length or coordinate of the geometry within [-kMaxLength, kMaxLength] (finite), else an error
@@ -1000,8 +1051,13 @@ void readPayloadOffset(const Reader& e, PayloadSpec& s) {
   }
 }
 
-void readUncertain(const Reader& u, UncertainSpec& out) {
+void readUncertain(const Reader& u, ProblemSpec& p) {
+  UncertainSpec& out = p.uncertain;
   u.allowOnly({"payload", "mass_scale", "friction", "plan"});
+  if (u.has("plan")) {
+    fillOption(u, "plan", u.choice<bool>("plan", true, {{"corners", true}, {"nominal", false}}), p,
+               {{"PlanOptions::corners", &p.plan.corners}});
+  }
   out.where = u.where();
   for (const auto& e : listOfMaps(u, "payload")) {
     e.allowOnly({"frame", "mass", "nominal", "offset"});
@@ -1056,7 +1112,6 @@ void readUncertain(const Reader& u, UncertainSpec& out) {
     }
     out.frictions.push_back(s);
   }
-  out.plan_corners = u.choice<bool>("plan", true, {{"corners", true}, {"nominal", false}});
   if (out.empty()) u.fail(u.node(), u.path(), "no parameter range (payload, mass_scale, friction)");
 }
 
@@ -1114,8 +1169,9 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
   if (r.has("certification")) readCertification(r.child("certification"), p);
   if (r.has("collisions")) readCollisions(r.child("collisions"), p.collisions);
   readContacts(r, p);
-  if (r.has("uncertain")) readUncertain(r.child("uncertain"), p.uncertain);
+  if (r.has("uncertain")) readUncertain(r.child("uncertain"), p);
   if (r.has("initial_guess")) readInitialGuess(r.child("initial_guess"), p);
+  checkOptions(p);
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "evaluate/remainders.hpp"
@@ -323,7 +324,7 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   const Eigen::VectorXd xi = x0 != nullptr ? *x0 : problem.initialGuess();
-  checkTaylorOrder(options.taylor_order, "plan: Taylor order");
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
   // The evidence of a conflict: the motion's sampled values miss a row by more than its whole
   // limit (a scaled violation of 1: a torque at twice its limit), or 1000 tolerances if more.
   const double tolerance = options.alm.constraint_tolerance;

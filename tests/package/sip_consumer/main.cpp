@@ -29,7 +29,7 @@ certification: {order: 5}
 solver: {max_outer_iterations: 20, max_inner_iterations: 30}
 )";
   const auto problem = sipline::sip::Problem::load(dir + "/arm.yaml");
-  sipline::sip::PlanOptions options = sipline::sip::planOptions(problem.spec());
+  sipline::sip::PlanOptions options = problem.spec().plan;
   options.alm.threads = 1;
   const auto result = sipline::sip::plan(problem, options);
   std::printf("status %s, T = %.3f s, certificate: %s\n", sipline::sip::toString(result.status),

@@ -94,7 +94,7 @@ std::string motionDigest(const std::string& problem_hash, const Eigen::MatrixXd&
 // The digest of X of `problem`.
 std::string motionDigest(const Problem& problem, const Eigen::VectorXd& x);
 
-// Certifies the motion x of `problem` (options: certifyOptions(problem.spec(), overrides)).
+// Certifies the motion x of `problem` (options: a problem file's are ProblemSpec::certify).
 // With uncertain parameters, every row that depends on them is certified at every corner of
 // their box, and proven only when proven at each (docs/method.md, section 9: the rows are affine
 // in the inertial parameters, and each row's set of satisfying parameters is convex, so the

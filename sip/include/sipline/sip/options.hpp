@@ -1,28 +1,46 @@
-// The options of the three algorithms — plan, evaluate, certify — derived in one place.
+// The options of the three operations — plan, evaluate, certify — one object each
+// (PlanOptions, EvaluateOptions, CertifyOptions), its defaults written once (below) and one
+// validation, IsValid (as Ceres' Solver::Options::IsValid).
 //
-// planOptions, evaluateOptions and certifyOptions read the problem file's `evaluation`, `solver`
-// and `certification` sections and apply the command line's overrides (OptionOverrides), each
-// checked against the same range as its YAML key (OptionRange below), so a value is valid or
-// invalid the same way wherever it comes from. The algorithms read only their options.
+// Who fills them:
+//  - the problem file: parseProblem reads the sections `evaluation`, `solver`, `certification`
+//    and the key `uncertain.plan` into ProblemSpec::plan, ::evaluate and ::certify (a key left
+//    out keeps the default written here) and records in ProblemSpec::option_sources where each
+//    value was read;
+//  - the command line (sipline's flags) and Python (keyword arguments, PlanOptions' properties)
+//    set fields of a copy of those, recording the flag or the argument;
+//  - a C++ user sets fields of a copy (or of a default-constructed object).
+// Each filler then calls IsValid with its OptionSources, and the library's plan, evaluate and
+// certify call IsValid once more (without sources: a field set in C++ after the file's check),
+// so a wrong value gets the same message wherever it was set, naming its place: the file's
+// "kick.yaml:12:5: key 'evaluation.order'", the flag "--order", Python's "certify: order", or,
+// with no source recorded, the field itself, "PlanOptions::taylor_order".
 //
 // Two orders that are never the same word: the *spline order* K of the B-splines (problem key
 // `spline.order`, Problem::splineOrder()) and the *Taylor order* N of the Taylor models (keys
 // `evaluation.order`, `certification.order`, the fields `taylor_order` below). The Taylor orders
 // a build can run are those it instantiates: the CMake cache variable SIPLINE_SIP_ORDERS
-// (default "5;10", any subset of 2..12); builtTaylorOrders() lists them.
+// (default "5;10", any subset of 2..12); builtTaylorOrders() lists them, and the default
+// kDefaultTaylorOrder is one of them.
 #pragma once
 
-#include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
-#include "sipline/sip/problem_spec.hpp"
 #include "sipline/sip/solver.hpp"
 #include "sipline/sip/taylor_orders.hpp"
 #include "sipline/taylor/elementary.hpp"
 #include "sipline/taylor/fwd.hpp"
 
 namespace sipline::sip {
+
+enum class EvaluationMethod { taylor, grid, interval };
+// How the optimiser differentiates its interval residual blocks (key `solver.jacobian`):
+// automatic: analytically (rneaDerivatives and frame Jacobians, docs/method.md section 5) where
+// every row of the block has an analytic Jacobian, else with Jets, block by block; analytic:
+// analytically everywhere (an error when a row has none); jet: forward-mode Jets everywhere.
+enum class JacobianMode { automatic, analytic, jet };
 
 // The allowed range of an integer option (inclusive); the comments say why the upper end is there
 // (documented in docs/problem-format.md).
@@ -36,6 +54,8 @@ inline constexpr OptionRange kSubdivisions{1, 64};
 inline constexpr OptionRange kGridPoints{2, 20000};
 // Interval method: 2^depth time boxes per interval, each a full dynamics pass.
 inline constexpr OptionRange kIntervalDepth{0, 16};
+// Bernstein range bounds: de Casteljau subdivision depth of the evaluation's bounds.
+inline constexpr OptionRange kBernsteinDepth{0, 24};
 // Certification: bisection of an undecided box, at most 2^depth boxes per interval.
 inline constexpr OptionRange kCertifyDepth{0, 20};
 inline constexpr OptionRange kThreads{0, 256};  // 0: all cores
@@ -54,29 +74,53 @@ const std::vector<int>& builtTaylorOrders();
 int checkTaylorOrder(int order, const std::string& where);
 
 // Names of the enums as in problem files and on the command line; parse errors name `where`.
+const char* toString(EvaluationMethod m);  // taylor, grid, interval
 const char* toString(RemainderMode m);
 RemainderMode parseRemainderMode(const std::string& s, const std::string& where);
 EvaluationMethod parseEvaluationMethod(const std::string& s, const std::string& where);
 const char* toString(JacobianMode m);  // auto, analytic, jet
 JacobianMode parseJacobianMode(const std::string& s, const std::string& where);
 
+// Where option values came from, for the messages of IsValid: a field's qualified name
+// ("PlanOptions::taylor_order", "PlanOptions::alm.threads", "CertifyOptions::max_depth") -> the
+// place that set it ("kick.yaml:12:5: key 'evaluation.order'", "--order"). A field without an
+// entry was set in code: the message names the field.
+class OptionSources {
+ public:
+  void set(const std::string& field, const std::string& where) { where_[field] = where; }
+  // The place recorded for `field`, else `field` itself.
+  std::string of(const std::string& field) const {
+    const auto it = where_.find(field);
+    return it == where_.end() ? field : it->second;
+  }
+
+ private:
+  std::map<std::string, std::string> where_;
+};
+
 struct EvaluateOptions {
   EvaluationMethod method = EvaluationMethod::taylor;
-  int taylor_order = kDefaultTaylorOrder;
+  int taylor_order = kDefaultTaylorOrder;             // a built order
   RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
-  int grid_points = 100;
-  int interval_depth = 4;
-  int bernstein_depth = 0;
-  int threads = 1;  // 0: all cores
+  int grid_points = 100;                              // instants of the grid method
+  int interval_depth = 4;                             // bisection depth of the interval method
+  int bernstein_depth = 0;  // de Casteljau subdivisions of the Bernstein bounds
+  int threads = 0;          // 0: all cores
+
+  // True when every field is in its range; else false, and *error says which field (its place
+  // in `sources`, else "EvaluateOptions::field") and why.
+  bool IsValid(std::string* error, const OptionSources& sources = {}) const;
 };
 
 struct CertifyOptions {
-  int taylor_order = kDefaultTaylorOrder;  // rigorous Taylor models of this order
+  int taylor_order = kDefaultTaylorOrder;  // rigorous Taylor models of this (built) order
   int max_depth = 6;                       // bisection depth of an undecided interval
   int threads = 0;                         // 0: all cores
   // Who computes sin, cos, exp, ... bounds: MPFR (correctly rounded, directed rounding: rests on
   // no unproven error bound) by default; libm_4ulp (libm widened by 4 ulps) with --fast-libm.
   ElementaryBackend elementary = ElementaryBackend::mpfr;
+
+  bool IsValid(std::string* error, const OptionSources& sources = {}) const;
 };
 
 struct PlanOptions {
@@ -88,7 +132,7 @@ struct PlanOptions {
   // iteration) instead of the coefficient alone (taylor method only).
   bool tighten_by_remainder = true;
   int grid_points = 100;
-  double safety = 2e-3;  // fraction of each limit kept free for certification
+  double safety = 2e-3;  // fraction of each limit kept free for certification, in [0, 1)
   // How the interval blocks are differentiated (taylor method; the grid blocks use Jets).
   JacobianMode jacobian = JacobianMode::automatic;
   // With uncertain parameters (docs/method.md, section 9): the rows that depend on them at every
@@ -98,29 +142,14 @@ struct PlanOptions {
   // Refinement (plan.hpp): when a solve ends without a certified motion and the motion's sampled
   // values give no evidence of a conflict, the optimiser's rows are built again on
   // twice as many intervals per knot span (the certificate keeps the problem's intervals and
-  // bisects them itself), up to this many; 1 or less: no refinement.
+  // bisects them itself), up to this many (in [1, 64]); 1: no refinement. A problem file
+  // without `evaluation.max_subdivisions` gives this default or its `subdivisions` if more.
   int max_subdivisions = 4;
-  AlmOptions alm;
+  AlmOptions alm;  // the solver section (solver.hpp; threads: evaluation.threads)
   bool certify = true;
   CertifyOptions certification;  // the certificate at the end of the plan
-};
 
-// What the command line may override; every value is range-checked (`where` of the error: the
-// flag's name).
-struct OptionOverrides {
-  std::optional<EvaluationMethod> method;
-  std::optional<int> taylor_order;  // --order
-  std::optional<RemainderMode> remainder;
-  std::optional<bool> tighten_by_remainder;
-  std::optional<JacobianMode> jacobian;  // --jacobian
-  std::optional<int> grid_points, interval_depth, max_depth, threads;
-  std::optional<bool> certify;
-  std::optional<bool> corners;    // --uncertain corners | nominal
-  std::optional<bool> fast_libm;  // the certificate's elementary functions from libm + 4 ulps
+  bool IsValid(std::string* error, const OptionSources& sources = {}) const;
 };
-
-PlanOptions planOptions(const ProblemSpec& spec, const OptionOverrides& overrides = {});
-EvaluateOptions evaluateOptions(const ProblemSpec& spec, const OptionOverrides& overrides = {});
-CertifyOptions certifyOptions(const ProblemSpec& spec, const OptionOverrides& overrides = {});
 
 }  // namespace sipline::sip

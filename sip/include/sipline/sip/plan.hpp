@@ -1,6 +1,6 @@
 // Planning: the problem solved by the augmented-Lagrangian method on Ceres (docs/method.md), then
-// certified (certify.hpp). Options: planOptions (options.hpp). Outcomes are a status, not
-// exceptions.
+// certified (certify.hpp). Options: PlanOptions (options.hpp; a problem file's are
+// ProblemSpec::plan). Outcomes are a status, not exceptions.
 #pragma once
 
 #include <functional>

@@ -2,7 +2,9 @@
 //
 // A problem names the robot (URDF and the support link that is fixed to the ground), the spline
 // (order, number of control points, knots), the duration bounds, the boundary conditions, the
-// constraints, the objective and the evaluation / solver / certification options. parseProblem()
+// constraints, the objective and the options of plan, evaluate and certify (options.hpp: the
+// sections evaluation, solver and certification fill ProblemSpec::plan, ::evaluate, ::certify
+// over their defaults, each value's place kept in ::option_sources). parseProblem()
 // reads and validates the YAML: unknown keys, wrong types, missing required keys and values out
 // of range are std::invalid_argument naming the file, line and key. Names of joints and frames
 // are resolved later against the URDF (sip::Problem), again with the line of the key.
@@ -17,8 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "sipline/sip/solver.hpp"
-#include "sipline/sip/taylor_orders.hpp"
+#include "sipline/sip/options.hpp"
 #include "sipline/taylor/fwd.hpp"
 
 namespace sipline::sip {
@@ -32,13 +33,7 @@ struct SourceLocation {
   std::string describe() const;
 };
 
-enum class EvaluationMethod { taylor, grid, interval };
 enum class ObjectiveType { torque_change_squared, torque_squared, none };
-// How the optimiser differentiates its interval residual blocks (key `solver.jacobian`):
-// automatic: analytically (rneaDerivatives and frame Jacobians, docs/method.md section 5) where
-// every row of the block has an analytic Jacobian, else with Jets, block by block; analytic:
-// analytically everywhere (an error when a row has none); jet: forward-mode Jets everywhere.
-enum class JacobianMode { automatic, analytic, jet };
 
 // A frame added to the robot (robot.frames): `name` rigidly attached to `parent` (a URDF link or
 // a frame declared before it), at translation xyz [m] and URDF roll-pitch-yaw rpy [rad] in the
@@ -239,38 +234,10 @@ struct ObjectiveSpec {
   TrackSpec track;  // objective.track
 };
 
+// The problem's own part of the `evaluation` section: its time intervals (the section's other
+// keys are options: ProblemSpec::plan, ::evaluate).
 struct EvaluationSpec {
-  EvaluationMethod method = EvaluationMethod::taylor;
-  int taylor_order = kDefaultTaylorOrder;  // Taylor order N (key `order`; one of the built orders)
-  RemainderMode remainder = RemainderMode::rigorous;  // none, truncation or rigorous
-  int subdivisions = 1;                               // time intervals per knot span
-  // The optimiser's refinement budget: the intervals per knot span its rows may use when their
-  // enclosures are too loose to be met (plan.hpp, refinement); at least `subdivisions`. 0: not
-  // given (4, or `subdivisions` when that is more).
-  int max_subdivisions = 0;
-  int grid_points = 100;   // instants of the grid method
-  int interval_depth = 4;  // bisection depth of the interval method
-  int threads = 0;         // 0: all cores
-};
-
-struct SolverSpec {
-  int max_outer_iterations = 30;
-  int max_inner_iterations = 50;
-  // Scaled violation accepted at convergence: 1e-3 is 0.1 % of a limit, inside the 0.2 % safety
-  // margin the optimiser keeps for the certificate (PlanOptions::safety).
-  double constraint_tolerance = 1e-3;
-  double initial_penalty = 10.0;
-  double penalty_growth = 10.0;
-  double max_penalty = 1e9;
-  double time_limit = 600.0;         // s, wall clock for the whole solve
-  bool tighten_by_remainder = true;  // constrain coefficient + sup(remainder) <= limit
-  JacobianMode jacobian = JacobianMode::automatic;  // key `jacobian`: auto, analytic or jet
-  LineSearch line_search = LineSearch::bisection;   // key `line_search`
-};
-
-struct CertificationSpec {
-  int taylor_order = kDefaultTaylorOrder;  // Taylor order N (key `order`)
-  int max_depth = 6;                       // bisection depth of an undecided interval
+  int subdivisions = 1;  // time intervals per knot span
 };
 
 // collisions: (docs/method.md, section 8). Geometry in a link's frame [m], adding to the covering
@@ -353,7 +320,6 @@ struct UncertainSpec {
   std::vector<PayloadSpec> payloads;         // key `payload`
   std::vector<MassScaleSpec> mass_scales;    // key `mass_scale`
   std::vector<FrictionRangeSpec> frictions;  // key `friction`
-  bool plan_corners = true;  // key `plan`: corners (rows at every corner) or nominal
   SourceLocation where;
   bool empty() const { return payloads.empty() && mass_scales.empty() && frictions.empty(); }
 };
@@ -369,8 +335,13 @@ struct ProblemSpec {
   ConstraintsSpec constraints;
   ObjectiveSpec objective;
   EvaluationSpec evaluation;
-  SolverSpec solver;
-  CertificationSpec certification;
+  // The options of the three operations as this file sets them (options.hpp): `evaluation`,
+  // `solver`, `certification` and `uncertain.plan` over the defaults, and the place of each value
+  // the file gives (for IsValid's messages).
+  PlanOptions plan;
+  EvaluateOptions evaluate;
+  CertifyOptions certify;
+  OptionSources option_sources;
   CollisionsSpec collisions;
   std::vector<ExtraContactSpec> contacts;  // the contacts besides the root's (`contacts`)
   UncertainSpec uncertain;                 // parameter ranges (`uncertain`)
@@ -383,7 +354,6 @@ ProblemSpec loadProblem(const std::string& path);
 ProblemSpec parseProblem(const std::string& yaml, const std::string& source,
                          const std::string& base_dir);
 
-const char* toString(EvaluationMethod m);
 const char* toString(ObjectiveType t);
 const char* toString(ContactType t);
 

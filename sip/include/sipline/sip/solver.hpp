@@ -32,10 +32,14 @@ enum class LinearSolver {
 };
 const char* toString(LinearSolver s);
 
+// The problem file's `solver` section (keys of the same names; docs/problem-format.md) and the
+// solver's own settings; PlanOptions::IsValid checks their ranges.
 struct AlmOptions {
   int max_outer_iterations = 30;
   int max_inner_iterations = 50;
-  double constraint_tolerance = 1e-3;  // as SolverSpec's (problem_spec.hpp)
+  // Scaled violation accepted at convergence: 1e-3 is 0.1 % of a limit, inside the 0.2 % safety
+  // margin the optimiser keeps for the certificate (PlanOptions::safety).
+  double constraint_tolerance = 1e-3;
   // Converged: max violation <= constraint_tolerance, and the inner solve converged (Ceres'
   // tolerances) or the objective changed by at most this fraction since the last outer iteration.
   double optimality_tolerance = 1e-3;
@@ -49,8 +53,8 @@ struct AlmOptions {
   // by 4x (the classical rule).
   bool safeguard_penalty = true;
   double max_penalty = 1e9;
-  double time_limit = 600.0;
-  int threads = 1;
+  double time_limit = 600.0;  // s, wall clock for the whole solve
+  int threads = 0;            // key evaluation.threads; 0: all cores
   // Falls back to dense_qr when the build's Ceres lacks the sparse library asked for.
   LinearSolver linear_solver = LinearSolver::sparse_normal_cholesky;
   // Hand Ceres each residual block with more rows than variables (+1) as the triangular factor
