@@ -689,93 +689,136 @@ void readFrames(const Reader& robot, RobotSpec& out) {
   }
 }
 
+// collisions.geometry[i]: a link's covering spheres and capsules.
+LinkGeometrySpec readLinkGeometry(const Reader& g) {
+  g.allowOnly({"link", "replace", "spheres", "capsules"});
+  LinkGeometrySpec s;
+  s.link = g.get<std::string>("link");
+  s.where = g.where("link");
+  s.replace = g.get<bool>("replace", false);
+  for (const auto& sp : listOfMaps(g, "spheres")) {
+    sp.allowOnly({"centre", "radius"});
+    s.sphere_centres.push_back(finiteVector(sp, "centre"));
+    s.sphere_radii.push_back(positiveRadius(sp, "radius"));
+  }
+  for (const auto& cp : listOfMaps(g, "capsules")) {
+    cp.allowOnly({"a", "b", "radius"});
+    const Eigen::Vector3d a = finiteVector(cp, "a"), b = finiteVector(cp, "b");
+    if (!((a - b).norm() > 0.0)) {
+      cp.fail(cp.raw("b"), cp.path() + ".b",
+              "degenerate capsule: a and b are the same point (give a sphere)");
+    }
+    s.capsule_a.push_back(a);
+    s.capsule_b.push_back(b);
+    s.capsule_radii.push_back(positiveRadius(cp, "radius"));
+  }
+  if (s.replace && s.sphere_radii.empty() && s.capsule_radii.empty()) {
+    g.fail(g.raw("replace"), g.path() + ".replace", "replace: true needs spheres or capsules");
+  }
+  return s;
+}
+
+// The shape keys of an obstacle of type s.type (plane, sphere, capsule, box).
+void readObstacleShape(const Reader& o, ObstacleSpec& s) {
+  switch (s.type) {
+    case ObstacleType::plane:
+      o.allowOnly({"name", "type", "point", "normal"});
+      s.point = finiteVector(o, "point");
+      s.normal = finiteVector(o, "normal");
+      if (!(s.normal.norm() > 0.0))
+        o.fail(o.raw("normal"), o.path() + ".normal", "the normal must not be zero");
+      s.normal.normalize();
+      break;
+    case ObstacleType::sphere:
+      o.allowOnly({"name", "type", "centre", "radius"});
+      s.point = finiteVector(o, "centre");
+      s.radius = positiveRadius(o, "radius");
+      break;
+    case ObstacleType::capsule:
+      o.allowOnly({"name", "type", "a", "b", "radius"});
+      s.point = finiteVector(o, "a");
+      s.b = finiteVector(o, "b");
+      if (!((s.point - s.b).norm() > 0.0)) {
+        o.fail(o.raw("b"), o.path() + ".b",
+               "degenerate capsule: a and b are the same point (give a sphere)");
+      }
+      s.radius = positiveRadius(o, "radius");
+      break;
+    case ObstacleType::box:
+      o.allowOnly({"name", "type", "centre", "half_extents", "rpy"});
+      s.point = finiteVector(o, "centre");
+      s.half_extents = finiteVector(o, "half_extents");
+      if (o.has("rpy")) s.rpy = finiteVector(o, "rpy");
+      for (int k = 0; k < 3; ++k) {
+        if (!(s.half_extents[k] > 0.0)) {
+          o.fail(o.raw("half_extents"), o.path() + ".half_extents",
+                 std::string(s.half_extents[k] < 0.0 ? "a negative half-extent"
+                                                     : "degenerate box: a half-extent of 0") +
+                     " (component " + std::to_string(k) +
+                     "); half-extents are half the box's size, each > 0 [m]");
+        }
+      }
+      break;
+  }
+}
+
+// collisions.obstacles[i]; `names`: the obstacles' names so far (each once).
+ObstacleSpec readObstacle(const Reader& o, std::set<std::string>& names) {
+  ObstacleSpec s;
+  s.name = o.get<std::string>("name");
+  s.where = o.where("name");
+  if (!names.insert(s.name).second)
+    o.fail(o.raw("name"), o.path() + ".name", "duplicate obstacle name '" + s.name + "'");
+  s.type = o.choice<ObstacleType>("type", ObstacleType::sphere,
+                                  {{"plane", ObstacleType::plane},
+                                   {"sphere", ObstacleType::sphere},
+                                   {"capsule", ObstacleType::capsule},
+                                   {"box", ObstacleType::box}});
+  if (!o.has("type")) o.get<std::string>("type");  // required: the missing-key error
+  readObstacleShape(o, s);
+  return s;
+}
+
+// collisions.self: all, except (pairs of link names, each with its place) and clearance.
+void readSelfPairs(const Reader& self, CollisionsSpec& out) {
+  self.allowOnly({"all", "except", "clearance"});
+  out.self_all = self.get<bool>("all", false);
+  if (self.has("clearance")) out.self_clearance = self.number("clearance", 0.0, 0.0, 10.0);
+  if (!self.has("except")) return;
+  const YAML::Node list = self.raw("except");
+  const std::string path = self.path() + ".except";
+  if (!list.IsSequence()) self.fail(list, path, "expected a list of [link, link] pairs");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node e = list[i];
+    const std::string at = path + "[" + std::to_string(i) + "]";
+    if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar()) {
+      self.fail(e, at, "expected a pair of link names [a, b]");
+    }
+    if (e[0].Scalar() == e[1].Scalar()) {
+      self.fail(e, at,
+                "a pair of one link with itself ('" + e[0].Scalar() +
+                    "'): a link is never checked against itself; name two links");
+    }
+    out.self_except.emplace_back(e[0].Scalar(), e[1].Scalar());
+    SourceLocation w = self.where("except");
+    w.key = at;
+    if (e.Mark().line >= 0) {
+      w.line = e.Mark().line + 1;
+      w.column = e.Mark().column + 1;
+    }
+    out.where_except.push_back(w);
+  }
+}
+
 void readCollisions(const Reader& c, CollisionsSpec& out) {
   c.allowOnly({"clearance", "max_excess", "geometry", "obstacles", "pairs", "self"});
   out.where = c.where();
   out.clearance = c.number("clearance", 0.0, 0.0, 10.0);
   out.max_excess = c.number("max_excess", 0.01, 1e-6, 1.0);
-  for (const auto& g : listOfMaps(c, "geometry")) {
-    g.allowOnly({"link", "replace", "spheres", "capsules"});
-    LinkGeometrySpec s;
-    s.link = g.get<std::string>("link");
-    s.where = g.where("link");
-    s.replace = g.get<bool>("replace", false);
-    for (const auto& sp : listOfMaps(g, "spheres")) {
-      sp.allowOnly({"centre", "radius"});
-      s.sphere_centres.push_back(finiteVector(sp, "centre"));
-      s.sphere_radii.push_back(positiveRadius(sp, "radius"));
-    }
-    for (const auto& cp : listOfMaps(g, "capsules")) {
-      cp.allowOnly({"a", "b", "radius"});
-      const Eigen::Vector3d a = finiteVector(cp, "a"), b = finiteVector(cp, "b");
-      if (!((a - b).norm() > 0.0)) {
-        cp.fail(cp.raw("b"), cp.path() + ".b",
-                "degenerate capsule: a and b are the same point (give a sphere)");
-      }
-      s.capsule_a.push_back(a);
-      s.capsule_b.push_back(b);
-      s.capsule_radii.push_back(positiveRadius(cp, "radius"));
-    }
-    if (s.replace && s.sphere_radii.empty() && s.capsule_radii.empty()) {
-      g.fail(g.raw("replace"), g.path() + ".replace", "replace: true needs spheres or capsules");
-    }
-    out.geometry.push_back(std::move(s));
-  }
+  for (const auto& g : listOfMaps(c, "geometry")) out.geometry.push_back(readLinkGeometry(g));
   std::set<std::string> names;
-  for (const auto& o : listOfMaps(c, "obstacles", kMaxObstacles)) {
-    ObstacleSpec s;
-    s.name = o.get<std::string>("name");
-    s.where = o.where("name");
-    if (!names.insert(s.name).second)
-      o.fail(o.raw("name"), o.path() + ".name", "duplicate obstacle name '" + s.name + "'");
-    s.type = o.choice<ObstacleType>("type", ObstacleType::sphere,
-                                    {{"plane", ObstacleType::plane},
-                                     {"sphere", ObstacleType::sphere},
-                                     {"capsule", ObstacleType::capsule},
-                                     {"box", ObstacleType::box}});
-    if (!o.has("type")) o.get<std::string>("type");  // required: the missing-key error
-    switch (s.type) {
-      case ObstacleType::plane:
-        o.allowOnly({"name", "type", "point", "normal"});
-        s.point = finiteVector(o, "point");
-        s.normal = finiteVector(o, "normal");
-        if (!(s.normal.norm() > 0.0))
-          o.fail(o.raw("normal"), o.path() + ".normal", "the normal must not be zero");
-        s.normal.normalize();
-        break;
-      case ObstacleType::sphere:
-        o.allowOnly({"name", "type", "centre", "radius"});
-        s.point = finiteVector(o, "centre");
-        s.radius = positiveRadius(o, "radius");
-        break;
-      case ObstacleType::capsule:
-        o.allowOnly({"name", "type", "a", "b", "radius"});
-        s.point = finiteVector(o, "a");
-        s.b = finiteVector(o, "b");
-        if (!((s.point - s.b).norm() > 0.0)) {
-          o.fail(o.raw("b"), o.path() + ".b",
-                 "degenerate capsule: a and b are the same point (give a sphere)");
-        }
-        s.radius = positiveRadius(o, "radius");
-        break;
-      case ObstacleType::box:
-        o.allowOnly({"name", "type", "centre", "half_extents", "rpy"});
-        s.point = finiteVector(o, "centre");
-        s.half_extents = finiteVector(o, "half_extents");
-        if (o.has("rpy")) s.rpy = finiteVector(o, "rpy");
-        for (int k = 0; k < 3; ++k) {
-          if (!(s.half_extents[k] > 0.0)) {
-            o.fail(o.raw("half_extents"), o.path() + ".half_extents",
-                   std::string(s.half_extents[k] < 0.0 ? "a negative half-extent"
-                                                       : "degenerate box: a half-extent of 0") +
-                       " (component " + std::to_string(k) +
-                       "); half-extents are half the box's size, each > 0 [m]");
-          }
-        }
-        break;
-    }
-    out.obstacles.push_back(std::move(s));
-  }
+  for (const auto& o : listOfMaps(c, "obstacles", kMaxObstacles))
+    out.obstacles.push_back(readObstacle(o, names));
   for (const auto& p : listOfMaps(c, "pairs")) {
     p.allowOnly({"a", "b", "clearance"});
     CollisionPairSpec s;
@@ -787,37 +830,7 @@ void readCollisions(const Reader& c, CollisionsSpec& out) {
     if (p.has("clearance")) s.clearance = p.number("clearance", 0.0, 0.0, 10.0);
     out.pairs.push_back(std::move(s));
   }
-  if (c.has("self")) {
-    const auto self = c.child("self");
-    self.allowOnly({"all", "except", "clearance"});
-    out.self_all = self.get<bool>("all", false);
-    if (self.has("clearance")) out.self_clearance = self.number("clearance", 0.0, 0.0, 10.0);
-    if (self.has("except")) {
-      const YAML::Node list = self.raw("except");
-      const std::string path = self.path() + ".except";
-      if (!list.IsSequence()) self.fail(list, path, "expected a list of [link, link] pairs");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const YAML::Node e = list[i];
-        const std::string at = path + "[" + std::to_string(i) + "]";
-        if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar()) {
-          self.fail(e, at, "expected a pair of link names [a, b]");
-        }
-        if (e[0].Scalar() == e[1].Scalar()) {
-          self.fail(e, at,
-                    "a pair of one link with itself ('" + e[0].Scalar() +
-                        "'): a link is never checked against itself; name two links");
-        }
-        out.self_except.emplace_back(e[0].Scalar(), e[1].Scalar());
-        SourceLocation w = self.where("except");
-        w.key = at;
-        if (e.Mark().line >= 0) {
-          w.line = e.Mark().line + 1;
-          w.column = e.Mark().column + 1;
-        }
-        out.where_except.push_back(w);
-      }
-    }
-  }
+  if (c.has("self")) readSelfPairs(c.child("self"), out);
 }
 
 // A list of [x, y] pairs: a convex polygon with at least 3 vertices and positive area, returned
