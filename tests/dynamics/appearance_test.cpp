@@ -21,8 +21,8 @@ TEST(UrdfAppearance, EveryJointIsAnEdgeAndEveryGeometryIsCounted) {
   const std::string urdf = text.str();
   const auto count = [&](const std::string& pattern) {
     const std::regex re(pattern);
-    return static_cast<int>(std::distance(std::sregex_iterator(urdf.begin(), urdf.end(), re),
-                                          std::sregex_iterator()));
+    return static_cast<int>(
+        std::distance(std::sregex_iterator(urdf.begin(), urdf.end(), re), std::sregex_iterator()));
   };
   const UrdfAppearance a = readUrdfAppearance(path);
   EXPECT_EQ(static_cast<int>(a.edges.size()), count("<joint[\\s>]"));
