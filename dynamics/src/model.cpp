@@ -176,6 +176,7 @@ ModelSummary Model::summary() const {
   s.total_mass = total_mass_;
   s.fixed_joints = fixed_joints_;
   s.floating_joint = floating_joint_;
+  s.free_base = free_base_;
   s.world_link = world_link_;
   for (const Joint& j : tree_joints_) {
     ModelSummary::JointRow r;
@@ -224,6 +225,11 @@ std::string ModelSummary::text() const {
   if (!floating_joint.empty()) {
     os << "free base: floating joint '" << floating_joint << "' from link '" << world_link
        << "' dropped\n";
+  }
+  if (free_base) {
+    os << "free base: coordinates base_x, base_y, base_z, base_yaw, base_pitch, base_roll from "
+          "link '"
+       << root_link << "' (unactuated)\n";
   }
   os << "joints:\n";
   for (const JointRow& j : joints) {

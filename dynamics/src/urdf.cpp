@@ -24,6 +24,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -172,7 +173,7 @@ class ModelBuilder {
   ModelBuilder(const urdf::ModelInterface& urdf, std::string source)
       : urdf_(urdf), source_(std::move(source)) {}
 
-  Model build(const std::string& root_link) {
+  Model build(const std::string& root_link, Model::Base base) {
     checkTree();
     checkJoints();
     for (const auto& [joint_name, joint] : urdf_.joints_) {
@@ -186,18 +187,20 @@ class ModelBuilder {
       if (!urdf_.getRoot()) fail(source_, "the URDF has no root link");
       root = floating_ ? floating_->child_link_name : urdf_.getRoot()->name;
     }
+    const char* what = base == Model::Base::free ? "base" : "root";
     if (floating_ && root == floating_->parent_link_name) {
       fail(source_, "link '" + root + "' is the world side of the floating joint '" +
                         floating_->name +
                         "' (the free base), not a link of the robot: choose "
-                        "another root link (e.g. '" +
-                        floating_->child_link_name + "')");
+                        "another " +
+                        what + " link (e.g. '" + floating_->child_link_name + "')");
     }
     if (urdf_.links_.find(root) == urdf_.links_.end()) {
       std::string names;
       for (const auto& [name, link] : urdf_.links_) names += (names.empty() ? "" : ", ") + name;
-      fail(source_, "unknown root link '" + root + "' (links: " + names + ")");
+      fail(source_, std::string("unknown ") + what + " link '" + root + "' (links: " + names + ")");
     }
+    if (base == Model::Base::free) root = addFreeBase(root);
     model_.name_ = urdf_.getName();
     model_.root_link_ = root;
     model_.source_ = source_;
@@ -228,6 +231,73 @@ class ModelBuilder {
   }
 
  private:
+  // Model::Base::free: a massless world link and six joints to the base link `base`, each
+  // moving a massless link (model.hpp, Model::Base): prismatic along the world's x, y, z, then
+  // revolute about z (yaw), the new y (pitch) and the newest x (roll), so that the base's
+  // placement is the URDF origin xyz rpy of its coordinates. Returns the world link's name (the
+  // floating joint's parent if the URDF has one, else "world").
+  std::string addFreeBase(const std::string& base) {
+    const std::string world = floating_ ? floating_->parent_link_name : "world";
+    const auto taken = [&](const std::string& name) {
+      return urdf_.links_.count(name) != 0 || urdf_.joints_.count(name) != 0;
+    };
+    if (!floating_ && taken(world)) {
+      fail(source_,
+           "the free base's world link is named 'world', but the URDF has a link or "
+           "joint of that name (give it a floating joint to 'world' instead)");
+    }
+    struct Axis {
+      const char* name;
+      int type;
+      urdf::Vector3 axis;
+      double limit;  // position limit [m or rad]; 0: continuous
+    };
+    const Axis axes[] = {{"x", urdf::Joint::PRISMATIC, {1, 0, 0}, 100.0},
+                         {"y", urdf::Joint::PRISMATIC, {0, 1, 0}, 100.0},
+                         {"z", urdf::Joint::PRISMATIC, {0, 0, 1}, 100.0},
+                         {"yaw", urdf::Joint::CONTINUOUS, {0, 0, 1}, 0.0},
+                         {"pitch", urdf::Joint::REVOLUTE, {0, 1, 0}, 1.5},
+                         {"roll", urdf::Joint::REVOLUTE, {1, 0, 0}, 1.5}};
+    std::string parent = world;
+    for (std::size_t k = 0; k < std::size(axes); ++k) {
+      auto j = std::make_unique<urdf::Joint>();
+      j->name = std::string("base_") + axes[k].name;
+      if (taken(j->name) || taken(j->name + "_link")) {
+        fail(source_, "the free base's joint '" + j->name + "' (and its link '" + j->name +
+                          "_link') clashes with a link or joint of the URDF of that name");
+      }
+      j->type = static_cast<decltype(j->type)>(axes[k].type);
+      j->axis = axes[k].axis;
+      j->parent_link_name = parent;
+      j->child_link_name = k + 1 == std::size(axes) ? base : j->name + "_link";
+      if (axes[k].limit > 0.0) {
+        j->limits = std::make_shared<urdf::JointLimits>();
+        j->limits->lower = -axes[k].limit;
+        j->limits->upper = axes[k].limit;
+      }
+      adjacency_[parent].push_back({j.get(), j->child_link_name, false});
+      parent = j->child_link_name;
+      virtual_links_.insert(parent);
+      virtual_joints_.push_back(std::move(j));
+    }
+    virtual_links_.erase(base);
+    virtual_links_.insert(world);
+    return world;
+  }
+
+  bool isFreeBaseJoint(const urdf::Joint& joint) const {
+    for (const auto& v : virtual_joints_) {
+      if (v.get() == &joint) return true;
+    }
+    return false;
+  }
+
+  // The <mimic> of tree joint `name` (null for none, and for the free base's joints).
+  const urdf::JointMimic* mimicOf(const std::string& name) const {
+    const auto it = urdf_.joints_.find(name);
+    return it == urdf_.joints_.end() ? nullptr : it->second->mimic.get();
+  }
+
   // A floating joint is the free base when its parent is a massless URDF root link with no other
   // joint (a simulator's "world"); any other floating joint is refused.
   void checkFloating(const urdf::Joint& joint) {
@@ -388,11 +458,12 @@ class ModelBuilder {
   // Adds link `v.link` to its body: a frame, and its inertia merged into the body's.
   void enter(const Visit& v) {
     visited_.insert(v.link);
-    const urdf::Link& link = *urdf_.links_.at(v.link);
     model_.frames_.push_back(
         Frame{v.link, v.body, v.link_in_body, "", Placement<double>::identity()});
     Body& b = model_.bodies_[static_cast<std::size_t>(v.body)];
-    b.inertia = b.inertia + linkInertia(link, v.link_in_body);
+    if (virtual_links_.count(v.link) == 0) {
+      b.inertia = b.inertia + linkInertia(*urdf_.links_.at(v.link), v.link_in_body);
+    }
     b.links.push_back(v.link);
   }
 
@@ -421,6 +492,7 @@ class ModelBuilder {
     j.limits = limits(joint);
     j.parent_link = joint.parent_link_name;
     j.child_link = joint.child_link_name;
+    j.free_base = isFreeBaseJoint(joint);
     Placement<double> other_in_body;
     if (edge.reversed) {
       j.placement = from.link_in_body * rotationOnly(to_axis);
@@ -500,10 +572,10 @@ class ModelBuilder {
     for (std::size_t j = 0; j < tree.size(); ++j) index[tree[j].name] = static_cast<int>(j);
     int coordinate = 0;
     for (Joint& j : tree) {
-      if (!urdf_.joints_.at(j.name)->mimic) j.coordinate = coordinate++;
+      if (mimicOf(j.name) == nullptr) j.coordinate = coordinate++;
     }
     for (Joint& j : tree) {
-      const urdf::JointMimic* m = urdf_.joints_.at(j.name)->mimic.get();
+      const urdf::JointMimic* m = mimicOf(j.name);
       if (m == nullptr) continue;
       j.mimic = true;
       j.mimicked = m->joint_name;
@@ -518,7 +590,7 @@ class ModelBuilder {
           fail(source_, "joint '" + j.name + "': its <mimic> chain comes back to joint '" + at +
                             "' (a cycle of mimic joints)");
         }
-        m = urdf_.joints_.at(at)->mimic.get();
+        m = mimicOf(at);
       }
       if (!(std::fabs(c) <= kMaxMultiplier && std::fabs(d) <= kMaxLength)) {
         fail(source_, "joint '" + j.name + "': its <mimic> chain to joint '" + at +
@@ -552,6 +624,9 @@ class ModelBuilder {
   std::map<std::string, std::vector<Edge>> adjacency_;
   std::set<std::string> visited_;
   const urdf::Joint* floating_ = nullptr;  // the free-base joint, if any
+  // Model::Base::free: the six joints (and the links) added between the world and the base.
+  std::vector<std::unique_ptr<urdf::Joint>> virtual_joints_;
+  std::set<std::string> virtual_links_;
   Model model_;
 };
 
@@ -710,12 +785,14 @@ UrdfTreeRelease::~UrdfTreeRelease() {
 
 }  // namespace detail
 
-Model Model::fromUrdf(const std::string& urdf, const std::string& root_link) {
+Model Model::fromUrdf(const std::string& urdf, const std::string& root_link, Base base) {
   std::string source;
   const urdf::ModelInterfaceSharedPtr parsed =
       detail::loadUrdf(urdf, "sipline::Model::fromUrdf", source);
   const detail::UrdfTreeRelease release{*parsed};
-  return ModelBuilder(*parsed, source).build(root_link);
+  Model model = ModelBuilder(*parsed, source).build(root_link, base);
+  model.free_base_ = base == Base::free;
+  return model;
 }
 
 }  // namespace sipline

@@ -10,7 +10,7 @@ sipline_add_test(NAME dynamics_test
   SOURCES model_test.cpp kinematics_test.cpp rnea_test.cpp jet_test.cpp contact_test.cpp
     tree_test.cpp passes_test.cpp mimic_test.cpp rnea_derivatives_test.cpp frames_test.cpp
     collision_test.cpp appearance_test.cpp
-    external_wrench_test.cpp
+    external_wrench_test.cpp free_base_test.cpp
   LIBS sipline::dynamics Ceres::ceres
   LABELS dynamics)
 target_compile_definitions(dynamics_test PRIVATE ${_dyn_test_defs})

@@ -59,6 +59,8 @@ struct Joint {
   double multiplier = 1.0;
   double offset = 0.0;
   std::string mimicked;  // the joint its URDF <mimic> names ("" if none)
+  // One of the six coordinates of a free base (Model::Base::free): unactuated, no URDF joint.
+  bool free_base = false;
 };
 
 // A rigid body: URDF links welded together by fixed joints. Body 0 is the root body (fixed to the
@@ -126,6 +128,7 @@ struct ModelSummary {
   std::vector<FrameRow> added_frames;      // Model::addFrame, in the order added
   std::vector<std::string> fixed_joints;   // merged
   std::string floating_joint, world_link;  // dropped free-base joint and link ("" if none)
+  bool free_base = false;                  // Model::Base::free: joints base_x .. base_roll first
 
   std::string text() const;
 };
@@ -160,7 +163,25 @@ class Model {
   // be a tree. Throws std::invalid_argument naming the file (or "<URDF string>") and the link or
   // joint (and field): missing file, malformed XML, unknown root link, not a tree, unsupported
   // joint, bad mimic, a number out of its range or NaN, non-PSD inertia, zero axis, lower > upper.
-  static Model fromUrdf(const std::string& urdf, const std::string& root_link = "");
+  //
+  // Base::free (a floating base, for motions whose supports alternate, as a walk's): the model's
+  // root is a massless world link (the URDF floating joint's parent if there is one, else
+  // "world"), and six joints lead from it to the base link `root_link` (empty: the floating
+  // joint's child, else the URDF's root link), each moving a massless link "<joint>_link":
+  //   base_x, base_y, base_z    prismatic along the world's x, y, z, limits [-100, 100] m,
+  //   base_yaw                  revolute about z, continuous,
+  //   base_pitch, base_roll     revolute about the new y, then the newest x, limits +-1.5 rad,
+  // so the base link's placement in the world is the URDF <origin xyz rpy> of (base_x, base_y,
+  // base_z, base_roll, base_pitch, base_yaw). They come first in joints() (Joint::free_base) and
+  // are not actuated: their generalized forces are what the environment must supply, and
+  // root_wrench is the whole wrench on the robot from the world (at the world origin). Errors
+  // as above, and a URDF without a floating joint that has a link or joint named "world", or a
+  // joint or link named like the six.
+  enum class Base { fixed, free };
+  static Model fromUrdf(const std::string& urdf, const std::string& root_link = "",
+                        Base base = Base::fixed);
+  // Whether the model was built with Base::free (its first six coordinates are the base's).
+  bool hasFreeBase() const { return free_base_; }
 
   // Sizes: nq = nv = number of generalized coordinates (joints()) = numTreeJoints() minus the
   // mimic joints; numTreeJoints() = numBodies() - 1.
@@ -251,6 +272,7 @@ class Model {
   std::string world_link_;
   std::vector<std::string> fixed_joints_;
   Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
+  bool free_base_ = false;
 };
 
 }  // namespace sipline
