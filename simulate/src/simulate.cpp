@@ -209,6 +209,12 @@ SimulateResult simulate(const SimulateOptions& options,
   options.validate();
   const Plan plan = loadPlan(options);
   const sip::Problem& problem = plan.problem;
+  if (problem.freeBase()) {
+    throw std::invalid_argument(
+        options.dir +
+        ": a plan with robot.free_base is not simulated yet (its six base coordinates would "
+        "become MuJoCo's free joint); plan the motion on a fixed root to simulate it");
+  }
   const Model& model = problem.model();
   const double T = problem.duration(plan.x);
   const double D = std::isnan(options.duration) ? T : options.duration;

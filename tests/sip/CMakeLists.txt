@@ -7,7 +7,7 @@ sipline_add_test(NAME sip_test
   SOURCES problem_spec_test.cpp problem_test.cpp evaluate_test.cpp certify_test.cpp residuals_test.cpp
           plan_test.cpp io_test.cpp mimic_test.cpp collisions_test.cpp
           analytic_jacobian_test.cpp dense_kernels_test.cpp alm_test.cpp
-          contacts_test.cpp uncertain_test.cpp motion_test.cpp testing_test.cpp
+          contacts_test.cpp free_base_test.cpp uncertain_test.cpp motion_test.cpp testing_test.cpp
   LIBS sipline::sip GTest::gmock nlohmann_json::nlohmann_json
   LABELS sip)
 # The tests also check sip's private parts (residual blocks, row expressions): sip/src.

@@ -161,7 +161,7 @@ void intervalBoxes(const Problem& p, const BSpline& spline, const BSpline* conta
     cin.rate.resize(tcin.rate.size());
     for (const ExtraContact& c : p.contacts()) {
       if (!c.activeOn(i)) continue;
-      for (int r = c.row; r <= c.envelopeRow(); ++r) {
+      for (int r = c.row; r <= c.lastRow(); ++r) {
         cin.value[r] = bernsteinBound(tcin.value[r]);
         cin.rate[r] = bernsteinBound(tcin.rate[r]);
       }

@@ -121,9 +121,21 @@ MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
       [&](std::size_t, double t, const auto& in, const auto& cin, const auto& external) {
         std::vector<double> row{t};
         row.reserve(out.columns.size());
-        const VectorX<double> tau = rnea(model, data, in[0], in[1], in[2],
-                                         std::span<const ExternalWrench<double>>(external));
-        for (const VectorX<double>* vec : {&in[0], &in[1], &in[2], &tau}) {
+        // With a free base the supports' wrenches are derived (freeBaseDynamics); `acting` holds
+        // every contact's wrench on the robot as envelope times entries.
+        VectorX<double> tau, tau_dot, tree_tau;
+        detail::ContactInputs<double> acting = cin;
+        if (problem.freeBase()) {
+          detail::freeBaseDynamics(problem, in[0], in[1], in[2], in[3], cin, ws, tau, tau_dot,
+                                   tree_tau, acting);
+          data.root_wrench = Force<double>{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+          data.tree_tau = tree_tau;  // no root contact: the supports carry the base
+        } else {
+          tau = rnea(model, data, in[0], in[1], in[2],
+                     std::span<const ExternalWrench<double>>(external));
+        }
+        for (const VectorX<double>* vec :
+             std::initializer_list<const VectorX<double>*>{&in[0], &in[1], &in[2], &tau}) {
           for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
         }
         for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
@@ -135,7 +147,7 @@ MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
         for (const ExtraContact& c : problem.contacts()) {
           const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
           for (int e = 0; e < c.components; ++e) {
-            row.push_back(on ? cin.value[c.envelopeRow()] * cin.value[c.row + e] : 0.0);
+            row.push_back(on ? acting.value[c.envelopeRow()] * acting.value[c.row + e] : 0.0);
           }
         }
         forwardKinematics(model, data, in[0]);

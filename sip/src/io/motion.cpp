@@ -962,6 +962,7 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
         }
       }
       for (int i : xc.envelope_points) W(xc.envelopeRow(), i) = 1.0;
+      if (xc.ramp_row >= 0) W.row(xc.ramp_row) = xc.ramp_points.transpose();
     }
   }
   fit.x = fit.problem.decisionVector(P, T, W);

@@ -13,6 +13,7 @@
 #include "sipline/taylor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -103,6 +104,20 @@ std::string urdfWithRootFrame(
 // gains as a link). Errors blame the key that is wrong: the file (missing, malformed,
 // unsupported) or the root.
 Model loadRobot(const RobotSpec& robot) {
+  if (robot.free_base) {
+    try {
+      return Model::fromUrdf(robot.urdf, robot.base_link, Model::Base::free);
+    } catch (const std::invalid_argument& e) {
+      bool file_loads = true;
+      try {
+        (void)Model::fromUrdf(robot.urdf);
+      } catch (const std::invalid_argument&) {
+        file_loads = false;
+      }
+      failAt(file_loads ? robot.where : robot.urdf_where,
+             std::string("cannot load the robot with a free base: ") + e.what());
+    }
+  }
   if (const FrameSpec* root = declaredFrame(robot, robot.root_link)) {
     try {
       (void)Model::fromUrdf(robot.urdf);
@@ -165,7 +180,13 @@ int Problem::resolveJoint(const std::string& name, const SourceLocation& where) 
     }
   }
   if (!model_->hasJoint(name)) fail(where, "unknown joint '" + name + "' in " + spec_.robot.urdf);
-  return model_->jointIndex(name);
+  const int j = model_->jointIndex(name);
+  if (model_->joint(j).free_base && where.key.find("posture") != std::string::npos) {
+    fail(where, "joint '" + name +
+                    "' is a coordinate of the free base: its value in a posture follows from the "
+                    "support in contact then (its sole on its target), it is not given");
+  }
+  return j;
 }
 
 int Problem::resolveFrame(const std::string& name, const SourceLocation& where) const {
@@ -213,6 +234,7 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     w.key = "boundary.start_posture." + name;
     start_[resolveJoint(name, w)] = value;
   }
+  if (freeBase()) resolveFreeBaseStart();
   end_ = start_;
   for (const auto& [name, value] : spec_.boundary.end_posture) {
     SourceLocation w = spec_.boundary.where;
@@ -464,6 +486,7 @@ Eigen::MatrixXd Problem::contactControlPoints(const Eigen::VectorXd& x) const {
       }
     }
     for (int i : c.envelope_points) p(c.envelopeRow(), i) = 1.0;
+    if (c.ramp_row >= 0) p.row(c.ramp_row) = c.ramp_points.transpose();
   }
   return p;
 }
@@ -486,6 +509,7 @@ std::vector<std::string> Problem::contactRowNames() const {
     const std::string name = contactName(c.index);
     for (int e = 0; e < c.components; ++e) names.push_back(name + "." + kComponent[e]);
     names.push_back(name + ".envelope");
+    if (c.ramp_row >= 0) names.push_back(name + ".transfer");
   }
   return names;
 }
@@ -566,6 +590,7 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
       }
     }
     for (int i : c.envelope_points) expected(c.envelopeRow(), i) = 1.0;
+    if (c.ramp_row >= 0) expected.row(c.ramp_row) = c.ramp_points.transpose();
   }
   for (Eigen::Index r = 0; r < contact.rows(); ++r) {
     for (int c = 0; c < m; ++c) {
@@ -677,7 +702,9 @@ void Problem::buildRows() {
   if (const PowerLimitSpec& s = spec_.constraints.power_limits; std::isfinite(s.max)) {
     std::vector<int> joints;
     for (const auto& name : s.joints) joints.push_back(resolveJoint(name, s.where));
-    for (int j = 0; s.joints.empty() && j < numJoints(); ++j) joints.push_back(j);
+    for (int j = 0; s.joints.empty() && j < numJoints(); ++j) {
+      if (!model_->joint(j).free_base) joints.push_back(j);
+    }
     for (Row& r : detail::jointPowerRows(*model_, joints, s.max)) rows_.push_back(std::move(r));
   }
   addContactRows(data);
@@ -739,7 +766,9 @@ void Problem::addTorqueRows() {
       joints.push_back(resolveJoint(name, c.torque_change.where));
     }
     if (joints.empty()) {
-      for (int j = 0; j < n; ++j) joints.push_back(j);
+      for (int j = 0; j < n; ++j) {
+        if (!model_->joint(j).free_base) joints.push_back(j);
+      }
     }
     const double max = c.torque_change.max;
     for (int j : joints) {
@@ -960,7 +989,9 @@ void Problem::resolveObjective() {
     objective_joints_.push_back(resolveJoint(name, w));
   }
   if (objective_joints_.empty()) {
-    for (int j = 0; j < numJoints(); ++j) objective_joints_.push_back(j);
+    for (int j = 0; j < numJoints(); ++j) {
+      if (!model_->joint(j).free_base) objective_joints_.push_back(j);  // actuated only
+    }
   }
   if (spec_.objective.type == ObjectiveType::torque_change_squared) needs_tau_dot_ = true;
 }
@@ -1006,6 +1037,7 @@ void Problem::resolveContacts(const Data<double>& start_data) {
     x.row = num_contact_rows_;
     num_contact_rows_ += x.components + 1;
     x.frame = resolveFrame(c.frame, c.where);
+    x.support = c.support;
     if (model_->frame(x.frame).body == 0) {
       fail(c.where, "frame '" + c.frame + "' is on the root body (" + model_->rootLink() +
                         "), whose contact is constraints.contact; an extra contact must be on a "
@@ -1046,6 +1078,176 @@ void Problem::resolveContacts(const Data<double>& start_data) {
   // The power of two nearest M g: X and the contact control points convert exactly.
   const double mg = model_->totalMass() * 9.81;
   wrench_unit_ = mg > 0.0 && std::isfinite(mg) ? std::exp2(std::round(std::log2(mg))) : 1.0;
+  if (freeBase()) resolveSupports();
+}
+
+namespace {
+// The free base's coordinates (x, y, z, yaw, pitch, roll) of a base placement.
+std::array<double, 6> baseCoordinates(const Placement<double>& base) {
+  const Eigen::Matrix3d& r = base.rotation;
+  return {base.translation.x(),
+          base.translation.y(),
+          base.translation.z(),
+          std::atan2(r(1, 0), r(0, 0)),
+          std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
+          std::atan2(r(2, 1), r(2, 2))};
+}
+}  // namespace
+
+// q with its free-base coordinates set so that frame `frame` sits at `target` (the world frame).
+Eigen::VectorXd Problem::baseAt(const Placement<double>& target, int frame,
+                                Eigen::VectorXd q) const {
+  for (int k = 0; k < 6; ++k) q[k] = 0.0;
+  Data<double> data(*model_);
+  forwardKinematics(*model_, data, q);
+  updateFramePlacements(*model_, data);
+  // With the base coordinates at 0 the base link is at the world origin, so the frame's
+  // placement is its placement in the base link, X: the base is then target * X^-1.
+  const Placement<double> base =
+      target * inverse(data.frame_placements[static_cast<std::size_t>(frame)]);
+  const std::array<double, 6> b = baseCoordinates(base);
+  for (int k = 0; k < 6; ++k) q[k] = b[static_cast<std::size_t>(k)];
+  return q;
+}
+
+// robot.free_base: the world frame is the first support in contact at t = 0, its sole at the
+// start posture; the base's start coordinates follow.
+void Problem::resolveFreeBaseStart() {
+  const SourceLocation where = spec_.robot.where;
+  if (spec_.constraints.contact.enabled) {
+    fail(spec_.constraints.contact.where,
+         "with robot.free_base the supports are `contacts` entries with `support: true`; "
+         "constraints.contact is the contact of a fixed root (robot.root)");
+  }
+  if (!spec_.uncertain.empty()) {
+    fail(spec_.uncertain.where,
+         "uncertain parameters with robot.free_base are not supported yet: the supports' "
+         "wrenches depend on the model's inertias");
+  }
+  for (const ExtraContactSpec& c : spec_.contacts) {
+    if (!c.support || c.start != 0.0) continue;
+    start_ = baseAt(Placement<double>::identity(), resolveFrame(c.frame, c.where), start_);
+    const Eigen::VectorXd lo = model_->lowerPositionLimits(), hi = model_->upperPositionLimits();
+    for (int k = 0; k < 6; ++k) {
+      if (!(start_[k] >= lo[k] && start_[k] <= hi[k])) {
+        fail(where, "the start posture puts the free base's '" + model_->joint(k).name + "' at " +
+                        detail::numberText(start_[k]) + ", outside its range [" +
+                        detail::numberText(lo[k]) + ", " + detail::numberText(hi[k]) +
+                        "] (the base tilted more than 1.5 rad from the sole of '" + c.frame + "')");
+      }
+    }
+    return;
+  }
+  fail(where,
+       "robot.free_base needs a support in contact at t = 0 (a `contacts` entry with "
+       "`support: true` and a window starting at 0): its sole at the start posture is the world "
+       "frame");
+}
+
+Problem::SupportRoles Problem::supportRoles(const std::vector<char>& active) const {
+  SupportRoles r;
+  int other = -1;
+  for (const ExtraContact& c : contacts_) {
+    if (!c.support || active[static_cast<std::size_t>(c.index)] == 0) continue;
+    (r.carrier < 0 ? r.carrier : other) = c.index;
+  }
+  if (other < 0) return r;
+  const ExtraContact& a = contacts_[static_cast<std::size_t>(r.carrier)];
+  const ExtraContact& b = contacts_[static_cast<std::size_t>(other)];
+  // The one that lifts off first carries; the other takes the weight over (or, both to the end,
+  // the earlier one carries and the other is a free contact).
+  if (b.end < a.end || (b.end == a.end && b.start < a.start)) {
+    r.carrier = b.index;
+    other = a.index;
+  }
+  const ExtraContact& arriving = contacts_[static_cast<std::size_t>(other)];
+  if (arriving.ramp_row >= 0) r.arriving = other;
+  return r;
+}
+
+// robot.free_base: every interval has one or two supports in contact; a support that lifts off
+// inside another's window hands its load to it over their common stretch, through that one's
+// transfer ramp sigma: control points 1 where the basis function reaches past the lift-off t2,
+// else 0 (or 0.5 when the stretch starts at 0, the start's split then free), so that sigma = 0
+// until the touch-down t1 and 1 from t2 on (docs/method.md, section 7, "A free base"). The guess
+// postures' base coordinates follow from the support carrying there.
+void Problem::resolveSupports() {
+  const int m = numControlPoints(), k = splineOrder();
+  for (const ExtraContact& c : contacts_) {
+    if (c.support && c.type != ContactType::planar) {
+      fail(spec_.contacts[static_cast<std::size_t>(c.index)].where,
+           "a support must be a planar contact (a sole: it carries moments too), not a point");
+    }
+  }
+  for (int i = 0; i < numIntervals(); ++i) {
+    int count = 0;
+    std::string names;
+    for (const ExtraContact& c : contacts_) {
+      if (!c.support || !c.activeOn(i)) continue;
+      ++count;
+      names += (names.empty() ? "'" : ", '") + contactName(c.index) + "'";
+    }
+    const auto [ua, ub] = intervalParameter(i);
+    if (count == 0 || count > 2) {
+      std::ostringstream msg;
+      msg << "robot.free_base: on [" << ua << ", " << ub << "] (fractions of T) "
+          << (count == 0 ? "no support is in contact (flight phases are not supported: a "
+                           "`support: true` contact must hold the robot on every interval)"
+                         : "more than two supports are in contact (" + names + ")");
+      fail(spec_.robot.where, msg.str());
+    }
+  }
+  for (ExtraContact& b : contacts_) {
+    if (!b.support) continue;
+    const ExtraContact* leaving = nullptr;
+    for (const ExtraContact& a : contacts_) {
+      if (&a == &b || !a.support) continue;
+      if (a.start < b.end && b.start < a.end && a.end < b.end && a.start <= b.start) {
+        if (leaving != nullptr) {
+          fail(spec_.contacts[static_cast<std::size_t>(b.index)].where_window,
+               "support '" + contactName(b.index) + "' takes over from two supports ('" +
+                   contactName(leaving->index) + "' and '" + contactName(a.index) + "')");
+        }
+        leaving = &a;
+      }
+    }
+    if (leaving == nullptr) continue;
+    const double t1 = b.start, t2 = leaving->end;
+    b.ramp_points = Eigen::VectorXd::Zero(m);
+    for (int i = 0; i < m; ++i) {
+      if (knots_[i + k] > t2) {
+        b.ramp_points[i] = 1.0;
+        if (t1 > 0.0 && knots_[i] < t1) {
+          fail(spec_.contacts[static_cast<std::size_t>(b.index)].where_window,
+               "the double support of '" + contactName(leaving->index) + "' and '" +
+                   contactName(b.index) + "' on [" + detail::numberText(t1) + ", " +
+                   detail::numberText(t2) +
+                   "] is too short to hand the weight over smoothly: it needs at least " +
+                   std::to_string(k - 1) + " knot spans (the spline order less one)");
+        }
+      } else if (t1 == 0.0) {
+        b.ramp_points[i] = 0.5;
+      }
+    }
+    b.ramp_row = 0;  // numbered below
+  }
+  // The contact spline's rows again: each contact's wrench components, its envelope, its ramp.
+  num_contact_rows_ = 0;
+  for (ExtraContact& c : contacts_) {
+    c.row = num_contact_rows_;
+    num_contact_rows_ += c.components + 1;
+    if (c.ramp_row >= 0) c.ramp_row = num_contact_rows_++;
+  }
+  // The guesses' base: where the guess is, the carrying support on its target.
+  for (auto& [at, q] : guess_postures_) {
+    std::vector<char> active(contacts_.size(), 0);
+    for (const ExtraContact& c : contacts_)
+      active[static_cast<std::size_t>(c.index)] = c.activeAt(at);
+    const SupportRoles r = supportRoles(active);
+    if (r.carrier < 0) continue;
+    const ExtraContact& c = contacts_[static_cast<std::size_t>(r.carrier)];
+    q = baseAt(c.target, c.frame, q);
+  }
 }
 
 }  // namespace sipline::sip

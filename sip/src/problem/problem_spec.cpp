@@ -908,7 +908,7 @@ void readPlanarMargins(const Reader& t, ExtraContactSpec& s) {
 void readContacts(const Reader& r, ProblemSpec& p) {
   for (const auto& c : listOfMaps(r, "contacts")) {
     c.allowOnly({"frame", "window", "target", "planar", "point", "min_normal_force",
-                 "position_tolerance", "orientation_tolerance"});
+                 "position_tolerance", "orientation_tolerance", "support"});
     ExtraContactSpec s;
     s.frame = c.get<std::string>("frame");
     s.where = c.where("frame");
@@ -941,6 +941,12 @@ void readContacts(const Reader& r, ProblemSpec& p) {
       t.fail(
           t.raw("mu"), t.path() + ".mu",
           "the friction coefficient mu must be in (0, 10], got " + detail::numberText(s.friction));
+    }
+    s.support = c.get<bool>("support", false);
+    if (s.support && !p.robot.free_base) {
+      c.fail(c.raw("support"), c.path() + ".support",
+             "a support contact carries a free base: it needs robot.free_base (with robot.root "
+             "the root's contact is constraints.contact)");
     }
     s.min_normal_force = c.number("min_normal_force", 0.0, 0.0, 1e9);
     s.position_tolerance = c.number("position_tolerance", 1e-3, 1e-12, 10.0);
@@ -1161,14 +1167,25 @@ ProblemSpec readProblem(const YAML::Node& root, const std::string& source,
                "solver", "certification", "collisions", "contacts", "uncertain", "initial_guess"});
 
   const auto robot = r.child("robot");
-  robot.allowOnly({"urdf", "root", "frames"});
+  robot.allowOnly({"urdf", "root", "free_base", "frames"});
   p.robot.urdf = robot.get<std::string>("urdf");
   if (!p.robot.urdf.empty() && p.robot.urdf.front() != '<' &&
       std::filesystem::path(p.robot.urdf).is_relative()) {
     p.robot.urdf = (std::filesystem::path(base_dir) / p.robot.urdf).lexically_normal().string();
   }
-  p.robot.root_link = robot.get<std::string>("root");
-  p.robot.where = robot.where("root");
+  if (robot.has("free_base")) {
+    if (robot.has("root")) {
+      robot.fail(robot.raw("free_base"), robot.path() + ".free_base",
+                 "give either robot.root (a support fixed to the ground) or robot.free_base (a "
+                 "floating base held by its `support` contacts), not both");
+    }
+    p.robot.free_base = true;
+    p.robot.base_link = robot.get<std::string>("free_base");
+    p.robot.where = robot.where("free_base");
+  } else {
+    p.robot.root_link = robot.get<std::string>("root");
+    p.robot.where = robot.where("root");
+  }
   p.robot.urdf_where = robot.where("urdf");
   readFrames(robot, p.robot);
 

@@ -31,6 +31,15 @@ struct Expressions {
   std::vector<S> objective;  // one per Problem::numObjectiveFactors()
 };
 
+// With a free base (Problem::freeBase): the torques (and rates) with the supports' derived
+// wrenches acting, and in `rows_in` the contact inputs the rows read (expressions.hxx,
+// supportWrenches): each support's wrench is rows_in's envelope times its wrench entries.
+template <class S>
+void freeBaseDynamics(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
+                      const VectorX<S>& a, const VectorX<S>& jerk, const ContactInputs<S>& contacts,
+                      Workspace<S>& ws, VectorX<S>& tau, VectorX<S>& tau_dot, VectorX<S>& tree_tau,
+                      ContactInputs<S>& rows_in);
+
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
                         const VectorX<S>& a, const VectorX<S>& jerk,

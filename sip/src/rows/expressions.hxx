@@ -11,14 +11,17 @@ namespace sipline::sip::detail {
 
 // The extra contacts' wrenches on the robot w = s w^ (and w' = s' w^ + s w^' with the torque
 // rate) in their frames' axes, for the contacts in their phase: into `external` (no rate) or
-// `external_dual` (value and rate).
+// `external_dual` (value and rate). With a free base, the supports that carry or take over the
+// load (Problem::supportRoles, `roles`) are left out: their wrenches are derived.
 template <class S>
 void contactWrenches(const Problem& problem, const ContactInputs<S>& contacts,
                      std::vector<ExternalWrench<S>>& external,
-                     std::vector<ExternalWrench<Dual<S>>>& external_dual) {
+                     std::vector<ExternalWrench<Dual<S>>>& external_dual,
+                     const Problem::SupportRoles& roles = {}) {
   const bool with_rate = problem.needsTorqueDerivative();
   for (const ExtraContact& c : problem.contacts()) {
     if (!contacts.active[static_cast<std::size_t>(c.index)]) continue;
+    if (c.index == roles.carrier || c.index == roles.arriving) continue;
     const S& s = contacts.value[c.envelopeRow()];
     const S& s_rate = contacts.rate[c.envelopeRow()];
     ExternalWrench<S> e{c.frame, {}};
@@ -83,6 +86,193 @@ void objectiveFactors(const Problem& problem, const RowInputs<S>& in, std::vecto
   }
 }
 
+// A free base (docs/method.md, section 7, "A free base"): W, the wrench the world must exert on
+// the robot (the root wrench at the world origin, the free contacts' wrenches already acting),
+// goes to the supports. Alone, the carrier c takes it: w_c = X_c^-1 W. With an arriving support
+// b and its ramp sigma, and X_b w^_b its free wrench in the world,
+//   w_b = sigma (W + (1 - sigma) X_b w^_b),   w_c = W - w_b = (1 - sigma) (W - sigma X_b w^_b),
+// so w_b = 0 at touch-down (sigma = 0), w_c = 0 at lift-off (sigma = 1), their sum is W. The
+// rows read the bracketed wrenches (w^ = the wrench over its factor, in the contact's axes: a
+// cone or a CoP row holds for w iff for w^ where the factor is > 0, and stays provable where
+// the factor vanishes); the factors take the envelopes' place. D is S, or Dual<S> with the
+// rates. `place` gives a frame's placement (world), `wrench_hat` a contact's w^ as a Force<D>.
+template <class D>
+struct SupportWrenches {
+  Force<D> carrier_hat, arriving_hat;      // what the rows read, in the frames' axes
+  Force<D> carrier_world, arriving_world;  // on the robot, world axes, about the world origin
+  D carrier_factor = D(1.0), arriving_factor = D(0.0);
+};
+
+// a + s b, componentwise.
+template <class D>
+Force<D> plusScaled(const Force<D>& a, const D& s, const Force<D>& b) {
+  Force<D> r;
+  for (int k = 0; k < 3; ++k) {
+    r.linear[k] = a.linear[k] + s * b.linear[k];
+    r.angular[k] = a.angular[k] + s * b.angular[k];
+  }
+  return r;
+}
+
+template <class D>
+SupportWrenches<D> supportWrenches(const Force<D>& world, const Placement<D>& carrier,
+                                   const Placement<D>* arriving, const Force<D>* arriving_free,
+                                   const D* sigma) {
+  SupportWrenches<D> r;
+  if (arriving == nullptr) {
+    r.carrier_hat = actInv(carrier, world);
+    r.carrier_world = world;
+    return r;
+  }
+  const Force<D> free_world = act(*arriving, *arriving_free);
+  const D one_less = D(1.0) - *sigma;
+  const Force<D> b_hat = plusScaled(world, one_less, free_world);
+  const Force<D> c_hat = plusScaled(world, D(0.0) - *sigma, free_world);
+  r.arriving_hat = actInv(*arriving, b_hat);
+  r.carrier_hat = actInv(carrier, c_hat);
+  for (int k = 0; k < 3; ++k) {
+    r.arriving_world.linear[k] = *sigma * b_hat.linear[k];
+    r.arriving_world.angular[k] = *sigma * b_hat.angular[k];
+    r.carrier_world.linear[k] = one_less * c_hat.linear[k];
+    r.carrier_world.angular[k] = one_less * c_hat.angular[k];
+  }
+  r.carrier_factor = one_less;
+  r.arriving_factor = *sigma;
+  return r;
+}
+
+// tau -= J^T w for a wrench w on the robot at a point of body `body` (world axes, about the world
+// origin): its virtual work through each joint from the body to the root, z . (n - o x f) for a
+// revolute joint and z . f for a prismatic one, with the joint's axis z and origin o the body
+// frame's of the last forwardKinematics in `data`. Mimic joints: each tree joint's share
+// (tree_tau, when given) and its coordinate's generalized force times the multiplier.
+template <class D>
+void subtractVirtualWork(const Model& model, const Data<D>& data, int body, const Force<D>& w,
+                         VectorX<D>& tau, VectorX<D>* tree_tau) {
+  for (int b = body; b > 0; b = model.body(b).parent) {
+    const Joint& j = model.treeJoints()[static_cast<std::size_t>(b - 1)];
+    const Placement<D>& pl = data.body_placements[static_cast<std::size_t>(b)];
+    D g(0.0);
+    if (j.type == JointType::revolute) {
+      const Vector3<D>& o = pl.translation;
+      const Vector3<D>& f = w.linear;
+      const D m[3] = {w.angular[0] - (o[1] * f[2] - o[2] * f[1]),
+                      w.angular[1] - (o[2] * f[0] - o[0] * f[2]),
+                      w.angular[2] - (o[0] * f[1] - o[1] * f[0])};
+      g = pl.rotation(0, 2) * m[0] + pl.rotation(1, 2) * m[1] + pl.rotation(2, 2) * m[2];
+    } else {
+      g = pl.rotation(0, 2) * w.linear[0] + pl.rotation(1, 2) * w.linear[1] +
+          pl.rotation(2, 2) * w.linear[2];
+    }
+    if (tree_tau != nullptr) (*tree_tau)[b - 1] -= g;
+    tau[j.coordinate] -= j.multiplier == 1.0 ? g : D(j.multiplier * g);
+  }
+}
+
+// The free-base dynamics: rnea with the free contacts (the torques tau0 and W), W to the supports
+// (supportWrenches), and their virtual work taken off tau0 (subtractVirtualWork: the torques
+// with them acting; an rnea with them would leave a root wrench of 0 up to rounding). `rows_in`
+// gets the contact inputs the rows read: the supports' bracketed wrenches and their factors as
+// envelopes.
+template <class S>
+void freeBaseDynamics(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
+                      const VectorX<S>& a, const VectorX<S>& jerk, const ContactInputs<S>& contacts,
+                      Workspace<S>& ws, VectorX<S>& tau, VectorX<S>& tau_dot, VectorX<S>& tree_tau,
+                      ContactInputs<S>& rows_in) {
+  const Model& model = problem.model();
+  const Problem::SupportRoles roles = problem.supportRoles(contacts.active);
+  if (roles.carrier < 0) {
+    throw std::logic_error("freeBaseDynamics: no support in contact (Problem::resolveSupports)");
+  }
+  const ExtraContact& c = problem.contacts()[static_cast<std::size_t>(roles.carrier)];
+  const ExtraContact* b =
+      roles.arriving < 0 ? nullptr : &problem.contacts()[static_cast<std::size_t>(roles.arriving)];
+  std::vector<ExternalWrench<S>> external;
+  std::vector<ExternalWrench<Dual<S>>> external_dual;
+  contactWrenches(problem, contacts, external, external_dual, roles);
+  rows_in = contacts;
+  const bool mimic = model.hasMimicJoints();
+  // The supports' wrenches on D (S, or Dual<S> with the rates) from W and the placements in
+  // `data` (of the last forwardKinematics); their virtual work off `t` (and `tt`).
+  const auto supports = [&](auto& data, const auto& world, auto& t, auto* tt, const auto& make) {
+    using D = std::decay_t<decltype(world.linear[0])>;
+    const auto place = [&](int frame) -> const Placement<D>& {
+      return data.frame_placements[static_cast<std::size_t>(frame)];
+    };
+    Force<D> free;
+    D sigma(0.0);
+    if (b != nullptr) {
+      for (int k = 0; k < 6; ++k) {
+        D w = k < b->components ? make(b->row + k) : D(0.0);
+        (k < 3 ? free.linear[k] : free.angular[k - 3]) = std::move(w);
+      }
+      sigma = make(b->ramp_row);
+    }
+    const SupportWrenches<D> sw =
+        supportWrenches(world, place(c.frame), b ? &place(b->frame) : nullptr, b ? &free : nullptr,
+                        b ? &sigma : nullptr);
+    const auto value_of = [](const D& x) -> const S& {
+      if constexpr (std::is_same_v<D, S>) {
+        return x;
+      } else {
+        return x.value;
+      }
+    };
+    const auto store = [&](const ExtraContact& k, const Force<D>& hat, const D& factor) {
+      for (int e = 0; e < k.components; ++e) {
+        rows_in.value[k.row + e] = value_of(e < 3 ? hat.linear[e] : hat.angular[e - 3]);
+      }
+      rows_in.value[k.envelopeRow()] = value_of(factor);
+    };
+    store(c, sw.carrier_hat, sw.carrier_factor);
+    subtractVirtualWork(model, data, model.frame(c.frame).body, sw.carrier_world, t, tt);
+    if (b != nullptr) {
+      store(*b, sw.arriving_hat, sw.arriving_factor);
+      subtractVirtualWork(model, data, model.frame(b->frame).body, sw.arriving_world, t, tt);
+    }
+  };
+  if (problem.needsTorqueDerivative()) {
+    using D = Dual<S>;
+    auto d = rneaDerivative(model, ws.dual, q, v, a, jerk,
+                            std::span<const ExternalWrench<D>>(external_dual));
+    Force<D> world;
+    VectorX<D> t(d.tau.size()), tt;
+    for (int k = 0; k < 3; ++k) {
+      world.linear[k] = D(d.root_wrench.linear[k], d.root_wrench_dot.linear[k]);
+      world.angular[k] = D(d.root_wrench.angular[k], d.root_wrench_dot.angular[k]);
+    }
+    for (Eigen::Index j = 0; j < t.size(); ++j) t[j] = D(d.tau[j], d.tau_dot[j]);
+    if (mimic) {
+      tt.resize(d.tree_tau.size());
+      for (Eigen::Index j = 0; j < tt.size(); ++j) tt[j] = D(d.tree_tau[j], d.tree_tau_dot[j]);
+    }
+    VectorX<D> qd(q.size());
+    for (Eigen::Index j = 0; j < q.size(); ++j) qd[j] = D(q[j], v[j]);
+    forwardKinematics(model, ws.dual, qd);
+    updateFramePlacements(model, ws.dual);
+    supports(ws.dual, world, t, mimic ? &tt : nullptr,
+             [&](int row) { return D(contacts.value[row], contacts.rate[row]); });
+    tau.resize(t.size());
+    tau_dot.resize(t.size());
+    for (Eigen::Index j = 0; j < t.size(); ++j) {
+      tau[j] = std::move(t[j].value);
+      tau_dot[j] = std::move(t[j].tangent);
+    }
+    if (mimic) {
+      tree_tau.resize(tt.size());
+      for (Eigen::Index j = 0; j < tt.size(); ++j) tree_tau[j] = std::move(tt[j].value);
+    }
+  } else {
+    tau = rnea(model, ws.plain, q, v, a, std::span<const ExternalWrench<S>>(external));
+    if (mimic) tree_tau = ws.plain.tree_tau;
+    const Force<S> world = ws.plain.root_wrench;
+    forwardKinematics(model, ws.plain, q);
+    updateFramePlacements(model, ws.plain);
+    supports(ws.plain, world, tau, mimic ? &tree_tau : nullptr,
+             [&](int row) { return S(contacts.value[row]); });
+  }
+}
+
 template <class S>
 void computeExpressions(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
                         const VectorX<S>& a, const VectorX<S>& jerk,
@@ -98,11 +288,25 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
     throw std::logic_error("computeExpressions: the contact inputs do not match the problem's " +
                            std::to_string(extra.size()) + " extra contacts");
   }
+  VectorX<S> tau, tau_dot, tree_tau;  // tree_tau: every tree joint's own torque (mimic joints)
+  if (problem.freeBase()) {
+    ContactInputs<S> rows_in;
+    freeBaseDynamics(problem, q, v, a, jerk, contacts, ws, tau, tau_dot, tree_tau, rows_in);
+    if (!problem.rowFrames().empty()) {
+      forwardKinematics(model, ws.plain, q);
+      updateFramePlacements(model, ws.plain);
+    }
+    const Vector3<S> none;
+    const RowInputs<S> in{problem, v, tau, tau_dot, tree_tau, none, none, ws.plain.frame_placements,
+                          rows_in};
+    for (std::size_t r = 0; r < rows.size(); ++r) out->rows[r] = rowValue(rows[r], in);
+    objectiveFactors(problem, in, out->objective);
+    return;
+  }
   std::vector<ExternalWrench<S>> external;
   std::vector<ExternalWrench<Dual<S>>> external_dual;
   contactWrenches(problem, contacts, external, external_dual);
 
-  VectorX<S> tau, tau_dot, tree_tau;  // tree_tau: every tree joint's own torque (mimic joints)
   Force<S> wrench;
   if (problem.needsTorqueDerivative()) {
     auto d = rneaDerivative(model, ws.dual, q, v, a, jerk,

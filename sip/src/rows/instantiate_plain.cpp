@@ -13,5 +13,10 @@ template void computeExpressions<Interval>(const Problem&, const VectorX<Interva
                                            const VectorX<Interval>&, const VectorX<Interval>&,
                                            const VectorX<Interval>&, const ContactInputs<Interval>&,
                                            Workspace<Interval>&, Expressions<Interval>*);
+template void freeBaseDynamics<double>(const Problem&, const VectorX<double>&,
+                                       const VectorX<double>&, const VectorX<double>&,
+                                       const VectorX<double>&, const ContactInputs<double>&,
+                                       Workspace<double>&, VectorX<double>&, VectorX<double>&,
+                                       VectorX<double>&, ContactInputs<double>&);
 
 }  // namespace sipline::sip::detail

@@ -70,7 +70,7 @@ ContactInputs<TaylorModel<N, M>> spanContactInputs(const Problem& p, const BSpli
   for (const ExtraContact& c : contacts) {
     if (!c.activeOn(interval)) continue;
     in.active[static_cast<std::size_t>(c.index)] = 1;
-    for (int r = c.row; r <= c.envelopeRow(); ++r) {
+    for (int r = c.row; r <= c.lastRow(); ++r) {
       in.value[r] = basis.combine(0, contact_spline->controlPoints(), r);
       in.rate[r] = basis.combine(1, contact_spline->controlPoints(), r);
     }

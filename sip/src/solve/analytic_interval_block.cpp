@@ -894,6 +894,11 @@ class AnalyticIntervalResidual final : public LabelledBlock {
 }  // namespace
 
 std::string analyticJacobianSupport(const Problem& problem, int interval) {
+  if (problem.freeBase()) {
+    return "interval " + std::to_string(interval) +
+           ": a free base's support wrenches are derived from the dynamics (no analytic "
+           "Jacobian of them yet)";
+  }
   // The chain rule covers the span's control-point columns and the duration: a block that uses
   // any other parameter block (e.g. contact wrenches) is not differentiated here.
   std::vector<int> cols;

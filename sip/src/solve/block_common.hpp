@@ -136,7 +136,16 @@ ContactInputs<T> contactInputsAt(const Problem& p, const std::vector<char>& acti
     }
     in.value[c.envelopeRow()] = constant<T>(s);
     in.rate[c.envelopeRow()] = constant<T>(ds);
-    for (int e = 0; e <= c.components; ++e) in.rate[c.row + e] = in.rate[c.row + e] * inv_t;
+    if (c.ramp_row >= 0) {  // a support's transfer ramp (fixed control points)
+      double r = 0.0, dr = 0.0;
+      for (int col : cols) {
+        r += basis(0, col) * c.ramp_points[col];
+        dr += basis(1, col) * c.ramp_points[col];
+      }
+      in.value[c.ramp_row] = constant<T>(r);
+      in.rate[c.ramp_row] = constant<T>(dr);
+    }
+    for (int e = c.row; e <= c.lastRow(); ++e) in.rate[e] = in.rate[e] * inv_t;
   }
   return in;
 }

@@ -80,6 +80,16 @@ struct ExtraContact {
   // envelope s_c at row + components.
   int row = -1;
   int envelopeRow() const { return row + components; }
+  // The contact's last row: the envelope's, or its transfer ramp's right after it.
+  int lastRow() const { return ramp_row >= 0 ? ramp_row : envelopeRow(); }
+  // robot.free_base: a support (ExtraContactSpec::support). One that touches down while another
+  // support is in contact and lifts off inside its window takes the weight over through the
+  // transfer ramp sigma (docs/method.md, section 7, "A free base"): its row of the contact
+  // spline (-1 if none: else envelopeRow() + 1) and its fixed control points there (0, 0.5 or
+  // 1).
+  bool support = false;
+  int ramp_row = -1;
+  Eigen::VectorXd ramp_points;
   // Whether the contact acts on evaluation interval i (its phase), or at u = t / T.
   bool activeOn(int interval) const {
     return interval >= first_interval && interval <= last_interval;
@@ -206,6 +216,16 @@ class Problem {
   const std::vector<ClearanceTerm>& clearanceTerms() const { return clearance_terms_; }
   // The contacts besides the root's, resolved (docs/method.md, section 7).
   const std::vector<ExtraContact>& contacts() const { return contacts_; }
+  // robot.free_base (Model::hasFreeBase): where `active` (per contacts(), ContactInputs::active)
+  // says which contacts are in their phase, the support that carries what the dynamics leave
+  // (the wrench the world must exert, less the free contacts'), and the support that takes it
+  // over through its transfer ramp (-1 if none; docs/method.md, section 7, "A free base"). A
+  // support in contact that is neither is a free contact there (two supports to the end).
+  struct SupportRoles {
+    int carrier = -1, arriving = -1;
+  };
+  SupportRoles supportRoles(const std::vector<char>& active) const;
+  bool freeBase() const { return model_->hasFreeBase(); }
   // Joints whose d tau / dt enters the objective (empty when the objective is not on it).
   const std::vector<int>& objectiveJoints() const { return objective_joints_; }
   // The contact-wrench term's integrand factors (objective.contact_wrench_weight, docs/method.md
@@ -308,6 +328,9 @@ class Problem {
   void resolveWrenchObjective();
   void resolveTrack();  // sip/src/io/motion.cpp (it reads the motion)
   void resolveContacts(const Data<double>& start_data);
+  void resolveFreeBaseStart();
+  void resolveSupports();
+  Eigen::VectorXd baseAt(const Placement<double>& target, int frame, Eigen::VectorXd q) const;
   void resolveUncertain();
   void checkFrictionRanges() const;
 

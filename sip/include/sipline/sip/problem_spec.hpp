@@ -46,9 +46,14 @@ struct FrameSpec {
 };
 
 struct RobotSpec {
-  std::string urdf;               // path, resolved relative to the problem file
-  std::string root_link;          // support link fixed to the ground (the paper: the right foot)
-  SourceLocation where;           // of robot.root: an unknown or unusable root link
+  std::string urdf;       // path, resolved relative to the problem file
+  std::string root_link;  // support link fixed to the ground (the paper: the right foot)
+  SourceLocation where;   // of robot.root: an unknown or unusable root link
+  // robot.free_base (instead of robot.root): a floating base at this link ("" the URDF's root,
+  // or its floating joint's child), Model::Base::free; its supports are `contacts` entries with
+  // `support: true` (docs/method.md, section 7, "A free base").
+  bool free_base = false;
+  std::string base_link;
   SourceLocation urdf_where;      // of robot.urdf: a missing, malformed or unsupported URDF
   std::vector<FrameSpec> frames;  // added to the model before any name is resolved
 };
@@ -199,6 +204,9 @@ struct ExtraContactSpec {
   // the wrench on the whole window, not vanishing at its ends: the envelope s_c is then 1 on the
   // window (its control points are the wrench points), so that w_c = w^_c there.
   bool envelope_whole_window = false;
+  // With robot.free_base: a support (a foot), which carries what the dynamics leave to the
+  // supports (docs/method.md, section 7, "A free base"); otherwise an error.
+  bool support = false;
   SourceLocation where;         // the `frame` key
   SourceLocation where_window;  // the `window` key
   SourceLocation where_target;  // the `target` key (or the entry)
