@@ -466,5 +466,77 @@ contacts:
   }
 }
 
+TEST(Residuals, FreeBaseBlocksTrackTheSupportsAndTheirJacobiansMatchFiniteDifferences) {
+  // A free base (docs/method.md, section 7, "A free base"): the right foot hands the load over
+  // to the left between 0.2 and 0.6 through the left's transfer ramp. The optimiser's blocks
+  // (Jets) read the ramp as the certificate does: their Bernstein hull holds the rows' samples
+  // at the Chebyshev nodes, before, during and after the transfer; and their Jacobians, through
+  // the supports' derived wrenches and the torque rates, match central differences.
+  const std::string yaml = R"(robot: {urdf: hrp2_like.urdf, free_base: BODY}
+spline: {order: 5, control_points: 14}
+duration: {min: 1.0, max: 4.0, initial: 2.0}
+boundary:
+  end_at_start_posture: false
+  start_posture: {RLEG_JOINT2: -0.3, RLEG_JOINT3: 0.6, RLEG_JOINT4: -0.3, LLEG_JOINT2: -0.3, LLEG_JOINT3: 0.6, LLEG_JOINT4: -0.3}
+constraints:
+  torque_limits: {scale: 1.0}
+  torque_change: {joints: [RLEG_JOINT3, LLEG_JOINT3], max: 1.0e4}
+objective: {type: torque_change_squared, contact_wrench_weight: 5.0}
+contacts:
+  - {frame: r_sole, window: [0, 0.6], target: window_start, support: true, planar: &s {polygon: [[-0.08, -0.06], [0.12, -0.06], [0.12, 0.06], [-0.08, 0.06]]}, min_normal_force: 10}
+  - {frame: l_sole, window: [0.2, 1], target: {position: [0, 0.12, 0], rpy: [0, 0, 0]}, support: true, planar: *s, min_normal_force: 10}
+)";
+  const Problem p(parseProblem(yaml, "f.yaml", SIPLINE_SIP_TEST_MODELS));
+  const Eigen::VectorXd x = randomX(p, 0.03, 4u);
+  test::Sampler s(p, x);
+  const double T = p.duration(x);
+  ResidualOptions o;
+  o.taylor_order = 5;
+  for (int i : {1, 4, 8}) {  // single support, transfer, single support on the left
+    SCOPED_TRACE("interval " + std::to_string(i));
+    const auto block = makeIntervalResidual(p, i, o, nullptr);
+    const Eigen::VectorXd v = valuesAt(p, *block, x);
+    std::vector<double> bmin(p.rows().size(), HUGE_VAL), bmax(p.rows().size(), -HUGE_VAL);
+    int k = 0;
+    for (std::size_t r = 0; r < p.rows().size(); ++r) {
+      if (!p.rowActive(static_cast<int>(r), i)) continue;
+      const Row& row = p.rows()[r];
+      for (int c = 0; c <= o.taylor_order; ++c) {
+        if (std::isfinite(row.hi)) {
+          const double b = v[k++] / row.scale + row.hi;
+          bmin[r] = std::min(bmin[r], b);
+          bmax[r] = std::max(bmax[r], b);
+        }
+        if (std::isfinite(row.lo)) {
+          const double b = row.lo - v[k++] / row.scale;
+          bmin[r] = std::min(bmin[r], b);
+          bmax[r] = std::max(bmax[r], b);
+        }
+      }
+    }
+    const auto [ua, ub] = p.intervalParameter(i);
+    int checked = 0;
+    for (int node = 0; node <= o.taylor_order; ++node) {
+      const double sk =
+          std::cos((2.0 * node + 1.0) * std::numbers::pi / (2.0 * (o.taylor_order + 1)));
+      const auto& ex = s.at((0.5 * (ua + ub) + 0.5 * (ub - ua) * sk) * T, i);
+      for (std::size_t r = 0; r < p.rows().size(); ++r) {
+        if (!std::isfinite(bmin[r])) continue;
+        const double unit = 1.0 / p.rows()[r].scale;
+        EXPECT_GE(ex.rows[r], bmin[r] - 1e-9 * unit) << p.rows()[r].name << " node " << node;
+        EXPECT_LE(ex.rows[r], bmax[r] + 1e-9 * unit) << p.rows()[r].name << " node " << node;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100);
+    if (!test::kSanitized || i == 4) expectJacobianMatchesFiniteDifferences(p, *block, x);
+  }
+  auto state = std::make_shared<Tightening>();
+  state->objective_scale = 0.01;
+  const auto blocks = makeGridResiduals(p, 11, state);
+  SCOPED_TRACE("grid instant 3");
+  expectJacobianMatchesFiniteDifferences(p, *blocks[3], x);
+}
+
 }  // namespace
 }  // namespace sipline::sip
