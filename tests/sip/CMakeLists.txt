@@ -48,7 +48,7 @@ set_tests_properties(sip.cli.plan_swing PROPERTIES FIXTURES_SETUP sip_swing)
 # The kick end to end: Release only (scripts/test.sh leaves label e2e out of the sanitizer run).
 foreach(case plan_kick plan_kick_jacobians plan_kick_paper plan_kick_fast plan_kick_infeasible plan_reach_around plan_kick_selfcollide
              plan_kick_payload plan_kick_payload_box plan_squat plan_step plan_lean_reach
-             plan_lean_unrefined plan_g1_squat plan_arm7_continuation)
+             plan_lean_unrefined plan_g1_squat plan_arm7_continuation plan_free_base_squat)
   add_test(NAME sip.cli.${case}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ${case} $<TARGET_FILE:sipline>
             "${CMAKE_CURRENT_SOURCE_DIR}/data" "${_sip_cli_root}")

@@ -410,6 +410,29 @@ assert s[0]["status"] == "not_converged" and s[0]["outer_iterations"] < 30, s[0]
 PY
     ;;
 
+  plan_free_base_squat)
+    # A free base end to end (label e2e): the squat on both feet with the pelvis floating
+    # (data/free_base_squat.yaml) plans and certifies with the defaults; the six base
+    # coordinates come first, the feet's sampled normal forces carry the weight at rest, and
+    # the pelvis is 10 cm down at mid-duration.
+    run 0 "$sipline" inspect "$data/free_base_squat.yaml"
+    expect_out "free base: coordinates base_x"
+    run 0 "$sipline" plan "$data/free_base_squat.yaml" --out out --threads 2 --progress quiet
+    expect_out "^status: converged_certified"
+    expect_out "certificate: [0-9]+ proven, 0 violated, 0 undecided"
+    python3 - out <<'PY' || fail "the free-base squat's wrenches or pelvis are off"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/trajectory.csv")))
+s = json.load(open(sys.argv[1] + "/solution.json"))
+assert s["joints"][:6] == ["base_x", "base_y", "base_z", "base_yaw", "base_pitch", "base_roll"], s["joints"][:6]
+mg = 58.0 * 9.81
+for r in (rows[0], rows[-1]):  # at rest: the feet carry the weight
+    fz = float(r["w:r_sole.Fz"]) + float(r["w:l_sole.Fz"])
+    assert abs(fz - mg) < 1e-6 * mg, (r["t"], fz)
+z0 = float(rows[0]["q:base_z"])
+assert min(float(r["q:base_z"]) for r in rows) < z0 - 0.10, z0
+PY
+    ;;
   plan_g1_squat)
     # The G1-like biped (models/g1_like.urdf, label e2e): it loads (35 moving joints, 8 of them
     # mimic finger joints, 34.5 kg), and a squat on it with the default solver settings

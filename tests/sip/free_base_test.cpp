@@ -121,6 +121,10 @@ TEST(FreeBase, KeysAndErrorsNameTheirPlace) {
               HasSubstr("a support must be a planar contact"));
   EXPECT_THAT(problemError(replaced(kHandOver, "window: [0.2, 1]", "window: [0.5, 1]")),
               HasSubstr("too short to hand the weight over"));
+  // A foot that touches down and lifts off while the other carries (a tap): no hand-over.
+  EXPECT_THAT(problemError(replaced(replaced(kHandOver, "window: [0, 0.6]", "window: [0, 1]"),
+                                    "window: [0.2, 1]", "window: [0.2, 0.7]")),
+              HasSubstr("neither hands the load over"));
   EXPECT_THAT(problemError(replaced(kShift, "torque_limits: {scale: 1.0}",
                                     "torque_limits: {scale: 1.0}\nuncertain: {mass_scale: [{link: "
                                     "BODY, scale: [0.9, 1.1]}]}")),

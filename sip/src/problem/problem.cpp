@@ -1197,6 +1197,24 @@ void Problem::resolveSupports() {
       fail(spec_.robot.where, msg.str());
     }
   }
+  // Two supports in contact together: one lifts off inside the other's window (a hand-over), or
+  // both stay to the end.
+  for (const ExtraContact& x : contacts_) {
+    for (const ExtraContact& y : contacts_) {
+      if (&x == &y || !x.support || !y.support || !(x.start < y.end && y.start < x.end)) continue;
+      const bool x_first = x.end < y.end || (x.end == y.end && x.start <= y.start);
+      if (!x_first) continue;
+      const bool hand_over = x.end < y.end && x.start <= y.start;
+      const bool to_the_end = x.end == 1.0 && y.end == 1.0;
+      if (!hand_over && !to_the_end) {
+        fail(spec_.contacts[static_cast<std::size_t>(y.index)].where_window,
+             "supports '" + contactName(x.index) + "' and '" + contactName(y.index) +
+                 "' are in contact together, but neither hands the load over to the other (one "
+                 "must touch down while the other carries and lift off inside the other's "
+                 "window), nor do both stay to the end");
+      }
+    }
+  }
   for (ExtraContact& b : contacts_) {
     if (!b.support) continue;
     const ExtraContact* leaving = nullptr;

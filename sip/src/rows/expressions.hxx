@@ -292,9 +292,17 @@ void computeExpressions(const Problem& problem, const VectorX<S>& q, const Vecto
   if (problem.freeBase()) {
     ContactInputs<S> rows_in;
     freeBaseDynamics(problem, q, v, a, jerk, contacts, ws, tau, tau_dot, tree_tau, rows_in);
-    if (!problem.rowFrames().empty()) {
-      forwardKinematics(model, ws.plain, q);
-      updateFramePlacements(model, ws.plain);
+    // The placements of its forward kinematics for the rows (with torque rates, the values of its
+    // Dual placements).
+    if (problem.needsTorqueDerivative()) {
+      for (std::size_t k = 0; k < ws.plain.frame_placements.size(); ++k) {
+        const Placement<Dual<S>>& d = ws.dual.frame_placements[k];
+        Placement<S>& pl = ws.plain.frame_placements[k];
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) pl.rotation(i, j) = d.rotation(i, j).value;
+          pl.translation[i] = d.translation[i].value;
+        }
+      }
     }
     const Vector3<S> none;
     const RowInputs<S> in{problem, v, tau, tau_dot, tree_tau, none, none, ws.plain.frame_placements,
