@@ -54,6 +54,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <sipline/sip.hpp>
@@ -116,9 +117,12 @@ class HermiteSimpson final : public Ipopt::TNLP {
     torque_row_.assign(static_cast<std::size_t>(n), -1);
     for (std::size_t r = 0; r < p.rows().size(); ++r) {
       const Row& row = p.rows()[r];
-      if (row.type == RowType::torque) {
+      // The row's kind (the traits table's name, the certificate's "kind"): the joint torques
+      // are variables of this transcription, their rates a difference of knots.
+      const std::string_view kind = rowTraits(row.type).name;
+      if (kind == "torque") {
         torque_row_[static_cast<std::size_t>(row.joint)] = static_cast<int>(r);
-      } else if (row.type == RowType::torque_change) {
+      } else if (kind == "torque_change") {
         change_rows_.push_back(static_cast<int>(r));
       } else {
         path_rows_.push_back(static_cast<int>(r));
