@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <sipline/bspline.hpp>
+#include <sipline/sip/options.hpp>  // toString(RemainderMode)
 #include <sipline/taylor.hpp>
 #include <sstream>
 
@@ -13,18 +14,6 @@
 namespace sipline::python {
 
 namespace {
-
-const char* modeName(RemainderMode m) {
-  switch (m) {
-    case RemainderMode::none:
-      return "none";
-    case RemainderMode::truncation:
-      return "truncation";
-    case RemainderMode::rigorous:
-      return "rigorous";
-  }
-  return "?";
-}
 
 template <class T>
 std::string text(const T& x) {
@@ -121,10 +110,10 @@ py::class_<TaylorModel<N, M>> bindModelClass(py::module_& m, const char* name) {
   using Coefficients = typename TM::Coefficients;
   py::class_<TM> c(m, name);
   c.doc() = std::string("Univariate Taylor model of order ") + std::to_string(N) +
-            ", remainder mode " + modeName(M) +
+            ", remainder mode " + sip::toString(M) +
             ": a polynomial in s = (t - c) / r on the time domain plus an interval remainder.";
   c.attr("order") = N;
-  c.attr("mode") = modeName(M);
+  c.attr("mode") = sip::toString(M);
   c.def(py::init<double>(), py::arg("value"), "A constant without domain.")
       .def(py::init<const Interval&>(), py::arg("value"))
       .def(py::init([name](const ArrayLike& coefficients, const Interval& remainder,
