@@ -29,9 +29,10 @@ const char* toString(Status s) {
       return "proven";
     case Status::violated:
       return "violated";
-    default:
+    case Status::undecided:
       return "undecided";
   }
+  return "undecided";  // not an enumerator (the switch names every one: -Werror=switch)
 }
 
 namespace {
