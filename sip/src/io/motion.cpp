@@ -215,57 +215,65 @@ Interpolation parseInterpolation(const std::string& text, const std::string& whe
                               list + ")");
 }
 
-MotionKnots readMotionKnots(const std::string& path, double step) {
-  if (!(step >= 0.0) || !std::isfinite(step)) {
-    throw std::invalid_argument("--step " + numberText(step) +
-                                ": the step must be a positive finite number of seconds");
-  }
-  const std::string bytes = readBytes(path, "motion file");
-  MotionKnots out;
-  out.source = path;
-  out.digest = sha256(bytes);
-  std::istringstream in(bytes);
-  std::string line;
-  int number = 0;
+namespace {
+
+// A knot file's header: its column names, the line they are on, and what each column is.
+struct KnotColumns {
   std::vector<std::string> header;
-  int header_line = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    // A UTF-8 byte-order mark (spreadsheets and some writers put one first) is not a column name.
-    if (number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
-    if (trim(line).empty()) continue;
-    header = csvFields(line);
-    header_line = number;
-    break;
-  }
-  if (header.empty()) throw std::invalid_argument(path + ": the motion file is empty");
-  // What each column is: -1 ignored, 0 t, 1 + 3 j + d: joint j's derivative d (q, qd, qdd).
-  const auto col = [&](std::size_t c) {
-    return path + ":" + std::to_string(header_line) + ": column " + std::to_string(c + 1) + " '" +
-           header[c] + "'";
-  };
-  std::vector<int> role(header.size(), -1);
-  std::vector<int> wrench_of(header.size(), -1);  // a w: column's wrench row
-  std::map<std::string, int> joint_index;
+  int line = 0;
+  // -1 ignored, 0 t, 1 + 3 j + d: joint j's derivative d (q, qd, qdd).
+  std::vector<int> role;
+  std::vector<int> wrench_of;           // a w: column's wrench row (-1: none)
   std::array<std::vector<int>, 3> has;  // per derivative: the joints with a column
   int t_col = -1;
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    const std::string& h = header[c];
+};
+
+// The first line that is not blank (a UTF-8 byte-order mark removed), split into fields; empty
+// when the file has none. `number` counts the lines read.
+std::vector<std::string> headerFields(std::istream& in, int* number, int* header_line) {
+  std::string line;
+  while (std::getline(in, line)) {
+    ++*number;
+    // A UTF-8 byte-order mark (spreadsheets and some writers put one first) is not a column name.
+    if (*number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
+    if (trim(line).empty()) continue;
+    *header_line = *number;
+    return csvFields(line);
+  }
+  return {};
+}
+
+// What each header column is; the joints and wrench rows into `out` in the columns' order.
+KnotColumns classifyColumns(std::vector<std::string> header, int header_line,
+                            const std::string& path, MotionKnots& out) {
+  KnotColumns k;
+  k.header = std::move(header);
+  k.line = header_line;
+  const std::vector<std::string>& hd = k.header;
+  const auto col = [&](std::size_t c) {
+    return path + ":" + std::to_string(header_line) + ": column " + std::to_string(c + 1) + " '" +
+           hd[c] + "'";
+  };
+  k.role.assign(hd.size(), -1);
+  k.wrench_of.assign(hd.size(), -1);
+  std::map<std::string, int> joint_index;
+  for (std::size_t c = 0; c < hd.size(); ++c) {
+    const std::string& h = hd[c];
     for (std::size_t e = 0; e < c; ++e) {
-      if (header[e] == h) {
+      if (hd[e] == h) {
         throw std::invalid_argument(col(c) + ": repeated (also column " + std::to_string(e + 1) +
                                     ")");
       }
     }
     if (h == "t") {
-      t_col = static_cast<int>(c);
-      role[c] = 0;
+      k.t_col = static_cast<int>(c);
+      k.role[c] = 0;
       continue;
     }
     if (h.starts_with("w:")) {
       // An extra contact's wrench component (fitMotion checks the names against the problem).
       if (h.size() == 2) throw std::invalid_argument(col(c) + ": no wrench row after the prefix");
-      wrench_of[c] = static_cast<int>(out.wrenches.size());
+      k.wrench_of[c] = static_cast<int>(out.wrenches.size());
       out.wrenches.push_back(h.substr(2));
       continue;
     }
@@ -295,91 +303,135 @@ MotionKnots readMotionKnots(const std::string& path, double step) {
       out.joints.push_back(name);
     }
     const int j = joint_index[name];
-    has[static_cast<std::size_t>(d)].push_back(j);
-    role[c] = 1 + 3 * j + d;
+    k.has[static_cast<std::size_t>(d)].push_back(j);
+    k.role[c] = 1 + 3 * j + d;
   }
-  if (t_col < 0 && step == 0.0) {
-    throw std::invalid_argument(path + ":" + std::to_string(header_line) +
+  return k;
+}
+
+// The header gives the knot times (or the step does), some joint, and qd (qdd) for every joint
+// or none.
+void checkColumns(const KnotColumns& k, const std::string& path, double step,
+                  const MotionKnots& out) {
+  const std::string at = path + ":" + std::to_string(k.line);
+  if (k.t_col < 0 && step == 0.0) {
+    throw std::invalid_argument(at +
                                 ": no column 't' (the knot times, s; or give the fixed step: "
                                 "--step H)");
   }
-  if (out.joints.empty()) {
-    throw std::invalid_argument(path + ":" + std::to_string(header_line) +
-                                ": no joint columns (q:JOINT)");
-  }
+  if (out.joints.empty()) throw std::invalid_argument(at + ": no joint columns (q:JOINT)");
   const std::size_t n = out.joints.size();
   for (int d = 1; d <= 2; ++d) {
-    const auto& h = has[static_cast<std::size_t>(d)];
+    const auto& h = k.has[static_cast<std::size_t>(d)];
     if (h.empty() || h.size() == n) continue;
     for (std::size_t j = 0; j < n; ++j) {
       if (std::find(h.begin(), h.end(), static_cast<int>(j)) == h.end()) {
-        throw std::invalid_argument(path + ":" + std::to_string(header_line) + ": column '" +
-                                    (d == 1 ? "qd:" : "qdd:") + out.joints[j] +
+        throw std::invalid_argument(at + ": column '" + (d == 1 ? "qd:" : "qdd:") + out.joints[j] +
                                     "' missing (the file gives " + (d == 1 ? "qd" : "qdd") +
                                     " for other joints: give it for every joint or none)");
       }
     }
   }
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    ++number;
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> f = csvFields(line);
-    if (f.size() != header.size()) {
-      throw std::invalid_argument(path + ":" + std::to_string(number) + ": " +
-                                  std::to_string(f.size()) + " fields, the header has " +
-                                  std::to_string(header.size()));
-    }
-    std::vector<double> values(header.size(), 0.0);
-    for (std::size_t c = 0; c < f.size(); ++c) {
-      if (role[c] < 0 && wrench_of[c] < 0) continue;
-      double v = 0.0;
-      const char* b = f[c].data();
-      const char* e = b + f[c].size();
-      const auto [ptr, ec] = std::from_chars(b, e, v);
-      if (f[c].empty() || ec != std::errc() || ptr != e || !std::isfinite(v)) {
-        throw std::invalid_argument(path + ":" + std::to_string(number) + ": column " +
-                                    std::to_string(c + 1) + " '" + header[c] + "': '" + f[c] +
-                                    "' is not a finite number");
-      }
-      values[c] = v;
-    }
-    double t = t_col >= 0 ? values[static_cast<std::size_t>(t_col)] : 0.0;
-    if (step > 0.0) {
-      // Knot k at k H (one rounding); a given time must be that one.
-      const double at = static_cast<double>(out.t.size()) * step;
-      if (t_col >= 0 && !(std::fabs(t - at) <= 1e-9 * std::max(at, step))) {
-        throw std::invalid_argument(path + ":" + std::to_string(number) +
-                                    ": column 't': " + numberText(t) + " s, but knot " +
-                                    std::to_string(out.t.size()) + " of step " + numberText(step) +
-                                    " s (--step) is at " + numberText(at) + " s");
-      }
-      t = at;
-    }
-    if (!out.t.empty() && !(t > out.t.back())) {
-      throw std::invalid_argument(
-          path + ":" + std::to_string(number) + ": column 't': " + numberText(t) +
-          " s does not increase (the knot before, line " + std::to_string(out.lines.back()) +
-          ", is at " + numberText(out.t.back()) + " s)");
-    }
-    out.t.push_back(t);
-    out.lines.push_back(number);
-    rows.push_back(std::move(values));
+}
+
+// The numbers of one record `f` (line `number`) in the columns that are read (0 elsewhere).
+std::vector<double> recordValues(const std::vector<std::string>& f, const KnotColumns& k,
+                                 const std::string& path, int number) {
+  if (f.size() != k.header.size()) {
+    throw std::invalid_argument(path + ":" + std::to_string(number) + ": " +
+                                std::to_string(f.size()) + " fields, the header has " +
+                                std::to_string(k.header.size()));
   }
-  const auto k = static_cast<Eigen::Index>(rows.size());
-  out.q.setZero(static_cast<Eigen::Index>(n), k);
-  if (!has[1].empty()) out.v.setZero(static_cast<Eigen::Index>(n), k);
-  if (!has[2].empty()) out.a.setZero(static_cast<Eigen::Index>(n), k);
-  if (!out.wrenches.empty()) out.w.setZero(static_cast<Eigen::Index>(out.wrenches.size()), k);
-  for (Eigen::Index r = 0; r < k; ++r) {
-    for (std::size_t c = 0; c < header.size(); ++c) {
-      if (wrench_of[c] >= 0) out.w(wrench_of[c], r) = rows[static_cast<std::size_t>(r)][c];
-      if (role[c] < 1) continue;
-      const int j = (role[c] - 1) / 3, d = (role[c] - 1) % 3;
+  std::vector<double> values(k.header.size(), 0.0);
+  for (std::size_t c = 0; c < f.size(); ++c) {
+    if (k.role[c] < 0 && k.wrench_of[c] < 0) continue;
+    double v = 0.0;
+    const char* b = f[c].data();
+    const char* e = b + f[c].size();
+    const auto [ptr, ec] = std::from_chars(b, e, v);
+    if (f[c].empty() || ec != std::errc() || ptr != e || !std::isfinite(v)) {
+      throw std::invalid_argument(path + ":" + std::to_string(number) + ": column " +
+                                  std::to_string(c + 1) + " '" + k.header[c] + "': '" + f[c] +
+                                  "' is not a finite number");
+    }
+    values[c] = v;
+  }
+  return values;
+}
+
+// The time of the knot of a record (line `number`): its t column, or k H with step H > 0 (a
+// given time then checked against it); it must exceed the knot before.
+double knotTime(const std::vector<double>& values, const KnotColumns& k, double step,
+                const std::string& path, int number, const MotionKnots& out) {
+  double t = k.t_col >= 0 ? values[static_cast<std::size_t>(k.t_col)] : 0.0;
+  if (step > 0.0) {
+    // Knot k at k H (one rounding); a given time must be that one.
+    const double at = static_cast<double>(out.t.size()) * step;
+    if (k.t_col >= 0 && !(std::fabs(t - at) <= 1e-9 * std::max(at, step))) {
+      throw std::invalid_argument(path + ":" + std::to_string(number) +
+                                  ": column 't': " + numberText(t) + " s, but knot " +
+                                  std::to_string(out.t.size()) + " of step " + numberText(step) +
+                                  " s (--step) is at " + numberText(at) + " s");
+    }
+    t = at;
+  }
+  if (!out.t.empty() && !(t > out.t.back())) {
+    throw std::invalid_argument(
+        path + ":" + std::to_string(number) + ": column 't': " + numberText(t) +
+        " s does not increase (the knot before, line " + std::to_string(out.lines.back()) +
+        ", is at " + numberText(out.t.back()) + " s)");
+  }
+  return t;
+}
+
+// q, v, a (when given) and the wrenches of `out`, joints (rows) x knots, from the records.
+void fillKnotMatrices(const std::vector<std::vector<double>>& rows, const KnotColumns& k,
+                      MotionKnots& out) {
+  const auto n = static_cast<Eigen::Index>(out.joints.size());
+  const auto nk = static_cast<Eigen::Index>(rows.size());
+  out.q.setZero(n, nk);
+  if (!k.has[1].empty()) out.v.setZero(n, nk);
+  if (!k.has[2].empty()) out.a.setZero(n, nk);
+  if (!out.wrenches.empty()) out.w.setZero(static_cast<Eigen::Index>(out.wrenches.size()), nk);
+  for (Eigen::Index r = 0; r < nk; ++r) {
+    for (std::size_t c = 0; c < k.header.size(); ++c) {
+      if (k.wrench_of[c] >= 0) out.w(k.wrench_of[c], r) = rows[static_cast<std::size_t>(r)][c];
+      if (k.role[c] < 1) continue;
+      const int j = (k.role[c] - 1) / 3, d = (k.role[c] - 1) % 3;
       Eigen::MatrixXd& m = d == 0 ? out.q : (d == 1 ? out.v : out.a);
       m(j, r) = rows[static_cast<std::size_t>(r)][c];
     }
   }
+}
+
+}  // namespace
+
+MotionKnots readMotionKnots(const std::string& path, double step) {
+  if (!(step >= 0.0) || !std::isfinite(step)) {
+    throw std::invalid_argument("--step " + numberText(step) +
+                                ": the step must be a positive finite number of seconds");
+  }
+  const std::string bytes = readBytes(path, "motion file");
+  MotionKnots out;
+  out.source = path;
+  out.digest = sha256(bytes);
+  std::istringstream in(bytes);
+  int number = 0, header_line = 0;
+  std::vector<std::string> header = headerFields(in, &number, &header_line);
+  if (header.empty()) throw std::invalid_argument(path + ": the motion file is empty");
+  const KnotColumns columns = classifyColumns(std::move(header), header_line, path, out);
+  checkColumns(columns, path, step, out);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim(line).empty()) continue;
+    std::vector<double> values = recordValues(csvFields(line), columns, path, number);
+    out.t.push_back(knotTime(values, columns, step, path, number, out));
+    out.lines.push_back(number);
+    rows.push_back(std::move(values));
+  }
+  fillKnotMatrices(rows, columns, out);
   return out;
 }
 
