@@ -435,12 +435,11 @@ MotionKnots readMotionKnots(const std::string& path, double step) {
   return out;
 }
 
-MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
-  if (kind == Interpolation::piecewise_polynomial) {
-    throw std::invalid_argument(knots.source +
-                                ": piecewise-polynomial is the interpolation of a JSON motion "
-                                "file, not of knots");
-  }
+namespace {
+
+// The knots' shape and numbers: at least 2 knots, q joints x knots, the times finite and strictly
+// increasing, the wrenches wrench rows x knots, every value finite.
+void checkKnots(const MotionKnots& knots, Interpolation kind) {
   const std::size_t nk = knots.t.size();
   const auto n = static_cast<std::size_t>(knots.q.rows());
   if (nk < 2) {
@@ -460,15 +459,6 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
                                   " s: the knot times must be finite and strictly increasing");
     }
   }
-  const auto need = [&](const Eigen::MatrixXd& m, const char* column, const char* what) {
-    if (m.size() == 0) {
-      throw std::invalid_argument(knots.source + ": interpolation " + toString(kind) + " needs " +
-                                  what + " at every knot: no '" + column + "JOINT' columns");
-    }
-    if (m.rows() != static_cast<Eigen::Index>(n) || m.cols() != static_cast<Eigen::Index>(nk)) {
-      throw std::invalid_argument(knots.source + ": " + column + " must be joints x knots");
-    }
-  };
   if (knots.w.rows() != static_cast<Eigen::Index>(knots.wrenches.size()) ||
       (knots.w.size() != 0 && knots.w.cols() != static_cast<Eigen::Index>(nk))) {
     throw std::invalid_argument(knots.source + ": the wrenches must be wrench rows x knots");
@@ -486,16 +476,24 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
       }
     }
   }
-  MotionPieces p;
-  p.source = knots.source;
-  p.interpolation = kind;
-  p.breakpoints = knots.t;
-  p.joints = knots.joints;
-  p.lines = knots.lines;
-  p.digest = knots.digest;
-  const std::size_t np = nk - 1;
-  p.coefficients.assign(n, std::vector<std::vector<Interval>>(np));
-  // The wrenches: linear between the knots, whatever joins the joints.
+}
+
+// The kind needs the derivative m (knots.v or knots.a, from the columns `column`JOINT) at every
+// knot: given, joints x knots.
+void need(const MotionKnots& knots, Interpolation kind, const Eigen::MatrixXd& m,
+          const char* column, const char* what) {
+  if (m.size() == 0) {
+    throw std::invalid_argument(knots.source + ": interpolation " + toString(kind) + " needs " +
+                                what + " at every knot: no '" + column + "JOINT' columns");
+  }
+  if (m.rows() != knots.q.rows() || m.cols() != static_cast<Eigen::Index>(knots.t.size())) {
+    throw std::invalid_argument(knots.source + ": " + column + " must be joints x knots");
+  }
+}
+
+// The wrenches: linear between the knots, whatever joins the joints.
+void linearWrenches(const MotionKnots& knots, MotionPieces& p) {
+  const std::size_t np = knots.t.size() - 1;
   p.wrenches = knots.wrenches;
   p.wrench_coefficients.assign(knots.wrenches.size(), std::vector<std::vector<Interval>>(np));
   for (std::size_t r = 0; r < knots.wrenches.size(); ++r) {
@@ -506,121 +504,166 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
                                      (w1 - w0) / (Interval(knots.t[i + 1]) - Interval(knots.t[i]))};
     }
   }
-  const auto I = [](double v) { return Interval(v); };
+}
+
+// Cubic Hermite: the cubic through q and q' at both ends of each piece.
+void cubicHermitePieces(const MotionKnots& knots, MotionPieces& p) {
+  need(knots, p.interpolation, knots.v, "qd:", "velocities (qd)");
+  p.degree = 3;
+  p.continuity = 1;
+  fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
+    const Interval s = (e.q1 - e.q0) / e.h;  // the chord's slope
+    return std::vector<Interval>{e.q0, e.v0,
+                                 (Interval(3.0) * s - Interval(2.0) * e.v0 - e.v1) / e.h,
+                                 (e.v0 + e.v1 - Interval(2.0) * s) / (e.h * e.h)};
+  });
+}
+
+// Quintic: the quintic through q, q' and q'' at both ends of each piece.
+void quinticPieces(const MotionKnots& knots, MotionPieces& p) {
+  need(knots, p.interpolation, knots.v, "qd:", "velocities (qd)");
+  need(knots, p.interpolation, knots.a, "qdd:", "accelerations (qdd)");
+  p.degree = 5;
+  p.continuity = 2;
+  fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
+    // The end conditions on c3 h^3 + c4 h^4 + c5 h^5 and its derivatives:
+    // D = q1 - q0 - v0 h - a0 h^2 / 2, E = v1 - v0 - a0 h, F = a1 - a0.
+    const Interval h = e.h, h2 = h * h;
+    const Interval D = e.q1 - e.q0 - e.v0 * h - e.a0 * h2 / Interval(2.0);
+    const Interval E = e.v1 - e.v0 - e.a0 * h;
+    const Interval F = e.a1 - e.a0;
+    const Interval c3 =
+        (Interval(10.0) * D - Interval(4.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h);
+    const Interval c4 = (Interval(-15.0) * D + Interval(7.0) * E * h - F * h2) / (h2 * h2);
+    const Interval c5 =
+        (Interval(6.0) * D - Interval(3.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h2 * h);
+    return std::vector<Interval>{e.q0, e.v0, e.a0 / Interval(2.0), c3, c4, c5};
+  });
+}
+
+// The cubic spline's second derivatives M (joints x knots): per joint the tridiagonal system
+// (Thomas, long double), in floating point; natural (M = 0 at the ends) or clamped (q' at the
+// ends: the first and last knots' qd, 0 without them).
+Eigen::MatrixXd splineSecondDerivatives(const MotionKnots& knots, bool clamped) {
+  const std::size_t nk = knots.t.size(), np = nk - 1;
+  const auto n = static_cast<std::size_t>(knots.q.rows());
+  std::vector<long double> h(np);
+  for (std::size_t i = 0; i < np; ++i) h[i] = static_cast<long double>(knots.t[i + 1]) - knots.t[i];
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nk));
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto ji = static_cast<Eigen::Index>(j);
+    const auto qv = [&](std::size_t i) {
+      return static_cast<long double>(knots.q(ji, static_cast<Eigen::Index>(i)));
+    };
+    std::vector<long double> lo(nk, 0.0L), di(nk, 1.0L), up(nk, 0.0L), rhs(nk, 0.0L);
+    for (std::size_t i = 1; i + 1 < nk; ++i) {
+      lo[i] = h[i - 1];
+      di[i] = 2.0L * (h[i - 1] + h[i]);
+      up[i] = h[i];
+      rhs[i] = 6.0L * ((qv(i + 1) - qv(i)) / h[i] - (qv(i) - qv(i - 1)) / h[i - 1]);
+    }
+    if (clamped) {
+      const long double s0 = knots.v.size() ? knots.v(ji, 0) : 0.0L;
+      const long double s1 = knots.v.size() ? knots.v(ji, static_cast<Eigen::Index>(nk - 1)) : 0.0L;
+      di[0] = 2.0L * h[0];
+      up[0] = h[0];
+      rhs[0] = 6.0L * ((qv(1) - qv(0)) / h[0] - s0);
+      lo[nk - 1] = h[np - 1];
+      di[nk - 1] = 2.0L * h[np - 1];
+      rhs[nk - 1] = 6.0L * (s1 - (qv(nk - 1) - qv(nk - 2)) / h[np - 1]);
+    }
+    for (std::size_t i = 1; i < nk; ++i) {
+      const long double w = lo[i] / di[i - 1];
+      di[i] -= w * up[i - 1];
+      rhs[i] -= w * rhs[i - 1];
+    }
+    long double next = rhs[nk - 1] / di[nk - 1];
+    M(ji, static_cast<Eigen::Index>(nk - 1)) = static_cast<double>(next);
+    for (std::size_t i = nk - 1; i-- > 0;) {
+      next = (rhs[i] - up[i] * next) / di[i];
+      M(ji, static_cast<Eigen::Index>(i)) = static_cast<double>(next);
+    }
+  }
+  return M;
+}
+
+// Natural or clamped cubic spline: C^2 cubics through the knots.
+void splineCubicPieces(const MotionKnots& knots, MotionPieces& p) {
+  p.degree = 3;
+  p.continuity = 2;
+  const bool clamped = p.interpolation == Interpolation::clamped_cubic;
+  if (knots.v.size() != 0 && (knots.v.rows() != knots.q.rows() ||
+                              knots.v.cols() != static_cast<Eigen::Index>(knots.t.size()))) {
+    throw std::invalid_argument(knots.source + ": qd must be joints x knots");
+  }
+  const Eigen::MatrixXd M = splineSecondDerivatives(knots, clamped);
+  // The cubic through q_i, q_{i+1} with q'' = M_i, M_{i+1} at its ends.
+  fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
+    const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
+    const Interval m0(M(ji, ii)), m1(M(ji, ii + 1));
+    return std::vector<Interval>{
+        e.q0, (e.q1 - e.q0) / e.h - e.h * (Interval(2.0) * m0 + m1) / Interval(6.0),
+        m0 / Interval(2.0), (m1 - m0) / (Interval(6.0) * e.h)};
+  });
+}
+
+// Semi-implicit Euler: q integrated from q_0 with q' linear on each piece; the largest drift of
+// the integrated q from the knots' q is recorded.
+void eulerPieces(const MotionKnots& knots, MotionPieces& p) {
+  need(knots, p.interpolation, knots.v, "qd:", "velocities (qd)");
+  p.degree = 2;
+  p.continuity = 1;
+  // q integrated from q_0 along the pieces of each joint (fillPieces goes through a joint's
+  // pieces in order): its value at the piece's start.
+  Interval q(0.0);
+  fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
+    if (i == 0) q = e.q0;
+    const Interval a = (e.v1 - e.v0) / e.h;
+    std::vector<Interval> c{q, e.v0, a / Interval(2.0)};
+    q = q + e.v0 * e.h + a * e.h * e.h / Interval(2.0);
+    const double drift = mag(q - e.q1);
+    if (drift > p.knot_drift) {
+      p.knot_drift = drift;
+      p.knot_drift_joint = knots.joints[j];
+      p.knot_drift_time = knots.t[i + 1];
+    }
+    return c;
+  });
+}
+
+}  // namespace
+
+MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
+  if (kind == Interpolation::piecewise_polynomial) {
+    throw std::invalid_argument(knots.source +
+                                ": piecewise-polynomial is the interpolation of a JSON motion "
+                                "file, not of knots");
+  }
+  checkKnots(knots, kind);
+  MotionPieces p;
+  p.source = knots.source;
+  p.interpolation = kind;
+  p.breakpoints = knots.t;
+  p.joints = knots.joints;
+  p.lines = knots.lines;
+  p.digest = knots.digest;
+  p.coefficients.assign(knots.joints.size(),
+                        std::vector<std::vector<Interval>>(knots.t.size() - 1));
+  linearWrenches(knots, p);
   switch (kind) {
     case Interpolation::cubic_hermite:
-      need(knots.v, "qd:", "velocities (qd)");
-      p.degree = 3;
-      p.continuity = 1;
-      fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
-        const Interval s = (e.q1 - e.q0) / e.h;  // the chord's slope
-        return std::vector<Interval>{e.q0, e.v0,
-                                     (Interval(3.0) * s - Interval(2.0) * e.v0 - e.v1) / e.h,
-                                     (e.v0 + e.v1 - Interval(2.0) * s) / (e.h * e.h)};
-      });
+      cubicHermitePieces(knots, p);
       break;
     case Interpolation::quintic:
-      need(knots.v, "qd:", "velocities (qd)");
-      need(knots.a, "qdd:", "accelerations (qdd)");
-      p.degree = 5;
-      p.continuity = 2;
-      fillPieces(knots, p, [](const PieceEnds& e, std::size_t, std::size_t) {
-        // The end conditions on c3 h^3 + c4 h^4 + c5 h^5 and its derivatives:
-        // D = q1 - q0 - v0 h - a0 h^2 / 2, E = v1 - v0 - a0 h, F = a1 - a0.
-        const Interval h = e.h, h2 = h * h;
-        const Interval D = e.q1 - e.q0 - e.v0 * h - e.a0 * h2 / Interval(2.0);
-        const Interval E = e.v1 - e.v0 - e.a0 * h;
-        const Interval F = e.a1 - e.a0;
-        const Interval c3 =
-            (Interval(10.0) * D - Interval(4.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h);
-        const Interval c4 = (Interval(-15.0) * D + Interval(7.0) * E * h - F * h2) / (h2 * h2);
-        const Interval c5 =
-            (Interval(6.0) * D - Interval(3.0) * E * h + F * h2 / Interval(2.0)) / (h2 * h2 * h);
-        return std::vector<Interval>{e.q0, e.v0, e.a0 / Interval(2.0), c3, c4, c5};
-      });
+      quinticPieces(knots, p);
       break;
     case Interpolation::natural_cubic:
-    case Interpolation::clamped_cubic: {
-      p.degree = 3;
-      p.continuity = 2;
-      const bool clamped = kind == Interpolation::clamped_cubic;
-      if (knots.v.size() != 0 && (knots.v.rows() != static_cast<Eigen::Index>(n) ||
-                                  knots.v.cols() != static_cast<Eigen::Index>(nk))) {
-        throw std::invalid_argument(knots.source + ": qd must be joints x knots");
-      }
-      std::vector<long double> h(np);
-      for (std::size_t i = 0; i < np; ++i)
-        h[i] = static_cast<long double>(knots.t[i + 1]) - knots.t[i];
-      // Second derivatives M (joints x knots): per joint the tridiagonal system (Thomas, long
-      // double), in floating point; the pieces are then the cubics through the knots with them.
-      Eigen::MatrixXd M(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nk));
-      for (std::size_t j = 0; j < n; ++j) {
-        const auto ji = static_cast<Eigen::Index>(j);
-        const auto qv = [&](std::size_t i) {
-          return static_cast<long double>(knots.q(ji, static_cast<Eigen::Index>(i)));
-        };
-        std::vector<long double> lo(nk, 0.0L), di(nk, 1.0L), up(nk, 0.0L), rhs(nk, 0.0L);
-        for (std::size_t i = 1; i + 1 < nk; ++i) {
-          lo[i] = h[i - 1];
-          di[i] = 2.0L * (h[i - 1] + h[i]);
-          up[i] = h[i];
-          rhs[i] = 6.0L * ((qv(i + 1) - qv(i)) / h[i] - (qv(i) - qv(i - 1)) / h[i - 1]);
-        }
-        if (clamped) {
-          const long double s0 = knots.v.size() ? knots.v(ji, 0) : 0.0L;
-          const long double s1 =
-              knots.v.size() ? knots.v(ji, static_cast<Eigen::Index>(nk - 1)) : 0.0L;
-          di[0] = 2.0L * h[0];
-          up[0] = h[0];
-          rhs[0] = 6.0L * ((qv(1) - qv(0)) / h[0] - s0);
-          lo[nk - 1] = h[np - 1];
-          di[nk - 1] = 2.0L * h[np - 1];
-          rhs[nk - 1] = 6.0L * (s1 - (qv(nk - 1) - qv(nk - 2)) / h[np - 1]);
-        }
-        for (std::size_t i = 1; i < nk; ++i) {
-          const long double w = lo[i] / di[i - 1];
-          di[i] -= w * up[i - 1];
-          rhs[i] -= w * rhs[i - 1];
-        }
-        long double next = rhs[nk - 1] / di[nk - 1];
-        M(ji, static_cast<Eigen::Index>(nk - 1)) = static_cast<double>(next);
-        for (std::size_t i = nk - 1; i-- > 0;) {
-          next = (rhs[i] - up[i] * next) / di[i];
-          M(ji, static_cast<Eigen::Index>(i)) = static_cast<double>(next);
-        }
-      }
-      // The cubic through q_i, q_{i+1} with q'' = M_i, M_{i+1} at its ends.
-      fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
-        const auto ji = static_cast<Eigen::Index>(j), ii = static_cast<Eigen::Index>(i);
-        const Interval m0 = I(M(ji, ii)), m1 = I(M(ji, ii + 1));
-        return std::vector<Interval>{
-            e.q0, (e.q1 - e.q0) / e.h - e.h * (Interval(2.0) * m0 + m1) / Interval(6.0),
-            m0 / Interval(2.0), (m1 - m0) / (Interval(6.0) * e.h)};
-      });
+    case Interpolation::clamped_cubic:
+      splineCubicPieces(knots, p);
       break;
-    }
-    case Interpolation::euler_semi_implicit: {
-      need(knots.v, "qd:", "velocities (qd)");
-      p.degree = 2;
-      p.continuity = 1;
-      // q integrated from q_0 along the pieces of each joint (fillPieces goes through a joint's
-      // pieces in order): its value at the piece's start.
-      Interval q(0.0);
-      fillPieces(knots, p, [&](const PieceEnds& e, std::size_t j, std::size_t i) {
-        if (i == 0) q = e.q0;
-        const Interval a = (e.v1 - e.v0) / e.h;
-        std::vector<Interval> c{q, e.v0, a / Interval(2.0)};
-        q = q + e.v0 * e.h + a * e.h * e.h / Interval(2.0);
-        const double drift = mag(q - e.q1);
-        if (drift > p.knot_drift) {
-          p.knot_drift = drift;
-          p.knot_drift_joint = knots.joints[j];
-          p.knot_drift_time = knots.t[i + 1];
-        }
-        return c;
-      });
+    case Interpolation::euler_semi_implicit:
+      eulerPieces(knots, p);
       break;
-    }
     case Interpolation::piecewise_polynomial:
       break;  // rejected above
   }
