@@ -670,88 +670,92 @@ MotionPieces interpolate(const MotionKnots& knots, Interpolation kind) {
   return p;
 }
 
-MotionPieces readPiecewisePolynomial(const std::string& path) {
-  const std::string bytes = readBytes(path, "motion file");
-  json j;
-  try {
-    j = json::parse(bytes);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(path + ": malformed JSON: " + e.what());
-  }
-  const auto fail = [&](const std::string& key, const std::string& what) -> void {
-    throw std::invalid_argument(path + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
-  };
-  if (!j.is_object()) fail("", "expected an object (format sipline-ppoly/1)");
+namespace {
+
+// std::invalid_argument naming the file and the key (none: the file as a whole).
+[[noreturn]] void failKey(const std::string& path, const std::string& key,
+                          const std::string& what) {
+  throw std::invalid_argument(path + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+}
+
+// The top level of a sipline-ppoly/1 file: only its keys, the required ones, the format; true when
+// the coefficients are in descending powers.
+bool checkPpolyKeys(const json& j, const std::string& path) {
+  if (!j.is_object()) failKey(path, "", "expected an object (format sipline-ppoly/1)");
   for (const auto& [key, value] : j.items()) {
     static const char* kKeys[] = {"format", "breakpoints", "coefficient_order", "continuity",
                                   "joints"};
     const std::string& name = key;  // clang 14 cannot capture a structured binding
     if (std::find_if(std::begin(kKeys), std::end(kKeys),
                      [&](const char* k) { return name == k; }) == std::end(kKeys)) {
-      fail(key,
-           "unknown key (expected format, breakpoints, coefficient_order, continuity, "
-           "joints)");
+      failKey(path, key,
+              "unknown key (expected format, breakpoints, coefficient_order, continuity, "
+              "joints)");
     }
   }
   for (const char* key : {"format", "breakpoints", "coefficient_order", "joints"}) {
-    if (!j.contains(key)) fail(key, "missing");
+    if (!j.contains(key)) failKey(path, key, "missing");
   }
-  if (j["format"] != "sipline-ppoly/1") fail("format", "expected \"sipline-ppoly/1\"");
+  if (j["format"] != "sipline-ppoly/1") failKey(path, "format", "expected \"sipline-ppoly/1\"");
   const json& order = j["coefficient_order"];
   if (order != "descending" && order != "ascending") {
-    fail("coefficient_order",
-         "expected \"descending\" (scipy PPoly.c: highest power first) or \"ascending\" (Drake, "
-         "CasADi: constant term first)");
+    failKey(path, "coefficient_order",
+            "expected \"descending\" (scipy PPoly.c: highest power first) or \"ascending\" "
+            "(Drake, CasADi: constant term first)");
   }
-  const bool descending = order == "descending";
-  MotionPieces p;
-  p.source = path;
-  p.interpolation = Interpolation::piecewise_polynomial;
-  p.digest = sha256(bytes);
-  const json& bp = j["breakpoints"];
-  if (!bp.is_array() || bp.size() < 2) fail("breakpoints", "expected at least 2 numbers");
+  return order == "descending";
+}
+
+// breakpoints: at least 2 finite numbers, strictly increasing.
+std::vector<double> readBreakpoints(const json& bp, const std::string& path) {
+  if (!bp.is_array() || bp.size() < 2) failKey(path, "breakpoints", "expected at least 2 numbers");
+  std::vector<double> out;
   for (std::size_t i = 0; i < bp.size(); ++i) {
     const std::string key = "breakpoints[" + std::to_string(i) + "]";
-    if (!bp[i].is_number()) fail(key, "not a number");
+    if (!bp[i].is_number()) failKey(path, key, "not a number");
     const double t = bp[i].get<double>();
-    if (!std::isfinite(t)) fail(key, "not a finite number");
-    if (!p.breakpoints.empty() && !(t > p.breakpoints.back())) {
-      fail(key, numberText(t) + " s does not increase (breakpoints[" + std::to_string(i - 1) +
-                    "] is " + numberText(p.breakpoints.back()) + " s)");
+    if (!std::isfinite(t)) failKey(path, key, "not a finite number");
+    if (!out.empty() && !(t > out.back())) {
+      failKey(path, key,
+              numberText(t) + " s does not increase (breakpoints[" + std::to_string(i - 1) +
+                  "] is " + numberText(out.back()) + " s)");
     }
-    p.breakpoints.push_back(t);
+    out.push_back(t);
   }
-  const std::size_t np = p.breakpoints.size() - 1;
-  p.continuity = 0;
-  if (j.contains("continuity")) {
-    if (!j["continuity"].is_number_integer() || j["continuity"].get<int>() < 0)
-      fail("continuity", "expected an integer >= 0");
-    p.continuity = j["continuity"].get<int>();
+  return out;
+}
+
+// joints: NAME: np pieces each, every piece of every joint with as many finite coefficients (the
+// first piece's), stored in ascending powers. The pieces' degree (-1 before the first).
+int readJointPieces(const json& joints, const std::string& path, std::size_t np, bool descending,
+                    MotionPieces& p) {
+  if (!joints.is_object() || joints.empty()) {
+    failKey(path, "joints", "expected an object NAME: pieces");
   }
-  const json& joints = j["joints"];
-  if (!joints.is_object() || joints.empty()) fail("joints", "expected an object NAME: pieces");
   int degree = -1;
   for (const auto& [name, pieces] : joints.items()) {
     const std::string key = "joints." + name;
     if (!pieces.is_array() || pieces.size() != np) {
-      fail(key, "expected " + std::to_string(np) + " pieces (one per interval of breakpoints)");
+      failKey(path, key,
+              "expected " + std::to_string(np) + " pieces (one per interval of breakpoints)");
     }
     std::vector<std::vector<Interval>> cs;
     for (std::size_t i = 0; i < np; ++i) {
       const std::string pk = key + "[" + std::to_string(i) + "]";
       const json& c = pieces[i];
-      if (!c.is_array() || c.empty()) fail(pk, "expected a list of coefficients");
+      if (!c.is_array() || c.empty()) failKey(path, pk, "expected a list of coefficients");
       if (degree < 0) degree = static_cast<int>(c.size()) - 1;
       if (static_cast<int>(c.size()) != degree + 1) {
-        fail(pk, std::to_string(c.size()) + " coefficients, the first piece has " +
-                     std::to_string(degree + 1) + " (every piece of every joint: as many)");
+        failKey(path, pk,
+                std::to_string(c.size()) + " coefficients, the first piece has " +
+                    std::to_string(degree + 1) + " (every piece of every joint: as many)");
       }
       std::vector<Interval> row(c.size());
       for (std::size_t k = 0; k < c.size(); ++k) {
         const std::string ck = pk + "[" + std::to_string(k) + "]";
-        if (!c[k].is_number()) fail(ck, "not a number");
+        if (!c[k].is_number()) failKey(path, ck, "not a number");
         const double v = c[k].get<double>();
-        if (!std::isfinite(v)) fail(ck, "not a finite number");
+        if (!std::isfinite(v)) failKey(path, ck, "not a finite number");
         row[descending ? c.size() - 1 - k : k] = Interval(v);
       }
       cs.push_back(std::move(row));
@@ -759,18 +763,13 @@ MotionPieces readPiecewisePolynomial(const std::string& path) {
     p.joints.push_back(name);
     p.coefficients.push_back(std::move(cs));
   }
-  if (degree > kMaxDegree) {
-    fail("joints", "degree " + std::to_string(degree) + " pieces: at most degree " +
-                       std::to_string(kMaxDegree));
-  }
-  p.degree = degree;
-  if (p.continuity >= degree && degree > 0) {
-    fail("continuity", "C^" + std::to_string(p.continuity) + " pieces of degree " +
-                           std::to_string(degree) + " are one polynomial: at most " +
-                           std::to_string(degree - 1));
-  }
-  // The declared continuity holds at every interior breakpoint (up to rounding of the file's
-  // numbers: a relative 1e-8).
+  return degree;
+}
+
+// The declared continuity holds at every interior breakpoint (up to rounding of the file's
+// numbers: a relative 1e-8).
+void checkDeclaredContinuity(const MotionPieces& p, const std::string& path) {
+  const std::size_t np = p.breakpoints.size() - 1;
   for (std::size_t jn = 0; jn < p.joints.size(); ++jn) {
     for (std::size_t i = 1; i < np; ++i) {
       const long double h = static_cast<long double>(p.breakpoints[i]) - p.breakpoints[i - 1];
@@ -784,11 +783,49 @@ MotionPieces readPiecewisePolynomial(const std::string& path) {
               << p.breakpoints[i] << " s: piece " << i - 1 << " ends at "
               << static_cast<double>(left) << ", piece " << i << " starts at "
               << static_cast<double>(right) << " (declared continuity C^" << p.continuity << ")";
-          fail("joints." + p.joints[jn] + "[" + std::to_string(i) + "]", msg.str());
+          failKey(path, "joints." + p.joints[jn] + "[" + std::to_string(i) + "]", msg.str());
         }
       }
     }
   }
+}
+
+}  // namespace
+
+MotionPieces readPiecewisePolynomial(const std::string& path) {
+  const std::string bytes = readBytes(path, "motion file");
+  json j;
+  try {
+    j = json::parse(bytes);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": malformed JSON: " + e.what());
+  }
+  const bool descending = checkPpolyKeys(j, path);
+  MotionPieces p;
+  p.source = path;
+  p.interpolation = Interpolation::piecewise_polynomial;
+  p.digest = sha256(bytes);
+  p.breakpoints = readBreakpoints(j["breakpoints"], path);
+  const std::size_t np = p.breakpoints.size() - 1;
+  p.continuity = 0;
+  if (j.contains("continuity")) {
+    if (!j["continuity"].is_number_integer() || j["continuity"].get<int>() < 0)
+      failKey(path, "continuity", "expected an integer >= 0");
+    p.continuity = j["continuity"].get<int>();
+  }
+  const int degree = readJointPieces(j["joints"], path, np, descending, p);
+  if (degree > kMaxDegree) {
+    failKey(path, "joints",
+            "degree " + std::to_string(degree) + " pieces: at most degree " +
+                std::to_string(kMaxDegree));
+  }
+  p.degree = degree;
+  if (p.continuity >= degree && degree > 0) {
+    failKey(path, "continuity",
+            "C^" + std::to_string(p.continuity) + " pieces of degree " + std::to_string(degree) +
+                " are one polynomial: at most " + std::to_string(degree - 1));
+  }
+  checkDeclaredContinuity(p, path);
   return p;
 }
 
