@@ -958,14 +958,13 @@ std::vector<int> checkedMotionRows(const Problem& problem, const MotionPieces& m
 }
 }  // namespace
 
-MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
-  const std::vector<int> row_of = checkedMotionRows(problem, motion);
-  const std::vector<std::string> names = problem.model().jointNames();
-  const ProblemSpec& spec = problem.spec();
+namespace {
+
+// Per wrench row of the problem's extra contacts (Problem::contactRowNames(); -1 for the
+// envelopes): its row in the motion. Every wrench row given, none other.
+std::vector<int> wrenchRowsOf(const Problem& problem, const MotionPieces& motion) {
   const std::string& src = motion.source;
-  const auto lineOf = [&](std::size_t i) { return breakpointPlace(motion, i); };
-  // The extra contacts' wrenches: one for every wrench row of the problem, none other.
-  std::vector<int> wrench_row_of;  // per contact row (envelopes -1): its row in the motion
+  std::vector<int> wrench_row_of;
   if (!problem.contacts().empty()) {
     std::string missing;
     for (const auto& r : problem.contactRowNames()) {
@@ -979,7 +978,7 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
       }
     }
     if (!missing.empty()) {
-      SourceLocation w = spec.contacts.front().where;
+      SourceLocation w = problem.spec().contacts.front().where;
       throw std::invalid_argument(src + ": the problem has extra contacts (" + w.describe() +
                                   "): their wrench columns are missing: " + missing +
                                   " (N, N m in the contact frame's axes, as trajectory.csv "
@@ -999,28 +998,20 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
                                   (list.empty() ? std::string("it has none") : list) + ")");
     }
   }
+  return wrench_row_of;
+}
+
+// Each contact window's ends (inside (0, 1) T) at breakpoints of the motion.
+void checkWindowsAtBreakpoints(const ProblemSpec& spec, const MotionPieces& motion) {
   const std::vector<double>& bp = motion.breakpoints;
-  const std::size_t np = bp.size() - 1;
   const double T = bp.back();
-  const int d = motion.degree, c = motion.continuity;
-  const int n = static_cast<int>(names.size());
-  const auto coef = [&](int joint, std::size_t piece) -> const std::vector<Interval>& {
-    return motion
-        .coefficients[static_cast<std::size_t>(row_of[static_cast<std::size_t>(joint)])][piece];
-  };
-  // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1). With
-  // extra contacts d times (C^0: the wrenches are linear pieces; the joints' pieces are still
-  // exactly the B-spline's).
-  const bool contacts = !problem.contacts().empty();
-  const int K = d + 1, mult = contacts ? d : d - c;
-  // Each window's ends at breakpoints (the motion problem's knots).
   for (const ExtraContactSpec& cs : spec.contacts) {
     for (const double e : {cs.start, cs.end}) {
       if (e == 0.0 || e == 1.0) continue;
       const bool on =
           std::any_of(bp.begin(), bp.end(), [&](double t) { return std::fabs(t / T - e) <= 1e-9; });
       if (!on) {
-        throw std::invalid_argument(src + ": the contact window of '" + cs.frame + "' (" +
+        throw std::invalid_argument(motion.source + ": the contact window of '" + cs.frame + "' (" +
                                     cs.where_window.describe() + ") ends at " + numberText(e) +
                                     " T = " + numberText(e * T) +
                                     " s, not at a breakpoint of the motion: every piece must lie "
@@ -1028,78 +1019,107 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
       }
     }
   }
+}
+
+// The motion's pieces as the B-spline of order K = degree + 1 on time knots tk: the joints'
+// coefficients by model joint, the blossoms that give the control points.
+struct MotionLayout {
+  const MotionPieces& motion;
+  const std::vector<int>& row_of;  // per model joint: its row in the motion
+  std::vector<double> tk;          // the time knots [s]
+  int d = 0, K = 0;                // the pieces' degree, the B-spline's order d + 1
+
+  const std::vector<Interval>& coef(int joint, std::size_t piece) const {
+    return motion
+        .coefficients[static_cast<std::size_t>(row_of[static_cast<std::size_t>(joint)])][piece];
+  }
+  int numControlPoints() const { return static_cast<int>(tk.size()) - K; }
+  // The blossom's arguments of control point i (tau_{i+1} .. tau_{i+d}) into args, and the
+  // piece whose interval holds their middle, before clamping (0 left of the first breakpoint).
+  std::size_t blossomArguments(int i, std::vector<double>* args) const {
+    for (int r = 0; r < d; ++r)
+      (*args)[static_cast<std::size_t>(r)] = tk[static_cast<std::size_t>(i + 1 + r)];
+    const double middle = 0.5 * (args->front() + args->back());
+    const std::vector<double>& bp = motion.breakpoints;
+    const auto piece =
+        static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), middle) - bp.begin());
+    return piece == 0 ? 0 : piece - 1;
+  }
+  // The blossom at args of piece `piece` with coefficients c (their midpoints, a polynomial of
+  // lower degree than d padded: the blossom is of degree d).
+  double blossomOf(const std::vector<Interval>& c, std::size_t piece,
+                   const std::vector<double>& args) const {
+    std::vector<long double> mid(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) mid[k] = c[k].mid();
+    mid.resize(static_cast<std::size_t>(d) + 1, 0.0L);
+    return static_cast<double>(blossom(mid, motion.breakpoints[piece], args));
+  }
+};
+
+// Knots in time: K zeros, each interior breakpoint `mult` times, K times T.
+std::vector<double> timeKnots(const std::vector<double>& bp, int K, int mult) {
+  const std::size_t np = bp.size() - 1;
   std::vector<double> tk(static_cast<std::size_t>(K), 0.0);
   for (std::size_t i = 1; i < np; ++i) tk.insert(tk.end(), static_cast<std::size_t>(mult), bp[i]);
-  tk.insert(tk.end(), static_cast<std::size_t>(K), T);
-  std::vector<double> uk(tk.size());
-  for (std::size_t i = 0; i < tk.size(); ++i) uk[i] = tk[i] == T ? 1.0 : tk[i] / T;
-  for (std::size_t i = 1; i < np; ++i) {
-    if (!(bp[i] / T > bp[i - 1] / T) || !(bp[i] / T < 1.0)) {
-      throw std::invalid_argument(lineOf(i) + ": breakpoint " + numberText(bp[i]) +
-                                  " s is too close to its neighbour: t / T does not increase");
-    }
-  }
-  const int m = static_cast<int>(tk.size()) - K;
-  // Control point i: the blossom of a piece in its support at (tau_{i+1} .. tau_{i+d}).
+  tk.insert(tk.end(), static_cast<std::size_t>(K), bp.back());
+  return tk;
+}
+
+// Control point i of each joint: the blossom of a piece in its support at (tau_{i+1} ..
+// tau_{i+d}).
+Eigen::MatrixXd jointControlPoints(const MotionLayout& L, int n) {
+  const std::size_t np = L.motion.breakpoints.size() - 1;
+  const int m = L.numControlPoints();
   Eigen::MatrixXd P(n, m);
-  std::vector<double> args(static_cast<std::size_t>(d));
+  std::vector<double> args(static_cast<std::size_t>(L.d));
   for (int i = 0; i < m; ++i) {
-    for (int r = 0; r < d; ++r)
-      args[static_cast<std::size_t>(r)] = tk[static_cast<std::size_t>(i + 1 + r)];
-    const double middle = 0.5 * (args.front() + args.back());
-    std::size_t piece =
-        static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), middle) - bp.begin());
-    piece = std::min(np - 1, piece == 0 ? 0 : piece - 1);
-    for (int j = 0; j < n; ++j) {
-      const std::vector<Interval>& cj = coef(j, piece);
-      std::vector<long double> mid(cj.size());
-      for (std::size_t k = 0; k < cj.size(); ++k) mid[k] = cj[k].mid();
-      // A polynomial of lower degree than d: pad (the blossom is of degree d).
-      mid.resize(static_cast<std::size_t>(d) + 1, 0.0L);
-      P(j, i) = static_cast<double>(blossom(mid, bp[piece], args));
-    }
+    const std::size_t piece = std::min(np - 1, L.blossomArguments(i, &args));
+    for (int j = 0; j < n; ++j) P(j, i) = L.blossomOf(L.coef(j, piece), piece, args);
   }
-  MotionFit fit{motionProblem(spec, K, uk), Eigen::VectorXd(), {}, {}, 0.0, {}, {}, motion};
-  // The contacts' control points: on each wrench point, the blossom of the wrench's piece in its
-  // support inside the window (the file's wrench on the window; outside it no row reads it); the
-  // envelope 1 on the wrench points (motionProblem).
-  Eigen::MatrixXd W;
-  if (contacts) {
-    const Problem& mp = fit.problem;
-    W = Eigen::MatrixXd::Zero(mp.numContactRows(), m);
-    for (const ExtraContact& xc : mp.contacts()) {
-      const double ts = xc.start * T, te = xc.end * T;
-      std::size_t first = np, last = 0;  // the pieces inside the window
-      for (std::size_t i = 0; i < np; ++i) {
-        if (bp[i] >= ts - 1e-9 * T && bp[i + 1] <= te + 1e-9 * T) {
-          first = std::min(first, i);
-          last = std::max(last, i);
-        }
+  return P;
+}
+
+// The contacts' control points of the motion problem mp: on each wrench point, the blossom of
+// the wrench's piece in its support inside the window (the file's wrench on the window; outside
+// it no row reads it); the envelope 1 on the wrench points (motionProblem).
+Eigen::MatrixXd contactControlPoints(const Problem& mp, const MotionLayout& L,
+                                     const std::vector<int>& wrench_row_of) {
+  const std::vector<double>& bp = L.motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  const double T = bp.back();
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(mp.numContactRows(), L.numControlPoints());
+  std::vector<double> args(static_cast<std::size_t>(L.d));
+  for (const ExtraContact& xc : mp.contacts()) {
+    const double ts = xc.start * T, te = xc.end * T;
+    std::size_t first = np, last = 0;  // the pieces inside the window
+    for (std::size_t i = 0; i < np; ++i) {
+      if (bp[i] >= ts - 1e-9 * T && bp[i + 1] <= te + 1e-9 * T) {
+        first = std::min(first, i);
+        last = std::max(last, i);
       }
-      for (int i : xc.wrench_points) {
-        for (int r = 0; r < d; ++r)
-          args[static_cast<std::size_t>(r)] = tk[static_cast<std::size_t>(i + 1 + r)];
-        const double middle = 0.5 * (args.front() + args.back());
-        std::size_t piece =
-            static_cast<std::size_t>(std::upper_bound(bp.begin(), bp.end(), middle) - bp.begin());
-        piece = std::clamp(piece == 0 ? std::size_t{0} : piece - 1, first, last);
-        for (int e = 0; e < xc.components; ++e) {
-          const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
-          const auto& cw = motion.wrench_coefficients[static_cast<std::size_t>(row)][piece];
-          std::vector<long double> mid(cw.size());
-          for (std::size_t k = 0; k < cw.size(); ++k) mid[k] = cw[k].mid();
-          mid.resize(static_cast<std::size_t>(d) + 1, 0.0L);
-          // Rounded to the wrench unit's multiples that double holds (a power of two: exact).
-          W(xc.row + e, i) = static_cast<double>(blossom(mid, bp[piece], args));
-        }
-      }
-      for (int i : xc.envelope_points) W(xc.envelopeRow(), i) = 1.0;
-      if (xc.ramp_row >= 0) W.row(xc.ramp_row) = xc.ramp_points.transpose();
     }
+    for (int i : xc.wrench_points) {
+      const std::size_t piece = std::clamp(L.blossomArguments(i, &args), first, last);
+      for (int e = 0; e < xc.components; ++e) {
+        const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
+        const auto& cw = L.motion.wrench_coefficients[static_cast<std::size_t>(row)][piece];
+        // Rounded to the wrench unit's multiples that double holds (a power of two: exact).
+        W(xc.row + e, i) = L.blossomOf(cw, piece, args);
+      }
+    }
+    for (int i : xc.envelope_points) W(xc.envelopeRow(), i) = 1.0;
+    if (xc.ramp_row >= 0) W.row(xc.ramp_row) = xc.ramp_points.transpose();
   }
-  fit.x = fit.problem.decisionVector(P, T, W);
-  // The representation error: on each span's time domain, |declared piece - B-spline| for q, q',
-  // q'' (span i is piece i: one non-empty span per piece).
+  return W;
+}
+
+// The representation error: on each span's time domain, |declared piece - B-spline| for q, q',
+// q'' (span i is piece i: one non-empty span per piece).
+void jointDeviation(const MotionLayout& L, const std::vector<std::string>& names, MotionFit& fit) {
+  const std::vector<double>& bp = L.motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  const double T = bp.back();
+  const int n = static_cast<int>(names.size());
   const BSpline spline = fit.problem.spline(fit.x);
   if (spline.numSpans() != static_cast<int>(np)) {
     throw std::logic_error("fitMotion: the B-spline has " + std::to_string(spline.numSpans()) +
@@ -1109,7 +1129,7 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
     const SpanModels<kFitOrder> s = spanModels<kFitOrder>(spline, static_cast<int>(i), T);
     const Interval domain = s.q.front().domain().interval();
     for (int j = 0; j < n; ++j) {
-      const auto& cj = coef(j, i);
+      const auto& cj = L.coef(j, i);
       const std::array<const FitModel*, 3> sm{&s.q[static_cast<std::size_t>(j)],
                                               &s.v[static_cast<std::size_t>(j)],
                                               &s.a[static_cast<std::size_t>(j)]};
@@ -1126,46 +1146,94 @@ MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
       }
     }
   }
-  // The wrenches' representation error on the pieces inside each window.
-  if (contacts) {
-    const BSpline ws = fit.problem.contactSpline(fit.x);
-    for (const ExtraContact& xc : fit.problem.contacts()) {
-      for (std::size_t i = 0; i < np; ++i) {
-        const double ua = bp[i] / T, ub = bp[i + 1] == T ? 1.0 : bp[i + 1] / T;
-        if (ua < xc.start - 1e-9 || ub > xc.end + 1e-9) continue;
-        const SpanModels<kFitOrder> sm = spanModels<kFitOrder>(ws, static_cast<int>(i), T);
-        const Interval domain = sm.q.front().domain().interval();
-        for (int e = 0; e < xc.components; ++e) {
-          const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
-          const auto& cw = motion.wrench_coefficients[static_cast<std::size_t>(row)][i];
-          const FitModel diff =
-              pieceModel(cw, bp[i], domain, 0) - sm.q[static_cast<std::size_t>(xc.row + e)];
-          const double err = mag(bernsteinBound(diff));
-          if (fit.wrench_deviation_at.empty() || err > fit.wrench_deviation) {
-            fit.wrench_deviation = err;
-            fit.wrench_deviation_at = "w:" + motion.wrenches[static_cast<std::size_t>(row)] +
-                                      " on [" + numberText(bp[i]) + ", " + numberText(bp[i + 1]) +
-                                      "] s";
-          }
+}
+
+// The wrenches' representation error on the pieces inside each window.
+void wrenchDeviation(const MotionLayout& L, const std::vector<int>& wrench_row_of, MotionFit& fit) {
+  const std::vector<double>& bp = L.motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  const double T = bp.back();
+  const BSpline ws = fit.problem.contactSpline(fit.x);
+  for (const ExtraContact& xc : fit.problem.contacts()) {
+    for (std::size_t i = 0; i < np; ++i) {
+      const double ua = bp[i] / T, ub = bp[i + 1] == T ? 1.0 : bp[i + 1] / T;
+      if (ua < xc.start - 1e-9 || ub > xc.end + 1e-9) continue;
+      const SpanModels<kFitOrder> sm = spanModels<kFitOrder>(ws, static_cast<int>(i), T);
+      const Interval domain = sm.q.front().domain().interval();
+      for (int e = 0; e < xc.components; ++e) {
+        const int row = wrench_row_of[static_cast<std::size_t>(xc.row + e)];
+        const auto& cw = L.motion.wrench_coefficients[static_cast<std::size_t>(row)][i];
+        const FitModel diff =
+            pieceModel(cw, bp[i], domain, 0) - sm.q[static_cast<std::size_t>(xc.row + e)];
+        const double err = mag(bernsteinBound(diff));
+        if (fit.wrench_deviation_at.empty() || err > fit.wrench_deviation) {
+          fit.wrench_deviation = err;
+          fit.wrench_deviation_at = "w:" + L.motion.wrenches[static_cast<std::size_t>(row)] +
+                                    " on [" + numberText(bp[i]) + ", " + numberText(bp[i + 1]) +
+                                    "] s";
         }
       }
     }
   }
-  if (c < 2) {
-    for (std::size_t i = 1; i < np; ++i) {
-      MotionFit::Jump jump{bp[i], 0.0, ""};
-      const long double h = static_cast<long double>(bp[i]) - bp[i - 1];
-      for (int j = 0; j < n; ++j) {
-        const double size = static_cast<double>(
-            std::fabs(evalMid(coef(j, i), 0.0L, 2) - evalMid(coef(j, i - 1), h, 2)));
-        if (size > jump.size || jump.joint.empty()) {
-          jump.size = std::max(size, jump.size);
-          jump.joint = names[static_cast<std::size_t>(j)];
-        }
+}
+
+// Where q'' jumps: at each interior breakpoint the largest jump over the joints (midpoint values).
+std::vector<MotionFit::Jump> accelerationJumps(const MotionLayout& L,
+                                               const std::vector<std::string>& names) {
+  const std::vector<double>& bp = L.motion.breakpoints;
+  const int n = static_cast<int>(names.size());
+  std::vector<MotionFit::Jump> jumps;
+  for (std::size_t i = 1; i + 1 < bp.size(); ++i) {
+    MotionFit::Jump jump{bp[i], 0.0, ""};
+    const long double h = static_cast<long double>(bp[i]) - bp[i - 1];
+    for (int j = 0; j < n; ++j) {
+      const double size = static_cast<double>(
+          std::fabs(evalMid(L.coef(j, i), 0.0L, 2) - evalMid(L.coef(j, i - 1), h, 2)));
+      if (size > jump.size || jump.joint.empty()) {
+        jump.size = std::max(size, jump.size);
+        jump.joint = names[static_cast<std::size_t>(j)];
       }
-      fit.acceleration_jumps.push_back(jump);
+    }
+    jumps.push_back(jump);
+  }
+  return jumps;
+}
+
+}  // namespace
+
+MotionFit fitMotion(const Problem& problem, const MotionPieces& motion) {
+  const std::vector<int> row_of = checkedMotionRows(problem, motion);
+  const std::vector<std::string> names = problem.model().jointNames();
+  const ProblemSpec& spec = problem.spec();
+  const std::vector<int> wrench_row_of = wrenchRowsOf(problem, motion);
+  const std::vector<double>& bp = motion.breakpoints;
+  const std::size_t np = bp.size() - 1;
+  const double T = bp.back();
+  // Knots in time: K zeros, each interior breakpoint d - c times, K times T (K = d + 1). With
+  // extra contacts d times (C^0: the wrenches are linear pieces; the joints' pieces are still
+  // exactly the B-spline's).
+  const bool contacts = !problem.contacts().empty();
+  MotionLayout L{motion, row_of, {}, motion.degree, motion.degree + 1};
+  const int mult = contacts ? L.d : L.d - motion.continuity;
+  // Each window's ends at breakpoints (the motion problem's knots).
+  checkWindowsAtBreakpoints(spec, motion);
+  L.tk = timeKnots(bp, L.K, mult);
+  std::vector<double> uk(L.tk.size());
+  for (std::size_t i = 0; i < L.tk.size(); ++i) uk[i] = L.tk[i] == T ? 1.0 : L.tk[i] / T;
+  for (std::size_t i = 1; i < np; ++i) {
+    if (!(bp[i] / T > bp[i - 1] / T) || !(bp[i] / T < 1.0)) {
+      throw std::invalid_argument(breakpointPlace(motion, i) + ": breakpoint " + numberText(bp[i]) +
+                                  " s is too close to its neighbour: t / T does not increase");
     }
   }
+  const Eigen::MatrixXd P = jointControlPoints(L, static_cast<int>(names.size()));
+  MotionFit fit{motionProblem(spec, L.K, uk), Eigen::VectorXd(), {}, {}, 0.0, {}, {}, motion};
+  Eigen::MatrixXd W;
+  if (contacts) W = contactControlPoints(fit.problem, L, wrench_row_of);
+  fit.x = fit.problem.decisionVector(P, T, W);
+  jointDeviation(L, names, fit);
+  if (contacts) wrenchDeviation(L, wrench_row_of, fit);
+  if (motion.continuity < 2) fit.acceleration_jumps = accelerationJumps(L, names);
   return fit;
 }
 
