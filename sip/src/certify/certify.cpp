@@ -146,29 +146,18 @@ void certifyRows(const Problem& p, const Eigen::VectorXd& x, const CertifyOption
   }
 }
 
-// The rows at every corner of the uncertain parameters' box. A row that does not depend on them
-// is the nominal model's entry; one that does is proven when proven at every corner (its
-// enclosure the hull, its margin the least, `corner` the corner of that margin), violated when
-// some corner has a witness (that corner's), else undecided. The root contact's friction cone
-// mu^2 Fz^2 >= |F_t|^2 is a convex set of the parameters only where Fz >= 0, so a friction entry
-// is proven only beside a proven normal-force entry of its interval (min_normal_force >= 0).
-void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
-                       Certificate* cert) {
-  std::vector<int> row_of;
-  certifyRows(p, x, options, cert, &row_of);  // the nominal model: every row
-  const std::size_t count = cert->entries.size();
-  std::vector<std::size_t> dependent;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
-    if (Problem::dependsOnParameters(row.type)) dependent.push_back(k);
-  }
-  std::vector<bool> seen(count, false);
+// The corners' verdicts of the dependent entries (those of rows that depend on the uncertain
+// parameters), merged into the nominal model's certificate entry by entry.
+class CornerMerge {
+ public:
+  explicit CornerMerge(Certificate* cert) : cert_(cert), seen_(cert->entries.size(), false) {}
+
   // Entry k's verdict at one corner: `name` the corner, `witness_name` where a witness is.
-  const auto merge = [&](std::size_t k, const CertificateEntry& a, const std::string& name,
-                         const std::string& witness_name) {
-    CertificateEntry& e = cert->entries[k];
-    if (!seen[k]) {  // the corners replace the nominal model's verdict
-      seen[k] = true;
+  void merge(std::size_t k, const CertificateEntry& a, const std::string& name,
+             const std::string& witness_name) {
+    CertificateEntry& e = cert_->entries[k];
+    if (!seen_[k]) {  // the corners replace the nominal model's verdict
+      seen_[k] = true;
       e = a;
       e.corner = a.status == Status::violated ? witness_name : name;
       return;
@@ -189,60 +178,81 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
       e.status = Status::undecided;
       e.note = a.note;
     }
-  };
-  if (detail::hasOffsetBox(p)) {
-    // A payload's offset box: the rows are quadratic in the offset. At each corner of the other
-    // (affine) parameters, every dependent row is proven over the whole offset box.
-    const auto& u = p.uncertainParameters();
-    std::vector<std::size_t> ranged;
-    for (std::size_t j = 0; j < u.size(); ++j)
-      if (u[j].offset_axis < 0 && u[j].lo < u[j].hi) ranged.push_back(j);
-    const double duration = p.duration(x);
-    for (int c = 0; c < (1 << ranged.size()); ++c) {
-      std::vector<double> values;
-      for (const auto& v : u) values.push_back(v.offset_axis < 0 ? v.lo : v.nominal);
-      for (std::size_t b = 0; b < ranged.size(); ++b)
-        values[ranged[b]] = (c >> b) & 1 ? u[ranged[b]].hi : u[ranged[b]].lo;
-      std::string name;
-      for (std::size_t j = 0; j < u.size(); ++j) {
-        if (u[j].offset_axis >= 0) continue;
-        std::ostringstream s;
-        s.precision(6);
-        s << (name.empty() ? "" : ", ") << u[j].name << '=' << values[j];
-        name += s.str();
-      }
-      std::vector<std::vector<detail::BoxResult>> results;
-      std::vector<std::vector<std::string>> where;
-      detail::certifyOnOffsetBox(p, x, options, values, &results, &where);
-      for (const std::size_t k : dependent) {
-        const auto r = static_cast<std::size_t>(row_of[k]);
-        const auto i = static_cast<std::size_t>(cert->entries[k].interval);
-        const auto [ua, ub] = p.intervalParameter(static_cast<int>(i));
-        const CertificateEntry a = entryOf(p, p.rows()[r], static_cast<int>(i), ua * duration,
-                                           ub * duration, results[i][r]);
-        const std::string offset = where[i][r];
-        merge(k, a, name, offset.empty() ? name : name + ", " + offset);
-      }
-    }
-    cert->corners = 1 << ranged.size();
-  } else {
-    for (int c = 0; c < p.numCorners(); ++c) {
-      Certificate at;
-      std::vector<int> rows_at;
-      certifyRows(p.atCorner(c), x, options, &at, &rows_at);
-      if (at.entries.size() != count) {
-        throw std::logic_error("certify: corner " + p.cornerName(c) + " has " +
-                               std::to_string(at.entries.size()) + " entries, the nominal model " +
-                               std::to_string(count));
-      }
-      const std::string name = p.cornerName(c);
-      for (const std::size_t k : dependent) merge(k, at.entries[k], name, name);
-    }
-    cert->corners = p.numCorners();
   }
-  // A friction cone certified at the box's corners: its enclosure is the corners' hull. Its lower
-  // end bounds the row over the box where the entry is proven (the cone's convexity, method.md
-  // section 9); its upper end does not (the quadratic can exceed its corners' values inside).
+
+ private:
+  Certificate* cert_;
+  std::vector<bool> seen_;
+};
+
+// A payload's offset box: the rows are quadratic in the offset. At each corner of the other
+// (affine) parameters, every dependent row is proven over the whole offset box. The number of
+// corners certified.
+int mergeOffsetBoxCorners(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
+                          const std::vector<int>& row_of, const std::vector<std::size_t>& dependent,
+                          Certificate* cert) {
+  CornerMerge corners(cert);
+  const auto& u = p.uncertainParameters();
+  std::vector<std::size_t> ranged;
+  for (std::size_t j = 0; j < u.size(); ++j)
+    if (u[j].offset_axis < 0 && u[j].lo < u[j].hi) ranged.push_back(j);
+  const double duration = p.duration(x);
+  for (int c = 0; c < (1 << ranged.size()); ++c) {
+    std::vector<double> values;
+    for (const auto& v : u) values.push_back(v.offset_axis < 0 ? v.lo : v.nominal);
+    for (std::size_t b = 0; b < ranged.size(); ++b)
+      values[ranged[b]] = (c >> b) & 1 ? u[ranged[b]].hi : u[ranged[b]].lo;
+    std::string name;
+    for (std::size_t j = 0; j < u.size(); ++j) {
+      if (u[j].offset_axis >= 0) continue;
+      std::ostringstream s;
+      s.precision(6);
+      s << (name.empty() ? "" : ", ") << u[j].name << '=' << values[j];
+      name += s.str();
+    }
+    std::vector<std::vector<detail::BoxResult>> results;
+    std::vector<std::vector<std::string>> where;
+    detail::certifyOnOffsetBox(p, x, options, values, &results, &where);
+    for (const std::size_t k : dependent) {
+      const auto r = static_cast<std::size_t>(row_of[k]);
+      const auto i = static_cast<std::size_t>(cert->entries[k].interval);
+      const auto [ua, ub] = p.intervalParameter(static_cast<int>(i));
+      const CertificateEntry a =
+          entryOf(p, p.rows()[r], static_cast<int>(i), ua * duration, ub * duration, results[i][r]);
+      const std::string offset = where[i][r];
+      corners.merge(k, a, name, offset.empty() ? name : name + ", " + offset);
+    }
+  }
+  return 1 << ranged.size();
+}
+
+// Every row at each corner of the box (Problem::atCorner), the dependent entries merged. The
+// number of corners certified.
+int mergeModelCorners(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
+                      const std::vector<std::size_t>& dependent, Certificate* cert) {
+  CornerMerge corners(cert);
+  const std::size_t count = cert->entries.size();
+  for (int c = 0; c < p.numCorners(); ++c) {
+    Certificate at;
+    std::vector<int> rows_at;
+    certifyRows(p.atCorner(c), x, options, &at, &rows_at);
+    if (at.entries.size() != count) {
+      throw std::logic_error("certify: corner " + p.cornerName(c) + " has " +
+                             std::to_string(at.entries.size()) + " entries, the nominal model " +
+                             std::to_string(count));
+    }
+    const std::string name = p.cornerName(c);
+    for (const std::size_t k : dependent) corners.merge(k, at.entries[k], name, name);
+  }
+  return p.numCorners();
+}
+
+// A friction cone certified at the box's corners: its enclosure is the corners' hull. Its lower
+// end bounds the row over the box where the entry is proven (the cone's convexity, method.md
+// section 9); its upper end does not (the quadratic can exceed its corners' values inside). It is
+// proven only beside a proven normal-force entry of its contact and interval with a bound >= 0.
+void settleFrictionCones(const Problem& p, const std::vector<int>& row_of,
+                         const std::vector<std::size_t>& dependent, Certificate* cert) {
   const bool ranged = cert->corners > 1 || detail::hasOffsetBox(p);
   for (const std::size_t k : dependent) {
     const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
@@ -269,6 +279,27 @@ void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const Certify
           "proven, and the normal force is not proven on this interval";
     }
   }
+}
+
+// The rows at every corner of the uncertain parameters' box. A row that does not depend on them
+// is the nominal model's entry; one that does is proven when proven at every corner (its
+// enclosure the hull, its margin the least, `corner` the corner of that margin), violated when
+// some corner has a witness (that corner's), else undecided. The root contact's friction cone
+// mu^2 Fz^2 >= |F_t|^2 is a convex set of the parameters only where Fz >= 0, so a friction entry
+// is proven only beside a proven normal-force entry of its interval (min_normal_force >= 0).
+void certifyRowsRobust(const Problem& p, const Eigen::VectorXd& x, const CertifyOptions& options,
+                       Certificate* cert) {
+  std::vector<int> row_of;
+  certifyRows(p, x, options, cert, &row_of);  // the nominal model: every row
+  std::vector<std::size_t> dependent;
+  for (std::size_t k = 0; k < cert->entries.size(); ++k) {
+    const Row& row = p.rows()[static_cast<std::size_t>(row_of[k])];
+    if (Problem::dependsOnParameters(row.type)) dependent.push_back(k);
+  }
+  cert->corners = detail::hasOffsetBox(p)
+                      ? mergeOffsetBoxCorners(p, x, options, row_of, dependent, cert)
+                      : mergeModelCorners(p, x, options, dependent, cert);
+  settleFrictionCones(p, row_of, dependent, cert);
   cert->parameters = p.uncertainParameters();
 }
 
