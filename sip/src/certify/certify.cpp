@@ -374,119 +374,158 @@ void certifyDuration(const Problem& p, double duration, Certificate* cert) {
   cert->entries.push_back(e);
 }
 
-void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_depth,
-                        Certificate* cert) {
-  const Eigen::MatrixXd cp = p.controlPoints(x);
-  const BSpline spline = p.spline(x);
-  const double duration = p.duration(x);
-  const int n = p.numJoints(), m = p.numControlPoints(), k = p.splineOrder();
-  const auto& model = p.model();
-  const Eigen::VectorXd lo = model.lowerPositionLimits(), hi = model.upperPositionLimits();
-  const auto add = [&](const std::string& name, const std::string& kind, int j, int d,
-                       const Interval& hull_enc, double l, double h) {
+// The image c x + o of an interval x = range (an affine map: the hull of its ends' images). An
+// end whose image is exact in double (the product's fma residual and the sum's TwoSum error both
+// 0) stays a point; any other end is mapped in interval arithmetic. Interval arithmetic alone
+// moves exact ends outward too: with c < 0 a hull end at 0 maps to -0, one step above which is
+// the smallest subnormal, past a bound 0, so a follower at its limit was undecided.
+Interval affineImage(double c, const Interval& range, double o) {
+  const auto end = [&](double v) {
+    const double prod = c * v, rest = std::fma(c, v, -prod);
+    const double sum = prod + o, back = sum - prod;
+    const double error = (prod - (sum - back)) + (o - back);
+    // The fma residual is the product's exact error only where that error is representable: a
+    // product far above the subnormal range, or an exact zero factor.
+    const bool product_exact = rest == 0.0 && (c == 0.0 || v == 0.0 || std::fabs(prod) >= 0x1p-960);
+    if (std::isfinite(sum) && product_exact && error == 0.0) return Interval(sum);
+    return Interval(c) * Interval(v) + Interval(o);
+  };
+  return hull(end(range.lower()), end(range.upper()));
+}
+
+// The joints' trajectories of a solution as the limits see them: the control points of the
+// spline and of its derivative splines (interval arithmetic: their convex hull encloses the
+// derivative), and the entries of the curves' limits (curveVerdict).
+class JointCurves {
+ public:
+  JointCurves(const Problem& p, const Eigen::VectorXd& x, int max_depth, Certificate* cert)
+      : p_(p),
+        cp_(p.controlPoints(x)),
+        spline_(p.spline(x)),
+        duration_(p.duration(x)),
+        max_depth_(max_depth),
+        cert_(cert) {}
+
+  // The hull of coordinate j's control points (it encloses the position).
+  Interval positionHull(int j) const {
+    return Interval(cp_.row(j).minCoeff(), cp_.row(j).maxCoeff());
+  }
+
+  // The control points of coordinate j's first derivative spline (0 where the knot gap is empty).
+  std::vector<Interval> velocityPoints(int j) const {
+    std::vector<Interval> q1;
+    for (int i = 0; i + 1 < p_.numControlPoints(); ++i) {
+      const double gap = u()[i + k()] - u()[i + 1];
+      q1.push_back(gap > 0.0
+                       ? coef(i, k() - 1, 1) * (Interval(cp_(j, i + 1)) - Interval(cp_(j, i))) /
+                             Interval(duration_)
+                       : Interval(0.0));
+    }
+    return q1;
+  }
+
+  // The hull of the second derivative spline's control points, from the first's q1 (none when
+  // no knot gap is positive).
+  std::optional<Interval> accelerationHull(const std::vector<Interval>& q1) const {
+    std::optional<Interval> enc;
+    for (int i = 0; i + 2 < p_.numControlPoints(); ++i) {
+      const double gap = u()[i + k()] - u()[i + 2];
+      if (!(gap > 0.0)) continue;
+      const Interval a = coef(i, k() - 2, 2) *
+                         (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) /
+                         Interval(duration_);
+      enc = enc ? hull(*enc, a) : a;
+    }
+    return enc;
+  }
+
+  // The entry "c q_j^(d) + o in [l, h] for all t" of the curve's enclosure hull_enc.
+  void add(const std::string& name, const std::string& kind, const std::string& unit, int j, int d,
+           const Interval& hull_enc, double l, double h, double c = 1.0, double o = 0.0) const {
     CertificateEntry e;
     e.constraint = name;
     e.kind = kind;
-    e.unit = jointUnit(model.joints()[static_cast<std::size_t>(j)].type, d);
+    e.unit = unit;
     e.lo = l;
     e.hi = h;
-    e.t1 = duration;
-    curveVerdict(spline, duration, j, d, hull_enc, max_depth, &e);
-    cert->entries.push_back(e);
-  };
-  const Eigen::VectorXd& u = p.knots();
-  const Interval t(duration);
-  const auto coef = [&](int i, int kk, int off) {  // (kk) / (u_{i+K} - u_{i+off}), enclosed
-    return Interval(static_cast<double>(kk)) / (Interval(u[i + k]) - Interval(u[i + off]));
-  };
+    e.t1 = duration_;
+    curveVerdict(spline_, duration_, j, d, hull_enc, max_depth_, &e, c, o);
+    cert_->entries.push_back(e);
+  }
+
+ private:
+  const Eigen::VectorXd& u() const { return p_.knots(); }
+  int k() const { return p_.splineOrder(); }
+  // kk / (u_{i+K} - u_{i+off}), enclosed.
+  Interval coef(int i, int kk, int off) const {
+    return Interval(static_cast<double>(kk)) / (Interval(u()[i + k()]) - Interval(u()[i + off]));
+  }
+
+  const Problem& p_;
+  const Eigen::MatrixXd cp_;
+  const BSpline spline_;
+  const double duration_;
+  const int max_depth_;
+  Certificate* cert_;
+};
+
+// Each joint's position, velocity and acceleration limits.
+void certifyTreeJointLimits(const Problem& p, const JointCurves& curves) {
+  const auto& model = p.model();
+  const Eigen::VectorXd lo = model.lowerPositionLimits(), hi = model.upperPositionLimits();
   const Eigen::VectorXd& vmax = p.velocityLimits();
   const Eigen::VectorXd& amax = p.accelerationLimits();
-  for (int j = 0; j < n; ++j) {
-    const std::string name = model.joints()[static_cast<std::size_t>(j)].name;
+  for (int j = 0; j < p.numJoints(); ++j) {
+    const Joint& joint = model.joints()[static_cast<std::size_t>(j)];
+    const std::string& name = joint.name;
     if (p.positionLimited()) {
-      const Interval enc(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
-      add("position[" + name + "]", "position_limit", j, 0, enc, lo[j], hi[j]);
+      curves.add("position[" + name + "]", "position_limit", jointUnit(joint.type, 0), j, 0,
+                 curves.positionHull(j), lo[j], hi[j]);
     }
-    // The derivative splines' control points (interval arithmetic): the convex hull.
-    std::vector<Interval> q1;
-    for (int i = 0; i + 1 < m; ++i) {
-      const double gap = u[i + k] - u[i + 1];
-      q1.push_back(gap > 0.0 ? coef(i, k - 1, 1) * (Interval(cp(j, i + 1)) - Interval(cp(j, i))) / t
-                             : Interval(0.0));
-    }
+    const std::vector<Interval> q1 = curves.velocityPoints(j);
     if (std::isfinite(vmax[j])) {
       Interval enc = q1.front();
       for (const auto& v : q1) enc = hull(enc, v);
-      add("velocity[" + name + "]", "velocity_limit", j, 1, enc, -vmax[j], vmax[j]);
+      curves.add("velocity[" + name + "]", "velocity_limit", jointUnit(joint.type, 1), j, 1, enc,
+                 -vmax[j], vmax[j]);
     }
-    if (std::isfinite(amax[j]) && k >= 3) {
-      std::optional<Interval> enc;
-      for (int i = 0; i + 2 < m; ++i) {
-        const double gap = u[i + k] - u[i + 2];
-        if (!(gap > 0.0)) continue;
-        const Interval a = coef(i, k - 2, 2) *
-                           (q1[static_cast<std::size_t>(i + 1)] - q1[static_cast<std::size_t>(i)]) /
-                           t;
-        enc = enc ? hull(*enc, a) : a;
+    if (std::isfinite(amax[j]) && p.splineOrder() >= 3) {
+      if (const std::optional<Interval> enc = curves.accelerationHull(q1)) {
+        curves.add("acceleration[" + name + "]", "acceleration_limit", jointUnit(joint.type, 2), j,
+                   2, *enc, -amax[j], amax[j]);
       }
-      if (enc)
-        add("acceleration[" + name + "]", "acceleration_limit", j, 2, *enc, -amax[j], amax[j]);
     }
   }
-  // Mimic joints: position and velocity through the coupling q_m = c q_k + o (hull of k's
-  // control points, or of its derivative's, mapped in interval arithmetic).
+}
+
+// Mimic joints: position and velocity through the coupling q_m = c q_k + o (hull of k's control
+// points, or of its derivative's, mapped in interval arithmetic).
+void certifyMimicJointLimits(const Problem& p, const JointCurves& curves) {
   for (const MimicLimit& ml : p.mimicLimits()) {
     const int j = ml.coordinate;
-    // The image c x + o of an interval x = range (an affine map: the hull of its ends' images). An
-    // end whose image is exact in double (the product's fma residual and the sum's TwoSum error
-    // both 0) stays a point; any other end is mapped in interval arithmetic. Interval arithmetic
-    // alone moves exact ends outward too: with c < 0 a hull end at 0 maps to -0, one step above
-    // which is the smallest subnormal, past a bound 0, so a follower at its limit was undecided.
-    const auto mapped = [](double c, const Interval& range, double o) {
-      const auto end = [&](double v) {
-        const double prod = c * v, rest = std::fma(c, v, -prod);
-        const double sum = prod + o, back = sum - prod;
-        const double error = (prod - (sum - back)) + (o - back);
-        // The fma residual is the product's exact error only where that error is representable:
-        // a product far above the subnormal range, or an exact zero factor.
-        const bool product_exact =
-            rest == 0.0 && (c == 0.0 || v == 0.0 || std::fabs(prod) >= 0x1p-960);
-        if (std::isfinite(sum) && product_exact && error == 0.0) return Interval(sum);
-        return Interval(c) * Interval(v) + Interval(o);
-      };
-      return hull(end(range.lower()), end(range.upper()));
-    };
-    const auto mimicEntry = [&](const std::string& kind, int d, const Interval& enc, double l,
-                                double h) {
-      CertificateEntry e;
-      e.constraint = (d == 0 ? "position[" : "velocity[") + ml.name + "]";
-      e.kind = kind;
-      e.unit = jointUnit(model.treeJoints()[static_cast<std::size_t>(ml.tree_joint)].type, d);
-      e.lo = l;
-      e.hi = h;
-      e.t1 = duration;
-      curveVerdict(spline, duration, j, d, enc, max_depth, &e, ml.multiplier,
-                   d == 0 ? ml.offset : 0.0);
-      cert->entries.push_back(e);
-    };
+    const JointType type = p.model().treeJoints()[static_cast<std::size_t>(ml.tree_joint)].type;
     if (p.positionLimited() && (std::isfinite(ml.lower) || std::isfinite(ml.upper))) {
-      const Interval hull_q(cp.row(j).minCoeff(), cp.row(j).maxCoeff());
-      mimicEntry("position_limit", 0, mapped(ml.multiplier, hull_q, ml.offset), ml.lower, ml.upper);
+      curves.add("position[" + ml.name + "]", "position_limit", jointUnit(type, 0), j, 0,
+                 affineImage(ml.multiplier, curves.positionHull(j), ml.offset), ml.lower, ml.upper,
+                 ml.multiplier, ml.offset);
     }
     if (std::isfinite(ml.velocity)) {
       std::optional<Interval> enc;
-      for (int i = 0; i + 1 < m; ++i) {
-        const double gap = u[i + k] - u[i + 1];
-        const Interval v =
-            gap > 0.0 ? coef(i, k - 1, 1) * (Interval(cp(j, i + 1)) - Interval(cp(j, i))) / t
-                      : Interval(0.0);
-        enc = enc ? hull(*enc, v) : v;
+      for (const Interval& v : curves.velocityPoints(j)) enc = enc ? hull(*enc, v) : v;
+      if (enc) {
+        curves.add("velocity[" + ml.name + "]", "velocity_limit", jointUnit(type, 1), j, 1,
+                   affineImage(ml.multiplier, *enc, 0.0), -ml.velocity, ml.velocity, ml.multiplier,
+                   0.0);
       }
-      if (enc)
-        mimicEntry("velocity_limit", 1, mapped(ml.multiplier, *enc, 0.0), -ml.velocity,
-                   ml.velocity);
     }
   }
+}
+
+void certifyJointLimits(const Problem& p, const Eigen::VectorXd& x, int max_depth,
+                        Certificate* cert) {
+  const JointCurves curves(p, x, max_depth, cert);
+  certifyTreeJointLimits(p, curves);
+  certifyMimicJointLimits(p, curves);
 }
 
 void certifyInstants(const Problem& p, const Eigen::VectorXd& x, Certificate* cert) {
