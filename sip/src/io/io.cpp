@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "io/json_number.hpp"
 #include "problem/collision_output.hpp"
@@ -549,93 +550,118 @@ std::string pairText(double a, double b) {
   s += "]";
   return s;
 }
+
+// At most max_lines lines, then one "... and N more".
+class LimitedLines {
+ public:
+  explicit LimitedLines(int max_lines) : max_lines_(max_lines) {}
+  void add(const std::string& line) {
+    if (static_cast<int>(lines_.size()) < max_lines_) {
+      lines_.push_back(line);
+    } else {
+      ++more_;
+    }
+  }
+  std::vector<std::string> finish() && {
+    if (more_ > 0) lines_.push_back("... and " + std::to_string(more_) + " more");
+    return std::move(lines_);
+  }
+
+ private:
+  int max_lines_;
+  int more_ = 0;
+  std::vector<std::string> lines_;
+};
+
+// The uncertain parameters recorded against those re-derived: their number, each name and range.
+void parameterDisagreements(const std::string& path, const CertificateFile& recorded,
+                            const Certificate& derived, LimitedLines& out) {
+  if (recorded.parameters.size() != derived.parameters.size()) {
+    out.add(path + ": records " + std::to_string(recorded.parameters.size()) +
+            " uncertain parameters, the problem has " + std::to_string(derived.parameters.size()));
+    return;
+  }
+  for (std::size_t i = 0; i < recorded.parameters.size(); ++i) {
+    const auto& a = recorded.parameters[i];
+    const auto& b = derived.parameters[i];
+    if (a.name != b.name || !sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
+      out.add(path + ": uncertain.parameters[" + std::to_string(i) + "]: records " + a.name +
+              " in " + pairText(a.lo, a.hi) + ", re-derived " + b.name + " in " +
+              pairText(b.lo, b.hi));
+    }
+  }
+}
+
+// What differs between a recorded entry and its re-derived one (a kind or unit the file does not
+// record is not compared): each item "FIELD RECORDED[, re-derived DERIVED]".
+std::vector<std::string> entryDisagreements(const CertificateFileEntry& a,
+                                            const CertificateEntry& b) {
+  std::vector<std::string> what;
+  if (a.constraint != b.constraint) what.push_back("constraint '" + a.constraint + "'");
+  if (!a.kind.empty() && a.kind != b.kind) what.push_back("kind '" + a.kind + "'");
+  if (!a.unit.empty() && a.unit != b.unit) what.push_back("unit '" + a.unit + "'");
+  if (a.interval != b.interval) what.push_back("interval " + std::to_string(a.interval));
+  if (a.status != toString(b.status)) {
+    what.push_back(std::string("status ") + a.status + ", re-derived " + toString(b.status));
+  }
+  if (!sameNumber(a.enclosure_lo, b.enclosure.lower()) ||
+      !sameNumber(a.enclosure_hi, b.enclosure.upper())) {
+    what.push_back("enclosure " + pairText(a.enclosure_lo, a.enclosure_hi) + ", re-derived " +
+                   pairText(b.enclosure.lower(), b.enclosure.upper()));
+  }
+  if (!sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
+    what.push_back("bounds " + pairText(a.lo, a.hi) + ", re-derived " + pairText(b.lo, b.hi));
+  }
+  if (!sameNumber(a.t0, b.t0) || !sameNumber(a.t1, b.t1)) {
+    what.push_back("t " + pairText(a.t0, a.t1) + ", re-derived " + pairText(b.t0, b.t1));
+  }
+  if (a.one_sided != b.one_sided) {
+    what.push_back("one_sided '" + a.one_sided + "', re-derived '" + b.one_sided + "'");
+  }
+  if (!sameNumber(a.margin, b.margin)) {
+    what.push_back("margin " + detail::numberText(a.margin) + ", re-derived " +
+                   detail::numberText(b.margin));
+  }
+  return what;
+}
 }  // namespace
 
 std::vector<std::string> certificateDisagreements(const std::string& path,
                                                   const CertificateFile& recorded,
                                                   const Certificate& derived, int max_lines) {
-  std::vector<std::string> out;
-  int more = 0;
-  const auto add = [&](const std::string& line) {
-    if (static_cast<int>(out.size()) < max_lines) {
-      out.push_back(line);
-    } else {
-      ++more;
-    }
-  };
+  LimitedLines out(max_lines);
   if (recorded.point != derived.point) {
-    add(path + ": certified " + (recorded.point.empty() ? "the box" : "at " + recorded.point) +
-        ", re-derived " + (derived.point.empty() ? "for the box" : "at " + derived.point));
+    out.add(path + ": certified " + (recorded.point.empty() ? "the box" : "at " + recorded.point) +
+            ", re-derived " + (derived.point.empty() ? "for the box" : "at " + derived.point));
   }
-  if (recorded.parameters.size() != derived.parameters.size()) {
-    add(path + ": records " + std::to_string(recorded.parameters.size()) +
-        " uncertain parameters, the problem has " + std::to_string(derived.parameters.size()));
-  } else {
-    for (std::size_t i = 0; i < recorded.parameters.size(); ++i) {
-      const auto& a = recorded.parameters[i];
-      const auto& b = derived.parameters[i];
-      if (a.name != b.name || !sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
-        add(path + ": uncertain.parameters[" + std::to_string(i) + "]: records " + a.name + " in " +
-            pairText(a.lo, a.hi) + ", re-derived " + b.name + " in " + pairText(b.lo, b.hi));
-      }
-    }
-  }
+  parameterDisagreements(path, recorded, derived, out);
   if (recorded.entries.size() != derived.entries.size()) {
-    add(path + ": " + std::to_string(recorded.entries.size()) + " entries, the re-derived " +
-        "certificate has " + std::to_string(derived.entries.size()));
+    out.add(path + ": " + std::to_string(recorded.entries.size()) + " entries, the re-derived " +
+            "certificate has " + std::to_string(derived.entries.size()));
   }
   const std::size_t n = std::min(recorded.entries.size(), derived.entries.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const CertificateFileEntry& a = recorded.entries[i];
     const CertificateEntry& b = derived.entries[i];
-    const std::string at = path + ": entries[" + std::to_string(i) + "] (" + b.constraint +
-                           (b.interval >= 0 ? ", interval " + std::to_string(b.interval) : "") +
-                           ")";
-    std::vector<std::string> what;
-    if (a.constraint != b.constraint) what.push_back("constraint '" + a.constraint + "'");
-    if (!a.kind.empty() && a.kind != b.kind) what.push_back("kind '" + a.kind + "'");
-    if (!a.unit.empty() && a.unit != b.unit) what.push_back("unit '" + a.unit + "'");
-    if (a.interval != b.interval) what.push_back("interval " + std::to_string(a.interval));
-    if (a.status != toString(b.status)) {
-      what.push_back(std::string("status ") + a.status + ", re-derived " + toString(b.status));
-    }
-    if (!sameNumber(a.enclosure_lo, b.enclosure.lower()) ||
-        !sameNumber(a.enclosure_hi, b.enclosure.upper())) {
-      what.push_back("enclosure " + pairText(a.enclosure_lo, a.enclosure_hi) + ", re-derived " +
-                     pairText(b.enclosure.lower(), b.enclosure.upper()));
-    }
-    if (!sameNumber(a.lo, b.lo) || !sameNumber(a.hi, b.hi)) {
-      what.push_back("bounds " + pairText(a.lo, a.hi) + ", re-derived " + pairText(b.lo, b.hi));
-    }
-    if (!sameNumber(a.t0, b.t0) || !sameNumber(a.t1, b.t1)) {
-      what.push_back("t " + pairText(a.t0, a.t1) + ", re-derived " + pairText(b.t0, b.t1));
-    }
-    if (a.one_sided != b.one_sided) {
-      what.push_back("one_sided '" + a.one_sided + "', re-derived '" + b.one_sided + "'");
-    }
-    if (!sameNumber(a.margin, b.margin)) {
-      what.push_back("margin " + detail::numberText(a.margin) + ", re-derived " +
-                     detail::numberText(b.margin));
-    }
+    const std::vector<std::string> what = entryDisagreements(recorded.entries[i], b);
     if (what.empty()) continue;
-    std::string line = at + ":";
+    std::string line = path + ": entries[" + std::to_string(i) + "] (" + b.constraint +
+                       (b.interval >= 0 ? ", interval " + std::to_string(b.interval) : "") + "):";
     for (std::size_t k = 0; k < what.size(); ++k) line += (k == 0 ? " " : "; ") + what[k];
-    add(line);
+    out.add(line);
   }
   if (recorded.proven != derived.proven || recorded.violated != derived.violated ||
       recorded.undecided != derived.undecided || recorded.all_proven != derived.allProven()) {
-    add(path + ": summary " + std::to_string(recorded.proven) + " proven, " +
-        std::to_string(recorded.violated) + " violated, " + std::to_string(recorded.undecided) +
-        " undecided" + (recorded.all_proven ? ", all proven" : "") + "; re-derived " +
-        std::to_string(derived.proven) + " proven, " + std::to_string(derived.violated) +
-        " violated, " + std::to_string(derived.undecided) + " undecided");
+    out.add(path + ": summary " + std::to_string(recorded.proven) + " proven, " +
+            std::to_string(recorded.violated) + " violated, " + std::to_string(recorded.undecided) +
+            " undecided" + (recorded.all_proven ? ", all proven" : "") + "; re-derived " +
+            std::to_string(derived.proven) + " proven, " + std::to_string(derived.violated) +
+            " violated, " + std::to_string(derived.undecided) + " undecided");
   }
   if (recorded.corners != derived.corners && !derived.parameters.empty()) {
-    add(path + ": " + std::to_string(recorded.corners) + " corners, re-derived " +
-        std::to_string(derived.corners));
+    out.add(path + ": " + std::to_string(recorded.corners) + " corners, re-derived " +
+            std::to_string(derived.corners));
   }
-  if (more > 0) out.push_back("... and " + std::to_string(more) + " more");
-  return out;
+  return std::move(out).finish();
 }
 
 std::string certificateScope(const Certificate& c) {
