@@ -50,16 +50,79 @@ MotionCertificate certifyPieces(const Problem& problem, const sip::MotionPieces&
   return out;
 }
 
-}  // namespace
+// The names of w's columns: `wrenches` (a "w:" prefix dropped, none repeated), or every wrench
+// row of the problem in its order (none: the problem has no extra contacts, an error).
+std::vector<std::string> wrenchColumns(const Problem& problem,
+                                       const std::optional<std::vector<std::string>>& wrenches,
+                                       const char* where) {
+  std::vector<std::string> out;
+  if (wrenches) {
+    for (std::size_t i = 0; i < wrenches->size(); ++i) {
+      std::string name = (*wrenches)[i];
+      if (name.starts_with("w:")) name = name.substr(2);
+      for (std::size_t e = 0; e < i; ++e) {
+        if (out[e] == name) {
+          throw std::invalid_argument(std::string(where) + ": wrenches[" + std::to_string(i) +
+                                      "] '" + name + "': repeated (also wrenches[" +
+                                      std::to_string(e) + "])");
+        }
+      }
+      out.push_back(name);
+    }
+    return out;
+  }
+  for (const std::string& r : problem.contactRowNames())
+    if (!r.ends_with(".envelope")) out.push_back(r);
+  if (out.empty()) {
+    throw std::invalid_argument(std::string(where) +
+                                ": w is given, but the problem has no extra contacts "
+                                "(contacts:) whose wrenches it could be");
+  }
+  return out;
+}
 
-void bindMotion(py::module_& m) {
-  py::class_<MotionCertificate>(
+// certify_motion's arrays as the knots of a knot file: t (K,), q, v, a (K, joints) in the
+// columns `joints` (default the problem's joint order), w (K, wrench rows) named by `wrenches`.
+sip::MotionKnots knotsOf(const Problem& problem, const ArrayLike& t, const ArrayLike& q,
+                         const ArrayLike& v, const ArrayLike& a,
+                         const std::optional<std::vector<std::string>>& joints, const ArrayLike& w,
+                         const std::optional<std::vector<std::string>>& wrenches) {
+  const char* where = "certify_motion";
+  sip::MotionKnots k;
+  k.source = where;
+  k.joints = joints ? *joints : problem.model().jointNames();
+  const auto n = static_cast<Eigen::Index>(k.joints.size());
+  const Eigen::VectorXd tv = toVector(t, where, "t");
+  k.t.assign(tv.data(), tv.data() + tv.size());
+  const auto knots = static_cast<Eigen::Index>(k.t.size());
+  k.q = toMatrix(q, where, "q", knots, n).transpose();
+  if (!v.is_none()) k.v = toMatrix(v, where, "v", knots, n).transpose();
+  if (!a.is_none()) k.a = toMatrix(a, where, "a", knots, n).transpose();
+  // The extra contacts' wrenches: the knot file's w:ROW columns, ROW named by `wrenches`
+  // (default: every wrench row of the problem, in its order); fitMotion checks the names
+  // against the problem as for a file (missing ones, unknown ones).
+  if (wrenches && w.is_none()) {
+    throw std::invalid_argument(std::string(where) +
+                                ": wrenches names the columns of w, but w is not given");
+  }
+  if (!w.is_none()) {
+    k.wrenches = wrenchColumns(problem, wrenches, where);
+    k.w = toMatrix(w, where, "w", knots, static_cast<Eigen::Index>(k.wrenches.size())).transpose();
+  }
+  return k;
+}
+
+void bindMotionCertificateResults(py::class_<MotionCertificate>& cls);
+
+// MotionCertificate: its verdict (the counts, the exit code, the time taken).
+void bindMotionCertificate(py::module_& m) {
+  py::class_<MotionCertificate> cls(
       m, "MotionCertificate",
       "The certificate of a motion planned elsewhere: of the B-spline built from its pieces "
-      "(docs/motion-files.md, 'What the certificate proves').")
-      .def_property_readonly(
-          "proven", [](const MotionCertificate& c) { return c.certificate.proven; },
-          "Entries proven.")
+      "(docs/motion-files.md, 'What the certificate proves').");
+  cls.def_property_readonly(
+         "proven", [](const MotionCertificate& c) { return c.certificate.proven; },
+         "Entries proven.")
       .def_property_readonly(
           "violated", [](const MotionCertificate& c) { return c.certificate.violated; },
           "Entries violated (a sample outside the bounds).")
@@ -74,12 +137,17 @@ void bindMotion(py::module_& m) {
           "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
       .def_property_readonly(
           "seconds", [](const MotionCertificate& c) { return c.certificate.seconds; },
-          "[s] the certification took.")
-      .def_property_readonly(
-          "problem",
-          [](const MotionCertificate& c) { return std::make_shared<Problem>(c.fit->problem); },
-          "The motion's problem: the problem with the motion's spline and its boundary ties "
-          "relaxed (motionProblem).")
+          "[s] the certification took.");
+  bindMotionCertificateResults(cls);
+}
+
+// MotionCertificate's motion (problem, x, representation error, jumps), entries and files.
+void bindMotionCertificateResults(py::class_<MotionCertificate>& cls) {
+  cls.def_property_readonly(
+         "problem",
+         [](const MotionCertificate& c) { return std::make_shared<Problem>(c.fit->problem); },
+         "The motion's problem: the problem with the motion's spline and its boundary ties "
+         "relaxed (motionProblem).")
       .def_property_readonly(
           "x", [](const MotionCertificate& c) { return toNumpy(c.fit->x); },
           "The decision vector of the certified B-spline (of problem).")
@@ -136,7 +204,9 @@ void bindMotion(py::module_& m) {
           py::arg("path"),
           "solution.json of the certified B-spline: `sipline certify`, `certify --check`, "
           "`view` and `plot` read it like a plan's.");
+}
 
+void bindCertifyMotion(py::module_& m) {
   m.def(
       "certify_motion",
       [](const std::shared_ptr<Problem>& problem, const ArrayLike& t, const ArrayLike& q,
@@ -144,53 +214,10 @@ void bindMotion(py::module_& m) {
          const std::optional<std::vector<std::string>>& joints, std::optional<int> order,
          std::optional<int> max_depth, int threads, const ArrayLike& w,
          const std::optional<std::vector<std::string>>& wrenches) {
-        const char* where = "certify_motion";
-        sip::MotionKnots k;
-        k.source = where;
-        k.joints = joints ? *joints : problem->model().jointNames();
-        const auto n = static_cast<Eigen::Index>(k.joints.size());
-        const Eigen::VectorXd tv = toVector(t, where, "t");
-        k.t.assign(tv.data(), tv.data() + tv.size());
-        const auto knots = static_cast<Eigen::Index>(k.t.size());
-        k.q = toMatrix(q, where, "q", knots, n).transpose();
-        if (!v.is_none()) k.v = toMatrix(v, where, "v", knots, n).transpose();
-        if (!a.is_none()) k.a = toMatrix(a, where, "a", knots, n).transpose();
-        // The extra contacts' wrenches: the knot file's w:ROW columns, ROW named by `wrenches`
-        // (default: every wrench row of the problem, in its order); fitMotion checks the names
-        // against the problem as for a file (missing ones, unknown ones).
-        if (wrenches && w.is_none()) {
-          throw std::invalid_argument(std::string(where) +
-                                      ": wrenches names the columns of w, but w is not given");
-        }
-        if (!w.is_none()) {
-          if (wrenches) {
-            for (std::size_t i = 0; i < wrenches->size(); ++i) {
-              std::string name = (*wrenches)[i];
-              if (name.starts_with("w:")) name = name.substr(2);
-              for (std::size_t e = 0; e < i; ++e) {
-                if (k.wrenches[e] == name) {
-                  throw std::invalid_argument(
-                      std::string(where) + ": wrenches[" + std::to_string(i) + "] '" + name +
-                      "': repeated (also wrenches[" + std::to_string(e) + "])");
-                }
-              }
-              k.wrenches.push_back(name);
-            }
-          } else {
-            for (const std::string& r : problem->contactRowNames())
-              if (!r.ends_with(".envelope")) k.wrenches.push_back(r);
-            if (k.wrenches.empty()) {
-              throw std::invalid_argument(std::string(where) +
-                                          ": w is given, but the problem has no extra contacts "
-                                          "(contacts:) whose wrenches it could be");
-            }
-          }
-          k.w = toMatrix(w, where, "w", knots, static_cast<Eigen::Index>(k.wrenches.size()))
-                    .transpose();
-        }
+        const sip::MotionKnots k = knotsOf(*problem, t, q, v, a, joints, w, wrenches);
         const sip::MotionPieces pieces = sip::interpolate(
             k, sip::parseInterpolation(interpolation, "certify_motion: interpolation"));
-        return certifyPieces(*problem, pieces, order, max_depth, threads, where);
+        return certifyPieces(*problem, pieces, order, max_depth, threads, "certify_motion");
       },
       py::arg("problem"), py::arg("t"), py::arg("q"), py::arg("v") = py::none(),
       py::arg("a") = py::none(), py::arg("interpolation") = "cubic-hermite",
@@ -205,7 +232,9 @@ void bindMotion(py::module_& m) {
       "axes], linear between the knots, its columns named by wrenches as a knot file's w:ROW "
       "columns (e.g. 'l_sole.Fz'; default every wrench row of the problem in its order, "
       "Problem.contacts' components).");
+}
 
+void bindCertifyMotionFile(py::module_& m) {
   m.def(
       "certify_motion_file",
       [](const std::shared_ptr<Problem>& problem, const std::filesystem::path& path,
@@ -227,6 +256,14 @@ void bindMotion(py::module_& m) {
       "polynomial (sipline-ppoly/1, e.g. scipy's PPoly), as `sipline certify --motion`. step "
       "[s]: the knots are step apart (knot k at k step; the file's t column then optional), "
       "as `--step`.");
+}
+
+}  // namespace
+
+void bindMotion(py::module_& m) {
+  bindMotionCertificate(m);
+  bindCertifyMotion(m);
+  bindCertifyMotionFile(m);
 }
 
 }  // namespace sipline::python
