@@ -111,6 +111,5 @@ install(FILES ${_plot_package} DESTINATION ${CMAKE_INSTALL_DATADIR}/sipline/tool
 add_executable(sipline tools/sipline_main.cpp tools/view_command.cpp tools/data_dir.cpp)
 add_dependencies(sipline sipline_scripts)
 target_compile_options(sipline PRIVATE ${SIPLINE_WARNINGS})
-target_include_directories(sipline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sipline PRIVATE sipline::sip nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sipline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

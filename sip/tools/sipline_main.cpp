@@ -32,7 +32,6 @@
 #include "data_dir.hpp"
 #include "sipline/sip.hpp"
 #include "sipline/sip/plan_files.hpp"
-#include "util/number_text.hpp"
 #include "view_command.hpp"
 #ifdef SIPLINE_HAVE_SIMULATE
 #include "sipline/simulate.hpp"
@@ -335,8 +334,8 @@ Eigen::VectorXd startingPoint(const Problem& problem, const std::string& path) {
     if (!(x0[i] >= lo[i] && x0[i] <= hi[i])) {
       throw std::invalid_argument(
           "--start " + path + ": decision variable " + std::to_string(i) + " (" +
-          detail::numberText(x0[i]) + ") is outside this problem's bounds [" +
-          detail::numberText(lo[i]) + ", " + detail::numberText(hi[i]) + "]" +
+          numberText(x0[i]) + ") is outside this problem's bounds [" + numberText(lo[i]) + ", " +
+          numberText(hi[i]) + "]" +
           (i == x0.size() - 1 ? " (the duration T)" : " (a control point: the joint limits)"));
     }
   }
@@ -513,7 +512,7 @@ std::pair<Problem, std::string> problemAtPoint(const Problem& loaded, const std:
   Problem p = loaded.atParameters(loaded.parseParameterValues(text, what));
   std::string point;
   for (const auto& u : p.uncertainParameters())
-    point += (point.empty() ? "" : ", ") + u.name + "=" + detail::numberText(u.nominal);
+    point += (point.empty() ? "" : ", ") + u.name + "=" + numberText(u.nominal);
   if (point.empty()) {
     throw std::invalid_argument(what +
                                 ": the problem has no uncertain parameters (nothing to "
@@ -846,7 +845,6 @@ int inspectCommand(const std::string& file, const std::string& root) {
   }
   const Problem problem = Problem::load(file);
   std::printf("%s", problem.model().summary().text().c_str());
-  using sipline::sip::detail::numberText;
   bool ranged = false;
   for (const auto& u : problem.uncertainParameters()) {
     std::printf("uncertain %s in [%s, %s], nominal %s\n", u.name.c_str(), numberText(u.lo).c_str(),
@@ -1199,7 +1197,7 @@ int dispatch(CommandLine& a) {
   for (const auto& [opt, value] :
        {std::pair{a.plan_step_opt, a.plan_step}, {a.cert_step_opt, a.cert_step}}) {
     if (opt->count() > 0 && !(value > 0.0 && std::isfinite(value))) {
-      throw std::invalid_argument("--step " + detail::numberText(value) +
+      throw std::invalid_argument("--step " + numberText(value) +
                                   ": the knots' step must be a positive finite number of seconds");
     }
   }

@@ -664,6 +664,8 @@ std::vector<std::string> certificateDisagreements(const std::string& path,
   return std::move(out).finish();
 }
 
+std::string numberText(double v) { return detail::numberText(v); }
+
 std::string certificateScope(const Certificate& c) {
   if (!c.point.empty())
     return "point certificate at " + c.point + " (that model only, not the uncertain box)";

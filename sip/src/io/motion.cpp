@@ -21,11 +21,9 @@
 #include "sipline/sip/io.hpp"
 #include "sipline/sip/options.hpp"
 #include "util/hash.hpp"
-#include "util/number_text.hpp"
 
 namespace sipline::sip {
 
-using detail::numberText;
 using nlohmann::json;
 
 namespace {

@@ -128,4 +128,9 @@ void writeTrajectory(const std::string& path, const MotionSamples& samples);
 void writeTrajectory(const std::string& path, const Problem& problem, const Eigen::VectorXd& x,
                      int samples);
 
+// A number as the library's messages write it: the shortest text that reads back as the same
+// double ("0.1", "10", "1e+300"; "inf", "-inf", "nan"). The one formatter of the layers above
+// taylor, for the tools' own messages.
+std::string numberText(double v);
+
 }  // namespace sipline::sip
