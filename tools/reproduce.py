@@ -169,6 +169,111 @@ def simulation(sipline, out):
     return md + lines + ["", f"Figure: {out / 'sim' / 'step_certified_vs_grid10.png'}", ""]
 
 
+def machine_section(threads):
+    """The table of the machine the measurements ran on."""
+    m = machine()
+    return ["## The machine", "", "| | |", "|---|---|",
+            f"| CPU | {m['cpu']} |", f"| cores | {m['cores']} (plans use --threads {threads}) |",
+            f"| OS | {m['os']} |", f"| compiler | {m['compiler']} |",
+            f"| load average at start | {m['load']} |", ""]
+
+
+def benchmarks(bench, build, out, problem, args):
+    """The benchmarks: the taylor, bspline and dynamics layers' and, without --quick, whole plans
+    and the optional IPOPT peer."""
+    bench("table1", [str(build / "bench" / "sip" / "sip_table1"), problem, "7", "1"])
+    bench("rnea", [str(build / "bench" / "dynamics" / "dynamics_bench"), "--benchmark_filter=Rnea",
+                   "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"])
+    bench("taylor_tightness", [str(build / "bench" / "taylor" / "taylor_tightness")])
+    bench("multivariate_tightness", [str(build / "bench" / "bspline" / "multivariate_tightness")])
+    bench("bspline_tightness", [str(build / "bench" / "bspline" / "bspline_tightness")])
+    if args.quick:
+        return
+    # Whole plans, one run each: compressed blocks and the line search, analytic vs Jet
+    # Jacobians, the linear solvers, the scaling.
+    plan_bench = str(build / "bench" / "sip" / "sip_plan_bench")
+    bench("plan_jacobian", [plan_bench, "jacobian", problem])
+    bench("plan_compress", [plan_bench, "compress", problem])
+    bench("plan_jacobians", [plan_bench, "jacobians", problem])
+    bench("plan_solvers", [plan_bench, "solvers", problem])
+    bench("plan_scaling", [plan_bench, "scaling", problem, "tests/sip/data/arm7_reach.yaml"])
+    # Optional (built only when IPOPT is installed): the peer baseline, IPOPT on a 100-instant
+    # grid beside sipline's certified plan, its solutions in OUT/peer-ipopt.
+    peer = build / "bench" / "peers" / "peer_ipopt"
+    if peer.exists():
+        bench("peer_ipopt", [str(peer), "run", problem, "--threads", str(args.threads),
+                             "--out", str(out / "peer-ipopt")])
+
+
+def violation_detail(name, cert):
+    """The line of a plan whose certificate has violated pairs: how many, the worst."""
+    rel, e = cert["worst"]
+    return (f"- {name}: {cert['violated']} (constraint, interval) pairs violated between "
+            f"samples, rows {', '.join(cert['violated_rows'])}; worst: {e['constraint']} on "
+            f"interval {e['interval']}, enclosure [{e['enclosure'][0]:.4g}, "
+            f"{e['enclosure'][1]:.4g}] against bounds [{e['bounds'][0]:.4g}, "
+            f"{e['bounds'][1]:.4g}] "
+            f"(margin {e['margin']:.3g}, {100 * rel:.2g} % of the bound; sampled witness "
+            f"{e.get('witness', {}).get('value', float('nan')):.4g} at t = "
+            f"{e.get('witness', {}).get('t', float('nan')):.4g} s)")
+
+
+def grid_plans(sipline, out, problem, threads):
+    """Table II's kick rows and grid versus certified: one plan per configuration, the
+    violations of each, the figures of the certified plan."""
+    md = ["## Plans (Table II and grid versus certified)", "",
+          "| configuration | status | outer / inner iterations | objective | T [s] | "
+          "certificate proven / violated / undecided | wall [s] | peak RSS [MB] |",
+          "|---|---|---|---|---|---|---|---|"]
+    configs = [
+        ("taylor order 10, rigorous", "kick-10-rigorous", ["--order", "10", "--tighten-by-remainder", "on"]),
+        ("taylor order 5, none", "kick-5-none", ["--order", "5", "--tighten-by-remainder", "off"]),
+        ("grid, 10 instants", "kick-grid-10", ["--method", "grid", "--grid-points", "10"]),
+        ("grid, 20 instants", "kick-grid-20", ["--method", "grid", "--grid-points", "20"]),
+        ("grid, 100 instants", "kick-grid-100", ["--method", "grid", "--grid-points", "100"]),
+    ]
+    details = []
+    for name, sub, opts in configs:
+        d = out / sub
+        cmd = [sipline, "plan", problem, "--out", str(d), "--threads", str(threads),
+               "--progress", "json"] + opts
+        code, wall, rss = run(cmd, out / f"{sub}.log")
+        md.append(plan_row(out, name, d, code, wall, rss))
+        cert = certificate_summary(d)
+        if cert and cert["violated"]:
+            details.append(violation_detail(name, cert))
+    md += [""] + details + [""]
+    if (out / "kick-10-rigorous" / "solution.json").exists():
+        run([sipline, "plot", str(out / "kick-10-rigorous")], out / "plot.log")
+        md += [f"Figures: {out / 'kick-10-rigorous' / 'plots'}", ""]
+        models = out / "kick-10-rigorous" / "models.json"
+        if models.exists():
+            md += figure_stats(models)
+    return md
+
+
+def table2_plans(sipline, out):
+    """Table II's other rows: the paper's parameterisation (free postures) and the harder kick
+    (1 m/s at impact, self-collision rows), one thread each, with the support hip's torques."""
+    md = ["## Plans (Table II: kick_paper.yaml and kick_fast.yaml)", "",
+          "| problem | status | outer / inner iterations | objective | T [s] | "
+          "certificate proven / violated / undecided | wall [s] | peak RSS [MB] | CPU [s] | "
+          "support hip roll torque (RLEG_JOINT1) [N m] | support hip pitch torque (RLEG_JOINT2) [N m] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for sub, file in [("kick-paper", "examples/kick_paper.yaml"), ("kick-fast", "examples/kick_fast.yaml")]:
+        d = out / sub
+        cmd = [sipline, "plan", file, "--out", str(d), "--threads", "1", "--progress", "json"]
+        load = " ".join(f"{x:.1f}" for x in os.getloadavg())
+        code, wall, rss, cpu = run_timed(cmd, out / f"{sub}.log")
+        hips = []
+        for joint in ("RLEG_JOINT1", "RLEG_JOINT2"):
+            r = torque_range(d, joint)
+            hips.append("–" if r is None else f"{r[0]:.2f} to {r[1]:.2f} ({r[1] - r[0]:.2f})")
+        md.append(plan_row(out, file, d, code, wall, rss) + f" {cpu:.1f} | {hips[0]} | {hips[1]} |")
+        md[-1] = md[-1].replace(f"| {file} |", f"| {file} (load {load}) |", 1)
+    return md + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build")
@@ -180,12 +285,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     sipline = str(build / "sip" / "sipline")
     problem = "examples/kick.yaml"
-    md = []
-    m = machine()
-    md += ["## The machine", "", "| | |", "|---|---|",
-           f"| CPU | {m['cpu']} |", f"| cores | {m['cores']} (plans use --threads {args.threads}) |",
-           f"| OS | {m['os']} |", f"| compiler | {m['compiler']} |",
-           f"| load average at start | {m['load']} |", ""]
+    md = machine_section(args.threads)
 
     def bench(name, cmd):
         code, wall, _ = run(cmd, out / f"{name}.txt")
@@ -193,92 +293,15 @@ def main():
         md.extend([f"### {name} (exit {code}, {wall:.1f} s)", "", "```", text.rstrip(), "```", ""])
 
     md += ["## Benchmarks", ""]
-    bench("table1", [str(build / "bench" / "sip" / "sip_table1"), problem, "7", "1"])
-    bench("rnea", [str(build / "bench" / "dynamics" / "dynamics_bench"), "--benchmark_filter=Rnea",
-                   "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"])
-    bench("taylor_tightness", [str(build / "bench" / "taylor" / "taylor_tightness")])
-    bench("multivariate_tightness", [str(build / "bench" / "bspline" / "multivariate_tightness")])
-    bench("bspline_tightness", [str(build / "bench" / "bspline" / "bspline_tightness")])
+    benchmarks(bench, build, out, problem, args)
     if not args.quick:
-        # Whole plans, one run each: compressed blocks and the line search, analytic vs Jet
-        # Jacobians, the linear solvers, the scaling.
-        plan_bench = str(build / "bench" / "sip" / "sip_plan_bench")
-        bench("plan_jacobian", [plan_bench, "jacobian", problem])
-        bench("plan_compress", [plan_bench, "compress", problem])
-        bench("plan_jacobians", [plan_bench, "jacobians", problem])
-        bench("plan_solvers", [plan_bench, "solvers", problem])
-        bench("plan_scaling", [plan_bench, "scaling", problem, "tests/sip/data/arm7_reach.yaml"])
-        # Optional (built only when IPOPT is installed): the peer baseline, IPOPT on a 100-instant
-        # grid beside sipline's certified plan, its solutions in OUT/peer-ipopt.
-        peer = build / "bench" / "peers" / "peer_ipopt"
-        if peer.exists():
-            bench("peer_ipopt", [str(peer), "run", problem, "--threads", str(args.threads),
-                                 "--out", str(out / "peer-ipopt")])
-
-    if not args.quick:
-        md += ["## Plans (Table II and grid versus certified)", "",
-               "| configuration | status | outer / inner iterations | objective | T [s] | "
-               "certificate proven / violated / undecided | wall [s] | peak RSS [MB] |",
-               "|---|---|---|---|---|---|---|---|"]
-        configs = [
-            ("taylor order 10, rigorous", "kick-10-rigorous", ["--order", "10", "--tighten-by-remainder", "on"]),
-            ("taylor order 5, none", "kick-5-none", ["--order", "5", "--tighten-by-remainder", "off"]),
-            ("grid, 10 instants", "kick-grid-10", ["--method", "grid", "--grid-points", "10"]),
-            ("grid, 20 instants", "kick-grid-20", ["--method", "grid", "--grid-points", "20"]),
-            ("grid, 100 instants", "kick-grid-100", ["--method", "grid", "--grid-points", "100"]),
-        ]
-        details = []
-        for name, sub, opts in configs:
-            d = out / sub
-            cmd = [sipline, "plan", problem, "--out", str(d), "--threads", str(args.threads),
-                   "--progress", "json"] + opts
-            code, wall, rss = run(cmd, out / f"{sub}.log")
-            md.append(plan_row(out, name, d, code, wall, rss))
-            cert = certificate_summary(d)
-            if cert and cert["violated"]:
-                rel, e = cert["worst"]
-                details.append(
-                    f"- {name}: {cert['violated']} (constraint, interval) pairs violated between "
-                    f"samples, rows {', '.join(cert['violated_rows'])}; worst: {e['constraint']} on "
-                    f"interval {e['interval']}, enclosure [{e['enclosure'][0]:.4g}, "
-                    f"{e['enclosure'][1]:.4g}] against bounds [{e['bounds'][0]:.4g}, "
-                    f"{e['bounds'][1]:.4g}] "
-                    f"(margin {e['margin']:.3g}, {100 * rel:.2g} % of the bound; sampled witness "
-                    f"{e.get('witness', {}).get('value', float('nan')):.4g} at t = "
-                    f"{e.get('witness', {}).get('t', float('nan')):.4g} s)")
-        md += [""] + details + [""]
-        if (out / "kick-10-rigorous" / "solution.json").exists():
-            run([sipline, "plot", str(out / "kick-10-rigorous")], out / "plot.log")
-            md += [f"Figures: {out / 'kick-10-rigorous' / 'plots'}", ""]
-            models = out / "kick-10-rigorous" / "models.json"
-            if models.exists():
-                md += figure_stats(models)
-    if not args.quick:
-        # Table II's other rows: the paper's parameterisation (free postures) and the harder kick
-        # (1 m/s at impact, self-collision rows), one thread each, with the support hip's torques.
-        md += ["## Plans (Table II: kick_paper.yaml and kick_fast.yaml)", "",
-               "| problem | status | outer / inner iterations | objective | T [s] | "
-               "certificate proven / violated / undecided | wall [s] | peak RSS [MB] | CPU [s] | "
-               "support hip roll torque (RLEG_JOINT1) [N m] | support hip pitch torque (RLEG_JOINT2) [N m] |",
-               "|---|---|---|---|---|---|---|---|---|---|---|"]
-        for sub, file in [("kick-paper", "examples/kick_paper.yaml"), ("kick-fast", "examples/kick_fast.yaml")]:
-            d = out / sub
-            cmd = [sipline, "plan", file, "--out", str(d), "--threads", "1", "--progress", "json"]
-            load = " ".join(f"{x:.1f}" for x in os.getloadavg())
-            code, wall, rss, cpu = run_timed(cmd, out / f"{sub}.log")
-            hips = []
-            for joint in ("RLEG_JOINT1", "RLEG_JOINT2"):
-                r = torque_range(d, joint)
-                hips.append("–" if r is None else f"{r[0]:.2f} to {r[1]:.2f} ({r[1] - r[0]:.2f})")
-            md.append(plan_row(out, file, d, code, wall, rss) + f" {cpu:.1f} | {hips[0]} | {hips[1]} |")
-            md[-1] = md[-1].replace(f"| {file} |", f"| {file} (load {load}) |", 1)
-        md += [""]
+        md += grid_plans(sipline, out, problem, args.threads)
+        md += table2_plans(sipline, out)
         md += robust_payload(sipline, out, args.threads)
         solution = out / "payload-corners" / "solution.json"
         if solution.exists():
             bench("payload_tightness", [str(build / "bench" / "sip" / "sip_payload_tightness"),
                                         "examples/kick_payload.yaml", str(solution)])
-    if not args.quick:
         md += simulation(sipline, out)
     text = "\n".join(md) + "\n"
     (out / "results.md").write_text(text)
