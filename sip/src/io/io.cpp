@@ -30,6 +30,11 @@ using nlohmann::json;
 
 namespace {
 
+// The Taylor order of a solution or certificate file that records none: the files written before
+// the order was recorded were all made at order 10 (not the build's default order, which may be
+// another: such a file then asks for an order the build may not have, and is refused as such).
+constexpr int kOrderOfFilesWithoutOrder = 10;
+
 // A digest or hash of a file (`what` at `where`) made by an older sipline (64-bit FNV-1a, which
 // binds nothing: colliding files are found in minutes) is refused with what to do instead.
 void refuseLegacyDigest(const std::string& digest, const std::string& where,
@@ -233,7 +238,7 @@ SolutionFile readSolution(const std::string& path) {
                       ? std::numeric_limits<double>::quiet_NaN()
                       : j.value("objective", 0.0);
     if (j.contains("options")) {
-      s.taylor_order = j["options"].value("order", 10);
+      s.taylor_order = j["options"].value("order", kOrderOfFilesWithoutOrder);
       s.tighten_by_remainder = j["options"].value("tighten_by_remainder", true);
       s.method = j["options"].value("method", "taylor");
     }
@@ -514,7 +519,7 @@ CertificateFile readCertificate(const std::string& path) {
     c.undecided = intField(summary, "undecided", where, 0);
     if (summary.contains("seconds")) c.seconds = certificateNumber(summary["seconds"], where);
     where = path;
-    c.taylor_order = intField(j, "order", path, 10);
+    c.taylor_order = intField(j, "order", path, kOrderOfFilesWithoutOrder);
     c.max_depth = intField(j, "max_depth", path, 6);
     c.elementary_functions = stringField(j, "elementary_functions", path, "mpfr");
     const std::string scope = stringField(j, "scope", path, "box");
