@@ -579,6 +579,34 @@ void bindInverseDynamics(py::module_& m) {
       "(tau, dtau/dt) along a trajectory with q' = v, q'' = a, q''' = jerk.");
 }
 
+// frame_placement of numbers: (R, p) of frame f for one q (shapes (3, 3), (3,)) or a batch
+// ((k, 3, 3), (k, 3)).
+py::tuple framePlacements(const Model& model, const ArrayLike& q, int f) {
+  const JointInputs in = jointInputs(model, "frame_placement", {{"q", q}});
+  RowMatrix rot(in.count, 9);
+  RowMatrix pos(in.count, 3);
+  {
+    py::gil_scoped_release release;
+    Data<double> data(model);
+    for (Eigen::Index i = 0; i < in.count; ++i) {
+      forwardKinematics(model, data, row(in, 0, i));
+      const Placement<double> p = framePlacement(model, data, f);
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) rot(i, 3 * r + k) = p.rotation(r, k);
+      }
+      pos.row(i) = p.translation.transpose();
+    }
+  }
+  py::array_t<double> R = in.batched
+                              ? py::array_t<double>({in.count, Eigen::Index{3}, Eigen::Index{3}})
+                              : py::array_t<double>({Eigen::Index{3}, Eigen::Index{3}});
+  py::array_t<double> t =
+      in.batched ? py::array_t<double>({in.count, Eigen::Index{3}}) : py::array_t<double>(3);
+  std::copy(rot.data(), rot.data() + rot.size(), R.mutable_data());
+  std::copy(pos.data(), pos.data() + pos.size(), t.mutable_data());
+  return py::make_tuple(R, t);
+}
+
 // Frame placements, velocities and accelerations.
 void bindKinematics(py::module_& m) {
   m.def(
@@ -590,29 +618,7 @@ void bindKinematics(py::module_& m) {
             })) {
           return r;
         }
-        const JointInputs in = jointInputs(model, "frame_placement", {{"q", q}});
-        RowMatrix rot(in.count, 9);
-        RowMatrix pos(in.count, 3);
-        {
-          py::gil_scoped_release release;
-          Data<double> data(model);
-          for (Eigen::Index i = 0; i < in.count; ++i) {
-            forwardKinematics(model, data, row(in, 0, i));
-            const Placement<double> p = framePlacement(model, data, f);
-            for (int r = 0; r < 3; ++r) {
-              for (int k = 0; k < 3; ++k) rot(i, 3 * r + k) = p.rotation(r, k);
-            }
-            pos.row(i) = p.translation.transpose();
-          }
-        }
-        py::array_t<double> R =
-            in.batched ? py::array_t<double>({in.count, Eigen::Index{3}, Eigen::Index{3}})
-                       : py::array_t<double>({Eigen::Index{3}, Eigen::Index{3}});
-        py::array_t<double> t =
-            in.batched ? py::array_t<double>({in.count, Eigen::Index{3}}) : py::array_t<double>(3);
-        std::copy(rot.data(), rot.data() + rot.size(), R.mutable_data());
-        std::copy(pos.data(), pos.data() + pos.size(), t.mutable_data());
-        return py::make_tuple(R, t);
+        return framePlacements(model, q, f);
       },
       py::arg("model"), py::arg("q"), py::arg("frame"),
       "(R, p): rotation (3, 3) whose columns are the frame's axes and origin (3,) [m] of a frame "
