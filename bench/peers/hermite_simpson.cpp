@@ -914,142 +914,170 @@ const char* statusText(Ipopt::SolverReturn s) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line (see the top of the file).
+struct PeerArguments {
   std::string problem_path = "examples/kick.yaml", out = "out/peer-collocation";
   std::vector<int> sizes = {20, 50, 100};
   int max_iter = 1000;
   std::string seed = "standing";
   bool refine = false;  // seed each size from the previous size's solution
   bool midpoint = false;
-  Layout coarse_layout;
-  Eigen::VectorXd coarse;
   std::vector<std::pair<std::string, std::string>> ipopt_options;
+};
+
+// The arguments; false (with a message) on a bad --seed or --ipopt.
+bool parseArguments(int argc, char** argv, PeerArguments* args) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--intervals") && i + 1 < argc) {
-      sizes.clear();
+      args->sizes.clear();
       std::stringstream s(argv[++i]);
       std::string item;
-      while (std::getline(s, item, ',')) sizes.push_back(std::stoi(item));
+      while (std::getline(s, item, ',')) args->sizes.push_back(std::stoi(item));
     } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-      out = argv[++i];
+      args->out = argv[++i];
     } else if (!std::strcmp(argv[i], "--max-iter") && i + 1 < argc) {
-      max_iter = std::atoi(argv[++i]);
+      args->max_iter = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--refine")) {
-      refine = true;
+      args->refine = true;
     } else if (!std::strcmp(argv[i], "--midpoint-dynamics")) {
-      midpoint = true;
+      args->midpoint = true;
     } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
-      seed = argv[++i];
-      if (seed != "guess" && seed != "standing") {
-        std::fprintf(stderr, "peer_collocation: --seed %s: guess or standing\n", seed.c_str());
-        return 4;
+      args->seed = argv[++i];
+      if (args->seed != "guess" && args->seed != "standing") {
+        std::fprintf(stderr, "peer_collocation: --seed %s: guess or standing\n",
+                     args->seed.c_str());
+        return false;
       }
     } else if (!std::strcmp(argv[i], "--ipopt") && i + 1 < argc) {
       const std::string kv = argv[++i];
       const auto eq = kv.find('=');
       if (eq == std::string::npos) {
         std::fprintf(stderr, "peer_collocation: --ipopt %s: NAME=VALUE\n", kv.c_str());
-        return 4;
+        return false;
       }
-      ipopt_options.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      args->ipopt_options.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else {
-      problem_path = argv[i];
+      args->problem_path = argv[i];
     }
   }
+  return true;
+}
+
+// IPOPT's settings: limited-memory Hessian, adaptive mu, tolerances 1e-6, MUMPS, then each
+// --ipopt NAME=VALUE as the option is registered (a number, an integer or a text).
+Ipopt::SmartPtr<Ipopt::IpoptApplication> ipoptApplication(const PeerArguments& args) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetNumericValue("tol", 1e-6);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
+  app->Options()->SetIntegerValue("max_iter", args.max_iter);
+  app->Options()->SetStringValue("linear_solver", "mumps");
+  for (const auto& [name, value] : args.ipopt_options) {
+    // As the option is registered: a number, an integer or a text.
+    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option =
+        app->RegOptions()->GetOption(name);
+    bool ok = false;
+    if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Number) {
+      ok = app->Options()->SetNumericValue(name, std::strtod(value.c_str(), nullptr));
+    } else if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Integer) {
+      ok = app->Options()->SetIntegerValue(name, std::atoi(value.c_str()));
+    } else if (Ipopt::IsValid(option)) {
+      ok = app->Options()->SetStringValue(name, value);
+    }
+    if (!ok) throw std::invalid_argument("--ipopt " + name + "=" + value + ": IPOPT refuses it");
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT init");
+  return app;
+}
+
+// The knot file of the peer's solution: t, q, qd, qdd (and the extra contacts' wrenches) at the
+// knots, as `sipline certify --motion` reads it.
+void writeKnotFile(const std::string& path, const Problem& problem, const HermiteSimpson& nlp) {
+  const Layout& L = nlp.layout();
+  const Eigen::VectorXd& x = nlp.solution();
+  const auto names = problem.model().jointNames();
+  std::ofstream f(path);
+  f << std::setprecision(17) << "t";
+  for (const char* pre : {"q:", "qd:", "qdd:"})
+    for (const auto& nm : names) f << ',' << pre << nm;
+  const auto rows = problem.contactRowNames();
+  for (const auto& [c, row] : nlp.wrenchRows()) f << ",w:" << rows[static_cast<std::size_t>(row)];
+  f << '\n';
+  for (int k = 0; k < L.knots(); ++k) {
+    f << (k == L.intervals ? nlp.duration() : nlp.duration() * k / L.intervals);
+    for (int base : {L.q(k), L.v(k), L.a(k)})
+      for (int j = 0; j < L.n; ++j) f << ',' << x[base + j];
+    for (int w = 0; w < L.nw; ++w) f << ',' << problem.wrenchUnit() * x[L.w(k) + w];
+    f << '\n';
+  }
+}
+
+// The violated entries of a certificate: their number and the worst one's text (its scaled
+// excess over the bounds), "-" when none.
+std::pair<int, std::string> worstViolation(const Problem& problem, const Certificate& c) {
+  int violated = 0;
+  double worst = 0.0;
+  std::string worst_text = "-";
+  for (const auto& e : c.entries) {
+    if (e.status != Status::violated) continue;
+    ++violated;
+    double scale = 1.0;
+    for (const Row& r : problem.rows())
+      if (r.name == e.constraint) scale = r.scale;
+    const double excess = scale * std::max(e.witness_value - e.hi, e.lo - e.witness_value);
+    if (excess > worst) {
+      worst = excess;
+      std::ostringstream s;
+      s << std::setprecision(4) << e.constraint << " at t = " << e.witness_time
+        << " s: " << e.witness_value << " outside [" << e.lo << ", " << e.hi << "] (" << excess
+        << ")";
+      worst_text = s.str();
+    }
+  }
+  return {violated, worst_text};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  PeerArguments args;
+  if (!parseArguments(argc, argv, &args)) return 4;
+  Layout coarse_layout;
+  Eigen::VectorXd coarse;
   try {
-    const Problem problem = Problem::load(problem_path);
-    std::filesystem::create_directories(out);
-    const std::string stem = std::filesystem::path(problem_path).stem().string();
+    const Problem problem = Problem::load(args.problem_path);
+    std::filesystem::create_directories(args.out);
+    const std::string stem = std::filesystem::path(args.problem_path).stem().string();
     std::printf(
         "| problem | knots | IPOPT | iterations | peer time [s] | rows x pieces violated | "
         "undecided | worst witness (scaled excess) |\n|---|---|---|---|---|---|---|---|\n");
-    for (int intervals : sizes) {
-      Ipopt::SmartPtr<HermiteSimpson> nlp = new HermiteSimpson(problem, intervals, seed, midpoint);
-      if (refine && coarse.size() > 0) nlp->refineFrom(coarse_layout, coarse);
-      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-      app->Options()->SetIntegerValue("print_level", 0);
-      app->Options()->SetStringValue("sb", "yes");
-      app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-      app->Options()->SetStringValue("mu_strategy", "adaptive");
-      app->Options()->SetNumericValue("tol", 1e-6);
-      app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
-      app->Options()->SetIntegerValue("max_iter", max_iter);
-      app->Options()->SetStringValue("linear_solver", "mumps");
-      for (const auto& [name, value] : ipopt_options) {
-        // As the option is registered: a number, an integer or a text.
-        const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option =
-            app->RegOptions()->GetOption(name);
-        bool ok = false;
-        if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Number) {
-          ok = app->Options()->SetNumericValue(name, std::strtod(value.c_str(), nullptr));
-        } else if (Ipopt::IsValid(option) && option->Type() == Ipopt::OT_Integer) {
-          ok = app->Options()->SetIntegerValue(name, std::atoi(value.c_str()));
-        } else if (Ipopt::IsValid(option)) {
-          ok = app->Options()->SetStringValue(name, value);
-        }
-        if (!ok)
-          throw std::invalid_argument("--ipopt " + name + "=" + value + ": IPOPT refuses it");
-      }
-      if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT init");
+    for (int intervals : args.sizes) {
+      Ipopt::SmartPtr<HermiteSimpson> nlp =
+          new HermiteSimpson(problem, intervals, args.seed, args.midpoint);
+      if (args.refine && coarse.size() > 0) nlp->refineFrom(coarse_layout, coarse);
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = ipoptApplication(args);
       const double t0 = wallSeconds();
       app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
       const double seconds = wallSeconds() - t0;
       nlp->printViolations(nlp->solution());
       coarse_layout = nlp->layout();
       coarse = nlp->solution();
-      // The knot file: t, q, qd, qdd at the knots.
       const Layout& L = nlp->layout();
-      const Eigen::VectorXd& x = nlp->solution();
-      const auto names = problem.model().jointNames();
-      const std::string path = out + "/" + stem + "_" + std::to_string(L.knots()) + "knots.csv";
-      {
-        std::ofstream f(path);
-        f << std::setprecision(17) << "t";
-        for (const char* pre : {"q:", "qd:", "qdd:"})
-          for (const auto& nm : names) f << ',' << pre << nm;
-        const auto rows = problem.contactRowNames();
-        for (const auto& [c, row] : nlp->wrenchRows())
-          f << ",w:" << rows[static_cast<std::size_t>(row)];
-        f << '\n';
-        for (int k = 0; k < L.knots(); ++k) {
-          f << (k == L.intervals ? nlp->duration() : nlp->duration() * k / L.intervals);
-          for (int base : {L.q(k), L.v(k), L.a(k)})
-            for (int j = 0; j < L.n; ++j) f << ',' << x[base + j];
-          for (int w = 0; w < L.nw; ++w) f << ',' << problem.wrenchUnit() * x[L.w(k) + w];
-          f << '\n';
-        }
-      }
+      const std::string knots = args.out + "/" + stem + "_" + std::to_string(L.knots()) + "knots";
+      writeKnotFile(knots + ".csv", problem, *nlp);
       // certify --motion FILE --interpolation cubic-hermite.
-      const MotionFit fit = fitMotion(problem, readMotion(path, "cubic-hermite"));
+      const MotionFit fit = fitMotion(problem, readMotion(knots + ".csv", "cubic-hermite"));
       CertifyOptions o = fit.problem.spec().certify;
       o.threads = 2;
       const Certificate c = certify(fit.problem, fit.x, o);
       {
-        std::ofstream f(out + "/" + stem + "_" + std::to_string(L.knots()) +
-                        "knots.certificate.json");
+        std::ofstream f(knots + ".certificate.json");
         f << motionCertificateText(fit, c);
       }
-      int violated = 0;
-      double worst = 0.0;
-      std::string worst_text = "-";
-      for (const auto& e : c.entries) {
-        if (e.status != Status::violated) continue;
-        ++violated;
-        double scale = 1.0;
-        for (const Row& r : fit.problem.rows())
-          if (r.name == e.constraint) scale = r.scale;
-        const double excess = scale * std::max(e.witness_value - e.hi, e.lo - e.witness_value);
-        if (excess > worst) {
-          worst = excess;
-          std::ostringstream s;
-          s << std::setprecision(4) << e.constraint << " at t = " << e.witness_time
-            << " s: " << e.witness_value << " outside [" << e.lo << ", " << e.hi << "] (" << excess
-            << ")";
-          worst_text = s.str();
-        }
-      }
+      const auto [violated, worst_text] = worstViolation(fit.problem, c);
       std::printf("| %s | %d | %s | %d | %.1f | %d of %zu | %d | %s |\n", stem.c_str(), L.knots(),
                   statusText(nlp->status()), nlp->iterations, seconds, violated, c.entries.size(),
                   c.undecided, worst_text.c_str());
