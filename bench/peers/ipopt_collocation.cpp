@@ -835,6 +835,101 @@ int checkDerivatives(const CollocationNlp& nlp, const Eigen::VectorXd& x, int th
   return ok ? 0 : 1;
 }
 
+// check: the NLP's derivatives against central differences at the initial guess and at a
+// perturbed point (seed 14).
+int checkMode(const CollocationNlp& nlp, const Problem& problem, int threads) {
+  int rc = checkDerivatives(nlp, problem.initialGuess(), threads, "initial guess");
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  Eigen::VectorXd x = problem.initialGuess();
+  const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
+  for (int j = 0; j + 1 < x.size(); ++j) x[j] = std::clamp(x[j] + 0.05 * d(rng), lo[j], hi[j]);
+  x[x.size() - 1] *= 0.9;
+  rc |= checkDerivatives(nlp, x, threads, "perturbed point");
+  return rc;
+}
+
+// How soon IPOPT's iterates were feasible on the grid and within 10 % and 1 % of the final cost,
+// and every iterate's cost and infeasibilities in DIR/iterations.csv.
+void reportIterations(const IpoptRun& ir, const CollocationNlp& nlp, const std::string& dir) {
+  for (double fraction : {0.10, 0.01}) {
+    const int k = settledAt(ir.history, fraction);
+    if (k < 0) continue;
+    const auto& it = ir.history[static_cast<std::size_t>(k)];
+    std::printf(
+        "  feasible on the grid and within %.0f %% of its final cost from iteration %d on "
+        "(%.1f s, grid cost %.4g)\n",
+        100 * fraction, it.iteration, it.seconds, it.f / nlp.tightening->objective_scale);
+  }
+  std::FILE* csv = std::fopen((dir + "/iterations.csv").c_str(), "w");
+  if (csv != nullptr) {
+    std::fprintf(csv, "iteration,seconds,grid_cost,primal_infeasibility,dual_infeasibility\n");
+    for (const auto& it : ir.history) {
+      std::fprintf(csv, "%d,%.3f,%.9g,%.3e,%.3e\n", it.iteration, it.seconds,
+                   it.f / nlp.tightening->objective_scale, it.primal, it.dual);
+    }
+    std::fclose(csv);
+  }
+}
+
+// The solution file of IPOPT's solution: the solver fields carry IPOPT's iterations as inner
+// iterations of one outer iteration; the options those of a grid plan with Jet Jacobians.
+void writeIpoptOutputs(const std::string& dir, const Problem& problem, const IpoptRun& ir,
+                       const Certificate& cert, double cost, const PlanOptions& o,
+                       int grid_points) {
+  PlanResult pr;
+  pr.x = ir.x;
+  pr.certificate = cert;
+  pr.objective = cost;
+  pr.status = planStatusOf(ir.status, cert.allProven());
+  pr.alm.outer_iterations = 1;
+  pr.alm.total_inner_iterations = ir.iterations;
+  pr.alm.max_violation = ir.max_violation;
+  pr.alm.seconds = ir.wall;
+  pr.seconds = ir.wall + cert.seconds;
+  pr.worst = ir.worst;
+  PlanOptions po = o;
+  po.method = EvaluationMethod::grid;
+  po.grid_points = grid_points;
+  po.tighten_by_remainder = false;
+  po.jacobian = JacobianMode::jet;
+  writeOutputs(dir, problem, pr, po);
+}
+
+// IPOPT on the collocation NLP, its solution certified and written to OUT/ipopt: the table's
+// column.
+Column ipoptColumn(const CollocationNlp& nlp, const Problem& problem, const PlanOptions& o,
+                   const std::vector<IpoptSetting>& settings, const Args& a) {
+  std::filesystem::create_directories(a.out + "/ipopt");
+  const double w0 = wallSeconds(), c0 = cpuSeconds();
+  const IpoptRun ir =
+      solveWithIpopt(nlp, a.threads, o.alm.time_limit, settings, a.out + "/ipopt/ipopt.log");
+  CertifyOptions co = o.certification;
+  const Certificate cert = certify(problem, ir.x, co);
+  Column c;
+  c.name = "IPOPT, direct collocation, " + std::to_string(a.grid_points) + " instants";
+  c.status = std::string(toString(ir.status));
+  c.iterations = std::to_string(ir.iterations) + " (" + std::to_string(ir.value_evaluations) +
+                 " value, " + std::to_string(ir.jacobian_evaluations) + " Jacobian evaluations)";
+  c.cost = objectiveValue(problem, ir.x, 10);
+  c.grid_cost = gridCost(problem, ir.x, a.grid_points, a.threads);
+  c.duration = problem.duration(ir.x);
+  c.solve_wall = ir.wall;
+  c.eval = ir.evaluation_seconds;
+  c.cert_seconds = cert.seconds;
+  c.wall = wallSeconds() - w0;
+  c.cpu = cpuSeconds() - c0;
+  c.certificate = cert;
+  c.found = findings(problem, ir.x, cert, a.grid_points, a.threads);
+  std::printf(
+      "IPOPT: %s after %d iterations, max scaled violation %.2e, %.2f s (CPU %.2f s; "
+      "evaluations and Jacobians %.2f s, the rest IPOPT's own: linear algebra, L-BFGS)\n",
+      c.status.c_str(), ir.iterations, ir.max_violation, ir.wall, ir.cpu, ir.evaluation_seconds);
+  reportIterations(ir, nlp, a.out + "/ipopt");
+  writeIpoptOutputs(a.out + "/ipopt", problem, ir, cert, c.cost, o, a.grid_points);
+  return c;
+}
+
 int run(const Args& a) {
   const ProblemSpec spec = loadProblem(a.problem);
   const Problem problem(spec);
@@ -843,18 +938,7 @@ int run(const Args& a) {
   o.certification.threads = a.threads;
   if (a.time_limit > 0) o.alm.time_limit = a.time_limit;
   const CollocationNlp nlp(problem, a.grid_points, o.safety, o.alm.constraint_tolerance);
-
-  if (a.mode == "check") {
-    int rc = checkDerivatives(nlp, problem.initialGuess(), a.threads, "initial guess");
-    std::mt19937 rng(14);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    Eigen::VectorXd x = problem.initialGuess();
-    const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
-    for (int j = 0; j + 1 < x.size(); ++j) x[j] = std::clamp(x[j] + 0.05 * d(rng), lo[j], hi[j]);
-    x[x.size() - 1] *= 0.9;
-    rc |= checkDerivatives(nlp, x, a.threads, "perturbed point");
-    return rc;
-  }
+  if (a.mode == "check") return checkMode(nlp, problem, a.threads);
 
   std::printf(
       "peer baseline: %s as direct collocation on %d instants with IPOPT %s, certified by "
@@ -870,73 +954,7 @@ int run(const Args& a) {
   std::fflush(stdout);
 
   std::vector<Column> cols;
-  {
-    std::filesystem::create_directories(a.out + "/ipopt");
-    const double w0 = wallSeconds(), c0 = cpuSeconds();
-    const IpoptRun ir =
-        solveWithIpopt(nlp, a.threads, o.alm.time_limit, settings, a.out + "/ipopt/ipopt.log");
-    CertifyOptions co = o.certification;
-    const Certificate cert = certify(problem, ir.x, co);
-    Column c;
-    c.name = "IPOPT, direct collocation, " + std::to_string(a.grid_points) + " instants";
-    c.status = std::string(toString(ir.status));
-    c.iterations = std::to_string(ir.iterations) + " (" + std::to_string(ir.value_evaluations) +
-                   " value, " + std::to_string(ir.jacobian_evaluations) + " Jacobian evaluations)";
-    c.cost = objectiveValue(problem, ir.x, 10);
-    c.grid_cost = gridCost(problem, ir.x, a.grid_points, a.threads);
-    c.duration = problem.duration(ir.x);
-    c.solve_wall = ir.wall;
-    c.eval = ir.evaluation_seconds;
-    c.cert_seconds = cert.seconds;
-    c.wall = wallSeconds() - w0;
-    c.cpu = cpuSeconds() - c0;
-    c.certificate = cert;
-    c.found = findings(problem, ir.x, cert, a.grid_points, a.threads);
-    std::printf(
-        "IPOPT: %s after %d iterations, max scaled violation %.2e, %.2f s (CPU %.2f s; "
-        "evaluations and Jacobians %.2f s, the rest IPOPT's own: linear algebra, L-BFGS)\n",
-        c.status.c_str(), ir.iterations, ir.max_violation, ir.wall, ir.cpu, ir.evaluation_seconds);
-    for (double fraction : {0.10, 0.01}) {
-      const int k = settledAt(ir.history, fraction);
-      if (k < 0) continue;
-      const auto& it = ir.history[static_cast<std::size_t>(k)];
-      std::printf(
-          "  feasible on the grid and within %.0f %% of its final cost from iteration %d on "
-          "(%.1f s, grid cost %.4g)\n",
-          100 * fraction, it.iteration, it.seconds, it.f / nlp.tightening->objective_scale);
-    }
-    {
-      std::FILE* csv = std::fopen((a.out + "/ipopt/iterations.csv").c_str(), "w");
-      if (csv != nullptr) {
-        std::fprintf(csv, "iteration,seconds,grid_cost,primal_infeasibility,dual_infeasibility\n");
-        for (const auto& it : ir.history) {
-          std::fprintf(csv, "%d,%.3f,%.9g,%.3e,%.3e\n", it.iteration, it.seconds,
-                       it.f / nlp.tightening->objective_scale, it.primal, it.dual);
-        }
-        std::fclose(csv);
-      }
-    }
-    // The solution file: the solver fields carry IPOPT's iterations as inner iterations of one
-    // outer iteration.
-    PlanResult pr;
-    pr.x = ir.x;
-    pr.certificate = cert;
-    pr.objective = c.cost;
-    pr.status = planStatusOf(ir.status, cert.allProven());
-    pr.alm.outer_iterations = 1;
-    pr.alm.total_inner_iterations = ir.iterations;
-    pr.alm.max_violation = ir.max_violation;
-    pr.alm.seconds = ir.wall;
-    pr.seconds = ir.wall + cert.seconds;
-    pr.worst = ir.worst;
-    PlanOptions po = o;
-    po.method = EvaluationMethod::grid;
-    po.grid_points = a.grid_points;
-    po.tighten_by_remainder = false;
-    po.jacobian = JacobianMode::jet;
-    writeOutputs(a.out + "/ipopt", problem, pr, po);
-    cols.push_back(c);
-  }
+  cols.push_back(ipoptColumn(nlp, problem, o, settings, a));
   if (a.alm_grid) {
     PlanOptions g = o;
     g.method = EvaluationMethod::grid;
