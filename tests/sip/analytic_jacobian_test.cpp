@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -328,6 +330,66 @@ contacts:
       }
     }
     EXPECT_GE(in_phase, static_cast<int>(orders.size()) * 4);
+  }
+}
+
+TEST(AnalyticJacobian, MimicOwnTorquesInContactPhasesMatchJets) {
+  // A model with mimic joints in an extra contact's phase: the tree joints' own torques
+  // (mimic_torque rows) depend on the contact's wrench through the tree joints on the path from
+  // the root to the contact's frame. The G1 squat (the left sole held all along; the mimic
+  // fingers off that path) and the gripper with a point contact at the right pad (its slide the
+  // mimic right_slide = -left_slide: the path has a mimic joint with multiplier -1) are analytic
+  // on every interval and the Jet block's twin. A contact at the distal phalanx is not (its path
+  // has proximal_joint and its mimic distal_joint, one coordinate twice): Jets there.
+  const Problem g1 = dataProblem("g1_squat.yaml");
+  ASSERT_TRUE(g1.model().hasMimicJoints());
+  ASSERT_EQ(g1.contacts().size(), 1u);
+  const auto mimic_rows = [](const Problem& p) {
+    return std::count_if(p.rows().begin(), p.rows().end(),
+                         [](const Row& r) { return r.type == RowType::mimic_torque; });
+  };
+  EXPECT_GT(mimic_rows(g1), 0);
+  std::string gripper;
+  {
+    std::ifstream in(test::dataPath("gripper_close.yaml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    gripper = ss.str();
+  }
+  const auto withContact = [&](const std::string& frame) {
+    return Problem(parseProblem(gripper + "contacts:\n  - frame: " + frame +
+                                    "\n    window: [0, 1]\n    target: window_start\n"
+                                    "    point: {mu: 0.5}\n",
+                                "gripper_contact.yaml", SIPLINE_SIP_TEST_DATA));
+  };
+  const Problem pad = withContact("right_pad");
+  EXPECT_GT(mimic_rows(pad), 0);
+  for (const Problem* p : {&g1, &pad}) {
+    SCOPED_TRACE(p == &g1 ? "g1 squat" : "gripper, contact at the right pad");
+    Eigen::VectorXd x = randomX(*p, 0.1, 6u);
+    std::mt19937 rng(11u);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const ExtraContact& c : p->contacts()) {
+      for (int b : c.wrench_blocks) {
+        for (int e = 0; e < p->blockSizes()[b]; ++e) x[p->blockOffset(b) + e] = 0.3 * u(rng);
+      }
+    }
+    ResidualOptions o;
+    o.taylor_order = test::kSanitized ? 5 : 10;
+    for (int i = 0; i < p->numIntervals(); ++i) {
+      SCOPED_TRACE("interval " + std::to_string(i));
+      ASSERT_TRUE(p->contacts()[0].activeOn(i));
+      EXPECT_EQ(analyticJacobianSupport(*p, i), "");
+      expectSameBlock(*p, *makeIntervalResidual(*p, i, o, nullptr),
+                      *makeAnalyticIntervalResidual(*p, i, o, nullptr), x);
+    }
+  }
+  const Problem distal = withContact("distal");
+  for (int i = 0; i < distal.numIntervals(); ++i) {
+    EXPECT_THAT(analyticJacobianSupport(distal, i), testing::HasSubstr("proximal_joint"));
+    ResidualOptions o;
+    o.taylor_order = 5;
+    EXPECT_THROW(makeAnalyticIntervalResidual(distal, i, o, nullptr), std::invalid_argument);
   }
 }
 

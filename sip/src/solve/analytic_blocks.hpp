@@ -5,7 +5,9 @@
 // ResidualOptions::jacobian (plan: solver.jacobian, default auto). Tests compare it with the Jet
 // block. Every row type is supported (clearance rows through rows/clearance.hpp's
 // clearanceGradient; the extra contacts' wrenches in their phases as external wrenches of
-// rneaDerivatives) except an extra contact in its phase on a model with mimic joints:
+// rneaDerivatives, the tree joints' own torques of a model with mimic joints included) except an
+// extra contact in its phase whose frame's path from the root has two tree joints driven by one
+// coordinate (a mimic joint after the joint it follows) or a mimic multiplier 0:
 // std::invalid_argument naming the interval.
 #pragma once
 
@@ -18,7 +20,8 @@
 namespace sipline::sip::detail {
 
 // Why interval `interval` cannot have analytic Jacobians ("" when it can): a row active there
-// without one, an extra contact in its phase there on a model with mimic joints, or parameters
+// without one, an extra contact in its phase there whose frame's path from the root has two tree
+// joints of one coordinate (or a mimic multiplier 0), or parameters
 // besides the span's control points, its contacts' wrench points and T.
 std::string analyticJacobianSupport(const Problem& problem, int interval);
 

@@ -229,13 +229,28 @@ void plainNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x
 }
 
 // The contacts' input columns: w = s w^ enters tau through A and the root wrench through Bw;
-// d tau/dt = ... + A' w + A w' with w' = s' w^ + s w^'.
+// d tau/dt = ... + A' w + A w' with w' = s' w^ + s w^'. With mimic joints, the tree joints' own
+// torques too: an external wrench at a frame loads only the tree joints on the path from the root
+// to the frame's body, tree joint t by -s_t^T (R, R) w with s_t its motion axis; coordinate k's
+// generalized force sums multiplier_t times those over its tree joints, so where k has one tree
+// joint t on the path (analyticJacobianSupport checks it), d tree_tau_t / dw = (d tau_k / dw) /
+// multiplier_t, and the tree joints off the path have none.
 void contactColumns(const Problem& p, const std::vector<NodeContact>& contacts, NodeWorkspace& ws) {
+  const Model& model = p.model();
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const NodeContact& nc = contacts[c];
     const int m = nc.contact->components, base = nc.column;
     ws.dtau.middleCols(base, m) = nc.s * ws.ext_a[c].leftCols(m);
     ws.dwrench.middleCols(base, m) = nc.s * ws.ext_b[c].leftCols(m);
+    if (model.hasMimicJoints()) {
+      const int frame_body = model.frames()[static_cast<std::size_t>(nc.contact->frame)].body;
+      for (int b = frame_body; b > 0; b = model.bodies()[static_cast<std::size_t>(b)].parent) {
+        const int t = model.bodies()[static_cast<std::size_t>(b)].joint;
+        const Joint& j = model.treeJoints()[static_cast<std::size_t>(t)];
+        ws.dtree_tau.row(t).segment(base, m) =
+            ws.dtau.row(j.coordinate).segment(base, m) / j.multiplier;
+      }
+    }
     if (p.needsTorqueDerivative()) {
       ws.dtau_dot.middleCols(base, m) =
           nc.s * ws.ext_a_rate[c].leftCols(m) + nc.s_rate * ws.ext_a[c].leftCols(m);
@@ -925,11 +940,29 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
            " depends on parameters other than its control points, its contacts' wrench points "
            "and the duration";
   }
-  // The tree joints' own torques (mimic_torque rows) are not differentiated w.r.t. an external
-  // wrench.
-  if (in_phase && problem.model().hasMimicJoints()) {
-    return "interval " + std::to_string(interval) +
-           " is in an extra contact's phase on a model with mimic joints";
+  // The tree joints' own torques (mimic_torque rows) are differentiated w.r.t. an external
+  // wrench (contactColumns) where each generalized coordinate drives at most one tree joint on
+  // the path from the root to the contact's frame, with a multiplier other than 0.
+  const Model& model = problem.model();
+  if (in_phase && model.hasMimicJoints()) {
+    for (const ExtraContact& c : problem.contacts()) {
+      if (!c.activeOn(interval)) continue;
+      std::vector<char> seen(static_cast<std::size_t>(model.nv()), 0);
+      for (int b = model.frames()[static_cast<std::size_t>(c.frame)].body; b > 0;
+           b = model.bodies()[static_cast<std::size_t>(b)].parent) {
+        const Joint& j = model.treeJoints()[static_cast<std::size_t>(
+            model.bodies()[static_cast<std::size_t>(b)].joint)];
+        char& s = seen[static_cast<std::size_t>(j.coordinate)];
+        if (s != 0 || j.multiplier == 0.0) {
+          return "interval " + std::to_string(interval) + " is in the phase of the contact at '" +
+                 model.frames()[static_cast<std::size_t>(c.frame)].name +
+                 "', whose path from the root has two joints driven by '" +
+                 model.joints()[static_cast<std::size_t>(j.coordinate)].name +
+                 "' (a mimic joint), or one with multiplier 0";
+        }
+        s = 1;
+      }
+    }
   }
   return {};
 }
