@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "evaluate/remainders.hpp"
@@ -391,6 +392,92 @@ TEST(AnalyticJacobian, MimicOwnTorquesInContactPhasesMatchJets) {
     o.taylor_order = 5;
     EXPECT_THROW(makeAnalyticIntervalResidual(distal, i, o, nullptr), std::invalid_argument);
   }
+}
+
+TEST(AnalyticJacobian, GridBlocksMatchJets) {
+  // The grid method's blocks (one instant each) with analytic Jacobians against their Jet blocks:
+  // the kick with every row kind, a sole and a hand contact (their wrench points and envelopes,
+  // instants in and out of the hand's phase, at its knot 0.5), the G1 squat (mimic joints in a
+  // contact's phase), the gripper (tied start and end columns of the arm7 problem: a fixed start),
+  // clearance rows; the objective scaled (Tightening::objective_scale) and not.
+  std::vector<std::pair<std::string, Problem>> problems;
+  problems.emplace_back("kick", dataProblem("kick_continuous.yaml"));
+  problems.emplace_back("g1 squat", dataProblem("g1_squat.yaml"));
+  problems.emplace_back("gripper", dataProblem("gripper_close.yaml"));
+  problems.emplace_back("planar collide", dataProblem("planar_collide.yaml"));
+  {
+    ProblemSpec s = dataSpec("arm7_reach.yaml");
+    s.boundary.fix_start_posture = false;
+    s.boundary.end_at_start_posture = true;
+    problems.emplace_back("arm7, free start tied to the end", Problem(s));
+  }
+  problems.emplace_back("two contacts",
+                        Problem(parseProblem(R"(robot: {urdf: hrp2_like.urdf, root: r_sole}
+contacts:
+  - frame: l_sole
+    window: [0, 1]
+    target: window_start
+    planar: {polygon: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]]}
+  - frame: l_hand
+    window: [0.5, 1]
+    target: {position: [0.3, 0.2, 0.8]}
+    point: {mu: 0.4}
+constraints:
+  contact: {frame: r_sole}
+  torque_change: {max: 500}
+objective: {contact_wrench_weight: 2.0}
+)",
+                                             "c.yaml", SIPLINE_SIP_TEST_MODELS)));
+  int in_hand_phase = 0;
+  for (const auto& [label, p] : problems) {
+    SCOPED_TRACE(label);
+    Eigen::VectorXd x = randomX(p, 0.1, 7u);
+    std::mt19937 rng(13u);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const ExtraContact& c : p.contacts()) {
+      for (int b : c.wrench_blocks) {
+        for (int e = 0; e < p.blockSizes()[b]; ++e) x[p.blockOffset(b) + e] = 0.3 * u(rng);
+      }
+    }
+    auto scaled = std::make_shared<Tightening>();
+    scaled->objective_scale = 0.37;
+    for (const std::shared_ptr<Tightening>& t : {std::shared_ptr<Tightening>{}, scaled}) {
+      const int points = 9;  // u = k / 8: the knots 0.25, 0.5, 0.75 and the ends among them
+      const auto jet = makeGridResiduals(p, points, t, JacobianMode::jet);
+      const auto analytic = makeGridResiduals(p, points, t, JacobianMode::analytic);
+      const auto automatic = makeGridResiduals(p, points, t, JacobianMode::automatic);
+      ASSERT_EQ(jet.size(), analytic.size());
+      for (std::size_t k = 0; k < jet.size(); ++k) {
+        SCOPED_TRACE("instant " + std::to_string(k));
+        const double at = static_cast<double>(k) / (points - 1);
+        EXPECT_EQ(analyticGridSupport(p, at), "");
+        if (p.contacts().size() == 2 && p.contacts()[1].activeAt(at)) ++in_hand_phase;
+        // Different classes: the Jet block's Jacobian rounds otherwise.
+        EXPECT_NE(typeid(*jet[k]), typeid(*analytic[k]));
+        EXPECT_EQ(typeid(*automatic[k]), typeid(*analytic[k]));
+        expectSameBlock(p, *jet[k], *analytic[k], x);
+      }
+    }
+  }
+  EXPECT_GE(in_hand_phase, 2 * 5);
+  // A contact whose frame's path has a mimic joint after the joint it follows: Jets there (auto),
+  // an error for analytic.
+  std::string gripper;
+  {
+    std::ifstream in(test::dataPath("gripper_close.yaml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    gripper = ss.str();
+  }
+  const Problem distal(parseProblem(gripper + "contacts:\n  - frame: distal\n    window: [0, 1]\n"
+                                              "    target: window_start\n    point: {mu: 0.5}\n",
+                                    "gripper_contact.yaml", SIPLINE_SIP_TEST_DATA));
+  EXPECT_THAT(analyticGridSupport(distal, 0.5), testing::HasSubstr("proximal_joint"));
+  const auto jet = makeGridResiduals(distal, 3, nullptr, JacobianMode::jet);
+  const auto automatic = makeGridResiduals(distal, 3, nullptr, JacobianMode::automatic);
+  for (std::size_t k = 0; k < jet.size(); ++k) EXPECT_EQ(typeid(*jet[k]), typeid(*automatic[k]));
+  EXPECT_THROW(makeGridResiduals(distal, 3, nullptr, JacobianMode::analytic),
+               std::invalid_argument);
 }
 
 TEST(AnalyticJacobian, ClearanceGradientIsTheJetDerivativeOfTheSelectedTerm) {

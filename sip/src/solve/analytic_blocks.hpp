@@ -30,4 +30,14 @@ std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
     const Problem& problem, int interval, const ResidualOptions& options,
     std::shared_ptr<const Tightening> tightening);
 
+// The grid method's block at instant u with analytic Jacobians (the same node derivatives, the
+// chain rule through the B-spline basis at u): `values` is the Jet block of the same instant
+// (makeGridResiduals), whose rows, labels and plain double values it keeps.
+// analyticGridSupport: why not ("" when it can), as for an interval (the mimic path of an extra
+// contact in its phase at u); makeAnalyticGridResidual throws std::invalid_argument with it.
+std::string analyticGridSupport(const Problem& problem, double u);
+std::shared_ptr<ResidualBlock> makeAnalyticGridResidual(
+    const Problem& problem, double u, double weight, std::shared_ptr<const Tightening> tightening,
+    std::shared_ptr<const ResidualBlock> values);
+
 }  // namespace sipline::sip::detail

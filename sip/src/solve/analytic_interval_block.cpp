@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "rows/rows.hpp"
+#include "sipline/bspline.hpp"
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
@@ -432,6 +433,28 @@ std::vector<std::array<int, 2>> jointRuns(const std::vector<int>& joints, int n)
     if (!widened) break;
   }
   return runs;
+}
+
+// "" when contactColumns differentiates the tree joints' own torques w.r.t. contact c's wrench
+// (no mimic joints, or each coordinate drives at most one tree joint on the path from the root to
+// c's frame, with a multiplier other than 0); else why not.
+std::string mimicPathSupport(const Model& model, const ExtraContact& c) {
+  if (!model.hasMimicJoints()) return {};
+  std::vector<char> seen(static_cast<std::size_t>(model.nv()), 0);
+  for (int b = model.frames()[static_cast<std::size_t>(c.frame)].body; b > 0;
+       b = model.bodies()[static_cast<std::size_t>(b)].parent) {
+    const int t = model.bodies()[static_cast<std::size_t>(b)].joint;
+    const Joint& j = model.treeJoints()[static_cast<std::size_t>(t)];
+    char& s = seen[static_cast<std::size_t>(j.coordinate)];
+    if (s != 0 || j.multiplier == 0.0) {
+      return "the contact at '" + model.frames()[static_cast<std::size_t>(c.frame)].name +
+             "', whose path from the root has two joints driven by '" +
+             model.joints()[static_cast<std::size_t>(j.coordinate)].name +
+             "' (a mimic joint), or one with multiplier 0";
+    }
+    s = 1;
+  }
+  return {};
 }
 
 template <int N>
@@ -906,6 +929,208 @@ class AnalyticIntervalResidual final : public LabelledBlock {
   std::vector<double> bern_, objective_map_;  // setup_'s maps, row-major
 };
 
+// The grid method's block at one instant u (grid_block.cpp) with its Jacobian from the analytic
+// node derivatives (nodeJacobian) and the chain rule through the B-spline basis at u: values
+// and rows are the Jet block's (`values`, its plain double pass), as in the interval block.
+class AnalyticGridResidual final : public LabelledBlock {
+ public:
+  AnalyticGridResidual(const Problem& p, double u, double weight,
+                       std::shared_ptr<const Tightening> tightening,
+                       std::shared_ptr<const ResidualBlock> values)
+      : p_(p),
+        weight_(weight),
+        tightening_(std::move(tightening)),
+        values_(std::move(values)),
+        layout_(p, values_->blocks()) {
+    const int m = p.numControlPoints();
+    const BSpline unit(p.splineOrder(), p.knots(), Eigen::MatrixXd::Identity(m, m));
+    for (int d = 0; d <= 3; ++d) basis_[static_cast<std::size_t>(d)] = unit.evaluate(u, d);
+    for (int c = 0; c < m; ++c) {
+      bool used = false;
+      for (int d = 0; d <= 3; ++d) used = used || basis_[static_cast<std::size_t>(d)][c] != 0.0;
+      if (used) cols_.push_back(c);
+    }
+    const int n = p.numJoints();
+    columns_ = 4 * n;
+    for (const ExtraContact& c : p.contacts()) {
+      active_.push_back(c.activeAt(u) ? 1 : 0);
+      if (!c.activeAt(u)) continue;
+      contact_columns_.push_back(columns_);
+      columns_ += 2 * c.components + 1;
+    }
+    const auto nr = static_cast<int>(p.rows().size());
+    slot_.assign(static_cast<std::size_t>(nr + p.numObjectiveFactors()), -1);
+    for (int r = 0; r < nr; ++r) {
+      if (!p.rowActiveAt(r, u)) continue;
+      const Row& row = p.rows()[static_cast<std::size_t>(r)];
+      if (std::isfinite(row.hi)) entries_.push_back({r, +1});
+      if (std::isfinite(row.lo)) entries_.push_back({r, -1});
+      if (std::isfinite(row.hi) || std::isfinite(row.lo)) slot_[static_cast<std::size_t>(r)] = 0;
+    }
+    for (int q = 0; q < p.numObjectiveFactors(); ++q) slot_[static_cast<std::size_t>(nr + q)] = 0;
+    for (int& v : slot_) {
+      if (v == 0) v = slots_++;
+    }
+    if (static_cast<int>(entries_.size()) + p.numObjectiveFactors() != values_->numRows()) {
+      throw std::logic_error("analytic grid block: rows differ from the Jet block's");
+    }
+  }
+
+  int numRows() const override { return values_->numRows(); }
+  const std::vector<int>& blocks() const override { return layout_.blocks; }
+  RowKind kind(int row) const override { return values_->kind(row); }
+  std::string label(int row) const override { return values_->label(row); }
+
+  bool evaluate(const std::vector<const double*>& params, double* values,
+                const std::vector<double*>* jacobians) const override {
+    if (!values_->evaluate(params, values, nullptr)) return false;
+    if (jacobians == nullptr) return true;
+    const int n = p_.numJoints();
+    const std::size_t tpos = layout_.blocks.size() - 1;
+    const int t_local = layout_.offset[tpos];
+    const double t_dur = params[tpos][0], inv_t = 1.0 / t_dur;
+    Scratch& s = scratch();
+    // The node: x_e = T^-e sum_c B_e(u)[c] P_c, the contacts' inputs at u.
+    const std::array<double, 4> scale_d = {1.0, inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
+    for (int e = 0; e <= 3; ++e) s.x[static_cast<std::size_t>(e)].setZero(n);
+    for (const int c : cols_) {
+      const int b = p_.columnBlock(c);
+      const int bp = b < 0 ? -1 : layout_.position(b);
+      for (int e = 0; e <= 3; ++e) {
+        const double w =
+            scale_d[static_cast<std::size_t>(e)] * basis_[static_cast<std::size_t>(e)][c];
+        if (w == 0.0) continue;
+        for (int j = 0; j < n; ++j) {
+          const double pj = b < 0 ? p_.fixedValue(c, j) : params[static_cast<std::size_t>(bp)][j];
+          s.x[static_cast<std::size_t>(e)](j) += w * pj;
+        }
+      }
+    }
+    const auto basis = [&](int d, int col) { return basis_[static_cast<std::size_t>(d)][col]; };
+    const ContactInputs<double> cin =
+        contactInputsAt<double>(p_, active_, cols_, basis, inv_t, layout_, params, 0);
+    s.contacts.clear();
+    for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
+      if (active_[c] == 0) continue;
+      const ExtraContact& ec = p_.contacts()[c];
+      NodeContact nc;
+      nc.contact = &ec;
+      nc.s = cin.value[ec.envelopeRow()];
+      nc.s_rate = cin.rate[ec.envelopeRow()];
+      nc.w = cin.value.segment(ec.row, ec.components);
+      nc.w_rate = cin.rate.segment(ec.row, ec.components);
+      nc.column = contact_columns_[a++];
+      s.contacts.push_back(std::move(nc));
+    }
+    NodeWorkspace& ws = nodeWorkspace(p_.model());
+    nodeJacobian(p_, s.x, s.contacts, columns_, slot_, slots_, ws, &s.f, &s.d, &s.lines);
+    // The chain rule, per slot: its derivatives w.r.t. the local variables (g's row).
+    s.g.setZero(slots_, layout_.size);
+    for (int r = 0; r < slots_; ++r) {
+      const double* a = s.lines[static_cast<std::size_t>(r)];
+      double* g = s.g.row(r).data();
+      for (const int c : cols_) {
+        const int b = p_.columnBlock(c);
+        if (b < 0) continue;
+        const int l = layout_.offset[static_cast<std::size_t>(layout_.position(b))];
+        for (int e = 0; e <= 3; ++e) {
+          const double w =
+              scale_d[static_cast<std::size_t>(e)] * basis_[static_cast<std::size_t>(e)][c];
+          if (w == 0.0) continue;
+          for (int j = 0; j < n; ++j) g[l + j] += w * a[e * n + j];
+        }
+      }
+      double t = 0.0;
+      for (int e = 1; e <= 3; ++e) {
+        double dot = 0.0;
+        for (int j = 0; j < n; ++j) dot += a[e * n + j] * s.x[static_cast<std::size_t>(e)](j);
+        t -= (e * inv_t) * dot;
+      }
+      // The wrench points: w^ = unit sum_w B_0(u)[w] W_w, w^' = unit sum_w B_1(u)[w] W_w / T;
+      // d/dT of w^' and s' is -(1/T) times them.
+      for (const NodeContact& nc : s.contacts) {
+        const ExtraContact& ec = *nc.contact;
+        const int m = ec.components;
+        for (std::size_t w = 0; w < ec.wrench_points.size(); ++w) {
+          const int col = ec.wrench_points[w];
+          if (std::find(cols_.begin(), cols_.end(), col) == cols_.end()) continue;
+          const int bp = layout_.position(ec.wrench_blocks[w]);
+          const double b0 = p_.wrenchUnit() * basis_[0][col];
+          const double b1 = p_.wrenchUnit() * basis_[1][col] * inv_t;
+          for (int e = 0; e < m; ++e) {
+            g[layout_.offset[static_cast<std::size_t>(bp)] + e] +=
+                b0 * a[nc.column + e] + b1 * a[nc.column + m + e];
+          }
+        }
+        double rate = nc.s_rate * a[nc.column + 2 * m];
+        for (int e = 0; e < m; ++e) rate += a[nc.column + m + e] * nc.w_rate(e);
+        t -= inv_t * rate;
+      }
+      g[t_local] += t;
+    }
+    // The block's rows: +-scale times a row's derivatives; an objective residual
+    // f = sqrt(2 w scale weight T) factor, d f = sqrt(...) (d factor + factor dT / (2 T)).
+    const auto nr = static_cast<int>(p_.rows().size());
+    const double obj_scale = tightening_ != nullptr ? tightening_->objective_scale : 1.0;
+    const double fac =
+        std::sqrt(2.0 * p_.objective().weight * obj_scale * weight_) * std::sqrt(t_dur);
+    const int ne = static_cast<int>(entries_.size());
+    for (int k = 0; k < numRows(); ++k) {
+      double scale = 0.0, t_add = 0.0;
+      int slot = 0;
+      if (k < ne) {
+        const Entry& en = entries_[static_cast<std::size_t>(k)];
+        slot = slot_[static_cast<std::size_t>(en.row)];
+        const double sc = p_.rows()[static_cast<std::size_t>(en.row)].scale;
+        scale = en.side > 0 ? sc : -sc;
+      } else {
+        slot = slot_[static_cast<std::size_t>(nr + (k - ne))];
+        scale = fac;
+        t_add = fac * s.f(slot) * 0.5 * inv_t;
+      }
+      for (std::size_t bp = 0; bp < layout_.blocks.size(); ++bp) {
+        double* out = (*jacobians)[bp];
+        if (out == nullptr) continue;
+        const int bs = p_.blockSizes()[layout_.blocks[bp]];
+        const int off = layout_.offset[bp];
+        for (int e = 0; e < bs; ++e) out[k * bs + e] = scale * s.g(slot, off + e);
+        if (bp == tpos) out[k * bs] += t_add;
+      }
+    }
+    return true;
+  }
+
+ private:
+  struct Entry {
+    int row, side;
+  };
+  struct Scratch {
+    std::array<Eigen::VectorXd, 4> x;
+    std::vector<NodeContact> contacts;
+    Eigen::VectorXd f;
+    RowMajorXd d, g;
+    std::vector<const double*> lines;
+  };
+  static Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
+  }
+
+  const Problem& p_;
+  double weight_;
+  std::shared_ptr<const Tightening> tightening_;
+  std::shared_ptr<const ResidualBlock> values_;
+  LocalLayout layout_;
+  std::array<Eigen::VectorXd, 4> basis_;
+  std::vector<int> cols_;
+  std::vector<char> active_;
+  std::vector<int> contact_columns_;
+  std::vector<Entry> entries_;
+  std::vector<int> slot_;  // per continuous row and objective factor: its node slot, or -1
+  int slots_ = 0;
+  int columns_ = 0;
+};
+
 }  // namespace
 
 std::string analyticJacobianSupport(const Problem& problem, int interval) {
@@ -923,10 +1148,8 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
   // (their wrenches enter the dynamics as external wrenches, their rows read them), and T.
   std::vector<int> expected = parameterBlocksOf(problem, cols);
   expected.pop_back();
-  bool in_phase = false;
   for (const ExtraContact& c : problem.contacts()) {
     if (!c.activeOn(interval)) continue;
-    in_phase = true;
     for (std::size_t w = 0; w < c.wrench_points.size(); ++w) {
       if (std::find(cols.begin(), cols.end(), c.wrench_points[w]) != cols.end()) {
         expected.push_back(c.wrench_blocks[w]);
@@ -943,25 +1166,10 @@ std::string analyticJacobianSupport(const Problem& problem, int interval) {
   // The tree joints' own torques (mimic_torque rows) are differentiated w.r.t. an external
   // wrench (contactColumns) where each generalized coordinate drives at most one tree joint on
   // the path from the root to the contact's frame, with a multiplier other than 0.
-  const Model& model = problem.model();
-  if (in_phase && model.hasMimicJoints()) {
-    for (const ExtraContact& c : problem.contacts()) {
-      if (!c.activeOn(interval)) continue;
-      std::vector<char> seen(static_cast<std::size_t>(model.nv()), 0);
-      for (int b = model.frames()[static_cast<std::size_t>(c.frame)].body; b > 0;
-           b = model.bodies()[static_cast<std::size_t>(b)].parent) {
-        const Joint& j = model.treeJoints()[static_cast<std::size_t>(
-            model.bodies()[static_cast<std::size_t>(b)].joint)];
-        char& s = seen[static_cast<std::size_t>(j.coordinate)];
-        if (s != 0 || j.multiplier == 0.0) {
-          return "interval " + std::to_string(interval) + " is in the phase of the contact at '" +
-                 model.frames()[static_cast<std::size_t>(c.frame)].name +
-                 "', whose path from the root has two joints driven by '" +
-                 model.joints()[static_cast<std::size_t>(j.coordinate)].name +
-                 "' (a mimic joint), or one with multiplier 0";
-        }
-        s = 1;
-      }
+  for (const ExtraContact& c : problem.contacts()) {
+    if (!c.activeOn(interval)) continue;
+    if (const std::string why = mimicPathSupport(problem.model(), c); !why.empty()) {
+      return "interval " + std::to_string(interval) + " is in the phase of " + why;
     }
   }
   return {};
@@ -981,6 +1189,25 @@ std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
                                                           std::move(values));
   });
   return block;
+}
+
+std::string analyticGridSupport(const Problem& problem, double u) {
+  for (const ExtraContact& c : problem.contacts()) {
+    if (!c.activeAt(u)) continue;
+    if (const std::string why = mimicPathSupport(problem.model(), c); !why.empty()) {
+      return "the instant u = " + std::to_string(u) + " is in the phase of " + why;
+    }
+  }
+  return {};
+}
+
+std::shared_ptr<ResidualBlock> makeAnalyticGridResidual(
+    const Problem& problem, double u, double weight, std::shared_ptr<const Tightening> tightening,
+    std::shared_ptr<const ResidualBlock> values) {
+  const std::string why = analyticGridSupport(problem, u);
+  if (!why.empty()) throw std::invalid_argument("analytic grid Jacobian: " + why);
+  return std::make_shared<AnalyticGridResidual>(problem, u, weight, std::move(tightening),
+                                                std::move(values));
 }
 
 }  // namespace sipline::sip::detail

@@ -60,9 +60,12 @@ std::shared_ptr<ResidualBlock> makeIntervalResidual(const Problem& problem, int 
 std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& problem,
                                                                  double constraint_tolerance);
 // The classical method: every continuous row at M instants t_k = k T / (M - 1) (scaled
-// inequalities), objective by the trapezoid rule on the same instants.
+// inequalities), objective by the trapezoid rule on the same instants. Jacobians from Jets, or
+// analytic (analytic_blocks.hpp; automatic: at the instants where analyticGridSupport allows it)
+// as `jacobian` says: the same rows and values either way.
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
-    const Problem& problem, int points, std::shared_ptr<const Tightening> tightening);
+    const Problem& problem, int points, std::shared_ptr<const Tightening> tightening,
+    JacobianMode jacobian = JacobianMode::jet);
 // The limits are shrunk by the fraction `safety` (so a point within the optimiser's tolerance
 // still certifies).
 std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem,

@@ -4,6 +4,7 @@
 
 #include "rows/expressions.hpp"
 #include "sipline/bspline.hpp"
+#include "solve/analytic_blocks.hpp"
 #include "solve/block_common.hpp"
 #include "solve/blocks.hpp"
 
@@ -127,13 +128,20 @@ class GridResidual final : public LabelledBlock {
 }  // namespace
 
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
-    const Problem& problem, int points, std::shared_ptr<const Tightening> state) {
+    const Problem& problem, int points, std::shared_ptr<const Tightening> state,
+    JacobianMode jacobian) {
   std::vector<std::shared_ptr<ResidualBlock>> out;
   const int m = std::max(2, points);
   for (int k = 0; k < m; ++k) {
     const double u = static_cast<double>(k) / (m - 1);
     const double w = ((k == 0 || k == m - 1) ? 0.5 : 1.0) / (m - 1);  // trapezoid weight in u
-    out.push_back(std::make_shared<GridResidual>(problem, u, w, state));
+    auto block = std::make_shared<GridResidual>(problem, u, w, state);
+    if (jacobian == JacobianMode::analytic ||
+        (jacobian == JacobianMode::automatic && analyticGridSupport(problem, u).empty())) {
+      out.push_back(makeAnalyticGridResidual(problem, u, w, state, std::move(block)));
+    } else {
+      out.push_back(std::move(block));
+    }
   }
   return out;
 }

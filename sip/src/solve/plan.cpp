@@ -60,7 +60,10 @@ namespace {
 void addBlocks(const Problem& problem, const PlanOptions& options,
                const std::shared_ptr<detail::Tightening>& tightening, detail::AlmProblem* alm) {
   if (options.method == EvaluationMethod::grid) {
-    for (auto& b : detail::makeGridResiduals(problem, options.grid_points, tightening)) alm->add(b);
+    for (auto& b :
+         detail::makeGridResiduals(problem, options.grid_points, tightening, options.jacobian)) {
+      alm->add(b);
+    }
   } else {
     detail::ResidualOptions ro;
     ro.taylor_order = options.taylor_order;
@@ -103,7 +106,9 @@ CornerRows addCornerBlocks(const Problem& problem, const PlanOptions& options,
     t->safety = options.safety;
     t->objective_scale = 0.0;
     if (options.method == EvaluationMethod::grid) {
-      for (auto& b : detail::makeGridResiduals(*p, options.grid_points, t)) alm->add(b);
+      for (auto& b : detail::makeGridResiduals(*p, options.grid_points, t, options.jacobian)) {
+        alm->add(b);
+      }
     } else {
       detail::ResidualOptions ro;
       ro.taylor_order = options.taylor_order;
