@@ -616,8 +616,9 @@ def plan_one(directory: Path, entry: dict[str, Any], sipline: str, timeout: floa
         solver = sol.get("solver", {})
         rec["solver_seconds"] = solver.get("seconds")
         rec["outer_iterations"] = solver.get("outer_iterations")
-        rec["solves"] = [{k: s.get(k) for k in ("subdivisions", "status", "outer_iterations",
-                                                 "max_violation", "sampled_violation")}
+        rec["solves"] = [{k: s.get(k) for k in ("subdivisions", "method", "warm_start", "status",
+                                                 "outer_iterations", "max_violation",
+                                                 "sampled_violation")}
                          for s in solver.get("solves", [])]
         rec["duration"] = sol.get("duration")
         if "hint" in sol:
@@ -784,7 +785,8 @@ def cmd_report(args: argparse.Namespace) -> int:
                   "certificate proven/undecided/violated | not proven | hint |",
                   "|---|---|---|---|---|---|---|"]
         for r in failures:
-            solves = "; ".join(f"{s['subdivisions']}: {s['status']}" for s in r.get("solves", []))
+            solves = "; ".join(f"{s['subdivisions']}{' grid' if s.get('method') == 'grid' else ''}"
+                               f": {s['status']}" for s in r.get("solves", []))
             cs = r.get("certificate", {})
             cert = f"{cs.get('proven')}/{cs.get('undecided')}/{cs.get('violated')}" if cs else "–"
             hint = (r.get("hint") or r.get("error") or "").replace("|", "\\|")

@@ -480,6 +480,43 @@ objective: {contact_wrench_weight: 2.0}
                std::invalid_argument);
 }
 
+TEST(AnalyticJacobian, ConcatenatedGridRunsStackTheirInstants) {
+  // concatenateRuns: the grid's instants on the same parameter blocks (one knot span, and one
+  // phase of each contact) as one block whose rows, kinds, labels, values and Jacobians are the
+  // instants' one after the other, bit for bit; an instant on other blocks stays on its own.
+  const Problem p = dataProblem("kick_continuous.yaml");
+  const Eigen::VectorXd x = randomX(p, 0.1, 8u);
+  const auto instants = makeGridResiduals(p, 41, nullptr, JacobianMode::automatic);
+  const auto runs = concatenateRuns(p, instants);
+  ASSERT_GT(runs.size(), 1u);
+  ASSERT_LT(runs.size(), instants.size());
+  std::size_t next = 0;
+  for (const auto& run : runs) {
+    const Evaluated whole = evaluateBlock(p, *run, x);
+    int row = 0;
+    while (row < run->numRows()) {
+      ASSERT_LT(next, instants.size());
+      const ResidualBlock& part = *instants[next++];
+      ASSERT_EQ(part.blocks(), run->blocks());
+      const Evaluated e = evaluateBlock(p, part, x);
+      for (int r = 0; r < part.numRows(); ++r) {
+        EXPECT_EQ(run->kind(row + r), part.kind(r));
+        EXPECT_EQ(run->label(row + r), part.label(r));
+        EXPECT_EQ(whole.values(row + r), e.values(r));
+        for (std::size_t b = 0; b < e.jacobians.size(); ++b) {
+          EXPECT_TRUE(whole.jacobians[b].row(row + r) == e.jacobians[b].row(r))
+              << part.label(r) << " block " << b;
+        }
+      }
+      row += part.numRows();
+    }
+    EXPECT_EQ(row, run->numRows());
+    // A run ends where the next instant's parameter blocks differ.
+    if (next < instants.size()) EXPECT_NE(instants[next]->blocks(), run->blocks());
+  }
+  EXPECT_EQ(next, instants.size());
+}
+
 TEST(AnalyticJacobian, ClearanceGradientIsTheJetDerivativeOfTheSelectedTerm) {
   // clearanceGradient against clearanceValue on Jets (the Jet block's expression) for every term
   // of planar_collide (a self pair of spheres, an obstacle sphere, a plane, capsules, a box), at

@@ -66,6 +66,12 @@ std::vector<std::shared_ptr<ResidualBlock>> makeInstantResiduals(const Problem& 
 std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
     const Problem& problem, int points, std::shared_ptr<const Tightening> tightening,
     JacobianMode jacobian = JacobianMode::jet);
+// Each run of consecutive blocks on the same parameter blocks (a grid's instants in one knot
+// span) as one block, their rows in order (labels and kinds theirs): the same rows, values and
+// Jacobians, which the optimiser then compresses as one (AlmOptions::compress_blocks: the Gram
+// matrix of the run's active rows instead of every row of every instant in Ceres' products).
+std::vector<std::shared_ptr<ResidualBlock>> concatenateRuns(
+    const Problem& problem, std::vector<std::shared_ptr<ResidualBlock>> blocks);
 // The limits are shrunk by the fraction `safety` (so a point within the optimiser's tolerance
 // still certifies).
 std::vector<std::shared_ptr<ResidualBlock>> makeDerivativeLimitResiduals(const Problem& problem,

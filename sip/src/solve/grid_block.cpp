@@ -146,4 +146,78 @@ std::vector<std::shared_ptr<ResidualBlock>> makeGridResiduals(
   return out;
 }
 
+namespace {
+
+// Blocks on the same parameter blocks as one: their rows one after the other (row-major
+// Jacobians per parameter block stack along the rows, so each part writes its own rows).
+class ConcatenatedBlock final : public LabelledBlock {
+ public:
+  ConcatenatedBlock(const Problem& p, std::vector<std::shared_ptr<ResidualBlock>> parts)
+      : parts_(std::move(parts)), blocks_(parts_.front()->blocks()) {
+    for (const int b : blocks_) sizes_.push_back(p.blockSizes()[b]);
+    for (const auto& part : parts_) {
+      first_.push_back(rows_);
+      rows_ += part->numRows();
+    }
+  }
+  int numRows() const override { return rows_; }
+  const std::vector<int>& blocks() const override { return blocks_; }
+  RowKind kind(int row) const override {
+    const std::size_t i = part(row);
+    return parts_[i]->kind(row - first_[i]);
+  }
+  std::string label(int row) const override {
+    const std::size_t i = part(row);
+    return parts_[i]->label(row - first_[i]);
+  }
+  bool evaluate(const std::vector<const double*>& params, double* values,
+                const std::vector<double*>* jacobians) const override {
+    std::vector<double*> jac;
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      if (jacobians != nullptr) {
+        jac.assign(jacobians->size(), nullptr);
+        for (std::size_t b = 0; b < jac.size(); ++b) {
+          if ((*jacobians)[b] != nullptr) {
+            jac[b] = (*jacobians)[b] + static_cast<std::ptrdiff_t>(first_[i]) * sizes_[b];
+          }
+        }
+      }
+      if (!parts_[i]->evaluate(params, values + first_[i], jacobians != nullptr ? &jac : nullptr))
+        return false;
+    }
+    return true;
+  }
+
+ private:
+  std::size_t part(int row) const {
+    return static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), row) -
+                                    first_.begin()) -
+           1;
+  }
+  std::vector<std::shared_ptr<ResidualBlock>> parts_;
+  std::vector<int> blocks_, sizes_, first_;
+  int rows_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<ResidualBlock>> concatenateRuns(
+    const Problem& problem, std::vector<std::shared_ptr<ResidualBlock>> blocks) {
+  std::vector<std::shared_ptr<ResidualBlock>> out;
+  for (std::size_t i = 0; i < blocks.size();) {
+    std::size_t e = i + 1;
+    while (e < blocks.size() && blocks[e]->blocks() == blocks[i]->blocks()) ++e;
+    if (e == i + 1) {
+      out.push_back(std::move(blocks[i]));
+    } else {
+      out.push_back(std::make_shared<ConcatenatedBlock>(
+          problem, std::vector<std::shared_ptr<ResidualBlock>>(
+                       std::make_move_iterator(blocks.begin() + static_cast<std::ptrdiff_t>(i)),
+                       std::make_move_iterator(blocks.begin() + static_cast<std::ptrdiff_t>(e)))));
+    }
+    i = e;
+  }
+  return out;
+}
+
 }  // namespace sipline::sip::detail

@@ -60,8 +60,9 @@ namespace {
 void addBlocks(const Problem& problem, const PlanOptions& options,
                const std::shared_ptr<detail::Tightening>& tightening, detail::AlmProblem* alm) {
   if (options.method == EvaluationMethod::grid) {
-    for (auto& b :
-         detail::makeGridResiduals(problem, options.grid_points, tightening, options.jacobian)) {
+    for (auto& b : detail::concatenateRuns(
+             problem, detail::makeGridResiduals(problem, options.grid_points, tightening,
+                                                options.jacobian))) {
       alm->add(b);
     }
   } else {
@@ -106,7 +107,8 @@ CornerRows addCornerBlocks(const Problem& problem, const PlanOptions& options,
     t->safety = options.safety;
     t->objective_scale = 0.0;
     if (options.method == EvaluationMethod::grid) {
-      for (auto& b : detail::makeGridResiduals(*p, options.grid_points, t, options.jacobian)) {
+      for (auto& b : detail::concatenateRuns(
+               *p, detail::makeGridResiduals(*p, options.grid_points, t, options.jacobian))) {
         alm->add(b);
       }
     } else {
