@@ -188,6 +188,45 @@ TEST(Alm, CompressedBlocksPlanTheSameMotion) {
   EXPECT_NEAR(compressed.objective, rows.objective, 1e-8 * std::fabs(rows.objective));
 }
 
+TEST(Alm, StopAfterEndsTheSolveAtTheIterationItNames) {
+  // stop_after sees each outer iteration that neither converged nor ran out of time, with its
+  // end point; true stops the solve there (status stopped), its end point the result's x.
+  AlmProblem problem({3, 4});
+  problem.setBounds(Eigen::VectorXd::Constant(7, -10.0), Eigen::VectorXd::Constant(7, 10.0));
+  problem.add(std::make_shared<ToyBlock>());
+  AlmOptions o;
+  o.progress = AlmOptions::Progress::quiet;
+  o.constraint_tolerance = 1e-5;
+  const AlmResult full = problem.solve(Eigen::VectorXd::Constant(7, 0.1), o);
+  ASSERT_EQ(full.status, AlmStatus::converged);
+  ASSERT_GE(full.outer_iterations, 3);
+  std::vector<int> seen;
+  Eigen::VectorXd at;
+  const AlmResult stopped = problem.solve(Eigen::VectorXd::Constant(7, 0.1), o, {}, {},
+                                          [&](const AlmIteration& it, const Eigen::VectorXd& x) {
+                                            seen.push_back(it.outer);
+                                            at = x;
+                                            return it.outer == 2;
+                                          });
+  EXPECT_EQ(stopped.status, AlmStatus::stopped);
+  EXPECT_STREQ(toString(stopped.status), "stopped");
+  EXPECT_EQ(stopped.outer_iterations, 2);
+  EXPECT_EQ(seen, (std::vector<int>{1, 2}));
+  EXPECT_EQ(stopped.x, at);
+  // The same iterates as the solve without it, up to there.
+  EXPECT_EQ(stopped.history[1].max_violation, full.history[1].max_violation);
+  // Never asking to stop changes nothing: the converged iteration is not shown to it.
+  seen.clear();
+  const AlmResult asked = problem.solve(Eigen::VectorXd::Constant(7, 0.1), o, {}, {},
+                                        [&](const AlmIteration& it, const Eigen::VectorXd&) {
+                                          seen.push_back(it.outer);
+                                          return false;
+                                        });
+  EXPECT_EQ(asked.status, AlmStatus::converged);
+  EXPECT_EQ(asked.x, full.x);
+  EXPECT_EQ(static_cast<int>(seen.size()), full.outer_iterations - 1);
+}
+
 TEST(Alm, SafeguardedPenaltyWaitsForTheInnerSolve) {
   // The planar arm's swing with 3 Ceres iterations per outer iteration: most inner solves stop
   // while still descending. The classical rule raises rho at every outer iteration whose

@@ -25,6 +25,8 @@ const char* toString(AlmStatus s) {
       return "infeasible";
     case AlmStatus::iteration_limit:
       return "iteration_limit";
+    case AlmStatus::stopped:
+      return "stopped";
     default:
       return "time_limit";
   }
@@ -639,9 +641,11 @@ void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* st
   }
 }
 
-AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options,
-                            const std::function<void(const AlmIteration&)>& on_iteration,
-                            const std::function<void(const Eigen::VectorXd&)>& before_outer) const {
+AlmResult AlmProblem::solve(
+    const Eigen::VectorXd& x0, const AlmOptions& options,
+    const std::function<void(const AlmIteration&)>& on_iteration,
+    const std::function<void(const Eigen::VectorXd&)>& before_outer,
+    const std::function<bool(const AlmIteration&, const Eigen::VectorXd&)>& stop_after) const {
   if (x0.size() != n_) throw std::invalid_argument("AlmProblem::solve: wrong size of x0");
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -712,6 +716,10 @@ AlmResult AlmProblem::solve(const Eigen::VectorXd& x0, const AlmOptions& options
     }
     if (elapsed() >= options.time_limit) {
       result.status = AlmStatus::time_limit;
+      break;
+    }
+    if (stop_after && stop_after(it, result.x)) {
+      result.status = AlmStatus::stopped;
       break;
     }
     updateMultipliers(blocks_, values, &state);

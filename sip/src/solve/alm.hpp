@@ -78,10 +78,14 @@ class AlmProblem {
   std::vector<Eigen::VectorXd> evaluate(const Eigen::VectorXd& x) const;
 
   // before_outer(x) runs before each outer iteration's inner solve (e.g. to refresh constants
-  // that the residual blocks hold, such as remainder bounds); on_iteration after it.
+  // that the residual blocks hold, such as remainder bounds); on_iteration after it; then, when
+  // the iteration neither converged nor ran out of time, stop_after(iteration, x) (x: its end
+  // point): true stops the solve there, status stopped.
   AlmResult solve(const Eigen::VectorXd& x0, const AlmOptions& options,
                   const std::function<void(const AlmIteration&)>& on_iteration = {},
-                  const std::function<void(const Eigen::VectorXd&)>& before_outer = {}) const;
+                  const std::function<void(const Eigen::VectorXd&)>& before_outer = {},
+                  const std::function<bool(const AlmIteration&, const Eigen::VectorXd&)>&
+                      stop_after = {}) const;
 
  private:
   // Adds x's parameter blocks (with bounds) and one cost per residual block to `cp` (compressed:

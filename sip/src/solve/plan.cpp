@@ -132,6 +132,8 @@ PlanStatus statusOf(AlmStatus s) {
       return PlanStatus::infeasible;
     case AlmStatus::iteration_limit:
       return PlanStatus::iteration_limit;
+    case AlmStatus::stopped:
+      return PlanStatus::not_converged;
     default:
       return PlanStatus::time_limit;
   }
@@ -171,8 +173,38 @@ PlanResult solveOnce(const Problem& problem, const Problem& rows, const PlanOpti
       }
     }
   };
+  CertifyOptions co = options.certification;
+  if (co.threads <= 0) co.threads = ao.threads;
+  // A certified fallback: an outer iteration that meets the optimiser's rows (its violation
+  // within the tolerance) but not its optimality test is certified at once (a few ms to tens of
+  // ms), if its objective is below the fallback's; a proven one is kept. Should the solve's end
+  // point not be certified, the fallback is the result (certified_not_converged: a safe motion,
+  // possibly not optimal). With one in hand, a solve whose violation has grown to ten
+  // times its least since (the divergence of plan()'s statuses) stops there: what it would reach
+  // is not the motion the rows were closest to.
+  struct Fallback {
+    bool have = false;
+    Eigen::VectorXd x;
+    Certificate certificate;
+    double objective = std::numeric_limits<double>::infinity();
+  } fallback;
+  double least = std::numeric_limits<double>::infinity();
+  const auto stop_after = [&](const AlmIteration& it, const Eigen::VectorXd& x) {
+    least = std::min(least, it.max_violation);
+    if (!options.certify) return false;
+    if (it.max_violation <= ao.constraint_tolerance && it.objective < fallback.objective) {
+      Certificate c = certify(problem, x, co);
+      if (c.allProven()) {
+        fallback.have = true;
+        fallback.x = x;
+        fallback.certificate = std::move(c);
+        fallback.objective = it.objective;
+      }
+    }
+    return fallback.have && it.max_violation > 10.0 * std::max(least, ao.constraint_tolerance);
+  };
   PlanResult r;
-  r.alm = alm.solve(xi, ao, on_iteration, before);
+  r.alm = alm.solve(xi, ao, on_iteration, before, stop_after);
   r.x = r.alm.x;
   r.objective = objectiveValue(problem, r.x, options.taylor_order);
   // Every objective is an integral of squares: a negative or non-finite value is the truncated
@@ -188,14 +220,21 @@ PlanResult solveOnce(const Problem& problem, const Problem& rows, const PlanOpti
   r.status = statusOf(r.alm.status);
   r.subdivisions = rows.spec().evaluation.subdivisions;
   if (options.certify) {
-    CertifyOptions co = options.certification;
-    if (co.threads <= 0) co.threads = ao.threads;
     r.certificate = certify(problem, r.x, co);
     if (r.certificate.allProven()) {
-      if (r.status == PlanStatus::converged_not_certified)
-        r.status = PlanStatus::converged_certified;
-      if (r.status == PlanStatus::iteration_limit || r.status == PlanStatus::time_limit) {
-        r.status = PlanStatus::certified_not_converged;
+      // A certified motion, converged or not (stopped at an iteration or time limit, or at the
+      // penalty cap: a certified motion is no conflict).
+      r.status = r.status == PlanStatus::converged_not_certified
+                     ? PlanStatus::converged_certified
+                     : PlanStatus::certified_not_converged;
+    } else if (fallback.have) {
+      // The solve's end point is not certified, an earlier iterate is: that motion.
+      r.x = fallback.x;
+      r.certificate = std::move(fallback.certificate);
+      r.status = PlanStatus::certified_not_converged;
+      r.objective = objectiveValue(problem, r.x, options.taylor_order);
+      if (!(r.objective >= 0.0) || !std::isfinite(r.objective)) {
+        r.objective = std::numeric_limits<double>::quiet_NaN();
       }
     }
   }
@@ -239,6 +278,17 @@ std::string hintFor(const PlanResult& r, const PlanOptions& options, bool diverg
     case PlanStatus::converged_certified:
       return "";
     case PlanStatus::certified_not_converged:
+      if (r.x.size() == r.alm.x.size() && r.x != r.alm.x) {
+        return "the motion is certified (every constraint proven): an earlier iterate of the "
+               "solve, "
+               "at which the optimiser's rows were met (the solve's end point is not certified); "
+               "it may not be optimal";
+      }
+      if (r.alm.status != AlmStatus::iteration_limit && r.alm.status != AlmStatus::time_limit) {
+        return "the motion is certified (every constraint proven) but the optimiser stopped "
+               "without converging (its violation no longer falling at the penalty cap): it may "
+               "not be optimal";
+      }
       return "the motion is certified (every constraint proven) but the optimiser stopped at its "
              "iteration or time limit: it may not be optimal (solver.max_outer_iterations, "
              "solver.time_limit)";

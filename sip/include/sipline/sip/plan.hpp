@@ -19,8 +19,10 @@ namespace sipline::sip {
 enum class PlanStatus {
   converged_certified,      // feasible for the optimiser and every constraint proven
   converged_not_certified,  // feasible for the optimiser, some constraint violated/undecided
-  certified_not_converged,  // stopped by an iteration or time limit, but every constraint proven:
-                            // a safe motion, possibly not optimal
+  certified_not_converged,  // stopped by an iteration or time limit, but every constraint proven,
+                            // or the solve's end point not certified but an earlier iterate that
+                            // met the optimiser's rows is (returned): a safe motion, possibly
+                            // not optimal
   // The penalty reached its cap with the violation not shrinking, and the motion's own sampled
   // values (no enclosure) still miss a row by more than its whole limit (a scaled violation of
   // 1, or 1000 tolerances if more) and the solve did not diverge (its final violation at most

@@ -66,7 +66,9 @@ struct AlmOptions {
   enum class Progress { text, quiet, json } progress = Progress::text;
 };
 
-enum class AlmStatus { converged, infeasible, iteration_limit, time_limit };
+// stopped: the caller's stop_after asked it (plan: a certified earlier iterate in hand and the
+// violation grown tenfold past its least since).
+enum class AlmStatus { converged, infeasible, iteration_limit, time_limit, stopped };
 const char* toString(AlmStatus s);
 
 struct AlmIteration {
