@@ -478,6 +478,15 @@ objective: {contact_wrench_weight: 2.0}
   for (std::size_t k = 0; k < jet.size(); ++k) EXPECT_EQ(typeid(*jet[k]), typeid(*automatic[k]));
   EXPECT_THROW(makeGridResiduals(distal, 3, nullptr, JacobianMode::analytic),
                std::invalid_argument);
+  // A free base (its supports' wrenches derived from the dynamics): Jets, as on its intervals.
+  const Problem free_base = dataProblem("free_base_squat.yaml");
+  ASSERT_TRUE(free_base.freeBase());
+  EXPECT_THAT(analyticGridSupport(free_base, 0.5), testing::HasSubstr("free base"));
+  const auto fb_jet = makeGridResiduals(free_base, 3, nullptr, JacobianMode::jet);
+  const auto fb_auto = makeGridResiduals(free_base, 3, nullptr, JacobianMode::automatic);
+  for (std::size_t k = 0; k < fb_jet.size(); ++k) {
+    EXPECT_EQ(typeid(*fb_jet[k]), typeid(*fb_auto[k]));
+  }
 }
 
 TEST(AnalyticJacobian, ConcatenatedGridRunsStackTheirInstants) {

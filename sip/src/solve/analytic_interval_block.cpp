@@ -1192,8 +1192,16 @@ std::shared_ptr<ResidualBlock> makeAnalyticIntervalResidual(
 }
 
 std::string analyticGridSupport(const Problem& problem, double u) {
+  if (problem.freeBase()) {
+    return "the instant u = " + std::to_string(u) +
+           ": a free base's support wrenches are derived from the dynamics (no analytic "
+           "Jacobian of them yet)";
+  }
   for (const ExtraContact& c : problem.contacts()) {
     if (!c.activeAt(u)) continue;
+    if (c.ramp_row >= 0) {  // a support's transfer ramp: not among the node's contact inputs
+      return "the instant u = " + std::to_string(u) + " is in the phase of a support's transfer";
+    }
     if (const std::string why = mimicPathSupport(problem.model(), c); !why.empty()) {
       return "the instant u = " + std::to_string(u) + " is in the phase of " + why;
     }
