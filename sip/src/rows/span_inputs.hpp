@@ -8,6 +8,7 @@
 
 #include <array>
 #include <optional>
+#include <stdexcept>
 
 #include "rows/expressions.hpp"
 #include "sipline/bspline.hpp"
@@ -104,6 +105,10 @@ inline ContactInputs<double> contactStateAt(const Problem& p, const BSpline* con
   const auto& contacts = p.contacts();
   in.active.assign(contacts.size(), 0);
   if (contacts.empty()) return in;
+  if (contact_spline == nullptr) {
+    throw std::logic_error(
+        "contactStateAt: a problem with extra contacts needs its contact spline");
+  }
   in.value = contact_spline->evaluateAtTime(t, duration, 0);
   in.rate = contact_spline->evaluateAtTime(t, duration, 1);
   for (const ExtraContact& c : contacts) {
