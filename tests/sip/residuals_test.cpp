@@ -318,6 +318,33 @@ TEST(Residuals, EveryFiniteVelocityLimitHasRows) {
   EXPECT_GT(rows, 0) << "joint1's velocity limit is certified but never given to the optimiser";
 }
 
+// The hull [min b, max b] of each row's Bernstein coefficients b on an interval block, recovered
+// from its hi / lo sides (scale (b - hi), scale (lo - b)), for the rows evaluated on `interval`
+// (every row when it is -1); `end` is the index after the last row side.
+struct BernsteinHulls {
+  std::vector<double> lo, hi;
+  int end = 0;
+};
+BernsteinHulls bernsteinHulls(const Problem& p, const Eigen::VectorXd& v, int order,
+                              int interval = -1) {
+  BernsteinHulls h{std::vector<double>(p.rows().size(), HUGE_VAL),
+                   std::vector<double>(p.rows().size(), -HUGE_VAL), 0};
+  int& k = h.end;
+  for (std::size_t r = 0; r < p.rows().size(); ++r) {
+    if (interval >= 0 && !p.rowActive(static_cast<int>(r), interval)) continue;
+    const Row& row = p.rows()[r];
+    for (int c = 0; c <= order; ++c) {
+      for (const bool upper : {true, false}) {
+        if (!std::isfinite(upper ? row.hi : row.lo)) continue;
+        const double b = upper ? v[k++] / row.scale + row.hi : row.lo - v[k++] / row.scale;
+        h.lo[r] = std::min(h.lo[r], b);
+        h.hi[r] = std::max(h.hi[r], b);
+      }
+    }
+  }
+  return h;
+}
+
 TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
   // Without tightening, row k of an interval block is scale (b_i - hi) or scale (lo - b_i), b_i
   // the Bernstein coefficients of the optimiser's polynomial of the row. Their hull contains the
@@ -335,25 +362,10 @@ TEST(Residuals, IntervalRowsTrackTheRowAndItsRigorousEnclosure) {
   for (int i : someIntervals(p)) {
     const auto block = makeIntervalResidual(p, i, o, nullptr);
     const Eigen::VectorXd v = valuesAt(p, *block, x);
-    // Recover [min b, max b] per row from the hi / lo sides.
-    std::vector<double> bmin(p.rows().size(), HUGE_VAL), bmax(p.rows().size(), -HUGE_VAL);
-    int k = 0;
-    for (std::size_t r = 0; r < p.rows().size(); ++r) {
-      const Row& row = p.rows()[r];
-      for (int c = 0; c <= o.taylor_order; ++c) {
-        if (std::isfinite(row.hi)) {
-          const double b = v[k++] / row.scale + row.hi;
-          bmin[r] = std::min(bmin[r], b);
-          bmax[r] = std::max(bmax[r], b);
-        }
-        if (std::isfinite(row.lo)) {
-          const double b = row.lo - v[k++] / row.scale;
-          bmin[r] = std::min(bmin[r], b);
-          bmax[r] = std::max(bmax[r], b);
-        }
-      }
-      EXPECT_EQ(block->kind(k - 1), RowKind::inequality);
-    }
+    const BernsteinHulls h = bernsteinHulls(p, v, o.taylor_order);
+    const std::vector<double>&bmin = h.lo, &bmax = h.hi;
+    const int k = h.end;
+    for (int j = 0; j < k; ++j) EXPECT_EQ(block->kind(j), RowKind::inequality);
     ASSERT_EQ(block->kind(k), RowKind::objective);
     const auto [ua, ub] = p.intervalParameter(i);
     for (int node = 0; node <= o.taylor_order; ++node) {
@@ -496,24 +508,8 @@ contacts:
     SCOPED_TRACE("interval " + std::to_string(i));
     const auto block = makeIntervalResidual(p, i, o, nullptr);
     const Eigen::VectorXd v = valuesAt(p, *block, x);
-    std::vector<double> bmin(p.rows().size(), HUGE_VAL), bmax(p.rows().size(), -HUGE_VAL);
-    int k = 0;
-    for (std::size_t r = 0; r < p.rows().size(); ++r) {
-      if (!p.rowActive(static_cast<int>(r), i)) continue;
-      const Row& row = p.rows()[r];
-      for (int c = 0; c <= o.taylor_order; ++c) {
-        if (std::isfinite(row.hi)) {
-          const double b = v[k++] / row.scale + row.hi;
-          bmin[r] = std::min(bmin[r], b);
-          bmax[r] = std::max(bmax[r], b);
-        }
-        if (std::isfinite(row.lo)) {
-          const double b = row.lo - v[k++] / row.scale;
-          bmin[r] = std::min(bmin[r], b);
-          bmax[r] = std::max(bmax[r], b);
-        }
-      }
-    }
+    const BernsteinHulls h = bernsteinHulls(p, v, o.taylor_order, i);
+    const std::vector<double>&bmin = h.lo, &bmax = h.hi;
     const auto [ua, ub] = p.intervalParameter(i);
     int checked = 0;
     for (int node = 0; node <= o.taylor_order; ++node) {
