@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -286,114 +287,126 @@ Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
   return placementFromXyzRpy(Eigen::Vector3d::Zero(), rpy).rotation;
 }
 
-}  // namespace
-
-std::string modelMjcf(const Model& model, const MjcfOptions& options) {
-  return Writer(model, options).text();
+// The ground: through the root contact's sole frame, else the root frame's z = 0 plane.
+Placement<double> groundOf(const sip::Problem& problem) {
+  if (problem.spec().constraints.contact.enabled) return problem.solePlacement();
+  return Placement<double>::identity();
 }
 
-bool hasFreeBase(const sip::Problem& problem) {
-  return problem.spec().constraints.contact.enabled || !problem.contacts().empty();
-}
-
-std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_in,
-                        SceneGeoms* geoms) {
-  MjcfOptions options = options_in;
-  options.free_base = hasFreeBase(problem);
-  const Model& model = problem.model();
+// The ground plane (a robot with contacts): the smallest mu of the contacts, since a pair's
+// friction is the larger of its two geoms' and each sole has its own.
+void addFloor(Writer& w, const sip::Problem& problem, const Placement<double>& ground,
+              const MjcfOptions& options, SceneGeoms& scene) {
   const sip::ProblemSpec& spec = problem.spec();
-  Writer w(model, options);
-  SceneGeoms scene;
-  // The ground: through the root contact's sole frame, else the root frame's z = 0 plane.
-  Placement<double> ground = Placement<double>::identity();
-  const sip::ContactSpec& root = spec.constraints.contact;
-  if (root.enabled) ground = problem.solePlacement();
   double floor_mu = std::numeric_limits<double>::infinity();
-  if (root.enabled) floor_mu = root.friction;
+  if (spec.constraints.contact.enabled) floor_mu = spec.constraints.contact.friction;
   for (const sip::ExtraContact& c : problem.contacts())
     floor_mu = std::min(floor_mu, spec.contacts[static_cast<std::size_t>(c.index)].friction);
-  if (options.free_base) {
-    scene.floor = "floor";
-    // The pair's friction is the larger of the two geoms': the floor takes the smallest mu of
-    // the contacts, each sole its own.
-    w.world().push_back("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\"" +
-                        pose(ground.translation, ground.rotation) +
-                        friction(floor_mu, options.torsional_friction) + kWorldCollision +
-                        " rgba=\"0.8 0.8 0.8 1\"/>");
+  scene.floor = "floor";
+  w.world().push_back("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\"" +
+                      pose(ground.translation, ground.rotation) +
+                      friction(floor_mu, options.torsional_friction) + kWorldCollision +
+                      " rgba=\"0.8 0.8 0.8 1\"/>");
+}
+
+// The root contact's sole: the box under its support polygon (the ZMP bounds).
+void addRootSole(Writer& w, const sip::Problem& problem, const MjcfOptions& options,
+                 SceneGeoms& scene) {
+  const sip::ContactSpec& root = problem.spec().constraints.contact;
+  Eigen::Vector3d half;
+  const Placement<double> box = boxOn(1.0, root.zmp_x_min, root.zmp_x_max, root.zmp_y_min,
+                                      root.zmp_y_max, kSoleThickness, &half);
+  const std::string name = "sole:" + root.frame;
+  w.onFrame(problem.model().frameIndex(root.frame), box,
+            boxAttributes(name, half) + friction(root.friction, options.torsional_friction) +
+                kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
+  scene.contacts.push_back({name, root.frame, root.frame, -1});
+}
+
+// A polygon's bounding rectangle {x0, x1, y0, y1} in its frame's x-y plane.
+std::array<double, 4> boundingRectangle(const std::vector<Eigen::Vector2d>& polygon) {
+  std::array<double, 4> r{polygon.front().x(), polygon.front().x(), polygon.front().y(),
+                          polygon.front().y()};
+  for (const Eigen::Vector2d& v : polygon) {
+    r[0] = std::min(r[0], v.x()), r[1] = std::max(r[1], v.x());
+    r[2] = std::min(r[2], v.y()), r[3] = std::max(r[3], v.y());
   }
-  // The root contact's sole: the box under its support polygon (the ZMP bounds).
-  if (root.enabled) {
+  return r;
+}
+
+// The geom standing for an extra contact's sole: a box under its polygon's rectangle, or a
+// sphere touching the frame's x-y plane at its origin for a point contact.
+void addContactGeom(Writer& w, const sip::ExtraContact& c, const sip::ExtraContactSpec& s,
+                    const std::array<double, 4>& rect, const std::string& name,
+                    const MjcfOptions& options) {
+  if (c.type == sip::ContactType::planar) {
     Eigen::Vector3d half;
-    const Placement<double> box = boxOn(1.0, root.zmp_x_min, root.zmp_x_max, root.zmp_y_min,
-                                        root.zmp_y_max, kSoleThickness, &half);
-    const std::string name = "sole:" + root.frame;
-    w.onFrame(model.frameIndex(root.frame), box,
-              boxAttributes(name, half) + friction(root.friction, options.torsional_friction) +
+    const Placement<double> box =
+        boxOn(1.0, rect[0], rect[1], rect[2], rect[3], kSoleThickness, &half);
+    w.onFrame(c.frame, box,
+              boxAttributes(name, half) + friction(s.friction, options.torsional_friction) +
                   kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
-    scene.contacts.push_back({name, root.frame, root.frame, -1});
+  } else {
+    Placement<double> p = Placement<double>::identity();
+    p.translation = Eigen::Vector3d(0, 0, kPointRadius);  // touching the plane at the origin
+    w.onFrame(c.frame, p,
+              " name=\"" + escape(name) + "\" type=\"sphere\" size=\"" + num(kPointRadius) + "\"" +
+                  friction(s.friction, options.torsional_friction) + kRobotCollision +
+                  " rgba=\"0.2 0.5 0.9 1\"");
   }
-  // The extra contacts: a box per polygon (a sphere for a point contact), and a support pad at
-  // the target of a contact off the ground plane. Several windows of one frame share its geom.
+}
+
+// A support pad at the target of an extra contact off the ground plane (the same plane: origin
+// on it, normal along the ground's), its top face at the target.
+void addSupportPad(Writer& w, const sip::Problem& problem, const sip::ExtraContact& c,
+                   const sip::ExtraContactSpec& s, const std::array<double, 4>& rect,
+                   const Placement<double>& ground, const MjcfOptions& options) {
   const Eigen::Vector3d ground_normal = ground.rotation.col(2);
+  const Eigen::Vector3d normal = c.target.rotation.col(2);
+  const bool on_ground =
+      std::abs(ground_normal.dot(c.target.translation - ground.translation)) < 1e-6 &&
+      (c.type == sip::ContactType::point || ground_normal.dot(normal) > 1.0 - 1e-9);
+  if (on_ground) return;
+  Eigen::Vector3d half;
+  Placement<double> pad = Placement<double>::identity();
+  if (c.type == sip::ContactType::planar) {
+    pad = c.target * boxOn(-1.0, rect[0] - kPadMargin, rect[1] + kPadMargin, rect[2] - kPadMargin,
+                           rect[3] + kPadMargin, kSoleThickness, &half);
+  } else {
+    // A point contact's pad: a square across the ground normal, its top at the target.
+    pad.rotation = ground.rotation;
+    pad.translation = c.target.translation;
+    pad =
+        pad * boxOn(-1.0, -kPadMargin, kPadMargin, -kPadMargin, kPadMargin, kSoleThickness, &half);
+  }
+  w.world().push_back("<geom" + boxAttributes("pad:" + problem.contactName(c.index), half) +
+                      pose(pad.translation, pad.rotation) +
+                      friction(s.friction, options.torsional_friction) + kWorldCollision +
+                      " rgba=\"0.6 0.45 0.3 1\"/>");
+}
+
+// The extra contacts: a geom per sole (several windows of one frame share it), and a support
+// pad at the target of a contact off the ground plane.
+void addExtraContacts(Writer& w, const sip::Problem& problem, const Placement<double>& ground,
+                      const MjcfOptions& options, SceneGeoms& scene) {
+  const Model& model = problem.model();
   for (std::size_t k = 0; k < problem.contacts().size(); ++k) {
     const sip::ExtraContact& c = problem.contacts()[k];
-    const sip::ExtraContactSpec& s = spec.contacts[static_cast<std::size_t>(c.index)];
+    const sip::ExtraContactSpec& s = problem.spec().contacts[static_cast<std::size_t>(c.index)];
     const std::string frame_name = model.frame(c.frame).name;
-    std::string name = "sole:" + frame_name;
+    const std::string name = "sole:" + frame_name;
     bool shared = false;
     for (const auto& earlier : scene.contacts) shared = shared || earlier.geom == name;
-    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-    if (c.type == sip::ContactType::planar) {
-      x0 = x1 = s.polygon.front().x();
-      y0 = y1 = s.polygon.front().y();
-      for (const Eigen::Vector2d& v : s.polygon) {
-        x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x());
-        y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
-      }
-    }
-    if (!shared) {
-      if (c.type == sip::ContactType::planar) {
-        Eigen::Vector3d half;
-        const Placement<double> box = boxOn(1.0, x0, x1, y0, y1, kSoleThickness, &half);
-        w.onFrame(c.frame, box,
-                  boxAttributes(name, half) + friction(s.friction, options.torsional_friction) +
-                      kRobotCollision + " rgba=\"0.2 0.5 0.9 1\"");
-      } else {
-        Placement<double> p = Placement<double>::identity();
-        p.translation = Eigen::Vector3d(0, 0, kPointRadius);  // touching the plane at the origin
-        w.onFrame(c.frame, p,
-                  " name=\"" + escape(name) + "\" type=\"sphere\" size=\"" + num(kPointRadius) +
-                      "\"" + friction(s.friction, options.torsional_friction) + kRobotCollision +
-                      " rgba=\"0.2 0.5 0.9 1\"");
-      }
-    }
+    std::array<double, 4> rect{};
+    if (c.type == sip::ContactType::planar) rect = boundingRectangle(s.polygon);
+    if (!shared) addContactGeom(w, c, s, rect, name, options);
     scene.contacts.push_back({name, problem.contactName(c.index), frame_name, static_cast<int>(k)});
-    // On the ground plane: the same plane (origin on it, normal along the ground's).
-    const Eigen::Vector3d normal = c.target.rotation.col(2);
-    const bool on_ground =
-        std::abs(ground_normal.dot(c.target.translation - ground.translation)) < 1e-6 &&
-        (c.type == sip::ContactType::point || ground_normal.dot(normal) > 1.0 - 1e-9);
-    if (!on_ground) {
-      Eigen::Vector3d half;
-      Placement<double> pad = Placement<double>::identity();
-      if (c.type == sip::ContactType::planar) {
-        pad = c.target * boxOn(-1.0, x0 - kPadMargin, x1 + kPadMargin, y0 - kPadMargin,
-                               y1 + kPadMargin, kSoleThickness, &half);
-      } else {
-        // A point contact's pad: a square across the ground normal, its top at the target.
-        pad.rotation = ground.rotation;
-        pad.translation = c.target.translation;
-        pad = pad *
-              boxOn(-1.0, -kPadMargin, kPadMargin, -kPadMargin, kPadMargin, kSoleThickness, &half);
-      }
-      w.world().push_back("<geom" + boxAttributes("pad:" + problem.contactName(c.index), half) +
-                          pose(pad.translation, pad.rotation) +
-                          friction(s.friction, options.torsional_friction) + kWorldCollision +
-                          " rgba=\"0.6 0.45 0.3 1\"/>");
-    }
+    addSupportPad(w, problem, c, s, rect, ground, options);
   }
-  // Collision geometry of `collisions:` on the robot's links.
-  const sip::CollisionsSpec& col = spec.collisions;
+}
+
+// Collision geometry of `collisions:` on the robot's links: spheres and capsules.
+void addCollisionGeometry(Writer& w, const Model& model, const sip::CollisionsSpec& col) {
   for (const sip::LinkGeometrySpec& g : col.geometry) {
     const int f = model.frameIndex(g.link);
     for (std::size_t i = 0; i < g.sphere_centres.size(); ++i) {
@@ -420,7 +433,10 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
           shape + kRobotCollision + " rgba=\"0.9 0.6 0.2 0.4\"/>");
     }
   }
-  // The obstacles, fixed in the root frame (= the world at t = 0).
+}
+
+// The obstacles, fixed in the root frame (= the world at t = 0).
+void addObstacles(Writer& w, const sip::CollisionsSpec& col) {
   for (const sip::ObstacleSpec& o : col.obstacles) {
     const std::string head = "<geom name=\"obstacle:" + escape(o.name) + "\" ";
     const std::string tail = std::string(kWorldCollision) + " rgba=\"0.7 0.3 0.3 0.6\"/>";
@@ -443,6 +459,30 @@ std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_
         break;
     }
   }
+}
+
+}  // namespace
+
+std::string modelMjcf(const Model& model, const MjcfOptions& options) {
+  return Writer(model, options).text();
+}
+
+bool hasFreeBase(const sip::Problem& problem) {
+  return problem.spec().constraints.contact.enabled || !problem.contacts().empty();
+}
+
+std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options_in,
+                        SceneGeoms* geoms) {
+  MjcfOptions options = options_in;
+  options.free_base = hasFreeBase(problem);
+  Writer w(problem.model(), options);
+  SceneGeoms scene;
+  const Placement<double> ground = groundOf(problem);
+  if (options.free_base) addFloor(w, problem, ground, options, scene);
+  if (problem.spec().constraints.contact.enabled) addRootSole(w, problem, options, scene);
+  addExtraContacts(w, problem, ground, options, scene);
+  addCollisionGeometry(w, problem.model(), problem.spec().collisions);
+  addObstacles(w, problem.spec().collisions);
   if (geoms) *geoms = scene;
   return w.text();
 }

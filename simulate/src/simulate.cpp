@@ -137,6 +137,591 @@ struct SimContact {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();  // frame axes
 };
 
+// The certificate (if any) of this very motion: refused when it is another problem's or stale.
+std::optional<sip::CertificateFile> certificateOf(const SimulateOptions& o, const Plan& plan) {
+  const std::string cert_path = (fs::path(o.dir) / "certificate.json").string();
+  if (!fs::is_regular_file(cert_path)) return std::nullopt;
+  sip::CertificateFile cert = sip::readCertificate(cert_path);
+  if (cert.problem_hash != plan.problem.hash()) {
+    throw std::invalid_argument(cert_path + ": the certificate of another problem (problem_hash " +
+                                cert.problem_hash + ", the plan's " + plan.problem.hash() + ")");
+  }
+  if (cert.motion_digest != sip::motionDigest(plan.problem, plan.x)) {
+    throw std::invalid_argument(cert_path +
+                                ": a stale certificate (its motion_digest is not the "
+                                "solution's: the motion changed after certifying)");
+  }
+  return cert;
+}
+
+// The columns of the plan's samples (sip::sampleMotion): by name, and each joint's q, v, tau.
+struct PlanColumns {
+  std::map<std::string, int> index;
+  std::vector<int> q, v, tau;  // per joint
+
+  PlanColumns(const sip::MotionSamples& samples, const Model& model) {
+    for (std::size_t c = 0; c < samples.columns.size(); ++c)
+      index[samples.columns[c]] = static_cast<int>(c);
+    for (int j = 0; j < model.nv(); ++j) {
+      q.push_back((*this)("q:" + model.joint(j).name));
+      v.push_back((*this)("qd:" + model.joint(j).name));
+      tau.push_back((*this)("tau:" + model.joint(j).name));
+    }
+  }
+  bool has(const std::string& name) const { return index.count(name) > 0; }
+  int operator()(const std::string& name) const {
+    const auto it = index.find(name);
+    if (it == index.end()) throw std::logic_error("sampleMotion: no column " + name);
+    return it->second;
+  }
+};
+
+double at(const std::vector<double>& sample, int column) {
+  return sample[static_cast<std::size_t>(column)];
+}
+
+// Where the robot's joints are in MuJoCo's model: per joint its qpos and qvel addresses and its
+// actuator, the mimic joints' qpos (with their tree joint), the root body.
+struct RobotAddresses {
+  std::vector<int> qpos, qvel, actuator;
+  std::vector<std::pair<int, int>> mimic;  // (qpos of the mimic, its tree joint)
+  int root_body = -1;
+};
+
+RobotAddresses robotAddresses(const MujocoModel& mj, const Model& model) {
+  const mjModel* m = mj.model();
+  RobotAddresses a;
+  for (int j = 0; j < model.nv(); ++j) {
+    const int id = mj.id(mjOBJ_JOINT, model.joint(j).name);
+    a.qpos.push_back(m->jnt_qposadr[id]);
+    a.qvel.push_back(m->jnt_dofadr[id]);
+    a.actuator.push_back(mj.id(mjOBJ_ACTUATOR, model.joint(j).name));
+  }
+  for (int t = 0; t < model.numTreeJoints(); ++t) {
+    if (model.treeJoints()[t].mimic) {
+      a.mimic.emplace_back(m->jnt_qposadr[mj.id(mjOBJ_JOINT, model.treeJoints()[t].name)], t);
+    }
+  }
+  a.root_body = mj.id(mjOBJ_BODY, model.body(0).name);
+  return a;
+}
+
+// The contacts' geoms (one per sole; several windows of one frame share it).
+std::vector<SimContact> simContacts(const SceneGeoms& scene, const MujocoModel& mj,
+                                    const Model& model) {
+  std::vector<SimContact> contacts;
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const auto& c = scene.contacts[i];
+    auto it = std::find_if(contacts.begin(), contacts.end(),
+                           [&](const SimContact& s) { return s.geom == c.geom; });
+    if (it == contacts.end()) {
+      SimContact s;
+      s.geom = c.geom;
+      s.frame_name = c.frame;
+      s.geom_id = mj.id(mjOBJ_GEOM, c.geom);
+      s.frame = model.frameIndex(c.frame);
+      s.mj_body = mj.id(mjOBJ_BODY, model.body(model.frame(s.frame).body).name);
+      contacts.push_back(s);
+      it = contacts.end() - 1;
+    }
+    it->windows.push_back(static_cast<int>(i));
+  }
+  return contacts;
+}
+
+// Per plan contact: its window [s], planned normal force column, enclosure, planned pose, and
+// what is measured on it.
+struct Window {
+  double t0 = 0.0, t1 = 0.0;
+  int fz_column = -1;
+  Enclosures enclosure;
+  bool scaled = false;  // the enclosure is of w^ (an extra contact): s w^ lies in hull(0, it)
+  Eigen::Matrix3d planned_rotation = Eigen::Matrix3d::Identity();
+  std::array<int, 3> position_columns{};  // the planned sole origin (x:F, y:F, z:F)
+  // The planned wrench on the sole (F, M at its frame, its axes), its rectangle and mu: the
+  // moment about the normal a rigid sole can take by friction (torsionBound). -1: none.
+  std::array<int, 6> wrench_columns{-1, -1, -1, -1, -1, -1};
+  std::array<double, 4> rect{};
+  double mu = 0.0;
+  int torsion_beyond = 0, torsion_counted = 0;
+  // Measured.
+  bool started = false;
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero(), start_planned = Eigen::Vector3d::Zero();
+  ContactMetrics metrics;
+  int inside = 0, counted = 0;
+};
+
+// The root contact's window: the whole motion, the plan's ground wrench on the sole.
+void rootWindow(Window& w, const sip::Problem& problem, const PlanColumns& column, double T,
+                const std::optional<sip::CertificateFile>& cert) {
+  w.t0 = 0.0, w.t1 = T;
+  w.fz_column = column("Fz");
+  w.planned_rotation = problem.solePlacement().rotation;
+  const sip::ContactSpec& root = problem.spec().constraints.contact;
+  w.wrench_columns = {column("Fx"), column("Fy"), column("Fz"),
+                      column("Mx"), column("My"), column("Mz")};
+  w.rect = {root.zmp_x_min, root.zmp_x_max, root.zmp_y_min, root.zmp_y_max};
+  w.mu = root.friction;
+  if (cert) w.enclosure = enclosuresOf(*cert, "normal_force", "normal_force");
+}
+
+// An extra contact's window: its planned wrench w = s w^ (the enclosure of w^'s row).
+void extraWindow(Window& w, const SceneGeoms::Contact& c, const sip::Problem& problem,
+                 const PlanColumns& column, double T,
+                 const std::optional<sip::CertificateFile>& cert) {
+  const sip::ExtraContact& x = problem.contacts()[static_cast<std::size_t>(c.extra)];
+  w.t0 = x.start * T, w.t1 = x.end * T;
+  w.fz_column = column("w:" + c.name + ".Fz");
+  w.planned_rotation = x.target.rotation;
+  w.scaled = true;
+  const sip::ExtraContactSpec& xs = problem.spec().contacts[static_cast<std::size_t>(x.index)];
+  if (x.type == sip::ContactType::planar && column.has("w:" + c.name + ".Mz")) {
+    int k = 0;
+    for (const char* a : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
+      w.wrench_columns[static_cast<std::size_t>(k++)] = column("w:" + c.name + "." + a);
+    w.rect = {xs.polygon.front().x(), xs.polygon.front().x(), xs.polygon.front().y(),
+              xs.polygon.front().y()};
+    for (const Eigen::Vector2d& p : xs.polygon) {
+      w.rect = {std::min(w.rect[0], p.x()), std::max(w.rect[1], p.x()), std::min(w.rect[2], p.y()),
+                std::max(w.rect[3], p.y())};
+    }
+    w.mu = xs.friction;
+  }
+  if (cert) {
+    w.enclosure =
+        enclosuresOf(*cert, "contact_normal_force", "contact_normal_force[" + c.name + "]");
+  }
+}
+
+std::vector<Window> windowsOf(const SceneGeoms& scene, const sip::Problem& problem,
+                              const PlanColumns& column, double T,
+                              const std::optional<sip::CertificateFile>& cert) {
+  std::vector<Window> windows(scene.contacts.size());
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const auto& c = scene.contacts[i];
+    Window& w = windows[i];
+    w.metrics.name = c.name;
+    w.metrics.geom = c.geom;
+    if (c.extra < 0) {
+      rootWindow(w, problem, column, T, cert);
+    } else {
+      extraWindow(w, c, problem, column, T, cert);
+    }
+    w.metrics.start = w.t0, w.metrics.end = w.t1;
+    w.position_columns = {column("x:" + c.frame), column("y:" + c.frame), column("z:" + c.frame)};
+    w.metrics.min_normal_force = HUGE_VAL, w.metrics.max_normal_force = -HUGE_VAL;
+  }
+  return windows;
+}
+
+// sim.csv's header line (docs/simulate.md, "The files").
+std::string csvHeader(const Model& model, const std::vector<SimContact>& contacts) {
+  std::ostringstream head;
+  head << "t";
+  for (const char* pre : {"q:", "v:", "tau:", "err:"})
+    for (int j = 0; j < model.nv(); ++j) head << "," << pre << model.joint(j).name;
+  for (const char* c :
+       {"base:x", "base:y", "base:z", "base:qw", "base:qx", "base:qy", "base:qz", "base:tilt",
+        "com:x", "com:y", "com:z", "com_plan:x", "com_plan:y", "com_plan:z"})
+    head << "," << c;
+  for (const SimContact& c : contacts) {
+    for (const char* k :
+         {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "cop_x", "cop_y", "Fz_plan", "x", "y", "z"})
+      head << "," << k << ":" << c.frame_name;
+  }
+  return head.str();
+}
+
+// A field of a sim.csv row.
+void put(std::ostringstream& s, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ",%.9g", v);
+  s << buf;
+}
+
+// The planned wrench of window w at sample s against what a rigid sole takes by friction.
+void countTorsion(Window& w, const std::vector<double>& s) {
+  if (w.wrench_columns[0] < 0) return;
+  std::array<double, 6> pw{};
+  for (std::size_t a = 0; a < 6; ++a) pw[a] = at(s, w.wrench_columns[a]);
+  if (!(pw[2] > 10.0)) return;  // a loaded plan: its moment about the normal at its CoP
+  const double px = -pw[4] / pw[2], py = pw[3] / pw[2];
+  const double torsion = std::abs(pw[5] - (px * pw[1] - py * pw[0]));
+  const double bound = torsionBound(w.rect, w.mu, pw[2], px, py);
+  ++w.torsion_counted;
+  if (!(torsion <= bound * (1.0 + 1e-9) + 1e-9)) {
+    ++w.torsion_beyond;
+    if (!std::isnan(bound)) {
+      w.metrics.max_torsion_ratio =
+          std::max(w.metrics.max_torsion_ratio, torsion / std::max(bound, 1e-300));
+    }
+  }
+}
+
+// A loaded sole of window w, standing: its slip, planned motion, tilt and sink.
+void measureLoadedSole(Window& w, const Placement<double>& fr, const std::vector<double>& s) {
+  ++w.metrics.loaded_steps;
+  Eigen::Vector3d planned;
+  for (int a = 0; a < 3; ++a) planned[a] = at(s, w.position_columns[static_cast<std::size_t>(a)]);
+  const Eigen::Vector3d offset = fr.translation - planned;
+  if (!w.started) {
+    w.started = true;
+    w.start_position = fr.translation;
+    w.start_planned = planned;
+  }
+  // The ground plane's normal is the planned sole's z axis.
+  const Eigen::Vector3d n = w.planned_rotation.col(2);
+  const Eigen::Vector3d delta = fr.translation - w.start_position;
+  const Eigen::Vector3d planned_delta = planned - w.start_planned;
+  w.metrics.max_slip = std::max(w.metrics.max_slip, (delta - n.dot(delta) * n).norm());
+  w.metrics.max_planned_motion =
+      std::max(w.metrics.max_planned_motion, (planned_delta - n.dot(planned_delta) * n).norm());
+  w.metrics.max_tilt =
+      std::max(w.metrics.max_tilt, std::acos(std::clamp(n.dot(fr.rotation.col(2)), -1.0, 1.0)));
+  w.metrics.max_sink = std::max(w.metrics.max_sink, -n.dot(offset));
+}
+
+// The replay: MuJoCo's state stepped under feedforward plus PD around the plan's samples, one
+// sim.csv row and the metrics per step.
+class Replay {
+ public:
+  Replay(const SimulateOptions& options, const sip::Problem& problem, const MujocoModel& mj,
+         const MjcfOptions& mo, const SceneGeoms& scene, const sip::MotionSamples& samples,
+         const PlanColumns& column, std::vector<Window>& windows, SimulateResult& r)
+      : options_(options),
+        model_(problem.model()),
+        m_(mj.model()),
+        d_(mj.data()),
+        kp_(mo.kp),
+        kd_(mo.kd),
+        samples_(samples),
+        column_(column),
+        at_(robotAddresses(mj, problem.model())),
+        contacts_(simContacts(scene, mj, problem.model())),
+        windows_(windows),
+        r_(r),
+        pdata_(problem.model()),
+        free_base_(hasFreeBase(problem)) {}
+
+  const std::vector<SimContact>& contacts() const { return contacts_; }
+
+  // The start: the planned posture and velocity, the base where the plan has it (the world is
+  // the root frame at t = 0); mimic joints on their coupling.
+  void start() {
+    const auto& s0 = samples_.values.front();
+    for (int j = 0; j < nj(); ++j) {
+      d_->qpos[at_.qpos[j]] = at(s0, column_.q[j]);
+      d_->qvel[at_.qvel[j]] = at(s0, column_.v[j]);
+    }
+    for (const auto& [adr, t] : at_.mimic) {
+      const Joint& jt = model_.treeJoints()[t];
+      d_->qpos[adr] = jt.multiplier * at(s0, column_.q[jt.coordinate]) + jt.offset;
+    }
+  }
+
+  // Settling: the start posture held (references and feedforward of t = 0) for `steps` steps.
+  void settle(int steps) {
+    const auto& s0 = samples_.values.front();
+    for (int k = 0; k < steps; ++k) {
+      for (int j = 0; j < nj(); ++j) {
+        d_->ctrl[at_.actuator[j]] =
+            at(s0, column_.tau[j]) + kp_[j] * at(s0, column_.q[j]) + kd_[j] * at(s0, column_.v[j]);
+      }
+      mj_step(m_, d_);
+    }
+    d_->time = 0.0;
+  }
+
+  // Step k of K at t = k h: the controls, MuJoCo's step (its forward pass alone at k = K), and
+  // the row of the state the forces belong to.
+  std::string step(int k, int K, double t) {
+    const auto& s = samples_.values[static_cast<std::size_t>(k)];
+    Eigen::VectorXd q(nj()), v(nj());
+    control(s, &q, &v);
+    // The forces at this state (mj_step's forward pass, then its integration to t + h).
+    if (k < K) {
+      mj_step(m_, d_);
+    } else {
+      mj_forward(m_, d_);
+    }
+    // The state the forces belong to is the one before the step: q, v (and the base's pose,
+    // read from xpos/xmat, which mj_step computed before integrating).
+    std::ostringstream row;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", t);
+    row << buf;
+    recordJoints(row, s, t, q, v);
+    recordBase(row, s, t);
+    readContactWrenches();
+    measureContacts(row, s, t);
+    return row.str();
+  }
+
+  double rms() const { return count_sq_ > 0 ? std::sqrt(sum_sq_ / count_sq_) : 0.0; }
+
+ private:
+  int nj() const { return model_.nv(); }
+
+  // Feedforward plus PD around the plan: ctrl = tau_ff + kp q_ref + kd v_ref; the commanded
+  // torque against the effort limit.
+  void control(const std::vector<double>& s, Eigen::VectorXd* q, Eigen::VectorXd* v) {
+    for (int j = 0; j < nj(); ++j) {
+      (*q)[j] = d_->qpos[at_.qpos[j]];
+      (*v)[j] = d_->qvel[at_.qvel[j]];
+      const double qr = at(s, column_.q[j]), vr = at(s, column_.v[j]);
+      const double ff = at(s, column_.tau[j]);
+      d_->ctrl[at_.actuator[j]] = ff + kp_[j] * qr + kd_[j] * vr;
+      const double command = ff + kp_[j] * (qr - (*q)[j]) + kd_[j] * (vr - (*v)[j]);
+      const double excess = std::abs(command) - model_.joint(j).limits.effort;
+      if (excess > r_.max_torque_excess) {
+        r_.max_torque_excess = excess;
+        r_.torque_excess_joint = model_.joint(j).name;
+      }
+    }
+  }
+
+  // q, v, the applied torques and the tracking errors; the largest error and the RMS sums.
+  void recordJoints(std::ostringstream& row, const std::vector<double>& s, double t,
+                    const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    Eigen::VectorXd err(nj());
+    for (int j = 0; j < nj(); ++j) {
+      err[j] = q[j] - at(s, column_.q[j]);
+      sum_sq_ += err[j] * err[j];
+      ++count_sq_;
+      if (std::abs(err[j]) > r_.max_tracking_error) {
+        r_.max_tracking_error = std::abs(err[j]);
+        r_.worst_joint = model_.joint(j).name;
+        r_.worst_tracking_at = t;
+      }
+    }
+    for (int j = 0; j < nj(); ++j) put(row, q[j]);
+    for (int j = 0; j < nj(); ++j) put(row, v[j]);
+    for (int j = 0; j < nj(); ++j) put(row, d_->actuator_force[at_.actuator[j]]);
+    for (int j = 0; j < nj(); ++j) put(row, err[j]);
+  }
+
+  // The base and the centre of mass against the plan's (the base is fixed there); a fall.
+  void recordBase(std::ostringstream& row, const std::vector<double>& s, double t) {
+    const Placement<double> base = bodyPose(d_, at_.root_body);
+    const double tilt = angleBetween(base.rotation, Eigen::Matrix3d::Identity());
+    Eigen::VectorXd qp(nj());
+    for (int j = 0; j < nj(); ++j) qp[j] = at(s, column_.q[j]);
+    const Eigen::Vector3d com_plan = centerOfMass(model_, pdata_, qp);
+    const int rb = at_.root_body;
+    const Eigen::Vector3d com(d_->subtree_com[3 * rb], d_->subtree_com[3 * rb + 1],
+                              d_->subtree_com[3 * rb + 2]);
+    for (int i = 0; i < 3; ++i) put(row, base.translation[i]);
+    const Eigen::Quaterniond base_q(base.rotation);
+    for (double c : {base_q.w(), base_q.x(), base_q.y(), base_q.z()}) put(row, c);
+    put(row, tilt);
+    for (int i = 0; i < 3; ++i) put(row, com[i]);
+    for (int i = 0; i < 3; ++i) put(row, com_plan[i]);
+    const double com_error = (com - com_plan).norm();
+    r_.max_base_error = std::max(r_.max_base_error, com_error);
+    if (!r_.fell && free_base_ &&
+        (tilt > options_.fall_tilt || com_error > options_.fall_distance)) {
+      r_.fell = true;
+      r_.fell_at = t;
+      r_.fall_reason = tilt > options_.fall_tilt
+                           ? "the base tilted by " + num(tilt) + " rad (--fall-tilt " +
+                                 num(options_.fall_tilt) + ")"
+                           : "the centre of mass " + num(com_error) +
+                                 " m from the plan's (--fall-distance " +
+                                 num(options_.fall_distance) + ")";
+    }
+  }
+
+  // MuJoCo's contact forces on each sole, summed at its frame, in its axes.
+  void readContactWrenches() {
+    for (SimContact& c : contacts_) {
+      c.force.setZero();
+      c.moment.setZero();
+    }
+    frames_.resize(contacts_.size());
+    for (std::size_t i = 0; i < contacts_.size(); ++i)
+      frames_[i] = bodyPose(d_, contacts_[i].mj_body) * model_.frame(contacts_[i].frame).placement;
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& con = d_->contact[i];
+      for (std::size_t ci = 0; ci < contacts_.size(); ++ci) {
+        const bool first = con.geom1 == contacts_[ci].geom_id;
+        if (!first && con.geom2 != contacts_[ci].geom_id) continue;
+        mjtNum f[6];
+        mj_contactForce(m_, d_, i, f);
+        // The contact frame's rows are its axes in the world (the first the normal, from geom1
+        // to geom2); the force acts on geom2 along it, on geom1 against it.
+        Eigen::Vector3d world = Eigen::Vector3d::Zero();
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) world[b] += f[a] * con.frame[3 * a + b];
+        if (first) world = -world;
+        const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
+        const Placement<double>& fr = frames_[ci];
+        contacts_[ci].force += fr.rotation.transpose() * world;
+        contacts_[ci].moment += fr.rotation.transpose() * (p - fr.translation).cross(world);
+      }
+    }
+  }
+
+  // Each sole's wrench, CoP, planned normal force and origin; its windows' metrics.
+  void measureContacts(std::ostringstream& row, const std::vector<double>& s, double t) {
+    for (std::size_t ci = 0; ci < contacts_.size(); ++ci) {
+      const SimContact& c = contacts_[ci];
+      const double fz = c.force.z();
+      double fz_plan = 0.0;
+      for (int wi : c.windows) {
+        Window& w = windows_[static_cast<std::size_t>(wi)];
+        if (t < w.t0 - 1e-12 || t > w.t1 + 1e-12) continue;
+        fz_plan += at(s, w.fz_column);
+        countTorsion(w, s);
+        w.metrics.min_normal_force = std::min(w.metrics.min_normal_force, fz);
+        w.metrics.max_normal_force = std::max(w.metrics.max_normal_force, fz);
+        if (fz > 1.0 && !r_.fell) measureLoadedSole(w, frames_[ci], s);
+        double lo = 0.0, hi = 0.0;
+        if (w.enclosure.at(t, &lo, &hi)) {
+          if (w.scaled) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+          ++w.counted;
+          if (fz >= lo && fz <= hi) ++w.inside;
+        }
+      }
+      for (int a = 0; a < 3; ++a) put(row, c.force[a]);
+      for (int a = 0; a < 3; ++a) put(row, c.moment[a]);
+      put(row, fz > 1e-6 ? -c.moment.y() / fz : 0.0);
+      put(row, fz > 1e-6 ? c.moment.x() / fz : 0.0);
+      put(row, fz_plan);
+      for (int a = 0; a < 3; ++a) put(row, frames_[ci].translation[a]);
+    }
+  }
+
+  const SimulateOptions& options_;
+  const Model& model_;
+  mjModel* m_;
+  mjData* d_;
+  const Eigen::VectorXd& kp_;
+  const Eigen::VectorXd& kd_;
+  const sip::MotionSamples& samples_;
+  const PlanColumns& column_;
+  const RobotAddresses at_;
+  std::vector<SimContact> contacts_;
+  std::vector<Window>& windows_;
+  SimulateResult& r_;
+  Data<double> pdata_;
+  const bool free_base_;
+  std::vector<Placement<double>> frames_;  // each sole's frame in the world, this step
+  double sum_sq_ = 0.0;
+  long count_sq_ = 0;
+};
+
+// The per-contact metrics once the replay ended.
+void finishContacts(SimulateResult& r, std::vector<Window>& windows) {
+  for (Window& w : windows) {
+    if (w.counted > 0) w.metrics.normal_force_inside = static_cast<double>(w.inside) / w.counted;
+    if (w.torsion_counted > 0) {
+      w.metrics.torsion_beyond_friction = static_cast<double>(w.torsion_beyond) / w.torsion_counted;
+    }
+    if (!w.started) w.metrics.min_normal_force = w.metrics.max_normal_force = 0.0;
+    r.max_slip = std::max(r.max_slip, w.metrics.max_slip);
+    r.max_tilt = std::max(r.max_tilt, w.metrics.max_tilt);
+    r.contacts.push_back(w.metrics);
+  }
+}
+
+// The one-line verdict.
+std::string verdictOf(const SimulateResult& r) {
+  std::ostringstream v;
+  if (!r.free_base) {
+    v << "fixed base";
+  } else if (r.fell) {
+    v << "FELL at t = " << num(r.fell_at) << " s (" << r.fall_reason << ")";
+  } else {
+    v << "stands";
+  }
+  v << "; joint tracking max " << num(r.max_tracking_error) << " rad (" << r.worst_joint
+    << " at t = " << num(r.worst_tracking_at) << " s), RMS " << num(r.rms_tracking_error);
+  if (!r.contacts.empty()) {
+    v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad"
+      << (r.fell ? " (until the fall)" : "");
+  }
+  if (r.max_torque_excess > 0.0) {
+    v << "; torque " << num(r.max_torque_excess) << " N m beyond the limit ("
+      << r.torque_excess_joint << ")";
+  } else {
+    v << "; torques within limits";
+  }
+  for (const ContactMetrics& c : r.contacts) {
+    if (c.torsion_beyond_friction > 0.0) {
+      v << "; the plan asks " << c.name
+        << " for a moment about its normal beyond what friction gives a rigid sole "
+        << num(100.0 * c.torsion_beyond_friction) << " % of the time";
+      if (c.max_torsion_ratio > 0.0) v << " (up to " << num(c.max_torsion_ratio) << "x)";
+    }
+  }
+  for (const ContactMetrics& c : r.contacts) {
+    if (!std::isnan(c.normal_force_inside)) {
+      v << "; " << c.name << " normal force in its certified enclosure "
+        << num(100.0 * c.normal_force_inside) << " % of the time";
+    }
+  }
+  return v.str();
+}
+
+nlohmann::json nullIfNan(double x) {
+  return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x);
+}
+
+// metrics.json (docs/simulate.md, "The files").
+nlohmann::json metricsJson(const SimulateOptions& options, const Plan& plan,
+                           const SimulateResult& r, double settle) {
+  const Model& model = plan.problem.model();
+  nlohmann::json j;
+  j["solution"] = plan.solution_path;
+  j["problem"] = plan.problem.spec().source;
+  j["mujoco"] = mj_versionString();
+  j["timestep"] = r.timestep;
+  j["steps"] = r.steps;
+  j["duration"] = r.duration;
+  j["plan_duration"] = r.plan_duration;
+  j["free_base"] = r.free_base;
+  nlohmann::json g = nlohmann::json::object();
+  for (int i = 0; i < model.nv(); ++i) g[model.joint(i).name] = {{"kp", r.kp[i]}, {"kd", r.kd[i]}};
+  j["gains"] = g;
+  j["settle"] = settle;
+  j["contact_timeconst"] = options.contact_timeconst;
+  j["impratio"] = options.impratio;
+  j["noslip_iterations"] = options.noslip_iterations;
+  j["torsional_friction"] = options.torsional_friction;
+  j["tracking"] = {{"max", r.max_tracking_error},
+                   {"rms", r.rms_tracking_error},
+                   {"joint", r.worst_joint},
+                   {"at", r.worst_tracking_at}};
+  j["max_slip"] = r.max_slip;
+  j["max_tilt"] = r.max_tilt;
+  j["fell"] = r.fell;
+  j["fell_at"] = r.fell ? nlohmann::json(r.fell_at) : nlohmann::json(nullptr);
+  j["fall_reason"] = r.fall_reason;
+  j["fall_thresholds"] = {{"tilt", options.fall_tilt}, {"distance", options.fall_distance}};
+  j["max_com_error"] = r.max_base_error;
+  j["torque_beyond_limit"] = {{"max", std::max(0.0, r.max_torque_excess)},
+                              {"joint", r.torque_excess_joint}};
+  nlohmann::json cs = nlohmann::json::array();
+  for (const ContactMetrics& c : r.contacts) {
+    cs.push_back({{"name", c.name},
+                  {"geom", c.geom},
+                  {"window", {c.start, c.end}},
+                  {"max_slip", c.max_slip},
+                  {"max_tilt", c.max_tilt},
+                  {"max_sink", c.max_sink},
+                  {"loaded_steps", c.loaded_steps},
+                  {"max_planned_motion", c.max_planned_motion},
+                  {"normal_force", {c.min_normal_force, c.max_normal_force}},
+                  {"planned_torsion_beyond_friction", nullIfNan(c.torsion_beyond_friction)},
+                  {"planned_torsion_ratio_max", c.max_torsion_ratio},
+                  {"normal_force_inside_enclosure", nullIfNan(c.normal_force_inside)}});
+  }
+  j["contacts"] = cs;
+  j["wall_seconds"] = r.wall_seconds;
+  j["verdict"] = r.verdict;
+  return j;
+}
+
 }  // namespace
 
 void SimulateOptions::validate() const {
@@ -226,152 +811,16 @@ SimulateResult simulate(const SimulateOptions& options,
   const int N = std::max(1, static_cast<int>(std::ceil(T / options.timestep - 1e-9)));
   const double h = T / N;
   const int K = std::min(N, static_cast<int>(std::llround(D / h)));
+  const std::optional<sip::CertificateFile> cert = certificateOf(options, plan);
 
-  // The certificate (if any) of this very motion: its normal-force enclosures.
-  const std::string cert_path = (fs::path(options.dir) / "certificate.json").string();
-  std::optional<sip::CertificateFile> cert;
-  if (fs::is_regular_file(cert_path)) {
-    cert = sip::readCertificate(cert_path);
-    if (cert->problem_hash != problem.hash()) {
-      throw std::invalid_argument(cert_path +
-                                  ": the certificate of another problem (problem_hash " +
-                                  cert->problem_hash + ", the plan's " + problem.hash() + ")");
-    }
-    if (cert->motion_digest != sip::motionDigest(problem, plan.x)) {
-      throw std::invalid_argument(cert_path +
-                                  ": a stale certificate (its motion_digest is not the "
-                                  "solution's: the motion changed after certifying)");
-    }
-  }
-
-  // The plan, sampled by the library at the steps.
+  // The plan, sampled by the library at the steps; the scene.
   const sip::MotionSamples samples = sip::sampleMotion(problem, plan.x, N + 1);
-  std::map<std::string, int> col;
-  for (std::size_t c = 0; c < samples.columns.size(); ++c)
-    col[samples.columns[c]] = static_cast<int>(c);
-  auto column = [&](const std::string& name) {
-    const auto it = col.find(name);
-    if (it == col.end()) throw std::logic_error("sampleMotion: no column " + name);
-    return it->second;
-  };
-  const int nj = model.nv();
-  std::vector<int> cq(nj), cv(nj), ctau(nj);
-  for (int j = 0; j < nj; ++j) {
-    cq[j] = column("q:" + model.joint(j).name);
-    cv[j] = column("qd:" + model.joint(j).name);
-    ctau[j] = column("tau:" + model.joint(j).name);
-  }
-
-  // The scene.
+  const PlanColumns column(samples, model);
   SceneGeoms scene;
   std::string mjcf;
   const MjcfOptions mo = mjcfOptions(options, problem, h);
   const MujocoModel mj = compileScene(problem, mo, &scene, &mjcf);
-  const Eigen::VectorXd& kp = mo.kp;
-  const Eigen::VectorXd& kd = mo.kd;
-  mjModel* m = mj.model();
-  mjData* d = mj.data();
-  const bool free_base = hasFreeBase(problem);
-  std::vector<int> qadr(nj), dadr(nj), act(nj);
-  for (int j = 0; j < nj; ++j) {
-    const int id = mj.id(mjOBJ_JOINT, model.joint(j).name);
-    qadr[j] = m->jnt_qposadr[id];
-    dadr[j] = m->jnt_dofadr[id];
-    act[j] = mj.id(mjOBJ_ACTUATOR, model.joint(j).name);
-  }
-  // Mimic joints start on their coupling.
-  std::vector<std::pair<int, int>> mimic_adr;  // (qpos of the mimic, its tree joint)
-  for (int t = 0; t < model.numTreeJoints(); ++t) {
-    if (model.treeJoints()[t].mimic) {
-      mimic_adr.emplace_back(m->jnt_qposadr[mj.id(mjOBJ_JOINT, model.treeJoints()[t].name)], t);
-    }
-  }
-  const int root_body = mj.id(mjOBJ_BODY, model.body(0).name);
-
-  // The contacts' geoms (one per sole; several windows of one frame share it).
-  std::vector<SimContact> contacts;
-  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-    const auto& c = scene.contacts[i];
-    auto it = std::find_if(contacts.begin(), contacts.end(),
-                           [&](const SimContact& s) { return s.geom == c.geom; });
-    if (it == contacts.end()) {
-      SimContact s;
-      s.geom = c.geom;
-      s.frame_name = c.frame;
-      s.geom_id = mj.id(mjOBJ_GEOM, c.geom);
-      s.frame = model.frameIndex(c.frame);
-      s.mj_body = mj.id(mjOBJ_BODY, model.body(model.frame(s.frame).body).name);
-      contacts.push_back(s);
-      it = contacts.end() - 1;
-    }
-    it->windows.push_back(static_cast<int>(i));
-  }
-
-  // Per plan contact: its window [s], planned normal force column, enclosure, planned pose.
-  struct Window {
-    double t0 = 0.0, t1 = 0.0;
-    int fz_column = -1;
-    Enclosures enclosure;
-    bool scaled = false;  // the enclosure is of w^ (an extra contact): s w^ lies in hull(0, it)
-    Eigen::Matrix3d planned_rotation = Eigen::Matrix3d::Identity();
-    std::array<int, 3> position_columns{};  // the planned sole origin (x:F, y:F, z:F)
-    // The planned wrench on the sole (F, M at its frame, its axes), its rectangle and mu: the
-    // moment about the normal a rigid sole can take by friction (torsionBound). -1: none.
-    std::array<int, 6> wrench_columns{-1, -1, -1, -1, -1, -1};
-    std::array<double, 4> rect{};
-    double mu = 0.0;
-    int torsion_beyond = 0, torsion_counted = 0;
-    // Measured.
-    bool started = false;
-    Eigen::Vector3d start_position = Eigen::Vector3d::Zero(),
-                    start_planned = Eigen::Vector3d::Zero();
-    ContactMetrics metrics;
-    int inside = 0, counted = 0;
-  };
-  std::vector<Window> windows(scene.contacts.size());
-  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-    const auto& c = scene.contacts[i];
-    Window& w = windows[i];
-    w.metrics.name = c.name;
-    w.metrics.geom = c.geom;
-    if (c.extra < 0) {
-      w.t0 = 0.0, w.t1 = T;
-      w.fz_column = column("Fz");
-      w.planned_rotation = problem.solePlacement().rotation;
-      const sip::ContactSpec& root = problem.spec().constraints.contact;
-      w.wrench_columns = {column("Fx"), column("Fy"), column("Fz"),
-                          column("Mx"), column("My"), column("Mz")};
-      w.rect = {root.zmp_x_min, root.zmp_x_max, root.zmp_y_min, root.zmp_y_max};
-      w.mu = root.friction;
-      if (cert) w.enclosure = enclosuresOf(*cert, "normal_force", "normal_force");
-    } else {
-      const sip::ExtraContact& x = problem.contacts()[static_cast<std::size_t>(c.extra)];
-      w.t0 = x.start * T, w.t1 = x.end * T;
-      w.fz_column = column("w:" + c.name + ".Fz");
-      w.planned_rotation = x.target.rotation;
-      w.scaled = true;
-      const sip::ExtraContactSpec& xs = problem.spec().contacts[static_cast<std::size_t>(x.index)];
-      if (x.type == sip::ContactType::planar && col.count("w:" + c.name + ".Mz") > 0) {
-        int k = 0;
-        for (const char* a : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
-          w.wrench_columns[static_cast<std::size_t>(k++)] = column("w:" + c.name + "." + a);
-        w.rect = {xs.polygon.front().x(), xs.polygon.front().x(), xs.polygon.front().y(),
-                  xs.polygon.front().y()};
-        for (const Eigen::Vector2d& p : xs.polygon) {
-          w.rect = {std::min(w.rect[0], p.x()), std::max(w.rect[1], p.x()),
-                    std::min(w.rect[2], p.y()), std::max(w.rect[3], p.y())};
-        }
-        w.mu = xs.friction;
-      }
-      if (cert) {
-        w.enclosure =
-            enclosuresOf(*cert, "contact_normal_force", "contact_normal_force[" + c.name + "]");
-      }
-    }
-    w.metrics.start = w.t0, w.metrics.end = w.t1;
-    w.position_columns = {column("x:" + c.frame), column("y:" + c.frame), column("z:" + c.frame)};
-    w.metrics.min_normal_force = HUGE_VAL, w.metrics.max_normal_force = -HUGE_VAL;
-  }
+  std::vector<Window> windows = windowsOf(scene, problem, column, T, cert);
 
   // The output files.
   const std::string out = outDir(options);
@@ -380,334 +829,34 @@ SimulateResult simulate(const SimulateOptions& options,
   r.out_dir = out;
   r.csv = (fs::path(out) / "sim.csv").string();
   r.metrics = (fs::path(out) / "metrics.json").string();
-  r.kp = kp, r.kd = kd;
-  r.timestep = h, r.duration = K * h, r.plan_duration = T, r.steps = K, r.free_base = free_base;
+  r.kp = mo.kp, r.kd = mo.kd;
+  r.timestep = h, r.duration = K * h, r.plan_duration = T, r.steps = K;
+  r.free_base = hasFreeBase(problem);
+  Replay replay(options, problem, mj, mo, scene, samples, column, windows, r);
   std::ofstream csv(r.csv);
   if (!csv) throw std::invalid_argument(r.csv + ": cannot write");
-  {
-    std::ostringstream head;
-    head << "t";
-    for (const char* pre : {"q:", "v:", "tau:", "err:"})
-      for (int j = 0; j < nj; ++j) head << "," << pre << model.joint(j).name;
-    for (const char* c :
-         {"base:x", "base:y", "base:z", "base:qw", "base:qx", "base:qy", "base:qz", "base:tilt",
-          "com:x", "com:y", "com:z", "com_plan:x", "com_plan:y", "com_plan:z"})
-      head << "," << c;
-    for (const SimContact& c : contacts) {
-      for (const char* k :
-           {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "cop_x", "cop_y", "Fz_plan", "x", "y", "z"})
-        head << "," << k << ":" << c.frame_name;
-    }
-    csv << head.str() << "\n";
-  }
+  csv << csvHeader(model, replay.contacts()) << "\n";
 
-  // The start: the planned posture and velocity, the base where the plan has it (the world is
-  // the root frame at t = 0).
-  const auto& s0 = samples.values.front();
-  for (int j = 0; j < nj; ++j) {
-    d->qpos[qadr[j]] = s0[static_cast<std::size_t>(cq[j])];
-    d->qvel[dadr[j]] = s0[static_cast<std::size_t>(cv[j])];
-  }
-  for (const auto& [adr, t] : mimic_adr) {
-    const Joint& jt = model.treeJoints()[t];
-    d->qpos[adr] = jt.multiplier * s0[static_cast<std::size_t>(cq[jt.coordinate])] + jt.offset;
-  }
-
-  // Settling: the start posture held (references and feedforward of t = 0) for options.settle.
+  replay.start();
   const int settle_steps = static_cast<int>(std::llround(options.settle / h));
-  for (int k = 0; k < settle_steps; ++k) {
-    for (int j = 0; j < nj; ++j) {
-      d->ctrl[act[j]] = s0[static_cast<std::size_t>(ctau[j])] +
-                        kp[j] * s0[static_cast<std::size_t>(cq[j])] +
-                        kd[j] * s0[static_cast<std::size_t>(cv[j])];
-    }
-    mj_step(m, d);
-  }
-  d->time = 0.0;
-
-  Data<double> pdata(model);
-  double sum_sq = 0.0;
-  long count_sq = 0;
+  replay.settle(settle_steps);
   const auto wall0 = std::chrono::steady_clock::now();
-  char buf[64];
-  auto put = [&](std::ostringstream& s, double v) {
-    std::snprintf(buf, sizeof buf, ",%.9g", v);
-    s << buf;
-  };
   const int report_every = std::max(1, K / 100);
   for (int k = 0; k <= K; ++k) {
-    const auto& s = samples.values[static_cast<std::size_t>(k)];
-    const double t = k * h;
-    // Feedforward plus PD around the plan: ctrl = tau_ff + kp q_ref + kd v_ref.
-    Eigen::VectorXd q(nj), v(nj), command(nj);
-    for (int j = 0; j < nj; ++j) {
-      q[j] = d->qpos[qadr[j]];
-      v[j] = d->qvel[dadr[j]];
-      const double qr = s[static_cast<std::size_t>(cq[j])], vr = s[static_cast<std::size_t>(cv[j])];
-      const double ff = s[static_cast<std::size_t>(ctau[j])];
-      d->ctrl[act[j]] = ff + kp[j] * qr + kd[j] * vr;
-      command[j] = ff + kp[j] * (qr - q[j]) + kd[j] * (vr - v[j]);
-      const double excess = std::abs(command[j]) - model.joint(j).limits.effort;
-      if (excess > r.max_torque_excess) {
-        r.max_torque_excess = excess;
-        r.torque_excess_joint = model.joint(j).name;
-      }
-    }
-    // The forces at this state (mj_step's forward pass, then its integration to t + h).
-    if (k < K) {
-      mj_step(m, d);
-    } else {
-      mj_forward(m, d);
-    }
-    // The state the forces belong to is the one before the step: q, v (and the base's pose,
-    // read from xpos/xmat, which mj_step computed before integrating).
-    std::ostringstream row;
-    std::snprintf(buf, sizeof buf, "%.9g", t);
-    row << buf;
-    Eigen::VectorXd err(nj);
-    for (int j = 0; j < nj; ++j) {
-      err[j] = q[j] - s[static_cast<std::size_t>(cq[j])];
-      sum_sq += err[j] * err[j];
-      ++count_sq;
-      if (std::abs(err[j]) > r.max_tracking_error) {
-        r.max_tracking_error = std::abs(err[j]);
-        r.worst_joint = model.joint(j).name;
-        r.worst_tracking_at = t;
-      }
-    }
-    for (int j = 0; j < nj; ++j) put(row, q[j]);
-    for (int j = 0; j < nj; ++j) put(row, v[j]);
-    for (int j = 0; j < nj; ++j) put(row, d->actuator_force[act[j]]);
-    for (int j = 0; j < nj; ++j) put(row, err[j]);
-    // The base and the centre of mass against the plan's (the base is fixed there).
-    const Placement<double> base = bodyPose(d, root_body);
-    const double tilt = angleBetween(base.rotation, Eigen::Matrix3d::Identity());
-    Eigen::VectorXd qp(nj);
-    for (int j = 0; j < nj; ++j) qp[j] = s[static_cast<std::size_t>(cq[j])];
-    const Eigen::Vector3d com_plan = centerOfMass(model, pdata, qp);
-    const Eigen::Vector3d com(d->subtree_com[3 * root_body], d->subtree_com[3 * root_body + 1],
-                              d->subtree_com[3 * root_body + 2]);
-    for (int i = 0; i < 3; ++i) put(row, base.translation[i]);
-    const Eigen::Quaterniond base_q(base.rotation);
-    for (double c : {base_q.w(), base_q.x(), base_q.y(), base_q.z()}) put(row, c);
-    put(row, tilt);
-    for (int i = 0; i < 3; ++i) put(row, com[i]);
-    for (int i = 0; i < 3; ++i) put(row, com_plan[i]);
-    const double com_error = (com - com_plan).norm();
-    r.max_base_error = std::max(r.max_base_error, com_error);
-    if (!r.fell && free_base && (tilt > options.fall_tilt || com_error > options.fall_distance)) {
-      r.fell = true;
-      r.fell_at = t;
-      r.fall_reason = tilt > options.fall_tilt
-                          ? "the base tilted by " + num(tilt) + " rad (--fall-tilt " +
-                                num(options.fall_tilt) + ")"
-                          : "the centre of mass " + num(com_error) +
-                                " m from the plan's (--fall-distance " +
-                                num(options.fall_distance) + ")";
-    }
-    // Contact wrenches on each sole, at its frame, in its axes.
-    for (SimContact& c : contacts) {
-      c.force.setZero();
-      c.moment.setZero();
-    }
-    std::vector<Placement<double>> frames(contacts.size());
-    for (std::size_t i = 0; i < contacts.size(); ++i)
-      frames[i] = bodyPose(d, contacts[i].mj_body) * model.frame(contacts[i].frame).placement;
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& con = d->contact[i];
-      for (std::size_t ci = 0; ci < contacts.size(); ++ci) {
-        const bool first = con.geom1 == contacts[ci].geom_id;
-        if (!first && con.geom2 != contacts[ci].geom_id) continue;
-        mjtNum f[6];
-        mj_contactForce(m, d, i, f);
-        // The contact frame's rows are its axes in the world (the first the normal, from geom1
-        // to geom2); the force acts on geom2 along it, on geom1 against it.
-        Eigen::Vector3d world = Eigen::Vector3d::Zero();
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) world[b] += f[a] * con.frame[3 * a + b];
-        if (first) world = -world;
-        const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
-        const Placement<double>& fr = frames[ci];
-        contacts[ci].force += fr.rotation.transpose() * world;
-        contacts[ci].moment += fr.rotation.transpose() * (p - fr.translation).cross(world);
-      }
-    }
-    for (std::size_t ci = 0; ci < contacts.size(); ++ci) {
-      const SimContact& c = contacts[ci];
-      const double fz = c.force.z();
-      double fz_plan = 0.0;
-      for (int wi : c.windows) {
-        Window& w = windows[static_cast<std::size_t>(wi)];
-        if (t < w.t0 - 1e-12 || t > w.t1 + 1e-12) continue;
-        fz_plan += s[static_cast<std::size_t>(w.fz_column)];
-        if (w.wrench_columns[0] >= 0) {
-          std::array<double, 6> pw{};
-          for (std::size_t a = 0; a < 6; ++a)
-            pw[a] = s[static_cast<std::size_t>(w.wrench_columns[a])];
-          if (pw[2] > 10.0) {  // a loaded plan: its moment about the normal at its CoP
-            const double px = -pw[4] / pw[2], py = pw[3] / pw[2];
-            const double torsion = std::abs(pw[5] - (px * pw[1] - py * pw[0]));
-            const double bound = torsionBound(w.rect, w.mu, pw[2], px, py);
-            ++w.torsion_counted;
-            if (!(torsion <= bound * (1.0 + 1e-9) + 1e-9)) {
-              ++w.torsion_beyond;
-              if (!std::isnan(bound)) {
-                w.metrics.max_torsion_ratio =
-                    std::max(w.metrics.max_torsion_ratio, torsion / std::max(bound, 1e-300));
-              }
-            }
-          }
-        }
-        const Placement<double>& fr = frames[ci];
-        w.metrics.min_normal_force = std::min(w.metrics.min_normal_force, fz);
-        w.metrics.max_normal_force = std::max(w.metrics.max_normal_force, fz);
-        if (fz > 1.0 && !r.fell) {  // loaded and standing: slip, tilt and sink
-          ++w.metrics.loaded_steps;
-          Eigen::Vector3d planned;
-          for (int a = 0; a < 3; ++a)
-            planned[a] =
-                s[static_cast<std::size_t>(w.position_columns[static_cast<std::size_t>(a)])];
-          const Eigen::Vector3d offset = fr.translation - planned;
-          if (!w.started) {
-            w.started = true;
-            w.start_position = fr.translation;
-            w.start_planned = planned;
-          }
-          // The ground plane's normal is the planned sole's z axis.
-          const Eigen::Vector3d n = w.planned_rotation.col(2);
-          const Eigen::Vector3d delta = fr.translation - w.start_position;
-          const Eigen::Vector3d planned_delta = planned - w.start_planned;
-          w.metrics.max_slip = std::max(w.metrics.max_slip, (delta - n.dot(delta) * n).norm());
-          w.metrics.max_planned_motion = std::max(
-              w.metrics.max_planned_motion, (planned_delta - n.dot(planned_delta) * n).norm());
-          w.metrics.max_tilt = std::max(
-              w.metrics.max_tilt, std::acos(std::clamp(n.dot(fr.rotation.col(2)), -1.0, 1.0)));
-          w.metrics.max_sink = std::max(w.metrics.max_sink, -n.dot(offset));
-        }
-        double lo = 0.0, hi = 0.0;
-        if (w.enclosure.at(t, &lo, &hi)) {
-          if (w.scaled) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
-          ++w.counted;
-          if (fz >= lo && fz <= hi) ++w.inside;
-        }
-      }
-      for (int a = 0; a < 3; ++a) put(row, c.force[a]);
-      for (int a = 0; a < 3; ++a) put(row, c.moment[a]);
-      put(row, fz > 1e-6 ? -c.moment.y() / fz : 0.0);
-      put(row, fz > 1e-6 ? c.moment.x() / fz : 0.0);
-      put(row, fz_plan);
-      for (int a = 0; a < 3; ++a) put(row, frames[ci].translation[a]);
-    }
-    csv << row.str() << "\n";
+    csv << replay.step(k, K, k * h) << "\n";
     if (progress && (k % report_every == 0 || k == K)) progress(k, K);
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  r.rms_tracking_error = count_sq > 0 ? std::sqrt(sum_sq / count_sq) : 0.0;
-  for (Window& w : windows) {
-    if (w.counted > 0) w.metrics.normal_force_inside = static_cast<double>(w.inside) / w.counted;
-    if (w.torsion_counted > 0) {
-      w.metrics.torsion_beyond_friction = static_cast<double>(w.torsion_beyond) / w.torsion_counted;
-    }
-    if (!w.started) w.metrics.min_normal_force = w.metrics.max_normal_force = 0.0;
-    r.max_slip = std::max(r.max_slip, w.metrics.max_slip);
-    r.max_tilt = std::max(r.max_tilt, w.metrics.max_tilt);
-    r.contacts.push_back(w.metrics);
-  }
+  r.rms_tracking_error = replay.rms();
+  finishContacts(r, windows);
   csv.close();
   if (!csv) throw std::invalid_argument(r.csv + ": cannot write");
+  r.verdict = verdictOf(r);
 
-  // The verdict.
-  std::ostringstream v;
-  if (!free_base) {
-    v << "fixed base";
-  } else if (r.fell) {
-    v << "FELL at t = " << num(r.fell_at) << " s (" << r.fall_reason << ")";
-  } else {
-    v << "stands";
-  }
-  v << "; joint tracking max " << num(r.max_tracking_error) << " rad (" << r.worst_joint
-    << " at t = " << num(r.worst_tracking_at) << " s), RMS " << num(r.rms_tracking_error);
-  if (!r.contacts.empty()) {
-    v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad"
-      << (r.fell ? " (until the fall)" : "");
-  }
-  if (r.max_torque_excess > 0.0) {
-    v << "; torque " << num(r.max_torque_excess) << " N m beyond the limit ("
-      << r.torque_excess_joint << ")";
-  } else {
-    v << "; torques within limits";
-  }
-  for (const ContactMetrics& c : r.contacts) {
-    if (c.torsion_beyond_friction > 0.0) {
-      v << "; the plan asks " << c.name
-        << " for a moment about its normal beyond what friction gives a rigid sole "
-        << num(100.0 * c.torsion_beyond_friction) << " % of the time";
-      if (c.max_torsion_ratio > 0.0) v << " (up to " << num(c.max_torsion_ratio) << "x)";
-    }
-  }
-  for (const ContactMetrics& c : r.contacts) {
-    if (!std::isnan(c.normal_force_inside)) {
-      v << "; " << c.name << " normal force in its certified enclosure "
-        << num(100.0 * c.normal_force_inside) << " % of the time";
-    }
-  }
-  r.verdict = v.str();
-
-  nlohmann::json j;
-  j["solution"] = plan.solution_path;
-  j["problem"] = problem.spec().source;
-  j["mujoco"] = mj_versionString();
-  j["timestep"] = h;
-  j["steps"] = K;
-  j["duration"] = r.duration;
-  j["plan_duration"] = T;
-  j["free_base"] = free_base;
-  nlohmann::json g = nlohmann::json::object();
-  for (int i = 0; i < nj; ++i) g[model.joint(i).name] = {{"kp", kp[i]}, {"kd", kd[i]}};
-  j["gains"] = g;
-  j["settle"] = settle_steps * h;
-  j["contact_timeconst"] = options.contact_timeconst;
-  j["impratio"] = options.impratio;
-  j["noslip_iterations"] = options.noslip_iterations;
-  j["torsional_friction"] = options.torsional_friction;
-  j["tracking"] = {{"max", r.max_tracking_error},
-                   {"rms", r.rms_tracking_error},
-                   {"joint", r.worst_joint},
-                   {"at", r.worst_tracking_at}};
-  j["max_slip"] = r.max_slip;
-  j["max_tilt"] = r.max_tilt;
-  j["fell"] = r.fell;
-  j["fell_at"] = r.fell ? nlohmann::json(r.fell_at) : nlohmann::json(nullptr);
-  j["fall_reason"] = r.fall_reason;
-  j["fall_thresholds"] = {{"tilt", options.fall_tilt}, {"distance", options.fall_distance}};
-  j["max_com_error"] = r.max_base_error;
-  j["torque_beyond_limit"] = {{"max", std::max(0.0, r.max_torque_excess)},
-                              {"joint", r.torque_excess_joint}};
-  nlohmann::json cs = nlohmann::json::array();
-  for (const ContactMetrics& c : r.contacts) {
-    cs.push_back(
-        {{"name", c.name},
-         {"geom", c.geom},
-         {"window", {c.start, c.end}},
-         {"max_slip", c.max_slip},
-         {"max_tilt", c.max_tilt},
-         {"max_sink", c.max_sink},
-         {"loaded_steps", c.loaded_steps},
-         {"max_planned_motion", c.max_planned_motion},
-         {"normal_force", {c.min_normal_force, c.max_normal_force}},
-         {"planned_torsion_beyond_friction", std::isnan(c.torsion_beyond_friction)
-                                                 ? nlohmann::json(nullptr)
-                                                 : nlohmann::json(c.torsion_beyond_friction)},
-         {"planned_torsion_ratio_max", c.max_torsion_ratio},
-         {"normal_force_inside_enclosure", std::isnan(c.normal_force_inside)
-                                               ? nlohmann::json(nullptr)
-                                               : nlohmann::json(c.normal_force_inside)}});
-  }
-  j["contacts"] = cs;
-  j["wall_seconds"] = r.wall_seconds;
-  j["verdict"] = r.verdict;
   std::ofstream mf(r.metrics);
-  if (!(mf << j.dump(2) << "\n")) throw std::invalid_argument(r.metrics + ": cannot write");
+  if (!(mf << metricsJson(options, plan, r, settle_steps * h).dump(2) << "\n")) {
+    throw std::invalid_argument(r.metrics + ": cannot write");
+  }
   return r;
 }
 
