@@ -14,7 +14,6 @@ message(STATUS "IPOPT ${IPOPT_VERSION}: building the peer baseline peer_ipopt")
 add_executable(peer_ipopt ipopt_collocation.cpp)
 target_compile_options(peer_ipopt PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(peer_ipopt PRIVATE sipline::sip PkgConfig::IPOPT)
-target_include_directories(peer_ipopt PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 
 # The NLP's objective gradient and constraint Jacobian against central differences (the
 # derivatives IPOPT is given), on the kick at its initial guess and at a perturbed point.
@@ -30,7 +29,6 @@ endif()
 add_executable(peer_collocation hermite_simpson.cpp)
 target_compile_options(peer_collocation PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(peer_collocation PRIVATE sipline::sip PkgConfig::IPOPT)
-target_include_directories(peer_collocation PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 # A smoke run of the peer on the planar swing (4 intervals): it solves, writes its knot file and
 # certifies it (exit 0; the table on stdout).
 if(SIPLINE_BUILD_TESTS)

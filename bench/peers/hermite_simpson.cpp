@@ -58,14 +58,14 @@
 #include <vector>
 
 #include <sipline/sip.hpp>
-
-#include "rows/expressions.hpp"  // computeExpressions (sip/src, private)
-#include "rows/jet.hpp"          // the optimiser's Jet
-#include "rows/workspace.hpp"
+#include <sipline/sip/testing.hpp>  // the row expressions at an instant, the optimiser's Jet
 
 using namespace sipline;
 using namespace sipline::sip;
-using namespace sipline::sip::detail;
+using sipline::sip::testing::ContactState;
+using sipline::sip::testing::Jet;
+using sipline::sip::testing::kJetChunk;
+using sipline::sip::testing::rowValues;
 
 namespace {
 
@@ -91,7 +91,7 @@ struct Layout {
 class HermiteSimpson final : public Ipopt::TNLP {
  public:
   HermiteSimpson(const Problem& p, int intervals, std::string seed, bool midpoint)
-      : p_(p), ws_(p.model()), seed_(std::move(seed)), midpoint_(midpoint) {
+      : p_(p), seed_(std::move(seed)), midpoint_(midpoint) {
     L_.n = p.numJoints();
     L_.intervals = intervals;
     // The extra contacts' wrenches at the knots (units of Problem::wrenchUnit(), 0 outside their
@@ -366,8 +366,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
     if (!init_x || init_z || init_lambda) return false;
     std::fill(x, x + L_.size(), 0.0);
     const int nj = L_.n;
-    Workspace<double> ws(p_.model());
-    Expressions<double> ex;
+    std::vector<double> ex;
     // seed_ guess: the problem's own initial guess (its B-spline through the problem file's
     // initial_guess postures, as sipline's planner starts), sampled at the knots and midpoints:
     // q, v, a; standing: the start posture at every knot, v = a = 0. Either way the torques
@@ -431,13 +430,12 @@ class HermiteSimpson final : public Ipopt::TNLP {
       const double t = u(k) * T_;
       const VectorX<double> q = sample(t, 0), v = sample(t, 1), a = sample(t, 2);
       const VectorX<double> z = VectorX<double>::Zero(nj);
-      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)), ws, &ex);
+      ex = rowValues(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)));
       for (int j = 0; j < nj; ++j) {
         x[L_.q(k) + j] = q[j];
         x[L_.v(k) + j] = v[j];
         x[L_.a(k) + j] = a[j];
-        x[L_.tau(k) + j] =
-            ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        x[L_.tau(k) + j] = ex[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
       }
     }
     // Into the variables' bounds (the rest and posture ties at the ends, the limits).
@@ -503,17 +501,16 @@ class HermiteSimpson final : public Ipopt::TNLP {
         v[j] = x[L_.v(k) + j];
         a[j] = x[L_.a(k) + j];
       }
-      Workspace<double> ws(p_.model());
-      Expressions<double> ex;
-      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)), ws, &ex);
+      std::vector<double> ex;
+      ex = rowValues(p_, q, v, a, z, contactInputs<double>(k, x, knotActive(k)));
       int c = knot_offset_[static_cast<std::size_t>(k)];
       for (int j = 0; j < nj; ++j) {
         g[c++] = x[L_.tau(k) + j] -
-                 ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+                 ex[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
       }
       for (int r : path_rows_) {
         g[c++] = p_.rowActiveAt(r, u(k)) ? p_.rows()[static_cast<std::size_t>(r)].scale *
-                                               ex.rows[static_cast<std::size_t>(r)]
+                                               ex[static_cast<std::size_t>(r)]
                                          : 0.0;
       }
       for (const auto& [ir, kk] : instants_) {
@@ -522,17 +519,16 @@ class HermiteSimpson final : public Ipopt::TNLP {
       if (side_offset_[static_cast<std::size_t>(k)] < 0) continue;
       // The other phase at a phase-boundary knot: its torques and rows on the same q, v, a.
       const std::vector<char> side = sideActive(k);
-      computeExpressions(p_, q, v, a, z, contactInputs<double>(k, x, side), ws, &ex);
+      ex = rowValues(p_, q, v, a, z, contactInputs<double>(k, x, side));
       c = side_offset_[static_cast<std::size_t>(k)];
       for (int j = 0; j < nj; ++j) {
         const Row& tr =
             p_.rows()[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
-        g[c++] =
-            tr.scale * ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        g[c++] = tr.scale * ex[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
       }
       for (int r : path_rows_) {
         g[c++] = rowOn(r, side) ? p_.rows()[static_cast<std::size_t>(r)].scale *
-                                      ex.rows[static_cast<std::size_t>(r)]
+                                      ex[static_cast<std::size_t>(r)]
                                 : 0.0;
       }
     }
@@ -544,16 +540,15 @@ class HermiteSimpson final : public Ipopt::TNLP {
       }
     }
     if (midpoint_) {
-      Workspace<double> ws(p_.model());
-      Expressions<double> ex;
+      std::vector<double> ex;
       for (int i = 0; i < L_.intervals; ++i) {
         VectorX<double> q, v, a, z;
         midpointState<double>(i, x, &q, &v, &a, &z);
-        computeExpressions(p_, q, v, a, z, midpointInputs<double>(i, x), ws, &ex);
+        ex = rowValues(p_, q, v, a, z, midpointInputs<double>(i, x));
         for (int j = 0; j < nj; ++j) {
           g[mid_offset_ + nj * i + j] =
               0.5 * (x[L_.tau(i) + j] + x[L_.tau(i + 1) + j]) -
-              ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+              ex[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
         }
       }
     }
@@ -661,8 +656,8 @@ class HermiteSimpson final : public Ipopt::TNLP {
   // window (a collocation's wrench is its own at the knots), no rates (the torque-change rows
   // are differences of the torque variables).
   template <class S>
-  ContactInputs<S> contactInputs(int k, const Ipopt::Number* x, const std::vector<char>& on) const {
-    ContactInputs<S> in;
+  ContactState<S> contactInputs(int k, const Ipopt::Number* x, const std::vector<char>& on) const {
+    ContactState<S> in;
     in.active = on;
     if (p_.contacts().empty()) return in;
     in.value = VectorX<S>::Constant(p_.numContactRows(), S(0.0));
@@ -699,8 +694,8 @@ class HermiteSimpson final : public Ipopt::TNLP {
     return on;
   }
   template <class S>
-  ContactInputs<S> midpointInputs(int i, const Ipopt::Number* x) const {
-    ContactInputs<S> in = contactInputs<S>(i, x, pieceActive(i));
+  ContactState<S> midpointInputs(int i, const Ipopt::Number* x) const {
+    ContactState<S> in = contactInputs<S>(i, x, pieceActive(i));
     for (int w = 0; w < L_.nw; ++w)
       in.value[wrench_rows_[static_cast<std::size_t>(w)].second] =
           S(p_.wrenchUnit() * 0.5 * (x[L_.w(i) + w] + x[L_.w(i + 1) + w]));
@@ -709,7 +704,7 @@ class HermiteSimpson final : public Ipopt::TNLP {
   // The Jet directions chunk .. chunk + kJetChunk - 1 of the inputs (q, v, a, then the wrench
   // variables: their contact rows, in units of the wrench unit).
   void seedDirections(int chunk, VectorX<Jet>* q, VectorX<Jet>* v, VectorX<Jet>* a,
-                      ContactInputs<Jet>* in) const {
+                      ContactState<Jet>* in) const {
     const int nj = L_.n, nin = 3 * nj + L_.nw;
     for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) {
       if (d >= 3 * nj) {
@@ -728,12 +723,11 @@ class HermiteSimpson final : public Ipopt::TNLP {
     for (int chunk = 0; chunk < nin; chunk += kJetChunk) {
       VectorX<Jet> q, v, a, z;
       midpointState<Jet>(i, x, &q, &v, &a, &z);
-      ContactInputs<Jet> in = midpointInputs<Jet>(i, x);
+      ContactState<Jet> in = midpointInputs<Jet>(i, x);
       seedDirections(chunk, &q, &v, &a, &in);
-      Expressions<Jet> ex;
-      computeExpressions(p_, q, v, a, z, in, ws_, &ex);
+      const std::vector<Jet> ex = rowValues(p_, q, v, a, z, in);
       for (int j = 0; j < nj; ++j) {
-        const Jet& t = ex.rows[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
+        const Jet& t = ex[static_cast<std::size_t>(torque_row_[static_cast<std::size_t>(j)])];
         for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d) J(j, d) = t.v[d - chunk];
       }
     }
@@ -757,10 +751,9 @@ class HermiteSimpson final : public Ipopt::TNLP {
         a[j] = Jet(x[L_.a(k) + j]);
         z[j] = Jet(0.0);
       }
-      ContactInputs<Jet> in = contactInputs<Jet>(k, x, on);
+      ContactState<Jet> in = contactInputs<Jet>(k, x, on);
       seedDirections(chunk, &q, &v, &a, &in);
-      Expressions<Jet> ex;
-      computeExpressions(p_, q, v, a, z, in, ws_, &ex);
+      const std::vector<Jet> ex = rowValues(p_, q, v, a, z, in);
       int c = 0;
       const auto put = [&](const Jet& value, double scale) {
         for (int d = chunk; d < std::min(nin, chunk + kJetChunk); ++d)
@@ -769,11 +762,11 @@ class HermiteSimpson final : public Ipopt::TNLP {
       };
       for (int j = 0; j < nj; ++j) {
         const int tr = torque_row_[static_cast<std::size_t>(j)];
-        put(ex.rows[static_cast<std::size_t>(tr)],
+        put(ex[static_cast<std::size_t>(tr)],
             main ? -1.0 : p_.rows()[static_cast<std::size_t>(tr)].scale);
       }
       for (int r : path_rows_) {
-        put(ex.rows[static_cast<std::size_t>(r)],
+        put(ex[static_cast<std::size_t>(r)],
             rowOn(r, on) ? p_.rows()[static_cast<std::size_t>(r)].scale : 0.0);
       }
       if (!main) continue;
@@ -879,7 +872,6 @@ class HermiteSimpson final : public Ipopt::TNLP {
   }
 
   const Problem& p_;
-  Workspace<Jet> ws_;
   std::string seed_;  // guess or standing (get_starting_point)
   bool midpoint_ = false;
   Layout L_;

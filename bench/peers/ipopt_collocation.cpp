@@ -53,13 +53,13 @@
 #include <sipline/sip.hpp>
 
 #include "../sip/block_timing.hpp"  // cpuSeconds
-#include "solve/blocks.hpp"         // the optimiser's residual blocks (sip/src, private)
-#include "util/parallel.hpp"        // parallelFor
+#include "sipline/sip/testing.hpp"  // the optimiser's residual blocks, parallelFor
 
 using namespace sipline;
 using namespace sipline::sip;
-using namespace sipline::sip::detail;
 using sipline::sip::bench::cpuSeconds;
+using sipline::sip::testing::Block;
+using sipline::sip::testing::BlockRow;
 
 namespace {
 
@@ -71,8 +71,8 @@ double wallSeconds() {
 // constraints, each block's dense pattern (its rows x the columns of its parameter blocks).
 struct CollocationNlp {
   const Problem& problem;
-  std::vector<std::shared_ptr<ResidualBlock>> blocks;
-  std::shared_ptr<Tightening> tightening;  // the objective's scale (no remainder on a grid)
+  std::vector<Block> blocks;
+  double objective_scale = 1.0;  // 1 / objectiveReference: the objective's scale
   struct Map {
     std::vector<int> constraint;  // per row: its constraint index, -1 for an objective row
     std::vector<int> column;      // per local variable: its column of X
@@ -86,25 +86,24 @@ struct CollocationNlp {
 
   CollocationNlp(const Problem& p, int grid_points, double safety, double constraint_tolerance)
       : problem(p) {
-    tightening = std::make_shared<Tightening>();
-    tightening->objective_scale = 1.0 / objectiveReference(p);
-    for (auto& b : makeGridResiduals(p, grid_points, tightening)) blocks.push_back(b);
-    for (auto& b : makeInstantResiduals(p, constraint_tolerance)) blocks.push_back(b);
-    for (auto& b : makeDerivativeLimitResiduals(p, safety)) blocks.push_back(b);
+    objective_scale = 1.0 / objectiveReference(p);  // no remainder on a grid
+    blocks = testing::gridBlocks(p, grid_points, objective_scale);
+    for (Block& b : testing::instantBlocks(p, constraint_tolerance)) blocks.push_back(b);
+    for (Block& b : testing::derivativeLimitBlocks(p, safety)) blocks.push_back(b);
     for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-      const ResidualBlock& b = *blocks[bi];
+      const Block& b = blocks[bi];
       Map m;
       for (int pb : b.blocks()) {
         for (int e = 0; e < p.blockSizes()[pb]; ++e) m.column.push_back(p.blockOffset(pb) + e);
       }
       m.nnz_offset = nnz;
       for (int r = 0; r < b.numRows(); ++r) {
-        if (b.kind(r) == RowKind::objective) {
+        if (b.kind(r) == BlockRow::objective) {
           m.constraint.push_back(-1);
           continue;
         }
         m.constraint.push_back(num_constraints++);
-        equality.push_back(b.kind(r) == RowKind::equality ? 1 : 0);
+        equality.push_back(b.kind(r) == BlockRow::equality ? 1 : 0);
         constraint.emplace_back(static_cast<int>(bi), r);
         nnz += m.column.size();
       }
@@ -114,7 +113,7 @@ struct CollocationNlp {
   int numVariables() const { return problem.numParameters(); }
   std::string label(int c) const {
     const auto [b, r] = constraint[static_cast<std::size_t>(c)];
-    return describeRow(*blocks[static_cast<std::size_t>(b)], r);
+    return blocks[static_cast<std::size_t>(b)].label(r);
   }
 };
 
@@ -134,8 +133,8 @@ bool evaluateNlp(const CollocationNlp& nlp, const double* x, bool jacobian, int 
   out->jacobian.resize(static_cast<std::size_t>(nb));
   std::vector<char> ok(static_cast<std::size_t>(nb), 1);
   const double start = wallSeconds();
-  parallelFor(nb, threads, [&](int bi) {
-    const ResidualBlock& b = *nlp.blocks[static_cast<std::size_t>(bi)];
+  testing::parallelFor(nb, threads, [&](int bi) {
+    const Block& b = nlp.blocks[static_cast<std::size_t>(bi)];
     const auto& cols = nlp.maps[static_cast<std::size_t>(bi)].column;
     std::vector<const double*> params;
     std::vector<std::vector<double>> jac;
@@ -859,14 +858,14 @@ void reportIterations(const IpoptRun& ir, const CollocationNlp& nlp, const std::
     std::printf(
         "  feasible on the grid and within %.0f %% of its final cost from iteration %d on "
         "(%.1f s, grid cost %.4g)\n",
-        100 * fraction, it.iteration, it.seconds, it.f / nlp.tightening->objective_scale);
+        100 * fraction, it.iteration, it.seconds, it.f / nlp.objective_scale);
   }
   std::FILE* csv = std::fopen((dir + "/iterations.csv").c_str(), "w");
   if (csv != nullptr) {
     std::fprintf(csv, "iteration,seconds,grid_cost,primal_infeasibility,dual_infeasibility\n");
     for (const auto& it : ir.history) {
       std::fprintf(csv, "%d,%.3f,%.9g,%.3e,%.3e\n", it.iteration, it.seconds,
-                   it.f / nlp.tightening->objective_scale, it.primal, it.dual);
+                   it.f / nlp.objective_scale, it.primal, it.dual);
     }
     std::fclose(csv);
   }

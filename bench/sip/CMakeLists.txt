@@ -9,7 +9,6 @@ target_link_libraries(sip_plan_bench PRIVATE sipline::sip)
 add_executable(sip_payload_tightness payload_tightness.cpp)
 target_compile_options(sip_payload_tightness PRIVATE ${SIPLINE_WARNINGS})
 target_link_libraries(sip_payload_tightness PRIVATE sipline::sip)
-target_include_directories(sip_payload_tightness PRIVATE "${PROJECT_SOURCE_DIR}/sip/src")
 
 add_executable(sip_row_tightness row_tightness.cpp)
 target_compile_options(sip_row_tightness PRIVATE ${SIPLINE_WARNINGS})

@@ -33,18 +33,17 @@
 #include <string>
 #include <vector>
 
-#include "certify/offset_box.hpp"
-#include "rows/span_inputs.hpp"
 #include "sipline/bspline.hpp"
 #include "sipline/bspline/bernstein_n.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/sip.hpp"
+#include "sipline/sip/testing.hpp"  // the certificate's span inputs and offset-box models
 
 namespace {
 
 using namespace sipline;
 using namespace sipline::sip;
-using TM = TaylorModel<10, RemainderMode::rigorous>;
+using TM = testing::TaylorModel10;
 
 double secondsSince(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
@@ -61,8 +60,9 @@ void sampledTorques(const BSpline& spline, double duration, const Interval& time
     Data<double> dd(*model);
     for (int kt = 0; kt <= 40; ++kt) {
       const double t = time.lower() + (time.upper() - time.lower()) * kt / 40.0;
-      const auto st = detail::jointStateAt(spline, duration, t);
-      const Eigen::VectorXd& tq = rnea(*model, dd, st[0], st[1], st[2]);
+      const Eigen::VectorXd& tq =
+          rnea(*model, dd, spline.evaluateAtTime(t, duration, 0),
+               spline.evaluateAtTime(t, duration, 1), spline.evaluateAtTime(t, duration, 2));
       for (std::size_t j = 0; j < nz; ++j) {
         (*smin)[j] = std::min((*smin)[j], tq[static_cast<Eigen::Index>(j)]);
         (*smax)[j] = std::max((*smax)[j], tq[static_cast<Eigen::Index>(j)]);
@@ -180,8 +180,8 @@ std::vector<Interval> taylorNBounds(const std::vector<std::shared_ptr<const Mode
   for (std::size_t j = 0; j < nz; ++j) {
     std::array<const TM*, 10> q{};
     for (std::size_t k = 0; k < 10; ++k) q[k] = &tau_nodes[k][static_cast<Eigen::Index>(j)];
-    lifted->push_back(detail::liftQuadratic<10>(q, domain));
-    by_n[j] = intersect(detail::quadraticBernsteinBound(lifted->back()), lifted->back().bound());
+    lifted->push_back(testing::liftOffsetQuadratic(q, domain));
+    by_n[j] = intersect(testing::offsetQuadraticBound(lifted->back()), lifted->back().bound());
   }
   return by_n;
 }
@@ -253,7 +253,7 @@ int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::V
       return problem.modelAt({m, c.x(), c.y(), c.z()});
     };
     std::vector<std::shared_ptr<const Model>> nodes;
-    for (const auto& s : detail::kNodes) {
+    for (const auto& s : testing::offsetNodes()) {
       Eigen::Vector3d c;
       for (int a = 0; a < 3; ++a) {
         const auto az = static_cast<std::size_t>(a);
@@ -263,9 +263,8 @@ int offsetBoxComparison(const char* file, const Problem& problem, const Eigen::V
     }
     const auto centre = at(c0);
     for (int i = 0; i < ni; ++i) {
-      const Interval time = detail::intervalTime(problem, i, duration);
-      const auto in =
-          detail::spanInputs<10, RemainderMode::rigorous>(problem, spline, duration, i, time);
+      const Interval time = testing::intervalTime(problem, i, duration);
+      const auto in = testing::jointInputs(problem, spline, duration, i, time);
       auto start = std::chrono::steady_clock::now();
       std::vector<TaylorModelN<10, 4>> lifted;
       const std::vector<Interval> by_n = taylorNBounds(nodes, in, time, nz, &lifted);
@@ -406,9 +405,8 @@ int massComparison(const char* file, const Problem& problem, const Eigen::Vector
   Widths widths(nz);
   double t_corner = 0.0, t_interval = 0.0;
   for (int i = 0; i < ni; ++i) {
-    const Interval time = detail::intervalTime(problem, i, duration);
-    const auto in =
-        detail::spanInputs<10, RemainderMode::rigorous>(problem, spline, duration, i, time);
+    const Interval time = testing::intervalTime(problem, i, duration);
+    const auto in = testing::jointInputs(problem, spline, duration, i, time);
     auto start = std::chrono::steady_clock::now();
     const std::vector<Interval> corner = cornerBounds(*lo, *hi, in, nz);
     t_corner += secondsSince(start);
