@@ -10,7 +10,7 @@ if(NOT TARGET mujoco::mujoco)
 endif()
 
 sipline_add_layer(NAME simulate
-  SOURCES src/mjcf.cpp src/mujoco_model.cpp src/simulate.cpp
+  SOURCES src/free_joint.cpp src/mjcf.cpp src/mujoco_model.cpp src/simulate.cpp
   PUBLIC_DEPS sipline::sip mujoco::mujoco
   COMPONENT_DEPS "taylor;bspline;dynamics;sip"
   FIND_DEPS "include(\"\${CMAKE_CURRENT_LIST_DIR}/SiplineMujoco.cmake\")"

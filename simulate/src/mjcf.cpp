@@ -125,7 +125,10 @@ using BodyGeoms = std::vector<std::vector<std::string>>;
 class Writer {
  public:
   Writer(const Model& model, const MjcfOptions& options)
-      : model_(model), options_(options), geoms_(static_cast<std::size_t>(model.numBodies())) {
+      : model_(model),
+        options_(options),
+        geoms_(static_cast<std::size_t>(model.numBodies())),
+        base_(baseBody(model)) {
     checkOptions(model, options);
     children_.resize(static_cast<std::size_t>(model.numBodies()));
     for (int b = 1; b < model.numBodies(); ++b)
@@ -161,7 +164,8 @@ class Writer {
     s << "  <worldbody>\n";
     for (const std::string& g : world_) s << "    " << g << "\n";
     s << "    <light pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n";
-    writeBody(s, 0, 2);
+    writeBaseChain(s);
+    writeBody(s, base_, 2);
     s << "  </worldbody>\n";
     writeEqualities(s);
     writeActuators(s);
@@ -174,13 +178,15 @@ class Writer {
     const std::string in(static_cast<std::size_t>(2 * depth), ' ');
     const Body& body = model_.body(b);
     s << in << "<body name=\"" << escape(body.name) << "\"";
-    if (b > 0) {
+    const bool top = b == base_;
+    if (!top) {
       const Joint& j = model_.treeJoints()[static_cast<std::size_t>(body.joint)];
       s << pose(j.placement.translation, j.placement.rotation);
     }
     s << ">\n";
-    if (b == 0 && options_.free_base) s << in << "  <freejoint name=\"root\"/>\n";
-    if (b > 0) writeJoint(s, model_.treeJoints()[static_cast<std::size_t>(body.joint)], in);
+    if (top && (options_.free_base || model_.hasFreeBase()))
+      s << in << "  <freejoint name=\"root\"/>\n";
+    if (!top) writeJoint(s, model_.treeJoints()[static_cast<std::size_t>(body.joint)], in);
     const Inertia& i = body.inertia;
     if (i.mass > 0.0) {
       // Principal axes from Eigen's symmetric eigensolver (accurate to a few ulps): MuJoCo's own
@@ -210,6 +216,22 @@ class Writer {
     }
     for (int c : children_[static_cast<std::size_t>(b)]) writeBody(s, c, depth + 1);
     s << in << "</body>\n";
+  }
+
+  // A free base's world link and the massless links of its six coordinates are MuJoCo's world
+  // and free joint: the world link's geoms are the world's; the six links must carry none.
+  void writeBaseChain(std::ostringstream& s) const {
+    if (base_ == 0) return;
+    for (const std::string& g : geoms_[0]) s << "    " << g << "\n";
+    for (int b = 1; b < model_.numBodies(); ++b) {
+      if (b == base_ ||
+          !model_.treeJoints()[static_cast<std::size_t>(model_.body(b).joint)].free_base)
+        continue;
+      if (!geoms_[static_cast<std::size_t>(b)].empty()) {
+        throw std::invalid_argument("MJCF: the free base's link '" + model_.body(b).name +
+                                    "' carries geometry (it is MuJoCo's free joint)");
+      }
+    }
   }
 
   void writeJoint(std::ostringstream& s, const Joint& j, const std::string& in) const {
@@ -244,6 +266,7 @@ class Writer {
     s << "  <actuator>\n";
     for (int k = 0; k < model_.nv(); ++k) {
       const Joint& j = model_.joint(k);
+      if (j.free_base) continue;  // MuJoCo's free joint: no actuator
       s << "    <general name=\"" << escape(j.name) << "\" joint=\"" << escape(j.name)
         << "\" gainprm=\"1\" biastype=\"affine\" biasprm=\"0 " << num(-options_.kp[k]) << " "
         << num(-options_.kd[k]) << "\" ctrllimited=\"false\"";
@@ -261,6 +284,7 @@ class Writer {
   std::vector<std::vector<int>> children_;
   BodyGeoms geoms_;
   std::vector<std::string> world_;
+  int base_;  // the body MuJoCo's tree starts at (baseBody)
 };
 
 // A box with one face on the rectangle [x0, x1] x [y0, y1] of a frame's x-y plane, on the side
@@ -462,6 +486,21 @@ void addObstacles(Writer& w, const sip::CollisionsSpec& col) {
 }
 
 }  // namespace
+
+int baseBody(const Model& model) {
+  if (!model.hasFreeBase()) return 0;
+  for (int b = 1; b < model.numBodies(); ++b) {
+    const auto& joints = model.treeJoints();
+    if (!joints[static_cast<std::size_t>(model.body(b).joint)].free_base) continue;
+    bool last = true;
+    for (int c = 1; c < model.numBodies(); ++c) {
+      last = last && !(model.body(c).parent == b &&
+                       joints[static_cast<std::size_t>(model.body(c).joint)].free_base);
+    }
+    if (last) return b;
+  }
+  throw std::logic_error("baseBody: a free-base model without its base coordinates");
+}
 
 std::string modelMjcf(const Model& model, const MjcfOptions& options) {
   return Writer(model, options).text();

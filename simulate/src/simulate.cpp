@@ -181,28 +181,41 @@ double at(const std::vector<double>& sample, int column) {
 }
 
 // Where the robot's joints are in MuJoCo's model: per joint its qpos and qvel addresses and its
-// actuator, the mimic joints' qpos (with their tree joint), the root body.
+// actuator (-1 for a free base's coordinates, MuJoCo's free joint), the mimic joints' qpos (with
+// their tree joint), the base body (baseBody) and a free base's free joint.
 struct RobotAddresses {
   std::vector<int> qpos, qvel, actuator;
+  std::vector<int> actuated;               // the joints with an actuator
   std::vector<std::pair<int, int>> mimic;  // (qpos of the mimic, its tree joint)
-  int root_body = -1;
+  int base_body = -1;
+  int free_qpos = -1, free_qvel = -1;  // a free base's free joint (-1: none)
 };
 
 RobotAddresses robotAddresses(const MujocoModel& mj, const Model& model) {
   const mjModel* m = mj.model();
   RobotAddresses a;
   for (int j = 0; j < model.nv(); ++j) {
+    if (model.joint(j).free_base) {
+      a.qpos.push_back(-1), a.qvel.push_back(-1), a.actuator.push_back(-1);
+      continue;
+    }
     const int id = mj.id(mjOBJ_JOINT, model.joint(j).name);
     a.qpos.push_back(m->jnt_qposadr[id]);
     a.qvel.push_back(m->jnt_dofadr[id]);
     a.actuator.push_back(mj.id(mjOBJ_ACTUATOR, model.joint(j).name));
+    a.actuated.push_back(j);
   }
   for (int t = 0; t < model.numTreeJoints(); ++t) {
     if (model.treeJoints()[t].mimic) {
       a.mimic.emplace_back(m->jnt_qposadr[mj.id(mjOBJ_JOINT, model.treeJoints()[t].name)], t);
     }
   }
-  a.root_body = mj.id(mjOBJ_BODY, model.body(0).name);
+  a.base_body = mj.id(mjOBJ_BODY, model.body(baseBody(model)).name);
+  if (model.hasFreeBase()) {
+    const int root = mj.id(mjOBJ_JOINT, "root");
+    a.free_qpos = m->jnt_qposadr[root];
+    a.free_qvel = m->jnt_dofadr[root];
+  }
   return a;
 }
 
@@ -409,9 +422,16 @@ class Replay {
   // the root frame at t = 0); mimic joints on their coupling.
   void start() {
     const auto& s0 = samples_.values.front();
-    for (int j = 0; j < nj(); ++j) {
+    for (int j : at_.actuated) {
       d_->qpos[at_.qpos[j]] = at(s0, column_.q[j]);
       d_->qvel[at_.qvel[j]] = at(s0, column_.v[j]);
+    }
+    if (at_.free_qpos >= 0) {
+      BaseCoordinates q, v;
+      for (int j = 0; j < 6; ++j) q[j] = at(s0, column_.q[j]), v[j] = at(s0, column_.v[j]);
+      const FreeJointState f = freeJointState(model_, q, v);
+      std::copy(f.qpos.begin(), f.qpos.end(), d_->qpos + at_.free_qpos);
+      std::copy(f.qvel.begin(), f.qvel.end(), d_->qvel + at_.free_qvel);
     }
     for (const auto& [adr, t] : at_.mimic) {
       const Joint& jt = model_.treeJoints()[t];
@@ -423,7 +443,7 @@ class Replay {
   void settle(int steps) {
     const auto& s0 = samples_.values.front();
     for (int k = 0; k < steps; ++k) {
-      for (int j = 0; j < nj(); ++j) {
+      for (int j : at_.actuated) {
         d_->ctrl[at_.actuator[j]] =
             at(s0, column_.tau[j]) + kp_[j] * at(s0, column_.q[j]) + kd_[j] * at(s0, column_.v[j]);
       }
@@ -462,12 +482,28 @@ class Replay {
  private:
   int nj() const { return model_.nv(); }
 
-  // Feedforward plus PD around the plan: ctrl = tau_ff + kp q_ref + kd v_ref; the commanded
-  // torque against the effort limit.
-  void control(const std::vector<double>& s, Eigen::VectorXd* q, Eigen::VectorXd* v) {
-    for (int j = 0; j < nj(); ++j) {
+  // The simulated q, v in sipline's coordinates (a free base's from MuJoCo's free joint, its yaw
+  // the one nearest the plan's).
+  void readState(const std::vector<double>& s, Eigen::VectorXd* q, Eigen::VectorXd* v) const {
+    for (int j : at_.actuated) {
       (*q)[j] = d_->qpos[at_.qpos[j]];
       (*v)[j] = d_->qvel[at_.qvel[j]];
+    }
+    if (at_.free_qpos < 0) return;
+    FreeJointState f;
+    std::copy(d_->qpos + at_.free_qpos, d_->qpos + at_.free_qpos + 7, f.qpos.begin());
+    std::copy(d_->qvel + at_.free_qvel, d_->qvel + at_.free_qvel + 6, f.qvel.begin());
+    BaseCoordinates bq, bv;
+    baseCoordinates(model_, f, at(s, column_.q[3]), &bq, &bv);
+    q->head<6>() = bq;
+    v->head<6>() = bv;
+  }
+
+  // Feedforward plus PD around the plan on every actuated joint: ctrl = tau_ff + kp q_ref +
+  // kd v_ref; the commanded torque against the effort limit.
+  void control(const std::vector<double>& s, Eigen::VectorXd* q, Eigen::VectorXd* v) {
+    readState(s, q, v);
+    for (int j : at_.actuated) {
       const double qr = at(s, column_.q[j]), vr = at(s, column_.v[j]);
       const double ff = at(s, column_.tau[j]);
       d_->ctrl[at_.actuator[j]] = ff + kp_[j] * qr + kd_[j] * vr;
@@ -484,8 +520,8 @@ class Replay {
   void recordJoints(std::ostringstream& row, const std::vector<double>& s, double t,
                     const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
     Eigen::VectorXd err(nj());
-    for (int j = 0; j < nj(); ++j) {
-      err[j] = q[j] - at(s, column_.q[j]);
+    for (int j = 0; j < nj(); ++j) err[j] = q[j] - at(s, column_.q[j]);
+    for (int j : at_.actuated) {
       sum_sq_ += err[j] * err[j];
       ++count_sq_;
       if (std::abs(err[j]) > r_.max_tracking_error) {
@@ -496,18 +532,29 @@ class Replay {
     }
     for (int j = 0; j < nj(); ++j) put(row, q[j]);
     for (int j = 0; j < nj(); ++j) put(row, v[j]);
-    for (int j = 0; j < nj(); ++j) put(row, d_->actuator_force[at_.actuator[j]]);
+    for (int j = 0; j < nj(); ++j)
+      put(row, at_.actuator[j] >= 0 ? d_->actuator_force[at_.actuator[j]] : 0.0);
     for (int j = 0; j < nj(); ++j) put(row, err[j]);
   }
 
-  // The base and the centre of mass against the plan's (the base is fixed there); a fall.
+  // The base body's planned orientation in the world: the identity for a fixed root (the world
+  // is its frame at t = 0), a free base's from its planned coordinates.
+  Eigen::Matrix3d plannedBaseRotation(const std::vector<double>& s) const {
+    if (at_.free_qpos < 0) return Eigen::Matrix3d::Identity();
+    BaseCoordinates q, v = BaseCoordinates::Zero();
+    for (int j = 0; j < 6; ++j) q[j] = at(s, column_.q[j]);
+    const FreeJointState f = freeJointState(model_, q, v);
+    return Eigen::Quaterniond(f.qpos[3], f.qpos[4], f.qpos[5], f.qpos[6]).toRotationMatrix();
+  }
+
+  // The base body and the centre of mass against the plan's; a fall.
   void recordBase(std::ostringstream& row, const std::vector<double>& s, double t) {
-    const Placement<double> base = bodyPose(d_, at_.root_body);
-    const double tilt = angleBetween(base.rotation, Eigen::Matrix3d::Identity());
+    const Placement<double> base = bodyPose(d_, at_.base_body);
+    const double tilt = angleBetween(base.rotation, plannedBaseRotation(s));
     Eigen::VectorXd qp(nj());
     for (int j = 0; j < nj(); ++j) qp[j] = at(s, column_.q[j]);
     const Eigen::Vector3d com_plan = centerOfMass(model_, pdata_, qp);
-    const int rb = at_.root_body;
+    const int rb = at_.base_body;
     const Eigen::Vector3d com(d_->subtree_com[3 * rb], d_->subtree_com[3 * rb + 1],
                               d_->subtree_com[3 * rb + 2]);
     for (int i = 0; i < 3; ++i) put(row, base.translation[i]);
@@ -794,12 +841,6 @@ SimulateResult simulate(const SimulateOptions& options,
   options.validate();
   const Plan plan = loadPlan(options);
   const sip::Problem& problem = plan.problem;
-  if (problem.freeBase()) {
-    throw std::invalid_argument(
-        options.dir +
-        ": a plan with robot.free_base is not simulated yet (its six base coordinates would "
-        "become MuJoCo's free joint); plan the motion on a fixed root to simulate it");
-  }
   const Model& model = problem.model();
   const double T = problem.duration(plan.x);
   const double D = std::isnan(options.duration) ? T : options.duration;
@@ -917,11 +958,14 @@ SimulatedMotion readSimulation(const std::string& path, const Model& model) {
     Eigen::VectorXd q(model.nq());
     for (int j = 0; j < model.nq(); ++j) q[j] = value(cq[static_cast<std::size_t>(j)]);
     m.q.push_back(q);
-    Placement<double> b;
-    b.translation = Eigen::Vector3d(value(cb[0]), value(cb[1]), value(cb[2]));
-    b.rotation = Eigen::Quaterniond(value(cb[3]), value(cb[4]), value(cb[5]), value(cb[6]))
-                     .normalized()
-                     .toRotationMatrix();
+    // A free base's coordinates (q:base_x ...) place the robot in the world themselves.
+    Placement<double> b = Placement<double>::identity();
+    if (!model.hasFreeBase()) {
+      b.translation = Eigen::Vector3d(value(cb[0]), value(cb[1]), value(cb[2]));
+      b.rotation = Eigen::Quaterniond(value(cb[3]), value(cb[4]), value(cb[5]), value(cb[6]))
+                       .normalized()
+                       .toRotationMatrix();
+    }
     m.base.push_back(b);
   }
   if (m.t.size() < 2) throw std::invalid_argument(path + ": fewer than two steps");

@@ -3,7 +3,7 @@
 # bad input. Label simulate: the sanitizer run may leave it out with -LE simulate.
 find_package(nlohmann_json 3 REQUIRED)
 sipline_add_test(NAME simulate_test
-  SOURCES oracle_test.cpp simulate_test.cpp
+  SOURCES free_joint_test.cpp oracle_test.cpp simulate_test.cpp
   LIBS sipline::simulate nlohmann_json::nlohmann_json
   LABELS simulate)
 target_compile_definitions(simulate_test PRIVATE
@@ -24,3 +24,12 @@ add_test(NAME simulate.kick_e2e
   COMMAND ${CMAKE_COMMAND} -DSIPLINE=$<TARGET_FILE:sipline> -DPROBLEM=${PROJECT_SOURCE_DIR}/examples/kick.yaml
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/kick_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/kick_e2e.cmake)
 set_tests_properties(simulate.kick_e2e PROPERTIES LABELS "simulate;e2e" TIMEOUT 300)
+
+# The double-support squat on a free base (tests/sip/data/free_base_squat.yaml; a plan of about
+# 40 s): its six base coordinates are MuJoCo's free joint; the same targets as the kick's.
+add_test(NAME simulate.free_base_squat_e2e
+  COMMAND ${CMAKE_COMMAND} -DSIPLINE=$<TARGET_FILE:sipline>
+          -DPROBLEM=${PROJECT_SOURCE_DIR}/tests/sip/data/free_base_squat.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/free_base_squat_e2e -DNAME=free_base_squat -DMIN_STEPS=1000
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/kick_e2e.cmake)
+set_tests_properties(simulate.free_base_squat_e2e PROPERTIES LABELS "simulate;e2e" TIMEOUT 900)

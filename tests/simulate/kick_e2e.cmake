@@ -1,8 +1,17 @@
-# The issue's targets on the certified kick (label e2e; a few seconds): `sipline plan
-# examples/kick.yaml`, then `sipline simulate`: the robot stands, its support sole slips at most
-# 1 mm, every joint tracks the plan within 1e-2 rad, no torque beyond its limit.
-# cmake -DSIPLINE=... -DPROBLEM=examples/kick.yaml -DWORK=... -P kick_e2e.cmake
+# The issue's targets on a certified plan (label e2e): `sipline plan PROBLEM`, then `sipline
+# simulate`: the robot stands, its soles slip at most 1 mm, every joint tracks the plan within
+# 1e-2 rad, no torque beyond its limit, the plan's first sole wrench one a rigid sole takes by
+# friction. The kick (a few seconds; and its 1.65 s replayed whole) by default; NAME names
+# another plan in the messages, MIN_STEPS (default 1600, the kick's) the steps expected.
+# cmake -DSIPLINE=... -DPROBLEM=examples/kick.yaml -DWORK=... [-DNAME=... -DMIN_STEPS=...]
+#       -P kick_e2e.cmake
 cmake_minimum_required(VERSION 3.22)
+if(NOT DEFINED NAME)
+  set(NAME "kick")
+endif()
+if(NOT DEFINED MIN_STEPS)
+  set(MIN_STEPS 1600)
+endif()
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${SIPLINE} plan ${PROBLEM} --out ${WORK} --progress quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -13,7 +22,7 @@ execute_process(COMMAND ${SIPLINE} simulate ${WORK} --progress quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "sipline simulate: exit ${rc}\n${out}${err}")
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the certified kick fell in MuJoCo (exit ${rc})")
+  message(FATAL_ERROR "the certified ${NAME} fell in MuJoCo (exit ${rc})")
 endif()
 file(READ ${WORK}/sim/metrics.json metrics)
 string(JSON fell GET "${metrics}" fell)
@@ -29,19 +38,19 @@ foreach(pair "tracking;1e-2" "slip;1e-3")
   execute_process(COMMAND python3 -c "import sys; sys.exit(0 if float('${${name}}') <= ${bound} else 1)"
                   RESULT_VARIABLE within)
   if(NOT within EQUAL 0)
-    message(FATAL_ERROR "the certified kick in MuJoCo: ${name} ${${name}} above ${bound}")
+    message(FATAL_ERROR "the certified ${NAME} in MuJoCo: ${name} ${${name}} above ${bound}")
   endif()
 endforeach()
 if(NOT fell STREQUAL "OFF" AND NOT fell STREQUAL "false")
   message(FATAL_ERROR "metrics.json: fell = ${fell}")
 endif()
-# The kick's planned sole wrench is one a rigid sole takes by friction (its moment about the
+# The planned first sole wrench is one a rigid sole takes by friction (its moment about the
 # normal within torsionBound at every loaded step).
 string(JSON torsion GET "${metrics}" contacts 0 planned_torsion_beyond_friction)
 if(NOT torsion EQUAL 0)
-  message(FATAL_ERROR "metrics.json: the kick's plan asks r_sole for a moment beyond friction "
-                      "(planned_torsion_beyond_friction ${torsion})")
+  message(FATAL_ERROR "metrics.json: the ${NAME}'s plan asks its first sole for a moment beyond "
+                      "friction (planned_torsion_beyond_friction ${torsion})")
 endif()
-if(steps LESS 1600)
-  message(FATAL_ERROR "metrics.json: ${steps} steps, expected the whole 1.65 s at 1 ms")
+if(steps LESS MIN_STEPS)
+  message(FATAL_ERROR "metrics.json: ${steps} steps, expected at least ${MIN_STEPS} (the whole plan at 1 ms)")
 endif()

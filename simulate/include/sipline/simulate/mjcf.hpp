@@ -11,9 +11,12 @@
 //
 // The root body is welded to the world (fixed base, the dynamics oracle) or carries a free joint
 // (a problem with ground contacts); either way the world frame is the model's root frame at
-// t = 0, so the plan's root-frame targets, obstacles and ground are world positions.
+// t = 0, so the plan's root-frame targets, obstacles and ground are world positions. A model
+// with a free base (Model::Base::free) starts at its base link's body, which carries the free
+// joint (baseBody): the world frame is its world link's.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -85,6 +88,38 @@ std::string modelMjcf(const Model& model, const MjcfOptions& options = {});
 // other). Throws std::invalid_argument as modelMjcf.
 std::string problemMjcf(const sip::Problem& problem, const MjcfOptions& options,
                         SceneGeoms* geoms = nullptr);
+
+// The body MuJoCo's tree starts at: the root body (0) of a fixed base; for a free base
+// (Model::Base::free) the base link's body (base_roll's child), which carries MuJoCo's free
+// joint, while the world link and the massless links of the six base coordinates are MuJoCo's
+// world and that free joint (their coordinates get no actuator: no torque acts on them).
+int baseBody(const Model& model);
+
+// A free base's six coordinates (base_x, base_y, base_z, base_yaw, base_pitch, base_roll: the
+// base link at the URDF origin xyz rpy of them, R = Rz(yaw) Ry(pitch) Rx(roll)) as MuJoCo's free
+// joint on baseBody, whose frame is sipline's body frame (x0, C) = its placement at zero
+// coordinates, so that it is at (p + R x0, R C):
+//   qpos = (its origin in the world, its orientation as a unit quaternion w x y z),
+//   qvel = (its origin's velocity in the world, its angular velocity in its own axes),
+// the angular velocity exactly from the Euler rates: w = yaw' z + pitch' Rz(yaw) y +
+// roll' Rz(yaw) Ry(pitch) x in the world.
+struct FreeJointState {
+  std::array<double, 7> qpos{};
+  std::array<double, 6> qvel{};
+};
+using BaseCoordinates = Eigen::Matrix<double, 6, 1>;
+
+// The free joint's state of the coordinates q and their rates v (base_x .. base_roll).
+// std::invalid_argument for a model without a free base.
+FreeJointState freeJointState(const Model& model, const BaseCoordinates& q,
+                              const BaseCoordinates& v);
+
+// Back: the coordinates and rates of a free joint's state (its quaternion normalised), the yaw
+// (a continuous coordinate) the one nearest `yaw_near` and the pitch in (-pi/2, pi/2) (Euler
+// rates are singular at +-pi/2; the model limits it to +-1.5 rad). std::invalid_argument for a
+// model without a free base.
+void baseCoordinates(const Model& model, const FreeJointState& state, double yaw_near,
+                     BaseCoordinates* q, BaseCoordinates* v);
 
 // Whether the problem's robot floats (a root contact or extra contacts): problemMjcf's free base.
 bool hasFreeBase(const sip::Problem& problem);

@@ -4,8 +4,10 @@
 // The plan (DIR/solution.json, read with sip's readers; its problem re-loaded and checked by
 // hash) is sampled by the library (sip::sampleMotion) every h <= `timestep` seconds (h = T / N,
 // N = ceil(T / timestep), so that the samples fall on the steps). The scene is problemMjcf's: a
-// free base standing on the ground when the problem has contacts, the soles as boxes, the
-// collision geometry and obstacles. At each step t_k = k h every actuated joint j gets
+// free base standing on the ground when the problem has contacts (on a robot.free_base plan its
+// six coordinates are that free joint, mapped by freeJointState and baseCoordinates, with no
+// torque on them), the soles as boxes, the collision geometry and obstacles. At each step t_k = k h
+// every actuated joint j gets
 //   tau_j = tau_plan_j(t_k) + kp_j (q_plan_j(t_k) - q_j) + kd_j (v_plan_j(t_k) - v_j),
 // clamped to the URDF effort limit (MuJoCo's actuator forcerange), with tau_plan the planned
 // inverse-dynamics torques (the contact wrenches of the plan implied: the root's is what the
@@ -142,7 +144,8 @@ std::string writeMjcf(const SimulateOptions& options, const std::string& path = 
 
 // A simulation's motion as sim.csv records it: per step the time [s], the joint positions in
 // `model`'s joint order (columns q:JOINT) and the base's placement in the world (base:x/y/z,
-// base:qw/qx/qy/qz; the identity for a fixed base). For `sipline view`'s overlay.
+// base:qw/qx/qy/qz; the identity for a fixed base, and for a model with a free base, whose
+// coordinates q:base_x ... place it themselves). For `sipline view`'s overlay.
 struct SimulatedMotion {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q;
