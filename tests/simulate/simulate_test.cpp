@@ -111,6 +111,30 @@ TEST(SimulateScene, EveryExampleCompilesInMujoco) {
 
 // The contact settings reach MuJoCo: condim 3 (sliding friction only) by default, condim 4 with
 // the torsional friction given; impratio and the no-slip iterations in <option>.
+// A problem on a free base (robot.free_base): its six coordinates are MuJoCo's free joint on the
+// base link's body, with no actuator; every other joint has one; the soles stand on the floor.
+TEST(SimulateScene, AFreeBasesCoordinatesAreTheFreeJointWithoutActuators) {
+  const sip::Problem problem = sip::Problem::load(SIPLINE_SIP_DATA "/free_base_squat.yaml");
+  ASSERT_TRUE(problem.freeBase());
+  sim::SceneGeoms geoms;
+  sim::MjcfOptions o;
+  o.kp = Eigen::VectorXd::Constant(problem.numJoints(), 100.0);
+  o.kd = Eigen::VectorXd::Constant(problem.numJoints(), 1.0);
+  const std::string text = sim::problemMjcf(problem, o, &geoms);
+  const sim::MujocoModel mj = sim::MujocoModel::compile(text, "free_base_squat.yaml");
+  const mjModel* m = mj.model();
+  EXPECT_EQ(m->nv, problem.numJoints());      // 6 free-joint dofs + the robot's joints
+  EXPECT_EQ(m->nu, problem.numJoints() - 6);  // no actuator on the base
+  const int root = mj.id(mjOBJ_JOINT, "root");
+  EXPECT_EQ(m->jnt_type[root], mjJNT_FREE);
+  EXPECT_EQ(m->jnt_bodyid[root], mj.id(mjOBJ_BODY, "BODY"));
+  EXPECT_EQ(mj_name2id(m, mjOBJ_ACTUATOR, "base_x"), -1);
+  EXPECT_EQ(mj_name2id(m, mjOBJ_BODY, "base_x_link"), -1);  // the six links are the free joint
+  EXPECT_FALSE(geoms.floor.empty());
+  ASSERT_EQ(geoms.contacts.size(), 2u);
+  for (const auto& c : geoms.contacts) EXPECT_GE(mj.id(mjOBJ_GEOM, c.geom), 0) << c.geom;
+}
+
 TEST(SimulateScene, TheContactSettingsReachMujoco) {
   const sip::Problem problem = sip::Problem::load(example("step.yaml"));
   sim::SceneGeoms geoms;
