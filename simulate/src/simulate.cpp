@@ -73,6 +73,7 @@ MjcfOptions mjcfOptions(const SimulateOptions& o, const sip::Problem& problem, d
   m.kp = Eigen::VectorXd::Constant(problem.numJoints(), o.kp);
   m.kd = Eigen::VectorXd::Constant(problem.numJoints(), o.kd);
   m.contact_timeconst = o.contact_timeconst;
+  m.contact_dampratio = o.contact_dampratio;
   m.impratio = o.impratio;
   m.noslip_iterations = o.noslip_iterations;
   m.torsional_friction = o.torsional_friction;
@@ -732,6 +733,7 @@ nlohmann::json metricsJson(const SimulateOptions& options, const Plan& plan,
   j["gains"] = g;
   j["settle"] = settle;
   j["contact_timeconst"] = options.contact_timeconst;
+  j["contact_dampratio"] = options.contact_dampratio;
   j["impratio"] = options.impratio;
   j["noslip_iterations"] = options.noslip_iterations;
   j["torsional_friction"] = options.torsional_friction;
@@ -789,6 +791,7 @@ void SimulateOptions::validate() const {
         "--contact-timeconst: expected at least two steps (2 x --timestep = " +
         num(2.0 * timestep) + " s), got " + num(contact_timeconst));
   }
+  requireFinite(contact_dampratio, true, "--contact-dampratio", "a finite ratio > 0");
   if (!std::isfinite(impratio) || !(impratio >= 1.0)) {
     throw std::invalid_argument("--impratio: expected a finite ratio >= 1, got " + num(impratio));
   }

@@ -1158,6 +1158,10 @@ void addSimulateCommand(CLI::App& app, CommandLine& a) {
                    "time constant of MuJoCo's soft contacts [s] (MuJoCo's default: 0.02)")
       ->capture_default_str();
   a.sim_cmd
+      ->add_option("--contact-dampratio", a.sim.contact_dampratio,
+                   "damping ratio of MuJoCo's soft contacts (1: critical, MuJoCo's default)")
+      ->capture_default_str();
+  a.sim_cmd
       ->add_option("--impratio", a.sim.impratio,
                    "MuJoCo's impratio: friction stiffness over normal stiffness (>= 1)")
       ->capture_default_str();

@@ -144,7 +144,10 @@ TEST(SimulateScene, TheContactSettingsReachMujoco) {
   EXPECT_EQ(plain.model()->geom_condim[g], 3);
   EXPECT_EQ(plain.model()->opt.impratio, 1.0);
   EXPECT_EQ(plain.model()->opt.noslip_iterations, 0);
+  EXPECT_EQ(plain.model()->geom_solref[2 * g], 0.005);    // time constant [s]
+  EXPECT_EQ(plain.model()->geom_solref[2 * g + 1], 1.0);  // damping ratio: critical
   sim::MjcfOptions o;
+  o.contact_dampratio = 2.0;
   o.torsional_friction = 0.03;
   o.impratio = 10.0;
   o.noslip_iterations = 5;
@@ -153,6 +156,7 @@ TEST(SimulateScene, TheContactSettingsReachMujoco) {
     const int k = set.id(mjOBJ_GEOM, c.geom);
     EXPECT_EQ(set.model()->geom_condim[k], 4) << c.geom;
     EXPECT_EQ(set.model()->geom_friction[3 * k + 1], 0.03) << c.geom;
+    EXPECT_EQ(set.model()->geom_solref[2 * k + 1], 2.0) << c.geom;
   }
   EXPECT_EQ(set.model()->geom_condim[set.id(mjOBJ_GEOM, geoms.floor)], 4);
   EXPECT_EQ(set.model()->opt.impratio, 10.0);
@@ -281,6 +285,11 @@ TEST(Simulate, BadInputIsNamed) {
   o.contact_timeconst = 1e-3;  // below two steps
   EXPECT_NE(message(o).find("--contact-timeconst"), std::string::npos) << message(o);
   o.contact_timeconst = 0.005;
+  o.contact_dampratio = 0.0;
+  EXPECT_NE(message(o).find("--contact-dampratio"), std::string::npos) << message(o);
+  o.contact_dampratio = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(o).find("--contact-dampratio"), std::string::npos) << message(o);
+  o.contact_dampratio = 1.0;
   o.impratio = 0.5;  // MuJoCo's friction impedance ratio is >= 1
   EXPECT_NE(message(o).find("--impratio"), std::string::npos) << message(o);
   o.impratio = std::numeric_limits<double>::quiet_NaN();

@@ -47,6 +47,9 @@ struct SimulateOptions {
   // --contact-timeconst, at least two steps). MuJoCo's default, 0.02 s, is a soft floor: the
   // certified step falls on it (docs/simulate.md).
   double contact_timeconst = 0.005;
+  // Their damping ratio (every geom's solref; --contact-dampratio, finite, > 0): 1, critically
+  // damped, is MuJoCo's default; above 1 overdamped.
+  double contact_dampratio = 1.0;
   double impratio = 1.0;      // MuJoCo's <option impratio> (--impratio, finite, >= 1)
   int noslip_iterations = 0;  // MuJoCo's <option noslip_iterations> (--noslip-iterations, >= 0)
   // m, MuJoCo's torsional friction on every contact (condim 4; --torsional-friction, finite,
