@@ -328,12 +328,17 @@ std::vector<Window> windowsOf(const SceneGeoms& scene, const sip::Problem& probl
   return windows;
 }
 
-// sim.csv's header line (docs/simulate.md, "The files").
+// sim.csv's header line (docs/simulate.md, "The files"): q and v of every coordinate, the
+// applied torque and the tracking error of every actuated joint (not a free base's coordinates).
 std::string csvHeader(const Model& model, const std::vector<SimContact>& contacts) {
   std::ostringstream head;
   head << "t";
-  for (const char* pre : {"q:", "v:", "tau:", "err:"})
+  for (const char* pre : {"q:", "v:"})
     for (int j = 0; j < model.nv(); ++j) head << "," << pre << model.joint(j).name;
+  for (const char* pre : {"tau:", "err:"}) {
+    for (int j = 0; j < model.nv(); ++j)
+      if (!model.joint(j).free_base) head << "," << pre << model.joint(j).name;
+  }
   for (const char* c :
        {"base:x", "base:y", "base:z", "base:qw", "base:qx", "base:qy", "base:qz", "base:tilt",
         "com:x", "com:y", "com:z", "com_plan:x", "com_plan:y", "com_plan:z"})
@@ -517,7 +522,8 @@ class Replay {
     }
   }
 
-  // q, v, the applied torques and the tracking errors; the largest error and the RMS sums.
+  // q, v, the actuated joints' applied torques and tracking errors; the largest error and the
+  // RMS sums (over the actuated joints).
   void recordJoints(std::ostringstream& row, const std::vector<double>& s, double t,
                     const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
     Eigen::VectorXd err(nj());
@@ -533,9 +539,8 @@ class Replay {
     }
     for (int j = 0; j < nj(); ++j) put(row, q[j]);
     for (int j = 0; j < nj(); ++j) put(row, v[j]);
-    for (int j = 0; j < nj(); ++j)
-      put(row, at_.actuator[j] >= 0 ? d_->actuator_force[at_.actuator[j]] : 0.0);
-    for (int j = 0; j < nj(); ++j) put(row, err[j]);
+    for (int j : at_.actuated) put(row, d_->actuator_force[at_.actuator[j]]);
+    for (int j : at_.actuated) put(row, err[j]);
   }
 
   // The base body's planned orientation in the world: the identity for a fixed root (the world
