@@ -909,70 +909,93 @@ SimulateResult simulate(const SimulateOptions& options,
   return r;
 }
 
-SimulatedMotion readSimulation(const std::string& path, const Model& model) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument(path + ": cannot read the simulation");
-  auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    for (std::string field; std::getline(ss, field, ',');) out.push_back(field);
-    return out;
-  };
-  std::string line;
-  if (!std::getline(f, line)) throw std::invalid_argument(path + ": empty (expected sim.csv)");
-  const std::vector<std::string> head = split(line);
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string field; std::getline(ss, field, ',');) out.push_back(field);
+  return out;
+}
+
+// The columns readSimulation reads, from sim.csv's header line `head`.
+struct SimColumns {
+  int t = -1;
+  std::vector<int> q;       // per coordinate of the model
+  std::array<int, 7> base;  // base:x/y/z, base:qw/qx/qy/qz
+};
+
+SimColumns simColumns(const std::string& path, const std::vector<std::string>& head,
+                      const Model& model) {
   auto find = [&](const std::string& name) {
     const auto it = std::find(head.begin(), head.end(), name);
     return it == head.end() ? -1 : static_cast<int>(it - head.begin());
   };
-  const int ct = find("t");
-  if (ct < 0) throw std::invalid_argument(path + ": line 1: no column 't' (expected sim.csv)");
-  std::vector<int> cq;
+  SimColumns c;
+  c.t = find("t");
+  if (c.t < 0) throw std::invalid_argument(path + ": line 1: no column 't' (expected sim.csv)");
   for (const Joint& j : model.joints()) {
-    const int c = find("q:" + j.name);
-    if (c < 0) {
+    const int k = find("q:" + j.name);
+    if (k < 0) {
       throw std::invalid_argument(path + ": line 1: no column 'q:" + j.name +
                                   "' (a simulation of another robot?)");
     }
-    cq.push_back(c);
+    c.q.push_back(k);
   }
-  const std::array<int, 7> cb{find("base:x"),  find("base:y"),  find("base:z"), find("base:qw"),
-                              find("base:qx"), find("base:qy"), find("base:qz")};
-  if (!std::all_of(cb.begin(), cb.end(), [](int c) { return c >= 0; })) {
+  c.base = {find("base:x"),  find("base:y"),  find("base:z"), find("base:qw"),
+            find("base:qx"), find("base:qy"), find("base:qz")};
+  if (!std::all_of(c.base.begin(), c.base.end(), [](int k) { return k >= 0; })) {
     throw std::invalid_argument(path +
                                 ": line 1: no base placement (base:x/y/z, base:qw/qx/qy/qz; "
                                 "written by an older sipline simulate: run it again)");
   }
+  return c;
+}
+
+// Field c of line `number` (its fields `v`) as a number, else an error naming the place.
+double fieldValue(const std::string& path, int number, const std::vector<std::string>& head,
+                  const std::vector<std::string>& v, int c) {
+  const std::string& text = v[static_cast<std::size_t>(c)];
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) {
+    throw std::invalid_argument(path + ": line " + std::to_string(number) + ", column '" +
+                                head[static_cast<std::size_t>(c)] + "': not a number: '" + text +
+                                "'");
+  }
+  return x;
+}
+
+}  // namespace
+
+SimulatedMotion readSimulation(const std::string& path, const Model& model) {
+  std::ifstream f(path);
+  if (!f) throw std::invalid_argument(path + ": cannot read the simulation");
+  std::string line;
+  if (!std::getline(f, line)) throw std::invalid_argument(path + ": empty (expected sim.csv)");
+  const std::vector<std::string> head = splitCsv(line);
+  const SimColumns c = simColumns(path, head, model);
   SimulatedMotion m;
   for (int number = 2; std::getline(f, line); ++number) {
-    const std::vector<std::string> v = split(line);
+    const std::vector<std::string> v = splitCsv(line);
     if (v.size() != head.size()) {
       throw std::invalid_argument(path + ": line " + std::to_string(number) + ": " +
                                   std::to_string(v.size()) + " fields, expected " +
                                   std::to_string(head.size()));
     }
-    auto value = [&](int c) {
-      const std::string& text = v[static_cast<std::size_t>(c)];
-      char* end = nullptr;
-      const double x = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size()) {
-        throw std::invalid_argument(path + ": line " + std::to_string(number) + ", column '" +
-                                    head[static_cast<std::size_t>(c)] + "': not a number: '" +
-                                    text + "'");
-      }
-      return x;
-    };
-    m.t.push_back(value(ct));
+    auto value = [&](int k) { return fieldValue(path, number, head, v, k); };
+    m.t.push_back(value(c.t));
     Eigen::VectorXd q(model.nq());
-    for (int j = 0; j < model.nq(); ++j) q[j] = value(cq[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < model.nq(); ++j) q[j] = value(c.q[static_cast<std::size_t>(j)]);
     m.q.push_back(q);
     // A free base's coordinates (q:base_x ...) place the robot in the world themselves.
     Placement<double> b = Placement<double>::identity();
     if (!model.hasFreeBase()) {
-      b.translation = Eigen::Vector3d(value(cb[0]), value(cb[1]), value(cb[2]));
-      b.rotation = Eigen::Quaterniond(value(cb[3]), value(cb[4]), value(cb[5]), value(cb[6]))
-                       .normalized()
-                       .toRotationMatrix();
+      b.translation = Eigen::Vector3d(value(c.base[0]), value(c.base[1]), value(c.base[2]));
+      b.rotation =
+          Eigen::Quaterniond(value(c.base[3]), value(c.base[4]), value(c.base[5]), value(c.base[6]))
+              .normalized()
+              .toRotationMatrix();
     }
     m.base.push_back(b);
   }
