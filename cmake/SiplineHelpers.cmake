@@ -11,6 +11,8 @@ function(sipline_add_layer)
   if(A_SOURCES)
     add_library(${target} STATIC ${A_SOURCES})
     target_compile_options(${target} PRIVATE ${SIPLINE_WARNINGS})
+    # The layers' shared internal headers (common/: the number formatter), never installed.
+    target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/common")
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     set(scope PUBLIC)
   else()

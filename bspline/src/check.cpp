@@ -1,9 +1,9 @@
 // Message formatting of the bspline layer's argument checks.
 #include "sipline/bspline/detail/check.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
+
+#include "sipline/common/number_text.hpp"
 
 namespace sipline::bspline::detail {
 
@@ -13,14 +13,6 @@ void throwInvalidArgument(const std::string& function, const std::string& argume
                               ", got " + got);
 }
 
-// The shortest text that reads back as the same double (std::to_chars): 0.1 is "0.1", not
-// "0.10000000000000001", and 1e300 is "1e+300"; "inf", "-inf" and "nan" for the others.
-std::string numberText(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string numberText(double v) { return common::numberText(v); }
 
 }  // namespace sipline::bspline::detail

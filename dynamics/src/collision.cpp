@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -15,17 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "sipline/common/number_text.hpp"
 #include "urdf_load.hpp"
 
 namespace sipline {
 
-namespace {
+using common::numberText;
 
-std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+namespace {
 
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
 
@@ -57,21 +53,22 @@ void checkPrimitive(const CollisionPrimitive& p, const std::string& who) {
   switch (p.kind) {
     case CollisionPrimitive::Kind::sphere:
       if (!positive(p.radius)) {
-        throw std::invalid_argument(what + ": radius must be finite and > 0, got " + str(p.radius));
+        throw std::invalid_argument(what + ": radius must be finite and > 0, got " +
+                                    numberText(p.radius));
       }
       break;
     case CollisionPrimitive::Kind::cylinder:
       if (!positive(p.radius) || !positive(p.length)) {
         throw std::invalid_argument(what + ": radius and length must be finite and > 0, got " +
-                                    str(p.radius) + " and " + str(p.length));
+                                    numberText(p.radius) + " and " + numberText(p.length));
       }
       break;
     case CollisionPrimitive::Kind::box:
       for (int k = 0; k < 3; ++k) {
         if (!positive(p.size(k))) {
           throw std::invalid_argument(what + ": size must be finite and > 0, got (" +
-                                      str(p.size(0)) + ", " + str(p.size(1)) + ", " +
-                                      str(p.size(2)) + ")");
+                                      numberText(p.size(0)) + ", " + numberText(p.size(1)) + ", " +
+                                      numberText(p.size(2)) + ")");
         }
       }
       break;
@@ -182,11 +179,11 @@ std::vector<CollisionSphere> coverCapsule(const CollisionCapsule& capsule, doubl
   const std::string who = "sipline::coverCapsule";
   if (!positive(capsule.radius)) {
     throw std::invalid_argument(who + ": radius must be finite and > 0, got " +
-                                str(capsule.radius));
+                                numberText(capsule.radius));
   }
   if (!positive(max_excess)) {
     throw std::invalid_argument(who + ": max_excess must be finite and > 0, got " +
-                                str(max_excess));
+                                numberText(max_excess));
   }
   if (!capsule.a.allFinite() || !capsule.b.allFinite()) {
     throw std::invalid_argument(who + ": non-finite segment end");
@@ -198,9 +195,9 @@ std::vector<CollisionSphere> coverCapsule(const CollisionCapsule& capsule, doubl
   const double s_max = 2.0 * std::sqrt(max_excess * (2.0 * r + max_excess));
   const double gaps = std::max(1.0, std::ceil(length / s_max));
   if (gaps > 9999.0) {
-    throw std::invalid_argument(who + ": a capsule of length " + str(length) + " and radius " +
-                                str(r) + " needs more than 10000 spheres for max_excess " +
-                                str(max_excess));
+    throw std::invalid_argument(
+        who + ": a capsule of length " + numberText(length) + " and radius " + numberText(r) +
+        " needs more than 10000 spheres for max_excess " + numberText(max_excess));
   }
   const int n = static_cast<int>(gaps) + 1;
   const double s = length / gaps;

@@ -5,17 +5,19 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "sipline/common/number_text.hpp"
 #include "sipline/dynamics/contact.hpp"
 #include "sipline/dynamics/detail/body_terms.hpp"
 #include "sipline/dynamics/detail/checks.hpp"
 
 namespace sipline {
+
+using common::numberText;
 
 namespace {
 // |d|^2 1 - d d^T: the parallel-axis term of a unit mass at offset d.
@@ -316,14 +318,6 @@ Eigen::VectorXd Model::effortLimits() const {
 
 namespace dynamics::detail {
 
-namespace {
-std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-}  // namespace
-
 std::vector<unsigned> omegaSquareUses(const Model& model) {
   std::vector<unsigned> uses(static_cast<std::size_t>(model.numBodies()), 0u);
   const auto useFor = [](unsigned& use, const Eigen::Vector3d& r) {  // Q r
@@ -389,12 +383,13 @@ void throwFrameNotOnRoot(const char* function, int frame, const Model& model) {
 void checkContactParameters(const char* function, double mu, const SupportRectangle& support) {
   if (!(mu >= 0.0)) {
     throw std::invalid_argument(std::string(function) +
-                                ": the friction coefficient must be >= 0, got " + str(mu));
+                                ": the friction coefficient must be >= 0, got " + numberText(mu));
   }
   if (!(support.x_min <= support.x_max) || !(support.y_min <= support.y_max)) {
     throw std::invalid_argument(std::string(function) + ": empty support rectangle x [" +
-                                str(support.x_min) + ", " + str(support.x_max) + "], y [" +
-                                str(support.y_min) + ", " + str(support.y_max) + "]");
+                                numberText(support.x_min) + ", " + numberText(support.x_max) +
+                                "], y [" + numberText(support.y_min) + ", " +
+                                numberText(support.y_max) + "]");
   }
 }
 

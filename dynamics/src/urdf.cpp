@@ -17,7 +17,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -33,10 +32,13 @@
 #include <utility>
 #include <vector>
 
+#include "sipline/common/number_text.hpp"
 #include "sipline/dynamics/model.hpp"
 #include "urdf_load.hpp"
 
 namespace sipline {
+
+using common::numberText;
 
 namespace {
 
@@ -75,12 +77,6 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   throw std::invalid_argument("sipline::Model::fromUrdf: " + source + ": " + what);
 }
 
-std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
 // Rounds rotation entries within 1e-14 of 0 or +-1 to them: URDF angles like 1.5708 or pi/2
 // leave 6e-17 where a 0 is meant, and exact zeros make constant products free (spatial.hpp).
 Eigen::Matrix3d snap(Eigen::Matrix3d r) {
@@ -117,7 +113,7 @@ void snapInertia(Inertia& inertia) {
 
 // The text of a URDF <origin>'s xyz, for messages.
 std::string xyzText(const urdf::Vector3& v) {
-  return "(" + str(v.x) + ", " + str(v.y) + ", " + str(v.z) + ")";
+  return "(" + numberText(v.x) + ", " + numberText(v.y) + ", " + numberText(v.z) + ")";
 }
 
 // Every coordinate of `v` is finite and at most kMaxLength in magnitude.
@@ -335,8 +331,9 @@ class ModelBuilder {
                         "', which is not revolute, continuous or prismatic");
     }
     if (!(std::fabs(m.multiplier) <= kMaxMultiplier) || !(std::fabs(m.offset) <= kMaxLength)) {
-      fail(source_, where + ": mimic multiplier " + str(m.multiplier) + " and offset " +
-                        str(m.offset) + " must be finite, each at most " + str(kMaxMultiplier) +
+      fail(source_, where + ": mimic multiplier " + numberText(m.multiplier) + " and offset " +
+                        numberText(m.offset) + " must be finite, each at most " +
+                        numberText(kMaxMultiplier) +
                         " in magnitude (larger ones overflow the dynamics' products)");
     }
   }
@@ -348,7 +345,7 @@ class ModelBuilder {
       if (const urdf::Vector3& o = joint->parent_to_joint_origin_transform.position;
           !withinLength(o)) {
         fail(source_, where + ": <origin> xyz " + xyzText(o) +
-                          " must be finite, each coordinate at most " + str(kMaxLength) +
+                          " must be finite, each coordinate at most " + numberText(kMaxLength) +
                           " m in magnitude (larger ones overflow the dynamics' products)");
       }
       switch (joint->type) {
@@ -368,20 +365,20 @@ class ModelBuilder {
       if (joint->type == urdf::Joint::FIXED) continue;
       const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
       if (!(axis.norm() > 1e-9) || !axis.allFinite()) {
-        fail(source_, where + ": the axis must be a non-zero vector, got (" + str(axis.x()) + ", " +
-                          str(axis.y()) + ", " + str(axis.z()) + ")");
+        fail(source_, where + ": the axis must be a non-zero vector, got (" + numberText(axis.x()) +
+                          ", " + numberText(axis.y()) + ", " + numberText(axis.z()) + ")");
       }
       if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
           !(joint->limits->lower <= joint->limits->upper)) {
-        fail(source_, where + ": lower limit " + str(joint->limits->lower) +
-                          " is above upper limit " + str(joint->limits->upper));
+        fail(source_, where + ": lower limit " + numberText(joint->limits->lower) +
+                          " is above upper limit " + numberText(joint->limits->upper));
       }
       if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
           !(std::fabs(joint->limits->lower) <= kMaxLength &&
             std::fabs(joint->limits->upper) <= kMaxLength)) {
-        fail(source_, where + ": <limit> lower " + str(joint->limits->lower) + " and upper " +
-                          str(joint->limits->upper) + " must be within [-" + str(kMaxLength) +
-                          ", " + str(kMaxLength) +
+        fail(source_, where + ": <limit> lower " + numberText(joint->limits->lower) +
+                          " and upper " + numberText(joint->limits->upper) + " must be within [-" +
+                          numberText(kMaxLength) + ", " + numberText(kMaxLength) +
                           "] (m or rad: positions beyond overflow the dynamics' products; a "
                           "revolute joint without limits is a continuous joint)");
       }
@@ -395,14 +392,14 @@ class ModelBuilder {
     const urdf::Inertial& in = *link.inertial;
     const std::string where = "link '" + link.name + "'";
     if (!(in.mass >= 0.0 && in.mass <= kMaxMass)) {
-      fail(source_, where + ": <inertial> field 'mass' must be finite and in [0, " + str(kMaxMass) +
-                        "] kg, got " + str(in.mass) +
+      fail(source_, where + ": <inertial> field 'mass' must be finite and in [0, " +
+                        numberText(kMaxMass) + "] kg, got " + numberText(in.mass) +
                         " (0 or no <inertial> for a massless link; a larger mass overflows the "
                         "dynamics' products)");
     }
     if (!withinLength(in.origin.position)) {
       fail(source_, where + ": <inertial> <origin> xyz " + xyzText(in.origin.position) +
-                        " must be finite, each coordinate at most " + str(kMaxLength) +
+                        " must be finite, each coordinate at most " + numberText(kMaxLength) +
                         " m in magnitude (larger ones overflow the dynamics' products)");
     }
     const std::pair<const char*, double> fields[] = {{"ixx", in.ixx}, {"ixy", in.ixy},
@@ -411,8 +408,8 @@ class ModelBuilder {
     for (const auto& [field, value] : fields) {
       if (!(std::fabs(value) <= kMaxInertia)) {
         fail(source_, where + ": <inertia> field '" + field + "' must be finite, at most " +
-                          str(kMaxInertia) + " kg m^2 in magnitude, got " + str(value) +
-                          " (a larger one overflows the dynamics' products)");
+                          numberText(kMaxInertia) + " kg m^2 in magnitude, got " +
+                          numberText(value) + " (a larger one overflows the dynamics' products)");
       }
     }
     Eigen::Matrix3d inertia;
@@ -421,10 +418,10 @@ class ModelBuilder {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
     const double smallest = eig.eigenvalues().minCoeff();
     if (!(smallest >= -1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff())) {
-      fail(source_, where + ": <inertia> is not positive semi-definite (ixx " + str(in.ixx) +
-                        ", iyy " + str(in.iyy) + ", izz " + str(in.izz) + ", ixy " + str(in.ixy) +
-                        ", ixz " + str(in.ixz) + ", iyz " + str(in.iyz) + "; smallest eigenvalue " +
-                        str(smallest) + ")");
+      fail(source_, where + ": <inertia> is not positive semi-definite (ixx " + numberText(in.ixx) +
+                        ", iyy " + numberText(in.iyy) + ", izz " + numberText(in.izz) + ", ixy " +
+                        numberText(in.ixy) + ", ixz " + numberText(in.ixz) + ", iyz " +
+                        numberText(in.iyz) + "; smallest eigenvalue " + numberText(smallest) + ")");
     }
     const Placement<double> com = link_in_body * toPlacement(in.origin);
     r.mass = in.mass;
@@ -594,8 +591,9 @@ class ModelBuilder {
       }
       if (!(std::fabs(c) <= kMaxMultiplier && std::fabs(d) <= kMaxLength)) {
         fail(source_, "joint '" + j.name + "': its <mimic> chain to joint '" + at +
-                          "' composes to multiplier " + str(c) + " and offset " + str(d) +
-                          ", beyond " + str(kMaxMultiplier) + " in magnitude");
+                          "' composes to multiplier " + numberText(c) + " and offset " +
+                          numberText(d) + ", beyond " + numberText(kMaxMultiplier) +
+                          " in magnitude");
       }
       j.multiplier = c;
       j.offset = d;

@@ -11,13 +11,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "number_text.hpp"
+#include "sipline/common/number_text.hpp"
 
 namespace sipline::sim {
 namespace {
 
 // A double as MJCF reads it back exactly (17 significant digits; MuJoCo parses with strtod).
-std::string num(double x) { return detail::numberText(x, 17); }
+std::string num(double x) { return common::numberText(x, 17); }
 
 std::string vec(const Eigen::Vector3d& v) {
   return num(v.x()) + " " + num(v.y()) + " " + num(v.z());

@@ -17,7 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "number_text.hpp"
+#include "sipline/common/number_text.hpp"
 #include "sipline/dynamics.hpp"
 #include "sipline/simulate/mjcf.hpp"
 #include "sipline/simulate/mujoco_model.hpp"
@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 namespace sipline::sim {
 namespace {
 
-std::string num(double x) { return detail::numberText(x, 6); }
+std::string num(double x) { return common::numberText(x, 6); }
 
 void requireFinite(double value, bool positive, const char* flag, const char* what) {
   if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {

@@ -50,9 +50,7 @@ std::string readText(const fs::path& path, const std::string& what) {
 json num(double v, int digits = 7) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return std::strtod(buf, nullptr);
+  return std::strtod(numberText(v, digits).c_str(), nullptr);
 }
 
 json readJson(const fs::path& path) {

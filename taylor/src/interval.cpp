@@ -2,7 +2,6 @@
 // the bounds at the pieces' ends from the calling thread's backend (elementary.hpp): libm widened
 // outward, or MPFR with directed rounding. See interval.hpp for the contract.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -11,26 +10,22 @@
 #include <stdexcept>
 
 #include "elementary_impl.hpp"
+#include "sipline/common/number_text.hpp"
 #include "sipline/taylor/elementary.hpp"
 #include "sipline/taylor/interval.hpp"
 
 namespace sipline {
 
+using common::numberText;
+
 namespace taylor::detail {
 
 void throwDomain(const std::string& what) { throw std::domain_error("sipline::" + what); }
 
-namespace {
-std::string str(double x) {  // the shortest text that reads back as x (std::to_chars)
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-}  // namespace
-
 void throwBadBounds(double lo, double hi) {
   if (lo != lo || hi != hi) throwDomain("Interval: NaN bound");
-  throwDomain("Interval: empty interval [" + str(lo) + ", " + str(hi) + "] (lower > upper)");
+  throwDomain("Interval: empty interval [" + numberText(lo) + ", " + numberText(hi) +
+              "] (lower > upper)");
 }
 
 void throwNanBound(const char* op) {

@@ -19,6 +19,7 @@
 
 #include "io/json_number.hpp"
 #include "problem/collision_output.hpp"
+#include "sipline/common/number_text.hpp"
 #include "sipline/sip/evaluate.hpp"
 #include "sipline/sip/motion.hpp"
 #include "util/hash.hpp"
@@ -670,6 +671,7 @@ std::vector<std::string> certificateDisagreements(const std::string& path,
 }
 
 std::string numberText(double v) { return detail::numberText(v); }
+std::string numberText(double v, int digits) { return common::numberText(v, digits); }
 
 std::string certificateScope(const Certificate& c) {
   if (!c.point.empty())

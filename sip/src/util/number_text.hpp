@@ -1,7 +1,7 @@
-// Numbers in messages of the sip layer and its tools: the bspline layer's numberText (the
-// shortest text that reads back as the same double, std::to_chars: 1e300 is "1e+300", 0.1 is
-// "0.1", 10 is "10", never "0.000000" or 300 digits; "inf", "-inf", "nan" for the others), one
-// formatter for every layer above taylor.
+// Numbers in messages of the sip layer and its tools: the bspline layer's numberText, which is the
+// one formatter of every layer (common/sipline/common/number_text.hpp: the shortest text that
+// reads back as the same double; "inf", "-inf", "nan" for the others), with its int and long
+// overloads.
 #pragma once
 
 #include "sipline/bspline/detail/check.hpp"

@@ -129,8 +129,10 @@ void writeTrajectory(const std::string& path, const Problem& problem, const Eige
                      int samples);
 
 // A number as the library's messages write it: the shortest text that reads back as the same
-// double ("0.1", "10", "1e+300"; "inf", "-inf", "nan"). The one formatter of the layers above
-// taylor, for the tools' own messages.
+// double ("0.1", "10", "1e+300"; "inf", "-inf", "nan"). The one formatter of every layer
+// (common/sipline/common/number_text.hpp, internal), for the tools' own messages.
 std::string numberText(double v);
+// v with `digits` significant digits (printf's %.*g), the same "inf", "-inf", "nan".
+std::string numberText(double v, int digits);
 
 }  // namespace sipline::sip
