@@ -125,6 +125,7 @@ std::vector<LinkCollisions> readUrdfCollisions(const std::string& urdf) {
           p.kind = CollisionPrimitive::Kind::mesh;
           p.mesh = static_cast<const urdf::Mesh&>(*c->geometry).filename;
           break;
+        // urdfdom's enum, not ours: a geometry type of a newer urdfdom is refused by name.
         default:
           throw std::invalid_argument(who + ": " + source + ": link '" + name +
                                       "': unknown <collision> geometry type");

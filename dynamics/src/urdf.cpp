@@ -359,6 +359,8 @@ class ModelBuilder {
           continue;
         case urdf::Joint::PLANAR:
           fail(source_, where + ": planar joints are not supported");
+        case urdf::Joint::UNKNOWN:
+        // urdfdom's enum, not ours: a type of a newer urdfdom is refused here too, by name.
         default:
           fail(source_, where + ": unknown joint type");
       }

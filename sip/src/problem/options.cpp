@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sipline/sip/taylor_orders.hpp"
+#include "util/bad_enumerator.hpp"
 #include "util/number_text.hpp"
 
 namespace sipline::sip {
@@ -161,7 +162,7 @@ const char* toString(EvaluationMethod m) {
     case EvaluationMethod::interval:
       return "interval";
   }
-  return "interval";
+  detail::badEnumerator("toString(EvaluationMethod)");
 }
 
 const char* toString(RemainderMode m) {
@@ -170,9 +171,10 @@ const char* toString(RemainderMode m) {
       return "none";
     case RemainderMode::truncation:
       return "truncation";
-    default:
+    case RemainderMode::rigorous:
       return "rigorous";
   }
+  detail::badEnumerator("toString(RemainderMode)");
 }
 
 RemainderMode parseRemainderMode(const std::string& s, const std::string& where) {
@@ -195,9 +197,10 @@ const char* toString(JacobianMode m) {
       return "auto";
     case JacobianMode::analytic:
       return "analytic";
-    default:
+    case JacobianMode::jet:
       return "jet";
   }
+  detail::badEnumerator("toString(JacobianMode)");
 }
 
 JacobianMode parseJacobianMode(const std::string& s, const std::string& where) {

@@ -16,6 +16,7 @@
 
 #include "sipline/sip/options.hpp"
 #include "sipline/sip/problem_spec.hpp"
+#include "util/bad_enumerator.hpp"
 #include "util/number_text.hpp"
 
 namespace sipline::sip {
@@ -28,16 +29,25 @@ std::string SourceLocation::describe() const {
   return s.str();
 }
 
-const char* toString(ContactType t) { return t == ContactType::planar ? "planar" : "point"; }
+const char* toString(ContactType t) {
+  switch (t) {
+    case ContactType::planar:
+      return "planar";
+    case ContactType::point:
+      return "point";
+  }
+  detail::badEnumerator("toString(ContactType)");
+}
 const char* toString(ObjectiveType t) {
   switch (t) {
     case ObjectiveType::torque_change_squared:
       return "torque_change_squared";
     case ObjectiveType::torque_squared:
       return "torque_squared";
-    default:
+    case ObjectiveType::none:
       return "none";
   }
+  detail::badEnumerator("toString(ObjectiveType)");
 }
 
 namespace {

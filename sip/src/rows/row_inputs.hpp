@@ -19,6 +19,7 @@
 #include "sipline/dynamics.hpp"
 #include "sipline/dynamics/rnea_derivatives.hpp"
 #include "sipline/sip/problem.hpp"
+#include "util/bad_enumerator.hpp"
 
 namespace sipline::sip::detail {
 
@@ -186,11 +187,5 @@ class SupportMarks {
   const Model& model_;
   std::vector<char>& mark_;
 };
-
-// After an exhaustive switch over a closed enum (no default: the compiler names a missing
-// case), a value outside its enumerators: a programming error.
-[[noreturn]] inline void badEnumerator(const char* where) {
-  throw std::logic_error(std::string(where) + ": a value outside the enumerators");
-}
 
 }  // namespace sipline::sip::detail
