@@ -96,6 +96,115 @@ std::string base(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The study "jacobians": order 10 rigorous and order 5 none, analytic vs Jets.
+void jacobiansStudy(const std::string& path, const Problem& p, const PlanOptions& o) {
+  for (int order : {10, 5}) {
+    PlanOptions oo = o;
+    oo.taylor_order = order;
+    oo.tighten_by_remainder = order == 10;
+    for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
+      oo.jacobian = m;
+      row(base(path),
+          "order " + std::to_string(order) + (order == 10 ? " rigorous" : " none") + ", Jacobian " +
+              toString(m),
+          p, oo);
+    }
+  }
+}
+
+// The study "solvers": each Ceres linear solver.
+void solversStudy(const std::string& path, const Problem& p, const PlanOptions& o) {
+  for (LinearSolver s :
+       {LinearSolver::sparse_normal_cholesky, LinearSolver::sparse_normal_cholesky_eigen,
+        LinearSolver::dense_normal_cholesky, LinearSolver::dense_qr, LinearSolver::cgnr}) {
+    PlanOptions oo = o;
+    oo.alm.linear_solver = s;
+    row(base(path), toString(s), p, oo);
+  }
+}
+
+// The study "compress": blocks as they are or compressed, the line search's cubic or bisection
+// steps, at order 10 rigorous and order 5 none.
+void compressStudy(const std::string& path, const Problem& p, const PlanOptions& o) {
+  struct Config {
+    bool compress;
+    LineSearch line_search;
+    const char* name;
+  };
+  for (int order : {10, 5}) {
+    for (const Config& c : {Config{false, LineSearch::cubic, "blocks as they are, cubic"},
+                            Config{true, LineSearch::cubic, "blocks compressed, cubic"},
+                            Config{true, LineSearch::bisection, "blocks compressed, bisection"}}) {
+      PlanOptions oo = o;
+      oo.taylor_order = order;
+      oo.tighten_by_remainder = order == 10;
+      oo.alm.compress_blocks = c.compress;
+      oo.alm.line_search = c.line_search;
+      row(base(path),
+          "order " + std::to_string(order) + (order == 10 ? " rigorous, " : " none, ") + c.name, p,
+          oo);
+    }
+  }
+}
+
+// The study "scaling": 14, 24 and 44 control points, 1 and 2 threads.
+void scalingStudy(const std::string& path, const ProblemSpec& spec) {
+  for (int cps : {14, 24, 44}) {
+    ProblemSpec s = spec;
+    s.spline.control_points = cps;
+    s.spline.knots.clear();
+    const Problem q(s);
+    for (int threads : {1, 2}) {
+      PlanOptions oo = s.plan;
+      oo.alm.threads = threads;
+      oo.certification.threads = threads;
+      row(base(path),
+          std::to_string(cps) + " control points, " + std::to_string(q.numIntervals()) +
+              " intervals, " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""),
+          q, oo);
+    }
+  }
+}
+
+// The study "jacobian": one Jacobian of all interval rows, analytic and Jets.
+void jacobianStudy(const std::string& path, const Problem& p) {
+  for (int order : {10, 5}) {
+    for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
+      for (int threads : {1, 2}) {
+        std::printf(
+            "| %s | Jacobian of all rows, order %d, %s, %d thread%s, median of 21 | %.2f ms "
+            "|\n",
+            base(path).c_str(), order, toString(m), threads, threads > 1 ? "s" : "",
+            1e3 * timeJacobian(p, p.initialGuess(), order, m, 21, threads));
+      }
+    }
+  }
+}
+
+// One problem's rows of `study`; false for an unknown study.
+bool runStudy(const std::string& study, const std::string& path) {
+  const ProblemSpec spec = loadProblem(path);
+  const Problem p(spec);
+  PlanOptions o = spec.plan;
+  o.alm.threads = 2;
+  if (study == "jacobians") {
+    jacobiansStudy(path, p, o);
+  } else if (study == "solvers") {
+    solversStudy(path, p, o);
+  } else if (study == "compress") {
+    compressStudy(path, p, o);
+  } else if (study == "scaling") {
+    scalingStudy(path, spec);
+  } else if (study == "jacobian") {
+    jacobianStudy(path, p);
+  } else if (study == "one") {
+    row(base(path), "as in the file, 2 threads", p, o);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,83 +225,7 @@ int main(int argc, char** argv) {
     header();
   }
   for (const std::string& path : paths) {
-    const ProblemSpec spec = loadProblem(path);
-    const Problem p(spec);
-    PlanOptions o = spec.plan;
-    o.alm.threads = 2;
-    if (study == "jacobians") {
-      for (int order : {10, 5}) {
-        PlanOptions oo = o;
-        oo.taylor_order = order;
-        oo.tighten_by_remainder = order == 10;
-        for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
-          oo.jacobian = m;
-          row(base(path),
-              "order " + std::to_string(order) + (order == 10 ? " rigorous" : " none") +
-                  ", Jacobian " + toString(m),
-              p, oo);
-        }
-      }
-    } else if (study == "solvers") {
-      for (LinearSolver s :
-           {LinearSolver::sparse_normal_cholesky, LinearSolver::sparse_normal_cholesky_eigen,
-            LinearSolver::dense_normal_cholesky, LinearSolver::dense_qr, LinearSolver::cgnr}) {
-        PlanOptions oo = o;
-        oo.alm.linear_solver = s;
-        row(base(path), toString(s), p, oo);
-      }
-    } else if (study == "compress") {
-      struct Config {
-        bool compress;
-        LineSearch line_search;
-        const char* name;
-      };
-      for (int order : {10, 5}) {
-        for (const Config& c :
-             {Config{false, LineSearch::cubic, "blocks as they are, cubic"},
-              Config{true, LineSearch::cubic, "blocks compressed, cubic"},
-              Config{true, LineSearch::bisection, "blocks compressed, bisection"}}) {
-          PlanOptions oo = o;
-          oo.taylor_order = order;
-          oo.tighten_by_remainder = order == 10;
-          oo.alm.compress_blocks = c.compress;
-          oo.alm.line_search = c.line_search;
-          row(base(path),
-              "order " + std::to_string(order) + (order == 10 ? " rigorous, " : " none, ") + c.name,
-              p, oo);
-        }
-      }
-    } else if (study == "scaling") {
-      for (int cps : {14, 24, 44}) {
-        ProblemSpec s = spec;
-        s.spline.control_points = cps;
-        s.spline.knots.clear();
-        const Problem q(s);
-        for (int threads : {1, 2}) {
-          PlanOptions oo = s.plan;
-          oo.alm.threads = threads;
-          oo.certification.threads = threads;
-          row(base(path),
-              std::to_string(cps) + " control points, " + std::to_string(q.numIntervals()) +
-                  " intervals, " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""),
-              q, oo);
-        }
-      }
-    } else if (study == "jacobian") {  // one Jacobian of all interval rows, analytic and Jets
-      for (int order : {10, 5}) {
-        for (JacobianMode m : {JacobianMode::automatic, JacobianMode::jet}) {
-          for (int threads : {1, 2}) {
-            std::printf(
-                "| %s | Jacobian of all rows, order %d, %s, %d thread%s, median of 21 | %.2f ms "
-                "|\n",
-                base(path).c_str(), order, toString(m), threads, threads > 1 ? "s" : "",
-                1e3 * timeJacobian(p, p.initialGuess(), order, m, 21, threads));
-          }
-        }
-      }
-    } else if (study == "one") {
-      row(base(path), "as in the file, 2 threads", p, o);
-    } else {
+    if (!runStudy(study, path)) {
       std::fprintf(stderr, "unknown study '%s'\n", study.c_str());
       return 2;
     }

@@ -340,7 +340,7 @@ namespace {
 
 using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
 
-// The Model class: reading a URDF, its sizes, names, joints and bodies.
+// The Model class: reading a URDF, its sizes and names.
 ModelClass bindModel(py::module_& m) {
   // dynamic_attr: a model remembers the URDF text and root it was read with (pickling,
   // sipline/_travel.py).
@@ -374,15 +374,20 @@ ModelClass bindModel(py::module_& m) {
       .def_property_readonly("source", &Model::source, "The URDF file, or \"<URDF string>\".")
       .def_property_readonly("total_mass", &Model::totalMass, "[kg]")
       .def_property_readonly("joint_names", &Model::jointNames,
-                             "The joints with a coordinate, in the order of q.")
-      .def_property_readonly(
-          "frame_names",
-          [](const Model& model) {
-            std::vector<std::string> names;
-            for (const Frame& f : model.frames()) names.push_back(f.name);
-            return names;
-          },
-          "Every frame: the URDF's links, then the added frames.")
+                             "The joints with a coordinate, in the order of q.");
+  return c;
+}
+
+// Model: its frames', joints' and bodies' descriptions, the tree joints (mimic joints included).
+void bindModelTree(ModelClass& c) {
+  c.def_property_readonly(
+       "frame_names",
+       [](const Model& model) {
+         std::vector<std::string> names;
+         for (const Frame& f : model.frames()) names.push_back(f.name);
+         return names;
+       },
+       "Every frame: the URDF's links, then the added frames.")
       .def_property_readonly(
           "joints",
           [](const Model& model) {
@@ -420,7 +425,6 @@ ModelClass bindModel(py::module_& m) {
           },
           "One dict per tree joint (joints plus mimic, coordinate, multiplier, offset, "
           "mimicked, driven_by): q_j = multiplier q[coordinate] + offset.");
-  return c;
 }
 
 // Model: tree joints, added frames, the summary and the name lookups.
@@ -712,6 +716,7 @@ void bindCenterOfMass(py::module_& m) {
 
 void bindDynamics(py::module_& m) {
   ModelClass c = bindModel(m);
+  bindModelTree(c);
   bindModelFrames(c);
   bindModelLimits(c);
   bindInverseDynamics(m);

@@ -523,6 +523,16 @@ BSpline Problem::contactSpline(const Eigen::VectorXd& x) const {
 
 Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duration,
                                         const Eigen::MatrixXd& contact) const {
+  Eigen::VectorXd x(num_parameters_);
+  jointEntries(p, duration, x);
+  if (contact.size() == 0 && num_contact_rows_ == 0) return x;
+  contactEntries(contact, x);
+  return x;
+}
+
+// The joints' control points P (n x m) into x, and T: P must satisfy the parameterisation
+// exactly (the fixed postures, the tied columns).
+void Problem::jointEntries(const Eigen::MatrixXd& p, double duration, Eigen::VectorXd& x) const {
   const int m = numControlPoints(), n = numJoints();
   if (p.rows() != n || p.cols() != m) {
     throw std::invalid_argument(
@@ -539,7 +549,6 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
         << ")";
     throw std::invalid_argument(msg.str());
   };
-  Eigen::VectorXd x(num_parameters_);
   std::vector<int> first_column(block_sizes_.size(), -1);
   for (int c = 0; c < m; ++c) {
     const int b = column_block_[c];
@@ -571,7 +580,12 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
     x.segment(block_offsets_[b], n) = p.col(c);
   }
   x[num_parameters_ - 1] = duration;
-  if (contact.size() == 0 && num_contact_rows_ == 0) return x;
+}
+
+// The contact spline's control points into x: exactly the parameterisation again (zero outside
+// the wrench points, the fixed envelopes and ramps), each entry a double multiple of the unit.
+void Problem::contactEntries(const Eigen::MatrixXd& contact, Eigen::VectorXd& x) const {
+  const int m = numControlPoints();
   if (contact.rows() != num_contact_rows_ || contact.cols() != m) {
     throw std::invalid_argument(
         "Problem::decisionVector: wrong contact control-point matrix size: expected " +
@@ -616,7 +630,6 @@ Eigen::VectorXd Problem::decisionVector(const Eigen::MatrixXd& p, double duratio
       }
     }
   }
-  return x;
 }
 
 Eigen::VectorXd Problem::initialGuess() const {

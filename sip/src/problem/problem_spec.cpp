@@ -308,113 +308,122 @@ void readFrictionModel(const Reader& r, Spec& s) {
   s.pyramid_sides = r.integer("pyramid_sides", 4, 3, 64);
 }
 
+// constraints.joint_limits.
+void readJointLimits(const Reader& j, JointLimitSpec& out) {
+  j.allowOnly({"position", "velocity", "acceleration", "position_margin"});
+  out.position = j.get<bool>("position", true);
+  out.velocity = j.get<bool>("velocity", true);
+  out.acceleration = j.number("acceleration", kInf, 0.0, kInf);
+  out.position_margin = j.number("position_margin", 0.0, 0.0, 1.0);
+}
+
+// constraints.torque_limits: the scale and the per-joint overrides.
+void readTorqueLimits(const Reader& t, TorqueLimitSpec& out) {
+  t.allowOnly({"enabled", "scale", "limits"});
+  out.enabled = t.get<bool>("enabled", true);
+  out.scale = t.number("scale", 1.0, 1e-9, 1e9);
+  out.where = t.where();
+  if (!t.has("limits")) return;
+  const auto l = t.child("limits");
+  for (const auto& kv : l.node()) {
+    const auto name = kv.first.as<std::string>();
+    const double v = l.convert<double>(kv.second, l.path() + "." + name);
+    if (!(v > 0.0)) l.fail(kv.second, l.path() + "." + name, "torque limit must be positive");
+    out.override_limits[name] = v;
+  }
+}
+
+// constraints.torque_change and constraints.power_limits: a bound `max` on some joints.
+template <class Spec>
+void readJointBound(const Reader& t, Spec& out) {
+  t.allowOnly({"joints", "max"});
+  out.joints = t.get<std::vector<std::string>>("joints", {});
+  out.max = t.number("max", kInf, 1e-12, kInf);
+  out.where = t.where("joints");
+}
+
+// constraints.contact: the root's contact (its friction, normal force, ZMP box and CoP margin).
+void readRootContact(const Reader& k, ContactSpec& s) {
+  k.allowOnly({"frame", "friction", "friction_model", "pyramid_sides", "min_normal_force", "zmp_x",
+               "zmp_y", "cop_margin", "torsion"});
+  s.enabled = true;
+  s.frame = k.get<std::string>("frame");
+  s.where = k.where("frame");
+  s.friction = k.number("friction", 0.7, 0.0, 10.0);
+  readFrictionModel(k, s);
+  s.min_normal_force = k.number("min_normal_force", 0.0, 0.0, kInf);
+  for (const char* axis : {"zmp_x", "zmp_y"}) {
+    if (!k.has(axis)) continue;
+    const auto v = k.get<std::vector<double>>(axis);
+    if (v.size() != 2 || !(v[0] < v[1]))
+      k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
+    (axis[4] == 'x' ? s.zmp_x_min : s.zmp_y_min) = v[0];
+    (axis[4] == 'x' ? s.zmp_x_max : s.zmp_y_max) = v[1];
+  }
+  s.torsion = k.get<bool>("torsion", false);
+  s.cop_margin = k.number("cop_margin", 0.0, 0.0, 1.0);
+  const double half = 0.5 * std::min(s.zmp_x_max - s.zmp_x_min, s.zmp_y_max - s.zmp_y_min);
+  if (!(s.cop_margin < half)) {
+    k.fail(k.raw("cop_margin"), k.path() + ".cop_margin",
+           "the margin must be less than half the ZMP range's narrower side (" +
+               detail::numberText(half) + " m), got " + detail::numberText(s.cop_margin));
+  }
+}
+
+// One entry of constraints.hold_pose.
+HoldPoseSpec readHoldPose(const Reader& h) {
+  h.allowOnly({"frame", "position", "orientation", "position_tolerance", "orientation_tolerance"});
+  HoldPoseSpec s;
+  s.frame = h.get<std::string>("frame");
+  s.where = h.where("frame");
+  s.position = h.get<bool>("position", true);
+  s.orientation = h.get<bool>("orientation", true);
+  s.position_tolerance = h.number("position_tolerance", 1e-3, 1e-12, 10.0);
+  s.orientation_tolerance = h.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
+  return s;
+}
+
+// One entry of constraints.frame_box.
+FrameBoxSpec readFrameBox(const Reader& b) {
+  b.allowOnly({"frame", "min", "max"});
+  FrameBoxSpec s;
+  s.frame = b.get<std::string>("frame");
+  s.where = b.where("frame");
+  if (b.has("min")) s.min = b.vector3("min", false);
+  if (b.has("max")) s.max = b.vector3("max", false);
+  for (int i = 0; i < 3; ++i) {
+    if (!(s.min[i] < s.max[i]))
+      b.fail(b.node(), b.path(), "frame_box needs min < max on every axis");
+  }
+  return s;
+}
+
+// One entry of constraints.at_instants.
+InstantSpec readInstant(const Reader& a) {
+  a.allowOnly({"frame", "at", "position", "velocity", "tolerance"});
+  InstantSpec s;
+  s.frame = a.get<std::string>("frame");
+  s.where = a.where("frame");
+  s.at = a.number("at", 0.5, 0.0, 1.0);
+  if (a.has("position")) s.position = a.vector3("position", true);
+  if (a.has("velocity")) s.velocity = a.vector3("velocity", true);
+  if (!s.position && !s.velocity)
+    a.fail(a.node(), a.path(), "an instant constraint needs 'position' or 'velocity'");
+  s.tolerance = a.number("tolerance", 1e-3, 1e-12, 10.0);
+  return s;
+}
+
 void readConstraints(const Reader& c, ConstraintsSpec& out) {
   c.allowOnly({"joint_limits", "torque_limits", "torque_change", "power_limits", "contact",
                "hold_pose", "frame_box", "at_instants"});
-  if (c.has("joint_limits")) {
-    const auto j = c.child("joint_limits");
-    j.allowOnly({"position", "velocity", "acceleration", "position_margin"});
-    out.joint_limits.position = j.get<bool>("position", true);
-    out.joint_limits.velocity = j.get<bool>("velocity", true);
-    out.joint_limits.acceleration = j.number("acceleration", kInf, 0.0, kInf);
-    out.joint_limits.position_margin = j.number("position_margin", 0.0, 0.0, 1.0);
-  }
-  if (c.has("torque_limits")) {
-    const auto t = c.child("torque_limits");
-    t.allowOnly({"enabled", "scale", "limits"});
-    out.torque_limits.enabled = t.get<bool>("enabled", true);
-    out.torque_limits.scale = t.number("scale", 1.0, 1e-9, 1e9);
-    out.torque_limits.where = t.where();
-    if (t.has("limits")) {
-      const auto l = t.child("limits");
-      for (const auto& kv : l.node()) {
-        const auto name = kv.first.as<std::string>();
-        const double v = l.convert<double>(kv.second, l.path() + "." + name);
-        if (!(v > 0.0)) l.fail(kv.second, l.path() + "." + name, "torque limit must be positive");
-        out.torque_limits.override_limits[name] = v;
-      }
-    }
-  }
-  if (c.has("torque_change")) {
-    const auto t = c.child("torque_change");
-    t.allowOnly({"joints", "max"});
-    out.torque_change.joints = t.get<std::vector<std::string>>("joints", {});
-    out.torque_change.max = t.number("max", kInf, 1e-12, kInf);
-    out.torque_change.where = t.where("joints");
-  }
-  if (c.has("power_limits")) {
-    const auto t = c.child("power_limits");
-    t.allowOnly({"joints", "max"});
-    out.power_limits.joints = t.get<std::vector<std::string>>("joints", {});
-    out.power_limits.max = t.number("max", kInf, 1e-12, kInf);
-    out.power_limits.where = t.where("joints");
-  }
-  if (c.has("contact")) {
-    const auto k = c.child("contact");
-    k.allowOnly({"frame", "friction", "friction_model", "pyramid_sides", "min_normal_force",
-                 "zmp_x", "zmp_y", "cop_margin", "torsion"});
-    auto& s = out.contact;
-    s.enabled = true;
-    s.frame = k.get<std::string>("frame");
-    s.where = k.where("frame");
-    s.friction = k.number("friction", 0.7, 0.0, 10.0);
-    readFrictionModel(k, s);
-    s.min_normal_force = k.number("min_normal_force", 0.0, 0.0, kInf);
-    for (const char* axis : {"zmp_x", "zmp_y"}) {
-      if (!k.has(axis)) continue;
-      const auto v = k.get<std::vector<double>>(axis);
-      if (v.size() != 2 || !(v[0] < v[1]))
-        k.fail(k.raw(axis), k.path() + "." + axis, "expected [min, max] with min < max");
-      (axis[4] == 'x' ? s.zmp_x_min : s.zmp_y_min) = v[0];
-      (axis[4] == 'x' ? s.zmp_x_max : s.zmp_y_max) = v[1];
-    }
-    s.torsion = k.get<bool>("torsion", false);
-    s.cop_margin = k.number("cop_margin", 0.0, 0.0, 1.0);
-    const double half = 0.5 * std::min(s.zmp_x_max - s.zmp_x_min, s.zmp_y_max - s.zmp_y_min);
-    if (!(s.cop_margin < half)) {
-      k.fail(k.raw("cop_margin"), k.path() + ".cop_margin",
-             "the margin must be less than half the ZMP range's narrower side (" +
-                 detail::numberText(half) + " m), got " + detail::numberText(s.cop_margin));
-    }
-  }
-  for (const auto& h : listOfMaps(c, "hold_pose")) {
-    h.allowOnly(
-        {"frame", "position", "orientation", "position_tolerance", "orientation_tolerance"});
-    HoldPoseSpec s;
-    s.frame = h.get<std::string>("frame");
-    s.where = h.where("frame");
-    s.position = h.get<bool>("position", true);
-    s.orientation = h.get<bool>("orientation", true);
-    s.position_tolerance = h.number("position_tolerance", 1e-3, 1e-12, 10.0);
-    s.orientation_tolerance = h.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
-    out.hold_pose.push_back(s);
-  }
-  for (const auto& b : listOfMaps(c, "frame_box")) {
-    b.allowOnly({"frame", "min", "max"});
-    FrameBoxSpec s;
-    s.frame = b.get<std::string>("frame");
-    s.where = b.where("frame");
-    if (b.has("min")) s.min = b.vector3("min", false);
-    if (b.has("max")) s.max = b.vector3("max", false);
-    for (int i = 0; i < 3; ++i) {
-      if (!(s.min[i] < s.max[i]))
-        b.fail(b.node(), b.path(), "frame_box needs min < max on every axis");
-    }
-    out.frame_box.push_back(s);
-  }
-  for (const auto& a : listOfMaps(c, "at_instants")) {
-    a.allowOnly({"frame", "at", "position", "velocity", "tolerance"});
-    InstantSpec s;
-    s.frame = a.get<std::string>("frame");
-    s.where = a.where("frame");
-    s.at = a.number("at", 0.5, 0.0, 1.0);
-    if (a.has("position")) s.position = a.vector3("position", true);
-    if (a.has("velocity")) s.velocity = a.vector3("velocity", true);
-    if (!s.position && !s.velocity)
-      a.fail(a.node(), a.path(), "an instant constraint needs 'position' or 'velocity'");
-    s.tolerance = a.number("tolerance", 1e-3, 1e-12, 10.0);
-    out.at_instants.push_back(s);
-  }
+  if (c.has("joint_limits")) readJointLimits(c.child("joint_limits"), out.joint_limits);
+  if (c.has("torque_limits")) readTorqueLimits(c.child("torque_limits"), out.torque_limits);
+  if (c.has("torque_change")) readJointBound(c.child("torque_change"), out.torque_change);
+  if (c.has("power_limits")) readJointBound(c.child("power_limits"), out.power_limits);
+  if (c.has("contact")) readRootContact(c.child("contact"), out.contact);
+  for (const auto& h : listOfMaps(c, "hold_pose")) out.hold_pose.push_back(readHoldPose(h));
+  for (const auto& b : listOfMaps(c, "frame_box")) out.frame_box.push_back(readFrameBox(b));
+  for (const auto& a : listOfMaps(c, "at_instants")) out.at_instants.push_back(readInstant(a));
 }
 
 void readSpline(const Reader& s, ProblemSpec& p) {
@@ -914,6 +923,93 @@ void readPlanarMargins(const Reader& t, ExtraContactSpec& s) {
   }
 }
 
+// A contact's window [start, end] (fractions of T, start < end).
+void readContactWindow(const Reader& c, ExtraContactSpec& s) {
+  s.where_window = c.where("window");
+  const auto w = c.get<std::vector<double>>("window");
+  if (w.size() != 2) c.fail(c.raw("window"), c.path() + ".window", "expected [start, end]");
+  s.start = w[0];
+  s.end = w[1];
+  if (!(s.start >= 0.0 && s.end <= 1.0))
+    c.fail(c.raw("window"), c.path() + ".window", "the window must lie in [0, 1] (fractions of T)");
+  if (!(s.start < s.end))
+    c.fail(c.raw("window"), c.path() + ".window", "empty window: needs start < end");
+}
+
+// A contact's type (exactly one of the maps `planar`, `point`): a planar contact's polygon and
+// margins, and either's friction.
+void readContactType(const Reader& c, ExtraContactSpec& s) {
+  if (c.has("planar") == c.has("point"))
+    c.fail(c.node(), c.path(), "a contact needs exactly one of 'planar' or 'point'");
+  const std::string type_key = c.has("planar") ? "planar" : "point";
+  const Reader t = c.child(type_key);
+  s.type = c.has("planar") ? ContactType::planar : ContactType::point;
+  if (s.type == ContactType::planar) {
+    t.allowOnly({"polygon", "mu", "friction_model", "pyramid_sides", "cop_margin", "torsion"});
+    if (!t.has("polygon")) t.fail(t.node(), t.path() + ".polygon", "missing required key");
+    s.polygon = readPolygon(t, "polygon");
+    readPlanarMargins(t, s);
+  } else {
+    t.allowOnly({"mu", "friction_model", "pyramid_sides"});
+  }
+  readFrictionModel(t, s);
+  s.friction = t.number("mu", 0.7);
+  if (!(s.friction > 0.0 && s.friction <= 10.0)) {
+    t.fail(t.raw("mu"), t.path() + ".mu",
+           "the friction coefficient mu must be in (0, 10], got " + detail::numberText(s.friction));
+  }
+}
+
+// A contact's target: 'window_start' (a window starting at 0) or a pose {position, rpy} (a point
+// contact's position only).
+void readContactTarget(const Reader& c, ExtraContactSpec& s) {
+  s.where_target = c.where("target");
+  if (!c.has("target")) {
+    c.fail(c.node(), c.path() + ".target",
+           "missing required key (a pose {position, rpy} or 'window_start')");
+  }
+  if (c.raw("target").IsScalar()) {
+    if (c.get<std::string>("target") != "window_start") {
+      c.fail(c.raw("target"), c.path() + ".target",
+             "expected a pose {position: [x, y, z], rpy: [roll, pitch, yaw]} or 'window_start'");
+    }
+    if (s.start != 0.0) {
+      c.fail(c.raw("target"), c.path() + ".target",
+             "'window_start' needs a window starting at 0 (where the pose is the start "
+             "posture's); give the touch-down pose");
+    }
+    return;
+  }
+  const Reader g = c.child("target");
+  g.allowOnly({"position", "rpy"});
+  if (!g.has("position")) g.fail(g.node(), g.path() + ".position", "missing required key");
+  s.target_position = g.vector3("position", false);
+  if (s.type == ContactType::planar) {
+    if (!g.has("rpy"))
+      g.fail(g.node(), g.path() + ".rpy", "missing required key (a planar contact's orientation)");
+    s.target_rpy = g.vector3("rpy", false);
+  } else if (g.has("rpy")) {
+    g.fail(g.raw("rpy"), g.path() + ".rpy",
+           "a point contact holds its position only (no orientation)");
+  }
+  for (const auto* v : {&s.target_position, &s.target_rpy}) {
+    if (*v && !(*v)->allFinite()) g.fail(g.node(), g.path(), "the target must be finite");
+  }
+}
+
+// Windows of one frame must not overlap (they may touch): `s` against the contacts read before.
+void checkWindowOverlap(const Reader& c, const ExtraContactSpec& s,
+                        const std::vector<ExtraContactSpec>& before) {
+  for (const ExtraContactSpec& o : before) {
+    if (o.frame == s.frame && s.start < o.end && o.start < s.end) {
+      c.fail(c.raw("window"), c.path() + ".window",
+             "overlaps the window [" + detail::numberText(o.start) + ", " +
+                 detail::numberText(o.end) + "] of frame '" + s.frame + "' (line " +
+                 std::to_string(o.where_window.line) + ")");
+    }
+  }
+}
+
 // The top-level list `contacts` (docs/problem-format.md): the contacts besides the root's.
 void readContacts(const Reader& r, ProblemSpec& p) {
   for (const auto& c : listOfMaps(r, "contacts")) {
@@ -922,36 +1018,8 @@ void readContacts(const Reader& r, ProblemSpec& p) {
     ExtraContactSpec s;
     s.frame = c.get<std::string>("frame");
     s.where = c.where("frame");
-    s.where_window = c.where("window");
-    const auto w = c.get<std::vector<double>>("window");
-    if (w.size() != 2) c.fail(c.raw("window"), c.path() + ".window", "expected [start, end]");
-    s.start = w[0];
-    s.end = w[1];
-    if (!(s.start >= 0.0 && s.end <= 1.0))
-      c.fail(c.raw("window"), c.path() + ".window",
-             "the window must lie in [0, 1] (fractions of T)");
-    if (!(s.start < s.end))
-      c.fail(c.raw("window"), c.path() + ".window", "empty window: needs start < end");
-    if (c.has("planar") == c.has("point"))
-      c.fail(c.node(), c.path(), "a contact needs exactly one of 'planar' or 'point'");
-    const std::string type_key = c.has("planar") ? "planar" : "point";
-    const Reader t = c.child(type_key);
-    s.type = c.has("planar") ? ContactType::planar : ContactType::point;
-    if (s.type == ContactType::planar) {
-      t.allowOnly({"polygon", "mu", "friction_model", "pyramid_sides", "cop_margin", "torsion"});
-      if (!t.has("polygon")) t.fail(t.node(), t.path() + ".polygon", "missing required key");
-      s.polygon = readPolygon(t, "polygon");
-      readPlanarMargins(t, s);
-    } else {
-      t.allowOnly({"mu", "friction_model", "pyramid_sides"});
-    }
-    readFrictionModel(t, s);
-    s.friction = t.number("mu", 0.7);
-    if (!(s.friction > 0.0 && s.friction <= 10.0)) {
-      t.fail(
-          t.raw("mu"), t.path() + ".mu",
-          "the friction coefficient mu must be in (0, 10], got " + detail::numberText(s.friction));
-    }
+    readContactWindow(c, s);
+    readContactType(c, s);
     s.support = c.get<bool>("support", false);
     if (s.support && !p.robot.free_base) {
       c.fail(c.raw("support"), c.path() + ".support",
@@ -961,48 +1029,8 @@ void readContacts(const Reader& r, ProblemSpec& p) {
     s.min_normal_force = c.number("min_normal_force", 0.0, 0.0, 1e9);
     s.position_tolerance = c.number("position_tolerance", 1e-3, 1e-12, 10.0);
     s.orientation_tolerance = c.number("orientation_tolerance", 1e-2, 1e-12, 2.0);
-    s.where_target = c.where("target");
-    if (!c.has("target")) {
-      c.fail(c.node(), c.path() + ".target",
-             "missing required key (a pose {position, rpy} or 'window_start')");
-    }
-    if (c.raw("target").IsScalar()) {
-      if (c.get<std::string>("target") != "window_start") {
-        c.fail(c.raw("target"), c.path() + ".target",
-               "expected a pose {position: [x, y, z], rpy: [roll, pitch, yaw]} or 'window_start'");
-      }
-      if (s.start != 0.0) {
-        c.fail(c.raw("target"), c.path() + ".target",
-               "'window_start' needs a window starting at 0 (where the pose is the start "
-               "posture's); give the touch-down pose");
-      }
-    } else {
-      const Reader g = c.child("target");
-      g.allowOnly({"position", "rpy"});
-      if (!g.has("position")) g.fail(g.node(), g.path() + ".position", "missing required key");
-      s.target_position = g.vector3("position", false);
-      if (s.type == ContactType::planar) {
-        if (!g.has("rpy"))
-          g.fail(g.node(), g.path() + ".rpy",
-                 "missing required key (a planar contact's orientation)");
-        s.target_rpy = g.vector3("rpy", false);
-      } else if (g.has("rpy")) {
-        g.fail(g.raw("rpy"), g.path() + ".rpy",
-               "a point contact holds its position only (no orientation)");
-      }
-      for (const auto* v : {&s.target_position, &s.target_rpy}) {
-        if (*v && !(*v)->allFinite()) g.fail(g.node(), g.path(), "the target must be finite");
-      }
-    }
-    // Windows of one frame must not overlap (they may touch).
-    for (const ExtraContactSpec& o : p.contacts) {
-      if (o.frame == s.frame && s.start < o.end && o.start < s.end) {
-        c.fail(c.raw("window"), c.path() + ".window",
-               "overlaps the window [" + detail::numberText(o.start) + ", " +
-                   detail::numberText(o.end) + "] of frame '" + s.frame + "' (line " +
-                   std::to_string(o.where_window.line) + ")");
-      }
-    }
+    readContactTarget(c, s);
+    checkWindowOverlap(c, s, p.contacts);
     p.contacts.push_back(std::move(s));
   }
 }

@@ -372,102 +372,122 @@ void setInertiaChange(InertiaChange<S>& out, const RootInertia<S>& in, const Vec
   n(2, 1) = s12 - h(3);
 }
 
+// The forward pass's root body: at rest, accelerating upwards by -g; with accelerations, its
+// wrench is its weight.
 template <class S>
-void derivativesForwardPass(const Model& model, DerivativeData<S>& data,
-                            const Eigen::Ref<const VectorX<S>>& q,
-                            const Eigen::Ref<const VectorX<S>>* v,
-                            const Eigen::Ref<const VectorX<S>>* a) {
-  auto& ws = data.workspace;
+void derivativesRoot(const Model& model, typename DerivativeData<S>::Workspace& ws,
+                     bool accelerations) {
   const S zero(0.0);
-  const std::vector<Joint>& tree = model.treeJoints();
-  const int t = model.numTreeJoints();
-  expandCoordinates(model, q, ws.tree_q, true);
-  if (v != nullptr) expandCoordinates(model, *v, ws.tree_v, false);
-  if (a != nullptr) expandCoordinates(model, *a, ws.tree_a, false);
-  ws.have_velocity = v != nullptr;
-
-  // The root body: at rest, accelerating upwards by -g; its wrench is its weight.
   const Eigen::Vector3d minus_g = -model.gravity();
   ws.velocity[0] = Vector6<S>::Constant(zero);
   for (int k = 0; k < 3; ++k) {
     ws.acceleration[0](k) = S(minus_g(k));
     ws.acceleration[0](3 + k) = zero;
   }
-  if (a != nullptr) {
-    const Inertia& in0 = model.bodies()[0].inertia;
-    const Eigen::Vector3d f0 = in0.mass * minus_g;
-    const Eigen::Vector3d n0 = cross3<double>(in0.com, f0);
-    for (int k = 0; k < 3; ++k) {
-      ws.force[0](k) = S(f0(k));
-      ws.force[0](3 + k) = S(n0(k));
+  if (!accelerations) return;
+  const Inertia& in0 = model.bodies()[0].inertia;
+  const Eigen::Vector3d f0 = in0.mass * minus_g;
+  const Eigen::Vector3d n0 = cross3<double>(in0.com, f0);
+  for (int k = 0; k < 3; ++k) {
+    ws.force[0](k) = S(f0(k));
+    ws.force[0](3 + k) = S(n0(k));
+  }
+}
+
+// The placement oM_i of tree joint j's body from its parent's, op, and the joint's axis S_j in
+// root axes (`axis`).
+template <class S>
+void derivativesPlacement(const Joint& joint, const S& qj, const Placement<S>& op, Placement<S>& om,
+                          Vector6<S>& axis) {
+  const S zero(0.0);
+  const Eigen::Matrix3d& rj = joint.placement.rotation;
+  const Eigen::Vector3d& tj = joint.placement.translation;
+  // oM_i = oM_p (R, t) Rz(q) or Tz(q).
+  Matrix3<S> m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      S x = rj(0, c) * op.rotation(r, 0);
+      x += rj(1, c) * op.rotation(r, 1);
+      x += rj(2, c) * op.rotation(r, 2);
+      m(r, c) = std::move(x);
+    }
+    S x = op.translation(r);
+    for (int k = 0; k < 3; ++k) x += tj(k) * op.rotation(r, k);
+    om.translation(r) = std::move(x);
+  }
+  if (joint.type == JointType::revolute) {
+    S s(0.0), c(0.0);
+    sinCos(qj, s, c);
+    for (int r = 0; r < 3; ++r) {
+      om.rotation(r, 0) = c * m(r, 0) + s * m(r, 1);
+      om.rotation(r, 1) = c * m(r, 1) - s * m(r, 0);
+      om.rotation(r, 2) = m(r, 2);
+    }
+    const Vector3<S> z = om.rotation.col(2);
+    axis.template head<3>() = cross3<S>(om.translation, z);
+    axis.template tail<3>() = z;
+  } else {
+    om.rotation = m;
+    for (int r = 0; r < 3; ++r) {
+      om.translation(r) += m(r, 2) * qj;
+      axis(r) = m(r, 2);
+      axis(3 + r) = zero;
     }
   }
+}
 
+// Body i = j + 1's acceleration, the terms alpha_j, its inertia and inertia change in root axes
+// and its wrench (of parent body p; placement om).
+template <class S>
+void derivativesBodyTerms(const Model& model, typename DerivativeData<S>::Workspace& ws, int j,
+                          int p, const Placement<S>& om) {
+  const int i = j + 1;
+  const Vector6<S>& axis = ws.axis[j];
+  const S& vj = ws.tree_v(j);
+  const S& aj = ws.tree_a(j);
+  ws.acceleration[i] = ws.acceleration[p] + axis * aj + ws.psi[j] * vj;
+  ws.alpha[j] =
+      motionCross<S>(ws.acceleration[p], axis) + motionCross<S>(ws.velocity[p], ws.psi[j]);
+  const Inertia& inertia = model.bodies()[i].inertia;
+  RootInertia<S>& in = ws.inertia[i];
+  InertiaChange<S>& change = ws.inertia_change[i];
+  if (inertia.mass == 0.0 && inertia.rotational == Eigen::Matrix3d::Zero()) {
+    const S zero(0.0);
+    setZero(in);
+    change.two_momentum = Vector3<S>(zero, zero, zero);
+    change.angular.setConstant(zero);
+    ws.force[i] = Vector6<S>::Constant(zero);
+    return;
+  }
+  setRootFrameInertia<S>(in, inertia, om);
+  const Vector6<S> h = inertiaMul<S>(in, ws.velocity[i]);
+  ws.force[i] = inertiaMul<S>(in, ws.acceleration[i]) + forceCross<S>(ws.velocity[i], h);
+  setInertiaChange<S>(change, in, ws.velocity[i], h);
+}
+
+template <class S>
+void derivativesForwardPass(const Model& model, DerivativeData<S>& data,
+                            const Eigen::Ref<const VectorX<S>>& q,
+                            const Eigen::Ref<const VectorX<S>>* v,
+                            const Eigen::Ref<const VectorX<S>>* a) {
+  auto& ws = data.workspace;
+  const std::vector<Joint>& tree = model.treeJoints();
+  const int t = model.numTreeJoints();
+  expandCoordinates(model, q, ws.tree_q, true);
+  if (v != nullptr) expandCoordinates(model, *v, ws.tree_v, false);
+  if (a != nullptr) expandCoordinates(model, *a, ws.tree_a, false);
+  ws.have_velocity = v != nullptr;
+  derivativesRoot<S>(model, ws, a != nullptr);
   for (int j = 0; j < t; ++j) {
-    const Joint& joint = tree[j];
     const int i = j + 1;
-    const int p = joint.parent_body;
-    const Placement<S>& op = data.body_placements[p];
-    Placement<S>& om = data.body_placements[i];
-    const Eigen::Matrix3d& rj = joint.placement.rotation;
-    const Eigen::Vector3d& tj = joint.placement.translation;
-    // oM_i = oM_p (R, t) Rz(q) or Tz(q).
-    Matrix3<S> m;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) {
-        S x = rj(0, c) * op.rotation(r, 0);
-        x += rj(1, c) * op.rotation(r, 1);
-        x += rj(2, c) * op.rotation(r, 2);
-        m(r, c) = std::move(x);
-      }
-      S x = op.translation(r);
-      for (int k = 0; k < 3; ++k) x += tj(k) * op.rotation(r, k);
-      om.translation(r) = std::move(x);
-    }
-    const S& qj = ws.tree_q(j);
-    Vector6<S>& axis = ws.axis[j];
-    if (joint.type == JointType::revolute) {
-      S s(0.0), c(0.0);
-      sinCos(qj, s, c);
-      for (int r = 0; r < 3; ++r) {
-        om.rotation(r, 0) = c * m(r, 0) + s * m(r, 1);
-        om.rotation(r, 1) = c * m(r, 1) - s * m(r, 0);
-        om.rotation(r, 2) = m(r, 2);
-      }
-      const Vector3<S> z = om.rotation.col(2);
-      axis.template head<3>() = cross3<S>(om.translation, z);
-      axis.template tail<3>() = z;
-    } else {
-      om.rotation = m;
-      for (int r = 0; r < 3; ++r) {
-        om.translation(r) += m(r, 2) * qj;
-        axis(r) = m(r, 2);
-        axis(3 + r) = zero;
-      }
-    }
+    const int p = tree[j].parent_body;
+    derivativesPlacement<S>(tree[j], ws.tree_q(j), data.body_placements[p], data.body_placements[i],
+                            ws.axis[j]);
     if (v == nullptr) continue;
-    const S& vj = ws.tree_v(j);
-    ws.psi[j] = motionCross<S>(ws.velocity[p], axis);
-    ws.velocity[i] = ws.velocity[p] + axis * vj;
+    ws.psi[j] = motionCross<S>(ws.velocity[p], ws.axis[j]);
+    ws.velocity[i] = ws.velocity[p] + ws.axis[j] * ws.tree_v(j);
     if (a == nullptr) continue;
-    const S& aj = ws.tree_a(j);
-    ws.acceleration[i] = ws.acceleration[p] + axis * aj + ws.psi[j] * vj;
-    ws.alpha[j] =
-        motionCross<S>(ws.acceleration[p], axis) + motionCross<S>(ws.velocity[p], ws.psi[j]);
-    const Inertia& inertia = model.bodies()[i].inertia;
-    RootInertia<S>& in = ws.inertia[i];
-    InertiaChange<S>& change = ws.inertia_change[i];
-    if (inertia.mass == 0.0 && inertia.rotational == Eigen::Matrix3d::Zero()) {
-      setZero(in);
-      change.two_momentum = Vector3<S>(zero, zero, zero);
-      change.angular.setConstant(zero);
-      ws.force[i] = Vector6<S>::Constant(zero);
-      continue;
-    }
-    setRootFrameInertia<S>(in, inertia, om);
-    const Vector6<S> h = inertiaMul<S>(in, ws.velocity[i]);
-    ws.force[i] = inertiaMul<S>(in, ws.acceleration[i]) + forceCross<S>(ws.velocity[i], h);
-    setInertiaChange<S>(change, in, ws.velocity[i], h);
+    derivativesBodyTerms<S>(model, ws, j, p, data.body_placements[i]);
   }
 }
 
@@ -523,24 +543,15 @@ extern template bool ancestorPairsByRowsAt<Dual<double>>(int, DerivativeData<Dua
                                                          MatrixX<Dual<double>>&,
                                                          MatrixX<Dual<double>>&);
 
-// Columns Fq, Fv, Fa of joint j (the derivatives of its subtree's wrench), then the entries of
-// row and column j against every ancestor; composites accumulated into the parent.
+// Zeroes the entries of the unrelated pairs of dq, dv, da (those of related pairs are all
+// written by the backward pass). The list is the constructor's unless the data is used with a
+// tree of the same size but other parents.
 template <class S>
-void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
-  auto& ws = data.workspace;
+void clearUnrelatedPairs(const Model& model, typename DerivativeData<S>::Workspace& ws,
+                         MatrixX<S>& dq, MatrixX<S>& dv, MatrixX<S>& da) {
   const S zero(0.0);
   const std::vector<Joint>& tree = model.treeJoints();
   const int t = model.numTreeJoints();
-  // Without mimic joints the tree joints are the coordinates: write the results in place.
-  const bool mimic = model.hasMimicJoints();
-  MatrixX<S>& dq = mimic ? ws.tree_dq : data.dtau_dq;
-  MatrixX<S>& dv = mimic ? ws.tree_dv : data.dtau_dv;
-  MatrixX<S>& da = mimic ? ws.tree_da : data.dtau_da;
-  Matrix6X<S>& wq = mimic ? ws.tree_wq : data.dwrench_dq;
-  Matrix6X<S>& wv = mimic ? ws.tree_wv : data.dwrench_dv;
-  Matrix6X<S>& wa = mimic ? ws.tree_wa : data.dwrench_da;
-  // The entries of related pairs are all written below; the others are zero. (The list is the
-  // constructor's unless the data is used with a tree of the same size but other parents.)
   bool same_tree = static_cast<int>(ws.unrelated_parents.size()) == t;
   for (int j = 0; same_tree && j < t; ++j) {
     same_tree = ws.unrelated_parents[static_cast<std::size_t>(j)] == tree[j].parent_body;
@@ -551,84 +562,16 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
     dv.data()[e] = zero;
     da.data()[e] = zero;
   }
-  // Cheap Scalars on a pre-order tree: the pairs after the sweep, by rows and columns
-  // (ancestorPairsByRows), from the columns stored by component.
-  using Parts = CheapParts<S>;
-  const bool by_rows = kPairsByRows<S> && !ws.subtree_end.empty();
-  if (by_rows) {
-    const std::size_t size = static_cast<std::size_t>(kColumns * t + kColumnPadding);
-    ws.column_value.resize(size);
-    if (Parts::kTangent) ws.column_tangent.resize(size);
-  }
-  for (int j = t - 1; j >= 0; --j) {
-    const int i = j + 1;
-    const int p = tree[j].parent_body;
-    const Vector6<S>& axis = ws.axis[j];
-    const Vector6<S>& f = ws.force[i];
-    const RootInertia<S>& ic = ws.inertia[i];
-    const InertiaChange<S>& bc = ws.inertia_change[i];
-    const Vector6<S>& psi = ws.psi[j];
-    data.tree_tau(j) = dot6<S>(axis, f);
-    const Vector6<S> fa = inertiaMul<S>(ic, axis);  // Ic S_j, also u_j (Ic symmetric)
-    Vector6<S> fv = inertiaMul<S>(ic, psi);
-    for (int k = 0; k < 6; ++k) fv(k) *= 2.0;
-    fv += changeMul<S>(bc, axis);
-    const Vector6<S> fq =
-        forceCross<S>(axis, f) + inertiaMul<S>(ic, ws.alpha[j]) + changeMul<S>(bc, psi);
-    Vector6<S> two_u;
-    for (int k = 0; k < 6; ++k) two_u(k) = 2.0 * fa(k);
-    // w_j = Bc^T S_j has no linear part: w = (0, w_n).
-    const Vector3<S> w_n = changeMulTAngular<S>(bc, axis);
-    wq.col(j) = fq;
-    wv.col(j) = fv;
-    wa.col(j) = fa;
-    if constexpr (kPairsByRows<S>) {
-      if (by_rows) {
-        auto* const value = ws.column_value.data();
-        auto* const tangent = ws.column_tangent.data();
-        const auto put = [&](int c, const S& x) {
-          value[c * t + j] = Parts::value(x);
-          if constexpr (Parts::kTangent) tangent[c * t + j] = Parts::tangent(x);
-        };
-        for (int r = 0; r < 6; ++r) {
-          put(kColumnFq + r, fq(r));
-          put(kColumnFv + r, fv(r));
-          put(kColumnFa + r, fa(r));
-          put(kColumnTwoU + r, two_u(r));
-        }
-        for (int r = 0; r < 3; ++r) put(kColumnW + r, w_n(r));
-      }
-    }
-    for (int k = j; !by_rows && k >= 0; k = tree[k].parent_body - 1) {
-      const Vector6<S>& sk = ws.axis[k];
-      dq(k, j) = dot6<S>(sk, fq);
-      dv(k, j) = dot6<S>(sk, fv);
-      da(k, j) = dot6<S>(sk, fa);
-      if (k == j) continue;
-      dq(j, k) = dot6<S>(fa, ws.alpha[k]) + dotAngular<S>(w_n, ws.psi[k]);
-      dv(j, k) = dot6<S>(two_u, ws.psi[k]) + dotAngular<S>(w_n, sk);
-      da(j, k) = da(k, j);  // the mass matrix is symmetric: (Ic_j S_j) . S_k both ways
-    }
-    ws.force[p] += f;
-    if (p != 0) {
-      addInertia(ws.inertia[p], ic);
-      addInertiaChange(ws.inertia_change[p], bc);
-    }
-  }
-  if constexpr (kPairsByRows<S>) {
-    if constexpr (kPairsByRows<S>) {
-      if (by_rows) ancestorPairsByRows<S>(data, dq, dv, da);
-    }
-  }
-  for (int k = 0; k < 3; ++k) {
-    data.root_wrench.linear(k) = ws.force[0](k);
-    data.root_wrench.angular(k) = ws.force[0](3 + k);
-  }
-  // To the generalized coordinates: columns times E, then rows times E^T.
-  if (!mimic) {
-    data.tau = data.tree_tau;
-    return;
-  }
+}
+
+// The tree joints' torques and derivatives to the generalized coordinates (models with mimic
+// joints): columns times E, then rows times E^T.
+template <class S>
+void derivativesToCoordinates(const Model& model, DerivativeData<S>& data) {
+  auto& ws = data.workspace;
+  const S zero(0.0);
+  const std::vector<Joint>& tree = model.treeJoints();
+  const int t = model.numTreeJoints();
   const int n = model.nv();
   data.dtree_tau_dq.setConstant(zero);
   data.dtree_tau_dv.setConstant(zero);
@@ -659,6 +602,106 @@ void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
       data.dtau_dv(c, k) += data.dtree_tau_dv(j, k) * mult;
       data.dtau_da(c, k) += data.dtree_tau_da(j, k) * mult;
     }
+  }
+}
+
+// Joint j's columns stored by component for ancestorPairsByRows (kColumnFq ...).
+template <class S>
+void storeColumns(typename DerivativeData<S>::Workspace& ws, int t, int j, const Vector6<S>& fq,
+                  const Vector6<S>& fv, const Vector6<S>& fa, const Vector6<S>& two_u,
+                  const Vector3<S>& w_n) {
+  using Parts = CheapParts<S>;
+  auto* const value = ws.column_value.data();
+  auto* const tangent = ws.column_tangent.data();
+  const auto put = [&](int c, const S& x) {
+    value[c * t + j] = Parts::value(x);
+    if constexpr (Parts::kTangent) tangent[c * t + j] = Parts::tangent(x);
+  };
+  for (int r = 0; r < 6; ++r) {
+    put(kColumnFq + r, fq(r));
+    put(kColumnFv + r, fv(r));
+    put(kColumnFa + r, fa(r));
+    put(kColumnTwoU + r, two_u(r));
+  }
+  for (int r = 0; r < 3; ++r) put(kColumnW + r, w_n(r));
+}
+
+// Columns Fq, Fv, Fa of joint j (the derivatives of its subtree's wrench), then the entries of
+// row and column j against every ancestor; composites accumulated into the parent.
+template <class S>
+void derivativesBackwardPass(const Model& model, DerivativeData<S>& data) {
+  auto& ws = data.workspace;
+  const std::vector<Joint>& tree = model.treeJoints();
+  const int t = model.numTreeJoints();
+  // Without mimic joints the tree joints are the coordinates: write the results in place.
+  const bool mimic = model.hasMimicJoints();
+  MatrixX<S>& dq = mimic ? ws.tree_dq : data.dtau_dq;
+  MatrixX<S>& dv = mimic ? ws.tree_dv : data.dtau_dv;
+  MatrixX<S>& da = mimic ? ws.tree_da : data.dtau_da;
+  Matrix6X<S>& wq = mimic ? ws.tree_wq : data.dwrench_dq;
+  Matrix6X<S>& wv = mimic ? ws.tree_wv : data.dwrench_dv;
+  Matrix6X<S>& wa = mimic ? ws.tree_wa : data.dwrench_da;
+  clearUnrelatedPairs<S>(model, ws, dq, dv, da);
+  // Cheap Scalars on a pre-order tree: the pairs after the sweep, by rows and columns
+  // (ancestorPairsByRows), from the columns stored by component.
+  const bool by_rows = kPairsByRows<S> && !ws.subtree_end.empty();
+  if (by_rows) {
+    const std::size_t size = static_cast<std::size_t>(kColumns * t + kColumnPadding);
+    ws.column_value.resize(size);
+    if (CheapParts<S>::kTangent) ws.column_tangent.resize(size);
+  }
+  for (int j = t - 1; j >= 0; --j) {
+    const int i = j + 1;
+    const int p = tree[j].parent_body;
+    const Vector6<S>& axis = ws.axis[j];
+    const Vector6<S>& f = ws.force[i];
+    const RootInertia<S>& ic = ws.inertia[i];
+    const InertiaChange<S>& bc = ws.inertia_change[i];
+    const Vector6<S>& psi = ws.psi[j];
+    data.tree_tau(j) = dot6<S>(axis, f);
+    const Vector6<S> fa = inertiaMul<S>(ic, axis);  // Ic S_j, also u_j (Ic symmetric)
+    Vector6<S> fv = inertiaMul<S>(ic, psi);
+    for (int k = 0; k < 6; ++k) fv(k) *= 2.0;
+    fv += changeMul<S>(bc, axis);
+    const Vector6<S> fq =
+        forceCross<S>(axis, f) + inertiaMul<S>(ic, ws.alpha[j]) + changeMul<S>(bc, psi);
+    Vector6<S> two_u;
+    for (int k = 0; k < 6; ++k) two_u(k) = 2.0 * fa(k);
+    // w_j = Bc^T S_j has no linear part: w = (0, w_n).
+    const Vector3<S> w_n = changeMulTAngular<S>(bc, axis);
+    wq.col(j) = fq;
+    wv.col(j) = fv;
+    wa.col(j) = fa;
+    if constexpr (kPairsByRows<S>) {
+      if (by_rows) storeColumns<S>(ws, t, j, fq, fv, fa, two_u, w_n);
+    }
+    for (int k = j; !by_rows && k >= 0; k = tree[k].parent_body - 1) {
+      const Vector6<S>& sk = ws.axis[k];
+      dq(k, j) = dot6<S>(sk, fq);
+      dv(k, j) = dot6<S>(sk, fv);
+      da(k, j) = dot6<S>(sk, fa);
+      if (k == j) continue;
+      dq(j, k) = dot6<S>(fa, ws.alpha[k]) + dotAngular<S>(w_n, ws.psi[k]);
+      dv(j, k) = dot6<S>(two_u, ws.psi[k]) + dotAngular<S>(w_n, sk);
+      da(j, k) = da(k, j);  // the mass matrix is symmetric: (Ic_j S_j) . S_k both ways
+    }
+    ws.force[p] += f;
+    if (p != 0) {
+      addInertia(ws.inertia[p], ic);
+      addInertiaChange(ws.inertia_change[p], bc);
+    }
+  }
+  if constexpr (kPairsByRows<S>) {
+    if (by_rows) ancestorPairsByRows<S>(data, dq, dv, da);
+  }
+  for (int k = 0; k < 3; ++k) {
+    data.root_wrench.linear(k) = ws.force[0](k);
+    data.root_wrench.angular(k) = ws.force[0](3 + k);
+  }
+  if (mimic) {
+    derivativesToCoordinates<S>(model, data);
+  } else {
+    data.tau = data.tree_tau;
   }
 }
 

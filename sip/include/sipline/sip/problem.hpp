@@ -333,6 +333,9 @@ class Problem {
   Eigen::VectorXd baseAt(const Placement<double>& target, int frame, Eigen::VectorXd q) const;
   void resolveUncertain();
   void checkFrictionRanges() const;
+  // decisionVector's two parts: the joints' control points and T, then the contact spline's.
+  void jointEntries(const Eigen::MatrixXd& p, double duration, Eigen::VectorXd& x) const;
+  void contactEntries(const Eigen::MatrixXd& contact, Eigen::VectorXd& x) const;
 
   ProblemSpec spec_;
   std::shared_ptr<const Model> model_;
