@@ -54,13 +54,19 @@ class IntervalResidual final : public LabelledBlock {
  private:
   template <class T>
   void run(const std::vector<const double*>& params, int start, std::vector<T>* out) const {
-    const int n = p_.numJoints(), k = p_.splineOrder();
     const int tpos = static_cast<int>(layout_.blocks.size()) - 1;
     const T t_dur =
         variable<T>(params[static_cast<std::size_t>(tpos)][0], layout_.offset[tpos], start);
-    const T inv_t = constant<T>(1.0) / t_dur;
-    const T scale_d[4] = {constant<T>(1.0), inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
-    // Control points of the span's K columns, as scalars.
+    const std::vector<T> f = nodeValues(spanControlPoints<T>(params, start), t_dur, params, start);
+    out->assign(static_cast<std::size_t>(numRows()), constant<T>(0.0));
+    bernsteinRows(f, out);
+    objectiveResiduals(f, t_dur, out);
+  }
+
+  // Control points of the span's K columns, as scalars: [i * n + j] column i, joint j.
+  template <class T>
+  std::vector<T> spanControlPoints(const std::vector<const double*>& params, int start) const {
+    const int n = p_.numJoints(), k = p_.splineOrder();
     std::vector<T> cp(static_cast<std::size_t>(k * n));
     for (int i = 0; i < k; ++i) {
       const int col = setup_.first + i;
@@ -73,9 +79,20 @@ class IntervalResidual final : public LabelledBlock {
                                 start);
       }
     }
+    return cp;
+  }
+
+  // Every row's and objective factor's values at the N + 1 nodes (row-major by row, the rows
+  // then the factors), from the span's control points `cp` at duration t_dur.
+  template <class T>
+  std::vector<T> nodeValues(const std::vector<T>& cp, const T& t_dur,
+                            const std::vector<const double*>& params, int start) const {
+    const int n = p_.numJoints(), k = p_.splineOrder();
+    const T inv_t = constant<T>(1.0) / t_dur;
+    const T scale_d[4] = {constant<T>(1.0), inv_t, inv_t * inv_t, inv_t * inv_t * inv_t};
     const std::size_t nr = p_.rows().size(),
                       no = static_cast<std::size_t>(p_.numObjectiveFactors());
-    std::vector<T> f((nr + no) * (N + 1), constant<T>(0.0));  // node values, row-major by row
+    std::vector<T> f((nr + no) * (N + 1), constant<T>(0.0));
     Workspace<T>& ws = threadWorkspace<T>(p_.model());
     Expressions<T> ex;
     std::array<VectorX<T>, 4> in;
@@ -98,8 +115,12 @@ class IntervalResidual final : public LabelledBlock {
       for (std::size_t r = 0; r < nr; ++r) f[r * (N + 1) + node] = ex.rows[r];
       for (std::size_t o = 0; o < no; ++o) f[(nr + o) * (N + 1) + node] = ex.objective[o];
     }
+    return f;
+  }
 
-    out->assign(static_cast<std::size_t>(numRows()), constant<T>(0.0));
+  // The rows' Bernstein inequalities from their node values f: out's first entries.
+  template <class T>
+  void bernsteinRows(const std::vector<T>& f, std::vector<T>* out) const {
     const Tightening* tight = tightening_.get();
     int current = -1;
     std::array<T, N + 1> b{};
@@ -120,18 +141,23 @@ class IntervalResidual final : public LabelledBlock {
       (*out)[e] = en.side > 0 ? row.scale * (b[en.index] + (lim.rh - lim.hi))
                               : row.scale * ((lim.lo - lim.rl) - b[en.index]);
     }
-    // Objective: r = sqrt(2 w T hw) L^T c, c = V^-1 f.
-    if (setup_.num_objective > 0) {
-      using std::sqrt;
-      const T fac = setup_.objectiveFactor(p_, tight) * sqrt(t_dur);
-      std::size_t o = setup_.entries.size();
-      for (std::size_t q = 0; q < no; ++q) {
-        const T* fo = &f[(nr + q) * (N + 1)];
-        for (int a = 0; a <= N; ++a) {
-          T acc = constant<T>(0.0);
-          for (int s = 0; s <= N; ++s) acc += setup_.objective_map(a, s) * fo[s];
-          (*out)[o++] = fac * acc;
-        }
+  }
+
+  // The objective's residuals after the rows' entries: r = sqrt(2 w T hw) L^T c, c = V^-1 f.
+  template <class T>
+  void objectiveResiduals(const std::vector<T>& f, const T& t_dur, std::vector<T>* out) const {
+    if (setup_.num_objective <= 0) return;
+    using std::sqrt;
+    const std::size_t nr = p_.rows().size(),
+                      no = static_cast<std::size_t>(p_.numObjectiveFactors());
+    const T fac = setup_.objectiveFactor(p_, tightening_.get()) * sqrt(t_dur);
+    std::size_t o = setup_.entries.size();
+    for (std::size_t q = 0; q < no; ++q) {
+      const T* fo = &f[(nr + q) * (N + 1)];
+      for (int a = 0; a <= N; ++a) {
+        T acc = constant<T>(0.0);
+        for (int s = 0; s <= N; ++s) acc += setup_.objective_map(a, s) * fo[s];
+        (*out)[o++] = fac * acc;
       }
     }
   }
