@@ -617,3 +617,37 @@ TEST(Certify, DurationOutsideItsBoundsIsNotProven) {
 
 }  // namespace
 }  // namespace sipline::sip
+
+namespace sipline::sip {
+namespace {
+
+TEST(CertificateUnits, ContactEntriesCarryTheirKindsUnits) {
+  // The step's certificate at its initial guess: every extra contact's entry carries the unit
+  // the traits table gives its kind (the viewer and the plots print it), never none, and the
+  // step has the four kinds of a planar contact's position, friction, normal force and CoP.
+  const Problem p = Problem::load(test::examplePath("step.yaml"));
+  const Certificate c = certify(p, p.initialGuess(), test::certifyOn(p, 2));
+  std::map<std::string, std::string> unit_of;
+  for (const Row& row : p.rows()) {
+    if (rowTraits(row.type).family == RowFamily::extra_contact)
+      unit_of[std::string(rowTraits(row.type).name)] = std::string(rowTraits(row.type).unit);
+  }
+  for (const char* kind :
+       {"contact_position", "contact_friction", "contact_normal_force", "contact_cop"}) {
+    EXPECT_TRUE(unit_of.count(kind)) << kind;
+  }
+  int contact_entries = 0;
+  for (const CertificateEntry& e : c.entries) {
+    const auto it = unit_of.find(e.kind);
+    if (it == unit_of.end()) continue;
+    ++contact_entries;
+    EXPECT_FALSE(e.unit.empty()) << e.constraint;
+    EXPECT_EQ(e.unit, it->second) << e.constraint;
+  }
+  EXPECT_GT(contact_entries, 0);
+  EXPECT_EQ(unit_of["contact_position"], "m");
+  EXPECT_EQ(unit_of["contact_normal_force"], "N");
+}
+
+}  // namespace
+}  // namespace sipline::sip
