@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solve/dense_kernels.hpp"
+#include "util/bad_enumerator.hpp"
 
 namespace sipline::sip {
 
@@ -27,9 +28,10 @@ const char* toString(AlmStatus s) {
       return "iteration_limit";
     case AlmStatus::stopped:
       return "stopped";
-    default:
+    case AlmStatus::time_limit:
       return "time_limit";
   }
+  detail::badEnumerator("toString(AlmStatus)");
 }
 
 const char* toString(LineSearch s) {
@@ -38,9 +40,10 @@ const char* toString(LineSearch s) {
       return "bisection";
     case LineSearch::cubic:
       return "cubic";
-    default:
+    case LineSearch::quadratic:
       return "quadratic";
   }
+  detail::badEnumerator("toString(LineSearch)");
 }
 
 const char* toString(LinearSolver s) {
@@ -53,9 +56,10 @@ const char* toString(LinearSolver s) {
       return "dense_normal_cholesky";
     case LinearSolver::dense_qr:
       return "dense_qr";
-    default:
+    case LinearSolver::cgnr:
       return "cgnr";
   }
+  detail::badEnumerator("toString(LinearSolver)");
 }
 
 namespace detail {
@@ -238,7 +242,7 @@ class AlmCost final : public ceres::CostFunction {
         return 0.0;
       }
     }
-    return 1.0;
+    badEnumerator("AlmCost::transform(RowKind)");
   }
 
   // The transformed rows into residuals / jacobians (row-major per parameter block, Ceres'

@@ -15,6 +15,7 @@
 #include "solve/alm.hpp"
 #include "solve/analytic_blocks.hpp"
 #include "solve/blocks.hpp"
+#include "util/bad_enumerator.hpp"
 #include "util/number_text.hpp"
 #include "util/parallel.hpp"
 
@@ -37,7 +38,7 @@ const char* toString(PlanStatus s) {
     case PlanStatus::not_converged:
       return "not_converged";
   }
-  return "?";
+  detail::badEnumerator("toString(PlanStatus)");
 }
 
 double objectiveReference(const Problem& problem) {
@@ -134,9 +135,10 @@ PlanStatus statusOf(AlmStatus s) {
       return PlanStatus::iteration_limit;
     case AlmStatus::stopped:
       return PlanStatus::not_converged;
-    default:
+    case AlmStatus::time_limit:
       return PlanStatus::time_limit;
   }
+  detail::badEnumerator("statusOf(AlmStatus)");
 }
 
 }  // namespace
@@ -258,7 +260,7 @@ bool better(const PlanResult& a, const PlanResult& b) {
       case PlanStatus::time_limit:
         return 3;
     }
-    return 3;
+    detail::badEnumerator("better(PlanStatus)");
   };
   if (rank(a) != rank(b)) return rank(a) < rank(b);
   return a.alm.max_violation < b.alm.max_violation;
