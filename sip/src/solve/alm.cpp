@@ -6,8 +6,10 @@
 #include <Eigen/QR>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -645,6 +647,85 @@ void AlmProblem::addToCeres(ceres::Problem* cp, Eigen::VectorXd* x, AlmState* st
   }
 }
 
+namespace {
+
+// The penalty update after an outer iteration's multiplier update (AlmOptions::safeguard_penalty)
+// and the stop at the penalty cap: the violations the outer iterations are compared with.
+class PenaltySchedule {
+ public:
+  explicit PenaltySchedule(const AlmOptions& options) : options_(options) {}
+
+  // After an outer iteration with violation `violation` whose inner solve ended as `summary`:
+  // grows *rho when the violation did not fall enough; returns true when the solve stops there
+  // (the penalty at its cap and the violation no longer shrinking: infeasible, or stalled).
+  bool update(double violation, const ceres::Solver::Summary& summary, double* rho) {
+    // Safeguarded (AlmOptions::safeguard_penalty): the violation's failure to shrink counts only
+    // where the inner solve met its tolerance, or near feasibility (within 10 tolerances), and
+    // for at most kMaxDeferrals outer iterations in a row; a deferred iteration keeps the
+    // violation it is compared with, unless it improved on it.
+    constexpr int kMaxDeferrals = 3;
+    const bool judged = !options_.safeguard_penalty || deferred_ >= kMaxDeferrals ||
+                        violation <= 10.0 * options_.constraint_tolerance ||
+                        innerSolveMetTolerance(summary);
+    bool stop = false;
+    if (violation > 0.25 * last_violation_) {
+      if (judged) {
+        stop = *rho >= options_.max_penalty && stagnantAtCap(violation);
+        if (!stop) {
+          *rho = std::min(options_.max_penalty, *rho * options_.penalty_growth);
+          deferred_ = 0;
+        }
+      } else {
+        ++deferred_;
+      }
+    } else {
+      deferred_ = 0;
+    }
+    if (!stop && (judged || violation < last_violation_)) last_violation_ = violation;
+    return stop;
+  }
+
+ private:
+  // A judged iteration at the penalty cap whose violation did not shrink enough: a violation
+  // above 1000 tolerances stops at once; a smaller one after kMaxStagnant judged iterations at
+  // the cap in which it did not fall by 1 % (more would repeat the same inner solve: the cost
+  // stays constant to many digits while time runs).
+  bool stagnantAtCap(double violation) {
+    constexpr int kMaxStagnant = 3;
+    stagnant_ = violation < 0.99 * least_at_cap_ ? 0 : stagnant_ + 1;
+    least_at_cap_ = std::min(least_at_cap_, violation);
+    return violation > 1e3 * options_.constraint_tolerance || stagnant_ >= kMaxStagnant;
+  }
+
+  const AlmOptions& options_;
+  double last_violation_ = std::numeric_limits<double>::infinity();
+  int deferred_ = 0;  // outer iterations in a row whose penalty increase was deferred
+  // At the penalty cap: the least violation there, and the judged iterations since it last fell
+  // by 1 % (a stagnant iterate: the inner solves no longer move it).
+  double least_at_cap_ = std::numeric_limits<double>::infinity();
+  int stagnant_ = 0;
+};
+
+// The record of outer iteration `outer`: its inner solve's summary, the measures at its end point.
+AlmIteration iterationRecord(int outer, const ceres::Solver::Summary& summary, const Measures& m,
+                             double rho, double elapsed,
+                             const std::vector<std::shared_ptr<const ResidualBlock>>& blocks) {
+  AlmIteration it;
+  it.outer = outer;
+  it.inner_iterations = static_cast<int>(summary.iterations.size());
+  it.objective = m.objective;
+  it.max_violation = m.violation;
+  it.penalty = rho;
+  it.elapsed = elapsed;
+  it.evaluation_seconds =
+      summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
+  it.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+  if (m.block >= 0) it.worst = blocks[static_cast<std::size_t>(m.block)]->label(m.row);
+  return it;
+}
+
+}  // namespace
+
 AlmResult AlmProblem::solve(
     const Eigen::VectorXd& x0, const AlmOptions& options,
     const std::function<void(const AlmIteration&)>& on_iteration,
@@ -674,13 +755,8 @@ AlmResult AlmProblem::solve(
   addToCeres(&cp, &result.x, &state, options.compress_blocks);
   ceres::Solver::Options so = innerSolverOptions(options);
 
-  double last_violation = std::numeric_limits<double>::infinity();
   double last_objective = std::numeric_limits<double>::infinity();
-  int deferred = 0;  // outer iterations in a row whose penalty increase was deferred
-  // At the penalty cap: the least violation there, and the judged iterations since it last fell
-  // by 1 % (a stagnant iterate: the inner solves no longer move it).
-  double least_at_cap = std::numeric_limits<double>::infinity();
-  int stagnant = 0;
+  PenaltySchedule penalty(options);
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     if (before_outer) before_outer(result.x);
     ++state.epoch;
@@ -693,17 +769,7 @@ AlmResult AlmProblem::solve(
     if (!summary.IsSolutionUsable()) result.x = start_x;
     const auto values = evaluate(result.x);
     const Measures m = measure(blocks_, values);
-    AlmIteration it;
-    it.outer = outer;
-    it.inner_iterations = static_cast<int>(summary.iterations.size());
-    it.objective = m.objective;
-    it.max_violation = m.violation;
-    it.penalty = state.rho;
-    it.elapsed = elapsed();
-    it.evaluation_seconds =
-        summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
-    it.linear_solver_seconds = summary.linear_solver_time_in_seconds;
-    if (m.block >= 0) it.worst = blocks_[static_cast<std::size_t>(m.block)]->label(m.row);
+    const AlmIteration it = iterationRecord(outer, summary, m, state.rho, elapsed(), blocks_);
     result.history.push_back(it);
     result.total_inner_iterations += it.inner_iterations;
     result.outer_iterations = outer;
@@ -727,38 +793,10 @@ AlmResult AlmProblem::solve(
       break;
     }
     updateMultipliers(blocks_, values, &state);
-    // Safeguarded (AlmOptions::safeguard_penalty): the violation's failure to shrink counts only
-    // where the inner solve met its tolerance, or near feasibility (within 10 tolerances), and
-    // for at most kMaxDeferrals outer iterations in a row; a deferred iteration keeps the
-    // violation it is compared with, unless it improved on it.
-    constexpr int kMaxDeferrals = 3;
-    const bool judged = !options.safeguard_penalty || deferred >= kMaxDeferrals ||
-                        m.violation <= 10.0 * options.constraint_tolerance ||
-                        innerSolveMetTolerance(summary);
-    if (m.violation > 0.25 * last_violation) {
-      if (judged) {
-        // The penalty at its cap and the violation no longer shrinking: infeasible (or stalled).
-        // A violation above 1000 tolerances stops at once; a smaller one after kMaxStagnant
-        // judged iterations at the cap in which it did not fall by 1 % (more would repeat the
-        // same inner solve: the cost stays constant to many digits while time runs).
-        if (state.rho >= options.max_penalty) {
-          constexpr int kMaxStagnant = 3;
-          stagnant = m.violation < 0.99 * least_at_cap ? 0 : stagnant + 1;
-          least_at_cap = std::min(least_at_cap, m.violation);
-          if (m.violation > 1e3 * options.constraint_tolerance || stagnant >= kMaxStagnant) {
-            result.status = AlmStatus::infeasible;
-            break;
-          }
-        }
-        state.rho = std::min(options.max_penalty, state.rho * options.penalty_growth);
-        deferred = 0;
-      } else {
-        ++deferred;
-      }
-    } else {
-      deferred = 0;
+    if (penalty.update(m.violation, summary, &state.rho)) {
+      result.status = AlmStatus::infeasible;
+      break;
     }
-    if (judged || m.violation < last_violation) last_violation = m.violation;
   }
   result.seconds = elapsed();
   result.worst = worstRows(blocks_, evaluate(result.x), options.constraint_tolerance);

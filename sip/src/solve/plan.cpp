@@ -375,96 +375,146 @@ double sampledViolation(const Problem& problem, const Eigen::VectorXd& x, int po
   return worst;
 }
 
-PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0,
-                const std::function<void(const AlmIteration&)>& on_iteration,
-                const std::function<void(const PlanRefinement&)>& on_refinement) {
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const Eigen::VectorXd xi = x0 != nullptr ? *x0 : problem.initialGuess();
-  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
-  // The evidence of a conflict: the motion's sampled values miss a row by more than its whole
-  // limit (a scaled violation of 1: a torque at twice its limit), or 1000 tolerances if more.
-  const double tolerance = options.alm.constraint_tolerance;
-  const double evidence = std::max(1.0, 1e3 * tolerance);
+namespace {
+
+bool certified(PlanStatus s) {
+  return s == PlanStatus::converged_certified || s == PlanStatus::certified_not_converged;
+}
+
+// One plan's solves (plan()): each solve with its honest status and record, the best result so
+// far, the refined problem and the time spent.
+class Planner {
+ public:
+  Planner(const Problem& problem, const PlanOptions& options,
+          const std::function<void(const AlmIteration&)>& on_iteration,
+          const std::function<void(const PlanRefinement&)>& on_refinement)
+      : problem_(problem),
+        options_(options),
+        on_iteration_(on_iteration),
+        on_refinement_(on_refinement),
+        start_(std::chrono::steady_clock::now()),
+        // The evidence of a conflict: the motion's sampled values miss a row by more than its
+        // whole limit (a scaled violation of 1: a torque at twice its limit), or 1000
+        // tolerances if more.
+        evidence_(std::max(1.0, 1e3 * options.alm.constraint_tolerance)) {}
+
+  // The solves from xi: refinement while it may help, then the continuation once (plan.hpp).
+  PlanResult run(const Eigen::VectorXd& xi);
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  bool outOfTime() const { return elapsed() >= options_.alm.time_limit; }
+
   // The motion's own values are checked on a grid of 4 instants per optimiser interval (at least
   // 100): the evidence of what is loose (the enclosures) and what is not (the motion).
-  const auto sampled = [&](const Eigen::VectorXd& x, int subdivisions) {
-    return sampledViolation(problem, x, std::max(100, 4 * problem.numSpans() * subdivisions + 1));
-  };
-  std::unique_ptr<Problem> refined;
-  PlanResult best;
-  bool best_diverged = false;
-  std::vector<PlanRefinement> refinements;
-  int total_outer = 0, total_inner = 0;
-  // One solve and its bookkeeping: the honest status (evidence or not), the solve's record, the
-  // best result so far. Returns whether the motion's sampled values show a conflict.
-  const auto attempt = [&](const Problem& rows, const PlanOptions& o, const Eigen::VectorXd& from,
-                           bool warm, PlanResult* out) {
-    PlanResult r = solveOnce(problem, rows, o, from,
-                             std::max(1.0, options.alm.time_limit - elapsed()), on_iteration);
-    total_outer += r.alm.outer_iterations;
-    total_inner += r.alm.total_inner_iterations;
-    const int s = rows.spec().evaluation.subdivisions;
-    PlanRefinement step;
-    step.subdivisions = s;
-    step.method = o.method;
-    step.warm_start = warm;
-    step.max_violation = r.alm.max_violation;
-    step.outer_iterations = r.alm.outer_iterations;
-    step.sampled_violation = sampled(r.x, s);
-    r.sampled_violation = step.sampled_violation;
-    // Honest statuses: the ALM stops at its penalty cap with the violation not shrinking. That
-    // is called infeasible only with evidence from the motion itself: its sampled values (no
-    // enclosure) still miss a row by more than `evidence`. Otherwise the enclosures may be what
-    // is loose: not_converged, with a hint.
-    // A diverged solve (its violation at the end ten times its least one) gives no evidence:
-    // the motion it ends at is not the one the constraints were closest to.
-    double least = std::numeric_limits<double>::infinity();
-    for (const AlmIteration& h : r.alm.history) least = std::min(least, h.max_violation);
-    const bool diverged = r.alm.max_violation > 10.0 * std::max(least, tolerance);
-    const bool conflict = r.sampled_violation > evidence && !diverged;
-    if (r.status == PlanStatus::infeasible && !conflict) r.status = PlanStatus::not_converged;
-    step.status = r.status;
-    refinements.push_back(step);
-    const bool first = refinements.size() == 1;
-    if (first || better(r, best)) {
-      best = r;
-      best_diverged = diverged;
+  double sampled(const Eigen::VectorXd& x, int subdivisions) const {
+    return sampledViolation(problem_, x, std::max(100, 4 * problem_.numSpans() * subdivisions + 1));
+  }
+
+  // The optimiser's rows on `subdivisions` intervals per knot span: the problem, or its
+  // refinement (the same decision vector on more intervals).
+  const Problem& rowsOn(int subdivisions) {
+    if (subdivisions == problem_.spec().evaluation.subdivisions) return problem_;
+    if (refined_ == nullptr || refined_->spec().evaluation.subdivisions != subdivisions) {
+      ProblemSpec spec = problem_.spec();
+      spec.evaluation.subdivisions = subdivisions;
+      refined_ = std::make_unique<Problem>(std::move(spec));
     }
-    *out = std::move(r);
-    return conflict;
-  };
-  const auto certified = [](PlanStatus s) {
-    return s == PlanStatus::converged_certified || s == PlanStatus::certified_not_converged;
-  };
-  // Announces the next solve: its intervals per knot span and method (grid: the continuation).
-  const auto report = [&](int subdivisions, EvaluationMethod method, bool warm) {
-    if (!on_refinement) return;
-    PlanRefinement next = refinements.back();
-    next.subdivisions = subdivisions;
-    next.method = method;
-    next.warm_start = warm;
-    on_refinement(next);
-  };
+    return *refined_;
+  }
+
+  bool attempt(const Problem& rows, const PlanOptions& o, const Eigen::VectorXd& from, bool warm,
+               PlanResult* out);
+  bool continueFromGrid(const Eigen::VectorXd& xi, Eigen::VectorXd* from);
+  void report(int subdivisions, EvaluationMethod method, bool warm) const;
+
+  const Problem& problem_;
+  const PlanOptions& options_;
+  const std::function<void(const AlmIteration&)>& on_iteration_;
+  const std::function<void(const PlanRefinement&)>& on_refinement_;
+  const std::chrono::steady_clock::time_point start_;
+  const double evidence_;
+  std::unique_ptr<Problem> refined_;
+  PlanResult best_;
+  bool best_diverged_ = false;
+  std::vector<PlanRefinement> refinements_;
+  int total_outer_ = 0, total_inner_ = 0;
+};
+
+// One solve and its bookkeeping: the honest status (evidence or not), the solve's record, the
+// best result so far. Returns whether the motion's sampled values show a conflict.
+bool Planner::attempt(const Problem& rows, const PlanOptions& o, const Eigen::VectorXd& from,
+                      bool warm, PlanResult* out) {
+  PlanResult r = solveOnce(problem_, rows, o, from,
+                           std::max(1.0, options_.alm.time_limit - elapsed()), on_iteration_);
+  total_outer_ += r.alm.outer_iterations;
+  total_inner_ += r.alm.total_inner_iterations;
+  const int s = rows.spec().evaluation.subdivisions;
+  PlanRefinement step;
+  step.subdivisions = s;
+  step.method = o.method;
+  step.warm_start = warm;
+  step.max_violation = r.alm.max_violation;
+  step.outer_iterations = r.alm.outer_iterations;
+  step.sampled_violation = sampled(r.x, s);
+  r.sampled_violation = step.sampled_violation;
+  // Honest statuses: the ALM stops at its penalty cap with the violation not shrinking. That
+  // is called infeasible only with evidence from the motion itself: its sampled values (no
+  // enclosure) still miss a row by more than `evidence`. Otherwise the enclosures may be what
+  // is loose: not_converged, with a hint.
+  // A diverged solve (its violation at the end ten times its least one) gives no evidence:
+  // the motion it ends at is not the one the constraints were closest to.
+  double least = std::numeric_limits<double>::infinity();
+  for (const AlmIteration& h : r.alm.history) least = std::min(least, h.max_violation);
+  const bool diverged =
+      r.alm.max_violation > 10.0 * std::max(least, options_.alm.constraint_tolerance);
+  const bool conflict = r.sampled_violation > evidence_ && !diverged;
+  if (r.status == PlanStatus::infeasible && !conflict) r.status = PlanStatus::not_converged;
+  step.status = r.status;
+  refinements_.push_back(step);
+  const bool first = refinements_.size() == 1;
+  if (first || better(r, best_)) {
+    best_ = r;
+    best_diverged_ = diverged;
+  }
+  *out = std::move(r);
+  return conflict;
+}
+
+// Continuation, once: the grid method's solve from the plan's start (its rows are the motion's
+// values at instants, no enclosure: it reaches the point rows a Taylor solve stalled short of),
+// certified like any plan. Returns whether the Taylor rows are to be solved again from the grid's
+// motion (*from): not when the grid's motion shows a conflict or is certified, nor out of time.
+bool Planner::continueFromGrid(const Eigen::VectorXd& xi, Eigen::VectorXd* from) {
+  PlanOptions grid = options_;
+  grid.method = EvaluationMethod::grid;
+  PlanResult g;
+  if (attempt(problem_, grid, xi, false, &g) || certified(g.status) || outOfTime()) return false;
+  *from = g.x;
+  return true;
+}
+
+// Announces the next solve: its intervals per knot span and method (grid: the continuation).
+void Planner::report(int subdivisions, EvaluationMethod method, bool warm) const {
+  if (!on_refinement_) return;
+  PlanRefinement next = refinements_.back();
+  next.subdivisions = subdivisions;
+  next.method = method;
+  next.warm_start = warm;
+  on_refinement_(next);
+}
+
+PlanResult Planner::run(const Eigen::VectorXd& xi) {
   Eigen::VectorXd from = xi;
   bool warm = false;
-  for (int s = problem.spec().evaluation.subdivisions;;) {
-    const Problem* rows = &problem;
-    if (s != problem.spec().evaluation.subdivisions) {
-      if (refined == nullptr || refined->spec().evaluation.subdivisions != s) {
-        ProblemSpec spec = problem.spec();
-        spec.evaluation.subdivisions = s;
-        refined = std::make_unique<Problem>(std::move(spec));
-      }
-      rows = refined.get();
-    }
+  for (int s = problem_.spec().evaluation.subdivisions;;) {
     PlanResult r;
-    const bool conflict = attempt(*rows, options, from, warm, &r);
+    const bool conflict = attempt(rowsOn(s), options_, from, warm, &r);
     const PlanStatus got = r.status;
-    if (certified(got) || options.method != EvaluationMethod::taylor ||
-        got == PlanStatus::time_limit || conflict || elapsed() >= options.alm.time_limit) {
+    if (certified(got) || options_.method != EvaluationMethod::taylor ||
+        got == PlanStatus::time_limit || conflict || outOfTime()) {
       break;
     }
     // Refine when no certified motion came out, the optimiser's rows are Taylor enclosures, the
@@ -473,33 +523,34 @@ PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen:
     // may be what is loose, and shorter intervals tighten them (their remainders shrink like
     // h^(N+1), the Bernstein bounds like h^2). A motion whose values miss a row by a whole limit
     // is not helped by tighter enclosures, nor one whose unproven entries are all point rows.
-    const bool point_only = options.certify && onlyPointEntriesUnproven(r.certificate);
-    if (!point_only && 2 * s <= options.max_subdivisions) {
+    const bool point_only = options_.certify && onlyPointEntriesUnproven(r.certificate);
+    if (!point_only && 2 * s <= options_.max_subdivisions) {
       report(2 * s, EvaluationMethod::taylor, warm);
       s *= 2;
       continue;
     }
     if (warm) break;
-    // Continuation, once: the grid method's solve from the same start (its rows are the motion's
-    // values at instants, no enclosure: it reaches the point rows a Taylor solve stalled short
-    // of), certified like any plan; then the Taylor rows again, from the grid's motion.
     report(s, EvaluationMethod::grid, false);
-    PlanOptions grid = options;
-    grid.method = EvaluationMethod::grid;
-    PlanResult g;
-    if (attempt(problem, grid, xi, false, &g) || certified(g.status) ||
-        elapsed() >= options.alm.time_limit) {
-      break;
-    }
-    from = g.x;
+    if (!continueFromGrid(xi, &from)) break;
     warm = true;
   }
-  best.refinements = std::move(refinements);
-  best.alm.outer_iterations = total_outer;
-  best.alm.total_inner_iterations = total_inner;
-  best.hint = hintFor(best, options, best_diverged);
-  best.seconds = elapsed();
-  return best;
+  best_.refinements = std::move(refinements_);
+  best_.alm.outer_iterations = total_outer_;
+  best_.alm.total_inner_iterations = total_inner_;
+  best_.hint = hintFor(best_, options_, best_diverged_);
+  best_.seconds = elapsed();
+  return std::move(best_);
+}
+
+}  // namespace
+
+PlanResult plan(const Problem& problem, const PlanOptions& options, const Eigen::VectorXd* x0,
+                const std::function<void(const AlmIteration&)>& on_iteration,
+                const std::function<void(const PlanRefinement&)>& on_refinement) {
+  Planner planner(problem, options, on_iteration, on_refinement);
+  const Eigen::VectorXd xi = x0 != nullptr ? *x0 : problem.initialGuess();
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
+  return planner.run(xi);
 }
 
 }  // namespace sipline::sip
