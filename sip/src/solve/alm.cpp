@@ -668,7 +668,11 @@ class PenaltySchedule {
                         violation <= 10.0 * options_.constraint_tolerance ||
                         innerSolveMetTolerance(summary);
     bool stop = false;
-    if (violation > 0.25 * last_violation_) {
+    if (violation <= options_.constraint_tolerance) {
+      // The rows are met: what is left is optimality, which the multipliers' update reaches
+      // and a higher rho does not (it only stiffens the inner problem).
+      deferred_ = 0;
+    } else if (violation > 0.25 * last_violation_) {
       if (judged) {
         stop = *rho >= options_.max_penalty && stagnantAtCap(violation);
         if (!stop) {

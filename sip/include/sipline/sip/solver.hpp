@@ -52,7 +52,7 @@ struct AlmOptions {
   // (at most 3 outer iterations in a row). Off: rho grows whenever the violation did not shrink
   // by 4x (the classical rule).
   bool safeguard_penalty = true;
-  double max_penalty = 1e9;
+  double max_penalty = 1e6;
   double time_limit = 600.0;  // s, wall clock for the whole solve
   int threads = 0;            // key evaluation.threads; 0: all cores
   // Falls back to dense_qr when the build's Ceres lacks the sparse library asked for.
