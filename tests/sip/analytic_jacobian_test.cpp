@@ -202,6 +202,64 @@ TEST(AnalyticJacobian, TiedFixedColumnsAndTorqueObjectiveMatchJets) {
   }
 }
 
+TEST(AnalyticJacobian, FreeBaseSupportsMatchJets) {
+  // A free base (docs/method.md, section 7, "A free base"): the right foot carries alone, hands
+  // the load over to the left in [0.2, 0.6] (the left's transfer ramp), the left carries alone,
+  // then the right lands again at 0.8 and both stay to the end (the right a free contact there:
+  // Jets). The supports' wrenches derive from the dynamics: the rows on them, the torques and
+  // their rates (both objectives) through every joint, the arriving foot's inputs and its ramp.
+  for (const char* objective : {"torque_change_squared", "torque_squared"}) {
+    SCOPED_TRACE(objective);
+    const std::string yaml = std::string(R"(robot: {urdf: hrp2_like.urdf, free_base: BODY}
+spline: {order: 5, control_points: 14}
+duration: {min: 1.0, max: 4.0, initial: 2.0}
+boundary:
+  end_at_start_posture: false
+  start_posture: {RLEG_JOINT2: -0.3, RLEG_JOINT3: 0.6, RLEG_JOINT4: -0.3, LLEG_JOINT2: -0.3, LLEG_JOINT3: 0.6, LLEG_JOINT4: -0.3}
+constraints:
+  torque_limits: {scale: 1.0}
+  torque_change: {joints: [RLEG_JOINT3, LLEG_JOINT3], max: 1.0e4}
+  frame_box: [{frame: r_sole, min: [-1, -1, -0.005], max: [1, 1, 0.5]}]
+objective: {type: )") + objective +
+                             R"(, contact_wrench_weight: 5.0}
+contacts:
+  - {frame: r_sole, window: [0, 0.6], target: window_start, support: true, planar: &s {polygon: [[-0.08, -0.06], [0.12, -0.06], [0.12, 0.06], [-0.08, 0.06]], mu: 0.7, torsion: true}, min_normal_force: 10}
+  - {frame: l_sole, window: [0.2, 1], target: {position: [0, 0.12, 0], rpy: [0, 0, 0]}, support: true, planar: *s, min_normal_force: 10}
+  - {frame: r_sole, window: [0.8, 1], target: {position: [0.05, 0, 0], rpy: [0, 0, 0]}, support: true, planar: *s, min_normal_force: 10}
+)";
+    const Problem p(parseProblem(yaml, "f.yaml", SIPLINE_SIP_TEST_MODELS));
+    auto tight = std::make_shared<Tightening>();
+    tight->safety = 2e-3;
+    tight->objective_scale = 1e-3;
+    int analytic = 0;
+    for (const unsigned seed : {5u, 6u}) {
+      const Eigen::VectorXd x = randomX(p, 0.05, seed);
+      tight->remainder = rowRemainders(p, x, 5, 2);
+      for (int order : test::kSanitized ? std::vector<int>{5} : std::vector<int>{5, 10}) {
+        ResidualOptions o;
+        o.taylor_order = order;
+        for (int i = 0; i < p.numIntervals(); ++i) {
+          SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::to_string(order) +
+                       " interval " + std::to_string(i));
+          const std::string why = analyticJacobianSupport(p, i);
+          const double u = p.intervalParameter(i).second;
+          // Only the last phase (both feet down to the end) has a free contact.
+          EXPECT_EQ(why.empty(), u <= 0.8 + 1e-12) << why;
+          if (!why.empty()) {
+            EXPECT_THAT(why, testing::HasSubstr("r_sole"));
+            EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, tight), std::invalid_argument);
+            continue;
+          }
+          ++analytic;
+          expectSameBlock(p, *makeIntervalResidual(p, i, o, tight),
+                          *makeAnalyticIntervalResidual(p, i, o, tight), x);
+        }
+      }
+    }
+    EXPECT_GE(analytic, 16);
+  }
+}
+
 TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewhere) {
   // The kick's rows all have analytic Jacobians: auto builds the analytic block (its values and
   // Jacobian are the analytic block's to the last bit), and it differs from the Jet block by

@@ -101,9 +101,9 @@ struct ContactFrictionConeRow : ContactWrenchSupport {
     const Eigen::VectorXd& w = nc->w;
     const double mu2 = row.mu * row.mu;
     out.value = mu2 * (w(2) * w(2)) - w(0) * w(0) - w(1) * w(1);
-    out.d(nc->column) = -2.0 * w(0);
-    out.d(nc->column + 1) = -2.0 * w(1);
-    out.d(nc->column + 2) = 2.0 * mu2 * w(2);
+    addWrenchDerivative(*nc, 0, -2.0 * w(0), out.d);
+    addWrenchDerivative(*nc, 1, -2.0 * w(1), out.d);
+    addWrenchDerivative(*nc, 2, 2.0 * mu2 * w(2), out.d);
   }
 };
 
@@ -119,7 +119,7 @@ struct ContactNormalForceRow : ContactWrenchSupport {
     const NodeContact* nc = in.contact(row.contact);
     if (nc == nullptr) return;
     out.value = nc->w(2);
-    out.d(nc->column + 2) = 1.0;
+    addWrenchDerivative(*nc, 2, 1.0, out.d);
   }
 };
 
@@ -139,9 +139,9 @@ struct ContactLinearRow : ContactWrenchSupport {
     if (nc == nullptr) return;
     const Eigen::VectorXd& w = nc->w;
     out.value = row.coef[0] * w(kFirst) + row.coef[1] * w(kFirst + 1) + row.coef[2] * w(2);
-    out.d(nc->column + kFirst) = row.coef[0];
-    out.d(nc->column + kFirst + 1) = row.coef[1];
-    out.d(nc->column + 2) = row.coef[2];
+    addWrenchDerivative(*nc, kFirst, row.coef[0], out.d);
+    addWrenchDerivative(*nc, kFirst + 1, row.coef[1], out.d);
+    addWrenchDerivative(*nc, 2, row.coef[2], out.d);
   }
 };
 using ContactFrictionPyramidRow = ContactLinearRow<0>;
@@ -163,7 +163,7 @@ struct ContactTorsionRow : ContactWrenchSupport {
     if (nc == nullptr) return;
     for (int k = 0; k < 6; ++k) {
       out.value += row.wrench_coef[static_cast<std::size_t>(k)] * nc->w(k);
-      out.d(nc->column + k) = row.wrench_coef[static_cast<std::size_t>(k)];
+      addWrenchDerivative(*nc, k, row.wrench_coef[static_cast<std::size_t>(k)], out.d);
     }
   }
 };

@@ -54,13 +54,28 @@ using RowMajor6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
 // An extra contact in its phase at one node: its envelope s and s' = ds/dt, its free wrench w^
 // and w^' = dw^/dt (ContactInputs, `components` entries), and the first of its node input
 // columns: w^ (components), then w^' (components), then s'. Its wrench on the robot is w = s w^,
-// with w' = s' w^ + s w^'.
+// with w' = s' w^ + s w^'. A free base's support (docs/method.md, section 7, "A free base") has
+// its wrench derived from the dynamics instead: w^ is that wrench as its rows read it, s its
+// share factor, `derived` d w^ / d(node columns) (6 x columns), and sigma, sigma' its transfer
+// ramp when it has one.
 struct NodeContact {
   const ExtraContact* contact = nullptr;
   double s = 0.0, s_rate = 0.0;
   Eigen::VectorXd w, w_rate;
   int column = 0;
+  const RowMajor6Xd* derived = nullptr;
+  double sigma = 0.0, sigma_rate = 0.0;
 };
+
+// d += coef * d w^_k / d(node columns): the contact's input column k, or a derived wrench's row.
+inline void addWrenchDerivative(const NodeContact& nc, int k, double coef,
+                                Eigen::Ref<Eigen::RowVectorXd> d) {
+  if (nc.derived != nullptr) {
+    d += coef * nc.derived->row(k);
+  } else {
+    d(nc.column + k) += coef;
+  }
+}
 
 // Frame placements and their Jacobians w.r.t. q at one node, each computed once when first asked
 // (the buffers live in the caller's per-thread workspace).

@@ -44,6 +44,7 @@ struct NodeWorkspace {
   RowMajorXd dtau, dtau_dot, dtree_tau;
   RowMajor6Xd dwrench, dsw;
   std::vector<Eigen::MatrixXd> ext_a, ext_a_rate, ext_b;
+  std::vector<RowMajor6Xd> derived;  // a free base's supports: d w^ / d(node columns)
   VectorX<Dual<double>> q, v, a;
   std::vector<ExternalWrench<Dual<double>>> external_dual;
   std::vector<ExternalWrench<double>> external;
@@ -277,6 +278,388 @@ Eigen::Matrix<double, 6, 1> soleWrench(const Problem& p, const Eigen::Matrix<dou
   return to_sole * wrench;
 }
 
+// A free base (docs/method.md, section 7, "A free base"; freeBaseDynamics in rows/expressions.hxx
+// is the same on one scalar). Wrenches as (f, n) arrays; a frame's world placement (R, p).
+template <class S>
+using Vec3 = std::array<S, 3>;
+template <class S>
+using Wrench6 = std::array<S, 6>;
+
+template <class S>
+struct WorldFrame {
+  std::array<Vec3<S>, 3> r;  // r[i][k] = R(i, k)
+  Vec3<S> p;
+};
+
+template <class S>
+Vec3<S> cross(const Vec3<S>& a, const Vec3<S>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+template <class S>
+WorldFrame<S> worldFrame(const Model& model, const DerivativeData<S>& dd, int frame) {
+  const Frame& fr = model.frames()[static_cast<std::size_t>(frame)];
+  const Placement<S>& ob = dd.body_placements[static_cast<std::size_t>(fr.body)];
+  WorldFrame<S> w;
+  for (int i = 0; i < 3; ++i) {
+    S t = ob.translation(i);
+    for (int k = 0; k < 3; ++k) {
+      S e = fr.placement.rotation(0, k) * ob.rotation(i, 0);
+      e += fr.placement.rotation(1, k) * ob.rotation(i, 1);
+      e += fr.placement.rotation(2, k) * ob.rotation(i, 2);
+      w.r[i][k] = e;
+      t += fr.placement.translation(k) * ob.rotation(i, k);
+    }
+    w.p[i] = t;
+  }
+  return w;
+}
+
+// The world wrench g (about the world origin) in the frame's axes about its origin: (R^T f,
+// R^T (n - p x f)); and a frame wrench in the world, (R w_f, R w_n + p x R w_f).
+template <class S>
+Wrench6<S> toFrame(const WorldFrame<S>& fr, const Wrench6<S>& g) {
+  const Vec3<S> f{g[0], g[1], g[2]};
+  const Vec3<S> pf = cross(fr.p, f);
+  const Vec3<S> m{g[3] - pf[0], g[4] - pf[1], g[5] - pf[2]};
+  Wrench6<S> out;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = fr.r[0][k] * f[0] + fr.r[1][k] * f[1] + fr.r[2][k] * f[2];
+    out[3 + k] = fr.r[0][k] * m[0] + fr.r[1][k] * m[1] + fr.r[2][k] * m[2];
+  }
+  return out;
+}
+template <class S>
+Wrench6<S> toWorld(const WorldFrame<S>& fr, const Wrench6<S>& w) {
+  Vec3<S> f, n;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = fr.r[i][0] * w[0] + fr.r[i][1] * w[1] + fr.r[i][2] * w[2];
+    n[i] = fr.r[i][0] * w[3] + fr.r[i][1] * w[4] + fr.r[i][2] * w[5];
+  }
+  const Vec3<S> pf = cross(fr.p, f);
+  return {f[0], f[1], f[2], n[0] + pf[0], n[1] + pf[1], n[2] + pf[2]};
+}
+
+// Their derivatives w.r.t. q_i, for the frame's Jacobian column j = (v, om) (frameJacobian: the
+// origin's velocity and the angular velocity, world axes): toFrame at a fixed world g,
+// (-R^T (om x f), -R^T (om x m + v x f)) with m = n - p x f; toWorld at a fixed frame wrench w,
+// (om x F, om x R w_n + v x F + p x (om x F)) with F = R w_f.
+template <class S, class Col>
+Wrench6<S> dToFrame(const WorldFrame<S>& fr, const Wrench6<S>& g, const Col& j) {
+  const Vec3<S> v{j(0), j(1), j(2)}, om{j(3), j(4), j(5)};
+  const Vec3<S> f{g[0], g[1], g[2]};
+  const Vec3<S> pf = cross(fr.p, f);
+  const Vec3<S> m{g[3] - pf[0], g[4] - pf[1], g[5] - pf[2]};
+  const Vec3<S> a = cross(om, f), om_m = cross(om, m), vf = cross(v, f);
+  const Vec3<S> b{om_m[0] + vf[0], om_m[1] + vf[1], om_m[2] + vf[2]};
+  Wrench6<S> out;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = S(0.0) - (fr.r[0][k] * a[0] + fr.r[1][k] * a[1] + fr.r[2][k] * a[2]);
+    out[3 + k] = S(0.0) - (fr.r[0][k] * b[0] + fr.r[1][k] * b[1] + fr.r[2][k] * b[2]);
+  }
+  return out;
+}
+template <class S, class Col>
+Wrench6<S> dToWorld(const WorldFrame<S>& fr, const Wrench6<S>& w, const Col& j) {
+  const Vec3<S> v{j(0), j(1), j(2)}, om{j(3), j(4), j(5)};
+  Vec3<S> f, rn;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = fr.r[i][0] * w[0] + fr.r[i][1] * w[1] + fr.r[i][2] * w[2];
+    rn[i] = fr.r[i][0] * w[3] + fr.r[i][1] * w[4] + fr.r[i][2] * w[5];
+  }
+  const Vec3<S> df = cross(om, f), a = cross(om, rn), b = cross(v, f), c = cross(fr.p, df);
+  return {df[0], df[1], df[2], a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]};
+}
+
+template <class S>
+Wrench6<S> combine(const S& x, const Wrench6<S>& a, const S& y, const Wrench6<S>& b) {
+  Wrench6<S> r;
+  for (int k = 0; k < 6; ++k) r[k] = x * a[k] + y * b[k];
+  return r;
+}
+
+template <class S>
+double valueOf(const S& e) {
+  if constexpr (std::is_same_v<S, double>) {
+    return e;
+  } else {
+    return e.value;
+  }
+}
+template <class S>
+double tangentOf(const S& e) {
+  if constexpr (std::is_same_v<S, double>) {
+    (void)e;
+    return 0.0;
+  } else {
+    return e.tangent;
+  }
+}
+
+// A support's wrench at a node: hat (what its rows read, frame axes), its share factor, and the
+// applied wrench e = factor * hat (the external wrench of the second rnea); the derivatives of
+// hat and e, one per source: x's first three parts (3 n), the arriving support's inputs w^ (m),
+// then sigma.
+template <class S>
+struct DerivedSupport {
+  Wrench6<S> hat, e;
+  S factor = S(1.0);
+  std::vector<Wrench6<S>> dhat, de;
+};
+
+// The supports' wrenches from W (the world's wrench on the base without them, and dW: its
+// derivatives w.r.t. x's first three parts): one carrier, hat = X_c^-1 W; or, in a hand-over
+// with the arriving support b (inputs w^, ramp sigma), b's hat = X_b^-1 W + (1 - sigma) w^ at
+// share sigma and the carrier's X_c^-1 (W - sigma X_b w^) at share 1 - sigma
+// (supportWrenches in rows/expressions.hxx).
+template <class S>
+void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrench6<S>& world,
+                    const std::vector<Wrench6<S>>& dworld, const NodeContact& carrier,
+                    const NodeContact* arriving, DerivedSupport<S>& c, DerivedSupport<S>& b) {
+  const int n = model.nv(), m = arriving != nullptr ? arriving->contact->components : 0;
+  const int sources = 3 * n + m + 1, sig = 3 * n + m;
+  const WorldFrame<S> fc = worldFrame(model, dd, carrier.contact->frame);
+  const Matrix6X<S> jc = frameJacobian(model, dd, carrier.contact->frame);
+  Wrench6<S> zero;
+  zero.fill(S(0.0));
+  c.dhat.assign(static_cast<std::size_t>(sources), zero);
+  c.de.assign(static_cast<std::size_t>(sources), zero);
+  if (arriving == nullptr) {
+    c.hat = toFrame(fc, world);
+    c.factor = S(1.0);
+    for (int j = 0; j < 3 * n; ++j) {
+      Wrench6<S>& d = c.dhat[static_cast<std::size_t>(j)];
+      d = toFrame(fc, dworld[static_cast<std::size_t>(j)]);
+      if (j < n) {
+        const Wrench6<S> dq = dToFrame(fc, world, jc.col(j));
+        for (int k = 0; k < 6; ++k) d[k] += dq[k];
+      }
+    }
+    c.e = c.hat;
+    c.de = c.dhat;
+    return;
+  }
+  const WorldFrame<S> fb = worldFrame(model, dd, arriving->contact->frame);
+  const Matrix6X<S> jb = frameJacobian(model, dd, arriving->contact->frame);
+  b.dhat.assign(static_cast<std::size_t>(sources), zero);
+  b.de.assign(static_cast<std::size_t>(sources), zero);
+  Wrench6<S> w = zero;
+  for (int k = 0; k < m; ++k) {
+    if constexpr (std::is_same_v<S, double>) {
+      w[k] = arriving->w(k);
+    } else {
+      w[k] = S(arriving->w(k), arriving->w_rate(k));
+    }
+  }
+  S sigma;
+  if constexpr (std::is_same_v<S, double>) {
+    sigma = arriving->sigma;
+  } else {
+    sigma = S(arriving->sigma, arriving->sigma_rate);
+  }
+  const S one(1.0), one_less = one - sigma, minus_sigma = S(0.0) - sigma;
+  const Wrench6<S> gb = toWorld(fb, w);
+  const Wrench6<S> h = combine(one, world, minus_sigma, gb);
+  b.hat = combine(one, toFrame(fb, world), one_less, w);
+  c.hat = toFrame(fc, h);
+  for (int j = 0; j < 3 * n; ++j) {
+    const Wrench6<S>& dw = dworld[static_cast<std::size_t>(j)];
+    Wrench6<S>& db = b.dhat[static_cast<std::size_t>(j)];
+    Wrench6<S>& dc = c.dhat[static_cast<std::size_t>(j)];
+    db = toFrame(fb, dw);
+    dc = toFrame(fc, dw);
+    if (j < n) {
+      const Wrench6<S> qb = dToFrame(fb, world, jb.col(j));
+      const Wrench6<S> qc = dToFrame(fc, h, jc.col(j));
+      const Wrench6<S> qg = toFrame(fc, dToWorld(fb, w, jb.col(j)));
+      for (int k = 0; k < 6; ++k) {
+        db[k] += qb[k];
+        dc[k] += qc[k] - sigma * qg[k];
+      }
+    }
+  }
+  for (int k = 0; k < m; ++k) {
+    Wrench6<S> unit = zero;
+    unit[k] = S(1.0);
+    b.dhat[static_cast<std::size_t>(3 * n + k)][k] = one_less;
+    const Wrench6<S> g = toFrame(fc, toWorld(fb, unit));
+    for (int r = 0; r < 6; ++r) c.dhat[static_cast<std::size_t>(3 * n + k)][r] = minus_sigma * g[r];
+  }
+  const Wrench6<S> gc = toFrame(fc, gb);
+  for (int r = 0; r < 6; ++r) {
+    b.dhat[static_cast<std::size_t>(sig)][r] = S(0.0) - w[r];
+    c.dhat[static_cast<std::size_t>(sig)][r] = S(0.0) - gc[r];
+  }
+  b.factor = sigma;
+  c.factor = one_less;
+  for (int r = 0; r < 6; ++r) {
+    b.e[r] = sigma * b.hat[r];
+    c.e[r] = one_less * c.hat[r];
+  }
+  for (int j = 0; j < sources; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    for (int r = 0; r < 6; ++r) {
+      b.de[jj][r] = sigma * b.dhat[jj][r];
+      c.de[jj][r] = one_less * c.dhat[jj][r];
+    }
+  }
+  for (int r = 0; r < 6; ++r) {  // the shares' own sigma-derivatives
+    b.de[static_cast<std::size_t>(sig)][r] += b.hat[r];
+    c.de[static_cast<std::size_t>(sig)][r] -= c.hat[r];
+  }
+}
+
+template <class S>
+DerivativeData<S>& derivativeData(NodeWorkspace& ws) {
+  if constexpr (std::is_same_v<S, double>) {
+    return ws.plain;
+  } else {
+    return ws.dual;
+  }
+}
+
+// The free base's node dynamics, on S = double (tau and its derivatives) or Dual<double> (with
+// d tau / dt): rnea without the supports gives W and dW; the supports' wrenches follow
+// (deriveSupports); rnea with them as external wrenches gives tau and d tau / dx at fixed
+// wrenches, and A = d tau / d e per support (externalMaps), so D = d tau/dx|_e + sum A de/dx.
+// On Dual<double> D's tangents are the exact time derivatives (every input seeded with its
+// rate), and d/dx_e (d tau / dt) = D_e' + D_(e-1) as in dualNodeDynamics. The supports' node
+// contacts get their derived wrench (w, s and `derived`); the arriving one's input columns hold
+// d tau / d w^, d tau' / d w^', and d tau' / d sigma' in its s' column (s_rate = sigma'), which
+// the duration's chain rule reads (nodeWrenchColumns).
+template <class S>
+void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                          std::vector<NodeContact>& contacts, int columns, NodeWorkspace& ws) {
+  constexpr bool rates = !std::is_same_v<S, double>;
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  std::vector<char> active(p.contacts().size(), 0);
+  for (const NodeContact& nc : contacts) active[static_cast<std::size_t>(nc.contact->index)] = 1;
+  const Problem::SupportRoles roles = p.supportRoles(active);
+  NodeContact* carrier = nullptr;
+  NodeContact* arriving = nullptr;
+  for (NodeContact& nc : contacts) {
+    if (nc.contact->index == roles.carrier) carrier = &nc;
+    if (nc.contact->index == roles.arriving) arriving = &nc;
+  }
+  if (carrier == nullptr || contacts.size() != (arriving != nullptr ? 2U : 1U)) {
+    throw std::logic_error("freeBaseNodeDynamics: contacts other than the supports in phase");
+  }
+  VectorX<S> q(n), v(n), a(n);
+  for (int j = 0; j < n; ++j) {
+    if constexpr (rates) {
+      q(j) = S(x[0](j), x[1](j));
+      v(j) = S(x[1](j), x[2](j));
+      a(j) = S(x[2](j), x[3](j));
+    } else {
+      q(j) = x[0](j);
+      v(j) = x[1](j);
+      a(j) = x[2](j);
+    }
+  }
+  DerivativeData<S>& dd = derivativeData<S>(ws);
+  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>());
+  Wrench6<S> world;
+  std::vector<Wrench6<S>> dworld(static_cast<std::size_t>(3 * n));
+  for (int r = 0; r < 6; ++r) {
+    world[r] = r < 3 ? dd.root_wrench.linear(r) : dd.root_wrench.angular(r - 3);
+    for (int k = 0; k < n; ++k) {
+      dworld[static_cast<std::size_t>(k)][r] = dd.dwrench_dq(r, k);
+      dworld[static_cast<std::size_t>(n + k)][r] = dd.dwrench_dv(r, k);
+      dworld[static_cast<std::size_t>(2 * n + k)][r] = dd.dwrench_da(r, k);
+    }
+  }
+  DerivedSupport<S> sc, sb;
+  deriveSupports(model, dd, world, dworld, *carrier, arriving, sc, sb);
+  std::vector<ExternalWrench<S>> external;
+  for (const auto& [nc, sup] : {std::pair{carrier, &sc}, std::pair{arriving, &sb}}) {
+    if (nc == nullptr) continue;
+    ExternalWrench<S> e{nc->contact->frame, {}};
+    for (int k = 0; k < 3; ++k) {
+      e.wrench.linear(k) = sup->e[k];
+      e.wrench.angular(k) = sup->e[3 + k];
+    }
+    external.push_back(e);
+  }
+  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>(external));
+  const int m = arriving != nullptr ? arriving->contact->components : 0;
+  const int sources = 3 * n + m + 1;
+  ws.ext_a.resize(2);
+  ws.ext_a_rate.resize(2);
+  ws.ext_b.resize(2);
+  externalMaps(model, *carrier, dd, ws.ext_a[0], ws.ext_a_rate[0], ws.ext_b[0]);
+  if (arriving != nullptr) {
+    externalMaps(model, *arriving, dd, ws.ext_a[1], ws.ext_a_rate[1], ws.ext_b[1]);
+  }
+  // D (n x sources, value and tangent): the rnea's partials plus the chain through the wrenches
+  // (A = -ext_a's value, its rate the tangent).
+  Eigen::MatrixXd dv(n, sources), dt(n, sources);
+  for (int j = 0; j < sources; ++j) {
+    for (int i = 0; i < n; ++i) {
+      S acc(0.0);
+      if (j < n) {
+        acc = dd.dtau_dq(i, j);
+      } else if (j < 2 * n) {
+        acc = dd.dtau_dv(i, j - n);
+      } else if (j < 3 * n) {
+        acc = dd.dtau_da(i, j - 2 * n);
+      }
+      double val = valueOf(acc), tan = tangentOf(acc);
+      for (int s = 0; s < (arriving != nullptr ? 2 : 1); ++s) {
+        const Wrench6<S>& de = (s == 0 ? sc : sb).de[static_cast<std::size_t>(j)];
+        const Eigen::MatrixXd& av = ws.ext_a[static_cast<std::size_t>(s)];
+        const Eigen::MatrixXd& ar = ws.ext_a_rate[static_cast<std::size_t>(s)];
+        for (int k = 0; k < 6; ++k) {
+          val += av(i, k) * valueOf(de[k]);
+          tan += av(i, k) * tangentOf(de[k]) + ar(i, k) * valueOf(de[k]);
+        }
+      }
+      dv(i, j) = val;
+      dt(i, j) = tan;
+    }
+  }
+  ws.tau.resize(n);
+  for (int i = 0; i < n; ++i) ws.tau(i) = valueOf(dd.tau(i));
+  ws.dtau.setZero(n, columns);
+  ws.dtau.leftCols(3 * n) = dv.leftCols(3 * n);
+  if (arriving != nullptr) ws.dtau.middleCols(arriving->column, m) = dv.middleCols(3 * n, m);
+  if constexpr (rates) {
+    ws.tau_dot.resize(n);
+    for (int i = 0; i < n; ++i) ws.tau_dot(i) = dd.tau(i).tangent;
+    ws.dtau_dot.setZero(n, columns);
+    for (int e = 0; e <= 3; ++e) {
+      if (e < 3) ws.dtau_dot.middleCols(e * n, n) += dt.middleCols(e * n, n);
+      if (e > 0) ws.dtau_dot.middleCols(e * n, n) += dv.middleCols((e - 1) * n, n);
+    }
+    if (arriving != nullptr) {
+      ws.dtau_dot.middleCols(arriving->column, m) = dt.middleCols(3 * n, m);
+      ws.dtau_dot.middleCols(arriving->column + m, m) = dv.middleCols(3 * n, m);
+      ws.dtau_dot.col(arriving->column + 2 * m) = dv.col(3 * n + m);
+    }
+  }
+  // The supports' node contacts: their derived wrenches as the rows read them.
+  ws.derived.resize(2);
+  for (int s = 0; s < (arriving != nullptr ? 2 : 1); ++s) {
+    NodeContact& nc = s == 0 ? *carrier : *arriving;
+    const DerivedSupport<S>& sup = s == 0 ? sc : sb;
+    RowMajor6Xd& d = ws.derived[static_cast<std::size_t>(s)];
+    d.setZero(6, columns);
+    for (int j = 0; j < 3 * n; ++j) {
+      for (int r = 0; r < 6; ++r) d(r, j) = valueOf(sup.dhat[static_cast<std::size_t>(j)][r]);
+    }
+    for (int k = 0; k < m; ++k) {
+      for (int r = 0; r < 6; ++r) {
+        d(r, arriving->column + k) = valueOf(sup.dhat[static_cast<std::size_t>(3 * n + k)][r]);
+      }
+    }
+    nc.w.resize(6);
+    for (int r = 0; r < 6; ++r) nc.w(r) = valueOf(sup.hat[r]);
+    nc.s = valueOf(sup.factor);
+    nc.derived = &d;
+  }
+  if (arriving != nullptr) arriving->s_rate = arriving->sigma_rate;
+}
+
 // The objective's factors at a node (slots from slot[nr]): a joint's d tau / dt or tau (a line of
 // the torque derivatives); the contact-wrench term's, the root's gain * (F, M at the sole) and an
 // extra contact's gain * s w^_k (0 outside its phase).
@@ -306,7 +689,7 @@ void objectiveNode(const Problem& p, const NodeValues& in, const std::vector<int
     d->row(ri).setZero();
     if (const NodeContact* nc = in.contact(wf.contact)) {  // s w^_k in its phase, 0 outside
       (*f)(ri) = wf.gain * (nc->s * nc->w(wf.component));
-      (*d)(ri, nc->column + wf.component) = wf.gain * nc->s;
+      addWrenchDerivative(*nc, wf.component, wf.gain * nc->s, d->row(ri));
     }
   }
 }
@@ -320,9 +703,9 @@ void objectiveNode(const Problem& p, const NodeValues& in, const std::vector<int
 // rows as there are slots); the others (a contact's rows outside its phase, rows whose Jacobian is
 // not needed) are skipped.
 void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
-                  const std::vector<NodeContact>& contacts, int columns,
-                  const std::vector<int>& slot, int slots, NodeWorkspace& ws, Eigen::VectorXd* f,
-                  RowMajorXd* d, std::vector<const double*>* line) {
+                  std::vector<NodeContact>& contacts, int columns, const std::vector<int>& slot,
+                  int slots, NodeWorkspace& ws, Eigen::VectorXd* f, RowMajorXd* d,
+                  std::vector<const double*>* line) {
   const Model& model = p.model();
   const int n = p.numJoints();
   f->setZero(slots);
@@ -339,12 +722,22 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
   ws.ext_b.resize(contacts.size());
   if (model.hasMimicJoints()) ws.dtree_tau.setZero(model.numTreeJoints(), columns);
   Eigen::Matrix<double, 6, 1> wrench;
-  if (p.needsTorqueDerivative()) {
-    dualNodeDynamics(p, x, contacts, columns, ws, wrench);
+  if (p.freeBase()) {  // no root wrench: the supports carry everything
+    if (p.needsTorqueDerivative()) {
+      freeBaseNodeDynamics<Dual<double>>(p, x, contacts, columns, ws);
+    } else {
+      freeBaseNodeDynamics<double>(p, x, contacts, columns, ws);
+    }
+    wrench.setZero();
+    ws.dwrench.setZero();
   } else {
-    plainNodeDynamics(p, x, contacts, ws, wrench);
+    if (p.needsTorqueDerivative()) {
+      dualNodeDynamics(p, x, contacts, columns, ws, wrench);
+    } else {
+      plainNodeDynamics(p, x, contacts, ws, wrench);
+    }
+    contactColumns(p, contacts, ws);
   }
-  contactColumns(p, contacts, ws);
   const Eigen::Matrix<double, 6, 1> sw = soleWrench(p, wrench, ws);
   // Frames: placements and their q-derivatives (each frame's Jacobian once per node).
   if (!p.rowFrames().empty()) {
@@ -377,8 +770,9 @@ void nodeJacobian(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
 // only on the joints on its own branch (its ancestors and descendants: the others' derivatives
 // are structurally zero, rneaDerivatives), a frame's pose only on its body's ancestors, an extra
 // contact's own wrench rows on none; the rest (the root wrench's rows) and every row of a model
-// with mimic joints on all of them. The columns of the other joints are exact zeros at every
-// node: skipping them changes nothing but the work.
+// with mimic joints or a free base (its supports' wrenches derive from every joint) on all of
+// them. The columns of the other joints are exact zeros at every node: skipping them changes
+// nothing but the work.
 std::vector<int> factorSupport(const Problem& p, int f) {
   const Model& model = p.model();
   const int n = p.numJoints();
@@ -386,7 +780,7 @@ std::vector<int> factorSupport(const Problem& p, int f) {
   SupportMarks marks(p, mark);
   const auto nr = static_cast<int>(p.rows().size());
   const auto nj = static_cast<int>(p.objectiveJoints().size());
-  if (model.hasMimicJoints()) {
+  if (model.hasMimicJoints() || p.freeBase()) {  // a free base: the supports' wrenches too
     marks.all();
   } else if (f < nr) {
     rowSupport(p.rows()[static_cast<std::size_t>(f)], marks);
@@ -771,6 +1165,10 @@ class AnalyticIntervalResidual final : public LabelledBlock {
       nc.w = cin.value.segment(ec.row, ec.components);
       nc.w_rate = cin.rate.segment(ec.row, ec.components);
       nc.column = contact_columns_[a++];
+      if (ec.ramp_row >= 0) {
+        nc.sigma = cin.value[ec.ramp_row];
+        nc.sigma_rate = cin.rate[ec.ramp_row];
+      }
       s.contacts.push_back(std::move(nc));
     }
   }
@@ -1020,6 +1418,10 @@ class AnalyticGridResidual final : public LabelledBlock {
       nc.w = cin.value.segment(ec.row, ec.components);
       nc.w_rate = cin.rate.segment(ec.row, ec.components);
       nc.column = contact_columns_[a++];
+      if (ec.ramp_row >= 0) {
+        nc.sigma = cin.value[ec.ramp_row];
+        nc.sigma_rate = cin.rate[ec.ramp_row];
+      }
       s.contacts.push_back(std::move(nc));
     }
     NodeWorkspace& ws = nodeWorkspace(p_.model());
@@ -1133,11 +1535,36 @@ class AnalyticGridResidual final : public LabelledBlock {
 
 }  // namespace
 
+// A free base's interval (freeBaseNodeDynamics): "" when the contacts in their phase there are
+// its carrier and at most the support arriving in its transfer, on a model without mimic joints;
+// else why not.
+std::string freeBaseSupport(const Problem& problem, int interval) {
+  const std::string at = "interval " + std::to_string(interval);
+  if (problem.model().hasMimicJoints()) {
+    return at +
+           ": a free base on a model with mimic joints (its derived support wrenches are "
+           "differentiated with Jets there)";
+  }
+  std::vector<char> active(problem.contacts().size(), 0);
+  for (const ExtraContact& c : problem.contacts()) {
+    active[static_cast<std::size_t>(c.index)] = c.activeOn(interval) ? 1 : 0;
+  }
+  const Problem::SupportRoles roles = problem.supportRoles(active);
+  for (const ExtraContact& c : problem.contacts()) {
+    if (active[static_cast<std::size_t>(c.index)] == 0) continue;
+    if (c.index != roles.carrier && c.index != roles.arriving) {
+      return at + ": the contact at '" +
+             problem.model().frames()[static_cast<std::size_t>(c.frame)].name +
+             "' is in its phase without carrying the base or taking its load over (a free "
+             "contact on a free base: differentiated with Jets there)";
+    }
+  }
+  return {};
+}
+
 std::string analyticJacobianSupport(const Problem& problem, int interval) {
   if (problem.freeBase()) {
-    return "interval " + std::to_string(interval) +
-           ": a free base's support wrenches are derived from the dynamics (no analytic "
-           "Jacobian of them yet)";
+    if (std::string why = freeBaseSupport(problem, interval); !why.empty()) return why;
   }
   // The chain rule covers the span's control-point columns and the duration: a block that uses
   // any other parameter block (e.g. contact wrenches) is not differentiated here.
