@@ -86,6 +86,16 @@ void objectiveFactors(const Problem& problem, const RowInputs<S>& in, std::vecto
   }
 }
 
+// x itself on S, or its value on Dual<S>.
+template <class S, class D>
+const S& valuePart(const D& x) {
+  if constexpr (std::is_same_v<D, S>) {
+    return x;
+  } else {
+    return x.value;
+  }
+}
+
 // A free base (docs/method.md, section 7, "A free base"): W, the wrench the world must exert on
 // the robot (the root wrench at the world origin, the free contacts' wrenches already acting),
 // goes to the supports. Alone, the carrier c takes it: w_c = X_c^-1 W. With an arriving support
@@ -211,13 +221,7 @@ void freeBaseDynamics(const Problem& problem, const VectorX<S>& q, const VectorX
     const SupportWrenches<D> sw =
         supportWrenches(world, place(c.frame), b ? &place(b->frame) : nullptr, b ? &free : nullptr,
                         b ? &sigma : nullptr);
-    const auto value_of = [](const D& x) -> const S& {
-      if constexpr (std::is_same_v<D, S>) {
-        return x;
-      } else {
-        return x.value;
-      }
-    };
+    const auto value_of = [](const D& x) -> const S& { return valuePart<S>(x); };
     const auto store = [&](const ExtraContact& k, const Force<D>& hat, const D& factor) {
       for (int e = 0; e < k.components; ++e) {
         rows_in.value[k.row + e] = value_of(e < 3 ? hat.linear[e] : hat.angular[e - 3]);
