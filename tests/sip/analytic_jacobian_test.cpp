@@ -205,9 +205,10 @@ TEST(AnalyticJacobian, TiedFixedColumnsAndTorqueObjectiveMatchJets) {
 TEST(AnalyticJacobian, FreeBaseSupportsMatchJets) {
   // A free base (docs/method.md, section 7, "A free base"): the right foot carries alone, hands
   // the load over to the left in [0.2, 0.6] (the left's transfer ramp), the left carries alone,
-  // then the right lands again at 0.8 and both stay to the end (the right a free contact there:
-  // Jets). The supports' wrenches derive from the dynamics: the rows on them, the torques and
-  // their rates (both objectives) through every joint, the arriving foot's inputs and its ramp.
+  // then the right lands again at 0.8 and both stay to the end (the right a free contact there,
+  // its wrench acting on W). The supports' wrenches derive from the dynamics: the rows on them,
+  // the torques and their rates (both objectives) through every joint, the arriving foot's
+  // inputs and its ramp, the free contact's inputs.
   for (const char* objective : {"torque_change_squared", "torque_squared"}) {
     SCOPED_TRACE(objective);
     const std::string yaml = std::string(R"(robot: {urdf: hrp2_like.urdf, free_base: BODY}
@@ -231,7 +232,7 @@ contacts:
     auto tight = std::make_shared<Tightening>();
     tight->safety = 2e-3;
     tight->objective_scale = 1e-3;
-    int analytic = 0;
+    int analytic = 0, free_contact = 0;
     for (const unsigned seed : {5u, 6u}) {
       const Eigen::VectorXd x = randomX(p, 0.05, seed);
       tight->remainder = rowRemainders(p, x, 5, 2);
@@ -241,23 +242,27 @@ contacts:
         for (int i = 0; i < p.numIntervals(); ++i) {
           SCOPED_TRACE("seed " + std::to_string(seed) + " order " + std::to_string(order) +
                        " interval " + std::to_string(i));
-          const std::string why = analyticJacobianSupport(p, i);
-          const double u = p.intervalParameter(i).second;
-          // Only the last phase (both feet down to the end) has a free contact.
-          EXPECT_EQ(why.empty(), u <= 0.8 + 1e-12) << why;
-          if (!why.empty()) {
-            EXPECT_THAT(why, testing::HasSubstr("r_sole"));
-            EXPECT_THROW(makeAnalyticIntervalResidual(p, i, o, tight), std::invalid_argument);
-            continue;
-          }
+          EXPECT_EQ(analyticJacobianSupport(p, i), "");
+          if (p.intervalParameter(i).first >= 0.8 - 1e-12) ++free_contact;
           ++analytic;
           expectSameBlock(p, *makeIntervalResidual(p, i, o, tight),
                           *makeAnalyticIntervalResidual(p, i, o, tight), x);
         }
       }
     }
-    EXPECT_GE(analytic, 16);
+    EXPECT_EQ(analytic, 2 * (test::kSanitized ? 1 : 2) * p.numIntervals());
+    EXPECT_GT(free_contact, 0);
   }
+  // Mimic joints on a free base keep Jets (the G1-like hands), and say so.
+  const Problem g1(parseProblem(R"(robot: {urdf: g1_like.urdf, free_base: ""}
+spline: {order: 5, control_points: 8}
+duration: {min: 1.0, max: 4.0, initial: 2.0}
+contacts:
+  - {frame: right_sole, window: [0, 1], target: window_start, support: true, planar: {polygon: [[-0.05, -0.03], [0.12, -0.03], [0.12, 0.03], [-0.05, 0.03]]}}
+)",
+                                "g1.yaml", SIPLINE_SIP_TEST_MODELS));
+  ASSERT_TRUE(g1.model().hasMimicJoints());
+  EXPECT_THAT(analyticJacobianSupport(g1, 0), testing::HasSubstr("mimic joints"));
 }
 
 TEST(AnalyticJacobian, AutomaticModeIsAnalyticWhereEveryRowHasOneAndJetsElsewhere) {
@@ -579,7 +584,9 @@ TEST(AnalyticJacobian, ConcatenatedGridRunsStackTheirInstants) {
     }
     EXPECT_EQ(row, run->numRows());
     // A run ends where the next instant's parameter blocks differ.
-    if (next < instants.size()) EXPECT_NE(instants[next]->blocks(), run->blocks());
+    if (next < instants.size()) {
+      EXPECT_NE(instants[next]->blocks(), run->blocks());
+    }
   }
   EXPECT_EQ(next, instants.size());
 }

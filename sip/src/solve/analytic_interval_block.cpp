@@ -44,7 +44,8 @@ struct NodeWorkspace {
   RowMajorXd dtau, dtau_dot, dtree_tau;
   RowMajor6Xd dwrench, dsw;
   std::vector<Eigen::MatrixXd> ext_a, ext_a_rate, ext_b;
-  std::vector<RowMajor6Xd> derived;  // a free base's supports: d w^ / d(node columns)
+  std::vector<RowMajor6Xd> derived;   // a free base's supports: d w^ / d(node columns)
+  Eigen::MatrixXd total, total_rate;  // a free base's d tau / d(sources), value and tangent
   VectorX<Dual<double>> q, v, a;
   std::vector<ExternalWrench<Dual<double>>> external_dual;
   std::vector<ExternalWrench<double>> external;
@@ -398,8 +399,8 @@ double tangentOf(const S& e) {
 
 // A support's wrench at a node: hat (what its rows read, frame axes), its share factor, and the
 // applied wrench e = factor * hat (the external wrench of the second rnea); the derivatives of
-// hat and e, one per source: x's first three parts (3 n), the arriving support's inputs w^ (m),
-// then sigma.
+// hat and e, one per source: those of W (x's first three parts, 3 n, then the free contacts'
+// applied wrenches, 6 each), the arriving support's inputs w^ (m), then sigma.
 template <class S>
 struct DerivedSupport {
   Wrench6<S> hat, e;
@@ -408,16 +409,17 @@ struct DerivedSupport {
 };
 
 // The supports' wrenches from W (the world's wrench on the base without them, and dW: its
-// derivatives w.r.t. x's first three parts): one carrier, hat = X_c^-1 W; or, in a hand-over
-// with the arriving support b (inputs w^, ramp sigma), b's hat = X_b^-1 W + (1 - sigma) w^ at
-// share sigma and the carrier's X_c^-1 (W - sigma X_b w^) at share 1 - sigma
-// (supportWrenches in rows/expressions.hxx).
+// derivatives w.r.t. its sources, x's q part first): one carrier, hat = X_c^-1 W; or, in a
+// hand-over with the arriving support b (inputs w^, ramp sigma), b's hat = X_b^-1 W + (1 - sigma)
+// w^ at share sigma and the carrier's X_c^-1 (W - sigma X_b w^) at share 1 - sigma (supportWrenches
+// in rows/expressions.hxx).
 template <class S>
 void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrench6<S>& world,
                     const std::vector<Wrench6<S>>& dworld, const NodeContact& carrier,
                     const NodeContact* arriving, DerivedSupport<S>& c, DerivedSupport<S>& b) {
   const int n = model.nv(), m = arriving != nullptr ? arriving->contact->components : 0;
-  const int sources = 3 * n + m + 1, sig = 3 * n + m;
+  const int nw = static_cast<int>(dworld.size());
+  const int sources = nw + m + 1, sig = nw + m;
   const WorldFrame<S> fc = worldFrame(model, dd, carrier.contact->frame);
   const Matrix6X<S> jc = frameJacobian(model, dd, carrier.contact->frame);
   Wrench6<S> zero;
@@ -427,7 +429,7 @@ void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrenc
   if (arriving == nullptr) {
     c.hat = toFrame(fc, world);
     c.factor = S(1.0);
-    for (int j = 0; j < 3 * n; ++j) {
+    for (int j = 0; j < nw; ++j) {
       Wrench6<S>& d = c.dhat[static_cast<std::size_t>(j)];
       d = toFrame(fc, dworld[static_cast<std::size_t>(j)]);
       if (j < n) {
@@ -462,7 +464,7 @@ void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrenc
   const Wrench6<S> h = combine(one, world, minus_sigma, gb);
   b.hat = combine(one, toFrame(fb, world), one_less, w);
   c.hat = toFrame(fc, h);
-  for (int j = 0; j < 3 * n; ++j) {
+  for (int j = 0; j < nw; ++j) {
     const Wrench6<S>& dw = dworld[static_cast<std::size_t>(j)];
     Wrench6<S>& db = b.dhat[static_cast<std::size_t>(j)];
     Wrench6<S>& dc = c.dhat[static_cast<std::size_t>(j)];
@@ -481,9 +483,9 @@ void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrenc
   for (int k = 0; k < m; ++k) {
     Wrench6<S> unit = zero;
     unit[k] = S(1.0);
-    b.dhat[static_cast<std::size_t>(3 * n + k)][k] = one_less;
+    b.dhat[static_cast<std::size_t>(nw + k)][k] = one_less;
     const Wrench6<S> g = toFrame(fc, toWorld(fb, unit));
-    for (int r = 0; r < 6; ++r) c.dhat[static_cast<std::size_t>(3 * n + k)][r] = minus_sigma * g[r];
+    for (int r = 0; r < 6; ++r) c.dhat[static_cast<std::size_t>(nw + k)][r] = minus_sigma * g[r];
   }
   const Wrench6<S> gc = toFrame(fc, gb);
   for (int r = 0; r < 6; ++r) {
@@ -518,15 +520,36 @@ DerivativeData<S>& derivativeData(NodeWorkspace& ws) {
   }
 }
 
+// A contact's applied wrench s w^ (frame axes), with its rate on Dual<double>.
+template <class S>
+ExternalWrench<S> appliedWrench(const NodeContact& nc) {
+  ExternalWrench<S> e{nc.contact->frame, {}};
+  for (int k = 0; k < 6; ++k) {
+    S w(0.0);
+    if (k < nc.contact->components) {
+      if constexpr (std::is_same_v<S, double>) {
+        w = nc.s * nc.w(k);
+      } else {
+        w = S(nc.s * nc.w(k), nc.s_rate * nc.w(k) + nc.s * nc.w_rate(k));
+      }
+    }
+    (k < 3 ? e.wrench.linear(k) : e.wrench.angular(k - 3)) = w;
+  }
+  return e;
+}
+
 // The free base's node dynamics, on S = double (tau and its derivatives) or Dual<double> (with
-// d tau / dt): rnea without the supports gives W and dW; the supports' wrenches follow
-// (deriveSupports); rnea with them as external wrenches gives tau and d tau / dx at fixed
-// wrenches, and A = d tau / d e per support (externalMaps), so D = d tau/dx|_e + sum A de/dx.
-// On Dual<double> D's tangents are the exact time derivatives (every input seeded with its
-// rate), and d/dx_e (d tau / dt) = D_e' + D_(e-1) as in dualNodeDynamics. The supports' node
-// contacts get their derived wrench (w, s and `derived`); the arriving one's input columns hold
-// d tau / d w^, d tau' / d w^', and d tau' / d sigma' in its s' column (s_rate = sigma'), which
-// the duration's chain rule reads (nodeWrenchColumns).
+// d tau / dt): rnea with the free contacts (in phase, neither carrying nor taking the load over)
+// but without the supports gives W and dW (w.r.t. x and the free contacts' applied wrenches);
+// the supports' wrenches follow (deriveSupports); rnea with them too gives tau and d tau / dx at
+// fixed wrenches, and A = d tau / d e per contact (externalMaps), so D = d tau/dx|_e + sum A de/dx
+// (a free contact's source: its own A, plus the supports' through W). On Dual<double> D's
+// tangents are the exact time derivatives (every input seeded with its rate), and d/dx_e (d tau /
+// dt) = D_e' + D_(e-1) as in dualNodeDynamics; a free contact's columns follow from D w.r.t. its
+// applied wrench w = s w^ as contactColumns' from A. The supports' node contacts get their derived
+// wrench (w, s and `derived`); the arriving one's input columns hold d tau / d w^, d tau' / d w^',
+// and d tau' / d sigma' in its s' column (s_rate = sigma'), which the duration's chain rule reads
+// (nodeWrenchColumns).
 template <class S>
 void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
                           std::vector<NodeContact>& contacts, int columns, NodeWorkspace& ws) {
@@ -538,13 +561,17 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
   const Problem::SupportRoles roles = p.supportRoles(active);
   NodeContact* carrier = nullptr;
   NodeContact* arriving = nullptr;
+  std::vector<NodeContact*> free;
   for (NodeContact& nc : contacts) {
-    if (nc.contact->index == roles.carrier) carrier = &nc;
-    if (nc.contact->index == roles.arriving) arriving = &nc;
+    if (nc.contact->index == roles.carrier) {
+      carrier = &nc;
+    } else if (nc.contact->index == roles.arriving) {
+      arriving = &nc;
+    } else {
+      free.push_back(&nc);
+    }
   }
-  if (carrier == nullptr || contacts.size() != (arriving != nullptr ? 2U : 1U)) {
-    throw std::logic_error("freeBaseNodeDynamics: contacts other than the supports in phase");
-  }
+  if (carrier == nullptr) throw std::logic_error("freeBaseNodeDynamics: no support carries");
   VectorX<S> q(n), v(n), a(n);
   for (int j = 0; j < n; ++j) {
     if constexpr (rates) {
@@ -558,9 +585,12 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
     }
   }
   DerivativeData<S>& dd = derivativeData<S>(ws);
-  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>());
+  std::vector<ExternalWrench<S>> external;
+  for (const NodeContact* f : free) external.push_back(appliedWrench<S>(*f));
+  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>(external));
+  const int nf = static_cast<int>(free.size()), nw = 3 * n + 6 * nf;
   Wrench6<S> world;
-  std::vector<Wrench6<S>> dworld(static_cast<std::size_t>(3 * n));
+  std::vector<Wrench6<S>> dworld(static_cast<std::size_t>(nw));
   for (int r = 0; r < 6; ++r) {
     world[r] = r < 3 ? dd.root_wrench.linear(r) : dd.root_wrench.angular(r - 3);
     for (int k = 0; k < n; ++k) {
@@ -569,44 +599,72 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
       dworld[static_cast<std::size_t>(2 * n + k)][r] = dd.dwrench_da(r, k);
     }
   }
+  for (int i = 0; i < nf; ++i) {  // W = ... - X_f w_f
+    const WorldFrame<S> ff =
+        worldFrame(model, dd, free[static_cast<std::size_t>(i)]->contact->frame);
+    for (int k = 0; k < 6; ++k) {
+      Wrench6<S> unit;
+      unit.fill(S(0.0));
+      unit[k] = S(1.0);
+      const Wrench6<S> g = toWorld(ff, unit);
+      for (int r = 0; r < 6; ++r) {
+        dworld[static_cast<std::size_t>(3 * n + 6 * i + k)][r] = S(0.0) - g[r];
+      }
+    }
+  }
   DerivedSupport<S> sc, sb;
   deriveSupports(model, dd, world, dworld, *carrier, arriving, sc, sb);
-  std::vector<ExternalWrench<S>> external;
-  for (const auto& [nc, sup] : {std::pair{carrier, &sc}, std::pair{arriving, &sb}}) {
-    if (nc == nullptr) continue;
-    ExternalWrench<S> e{nc->contact->frame, {}};
+  // The second rnea: the supports (carrier, arriving) and the free contacts, in that order.
+  std::vector<const NodeContact*> acting{carrier};
+  std::vector<const DerivedSupport<S>*> derived{&sc};
+  if (arriving != nullptr) {
+    acting.push_back(arriving);
+    derived.push_back(&sb);
+  }
+  const auto supports = static_cast<int>(acting.size());
+  external.clear();
+  for (int s = 0; s < supports; ++s) {
+    ExternalWrench<S> e{acting[static_cast<std::size_t>(s)]->contact->frame, {}};
     for (int k = 0; k < 3; ++k) {
-      e.wrench.linear(k) = sup->e[k];
-      e.wrench.angular(k) = sup->e[3 + k];
+      e.wrench.linear(k) = derived[static_cast<std::size_t>(s)]->e[k];
+      e.wrench.angular(k) = derived[static_cast<std::size_t>(s)]->e[3 + k];
     }
     external.push_back(e);
   }
+  for (const NodeContact* f : free) {
+    acting.push_back(f);
+    external.push_back(appliedWrench<S>(*f));
+  }
   rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>(external));
   const int m = arriving != nullptr ? arriving->contact->components : 0;
-  const int sources = 3 * n + m + 1;
-  ws.ext_a.resize(2);
-  ws.ext_a_rate.resize(2);
-  ws.ext_b.resize(2);
-  externalMaps(model, *carrier, dd, ws.ext_a[0], ws.ext_a_rate[0], ws.ext_b[0]);
-  if (arriving != nullptr) {
-    externalMaps(model, *arriving, dd, ws.ext_a[1], ws.ext_a_rate[1], ws.ext_b[1]);
+  const int sources = nw + m + 1;
+  ws.ext_a.resize(acting.size());
+  ws.ext_a_rate.resize(acting.size());
+  ws.ext_b.resize(acting.size());
+  for (std::size_t c = 0; c < acting.size(); ++c) {
+    externalMaps(model, *acting[c], dd, ws.ext_a[c], ws.ext_a_rate[c], ws.ext_b[c]);
   }
-  // D (n x sources, value and tangent): the rnea's partials plus the chain through the wrenches
-  // (A = -ext_a's value, its rate the tangent).
-  Eigen::MatrixXd dv(n, sources), dt(n, sources);
+  // D (n x sources, value and tangent): the rnea's partials (a free contact's: its own A) plus
+  // the chain through the supports' wrenches (A = ext_a's value, its rate the tangent).
+  Eigen::MatrixXd &dv = ws.total, &dt = ws.total_rate;
+  dv.resize(n, sources);
+  dt.resize(n, sources);
   for (int j = 0; j < sources; ++j) {
     for (int i = 0; i < n; ++i) {
-      S acc(0.0);
-      if (j < n) {
-        acc = dd.dtau_dq(i, j);
-      } else if (j < 2 * n) {
-        acc = dd.dtau_dv(i, j - n);
-      } else if (j < 3 * n) {
-        acc = dd.dtau_da(i, j - 2 * n);
+      double val = 0.0, tan = 0.0;
+      if (j < 3 * n) {
+        const S& acc = j < n ? dd.dtau_dq(i, j)
+                             : (j < 2 * n ? dd.dtau_dv(i, j - n) : dd.dtau_da(i, j - 2 * n));
+        val = valueOf(acc);
+        tan = tangentOf(acc);
+      } else if (j < nw) {
+        const auto c = static_cast<std::size_t>(supports + (j - 3 * n) / 6);
+        val = ws.ext_a[c](i, (j - 3 * n) % 6);
+        tan = ws.ext_a_rate[c](i, (j - 3 * n) % 6);
       }
-      double val = valueOf(acc), tan = tangentOf(acc);
-      for (int s = 0; s < (arriving != nullptr ? 2 : 1); ++s) {
-        const Wrench6<S>& de = (s == 0 ? sc : sb).de[static_cast<std::size_t>(j)];
+      for (int s = 0; s < supports; ++s) {
+        const Wrench6<S>& de =
+            derived[static_cast<std::size_t>(s)]->de[static_cast<std::size_t>(j)];
         const Eigen::MatrixXd& av = ws.ext_a[static_cast<std::size_t>(s)];
         const Eigen::MatrixXd& ar = ws.ext_a_rate[static_cast<std::size_t>(s)];
         for (int k = 0; k < 6; ++k) {
@@ -622,7 +680,12 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
   for (int i = 0; i < n; ++i) ws.tau(i) = valueOf(dd.tau(i));
   ws.dtau.setZero(n, columns);
   ws.dtau.leftCols(3 * n) = dv.leftCols(3 * n);
-  if (arriving != nullptr) ws.dtau.middleCols(arriving->column, m) = dv.middleCols(3 * n, m);
+  if (arriving != nullptr) ws.dtau.middleCols(arriving->column, m) = dv.middleCols(nw, m);
+  for (int i = 0; i < nf; ++i) {  // w^ enters as w = s w^
+    const NodeContact& f = *free[static_cast<std::size_t>(i)];
+    ws.dtau.middleCols(f.column, f.contact->components) =
+        f.s * dv.middleCols(3 * n + 6 * i, f.contact->components);
+  }
   if constexpr (rates) {
     ws.tau_dot.resize(n);
     for (int i = 0; i < n; ++i) ws.tau_dot(i) = dd.tau(i).tangent;
@@ -632,24 +695,42 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
       if (e > 0) ws.dtau_dot.middleCols(e * n, n) += dv.middleCols((e - 1) * n, n);
     }
     if (arriving != nullptr) {
-      ws.dtau_dot.middleCols(arriving->column, m) = dt.middleCols(3 * n, m);
-      ws.dtau_dot.middleCols(arriving->column + m, m) = dv.middleCols(3 * n, m);
-      ws.dtau_dot.col(arriving->column + 2 * m) = dv.col(3 * n + m);
+      ws.dtau_dot.middleCols(arriving->column, m) = dt.middleCols(nw, m);
+      ws.dtau_dot.middleCols(arriving->column + m, m) = dv.middleCols(nw, m);
+      ws.dtau_dot.col(arriving->column + 2 * m) = dv.col(nw + m);
+    }
+    for (int i = 0; i < nf; ++i) {  // w' = s' w^ + s w^'
+      const NodeContact& f = *free[static_cast<std::size_t>(i)];
+      const int mf = f.contact->components, base = f.column;
+      const auto d_w = dv.middleCols(3 * n + 6 * i, mf),
+                 d_w_rate = dt.middleCols(3 * n + 6 * i, mf);
+      ws.dtau_dot.middleCols(base, mf) = f.s_rate * d_w + f.s * d_w_rate;
+      ws.dtau_dot.middleCols(base + mf, mf) = f.s * d_w;
+      ws.dtau_dot.col(base + 2 * mf) = d_w * f.w;
     }
   }
   // The supports' node contacts: their derived wrenches as the rows read them.
   ws.derived.resize(2);
-  for (int s = 0; s < (arriving != nullptr ? 2 : 1); ++s) {
+  for (int s = 0; s < supports; ++s) {
     NodeContact& nc = s == 0 ? *carrier : *arriving;
-    const DerivedSupport<S>& sup = s == 0 ? sc : sb;
+    const DerivedSupport<S>& sup = *derived[static_cast<std::size_t>(s)];
     RowMajor6Xd& d = ws.derived[static_cast<std::size_t>(s)];
     d.setZero(6, columns);
     for (int j = 0; j < 3 * n; ++j) {
       for (int r = 0; r < 6; ++r) d(r, j) = valueOf(sup.dhat[static_cast<std::size_t>(j)][r]);
     }
+    for (int i = 0; i < nf; ++i) {
+      const NodeContact& f = *free[static_cast<std::size_t>(i)];
+      for (int k = 0; k < f.contact->components; ++k) {
+        for (int r = 0; r < 6; ++r) {
+          d(r, f.column + k) =
+              f.s * valueOf(sup.dhat[static_cast<std::size_t>(3 * n + 6 * i + k)][r]);
+        }
+      }
+    }
     for (int k = 0; k < m; ++k) {
       for (int r = 0; r < 6; ++r) {
-        d(r, arriving->column + k) = valueOf(sup.dhat[static_cast<std::size_t>(3 * n + k)][r]);
+        d(r, arriving->column + k) = valueOf(sup.dhat[static_cast<std::size_t>(nw + k)][r]);
       }
     }
     nc.w.resize(6);
@@ -1535,29 +1616,13 @@ class AnalyticGridResidual final : public LabelledBlock {
 
 }  // namespace
 
-// A free base's interval (freeBaseNodeDynamics): "" when the contacts in their phase there are
-// its carrier and at most the support arriving in its transfer, on a model without mimic joints;
-// else why not.
+// A free base's interval (freeBaseNodeDynamics): "" on a model without mimic joints; else why
+// not.
 std::string freeBaseSupport(const Problem& problem, int interval) {
-  const std::string at = "interval " + std::to_string(interval);
   if (problem.model().hasMimicJoints()) {
-    return at +
+    return "interval " + std::to_string(interval) +
            ": a free base on a model with mimic joints (its derived support wrenches are "
            "differentiated with Jets there)";
-  }
-  std::vector<char> active(problem.contacts().size(), 0);
-  for (const ExtraContact& c : problem.contacts()) {
-    active[static_cast<std::size_t>(c.index)] = c.activeOn(interval) ? 1 : 0;
-  }
-  const Problem::SupportRoles roles = problem.supportRoles(active);
-  for (const ExtraContact& c : problem.contacts()) {
-    if (active[static_cast<std::size_t>(c.index)] == 0) continue;
-    if (c.index != roles.carrier && c.index != roles.arriving) {
-      return at + ": the contact at '" +
-             problem.model().frames()[static_cast<std::size_t>(c.frame)].name +
-             "' is in its phase without carrying the base or taking its load over (a free "
-             "contact on a free base: differentiated with Jets there)";
-    }
   }
   return {};
 }
