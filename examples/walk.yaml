@@ -1,28 +1,28 @@
-# A walk of four steps (issue 30, work in progress) on the HRP-2-like model with a free base (docs/method.md,
-# section 7, "A free base"): the pelvis floats, and the feet are `support` contacts, each window a
-# stance. Left, right, left, right: each step lifts a foot, swings it 2-6 cm above the ground and
-# lands it 10 cm further on, ending with the feet side by side 30 cm ahead of where they started.
-# In double support the load passes from the foot about to lift to the one that landed (the
+# A walk of four steps on the HRP-2-like model with a free base (docs/method.md, section 7, "A
+# free base"): the pelvis floats, and the feet are `support` contacts, each window a stance.
+# Left, right, left, right: each step lifts a foot, swings it 2-6 cm above the ground and lands it
+# 10 cm further on, ending with the feet side by side 30 cm ahead of where they started. In
+# double support the load passes from the foot about to lift to the one that landed (the
 # transfer ramp); in single support the stance foot carries all of it. Every foot's wrench is
 # certified in its friction cone, above its minimum normal force and with its centre of pressure
-# in its sole, and every held foot within 3 mm and 0.005 rad of its footprint, while it is down.
-#   sipline plan bench/walk/walk.yaml --out out/walk
-# NOT YET CERTIFIED (issue 30): with the defaults it stops at the solver's 600 s time limit with
-# 2373 of 2375 certificate entries proven; the two left are the left sole's frame_box row just
-# after its first lift-off, where the foot dips 3 mm below the 5 mm allowance
-# (docs/reproduction.md, "A walk on a free base"). It moves to examples/ when it certifies.
+# in its sole, and every held foot within 3 mm and 0.005 rad of its footprint while it is down.
+#   sipline plan examples/walk.yaml --out out/walk
+# Certified with the default solver settings: converged_certified, 2375 of 2375 entries proven,
+# 7 outer iterations, 165 s wall / 90 s CPU on 2 shared cores (docs/reproduction.md, "A walk on a
+# free base").
 # The timeline, 36 knot spans (h = T / 36): double support [0, 4h], left swing to 8h, double
 # support to 12h, right swing to 16h, double support to 20h, left swing to 24h, double support to
-# 28h, right swing to 32h, double support to the end (each hand-over 4 spans, the spline order
-# less one; each swing 4: a quartic B-spline bump needs about that many spans to rise and fall
-# between two held soles).
+# 28h, right swing to 32h, double support to the end. The spline is cubic (order 4): a cubic
+# B-spline basis function spans exactly 4 knot spans, so a swing of 4 spans can rise and fall
+# while both neighbouring stances stay flat (with order 5 every basis function reaches into a
+# stance, and the swing sole dipped below the ground next to its lift-off: 2373 of 2375 proven).
 robot:
-  urdf: ../../models/hrp2_like.urdf
+  urdf: ../models/hrp2_like.urdf
   free_base: BODY                  # the pelvis; the world frame is the right sole at the start
 
 spline:
-  order: 5
-  control_points: 40        # 36 knot spans
+  order: 4
+  control_points: 39        # 36 knot spans
   knots: uniform
 
 duration: {min: 4.0, max: 10.0, initial: 7.0}   # s
