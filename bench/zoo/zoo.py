@@ -248,6 +248,25 @@ def hrp2_kick(rng: random.Random, models: str) -> tuple[Problem, Params]:
 
 # --- arm7 (models/arm7.urdf): tests/sip/data/arm7_reach.yaml, examples/reach_around.yaml ---
 
+def hrp2_walk(rng: random.Random, models: str) -> tuple[Problem, Params]:
+    """examples/walk.yaml (four steps on a free base) with a drawn step length, swing height and
+    stance width; its seed postures (drawn for 10 cm steps) kept."""
+    length = uniform(rng, 0.08, 0.12)       # walk.yaml: 0.10 m per step
+    height = uniform(rng, 0.03, 0.05)       # walk.yaml: 0.04 m (+- 0.02) at mid-swing
+    width = uniform(rng, 0.11, 0.13)        # walk.yaml: 0.12 m between the soles' lanes
+    p: Problem = yaml.safe_load((REPO / "examples" / "walk.yaml").read_text())
+    p["robot"]["urdf"] = f"{models}/hrp2_like.urdf"
+    for c in p["contacts"]:
+        target = c["target"]
+        if isinstance(target, dict):  # a footprint n steps ahead, in its lane
+            x, y, z = target["position"]
+            target["position"] = [round(round(x / 0.10) * length, 4), width if y > 0 else 0.0, z]
+    for a in p["constraints"]["at_instants"]:
+        a["position"][2] = height
+    return {**p, **standard_sections()}, {"step_length": length, "swing_height": height,
+                                          "width": width}
+
+
 def arm7_reach(rng: random.Random, models: str) -> tuple[Problem, Params]:
     start = {"joint2": uniform(rng, -0.39, -0.21), "joint4": uniform(rng, -2.4, -1.6),
              "joint6": uniform(rng, 1.3, 1.9)}   # arm7_reach.yaml: -0.3, -2.0, 1.6
@@ -488,6 +507,7 @@ FAMILIES: dict[str, tuple[Family, int, str]] = {
     "hrp2_step": (hrp2_step, 6, "examples/step.yaml"),
     "hrp2_lean": (hrp2_lean, 6, "examples/lean_reach.yaml"),
     "hrp2_kick": (hrp2_kick, 7, "examples/kick.yaml"),
+    "hrp2_walk": (hrp2_walk, 3, "examples/walk.yaml"),
     "arm7_reach": (arm7_reach, 8, "tests/sip/data/arm7_reach.yaml"),
     "arm7_reach_around": (arm7_reach_around, 7, "examples/reach_around.yaml"),
     "g1_squat": (g1_squat, 8, "examples/squat.yaml on models/g1_like.urdf"),
