@@ -52,6 +52,7 @@ def _model_state(model):
     frames = [(f["name"], f["parent"], f["translation"].tolist(), f["rotation"].tolist())
               for f in model.summary()["added_frames"]]
     state = _state("Model", urdf=urdf, root=root, source=model.source, frames=frames,
+                   free_base=bool(getattr(model, "_urdf_free_base", False)),
                    fingerprint=_fingerprint(model))
     # Refused now rather than where it is unpickled: a model its URDF and frames do not give
     # back (a problem's model with a payload or a mass scale).
@@ -78,7 +79,7 @@ def _model_from(state):
     source = state["source"]
     if os.path.isfile(source) and pathlib.Path(source).read_bytes() == state["urdf"]:
         urdf = source  # the same file here: keep its path (messages, meshes)
-    model = _s.Model.from_urdf(urdf, state["root"])
+    model = _s.Model.from_urdf(urdf, state["root"], free_base=state.get("free_base", False))
     for name, parent, translation, rotation in state["frames"]:
         model.add_frame(name, parent, xyz=translation, rotation=rotation)
     return model

@@ -29,8 +29,10 @@ void bindSip(py::module_& m);
 void bindMotion(py::module_& m);  // motion_bindings.cpp: motions planned elsewhere
 
 // A Python sipline.Model owning `model`, remembering the URDF (a path, whose file is read, or
-// the XML text) and root link it was read with: what its pickle holds (sipline/_travel.py).
-py::object modelObject(Model model, const std::string& urdf, const std::string& root_link);
+// the XML text), root link and base (fixed or free) it was read with: what its pickle holds
+// (sipline/_travel.py).
+py::object modelObject(Model model, const std::string& urdf, const std::string& root_link,
+                       bool free_base = false);
 
 // A float64 array of shape (n,) or (k, n) as rows of a row-major matrix, checked: the shape
 // (ValueError "where: name must have shape (n,) or (k, n) with n = ..., got (...)") and every

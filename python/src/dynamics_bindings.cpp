@@ -323,7 +323,8 @@ py::object onRigorous(const py::handle& q, const char* where, F&& f) {
 
 }  // namespace
 
-py::object modelObject(Model model, const std::string& urdf, const std::string& root_link) {
+py::object modelObject(Model model, const std::string& urdf, const std::string& root_link,
+                       bool free_base) {
   py::object o = py::cast(std::make_shared<Model>(std::move(model)));
   std::string text = urdf;
   const auto first = urdf.find_first_not_of(" \t\r\n");
@@ -333,6 +334,7 @@ py::object modelObject(Model model, const std::string& urdf, const std::string& 
   }
   o.attr("_urdf_text") = py::bytes(text);
   o.attr("_urdf_root") = root_link;
+  o.attr("_urdf_free_base") = free_base;
   return o;
 }
 
@@ -352,12 +354,19 @@ ModelClass bindModel(py::module_& m) {
   c.def_static(
        "from_urdf",
        // A path (str or os.PathLike) or the XML text itself.
-       [](const std::filesystem::path& urdf, const std::string& root_link) {
-         return modelObject(Model::fromUrdf(urdf.string(), root_link), urdf.string(), root_link);
+       [](const std::filesystem::path& urdf, const std::string& root_link, bool free_base) {
+         return modelObject(Model::fromUrdf(urdf.string(), root_link,
+                                            free_base ? Model::Base::free : Model::Base::fixed),
+                            urdf.string(), root_link, free_base);
        },
-       py::arg("urdf"), py::arg("root_link") = "",
+       py::arg("urdf"), py::arg("root_link") = "", py::kw_only(), py::arg("free_base") = false,
        "From a URDF file path or XML text, re-rooted at root_link (empty: the URDF's root). "
+       "free_base=True: a floating base at root_link (empty: the URDF's floating joint's child, "
+       "else its root link), six unactuated coordinates base_x, base_y, base_z, base_yaw, "
+       "base_pitch, base_roll first (docs/method.md, section 7, \"A free base\"). "
        "Bad input: ValueError naming the file and the link or joint.")
+      .def_property_readonly("free_base", &Model::hasFreeBase,
+                             "Whether the model floats on the six base coordinates.")
       .def_property_readonly("nq", &Model::nq,
                              "Generalized coordinates (nv: the same, no quaternions).")
       .def_property_readonly("nv", &Model::nv,

@@ -49,7 +49,9 @@ void bindReading(ProblemClass& p) {
       .def_property_readonly(
           "model",
           [](const Problem& pr) {
-            return modelObject(pr.model(), pr.spec().robot.urdf, pr.spec().robot.root_link);
+            const sip::RobotSpec& r = pr.spec().robot;
+            return modelObject(pr.model(), r.urdf, r.free_base ? r.base_link : r.root_link,
+                               r.free_base);
           },
           "A copy of the problem's model (its robot.frames included): frames added to it do not "
           "change the problem (declare them under robot.frames).")

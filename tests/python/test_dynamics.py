@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import sipline
-from conftest import MODELS
+from conftest import MODELS, SIP_DATA
 
 G = 9.81
 L1, LC1, M1, I1 = 0.6, 0.3, 2.0, 0.06
@@ -28,6 +28,37 @@ def closed_form_tau(q, v, a):
     g2 = M2 * LC2 * G * np.cos(q[0] + q[1])
     return np.array([m11 * a[0] + m12 * a[1] - h * (2 * v[0] * v[1] + v[1]**2) + g1,
                      m12 * a[0] + m22 * a[1] + h * v[0]**2 + g2])
+
+
+def test_model_with_a_free_base():
+    """free_base=True: six unactuated coordinates first, the base placed by them in the world;
+    remembered by a pickle and by a free-base problem's model."""
+    import pickle
+
+    path = str(MODELS / "hrp2_like.urdf")
+    fixed = sipline.Model.from_urdf(path, "BODY")
+    free = sipline.Model.from_urdf(path, "BODY", free_base=True)
+    assert not fixed.free_base and free.free_base
+    assert free.nv == fixed.nv + 6
+    assert free.joint_names[:6] == ["base_x", "base_y", "base_z", "base_yaw", "base_pitch",
+                                    "base_roll"]
+    assert free.joint_names[6:] == fixed.joint_names
+    # At rest with the base 1 m up, nothing holds the robot but its base: the base's vertical
+    # generalized force carries the whole weight, the yaw none.
+    q = np.zeros(free.nv)
+    q[2] = 1.0
+    tau = sipline.rnea(free, q, np.zeros(free.nv), np.zeros(free.nv))
+    assert tau[2] == pytest.approx(free.total_mass * G, rel=1e-3)
+    assert abs(tau[3]) < 1e-9
+    again = pickle.loads(pickle.dumps(free))
+    assert again.free_base and again.joint_names == free.joint_names
+    np.testing.assert_array_equal(
+        sipline.rnea(again, q, np.zeros(free.nv), np.zeros(free.nv)), tau)
+    with pytest.raises(TypeError):
+        sipline.Model.from_urdf(path, "BODY", True)  # keyword only
+    squat = sipline.Problem.load(str(SIP_DATA / "free_base_squat.yaml")).model
+    assert squat.free_base and squat.joint_names[:6] == free.joint_names[:6]
+    assert pickle.loads(pickle.dumps(squat)).free_base
 
 
 def tip_position(q):
