@@ -174,8 +174,12 @@ TEST(FreeBase, RolesAndTheTransferRampAreZeroAtTouchDownAndOneAtLiftOff) {
   const BSpline s = p.contactSpline(p.initialGuess());
   for (double u = 0.0; u <= 1.0; u += 0.01) {
     const double sigma = s.evaluate(u, 0)[left.ramp_row];
-    if (u <= 0.2) EXPECT_NEAR(sigma, 0.0, 1e-15) << u;
-    if (u >= 0.6) EXPECT_NEAR(sigma, 1.0, 1e-15) << u;
+    if (u <= 0.2) {
+      EXPECT_NEAR(sigma, 0.0, 1e-15) << u;
+    }
+    if (u >= 0.6) {
+      EXPECT_NEAR(sigma, 1.0, 1e-15) << u;
+    }
     EXPECT_GE(sigma, -1e-15);
     EXPECT_LE(sigma, 1.0 + 1e-15);
   }
