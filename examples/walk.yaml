@@ -7,9 +7,8 @@
 # certified in its friction cone, above its minimum normal force and with its centre of pressure
 # in its sole, and every held foot within 3 mm and 0.005 rad of its footprint while it is down.
 #   sipline plan examples/walk.yaml --out out/walk
-# Certified with the default solver settings: converged_certified, 2375 of 2375 entries proven,
-# 72 s CPU (199 s wall on 2 cores shared with other work; docs/reproduction.md, "A walk on a free
-# base").
+# Certified with the default solver settings: 2375 of 2375 entries proven, 54 s CPU (71 s wall on
+# 2 shared cores; docs/reproduction.md, "A walk on a free base").
 # The timeline, 36 knot spans (h = T / 36): double support [0, 4h], left swing to 8h, double
 # support to 12h, right swing to 16h, double support to 20h, left swing to 24h, double support to
 # 28h, right swing to 32h, double support to the end. The spline is cubic (order 4): a cubic
