@@ -408,57 +408,45 @@ struct DerivedSupport {
   std::vector<Wrench6<S>> dhat, de;
 };
 
-// The supports' wrenches from W (the world's wrench on the base without them, and dW: its
-// derivatives w.r.t. its sources, x's q part first): one carrier, hat = X_c^-1 W; or, in a
-// hand-over with the arriving support b (inputs w^, ramp sigma), b's hat = X_b^-1 W + (1 - sigma)
-// w^ at share sigma and the carrier's X_c^-1 (W - sigma X_b w^) at share 1 - sigma (supportWrenches
-// in rows/expressions.hxx).
+// A node input as S: its value, with its rate on Dual<double>.
 template <class S>
-void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrench6<S>& world,
-                    const std::vector<Wrench6<S>>& dworld, const NodeContact& carrier,
-                    const NodeContact* arriving, DerivedSupport<S>& c, DerivedSupport<S>& b) {
-  const int n = model.nv(), m = arriving != nullptr ? arriving->contact->components : 0;
-  const int nw = static_cast<int>(dworld.size());
-  const int sources = nw + m + 1, sig = nw + m;
-  const WorldFrame<S> fc = worldFrame(model, dd, carrier.contact->frame);
-  const Matrix6X<S> jc = frameJacobian(model, dd, carrier.contact->frame);
-  Wrench6<S> zero;
-  zero.fill(S(0.0));
-  c.dhat.assign(static_cast<std::size_t>(sources), zero);
-  c.de.assign(static_cast<std::size_t>(sources), zero);
-  if (arriving == nullptr) {
-    c.hat = toFrame(fc, world);
-    c.factor = S(1.0);
-    for (int j = 0; j < nw; ++j) {
-      Wrench6<S>& d = c.dhat[static_cast<std::size_t>(j)];
-      d = toFrame(fc, dworld[static_cast<std::size_t>(j)]);
-      if (j < n) {
-        const Wrench6<S> dq = dToFrame(fc, world, jc.col(j));
-        for (int k = 0; k < 6; ++k) d[k] += dq[k];
-      }
-    }
-    c.e = c.hat;
-    c.de = c.dhat;
-    return;
-  }
-  const WorldFrame<S> fb = worldFrame(model, dd, arriving->contact->frame);
-  const Matrix6X<S> jb = frameJacobian(model, dd, arriving->contact->frame);
-  b.dhat.assign(static_cast<std::size_t>(sources), zero);
-  b.de.assign(static_cast<std::size_t>(sources), zero);
-  Wrench6<S> w = zero;
-  for (int k = 0; k < m; ++k) {
-    if constexpr (std::is_same_v<S, double>) {
-      w[k] = arriving->w(k);
-    } else {
-      w[k] = S(arriving->w(k), arriving->w_rate(k));
-    }
-  }
-  S sigma;
+S seeded(double value, double rate) {
   if constexpr (std::is_same_v<S, double>) {
-    sigma = arriving->sigma;
+    (void)rate;
+    return value;
   } else {
-    sigma = S(arriving->sigma, arriving->sigma_rate);
+    return S(value, rate);
   }
+}
+
+// A lone carrier c: hat = X_c^-1 W, its derivatives those of W's sources through X_c^-1 and, for
+// q, X_c's own (dToFrame).
+template <class S>
+void deriveCarrier(const WorldFrame<S>& fc, const Matrix6X<S>& jc, int n, const Wrench6<S>& world,
+                   const std::vector<Wrench6<S>>& dworld, DerivedSupport<S>& c) {
+  c.hat = toFrame(fc, world);
+  c.factor = S(1.0);
+  for (std::size_t j = 0; j < dworld.size(); ++j) {
+    Wrench6<S>& d = c.dhat[j];
+    d = toFrame(fc, dworld[j]);
+    if (static_cast<int>(j) < n) {
+      const Wrench6<S> dq = dToFrame(fc, world, jc.col(static_cast<Eigen::Index>(j)));
+      for (int k = 0; k < 6; ++k) d[k] += dq[k];
+    }
+  }
+  c.e = c.hat;
+  c.de = c.dhat;
+}
+
+// The hats of a hand-over and their derivatives: b's X_b^-1 W + (1 - sigma) w^, the carrier's
+// X_c^-1 (W - sigma X_b w^), through W's sources, the soles' placements (q), w^ and sigma
+// (sources nw + k and nw + m).
+template <class S>
+void handOverHats(const WorldFrame<S>& fc, const Matrix6X<S>& jc, const WorldFrame<S>& fb,
+                  const Matrix6X<S>& jb, int n, const Wrench6<S>& world,
+                  const std::vector<Wrench6<S>>& dworld, const Wrench6<S>& w, const S& sigma, int m,
+                  DerivedSupport<S>& c, DerivedSupport<S>& b) {
+  const auto nw = static_cast<int>(dworld.size());
   const S one(1.0), one_less = one - sigma, minus_sigma = S(0.0) - sigma;
   const Wrench6<S> gb = toWorld(fb, w);
   const Wrench6<S> h = combine(one, world, minus_sigma, gb);
@@ -481,7 +469,8 @@ void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrenc
     }
   }
   for (int k = 0; k < m; ++k) {
-    Wrench6<S> unit = zero;
+    Wrench6<S> unit;
+    unit.fill(S(0.0));
     unit[k] = S(1.0);
     b.dhat[static_cast<std::size_t>(nw + k)][k] = one_less;
     const Wrench6<S> g = toFrame(fc, toWorld(fb, unit));
@@ -489,26 +478,65 @@ void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrenc
   }
   const Wrench6<S> gc = toFrame(fc, gb);
   for (int r = 0; r < 6; ++r) {
-    b.dhat[static_cast<std::size_t>(sig)][r] = S(0.0) - w[r];
-    c.dhat[static_cast<std::size_t>(sig)][r] = S(0.0) - gc[r];
+    b.dhat[static_cast<std::size_t>(nw + m)][r] = S(0.0) - w[r];
+    c.dhat[static_cast<std::size_t>(nw + m)][r] = S(0.0) - gc[r];
   }
+}
+
+// The shares: e = factor * hat (sigma for b, 1 - sigma for the carrier) and de, with the
+// factors' own sigma-derivatives (source `sig`).
+template <class S>
+void applyShares(const S& sigma, int sig, DerivedSupport<S>& c, DerivedSupport<S>& b) {
+  const S one_less = S(1.0) - sigma;
   b.factor = sigma;
   c.factor = one_less;
   for (int r = 0; r < 6; ++r) {
     b.e[r] = sigma * b.hat[r];
     c.e[r] = one_less * c.hat[r];
   }
-  for (int j = 0; j < sources; ++j) {
-    const auto jj = static_cast<std::size_t>(j);
+  for (std::size_t j = 0; j < c.dhat.size(); ++j) {
     for (int r = 0; r < 6; ++r) {
-      b.de[jj][r] = sigma * b.dhat[jj][r];
-      c.de[jj][r] = one_less * c.dhat[jj][r];
+      b.de[j][r] = sigma * b.dhat[j][r];
+      c.de[j][r] = one_less * c.dhat[j][r];
     }
   }
-  for (int r = 0; r < 6; ++r) {  // the shares' own sigma-derivatives
+  for (int r = 0; r < 6; ++r) {
     b.de[static_cast<std::size_t>(sig)][r] += b.hat[r];
     c.de[static_cast<std::size_t>(sig)][r] -= c.hat[r];
   }
+}
+
+// The supports' wrenches from W (the world's wrench on the base without them, and dW: its
+// derivatives w.r.t. its sources, x's q part first): one carrier, hat = X_c^-1 W; or, in a
+// hand-over with the arriving support b (inputs w^, ramp sigma), b's hat = X_b^-1 W + (1 - sigma)
+// w^ at share sigma and the carrier's X_c^-1 (W - sigma X_b w^) at share 1 - sigma
+// (supportWrenches in rows/expressions.hxx).
+template <class S>
+void deriveSupports(const Model& model, const DerivativeData<S>& dd, const Wrench6<S>& world,
+                    const std::vector<Wrench6<S>>& dworld, const NodeContact& carrier,
+                    const NodeContact* arriving, DerivedSupport<S>& c, DerivedSupport<S>& b) {
+  const int n = model.nv(), m = arriving != nullptr ? arriving->contact->components : 0;
+  const int nw = static_cast<int>(dworld.size());
+  const auto sources = static_cast<std::size_t>(nw + m + 1);
+  const WorldFrame<S> fc = worldFrame(model, dd, carrier.contact->frame);
+  const Matrix6X<S> jc = frameJacobian(model, dd, carrier.contact->frame);
+  Wrench6<S> zero;
+  zero.fill(S(0.0));
+  c.dhat.assign(sources, zero);
+  c.de.assign(sources, zero);
+  if (arriving == nullptr) {
+    deriveCarrier(fc, jc, n, world, dworld, c);
+    return;
+  }
+  b.dhat.assign(sources, zero);
+  b.de.assign(sources, zero);
+  Wrench6<S> w = zero;
+  for (int k = 0; k < m; ++k) w[k] = seeded<S>(arriving->w(k), arriving->w_rate(k));
+  const S sigma = seeded<S>(arriving->sigma, arriving->sigma_rate);
+  const WorldFrame<S> fb = worldFrame(model, dd, arriving->contact->frame);
+  const Matrix6X<S> jb = frameJacobian(model, dd, arriving->contact->frame);
+  handOverHats(fc, jc, fb, jb, n, world, dworld, w, sigma, m, c, b);
+  applyShares(sigma, nw + m, c, b);
 }
 
 template <class S>
@@ -538,59 +566,45 @@ ExternalWrench<S> appliedWrench(const NodeContact& nc) {
   return e;
 }
 
-// The free base's node dynamics, on S = double (tau and its derivatives) or Dual<double> (with
-// d tau / dt): rnea with the free contacts (in phase, neither carrying nor taking the load over)
-// but without the supports gives W and dW (w.r.t. x and the free contacts' applied wrenches);
-// the supports' wrenches follow (deriveSupports); rnea with them too gives tau and d tau / dx at
-// fixed wrenches, and A = d tau / d e per contact (externalMaps), so D = d tau/dx|_e + sum A de/dx
-// (a free contact's source: its own A, plus the supports' through W). On Dual<double> D's
-// tangents are the exact time derivatives (every input seeded with its rate), and d/dx_e (d tau /
-// dt) = D_e' + D_(e-1) as in dualNodeDynamics; a free contact's columns follow from D w.r.t. its
-// applied wrench w = s w^ as contactColumns' from A. The supports' node contacts get their derived
-// wrench (w, s and `derived`); the arriving one's input columns hold d tau / d w^, d tau' / d w^',
-// and d tau' / d sigma' in its s' column (s_rate = sigma'), which the duration's chain rule reads
-// (nodeWrenchColumns).
-template <class S>
-void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
-                          std::vector<NodeContact>& contacts, int columns, NodeWorkspace& ws) {
-  constexpr bool rates = !std::is_same_v<S, double>;
-  const Model& model = p.model();
-  const int n = p.numJoints();
-  std::vector<char> active(p.contacts().size(), 0);
-  for (const NodeContact& nc : contacts) active[static_cast<std::size_t>(nc.contact->index)] = 1;
-  const Problem::SupportRoles roles = p.supportRoles(active);
+// A free-base node's contacts by role: the carrier, the arriving support (or nullptr), and the
+// free contacts (in phase, neither carrying nor taking the load over).
+struct NodeRoles {
   NodeContact* carrier = nullptr;
   NodeContact* arriving = nullptr;
   std::vector<NodeContact*> free;
+};
+
+NodeRoles nodeRoles(const Problem& p, std::vector<NodeContact>& contacts) {
+  std::vector<char> active(p.contacts().size(), 0);
+  for (const NodeContact& nc : contacts) active[static_cast<std::size_t>(nc.contact->index)] = 1;
+  const Problem::SupportRoles roles = p.supportRoles(active);
+  NodeRoles r;
   for (NodeContact& nc : contacts) {
     if (nc.contact->index == roles.carrier) {
-      carrier = &nc;
+      r.carrier = &nc;
     } else if (nc.contact->index == roles.arriving) {
-      arriving = &nc;
+      r.arriving = &nc;
     } else {
-      free.push_back(&nc);
+      r.free.push_back(&nc);
     }
   }
-  if (carrier == nullptr) throw std::logic_error("freeBaseNodeDynamics: no support carries");
-  VectorX<S> q(n), v(n), a(n);
-  for (int j = 0; j < n; ++j) {
-    if constexpr (rates) {
-      q(j) = S(x[0](j), x[1](j));
-      v(j) = S(x[1](j), x[2](j));
-      a(j) = S(x[2](j), x[3](j));
-    } else {
-      q(j) = x[0](j);
-      v(j) = x[1](j);
-      a(j) = x[2](j);
-    }
-  }
-  DerivativeData<S>& dd = derivativeData<S>(ws);
+  if (r.carrier == nullptr) throw std::logic_error("freeBaseNodeDynamics: no support carries");
+  return r;
+}
+
+// The first rnea, with the free contacts acting but not the supports: W and its derivatives
+// w.r.t. its sources, x's first three parts (3 n), then each free contact's applied wrench (6:
+// W = ... - X_f w_f).
+template <class S>
+void worldWrench(const Model& model, DerivativeData<S>& dd, const std::array<VectorX<S>, 3>& qva,
+                 const std::vector<NodeContact*>& free, Wrench6<S>& world,
+                 std::vector<Wrench6<S>>& dworld) {
+  const int n = model.nv();
   std::vector<ExternalWrench<S>> external;
   for (const NodeContact* f : free) external.push_back(appliedWrench<S>(*f));
-  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>(external));
-  const int nf = static_cast<int>(free.size()), nw = 3 * n + 6 * nf;
-  Wrench6<S> world;
-  std::vector<Wrench6<S>> dworld(static_cast<std::size_t>(nw));
+  rneaDerivatives(model, dd, qva[0], qva[1], qva[2], std::span<const ExternalWrench<S>>(external));
+  const auto nf = static_cast<int>(free.size());
+  dworld.resize(static_cast<std::size_t>(3 * n + 6 * nf));
   for (int r = 0; r < 6; ++r) {
     world[r] = r < 3 ? dd.root_wrench.linear(r) : dd.root_wrench.angular(r - 3);
     for (int k = 0; k < n; ++k) {
@@ -599,7 +613,7 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
       dworld[static_cast<std::size_t>(2 * n + k)][r] = dd.dwrench_da(r, k);
     }
   }
-  for (int i = 0; i < nf; ++i) {  // W = ... - X_f w_f
+  for (int i = 0; i < nf; ++i) {
     const WorldFrame<S> ff =
         worldFrame(model, dd, free[static_cast<std::size_t>(i)]->contact->frame);
     for (int k = 0; k < 6; ++k) {
@@ -612,40 +626,45 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
       }
     }
   }
-  DerivedSupport<S> sc, sb;
-  deriveSupports(model, dd, world, dworld, *carrier, arriving, sc, sb);
-  // The second rnea: the supports (carrier, arriving) and the free contacts, in that order.
-  std::vector<const NodeContact*> acting{carrier};
-  std::vector<const DerivedSupport<S>*> derived{&sc};
-  if (arriving != nullptr) {
-    acting.push_back(arriving);
-    derived.push_back(&sb);
-  }
-  const auto supports = static_cast<int>(acting.size());
-  external.clear();
-  for (int s = 0; s < supports; ++s) {
-    ExternalWrench<S> e{acting[static_cast<std::size_t>(s)]->contact->frame, {}};
+}
+
+// The second rnea, with the supports' wrenches (carrier, arriving) and the free contacts acting,
+// and each one's maps (externalMaps, in that order into ws.ext_a ...).
+template <class S>
+void actingRnea(const Model& model, DerivativeData<S>& dd, const std::array<VectorX<S>, 3>& qva,
+                const NodeRoles& roles, const std::vector<const DerivedSupport<S>*>& derived,
+                NodeWorkspace& ws) {
+  std::vector<const NodeContact*> acting{roles.carrier};
+  if (roles.arriving != nullptr) acting.push_back(roles.arriving);
+  std::vector<ExternalWrench<S>> external;
+  for (std::size_t s = 0; s < acting.size(); ++s) {
+    ExternalWrench<S> e{acting[s]->contact->frame, {}};
     for (int k = 0; k < 3; ++k) {
-      e.wrench.linear(k) = derived[static_cast<std::size_t>(s)]->e[k];
-      e.wrench.angular(k) = derived[static_cast<std::size_t>(s)]->e[3 + k];
+      e.wrench.linear(k) = derived[s]->e[k];
+      e.wrench.angular(k) = derived[s]->e[3 + k];
     }
     external.push_back(e);
   }
-  for (const NodeContact* f : free) {
+  for (const NodeContact* f : roles.free) {
     acting.push_back(f);
     external.push_back(appliedWrench<S>(*f));
   }
-  rneaDerivatives(model, dd, q, v, a, std::span<const ExternalWrench<S>>(external));
-  const int m = arriving != nullptr ? arriving->contact->components : 0;
-  const int sources = nw + m + 1;
+  rneaDerivatives(model, dd, qva[0], qva[1], qva[2], std::span<const ExternalWrench<S>>(external));
   ws.ext_a.resize(acting.size());
   ws.ext_a_rate.resize(acting.size());
   ws.ext_b.resize(acting.size());
   for (std::size_t c = 0; c < acting.size(); ++c) {
     externalMaps(model, *acting[c], dd, ws.ext_a[c], ws.ext_a_rate[c], ws.ext_b[c]);
   }
-  // D (n x sources, value and tangent): the rnea's partials (a free contact's: its own A) plus
-  // the chain through the supports' wrenches (A = ext_a's value, its rate the tangent).
+}
+
+// D = d tau / d(sources), value ws.total and tangent ws.total_rate: the second rnea's partials
+// (a free contact's source: its own A) plus A de through the supports' wrenches (A = ext_a's
+// value, its rate the tangent).
+template <class S>
+void totalDerivatives(const DerivativeData<S>& dd, int n, int nw, int sources,
+                      const std::vector<const DerivedSupport<S>*>& derived, NodeWorkspace& ws) {
+  const auto supports = static_cast<int>(derived.size());
   Eigen::MatrixXd &dv = ws.total, &dt = ws.total_rate;
   dv.resize(n, sources);
   dt.resize(n, sources);
@@ -676,61 +695,83 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
       dt(i, j) = tan;
     }
   }
+}
+
+// tau and d tau / d(node columns) from D: x's columns; the arriving support's inputs; a free
+// contact's inputs through w = s w^ (as contactColumns).
+template <class S>
+void storeTorques(const DerivativeData<S>& dd, const NodeRoles& roles, int n, int nw, int columns,
+                  NodeWorkspace& ws) {
+  const Eigen::MatrixXd& dv = ws.total;
   ws.tau.resize(n);
   for (int i = 0; i < n; ++i) ws.tau(i) = valueOf(dd.tau(i));
   ws.dtau.setZero(n, columns);
   ws.dtau.leftCols(3 * n) = dv.leftCols(3 * n);
-  if (arriving != nullptr) ws.dtau.middleCols(arriving->column, m) = dv.middleCols(nw, m);
-  for (int i = 0; i < nf; ++i) {  // w^ enters as w = s w^
-    const NodeContact& f = *free[static_cast<std::size_t>(i)];
+  if (roles.arriving != nullptr) {
+    const int m = roles.arriving->contact->components;
+    ws.dtau.middleCols(roles.arriving->column, m) = dv.middleCols(nw, m);
+  }
+  for (std::size_t i = 0; i < roles.free.size(); ++i) {
+    const NodeContact& f = *roles.free[i];
     ws.dtau.middleCols(f.column, f.contact->components) =
-        f.s * dv.middleCols(3 * n + 6 * i, f.contact->components);
+        f.s * dv.middleCols(3 * n + 6 * static_cast<int>(i), f.contact->components);
   }
-  if constexpr (rates) {
-    ws.tau_dot.resize(n);
-    for (int i = 0; i < n; ++i) ws.tau_dot(i) = dd.tau(i).tangent;
-    ws.dtau_dot.setZero(n, columns);
-    for (int e = 0; e <= 3; ++e) {
-      if (e < 3) ws.dtau_dot.middleCols(e * n, n) += dt.middleCols(e * n, n);
-      if (e > 0) ws.dtau_dot.middleCols(e * n, n) += dv.middleCols((e - 1) * n, n);
-    }
-    if (arriving != nullptr) {
-      ws.dtau_dot.middleCols(arriving->column, m) = dt.middleCols(nw, m);
-      ws.dtau_dot.middleCols(arriving->column + m, m) = dv.middleCols(nw, m);
-      ws.dtau_dot.col(arriving->column + 2 * m) = dv.col(nw + m);
-    }
-    for (int i = 0; i < nf; ++i) {  // w' = s' w^ + s w^'
-      const NodeContact& f = *free[static_cast<std::size_t>(i)];
-      const int mf = f.contact->components, base = f.column;
-      const auto d_w = dv.middleCols(3 * n + 6 * i, mf),
-                 d_w_rate = dt.middleCols(3 * n + 6 * i, mf);
-      ws.dtau_dot.middleCols(base, mf) = f.s_rate * d_w + f.s * d_w_rate;
-      ws.dtau_dot.middleCols(base + mf, mf) = f.s * d_w;
-      ws.dtau_dot.col(base + 2 * mf) = d_w * f.w;
-    }
+}
+
+// tau' and d tau' / d(node columns) from D's value and tangent: d/dx_e = D_e' + D_(e-1) as in
+// dualNodeDynamics; the arriving support's w^ (D'), w^' (D) and sigma' (D_sigma, in its s'
+// column); a free contact's w^ (s' D + s D'), w^' (s D) and s' (D w^).
+void storeTorqueRates(const Eigen::VectorXd& tau_dot, const NodeRoles& roles, int n, int nw,
+                      int columns, NodeWorkspace& ws) {
+  const Eigen::MatrixXd &dv = ws.total, &dt = ws.total_rate;
+  ws.tau_dot = tau_dot;
+  ws.dtau_dot.setZero(n, columns);
+  for (int e = 0; e <= 3; ++e) {
+    if (e < 3) ws.dtau_dot.middleCols(e * n, n) += dt.middleCols(e * n, n);
+    if (e > 0) ws.dtau_dot.middleCols(e * n, n) += dv.middleCols((e - 1) * n, n);
   }
-  // The supports' node contacts: their derived wrenches as the rows read them.
+  if (const NodeContact* b = roles.arriving) {
+    const int m = b->contact->components;
+    ws.dtau_dot.middleCols(b->column, m) = dt.middleCols(nw, m);
+    ws.dtau_dot.middleCols(b->column + m, m) = dv.middleCols(nw, m);
+    ws.dtau_dot.col(b->column + 2 * m) = dv.col(nw + m);
+  }
+  for (std::size_t i = 0; i < roles.free.size(); ++i) {
+    const NodeContact& f = *roles.free[i];
+    const int mf = f.contact->components, base = f.column, src = 3 * n + 6 * static_cast<int>(i);
+    ws.dtau_dot.middleCols(base, mf) =
+        f.s_rate * dv.middleCols(src, mf) + f.s * dt.middleCols(src, mf);
+    ws.dtau_dot.middleCols(base + mf, mf) = f.s * dv.middleCols(src, mf);
+    ws.dtau_dot.col(base + 2 * mf) = dv.middleCols(src, mf) * f.w;
+  }
+}
+
+// The supports' node contacts: their derived wrenches as the rows read them (w, s and
+// `derived`: x's columns, the free contacts' inputs through w = s w^, the arriving one's w^);
+// the arriving one's s' becomes sigma' (its s' column holds d tau' / d sigma').
+template <class S>
+void storeSupports(const NodeRoles& roles, const std::vector<const DerivedSupport<S>*>& derived,
+                   int n, int nw, int columns, NodeWorkspace& ws) {
+  const int m = roles.arriving != nullptr ? roles.arriving->contact->components : 0;
   ws.derived.resize(2);
-  for (int s = 0; s < supports; ++s) {
-    NodeContact& nc = s == 0 ? *carrier : *arriving;
-    const DerivedSupport<S>& sup = *derived[static_cast<std::size_t>(s)];
-    RowMajor6Xd& d = ws.derived[static_cast<std::size_t>(s)];
+  for (std::size_t s = 0; s < derived.size(); ++s) {
+    NodeContact& nc = s == 0 ? *roles.carrier : *roles.arriving;
+    const DerivedSupport<S>& sup = *derived[s];
+    RowMajor6Xd& d = ws.derived[s];
     d.setZero(6, columns);
     for (int j = 0; j < 3 * n; ++j) {
       for (int r = 0; r < 6; ++r) d(r, j) = valueOf(sup.dhat[static_cast<std::size_t>(j)][r]);
     }
-    for (int i = 0; i < nf; ++i) {
-      const NodeContact& f = *free[static_cast<std::size_t>(i)];
+    for (std::size_t i = 0; i < roles.free.size(); ++i) {
+      const NodeContact& f = *roles.free[i];
       for (int k = 0; k < f.contact->components; ++k) {
-        for (int r = 0; r < 6; ++r) {
-          d(r, f.column + k) =
-              f.s * valueOf(sup.dhat[static_cast<std::size_t>(3 * n + 6 * i + k)][r]);
-        }
+        const auto src = static_cast<std::size_t>(3 * n + 6 * static_cast<int>(i) + k);
+        for (int r = 0; r < 6; ++r) d(r, f.column + k) = f.s * valueOf(sup.dhat[src][r]);
       }
     }
     for (int k = 0; k < m; ++k) {
       for (int r = 0; r < 6; ++r) {
-        d(r, arriving->column + k) = valueOf(sup.dhat[static_cast<std::size_t>(nw + k)][r]);
+        d(r, roles.arriving->column + k) = valueOf(sup.dhat[static_cast<std::size_t>(nw + k)][r]);
       }
     }
     nc.w.resize(6);
@@ -738,7 +779,47 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
     nc.s = valueOf(sup.factor);
     nc.derived = &d;
   }
-  if (arriving != nullptr) arriving->s_rate = arriving->sigma_rate;
+  if (roles.arriving != nullptr) roles.arriving->s_rate = roles.arriving->sigma_rate;
+}
+
+// The free base's node dynamics, on S = double (tau and its derivatives) or Dual<double> (with
+// d tau / dt): rnea with the free contacts but without the supports gives W and dW (worldWrench);
+// the supports' wrenches follow (deriveSupports); rnea with them too gives tau and d tau / dx at
+// fixed wrenches and each contact's A = d tau / d e (actingRnea), so D = d tau/dx|_e + sum A
+// de/dx (totalDerivatives). On Dual<double> D's tangents are the exact time derivatives (every
+// input seeded with its rate). The node contacts of the supports get their derived wrenches
+// (storeSupports), which the duration's chain rule and the rows read.
+template <class S>
+void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>& x,
+                          std::vector<NodeContact>& contacts, int columns, NodeWorkspace& ws) {
+  const Model& model = p.model();
+  const int n = p.numJoints();
+  const NodeRoles roles = nodeRoles(p, contacts);
+  std::array<VectorX<S>, 3> qva;  // (q, q', q''), with their rates on Dual<double>
+  for (int e = 0; e < 3; ++e) {
+    qva[static_cast<std::size_t>(e)].resize(n);
+    for (int j = 0; j < n; ++j)
+      qva[static_cast<std::size_t>(e)](j) = seeded<S>(x[e](j), x[e + 1](j));
+  }
+  DerivativeData<S>& dd = derivativeData<S>(ws);
+  Wrench6<S> world;
+  std::vector<Wrench6<S>> dworld;
+  worldWrench(model, dd, qva, roles.free, world, dworld);
+  DerivedSupport<S> sc, sb;
+  deriveSupports(model, dd, world, dworld, *roles.carrier, roles.arriving, sc, sb);
+  std::vector<const DerivedSupport<S>*> derived{&sc};
+  if (roles.arriving != nullptr) derived.push_back(&sb);
+  actingRnea(model, dd, qva, roles, derived, ws);
+  const auto nw = static_cast<int>(dworld.size());
+  const int m = roles.arriving != nullptr ? roles.arriving->contact->components : 0;
+  totalDerivatives(dd, n, nw, nw + m + 1, derived, ws);
+  storeTorques(dd, roles, n, nw, columns, ws);
+  if constexpr (!std::is_same_v<S, double>) {
+    Eigen::VectorXd tau_dot(n);
+    for (int i = 0; i < n; ++i) tau_dot(i) = dd.tau(i).tangent;
+    storeTorqueRates(tau_dot, roles, n, nw, columns, ws);
+  }
+  storeSupports(roles, derived, n, nw, columns, ws);
 }
 
 // The objective's factors at a node (slots from slot[nr]): a joint's d tau / dt or tau (a line of
