@@ -1178,6 +1178,107 @@ Problem::SupportRoles Problem::supportRoles(const std::vector<char>& active) con
   return r;
 }
 
+namespace {
+
+// robot.free_base's supports: planar (a sole carries moments too).
+void checkSupportKinds(const Problem& p) {
+  for (const ExtraContact& c : p.contacts()) {
+    if (c.support && c.type != ContactType::planar) {
+      failAt(p.spec().contacts[static_cast<std::size_t>(c.index)].where,
+             "a support must be a planar contact (a sole: it carries moments too), not a point");
+    }
+  }
+}
+
+// One or two supports in contact on every interval (no flight phase).
+void checkSupportCounts(const Problem& p) {
+  for (int i = 0; i < p.numIntervals(); ++i) {
+    int count = 0;
+    std::string names;
+    for (const ExtraContact& c : p.contacts()) {
+      if (!c.support || !c.activeOn(i)) continue;
+      ++count;
+      names += (names.empty() ? "'" : ", '") + p.contactName(c.index) + "'";
+    }
+    const auto [ua, ub] = p.intervalParameter(i);
+    if (count == 0 || count > 2) {
+      std::ostringstream msg;
+      msg << "robot.free_base: on [" << ua << ", " << ub << "] (fractions of T) "
+          << (count == 0 ? "no support is in contact (flight phases are not supported: a "
+                           "`support: true` contact must hold the robot on every interval)"
+                         : "more than two supports are in contact (" + names + ")");
+      failAt(p.spec().robot.where, msg.str());
+    }
+  }
+}
+
+// Two supports in contact together: one lifts off inside the other's window (a hand-over), or
+// both stay to the end.
+void checkSupportPairs(const Problem& p) {
+  for (const ExtraContact& x : p.contacts()) {
+    for (const ExtraContact& y : p.contacts()) {
+      if (&x == &y || !x.support || !y.support || !(x.start < y.end && y.start < x.end)) continue;
+      const bool x_first = x.end < y.end || (x.end == y.end && x.start <= y.start);
+      if (!x_first) continue;
+      const bool hand_over = x.end < y.end && x.start <= y.start;
+      const bool to_the_end = x.end == 1.0 && y.end == 1.0;
+      if (!hand_over && !to_the_end) {
+        failAt(p.spec().contacts[static_cast<std::size_t>(y.index)].where_window,
+               "supports '" + p.contactName(x.index) + "' and '" + p.contactName(y.index) +
+                   "' are in contact together, but neither hands the load over to the other "
+                   "(one must touch down while the other carries and lift off inside the "
+                   "other's window), nor do both stay to the end");
+      }
+    }
+  }
+}
+
+// The support b takes the load over from (lifts off inside b's window after b touched down), or
+// nullptr; two of them are refused.
+const ExtraContact* handingOver(const Problem& p, const ExtraContact& b) {
+  const ExtraContact* leaving = nullptr;
+  for (const ExtraContact& a : p.contacts()) {
+    if (&a == &b || !a.support) continue;
+    if (a.start < b.end && b.start < a.end && a.end < b.end && a.start <= b.start) {
+      if (leaving != nullptr) {
+        failAt(p.spec().contacts[static_cast<std::size_t>(b.index)].where_window,
+               "support '" + p.contactName(b.index) + "' takes over from two supports ('" +
+                   p.contactName(leaving->index) + "' and '" + p.contactName(a.index) + "')");
+      }
+      leaving = &a;
+    }
+  }
+  return leaving;
+}
+
+// b's transfer ramp over its double support with `leaving` on [t1, t2]: control points 1 where
+// the basis function reaches past t2, else 0 (0.5 when the stretch starts at 0); a stretch of
+// fewer than K - 1 knot spans is refused.
+Eigen::VectorXd transferRamp(const Problem& p, const ExtraContact& b, const ExtraContact& leaving) {
+  const int m = p.numControlPoints(), k = p.splineOrder();
+  const Eigen::VectorXd& knots = p.knots();
+  const double t1 = b.start, t2 = leaving.end;
+  Eigen::VectorXd ramp = Eigen::VectorXd::Zero(m);
+  for (int i = 0; i < m; ++i) {
+    if (knots[i + k] > t2) {
+      ramp[i] = 1.0;
+      if (t1 > 0.0 && knots[i] < t1) {
+        failAt(p.spec().contacts[static_cast<std::size_t>(b.index)].where_window,
+               "the double support of '" + p.contactName(leaving.index) + "' and '" +
+                   p.contactName(b.index) + "' on [" + detail::numberText(t1) + ", " +
+                   detail::numberText(t2) +
+                   "] is too short to hand the weight over smoothly: it needs at least " +
+                   std::to_string(k - 1) + " knot spans (the spline order less one)");
+      }
+    } else if (t1 == 0.0) {
+      ramp[i] = 0.5;
+    }
+  }
+  return ramp;
+}
+
+}  // namespace
+
 // robot.free_base: every interval has one or two supports in contact; a support that lifts off
 // inside another's window hands its load to it over their common stretch, through that one's
 // transfer ramp sigma: control points 1 where the basis function reaches past the lift-off t2,
@@ -1185,81 +1286,14 @@ Problem::SupportRoles Problem::supportRoles(const std::vector<char>& active) con
 // until the touch-down t1 and 1 from t2 on (docs/method.md, section 7, "A free base"). The guess
 // postures' base coordinates follow from the support carrying there.
 void Problem::resolveSupports() {
-  const int m = numControlPoints(), k = splineOrder();
-  for (const ExtraContact& c : contacts_) {
-    if (c.support && c.type != ContactType::planar) {
-      fail(spec_.contacts[static_cast<std::size_t>(c.index)].where,
-           "a support must be a planar contact (a sole: it carries moments too), not a point");
-    }
-  }
-  for (int i = 0; i < numIntervals(); ++i) {
-    int count = 0;
-    std::string names;
-    for (const ExtraContact& c : contacts_) {
-      if (!c.support || !c.activeOn(i)) continue;
-      ++count;
-      names += (names.empty() ? "'" : ", '") + contactName(c.index) + "'";
-    }
-    const auto [ua, ub] = intervalParameter(i);
-    if (count == 0 || count > 2) {
-      std::ostringstream msg;
-      msg << "robot.free_base: on [" << ua << ", " << ub << "] (fractions of T) "
-          << (count == 0 ? "no support is in contact (flight phases are not supported: a "
-                           "`support: true` contact must hold the robot on every interval)"
-                         : "more than two supports are in contact (" + names + ")");
-      fail(spec_.robot.where, msg.str());
-    }
-  }
-  // Two supports in contact together: one lifts off inside the other's window (a hand-over), or
-  // both stay to the end.
-  for (const ExtraContact& x : contacts_) {
-    for (const ExtraContact& y : contacts_) {
-      if (&x == &y || !x.support || !y.support || !(x.start < y.end && y.start < x.end)) continue;
-      const bool x_first = x.end < y.end || (x.end == y.end && x.start <= y.start);
-      if (!x_first) continue;
-      const bool hand_over = x.end < y.end && x.start <= y.start;
-      const bool to_the_end = x.end == 1.0 && y.end == 1.0;
-      if (!hand_over && !to_the_end) {
-        fail(spec_.contacts[static_cast<std::size_t>(y.index)].where_window,
-             "supports '" + contactName(x.index) + "' and '" + contactName(y.index) +
-                 "' are in contact together, but neither hands the load over to the other (one "
-                 "must touch down while the other carries and lift off inside the other's "
-                 "window), nor do both stay to the end");
-      }
-    }
-  }
+  checkSupportKinds(*this);
+  checkSupportCounts(*this);
+  checkSupportPairs(*this);
   for (ExtraContact& b : contacts_) {
     if (!b.support) continue;
-    const ExtraContact* leaving = nullptr;
-    for (const ExtraContact& a : contacts_) {
-      if (&a == &b || !a.support) continue;
-      if (a.start < b.end && b.start < a.end && a.end < b.end && a.start <= b.start) {
-        if (leaving != nullptr) {
-          fail(spec_.contacts[static_cast<std::size_t>(b.index)].where_window,
-               "support '" + contactName(b.index) + "' takes over from two supports ('" +
-                   contactName(leaving->index) + "' and '" + contactName(a.index) + "')");
-        }
-        leaving = &a;
-      }
-    }
+    const ExtraContact* leaving = handingOver(*this, b);
     if (leaving == nullptr) continue;
-    const double t1 = b.start, t2 = leaving->end;
-    b.ramp_points = Eigen::VectorXd::Zero(m);
-    for (int i = 0; i < m; ++i) {
-      if (knots_[i + k] > t2) {
-        b.ramp_points[i] = 1.0;
-        if (t1 > 0.0 && knots_[i] < t1) {
-          fail(spec_.contacts[static_cast<std::size_t>(b.index)].where_window,
-               "the double support of '" + contactName(leaving->index) + "' and '" +
-                   contactName(b.index) + "' on [" + detail::numberText(t1) + ", " +
-                   detail::numberText(t2) +
-                   "] is too short to hand the weight over smoothly: it needs at least " +
-                   std::to_string(k - 1) + " knot spans (the spline order less one)");
-        }
-      } else if (t1 == 0.0) {
-        b.ramp_points[i] = 0.5;
-      }
-    }
+    b.ramp_points = transferRamp(*this, b, *leaving);
     b.ramp_row = 0;  // numbered below
   }
   // The contact spline's rows again: each contact's wrench components, its envelope, its ramp.
@@ -1272,8 +1306,9 @@ void Problem::resolveSupports() {
   // The guesses' base: where the guess is, the carrying support on its target.
   for (auto& [at, q] : guess_postures_) {
     std::vector<char> active(contacts_.size(), 0);
-    for (const ExtraContact& c : contacts_)
+    for (const ExtraContact& c : contacts_) {
       active[static_cast<std::size_t>(c.index)] = c.activeAt(at);
+    }
     const SupportRoles r = supportRoles(active);
     if (r.carrier < 0) continue;
     const ExtraContact& c = contacts_[static_cast<std::size_t>(r.carrier)];
