@@ -179,6 +179,88 @@ void subtractVirtualWork(const Model& model, const Data<D>& data, int body, cons
   }
 }
 
+// The supports' wrenches on D (S, or Dual<S> with the rates) from W (`world`) and the placements
+// in `data` (of the last forwardKinematics): their bracketed wrenches and factors into `rows_in`
+// (what the rows read), their virtual work off `t` (and `tt`). `input(row)` is a contact input
+// on D; c carries, b (or nullptr) arrives.
+template <class S, class Data, class D, class Input>
+void applySupports(const Model& model, const ExtraContact& c, const ExtraContact* b,
+                   const Data& data, const Force<D>& world, VectorX<D>& t, VectorX<D>* tt,
+                   const Input& input, ContactInputs<S>& rows_in) {
+  const auto place = [&](int frame) -> const Placement<D>& {
+    return data.frame_placements[static_cast<std::size_t>(frame)];
+  };
+  Force<D> free;
+  D sigma(0.0);
+  if (b != nullptr) {
+    for (int k = 0; k < 6; ++k) {
+      D w = k < b->components ? input(b->row + k) : D(0.0);
+      (k < 3 ? free.linear[k] : free.angular[k - 3]) = std::move(w);
+    }
+    sigma = input(b->ramp_row);
+  }
+  const SupportWrenches<D> sw =
+      supportWrenches(world, place(c.frame), b ? &place(b->frame) : nullptr, b ? &free : nullptr,
+                      b ? &sigma : nullptr);
+  const auto store = [&](const ExtraContact& k, const Force<D>& hat, const D& factor) {
+    for (int e = 0; e < k.components; ++e) {
+      rows_in.value[k.row + e] = valuePart<S>(e < 3 ? hat.linear[e] : hat.angular[e - 3]);
+    }
+    rows_in.value[k.envelopeRow()] = valuePart<S>(factor);
+  };
+  store(c, sw.carrier_hat, sw.carrier_factor);
+  subtractVirtualWork(model, data, model.frame(c.frame).body, sw.carrier_world, t, tt);
+  if (b != nullptr) {
+    store(*b, sw.arriving_hat, sw.arriving_factor);
+    subtractVirtualWork(model, data, model.frame(b->frame).body, sw.arriving_world, t, tt);
+  }
+}
+
+// freeBaseDynamics with torque rates: rneaDerivative's torques and W with their time derivatives
+// as Dual<S>, the placements on Dual<S> too, the supports applied on them.
+template <class S>
+void freeBaseDynamicsWithRates(const Problem& problem, const VectorX<S>& q, const VectorX<S>& v,
+                               const VectorX<S>& a, const VectorX<S>& jerk,
+                               const ContactInputs<S>& contacts,
+                               const std::vector<ExternalWrench<Dual<S>>>& external,
+                               const ExtraContact& c, const ExtraContact* b, Workspace<S>& ws,
+                               VectorX<S>& tau, VectorX<S>& tau_dot, VectorX<S>& tree_tau,
+                               ContactInputs<S>& rows_in) {
+  using D = Dual<S>;
+  const Model& model = problem.model();
+  const bool mimic = model.hasMimicJoints();
+  auto d =
+      rneaDerivative(model, ws.dual, q, v, a, jerk, std::span<const ExternalWrench<D>>(external));
+  Force<D> world;
+  VectorX<D> t(d.tau.size()), tt;
+  for (int k = 0; k < 3; ++k) {
+    world.linear[k] = D(d.root_wrench.linear[k], d.root_wrench_dot.linear[k]);
+    world.angular[k] = D(d.root_wrench.angular[k], d.root_wrench_dot.angular[k]);
+  }
+  for (Eigen::Index j = 0; j < t.size(); ++j) t[j] = D(d.tau[j], d.tau_dot[j]);
+  if (mimic) {
+    tt.resize(d.tree_tau.size());
+    for (Eigen::Index j = 0; j < tt.size(); ++j) tt[j] = D(d.tree_tau[j], d.tree_tau_dot[j]);
+  }
+  VectorX<D> qd(q.size());
+  for (Eigen::Index j = 0; j < q.size(); ++j) qd[j] = D(q[j], v[j]);
+  forwardKinematics(model, ws.dual, qd);
+  updateFramePlacements(model, ws.dual);
+  applySupports(
+      model, c, b, ws.dual, world, t, mimic ? &tt : nullptr,
+      [&](int row) { return D(contacts.value[row], contacts.rate[row]); }, rows_in);
+  tau.resize(t.size());
+  tau_dot.resize(t.size());
+  for (Eigen::Index j = 0; j < t.size(); ++j) {
+    tau[j] = std::move(t[j].value);
+    tau_dot[j] = std::move(t[j].tangent);
+  }
+  if (mimic) {
+    tree_tau.resize(tt.size());
+    for (Eigen::Index j = 0; j < tt.size(); ++j) tree_tau[j] = std::move(tt[j].value);
+  }
+}
+
 // The free-base dynamics: rnea with the free contacts (the torques tau0 and W), W to the supports
 // (supportWrenches), and their virtual work taken off tau0 (subtractVirtualWork: the torques
 // with them acting; an rnea with them would leave a root wrench of 0 up to rounding). `rows_in`
@@ -201,80 +283,20 @@ void freeBaseDynamics(const Problem& problem, const VectorX<S>& q, const VectorX
   std::vector<ExternalWrench<Dual<S>>> external_dual;
   contactWrenches(problem, contacts, external, external_dual, roles);
   rows_in = contacts;
-  const bool mimic = model.hasMimicJoints();
-  // The supports' wrenches on D (S, or Dual<S> with the rates) from W and the placements in
-  // `data` (of the last forwardKinematics); their virtual work off `t` (and `tt`).
-  const auto supports = [&](auto& data, const auto& world, auto& t, auto* tt, const auto& make) {
-    using D = std::decay_t<decltype(world.linear[0])>;
-    const auto place = [&](int frame) -> const Placement<D>& {
-      return data.frame_placements[static_cast<std::size_t>(frame)];
-    };
-    Force<D> free;
-    D sigma(0.0);
-    if (b != nullptr) {
-      for (int k = 0; k < 6; ++k) {
-        D w = k < b->components ? make(b->row + k) : D(0.0);
-        (k < 3 ? free.linear[k] : free.angular[k - 3]) = std::move(w);
-      }
-      sigma = make(b->ramp_row);
-    }
-    const SupportWrenches<D> sw =
-        supportWrenches(world, place(c.frame), b ? &place(b->frame) : nullptr, b ? &free : nullptr,
-                        b ? &sigma : nullptr);
-    const auto value_of = [](const D& x) -> const S& { return valuePart<S>(x); };
-    const auto store = [&](const ExtraContact& k, const Force<D>& hat, const D& factor) {
-      for (int e = 0; e < k.components; ++e) {
-        rows_in.value[k.row + e] = value_of(e < 3 ? hat.linear[e] : hat.angular[e - 3]);
-      }
-      rows_in.value[k.envelopeRow()] = value_of(factor);
-    };
-    store(c, sw.carrier_hat, sw.carrier_factor);
-    subtractVirtualWork(model, data, model.frame(c.frame).body, sw.carrier_world, t, tt);
-    if (b != nullptr) {
-      store(*b, sw.arriving_hat, sw.arriving_factor);
-      subtractVirtualWork(model, data, model.frame(b->frame).body, sw.arriving_world, t, tt);
-    }
-  };
   if (problem.needsTorqueDerivative()) {
-    using D = Dual<S>;
-    auto d = rneaDerivative(model, ws.dual, q, v, a, jerk,
-                            std::span<const ExternalWrench<D>>(external_dual));
-    Force<D> world;
-    VectorX<D> t(d.tau.size()), tt;
-    for (int k = 0; k < 3; ++k) {
-      world.linear[k] = D(d.root_wrench.linear[k], d.root_wrench_dot.linear[k]);
-      world.angular[k] = D(d.root_wrench.angular[k], d.root_wrench_dot.angular[k]);
-    }
-    for (Eigen::Index j = 0; j < t.size(); ++j) t[j] = D(d.tau[j], d.tau_dot[j]);
-    if (mimic) {
-      tt.resize(d.tree_tau.size());
-      for (Eigen::Index j = 0; j < tt.size(); ++j) tt[j] = D(d.tree_tau[j], d.tree_tau_dot[j]);
-    }
-    VectorX<D> qd(q.size());
-    for (Eigen::Index j = 0; j < q.size(); ++j) qd[j] = D(q[j], v[j]);
-    forwardKinematics(model, ws.dual, qd);
-    updateFramePlacements(model, ws.dual);
-    supports(ws.dual, world, t, mimic ? &tt : nullptr,
-             [&](int row) { return D(contacts.value[row], contacts.rate[row]); });
-    tau.resize(t.size());
-    tau_dot.resize(t.size());
-    for (Eigen::Index j = 0; j < t.size(); ++j) {
-      tau[j] = std::move(t[j].value);
-      tau_dot[j] = std::move(t[j].tangent);
-    }
-    if (mimic) {
-      tree_tau.resize(tt.size());
-      for (Eigen::Index j = 0; j < tt.size(); ++j) tree_tau[j] = std::move(tt[j].value);
-    }
-  } else {
-    tau = rnea(model, ws.plain, q, v, a, std::span<const ExternalWrench<S>>(external));
-    if (mimic) tree_tau = ws.plain.tree_tau;
-    const Force<S> world = ws.plain.root_wrench;
-    forwardKinematics(model, ws.plain, q);
-    updateFramePlacements(model, ws.plain);
-    supports(ws.plain, world, tau, mimic ? &tree_tau : nullptr,
-             [&](int row) { return S(contacts.value[row]); });
+    freeBaseDynamicsWithRates(problem, q, v, a, jerk, contacts, external_dual, c, b, ws, tau,
+                              tau_dot, tree_tau, rows_in);
+    return;
   }
+  const bool mimic = model.hasMimicJoints();
+  tau = rnea(model, ws.plain, q, v, a, std::span<const ExternalWrench<S>>(external));
+  if (mimic) tree_tau = ws.plain.tree_tau;
+  const Force<S> world = ws.plain.root_wrench;
+  forwardKinematics(model, ws.plain, q);
+  updateFramePlacements(model, ws.plain);
+  applySupports(
+      model, c, b, ws.plain, world, tau, mimic ? &tree_tau : nullptr,
+      [&](int row) { return S(contacts.value[row]); }, rows_in);
 }
 
 template <class S>
