@@ -822,6 +822,30 @@ void freeBaseNodeDynamics(const Problem& p, const std::array<Eigen::VectorXd, 4>
   storeSupports(roles, derived, n, nw, columns, ws);
 }
 
+// The node contacts of the extra contacts in their phase (`active`), from their inputs at the
+// node (contactInputsAt in double), their input columns from `columns` in order.
+void nodeContactsOf(const Problem& p, const ContactInputs<double>& cin,
+                    const std::vector<char>& active, const std::vector<int>& columns,
+                    std::vector<NodeContact>* out) {
+  out->clear();
+  for (std::size_t c = 0, a = 0; c < p.contacts().size(); ++c) {
+    if (active[c] == 0) continue;
+    const ExtraContact& ec = p.contacts()[c];
+    NodeContact nc;
+    nc.contact = &ec;
+    nc.s = cin.value[ec.envelopeRow()];
+    nc.s_rate = cin.rate[ec.envelopeRow()];
+    nc.w = cin.value.segment(ec.row, ec.components);
+    nc.w_rate = cin.rate.segment(ec.row, ec.components);
+    nc.column = columns[a++];
+    if (ec.ramp_row >= 0) {
+      nc.sigma = cin.value[ec.ramp_row];
+      nc.sigma_rate = cin.rate[ec.ramp_row];
+    }
+    out->push_back(std::move(nc));
+  }
+}
+
 // The objective's factors at a node (slots from slot[nr]): a joint's d tau / dt or tau (a line of
 // the torque derivatives); the contact-wrench term's, the root's gain * (F, M at the sole) and an
 // extra contact's gain * s w^_k (0 outside its phase).
@@ -1316,23 +1340,7 @@ class AnalyticIntervalResidual final : public LabelledBlock {
     const auto basis = [&](int e, int col) { return setup_.basis[e](node, col - setup_.first); };
     const ContactInputs<double> cin = contactInputsAt<double>(
         p_, contact_active_, span_cols_, basis, 1.0 / s.t_dur, layout_, params, 0);
-    s.contacts.clear();
-    for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
-      if (contact_active_[c] == 0) continue;
-      const ExtraContact& ec = p_.contacts()[c];
-      NodeContact nc;
-      nc.contact = &ec;
-      nc.s = cin.value[ec.envelopeRow()];
-      nc.s_rate = cin.rate[ec.envelopeRow()];
-      nc.w = cin.value.segment(ec.row, ec.components);
-      nc.w_rate = cin.rate.segment(ec.row, ec.components);
-      nc.column = contact_columns_[a++];
-      if (ec.ramp_row >= 0) {
-        nc.sigma = cin.value[ec.ramp_row];
-        nc.sigma_rate = cin.rate[ec.ramp_row];
-      }
-      s.contacts.push_back(std::move(nc));
-    }
+    nodeContactsOf(p_, cin, contact_active_, contact_columns_, &s.contacts);
   }
 
   // Chain rule: d f / d P_ij = sum_e T^-e B_e[node][i] d(:, e n + j); d f / dT =
@@ -1569,23 +1577,7 @@ class AnalyticGridResidual final : public LabelledBlock {
     const auto basis = [&](int d, int col) { return basis_[static_cast<std::size_t>(d)][col]; };
     const ContactInputs<double> cin =
         contactInputsAt<double>(p_, active_, cols_, basis, inv_t, layout_, params, 0);
-    s.contacts.clear();
-    for (std::size_t c = 0, a = 0; c < p_.contacts().size(); ++c) {
-      if (active_[c] == 0) continue;
-      const ExtraContact& ec = p_.contacts()[c];
-      NodeContact nc;
-      nc.contact = &ec;
-      nc.s = cin.value[ec.envelopeRow()];
-      nc.s_rate = cin.rate[ec.envelopeRow()];
-      nc.w = cin.value.segment(ec.row, ec.components);
-      nc.w_rate = cin.rate.segment(ec.row, ec.components);
-      nc.column = contact_columns_[a++];
-      if (ec.ramp_row >= 0) {
-        nc.sigma = cin.value[ec.ramp_row];
-        nc.sigma_rate = cin.rate[ec.ramp_row];
-      }
-      s.contacts.push_back(std::move(nc));
-    }
+    nodeContactsOf(p_, cin, active_, contact_columns_, &s.contacts);
     NodeWorkspace& ws = nodeWorkspace(p_.model());
     nodeJacobian(p_, s.x, s.contacts, columns_, slot_, slots_, ws, &s.f, &s.d, &s.lines);
     // The chain rule, per slot: its derivatives w.r.t. the local variables (g's row).
