@@ -3,8 +3,9 @@
 //   friction          mu^2 Fz^2 - Fx^2 - Fy^2 >= 0   (the exact cone)
 //   friction_pyramid  coef . (Fx, Fy, Fz) >= 0       (one face of the inscribed pyramid)
 //   normal_force      Fz >= f_min
-//   zmp_x_min         -My - x_min Fz >= 0            (the ZMP in the support polygon,
-//   division-free) zmp_x_max         x_max Fz + My >= 0 zmp_y_min         Mx - y_min Fz >= 0
+//   zmp_x_min         -My - x_min Fz >= 0            (the ZMP in the support polygon, no division)
+//   zmp_x_max         x_max Fz + My >= 0
+//   zmp_y_min         Mx - y_min Fz >= 0
 //   zmp_y_max         y_max Fz - Mx >= 0
 //   torsion           c_k . (F, M) >= 0              (face k of a rectangular sole's wrench cone:
 //                                                    the moment about the normal, torsion: true)
