@@ -1,9 +1,11 @@
 // Files of the CLI (sip/io.hpp): the solution round trip (bit-exact control points and T), the
 // reader's errors naming the file and field, and the content of certificate.json, models.json and
-// trajectory.csv against the objects they were written from.
+// trajectory.csv against the objects they were written from; docs/certificate-format.md's table of
+// entry kinds against the traits table.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -161,6 +163,46 @@ TEST(Io, CertificateFileHoldsEveryEntry) {
     }
   }
   EXPECT_THAT(certificateSummary(c), HasSubstr(std::to_string(c.violated) + " violated"));
+}
+
+// docs/certificate-format.md's table of entry kinds has a row for every row type of the traits
+// table (kRowTraits), its kind in the first cell and its unit leading the last one ("N m", or
+// "N m (N for a prismatic joint)"): a new family cannot land without its line in the table.
+TEST(Io, EveryRowKindIsDocumentedWithItsUnit) {
+  const std::string path = SIPLINE_SIP_TEST_DOCS "/certificate-format.md";
+  const std::string text = slurp(path);
+  ASSERT_FALSE(text.empty()) << path;
+  // The table rows "| kinds | entries | unit |" after the table's heading.
+  const std::size_t from = text.find("| kind | entries | `unit` |");
+  ASSERT_NE(from, std::string::npos) << path << ": the table of kinds";
+  std::vector<std::pair<std::string, std::string>> kinds;  // (first cell, last cell)
+  std::istringstream in(text.substr(from));
+  for (std::string line; std::getline(in, line) && line.starts_with("|");) {
+    const std::size_t first = line.find('|', 1);
+    const std::size_t last = line.rfind('|', line.size() - 2);
+    if (first == std::string::npos || last <= first) continue;
+    auto trim = [](std::string c) {
+      c.erase(0, c.find_first_not_of(' '));
+      c.erase(c.find_last_not_of(' ') + 1);
+      return c;
+    };
+    kinds.emplace_back(line.substr(1, first - 1),
+                       trim(line.substr(last + 1, line.size() - last - 2)));
+  }
+  ASSERT_GT(kinds.size(), kNumRowTypes) << path;
+  for (const RowTraits& t : kRowTraits) {
+    SCOPED_TRACE(std::string(t.name));
+    const std::string kind = "`" + std::string(t.name) + "`";
+    const auto row = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) {
+      return k.first.find(kind) != std::string::npos;
+    });
+    ASSERT_NE(row, kinds.end()) << path << ": no row of the table of kinds names " << kind;
+    const std::string& unit = row->second;
+    const std::string u(t.unit);
+    EXPECT_TRUE(unit == u || unit.starts_with(u + " (") || unit.starts_with(u + " for "))
+        << path << ": the row of " << kind << " gives the unit '" << unit << "', row.hpp '" << u
+        << "'";
+  }
 }
 
 // The digests are SHA-256 (a known answer), 64 hex digits; files of an older sipline (16-digit
