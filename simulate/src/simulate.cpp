@@ -258,6 +258,7 @@ struct Window {
   std::array<double, 4> rect{};
   double mu = 0.0;
   int torsion_beyond = 0, torsion_counted = 0;
+  double gap_start = 0.0;  // s, the end of the previous window on the same geom (or 0)
   // Measured.
   bool started = false;
   Eigen::Vector3d start_position = Eigen::Vector3d::Zero(), start_planned = Eigen::Vector3d::Zero();
@@ -324,6 +325,13 @@ std::vector<Window> windowsOf(const SceneGeoms& scene, const sip::Problem& probl
     w.metrics.start = w.t0, w.metrics.end = w.t1;
     w.position_columns = {column("x:" + c.frame), column("y:" + c.frame), column("z:" + c.frame)};
     w.metrics.min_normal_force = HUGE_VAL, w.metrics.max_normal_force = -HUGE_VAL;
+  }
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    for (std::size_t k = 0; k < windows.size(); ++k) {
+      if (scene.contacts[k].geom == scene.contacts[i].geom && windows[k].t1 <= windows[i].t0) {
+        windows[i].gap_start = std::max(windows[i].gap_start, windows[k].t1);
+      }
+    }
   }
   return windows;
 }
@@ -622,6 +630,12 @@ class Replay {
       double fz_plan = 0.0;
       for (int wi : c.windows) {
         Window& w = windows_[static_cast<std::size_t>(wi)];
+        if (t > w.gap_start + 1e-12 && t < w.t0 - 1e-12 && fz > 1.0 && !r_.fell) {
+          ContactMetrics& m = w.metrics;
+          if (m.loaded_before_steps++ == 0) m.loaded_before_first = t;
+          m.loaded_before_last = t;
+          m.loaded_before_force = std::max(m.loaded_before_force, fz);
+        }
         if (t < w.t0 - 1e-12 || t > w.t1 + 1e-12) continue;
         fz_plan += at(s, w.fz_column);
         countTorsion(w, s);
@@ -692,6 +706,13 @@ std::string verdictOf(const SimulateResult& r) {
   if (!r.contacts.empty()) {
     v << "; sole slip " << num(r.max_slip * 1e3) << " mm, tilt " << num(r.max_tilt) << " rad"
       << (r.fell ? " (until the fall)" : "");
+  }
+  for (const ContactMetrics& c : r.contacts) {
+    if (c.loaded_before_steps > 0) {
+      v << "; " << c.name << " loaded before its window at " << c.loaded_before_steps
+        << " steps in " << num(c.loaded_before_first) << "-" << num(c.loaded_before_last)
+        << " s (up to " << num(c.loaded_before_force) << " N)";
+    }
   }
   if (r.max_torque_excess > 0.0) {
     v << "; torque " << num(r.max_torque_excess) << " N m beyond the limit ("
@@ -764,6 +785,11 @@ nlohmann::json metricsJson(const SimulateOptions& options, const Plan& plan,
                   {"max_tilt", c.max_tilt},
                   {"max_sink", c.max_sink},
                   {"loaded_steps", c.loaded_steps},
+                  {"loaded_before_window",
+                   {{"steps", c.loaded_before_steps},
+                    {"first", nullIfNan(c.loaded_before_first)},
+                    {"last", nullIfNan(c.loaded_before_last)},
+                    {"max_normal_force", c.loaded_before_force}}},
                   {"max_planned_motion", c.max_planned_motion},
                   {"normal_force", {c.min_normal_force, c.max_normal_force}},
                   {"planned_torsion_beyond_friction", nullIfNan(c.torsion_beyond_friction)},

@@ -33,3 +33,12 @@ add_test(NAME simulate.free_base_squat_e2e
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/free_base_squat_e2e -DNAME=free_base_squat -DMIN_STEPS=1000
           -P ${CMAKE_CURRENT_SOURCE_DIR}/kick_e2e.cmake)
 set_tests_properties(simulate.free_base_squat_e2e PROPERTIES LABELS "simulate;e2e" TIMEOUT 900)
+# The step with a landing MuJoCo's soft contacts follow (tests/simulate/data/step_landing.yaml:
+# knots after touch-down and the swing foot's touch-down rows; a plan of about a minute): the
+# same targets, on every sole of both windows.
+add_test(NAME simulate.step_landing_e2e
+  COMMAND ${CMAKE_COMMAND} -DSIPLINE=$<TARGET_FILE:sipline>
+          -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/step_landing.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/step_landing_e2e -DNAME=step_landing -DMIN_STEPS=3000
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/kick_e2e.cmake)
+set_tests_properties(simulate.step_landing_e2e PROPERTIES LABELS "simulate;e2e" TIMEOUT 900)

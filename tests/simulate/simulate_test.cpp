@@ -254,7 +254,14 @@ TEST(Simulate, PartOfThePlanAndTheMjcf) {
   std::ifstream f(path);
   std::stringstream s;
   s << f.rdbuf();
-  EXPECT_NO_THROW(sim::MujocoModel::compile(s.str(), path));
+  const sim::MujocoModel scene = sim::MujocoModel::compile(s.str(), path);
+  // The replay's contact settings by default: MuJoCo's no-slip post-solver on (10 passes).
+  EXPECT_EQ(scene.model()->opt.noslip_iterations, 10);
+  o.noslip_iterations = 0;
+  std::ifstream g(sim::writeMjcf(o));
+  std::stringstream t;
+  t << g.rdbuf();
+  EXPECT_EQ(sim::MujocoModel::compile(t.str(), path).model()->opt.noslip_iterations, 0);
 }
 
 TEST(Simulate, BadInputIsNamed) {

@@ -50,8 +50,12 @@ struct SimulateOptions {
   // Their damping ratio (every geom's solref; --contact-dampratio, finite, > 0): 1, critically
   // damped, is MuJoCo's default; above 1 overdamped.
   double contact_dampratio = 1.0;
-  double impratio = 1.0;      // MuJoCo's <option impratio> (--impratio, finite, >= 1)
-  int noslip_iterations = 0;  // MuJoCo's <option noslip_iterations> (--noslip-iterations, >= 0)
+  double impratio = 1.0;  // MuJoCo's <option impratio> (--impratio, finite, >= 1)
+  // MuJoCo's <option noslip_iterations> (--noslip-iterations, >= 0): its post-solver that
+  // removes the creep of the soft friction constraint: a loaded sole sliding under a tangential
+  // force well inside its friction cone (docs/simulate.md, "A step that lands"). MuJoCo's
+  // default is 0.
+  int noslip_iterations = 10;
   // m, MuJoCo's torsional friction on every contact (condim 4; --torsional-friction, finite,
   // >= 0; 0: condim 3, none).
   double torsional_friction = 0.0;
@@ -87,6 +91,15 @@ struct ContactMetrics {
   //   sink: the deepest the simulated sole lies below the planned one, along the normal [m].
   double max_slip = 0.0, max_planned_motion = 0.0, max_tilt = 0.0, max_sink = 0.0;
   int loaded_steps = 0;
+  // Before the window: the steps at which the sole is loaded (simulated normal force > 1 N)
+  // between the end of the previous window on the same geom (or t = 0) and this window's start,
+  // where the plan has it in the air (a late lift-off, a scrape, an early touch-down): their
+  // count, the first and the last [s] (NaN: none) and the largest normal force [N]. Not in the
+  // slip (measured from the window's start), reported beside it.
+  int loaded_before_steps = 0;
+  double loaded_before_first = std::numeric_limits<double>::quiet_NaN();
+  double loaded_before_last = std::numeric_limits<double>::quiet_NaN();
+  double loaded_before_force = 0.0;
   // Share of the window's steps at which the simulated normal force lies inside the
   // certificate's enclosure of the normal-force row on the step's interval (NaN without a
   // certificate or without such rows).
