@@ -870,6 +870,45 @@ double torsionBound(const std::array<double, 4>& rect, double mu, double fz, dou
   return mu * fz * best;
 }
 
+namespace {
+
+// The replay's steps: h = T / N <= timestep, so that the plan's samples fall on them, and the
+// K of them --duration replays (refused beyond the plan).
+struct Steps {
+  int N = 1, K = 1;
+  double h = 0.0;
+};
+
+Steps stepsOf(const SimulateOptions& options, const Plan& plan, double T) {
+  const double D = std::isnan(options.duration) ? T : options.duration;
+  if (D > T * (1.0 + 1e-12)) {
+    throw std::invalid_argument("--duration: " + num(D) + " s is beyond the plan (" +
+                                plan.solution_path + ": T = " + num(T) + " s)");
+  }
+  Steps s;
+  s.N = std::max(1, static_cast<int>(std::ceil(T / options.timestep - 1e-9)));
+  s.h = T / s.N;
+  s.K = std::min(s.N, static_cast<int>(std::llround(D / s.h)));
+  return s;
+}
+
+// The result before the replay: its output folder (created) and files, the settings.
+SimulateResult startResult(const SimulateOptions& options, const sip::Problem& problem,
+                           const MjcfOptions& mo, const Steps& st, double T) {
+  const std::string out = outDir(options);
+  fs::create_directories(out);
+  SimulateResult r;
+  r.out_dir = out;
+  r.csv = (fs::path(out) / "sim.csv").string();
+  r.metrics = (fs::path(out) / "metrics.json").string();
+  r.kp = mo.kp, r.kd = mo.kd;
+  r.timestep = st.h, r.duration = st.K * st.h, r.plan_duration = T, r.steps = st.K;
+  r.free_base = hasFreeBase(problem);
+  return r;
+}
+
+}  // namespace
+
 SimulateResult simulate(const SimulateOptions& options,
                         const std::function<void(int, int)>& progress) {
   options.validate();
@@ -877,15 +916,9 @@ SimulateResult simulate(const SimulateOptions& options,
   const sip::Problem& problem = plan.problem;
   const Model& model = problem.model();
   const double T = problem.duration(plan.x);
-  const double D = std::isnan(options.duration) ? T : options.duration;
-  if (D > T * (1.0 + 1e-12)) {
-    throw std::invalid_argument("--duration: " + num(D) + " s is beyond the plan (" +
-                                plan.solution_path + ": T = " + num(T) + " s)");
-  }
-  // Steps of h = T / N <= timestep, so that the plan's samples fall on them.
-  const int N = std::max(1, static_cast<int>(std::ceil(T / options.timestep - 1e-9)));
-  const double h = T / N;
-  const int K = std::min(N, static_cast<int>(std::llround(D / h)));
+  const Steps st = stepsOf(options, plan, T);
+  const int N = st.N, K = st.K;
+  const double h = st.h;
   const std::optional<sip::CertificateFile> cert = certificateOf(options, plan);
 
   // The plan, sampled by the library at the steps; the scene.
@@ -897,16 +930,7 @@ SimulateResult simulate(const SimulateOptions& options,
   const MujocoModel mj = compileScene(problem, mo, &scene, &mjcf);
   std::vector<Window> windows = windowsOf(scene, problem, column, T, cert);
 
-  // The output files.
-  const std::string out = outDir(options);
-  fs::create_directories(out);
-  SimulateResult r;
-  r.out_dir = out;
-  r.csv = (fs::path(out) / "sim.csv").string();
-  r.metrics = (fs::path(out) / "metrics.json").string();
-  r.kp = mo.kp, r.kd = mo.kd;
-  r.timestep = h, r.duration = K * h, r.plan_duration = T, r.steps = K;
-  r.free_base = hasFreeBase(problem);
+  SimulateResult r = startResult(options, problem, mo, st, T);
   Replay replay(options, problem, mj, mo, scene, samples, column, windows, r);
   std::ofstream csv(r.csv);
   if (!csv) throw std::invalid_argument(r.csv + ": cannot write");
