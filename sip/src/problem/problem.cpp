@@ -164,6 +164,74 @@ void checkBoundaryPostures(const Model& model, const BoundarySpec& boundary,
     }
   }
 }
+
+// Mimic joint ml (q_m = a q_k + b) narrows the range of its coordinate k to the positions that
+// keep it within its own limits, and k's velocity limit to ml.velocity / |a|. a = 0: a constant
+// joint, its value b must lie within its limits (nothing narrowed).
+void narrowToMimic(const Model& model, const MimicLimit& ml, const SourceLocation& urdf_where,
+                   Eigen::VectorXd& pos_lo, Eigen::VectorXd& pos_hi, Eigen::VectorXd& vel_limits) {
+  const int k = ml.coordinate;
+  const double a = ml.multiplier, b = ml.offset;
+  const std::string& kname = model.joints()[static_cast<std::size_t>(k)].name;
+  if (a == 0.0) {
+    if (b < ml.lower || b > ml.upper) {
+      failAt(urdf_where, "mimic joint '" + ml.name + "' is held at " + detail::numberText(b) +
+                             " (multiplier 0), outside its limits [" +
+                             detail::numberText(ml.lower) + ", " + detail::numberText(ml.upper) +
+                             "]");
+    }
+    return;
+  }
+  // Bounds on q_k from one mimic bound: q_k >= (x - b) / a (a > 0) or <= (a < 0) for the
+  // mimic's lower bound x, the other way round for its upper bound.
+  const auto mapped = [&](double x) { return (Interval(x) - Interval(b)) / Interval(a); };
+  if (std::isfinite(ml.lower)) {
+    const Interval q = mapped(ml.lower);
+    if (a > 0.0) {
+      pos_lo[k] = std::max(pos_lo[k], q.upper());
+    } else {
+      pos_hi[k] = std::min(pos_hi[k], q.lower());
+    }
+  }
+  if (std::isfinite(ml.upper)) {
+    const Interval q = mapped(ml.upper);
+    if (a > 0.0) {
+      pos_hi[k] = std::min(pos_hi[k], q.lower());
+    } else {
+      pos_lo[k] = std::max(pos_lo[k], q.upper());
+    }
+  }
+  if (!(pos_lo[k] <= pos_hi[k])) {
+    failAt(urdf_where, "no position of joint '" + kname + "' keeps its mimic joint '" + ml.name +
+                           "' (q = " + detail::numberText(a) + " q(" + kname + ") + " +
+                           detail::numberText(b) + ") within its limits [" +
+                           detail::numberText(ml.lower) + ", " + detail::numberText(ml.upper) +
+                           "]");
+  }
+  if (std::isfinite(ml.velocity)) {
+    vel_limits[k] =
+        std::min(vel_limits[k], (Interval(ml.velocity) / Interval(std::fabs(a))).lower());
+  }
+}
+
+// The boundary postures keep every mimic joint within its limits.
+void checkMimicPostures(const Model& model, const BoundarySpec& boundary,
+                        const std::vector<MimicLimit>& mimics, const Eigen::VectorXd& start,
+                        const Eigen::VectorXd& end) {
+  for (const MimicLimit& ml : mimics) {
+    for (const auto* posture : {&start, &end}) {
+      const double v = ml.multiplier * (*posture)[ml.coordinate] + ml.offset;
+      if (v < ml.lower || v > ml.upper) {
+        failAt(posture == &start ? boundary.where : boundary.where_end,
+               std::string(posture == &start ? "start" : "end") + " posture of joint '" +
+                   model.joints()[static_cast<std::size_t>(ml.coordinate)].name + "' (" +
+                   detail::numberText((*posture)[ml.coordinate]) + ") puts its mimic joint '" +
+                   ml.name + "' at " + detail::numberText(v) + ", outside its limits [" +
+                   detail::numberText(ml.lower) + ", " + detail::numberText(ml.upper) + "]");
+      }
+    }
+  }
+}
 }  // namespace
 
 void Problem::fail(const SourceLocation& where, const std::string& what) const {
@@ -216,6 +284,31 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
   addFrames(model);
   model_ = std::make_shared<const Model>(std::move(model));
   resolveUncertain();  // model_ becomes the nominal model (uncertain.cpp)
+  resolveKnots();
+  resolveBoundaryPostures();
+  resolveGuessPostures();
+  resolveJointLimits();
+  resolveMimicLimits();
+  {
+    Data<double> data(*model_);
+    forwardKinematics(*model_, data, start_);
+    updateFramePlacements(*model_, data);
+    resolveContacts(data);
+  }
+  buildLayout();
+  buildRows();
+  checkFrictionRanges();
+  resolveTrack();
+  // objective.track: the tracked motion's bytes are part of the problem (its objective).
+  hash_ = problemHash(
+      spec_.text + "\n--urdf--\n" +
+      (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)) +
+      (track_ ? "\n--track--\n" + track_->motion->digest : std::string()));
+}
+
+// The knots (spline.knots, else uniform) and the number of knot spans; a bad knot vector blames
+// the spline section.
+void Problem::resolveKnots() {
   const int m = spec_.spline.control_points, k = spec_.spline.order;
   try {
     knots_ = spec_.spline.knots.empty() ? BSpline::uniformKnots(k, m)
@@ -227,6 +320,12 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     SourceLocation w{spec_.source, 0, 0, "spline"};
     fail(w, e.what());
   }
+}
+
+// The start posture (zero but the joints boundary.start_posture names; a free base placed by
+// resolveFreeBaseStart) and the end posture (the start's but the joints boundary.end_posture
+// names), both within the joints' limits.
+void Problem::resolveBoundaryPostures() {
   const int n = model_->nv();
   start_ = Eigen::VectorXd::Zero(n);
   for (const auto& [name, value] : spec_.boundary.start_posture) {
@@ -242,6 +341,12 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     end_[resolveJoint(name, w)] = value;
   }
   checkBoundaryPostures(*model_, spec_.boundary, start_, end_);
+}
+
+// initial_guess.postures: each the start posture but the joints it names, within their limits; a
+// posture at u = 1 only where the end posture is free.
+void Problem::resolveGuessPostures() {
+  const int n = model_->nv();
   const Eigen::VectorXd lo = model_->lowerPositionLimits(), hi = model_->upperPositionLimits();
   const bool end_free = spec_.boundary.end_posture.empty() && !spec_.boundary.end_at_start_posture;
   for (const GuessPostureSpec& g : spec_.initial_guess.postures) {
@@ -266,28 +371,18 @@ Problem::Problem(ProblemSpec spec) : spec_(std::move(spec)) {
     }
     guess_postures_.emplace_back(g.at, std::move(q));
   }
+}
+
+// The velocity limits (the URDF's with joint_limits.velocity, else none; a limit <= 0 is none)
+// and the acceleration limit joint_limits.acceleration of every joint.
+void Problem::resolveJointLimits() {
+  const int n = model_->nv();
   vel_limits_ = spec_.constraints.joint_limits.velocity ? model_->velocityLimits()
                                                         : Eigen::VectorXd::Constant(n, kInf);
   for (int j = 0; j < n; ++j) {
     if (!(vel_limits_[j] > 0.0)) vel_limits_[j] = kInf;
   }
   acc_limits_ = Eigen::VectorXd::Constant(n, spec_.constraints.joint_limits.acceleration);
-  resolveMimicLimits();
-  {
-    Data<double> data(*model_);
-    forwardKinematics(*model_, data, start_);
-    updateFramePlacements(*model_, data);
-    resolveContacts(data);
-  }
-  buildLayout();
-  buildRows();
-  checkFrictionRanges();
-  resolveTrack();
-  // objective.track: the tracked motion's bytes are part of the problem (its objective).
-  hash_ = problemHash(
-      spec_.text + "\n--urdf--\n" +
-      (spec_.robot.urdf.front() == '<' ? spec_.robot.urdf : readFile(spec_.robot.urdf)) +
-      (track_ ? "\n--track--\n" + track_->motion->digest : std::string()));
 }
 
 // Mimic joints: q_m = a q_k + b on coordinate k's spline. Position: q_m in [lo_m, hi_m] for
@@ -301,75 +396,48 @@ void Problem::resolveMimicLimits() {
   for (int t = 0; t < model_->numTreeJoints(); ++t) {
     const Joint& m = model_->treeJoints()[static_cast<std::size_t>(t)];
     if (!m.mimic) continue;
-    const int k = m.coordinate;
-    const double a = m.multiplier, b = m.offset;
     MimicLimit ml{t,
-                  k,
-                  a,
-                  b,
+                  m.coordinate,
+                  m.multiplier,
+                  m.offset,
                   m.limits.lower,
                   m.limits.upper,
                   vel && m.limits.velocity > 0.0 ? m.limits.velocity : kInf,
                   m.name};
     mimics_.push_back(ml);
-    const std::string& kname = model_->joints()[static_cast<std::size_t>(k)].name;
-    if (a == 0.0) {
-      if (b < m.limits.lower || b > m.limits.upper) {
-        fail(spec_.robot.urdf_where,
-             "mimic joint '" + m.name + "' is held at " + detail::numberText(b) +
-                 " (multiplier 0), outside its limits [" + detail::numberText(m.limits.lower) +
-                 ", " + detail::numberText(m.limits.upper) + "]");
-      }
-      continue;
-    }
-    // Bounds on q_k from one mimic bound: q_k >= (x - b) / a (a > 0) or <= (a < 0) for the
-    // mimic's lower bound x, the other way round for its upper bound.
-    const auto mapped = [&](double x) { return (Interval(x) - Interval(b)) / Interval(a); };
-    if (std::isfinite(m.limits.lower)) {
-      const Interval q = mapped(m.limits.lower);
-      if (a > 0.0) {
-        pos_lo_[k] = std::max(pos_lo_[k], q.upper());
-      } else {
-        pos_hi_[k] = std::min(pos_hi_[k], q.lower());
-      }
-    }
-    if (std::isfinite(m.limits.upper)) {
-      const Interval q = mapped(m.limits.upper);
-      if (a > 0.0) {
-        pos_hi_[k] = std::min(pos_hi_[k], q.lower());
-      } else {
-        pos_lo_[k] = std::max(pos_lo_[k], q.upper());
-      }
-    }
-    if (!(pos_lo_[k] <= pos_hi_[k])) {
-      fail(spec_.robot.urdf_where, "no position of joint '" + kname + "' keeps its mimic joint '" +
-                                       m.name + "' (q = " + detail::numberText(a) + " q(" + kname +
-                                       ") + " + detail::numberText(b) + ") within its limits [" +
-                                       detail::numberText(m.limits.lower) + ", " +
-                                       detail::numberText(m.limits.upper) + "]");
-    }
-    if (std::isfinite(ml.velocity)) {
-      vel_limits_[k] =
-          std::min(vel_limits_[k], (Interval(ml.velocity) / Interval(std::fabs(a))).lower());
-    }
+    narrowToMimic(*model_, ml, spec_.robot.urdf_where, pos_lo_, pos_hi_, vel_limits_);
   }
-  for (const MimicLimit& ml : mimics_) {
-    for (const auto* posture : {&start_, &end_}) {
-      const double v = ml.multiplier * (*posture)[ml.coordinate] + ml.offset;
-      if (v < ml.lower || v > ml.upper) {
-        fail(posture == &start_ ? spec_.boundary.where : spec_.boundary.where_end,
-             std::string(posture == &start_ ? "start" : "end") + " posture of joint '" +
-                 model_->joints()[static_cast<std::size_t>(ml.coordinate)].name + "' (" +
-                 detail::numberText((*posture)[ml.coordinate]) + ") puts its mimic joint '" +
-                 ml.name + "' at " + detail::numberText(v) + ", outside its limits [" +
-                 detail::numberText(ml.lower) + ", " + detail::numberText(ml.upper) + "]");
-      }
-    }
-  }
+  checkMimicPostures(*model_, spec_.boundary, mimics_, start_, end_);
 }
 
+// The decision vector's blocks: the joints' free columns, the extra contacts' wrench points, T;
+// and per interval the blocks it reads.
 void Problem::buildLayout() {
-  const int m = numControlPoints(), n = numJoints(), k = splineOrder();
+  buildColumnBlocks();
+  block_sizes_.assign(static_cast<std::size_t>(num_column_blocks_), numJoints());
+  // The extra contacts' wrench points, one block each, between the columns and T.
+  for (ExtraContact& c : contacts_) {
+    c.wrench_blocks.clear();
+    for (std::size_t i = 0; i < c.wrench_points.size(); ++i) {
+      c.wrench_blocks.push_back(static_cast<int>(block_sizes_.size()));
+      block_sizes_.push_back(c.components);
+    }
+  }
+  block_sizes_.push_back(1);  // T
+  num_parameters_ = 0;
+  for (int s : block_sizes_) {
+    block_offsets_.push_back(num_parameters_);
+    num_parameters_ += s;
+  }
+  buildIntervalBlocks();
+}
+
+// The block of each control-point column (-1: fixed): the first columns (three with rest at
+// start) one block if the start posture is free, each inner column its own, the last columns
+// (three with rest at end) one block if the end is free, the start's block at a free start
+// posture the end returns to, else fixed.
+void Problem::buildColumnBlocks() {
+  const int m = numControlPoints(), k = splineOrder();
   const bool rest_start = spec_.boundary.rest_at_start && k >= 3;
   const bool rest_end = spec_.boundary.rest_at_end && k >= 3;
   if ((spec_.boundary.rest_at_start || spec_.boundary.rest_at_end) && k < 3) {
@@ -401,22 +469,13 @@ void Problem::buildLayout() {
     column_block_[c] = end_fixed ? ((start_free && !end_given) ? 0 : -1) : b;
   }
   if (!end_fixed) ++b;
-  block_sizes_.assign(static_cast<std::size_t>(b), n);
   num_column_blocks_ = b;
-  // The extra contacts' wrench points, one block each, between the columns and T.
-  for (ExtraContact& c : contacts_) {
-    c.wrench_blocks.clear();
-    for (std::size_t i = 0; i < c.wrench_points.size(); ++i) {
-      c.wrench_blocks.push_back(static_cast<int>(block_sizes_.size()));
-      block_sizes_.push_back(c.components);
-    }
-  }
-  block_sizes_.push_back(1);  // T
-  num_parameters_ = 0;
-  for (int s : block_sizes_) {
-    block_offsets_.push_back(num_parameters_);
-    num_parameters_ += s;
-  }
+}
+
+// Per interval, the blocks it reads (sorted, unique): its span's free columns, the wrench points
+// of the contacts active on it within the span's control points, then T.
+void Problem::buildIntervalBlocks() {
+  const int m = numControlPoints(), k = splineOrder();
   interval_blocks_.clear();
   for (int i = 0; i < numIntervals(); ++i) {
     const int span = intervalSpan(i);

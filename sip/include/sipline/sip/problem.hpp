@@ -312,8 +312,14 @@ class Problem {
   int resolveJoint(const std::string& name, const SourceLocation& where) const;
   int resolveFrame(const std::string& name, const SourceLocation& where) const;
   void addFrames(Model& model) const;
+  void resolveKnots();
+  void resolveBoundaryPostures();
+  void resolveGuessPostures();
+  void resolveJointLimits();
   void resolveMimicLimits();
   void buildLayout();
+  void buildColumnBlocks();
+  void buildIntervalBlocks();
   void buildRows();
   void addRowFrame(int frame);
   void addTorqueRows();
