@@ -512,40 +512,42 @@ void bindModelLimits(ModelClass& c) {
       });
 }
 
+// rnea: the torques (and with return_wrench the root's ground wrench) of numbers, one q or a
+// batch; of Taylor models or Intervals, their enclosures.
+py::object rneaOf(const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
+                  bool return_wrench) {
+  // Rigorous inputs: a list of Taylor models (orders 5, 10, rigorous) or of Intervals.
+  if (py::object r = onRigorous(q, "rnea", [&](auto tag) {
+        return rneaOn<typename decltype(tag)::type>(model, q, v, a, return_wrench);
+      })) {
+    return r;
+  }
+  const JointInputs in = jointInputs(model, "rnea", {{"q", q}, {"v", v}, {"a", a}});
+  std::vector<Eigen::VectorXd> tau(in.count), wrench(in.count);
+  {
+    py::gil_scoped_release release;
+    Data<double> data(model);
+    for (Eigen::Index i = 0; i < in.count; ++i) {
+      rnea(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i));
+      tau[i] = data.tau;
+      wrench[i].resize(6);
+      wrench[i] << data.root_wrench.linear, data.root_wrench.angular;
+    }
+  }
+  if (!return_wrench) return stack(tau, in.batched, model.nv());
+  return py::make_tuple(stack(tau, in.batched, model.nv()), stack(wrench, in.batched, 6));
+}
+
 // rnea (numbers, Taylor models, Intervals), its time derivative and the tree torques.
 void bindInverseDynamics(py::module_& m) {
-  m.def(
-      "rnea",
-      [](const Model& model, const ArrayLike& q, const ArrayLike& v, const ArrayLike& a,
-         bool return_wrench) -> py::object {
-        // Rigorous inputs: a list of Taylor models (orders 5, 10, rigorous) or of Intervals.
-        if (py::object r = onRigorous(q, "rnea", [&](auto tag) {
-              return rneaOn<typename decltype(tag)::type>(model, q, v, a, return_wrench);
-            })) {
-          return r;
-        }
-        const JointInputs in = jointInputs(model, "rnea", {{"q", q}, {"v", v}, {"a", a}});
-        std::vector<Eigen::VectorXd> tau(in.count), wrench(in.count);
-        {
-          py::gil_scoped_release release;
-          Data<double> data(model);
-          for (Eigen::Index i = 0; i < in.count; ++i) {
-            rnea(model, data, row(in, 0, i), row(in, 1, i), row(in, 2, i));
-            tau[i] = data.tau;
-            wrench[i].resize(6);
-            wrench[i] << data.root_wrench.linear, data.root_wrench.angular;
-          }
-        }
-        if (!return_wrench) return stack(tau, in.batched, model.nv());
-        return py::make_tuple(stack(tau, in.batched, model.nv()), stack(wrench, in.batched, 6));
-      },
-      py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("return_wrench") = false,
-      "Joint torques [N m or N] for positions q, velocities v, accelerations a (shape (nv,) or "
-      "(k, nv)). With return_wrench, also the wrench the ground exerts on the root body, "
-      "[force (N), moment (N m) about the root origin] in root axes, shape (6,) or (k, 6). "
-      "Rigorous: q, v, a as lists of nv TaylorModel5/TaylorModel10 (or Intervals; numbers and "
-      "Intervals may stand for constant entries) give lists of models (Intervals): enclosures "
-      "of the torques (and wrench) over the models' time domain.");
+  m.def("rnea", &rneaOf, py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"),
+        py::arg("return_wrench") = false,
+        "Joint torques [N m or N] for positions q, velocities v, accelerations a (shape (nv,) or "
+        "(k, nv)). With return_wrench, also the wrench the ground exerts on the root body, "
+        "[force (N), moment (N m) about the root origin] in root axes, shape (6,) or (k, 6). "
+        "Rigorous: q, v, a as lists of nv TaylorModel5/TaylorModel10 (or Intervals; numbers and "
+        "Intervals may stand for constant entries) give lists of models (Intervals): enclosures "
+        "of the torques (and wrench) over the models' time domain.");
 
   m.def(
       "tree_torques",
