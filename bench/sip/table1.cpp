@@ -52,25 +52,10 @@ double timeJacobian(const Problem& p, const Eigen::VectorXd& x, int order, int r
   return timeBlockJacobians(p, x, blocks, repeats);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : "examples/kick.yaml";
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 7;
-  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
-  const Problem p = Problem::load(path);
-  const Eigen::VectorXd x = motion(p);
-  std::printf(
-      "Table I — one evaluation of all constraints: %s, %d joints, %d intervals, %zu continuous "
-      "rows, %d threads, median of %d\n",
-      path.c_str(), p.numJoints(), p.numIntervals(), p.rows().size(), threads, repeats);
-  EvaluateOptions g;
-  g.method = EvaluationMethod::grid;
-  g.grid_points = 100;
-  g.threads = threads;
-  const double grid = timeEvaluate(p, x, g, repeats);
-  std::printf("%-34s %12s %12s %12s\n", "configuration", "paper [ms]", "sipline [ms]",
-              "vs grid100");
+// The four Taylor configurations (order 5 / 10 x remainder none / rigorous) beside the paper's
+// times, then the grid's.
+void printTaylorRows(const Problem& p, const Eigen::VectorXd& x, double grid, int repeats,
+                     int threads) {
   const double paper[2][2] = {{310, 530}, {560, 980}};
   for (int oi = 0; oi < 2; ++oi) {
     for (int ri = 0; ri < 2; ++ri) {
@@ -87,8 +72,12 @@ int main(int argc, char** argv) {
   }
   std::printf("%-34s %12s %12.3f %11.1fx\n", "grid, 100 instants (no guarantee)", "-", 1e3 * grid,
               1.0);
-  // The interval method at increasing bisection depth, until it proves as many (row, interval)
-  // pairs within their bounds as the order-10 rigorous Taylor models do.
+}
+
+// The interval method at increasing bisection depth, until it proves as many (row, interval)
+// pairs within their bounds as the order-10 rigorous Taylor models do.
+void printIntervalRows(const Problem& p, const Eigen::VectorXd& x, double grid, int repeats,
+                       int threads) {
   const auto proven = [&](const Evaluation& ev) {
     int count = 0;
     for (const auto& enc : ev.enclosures) {
@@ -117,6 +106,10 @@ int main(int argc, char** argv) {
                 pairs);
     if (n >= taylor_proven) break;
   }
+}
+
+// The optimiser's Jacobian per order: Jets, then the analytic block where the problem has one.
+void printJacobianRows(const Problem& p, const Eigen::VectorXd& x, double grid, int repeats) {
   for (int order : {5, 10}) {
     const double t = timeJacobian(p, x, order, std::max(1, repeats / 2));
     char name[64];
@@ -131,5 +124,29 @@ int main(int argc, char** argv) {
       std::printf("%-34s %12s %12s %12s   none: %s\n", name, "-", "-", "-", e.what());
     }
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : "examples/kick.yaml";
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 7;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  const Problem p = Problem::load(path);
+  const Eigen::VectorXd x = motion(p);
+  std::printf(
+      "Table I — one evaluation of all constraints: %s, %d joints, %d intervals, %zu continuous "
+      "rows, %d threads, median of %d\n",
+      path.c_str(), p.numJoints(), p.numIntervals(), p.rows().size(), threads, repeats);
+  EvaluateOptions g;
+  g.method = EvaluationMethod::grid;
+  g.grid_points = 100;
+  g.threads = threads;
+  const double grid = timeEvaluate(p, x, g, repeats);
+  std::printf("%-34s %12s %12s %12s\n", "configuration", "paper [ms]", "sipline [ms]",
+              "vs grid100");
+  printTaylorRows(p, x, grid, repeats, threads);
+  printIntervalRows(p, x, grid, repeats, threads);
+  printJacobianRows(p, x, grid, repeats);
   return 0;
 }
