@@ -514,8 +514,8 @@ up = [e for e in c["entries"] if e["constraint"] == "position[l_sole].z"]
 assert len(up) == 1 and up[0]["enclosure"][0] >= 0.03, up
 PY
     recertify
-    # The page's rows of the touch-down window [0.7 T, T]: sampled only there ("nan" before), and
-    # their worst instant inside it.
+    # The page's rows of the touch-down window [0.7 T, T]: sampled only there ("nan" before),
+    # their worst instant inside it, and the unit of their kind.
     printf '<html><script>const data = @SIPLINE_VIEW_DATA@;</script></html>\n' >bundle.html
     run 0 "$sipline" view out --bundle bundle.html
     python3 - out/view.html <<'PY' || fail "a touch-down row of the page is sampled or worst outside its window"
@@ -524,7 +524,12 @@ d = json.loads(re.search(r"const data = (.*);</script>", open(sys.argv[1]).read(
 T = d["times"][-1]
 late = [r for r in d["rows"] if "[l_sole@0.7]" in r["name"]]
 assert late, [r["name"] for r in d["rows"]][:20]
+unit = {"contact_position": "m", "contact_rotation": "1", "contact_friction": "N\u00b2",
+        "contact_normal_force": "N", "contact_cop": "N m", "contact_friction_pyramid": "N",
+        "contact_torsion": "N m"}
+assert {"contact_position", "contact_cop"} <= {r["kind"] for r in late}, {r["kind"] for r in late}
 for r in late:
+    assert r["unit"] == unit[r["kind"]], (r["name"], r["kind"], r["unit"])
     assert 0.7 * T - 1e-9 <= r["worst_t"] <= T + 1e-9, (r["name"], r["worst_t"], T)
     for t, v in zip(d["times"], r["values"]):
         assert (v == "nan") == (t < 0.7 * T - 1e-9), (r["name"], t, v)
