@@ -92,6 +92,78 @@ std::vector<std::string> sampleColumns(const Problem& problem) {
   return c;
 }
 
+// One instant's dynamic columns (sampleColumns' order): q, q', q'', tau, the mimic joints' own
+// torques, the root's sole wrench and ZMP, each extra contact's wrench (0 outside its phase).
+// Leaves data.tree_tau and data.root_wrench those of the instant.
+void appendDynamics(const Problem& problem, const auto& in, const auto& cin, const auto& external,
+                    Data<double>& data, detail::Workspace<double>& ws, std::vector<double>& row) {
+  const Model& model = problem.model();
+  // With a free base the supports' wrenches are derived (freeBaseDynamics); `acting` holds
+  // every contact's wrench on the robot as envelope times entries.
+  VectorX<double> tau, tau_dot, tree_tau;
+  detail::ContactInputs<double> acting = cin;
+  if (problem.freeBase()) {
+    detail::freeBaseDynamics(problem, in[0], in[1], in[2], in[3], cin, ws, tau, tau_dot, tree_tau,
+                             acting);
+    data.root_wrench = Force<double>{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    data.tree_tau = tree_tau;  // no root contact: the supports carry the base
+  } else {
+    tau = rnea(model, data, in[0], in[1], in[2], std::span<const ExternalWrench<double>>(external));
+  }
+  for (const VectorX<double>* vec :
+       std::initializer_list<const VectorX<double>*>{&in[0], &in[1], &in[2], &tau}) {
+    for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
+  }
+  for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
+  const SoleWrench w = soleWrench(problem.solePlacement(), data.root_wrench);
+  for (int i = 0; i < 3; ++i) row.push_back(w.force[i]);
+  for (int i = 0; i < 3; ++i) row.push_back(w.moment[i]);
+  row.push_back(w.zmp[0]);
+  row.push_back(w.zmp[1]);
+  for (const ExtraContact& c : problem.contacts()) {
+    const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
+    for (int e = 0; e < c.components; ++e) {
+      row.push_back(on ? acting.value[c.envelopeRow()] * acting.value[c.row + e] : 0.0);
+    }
+  }
+}
+
+// One instant's geometric columns (sampleColumns' order): every frame's origin, the hold rows'
+// errors, the covering spheres' centres, and per collision pair its least row value and the
+// true gap of its coverings.
+void appendGeometry(const Problem& problem, const auto& in, const auto& cin, const auto& spheres,
+                    const auto& pairs, Data<double>& data, detail::Workspace<double>& ws,
+                    std::vector<double>& row) {
+  const Model& model = problem.model();
+  forwardKinematics(model, data, in[0]);
+  updateFramePlacements(model, data);
+  for (const auto& pl : data.frame_placements) {
+    for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
+  }
+  detail::Expressions<double> ex;
+  detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
+  for (std::size_t r = 0; r < problem.rows().size(); ++r) {
+    if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
+  }
+  for (const auto& sp : spheres) {
+    const Eigen::Vector3d c =
+        detail::pointInRoot(data.frame_placements[static_cast<std::size_t>(sp.frame)], sp.centre);
+    for (int i = 0; i < 3; ++i) row.push_back(c[i]);
+  }
+  for (const auto& pair : pairs) {
+    double g = HUGE_VAL, gap = HUGE_VAL;
+    for (int r : pair.rows) {
+      const Row& pr = problem.rows()[static_cast<std::size_t>(r)];
+      g = std::min(g, ex.rows[static_cast<std::size_t>(r)]);
+      gap = std::min(gap, detail::clearanceGap(
+                              problem.clearanceTerms()[static_cast<std::size_t>(pr.clearance)],
+                              data.frame_placements));
+    }
+    row.push_back(g);
+    row.push_back(gap);
+  }
+}
+
 }  // namespace
 
 MotionSamples sampleMotion(const Problem& problem, const Eigen::VectorXd& x, int samples) {
@@ -113,73 +185,16 @@ MotionSamples sampleMotionAt(const Problem& problem, const Eigen::VectorXd& x,
   out.columns = sampleColumns(problem);
   Data<double> data(model);
   detail::Workspace<double> ws(model);
-  const Placement<double>& sole = problem.solePlacement();
   const auto spheres = detail::coveringSpheres(problem);
   const auto pairs = detail::collisionPairs(problem);
-  forEachInstant(
-      problem, x, times,
-      [&](std::size_t, double t, const auto& in, const auto& cin, const auto& external) {
-        std::vector<double> row{t};
-        row.reserve(out.columns.size());
-        // With a free base the supports' wrenches are derived (freeBaseDynamics); `acting` holds
-        // every contact's wrench on the robot as envelope times entries.
-        VectorX<double> tau, tau_dot, tree_tau;
-        detail::ContactInputs<double> acting = cin;
-        if (problem.freeBase()) {
-          detail::freeBaseDynamics(problem, in[0], in[1], in[2], in[3], cin, ws, tau, tau_dot,
-                                   tree_tau, acting);
-          data.root_wrench = Force<double>{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-          data.tree_tau = tree_tau;  // no root contact: the supports carry the base
-        } else {
-          tau = rnea(model, data, in[0], in[1], in[2],
-                     std::span<const ExternalWrench<double>>(external));
-        }
-        for (const VectorX<double>* vec :
-             std::initializer_list<const VectorX<double>*>{&in[0], &in[1], &in[2], &tau}) {
-          for (int j = 0; j < vec->size(); ++j) row.push_back((*vec)[j]);
-        }
-        for (const auto& ml : problem.mimicLimits()) row.push_back(data.tree_tau[ml.tree_joint]);
-        const SoleWrench w = soleWrench(sole, data.root_wrench);
-        for (int i = 0; i < 3; ++i) row.push_back(w.force[i]);
-        for (int i = 0; i < 3; ++i) row.push_back(w.moment[i]);
-        row.push_back(w.zmp[0]);
-        row.push_back(w.zmp[1]);
-        for (const ExtraContact& c : problem.contacts()) {
-          const bool on = cin.active[static_cast<std::size_t>(c.index)] != 0;
-          for (int e = 0; e < c.components; ++e) {
-            row.push_back(on ? acting.value[c.envelopeRow()] * acting.value[c.row + e] : 0.0);
-          }
-        }
-        forwardKinematics(model, data, in[0]);
-        updateFramePlacements(model, data);
-        for (const auto& pl : data.frame_placements) {
-          for (int i = 0; i < 3; ++i) row.push_back(pl.translation[i]);
-        }
-        detail::Expressions<double> ex;
-        detail::computeExpressions(problem, in[0], in[1], in[2], in[3], cin, ws, &ex);
-        for (std::size_t r = 0; r < problem.rows().size(); ++r) {
-          if (isHoldRow(problem.rows()[r])) row.push_back(ex.rows[r]);
-        }
-        for (const auto& sp : spheres) {
-          const Eigen::Vector3d c = detail::pointInRoot(
-              data.frame_placements[static_cast<std::size_t>(sp.frame)], sp.centre);
-          for (int i = 0; i < 3; ++i) row.push_back(c[i]);
-        }
-        for (const auto& pair : pairs) {
-          double g = HUGE_VAL, gap = HUGE_VAL;
-          for (int r : pair.rows) {
-            const Row& pr = problem.rows()[static_cast<std::size_t>(r)];
-            g = std::min(g, ex.rows[static_cast<std::size_t>(r)]);
-            gap =
-                std::min(gap, detail::clearanceGap(
-                                  problem.clearanceTerms()[static_cast<std::size_t>(pr.clearance)],
-                                  data.frame_placements));
-          }
-          row.push_back(g);
-          row.push_back(gap);
-        }
-        out.values.push_back(std::move(row));
-      });
+  forEachInstant(problem, x, times,
+                 [&](std::size_t, double t, const auto& in, const auto& cin, const auto& external) {
+                   std::vector<double> row{t};
+                   row.reserve(out.columns.size());
+                   appendDynamics(problem, in, cin, external, data, ws, row);
+                   appendGeometry(problem, in, cin, spheres, pairs, data, ws, row);
+                   out.values.push_back(std::move(row));
+                 });
   return out;
 }
 
