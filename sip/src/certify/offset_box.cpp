@@ -104,66 +104,20 @@ class OffsetBoxCertifier {
   void run(double ta, double tb, const std::vector<int>& rows, int depth,
            std::vector<BoxResult>* results, std::vector<std::string>* where) {
     const Interval time(ta, tb);
-    const auto in = spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_, time);
-    const auto cin = spanContactInputs<N, RemainderMode::rigorous>(p_, contact_spline_, duration_,
-                                                                   interval_, time);
     bool friction = false;
     for (int r : rows) friction = friction || coneCorners(p_.rows()[static_cast<std::size_t>(r)]);
-    std::vector<Expressions<TM>> nodes(m_.nodes.size()), corners;
-    for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
-      Workspace<TM> ws(m_.nodes[k].model());
-      computeExpressions(m_.nodes[k], in[0], in[1], in[2], in[3], cin, ws, &nodes[k]);
-    }
-    if (friction) {
-      corners.resize(m_.corners.size());
-      for (std::size_t k = 0; k < m_.corners.size(); ++k) {
-        Workspace<TM> ws(m_.corners[k].model());
-        computeExpressions(m_.corners[k], in[0], in[1], in[2], in[3], cin, ws, &corners[k]);
-      }
-    }
+    std::vector<Expressions<TM>> nodes, corners;
+    modelExpressions(time, friction, &nodes, &corners);
     const BoxDomain<4> domain(std::array<Interval, 4>{time, Interval(-1.0, 1.0),
                                                       Interval(-1.0, 1.0), Interval(-1.0, 1.0)});
     std::vector<int> pending;
     for (int r : rows) {
       const auto rz = static_cast<std::size_t>(r);
       const Row& row = p_.rows()[rz];
-      Interval b;
-      if (coneCorners(row)) {
-        // mu^2 Fz^2 - |F_t|^2 with F affine in the offset: at the box's corners (convexity of
-        // the cone where Fz >= 0; certifyRowsRobust asks for the normal force's proof).
-        for (std::size_t k = 0; k < corners.size(); ++k) {
-          const Interval bk = bernsteinBound(corners[k].rows[rz], 2);
-          b = k == 0 ? bk : hull(b, bk);
-        }
-      } else {
-        std::array<const TM*, 10> q{};
-        for (std::size_t k = 0; k < 10; ++k) q[k] = &nodes[k].rows[rz];
-        // The tensor Bernstein bound of degrees (N, 2, 2, 2), met with the cheap bound (both
-        // enclose the row: so does their intersection).
-        const TaylorModelN<N, 4> lifted = liftQuadratic<N>(q, domain);
-        b = intersect(quadraticBernsteinBound(lifted), lifted.bound());
-      }
+      const Interval b = rowBound(row, rz, nodes, corners, domain);
       BoxResult& res = (*results)[rz];
       if (recordBound(res, b, row, depth)) continue;
-      // A sample outside the bounds, at the box's centre or a corner, is a proof of violation.
-      bool violated = false;
-      for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double t = ta + f * (tb - ta);
-        for (int k = -1; k < 8 && !violated; ++k) {
-          const double v = sample(t, k, r);
-          if (v < row.lo || v > row.hi) {
-            res.status = Status::violated;
-            res.witness_time = t;
-            res.witness_value = v;
-            res.margin = std::min(res.margin, std::min(row.hi - v, v - row.lo));
-            (*where)[rz] =
-                offsetText(box_, k < 0 ? box_.centre : m_.offsets[static_cast<std::size_t>(k)]);
-            violated = true;
-          }
-        }
-        if (violated) break;
-      }
-      if (!violated) {
+      if (!findWitness(ta, tb, r, res, (*where)[rz])) {
         if (depth >= max_depth_) {
           if (res.status != Status::violated) res.status = Status::undecided;
           res.margin = std::min(res.margin, std::min(row.hi - b.upper(), b.lower() - row.lo));
@@ -179,6 +133,72 @@ class OffsetBoxCertifier {
   }
 
  private:
+  // The rows' Taylor models on `time` at every interpolation node's model, and with `friction`
+  // (a cone row among them) at every corner's model too.
+  void modelExpressions(const Interval& time, bool friction, std::vector<Expressions<TM>>* nodes,
+                        std::vector<Expressions<TM>>* corners) const {
+    const auto in = spanInputs<N, RemainderMode::rigorous>(p_, spline_, duration_, interval_, time);
+    const auto cin = spanContactInputs<N, RemainderMode::rigorous>(p_, contact_spline_, duration_,
+                                                                   interval_, time);
+    nodes->resize(m_.nodes.size());
+    for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
+      Workspace<TM> ws(m_.nodes[k].model());
+      computeExpressions(m_.nodes[k], in[0], in[1], in[2], in[3], cin, ws, &(*nodes)[k]);
+    }
+    if (friction) {
+      corners->resize(m_.corners.size());
+      for (std::size_t k = 0; k < m_.corners.size(); ++k) {
+        Workspace<TM> ws(m_.corners[k].model());
+        computeExpressions(m_.corners[k], in[0], in[1], in[2], in[3], cin, ws, &(*corners)[k]);
+      }
+    }
+  }
+
+  // A bound of row rz over the time interval and the whole offset box.
+  static Interval rowBound(const Row& row, std::size_t rz,
+                           const std::vector<Expressions<TM>>& nodes,
+                           const std::vector<Expressions<TM>>& corners,
+                           const BoxDomain<4>& domain) {
+    Interval b;
+    if (coneCorners(row)) {
+      // mu^2 Fz^2 - |F_t|^2 with F affine in the offset: at the box's corners (convexity of
+      // the cone where Fz >= 0; certifyRowsRobust asks for the normal force's proof).
+      for (std::size_t k = 0; k < corners.size(); ++k) {
+        const Interval bk = bernsteinBound(corners[k].rows[rz], 2);
+        b = k == 0 ? bk : hull(b, bk);
+      }
+    } else {
+      std::array<const TM*, 10> q{};
+      for (std::size_t k = 0; k < 10; ++k) q[k] = &nodes[k].rows[rz];
+      // The tensor Bernstein bound of degrees (N, 2, 2, 2), met with the cheap bound (both
+      // enclose the row: so does their intersection).
+      const TaylorModelN<N, 4> lifted = liftQuadratic<N>(q, domain);
+      b = intersect(quadraticBernsteinBound(lifted), lifted.bound());
+    }
+    return b;
+  }
+
+  // A sample of row r outside its bounds, at the box's centre or a corner, at five instants of
+  // [ta, tb]: a proof of violation, recorded in `res` and `where` (the offset). False if none.
+  bool findWitness(double ta, double tb, int r, BoxResult& res, std::string& where) {
+    const Row& row = p_.rows()[static_cast<std::size_t>(r)];
+    for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double t = ta + f * (tb - ta);
+      for (int k = -1; k < 8; ++k) {
+        const double v = sample(t, k, r);
+        if (v < row.lo || v > row.hi) {
+          res.status = Status::violated;
+          res.witness_time = t;
+          res.witness_value = v;
+          res.margin = std::min(res.margin, std::min(row.hi - v, v - row.lo));
+          where = offsetText(box_, k < 0 ? box_.centre : m_.offsets[static_cast<std::size_t>(k)]);
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // Row r at time t with the payload at corner k of the box (k = -1: its centre), in double.
   double sample(double t, int k, int r) {
     auto& cache = cache_[static_cast<std::size_t>(k + 1)];
