@@ -44,13 +44,10 @@ sip::AlmIteration iterationOf(const py::handle& h) {
   return it;
 }
 
-void bindCertificate(py::module_& m) {
-  py::class_<PyCertificate>(m, "Certificate",
-                            "Per constraint and interval: proven, violated or undecided, with "
-                            "the enclosure and margin (certificate.json). Pickles and "
-                            "deep-copies (its certificate.json text).")
-      .def_property_readonly(
-          "proven", [](const PyCertificate& c) { return c.certificate.proven; }, "Entries proven.")
+// Certificate's counts of entries by status and what they mean (all_proven, exit_code).
+void bindCertificateCounts(py::class_<PyCertificate>& cls) {
+  cls.def_property_readonly(
+         "proven", [](const PyCertificate& c) { return c.certificate.proven; }, "Entries proven.")
       .def_property_readonly(
           "violated", [](const PyCertificate& c) { return c.certificate.violated; },
           "Entries violated (a sample outside the bounds).")
@@ -72,10 +69,18 @@ void bindCertificate(py::module_& m) {
           "No entry violated or undecided.")
       .def_property_readonly(
           "exit_code", [](const PyCertificate& c) { return c.certificate.exitCode(); },
-          "0 all proven, 1 any violated, 2 else undecided (as the CLI).")
-      .def_property_readonly(
-          "order", [](const PyCertificate& c) { return c.certificate.taylor_order; },
-          "The Taylor order of the proof.")
+          "0 all proven, 1 any violated, 2 else undecided (as the CLI).");
+}
+
+void bindCertificate(py::module_& m) {
+  py::class_<PyCertificate> cls(m, "Certificate",
+                                "Per constraint and interval: proven, violated or undecided, with "
+                                "the enclosure and margin (certificate.json). Pickles and "
+                                "deep-copies (its certificate.json text).");
+  bindCertificateCounts(cls);
+  cls.def_property_readonly(
+         "order", [](const PyCertificate& c) { return c.certificate.taylor_order; },
+         "The Taylor order of the proof.")
       .def_property_readonly(
           "seconds", [](const PyCertificate& c) { return c.certificate.seconds; },
           "[s] the certification took.")
