@@ -120,6 +120,83 @@ void certifyOnOffsetBox(const Problem& p, const Eigen::VectorXd& x, const Certif
                         std::vector<std::vector<BoxResult>>* results,
                         std::vector<std::vector<std::string>>* witness_at);
 
+// The tensor layout of degrees (N, 2, 2, 2): coefficient (j0, j1, j2, j3) at j0 + (N + 1) j1 +
+// 3 (N + 1) j2 + 9 (N + 1) j3.
+template <int N>
+struct QuadraticLayout {
+  static constexpr int kL = N + 1;
+  static constexpr int kSize = kL * 27;
+  static constexpr std::array<int, 4> kDegree = {N, 2, 2, 2};
+  static constexpr std::array<int, 4> kStride = {1, kL, 3 * kL, 9 * kL};
+};
+
+// The lifted model's monomial coefficients in the (N, 2, 2, 2) layout, as intervals
+// (std::logic_error for a degree above 2 in an offset variable).
+template <int N>
+std::vector<Interval> quadraticMonomials(const TaylorModelN<N, 4>& m) {
+  using TMN = TaylorModelN<N, 4>;
+  using L = QuadraticLayout<N>;
+  std::vector<Interval> b(static_cast<std::size_t>(L::kSize), Interval(0.0));
+  for (int k = 0; k < TMN::kSize; ++k) {
+    const double c = m.coefficients()[static_cast<std::size_t>(k)];
+    if (c == 0.0) continue;
+    const auto& e = TMN::exponents(k);
+    if (e[1] > 2 || e[2] > 2 || e[3] > 2)
+      throw std::logic_error("quadraticBernsteinBound: degree above 2 in the offset");
+    b[static_cast<std::size_t>(e[0] + L::kStride[1] * e[1] + L::kStride[2] * e[2] +
+                               L::kStride[3] * e[3])] = Interval(c);
+  }
+  return b;
+}
+
+// Converts every line of `t` along `axis` with the (d + 1) x (d + 1) matrix `matrix`, d the
+// axis' degree (monomial to Bernstein coefficients, in interval arithmetic).
+template <int N>
+void convertQuadraticAxis(std::vector<Interval>& t, int axis, const Interval* matrix) {
+  using L = QuadraticLayout<N>;
+  const int d = L::kDegree[static_cast<std::size_t>(axis)],
+            st = L::kStride[static_cast<std::size_t>(axis)];
+  std::array<Interval, N + 1> line{};
+  for (int base = 0; base < L::kSize; ++base) {
+    if ((base / st) % (d + 1) != 0) continue;  // not the first element of a line
+    for (int k = 0; k <= d; ++k)
+      line[static_cast<std::size_t>(k)] = t[static_cast<std::size_t>(base + k * st)];
+    for (int j = 0; j <= d; ++j) {
+      Interval sum(0.0);
+      for (int k = 0; k <= d; ++k)
+        sum += matrix[j * (d + 1) + k] * line[static_cast<std::size_t>(k)];
+      t[static_cast<std::size_t>(base + j * st)] = sum;
+    }
+  }
+}
+
+// Halves the Bernstein coefficients `lower` along `axis` (de Casteljau at the midpoint, interval
+// averages): `lower` becomes the lower half, the result is the upper one.
+template <int N>
+std::vector<Interval> halveQuadraticAxis(std::vector<Interval>& lower, int axis) {
+  using L = QuadraticLayout<N>;
+  std::vector<Interval> upper = lower;
+  const int d = L::kDegree[static_cast<std::size_t>(axis)],
+            st = L::kStride[static_cast<std::size_t>(axis)];
+  const Interval half(0.5);
+  std::array<Interval, N + 1> w{};
+  for (int base = 0; base < L::kSize; ++base) {
+    if ((base / st) % (d + 1) != 0) continue;
+    for (int k = 0; k <= d; ++k)
+      w[static_cast<std::size_t>(k)] = lower[static_cast<std::size_t>(base + k * st)];
+    upper[static_cast<std::size_t>(base + d * st)] = w[static_cast<std::size_t>(d)];
+    for (int level = 1; level <= d; ++level) {
+      for (int k = 0; k + level <= d; ++k)
+        w[static_cast<std::size_t>(k)] =
+            (w[static_cast<std::size_t>(k)] + w[static_cast<std::size_t>(k + 1)]) * half;
+      lower[static_cast<std::size_t>(base + level * st)] = w[0];
+      upper[static_cast<std::size_t>(base + (d - level) * st)] =
+          w[static_cast<std::size_t>(d - level)];
+    }
+  }
+  return upper;
+}
+
 // Rigorous range of a lifted model over its box, from its tensor Bernstein coefficients of
 // degrees (N, 2, 2, 2): the lifted model has degree <= 2 in each s_i (std::logic_error
 // otherwise), so 27 (N + 1) coefficients suffice where bernsteinRange takes (N + 1)^4. The
@@ -128,66 +205,14 @@ void certifyOnOffsetBox(const Problem& p, const Eigen::VectorXd& x, const Certif
 // whose coefficients' hull, plus the remainder, is the bound.
 template <int N>
 Interval quadraticBernsteinBound(const TaylorModelN<N, 4>& m) {
-  using TMN = TaylorModelN<N, 4>;
-  constexpr int kL = N + 1;
-  constexpr int kSize = kL * 27;
-  const std::array<int, 4> degree = {N, 2, 2, 2};
-  const std::array<int, 4> stride = {1, kL, 3 * kL, 9 * kL};
-  std::vector<Interval> b(static_cast<std::size_t>(kSize), Interval(0.0));
-  for (int k = 0; k < TMN::kSize; ++k) {
-    const double c = m.coefficients()[static_cast<std::size_t>(k)];
-    if (c == 0.0) continue;
-    const auto& e = TMN::exponents(k);
-    if (e[1] > 2 || e[2] > 2 || e[3] > 2)
-      throw std::logic_error("quadraticBernsteinBound: degree above 2 in the offset");
-    b[static_cast<std::size_t>(e[0] + stride[1] * e[1] + stride[2] * e[2] + stride[3] * e[3])] =
-        Interval(c);
-  }
-  const auto convert = [&](std::vector<Interval>& t, int axis, const Interval* matrix) {
-    const int d = degree[static_cast<std::size_t>(axis)],
-              st = stride[static_cast<std::size_t>(axis)];
-    std::array<Interval, N + 1> line{};
-    for (int base = 0; base < kSize; ++base) {
-      if ((base / st) % (d + 1) != 0) continue;  // not the first element of a line
-      for (int k = 0; k <= d; ++k)
-        line[static_cast<std::size_t>(k)] = t[static_cast<std::size_t>(base + k * st)];
-      for (int j = 0; j <= d; ++j) {
-        Interval sum(0.0);
-        for (int k = 0; k <= d; ++k)
-          sum += matrix[j * (d + 1) + k] * line[static_cast<std::size_t>(k)];
-        t[static_cast<std::size_t>(base + j * st)] = sum;
-      }
-    }
-  };
-  convert(b, 0, bspline::detail::bernsteinMatrixEnclosed<N>().data());
-  for (int a = 1; a < 4; ++a) convert(b, a, bspline::detail::bernsteinMatrixEnclosed<2>().data());
-  // Halve `lower` along `axis`: it becomes the lower half, the result the upper one.
-  const auto split = [&](std::vector<Interval>& lower, int axis) {
-    std::vector<Interval> upper = lower;
-    const int d = degree[static_cast<std::size_t>(axis)],
-              st = stride[static_cast<std::size_t>(axis)];
-    const Interval half(0.5);
-    std::array<Interval, N + 1> w{};
-    for (int base = 0; base < kSize; ++base) {
-      if ((base / st) % (d + 1) != 0) continue;
-      for (int k = 0; k <= d; ++k)
-        w[static_cast<std::size_t>(k)] = lower[static_cast<std::size_t>(base + k * st)];
-      upper[static_cast<std::size_t>(base + d * st)] = w[static_cast<std::size_t>(d)];
-      for (int level = 1; level <= d; ++level) {
-        for (int k = 0; k + level <= d; ++k)
-          w[static_cast<std::size_t>(k)] =
-              (w[static_cast<std::size_t>(k)] + w[static_cast<std::size_t>(k + 1)]) * half;
-        lower[static_cast<std::size_t>(base + level * st)] = w[0];
-        upper[static_cast<std::size_t>(base + (d - level) * st)] =
-            w[static_cast<std::size_t>(d - level)];
-      }
-    }
-    return upper;
-  };
+  std::vector<Interval> b = quadraticMonomials(m);
+  convertQuadraticAxis<N>(b, 0, bspline::detail::bernsteinMatrixEnclosed<N>().data());
+  for (int a = 1; a < 4; ++a)
+    convertQuadraticAxis<N>(b, a, bspline::detail::bernsteinMatrixEnclosed<2>().data());
   std::vector<std::vector<Interval>> pieces{std::move(b)};
   for (int a = 0; a < 4; ++a) {
     const std::size_t count = pieces.size();
-    for (std::size_t p = 0; p < count; ++p) pieces.push_back(split(pieces[p], a));
+    for (std::size_t p = 0; p < count; ++p) pieces.push_back(halveQuadraticAxis<N>(pieces[p], a));
   }
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& p : pieces) {
