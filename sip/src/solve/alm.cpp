@@ -360,12 +360,13 @@ class AlmCost final : public ceres::CostFunction {
   // normal equations Ceres would form from A itself), F = [L^T y; 0 rho] with L L^T = J^T J,
   // L y = J^T r, rho^2 = |r|^2 - |y|^2, so that F's last column has the norm of r exactly.
   // Columns of J that are zero stay out of the factor. When the Gram matrix is not positive
-  // definite to rounding (rank-deficient J) or |y| exceeds |r|: Householder QR of A.
+  // definite to rounding (rank-deficient J) or |y| exceeds |r|: Householder QR of A's rows
+  // that are not zero.
   static void triangularFactor(Eigen::Ref<Eigen::MatrixXd> a, Eigen::MatrixXd* f) {
     const Eigen::Index m = a.rows(), n = a.cols() - 1;
-    thread_local Eigen::MatrixXd g, gk;
+    thread_local Eigen::MatrixXd g, gk, rows;
     thread_local Eigen::VectorXd y;
-    thread_local std::vector<Eigen::Index> keep;
+    thread_local std::vector<Eigen::Index> keep, nonzero;
     g.resize(n + 1, n + 1);  // its lower triangle: all that is read below
     kernels::gramLower(a.data(), a.outerStride(), static_cast<int>(m), static_cast<int>(n + 1),
                        g.data(), g.outerStride());
@@ -398,8 +399,21 @@ class AlmCost final : public ceres::CostFunction {
         return;
       }
     }
-    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(a);
-    *f = qr.matrixQR().topRows(std::min(m, n + 1)).triangularView<Eigen::Upper>();
+    // The QR of A's rows that are not zero (a contact's rows outside its phase and the like: the
+    // others add nothing to A^T A).
+    nonzero.clear();
+    for (Eigen::Index row = 0; row < m; ++row) {
+      if ((a.row(row).array() != 0.0).any()) nonzero.push_back(row);
+    }
+    const auto mz = static_cast<Eigen::Index>(nonzero.size());
+    rows.resize(mz, n + 1);
+    for (Eigen::Index row = 0; row < mz; ++row) {
+      rows.row(row) = a.row(nonzero[static_cast<std::size_t>(row)]);
+    }
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(rows);
+    f->setZero(std::min(m, n + 1), n + 1);
+    f->topRows(std::min(mz, n + 1)) =
+        qr.matrixQR().topRows(std::min(mz, n + 1)).triangularView<Eigen::Upper>();
   }
 
   // Whether the factor's cache holds the block's values at this point (the same parameters, bit
