@@ -31,6 +31,32 @@ double finite(double v, const char* where) {
   return v;
 }
 
+// Interval's comparisons, arithmetic with intervals and numbers (both sides), powers, abs and
+// pickling.
+void bindIntervalOperators(py::class_<Interval>& c) {
+  c.def(py::self == py::self)
+      .def(py::self != py::self)
+      .def(-py::self)
+      .def(py::self + py::self)
+      .def(py::self - py::self)
+      .def(py::self * py::self)
+      .def(py::self / py::self)
+      .def(py::self + double())
+      .def(py::self - double())
+      .def(py::self * double())
+      .def(py::self / double())
+      .def(double() + py::self)
+      .def(double() - py::self)
+      .def(double() * py::self)
+      .def(double() / py::self)
+      .def(
+          "__pow__", [](const Interval& x, int n) { return pow(x, n); }, py::is_operator())
+      .def("__abs__", [](const Interval& x) { return abs(x); })
+      .def(py::pickle(
+          [](const Interval& x) { return py::make_tuple(x.lower(), x.upper()); },
+          [](const py::tuple& t) { return Interval(t[0].cast<double>(), t[1].cast<double>()); }));
+}
+
 void bindInterval(py::module_& m) {
   py::class_<Interval> c(m, "Interval",
                          "A closed real interval [lower, upper] of doubles; every operation rounds "
@@ -73,28 +99,8 @@ void bindInterval(py::module_& m) {
       .def("__iter__",
            [](const Interval& x) { return py::iter(py::make_tuple(x.lower(), x.upper())); })
       .def("__repr__", [](const Interval& x) { return "Interval" + text(x); })
-      .def("__str__", [](const Interval& x) { return text(x); })
-      .def(py::self == py::self)
-      .def(py::self != py::self)
-      .def(-py::self)
-      .def(py::self + py::self)
-      .def(py::self - py::self)
-      .def(py::self * py::self)
-      .def(py::self / py::self)
-      .def(py::self + double())
-      .def(py::self - double())
-      .def(py::self * double())
-      .def(py::self / double())
-      .def(double() + py::self)
-      .def(double() - py::self)
-      .def(double() * py::self)
-      .def(double() / py::self)
-      .def(
-          "__pow__", [](const Interval& x, int n) { return pow(x, n); }, py::is_operator())
-      .def("__abs__", [](const Interval& x) { return abs(x); })
-      .def(py::pickle(
-          [](const Interval& x) { return py::make_tuple(x.lower(), x.upper()); },
-          [](const py::tuple& t) { return Interval(t[0].cast<double>(), t[1].cast<double>()); }));
+      .def("__str__", [](const Interval& x) { return text(x); });
+  bindIntervalOperators(c);
   py::implicitly_convertible<double, Interval>();
   py::implicitly_convertible<int, Interval>();
   m.def("pi", &pi, "An enclosure of pi.");
