@@ -31,12 +31,10 @@ double finite(double v, const char* where) {
   return v;
 }
 
-// Interval's comparisons, arithmetic with intervals and numbers (both sides), powers, abs and
-// pickling.
-void bindIntervalOperators(py::class_<Interval>& c) {
-  c.def(py::self == py::self)
-      .def(py::self != py::self)
-      .def(-py::self)
+// Negation and the four operations of a scalar class with itself and with numbers (both sides).
+template <class Class>
+void bindNumberArithmetic(Class& c) {
+  c.def(-py::self)
       .def(py::self + py::self)
       .def(py::self - py::self)
       .def(py::self * py::self)
@@ -48,9 +46,16 @@ void bindIntervalOperators(py::class_<Interval>& c) {
       .def(double() + py::self)
       .def(double() - py::self)
       .def(double() * py::self)
-      .def(double() / py::self)
-      .def(
-          "__pow__", [](const Interval& x, int n) { return pow(x, n); }, py::is_operator())
+      .def(double() / py::self);
+}
+
+// Interval's comparisons, arithmetic with intervals and numbers (both sides), powers, abs and
+// pickling.
+void bindIntervalOperators(py::class_<Interval>& c) {
+  c.def(py::self == py::self).def(py::self != py::self);
+  bindNumberArithmetic(c);
+  c.def(
+       "__pow__", [](const Interval& x, int n) { return pow(x, n); }, py::is_operator())
       .def("__abs__", [](const Interval& x) { return abs(x); })
       .def(py::pickle(
           [](const Interval& x) { return py::make_tuple(x.lower(), x.upper()); },
@@ -217,20 +222,8 @@ void bindModelQueries(py::class_<TaylorModel<N, M>>& c) {
 template <int N, RemainderMode M>
 void bindModelArithmetic(py::class_<TaylorModel<N, M>>& c) {
   using TM = TaylorModel<N, M>;
-  c.def(-py::self)
-      .def(py::self + py::self)
-      .def(py::self - py::self)
-      .def(py::self * py::self)
-      .def(py::self / py::self)
-      .def(py::self + double())
-      .def(py::self - double())
-      .def(py::self * double())
-      .def(py::self / double())
-      .def(double() + py::self)
-      .def(double() - py::self)
-      .def(double() * py::self)
-      .def(double() / py::self)
-      .def(py::self + Interval())
+  bindNumberArithmetic(c);
+  c.def(py::self + Interval())
       .def(py::self - Interval())
       .def(py::self * Interval())
       .def(py::self / Interval())
