@@ -29,9 +29,17 @@ if(SIPLINE_SANITIZE)
   # (2.7 GB) at -O2 -g.
   if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     add_compile_options(-O1 -g1)
+    # The test executables' own sources at -O0: they are more than half of this build's compile
+    # time, -O0 compiles them 2-2.5x faster and the sanitizers check unoptimised code at least as
+    # closely; the layers they test stay at -O1.
+    set(_sipline_test_options -O0)
   endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Extra compile options of the test executables' sources (sipline_add_test), after the build
+# type's: -O0 in a sanitizer build, none otherwise.
+set(SIPLINE_TEST_COMPILE_OPTIONS "${_sipline_test_options}" CACHE STRING
+    "Extra compile options of the unit tests' sources (default: -O0 with SIPLINE_SANITIZE)")
 # libFuzzer harnesses (tests/fuzz, scripts/fuzz.sh): clang only; every target gets coverage
 # instrumentation and ASan/UBSan, the fuzz_<name> binaries link libFuzzer.
 option(SIPLINE_FUZZ "Build the libFuzzer harnesses (needs clang++)" OFF)

@@ -65,7 +65,7 @@ endfunction()
 function(sipline_add_test)
   cmake_parse_arguments(A "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${A_NAME} ${A_SOURCES})
-  target_compile_options(${A_NAME} PRIVATE ${SIPLINE_WARNINGS})
+  target_compile_options(${A_NAME} PRIVATE ${SIPLINE_WARNINGS} ${SIPLINE_TEST_COMPILE_OPTIONS})
   target_link_libraries(${A_NAME} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main)
   # One label (the layer): gtest_discover_tests writes PROPERTIES unquoted, so a list would
   # split. Select unit tests with `ctest -LE package`, a layer with `ctest -L <layer>`.

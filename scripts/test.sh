@@ -3,7 +3,8 @@
 # 0) Formatting: every C++ file as .clang-format says (scripts/format.sh --check; fix with
 #    scripts/format.sh).
 # 1) Release build: every test (unit, package consumer, CLI).
-# 2) AddressSanitizer + UndefinedBehaviorSanitizer build: the unit tests once more (not the
+# 2) AddressSanitizer + UndefinedBehaviorSanitizer build (the tests' own sources at -O0, the layers
+#    at -O1: CONTRIBUTING.md "Where CI's time goes"): the unit tests once more (not the
 #    package consumers, nor the kick end to end, label e2e: 10-20x slower under the sanitizers,
 #    nor the browser viewer, label viewer: no page is bundled there, nor the Python tests,
 #    label python: an extension under ASan needs the sanitizer runtime preloaded).
